@@ -1,0 +1,131 @@
+/*
+ * ta_sim.h - a particle sliding on a fillet surface, integrated by SUNDIALS CVODE.
+ *
+ * The model is physics.md section 3: a frictionless (optionally Coulomb-friction)
+ * point mass on r(u, v) under gravity.  With q = (u, v), A = [r_u r_v] and
+ * h = r_uu u'^2 + 2 r_uv u'v' + r_vv v'^2:
+ *
+ *     G q'' = -g A^T k - A^T h - mu (N/m) A^T vhat     (2x2 solve)
+ *     N/m   = n . h + g (n . k)
+ *
+ * Contact ends at the first of three CVODE roots: N falls to 0 (contact lost),
+ * v rises to v_top (top of fillet), v falls back to 0 (returned to the floor).
+ * Then the particle flies ballistically; its zenith height is measured above the
+ * local floor.
+ *
+ * One ta_sim owns one CVODE instance, created once by ta_sim_create and
+ * re-initialised (CVodeReInit) for every simulation.  A ta_sim is not thread-safe;
+ * use one per thread.
+ */
+#ifndef TA_SIM_H
+#define TA_SIM_H
+
+#include <stddef.h>
+
+#include "ta_status.h"
+#include "ta_surface.h"
+
+#define TA_GRAVITY_MPS2 9.81 /* the paper's Table 1 value */
+
+typedef enum {
+    TA_EVENT_TOP_OF_FILLET = 0,  /* v reached v_top: the fillet meets the wall */
+    TA_EVENT_CONTACT_LOST = 1,   /* N fell to 0 with 0 < v < v_top */
+    TA_EVENT_RETURNED_TO_FLOOR = 2 /* v fell back to 0: no launch */
+} ta_event;
+
+const char *ta_event_name(ta_event e); /* "top_of_fillet", "contact_lost", "returned_to_floor" */
+
+/* What is simulated.  All SI; the entry angle is in radians here. */
+typedef struct {
+    ta_surface surface;         /* the fillet */
+    double speed_mps;           /* s0: speed at first contact, at O */
+    double entry_angle_rad;     /* gamma: heading from the along-track direction, towards the wall */
+    double mass_kg;             /* only scales forces; the motion is mass independent */
+    double friction_coeff;      /* mu, Coulomb ice friction (0: frictionless, the paper) */
+    double com_fraction;        /* fraction of the runner's launch speed normal to the floor
+                                   that the centre of mass gets (1: particle, conservative) */
+    double gravity_mps2;        /* g */
+} ta_sim_input;
+
+/* Sensible defaults: the paper's Table 1 (m 110 kg, g 9.81, mu 0, fraction 1).
+ * The caller still sets surface, speed and angle. */
+void ta_sim_input_defaults(ta_sim_input *in);
+
+/* Integrator settings. */
+typedef struct {
+    double rel_tol;     /* CVODE relative tolerance */
+    double abs_tol;     /* CVODE absolute tolerance on every state */
+    long max_steps;     /* bound on CVODE steps for one contact phase */
+    double max_time_s;  /* bound on the contact time; a longer contact is an error */
+} ta_sim_settings;
+
+void ta_sim_settings_defaults(ta_sim_settings *s);
+
+typedef struct {
+    ta_event event;
+    double contact_time_s;            /* time from O to release */
+    double release_u_rad;             /* longitude at release */
+    double release_latitude_rad;      /* v at release */
+    double release_height_m;          /* height of the release point above the local floor */
+    double launch_vertical_speed_mps; /* runner's velocity along the floor normal at release (0 if returned) */
+    double com_vertical_speed_mps;    /* com_fraction times that */
+    double release_speed_mps;         /* |velocity| at release */
+    double zenith_height_m;           /* release height + (com speed)^2 / (2 g cos beta); 0 if returned */
+    double time_to_zenith_s;          /* com speed / (g cos beta) */
+    double distance_to_zenith_m;      /* horizontal speed at release times time to zenith */
+    double normal_force_entry_N;      /* N just after first contact at O */
+    double normal_force_release_N;    /* N at release */
+    double contact_path_length_m;     /* arc length of the path on the fillet */
+    double energy_drift_rel;          /* (E_end + friction work - E_0) / E_0, E = |vel|^2/2 + g z */
+    double angular_momentum_drift_rel;/* max |L - L0| / |L0| for L = rho^2 u' (meaningful on a torus) */
+    long steps;                       /* CVODE steps taken */
+    long rhs_evals;                   /* right-hand side evaluations */
+} ta_sim_result;
+
+/* One sample of the contact phase, from CVODE's dense output. */
+typedef struct {
+    double t_s, u_rad, v_rad;
+    double x_m, y_m, z_m;
+    double speed_mps;
+    double vertical_speed_mps; /* z' (world vertical) */
+    double normal_force_N;
+} ta_sim_sample;
+
+/* Return non-zero to stop sampling (the simulation still completes). */
+typedef int (*ta_sim_sample_fn)(const ta_sim_sample *s, void *ctx);
+
+typedef struct ta_sim ta_sim;
+
+/* Create a simulator (one CVODE instance).  On failure returns NULL and, if msg
+ * is not NULL, writes the reason into msg[0..msg_len). */
+ta_sim *ta_sim_create(const ta_sim_settings *settings, char *msg, size_t msg_len);
+void ta_sim_free(ta_sim *sim);
+
+/* Check that an input is physically meaningful; TA_ERR_INPUT with a message if not. */
+ta_status ta_sim_check_input(const ta_sim_input *in, char *msg, size_t msg_len);
+
+/* Simulate one contact.  sample_interval_s > 0 with on_sample != NULL streams
+ * the time history (t = 0, dt, 2 dt, ..., and the release instant).
+ * Returns TA_OK, TA_ERR_INPUT or TA_ERR_NUMERIC (message in ta_sim_error). */
+ta_status ta_sim_run(ta_sim *sim, const ta_sim_input *in, ta_sim_result *out,
+                     double sample_interval_s, ta_sim_sample_fn on_sample, void *ctx);
+
+/* The last error message of this simulator ("" if none). */
+const char *ta_sim_error(const ta_sim *sim);
+
+/* Number of ta_sim_run calls so far (for reporting the cost of a search). */
+long ta_sim_count(const ta_sim *sim);
+
+/*
+ * Closed-form reduction for a level floor (physics.md section 4): energy and
+ * angular momentum conservation reduce contact to one variable,
+ *   r^2 v'^2 = F(v) = s0^2 - 2 g r (1 - cos v) - L^2 / rho^2,  L = R s0 cos(gamma),
+ * and the release latitude is the first v in (0, pi/2] where N = 0 or F = 0.
+ * Frictionless only.  Fills event, release_latitude_rad, release_height_m,
+ * launch_vertical_speed_mps (runner, before com_fraction) and zenith_height_m.
+ */
+ta_status ta_closed_form_torus(double turn_radius_m, double fillet_radius_m, double speed_mps,
+                               double entry_angle_rad, double gravity_mps2, double com_fraction,
+                               ta_sim_result *out);
+
+#endif

@@ -1,0 +1,69 @@
+/*
+ * torus.c - the toroidal fillet of a turn with a level floor (physics.md section 2).
+ *
+ *   rho(v) = R - r sin v
+ *   r(u,v) = ( rho sin u,  rho cos u - R,  r (1 - cos v) )
+ *
+ * The tube's cross-section circle is centred at distance R from the turn axis and
+ * height r: the floor z = 0 is tangent at v = 0 and the inside wall (the cylinder
+ * of radius R - r) at v = pi/2.  Note r_vv: the paper prints its x and y signs
+ * wrong; the version here is d(r_v)/dv, checked against finite differences in
+ * tests/test_geometry.c.
+ */
+#include <math.h>
+
+#include "ta_surface.h"
+
+static void torus_eval(const ta_surface *s, double u, double v, ta_surface_frame *f)
+{
+    const double R = s->turn_radius_m, r = s->fillet_radius_m;
+    const double su = sin(u), cu = cos(u), sv = sin(v), cv = cos(v);
+    const double rho = R - r * sv;
+
+    f->r[0] = rho * su;
+    f->r[1] = rho * cu - R;
+    f->r[2] = r * (1.0 - cv);
+
+    f->r_u[0] = rho * cu;
+    f->r_u[1] = -rho * su;
+    f->r_u[2] = 0.0;
+
+    f->r_v[0] = -r * cv * su;
+    f->r_v[1] = -r * cv * cu;
+    f->r_v[2] = r * sv;
+
+    f->r_uu[0] = -rho * su;
+    f->r_uu[1] = -rho * cu;
+    f->r_uu[2] = 0.0;
+
+    f->r_uv[0] = -r * cv * cu;
+    f->r_uv[1] = r * cv * su;
+    f->r_uv[2] = 0.0;
+
+    f->r_vv[0] = r * sv * su;
+    f->r_vv[1] = r * sv * cu;
+    f->r_vv[2] = r * cv;
+
+    f->n[0] = sv * su;
+    f->n[1] = sv * cu;
+    f->n[2] = cv;
+}
+
+void ta_surface_torus(ta_surface *s, double turn_radius_m, double fillet_radius_m)
+{
+    s->name = "torus";
+    s->turn_radius_m = turn_radius_m;
+    s->fillet_radius_m = fillet_radius_m;
+    s->slope_rad = 0.0;
+    s->v_top_rad = M_PI / 2.0;
+    s->eval = torus_eval;
+}
+
+void ta_surface_for_slope(ta_surface *s, double turn_radius_m, double fillet_radius_m,
+                          double slope_rad)
+{
+    if (slope_rad == 0.0)
+        ta_surface_torus(s, turn_radius_m, fillet_radius_m);
+    else
+        ta_surface_helical_tube(s, turn_radius_m, fillet_radius_m, slope_rad);
+}
