@@ -1,0 +1,106 @@
+/*
+ * ta_model.h - the validated input of an audit: tracks and rule sets.
+ *
+ * The loaders (src/io/) turn YAML files into these structs and guarantee every
+ * invariant documented here; the audit (src/audit/) can rely on them without
+ * re-checking.  SI units throughout: metres, radians, m/s.  Angles that users
+ * write in degrees (the entry-angle envelope) keep their unit in the field name.
+ */
+#ifndef TA_MODEL_H
+#define TA_MODEL_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "ta_diag.h"
+#include "ta_status.h"
+
+/* Plus-or-minus tolerances on a section's parameters (issue 4), in the
+ * parameter's unit; 0 means exact. */
+typedef struct {
+    double turn_radius_m;
+    double fillet_radius_m;
+    double slope_rad;
+    double exit_wall_height_m;
+    double speed_mps;
+} ta_tolerances;
+
+/* One cross-section at a fillet location. */
+typedef struct {
+    char *id;                   /* unique within the track */
+    char *turn;                 /* name of the turn it belongs to ("16", "S3 exit") */
+    double turn_radius_m;       /* > 0; at this section */
+    double fillet_radius_m;     /* 0 = square corner; else 0 < r < turn_radius */
+    double slope_rad;           /* along track, downhill positive; |slope| <= 0.35 */
+    bool in_bend;               /* inside wall of a bend (false: a straight) */
+    double exit_wall_height_m;  /* > 0: the outside wall the flight must clear */
+    bool has_exit_wall_distance;
+    double exit_wall_distance_m;/* > 0 when given: cross-track distance to that wall */
+    bool has_speed;
+    double speed_mps;           /* local speed, 0 < s <= 60, when given */
+    ta_tolerances tol;          /* section values, else the track's defaults, else 0 */
+    int line, col;              /* where the section starts in its file (for messages) */
+} ta_section;
+
+typedef struct {
+    char *file;                 /* path as given */
+    char *name;
+    char *state;                /* free text, "" if absent */
+    char **sources;             /* free text, where the numbers come from */
+    size_t n_sources;
+    bool has_design_max;
+    double design_max_mps;      /* speeds.design_max */
+    bool has_measured_max;
+    double measured_max_mps;    /* speeds.measured_max */
+    ta_section *sections;       /* all sections of all turns, in file order */
+    size_t n_sections;
+} ta_track;
+
+typedef enum {
+    TA_SPEED_MEASURED_MAX = 0,  /* the track's speeds.measured_max */
+    TA_SPEED_DESIGN_MAX = 1,    /* the track's speeds.design_max */
+    TA_SPEED_SECTION = 2        /* each section's own speed */
+} ta_speed_basis;
+
+typedef enum {
+    TA_CRITERION_ZENITH = 0,    /* zenith height + margin must not exceed the exit wall height */
+    TA_CRITERION_NONE = 1       /* no containment check (rule sets that have none) */
+} ta_criterion;
+
+typedef struct {
+    char *file;
+    char *name;
+    char *description;          /* "" if absent */
+    ta_speed_basis speed_basis;
+    double speed_factor;        /* > 0, multiplies the basis speed */
+    double angle_min_deg;       /* entry-angle envelope, 0 < min <= max < 90 */
+    double angle_max_deg;
+    ta_criterion criterion;
+    double margin_m;            /* >= 0, added to the zenith height */
+    double com_fraction;        /* (0, 1]: share of the runner's launch speed the centre of mass gets */
+    double friction_coeff;      /* [0, 0.2], ice friction assumed in the simulation */
+    bool bend_fillets_allowed;  /* false: an inside-wall fillet in a bend is a violation */
+    bool has_straight_fillet_radius;
+    double straight_fillet_radius_m;      /* required fillet radius in straights */
+    double straight_fillet_tolerance_m;   /* allowed deviation from it, >= 0 */
+    ta_tolerances min_tol;      /* minimum tolerances the audit assumes (issue 4) */
+} ta_rules;
+
+/* Load and validate.  On TA_ERR_INPUT every problem found is in diags and *out
+ * holds nothing that needs freeing.  Other failures (TA_ERR_IO for a missing
+ * file) also add a diagnostic. */
+ta_status ta_track_load(const char *path, ta_track *out, ta_diag_list *diags);
+ta_status ta_rules_load(const char *path, ta_rules *out, ta_diag_list *diags);
+
+/* Same, from a buffer (used by the fuzzers); name is used in messages. */
+ta_status ta_track_parse(const char *name, const char *buf, size_t len, ta_track *out, ta_diag_list *diags);
+ta_status ta_rules_parse(const char *name, const char *buf, size_t len, ta_rules *out, ta_diag_list *diags);
+
+void ta_track_free(ta_track *t);
+void ta_rules_free(ta_rules *r);
+
+/* Limits on input size, documented in tracks/README.md. */
+#define TA_MAX_FILE_BYTES (16u * 1024u * 1024u)
+#define TA_MAX_SECTIONS 100000u
+
+#endif
