@@ -1,0 +1,51 @@
+/*
+ * ta_search.h - searches over the entry angle: the critical angle and the worst
+ * case over an envelope.  Both are a deterministic coarse scan (h_z(gamma) need
+ * not be monotonic, so the scan finds the first bracket or the best cell) and an
+ * NLopt refinement inside the bracket, as the user asked.
+ *
+ * Critical angle: the smallest gamma in (0, max] with h_z(gamma) >= threshold.
+ * The scan (step TA_SCAN_STEP_DEG) brackets the first crossing; NLopt LN_COBYLA
+ * then minimises gamma subject to h_z(gamma) >= threshold inside the bracket, to
+ * TA_ANGLE_XTOL_DEG.  Worst case: the scan's best cell, refined by NLopt
+ * LN_BOBYQA maximising h_z within the neighbouring cells.
+ */
+#ifndef TA_SEARCH_H
+#define TA_SEARCH_H
+
+#include <stdbool.h>
+
+#include "ta_sim.h"
+
+#define TA_SCAN_STEP_DEG 0.25     /* coarse scan spacing */
+#define TA_ANGLE_XTOL_DEG 1e-7    /* NLopt x tolerance on the angle */
+#define TA_CRITICAL_MAX_DEG 30.0  /* the critical-angle search stops here */
+
+typedef struct {
+    bool found;                 /* false: h_z stays below the threshold up to max_deg */
+    double angle_deg;           /* the critical angle when found */
+    double zenith_height_m;     /* h_z at that angle */
+    long simulations;           /* simulations spent by the search */
+    int nlopt_code;             /* NLopt's result code of the refinement (0 if none ran) */
+} ta_critical;
+
+typedef struct {
+    double angle_deg;           /* where the largest h_z over the envelope occurs */
+    ta_sim_result at_worst;     /* the simulation there */
+    long simulations;
+    int nlopt_code;
+} ta_worst;
+
+/* h_z at one entry angle (deg) for the input *base with its angle replaced. */
+ta_status ta_zenith_at(ta_sim *sim, const ta_sim_input *base, double angle_deg, ta_sim_result *out);
+
+/* Smallest angle in (0, max_deg] with h_z >= threshold_m.  Errors: TA_ERR_INPUT
+ * for a bad input, TA_ERR_NUMERIC if a simulation or NLopt fails (message in msg). */
+ta_status ta_critical_angle(ta_sim *sim, const ta_sim_input *base, double threshold_m, double max_deg,
+                            ta_critical *out, char *msg, size_t msg_len);
+
+/* Largest h_z over [min_deg, max_deg]. */
+ta_status ta_worst_in_envelope(ta_sim *sim, const ta_sim_input *base, double min_deg, double max_deg,
+                               ta_worst *out, char *msg, size_t msg_len);
+
+#endif

@@ -1,0 +1,236 @@
+/*
+ * angle_search.c - critical entry angle and worst case over an envelope.
+ * See ta_search.h for the method.  Every NLopt result code is checked: a
+ * negative code is a numerical failure reported by name, never ignored.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include <nlopt.h>
+
+#include "ta_search.h"
+
+/* State shared with the NLopt callbacks.  A failed simulation stops NLopt
+ * (nlopt_force_stop) and its status is carried out here. */
+typedef struct {
+    ta_sim *sim;
+    const ta_sim_input *base;
+    double threshold_m;
+    ta_status status;
+    long simulations;
+    nlopt_opt opt;
+} search_ctx;
+
+ta_status ta_zenith_at(ta_sim *sim, const ta_sim_input *base, double angle_deg, ta_sim_result *out)
+{
+    ta_sim_input in = *base;
+    in.entry_angle_rad = angle_deg * M_PI / 180.0;
+    return ta_sim_run(sim, &in, out, 0.0, NULL, NULL);
+}
+
+static double eval_zenith(search_ctx *c, double angle_deg)
+{
+    ta_sim_result r;
+    c->simulations++;
+    ta_status st = ta_zenith_at(c->sim, c->base, angle_deg, &r);
+    if (st != TA_OK) {
+        if (c->status == TA_OK)
+            c->status = st;
+        if (c->opt)
+            nlopt_force_stop(c->opt);
+        return 0.0;
+    }
+    return r.zenith_height_m;
+}
+
+static void sim_failure(search_ctx *c, char *msg, size_t len, double angle_deg)
+{
+    if (msg && len)
+        snprintf(msg, len, "simulation failed at entry angle %.6g deg: %s", angle_deg,
+                 ta_sim_error(c->sim));
+}
+
+static ta_status nlopt_failure(nlopt_result code, const char *what, char *msg, size_t len)
+{
+    if (msg && len)
+        snprintf(msg, len, "NLopt %s failed: %s (code %d)", what, nlopt_result_to_string(code), (int)code);
+    return TA_ERR_NUMERIC;
+}
+
+/* ----------------------------------------------------------- critical angle */
+
+/* COBYLA: minimise gamma ... */
+static double objective_angle(unsigned n, const double *x, double *grad, void *data)
+{
+    (void)n;
+    (void)grad;
+    (void)data;
+    return x[0];
+}
+
+/* ... subject to threshold - h_z(gamma) <= 0 */
+static double constraint_contained(unsigned n, const double *x, double *grad, void *data)
+{
+    (void)n;
+    (void)grad;
+    search_ctx *c = data;
+    return c->threshold_m - eval_zenith(c, x[0]);
+}
+
+ta_status ta_critical_angle(ta_sim *sim, const ta_sim_input *base, double threshold_m, double max_deg,
+                            ta_critical *out, char *msg, size_t msg_len)
+{
+    memset(out, 0, sizeof *out);
+    search_ctx c = {sim, base, threshold_m, TA_OK, 0, NULL};
+
+    /* Scan for the first cell [lo, hi] with h_z(lo) < threshold <= h_z(hi). */
+    const double first = 0.01; /* below any angle of interest; h_z there is ~0 */
+    double lo = first, hi = -1.0;
+    double h = eval_zenith(&c, lo);
+    if (c.status != TA_OK) {
+        sim_failure(&c, msg, msg_len, lo);
+        return c.status;
+    }
+    if (h >= threshold_m) {
+        out->found = true;
+        out->angle_deg = lo;
+        out->zenith_height_m = h;
+        out->simulations = c.simulations;
+        return TA_OK;
+    }
+    int n = (int)ceil(max_deg / TA_SCAN_STEP_DEG);
+    for (int i = 1; i <= n; i++) {
+        double a = fmin(i * TA_SCAN_STEP_DEG, max_deg);
+        h = eval_zenith(&c, a);
+        if (c.status != TA_OK) {
+            sim_failure(&c, msg, msg_len, a);
+            return c.status;
+        }
+        if (h >= threshold_m) {
+            hi = a;
+            break;
+        }
+        lo = a;
+    }
+    out->simulations = c.simulations;
+    if (hi < 0.0)
+        return TA_OK; /* never reached: no critical angle up to max_deg */
+
+    /* Refine inside the bracket with COBYLA. */
+    nlopt_opt opt = nlopt_create(NLOPT_LN_COBYLA, 1);
+    if (!opt)
+        return nlopt_failure(NLOPT_OUT_OF_MEMORY, "set-up", msg, msg_len);
+    c.opt = opt;
+    double x[1] = {hi}, fval = 0.0, step[1] = {(hi - lo) / 4.0};
+    nlopt_result code = nlopt_set_lower_bounds1(opt, lo);
+    if (code > 0) code = nlopt_set_upper_bounds1(opt, hi);
+    if (code > 0) code = nlopt_set_min_objective(opt, objective_angle, &c);
+    if (code > 0) code = nlopt_add_inequality_constraint(opt, constraint_contained, &c, 0.0);
+    if (code > 0) code = nlopt_set_xtol_abs1(opt, TA_ANGLE_XTOL_DEG);
+    if (code > 0) code = nlopt_set_initial_step(opt, step);
+    if (code > 0) code = nlopt_set_maxeval(opt, 500);
+    if (code < 0) {
+        nlopt_destroy(opt);
+        return nlopt_failure(code, "set-up", msg, msg_len);
+    }
+    code = nlopt_optimize(opt, x, &fval);
+    nlopt_destroy(opt);
+    out->nlopt_code = (int)code;
+    out->simulations = c.simulations;
+    if (c.status != TA_OK) {
+        sim_failure(&c, msg, msg_len, x[0]);
+        return c.status;
+    }
+    if (code < 0)
+        return nlopt_failure(code, "critical-angle refinement", msg, msg_len);
+
+    /* COBYLA's answer may sit within its x tolerance on either side of the
+     * crossing (measured against bisection: < 1e-7 deg, tests/test_search.c). */
+    out->found = true;
+    out->angle_deg = x[0];
+    c.opt = NULL;
+    out->zenith_height_m = eval_zenith(&c, x[0]);
+    out->simulations = c.simulations;
+    if (c.status != TA_OK) {
+        sim_failure(&c, msg, msg_len, x[0]);
+        return c.status;
+    }
+    return TA_OK;
+}
+
+/* --------------------------------------------------- worst over an envelope */
+
+static double objective_zenith(unsigned n, const double *x, double *grad, void *data)
+{
+    (void)n;
+    (void)grad;
+    return eval_zenith(data, x[0]);
+}
+
+ta_status ta_worst_in_envelope(ta_sim *sim, const ta_sim_input *base, double min_deg, double max_deg,
+                               ta_worst *out, char *msg, size_t msg_len)
+{
+    memset(out, 0, sizeof *out);
+    search_ctx c = {sim, base, 0.0, TA_OK, 0, NULL};
+    int cells = (int)ceil((max_deg - min_deg) / TA_SCAN_STEP_DEG);
+    if (cells < 1)
+        cells = 1;
+    double best_a = min_deg, best_h = -1.0;
+    int best_i = 0;
+    for (int i = 0; i <= cells; i++) {
+        double a = i == cells ? max_deg : min_deg + (max_deg - min_deg) * i / cells;
+        double h = eval_zenith(&c, a);
+        if (c.status != TA_OK) {
+            sim_failure(&c, msg, msg_len, a);
+            return c.status;
+        }
+        if (h > best_h) {
+            best_h = h;
+            best_a = a;
+            best_i = i;
+        }
+        if (min_deg == max_deg)
+            break;
+    }
+
+    if (max_deg > min_deg) {
+        double lo = min_deg + (max_deg - min_deg) * (best_i > 0 ? best_i - 1 : 0) / cells;
+        double hi = min_deg + (max_deg - min_deg) * (best_i < cells ? best_i + 1 : cells) / cells;
+        nlopt_opt opt = nlopt_create(NLOPT_LN_BOBYQA, 1);
+        if (!opt)
+            return nlopt_failure(NLOPT_OUT_OF_MEMORY, "set-up", msg, msg_len);
+        c.opt = opt;
+        double x[1] = {best_a}, fval = 0.0, step[1] = {(hi - lo) / 4.0};
+        nlopt_result code = nlopt_set_lower_bounds1(opt, lo);
+        if (code > 0) code = nlopt_set_upper_bounds1(opt, hi);
+        if (code > 0) code = nlopt_set_max_objective(opt, objective_zenith, &c);
+        if (code > 0) code = nlopt_set_xtol_abs1(opt, TA_ANGLE_XTOL_DEG);
+        if (code > 0) code = nlopt_set_initial_step(opt, step);
+        if (code > 0) code = nlopt_set_maxeval(opt, 200);
+        if (code < 0) {
+            nlopt_destroy(opt);
+            return nlopt_failure(code, "set-up", msg, msg_len);
+        }
+        code = nlopt_optimize(opt, x, &fval);
+        nlopt_destroy(opt);
+        out->nlopt_code = (int)code;
+        if (c.status != TA_OK) {
+            sim_failure(&c, msg, msg_len, x[0]);
+            return c.status;
+        }
+        if (code < 0)
+            return nlopt_failure(code, "worst-case refinement", msg, msg_len);
+        if (fval > best_h) {
+            best_h = fval;
+            best_a = x[0];
+        }
+    }
+    out->angle_deg = best_a;
+    out->simulations = c.simulations + 1;
+    if (ta_zenith_at(sim, base, best_a, &out->at_worst) != TA_OK) {
+        sim_failure(&c, msg, msg_len, best_a);
+        return TA_ERR_NUMERIC;
+    }
+    return TA_OK;
+}

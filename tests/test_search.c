@@ -1,0 +1,148 @@
+/*
+ * test_search.c - critical angle and worst case over an envelope.
+ *
+ * Oracles: plain bisection on the same simulation (issue 3, done-means 2: agree
+ * to 1e-5 deg); the paper's Fig. 6c (critical angle for h_w = 1 m at the accident
+ * speed near 7.9 deg); a brute-force grid for the envelope maximum.
+ */
+#include <stdlib.h>
+
+#include "ta_search.h"
+#include "test_util.h"
+
+static ta_sim *sim;
+
+static int setup(void **state)
+{
+    (void)state;
+    sim = ta_sim_create(NULL, NULL, 0);
+    return sim ? 0 : -1;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    ta_sim_free(sim);
+    return 0;
+}
+
+static ta_sim_input make_input(double R, double r, double slope, double speed)
+{
+    ta_sim_input in;
+    ta_sim_input_defaults(&in);
+    ta_surface_for_slope(&in.surface, R, r, slope);
+    in.speed_mps = speed;
+    in.entry_angle_rad = 0.1;
+    return in;
+}
+
+static double zenith(const ta_sim_input *in, double deg)
+{
+    ta_sim_result r;
+    assert_int_equal(ta_zenith_at(sim, in, deg, &r), TA_OK);
+    return r.zenith_height_m;
+}
+
+/* Smallest angle with h_z >= thr, by scanning at 0.05 deg then bisecting to 1e-9 deg. */
+static int bisect_critical(const ta_sim_input *in, double thr, double *angle)
+{
+    double lo = 0.01;
+    if (zenith(in, lo) >= thr) {
+        *angle = lo;
+        return 1;
+    }
+    for (double hi = 0.05; hi <= 30.0 + 1e-9; hi += 0.05) {
+        if (zenith(in, hi) >= thr) {
+            while (hi - lo > 1e-9) {
+                double mid = 0.5 * (lo + hi);
+                if (zenith(in, mid) >= thr)
+                    hi = mid;
+                else
+                    lo = mid;
+            }
+            *angle = hi;
+            return 1;
+        }
+        lo = hi;
+    }
+    return 0;
+}
+
+static void test_paper_critical(void **state)
+{
+    (void)state;
+    ta_sim_input in = make_input(38.0, 0.125, 0.0, 39.81);
+    ta_critical c;
+    char msg[256];
+    assert_int_equal(ta_critical_angle(sim, &in, 1.0, 30.0, &c, msg, sizeof msg), TA_OK);
+    assert_true(c.found);
+    print_message("critical angle at 39.81 m/s, h_w 1 m: %.6f deg (%ld sims)\n", c.angle_deg, c.simulations);
+    expect_near("critical angle deg", "paper, Fig. 6c: h_z = 1 m just below 8 deg", c.angle_deg, 7.9, 0.1);
+    in.speed_mps = 42.78;
+    assert_int_equal(ta_critical_angle(sim, &in, 1.0, 30.0, &c, msg, sizeof msg), TA_OK);
+    print_message("critical angle at 42.78 m/s: %.6f deg\n", c.angle_deg);
+    expect_near("critical angle deg", "issue 3: about 7.5 deg at the measured maximum", c.angle_deg, 7.5, 0.15);
+}
+
+static void test_critical_against_bisection(void **state)
+{
+    (void)state;
+    int cases = 0, none = 0;
+    double worst = 0.0;
+    for (int i = 0; i < 36; i++) {
+        double R = 15.0 + 13.0 * (i % 6);
+        double r = 0.04 + 0.05 * ((i / 6) % 3);
+        double slope = ((i % 5) - 2) * 0.05;
+        double speed = 22.0 + 3.5 * (i % 7);
+        const double thresholds[4] = {0.6, 1.1, 3.0, 12.0}; /* m; 12 m is out of reach of the slower cases */
+        double thr = thresholds[i % 4];
+        ta_sim_input in = make_input(R, r, slope, speed);
+        ta_critical c;
+        char msg[256];
+        assert_int_equal(ta_critical_angle(sim, &in, thr, 30.0, &c, msg, sizeof msg), TA_OK);
+        double ref;
+        int found = bisect_critical(&in, thr, &ref);
+        assert_int_equal(c.found, found);
+        cases++;
+        if (!found) {
+            none++;
+            continue;
+        }
+        double err = fabs(c.angle_deg - ref);
+        if (err > worst)
+            worst = err;
+        expect_near("critical angle deg", "bisection on the same simulation", c.angle_deg, ref, 1e-5);
+    }
+    print_message("%d sections, %d without a critical angle, worst |NLopt - bisection| = %.3g deg\n", cases,
+                  none, worst);
+    assert_true(cases >= 30);
+    assert_true(none >= 1);
+}
+
+static void test_worst_in_envelope(void **state)
+{
+    (void)state;
+    ta_sim_input in = make_input(38.0, 0.125, 0.0, 42.78);
+    ta_worst w;
+    char msg[256];
+    assert_int_equal(ta_worst_in_envelope(sim, &in, 0.5, 12.0, &w, msg, sizeof msg), TA_OK);
+    double grid_best = 0.0;
+    for (int i = 0; i <= 230; i++) {
+        double h = zenith(&in, 0.5 + 0.05 * i);
+        if (h > grid_best)
+            grid_best = h;
+    }
+    print_message("worst h_z %.6f m at %.4f deg; grid best %.6f m\n", w.at_worst.zenith_height_m, w.angle_deg,
+                  grid_best);
+    assert_true(w.at_worst.zenith_height_m >= grid_best - 1e-9);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_paper_critical),
+        cmocka_unit_test(test_critical_against_bisection),
+        cmocka_unit_test(test_worst_in_envelope),
+    };
+    return cmocka_run_group_tests_name("search", tests, setup, teardown);
+}
