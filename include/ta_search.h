@@ -48,4 +48,7 @@ ta_status ta_critical_angle(ta_sim *sim, const ta_sim_input *base, double thresh
 ta_status ta_worst_in_envelope(ta_sim *sim, const ta_sim_input *base, double min_deg, double max_deg,
                                ta_worst *out, char *msg, size_t msg_len);
 
+/* NLopt result code by name ("NLOPT_XTOL_REACHED" -> "XTOL_REACHED"). */
+const char *ta_nlopt_result_name(int code);
+
 #endif

@@ -58,6 +58,11 @@ static ta_status nlopt_failure(nlopt_result code, const char *what, char *msg, s
     return TA_ERR_NUMERIC;
 }
 
+const char *ta_nlopt_result_name(int code)
+{
+    return nlopt_result_to_string((nlopt_result)code);
+}
+
 /* ----------------------------------------------------------- critical angle */
 
 /* COBYLA: minimise gamma ... */

@@ -1,1 +1,55 @@
-int main(void) { return 0; }
+/*
+ * main.c - the trackaudit command line: dispatch to a subcommand.
+ */
+#include <stdio.h>
+#include <string.h>
+
+#include "commands.h"
+
+static void usage(FILE *out)
+{
+    fputs("usage: trackaudit COMMAND [options]\n"
+          "\n"
+          "Audit ice sliding tracks for launch by the inside-wall fillet (Hubbard, \"Luge Track Safety\").\n"
+          "\n"
+          "commands:\n"
+          "  audit [TRACK.yaml ...]   pass/fail report per fillet location (default: every track in tracks/)\n"
+          "  validate FILE...         check track and rule files without simulating\n"
+          "  simulate                 one runner contact with a fillet and its flight\n"
+          "  sweep                    a range of entry angles (the paper's Fig. 6)\n"
+          "  critical                 the smallest entry angle whose flight reaches the wall\n"
+          "\n"
+          "Run 'trackaudit COMMAND --help' for a command's options.\n"
+          "  --help       this text\n"
+          "  --version    print the version\n",
+          out);
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        usage(stderr);
+        return 2;
+    }
+    const char *cmd = argv[1];
+    if (strcmp(cmd, "--help") == 0 || strcmp(cmd, "-h") == 0 || strcmp(cmd, "help") == 0) {
+        usage(stdout);
+        return 0;
+    }
+    if (strcmp(cmd, "--version") == 0) {
+        printf("trackaudit %s\n", TA_VERSION);
+        return 0;
+    }
+    if (strcmp(cmd, "simulate") == 0)
+        return cmd_simulate(argc, argv);
+    if (strcmp(cmd, "sweep") == 0)
+        return cmd_sweep(argc, argv);
+    if (strcmp(cmd, "critical") == 0)
+        return cmd_critical(argc, argv);
+    if (strcmp(cmd, "audit") == 0)
+        return cmd_audit(argc, argv);
+    if (strcmp(cmd, "validate") == 0)
+        return cmd_validate(argc, argv);
+    fprintf(stderr, "trackaudit: error: unknown command '%s' (see 'trackaudit --help')\n", cmd);
+    return 2;
+}

@@ -423,7 +423,9 @@ ta_status ta_sim_run(ta_sim *sim, const ta_sim_input *in, ta_sim_result *out,
     eval_mechanics(in, y, &m);
     out->contact_time_s = t;
     out->release_u_rad = y[IU];
-    out->release_latitude_rad = y[IV];
+    /* back on the floor means v = 0 by definition; the root sits within
+     * roundoff of it and would print as -0.0000 */
+    out->release_latitude_rad = out->event == TA_EVENT_RETURNED_TO_FLOOR ? 0.0 : y[IV];
     out->release_speed_mps = m.speed;
     out->normal_force_release_N = in->mass_kg * m.n_per_m;
     out->contact_path_length_m = y[IPATH];

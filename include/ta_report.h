@@ -1,0 +1,34 @@
+/*
+ * ta_report.h - writers: results and findings to text, JSON, CSV, Markdown.
+ *
+ * Writers format what the engine and the audit computed; they compute nothing.
+ * They write to the FILE* they are given (the command line decides whether that
+ * is stdout or a temporary file renamed into place).  Numbers are SI unless the
+ * key says otherwise (angle_deg).  A non-finite number is never printed: JSON
+ * gets null, text gets "n/a" (the engine already refuses to return one).
+ */
+#ifndef TA_REPORT_H
+#define TA_REPORT_H
+
+#include <stdio.h>
+
+#include "ta_sim.h"
+
+/* JSON primitives */
+void ta_json_string(FILE *out, const char *s);
+void ta_json_number(FILE *out, double x);
+
+/* One simulation: the keys of issue 2 (event, contact_time_s, ...). */
+void ta_write_sim_json(FILE *out, const ta_sim_result *r, const char *indent);
+void ta_write_sim_text(FILE *out, const ta_sim_input *in, const ta_sim_result *r);
+
+/* Contact-phase time history (CSV with header). */
+void ta_write_samples_csv(FILE *out, const ta_sim_sample *s, size_t n);
+
+/* Sweep over entry angles: rows[i] was simulated at angles_deg[i]. */
+void ta_write_sweep_json(FILE *out, const double *angles_deg, const ta_sim_result *rows, size_t n);
+void ta_write_sweep_csv(FILE *out, const double *angles_deg, const ta_sim_result *rows, size_t n);
+void ta_write_sweep_text(FILE *out, const ta_sim_input *in, const double *angles_deg,
+                         const ta_sim_result *rows, size_t n);
+
+#endif

@@ -1,0 +1,280 @@
+/*
+ * cmd_physics.c - `simulate`, `sweep` and `critical`: the engine on one
+ * cross-section given on the command line.  All results are computed before
+ * anything is written, so an error leaves stdout empty.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "commands.h"
+#include "options.h"
+#include "ta_report.h"
+#include "ta_search.h"
+#include "ta_sim.h"
+
+#define DEG2RAD (M_PI / 180.0)
+
+/* The physical options shared by the three commands; indices into the table. */
+enum { O_TURN, O_FILLET, O_SPEED, O_SLOPE, O_MASS, O_FRICTION, O_COM, O_FORMAT, N_PHYS };
+
+#define PHYSICAL_OPTIONS(formats)                                                                        \
+    {"--turn-radius", OPT_NUMBER, "m", "turn radius R at the section", true, 0, 10000, true, false, NULL,   \
+     false, 0, NULL},                                                                                     \
+    {"--fillet-radius", OPT_NUMBER, "m", "fillet radius r, smaller than R", true, 0, 10000, true, false,     \
+     NULL, false, 0, NULL},                                                                               \
+    {"--speed", OPT_NUMBER, "m/s", "speed at first contact", true, 0, 100, true, false, NULL, false, 0,     \
+     NULL},                                                                                               \
+    {"--slope", OPT_NUMBER, "rad", "floor slope along the track, downhill positive", false, -0.5, 0.5,     \
+     false, false, NULL, false, 0.0, NULL},                                                               \
+    {"--mass", OPT_NUMBER, "kg", "mass of slider and sled (forces only)", false, 0, 1000, true, false,     \
+     NULL, false, 110.0, NULL},                                                                           \
+    {"--friction", OPT_NUMBER, "", "ice friction coefficient", false, 0, 0.5, false, false, NULL, false,  \
+     0.0, NULL},                                                                                          \
+    {"--com-fraction", OPT_NUMBER, "", "share of the runner's launch speed the centre of mass gets",      \
+     false, 0, 1, true, false, NULL, false, 1.0, NULL},                                                   \
+    {"--format", OPT_CHOICE, "", "output format", false, 0, 0, false, false, formats, false, 0, "text"}
+
+/* Build the simulation input from parsed options; checks fillet < turn radius. */
+static int input_from(const char *command, const opt *o, ta_sim_input *in)
+{
+    if (o[O_FILLET].number >= o[O_TURN].number) {
+        ta_cli_error(command, "--fillet-radius: must be > 0 m and smaller than --turn-radius %g m (got %g)",
+                     o[O_TURN].number, o[O_FILLET].number);
+        return 2;
+    }
+    ta_sim_input_defaults(in);
+    ta_surface_for_slope(&in->surface, o[O_TURN].number, o[O_FILLET].number, o[O_SLOPE].number);
+    in->speed_mps = o[O_SPEED].number;
+    in->mass_kg = o[O_MASS].number;
+    in->friction_coeff = o[O_FRICTION].number;
+    in->com_fraction = o[O_COM].number;
+    return 0;
+}
+
+static ta_sim *make_sim(const char *command)
+{
+    char msg[256];
+    ta_sim *sim = ta_sim_create(NULL, msg, sizeof msg);
+    if (!sim)
+        ta_cli_error(command, "%s", msg);
+    return sim;
+}
+
+static int sim_failed(const char *command, ta_status st, const ta_sim *sim)
+{
+    ta_cli_error(command, "%s", ta_sim_error(sim));
+    return st == TA_ERR_INPUT ? 2 : 3;
+}
+
+/* ------------------------------------------------------------- simulate */
+
+typedef struct {
+    ta_sim_sample *items;
+    size_t count, cap;
+    int oom;
+} sample_buf;
+
+static int keep_sample(const ta_sim_sample *s, void *ctx)
+{
+    sample_buf *b = ctx;
+    if (b->count == b->cap) {
+        size_t cap = b->cap ? 2 * b->cap : 256;
+        ta_sim_sample *p = realloc(b->items, cap * sizeof *p);
+        if (!p) {
+            b->oom = 1;
+            return 1;
+        }
+        b->items = p;
+        b->cap = cap;
+    }
+    b->items[b->count++] = *s;
+    return 0;
+}
+
+int cmd_simulate(int argc, char **argv)
+{
+    opt o[] = {
+        PHYSICAL_OPTIONS("text|json|csv"),
+        {"--angle", OPT_NUMBER, "deg", "entry angle from the along-track direction", true, 0, 90, true, true,
+         NULL, false, 0, NULL},
+        {"--sample-interval", OPT_NUMBER, "s", "csv: time between samples of the contact phase", false, 0, 1,
+         true, false, NULL, false, 0.0005, NULL},
+    };
+    const size_t n = sizeof o / sizeof o[0];
+    bool help;
+    if (ta_opts_parse("simulate", o, n, argc, argv, 2, NULL, 0, NULL, &help) != 0)
+        return 2;
+    if (help) {
+        ta_opts_help("simulate", "--turn-radius R --fillet-radius r --speed S --angle DEG [options]",
+                     "Simulate one runner contact with the fillet (CVODE) and its ballistic flight.\n"
+                     "csv prints the time history of the contact (the data behind the paper's Figs. 4, 5).",
+                     o, n);
+        return 0;
+    }
+    ta_sim_input in;
+    if (input_from("simulate", o, &in) != 0)
+        return 2;
+    in.entry_angle_rad = o[N_PHYS].number * DEG2RAD;
+    const char *format = o[O_FORMAT].text;
+    int csv = strcmp(format, "csv") == 0;
+
+    ta_sim *sim = make_sim("simulate");
+    if (!sim)
+        return 3;
+    ta_sim_result res;
+    sample_buf buf = {0};
+    ta_status st = ta_sim_run(sim, &in, &res, csv ? o[N_PHYS + 1].number : 0.0, csv ? keep_sample : NULL, &buf);
+    int rc = 0;
+    if (st != TA_OK) {
+        rc = sim_failed("simulate", st, sim);
+    } else if (buf.oom) {
+        ta_cli_error("simulate", "out of memory storing samples (use a larger --sample-interval)");
+        rc = 3;
+    } else if (csv) {
+        ta_write_samples_csv(stdout, buf.items, buf.count);
+    } else if (strcmp(format, "json") == 0) {
+        fputs("{\n", stdout);
+        fputs("  \"angle_deg\": ", stdout);
+        ta_json_number(stdout, o[N_PHYS].number);
+        fputs(",\n", stdout);
+        ta_write_sim_json(stdout, &res, "");
+        fputs("}\n", stdout);
+    } else {
+        ta_write_sim_text(stdout, &in, &res);
+    }
+    free(buf.items);
+    ta_sim_free(sim);
+    return rc;
+}
+
+/* ---------------------------------------------------------------- sweep */
+
+int cmd_sweep(int argc, char **argv)
+{
+    opt o[] = {
+        PHYSICAL_OPTIONS("text|json|csv"),
+        {"--from", OPT_NUMBER, "deg", "first entry angle", false, 0, 90, true, true, NULL, false, 0.1, NULL},
+        {"--to", OPT_NUMBER, "deg", "last entry angle", false, 0, 90, true, true, NULL, false, 10.0, NULL},
+        {"--steps", OPT_INTEGER, "", "number of angles (evenly spaced, both ends included)", false, 1, 100000,
+         false, false, NULL, false, 100, NULL},
+    };
+    const size_t n = sizeof o / sizeof o[0];
+    bool help;
+    if (ta_opts_parse("sweep", o, n, argc, argv, 2, NULL, 0, NULL, &help) != 0)
+        return 2;
+    if (help) {
+        ta_opts_help("sweep", "--turn-radius R --fillet-radius r --speed S [--from DEG --to DEG --steps N]",
+                     "Simulate a range of entry angles: the paper's Fig. 6 (release latitude, launch speed,\n"
+                     "zenith height, contact time, and how contact ends).",
+                     o, n);
+        return 0;
+    }
+    ta_sim_input in;
+    if (input_from("sweep", o, &in) != 0)
+        return 2;
+    double from = o[N_PHYS].number, to = o[N_PHYS + 1].number;
+    size_t steps = (size_t)o[N_PHYS + 2].number;
+    if (to < from) {
+        ta_cli_error("sweep", "--to: must be >= --from %g deg (got %g)", from, to);
+        return 2;
+    }
+    double *angles = malloc(steps * sizeof *angles);
+    ta_sim_result *rows = malloc(steps * sizeof *rows);
+    ta_sim *sim = angles && rows ? make_sim("sweep") : NULL;
+    int rc = 0;
+    if (!sim) {
+        if (!angles || !rows)
+            ta_cli_error("sweep", "out of memory");
+        rc = 3;
+    }
+    for (size_t i = 0; rc == 0 && i < steps; i++) {
+        angles[i] = steps == 1 ? from : from + (to - from) * (double)i / (double)(steps - 1);
+        in.entry_angle_rad = angles[i] * DEG2RAD;
+        ta_status st = ta_sim_run(sim, &in, &rows[i], 0.0, NULL, NULL);
+        if (st != TA_OK) {
+            ta_cli_error("sweep", "at --angle %g: %s", angles[i], ta_sim_error(sim));
+            rc = st == TA_ERR_INPUT ? 2 : 3;
+        }
+    }
+    if (rc == 0) {
+        const char *format = o[O_FORMAT].text;
+        if (strcmp(format, "json") == 0)
+            ta_write_sweep_json(stdout, angles, rows, steps);
+        else if (strcmp(format, "csv") == 0)
+            ta_write_sweep_csv(stdout, angles, rows, steps);
+        else
+            ta_write_sweep_text(stdout, &in, angles, rows, steps);
+    }
+    ta_sim_free(sim);
+    free(angles);
+    free(rows);
+    return rc;
+}
+
+/* ------------------------------------------------------------- critical */
+
+int cmd_critical(int argc, char **argv)
+{
+    opt o[] = {
+        PHYSICAL_OPTIONS("text|json"),
+        {"--wall-height", OPT_NUMBER, "m", "exit wall height the flight must clear", true, 0, 100, true, false,
+         NULL, false, 0, NULL},
+        {"--max-angle", OPT_NUMBER, "deg", "search the entry angle up to this", false, 0, 90, true, true, NULL,
+         false, TA_CRITICAL_MAX_DEG, NULL},
+    };
+    const size_t n = sizeof o / sizeof o[0];
+    bool help;
+    if (ta_opts_parse("critical", o, n, argc, argv, 2, NULL, 0, NULL, &help) != 0)
+        return 2;
+    if (help) {
+        ta_opts_help("critical", "--turn-radius R --fillet-radius r --speed S --wall-height H [options]",
+                     "Find the smallest entry angle at which the zenith height reaches the exit wall height\n"
+                     "(coarse scan, then NLopt LN_COBYLA inside the first bracket, to 1e-7 deg).",
+                     o, n);
+        return 0;
+    }
+    ta_sim_input in;
+    if (input_from("critical", o, &in) != 0)
+        return 2;
+    ta_sim *sim = make_sim("critical");
+    if (!sim)
+        return 3;
+    ta_critical c;
+    char msg[512];
+    double wall = o[N_PHYS].number, max_deg = o[N_PHYS + 1].number;
+    ta_status st = ta_critical_angle(sim, &in, wall, max_deg, &c, msg, sizeof msg);
+    ta_sim_free(sim);
+    if (st != TA_OK) {
+        ta_cli_error("critical", "%s", msg);
+        return st == TA_ERR_INPUT ? 2 : 3;
+    }
+    if (strcmp(o[O_FORMAT].text, "json") == 0) {
+        printf("{\n  \"critical_angle_deg\": ");
+        if (c.found)
+            ta_json_number(stdout, c.angle_deg);
+        else
+            fputs("null", stdout);
+        printf(",\n  \"zenith_height_at_critical_m\": ");
+        if (c.found)
+            ta_json_number(stdout, c.zenith_height_m);
+        else
+            fputs("null", stdout);
+        printf(",\n  \"wall_height_m\": ");
+        ta_json_number(stdout, wall);
+        printf(",\n  \"searched_up_to_deg\": ");
+        ta_json_number(stdout, max_deg);
+        printf(",\n  \"simulations\": %ld,\n  \"nlopt_result\": ", c.simulations);
+        ta_json_string(stdout, c.nlopt_code ? ta_nlopt_result_name(c.nlopt_code) : "none");
+        printf("\n}\n");
+    } else if (c.found) {
+        printf("critical entry angle: %.6f deg (zenith height %.4f m reaches the %.3f m wall; %ld simulations)\n",
+               c.angle_deg, c.zenith_height_m, wall, c.simulations);
+    } else {
+        printf("critical entry angle: none up to %.1f deg (the zenith stays below the %.3f m wall; %ld "
+               "simulations)\n",
+               max_deg, wall, c.simulations);
+    }
+    return 0;
+}

@@ -1,0 +1,17 @@
+/*
+ * commands.h - the trackaudit subcommands.  Each returns the process exit code:
+ * 0 success (audit: every section passes), 1 audit found a failing section,
+ * 2 bad input or usage, 3 numerical failure.
+ */
+#ifndef TA_CLI_COMMANDS_H
+#define TA_CLI_COMMANDS_H
+
+#define TA_VERSION "0.1.0"
+
+int cmd_simulate(int argc, char **argv);
+int cmd_sweep(int argc, char **argv);
+int cmd_critical(int argc, char **argv);
+int cmd_audit(int argc, char **argv);
+int cmd_validate(int argc, char **argv);
+
+#endif

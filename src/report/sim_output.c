@@ -1,0 +1,118 @@
+/*
+ * sim_output.c - writers for `simulate` and `sweep`.
+ */
+#include <math.h>
+
+#include "ta_report.h"
+
+#define RAD2DEG (180.0 / M_PI)
+
+static void key_num(FILE *out, const char *indent, const char *key, double x, int last)
+{
+    fprintf(out, "%s  \"%s\": ", indent, key);
+    ta_json_number(out, x);
+    fputs(last ? "\n" : ",\n", out);
+}
+
+void ta_write_sim_json(FILE *out, const ta_sim_result *r, const char *indent)
+{
+    fprintf(out, "%s  \"event\": ", indent);
+    ta_json_string(out, ta_event_name(r->event));
+    fputs(",\n", out);
+    key_num(out, indent, "contact_time_s", r->contact_time_s, 0);
+    key_num(out, indent, "release_latitude_rad", r->release_latitude_rad, 0);
+    key_num(out, indent, "release_height_m", r->release_height_m, 0);
+    key_num(out, indent, "launch_vertical_speed_mps", r->launch_vertical_speed_mps, 0);
+    key_num(out, indent, "com_vertical_speed_mps", r->com_vertical_speed_mps, 0);
+    key_num(out, indent, "zenith_height_m", r->zenith_height_m, 0);
+    key_num(out, indent, "time_to_zenith_s", r->time_to_zenith_s, 0);
+    key_num(out, indent, "distance_to_zenith_m", r->distance_to_zenith_m, 0);
+    key_num(out, indent, "normal_force_entry_N", r->normal_force_entry_N, 0);
+    key_num(out, indent, "normal_force_release_N", r->normal_force_release_N, 0);
+    key_num(out, indent, "contact_path_length_m", r->contact_path_length_m, 0);
+    key_num(out, indent, "release_speed_mps", r->release_speed_mps, 0);
+    key_num(out, indent, "energy_drift_rel", r->energy_drift_rel, 0);
+    fprintf(out, "%s  \"cvode_steps\": %ld\n", indent, r->steps);
+}
+
+static void text_num(FILE *out, const char *label, double x, const char *unit)
+{
+    if (isfinite(x))
+        fprintf(out, "  %-32s %12.4f %s\n", label, x, unit);
+    else
+        fprintf(out, "  %-32s %12s %s\n", label, "n/a", unit);
+}
+
+void ta_write_sim_text(FILE *out, const ta_sim_input *in, const ta_sim_result *r)
+{
+    const ta_surface *s = &in->surface;
+    fprintf(out, "fillet %s: turn radius %.3f m, fillet radius %.3f m, slope %.4f rad\n", s->name,
+            s->turn_radius_m, s->fillet_radius_m, s->slope_rad);
+    fprintf(out, "entry: %.3f m/s at %.4f deg; mass %.1f kg, friction %.3f, centre-of-mass fraction %.2f\n\n",
+            in->speed_mps, in->entry_angle_rad * RAD2DEG, in->mass_kg, in->friction_coeff, in->com_fraction);
+    fprintf(out, "  %-32s %12s\n", "contact ends by", ta_event_name(r->event));
+    text_num(out, "contact time", r->contact_time_s, "s");
+    text_num(out, "release latitude", r->release_latitude_rad * RAD2DEG, "deg");
+    text_num(out, "release height above floor", r->release_height_m, "m");
+    text_num(out, "vertical launch speed (runner)", r->launch_vertical_speed_mps, "m/s");
+    text_num(out, "zenith height above floor", r->zenith_height_m, "m");
+    text_num(out, "time to zenith", r->time_to_zenith_s, "s");
+    text_num(out, "distance to zenith", r->distance_to_zenith_m, "m");
+    text_num(out, "normal force at entry", r->normal_force_entry_N / 1000.0, "kN");
+    text_num(out, "normal force at release", r->normal_force_release_N / 1000.0, "kN");
+    text_num(out, "path length on the fillet", r->contact_path_length_m, "m");
+    fprintf(out, "  %-32s %12.2e (relative)\n", "energy drift", r->energy_drift_rel);
+}
+
+void ta_write_samples_csv(FILE *out, const ta_sim_sample *s, size_t n)
+{
+    fputs("t_s,u_rad,v_rad,x_m,y_m,z_m,speed_mps,vertical_speed_mps,normal_force_N\n", out);
+    for (size_t i = 0; i < n; i++)
+        fprintf(out, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", s[i].t_s, s[i].u_rad, s[i].v_rad, s[i].x_m,
+                s[i].y_m, s[i].z_m, s[i].speed_mps, s[i].vertical_speed_mps, s[i].normal_force_N);
+}
+
+void ta_write_sweep_json(FILE *out, const double *angles_deg, const ta_sim_result *rows, size_t n)
+{
+    fputs("[\n", out);
+    for (size_t i = 0; i < n; i++) {
+        fputs("  {\n    \"angle_deg\": ", out);
+        ta_json_number(out, angles_deg[i]);
+        fputs(",\n", out);
+        ta_write_sim_json(out, &rows[i], "  ");
+        fputs(i + 1 < n ? "  },\n" : "  }\n", out);
+    }
+    fputs("]\n", out);
+}
+
+void ta_write_sweep_csv(FILE *out, const double *angles_deg, const ta_sim_result *rows, size_t n)
+{
+    fputs("angle_deg,event,contact_time_s,release_latitude_rad,launch_vertical_speed_mps,zenith_height_m,"
+          "time_to_zenith_s,distance_to_zenith_m,normal_force_entry_N,normal_force_release_N,"
+          "contact_path_length_m\n",
+          out);
+    for (size_t i = 0; i < n; i++) {
+        const ta_sim_result *r = &rows[i];
+        fprintf(out, "%.9g,%s,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", angles_deg[i],
+                ta_event_name(r->event), r->contact_time_s, r->release_latitude_rad, r->launch_vertical_speed_mps,
+                r->zenith_height_m, r->time_to_zenith_s, r->distance_to_zenith_m, r->normal_force_entry_N,
+                r->normal_force_release_N, r->contact_path_length_m);
+    }
+}
+
+void ta_write_sweep_text(FILE *out, const ta_sim_input *in, const double *angles_deg,
+                         const ta_sim_result *rows, size_t n)
+{
+    const ta_surface *s = &in->surface;
+    fprintf(out, "sweep: turn radius %.3f m, fillet radius %.3f m, slope %.4f rad, speed %.3f m/s\n\n",
+            s->turn_radius_m, s->fillet_radius_m, s->slope_rad, in->speed_mps);
+    fprintf(out, "%9s  %-17s  %9s  %11s  %10s  %10s\n", "angle", "event", "contact", "release lat",
+            "launch vz", "zenith h");
+    fprintf(out, "%9s  %-17s  %9s  %11s  %10s  %10s\n", "deg", "", "s", "deg", "m/s", "m");
+    for (size_t i = 0; i < n; i++) {
+        const ta_sim_result *r = &rows[i];
+        fprintf(out, "%9.4f  %-17s  %9.5f  %11.4f  %10.4f  %10.4f\n", angles_deg[i], ta_event_name(r->event),
+                r->contact_time_s, r->release_latitude_rad * RAD2DEG, r->launch_vertical_speed_mps,
+                r->zenith_height_m);
+    }
+}
