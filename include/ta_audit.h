@@ -1,0 +1,78 @@
+/*
+ * ta_audit.h - the audit: validated tracks and rules in, one finding per
+ * section out.  No files, no printing: see ta_report.h for the writers.
+ *
+ * For each section the audit
+ *   1. takes the speed the rules name (measured max, design max, or the
+ *      section's own) times the rules' factor and the caller's speed scale;
+ *   2. simulates the runner on the fillet over the rules' entry-angle envelope
+ *      and finds the worst (largest) zenith height there (ta_worst_in_envelope);
+ *   3. finds the critical entry angle, the smallest at which the zenith height
+ *      plus the rules' margin reaches the exit wall (ta_critical_angle);
+ *   4. applies the fillet policy (inside-wall fillets in bends, the required
+ *      fillet radius in straights);
+ * and gives PASS only if the flight is contained over the whole envelope and
+ * no policy is violated.  A square corner (fillet radius 0) launches nothing:
+ * the wall's impulse is horizontal (physics.md section 7); its finding carries
+ * the lateral impact speed and the equivalent fall height instead.
+ */
+#ifndef TA_AUDIT_H
+#define TA_AUDIT_H
+
+#include <stdbool.h>
+
+#include "ta_model.h"
+#include "ta_sim.h"
+
+typedef enum {
+    TA_FLAG_NOT_CONTAINED = 1u << 0,            /* worst zenith + margin reaches the exit wall */
+    TA_FLAG_REMOVE_INSIDE_FILLET = 1u << 1,     /* inside-wall fillet in a bend, prohibited by the rules */
+    TA_FLAG_FILLET_RADIUS_NONCOMPLIANT = 1u << 2, /* straight's fillet radius is not the required one */
+    TA_FLAG_SQUARE_CORNER = 1u << 3,            /* no fillet: no launch, lateral impact only (information) */
+    TA_FLAG_NO_CONTAINMENT_CRITERION = 1u << 4  /* the rules check no containment (information) */
+} ta_flag;
+
+#define TA_FLAG_COUNT 5
+const char *ta_flag_name(ta_flag f);  /* "NOT_CONTAINED", "REMOVE_INSIDE_FILLET", ... */
+const char *ta_flag_advice(ta_flag f);/* what to do about it, one sentence */
+
+typedef struct {
+    const ta_section *section;
+    bool pass;
+    unsigned flags;                   /* ta_flag bits */
+    double speed_mps;                 /* the speed simulated */
+    bool has_critical;                /* false: the wall is never reached up to TA_CRITICAL_MAX_DEG */
+    double critical_angle_deg;
+    double worst_angle_deg;           /* where the largest zenith over the envelope occurs */
+    ta_sim_result worst;              /* the simulation at the worst angle (zeroed for a square corner) */
+    double worst_zenith_height_m;     /* = worst.zenith_height_m (0 for a square corner) */
+    double exit_wall_height_m;
+    double required_wall_height_m;    /* worst zenith + margin: the wall that contains the whole envelope */
+    double containment_margin_m;      /* exit wall - required wall; < 0 means not contained */
+    double lateral_impact_speed_mps;  /* s sin(gamma_max): speed into the wall at the envelope's largest angle */
+    double impact_fall_height_m;      /* (s sin gamma_max)^2 / (2 g): the equivalent fall */
+    long simulations;                 /* simulations spent on this section */
+} ta_finding;
+
+typedef struct {
+    const ta_track *track;
+    ta_finding *findings;             /* one per section, in file order */
+    size_t n_findings;
+    size_t n_pass, n_fail;
+} ta_track_audit;
+
+typedef struct {
+    double speed_scale;               /* what-if multiplier on every speed (1: as the rules say) */
+} ta_audit_options;
+
+void ta_audit_options_defaults(ta_audit_options *o);
+
+/* Audit one track under one rule set.  TA_ERR_INPUT (with diagnostics) when the
+ * rules need a speed the track does not give; TA_ERR_NUMERIC when a simulation
+ * or a search fails (diagnostic names the section).  On error *out is empty. */
+ta_status ta_audit_track(ta_sim *sim, const ta_track *track, const ta_rules *rules,
+                         const ta_audit_options *opts, ta_track_audit *out, ta_diag_list *diags);
+
+void ta_track_audit_free(ta_track_audit *a);
+
+#endif

@@ -1,0 +1,203 @@
+/*
+ * audit.c - per-section verdicts.  See ta_audit.h for the procedure.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ta_audit.h"
+#include "ta_search.h"
+
+#define DEG2RAD (M_PI / 180.0)
+
+static const struct {
+    ta_flag flag;
+    const char *name;
+    const char *advice;
+} FLAGS[TA_FLAG_COUNT] = {
+    {TA_FLAG_NOT_CONTAINED, "NOT_CONTAINED",
+     "raise the exit wall to at least the required height, or remove the launching fillet"},
+    {TA_FLAG_REMOVE_INSIDE_FILLET, "REMOVE_INSIDE_FILLET",
+     "remove the inside-wall fillet: square off the corner between floor and inside wall"},
+    {TA_FLAG_FILLET_RADIUS_NONCOMPLIANT, "FILLET_RADIUS_NONCOMPLIANT",
+     "rebuild the fillet to the radius the rules require in straights"},
+    {TA_FLAG_SQUARE_CORNER, "SQUARE_CORNER",
+     "no launch; check the wall padding for the lateral impact speed shown"},
+    {TA_FLAG_NO_CONTAINMENT_CRITERION, "NO_CONTAINMENT_CRITERION",
+     "these rules do not check containment: the zenith height is shown for information only"},
+};
+
+const char *ta_flag_name(ta_flag f)
+{
+    for (int i = 0; i < TA_FLAG_COUNT; i++)
+        if (FLAGS[i].flag == f)
+            return FLAGS[i].name;
+    return "UNKNOWN";
+}
+
+const char *ta_flag_advice(ta_flag f)
+{
+    for (int i = 0; i < TA_FLAG_COUNT; i++)
+        if (FLAGS[i].flag == f)
+            return FLAGS[i].advice;
+    return "";
+}
+
+void ta_audit_options_defaults(ta_audit_options *o)
+{
+    o->speed_scale = 1.0;
+}
+
+/* The speed the rules ask for at this section, or a diagnostic. */
+static ta_status section_speed(const ta_track *t, const ta_section *s, const ta_rules *r, double *speed,
+                               ta_diag_list *diags)
+{
+    switch (r->speed_basis) {
+    case TA_SPEED_MEASURED_MAX:
+        if (!t->has_measured_max) {
+            ta_diag_add(diags, t->file, 0, 0, "/speeds/measured_max",
+                        "missing: rules '%s' (%s) take the speed from speeds.measured_max", r->name, r->file);
+            return TA_ERR_INPUT;
+        }
+        *speed = t->measured_max_mps;
+        break;
+    case TA_SPEED_DESIGN_MAX:
+        if (!t->has_design_max) {
+            ta_diag_add(diags, t->file, 0, 0, "/speeds/design_max",
+                        "missing: rules '%s' (%s) take the speed from speeds.design_max", r->name, r->file);
+            return TA_ERR_INPUT;
+        }
+        *speed = t->design_max_mps;
+        break;
+    case TA_SPEED_SECTION:
+        if (!s->has_speed) {
+            ta_diag_add(diags, t->file, s->line, s->col, "", "section '%s' has no speed: rules '%s' (%s) "
+                        "take the speed from each section", s->id, r->name, r->file);
+            return TA_ERR_INPUT;
+        }
+        *speed = s->speed_mps;
+        break;
+    }
+    *speed *= r->speed_factor;
+    return TA_OK;
+}
+
+static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_section *s, const ta_rules *r,
+                               double speed, ta_finding *f, ta_diag_list *diags)
+{
+    memset(f, 0, sizeof *f);
+    f->section = s;
+    f->speed_mps = speed;
+    f->exit_wall_height_m = s->exit_wall_height_m;
+    double s_lat = speed * sin(r->angle_max_deg * DEG2RAD);
+    f->lateral_impact_speed_mps = s_lat;
+    f->impact_fall_height_m = s_lat * s_lat / (2.0 * TA_GRAVITY_MPS2);
+    f->worst_angle_deg = r->angle_max_deg;
+
+    if (s->fillet_radius_m == 0.0) {
+        f->flags |= TA_FLAG_SQUARE_CORNER;
+    } else {
+        ta_sim_input in;
+        ta_sim_input_defaults(&in);
+        ta_surface_for_slope(&in.surface, s->turn_radius_m, s->fillet_radius_m, s->slope_rad);
+        in.speed_mps = speed;
+        in.friction_coeff = r->friction_coeff;
+        in.com_fraction = r->com_fraction;
+        in.entry_angle_rad = r->angle_min_deg * DEG2RAD;
+
+        char msg[512];
+        ta_worst w;
+        ta_status st = ta_worst_in_envelope(sim, &in, r->angle_min_deg, r->angle_max_deg, &w, msg, sizeof msg);
+        if (st == TA_OK) {
+            f->worst = w.at_worst;
+            f->worst_angle_deg = w.angle_deg;
+            f->worst_zenith_height_m = w.at_worst.zenith_height_m;
+            f->simulations += w.simulations;
+            ta_critical c;
+            st = ta_critical_angle(sim, &in, s->exit_wall_height_m - r->margin_m, TA_CRITICAL_MAX_DEG, &c, msg,
+                                   sizeof msg);
+            f->simulations += c.simulations;
+            f->has_critical = c.found;
+            f->critical_angle_deg = c.found ? c.angle_deg : 0.0;
+        }
+        if (st != TA_OK) {
+            ta_diag_add(diags, t->file, s->line, s->col, "", "section '%s' at %.4g m/s: %s", s->id, speed, msg);
+            return st;
+        }
+    }
+
+    f->required_wall_height_m = f->worst_zenith_height_m + r->margin_m;
+    f->containment_margin_m = s->exit_wall_height_m - f->required_wall_height_m;
+    if (r->criterion == TA_CRITERION_NONE)
+        f->flags |= TA_FLAG_NO_CONTAINMENT_CRITERION;
+    else if (f->containment_margin_m <= 0.0 && !(f->flags & TA_FLAG_SQUARE_CORNER))
+        f->flags |= TA_FLAG_NOT_CONTAINED; /* reaching the wall top is not containment */
+
+    if (s->fillet_radius_m > 0.0 && s->in_bend && !r->bend_fillets_allowed)
+        f->flags |= TA_FLAG_REMOVE_INSIDE_FILLET;
+    if (!s->in_bend && r->has_straight_fillet_radius &&
+        fabs(s->fillet_radius_m - r->straight_fillet_radius_m) > r->straight_fillet_tolerance_m + 1e-12)
+        f->flags |= TA_FLAG_FILLET_RADIUS_NONCOMPLIANT;
+
+    const unsigned failing = TA_FLAG_NOT_CONTAINED | TA_FLAG_REMOVE_INSIDE_FILLET | TA_FLAG_FILLET_RADIUS_NONCOMPLIANT;
+    f->pass = (f->flags & failing) == 0;
+    return TA_OK;
+}
+
+ta_status ta_audit_track(ta_sim *sim, const ta_track *track, const ta_rules *rules,
+                         const ta_audit_options *opts, ta_track_audit *out, ta_diag_list *diags)
+{
+    memset(out, 0, sizeof *out);
+    ta_audit_options defaults;
+    if (!opts) {
+        ta_audit_options_defaults(&defaults);
+        opts = &defaults;
+    }
+    out->track = track;
+    out->findings = calloc(track->n_sections ? track->n_sections : 1, sizeof *out->findings);
+    if (!out->findings) {
+        ta_diag_add(diags, track->file, 0, 0, "", "out of memory for %zu sections", track->n_sections);
+        return TA_ERR_NOMEM;
+    }
+    /* Speeds first, for every section: a missing speed is an input error, and
+     * all of them are reported before any simulation runs. */
+    ta_status st = TA_OK;
+    for (size_t i = 0; i < track->n_sections; i++) {
+        const ta_section *s = &track->sections[i];
+        double *speed = &out->findings[i].speed_mps;
+        if (section_speed(track, s, rules, speed, diags) != TA_OK) {
+            st = TA_ERR_INPUT;
+            if (rules->speed_basis != TA_SPEED_SECTION)
+                break; /* one missing track-level speed: say it once */
+            continue;
+        }
+        *speed *= opts->speed_scale;
+        if (!(*speed > 0.0 && *speed <= 100.0)) {
+            ta_diag_add(diags, track->file, s->line, s->col, "",
+                        "section '%s': the audit speed %.4g m/s is outside (0, 100] m/s", s->id, *speed);
+            st = TA_ERR_INPUT;
+        }
+    }
+    for (size_t i = 0; st == TA_OK && i < track->n_sections; i++) {
+        st = audit_section(sim, track, &track->sections[i], rules, out->findings[i].speed_mps, &out->findings[i],
+                           diags);
+        if (st != TA_OK)
+            break;
+        out->n_findings++;
+        if (out->findings[i].pass)
+            out->n_pass++;
+        else
+            out->n_fail++;
+    }
+    if (st != TA_OK) {
+        ta_track_audit_free(out);
+        return st;
+    }
+    return TA_OK;
+}
+
+void ta_track_audit_free(ta_track_audit *a)
+{
+    free(a->findings);
+    memset(a, 0, sizeof *a);
+}
