@@ -12,6 +12,7 @@
 
 #include <stdio.h>
 
+#include "ta_audit.h"
 #include "ta_sim.h"
 
 /* JSON primitives */
@@ -30,5 +31,21 @@ void ta_write_sweep_json(FILE *out, const double *angles_deg, const ta_sim_resul
 void ta_write_sweep_csv(FILE *out, const double *angles_deg, const ta_sim_result *rows, size_t n);
 void ta_write_sweep_text(FILE *out, const ta_sim_input *in, const double *angles_deg,
                          const ta_sim_result *rows, size_t n);
+
+/* A whole audit run: what the audit reports are written from. */
+typedef struct {
+    const char *tool_version;
+    const ta_rules *rules;
+    const ta_track_audit *tracks;
+    size_t n_tracks;
+    double speed_scale;           /* what-if factor applied on top of the rules (1: none) */
+} ta_audit_run;
+
+void ta_write_audit_json(FILE *out, const ta_audit_run *run);
+void ta_write_audit_text(FILE *out, const ta_audit_run *run);
+void ta_write_audit_md(FILE *out, const ta_audit_run *run);
+
+/* Totals over a run. */
+void ta_audit_totals(const ta_audit_run *run, size_t *sections, size_t *pass, size_t *fail);
 
 #endif

@@ -1,0 +1,124 @@
+/*
+ * audit_json.c - the machine-readable audit report (issue 3's shape, plus
+ * inputs and details).  Deterministic: the same inputs give the same bytes.
+ */
+#include <math.h>
+
+#include "ta_report.h"
+
+void ta_audit_totals(const ta_audit_run *run, size_t *sections, size_t *pass, size_t *fail)
+{
+    *sections = *pass = *fail = 0;
+    for (size_t i = 0; i < run->n_tracks; i++) {
+        *sections += run->tracks[i].n_findings;
+        *pass += run->tracks[i].n_pass;
+        *fail += run->tracks[i].n_fail;
+    }
+}
+
+static void num(FILE *out, const char *indent, const char *key, double x)
+{
+    fprintf(out, "%s\"%s\": ", indent, key);
+    ta_json_number(out, x);
+    fputs(",\n", out);
+}
+
+static void str(FILE *out, const char *indent, const char *key, const char *s)
+{
+    fprintf(out, "%s\"%s\": ", indent, key);
+    ta_json_string(out, s);
+    fputs(",\n", out);
+}
+
+static const char *basis_name(ta_speed_basis b)
+{
+    switch (b) {
+    case TA_SPEED_MEASURED_MAX: return "measured_max";
+    case TA_SPEED_DESIGN_MAX: return "design_max";
+    case TA_SPEED_SECTION: return "section";
+    }
+    return "unknown";
+}
+
+static void write_finding(FILE *out, const ta_finding *f, int last)
+{
+    const ta_section *s = f->section;
+    const char *in = "          ";
+    fputs("        {\n", out);
+    str(out, in, "id", s->id);
+    str(out, in, "turn", s->turn);
+    str(out, in, "verdict", f->pass ? "PASS" : "FAIL");
+    num(out, in, "speed_mps", f->speed_mps);
+    fprintf(out, "%s\"critical_angle_deg\": ", in);
+    if (f->has_critical)
+        ta_json_number(out, f->critical_angle_deg);
+    else
+        fputs("null", out);
+    fputs(",\n", out);
+    num(out, in, "worst_zenith_height_m", f->worst_zenith_height_m);
+    num(out, in, "worst_angle_deg", f->worst_angle_deg);
+    str(out, in, "worst_event", (f->flags & TA_FLAG_SQUARE_CORNER) ? "square_corner" : ta_event_name(f->worst.event));
+    num(out, in, "worst_launch_vertical_speed_mps", f->worst.launch_vertical_speed_mps);
+    num(out, in, "exit_wall_height_m", f->exit_wall_height_m);
+    num(out, in, "required_wall_height_m", f->required_wall_height_m);
+    num(out, in, "containment_margin_m", f->containment_margin_m);
+    num(out, in, "lateral_impact_speed_mps", f->lateral_impact_speed_mps);
+    num(out, in, "impact_fall_height_m", f->impact_fall_height_m);
+    fprintf(out, "%s\"geometry\": {\"turn_radius_m\": ", in);
+    ta_json_number(out, s->turn_radius_m);
+    fputs(", \"fillet_radius_m\": ", out);
+    ta_json_number(out, s->fillet_radius_m);
+    fputs(", \"slope_rad\": ", out);
+    ta_json_number(out, s->slope_rad);
+    fprintf(out, ", \"in_bend\": %s},\n", s->in_bend ? "true" : "false");
+    fprintf(out, "%s\"simulations\": %ld,\n", in, f->simulations);
+    fprintf(out, "%s\"flags\": [", in);
+    int first = 1;
+    for (unsigned bit = 1; bit < (1u << TA_FLAG_COUNT); bit <<= 1) {
+        if (!(f->flags & bit))
+            continue;
+        if (!first)
+            fputs(", ", out);
+        ta_json_string(out, ta_flag_name((ta_flag)bit));
+        first = 0;
+    }
+    fputs("]\n", out);
+    fputs(last ? "        }\n" : "        },\n", out);
+}
+
+void ta_write_audit_json(FILE *out, const ta_audit_run *run)
+{
+    const ta_rules *r = run->rules;
+    fputs("{\n  \"tool\": {\"name\": \"trackaudit\", \"version\": ", out);
+    ta_json_string(out, run->tool_version);
+    fputs("},\n  \"rules\": {\n", out);
+    str(out, "    ", "name", r->name);
+    str(out, "    ", "file", r->file);
+    str(out, "    ", "speed_basis", basis_name(r->speed_basis));
+    num(out, "    ", "speed_factor", r->speed_factor);
+    num(out, "    ", "speed_scale", run->speed_scale);
+    num(out, "    ", "angle_min_deg", r->angle_min_deg);
+    num(out, "    ", "angle_max_deg", r->angle_max_deg);
+    str(out, "    ", "criterion", r->criterion == TA_CRITERION_ZENITH ? "zenith" : "none");
+    num(out, "    ", "margin_m", r->margin_m);
+    num(out, "    ", "com_fraction", r->com_fraction);
+    num(out, "    ", "friction_coeff", r->friction_coeff);
+    fprintf(out, "    \"bend_inside_fillets\": \"%s\"\n  },\n", r->bend_fillets_allowed ? "allowed" : "prohibited");
+    fputs("  \"tracks\": [\n", out);
+    for (size_t i = 0; i < run->n_tracks; i++) {
+        const ta_track_audit *a = &run->tracks[i];
+        fputs("    {\n", out);
+        str(out, "      ", "name", a->track->name);
+        str(out, "      ", "file", a->track->file);
+        str(out, "      ", "state", a->track->state);
+        fprintf(out, "      \"pass\": %zu,\n      \"fail\": %zu,\n", a->n_pass, a->n_fail);
+        fputs("      \"sections\": [\n", out);
+        for (size_t k = 0; k < a->n_findings; k++)
+            write_finding(out, &a->findings[k], k + 1 == a->n_findings);
+        fputs("      ]\n", out);
+        fputs(i + 1 < run->n_tracks ? "    },\n" : "    }\n", out);
+    }
+    size_t n, pass, fail;
+    ta_audit_totals(run, &n, &pass, &fail);
+    fprintf(out, "  ],\n  \"summary\": {\"sections\": %zu, \"pass\": %zu, \"fail\": %zu}\n}\n", n, pass, fail);
+}
