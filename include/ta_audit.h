@@ -29,12 +29,44 @@ typedef enum {
     TA_FLAG_REMOVE_INSIDE_FILLET = 1u << 1,     /* inside-wall fillet in a bend, prohibited by the rules */
     TA_FLAG_FILLET_RADIUS_NONCOMPLIANT = 1u << 2, /* straight's fillet radius is not the required one */
     TA_FLAG_SQUARE_CORNER = 1u << 3,            /* no fillet: no launch, lateral impact only (information) */
-    TA_FLAG_NO_CONTAINMENT_CRITERION = 1u << 4  /* the rules check no containment (information) */
+    TA_FLAG_NO_CONTAINMENT_CRITERION = 1u << 4, /* the rules check no containment (information) */
+    TA_FLAG_FAILS_WITHIN_TOLERANCE = 1u << 5    /* contained at nominal values, not over the tolerance box */
 } ta_flag;
 
-#define TA_FLAG_COUNT 5
+#define TA_FLAG_COUNT 6
 const char *ta_flag_name(ta_flag f);  /* "NOT_CONTAINED", "REMOVE_INSIDE_FILLET", ... */
 const char *ta_flag_advice(ta_flag f);/* what to do about it, one sentence */
+
+/* Parameters of one evaluation of the worst-case search. */
+typedef struct {
+    double angle_deg;
+    double turn_radius_m;
+    double fillet_radius_m;
+    double slope_rad;
+    double speed_mps;
+    double exit_wall_height_m;
+} ta_params;
+
+/* The worst case over the tolerance box times the entry-angle envelope (issue 4):
+ * the largest h_z - h_w, found by NLopt GN_DIRECT_L (fixed budget) over the box,
+ * a LN_BOBYQA polish from the best point, and every corner of the box. */
+typedef struct {
+    bool computed;                    /* false: no tolerances, the nominal result is the worst case */
+    int dimensions;                   /* parameters that vary (angle included) */
+    double zenith_height_m;           /* largest h_z found */
+    double margin_m;                  /* lowest exit wall - (h_z + rules margin) over the box; < 0 fails */
+    ta_params at;                     /* where it occurs (exit wall at its lowest) */
+    bool has_critical;
+    double critical_angle_deg;        /* smallest critical angle over the points tried (see worst_case.c) */
+    ta_params critical_at;
+    long simulations;
+} ta_worst_case;
+
+/* Search the worst case for a section with nominal parameters *nominal and
+ * plus-or-minus tolerances *tol; *base supplies friction, fraction, gravity. */
+ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_params *nominal,
+                               const ta_tolerances *tol, double angle_min_deg, double angle_max_deg,
+                               double margin_m, ta_worst_case *out, char *msg, size_t msg_len);
 
 typedef struct {
     const ta_section *section;
@@ -51,6 +83,8 @@ typedef struct {
     double containment_margin_m;      /* exit wall - required wall; < 0 means not contained */
     double lateral_impact_speed_mps;  /* s sin(gamma_max): speed into the wall at the envelope's largest angle */
     double impact_fall_height_m;      /* (s sin gamma_max)^2 / (2 g): the equivalent fall */
+    ta_tolerances tol;                /* tolerances used: the section's, at least the rules' minimum */
+    ta_worst_case worst_case;         /* over the tolerance box; decides the verdict when computed */
     long simulations;                 /* simulations spent on this section */
 } ta_finding;
 

@@ -25,6 +25,8 @@ static const struct {
      "no launch; check the wall padding for the lateral impact speed shown"},
     {TA_FLAG_NO_CONTAINMENT_CRITERION, "NO_CONTAINMENT_CRITERION",
      "these rules do not check containment: the zenith height is shown for information only"},
+    {TA_FLAG_FAILS_WITHIN_TOLERANCE, "FAILS_WITHIN_TOLERANCE",
+     "contained at the nominal values only: survey the section or design for the worst case shown"},
 };
 
 const char *ta_flag_name(ta_flag f)
@@ -93,6 +95,11 @@ static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_section 
     f->lateral_impact_speed_mps = s_lat;
     f->impact_fall_height_m = s_lat * s_lat / (2.0 * TA_GRAVITY_MPS2);
     f->worst_angle_deg = r->angle_max_deg;
+    f->tol.turn_radius_m = fmax(s->tol.turn_radius_m, r->min_tol.turn_radius_m);
+    f->tol.fillet_radius_m = fmax(s->tol.fillet_radius_m, r->min_tol.fillet_radius_m);
+    f->tol.slope_rad = fmax(s->tol.slope_rad, r->min_tol.slope_rad);
+    f->tol.exit_wall_height_m = fmax(s->tol.exit_wall_height_m, r->min_tol.exit_wall_height_m);
+    f->tol.speed_mps = fmax(s->tol.speed_mps, r->min_tol.speed_mps);
 
     if (s->fillet_radius_m == 0.0) {
         f->flags |= TA_FLAG_SQUARE_CORNER;
@@ -120,6 +127,13 @@ static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_section 
             f->has_critical = c.found;
             f->critical_angle_deg = c.found ? c.angle_deg : 0.0;
         }
+        if (st == TA_OK) {
+            ta_params nominal = {f->worst_angle_deg, s->turn_radius_m, s->fillet_radius_m, s->slope_rad, speed,
+                                 s->exit_wall_height_m};
+            st = ta_worst_case_search(sim, &in, &nominal, &f->tol, r->angle_min_deg, r->angle_max_deg, r->margin_m,
+                                      &f->worst_case, msg, sizeof msg);
+            f->simulations += f->worst_case.simulations;
+        }
         if (st != TA_OK) {
             ta_diag_add(diags, t->file, s->line, s->col, "", "section '%s' at %.4g m/s: %s", s->id, speed, msg);
             return st;
@@ -128,10 +142,18 @@ static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_section 
 
     f->required_wall_height_m = f->worst_zenith_height_m + r->margin_m;
     f->containment_margin_m = s->exit_wall_height_m - f->required_wall_height_m;
-    if (r->criterion == TA_CRITERION_NONE)
+    /* Reaching the wall top is not containment (margin <= 0 fails).  The
+     * verdict uses the worst case over the tolerance box when there is one. */
+    if (r->criterion == TA_CRITERION_NONE) {
         f->flags |= TA_FLAG_NO_CONTAINMENT_CRITERION;
-    else if (f->containment_margin_m <= 0.0 && !(f->flags & TA_FLAG_SQUARE_CORNER))
-        f->flags |= TA_FLAG_NOT_CONTAINED; /* reaching the wall top is not containment */
+    } else if (!(f->flags & TA_FLAG_SQUARE_CORNER)) {
+        bool nominal_fails = f->containment_margin_m <= 0.0;
+        bool box_fails = f->worst_case.computed && f->worst_case.margin_m <= 0.0;
+        if (nominal_fails || box_fails)
+            f->flags |= TA_FLAG_NOT_CONTAINED;
+        if (box_fails && !nominal_fails)
+            f->flags |= TA_FLAG_FAILS_WITHIN_TOLERANCE;
+    }
 
     if (s->fillet_radius_m > 0.0 && s->in_bend && !r->bend_fillets_allowed)
         f->flags |= TA_FLAG_REMOVE_INSIDE_FILLET;

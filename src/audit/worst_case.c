@@ -1,0 +1,240 @@
+/*
+ * worst_case.c - the worst case over measurement tolerances (issue 4).
+ *
+ * Unknowns: the entry angle (over the rules' envelope) and the section's turn
+ * radius, fillet radius, slope and speed (each nominal +- tolerance).  The exit
+ * wall height only enters as h_w - tol, so it is taken at its lowest.  The
+ * objective is h_z; the worst case maximises it.
+ *
+ * Method, deterministic and with fixed budgets so that the same input gives the
+ * same numbers to the last digit:
+ *   1. every corner of the box (h_z is monotone in speed and angle over most of
+ *      the envelope, so corners are where the worst case usually sits);
+ *   2. NLopt GN_DIRECT_L over the box, WC_DIRECT_EVALS evaluations;
+ *   3. NLopt LN_BOBYQA from the best point so far, WC_POLISH_EVALS evaluations.
+ * Every evaluation competes for the maximum, so the result is at least as bad
+ * as every corner and every point DIRECT tried.
+ *
+ * The smallest critical angle over the box is searched at the corners of the
+ * parameter box (angle excluded) and at the worst point: a heuristic, not a
+ * global minimum, and reported as such.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include <nlopt.h>
+
+#include "ta_audit.h"
+#include "ta_search.h"
+
+#define WC_DIRECT_EVALS 300
+#define WC_POLISH_EVALS 120
+#define NPAR 5 /* angle, turn radius, fillet radius, slope, speed */
+
+typedef struct {
+    ta_sim *sim;
+    const ta_sim_input *base;
+    double nominal[NPAR], lo[NPAR], hi[NPAR];
+    int active[NPAR]; /* indices of the parameters that vary */
+    int n_active;
+    double best_h;
+    double best[NPAR];
+    long simulations;
+    ta_status status;
+    nlopt_opt opt;
+} wc_ctx;
+
+static void to_full(const wc_ctx *c, const double *x, double *full)
+{
+    memcpy(full, c->nominal, sizeof c->nominal);
+    for (int k = 0; k < c->n_active; k++) {
+        int i = c->active[k];
+        full[i] = fmin(fmax(x[k], c->lo[i]), c->hi[i]);
+    }
+}
+
+static double zenith_full(wc_ctx *c, const double *full)
+{
+    ta_sim_input in = *c->base;
+    ta_surface_for_slope(&in.surface, full[1], full[2], full[3]);
+    in.speed_mps = full[4];
+    ta_sim_result r;
+    c->simulations++;
+    if (ta_zenith_at(c->sim, &in, full[0], &r) != TA_OK) {
+        if (c->status == TA_OK)
+            c->status = TA_ERR_NUMERIC;
+        if (c->opt)
+            nlopt_force_stop(c->opt);
+        return 0.0;
+    }
+    if (r.zenith_height_m > c->best_h) {
+        c->best_h = r.zenith_height_m;
+        memcpy(c->best, full, sizeof c->best);
+    }
+    return r.zenith_height_m;
+}
+
+static double objective(unsigned n, const double *x, double *grad, void *data)
+{
+    (void)n;
+    (void)grad;
+    wc_ctx *c = data;
+    double full[NPAR];
+    to_full(c, x, full);
+    return zenith_full(c, full);
+}
+
+static ta_status run_nlopt(wc_ctx *c, nlopt_algorithm alg, int maxeval, double *x, char *msg, size_t len)
+{
+    double lb[NPAR], ub[NPAR];
+    for (int k = 0; k < c->n_active; k++) {
+        lb[k] = c->lo[c->active[k]];
+        ub[k] = c->hi[c->active[k]];
+    }
+    nlopt_opt opt = nlopt_create(alg, (unsigned)c->n_active);
+    if (!opt) {
+        snprintf(msg, len, "NLopt: out of memory");
+        return TA_ERR_NUMERIC;
+    }
+    c->opt = opt;
+    nlopt_result code = nlopt_set_lower_bounds(opt, lb);
+    if (code > 0) code = nlopt_set_upper_bounds(opt, ub);
+    if (code > 0) code = nlopt_set_max_objective(opt, objective, c);
+    if (code > 0) code = nlopt_set_maxeval(opt, maxeval);
+    if (code > 0) code = nlopt_set_xtol_rel(opt, 1e-10);
+    double f = 0.0;
+    if (code > 0)
+        code = nlopt_optimize(opt, x, &f);
+    nlopt_destroy(opt);
+    c->opt = NULL;
+    if (c->status != TA_OK) {
+        snprintf(msg, len, "a simulation failed during the worst-case search: %s", ta_sim_error(c->sim));
+        return c->status;
+    }
+    if (code < 0) {
+        snprintf(msg, len, "NLopt %s failed in the worst-case search: %s", nlopt_algorithm_name(alg),
+                 nlopt_result_to_string(code));
+        return TA_ERR_NUMERIC;
+    }
+    return TA_OK;
+}
+
+static void params_from(const double *full, double wall, ta_params *p)
+{
+    p->angle_deg = full[0];
+    p->turn_radius_m = full[1];
+    p->fillet_radius_m = full[2];
+    p->slope_rad = full[3];
+    p->speed_mps = full[4];
+    p->exit_wall_height_m = wall;
+}
+
+ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_params *nominal,
+                               const ta_tolerances *tol, double angle_min_deg, double angle_max_deg,
+                               double margin_m, ta_worst_case *out, char *msg, size_t msg_len)
+{
+    memset(out, 0, sizeof *out);
+    wc_ctx c;
+    memset(&c, 0, sizeof c);
+    c.sim = sim;
+    c.base = base;
+    c.best_h = -1.0;
+    c.status = TA_OK;
+    const double nom[NPAR] = {nominal->angle_deg, nominal->turn_radius_m, nominal->fillet_radius_m,
+                              nominal->slope_rad, nominal->speed_mps};
+    const double half[NPAR] = {0.0, tol->turn_radius_m, tol->fillet_radius_m, tol->slope_rad, tol->speed_mps};
+    for (int i = 0; i < NPAR; i++) {
+        c.nominal[i] = nom[i];
+        c.lo[i] = nom[i] - half[i];
+        c.hi[i] = nom[i] + half[i];
+    }
+    c.lo[0] = angle_min_deg;
+    c.hi[0] = angle_max_deg;
+    /* keep the box physical: a fillet inside its turn, speeds the engine accepts */
+    c.lo[2] = fmax(c.lo[2], 1e-4);
+    c.hi[2] = fmin(c.hi[2], 0.5 * c.lo[1]);
+    c.lo[4] = fmax(c.lo[4], 0.1);
+    c.hi[4] = fmin(c.hi[4], 100.0);
+    for (int i = 0; i < NPAR; i++)
+        if (c.hi[i] > c.lo[i])
+            c.active[c.n_active++] = i;
+
+    double wall_lo = nominal->exit_wall_height_m - tol->exit_wall_height_m;
+    bool any_tolerance = c.n_active > 1 || (c.n_active == 1 && c.active[0] != 0) || tol->exit_wall_height_m > 0;
+    if (!any_tolerance)
+        return TA_OK; /* nothing varies but the angle: the nominal search is the worst case */
+    out->computed = true;
+    out->dimensions = c.n_active;
+
+    /* 0. the nominal point (its angle is the nominal worst), so the worst case
+     * can never come out below the nominal result */
+    zenith_full(&c, c.nominal);
+    if (c.status != TA_OK) {
+        snprintf(msg, msg_len, "a simulation failed at the nominal point: %s", ta_sim_error(sim));
+        return c.status;
+    }
+    /* 1. corners */
+    int n_corners = 1 << c.n_active;
+    for (int m = 0; m < n_corners; m++) {
+        double x[NPAR], full[NPAR];
+        for (int k = 0; k < c.n_active; k++)
+            x[k] = (m >> k) & 1 ? c.hi[c.active[k]] : c.lo[c.active[k]];
+        to_full(&c, x, full);
+        zenith_full(&c, full);
+        if (c.status != TA_OK) {
+            snprintf(msg, msg_len, "a simulation failed at a tolerance-box corner: %s", ta_sim_error(sim));
+            return c.status;
+        }
+    }
+    /* 2. global search, 3. local polish from the best point */
+    if (c.n_active > 0) {
+        double x[NPAR];
+        for (int k = 0; k < c.n_active; k++)
+            x[k] = 0.5 * (c.lo[c.active[k]] + c.hi[c.active[k]]);
+        ta_status st = run_nlopt(&c, NLOPT_GN_DIRECT_L, WC_DIRECT_EVALS, x, msg, msg_len);
+        if (st != TA_OK)
+            return st;
+        for (int k = 0; k < c.n_active; k++)
+            x[k] = c.best[c.active[k]];
+        st = run_nlopt(&c, NLOPT_LN_BOBYQA, WC_POLISH_EVALS, x, msg, msg_len);
+        if (st != TA_OK)
+            return st;
+    }
+    out->zenith_height_m = c.best_h;
+    out->margin_m = wall_lo - (c.best_h + margin_m);
+    params_from(c.best, wall_lo, &out->at);
+
+    /* smallest critical angle: corners of the parameter box and the worst point */
+    int n_par_active = 0, par_idx[NPAR];
+    for (int k = 0; k < c.n_active; k++)
+        if (c.active[k] != 0)
+            par_idx[n_par_active++] = c.active[k];
+    int n_pc = 1 << n_par_active;
+    for (int m = 0; m <= n_pc; m++) {
+        double full[NPAR];
+        if (m < n_pc) {
+            memcpy(full, c.nominal, sizeof full);
+            for (int k = 0; k < n_par_active; k++)
+                full[par_idx[k]] = (m >> k) & 1 ? c.hi[par_idx[k]] : c.lo[par_idx[k]];
+        } else {
+            memcpy(full, c.best, sizeof full);
+        }
+        ta_sim_input in = *base;
+        ta_surface_for_slope(&in.surface, full[1], full[2], full[3]);
+        in.speed_mps = full[4];
+        ta_critical crit;
+        ta_status st = ta_critical_angle(sim, &in, wall_lo - margin_m, TA_CRITICAL_MAX_DEG, &crit, msg, msg_len);
+        c.simulations += crit.simulations;
+        if (st != TA_OK)
+            return st;
+        if (crit.found && (!out->has_critical || crit.angle_deg < out->critical_angle_deg)) {
+            out->has_critical = true;
+            out->critical_angle_deg = crit.angle_deg;
+            full[0] = crit.angle_deg;
+            params_from(full, wall_lo, &out->critical_at);
+        }
+    }
+    out->simulations = c.simulations;
+    return TA_OK;
+}
