@@ -12,6 +12,7 @@
 #include "options.h"
 #include "ta_report.h"
 #include "ta_search.h"
+#include "ta_sensitivity.h"
 #include "ta_sim.h"
 
 #define DEG2RAD (M_PI / 180.0)
@@ -276,5 +277,96 @@ int cmd_critical(int argc, char **argv)
                "simulations)\n",
                max_deg, wall, c.simulations);
     }
+    return 0;
+}
+
+/* ---------------------------------------------------------- sensitivity */
+
+static void sens_json(const char *key, const ta_sens_value *v, int last)
+{
+    printf("    \"%s\": ", key);
+    if (v->defined) {
+        printf("{\"value\": ");
+        ta_json_number(stdout, v->value);
+        printf(", \"stable\": %s}", v->stable ? "true" : "false");
+    } else {
+        printf("null");
+    }
+    puts(last ? "" : ",");
+}
+
+int cmd_sensitivity(int argc, char **argv)
+{
+    opt o[] = {
+        PHYSICAL_OPTIONS("text|json"),
+        {"--angle", OPT_NUMBER, "deg", "nominal entry angle", true, 0, 90, true, true, NULL, false, 0, NULL},
+        {"--wall-height", OPT_NUMBER, "m", "exit wall height, for the critical angle", false, 0, 100, true, false,
+         NULL, false, 1.0, NULL},
+    };
+    const size_t n = sizeof o / sizeof o[0];
+    bool help;
+    if (ta_opts_parse("sensitivity", o, n, argc, argv, 2, NULL, 0, NULL, &help) != 0)
+        return 2;
+    if (help) {
+        ta_opts_help("sensitivity", "--turn-radius R --fillet-radius r --speed S --angle DEG [--wall-height H]",
+                     "Elasticities (% change per % change) of the zenith height and of the critical angle with\n"
+                     "respect to each parameter, by central differences checked at two step sizes.\n"
+                     "For the slope (often 0) the derivative per radian is given instead.",
+                     o, n);
+        return 0;
+    }
+    ta_sim_input in;
+    if (input_from("sensitivity", o, &in) != 0)
+        return 2;
+    in.entry_angle_rad = o[N_PHYS].number * DEG2RAD;
+    ta_sim *sim = make_sim("sensitivity");
+    if (!sim)
+        return 3;
+    ta_sensitivity s;
+    char msg[512];
+    ta_status st = ta_sensitivity_at(sim, &in, o[N_PHYS + 1].number, &s, msg, sizeof msg);
+    ta_sim_free(sim);
+    if (st != TA_OK) {
+        ta_cli_error("sensitivity", "%s", msg);
+        return st == TA_ERR_INPUT ? 2 : 3;
+    }
+    if (strcmp(o[O_FORMAT].text, "json") == 0) {
+        printf("{\n  \"zenith_height_m\": ");
+        ta_json_number(stdout, s.zenith_height_m);
+        printf(",\n  \"critical_angle_deg\": ");
+        if (s.has_critical)
+            ta_json_number(stdout, s.critical_angle_deg);
+        else
+            printf("null");
+        printf(",\n  \"zenith_elasticity\": {\n");
+        for (int p = 0; p < TA_SENS_COUNT; p++)
+            sens_json(p == TA_SENS_SLOPE ? "slope_per_rad" : ta_sens_param_name((ta_sens_param)p), &s.zenith[p],
+                      p == TA_SENS_COUNT - 1);
+        printf("  },\n  \"critical_angle_elasticity\": {\n");
+        for (int p = 0; p < TA_SENS_COUNT; p++) {
+            if (p == TA_SENS_ANGLE)
+                continue;
+            sens_json(p == TA_SENS_SLOPE ? "slope_per_rad" : ta_sens_param_name((ta_sens_param)p), &s.critical[p],
+                      p == TA_SENS_COUNT - 1);
+        }
+        printf("  },\n  \"simulations\": %ld\n}\n", s.simulations);
+        return 0;
+    }
+    printf("zenith height %.4f m at %.3f deg; critical angle ", s.zenith_height_m, o[N_PHYS].number);
+    if (s.has_critical)
+        printf("%.4f deg for a %.3f m wall\n\n", s.critical_angle_deg, o[N_PHYS + 1].number);
+    else
+        printf("none up to %.0f deg\n\n", TA_CRITICAL_MAX_DEG);
+    printf("  %-16s %18s %22s\n", "parameter", "elasticity of h_z", "of critical angle");
+    for (int p = 0; p < TA_SENS_COUNT; p++) {
+        char a[48] = "n/a", b[48] = "n/a";
+        if (s.zenith[p].defined)
+            snprintf(a, sizeof a, "%+.4f%s", s.zenith[p].value, s.zenith[p].stable ? "" : " (unstable)");
+        if (p != TA_SENS_ANGLE && s.critical[p].defined)
+            snprintf(b, sizeof b, "%+.4f%s", s.critical[p].value, s.critical[p].stable ? "" : " (unstable)");
+        printf("  %-16s %18s %22s\n", p == TA_SENS_SLOPE ? "slope (per rad)" : ta_sens_param_name((ta_sens_param)p),
+               a, p == TA_SENS_ANGLE ? "-" : b);
+    }
+    printf("\n(central differences, relative step 1e-3 checked against 5e-4; slope: d/dbeta per rad)\n");
     return 0;
 }

@@ -11,6 +11,7 @@
 int cmd_simulate(int argc, char **argv);
 int cmd_sweep(int argc, char **argv);
 int cmd_critical(int argc, char **argv);
+int cmd_sensitivity(int argc, char **argv);
 int cmd_audit(int argc, char **argv);
 int cmd_validate(int argc, char **argv);
 

@@ -18,6 +18,7 @@ static void usage(FILE *out)
           "  simulate                 one runner contact with a fillet and its flight\n"
           "  sweep                    a range of entry angles (the paper's Fig. 6)\n"
           "  critical                 the smallest entry angle whose flight reaches the wall\n"
+          "  sensitivity              elasticities of the zenith height and the critical angle\n"
           "\n"
           "Run 'trackaudit COMMAND --help' for a command's options.\n"
           "  --help       this text\n"
@@ -46,6 +47,8 @@ int main(int argc, char **argv)
         return cmd_sweep(argc, argv);
     if (strcmp(cmd, "critical") == 0)
         return cmd_critical(argc, argv);
+    if (strcmp(cmd, "sensitivity") == 0)
+        return cmd_sensitivity(argc, argv);
     if (strcmp(cmd, "audit") == 0)
         return cmd_audit(argc, argv);
     if (strcmp(cmd, "validate") == 0)

@@ -40,6 +40,62 @@ static const char *basis_name(ta_speed_basis b)
     return "unknown";
 }
 
+static void params_json(FILE *out, const ta_params *p)
+{
+    fputs("{\"angle_deg\": ", out);
+    ta_json_number(out, p->angle_deg);
+    fputs(", \"turn_radius_m\": ", out);
+    ta_json_number(out, p->turn_radius_m);
+    fputs(", \"fillet_radius_m\": ", out);
+    ta_json_number(out, p->fillet_radius_m);
+    fputs(", \"slope_rad\": ", out);
+    ta_json_number(out, p->slope_rad);
+    fputs(", \"speed_mps\": ", out);
+    ta_json_number(out, p->speed_mps);
+    fputs(", \"exit_wall_height_m\": ", out);
+    ta_json_number(out, p->exit_wall_height_m);
+    fputs("}", out);
+}
+
+/* The worst case over the tolerance box.  Without tolerances it is the
+ * nominal result ("computed": false). */
+static void worst_case_json(FILE *out, const char *in, const ta_finding *f)
+{
+    const ta_worst_case *w = &f->worst_case;
+    const ta_tolerances *t = &f->tol;
+    fprintf(out, "%s\"tolerances\": {\"turn_radius_m\": ", in);
+    ta_json_number(out, t->turn_radius_m);
+    fputs(", \"fillet_radius_m\": ", out);
+    ta_json_number(out, t->fillet_radius_m);
+    fputs(", \"slope_rad\": ", out);
+    ta_json_number(out, t->slope_rad);
+    fputs(", \"exit_wall_height_m\": ", out);
+    ta_json_number(out, t->exit_wall_height_m);
+    fputs(", \"speed_mps\": ", out);
+    ta_json_number(out, t->speed_mps);
+    fputs("},\n", out);
+    fprintf(out, "%s\"worst_case\": {\"computed\": %s, \"margin_m\": ", in, w->computed ? "true" : "false");
+    ta_json_number(out, w->computed ? w->margin_m : f->containment_margin_m);
+    fputs(", \"zenith_height_m\": ", out);
+    ta_json_number(out, w->computed ? w->zenith_height_m : f->worst_zenith_height_m);
+    fputs(", \"critical_angle_deg\": ", out);
+    int has = w->computed ? w->has_critical : f->has_critical;
+    if (has)
+        ta_json_number(out, w->computed ? w->critical_angle_deg : f->critical_angle_deg);
+    else
+        fputs("null", out);
+    if (w->computed) {
+        fputs(", \"parameters\": ", out);
+        params_json(out, &w->at);
+        if (w->has_critical) {
+            fputs(", \"critical_parameters\": ", out);
+            params_json(out, &w->critical_at);
+        }
+        fprintf(out, ", \"dimensions\": %d, \"simulations\": %ld", w->dimensions, w->simulations);
+    }
+    fputs("},\n", out);
+}
+
 static void write_finding(FILE *out, const ta_finding *f, int last)
 {
     const ta_section *s = f->section;
@@ -71,6 +127,7 @@ static void write_finding(FILE *out, const ta_finding *f, int last)
     fputs(", \"slope_rad\": ", out);
     ta_json_number(out, s->slope_rad);
     fprintf(out, ", \"in_bend\": %s},\n", s->in_bend ? "true" : "false");
+    worst_case_json(out, in, f);
     fprintf(out, "%s\"simulations\": %ld,\n", in, f->simulations);
     fprintf(out, "%s\"flags\": [", in);
     int first = 1;

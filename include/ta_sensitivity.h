@@ -1,0 +1,44 @@
+/*
+ * ta_sensitivity.h - how strongly the zenith height and the critical angle
+ * depend on each parameter at a nominal point (issue 4).
+ *
+ * Elasticity E = (df/dp) (p / f): the percentage change of f per percent of p
+ * (the paper's "13% more speed, 27% more height" is a speed elasticity of h_z
+ * near 2).  Derivatives are central differences with a relative step of 1e-3,
+ * repeated at half the step: the two must agree to 1% (or 1e-3 absolute) for
+ * the value to be marked stable.  For the slope, whose nominal value is often
+ * 0, the derivative per radian is given instead of an elasticity.
+ */
+#ifndef TA_SENSITIVITY_H
+#define TA_SENSITIVITY_H
+
+#include <stdbool.h>
+
+#include "ta_sim.h"
+
+typedef enum { TA_SENS_SPEED, TA_SENS_ANGLE, TA_SENS_TURN_RADIUS, TA_SENS_FILLET_RADIUS, TA_SENS_SLOPE,
+               TA_SENS_COUNT } ta_sens_param;
+
+const char *ta_sens_param_name(ta_sens_param p); /* "speed", "angle", ... */
+
+typedef struct {
+    bool defined;          /* false when f is 0 at the nominal point (no launch) or p is 0 */
+    double value;          /* elasticity (dimensionless); for the slope: derivative per rad */
+    bool stable;           /* the two step sizes agree */
+} ta_sens_value;
+
+typedef struct {
+    double zenith_height_m;              /* at the nominal point */
+    bool has_critical;
+    double critical_angle_deg;           /* at the nominal point (wall height given) */
+    ta_sens_value zenith[TA_SENS_COUNT]; /* of h_z */
+    ta_sens_value critical[TA_SENS_COUNT]; /* of the critical angle (angle entry unused) */
+    long simulations;
+} ta_sensitivity;
+
+/* base: the nominal input (angle in base->entry_angle_rad).  wall_height_m is
+ * the threshold for the critical angle. */
+ta_status ta_sensitivity_at(ta_sim *sim, const ta_sim_input *base, double wall_height_m, ta_sensitivity *out,
+                            char *msg, size_t msg_len);
+
+#endif
