@@ -76,8 +76,8 @@ typedef struct {
     double normal_force_entry_N;      /* N just after first contact at O */
     double normal_force_release_N;    /* N at release */
     double contact_path_length_m;     /* arc length of the path on the fillet */
-    double energy_drift_rel;          /* (E_end + friction work - E_0) / E_0, E = |vel|^2/2 + g z */
-    double angular_momentum_drift_rel;/* max |L - L0| / |L0| for L = rho^2 u' (meaningful on a torus) */
+    double energy_drift_rel;          /* at release: (E + friction work - E_0) / E_0, E = |vel|^2/2 + g z */
+    double angular_momentum_drift_rel;/* |L - L0| / |L0| at release, L about the turn axis (conserved on a torus only) */
     long steps;                       /* CVODE steps taken */
     long rhs_evals;                   /* right-hand side evaluations */
 } ta_sim_result;

@@ -2,7 +2,8 @@
  * ta_surface.h - the fillet surface interface.
  *
  * A fillet is a parametric surface r(u, v) in a world frame with origin at the
- * entry point O, x along the track, y across it (towards the inside wall), z up.
+ * entry point O, x along the track, y across it, z up; the turn centre is at
+ * (0, -R, 0), so the inside wall lies towards -y.
  * u is the longitude about the turn axis, v the latitude round the fillet tube:
  * v = 0 is the floor tangent, v = v_top the point where the fillet meets the
  * inside wall.  The dynamics (ta_sim.h) only ever sees this interface, so a new

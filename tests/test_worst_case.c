@@ -1,0 +1,245 @@
+/*
+ * test_worst_case.c - issue 4: the worst case over tolerances, the verdict it
+ * decides, sensitivities, determinism.
+ *
+ * Oracles: a brute-force grid (7 points per varying dimension) and the box
+ * corners for the worst case (must not beat it by more than 1e-3 m); the
+ * paper's "13% more speed, 27% more height" for the speed elasticity
+ * (ln 1.27 / ln 1.13 = 1.96, issue 4 asks 2.0 +- 0.15); physics for the signs.
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "ta_audit.h"
+#include "ta_report.h"
+#include "ta_search.h"
+#include "ta_sensitivity.h"
+#include "test_util.h"
+
+static ta_sim *sim;
+
+static int setup(void **state)
+{
+    (void)state;
+    sim = ta_sim_create(NULL, NULL, 0);
+    return sim ? 0 : -1;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    ta_sim_free(sim);
+    return 0;
+}
+
+static double zenith(double angle, double R, double r, double beta, double speed)
+{
+    ta_sim_input in;
+    ta_sim_input_defaults(&in);
+    ta_surface_for_slope(&in.surface, R, r, beta);
+    in.speed_mps = speed;
+    ta_sim_result res;
+    assert_int_equal(ta_zenith_at(sim, &in, angle, &res), TA_OK);
+    return res.zenith_height_m;
+}
+
+typedef struct {
+    ta_params nominal;
+    ta_tolerances tol;
+    double amin, amax;
+} box_case;
+
+static void test_worst_case_beats_grid(void **state)
+{
+    (void)state;
+    const box_case cases[] = {
+        {{8.0, 38.0, 0.125, 0.0, 39.81, 1.0}, {2.0, 0.025, 0.02, 0.05, 1.0}, 6.0, 10.0},
+        {{5.0, 20.0, 0.10, 0.08, 30.0, 1.5}, {1.0, 0.02, 0.01, 0.0, 2.0}, 3.0, 9.0},
+        {{4.0, 60.0, 0.15, -0.1, 42.0, 1.2}, {3.0, 0.03, 0.02, 0.1, 1.5}, 2.0, 7.0},
+        {{10.0, 15.0, 0.05, 0.05, 25.0, 2.0}, {0.5, 0.01, 0.0, 0.0, 0.5}, 8.0, 12.0},
+        {{6.0, 80.0, 0.2, 0.12, 35.0, 1.0}, {0.0, 0.05, 0.03, 0.0, 0.0}, 4.0, 8.0},
+    };
+    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+        const box_case *c = &cases[k];
+        ta_sim_input base;
+        ta_sim_input_defaults(&base);
+        ta_surface_for_slope(&base.surface, c->nominal.turn_radius_m, c->nominal.fillet_radius_m,
+                             c->nominal.slope_rad);
+        base.speed_mps = c->nominal.speed_mps;
+        ta_worst_case w;
+        char msg[256];
+        assert_int_equal(ta_worst_case_search(sim, &base, &c->nominal, &c->tol, c->amin, c->amax, 0.0, &w, msg,
+                                              sizeof msg),
+                         TA_OK);
+        assert_true(w.computed);
+        /* brute-force grid, 7 points per dimension (a dimension without tolerance has one) */
+        double lo[5] = {c->amin, c->nominal.turn_radius_m - c->tol.turn_radius_m,
+                        c->nominal.fillet_radius_m - c->tol.fillet_radius_m, c->nominal.slope_rad - c->tol.slope_rad,
+                        c->nominal.speed_mps - c->tol.speed_mps};
+        double hi[5] = {c->amax, c->nominal.turn_radius_m + c->tol.turn_radius_m,
+                        c->nominal.fillet_radius_m + c->tol.fillet_radius_m, c->nominal.slope_rad + c->tol.slope_rad,
+                        c->nominal.speed_mps + c->tol.speed_mps};
+        int npts[5];
+        long total = 1;
+        for (int d = 0; d < 5; d++) {
+            npts[d] = hi[d] > lo[d] ? 7 : 1;
+            total *= npts[d];
+        }
+        double grid_best = 0.0;
+        for (long m = 0; m < total; m++) {
+            double x[5];
+            long rem = m;
+            for (int d = 0; d < 5; d++) {
+                int i = (int)(rem % npts[d]);
+                rem /= npts[d];
+                x[d] = npts[d] == 1 ? lo[d] : lo[d] + (hi[d] - lo[d]) * i / (npts[d] - 1);
+            }
+            double h = zenith(x[0], x[1], x[2], x[3], x[4]);
+            if (h > grid_best)
+                grid_best = h;
+        }
+        print_message("case %zu: worst case h_z %.6f m (%ld sims, %d dims), grid best %.6f m over %ld points\n", k,
+                      w.zenith_height_m, w.simulations, w.dimensions, grid_best, total);
+        expect_near("worst h_z - grid best (m), one-sided", "brute-force grid: no point beats it by > 1e-3 m",
+                    fmin(w.zenith_height_m - grid_best, 0.0), 0.0, 1e-3);
+        /* corners (grid includes them, but check exactly: they are evaluated) */
+        for (int m = 0; m < 32; m++) {
+            double x[5];
+            for (int d = 0; d < 5; d++)
+                x[d] = (m >> d) & 1 ? hi[d] : lo[d];
+            assert_true(w.zenith_height_m >= zenith(x[0], x[1], x[2], x[3], x[4]));
+        }
+        assert_true(w.margin_m == c->nominal.exit_wall_height_m - c->tol.exit_wall_height_m - w.zenith_height_m);
+    }
+}
+
+static ta_section make_section(const char *id, double R, double r, double wall)
+{
+    ta_section s;
+    memset(&s, 0, sizeof s);
+    s.id = (char *)id;
+    s.turn = (char *)"T";
+    s.turn_radius_m = R;
+    s.fillet_radius_m = r;
+    s.in_bend = false;
+    s.exit_wall_height_m = wall;
+    return s;
+}
+
+static ta_rules make_rules(void)
+{
+    ta_rules r;
+    memset(&r, 0, sizeof r);
+    r.name = (char *)"test";
+    r.file = (char *)"test.yaml";
+    r.speed_basis = TA_SPEED_MEASURED_MAX;
+    r.speed_factor = 1.0;
+    r.angle_min_deg = 0.5;
+    r.angle_max_deg = 6.0;
+    r.criterion = TA_CRITERION_ZENITH;
+    r.com_fraction = 1.0;
+    r.bend_fillets_allowed = true;
+    return r;
+}
+
+/* A section contained at nominal values but not over its tolerance box. */
+static void test_fails_within_tolerance(void **state)
+{
+    (void)state;
+    ta_rules rules = make_rules();
+    /* paper geometry at 39.81 m/s: h_z(6 deg) is ~0.5 m; a 0.55 m wall
+     * contains it, but not a 2 m/s faster run over a 0.05 m lower wall */
+    ta_section sec[2] = {make_section("nominal-only", 38.0, 0.125, 0.55), make_section("exact", 38.0, 0.125, 0.55)};
+    sec[0].tol.speed_mps = 2.0;
+    sec[0].tol.exit_wall_height_m = 0.05;
+    ta_track track;
+    memset(&track, 0, sizeof track);
+    track.file = (char *)"t.yaml";
+    track.name = (char *)"t";
+    track.state = (char *)"";
+    track.has_measured_max = true;
+    track.measured_max_mps = 39.81;
+    track.sections = sec;
+    track.n_sections = 2;
+    ta_track_audit a;
+    ta_diag_list diags;
+    ta_diag_init(&diags);
+    assert_int_equal(ta_audit_track(sim, &track, &rules, NULL, &a, &diags), TA_OK);
+    const ta_finding *f0 = &a.findings[0], *f1 = &a.findings[1];
+    print_message("nominal h_z %.4f m vs wall 0.55; worst case %.4f m vs %.2f at %.2f m/s\n",
+                  f0->worst_zenith_height_m, f0->worst_case.zenith_height_m, f0->worst_case.at.exit_wall_height_m,
+                  f0->worst_case.at.speed_mps);
+    assert_true(f0->containment_margin_m > 0.0); /* nominal passes */
+    assert_false(f0->pass);
+    assert_true(f0->flags & TA_FLAG_FAILS_WITHIN_TOLERANCE);
+    assert_true(f0->worst_case.margin_m < 0.0);
+    expect_near("worst-case speed m/s", "box edge: nominal + tolerance", f0->worst_case.at.speed_mps, 41.81, 1e-9);
+    expect_near("worst-case wall m", "box edge: nominal - tolerance", f0->worst_case.at.exit_wall_height_m, 0.50, 1e-12);
+    assert_true(f1->pass);
+    assert_false(f1->worst_case.computed);
+
+    /* determinism: two runs give byte-identical JSON */
+    char *buf[2] = {NULL, NULL};
+    size_t len[2];
+    for (int k = 0; k < 2; k++) {
+        ta_track_audit b;
+        assert_int_equal(ta_audit_track(sim, &track, &rules, NULL, &b, &diags), TA_OK);
+        FILE *mf = open_memstream(&buf[k], &len[k]);
+        ta_audit_run run = {"test", &rules, &b, 1, 1.0};
+        ta_write_audit_json(mf, &run);
+        fclose(mf);
+        ta_track_audit_free(&b);
+    }
+    assert_int_equal(len[0], len[1]);
+    assert_memory_equal(buf[0], buf[1], len[0]);
+    free(buf[0]);
+    free(buf[1]);
+    ta_track_audit_free(&a);
+    ta_diag_free(&diags);
+}
+
+static void test_sensitivity(void **state)
+{
+    (void)state;
+    ta_sim_input in;
+    ta_sim_input_defaults(&in);
+    ta_surface_torus(&in.surface, 38.0, 0.125);
+    in.speed_mps = 39.81;
+    in.entry_angle_rad = 8.0 * DEG;
+    ta_sensitivity s;
+    char msg[256];
+    assert_int_equal(ta_sensitivity_at(sim, &in, 1.0, &s, msg, sizeof msg), TA_OK);
+    print_message("elasticity of h_z: speed %.4f angle %.4f R %.4f r %.4f; dh/dbeta %.4f m/rad\n",
+                  s.zenith[TA_SENS_SPEED].value, s.zenith[TA_SENS_ANGLE].value, s.zenith[TA_SENS_TURN_RADIUS].value,
+                  s.zenith[TA_SENS_FILLET_RADIUS].value, s.zenith[TA_SENS_SLOPE].value);
+    print_message("elasticity of the critical angle: speed %.4f R %.4f r %.4f\n", s.critical[TA_SENS_SPEED].value,
+                  s.critical[TA_SENS_TURN_RADIUS].value, s.critical[TA_SENS_FILLET_RADIUS].value);
+    assert_true(s.zenith[TA_SENS_SPEED].defined && s.zenith[TA_SENS_SPEED].stable);
+    expect_near("speed elasticity of h_z", "paper: +13% speed -> +27% h_z, i.e. ~2", s.zenith[TA_SENS_SPEED].value,
+                2.0, 0.15);
+    assert_true(s.zenith[TA_SENS_ANGLE].value > 0.0);        /* higher angle, higher flight */
+    assert_true(s.critical[TA_SENS_SPEED].value < 0.0);      /* faster: a smaller angle suffices */
+    for (int p = 0; p < TA_SENS_COUNT; p++)
+        assert_true(s.zenith[p].defined);
+    /* finite-difference oracle for the speed elasticity: ln ratio over +-1% */
+    double up = 0, dn = 0;
+    ta_sim_result r;
+    in.speed_mps = 39.81 * 1.01;
+    assert_int_equal(ta_sim_run(sim, &in, &r, 0, NULL, NULL), TA_OK);
+    up = r.zenith_height_m;
+    in.speed_mps = 39.81 / 1.01;
+    assert_int_equal(ta_sim_run(sim, &in, &r, 0, NULL, NULL), TA_OK);
+    dn = r.zenith_height_m;
+    expect_near("speed elasticity of h_z", "log-log finite difference over +-1%", s.zenith[TA_SENS_SPEED].value,
+                log(up / dn) / (2.0 * log(1.01)), 0.01);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_worst_case_beats_grid),
+        cmocka_unit_test(test_fails_within_tolerance),
+        cmocka_unit_test(test_sensitivity),
+    };
+    return cmocka_run_group_tests_name("worst_case", tests, setup, teardown);
+}
