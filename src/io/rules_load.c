@@ -1,0 +1,191 @@
+/*
+ * rules_load.c - a rules file (rules/NAME.yaml) to a validated ta_rules;
+ * the format is in tracks/README.md.
+ *
+ * A rule set says which speed to test at, which entry angles to try, what counts
+ * as contained, and what the fillets must look like.  Every error is reported;
+ * on any error nothing is returned.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ta_model.h"
+#include "yaml_fields.h"
+
+/* ==== the format ==================================================================== */
+
+static const ta_yf_key RULES_KEYS[] = {
+    { "name", true }, { "description", false }, { "speed", true }, { "entry_angle_deg", true },
+    { "containment", true }, { "fillets", true }, { "simulation", false }, { "min_tolerances", false },
+};
+static const ta_yf_key SPEED_KEYS[] = { { "basis", true }, { "factor", false } };
+static const ta_yf_key ANGLE_KEYS[] = { { "min", true }, { "max", true } };
+static const ta_yf_key CONTAINMENT_KEYS[] = {
+    { "criterion", true }, { "margin", false }, { "com_fraction", false },
+};
+static const ta_yf_key FILLET_KEYS[] = {
+    { "bend_inside_fillets", true }, { "straight_radius", false }, { "straight_radius_tolerance", false },
+};
+static const ta_yf_key SIMULATION_KEYS[] = { { "friction", false } };
+#define N_OF(a) (sizeof(a) / sizeof((a)[0]))
+
+/* index = the enum value */
+static const char *const BASIS_NAMES[] = { "measured_max", "design_max", "section" };
+static const char *const CRITERION_NAMES[] = { "zenith", "none" };
+static const char *const BEND_NAMES[] = { "allowed", "prohibited" };
+
+static const ta_yf_range FACTOR = { 0.0, 2.0, true, false, "" };
+static const ta_yf_range ANGLE = { 0.0, 90.0, true, true, "deg" };
+static const ta_yf_range MARGIN = { 0.0, 10.0, false, false, "m" };
+static const ta_yf_range COM_FRACTION = { 0.0, 1.0, true, false, "" };
+static const ta_yf_range STRAIGHT_RADIUS = { 0.0, 1.0, true, true, "m" };
+static const ta_yf_range STRAIGHT_TOL = { 0.0, INFINITY, false, false, "m" };
+static const ta_yf_range FRICTION = { 0.0, 0.2, false, false, "" };
+
+/* ==== parts ========================================================================== */
+
+static void parse_speed(ta_yf_ctx *c, const ta_yf_node *n, ta_rules *r)
+{
+    if (!ta_yf_check_map(c, n, "/speed", SPEED_KEYS, N_OF(SPEED_KEYS)))
+        return;
+    int basis = 0;
+    if (ta_yf_field_enum(c, n, "/speed", "basis", BASIS_NAMES, N_OF(BASIS_NAMES), &basis) == TA_YF_OK)
+        r->speed_basis = (ta_speed_basis)basis;
+    ta_yf_field_number(c, n, "/speed", "factor", &FACTOR, &r->speed_factor);
+}
+
+static void parse_angles(ta_yf_ctx *c, const ta_yf_node *n, ta_rules *r)
+{
+    if (!ta_yf_check_map(c, n, "/entry_angle_deg", ANGLE_KEYS, N_OF(ANGLE_KEYS)))
+        return;
+    bool lo = ta_yf_field_number(c, n, "/entry_angle_deg", "min", &ANGLE, &r->angle_min_deg) == TA_YF_OK;
+    bool hi = ta_yf_field_number(c, n, "/entry_angle_deg", "max", &ANGLE, &r->angle_max_deg) == TA_YF_OK;
+    if (lo && hi && r->angle_min_deg > r->angle_max_deg)
+        ta_yf_error(c, ta_yf_get(n, "min"), "/entry_angle_deg/min", "must be <= max %g (got %g)",
+                    r->angle_max_deg, r->angle_min_deg);
+}
+
+static void parse_containment(ta_yf_ctx *c, const ta_yf_node *n, ta_rules *r)
+{
+    if (!ta_yf_check_map(c, n, "/containment", CONTAINMENT_KEYS, N_OF(CONTAINMENT_KEYS)))
+        return;
+    int crit = 0;
+    if (ta_yf_field_enum(c, n, "/containment", "criterion", CRITERION_NAMES, N_OF(CRITERION_NAMES), &crit) == TA_YF_OK)
+        r->criterion = (ta_criterion)crit;
+    ta_yf_field_number(c, n, "/containment", "margin", &MARGIN, &r->margin_m);
+    ta_yf_field_number(c, n, "/containment", "com_fraction", &COM_FRACTION, &r->com_fraction);
+}
+
+static void parse_fillets(ta_yf_ctx *c, const ta_yf_node *n, ta_rules *r)
+{
+    if (!ta_yf_check_map(c, n, "/fillets", FILLET_KEYS, N_OF(FILLET_KEYS)))
+        return;
+    int allowed = 0;
+    if (ta_yf_field_enum(c, n, "/fillets", "bend_inside_fillets", BEND_NAMES, N_OF(BEND_NAMES), &allowed) == TA_YF_OK)
+        r->bend_fillets_allowed = allowed == 0;
+    ta_yf_result rad = ta_yf_field_number(c, n, "/fillets", "straight_radius", &STRAIGHT_RADIUS,
+                                          &r->straight_fillet_radius_m);
+    r->has_straight_fillet_radius = rad == TA_YF_OK;
+    ta_yf_result tol = ta_yf_field_number(c, n, "/fillets", "straight_radius_tolerance", &STRAIGHT_TOL,
+                                          &r->straight_fillet_tolerance_m);
+    const ta_yf_node *tn = ta_yf_get(n, "straight_radius_tolerance");
+    if (tol == TA_YF_OK && rad == TA_YF_ABSENT)
+        ta_yf_error(c, tn, "/fillets/straight_radius_tolerance",
+                    "has no effect without straight_radius; give both or neither");
+    else if (tol == TA_YF_OK && rad == TA_YF_OK && r->straight_fillet_tolerance_m >= r->straight_fillet_radius_m)
+        ta_yf_error(c, tn, "/fillets/straight_radius_tolerance",
+                    "must be >= 0 and smaller than straight_radius %g (got %g)",
+                    r->straight_fillet_radius_m, r->straight_fillet_tolerance_m);
+}
+
+static ta_status parse_rules(ta_yf_ctx *c, const char *name, const char *buf, size_t len, ta_rules *out)
+{
+    ta_yf_node *root = NULL;
+    ta_status st = ta_yf_parse(c, buf, len, &root);
+    if (st != TA_OK)
+        return st;
+
+    ta_rules r;
+    memset(&r, 0, sizeof r);
+    r.speed_factor = 1.0;
+    r.com_fraction = 1.0;
+    size_t nl = strlen(name);
+    r.file = malloc(nl + 1);
+    if (r.file)
+        memcpy(r.file, name, nl + 1);
+    else
+        c->nomem = true;
+
+    if (ta_yf_check_map(c, root, "", RULES_KEYS, N_OF(RULES_KEYS))) {
+        ta_yf_field_string(c, root, "", "name", true, &r.name);
+        if (ta_yf_field_string(c, root, "", "description", false, &r.description) == TA_YF_ABSENT) {
+            r.description = calloc(1, 1);
+            if (!r.description)
+                c->nomem = true;
+        }
+        parse_speed(c, ta_yf_get(root, "speed"), &r);
+        parse_angles(c, ta_yf_get(root, "entry_angle_deg"), &r);
+        parse_containment(c, ta_yf_get(root, "containment"), &r);
+        parse_fillets(c, ta_yf_get(root, "fillets"), &r);
+        const ta_yf_node *sim = ta_yf_get(root, "simulation");
+        if (sim && ta_yf_check_map(c, sim, "/simulation", SIMULATION_KEYS, N_OF(SIMULATION_KEYS)))
+            ta_yf_field_number(c, sim, "/simulation", "friction", &FRICTION, &r.friction_coeff);
+        ta_yf_tols mt;
+        ta_yf_tolerances(c, ta_yf_get(root, "min_tolerances"), "/min_tolerances", &mt);
+        ta_yf_tols_store(&mt, &r.min_tol);
+    }
+    ta_yf_free(root);
+
+    if (c->n_errors > 0 || c->nomem) {
+        ta_rules_free(&r);
+        return c->nomem ? TA_ERR_NOMEM : TA_ERR_INPUT;
+    }
+    *out = r;
+    return TA_OK;
+}
+
+/* ==== public entry points ============================================================== */
+
+ta_status ta_rules_parse(const char *name, const char *buf, size_t len, ta_rules *out, ta_diag_list *diags)
+{
+    memset(out, 0, sizeof *out);
+    ta_diag_list local;
+    ta_diag_init(&local);
+    ta_yf_ctx c;
+    ta_yf_ctx_init(&c, name, diags ? diags : &local);
+    ta_status st = parse_rules(&c, name ? name : "", buf ? buf : "", buf ? len : 0, out);
+    ta_yf_ctx_finish(&c);
+    ta_diag_free(&local);
+    return st;
+}
+
+ta_status ta_rules_load(const char *path, ta_rules *out, ta_diag_list *diags)
+{
+    memset(out, 0, sizeof *out);
+    ta_diag_list local;
+    ta_diag_init(&local);
+    ta_yf_ctx c;
+    ta_yf_ctx_init(&c, path, diags ? diags : &local);
+    char *buf = NULL;
+    size_t len = 0;
+    ta_status st = path ? ta_yf_read_file(&c, path, &buf, &len) : TA_ERR_IO;
+    if (!path)
+        ta_yf_error(&c, NULL, "", "cannot open: no file name given");
+    if (st == TA_OK)
+        st = parse_rules(&c, path, buf, len, out);
+    free(buf);
+    ta_yf_ctx_finish(&c);
+    ta_diag_free(&local);
+    return st;
+}
+
+void ta_rules_free(ta_rules *r)
+{
+    if (!r)
+        return;
+    free(r->file);
+    free(r->name);
+    free(r->description);
+    memset(r, 0, sizeof *r);
+}

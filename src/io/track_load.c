@@ -1,0 +1,377 @@
+/*
+ * track_load.c - a track file (tracks/NAME.yaml) to a validated ta_track;
+ * the format is in tracks/README.md.
+ *
+ * Checks each value's type and range, then the relations between values of a
+ * section (fillet < turn radius, tolerance < value), then that section ids are
+ * unique in the track.  Every error is reported; on any error nothing is returned.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ta_model.h"
+#include "yaml_fields.h"
+
+/* ==== the format ==================================================================== */
+
+static const ta_yf_key TRACK_KEYS[] = {
+    { "name", true }, { "state", false }, { "sources", false }, { "speeds", false },
+    { "default_tolerances", false }, { "turns", true },
+};
+static const ta_yf_key SPEEDS_KEYS[] = { { "design_max", false }, { "measured_max", false } };
+static const ta_yf_key TURN_KEYS[] = { { "name", true }, { "sections", true } };
+static const ta_yf_key SECTION_KEYS[] = {
+    { "id", true }, { "turn_radius", true }, { "fillet_radius", true }, { "slope", false },
+    { "in_bend", true }, { "exit_wall_height", true }, { "exit_wall_distance", false },
+    { "speed", false }, { "tolerances", false },
+};
+#define N_OF(a) (sizeof(a) / sizeof((a)[0]))
+
+static const ta_yf_range SPEED = { 0.0, 60.0, true, false, "m/s" };
+static const ta_yf_range TURN_RADIUS = { 1.0, 1000.0, false, false, "m" };
+static const ta_yf_range SLOPE = { -0.35, 0.35, false, false, "rad" };
+static const ta_yf_range WALL_HEIGHT = { 0.0, 20.0, true, false, "m" };
+static const ta_yf_range WALL_DISTANCE = { 0.0, 500.0, true, false, "m" };
+#define FILLET_MAX_M 1.0   /* a larger ice fillet is implausible */
+
+/* Where a section's id is, for the uniqueness check. */
+typedef struct {
+    const char *id;
+    const ta_yf_node *node;
+    size_t turn, index, order;
+} id_ref;
+
+/* ==== one section ==================================================================== */
+
+/* A section value must exceed its tolerance (where the value is a size). */
+static void check_tol(ta_yf_ctx *c, const ta_yf_node *sec, const char *spath, const char *key,
+                      double value, const ta_yf_tols *own, const ta_yf_tols *defaults, int k)
+{
+    char path[TA_YF_PATH_MAX];
+    if (own->node[k]) {
+        if (own->value[k] < value)
+            return;
+        char tpath[TA_YF_PATH_MAX];
+        ta_yf_path_key(tpath, spath, "tolerances");
+        ta_yf_path_key(path, tpath, key);
+        ta_yf_error(c, own->node[k], path, "must be >= 0 and smaller than %s %g (got %g)", key, value,
+                    own->value[k]);
+    } else if (defaults->node[k]) {
+        if (defaults->value[k] < value)
+            return;
+        ta_yf_path_key(path, spath, key);
+        ta_yf_error(c, ta_yf_get(sec, key), path,
+                    "must be larger than its tolerance %g from /default_tolerances/%s (line %d) (got %g)",
+                    defaults->value[k], key, defaults->node[k]->line, value);
+    }
+}
+
+static void parse_section(ta_yf_ctx *c, const ta_yf_node *n, const char *path, const char *turn,
+                          const ta_yf_tols *defaults, ta_section *s, const ta_yf_node **id_node)
+{
+    *id_node = NULL;
+    s->line = n->line;
+    s->col = n->col;
+    size_t tl = strlen(turn);
+    s->turn = malloc(tl + 1);
+    if (!s->turn) {
+        c->nomem = true;
+        ta_yf_error(c, n, path, "out of memory");
+        return;
+    }
+    memcpy(s->turn, turn, tl + 1);
+    if (!ta_yf_check_map(c, n, path, SECTION_KEYS, N_OF(SECTION_KEYS)))
+        return;
+
+    if (ta_yf_field_string(c, n, path, "id", true, &s->id) == TA_YF_OK)
+        *id_node = ta_yf_get(n, "id");
+
+    bool r_ok = ta_yf_field_number(c, n, path, "turn_radius", &TURN_RADIUS, &s->turn_radius_m) == TA_YF_OK;
+
+    /* fillet: 0 <= r < R, and r <= 1 m */
+    const ta_yf_node *fn = ta_yf_get(n, "fillet_radius");
+    bool f_ok = false;
+    if (fn) {
+        char fpath[TA_YF_PATH_MAX];
+        ta_yf_path_key(fpath, path, "fillet_radius");
+        double r;
+        if (ta_yf_number(c, fn, fpath, &r)) {
+            char got[64];
+            ta_yf_show(got, sizeof got, fn);
+            if (r < 0.0 || (r_ok && r >= s->turn_radius_m))
+                ta_yf_error(c, fn, fpath, r_ok ? "must be >= 0 and smaller than turn_radius (got %s)"
+                                               : "must be >= 0 m (got %s)", got);
+            else if (r > FILLET_MAX_M)
+                ta_yf_error(c, fn, fpath, "must be within [0, %g] m; a larger fillet is implausible (got %s)",
+                            FILLET_MAX_M, got);
+            else {
+                s->fillet_radius_m = r;
+                f_ok = true;
+            }
+        }
+    }
+
+    bool slope_ok = ta_yf_field_number(c, n, path, "slope", &SLOPE, &s->slope_rad) != TA_YF_BAD;
+    (void)slope_ok;
+    ta_yf_field_bool(c, n, path, "in_bend", &s->in_bend);
+    bool h_ok = ta_yf_field_number(c, n, path, "exit_wall_height", &WALL_HEIGHT, &s->exit_wall_height_m) == TA_YF_OK;
+    s->has_exit_wall_distance = ta_yf_field_number(c, n, path, "exit_wall_distance", &WALL_DISTANCE,
+                                                   &s->exit_wall_distance_m) == TA_YF_OK;
+    s->has_speed = ta_yf_field_number(c, n, path, "speed", &SPEED, &s->speed_mps) == TA_YF_OK;
+
+    /* tolerances: the section's own, else the track's defaults, else 0 */
+    char tpath[TA_YF_PATH_MAX];
+    ta_yf_path_key(tpath, path, "tolerances");
+    ta_yf_tols own, eff;
+    ta_yf_tolerances(c, ta_yf_get(n, "tolerances"), tpath, &own);
+    for (int k = 0; k < TA_YF_N_TOL; k++) {
+        eff.node[k] = own.node[k] ? own.node[k] : defaults->node[k];
+        eff.value[k] = own.node[k] ? own.value[k] : defaults->value[k];
+    }
+    ta_yf_tols_store(&eff, &s->tol);
+
+    if (r_ok)
+        check_tol(c, n, path, "turn_radius", s->turn_radius_m, &own, defaults, TA_YF_TOL_TURN_RADIUS);
+    if (f_ok && s->fillet_radius_m > 0.0)
+        check_tol(c, n, path, "fillet_radius", s->fillet_radius_m, &own, defaults, TA_YF_TOL_FILLET_RADIUS);
+    if (h_ok)
+        check_tol(c, n, path, "exit_wall_height", s->exit_wall_height_m, &own, defaults,
+                  TA_YF_TOL_EXIT_WALL_HEIGHT);
+    if (s->has_speed)
+        check_tol(c, n, path, "speed", s->speed_mps, &own, defaults, TA_YF_TOL_SPEED);
+}
+
+/* ==== the track ======================================================================= */
+
+static int cmp_id(const void *a, const void *b)
+{
+    const id_ref *x = a, *y = b;
+    int d = strcmp(x->id, y->id);
+    if (d)
+        return d;
+    return x->order < y->order ? -1 : x->order > y->order;
+}
+
+static void check_unique_ids(ta_yf_ctx *c, id_ref *ids, size_t n)
+{
+    qsort(ids, n, sizeof *ids, cmp_id);
+    size_t first = 0;   /* start of the current run of equal ids (the earliest in the file) */
+    for (size_t i = 1; i < n; i++) {
+        if (strcmp(ids[first].id, ids[i].id)) {
+            first = i;
+            continue;
+        }
+        char path[TA_YF_PATH_MAX], p2[TA_YF_PATH_MAX], p3[TA_YF_PATH_MAX];
+        ta_yf_path_index(path, "/turns", ids[i].turn);
+        ta_yf_path_key(p2, path, "sections");
+        ta_yf_path_index(p3, p2, ids[i].index);
+        ta_yf_path_key(path, p3, "id");
+        ta_yf_error(c, ids[i].node, path, "duplicate section id '%.40s' (first used at line %d)",
+                    ids[i].id, ids[first].node->line);
+    }
+}
+
+static void parse_sources(ta_yf_ctx *c, const ta_yf_node *n, ta_track *t)
+{
+    if (!n)
+        return;
+    if (n->kind != TA_YF_SEQ) {
+        char got[64];
+        ta_yf_show(got, sizeof got, n);
+        ta_yf_error(c, n, "/sources", "must be a sequence of strings (got %s)", got);
+        return;
+    }
+    if (n->n_kids == 0)
+        return;
+    t->sources = calloc(n->n_kids, sizeof *t->sources);
+    if (!t->sources) {
+        c->nomem = true;
+        ta_yf_error(c, n, "/sources", "out of memory");
+        return;
+    }
+    for (size_t i = 0; i < n->n_kids; i++) {
+        char path[TA_YF_PATH_MAX];
+        ta_yf_path_index(path, "/sources", i);
+        char *s = NULL;
+        if (ta_yf_string(c, n->kids[i], path, false, &s))
+            t->sources[t->n_sources++] = s;
+    }
+}
+
+/* The sections sequence of a turn, or NULL (reported) when it is not a non-empty one. */
+static const ta_yf_node *turn_sections(ta_yf_ctx *c, const ta_yf_node *turn, const char *tpath, bool report)
+{
+    const ta_yf_node *s = ta_yf_get(turn, "sections");
+    if (!s || s->reported)
+        return NULL;
+    if (s->kind == TA_YF_SEQ && s->n_kids > 0)
+        return s;
+    if (report) {
+        char path[TA_YF_PATH_MAX], got[64];
+        ta_yf_path_key(path, tpath, "sections");
+        ta_yf_show(got, sizeof got, s);
+        ta_yf_error(c, s, path, "must be a non-empty sequence of sections (got %s)",
+                    s->kind == TA_YF_SEQ ? "an empty sequence" : got);
+    }
+    return NULL;
+}
+
+static void parse_turns(ta_yf_ctx *c, const ta_yf_node *turns, const ta_yf_tols *defaults, ta_track *t)
+{
+    if (!turns || turns->reported)
+        return;
+    if (turns->kind != TA_YF_SEQ || turns->n_kids == 0) {
+        char got[64];
+        ta_yf_show(got, sizeof got, turns);
+        ta_yf_error(c, turns, "/turns", "must be a non-empty sequence of turns (got %s)",
+                    turns->kind == TA_YF_SEQ ? "an empty sequence" : got);
+        return;
+    }
+
+    /* count first: the limit, and one allocation */
+    size_t total = 0;
+    for (size_t i = 0; i < turns->n_kids; i++) {
+        const ta_yf_node *s = turns->kids[i]->kind == TA_YF_MAP ? turn_sections(c, turns->kids[i], "", false) : NULL;
+        total += s ? s->n_kids : 0;
+    }
+    if (total > TA_MAX_SECTIONS) {
+        ta_yf_error(c, turns, "/turns", "too many sections (%zu; the limit is %u)", total, TA_MAX_SECTIONS);
+        return;
+    }
+    id_ref *ids = NULL;
+    if (total > 0) {
+        t->sections = calloc(total, sizeof *t->sections);
+        ids = calloc(total, sizeof *ids);
+        if (!t->sections || !ids) {
+            free(ids);
+            c->nomem = true;
+            ta_yf_error(c, turns, "/turns", "out of memory");
+            return;
+        }
+    }
+    size_t n_ids = 0;
+    for (size_t i = 0; i < turns->n_kids; i++) {
+        const ta_yf_node *turn = turns->kids[i];
+        char tpath[TA_YF_PATH_MAX], spath[TA_YF_PATH_MAX];
+        ta_yf_path_index(tpath, "/turns", i);
+        if (!ta_yf_check_map(c, turn, tpath, TURN_KEYS, N_OF(TURN_KEYS)))
+            continue;
+        char *name = NULL;
+        ta_yf_field_string(c, turn, tpath, "name", true, &name);
+        const ta_yf_node *secs = turn_sections(c, turn, tpath, true);
+        ta_yf_path_key(spath, tpath, "sections");
+        for (size_t j = 0; secs && j < secs->n_kids; j++) {
+            char path[TA_YF_PATH_MAX];
+            ta_yf_path_index(path, spath, j);
+            ta_section *s = &t->sections[t->n_sections++];
+            const ta_yf_node *idn = NULL;
+            parse_section(c, secs->kids[j], path, name ? name : "", defaults, s, &idn);
+            if (idn) {
+                ids[n_ids] = (id_ref){ s->id, idn, i, j, n_ids };
+                n_ids++;
+            }
+        }
+        free(name);
+    }
+    check_unique_ids(c, ids, n_ids);
+    free(ids);
+}
+
+static ta_status parse_track(ta_yf_ctx *c, const char *name, const char *buf, size_t len, ta_track *out)
+{
+    ta_yf_node *root = NULL;
+    ta_status st = ta_yf_parse(c, buf, len, &root);
+    if (st != TA_OK)
+        return st;
+
+    ta_track t;
+    memset(&t, 0, sizeof t);
+    size_t nl = strlen(name);
+    t.file = malloc(nl + 1);
+    if (t.file)
+        memcpy(t.file, name, nl + 1);
+    else
+        c->nomem = true;
+
+    if (ta_yf_check_map(c, root, "", TRACK_KEYS, N_OF(TRACK_KEYS))) {
+        ta_yf_field_string(c, root, "", "name", true, &t.name);
+        if (ta_yf_field_string(c, root, "", "state", false, &t.state) == TA_YF_ABSENT) {
+            t.state = calloc(1, 1);
+            if (!t.state)
+                c->nomem = true;
+        }
+        parse_sources(c, ta_yf_get(root, "sources"), &t);
+
+        const ta_yf_node *sp = ta_yf_get(root, "speeds");
+        if (sp && ta_yf_check_map(c, sp, "/speeds", SPEEDS_KEYS, N_OF(SPEEDS_KEYS))) {
+            t.has_design_max = ta_yf_field_number(c, sp, "/speeds", "design_max", &SPEED, &t.design_max_mps) == TA_YF_OK;
+            t.has_measured_max = ta_yf_field_number(c, sp, "/speeds", "measured_max", &SPEED, &t.measured_max_mps) == TA_YF_OK;
+        }
+
+        ta_yf_tols defaults;
+        ta_yf_tolerances(c, ta_yf_get(root, "default_tolerances"), "/default_tolerances", &defaults);
+        parse_turns(c, ta_yf_get(root, "turns"), &defaults, &t);
+    }
+    ta_yf_free(root);
+
+    if (c->n_errors > 0 || c->nomem) {
+        ta_track_free(&t);
+        return c->nomem ? TA_ERR_NOMEM : TA_ERR_INPUT;
+    }
+    *out = t;
+    return TA_OK;
+}
+
+/* ==== public entry points ============================================================== */
+
+ta_status ta_track_parse(const char *name, const char *buf, size_t len, ta_track *out, ta_diag_list *diags)
+{
+    memset(out, 0, sizeof *out);
+    ta_diag_list local;
+    ta_diag_init(&local);
+    ta_yf_ctx c;
+    ta_yf_ctx_init(&c, name, diags ? diags : &local);
+    ta_status st = parse_track(&c, name ? name : "", buf ? buf : "", buf ? len : 0, out);
+    ta_yf_ctx_finish(&c);
+    ta_diag_free(&local);
+    return st;
+}
+
+ta_status ta_track_load(const char *path, ta_track *out, ta_diag_list *diags)
+{
+    memset(out, 0, sizeof *out);
+    ta_diag_list local;
+    ta_diag_init(&local);
+    ta_yf_ctx c;
+    ta_yf_ctx_init(&c, path, diags ? diags : &local);
+    char *buf = NULL;
+    size_t len = 0;
+    ta_status st = path ? ta_yf_read_file(&c, path, &buf, &len) : TA_ERR_IO;
+    if (!path)
+        ta_yf_error(&c, NULL, "", "cannot open: no file name given");
+    if (st == TA_OK)
+        st = parse_track(&c, path, buf, len, out);
+    free(buf);
+    ta_yf_ctx_finish(&c);
+    ta_diag_free(&local);
+    return st;
+}
+
+void ta_track_free(ta_track *t)
+{
+    if (!t)
+        return;
+    free(t->file);
+    free(t->name);
+    free(t->state);
+    for (size_t i = 0; i < t->n_sources; i++)
+        free(t->sources[i]);
+    free(t->sources);
+    for (size_t i = 0; i < t->n_sections; i++) {
+        free(t->sections[i].id);
+        free(t->sections[i].turn);
+    }
+    free(t->sections);
+    memset(t, 0, sizeof *t);
+}

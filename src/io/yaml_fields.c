@@ -1,0 +1,806 @@
+/*
+ * yaml_fields.c - YAML to a position-annotated tree (via libfyaml's event
+ * parser), and typed field access that reports like a compiler.
+ *
+ * Why events and not libfyaml's document tree: the 0.7 public API gives no start
+ * mark for mapping and sequence nodes, and messages such as "missing required
+ * key" must point at the mapping.  Events carry marks for every node.
+ *
+ * libfyaml writes its own diagnostics to stderr by default.  The library must
+ * never print, so the parser gets a private fy_diag whose output callback
+ * discards text and which collects errors; those become ta_diag entries.
+ */
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include <libfyaml.h>
+
+#include "yaml_fields.h"
+
+#define MAX_DEPTH 64       /* nesting deeper than this is not a track file */
+#define MAX_KEYS 32        /* per mapping kind; the loaders use at most ~10 */
+#define SHOW_MAX 40        /* bytes of a value quoted back in a message */
+
+/* ==== context ====================================================================== */
+
+void ta_yf_ctx_init(ta_yf_ctx *c, const char *file, ta_diag_list *diags)
+{
+    c->file = file ? file : "";
+    c->diags = diags;
+    c->first = diags->count;
+    c->n_errors = 0;
+    c->nomem = false;
+}
+
+void ta_yf_error(ta_yf_ctx *c, const ta_yf_node *at, const char *path, const char *fmt, ...)
+{
+    if (c->n_errors++ >= TA_YF_MAX_ERRORS)
+        return;
+    char msg[1024];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    ta_diag_add(c->diags, c->file, at ? at->line : 0, at ? at->col : 0, path ? path : "", "%s", msg);
+}
+
+static int before(const ta_diag *a, const ta_diag *b)
+{
+    return a->line < b->line || (a->line == b->line && a->col < b->col);
+}
+
+void ta_yf_ctx_finish(ta_yf_ctx *c)
+{
+    /* insertion sort: stable, and there are at most TA_YF_MAX_ERRORS items */
+    ta_diag *d = c->diags->items;
+    for (size_t i = c->first + 1; i < c->diags->count; i++) {
+        ta_diag x = d[i];
+        size_t j = i;
+        while (j > c->first && before(&x, &d[j - 1])) {
+            d[j] = d[j - 1];
+            j--;
+        }
+        d[j] = x;
+    }
+    if (c->n_errors > TA_YF_MAX_ERRORS)
+        ta_diag_add(c->diags, c->file, 0, 0, "", "%zu more errors not shown",
+                    c->n_errors - TA_YF_MAX_ERRORS);
+}
+
+/* ==== reading ======================================================================= */
+
+ta_status ta_yf_read_file(ta_yf_ctx *c, const char *path, char **buf, size_t *len)
+{
+    *buf = NULL;
+    *len = 0;
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        ta_yf_error(c, NULL, "", "cannot open: %s", strerror(errno));
+        return TA_ERR_IO;
+    }
+    struct stat st;
+    if (fstat(fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
+        fclose(f);
+        ta_yf_error(c, NULL, "", "cannot read: %s", strerror(EISDIR));
+        return TA_ERR_IO;
+    }
+    if (fstat(fileno(f), &st) == 0 && S_ISREG(st.st_mode) && st.st_size > (off_t)TA_MAX_FILE_BYTES) {
+        fclose(f);
+        ta_yf_error(c, NULL, "", "file is too large (%lld bytes; the limit is %u bytes)",
+                    (long long)st.st_size, TA_MAX_FILE_BYTES);
+        return TA_ERR_INPUT;
+    }
+    size_t cap = 0, n = 0;
+    char *p = NULL;
+    for (;;) {
+        if (n == cap) {
+            size_t ncap = cap ? cap * 2 : 65536;
+            if (ncap > (size_t)TA_MAX_FILE_BYTES + 1)
+                ncap = (size_t)TA_MAX_FILE_BYTES + 1;
+            if (ncap == cap)
+                break;   /* read one byte more than the limit: too large */
+            char *q = realloc(p, ncap);
+            if (!q) {
+                free(p);
+                fclose(f);
+                ta_yf_error(c, NULL, "", "out of memory reading the file");
+                return TA_ERR_NOMEM;
+            }
+            p = q;
+            cap = ncap;
+        }
+        size_t got = fread(p + n, 1, cap - n, f);
+        n += got;
+        if (got == 0)
+            break;
+    }
+    if (ferror(f)) {
+        int e = errno;
+        free(p);
+        fclose(f);
+        ta_yf_error(c, NULL, "", "cannot read: %s", strerror(e));
+        return TA_ERR_IO;
+    }
+    fclose(f);
+    if (n > TA_MAX_FILE_BYTES) {
+        free(p);
+        ta_yf_error(c, NULL, "", "file is too large (more than %u bytes)", TA_MAX_FILE_BYTES);
+        return TA_ERR_INPUT;
+    }
+    *buf = p;
+    *len = n;
+    return TA_OK;
+}
+
+/* ==== parsing ======================================================================= */
+
+void ta_yf_free(ta_yf_node *n)
+{
+    if (!n)
+        return;
+    for (size_t i = 0; i < n->n_kids; i++)
+        ta_yf_free(n->kids[i]);   /* depth is bounded by MAX_DEPTH */
+    free(n->kids);
+    free(n->text);
+    free(n);
+}
+
+static ta_yf_node *new_node(ta_yf_kind kind, const struct fy_mark *m, const char *text, size_t len)
+{
+    ta_yf_node *n = calloc(1, sizeof *n);
+    if (!n)
+        return NULL;
+    n->kind = kind;
+    n->line = m ? m->line + 1 : 0;
+    n->col = m ? m->column + 1 : 0;
+    n->text = malloc(len + 1);
+    if (!n->text) {
+        free(n);
+        return NULL;
+    }
+    if (len)
+        memcpy(n->text, text, len);
+    n->text[len] = '\0';
+    n->len = len;
+    return n;
+}
+
+static bool add_kid(ta_yf_node *parent, ta_yf_node *kid)
+{
+    if (parent->n_kids == parent->cap) {
+        size_t cap = parent->cap ? parent->cap * 2 : 4;
+        ta_yf_node **k = realloc(parent->kids, cap * sizeof *k);
+        if (!k)
+            return false;
+        parent->kids = k;
+        parent->cap = cap;
+    }
+    parent->kids[parent->n_kids++] = kid;
+    return true;
+}
+
+static void discard_output(struct fy_diag *diag, void *user, const char *buf, size_t len)
+{
+    (void)diag;
+    (void)user;
+    (void)buf;
+    (void)len;
+}
+
+/* Printable copy of at most SHOW_MAX bytes of s, cut on a UTF-8 boundary. */
+static void show_text(char *out, size_t size, const char *s, size_t len)
+{
+    size_t max = size - 4 < SHOW_MAX ? size - 4 : SHOW_MAX, o = 0;
+    size_t n = len;
+    bool cut = false;
+    if (n > max) {
+        n = max;
+        while (n > 0 && ((unsigned char)s[n] & 0xC0) == 0x80)
+            n--;
+        cut = true;
+    }
+    for (size_t i = 0; i < n; i++) {
+        unsigned char ch = (unsigned char)s[i];
+        out[o++] = (ch < 0x20 || ch == 0x7f) ? '?' : (char)ch;
+    }
+    if (cut) {
+        memcpy(out + o, "...", 3);
+        o += 3;
+    }
+    out[o] = '\0';
+}
+
+static void show_token(char *out, size_t size, struct fy_token *t)
+{
+    size_t len = 0;
+    const char *s = t ? fy_token_get_text(t, &len) : NULL;
+    show_text(out, size, s ? s : "", s ? len : 0);
+}
+
+static const char *kind_name(const ta_yf_node *n)
+{
+    return n->kind == TA_YF_MAP ? "a mapping" : n->kind == TA_YF_SEQ ? "a sequence" : "a scalar";
+}
+
+void ta_yf_show(char *out, size_t size, const ta_yf_node *n)
+{
+    if (n->kind != TA_YF_SCALAR) {
+        snprintf(out, size, "%s", kind_name(n));
+    } else if (!n->plain) {
+        char s[SHOW_MAX + 8];
+        show_text(s, sizeof s, n->text, n->len);
+        snprintf(out, size, "string \"%s\"", s);
+    } else if (n->len == 0) {
+        snprintf(out, size, "an empty value");
+    } else {
+        show_text(out, size, n->text, n->len);
+    }
+}
+
+/* What the event parser builds into: the root and the open collections. */
+typedef struct {
+    ta_yf_ctx *c;
+    ta_yf_node *root;
+    ta_yf_node *stack[MAX_DEPTH];
+    int depth;
+    int docs;
+} builder;
+
+/* Attach a new node; push it when it is a collection.  false: stop parsing. */
+static bool attach(builder *b, ta_yf_node *n, ta_status *st)
+{
+    if (!n) {
+        *st = TA_ERR_NOMEM;
+        return false;
+    }
+    if (b->depth == 0) {
+        if (b->root) {          /* cannot happen with one document; be safe */
+            ta_yf_free(n);
+            return true;
+        }
+        b->root = n;
+    } else if (!add_kid(b->stack[b->depth - 1], n)) {
+        ta_yf_free(n);
+        *st = TA_ERR_NOMEM;
+        return false;
+    }
+    if (n->kind != TA_YF_SCALAR) {
+        if (b->depth == MAX_DEPTH) {
+            ta_yf_error(b->c, n, "", "nesting deeper than %d levels", MAX_DEPTH);
+            *st = TA_ERR_INPUT;
+            return false;
+        }
+        b->stack[b->depth++] = n;
+    }
+    return true;
+}
+
+static void check_tag(builder *b, struct fy_token *tag, const struct fy_mark *m)
+{
+    if (!tag)
+        return;
+    char s[SHOW_MAX + 4];
+    show_token(s, sizeof s, tag);
+    ta_yf_node at = { .line = m ? m->line + 1 : 0, .col = m ? m->column + 1 : 0 };
+    ta_yf_error(b->c, &at, "", "YAML tags are not supported (got '%s')", s);
+}
+
+/* One event; false: stop. */
+static bool on_event(builder *b, struct fy_event *ev, ta_status *st)
+{
+    const struct fy_mark *m = fy_event_start_mark(ev);
+    switch (ev->type) {
+    case FYET_DOCUMENT_START:
+        if (++b->docs > 1) {
+            ta_yf_node at = { .line = m ? m->line + 1 : 0, .col = m ? m->column + 1 : 0 };
+            ta_yf_error(b->c, &at, "", "only one YAML document is allowed per file");
+            *st = TA_ERR_INPUT;
+            return false;
+        }
+        return true;
+    case FYET_MAPPING_START:
+        check_tag(b, ev->mapping_start.tag, m);
+        return attach(b, new_node(TA_YF_MAP, m, "", 0), st);
+    case FYET_SEQUENCE_START:
+        check_tag(b, ev->sequence_start.tag, m);
+        return attach(b, new_node(TA_YF_SEQ, m, "", 0), st);
+    case FYET_MAPPING_END:
+    case FYET_SEQUENCE_END:
+        if (b->depth > 0)
+            b->depth--;
+        return true;
+    case FYET_SCALAR: {
+        check_tag(b, ev->scalar.tag, m);
+        size_t len = 0;
+        const char *text = fy_token_get_text(ev->scalar.value, &len);
+        if (!text) {
+            text = "";
+            len = 0;
+        }
+        ta_yf_node *n = new_node(TA_YF_SCALAR, m, text, len);
+        if (n) {
+            enum fy_scalar_style style = fy_token_scalar_style(ev->scalar.value);
+            n->plain = style == FYSS_PLAIN || style == FYSS_ANY;
+        }
+        return attach(b, n, st);
+    }
+    case FYET_ALIAS: {
+        char s[SHOW_MAX + 4];
+        show_token(s, sizeof s, ev->alias.anchor);
+        ta_yf_node *n = new_node(TA_YF_SCALAR, m, "", 0);
+        if (n) {
+            n->reported = true;
+            n->plain = true;
+            ta_yf_error(b->c, n, "", "YAML aliases are not supported (got '*%s'); write the value out", s);
+        }
+        return attach(b, n, st);
+    }
+    default:
+        return true;
+    }
+}
+
+ta_status ta_yf_parse(ta_yf_ctx *c, const char *buf, size_t len, ta_yf_node **root)
+{
+    *root = NULL;
+    if (len > TA_MAX_FILE_BYTES) {
+        ta_yf_error(c, NULL, "", "file is too large (%zu bytes; the limit is %u bytes)", len,
+                    TA_MAX_FILE_BYTES);
+        return TA_ERR_INPUT;
+    }
+
+    struct fy_diag_cfg dcfg;
+    fy_diag_cfg_default(&dcfg);
+    dcfg.fp = NULL;                 /* never stderr */
+    dcfg.output_fn = discard_output;
+    dcfg.user = NULL;
+    dcfg.colorize = false;
+    struct fy_diag *diag = fy_diag_create(&dcfg);
+    if (!diag) {
+        c->nomem = true;
+        ta_yf_error(c, NULL, "", "out of memory creating the YAML parser");
+        return TA_ERR_NOMEM;
+    }
+    fy_diag_set_collect_errors(diag, true);
+
+    struct fy_parse_cfg pcfg;
+    memset(&pcfg, 0, sizeof pcfg);
+    pcfg.flags = FYPCF_QUIET;
+    pcfg.diag = diag;
+    struct fy_parser *fyp = fy_parser_create(&pcfg);
+    if (!fyp || (len > 0 && fy_parser_set_string(fyp, buf, len) != 0)) {
+        if (fyp)
+            fy_parser_destroy(fyp);
+        fy_diag_destroy(diag);
+        c->nomem = true;
+        ta_yf_error(c, NULL, "", "out of memory creating the YAML parser");
+        return TA_ERR_NOMEM;
+    }
+
+    builder b = { .c = c };
+    ta_status st = TA_OK;
+    struct fy_event *ev;
+    size_t errors_before = c->n_errors;
+    while (len > 0 && (ev = fy_parser_parse(fyp)) != NULL) {
+        bool go = on_event(&b, ev, &st);
+        fy_parser_event_free(fyp, ev);
+        if (!go)
+            break;
+    }
+    if (st == TA_OK && len > 0 && fy_parser_get_stream_error(fyp)) {
+        st = TA_ERR_INPUT;
+        void *it = NULL;
+        struct fy_diag_error *e;
+        bool any = false;
+        while ((e = fy_diag_errors_iterate(diag, &it)) != NULL) {
+            if (e->type < FYET_ERROR)
+                continue;
+            ta_yf_node at = { .line = e->line, .col = e->column };
+            ta_yf_error(c, &at, "", "invalid YAML: %s", e->msg ? e->msg : "syntax error");
+            any = true;
+        }
+        if (!any)
+            ta_yf_error(c, NULL, "", "invalid YAML");
+    }
+    fy_parser_destroy(fyp);
+    fy_diag_destroy(diag);
+
+    if (st == TA_ERR_NOMEM) {
+        c->nomem = true;
+        ta_yf_error(c, NULL, "", "out of memory parsing YAML");
+    }
+    if (st == TA_OK && c->n_errors > errors_before)
+        st = TA_ERR_INPUT;   /* tags, aliases */
+    if (st != TA_OK) {
+        ta_yf_free(b.root);
+        return st;
+    }
+    ta_yf_node *r = b.root;
+    if (!r || (r->kind == TA_YF_SCALAR && r->plain && r->len == 0)) {
+        ta_yf_free(r);
+        ta_yf_error(c, NULL, "", "file is empty (expected a mapping of keys to values)");
+        return TA_ERR_INPUT;
+    }
+    if (r->kind != TA_YF_MAP) {
+        char got[SHOW_MAX + 16];
+        ta_yf_show(got, sizeof got, r);
+        ta_yf_error(c, r, "", "the top level must be a mapping of keys to values (got %s)", got);
+        ta_yf_free(r);
+        return TA_ERR_INPUT;
+    }
+    *root = r;
+    return TA_OK;
+}
+
+/* ==== paths ========================================================================== */
+
+void ta_yf_path_key(char *out, const char *parent, const char *key)
+{
+    snprintf(out, TA_YF_PATH_MAX, "%s/%s", parent, key);
+}
+
+void ta_yf_path_index(char *out, const char *parent, size_t index)
+{
+    snprintf(out, TA_YF_PATH_MAX, "%s/%zu", parent, index);
+}
+
+/* ==== mappings ======================================================================== */
+
+static bool key_is(const ta_yf_node *k, const char *name)
+{
+    return k->kind == TA_YF_SCALAR && k->len == strlen(name) && memcmp(k->text, name, k->len) == 0;
+}
+
+size_t ta_yf_map_size(const ta_yf_node *map)
+{
+    return map && map->kind == TA_YF_MAP ? map->n_kids / 2 : 0;
+}
+
+const ta_yf_node *ta_yf_get(const ta_yf_node *map, const char *key)
+{
+    if (!map || map->kind != TA_YF_MAP)
+        return NULL;
+    for (size_t i = 0; i + 1 < map->n_kids; i += 2)
+        if (key_is(map->kids[i], key))
+            return map->kids[i + 1];
+    return NULL;
+}
+
+/* Optimal string alignment distance (Levenshtein plus adjacent transpositions). */
+static size_t edit_distance(const char *a, size_t la, const char *b, size_t lb)
+{
+    size_t d[65][65];
+    for (size_t i = 0; i <= la; i++)
+        d[i][0] = i;
+    for (size_t j = 0; j <= lb; j++)
+        d[0][j] = j;
+    for (size_t i = 1; i <= la; i++) {
+        for (size_t j = 1; j <= lb; j++) {
+            size_t cost = a[i - 1] != b[j - 1];
+            size_t v = d[i - 1][j] + 1;
+            if (d[i][j - 1] + 1 < v)
+                v = d[i][j - 1] + 1;
+            if (d[i - 1][j - 1] + cost < v)
+                v = d[i - 1][j - 1] + cost;
+            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] && d[i - 2][j - 2] + 1 < v)
+                v = d[i - 2][j - 2] + 1;
+            d[i][j] = v;
+        }
+    }
+    return d[la][lb];
+}
+
+const char *ta_yf_suggest(const char *s, const char *const *names, size_t n)
+{
+    size_t ls = strlen(s);
+    if (ls > 64)
+        return NULL;
+    const char *best = NULL;
+    size_t best_d = 3;
+    for (size_t i = 0; i < n; i++) {
+        size_t ln = strlen(names[i]);
+        if (ln > 64)
+            continue;
+        size_t d = edit_distance(s, ls, names[i], ln);
+        /* within 2 edits, and not a rewrite of most of a short name */
+        if (d < best_d && d < ln) {
+            best = names[i];
+            best_d = d;
+        }
+    }
+    return best;
+}
+
+bool ta_yf_check_map(ta_yf_ctx *c, const ta_yf_node *node, const char *path,
+                     const ta_yf_key *keys, size_t n_keys)
+{
+    if (!node || node->reported)
+        return false;
+    if (node->kind != TA_YF_MAP) {
+        char got[SHOW_MAX + 16];
+        ta_yf_show(got, sizeof got, node);
+        ta_yf_error(c, node, path, "must be a mapping (got %s)", got);
+        return false;
+    }
+    const ta_yf_node *seen[MAX_KEYS] = { 0 };
+    const char *names[MAX_KEYS];
+    if (n_keys > MAX_KEYS)
+        n_keys = MAX_KEYS;
+    for (size_t i = 0; i < n_keys; i++)
+        names[i] = keys[i].name;
+
+    for (size_t i = 0; i + 1 < node->n_kids; i += 2) {
+        const ta_yf_node *k = node->kids[i];
+        if (k->reported)
+            continue;
+        if (k->kind != TA_YF_SCALAR) {
+            ta_yf_error(c, k, path, "keys must be scalars (got %s)", kind_name(k));
+            continue;
+        }
+        size_t idx = n_keys;
+        for (size_t j = 0; j < n_keys; j++)
+            if (key_is(k, keys[j].name))
+                idx = j;
+        char shown[SHOW_MAX + 8];
+        show_text(shown, sizeof shown, k->text, k->len);
+        if (idx == n_keys) {
+            const char *hint = memchr(k->text, '\0', k->len) ? NULL : ta_yf_suggest(k->text, names, n_keys);
+            if (hint) {
+                ta_yf_error(c, k, path, "unknown key '%s'; did you mean '%s'?", shown, hint);
+            } else {
+                char allowed[512];
+                size_t o = 0;
+                allowed[0] = '\0';
+                for (size_t j = 0; j < n_keys && o < sizeof allowed; j++)
+                    o += (size_t)snprintf(allowed + o, sizeof allowed - o, "%s%s", j ? ", " : "", names[j]);
+                ta_yf_error(c, k, path, "unknown key '%s' (allowed keys: %s)", shown, allowed);
+            }
+        } else if (seen[idx]) {
+            ta_yf_error(c, k, path, "duplicate key '%s' (first given at line %d)", shown, seen[idx]->line);
+        } else {
+            seen[idx] = k;
+        }
+    }
+    for (size_t j = 0; j < n_keys; j++)
+        if (keys[j].required && !seen[j])
+            ta_yf_error(c, node, path, "missing required key '%s'", keys[j].name);
+    return true;
+}
+
+/* ==== typed values ===================================================================== */
+
+static void fmt_num(char *out, size_t size, double v)
+{
+    snprintf(out, size, "%g", v);
+}
+
+void ta_yf_range_text(char *out, size_t size, const ta_yf_range *r)
+{
+    char lo[32], hi[32];
+    fmt_num(lo, sizeof lo, r->lo);
+    fmt_num(hi, sizeof hi, r->hi);
+    const char *sp = r->unit && *r->unit ? " " : "";
+    const char *unit = r->unit ? r->unit : "";
+    bool has_lo = isfinite(r->lo), has_hi = isfinite(r->hi);
+    if (has_lo && has_hi && !r->lo_open && !r->hi_open)
+        snprintf(out, size, "within [%s, %s]%s%s", lo, hi, sp, unit);
+    else if (has_lo && has_hi)
+        snprintf(out, size, "%s %s and %s %s%s%s", r->lo_open ? ">" : ">=", lo,
+                 r->hi_open ? "<" : "<=", hi, sp, unit);
+    else if (has_lo)
+        snprintf(out, size, "%s %s%s%s", r->lo_open ? ">" : ">=", lo, sp, unit);
+    else if (has_hi)
+        snprintf(out, size, "%s %s%s%s", r->hi_open ? "<" : "<=", hi, sp, unit);
+    else
+        snprintf(out, size, "a finite number");
+}
+
+bool ta_yf_in_range(double v, const ta_yf_range *r)
+{
+    if (r->lo_open ? !(v > r->lo) : !(v >= r->lo))
+        return false;
+    if (r->hi_open ? !(v < r->hi) : !(v <= r->hi))
+        return false;
+    return true;
+}
+
+/* .inf, -.Inf, .NaN ...: YAML's spellings of non-finite floats */
+static bool yaml_nonfinite(const char *s)
+{
+    if (*s == '+' || *s == '-')
+        s++;
+    if (*s != '.')
+        return false;
+    s++;
+    return !strcmp(s, "inf") || !strcmp(s, "Inf") || !strcmp(s, "INF") || !strcmp(s, "nan") ||
+           !strcmp(s, "NaN") || !strcmp(s, "NAN");
+}
+
+bool ta_yf_number(ta_yf_ctx *c, const ta_yf_node *n, const char *path, double *out)
+{
+    if (!n || n->reported)
+        return false;
+    char got[SHOW_MAX + 16];
+    ta_yf_show(got, sizeof got, n);
+    if (n->kind != TA_YF_SCALAR || !n->plain || n->len == 0) {
+        ta_yf_error(c, n, path, "must be a number (got %s)", got);
+        return false;
+    }
+    if (yaml_nonfinite(n->text)) {
+        ta_yf_error(c, n, path, "must be a finite number (got %s)", got);
+        return false;
+    }
+    char *end = NULL;
+    errno = 0;
+    double v = strtod(n->text, &end);
+    if (end == n->text || end != n->text + n->len || isspace((unsigned char)n->text[0])) {
+        ta_yf_error(c, n, path, "must be a number (got %s)", got);
+        return false;
+    }
+    if (!isfinite(v)) {
+        ta_yf_error(c, n, path, "must be a finite number (got %s)", got);
+        return false;
+    }
+    *out = v;
+    return true;
+}
+
+bool ta_yf_bool(ta_yf_ctx *c, const ta_yf_node *n, const char *path, bool *out)
+{
+    if (!n || n->reported)
+        return false;
+    if (n->kind == TA_YF_SCALAR && n->plain && key_is(n, "true")) {
+        *out = true;
+        return true;
+    }
+    if (n->kind == TA_YF_SCALAR && n->plain && key_is(n, "false")) {
+        *out = false;
+        return true;
+    }
+    char got[SHOW_MAX + 16];
+    ta_yf_show(got, sizeof got, n);
+    ta_yf_error(c, n, path, "must be true or false (got %s)", got);
+    return false;
+}
+
+bool ta_yf_string(ta_yf_ctx *c, const ta_yf_node *n, const char *path, bool nonempty, char **out)
+{
+    if (!n || n->reported)
+        return false;
+    if (n->kind != TA_YF_SCALAR) {
+        ta_yf_error(c, n, path, "must be a string (got %s)", kind_name(n));
+        return false;
+    }
+    if (memchr(n->text, '\0', n->len)) {
+        ta_yf_error(c, n, path, "must not contain NUL characters");
+        return false;
+    }
+    if (nonempty && n->len == 0) {
+        ta_yf_error(c, n, path, "must not be empty");
+        return false;
+    }
+    char *s = malloc(n->len + 1);
+    if (!s) {
+        c->nomem = true;
+        ta_yf_error(c, n, path, "out of memory");
+        return false;
+    }
+    memcpy(s, n->text, n->len + 1);
+    *out = s;
+    return true;
+}
+
+ta_yf_result ta_yf_field_number(ta_yf_ctx *c, const ta_yf_node *map, const char *parent,
+                                const char *key, const ta_yf_range *r, double *out)
+{
+    const ta_yf_node *n = ta_yf_get(map, key);
+    if (!n)
+        return TA_YF_ABSENT;
+    char path[TA_YF_PATH_MAX];
+    ta_yf_path_key(path, parent, key);
+    double v;
+    if (!ta_yf_number(c, n, path, &v))
+        return TA_YF_BAD;
+    if (r && !ta_yf_in_range(v, r)) {
+        char range[128], got[SHOW_MAX + 16];
+        ta_yf_range_text(range, sizeof range, r);
+        ta_yf_show(got, sizeof got, n);
+        ta_yf_error(c, n, path, "must be %s (got %s)", range, got);
+        return TA_YF_BAD;
+    }
+    *out = v;
+    return TA_YF_OK;
+}
+
+ta_yf_result ta_yf_field_bool(ta_yf_ctx *c, const ta_yf_node *map, const char *parent,
+                              const char *key, bool *out)
+{
+    const ta_yf_node *n = ta_yf_get(map, key);
+    if (!n)
+        return TA_YF_ABSENT;
+    char path[TA_YF_PATH_MAX];
+    ta_yf_path_key(path, parent, key);
+    return ta_yf_bool(c, n, path, out) ? TA_YF_OK : TA_YF_BAD;
+}
+
+ta_yf_result ta_yf_field_string(ta_yf_ctx *c, const ta_yf_node *map, const char *parent,
+                                const char *key, bool nonempty, char **out)
+{
+    const ta_yf_node *n = ta_yf_get(map, key);
+    if (!n)
+        return TA_YF_ABSENT;
+    char path[TA_YF_PATH_MAX];
+    ta_yf_path_key(path, parent, key);
+    return ta_yf_string(c, n, path, nonempty, out) ? TA_YF_OK : TA_YF_BAD;
+}
+
+ta_yf_result ta_yf_field_enum(ta_yf_ctx *c, const ta_yf_node *map, const char *parent,
+                              const char *key, const char *const *names, size_t n_names, int *out)
+{
+    const ta_yf_node *n = ta_yf_get(map, key);
+    if (!n)
+        return TA_YF_ABSENT;
+    if (n->reported)
+        return TA_YF_BAD;
+    char path[TA_YF_PATH_MAX];
+    ta_yf_path_key(path, parent, key);
+    if (n->kind == TA_YF_SCALAR)
+        for (size_t i = 0; i < n_names; i++)
+            if (key_is(n, names[i])) {
+                *out = (int)i;
+                return TA_YF_OK;
+            }
+    char allowed[256], got[SHOW_MAX + 16];
+    size_t o = 0;
+    allowed[0] = '\0';
+    for (size_t i = 0; i < n_names && o < sizeof allowed; i++)
+        o += (size_t)snprintf(allowed + o, sizeof allowed - o, "%s%s", i ? ", " : "", names[i]);
+    ta_yf_show(got, sizeof got, n);
+    const char *hint = n->kind == TA_YF_SCALAR && !memchr(n->text, '\0', n->len)
+                           ? ta_yf_suggest(n->text, names, n_names) : NULL;
+    if (hint)
+        ta_yf_error(c, n, path, "must be one of %s (got %s); did you mean '%s'?", allowed, got, hint);
+    else
+        ta_yf_error(c, n, path, "must be one of %s (got %s)", allowed, got);
+    return TA_YF_BAD;
+}
+
+/* ==== tolerances (tracks and rules) ===================================================== */
+
+const char *const ta_yf_tol_keys[TA_YF_N_TOL] = {
+    "turn_radius", "fillet_radius", "slope", "exit_wall_height", "speed"
+};
+const char *const ta_yf_tol_units[TA_YF_N_TOL] = { "m", "m", "rad", "m", "m/s" };
+
+void ta_yf_tolerances(ta_yf_ctx *c, const ta_yf_node *node, const char *path, ta_yf_tols *out)
+{
+    memset(out, 0, sizeof *out);
+    ta_yf_key keys[TA_YF_N_TOL];
+    for (size_t i = 0; i < TA_YF_N_TOL; i++)
+        keys[i] = (ta_yf_key){ ta_yf_tol_keys[i], false };
+    if (!node || !ta_yf_check_map(c, node, path, keys, TA_YF_N_TOL))
+        return;
+    for (size_t i = 0; i < TA_YF_N_TOL; i++) {
+        ta_yf_range r = { 0.0, INFINITY, false, false, ta_yf_tol_units[i] };
+        double v;
+        if (ta_yf_field_number(c, node, path, ta_yf_tol_keys[i], &r, &v) == TA_YF_OK) {
+            out->value[i] = v;
+            out->node[i] = ta_yf_get(node, ta_yf_tol_keys[i]);
+        }
+    }
+}
+
+void ta_yf_tols_store(const ta_yf_tols *t, ta_tolerances *out)
+{
+    out->turn_radius_m = t->value[TA_YF_TOL_TURN_RADIUS];
+    out->fillet_radius_m = t->value[TA_YF_TOL_FILLET_RADIUS];
+    out->slope_rad = t->value[TA_YF_TOL_SLOPE];
+    out->exit_wall_height_m = t->value[TA_YF_TOL_EXIT_WALL_HEIGHT];
+    out->speed_mps = t->value[TA_YF_TOL_SPEED];
+}
