@@ -147,9 +147,9 @@ static void test_fails_within_tolerance(void **state)
 {
     (void)state;
     ta_rules rules = make_rules();
-    /* paper geometry at 39.81 m/s: h_z(6 deg) is ~0.5 m; a 0.55 m wall
+    /* paper geometry at 39.81 m/s: h_z(6 deg) is 0.355 m; a 0.38 m wall
      * contains it, but not a 2 m/s faster run over a 0.05 m lower wall */
-    ta_section sec[2] = {make_section("nominal-only", 38.0, 0.125, 0.55), make_section("exact", 38.0, 0.125, 0.55)};
+    ta_section sec[2] = {make_section("nominal-only", 38.0, 0.125, 0.38), make_section("exact", 38.0, 0.125, 0.38)};
     sec[0].tol.speed_mps = 2.0;
     sec[0].tol.exit_wall_height_m = 0.05;
     ta_track track;
@@ -166,7 +166,7 @@ static void test_fails_within_tolerance(void **state)
     ta_diag_init(&diags);
     assert_int_equal(ta_audit_track(sim, &track, &rules, NULL, &a, &diags), TA_OK);
     const ta_finding *f0 = &a.findings[0], *f1 = &a.findings[1];
-    print_message("nominal h_z %.4f m vs wall 0.55; worst case %.4f m vs %.2f at %.2f m/s\n",
+    print_message("nominal h_z %.4f m vs wall 0.38; worst case %.4f m vs %.2f at %.2f m/s\n",
                   f0->worst_zenith_height_m, f0->worst_case.zenith_height_m, f0->worst_case.at.exit_wall_height_m,
                   f0->worst_case.at.speed_mps);
     assert_true(f0->containment_margin_m > 0.0); /* nominal passes */
@@ -174,7 +174,7 @@ static void test_fails_within_tolerance(void **state)
     assert_true(f0->flags & TA_FLAG_FAILS_WITHIN_TOLERANCE);
     assert_true(f0->worst_case.margin_m < 0.0);
     expect_near("worst-case speed m/s", "box edge: nominal + tolerance", f0->worst_case.at.speed_mps, 41.81, 1e-9);
-    expect_near("worst-case wall m", "box edge: nominal - tolerance", f0->worst_case.at.exit_wall_height_m, 0.50, 1e-12);
+    expect_near("worst-case wall m", "box edge: nominal - tolerance", f0->worst_case.at.exit_wall_height_m, 0.33, 1e-12);
     assert_true(f1->pass);
     assert_false(f1->worst_case.computed);
 
