@@ -30,6 +30,23 @@ static void flags_text(unsigned flags, char *buf, size_t len)
         snprintf(buf, len, "-");
 }
 
+/* One line on the worst case over the tolerance box; 0 if there is none. */
+static int worst_case_text(const ta_finding *f, char *buf, size_t len)
+{
+    const ta_worst_case *w = &f->worst_case;
+    if (!w->computed)
+        return 0;
+    char crit[32] = "none<=30";
+    if (w->has_critical)
+        snprintf(crit, sizeof crit, "%.2f deg", w->critical_angle_deg);
+    snprintf(buf, len,
+             "over tolerances: h_z %.3f m vs wall %.2f m (margin %+.3f m) at %.2f deg, %.2f m/s, R %.2f m, "
+             "r %.3f m, slope %.3f; critical %s",
+             w->zenith_height_m, w->at.exit_wall_height_m, w->margin_m, w->at.angle_deg, w->at.speed_mps,
+             w->at.turn_radius_m, w->at.fillet_radius_m, w->at.slope_rad, crit);
+    return 1;
+}
+
 static const char *basis_text(ta_speed_basis b)
 {
     return b == TA_SPEED_MEASURED_MAX ? "measured maximum" : b == TA_SPEED_DESIGN_MAX ? "design maximum"
@@ -70,6 +87,9 @@ void ta_write_audit_text(FILE *out, const ta_audit_run *run)
             fprintf(out, "  %-7s %-6.6s %-22.22s %7.2f %9s %9.3f %7.2f %8.2f %8.2f  %s\n", f->pass ? "PASS" : "FAIL",
                     f->section->turn, f->section->id, f->speed_mps, crit, f->worst_zenith_height_m,
                     f->worst_angle_deg, f->exit_wall_height_m, f->required_wall_height_m, flags);
+            char line[256];
+            if (worst_case_text(f, line, sizeof line))
+                fprintf(out, "          %s\n", line);
         }
     }
     size_t n, pass, fail;
@@ -100,6 +120,11 @@ void ta_write_audit_md(FILE *out, const ta_audit_run *run)
             fprintf(out, "| **%s** | %s | %s | %.2f | %s | %.3f | %.2f | %.2f | %.2f | %s |\n", f->pass ? "PASS" : "FAIL",
                     f->section->turn, f->section->id, f->speed_mps, crit, f->worst_zenith_height_m, f->worst_angle_deg,
                     f->exit_wall_height_m, f->required_wall_height_m, flags);
+        }
+        for (size_t k = 0; k < a->n_findings; k++) {
+            char line[256];
+            if (worst_case_text(&a->findings[k], line, sizeof line))
+                fprintf(out, "%s- `%s` %s\n", k == 0 ? "\n" : "", a->findings[k].section->id, line);
         }
         int any = 0;
         for (size_t k = 0; k < a->n_findings; k++) {
