@@ -121,10 +121,11 @@ void ta_write_audit_md(FILE *out, const ta_audit_run *run)
                     f->section->turn, f->section->id, f->speed_mps, crit, f->worst_zenith_height_m, f->worst_angle_deg,
                     f->exit_wall_height_m, f->required_wall_height_m, flags);
         }
+        int listed = 0;
         for (size_t k = 0; k < a->n_findings; k++) {
             char line[256];
             if (worst_case_text(&a->findings[k], line, sizeof line))
-                fprintf(out, "%s- `%s` %s\n", k == 0 ? "\n" : "", a->findings[k].section->id, line);
+                fprintf(out, "%s- `%s` %s\n", listed++ ? "" : "\n", a->findings[k].section->id, line);
         }
         int any = 0;
         for (size_t k = 0; k < a->n_findings; k++) {
