@@ -62,7 +62,7 @@ static void check_tol(ta_yf_ctx *c, const ta_yf_node *sec, const char *spath, co
             return;
         ta_yf_path_key(path, spath, key);
         ta_yf_error(c, ta_yf_get(sec, key), path,
-                    "must be larger than its tolerance %g from /default_tolerances/%s (line %d) (got %g)",
+                    "must be larger than its tolerance, %g from /default_tolerances/%s at line %d (got %g)",
                     defaults->value[k], key, defaults->node[k]->line, value);
     }
 }
@@ -167,8 +167,12 @@ static void check_unique_ids(ta_yf_ctx *c, id_ref *ids, size_t n)
         ta_yf_path_key(p2, path, "sections");
         ta_yf_path_index(p3, p2, ids[i].index);
         ta_yf_path_key(path, p3, "id");
-        ta_yf_error(c, ids[i].node, path, "duplicate section id '%.40s' (first used at line %d)",
-                    ids[i].id, ids[first].node->line);
+        const ta_yf_node *a = ids[first].node, *b = ids[i].node;
+        if (a->line == b->line)
+            ta_yf_error(c, b, path, "duplicate section id '%.40s' (first used at line %d, column %d)",
+                        ids[i].id, a->line, a->col);
+        else
+            ta_yf_error(c, b, path, "duplicate section id '%.40s' (first used at line %d)", ids[i].id, a->line);
     }
 }
 

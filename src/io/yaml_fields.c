@@ -246,6 +246,8 @@ void ta_yf_show(char *out, size_t size, const ta_yf_node *n)
 /* What the event parser builds into: the root and the open collections. */
 typedef struct {
     ta_yf_ctx *c;
+    const char *buf;        /* the input, to place quoted scalars */
+    size_t len;
     ta_yf_node *root;
     ta_yf_node *stack[MAX_DEPTH];
     int depth;
@@ -265,10 +267,20 @@ static bool attach(builder *b, ta_yf_node *n, ta_status *st)
             return true;
         }
         b->root = n;
-    } else if (!add_kid(b->stack[b->depth - 1], n)) {
-        ta_yf_free(n);
-        *st = TA_ERR_NOMEM;
-        return false;
+    } else {
+        ta_yf_node *parent = b->stack[b->depth - 1];
+        if (n->line == 0) {
+            /* an empty value has no mark of its own: point at its key (or its sequence) */
+            const ta_yf_node *near = parent->kind == TA_YF_MAP && parent->n_kids % 2 == 1
+                                         ? parent->kids[parent->n_kids - 1] : parent;
+            n->line = near->line;
+            n->col = near->col;
+        }
+        if (!add_kid(parent, n)) {
+            ta_yf_free(n);
+            *st = TA_ERR_NOMEM;
+            return false;
+        }
     }
     if (n->kind != TA_YF_SCALAR) {
         if (b->depth == MAX_DEPTH) {
@@ -327,6 +339,12 @@ static bool on_event(builder *b, struct fy_event *ev, ta_status *st)
         if (n) {
             enum fy_scalar_style style = fy_token_scalar_style(ev->scalar.value);
             n->plain = style == FYSS_PLAIN || style == FYSS_ANY;
+            /* libfyaml marks a quoted scalar at its first character inside the
+             * quotes; the node starts at the quote */
+            char q = style == FYSS_DOUBLE_QUOTED ? '"' : style == FYSS_SINGLE_QUOTED ? '\'' : 0;
+            if (q && m && m->input_pos > 0 && m->input_pos <= b->len && b->buf[m->input_pos - 1] == q &&
+                n->col > 1)
+                n->col--;
         }
         return attach(b, n, st);
     }
@@ -383,7 +401,7 @@ ta_status ta_yf_parse(ta_yf_ctx *c, const char *buf, size_t len, ta_yf_node **ro
         return TA_ERR_NOMEM;
     }
 
-    builder b = { .c = c };
+    builder b = { .c = c, .buf = buf, .len = len };
     ta_status st = TA_OK;
     struct fy_event *ev;
     size_t errors_before = c->n_errors;
@@ -562,7 +580,11 @@ bool ta_yf_check_map(ta_yf_ctx *c, const ta_yf_node *node, const char *path,
                 ta_yf_error(c, k, path, "unknown key '%s' (allowed keys: %s)", shown, allowed);
             }
         } else if (seen[idx]) {
-            ta_yf_error(c, k, path, "duplicate key '%s' (first given at line %d)", shown, seen[idx]->line);
+            if (seen[idx]->line == k->line)
+                ta_yf_error(c, k, path, "duplicate key '%s' (first given at line %d, column %d)", shown,
+                            seen[idx]->line, seen[idx]->col);
+            else
+                ta_yf_error(c, k, path, "duplicate key '%s' (first given at line %d)", shown, seen[idx]->line);
         } else {
             seen[idx] = k;
         }

@@ -1,0 +1,3 @@
+name: missing sections
+speed: {}
+entry_angle_deg: {min: 1}

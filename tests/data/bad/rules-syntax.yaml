@@ -1,0 +1,4 @@
+name: syntax
+speed:
+  basis: measured_max
+   factor: 1

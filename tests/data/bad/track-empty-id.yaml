@@ -1,0 +1,5 @@
+name: ""
+turns:
+  - name: "1"
+    sections:
+      - {id: "", turn_radius: 38, fillet_radius: 0.1, in_bend: true, exit_wall_height: 1}

@@ -1,0 +1,7 @@
+name: no sections
+turns:
+  - name: "1"
+    sections: []
+  - name: "2"
+    sections:
+  - name: "3"

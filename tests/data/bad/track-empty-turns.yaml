@@ -1,0 +1,2 @@
+name: no turns
+turns: []

@@ -1,0 +1,14 @@
+name: negative fillet
+turns:
+  - name: "1"
+    sections:
+      - id: a
+        turn_radius: 38
+        fillet_radius: -0.1
+        in_bend: true
+        exit_wall_height: 1
+      - id: b
+        turn_radius: 38
+        fillet_radius: 1.5
+        in_bend: true
+        exit_wall_height: 1

@@ -1,0 +1,6 @@
+name: sources not a list
+sources: "the paper"
+turns:
+  - name: "1"
+    sections:
+      - {id: a, turn_radius: 38, fillet_radius: 0.1, in_bend: true, exit_wall_height: 1}

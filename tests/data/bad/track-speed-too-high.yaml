@@ -1,0 +1,13 @@
+name: too fast
+speeds:
+  design_max: 0
+  measured_max: 61
+turns:
+  - name: "1"
+    sections:
+      - id: a
+        turn_radius: 38
+        fillet_radius: 0.1
+        in_bend: true
+        exit_wall_height: 1
+        speed: 75

@@ -1,0 +1,3 @@
+name: syntax
+turns: [1, 2
+state: x

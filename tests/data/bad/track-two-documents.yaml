@@ -1,0 +1,7 @@
+name: one
+turns:
+  - name: "1"
+    sections:
+      - {id: a, turn_radius: 38, fillet_radius: 0.1, in_bend: true, exit_wall_height: 1}
+---
+name: two

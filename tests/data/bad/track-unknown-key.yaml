@@ -1,0 +1,6 @@
+name: unknown
+colour: red
+turns:
+  - name: "1"
+    sections:
+      - {id: a, turn_radius: 38, fillet_radius: 0.1, in_bend: true, exit_wall_height: 1}
