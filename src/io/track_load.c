@@ -155,6 +155,8 @@ static int cmp_id(const void *a, const void *b)
 
 static void check_unique_ids(ta_yf_ctx *c, id_ref *ids, size_t n)
 {
+    if (n < 2)
+        return;
     qsort(ids, n, sizeof *ids, cmp_id);
     size_t first = 0;   /* start of the current run of equal ids (the earliest in the file) */
     for (size_t i = 1; i < n; i++) {
