@@ -97,7 +97,7 @@ static void parse_section(ta_yf_ctx *c, const ta_yf_node *n, const char *path, c
         ta_yf_path_key(fpath, path, "fillet_radius");
         double r;
         if (ta_yf_number(c, fn, fpath, &r)) {
-            char got[64];
+            char got[128];
             ta_yf_show(got, sizeof got, fn);
             if (r < 0.0 || (r_ok && r >= s->turn_radius_m))
                 ta_yf_error(c, fn, fpath, r_ok ? "must be >= 0 and smaller than turn_radius (got %s)"
@@ -183,7 +183,7 @@ static void parse_sources(ta_yf_ctx *c, const ta_yf_node *n, ta_track *t)
     if (!n)
         return;
     if (n->kind != TA_YF_SEQ) {
-        char got[64];
+        char got[128];
         ta_yf_show(got, sizeof got, n);
         ta_yf_error(c, n, "/sources", "must be a sequence of strings (got %s)", got);
         return;
@@ -214,7 +214,7 @@ static const ta_yf_node *turn_sections(ta_yf_ctx *c, const ta_yf_node *turn, con
     if (s->kind == TA_YF_SEQ && s->n_kids > 0)
         return s;
     if (report) {
-        char path[TA_YF_PATH_MAX], got[64];
+        char path[TA_YF_PATH_MAX], got[128];
         ta_yf_path_key(path, tpath, "sections");
         ta_yf_show(got, sizeof got, s);
         ta_yf_error(c, s, path, "must be a non-empty sequence of sections (got %s)",
@@ -228,7 +228,7 @@ static void parse_turns(ta_yf_ctx *c, const ta_yf_node *turns, const ta_yf_tols 
     if (!turns || turns->reported)
         return;
     if (turns->kind != TA_YF_SEQ || turns->n_kids == 0) {
-        char got[64];
+        char got[128];
         ta_yf_show(got, sizeof got, turns);
         ta_yf_error(c, turns, "/turns", "must be a non-empty sequence of turns (got %s)",
                     turns->kind == TA_YF_SEQ ? "an empty sequence" : got);

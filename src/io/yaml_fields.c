@@ -26,6 +26,7 @@
 #define MAX_DEPTH 64       /* nesting deeper than this is not a track file */
 #define MAX_KEYS 32        /* per mapping kind; the loaders use at most ~10 */
 #define SHOW_MAX 40        /* bytes of a value quoted back in a message */
+#define SHOW_BUF (2 * SHOW_MAX + 8)
 
 /* ==== context ====================================================================== */
 
@@ -196,7 +197,8 @@ static void discard_output(struct fy_diag *diag, void *user, const char *buf, si
 /* Printable copy of at most SHOW_MAX bytes of s, cut on a UTF-8 boundary. */
 static void show_text(char *out, size_t size, const char *s, size_t len)
 {
-    size_t max = size - 4 < SHOW_MAX ? size - 4 : SHOW_MAX, o = 0;
+    /* each byte takes at most 2 characters, plus "..." and the NUL */
+    size_t max = (size - 4) / 2 < SHOW_MAX ? (size - 4) / 2 : SHOW_MAX, o = 0;
     size_t n = len;
     bool cut = false;
     if (n > max) {
@@ -207,7 +209,12 @@ static void show_text(char *out, size_t size, const char *s, size_t len)
     }
     for (size_t i = 0; i < n; i++) {
         unsigned char ch = (unsigned char)s[i];
-        out[o++] = (ch < 0x20 || ch == 0x7f) ? '?' : (char)ch;
+        if (ch == '\n' || ch == '\t') {
+            out[o++] = '\\';
+            out[o++] = ch == '\n' ? 'n' : 't';
+        } else {
+            out[o++] = (ch < 0x20 || ch == 0x7f) ? '?' : (char)ch;
+        }
     }
     if (cut) {
         memcpy(out + o, "...", 3);
@@ -233,7 +240,7 @@ void ta_yf_show(char *out, size_t size, const ta_yf_node *n)
     if (n->kind != TA_YF_SCALAR) {
         snprintf(out, size, "%s", kind_name(n));
     } else if (!n->plain) {
-        char s[SHOW_MAX + 8];
+        char s[SHOW_BUF + 16];
         show_text(s, sizeof s, n->text, n->len);
         snprintf(out, size, "string \"%s\"", s);
     } else if (n->len == 0) {
@@ -297,7 +304,7 @@ static void check_tag(builder *b, struct fy_token *tag, const struct fy_mark *m)
 {
     if (!tag)
         return;
-    char s[SHOW_MAX + 4];
+    char s[SHOW_BUF + 16];
     show_token(s, sizeof s, tag);
     ta_yf_node at = { .line = m ? m->line + 1 : 0, .col = m ? m->column + 1 : 0 };
     ta_yf_error(b->c, &at, "", "YAML tags are not supported (got '%s')", s);
@@ -349,7 +356,7 @@ static bool on_event(builder *b, struct fy_event *ev, ta_status *st)
         return attach(b, n, st);
     }
     case FYET_ALIAS: {
-        char s[SHOW_MAX + 4];
+        char s[SHOW_BUF + 16];
         show_token(s, sizeof s, ev->alias.anchor);
         ta_yf_node *n = new_node(TA_YF_SCALAR, m, "", 0);
         if (n) {
@@ -446,7 +453,7 @@ ta_status ta_yf_parse(ta_yf_ctx *c, const char *buf, size_t len, ta_yf_node **ro
         return TA_ERR_INPUT;
     }
     if (r->kind != TA_YF_MAP) {
-        char got[SHOW_MAX + 16];
+        char got[SHOW_BUF + 16];
         ta_yf_show(got, sizeof got, r);
         ta_yf_error(c, r, "", "the top level must be a mapping of keys to values (got %s)", got);
         ta_yf_free(r);
@@ -541,7 +548,7 @@ bool ta_yf_check_map(ta_yf_ctx *c, const ta_yf_node *node, const char *path,
     if (!node || node->reported)
         return false;
     if (node->kind != TA_YF_MAP) {
-        char got[SHOW_MAX + 16];
+        char got[SHOW_BUF + 16];
         ta_yf_show(got, sizeof got, node);
         ta_yf_error(c, node, path, "must be a mapping (got %s)", got);
         return false;
@@ -565,7 +572,7 @@ bool ta_yf_check_map(ta_yf_ctx *c, const ta_yf_node *node, const char *path,
         for (size_t j = 0; j < n_keys; j++)
             if (key_is(k, keys[j].name))
                 idx = j;
-        char shown[SHOW_MAX + 8];
+        char shown[SHOW_BUF + 16];
         show_text(shown, sizeof shown, k->text, k->len);
         if (idx == n_keys) {
             const char *hint = memchr(k->text, '\0', k->len) ? NULL : ta_yf_suggest(k->text, names, n_keys);
@@ -648,7 +655,7 @@ bool ta_yf_number(ta_yf_ctx *c, const ta_yf_node *n, const char *path, double *o
 {
     if (!n || n->reported)
         return false;
-    char got[SHOW_MAX + 16];
+    char got[SHOW_BUF + 16];
     ta_yf_show(got, sizeof got, n);
     if (n->kind != TA_YF_SCALAR || !n->plain || n->len == 0) {
         ta_yf_error(c, n, path, "must be a number (got %s)", got);
@@ -685,7 +692,7 @@ bool ta_yf_bool(ta_yf_ctx *c, const ta_yf_node *n, const char *path, bool *out)
         *out = false;
         return true;
     }
-    char got[SHOW_MAX + 16];
+    char got[SHOW_BUF + 16];
     ta_yf_show(got, sizeof got, n);
     ta_yf_error(c, n, path, "must be true or false (got %s)", got);
     return false;
@@ -730,7 +737,7 @@ ta_yf_result ta_yf_field_number(ta_yf_ctx *c, const ta_yf_node *map, const char 
     if (!ta_yf_number(c, n, path, &v))
         return TA_YF_BAD;
     if (r && !ta_yf_in_range(v, r)) {
-        char range[128], got[SHOW_MAX + 16];
+        char range[128], got[SHOW_BUF + 16];
         ta_yf_range_text(range, sizeof range, r);
         ta_yf_show(got, sizeof got, n);
         ta_yf_error(c, n, path, "must be %s (got %s)", range, got);
@@ -778,7 +785,7 @@ ta_yf_result ta_yf_field_enum(ta_yf_ctx *c, const ta_yf_node *map, const char *p
                 *out = (int)i;
                 return TA_YF_OK;
             }
-    char allowed[256], got[SHOW_MAX + 16];
+    char allowed[256], got[SHOW_BUF + 16];
     size_t o = 0;
     allowed[0] = '\0';
     for (size_t i = 0; i < n_names && o < sizeof allowed; i++)

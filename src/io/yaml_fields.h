@@ -78,9 +78,9 @@ typedef struct {
     bool required;
 } ta_yf_key;
 
-/* Check that node is a mapping whose keys are scalars, known, and not repeated,
- * and that every required key is present.  `what` names the expected thing in a
- * type error ("a mapping"). Returns false when node is not a mapping. */
+/* Check that node is a mapping whose keys are scalars, known (else "unknown key,
+ * did you mean"), and not repeated, and that every required key is present.
+ * Returns false (reported) when node is not a mapping. */
 bool ta_yf_check_map(ta_yf_ctx *c, const ta_yf_node *node, const char *path,
                      const ta_yf_key *keys, size_t n_keys);
 /* The value of key (first occurrence), or NULL. */
