@@ -71,7 +71,8 @@ static void parse_containment(ta_yf_ctx *c, const ta_yf_node *n, ta_rules *r)
     if (!ta_yf_check_map(c, n, "/containment", CONTAINMENT_KEYS, N_OF(CONTAINMENT_KEYS)))
         return;
     int crit = 0;
-    if (ta_yf_field_enum(c, n, "/containment", "criterion", CRITERION_NAMES, N_OF(CRITERION_NAMES), &crit) == TA_YF_OK)
+    if (ta_yf_field_enum(c, n, "/containment", "criterion", CRITERION_NAMES, N_OF(CRITERION_NAMES),
+                         &crit) == TA_YF_OK)
         r->criterion = (ta_criterion)crit;
     ta_yf_field_number(c, n, "/containment", "margin", &MARGIN, &r->margin_m);
     ta_yf_field_number(c, n, "/containment", "com_fraction", &COM_FRACTION, &r->com_fraction);
@@ -82,7 +83,8 @@ static void parse_fillets(ta_yf_ctx *c, const ta_yf_node *n, ta_rules *r)
     if (!ta_yf_check_map(c, n, "/fillets", FILLET_KEYS, N_OF(FILLET_KEYS)))
         return;
     int allowed = 0;
-    if (ta_yf_field_enum(c, n, "/fillets", "bend_inside_fillets", BEND_NAMES, N_OF(BEND_NAMES), &allowed) == TA_YF_OK)
+    if (ta_yf_field_enum(c, n, "/fillets", "bend_inside_fillets", BEND_NAMES, N_OF(BEND_NAMES),
+                         &allowed) == TA_YF_OK)
         r->bend_fillets_allowed = allowed == 0;
     ta_yf_result rad = ta_yf_field_number(c, n, "/fillets", "straight_radius", &STRAIGHT_RADIUS,
                                           &r->straight_fillet_radius_m);
@@ -93,7 +95,8 @@ static void parse_fillets(ta_yf_ctx *c, const ta_yf_node *n, ta_rules *r)
     if (tol == TA_YF_OK && rad == TA_YF_ABSENT)
         ta_yf_error(c, tn, "/fillets/straight_radius_tolerance",
                     "has no effect without straight_radius; give both or neither");
-    else if (tol == TA_YF_OK && rad == TA_YF_OK && r->straight_fillet_tolerance_m >= r->straight_fillet_radius_m)
+    else if (tol == TA_YF_OK && rad == TA_YF_OK &&
+             r->straight_fillet_tolerance_m >= r->straight_fillet_radius_m)
         ta_yf_error(c, tn, "/fillets/straight_radius_tolerance",
                     "must be >= 0 and smaller than straight_radius %g (got %g)",
                     r->straight_fillet_radius_m, r->straight_fillet_tolerance_m);

@@ -112,10 +112,10 @@ static void parse_section(ta_yf_ctx *c, const ta_yf_node *n, const char *path, c
         }
     }
 
-    bool slope_ok = ta_yf_field_number(c, n, path, "slope", &SLOPE, &s->slope_rad) != TA_YF_BAD;
-    (void)slope_ok;
+    ta_yf_field_number(c, n, path, "slope", &SLOPE, &s->slope_rad);
     ta_yf_field_bool(c, n, path, "in_bend", &s->in_bend);
-    bool h_ok = ta_yf_field_number(c, n, path, "exit_wall_height", &WALL_HEIGHT, &s->exit_wall_height_m) == TA_YF_OK;
+    bool h_ok = ta_yf_field_number(c, n, path, "exit_wall_height", &WALL_HEIGHT,
+                                   &s->exit_wall_height_m) == TA_YF_OK;
     s->has_exit_wall_distance = ta_yf_field_number(c, n, path, "exit_wall_distance", &WALL_DISTANCE,
                                                    &s->exit_wall_distance_m) == TA_YF_OK;
     s->has_speed = ta_yf_field_number(c, n, path, "speed", &SPEED, &s->speed_mps) == TA_YF_OK;
@@ -174,7 +174,8 @@ static void check_unique_ids(ta_yf_ctx *c, id_ref *ids, size_t n)
             ta_yf_error(c, b, path, "duplicate section id '%.40s' (first used at line %d, column %d)",
                         ids[i].id, a->line, a->col);
         else
-            ta_yf_error(c, b, path, "duplicate section id '%.40s' (first used at line %d)", ids[i].id, a->line);
+            ta_yf_error(c, b, path, "duplicate section id '%.40s' (first used at line %d)",
+                        ids[i].id, a->line);
     }
 }
 
@@ -238,7 +239,8 @@ static void parse_turns(ta_yf_ctx *c, const ta_yf_node *turns, const ta_yf_tols 
     /* count first: the limit, and one allocation */
     size_t total = 0;
     for (size_t i = 0; i < turns->n_kids; i++) {
-        const ta_yf_node *s = turns->kids[i]->kind == TA_YF_MAP ? turn_sections(c, turns->kids[i], "", false) : NULL;
+        const ta_yf_node *turn = turns->kids[i];
+        const ta_yf_node *s = turn->kind == TA_YF_MAP ? turn_sections(c, turn, "", false) : NULL;
         total += s ? s->n_kids : 0;
     }
     if (total > TA_MAX_SECTIONS) {
@@ -311,8 +313,10 @@ static ta_status parse_track(ta_yf_ctx *c, const char *name, const char *buf, si
 
         const ta_yf_node *sp = ta_yf_get(root, "speeds");
         if (sp && ta_yf_check_map(c, sp, "/speeds", SPEEDS_KEYS, N_OF(SPEEDS_KEYS))) {
-            t.has_design_max = ta_yf_field_number(c, sp, "/speeds", "design_max", &SPEED, &t.design_max_mps) == TA_YF_OK;
-            t.has_measured_max = ta_yf_field_number(c, sp, "/speeds", "measured_max", &SPEED, &t.measured_max_mps) == TA_YF_OK;
+            t.has_design_max = ta_yf_field_number(c, sp, "/speeds", "design_max", &SPEED,
+                                                  &t.design_max_mps) == TA_YF_OK;
+            t.has_measured_max = ta_yf_field_number(c, sp, "/speeds", "measured_max", &SPEED,
+                                                    &t.measured_max_mps) == TA_YF_OK;
         }
 
         ta_yf_tols defaults;
