@@ -62,7 +62,7 @@ static void check_tol(ta_yf_ctx *c, const ta_yf_node *sec, const char *spath, co
             return;
         ta_yf_path_key(path, spath, key);
         ta_yf_error(c, ta_yf_get(sec, key), path,
-                    "must be larger than its tolerance %g from /default_tolerances/%s (line %d) (got %g)",
+                    "must be larger than its tolerance, %g from /default_tolerances/%s at line %d (got %g)",
                     defaults->value[k], key, defaults->node[k]->line, value);
     }
 }
@@ -97,7 +97,7 @@ static void parse_section(ta_yf_ctx *c, const ta_yf_node *n, const char *path, c
         ta_yf_path_key(fpath, path, "fillet_radius");
         double r;
         if (ta_yf_number(c, fn, fpath, &r)) {
-            char got[64];
+            char got[128];
             ta_yf_show(got, sizeof got, fn);
             if (r < 0.0 || (r_ok && r >= s->turn_radius_m))
                 ta_yf_error(c, fn, fpath, r_ok ? "must be >= 0 and smaller than turn_radius (got %s)"
@@ -112,10 +112,10 @@ static void parse_section(ta_yf_ctx *c, const ta_yf_node *n, const char *path, c
         }
     }
 
-    bool slope_ok = ta_yf_field_number(c, n, path, "slope", &SLOPE, &s->slope_rad) != TA_YF_BAD;
-    (void)slope_ok;
+    ta_yf_field_number(c, n, path, "slope", &SLOPE, &s->slope_rad);
     ta_yf_field_bool(c, n, path, "in_bend", &s->in_bend);
-    bool h_ok = ta_yf_field_number(c, n, path, "exit_wall_height", &WALL_HEIGHT, &s->exit_wall_height_m) == TA_YF_OK;
+    bool h_ok = ta_yf_field_number(c, n, path, "exit_wall_height", &WALL_HEIGHT,
+                                   &s->exit_wall_height_m) == TA_YF_OK;
     s->has_exit_wall_distance = ta_yf_field_number(c, n, path, "exit_wall_distance", &WALL_DISTANCE,
                                                    &s->exit_wall_distance_m) == TA_YF_OK;
     s->has_speed = ta_yf_field_number(c, n, path, "speed", &SPEED, &s->speed_mps) == TA_YF_OK;
@@ -155,6 +155,8 @@ static int cmp_id(const void *a, const void *b)
 
 static void check_unique_ids(ta_yf_ctx *c, id_ref *ids, size_t n)
 {
+    if (n < 2)
+        return;
     qsort(ids, n, sizeof *ids, cmp_id);
     size_t first = 0;   /* start of the current run of equal ids (the earliest in the file) */
     for (size_t i = 1; i < n; i++) {
@@ -167,8 +169,13 @@ static void check_unique_ids(ta_yf_ctx *c, id_ref *ids, size_t n)
         ta_yf_path_key(p2, path, "sections");
         ta_yf_path_index(p3, p2, ids[i].index);
         ta_yf_path_key(path, p3, "id");
-        ta_yf_error(c, ids[i].node, path, "duplicate section id '%.40s' (first used at line %d)",
-                    ids[i].id, ids[first].node->line);
+        const ta_yf_node *a = ids[first].node, *b = ids[i].node;
+        if (a->line == b->line)
+            ta_yf_error(c, b, path, "duplicate section id '%.40s' (first used at line %d, column %d)",
+                        ids[i].id, a->line, a->col);
+        else
+            ta_yf_error(c, b, path, "duplicate section id '%.40s' (first used at line %d)",
+                        ids[i].id, a->line);
     }
 }
 
@@ -177,7 +184,7 @@ static void parse_sources(ta_yf_ctx *c, const ta_yf_node *n, ta_track *t)
     if (!n)
         return;
     if (n->kind != TA_YF_SEQ) {
-        char got[64];
+        char got[128];
         ta_yf_show(got, sizeof got, n);
         ta_yf_error(c, n, "/sources", "must be a sequence of strings (got %s)", got);
         return;
@@ -208,7 +215,7 @@ static const ta_yf_node *turn_sections(ta_yf_ctx *c, const ta_yf_node *turn, con
     if (s->kind == TA_YF_SEQ && s->n_kids > 0)
         return s;
     if (report) {
-        char path[TA_YF_PATH_MAX], got[64];
+        char path[TA_YF_PATH_MAX], got[128];
         ta_yf_path_key(path, tpath, "sections");
         ta_yf_show(got, sizeof got, s);
         ta_yf_error(c, s, path, "must be a non-empty sequence of sections (got %s)",
@@ -222,7 +229,7 @@ static void parse_turns(ta_yf_ctx *c, const ta_yf_node *turns, const ta_yf_tols 
     if (!turns || turns->reported)
         return;
     if (turns->kind != TA_YF_SEQ || turns->n_kids == 0) {
-        char got[64];
+        char got[128];
         ta_yf_show(got, sizeof got, turns);
         ta_yf_error(c, turns, "/turns", "must be a non-empty sequence of turns (got %s)",
                     turns->kind == TA_YF_SEQ ? "an empty sequence" : got);
@@ -232,7 +239,8 @@ static void parse_turns(ta_yf_ctx *c, const ta_yf_node *turns, const ta_yf_tols 
     /* count first: the limit, and one allocation */
     size_t total = 0;
     for (size_t i = 0; i < turns->n_kids; i++) {
-        const ta_yf_node *s = turns->kids[i]->kind == TA_YF_MAP ? turn_sections(c, turns->kids[i], "", false) : NULL;
+        const ta_yf_node *turn = turns->kids[i];
+        const ta_yf_node *s = turn->kind == TA_YF_MAP ? turn_sections(c, turn, "", false) : NULL;
         total += s ? s->n_kids : 0;
     }
     if (total > TA_MAX_SECTIONS) {
@@ -305,8 +313,10 @@ static ta_status parse_track(ta_yf_ctx *c, const char *name, const char *buf, si
 
         const ta_yf_node *sp = ta_yf_get(root, "speeds");
         if (sp && ta_yf_check_map(c, sp, "/speeds", SPEEDS_KEYS, N_OF(SPEEDS_KEYS))) {
-            t.has_design_max = ta_yf_field_number(c, sp, "/speeds", "design_max", &SPEED, &t.design_max_mps) == TA_YF_OK;
-            t.has_measured_max = ta_yf_field_number(c, sp, "/speeds", "measured_max", &SPEED, &t.measured_max_mps) == TA_YF_OK;
+            t.has_design_max = ta_yf_field_number(c, sp, "/speeds", "design_max", &SPEED,
+                                                  &t.design_max_mps) == TA_YF_OK;
+            t.has_measured_max = ta_yf_field_number(c, sp, "/speeds", "measured_max", &SPEED,
+                                                    &t.measured_max_mps) == TA_YF_OK;
         }
 
         ta_yf_tols defaults;
