@@ -54,7 +54,7 @@ $(DEPS_OK):
 	@mkdir -p $(BUILD) && touch $@
 
 # --- library, program, tests --------------------------------------------------
-$(BUILD)/%.o: %.c $(wildcard include/*.h) | $(DEPS_OK)
+$(BUILD)/%.o: %.c $(wildcard include/*.h src/*/*.h) | $(DEPS_OK)
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) $(CFLAGS) -c $< -o $@
 
