@@ -74,8 +74,12 @@ $(BUILD)/bench/%: tests/bench/%.c $(LIB) | $(DEPS_OK)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(LDFLAGS) -o $@ $< $(LIB) $(LDLIBS)
 
 # --- the main job -------------------------------------------------------------
+# trackaudit exits 1 when a section FAILS: that is a verdict, not a build
+# failure, so only 2 (bad input) and 3 (numerical failure) fail this target.
 audit: $(BIN)
-	./$(BIN) audit
+	@./$(BIN) audit; rc=$$?; \
+	if [ $$rc -eq 1 ]; then echo "(trackaudit exit status 1: at least one section FAILS)"; fi; \
+	[ $$rc -le 1 ]
 
 # --- tests --------------------------------------------------------------------
 # Each tests/test_*.c is a cmocka program; tests/*.sh drive the command line.
