@@ -22,6 +22,7 @@
 #include <stdbool.h>
 
 #include "ta_model.h"
+#include "ta_sensitivity.h"
 #include "ta_sim.h"
 
 typedef enum {
@@ -85,6 +86,8 @@ typedef struct {
     double impact_fall_height_m;      /* (s sin gamma_max)^2 / (2 g): the equivalent fall */
     ta_tolerances tol;                /* tolerances used: the section's, at least the rules' minimum */
     ta_worst_case worst_case;         /* over the tolerance box; decides the verdict when computed */
+    bool has_sensitivity;             /* computed for fillets when the options ask for it */
+    ta_sensitivity sensitivity;       /* elasticities at the nominal point, h_z at the worst angle */
     long simulations;                 /* simulations spent on this section */
 } ta_finding;
 
@@ -97,6 +100,7 @@ typedef struct {
 
 typedef struct {
     double speed_scale;               /* what-if multiplier on every speed (1: as the rules say) */
+    bool sensitivity;                 /* compute elasticities per section (~90 simulations each) */
 } ta_audit_options;
 
 void ta_audit_options_defaults(ta_audit_options *o);

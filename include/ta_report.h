@@ -13,11 +13,16 @@
 #include <stdio.h>
 
 #include "ta_audit.h"
+#include "ta_sensitivity.h"
 #include "ta_sim.h"
 
 /* JSON primitives */
 void ta_json_string(FILE *out, const char *s);
 void ta_json_number(FILE *out, double x);
+
+/* Elasticities as a JSON object body (keys zenith_height_m, critical_angle_deg,
+ * zenith_elasticity, critical_angle_elasticity); indent prefixes every line. */
+void ta_write_sensitivity_json(FILE *out, const ta_sensitivity *s, const char *indent);
 
 /* One simulation: the keys of issue 2 (event, contact_time_s, ...). */
 void ta_write_sim_json(FILE *out, const ta_sim_result *r, const char *indent);

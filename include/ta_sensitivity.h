@@ -7,7 +7,10 @@
  * near 2).  Derivatives are central differences with a relative step of 1e-3,
  * repeated at half the step: the two must agree to 1% (or 1e-3 absolute) for
  * the value to be marked stable.  For the slope, whose nominal value is often
- * 0, the derivative per radian is given instead of an elasticity.
+ * 0, the derivative per radian is given instead of an elasticity.  The
+ * critical angle's derivatives come from the implicit function theorem at the
+ * critical point, d gamma_c/dp = -(dh_z/dp)/(dh_z/dgamma), checked in
+ * tests/test_worst_case.c against re-solving the critical angle.
  */
 #ifndef TA_SENSITIVITY_H
 #define TA_SENSITIVITY_H

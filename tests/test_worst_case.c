@@ -221,6 +221,33 @@ static void test_sensitivity(void **state)
     assert_true(s.critical[TA_SENS_SPEED].value < 0.0);      /* faster: a smaller angle suffices */
     for (int p = 0; p < TA_SENS_COUNT; p++)
         assert_true(s.zenith[p].defined);
+    /* finite-difference oracle for the critical angle's elasticities: re-solve
+     * the critical angle at p (1 +- 1e-3) (the library uses the implicit
+     * function theorem instead) */
+    const ta_sens_param params[3] = {TA_SENS_SPEED, TA_SENS_TURN_RADIUS, TA_SENS_FILLET_RADIUS};
+    for (int k = 0; k < 3; k++) {
+        double crit[2];
+        for (int side = 0; side < 2; side++) {
+            double f = side ? 1.0 - 1e-3 : 1.0 + 1e-3;
+            ta_sim_input moved = in;
+            double R = 38.0, rf = 0.125;
+            if (params[k] == TA_SENS_SPEED)
+                moved.speed_mps *= f;
+            if (params[k] == TA_SENS_TURN_RADIUS)
+                R *= f;
+            if (params[k] == TA_SENS_FILLET_RADIUS)
+                rf *= f;
+            ta_surface_torus(&moved.surface, R, rf);
+            ta_critical c;
+            assert_int_equal(ta_critical_angle(sim, &moved, 1.0, 30.0, &c, msg, sizeof msg), TA_OK);
+            crit[side] = c.angle_deg;
+        }
+        double direct = (crit[0] - crit[1]) / 2e-3 / s.critical_angle_deg;
+        expect_near("critical-angle elasticity", "re-solved critical angle, central difference +-1e-3",
+                    s.critical[params[k]].value, direct, 2e-3);
+        assert_true(s.critical[params[k]].stable);
+    }
+
     /* finite-difference oracle for the speed elasticity: ln ratio over +-1% */
     double up = 0, dn = 0;
     ta_sim_result r;

@@ -48,6 +48,7 @@ const char *ta_flag_advice(ta_flag f)
 void ta_audit_options_defaults(ta_audit_options *o)
 {
     o->speed_scale = 1.0;
+    o->sensitivity = true;
 }
 
 /* The speed the rules ask for at this section, or a diagnostic. */
@@ -85,7 +86,7 @@ static ta_status section_speed(const ta_track *t, const ta_section *s, const ta_
 }
 
 static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_section *s, const ta_rules *r,
-                               double speed, ta_finding *f, ta_diag_list *diags)
+                               const ta_audit_options *opts, double speed, ta_finding *f, ta_diag_list *diags)
 {
     memset(f, 0, sizeof *f);
     f->section = s;
@@ -133,6 +134,12 @@ static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_section 
             st = ta_worst_case_search(sim, &in, &nominal, &f->tol, r->angle_min_deg, r->angle_max_deg, r->margin_m,
                                       &f->worst_case, msg, sizeof msg);
             f->simulations += f->worst_case.simulations;
+        }
+        if (st == TA_OK && opts->sensitivity) {
+            in.entry_angle_rad = f->worst_angle_deg * DEG2RAD;
+            st = ta_sensitivity_at(sim, &in, s->exit_wall_height_m - r->margin_m, &f->sensitivity, msg, sizeof msg);
+            f->has_sensitivity = st == TA_OK;
+            f->simulations += f->sensitivity.simulations;
         }
         if (st != TA_OK) {
             ta_diag_add(diags, t->file, s->line, s->col, "", "section '%s' at %.4g m/s: %s", s->id, speed, msg);
@@ -201,7 +208,7 @@ ta_status ta_audit_track(ta_sim *sim, const ta_track *track, const ta_rules *rul
         }
     }
     for (size_t i = 0; st == TA_OK && i < track->n_sections; i++) {
-        st = audit_section(sim, track, &track->sections[i], rules, out->findings[i].speed_mps, &out->findings[i],
+        st = audit_section(sim, track, &track->sections[i], rules, opts, out->findings[i].speed_mps, &out->findings[i],
                            diags);
         if (st != TA_OK)
             break;

@@ -69,33 +69,13 @@ static ta_status zenith_of(sens_ctx *c, const ta_sim_input *in, double *h)
     return TA_OK;
 }
 
-static ta_status critical_of(sens_ctx *c, const ta_sim_input *in, double *angle, bool *found)
-{
-    ta_critical cr;
-    ta_status st = ta_critical_angle(c->sim, in, c->wall, TA_CRITICAL_MAX_DEG, &cr, c->msg, c->msg_len);
-    c->simulations += cr.simulations;
-    *found = cr.found;
-    *angle = cr.angle_deg;
-    return st;
-}
-
-/* Central difference of f (zenith or critical) in p with step h. */
-static ta_status derivative(sens_ctx *c, const ta_sim_input *base, ta_sens_param p, double h, int critical,
-                            double *d, bool *ok)
+/* Central difference of h_z in p with step h, at the input's angle. */
+static ta_status derivative(sens_ctx *c, const ta_sim_input *base, ta_sens_param p, double h, double *d)
 {
     double f[2];
-    *ok = true;
     for (int k = 0; k < 2; k++) {
         ta_sim_input in = moved(base, p, k ? -h : h);
-        ta_status st;
-        if (critical) {
-            bool found;
-            st = critical_of(c, &in, &f[k], &found);
-            if (!found)
-                *ok = false;
-        } else {
-            st = zenith_of(c, &in, &f[k]);
-        }
+        ta_status st = zenith_of(c, &in, &f[k]);
         if (st != TA_OK)
             return st;
     }
@@ -103,30 +83,29 @@ static ta_status derivative(sens_ctx *c, const ta_sim_input *base, ta_sens_param
     return TA_OK;
 }
 
-static ta_status one(sens_ctx *c, const ta_sim_input *base, ta_sens_param p, int critical, double f0,
-                     ta_sens_value *out)
+/* dh_z/dp at the input's angle, at steps h and h/2; stable when they agree. */
+static ta_status gradient(sens_ctx *c, const ta_sim_input *base, ta_sens_param p, double *d, bool *stable)
+{
+    double p0 = nominal_of(base, p);
+    double h = p == TA_SENS_SLOPE ? SLOPE_STEP : REL_STEP * fabs(p0);
+    double d1, d2;
+    ta_status st = derivative(c, base, p, h, &d1);
+    if (st == TA_OK)
+        st = derivative(c, base, p, 0.5 * h, &d2);
+    *d = d2;
+    *stable = fabs(d1 - d2) <= fmax(1e-2 * fabs(d2), 1e-9);
+    return st;
+}
+
+/* Elasticity from a derivative: dimensionless, or per rad for the slope. */
+static void elasticity(ta_sens_param p, double p0, double f0, double d, bool stable, ta_sens_value *out)
 {
     memset(out, 0, sizeof *out);
-    double p0 = nominal_of(base, p);
-    bool slope = p == TA_SENS_SLOPE;
-    if (f0 == 0.0 || (!slope && p0 == 0.0))
-        return TA_OK;
-    double h = slope ? SLOPE_STEP : REL_STEP * fabs(p0);
-    double d1, d2;
-    bool ok1, ok2;
-    ta_status st = derivative(c, base, p, h, critical, &d1, &ok1);
-    if (st == TA_OK)
-        st = derivative(c, base, p, 0.5 * h, critical, &d2, &ok2);
-    if (st != TA_OK || !ok1 || !ok2)
-        return st;
-    double scale = slope ? 1.0 : p0 / f0;
-    /* angle: the critical angle is in degrees, the input angle in radians; the
-     * elasticity is dimensionless either way */
-    double e1 = d1 * scale, e2 = d2 * scale;
+    if (f0 == 0.0 || (p != TA_SENS_SLOPE && p0 == 0.0))
+        return;
     out->defined = true;
-    out->value = e2;
-    out->stable = fabs(e1 - e2) <= fmax(1e-2 * fabs(e2), 1e-3);
-    return TA_OK;
+    out->value = p == TA_SENS_SLOPE ? d : d * p0 / f0;
+    out->stable = stable;
 }
 
 ta_status ta_sensitivity_at(ta_sim *sim, const ta_sim_input *base, double wall_height_m, ta_sensitivity *out,
@@ -134,14 +113,49 @@ ta_status ta_sensitivity_at(ta_sim *sim, const ta_sim_input *base, double wall_h
 {
     memset(out, 0, sizeof *out);
     sens_ctx c = {sim, wall_height_m, 0, msg, msg_len};
+
+    /* h_z at the nominal angle */
     ta_status st = zenith_of(&c, base, &out->zenith_height_m);
-    if (st == TA_OK)
-        st = critical_of(&c, base, &out->critical_angle_deg, &out->has_critical);
     for (int p = 0; st == TA_OK && p < TA_SENS_COUNT; p++) {
-        st = one(&c, base, (ta_sens_param)p, 0, out->zenith_height_m, &out->zenith[p]);
-        if (st == TA_OK && p != TA_SENS_ANGLE && out->has_critical)
-            st = one(&c, base, (ta_sens_param)p, 1, out->critical_angle_deg, &out->critical[p]);
+        double d;
+        bool stable;
+        st = gradient(&c, base, (ta_sens_param)p, &d, &stable);
+        if (st == TA_OK)
+            elasticity((ta_sens_param)p, nominal_of(base, (ta_sens_param)p), out->zenith_height_m, d, stable,
+                       &out->zenith[p]);
     }
+    if (st != TA_OK)
+        goto done;
+
+    /* The critical angle gamma_c solves h_z(gamma_c, p) = h_w, so by the
+     * implicit function theorem d gamma_c / dp = -(dh/dp) / (dh/dgamma) at
+     * gamma_c: two gradients at the critical point instead of re-solving the
+     * critical angle for every step.  Undefined where h_z is flat in gamma. */
+    ta_critical cr;
+    st = ta_critical_angle(sim, base, wall_height_m, TA_CRITICAL_MAX_DEG, &cr, msg, msg_len);
+    c.simulations += cr.simulations;
+    if (st != TA_OK || !cr.found)
+        goto done;
+    out->has_critical = true;
+    out->critical_angle_deg = cr.angle_deg;
+    ta_sim_input at_crit = *base;
+    at_crit.entry_angle_rad = cr.angle_deg * M_PI / 180.0;
+    double dh_dgamma;
+    bool stable_gamma;
+    st = gradient(&c, &at_crit, TA_SENS_ANGLE, &dh_dgamma, &stable_gamma);
+    if (st != TA_OK || dh_dgamma <= 0.0)
+        goto done;
+    for (int p = 0; st == TA_OK && p < TA_SENS_COUNT; p++) {
+        if (p == TA_SENS_ANGLE)
+            continue;
+        double dh_dp;
+        bool stable;
+        st = gradient(&c, &at_crit, (ta_sens_param)p, &dh_dp, &stable);
+        if (st == TA_OK)
+            elasticity((ta_sens_param)p, nominal_of(base, (ta_sens_param)p), at_crit.entry_angle_rad,
+                       -dh_dp / dh_dgamma, stable && stable_gamma, &out->critical[p]);
+    }
+done:
     out->simulations = c.simulations;
     return st;
 }

@@ -282,19 +282,6 @@ int cmd_critical(int argc, char **argv)
 
 /* ---------------------------------------------------------- sensitivity */
 
-static void sens_json(const char *key, const ta_sens_value *v, int last)
-{
-    printf("    \"%s\": ", key);
-    if (v->defined) {
-        printf("{\"value\": ");
-        ta_json_number(stdout, v->value);
-        printf(", \"stable\": %s}", v->stable ? "true" : "false");
-    } else {
-        printf("null");
-    }
-    puts(last ? "" : ",");
-}
-
 int cmd_sensitivity(int argc, char **argv)
 {
     opt o[] = {
@@ -331,25 +318,9 @@ int cmd_sensitivity(int argc, char **argv)
         return st == TA_ERR_INPUT ? 2 : 3;
     }
     if (strcmp(o[O_FORMAT].text, "json") == 0) {
-        printf("{\n  \"zenith_height_m\": ");
-        ta_json_number(stdout, s.zenith_height_m);
-        printf(",\n  \"critical_angle_deg\": ");
-        if (s.has_critical)
-            ta_json_number(stdout, s.critical_angle_deg);
-        else
-            printf("null");
-        printf(",\n  \"zenith_elasticity\": {\n");
-        for (int p = 0; p < TA_SENS_COUNT; p++)
-            sens_json(p == TA_SENS_SLOPE ? "slope_per_rad" : ta_sens_param_name((ta_sens_param)p), &s.zenith[p],
-                      p == TA_SENS_COUNT - 1);
-        printf("  },\n  \"critical_angle_elasticity\": {\n");
-        for (int p = 0; p < TA_SENS_COUNT; p++) {
-            if (p == TA_SENS_ANGLE)
-                continue;
-            sens_json(p == TA_SENS_SLOPE ? "slope_per_rad" : ta_sens_param_name((ta_sens_param)p), &s.critical[p],
-                      p == TA_SENS_COUNT - 1);
-        }
-        printf("  },\n  \"simulations\": %ld\n}\n", s.simulations);
+        printf("{\n");
+        ta_write_sensitivity_json(stdout, &s, "");
+        printf("}\n");
         return 0;
     }
     printf("zenith height %.4f m at %.3f deg; critical angle ", s.zenith_height_m, o[N_PHYS].number);

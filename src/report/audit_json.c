@@ -128,6 +128,13 @@ static void write_finding(FILE *out, const ta_finding *f, int last)
     ta_json_number(out, s->slope_rad);
     fprintf(out, ", \"in_bend\": %s},\n", s->in_bend ? "true" : "false");
     worst_case_json(out, in, f);
+    if (f->has_sensitivity) {
+        fprintf(out, "%s\"sensitivity\": {\n", in);
+        ta_write_sensitivity_json(out, &f->sensitivity, in);
+        fprintf(out, "%s},\n", in);
+    } else {
+        fprintf(out, "%s\"sensitivity\": null,\n", in);
+    }
     fprintf(out, "%s\"simulations\": %ld,\n", in, f->simulations);
     fprintf(out, "%s\"flags\": [", in);
     int first = 1;

@@ -116,3 +116,39 @@ void ta_write_sweep_text(FILE *out, const ta_sim_input *in, const double *angles
                 r->zenith_height_m);
     }
 }
+
+static void sens_value(FILE *out, const char *indent, const char *key, const ta_sens_value *v, int last)
+{
+    fprintf(out, "%s    \"%s\": ", indent, key);
+    if (v->defined) {
+        fputs("{\"value\": ", out);
+        ta_json_number(out, v->value);
+        fprintf(out, ", \"stable\": %s}", v->stable ? "true" : "false");
+    } else {
+        fputs("null", out);
+    }
+    fputs(last ? "\n" : ",\n", out);
+}
+
+void ta_write_sensitivity_json(FILE *out, const ta_sensitivity *s, const char *indent)
+{
+    fprintf(out, "%s  \"zenith_height_m\": ", indent);
+    ta_json_number(out, s->zenith_height_m);
+    fprintf(out, ",\n%s  \"critical_angle_deg\": ", indent);
+    if (s->has_critical)
+        ta_json_number(out, s->critical_angle_deg);
+    else
+        fputs("null", out);
+    fprintf(out, ",\n%s  \"zenith_elasticity\": {\n", indent);
+    for (int p = 0; p < TA_SENS_COUNT; p++)
+        sens_value(out, indent, p == TA_SENS_SLOPE ? "slope_per_rad" : ta_sens_param_name((ta_sens_param)p),
+                   &s->zenith[p], p == TA_SENS_COUNT - 1);
+    fprintf(out, "%s  },\n%s  \"critical_angle_elasticity\": {\n", indent, indent);
+    for (int p = 0; p < TA_SENS_COUNT; p++) {
+        if (p == TA_SENS_ANGLE)
+            continue;
+        sens_value(out, indent, p == TA_SENS_SLOPE ? "slope_per_rad" : ta_sens_param_name((ta_sens_param)p),
+                   &s->critical[p], p == TA_SENS_COUNT - 1);
+    }
+    fprintf(out, "%s  },\n%s  \"simulations\": %ld\n", indent, indent, s->simulations);
+}
