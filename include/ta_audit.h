@@ -82,6 +82,10 @@ typedef struct {
     double exit_wall_height_m;
     double required_wall_height_m;    /* worst zenith + margin: the wall that contains the whole envelope */
     double containment_margin_m;      /* exit wall - required wall; < 0 means not contained */
+    bool has_height_at_exit_wall;     /* the section gives exit_wall_distance and the worst angle launches */
+    double height_at_exit_wall_m;     /* flight height when the worst-angle path has covered that distance
+                                         (physics.md section 7; information, the verdict uses the zenith;
+                                         0 when it is back on the floor before the wall) */
     double lateral_impact_speed_mps;  /* s sin(gamma_max): speed into the wall at the envelope's largest angle */
     double impact_fall_height_m;      /* (s sin gamma_max)^2 / (2 g): the equivalent fall */
     ta_tolerances tol;                /* tolerances used: the section's, at least the rules' minimum */

@@ -177,6 +177,23 @@ static void test_fails_within_tolerance(void **state)
     expect_near("worst-case wall m", "box edge: nominal - tolerance", f0->worst_case.at.exit_wall_height_m, 0.33, 1e-12);
     assert_true(f1->pass);
     assert_false(f1->worst_case.computed);
+    ta_track_audit_free(&a);
+
+    /* Flight height at the exit wall (physics.md section 7): with the wall at
+     * the distance to the zenith the path is at its zenith there (oracle: the
+     * parabola's apex, computed independently from t_f and h_z). */
+    sec[1].has_exit_wall_distance = true;
+    sec[1].exit_wall_distance_m = 1.0;
+    assert_int_equal(ta_audit_track(sim, &track, &rules, NULL, &a, &diags), TA_OK);
+    double dz = a.findings[1].worst.distance_to_zenith_m;
+    ta_track_audit_free(&a);
+    sec[1].exit_wall_distance_m = dz;
+    assert_int_equal(ta_audit_track(sim, &track, &rules, NULL, &a, &diags), TA_OK);
+    f1 = &a.findings[1];
+    assert_true(f1->has_height_at_exit_wall);
+    expect_rel("height at the wall m", "apex of the flight parabola = h_z", f1->height_at_exit_wall_m,
+               f1->worst_zenith_height_m, 1e-9);
+    sec[1].has_exit_wall_distance = false;
 
     /* determinism: two runs give byte-identical JSON */
     char *buf[2] = {NULL, NULL};

@@ -85,6 +85,22 @@ static ta_status section_speed(const ta_track *t, const ta_section *s, const ta_
     return TA_OK;
 }
 
+/* Height of the ballistic flight above the floor once it has covered a
+ * horizontal distance d from the release point: the flight path judged at the
+ * wall rather than at its zenith.  Gravity normal to the floor is g cos(beta). */
+static bool height_at_distance(const ta_sim_result *r, double slope_rad, double d, double *height)
+{
+    double vn = r->com_vertical_speed_mps;
+    double vh = sqrt(fmax(r->release_speed_mps * r->release_speed_mps -
+                          r->launch_vertical_speed_mps * r->launch_vertical_speed_mps, 0.0));
+    if (vh <= 0.0)
+        return false;
+    double t = d / vh, g = TA_GRAVITY_MPS2 * cos(slope_rad);
+    /* 0: the flight is back on the floor before the wall */
+    *height = fmax(r->release_height_m + vn * t - 0.5 * g * t * t, 0.0);
+    return true;
+}
+
 static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_section *s, const ta_rules *r,
                                const ta_audit_options *opts, double speed, ta_finding *f, ta_diag_list *diags)
 {
@@ -147,6 +163,10 @@ static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_section 
         }
     }
 
+    if (s->has_exit_wall_distance && f->worst.event != TA_EVENT_RETURNED_TO_FLOOR &&
+        !(f->flags & TA_FLAG_SQUARE_CORNER))
+        f->has_height_at_exit_wall = height_at_distance(&f->worst, s->slope_rad, s->exit_wall_distance_m,
+                                                        &f->height_at_exit_wall_m);
     f->required_wall_height_m = f->worst_zenith_height_m + r->margin_m;
     f->containment_margin_m = s->exit_wall_height_m - f->required_wall_height_m;
     /* Reaching the wall top is not containment (margin <= 0 fails).  The

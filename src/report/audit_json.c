@@ -118,6 +118,12 @@ static void write_finding(FILE *out, const ta_finding *f, int last)
     num(out, in, "exit_wall_height_m", f->exit_wall_height_m);
     num(out, in, "required_wall_height_m", f->required_wall_height_m);
     num(out, in, "containment_margin_m", f->containment_margin_m);
+    fprintf(out, "%s\"height_at_exit_wall_m\": ", in);
+    if (f->has_height_at_exit_wall)
+        ta_json_number(out, f->height_at_exit_wall_m);
+    else
+        fputs("null", out);
+    fputs(",\n", out);
     num(out, in, "lateral_impact_speed_mps", f->lateral_impact_speed_mps);
     num(out, in, "impact_fall_height_m", f->impact_fall_height_m);
     fprintf(out, "%s\"geometry\": {\"turn_radius_m\": ", in);
