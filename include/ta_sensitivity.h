@@ -17,6 +17,7 @@
 
 #include <stdbool.h>
 
+#include "ta_search.h"
 #include "ta_sim.h"
 
 typedef enum { TA_SENS_SPEED, TA_SENS_ANGLE, TA_SENS_TURN_RADIUS, TA_SENS_FILLET_RADIUS, TA_SENS_SLOPE,
@@ -40,8 +41,9 @@ typedef struct {
 } ta_sensitivity;
 
 /* base: the nominal input (angle in base->entry_angle_rad).  wall_height_m is
- * the threshold for the critical angle. */
-ta_status ta_sensitivity_at(ta_sim *sim, const ta_sim_input *base, double wall_height_m, ta_sensitivity *out,
-                            char *msg, size_t msg_len);
+ * the threshold for the critical angle.  known_critical: the critical angle of
+ * base for that threshold when the caller has it already (NULL: search it). */
+ta_status ta_sensitivity_at(ta_sim *sim, const ta_sim_input *base, double wall_height_m,
+                            const ta_critical *known_critical, ta_sensitivity *out, char *msg, size_t msg_len);
 
 #endif

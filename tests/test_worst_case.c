@@ -225,7 +225,7 @@ static void test_sensitivity(void **state)
     in.entry_angle_rad = 8.0 * DEG;
     ta_sensitivity s;
     char msg[256];
-    assert_int_equal(ta_sensitivity_at(sim, &in, 1.0, &s, msg, sizeof msg), TA_OK);
+    assert_int_equal(ta_sensitivity_at(sim, &in, 1.0, NULL, &s, msg, sizeof msg), TA_OK);
     print_message("elasticity of h_z: speed %.4f angle %.4f R %.4f r %.4f; dh/dbeta %.4f m/rad\n",
                   s.zenith[TA_SENS_SPEED].value, s.zenith[TA_SENS_ANGLE].value, s.zenith[TA_SENS_TURN_RADIUS].value,
                   s.zenith[TA_SENS_FILLET_RADIUS].value, s.zenith[TA_SENS_SLOPE].value);

@@ -131,13 +131,13 @@ static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_section 
 
         char msg[512];
         ta_worst w;
+        ta_critical c;
         ta_status st = ta_worst_in_envelope(sim, &in, r->angle_min_deg, r->angle_max_deg, &w, msg, sizeof msg);
         if (st == TA_OK) {
             f->worst = w.at_worst;
             f->worst_angle_deg = w.angle_deg;
             f->worst_zenith_height_m = w.at_worst.zenith_height_m;
             f->simulations += w.simulations;
-            ta_critical c;
             st = ta_critical_angle(sim, &in, s->exit_wall_height_m - r->margin_m, TA_CRITICAL_MAX_DEG, &c, msg,
                                    sizeof msg);
             f->simulations += c.simulations;
@@ -153,7 +153,8 @@ static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_section 
         }
         if (st == TA_OK && opts->sensitivity) {
             in.entry_angle_rad = f->worst_angle_deg * DEG2RAD;
-            st = ta_sensitivity_at(sim, &in, s->exit_wall_height_m - r->margin_m, &f->sensitivity, msg, sizeof msg);
+            st = ta_sensitivity_at(sim, &in, s->exit_wall_height_m - r->margin_m, &c, &f->sensitivity, msg,
+                                   sizeof msg);
             f->has_sensitivity = st == TA_OK;
             f->simulations += f->sensitivity.simulations;
         }

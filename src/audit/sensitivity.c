@@ -108,8 +108,8 @@ static void elasticity(ta_sens_param p, double p0, double f0, double d, bool sta
     out->stable = stable;
 }
 
-ta_status ta_sensitivity_at(ta_sim *sim, const ta_sim_input *base, double wall_height_m, ta_sensitivity *out,
-                            char *msg, size_t msg_len)
+ta_status ta_sensitivity_at(ta_sim *sim, const ta_sim_input *base, double wall_height_m,
+                            const ta_critical *known_critical, ta_sensitivity *out, char *msg, size_t msg_len)
 {
     memset(out, 0, sizeof *out);
     sens_ctx c = {sim, wall_height_m, 0, msg, msg_len};
@@ -132,8 +132,12 @@ ta_status ta_sensitivity_at(ta_sim *sim, const ta_sim_input *base, double wall_h
      * gamma_c: two gradients at the critical point instead of re-solving the
      * critical angle for every step.  Undefined where h_z is flat in gamma. */
     ta_critical cr;
-    st = ta_critical_angle(sim, base, wall_height_m, TA_CRITICAL_MAX_DEG, &cr, msg, msg_len);
-    c.simulations += cr.simulations;
+    if (known_critical) {
+        cr = *known_critical;
+    } else {
+        st = ta_critical_angle(sim, base, wall_height_m, TA_CRITICAL_MAX_DEG, &cr, msg, msg_len);
+        c.simulations += cr.simulations;
+    }
     if (st != TA_OK || !cr.found)
         goto done;
     out->has_critical = true;

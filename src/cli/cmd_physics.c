@@ -311,7 +311,7 @@ int cmd_sensitivity(int argc, char **argv)
         return 3;
     ta_sensitivity s;
     char msg[512];
-    ta_status st = ta_sensitivity_at(sim, &in, o[N_PHYS + 1].number, &s, msg, sizeof msg);
+    ta_status st = ta_sensitivity_at(sim, &in, o[N_PHYS + 1].number, NULL, &s, msg, sizeof msg);
     ta_sim_free(sim);
     if (st != TA_OK) {
         ta_cli_error("sensitivity", "%s", msg);
