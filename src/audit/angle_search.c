@@ -63,6 +63,49 @@ const char *ta_nlopt_result_name(int code)
     return nlopt_result_to_string((nlopt_result)code);
 }
 
+/* One-dimensional NLopt refinement on [lo, hi] from *x.  The critical angle
+ * minimises the angle under the containment constraint (COBYLA); the
+ * envelope maximises the zenith height (BOBYQA).  *code gets NLopt's result. */
+typedef enum { REFINE_CRITICAL, REFINE_MAX_ZENITH } refine_kind;
+
+static double objective_angle(unsigned n, const double *x, double *grad, void *data);
+static double constraint_contained(unsigned n, const double *x, double *grad, void *data);
+static double objective_zenith(unsigned n, const double *x, double *grad, void *data);
+
+static ta_status refine_1d(search_ctx *c, refine_kind kind, double lo, double hi, double *x, double *fval,
+                           int *code_out, char *msg, size_t len)
+{
+    nlopt_opt opt = nlopt_create(kind == REFINE_CRITICAL ? NLOPT_LN_COBYLA : NLOPT_LN_BOBYQA, 1);
+    if (!opt)
+        return nlopt_failure(NLOPT_OUT_OF_MEMORY, "set-up", msg, len);
+    c->opt = opt;
+    double step[1] = {(hi - lo) / 4.0};
+    nlopt_result code = nlopt_set_lower_bounds1(opt, lo);
+    if (code > 0) code = nlopt_set_upper_bounds1(opt, hi);
+    if (kind == REFINE_CRITICAL) {
+        if (code > 0) code = nlopt_set_min_objective(opt, objective_angle, c);
+        if (code > 0) code = nlopt_add_inequality_constraint(opt, constraint_contained, c, 0.0);
+    } else {
+        if (code > 0) code = nlopt_set_max_objective(opt, objective_zenith, c);
+    }
+    if (code > 0) code = nlopt_set_xtol_abs1(opt, TA_ANGLE_XTOL_DEG);
+    if (code > 0) code = nlopt_set_initial_step(opt, step);
+    if (code > 0) code = nlopt_set_maxeval(opt, TA_REFINE_MAX_EVALS);
+    if (code > 0)
+        code = nlopt_optimize(opt, x, fval);
+    nlopt_destroy(opt);
+    c->opt = NULL;
+    *code_out = (int)code;
+    if (c->status != TA_OK) {
+        sim_failure(c, msg, len, x[0]);
+        return c->status;
+    }
+    if (code < 0)
+        return nlopt_failure(code, kind == REFINE_CRITICAL ? "critical-angle refinement" : "envelope refinement",
+                             msg, len);
+    return TA_OK;
+}
+
 /* ----------------------------------------------------------- critical angle */
 
 /* COBYLA: minimise gamma ... */
@@ -123,38 +166,16 @@ ta_status ta_critical_angle(ta_sim *sim, const ta_sim_input *base, double thresh
         return TA_OK; /* never reached: no critical angle up to max_deg */
 
     /* Refine inside the bracket with COBYLA. */
-    nlopt_opt opt = nlopt_create(NLOPT_LN_COBYLA, 1);
-    if (!opt)
-        return nlopt_failure(NLOPT_OUT_OF_MEMORY, "set-up", msg, msg_len);
-    c.opt = opt;
-    double x[1] = {hi}, fval = 0.0, step[1] = {(hi - lo) / 4.0};
-    nlopt_result code = nlopt_set_lower_bounds1(opt, lo);
-    if (code > 0) code = nlopt_set_upper_bounds1(opt, hi);
-    if (code > 0) code = nlopt_set_min_objective(opt, objective_angle, &c);
-    if (code > 0) code = nlopt_add_inequality_constraint(opt, constraint_contained, &c, 0.0);
-    if (code > 0) code = nlopt_set_xtol_abs1(opt, TA_ANGLE_XTOL_DEG);
-    if (code > 0) code = nlopt_set_initial_step(opt, step);
-    if (code > 0) code = nlopt_set_maxeval(opt, 500);
-    if (code < 0) {
-        nlopt_destroy(opt);
-        return nlopt_failure(code, "set-up", msg, msg_len);
-    }
-    code = nlopt_optimize(opt, x, &fval);
-    nlopt_destroy(opt);
-    out->nlopt_code = (int)code;
+    double x[1] = {hi}, fval = 0.0;
+    ta_status st = refine_1d(&c, REFINE_CRITICAL, lo, hi, x, &fval, &out->nlopt_code, msg, msg_len);
     out->simulations = c.simulations;
-    if (c.status != TA_OK) {
-        sim_failure(&c, msg, msg_len, x[0]);
-        return c.status;
-    }
-    if (code < 0)
-        return nlopt_failure(code, "critical-angle refinement", msg, msg_len);
+    if (st != TA_OK)
+        return st;
 
     /* COBYLA's answer may sit within its x tolerance on either side of the
      * crossing (measured against bisection: < 1e-7 deg, tests/test_search.c). */
     out->found = true;
     out->angle_deg = x[0];
-    c.opt = NULL;
     out->zenith_height_m = eval_zenith(&c, x[0]);
     out->simulations = c.simulations;
     if (c.status != TA_OK) {
@@ -202,30 +223,10 @@ ta_status ta_worst_in_envelope(ta_sim *sim, const ta_sim_input *base, double min
     if (max_deg > min_deg) {
         double lo = min_deg + (max_deg - min_deg) * (best_i > 0 ? best_i - 1 : 0) / cells;
         double hi = min_deg + (max_deg - min_deg) * (best_i < cells ? best_i + 1 : cells) / cells;
-        nlopt_opt opt = nlopt_create(NLOPT_LN_BOBYQA, 1);
-        if (!opt)
-            return nlopt_failure(NLOPT_OUT_OF_MEMORY, "set-up", msg, msg_len);
-        c.opt = opt;
-        double x[1] = {best_a}, fval = 0.0, step[1] = {(hi - lo) / 4.0};
-        nlopt_result code = nlopt_set_lower_bounds1(opt, lo);
-        if (code > 0) code = nlopt_set_upper_bounds1(opt, hi);
-        if (code > 0) code = nlopt_set_max_objective(opt, objective_zenith, &c);
-        if (code > 0) code = nlopt_set_xtol_abs1(opt, TA_ANGLE_XTOL_DEG);
-        if (code > 0) code = nlopt_set_initial_step(opt, step);
-        if (code > 0) code = nlopt_set_maxeval(opt, 200);
-        if (code < 0) {
-            nlopt_destroy(opt);
-            return nlopt_failure(code, "set-up", msg, msg_len);
-        }
-        code = nlopt_optimize(opt, x, &fval);
-        nlopt_destroy(opt);
-        out->nlopt_code = (int)code;
-        if (c.status != TA_OK) {
-            sim_failure(&c, msg, msg_len, x[0]);
-            return c.status;
-        }
-        if (code < 0)
-            return nlopt_failure(code, "worst-case refinement", msg, msg_len);
+        double x[1] = {best_a}, fval = 0.0;
+        ta_status st = refine_1d(&c, REFINE_MAX_ZENITH, lo, hi, x, &fval, &out->nlopt_code, msg, msg_len);
+        if (st != TA_OK)
+            return st;
         if (fval > best_h) {
             best_h = fval;
             best_a = x[0];

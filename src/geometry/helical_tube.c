@@ -11,37 +11,14 @@
 #include <math.h>
 
 #include "ta_surface.h"
+#include "tube_frame.h"
 
 static void helical_eval(const ta_surface *s, double u, double v, ta_surface_frame *f)
 {
-    const double R = s->turn_radius_m, r = s->fillet_radius_m;
-    const double p = R * tan(s->slope_rad);
-    const double su = sin(u), cu = cos(u), sv = sin(v), cv = cos(v);
-    const double rho = R - r * sv;
-
-    f->r[0] = rho * su;
-    f->r[1] = rho * cu - R;
-    f->r[2] = r * (1.0 - cv) - p * u;
-
-    f->r_u[0] = rho * cu;
-    f->r_u[1] = -rho * su;
+    const double p = s->turn_radius_m * tan(s->slope_rad);
+    ta_tube_frame(s->turn_radius_m, s->fillet_radius_m, u, v, f);
+    f->r[2] -= p * u;
     f->r_u[2] = -p;
-
-    f->r_v[0] = -r * cv * su;
-    f->r_v[1] = -r * cv * cu;
-    f->r_v[2] = r * sv;
-
-    f->r_uu[0] = -rho * su;
-    f->r_uu[1] = -rho * cu;
-    f->r_uu[2] = 0.0;
-
-    f->r_uv[0] = -r * cv * cu;
-    f->r_uv[1] = r * cv * su;
-    f->r_uv[2] = 0.0;
-
-    f->r_vv[0] = r * sv * su;
-    f->r_vv[1] = r * sv * cu;
-    f->r_vv[2] = r * cv;
 
     /* n = -(r_u x r_v) / |r_u x r_v|: the sign that points into the track, as in
      * the paper's eq. for n; at p = 0 this is exactly the torus normal. */

@@ -7,46 +7,17 @@
  * The tube's cross-section circle is centred at distance R from the turn axis and
  * height r: the floor z = 0 is tangent at v = 0 and the inside wall (the cylinder
  * of radius R - r) at v = pi/2.  Note r_vv: the paper prints its x and y signs
- * wrong; the version here is d(r_v)/dv, checked against finite differences in
+ * wrong; tube_frame.h uses d(r_v)/dv, checked against finite differences in
  * tests/test_geometry.c.
  */
 #include <math.h>
 
 #include "ta_surface.h"
+#include "tube_frame.h"
 
 static void torus_eval(const ta_surface *s, double u, double v, ta_surface_frame *f)
 {
-    const double R = s->turn_radius_m, r = s->fillet_radius_m;
-    const double su = sin(u), cu = cos(u), sv = sin(v), cv = cos(v);
-    const double rho = R - r * sv;
-
-    f->r[0] = rho * su;
-    f->r[1] = rho * cu - R;
-    f->r[2] = r * (1.0 - cv);
-
-    f->r_u[0] = rho * cu;
-    f->r_u[1] = -rho * su;
-    f->r_u[2] = 0.0;
-
-    f->r_v[0] = -r * cv * su;
-    f->r_v[1] = -r * cv * cu;
-    f->r_v[2] = r * sv;
-
-    f->r_uu[0] = -rho * su;
-    f->r_uu[1] = -rho * cu;
-    f->r_uu[2] = 0.0;
-
-    f->r_uv[0] = -r * cv * cu;
-    f->r_uv[1] = r * cv * su;
-    f->r_uv[2] = 0.0;
-
-    f->r_vv[0] = r * sv * su;
-    f->r_vv[1] = r * sv * cu;
-    f->r_vv[2] = r * cv;
-
-    f->n[0] = sv * su;
-    f->n[1] = sv * cu;
-    f->n[2] = cv;
+    ta_tube_frame(s->turn_radius_m, s->fillet_radius_m, u, v, f);
 }
 
 void ta_surface_torus(ta_surface *s, double turn_radius_m, double fillet_radius_m)
