@@ -104,7 +104,13 @@ typedef struct {
 
 typedef struct {
     double speed_scale;               /* what-if multiplier on every speed (1: as the rules say) */
-    bool sensitivity;                 /* compute elasticities per section (~90 simulations each) */
+    bool sensitivity;                 /* compute elasticities per section (~40 simulations each) */
+    int threads;                      /* sections audited in parallel (1: in the caller's thread only);
+                                         results do not depend on it */
+    /* Called after each section (from whichever thread finished it, one call
+     * at a time) with the number done so far; NULL for none. */
+    void (*progress)(size_t done, size_t total, void *ctx);
+    void *progress_ctx;
 } ta_audit_options;
 
 void ta_audit_options_defaults(ta_audit_options *o);

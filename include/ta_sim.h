@@ -113,6 +113,9 @@ ta_status ta_sim_run(ta_sim *sim, const ta_sim_input *in, ta_sim_result *out,
 /* The last error message of this simulator ("" if none). */
 const char *ta_sim_error(const ta_sim *sim);
 
+/* The settings a simulator was created with. */
+const ta_sim_settings *ta_sim_get_settings(const ta_sim *sim);
+
 /* Number of ta_sim_run calls so far (for reporting the cost of a search). */
 long ta_sim_count(const ta_sim *sim);
 

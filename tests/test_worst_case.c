@@ -278,12 +278,59 @@ static void test_sensitivity(void **state)
                 log(up / dn) / (2.0 * log(1.01)), 0.01);
 }
 
+static void count_progress(size_t done, size_t total, void *ctx)
+{
+    size_t *calls = ctx;
+    assert_true(done >= 1 && done <= total);
+    (*calls)++;
+}
+
+/* Sections audited in parallel give the same report, byte for byte, as in
+ * one thread (oracle: the serial audit). */
+static void test_threads_same_result(void **state)
+{
+    (void)state;
+    ta_diag_list diags;
+    ta_diag_init(&diags);
+    ta_track t;
+    ta_rules r;
+    assert_int_equal(ta_track_load("tracks/example-design.yaml", &t, &diags), TA_OK);
+    assert_int_equal(ta_rules_load("rules/containment.yaml", &r, &diags), TA_OK);
+    char *buf[2] = {NULL, NULL};
+    size_t len[2];
+    size_t progress_calls[2] = {0, 0};
+    for (int k = 0; k < 2; k++) {
+        ta_audit_options o;
+        ta_audit_options_defaults(&o);
+        o.threads = k ? 3 : 1;
+        o.progress = count_progress;
+        o.progress_ctx = &progress_calls[k];
+        ta_track_audit a;
+        assert_int_equal(ta_audit_track(sim, &t, &r, &o, &a, &diags), TA_OK);
+        FILE *mf = open_memstream(&buf[k], &len[k]);
+        ta_audit_run run = {"test", &r, &a, 1, 1.0};
+        ta_write_audit_json(mf, &run);
+        fclose(mf);
+        ta_track_audit_free(&a);
+    }
+    assert_int_equal(progress_calls[0], t.n_sections);
+    assert_int_equal(progress_calls[1], t.n_sections);
+    assert_int_equal(len[0], len[1]);
+    assert_memory_equal(buf[0], buf[1], len[0]);
+    free(buf[0]);
+    free(buf[1]);
+    ta_track_free(&t);
+    ta_rules_free(&r);
+    ta_diag_free(&diags);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_worst_case_beats_grid),
         cmocka_unit_test(test_fails_within_tolerance),
         cmocka_unit_test(test_sensitivity),
+        cmocka_unit_test(test_threads_same_result),
     };
     return cmocka_run_group_tests_name("worst_case", tests, setup, teardown);
 }

@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <threads.h>
 
 #include "ta_audit.h"
 #include "ta_search.h"
@@ -47,8 +48,10 @@ const char *ta_flag_advice(ta_flag f)
 
 void ta_audit_options_defaults(ta_audit_options *o)
 {
+    memset(o, 0, sizeof *o);
     o->speed_scale = 1.0;
     o->sensitivity = true;
+    o->threads = 1;
 }
 
 /* The speed the rules ask for at this section, or a diagnostic. */
@@ -194,6 +197,135 @@ static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_section 
     return TA_OK;
 }
 
+/* ------------------------------------------------- sections, in parallel */
+
+/* Workers take the next section from a shared counter.  Each has its own
+ * simulator (CVODE instance) and diagnostics; sections are independent, so
+ * the findings are the same whatever the number of threads or the order.  On
+ * a failure the workers stop, and the failure of the lowest-numbered section
+ * among those that failed is reported. */
+typedef struct {
+    const ta_track *track;
+    const ta_rules *rules;
+    const ta_audit_options *opts;
+    ta_track_audit *out;
+    mtx_t lock;
+    size_t next, done;
+    size_t failed_at;         /* lowest failing section, n_sections if none */
+    ta_status failed_status;
+    ta_diag_list failed_diags;
+} section_queue;
+
+typedef struct {
+    section_queue *q;
+    ta_sim *sim;
+    ta_status status;         /* of creating the simulator */
+} worker;
+
+static int take(section_queue *q, size_t *i)
+{
+    mtx_lock(&q->lock);
+    int ok = q->next < q->track->n_sections && q->failed_at == q->track->n_sections;
+    if (ok)
+        *i = q->next++;
+    mtx_unlock(&q->lock);
+    return ok;
+}
+
+static int work(void *arg)
+{
+    worker *w = arg;
+    section_queue *q = w->q;
+    size_t i;
+    while (take(q, &i)) {
+        ta_diag_list d;
+        ta_diag_init(&d);
+        ta_finding *f = &q->out->findings[i];
+        ta_status st = audit_section(w->sim, q->track, &q->track->sections[i], q->rules, q->opts, f->speed_mps, f, &d);
+        mtx_lock(&q->lock);
+        if (st != TA_OK && i < q->failed_at) {
+            ta_diag_free(&q->failed_diags);
+            q->failed_diags = d;
+            ta_diag_init(&d);
+            q->failed_at = i;
+            q->failed_status = st;
+        }
+        q->done++;
+        if (st == TA_OK && q->opts->progress)
+            q->opts->progress(q->done, q->track->n_sections, q->opts->progress_ctx);
+        mtx_unlock(&q->lock);
+        ta_diag_free(&d);
+    }
+    return 0;
+}
+
+enum { MAX_THREADS = 64 };
+
+static ta_status audit_sections(ta_sim *sim, const ta_track *track, const ta_rules *rules,
+                                const ta_audit_options *opts, ta_track_audit *out, ta_diag_list *diags)
+{
+    section_queue q;
+    memset(&q, 0, sizeof q);
+    q.track = track;
+    q.rules = rules;
+    q.opts = opts;
+    q.out = out;
+    q.failed_at = track->n_sections;
+    q.failed_status = TA_OK;
+    ta_diag_init(&q.failed_diags);
+    if (mtx_init(&q.lock, mtx_plain) != thrd_success) {
+        ta_diag_add(diags, track->file, 0, 0, "", "cannot create a mutex for the audit threads");
+        return TA_ERR_NOMEM;
+    }
+    int n = opts->threads < 1 ? 1 : opts->threads > MAX_THREADS ? MAX_THREADS : opts->threads;
+    if ((size_t)n > track->n_sections)
+        n = track->n_sections ? (int)track->n_sections : 1;
+    worker workers[MAX_THREADS];
+    thrd_t threads[MAX_THREADS];
+    int started = 0;
+    ta_status st = TA_OK;
+    for (int k = 0; k < n; k++) {
+        workers[k].q = &q;
+        workers[k].status = TA_OK;
+        workers[k].sim = sim;
+        if (k == 0)
+            continue; /* the caller's thread, with the caller's simulator */
+        char msg[256];
+        workers[k].sim = ta_sim_create(ta_sim_get_settings(sim), msg, sizeof msg);
+        if (!workers[k].sim) {
+            ta_diag_add(diags, track->file, 0, 0, "", "%s", msg);
+            st = TA_ERR_NUMERIC;
+            break;
+        }
+        if (thrd_create(&threads[k], work, &workers[k]) != thrd_success) {
+            ta_sim_free(workers[k].sim);
+            break; /* fewer threads: still correct */
+        }
+        started = k;
+    }
+    if (st == TA_OK)
+        work(&workers[0]);
+    else {
+        mtx_lock(&q.lock);
+        q.next = track->n_sections; /* stop the others */
+        mtx_unlock(&q.lock);
+    }
+    for (int k = 1; k <= started; k++) {
+        thrd_join(threads[k], NULL);
+        ta_sim_free(workers[k].sim);
+    }
+    if (st == TA_OK && q.failed_at < track->n_sections) {
+        for (size_t k = 0; k < q.failed_diags.count; k++) {
+            const ta_diag *d = &q.failed_diags.items[k];
+            ta_diag_add(diags, d->file, d->line, d->col, d->path, "%s", d->message);
+        }
+        st = q.failed_status;
+    }
+    ta_diag_free(&q.failed_diags);
+    mtx_destroy(&q.lock);
+    return st;
+}
+
 ta_status ta_audit_track(ta_sim *sim, const ta_track *track, const ta_rules *rules,
                          const ta_audit_options *opts, ta_track_audit *out, ta_diag_list *diags)
 {
@@ -228,11 +360,9 @@ ta_status ta_audit_track(ta_sim *sim, const ta_track *track, const ta_rules *rul
             st = TA_ERR_INPUT;
         }
     }
+    if (st == TA_OK)
+        st = audit_sections(sim, track, rules, opts, out, diags);
     for (size_t i = 0; st == TA_OK && i < track->n_sections; i++) {
-        st = audit_section(sim, track, &track->sections[i], rules, opts, out->findings[i].speed_mps, &out->findings[i],
-                           diags);
-        if (st != TA_OK)
-            break;
         out->n_findings++;
         if (out->findings[i].pass)
             out->n_pass++;

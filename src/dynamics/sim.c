@@ -250,6 +250,7 @@ void ta_sim_free(ta_sim *sim)
 
 const char *ta_sim_error(const ta_sim *sim) { return sim->error; }
 long ta_sim_count(const ta_sim *sim) { return sim->runs; }
+const ta_sim_settings *ta_sim_get_settings(const ta_sim *sim) { return &sim->settings; }
 
 /* ------------------------------------------------------------- validation */
 

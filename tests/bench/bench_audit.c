@@ -119,7 +119,10 @@ int main(void)
         return fail("cannot load the synthetic track", &diags);
     double t_load = now_s() - t0;
     ta_track_audit a;
-    if (ta_audit_track(sim, &big, &rules, NULL, &a, &diags) != TA_OK)
+    ta_audit_options opts;
+    ta_audit_options_defaults(&opts);
+    opts.threads = 2; /* the machine's two cores */
+    if (ta_audit_track(sim, &big, &rules, &opts, &a, &diags) != TA_OK)
         return fail("synthetic audit failed", &diags);
     double t_all = now_s() - t0;
     struct rusage ru;
