@@ -13,7 +13,7 @@ CC       ?= gcc
 BUILD    ?= build
 OPT      ?= -O2
 CPPFLAGS += -Iinclude -D_DEFAULT_SOURCE
-CFLAGS   += -std=c11 -Wall -Wextra -Wpedantic -Werror $(OPT) -g
+CFLAGS   += -std=c11 -Wall -Wextra -Wpedantic -Werror $(OPT) -g -pthread
 # SUNDIALS 6.4 (libsundials-dev) ships no pkg-config file.
 LDLIBS   += -lsundials_cvode -lsundials_nvecserial -lnlopt -lfyaml -lm
 TEST_LDLIBS = -lcmocka

@@ -4,7 +4,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <threads.h>
+#include <pthread.h>
 
 #include "ta_audit.h"
 #include "ta_search.h"
@@ -209,7 +209,7 @@ typedef struct {
     const ta_rules *rules;
     const ta_audit_options *opts;
     ta_track_audit *out;
-    mtx_t lock;
+    pthread_mutex_t lock;
     size_t next, done;
     size_t failed_at;         /* lowest failing section, n_sections if none */
     ta_status failed_status;
@@ -224,15 +224,15 @@ typedef struct {
 
 static int take(section_queue *q, size_t *i)
 {
-    mtx_lock(&q->lock);
+    pthread_mutex_lock(&q->lock);
     int ok = q->next < q->track->n_sections && q->failed_at == q->track->n_sections;
     if (ok)
         *i = q->next++;
-    mtx_unlock(&q->lock);
+    pthread_mutex_unlock(&q->lock);
     return ok;
 }
 
-static int work(void *arg)
+static void *work(void *arg)
 {
     worker *w = arg;
     section_queue *q = w->q;
@@ -242,7 +242,7 @@ static int work(void *arg)
         ta_diag_init(&d);
         ta_finding *f = &q->out->findings[i];
         ta_status st = audit_section(w->sim, q->track, &q->track->sections[i], q->rules, q->opts, f->speed_mps, f, &d);
-        mtx_lock(&q->lock);
+        pthread_mutex_lock(&q->lock);
         if (st != TA_OK && i < q->failed_at) {
             ta_diag_free(&q->failed_diags);
             q->failed_diags = d;
@@ -253,10 +253,10 @@ static int work(void *arg)
         q->done++;
         if (st == TA_OK && q->opts->progress)
             q->opts->progress(q->done, q->track->n_sections, q->opts->progress_ctx);
-        mtx_unlock(&q->lock);
+        pthread_mutex_unlock(&q->lock);
         ta_diag_free(&d);
     }
-    return 0;
+    return NULL;
 }
 
 enum { MAX_THREADS = 64 };
@@ -273,7 +273,7 @@ static ta_status audit_sections(ta_sim *sim, const ta_track *track, const ta_rul
     q.failed_at = track->n_sections;
     q.failed_status = TA_OK;
     ta_diag_init(&q.failed_diags);
-    if (mtx_init(&q.lock, mtx_plain) != thrd_success) {
+    if (pthread_mutex_init(&q.lock, NULL) != 0) {
         ta_diag_add(diags, track->file, 0, 0, "", "cannot create a mutex for the audit threads");
         return TA_ERR_NOMEM;
     }
@@ -281,7 +281,7 @@ static ta_status audit_sections(ta_sim *sim, const ta_track *track, const ta_rul
     if ((size_t)n > track->n_sections)
         n = track->n_sections ? (int)track->n_sections : 1;
     worker workers[MAX_THREADS];
-    thrd_t threads[MAX_THREADS];
+    pthread_t threads[MAX_THREADS];
     int started = 0;
     ta_status st = TA_OK;
     for (int k = 0; k < n; k++) {
@@ -297,7 +297,7 @@ static ta_status audit_sections(ta_sim *sim, const ta_track *track, const ta_rul
             st = TA_ERR_NUMERIC;
             break;
         }
-        if (thrd_create(&threads[k], work, &workers[k]) != thrd_success) {
+        if (pthread_create(&threads[k], NULL, work, &workers[k]) != 0) {
             ta_sim_free(workers[k].sim);
             break; /* fewer threads: still correct */
         }
@@ -306,12 +306,12 @@ static ta_status audit_sections(ta_sim *sim, const ta_track *track, const ta_rul
     if (st == TA_OK)
         work(&workers[0]);
     else {
-        mtx_lock(&q.lock);
+        pthread_mutex_lock(&q.lock);
         q.next = track->n_sections; /* stop the others */
-        mtx_unlock(&q.lock);
+        pthread_mutex_unlock(&q.lock);
     }
     for (int k = 1; k <= started; k++) {
-        thrd_join(threads[k], NULL);
+        pthread_join(threads[k], NULL);
         ta_sim_free(workers[k].sim);
     }
     if (st == TA_OK && q.failed_at < track->n_sections) {
@@ -322,7 +322,7 @@ static ta_status audit_sections(ta_sim *sim, const ta_track *track, const ta_rul
         st = q.failed_status;
     }
     ta_diag_free(&q.failed_diags);
-    mtx_destroy(&q.lock);
+    pthread_mutex_destroy(&q.lock);
     return st;
 }
 
