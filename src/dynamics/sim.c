@@ -389,7 +389,8 @@ ta_status ta_sim_run(ta_sim *sim, const ta_sim_input *in, ta_sim_result *out,
         if (flag < 0)
             return fail_numeric(sim, "integration failed", flag, t);
         long nsteps = 0;
-        CVodeGetNumSteps(sim->cvode, &nsteps);
+        if ((flag = CVodeGetNumSteps(sim->cvode, &nsteps)) != CV_SUCCESS)
+            return fail_numeric(sim, "step count unavailable", flag, t);
         if (t >= sim->settings.max_time_s || nsteps > sim->settings.max_steps) {
             snprintf(sim->error, sizeof sim->error,
                      "no contact event within %.3g s (%ld steps): the particle neither left the "
@@ -434,8 +435,9 @@ ta_status ta_sim_run(ta_sim *sim, const ta_sim_input *in, ta_sim_result *out,
     out->energy_drift_rel = (energy - energy0) / energy0;
     double momentum = axial_momentum(in, &m);
     out->angular_momentum_drift_rel = momentum0 != 0.0 ? fabs(momentum - momentum0) / fabs(momentum0) : 0.0;
-    CVodeGetNumSteps(sim->cvode, &out->steps);
-    CVodeGetNumRhsEvals(sim->cvode, &out->rhs_evals);
+    if ((flag = CVodeGetNumSteps(sim->cvode, &out->steps)) != CV_SUCCESS ||
+        (flag = CVodeGetNumRhsEvals(sim->cvode, &out->rhs_evals)) != CV_SUCCESS)
+        return fail_numeric(sim, "statistics unavailable", flag, t);
 
     if (out->event != TA_EVENT_RETURNED_TO_FLOOR) {
         /* Flight, measured against the local floor at the release longitude:
