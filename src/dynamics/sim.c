@@ -363,8 +363,7 @@ ta_status ta_sim_run(ta_sim *sim, const ta_sim_input *in, ta_sim_result *out,
     if (flag != CV_SUCCESS)
         return fail_numeric(sim, "re-initialisation failed", flag, 0.0);
 
-    const int sampling = sample_interval_s > 0.0 && on_sample != NULL;
-    int want_samples = sampling;
+    int want_samples = sample_interval_s > 0.0 && on_sample != NULL;
     ta_sim_sample smp;
     if (want_samples) {
         fill_sample(in, 0.0, y, &smp);
