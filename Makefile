@@ -77,6 +77,16 @@ $(BUILD)/bench/%: tests/bench/%.c $(LIB) | $(DEPS_OK)
 audit: $(BIN)
 	./$(BIN) audit
 
+# --- committed reports ----------------------------------------------------------
+# reports/ for every track in tracks/, dated REPORTS_EPOCH (SOURCE_DATE_EPOCH) so
+# that regenerating them changes nothing unless a result does; commit the result.
+# tests/cli_reports.sh fails when reports/ is out of date.
+REPORTS_EPOCH = 1704067200
+.PHONY: reports
+reports: $(BIN)
+	rm -rf reports && mkdir reports
+	SOURCE_DATE_EPOCH=$(REPORTS_EPOCH) ./$(BIN) audit --quiet >/dev/null; test $$? -le 1
+
 # --- tests --------------------------------------------------------------------
 # Each tests/test_*.c is a cmocka program; tests/*.sh drive the command line.
 check: $(TESTS) $(BIN)

@@ -2,41 +2,57 @@
  * cmd_audit.c - `audit` and `validate`: the user's main job.
  *
  * Order of work, so that bad input never produces partial output:
- *   1. load the rules and every track, collecting all diagnostics;
- *   2. audit every track (a numerical failure stops here, nothing written);
+ *   1. load the rules and every track, collecting all diagnostics, and take
+ *      the SHA-256 of every input file for the audit trail;
+ *   2. audit every track (a numerical failure stops here, nothing written),
+ *      then compute the figures if an HTML or Markdown report is written;
  *   3. write the reports to temporary files, then rename them all into place.
+ * Progress ("audit: section 3/12") goes to stderr only when it is a terminal,
+ * and not with --quiet.  The report date is SOURCE_DATE_EPOCH when set (so
+ * that reports are reproducible), else the current time.
  * Exit: 0 all sections pass, 1 any fails, 2 bad input or usage, 3 numerical failure.
  */
 #include <dirent.h>
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
+#include <unistd.h>
 
 #include "commands.h"
 #include "options.h"
 #include "output_file.h"
 #include "ta_audit.h"
+#include "ta_audit_progress.h"
+#include "ta_document.h"
+#include "ta_figures.h"
 #include "ta_model.h"
 #include "ta_report.h"
+#include "ta_sha256.h"
 
 #define DEFAULT_RULES "rules/containment.yaml"
 #define TRACKS_DIR "tracks"
 #define REPORTS_DIR "reports"
 #define MAX_TRACKS 256
 
-typedef enum { FMT_TEXT, FMT_JSON, FMT_MD } report_format;
+typedef enum { FMT_TEXT, FMT_JSON, FMT_MD, FMT_HTML } report_format;
 
 static report_format format_of(const char *name)
 {
-    return strcmp(name, "json") == 0 ? FMT_JSON : strcmp(name, "md") == 0 ? FMT_MD : FMT_TEXT;
+    return strcmp(name, "json") == 0   ? FMT_JSON
+           : strcmp(name, "md") == 0   ? FMT_MD
+           : strcmp(name, "html") == 0 ? FMT_HTML
+                                       : FMT_TEXT;
 }
 
-static void write_report(FILE *out, report_format f, const ta_audit_run *run)
+static void write_report(FILE *out, report_format f, const ta_report_doc *doc)
 {
     switch (f) {
-    case FMT_JSON: ta_write_audit_json(out, run); break;
-    case FMT_MD: ta_write_audit_md(out, run); break;
-    case FMT_TEXT: ta_write_audit_text(out, run); break;
+    case FMT_JSON: ta_write_audit_json(out, doc->run); break;
+    case FMT_MD: ta_write_audit_md_doc(out, doc); break;
+    case FMT_HTML: ta_write_audit_html(out, doc); break;
+    case FMT_TEXT: ta_write_audit_text(out, doc->run); break;
     }
 }
 
@@ -80,78 +96,291 @@ static int list_tracks(char **paths, int max)
     return n;
 }
 
-/* reports/<track file's base name without .yaml>.<ext> */
-static char *report_path(const char *track_file, const char *ext)
+/* The file's base name without the extension ext (".yaml", ".md"), malloc'd. */
+static char *stem(const char *path, const char *ext)
 {
-    const char *base = strrchr(track_file, '/');
-    base = base ? base + 1 : track_file;
-    size_t len = strlen(base);
-    if (len > 5 && strcmp(base + len - 5, ".yaml") == 0)
-        len -= 5;
-    size_t need = strlen(REPORTS_DIR) + len + strlen(ext) + 3;
-    char *p = malloc(need);
-    if (p)
-        snprintf(p, need, "%s/%.*s.%s", REPORTS_DIR, (int)len, base, ext);
+    const char *base = strrchr(path, '/');
+    base = base ? base + 1 : path;
+    size_t len = strlen(base), el = strlen(ext);
+    if (len > el && strcmp(base + len - el, ext) == 0)
+        len -= el;
+    char *p = malloc(len + 1);
+    if (p) {
+        memcpy(p, base, len);
+        p[len] = '\0';
+    }
     return p;
 }
 
-/* Write run (one track each when per_track) into the default reports. */
-static int write_default_reports(const ta_audit_run *run)
+/* dir/name, malloc'd */
+static char *join(const char *dir, const char *name)
+{
+    size_t need = strlen(dir) + strlen(name) + 2;
+    char *p = malloc(need);
+    if (p)
+        snprintf(p, need, "%s/%s", dir, name);
+    return p;
+}
+
+/* ---------------------------------------------------- reports to files */
+
+/* A set of output files committed together: all renamed into place only
+ * after every one of them was written. */
+typedef struct {
+    output_file *files;
+    size_t n, cap;
+    int rc;
+} output_set;
+
+static FILE *set_open(output_set *s, char *path /* freed here */)
+{
+    if (s->rc != 0 || !path) {
+        free(path);
+        if (s->rc == 0) {
+            ta_cli_error("audit", "out of memory");
+            s->rc = 2;
+        }
+        return NULL;
+    }
+    if (s->n == s->cap) {
+        size_t cap = s->cap ? 2 * s->cap : 16;
+        output_file *p = realloc(s->files, cap * sizeof *p);
+        if (!p) {
+            free(path);
+            ta_cli_error("audit", "out of memory");
+            s->rc = 2;
+            return NULL;
+        }
+        s->files = p;
+        s->cap = cap;
+    }
+    s->rc = output_open(&s->files[s->n], path);
+    free(path);
+    if (s->rc != 0)
+        return NULL;
+    return s->files[s->n++].fp;
+}
+
+static void set_close(output_set *s)
+{
+    if (s->rc == 0 && s->n > 0 && s->files[s->n - 1].fp) {
+        s->rc = output_finish(&s->files[s->n - 1]);
+        if (s->rc != 0)
+            s->n--; /* output_finish discarded it */
+    }
+}
+
+static int set_commit(output_set *s)
+{
+    for (size_t i = 0; i < s->n; i++) {
+        if (s->rc == 0)
+            s->rc = output_commit(&s->files[i]);
+        else
+            output_discard(&s->files[i]);
+    }
+    free(s->files);
+    return s->rc;
+}
+
+/* The SVG figures of a Markdown report, in dir, named after base. */
+static void write_figures(output_set *s, const ta_report_doc *doc, const char *dir, const char *base)
+{
+    const ta_audit_run *run = doc->run;
+    for (size_t i = 0; s->rc == 0 && i < run->n_tracks; i++) {
+        size_t off = ta_doc_section_offset(doc, i);
+        for (size_t k = 0; s->rc == 0 && k < run->tracks[i].n_findings; k++) {
+            if (!doc->figures[i][k].available)
+                continue;
+            for (int kind = 0; s->rc == 0 && kind < TA_FIG_KIND_COUNT; kind++) {
+                char name[512];
+                if (ta_figure_file_name(name, sizeof name, base, off + k + 1, run->tracks[i].findings[k].section->id,
+                                        (ta_fig_kind)kind) != 0) {
+                    ta_cli_error("audit", "figure file name too long for '%s'", base);
+                    s->rc = 2;
+                    break;
+                }
+                FILE *fp = set_open(s, join(dir, name));
+                if (!fp)
+                    break;
+                ta_write_figure_svg(fp, doc, i, k, (ta_fig_kind)kind);
+                set_close(s);
+            }
+        }
+    }
+}
+
+/* dir/NAME.{json,md,txt,html} per track, and the Markdown reports' figures. */
+static int write_default_reports(const ta_report_doc *doc, const char *dir)
 {
     static const struct {
         const char *ext;
         report_format fmt;
-    } kinds[] = {{"json", FMT_JSON}, {"md", FMT_MD}, {"txt", FMT_TEXT}};
-    enum { NKINDS = sizeof kinds / sizeof kinds[0] };
-    size_t n_out = run->n_tracks * NKINDS;
-    output_file *outs = calloc(n_out ? n_out : 1, sizeof *outs);
-    if (!outs) {
-        ta_cli_error("audit", "out of memory");
+    } kinds[] = {{"json", FMT_JSON}, {"md", FMT_MD}, {"txt", FMT_TEXT}, {"html", FMT_HTML}};
+    const ta_audit_run *run = doc->run;
+    output_set s = {NULL, 0, 0, 0};
+    for (size_t i = 0; s.rc == 0 && i < run->n_tracks; i++) {
+        ta_audit_run one_run = *run;
+        one_run.tracks = &run->tracks[i];
+        one_run.n_tracks = 1;
+        ta_audit_trail one_trail;
+        if (doc->trail) {
+            one_trail = *doc->trail;
+            one_trail.tracks = &doc->trail->tracks[i];
+        }
+        char *base = stem(run->tracks[i].track->file, ".yaml");
+        ta_report_doc one = {&one_run, doc->trail ? &one_trail : NULL, &doc->figures[i], base};
+        for (size_t k = 0; base && s.rc == 0 && k < sizeof kinds / sizeof kinds[0]; k++) {
+            size_t need = strlen(base) + strlen(kinds[k].ext) + 2;
+            char *name = malloc(need);
+            if (name)
+                snprintf(name, need, "%s.%s", base, kinds[k].ext);
+            FILE *fp = set_open(&s, name ? join(dir, name) : NULL);
+            free(name);
+            if (!fp)
+                break;
+            write_report(fp, kinds[k].fmt, &one);
+            set_close(&s);
+        }
+        if (base)
+            write_figures(&s, &one, dir, base);
+        else if (s.rc == 0) {
+            ta_cli_error("audit", "out of memory");
+            s.rc = 2;
+        }
+        free(base);
+    }
+    return set_commit(&s);
+}
+
+/* One report at path; a Markdown report gets its figures beside it. */
+static int write_report_file(const ta_report_doc *doc, report_format fmt, const char *path)
+{
+    output_set s = {NULL, 0, 0, 0};
+    char *dir = NULL, *base = NULL;
+    ta_report_doc d = *doc;
+    if (fmt == FMT_MD) {
+        const char *slash = strrchr(path, '/');
+        size_t dl = slash ? (size_t)(slash - path) : 1;
+        dir = malloc(dl + 1);
+        base = stem(path, ".md");
+        if (dir) {
+            memcpy(dir, slash ? path : ".", dl);
+            dir[dl] = '\0';
+        }
+        if (!dir || !base) {
+            free(dir);
+            free(base);
+            ta_cli_error("audit", "out of memory");
+            return 2;
+        }
+        d.figure_base = base;
+    }
+    size_t len = strlen(path);
+    char *copy = malloc(len + 1);
+    if (copy)
+        memcpy(copy, path, len + 1);
+    FILE *fp = set_open(&s, copy);
+    if (fp) {
+        write_report(fp, fmt, &d);
+        set_close(&s);
+    }
+    if (fmt == FMT_MD)
+        write_figures(&s, &d, dir, base);
+    free(dir);
+    free(base);
+    return set_commit(&s);
+}
+
+/* ------------------------------------------------------------ trail */
+
+/* ISO 8601 UTC date of SOURCE_DATE_EPOCH when set, else of now.  Returns 0,
+ * or 2 after an error for a malformed SOURCE_DATE_EPOCH. */
+static int report_date(char *buf, size_t len)
+{
+    const char *env = getenv("SOURCE_DATE_EPOCH");
+    time_t t;
+    if (env && *env) {
+        char *end;
+        errno = 0;
+        long long v = strtoll(env, &end, 10);
+        if (errno || *end || v < 0 || v > 253402300799LL) {
+            ta_cli_error("audit", "SOURCE_DATE_EPOCH: expected seconds since 1970-01-01 UTC, got '%s'", env);
+            return 2;
+        }
+        t = (time_t)v;
+    } else {
+        t = time(NULL);
+    }
+    struct tm tm;
+    if (!gmtime_r(&t, &tm) || strftime(buf, len, "%Y-%m-%dT%H:%M:%SZ", &tm) == 0) {
+        ta_cli_error("audit", "cannot format the report date");
         return 2;
     }
-    int rc = 0;
-    size_t opened = 0;
-    for (size_t i = 0; rc == 0 && i < run->n_tracks; i++) {
-        ta_audit_run one = *run;
-        one.tracks = &run->tracks[i];
-        one.n_tracks = 1;
-        for (size_t k = 0; rc == 0 && k < NKINDS; k++) {
-            char *path = report_path(run->tracks[i].track->file, kinds[k].ext);
-            if (!path) {
-                rc = 2;
-                break;
-            }
-            output_file *o = &outs[opened];
-            rc = output_open(o, path);
-            free(path);
-            if (rc != 0)
-                break;
-            opened++;
-            write_report(o->fp, kinds[k].fmt, &one);
-            rc = output_finish(o);
-        }
-    }
-    for (size_t i = 0; i < opened; i++) {
-        if (rc == 0)
-            rc = output_commit(&outs[i]);
-        else
-            output_discard(&outs[i]);
-    }
-    free(outs);
-    return rc;
+    return 0;
 }
+
+static int hash_file(const char *path, ta_trail_file *out)
+{
+    char msg[512];
+    out->path = path;
+    if (ta_sha256_file(path, out->sha256, msg, sizeof msg) != TA_OK) {
+        fprintf(stderr, "trackaudit: error: %s\n", msg);
+        return 2;
+    }
+    return 0;
+}
+
+/* --------------------------------------------------------- progress */
+
+typedef struct {
+    int on;            /* stderr is a terminal and no --quiet */
+    const char *what;  /* "section", "figures" */
+    size_t done, total;
+    int shown;         /* a progress line is on screen */
+} progress;
+
+static void progress_show(progress *p)
+{
+    if (!p->on)
+        return;
+    fprintf(stderr, "\raudit: %s %zu/%zu", p->what, p->done + 1, p->total);
+    fflush(stderr);
+    p->shown = 1;
+}
+
+static void progress_end(progress *p)
+{
+    if (p->shown)
+        fputs("\r\033[K", stderr);
+    p->shown = 0;
+}
+
+static void on_section(size_t k, size_t n, void *ctx)
+{
+    (void)k;
+    (void)n;
+    progress *p = ctx;
+    progress_show(p);
+    p->done++;
+}
+
+/* ------------------------------------------------------------- audit */
 
 int cmd_audit(int argc, char **argv)
 {
     opt o[] = {
         {"--rules", OPT_STRING, "FILE", "rule set", false, 0, 0, false, false, NULL, false, 0, DEFAULT_RULES},
-        {"--format", OPT_CHOICE, "", "report format", false, 0, 0, false, false, "text|json|md", false, 0, "text"},
-        {"-o", OPT_STRING, "FILE", "write the report here (atomically) instead of stdout", false, 0, 0, false,
-         false, NULL, false, 0, NULL},
+        {"--format", OPT_CHOICE, "", "report format", false, 0, 0, false, false, "text|json|md|html", false, 0, "text"},
+        {"-o", OPT_STRING, "FILE", "write the report here (atomically) instead of stdout; md: figures beside it",
+         false, 0, 0, false, false, NULL, false, 0, NULL},
         {"--speed-scale", OPT_NUMBER, "", "what-if factor on every audit speed", false, 0.5, 2.0, false, false,
          NULL, false, 1.0, NULL},
+        {"--reports-dir", OPT_STRING, "DIR", "with no track argument, write the reports here", false, 0, 0, false,
+         false, NULL, false, 0, REPORTS_DIR},
+        {"--quiet", OPT_FLAG, "", "no progress on stderr (shown only when stderr is a terminal)", false, 0, 0, false,
+         false, NULL, false, 0, NULL},
     };
-    enum { O_RULES, O_FORMAT, O_OUT, O_SCALE };
+    enum { O_RULES, O_FORMAT, O_OUT, O_SCALE, O_DIR, O_QUIET };
     const size_t n = sizeof o / sizeof o[0];
     const char *positional[MAX_TRACKS];
     size_t n_pos = 0;
@@ -159,18 +388,29 @@ int cmd_audit(int argc, char **argv)
     if (ta_opts_parse("audit", o, n, argc, argv, 2, positional, MAX_TRACKS, &n_pos, &help) != 0)
         return 2;
     if (help) {
-        ta_opts_help("audit", "[TRACK.yaml ...] [--rules FILE] [--format text|json|md] [-o FILE]",
+        ta_opts_help("audit", "[TRACK.yaml ...] [--rules FILE] [--format text|json|md|html] [-o FILE]",
                      "Audit every fillet location of the tracks: PASS or FAIL per section.\n"
                      "With no track argument: every tracks/*.yaml, summary on stdout, reports written to\n"
-                     "reports/NAME.{json,md,txt}.  Exit 0 all pass, 1 any fails, 2 bad input, 3 numerical failure.",
+                     "reports/NAME.{json,md,txt,html} and the Markdown reports' figures to reports/NAME-*.svg.\n"
+                     "The report date is SOURCE_DATE_EPOCH when set, else now (UTC).\n"
+                     "Exit 0 all pass, 1 any fails, 2 bad input, 3 numerical failure.",
                      o, n);
         return 0;
     }
     const int default_mode = n_pos == 0;
     if (default_mode && o[O_OUT].seen) {
-        ta_cli_error("audit", "-o: needs track files (with none, reports go to %s/)", REPORTS_DIR);
+        ta_cli_error("audit", "-o: needs track files (with none, reports go to %s/)", o[O_DIR].text);
         return 2;
     }
+    if (!default_mode && o[O_DIR].seen) {
+        ta_cli_error("audit", "--reports-dir: only with no track files (use -o FILE)");
+        return 2;
+    }
+    report_format fmt = format_of(o[O_FORMAT].text);
+    const int want_figures = default_mode || fmt == FMT_MD || fmt == FMT_HTML;
+    char date[32];
+    if (report_date(date, sizeof date) != 0)
+        return 2;
 
     char *listed[MAX_TRACKS];
     int n_listed = 0;
@@ -195,8 +435,11 @@ int cmd_audit(int argc, char **argv)
     memset(&rules, 0, sizeof rules);
     ta_track *tracks = calloc(n_paths, sizeof *tracks);
     ta_track_audit *audits = calloc(n_paths, sizeof *audits);
+    ta_trail_file *hashes = calloc(n_paths, sizeof *hashes);
+    ta_section_figures **figs = calloc(n_paths, sizeof *figs);
     ta_sim *sim = NULL;
-    if (!tracks || !audits) {
+    progress prog = {isatty(STDERR_FILENO) && !o[O_QUIET].seen, "section", 0, 0, 0};
+    if (!tracks || !audits || !hashes || !figs) {
         ta_cli_error("audit", "out of memory");
         rc = 2;
         goto done;
@@ -211,10 +454,20 @@ int cmd_audit(int argc, char **argv)
         rc = 2;
         goto done;
     }
+    ta_audit_trail trail;
+    memset(&trail, 0, sizeof trail);
+    trail.date_utc = date;
+    trail.tracks = hashes;
+    rc = hash_file(rules.file, &trail.rules);
+    for (size_t i = 0; rc == 0 && i < n_paths; i++)
+        rc = hash_file(tracks[i].file, &hashes[i]);
+    if (rc != 0)
+        goto done;
 
-    /* 2. audit */
-    char msg[256];
-    sim = ta_sim_create(NULL, msg, sizeof msg);
+    /* 2. audit, then the figures */
+    char msg[512];
+    ta_sim_settings_defaults(&trail.sim);
+    sim = ta_sim_create(&trail.sim, msg, sizeof msg);
     if (!sim) {
         ta_cli_error("audit", "%s", msg);
         rc = 3;
@@ -223,36 +476,57 @@ int cmd_audit(int argc, char **argv)
     ta_audit_options aopt;
     ta_audit_options_defaults(&aopt);
     aopt.speed_scale = o[O_SCALE].number;
+    for (size_t i = 0; i < n_paths; i++)
+        prog.total += tracks[i].n_sections;
     for (size_t i = 0; i < n_paths; i++) {
-        ta_status st = ta_audit_track(sim, &tracks[i], &rules, &aopt, &audits[i], &diags);
+        ta_status st = ta_audit_track_progress(sim, &tracks[i], &rules, &aopt, &audits[i], &diags, on_section, &prog);
         if (st != TA_OK) {
+            progress_end(&prog);
             ta_diag_print_all(stderr, &diags);
             rc = st == TA_ERR_INPUT ? 2 : 3;
             goto done;
         }
     }
+    prog.what = "figures";
+    prog.done = 0;
+    for (size_t i = 0; want_figures && i < n_paths; i++) {
+        figs[i] = calloc(audits[i].n_findings ? audits[i].n_findings : 1, sizeof *figs[i]);
+        if (!figs[i]) {
+            progress_end(&prog);
+            ta_cli_error("audit", "out of memory");
+            rc = 2;
+            goto done;
+        }
+        for (size_t k = 0; k < audits[i].n_findings; k++) {
+            on_section(k, audits[i].n_findings, &prog);
+            const ta_finding *f = &audits[i].findings[k];
+            ta_status st = ta_section_figures_compute(sim, &rules, f, &figs[i][k], msg, sizeof msg);
+            if (st != TA_OK) {
+                progress_end(&prog);
+                ta_diag_add(&diags, tracks[i].file, f->section->line, f->section->col, "", "section '%s': %s",
+                            f->section->id, msg);
+                ta_diag_print_all(stderr, &diags);
+                rc = st == TA_ERR_NOMEM ? 2 : 3;
+                goto done;
+            }
+        }
+    }
+    progress_end(&prog);
 
     /* 3. write */
     ta_audit_run run = {TA_VERSION, &rules, audits, n_paths, aopt.speed_scale};
-    report_format fmt = format_of(o[O_FORMAT].text);
+    ta_report_doc doc = {&run, &trail, want_figures ? figs : NULL, NULL};
     if (default_mode) {
-        rc = write_default_reports(&run);
+        rc = write_default_reports(&doc, o[O_DIR].text);
         if (rc == 0) {
-            write_report(stdout, fmt, &run);
+            write_report(stdout, fmt, &doc);
             if (fmt == FMT_TEXT)
-                printf("reports written to %s/ (json, md, txt per track)\n", REPORTS_DIR);
+                printf("reports written to %s/ (json, md, txt, html per track; svg figures)\n", o[O_DIR].text);
         }
     } else if (o[O_OUT].seen) {
-        output_file out;
-        rc = output_open(&out, o[O_OUT].text);
-        if (rc == 0) {
-            write_report(out.fp, fmt, &run);
-            rc = output_finish(&out);
-            if (rc == 0)
-                rc = output_commit(&out);
-        }
+        rc = write_report_file(&doc, fmt, o[O_OUT].text);
     } else {
-        write_report(stdout, fmt, &run);
+        write_report(stdout, fmt, &doc);
     }
     if (rc == 0) {
         size_t sections, pass, fail;
@@ -262,10 +536,17 @@ int cmd_audit(int argc, char **argv)
 
 done:
     ta_sim_free(sim);
+    for (size_t i = 0; figs && i < n_paths; i++) {
+        for (size_t k = 0; figs[i] && k < audits[i].n_findings; k++)
+            ta_section_figures_free(&figs[i][k]);
+        free(figs[i]);
+    }
     for (size_t i = 0; audits && i < n_paths; i++)
         ta_track_audit_free(&audits[i]);
     for (size_t i = 0; tracks && i < n_paths; i++)
         ta_track_free(&tracks[i]);
+    free(figs);
+    free(hashes);
     free(audits);
     free(tracks);
     ta_rules_free(&rules);

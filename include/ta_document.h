@@ -1,0 +1,66 @@
+/*
+ * ta_document.h - the full audit report: an audit run, the data of its
+ * figures and its audit trail, written as one self-contained HTML file or as
+ * Markdown with the figures as SVG files beside it (issue 5).
+ *
+ * Like every writer (ta_report.h) these format what the audit computed and
+ * compute nothing.  The output depends only on the document: the date is the
+ * one the caller puts in the trail (SOURCE_DATE_EPOCH when set), so the same
+ * inputs give byte-identical reports.  Text from input files is escaped.
+ */
+#ifndef TA_DOCUMENT_H
+#define TA_DOCUMENT_H
+
+#include <stdio.h>
+
+#include "ta_figures.h"
+#include "ta_report.h"
+#include "ta_sha256.h"
+#include "ta_sim.h"
+
+/* One input file and the digest of its bytes. */
+typedef struct {
+    const char *path;                    /* as given */
+    char sha256[TA_SHA256_HEX_LEN + 1];  /* lowercase hex, as sha256sum prints it */
+} ta_trail_file;
+
+/* What a reviewer needs to reproduce the run. */
+typedef struct {
+    const char *date_utc;                /* ISO 8601, UTC: "2024-01-01T00:00:00Z" */
+    ta_trail_file rules;
+    const ta_trail_file *tracks;         /* tracks[i] for run->tracks[i] */
+    ta_sim_settings sim;                 /* integrator settings used */
+} ta_audit_trail;
+
+typedef struct {
+    const ta_audit_run *run;
+    const ta_audit_trail *trail;                 /* NULL: no trail section */
+    ta_section_figures *const *figures;          /* figures[i][k] for run->tracks[i].findings[k]; NULL: none */
+    const char *figure_base;                     /* Markdown: figure files are named after this
+                                                    (ta_figure_file_name); NULL: no figure links */
+} ta_report_doc;
+
+typedef enum { TA_FIG_ZENITH, TA_FIG_FORCE, TA_FIG_VSPEED, TA_FIG_PATH, TA_FIG_KIND_COUNT } ta_fig_kind;
+
+const char *ta_fig_kind_name(ta_fig_kind k); /* "zenith", "force", "vspeed", "path" */
+
+/* Deterministic, filesystem-safe name of one figure file:
+ *   BASE-N-ID-KIND.svg
+ * N the section's 1-based number in the report (across all its tracks), ID the
+ * section id with every byte outside [A-Za-z0-9._-] replaced by '_' and cut to
+ * 40 bytes, BASE likewise (N keeps the names unique).  Returns 0, or -1 if
+ * buf is too small. */
+int ta_figure_file_name(char *buf, size_t len, const char *base, size_t number, const char *section_id,
+                        ta_fig_kind kind);
+
+/* Total sections before track i: section k of track i is number offset + k + 1. */
+size_t ta_doc_section_offset(const ta_report_doc *doc, size_t track);
+
+void ta_write_audit_html(FILE *out, const ta_report_doc *doc);
+void ta_write_audit_md_doc(FILE *out, const ta_report_doc *doc);
+
+/* One figure of section k of track i as a standalone SVG file (nothing is
+ * written for a section whose figures are not available). */
+void ta_write_figure_svg(FILE *out, const ta_report_doc *doc, size_t track, size_t k, ta_fig_kind kind);
+
+#endif

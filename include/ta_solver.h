@@ -1,0 +1,34 @@
+/*
+ * ta_solver.h - the numerical methods and budgets the audit uses, named once
+ * so that reports can state them (the audit trail) without copying literals.
+ *
+ * The integrator's tolerances and step bound are not here: they live in
+ * ta_sim_settings (ta_sim_settings_defaults), and the critical-angle scan step
+ * and x tolerance in ta_search.h (TA_SCAN_STEP_DEG, TA_ANGLE_XTOL_DEG).
+ *
+ * NOTE: src/audit/angle_search.c and src/audit/worst_case.c still spell these
+ * budgets as literals; tests/cli_solver_constants.sh fails if the two drift
+ * apart, until those files use the constants below.
+ */
+#ifndef TA_SOLVER_H
+#define TA_SOLVER_H
+
+/* contact phase (src/dynamics/sim.c) */
+#define TA_SIM_METHOD "SUNDIALS CVODE, Adams-Moulton, fixed-point nonlinear solver, root-finding for the contact events"
+
+/* critical angle (src/audit/angle_search.c) */
+#define TA_CRITICAL_METHOD "NLopt LN_COBYLA"
+#define TA_CRITICAL_MAX_EVALS 500      /* COBYLA evaluation budget inside the bracket */
+
+/* worst angle over the envelope (src/audit/angle_search.c) */
+#define TA_ENVELOPE_METHOD "NLopt LN_BOBYQA"
+#define TA_ENVELOPE_MAX_EVALS 200      /* BOBYQA polish budget around the scan's best cell */
+
+/* worst case over the tolerance box (src/audit/worst_case.c) */
+#define TA_WC_GLOBAL_METHOD "NLopt GN_DIRECT_L"
+#define TA_WC_DIRECT_EVALS 300         /* DIRECT_L evaluation budget */
+#define TA_WC_POLISH_METHOD "NLopt LN_BOBYQA"
+#define TA_WC_POLISH_EVALS 120         /* BOBYQA polish budget from the best point */
+#define TA_WC_XTOL_REL 1e-10           /* relative x tolerance of both */
+
+#endif

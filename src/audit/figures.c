@@ -1,0 +1,268 @@
+/*
+ * figures.c - the data of a section's figures (see ta_figures.h).
+ *
+ * Everything here is simulation and geometry; the writers only draw it.  The
+ * input is rebuilt from the finding the way audit.c builds it (surface for the
+ * slope, audit speed, the rules' friction and centre-of-mass fraction), and the
+ * history run at the worst angle must give back the audit's worst zenith
+ * height to FIG_AGREE_M: if the two ever diverge the figures would show a
+ * different case from the verdict, so that is an error, not a silent mismatch.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ta_figures.h"
+#include "ta_search.h"
+
+#define FIG_AGREE_M 1e-6 /* history run vs the audit's worst zenith height */
+
+/* ------------------------------------------------------------ helpers */
+
+static double dot3(const double a[3], const double b[3])
+{
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+static void input_of(const ta_rules *rules, const ta_finding *f, ta_sim_input *in)
+{
+    const ta_section *s = f->section;
+    ta_sim_input_defaults(in);
+    ta_surface_for_slope(&in->surface, s->turn_radius_m, s->fillet_radius_m, s->slope_rad);
+    in->speed_mps = f->speed_mps;
+    in->friction_coeff = rules->friction_coeff;
+    in->com_fraction = rules->com_fraction;
+    in->entry_angle_rad = rules->angle_min_deg * M_PI / 180.0;
+}
+
+static ta_status point_at(ta_sim *sim, const ta_sim_input *in, double angle_deg, ta_fig_point *p, char *msg,
+                          size_t len)
+{
+    ta_sim_result r;
+    p->angle_deg = angle_deg;
+    if (ta_zenith_at(sim, in, angle_deg, &r) != TA_OK) {
+        snprintf(msg, len, "figures: simulation failed at entry angle %.6g deg: %s", angle_deg, ta_sim_error(sim));
+        return TA_ERR_NUMERIC;
+    }
+    p->zenith_height_m = r.zenith_height_m;
+    p->event = r.event;
+    return TA_OK;
+}
+
+/* Height above the floor and distance across from the toe, both measured in
+ * the floor's frame at the point's own longitude: works for any ta_surface. */
+static void floor_coordinates(const ta_surface *s, double u, double v, double *height, double *across)
+{
+    ta_surface_frame at, toe;
+    s->eval(s, u, v, &at);
+    s->eval(s, u, 0.0, &toe);
+    double d[3] = {at.r[0] - toe.r[0], at.r[1] - toe.r[1], at.r[2] - toe.r[2]};
+    double t_len = sqrt(dot3(toe.r_u, toe.r_u));
+    double t[3] = {toe.r_u[0] / t_len, toe.r_u[1] / t_len, toe.r_u[2] / t_len};
+    double h = dot3(d, toe.n), a = dot3(d, t);
+    double rest[3];
+    for (int i = 0; i < 3; i++)
+        rest[i] = d[i] - h * toe.n[i] - a * t[i];
+    *height = h;
+    *across = sqrt(dot3(rest, rest));
+}
+
+/* Speed along the floor normal at each sample: the world velocity
+ * r_u u' + r_v v' on the floor normal at the sample's longitude, with u', v'
+ * from second-order differences of the evenly spaced samples.  The dense
+ * output is accurate to the solver tolerance, so the error is that of the
+ * differences, O(dt^2) relative.  The last sample (the release instant, at an
+ * arbitrary distance from the one before) is left out of the stencils: its
+ * value is the engine's exact launch speed, set by the caller. */
+static double deriv(const double *t, const double *q, size_t n, size_t i)
+{
+    if (n < 2)
+        return 0.0;
+    size_t a = i == 0 ? 0 : i == n - 1 ? n - 3 : i - 1;
+    if (n == 2)
+        return (q[1] - q[0]) / (t[1] - t[0]);
+    /* derivative at t[i] of the parabola through a, a+1, a+2 */
+    double t0 = t[a], t1 = t[a + 1], t2 = t[a + 2], x = t[i];
+    double l0 = (2 * x - t1 - t2) / ((t0 - t1) * (t0 - t2));
+    double l1 = (2 * x - t0 - t2) / ((t1 - t0) * (t1 - t2));
+    double l2 = (2 * x - t0 - t1) / ((t2 - t0) * (t2 - t1));
+    return l0 * q[a] + l1 * q[a + 1] + l2 * q[a + 2];
+}
+
+static void normal_speeds(const ta_surface *s, const ta_sim_sample *smp, size_t n, double *out)
+{
+    double *t = malloc((n ? n : 1) * 3 * sizeof *t);
+    if (!t) {
+        for (size_t i = 0; i < n; i++)
+            out[i] = smp[i].vertical_speed_mps; /* out of memory: the level-floor value */
+        return;
+    }
+    double *u = t + n, *v = u + n;
+    for (size_t i = 0; i < n; i++) {
+        t[i] = smp[i].t_s;
+        u[i] = smp[i].u_rad;
+        v[i] = smp[i].v_rad;
+    }
+    size_t even = n > 3 ? n - 1 : n;
+    for (size_t i = 0; i < n; i++) {
+        size_t j = i < even ? i : even - 1;
+        double up = deriv(t, u, even, j), vp = deriv(t, v, even, j);
+        ta_surface_frame at, toe;
+        s->eval(s, u[i], v[i], &at);
+        s->eval(s, u[i], 0.0, &toe);
+        double vel[3];
+        for (int k = 0; k < 3; k++)
+            vel[k] = at.r_u[k] * up + at.r_v[k] * vp;
+        out[i] = dot3(vel, toe.n);
+    }
+    free(t);
+}
+
+/* ---------------------------------------------------- contact history */
+
+typedef struct {
+    ta_sim_sample *s;
+    size_t n, cap;
+    int oom;
+} sample_buf;
+
+static int collect(const ta_sim_sample *smp, void *ctx)
+{
+    sample_buf *b = ctx;
+    if (b->n == b->cap) {
+        size_t cap = b->cap ? 2 * b->cap : 256;
+        ta_sim_sample *p = realloc(b->s, cap * sizeof *p);
+        if (!p) {
+            b->oom = 1;
+            return 1;
+        }
+        b->s = p;
+        b->cap = cap;
+    }
+    b->s[b->n++] = *smp;
+    return 0;
+}
+
+static ta_status history(ta_sim *sim, const ta_sim_input *base, const ta_finding *f, ta_section_figures *out,
+                         char *msg, size_t len)
+{
+    ta_sim_input in = *base;
+    in.entry_angle_rad = f->worst_angle_deg * M_PI / 180.0;
+    out->history_angle_deg = f->worst_angle_deg;
+    double dt = f->worst.contact_time_s / TA_FIG_HISTORY_SAMPLES;
+    sample_buf b = {NULL, 0, 0, 0};
+    ta_status st = ta_sim_run(sim, &in, &out->history, dt, collect, &b);
+    if (st != TA_OK || b.oom) {
+        free(b.s);
+        if (b.oom) {
+            snprintf(msg, len, "figures: out of memory for the contact history");
+            return TA_ERR_NOMEM;
+        }
+        snprintf(msg, len, "figures: simulation failed at entry angle %.6g deg: %s", f->worst_angle_deg,
+                 ta_sim_error(sim));
+        return TA_ERR_NUMERIC;
+    }
+    if (fabs(out->history.zenith_height_m - f->worst_zenith_height_m) > FIG_AGREE_M) {
+        free(b.s);
+        snprintf(msg, len, "figures: the contact history gives h_z %.9g m at %.6g deg, the audit %.9g m "
+                 "(the figure input differs from the audit's)", out->history.zenith_height_m,
+                 f->worst_angle_deg, f->worst_zenith_height_m);
+        return TA_ERR_NUMERIC;
+    }
+    size_t n = b.n;
+    double **cols[] = {&out->time_ms, &out->normal_force_kN, &out->vertical_speed_mps, &out->normal_speed_mps,
+                       &out->along_m, &out->height_m, &out->across_m};
+    for (size_t c = 0; c < sizeof cols / sizeof cols[0]; c++) {
+        *cols[c] = malloc((n ? n : 1) * sizeof(double));
+        if (!*cols[c]) {
+            free(b.s);
+            snprintf(msg, len, "figures: out of memory for the contact history");
+            return TA_ERR_NOMEM; /* the caller frees what was allocated */
+        }
+    }
+    for (size_t i = 0; i < n; i++) {
+        const ta_sim_sample *s = &b.s[i];
+        out->time_ms[i] = 1e3 * s->t_s;
+        out->normal_force_kN[i] = 1e-3 * s->normal_force_N;
+        out->vertical_speed_mps[i] = s->vertical_speed_mps;
+        out->along_m[i] = s->x_m;
+        floor_coordinates(&in.surface, s->u_rad, s->v_rad, &out->height_m[i], &out->across_m[i]);
+    }
+    normal_speeds(&in.surface, b.s, n, out->normal_speed_mps);
+    if (n > 0)
+        out->normal_speed_mps[n - 1] = out->history.launch_vertical_speed_mps;
+    out->n_samples = n;
+    free(b.s);
+    double unused;
+    floor_coordinates(&in.surface, 0.0, in.surface.v_top_rad, &out->fillet_height_m, &unused);
+    out->weight_kN = 1e-3 * in.mass_kg * in.gravity_mps2;
+    return TA_OK;
+}
+
+/* ------------------------------------------------------------- public */
+
+ta_status ta_section_figures_compute(ta_sim *sim, const ta_rules *rules, const ta_finding *f,
+                                     ta_section_figures *out, char *msg, size_t msg_len)
+{
+    memset(out, 0, sizeof *out);
+    const ta_section *s = f->section;
+    out->exit_wall_height_m = f->exit_wall_height_m;
+    out->required_wall_over_tolerances_m =
+        f->worst_case.computed ? f->exit_wall_height_m - f->worst_case.margin_m : f->required_wall_height_m;
+    if (s->fillet_radius_m == 0.0)
+        return TA_OK; /* square corner: no launch, no figures */
+    out->available = true;
+
+    ta_sim_input in;
+    input_of(rules, f, &in);
+    out->envelope_min_deg = rules->angle_min_deg;
+    out->envelope_max_deg = rules->angle_max_deg;
+    out->threshold_m = f->exit_wall_height_m - rules->margin_m;
+    out->has_critical = f->has_critical;
+    out->critical_angle_deg = f->critical_angle_deg;
+    out->worst.angle_deg = f->worst_angle_deg;
+    out->worst.zenith_height_m = f->worst_zenith_height_m;
+    out->worst.event = f->worst.event;
+    double top = rules->angle_max_deg;
+    if (f->has_critical && f->critical_angle_deg + TA_FIG_PAST_CRITICAL_DEG > top)
+        top = f->critical_angle_deg + TA_FIG_PAST_CRITICAL_DEG;
+    out->sweep_max_deg = top;
+
+    out->sweep = calloc(TA_FIG_SWEEP_POINTS, sizeof *out->sweep);
+    if (!out->sweep) {
+        snprintf(msg, msg_len, "figures: out of memory for the sweep");
+        return TA_ERR_NOMEM;
+    }
+    ta_status st = TA_OK;
+    /* gamma = 0 runs along the floor: no launch, h_z = 0 (the engine takes gamma > 0) */
+    out->sweep[0].event = TA_EVENT_RETURNED_TO_FLOOR;
+    out->n_sweep = 1;
+    for (size_t i = 1; st == TA_OK && i < TA_FIG_SWEEP_POINTS; i++) {
+        double a = top * (double)i / (TA_FIG_SWEEP_POINTS - 1);
+        st = point_at(sim, &in, a, &out->sweep[i], msg, msg_len);
+        if (st == TA_OK)
+            out->n_sweep++;
+    }
+    if (st == TA_OK && TA_FIG_REFERENCE_ANGLE_DEG <= top) {
+        out->has_reference = true;
+        st = point_at(sim, &in, TA_FIG_REFERENCE_ANGLE_DEG, &out->reference, msg, msg_len);
+    }
+    if (st == TA_OK)
+        st = history(sim, &in, f, out, msg, msg_len);
+    if (st != TA_OK)
+        ta_section_figures_free(out);
+    return st;
+}
+
+void ta_section_figures_free(ta_section_figures *fig)
+{
+    free(fig->sweep);
+    free(fig->time_ms);
+    free(fig->normal_force_kN);
+    free(fig->vertical_speed_mps);
+    free(fig->normal_speed_mps);
+    free(fig->along_m);
+    free(fig->height_m);
+    free(fig->across_m);
+    memset(fig, 0, sizeof *fig);
+}

@@ -1,0 +1,25 @@
+/*
+ * doc_common.h - what the HTML and Markdown reports share (internal to
+ * src/report/): the figures as SVG, and wording both use.
+ */
+#ifndef TA_DOC_COMMON_H
+#define TA_DOC_COMMON_H
+
+#include <stdbool.h>
+#include <stdio.h>
+
+#include "ta_document.h"
+
+/* Figure `kind` of one section; number is the section's number in the report
+ * (used for unique ids and the title). */
+void doc_figure(FILE *out, const ta_section_figures *fig, const ta_finding *f, size_t number, ta_fig_kind kind,
+                bool standalone);
+
+/* One-line caption of a figure kind, with the paper's figure it mirrors. */
+const char *doc_figure_caption(ta_fig_kind kind);
+
+const char *doc_event_text(ta_event e);        /* "top of fillet", "contact lost", "back on the floor" */
+const char *doc_basis_text(ta_speed_basis b);  /* "measured maximum", ... */
+const char *doc_basis_key(ta_speed_basis b);   /* "speeds.measured_max", ... */
+
+#endif

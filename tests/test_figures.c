@@ -1,0 +1,275 @@
+/*
+ * test_figures.c - the data behind the report figures, and the pieces of the
+ * report writers that a shell test cannot see.
+ *
+ * Oracles: the paper, Results (gamma = 8 deg at 39.81 m/s: h_z = 1.04 m,
+ * top-of-fillet release, vertical launch speed 4.24 m/s); the audit's own
+ * finding (the figures must show the audited case to 1e-6 m); geometry (a
+ * top-of-fillet release sits at the fillet's height r); ta_audit_track (the
+ * per-section audit gives byte-identical JSON); the 1-2-5 rule for ticks.
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "../src/report/svg_plot.h"
+#include "ta_audit_progress.h"
+#include "ta_document.h"
+#include "ta_figures.h"
+#include "ta_report.h"
+#include "test_util.h"
+
+static ta_sim *sim;
+
+static int setup(void **state)
+{
+    (void)state;
+    sim = ta_sim_create(NULL, NULL, 0);
+    return sim ? 0 : -1;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    ta_sim_free(sim);
+    return 0;
+}
+
+static void paper_rules(ta_rules *r)
+{
+    memset(r, 0, sizeof *r);
+    r->file = (char *)"test";
+    r->name = (char *)"test";
+    r->description = (char *)"";
+    r->speed_basis = TA_SPEED_SECTION;
+    r->speed_factor = 1.0;
+    r->angle_min_deg = 0.5;
+    r->angle_max_deg = 12.0;
+    r->criterion = TA_CRITERION_ZENITH;
+    r->com_fraction = 1.0;
+}
+
+static ta_section paper_section(const char *id, double fillet_radius_m)
+{
+    ta_section s;
+    memset(&s, 0, sizeof s);
+    s.id = (char *)id;
+    s.turn = (char *)"16";
+    s.turn_radius_m = 38.0;
+    s.fillet_radius_m = fillet_radius_m;
+    s.in_bend = true;
+    s.exit_wall_height_m = 1.0;
+    s.has_speed = true;
+    s.speed_mps = 39.81;
+    return s;
+}
+
+static ta_track one_track(ta_section *sec, size_t n)
+{
+    ta_track t;
+    memset(&t, 0, sizeof t);
+    t.file = (char *)"t.yaml";
+    t.name = (char *)"t";
+    t.state = (char *)"";
+    t.sections = sec;
+    t.n_sections = n;
+    return t;
+}
+
+static void test_paper_figures(void **state)
+{
+    (void)state;
+    ta_rules rules;
+    paper_rules(&rules);
+    ta_section sec[2] = {paper_section("exit-inside", 0.125), paper_section("square", 0.0)};
+    ta_track track = one_track(sec, 2);
+    ta_track_audit a;
+    ta_diag_list diags;
+    ta_diag_init(&diags);
+    assert_int_equal(ta_audit_track(sim, &track, &rules, NULL, &a, &diags), TA_OK);
+
+    ta_section_figures fig;
+    char msg[256];
+    assert_int_equal(ta_section_figures_compute(sim, &rules, &a.findings[0], &fig, msg, sizeof msg), TA_OK);
+    assert_true(fig.available);
+    /* Fig. 6c */
+    assert_true(fig.has_reference);
+    expect_near("h_z at 8 deg, m", "paper, Results, gamma 8 deg: 1.04 m", fig.reference.zenith_height_m, 1.04, 0.01);
+    assert_int_equal(fig.reference.event, TA_EVENT_TOP_OF_FILLET);
+    assert_int_equal(fig.n_sweep, TA_FIG_SWEEP_POINTS);
+    expect_near("sweep start, deg", "definition", fig.sweep[0].angle_deg, 0.0, 0.0);
+    expect_near("sweep end, deg", "max(envelope max 12, critical + 2)", fig.sweep_max_deg,
+                fmax(12.0, a.findings[0].critical_angle_deg + TA_FIG_PAST_CRITICAL_DEG), 1e-12);
+    expect_near("last sweep angle, deg", "sweep end", fig.sweep[fig.n_sweep - 1].angle_deg, fig.sweep_max_deg, 1e-12);
+    for (size_t i = 1; i < fig.n_sweep; i++)
+        assert_true(fig.sweep[i].angle_deg > fig.sweep[i - 1].angle_deg);
+    assert_true(fig.has_critical);
+    expect_near("critical angle, deg", "paper, Fig. 6c: near 7.9 deg for a 1 m wall", fig.critical_angle_deg, 7.9, 0.1);
+    expect_near("worst h_z, m", "the finding", fig.worst.zenith_height_m, a.findings[0].worst_zenith_height_m, 0.0);
+    /* Fig. 4 / 5: the contact at the worst angle */
+    expect_near("history angle, deg", "the finding's worst angle", fig.history_angle_deg, a.findings[0].worst_angle_deg, 0.0);
+    expect_near("history h_z, m", "the audit's worst h_z", fig.history.zenith_height_m,
+                a.findings[0].worst_zenith_height_m, 1e-6);
+    assert_true(fig.n_samples >= TA_FIG_HISTORY_SAMPLES && fig.n_samples <= TA_FIG_HISTORY_SAMPLES + 3);
+    size_t e = fig.n_samples - 1;
+    expect_near("last sample time, ms", "the contact time", fig.time_ms[e], 1e3 * fig.history.contact_time_s, 1e-9);
+    assert_int_equal(fig.history.event, TA_EVENT_TOP_OF_FILLET);
+    expect_near("fillet height, m", "quarter round: r", fig.fillet_height_m, 0.125, 1e-12);
+    expect_near("release height, m", "top of fillet: r", fig.height_m[e], 0.125, 1e-6);
+    expect_near("release across, m", "top of fillet: r", fig.across_m[e], 0.125, 1e-6);
+    expect_near("start height, m", "entry point O on the floor", fig.height_m[0], 0.0, 1e-12);
+    expect_near("normal force at O, kN", "the engine's entry value", fig.normal_force_kN[0],
+                1e-3 * fig.history.normal_force_entry_N, 1e-9);
+    expect_near("weight, kN", "110 kg x 9.81", fig.weight_kN, 1.0791, 1e-9);
+    /* level floor: speed off the floor = world vertical speed, differences agree with the exact values */
+    for (size_t i = 0; i + 1 < fig.n_samples; i++)
+        expect_near("speed off the floor, m/s", "level floor: dz/dt (2nd-order differences)", fig.normal_speed_mps[i],
+                    fig.vertical_speed_mps[i], 2e-3);
+    expect_near("launch speed, m/s", "the engine", fig.normal_speed_mps[e], fig.history.launch_vertical_speed_mps, 0.0);
+    expect_near("dz/dt at release, m/s", "the engine's launch speed (level floor)", fig.vertical_speed_mps[e],
+                fig.history.launch_vertical_speed_mps, 1e-6);
+    expect_near("required wall, m", "no tolerances: the finding's", fig.required_wall_over_tolerances_m,
+                a.findings[0].required_wall_height_m, 0.0);
+    ta_section_figures_free(&fig);
+
+    /* square corner: no figures */
+    assert_int_equal(ta_section_figures_compute(sim, &rules, &a.findings[1], &fig, msg, sizeof msg), TA_OK);
+    assert_false(fig.available);
+    ta_section_figures_free(&fig);
+
+    ta_track_audit_free(&a);
+
+    /* the paper's Fig. 4 itself: an envelope of just 8 deg puts the history there */
+    rules.angle_min_deg = rules.angle_max_deg = 8.0;
+    track.n_sections = 1;
+    assert_int_equal(ta_audit_track(sim, &track, &rules, NULL, &a, &diags), TA_OK);
+    assert_int_equal(ta_section_figures_compute(sim, &rules, &a.findings[0], &fig, msg, sizeof msg), TA_OK);
+    e = fig.n_samples - 1;
+    expect_near("history angle, deg", "envelope [8, 8]", fig.history_angle_deg, 8.0, 0.0);
+    expect_near("vertical launch speed, m/s", "paper, Results: 4.24", fig.vertical_speed_mps[e], 4.24, 0.02);
+    expect_near("contact time, ms", "paper, Results: 41 ms", fig.time_ms[e], 41.0, 1.0);
+    expect_near("N at O, kN", "paper, Fig. 4: ~28 kN", fig.normal_force_kN[0], 28.0, 1.0);
+    expect_near("N before release, kN", "paper, Fig. 4: ~11.5 kN", fig.normal_force_kN[e], 11.5, 0.5);
+    expect_near("path length along x, m", "paper, Fig. 5: ~1.6 m of path", fig.along_m[e], 1.6, 0.1);
+    ta_section_figures_free(&fig);
+    ta_track_audit_free(&a);
+    ta_diag_free(&diags);
+}
+
+/* Helper for test_progress_audit: the JSON of one audit. */
+static char *json_of(const ta_rules *rules, const ta_track_audit *a, size_t *len)
+{
+    char *buf = NULL;
+    FILE *mf = open_memstream(&buf, len);
+    ta_audit_run run = {"test", rules, a, 1, 1.0};
+    ta_write_audit_json(mf, &run);
+    fclose(mf);
+    return buf;
+}
+
+static void count(size_t k, size_t n, void *ctx)
+{
+    size_t *calls = ctx;
+    assert_int_equal(k, *calls);
+    assert_int_equal(n, 3);
+    (*calls)++;
+}
+
+static void test_progress_audit(void **state)
+{
+    (void)state;
+    ta_rules rules;
+    paper_rules(&rules);
+    rules.speed_basis = TA_SPEED_SECTION;
+    ta_section sec[3] = {paper_section("a", 0.125), paper_section("b", 0.0), paper_section("c", 0.08)};
+    sec[2].tol.speed_mps = 1.0;
+    sec[2].speed_mps = 35.0;
+    ta_track track = one_track(sec, 3);
+    ta_diag_list diags;
+    ta_diag_init(&diags);
+    ta_track_audit a, b;
+    size_t calls = 0, la, lb;
+    assert_int_equal(ta_audit_track(sim, &track, &rules, NULL, &a, &diags), TA_OK);
+    assert_int_equal(ta_audit_track_progress(sim, &track, &rules, NULL, &b, &diags, count, &calls), TA_OK);
+    assert_int_equal(calls, 3);
+    assert_int_equal(a.n_pass, b.n_pass);
+    assert_int_equal(a.n_fail, b.n_fail);
+    assert_ptr_equal(b.findings[2].section, &sec[2]);
+    char *ja = json_of(&rules, &a, &la), *jb = json_of(&rules, &b, &lb);
+    assert_int_equal(la, lb);
+    assert_memory_equal(ja, jb, la);
+    free(ja);
+    free(jb);
+    ta_track_audit_free(&a);
+    ta_track_audit_free(&b);
+
+    /* missing speeds: every one is reported, before any simulation */
+    sec[0].has_speed = sec[2].has_speed = false;
+    long before = ta_sim_count(sim);
+    assert_int_equal(ta_audit_track_progress(sim, &track, &rules, NULL, &b, &diags, NULL, NULL), TA_ERR_INPUT);
+    assert_int_equal(ta_sim_count(sim), before);
+    assert_int_equal(diags.count, 2);
+    assert_non_null(strstr(diags.items[0].message, "'a'"));
+    assert_non_null(strstr(diags.items[1].message, "'c'"));
+    assert_null(b.findings);
+    ta_diag_free(&diags);
+}
+
+static void test_nice_axis(void **state)
+{
+    (void)state;
+    const struct {
+        double min, max, lo, hi, step;
+    } cases[] = {
+        {0, 12, 0, 12, 2},       {0, 14.2, 0, 15, 5},     {0, 3.44, 0, 4, 1},    {0, 0.135, 0, 0.15, 0.05},
+        {0, 70.7, 0, 80, 20},    {-3.9, 6.9, -4, 8, 2},  {0, 23.4, 0, 25, 5},   {0, 1.04, 0, 1.2, 0.2},
+        {2, 2, 1.8, 2.2, 0.1},   {0, 0, -1, 1, 0.5},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        double lo, hi, step;
+        int target = 6;
+        svg_nice_axis(cases[i].min, cases[i].max, target, &lo, &hi, &step);
+        double m = step / pow(10.0, floor(log10(step) + 1e-12));
+        assert_true(fabs(m - 1) < 1e-9 || fabs(m - 2) < 1e-9 || fabs(m - 5) < 1e-9);
+        assert_true(lo <= cases[i].min && hi >= cases[i].max);
+        expect_near("step", "1-2-5 rule, about 6 intervals", step, cases[i].step, 1e-12);
+        expect_near("axis low", "a multiple of the step", lo, cases[i].lo, 1e-12);
+        expect_near("axis high", "a multiple of the step", hi, cases[i].hi, 1e-12);
+    }
+}
+
+static void test_names_and_escaping(void **state)
+{
+    (void)state;
+    char buf[256];
+    assert_int_equal(ta_figure_file_name(buf, sizeof buf, "whistler-2010", 1, "exit-inside", TA_FIG_ZENITH), 0);
+    assert_string_equal(buf, "whistler-2010-1-exit-inside-zenith.svg");
+    assert_int_equal(ta_figure_file_name(buf, sizeof buf, ".hidden", 12, "<a>/../b c\xC3\xA9", TA_FIG_PATH), 0);
+    assert_string_equal(buf, "_hidden-12-_a__.._b_c__-path.svg");
+    assert_int_equal(ta_figure_file_name(buf, sizeof buf, "x", 3, "", TA_FIG_FORCE), 0);
+    assert_string_equal(buf, "x-3-_-force.svg");
+    char longid[200];
+    memset(longid, 'i', sizeof longid - 1);
+    longid[sizeof longid - 1] = '\0';
+    assert_int_equal(ta_figure_file_name(buf, sizeof buf, "x", 3, longid, TA_FIG_VSPEED), 0);
+    assert_int_equal(strlen(buf), strlen("x-3--vspeed.svg") + 40);
+    assert_int_equal(ta_figure_file_name(buf, 10, "x", 3, "id", TA_FIG_VSPEED), -1);
+
+    char *out = NULL;
+    size_t len;
+    FILE *mf = open_memstream(&out, &len);
+    ta_xml_text(mf, "<script>a & \"b\" 'c'</script>\x01");
+    fclose(mf);
+    assert_string_equal(out, "&lt;script&gt;a &amp; &quot;b&quot; &#39;c&#39;&lt;/script&gt; ");
+    free(out);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_paper_figures),
+        cmocka_unit_test(test_progress_audit),
+        cmocka_unit_test(test_nice_axis),
+        cmocka_unit_test(test_names_and_escaping),
+    };
+    return cmocka_run_group_tests_name("figures", tests, setup, teardown);
+}
