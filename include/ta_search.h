@@ -20,7 +20,6 @@
 #define TA_SCAN_STEP_DEG 0.25     /* coarse scan spacing */
 #define TA_ANGLE_XTOL_DEG 1e-7    /* NLopt x tolerance on the angle */
 #define TA_CRITICAL_MAX_DEG 30.0  /* the critical-angle search stops here */
-#define TA_REFINE_MAX_EVALS 500   /* NLopt evaluation budget of a 1-D refinement */
 
 typedef struct {
     bool found;                 /* false: h_z stays below the threshold up to max_deg */

@@ -5,10 +5,6 @@
  * The integrator's tolerances and step bound are not here: they live in
  * ta_sim_settings (ta_sim_settings_defaults), and the critical-angle scan step
  * and x tolerance in ta_search.h (TA_SCAN_STEP_DEG, TA_ANGLE_XTOL_DEG).
- *
- * NOTE: src/audit/angle_search.c and src/audit/worst_case.c still spell these
- * budgets as literals; tests/cli_solver_constants.sh fails if the two drift
- * apart, until those files use the constants below.
  */
 #ifndef TA_SOLVER_H
 #define TA_SOLVER_H

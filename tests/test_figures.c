@@ -12,7 +12,6 @@
 #include <string.h>
 
 #include "../src/report/svg_plot.h"
-#include "ta_audit_progress.h"
 #include "ta_document.h"
 #include "ta_figures.h"
 #include "ta_report.h"
@@ -169,9 +168,9 @@ static char *json_of(const ta_rules *rules, const ta_track_audit *a, size_t *len
 static void count(size_t k, size_t n, void *ctx)
 {
     size_t *calls = ctx;
-    assert_int_equal(k, *calls);
-    assert_int_equal(n, 3);
     (*calls)++;
+    assert_int_equal(k, *calls); /* k sections done so far, one at a time */
+    assert_int_equal(n, 3);
 }
 
 static void test_progress_audit(void **state)
@@ -189,7 +188,11 @@ static void test_progress_audit(void **state)
     ta_track_audit a, b;
     size_t calls = 0, la, lb;
     assert_int_equal(ta_audit_track(sim, &track, &rules, NULL, &a, &diags), TA_OK);
-    assert_int_equal(ta_audit_track_progress(sim, &track, &rules, NULL, &b, &diags, count, &calls), TA_OK);
+    ta_audit_options opts;
+    ta_audit_options_defaults(&opts);
+    opts.progress = count;
+    opts.progress_ctx = &calls;
+    assert_int_equal(ta_audit_track(sim, &track, &rules, &opts, &b, &diags), TA_OK);
     assert_int_equal(calls, 3);
     assert_int_equal(a.n_pass, b.n_pass);
     assert_int_equal(a.n_fail, b.n_fail);
@@ -205,7 +208,7 @@ static void test_progress_audit(void **state)
     /* missing speeds: every one is reported, before any simulation */
     sec[0].has_speed = sec[2].has_speed = false;
     long before = ta_sim_count(sim);
-    assert_int_equal(ta_audit_track_progress(sim, &track, &rules, NULL, &b, &diags, NULL, NULL), TA_ERR_INPUT);
+    assert_int_equal(ta_audit_track(sim, &track, &rules, NULL, &b, &diags), TA_ERR_INPUT);
     assert_int_equal(ta_sim_count(sim), before);
     assert_int_equal(diags.count, 2);
     assert_non_null(strstr(diags.items[0].message, "'a'"));

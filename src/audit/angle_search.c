@@ -10,6 +10,7 @@
 #include <nlopt.h>
 
 #include "ta_search.h"
+#include "ta_solver.h"
 
 /* State shared with the NLopt callbacks.  A failed simulation stops NLopt
  * (nlopt_force_stop) and its status is carried out here. */
@@ -90,7 +91,7 @@ static ta_status refine_1d(search_ctx *c, refine_kind kind, double lo, double hi
     }
     if (code > 0) code = nlopt_set_xtol_abs1(opt, TA_ANGLE_XTOL_DEG);
     if (code > 0) code = nlopt_set_initial_step(opt, step);
-    if (code > 0) code = nlopt_set_maxeval(opt, TA_REFINE_MAX_EVALS);
+    if (code > 0) code = nlopt_set_maxeval(opt, kind == REFINE_CRITICAL ? TA_CRITICAL_MAX_EVALS : TA_ENVELOPE_MAX_EVALS);
     if (code > 0)
         code = nlopt_optimize(opt, x, fval);
     nlopt_destroy(opt);

@@ -10,8 +10,8 @@
  * same numbers to the last digit:
  *   1. every corner of the box (h_z is monotone in speed and angle over most of
  *      the envelope, so corners are where the worst case usually sits);
- *   2. NLopt GN_DIRECT_L over the box, WC_DIRECT_EVALS evaluations;
- *   3. NLopt LN_BOBYQA from the best point so far, WC_POLISH_EVALS evaluations.
+ *   2. NLopt GN_DIRECT_L over the box, TA_WC_DIRECT_EVALS evaluations;
+ *   3. NLopt LN_BOBYQA from the best point so far, TA_WC_POLISH_EVALS evaluations.
  * Every evaluation competes for the maximum, so the result is at least as bad
  * as every corner and every point DIRECT tried.
  *
@@ -27,9 +27,8 @@
 
 #include "ta_audit.h"
 #include "ta_search.h"
+#include "ta_solver.h"
 
-#define WC_DIRECT_EVALS 300
-#define WC_POLISH_EVALS 120
 #define NPAR 5 /* angle, turn radius, fillet radius, slope, speed */
 
 typedef struct {
@@ -102,7 +101,7 @@ static ta_status run_nlopt(wc_ctx *c, nlopt_algorithm alg, int maxeval, double *
     if (code > 0) code = nlopt_set_upper_bounds(opt, ub);
     if (code > 0) code = nlopt_set_max_objective(opt, objective, c);
     if (code > 0) code = nlopt_set_maxeval(opt, maxeval);
-    if (code > 0) code = nlopt_set_xtol_rel(opt, 1e-10);
+    if (code > 0) code = nlopt_set_xtol_rel(opt, TA_WC_XTOL_REL);
     double f = 0.0;
     if (code > 0)
         code = nlopt_optimize(opt, x, &f);
@@ -192,12 +191,12 @@ ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_p
         double x[NPAR];
         for (int k = 0; k < c.n_active; k++)
             x[k] = 0.5 * (c.lo[c.active[k]] + c.hi[c.active[k]]);
-        ta_status st = run_nlopt(&c, NLOPT_GN_DIRECT_L, WC_DIRECT_EVALS, x, msg, msg_len);
+        ta_status st = run_nlopt(&c, NLOPT_GN_DIRECT_L, TA_WC_DIRECT_EVALS, x, msg, msg_len);
         if (st != TA_OK)
             return st;
         for (int k = 0; k < c.n_active; k++)
             x[k] = c.best[c.active[k]];
-        st = run_nlopt(&c, NLOPT_LN_BOBYQA, WC_POLISH_EVALS, x, msg, msg_len);
+        st = run_nlopt(&c, NLOPT_LN_BOBYQA, TA_WC_POLISH_EVALS, x, msg, msg_len);
         if (st != TA_OK)
             return st;
     }

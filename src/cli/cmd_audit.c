@@ -24,7 +24,6 @@
 #include "options.h"
 #include "output_file.h"
 #include "ta_audit.h"
-#include "ta_audit_progress.h"
 #include "ta_document.h"
 #include "ta_figures.h"
 #include "ta_model.h"
@@ -355,6 +354,7 @@ static void progress_end(progress *p)
     p->shown = 0;
 }
 
+/* Before each figure: "k of n" counts from 0. */
 static void on_section(size_t k, size_t n, void *ctx)
 {
     (void)k;
@@ -362,6 +362,21 @@ static void on_section(size_t k, size_t n, void *ctx)
     progress *p = ctx;
     progress_show(p);
     p->done++;
+}
+
+/* After each audited section (ta_audit_options.progress): sections of the
+ * earlier tracks plus `done` of this one. */
+typedef struct {
+    progress *p;
+    size_t offset;
+} track_progress;
+
+static void on_audited(size_t done, size_t total, void *ctx)
+{
+    (void)total;
+    track_progress *t = ctx;
+    t->p->done = t->offset + done - 1;
+    progress_show(t->p);
 }
 
 /* ------------------------------------------------------------- audit */
@@ -379,8 +394,13 @@ int cmd_audit(int argc, char **argv)
          false, NULL, false, 0, REPORTS_DIR},
         {"--quiet", OPT_FLAG, "", "no progress on stderr (shown only when stderr is a terminal)", false, 0, 0, false,
          false, NULL, false, 0, NULL},
+        {"--jobs", OPT_INTEGER, "", "sections audited in parallel (results do not depend on it)", false, 1, 64,
+         false, false, NULL, false, 1, NULL},
     };
-    enum { O_RULES, O_FORMAT, O_OUT, O_SCALE, O_DIR, O_QUIET };
+    enum { O_RULES, O_FORMAT, O_OUT, O_SCALE, O_DIR, O_QUIET, O_JOBS };
+    /* default: one job per online processor, at most 8 */
+    long cpus = sysconf(_SC_NPROCESSORS_ONLN);
+    o[O_JOBS].number = cpus < 1 ? 1 : cpus > 8 ? 8 : (double)cpus;
     const size_t n = sizeof o / sizeof o[0];
     const char *positional[MAX_TRACKS];
     size_t n_pos = 0;
@@ -478,8 +498,13 @@ int cmd_audit(int argc, char **argv)
     aopt.speed_scale = o[O_SCALE].number;
     for (size_t i = 0; i < n_paths; i++)
         prog.total += tracks[i].n_sections;
+    aopt.threads = (int)o[O_JOBS].number;
+    track_progress tprog = {&prog, 0};
+    aopt.progress = on_audited;
+    aopt.progress_ctx = &tprog;
     for (size_t i = 0; i < n_paths; i++) {
-        ta_status st = ta_audit_track_progress(sim, &tracks[i], &rules, &aopt, &audits[i], &diags, on_section, &prog);
+        ta_status st = ta_audit_track(sim, &tracks[i], &rules, &aopt, &audits[i], &diags);
+        tprog.offset += tracks[i].n_sections;
         if (st != TA_OK) {
             progress_end(&prog);
             ta_diag_print_all(stderr, &diags);
