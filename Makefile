@@ -5,6 +5,8 @@
 #   make sanitize   build and run the tests under ASan + UBSan
 #   make bench      benchmarks (simulation cost, sweep, full audit)
 #   make deps       install the Debian packages the project needs (as root)
+#   make fuzz       libFuzzer harnesses (tests/fuzz/) under ASan + UBSan, FUZZ_SECONDS each
+#   make valgrind   the tests and the command line under valgrind's leak checker
 #
 # Every build target depends on `deps`, so a fresh Debian 12 machine needs
 # nothing by hand.
@@ -34,7 +36,7 @@ LIB      := $(BUILD)/libtrackaudit.a
 BIN      := $(BUILD)/trackaudit
 DEPS_OK  := $(BUILD)/.deps-ok
 
-.PHONY: all deps audit check sanitize bench clean
+.PHONY: all deps audit check sanitize bench clean fuzz fuzz-build fuzz-deps valgrind valgrind-deps
 all: $(BIN) $(LIB)
 
 # --- dependencies -----------------------------------------------------------
@@ -69,6 +71,13 @@ $(BUILD)/tests/%: tests/%.c tests/test_util.h $(LIB) | $(DEPS_OK)
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) -Itests $(CFLAGS) $(LDFLAGS) -o $@ $< $(LIB) $(LDLIBS) $(TEST_LDLIBS)
 
+# The regression test also replays command-line parser inputs: it links options.o.
+$(BUILD)/tests/test_regress: tests/test_regress.c tests/test_util.h tests/fuzz/options_input.h \
+                             $(BUILD)/src/cli/options.o $(LIB) | $(DEPS_OK)
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) -Itests -Itests/fuzz -Isrc/cli $(CFLAGS) $(LDFLAGS) -o $@ $< $(BUILD)/src/cli/options.o \
+	  $(LIB) $(LDLIBS) $(TEST_LDLIBS)
+
 $(BUILD)/bench/%: tests/bench/%.c $(LIB) | $(DEPS_OK)
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(LDFLAGS) -o $@ $< $(LIB) $(LDLIBS)
@@ -88,6 +97,90 @@ sanitize:
 
 bench: $(BENCHES) $(BIN)
 	@for b in $(BENCHES); do ./$$b || exit 1; done
+
+# --- fuzzing -------------------------------------------------------------------
+# Each tests/fuzz/fuzz_NAME.c is a libFuzzer harness, built with clang, ASan and
+# UBSan into build/fuzz/ and run for FUZZ_SECONDS on a corpus in
+# build/fuzz/corpus/NAME seeded from tracks/, rules/, tests/data/ and
+# tests/fuzz/seeds/ (the corpus is generated, never committed).  A crash, hang
+# or sanitizer report stops the run and leaves the input in build/fuzz/artifacts/;
+# it then belongs in tests/data/regress/ with a fix.  `make -j2 fuzz` runs two at once.
+FUZZ_CC      ?= clang
+FUZZ_SECONDS ?= 60
+FUZZ_BUILD   := build/fuzz
+FUZZ_SAN     := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+FUZZ_CFLAGS  := -std=c11 -Wall -Wextra -Wpedantic -Werror -O1 -g $(FUZZ_SAN) -fsanitize=fuzzer-no-link
+FUZZ_NAMES   := track rules options
+FUZZ_BINS    := $(patsubst %,$(FUZZ_BUILD)/fuzz_%,$(FUZZ_NAMES))
+FUZZ_LIB_OBJ := $(patsubst %.c,$(FUZZ_BUILD)/obj/%.o,$(LIB_SRC))
+FUZZ_OPTS    := -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
+
+fuzz-deps: $(DEPS_OK)
+	@if ! command -v $(FUZZ_CC) >/dev/null 2>&1 || ! dpkg -s libclang-rt-14-dev >/dev/null 2>&1; then \
+	  if [ "$$(id -u)" = 0 ]; then \
+	    echo "installing: clang-14 libclang-rt-14-dev"; \
+	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq clang-14 libclang-rt-14-dev >/dev/null || exit 1; \
+	    command -v clang >/dev/null 2>&1 || ln -s /usr/bin/clang-14 /usr/local/bin/clang; \
+	  else \
+	    echo "clang with libFuzzer is missing; run as root:"; \
+	    echo "  apt-get update && apt-get install -y clang-14 libclang-rt-14-dev"; exit 1; \
+	  fi; \
+	fi
+
+$(FUZZ_BUILD)/obj/%.o: %.c $(wildcard include/*.h src/*/*.h tests/fuzz/*.h) | fuzz-deps
+	@mkdir -p $(dir $@)
+	$(FUZZ_CC) $(CPPFLAGS) -Isrc/cli -Itests/fuzz $(FUZZ_CFLAGS) -c $< -o $@
+
+$(FUZZ_BUILD)/fuzz_options: $(FUZZ_BUILD)/obj/tests/fuzz/fuzz_options.o $(FUZZ_BUILD)/obj/src/cli/options.o
+	$(FUZZ_CC) $(FUZZ_SAN) -fsanitize=fuzzer -o $@ $^ -lm
+
+$(FUZZ_BUILD)/fuzz_%: $(FUZZ_BUILD)/obj/tests/fuzz/fuzz_%.o $(FUZZ_LIB_OBJ)
+	$(FUZZ_CC) $(FUZZ_SAN) -fsanitize=fuzzer -o $@ $^ $(LDLIBS)
+
+.PRECIOUS: $(FUZZ_BUILD)/obj/%.o
+fuzz-build: $(FUZZ_BINS)
+
+fuzz-run-%: $(FUZZ_BUILD)/fuzz_%
+	@mkdir -p $(FUZZ_BUILD)/corpus/$* $(FUZZ_BUILD)/artifacts
+	@case $* in \
+	  track) cp tracks/*.yaml tests/data/bad/track-*.yaml $(FUZZ_BUILD)/corpus/$*/ ;; \
+	  rules) cp rules/*.yaml tests/data/bad/rules-*.yaml $(FUZZ_BUILD)/corpus/$*/ ;; \
+	esac; \
+	if [ -d tests/data/regress ]; then cp tests/data/regress/$*-* $(FUZZ_BUILD)/corpus/$*/ 2>/dev/null; fi; \
+	if [ -d tests/fuzz/seeds/$* ]; then cp tests/fuzz/seeds/$*/* $(FUZZ_BUILD)/corpus/$*/; fi; \
+	case $* in options) extra="-dict=tests/fuzz/options.dict -close_fd_mask=2" ;; \
+	  *) extra=-dict=tests/fuzz/yaml.dict ;; esac; \
+	echo "fuzz_$*: $(FUZZ_SECONDS) s"; \
+	./$< $(FUZZ_OPTS) $$extra -artifact_prefix=$(FUZZ_BUILD)/artifacts/$*- \
+	  $(FUZZ_BUILD)/corpus/$* 2>$(FUZZ_BUILD)/fuzz_$*.log; rc=$$?; \
+	grep -E '^stat::number_of_executed_units|^#[0-9]+ *DONE' $(FUZZ_BUILD)/fuzz_$*.log | sed 's/^/fuzz_$*: /'; \
+	if [ $$rc -ne 0 ]; then tail -40 $(FUZZ_BUILD)/fuzz_$*.log; echo "fuzz_$*: FAILED (see $(FUZZ_BUILD)/fuzz_$*.log)"; exit 1; fi
+
+fuzz: $(patsubst %,fuzz-run-%,$(FUZZ_NAMES))
+
+# --- valgrind -------------------------------------------------------------------
+# The cmocka programs and the command line on a few inputs under memcheck: any
+# error or definitely lost byte fails.
+VALGRIND := valgrind -q --leak-check=full --errors-for-leak-kinds=definite --error-exitcode=1
+
+valgrind-deps:
+	@command -v valgrind >/dev/null 2>&1 || { \
+	  if [ "$$(id -u)" = 0 ]; then \
+	    echo "installing: valgrind"; \
+	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq valgrind >/dev/null || exit 1; \
+	  else echo "valgrind is missing; run as root: apt-get update && apt-get install -y valgrind"; exit 1; fi; }
+
+valgrind: valgrind-deps $(TESTS) $(BIN)
+	@set -e; for t in $(TESTS); do echo "valgrind: $$t"; CMOCKA_MESSAGE_OUTPUT=stdout $(VALGRIND) ./$$t >/dev/null; done; \
+	echo "valgrind: trackaudit audit tracks/whistler-2010.yaml"; \
+	$(VALGRIND) ./$(BIN) audit --format json --output $(BUILD)/valgrind-audit.json tracks/whistler-2010.yaml || [ $$? -eq 1 ]; \
+	echo "valgrind: trackaudit simulate/sweep/critical/validate"; \
+	$(VALGRIND) ./$(BIN) simulate --turn-radius 30 --fillet-radius 0.3 --speed 40 --angle 8 --format json >/dev/null; \
+	$(VALGRIND) ./$(BIN) sweep --turn-radius 30 --fillet-radius 0.3 --speed 40 >/dev/null; \
+	$(VALGRIND) ./$(BIN) critical --turn-radius 30 --fillet-radius 0.3 --speed 40 --wall-height 1 >/dev/null; \
+	$(VALGRIND) ./$(BIN) validate tracks/*.yaml rules/*.yaml >/dev/null; \
+	! $(VALGRIND) ./$(BIN) validate tests/data/bad/track-many-errors.yaml 2>/dev/null >/dev/null; \
+	echo "valgrind: 0 errors, 0 definitely lost"
 
 clean:
 	rm -rf build

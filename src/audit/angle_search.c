@@ -87,6 +87,12 @@ ta_status ta_critical_angle(ta_sim *sim, const ta_sim_input *base, double thresh
                             ta_critical *out, char *msg, size_t msg_len)
 {
     memset(out, 0, sizeof *out);
+    if (!(isfinite(threshold_m) && isfinite(max_deg) && max_deg > 0.0 && max_deg < 90.0)) {
+        if (msg && msg_len)
+            snprintf(msg, msg_len, "critical-angle search needs a finite threshold and 0 < max < 90 deg "
+                     "(got threshold %g m, max %g deg)", threshold_m, max_deg);
+        return TA_ERR_INPUT;
+    }
     search_ctx c = {sim, base, threshold_m, TA_OK, 0, NULL};
 
     /* Scan for the first cell [lo, hi] with h_z(lo) < threshold <= h_z(hi). */
@@ -177,6 +183,12 @@ ta_status ta_worst_in_envelope(ta_sim *sim, const ta_sim_input *base, double min
                                ta_worst *out, char *msg, size_t msg_len)
 {
     memset(out, 0, sizeof *out);
+    if (!(isfinite(min_deg) && isfinite(max_deg) && min_deg > 0.0 && min_deg <= max_deg && max_deg < 90.0)) {
+        if (msg && msg_len)
+            snprintf(msg, msg_len, "entry-angle envelope must satisfy 0 < min <= max < 90 deg (got [%g, %g])",
+                     min_deg, max_deg);
+        return TA_ERR_INPUT;
+    }
     search_ctx c = {sim, base, 0.0, TA_OK, 0, NULL};
     int cells = (int)ceil((max_deg - min_deg) / TA_SCAN_STEP_DEG);
     if (cells < 1)

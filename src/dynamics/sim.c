@@ -19,6 +19,9 @@
  *   g0 = N/m          (falling)  contact lost
  *   g1 = v - v_top    (rising)   top of fillet: the wall takes over, contact ends
  *   g2 = v            (falling)  back on the floor (CVODE reports no root at t0)
+ *   g3 = |vel| - 1e-4 s0 (falling, with friction only)  the runner has stopped:
+ *        Coulomb friction has no direction at rest and CVODE would chatter there
+ *        until its step bound, so this is reported as an error at once
  */
 #include <math.h>
 #include <stdarg.h>
@@ -33,7 +36,8 @@
 
 #include "ta_sim.h"
 
-enum { NSTATE = 6, NROOT = 3 };
+enum { NSTATE = 6, NROOT = 4 };
+#define STOP_FRACTION 1e-4 /* of s0: below this speed the runner has stopped (root g3) */
 enum { IU, IV, IUP, IVP, IPATH, IFWORK };
 
 struct ta_sim {
@@ -158,6 +162,7 @@ static int roots(sunrealtype t, N_Vector yv, sunrealtype *gout, void *user)
     gout[0] = m.n_per_m;
     gout[1] = y[IV] - sim->in->surface.v_top_rad;
     gout[2] = y[IV];
+    gout[3] = sim->in->friction_coeff > 0.0 ? m.speed - STOP_FRACTION * sim->in->speed_mps : 1.0;
     return 0;
 }
 
@@ -207,7 +212,7 @@ ta_sim *ta_sim_create(const ta_sim_settings *settings, char *msg, size_t msg_len
     step = "CVodeRootInit";
     if ((flag = CVodeRootInit(sim->cvode, NROOT, roots)) != CV_SUCCESS)
         goto fail;
-    int dirs[NROOT] = {-1, +1, -1};
+    int dirs[NROOT] = {-1, +1, -1, -1};
     step = "CVodeSetRootDirection";
     if ((flag = CVodeSetRootDirection(sim->cvode, dirs)) != CV_SUCCESS)
         goto fail;
@@ -402,9 +407,15 @@ ta_status ta_sim_run(ta_sim *sim, const ta_sim_input *in, ta_sim_result *out,
         }
     }
 
-    int found[NROOT] = {0, 0, 0};
+    int found[NROOT] = {0, 0, 0, 0};
     if ((flag = CVodeGetRootInfo(sim->cvode, found)) != CV_SUCCESS)
         return fail_numeric(sim, "root information unavailable", flag, t);
+    if (found[3] && !found[1] && !found[2]) {
+        snprintf(sim->error, sizeof sim->error,
+                 "the runner stopped on the fillet at t = %.6g s (friction %g): it neither left the fillet "
+                 "nor returned to the floor, and the model covers sliding only", t, in->friction_coeff);
+        return TA_ERR_NUMERIC;
+    }
     /* Several roots in one step: the geometric ones decide (at v = v_top the wall
      * takes over whatever N does; at v = 0 the floor does). */
     if (found[1])

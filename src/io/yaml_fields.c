@@ -250,6 +250,46 @@ void ta_yf_show(char *out, size_t size, const ta_yf_node *n)
     }
 }
 
+/* The content of a single-quoted scalar (the text between the quotes, src[0..n))
+ * with '' unescaped and line breaks folded (YAML 1.2, 7.3.2), into out (n + 1
+ * bytes).  Returns the length.  Done here, not by fy_token_get_text: libfyaml
+ * 0.7.12 leaks a buffer on five or more consecutive '' escapes and also drops
+ * characters after them (found by tests/fuzz/fuzz_rules; tests/data/regress/),
+ * and it reads CR LF as two line breaks. */
+static size_t single_quoted_text(const char *src, size_t n, char *out)
+{
+    size_t o = 0, line_o = 0;   /* line_o: where the current line's text starts in out */
+    size_t i = 0;
+    while (i < n) {
+        char ch = src[i];
+        if (ch == '\'' && i + 1 < n && src[i + 1] == '\'') {
+            out[o++] = '\'';
+            i += 2;
+        } else if (ch == '\n' || ch == '\r') {
+            while (o > line_o && (out[o - 1] == ' ' || out[o - 1] == '\t'))
+                o--;            /* trailing white space of a line is not content */
+            int breaks = 0;
+            while (i < n && (src[i] == '\n' || src[i] == '\r')) {
+                i += (src[i] == '\r' && i + 1 < n && src[i + 1] == '\n') ? 2 : 1;
+                breaks++;
+                while (i < n && (src[i] == ' ' || src[i] == '\t'))
+                    i++;        /* nor is leading white space of the next */
+            }
+            if (breaks == 1)
+                out[o++] = ' ';
+            else
+                for (int k = 1; k < breaks; k++)
+                    out[o++] = '\n';
+            line_o = o;
+        } else {
+            out[o++] = ch;
+            i++;
+        }
+    }
+    out[o] = '\0';
+    return o;
+}
+
 /* What the event parser builds into: the root and the open collections. */
 typedef struct {
     ta_yf_ctx *c;
@@ -336,15 +376,27 @@ static bool on_event(builder *b, struct fy_event *ev, ta_status *st)
         return true;
     case FYET_SCALAR: {
         check_tag(b, ev->scalar.tag, m);
-        size_t len = 0;
-        const char *text = fy_token_get_text(ev->scalar.value, &len);
-        if (!text) {
-            text = "";
-            len = 0;
+        enum fy_scalar_style style = fy_token_scalar_style(ev->scalar.value);
+        const struct fy_mark *ts = fy_token_start_mark(ev->scalar.value);
+        const struct fy_mark *te = fy_token_end_mark(ev->scalar.value);
+        ta_yf_node *n;
+        if (style == FYSS_SINGLE_QUOTED && ts && te && ts->input_pos <= te->input_pos &&
+            te->input_pos <= b->len) {
+            size_t raw = te->input_pos - ts->input_pos;
+            char *text = malloc(raw + 1);
+            n = text ? new_node(TA_YF_SCALAR, m, text,
+                                single_quoted_text(b->buf + ts->input_pos, raw, text)) : NULL;
+            free(text);
+        } else {
+            size_t len = 0;
+            const char *text = fy_token_get_text(ev->scalar.value, &len);
+            if (!text) {
+                text = "";
+                len = 0;
+            }
+            n = new_node(TA_YF_SCALAR, m, text, len);
         }
-        ta_yf_node *n = new_node(TA_YF_SCALAR, m, text, len);
         if (n) {
-            enum fy_scalar_style style = fy_token_scalar_style(ev->scalar.value);
             n->plain = style == FYSS_PLAIN || style == FYSS_ANY;
             /* libfyaml marks a quoted scalar at its first character inside the
              * quotes; the node starts at the quote */
@@ -371,6 +423,87 @@ static bool on_event(builder *b, struct fy_event *ev, ta_status *st)
     }
 }
 
+/* Length of the well-formed UTF-8 sequence at p (RFC 3629: no overlong forms, no
+ * surrogates, nothing above U+10FFFF) with its code point in *cp, or 0 if it is
+ * not one. */
+static size_t utf8_decode(const unsigned char *p, size_t left, unsigned long *cp)
+{
+    unsigned char b = p[0];
+    size_t n;
+    unsigned lo = 0x80, hi = 0xBF;  /* allowed range of the second byte */
+    if (b < 0x80) {
+        *cp = b;
+        return 1;
+    }
+    if (b >= 0xC2 && b <= 0xDF) {
+        n = 2;
+        *cp = b & 0x1Fu;
+    } else if (b >= 0xE0 && b <= 0xEF) {
+        n = 3;
+        *cp = b & 0x0Fu;
+        if (b == 0xE0)
+            lo = 0xA0;
+        else if (b == 0xED)
+            hi = 0x9F;
+    } else if (b >= 0xF0 && b <= 0xF4) {
+        n = 4;
+        *cp = b & 0x07u;
+        if (b == 0xF0)
+            lo = 0x90;
+        else if (b == 0xF4)
+            hi = 0x8F;
+    } else
+        return 0;
+    if (left < n || p[1] < lo || p[1] > hi)
+        return 0;
+    for (size_t i = 1; i < n; i++) {
+        if (p[i] < 0x80 || p[i] > 0xBF)
+            return 0;
+        *cp = (*cp << 6) | (p[i] & 0x3Fu);
+    }
+    return n;
+}
+
+/* YAML 1.2 c-printable: tab, line feed, carriage return, and the printable
+ * characters (no C0 or C1 controls but NEL, no U+FFFE/U+FFFF). */
+static bool yaml_printable(unsigned long cp)
+{
+    return cp == 0x09 || cp == 0x0A || cp == 0x0D || (cp >= 0x20 && cp <= 0x7E) || cp == 0x85 ||
+           (cp >= 0xA0 && cp <= 0xD7FF) || (cp >= 0xE000 && cp <= 0xFFFD) || (cp >= 0x10000 && cp <= 0x10FFFF);
+}
+
+/* The text must be UTF-8 and every character one YAML allows.  Checked before
+ * libfyaml sees the text: 0.7.12 loops forever on a malformed sequence in a
+ * reserved directive ("%\xff") and crashes in fy_parser_destroy after a NUL
+ * byte in a complex key ("? S:\t\0"); both found by tests/fuzz/, both in
+ * tests/data/regress/. */
+static bool check_text(ta_yf_ctx *c, const char *buf, size_t len)
+{
+    const unsigned char *p = (const unsigned char *)buf;
+    int line = 1, col = 1;
+    for (size_t i = 0; i < len;) {
+        unsigned long cp = 0;
+        size_t n = utf8_decode(p + i, len - i, &cp);
+        ta_yf_node at = { .line = line, .col = col };
+        if (n == 0) {
+            ta_yf_error(c, &at, "", "not valid UTF-8 (byte 0x%02X); save the file as UTF-8", p[i]);
+            return false;
+        }
+        if (!yaml_printable(cp)) {
+            ta_yf_error(c, &at, "", "control character U+%04lX is not allowed in YAML (only printable "
+                        "characters, tabs and line breaks)", cp);
+            return false;
+        }
+        if (p[i] == '\n') {
+            line++;
+            col = 1;
+        } else
+            col++;
+        i += n;
+    }
+    return true;
+}
+
 ta_status ta_yf_parse(ta_yf_ctx *c, const char *buf, size_t len, ta_yf_node **root)
 {
     *root = NULL;
@@ -379,6 +512,8 @@ ta_status ta_yf_parse(ta_yf_ctx *c, const char *buf, size_t len, ta_yf_node **ro
                     TA_MAX_FILE_BYTES);
         return TA_ERR_INPUT;
     }
+    if (!check_text(c, buf, len))
+        return TA_ERR_INPUT;
 
     struct fy_diag_cfg dcfg;
     fy_diag_cfg_default(&dcfg);

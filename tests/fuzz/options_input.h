@@ -1,0 +1,93 @@
+/*
+ * options_input.h - what fuzz_options feeds ta_opts_parse, shared with the
+ * regression test (tests/test_regress.c) so a saved input replays exactly.
+ *
+ * The input is split at '\n' and '\0' into argv[2..] (at most OPTS_MAX_ARGS in
+ * all); argv[0..1] are "trackaudit simulate".  The table mirrors `simulate` plus
+ * an integer, a string and a flag option and two positionals, so every opt_kind
+ * is reached.  A successful parse must leave every number inside its declared
+ * range; an unsuccessful one returns 2.  Returns 0 when every check holds.
+ */
+#ifndef TA_FUZZ_OPTIONS_INPUT_H
+#define TA_FUZZ_OPTIONS_INPUT_H
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "options.h"
+
+#define OPTS_MAX_ARGS 64
+
+static int opts_in_range(const opt *o)
+{
+    if (!o->seen || (o->kind != OPT_NUMBER && o->kind != OPT_INTEGER))
+        return 1;
+    if (!isfinite(o->number))
+        return 0;
+    if (o->min_open ? !(o->number > o->min) : !(o->number >= o->min))
+        return 0;
+    if (o->max_open ? !(o->number < o->max) : !(o->number <= o->max))
+        return 0;
+    return o->kind != OPT_INTEGER || o->number == floor(o->number);
+}
+
+static int opts_run_input(const unsigned char *data, size_t size)
+{
+    opt o[] = {
+        {"--turn-radius", OPT_NUMBER, "m", "turn radius", true, 0, 10000, true, false, NULL, false, 0, NULL},
+        {"--fillet-radius", OPT_NUMBER, "m", "fillet radius", false, 0, 10000, true, false, NULL, false, 0, NULL},
+        {"--speed", OPT_NUMBER, "m/s", "speed", false, 0, 100, true, false, NULL, false, 0, NULL},
+        {"--slope", OPT_NUMBER, "rad", "slope", false, -0.5, 0.5, false, false, NULL, false, 0.0, NULL},
+        {"--angle", OPT_NUMBER, "deg", "angle", false, 0, 90, true, true, NULL, false, 0, NULL},
+        {"--steps", OPT_INTEGER, "", "steps", false, 1, 10000, false, false, NULL, false, 10, NULL},
+        {"--format", OPT_CHOICE, "", "format", false, 0, 0, false, false, "text|json|csv", false, 0, "text"},
+        {"--output", OPT_STRING, "FILE", "output", false, 0, 0, false, false, NULL, false, 0, NULL},
+        {"--verbose", OPT_FLAG, "", "verbose", false, 0, 0, false, false, NULL, false, 0, NULL},
+    };
+    const size_t n = sizeof o / sizeof o[0];
+
+    char *buf = malloc(size + 1);
+    if (!buf)
+        return 0;
+    if (size)
+        memcpy(buf, data, size);
+    buf[size] = '\0';
+    char *argv[OPTS_MAX_ARGS + 1];
+    int argc = 0;
+    argv[argc++] = "trackaudit";
+    argv[argc++] = "simulate";
+    char *p = buf, *end = buf + size;
+    while (argc < OPTS_MAX_ARGS && p <= end) {
+        char *q = p;
+        while (q < end && *q != '\n' && *q != '\0')
+            q++;
+        *q = '\0';
+        argv[argc++] = p;
+        p = q + 1;
+    }
+    argv[argc] = NULL;
+
+    const char *positional[2] = {NULL, NULL};
+    size_t n_pos = 0;
+    bool help = false;
+    int ok = 1;
+    int rc = ta_opts_parse("simulate", o, n, argc, argv, 2, positional, 2, &n_pos, &help);
+    if (rc != 0 && rc != 2)
+        ok = 0;
+    if (rc == 0 && !help) {
+        if (n_pos > 2 || !o[0].seen)
+            ok = 0;
+        for (size_t k = 0; k < n; k++)
+            if (!opts_in_range(&o[k]))
+                ok = 0;
+        for (size_t k = 0; k < n_pos; k++)
+            if (!positional[k])
+                ok = 0;
+    }
+    (void)ta_edit_distance(argv[argc - 1], "--fillet-radius");
+    free(buf);
+    return ok ? 0 : 1;
+}
+
+#endif
