@@ -170,17 +170,23 @@ valgrind-deps:
 	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq valgrind >/dev/null || exit 1; \
 	  else echo "valgrind is missing; run as root: apt-get update && apt-get install -y valgrind"; exit 1; fi; }
 
+# Exit codes are checked exactly: memcheck's own failure is exit 1.
+VG_CLI = rc=0; $(VALGRIND) ./$(BIN)
+
 valgrind: valgrind-deps $(TESTS) $(BIN)
-	@set -e; for t in $(TESTS); do echo "valgrind: $$t"; CMOCKA_MESSAGE_OUTPUT=stdout $(VALGRIND) ./$$t >/dev/null; done; \
-	echo "valgrind: trackaudit audit tracks/whistler-2010.yaml"; \
-	$(VALGRIND) ./$(BIN) audit --format json --output $(BUILD)/valgrind-audit.json tracks/whistler-2010.yaml || [ $$? -eq 1 ]; \
-	echo "valgrind: trackaudit simulate/sweep/critical/validate"; \
-	$(VALGRIND) ./$(BIN) simulate --turn-radius 30 --fillet-radius 0.3 --speed 40 --angle 8 --format json >/dev/null; \
-	$(VALGRIND) ./$(BIN) sweep --turn-radius 30 --fillet-radius 0.3 --speed 40 >/dev/null; \
-	$(VALGRIND) ./$(BIN) critical --turn-radius 30 --fillet-radius 0.3 --speed 40 --wall-height 1 >/dev/null; \
-	$(VALGRIND) ./$(BIN) validate tracks/*.yaml rules/*.yaml >/dev/null; \
-	! $(VALGRIND) ./$(BIN) validate tests/data/bad/track-many-errors.yaml 2>/dev/null >/dev/null; \
-	echo "valgrind: 0 errors, 0 definitely lost"
+	@set -e; for t in $(TESTS); do echo "valgrind: $$t"; $(VALGRIND) ./$$t >/dev/null; done
+	@set -e; echo "valgrind: trackaudit on a few inputs"; \
+	$(VG_CLI) audit --format json -o $(BUILD)/valgrind-audit.json tracks/whistler-2010-after.yaml || rc=$$?; [ $$rc -eq 0 ]; \
+	$(VG_CLI) audit --format text tracks/example-design.yaml >/dev/null || rc=$$?; [ $$rc -eq 1 ]; \
+	$(VG_CLI) simulate --turn-radius 38 --fillet-radius 0.125 --speed 40 --angle 8 --format csv >/dev/null || rc=$$?; [ $$rc -eq 0 ]; \
+	$(VG_CLI) sweep --turn-radius 38 --fillet-radius 0.125 --speed 40 --format json >/dev/null || rc=$$?; [ $$rc -eq 0 ]; \
+	$(VG_CLI) critical --turn-radius 38 --fillet-radius 0.125 --speed 40 --wall-height 1 >/dev/null || rc=$$?; [ $$rc -eq 0 ]; \
+	$(VG_CLI) simulate --turn-radius 500 --fillet-radius 0.3 --speed 1 --friction 0.2 --angle 45 2>/dev/null || rc=$$?; [ $$rc -eq 3 ]; \
+	$(VG_CLI) validate tracks/*.yaml rules/*.yaml >/dev/null || rc=$$?; [ $$rc -eq 0 ]; \
+	$(VG_CLI) validate tests/data/bad/track-many-errors.yaml tests/data/regress/track-nul-in-complex-key.yaml \
+	  2>/dev/null || rc=$$?; [ $$rc -eq 2 ]; \
+	$(VG_CLI) sweep --turn-radius 38 --speed 40 2>/dev/null || rc=$$?; [ $$rc -eq 2 ]; \
+	echo "valgrind: 0 errors, 0 bytes definitely lost"
 
 clean:
 	rm -rf build

@@ -6,6 +6,8 @@
 #  - a numerical failure (the runner stopped by friction, no contact event in
 #    the time bound) is exit 3 with the reason, and an audit that fails at any
 #    section writes no report, not even part of one;
+#  - a --sample-interval so fine that the time history would not fit in
+#    1e6 samples is refused (exit 2), not run for minutes;
 #  - the loaders' limits: a file over 16 MiB (TA_MAX_FILE_BYTES) and a track
 #    with more than 100000 sections (TA_MAX_SECTIONS) are refused, exit 2.
 BIN=${BIN:-build/trackaudit}
@@ -98,6 +100,12 @@ check "simulate: the time bound is named" grep -q "no contact event within 10 s"
 rc=$?
 check "sweep: exit 3 at the failing angle (got $rc)" [ "$rc" -eq 3 ]
 check "sweep: no partial table" [ ! -s "$tmp/out" ]
+
+"$BIN" simulate --turn-radius 38 --fillet-radius 0.125 --speed 40 --angle 8 --format csv --sample-interval 1e-9 \
+  >"$tmp/out" 2>"$tmp/err"; rc=$?
+check "simulate csv: more than 1e6 samples is refused, exit 2 (got $rc)" [ "$rc" -eq 2 ]
+check "simulate csv: says to use a larger --sample-interval" grep -q "use a larger --sample-interval" "$tmp/err"
+check "simulate csv: no partial time history" [ ! -s "$tmp/out" ]
 
 cat >"$tmp/slow.yaml" <<'YAML'
 name: Slow

@@ -13,7 +13,9 @@
  * (the corners).  Oracle: each status is TA_OK with every output finite, or
  * TA_ERR_INPUT / TA_ERR_NUMERIC with a non-empty message (ta_sim.h, ta_search.h).
  * CVODE's step count is bounded by ta_sim_settings; a tight bound must give
- * TA_ERR_NUMERIC naming CVODE's reason, not a hang.
+ * TA_ERR_NUMERIC naming CVODE's reason, not a hang.  TA_VERBOSE=1 prints every
+ * refused point with its message (today: runners stopped by friction at 1 m/s,
+ * and no contact event within 10 s on a fillet almost as large as the turn).
  */
 #include <stdlib.h>
 #include <string.h>

@@ -285,12 +285,45 @@ static void test_utf8(void **state)
     free(name);
 }
 
+/* Explicit keys ('? ') are refused before libfyaml (0.7.12 double-frees on
+ * "? a:\t- b"); a '?' in text is not one. */
+static void test_explicit_keys(void **state)
+{
+    (void)state;
+    static const char *refused[] = {"? name\n: x\n", "- ? a\n", "name: ? a\n", "  ?\tname: x\n", "?"};
+    for (size_t i = 0; i < sizeof refused / sizeof refused[0]; i++) {
+        ta_track t;
+        ta_diag_list d;
+        ta_diag_init(&d);
+        assert_int_equal(ta_track_parse("t.yaml", refused[i], strlen(refused[i]), &t, &d), TA_ERR_INPUT);
+        assert_int_equal(d.count, 1);
+        assert_non_null(strstr(d.items[0].message, "explicit keys"));
+        ta_diag_free(&d);
+    }
+    static const struct {
+        const char *yaml, *value;
+    } kept[] = {
+        {"name: Safe? Yes\n", "Safe? Yes"},
+        {"name: \"a ? b\"\n", "a ? b"},
+        {"name: what?\n", "what?"},
+        {"name: '?x'\n", "?x"},
+    };
+    for (size_t i = 0; i < sizeof kept / sizeof kept[0]; i++) {
+        ta_status st;
+        char *name = parse_name(kept[i].yaml, &st);
+        assert_int_equal(st, TA_OK);
+        assert_string_equal(name, kept[i].value);
+        free(name);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_regress_corpus),
         cmocka_unit_test(test_single_quoted),
         cmocka_unit_test(test_utf8),
+        cmocka_unit_test(test_explicit_keys),
     };
     return cmocka_run_group_tests_name("regress", tests, NULL, NULL);
 }

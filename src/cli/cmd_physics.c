@@ -71,15 +71,22 @@ static int sim_failed(const char *command, ta_status st, const ta_sim *sim)
 
 /* ------------------------------------------------------------- simulate */
 
+#define MAX_SAMPLES 1000000  /* ~80 MB; a finer --sample-interval would run for minutes */
+
 typedef struct {
     ta_sim_sample *items;
     size_t count, cap;
     int oom;
+    int too_many;            /* MAX_SAMPLES reached: sampling stopped */
 } sample_buf;
 
 static int keep_sample(const ta_sim_sample *s, void *ctx)
 {
     sample_buf *b = ctx;
+    if (b->count >= MAX_SAMPLES) {
+        b->too_many = 1;
+        return 1;
+    }
     if (b->count == b->cap) {
         size_t cap = b->cap ? 2 * b->cap : 256;
         ta_sim_sample *p = realloc(b->items, cap * sizeof *p);
@@ -130,6 +137,10 @@ int cmd_simulate(int argc, char **argv)
     int rc = 0;
     if (st != TA_OK) {
         rc = sim_failed("simulate", st, sim);
+    } else if (buf.too_many) {
+        ta_cli_error("simulate", "--sample-interval: the contact lasts %g s, more than %d samples of %g s; "
+                     "use a larger --sample-interval", res.contact_time_s, MAX_SAMPLES, o[N_PHYS + 1].number);
+        rc = 2;
     } else if (buf.oom) {
         ta_cli_error("simulate", "out of memory storing samples (use a larger --sample-interval)");
         rc = 3;

@@ -231,9 +231,11 @@ ta_sim *ta_sim_create(const ta_sim_settings *settings, char *msg, size_t msg_len
         goto fail;
     return sim;
 
-fail:
+fail:;
+    char *name = flag ? CVodeGetReturnFlagName(flag) : NULL;   /* malloc'd by CVODE */
     set_msg(msg, msg_len, "could not set up the CVODE integrator: %s failed (%s)", step,
-            flag ? CVodeGetReturnFlagName(flag) : "returned NULL");
+            name ? name : "returned NULL");
+    free(name);
     ta_sim_free(sim);
     return NULL;
 }
@@ -329,8 +331,9 @@ static double axial_momentum(const ta_sim_input *in, const mechanics *m)
 
 static ta_status fail_numeric(ta_sim *sim, const char *what, int flag, double t)
 {
-    snprintf(sim->error, sizeof sim->error, "CVODE %s at t = %.6g s: %s", what, t,
-             CVodeGetReturnFlagName(flag));
+    char *name = CVodeGetReturnFlagName(flag);   /* malloc'd by CVODE: the caller frees it */
+    snprintf(sim->error, sizeof sim->error, "CVODE %s at t = %.6g s: %s", what, t, name ? name : "unknown flag");
+    free(name);
     return TA_ERR_NUMERIC;
 }
 

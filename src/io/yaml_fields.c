@@ -472,6 +472,48 @@ static bool yaml_printable(unsigned long cp)
            (cp >= 0xA0 && cp <= 0xD7FF) || (cp >= 0xE000 && cp <= 0xFFFD) || (cp >= 0x10000 && cp <= 0x10FFFF);
 }
 
+/* Is there an explicit-key indicator: '?' followed by a blank or the end, first
+ * on its line or after other indicators ("- ? a", "a: ? b")?  Explicit keys are
+ * refused before libfyaml sees them: 0.7.12 frees memory twice when a tab
+ * before a block indicator follows a ':' inside one ("? a:\t- b", found by
+ * tests/fuzz/fuzz_rules; tests/data/regress/).  Flow collections ({? a: b}) do
+ * not reach that code and are left alone.  A line of prose that starts with
+ * "? " inside a multi-line string is refused too; quote the string on one line. */
+static bool find_explicit_key(const char *buf, size_t len, int *line_out, int *col_out)
+{
+    int line = 1, col = 1;
+    char prev = '\n';     /* last non-blank character on this line ('\n': none yet) */
+    bool blank_since = true; /* a blank since prev */
+    for (size_t i = 0; i < len; i++) {
+        char ch = buf[i];
+        if (ch == '\n' || ch == '\r') {
+            prev = '\n';
+            blank_since = true;
+            if (ch == '\n') {
+                line++;
+                col = 1;
+            }
+            continue;
+        }
+        if (ch == ' ' || ch == '\t') {
+            blank_since = true;
+        } else {
+            bool next_blank = i + 1 == len || buf[i + 1] == ' ' || buf[i + 1] == '\t' || buf[i + 1] == '\n' ||
+                              buf[i + 1] == '\r';
+            bool at_indicator = prev == '\n' || (blank_since && (prev == '-' || prev == '?' || prev == ':'));
+            if (ch == '?' && next_blank && at_indicator) {
+                *line_out = line;
+                *col_out = col;
+                return true;
+            }
+            prev = ch;
+            blank_since = false;
+        }
+        col++;
+    }
+    return false;
+}
+
 /* The text must be UTF-8 and every character one YAML allows.  Checked before
  * libfyaml sees the text: 0.7.12 loops forever on a malformed sequence in a
  * reserved directive ("%\xff") and crashes in fy_parser_destroy after a NUL
@@ -500,6 +542,12 @@ static bool check_text(ta_yf_ctx *c, const char *buf, size_t len)
         } else
             col++;
         i += n;
+    }
+    int kl, kc;
+    if (find_explicit_key(buf, len, &kl, &kc)) {
+        ta_yf_node at = { .line = kl, .col = kc };
+        ta_yf_error(c, &at, "", "explicit keys ('? ') are not supported; write 'key: value'");
+        return false;
     }
     return true;
 }
