@@ -161,9 +161,11 @@ static ta_sim_result run_watched(contact c, invariant_watch *w)
     assert_true(w->samples >= (long)(res.contact_time_s / 1e-4) + 1);
     assert_true(w->P_samples > 0);
 
-    /* Sampling must not change the answer.  It is not bit-identical: CVODE
-     * restarts its root search at each output time, so the root is bracketed
-     * differently and located to its own tolerance (~1e-13 relative). */
+    /* Sampling must not change the answer.  The steps are the same (the first
+     * step is set from the physics, not from the first output time), but it is
+     * not bit-identical: CVODE restarts its root search at each output time, so
+     * the root is bracketed differently and located to its own tolerance
+     * (~1e-13 relative). */
     ta_sim_result plain = run_input(&in);
     assert_int_equal(plain.event, res.event);
     expect_rel("contact time s", "same run without sampling, 1e-10 rel", res.contact_time_s, plain.contact_time_s,
@@ -357,9 +359,31 @@ static void test_com_fraction(void **state)
     }
 }
 
+/* A contact that outlasts the time bound is a numerical failure with a message
+ * naming the bound, not a hang (oracle: the settings' bound). */
+static void test_time_bound(void **state)
+{
+    (void)state;
+    ta_sim_settings st;
+    ta_sim_settings_defaults(&st);
+    st.max_time_s = 0.01; /* the paper's contact lasts 0.041 s */
+    ta_sim *short_sim = ta_sim_create(&st, NULL, 0);
+    assert_non_null(short_sim);
+    ta_sim_input in;
+    ta_sim_input_defaults(&in);
+    ta_surface_torus(&in.surface, 38.0, 0.125);
+    in.speed_mps = 39.81;
+    in.entry_angle_rad = 8.0 * M_PI / 180.0;
+    ta_sim_result r;
+    assert_int_equal(ta_sim_run(short_sim, &in, &r, 0.0, NULL, NULL), TA_ERR_NUMERIC);
+    assert_non_null(strstr(ta_sim_error(short_sim), "no contact event within 0.01 s"));
+    ta_sim_free(short_sim);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_time_bound),
         cmocka_unit_test(test_level_floor_invariants),
         cmocka_unit_test(test_closed_form_agreement),
         cmocka_unit_test(test_sloped_floor_energy),

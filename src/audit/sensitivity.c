@@ -88,6 +88,13 @@ static ta_status gradient(sens_ctx *c, const ta_sim_input *base, ta_sens_param p
 {
     double p0 = nominal_of(base, p);
     double h = p == TA_SENS_SLOPE ? SLOPE_STEP : REL_STEP * fabs(p0);
+    /* keep p0 +- h inside the model's domain: the angle below 90 deg, the
+     * fillet radius below the turn radius and the turn radius above it */
+    const ta_surface *s = &base->surface;
+    if (p == TA_SENS_ANGLE)
+        h = fmin(h, 0.5 * (M_PI / 2.0 - p0));
+    if (p == TA_SENS_FILLET_RADIUS || p == TA_SENS_TURN_RADIUS)
+        h = fmin(h, 0.25 * (s->turn_radius_m - s->fillet_radius_m));
     double d1, d2;
     ta_status st = derivative(c, base, p, h, &d1);
     if (st == TA_OK)

@@ -92,7 +92,7 @@ void ta_sim_settings_defaults(ta_sim_settings *s)
     s->rel_tol = 1e-10;
     s->abs_tol = 1e-12;
     s->max_steps = 200000;
-    s->max_time_s = 10.0;
+    s->max_time_s = 120.0; /* a fillet tens of metres high takes seconds to ride up and down */
 }
 
 /* ----------------------------------------------------------- the mechanics */
@@ -370,6 +370,12 @@ ta_status ta_sim_run(ta_sim *sim, const ta_sim_input *in, ta_sim_result *out,
     int flag = CVodeReInit(sim->cvode, 0.0, sim->y);
     if (flag != CV_SUCCESS)
         return fail_numeric(sim, "re-initialisation failed", flag, 0.0);
+    /* A first step from the physics (the time to slide 1e-3 fillet radii), not
+     * CVODE's estimate, which depends on the first output time: with it, a run
+     * that samples its history and one that does not take the same steps. */
+    flag = CVodeSetInitStep(sim->cvode, 1e-3 * s->fillet_radius_m / s0);
+    if (flag != CV_SUCCESS)
+        return fail_numeric(sim, "initial step refused", flag, 0.0);
 
     int want_samples = sample_interval_s > 0.0 && on_sample != NULL;
     ta_sim_sample smp;
