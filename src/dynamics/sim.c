@@ -370,7 +370,7 @@ ta_status ta_sim_run(ta_sim *sim, const ta_sim_input *in, ta_sim_result *out,
     int flag = CVodeReInit(sim->cvode, 0.0, sim->y);
     if (flag != CV_SUCCESS)
         return fail_numeric(sim, "re-initialisation failed", flag, 0.0);
-    /* A first step from the physics (the time to slide 1e-3 fillet radii), not
+    /* A first step from the physics (the time to slide 1e-2 fillet radii), not
      * CVODE's estimate, which depends on the first output time: with it, a run
      * that samples its history and one that does not take the same steps. */
     flag = CVodeSetInitStep(sim->cvode, 1e-3 * s->fillet_radius_m / s0);
