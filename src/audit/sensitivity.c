@@ -95,12 +95,12 @@ static ta_status gradient(sens_ctx *c, const ta_sim_input *base, ta_sens_param p
         h = fmin(h, 0.5 * (M_PI / 2.0 - p0));
     if (p == TA_SENS_FILLET_RADIUS || p == TA_SENS_TURN_RADIUS)
         h = fmin(h, 0.25 * (s->turn_radius_m - s->fillet_radius_m));
-    double d1, d2;
+    double d1 = 0.0, d2 = 0.0;
     ta_status st = derivative(c, base, p, h, &d1);
     if (st == TA_OK)
         st = derivative(c, base, p, 0.5 * h, &d2);
     *d = d2;
-    *stable = fabs(d1 - d2) <= fmax(1e-2 * fabs(d2), 1e-9);
+    *stable = st == TA_OK && fabs(d1 - d2) <= fmax(1e-2 * fabs(d2), 1e-9);
     return st;
 }
 
