@@ -59,6 +59,11 @@ static void test_accident_case(void **state)
     expect_near("time to zenith s", "paper: t_f = 0.43 s", r.time_to_zenith_s, 0.43, 0.01);
     expect_near("distance to zenith m", "paper: d_z = 17 m", r.distance_to_zenith_m, 17.0, 0.5);
     expect_near("path length on fillet m", "paper, Fig. 5: ~1.6 m", r.contact_path_length_m, 1.6, 0.1);
+    /* Top of the fillet on a level floor: energy and angular momentum give
+     * h_z = s0^2 (1 - R^2 cos^2 gamma / (R - r)^2) / (2 g) exactly. */
+    double c = cos(8.0 * DEG) * 38.0 / (38.0 - 0.125);
+    expect_rel("zenith height m", "closed form at the top of the fillet (energy + L)", r.zenith_height_m,
+               39.81 * 39.81 * (1.0 - c * c) / (2.0 * 9.81), 1e-8);
     /* Entry force in closed form (physics.md section 3): m (s0^2 sin^2 gamma / r + g). */
     double s = 39.81 * sin(8.0 * DEG);
     expect_rel("normal force at entry N", "closed form m(s0^2 sin^2 g / r + g)", r.normal_force_entry_N,
