@@ -115,6 +115,12 @@ typedef struct {
 
 void ta_audit_options_defaults(ta_audit_options *o);
 
+/* The simulation input the audit uses for a section with a fillet: its
+ * geometry, the given speed, the rules' friction and centre-of-mass fraction,
+ * and the envelope's smallest angle.  The one definition the audit and the
+ * report figures share. */
+void ta_audit_section_input(const ta_section *s, const ta_rules *r, double speed_mps, ta_sim_input *in);
+
 /* Audit one track under one rule set.  TA_ERR_INPUT (with diagnostics) when the
  * rules need a speed the track does not give; TA_ERR_NUMERIC when a simulation
  * or a search fails (diagnostic names the section).  On error *out is empty. */

@@ -54,6 +54,16 @@ void ta_audit_options_defaults(ta_audit_options *o)
     o->threads = 1;
 }
 
+void ta_audit_section_input(const ta_section *s, const ta_rules *r, double speed_mps, ta_sim_input *in)
+{
+    ta_sim_input_defaults(in);
+    ta_surface_for_slope(&in->surface, s->turn_radius_m, s->fillet_radius_m, s->slope_rad);
+    in->speed_mps = speed_mps;
+    in->friction_coeff = r->friction_coeff;
+    in->com_fraction = r->com_fraction;
+    in->entry_angle_rad = r->angle_min_deg * DEG2RAD;
+}
+
 /* The speed the rules ask for at this section, or a diagnostic. */
 static ta_status section_speed(const ta_track *t, const ta_section *s, const ta_rules *r, double *speed,
                                ta_diag_list *diags)
@@ -125,12 +135,7 @@ static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_section 
         f->flags |= TA_FLAG_SQUARE_CORNER;
     } else {
         ta_sim_input in;
-        ta_sim_input_defaults(&in);
-        ta_surface_for_slope(&in.surface, s->turn_radius_m, s->fillet_radius_m, s->slope_rad);
-        in.speed_mps = speed;
-        in.friction_coeff = r->friction_coeff;
-        in.com_fraction = r->com_fraction;
-        in.entry_angle_rad = r->angle_min_deg * DEG2RAD;
+        ta_audit_section_input(s, r, speed, &in);
 
         char msg[512];
         ta_worst w;

@@ -26,13 +26,7 @@ static double dot3(const double a[3], const double b[3])
 
 static void input_of(const ta_rules *rules, const ta_finding *f, ta_sim_input *in)
 {
-    const ta_section *s = f->section;
-    ta_sim_input_defaults(in);
-    ta_surface_for_slope(&in->surface, s->turn_radius_m, s->fillet_radius_m, s->slope_rad);
-    in->speed_mps = f->speed_mps;
-    in->friction_coeff = rules->friction_coeff;
-    in->com_fraction = rules->com_fraction;
-    in->entry_angle_rad = rules->angle_min_deg * M_PI / 180.0;
+    ta_audit_section_input(f->section, rules, f->speed_mps, in);
 }
 
 static ta_status point_at(ta_sim *sim, const ta_sim_input *in, double angle_deg, ta_fig_point *p, char *msg,
