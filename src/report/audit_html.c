@@ -261,21 +261,9 @@ static void todo(FILE *out, const ta_finding *f, const ta_section_figures *fig)
     for (unsigned bit = 1; bit < (1u << TA_FLAG_COUNT); bit <<= 1) {
         if (!(f->flags & bit))
             continue;
-        fprintf(out, "<li><code>%s</code>: %s", ta_flag_name((ta_flag)bit), ta_flag_advice((ta_flag)bit));
-        if (bit == TA_FLAG_NOT_CONTAINED) {
-            fprintf(out, ". Required exit wall: <strong>%.2f m</strong> (now %.2f m)", f->required_wall_height_m,
-                    f->exit_wall_height_m);
-            if (f->worst_case.computed && fig)
-                fprintf(out, "; over the tolerances as well: <strong>%.2f m</strong>",
-                        fig->required_wall_over_tolerances_m);
-        }
-        if (bit == TA_FLAG_FAILS_WITHIN_TOLERANCE)
-            fprintf(out, ". Worst case: h_z %.3f m at %.2f deg and %.2f m/s against a %.2f m wall (margin %+.3f m)",
-                    f->worst_case.zenith_height_m, f->worst_case.at.angle_deg, f->worst_case.at.speed_mps,
-                    f->worst_case.at.exit_wall_height_m, f->worst_case.margin_m);
-        if (bit == TA_FLAG_SQUARE_CORNER)
-            fprintf(out, " (%.1f m/s, equivalent to a %.2f m fall)", f->lateral_impact_speed_mps, f->impact_fall_height_m);
-        fputs(".</li>\n", out);
+        fprintf(out, "<li><code>%s</code>: ", ta_flag_name((ta_flag)bit));
+        doc_flag_advice(out, f, fig, (ta_flag)bit, "<strong>", "</strong>");
+        fputs("</li>\n", out);
     }
     fputs("</ul>\n", out);
 }

@@ -227,3 +227,23 @@ void ta_write_figure_svg(FILE *out, const ta_report_doc *doc, size_t track, size
     doc_figure(out, &doc->figures[track][k], &doc->run->tracks[track].findings[k],
                ta_doc_section_offset(doc, track) + k + 1, kind, true);
 }
+
+void doc_flag_advice(FILE *out, const ta_finding *f, const ta_section_figures *fig, ta_flag flag,
+                     const char *strong, const char *end_strong)
+{
+    fputs(ta_flag_advice(flag), out);
+    if (flag == TA_FLAG_NOT_CONTAINED) {
+        fprintf(out, ". Required exit wall: %s%.2f m%s (now %.2f m)", strong, f->required_wall_height_m, end_strong,
+                f->exit_wall_height_m);
+        if (f->worst_case.computed && fig)
+            fprintf(out, "; over the tolerances as well: %s%.2f m%s", strong, fig->required_wall_over_tolerances_m,
+                    end_strong);
+    }
+    if (flag == TA_FLAG_FAILS_WITHIN_TOLERANCE)
+        fprintf(out, ". Worst case: h_z %.3f m at %.2f deg and %.2f m/s against a %.2f m wall (margin %+.3f m)",
+                f->worst_case.zenith_height_m, f->worst_case.at.angle_deg, f->worst_case.at.speed_mps,
+                f->worst_case.at.exit_wall_height_m, f->worst_case.margin_m);
+    if (flag == TA_FLAG_SQUARE_CORNER)
+        fprintf(out, " (%.1f m/s, equivalent to a %.2f m fall)", f->lateral_impact_speed_mps, f->impact_fall_height_m);
+    fputc('.', out);
+}

@@ -18,6 +18,12 @@ void doc_figure(FILE *out, const ta_section_figures *fig, const ta_finding *f, s
 /* One-line caption of a figure kind, with the paper's figure it mirrors. */
 const char *doc_figure_caption(ta_fig_kind kind);
 
+/* The flag's advice followed by the finding's figures for it (required wall,
+ * worst case, impact speed), ending with a full stop; `strong` and `end_strong`
+ * wrap the key number ("<strong>", "</strong>" or "**", "**"). */
+void doc_flag_advice(FILE *out, const ta_finding *f, const ta_section_figures *fig, ta_flag flag,
+                     const char *strong, const char *end_strong);
+
 const char *doc_event_text(ta_event e);        /* "top of fillet", "contact lost", "back on the floor" */
 const char *doc_basis_text(ta_speed_basis b);  /* "measured maximum", ... */
 const char *doc_basis_key(ta_speed_basis b);   /* "speeds.measured_max", ... */
