@@ -150,37 +150,22 @@ static ta_status parse_rules(ta_yf_ctx *c, const char *name, const char *buf, si
 
 /* ==== public entry points ============================================================== */
 
+/* parse_rules with the untyped signature the shared entry points take */
+static ta_status parse_rules_any(ta_yf_ctx *c, const char *name, const char *buf, size_t len, void *out)
+{
+    return parse_rules(c, name, buf, len, out);
+}
+
 ta_status ta_rules_parse(const char *name, const char *buf, size_t len, ta_rules *out, ta_diag_list *diags)
 {
     memset(out, 0, sizeof *out);
-    ta_diag_list local;
-    ta_diag_init(&local);
-    ta_yf_ctx c;
-    ta_yf_ctx_init(&c, name, diags ? diags : &local);
-    ta_status st = parse_rules(&c, name ? name : "", buf ? buf : "", buf ? len : 0, out);
-    ta_yf_ctx_finish(&c);
-    ta_diag_free(&local);
-    return st;
+    return ta_yf_parse_buffer(name, buf, len, parse_rules_any, out, diags);
 }
 
 ta_status ta_rules_load(const char *path, ta_rules *out, ta_diag_list *diags)
 {
     memset(out, 0, sizeof *out);
-    ta_diag_list local;
-    ta_diag_init(&local);
-    ta_yf_ctx c;
-    ta_yf_ctx_init(&c, path, diags ? diags : &local);
-    char *buf = NULL;
-    size_t len = 0;
-    ta_status st = path ? ta_yf_read_file(&c, path, &buf, &len) : TA_ERR_IO;
-    if (!path)
-        ta_yf_error(&c, NULL, "", "cannot open: no file name given");
-    if (st == TA_OK)
-        st = parse_rules(&c, path, buf, len, out);
-    free(buf);
-    ta_yf_ctx_finish(&c);
-    ta_diag_free(&local);
-    return st;
+    return ta_yf_parse_path(path, parse_rules_any, out, diags);
 }
 
 void ta_rules_free(ta_rules *r)

@@ -1016,3 +1016,37 @@ void ta_yf_tols_store(const ta_yf_tols *t, ta_tolerances *out)
     out->exit_wall_height_m = t->value[TA_YF_TOL_EXIT_WALL_HEIGHT];
     out->speed_mps = t->value[TA_YF_TOL_SPEED];
 }
+
+/* ==== loader entry points (shared by track_load.c and rules_load.c) ==================== */
+
+ta_status ta_yf_parse_buffer(const char *name, const char *buf, size_t len, ta_yf_parse_fn parse, void *out,
+                             ta_diag_list *diags)
+{
+    ta_diag_list local;
+    ta_diag_init(&local);
+    ta_yf_ctx c;
+    ta_yf_ctx_init(&c, name, diags ? diags : &local);
+    ta_status st = parse(&c, name ? name : "", buf ? buf : "", buf ? len : 0, out);
+    ta_yf_ctx_finish(&c);
+    ta_diag_free(&local);
+    return st;
+}
+
+ta_status ta_yf_parse_path(const char *path, ta_yf_parse_fn parse, void *out, ta_diag_list *diags)
+{
+    ta_diag_list local;
+    ta_diag_init(&local);
+    ta_yf_ctx c;
+    ta_yf_ctx_init(&c, path, diags ? diags : &local);
+    char *buf = NULL;
+    size_t len = 0;
+    ta_status st = path ? ta_yf_read_file(&c, path, &buf, &len) : TA_ERR_IO;
+    if (!path)
+        ta_yf_error(&c, NULL, "", "cannot open: no file name given");
+    if (st == TA_OK)
+        st = parse(&c, path, buf, len, out);
+    free(buf);
+    ta_yf_ctx_finish(&c);
+    ta_diag_free(&local);
+    return st;
+}

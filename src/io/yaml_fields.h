@@ -60,6 +60,15 @@ void ta_yf_ctx_finish(ta_yf_ctx *c);
  * diagnostic on failure. */
 ta_status ta_yf_read_file(ta_yf_ctx *c, const char *path, char **buf, size_t *len);
 
+/* A document parser: fills *out from buf, errors into c. */
+typedef ta_status (*ta_yf_parse_fn)(ta_yf_ctx *c, const char *name, const char *buf, size_t len, void *out);
+
+/* The public entry points of both loaders: parse a buffer (name for messages)
+ * or a file, collecting diagnostics into diags (which may be NULL). */
+ta_status ta_yf_parse_buffer(const char *name, const char *buf, size_t len, ta_yf_parse_fn parse, void *out,
+                             ta_diag_list *diags);
+ta_status ta_yf_parse_path(const char *path, ta_yf_parse_fn parse, void *out, ta_diag_list *diags);
+
 /* Parse one YAML document.  *root is NULL on failure (errors reported) and also for
  * an empty file (reported as such).  Non-mapping top levels are reported too. */
 ta_status ta_yf_parse(ta_yf_ctx *c, const char *buf, size_t len, ta_yf_node **root);
