@@ -72,10 +72,11 @@ $(BUILD)/tests/%: tests/%.c tests/test_util.h $(LIB) | $(DEPS_OK)
 	$(CC) $(CPPFLAGS) -Itests $(CFLAGS) $(LDFLAGS) -o $@ $< $(LIB) $(LDLIBS) $(TEST_LDLIBS)
 
 # The regression test also replays command-line parser inputs: it links options.o.
+OPTIONS_OBJ := $(BUILD)/src/cli/options.o $(BUILD)/src/cli/cli_error.o
 $(BUILD)/tests/test_regress: tests/test_regress.c tests/test_util.h tests/fuzz/options_input.h \
-                             $(BUILD)/src/cli/options.o $(LIB) | $(DEPS_OK)
+                             $(OPTIONS_OBJ) $(LIB) | $(DEPS_OK)
 	@mkdir -p $(dir $@)
-	$(CC) $(CPPFLAGS) -Itests -Itests/fuzz -Isrc/cli $(CFLAGS) $(LDFLAGS) -o $@ $< $(BUILD)/src/cli/options.o \
+	$(CC) $(CPPFLAGS) -Itests -Itests/fuzz -Isrc/cli $(CFLAGS) $(LDFLAGS) -o $@ $< $(OPTIONS_OBJ) \
 	  $(LIB) $(LDLIBS) $(TEST_LDLIBS)
 
 $(BUILD)/bench/%: tests/bench/%.c $(LIB) | $(DEPS_OK)
@@ -145,8 +146,9 @@ $(FUZZ_BUILD)/obj/%.o: %.c $(wildcard include/*.h src/*/*.h tests/fuzz/*.h) | fu
 	@mkdir -p $(dir $@)
 	$(FUZZ_CC) $(CPPFLAGS) -Isrc/cli -Itests/fuzz $(FUZZ_CFLAGS) -c $< -o $@
 
-$(FUZZ_BUILD)/fuzz_options: $(FUZZ_BUILD)/obj/tests/fuzz/fuzz_options.o $(FUZZ_BUILD)/obj/src/cli/options.o
-	$(FUZZ_CC) $(FUZZ_SAN) -fsanitize=fuzzer -o $@ $^ -lm
+$(FUZZ_BUILD)/fuzz_options: $(FUZZ_BUILD)/obj/tests/fuzz/fuzz_options.o $(FUZZ_BUILD)/obj/src/cli/options.o \
+                             $(FUZZ_BUILD)/obj/src/cli/cli_error.o $(FUZZ_LIB_OBJ)
+	$(FUZZ_CC) $(FUZZ_SAN) -fsanitize=fuzzer -o $@ $^ $(LDLIBS)
 
 $(FUZZ_BUILD)/fuzz_%: $(FUZZ_BUILD)/obj/tests/fuzz/fuzz_%.o $(FUZZ_LIB_OBJ)
 	$(FUZZ_CC) $(FUZZ_SAN) -fsanitize=fuzzer -o $@ $^ $(LDLIBS)

@@ -5,7 +5,9 @@
  *   smaller than turn_radius (got 40)
  *
  * Loaders collect every error of a file into a ta_diag_list (not just the first)
- * and return TA_ERR_INPUT; the command line prints them.  Library code never prints.
+ * and return TA_ERR_INPUT; the command line prints them (src/cli/cli_error.c,
+ * the one place an error reaches the user).  Library code never prints: it
+ * renders a diagnostic only onto a stream its caller gives.
  */
 #ifndef TA_DIAG_H
 #define TA_DIAG_H
@@ -36,8 +38,15 @@ void ta_diag_add(ta_diag_list *l, const char *file, int line, int col, const cha
 #endif
     ;
 
-/* "file:line:col: error: path: message" (parts that are unknown are left out). */
+/* The one rendering of an error: "file:line:col: error: path: message" (parts
+ * that are unknown are left out).  The command line gives its own messages the
+ * same shape with "trackaudit COMMAND" as the file. */
 void ta_diag_print(FILE *out, const ta_diag *d);
 void ta_diag_print_all(FILE *out, const ta_diag_list *l);
+
+/* "Did you mean": the name in names[0..n) closest to word (at most 2 edits,
+ * counting a swap of neighbours as one, and fewer edits than the name is
+ * long), or NULL.  The first of equally close names wins. */
+const char *ta_suggest(const char *word, const char *const *names, size_t n);
 
 #endif

@@ -3,7 +3,7 @@
  *
  * tests/data/regress/ holds one file per crash, hang, leak or sanitizer report,
  * named by the harness that found it: track-* go through ta_track_load, rules-*
- * through ta_rules_load, options-* through ta_opts_parse (options_input.h).
+ * through ta_rules_load, options-* through opts_parse (options_input.h).
  * Oracle: the call returns (an alarm turns a hang into a failure); a loader
  * error carries at least one diagnostic; NAME.expect, when present, lists text
  * that must appear in one diagnostic line each.  Leaks show under make sanitize

@@ -47,16 +47,13 @@ static double eval_zenith(search_ctx *c, double angle_deg)
 
 static void sim_failure(search_ctx *c, char *msg, size_t len, double angle_deg)
 {
-    if (msg && len)
-        snprintf(msg, len, "simulation failed at entry angle %.6g deg: %s", angle_deg,
-                 ta_sim_error(c->sim));
+    ta_fail(msg, len, c->status, "simulation failed at entry angle %.6g deg: %s", angle_deg, ta_sim_error(c->sim));
 }
 
 static ta_status nlopt_failure(nlopt_result code, const char *what, char *msg, size_t len)
 {
-    if (msg && len)
-        snprintf(msg, len, "NLopt %s failed: %s (code %d)", what, nlopt_result_to_string(code), (int)code);
-    return TA_ERR_NUMERIC;
+    return ta_fail(msg, len, TA_ERR_NUMERIC, "NLopt %s failed: %s (code %d)", what, nlopt_result_to_string(code),
+                   (int)code);
 }
 
 const char *ta_nlopt_result_name(int code)
@@ -131,12 +128,10 @@ ta_status ta_critical_angle(ta_sim *sim, const ta_sim_input *base, double thresh
                             ta_critical *out, char *msg, size_t msg_len)
 {
     memset(out, 0, sizeof *out);
-    if (!(isfinite(threshold_m) && isfinite(max_deg) && max_deg > 0.0 && max_deg < 90.0)) {
-        if (msg && msg_len)
-            snprintf(msg, msg_len, "critical-angle search needs a finite threshold and 0 < max < 90 deg "
-                     "(got threshold %g m, max %g deg)", threshold_m, max_deg);
-        return TA_ERR_INPUT;
-    }
+    if (!(isfinite(threshold_m) && isfinite(max_deg) && max_deg > 0.0 && max_deg < 90.0))
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "critical-angle search needs a finite threshold and 0 < max < 90 deg "
+                       "(got threshold %g m, max %g deg)", threshold_m, max_deg);
     search_ctx c = {sim, base, threshold_m, TA_OK, 0, NULL};
 
     /* Scan for the first cell [lo, hi] with h_z(lo) < threshold <= h_z(hi). */
@@ -205,12 +200,9 @@ ta_status ta_worst_in_envelope(ta_sim *sim, const ta_sim_input *base, double min
                                ta_worst *out, char *msg, size_t msg_len)
 {
     memset(out, 0, sizeof *out);
-    if (!(isfinite(min_deg) && isfinite(max_deg) && min_deg > 0.0 && min_deg <= max_deg && max_deg < 90.0)) {
-        if (msg && msg_len)
-            snprintf(msg, msg_len, "entry-angle envelope must satisfy 0 < min <= max < 90 deg (got [%g, %g])",
-                     min_deg, max_deg);
-        return TA_ERR_INPUT;
-    }
+    if (!(isfinite(min_deg) && isfinite(max_deg) && min_deg > 0.0 && min_deg <= max_deg && max_deg < 90.0))
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "entry-angle envelope must satisfy 0 < min <= max < 90 deg (got [%g, %g])", min_deg, max_deg);
     search_ctx c = {sim, base, 0.0, TA_OK, 0, NULL};
     int cells = (int)ceil((max_deg - min_deg) / TA_SCAN_STEP_DEG);
     if (cells < 1)

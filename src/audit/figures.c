@@ -35,8 +35,8 @@ static ta_status point_at(ta_sim *sim, const ta_sim_input *in, double angle_deg,
     ta_sim_result r;
     p->angle_deg = angle_deg;
     if (ta_zenith_at(sim, in, angle_deg, &r) != TA_OK) {
-        snprintf(msg, len, "figures: simulation failed at entry angle %.6g deg: %s", angle_deg, ta_sim_error(sim));
-        return TA_ERR_NUMERIC;
+        return ta_fail(msg, len, TA_ERR_NUMERIC,
+                       "figures: simulation failed at entry angle %.6g deg: %s", angle_deg, ta_sim_error(sim));
     }
     p->zenith_height_m = r.zenith_height_m;
     p->event = r.event;
@@ -148,20 +148,17 @@ static ta_status history(ta_sim *sim, const ta_sim_input *base, const ta_finding
     ta_status st = ta_sim_run(sim, &in, &out->history, dt, collect, &b);
     if (st != TA_OK || b.oom) {
         free(b.s);
-        if (b.oom) {
-            snprintf(msg, len, "figures: out of memory for the contact history");
-            return TA_ERR_NOMEM;
-        }
-        snprintf(msg, len, "figures: simulation failed at entry angle %.6g deg: %s", f->worst_angle_deg,
-                 ta_sim_error(sim));
-        return TA_ERR_NUMERIC;
+        if (b.oom)
+            return ta_fail(msg, len, TA_ERR_NOMEM, "figures: out of memory for the contact history");
+        return ta_fail(msg, len, TA_ERR_NUMERIC, "figures: simulation failed at entry angle %.6g deg: %s",
+                       f->worst_angle_deg, ta_sim_error(sim));
     }
     if (fabs(out->history.zenith_height_m - f->worst_zenith_height_m) > FIG_AGREE_M) {
         free(b.s);
-        snprintf(msg, len, "figures: the contact history gives h_z %.9g m at %.6g deg, the audit %.9g m "
-                 "(the figure input differs from the audit's)", out->history.zenith_height_m,
-                 f->worst_angle_deg, f->worst_zenith_height_m);
-        return TA_ERR_NUMERIC;
+        return ta_fail(msg, len, TA_ERR_NUMERIC,
+                       "figures: the contact history gives h_z %.9g m at %.6g deg, the audit %.9g m "
+                       "(the figure input differs from the audit's)", out->history.zenith_height_m,
+                       f->worst_angle_deg, f->worst_zenith_height_m);
     }
     size_t n = b.n;
     double **cols[] = {&out->time_ms, &out->normal_force_kN, &out->vertical_speed_mps, &out->normal_speed_mps,
@@ -170,8 +167,8 @@ static ta_status history(ta_sim *sim, const ta_sim_input *base, const ta_finding
         *cols[c] = malloc((n ? n : 1) * sizeof(double));
         if (!*cols[c]) {
             free(b.s);
-            snprintf(msg, len, "figures: out of memory for the contact history");
-            return TA_ERR_NOMEM; /* the caller frees what was allocated */
+            /* the caller frees what was allocated */
+            return ta_fail(msg, len, TA_ERR_NOMEM, "figures: out of memory for the contact history");
         }
     }
     for (size_t i = 0; i < n; i++) {
@@ -224,8 +221,7 @@ ta_status ta_section_figures_compute(ta_sim *sim, const ta_rules *rules, const t
 
     out->sweep = calloc(TA_FIG_SWEEP_POINTS, sizeof *out->sweep);
     if (!out->sweep) {
-        snprintf(msg, msg_len, "figures: out of memory for the sweep");
-        return TA_ERR_NOMEM;
+        return ta_fail(msg, msg_len, TA_ERR_NOMEM, "figures: out of memory for the sweep");
     }
     ta_status st = TA_OK;
     /* gamma = 0 runs along the floor: no launch, h_z = 0 (the engine takes gamma > 0) */

@@ -62,8 +62,7 @@ static ta_status zenith_of(sens_ctx *c, const ta_sim_input *in, double *h)
     c->simulations++;
     ta_status st = ta_sim_run(c->sim, in, &r, 0.0, NULL, NULL);
     if (st != TA_OK) {
-        snprintf(c->msg, c->msg_len, "sensitivity: %s", ta_sim_error(c->sim));
-        return st;
+        return ta_fail(c->msg, c->msg_len, st, "sensitivity: %s", ta_sim_error(c->sim));
     }
     *h = r.zenith_height_m;
     return TA_OK;

@@ -92,10 +92,8 @@ static ta_status run_nlopt(wc_ctx *c, nlopt_algorithm alg, int maxeval, double *
         ub[k] = c->hi[c->active[k]];
     }
     nlopt_opt opt = nlopt_create(alg, (unsigned)c->n_active);
-    if (!opt) {
-        snprintf(msg, len, "NLopt: out of memory");
-        return TA_ERR_NUMERIC;
-    }
+    if (!opt)
+        return ta_fail(msg, len, TA_ERR_NOMEM, "NLopt: out of memory");
     c->opt = opt;
     nlopt_result code = nlopt_set_lower_bounds(opt, lb);
     if (code > 0) code = nlopt_set_upper_bounds(opt, ub);
@@ -108,14 +106,12 @@ static ta_status run_nlopt(wc_ctx *c, nlopt_algorithm alg, int maxeval, double *
     nlopt_destroy(opt);
     c->opt = NULL;
     if (c->status != TA_OK) {
-        snprintf(msg, len, "a simulation failed during the worst-case search: %s", ta_sim_error(c->sim));
-        return c->status;
+        return ta_fail(msg, len, c->status,
+                       "a simulation failed during the worst-case search: %s", ta_sim_error(c->sim));
     }
-    if (code < 0) {
-        snprintf(msg, len, "NLopt %s failed in the worst-case search: %s", nlopt_algorithm_name(alg),
-                 nlopt_result_to_string(code));
-        return TA_ERR_NUMERIC;
-    }
+    if (code < 0)
+        return ta_fail(msg, len, TA_ERR_NUMERIC, "NLopt %s failed in the worst-case search: %s",
+                       nlopt_algorithm_name(alg), nlopt_result_to_string(code));
     return TA_OK;
 }
 
@@ -170,8 +166,7 @@ ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_p
      * can never come out below the nominal result */
     zenith_full(&c, c.nominal);
     if (c.status != TA_OK) {
-        snprintf(msg, msg_len, "a simulation failed at the nominal point: %s", ta_sim_error(sim));
-        return c.status;
+        return ta_fail(msg, msg_len, c.status, "a simulation failed at the nominal point: %s", ta_sim_error(sim));
     }
     /* 1. corners */
     int n_corners = 1 << c.n_active;
@@ -182,8 +177,8 @@ ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_p
         to_full(&c, x, full);
         zenith_full(&c, full);
         if (c.status != TA_OK) {
-            snprintf(msg, msg_len, "a simulation failed at a tolerance-box corner: %s", ta_sim_error(sim));
-            return c.status;
+            return ta_fail(msg, msg_len, c.status,
+                           "a simulation failed at a tolerance-box corner: %s", ta_sim_error(sim));
         }
     }
     /* 2. global search, 3. local polish from the best point */

@@ -20,6 +20,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "cli_error.h"
 #include "commands.h"
 #include "options.h"
 #include "output_file.h"
@@ -66,7 +67,7 @@ static int list_tracks(char **paths, int max)
 {
     DIR *d = opendir(TRACKS_DIR);
     if (!d) {
-        ta_cli_error("audit", "cannot open the %s/ directory (run from the project root, or name the track files)",
+        cli_error("audit", "cannot open the %s/ directory (run from the project root, or name the track files)",
                      TRACKS_DIR);
         return -1;
     }
@@ -77,7 +78,7 @@ static int list_tracks(char **paths, int max)
         if (len < 6 || strcmp(e->d_name + len - 5, ".yaml") != 0 || e->d_name[0] == '.')
             continue;
         if (n == max) {
-            ta_cli_error("audit", "more than %d track files in %s/", max, TRACKS_DIR);
+            cli_error("audit", "more than %d track files in %s/", max, TRACKS_DIR);
             closedir(d);
             for (int i = 0; i < n; i++)
                 free(paths[i]);
@@ -136,8 +137,7 @@ static FILE *set_open(output_set *s, char *path /* freed here */)
     if (s->rc != 0 || !path) {
         free(path);
         if (s->rc == 0) {
-            ta_cli_error("audit", "out of memory");
-            s->rc = 2;
+            s->rc = cli_fail("audit", TA_ERR_NOMEM, "out of memory");
         }
         return NULL;
     }
@@ -146,8 +146,7 @@ static FILE *set_open(output_set *s, char *path /* freed here */)
         output_file *p = realloc(s->files, cap * sizeof *p);
         if (!p) {
             free(path);
-            ta_cli_error("audit", "out of memory");
-            s->rc = 2;
+            s->rc = cli_fail("audit", TA_ERR_NOMEM, "out of memory");
             return NULL;
         }
         s->files = p;
@@ -194,7 +193,7 @@ static void write_figures(output_set *s, const ta_report_doc *doc, const char *d
                 char name[512];
                 if (ta_figure_file_name(name, sizeof name, base, off + k + 1, run->tracks[i].findings[k].section->id,
                                         (ta_fig_kind)kind) != 0) {
-                    ta_cli_error("audit", "figure file name too long for '%s'", base);
+                    cli_error("audit", "figure file name too long for '%s'", base);
                     s->rc = 2;
                     break;
                 }
@@ -243,8 +242,7 @@ static int write_default_reports(const ta_report_doc *doc, const char *dir)
         if (base)
             write_figures(&s, &one, dir, base);
         else if (s.rc == 0) {
-            ta_cli_error("audit", "out of memory");
-            s.rc = 2;
+            s.rc = cli_fail("audit", TA_ERR_NOMEM, "out of memory");
         }
         free(base);
     }
@@ -269,8 +267,7 @@ static int write_report_file(const ta_report_doc *doc, report_format fmt, const 
         if (!dir || !base) {
             free(dir);
             free(base);
-            ta_cli_error("audit", "out of memory");
-            return 2;
+            return cli_fail("audit", TA_ERR_NOMEM, "out of memory");
         }
         d.figure_base = base;
     }
@@ -303,7 +300,7 @@ static int report_date(char *buf, size_t len)
         errno = 0;
         long long v = strtoll(env, &end, 10);
         if (errno || *end || v < 0 || v > 253402300799LL) {
-            ta_cli_error("audit", "SOURCE_DATE_EPOCH: expected seconds since 1970-01-01 UTC, got '%s'", env);
+            cli_error("audit", "SOURCE_DATE_EPOCH: expected seconds since 1970-01-01 UTC, got '%s'", env);
             return 2;
         }
         t = (time_t)v;
@@ -312,7 +309,7 @@ static int report_date(char *buf, size_t len)
     }
     struct tm tm;
     if (!gmtime_r(&t, &tm) || strftime(buf, len, "%Y-%m-%dT%H:%M:%SZ", &tm) == 0) {
-        ta_cli_error("audit", "cannot format the report date");
+        cli_error("audit", "cannot format the report date");
         return 2;
     }
     return 0;
@@ -323,7 +320,7 @@ static int hash_file(const char *path, ta_trail_file *out)
     char msg[512];
     out->path = path;
     if (ta_sha256_file(path, out->sha256, msg, sizeof msg) != TA_OK) {
-        fprintf(stderr, "trackaudit: error: %s\n", msg);
+        cli_error(NULL, "%s", msg);
         return 2;
     }
     return 0;
@@ -405,10 +402,10 @@ int cmd_audit(int argc, char **argv)
     const char *positional[MAX_TRACKS];
     size_t n_pos = 0;
     bool help;
-    if (ta_opts_parse("audit", o, n, argc, argv, 2, positional, MAX_TRACKS, &n_pos, &help) != 0)
+    if (opts_parse("audit", o, n, argc, argv, 2, positional, MAX_TRACKS, &n_pos, &help) != 0)
         return 2;
     if (help) {
-        ta_opts_help("audit", "[TRACK.yaml ...] [--rules FILE] [--format text|json|md|html] [-o FILE]",
+        opts_help("audit", "[TRACK.yaml ...] [--rules FILE] [--format text|json|md|html] [-o FILE]",
                      "Audit every fillet location of the tracks: PASS or FAIL per section.\n"
                      "With no track argument: every tracks/*.yaml, summary on stdout, reports written to\n"
                      "reports/NAME.{json,md,txt,html} and the Markdown reports' figures to reports/NAME-*.svg.\n"
@@ -419,11 +416,11 @@ int cmd_audit(int argc, char **argv)
     }
     const int default_mode = n_pos == 0;
     if (default_mode && o[O_OUT].seen) {
-        ta_cli_error("audit", "-o: needs track files (with none, reports go to %s/)", o[O_DIR].text);
+        cli_error("audit", "-o: needs track files (with none, reports go to %s/)", o[O_DIR].text);
         return 2;
     }
     if (!default_mode && o[O_DIR].seen) {
-        ta_cli_error("audit", "--reports-dir: only with no track files (use -o FILE)");
+        cli_error("audit", "--reports-dir: only with no track files (use -o FILE)");
         return 2;
     }
     report_format fmt = format_of(o[O_FORMAT].text);
@@ -441,7 +438,7 @@ int cmd_audit(int argc, char **argv)
         if (n_listed < 0)
             return 2;
         if (n_listed == 0) {
-            ta_cli_error("audit", "no *.yaml track files in %s/", TRACKS_DIR);
+            cli_error("audit", "no *.yaml track files in %s/", TRACKS_DIR);
             return 2;
         }
         paths = (const char **)listed;
@@ -460,8 +457,7 @@ int cmd_audit(int argc, char **argv)
     ta_sim *sim = NULL;
     progress prog = {isatty(STDERR_FILENO) && !o[O_QUIET].seen, "section", 0, 0, 0};
     if (!tracks || !audits || !hashes || !figs) {
-        ta_cli_error("audit", "out of memory");
-        rc = 2;
+        rc = cli_fail("audit", TA_ERR_NOMEM, "out of memory");
         goto done;
     }
 
@@ -470,7 +466,7 @@ int cmd_audit(int argc, char **argv)
     for (size_t i = 0; i < n_paths; i++)
         bad |= ta_track_load(paths[i], &tracks[i], &diags) != TA_OK;
     if (bad) {
-        ta_diag_print_all(stderr, &diags);
+        cli_diags(&diags);
         rc = 2;
         goto done;
     }
@@ -489,7 +485,7 @@ int cmd_audit(int argc, char **argv)
     ta_sim_settings_defaults(&trail.sim);
     sim = ta_sim_create(&trail.sim, msg, sizeof msg);
     if (!sim) {
-        ta_cli_error("audit", "%s", msg);
+        cli_error("audit", "%s", msg);
         rc = 3;
         goto done;
     }
@@ -507,8 +503,8 @@ int cmd_audit(int argc, char **argv)
         tprog.offset += tracks[i].n_sections;
         if (st != TA_OK) {
             progress_end(&prog);
-            ta_diag_print_all(stderr, &diags);
-            rc = st == TA_ERR_INPUT ? 2 : 3;
+            cli_diags(&diags);
+            rc = cli_exit_code(st);
             goto done;
         }
     }
@@ -518,8 +514,7 @@ int cmd_audit(int argc, char **argv)
         figs[i] = calloc(audits[i].n_findings ? audits[i].n_findings : 1, sizeof *figs[i]);
         if (!figs[i]) {
             progress_end(&prog);
-            ta_cli_error("audit", "out of memory");
-            rc = 2;
+            rc = cli_fail("audit", TA_ERR_NOMEM, "out of memory");
             goto done;
         }
         for (size_t k = 0; k < audits[i].n_findings; k++) {
@@ -530,8 +525,8 @@ int cmd_audit(int argc, char **argv)
                 progress_end(&prog);
                 ta_diag_add(&diags, tracks[i].file, f->section->line, f->section->col, "", "section '%s': %s",
                             f->section->id, msg);
-                ta_diag_print_all(stderr, &diags);
-                rc = st == TA_ERR_NOMEM ? 2 : 3;
+                cli_diags(&diags);
+                rc = cli_exit_code(st);
                 goto done;
             }
         }
@@ -601,14 +596,14 @@ int cmd_validate(int argc, char **argv)
     const char *files[MAX_TRACKS];
     size_t n_files = 0;
     bool help;
-    if (ta_opts_parse("validate", NULL, 0, argc, argv, 2, files, MAX_TRACKS, &n_files, &help) != 0)
+    if (opts_parse("validate", NULL, 0, argc, argv, 2, files, MAX_TRACKS, &n_files, &help) != 0)
         return 2;
     if (help || n_files == 0) {
         if (!help) {
-            ta_cli_error("validate", "no files given (usage: trackaudit validate FILE...)");
+            cli_error("validate", "no files given (usage: trackaudit validate FILE...)");
             return 2;
         }
-        ta_opts_help("validate", "FILE...",
+        opts_help("validate", "FILE...",
                      "Check track and rule files (a file with a top-level 'containment:' or 'entry_angle_deg:'\n"
                      "key is a rule set) without simulating.  Exit 0 all valid, 2 otherwise.",
                      NULL, 0);
@@ -636,7 +631,7 @@ int cmd_validate(int argc, char **argv)
             }
         }
     }
-    ta_diag_print_all(stderr, &diags);
+    cli_diags(&diags);
     ta_diag_free(&diags);
     return bad ? 2 : 0;
 }

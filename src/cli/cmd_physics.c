@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cli_error.h"
 #include "commands.h"
 #include "options.h"
 #include "ta_report.h"
@@ -41,7 +42,7 @@ enum { O_TURN, O_FILLET, O_SPEED, O_SLOPE, O_MASS, O_FRICTION, O_COM, O_FORMAT, 
 static int input_from(const char *command, const opt *o, ta_sim_input *in)
 {
     if (o[O_FILLET].number >= o[O_TURN].number) {
-        ta_cli_error(command, "--fillet-radius: must be > 0 m and smaller than --turn-radius %g m (got %g)",
+        cli_error(command, "--fillet-radius: must be > 0 m and smaller than --turn-radius %g m (got %g)",
                      o[O_TURN].number, o[O_FILLET].number);
         return 2;
     }
@@ -59,14 +60,13 @@ static ta_sim *make_sim(const char *command)
     char msg[256];
     ta_sim *sim = ta_sim_create(NULL, msg, sizeof msg);
     if (!sim)
-        ta_cli_error(command, "%s", msg);
+        cli_error(command, "%s", msg);
     return sim;
 }
 
 static int sim_failed(const char *command, ta_status st, const ta_sim *sim)
 {
-    ta_cli_error(command, "%s", ta_sim_error(sim));
-    return st == TA_ERR_INPUT ? 2 : 3;
+    return cli_fail(command, st, "%s", ta_sim_error(sim));
 }
 
 /* ------------------------------------------------------------- simulate */
@@ -112,10 +112,10 @@ int cmd_simulate(int argc, char **argv)
     };
     const size_t n = sizeof o / sizeof o[0];
     bool help;
-    if (ta_opts_parse("simulate", o, n, argc, argv, 2, NULL, 0, NULL, &help) != 0)
+    if (opts_parse("simulate", o, n, argc, argv, 2, NULL, 0, NULL, &help) != 0)
         return 2;
     if (help) {
-        ta_opts_help("simulate", "--turn-radius R --fillet-radius r --speed S --angle DEG [options]",
+        opts_help("simulate", "--turn-radius R --fillet-radius r --speed S --angle DEG [options]",
                      "Simulate one runner contact with the fillet (CVODE) and its ballistic flight.\n"
                      "csv prints the time history of the contact (the data behind the paper's Figs. 4, 5).",
                      o, n);
@@ -138,12 +138,11 @@ int cmd_simulate(int argc, char **argv)
     if (st != TA_OK) {
         rc = sim_failed("simulate", st, sim);
     } else if (buf.too_many) {
-        ta_cli_error("simulate", "--sample-interval: the contact lasts %g s, more than %d samples of %g s; "
+        cli_error("simulate", "--sample-interval: the contact lasts %g s, more than %d samples of %g s; "
                      "use a larger --sample-interval", res.contact_time_s, MAX_SAMPLES, o[N_PHYS + 1].number);
         rc = 2;
     } else if (buf.oom) {
-        ta_cli_error("simulate", "out of memory storing samples (use a larger --sample-interval)");
-        rc = 3;
+        rc = cli_fail("simulate", TA_ERR_NOMEM, "out of memory storing samples (use a larger --sample-interval)");
     } else if (csv) {
         ta_write_samples_csv(stdout, buf.items, buf.count);
     } else if (strcmp(format, "json") == 0) {
@@ -174,10 +173,10 @@ int cmd_sweep(int argc, char **argv)
     };
     const size_t n = sizeof o / sizeof o[0];
     bool help;
-    if (ta_opts_parse("sweep", o, n, argc, argv, 2, NULL, 0, NULL, &help) != 0)
+    if (opts_parse("sweep", o, n, argc, argv, 2, NULL, 0, NULL, &help) != 0)
         return 2;
     if (help) {
-        ta_opts_help("sweep", "--turn-radius R --fillet-radius r --speed S [--from DEG --to DEG --steps N]",
+        opts_help("sweep", "--turn-radius R --fillet-radius r --speed S [--from DEG --to DEG --steps N]",
                      "Simulate a range of entry angles: the paper's Fig. 6 (release latitude, launch speed,\n"
                      "zenith height, contact time, and how contact ends).",
                      o, n);
@@ -189,7 +188,7 @@ int cmd_sweep(int argc, char **argv)
     double from = o[N_PHYS].number, to = o[N_PHYS + 1].number;
     size_t steps = (size_t)o[N_PHYS + 2].number;
     if (to < from) {
-        ta_cli_error("sweep", "--to: must be >= --from %g deg (got %g)", from, to);
+        cli_error("sweep", "--to: must be >= --from %g deg (got %g)", from, to);
         return 2;
     }
     double *angles = malloc(steps * sizeof *angles);
@@ -198,16 +197,15 @@ int cmd_sweep(int argc, char **argv)
     int rc = 0;
     if (!sim) {
         if (!angles || !rows)
-            ta_cli_error("sweep", "out of memory");
-        rc = 3;
+            cli_error("sweep", "out of memory");
+        rc = cli_exit_code(TA_ERR_NOMEM);
     }
     for (size_t i = 0; rc == 0 && i < steps; i++) {
         angles[i] = steps == 1 ? from : from + (to - from) * (double)i / (double)(steps - 1);
         in.entry_angle_rad = angles[i] * DEG2RAD;
         ta_status st = ta_sim_run(sim, &in, &rows[i], 0.0, NULL, NULL);
         if (st != TA_OK) {
-            ta_cli_error("sweep", "at --angle %g: %s", angles[i], ta_sim_error(sim));
-            rc = st == TA_ERR_INPUT ? 2 : 3;
+            rc = cli_fail("sweep", st, "at --angle %g: %s", angles[i], ta_sim_error(sim));
         }
     }
     if (rc == 0) {
@@ -238,10 +236,10 @@ int cmd_critical(int argc, char **argv)
     };
     const size_t n = sizeof o / sizeof o[0];
     bool help;
-    if (ta_opts_parse("critical", o, n, argc, argv, 2, NULL, 0, NULL, &help) != 0)
+    if (opts_parse("critical", o, n, argc, argv, 2, NULL, 0, NULL, &help) != 0)
         return 2;
     if (help) {
-        ta_opts_help("critical", "--turn-radius R --fillet-radius r --speed S --wall-height H [options]",
+        opts_help("critical", "--turn-radius R --fillet-radius r --speed S --wall-height H [options]",
                      "Find the smallest entry angle at which the zenith height reaches the exit wall height\n"
                      "(coarse scan, then NLopt LN_COBYLA inside the first bracket, to 1e-7 deg).",
                      o, n);
@@ -258,10 +256,8 @@ int cmd_critical(int argc, char **argv)
     double wall = o[N_PHYS].number, max_deg = o[N_PHYS + 1].number;
     ta_status st = ta_critical_angle(sim, &in, wall, max_deg, &c, msg, sizeof msg);
     ta_sim_free(sim);
-    if (st != TA_OK) {
-        ta_cli_error("critical", "%s", msg);
-        return st == TA_ERR_INPUT ? 2 : 3;
-    }
+    if (st != TA_OK)
+        return cli_fail("critical", st, "%s", msg);
     if (strcmp(o[O_FORMAT].text, "json") == 0) {
         printf("{\n  \"critical_angle_deg\": ");
         if (c.found)
@@ -303,10 +299,10 @@ int cmd_sensitivity(int argc, char **argv)
     };
     const size_t n = sizeof o / sizeof o[0];
     bool help;
-    if (ta_opts_parse("sensitivity", o, n, argc, argv, 2, NULL, 0, NULL, &help) != 0)
+    if (opts_parse("sensitivity", o, n, argc, argv, 2, NULL, 0, NULL, &help) != 0)
         return 2;
     if (help) {
-        ta_opts_help("sensitivity", "--turn-radius R --fillet-radius r --speed S --angle DEG [--wall-height H]",
+        opts_help("sensitivity", "--turn-radius R --fillet-radius r --speed S --angle DEG [--wall-height H]",
                      "Elasticities (% change per % change) of the zenith height and of the critical angle with\n"
                      "respect to each parameter, by central differences checked at two step sizes.\n"
                      "For the slope (often 0) the derivative per radian is given instead.",
@@ -324,10 +320,8 @@ int cmd_sensitivity(int argc, char **argv)
     char msg[512];
     ta_status st = ta_sensitivity_at(sim, &in, o[N_PHYS + 1].number, NULL, &s, msg, sizeof msg);
     ta_sim_free(sim);
-    if (st != TA_OK) {
-        ta_cli_error("sensitivity", "%s", msg);
-        return st == TA_ERR_INPUT ? 2 : 3;
-    }
+    if (st != TA_OK)
+        return cli_fail("sensitivity", st, "%s", msg);
     if (strcmp(o[O_FORMAT].text, "json") == 0) {
         printf("{\n");
         ta_write_sensitivity_json(stdout, &s, "");

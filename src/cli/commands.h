@@ -1,7 +1,8 @@
 /*
  * commands.h - the trackaudit subcommands.  Each returns the process exit code:
  * 0 success (audit: every section passes), 1 audit found a failing section,
- * 2 bad input or usage, 3 numerical failure.
+ * 2 bad input or usage, 3 numerical failure or out of memory (the table from
+ * ta_status is cli_exit_code, cli_error.h).
  */
 #ifndef TA_CLI_COMMANDS_H
 #define TA_CLI_COMMANDS_H

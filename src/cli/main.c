@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "cli_error.h"
 #include "commands.h"
 
 static void usage(FILE *out)
@@ -53,6 +54,6 @@ int main(int argc, char **argv)
         return cmd_audit(argc, argv);
     if (strcmp(cmd, "validate") == 0)
         return cmd_validate(argc, argv);
-    fprintf(stderr, "trackaudit: error: unknown command '%s' (see 'trackaudit --help')\n", cmd);
+    cli_error(NULL, "unknown command '%s' (see 'trackaudit --help')", cmd);
     return 2;
 }

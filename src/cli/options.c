@@ -8,38 +8,14 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cli_error.h"
 #include "options.h"
+#include "ta_diag.h"
 
-void ta_cli_error(const char *command, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    fprintf(stderr, "trackaudit%s%s: error: ", command ? " " : "", command ? command : "");
-    vfprintf(stderr, fmt, ap);
-    fputc('\n', stderr);
-    va_end(ap);
-}
+/* more options than any command has; names past it are not suggested */
+#define MAX_OPTS 64
 
-size_t ta_edit_distance(const char *a, const char *b)
-{
-    size_t la = strlen(a), lb = strlen(b);
-    if (la > 64 || lb > 64)
-        return 99;
-    size_t d[65][65];
-    for (size_t i = 0; i <= la; i++)
-        d[i][0] = i;
-    for (size_t j = 0; j <= lb; j++)
-        d[0][j] = j;
-    for (size_t i = 1; i <= la; i++)
-        for (size_t j = 1; j <= lb; j++) {
-            size_t sub = d[i - 1][j - 1] + (a[i - 1] != b[j - 1]);
-            size_t del = d[i - 1][j] + 1, ins = d[i][j - 1] + 1;
-            d[i][j] = sub < del ? (sub < ins ? sub : ins) : (del < ins ? del : ins);
-        }
-    return d[la][lb];
-}
-
-opt *ta_opt_find(opt *opts, size_t n, const char *name)
+opt *opt_find(opt *opts, size_t n, const char *name)
 {
     for (size_t i = 0; i < n; i++)
         if (strcmp(opts[i].name, name) == 0)
@@ -71,19 +47,19 @@ static int set_value(const char *command, opt *o, const char *value)
         errno = 0;
         double x = strtod(value, &end);
         if (end == value || *end != '\0' || errno == ERANGE) {
-            ta_cli_error(command, "%s: expected a number (%s), got '%s'", o->name, range, value);
+            cli_error(command, "%s: expected a number (%s), got '%s'", o->name, range, value);
             return 2;
         }
         if (!isfinite(x)) {
-            ta_cli_error(command, "%s: must be a finite number (%s), got '%s'", o->name, range, value);
+            cli_error(command, "%s: must be a finite number (%s), got '%s'", o->name, range, value);
             return 2;
         }
         if (o->kind == OPT_INTEGER && x != floor(x)) {
-            ta_cli_error(command, "%s: must be %s (got %s)", o->name, range, value);
+            cli_error(command, "%s: must be %s (got %s)", o->name, range, value);
             return 2;
         }
         if ((o->min_open ? x <= o->min : x < o->min) || (o->max_open ? x >= o->max : x > o->max)) {
-            ta_cli_error(command, "%s: must be %s (got %s)", o->name, range, value);
+            cli_error(command, "%s: must be %s (got %s)", o->name, range, value);
             return 2;
         }
         o->number = x;
@@ -101,12 +77,12 @@ static int set_value(const char *command, opt *o, const char *value)
             }
             p = bar ? bar + 1 : NULL;
         }
-        ta_cli_error(command, "%s: must be one of %s (got '%s')", o->name, o->choices, value);
+        cli_error(command, "%s: must be one of %s (got '%s')", o->name, o->choices, value);
         return 2;
     }
     case OPT_STRING:
         if (!*value) {
-            ta_cli_error(command, "%s: must not be empty", o->name);
+            cli_error(command, "%s: must not be empty", o->name);
             return 2;
         }
         o->text = value;
@@ -117,7 +93,7 @@ static int set_value(const char *command, opt *o, const char *value)
     return 2;
 }
 
-int ta_opts_parse(const char *command, opt *opts, size_t n_opts, int argc, char **argv, int first,
+int opts_parse(const char *command, opt *opts, size_t n_opts, int argc, char **argv, int first,
                   const char **positional, size_t max_positional, size_t *n_positional, bool *help)
 {
     *help = false;
@@ -131,7 +107,7 @@ int ta_opts_parse(const char *command, opt *opts, size_t n_opts, int argc, char 
         }
         if (arg[0] != '-' || arg[1] == '\0') {
             if (!positional || !n_positional || *n_positional >= max_positional) {
-                ta_cli_error(command, "unexpected argument '%s' (see 'trackaudit %s --help')", arg, command);
+                cli_error(command, "unexpected argument '%s' (see 'trackaudit %s --help')", arg, command);
                 return 2;
             }
             positional[(*n_positional)++] = arg;
@@ -144,32 +120,28 @@ int ta_opts_parse(const char *command, opt *opts, size_t n_opts, int argc, char 
             len = sizeof name - 1;
         memcpy(name, arg, len);
         name[len] = '\0';
-        opt *o = ta_opt_find(opts, n_opts, name);
+        opt *o = opt_find(opts, n_opts, name);
         if (!o) {
-            const opt *best = NULL;
-            size_t best_d = 3;
-            for (size_t k = 0; k < n_opts; k++) {
-                size_t d = ta_edit_distance(name, opts[k].name);
-                if (d < best_d) {
-                    best_d = d;
-                    best = &opts[k];
-                }
-            }
+            const char *names[MAX_OPTS];
+            size_t n_names = 0;
+            for (size_t k = 0; k < n_opts && n_names < MAX_OPTS; k++)
+                names[n_names++] = opts[k].name;
+            const char *best = ta_suggest(name, names, n_names);
             if (best)
-                ta_cli_error(command, "unknown option '%s'; did you mean '%s'? (see 'trackaudit %s --help')", name,
-                             best->name, command);
+                cli_error(command, "unknown option '%s'; did you mean '%s'? (see 'trackaudit %s --help')", name,
+                          best, command);
             else
-                ta_cli_error(command, "unknown option '%s' (see 'trackaudit %s --help')", name, command);
+                cli_error(command, "unknown option '%s' (see 'trackaudit %s --help')", name, command);
             return 2;
         }
         if (o->seen) {
-            ta_cli_error(command, "%s: given more than once", o->name);
+            cli_error(command, "%s: given more than once", o->name);
             return 2;
         }
         o->seen = true;
         if (o->kind == OPT_FLAG) {
             if (eq) {
-                ta_cli_error(command, "%s: takes no value", o->name);
+                cli_error(command, "%s: takes no value", o->name);
                 return 2;
             }
             continue;
@@ -177,7 +149,7 @@ int ta_opts_parse(const char *command, opt *opts, size_t n_opts, int argc, char 
         const char *value = eq ? eq + 1 : NULL;
         if (!value) {
             if (i + 1 >= argc) {
-                ta_cli_error(command, "%s: missing value", o->name);
+                cli_error(command, "%s: missing value", o->name);
                 return 2;
             }
             value = argv[++i];
@@ -190,7 +162,7 @@ int ta_opts_parse(const char *command, opt *opts, size_t n_opts, int argc, char 
             char range[128] = "";
             if (opts[k].kind == OPT_NUMBER || opts[k].kind == OPT_INTEGER)
                 describe_range(&opts[k], range, sizeof range);
-            ta_cli_error(command, "missing required option %s (%s)", opts[k].name,
+            cli_error(command, "missing required option %s (%s)", opts[k].name,
                          *range ? range : opts[k].help);
             return 2;
         }
@@ -198,7 +170,7 @@ int ta_opts_parse(const char *command, opt *opts, size_t n_opts, int argc, char 
     return 0;
 }
 
-void ta_opts_help(const char *command, const char *synopsis, const char *summary, const opt *opts,
+void opts_help(const char *command, const char *synopsis, const char *summary, const opt *opts,
                   size_t n_opts)
 {
     printf("usage: trackaudit %s %s\n\n%s\n\noptions:\n", command, synopsis, summary);

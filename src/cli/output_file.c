@@ -7,6 +7,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "cli_error.h"
 #include "output_file.h"
 
 int output_open(output_file *o, const char *path)
@@ -16,15 +17,14 @@ int output_open(output_file *o, const char *path)
     o->path = malloc(len + 1);
     o->tmp_path = malloc(len + 16);
     if (!o->path || !o->tmp_path) {
-        fprintf(stderr, "trackaudit: error: out of memory\n");
         output_discard(o);
-        return 2;
+        return cli_fail(NULL, TA_ERR_NOMEM, "out of memory");
     }
     memcpy(o->path, path, len + 1);
     snprintf(o->tmp_path, len + 16, "%s.tmp.XXXXXX", path);
     int fd = mkstemp(o->tmp_path);
     if (fd < 0) {
-        fprintf(stderr, "trackaudit: error: cannot write %s: %s\n", path, strerror(errno));
+        cli_error(NULL, "cannot write %s: %s", path, strerror(errno));
         free(o->tmp_path);
         o->tmp_path = NULL;
         output_discard(o);
@@ -32,7 +32,7 @@ int output_open(output_file *o, const char *path)
     }
     o->fp = fdopen(fd, "w");
     if (!o->fp) {
-        fprintf(stderr, "trackaudit: error: cannot write %s: %s\n", path, strerror(errno));
+        cli_error(NULL, "cannot write %s: %s", path, strerror(errno));
         close(fd);
         output_discard(o);
         return 2;
@@ -50,7 +50,7 @@ int output_finish(output_file *o)
         bad = 1;
     o->fp = NULL;
     if (bad) {
-        fprintf(stderr, "trackaudit: error: cannot write %s: %s\n", o->path, strerror(err ? err : EIO));
+        cli_error(NULL, "cannot write %s: %s", o->path, strerror(err ? err : EIO));
         output_discard(o);
         return 2;
     }
@@ -60,7 +60,7 @@ int output_finish(output_file *o)
 int output_commit(output_file *o)
 {
     if (rename(o->tmp_path, o->path) != 0) {
-        fprintf(stderr, "trackaudit: error: cannot write %s: %s\n", o->path, strerror(errno));
+        cli_error(NULL, "cannot write %s: %s", o->path, strerror(errno));
         output_discard(o);
         return 2;
     }

@@ -15,7 +15,8 @@ typedef struct {
     FILE *fp;       /* write here */
 } output_file;
 
-/* Open a temporary file beside path.  Returns 0, or prints an error and returns 2. */
+/* Open a temporary file beside path.  Returns 0, or prints an error and returns
+ * the exit code (2, or 3 when out of memory). */
 int output_open(output_file *o, const char *path);
 /* Flush and close; returns 0, or prints an error, discards and returns 2. */
 int output_finish(output_file *o);

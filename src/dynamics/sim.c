@@ -58,16 +58,6 @@ static double dot3(const double a[3], const double b[3])
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
-static void set_msg(char *msg, size_t len, const char *fmt, ...)
-{
-    if (!msg || len == 0)
-        return;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, len, fmt, ap);
-    va_end(ap);
-}
-
 const char *ta_event_name(ta_event e)
 {
     switch (e) {
@@ -172,7 +162,7 @@ ta_sim *ta_sim_create(const ta_sim_settings *settings, char *msg, size_t msg_len
 {
     ta_sim *sim = calloc(1, sizeof *sim);
     if (!sim) {
-        set_msg(msg, msg_len, "out of memory creating the simulator");
+        ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory creating the simulator");
         return NULL;
     }
     if (settings)
@@ -233,7 +223,7 @@ ta_sim *ta_sim_create(const ta_sim_settings *settings, char *msg, size_t msg_len
 
 fail:;
     char *name = flag ? CVodeGetReturnFlagName(flag) : NULL;   /* malloc'd by CVODE */
-    set_msg(msg, msg_len, "could not set up the CVODE integrator: %s failed (%s)", step,
+    ta_fail(msg, msg_len, TA_ERR_NUMERIC, "could not set up the CVODE integrator: %s failed (%s)", step,
             name ? name : "returned NULL");
     free(name);
     ta_sim_free(sim);
@@ -265,43 +255,39 @@ ta_status ta_sim_check_input(const ta_sim_input *in, char *msg, size_t msg_len)
 {
     const ta_surface *s = &in->surface;
     if (!(isfinite(s->turn_radius_m) && s->turn_radius_m > 0.0)) {
-        set_msg(msg, msg_len, "turn radius must be a finite number > 0 m (got %g)", s->turn_radius_m);
-        return TA_ERR_INPUT;
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "turn radius must be a finite number > 0 m (got %g)", s->turn_radius_m);
     }
     if (!(isfinite(s->fillet_radius_m) && s->fillet_radius_m > 0.0 &&
           s->fillet_radius_m < s->turn_radius_m)) {
-        set_msg(msg, msg_len, "fillet radius must be > 0 m and smaller than the turn radius %g m (got %g)",
-                s->turn_radius_m, s->fillet_radius_m);
-        return TA_ERR_INPUT;
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "fillet radius must be > 0 m and smaller than the turn radius %g m (got %g)",
+                       s->turn_radius_m, s->fillet_radius_m);
     }
     if (!(isfinite(s->slope_rad) && fabs(s->slope_rad) < 1.0)) {
-        set_msg(msg, msg_len, "slope must be a finite number within (-1, 1) rad (got %g)", s->slope_rad);
-        return TA_ERR_INPUT;
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "slope must be a finite number within (-1, 1) rad (got %g)", s->slope_rad);
     }
     if (!(isfinite(in->speed_mps) && in->speed_mps > 0.0 && in->speed_mps <= 100.0)) {
-        set_msg(msg, msg_len, "speed must be > 0 and <= 100 m/s (got %g)", in->speed_mps);
-        return TA_ERR_INPUT;
+        return ta_fail(msg, msg_len, TA_ERR_INPUT, "speed must be > 0 and <= 100 m/s (got %g)", in->speed_mps);
     }
     if (!(isfinite(in->entry_angle_rad) && in->entry_angle_rad > 0.0 && in->entry_angle_rad < M_PI / 2.0)) {
-        set_msg(msg, msg_len, "entry angle must be within (0, 90) degrees (got %g deg)",
-                in->entry_angle_rad * 180.0 / M_PI);
-        return TA_ERR_INPUT;
+        return ta_fail(msg, msg_len, TA_ERR_INPUT, "entry angle must be within (0, 90) degrees (got %g deg)",
+                       in->entry_angle_rad * 180.0 / M_PI);
     }
     if (!(isfinite(in->mass_kg) && in->mass_kg > 0.0)) {
-        set_msg(msg, msg_len, "mass must be > 0 kg (got %g)", in->mass_kg);
-        return TA_ERR_INPUT;
+        return ta_fail(msg, msg_len, TA_ERR_INPUT, "mass must be > 0 kg (got %g)", in->mass_kg);
     }
     if (!(isfinite(in->friction_coeff) && in->friction_coeff >= 0.0 && in->friction_coeff <= 1.0)) {
-        set_msg(msg, msg_len, "friction coefficient must be within [0, 1] (got %g)", in->friction_coeff);
-        return TA_ERR_INPUT;
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "friction coefficient must be within [0, 1] (got %g)", in->friction_coeff);
     }
     if (!(isfinite(in->com_fraction) && in->com_fraction > 0.0 && in->com_fraction <= 1.0)) {
-        set_msg(msg, msg_len, "centre-of-mass fraction must be within (0, 1] (got %g)", in->com_fraction);
-        return TA_ERR_INPUT;
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "centre-of-mass fraction must be within (0, 1] (got %g)", in->com_fraction);
     }
     if (!(isfinite(in->gravity_mps2) && in->gravity_mps2 > 0.0)) {
-        set_msg(msg, msg_len, "gravity must be > 0 m/s^2 (got %g)", in->gravity_mps2);
-        return TA_ERR_INPUT;
+        return ta_fail(msg, msg_len, TA_ERR_INPUT, "gravity must be > 0 m/s^2 (got %g)", in->gravity_mps2);
     }
     return TA_OK;
 }
@@ -333,9 +319,10 @@ static double axial_momentum(const ta_sim_input *in, const mechanics *m)
 static ta_status fail_numeric(ta_sim *sim, const char *what, int flag, double t)
 {
     char *name = CVodeGetReturnFlagName(flag);   /* malloc'd by CVODE: the caller frees it */
-    snprintf(sim->error, sizeof sim->error, "CVODE %s at t = %.6g s: %s", what, t, name ? name : "unknown flag");
+    ta_status st = ta_fail(sim->error, sizeof sim->error, TA_ERR_NUMERIC, "CVODE %s at t = %.6g s: %s", what, t,
+                           name ? name : "unknown flag");
     free(name);
-    return TA_ERR_NUMERIC;
+    return st;
 }
 
 ta_status ta_sim_run(ta_sim *sim, const ta_sim_input *in, ta_sim_result *out,
@@ -405,10 +392,9 @@ ta_status ta_sim_run(ta_sim *sim, const ta_sim_input *in, ta_sim_result *out,
         if ((flag = CVodeGetNumSteps(sim->cvode, &nsteps)) != CV_SUCCESS)
             return fail_numeric(sim, "step count unavailable", flag, t);
         if (t >= sim->settings.max_time_s || nsteps > sim->settings.max_steps) {
-            snprintf(sim->error, sizeof sim->error,
-                     "no contact event within %.3g s (%ld steps): the particle neither left the "
-                     "fillet nor returned to the floor", t, nsteps);
-            return TA_ERR_NUMERIC;
+            return ta_fail(sim->error, sizeof sim->error, TA_ERR_NUMERIC,
+                           "no contact event within %.3g s (%ld steps): the particle neither left the "
+                           "fillet nor returned to the floor", t, nsteps);
         }
         k++;
         if (want_samples) {
@@ -421,10 +407,10 @@ ta_status ta_sim_run(ta_sim *sim, const ta_sim_input *in, ta_sim_result *out,
     if ((flag = CVodeGetRootInfo(sim->cvode, found)) != CV_SUCCESS)
         return fail_numeric(sim, "root information unavailable", flag, t);
     if (found[3] && !found[1] && !found[2]) {
-        snprintf(sim->error, sizeof sim->error,
-                 "the runner stopped on the fillet at t = %.6g s (friction %g): it neither left the fillet "
-                 "nor returned to the floor, and the model covers sliding only", t, in->friction_coeff);
-        return TA_ERR_NUMERIC;
+        return ta_fail(sim->error, sizeof sim->error, TA_ERR_NUMERIC,
+                       "the runner stopped on the fillet at t = %.6g s (friction %g): it neither left the "
+                       "fillet nor returned to the floor, and the model covers sliding only", t,
+                       in->friction_coeff);
     }
     /* Several roots in one step: the geometric ones decide (at v = v_top the wall
      * takes over whatever N does; at v = 0 the floor does). */
@@ -477,8 +463,8 @@ ta_status ta_sim_run(ta_sim *sim, const ta_sim_input *in, ta_sim_result *out,
     }
     if (!isfinite(out->zenith_height_m) || !isfinite(out->contact_time_s) ||
         !isfinite(out->energy_drift_rel)) {
-        snprintf(sim->error, sizeof sim->error, "the simulation produced a non-finite result");
-        return TA_ERR_NUMERIC;
+        return ta_fail(sim->error, sizeof sim->error, TA_ERR_NUMERIC,
+                       "the simulation produced a non-finite result");
     }
     return TA_OK;
 }

@@ -123,8 +123,7 @@ ta_status ta_sha256_file(const char *path, char hex[TA_SHA256_HEX_LEN + 1], char
     hex[0] = '\0';
     FILE *f = fopen(path, "rb");
     if (!f) {
-        snprintf(msg, msg_len, "cannot open %s: %s", path, strerror(errno));
-        return TA_ERR_IO;
+        return ta_fail(msg, msg_len, TA_ERR_IO, "cannot open %s: %s", path, strerror(errno));
     }
     ta_sha256 c;
     ta_sha256_init(&c);
@@ -135,8 +134,7 @@ ta_status ta_sha256_file(const char *path, char hex[TA_SHA256_HEX_LEN + 1], char
     int bad = ferror(f);
     fclose(f);
     if (bad) {
-        snprintf(msg, msg_len, "cannot read %s", path);
-        return TA_ERR_IO;
+        return ta_fail(msg, msg_len, TA_ERR_IO, "cannot read %s", path);
     }
     unsigned char d[32];
     ta_sha256_final(&c, d);

@@ -680,51 +680,6 @@ const ta_yf_node *ta_yf_get(const ta_yf_node *map, const char *key)
     return NULL;
 }
 
-/* Optimal string alignment distance (Levenshtein plus adjacent transpositions). */
-static size_t edit_distance(const char *a, size_t la, const char *b, size_t lb)
-{
-    size_t d[65][65];
-    for (size_t i = 0; i <= la; i++)
-        d[i][0] = i;
-    for (size_t j = 0; j <= lb; j++)
-        d[0][j] = j;
-    for (size_t i = 1; i <= la; i++) {
-        for (size_t j = 1; j <= lb; j++) {
-            size_t cost = a[i - 1] != b[j - 1];
-            size_t v = d[i - 1][j] + 1;
-            if (d[i][j - 1] + 1 < v)
-                v = d[i][j - 1] + 1;
-            if (d[i - 1][j - 1] + cost < v)
-                v = d[i - 1][j - 1] + cost;
-            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] && d[i - 2][j - 2] + 1 < v)
-                v = d[i - 2][j - 2] + 1;
-            d[i][j] = v;
-        }
-    }
-    return d[la][lb];
-}
-
-const char *ta_yf_suggest(const char *s, const char *const *names, size_t n)
-{
-    size_t ls = strlen(s);
-    if (ls > 64)
-        return NULL;
-    const char *best = NULL;
-    size_t best_d = 3;
-    for (size_t i = 0; i < n; i++) {
-        size_t ln = strlen(names[i]);
-        if (ln > 64)
-            continue;
-        size_t d = edit_distance(s, ls, names[i], ln);
-        /* within 2 edits, and not a rewrite of most of a short name */
-        if (d < best_d && d < ln) {
-            best = names[i];
-            best_d = d;
-        }
-    }
-    return best;
-}
-
 bool ta_yf_check_map(ta_yf_ctx *c, const ta_yf_node *node, const char *path,
                      const ta_yf_key *keys, size_t n_keys)
 {
@@ -758,7 +713,7 @@ bool ta_yf_check_map(ta_yf_ctx *c, const ta_yf_node *node, const char *path,
         char shown[SHOW_BUF + 16];
         show_text(shown, sizeof shown, k->text, k->len);
         if (idx == n_keys) {
-            const char *hint = memchr(k->text, '\0', k->len) ? NULL : ta_yf_suggest(k->text, names, n_keys);
+            const char *hint = memchr(k->text, '\0', k->len) ? NULL : ta_suggest(k->text, names, n_keys);
             if (hint) {
                 ta_yf_error(c, k, path, "unknown key '%s'; did you mean '%s'?", shown, hint);
             } else {
@@ -975,7 +930,7 @@ ta_yf_result ta_yf_field_enum(ta_yf_ctx *c, const ta_yf_node *map, const char *p
         o += (size_t)snprintf(allowed + o, sizeof allowed - o, "%s%s", i ? ", " : "", names[i]);
     ta_yf_show(got, sizeof got, n);
     const char *hint = n->kind == TA_YF_SCALAR && !memchr(n->text, '\0', n->len)
-                           ? ta_yf_suggest(n->text, names, n_names) : NULL;
+                           ? ta_suggest(n->text, names, n_names) : NULL;
     if (hint)
         ta_yf_error(c, n, path, "must be one of %s (got %s); did you mean '%s'?", allowed, got, hint);
     else

@@ -96,9 +96,6 @@ bool ta_yf_check_map(ta_yf_ctx *c, const ta_yf_node *node, const char *path,
 const ta_yf_node *ta_yf_get(const ta_yf_node *map, const char *key);
 size_t ta_yf_map_size(const ta_yf_node *map);
 
-/* Best match for s among names within edit distance 2, or NULL. */
-const char *ta_yf_suggest(const char *s, const char *const *names, size_t n);
-
 /* Short, printable rendering of a scalar for messages (quoted if it was). */
 void ta_yf_show(char *out, size_t size, const ta_yf_node *n);
 

@@ -1,5 +1,5 @@
 /*
- * fuzz_options.c - libFuzzer harness for the command-line parser (ta_opts_parse,
+ * fuzz_options.c - libFuzzer harness for the command-line parser (opts_parse,
  * src/cli/options.c, compiled into this program).  The input format and the
  * checks are in options_input.h.  `make fuzz` runs it with -close_fd_mask=2:
  * the parser's error lines on stderr are dropped, libFuzzer's and the

@@ -1,5 +1,5 @@
 /*
- * options_input.h - what fuzz_options feeds ta_opts_parse, shared with the
+ * options_input.h - what fuzz_options feeds opts_parse, shared with the
  * regression test (tests/test_regress.c) so a saved input replays exactly.
  *
  * The input is split at '\n' and '\0' into argv[2..] (at most OPTS_MAX_ARGS in
@@ -16,6 +16,7 @@
 #include <string.h>
 
 #include "options.h"
+#include "ta_diag.h"
 
 #define OPTS_MAX_ARGS 64
 
@@ -72,7 +73,7 @@ static int opts_run_input(const unsigned char *data, size_t size)
     size_t n_pos = 0;
     bool help = false;
     int ok = 1;
-    int rc = ta_opts_parse("simulate", o, n, argc, argv, 2, positional, 2, &n_pos, &help);
+    int rc = opts_parse("simulate", o, n, argc, argv, 2, positional, 2, &n_pos, &help);
     if (rc != 0 && rc != 2)
         ok = 0;
     if (rc == 0 && !help) {
@@ -85,7 +86,8 @@ static int opts_run_input(const unsigned char *data, size_t size)
             if (!positional[k])
                 ok = 0;
     }
-    (void)ta_edit_distance(argv[argc - 1], "--fillet-radius");
+    const char *names[] = {"--fillet-radius", "--turn-radius"};
+    (void)ta_suggest(argv[argc - 1], names, 2);
     free(buf);
     return ok ? 0 : 1;
 }
