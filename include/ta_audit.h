@@ -38,14 +38,14 @@ typedef enum {
 const char *ta_flag_name(ta_flag f);  /* "NOT_CONTAINED", "REMOVE_INSIDE_FILLET", ... */
 const char *ta_flag_advice(ta_flag f);/* what to do about it, one sentence */
 
-/* Parameters of one evaluation of the worst-case search. */
+/* Parameters of one evaluation of the worst-case search.  geom is the
+ * section's parameter vector: the surface's shape (ta_surface.h) names its
+ * entries (turn_radius, fillet_radius, slope for the quarter circle). */
 typedef struct {
     double angle_deg;
-    double turn_radius_m;
-    double fillet_radius_m;
-    double slope_rad;
     double speed_mps;
     double exit_wall_height_m;
+    double geom[TA_SHAPE_MAX_PARAMS];
 } ta_params;
 
 /* The worst case over the tolerance box times the entry-angle envelope (issue 4):
@@ -53,6 +53,7 @@ typedef struct {
  * a LN_BOBYQA polish from the best point, and every corner of the box. */
 typedef struct {
     bool computed;                    /* false: no tolerances, the nominal result is the worst case */
+    const ta_shape *shape;            /* names the entries of at.geom and critical_at.geom */
     int dimensions;                   /* parameters that vary (angle included) */
     double zenith_height_m;           /* largest h_z found */
     double margin_m;                  /* lowest exit wall - (h_z + rules margin) over the box; < 0 fails */
@@ -63,8 +64,11 @@ typedef struct {
     long simulations;
 } ta_worst_case;
 
-/* Search the worst case for a section with nominal parameters *nominal and
- * plus-or-minus tolerances *tol; *base supplies friction, fraction, gravity. */
+/* Search the worst case for a section with plus-or-minus tolerances *tol.
+ * The nominal geometry is base->surface (its shape and parameter vector; each
+ * parameter varies by the tolerance of its name, ta_tolerance_of); *nominal
+ * gives the nominal angle, speed and exit wall height (its geom is not read);
+ * *base supplies friction, fraction, gravity. */
 ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_params *nominal,
                                const ta_tolerances *tol, double angle_min_deg, double angle_max_deg,
                                double margin_m, ta_worst_case *out, char *msg, size_t msg_len);
@@ -120,6 +124,14 @@ void ta_audit_options_defaults(ta_audit_options *o);
  * and the envelope's smallest angle.  The one definition the audit and the
  * report figures share. */
 void ta_audit_section_input(const ta_section *s, const ta_rules *r, double speed_mps, ta_sim_input *in);
+
+/* The section's cross-section: its shape, the shape's data (*data) and the
+ * parameter vector (params[0 .. shape->n_params)). */
+const ta_shape *ta_section_shape(const ta_section *s, const void **data, double *params);
+
+/* The section has no fillet in the rules' sense: its (declared or fitted)
+ * fillet radius is at most the rules' square_corner_radius_m. */
+bool ta_section_is_square_corner(const ta_section *s, const ta_rules *r);
 
 /* Audit one track under one rule set.  TA_ERR_INPUT (with diagnostics) when the
  * rules need a speed the track does not give; TA_ERR_NUMERIC when a simulation

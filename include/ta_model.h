@@ -25,6 +25,11 @@ typedef struct {
     double speed_mps;
 } ta_tolerances;
 
+/* The tolerance on the parameter called name ("turn_radius", "fillet_radius",
+ * "slope", "exit_wall_height", "speed": the track-file keys); 0 for a name
+ * that has none. */
+double ta_tolerance_of(const ta_tolerances *t, const char *name);
+
 /* One cross-section at a fillet location. */
 typedef struct {
     char *id;                   /* unique within the track */
@@ -84,6 +89,7 @@ typedef struct {
     double straight_fillet_radius_m;      /* required fillet radius in straights */
     double straight_fillet_tolerance_m;   /* allowed deviation from it, >= 0 */
     ta_tolerances min_tol;      /* minimum tolerances the audit assumes (issue 4) */
+    double square_corner_radius_m; /* >= 0: a fillet radius at or below this is a square corner (0: r = 0 only) */
 } ta_rules;
 
 /* Load and validate.  On TA_ERR_INPUT every problem found is in diags and *out

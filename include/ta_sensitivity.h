@@ -6,8 +6,10 @@
  * (the paper's "13% more speed, 27% more height" is a speed elasticity of h_z
  * near 2).  Derivatives are central differences with a relative step of 1e-3,
  * repeated at half the step: the two must agree to 1% (or 1e-3 absolute) for
- * the value to be marked stable.  For the slope, whose nominal value is often
- * 0, the derivative per radian is given instead of an elasticity.  The
+ * the value to be marked stable.  A parameter whose shape gives an absolute
+ * step (the slope, whose nominal value is often 0) gets the derivative per unit
+ * instead of an elasticity.  Geometric parameters are moved through the
+ * surface's parameter vector (ta_surface_with_param), so any shape works.  The
  * critical angle's derivatives come from the implicit function theorem at the
  * critical point, d gamma_c/dp = -(dh_z/dp)/(dh_z/dgamma), checked in
  * tests/test_worst_case.c against re-solving the critical angle.
@@ -20,10 +22,19 @@
 #include "ta_search.h"
 #include "ta_sim.h"
 
-typedef enum { TA_SENS_SPEED, TA_SENS_ANGLE, TA_SENS_TURN_RADIUS, TA_SENS_FILLET_RADIUS, TA_SENS_SLOPE,
-               TA_SENS_COUNT } ta_sens_param;
-
-const char *ta_sens_param_name(ta_sens_param p); /* "speed", "angle", ... */
+/* The parameters: the speed, the entry angle, then the section's parameter
+ * vector in its shape's order (ta_surface.h), named by the shape.  For the
+ * shapes with the vector (turn radius, fillet radius, slope) (the quarter
+ * circle and the measured profile) the TA_SENS_* constants name them. */
+typedef enum {
+    TA_SENS_SPEED = 0,
+    TA_SENS_ANGLE = 1,
+    TA_SENS_GEOM = 2,                                  /* first entry of the parameter vector */
+    TA_SENS_TURN_RADIUS = TA_SENS_GEOM + TA_QC_TURN_RADIUS,
+    TA_SENS_FILLET_RADIUS = TA_SENS_GEOM + TA_QC_FILLET_RADIUS,
+    TA_SENS_SLOPE = TA_SENS_GEOM + TA_QC_SLOPE,
+    TA_SENS_MAX = TA_SENS_GEOM + TA_SHAPE_MAX_PARAMS  /* array size */
+} ta_sens_param;
 
 typedef struct {
     bool defined;          /* false when f is 0 at the nominal point (no launch) or p is 0 */
@@ -32,13 +43,21 @@ typedef struct {
 } ta_sens_value;
 
 typedef struct {
+    const ta_shape *shape;               /* names the entries from TA_SENS_GEOM on */
+    int count;                           /* parameters: 2 + the shape's n_params */
     double zenith_height_m;              /* at the nominal point */
     bool has_critical;
     double critical_angle_deg;           /* at the nominal point (wall height given) */
-    ta_sens_value zenith[TA_SENS_COUNT]; /* of h_z */
-    ta_sens_value critical[TA_SENS_COUNT]; /* of the critical angle (angle entry unused) */
+    ta_sens_value zenith[TA_SENS_MAX];   /* of h_z, [0, count) */
+    ta_sens_value critical[TA_SENS_MAX]; /* of the critical angle (angle entry unused) */
     long simulations;
 } ta_sensitivity;
+
+/* Name of parameter p: "speed", "angle", then the shape's names ("turn_radius", ...). */
+const char *ta_sens_name(const ta_sensitivity *s, int p);
+/* Non-zero when parameter p is reported as a derivative per unit, not an
+ * elasticity (the slope, whose nominal value is often 0); *unit is its unit. */
+int ta_sens_per_unit(const ta_sensitivity *s, int p, const char **unit);
 
 /* base: the nominal input (angle in base->entry_angle_rad).  wall_height_m is
  * the threshold for the critical angle.  known_critical: the critical angle of

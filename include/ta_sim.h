@@ -9,7 +9,8 @@
  *     N/m   = n . h + g (n . k)
  *
  * Contact ends at the first of three CVODE roots: N falls to 0 (contact lost),
- * v rises to v_top (top of fillet), v falls back to 0 (returned to the floor).
+ * v rises to v_top (top of fillet), v falls back to 0 (returned to the floor);
+ * on a surface that ends (surface.has_v_end), also when v reaches v_end.
  * Then the particle flies ballistically; its zenith height is measured above the
  * local floor.
  *
@@ -30,10 +31,12 @@
 typedef enum {
     TA_EVENT_TOP_OF_FILLET = 0,  /* v reached v_top: the fillet meets the wall */
     TA_EVENT_CONTACT_LOST = 1,   /* N fell to 0 with 0 < v < v_top */
-    TA_EVENT_RETURNED_TO_FLOOR = 2 /* v fell back to 0: no launch */
+    TA_EVENT_RETURNED_TO_FLOOR = 2, /* v fell back to 0: no launch */
+    TA_EVENT_END_OF_SURFACE = 3  /* v reached v_end (a measured profile's last point) still in contact */
 } ta_event;
 
-const char *ta_event_name(ta_event e); /* "top_of_fillet", "contact_lost", "returned_to_floor" */
+/* "top_of_fillet", "contact_lost", "returned_to_floor", "end_of_profile" */
+const char *ta_event_name(ta_event e);
 
 /* What is simulated.  All SI; the entry angle is in radians here. */
 typedef struct {

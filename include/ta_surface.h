@@ -13,6 +13,8 @@
 #ifndef TA_SURFACE_H
 #define TA_SURFACE_H
 
+#include <stddef.h>
+
 /* Position and derivatives of the surface at one (u, v); all lengths in m. */
 typedef struct {
     double r[3];    /* position relative to O */
@@ -25,15 +27,79 @@ typedef struct {
 } ta_surface_frame;
 
 typedef struct ta_surface ta_surface;
+
+/*
+ * A cross-section shape and its parameter vector.
+ *
+ * A section's surface is built by one function, ta_surface_build, from a shape
+ * descriptor (what kind of cross-section), the shape's data (nothing for the
+ * quarter circle; the measured points for a profile) and a parameter vector
+ * whose entries the descriptor names.  Everything that moves a geometric
+ * parameter (the tolerance box, the sensitivities) does it through that
+ * vector and those names, so a new shape is one new file with its descriptor.
+ */
+#define TA_SHAPE_MAX_PARAMS 4
+
+typedef struct {
+    const char *name;    /* "turn_radius": track-file key, tolerance key, sensitivity name */
+    const char *symbol;  /* "R": how reports abbreviate it */
+    const char *unit;    /* "m", "rad" */
+    int decimals;        /* for reports */
+    double abs_step;     /* sensitivity step in the parameter's unit; 0: 1e-3 of the nominal value */
+    int per_unit;        /* non-zero: report dh/dp per unit (the value is often 0), not an elasticity */
+} ta_shape_param;
+
+typedef struct ta_shape ta_shape;
+struct ta_shape {
+    const char *name;                           /* "quarter_circle", "profile" */
+    int n_params;
+    ta_shape_param params[TA_SHAPE_MAX_PARAMS];
+    /* Fill *s from the shape's data and the parameter vector p.  Returns 0, or
+     * -1 with a message when p lies outside the shape's domain. */
+    int (*build)(const void *data, const double *p, ta_surface *s, char *msg, size_t msg_len);
+    /* Shrink the box [lo, hi] to the shape's domain (tolerance box). */
+    void (*clamp_box)(const void *data, double *lo, double *hi);
+    /* Largest step by which parameter i may move either way from p and stay
+     * in the domain (sensitivities); HUGE_VAL for no bound. */
+    double (*max_step)(const void *data, const double *p, int i);
+};
+
 struct ta_surface {
     const char *name;          /* "torus", "helical_tube", ... */
-    double turn_radius_m;      /* R: distance of the tube centre line from the turn axis */
-    double fillet_radius_m;    /* r: tube (fillet) radius */
+    double turn_radius_m;      /* distance of the entry point O from the turn axis (R; R_O for a profile) */
+    double fillet_radius_m;    /* r: tube (fillet) radius; for a profile the fitted radius (information) */
     double slope_rad;          /* beta: floor slope along the track, downhill positive */
-    double v_top_rad;          /* latitude where the fillet meets the wall (pi/2 for a quarter round) */
+    double v_top_rad;          /* latitude where the fillet meets the wall (pi/2 for a quarter round);
+                                  a shape without one puts it beyond v_end */
+    double length_scale_m;     /* size of the curved part of the section (r for the quarter circle):
+                                  sets the integrator's first step */
+    int has_v_end;             /* the surface ends (a measured profile's last point) */
+    double v_end;              /* latitude of that end: contact ends there (TA_EVENT_END_OF_SURFACE) */
     /* Fill *f at (u, v).  Must be pure: no state, no allocation. */
     void (*eval)(const ta_surface *s, double u, double v, ta_surface_frame *f);
+    /* What the surface was built from (ta_surface_build); ta_surface_torus and
+     * friends fill in the quarter circle and its vector. */
+    const ta_shape *shape;
+    const void *shape_data;    /* borrowed: outlives the surface */
+    double params[TA_SHAPE_MAX_PARAMS];
 };
+
+/* Build a section's surface from a shape, its data and its parameter vector.
+ * Returns 0, or -1 with a message (parameters outside the shape's domain). */
+int ta_surface_build(const ta_shape *shape, const void *data, const double *params, ta_surface *s,
+                     char *msg, size_t msg_len);
+
+/* The same surface with parameter i set to value (same shape and data). */
+int ta_surface_with_param(const ta_surface *base, int i, double value, ta_surface *out, char *msg,
+                          size_t msg_len);
+
+/* Index of the parameter called name in shape, or -1. */
+int ta_shape_param_index(const ta_shape *shape, const char *name);
+
+/* The quarter circle: parameters (turn_radius R, fillet_radius r, slope beta);
+ * a torus when beta == 0, a helical tube otherwise.  Domain 0 < r < R. */
+extern const ta_shape ta_shape_quarter_circle;
+enum { TA_QC_TURN_RADIUS = 0, TA_QC_FILLET_RADIUS = 1, TA_QC_SLOPE = 2 };
 
 /* Torus: floor slope 0 (physics.md section 2).  Requires 0 < r < R. */
 void ta_surface_torus(ta_surface *s, double turn_radius_m, double fillet_radius_m);

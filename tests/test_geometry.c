@@ -289,6 +289,45 @@ static void test_surface_for_slope(void **state)
     expect_near("v_top", "quarter-round fillet: pi/2", s.v_top_rad, M_PI / 2, 0.0);
 }
 
+/* The parameter vector: ta_surface_build on the quarter circle gives the same
+ * surface as ta_surface_for_slope (oracle: the direct constructor, exactly),
+ * ta_surface_with_param moves one named entry, and parameters outside the
+ * domain are refused with a message. */
+static void test_shape_vector(void **state)
+{
+    (void)state;
+    const ta_shape *qc = &ta_shape_quarter_circle;
+    assert_int_equal(qc->n_params, 3);
+    assert_int_equal(ta_shape_param_index(qc, "turn_radius"), TA_QC_TURN_RADIUS);
+    assert_int_equal(ta_shape_param_index(qc, "fillet_radius"), TA_QC_FILLET_RADIUS);
+    assert_int_equal(ta_shape_param_index(qc, "slope"), TA_QC_SLOPE);
+    assert_int_equal(ta_shape_param_index(qc, "depth"), -1);
+    const double slopes[] = {0.0, 0.1};
+    for (size_t i = 0; i < N_OF(slopes); i++) {
+        double p[TA_SHAPE_MAX_PARAMS] = {38.0, 0.125, slopes[i], 0.0};
+        ta_surface built, direct;
+        char msg[128];
+        assert_int_equal(ta_surface_build(qc, NULL, p, &built, msg, sizeof msg), 0);
+        ta_surface_for_slope(&direct, 38.0, 0.125, slopes[i]);
+        assert_ptr_equal(built.eval, direct.eval);
+        assert_ptr_equal(built.shape, qc);
+        expect_near("length scale", "quarter circle: its radius", built.length_scale_m, 0.125, 0.0);
+        expect_frames_close(&built, &direct, 0.3, 0.7, 0.0, 0.0, "ta_surface_for_slope, exactly");
+
+        ta_surface moved;
+        assert_int_equal(ta_surface_with_param(&built, TA_QC_FILLET_RADIUS, 0.2, &moved, msg, sizeof msg), 0);
+        ta_surface_for_slope(&direct, 38.0, 0.2, slopes[i]);
+        expect_frames_close(&moved, &direct, 0.3, 0.7, 0.0, 0.0, "r moved to 0.2: ta_surface_for_slope, exactly");
+        expect_near("turn radius kept", "unchanged entry", moved.params[TA_QC_TURN_RADIUS], 38.0, 0.0);
+
+        msg[0] = '\0';
+        assert_int_equal(ta_surface_with_param(&built, TA_QC_FILLET_RADIUS, 38.0, &moved, msg, sizeof msg), -1);
+        assert_true(msg[0] != '\0');
+        assert_int_equal(ta_surface_with_param(&built, TA_QC_TURN_RADIUS, NAN, &moved, msg, sizeof msg), -1);
+        assert_int_equal(ta_surface_with_param(&built, TA_QC_SLOPE, 1.5, &moved, msg, sizeof msg), -1);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -297,6 +336,7 @@ int main(void)
         cmocka_unit_test(test_normals),
         cmocka_unit_test(test_helical_tends_to_torus),
         cmocka_unit_test(test_surface_for_slope),
+        cmocka_unit_test(test_shape_vector),
     };
     return cmocka_run_group_tests_name("geometry", tests, NULL, NULL);
 }

@@ -43,8 +43,13 @@ static double zenith(double angle, double R, double r, double beta, double speed
     return res.zenith_height_m;
 }
 
+/* nominal: angle deg, R m, r m, beta rad, speed m/s, exit wall m */
 typedef struct {
-    ta_params nominal;
+    double angle_deg, turn_radius_m, fillet_radius_m, slope_rad, speed_mps, exit_wall_height_m;
+} nominal_case;
+
+typedef struct {
+    nominal_case nominal;
     ta_tolerances tol;
     double amin, amax;
 } box_case;
@@ -66,9 +71,10 @@ static void test_worst_case_beats_grid(void **state)
         ta_surface_for_slope(&base.surface, c->nominal.turn_radius_m, c->nominal.fillet_radius_m,
                              c->nominal.slope_rad);
         base.speed_mps = c->nominal.speed_mps;
+        ta_params nominal = {c->nominal.angle_deg, c->nominal.speed_mps, c->nominal.exit_wall_height_m, {0}};
         ta_worst_case w;
         char msg[256];
-        assert_int_equal(ta_worst_case_search(sim, &base, &c->nominal, &c->tol, c->amin, c->amax, 0.0, &w, msg,
+        assert_int_equal(ta_worst_case_search(sim, &base, &nominal, &c->tol, c->amin, c->amax, 0.0, &w, msg,
                                               sizeof msg),
                          TA_OK);
         assert_true(w.computed);
@@ -236,7 +242,8 @@ static void test_sensitivity(void **state)
                 2.0, 0.15);
     assert_true(s.zenith[TA_SENS_ANGLE].value > 0.0);        /* higher angle, higher flight */
     assert_true(s.critical[TA_SENS_SPEED].value < 0.0);      /* faster: a smaller angle suffices */
-    for (int p = 0; p < TA_SENS_COUNT; p++)
+    assert_int_equal(s.count, 5); /* speed, angle and the quarter circle's R, r, beta */
+    for (int p = 0; p < s.count; p++)
         assert_true(s.zenith[p].defined);
     /* finite-difference oracle for the critical angle's elasticities: re-solve
      * the critical angle at p (1 +- 1e-3) (the library uses the implicit

@@ -2,6 +2,7 @@
  * audit.c - per-section verdicts.  See ta_audit.h for the procedure.
  */
 #include <math.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 #include <pthread.h>
@@ -46,6 +47,24 @@ const char *ta_flag_advice(ta_flag f)
     return "";
 }
 
+double ta_tolerance_of(const ta_tolerances *t, const char *name)
+{
+    static const struct {
+        const char *name;
+        size_t offset;
+    } KEYS[] = {
+        {"turn_radius", offsetof(ta_tolerances, turn_radius_m)},
+        {"fillet_radius", offsetof(ta_tolerances, fillet_radius_m)},
+        {"slope", offsetof(ta_tolerances, slope_rad)},
+        {"exit_wall_height", offsetof(ta_tolerances, exit_wall_height_m)},
+        {"speed", offsetof(ta_tolerances, speed_mps)},
+    };
+    for (size_t i = 0; i < sizeof KEYS / sizeof KEYS[0]; i++)
+        if (strcmp(KEYS[i].name, name) == 0)
+            return *(const double *)((const char *)t + KEYS[i].offset);
+    return 0.0;
+}
+
 void ta_audit_options_defaults(ta_audit_options *o)
 {
     memset(o, 0, sizeof *o);
@@ -54,10 +73,28 @@ void ta_audit_options_defaults(ta_audit_options *o)
     o->threads = 1;
 }
 
+bool ta_section_is_square_corner(const ta_section *s, const ta_rules *r)
+{
+    return s->fillet_radius_m <= r->square_corner_radius_m;
+}
+
+const ta_shape *ta_section_shape(const ta_section *s, const void **data, double *params)
+{
+    *data = NULL;
+    params[TA_QC_TURN_RADIUS] = s->turn_radius_m;
+    params[TA_QC_FILLET_RADIUS] = s->fillet_radius_m;
+    params[TA_QC_SLOPE] = s->slope_rad;
+    return &ta_shape_quarter_circle;
+}
+
 void ta_audit_section_input(const ta_section *s, const ta_rules *r, double speed_mps, ta_sim_input *in)
 {
     ta_sim_input_defaults(in);
-    ta_surface_for_slope(&in->surface, s->turn_radius_m, s->fillet_radius_m, s->slope_rad);
+    const void *data;
+    double p[TA_SHAPE_MAX_PARAMS];
+    const ta_shape *shape = ta_section_shape(s, &data, p);
+    /* the loader has checked the parameters against the shape's domain */
+    (void)ta_surface_build(shape, data, p, &in->surface, NULL, 0);
     in->speed_mps = speed_mps;
     in->friction_coeff = r->friction_coeff;
     in->com_fraction = r->com_fraction;
@@ -131,7 +168,8 @@ static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_section 
     f->tol.exit_wall_height_m = fmax(s->tol.exit_wall_height_m, r->min_tol.exit_wall_height_m);
     f->tol.speed_mps = fmax(s->tol.speed_mps, r->min_tol.speed_mps);
 
-    if (s->fillet_radius_m == 0.0) {
+    const bool square = ta_section_is_square_corner(s, r);
+    if (square) {
         f->flags |= TA_FLAG_SQUARE_CORNER;
     } else {
         ta_sim_input in;
@@ -153,8 +191,7 @@ static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_section 
             f->critical_angle_deg = c.found ? c.angle_deg : 0.0;
         }
         if (st == TA_OK) {
-            ta_params nominal = {f->worst_angle_deg, s->turn_radius_m, s->fillet_radius_m, s->slope_rad, speed,
-                                 s->exit_wall_height_m};
+            ta_params nominal = {f->worst_angle_deg, speed, s->exit_wall_height_m, {0}};
             st = ta_worst_case_search(sim, &in, &nominal, &f->tol, r->angle_min_deg, r->angle_max_deg, r->margin_m,
                                       &f->worst_case, msg, sizeof msg);
             f->simulations += f->worst_case.simulations;
@@ -191,7 +228,7 @@ static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_section 
             f->flags |= TA_FLAG_FAILS_WITHIN_TOLERANCE;
     }
 
-    if (s->fillet_radius_m > 0.0 && s->in_bend && !r->bend_fillets_allowed)
+    if (!square && s->in_bend && !r->bend_fillets_allowed)
         f->flags |= TA_FLAG_REMOVE_INSIDE_FILLET;
     if (!s->in_bend && r->has_straight_fillet_radius &&
         fabs(s->fillet_radius_m - r->straight_fillet_radius_m) > r->straight_fillet_tolerance_m + 1e-12)

@@ -203,7 +203,7 @@ ta_status ta_section_figures_compute(ta_sim *sim, const ta_rules *rules, const t
     out->exit_wall_height_m = f->exit_wall_height_m;
     out->required_wall_over_tolerances_m =
         f->worst_case.computed ? f->exit_wall_height_m - f->worst_case.margin_m : f->required_wall_height_m;
-    if (s->fillet_radius_m == 0.0)
+    if (ta_section_is_square_corner(s, rules))
         return TA_OK; /* square corner: no launch, no figures */
     out->available = true;
 

@@ -9,13 +9,6 @@
 #include "ta_sensitivity.h"
 
 #define REL_STEP 1e-3
-#define SLOPE_STEP 1e-3 /* rad, absolute */
-
-const char *ta_sens_param_name(ta_sens_param p)
-{
-    static const char *names[TA_SENS_COUNT] = {"speed", "angle", "turn_radius", "fillet_radius", "slope"};
-    return p < TA_SENS_COUNT ? names[p] : "unknown";
-}
 
 typedef struct {
     ta_sim *sim;
@@ -25,35 +18,57 @@ typedef struct {
     size_t msg_len;
 } sens_ctx;
 
-/* The input with parameter p moved by delta. */
-static ta_sim_input moved(const ta_sim_input *base, ta_sens_param p, double delta)
+const char *ta_sens_name(const ta_sensitivity *s, int p)
 {
-    ta_sim_input in = *base;
-    ta_surface *s = &in.surface;
-    double R = s->turn_radius_m, r = s->fillet_radius_m, beta = s->slope_rad;
-    switch (p) {
-    case TA_SENS_SPEED: in.speed_mps += delta; break;
-    case TA_SENS_ANGLE: in.entry_angle_rad += delta; break;
-    case TA_SENS_TURN_RADIUS: R += delta; break;
-    case TA_SENS_FILLET_RADIUS: r += delta; break;
-    case TA_SENS_SLOPE: beta += delta; break;
-    case TA_SENS_COUNT: break;
-    }
-    ta_surface_for_slope(s, R, r, beta);
-    return in;
+    if (p == TA_SENS_SPEED)
+        return "speed";
+    if (p == TA_SENS_ANGLE)
+        return "angle";
+    if (s->shape && p >= TA_SENS_GEOM && p < s->count)
+        return s->shape->params[p - TA_SENS_GEOM].name;
+    return "unknown";
 }
 
-static double nominal_of(const ta_sim_input *in, ta_sens_param p)
+int ta_sens_per_unit(const ta_sensitivity *s, int p, const char **unit)
 {
-    switch (p) {
-    case TA_SENS_SPEED: return in->speed_mps;
-    case TA_SENS_ANGLE: return in->entry_angle_rad;
-    case TA_SENS_TURN_RADIUS: return in->surface.turn_radius_m;
-    case TA_SENS_FILLET_RADIUS: return in->surface.fillet_radius_m;
-    case TA_SENS_SLOPE: return in->surface.slope_rad;
-    case TA_SENS_COUNT: break;
+    if (!s->shape || p < TA_SENS_GEOM || p >= s->count || !s->shape->params[p - TA_SENS_GEOM].per_unit)
+        return 0;
+    *unit = s->shape->params[p - TA_SENS_GEOM].unit;
+    return 1;
+}
+
+static const ta_shape_param *geom_param(const ta_sim_input *in, int p)
+{
+    return p >= TA_SENS_GEOM ? &in->surface.shape->params[p - TA_SENS_GEOM] : NULL;
+}
+
+/* The input with parameter p moved by delta. */
+static ta_status moved(sens_ctx *c, const ta_sim_input *base, int p, double delta, ta_sim_input *in)
+{
+    *in = *base;
+    if (p == TA_SENS_SPEED) {
+        in->speed_mps += delta;
+    } else if (p == TA_SENS_ANGLE) {
+        in->entry_angle_rad += delta;
+    } else {
+        int i = p - TA_SENS_GEOM;
+        char why[256];
+        if (ta_surface_with_param(&base->surface, i, base->surface.params[i] + delta, &in->surface, why,
+                                  sizeof why) != 0) {
+            snprintf(c->msg, c->msg_len, "sensitivity: %s", why);
+            return TA_ERR_NUMERIC;
+        }
     }
-    return 0.0;
+    return TA_OK;
+}
+
+static double nominal_of(const ta_sim_input *in, int p)
+{
+    if (p == TA_SENS_SPEED)
+        return in->speed_mps;
+    if (p == TA_SENS_ANGLE)
+        return in->entry_angle_rad;
+    return in->surface.params[p - TA_SENS_GEOM];
 }
 
 static ta_status zenith_of(sens_ctx *c, const ta_sim_input *in, double *h)
@@ -70,12 +85,14 @@ static ta_status zenith_of(sens_ctx *c, const ta_sim_input *in, double *h)
 }
 
 /* Central difference of h_z in p with step h, at the input's angle. */
-static ta_status derivative(sens_ctx *c, const ta_sim_input *base, ta_sens_param p, double h, double *d)
+static ta_status derivative(sens_ctx *c, const ta_sim_input *base, int p, double h, double *d)
 {
     double f[2];
     for (int k = 0; k < 2; k++) {
-        ta_sim_input in = moved(base, p, k ? -h : h);
-        ta_status st = zenith_of(c, &in, &f[k]);
+        ta_sim_input in;
+        ta_status st = moved(c, base, p, k ? -h : h, &in);
+        if (st == TA_OK)
+            st = zenith_of(c, &in, &f[k]);
         if (st != TA_OK)
             return st;
     }
@@ -84,17 +101,19 @@ static ta_status derivative(sens_ctx *c, const ta_sim_input *base, ta_sens_param
 }
 
 /* dh_z/dp at the input's angle, at steps h and h/2; stable when they agree. */
-static ta_status gradient(sens_ctx *c, const ta_sim_input *base, ta_sens_param p, double *d, bool *stable)
+static ta_status gradient(sens_ctx *c, const ta_sim_input *base, int p, double *d, bool *stable)
 {
     double p0 = nominal_of(base, p);
-    double h = p == TA_SENS_SLOPE ? SLOPE_STEP : REL_STEP * fabs(p0);
+    const ta_shape_param *gp = geom_param(base, p);
+    double h = gp && gp->abs_step > 0.0 ? gp->abs_step : REL_STEP * fabs(p0);
     /* keep p0 +- h inside the model's domain: the angle below 90 deg, the
-     * fillet radius below the turn radius and the turn radius above it */
+     * geometric parameters where their shape says (for the quarter circle the
+     * fillet radius below the turn radius and the turn radius above it) */
     const ta_surface *s = &base->surface;
     if (p == TA_SENS_ANGLE)
         h = fmin(h, 0.5 * (M_PI / 2.0 - p0));
-    if (p == TA_SENS_FILLET_RADIUS || p == TA_SENS_TURN_RADIUS)
-        h = fmin(h, 0.25 * (s->turn_radius_m - s->fillet_radius_m));
+    if (gp)
+        h = fmin(h, s->shape->max_step(s->shape_data, s->params, p - TA_SENS_GEOM));
     double d1 = 0.0, d2 = 0.0;
     ta_status st = derivative(c, base, p, h, &d1);
     if (st == TA_OK)
@@ -105,13 +124,13 @@ static ta_status gradient(sens_ctx *c, const ta_sim_input *base, ta_sens_param p
 }
 
 /* Elasticity from a derivative: dimensionless, or per rad for the slope. */
-static void elasticity(ta_sens_param p, double p0, double f0, double d, bool stable, ta_sens_value *out)
+static void elasticity(int per_unit, double p0, double f0, double d, bool stable, ta_sens_value *out)
 {
     memset(out, 0, sizeof *out);
-    if (f0 == 0.0 || (p != TA_SENS_SLOPE && p0 == 0.0))
+    if (f0 == 0.0 || (!per_unit && p0 == 0.0))
         return;
     out->defined = true;
-    out->value = p == TA_SENS_SLOPE ? d : d * p0 / f0;
+    out->value = per_unit ? d : d * p0 / f0;
     out->stable = stable;
 }
 
@@ -120,15 +139,18 @@ ta_status ta_sensitivity_at(ta_sim *sim, const ta_sim_input *base, double wall_h
 {
     memset(out, 0, sizeof *out);
     sens_ctx c = {sim, wall_height_m, 0, msg, msg_len};
+    out->shape = base->surface.shape;
+    out->count = TA_SENS_GEOM + out->shape->n_params;
 
     /* h_z at the nominal angle */
     ta_status st = zenith_of(&c, base, &out->zenith_height_m);
-    for (int p = 0; st == TA_OK && p < TA_SENS_COUNT; p++) {
+    const char *unit;
+    for (int p = 0; st == TA_OK && p < out->count; p++) {
         double d;
         bool stable;
-        st = gradient(&c, base, (ta_sens_param)p, &d, &stable);
+        st = gradient(&c, base, p, &d, &stable);
         if (st == TA_OK)
-            elasticity((ta_sens_param)p, nominal_of(base, (ta_sens_param)p), out->zenith_height_m, d, stable,
+            elasticity(ta_sens_per_unit(out, p, &unit), nominal_of(base, p), out->zenith_height_m, d, stable,
                        &out->zenith[p]);
     }
     if (st != TA_OK)
@@ -156,14 +178,14 @@ ta_status ta_sensitivity_at(ta_sim *sim, const ta_sim_input *base, double wall_h
     st = gradient(&c, &at_crit, TA_SENS_ANGLE, &dh_dgamma, &stable_gamma);
     if (st != TA_OK || dh_dgamma <= 0.0)
         goto done;
-    for (int p = 0; st == TA_OK && p < TA_SENS_COUNT; p++) {
+    for (int p = 0; st == TA_OK && p < out->count; p++) {
         if (p == TA_SENS_ANGLE)
             continue;
         double dh_dp;
         bool stable;
-        st = gradient(&c, &at_crit, (ta_sens_param)p, &dh_dp, &stable);
+        st = gradient(&c, &at_crit, p, &dh_dp, &stable);
         if (st == TA_OK)
-            elasticity((ta_sens_param)p, nominal_of(base, (ta_sens_param)p), at_crit.entry_angle_rad,
+            elasticity(ta_sens_per_unit(out, p, &unit), nominal_of(base, p), at_crit.entry_angle_rad,
                        -dh_dp / dh_dgamma, stable && stable_gamma, &out->critical[p]);
     }
 done:

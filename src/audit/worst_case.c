@@ -1,8 +1,9 @@
 /*
  * worst_case.c - the worst case over measurement tolerances (issue 4).
  *
- * Unknowns: the entry angle (over the rules' envelope) and the section's turn
- * radius, fillet radius, slope and speed (each nominal +- tolerance).  The exit
+ * Unknowns: the entry angle (over the rules' envelope), each named parameter of
+ * the section's parameter vector (turn radius, fillet radius, slope) and the
+ * speed, each nominal +- the tolerance of that name.  The exit
  * wall height only enters as h_w - tol, so it is taken at its lowest.  The
  * objective is h_z; the worst case maximises it.
  *
@@ -29,11 +30,16 @@
 #include "ta_search.h"
 #include "ta_solver.h"
 
-#define NPAR 5 /* angle, turn radius, fillet radius, slope, speed */
+/* The search vector: the angle, the section's parameter vector (its shape
+ * names the entries: turn radius, fillet radius, slope for the quarter circle),
+ * the speed.  NPAR is its largest size. */
+#define NPAR (2 + TA_SHAPE_MAX_PARAMS)
 
 typedef struct {
     ta_sim *sim;
     const ta_sim_input *base;
+    int n_geom;       /* entries of the parameter vector: full[1 .. n_geom] */
+    int n_full;       /* 2 + n_geom; the speed is full[n_full - 1] */
     double nominal[NPAR], lo[NPAR], hi[NPAR];
     int active[NPAR]; /* indices of the parameters that vary */
     int n_active;
@@ -53,14 +59,22 @@ static void to_full(const wc_ctx *c, const double *x, double *full)
     }
 }
 
+/* The input at a point of the search vector. */
+static int input_at(const wc_ctx *c, const double *full, ta_sim_input *in, char *msg, size_t len)
+{
+    const ta_surface *s = &c->base->surface;
+    *in = *c->base;
+    in->speed_mps = full[c->n_full - 1];
+    return ta_surface_build(s->shape, s->shape_data, &full[1], &in->surface, msg, len);
+}
+
 static double zenith_full(wc_ctx *c, const double *full)
 {
-    ta_sim_input in = *c->base;
-    ta_surface_for_slope(&in.surface, full[1], full[2], full[3]);
-    in.speed_mps = full[4];
+    ta_sim_input in;
     ta_sim_result r;
     c->simulations++;
-    if (ta_zenith_at(c->sim, &in, full[0], &r) != TA_OK) {
+    char msg[256];
+    if (input_at(c, full, &in, msg, sizeof msg) != 0 || ta_zenith_at(c->sim, &in, full[0], &r) != TA_OK) {
         if (c->status == TA_OK)
             c->status = TA_ERR_NUMERIC;
         if (c->opt)
@@ -119,13 +133,12 @@ static ta_status run_nlopt(wc_ctx *c, nlopt_algorithm alg, int maxeval, double *
     return TA_OK;
 }
 
-static void params_from(const double *full, double wall, ta_params *p)
+static void params_from(const wc_ctx *c, const double *full, double wall, ta_params *p)
 {
+    memset(p, 0, sizeof *p);
     p->angle_deg = full[0];
-    p->turn_radius_m = full[1];
-    p->fillet_radius_m = full[2];
-    p->slope_rad = full[3];
-    p->speed_mps = full[4];
+    memcpy(p->geom, &full[1], (size_t)c->n_geom * sizeof *full);
+    p->speed_mps = full[c->n_full - 1];
     p->exit_wall_height_m = wall;
 }
 
@@ -140,22 +153,32 @@ ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_p
     c.base = base;
     c.best_h = -1.0;
     c.status = TA_OK;
-    const double nom[NPAR] = {nominal->angle_deg, nominal->turn_radius_m, nominal->fillet_radius_m,
-                              nominal->slope_rad, nominal->speed_mps};
-    const double half[NPAR] = {0.0, tol->turn_radius_m, tol->fillet_radius_m, tol->slope_rad, tol->speed_mps};
-    for (int i = 0; i < NPAR; i++) {
-        c.nominal[i] = nom[i];
-        c.lo[i] = nom[i] - half[i];
-        c.hi[i] = nom[i] + half[i];
+    const ta_surface *surf = &base->surface;
+    const ta_shape *shape = surf->shape;
+    c.n_geom = shape->n_params;
+    c.n_full = 2 + c.n_geom;
+    /* nominal and half-widths: the angle (its envelope), each named parameter
+     * of the section's vector with the tolerance of that name, the speed */
+    double half[NPAR];
+    c.nominal[0] = nominal->angle_deg;
+    half[0] = 0.0;
+    for (int i = 0; i < c.n_geom; i++) {
+        c.nominal[1 + i] = surf->params[i];
+        half[1 + i] = ta_tolerance_of(tol, shape->params[i].name);
+    }
+    c.nominal[c.n_full - 1] = nominal->speed_mps;
+    half[c.n_full - 1] = tol->speed_mps;
+    for (int i = 0; i < c.n_full; i++) {
+        c.lo[i] = c.nominal[i] - half[i];
+        c.hi[i] = c.nominal[i] + half[i];
     }
     c.lo[0] = angle_min_deg;
     c.hi[0] = angle_max_deg;
-    /* keep the box physical: a fillet inside its turn, speeds the engine accepts */
-    c.lo[2] = fmax(c.lo[2], 1e-4);
-    c.hi[2] = fmin(c.hi[2], 0.5 * c.lo[1]);
-    c.lo[4] = fmax(c.lo[4], 0.1);
-    c.hi[4] = fmin(c.hi[4], 100.0);
-    for (int i = 0; i < NPAR; i++)
+    /* keep the box physical: the shape's own domain, speeds the engine accepts */
+    shape->clamp_box(surf->shape_data, &c.lo[1], &c.hi[1]);
+    c.lo[c.n_full - 1] = fmax(c.lo[c.n_full - 1], 0.1);
+    c.hi[c.n_full - 1] = fmin(c.hi[c.n_full - 1], 100.0);
+    for (int i = 0; i < c.n_full; i++)
         if (c.hi[i] > c.lo[i])
             c.active[c.n_active++] = i;
 
@@ -164,6 +187,7 @@ ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_p
     if (!any_tolerance)
         return TA_OK; /* nothing varies but the angle: the nominal search is the worst case */
     out->computed = true;
+    out->shape = shape;
     out->dimensions = c.n_active;
 
     /* 0. the nominal point (its angle is the nominal worst), so the worst case
@@ -202,7 +226,7 @@ ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_p
     }
     out->zenith_height_m = c.best_h;
     out->margin_m = wall_lo - (c.best_h + margin_m);
-    params_from(c.best, wall_lo, &out->at);
+    params_from(&c, c.best, wall_lo, &out->at);
 
     /* smallest critical angle: corners of the parameter box and the worst point */
     int n_par_active = 0, par_idx[NPAR];
@@ -219,9 +243,9 @@ ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_p
         } else {
             memcpy(full, c.best, sizeof full);
         }
-        ta_sim_input in = *base;
-        ta_surface_for_slope(&in.surface, full[1], full[2], full[3]);
-        in.speed_mps = full[4];
+        ta_sim_input in;
+        if (input_at(&c, full, &in, msg, msg_len) != 0)
+            return TA_ERR_NUMERIC;
         ta_critical crit;
         ta_status st = ta_critical_angle(sim, &in, wall_lo - margin_m, TA_CRITICAL_MAX_DEG, &crit, msg, msg_len);
         c.simulations += crit.simulations;
@@ -231,7 +255,7 @@ ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_p
             out->has_critical = true;
             out->critical_angle_deg = crit.angle_deg;
             full[0] = crit.angle_deg;
-            params_from(full, wall_lo, &out->critical_at);
+            params_from(&c, full, wall_lo, &out->critical_at);
         }
     }
     out->simulations = c.simulations;

@@ -46,7 +46,15 @@ static int input_from(const char *command, const opt *o, ta_sim_input *in)
         return 2;
     }
     ta_sim_input_defaults(in);
-    ta_surface_for_slope(&in->surface, o[O_TURN].number, o[O_FILLET].number, o[O_SLOPE].number);
+    double p[TA_SHAPE_MAX_PARAMS] = {0};
+    p[TA_QC_TURN_RADIUS] = o[O_TURN].number;
+    p[TA_QC_FILLET_RADIUS] = o[O_FILLET].number;
+    p[TA_QC_SLOPE] = o[O_SLOPE].number;
+    char why[256];
+    if (ta_surface_build(&ta_shape_quarter_circle, NULL, p, &in->surface, why, sizeof why) != 0) {
+        ta_cli_error(command, "%s", why);
+        return 2;
+    }
     in->speed_mps = o[O_SPEED].number;
     in->mass_kg = o[O_MASS].number;
     in->friction_coeff = o[O_FRICTION].number;
@@ -340,14 +348,18 @@ int cmd_sensitivity(int argc, char **argv)
     else
         printf("none up to %.0f deg\n\n", TA_CRITICAL_MAX_DEG);
     printf("  %-16s %18s %22s\n", "parameter", "elasticity of h_z", "of critical angle");
-    for (int p = 0; p < TA_SENS_COUNT; p++) {
-        char a[48] = "n/a", b[48] = "n/a";
+    for (int p = 0; p < s.count; p++) {
+        char a[48] = "n/a", b[48] = "n/a", label[64];
+        const char *unit;
+        if (ta_sens_per_unit(&s, p, &unit))
+            snprintf(label, sizeof label, "%s (per %s)", ta_sens_name(&s, p), unit);
+        else
+            snprintf(label, sizeof label, "%s", ta_sens_name(&s, p));
         if (s.zenith[p].defined)
             snprintf(a, sizeof a, "%+.4f%s", s.zenith[p].value, s.zenith[p].stable ? "" : " (unstable)");
         if (p != TA_SENS_ANGLE && s.critical[p].defined)
             snprintf(b, sizeof b, "%+.4f%s", s.critical[p].value, s.critical[p].stable ? "" : " (unstable)");
-        printf("  %-16s %18s %22s\n", p == TA_SENS_SLOPE ? "slope (per rad)" : ta_sens_param_name((ta_sens_param)p),
-               a, p == TA_SENS_ANGLE ? "-" : b);
+        printf("  %-16s %18s %22s\n", label, a, p == TA_SENS_ANGLE ? "-" : b);
     }
     printf("\n(central differences, relative step 1e-3 checked against 5e-4; slope: d/dbeta per rad)\n");
     return 0;

@@ -22,6 +22,8 @@
  *   g3 = |vel| - 1e-4 s0 (falling, with friction only)  the runner has stopped:
  *        Coulomb friction has no direction at rest and CVODE would chatter there
  *        until its step bound, so this is reported as an error at once
+ *   g4 = v_end - v    (falling, surfaces that end only)  the end of a measured
+ *        profile reached still in contact
  */
 #include <math.h>
 #include <stdarg.h>
@@ -36,7 +38,7 @@
 
 #include "ta_sim.h"
 
-enum { NSTATE = 6, NROOT = 4 };
+enum { NSTATE = 6, NROOT = 5 };
 #define STOP_FRACTION 1e-4 /* of s0: below this speed the runner has stopped (root g3) */
 enum { IU, IV, IUP, IVP, IPATH, IFWORK };
 
@@ -74,6 +76,7 @@ const char *ta_event_name(ta_event e)
     case TA_EVENT_TOP_OF_FILLET: return "top_of_fillet";
     case TA_EVENT_CONTACT_LOST: return "contact_lost";
     case TA_EVENT_RETURNED_TO_FLOOR: return "returned_to_floor";
+    case TA_EVENT_END_OF_SURFACE: return "end_of_profile";
     }
     return "unknown";
 }
@@ -163,6 +166,7 @@ static int roots(sunrealtype t, N_Vector yv, sunrealtype *gout, void *user)
     gout[1] = y[IV] - sim->in->surface.v_top_rad;
     gout[2] = y[IV];
     gout[3] = sim->in->friction_coeff > 0.0 ? m.speed - STOP_FRACTION * sim->in->speed_mps : 1.0;
+    gout[4] = sim->in->surface.has_v_end ? sim->in->surface.v_end - y[IV] : 1.0;
     return 0;
 }
 
@@ -212,7 +216,7 @@ ta_sim *ta_sim_create(const ta_sim_settings *settings, char *msg, size_t msg_len
     step = "CVodeRootInit";
     if ((flag = CVodeRootInit(sim->cvode, NROOT, roots)) != CV_SUCCESS)
         goto fail;
-    int dirs[NROOT] = {-1, +1, -1, -1};
+    int dirs[NROOT] = {-1, +1, -1, -1, -1};
     step = "CVodeSetRootDirection";
     if ((flag = CVodeSetRootDirection(sim->cvode, dirs)) != CV_SUCCESS)
         goto fail;
@@ -268,10 +272,9 @@ ta_status ta_sim_check_input(const ta_sim_input *in, char *msg, size_t msg_len)
         set_msg(msg, msg_len, "turn radius must be a finite number > 0 m (got %g)", s->turn_radius_m);
         return TA_ERR_INPUT;
     }
-    if (!(isfinite(s->fillet_radius_m) && s->fillet_radius_m > 0.0 &&
-          s->fillet_radius_m < s->turn_radius_m)) {
-        set_msg(msg, msg_len, "fillet radius must be > 0 m and smaller than the turn radius %g m (got %g)",
-                s->turn_radius_m, s->fillet_radius_m);
+    if (!(isfinite(s->length_scale_m) && s->length_scale_m > 0.0 && s->length_scale_m < s->turn_radius_m)) {
+        set_msg(msg, msg_len, "the fillet's size (radius %g m) must be > 0 m and smaller than the turn radius %g m",
+                s->length_scale_m, s->turn_radius_m);
         return TA_ERR_INPUT;
     }
     if (!(isfinite(s->slope_rad) && fabs(s->slope_rad) < 1.0)) {
@@ -370,10 +373,11 @@ ta_status ta_sim_run(ta_sim *sim, const ta_sim_input *in, ta_sim_result *out,
     int flag = CVodeReInit(sim->cvode, 0.0, sim->y);
     if (flag != CV_SUCCESS)
         return fail_numeric(sim, "re-initialisation failed", flag, 0.0);
-    /* A first step from the physics (the time to slide 1e-2 fillet radii), not
-     * CVODE's estimate, which depends on the first output time: with it, a run
-     * that samples its history and one that does not take the same steps. */
-    flag = CVodeSetInitStep(sim->cvode, 1e-3 * s->fillet_radius_m / s0);
+    /* A first step from the physics (the time to slide 1e-3 of the section's
+     * length scale, the fillet radius for a quarter circle), not CVODE's
+     * estimate, which depends on the first output time: with it, a run that
+     * samples its history and one that does not take the same steps. */
+    flag = CVodeSetInitStep(sim->cvode, 1e-3 * s->length_scale_m / s0);
     if (flag != CV_SUCCESS)
         return fail_numeric(sim, "initial step refused", flag, 0.0);
 
@@ -417,10 +421,10 @@ ta_status ta_sim_run(ta_sim *sim, const ta_sim_input *in, ta_sim_result *out,
         }
     }
 
-    int found[NROOT] = {0, 0, 0, 0};
+    int found[NROOT] = {0, 0, 0, 0, 0};
     if ((flag = CVodeGetRootInfo(sim->cvode, found)) != CV_SUCCESS)
         return fail_numeric(sim, "root information unavailable", flag, t);
-    if (found[3] && !found[1] && !found[2]) {
+    if (found[3] && !found[1] && !found[2] && !found[4]) {
         snprintf(sim->error, sizeof sim->error,
                  "the runner stopped on the fillet at t = %.6g s (friction %g): it neither left the fillet "
                  "nor returned to the floor, and the model covers sliding only", t, in->friction_coeff);
@@ -430,6 +434,8 @@ ta_status ta_sim_run(ta_sim *sim, const ta_sim_input *in, ta_sim_result *out,
      * takes over whatever N does; at v = 0 the floor does). */
     if (found[1])
         out->event = TA_EVENT_TOP_OF_FILLET;
+    else if (found[4])
+        out->event = TA_EVENT_END_OF_SURFACE;
     else if (found[2])
         out->event = TA_EVENT_RETURNED_TO_FLOOR;
     else

@@ -39,5 +39,15 @@ void ta_surface_helical_tube(ta_surface *s, double turn_radius_m, double fillet_
     s->fillet_radius_m = fillet_radius_m;
     s->slope_rad = slope_rad;
     s->v_top_rad = M_PI / 2.0;
+    s->length_scale_m = fillet_radius_m;
+    s->has_v_end = 0;
+    s->v_end = 0.0;
     s->eval = helical_eval;
+    /* a surface filled directly is still a quarter circle with its vector */
+    s->shape = &ta_shape_quarter_circle;
+    s->shape_data = NULL;
+    s->params[TA_QC_TURN_RADIUS] = turn_radius_m;
+    s->params[TA_QC_FILLET_RADIUS] = fillet_radius_m;
+    s->params[TA_QC_SLOPE] = slope_rad;
+    s->params[3] = 0.0;
 }

@@ -177,10 +177,11 @@ static void results(FILE *out, const ta_finding *f, const ta_rules *r)
     }
     const ta_worst_case *wc = &f->worst_case;
     if (wc->computed) {
+        char geom[160];
         fprintf(out, "<tr><th>worst case over the tolerances</th><td>h_z %.3f m against the exit wall at its lowest, "
-                     "%.2f m (margin %+.3f m), at %.2f deg, %.2f m/s, R %.2f m, r %.3f m, slope %.3f rad; ",
+                     "%.2f m (margin %+.3f m), at %.2f deg, %.2f m/s, %s; ",
                 wc->zenith_height_m, wc->at.exit_wall_height_m, wc->margin_m, wc->at.angle_deg, wc->at.speed_mps,
-                wc->at.turn_radius_m, wc->at.fillet_radius_m, wc->at.slope_rad);
+                doc_params_text(geom, sizeof geom, wc->shape, wc->at.geom, true));
         if (wc->has_critical)
             fprintf(out, "smallest critical angle found %.2f deg", wc->critical_angle_deg);
         else

@@ -40,16 +40,16 @@ static const char *basis_name(ta_speed_basis b)
     return "unknown";
 }
 
-static void params_json(FILE *out, const ta_params *p)
+/* The angle, the section's parameter vector under its shape's names and
+ * units ("turn_radius_m", ...), the speed and the wall. */
+static void params_json(FILE *out, const ta_shape *shape, const ta_params *p)
 {
     fputs("{\"angle_deg\": ", out);
     ta_json_number(out, p->angle_deg);
-    fputs(", \"turn_radius_m\": ", out);
-    ta_json_number(out, p->turn_radius_m);
-    fputs(", \"fillet_radius_m\": ", out);
-    ta_json_number(out, p->fillet_radius_m);
-    fputs(", \"slope_rad\": ", out);
-    ta_json_number(out, p->slope_rad);
+    for (int i = 0; shape && i < shape->n_params; i++) {
+        fprintf(out, ", \"%s_%s\": ", shape->params[i].name, shape->params[i].unit);
+        ta_json_number(out, p->geom[i]);
+    }
     fputs(", \"speed_mps\": ", out);
     ta_json_number(out, p->speed_mps);
     fputs(", \"exit_wall_height_m\": ", out);
@@ -86,10 +86,10 @@ static void worst_case_json(FILE *out, const char *in, const ta_finding *f)
         fputs("null", out);
     if (w->computed) {
         fputs(", \"parameters\": ", out);
-        params_json(out, &w->at);
+        params_json(out, w->shape, &w->at);
         if (w->has_critical) {
             fputs(", \"critical_parameters\": ", out);
-            params_json(out, &w->critical_at);
+            params_json(out, w->shape, &w->critical_at);
         }
         fprintf(out, ", \"dimensions\": %d, \"simulations\": %ld", w->dimensions, w->simulations);
     }

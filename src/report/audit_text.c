@@ -43,11 +43,11 @@ static int worst_case_text(const ta_finding *f, char *buf, size_t len)
     char crit[32] = "none<=30";
     if (w->has_critical)
         snprintf(crit, sizeof crit, "%.2f deg", w->critical_angle_deg);
-    snprintf(buf, len,
-             "over tolerances: h_z %.3f m vs wall %.2f m (margin %+.3f m) at %.2f deg, %.2f m/s, R %.2f m, "
-             "r %.3f m, slope %.3f; critical %s",
+    char geom[160];
+    snprintf(buf, len, "over tolerances: h_z %.3f m vs wall %.2f m (margin %+.3f m) at %.2f deg, %.2f m/s, %s; "
+             "critical %s",
              w->zenith_height_m, w->at.exit_wall_height_m, w->margin_m, w->at.angle_deg, w->at.speed_mps,
-             w->at.turn_radius_m, w->at.fillet_radius_m, w->at.slope_rad, crit);
+             doc_params_text(geom, sizeof geom, w->shape, w->at.geom, false), crit);
     return 1;
 }
 
@@ -227,10 +227,11 @@ static void md_results(FILE *out, const ta_finding *f, const ta_rules *r)
     }
     const ta_worst_case *wc = &f->worst_case;
     if (wc->computed) {
+        char geom[160];
         fprintf(out, "- worst case over the tolerances: h_z %.3f m against the exit wall at its lowest, %.2f m "
-                     "(margin %+.3f m), at %.2f deg, %.2f m/s, R %.2f m, r %.3f m, slope %.3f rad; ",
+                     "(margin %+.3f m), at %.2f deg, %.2f m/s, %s; ",
                 wc->zenith_height_m, wc->at.exit_wall_height_m, wc->margin_m, wc->at.angle_deg, wc->at.speed_mps,
-                wc->at.turn_radius_m, wc->at.fillet_radius_m, wc->at.slope_rad);
+                doc_params_text(geom, sizeof geom, wc->shape, wc->at.geom, true));
         if (wc->has_critical)
             fprintf(out, "smallest critical angle found %.2f deg", wc->critical_angle_deg);
         else

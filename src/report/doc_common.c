@@ -40,12 +40,29 @@ const char *doc_figure_caption(ta_fig_kind kind)
     return "";
 }
 
+const char *doc_params_text(char *buf, size_t len, const ta_shape *shape, const double *geom, bool all_units)
+{
+    size_t used = 0;
+    buf[0] = '\0';
+    for (int i = 0; shape && i < shape->n_params && used < len; i++) {
+        const ta_shape_param *p = &shape->params[i];
+        bool unit = all_units || strcmp(p->unit, "m") == 0;
+        int k = snprintf(buf + used, len - used, "%s%s %.*f%s%s", i ? ", " : "", p->symbol, p->decimals, geom[i],
+                         unit ? " " : "", unit ? p->unit : "");
+        if (k < 0)
+            break;
+        used += (size_t)k;
+    }
+    return buf;
+}
+
 const char *doc_event_text(ta_event e)
 {
     switch (e) {
     case TA_EVENT_TOP_OF_FILLET: return "top of fillet";
     case TA_EVENT_CONTACT_LOST: return "contact lost";
     case TA_EVENT_RETURNED_TO_FLOOR: return "back on the floor";
+    case TA_EVENT_END_OF_SURFACE: return "end of the measured profile";
     }
     return "unknown";
 }

@@ -24,6 +24,11 @@ const char *doc_figure_caption(ta_fig_kind kind);
 void doc_flag_advice(FILE *out, const ta_finding *f, const ta_section_figures *fig, ta_flag flag,
                      const char *strong, const char *end_strong);
 
+/* A parameter vector as reports write it: "R 38.00 m, r 0.125 m, slope 0.000 rad"
+ * (each entry's symbol, value to its decimals, unit; with all_units false,
+ * units other than metres are left out).  Returns buf. */
+const char *doc_params_text(char *buf, size_t len, const ta_shape *shape, const double *geom, bool all_units);
+
 const char *doc_event_text(ta_event e);        /* "top of fillet", "contact lost", "back on the floor" */
 const char *doc_basis_text(ta_speed_basis b);  /* "measured maximum", ... */
 const char *doc_basis_key(ta_speed_basis b);   /* "speeds.measured_max", ... */

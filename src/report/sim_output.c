@@ -130,6 +130,16 @@ static void sens_value(FILE *out, const char *indent, const char *key, const ta_
     fputs(last ? "\n" : ",\n", out);
 }
 
+/* "speed", ..., or "slope_per_rad" for a parameter given per unit */
+static const char *sens_key(const ta_sensitivity *s, int p, char *buf, size_t len)
+{
+    const char *unit;
+    if (!ta_sens_per_unit(s, p, &unit))
+        return ta_sens_name(s, p);
+    snprintf(buf, len, "%s_per_%s", ta_sens_name(s, p), unit);
+    return buf;
+}
+
 void ta_write_sensitivity_json(FILE *out, const ta_sensitivity *s, const char *indent)
 {
     fprintf(out, "%s  \"zenith_height_m\": ", indent);
@@ -140,15 +150,14 @@ void ta_write_sensitivity_json(FILE *out, const ta_sensitivity *s, const char *i
     else
         fputs("null", out);
     fprintf(out, ",\n%s  \"zenith_elasticity\": {\n", indent);
-    for (int p = 0; p < TA_SENS_COUNT; p++)
-        sens_value(out, indent, p == TA_SENS_SLOPE ? "slope_per_rad" : ta_sens_param_name((ta_sens_param)p),
-                   &s->zenith[p], p == TA_SENS_COUNT - 1);
+    char key[64];
+    for (int p = 0; p < s->count; p++)
+        sens_value(out, indent, sens_key(s, p, key, sizeof key), &s->zenith[p], p == s->count - 1);
     fprintf(out, "%s  },\n%s  \"critical_angle_elasticity\": {\n", indent, indent);
-    for (int p = 0; p < TA_SENS_COUNT; p++) {
+    for (int p = 0; p < s->count; p++) {
         if (p == TA_SENS_ANGLE)
             continue;
-        sens_value(out, indent, p == TA_SENS_SLOPE ? "slope_per_rad" : ta_sens_param_name((ta_sens_param)p),
-                   &s->critical[p], p == TA_SENS_COUNT - 1);
+        sens_value(out, indent, sens_key(s, p, key, sizeof key), &s->critical[p], p == s->count - 1);
     }
     fprintf(out, "%s  },\n%s  \"simulations\": %ld\n", indent, indent, s->simulations);
 }

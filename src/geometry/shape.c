@@ -1,0 +1,103 @@
+/*
+ * shape.c - a section's surface from a shape descriptor and a parameter vector
+ * (ta_surface.h), and the quarter-circle shape: the paper's fillet, a torus on
+ * a level floor and a helical tube on a slope.
+ */
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "ta_surface.h"
+
+static int fail(char *msg, size_t len, const char *fmt, ...)
+{
+    if (msg && len) {
+        va_list ap;
+        va_start(ap, fmt);
+        vsnprintf(msg, len, fmt, ap);
+        va_end(ap);
+    }
+    return -1;
+}
+
+int ta_surface_build(const ta_shape *shape, const void *data, const double *params, ta_surface *s,
+                     char *msg, size_t msg_len)
+{
+    memset(s, 0, sizeof *s);
+    for (int i = 0; i < shape->n_params; i++)
+        if (!isfinite(params[i]))
+            return fail(msg, msg_len, "%s must be a finite number (got %g)", shape->params[i].name, params[i]);
+    if (shape->build(data, params, s, msg, msg_len) != 0)
+        return -1;
+    s->shape = shape;
+    s->shape_data = data;
+    memcpy(s->params, params, (size_t)shape->n_params * sizeof *params);
+    return 0;
+}
+
+int ta_surface_with_param(const ta_surface *base, int i, double value, ta_surface *out, char *msg,
+                          size_t msg_len)
+{
+    if (!base->shape || i < 0 || i >= base->shape->n_params)
+        return fail(msg, msg_len, "surface '%s' has no parameter %d", base->name, i);
+    double p[TA_SHAPE_MAX_PARAMS];
+    memcpy(p, base->params, sizeof p);
+    p[i] = value;
+    return ta_surface_build(base->shape, base->shape_data, p, out, msg, msg_len);
+}
+
+int ta_shape_param_index(const ta_shape *shape, const char *name)
+{
+    for (int i = 0; i < shape->n_params; i++)
+        if (strcmp(shape->params[i].name, name) == 0)
+            return i;
+    return -1;
+}
+
+/* ----------------------------------------------------- the quarter circle */
+
+static int qc_build(const void *data, const double *p, ta_surface *s, char *msg, size_t len)
+{
+    (void)data;
+    const double R = p[TA_QC_TURN_RADIUS], r = p[TA_QC_FILLET_RADIUS], beta = p[TA_QC_SLOPE];
+    if (!(R > 0.0))
+        return fail(msg, len, "turn radius must be a finite number > 0 m (got %g)", R);
+    if (!(r > 0.0 && r < R))
+        return fail(msg, len, "fillet radius must be > 0 m and smaller than the turn radius %g m (got %g)", R, r);
+    if (!(fabs(beta) < 1.0))
+        return fail(msg, len, "slope must be a finite number within (-1, 1) rad (got %g)", beta);
+    ta_surface_for_slope(s, R, r, beta);
+    return 0;
+}
+
+/* The tolerance box stays physical: a fillet of at least 0.1 mm, at most half
+ * the smallest turn radius in the box. */
+static void qc_clamp_box(const void *data, double *lo, double *hi)
+{
+    (void)data;
+    lo[TA_QC_FILLET_RADIUS] = fmax(lo[TA_QC_FILLET_RADIUS], 1e-4);
+    hi[TA_QC_FILLET_RADIUS] = fmin(hi[TA_QC_FILLET_RADIUS], 0.5 * lo[TA_QC_TURN_RADIUS]);
+}
+
+/* Moving R or r by a quarter of R - r keeps the fillet inside its turn. */
+static double qc_max_step(const void *data, const double *p, int i)
+{
+    (void)data;
+    if (i == TA_QC_TURN_RADIUS || i == TA_QC_FILLET_RADIUS)
+        return 0.25 * (p[TA_QC_TURN_RADIUS] - p[TA_QC_FILLET_RADIUS]);
+    return HUGE_VAL;
+}
+
+const ta_shape ta_shape_quarter_circle = {
+    "quarter_circle",
+    3,
+    {
+        {"turn_radius", "R", "m", 2, 0.0, 0},
+        {"fillet_radius", "r", "m", 3, 0.0, 0},
+        {"slope", "slope", "rad", 3, 1e-3, 1},
+    },
+    qc_build,
+    qc_clamp_box,
+    qc_max_step,
+};
