@@ -11,6 +11,7 @@
 #ifndef TA_DOCUMENT_H
 #define TA_DOCUMENT_H
 
+#include <stdbool.h>
 #include <stdio.h>
 
 #include "ta_figures.h"
@@ -58,6 +59,21 @@ size_t ta_doc_section_offset(const ta_report_doc *doc, size_t track);
 
 void ta_write_audit_html(FILE *out, const ta_report_doc *doc);
 void ta_write_audit_md_doc(FILE *out, const ta_report_doc *doc);
+
+/* An audit report format: the table is src/report/formats.c. */
+typedef struct {
+    const char *name;      /* the --format value: "html" */
+    const char *extension; /* of its file in the reports directory, without the dot: "html", "txt" */
+    void (*write)(FILE *out, const ta_report_doc *doc);
+    bool needs_figures;    /* the figures are computed for it (doc->figures) */
+    bool figure_files;     /* its figures are SVG files beside the report (named after doc->figure_base) */
+} ta_report_format;
+
+extern const ta_report_format ta_report_formats[]; /* the first is the default */
+extern const size_t ta_report_format_count;
+
+/* The format called name, or NULL. */
+const ta_report_format *ta_report_format_find(const char *name);
 
 /* One figure of section k of track i as a standalone SVG file (nothing is
  * written for a section whose figures are not available). */

@@ -260,7 +260,7 @@ static void test_names_and_escaping(void **state)
     char *out = NULL;
     size_t len;
     FILE *mf = open_memstream(&out, &len);
-    ta_xml_text(mf, "<script>a & \"b\" 'c'</script>\x01");
+    svg_xml_text(mf, "<script>a & \"b\" 'c'</script>\x01");
     fclose(mf);
     assert_string_equal(out, "&lt;script&gt;a &amp; &quot;b&quot; &#39;c&#39;&lt;/script&gt; ");
     free(out);

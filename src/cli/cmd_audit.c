@@ -36,24 +36,20 @@
 #define REPORTS_DIR "reports"
 #define MAX_TRACKS 256
 
-typedef enum { FMT_TEXT, FMT_JSON, FMT_MD, FMT_HTML } report_format;
-
-static report_format format_of(const char *name)
+/* The report formats' names from the library's table (ta_report_formats),
+ * joined by sep: "text|json|md|html" for --format, or their file extensions. */
+static const char *format_list(char *buf, size_t len, const char *sep, bool extensions)
 {
-    return strcmp(name, "json") == 0   ? FMT_JSON
-           : strcmp(name, "md") == 0   ? FMT_MD
-           : strcmp(name, "html") == 0 ? FMT_HTML
-                                       : FMT_TEXT;
-}
-
-static void write_report(FILE *out, report_format f, const ta_report_doc *doc)
-{
-    switch (f) {
-    case FMT_JSON: ta_write_audit_json(out, doc->run); break;
-    case FMT_MD: ta_write_audit_md_doc(out, doc); break;
-    case FMT_HTML: ta_write_audit_html(out, doc); break;
-    case FMT_TEXT: ta_write_audit_text(out, doc->run); break;
+    size_t used = 0;
+    buf[0] = '\0';
+    for (size_t i = 0; i < ta_report_format_count && used < len; i++) {
+        const ta_report_format *f = &ta_report_formats[i];
+        int k = snprintf(buf + used, len - used, "%s%s", i ? sep : "", extensions ? f->extension : f->name);
+        if (k < 0)
+            break;
+        used += (size_t)k;
     }
+    return buf;
 }
 
 static int cmp_str(const void *a, const void *b)
@@ -207,13 +203,13 @@ static void write_figures(output_set *s, const ta_report_doc *doc, const char *d
     }
 }
 
-/* dir/NAME.{json,md,txt,html} per track, and the Markdown reports' figures. */
+/* dir/NAME.EXT per track in every format, and the figure files of the
+ * formats that have them. */
 static int write_default_reports(const ta_report_doc *doc, const char *dir)
 {
-    static const struct {
-        const char *ext;
-        report_format fmt;
-    } kinds[] = {{"json", FMT_JSON}, {"md", FMT_MD}, {"txt", FMT_TEXT}, {"html", FMT_HTML}};
+    bool figure_files = false;
+    for (size_t k = 0; k < ta_report_format_count; k++)
+        figure_files |= ta_report_formats[k].figure_files;
     const ta_audit_run *run = doc->run;
     output_set s = {NULL, 0, 0, 0};
     for (size_t i = 0; s.rc == 0 && i < run->n_tracks; i++) {
@@ -227,39 +223,43 @@ static int write_default_reports(const ta_report_doc *doc, const char *dir)
         }
         char *base = stem(run->tracks[i].track->file, ".yaml");
         ta_report_doc one = {&one_run, doc->trail ? &one_trail : NULL, &doc->figures[i], base};
-        for (size_t k = 0; base && s.rc == 0 && k < sizeof kinds / sizeof kinds[0]; k++) {
-            size_t need = strlen(base) + strlen(kinds[k].ext) + 2;
+        for (size_t k = 0; base && s.rc == 0 && k < ta_report_format_count; k++) {
+            const ta_report_format *fmt = &ta_report_formats[k];
+            size_t need = strlen(base) + strlen(fmt->extension) + 2;
             char *name = malloc(need);
             if (name)
-                snprintf(name, need, "%s.%s", base, kinds[k].ext);
+                snprintf(name, need, "%s.%s", base, fmt->extension);
             FILE *fp = set_open(&s, name ? join(dir, name) : NULL);
             free(name);
             if (!fp)
                 break;
-            write_report(fp, kinds[k].fmt, &one);
+            fmt->write(fp, &one);
             set_close(&s);
         }
-        if (base)
+        if (!base) {
+            if (s.rc == 0)
+                s.rc = cli_fail("audit", TA_ERR_NOMEM, "out of memory");
+        } else if (figure_files) {
             write_figures(&s, &one, dir, base);
-        else if (s.rc == 0) {
-            s.rc = cli_fail("audit", TA_ERR_NOMEM, "out of memory");
         }
         free(base);
     }
     return set_commit(&s);
 }
 
-/* One report at path; a Markdown report gets its figures beside it. */
-static int write_report_file(const ta_report_doc *doc, report_format fmt, const char *path)
+/* One report at path; a format with figure files gets them beside it. */
+static int write_report_file(const ta_report_doc *doc, const ta_report_format *fmt, const char *path)
 {
     output_set s = {NULL, 0, 0, 0};
     char *dir = NULL, *base = NULL;
     ta_report_doc d = *doc;
-    if (fmt == FMT_MD) {
+    if (fmt->figure_files) {
         const char *slash = strrchr(path, '/');
         size_t dl = slash ? (size_t)(slash - path) : 1;
+        char ext[32];
+        snprintf(ext, sizeof ext, ".%s", fmt->extension);
         dir = malloc(dl + 1);
-        base = stem(path, ".md");
+        base = stem(path, ext);
         if (dir) {
             memcpy(dir, slash ? path : ".", dl);
             dir[dl] = '\0';
@@ -277,10 +277,10 @@ static int write_report_file(const ta_report_doc *doc, report_format fmt, const 
         memcpy(copy, path, len + 1);
     FILE *fp = set_open(&s, copy);
     if (fp) {
-        write_report(fp, fmt, &d);
+        fmt->write(fp, &d);
         set_close(&s);
     }
-    if (fmt == FMT_MD)
+    if (fmt->figure_files)
         write_figures(&s, &d, dir, base);
     free(dir);
     free(base);
@@ -380,9 +380,13 @@ static void on_audited(size_t done, size_t total, void *ctx)
 
 int cmd_audit(int argc, char **argv)
 {
+    char formats[128], extensions[128], synopsis[256], summary[768];
+    format_list(formats, sizeof formats, "|", false);
+    format_list(extensions, sizeof extensions, ",", true);
     opt o[] = {
         {"--rules", OPT_STRING, "FILE", "rule set", false, 0, 0, false, false, NULL, false, 0, DEFAULT_RULES},
-        {"--format", OPT_CHOICE, "", "report format", false, 0, 0, false, false, "text|json|md|html", false, 0, "text"},
+        {"--format", OPT_CHOICE, "", "report format", false, 0, 0, false, false, formats, false, 0,
+         ta_report_formats[0].name},
         {"-o", OPT_STRING, "FILE", "write the report here (atomically) instead of stdout; md: figures beside it",
          false, 0, 0, false, false, NULL, false, 0, NULL},
         {"--speed-scale", OPT_NUMBER, "", "what-if factor on every audit speed", false, 0.5, 2.0, false, false,
@@ -405,13 +409,15 @@ int cmd_audit(int argc, char **argv)
     if (opts_parse("audit", o, n, argc, argv, 2, positional, MAX_TRACKS, &n_pos, &help) != 0)
         return 2;
     if (help) {
-        opts_help("audit", "[TRACK.yaml ...] [--rules FILE] [--format text|json|md|html] [-o FILE]",
-                     "Audit every fillet location of the tracks: PASS or FAIL per section.\n"
-                     "With no track argument: every tracks/*.yaml, summary on stdout, reports written to\n"
-                     "reports/NAME.{json,md,txt,html} and the Markdown reports' figures to reports/NAME-*.svg.\n"
-                     "The report date is SOURCE_DATE_EPOCH when set, else now (UTC).\n"
-                     "Exit 0 all pass, 1 any fails, 2 bad input, 3 numerical failure.",
-                     o, n);
+        snprintf(synopsis, sizeof synopsis, "[TRACK.yaml ...] [--rules FILE] [--format %s] [-o FILE]", formats);
+        snprintf(summary, sizeof summary,
+                 "Audit every fillet location of the tracks: PASS or FAIL per section.\n"
+                 "With no track argument: every tracks/*.yaml, summary on stdout, reports written to\n"
+                 "reports/NAME.{%s} and the Markdown reports' figures to reports/NAME-*.svg.\n"
+                 "The report date is SOURCE_DATE_EPOCH when set, else now (UTC).\n"
+                 "Exit 0 all pass, 1 any fails, 2 bad input, 3 numerical failure or out of memory.",
+                 extensions);
+        opts_help("audit", synopsis, summary, o, n);
         return 0;
     }
     const int default_mode = n_pos == 0;
@@ -423,8 +429,8 @@ int cmd_audit(int argc, char **argv)
         cli_error("audit", "--reports-dir: only with no track files (use -o FILE)");
         return 2;
     }
-    report_format fmt = format_of(o[O_FORMAT].text);
-    const int want_figures = default_mode || fmt == FMT_MD || fmt == FMT_HTML;
+    const ta_report_format *fmt = ta_report_format_find(o[O_FORMAT].text); /* opts_parse checked the name */
+    const int want_figures = default_mode || fmt->needs_figures;
     char date[32];
     if (report_date(date, sizeof date) != 0)
         return 2;
@@ -539,14 +545,15 @@ int cmd_audit(int argc, char **argv)
     if (default_mode) {
         rc = write_default_reports(&doc, o[O_DIR].text);
         if (rc == 0) {
-            write_report(stdout, fmt, &doc);
-            if (fmt == FMT_TEXT)
-                printf("reports written to %s/ (json, md, txt, html per track; svg figures)\n", o[O_DIR].text);
+            fmt->write(stdout, &doc);
+            if (strcmp(fmt->name, "text") == 0) /* a terminal summary, not a report */
+                printf("reports written to %s/ (%s per track; svg figures)\n", o[O_DIR].text,
+                       format_list(extensions, sizeof extensions, ", ", true));
         }
     } else if (o[O_OUT].seen) {
         rc = write_report_file(&doc, fmt, o[O_OUT].text);
     } else {
-        write_report(stdout, fmt, &doc);
+        fmt->write(stdout, &doc);
     }
     if (rc == 0) {
         size_t sections, pass, fail;

@@ -29,7 +29,7 @@ static const struct {
     {"#000000", "4 2 4 6", 1.5},   /* black, paired dash */
 };
 
-void ta_xml_text(FILE *out, const char *s)
+void svg_xml_text(FILE *out, const char *s)
 {
     for (; s && *s; s++) {
         switch (*s) {
@@ -178,7 +178,7 @@ static void text_at(FILE *out, double x, double y, const char *anchor, const cha
     fputs("\" y=\"", out);
     num(out, y, 2);
     fprintf(out, "\" text-anchor=\"%s\"%s>", anchor, extra ? extra : "");
-    ta_xml_text(out, s);
+    svg_xml_text(out, s);
     fputs("</text>\n", out);
 }
 
@@ -204,7 +204,7 @@ void svg_plot_write(FILE *out, const svg_plot *p)
                  "role=\"img\" aria-labelledby=\"%s-title\" font-family=\"%s\" font-size=\"13\">\n",
             W, h, W, h, p->id, FONT);
     fprintf(out, "<title id=\"%s-title\">", p->id);
-    ta_xml_text(out, p->title);
+    svg_xml_text(out, p->title);
     fputs("</title>\n", out);
     fprintf(out, "<rect x=\"0\" y=\"0\" width=\"%d\" height=\"%d\" fill=\"#ffffff\"/>\n", W, h);
     text_at(out, W / 2.0, 22, "middle", " font-size=\"15\" font-weight=\"bold\"", p->title);

@@ -62,7 +62,7 @@ typedef struct {
 void svg_plot_write(FILE *out, const svg_plot *p);
 
 /* Text with & < > " ' escaped: safe in XML/HTML text and quoted attributes. */
-void ta_xml_text(FILE *out, const char *s);
+void svg_xml_text(FILE *out, const char *s);
 
 /* Nice axis: ticks lo, lo + step, ..., hi covering [min, max] with about
  * target intervals; step is 1, 2 or 5 times a power of ten. */

@@ -1,0 +1,664 @@
+/*
+ * doc_walk.c - the audit document, written once: what it says and in which
+ * order, through a doc_markup (doc_markup.h) that knows how it looks.
+ *
+ *   head, rules, summary
+ *   per track: heading, file, sources
+ *     per section: heading and verdict, then the parts of SECTION_PARTS
+ *                  (results, figures, inputs, flags and what to do)
+ *   audit trail
+ *
+ * Adding to the document:
+ *   - a part of every section's block (e.g. a speed profile): write one
+ *     function `static void part_NAME(const walk *w)` below, using the w_*
+ *     helpers and the markup (w->m), and add it to SECTION_PARTS where it
+ *     belongs in the reading order;
+ *   - a part of the whole document: likewise, one `static void doc_NAME(const
+ *     walk *w)` and one entry in DOC_PARTS.
+ * Both the HTML and the Markdown report then have it; neither instance
+ * changes unless the part needs markup they lack.
+ */
+#include <stdarg.h>
+#include <string.h>
+
+#include "doc_common.h"
+#include "doc_markup.h"
+#include "ta_search.h"
+#include "ta_solver.h"
+
+typedef struct {
+    FILE *out;
+    const doc_markup *m;
+    const ta_report_doc *doc;
+    /* the section being written (per-section parts only) */
+    size_t track, k, number;
+    const ta_track *t;
+    const ta_finding *f;
+    const ta_section_figures *fig;
+} walk;
+
+/* ------------------------------------------------------------ helpers */
+
+/* An instance leaves a string NULL where its format writes nothing. */
+static void w_put(const walk *w, const char *s)
+{
+    if (s)
+        fputs(s, w->out);
+}
+static void w_text(const walk *w, const char *s) { w->m->text(w->out, s); }
+/* A symbol as the format spells it, or in plain ASCII where it leaves it NULL. */
+static const char *sym(const walk *w, doc_sym s)
+{
+    static const char *const PLAIN[DOC_SYM_COUNT] = {"x", "+-", "-", "mu", "beta", "s0", "\"", "\"", ", ", ": "};
+    return w->m->sym[s] ? w->m->sym[s] : PLAIN[s];
+}
+static void w_sym(const walk *w, doc_sym s) { w_put(w, sym(w, s)); }
+
+#if defined(__GNUC__)
+__attribute__((format(printf, 2, 3)))
+#endif
+static void w_printf(const walk *w, const char *fmt, ...)
+{
+    if (!fmt)
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    vfprintf(w->out, fmt, ap);
+    va_end(ap);
+}
+
+/* s wrapped in a span, escaped (input text) or as it is (program names). */
+static void w_span(const walk *w, doc_span sp, const char *s, bool escape)
+{
+    w_put(w, sp.open);
+    if (escape)
+        w_text(w, s);
+    else
+        w_put(w, s);
+    w_put(w, sp.close);
+}
+static void w_code(const walk *w, const char *s) { w_span(w, w->m->code, s, false); }
+static void w_literal(const walk *w, const char *s) { w_span(w, w->m->literal, s, true); }
+
+static void w_heading(const walk *w, int level, const char *id, const char *title)
+{
+    w->m->heading(w->out, level, id);
+    w_put(w, title);
+    w->m->heading_end(w->out, level);
+}
+
+/* A key/value block: w_kv_begin, then per key w_key ... w_key_end.  A format
+ * that has no list style (no kv_key[DOC_KV_LIST]) writes lists as tables. */
+static doc_kv kv_style(const walk *w, doc_kv style)
+{
+    return w->m->kv_key[style].open ? style : DOC_KV_TABLE;
+}
+static void w_kv_begin(const walk *w, doc_kv style) { w_put(w, w->m->kv_block[kv_style(w, style)].open); }
+static void w_kv_end(const walk *w, doc_kv style) { w_put(w, w->m->kv_block[kv_style(w, style)].close); }
+static void w_key(const walk *w, doc_kv style, const char *key)
+{
+    w_span(w, w->m->kv_key[kv_style(w, style)], key, false);
+}
+static void w_key_end(const walk *w, doc_kv style) { w_put(w, w->m->kv_end[kv_style(w, style)]); }
+
+static void w_cell(const walk *w, doc_cell kind) { w_put(w, w->m->cell[kind]); }
+static void w_cell_end(const walk *w) { w_put(w, w->m->cell_end); }
+static void w_empty_cells(const walk *w, int n)
+{
+    for (int i = 0; i < n; i++)
+        w_put(w, w->m->cell_empty);
+}
+
+static void w_flags(const walk *w, unsigned flags)
+{
+    int any = 0;
+    for (unsigned bit = 1; bit < (1u << TA_FLAG_COUNT); bit <<= 1) {
+        if (!(flags & bit))
+            continue;
+        if (any++)
+            w_put(w, " ");
+        w_code(w, ta_flag_name((ta_flag)bit));
+    }
+    if (!any)
+        w_put(w, "none");
+}
+
+/* ------------------------------------------------------ document parts */
+
+static void doc_head(const walk *w)
+{
+    if (w->m->begin)
+        w->m->begin(w->out, w->doc);
+    w_heading(w, 1, NULL, "trackaudit report");
+    w_put(w, w->m->note.open);
+    w_put(w, "Launch by the inside-wall fillet (Hubbard, ");
+    w_sym(w, DOC_LQUOTE);
+    w_put(w, "Luge Track Safety");
+    w_sym(w, DOC_RQUOTE);
+    w_put(w, "): each fillet location is simulated over the rules' entry-angle envelope and its flight compared "
+             "with the exit wall.");
+    w_put(w, w->m->note.close);
+}
+
+static void doc_rules(const walk *w)
+{
+    const ta_audit_run *run = w->doc->run;
+    const ta_rules *r = run->rules;
+    const doc_kv T = DOC_KV_TABLE;
+    w_kv_begin(w, T);
+    w_key(w, T, "rules");
+    w_text(w, r->name);
+    w_put(w, " (");
+    w_literal(w, r->file);
+    w_put(w, ")");
+    if (r->description[0])
+        w->m->aside(w->out, r->description);
+    w_key_end(w, T);
+
+    w_key(w, T, "audit speed");
+    w_printf(w, "%s (", doc_basis_text(r->speed_basis));
+    w_code(w, doc_basis_key(r->speed_basis));
+    w_printf(w, ") %s %.3g", sym(w, DOC_TIMES), r->speed_factor);
+    if (run->speed_scale != 1.0)
+        w_printf(w, " %s what-if scale %.3g", sym(w, DOC_TIMES), run->speed_scale);
+    w_key_end(w, T);
+
+    w_key(w, T, "entry-angle envelope");
+    w_printf(w, "%.2f%s%.2f deg", r->angle_min_deg, sym(w, DOC_DASH), r->angle_max_deg);
+    w_key_end(w, T);
+
+    w_key(w, T, "containment");
+    if (r->criterion == TA_CRITERION_ZENITH)
+        w_printf(w, "zenith height + margin %.2f m must stay below the exit wall; centre-of-mass fraction %.2f",
+                 r->margin_m, r->com_fraction);
+    else
+        w_put(w, "none checked (these rules have no criterion)");
+    w_key_end(w, T);
+
+    w_key(w, T, "ice friction");
+    w_printf(w, "%s = %.3g", sym(w, DOC_MU), r->friction_coeff);
+    w_key_end(w, T);
+
+    w_key(w, T, "fillets");
+    w_printf(w, "inside-wall fillets in bends %s", r->bend_fillets_allowed ? "allowed" : "prohibited");
+    if (r->has_straight_fillet_radius)
+        w_printf(w, "; in straights radius %.3f %s %.3f m", r->straight_fillet_radius_m, sym(w, DOC_PLUSMINUS),
+                 r->straight_fillet_tolerance_m);
+    w_key_end(w, T);
+
+    const char *pm = sym(w, DOC_PLUSMINUS);
+    w_key(w, T, "minimum tolerances");
+    w_printf(w, "R %s%.3g m, r %s%.3g m, slope %s%.3g rad, exit wall %s%.3g m, speed %s%.3g m/s", pm,
+             r->min_tol.turn_radius_m, pm, r->min_tol.fillet_radius_m, pm, r->min_tol.slope_rad, pm,
+             r->min_tol.exit_wall_height_m, pm, r->min_tol.speed_mps);
+    w_key_end(w, T);
+    w_kv_end(w, T);
+}
+
+static void critical_cell(const walk *w, const ta_finding *f)
+{
+    if (f->flags & TA_FLAG_SQUARE_CORNER)
+        w_put(w, w->m->no_fillet_cell);
+    else if (f->has_critical)
+        w_printf(w, "%.2f", f->critical_angle_deg);
+    else
+        w_printf(w, w->m->no_critical_cell, TA_CRITICAL_MAX_DEG);
+}
+
+static void doc_summary(const walk *w)
+{
+    const ta_audit_run *run = w->doc->run;
+    const doc_markup *m = w->m;
+    size_t n, pass, fail;
+    ta_audit_totals(run, &n, &pass, &fail);
+    w_heading(w, 2, "summary", "Summary");
+    w_put(w, m->para.open);
+    w_put(w, m->strong.open);
+    w_printf(w, "%zu section%s: %zu PASS, %zu FAIL.", n, n == 1 ? "" : "s", pass, fail);
+    w_put(w, m->strong.close);
+    w_put(w, m->para.close);
+    static const doc_column cols[] = {
+        {"#", DOC_CELL_NUM}, {"verdict", DOC_CELL_TEXT}, {"track", DOC_CELL_TEXT}, {"turn", DOC_CELL_TEXT},
+        {"section", DOC_CELL_TEXT}, {"speed (m/s)", DOC_CELL_NUM}, {"critical angle (deg)", DOC_CELL_NUM},
+        {"worst h_z (m)", DOC_CELL_NUM}, {"at (deg)", DOC_CELL_NUM}, {"exit wall (m)", DOC_CELL_NUM},
+        {"wall needed (m)", DOC_CELL_NUM}, {"flags", DOC_CELL_TEXT},
+    };
+    m->table(w->out, cols, sizeof cols / sizeof cols[0]);
+    for (size_t i = 0; i < run->n_tracks; i++) {
+        const ta_track_audit *a = &run->tracks[i];
+        size_t off = ta_doc_section_offset(w->doc, i);
+        for (size_t k = 0; k < a->n_findings; k++) {
+            const ta_finding *f = &a->findings[k];
+            size_t number = off + k + 1;
+            w_put(w, m->row.open);
+            w_cell(w, DOC_CELL_NUM);
+            w_printf(w, m->link.open, number);
+            w_printf(w, "%zu", number);
+            w_put(w, m->link.close);
+            w_cell_end(w);
+            w_cell(w, DOC_CELL_TEXT);
+            m->verdict(w->out, f->pass);
+            w_cell_end(w);
+            w_cell(w, DOC_CELL_TEXT);
+            w_text(w, a->track->name);
+            w_cell_end(w);
+            w_cell(w, DOC_CELL_TEXT);
+            w_text(w, f->section->turn);
+            w_cell_end(w);
+            w_cell(w, DOC_CELL_TEXT);
+            w_printf(w, m->link.open, number);
+            w_text(w, f->section->id);
+            w_put(w, m->link.close);
+            w_cell_end(w);
+            w_cell(w, DOC_CELL_NUM);
+            w_printf(w, "%.2f", f->speed_mps);
+            w_cell_end(w);
+            w_cell(w, DOC_CELL_NUM);
+            critical_cell(w, f);
+            w_cell_end(w);
+            const double nums[] = {f->worst_zenith_height_m, f->worst_angle_deg, f->exit_wall_height_m,
+                                   f->required_wall_height_m};
+            for (int c = 0; c < 4; c++) {
+                w_cell(w, DOC_CELL_NUM);
+                w_printf(w, c == 0 ? "%.3f" : "%.2f", nums[c]);
+                w_cell_end(w);
+            }
+            w_cell(w, DOC_CELL_TEXT);
+            w_flags(w, f->flags);
+            w_cell_end(w);
+            w_put(w, m->row.close);
+        }
+    }
+    w_put(w, m->table_end);
+}
+
+static void doc_trail(const walk *w)
+{
+    const ta_audit_trail *t = w->doc->trail;
+    const ta_audit_run *run = w->doc->run;
+    const doc_kv T = DOC_KV_TABLE;
+    if (!t)
+        return;
+    w_heading(w, 2, "trail", "Audit trail");
+    w_kv_begin(w, T);
+    w_key(w, T, "tool");
+    w_put(w, "trackaudit ");
+    w_text(w, run->tool_version);
+    w_key_end(w, T);
+    w_key(w, T, "date (UTC)");
+    w_text(w, t->date_utc);
+    w_key_end(w, T);
+    for (size_t i = 0; i <= run->n_tracks; i++) {
+        const ta_trail_file *file = i == 0 ? &t->rules : &t->tracks[i - 1];
+        w_key(w, T, i == 0 ? "rules file" : "track file");
+        w_literal(w, file->path);
+        w_sym(w, DOC_BREAK);
+        w_put(w, "SHA-256 ");
+        w_span(w, w->m->hash, file->sha256, false);
+        w_key_end(w, T);
+    }
+    w_key(w, T, "contact phase");
+    w_printf(w, "%s; rtol %.3g, atol %.3g, at most %ld steps and %.3g s per contact", TA_SIM_METHOD, t->sim.rel_tol,
+             t->sim.abs_tol, t->sim.max_steps, t->sim.max_time_s);
+    w_key_end(w, T);
+    w_key(w, T, "critical angle");
+    w_printf(w, "scan every %.3g deg up to %.0f deg, then %s inside the first bracket to x tolerance %.3g deg (at "
+                "most %d evaluations)", TA_SCAN_STEP_DEG, TA_CRITICAL_MAX_DEG, TA_CRITICAL_METHOD,
+             TA_ANGLE_XTOL_DEG, TA_CRITICAL_MAX_EVALS);
+    w_key_end(w, T);
+    w_key(w, T, "worst angle in the envelope");
+    w_printf(w, "scan every %.3g deg, then %s polish around the best cell to x tolerance %.3g deg (at most %d "
+                "evaluations)", TA_SCAN_STEP_DEG, TA_ENVELOPE_METHOD, TA_ANGLE_XTOL_DEG, TA_ENVELOPE_MAX_EVALS);
+    w_key_end(w, T);
+    w_key(w, T, "worst case over the tolerances");
+    w_printf(w, "every corner of the box, %s (%d evaluations), %s polish (%d evaluations), relative x tolerance %.3g",
+             TA_WC_GLOBAL_METHOD, TA_WC_DIRECT_EVALS, TA_WC_POLISH_METHOD, TA_WC_POLISH_EVALS, TA_WC_XTOL_REL);
+    w_key_end(w, T);
+    w_key(w, T, "figures");
+    w_text(w, "h_z");
+    w_printf(w, " at %d angles; %d samples over the contact at the worst angle; reference angle %g deg",
+             TA_FIG_SWEEP_POINTS, TA_FIG_HISTORY_SAMPLES, TA_FIG_REFERENCE_ANGLE_DEG);
+    w_key_end(w, T);
+    w_kv_end(w, T);
+}
+
+/* ------------------------------------------------------- section parts */
+
+static void part_results(const walk *w)
+{
+    const ta_finding *f = w->f;
+    const ta_rules *r = w->doc->run->rules;
+    const doc_kv L = DOC_KV_LIST;
+    w_heading(w, 4, NULL, "Results");
+    w_kv_begin(w, L);
+    if (f->flags & TA_FLAG_SQUARE_CORNER) {
+        w_key(w, L, "fillet");
+        w_put(w, "none (square corner): nothing is launched; the wall's impulse is horizontal");
+        w_key_end(w, L);
+        w_key(w, L, "lateral impact speed");
+        w_printf(w, "%.2f m/s at %.2f deg, the envelope's largest angle", f->lateral_impact_speed_mps,
+                 r->angle_max_deg);
+        w_key_end(w, L);
+        w_key(w, L, "equivalent fall height");
+        w_printf(w, "%.2f m", f->impact_fall_height_m);
+        w_key_end(w, L);
+    } else {
+        const ta_sim_result *s = &f->worst;
+        w_key(w, L, "speed simulated");
+        w_printf(w, "%.2f m/s (%.1f km/h)", f->speed_mps, f->speed_mps * 3.6);
+        w_key_end(w, L);
+        w_key(w, L, "critical angle");
+        if (f->has_critical)
+            w_printf(w, "%.2f deg: the smallest entry angle whose zenith + margin reaches the %.2f m exit wall",
+                     f->critical_angle_deg, f->exit_wall_height_m);
+        else
+            w_printf(w, "none up to %.0f deg: the exit wall is never reached", TA_CRITICAL_MAX_DEG);
+        w_key_end(w, L);
+        w_key(w, L, "worst in the envelope");
+        w_printf(w, "h_z %.3f m at %.2f deg (%s, contact %.1f ms, vertical launch speed %.2f m/s, zenith after "
+                    "%.2f s and %.1f m)",
+                 f->worst_zenith_height_m, f->worst_angle_deg, doc_event_text(s->event), 1e3 * s->contact_time_s,
+                 s->launch_vertical_speed_mps, s->time_to_zenith_s, s->distance_to_zenith_m);
+        w_key_end(w, L);
+        w_key(w, L, "normal force");
+        w_printf(w, "%.1f kN at first contact, %.1f kN at release", 1e-3 * s->normal_force_entry_N,
+                 1e-3 * s->normal_force_release_N);
+        w_key_end(w, L);
+        w_key(w, L, "wall needed");
+        w_printf(w, "%.2f m (exit wall %.2f m, margin %+.3f m)", f->required_wall_height_m, f->exit_wall_height_m,
+                 f->containment_margin_m);
+        w_key_end(w, L);
+    }
+    const ta_worst_case *wc = &f->worst_case;
+    if (wc->computed) {
+        char geom[160];
+        w_key(w, L, "worst case over the tolerances");
+        w_printf(w, "h_z %.3f m against the exit wall at its lowest, %.2f m (margin %+.3f m), at %.2f deg, %.2f m/s, "
+                    "%s; ",
+                 wc->zenith_height_m, wc->at.exit_wall_height_m, wc->margin_m, wc->at.angle_deg, wc->at.speed_mps,
+                 doc_params_text(geom, sizeof geom, wc->shape, wc->at.geom, true));
+        if (wc->has_critical)
+            w_printf(w, "smallest critical angle found %.2f deg", wc->critical_angle_deg);
+        else
+            w_printf(w, "no critical angle up to %.0f deg", TA_CRITICAL_MAX_DEG);
+        w_printf(w, " (%d parameters varied)", wc->dimensions);
+        w_key_end(w, L);
+    } else if (!(f->flags & TA_FLAG_SQUARE_CORNER)) {
+        w_key(w, L, "worst case over the tolerances");
+        w_put(w, "no tolerances: the nominal result is the worst case");
+        w_key_end(w, L);
+    }
+    w_key(w, L, "simulations");
+    w_printf(w, "%ld", f->simulations);
+    w_key_end(w, L);
+    w_kv_end(w, L);
+}
+
+static void part_figures(const walk *w)
+{
+    const doc_markup *m = w->m;
+    if (!w->fig || !w->fig->available)
+        return;
+    if (m->can_show_figures && !m->can_show_figures(w->doc)) {
+        w_put(w, m->para.open);
+        w_put(w, "(Figures are written beside the report when it goes to a file.)");
+        w_put(w, m->para.close);
+        return;
+    }
+    w_heading(w, 4, NULL, "Figures");
+    w_put(w, m->figures.open);
+    for (int kind = 0; kind < TA_FIG_KIND_COUNT; kind++)
+        m->figure(w->out, w->doc, w->fig, w->f, w->number, (ta_fig_kind)kind, doc_figure_caption((ta_fig_kind)kind));
+    w_put(w, m->figures.close);
+}
+
+/* "file:line:col" of the section, as a literal */
+static void source_cell(const walk *w)
+{
+    const ta_section *s = w->f->section;
+    w_put(w, w->m->literal.open);
+    w_text(w, w->t->file);
+    w_printf(w, ":%d:%d", s->line, s->col);
+    w_put(w, w->m->literal.close);
+}
+
+/* An input row with a value and a remark, no tolerances. */
+static void info_row(const walk *w, const char *name, const char *value, const char *remark)
+{
+    w_put(w, w->m->row.open);
+    w_cell(w, DOC_CELL_TEXT);
+    w_put(w, name);
+    w_cell_end(w);
+    w_cell(w, DOC_CELL_NUM);
+    w_put(w, value);
+    w_cell_end(w);
+    w_empty_cells(w, 3);
+    w_cell(w, DOC_CELL_TEXT);
+    w_put(w, remark);
+    w_cell_end(w);
+    w_put(w, w->m->row.close);
+}
+
+static void part_inputs(const walk *w)
+{
+    const ta_finding *f = w->f;
+    const ta_section *s = f->section;
+    const ta_audit_run *run = w->doc->run;
+    const ta_rules *r = run->rules;
+    const doc_markup *m = w->m;
+    const char *pm = sym(w, DOC_PLUSMINUS);
+    w_heading(w, 4, NULL, "Inputs");
+    static const doc_column cols[] = {
+        {"input", DOC_CELL_TEXT},         {"value", DOC_CELL_NUM},         {"tolerance used", DOC_CELL_NUM},
+        {"track", DOC_CELL_NUM},          {"rules minimum", DOC_CELL_NUM}, {"source", DOC_CELL_TEXT},
+    };
+    m->table(w->out, cols, sizeof cols / sizeof cols[0]);
+    struct {
+        const char *name, *unit;
+        doc_sym symbol;   /* after the name; DOC_SYM_COUNT: none */
+        const char *text; /* after the name, escaped; NULL: none */
+        double value, used, section, rules;
+        int d;
+    } rows[] = {
+        {"turn radius R", "m", DOC_SYM_COUNT, NULL, s->turn_radius_m, f->tol.turn_radius_m, s->tol.turn_radius_m,
+         r->min_tol.turn_radius_m, 2},
+        {"fillet radius r", "m", DOC_SYM_COUNT, NULL, s->fillet_radius_m, f->tol.fillet_radius_m,
+         s->tol.fillet_radius_m, r->min_tol.fillet_radius_m, 3},
+        {"floor slope ", "rad", DOC_BETA, NULL, s->slope_rad, f->tol.slope_rad, s->tol.slope_rad,
+         r->min_tol.slope_rad, 3},
+        {"exit wall height ", "m", DOC_SYM_COUNT, "h_w", s->exit_wall_height_m, f->tol.exit_wall_height_m,
+         s->tol.exit_wall_height_m, r->min_tol.exit_wall_height_m, 2},
+    };
+    for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
+        w_put(w, m->row.open);
+        w_cell(w, DOC_CELL_TEXT);
+        w_put(w, rows[i].name);
+        if (rows[i].symbol != DOC_SYM_COUNT)
+            w_sym(w, rows[i].symbol);
+        if (rows[i].text)
+            w_text(w, rows[i].text);
+        w_cell_end(w);
+        w_cell(w, DOC_CELL_NUM);
+        w_printf(w, "%.*f %s", rows[i].d, rows[i].value, rows[i].unit);
+        w_cell_end(w);
+        w_cell(w, DOC_CELL_NUM);
+        w_printf(w, "%s%.*f %s", pm, rows[i].d, rows[i].used, rows[i].unit);
+        w_cell_end(w);
+        w_cell(w, DOC_CELL_NUM);
+        w_printf(w, "%s%.*f", pm, rows[i].d, rows[i].section);
+        w_cell_end(w);
+        w_cell(w, DOC_CELL_NUM);
+        w_printf(w, "%s%.*f", pm, rows[i].d, rows[i].rules);
+        w_cell_end(w);
+        w_cell(w, DOC_CELL_TEXT);
+        source_cell(w);
+        w_put(w, ", section ");
+        w_literal(w, s->id);
+        w_cell_end(w);
+        w_put(w, m->row.close);
+    }
+
+    w_put(w, m->row.open);
+    w_cell(w, DOC_CELL_TEXT);
+    w_put(w, "audit speed ");
+    w_sym(w, DOC_S0);
+    w_cell_end(w);
+    w_cell(w, DOC_CELL_NUM);
+    w_printf(w, "%.2f m/s", f->speed_mps);
+    w_cell_end(w);
+    w_cell(w, DOC_CELL_NUM);
+    w_printf(w, "%s%.2f m/s", pm, f->tol.speed_mps);
+    w_cell_end(w);
+    w_cell(w, DOC_CELL_NUM);
+    w_printf(w, "%s%.2f", pm, s->tol.speed_mps);
+    w_cell_end(w);
+    w_cell(w, DOC_CELL_NUM);
+    w_printf(w, "%s%.2f", pm, r->min_tol.speed_mps);
+    w_cell_end(w);
+    w_cell(w, DOC_CELL_TEXT);
+    w_printf(w, "%s (", doc_basis_text(r->speed_basis));
+    w_code(w, doc_basis_key(r->speed_basis));
+    w_put(w, " of ");
+    w_literal(w, w->t->file);
+    w_printf(w, ") %s %.3g (rules)", sym(w, DOC_TIMES), r->speed_factor);
+    if (run->speed_scale != 1.0)
+        w_printf(w, " %s what-if %.3g", sym(w, DOC_TIMES), run->speed_scale);
+    w_cell_end(w);
+    w_put(w, m->row.close);
+
+    w_put(w, m->row.open);
+    w_cell(w, DOC_CELL_TEXT);
+    w_put(w, "inside wall of a bend");
+    w_cell_end(w);
+    w_cell(w, DOC_CELL_TEXT);
+    w_put(w, s->in_bend ? "yes" : "no (straight)");
+    w_cell_end(w);
+    w_empty_cells(w, 3);
+    w_cell(w, DOC_CELL_TEXT);
+    source_cell(w);
+    w_cell_end(w);
+    w_put(w, m->row.close);
+
+    /* rows for information only: the verdict does not use them */
+    char value[64], why[128];
+    if (s->has_exit_wall_distance) {
+        snprintf(value, sizeof value, "%.1f m", s->exit_wall_distance_m);
+        info_row(w, "exit wall distance d", value, "information (the verdict uses the zenith height)");
+    }
+    if (s->has_speed && r->speed_basis != TA_SPEED_SECTION) {
+        snprintf(value, sizeof value, "%.2f m/s", s->speed_mps);
+        snprintf(why, sizeof why, "information (the rules take the %s)", doc_basis_text(r->speed_basis));
+        info_row(w, "section speed", value, why);
+    }
+    w_put(w, m->table_end);
+}
+
+static void part_todo(const walk *w)
+{
+    const doc_markup *m = w->m;
+    const ta_finding *f = w->f;
+    w_heading(w, 4, NULL, "Flags and what to do");
+    if (!f->flags) {
+        w_put(w, m->para.open);
+        w_put(w, "No flags: nothing to do.");
+        w_put(w, m->para.close);
+        return;
+    }
+    w_put(w, m->list.open);
+    for (unsigned bit = 1; bit < (1u << TA_FLAG_COUNT); bit <<= 1) {
+        if (!(f->flags & bit))
+            continue;
+        w_put(w, m->item.open);
+        w_code(w, ta_flag_name((ta_flag)bit));
+        w_put(w, ": ");
+        doc_flag_advice(w->out, f, w->fig, (ta_flag)bit, m->strong.open, m->strong.close);
+        w_put(w, m->item.close);
+    }
+    w_put(w, m->list.close);
+}
+
+/* What every section's block holds after its heading, in reading order. */
+static void (*const SECTION_PARTS[])(const walk *w) = {
+    part_results,
+    part_figures,
+    part_inputs,
+    part_todo,
+};
+
+/* ------------------------------------------------------------- tracks */
+
+static void section_block(walk *w)
+{
+    const doc_markup *m = w->m;
+    w_printf(w, m->section_open, w->number);
+    m->heading(w->out, 3, NULL);
+    w_printf(w, "%zu. Turn ", w->number);
+    w_text(w, w->f->section->turn);
+    w_put(w, ", section ");
+    w_text(w, w->f->section->id);
+    w_sym(w, DOC_VERDICT_SEP);
+    m->verdict(w->out, w->f->pass);
+    m->heading_end(w->out, 3);
+    for (size_t p = 0; p < sizeof SECTION_PARTS / sizeof SECTION_PARTS[0]; p++)
+        SECTION_PARTS[p](w);
+    w_put(w, m->section_close);
+}
+
+static void doc_tracks(const walk *w0)
+{
+    const ta_audit_run *run = w0->doc->run;
+    const doc_markup *m = w0->m;
+    for (size_t i = 0; i < run->n_tracks; i++) {
+        walk w = *w0;
+        const ta_track_audit *a = &run->tracks[i];
+        const ta_track *t = a->track;
+        m->heading(w.out, 2, NULL);
+        w_text(&w, t->name);
+        m->heading_end(w.out, 2);
+        w_put(&w, m->para.open);
+        w_put(&w, "File ");
+        w_literal(&w, t->file);
+        if (t->state[0]) {
+            w_put(&w, "; state: ");
+            w_text(&w, t->state);
+        }
+        w_put(&w, ".");
+        w_put(&w, m->para.close);
+        if (t->n_sources) {
+            w_put(&w, m->para.open);
+            w_put(&w, "Sources named in the track file:");
+            w_put(&w, m->para.close);
+            w_put(&w, m->list.open);
+            for (size_t s = 0; s < t->n_sources; s++)
+                w_span(&w, m->item, t->sources[s], true);
+            w_put(&w, m->list.close);
+        }
+        size_t off = ta_doc_section_offset(w.doc, i);
+        for (size_t k = 0; k < a->n_findings; k++) {
+            w.track = i;
+            w.k = k;
+            w.number = off + k + 1;
+            w.t = t;
+            w.f = &a->findings[k];
+            w.fig = w.doc->figures ? &w.doc->figures[i][k] : NULL;
+            section_block(&w);
+        }
+    }
+}
+
+/* The document, in reading order. */
+static void (*const DOC_PARTS[])(const walk *w) = {
+    doc_head,
+    doc_rules,
+    doc_summary,
+    doc_tracks,
+    doc_trail,
+};
+
+void doc_walk(FILE *out, const doc_markup *m, const ta_report_doc *doc)
+{
+    walk w = {out, m, doc, 0, 0, 0, NULL, NULL, NULL};
+    for (size_t p = 0; p < sizeof DOC_PARTS / sizeof DOC_PARTS[0]; p++)
+        DOC_PARTS[p](&w);
+    w_put(&w, m->end);
+}
