@@ -1,0 +1,355 @@
+/*
+ * test_centreline.c - the centreline speed model (physics.md section 9) against
+ * exact oracles.  Solver settings: rtol = atol = 1e-12 unless a test says.
+ *
+ * Oracles and tolerances:
+ *   - energy: mu = 0, no drag: v^2 = v0^2 + 2 g (z0 - z) at every 1 m sample,
+ *     to 1e-8 relative on v^2, on a track with grade changes (down and up),
+ *     curves with and without transitions; z from this file's own closed form
+ *     of the height of a grade linear in station (a formula written differently
+ *     from the library's), which also checks the samples' height to 1e-9 m;
+ *   - closed form, constant-grade straight: v^2(s) = v_t^2 + (v0^2 - v_t^2)
+ *     exp(-k s), k = rho C_d A / m, v_t^2 = 2 g (sin theta - mu cos theta) / k,
+ *     to 1e-8 relative, accelerating and decelerating; without friction and
+ *     drag the time t = (v - v0) / (g sin theta) to 1e-8 relative; uphill, the
+ *     stopping station s* = ln((v0^2 - v_t^2) / -v_t^2) / k to 1e-4 m;
+ *   - load in a curve of radius R on constant grade theta: N/(mg) =
+ *     sqrt(cos^2 theta + (v^2 / (g R))^2) at every sample, with v the computed
+ *     speed, to 1e-10 absolute; with drag tuned so that friction and drag
+ *     balance gravity at v0, v stays v0 to 1e-8 relative;
+ *   - maxima between samples: on a sag (grade +10% to -10%), without friction
+ *     and drag, the top speed is at the station where the grade is 0 (to 1e-6
+ *     m) with v^2 from energy (1e-8 relative), and the top load there is
+ *     cos 0 + v^2 |theta'| / g (1e-8 relative), found with 50 m samples;
+ *   - the fastest end: every sample of 20 fixed-seed parameter sets inside
+ *     the ranges is no faster than the fastest end's (to 1e-9 relative);
+ *   - a query station gives the same values as a sample there (1e-9).
+ */
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ta_centreline.h"
+#include "test_util.h"
+
+#define G_MPS2 9.81
+
+static ta_speed_solver *solver;
+
+static int setup(void **state)
+{
+    (void)state;
+    ta_speed_settings st;
+    ta_speed_settings_defaults(&st);
+    st.rel_tol = 1e-12;
+    st.abs_tol = 1e-12;
+    char msg[256];
+    solver = ta_speed_solver_create(&st, msg, sizeof msg);
+    if (!solver)
+        print_error("ta_speed_solver_create: %s\n", msg);
+    return solver ? 0 : -1;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    ta_speed_solver_free(solver);
+    return 0;
+}
+
+typedef struct {
+    ta_speed_sample *v;
+    size_t n, cap;
+} samples;
+
+static int collect(const ta_speed_sample *s, void *ctx)
+{
+    samples *ss = ctx;
+    if (ss->n == ss->cap) {
+        ss->cap = ss->cap ? 2 * ss->cap : 256;
+        ss->v = realloc(ss->v, ss->cap * sizeof *ss->v);
+        assert_non_null(ss->v);
+    }
+    ss->v[ss->n++] = *s;
+    return 0;
+}
+
+static ta_speed_params params(double mu, double cda, double mass, double rho)
+{
+    ta_speed_params p = { mass, mu, cda, rho, G_MPS2 };
+    return p;
+}
+
+static ta_speed_result run(const ta_centreline *c, const ta_speed_params *p, double interval, samples *out)
+{
+    ta_speed_result r;
+    ta_status st = ta_speed_predict(solver, c, p, interval, out ? collect : NULL, out, NULL, 0, &r);
+    if (st != TA_OK)
+        print_error("ta_speed_predict: %s\n", ta_speed_error(solver));
+    assert_int_equal(st, TA_OK);
+    return r;
+}
+
+/* The oracle's height: z(s) - z(s0) = -integral of G / sqrt(1 + G^2), G linear
+ * on each interval: -(sqrt(1 + Gb^2) - sqrt(1 + Ga^2)) / G', or -G ds / sqrt(1+G^2). */
+static double oracle_height(const ta_grade_point *g, size_t n, double s)
+{
+    double z = 0.0;
+    for (size_t i = 0; i + 1 < n && s > g[i].station_m; i++) {
+        double a = g[i].station_m, b = g[i + 1].station_m, e = s < b ? s : b;
+        double ga = g[i].grade_pct / 100.0, slope = (g[i + 1].grade_pct - g[i].grade_pct) / 100.0 / (b - a);
+        double ge = ga + slope * (e - a);
+        if (fabs(slope) > 1e-9)
+            z -= (sqrt(1.0 + ge * ge) - sqrt(1.0 + ga * ga)) / slope;
+        else
+            z -= ga / sqrt(1.0 + ga * ga) * (e - a);
+    }
+    return z;
+}
+
+/* ------------------------------------------------------------------ energy */
+
+static ta_grade_point energy_grade[] = {
+    { 0.0, 2.0 }, { 25.0, 12.0 }, { 111.0, 12.0 }, { 180.0, -4.0 }, { 240.0, 8.0 },
+    { 300.0, 8.0 }, { 360.0, -6.0 }, { 400.0, 1.0 },
+};
+static ta_curve energy_curves[] = {
+    { 20.0, 40.0, 17.0, 8.0, TA_CURVE_LEFT },
+    { 102.5, 32.0, 25.0, 16.0, TA_CURVE_RIGHT },    /* transitions only: 2 T = L */
+    { 150.0, 60.0, 30.0, 0.0, TA_CURVE_LEFT },      /* no transition: kappa jumps */
+    { 210.0, 80.0, 12.0, 10.0, TA_CURVE_RIGHT },
+    { 290.0, 50.0, 40.0, 5.0, TA_CURVE_LEFT },      /* touches the previous one */
+};
+
+static ta_centreline energy_track(double v0)
+{
+    ta_centreline c = { v0, energy_grade, sizeof energy_grade / sizeof *energy_grade, energy_curves,
+                        sizeof energy_curves / sizeof *energy_curves };
+    return c;
+}
+
+static void test_energy(void **state)
+{
+    (void)state;
+    ta_centreline c = energy_track(4.0);
+    ta_speed_params p = params(0.0, 0.0, 110.0, 1.2);
+    samples ss = { 0 };
+    ta_speed_result r = run(&c, &p, 1.0, &ss);
+    assert_false(r.stopped);
+    assert_int_equal(ss.n, 401);
+    double worst = 0.0, worst_z = 0.0;
+    for (size_t i = 0; i < ss.n; i++) {
+        const ta_speed_sample *s = &ss.v[i];
+        double z = oracle_height(c.grade, c.n_grade, s->station_m);
+        double w = 16.0 - 2.0 * G_MPS2 * z;
+        expect_rel("v^2 [energy, mu 0, no drag]", "v0^2 + 2 g (z0 - z)", s->speed_mps * s->speed_mps, w, 1e-8);
+        expect_near("height [closed form of a linear grade]", "oracle_height", s->height_m, z, 1e-9);
+        worst = fmax(worst, fabs(s->speed_mps * s->speed_mps - w) / w);
+        worst_z = fmax(worst_z, fabs(s->height_m - z));
+    }
+    print_message("energy: worst relative error on v^2 %.3g over %zu samples (%zu pieces, %ld steps); "
+                  "height %.3g m\n", worst, ss.n, r.n_pieces, r.steps, worst_z);
+    free(ss.v);
+}
+
+/* ------------------------------------------------------------------ closed form */
+
+static ta_grade_point straight_grade[2];
+
+static ta_centreline straight(double grade_pct, double length, double v0)
+{
+    straight_grade[0] = (ta_grade_point){ 0.0, grade_pct };
+    straight_grade[1] = (ta_grade_point){ length, grade_pct };
+    ta_centreline c = { v0, straight_grade, 2, NULL, 0 };
+    return c;
+}
+
+static void check_closed_form(double grade_pct, double v0, double mu, double cda, const char *what)
+{
+    ta_centreline c = straight(grade_pct, 1500.0, v0);
+    ta_speed_params p = params(mu, cda, 110.0, 1.2);
+    samples ss = { 0 };
+    ta_speed_result r = run(&c, &p, 5.0, &ss);
+    assert_false(r.stopped);
+    double th = atan(grade_pct / 100.0), k = 1.2 * cda / 110.0;
+    double vt2 = 2.0 * G_MPS2 * (sin(th) - mu * cos(th)) / k;
+    double worst = 0.0;
+    for (size_t i = 0; i < ss.n; i++) {
+        double s = ss.v[i].station_m, w = vt2 + (v0 * v0 - vt2) * exp(-k * s);
+        double got = ss.v[i].speed_mps * ss.v[i].speed_mps;
+        expect_rel(what, "v_t^2 + (v0^2 - v_t^2) exp(-k s)", got, w, 1e-8);
+        worst = fmax(worst, fabs(got - w) / w);
+        expect_near("g_load [straight]", "cos theta", ss.v[i].g_load, cos(th), 1e-12);
+    }
+    print_message("closed form (%s): worst relative error on v^2 %.3g over %zu samples\n", what, worst, ss.n);
+    free(ss.v);
+}
+
+static void test_closed_form(void **state)
+{
+    (void)state;
+    check_closed_form(12.0, 4.0, 0.004, 0.09, "v^2, accelerating");
+    check_closed_form(3.0, 35.0, 0.006, 0.12, "v^2, decelerating");
+
+    /* no friction or drag: uniform acceleration, t = (v - v0) / a */
+    ta_centreline c = straight(10.0, 800.0, 3.0);
+    ta_speed_params p = params(0.0, 0.0, 110.0, 1.2);
+    samples ss = { 0 };
+    ta_speed_result r = run(&c, &p, 10.0, &ss);
+    double a = G_MPS2 * sin(atan(0.1));
+    for (size_t i = 1; i < ss.n; i++)
+        expect_rel("t [uniform acceleration]", "(v - v0) / (g sin theta)", ss.v[i].time_s,
+                   (ss.v[i].speed_mps - 3.0) / a, 1e-8);
+    expect_rel("finish time", "(v - v0) / (g sin theta)", r.finish_time_s, (sqrt(9.0 + 2 * a * 800.0) - 3.0) / a,
+               1e-8);
+    free(ss.v);
+
+    /* uphill outrun: the sled stops, and that is a result */
+    c = straight(-8.0, 500.0, 30.0);
+    p = params(0.005, 0.1, 110.0, 1.2);
+    ss.n = 0;
+    ss.v = NULL;
+    ss.cap = 0;
+    r = run(&c, &p, 5.0, &ss);
+    double th = atan(-0.08), k = 1.2 * 0.1 / 110.0;
+    double vt2 = 2.0 * G_MPS2 * (sin(th) - 0.005 * cos(th)) / k;
+    double s_stop = log((900.0 - vt2) / -vt2) / k;
+    assert_true(r.stopped);
+    expect_near("stopping station [uphill]", "ln((v0^2 - v_t^2) / -v_t^2) / k", r.stopped_at_m, s_stop, 1e-4);
+    expect_near("last sample speed [stopped]", "0", ss.v[ss.n - 1].speed_mps, 0.0, 0.0);
+    expect_near("last sample station [stopped]", "stopping station", ss.v[ss.n - 1].station_m, s_stop, 1e-4);
+    print_message("stop: at %.6f m, closed form %.6f m\n", r.stopped_at_m, s_stop);
+    free(ss.v);
+}
+
+/* ------------------------------------------------------------------ load */
+
+static void test_load_in_curve(void **state)
+{
+    (void)state;
+    const double grade = 9.0, R = 20.0, th = atan(grade / 100.0);
+    ta_grade_point gp[] = { { 0.0, grade }, { 300.0, grade } };
+    ta_curve cv[] = { { 0.0, 300.0, R, 0.0, TA_CURVE_LEFT } };
+    ta_centreline c = { 8.0, gp, 2, cv, 1 };
+    ta_speed_params p = params(0.005, 0.1, 100.0, 1.2);
+    samples ss = { 0 };
+    run(&c, &p, 2.0, &ss);
+    for (size_t i = 0; i < ss.n; i++) {
+        double v2 = ss.v[i].speed_mps * ss.v[i].speed_mps, q = v2 / (G_MPS2 * R);
+        expect_near("g_load [curve, constant grade]", "sqrt(cos^2 theta + (v^2/(g R))^2)", ss.v[i].g_load,
+                    sqrt(cos(th) * cos(th) + q * q), 1e-10);
+    }
+
+    /* balance: 2 g sin theta = 2 mu N/m + k v0^2 at v0, so v stays v0 */
+    const double v0 = 25.0, mu = 0.005, m = 100.0, rho = 1.2;
+    double n = G_MPS2 * sqrt(cos(th) * cos(th) + pow(v0 * v0 / (G_MPS2 * R), 2.0));
+    double k = (2.0 * G_MPS2 * sin(th) - 2.0 * mu * n) / (v0 * v0);
+    assert_true(k > 0.0);
+    c.start_speed_mps = v0;
+    p = params(mu, k * m / rho, m, rho);
+    ss.n = 0;
+    ta_speed_result r = run(&c, &p, 2.0, &ss);
+    double worst = 0.0;
+    for (size_t i = 0; i < ss.n; i++) {
+        expect_rel("speed [friction + drag balance gravity]", "v0", ss.v[i].speed_mps, v0, 1e-8);
+        worst = fmax(worst, fabs(ss.v[i].speed_mps - v0) / v0);
+    }
+    expect_rel("load [balanced]", "n / g", r.max_g_load, n / G_MPS2, 1e-8);
+    print_message("balanced curve: worst relative speed drift %.3g\n", worst);
+    free(ss.v);
+}
+
+/* ------------------------------------------------------------------ maxima between samples */
+
+static void test_maxima_between_samples(void **state)
+{
+    (void)state;
+    /* a sag: +10% to -10% over 100 m, lowest point at 60 m */
+    ta_grade_point gp[] = { { 0.0, 10.0 }, { 10.0, 10.0 }, { 110.0, -10.0 }, { 137.0, -10.0 } };
+    ta_centreline c = { 5.0, gp, 4, NULL, 0 };
+    ta_speed_params p = params(0.0, 0.0, 110.0, 1.2);
+    samples ss = { 0 };
+    ta_speed_result r = run(&c, &p, 50.0, &ss);
+    double z = oracle_height(gp, 4, 60.0), w = 25.0 - 2.0 * G_MPS2 * z;
+    expect_near("max speed station [sag]", "grade 0 at 60 m", r.max_speed_station_m, 60.0, 1e-6);
+    expect_rel("max speed [sag]", "sqrt(v0^2 + 2 g (z0 - z))", r.max_speed_mps, sqrt(w), 1e-8);
+    double dtheta = 0.2 / 100.0;   /* d(tan theta)/ds at G = 0 */
+    expect_near("max load station [sag]", "grade 0 at 60 m", r.max_g_load_station_m, 60.0, 1e-5);
+    expect_rel("max load [sag]", "cos 0 + v^2 |theta'| / g", r.max_g_load, 1.0 + w * dtheta / G_MPS2, 1e-8);
+    for (size_t i = 0; i < ss.n; i++)
+        assert_true(ss.v[i].speed_mps < r.max_speed_mps);
+    free(ss.v);
+}
+
+/* ------------------------------------------------------------------ fastest end */
+
+static double unit_random(uint64_t *x)
+{
+    *x = *x * 6364136223846793005ULL + 1442695040888963407ULL;
+    return (double)(*x >> 11) / 9007199254740992.0;
+}
+
+static void test_fastest_end(void **state)
+{
+    (void)state;
+    ta_centreline c = energy_track(4.0);
+    ta_speed_model m = { { 90.0, 120.0 }, { 0.003, 0.006 }, { 0.06, 0.12 }, { 1.0, 1.3 } };
+    ta_speed_params fast;
+    ta_speed_params_fastest(&m, G_MPS2, &fast);
+    assert_true(fast.mass_kg == 120.0 && fast.friction_coeff == 0.003 && fast.drag_area_m2 == 0.06 &&
+                fast.air_density_kgpm3 == 1.0);
+    samples ref = { 0 };
+    ta_speed_result rf = run(&c, &fast, 5.0, &ref);
+    uint64_t seed = 11;
+    for (int k = 0; k < 20; k++) {
+        ta_speed_params p = params(0.003 + 0.003 * unit_random(&seed), 0.06 + 0.06 * unit_random(&seed),
+                                   90.0 + 30.0 * unit_random(&seed), 1.2);
+        p.air_density_kgpm3 = 1.0 + 0.3 * unit_random(&seed);
+        samples ss = { 0 };
+        ta_speed_result r = run(&c, &p, 5.0, &ss);
+        assert_int_equal(ss.n, ref.n);
+        for (size_t i = 0; i < ss.n; i++)
+            assert_true(ss.v[i].speed_mps <= ref.v[i].speed_mps * (1.0 + 1e-9));
+        assert_true(r.max_speed_mps <= rf.max_speed_mps * (1.0 + 1e-9));
+        assert_true(r.finish_time_s >= rf.finish_time_s * (1.0 - 1e-9));
+        free(ss.v);
+    }
+    free(ref.v);
+}
+
+/* ------------------------------------------------------------------ queries */
+
+static void test_queries(void **state)
+{
+    (void)state;
+    ta_centreline c = energy_track(4.0);
+    ta_speed_params p = params(0.004, 0.09, 110.0, 1.2);
+    samples ss = { 0 };
+    ta_speed_query q[] = { { .station_m = 250.0 }, { .station_m = 0.0 }, { .station_m = 400.0 },
+                           { .station_m = 102.5 } };
+    ta_speed_result r;
+    assert_int_equal(ta_speed_predict(solver, &c, &p, 0.5, collect, &ss, q, 4, &r), TA_OK);
+    for (size_t i = 0; i < 4; i++) {
+        assert_true(q[i].reached);
+        size_t k = (size_t)(q[i].station_m / 0.5 + 0.5);
+        expect_near("query speed", "sample at the same station", q[i].at.speed_mps, ss.v[k].speed_mps, 1e-9);
+        expect_near("query time", "sample at the same station", q[i].at.time_s, ss.v[k].time_s, 1e-9);
+    }
+    expect_near("query time at the end", "finish time", q[2].at.time_s, r.finish_time_s, 1e-12);
+    ta_speed_query bad = { .station_m = 400.5 };
+    assert_int_equal(ta_speed_predict(solver, &c, &p, 0.0, NULL, NULL, &bad, 1, &r), TA_ERR_INPUT);
+    free(ss.v);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_energy),
+        cmocka_unit_test(test_closed_form),
+        cmocka_unit_test(test_load_in_curve),
+        cmocka_unit_test(test_maxima_between_samples),
+        cmocka_unit_test(test_fastest_end),
+        cmocka_unit_test(test_queries),
+    };
+    return cmocka_run_group_tests(tests, setup, teardown);
+}
