@@ -49,6 +49,12 @@ typedef struct {
     size_t n_curves;
 } ta_centreline;
 
+/* A measured split time: seconds from the first grade station to station_m. */
+typedef struct {
+    double station_m;
+    double time_s;
+} ta_split;
+
 /* A parameter given as one value (lo == hi) or as a [lo, hi] range. */
 typedef struct {
     double lo, hi;

@@ -12,6 +12,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "ta_centreline.h"
 #include "ta_diag.h"
 #include "ta_status.h"
 
@@ -38,6 +39,8 @@ typedef struct {
     double exit_wall_distance_m;/* > 0 when given: cross-track distance to that wall */
     bool has_speed;
     double speed_mps;           /* local speed, 0 < s <= 60, when given */
+    bool has_station;
+    double station_m;           /* its place on the track's centreline, when given */
     ta_tolerances tol;          /* section values, else the track's defaults, else 0 */
     int line, col;              /* where the section starts in its file (for messages) */
 } ta_section;
@@ -54,6 +57,13 @@ typedef struct {
     double measured_max_mps;    /* speeds.measured_max */
     ta_section *sections;       /* all sections of all turns, in file order */
     size_t n_sections;
+    /* The centreline (issue 11): speed_model comes with it; timing is optional
+     * (>= 2 splits, stations and times increasing, inside the centreline). */
+    bool has_centreline;
+    ta_centreline centreline;
+    ta_speed_model speed_model;
+    ta_split *timing;
+    size_t n_timing;
 } ta_track;
 
 typedef enum {

@@ -408,6 +408,58 @@ static void test_quiet(void **state)
     ta_diag_free(&d);
 }
 
+/* ---- the centreline (issue 11) ----------------------------------------------------- */
+
+/* Oracle: the values written in the buffer; defaults as tracks/README.md gives them
+ * (mass 110 kg, air density 1.2 kg/m^3, transition 0). */
+static void test_centreline_values(void **state)
+{
+    (void)state;
+    const char *y = "name: c\n"
+                    "centreline:\n"
+                    "  start_speed: 4.0\n"
+                    "  grade: [[0.0, 2.0], [25.0, 12.0], [111.0, 12.0]]\n"
+                    "  curves:\n"
+                    "    - {start: 10.0, length: 32.0, radius: 17.0, direction: left, transition: 8.0}\n"
+                    "    - {start: 42.0, length: 20.0, radius: 25.0, direction: right}\n"
+                    "speed_model: {friction: [0.003, 0.006], drag_area: 0.09}\n"
+                    "timing: [{station: 50.0, time: 6.1}, {station: 111.0, time: 10.2}]\n"
+                    "turns:\n"
+                    "  - name: '1'\n"
+                    "    sections:\n"
+                    "      - {id: a, turn_radius: 17, fillet_radius: 0.1, in_bend: true, exit_wall_height: 1.5,\n"
+                    "         station: 20.0}\n"
+                    "      - {id: b, turn_radius: 17, fillet_radius: 0.1, in_bend: true, exit_wall_height: 1.5}\n";
+    ta_track t;
+    ta_diag_list d;
+    ta_diag_init(&d);
+    ta_status st = ta_track_parse("c.yaml", y, strlen(y), &t, &d);
+    if (st != TA_OK)
+        ta_diag_print_all(stderr, &d);
+    assert_int_equal(st, TA_OK);
+    assert_true(t.has_centreline);
+    const ta_centreline *c = &t.centreline;
+    expect_near("start speed", "file", c->start_speed_mps, 4.0, EXACT);
+    assert_int_equal(c->n_grade, 3);
+    expect_near("grade station", "file", c->grade[1].station_m, 25.0, EXACT);
+    expect_near("grade", "file", c->grade[1].grade_pct, 12.0, EXACT);
+    assert_int_equal(c->n_curves, 2);
+    expect_near("transition", "file", c->curves[0].transition_m, 8.0, EXACT);
+    expect_near("transition", "default", c->curves[1].transition_m, 0.0, EXACT);
+    assert_int_equal(c->curves[1].direction, TA_CURVE_RIGHT);
+    expect_near("friction min", "file", t.speed_model.friction_coeff.lo, 0.003, EXACT);
+    expect_near("friction max", "file", t.speed_model.friction_coeff.hi, 0.006, EXACT);
+    expect_near("drag area", "file, one value", t.speed_model.drag_area_m2.hi, 0.09, EXACT);
+    expect_near("mass", "default", t.speed_model.mass_kg.lo, 110.0, EXACT);
+    expect_near("air density", "default", t.speed_model.air_density_kgpm3.lo, 1.2, EXACT);
+    assert_int_equal(t.n_timing, 2);
+    expect_near("split time", "file", t.timing[1].time_s, 10.2, EXACT);
+    assert_true(t.sections[0].has_station && !t.sections[1].has_station);
+    expect_near("station", "file", t.sections[0].station_m, 20.0, EXACT);
+    ta_track_free(&t);
+    ta_diag_free(&d);
+}
+
 /* ---- parse from a buffer = load from the file -------------------------------------------- */
 
 static void same_track(const ta_track *a, const ta_track *b)
@@ -433,7 +485,8 @@ static void same_track(const ta_track *a, const ta_track *b)
                     x->exit_wall_height_m == y->exit_wall_height_m &&
                     x->has_exit_wall_distance == y->has_exit_wall_distance &&
                     x->exit_wall_distance_m == y->exit_wall_distance_m && x->has_speed == y->has_speed &&
-                    x->speed_mps == y->speed_mps && x->line == y->line && x->col == y->col);
+                    x->speed_mps == y->speed_mps && x->line == y->line && x->col == y->col &&
+                    x->has_station == y->has_station && x->station_m == y->station_m);
     }
 }
 
@@ -621,6 +674,7 @@ int main(void)
         cmocka_unit_test(test_error_limit),
         cmocka_unit_test(test_quiet),
         cmocka_unit_test(test_parse_equals_load),
+        cmocka_unit_test(test_centreline_values),
         cmocka_unit_test(test_tolerance_defaults),
         cmocka_unit_test(test_rules_defaults),
         cmocka_unit_test(test_free_zeroed),

@@ -11,20 +11,21 @@
 #include <string.h>
 
 #include "ta_model.h"
+#include "centreline_load.h"
 #include "yaml_fields.h"
 
 /* ==== the format ==================================================================== */
 
 static const ta_yf_key TRACK_KEYS[] = {
     { "name", true }, { "state", false }, { "sources", false }, { "speeds", false },
-    { "default_tolerances", false }, { "turns", true },
+    { "default_tolerances", false }, { "turns", true }, TA_CENTRELINE_TRACK_KEYS,
 };
 static const ta_yf_key SPEEDS_KEYS[] = { { "design_max", false }, { "measured_max", false } };
 static const ta_yf_key TURN_KEYS[] = { { "name", true }, { "sections", true } };
 static const ta_yf_key SECTION_KEYS[] = {
     { "id", true }, { "turn_radius", true }, { "fillet_radius", true }, { "slope", false },
     { "in_bend", true }, { "exit_wall_height", true }, { "exit_wall_distance", false },
-    { "speed", false }, { "tolerances", false },
+    { "speed", false }, { "tolerances", false }, { "station", false },
 };
 #define N_OF(a) (sizeof(a) / sizeof((a)[0]))
 
@@ -224,7 +225,8 @@ static const ta_yf_node *turn_sections(ta_yf_ctx *c, const ta_yf_node *turn, con
     return NULL;
 }
 
-static void parse_turns(ta_yf_ctx *c, const ta_yf_node *turns, const ta_yf_tols *defaults, ta_track *t)
+static void parse_turns(ta_yf_ctx *c, const ta_yf_node *turns, const ta_yf_tols *defaults, bool centreline_given,
+                        ta_track *t)
 {
     if (!turns || turns->reported)
         return;
@@ -275,6 +277,8 @@ static void parse_turns(ta_yf_ctx *c, const ta_yf_node *turns, const ta_yf_tols 
             ta_section *s = &t->sections[t->n_sections++];
             const ta_yf_node *idn = NULL;
             parse_section(c, secs->kids[j], path, name ? name : "", defaults, s, &idn);
+            if (secs->kids[j]->kind == TA_YF_MAP)
+                ta_yf_section_station(c, centreline_given, secs->kids[j], path, t, s);
             if (idn) {
                 ids[n_ids] = (id_ref){ s->id, idn, i, j, n_ids };
                 n_ids++;
@@ -321,7 +325,8 @@ static ta_status parse_track(ta_yf_ctx *c, const char *name, const char *buf, si
 
         ta_yf_tols defaults;
         ta_yf_tolerances(c, ta_yf_get(root, "default_tolerances"), "/default_tolerances", &defaults);
-        parse_turns(c, ta_yf_get(root, "turns"), &defaults, &t);
+        ta_yf_track_centreline(c, root, &t);
+        parse_turns(c, ta_yf_get(root, "turns"), &defaults, ta_yf_get(root, "centreline") != NULL, &t);
     }
     ta_yf_free(root);
 
@@ -368,5 +373,6 @@ void ta_track_free(ta_track *t)
         free(t->sections[i].turn);
     }
     free(t->sections);
+    ta_yf_centreline_free(t);
     memset(t, 0, sizeof *t);
 }

@@ -1,0 +1,19 @@
+name: bad grade table
+centreline:
+  start_speed: 4.0
+  grade:
+    - [0.0, 2.0]
+    - [25.0, 12.0]
+    - [20.0, 12.0]
+    - [30.0, 70.0]
+    - [40.0]
+    - [50.0, "steep"]
+speed_model: {mass: 110, friction: 0.005, drag_area: 0.1}
+turns:
+  - name: "1"
+    sections:
+      - id: a
+        turn_radius: 30.0
+        fillet_radius: 0.1
+        in_bend: true
+        exit_wall_height: 1.5

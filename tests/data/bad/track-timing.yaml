@@ -1,0 +1,20 @@
+name: bad timing
+centreline:
+  start_speed: 4.0
+  grade: [[0.0, 2.0], [100.0, 12.0]]
+speed_model: {mass: 110, friction: 0.005, drag_area: 0.1}
+timing:
+  - {station: 20.0, time: 5.0}
+  - {station: 10.0, time: 6.0}
+  - {station: 50.0, time: 4.0}
+  - {station: 150.0, time: 9.0}
+  - {station: 60.0, time: -1}
+  - {station: 70.0}
+turns:
+  - name: "1"
+    sections:
+      - id: a
+        turn_radius: 30.0
+        fillet_radius: 0.1
+        in_bend: true
+        exit_wall_height: 1.5
