@@ -14,5 +14,7 @@ int cmd_critical(int argc, char **argv);
 int cmd_sensitivity(int argc, char **argv);
 int cmd_audit(int argc, char **argv);
 int cmd_validate(int argc, char **argv);
+int cmd_speed(int argc, char **argv);
+int cmd_calibrate(int argc, char **argv);
 
 #endif

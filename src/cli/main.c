@@ -19,6 +19,8 @@ static void usage(FILE *out)
           "  sweep                    a range of entry angles (the paper's Fig. 6)\n"
           "  critical                 the smallest entry angle whose flight reaches the wall\n"
           "  sensitivity              elasticities of the zenith height and the critical angle\n"
+          "  speed TRACK.yaml         predicted speed and load along the track's centreline\n"
+          "  calibrate TRACK.yaml     fit friction and drag area to the track's split times\n"
           "\n"
           "Run 'trackaudit COMMAND --help' for a command's options.\n"
           "  --help       this text\n"
@@ -53,6 +55,10 @@ int main(int argc, char **argv)
         return cmd_audit(argc, argv);
     if (strcmp(cmd, "validate") == 0)
         return cmd_validate(argc, argv);
+    if (strcmp(cmd, "speed") == 0)
+        return cmd_speed(argc, argv);
+    if (strcmp(cmd, "calibrate") == 0)
+        return cmd_calibrate(argc, argv);
     fprintf(stderr, "trackaudit: error: unknown command '%s' (see 'trackaudit --help')\n", cmd);
     return 2;
 }

@@ -1,0 +1,83 @@
+/*
+ * ta_speed.h - a track's predicted speed profile and the calibration of its
+ * speed model on split times (issue 11), on top of ta_centreline.h.
+ *
+ * Library code: never prints, never exits; messages go into the caller's buffer.
+ */
+#ifndef TA_SPEED_H
+#define TA_SPEED_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "ta_centreline.h"
+#include "ta_model.h"
+
+#define TA_SPEED_MAX_SAMPLES 1000000u   /* a finer sample interval is refused */
+#define TA_SPEED_DEFAULT_INTERVAL_M 5.0
+
+/* The parameters a track's prediction uses: the fastest end of its speed_model
+ * (ta_speed_params_fastest), g = TA_GRAVITY_MPS2. */
+void ta_track_speed_params(const ta_track *t, ta_speed_params *out);
+
+/* The prediction along a track's centreline. */
+typedef struct {
+    ta_speed_params params;
+    ta_speed_result result;
+    ta_speed_sample *samples;      /* first station, every interval, last (or stopping) station */
+    size_t n_samples;
+    ta_speed_query *sections;      /* one per section of the track (reached false without a station) */
+    size_t n_sections;
+    double interval_m;
+} ta_speed_profile;
+
+/* Predict with params (NULL: ta_track_speed_params).  TA_ERR_INPUT when the
+ * track has no centreline or the interval gives more than TA_SPEED_MAX_SAMPLES;
+ * TA_ERR_NUMERIC when CVODE fails.  On error *out holds nothing to free. */
+ta_status ta_speed_profile_compute(const ta_track *t, const ta_speed_params *params, double interval_m,
+                                   const ta_speed_settings *settings, ta_speed_profile *out, char *msg,
+                                   size_t msg_len);
+void ta_speed_profile_free(ta_speed_profile *p);
+
+/* ---- calibration on split times ------------------------------------------------------- */
+
+typedef struct {
+    bool fit_friction;              /* false: friction fixed at base.friction_coeff */
+    bool fit_drag_area;             /* false: drag area fixed at base.drag_area_m2 */
+    ta_speed_params base;           /* start point of the fit and the fixed values */
+} ta_calib_options;
+
+/* Defaults: fit both, start from the middle of the track's ranges, mass and air
+ * density at the fastest end (ta_track_speed_params). */
+void ta_calib_options_defaults(const ta_track *t, ta_calib_options *o);
+
+typedef struct {
+    ta_speed_params params;         /* the fitted values (fixed ones as given) */
+    bool fitted[2];                 /* friction, drag area */
+    bool has_stderr;                /* false when no degree of freedom is left (n splits = n parameters) */
+    double friction_stderr;         /* NaN when fixed or !has_stderr */
+    double drag_area_stderr_m2;
+    double covariance[2][2];        /* of (friction, drag area); 0 for fixed ones */
+    double rms_residual_s;
+    size_t n_splits;
+    double *predicted_s;            /* per split, in the track's order */
+    double max_speed_mps;           /* predicted with the fitted values */
+    double max_speed_stderr_mps;    /* propagated from the covariance; NaN when !has_stderr */
+    int evaluations;                /* predictions the optimiser asked for */
+    const char *method;             /* "NLopt LN_BOBYQA" */
+} ta_calibration;
+
+/* Fit to the track's timing.  TA_ERR_INPUT: no centreline, fewer than 2 splits,
+ * nothing to fit.  TA_ERR_NUMERIC: the fit did not converge, a parameter ended
+ * on its bound, or the Jacobian is singular (the reason is in msg). */
+ta_status ta_calibrate(const ta_track *t, const ta_calib_options *o, ta_calibration *out, char *msg,
+                       size_t msg_len);
+void ta_calibration_free(ta_calibration *c);
+
+#define TA_CALIB_METHOD "NLopt LN_BOBYQA on the sum of squared split-time residuals"
+#define TA_CALIB_MAX_EVALS 2000
+#define TA_CALIB_XTOL_REL 1e-9
+#define TA_CALIB_FRICTION_MAX 0.1     /* bounds of the fit, those of the loader */
+#define TA_CALIB_DRAG_AREA_MAX_M2 2.0
+
+#endif

@@ -1,0 +1,109 @@
+#!/bin/sh
+# `trackaudit speed` and `trackaudit calibrate` end to end (issue 11):
+#  - speed --format json has exactly the issue's keys, one sample at the first
+#    station, every --sample-interval and the last station, one entry per
+#    section with a station; the maximum is >= every sample (found between
+#    them); csv has one row per sample; text names the maximum;
+#  - the options override the speed_model (a higher friction is slower);
+#  - a sled that stops is a result: stopped_at_m set, finish_time_s null,
+#    sections beyond it null, exit 0;
+#  - calibrate --format json has exactly the issue's keys; a fit that cannot
+#    converge is exit 3 with the reason; no centreline / no timing is exit 2
+#    naming the track, with nothing on stdout.
+BIN=${BIN:-build/trackaudit}
+pass=0; fail=0
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+ok() { pass=$((pass + 1)); }
+ko() { fail=$((fail + 1)); echo "FAIL: $*"; }
+check() { desc=$1; shift; if "$@"; then ok; else ko "$desc"; fi; }
+py() { python3 -c "$1" "$2"; }
+
+T=tracks/example-design.yaml
+"$BIN" speed $T --format json --sample-interval 7 > "$tmp/s.json"; rc=$?
+check "speed json exits 0" [ "$rc" -eq 0 ]
+check "speed json keys" py '
+import json, sys
+d = json.load(open(sys.argv[1]))
+keys = {"max_speed_mps", "max_speed_station_m", "finish_time_s", "stopped_at_m", "max_g_load",
+        "max_g_load_station_m", "parameters", "stations", "sections"}
+assert set(d) == keys, set(d) ^ keys
+st = d["stations"]
+assert all(set(s) == {"station_m", "speed_mps", "time_s", "g_load"} for s in st)
+xs = [s["station_m"] for s in st]
+assert xs[0] == 0 and xs[-1] == 1350 and len(xs) == 1350 // 7 + 2, (xs[:3], xs[-2:], len(xs))
+assert all(abs(x - 7 * i) < 1e-9 for i, x in enumerate(xs[:-1]))
+assert d["max_speed_mps"] >= max(s["speed_mps"] for s in st)
+assert d["max_g_load"] >= max(s["g_load"] for s in st)
+assert d["stopped_at_m"] is None and d["finish_time_s"] > 0
+assert d["parameters"]["friction"] == 0.0033 and d["parameters"]["drag_area_m2"] == 0.06
+assert d["parameters"]["mass_kg"] == 110
+assert len(d["sections"]) == 8
+assert all(set(s) == {"id", "station_m", "predicted_speed_mps", "g_load"} for s in d["sections"])
+' "$tmp/s.json"
+
+"$BIN" speed $T --format csv > "$tmp/s.csv"; rc=$?
+check "speed csv exits 0" [ "$rc" -eq 0 ]
+check "speed csv header" [ "$(head -n 1 "$tmp/s.csv")" = "station_m,speed_mps,time_s,g_load" ]
+check "speed csv: one row per 5 m sample" [ "$(wc -l < "$tmp/s.csv")" -eq 272 ]
+"$BIN" speed $T > "$tmp/s.txt"; rc=$?
+check "speed text exits 0" [ "$rc" -eq 0 ]
+check "speed text names the maximum" grep -q "^max speed: " "$tmp/s.txt"
+check "speed text lists the sections" grep -q "t2-apex-inside" "$tmp/s.txt"
+
+"$BIN" speed $T --friction 0.02 --format json > "$tmp/slow.json"
+check "--friction overrides the speed_model (slower)" py '
+import json, sys
+a = json.load(open(sys.argv[1])); b = json.load(open(sys.argv[1].replace("slow", "s")))
+assert a["parameters"]["friction"] == 0.02 and a["max_speed_mps"] < b["max_speed_mps"]
+' "$tmp/slow.json"
+
+"$BIN" speed tests/data/speed/stops.yaml --format json > "$tmp/stop.json"; rc=$?
+check "a sled that stops is a result (exit 0)" [ "$rc" -eq 0 ]
+check "stopped_at_m set, finish null, sections beyond null" py '
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["finish_time_s"] is None and 210 < d["stopped_at_m"] < 500
+assert d["stations"][-1]["speed_mps"] == 0 and abs(d["stations"][-1]["station_m"] - d["stopped_at_m"]) < 1e-9
+s = {x["id"]: x for x in d["sections"]}
+assert s["early"]["predicted_speed_mps"] > 0 and s["beyond"]["predicted_speed_mps"] is None
+' "$tmp/stop.json"
+
+"$BIN" calibrate $T --format json > "$tmp/c.json"; rc=$?
+check "calibrate json exits 0" [ "$rc" -eq 0 ]
+check "calibrate json keys" py '
+import json, sys
+d = json.load(open(sys.argv[1]))
+keys = {"friction", "friction_stderr", "drag_area_m2", "drag_area_stderr_m2", "rms_residual_s", "residuals",
+        "max_speed_mps", "max_speed_stderr_mps"}
+assert set(d) == keys, set(d) ^ keys
+assert len(d["residuals"]) == 8
+assert all(set(r) == {"station_m", "measured_s", "predicted_s"} for r in d["residuals"])
+assert abs(d["friction"] - 0.0045) <= d["friction_stderr"] and abs(d["drag_area_m2"] - 0.085) <= d["drag_area_stderr_m2"]
+' "$tmp/c.json"
+"$BIN" calibrate $T --friction 0.0045 > "$tmp/c.txt"; rc=$?
+check "calibrate with friction fixed exits 0" [ "$rc" -eq 0 ]
+check "calibrate text: friction fixed" grep -q "friction 0.0045" "$tmp/c.txt"
+
+"$BIN" calibrate tests/data/speed/too-fast-splits.yaml > "$tmp/out" 2> "$tmp/err"; rc=$?
+check "non-converging fit exits 3" [ "$rc" -eq 3 ]
+check "non-converging fit says why" grep -q "bound 0" "$tmp/err"
+check "non-converging fit: stdout empty" [ ! -s "$tmp/out" ]
+
+for cmd in speed calibrate; do
+  "$BIN" $cmd tracks/whistler-2010.yaml > "$tmp/out" 2> "$tmp/err"; rc=$?
+  check "$cmd without centreline exits 2" [ "$rc" -eq 2 ]
+  check "$cmd without centreline names the track" grep -q "track 'Whistler Sliding Centre' has no centreline" "$tmp/err"
+  check "$cmd without centreline: stdout empty" [ ! -s "$tmp/out" ]
+  "$BIN" $cmd tests/data/bad/track-timing.yaml > "$tmp/out" 2> "$tmp/err"; rc=$?
+  check "$cmd on a bad file exits 2" [ "$rc" -eq 2 ]
+  check "$cmd on a bad file: located message" grep -q "track-timing.yaml:8:15: error: /timing/1/station" "$tmp/err"
+done
+"$BIN" calibrate tests/data/speed/stops.yaml > "$tmp/out" 2> "$tmp/err"; rc=$?
+check "calibrate without timing exits 2" [ "$rc" -eq 2 ]
+check "calibrate without timing says so" grep -q "no timing splits" "$tmp/err"
+"$BIN" speed $T --sample-interval 0 > "$tmp/out" 2>&1; rc=$?
+check "--sample-interval 0 exits 2" [ "$rc" -eq 2 ]
+
+echo "cli_speed: $pass passed, $fail failed"
+[ "$fail" -eq 0 ]
