@@ -74,14 +74,18 @@ typedef struct {
     bool pass;
     unsigned flags;                   /* ta_flag bits */
     double speed_mps;                 /* the speed simulated */
-    bool has_critical;                /* false: the wall is never reached up to TA_CRITICAL_MAX_DEG */
+    bool has_critical;                /* false: the wall is never reached up to critical_search_max_deg */
     double critical_angle_deg;
+    double critical_search_max_deg;   /* the critical-angle search's upper end (ta_critical_search_max_deg) */
     double worst_angle_deg;           /* where the largest zenith over the envelope occurs */
     ta_sim_result worst;              /* the simulation at the worst angle (zeroed for a square corner) */
     double worst_zenith_height_m;     /* = worst.zenith_height_m (0 for a square corner) */
     double exit_wall_height_m;
-    double required_wall_height_m;    /* worst zenith + margin: the wall that contains the whole envelope */
-    double containment_margin_m;      /* exit wall - required wall; < 0 means not contained */
+    double required_wall_height_m;    /* the nominal exit wall the verdict needs: over the tolerance box
+                                         (box h_z + margin + wall tolerance) when computed, else
+                                         nominal_required_wall_height_m; a square corner needs the margin */
+    double nominal_required_wall_height_m; /* worst zenith + margin at the nominal values */
+    double containment_margin_m;      /* exit wall - required wall; <= 0 means not contained */
     bool has_height_at_exit_wall;     /* the section gives exit_wall_distance and the worst angle launches */
     double height_at_exit_wall_m;     /* flight height when the worst-angle path has covered that distance
                                          (physics.md section 7; information, the verdict uses the zenith;
@@ -120,6 +124,15 @@ void ta_audit_options_defaults(ta_audit_options *o);
  * and the envelope's smallest angle.  The one definition the audit and the
  * report figures share. */
 void ta_audit_section_input(const ta_section *s, const ta_rules *r, double speed_mps, ta_sim_input *in);
+
+/* Everything about a track and rules that can be known before simulating: the
+ * speed the rules name exists, the audit speed (basis x factor x scale, and the
+ * sensitivity's steps) is in the simulator's range, and value +- tolerance
+ * (the section's, at least the rules' minimum) stays in each key's allowed
+ * range.  TA_ERR_INPUT with every diagnostic, else TA_OK.  ta_audit_track
+ * calls it; callers with several tracks call it on all of them first. */
+ta_status ta_audit_check(const ta_track *track, const ta_rules *rules, const ta_audit_options *opts,
+                         ta_diag_list *diags);
 
 /* Audit one track under one rule set.  TA_ERR_INPUT (with diagnostics) when the
  * rules need a speed the track does not give; TA_ERR_NUMERIC when a simulation

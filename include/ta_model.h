@@ -15,6 +15,28 @@
 #include "ta_diag.h"
 #include "ta_status.h"
 
+/* Limits of the model's inputs, checked where the input is read (loaders,
+ * command-line options) so that what validates can be simulated. */
+/* Smallest fillet radius other than 0 (a square corner): a luge runner's edge
+ * is about 3 mm wide, and below about 1 mm the particle model's launch (which
+ * tends to (s0 sin gamma)^2 / 2g as r -> 0, with meganewton contact forces) is
+ * no prediction at all (physics.md section 7).  Also keeps CVODE's time scales
+ * (r / s0) far above its tolerances. */
+#define TA_MIN_FILLET_RADIUS_M 1e-3
+/* Smallest entry angle simulated: below it the runner's excursion up the fillet
+ * (~ gamma^2) sinks to CVODE's absolute tolerance and the contact events are
+ * noise (measured: the contact time is 0.2% off at 1e-4 deg, 7% at 1e-5 deg). */
+#define TA_MIN_ENTRY_ANGLE_DEG 1e-3
+#define TA_MAX_SPEED_MPS 100.0   /* the simulator's speed range is (0, 100] m/s */
+/* A section's allowed ranges (track_load.c), which value +- tolerance must
+ * also respect (tracks/README.md). */
+#define TA_TURN_RADIUS_MIN_M 1.0
+#define TA_TURN_RADIUS_MAX_M 1000.0
+#define TA_FILLET_RADIUS_MAX_M 1.0
+#define TA_SLOPE_MAX_RAD 0.35
+#define TA_WALL_HEIGHT_MAX_M 20.0
+#define TA_SECTION_SPEED_MAX_MPS 60.0
+
 /* Plus-or-minus tolerances on a section's parameters (issue 4), in the
  * parameter's unit; 0 means exact. */
 typedef struct {

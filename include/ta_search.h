@@ -7,7 +7,9 @@
  * Critical angle: the smallest gamma in (0, max] with h_z(gamma) >= threshold.
  * The scan (step TA_SCAN_STEP_DEG) brackets the first crossing; NLopt LN_COBYLA
  * then minimises gamma subject to h_z(gamma) >= threshold inside the bracket, to
- * TA_ANGLE_XTOL_DEG.  Worst case: the scan's best cell, refined by NLopt
+ * TA_ANGLE_XTOL_DEG.  The answer is checked: h_z >= threshold must hold there,
+ * else bisection on the bracket replaces it (h_z can jump across the threshold).
+ * Worst case: the scan's best cell, refined by NLopt
  * LN_BOBYQA maximising h_z within the neighbouring cells.
  */
 #ifndef TA_SEARCH_H
@@ -19,7 +21,15 @@
 
 #define TA_SCAN_STEP_DEG 0.25     /* coarse scan spacing */
 #define TA_ANGLE_XTOL_DEG 1e-7    /* NLopt x tolerance on the angle */
-#define TA_CRITICAL_MAX_DEG 30.0  /* the critical-angle search stops here */
+#define TA_CRITICAL_MAX_DEG 30.0  /* the critical-angle search stops here, or at the envelope's top */
+
+/* Upper end of the critical-angle search for an envelope reaching envelope_max_deg:
+ * TA_CRITICAL_MAX_DEG, or the envelope's top when that is higher (a flight that
+ * reaches the wall inside the envelope must have a critical angle). */
+static inline double ta_critical_search_max_deg(double envelope_max_deg)
+{
+    return envelope_max_deg > TA_CRITICAL_MAX_DEG ? envelope_max_deg : TA_CRITICAL_MAX_DEG;
+}
 
 typedef struct {
     bool found;                 /* false: h_z stays below the threshold up to max_deg */
@@ -27,6 +37,7 @@ typedef struct {
     double zenith_height_m;     /* h_z at that angle */
     long simulations;           /* simulations spent by the search */
     int nlopt_code;             /* NLopt's result code of the refinement (0 if none ran) */
+    bool bisected;              /* COBYLA's answer failed the threshold check: bisection gave it */
 } ta_critical;
 
 typedef struct {

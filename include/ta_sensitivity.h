@@ -7,7 +7,8 @@
  * near 2).  Derivatives are central differences with a relative step of 1e-3,
  * repeated at half the step: the two must agree to 1% (or 1e-3 absolute) for
  * the value to be marked stable.  For the slope, whose nominal value is often
- * 0, the derivative per radian is given instead of an elasticity.  The
+ * 0, a derivative is given instead of an elasticity: dh_z/dbeta in m/rad and
+ * dgamma_c/dbeta in deg/rad (the unit the critical angle is reported in).  The
  * critical angle's derivatives come from the implicit function theorem at the
  * critical point, d gamma_c/dp = -(dh_z/dp)/(dh_z/dgamma), checked in
  * tests/test_worst_case.c against re-solving the critical angle.
@@ -17,6 +18,7 @@
 
 #include <stdbool.h>
 
+#include "ta_model.h"
 #include "ta_search.h"
 #include "ta_sim.h"
 
@@ -25,9 +27,14 @@ typedef enum { TA_SENS_SPEED, TA_SENS_ANGLE, TA_SENS_TURN_RADIUS, TA_SENS_FILLET
 
 const char *ta_sens_param_name(ta_sens_param p); /* "speed", "angle", ... */
 
+#define TA_SENS_REL_STEP 1e-3 /* relative step of the central differences (and half of it) */
+/* The largest nominal speed whose sensitivity steps stay in the simulator's range. */
+#define TA_SENS_MAX_SPEED_MPS (TA_MAX_SPEED_MPS / (1.0 + TA_SENS_REL_STEP))
+
 typedef struct {
     bool defined;          /* false when f is 0 at the nominal point (no launch) or p is 0 */
-    double value;          /* elasticity (dimensionless); for the slope: derivative per rad */
+    double value;          /* elasticity (dimensionless); for the slope a derivative:
+                              zenith[] m/rad, critical[] deg/rad */
     bool stable;           /* the two step sizes agree */
 } ta_sens_value;
 

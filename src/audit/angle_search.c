@@ -180,15 +180,46 @@ ta_status ta_critical_angle(ta_sim *sim, const ta_sim_input *base, double thresh
         return st;
 
     /* COBYLA's answer may sit within its x tolerance on either side of the
-     * crossing (measured against bisection: < 1e-7 deg, tests/test_search.c). */
-    out->found = true;
-    out->angle_deg = x[0];
-    out->zenith_height_m = eval_zenith(&c, x[0]);
-    out->simulations = c.simulations;
+     * crossing (measured against bisection: < 1e-7 deg, tests/test_search.c).
+     * It is checked against the threshold: where h_z jumps across it (the
+     * returned-to-floor / contact-lost boundary) COBYLA can stop at the
+     * bracket's lower end, where h_z = 0.  Then bisection on the bracket,
+     * keeping h_z(lo) < threshold <= h_z(hi), gives the answer. */
+    double h_at = eval_zenith(&c, x[0]);
     if (c.status != TA_OK) {
         sim_failure(&c, msg, msg_len, x[0]);
         return c.status;
     }
+    if (!(h_at >= threshold_m) || x[0] > hi || x[0] < lo) {
+        double h_hi = NAN;
+        while (hi - lo > TA_ANGLE_XTOL_DEG) {
+            double mid = 0.5 * (lo + hi);
+            if (mid <= lo || mid >= hi)
+                break; /* no double between them */
+            double hm = eval_zenith(&c, mid);
+            if (c.status != TA_OK) {
+                sim_failure(&c, msg, msg_len, mid);
+                return c.status;
+            }
+            if (hm >= threshold_m) {
+                hi = mid;
+                h_hi = hm;
+            } else {
+                lo = mid;
+            }
+        }
+        x[0] = hi;
+        h_at = isnan(h_hi) ? eval_zenith(&c, hi) : h_hi;
+        if (c.status != TA_OK) {
+            sim_failure(&c, msg, msg_len, hi);
+            return c.status;
+        }
+        out->bisected = true;
+    }
+    out->found = true;
+    out->angle_deg = x[0];
+    out->zenith_height_m = h_at;
+    out->simulations = c.simulations;
     return TA_OK;
 }
 

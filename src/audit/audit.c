@@ -125,6 +125,9 @@ static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_section 
     f->lateral_impact_speed_mps = s_lat;
     f->impact_fall_height_m = s_lat * s_lat / (2.0 * TA_GRAVITY_MPS2);
     f->worst_angle_deg = r->angle_max_deg;
+    /* The critical-angle search reaches at least to the envelope's top: a
+     * section that fails inside the envelope has a critical angle there. */
+    f->critical_search_max_deg = ta_critical_search_max_deg(r->angle_max_deg);
     f->tol.turn_radius_m = fmax(s->tol.turn_radius_m, r->min_tol.turn_radius_m);
     f->tol.fillet_radius_m = fmax(s->tol.fillet_radius_m, r->min_tol.fillet_radius_m);
     f->tol.slope_rad = fmax(s->tol.slope_rad, r->min_tol.slope_rad);
@@ -146,8 +149,8 @@ static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_section 
             f->worst_angle_deg = w.angle_deg;
             f->worst_zenith_height_m = w.at_worst.zenith_height_m;
             f->simulations += w.simulations;
-            st = ta_critical_angle(sim, &in, s->exit_wall_height_m - r->margin_m, TA_CRITICAL_MAX_DEG, &c, msg,
-                                   sizeof msg);
+            st = ta_critical_angle(sim, &in, s->exit_wall_height_m - r->margin_m, f->critical_search_max_deg, &c,
+                                   msg, sizeof msg);
             f->simulations += c.simulations;
             f->has_critical = c.found;
             f->critical_angle_deg = c.found ? c.angle_deg : 0.0;
@@ -176,14 +179,21 @@ static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_section 
         !(f->flags & TA_FLAG_SQUARE_CORNER))
         f->has_height_at_exit_wall = height_at_distance(&f->worst, s->slope_rad, s->exit_wall_distance_m,
                                                         &f->height_at_exit_wall_m);
-    f->required_wall_height_m = f->worst_zenith_height_m + r->margin_m;
+    /* The requirement is the figure the verdict uses: over the tolerance box
+     * (its lowest wall is h_w - tol, so the nominal wall must exceed the box's
+     * h_z + margin + tol) when there is one, else the nominal h_z + margin.  A
+     * square corner launches nothing (h_z = 0) but still needs margin < h_w. */
+    f->nominal_required_wall_height_m = f->worst_zenith_height_m + r->margin_m;
+    f->required_wall_height_m = f->nominal_required_wall_height_m;
+    if (f->worst_case.computed)
+        f->required_wall_height_m = fmax(f->required_wall_height_m,
+                                         s->exit_wall_height_m - f->worst_case.margin_m);
     f->containment_margin_m = s->exit_wall_height_m - f->required_wall_height_m;
-    /* Reaching the wall top is not containment (margin <= 0 fails).  The
-     * verdict uses the worst case over the tolerance box when there is one. */
+    /* Reaching the wall top is not containment (margin <= 0 fails). */
     if (r->criterion == TA_CRITERION_NONE) {
         f->flags |= TA_FLAG_NO_CONTAINMENT_CRITERION;
-    } else if (!(f->flags & TA_FLAG_SQUARE_CORNER)) {
-        bool nominal_fails = f->containment_margin_m <= 0.0;
+    } else {
+        bool nominal_fails = s->exit_wall_height_m - f->nominal_required_wall_height_m <= 0.0;
         bool box_fails = f->worst_case.computed && f->worst_case.margin_m <= 0.0;
         if (nominal_fails || box_fails)
             f->flags |= TA_FLAG_NOT_CONTAINED;
@@ -331,6 +341,76 @@ static ta_status audit_sections(ta_sim *sim, const ta_track *track, const ta_rul
     return st;
 }
 
+/* value - tol and value + tol inside [lo, hi] (lo exclusive when lo_open) */
+static bool box_inside(double value, double tol, double lo, bool lo_open, double hi)
+{
+    double a = value - tol, b = value + tol;
+    return (lo_open ? a > lo : a >= lo) && b <= hi;
+}
+
+ta_status ta_audit_check(const ta_track *track, const ta_rules *rules, const ta_audit_options *opts,
+                         ta_diag_list *diags)
+{
+    ta_audit_options defaults;
+    if (!opts) {
+        ta_audit_options_defaults(&defaults);
+        opts = &defaults;
+    }
+    /* The sensitivity's central differences step the speed up by TA_SENS_REL_STEP. */
+    const double max_speed = opts->sensitivity ? TA_SENS_MAX_SPEED_MPS : TA_MAX_SPEED_MPS;
+    ta_status st = TA_OK;
+    for (size_t i = 0; i < track->n_sections; i++) {
+        const ta_section *s = &track->sections[i];
+        double speed;
+        if (section_speed(track, s, rules, &speed, diags) != TA_OK) {
+            st = TA_ERR_INPUT;
+            if (rules->speed_basis != TA_SPEED_SECTION)
+                return st; /* one missing track-level speed: say it once */
+            continue;
+        }
+        speed *= opts->speed_scale;
+        if (!(speed > 0.0 && speed <= max_speed)) {
+            ta_diag_add(diags, track->file, s->line, s->col, "",
+                        "section '%s': the audit speed %.6g m/s (basis x factor %g x scale %g) is outside "
+                        "(0, %.6g] m/s, the simulator's range%s", s->id, speed, rules->speed_factor,
+                        opts->speed_scale, max_speed, opts->sensitivity ? " less the sensitivity's step" : "");
+            st = TA_ERR_INPUT;
+        }
+        /* The tolerances the audit uses are the section's, at least the rules'
+         * minimum: the loader checked the section's own; the rules' can still
+         * take the box outside the section's allowed ranges. */
+        if (s->fillet_radius_m == 0.0)
+            continue; /* a square corner has no tolerance box */
+        struct {
+            const char *key, *unit;
+            double value, own, min, lo, hi;
+            bool lo_open;
+        } box[] = {
+            {"turn_radius", "m", s->turn_radius_m, s->tol.turn_radius_m, rules->min_tol.turn_radius_m,
+             TA_TURN_RADIUS_MIN_M, TA_TURN_RADIUS_MAX_M, false},
+            {"fillet_radius", "m", s->fillet_radius_m, s->tol.fillet_radius_m, rules->min_tol.fillet_radius_m, 0.0,
+             TA_FILLET_RADIUS_MAX_M, false},
+            {"slope", "rad", s->slope_rad, s->tol.slope_rad, rules->min_tol.slope_rad, -TA_SLOPE_MAX_RAD,
+             TA_SLOPE_MAX_RAD, false},
+            {"exit_wall_height", "m", s->exit_wall_height_m, s->tol.exit_wall_height_m,
+             rules->min_tol.exit_wall_height_m, 0.0, TA_WALL_HEIGHT_MAX_M, true},
+            {"speed", "m/s", speed, s->tol.speed_mps, rules->min_tol.speed_mps, 0.0, TA_MAX_SPEED_MPS, true},
+        };
+        for (size_t k = 0; k < sizeof box / sizeof box[0]; k++) {
+            double tol = fmax(box[k].own, box[k].min);
+            if (box_inside(box[k].value, tol, box[k].lo, box[k].lo_open, box[k].hi))
+                continue;
+            ta_diag_add(diags, track->file, s->line, s->col, "",
+                        "section '%s': %s %g +- %g %s (%s) leaves the allowed range %s%g to %g %s",
+                        s->id, box[k].key, box[k].value, tol, box[k].unit,
+                        tol > box[k].own ? "the minimum tolerance of the rules" : "its tolerance",
+                        box[k].lo_open ? "above " : "", box[k].lo, box[k].hi, box[k].unit);
+            st = TA_ERR_INPUT;
+        }
+    }
+    return st;
+}
+
 ta_status ta_audit_track(ta_sim *sim, const ta_track *track, const ta_rules *rules,
                          const ta_audit_options *opts, ta_track_audit *out, ta_diag_list *diags)
 {
@@ -346,25 +426,11 @@ ta_status ta_audit_track(ta_sim *sim, const ta_track *track, const ta_rules *rul
         ta_diag_add(diags, track->file, 0, 0, "", "out of memory for %zu sections", track->n_sections);
         return TA_ERR_NOMEM;
     }
-    /* Speeds first, for every section: a missing speed is an input error, and
-     * all of them are reported before any simulation runs. */
-    ta_status st = TA_OK;
-    for (size_t i = 0; i < track->n_sections; i++) {
-        const ta_section *s = &track->sections[i];
-        double *speed = &out->findings[i].speed_mps;
-        if (section_speed(track, s, rules, speed, diags) != TA_OK) {
-            st = TA_ERR_INPUT;
-            if (rules->speed_basis != TA_SPEED_SECTION)
-                break; /* one missing track-level speed: say it once */
-            continue;
-        }
-        *speed *= opts->speed_scale;
-        if (!(*speed > 0.0 && *speed <= 100.0)) {
-            ta_diag_add(diags, track->file, s->line, s->col, "",
-                        "section '%s': the audit speed %.4g m/s is outside (0, 100] m/s", s->id, *speed);
-            st = TA_ERR_INPUT;
-        }
-    }
+    ta_status st = ta_audit_check(track, rules, opts, diags);
+    for (size_t i = 0; st == TA_OK && i < track->n_sections; i++)
+        section_speed(track, &track->sections[i], rules, &out->findings[i].speed_mps, NULL);
+    for (size_t i = 0; st == TA_OK && i < track->n_sections; i++)
+        out->findings[i].speed_mps *= opts->speed_scale;
     if (st == TA_OK)
         st = audit_sections(sim, track, rules, opts, out, diags);
     for (size_t i = 0; st == TA_OK && i < track->n_sections; i++) {

@@ -8,7 +8,7 @@
 #include "ta_search.h"
 #include "ta_sensitivity.h"
 
-#define REL_STEP 1e-3
+#define REL_STEP TA_SENS_REL_STEP
 #define SLOPE_STEP 1e-3 /* rad, absolute */
 
 const char *ta_sens_param_name(ta_sens_param p)
@@ -104,14 +104,17 @@ static ta_status gradient(sens_ctx *c, const ta_sim_input *base, ta_sens_param p
     return st;
 }
 
-/* Elasticity from a derivative: dimensionless, or per rad for the slope. */
-static void elasticity(ta_sens_param p, double p0, double f0, double d, bool stable, ta_sens_value *out)
+/* Elasticity from a derivative: dimensionless, or for the slope the
+ * derivative itself times slope_unit (1 for h_z: m/rad; 180/pi for the
+ * critical angle: deg/rad, the unit the critical angle is reported in). */
+static void elasticity(ta_sens_param p, double p0, double f0, double d, bool stable, double slope_unit,
+                       ta_sens_value *out)
 {
     memset(out, 0, sizeof *out);
     if (f0 == 0.0 || (p != TA_SENS_SLOPE && p0 == 0.0))
         return;
     out->defined = true;
-    out->value = p == TA_SENS_SLOPE ? d : d * p0 / f0;
+    out->value = p == TA_SENS_SLOPE ? d * slope_unit : d * p0 / f0;
     out->stable = stable;
 }
 
@@ -129,7 +132,7 @@ ta_status ta_sensitivity_at(ta_sim *sim, const ta_sim_input *base, double wall_h
         st = gradient(&c, base, (ta_sens_param)p, &d, &stable);
         if (st == TA_OK)
             elasticity((ta_sens_param)p, nominal_of(base, (ta_sens_param)p), out->zenith_height_m, d, stable,
-                       &out->zenith[p]);
+                       1.0, &out->zenith[p]);
     }
     if (st != TA_OK)
         goto done;
@@ -164,7 +167,7 @@ ta_status ta_sensitivity_at(ta_sim *sim, const ta_sim_input *base, double wall_h
         st = gradient(&c, &at_crit, (ta_sens_param)p, &dh_dp, &stable);
         if (st == TA_OK)
             elasticity((ta_sens_param)p, nominal_of(base, (ta_sens_param)p), at_crit.entry_angle_rad,
-                       -dh_dp / dh_dgamma, stable && stable_gamma, &out->critical[p]);
+                       -dh_dp / dh_dgamma, stable && stable_gamma, 180.0 / M_PI, &out->critical[p]);
     }
 done:
     out->simulations = c.simulations;

@@ -151,10 +151,10 @@ ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_p
     c.lo[0] = angle_min_deg;
     c.hi[0] = angle_max_deg;
     /* keep the box physical: a fillet inside its turn, speeds the engine accepts */
-    c.lo[2] = fmax(c.lo[2], 1e-4);
+    c.lo[2] = fmax(c.lo[2], TA_MIN_FILLET_RADIUS_M);
     c.hi[2] = fmin(c.hi[2], 0.5 * c.lo[1]);
     c.lo[4] = fmax(c.lo[4], 0.1);
-    c.hi[4] = fmin(c.hi[4], 100.0);
+    c.hi[4] = fmin(c.hi[4], TA_MAX_SPEED_MPS);
     for (int i = 0; i < NPAR; i++)
         if (c.hi[i] > c.lo[i])
             c.active[c.n_active++] = i;
@@ -223,7 +223,8 @@ ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_p
         ta_surface_for_slope(&in.surface, full[1], full[2], full[3]);
         in.speed_mps = full[4];
         ta_critical crit;
-        ta_status st = ta_critical_angle(sim, &in, wall_lo - margin_m, TA_CRITICAL_MAX_DEG, &crit, msg, msg_len);
+        ta_status st = ta_critical_angle(sim, &in, wall_lo - margin_m, ta_critical_search_max_deg(angle_max_deg), &crit,
+                                         msg, msg_len);
         c.simulations += crit.simulations;
         if (st != TA_OK)
             return st;

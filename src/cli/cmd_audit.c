@@ -466,9 +466,19 @@ int cmd_audit(int argc, char **argv)
     }
 
     /* 1. load everything, reporting every problem of every file */
-    int bad = ta_rules_load(o[O_RULES].text, &rules, &diags) != TA_OK;
-    for (size_t i = 0; i < n_paths; i++)
-        bad |= ta_track_load(paths[i], &tracks[i], &diags) != TA_OK;
+    ta_audit_options aopt;
+    ta_audit_options_defaults(&aopt);
+    aopt.speed_scale = o[O_SCALE].number;
+    int rules_bad = ta_rules_load(o[O_RULES].text, &rules, &diags) != TA_OK;
+    int bad = rules_bad;
+    for (size_t i = 0; i < n_paths; i++) {
+        int track_bad = ta_track_load(paths[i], &tracks[i], &diags) != TA_OK;
+        bad |= track_bad;
+        /* what the audit can tell from the inputs alone, for every track, before
+         * any simulation: all the input errors of the run at once */
+        if (!rules_bad && !track_bad)
+            bad |= ta_audit_check(&tracks[i], &rules, &aopt, &diags) != TA_OK;
+    }
     if (bad) {
         ta_diag_print_all(stderr, &diags);
         rc = 2;
@@ -493,9 +503,6 @@ int cmd_audit(int argc, char **argv)
         rc = 3;
         goto done;
     }
-    ta_audit_options aopt;
-    ta_audit_options_defaults(&aopt);
-    aopt.speed_scale = o[O_SCALE].number;
     for (size_t i = 0; i < n_paths; i++)
         prog.total += tracks[i].n_sections;
     aopt.threads = (int)o[O_JOBS].number;

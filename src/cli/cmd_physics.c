@@ -10,6 +10,7 @@
 
 #include "commands.h"
 #include "options.h"
+#include "ta_model.h"
 #include "ta_report.h"
 #include "ta_search.h"
 #include "ta_sensitivity.h"
@@ -23,8 +24,8 @@ enum { O_TURN, O_FILLET, O_SPEED, O_SLOPE, O_MASS, O_FRICTION, O_COM, O_FORMAT, 
 #define PHYSICAL_OPTIONS(formats)                                                                        \
     {"--turn-radius", OPT_NUMBER, "m", "turn radius R at the section", true, 0, 10000, true, false, NULL,   \
      false, 0, NULL},                                                                                     \
-    {"--fillet-radius", OPT_NUMBER, "m", "fillet radius r, smaller than R", true, 0, 10000, true, false,     \
-     NULL, false, 0, NULL},                                                                               \
+    {"--fillet-radius", OPT_NUMBER, "m", "fillet radius r, smaller than R", true, TA_MIN_FILLET_RADIUS_M,     \
+     10000, false, false, NULL, false, 0, NULL},                                                                               \
     {"--speed", OPT_NUMBER, "m/s", "speed at first contact", true, 0, 100, true, false, NULL, false, 0,     \
      NULL},                                                                                               \
     {"--slope", OPT_NUMBER, "rad", "floor slope along the track, downhill positive", false, -0.5, 0.5,     \
@@ -72,6 +73,10 @@ static int sim_failed(const char *command, ta_status st, const ta_sim *sim)
 /* ------------------------------------------------------------- simulate */
 
 #define MAX_SAMPLES 1000000  /* ~80 MB; a finer --sample-interval would run for minutes */
+/* Finer than this is never useful (a contact lasts milliseconds, MAX_SAMPLES
+ * caps the count) and, below ~1e-22 s, made CVODE's first output time land
+ * inside its root tolerance at t0 so that the contact "ended" there. */
+#define MIN_SAMPLE_INTERVAL_S 1e-9
 
 typedef struct {
     ta_sim_sample *items;
@@ -105,10 +110,10 @@ int cmd_simulate(int argc, char **argv)
 {
     opt o[] = {
         PHYSICAL_OPTIONS("text|json|csv"),
-        {"--angle", OPT_NUMBER, "deg", "entry angle from the along-track direction", true, 0, 90, true, true,
-         NULL, false, 0, NULL},
-        {"--sample-interval", OPT_NUMBER, "s", "csv: time between samples of the contact phase", false, 0, 1,
-         true, false, NULL, false, 0.0005, NULL},
+        {"--angle", OPT_NUMBER, "deg", "entry angle from the along-track direction", true, TA_MIN_ENTRY_ANGLE_DEG,
+         90, false, true, NULL, false, 0, NULL},
+        {"--sample-interval", OPT_NUMBER, "s", "csv: time between samples of the contact phase", false,
+         MIN_SAMPLE_INTERVAL_S, 1, false, false, NULL, false, 0.0005, NULL},
     };
     const size_t n = sizeof o / sizeof o[0];
     bool help;
@@ -167,8 +172,10 @@ int cmd_sweep(int argc, char **argv)
 {
     opt o[] = {
         PHYSICAL_OPTIONS("text|json|csv"),
-        {"--from", OPT_NUMBER, "deg", "first entry angle", false, 0, 90, true, true, NULL, false, 0.1, NULL},
-        {"--to", OPT_NUMBER, "deg", "last entry angle", false, 0, 90, true, true, NULL, false, 10.0, NULL},
+        {"--from", OPT_NUMBER, "deg", "first entry angle", false, TA_MIN_ENTRY_ANGLE_DEG, 90, false, true, NULL,
+         false, 0.1, NULL},
+        {"--to", OPT_NUMBER, "deg", "last entry angle", false, TA_MIN_ENTRY_ANGLE_DEG, 90, false, true, NULL, false,
+         10.0, NULL},
         {"--steps", OPT_INTEGER, "", "number of angles (evenly spaced, both ends included)", false, 1, 100000,
          false, false, NULL, false, 100, NULL},
     };
@@ -284,7 +291,7 @@ int cmd_critical(int argc, char **argv)
         printf("critical entry angle: %.6f deg (zenith height %.4f m reaches the %.3f m wall; %ld simulations)\n",
                c.angle_deg, c.zenith_height_m, wall, c.simulations);
     } else {
-        printf("critical entry angle: none up to %.1f deg (the zenith stays below the %.3f m wall; %ld "
+        printf("critical entry angle: none up to %g deg (the zenith stays below the %.3f m wall; %ld "
                "simulations)\n",
                max_deg, wall, c.simulations);
     }
@@ -293,14 +300,28 @@ int cmd_critical(int argc, char **argv)
 
 /* ---------------------------------------------------------- sensitivity */
 
+/* "+0.1234", "+0.1234 (unstable)" or "n/a"; never "-0.0000" */
+static void sens_text(const ta_sens_value *v, char *buf, size_t len)
+{
+    if (!v->defined) {
+        snprintf(buf, len, "n/a");
+        return;
+    }
+    double x = fabs(v->value) < 5e-5 ? 0.0 : v->value;
+    snprintf(buf, len, "%+.4f%s", x, v->stable ? "" : " (unstable)");
+}
+
 int cmd_sensitivity(int argc, char **argv)
 {
     opt o[] = {
         PHYSICAL_OPTIONS("text|json"),
-        {"--angle", OPT_NUMBER, "deg", "nominal entry angle", true, 0, 90, true, true, NULL, false, 0, NULL},
+        {"--angle", OPT_NUMBER, "deg", "nominal entry angle", true, TA_MIN_ENTRY_ANGLE_DEG, 90, false, true, NULL,
+         false, 0, NULL},
         {"--wall-height", OPT_NUMBER, "m", "exit wall height, for the critical angle", false, 0, 100, true, false,
          NULL, false, 1.0, NULL},
     };
+    /* the central differences step the speed up by TA_SENS_REL_STEP */
+    o[O_SPEED].max = TA_SENS_MAX_SPEED_MPS;
     const size_t n = sizeof o / sizeof o[0];
     bool help;
     if (ta_opts_parse("sensitivity", o, n, argc, argv, 2, NULL, 0, NULL, &help) != 0)
@@ -340,15 +361,16 @@ int cmd_sensitivity(int argc, char **argv)
     else
         printf("none up to %.0f deg\n\n", TA_CRITICAL_MAX_DEG);
     printf("  %-16s %18s %22s\n", "parameter", "elasticity of h_z", "of critical angle");
-    for (int p = 0; p < TA_SENS_COUNT; p++) {
-        char a[48] = "n/a", b[48] = "n/a";
-        if (s.zenith[p].defined)
-            snprintf(a, sizeof a, "%+.4f%s", s.zenith[p].value, s.zenith[p].stable ? "" : " (unstable)");
-        if (p != TA_SENS_ANGLE && s.critical[p].defined)
-            snprintf(b, sizeof b, "%+.4f%s", s.critical[p].value, s.critical[p].stable ? "" : " (unstable)");
-        printf("  %-16s %18s %22s\n", p == TA_SENS_SLOPE ? "slope (per rad)" : ta_sens_param_name((ta_sens_param)p),
-               a, p == TA_SENS_ANGLE ? "-" : b);
+    char a[48], b[48];
+    for (int p = 0; p < TA_SENS_SLOPE; p++) {
+        sens_text(&s.zenith[p], a, sizeof a);
+        sens_text(&s.critical[p], b, sizeof b);
+        printf("  %-16s %18s %22s\n", ta_sens_param_name((ta_sens_param)p), a, p == TA_SENS_ANGLE ? "-" : b);
     }
-    printf("\n(central differences, relative step 1e-3 checked against 5e-4; slope: d/dbeta per rad)\n");
+    /* the slope is often 0: derivatives, not elasticities, each in its unit */
+    sens_text(&s.zenith[TA_SENS_SLOPE], a, sizeof a);
+    sens_text(&s.critical[TA_SENS_SLOPE], b, sizeof b);
+    printf("\n  slope derivatives: dh_z/dbeta %s m/rad, dgamma_c/dbeta %s deg/rad\n", a, b);
+    printf("\n(central differences, relative step 1e-3 checked against 5e-4; slope: absolute step 1e-3 rad)\n");
     return 0;
 }

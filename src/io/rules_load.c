@@ -36,7 +36,7 @@ static const char *const CRITERION_NAMES[] = { "zenith", "none" };
 static const char *const BEND_NAMES[] = { "allowed", "prohibited" };
 
 static const ta_yf_range FACTOR = { 0.0, 2.0, true, false, "" };
-static const ta_yf_range ANGLE = { 0.0, 90.0, true, true, "deg" };
+static const ta_yf_range ANGLE = { TA_MIN_ENTRY_ANGLE_DEG, 90.0, false, true, "deg" };
 static const ta_yf_range MARGIN = { 0.0, 10.0, false, false, "m" };
 static const ta_yf_range COM_FRACTION = { 0.0, 1.0, true, false, "" };
 static const ta_yf_range STRAIGHT_RADIUS = { 0.0, 1.0, true, true, "m" };

@@ -28,12 +28,12 @@ static const ta_yf_key SECTION_KEYS[] = {
 };
 #define N_OF(a) (sizeof(a) / sizeof((a)[0]))
 
-static const ta_yf_range SPEED = { 0.0, 60.0, true, false, "m/s" };
-static const ta_yf_range TURN_RADIUS = { 1.0, 1000.0, false, false, "m" };
-static const ta_yf_range SLOPE = { -0.35, 0.35, false, false, "rad" };
-static const ta_yf_range WALL_HEIGHT = { 0.0, 20.0, true, false, "m" };
+static const ta_yf_range SPEED = { 0.0, TA_SECTION_SPEED_MAX_MPS, true, false, "m/s" };
+static const ta_yf_range TURN_RADIUS = { TA_TURN_RADIUS_MIN_M, TA_TURN_RADIUS_MAX_M, false, false, "m" };
+static const ta_yf_range SLOPE = { -TA_SLOPE_MAX_RAD, TA_SLOPE_MAX_RAD, false, false, "rad" };
+static const ta_yf_range WALL_HEIGHT = { 0.0, TA_WALL_HEIGHT_MAX_M, true, false, "m" };
 static const ta_yf_range WALL_DISTANCE = { 0.0, 500.0, true, false, "m" };
-#define FILLET_MAX_M 1.0   /* a larger ice fillet is implausible */
+#define FILLET_MAX_M TA_FILLET_RADIUS_MAX_M   /* a larger ice fillet is implausible */
 
 /* Where a section's id is, for the uniqueness check. */
 typedef struct {
@@ -44,26 +44,33 @@ typedef struct {
 
 /* ==== one section ==================================================================== */
 
-/* A section value must exceed its tolerance (where the value is a size). */
+/* value +- its tolerance must stay inside the key's allowed range: the
+ * tolerance box is then a set of inputs the audit can simulate (a box that
+ * validates never fails in the audit for want of a physical input). */
 static void check_tol(ta_yf_ctx *c, const ta_yf_node *sec, const char *spath, const char *key,
-                      double value, const ta_yf_tols *own, const ta_yf_tols *defaults, int k)
+                      double value, const ta_yf_range *range, const ta_yf_tols *own, const ta_yf_tols *defaults,
+                      int k)
 {
-    char path[TA_YF_PATH_MAX];
-    if (own->node[k]) {
-        if (own->value[k] < value)
-            return;
+    const ta_yf_tols *t = own->node[k] ? own : defaults->node[k] ? defaults : NULL;
+    if (!t)
+        return;
+    double tol = t->value[k];
+    if (ta_yf_in_range(value - tol, range) && ta_yf_in_range(value + tol, range))
+        return;
+    char path[TA_YF_PATH_MAX], allowed[96];
+    ta_yf_range_text(allowed, sizeof allowed, range);
+    double bad = ta_yf_in_range(value - tol, range) ? value + tol : value - tol;
+    if (t == own) {
         char tpath[TA_YF_PATH_MAX];
         ta_yf_path_key(tpath, spath, "tolerances");
         ta_yf_path_key(path, tpath, key);
-        ta_yf_error(c, own->node[k], path, "must be >= 0 and smaller than %s %g (got %g)", key, value,
-                    own->value[k]);
-    } else if (defaults->node[k]) {
-        if (defaults->value[k] < value)
-            return;
+        ta_yf_error(c, own->node[k], path, "%s %g +- %g reaches %g: %s +- its tolerance must stay %s (got %g)",
+                    key, value, tol, bad, key, allowed, tol);
+    } else {
         ta_yf_path_key(path, spath, key);
         ta_yf_error(c, ta_yf_get(sec, key), path,
-                    "must be larger than its tolerance, %g from /default_tolerances/%s at line %d (got %g)",
-                    defaults->value[k], key, defaults->node[k]->line, value);
+                    "+- its tolerance, %g from /default_tolerances/%s at line %d, reaches %g: it must stay %s "
+                    "(got %g)", tol, key, defaults->node[k]->line, bad, allowed, value);
     }
 }
 
@@ -105,6 +112,10 @@ static void parse_section(ta_yf_ctx *c, const ta_yf_node *n, const char *path, c
             else if (r > FILLET_MAX_M)
                 ta_yf_error(c, fn, fpath, "must be within [0, %g] m; a larger fillet is implausible (got %s)",
                             FILLET_MAX_M, got);
+            else if (r > 0.0 && r < TA_MIN_FILLET_RADIUS_M)
+                ta_yf_error(c, fn, fpath, "must be 0 (a square corner) or at least %g m: a runner's edge is "
+                            "about 3 mm wide, and below that the particle model means nothing (got %s)",
+                            TA_MIN_FILLET_RADIUS_M, got);
             else {
                 s->fillet_radius_m = r;
                 f_ok = true;
@@ -112,7 +123,7 @@ static void parse_section(ta_yf_ctx *c, const ta_yf_node *n, const char *path, c
         }
     }
 
-    ta_yf_field_number(c, n, path, "slope", &SLOPE, &s->slope_rad);
+    bool b_ok = ta_yf_field_number(c, n, path, "slope", &SLOPE, &s->slope_rad) != TA_YF_BAD;
     ta_yf_field_bool(c, n, path, "in_bend", &s->in_bend);
     bool h_ok = ta_yf_field_number(c, n, path, "exit_wall_height", &WALL_HEIGHT,
                                    &s->exit_wall_height_m) == TA_YF_OK;
@@ -131,15 +142,19 @@ static void parse_section(ta_yf_ctx *c, const ta_yf_node *n, const char *path, c
     }
     ta_yf_tols_store(&eff, &s->tol);
 
+    static const ta_yf_range FILLET_RANGE = { 0.0, FILLET_MAX_M, false, false, "m" };
     if (r_ok)
-        check_tol(c, n, path, "turn_radius", s->turn_radius_m, &own, defaults, TA_YF_TOL_TURN_RADIUS);
+        check_tol(c, n, path, "turn_radius", s->turn_radius_m, &TURN_RADIUS, &own, defaults, TA_YF_TOL_TURN_RADIUS);
     if (f_ok && s->fillet_radius_m > 0.0)
-        check_tol(c, n, path, "fillet_radius", s->fillet_radius_m, &own, defaults, TA_YF_TOL_FILLET_RADIUS);
+        check_tol(c, n, path, "fillet_radius", s->fillet_radius_m, &FILLET_RANGE, &own, defaults,
+                  TA_YF_TOL_FILLET_RADIUS);
+    if (b_ok)
+        check_tol(c, n, path, "slope", s->slope_rad, &SLOPE, &own, defaults, TA_YF_TOL_SLOPE);
     if (h_ok)
-        check_tol(c, n, path, "exit_wall_height", s->exit_wall_height_m, &own, defaults,
+        check_tol(c, n, path, "exit_wall_height", s->exit_wall_height_m, &WALL_HEIGHT, &own, defaults,
                   TA_YF_TOL_EXIT_WALL_HEIGHT);
     if (s->has_speed)
-        check_tol(c, n, path, "speed", s->speed_mps, &own, defaults, TA_YF_TOL_SPEED);
+        check_tol(c, n, path, "speed", s->speed_mps, &SPEED, &own, defaults, TA_YF_TOL_SPEED);
 }
 
 /* ==== the track ======================================================================= */

@@ -12,6 +12,7 @@
  */
 #include <ctype.h>
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -857,6 +858,13 @@ bool ta_yf_number(ta_yf_ctx *c, const ta_yf_node *n, const char *path, double *o
     }
     if (!isfinite(v)) {
         ta_yf_error(c, n, path, "must be a finite number (got %s)", got);
+        return false;
+    }
+    /* strtod turns 1e-400 into 0 (or a subnormal) with ERANGE: a value that
+     * cannot be represented is refused, not silently replaced */
+    if (errno == ERANGE && fabs(v) < DBL_MIN) {
+        ta_yf_error(c, n, path, "underflows: too small to be represented as a number (got %s); write 0 for zero",
+                    got);
         return false;
     }
     *out = v;

@@ -70,7 +70,7 @@ static void critical_cell(FILE *out, const ta_finding *f)
     else if (f->has_critical)
         fprintf(out, "%.2f", f->critical_angle_deg);
     else
-        fprintf(out, "none up to %.0f", TA_CRITICAL_MAX_DEG);
+        fprintf(out, "none up to %.0f", f->critical_search_max_deg);
 }
 
 /* ------------------------------------------------------------ header */
@@ -164,7 +164,7 @@ static void results(FILE *out, const ta_finding *f, const ta_rules *r)
             fprintf(out, "%.2f deg: the smallest entry angle whose zenith + margin reaches the %.2f m exit wall",
                     f->critical_angle_deg, f->exit_wall_height_m);
         else
-            fprintf(out, "none up to %.0f deg: the exit wall is never reached", TA_CRITICAL_MAX_DEG);
+            fprintf(out, "none up to %.0f deg: the exit wall is never reached", f->critical_search_max_deg);
         fputs("</td></tr>\n", out);
         fprintf(out, "<tr><th>worst in the envelope</th><td>h_z %.3f m at %.2f deg (%s, contact %.1f ms, vertical "
                      "launch speed %.2f m/s, zenith after %.2f s and %.1f m)</td></tr>\n",
@@ -172,9 +172,12 @@ static void results(FILE *out, const ta_finding *f, const ta_rules *r)
                 w->launch_vertical_speed_mps, w->time_to_zenith_s, w->distance_to_zenith_m);
         fprintf(out, "<tr><th>normal force</th><td>%.1f kN at first contact, %.1f kN at release</td></tr>\n",
                 1e-3 * w->normal_force_entry_N, 1e-3 * w->normal_force_release_N);
-        fprintf(out, "<tr><th>wall needed</th><td>%.2f m (exit wall %.2f m, margin %+.3f m)</td></tr>\n",
-                f->required_wall_height_m, f->exit_wall_height_m, f->containment_margin_m);
     }
+    fprintf(out, "%s%.2f m%s (exit wall %.2f m, margin %+.3f m", "<tr><th>wall needed</th><td>", f->required_wall_height_m,
+            f->worst_case.computed ? " over the tolerances" : "", f->exit_wall_height_m, f->containment_margin_m);
+    if (f->worst_case.computed)
+        fprintf(out, "; at the nominal values %.2f m", f->nominal_required_wall_height_m);
+    fputs(")</td></tr>\n", out);
     const ta_worst_case *wc = &f->worst_case;
     if (wc->computed) {
         fprintf(out, "<tr><th>worst case over the tolerances</th><td>h_z %.3f m against the exit wall at its lowest, "
@@ -184,7 +187,7 @@ static void results(FILE *out, const ta_finding *f, const ta_rules *r)
         if (wc->has_critical)
             fprintf(out, "smallest critical angle found %.2f deg", wc->critical_angle_deg);
         else
-            fprintf(out, "no critical angle up to %.0f deg", TA_CRITICAL_MAX_DEG);
+            fprintf(out, "no critical angle up to %.0f deg", f->critical_search_max_deg);
         fprintf(out, " (%d parameters varied)</td></tr>\n", wc->dimensions);
     } else if (!(f->flags & TA_FLAG_SQUARE_CORNER)) {
         fputs("<tr><th>worst case over the tolerances</th><td>no tolerances: the nominal result is the worst "
@@ -318,8 +321,9 @@ static void trail(FILE *out, const ta_report_doc *doc)
     }
     fprintf(out, "<tr><th>contact phase</th><td>%s; rtol %.3g, atol %.3g, at most %ld steps and %.3g s per contact"
                  "</td></tr>\n", TA_SIM_METHOD, t->sim.rel_tol, t->sim.abs_tol, t->sim.max_steps, t->sim.max_time_s);
-    fprintf(out, "<tr><th>critical angle</th><td>scan every %.3g deg up to %.0f deg, then %s inside the first "
-                 "bracket to x tolerance %.3g deg (at most %d evaluations)</td></tr>\n", TA_SCAN_STEP_DEG,
+    fprintf(out, "<tr><th>critical angle</th><td>scan every %.3g deg up to %.0f deg (or the envelope's top if higher), "
+                 "then %s inside the first bracket to x tolerance %.3g deg (at most %d evaluations), checked "
+                 "against the threshold, bisection on the bracket where the check fails</td></tr>\n", TA_SCAN_STEP_DEG,
             TA_CRITICAL_MAX_DEG, TA_CRITICAL_METHOD, TA_ANGLE_XTOL_DEG, TA_CRITICAL_MAX_EVALS);
     fprintf(out, "<tr><th>worst angle in the envelope</th><td>scan every %.3g deg, then %s polish around the best "
                  "cell to x tolerance %.3g deg (at most %d evaluations)</td></tr>\n", TA_SCAN_STEP_DEG,

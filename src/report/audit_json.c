@@ -111,12 +111,14 @@ static void write_finding(FILE *out, const ta_finding *f, int last)
     else
         fputs("null", out);
     fputs(",\n", out);
+    num(out, in, "critical_search_max_deg", f->critical_search_max_deg);
     num(out, in, "worst_zenith_height_m", f->worst_zenith_height_m);
     num(out, in, "worst_angle_deg", f->worst_angle_deg);
     str(out, in, "worst_event", (f->flags & TA_FLAG_SQUARE_CORNER) ? "square_corner" : ta_event_name(f->worst.event));
     num(out, in, "worst_launch_vertical_speed_mps", f->worst.launch_vertical_speed_mps);
     num(out, in, "exit_wall_height_m", f->exit_wall_height_m);
     num(out, in, "required_wall_height_m", f->required_wall_height_m);
+    num(out, in, "nominal_required_wall_height_m", f->nominal_required_wall_height_m);
     num(out, in, "containment_margin_m", f->containment_margin_m);
     fprintf(out, "%s\"height_at_exit_wall_m\": ", in);
     if (f->has_height_at_exit_wall)

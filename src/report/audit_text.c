@@ -18,7 +18,7 @@ static void critical_text(const ta_finding *f, char *buf, size_t len)
     else if (f->has_critical)
         snprintf(buf, len, "%.2f", f->critical_angle_deg);
     else
-        snprintf(buf, len, "none<=30");
+        snprintf(buf, len, "none<=%.0f", f->critical_search_max_deg);
 }
 
 static void flags_text(unsigned flags, char *buf, size_t len)
@@ -40,7 +40,8 @@ static int worst_case_text(const ta_finding *f, char *buf, size_t len)
     const ta_worst_case *w = &f->worst_case;
     if (!w->computed)
         return 0;
-    char crit[32] = "none<=30";
+    char crit[32];
+    snprintf(crit, sizeof crit, "none<=%.0f", f->critical_search_max_deg);
     if (w->has_critical)
         snprintf(crit, sizeof crit, "%.2f deg", w->critical_angle_deg);
     snprintf(buf, len,
@@ -215,16 +216,20 @@ static void md_results(FILE *out, const ta_finding *f, const ta_rules *r)
             fprintf(out, "- critical angle: %.2f deg: the smallest entry angle whose zenith + margin reaches the %.2f m "
                          "exit wall\n", f->critical_angle_deg, f->exit_wall_height_m);
         else
-            fprintf(out, "- critical angle: none up to %.0f deg: the exit wall is never reached\n", TA_CRITICAL_MAX_DEG);
+            fprintf(out, "- critical angle: none up to %.0f deg: the exit wall is never reached\n",
+                    f->critical_search_max_deg);
         fprintf(out, "- worst in the envelope: h_z %.3f m at %.2f deg (%s, contact %.1f ms, vertical launch speed "
                      "%.2f m/s, zenith after %.2f s and %.1f m)\n",
                 f->worst_zenith_height_m, f->worst_angle_deg, doc_event_text(w->event), 1e3 * w->contact_time_s,
                 w->launch_vertical_speed_mps, w->time_to_zenith_s, w->distance_to_zenith_m);
         fprintf(out, "- normal force: %.1f kN at first contact, %.1f kN at release\n", 1e-3 * w->normal_force_entry_N,
                 1e-3 * w->normal_force_release_N);
-        fprintf(out, "- wall needed: %.2f m (exit wall %.2f m, margin %+.3f m)\n", f->required_wall_height_m,
-                f->exit_wall_height_m, f->containment_margin_m);
     }
+    fprintf(out, "%s%.2f m%s (exit wall %.2f m, margin %+.3f m", "- wall needed: ", f->required_wall_height_m,
+            f->worst_case.computed ? " over the tolerances" : "", f->exit_wall_height_m, f->containment_margin_m);
+    if (f->worst_case.computed)
+        fprintf(out, "; at the nominal values %.2f m", f->nominal_required_wall_height_m);
+    fputs(")\n", out);
     const ta_worst_case *wc = &f->worst_case;
     if (wc->computed) {
         fprintf(out, "- worst case over the tolerances: h_z %.3f m against the exit wall at its lowest, %.2f m "
@@ -234,7 +239,7 @@ static void md_results(FILE *out, const ta_finding *f, const ta_rules *r)
         if (wc->has_critical)
             fprintf(out, "smallest critical angle found %.2f deg", wc->critical_angle_deg);
         else
-            fprintf(out, "no critical angle up to %.0f deg", TA_CRITICAL_MAX_DEG);
+            fprintf(out, "no critical angle up to %.0f deg", f->critical_search_max_deg);
         fprintf(out, " (%d parameters varied)\n", wc->dimensions);
     } else if (!(f->flags & TA_FLAG_SQUARE_CORNER)) {
         fputs("- worst case over the tolerances: no tolerances: the nominal result is the worst case\n", out);
@@ -321,8 +326,9 @@ static void md_trail(FILE *out, const ta_report_doc *doc)
     }
     fprintf(out, "| contact phase | %s; rtol %.3g, atol %.3g, at most %ld steps and %.3g s per contact |\n",
             TA_SIM_METHOD, t->sim.rel_tol, t->sim.abs_tol, t->sim.max_steps, t->sim.max_time_s);
-    fprintf(out, "| critical angle | scan every %.3g deg up to %.0f deg, then %s inside the first bracket to x "
-                 "tolerance %.3g deg (at most %d evaluations) |\n", TA_SCAN_STEP_DEG, TA_CRITICAL_MAX_DEG,
+    fprintf(out, "| critical angle | scan every %.3g deg up to %.0f deg (or the envelope's top if higher), then %s "
+                 "inside the first bracket to x tolerance %.3g deg (at most %d evaluations), checked against the "
+                 "threshold, bisection on the bracket where the check fails |\n", TA_SCAN_STEP_DEG, TA_CRITICAL_MAX_DEG,
             TA_CRITICAL_METHOD, TA_ANGLE_XTOL_DEG, TA_CRITICAL_MAX_EVALS);
     fprintf(out, "| worst angle in the envelope | scan every %.3g deg, then %s polish around the best cell to x "
                  "tolerance %.3g deg (at most %d evaluations) |\n", TA_SCAN_STEP_DEG, TA_ENVELOPE_METHOD,

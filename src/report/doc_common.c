@@ -231,13 +231,14 @@ void ta_write_figure_svg(FILE *out, const ta_report_doc *doc, size_t track, size
 void doc_flag_advice(FILE *out, const ta_finding *f, const ta_section_figures *fig, ta_flag flag,
                      const char *strong, const char *end_strong)
 {
+    (void)fig; /* the finding carries the requirement over the tolerances */
     fputs(ta_flag_advice(flag), out);
     if (flag == TA_FLAG_NOT_CONTAINED) {
-        fprintf(out, ". Required exit wall: %s%.2f m%s (now %.2f m)", strong, f->required_wall_height_m, end_strong,
-                f->exit_wall_height_m);
-        if (f->worst_case.computed && fig)
-            fprintf(out, "; over the tolerances as well: %s%.2f m%s", strong, fig->required_wall_over_tolerances_m,
-                    end_strong);
+        fprintf(out, ". Required exit wall: %s%.2f m%s%s (now %.2f m", strong, f->required_wall_height_m, end_strong,
+                f->worst_case.computed ? " over the tolerances" : "", f->exit_wall_height_m);
+        if (f->worst_case.computed)
+            fprintf(out, "; at the nominal values alone %.2f m", f->nominal_required_wall_height_m);
+        fputc(')', out);
     }
     if (flag == TA_FLAG_FAILS_WITHIN_TOLERANCE)
         fprintf(out, ". Worst case: h_z %.3f m at %.2f deg and %.2f m/s against a %.2f m wall (margin %+.3f m)",

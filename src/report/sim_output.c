@@ -139,16 +139,20 @@ void ta_write_sensitivity_json(FILE *out, const ta_sensitivity *s, const char *i
         ta_json_number(out, s->critical_angle_deg);
     else
         fputs("null", out);
+    /* Elasticities are dimensionless; the slope (often 0) gets a derivative
+     * instead, under its own name and unit. */
     fprintf(out, ",\n%s  \"zenith_elasticity\": {\n", indent);
-    for (int p = 0; p < TA_SENS_COUNT; p++)
-        sens_value(out, indent, p == TA_SENS_SLOPE ? "slope_per_rad" : ta_sens_param_name((ta_sens_param)p),
-                   &s->zenith[p], p == TA_SENS_COUNT - 1);
+    for (int p = 0; p < TA_SENS_SLOPE; p++)
+        sens_value(out, indent, ta_sens_param_name((ta_sens_param)p), &s->zenith[p], p == TA_SENS_SLOPE - 1);
+    fprintf(out, "%s  },\n%s  \"zenith_derivative\": {\n", indent, indent);
+    sens_value(out, indent, "slope_m_per_rad", &s->zenith[TA_SENS_SLOPE], 1);
     fprintf(out, "%s  },\n%s  \"critical_angle_elasticity\": {\n", indent, indent);
-    for (int p = 0; p < TA_SENS_COUNT; p++) {
+    for (int p = 0; p < TA_SENS_SLOPE; p++) {
         if (p == TA_SENS_ANGLE)
             continue;
-        sens_value(out, indent, p == TA_SENS_SLOPE ? "slope_per_rad" : ta_sens_param_name((ta_sens_param)p),
-                   &s->critical[p], p == TA_SENS_COUNT - 1);
+        sens_value(out, indent, ta_sens_param_name((ta_sens_param)p), &s->critical[p], p == TA_SENS_SLOPE - 1);
     }
+    fprintf(out, "%s  },\n%s  \"critical_angle_derivative\": {\n", indent, indent);
+    sens_value(out, indent, "slope_deg_per_rad", &s->critical[TA_SENS_SLOPE], 1);
     fprintf(out, "%s  },\n%s  \"simulations\": %ld\n", indent, indent, s->simulations);
 }
