@@ -35,23 +35,23 @@ good() {
 
 P="--turn-radius 38 --fillet-radius 0.125 --speed 39.81"
 
-bad "missing angle"        "missing required option --angle (> 0 and < 90 deg)"  simulate $P
+bad "missing angle"        "missing required option --angle (>= 0.001 and < 90 deg)"  simulate $P
 bad "missing speed"        "missing required option --speed (> 0 and <= 100 m/s)" simulate --turn-radius 38 --fillet-radius 0.125 --angle 8
 bad "missing turn radius"  "missing required option --turn-radius"               simulate --fillet-radius 0.125 --speed 39.81 --angle 8
 bad "unknown option"       "unknown option '--sped'; did you mean '--speed'?"    simulate --turn-radius 38 --fillet-radius 0.125 --sped 39 --angle 8
 bad "unknown option far"   "unknown option '--colour'"                           simulate $P --angle 8 --colour red
 bad "non-numeric"          "--speed: expected a number (> 0 and <= 100 m/s), got 'fast'" simulate --turn-radius 38 --fillet-radius 0.125 --speed fast --angle 8
-bad "trailing junk"        "--angle: expected a number (> 0 and < 90 deg), got '8deg'" simulate $P --angle 8deg
-bad "NaN"                  "--angle: must be a finite number (> 0 and < 90 deg), got 'nan'" simulate $P --angle nan
+bad "trailing junk"        "--angle: expected a number (>= 0.001 and < 90 deg), got '8deg'" simulate $P --angle 8deg
+bad "NaN"                  "--angle: must be a finite number (>= 0.001 and < 90 deg), got 'nan'" simulate $P --angle nan
 bad "inf"                  "--speed: must be a finite number (> 0 and <= 100 m/s), got 'inf'" simulate --turn-radius 38 --fillet-radius 0.125 --speed inf --angle 8
 bad "overflow"             "--speed: expected a number"                          simulate --turn-radius 38 --fillet-radius 0.125 --speed 1e999 --angle 8
 bad "negative radius"      "--turn-radius: must be > 0 and <= 10000 m (got -38)" simulate --turn-radius -38 --fillet-radius 0.125 --speed 39.81 --angle 8
-bad "zero radius"          "--fillet-radius: must be > 0 and <= 10000 m (got 0)" simulate --turn-radius 38 --fillet-radius 0 --speed 39.81 --angle 8
+bad "zero radius"          "--fillet-radius: must be >= 0.001 and <= 10000 m (got 0)" simulate --turn-radius 38 --fillet-radius 0 --speed 39.81 --angle 8
 bad "fillet >= turn"       "--fillet-radius: must be > 0 m and smaller than --turn-radius 38 m (got 40)" simulate --turn-radius 38 --fillet-radius 40 --speed 39.81 --angle 8
 bad "fillet == turn"       "smaller than --turn-radius 38 m (got 38)"            simulate --turn-radius 38 --fillet-radius 38 --speed 39.81 --angle 8
-bad "angle 0"              "--angle: must be > 0 and < 90 deg (got 0)"           simulate $P --angle 0
-bad "angle 90"             "--angle: must be > 0 and < 90 deg (got 90)"          simulate $P --angle 90
-bad "angle negative"       "--angle: must be > 0 and < 90 deg (got -5)"          simulate $P --angle -5
+bad "angle 0"              "--angle: must be >= 0.001 and < 90 deg (got 0)"           simulate $P --angle 0
+bad "angle 90"             "--angle: must be >= 0.001 and < 90 deg (got 90)"          simulate $P --angle 90
+bad "angle negative"       "--angle: must be >= 0.001 and < 90 deg (got -5)"          simulate $P --angle -5
 bad "speed 0"              "--speed: must be > 0 and <= 100 m/s (got 0)"         simulate --turn-radius 38 --fillet-radius 0.125 --speed 0 --angle 8
 bad "speed negative"       "--speed: must be > 0 and <= 100 m/s (got -3)"        simulate --turn-radius 38 --fillet-radius 0.125 --speed -3 --angle 8
 bad "speed above 100"      "--speed: must be > 0 and <= 100 m/s (got 120)"       simulate --turn-radius 38 --fillet-radius 0.125 --speed 120 --angle 8
@@ -65,7 +65,7 @@ bad "steps 0"              "--steps: must be an integer >= 1 and <= 100000 (got 
 bad "steps fraction"       "--steps: must be an integer >= 1 and <= 100000 (got 2.5)" sweep $P --steps 2.5
 bad "steps negative"       "--steps: must be an integer >= 1 and <= 100000 (got -4)" sweep $P --steps -4
 bad "sweep reversed"       "--to: must be >= --from 5 deg (got 2)"               sweep $P --from 5 --to 2
-bad "sweep angle 95"       "--to: must be > 0 and < 90 deg (got 95)"             sweep $P --to 95
+bad "sweep angle 95"       "--to: must be >= 0.001 and < 90 deg (got 95)"             sweep $P --to 95
 bad "critical no wall"     "missing required option --wall-height (> 0 and <= 100 m)" critical $P
 bad "critical wall 0"      "--wall-height: must be > 0 and <= 100 m (got 0)"     critical $P --wall-height 0
 bad "unknown command"      "unknown command 'simulat'"                           simulat $P

@@ -169,7 +169,12 @@ static void test_fails_within_tolerance(void **state)
     print_message("nominal h_z %.4f m vs wall 0.38; worst case %.4f m vs %.2f at %.2f m/s\n",
                   f0->worst_zenith_height_m, f0->worst_case.zenith_height_m, f0->worst_case.at.exit_wall_height_m,
                   f0->worst_case.at.speed_mps);
-    assert_true(f0->containment_margin_m > 0.0); /* nominal passes */
+    assert_true(f0->exit_wall_height_m - f0->nominal_required_wall_height_m > 0.0); /* nominal passes */
+    /* the requirement is the box's (issue 9): the wall it asks for fails here */
+    assert_true(f0->containment_margin_m < 0.0);
+    assert_true(f0->required_wall_height_m > f0->exit_wall_height_m);
+    expect_near("required wall", "box h_z + margin + wall tolerance", f0->required_wall_height_m,
+                f0->worst_case.zenith_height_m + rules.margin_m + f0->tol.exit_wall_height_m, 1e-12);
     assert_false(f0->pass);
     assert_true(f0->flags & TA_FLAG_FAILS_WITHIN_TOLERANCE);
     assert_true(f0->worst_case.margin_m < 0.0);
