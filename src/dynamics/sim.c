@@ -22,6 +22,8 @@
  *   g3 = |vel| - 1e-4 s0 (falling, with friction only)  the runner has stopped:
  *        Coulomb friction has no direction at rest and CVODE would chatter there
  *        until its step bound, so this is reported as an error at once
+ *   g4 = v_end - v    (falling, surfaces that end only)  the end of a measured
+ *        profile reached still in contact
  */
 #include <math.h>
 #include <stdarg.h>
@@ -36,7 +38,7 @@
 
 #include "ta_sim.h"
 
-enum { NSTATE = 6, NROOT = 4 };
+enum { NSTATE = 6, NROOT = 5 };
 #define STOP_FRACTION 1e-4 /* of s0: below this speed the runner has stopped (root g3) */
 enum { IU, IV, IUP, IVP, IPATH, IFWORK };
 
@@ -58,22 +60,13 @@ static double dot3(const double a[3], const double b[3])
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
-static void set_msg(char *msg, size_t len, const char *fmt, ...)
-{
-    if (!msg || len == 0)
-        return;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, len, fmt, ap);
-    va_end(ap);
-}
-
 const char *ta_event_name(ta_event e)
 {
     switch (e) {
     case TA_EVENT_TOP_OF_FILLET: return "top_of_fillet";
     case TA_EVENT_CONTACT_LOST: return "contact_lost";
     case TA_EVENT_RETURNED_TO_FLOOR: return "returned_to_floor";
+    case TA_EVENT_END_OF_SURFACE: return "end_of_profile";
     }
     return "unknown";
 }
@@ -163,6 +156,7 @@ static int roots(sunrealtype t, N_Vector yv, sunrealtype *gout, void *user)
     gout[1] = y[IV] - sim->in->surface.v_top_rad;
     gout[2] = y[IV];
     gout[3] = sim->in->friction_coeff > 0.0 ? m.speed - STOP_FRACTION * sim->in->speed_mps : 1.0;
+    gout[4] = sim->in->surface.has_v_end ? sim->in->surface.v_end - y[IV] : 1.0;
     return 0;
 }
 
@@ -172,7 +166,7 @@ ta_sim *ta_sim_create(const ta_sim_settings *settings, char *msg, size_t msg_len
 {
     ta_sim *sim = calloc(1, sizeof *sim);
     if (!sim) {
-        set_msg(msg, msg_len, "out of memory creating the simulator");
+        ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory creating the simulator");
         return NULL;
     }
     if (settings)
@@ -212,7 +206,7 @@ ta_sim *ta_sim_create(const ta_sim_settings *settings, char *msg, size_t msg_len
     step = "CVodeRootInit";
     if ((flag = CVodeRootInit(sim->cvode, NROOT, roots)) != CV_SUCCESS)
         goto fail;
-    int dirs[NROOT] = {-1, +1, -1, -1};
+    int dirs[NROOT] = {-1, +1, -1, -1, -1};
     step = "CVodeSetRootDirection";
     if ((flag = CVodeSetRootDirection(sim->cvode, dirs)) != CV_SUCCESS)
         goto fail;
@@ -233,7 +227,7 @@ ta_sim *ta_sim_create(const ta_sim_settings *settings, char *msg, size_t msg_len
 
 fail:;
     char *name = flag ? CVodeGetReturnFlagName(flag) : NULL;   /* malloc'd by CVODE */
-    set_msg(msg, msg_len, "could not set up the CVODE integrator: %s failed (%s)", step,
+    ta_fail(msg, msg_len, TA_ERR_NUMERIC, "could not set up the CVODE integrator: %s failed (%s)", step,
             name ? name : "returned NULL");
     free(name);
     ta_sim_free(sim);
@@ -265,43 +259,38 @@ ta_status ta_sim_check_input(const ta_sim_input *in, char *msg, size_t msg_len)
 {
     const ta_surface *s = &in->surface;
     if (!(isfinite(s->turn_radius_m) && s->turn_radius_m > 0.0)) {
-        set_msg(msg, msg_len, "turn radius must be a finite number > 0 m (got %g)", s->turn_radius_m);
-        return TA_ERR_INPUT;
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "turn radius must be a finite number > 0 m (got %g)", s->turn_radius_m);
     }
-    if (!(isfinite(s->fillet_radius_m) && s->fillet_radius_m > 0.0 &&
-          s->fillet_radius_m < s->turn_radius_m)) {
-        set_msg(msg, msg_len, "fillet radius must be > 0 m and smaller than the turn radius %g m (got %g)",
-                s->turn_radius_m, s->fillet_radius_m);
-        return TA_ERR_INPUT;
+    if (!(isfinite(s->length_scale_m) && s->length_scale_m > 0.0 && s->length_scale_m < s->turn_radius_m)) {
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "the fillet's size (radius %g m) must be > 0 m and smaller than the turn radius %g m",
+                       s->length_scale_m, s->turn_radius_m);
     }
     if (!(isfinite(s->slope_rad) && fabs(s->slope_rad) < 1.0)) {
-        set_msg(msg, msg_len, "slope must be a finite number within (-1, 1) rad (got %g)", s->slope_rad);
-        return TA_ERR_INPUT;
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "slope must be a finite number within (-1, 1) rad (got %g)", s->slope_rad);
     }
     if (!(isfinite(in->speed_mps) && in->speed_mps > 0.0 && in->speed_mps <= 100.0)) {
-        set_msg(msg, msg_len, "speed must be > 0 and <= 100 m/s (got %g)", in->speed_mps);
-        return TA_ERR_INPUT;
+        return ta_fail(msg, msg_len, TA_ERR_INPUT, "speed must be > 0 and <= 100 m/s (got %g)", in->speed_mps);
     }
     if (!(isfinite(in->entry_angle_rad) && in->entry_angle_rad > 0.0 && in->entry_angle_rad < M_PI / 2.0)) {
-        set_msg(msg, msg_len, "entry angle must be within (0, 90) degrees (got %g deg)",
-                in->entry_angle_rad * 180.0 / M_PI);
-        return TA_ERR_INPUT;
+        return ta_fail(msg, msg_len, TA_ERR_INPUT, "entry angle must be within (0, 90) degrees (got %g deg)",
+                       in->entry_angle_rad * 180.0 / M_PI);
     }
     if (!(isfinite(in->mass_kg) && in->mass_kg > 0.0)) {
-        set_msg(msg, msg_len, "mass must be > 0 kg (got %g)", in->mass_kg);
-        return TA_ERR_INPUT;
+        return ta_fail(msg, msg_len, TA_ERR_INPUT, "mass must be > 0 kg (got %g)", in->mass_kg);
     }
     if (!(isfinite(in->friction_coeff) && in->friction_coeff >= 0.0 && in->friction_coeff <= 1.0)) {
-        set_msg(msg, msg_len, "friction coefficient must be within [0, 1] (got %g)", in->friction_coeff);
-        return TA_ERR_INPUT;
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "friction coefficient must be within [0, 1] (got %g)", in->friction_coeff);
     }
     if (!(isfinite(in->com_fraction) && in->com_fraction > 0.0 && in->com_fraction <= 1.0)) {
-        set_msg(msg, msg_len, "centre-of-mass fraction must be within (0, 1] (got %g)", in->com_fraction);
-        return TA_ERR_INPUT;
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "centre-of-mass fraction must be within (0, 1] (got %g)", in->com_fraction);
     }
     if (!(isfinite(in->gravity_mps2) && in->gravity_mps2 > 0.0)) {
-        set_msg(msg, msg_len, "gravity must be > 0 m/s^2 (got %g)", in->gravity_mps2);
-        return TA_ERR_INPUT;
+        return ta_fail(msg, msg_len, TA_ERR_INPUT, "gravity must be > 0 m/s^2 (got %g)", in->gravity_mps2);
     }
     return TA_OK;
 }
@@ -333,9 +322,10 @@ static double axial_momentum(const ta_sim_input *in, const mechanics *m)
 static ta_status fail_numeric(ta_sim *sim, const char *what, int flag, double t)
 {
     char *name = CVodeGetReturnFlagName(flag);   /* malloc'd by CVODE: the caller frees it */
-    snprintf(sim->error, sizeof sim->error, "CVODE %s at t = %.6g s: %s", what, t, name ? name : "unknown flag");
+    ta_status st = ta_fail(sim->error, sizeof sim->error, TA_ERR_NUMERIC, "CVODE %s at t = %.6g s: %s", what, t,
+                           name ? name : "unknown flag");
     free(name);
-    return TA_ERR_NUMERIC;
+    return st;
 }
 
 ta_status ta_sim_run(ta_sim *sim, const ta_sim_input *in, ta_sim_result *out,
@@ -370,10 +360,11 @@ ta_status ta_sim_run(ta_sim *sim, const ta_sim_input *in, ta_sim_result *out,
     int flag = CVodeReInit(sim->cvode, 0.0, sim->y);
     if (flag != CV_SUCCESS)
         return fail_numeric(sim, "re-initialisation failed", flag, 0.0);
-    /* A first step from the physics (the time to slide 1e-2 fillet radii), not
-     * CVODE's estimate, which depends on the first output time: with it, a run
-     * that samples its history and one that does not take the same steps. */
-    flag = CVodeSetInitStep(sim->cvode, 1e-3 * s->fillet_radius_m / s0);
+    /* A first step from the physics (the time to slide 1e-3 of the section's
+     * length scale, the fillet radius for a quarter circle), not CVODE's
+     * estimate, which depends on the first output time: with it, a run that
+     * samples its history and one that does not take the same steps. */
+    flag = CVodeSetInitStep(sim->cvode, 1e-3 * s->length_scale_m / s0);
     if (flag != CV_SUCCESS)
         return fail_numeric(sim, "initial step refused", flag, 0.0);
 
@@ -405,10 +396,9 @@ ta_status ta_sim_run(ta_sim *sim, const ta_sim_input *in, ta_sim_result *out,
         if ((flag = CVodeGetNumSteps(sim->cvode, &nsteps)) != CV_SUCCESS)
             return fail_numeric(sim, "step count unavailable", flag, t);
         if (t >= sim->settings.max_time_s || nsteps > sim->settings.max_steps) {
-            snprintf(sim->error, sizeof sim->error,
-                     "no contact event within %.3g s (%ld steps): the particle neither left the "
-                     "fillet nor returned to the floor", t, nsteps);
-            return TA_ERR_NUMERIC;
+            return ta_fail(sim->error, sizeof sim->error, TA_ERR_NUMERIC,
+                           "no contact event within %.3g s (%ld steps): the particle neither left the "
+                           "fillet nor returned to the floor", t, nsteps);
         }
         k++;
         if (want_samples) {
@@ -417,19 +407,21 @@ ta_status ta_sim_run(ta_sim *sim, const ta_sim_input *in, ta_sim_result *out,
         }
     }
 
-    int found[NROOT] = {0, 0, 0, 0};
+    int found[NROOT] = {0, 0, 0, 0, 0};
     if ((flag = CVodeGetRootInfo(sim->cvode, found)) != CV_SUCCESS)
         return fail_numeric(sim, "root information unavailable", flag, t);
-    if (found[3] && !found[1] && !found[2]) {
-        snprintf(sim->error, sizeof sim->error,
-                 "the runner stopped on the fillet at t = %.6g s (friction %g): it neither left the fillet "
-                 "nor returned to the floor, and the model covers sliding only", t, in->friction_coeff);
-        return TA_ERR_NUMERIC;
+    if (found[3] && !found[1] && !found[2] && !found[4]) {
+        return ta_fail(sim->error, sizeof sim->error, TA_ERR_NUMERIC,
+                       "the runner stopped on the fillet at t = %.6g s (friction %g): it neither left the "
+                       "fillet nor returned to the floor, and the model covers sliding only", t,
+                       in->friction_coeff);
     }
     /* Several roots in one step: the geometric ones decide (at v = v_top the wall
      * takes over whatever N does; at v = 0 the floor does). */
     if (found[1])
         out->event = TA_EVENT_TOP_OF_FILLET;
+    else if (found[4])
+        out->event = TA_EVENT_END_OF_SURFACE;
     else if (found[2])
         out->event = TA_EVENT_RETURNED_TO_FLOOR;
     else
@@ -477,8 +469,8 @@ ta_status ta_sim_run(ta_sim *sim, const ta_sim_input *in, ta_sim_result *out,
     }
     if (!isfinite(out->zenith_height_m) || !isfinite(out->contact_time_s) ||
         !isfinite(out->energy_drift_rel)) {
-        snprintf(sim->error, sizeof sim->error, "the simulation produced a non-finite result");
-        return TA_ERR_NUMERIC;
+        return ta_fail(sim->error, sizeof sim->error, TA_ERR_NUMERIC,
+                       "the simulation produced a non-finite result");
     }
     return TA_OK;
 }
