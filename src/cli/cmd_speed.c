@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cli_error.h"
 #include "commands.h"
 #include "options.h"
 #include "ta_report.h"
@@ -43,12 +44,12 @@ static int load_track(const char *command, const char *path, ta_track *t)
     ta_diag_list diags;
     ta_diag_init(&diags);
     ta_status st = ta_track_load(path, t, &diags);
-    ta_diag_print_all(stderr, &diags);
+    cli_diags(&diags);
     ta_diag_free(&diags);
     if (st != TA_OK)
         return 2;
     if (!t->has_centreline) {
-        ta_cli_error(command, "%s: track '%s' has no centreline (see tracks/README.md, \"The centreline\")", path,
+        cli_error(command, "%s: track '%s' has no centreline (see tracks/README.md, \"The centreline\")", path,
                      t->name);
         ta_track_free(t);
         return 2;
@@ -207,10 +208,10 @@ int cmd_speed(int argc, char **argv)
     bool help;
     const char *pos[2];
     size_t n_pos = 0;
-    if (ta_opts_parse("speed", o, n, argc, argv, 2, pos, 2, &n_pos, &help) != 0)
+    if (opts_parse("speed", o, n, argc, argv, 2, pos, 2, &n_pos, &help) != 0)
         return 2;
     if (help) {
-        ta_opts_help("speed", "TRACK.yaml [options]",
+        opts_help("speed", "TRACK.yaml [options]",
                      "Predict speed, time and load (N / m g) along the track's centreline (physics.md section 9,\n"
                      "Mossner et al. 2011).  Where the speed_model gives a range, the fastest end is used:\n"
                      "lowest friction, drag area and air density, highest mass.",
@@ -218,7 +219,7 @@ int cmd_speed(int argc, char **argv)
         return 0;
     }
     if (n_pos != 1) {
-        ta_cli_error("speed", "expected one TRACK.yaml (got %zu)", n_pos);
+        cli_error("speed", "expected one TRACK.yaml (got %zu)", n_pos);
         return 2;
     }
     ta_track t;
@@ -234,8 +235,8 @@ int cmd_speed(int argc, char **argv)
     ta_status st = ta_speed_profile_compute(&t, NULL, interval, NULL, &p, msg, sizeof msg);
     int rc = 0;
     if (st != TA_OK) {
-        ta_cli_error("speed", "%s: %s", pos[0], msg);
-        rc = st == TA_ERR_INPUT ? 2 : 3;
+        cli_error("speed", "%s: %s", pos[0], msg);
+        rc = cli_exit_code(st);
     } else if (strcmp(format, "json") == 0) {
         speed_json(stdout, &t, &p);
     } else if (strcmp(format, "csv") == 0) {
@@ -322,10 +323,10 @@ int cmd_calibrate(int argc, char **argv)
     bool help;
     const char *pos[2];
     size_t n_pos = 0;
-    if (ta_opts_parse("calibrate", o, n, argc, argv, 2, pos, 2, &n_pos, &help) != 0)
+    if (opts_parse("calibrate", o, n, argc, argv, 2, pos, 2, &n_pos, &help) != 0)
         return 2;
     if (help) {
-        ta_opts_help("calibrate", "TRACK.yaml [options]",
+        opts_help("calibrate", "TRACK.yaml [options]",
                      "Fit friction and drag area (or one of them, the other fixed by its option) to the track's\n"
                      "timing splits: least squares with NLopt, standard errors from the Jacobian at the optimum,\n"
                      "and the predicted maximum speed with its propagated uncertainty.  Exit 3 when the fit\n"
@@ -334,14 +335,14 @@ int cmd_calibrate(int argc, char **argv)
         return 0;
     }
     if (n_pos != 1) {
-        ta_cli_error("calibrate", "expected one TRACK.yaml (got %zu)", n_pos);
+        cli_error("calibrate", "expected one TRACK.yaml (got %zu)", n_pos);
         return 2;
     }
     ta_track t;
     if (load_track("calibrate", pos[0], &t) != 0)
         return 2;
     if (t.n_timing < 2) {
-        ta_cli_error("calibrate", "%s: track '%s' has no timing splits (at least 2 are needed)", pos[0], t.name);
+        cli_error("calibrate", "%s: track '%s' has no timing splits (at least 2 are needed)", pos[0], t.name);
         ta_track_free(&t);
         return 2;
     }
@@ -352,7 +353,7 @@ int cmd_calibrate(int argc, char **argv)
     co.fit_drag_area = !o[O_DRAG].seen;
     int rc = 0;
     if (!co.fit_friction && !co.fit_drag_area) {
-        ta_cli_error("calibrate", "--friction and --drag-area both given: nothing left to fit");
+        cli_error("calibrate", "--friction and --drag-area both given: nothing left to fit");
         ta_track_free(&t);
         return 2;
     }
@@ -360,8 +361,8 @@ int cmd_calibrate(int argc, char **argv)
     char msg[512];
     ta_status st = ta_calibrate(&t, &co, &c, msg, sizeof msg);
     if (st != TA_OK) {
-        ta_cli_error("calibrate", "%s: %s", pos[0], msg);
-        rc = st == TA_ERR_INPUT ? 2 : 3;
+        cli_error("calibrate", "%s: %s", pos[0], msg);
+        rc = cli_exit_code(st);
     } else if (strcmp(o[O_FORMAT].text, "json") == 0) {
         calibrate_json(stdout, &t, &c);
     } else {
