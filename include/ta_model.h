@@ -12,8 +12,31 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "ta_centreline.h"
 #include "ta_diag.h"
 #include "ta_status.h"
+
+/* Limits of the model's inputs, checked where the input is read (loaders,
+ * command-line options) so that what validates can be simulated. */
+/* Smallest fillet radius other than 0 (a square corner): a luge runner's edge
+ * is about 3 mm wide, and below about 1 mm the particle model's launch (which
+ * tends to (s0 sin gamma)^2 / 2g as r -> 0, with meganewton contact forces) is
+ * no prediction at all (physics.md section 7).  Also keeps CVODE's time scales
+ * (r / s0) far above its tolerances. */
+#define TA_MIN_FILLET_RADIUS_M 1e-3
+/* Smallest entry angle simulated: below it the runner's excursion up the fillet
+ * (~ gamma^2) sinks to CVODE's absolute tolerance and the contact events are
+ * noise (measured: the contact time is 0.2% off at 1e-4 deg, 7% at 1e-5 deg). */
+#define TA_MIN_ENTRY_ANGLE_DEG 1e-3
+#define TA_MAX_SPEED_MPS 100.0   /* the simulator's speed range is (0, 100] m/s */
+/* A section's allowed ranges (track_load.c), which value +- tolerance must
+ * also respect (tracks/README.md). */
+#define TA_TURN_RADIUS_MIN_M 1.0
+#define TA_TURN_RADIUS_MAX_M 1000.0
+#define TA_FILLET_RADIUS_MAX_M 1.0
+#define TA_SLOPE_MAX_RAD 0.35
+#define TA_WALL_HEIGHT_MAX_M 20.0
+#define TA_SECTION_SPEED_MAX_MPS 60.0
 
 /* Plus-or-minus tolerances on a section's parameters (issue 4), in the
  * parameter's unit; 0 means exact. */
@@ -43,6 +66,8 @@ typedef struct {
     double exit_wall_distance_m;/* > 0 when given: cross-track distance to that wall */
     bool has_speed;
     double speed_mps;           /* local speed, 0 < s <= 60, when given */
+    bool has_station;
+    double station_m;           /* its place on the track's centreline, when given */
     ta_tolerances tol;          /* section values, else the track's defaults, else 0 */
     int line, col;              /* where the section starts in its file (for messages) */
 } ta_section;
@@ -59,6 +84,13 @@ typedef struct {
     double measured_max_mps;    /* speeds.measured_max */
     ta_section *sections;       /* all sections of all turns, in file order */
     size_t n_sections;
+    /* The centreline (issue 11): speed_model comes with it; timing is optional
+     * (>= 2 splits, stations and times increasing, inside the centreline). */
+    bool has_centreline;
+    ta_centreline centreline;
+    ta_speed_model speed_model;
+    ta_split *timing;
+    size_t n_timing;
 } ta_track;
 
 typedef enum {

@@ -8,7 +8,7 @@
  * repeated at half the step: the two must agree to 1% (or 1e-3 absolute) for
  * the value to be marked stable.  A parameter whose shape gives an absolute
  * step (the slope, whose nominal value is often 0) gets the derivative per unit
- * instead of an elasticity.  Geometric parameters are moved through the
+ * instead of an elasticity (h_z in m, the critical angle in deg, per unit).  Geometric parameters are moved through the
  * surface's parameter vector (ta_surface_with_param), so any shape works.  The
  * critical angle's derivatives come from the implicit function theorem at the
  * critical point, d gamma_c/dp = -(dh_z/dp)/(dh_z/dgamma), checked in
@@ -19,6 +19,7 @@
 
 #include <stdbool.h>
 
+#include "ta_model.h"
 #include "ta_search.h"
 #include "ta_sim.h"
 
@@ -36,9 +37,15 @@ typedef enum {
     TA_SENS_MAX = TA_SENS_GEOM + TA_SHAPE_MAX_PARAMS  /* array size */
 } ta_sens_param;
 
+#define TA_SENS_REL_STEP 1e-3 /* relative step of the central differences (and half of it) */
+/* The largest nominal speed whose sensitivity steps stay in the simulator's range. */
+#define TA_SENS_MAX_SPEED_MPS (TA_MAX_SPEED_MPS / (1.0 + TA_SENS_REL_STEP))
+
 typedef struct {
     bool defined;          /* false when f is 0 at the nominal point (no launch) or p is 0 */
-    double value;          /* elasticity (dimensionless); for the slope: derivative per rad */
+    double value;          /* elasticity (dimensionless); for a parameter given per unit (the
+                              slope) a derivative: zenith[] in m per unit, critical[] in deg
+                              per unit (the unit the critical angle is reported in) */
     bool stable;           /* the two step sizes agree */
 } ta_sens_value;
 

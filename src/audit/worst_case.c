@@ -173,7 +173,7 @@ ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_p
     /* keep the box physical: the shape's own domain, speeds the engine accepts */
     shape->clamp_box(surf->shape_data, &c.lo[1], &c.hi[1]);
     c.lo[c.n_full - 1] = fmax(c.lo[c.n_full - 1], 0.1);
-    c.hi[c.n_full - 1] = fmin(c.hi[c.n_full - 1], 100.0);
+    c.hi[c.n_full - 1] = fmin(c.hi[c.n_full - 1], TA_MAX_SPEED_MPS);
     for (int i = 0; i < c.n_full; i++)
         if (c.hi[i] > c.lo[i])
             c.active[c.n_active++] = i;
@@ -242,7 +242,8 @@ ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_p
         if (input_at(&c, full, &in, msg, msg_len) != 0)
             return TA_ERR_NUMERIC;
         ta_critical crit;
-        ta_status st = ta_critical_angle(sim, &in, wall_lo - margin_m, TA_CRITICAL_MAX_DEG, &crit, msg, msg_len);
+        ta_status st = ta_critical_angle(sim, &in, wall_lo - margin_m, ta_critical_search_max_deg(angle_max_deg), &crit,
+                                         msg, msg_len);
         c.simulations += crit.simulations;
         if (st != TA_OK)
             return st;

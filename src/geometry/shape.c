@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "ta_model.h"
 #include "ta_surface.h"
 
 static int fail(char *msg, size_t len, const char *fmt, ...)
@@ -71,12 +72,13 @@ static int qc_build(const void *data, const double *p, ta_surface *s, char *msg,
     return 0;
 }
 
-/* The tolerance box stays physical: a fillet of at least 0.1 mm, at most half
- * the smallest turn radius in the box. */
+/* The tolerance box stays physical: a fillet of at least TA_MIN_FILLET_RADIUS_M
+ * (the model's smallest meaningful radius), at most half the smallest turn
+ * radius in the box. */
 static void qc_clamp_box(const void *data, double *lo, double *hi)
 {
     (void)data;
-    lo[TA_QC_FILLET_RADIUS] = fmax(lo[TA_QC_FILLET_RADIUS], 1e-4);
+    lo[TA_QC_FILLET_RADIUS] = fmax(lo[TA_QC_FILLET_RADIUS], TA_MIN_FILLET_RADIUS_M);
     hi[TA_QC_FILLET_RADIUS] = fmin(hi[TA_QC_FILLET_RADIUS], 0.5 * lo[TA_QC_TURN_RADIUS]);
 }
 

@@ -18,7 +18,7 @@ static void critical_text(const ta_finding *f, char *buf, size_t len)
     else if (f->has_critical)
         snprintf(buf, len, "%.2f", f->critical_angle_deg);
     else
-        snprintf(buf, len, "none<=30");
+        snprintf(buf, len, "none<=%.0f", f->critical_search_max_deg);
 }
 
 static void flags_text(unsigned flags, char *buf, size_t len)
@@ -40,7 +40,8 @@ static int worst_case_text(const ta_finding *f, char *buf, size_t len)
     const ta_worst_case *w = &f->worst_case;
     if (!w->computed)
         return 0;
-    char crit[32] = "none<=30";
+    char crit[32];
+    snprintf(crit, sizeof crit, "none<=%.0f", f->critical_search_max_deg);
     if (w->has_critical)
         snprintf(crit, sizeof crit, "%.2f deg", w->critical_angle_deg);
     char geom[160];

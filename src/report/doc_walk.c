@@ -202,7 +202,7 @@ static void critical_cell(const walk *w, const ta_finding *f)
     else if (f->has_critical)
         w_printf(w, "%.2f", f->critical_angle_deg);
     else
-        w_printf(w, w->m->no_critical_cell, TA_CRITICAL_MAX_DEG);
+        w_printf(w, w->m->no_critical_cell, f->critical_search_max_deg);
 }
 
 static void doc_summary(const walk *w)
@@ -302,8 +302,9 @@ static void doc_trail(const walk *w)
              t->sim.abs_tol, t->sim.max_steps, t->sim.max_time_s);
     w_key_end(w, T);
     w_key(w, T, "critical angle");
-    w_printf(w, "scan every %.3g deg up to %.0f deg, then %s inside the first bracket to x tolerance %.3g deg (at "
-                "most %d evaluations)", TA_SCAN_STEP_DEG, TA_CRITICAL_MAX_DEG, TA_CRITICAL_METHOD,
+    w_printf(w, "scan every %.3g deg up to %.0f deg (or the envelope's top if higher), then %s inside the first "
+                "bracket to x tolerance %.3g deg (at most %d evaluations), checked against the threshold, bisection "
+                "on the bracket where the check fails", TA_SCAN_STEP_DEG, TA_CRITICAL_MAX_DEG, TA_CRITICAL_METHOD,
              TA_ANGLE_XTOL_DEG, TA_CRITICAL_MAX_EVALS);
     w_key_end(w, T);
     w_key(w, T, "worst angle in the envelope");
@@ -352,7 +353,7 @@ static void part_results(const walk *w)
             w_printf(w, "%.2f deg: the smallest entry angle whose zenith + margin reaches the %.2f m exit wall",
                      f->critical_angle_deg, f->exit_wall_height_m);
         else
-            w_printf(w, "none up to %.0f deg: the exit wall is never reached", TA_CRITICAL_MAX_DEG);
+            w_printf(w, "none up to %.0f deg: the exit wall is never reached", f->critical_search_max_deg);
         w_key_end(w, L);
         w_key(w, L, "worst in the envelope");
         w_printf(w, "h_z %.3f m at %.2f deg (%s, contact %.1f ms, vertical launch speed %.2f m/s, zenith after "
@@ -364,11 +365,14 @@ static void part_results(const walk *w)
         w_printf(w, "%.1f kN at first contact, %.1f kN at release", 1e-3 * s->normal_force_entry_N,
                  1e-3 * s->normal_force_release_N);
         w_key_end(w, L);
-        w_key(w, L, "wall needed");
-        w_printf(w, "%.2f m (exit wall %.2f m, margin %+.3f m)", f->required_wall_height_m, f->exit_wall_height_m,
-                 f->containment_margin_m);
-        w_key_end(w, L);
     }
+    w_key(w, L, "wall needed");
+    w_printf(w, "%.2f m%s (exit wall %.2f m, margin %+.3f m", f->required_wall_height_m,
+             f->worst_case.computed ? " over the tolerances" : "", f->exit_wall_height_m, f->containment_margin_m);
+    if (f->worst_case.computed)
+        w_printf(w, "; at the nominal values %.2f m", f->nominal_required_wall_height_m);
+    w_put(w, ")");
+    w_key_end(w, L);
     const ta_worst_case *wc = &f->worst_case;
     if (wc->computed) {
         char geom[160];
@@ -380,7 +384,7 @@ static void part_results(const walk *w)
         if (wc->has_critical)
             w_printf(w, "smallest critical angle found %.2f deg", wc->critical_angle_deg);
         else
-            w_printf(w, "no critical angle up to %.0f deg", TA_CRITICAL_MAX_DEG);
+            w_printf(w, "no critical angle up to %.0f deg", f->critical_search_max_deg);
         w_printf(w, " (%d parameters varied)", wc->dimensions);
         w_key_end(w, L);
     } else if (!(f->flags & TA_FLAG_SQUARE_CORNER)) {
