@@ -15,12 +15,15 @@ CC       ?= gcc
 BUILD    ?= build
 OPT      ?= -O2
 CPPFLAGS += -Iinclude -D_DEFAULT_SOURCE
-CFLAGS   += -std=c11 -Wall -Wextra -Wpedantic -Werror $(OPT) -g -pthread
+WARN     := -std=c11 -Wall -Wextra -Wpedantic -Werror
+CFLAGS   += $(WARN) $(OPT) -g -pthread
+# each object and program also writes the headers it read (.d files, included below)
+DEPFLAGS  = -MMD -MP -MF $@.d -MT $@
 # SUNDIALS 6.4 (libsundials-dev) ships no pkg-config file.
 LDLIBS   += -lsundials_cvode -lsundials_nvecserial -lnlopt -lfyaml -lm
 TEST_LDLIBS = -lcmocka
 
-DEB_PACKAGES = libsundials-dev libnlopt-dev libfyaml-dev libcmocka-dev pkg-config
+DEB_PACKAGES = libsundials-dev libnlopt-dev libfyaml-dev libcmocka-dev
 
 LIB_SRC  := $(sort $(wildcard src/*/*.c))
 LIB_SRC  := $(filter-out src/cli/%,$(LIB_SRC))
@@ -56,9 +59,9 @@ $(DEPS_OK):
 	@mkdir -p $(BUILD) && touch $@
 
 # --- library, program, tests --------------------------------------------------
-$(BUILD)/%.o: %.c $(wildcard include/*.h src/*/*.h) | $(DEPS_OK)
+$(BUILD)/%.o: %.c | $(DEPS_OK)
 	@mkdir -p $(dir $@)
-	$(CC) $(CPPFLAGS) $(CFLAGS) -c $< -o $@
+	$(CC) $(CPPFLAGS) $(CFLAGS) $(DEPFLAGS) -c $< -o $@
 
 $(LIB): $(LIB_OBJ)
 	@rm -f $@
@@ -67,39 +70,47 @@ $(LIB): $(LIB_OBJ)
 $(BIN): $(CLI_OBJ) $(LIB)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $(CLI_OBJ) $(LIB) $(LDLIBS)
 
-$(BUILD)/tests/%: tests/%.c tests/test_util.h $(LIB) | $(DEPS_OK)
+$(BUILD)/tests/%: tests/%.c $(LIB) | $(DEPS_OK)
 	@mkdir -p $(dir $@)
-	$(CC) $(CPPFLAGS) -Itests $(CFLAGS) $(LDFLAGS) -o $@ $< $(LIB) $(LDLIBS) $(TEST_LDLIBS)
+	$(CC) $(CPPFLAGS) -Itests $(CFLAGS) $(DEPFLAGS) $(LDFLAGS) -o $@ $< $(LIB) $(LDLIBS) $(TEST_LDLIBS)
 
 # The regression test also replays command-line parser inputs: it links options.o.
 OPTIONS_OBJ := $(BUILD)/src/cli/options.o $(BUILD)/src/cli/cli_error.o
-$(BUILD)/tests/test_regress: tests/test_regress.c tests/test_util.h tests/fuzz/options_input.h \
-                             $(OPTIONS_OBJ) $(LIB) | $(DEPS_OK)
+$(BUILD)/tests/test_regress: tests/test_regress.c $(OPTIONS_OBJ) $(LIB) | $(DEPS_OK)
 	@mkdir -p $(dir $@)
-	$(CC) $(CPPFLAGS) -Itests -Itests/fuzz -Isrc/cli $(CFLAGS) $(LDFLAGS) -o $@ $< $(OPTIONS_OBJ) \
+	$(CC) $(CPPFLAGS) -Itests -Itests/fuzz -Isrc/cli $(CFLAGS) $(DEPFLAGS) $(LDFLAGS) -o $@ $< $(OPTIONS_OBJ) \
 	  $(LIB) $(LDLIBS) $(TEST_LDLIBS)
+
+# The white-box test of the SVG helpers reads their internal header.
+$(BUILD)/tests/test_svg_plot: tests/test_svg_plot.c $(LIB) | $(DEPS_OK)
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) -Itests -Isrc/report $(CFLAGS) $(DEPFLAGS) $(LDFLAGS) -o $@ $< $(LIB) $(LDLIBS) $(TEST_LDLIBS)
 
 $(BUILD)/bench/%: tests/bench/%.c $(LIB) | $(DEPS_OK)
 	@mkdir -p $(dir $@)
-	$(CC) $(CPPFLAGS) $(CFLAGS) $(LDFLAGS) -o $@ $< $(LIB) $(LDLIBS)
+	$(CC) $(CPPFLAGS) $(CFLAGS) $(DEPFLAGS) $(LDFLAGS) -o $@ $< $(LIB) $(LDLIBS)
 
 # --- the main job -------------------------------------------------------------
 # trackaudit exits 1 when a section FAILS: that is a verdict, not a build
 # failure, so only 2 (bad input) and 3 (numerical failure) fail this target.
 audit: $(BIN)
-	@./$(BIN) audit; rc=$$?; \
+	@$(REPORTS_DATE) ./$(BIN) audit; rc=$$?; \
 	if [ $$rc -eq 1 ]; then echo "(trackaudit exit status 1: at least one section FAILS)"; fi; \
 	[ $$rc -le 1 ]
 
 # --- committed reports ----------------------------------------------------------
-# reports/ for every track in tracks/, dated REPORTS_EPOCH (SOURCE_DATE_EPOCH) so
-# that regenerating them changes nothing unless a result does; commit the result.
-# tests/cli_reports.sh fails when reports/ is out of date.
-REPORTS_EPOCH = 1704067200
+# The reports' date is SOURCE_DATE_EPOCH when set, else tools/reports_epoch.sh's:
+# in a git checkout with unchanged inputs, the time of the inputs' last commit, so
+# that `make audit` on a fresh clone rewrites reports/ byte for byte; else now.
+# `make reports` rebuilds reports/ from scratch (no report of a removed track
+# stays); commit the result.  tests/cli_reports.sh fails when reports/ is out of
+# date.  After committing a change to tracks/ or rules/, run it again: the date
+# is the new commit's.
+REPORTS_DATE = SOURCE_DATE_EPOCH=$${SOURCE_DATE_EPOCH:-$$(sh tools/reports_epoch.sh)}
 .PHONY: reports
 reports: $(BIN)
 	rm -rf reports && mkdir reports
-	SOURCE_DATE_EPOCH=$(REPORTS_EPOCH) ./$(BIN) audit --quiet >/dev/null; test $$? -le 1
+	$(REPORTS_DATE) ./$(BIN) audit --quiet >/dev/null; test $$? -le 1
 
 # --- tests --------------------------------------------------------------------
 # Each tests/test_*.c is a cmocka program; tests/*.sh drive the command line.
@@ -124,7 +135,7 @@ FUZZ_CC      ?= clang
 FUZZ_SECONDS ?= 60
 FUZZ_BUILD   := build/fuzz
 FUZZ_SAN     := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
-FUZZ_CFLAGS  := -std=c11 -Wall -Wextra -Wpedantic -Werror -O1 -g $(FUZZ_SAN) -fsanitize=fuzzer-no-link
+FUZZ_CFLAGS  := $(WARN) -O1 -g $(FUZZ_SAN) -fsanitize=fuzzer-no-link
 FUZZ_NAMES   := track rules options
 FUZZ_BINS    := $(patsubst %,$(FUZZ_BUILD)/fuzz_%,$(FUZZ_NAMES))
 FUZZ_LIB_OBJ := $(patsubst %.c,$(FUZZ_BUILD)/obj/%.o,$(LIB_SRC))
@@ -142,9 +153,9 @@ fuzz-deps: $(DEPS_OK)
 	  fi; \
 	fi
 
-$(FUZZ_BUILD)/obj/%.o: %.c $(wildcard include/*.h src/*/*.h tests/fuzz/*.h) | fuzz-deps
+$(FUZZ_BUILD)/obj/%.o: %.c | fuzz-deps
 	@mkdir -p $(dir $@)
-	$(FUZZ_CC) $(CPPFLAGS) -Isrc/cli -Itests/fuzz $(FUZZ_CFLAGS) -c $< -o $@
+	$(FUZZ_CC) $(CPPFLAGS) -Isrc/cli -Itests/fuzz $(FUZZ_CFLAGS) $(DEPFLAGS) -c $< -o $@
 
 $(FUZZ_BUILD)/fuzz_options: $(FUZZ_BUILD)/obj/tests/fuzz/fuzz_options.o $(FUZZ_BUILD)/obj/src/cli/options.o \
                              $(FUZZ_BUILD)/obj/src/cli/cli_error.o $(FUZZ_LIB_OBJ)
@@ -205,4 +216,7 @@ valgrind: valgrind-deps $(TESTS) $(BIN)
 	echo "valgrind: 0 errors, 0 bytes definitely lost"
 
 clean:
-	rm -rf build
+	rm -rf $(BUILD)
+
+# the headers each object and program read, as its compiler wrote them (DEPFLAGS)
+-include $(shell find $(BUILD) -name '*.d' 2>/dev/null)

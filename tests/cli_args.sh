@@ -2,10 +2,8 @@
 # Bad command-line arguments (issue 2, done-means 5): each case must exit 2,
 # print nothing on stdout, and print one line on stderr that names the option
 # and the allowed range.  Oracle: the option table in src/cli/cmd_physics.c.
-BIN=${BIN:-build/trackaudit}
-pass=0; fail=0
-out=$(mktemp); err=$(mktemp)
-trap 'rm -f "$out" "$err"' EXIT
+. tests/cli_lib.sh
+out=$tmp/out; err=$tmp/err
 
 # bad DESCRIPTION EXPECTED-STDERR-SUBSTRING ARGS...
 bad() {
@@ -86,5 +84,4 @@ good "sweep csv header"    "angle_deg,event,contact_time_s"                     
 good "critical json"       '"critical_angle_deg": 7.89'                          critical $P --wall-height 1 --format json
 good "critical none"       '"critical_angle_deg": null'                          critical $P --wall-height 90 --format json
 
-echo "cli_args: $pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish cli_args

@@ -8,17 +8,10 @@
 #    no output file;
 #  - the main command in a fresh copy of the layout writes reports/;
 #  - two runs give byte-identical JSON; an unwritable -o is exit 2.
-BIN=${BIN:-build/trackaudit}
-case $BIN in /*) ;; *) BIN=$(pwd)/$BIN ;; esac
-pass=0; fail=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+. tests/cli_lib.sh
 
-ok() { pass=$((pass + 1)); }
-ko() { fail=$((fail + 1)); echo "FAIL: $*"; }
 
 # check DESC CONDITION-COMMAND...
-check() { desc=$1; shift; if "$@"; then ok; else ko "$desc"; fi; }
 
 json_field() { # first numeric/string value of KEY in FILE
   sed -n "s/.*\"$1\": \"\{0,1\}\([^\",]*\)\"\{0,1\}.*/\1/p" "$2" | head -n 1
@@ -104,5 +97,4 @@ check "validate accepts the bundled files" [ "$rc" -eq 0 ]
 "$BIN" validate tests/data/bad/track-*.yaml >"$tmp/v.out" 2>"$tmp/v.err"; rc=$?
 check "validate rejects the bad tracks" [ "$rc" -eq 2 ]
 
-echo "cli_audit: $pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish cli_audit

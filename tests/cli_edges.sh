@@ -14,14 +14,7 @@
 #  - tiny angles, fillets and sample intervals are input errors, not wrong
 #    contacts; tolerances that leave a key's range are refused by validate
 #    and by audit before anything is computed.
-BIN=${BIN:-build/trackaudit}
-case $BIN in /*) ;; *) BIN=$(pwd)/$BIN ;; esac
-pass=0; fail=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-ok() { pass=$((pass + 1)); }
-ko() { fail=$((fail + 1)); echo "FAIL: $*"; }
-check() { desc=$1; shift; if "$@"; then ok; else ko "$desc"; fi; }
+. tests/cli_lib.sh
 near() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= t) }'; }
 json_field() { sed -n "s/.*\"$1\": \"\{0,1\}\([^\",]*\)\"\{0,1\}.*/\1/p" "$2" | head -n 1; }
 
@@ -117,5 +110,4 @@ cp "$tmp/nospeed.yaml" "$tmp/nospeed2.yaml"
 check "missing speeds: exit 2 (rc $rc)" [ "$rc" -eq 2 ]
 check "both files' missing speeds reported" [ "$(grep -c 'measured_max: missing' "$tmp/ns.err")" -eq 2 ]
 
-echo "cli_edges: $pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish cli_edges

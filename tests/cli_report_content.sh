@@ -7,26 +7,19 @@
 #  - text from a hostile track file is escaped everywhere (HTML, SVG, Markdown)
 #    and figure file names stay filesystem-safe;
 #  - the HTML is self-contained: no script, nothing fetched.
-BIN=${BIN:-build/trackaudit}
-pass=0; fail=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-ok() { pass=$((pass + 1)); }
-no() { fail=$((fail + 1)); echo "FAIL: $*"; }
-has() { grep -qF -- "$2" "$1" && ok || no "$1 lacks: $2"; }
-lacks() { grep -qiF -- "$2" "$1" && no "$1 contains: $2" || ok; }
+. tests/cli_lib.sh
 
 # --- the paper's case ---
 P="tracks/whistler-2010.yaml --rules tests/data/paper-rules.yaml"
 "$BIN" audit $P --format md -o "$tmp/paper.md" >/dev/null 2>"$tmp/err"
 "$BIN" audit $P --format html -o "$tmp/paper.html" >/dev/null 2>>"$tmp/err"
 "$BIN" audit $P --format json >"$tmp/paper.json" 2>>"$tmp/err"
-[ ! -s "$tmp/err" ] && ok || no "paper case: $(cat "$tmp/err")"
+[ ! -s "$tmp/err" ] && ok || ko "paper case: $(cat "$tmp/err")"
 crit=$(sed -n 's/.*"critical_angle_deg": \([0-9.]*\).*/\1/p' "$tmp/paper.json" | head -1)
 crit=$(printf '%.2f' "$crit")
 z="$tmp/paper-1-exit-inside-zenith.svg"
 for f in zenith force vspeed path; do
-  [ -s "$tmp/paper-1-exit-inside-$f.svg" ] && ok || no "figure paper-1-exit-inside-$f.svg not written beside the md"
+  [ -s "$tmp/paper-1-exit-inside-$f.svg" ] && ok || ko "figure paper-1-exit-inside-$f.svg not written beside the md"
   has "$tmp/paper.md" "![$f](paper-1-exit-inside-$f.svg)"
 done
 has "$z" '<?xml version="1.0" encoding="UTF-8"?>'
@@ -49,7 +42,7 @@ has "$tmp/paper-1-exit-inside-vspeed.svg" '>vertical speed (m/s)</text>'
 has "$tmp/paper-1-exit-inside-path.svg" '>along the track from the entry point, x (m)</text>'
 # line styles differ by dash pattern, not colour alone
 n=$(grep -o 'stroke-dasharray="[^"]*"' "$z" | sort -u | wc -l)
-[ "$n" -ge 2 ] && ok || no "$z: $n dash patterns"
+[ "$n" -ge 2 ] && ok || ko "$z: $n dash patterns"
 # verdict as word and symbol
 has "$tmp/paper.html" '</svg>FAIL</span>'
 has "$tmp/paper.md" '✗ **FAIL**'
@@ -62,10 +55,10 @@ has "$tmp/paper.md" "Required exit wall: **$(printf '%.2f' "$need") m**"
 for h in "$tmp/paper.html"; do
   lacks "$h" "<script"; lacks "$h" "@import"; lacks "$h" " src="
   n=$(sed 's|xmlns="http://www.w3.org/2000/svg"||g' "$h" | grep -ciE 'https?://')
-  [ "$n" -eq 0 ] && ok || no "$h: $n lines with a URL other than the SVG namespace"
+  [ "$n" -eq 0 ] && ok || ko "$h: $n lines with a URL other than the SVG namespace"
   lacks "$h" "<link"
   n=$(grep -o 'url([^#][^)]*)' "$h" | wc -l)
-  [ "$n" -eq 0 ] && ok || no "$h: $n external url() references"
+  [ "$n" -eq 0 ] && ok || ko "$h: $n external url() references"
 done
 
 # --- hostile text ---
@@ -90,7 +83,7 @@ YAML
 mkdir "$tmp/evil"
 "$BIN" audit "$tmp/evil.yaml" --format html -o "$tmp/evil/evil.html" >/dev/null 2>"$tmp/err"; rc=$?
 "$BIN" audit "$tmp/evil.yaml" --format md -o "$tmp/evil/evil.md" >/dev/null 2>>"$tmp/err"
-[ "$rc" -eq 1 ] && [ ! -s "$tmp/err" ] && ok || no "hostile track: rc=$rc $(cat "$tmp/err")"
+[ "$rc" -eq 1 ] && [ ! -s "$tmp/err" ] && ok || ko "hostile track: rc=$rc $(cat "$tmp/err")"
 has "$tmp/evil/evil.html" "&lt;script&gt;alert(1)&lt;/script&gt; &amp;"
 has "$tmp/evil/evil.html" "&lt;script&gt;alert(3)&lt;/script&gt;"
 has "$tmp/evil/evil.html" "&lt;img src=x onerror=alert(2)&gt;"
@@ -108,9 +101,8 @@ for s in "$tmp"/evil/*.svg; do
 done
 # figure names: [A-Za-z0-9._-] only, none hidden, all in the report's directory
 n=$(ls "$tmp/evil" | grep -c '\.svg$')
-[ "$n" -eq 4 ] && ok || no "hostile id: $n figure files, expected 4"
+[ "$n" -eq 4 ] && ok || ko "hostile id: $n figure files, expected 4"
 bad=$(ls -A "$tmp/evil" | grep -v '^[A-Za-z0-9_][A-Za-z0-9._-]*$')
-[ -z "$bad" ] && ok || no "unsafe figure file names: $bad"
+[ -z "$bad" ] && ok || ko "unsafe figure file names: $bad"
 
-echo "cli_report_content: $pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish cli_report_content

@@ -8,11 +8,8 @@
 # its DOM must hold no <script> element, only the escaped text.
 # Screenshots are kept in $BUILD/screenshots/ for a human to look at.
 # Chromium (Debian package `chromium`) is installed if missing (needs root).
-BIN=${BIN:-build/trackaudit}
+. tests/cli_lib.sh
 BUILD=${BUILD:-build}
-pass=0; fail=0
-ok() { pass=$((pass + 1)); }
-no() { fail=$((fail + 1)); echo "FAIL: $*"; }
 
 if ! command -v chromium >/dev/null 2>&1; then
   if [ "$(id -u)" = 0 ]; then
@@ -26,13 +23,11 @@ if ! command -v chromium >/dev/null 2>&1; then
   fi
 fi
 
-tmp=$(mktemp -d)
 pids=""
-trap 'rm -rf "$tmp"' EXIT
 shots="$BUILD/screenshots"
 mkdir -p "$shots" "$tmp/reports"
 SOURCE_DATE_EPOCH=1704067200 "$BIN" audit --quiet --reports-dir "$tmp/reports" >/dev/null 2>"$tmp/err"; rc=$?
-[ "$rc" -le 1 ] && ok || no "generating the reports: rc=$rc $(cat "$tmp/err")"
+[ "$rc" -le 1 ] && ok || ko "generating the reports: rc=$rc $(cat "$tmp/err")"
 
 # chromium OUT-PREFIX URL HEIGHT [extra args]: stderr to PREFIX.log, exit code to PREFIX.rc
 browse() {
@@ -71,25 +66,24 @@ wait $pids
 for t in tracks/*.yaml; do
   name=$(basename "$t" .yaml)
   p="$tmp/$name"
-  [ "$(cat "$p.rc")" = 0 ] && ok || no "$name: chromium exit $(cat "$p.rc"): $(tail -3 "$p.log")"
-  if grep -q 'CONSOLE' "$p.log"; then no "$name: console messages: $(grep 'CONSOLE' "$p.log" | head -3)"; else ok; fi
+  [ "$(cat "$p.rc")" = 0 ] && ok || ko "$name: chromium exit $(cat "$p.rc"): $(tail -3 "$p.log")"
+  if grep -q 'CONSOLE' "$p.log"; then ko "$name: console messages: $(grep 'CONSOLE' "$p.log" | head -3)"; else ok; fi
   size=$(wc -c <"$p.png" 2>/dev/null || echo 0)
-  [ "$size" -gt 50000 ] && ok || no "$name: screenshot only $size bytes (empty page?)"
+  [ "$size" -gt 50000 ] && ok || ko "$name: screenshot only $size bytes (empty page?)"
   if [ "$size" -gt 0 ]; then
     cp "$p.png" "$shots/$name.png"
     set -- $(python3 tests/png_ink.py "$p.png" 1500 2>&1)
     # $3: share of non-white pixels in the first 1500 rows, $4: the last such row with any
     ink_ok=$(python3 -c "print(1 if float('$3') > 0.03 else 0)" 2>/dev/null)
-    [ "$ink_ok" = 1 ] && [ "$4" -gt 1400 ] && ok || no "$name: ink $3, last inked row $4 of 1500 (empty page?): $*"
+    [ "$ink_ok" = 1 ] && [ "$4" -gt 1400 ] && ok || ko "$name: ink $3, last inked row $4 of 1500 (empty page?): $*"
   fi
 done
 
 p="$tmp/evil"
-[ "$(cat "$p.rc")" = 0 ] && ok || no "hostile: chromium exit $(cat "$p.rc")"
-if grep -q 'CONSOLE' "$p.log"; then no "hostile: a script ran: $(grep 'CONSOLE' "$p.log" | head -3)"; else ok; fi
-if grep -qi '<script' "$p.out"; then no "hostile: the DOM holds a <script> element"; else ok; fi
-if grep -qi '<img' "$p.out"; then no "hostile: the DOM holds an <img> element"; else ok; fi
-grep -qF "&lt;script&gt;console.error(4)&lt;/script&gt;" "$p.out" && ok || no "hostile: escaped section id not in the DOM"
+[ "$(cat "$p.rc")" = 0 ] && ok || ko "hostile: chromium exit $(cat "$p.rc")"
+if grep -q 'CONSOLE' "$p.log"; then ko "hostile: a script ran: $(grep 'CONSOLE' "$p.log" | head -3)"; else ok; fi
+if grep -qi '<script' "$p.out"; then ko "hostile: the DOM holds a <script> element"; else ok; fi
+if grep -qi '<img' "$p.out"; then ko "hostile: the DOM holds an <img> element"; else ok; fi
+grep -qF "&lt;script&gt;console.error(4)&lt;/script&gt;" "$p.out" && ok || ko "hostile: escaped section id not in the DOM"
 
-echo "cli_report_html: $pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish cli_report_html

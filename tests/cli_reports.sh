@@ -1,36 +1,44 @@
 #!/bin/sh
 # The committed reports/ are exactly what `make reports` makes (issue 5):
-# regenerate every report of every tracks/*.yaml with the Makefile's
-# REPORTS_EPOCH into a temporary directory, through the same code path
-# (`trackaudit audit` with no track argument), and compare byte for byte,
-# the list of files included.  Fix a failure with `make reports` and commit.
-# In a git checkout the comparison is against the committed reports (HEAD), so
-# that running the main command, which rewrites reports/ dated now, does not
-# make this test fail; elsewhere against reports/ as it is.
-BIN=${BIN:-build/trackaudit}
-pass=0; fail=0
-tmp=$(mktemp -d); err=$(mktemp)
-trap 'rm -rf "$tmp" "$tmp.committed" "$err"' EXIT
+# regenerate every report of every tracks/*.yaml into a temporary directory,
+# through the same code path (`trackaudit audit` with no track argument), and
+# compare byte for byte, the list of files included.  Fix a failure with
+# `make reports` and commit.
+# The date is tools/reports_epoch.sh's, as for `make reports` and `make audit`:
+# in a git checkout with committed inputs, the time of their last commit, so
+# the committed reports are what `make audit` writes on a fresh clone.  With
+# edited inputs, or outside git, the date is taken from the committed reports
+# themselves and only the rest is compared.
+# In a git checkout the comparison is against the committed reports (HEAD);
+# elsewhere against reports/ as it is.
+. tests/cli_lib.sh
 
-epoch=$(sed -n 's/^REPORTS_EPOCH *= *\([0-9][0-9]*\).*/\1/p' Makefile)
-if [ -z "$epoch" ]; then
-  echo "FAIL: no REPORTS_EPOCH = N line in the Makefile"; fail=$((fail + 1))
+committed=$tmp/committed
+mkdir -p "$committed"
+if git rev-parse --verify -q HEAD:reports >/dev/null 2>&1; then
+  git archive HEAD reports | tar -x -C "$committed" && committed=$committed/reports
 else
-  SOURCE_DATE_EPOCH=$epoch "$BIN" audit --quiet --reports-dir "$tmp" >/dev/null 2>"$err"; rc=$?
-  if [ "$rc" -gt 1 ]; then
-    fail=$((fail + 1)); echo "FAIL: regenerating the reports: rc=$rc: $(cat "$err")"
-  elif ! committed=$(mkdir -p "$tmp.committed" && echo "$tmp.committed") ||
-       ! { if git rev-parse --verify -q HEAD:reports >/dev/null 2>&1; then
-             git archive HEAD reports | tar -x -C "$committed" && committed=$committed/reports
-           else committed=reports; fi; }; then
-    fail=$((fail + 1)); echo "FAIL: cannot read the committed reports"
-  elif diff -r "$committed" "$tmp" >"$err" 2>&1; then
-    pass=$((pass + 1))
-  else
-    fail=$((fail + 1))
-    echo "FAIL: reports/ is out of date (run 'make reports' and commit); differences:"
-    grep -E '^(Only in|diff )' "$err" | sed 's/^/      /' | head -20
-  fi
+  committed=reports
 fi
-echo "cli_reports: $pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+
+epoch=$(sh tools/reports_epoch.sh)
+if [ -z "$epoch" ]; then
+  when=$(sed -n 's/^| date (UTC) | \(.*\) |$/\1/p' "$committed"/*.md | head -n 1)
+  epoch=$(date -u -d "$when" +%s 2>/dev/null)
+  echo "cli_reports: inputs edited or no git: comparing with the committed reports' date $when"
+else
+  check "the committed reports are dated by the inputs' last commit ($(date -u -d "@$epoch" +%Y-%m-%dT%H:%M:%SZ))" \
+    grep -qF "| date (UTC) | $(date -u -d "@$epoch" +%Y-%m-%dT%H:%M:%SZ) |" "$committed/whistler-2010.md"
+fi
+
+mkdir "$tmp/new"
+SOURCE_DATE_EPOCH=$epoch "$BIN" audit --quiet --reports-dir "$tmp/new" >/dev/null 2>"$tmp/err"; rc=$?
+if [ "$rc" -gt 1 ]; then
+  ko "regenerating the reports: rc=$rc: $(cat "$tmp/err")"
+elif diff -r "$committed" "$tmp/new" >"$tmp/diff" 2>&1; then
+  ok
+else
+  ko "reports/ is out of date (run 'make reports' and commit); differences:"
+  grep -E '^(Only in|diff )' "$tmp/diff" | sed 's/^/      /' | head -20
+fi
+finish cli_reports

@@ -9,15 +9,8 @@
 #    1e6 samples is refused (exit 2), not run for minutes;
 #  - the loaders' limits: a file over 16 MiB (TA_MAX_FILE_BYTES) and a track
 #    with more than 100000 sections (TA_MAX_SECTIONS) are refused, exit 2.
-BIN=${BIN:-build/trackaudit}
-case $BIN in /*) ;; *) BIN=$(pwd)/$BIN ;; esac
-pass=0; fail=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+. tests/cli_lib.sh
 
-ok() { pass=$((pass + 1)); }
-ko() { fail=$((fail + 1)); echo "FAIL: $*"; }
-check() { desc=$1; shift; if "$@"; then ok; else ko "$desc"; fi; }
 
 # a JSON number that is not one: nan, -nan, inf, -inf, infinity (any case)
 has_nonfinite() { grep -Eiq '(^|[^a-z_])-?(nan|inf(inity)?)([^a-z_]|$)' "$1"; }
@@ -150,5 +143,4 @@ check "100001 sections: exit 2 (got $rc)" [ "$rc" -eq 2 ]
 check "100001 sections: says so" grep -q "too many sections (100001; the limit is 100000)" "$tmp/err"
 rm -f "$tmp/many.yaml"
 
-echo "cli_robust: $pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish cli_robust

@@ -10,13 +10,7 @@
 #  - calibrate --format json has exactly the keys; a fit that cannot
 #    converge is exit 3 with the reason; no centreline / no timing is exit 2
 #    naming the track, with nothing on stdout.
-BIN=${BIN:-build/trackaudit}
-pass=0; fail=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-ok() { pass=$((pass + 1)); }
-ko() { fail=$((fail + 1)); echo "FAIL: $*"; }
-check() { desc=$1; shift; if "$@"; then ok; else ko "$desc"; fi; }
+. tests/cli_lib.sh
 py() { python3 -c "$1" "$2"; }
 
 T=tracks/example-design.yaml
@@ -105,5 +99,4 @@ check "calibrate without timing says so" grep -q "no timing splits" "$tmp/err"
 "$BIN" speed $T --sample-interval 0 > "$tmp/out" 2>&1; rc=$?
 check "--sample-interval 0 exits 2" [ "$rc" -eq 2 ]
 
-echo "cli_speed: $pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish cli_speed

@@ -15,29 +15,19 @@
  * CVODE's step count is bounded by ta_sim_settings; a tight bound must give
  * TA_ERR_NUMERIC naming CVODE's reason, not a hang.  TA_VERBOSE=1 prints every
  * refused point with its message (today: runners stopped by friction at 1 m/s,
- * and no contact event within 10 s on a fillet almost as large as the turn).
+ * and no contact event within max_time_s, 120 s, on a fillet almost as large as
+ * the turn).
+ *
+ * The tallies are pinned: which points are answered and which are refused is
+ * the engine's behaviour on its edges, so a change in a count is a change to
+ * look at (then update the count here with the reason in the commit).
  */
 #include <stdlib.h>
 #include <string.h>
 
 #include "ta_search.h"
+#include "test_sim.h"
 #include "test_util.h"
-
-static ta_sim *sim;
-
-static int setup(void **state)
-{
-    (void)state;
-    sim = ta_sim_create(NULL, NULL, 0);
-    return sim ? 0 : -1;
-}
-
-static int teardown(void **state)
-{
-    (void)state;
-    ta_sim_free(sim);
-    return 0;
-}
 
 static const double ANGLES_DEG[] = {0.01, 0.1, 1.0, 45.0, 89.0, 89.9, 89.99};
 static const double TURN_M[] = {5.0, 500.0};
@@ -142,7 +132,11 @@ static void test_sim_grid(void **state)
                         }
     print_message("extremes: ta_sim_run %d ok, %d input errors, %d numerical errors\n", t.ok, t.input,
                   t.numeric);
-    assert_true(t.ok > 0);
+    /* 504 points: 2 R x 3 r x 2 speeds x 3 slopes x 2 frictions x 7 angles */
+    assert_int_equal(t.ok + t.input + t.numeric, 504);
+    assert_int_equal(t.ok, 478);
+    assert_int_equal(t.input, 0);
+    assert_int_equal(t.numeric, 26);
 }
 
 static void test_search_grid(void **state)
@@ -180,6 +174,13 @@ static void test_search_grid(void **state)
                     }
     print_message("extremes: ta_critical_angle %d ok, %d input, %d numerical; ta_worst_in_envelope %d ok, "
                   "%d input, %d numerical\n", tc.ok, tc.input, tc.numeric, tw.ok, tw.input, tw.numeric);
+    /* 32 corners: 2 R x 2 r x 2 speeds x 2 slopes x 2 frictions */
+    assert_int_equal(tc.ok, 30);
+    assert_int_equal(tc.input, 0);
+    assert_int_equal(tc.numeric, 2);
+    assert_int_equal(tw.ok, 31);
+    assert_int_equal(tw.input, 0);
+    assert_int_equal(tw.numeric, 1);
 }
 
 /* Envelopes and thresholds at and beyond their edges: an answer or TA_ERR_INPUT. */
@@ -287,5 +288,5 @@ int main(void)
         cmocka_unit_test(test_sim_grid),
         cmocka_unit_test(test_search_grid),
     };
-    return cmocka_run_group_tests_name("extremes", tests, setup, teardown);
+    return cmocka_run_group_tests_name("extremes", tests, sim_setup, sim_teardown);
 }

@@ -11,27 +11,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../src/report/svg_plot.h"
 #include "ta_document.h"
 #include "ta_figures.h"
 #include "ta_report.h"
+#include "test_sim.h"
 #include "test_util.h"
-
-static ta_sim *sim;
-
-static int setup(void **state)
-{
-    (void)state;
-    sim = ta_sim_create(NULL, NULL, 0);
-    return sim ? 0 : -1;
-}
-
-static int teardown(void **state)
-{
-    (void)state;
-    ta_sim_free(sim);
-    return 0;
-}
 
 static void paper_rules(ta_rules *r)
 {
@@ -217,30 +201,7 @@ static void test_progress_audit(void **state)
     ta_diag_free(&diags);
 }
 
-static void test_nice_axis(void **state)
-{
-    (void)state;
-    const struct {
-        double min, max, lo, hi, step;
-    } cases[] = {
-        {0, 12, 0, 12, 2},       {0, 14.2, 0, 15, 5},     {0, 3.44, 0, 4, 1},    {0, 0.135, 0, 0.15, 0.05},
-        {0, 70.7, 0, 80, 20},    {-3.9, 6.9, -4, 8, 2},  {0, 23.4, 0, 25, 5},   {0, 1.04, 0, 1.2, 0.2},
-        {2, 2, 1.8, 2.2, 0.1},   {0, 0, -1, 1, 0.5},
-    };
-    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
-        double lo, hi, step;
-        int target = 6;
-        svg_nice_axis(cases[i].min, cases[i].max, target, &lo, &hi, &step);
-        double m = step / pow(10.0, floor(log10(step) + 1e-12));
-        assert_true(fabs(m - 1) < 1e-9 || fabs(m - 2) < 1e-9 || fabs(m - 5) < 1e-9);
-        assert_true(lo <= cases[i].min && hi >= cases[i].max);
-        expect_near("step", "1-2-5 rule, about 6 intervals", step, cases[i].step, 1e-12);
-        expect_near("axis low", "a multiple of the step", lo, cases[i].lo, 1e-12);
-        expect_near("axis high", "a multiple of the step", hi, cases[i].hi, 1e-12);
-    }
-}
-
-static void test_names_and_escaping(void **state)
+static void test_file_names(void **state)
 {
     (void)state;
     char buf[256];
@@ -257,13 +218,6 @@ static void test_names_and_escaping(void **state)
     assert_int_equal(strlen(buf), strlen("x-3--vspeed.svg") + 40);
     assert_int_equal(ta_figure_file_name(buf, 10, "x", 3, "id", TA_FIG_VSPEED), -1);
 
-    char *out = NULL;
-    size_t len;
-    FILE *mf = open_memstream(&out, &len);
-    svg_xml_text(mf, "<script>a & \"b\" 'c'</script>\x01");
-    fclose(mf);
-    assert_string_equal(out, "&lt;script&gt;a &amp; &quot;b&quot; &#39;c&#39;&lt;/script&gt; ");
-    free(out);
 }
 
 int main(void)
@@ -271,8 +225,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_paper_figures),
         cmocka_unit_test(test_progress_audit),
-        cmocka_unit_test(test_nice_axis),
-        cmocka_unit_test(test_names_and_escaping),
+        cmocka_unit_test(test_file_names),
     };
-    return cmocka_run_group_tests_name("figures", tests, setup, teardown);
+    return cmocka_run_group_tests_name("figures", tests, sim_setup, sim_teardown);
 }

@@ -24,26 +24,8 @@
 #include <string.h>
 
 #include "ta_sim.h"
+#include "test_sim.h"
 #include "test_util.h"
-
-static ta_sim *sim;
-
-static int setup(void **state)
-{
-    (void)state;
-    char msg[256];
-    sim = ta_sim_create(NULL, msg, sizeof msg);
-    if (!sim)
-        print_error("ta_sim_create: %s\n", msg);
-    return sim ? 0 : -1;
-}
-
-static int teardown(void **state)
-{
-    (void)state;
-    ta_sim_free(sim);
-    return 0;
-}
 
 /* A contact case: geometry, slope, speed, angle. */
 typedef struct {
@@ -391,5 +373,5 @@ int main(void)
         cmocka_unit_test(test_friction),
         cmocka_unit_test(test_com_fraction),
     };
-    return cmocka_run_group_tests_name("invariants", tests, setup, teardown);
+    return cmocka_run_group_tests_name("invariants", tests, sim_setup, sim_teardown);
 }

@@ -15,70 +15,13 @@
 #include <unistd.h>
 
 #include "ta_model.h"
+#include "test_files.h"
 #include "test_util.h"
 
 #define BAD_DIR "tests/data/bad"
 #define EXACT 0.0   /* values copied from a file compare exactly */
 
 /* ---- helpers ------------------------------------------------------------------ */
-
-static char *render(const ta_diag_list *d)
-{
-    char *text = NULL;
-    size_t len = 0;
-    FILE *f = open_memstream(&text, &len);
-    assert_non_null(f);
-    ta_diag_print_all(f, d);
-    fclose(f);
-    return text;
-}
-
-static char *slurp(const char *path, size_t *len)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    char *buf = NULL;
-    size_t cap = 0, n = 0;
-    for (;;) {
-        if (n == cap) {
-            cap = cap ? 2 * cap : 4096;
-            buf = realloc(buf, cap + 1);
-            assert_non_null(buf);
-        }
-        size_t got = fread(buf + n, 1, cap - n, f);
-        n += got;
-        if (got == 0)
-            break;
-    }
-    fclose(f);
-    buf[n] = '\0';
-    *len = n;
-    return buf;
-}
-
-static bool ends_with(const char *s, const char *suffix)
-{
-    size_t a = strlen(s), b = strlen(suffix);
-    return a >= b && !strcmp(s + a - b, suffix);
-}
-
-/* Does `needle` occur within a single line of `text`? */
-static bool in_one_line(const char *text, const char *needle)
-{
-    size_t n = strlen(needle);
-    for (const char *line = text; *line;) {
-        const char *end = strchr(line, '\n');
-        size_t len = end ? (size_t)(end - line) : strlen(line);
-        for (size_t i = 0; i + n <= len; i++)
-            if (!memcmp(line + i, needle, n))
-                return true;
-        if (!end)
-            break;
-        line = end + 1;
-    }
-    return false;
-}
 
 /* ---- the shipped files ----------------------------------------------------------- */
 
@@ -207,7 +150,6 @@ static int check_bad_file(const char *name)
         zeroed = !memcmp(&t, &zero, sizeof t);
         ta_track_free(&t);
     }
-    char *out = render(&d);
     int failures = 0;
     if (st != TA_ERR_INPUT && st != TA_ERR_IO) {
         print_error("%s: status %d, expected TA_ERR_INPUT\n", name, st);
@@ -217,31 +159,7 @@ static int check_bad_file(const char *name)
         print_error("%s: output struct not zeroed after an error\n", name);
         failures++;
     }
-    size_t elen;
-    char *expect = slurp(expect_path, &elen);
-    if (!expect) {
-        print_error("%s: missing %s\n", name, expect_path);
-        failures++;
-    } else {
-        int n_expected = 0;
-        for (char *line = strtok(expect, "\n"); line; line = strtok(NULL, "\n")) {
-            if (!*line || *line == '#')
-                continue;
-            n_expected++;
-            if (!in_one_line(out, line)) {
-                print_error("%s: expected a diagnostic containing\n    %s\n", name, line);
-                failures++;
-            }
-        }
-        if (n_expected == 0) {
-            print_error("%s: %s lists nothing\n", name, expect_path);
-            failures++;
-        }
-        free(expect);
-    }
-    if (failures)
-        print_error("%s: the diagnostics were:\n%s", name, out);
-    free(out);
+    failures += check_expect(name, expect_path, &d, true);
     ta_diag_free(&d);
     return failures;
 }
@@ -614,20 +532,43 @@ static void test_rules_defaults(void **state)
     ta_rules_free(&r);
 }
 
+/* True when all n bytes at p are zero. */
+static bool all_zero(const void *p, size_t n)
+{
+    const unsigned char *b = p;
+    for (size_t i = 0; i < n; i++)
+        if (b[i])
+            return false;
+    return true;
+}
+
+/* Freeing a loaded track, rule set or diagnostic list leaves it all zero, so a
+ * second free (or a free of a never-loaded zeroed struct, or NULL) is safe;
+ * valgrind and ASan see the memory itself. */
 static void test_free_zeroed(void **state)
 {
     (void)state;
-    ta_track t;
-    ta_rules r;
-    memset(&t, 0, sizeof t);
-    memset(&r, 0, sizeof r);
-    ta_track_free(&t);
-    ta_rules_free(&r);
-    ta_track_free(&t);   /* twice: free leaves it zeroed */
-    ta_track_free(NULL);
-    ta_rules_free(NULL);
     ta_diag_list d;
     ta_diag_init(&d);
+    ta_track t;
+    ta_rules r;
+    assert_int_equal(ta_track_load("tracks/whistler-2010.yaml", &t, &d), TA_OK);
+    assert_int_equal(ta_rules_load("rules/containment.yaml", &r, &d), TA_OK);
+    assert_true(t.n_sections > 0 && t.name && r.name);
+    ta_track_free(&t);
+    ta_rules_free(&r);
+    assert_true(all_zero(&t, sizeof t));
+    assert_true(all_zero(&r, sizeof r));
+    ta_track_free(&t); /* twice */
+    ta_rules_free(&r);
+    ta_track_free(NULL);
+    ta_rules_free(NULL);
+
+    ta_diag_add(&d, "x.yaml", 1, 1, "/a", "one %d", 1);
+    ta_diag_add(&d, "x.yaml", 2, 1, "/b", "two");
+    assert_int_equal(d.count, 2);
+    ta_diag_free(&d);
+    assert_true(all_zero(&d, sizeof d));
     ta_diag_free(&d);
     ta_diag_free(NULL);
 }

@@ -8,24 +8,8 @@
 #include <stdlib.h>
 
 #include "ta_sim.h"
+#include "test_sim.h"
 #include "test_util.h"
-
-static ta_sim *sim;
-
-static int setup(void **state)
-{
-    (void)state;
-    char msg[256];
-    sim = ta_sim_create(NULL, msg, sizeof msg);
-    return sim ? 0 : -1;
-}
-
-static int teardown(void **state)
-{
-    (void)state;
-    ta_sim_free(sim);
-    return 0;
-}
 
 static ta_sim_input paper_input(double angle_deg, double speed)
 {
@@ -140,5 +124,5 @@ int main(void)
         cmocka_unit_test(test_sensitivity_to_angle),
         cmocka_unit_test(test_sensitivity_to_speed),
     };
-    return cmocka_run_group_tests_name("paper", tests, setup, teardown);
+    return cmocka_run_group_tests_name("paper", tests, sim_setup, sim_teardown);
 }

@@ -19,77 +19,11 @@
 
 #include "options_input.h"
 #include "ta_model.h"
+#include "test_files.h"
 #include "test_util.h"
 
 #define REGRESS_DIR "tests/data/regress"
 #define SECONDS_PER_FILE 30   /* generous for sanitizer and valgrind builds */
-
-static bool ends_with(const char *s, const char *suffix)
-{
-    size_t n = strlen(s), k = strlen(suffix);
-    return n >= k && !strcmp(s + n - k, suffix);
-}
-
-static char *slurp(const char *path, size_t *len)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    size_t cap = 4096, n = 0;
-    char *buf = malloc(cap + 1);
-    size_t got;
-    while (buf && (got = fread(buf + n, 1, cap - n, f)) > 0) {
-        n += got;
-        if (n == cap) {
-            char *b = realloc(buf, 2 * cap + 1);
-            if (!b) {
-                free(buf);
-                buf = NULL;
-                break;
-            }
-            buf = b;
-            cap *= 2;
-        }
-    }
-    fclose(f);
-    if (buf)
-        buf[n] = '\0';
-    *len = n;
-    return buf;
-}
-
-/* The diagnostics as printed, one per line. */
-static char *render(const ta_diag_list *d)
-{
-    char *out = NULL;
-    size_t len = 0;
-    FILE *f = open_memstream(&out, &len);
-    if (!f)
-        return NULL;
-    ta_diag_print_all(f, d);
-    fclose(f);
-    return out;
-}
-
-static int check_expect(const char *name, const char *expect_path, const char *out)
-{
-    size_t elen;
-    char *expect = slurp(expect_path, &elen);
-    if (!expect)
-        return 0;
-    int failures = 0;
-    for (char *line = strtok(expect, "\n"); line; line = strtok(NULL, "\n")) {
-        if (!*line || *line == '#')
-            continue;
-        if (!strstr(out ? out : "", line)) {
-            print_error("%s: expected a diagnostic containing\n    %s\nthe diagnostics were:\n%s", name, line,
-                        out ? out : "");
-            failures++;
-        }
-    }
-    free(expect);
-    return failures;
-}
 
 static int replay_loader(const char *name, const char *path, bool track)
 {
@@ -114,9 +48,7 @@ static int replay_loader(const char *name, const char *path, bool track)
     }
     char expect_path[600];
     snprintf(expect_path, sizeof expect_path, "%s/%s.expect", REGRESS_DIR, name);
-    char *out = render(&d);
-    failures += check_expect(name, expect_path, out);
-    free(out);
+    failures += check_expect(name, expect_path, &d, false);
     ta_diag_free(&d);
     return failures;
 }

@@ -8,23 +8,8 @@
 #include <stdlib.h>
 
 #include "ta_search.h"
+#include "test_sim.h"
 #include "test_util.h"
-
-static ta_sim *sim;
-
-static int setup(void **state)
-{
-    (void)state;
-    sim = ta_sim_create(NULL, NULL, 0);
-    return sim ? 0 : -1;
-}
-
-static int teardown(void **state)
-{
-    (void)state;
-    ta_sim_free(sim);
-    return 0;
-}
 
 static ta_sim_input make_input(double R, double r, double slope, double speed)
 {
@@ -144,5 +129,5 @@ int main(void)
         cmocka_unit_test(test_critical_against_bisection),
         cmocka_unit_test(test_worst_in_envelope),
     };
-    return cmocka_run_group_tests_name("search", tests, setup, teardown);
+    return cmocka_run_group_tests_name("search", tests, sim_setup, sim_teardown);
 }

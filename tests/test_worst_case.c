@@ -2,8 +2,9 @@
  * test_worst_case.c - issue 4: the worst case over tolerances, the verdict it
  * decides, sensitivities, determinism.
  *
- * Oracles: a brute-force grid (7 points per varying dimension) and the box
- * corners for the worst case (must not beat it by more than 1e-3 m); the
+ * Oracles: a brute-force grid (7 points per varying dimension) for the worst
+ * case (must not beat it by more than 1e-3 m), and a fresh simulation at the
+ * point it reports (must give its h_z to 1e-9 m); the
  * paper's "13% more speed, 27% more height" for the speed elasticity
  * (ln 1.27 / ln 1.13 = 1.96, issue 4 asks 2.0 +- 0.15); physics for the signs.
  */
@@ -14,23 +15,8 @@
 #include "ta_report.h"
 #include "ta_search.h"
 #include "ta_sensitivity.h"
+#include "test_sim.h"
 #include "test_util.h"
-
-static ta_sim *sim;
-
-static int setup(void **state)
-{
-    (void)state;
-    sim = ta_sim_create(NULL, NULL, 0);
-    return sim ? 0 : -1;
-}
-
-static int teardown(void **state)
-{
-    (void)state;
-    ta_sim_free(sim);
-    return 0;
-}
 
 static double zenith(double angle, double R, double r, double beta, double speed)
 {
@@ -108,14 +94,18 @@ static void test_worst_case_beats_grid(void **state)
                       w.zenith_height_m, w.simulations, w.dimensions, grid_best, total);
         expect_near("worst h_z - grid best (m), one-sided", "brute-force grid: no point beats it by > 1e-3 m",
                     fmin(w.zenith_height_m - grid_best, 0.0), 0.0, 1e-3);
-        /* corners (grid includes them, but check exactly: they are evaluated) */
-        for (int m = 0; m < 32; m++) {
-            double x[5];
-            for (int d = 0; d < 5; d++)
-                x[d] = (m >> d) & 1 ? hi[d] : lo[d];
-            assert_true(w.zenith_height_m >= zenith(x[0], x[1], x[2], x[3], x[4]));
+        /* The reported worst point is a point of the box, and a fresh simulation
+         * there gives the reported h_z (oracle: ta_zenith_at, independent of the
+         * search's bookkeeping; fails if the search reports one point's value at
+         * another point, or leaves the box). */
+        const double at[5] = {w.at.angle_deg, w.at.geom[TA_QC_TURN_RADIUS], w.at.geom[TA_QC_FILLET_RADIUS],
+                              w.at.geom[TA_QC_SLOPE], w.at.speed_mps};
+        for (int d = 0; d < 5; d++) {
+            assert_true(at[d] >= lo[d] - 1e-12 * fabs(lo[d]));
+            assert_true(at[d] <= hi[d] + 1e-12 * fabs(hi[d]));
         }
-        assert_true(w.margin_m == c->nominal.exit_wall_height_m - c->tol.exit_wall_height_m - w.zenith_height_m);
+        expect_near("h_z re-simulated at the reported worst point (m)", "ta_zenith_at at w.at",
+                    zenith(at[0], at[1], at[2], at[3], at[4]), w.zenith_height_m, 1e-9);
     }
 }
 
@@ -344,5 +334,5 @@ int main(void)
         cmocka_unit_test(test_sensitivity),
         cmocka_unit_test(test_threads_same_result),
     };
-    return cmocka_run_group_tests_name("worst_case", tests, setup, teardown);
+    return cmocka_run_group_tests_name("worst_case", tests, sim_setup, sim_teardown);
 }
