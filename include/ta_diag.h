@@ -43,6 +43,8 @@ void ta_diag_add(ta_diag_list *l, const char *file, int line, int col, const cha
  * same shape with "trackaudit COMMAND" as the file. */
 void ta_diag_print(FILE *out, const ta_diag *d);
 void ta_diag_print_all(FILE *out, const ta_diag_list *l);
+/* Text quoted from the input, escaped for a terminal (ta_text.h). */
+void ta_diag_print_text(FILE *out, const char *s);
 
 /* "Did you mean": the name in names[0..n) closest to word (at most 2 edits,
  * counting a swap of neighbours as one, and fewer edits than the name is

@@ -47,11 +47,19 @@ const char *ta_fig_kind_name(ta_fig_kind k); /* "zenith", "force", "vspeed", "pa
 /* Deterministic, filesystem-safe name of one figure file:
  *   BASE-N-ID-KIND.svg
  * N the section's 1-based number in the report (across all its tracks), ID the
- * section id with every byte outside [A-Za-z0-9._-] replaced by '_' and cut to
- * 40 bytes, BASE likewise (N keeps the names unique).  Returns 0, or -1 if
- * buf is too small. */
+ * section id with every byte outside [A-Za-z0-9._] replaced by '_' (a '-' too)
+ * and cut to 40 bytes, BASE with every byte outside [A-Za-z0-9._-] replaced by
+ * '_' and cut to 100 bytes.  ID and KIND hold no '-', so a name is read from
+ * the right unambiguously: figures of different tracks never share a name
+ * (track a, section b-1-c and track a-1-b, section c: a-1-b_1_c-... and
+ * a-1-b-1-c-...).  Returns 0, or -1 if buf is too small. */
 int ta_figure_file_name(char *buf, size_t len, const char *base, size_t number, const char *section_id,
                         ta_fig_kind kind);
+/* "BASE-" as ta_figure_file_name spells it: every figure of that base starts so. */
+int ta_figure_name_prefix(char *buf, size_t len, const char *base);
+/* Whether rest (len bytes, after the prefix and before ".svg") has the shape
+ * N-ID-KIND of a figure name, so that it belongs to that base and no other. */
+int ta_figure_name_rest(const char *rest, size_t len);
 
 /* Total sections before track i: section k of track i is number offset + k + 1. */
 size_t ta_doc_section_offset(const ta_report_doc *doc, size_t track);

@@ -124,6 +124,11 @@ ta_status ta_rules_load(const char *path, ta_rules *out, ta_diag_list *diags);
 ta_status ta_track_parse(const char *name, const char *buf, size_t len, ta_track *out, ta_diag_list *diags);
 ta_status ta_rules_parse(const char *name, const char *buf, size_t len, ta_rules *out, ta_diag_list *diags);
 
+/* Whether a parsed document is a rule set rather than a track: it has a
+ * top-level key only rule sets have and none only tracks have (a document
+ * that does not parse is neither: false, and the track loader says why). */
+bool ta_is_rules_document(const char *buf, size_t len);
+
 void ta_track_free(ta_track *t);
 void ta_rules_free(ta_rules *r);
 

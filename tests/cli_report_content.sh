@@ -24,10 +24,10 @@ P="tracks/whistler-2010.yaml --rules tests/data/paper-rules.yaml"
 [ ! -s "$tmp/err" ] && ok || no "paper case: $(cat "$tmp/err")"
 crit=$(sed -n 's/.*"critical_angle_deg": \([0-9.]*\).*/\1/p' "$tmp/paper.json" | head -1)
 crit=$(printf '%.2f' "$crit")
-z="$tmp/paper-1-exit-inside-zenith.svg"
+z="$tmp/paper-1-exit_inside-zenith.svg"
 for f in zenith force vspeed path; do
-  [ -s "$tmp/paper-1-exit-inside-$f.svg" ] && ok || no "figure paper-1-exit-inside-$f.svg not written beside the md"
-  has "$tmp/paper.md" "![$f](paper-1-exit-inside-$f.svg)"
+  [ -s "$tmp/paper-1-exit_inside-$f.svg" ] && ok || no "figure paper-1-exit_inside-$f.svg not written beside the md"
+  has "$tmp/paper.md" "![$f](paper-1-exit_inside-$f.svg)"
 done
 has "$z" '<?xml version="1.0" encoding="UTF-8"?>'
 has "$z" '>h_z 1.04 m at 8 deg</text>'                                # the annotated point, on the plot
@@ -43,10 +43,10 @@ for t in 0 2 4 6 8 10 12; do has "$z" "text-anchor=\"middle\">$t</text>"; done
 has "$tmp/paper.html" '>h_z 1.04 m at 8 deg</text>'
 has "$tmp/paper.html" ">critical angle $crit deg</text>"
 # Fig. 4 and 5: units on the axes
-has "$tmp/paper-1-exit-inside-force.svg" '>normal force N (kN)</text>'
-has "$tmp/paper-1-exit-inside-force.svg" '>time from first contact (ms)</text>'
-has "$tmp/paper-1-exit-inside-vspeed.svg" '>vertical speed (m/s)</text>'
-has "$tmp/paper-1-exit-inside-path.svg" '>along the track from the entry point, x (m)</text>'
+has "$tmp/paper-1-exit_inside-force.svg" '>normal force N (kN)</text>'
+has "$tmp/paper-1-exit_inside-force.svg" '>time from first contact (ms)</text>'
+has "$tmp/paper-1-exit_inside-vspeed.svg" '>vertical speed (m/s)</text>'
+has "$tmp/paper-1-exit_inside-path.svg" '>along the track from the entry point, x (m)</text>'
 # line styles differ by dash pattern, not colour alone
 n=$(grep -o 'stroke-dasharray="[^"]*"' "$z" | sort -u | wc -l)
 [ "$n" -ge 2 ] && ok || no "$z: $n dash patterns"

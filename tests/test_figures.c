@@ -245,7 +245,7 @@ static void test_names_and_escaping(void **state)
     (void)state;
     char buf[256];
     assert_int_equal(ta_figure_file_name(buf, sizeof buf, "whistler-2010", 1, "exit-inside", TA_FIG_ZENITH), 0);
-    assert_string_equal(buf, "whistler-2010-1-exit-inside-zenith.svg");
+    assert_string_equal(buf, "whistler-2010-1-exit_inside-zenith.svg");
     assert_int_equal(ta_figure_file_name(buf, sizeof buf, ".hidden", 12, "<a>/../b c\xC3\xA9", TA_FIG_PATH), 0);
     assert_string_equal(buf, "_hidden-12-_a__.._b_c__-path.svg");
     assert_int_equal(ta_figure_file_name(buf, sizeof buf, "x", 3, "", TA_FIG_FORCE), 0);
@@ -256,6 +256,18 @@ static void test_names_and_escaping(void **state)
     assert_int_equal(ta_figure_file_name(buf, sizeof buf, "x", 3, longid, TA_FIG_VSPEED), 0);
     assert_int_equal(strlen(buf), strlen("x-3--vspeed.svg") + 40);
     assert_int_equal(ta_figure_file_name(buf, 10, "x", 3, "id", TA_FIG_VSPEED), -1);
+    /* unique across tracks (issue 9): track a, section b-1-c vs track a-1-b, section c */
+    char other[256];
+    assert_int_equal(ta_figure_file_name(buf, sizeof buf, "a", 1, "b-1-c", TA_FIG_ZENITH), 0);
+    assert_int_equal(ta_figure_file_name(other, sizeof other, "a-1-b", 1, "c", TA_FIG_ZENITH), 0);
+    assert_string_not_equal(buf, other);
+    /* and each belongs to its own base only (stale-figure removal) */
+    char prefix[64];
+    assert_int_equal(ta_figure_name_prefix(prefix, sizeof prefix, "a"), 0);
+    size_t pl = strlen(prefix), ol = strlen(other) - strlen(".svg");
+    assert_true(strncmp(other, prefix, pl) == 0);            /* "a-1-b-1-c-zenith" starts with "a-" ... */
+    assert_false(ta_figure_name_rest(other + pl, ol - pl));  /* ... but is not a's figure */
+    assert_true(ta_figure_name_rest(buf + pl, strlen(buf) - strlen(".svg") - pl));
 
     char *out = NULL;
     size_t len;

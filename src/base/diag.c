@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "ta_diag.h"
+#include "ta_text.h"
 
 static char oom_text[] = "out of memory while recording diagnostics";
 static char empty_text[] = "";
@@ -133,9 +134,10 @@ void ta_diag_add(ta_diag_list *l, const char *file, int line, int col, const cha
 
 void ta_diag_print(FILE *out, const ta_diag *d)
 {
+    /* file names, paths and messages quote the input: escaped for the terminal */
     const char *file = d->file ? d->file : "";
     if (*file) {
-        fputs(file, out);
+        ta_text_write(out, file);
         if (d->line > 0) {
             fprintf(out, ":%d", d->line);
             if (d->col > 0)
@@ -149,9 +151,17 @@ void ta_diag_print(FILE *out, const ta_diag *d)
         fputc(' ', out);
     }
     fputs("error: ", out);
-    if (d->path && *d->path)
-        fprintf(out, "%s: ", d->path);
-    fprintf(out, "%s\n", d->message ? d->message : "");
+    if (d->path && *d->path) {
+        ta_text_write(out, d->path);
+        fputs(": ", out);
+    }
+    ta_text_write(out, d->message ? d->message : "");
+    fputc('\n', out);
+}
+
+void ta_diag_print_text(FILE *out, const char *s)
+{
+    ta_text_write(out, s);
 }
 
 void ta_diag_print_all(FILE *out, const ta_diag_list *l)

@@ -69,3 +69,15 @@ void cli_diags(const ta_diag_list *l)
     for (size_t i = 0; l && i < l->count; i++)
         print_error(&l->items[i]);
 }
+
+void cli_note(const char *command, const char *fmt, ...)
+{
+    char message[512];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(message, sizeof message, fmt, ap);
+    va_end(ap);
+    fprintf(stderr, "trackaudit%s%s: note: ", command ? " " : "", command ? command : "");
+    ta_diag_print_text(stderr, message);
+    fputc('\n', stderr);
+}

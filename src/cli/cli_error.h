@@ -40,6 +40,13 @@ int cli_fail(const char *command, ta_status st, const char *fmt, ...)
 #endif
     ;
 
+/* "trackaudit COMMAND: note: message": information, not an error (a wait). */
+void cli_note(const char *command, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
 /* Every diagnostic of a list, in order. */
 void cli_diags(const ta_diag_list *l);
 

@@ -1,12 +1,15 @@
 /*
- * cmd_audit.c - `audit` and `validate`: the user's main job.
- *
- * Order of work, so that bad input never produces partial output:
- *   1. load the rules and every track, collecting all diagnostics, and take
- *      the SHA-256 of every input file for the audit trail;
- *   2. audit every track (a numerical failure stops here, nothing written),
- *      then compute the figures if an HTML or Markdown report is written;
- *   3. write the reports to temporary files, then rename them all into place.
+ * cmd_audit.c - `audit`: the user's main job, in four phases so that bad input
+ * never produces partial output:
+ *   1. load: every input (rules, tracks) is read once into memory, parsed from
+ *      that buffer and hashed from it for the audit trail; every problem of
+ *      every file, and everything the audit can tell from the inputs alone
+ *      (ta_audit_check), is reported before anything is computed.  The output
+ *      is checked too, before the work: -o must not be an input and must be
+ *      writable; a reports directory is locked (output_file.h);
+ *   2. audit every track (a numerical failure stops here, nothing written);
+ *   3. the figures, when an HTML or Markdown report is written;
+ *   4. write: every file to a temporary, then all renamed into place.
  * Progress ("audit: section 3/12") goes to stderr only when it is a terminal,
  * and not with --quiet.  The report date is SOURCE_DATE_EPOCH when set (so
  * that reports are reproducible), else the current time.
@@ -27,14 +30,13 @@
 #include "ta_audit.h"
 #include "ta_document.h"
 #include "ta_figures.h"
+#include "ta_input.h"
 #include "ta_model.h"
 #include "ta_report.h"
-#include "ta_sha256.h"
 
 #define DEFAULT_RULES "rules/containment.yaml"
 #define TRACKS_DIR "tracks"
 #define REPORTS_DIR "reports"
-#define MAX_TRACKS 256
 
 typedef enum { FMT_TEXT, FMT_JSON, FMT_MD, FMT_HTML } report_format;
 
@@ -61,39 +63,60 @@ static int cmp_str(const void *a, const void *b)
     return strcmp(*(char *const *)a, *(char *const *)b);
 }
 
-/* Every *.yaml in tracks/, sorted (so runs are reproducible).  Returns the
- * count, or -1 after printing an error. */
-static int list_tracks(char **paths, int max)
+/* dir/name, malloc'd */
+static char *join(const char *dir, const char *name)
 {
+    size_t need = strlen(dir) + strlen(name) + 2;
+    char *p = malloc(need);
+    if (p)
+        snprintf(p, need, "%s/%s", dir, name);
+    return p;
+}
+
+/* Every *.yaml in tracks/, sorted (so runs are reproducible), into *out
+ * (malloc'd, each path malloc'd).  Returns the count, or -1 after an error. */
+static int list_tracks(char ***out)
+{
+    *out = NULL;
     DIR *d = opendir(TRACKS_DIR);
     if (!d) {
-        cli_error("audit", "cannot open the %s/ directory (run from the project root, or name the track files)",
-                     TRACKS_DIR);
+        cli_error("audit", "cannot open the %s/ directory: %s (it is relative to the working directory: run "
+                  "from the project root, or name the track files)", TRACKS_DIR, strerror(errno));
         return -1;
     }
-    int n = 0;
+    char **paths = NULL;
+    size_t n = 0, cap = 0;
     struct dirent *e;
     while ((e = readdir(d)) != NULL) {
         size_t len = strlen(e->d_name);
         if (len < 6 || strcmp(e->d_name + len - 5, ".yaml") != 0 || e->d_name[0] == '.')
             continue;
-        if (n == max) {
-            cli_error("audit", "more than %d track files in %s/", max, TRACKS_DIR);
+        char *p = join(TRACKS_DIR, e->d_name);
+        if (p && n == cap) {
+            cap = cap ? 2 * cap : 16;
+            char **q = realloc(paths, cap * sizeof *q);
+            if (!q) {
+                free(p);
+                p = NULL;
+            } else {
+                paths = q;
+            }
+        }
+        if (!p) { /* never skip a track silently */
             closedir(d);
-            for (int i = 0; i < n; i++)
+            for (size_t i = 0; i < n; i++)
                 free(paths[i]);
+            free(paths);
+            cli_fail("audit", TA_ERR_NOMEM, "out of memory listing %s/", TRACKS_DIR);
             return -1;
         }
-        size_t need = strlen(TRACKS_DIR) + len + 2;
-        paths[n] = malloc(need);
-        if (!paths[n])
-            break;
-        snprintf(paths[n], need, "%s/%s", TRACKS_DIR, e->d_name);
-        n++;
+        paths[n++] = p;
     }
     closedir(d);
-    qsort(paths, (size_t)n, sizeof *paths, cmp_str);
-    return n;
+    if (n)
+        qsort(paths, n, sizeof *paths, cmp_str);
+    *out = paths;
+    return (int)n;
 }
 
 /* The file's base name without the extension ext (".yaml", ".md"), malloc'd. */
@@ -112,111 +135,52 @@ static char *stem(const char *path, const char *ext)
     return p;
 }
 
-/* dir/name, malloc'd */
-static char *join(const char *dir, const char *name)
-{
-    size_t need = strlen(dir) + strlen(name) + 2;
-    char *p = malloc(need);
-    if (p)
-        snprintf(p, need, "%s/%s", dir, name);
-    return p;
-}
-
 /* ---------------------------------------------------- reports to files */
 
-/* A set of output files committed together: all renamed into place only
- * after every one of them was written. */
-typedef struct {
-    output_file *files;
-    size_t n, cap;
-    int rc;
-} output_set;
-
-static FILE *set_open(output_set *s, char *path /* freed here */)
-{
-    if (s->rc != 0 || !path) {
-        free(path);
-        if (s->rc == 0) {
-            s->rc = cli_fail("audit", TA_ERR_NOMEM, "out of memory");
-        }
-        return NULL;
-    }
-    if (s->n == s->cap) {
-        size_t cap = s->cap ? 2 * s->cap : 16;
-        output_file *p = realloc(s->files, cap * sizeof *p);
-        if (!p) {
-            free(path);
-            s->rc = cli_fail("audit", TA_ERR_NOMEM, "out of memory");
-            return NULL;
-        }
-        s->files = p;
-        s->cap = cap;
-    }
-    s->rc = output_open(&s->files[s->n], path);
-    free(path);
-    if (s->rc != 0)
-        return NULL;
-    return s->files[s->n++].fp;
-}
-
-static void set_close(output_set *s)
-{
-    if (s->rc == 0 && s->n > 0 && s->files[s->n - 1].fp) {
-        s->rc = output_finish(&s->files[s->n - 1]);
-        if (s->rc != 0)
-            s->n--; /* output_finish discarded it */
-    }
-}
-
-static int set_commit(output_set *s)
-{
-    for (size_t i = 0; i < s->n; i++) {
-        if (s->rc == 0)
-            s->rc = output_commit(&s->files[i]);
-        else
-            output_discard(&s->files[i]);
-    }
-    free(s->files);
-    return s->rc;
-}
-
-/* The SVG figures of a Markdown report, in dir, named after base. */
+/* The SVG figures of a Markdown report, in dir, named after base; the
+ * figures of base that this run does not write (sections renamed or gone)
+ * are removed when the set is committed. */
 static void write_figures(output_set *s, const ta_report_doc *doc, const char *dir, const char *base)
 {
+    char prefix[160];
+    if (ta_figure_name_prefix(prefix, sizeof prefix, base) != 0 ||
+        output_set_own(s, dir, prefix, ".svg", ta_figure_name_rest) != 0)
+        return;
     const ta_audit_run *run = doc->run;
-    for (size_t i = 0; s->rc == 0 && i < run->n_tracks; i++) {
+    for (size_t i = 0; i < run->n_tracks; i++) {
         size_t off = ta_doc_section_offset(doc, i);
-        for (size_t k = 0; s->rc == 0 && k < run->tracks[i].n_findings; k++) {
+        for (size_t k = 0; k < run->tracks[i].n_findings; k++) {
             if (!doc->figures[i][k].available)
                 continue;
-            for (int kind = 0; s->rc == 0 && kind < TA_FIG_KIND_COUNT; kind++) {
+            for (int kind = 0; kind < TA_FIG_KIND_COUNT; kind++) {
                 char name[512];
                 if (ta_figure_file_name(name, sizeof name, base, off + k + 1, run->tracks[i].findings[k].section->id,
                                         (ta_fig_kind)kind) != 0) {
                     cli_error("audit", "figure file name too long for '%s'", base);
-                    s->rc = 2;
-                    break;
+                    return;
                 }
-                FILE *fp = set_open(s, join(dir, name));
+                char *path = join(dir, name);
+                FILE *fp = path ? output_set_open(s, path) : NULL;
+                free(path);
                 if (!fp)
-                    break;
+                    return;
                 ta_write_figure_svg(fp, doc, i, k, (ta_fig_kind)kind);
-                set_close(s);
+                if (output_set_close(s) != 0)
+                    return;
             }
         }
     }
 }
 
 /* dir/NAME.{json,md,txt,html} per track, and the Markdown reports' figures. */
-static int write_default_reports(const ta_report_doc *doc, const char *dir)
+static int write_default_reports(output_set *s, const ta_report_doc *doc, const char *dir)
 {
     static const struct {
         const char *ext;
         report_format fmt;
     } kinds[] = {{"json", FMT_JSON}, {"md", FMT_MD}, {"txt", FMT_TEXT}, {"html", FMT_HTML}};
     const ta_audit_run *run = doc->run;
-    output_set s = {NULL, 0, 0, 0};
-    for (size_t i = 0; s.rc == 0 && i < run->n_tracks; i++) {
+    for (size_t i = 0; i < run->n_tracks; i++) {
         ta_audit_run one_run = *run;
         one_run.tracks = &run->tracks[i];
         one_run.n_tracks = 1;
@@ -226,65 +190,64 @@ static int write_default_reports(const ta_report_doc *doc, const char *dir)
             one_trail.tracks = &doc->trail->tracks[i];
         }
         char *base = stem(run->tracks[i].track->file, ".yaml");
+        if (!base)
+            return cli_fail("audit", TA_ERR_NOMEM, "out of memory");
         ta_report_doc one = {&one_run, doc->trail ? &one_trail : NULL, &doc->figures[i], base};
-        for (size_t k = 0; base && s.rc == 0 && k < sizeof kinds / sizeof kinds[0]; k++) {
-            size_t need = strlen(base) + strlen(kinds[k].ext) + 2;
-            char *name = malloc(need);
-            if (name)
-                snprintf(name, need, "%s.%s", base, kinds[k].ext);
-            FILE *fp = set_open(&s, name ? join(dir, name) : NULL);
-            free(name);
-            if (!fp)
-                break;
+        for (size_t k = 0; k < sizeof kinds / sizeof kinds[0]; k++) {
+            size_t need = strlen(dir) + strlen(base) + strlen(kinds[k].ext) + 3;
+            char *path = malloc(need);
+            if (path)
+                snprintf(path, need, "%s/%s.%s", dir, base, kinds[k].ext);
+            if (!path) {
+                free(base);
+                return cli_fail("audit", TA_ERR_NOMEM, "out of memory");
+            }
+            FILE *fp = output_set_open(s, path);
+            free(path);
+            if (!fp) {
+                free(base);
+                return output_set_commit(s); /* commits nothing: the error's exit code */
+            }
             write_report(fp, kinds[k].fmt, &one);
-            set_close(&s);
+            output_set_close(s);
         }
-        if (base)
-            write_figures(&s, &one, dir, base);
-        else if (s.rc == 0) {
-            s.rc = cli_fail("audit", TA_ERR_NOMEM, "out of memory");
-        }
+        write_figures(s, &one, dir, base);
         free(base);
     }
-    return set_commit(&s);
+    return output_set_commit(s);
 }
 
 /* One report at path; a Markdown report gets its figures beside it. */
-static int write_report_file(const ta_report_doc *doc, report_format fmt, const char *path)
+static int write_report_file(output_set *s, const ta_report_doc *doc, report_format fmt, const char *path)
 {
-    output_set s = {NULL, 0, 0, 0};
-    char *dir = NULL, *base = NULL;
     ta_report_doc d = *doc;
+    char *dir = NULL, *base = NULL;
     if (fmt == FMT_MD) {
         const char *slash = strrchr(path, '/');
         size_t dl = slash ? (size_t)(slash - path) : 1;
+        if (slash == path)
+            dl = 1;
         dir = malloc(dl + 1);
         base = stem(path, ".md");
-        if (dir) {
-            memcpy(dir, slash ? path : ".", dl);
-            dir[dl] = '\0';
-        }
         if (!dir || !base) {
             free(dir);
             free(base);
             return cli_fail("audit", TA_ERR_NOMEM, "out of memory");
         }
+        memcpy(dir, slash ? path : ".", dl);
+        dir[dl] = '\0';
         d.figure_base = base;
     }
-    size_t len = strlen(path);
-    char *copy = malloc(len + 1);
-    if (copy)
-        memcpy(copy, path, len + 1);
-    FILE *fp = set_open(&s, copy);
+    FILE *fp = output_set_open(s, path);
     if (fp) {
         write_report(fp, fmt, &d);
-        set_close(&s);
+        output_set_close(s);
     }
-    if (fmt == FMT_MD)
-        write_figures(&s, &d, dir, base);
+    if (fp && fmt == FMT_MD)
+        write_figures(s, &d, dir, base);
     free(dir);
     free(base);
-    return set_commit(&s);
+    return output_set_commit(s);
 }
 
 /* ------------------------------------------------------------ trail */
@@ -310,17 +273,6 @@ static int report_date(char *buf, size_t len)
     struct tm tm;
     if (!gmtime_r(&t, &tm) || strftime(buf, len, "%Y-%m-%dT%H:%M:%SZ", &tm) == 0) {
         cli_error("audit", "cannot format the report date");
-        return 2;
-    }
-    return 0;
-}
-
-static int hash_file(const char *path, ta_trail_file *out)
-{
-    char msg[512];
-    out->path = path;
-    if (ta_sha256_file(path, out->sha256, msg, sizeof msg) != TA_OK) {
-        cli_error(NULL, "%s", msg);
         return 2;
     }
     return 0;
@@ -378,10 +330,150 @@ static void on_audited(size_t done, size_t total, void *ctx)
 
 /* ------------------------------------------------------------- audit */
 
+/* What one run holds; freed by run_free. */
+typedef struct {
+    ta_input rules_in;
+    ta_input *track_in;
+    ta_rules rules;
+    ta_track *tracks;
+    ta_track_audit *audits;
+    ta_trail_file *hashes;
+    ta_section_figures **figs;
+    size_t n;
+    ta_diag_list diags;
+    ta_sim *sim;
+    output_set *out;
+} run_state;
+
+static void run_free(run_state *r)
+{
+    ta_sim_free(r->sim);
+    for (size_t i = 0; r->figs && i < r->n; i++) {
+        for (size_t k = 0; r->figs[i] && k < r->audits[i].n_findings; k++)
+            ta_section_figures_free(&r->figs[i][k]);
+        free(r->figs[i]);
+    }
+    for (size_t i = 0; r->audits && i < r->n; i++)
+        ta_track_audit_free(&r->audits[i]);
+    for (size_t i = 0; r->tracks && i < r->n; i++)
+        ta_track_free(&r->tracks[i]);
+    for (size_t i = 0; r->track_in && i < r->n; i++)
+        ta_input_free(&r->track_in[i]);
+    ta_input_free(&r->rules_in);
+    free(r->figs);
+    free(r->hashes);
+    free(r->audits);
+    free(r->tracks);
+    free(r->track_in);
+    ta_rules_free(&r->rules);
+    ta_diag_free(&r->diags);
+    output_set_free(r->out);
+}
+
+/* Phase 1: read every input once, parse it, check what can be checked before
+ * simulating; every diagnostic of every file.  0, or the exit code. */
+static int load(run_state *r, const char *rules_path, const char **paths, const ta_audit_options *aopt)
+{
+    int stdin_uses = strcmp(rules_path, "-") == 0;
+    for (size_t i = 0; i < r->n; i++)
+        stdin_uses += strcmp(paths[i], "-") == 0;
+    if (stdin_uses > 1)
+        return cli_fail("audit", TA_ERR_INPUT, "standard input ('-') can be read only once");
+    int bad = ta_input_read(rules_path, &r->rules_in, &r->diags) != TA_OK;
+    if (!bad)
+        bad = ta_rules_parse(r->rules_in.name, r->rules_in.data, r->rules_in.len, &r->rules, &r->diags) != TA_OK;
+    else if (strcmp(rules_path, DEFAULT_RULES) == 0) {
+        ta_diag_add(&r->diags, rules_path, 0, 0, "", "the default rules path is relative to the working directory: "
+                    "run from the project root, or give --rules FILE");
+    }
+    const int rules_bad = bad;
+    for (size_t i = 0; i < r->n; i++) {
+        int track_bad = ta_input_read(paths[i], &r->track_in[i], &r->diags) != TA_OK;
+        if (!track_bad)
+            track_bad = ta_track_parse(r->track_in[i].name, r->track_in[i].data, r->track_in[i].len, &r->tracks[i],
+                                       &r->diags) != TA_OK;
+        /* what the audit can tell from the inputs alone, for every track */
+        if (!rules_bad && !track_bad)
+            track_bad = ta_audit_check(&r->tracks[i], &r->rules, aopt, &r->diags) != TA_OK;
+        bad |= track_bad;
+    }
+    if (bad) {
+        cli_diags(&r->diags);
+        return CLI_EXIT_INPUT;
+    }
+    /* the trail hashes the bytes that were parsed */
+    for (size_t i = 0; i < r->n; i++) {
+        r->hashes[i].path = r->track_in[i].name;
+        memcpy(r->hashes[i].sha256, r->track_in[i].sha256, sizeof r->hashes[i].sha256);
+    }
+    /* no output may replace an input */
+    int rc = r->rules_in.regular ? output_set_guard(r->out, r->rules_in.name, r->rules_in.dev, r->rules_in.ino) : 0;
+    for (size_t i = 0; rc == 0 && i < r->n; i++)
+        if (r->track_in[i].regular)
+            rc = output_set_guard(r->out, r->track_in[i].name, r->track_in[i].dev, r->track_in[i].ino);
+    return rc;
+}
+
+/* Phase 2: audit every track.  0, or the exit code. */
+static int audit_all(run_state *r, ta_audit_options *aopt, progress *prog, ta_sim_settings *settings)
+{
+    char msg[512];
+    ta_sim_settings_defaults(settings);
+    r->sim = ta_sim_create(settings, msg, sizeof msg);
+    if (!r->sim)
+        return cli_fail("audit", TA_ERR_NUMERIC, "%s", msg);
+    for (size_t i = 0; i < r->n; i++)
+        prog->total += r->tracks[i].n_sections;
+    track_progress tprog = {prog, 0};
+    aopt->progress = on_audited;
+    aopt->progress_ctx = &tprog;
+    for (size_t i = 0; i < r->n; i++) {
+        ta_status st = ta_audit_track(r->sim, &r->tracks[i], &r->rules, aopt, &r->audits[i], &r->diags);
+        tprog.offset += r->tracks[i].n_sections;
+        if (st != TA_OK) {
+            progress_end(prog);
+            cli_diags(&r->diags);
+            return cli_exit_code(st);
+        }
+    }
+    aopt->progress = NULL;
+    return 0;
+}
+
+/* Phase 3: the figures of every finding.  0, or the exit code. */
+static int figures_all(run_state *r, progress *prog)
+{
+    char msg[512];
+    prog->what = "figures";
+    prog->done = 0;
+    for (size_t i = 0; i < r->n; i++) {
+        r->figs[i] = calloc(r->audits[i].n_findings ? r->audits[i].n_findings : 1, sizeof *r->figs[i]);
+        if (!r->figs[i]) {
+            progress_end(prog);
+            return cli_fail("audit", TA_ERR_NOMEM, "out of memory");
+        }
+        for (size_t k = 0; k < r->audits[i].n_findings; k++) {
+            on_section(k, r->audits[i].n_findings, prog);
+            const ta_finding *f = &r->audits[i].findings[k];
+            ta_status st = ta_section_figures_compute(r->sim, &r->rules, f, &r->figs[i][k], msg, sizeof msg);
+            if (st != TA_OK) {
+                progress_end(prog);
+                ta_diag_add(&r->diags, r->tracks[i].file, f->section->line, f->section->col, "",
+                            "section '%s': %s", f->section->id, msg);
+                cli_diags(&r->diags);
+                return cli_exit_code(st);
+            }
+        }
+    }
+    progress_end(prog);
+    return 0;
+}
+
 int cmd_audit(int argc, char **argv)
 {
     opt o[] = {
-        {"--rules", OPT_STRING, "FILE", "rule set", false, 0, 0, false, false, NULL, false, 0, DEFAULT_RULES},
+        {"--rules", OPT_STRING, "FILE", "rule set ('-': standard input); relative to the working directory",
+         false, 0, 0, false, false, NULL, false, 0, DEFAULT_RULES},
         {"--format", OPT_CHOICE, "", "report format", false, 0, 0, false, false, "text|json|md|html", false, 0, "text"},
         {"-o", OPT_STRING, "FILE", "write the report here (atomically) instead of stdout; md: figures beside it",
          false, 0, 0, false, false, NULL, false, 0, NULL},
@@ -399,46 +491,55 @@ int cmd_audit(int argc, char **argv)
     long cpus = sysconf(_SC_NPROCESSORS_ONLN);
     o[O_JOBS].number = cpus < 1 ? 1 : cpus > 8 ? 8 : (double)cpus;
     const size_t n = sizeof o / sizeof o[0];
-    const char *positional[MAX_TRACKS];
+    const char **positional = malloc((size_t)(argc > 0 ? argc : 1) * sizeof *positional);
+    if (!positional)
+        return cli_fail("audit", TA_ERR_NOMEM, "out of memory");
     size_t n_pos = 0;
     bool help;
-    if (opts_parse("audit", o, n, argc, argv, 2, positional, MAX_TRACKS, &n_pos, &help) != 0)
+    if (opts_parse("audit", o, n, argc, argv, 2, positional, (size_t)argc, &n_pos, &help) != 0) {
+        free(positional);
         return 2;
+    }
     if (help) {
+        free(positional);
         opts_help("audit", "[TRACK.yaml ...] [--rules FILE] [--format text|json|md|html] [-o FILE]",
-                     "Audit every fillet location of the tracks: PASS or FAIL per section.\n"
-                     "With no track argument: every tracks/*.yaml, summary on stdout, reports written to\n"
-                     "reports/NAME.{json,md,txt,html} and the Markdown reports' figures to reports/NAME-*.svg.\n"
-                     "The report date is SOURCE_DATE_EPOCH when set, else now (UTC).\n"
-                     "Exit 0 all pass, 1 any fails, 2 bad input, 3 numerical failure.",
-                     o, n);
+                  "Audit every fillet location of the tracks: PASS or FAIL per section.\n"
+                  "With no track argument: every tracks/*.yaml, summary on stdout, reports written to\n"
+                  "reports/NAME.{json,md,txt,html} and the Markdown reports' figures to reports/NAME-*.svg,\n"
+                  "all or nothing (a reports directory is locked: a second run waits for the first).\n"
+                  "'-' as a track or --rules reads standard input; '--' ends the options.\n"
+                  "The report date is SOURCE_DATE_EPOCH when set, else now (UTC).\n"
+                  "Exit 0 all pass, 1 any fails, 2 bad input or output, 3 numerical failure.",
+                  o, n);
         return 0;
     }
     const int default_mode = n_pos == 0;
     if (default_mode && o[O_OUT].seen) {
-        cli_error("audit", "-o: needs track files (with none, reports go to %s/)", o[O_DIR].text);
-        return 2;
+        free(positional);
+        return cli_fail("audit", TA_ERR_INPUT, "-o: needs track files (with none, reports go to %s/)",
+                        o[O_DIR].text);
     }
     if (!default_mode && o[O_DIR].seen) {
-        cli_error("audit", "--reports-dir: only with no track files (use -o FILE)");
-        return 2;
+        free(positional);
+        return cli_fail("audit", TA_ERR_INPUT, "--reports-dir: only with no track files (use -o FILE)");
     }
     report_format fmt = format_of(o[O_FORMAT].text);
     const int want_figures = default_mode || fmt == FMT_MD || fmt == FMT_HTML;
     char date[32];
-    if (report_date(date, sizeof date) != 0)
+    if (report_date(date, sizeof date) != 0) {
+        free(positional);
         return 2;
-
-    char *listed[MAX_TRACKS];
+    }
+    char **listed = NULL;
     int n_listed = 0;
     const char **paths = positional;
     size_t n_paths = n_pos;
     if (default_mode) {
-        n_listed = list_tracks(listed, MAX_TRACKS);
-        if (n_listed < 0)
-            return 2;
-        if (n_listed == 0) {
-            cli_error("audit", "no *.yaml track files in %s/", TRACKS_DIR);
+        n_listed = list_tracks(&listed);
+        if (n_listed <= 0) {
+            if (n_listed == 0)
+                cli_error("audit", "no *.yaml track files in %s/", TRACKS_DIR);
+            free(positional);
             return 2;
         }
         paths = (const char **)listed;
@@ -446,112 +547,60 @@ int cmd_audit(int argc, char **argv)
     }
 
     int rc = 0;
-    ta_diag_list diags;
-    ta_diag_init(&diags);
-    ta_rules rules;
-    memset(&rules, 0, sizeof rules);
-    ta_track *tracks = calloc(n_paths, sizeof *tracks);
-    ta_track_audit *audits = calloc(n_paths, sizeof *audits);
-    ta_trail_file *hashes = calloc(n_paths, sizeof *hashes);
-    ta_section_figures **figs = calloc(n_paths, sizeof *figs);
-    ta_sim *sim = NULL;
+    run_state r;
+    memset(&r, 0, sizeof r);
+    ta_diag_init(&r.diags);
+    r.n = n_paths;
+    r.track_in = calloc(n_paths, sizeof *r.track_in);
+    r.tracks = calloc(n_paths, sizeof *r.tracks);
+    r.audits = calloc(n_paths, sizeof *r.audits);
+    r.hashes = calloc(n_paths, sizeof *r.hashes);
+    r.figs = calloc(n_paths, sizeof *r.figs);
+    r.out = output_set_create("audit");
     progress prog = {isatty(STDERR_FILENO) && !o[O_QUIET].seen, "section", 0, 0, 0};
-    if (!tracks || !audits || !hashes || !figs) {
+    ta_audit_options aopt;
+    ta_audit_options_defaults(&aopt);
+    aopt.speed_scale = o[O_SCALE].number;
+    aopt.threads = (int)o[O_JOBS].number;
+    if (!r.track_in || !r.tracks || !r.audits || !r.hashes || !r.figs || !r.out) {
         rc = cli_fail("audit", TA_ERR_NOMEM, "out of memory");
         goto done;
     }
 
-    /* 1. load everything, reporting every problem of every file */
-    ta_audit_options aopt;
-    ta_audit_options_defaults(&aopt);
-    aopt.speed_scale = o[O_SCALE].number;
-    int rules_bad = ta_rules_load(o[O_RULES].text, &rules, &diags) != TA_OK;
-    int bad = rules_bad;
-    for (size_t i = 0; i < n_paths; i++) {
-        int track_bad = ta_track_load(paths[i], &tracks[i], &diags) != TA_OK;
-        bad |= track_bad;
-        /* what the audit can tell from the inputs alone, for every track, before
-         * any simulation: all the input errors of the run at once */
-        if (!rules_bad && !track_bad)
-            bad |= ta_audit_check(&tracks[i], &rules, &aopt, &diags) != TA_OK;
-    }
-    if (bad) {
-        cli_diags(&diags);
-        rc = 2;
+    /* 1. load, and check the output before the work */
+    rc = load(&r, o[O_RULES].text, paths, &aopt);
+    if (rc == 0 && default_mode)
+        rc = output_set_lock_dir(r.out, o[O_DIR].text);
+    else if (rc == 0 && o[O_OUT].seen)
+        rc = output_set_check_target(r.out, o[O_OUT].text, fmt == FMT_MD);
+    if (rc != 0)
         goto done;
-    }
     ta_audit_trail trail;
     memset(&trail, 0, sizeof trail);
     trail.date_utc = date;
-    trail.tracks = hashes;
-    rc = hash_file(rules.file, &trail.rules);
-    for (size_t i = 0; rc == 0 && i < n_paths; i++)
-        rc = hash_file(tracks[i].file, &hashes[i]);
+    trail.tracks = r.hashes;
+    trail.rules.path = r.rules_in.name;
+    memcpy(trail.rules.sha256, r.rules_in.sha256, sizeof trail.rules.sha256);
+
+    /* 2. audit; 3. figures */
+    rc = audit_all(&r, &aopt, &prog, &trail.sim);
+    if (rc == 0 && want_figures)
+        rc = figures_all(&r, &prog);
     if (rc != 0)
         goto done;
 
-    /* 2. audit, then the figures */
-    char msg[512];
-    ta_sim_settings_defaults(&trail.sim);
-    sim = ta_sim_create(&trail.sim, msg, sizeof msg);
-    if (!sim) {
-        cli_error("audit", "%s", msg);
-        rc = 3;
-        goto done;
-    }
-    for (size_t i = 0; i < n_paths; i++)
-        prog.total += tracks[i].n_sections;
-    aopt.threads = (int)o[O_JOBS].number;
-    track_progress tprog = {&prog, 0};
-    aopt.progress = on_audited;
-    aopt.progress_ctx = &tprog;
-    for (size_t i = 0; i < n_paths; i++) {
-        ta_status st = ta_audit_track(sim, &tracks[i], &rules, &aopt, &audits[i], &diags);
-        tprog.offset += tracks[i].n_sections;
-        if (st != TA_OK) {
-            progress_end(&prog);
-            cli_diags(&diags);
-            rc = cli_exit_code(st);
-            goto done;
-        }
-    }
-    prog.what = "figures";
-    prog.done = 0;
-    for (size_t i = 0; want_figures && i < n_paths; i++) {
-        figs[i] = calloc(audits[i].n_findings ? audits[i].n_findings : 1, sizeof *figs[i]);
-        if (!figs[i]) {
-            progress_end(&prog);
-            rc = cli_fail("audit", TA_ERR_NOMEM, "out of memory");
-            goto done;
-        }
-        for (size_t k = 0; k < audits[i].n_findings; k++) {
-            on_section(k, audits[i].n_findings, &prog);
-            const ta_finding *f = &audits[i].findings[k];
-            ta_status st = ta_section_figures_compute(sim, &rules, f, &figs[i][k], msg, sizeof msg);
-            if (st != TA_OK) {
-                progress_end(&prog);
-                ta_diag_add(&diags, tracks[i].file, f->section->line, f->section->col, "", "section '%s': %s",
-                            f->section->id, msg);
-                cli_diags(&diags);
-                rc = cli_exit_code(st);
-                goto done;
-            }
-        }
-    }
-    progress_end(&prog);
-
-    /* 3. write */
-    ta_audit_run run = {TA_VERSION, &rules, audits, n_paths, aopt.speed_scale};
-    ta_report_doc doc = {&run, &trail, want_figures ? figs : NULL, NULL};
+    /* 4. write */
+    ta_audit_run run = {TA_VERSION, &r.rules, r.audits, n_paths, aopt.speed_scale};
+    ta_report_doc doc = {&run, &trail, want_figures ? r.figs : NULL, NULL};
     if (default_mode) {
-        rc = write_default_reports(&doc, o[O_DIR].text);
+        rc = write_default_reports(r.out, &doc, o[O_DIR].text);
         if (rc == 0) {
             write_report(stdout, fmt, &doc);
             if (fmt == FMT_TEXT)
                 printf("reports written to %s/ (json, md, txt, html per track; svg figures)\n", o[O_DIR].text);
         }
     } else if (o[O_OUT].seen) {
-        rc = write_report_file(&doc, fmt, o[O_OUT].text);
+        rc = write_report_file(r.out, &doc, fmt, o[O_OUT].text);
     } else {
         write_report(stdout, fmt, &doc);
     }
@@ -562,83 +611,10 @@ int cmd_audit(int argc, char **argv)
     }
 
 done:
-    ta_sim_free(sim);
-    for (size_t i = 0; figs && i < n_paths; i++) {
-        for (size_t k = 0; figs[i] && k < audits[i].n_findings; k++)
-            ta_section_figures_free(&figs[i][k]);
-        free(figs[i]);
-    }
-    for (size_t i = 0; audits && i < n_paths; i++)
-        ta_track_audit_free(&audits[i]);
-    for (size_t i = 0; tracks && i < n_paths; i++)
-        ta_track_free(&tracks[i]);
-    free(figs);
-    free(hashes);
-    free(audits);
-    free(tracks);
-    ta_rules_free(&rules);
-    ta_diag_free(&diags);
+    run_free(&r);
     for (int i = 0; i < n_listed; i++)
         free(listed[i]);
+    free(listed);
+    free(positional);
     return rc;
-}
-
-/* A rules file has a top-level `containment:` or `entry_angle_deg:` key; anything
- * else is read as a track (and gets the track loader's diagnostics). */
-static int looks_like_rules(const char *path)
-{
-    FILE *f = fopen(path, "r");
-    if (!f)
-        return 0;
-    char line[512];
-    int rules = 0;
-    while (!rules && fgets(line, sizeof line, f))
-        rules = strncmp(line, "containment:", 12) == 0 || strncmp(line, "entry_angle_deg:", 16) == 0;
-    fclose(f);
-    return rules;
-}
-
-int cmd_validate(int argc, char **argv)
-{
-    const char *files[MAX_TRACKS];
-    size_t n_files = 0;
-    bool help;
-    if (opts_parse("validate", NULL, 0, argc, argv, 2, files, MAX_TRACKS, &n_files, &help) != 0)
-        return 2;
-    if (help || n_files == 0) {
-        if (!help) {
-            cli_error("validate", "no files given (usage: trackaudit validate FILE...)");
-            return 2;
-        }
-        opts_help("validate", "FILE...",
-                     "Check track and rule files (a file with a top-level 'containment:' or 'entry_angle_deg:'\n"
-                     "key is a rule set) without simulating.  Exit 0 all valid, 2 otherwise.",
-                     NULL, 0);
-        return 0;
-    }
-    ta_diag_list diags;
-    ta_diag_init(&diags);
-    int bad = 0;
-    for (size_t i = 0; i < n_files; i++) {
-        if (looks_like_rules(files[i])) {
-            ta_rules r;
-            if (ta_rules_load(files[i], &r, &diags) == TA_OK) {
-                printf("%s: ok: rules '%s'\n", files[i], r.name);
-                ta_rules_free(&r);
-            } else {
-                bad = 1;
-            }
-        } else {
-            ta_track t;
-            if (ta_track_load(files[i], &t, &diags) == TA_OK) {
-                printf("%s: ok: track '%s', %zu sections\n", files[i], t.name, t.n_sections);
-                ta_track_free(&t);
-            } else {
-                bad = 1;
-            }
-        }
-    }
-    cli_diags(&diags);
-    ta_diag_free(&diags);
-    return bad ? 2 : 0;
 }

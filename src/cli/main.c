@@ -6,6 +6,7 @@
 
 #include "cli_error.h"
 #include "commands.h"
+#include "output_file.h"
 
 static void usage(FILE *out)
 {
@@ -27,7 +28,7 @@ static void usage(FILE *out)
           out);
 }
 
-int main(int argc, char **argv)
+static int run(int argc, char **argv)
 {
     if (argc < 2) {
         usage(stderr);
@@ -56,4 +57,17 @@ int main(int argc, char **argv)
         return cmd_validate(argc, argv);
     cli_error(NULL, "unknown command '%s' (see 'trackaudit --help')", cmd);
     return 2;
+}
+
+int main(int argc, char **argv)
+{
+    /* a closed stdout makes writes fail (and is reported), never sends them
+     * into the first file the run opens */
+    output_guard_std_fds();
+    int rc = run(argc, argv);
+    /* every write to stdout is checked, the last ones at fflush/fclose: a
+     * failure is a message and exit 2, as in GNU coreutils' close_stdout */
+    if (output_close_stdout() != 0)
+        rc = CLI_EXIT_INPUT;
+    return rc;
 }

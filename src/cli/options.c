@@ -99,13 +99,18 @@ int opts_parse(const char *command, opt *opts, size_t n_opts, int argc, char **a
     *help = false;
     if (n_positional)
         *n_positional = 0;
+    bool options_done = false;
     for (int i = first; i < argc; i++) {
         const char *arg = argv[i];
-        if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
+        if (!options_done && strcmp(arg, "--") == 0) {
+            options_done = true; /* the rest are arguments, even "-x" or "--help" */
+            continue;
+        }
+        if (!options_done && (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0)) {
             *help = true;
             return 0;
         }
-        if (arg[0] != '-' || arg[1] == '\0') {
+        if (options_done || arg[0] != '-' || arg[1] == '\0') {
             if (!positional || !n_positional || *n_positional >= max_positional) {
                 cli_error(command, "unexpected argument '%s' (see 'trackaudit %s --help')", arg, command);
                 return 2;

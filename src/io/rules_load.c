@@ -177,3 +177,28 @@ void ta_rules_free(ta_rules *r)
     free(r->description);
     memset(r, 0, sizeof *r);
 }
+
+bool ta_is_rules_document(const char *buf, size_t len)
+{
+    /* The parsed document decides, whatever its style (block or flow): a
+     * top-level key that only rule sets have, and none that only tracks have. */
+    static const char *const RULES_ONLY[] = {"speed", "entry_angle_deg", "containment", "fillets", "simulation",
+                                             "min_tolerances"};
+    static const char *const TRACK_ONLY[] = {"turns", "speeds", "default_tolerances", "state", "sources"};
+    ta_diag_list quiet;
+    ta_diag_init(&quiet);
+    ta_yf_ctx c;
+    ta_yf_ctx_init(&c, "", &quiet);
+    ta_yf_node *root = NULL;
+    bool rules = false;
+    if (ta_yf_parse(&c, buf, len, &root) == TA_OK && root) {
+        for (size_t i = 0; i < N_OF(RULES_ONLY); i++)
+            rules |= ta_yf_get(root, RULES_ONLY[i]) != NULL;
+        for (size_t i = 0; i < N_OF(TRACK_ONLY); i++)
+            rules &= ta_yf_get(root, TRACK_ONLY[i]) == NULL;
+    }
+    ta_yf_free(root);
+    ta_yf_ctx_finish(&c);
+    ta_diag_free(&quiet);
+    return rules;
+}

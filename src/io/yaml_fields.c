@@ -18,10 +18,13 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <libfyaml.h>
 
+#include "ta_input.h"
 #include "yaml_fields.h"
 
 #define MAX_DEPTH 64       /* nesting deeper than this is not a track file */
@@ -81,63 +84,17 @@ ta_status ta_yf_read_file(ta_yf_ctx *c, const char *path, char **buf, size_t *le
 {
     *buf = NULL;
     *len = 0;
-    FILE *f = fopen(path, "rb");
-    if (!f) {
+    int fd = open(path, O_RDONLY | O_NOCTTY);
+    if (fd < 0) {
         ta_yf_error(c, NULL, "", "cannot open: %s", strerror(errno));
         return TA_ERR_IO;
     }
-    struct stat st;
-    if (fstat(fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
-        fclose(f);
-        ta_yf_error(c, NULL, "", "cannot read: %s", strerror(EISDIR));
-        return TA_ERR_IO;
-    }
-    if (fstat(fileno(f), &st) == 0 && S_ISREG(st.st_mode) && st.st_size > (off_t)TA_MAX_FILE_BYTES) {
-        fclose(f);
-        ta_yf_error(c, NULL, "", "file is too large (%lld bytes; the limit is %u bytes)",
-                    (long long)st.st_size, TA_MAX_FILE_BYTES);
-        return TA_ERR_INPUT;
-    }
-    size_t cap = 0, n = 0;
-    char *p = NULL;
-    for (;;) {
-        if (n == cap) {
-            size_t ncap = cap ? cap * 2 : 65536;
-            if (ncap > (size_t)TA_MAX_FILE_BYTES + 1)
-                ncap = (size_t)TA_MAX_FILE_BYTES + 1;
-            if (ncap == cap)
-                break;   /* read one byte more than the limit: too large */
-            char *q = realloc(p, ncap);
-            if (!q) {
-                free(p);
-                fclose(f);
-                ta_yf_error(c, NULL, "", "out of memory reading the file");
-                return TA_ERR_NOMEM;
-            }
-            p = q;
-            cap = ncap;
-        }
-        size_t got = fread(p + n, 1, cap - n, f);
-        n += got;
-        if (got == 0)
-            break;
-    }
-    if (ferror(f)) {
-        int e = errno;
-        free(p);
-        fclose(f);
-        ta_yf_error(c, NULL, "", "cannot read: %s", strerror(e));
-        return TA_ERR_IO;
-    }
-    fclose(f);
-    if (n > TA_MAX_FILE_BYTES) {
-        free(p);
-        ta_yf_error(c, NULL, "", "file is too large (more than %u bytes)", TA_MAX_FILE_BYTES);
-        return TA_ERR_INPUT;
-    }
-    *buf = p;
-    *len = n;
-    return TA_OK;
+    char msg[256];
+    ta_status st = ta_input_read_fd(fd, buf, len, msg, sizeof msg); /* the one reader (ta_input.h) */
+    close(fd);
+    if (st != TA_OK)
+        ta_yf_error(c, NULL, "", "%s", msg);
+    return st;
 }
 
 /* ==== parsing ======================================================================= */

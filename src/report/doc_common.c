@@ -94,17 +94,53 @@ static size_t safe_copy(char *dst, size_t cap, const char *src, size_t max)
     return n;
 }
 
+int ta_figure_name_prefix(char *buf, size_t len, const char *base)
+{
+    char b[128];
+    safe_copy(b, sizeof b, base, 100);
+    /* a leading '.' would hide the file */
+    if (b[0] == '.')
+        b[0] = '_';
+    int n = snprintf(buf, len, "%s-", b);
+    return n < 0 || (size_t)n >= len ? -1 : 0;
+}
+
 int ta_figure_file_name(char *buf, size_t len, const char *base, size_t number, const char *section_id,
                         ta_fig_kind kind)
 {
-    char b[128], id[48];
-    safe_copy(b, sizeof b, base, 100);
+    char b[136], id[48];
+    if (ta_figure_name_prefix(b, sizeof b, base) != 0)
+        return -1;
     safe_copy(id, sizeof id, section_id, 40);
-    /* a leading '.' would hide the file; '-' is harmless after BASE */
-    if (b[0] == '.')
-        b[0] = '_';
-    int n = snprintf(buf, len, "%s-%zu-%s-%s.svg", b, number, id, ta_fig_kind_name(kind));
+    /* no '-' in the id: the name then reads unambiguously from the right */
+    for (char *p = id; *p; p++)
+        if (*p == '-')
+            *p = '_';
+    int n = snprintf(buf, len, "%s%zu-%s-%s.svg", b, number, id, ta_fig_kind_name(kind));
     return n < 0 || (size_t)n >= len ? -1 : 0;
+}
+
+int ta_figure_name_rest(const char *rest, size_t len)
+{
+    size_t i = 0;
+    while (i < len && rest[i] >= '0' && rest[i] <= '9')
+        i++;
+    if (i == 0 || i == len || rest[i] != '-')
+        return 0;
+    const char *last = NULL;
+    for (size_t k = i + 1; k < len; k++)
+        if (rest[k] == '-') {
+            if (last)
+                return 0; /* more than one '-' after N: another base's figure */
+            last = rest + k;
+        }
+    if (!last)
+        return 0;
+    size_t kl = len - (size_t)(last + 1 - rest);
+    for (int k = 0; k < TA_FIG_KIND_COUNT; k++)
+        if (strlen(KIND_NAME[k]) == kl && strncmp(last + 1, KIND_NAME[k], kl) == 0)
+            return 1;
+    return 0;
 }
 
 size_t ta_doc_section_offset(const ta_report_doc *doc, size_t track)

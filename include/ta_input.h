@@ -1,0 +1,44 @@
+/*
+ * ta_input.h - an input file read once into memory.  The loaders parse that
+ * buffer and the audit trail hashes the same buffer, so what is hashed is what
+ * was parsed, and pipes, FIFOs and process substitution work (a second read of
+ * a pipe finds it empty).  "-" is standard input.
+ *
+ * The file's type and size are checked before it is read: a directory is
+ * refused, a regular file larger than TA_MAX_FILE_BYTES is refused without
+ * reading it, anything else (a pipe, a character device) is read up to one
+ * byte past the limit, so that /dev/zero is refused in milliseconds.
+ */
+#ifndef TA_INPUT_H
+#define TA_INPUT_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <sys/types.h>
+
+#include "ta_diag.h"
+#include "ta_sha256.h"
+#include "ta_status.h"
+
+#define TA_STDIN_NAME "<stdin>" /* how "-" is named in messages and the audit trail */
+
+typedef struct {
+    const char *name;   /* the path as given, or TA_STDIN_NAME for "-" (not owned) */
+    char *data;         /* the bytes read, NUL-terminated (len excludes it) */
+    size_t len;
+    dev_t dev;          /* identity of what was read (fstat), so that an output */
+    ino_t ino;          /*   can refuse to replace an input however it is spelt */
+    bool regular;       /* a regular file (dev/ino name it on disk) */
+    char sha256[TA_SHA256_HEX_LEN + 1]; /* of data[0..len) */
+} ta_input;
+
+/* Read path ("-": standard input) once.  TA_OK, or TA_ERR_IO / TA_ERR_INPUT /
+ * TA_ERR_NOMEM with one diagnostic "NAME: error: ..." added to diags. */
+ta_status ta_input_read(const char *path, ta_input *out, ta_diag_list *diags);
+
+/* Read an open descriptor (the same checks); the message goes to msg. */
+ta_status ta_input_read_fd(int fd, char **data, size_t *len, char *msg, size_t msg_len);
+
+void ta_input_free(ta_input *in);
+
+#endif

@@ -1,0 +1,85 @@
+/*
+ * cmd_validate.c - `validate FILE...`: check track and rule files without
+ * simulating.  Each file is read once (type and size checked before reading,
+ * so /dev/zero or a 1 TB sparse file is refused at once; pipes, FIFOs and "-"
+ * work), and the parsed document decides whether it is a rule set or a track.
+ * Exit 0 all valid, 2 otherwise.
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli_error.h"
+#include "commands.h"
+#include "options.h"
+#include "ta_input.h"
+#include "ta_model.h"
+#include "ta_text.h"
+
+int cmd_validate(int argc, char **argv)
+{
+    const char **files = malloc((size_t)(argc > 0 ? argc : 1) * sizeof *files);
+    if (!files)
+        return cli_fail("validate", TA_ERR_NOMEM, "out of memory");
+    size_t n_files = 0;
+    bool help;
+    if (opts_parse("validate", NULL, 0, argc, argv, 2, files, (size_t)argc, &n_files, &help) != 0) {
+        free(files);
+        return 2;
+    }
+    if (help || n_files == 0) {
+        free(files);
+        if (!help) {
+            cli_error("validate", "no files given (usage: trackaudit validate FILE...)");
+            return 2;
+        }
+        opts_help("validate", "FILE...",
+                  "Check track and rule files without simulating.  A document with a top-level key only\n"
+                  "rule sets have (speed, entry_angle_deg, containment, fillets, ...) is a rule set, else\n"
+                  "a track.  '-' reads standard input.  Exit 0 all valid, 2 otherwise.",
+                  NULL, 0);
+        return 0;
+    }
+    ta_diag_list diags;
+    ta_diag_init(&diags);
+    int bad = 0, stdin_used = 0;
+    for (size_t i = 0; i < n_files; i++) {
+        if (strcmp(files[i], "-") == 0 && stdin_used++) {
+            ta_diag_add(&diags, TA_STDIN_NAME, 0, 0, "", "standard input ('-') given more than once");
+            bad = 1;
+            continue;
+        }
+        ta_input in;
+        if (ta_input_read(files[i], &in, &diags) != TA_OK) {
+            bad = 1;
+            continue;
+        }
+        if (ta_is_rules_document(in.data, in.len)) {
+            ta_rules r;
+            if (ta_rules_parse(in.name, in.data, in.len, &r, &diags) == TA_OK) {
+                ta_text_write(stdout, in.name);
+                fputs(": ok: rules '", stdout);
+                ta_text_write(stdout, r.name);
+                fputs("'\n", stdout);
+                ta_rules_free(&r);
+            } else {
+                bad = 1;
+            }
+        } else {
+            ta_track t;
+            if (ta_track_parse(in.name, in.data, in.len, &t, &diags) == TA_OK) {
+                ta_text_write(stdout, in.name);
+                fputs(": ok: track '", stdout);
+                ta_text_write(stdout, t.name);
+                printf("', %zu sections\n", t.n_sections);
+                ta_track_free(&t);
+            } else {
+                bad = 1;
+            }
+        }
+        ta_input_free(&in);
+    }
+    cli_diags(&diags);
+    ta_diag_free(&diags);
+    free(files);
+    return bad ? 2 : 0;
+}
