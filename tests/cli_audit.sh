@@ -83,7 +83,7 @@ check "missing file message" grep -q "tracks/no-such-track.yaml" "$tmp/stderr"
 # --- output errors ----------------------------------------------------------
 "$BIN" audit tracks/whistler-2010.yaml -o /nonexistent-dir/report.json >"$tmp/stdout" 2>"$tmp/stderr"; rc=$?
 check "unwritable -o exits 2" [ "$rc" -eq 2 ]
-check "unwritable -o says why" grep -q "cannot write /nonexistent-dir/report.json" "$tmp/stderr"
+check "unwritable -o says why" grep -q -- "-o /nonexistent-dir/report.json: cannot write in its directory" "$tmp/stderr"
 
 # --- the README's main command in a fresh layout ----------------------------
 mkdir -p "$tmp/proj/reports"

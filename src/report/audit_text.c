@@ -10,6 +10,7 @@
 #include "ta_report.h"
 #include "ta_search.h"
 #include "ta_solver.h"
+#include "ta_text.h"
 
 static void critical_text(const ta_finding *f, char *buf, size_t len)
 {
@@ -61,7 +62,12 @@ static const char *basis_text(ta_speed_basis b)
 static void rules_line(FILE *out, const ta_audit_run *run, const char *bullet)
 {
     const ta_rules *r = run->rules;
-    fprintf(out, "%srules: %s (%s)\n", bullet, r->name, r->file);
+    /* names from the input files are escaped for the terminal (ta_text.h) */
+    fprintf(out, "%srules: ", bullet);
+    ta_text_write(out, r->name);
+    fputs(" (", out);
+    ta_text_write(out, r->file);
+    fputs(")\n", out);
     fprintf(out, "%sspeed: %s x %.3g", bullet, basis_text(r->speed_basis), r->speed_factor);
     if (run->speed_scale != 1.0)
         fprintf(out, " x what-if scale %.3g", run->speed_scale);
@@ -78,8 +84,16 @@ void ta_write_audit_text(FILE *out, const ta_audit_run *run)
     rules_line(out, run, "");
     for (size_t i = 0; i < run->n_tracks; i++) {
         const ta_track_audit *a = &run->tracks[i];
-        fprintf(out, "\n%s (%s)%s%s\n", a->track->name, a->track->file, *a->track->state ? ": " : "",
-                a->track->state);
+        fputc('\n', out);
+        ta_text_write(out, a->track->name);
+        fputs(" (", out);
+        ta_text_write(out, a->track->file);
+        fputs(")", out);
+        if (*a->track->state) {
+            fputs(": ", out);
+            ta_text_write(out, a->track->state);
+        }
+        fputc('\n', out);
         fprintf(out, "  %-7s %-6s %-22s %7s %9s %9s %7s %8s %8s  %s\n", "verdict", "turn", "section", "speed",
                 "critical", "worst h_z", "at", "wall", "needed", "flags");
         fprintf(out, "  %-7s %-6s %-22s %7s %9s %9s %7s %8s %8s\n", "", "", "", "m/s", "deg", "m", "deg", "m",
@@ -89,8 +103,12 @@ void ta_write_audit_text(FILE *out, const ta_audit_run *run)
             char crit[32], flags[256];
             critical_text(f, crit, sizeof crit);
             flags_text(f->flags, flags, sizeof flags);
-            fprintf(out, "  %-7s %-6.6s %-22.22s %7.2f %9s %9.3f %7.2f %8.2f %8.2f  %s\n", f->pass ? "PASS" : "FAIL",
-                    f->section->turn, f->section->id, f->speed_mps, crit, f->worst_zenith_height_m,
+            /* the turn and id columns: escaped, cut at a character boundary */
+            fprintf(out, "  %-7s ", f->pass ? "PASS" : "FAIL");
+            ta_text_field(out, f->section->turn, 6, 1);
+            fputc(' ', out);
+            ta_text_field(out, f->section->id, 22, 1);
+            fprintf(out, " %7.2f %9s %9.3f %7.2f %8.2f %8.2f  %s\n", f->speed_mps, crit, f->worst_zenith_height_m,
                     f->worst_angle_deg, f->exit_wall_height_m, f->required_wall_height_m, flags);
             char line[256];
             if (worst_case_text(f, line, sizeof line))

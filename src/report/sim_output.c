@@ -35,8 +35,16 @@ void ta_write_sim_json(FILE *out, const ta_sim_result *r, const char *indent)
     fprintf(out, "%s  \"cvode_steps\": %ld\n", indent, r->steps);
 }
 
+/* x, or 0 when it would print as -0.0000 at 4 decimals (a root found within
+ * roundoff of zero, an N = 0 release) */
+static double z4(double x)
+{
+    return fabs(x) < 5e-5 ? 0.0 : x;
+}
+
 static void text_num(FILE *out, const char *label, double x, const char *unit)
 {
+    x = z4(x);
     if (isfinite(x))
         fprintf(out, "  %-32s %12.4f %s\n", label, x, unit);
     else
@@ -112,8 +120,8 @@ void ta_write_sweep_text(FILE *out, const ta_sim_input *in, const double *angles
     for (size_t i = 0; i < n; i++) {
         const ta_sim_result *r = &rows[i];
         fprintf(out, "%9.4f  %-17s  %9.5f  %11.4f  %10.4f  %10.4f\n", angles_deg[i], ta_event_name(r->event),
-                r->contact_time_s, r->release_latitude_rad * RAD2DEG, r->launch_vertical_speed_mps,
-                r->zenith_height_m);
+                r->contact_time_s, z4(r->release_latitude_rad * RAD2DEG), z4(r->launch_vertical_speed_mps),
+                z4(r->zenith_height_m));
     }
 }
 
