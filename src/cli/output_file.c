@@ -1,6 +1,7 @@
 /*
  * output_file.c - a run's output files as one all-or-nothing set (output_file.h).
  */
+#define _GNU_SOURCE /* syncfs: one flush of the file system for all the temporaries */
 #include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
@@ -406,12 +407,8 @@ int output_set_close(output_set *s)
         return s->rc;
     out_file *f = &s->files[s->n - 1];
     errno = 0;
-    int bad = ferror(f->fp) ? (errno ? errno : EIO) : 0;
-    if (!bad && fflush(f->fp) != 0)
-        bad = errno ? errno : EIO;
-    /* a regular file reaches the disk before it is renamed over the old one */
-    if (!bad && f->tmp_path && fsync(fileno(f->fp)) != 0)
-        bad = errno;
+    int flushed = fflush(f->fp);
+    int bad = flushed != 0 || ferror(f->fp) ? (errno ? errno : EIO) : 0;
     if (fclose(f->fp) != 0 && !bad)
         bad = errno ? errno : EIO;
     f->fp = NULL;
@@ -513,6 +510,26 @@ int output_set_commit(output_set *s)
     for (size_t i = 0; i < s->n; i++)
         if (s->files[i].fp && output_set_close(s) != 0)
             return s->rc;
+    /* The temporaries reach the disk before they replace anything.  Every
+     * file of a set lives in one directory (an -o file and its figures, or a
+     * reports directory), so one syncfs covers them all (an fsync per file
+     * costs ~20 ms on a busy disk: seconds for a reports directory). */
+    for (size_t i = 0; i < s->n; i++) {
+        if (!s->files[i].tmp_path)
+            continue;
+        char *dir = dir_of(s->files[i].path);
+        int fd = dir ? open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC) : -1;
+        int synced = fd >= 0 && syncfs(fd) == 0;
+        int err = errno;
+        if (fd >= 0)
+            close(fd);
+        if (!synced)
+            fail(s, TA_ERR_IO, "cannot write %s: %s", dir ? dir : s->files[i].path, strerror(err));
+        free(dir);
+        if (s->rc)
+            return s->rc;
+        break;
+    }
     /* The rename phase: the signals that would clean up are held, so that a
      * signal now neither leaves a half-renamed set by choice nor a temporary;
      * it is delivered once the set is complete. */
@@ -532,9 +549,8 @@ int output_set_commit(output_set *s)
     }
     if (s->rc == 0)
         remove_stale(s);
-    for (size_t i = 0; i < s->n; i++)
-        if (i == 0 || strcmp(s->files[i].path, s->files[i - 1].path) != 0)
-            sync_dir(s->files[i].path);
+    if (s->n > 0)
+        sync_dir(s->files[0].path); /* the renames reach the disk: one directory per set */
     restore_signals(&old);
     return s->rc;
 }
@@ -573,10 +589,11 @@ void output_set_free(output_set *s)
 
 int output_close_stdout(void)
 {
+    /* fflush first: with data still buffered it fails again and sets errno
+     * to the reason (EPIPE, ENOSPC, EBADF) */
     errno = 0;
-    int bad = ferror(stdout) ? (errno ? errno : EIO) : 0;
-    if (fflush(stdout) != 0 && !bad)
-        bad = errno ? errno : EIO;
+    int flushed = fflush(stdout);
+    int bad = flushed != 0 || ferror(stdout) ? (errno ? errno : EIO) : 0;
     if (fclose(stdout) != 0 && !bad)
         bad = errno ? errno : EIO;
     if (bad) {
