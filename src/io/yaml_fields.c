@@ -308,6 +308,18 @@ static void check_tag(builder *b, struct fy_token *tag, const struct fy_mark *m)
     ta_yf_error(b->c, &at, "", "YAML tags are not supported (got '%s')", s);
 }
 
+/* Anchors are refused like aliases (tracks/README.md): a lone "&x" would
+ * otherwise pass unnoticed. */
+static void check_anchor(builder *b, struct fy_token *anchor, const struct fy_mark *m)
+{
+    if (!anchor)
+        return;
+    char s[SHOW_BUF + 16];
+    show_token(s, sizeof s, anchor);
+    ta_yf_node at = { .line = m ? m->line + 1 : 0, .col = m ? m->column + 1 : 0 };
+    ta_yf_error(b->c, &at, "", "YAML anchors are not supported (got '&%s'); write the value out", s);
+}
+
 /* One event; false: stop. */
 static bool on_event(builder *b, struct fy_event *ev, ta_status *st)
 {
@@ -323,9 +335,11 @@ static bool on_event(builder *b, struct fy_event *ev, ta_status *st)
         return true;
     case FYET_MAPPING_START:
         check_tag(b, ev->mapping_start.tag, m);
+        check_anchor(b, ev->mapping_start.anchor, m);
         return attach(b, new_node(TA_YF_MAP, m, "", 0), st);
     case FYET_SEQUENCE_START:
         check_tag(b, ev->sequence_start.tag, m);
+        check_anchor(b, ev->sequence_start.anchor, m);
         return attach(b, new_node(TA_YF_SEQ, m, "", 0), st);
     case FYET_MAPPING_END:
     case FYET_SEQUENCE_END:
@@ -334,6 +348,7 @@ static bool on_event(builder *b, struct fy_event *ev, ta_status *st)
         return true;
     case FYET_SCALAR: {
         check_tag(b, ev->scalar.tag, m);
+        check_anchor(b, ev->scalar.anchor, m);
         enum fy_scalar_style style = fy_token_scalar_style(ev->scalar.value);
         const struct fy_mark *ts = fy_token_start_mark(ev->scalar.value);
         const struct fy_mark *te = fy_token_end_mark(ev->scalar.value);
@@ -571,8 +586,29 @@ ta_status ta_yf_parse(ta_yf_ctx *c, const char *buf, size_t len, ta_yf_node **ro
             ta_yf_error(c, &at, "", "invalid YAML: %s", e->msg ? e->msg : "syntax error");
             any = true;
         }
-        if (!any)
-            ta_yf_error(c, NULL, "", "invalid YAML");
+        if (!any) {
+            /* libfyaml gives no message for an unsupported %YAML version: find it */
+            int line = 1;
+            const char *p = buf, *end = buf + len;
+            while (p < end && !(end - p >= 5 && strncmp(p, "%YAML", 5) == 0 && (p == buf || p[-1] == '\n'))) {
+                if (*p == '\n')
+                    line++;
+                p++;
+            }
+            if (p < end) {
+                const char *v = p + 5, *ve = v;
+                while (v < end && (*v == ' ' || *v == '\t'))
+                    v++;
+                ve = v;
+                while (ve < end && ve - v < 16 && *ve != '\n' && *ve != '\r' && *ve != ' ')
+                    ve++;
+                ta_yf_node at = { .line = line, .col = 1 };
+                ta_yf_error(c, &at, "", "invalid YAML: unsupported YAML version '%.*s' in the %%YAML directive "
+                            "(1.1 and 1.2 are read)", (int)(ve - v), v);
+            } else {
+                ta_yf_error(c, NULL, "", "invalid YAML");
+            }
+        }
     }
     fy_parser_destroy(fyp);
     fy_diag_destroy(diag);
