@@ -8,14 +8,17 @@
  *     G q'' = -g A^T k - A^T h - mu (N/m) A^T vhat     (2x2 solve)
  *     N/m   = n . h + g (n . k)
  *
- * Contact ends at the first of three CVODE roots: N falls to 0 (contact lost),
- * v rises to v_top (top of fillet), v falls back to 0 (returned to the floor).
+ * Contact ends at the first of three events: N falls to 0 (contact lost), v
+ * rises to v_top (top of fillet), v falls back to 0 (returned to the floor).
  * Then the particle flies ballistically; its zenith height is measured above the
  * local floor.
  *
- * One ta_sim owns one CVODE instance, created once by ta_sim_create and
- * re-initialised (CVodeReInit) for every simulation.  A ta_sim is not thread-safe;
- * use one per thread.
+ * Many trajectories per CVODE instance: ta_sim_run_batch integrates K inputs as
+ * one ODE system of K independent blocks (an ensemble), which costs far less
+ * per trajectory than K single runs; ta_sim_run is the batch of one.  A ta_sim
+ * owns its CVODE instances (one per ensemble size class, created on first use
+ * and re-initialised for every batch).  A ta_sim is not thread-safe; use one
+ * per thread.
  */
 #ifndef TA_SIM_H
 #define TA_SIM_H
@@ -53,12 +56,35 @@ void ta_sim_input_defaults(ta_sim_input *in);
 
 /* Integrator settings. */
 typedef struct {
+    double accuracy_rel; /* the accuracy target the tolerances were derived from (0: set by hand) */
     double rel_tol;     /* CVODE relative tolerance */
     double abs_tol;     /* CVODE absolute tolerance on every state */
-    long max_steps;     /* bound on CVODE steps for one contact phase */
+    long max_steps;     /* bound on CVODE steps for one contact phase (per trajectory) */
     double max_time_s;  /* bound on the contact time; a longer contact is an error */
 } ta_sim_settings;
 
+/* The accuracy the audit asks for: launch vertical speed and zenith height
+ * within 1e-6 relative of the exact solution of the model, or 1e-7 m absolute
+ * for zenith heights below 0.1 m (a grazing release, where the relative error
+ * of s_lz is ill-conditioned).  Checked against the closed form in
+ * tests/test_invariants.c and measured in make bench. */
+#define TA_SIM_ACCURACY_REL 1e-6
+#define TA_SIM_ACCURACY_ABS_M 1e-7
+
+/* Tolerances from an accuracy target on h_z and s_lz (relative, with the
+ * absolute floor TA_SIM_ACCURACY_ABS_M below 0.1 m): rtol = atol =
+ * accuracy / 20.  The factor is measured: on a level floor accuracy / 5 is
+ * enough (worst 0.8 of the target over the 64 closed-form cases of
+ * tests/test_invariants.c), but on floors sloped +-0.1 to +-0.3 rad, against
+ * a run at rtol 1e-12, it gives up to 3x the target; accuracy / 20 gives at
+ * most 0.54 of it there and 0.33 on the level floor, and the error is not
+ * monotone in the tolerance (accuracy / 10 gives 2.2x on slopes).  Every state
+ * is O(1e-2..1e2) in SI units (rad, rad/s, m), so one absolute tolerance equal
+ * to rtol serves them all (scaling u's by the turn radius changed nothing). */
+void ta_sim_settings_for_accuracy(ta_sim_settings *s, double accuracy_rel);
+
+/* The defaults: ta_sim_settings_for_accuracy(TA_SIM_ACCURACY_REL), at most
+ * 200000 steps and 120 s of contact per trajectory. */
 void ta_sim_settings_defaults(ta_sim_settings *s);
 
 typedef struct {
@@ -78,8 +104,9 @@ typedef struct {
     double contact_path_length_m;     /* arc length of the path on the fillet */
     double energy_drift_rel;          /* at release: (E + friction work - E_0) / E_0, E = |vel|^2/2 + g z */
     double angular_momentum_drift_rel;/* |L - L0| / |L0| at release, L about the turn axis (conserved on a torus only) */
-    long steps;                       /* CVODE steps taken */
-    long rhs_evals;                   /* right-hand side evaluations */
+    long steps;                       /* CVODE steps taken until this trajectory's event */
+    long rhs_evals;                   /* right-hand side evaluations until then (of the whole
+                                         ensemble: each evaluates every trajectory) */
 } ta_sim_result;
 
 /* One sample of the contact phase, from CVODE's dense output. */
@@ -110,13 +137,27 @@ ta_status ta_sim_check_input(const ta_sim_input *in, char *msg, size_t msg_len);
 ta_status ta_sim_run(ta_sim *sim, const ta_sim_input *in, ta_sim_result *out,
                      double sample_interval_s, ta_sim_sample_fn on_sample, void *ctx);
 
+/* The largest batch integrated as one ensemble; ta_sim_run_batch splits larger
+ * ones in order, so neighbouring inputs share an ensemble. */
+#define TA_SIM_BATCH_MAX 64
+
+/* Simulate k contacts (no sampling): out[i] for in[i].  Trajectories are
+ * independent: one that fails (bad input, step or time bound, CVODE failure)
+ * gets its own status in status[i] (may be NULL) and a zeroed result, and the
+ * others finish.  Each result is at least as accurate as a single run's (the
+ * ensemble's error norm is the largest over its trajectories).  Returns TA_OK
+ * if every trajectory succeeded, else the status of the first that failed, with
+ * its message in ta_sim_error. */
+ta_status ta_sim_run_batch(ta_sim *sim, const ta_sim_input *in, size_t k, ta_sim_result *out,
+                           ta_status *status);
+
 /* The last error message of this simulator ("" if none). */
 const char *ta_sim_error(const ta_sim *sim);
 
 /* The settings a simulator was created with. */
 const ta_sim_settings *ta_sim_get_settings(const ta_sim *sim);
 
-/* Number of ta_sim_run calls so far (for reporting the cost of a search). */
+/* Number of trajectories simulated so far (for reporting the cost of a search). */
 long ta_sim_count(const ta_sim *sim);
 
 /*

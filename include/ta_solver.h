@@ -10,7 +10,7 @@
 #define TA_SOLVER_H
 
 /* contact phase (src/dynamics/sim.c) */
-#define TA_SIM_METHOD "SUNDIALS CVODE, Adams-Moulton, fixed-point nonlinear solver, root-finding for the contact events"
+#define TA_SIM_METHOD "SUNDIALS CVODE, Adams-Moulton, fixed-point nonlinear solver, ensembles of up to 64 trajectories, contact events located on the dense output"
 
 /* critical angle (src/audit/angle_search.c) */
 #define TA_CRITICAL_METHOD "NLopt LN_COBYLA"

@@ -2,20 +2,28 @@
  * test_invariants.c - the CVODE contact simulation against the invariants and
  * the closed-form reduction of physics.md sections 4, 5 and 7.
  *
- * Oracles and tolerances (default ta_sim_settings: rtol 1e-10, atol 1e-12):
+ * Oracles and tolerances (default ta_sim_settings: tolerances from the accuracy
+ * target TA_SIM_ACCURACY_REL 1e-6, i.e. rtol = atol = 5e-8):
  *   - level floor, no friction: energy |vel|^2 + 2 g z and angular momentum
- *     L = rho^2 u' about the turn axis are constant, to 1e-8 relative, at every
- *     sample of the contact phase (dt 1e-4 s, CVODE dense output) and at release;
+ *     L = rho^2 u' about the turn axis are constant, to the accuracy target
+ *     1e-6 relative, at release and at every sample of the contact phase
+ *     (dt 1e-4 s, CVODE dense output);
  *   - the closed form ta_closed_form_torus (energy + L reduce the motion to v
  *     alone; an integrator-free oracle): same event, same release latitude to
- *     1e-6 rad and launch vertical speed to 1e-6 relative, over 64 fixed-seed
- *     random cases in angle 3-15 deg, speed 25-45 m/s, R 15-80 m, r 0.05-0.3 m;
- *   - sloped floor: energy still conserved to 1e-8 (L is not);
+ *     1e-6 rad, and the accuracy target of ta_sim.h: for h_z >= 0.1 m, launch
+ *     vertical speed s_lz and zenith height h_z within 1e-6 relative; below 0.1 m
+ *     (grazing releases, where the relative error of s_lz is ill-conditioned),
+ *     h_z within 1e-7 m and s_lz within the speed that moves h_z by 1e-7 m,
+ *     1e-7 g / s_lz; over 64 fixed-seed random cases in angle 3-15 deg, speed
+ *     25-45 m/s, R 15-80 m, r 0.05-0.3 m;
+ *   - the same 64 cases as one batch (ta_sim_run_batch): the same accuracy;
+ *   - sloped floor: energy still conserved to 1e-6 (L is not); h_z to the
+ *     accuracy target against the same model at rtol 1e-12 (no closed form);
  *   - continuity in the slope: beta = +-1e-7 moves h_z, s_lz and t_c by
  *     < 1e-5 relative; beta = 0.1 moves h_z by "a few percent" (physics.md 5),
  *     asserted as between 0.1% and 20%;
  *   - friction: h_z falls strictly as mu goes 0, 0.01, 0.05; energy plus
- *     friction work stays constant to 1e-8;
+ *     friction work stays constant to 1e-6;
  *   - com_fraction 0.5: h_z = z_release + (0.5 s_lz)^2 / (2 g), with z_release
  *     and s_lz from the closed form, to 1e-6 relative.
  */
@@ -27,6 +35,12 @@
 #include "test_util.h"
 
 static ta_sim *sim;
+
+/* Conserved quantities hold to the accuracy target TA_SIM_ACCURACY_REL
+ * (relative), at release and at every sample (measured at the default
+ * tolerances: up to 2.1e-7 at release, 1.1e-7 at samples on slopes). */
+#define INVARIANT_TOL TA_SIM_ACCURACY_REL
+#define SAMPLE_TOL TA_SIM_ACCURACY_REL
 
 static int setup(void **state)
 {
@@ -194,12 +208,12 @@ static void test_level_floor_invariants(void **state)
                       cases[i].R, cases[i].r, cases[i].speed, cases[i].angle_deg, ta_event_name(r.event), w.samples,
                       w.max_energy_rel, w.max_P_rel, r.energy_drift_rel, r.angular_momentum_drift_rel);
         assert_true(w.P_samples >= w.samples - 2); /* all but the samples at O and back on the floor (v = 0) */
-        expect_near("max energy drift over samples", "physics.md 4: conserved, 1e-8 rel", w.max_energy_rel, 0.0, 1e-8);
-        expect_near("max angular momentum drift over samples", "physics.md 4: rho^2 u' conserved, 1e-8 rel",
-                    w.max_P_rel, 0.0, 1e-8);
-        expect_near("energy_drift_rel", "physics.md 4: conserved, 1e-8", r.energy_drift_rel, 0.0, 1e-8);
-        expect_near("angular_momentum_drift_rel", "physics.md 4: conserved, 1e-8", r.angular_momentum_drift_rel, 0.0,
-                    1e-8);
+        expect_near("max energy drift over samples", "physics.md 4: conserved, 1e-6 rel", w.max_energy_rel, 0.0, SAMPLE_TOL);
+        expect_near("max angular momentum drift over samples", "physics.md 4: rho^2 u' conserved, 1e-6 rel",
+                    w.max_P_rel, 0.0, SAMPLE_TOL);
+        expect_near("energy_drift_rel", "physics.md 4: conserved, 1e-6", r.energy_drift_rel, 0.0, INVARIANT_TOL);
+        expect_near("angular_momentum_drift_rel", "physics.md 4: conserved, 1e-6", r.angular_momentum_drift_rel, 0.0,
+                    INVARIANT_TOL);
     }
 }
 
@@ -213,49 +227,167 @@ static double lcg_uniform(double lo, double hi)
     return lo + (hi - lo) * (double)(lcg_state >> 11) / 9007199254740992.0;
 }
 
-static void test_closed_form_agreement(void **state)
+/* The accuracy target of ta_sim.h against the closed form, for one case:
+ * h_z >= 0.1 m: s_lz and h_z within TA_SIM_ACCURACY_REL relative; below: h_z
+ * within TA_SIM_ACCURACY_ABS_M and s_lz within the speed error that moves h_z
+ * by as much, TA_SIM_ACCURACY_ABS_M g / s_lz (dh_z = s_lz ds_lz / g).
+ * Returns the error of h_z and s_lz as fractions of their bounds. */
+static void expect_accuracy(const char *q, const ta_sim_result *r, const ta_sim_result *cf, double *h_frac,
+                            double *s_frac)
 {
-    (void)state;
-    enum { NCASES = 64 };
-    double worst_speed = 0.0, worst_lat = 0.0;
+    double s = cf->launch_vertical_speed_mps, h = cf->zenith_height_m;
+    double h_tol = h >= 0.1 ? TA_SIM_ACCURACY_REL * h : TA_SIM_ACCURACY_ABS_M;
+    double s_tol = h >= 0.1 ? TA_SIM_ACCURACY_REL * s : TA_SIM_ACCURACY_ABS_M * TA_GRAVITY_MPS2 / s;
+    expect_near(q, h >= 0.1 ? "closed form h_z, 1e-6 rel" : "closed form h_z < 0.1 m, 1e-7 m", r->zenith_height_m, h,
+                h_tol);
+    expect_near(q, h >= 0.1 ? "closed form s_lz, 1e-6 rel" : "closed form s_lz, 1e-7 m of h_z: 1e-7 g / s_lz",
+                r->launch_vertical_speed_mps, s, s_tol);
+    *h_frac = fabs(r->zenith_height_m - h) / h_tol;
+    *s_frac = fabs(r->launch_vertical_speed_mps - s) / s_tol;
+}
+
+enum { NCASES = 64 };
+
+static void closed_form_cases(contact *cases)
+{
+    uint64_t saved = lcg_state;
+    lcg_state = 20100212;
+    for (int i = 0; i < NCASES; i++) {
+        contact *c = &cases[i];
+        c->angle_deg = lcg_uniform(3.0, 15.0);
+        c->speed = lcg_uniform(25.0, 45.0);
+        c->R = lcg_uniform(15.0, 80.0);
+        c->r = lcg_uniform(0.05, 0.3);
+        c->slope = 0.0;
+    }
+    lcg_state = saved;
+}
+
+static void check_closed_form(const contact *cases, const ta_sim_result *res, const char *how)
+{
+    double worst_s = 0.0, worst_h = 0.0, worst_lat = 0.0;
     int counts[3] = {0, 0, 0};
     for (int i = 0; i < NCASES; i++) {
-        contact c;
-        c.angle_deg = lcg_uniform(3.0, 15.0);
-        c.speed = lcg_uniform(25.0, 45.0);
-        c.R = lcg_uniform(15.0, 80.0);
-        c.r = lcg_uniform(0.05, 0.3);
-        c.slope = 0.0;
-        ta_sim_result r = run(c), cf = closed_form(c, 1.0);
+        const contact c = cases[i];
+        const ta_sim_result *r = &res[i];
+        ta_sim_result cf = closed_form(c, 1.0);
         char q[200];
-        snprintf(q, sizeof q, "case %d (gamma %.3f deg, s0 %.3f, R %.3f, r %.4f)", i, c.angle_deg, c.speed, c.R, c.r);
-        if (r.event != cf.event) {
-            print_error("%s: event %s, closed form %s\n", q, ta_event_name(r.event), ta_event_name(cf.event));
+        snprintf(q, sizeof q, "%s case %d (gamma %.3f deg, s0 %.3f, R %.3f, r %.4f)", how, i, c.angle_deg, c.speed,
+                 c.R, c.r);
+        if (r->event != cf.event) {
+            print_error("%s: event %s, closed form %s\n", q, ta_event_name(r->event), ta_event_name(cf.event));
             fail();
         }
-        counts[r.event]++;
-        if (r.event == TA_EVENT_RETURNED_TO_FLOOR) {
+        counts[r->event]++;
+        if (r->event == TA_EVENT_RETURNED_TO_FLOOR) {
             /* "release" latitude means different things here: the simulation
              * reports where contact ended (v back to 0), the closed form the
              * turning point F = 0; neither launches anything. */
-            expect_near(q, "returned to floor: contact ends at v = 0, 1e-9 rad", r.release_latitude_rad, 0.0, 1e-9);
-            expect_near(q, "both returned to floor: s_lz 0", r.launch_vertical_speed_mps, 0.0, 0.0);
+            expect_near(q, "returned to floor: contact ends at v = 0, 1e-9 rad", r->release_latitude_rad, 0.0, 1e-9);
+            expect_near(q, "both returned to floor: s_lz 0", r->launch_vertical_speed_mps, 0.0, 0.0);
             expect_near(q, "both returned to floor: s_lz 0", cf.launch_vertical_speed_mps, 0.0, 0.0);
             continue;
         }
-        expect_near(q, "closed form release latitude, 1e-6 rad", r.release_latitude_rad, cf.release_latitude_rad, 1e-6);
-        double dlat = fabs(r.release_latitude_rad - cf.release_latitude_rad);
-        if (dlat > worst_lat)
-            worst_lat = dlat;
-        expect_rel(q, "closed form s_lz, 1e-6 rel", r.launch_vertical_speed_mps, cf.launch_vertical_speed_mps, 1e-6);
-        double e = fabs(r.launch_vertical_speed_mps / cf.launch_vertical_speed_mps - 1.0);
-        if (e > worst_speed)
-            worst_speed = e;
+        expect_near(q, "closed form release latitude, 1e-6 rad", r->release_latitude_rad, cf.release_latitude_rad,
+                    1e-6);
+        worst_lat = fmax(worst_lat, fabs(r->release_latitude_rad - cf.release_latitude_rad));
+        double hf, sf;
+        expect_accuracy(q, r, &cf, &hf, &sf);
+        worst_h = fmax(worst_h, hf);
+        worst_s = fmax(worst_s, sf);
     }
-    print_message("%d cases (%d top of fillet, %d contact lost, %d returned): worst relative error in s_lz %.3e, "
-                  "worst release latitude error %.3e rad\n",
-                  NCASES, counts[0], counts[1], counts[2], worst_speed, worst_lat);
+    print_message("%s: %d cases (%d top of fillet, %d contact lost, %d returned): worst error of h_z %.2f, of s_lz "
+                  "%.2f of the accuracy target; worst release latitude error %.3e rad\n",
+                  how, NCASES, counts[0], counts[1], counts[2], worst_h, worst_s, worst_lat);
     assert_true(counts[TA_EVENT_TOP_OF_FILLET] > 0 && counts[TA_EVENT_CONTACT_LOST] > 0);
+}
+
+static void test_closed_form_agreement(void **state)
+{
+    (void)state;
+    contact cases[NCASES];
+    ta_sim_result res[NCASES];
+    closed_form_cases(cases);
+    for (int i = 0; i < NCASES; i++)
+        res[i] = run(cases[i]);
+    check_closed_form(cases, res, "single runs");
+}
+
+/* The same cases as one batch: two ensembles of 32 mixed geometries and speeds.
+ * Oracle: the closed form to the same accuracy (the ensemble's norm is the
+ * largest over its trajectories, so each is at least as accurate as alone). */
+static void test_closed_form_batch(void **state)
+{
+    (void)state;
+    contact cases[NCASES];
+    ta_sim_input in[NCASES];
+    ta_sim_result res[NCASES];
+    ta_status status[NCASES];
+    closed_form_cases(cases);
+    for (int i = 0; i < NCASES; i++)
+        in[i] = make_input(cases[i]);
+    assert_int_equal(ta_sim_run_batch(sim, in, 32, res, status), TA_OK);
+    assert_int_equal(ta_sim_run_batch(sim, in + 32, 32, res + 32, NULL), TA_OK);
+    for (int i = 0; i < 32; i++)
+        assert_int_equal(status[i], TA_OK);
+    check_closed_form(cases, res, "batch");
+}
+
+/* One bad input and one trajectory over its work bound do not take the batch
+ * down: they are marked, the others match their single runs to the accuracy
+ * target (oracle: the single run). */
+static void test_batch_failures(void **state)
+{
+    (void)state;
+    ta_sim_input in[5];
+    for (int i = 0; i < 5; i++)
+        in[i] = make_input((contact){38.0, 0.125, 0.0, 39.81, 2.0 + 2.5 * i});
+    in[1].speed_mps = -1.0; /* bad input */
+    ta_sim_result res[5];
+    ta_status status[5];
+    assert_int_equal(ta_sim_run_batch(sim, in, 5, res, status), TA_ERR_INPUT);
+    assert_non_null(strstr(ta_sim_error(sim), "speed must be"));
+    assert_int_equal(status[1], TA_ERR_INPUT);
+    for (int i = 0; i < 5; i++) {
+        if (i == 1)
+            continue;
+        assert_int_equal(status[i], TA_OK);
+        ta_sim_result one = run_input(&in[i]);
+        assert_int_equal(one.event, res[i].event);
+        expect_near("zenith height m", "single run, accuracy target 1e-6 rel + 1e-7 m", res[i].zenith_height_m,
+                    one.zenith_height_m, TA_SIM_ACCURACY_REL * one.zenith_height_m + TA_SIM_ACCURACY_ABS_M);
+    }
+    /* a step bound that the trajectory with the most steps alone exceeds */
+    in[1].speed_mps = 39.81;
+    long most = 0, fewest = 0;
+    ta_sim_result single[5];
+    for (int i = 0; i < 5; i++) {
+        single[i] = run_input(&in[i]);
+        most = single[i].steps > most ? single[i].steps : most;
+        fewest = i == 0 || single[i].steps < fewest ? single[i].steps : fewest;
+    }
+    ta_sim_settings st;
+    ta_sim_settings_defaults(&st);
+    st.max_steps = (most + fewest) / 2;
+    ta_sim *tight = ta_sim_create(&st, NULL, 0);
+    assert_non_null(tight);
+    assert_int_equal(ta_sim_run_batch(tight, in, 5, res, status), TA_ERR_NUMERIC);
+    assert_non_null(strstr(ta_sim_error(tight), "CV_TOO_MUCH_WORK"));
+    int failed = 0;
+    for (int i = 0; i < 5; i++) {
+        failed += status[i] != TA_OK;
+        if (status[i] == TA_OK) {
+            assert_int_equal(single[i].event, res[i].event);
+            expect_near("zenith height m", "single run, accuracy target 1e-6 rel + 1e-7 m", res[i].zenith_height_m,
+                        single[i].zenith_height_m,
+                        TA_SIM_ACCURACY_REL * single[i].zenith_height_m + TA_SIM_ACCURACY_ABS_M);
+        } else {
+            assert_true(res[i].steps == 0 && res[i].zenith_height_m == 0.0); /* zeroed */
+        }
+    }
+    print_message("step bound %ld: %d of 5 trajectories failed\n", st.max_steps, failed);
+    assert_true(failed >= 1 && failed < 5);
+    ta_sim_free(tight);
 }
 
 /* ------------------------------------------------------------ sloped floor */
@@ -274,14 +406,53 @@ static void test_sloped_floor_energy(void **state)
                           "|d(P - g p t)|/P %.2e; energy_drift_rel %.2e\n",
                           c.slope, c.angle_deg, ta_event_name(r.event), r.zenith_height_m, w.max_energy_rel,
                           w.max_P_rel, r.energy_drift_rel);
-            expect_near("energy_drift_rel", "physics.md 5: energy conserved on a slope, 1e-8", r.energy_drift_rel, 0.0,
-                        1e-8);
-            expect_near("max energy drift over samples", "physics.md 5: energy conserved on a slope, 1e-8 rel",
-                        w.max_energy_rel, 0.0, 1e-8);
-            expect_near("max drift of P - g p t over samples", "screw symmetry: dP/dt = g p, 1e-8 rel", w.max_P_rel,
-                        0.0, 1e-8);
+            expect_near("energy_drift_rel", "physics.md 5: energy conserved on a slope, 1e-6", r.energy_drift_rel, 0.0,
+                        INVARIANT_TOL);
+            expect_near("max energy drift over samples", "physics.md 5: energy conserved on a slope, 1e-6 rel",
+                        w.max_energy_rel, 0.0, SAMPLE_TOL);
+            expect_near("max drift of P - g p t over samples", "screw symmetry: dP/dt = g p, 1e-6 rel", w.max_P_rel,
+                        0.0, SAMPLE_TOL);
         }
     }
+}
+
+/* No closed form on a slope: the oracle is the same model at rtol 1e-12, atol
+ * 1e-13 (its error is 5 orders below the target).  The accuracy target of
+ * ta_sim.h must hold at the default tolerances, alone and in a batch, on floors
+ * sloped +-0.1 and +-0.3 rad, angles 1-15 deg. */
+static void test_sloped_accuracy(void **state)
+{
+    (void)state;
+    ta_sim_settings st;
+    ta_sim_settings_defaults(&st);
+    st.rel_tol = 1e-12;
+    st.abs_tol = 1e-13;
+    ta_sim *ref = ta_sim_create(&st, NULL, 0);
+    assert_non_null(ref);
+    const double slopes[] = {-0.3, -0.1, 0.1, 0.3};
+    enum { NA = 29 };
+    double worst = 0.0;
+    for (size_t i = 0; i < sizeof slopes / sizeof slopes[0]; i++) {
+        ta_sim_input in[NA];
+        ta_sim_result batch[NA];
+        for (int j = 0; j < NA; j++)
+            in[j] = make_input((contact){38.0, 0.125, slopes[i], 39.81, 1.0 + 0.5 * j});
+        assert_int_equal(ta_sim_run_batch(sim, in, NA, batch, NULL), TA_OK);
+        for (int j = 0; j < NA; j++) {
+            ta_sim_result exact, one = run_input(&in[j]);
+            assert_int_equal(ta_sim_run(ref, &in[j], &exact, 0.0, NULL, NULL), TA_OK);
+            double h = exact.zenith_height_m;
+            double tol = h >= 0.1 ? TA_SIM_ACCURACY_REL * h : TA_SIM_ACCURACY_ABS_M;
+            char q[120];
+            snprintf(q, sizeof q, "slope %+.1f gamma %.1f: h_z m", slopes[i], 1.0 + 0.5 * j);
+            expect_near(q, "rtol 1e-12 run, accuracy target (1e-6 rel, 1e-7 m below 0.1 m)", one.zenith_height_m, h,
+                        tol);
+            expect_near(q, "rtol 1e-12 run, accuracy target, in a batch", batch[j].zenith_height_m, h, tol);
+            worst = fmax(worst, fmax(fabs(one.zenith_height_m - h), fabs(batch[j].zenith_height_m - h)) / tol);
+        }
+    }
+    print_message("sloped floors: worst error of h_z %.2f of the accuracy target\n", worst);
+    ta_sim_free(ref);
 }
 
 static void test_slope_continuity(void **state)
@@ -327,8 +498,8 @@ static void test_friction(void **state)
             ta_sim_result r = run_input(&in);
             print_message("slope %.1f mu %.2f: h_z %.5f m, energy_drift_rel %.2e\n", slopes[k], mus[i],
                           r.zenith_height_m, r.energy_drift_rel);
-            expect_near("energy_drift_rel (with friction work)", "energy + friction work conserved, 1e-8",
-                        r.energy_drift_rel, 0.0, 1e-8);
+            expect_near("energy_drift_rel (with friction work)", "energy + friction work conserved, 1e-6",
+                        r.energy_drift_rel, 0.0, INVARIANT_TOL);
             if (!(r.zenith_height_m < last)) {
                 print_error("h_z at mu %.2f [friction dissipates: h_z falls with mu]: got %.9g, previous %.9g\n",
                             mus[i], r.zenith_height_m, last);
@@ -386,7 +557,10 @@ int main(void)
         cmocka_unit_test(test_time_bound),
         cmocka_unit_test(test_level_floor_invariants),
         cmocka_unit_test(test_closed_form_agreement),
+        cmocka_unit_test(test_closed_form_batch),
+        cmocka_unit_test(test_batch_failures),
         cmocka_unit_test(test_sloped_floor_energy),
+        cmocka_unit_test(test_sloped_accuracy),
         cmocka_unit_test(test_slope_continuity),
         cmocka_unit_test(test_friction),
         cmocka_unit_test(test_com_fraction),

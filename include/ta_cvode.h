@@ -1,0 +1,37 @@
+/*
+ * ta_cvode.h - the CVODE settings every integrator of the project shares.
+ *
+ * One place decides how CVODE is set up: Adams-Moulton with the fixed-point
+ * nonlinear solver (the contact problems are small and not stiff), error
+ * messages silenced (library code never prints), the tolerances derived from a
+ * stated accuracy target (ta_sim_settings_for_accuracy in ta_sim.h).  The
+ * contact simulator (src/dynamics/sim.c) uses it; any other model that
+ * integrates an ODE with CVODE (a centreline speed model, say) should too, so
+ * that its accuracy statement and its audit-trail line are the same.
+ */
+#ifndef TA_CVODE_H
+#define TA_CVODE_H
+
+#include <stddef.h>
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include "ta_sim.h"
+
+/* A CVODE instance for y' = f(t, y), y0 giving the size, with the project's
+ * method.  ewt == NULL: scalar tolerances settings->rel_tol, abs_tol; else the
+ * weight function ewt (CVodeWFtolerances: a zero weight takes a component out
+ * of the error test).  max_steps bounds the steps of one CVode call.  On
+ * success returns the CVODE memory and its nonlinear solver in *nls (free both:
+ * ta_cvode_free); on failure NULL with the reason in msg. */
+void *ta_cvode_create(SUNContext ctx, CVRhsFn f, N_Vector y0, void *user_data, const ta_sim_settings *settings,
+                      CVEwtFn ewt, SUNNonlinearSolver *nls, char *msg, size_t msg_len);
+void ta_cvode_free(void **cvode_mem, SUNNonlinearSolver *nls);
+
+/* "CVODE <what> at t = ...: <flag name>" into msg. */
+void ta_cvode_message(char *msg, size_t msg_len, const char *what, int flag, double t);
+
+#endif
