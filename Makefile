@@ -109,7 +109,23 @@ sanitize:
 	$(MAKE) BUILD=build/sanitize OPT="-O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" \
 	  LDFLAGS="-fsanitize=address,undefined" check
 
+# BENCH_BASE=COMMIT (default: the last commit before ensembles) also builds that
+# commit's library from git into build/bench-base and runs the same benchmark
+# sources against it first, so old and new figures come from one run.
+# BENCH_BASE= (empty) runs the current code only.
+BENCH_BASE ?= 47c0bd9
+BASE_DIR := build/bench-base
 bench: $(BENCHES) $(BIN)
+	@if [ -n "$(BENCH_BASE)" ] && git cat-file -e "$(BENCH_BASE)^{commit}" 2>/dev/null; then \
+	  rm -rf $(BASE_DIR)/src && mkdir -p $(BASE_DIR)/src && \
+	  git archive "$(BENCH_BASE)" include src Makefile | tar -x -C $(BASE_DIR)/src && \
+	  $(MAKE) -s -C $(BASE_DIR)/src BUILD=build build/libtrackaudit.a >/dev/null && \
+	  for b in $(BENCH_SRC); do \
+	    $(CC) -I$(BASE_DIR)/src/include -D_DEFAULT_SOURCE $(CFLAGS) -o $(BASE_DIR)/$$(basename $$b .c) $$b \
+	      $(BASE_DIR)/src/build/libtrackaudit.a $(LDLIBS) || exit 1; done; \
+	  echo "== before: $(BENCH_BASE) ($$(git log -1 --format=%s $(BENCH_BASE)))"; \
+	  for b in $(BENCH_SRC); do ./$(BASE_DIR)/$$(basename $$b .c) || exit 1; done; \
+	  echo "== now: $$(git describe --always --dirty)"; fi
 	@for b in $(BENCHES); do ./$$b || exit 1; done
 
 # --- fuzzing -------------------------------------------------------------------

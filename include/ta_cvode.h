@@ -31,6 +31,14 @@ void *ta_cvode_create(SUNContext ctx, CVRhsFn f, N_Vector y0, void *user_data, c
                       CVEwtFn ewt, SUNNonlinearSolver *nls, char *msg, size_t msg_len);
 void ta_cvode_free(void **cvode_mem, SUNNonlinearSolver *nls);
 
+/* Replace the operations of serial vector v (and of its future clones) by
+ * equivalent loops compiled with the project's flags.  Debian's SUNDIALS 6.4
+ * library is built without optimisation: N_VLinearSum_Serial takes ~20
+ * instructions per element (measured with callgrind), and vector operations
+ * were over half of a simulation's cost.  Covers every operation CVODE's Adams
+ * method with the fixed-point solver uses, fused ones included. */
+void ta_cvode_fast_serial_ops(N_Vector v);
+
 /* "CVODE <what> at t = ...: <flag name>" into msg. */
 void ta_cvode_message(char *msg, size_t msg_len, const char *what, int flag, double t);
 

@@ -2,6 +2,7 @@
  * cvode_setup.c - the project's CVODE set-up, shared by every integrator.
  * See ta_cvode.h.
  */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -75,4 +76,159 @@ fail:;
     free(name);
     ta_cvode_free(&mem, nls);
     return NULL;
+}
+
+/* ------------------------------------------- compiled vector operations */
+
+#define DATA(v) NV_DATA_S(v)
+#define LEN(v) NV_LENGTH_S(v)
+
+static void op_linearsum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vector z)
+{
+    const sunindextype n = LEN(x);
+    const sunrealtype *xd = DATA(x), *yd = DATA(y);
+    sunrealtype *zd = DATA(z);
+    for (sunindextype i = 0; i < n; i++)
+        zd[i] = a * xd[i] + b * yd[i];
+}
+
+static void op_const(sunrealtype c, N_Vector z)
+{
+    const sunindextype n = LEN(z);
+    sunrealtype *zd = DATA(z);
+    for (sunindextype i = 0; i < n; i++)
+        zd[i] = c;
+}
+
+static void op_prod(N_Vector x, N_Vector y, N_Vector z)
+{
+    const sunindextype n = LEN(x);
+    const sunrealtype *xd = DATA(x), *yd = DATA(y);
+    sunrealtype *zd = DATA(z);
+    for (sunindextype i = 0; i < n; i++)
+        zd[i] = xd[i] * yd[i];
+}
+
+static void op_div(N_Vector x, N_Vector y, N_Vector z)
+{
+    const sunindextype n = LEN(x);
+    const sunrealtype *xd = DATA(x), *yd = DATA(y);
+    sunrealtype *zd = DATA(z);
+    for (sunindextype i = 0; i < n; i++)
+        zd[i] = xd[i] / yd[i];
+}
+
+static void op_scale(sunrealtype c, N_Vector x, N_Vector z)
+{
+    const sunindextype n = LEN(x);
+    const sunrealtype *xd = DATA(x);
+    sunrealtype *zd = DATA(z);
+    for (sunindextype i = 0; i < n; i++)
+        zd[i] = c * xd[i];
+}
+
+static void op_abs(N_Vector x, N_Vector z)
+{
+    const sunindextype n = LEN(x);
+    const sunrealtype *xd = DATA(x);
+    sunrealtype *zd = DATA(z);
+    for (sunindextype i = 0; i < n; i++)
+        zd[i] = fabs(xd[i]);
+}
+
+static void op_inv(N_Vector x, N_Vector z)
+{
+    const sunindextype n = LEN(x);
+    const sunrealtype *xd = DATA(x);
+    sunrealtype *zd = DATA(z);
+    for (sunindextype i = 0; i < n; i++)
+        zd[i] = 1.0 / xd[i];
+}
+
+static void op_addconst(N_Vector x, sunrealtype b, N_Vector z)
+{
+    const sunindextype n = LEN(x);
+    const sunrealtype *xd = DATA(x);
+    sunrealtype *zd = DATA(z);
+    for (sunindextype i = 0; i < n; i++)
+        zd[i] = xd[i] + b;
+}
+
+static sunrealtype op_dotprod(N_Vector x, N_Vector y)
+{
+    const sunindextype n = LEN(x);
+    const sunrealtype *xd = DATA(x), *yd = DATA(y);
+    sunrealtype s = 0.0;
+    for (sunindextype i = 0; i < n; i++)
+        s += xd[i] * yd[i];
+    return s;
+}
+
+static sunrealtype op_maxnorm(N_Vector x)
+{
+    const sunindextype n = LEN(x);
+    const sunrealtype *xd = DATA(x);
+    sunrealtype m = 0.0;
+    for (sunindextype i = 0; i < n; i++)
+        if (fabs(xd[i]) > m)
+            m = fabs(xd[i]);
+    return m;
+}
+
+static sunrealtype op_wrmsnorm(N_Vector x, N_Vector w)
+{
+    const sunindextype n = LEN(x);
+    const sunrealtype *xd = DATA(x), *wd = DATA(w);
+    sunrealtype s = 0.0;
+    for (sunindextype i = 0; i < n; i++)
+        s += (xd[i] * wd[i]) * (xd[i] * wd[i]);
+    return sqrt(s / (sunrealtype)n);
+}
+
+/* z = sum_j c_j X_j, element by element, so z may be any of the X_j */
+static int op_linearcombination(int nvec, sunrealtype *c, N_Vector *X, N_Vector z)
+{
+    const sunindextype n = LEN(z);
+    sunrealtype *zd = DATA(z);
+    if (nvec == 1) {
+        op_scale(c[0], X[0], z);
+        return 0;
+    }
+    if (nvec == 2) {
+        op_linearsum(c[0], X[0], c[1], X[1], z);
+        return 0;
+    }
+    for (sunindextype i = 0; i < n; i++) {
+        sunrealtype s = c[0] * DATA(X[0])[i];
+        for (int j = 1; j < nvec; j++)
+            s += c[j] * DATA(X[j])[i];
+        zd[i] = s;
+    }
+    return 0;
+}
+
+/* Z_j = a_j x + Y_j */
+static int op_scaleaddmulti(int nvec, sunrealtype *a, N_Vector x, N_Vector *Y, N_Vector *Z)
+{
+    for (int j = 0; j < nvec; j++)
+        op_linearsum(a[j], x, 1.0, Y[j], Z[j]);
+    return 0;
+}
+
+void ta_cvode_fast_serial_ops(N_Vector v)
+{
+    N_Vector_Ops o = v->ops;
+    o->nvlinearsum = op_linearsum;
+    o->nvconst = op_const;
+    o->nvprod = op_prod;
+    o->nvdiv = op_div;
+    o->nvscale = op_scale;
+    o->nvabs = op_abs;
+    o->nvinv = op_inv;
+    o->nvaddconst = op_addconst;
+    o->nvdotprod = op_dotprod;
+    o->nvmaxnorm = op_maxnorm;
+    o->nvwrmsnorm = op_wrmsnorm;
+    o->nvlinearcombination = op_linearcombination;
+    o->nvscaleaddmulti = op_scaleaddmulti;
 }

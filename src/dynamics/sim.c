@@ -204,8 +204,8 @@ static int rhs(sunrealtype t, N_Vector yv, N_Vector ydot, void *user)
     (void)t;
     const ta_sim *sim = user;
     const int ns = sim->cur->ns, cap = sim->cur->cap;
-    const double *y = N_VGetArrayPointer(yv);
-    double *d = N_VGetArrayPointer(ydot);
+    const double *y = NV_DATA_S(yv);
+    double *d = NV_DATA_S(ydot);
     int bad = 0;
     for (int i = 0; i < cap; i++) {
         const double *yi = y + (size_t)i * ns;
@@ -237,8 +237,8 @@ static int weights(N_Vector yv, N_Vector ewt, void *user)
     const ta_sim *sim = user;
     const int ns = sim->cur->ns, cap = sim->cur->cap;
     const double rtol = sim->settings.rel_tol, atol = sim->settings.abs_tol;
-    const double *y = N_VGetArrayPointer(yv);
-    double *w = N_VGetArrayPointer(ewt);
+    const double *y = NV_DATA_S(yv);
+    double *w = NV_DATA_S(ewt);
     for (int i = 0; i < cap; i++) {
         int on = i < sim->n_tr && sim->tr[i].running;
         for (int j = 0; j < ns; j++) {
@@ -253,7 +253,7 @@ static int weights(N_Vector yv, N_Vector ewt, void *user)
 static sunrealtype wrms_blocks(N_Vector x, N_Vector w, int ns)
 {
     const sunindextype n = N_VGetLength(x);
-    const double *xd = N_VGetArrayPointer(x), *wd = N_VGetArrayPointer(w);
+    const double *xd = NV_DATA_S(x), *wd = NV_DATA_S(w);
     double worst = 0.0;
     for (sunindextype b = 0; b + ns <= n; b += ns) {
         double s = 0.0;
@@ -304,7 +304,9 @@ static ensemble *ensemble_for(ta_sim *sim, int k, int ns)
         return NULL;
     }
     N_VConst(0.0, e->y);
-    /* the block norm; CVODE's internal vectors are clones and inherit it */
+    /* compiled vector operations and the block norm; CVODE's internal vectors
+     * are clones and inherit them */
+    ta_cvode_fast_serial_ops(e->y);
     e->y->ops->nvwrmsnorm = ns == 5 ? wrms_blocks5 : wrms_blocks6;
     e->cvode = ta_cvode_create(sim->sunctx, rhs, e->y, sim, &sim->settings, weights, &e->nls, sim->error,
                                sizeof sim->error);
@@ -533,9 +535,9 @@ static void taylor_eval(const ta_sim *sim, const taylor *p, int i, double t, dou
     const double dt = t - p->tn;
     for (int j = 0; j < e->ns; j++) {
         size_t k0 = (size_t)i * e->ns + (size_t)j;
-        double acc = N_VGetArrayPointer(e->dky[p->q])[k0];
+        double acc = NV_DATA_S(e->dky[p->q])[k0];
         for (int k = p->q - 1; k >= 0; k--)
-            acc = N_VGetArrayPointer(e->dky[k])[k0] + acc * dt / (double)(k + 1);
+            acc = NV_DATA_S(e->dky[k])[k0] + acc * dt / (double)(k + 1);
         y[j] = acc;
     }
 }
@@ -660,7 +662,7 @@ static int emit_samples(ta_sim *sim, sampler *sm, double t_end)
         if (flag != CV_SUCCESS)
             return flag;
         ta_sim_sample smp;
-        fill_sample(sim->tr[0].in, ts, N_VGetArrayPointer(sim->cur->work), &smp);
+        fill_sample(sim->tr[0].in, ts, NV_DATA_S(sim->cur->work), &smp);
         sm->on = sm->fn(&smp, sm->ctx) == 0;
         sm->next++;
     }
@@ -688,7 +690,7 @@ static int integrate(ta_sim *sim, const ta_sim_input *in, const int *idx, int n,
     }
     sim->cur = e;
     sim->n_tr = n;
-    double *y = N_VGetArrayPointer(e->y);
+    double *y = NV_DATA_S(e->y);
     N_VConst(0.0, e->y);
     double h0 = INFINITY;
     for (int i = 0; i < n; i++) {

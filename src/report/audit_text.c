@@ -319,8 +319,10 @@ static void md_trail(FILE *out, const ta_report_doc *doc)
         md_text(out, t->tracks[i].path);
         fprintf(out, ", SHA-256 `%s` |\n", t->tracks[i].sha256);
     }
-    fprintf(out, "| contact phase | %s; rtol %.3g, atol %.3g, at most %ld steps and %.3g s per contact |\n",
-            TA_SIM_METHOD, t->sim.rel_tol, t->sim.abs_tol, t->sim.max_steps, t->sim.max_time_s);
+    fprintf(out, "| contact phase | %s; accuracy target %.3g relative on h_z and s_lz (%.3g m below h_z 0.1 m): "
+                 "rtol %.3g, atol %.3g, at most %ld steps and %.3g s per contact |\n",
+            TA_SIM_METHOD, t->sim.accuracy_rel, TA_SIM_ACCURACY_ABS_M, t->sim.rel_tol, t->sim.abs_tol,
+            t->sim.max_steps, t->sim.max_time_s);
     fprintf(out, "| critical angle | scan every %.3g deg up to %.0f deg, then %s inside the first bracket to x "
                  "tolerance %.3g deg (at most %d evaluations) |\n", TA_SCAN_STEP_DEG, TA_CRITICAL_MAX_DEG,
             TA_CRITICAL_METHOD, TA_ANGLE_XTOL_DEG, TA_CRITICAL_MAX_EVALS);

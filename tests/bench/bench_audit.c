@@ -3,9 +3,12 @@
  *
  *  1. The full audit of the bundled tracks (every .yaml file in tracks/ under
  *     rules/containment.yaml, tolerances included): loading and auditing,
- *     median wall-clock time over NRUNS runs, and simulations per section.
+ *     median wall-clock and process CPU time over NRUNS runs (one thread),
+ *     and simulations per section.
  *  2. A synthetic track of 10,000 sections (parsed from generated YAML, no
- *     tolerances, varied geometry): time and peak resident memory (getrusage).
+ *     tolerances, varied geometry) on 2 threads: wall-clock and process CPU
+ *     time and peak resident memory (getrusage).  On a loaded machine the wall
+ *     time is noisy; the CPU time is the work.
  * Run from the project root (make bench does).
  */
 #include <dirent.h>
@@ -20,12 +23,15 @@
 
 enum { NRUNS = 5, MAX_TRACKS = 64, BIG_SECTIONS = 10000 };
 
-static double now_s(void)
+static double clock_s(clockid_t id)
 {
     struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
+    clock_gettime(id, &ts);
     return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
 }
+
+static double now_s(void) { return clock_s(CLOCK_MONOTONIC); }
+static double cpu_s(void) { return clock_s(CLOCK_PROCESS_CPUTIME_ID); }
 
 static int cmp_double(const void *a, const void *b)
 {
@@ -66,11 +72,11 @@ int main(void)
     ta_diag_list diags;
     ta_diag_init(&diags);
     ta_sim *sim = ta_sim_create(NULL, NULL, 0);
-    double times[NRUNS];
+    double times[NRUNS], cpu[NRUNS];
     long sims = 0;
     size_t sections = 0;
     for (int run = 0; run < NRUNS; run++) {
-        double t0 = now_s();
+        double t0 = now_s(), c0 = cpu_s();
         ta_rules rules;
         if (ta_rules_load("rules/containment.yaml", &rules, &diags) != TA_OK)
             return fail("cannot load rules", &diags);
@@ -91,11 +97,13 @@ int main(void)
         }
         ta_rules_free(&rules);
         times[run] = now_s() - t0;
+        cpu[run] = cpu_s() - c0;
     }
     qsort(times, NRUNS, sizeof *times, cmp_double);
-    printf("audit of the bundled tracks (%d files, %zu sections, with tolerances): median %.3f s over %d runs; "
-           "%.0f simulations per section on average (%ld in all)\n",
-           n, sections, times[NRUNS / 2], NRUNS, (double)sims / (double)sections, sims);
+    qsort(cpu, NRUNS, sizeof *cpu, cmp_double);
+    printf("audit of the bundled tracks (%d files, %zu sections, with tolerances): median %.3f s wall, %.3f s CPU "
+           "over %d runs; %.0f simulations per section on average (%ld in all)\n",
+           n, sections, times[NRUNS / 2], cpu[NRUNS / 2], NRUNS, (double)sims / (double)sections, sims);
 
     /* 10,000 sections */
     size_t cap = (size_t)BIG_SECTIONS * 260 + 1024, len = 0;
@@ -111,7 +119,7 @@ int main(void)
                                 i, 15.0 + (i * 7) % 66, (i % 4) * 0.05, ((i % 25) - 12) * 0.01,
                                 i % 3 ? "true" : "false", 0.8 + (i % 9) * 0.3);
     }
-    double t0 = now_s();
+    double t0 = now_s(), c0 = cpu_s();
     ta_track big;
     ta_rules rules;
     if (ta_rules_load("rules/containment.yaml", &rules, &diags) != TA_OK ||
@@ -124,11 +132,12 @@ int main(void)
     opts.threads = 2; /* the machine's two cores */
     if (ta_audit_track(sim, &big, &rules, &opts, &a, &diags) != TA_OK)
         return fail("synthetic audit failed", &diags);
-    double t_all = now_s() - t0;
+    double t_all = now_s() - t0, c_all = cpu_s() - c0;
     struct rusage ru;
     getrusage(RUSAGE_SELF, &ru);
-    printf("audit of %d sections: %.1f s (load %.3f s), %zu FAIL; peak resident memory %.1f MiB\n", BIG_SECTIONS,
-           t_all, t_load, a.n_fail, (double)ru.ru_maxrss / 1024.0);
+    printf("audit of %d sections on 2 threads: %.1f s wall, %.1f s CPU (load %.3f s), %zu FAIL; peak resident memory "
+           "%.1f MiB\n",
+           BIG_SECTIONS, t_all, c_all, t_load, a.n_fail, (double)ru.ru_maxrss / 1024.0);
     ta_track_audit_free(&a);
     ta_track_free(&big);
     ta_rules_free(&rules);

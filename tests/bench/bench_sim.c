@@ -1,19 +1,25 @@
 /*
- * bench_sim.c - wall-clock cost of one contact simulation and of an angle sweep.
+ * bench_sim.c - accuracy and cost of the contact simulation: one run, a batch,
+ * an angle sweep.
  *
- * Parameters: the paper's Table 1 (R 38 m, r 0.125 m, s0 39.81 m/s), entry
- * angle varied over 3-12 deg across runs, floor slope 0 and 0.1.
+ * Accuracy: the 64 closed-form cases of tests/test_invariants.c (same seed and
+ * ranges), at the default settings; the error of h_z and s_lz as a fraction of
+ * the accuracy target (1e-6 relative, or 1e-7 m of h_z below 0.1 m; see
+ * ta_sim.h), worst over the cases.
  *
- * Tolerance: the loosest relative tolerance (absolute tolerance equal to it;
- * the states are O(0.01) to O(40)) such that it and every tighter candidate
- * give the launch vertical speed within 1e-6 relative of ta_closed_form_torus
- * at every benchmarked angle on the level floor.  The error is not monotone
- * in the tolerance, hence "and every tighter candidate".
+ * Cost: thread CPU time (CLOCK_THREAD_CPUTIME_ID), so that the other processes
+ * on a shared machine do not count; medians.  Parameters: the paper's Table 1
+ * (R 38 m, r 0.125 m, s0 39.81 m/s), entry angle 3-12 deg.
+ *   - single simulation: one ta_sim_run, NRUNS runs cycling through 200 angles;
+ *   - batch: ta_sim_run_batch of K angles spread over 3-12 deg, per trajectory;
+ *   - sweep: 100 angles 0.1-10 deg, one batch call (where the library has one).
  *
- * Cost: CLOCK_MONOTONIC around each ta_sim_run; the median over NRUNS runs.
- * A sweep is 100 angles 0.1-10 deg on the level floor; median over NSWEEPS.
+ * The same source builds against an older library without ta_sim_run_batch
+ * (make bench BENCH_BASE=commit compares): there a batch and a sweep are
+ * loops of single runs.
  */
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -21,15 +27,14 @@
 
 #include "ta_sim.h"
 
-enum { NANGLES = 200, NRUNS = 2000, NSWEEPS = 30, SWEEP_POINTS = 100 };
+enum { NANGLES = 200, NRUNS = 2000, NSWEEPS = 30, SWEEP_POINTS = 100, NCASES = 64, MAXK = 256 };
 
 static const double R_M = 38.0, FILLET_M = 0.125, SPEED_MPS = 39.81;
-static const double ERR_TARGET = 1e-6;
 
-static double now_us(void)
+static double cpu_us(void)
 {
     struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
     return (double)ts.tv_sec * 1e6 + (double)ts.tv_nsec * 1e-3;
 }
 
@@ -47,138 +52,160 @@ static double median(double *v, int n)
 
 static double angle_deg(int i) { return 3.0 + 9.0 * i / (NANGLES - 1); }
 
-static ta_sim_input input(double slope, double angle)
+static ta_sim_input input(double R, double r, double slope, double speed, double angle)
 {
     ta_sim_input in;
     ta_sim_input_defaults(&in);
-    ta_surface_for_slope(&in.surface, R_M, FILLET_M, slope);
-    in.speed_mps = SPEED_MPS;
+    ta_surface_for_slope(&in.surface, R, r, slope);
+    in.speed_mps = speed;
     in.entry_angle_rad = angle * M_PI / 180.0;
     return in;
 }
 
-static ta_sim *make_sim(const ta_sim_settings *st)
+static void die(ta_sim *sim)
 {
-    char msg[256];
-    ta_sim *sim = ta_sim_create(st, msg, sizeof msg);
-    if (!sim) {
-        fprintf(stderr, "bench_sim: %s\n", msg);
-        exit(1);
-    }
-    return sim;
+    fprintf(stderr, "bench_sim: %s\n", ta_sim_error(sim));
+    exit(1);
 }
 
 static void run_or_die(ta_sim *sim, const ta_sim_input *in, ta_sim_result *res)
 {
-    if (ta_sim_run(sim, in, res, 0.0, NULL, NULL) != TA_OK) {
-        fprintf(stderr, "bench_sim: %s\n", ta_sim_error(sim));
-        exit(1);
-    }
+    if (ta_sim_run(sim, in, res, 0.0, NULL, NULL) != TA_OK)
+        die(sim);
 }
 
-/* Worst relative error of s_lz against the closed form over the angle set. */
-static double worst_error(const ta_sim_settings *st, const double *oracle)
+static void batch_or_die(ta_sim *sim, const ta_sim_input *in, int k, ta_sim_result *res)
 {
-    ta_sim *sim = make_sim(st);
-    double worst = 0.0;
-    for (int i = 0; i < NANGLES; i++) {
-        ta_sim_input in = input(0.0, angle_deg(i));
-        ta_sim_result res;
-        run_or_die(sim, &in, &res);
-        double e = oracle[i] != 0.0 ? fabs(res.launch_vertical_speed_mps / oracle[i] - 1.0)
-                                    : fabs(res.launch_vertical_speed_mps);
-        if (e > worst)
-            worst = e;
-    }
-    ta_sim_free(sim);
-    return worst;
+#ifdef TA_SIM_BATCH_MAX
+    if (ta_sim_run_batch(sim, in, (size_t)k, res, NULL) != TA_OK)
+        die(sim);
+#else
+    for (int i = 0; i < k; i++)
+        run_or_die(sim, &in[i], &res[i]);
+#endif
 }
 
-/* Median cost of one simulation over NRUNS runs cycling through the angles. */
-static void time_simulations(const ta_sim_settings *st, double slope, const char *label)
+/* ------------------------------------------------------------- accuracy */
+
+static uint64_t lcg_state;
+
+static double lcg_uniform(double lo, double hi)
+{
+    lcg_state = lcg_state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * (double)(lcg_state >> 11) / 9007199254740992.0;
+}
+
+static void accuracy(ta_sim *sim)
+{
+    lcg_state = 20100212; /* tests/test_invariants.c's seed */
+    ta_sim_input in[NCASES];
+    ta_sim_result single[NCASES], batch[NCASES];
+    for (int i = 0; i < NCASES; i++) {
+        double a = lcg_uniform(3.0, 15.0), s = lcg_uniform(25.0, 45.0), R = lcg_uniform(15.0, 80.0),
+               r = lcg_uniform(0.05, 0.3);
+        in[i] = input(R, r, 0.0, s, a);
+        run_or_die(sim, &in[i], &single[i]);
+    }
+    batch_or_die(sim, in, NCASES, batch);
+    double worst[2][2] = {{0, 0}, {0, 0}}; /* [single, batch][h_z, s_lz] */
+    for (int i = 0; i < NCASES; i++) {
+        ta_sim_result cf;
+        const ta_surface *sf = &in[i].surface;
+        if (ta_closed_form_torus(sf->turn_radius_m, sf->fillet_radius_m, in[i].speed_mps, in[i].entry_angle_rad,
+                                 TA_GRAVITY_MPS2, 1.0, &cf) != TA_OK) {
+            fprintf(stderr, "bench_sim: closed form failed\n");
+            exit(1);
+        }
+        if (cf.launch_vertical_speed_mps == 0.0)
+            continue;
+        double h = cf.zenith_height_m, s = cf.launch_vertical_speed_mps;
+        double h_tol = h >= 0.1 ? 1e-6 * h : 1e-7, s_tol = h >= 0.1 ? 1e-6 * s : 1e-7 * TA_GRAVITY_MPS2 / s;
+        for (int k = 0; k < 2; k++) {
+            const ta_sim_result *r = k ? &batch[i] : &single[i];
+            worst[k][0] = fmax(worst[k][0], fabs(r->zenith_height_m - h) / h_tol);
+            worst[k][1] = fmax(worst[k][1], fabs(r->launch_vertical_speed_mps - s) / s_tol);
+        }
+    }
+    const ta_sim_settings *st = ta_sim_get_settings(sim);
+    printf("accuracy (rtol %g, atol %g), 64 closed-form cases, worst error / target (1e-6 rel; 1e-7 m below "
+           "h_z 0.1 m): single h_z %.2f s_lz %.2f; batch h_z %.2f s_lz %.2f\n",
+           st->rel_tol, st->abs_tol, worst[0][0], worst[0][1], worst[1][0], worst[1][1]);
+}
+
+/* ----------------------------------------------------------------- cost */
+
+static void time_single(ta_sim *sim, double slope)
 {
     static double cost[NRUNS];
-    ta_sim *sim = make_sim(st);
     ta_sim_result res;
-    double steps = 0.0, rhs = 0.0;
+    double steps = 0.0;
     for (int i = 0; i < 100; i++) { /* warm up caches and the branch predictor */
-        ta_sim_input in = input(slope, angle_deg(i % NANGLES));
+        ta_sim_input in = input(R_M, FILLET_M, slope, SPEED_MPS, angle_deg(i % NANGLES));
         run_or_die(sim, &in, &res);
     }
     for (int i = 0; i < NRUNS; i++) {
-        ta_sim_input in = input(slope, angle_deg(i % NANGLES));
-        double t0 = now_us();
+        ta_sim_input in = input(R_M, FILLET_M, slope, SPEED_MPS, angle_deg(i % NANGLES));
+        double t0 = cpu_us();
         run_or_die(sim, &in, &res);
-        cost[i] = now_us() - t0;
+        cost[i] = cpu_us() - t0;
         steps += (double)res.steps;
-        rhs += (double)res.rhs_evals;
     }
-    ta_sim_free(sim);
-    printf("simulation (slope %g, %s): median %.1f us over %d runs (mean %.1f CVODE steps, %.1f rhs evals)\n", slope,
-           label, median(cost, NRUNS), NRUNS, steps / NRUNS, rhs / NRUNS);
+    printf("single simulation (slope %g): median %.1f us CPU over %d runs (mean %.1f CVODE steps)\n", slope,
+           median(cost, NRUNS), NRUNS, steps / NRUNS);
 }
 
-static void time_sweep(const ta_sim_settings *st, const char *label)
+static void time_batch(ta_sim *sim, int k)
 {
-    static double cost[NSWEEPS];
-    ta_sim *sim = make_sim(st);
-    ta_sim_result res;
-    for (int k = 0; k < NSWEEPS; k++) {
-        double t0 = now_us();
-        for (int i = 1; i <= SWEEP_POINTS; i++) {
-            ta_sim_input in = input(0.0, 0.1 * i);
-            run_or_die(sim, &in, &res);
-        }
-        cost[k] = now_us() - t0;
+    enum { REPS = 21 };
+    static ta_sim_input in[MAXK];
+    static ta_sim_result res[MAXK];
+    double cost[REPS];
+    for (int i = 0; i < k; i++)
+        in[i] = input(R_M, FILLET_M, 0.0, SPEED_MPS, 3.0 + 9.0 * i / (k > 1 ? k - 1 : 1));
+    batch_or_die(sim, in, k, res);
+    for (int r = 0; r < REPS; r++) {
+        double t0 = cpu_us();
+        batch_or_die(sim, in, k, res);
+        cost[r] = (cpu_us() - t0) / k;
     }
-    ta_sim_free(sim);
-    printf("sweep of %d angles 0.1-10 deg (slope 0, %s): median %.2f ms over %d sweeps\n", SWEEP_POINTS, label,
+    double steps = 0.0;
+    for (int i = 0; i < k; i++)
+        steps = fmax(steps, (double)res[i].steps);
+    printf("batch of K = %3d (3-12 deg): median %.1f us CPU per trajectory over %d batches (%.0f CVODE steps)\n", k,
+           median(cost, REPS), REPS, steps);
+}
+
+static void time_sweep(ta_sim *sim)
+{
+    double cost[NSWEEPS];
+    ta_sim_input in[SWEEP_POINTS];
+    ta_sim_result res[SWEEP_POINTS];
+    for (int i = 0; i < SWEEP_POINTS; i++)
+        in[i] = input(R_M, FILLET_M, 0.0, SPEED_MPS, 0.1 * (i + 1));
+    for (int k = 0; k < NSWEEPS; k++) {
+        double t0 = cpu_us();
+        batch_or_die(sim, in, SWEEP_POINTS, res);
+        cost[k] = cpu_us() - t0;
+    }
+    printf("sweep of %d angles 0.1-10 deg: median %.2f ms CPU over %d sweeps\n", SWEEP_POINTS,
            median(cost, NSWEEPS) * 1e-3, NSWEEPS);
 }
 
 int main(void)
 {
-    /* The oracle: closed-form s_lz at every benchmarked angle (level floor). */
-    static double oracle[NANGLES];
-    for (int i = 0; i < NANGLES; i++) {
-        ta_sim_result cf;
-        if (ta_closed_form_torus(R_M, FILLET_M, SPEED_MPS, angle_deg(i) * M_PI / 180.0, TA_GRAVITY_MPS2, 1.0, &cf) !=
-            TA_OK) {
-            fprintf(stderr, "bench_sim: closed form failed\n");
-            return 1;
-        }
-        oracle[i] = cf.launch_vertical_speed_mps;
+    char msg[256];
+    ta_sim *sim = ta_sim_create(NULL, msg, sizeof msg);
+    if (!sim) {
+        fprintf(stderr, "bench_sim: %s\n", msg);
+        return 1;
     }
-
-    /* Tightest to loosest; keep the last one that (with all before it) passes. */
-    static const double candidates[] = {1e-8, 5e-8, 1e-7, 2e-7, 3e-7, 5e-7, 1e-6, 2e-6, 5e-6, 1e-5};
-    ta_sim_settings chosen, st;
-    ta_sim_settings_defaults(&chosen);
-    double chosen_err = worst_error(&chosen, oracle);
-    for (size_t i = 0; i < sizeof candidates / sizeof candidates[0]; i++) {
-        ta_sim_settings_defaults(&st);
-        st.rel_tol = st.abs_tol = candidates[i];
-        double e = worst_error(&st, oracle);
-        if (e > ERR_TARGET)
-            break;
-        chosen = st;
-        chosen_err = e;
-    }
-    ta_sim_settings defaults;
-    ta_sim_settings_defaults(&defaults);
-    double default_err = worst_error(&defaults, oracle);
-
-    char label[64], dlabel[64];
-    snprintf(label, sizeof label, "rtol %g", chosen.rel_tol);
-    snprintf(dlabel, sizeof dlabel, "defaults rtol %g atol %g", defaults.rel_tol, defaults.abs_tol);
-    printf("tolerance: rtol %g, atol %g, the loosest with s_lz within %g of the closed form at %d angles 3-12 deg "
-           "(slope 0): max relative error %.2e (defaults: %.2e)\n",
-           chosen.rel_tol, chosen.abs_tol, ERR_TARGET, NANGLES, chosen_err, default_err);
-    time_simulations(&chosen, 0.0, label);
-    time_simulations(&chosen, 0.1, label);
-    time_simulations(&defaults, 0.0, dlabel);
-    time_simulations(&defaults, 0.1, dlabel);
-    time_sweep(&chosen, label);
-    time_sweep(&defaults, dlabel);
+    accuracy(sim);
+    time_single(sim, 0.0);
+    time_single(sim, 0.1);
+    const int ks[] = {8, 32, 64, 128, 256};
+    for (size_t i = 0; i < sizeof ks / sizeof ks[0]; i++)
+        time_batch(sim, ks[i]);
+    time_sweep(sim);
+    ta_sim_free(sim);
     return 0;
 }
