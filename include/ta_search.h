@@ -5,7 +5,8 @@
  * NLopt refinement inside the bracket, as the user asked.
  *
  * Critical angle: the smallest gamma in (0, max] with h_z(gamma) >= threshold.
- * The scan (step TA_SCAN_STEP_DEG) brackets the first crossing; NLopt LN_COBYLA
+ * The scan (step TA_SCAN_STEP_DEG, simulated in batches) brackets the first
+ * crossing; NLopt LN_COBYLA
  * then minimises gamma subject to h_z(gamma) >= threshold inside the bracket, to
  * TA_ANGLE_XTOL_DEG.  Worst case: the scan's best cell, refined by NLopt
  * LN_BOBYQA maximising h_z within the neighbouring cells.
@@ -39,6 +40,12 @@ typedef struct {
 /* h_z at one entry angle (deg) for the input *base with its angle replaced. */
 ta_status ta_zenith_at(ta_sim *sim, const ta_sim_input *base, double angle_deg, ta_sim_result *out);
 
+/* h_z at n entry angles (deg) of *base, as batches (ta_sim_run_batch); out[i]
+ * for angle_deg[i].  On failure returns the status of the first that failed,
+ * its index in *failed_at (may be NULL) and the message in ta_sim_error. */
+ta_status ta_zenith_batch(ta_sim *sim, const ta_sim_input *base, const double *angle_deg, size_t n,
+                          ta_sim_result *out, size_t *failed_at);
+
 /* Smallest angle in (0, max_deg] with h_z >= threshold_m.  Errors: TA_ERR_INPUT
  * for a bad input, TA_ERR_NUMERIC if a simulation or NLopt fails (message in msg). */
 ta_status ta_critical_angle(ta_sim *sim, const ta_sim_input *base, double threshold_m, double max_deg,
@@ -47,6 +54,23 @@ ta_status ta_critical_angle(ta_sim *sim, const ta_sim_input *base, double thresh
 /* Largest h_z over [min_deg, max_deg]. */
 ta_status ta_worst_in_envelope(ta_sim *sim, const ta_sim_input *base, double min_deg, double max_deg,
                                ta_worst *out, char *msg, size_t msg_len);
+
+/* Both searches for one input, each scan angle simulated once: the envelope's
+ * scan and the critical scan's angles up to max_deg in one batch, the rest of
+ * the critical scan in batches as far as it needs.  The same results as
+ * ta_worst_in_envelope and ta_critical_angle. */
+ta_status ta_angle_searches(ta_sim *sim, const ta_sim_input *base, double min_deg, double max_deg,
+                            double threshold_m, double critical_max_deg, ta_worst *worst, ta_critical *crit,
+                            char *msg, size_t msg_len);
+
+/* The smallest critical angle over n inputs: their scans as batches, then the
+ * refinement only of the inputs whose first bracket can hold the smallest
+ * (an input whose bracket starts at or above another's end cannot).  *which is
+ * the input it belongs to; out->found is false if no input reaches the
+ * threshold.  *simulations counts every simulation. */
+ta_status ta_smallest_critical_angle(ta_sim *sim, const ta_sim_input *inputs, size_t n, double threshold_m,
+                                     double max_deg, size_t *which, ta_critical *out, long *simulations,
+                                     char *msg, size_t msg_len);
 
 /* NLopt result code by name ("NLOPT_XTOL_REACHED" -> "XTOL_REACHED"). */
 const char *ta_nlopt_result_name(int code);

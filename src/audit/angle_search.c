@@ -2,9 +2,15 @@
  * angle_search.c - critical entry angle and worst case over an envelope.
  * See ta_search.h for the method.  Every NLopt result code is checked: a
  * negative code is a numerical failure reported by name, never ignored.
+ *
+ * The scans are independent simulations and run as batches (ta_sim_run_batch:
+ * one CVODE ensemble for many angles); the refinements are sequential and use
+ * single runs.  When the envelope and the critical angle are searched together
+ * (ta_angle_searches) every scan angle is simulated once.
  */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <nlopt.h>
@@ -107,6 +113,131 @@ static ta_status refine_1d(search_ctx *c, refine_kind kind, double lo, double hi
     return TA_OK;
 }
 
+/* ------------------------------------------------------------ batches */
+
+ta_status ta_zenith_batch(ta_sim *sim, const ta_sim_input *base, const double *angle_deg, size_t n,
+                          ta_sim_result *out, size_t *failed_at)
+{
+    ta_status st = TA_OK;
+    enum { CHUNK = TA_SIM_BATCH_MAX };
+    ta_sim_input in[CHUNK];
+    ta_status status[CHUNK];
+    for (size_t pos = 0; pos < n; pos += CHUNK) {
+        size_t k = n - pos < CHUNK ? n - pos : CHUNK;
+        for (size_t i = 0; i < k; i++) {
+            in[i] = *base;
+            in[i].entry_angle_rad = angle_deg[pos + i] * M_PI / 180.0;
+        }
+        st = ta_sim_run_batch(sim, in, k, out + pos, status);
+        if (st != TA_OK) {
+            for (size_t i = 0; i < k; i++)
+                if (status[i] != TA_OK) {
+                    if (failed_at)
+                        *failed_at = pos + i;
+                    break;
+                }
+            return st;
+        }
+    }
+    return TA_OK;
+}
+
+/* Scan values: h_z at angles simulated so far, sorted, looked up exactly. */
+typedef struct {
+    double *angle, *h;
+    size_t n, cap;
+} scan_table;
+
+static int table_find(const scan_table *t, double a, double *h)
+{
+    size_t lo = 0, hi = t->n;
+    while (lo < hi) {
+        size_t mid = (lo + hi) / 2;
+        if (t->angle[mid] < a)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    if (lo < t->n && t->angle[lo] == a) {
+        *h = t->h[lo];
+        return 1;
+    }
+    return 0;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* Simulate the angles of a[0..n) not yet in the table, as one batch, and add
+ * them.  On failure the message names the angle. */
+static ta_status table_add(search_ctx *c, scan_table *t, const double *a, size_t n, char *msg, size_t len)
+{
+    double *todo = malloc((n ? n : 1) * sizeof *todo);
+    ta_sim_result *r = malloc((n ? n : 1) * sizeof *r);
+    double *na = realloc(t->angle, (t->n + n + 1) * sizeof *na);
+    if (na)
+        t->angle = na;
+    double *nh = realloc(t->h, (t->n + n + 1) * sizeof *nh);
+    if (nh)
+        t->h = nh;
+    if (!todo || !r || !na || !nh) {
+        free(todo);
+        free(r);
+        if (msg && len)
+            snprintf(msg, len, "out of memory for an angle scan of %zu angles", n);
+        return TA_ERR_NOMEM;
+    }
+    size_t k = 0;
+    double h;
+    for (size_t i = 0; i < n; i++)
+        if (!table_find(t, a[i], &h) && (k == 0 || todo[k - 1] != a[i]))
+            todo[k++] = a[i];
+    qsort(todo, k, sizeof *todo, cmp_double);
+    size_t w = 0; /* drop duplicates left after sorting */
+    for (size_t i = 0; i < k; i++)
+        if (w == 0 || todo[w - 1] != todo[i])
+            todo[w++] = todo[i];
+    k = w;
+    size_t bad = 0;
+    ta_status st = ta_zenith_batch(c->sim, c->base, todo, k, r, &bad);
+    c->simulations += (long)k;
+    if (st != TA_OK) {
+        if (c->status == TA_OK)
+            c->status = st;
+        sim_failure(c, msg, len, todo[bad]);
+    } else {
+        for (size_t i = 0; i < k; i++) {
+            t->angle[t->n + i] = todo[i];
+            t->h[t->n + i] = r[i].zenith_height_m;
+        }
+        t->n += k;
+        /* merge: both runs sorted */
+        for (size_t i = t->n - k; i < t->n; i++) {
+            double av = t->angle[i], hv = t->h[i];
+            size_t j = i;
+            while (j > 0 && t->angle[j - 1] > av) {
+                t->angle[j] = t->angle[j - 1];
+                t->h[j] = t->h[j - 1];
+                j--;
+            }
+            t->angle[j] = av;
+            t->h[j] = hv;
+        }
+    }
+    free(todo);
+    free(r);
+    return st;
+}
+
+static void table_free(scan_table *t)
+{
+    free(t->angle);
+    free(t->h);
+}
+
 /* ----------------------------------------------------------- critical angle */
 
 /* COBYLA: minimise gamma ... */
@@ -127,69 +258,223 @@ static double constraint_contained(unsigned n, const double *x, double *grad, vo
     return c->threshold_m - eval_zenith(c, x[0]);
 }
 
-ta_status ta_critical_angle(ta_sim *sim, const ta_sim_input *base, double threshold_m, double max_deg,
-                            ta_critical *out, char *msg, size_t msg_len)
+/* The critical-angle scan grid: 0.01 deg (below any angle of interest; h_z
+ * there is ~0), then every TA_SCAN_STEP_DEG up to max_deg. */
+static size_t critical_grid_size(double max_deg) { return (size_t)ceil(max_deg / TA_SCAN_STEP_DEG) + 1; }
+
+static double critical_grid(size_t i, double max_deg)
 {
-    memset(out, 0, sizeof *out);
+    return i == 0 ? 0.01 : fmin((double)i * TA_SCAN_STEP_DEG, max_deg);
+}
+
+enum { CRIT_CHUNK = 32 }; /* scan angles simulated per batch beyond what is known */
+
+/* Scan for the first cell [lo, hi] with h_z(lo) < threshold <= h_z(hi),
+ * simulating the grid CRIT_CHUNK angles at a time beyond the table.  *state:
+ * 0 not reached, 1 reached at the first grid angle (*hi), 2 bracketed. */
+static ta_status critical_scan(search_ctx *c, scan_table *t, double max_deg, int *state, double *lo, double *hi,
+                               double *h_hi, char *msg, size_t len)
+{
+    size_t n = critical_grid_size(max_deg);
+    *state = 0;
+    double prev = 0.0;
+    for (size_t i = 0; i < n; i++) {
+        double a = critical_grid(i, max_deg), h;
+        if (!table_find(t, a, &h)) {
+            double chunk[CRIT_CHUNK];
+            size_t k = 0;
+            for (size_t j = i; j < n && k < CRIT_CHUNK; j++)
+                chunk[k++] = critical_grid(j, max_deg);
+            ta_status st = table_add(c, t, chunk, k, msg, len);
+            if (st != TA_OK)
+                return st;
+            if (!table_find(t, a, &h))
+                return TA_ERR_NUMERIC; /* cannot happen: just added */
+        }
+        if (h >= c->threshold_m) {
+            *state = i == 0 ? 1 : 2;
+            *lo = prev;
+            *hi = a;
+            *h_hi = h;
+            return TA_OK;
+        }
+        prev = a;
+    }
+    return TA_OK;
+}
+
+/* Refine a bracket with COBYLA and fill *out. */
+static ta_status critical_refine(search_ctx *c, double lo, double hi, ta_critical *out, char *msg, size_t len)
+{
+    double x[1] = {hi}, fval = 0.0;
+    ta_status st = refine_1d(c, REFINE_CRITICAL, lo, hi, x, &fval, &out->nlopt_code, msg, len);
+    out->simulations = c->simulations;
+    if (st != TA_OK)
+        return st;
+    /* COBYLA's answer may sit within its x tolerance on either side of the
+     * crossing (measured against bisection: < 1e-7 deg, tests/test_search.c). */
+    out->found = true;
+    out->angle_deg = x[0];
+    out->zenith_height_m = eval_zenith(c, x[0]);
+    out->simulations = c->simulations;
+    if (c->status != TA_OK) {
+        sim_failure(c, msg, len, x[0]);
+        return c->status;
+    }
+    return TA_OK;
+}
+
+static ta_status check_critical_args(double threshold_m, double max_deg, char *msg, size_t msg_len)
+{
     if (!(isfinite(threshold_m) && isfinite(max_deg) && max_deg > 0.0 && max_deg < 90.0)) {
         if (msg && msg_len)
             snprintf(msg, msg_len, "critical-angle search needs a finite threshold and 0 < max < 90 deg "
                      "(got threshold %g m, max %g deg)", threshold_m, max_deg);
         return TA_ERR_INPUT;
     }
-    search_ctx c = {sim, base, threshold_m, TA_OK, 0, NULL};
+    return TA_OK;
+}
 
-    /* Scan for the first cell [lo, hi] with h_z(lo) < threshold <= h_z(hi). */
-    const double first = 0.01; /* below any angle of interest; h_z there is ~0 */
-    double lo = first, hi = -1.0;
-    double h = eval_zenith(&c, lo);
-    if (c.status != TA_OK) {
-        sim_failure(&c, msg, msg_len, lo);
-        return c.status;
-    }
-    if (h >= threshold_m) {
+/* The critical angle from a scan table (simulating what it lacks). */
+static ta_status critical_from(search_ctx *c, scan_table *t, double max_deg, ta_critical *out, char *msg,
+                               size_t msg_len)
+{
+    int state;
+    double lo = 0.0, hi = 0.0, h_hi = 0.0;
+    long before = c->simulations;
+    ta_status st = critical_scan(c, t, max_deg, &state, &lo, &hi, &h_hi, msg, msg_len);
+    out->simulations = c->simulations - before;
+    if (st != TA_OK || state == 0)
+        return st; /* never reached: no critical angle up to max_deg */
+    if (state == 1) {
         out->found = true;
-        out->angle_deg = lo;
-        out->zenith_height_m = h;
-        out->simulations = c.simulations;
+        out->angle_deg = hi;
+        out->zenith_height_m = h_hi;
         return TA_OK;
     }
-    int n = (int)ceil(max_deg / TA_SCAN_STEP_DEG);
-    for (int i = 1; i <= n; i++) {
-        double a = fmin(i * TA_SCAN_STEP_DEG, max_deg);
-        h = eval_zenith(&c, a);
-        if (c.status != TA_OK) {
-            sim_failure(&c, msg, msg_len, a);
-            return c.status;
-        }
-        if (h >= threshold_m) {
-            hi = a;
-            break;
-        }
-        lo = a;
-    }
-    out->simulations = c.simulations;
-    if (hi < 0.0)
-        return TA_OK; /* never reached: no critical angle up to max_deg */
+    long scanned = c->simulations;
+    st = critical_refine(c, lo, hi, out, msg, msg_len);
+    out->simulations = scanned - before + (c->simulations - scanned);
+    return st;
+}
 
-    /* Refine inside the bracket with COBYLA. */
-    double x[1] = {hi}, fval = 0.0;
-    ta_status st = refine_1d(&c, REFINE_CRITICAL, lo, hi, x, &fval, &out->nlopt_code, msg, msg_len);
-    out->simulations = c.simulations;
+ta_status ta_critical_angle(ta_sim *sim, const ta_sim_input *base, double threshold_m, double max_deg,
+                            ta_critical *out, char *msg, size_t msg_len)
+{
+    memset(out, 0, sizeof *out);
+    ta_status st = check_critical_args(threshold_m, max_deg, msg, msg_len);
     if (st != TA_OK)
         return st;
+    search_ctx c = {sim, base, threshold_m, TA_OK, 0, NULL};
+    scan_table t = {NULL, NULL, 0, 0};
+    st = critical_from(&c, &t, max_deg, out, msg, msg_len);
+    table_free(&t);
+    return st;
+}
 
-    /* COBYLA's answer may sit within its x tolerance on either side of the
-     * crossing (measured against bisection: < 1e-7 deg, tests/test_search.c). */
-    out->found = true;
-    out->angle_deg = x[0];
-    out->zenith_height_m = eval_zenith(&c, x[0]);
-    out->simulations = c.simulations;
-    if (c.status != TA_OK) {
-        sim_failure(&c, msg, msg_len, x[0]);
-        return c.status;
+ta_status ta_smallest_critical_angle(ta_sim *sim, const ta_sim_input *inputs, size_t n, double threshold_m,
+                                     double max_deg, size_t *which, ta_critical *out, long *simulations,
+                                     char *msg, size_t msg_len)
+{
+    memset(out, 0, sizeof *out);
+    *simulations = 0;
+    ta_status st = check_critical_args(threshold_m, max_deg, msg, msg_len);
+    if (st != TA_OK || n == 0)
+        return st;
+    /* The scans of every input, CRIT_CHUNK grid angles of each per round, as
+     * one batch per round (ta_sim_run_batch keeps an input's angles together). */
+    size_t grid = critical_grid_size(max_deg);
+    int *state = calloc(n, sizeof *state);
+    size_t *first = calloc(n, sizeof *first); /* grid index of the first angle reaching the threshold */
+    ta_sim_input *in = malloc(n * CRIT_CHUNK * sizeof *in);
+    ta_sim_result *r = malloc(n * CRIT_CHUNK * sizeof *r);
+    ta_status *stat = malloc(n * CRIT_CHUNK * sizeof *stat);
+    size_t *owner = malloc(n * CRIT_CHUNK * sizeof *owner), *gidx = malloc(n * CRIT_CHUNK * sizeof *gidx);
+    if (!state || !first || !in || !r || !stat || !owner || !gidx) {
+        if (msg && msg_len)
+            snprintf(msg, msg_len, "out of memory for %zu critical-angle scans", n);
+        st = TA_ERR_NOMEM;
+        goto done;
     }
-    return TA_OK;
+    for (size_t g0 = 0; g0 < grid; g0 += CRIT_CHUNK) {
+        size_t k = 0;
+        for (size_t p = 0; p < n; p++) {
+            if (state[p])
+                continue;
+            for (size_t g = g0; g < grid && g < g0 + CRIT_CHUNK; g++) {
+                in[k] = inputs[p];
+                in[k].entry_angle_rad = critical_grid(g, max_deg) * M_PI / 180.0;
+                owner[k] = p;
+                gidx[k] = g;
+                k++;
+            }
+        }
+        if (k == 0)
+            break;
+        st = ta_sim_run_batch(sim, in, k, r, stat);
+        *simulations += (long)k;
+        if (st != TA_OK) {
+            for (size_t i = 0; i < k; i++)
+                if (stat[i] != TA_OK) {
+                    if (msg && msg_len)
+                        snprintf(msg, msg_len, "simulation failed at entry angle %.6g deg: %s",
+                                 critical_grid(gidx[i], max_deg), ta_sim_error(sim));
+                    break;
+                }
+            goto done;
+        }
+        for (size_t i = 0; i < k; i++) {
+            size_t p = owner[i];
+            if (!state[p] && r[i].zenith_height_m >= threshold_m) {
+                state[p] = 1;
+                first[p] = gidx[i];
+            }
+        }
+    }
+    /* Each input's critical angle lies in its bracket [grid(first - 1),
+     * grid(first)]; only inputs whose bracket starts below the smallest
+     * bracket end can hold the smallest, so only those are refined. */
+    double min_hi = INFINITY;
+    for (size_t p = 0; p < n; p++)
+        if (state[p])
+            min_hi = fmin(min_hi, critical_grid(first[p], max_deg));
+    bool have = false;
+    for (size_t p = 0; p < n && st == TA_OK; p++) {
+        if (!state[p])
+            continue;
+        double hi = critical_grid(first[p], max_deg), lo = first[p] ? critical_grid(first[p] - 1, max_deg) : hi;
+        if (first[p] > 0 && !(lo < min_hi))
+            continue;
+        ta_critical cr;
+        memset(&cr, 0, sizeof cr);
+        search_ctx c = {sim, &inputs[p], threshold_m, TA_OK, 0, NULL};
+        if (first[p] == 0) {
+            cr.found = true;
+            cr.angle_deg = hi;
+            st = ta_zenith_at(sim, &inputs[p], hi, &r[0]);
+            c.simulations++;
+            if (st != TA_OK)
+                sim_failure(&c, msg, msg_len, hi);
+            cr.zenith_height_m = r[0].zenith_height_m;
+        } else {
+            st = critical_refine(&c, lo, hi, &cr, msg, msg_len);
+        }
+        *simulations += c.simulations;
+        if (st == TA_OK && (!have || cr.angle_deg < out->angle_deg)) {
+            have = true;
+            *out = cr;
+            *which = p;
+        }
+    }
+done:
+    free(state);
+    free(first);
+    free(in);
+    free(r);
+    free(stat);
+    free(owner);
+    free(gidx);
+    return st;
 }
 
 /* --------------------------------------------------- worst over an envelope */
@@ -201,29 +486,54 @@ static double objective_zenith(unsigned n, const double *x, double *grad, void *
     return eval_zenith(data, x[0]);
 }
 
-ta_status ta_worst_in_envelope(ta_sim *sim, const ta_sim_input *base, double min_deg, double max_deg,
-                               ta_worst *out, char *msg, size_t msg_len)
+static ta_status check_envelope_args(double min_deg, double max_deg, char *msg, size_t msg_len)
 {
-    memset(out, 0, sizeof *out);
     if (!(isfinite(min_deg) && isfinite(max_deg) && min_deg > 0.0 && min_deg <= max_deg && max_deg < 90.0)) {
         if (msg && msg_len)
             snprintf(msg, msg_len, "entry-angle envelope must satisfy 0 < min <= max < 90 deg (got [%g, %g])",
                      min_deg, max_deg);
         return TA_ERR_INPUT;
     }
-    search_ctx c = {sim, base, 0.0, TA_OK, 0, NULL};
+    return TA_OK;
+}
+
+static int envelope_cells(double min_deg, double max_deg)
+{
     int cells = (int)ceil((max_deg - min_deg) / TA_SCAN_STEP_DEG);
-    if (cells < 1)
-        cells = 1;
+    return cells < 1 ? 1 : cells;
+}
+
+static double envelope_grid(int i, int cells, double min_deg, double max_deg)
+{
+    return i == cells ? max_deg : min_deg + (max_deg - min_deg) * i / cells;
+}
+
+/* The envelope's scan angles, to be simulated with the others of a search. */
+static size_t envelope_angles(double min_deg, double max_deg, double *a)
+{
+    if (min_deg == max_deg) {
+        a[0] = min_deg;
+        return 1;
+    }
+    int cells = envelope_cells(min_deg, max_deg);
+    for (int i = 0; i <= cells; i++)
+        a[i] = envelope_grid(i, cells, min_deg, max_deg);
+    return (size_t)cells + 1;
+}
+
+/* The worst case over the envelope from a table that holds its scan angles. */
+static ta_status envelope_from(search_ctx *c, const scan_table *t, double min_deg, double max_deg, ta_worst *out,
+                               char *msg, size_t msg_len)
+{
+    int cells = envelope_cells(min_deg, max_deg);
     double best_a = min_deg, best_h = -1.0;
     int best_i = 0;
     for (int i = 0; i <= cells; i++) {
-        double a = i == cells ? max_deg : min_deg + (max_deg - min_deg) * i / cells;
-        double h = eval_zenith(&c, a);
-        if (c.status != TA_OK) {
-            sim_failure(&c, msg, msg_len, a);
-            return c.status;
-        }
+        double a = envelope_grid(i, cells, min_deg, max_deg), h = 0.0;
+        if (min_deg == max_deg)
+            a = min_deg;
+        if (!table_find(t, a, &h))
+            return TA_ERR_NUMERIC; /* cannot happen: the caller simulated them */
         if (h > best_h) {
             best_h = h;
             best_a = a;
@@ -233,11 +543,12 @@ ta_status ta_worst_in_envelope(ta_sim *sim, const ta_sim_input *base, double min
             break;
     }
 
+    long before = c->simulations;
     if (max_deg > min_deg) {
         double lo = min_deg + (max_deg - min_deg) * (best_i > 0 ? best_i - 1 : 0) / cells;
         double hi = min_deg + (max_deg - min_deg) * (best_i < cells ? best_i + 1 : cells) / cells;
         double x[1] = {best_a}, fval = 0.0;
-        ta_status st = refine_1d(&c, REFINE_MAX_ZENITH, lo, hi, x, &fval, &out->nlopt_code, msg, msg_len);
+        ta_status st = refine_1d(c, REFINE_MAX_ZENITH, lo, hi, x, &fval, &out->nlopt_code, msg, msg_len);
         if (st != TA_OK)
             return st;
         if (fval > best_h) {
@@ -246,10 +557,76 @@ ta_status ta_worst_in_envelope(ta_sim *sim, const ta_sim_input *base, double min
         }
     }
     out->angle_deg = best_a;
-    out->simulations = c.simulations + 1;
-    if (ta_zenith_at(sim, base, best_a, &out->at_worst) != TA_OK) {
-        sim_failure(&c, msg, msg_len, best_a);
+    out->simulations += c->simulations - before + 1;
+    if (ta_zenith_at(c->sim, c->base, best_a, &out->at_worst) != TA_OK) {
+        sim_failure(c, msg, msg_len, best_a);
         return TA_ERR_NUMERIC;
     }
     return TA_OK;
+}
+
+ta_status ta_worst_in_envelope(ta_sim *sim, const ta_sim_input *base, double min_deg, double max_deg,
+                               ta_worst *out, char *msg, size_t msg_len)
+{
+    memset(out, 0, sizeof *out);
+    ta_status st = check_envelope_args(min_deg, max_deg, msg, msg_len);
+    if (st != TA_OK)
+        return st;
+    search_ctx c = {sim, base, 0.0, TA_OK, 0, NULL};
+    scan_table t = {NULL, NULL, 0, 0};
+    double *a = malloc(((size_t)envelope_cells(min_deg, max_deg) + 1) * sizeof *a);
+    if (!a) {
+        if (msg && msg_len)
+            snprintf(msg, msg_len, "out of memory for the envelope scan");
+        return TA_ERR_NOMEM;
+    }
+    size_t n = envelope_angles(min_deg, max_deg, a);
+    st = table_add(&c, &t, a, n, msg, msg_len);
+    out->simulations = c.simulations;
+    if (st == TA_OK)
+        st = envelope_from(&c, &t, min_deg, max_deg, out, msg, msg_len);
+    free(a);
+    table_free(&t);
+    return st;
+}
+
+ta_status ta_angle_searches(ta_sim *sim, const ta_sim_input *base, double min_deg, double max_deg,
+                            double threshold_m, double critical_max_deg, ta_worst *worst, ta_critical *crit,
+                            char *msg, size_t msg_len)
+{
+    memset(worst, 0, sizeof *worst);
+    memset(crit, 0, sizeof *crit);
+    ta_status st = check_envelope_args(min_deg, max_deg, msg, msg_len);
+    if (st == TA_OK)
+        st = check_critical_args(threshold_m, critical_max_deg, msg, msg_len);
+    if (st != TA_OK)
+        return st;
+    /* One batch: the envelope's scan and the critical scan's angles up to the
+     * envelope's end (the critical scan goes on in batches if it must). */
+    size_t n_env = (size_t)envelope_cells(min_deg, max_deg) + 1, n_crit = critical_grid_size(critical_max_deg);
+    double *a = malloc((n_env + n_crit) * sizeof *a);
+    if (!a) {
+        if (msg && msg_len)
+            snprintf(msg, msg_len, "out of memory for the angle scans");
+        return TA_ERR_NOMEM;
+    }
+    size_t n = envelope_angles(min_deg, max_deg, a);
+    for (size_t i = 0; i < n_crit; i++) {
+        double g = critical_grid(i, critical_max_deg);
+        if (g <= max_deg)
+            a[n++] = g;
+    }
+    search_ctx c = {sim, base, threshold_m, TA_OK, 0, NULL};
+    scan_table t = {NULL, NULL, 0, 0};
+    st = table_add(&c, &t, a, n, msg, msg_len);
+    free(a);
+    worst->simulations = c.simulations;
+    if (st == TA_OK)
+        st = envelope_from(&c, &t, min_deg, max_deg, worst, msg, msg_len);
+    if (st == TA_OK) {
+        search_ctx cc = {sim, base, threshold_m, TA_OK, 0, NULL};
+        st = critical_from(&cc, &t, critical_max_deg, crit, msg, msg_len);
+    }
+    table_free(&t);
+    return st;
 }

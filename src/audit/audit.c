@@ -140,15 +140,14 @@ static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_section 
         char msg[512];
         ta_worst w;
         ta_critical c;
-        ta_status st = ta_worst_in_envelope(sim, &in, r->angle_min_deg, r->angle_max_deg, &w, msg, sizeof msg);
+        ta_status st = ta_angle_searches(sim, &in, r->angle_min_deg, r->angle_max_deg,
+                                         s->exit_wall_height_m - r->margin_m, TA_CRITICAL_MAX_DEG, &w, &c, msg,
+                                         sizeof msg);
         if (st == TA_OK) {
             f->worst = w.at_worst;
             f->worst_angle_deg = w.angle_deg;
             f->worst_zenith_height_m = w.at_worst.zenith_height_m;
-            f->simulations += w.simulations;
-            st = ta_critical_angle(sim, &in, s->exit_wall_height_m - r->margin_m, TA_CRITICAL_MAX_DEG, &c, msg,
-                                   sizeof msg);
-            f->simulations += c.simulations;
+            f->simulations += w.simulations + c.simulations;
             f->has_critical = c.found;
             f->critical_angle_deg = c.found ? c.angle_deg : 0.0;
         }

@@ -17,14 +17,6 @@ const char *ta_sens_param_name(ta_sens_param p)
     return p < TA_SENS_COUNT ? names[p] : "unknown";
 }
 
-typedef struct {
-    ta_sim *sim;
-    double wall;
-    long simulations;
-    char *msg;
-    size_t msg_len;
-} sens_ctx;
-
 /* The input with parameter p moved by delta. */
 static ta_sim_input moved(const ta_sim_input *base, ta_sens_param p, double delta)
 {
@@ -56,35 +48,29 @@ static double nominal_of(const ta_sim_input *in, ta_sens_param p)
     return 0.0;
 }
 
-static ta_status zenith_of(sens_ctx *c, const ta_sim_input *in, double *h)
+/* The simulations of a sensitivity analysis are independent: they are
+ * planned first and run as one batch. */
+enum { MAX_PLAN = 64 };
+typedef struct {
+    ta_sim_input in[MAX_PLAN];
+    ta_sim_result out[MAX_PLAN];
+    int n;
+} plan;
+
+static int plan_add(plan *pl, const ta_sim_input *in)
 {
-    ta_sim_result r;
-    c->simulations++;
-    ta_status st = ta_sim_run(c->sim, in, &r, 0.0, NULL, NULL);
-    if (st != TA_OK) {
-        snprintf(c->msg, c->msg_len, "sensitivity: %s", ta_sim_error(c->sim));
-        return st;
-    }
-    *h = r.zenith_height_m;
-    return TA_OK;
+    pl->in[pl->n] = *in;
+    return pl->n++;
 }
 
-/* Central difference of h_z in p with step h, at the input's angle. */
-static ta_status derivative(sens_ctx *c, const ta_sim_input *base, ta_sens_param p, double h, double *d)
-{
-    double f[2];
-    for (int k = 0; k < 2; k++) {
-        ta_sim_input in = moved(base, p, k ? -h : h);
-        ta_status st = zenith_of(c, &in, &f[k]);
-        if (st != TA_OK)
-            return st;
-    }
-    *d = (f[0] - f[1]) / (2.0 * h);
-    return TA_OK;
-}
+/* A gradient: dh_z/dp at the input's angle by central differences at steps h
+ * and h/2 (the runs at +h, -h, +h/2, -h/2); stable when the two agree. */
+typedef struct {
+    int idx[4];
+    double h;
+} gradient_plan;
 
-/* dh_z/dp at the input's angle, at steps h and h/2; stable when they agree. */
-static ta_status gradient(sens_ctx *c, const ta_sim_input *base, ta_sens_param p, double *d, bool *stable)
+static void plan_gradient(plan *pl, const ta_sim_input *base, ta_sens_param p, gradient_plan *g)
 {
     double p0 = nominal_of(base, p);
     double h = p == TA_SENS_SLOPE ? SLOPE_STEP : REL_STEP * fabs(p0);
@@ -95,13 +81,22 @@ static ta_status gradient(sens_ctx *c, const ta_sim_input *base, ta_sens_param p
         h = fmin(h, 0.5 * (M_PI / 2.0 - p0));
     if (p == TA_SENS_FILLET_RADIUS || p == TA_SENS_TURN_RADIUS)
         h = fmin(h, 0.25 * (s->turn_radius_m - s->fillet_radius_m));
-    double d1 = 0.0, d2 = 0.0;
-    ta_status st = derivative(c, base, p, h, &d1);
-    if (st == TA_OK)
-        st = derivative(c, base, p, 0.5 * h, &d2);
+    g->h = h;
+    const double steps[4] = {h, -h, 0.5 * h, -0.5 * h};
+    for (int k = 0; k < 4; k++) {
+        ta_sim_input in = moved(base, p, steps[k]);
+        g->idx[k] = plan_add(pl, &in);
+    }
+}
+
+static void gradient_of(const plan *pl, const gradient_plan *g, double *d, bool *stable)
+{
+    const ta_sim_result *r = pl->out;
+    double d1 = (r[g->idx[0]].zenith_height_m - r[g->idx[1]].zenith_height_m) / (2.0 * g->h);
+    double h2 = 0.5 * g->h;
+    double d2 = (r[g->idx[2]].zenith_height_m - r[g->idx[3]].zenith_height_m) / (2.0 * h2);
     *d = d2;
-    *stable = st == TA_OK && fabs(d1 - d2) <= fmax(1e-2 * fabs(d2), 1e-9);
-    return st;
+    *stable = fabs(d1 - d2) <= fmax(1e-2 * fabs(d2), 1e-9);
 }
 
 /* Elasticity from a derivative: dimensionless, or per rad for the slope. */
@@ -119,20 +114,7 @@ ta_status ta_sensitivity_at(ta_sim *sim, const ta_sim_input *base, double wall_h
                             const ta_critical *known_critical, ta_sensitivity *out, char *msg, size_t msg_len)
 {
     memset(out, 0, sizeof *out);
-    sens_ctx c = {sim, wall_height_m, 0, msg, msg_len};
-
-    /* h_z at the nominal angle */
-    ta_status st = zenith_of(&c, base, &out->zenith_height_m);
-    for (int p = 0; st == TA_OK && p < TA_SENS_COUNT; p++) {
-        double d;
-        bool stable;
-        st = gradient(&c, base, (ta_sens_param)p, &d, &stable);
-        if (st == TA_OK)
-            elasticity((ta_sens_param)p, nominal_of(base, (ta_sens_param)p), out->zenith_height_m, d, stable,
-                       &out->zenith[p]);
-    }
-    if (st != TA_OK)
-        goto done;
+    ta_status st = TA_OK;
 
     /* The critical angle gamma_c solves h_z(gamma_c, p) = h_w, so by the
      * implicit function theorem d gamma_c / dp = -(dh/dp) / (dh/dgamma) at
@@ -143,30 +125,58 @@ ta_status ta_sensitivity_at(ta_sim *sim, const ta_sim_input *base, double wall_h
         cr = *known_critical;
     } else {
         st = ta_critical_angle(sim, base, wall_height_m, TA_CRITICAL_MAX_DEG, &cr, msg, msg_len);
-        c.simulations += cr.simulations;
+        out->simulations += cr.simulations;
+        if (st != TA_OK)
+            return st;
     }
-    if (st != TA_OK || !cr.found)
-        goto done;
+
+    /* h_z at the nominal angle and its gradients there; at the critical point
+     * the gradients in gamma and in the other parameters: one batch */
+    plan local;
+    plan *pl = &local;
+    pl->n = 0;
+    int nominal = plan_add(pl, base);
+    gradient_plan gz[TA_SENS_COUNT], gc[TA_SENS_COUNT];
+    for (int p = 0; p < TA_SENS_COUNT; p++)
+        plan_gradient(pl, base, (ta_sens_param)p, &gz[p]);
+    ta_sim_input at_crit = *base;
+    if (cr.found) {
+        at_crit.entry_angle_rad = cr.angle_deg * M_PI / 180.0;
+        for (int p = 0; p < TA_SENS_COUNT; p++)
+            plan_gradient(pl, &at_crit, (ta_sens_param)p, &gc[p]);
+    }
+    st = ta_sim_run_batch(sim, pl->in, (size_t)pl->n, pl->out, NULL);
+    out->simulations += pl->n;
+    if (st != TA_OK) {
+        snprintf(msg, msg_len, "sensitivity: %s", ta_sim_error(sim));
+        return st;
+    }
+
+    out->zenith_height_m = pl->out[nominal].zenith_height_m;
+    for (int p = 0; p < TA_SENS_COUNT; p++) {
+        double d;
+        bool stable;
+        gradient_of(pl, &gz[p], &d, &stable);
+        elasticity((ta_sens_param)p, nominal_of(base, (ta_sens_param)p), out->zenith_height_m, d, stable,
+                   &out->zenith[p]);
+    }
+    if (!cr.found)
+        return TA_OK;
     out->has_critical = true;
     out->critical_angle_deg = cr.angle_deg;
-    ta_sim_input at_crit = *base;
-    at_crit.entry_angle_rad = cr.angle_deg * M_PI / 180.0;
     double dh_dgamma;
     bool stable_gamma;
-    st = gradient(&c, &at_crit, TA_SENS_ANGLE, &dh_dgamma, &stable_gamma);
-    if (st != TA_OK || dh_dgamma <= 0.0)
-        goto done;
-    for (int p = 0; st == TA_OK && p < TA_SENS_COUNT; p++) {
+    gradient_of(pl, &gc[TA_SENS_ANGLE], &dh_dgamma, &stable_gamma);
+    if (dh_dgamma <= 0.0)
+        return TA_OK;
+    for (int p = 0; p < TA_SENS_COUNT; p++) {
         if (p == TA_SENS_ANGLE)
             continue;
         double dh_dp;
         bool stable;
-        st = gradient(&c, &at_crit, (ta_sens_param)p, &dh_dp, &stable);
-        if (st == TA_OK)
-            elasticity((ta_sens_param)p, nominal_of(base, (ta_sens_param)p), at_crit.entry_angle_rad,
-                       -dh_dp / dh_dgamma, stable && stable_gamma, &out->critical[p]);
+        gradient_of(pl, &gc[p], &dh_dp, &stable);
+        elasticity((ta_sens_param)p, nominal_of(base, (ta_sens_param)p), at_crit.entry_angle_rad,
+                   -dh_dp / dh_dgamma, stable && stable_gamma, &out->critical[p]);
     }
-done:
-    out->simulations = c.simulations;
-    return st;
+    return TA_OK;
 }

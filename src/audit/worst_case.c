@@ -53,24 +53,38 @@ static void to_full(const wc_ctx *c, const double *x, double *full)
     }
 }
 
+/* The simulation input at a point of the box (angle included). */
+static void input_at(const wc_ctx *c, const double *full, ta_sim_input *in)
+{
+    *in = *c->base;
+    ta_surface_for_slope(&in->surface, full[1], full[2], full[3]);
+    in->speed_mps = full[4];
+    in->entry_angle_rad = full[0] * M_PI / 180.0;
+}
+
+/* Every evaluation competes for the maximum. */
+static void note_result(wc_ctx *c, const double *full, const ta_sim_result *r)
+{
+    if (r->zenith_height_m > c->best_h) {
+        c->best_h = r->zenith_height_m;
+        memcpy(c->best, full, sizeof c->best);
+    }
+}
+
 static double zenith_full(wc_ctx *c, const double *full)
 {
-    ta_sim_input in = *c->base;
-    ta_surface_for_slope(&in.surface, full[1], full[2], full[3]);
-    in.speed_mps = full[4];
+    ta_sim_input in;
+    input_at(c, full, &in);
     ta_sim_result r;
     c->simulations++;
-    if (ta_zenith_at(c->sim, &in, full[0], &r) != TA_OK) {
+    if (ta_sim_run(c->sim, &in, &r, 0.0, NULL, NULL) != TA_OK) {
         if (c->status == TA_OK)
             c->status = TA_ERR_NUMERIC;
         if (c->opt)
             nlopt_force_stop(c->opt);
         return 0.0;
     }
-    if (r.zenith_height_m > c->best_h) {
-        c->best_h = r.zenith_height_m;
-        memcpy(c->best, full, sizeof c->best);
-    }
+    note_result(c, full, &r);
     return r.zenith_height_m;
 }
 
@@ -167,25 +181,33 @@ ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_p
     out->dimensions = c.n_active;
 
     /* 0. the nominal point (its angle is the nominal worst), so the worst case
-     * can never come out below the nominal result */
-    zenith_full(&c, c.nominal);
-    if (c.status != TA_OK) {
-        snprintf(msg, msg_len, "a simulation failed at the nominal point: %s", ta_sim_error(sim));
-        return c.status;
-    }
-    /* 1. corners */
+     * can never come out below the nominal result, and 1. every corner: one
+     * batch, in this order (the first of equal maxima wins, as in a loop) */
+    enum { MAXPTS = (1 << NPAR) + 1 };
     int n_corners = 1 << c.n_active;
+    double pts[MAXPTS][NPAR];
+    ta_sim_input ins[MAXPTS];
+    ta_sim_result res[MAXPTS];
+    ta_status stat[MAXPTS];
+    memset(ins, 0, sizeof ins); /* filled below; this silences GCC's -Wmaybe-uninitialized */
+    memcpy(pts[0], c.nominal, sizeof pts[0]);
     for (int m = 0; m < n_corners; m++) {
-        double x[NPAR], full[NPAR];
+        double x[NPAR];
         for (int k = 0; k < c.n_active; k++)
             x[k] = (m >> k) & 1 ? c.hi[c.active[k]] : c.lo[c.active[k]];
-        to_full(&c, x, full);
-        zenith_full(&c, full);
-        if (c.status != TA_OK) {
-            snprintf(msg, msg_len, "a simulation failed at a tolerance-box corner: %s", ta_sim_error(sim));
-            return c.status;
-        }
+        to_full(&c, x, pts[m + 1]);
     }
+    for (int m = 0; m <= n_corners; m++)
+        input_at(&c, pts[m], &ins[m]);
+    ta_status bst = ta_sim_run_batch(sim, ins, (size_t)n_corners + 1, res, stat);
+    c.simulations += n_corners + 1;
+    for (int m = 0; bst == TA_OK && m <= n_corners; m++)
+        note_result(&c, pts[m], &res[m]);
+    if (bst != TA_OK)
+        snprintf(msg, msg_len, "a simulation failed at %s: %s", stat[0] != TA_OK ? "the nominal point"
+                 : "a tolerance-box corner", ta_sim_error(sim));
+    if (bst != TA_OK)
+        return TA_ERR_NUMERIC;
     /* 2. global search, 3. local polish from the best point */
     if (c.n_active > 0) {
         double x[NPAR];
@@ -204,36 +226,40 @@ ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_p
     out->margin_m = wall_lo - (c.best_h + margin_m);
     params_from(c.best, wall_lo, &out->at);
 
-    /* smallest critical angle: corners of the parameter box and the worst point */
+    /* smallest critical angle: corners of the parameter box and the worst
+     * point, their scans as batches (ta_smallest_critical_angle) */
     int n_par_active = 0, par_idx[NPAR];
     for (int k = 0; k < c.n_active; k++)
         if (c.active[k] != 0)
             par_idx[n_par_active++] = c.active[k];
     int n_pc = 1 << n_par_active;
+    double cpts[MAXPTS][NPAR];
+    ta_sim_input cins[MAXPTS];
     for (int m = 0; m <= n_pc; m++) {
-        double full[NPAR];
+        double *full = cpts[m];
         if (m < n_pc) {
-            memcpy(full, c.nominal, sizeof full);
+            memcpy(full, c.nominal, sizeof cpts[m]);
             for (int k = 0; k < n_par_active; k++)
                 full[par_idx[k]] = (m >> k) & 1 ? c.hi[par_idx[k]] : c.lo[par_idx[k]];
         } else {
-            memcpy(full, c.best, sizeof full);
+            memcpy(full, c.best, sizeof cpts[m]);
         }
-        ta_sim_input in = *base;
-        ta_surface_for_slope(&in.surface, full[1], full[2], full[3]);
-        in.speed_mps = full[4];
-        ta_critical crit;
-        ta_status st = ta_critical_angle(sim, &in, wall_lo - margin_m, TA_CRITICAL_MAX_DEG, &crit, msg, msg_len);
-        c.simulations += crit.simulations;
-        if (st != TA_OK)
-            return st;
-        if (crit.found && (!out->has_critical || crit.angle_deg < out->critical_angle_deg)) {
-            out->has_critical = true;
-            out->critical_angle_deg = crit.angle_deg;
-            full[0] = crit.angle_deg;
-            params_from(full, wall_lo, &out->critical_at);
-        }
+        input_at(&c, full, &cins[m]);
     }
+    size_t which = 0;
+    ta_critical crit;
+    long sims = 0;
+    ta_status st = ta_smallest_critical_angle(sim, cins, (size_t)n_pc + 1, wall_lo - margin_m, TA_CRITICAL_MAX_DEG,
+                                              &which, &crit, &sims, msg, msg_len);
+    c.simulations += sims;
+    if (st == TA_OK && crit.found) {
+        out->has_critical = true;
+        out->critical_angle_deg = crit.angle_deg;
+        cpts[which][0] = crit.angle_deg;
+        params_from(cpts[which], wall_lo, &out->critical_at);
+    }
+    if (st != TA_OK)
+        return st;
     out->simulations = c.simulations;
     return TA_OK;
 }
