@@ -38,14 +38,14 @@ typedef enum {
 const char *ta_flag_name(ta_flag f);  /* "NOT_CONTAINED", "REMOVE_INSIDE_FILLET", ... */
 const char *ta_flag_advice(ta_flag f);/* what to do about it, one sentence */
 
-/* Parameters of one evaluation of the worst-case search. */
+/* Parameters of one evaluation of the worst-case search.  geom is the
+ * section's parameter vector: the surface's shape (ta_surface.h) names its
+ * entries (turn_radius, fillet_radius, slope for the quarter circle). */
 typedef struct {
     double angle_deg;
-    double turn_radius_m;
-    double fillet_radius_m;
-    double slope_rad;
     double speed_mps;
     double exit_wall_height_m;
+    double geom[TA_SHAPE_MAX_PARAMS];
 } ta_params;
 
 /* The worst case over the tolerance box times the entry-angle envelope (issue 4):
@@ -53,6 +53,7 @@ typedef struct {
  * a LN_BOBYQA polish from the best point, and every corner of the box. */
 typedef struct {
     bool computed;                    /* false: no tolerances, the nominal result is the worst case */
+    const ta_shape *shape;            /* names the entries of at.geom and critical_at.geom */
     int dimensions;                   /* parameters that vary (angle included) */
     double zenith_height_m;           /* largest h_z found */
     double margin_m;                  /* lowest exit wall - (h_z + rules margin) over the box; < 0 fails */
@@ -63,8 +64,11 @@ typedef struct {
     long simulations;
 } ta_worst_case;
 
-/* Search the worst case for a section with nominal parameters *nominal and
- * plus-or-minus tolerances *tol; *base supplies friction, fraction, gravity. */
+/* Search the worst case for a section with plus-or-minus tolerances *tol.
+ * The nominal geometry is base->surface (its shape and parameter vector; each
+ * parameter varies by the tolerance of its name, ta_tolerance_of); *nominal
+ * gives the nominal angle, speed and exit wall height (its geom is not read);
+ * *base supplies friction, fraction, gravity. */
 ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_params *nominal,
                                const ta_tolerances *tol, double angle_min_deg, double angle_max_deg,
                                double margin_m, ta_worst_case *out, char *msg, size_t msg_len);
@@ -74,14 +78,18 @@ typedef struct {
     bool pass;
     unsigned flags;                   /* ta_flag bits */
     double speed_mps;                 /* the speed simulated */
-    bool has_critical;                /* false: the wall is never reached up to TA_CRITICAL_MAX_DEG */
+    bool has_critical;                /* false: the wall is never reached up to critical_search_max_deg */
     double critical_angle_deg;
+    double critical_search_max_deg;   /* the critical-angle search's upper end (ta_critical_search_max_deg) */
     double worst_angle_deg;           /* where the largest zenith over the envelope occurs */
     ta_sim_result worst;              /* the simulation at the worst angle (zeroed for a square corner) */
     double worst_zenith_height_m;     /* = worst.zenith_height_m (0 for a square corner) */
     double exit_wall_height_m;
-    double required_wall_height_m;    /* worst zenith + margin: the wall that contains the whole envelope */
-    double containment_margin_m;      /* exit wall - required wall; < 0 means not contained */
+    double required_wall_height_m;    /* the nominal exit wall the verdict needs: over the tolerance box
+                                         (box h_z + margin + wall tolerance) when computed, else
+                                         nominal_required_wall_height_m; a square corner needs the margin */
+    double nominal_required_wall_height_m; /* worst zenith + margin at the nominal values */
+    double containment_margin_m;      /* exit wall - required wall; <= 0 means not contained */
     bool has_height_at_exit_wall;     /* the section gives exit_wall_distance and the worst angle launches */
     double height_at_exit_wall_m;     /* flight height when the worst-angle path has covered that distance
                                          (physics.md section 7; information, the verdict uses the zenith;
@@ -120,6 +128,23 @@ void ta_audit_options_defaults(ta_audit_options *o);
  * and the envelope's smallest angle.  The one definition the audit and the
  * report figures share. */
 void ta_audit_section_input(const ta_section *s, const ta_rules *r, double speed_mps, ta_sim_input *in);
+
+/* Everything about a track and rules that can be known before simulating: the
+ * speed the rules name exists, the audit speed (basis x factor x scale, and the
+ * sensitivity's steps) is in the simulator's range, and value +- tolerance
+ * (the section's, at least the rules' minimum) stays in each key's allowed
+ * range.  TA_ERR_INPUT with every diagnostic, else TA_OK.  ta_audit_track
+ * calls it; callers with several tracks call it on all of them first. */
+ta_status ta_audit_check(const ta_track *track, const ta_rules *rules, const ta_audit_options *opts,
+                         ta_diag_list *diags);
+
+/* The section's cross-section: its shape, the shape's data (*data) and the
+ * parameter vector (params[0 .. shape->n_params)). */
+const ta_shape *ta_section_shape(const ta_section *s, const void **data, double *params);
+
+/* The section has no fillet in the rules' sense: its (declared or fitted)
+ * fillet radius is at most the rules' square_corner_radius_m. */
+bool ta_section_is_square_corner(const ta_section *s, const ta_rules *r);
 
 /* Audit one track under one rule set.  TA_ERR_INPUT (with diagnostics) when the
  * rules need a speed the track does not give; TA_ERR_NUMERIC when a simulation

@@ -53,16 +53,13 @@ static double eval_zenith(search_ctx *c, double angle_deg)
 
 static void sim_failure(search_ctx *c, char *msg, size_t len, double angle_deg)
 {
-    if (msg && len)
-        snprintf(msg, len, "simulation failed at entry angle %.6g deg: %s", angle_deg,
-                 ta_sim_error(c->sim));
+    ta_fail(msg, len, c->status, "simulation failed at entry angle %.6g deg: %s", angle_deg, ta_sim_error(c->sim));
 }
 
 static ta_status nlopt_failure(nlopt_result code, const char *what, char *msg, size_t len)
 {
-    if (msg && len)
-        snprintf(msg, len, "NLopt %s failed: %s (code %d)", what, nlopt_result_to_string(code), (int)code);
-    return TA_ERR_NUMERIC;
+    return ta_fail(msg, len, TA_ERR_NUMERIC, "NLopt %s failed: %s (code %d)", what, nlopt_result_to_string(code),
+                   (int)code);
 }
 
 const char *ta_nlopt_result_name(int code)
@@ -186,9 +183,7 @@ static ta_status table_add(search_ctx *c, scan_table *t, const double *a, size_t
     if (!todo || !r || !na || !nh) {
         free(todo);
         free(r);
-        if (msg && len)
-            snprintf(msg, len, "out of memory for an angle scan of %zu angles", n);
-        return TA_ERR_NOMEM;
+        return ta_fail(msg, len, TA_ERR_NOMEM, "out of memory for an angle scan of %zu angles", n);
     }
     size_t k = 0;
     double h;
@@ -312,26 +307,55 @@ static ta_status critical_refine(search_ctx *c, double lo, double hi, ta_critica
     if (st != TA_OK)
         return st;
     /* COBYLA's answer may sit within its x tolerance on either side of the
-     * crossing (measured against bisection: < 1e-7 deg, tests/test_search.c). */
-    out->found = true;
-    out->angle_deg = x[0];
-    out->zenith_height_m = eval_zenith(c, x[0]);
-    out->simulations = c->simulations;
+     * crossing (measured against bisection: < 1e-7 deg, tests/test_search.c).
+     * It is checked against the threshold: where h_z jumps across it (the
+     * returned-to-floor / contact-lost boundary) COBYLA can stop at the
+     * bracket's lower end, where h_z = 0.  Then bisection on the bracket,
+     * keeping h_z(lo) < threshold <= h_z(hi), gives the answer. */
+    double h_at = eval_zenith(c, x[0]);
     if (c->status != TA_OK) {
         sim_failure(c, msg, len, x[0]);
         return c->status;
     }
+    if (!(h_at >= c->threshold_m) || x[0] > hi || x[0] < lo) {
+        double h_hi = NAN;
+        while (hi - lo > TA_ANGLE_XTOL_DEG) {
+            double mid = 0.5 * (lo + hi);
+            if (mid <= lo || mid >= hi)
+                break; /* no double between them */
+            double hm = eval_zenith(c, mid);
+            if (c->status != TA_OK) {
+                sim_failure(c, msg, len, mid);
+                return c->status;
+            }
+            if (hm >= c->threshold_m) {
+                hi = mid;
+                h_hi = hm;
+            } else {
+                lo = mid;
+            }
+        }
+        x[0] = hi;
+        h_at = isnan(h_hi) ? eval_zenith(c, hi) : h_hi;
+        if (c->status != TA_OK) {
+            sim_failure(c, msg, len, hi);
+            return c->status;
+        }
+        out->bisected = true;
+    }
+    out->found = true;
+    out->angle_deg = x[0];
+    out->zenith_height_m = h_at;
+    out->simulations = c->simulations;
     return TA_OK;
 }
 
 static ta_status check_critical_args(double threshold_m, double max_deg, char *msg, size_t msg_len)
 {
-    if (!(isfinite(threshold_m) && isfinite(max_deg) && max_deg > 0.0 && max_deg < 90.0)) {
-        if (msg && msg_len)
-            snprintf(msg, msg_len, "critical-angle search needs a finite threshold and 0 < max < 90 deg "
-                     "(got threshold %g m, max %g deg)", threshold_m, max_deg);
-        return TA_ERR_INPUT;
-    }
+    if (!(isfinite(threshold_m) && isfinite(max_deg) && max_deg > 0.0 && max_deg < 90.0))
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "critical-angle search needs a finite threshold and 0 < max < 90 deg "
+                       "(got threshold %g m, max %g deg)", threshold_m, max_deg);
     return TA_OK;
 }
 
@@ -391,9 +415,7 @@ ta_status ta_smallest_critical_angle(ta_sim *sim, const ta_sim_input *inputs, si
     ta_status *stat = malloc(n * CRIT_CHUNK * sizeof *stat);
     size_t *owner = malloc(n * CRIT_CHUNK * sizeof *owner), *gidx = malloc(n * CRIT_CHUNK * sizeof *gidx);
     if (!state || !first || !in || !r || !stat || !owner || !gidx) {
-        if (msg && msg_len)
-            snprintf(msg, msg_len, "out of memory for %zu critical-angle scans", n);
-        st = TA_ERR_NOMEM;
+        st = ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory for %zu critical-angle scans", n);
         goto done;
     }
     for (size_t g0 = 0; g0 < grid; g0 += CRIT_CHUNK) {
@@ -416,9 +438,8 @@ ta_status ta_smallest_critical_angle(ta_sim *sim, const ta_sim_input *inputs, si
         if (st != TA_OK) {
             for (size_t i = 0; i < k; i++)
                 if (stat[i] != TA_OK) {
-                    if (msg && msg_len)
-                        snprintf(msg, msg_len, "simulation failed at entry angle %.6g deg: %s",
-                                 critical_grid(gidx[i], max_deg), ta_sim_error(sim));
+                    ta_fail(msg, msg_len, st, "simulation failed at entry angle %.6g deg: %s",
+                            critical_grid(gidx[i], max_deg), ta_sim_error(sim));
                     break;
                 }
             goto done;
@@ -488,12 +509,9 @@ static double objective_zenith(unsigned n, const double *x, double *grad, void *
 
 static ta_status check_envelope_args(double min_deg, double max_deg, char *msg, size_t msg_len)
 {
-    if (!(isfinite(min_deg) && isfinite(max_deg) && min_deg > 0.0 && min_deg <= max_deg && max_deg < 90.0)) {
-        if (msg && msg_len)
-            snprintf(msg, msg_len, "entry-angle envelope must satisfy 0 < min <= max < 90 deg (got [%g, %g])",
-                     min_deg, max_deg);
-        return TA_ERR_INPUT;
-    }
+    if (!(isfinite(min_deg) && isfinite(max_deg) && min_deg > 0.0 && min_deg <= max_deg && max_deg < 90.0))
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "entry-angle envelope must satisfy 0 < min <= max < 90 deg (got [%g, %g])", min_deg, max_deg);
     return TA_OK;
 }
 
@@ -576,9 +594,7 @@ ta_status ta_worst_in_envelope(ta_sim *sim, const ta_sim_input *base, double min
     scan_table t = {NULL, NULL, 0, 0};
     double *a = malloc(((size_t)envelope_cells(min_deg, max_deg) + 1) * sizeof *a);
     if (!a) {
-        if (msg && msg_len)
-            snprintf(msg, msg_len, "out of memory for the envelope scan");
-        return TA_ERR_NOMEM;
+        return ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory for the envelope scan");
     }
     size_t n = envelope_angles(min_deg, max_deg, a);
     st = table_add(&c, &t, a, n, msg, msg_len);
@@ -606,9 +622,7 @@ ta_status ta_angle_searches(ta_sim *sim, const ta_sim_input *base, double min_de
     size_t n_env = (size_t)envelope_cells(min_deg, max_deg) + 1, n_crit = critical_grid_size(critical_max_deg);
     double *a = malloc((n_env + n_crit) * sizeof *a);
     if (!a) {
-        if (msg && msg_len)
-            snprintf(msg, msg_len, "out of memory for the angle scans");
-        return TA_ERR_NOMEM;
+        return ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory for the angle scans");
     }
     size_t n = envelope_angles(min_deg, max_deg, a);
     for (size_t i = 0; i < n_crit; i++) {

@@ -1,8 +1,9 @@
 /*
  * worst_case.c - the worst case over measurement tolerances (issue 4).
  *
- * Unknowns: the entry angle (over the rules' envelope) and the section's turn
- * radius, fillet radius, slope and speed (each nominal +- tolerance).  The exit
+ * Unknowns: the entry angle (over the rules' envelope), each named parameter of
+ * the section's parameter vector (turn radius, fillet radius, slope) and the
+ * speed, each nominal +- the tolerance of that name.  The exit
  * wall height only enters as h_w - tol, so it is taken at its lowest.  The
  * objective is h_z; the worst case maximises it.
  *
@@ -29,11 +30,16 @@
 #include "ta_search.h"
 #include "ta_solver.h"
 
-#define NPAR 5 /* angle, turn radius, fillet radius, slope, speed */
+/* The search vector: the angle, the section's parameter vector (its shape
+ * names the entries: turn radius, fillet radius, slope for the quarter circle),
+ * the speed.  NPAR is its largest size. */
+#define NPAR (2 + TA_SHAPE_MAX_PARAMS)
 
 typedef struct {
     ta_sim *sim;
     const ta_sim_input *base;
+    int n_geom;       /* entries of the parameter vector: full[1 .. n_geom] */
+    int n_full;       /* 2 + n_geom; the speed is full[n_full - 1] */
     double nominal[NPAR], lo[NPAR], hi[NPAR];
     int active[NPAR]; /* indices of the parameters that vary */
     int n_active;
@@ -53,38 +59,32 @@ static void to_full(const wc_ctx *c, const double *x, double *full)
     }
 }
 
-/* The simulation input at a point of the box (angle included). */
-static void input_at(const wc_ctx *c, const double *full, ta_sim_input *in)
+/* The input at a point of the search vector. */
+static int input_at(const wc_ctx *c, const double *full, ta_sim_input *in, char *msg, size_t len)
 {
+    const ta_surface *s = &c->base->surface;
     *in = *c->base;
-    ta_surface_for_slope(&in->surface, full[1], full[2], full[3]);
-    in->speed_mps = full[4];
-    in->entry_angle_rad = full[0] * M_PI / 180.0;
-}
-
-/* Every evaluation competes for the maximum. */
-static void note_result(wc_ctx *c, const double *full, const ta_sim_result *r)
-{
-    if (r->zenith_height_m > c->best_h) {
-        c->best_h = r->zenith_height_m;
-        memcpy(c->best, full, sizeof c->best);
-    }
+    in->speed_mps = full[c->n_full - 1];
+    return ta_surface_build(s->shape, s->shape_data, &full[1], &in->surface, msg, len);
 }
 
 static double zenith_full(wc_ctx *c, const double *full)
 {
     ta_sim_input in;
-    input_at(c, full, &in);
     ta_sim_result r;
     c->simulations++;
-    if (ta_sim_run(c->sim, &in, &r, 0.0, NULL, NULL) != TA_OK) {
+    char msg[256];
+    if (input_at(c, full, &in, msg, sizeof msg) != 0 || ta_zenith_at(c->sim, &in, full[0], &r) != TA_OK) {
         if (c->status == TA_OK)
             c->status = TA_ERR_NUMERIC;
         if (c->opt)
             nlopt_force_stop(c->opt);
         return 0.0;
     }
-    note_result(c, full, &r);
+    if (r.zenith_height_m > c->best_h) {
+        c->best_h = r.zenith_height_m;
+        memcpy(c->best, full, sizeof c->best);
+    }
     return r.zenith_height_m;
 }
 
@@ -106,10 +106,8 @@ static ta_status run_nlopt(wc_ctx *c, nlopt_algorithm alg, int maxeval, double *
         ub[k] = c->hi[c->active[k]];
     }
     nlopt_opt opt = nlopt_create(alg, (unsigned)c->n_active);
-    if (!opt) {
-        snprintf(msg, len, "NLopt: out of memory");
-        return TA_ERR_NUMERIC;
-    }
+    if (!opt)
+        return ta_fail(msg, len, TA_ERR_NOMEM, "NLopt: out of memory");
     c->opt = opt;
     nlopt_result code = nlopt_set_lower_bounds(opt, lb);
     if (code > 0) code = nlopt_set_upper_bounds(opt, ub);
@@ -122,24 +120,21 @@ static ta_status run_nlopt(wc_ctx *c, nlopt_algorithm alg, int maxeval, double *
     nlopt_destroy(opt);
     c->opt = NULL;
     if (c->status != TA_OK) {
-        snprintf(msg, len, "a simulation failed during the worst-case search: %s", ta_sim_error(c->sim));
-        return c->status;
+        return ta_fail(msg, len, c->status,
+                       "a simulation failed during the worst-case search: %s", ta_sim_error(c->sim));
     }
-    if (code < 0) {
-        snprintf(msg, len, "NLopt %s failed in the worst-case search: %s", nlopt_algorithm_name(alg),
-                 nlopt_result_to_string(code));
-        return TA_ERR_NUMERIC;
-    }
+    if (code < 0)
+        return ta_fail(msg, len, TA_ERR_NUMERIC, "NLopt %s failed in the worst-case search: %s",
+                       nlopt_algorithm_name(alg), nlopt_result_to_string(code));
     return TA_OK;
 }
 
-static void params_from(const double *full, double wall, ta_params *p)
+static void params_from(const wc_ctx *c, const double *full, double wall, ta_params *p)
 {
+    memset(p, 0, sizeof *p);
     p->angle_deg = full[0];
-    p->turn_radius_m = full[1];
-    p->fillet_radius_m = full[2];
-    p->slope_rad = full[3];
-    p->speed_mps = full[4];
+    memcpy(p->geom, &full[1], (size_t)c->n_geom * sizeof *full);
+    p->speed_mps = full[c->n_full - 1];
     p->exit_wall_height_m = wall;
 }
 
@@ -154,22 +149,32 @@ ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_p
     c.base = base;
     c.best_h = -1.0;
     c.status = TA_OK;
-    const double nom[NPAR] = {nominal->angle_deg, nominal->turn_radius_m, nominal->fillet_radius_m,
-                              nominal->slope_rad, nominal->speed_mps};
-    const double half[NPAR] = {0.0, tol->turn_radius_m, tol->fillet_radius_m, tol->slope_rad, tol->speed_mps};
-    for (int i = 0; i < NPAR; i++) {
-        c.nominal[i] = nom[i];
-        c.lo[i] = nom[i] - half[i];
-        c.hi[i] = nom[i] + half[i];
+    const ta_surface *surf = &base->surface;
+    const ta_shape *shape = surf->shape;
+    c.n_geom = shape->n_params;
+    c.n_full = 2 + c.n_geom;
+    /* nominal and half-widths: the angle (its envelope), each named parameter
+     * of the section's vector with the tolerance of that name, the speed */
+    double half[NPAR];
+    c.nominal[0] = nominal->angle_deg;
+    half[0] = 0.0;
+    for (int i = 0; i < c.n_geom; i++) {
+        c.nominal[1 + i] = surf->params[i];
+        half[1 + i] = ta_tolerance_of(tol, shape->params[i].name);
+    }
+    c.nominal[c.n_full - 1] = nominal->speed_mps;
+    half[c.n_full - 1] = tol->speed_mps;
+    for (int i = 0; i < c.n_full; i++) {
+        c.lo[i] = c.nominal[i] - half[i];
+        c.hi[i] = c.nominal[i] + half[i];
     }
     c.lo[0] = angle_min_deg;
     c.hi[0] = angle_max_deg;
-    /* keep the box physical: a fillet inside its turn, speeds the engine accepts */
-    c.lo[2] = fmax(c.lo[2], 1e-4);
-    c.hi[2] = fmin(c.hi[2], 0.5 * c.lo[1]);
-    c.lo[4] = fmax(c.lo[4], 0.1);
-    c.hi[4] = fmin(c.hi[4], 100.0);
-    for (int i = 0; i < NPAR; i++)
+    /* keep the box physical: the shape's own domain, speeds the engine accepts */
+    shape->clamp_box(surf->shape_data, &c.lo[1], &c.hi[1]);
+    c.lo[c.n_full - 1] = fmax(c.lo[c.n_full - 1], 0.1);
+    c.hi[c.n_full - 1] = fmin(c.hi[c.n_full - 1], TA_MAX_SPEED_MPS);
+    for (int i = 0; i < c.n_full; i++)
         if (c.hi[i] > c.lo[i])
             c.active[c.n_active++] = i;
 
@@ -178,6 +183,7 @@ ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_p
     if (!any_tolerance)
         return TA_OK; /* nothing varies but the angle: the nominal search is the worst case */
     out->computed = true;
+    out->shape = shape;
     out->dimensions = c.n_active;
 
     /* 0. the nominal point (its angle is the nominal worst), so the worst case
@@ -185,11 +191,10 @@ ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_p
      * batch, in this order (the first of equal maxima wins, as in a loop) */
     enum { MAXPTS = (1 << NPAR) + 1 };
     int n_corners = 1 << c.n_active;
-    double pts[MAXPTS][NPAR];
-    ta_sim_input ins[MAXPTS];
-    ta_sim_result res[MAXPTS];
-    ta_status stat[MAXPTS];
-    memset(ins, 0, sizeof ins); /* filled below; this silences GCC's -Wmaybe-uninitialized */
+    static _Thread_local double pts[MAXPTS][NPAR];
+    static _Thread_local ta_sim_input ins[MAXPTS];
+    static _Thread_local ta_sim_result res[MAXPTS];
+    static _Thread_local ta_status stat[MAXPTS];
     memcpy(pts[0], c.nominal, sizeof pts[0]);
     for (int m = 0; m < n_corners; m++) {
         double x[NPAR];
@@ -197,17 +202,21 @@ ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_p
             x[k] = (m >> k) & 1 ? c.hi[c.active[k]] : c.lo[c.active[k]];
         to_full(&c, x, pts[m + 1]);
     }
-    for (int m = 0; m <= n_corners; m++)
-        input_at(&c, pts[m], &ins[m]);
+    for (int m = 0; m <= n_corners; m++) {
+        if (input_at(&c, pts[m], &ins[m], msg, msg_len) != 0)
+            return TA_ERR_NUMERIC;
+        ins[m].entry_angle_rad = pts[m][0] * M_PI / 180.0;
+    }
     ta_status bst = ta_sim_run_batch(sim, ins, (size_t)n_corners + 1, res, stat);
     c.simulations += n_corners + 1;
-    for (int m = 0; bst == TA_OK && m <= n_corners; m++)
-        note_result(&c, pts[m], &res[m]);
     if (bst != TA_OK)
-        snprintf(msg, msg_len, "a simulation failed at %s: %s", stat[0] != TA_OK ? "the nominal point"
-                 : "a tolerance-box corner", ta_sim_error(sim));
-    if (bst != TA_OK)
-        return TA_ERR_NUMERIC;
+        return ta_fail(msg, msg_len, bst, "a simulation failed at %s: %s",
+                       stat[0] != TA_OK ? "the nominal point" : "a tolerance-box corner", ta_sim_error(sim));
+    for (int m = 0; m <= n_corners; m++)
+        if (res[m].zenith_height_m > c.best_h) {
+            c.best_h = res[m].zenith_height_m;
+            memcpy(c.best, pts[m], sizeof c.best);
+        }
     /* 2. global search, 3. local polish from the best point */
     if (c.n_active > 0) {
         double x[NPAR];
@@ -224,7 +233,7 @@ ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_p
     }
     out->zenith_height_m = c.best_h;
     out->margin_m = wall_lo - (c.best_h + margin_m);
-    params_from(c.best, wall_lo, &out->at);
+    params_from(&c, c.best, wall_lo, &out->at);
 
     /* smallest critical angle: corners of the parameter box and the worst
      * point, their scans as batches (ta_smallest_critical_angle) */
@@ -233,33 +242,33 @@ ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_p
         if (c.active[k] != 0)
             par_idx[n_par_active++] = c.active[k];
     int n_pc = 1 << n_par_active;
-    double cpts[MAXPTS][NPAR];
-    ta_sim_input cins[MAXPTS];
     for (int m = 0; m <= n_pc; m++) {
-        double *full = cpts[m];
+        double *full = pts[m];
         if (m < n_pc) {
-            memcpy(full, c.nominal, sizeof cpts[m]);
+            memcpy(full, c.nominal, sizeof pts[m]);
             for (int k = 0; k < n_par_active; k++)
                 full[par_idx[k]] = (m >> k) & 1 ? c.hi[par_idx[k]] : c.lo[par_idx[k]];
         } else {
-            memcpy(full, c.best, sizeof cpts[m]);
+            memcpy(full, c.best, sizeof pts[m]);
         }
-        input_at(&c, full, &cins[m]);
+        if (input_at(&c, full, &ins[m], msg, msg_len) != 0)
+            return TA_ERR_NUMERIC;
     }
     size_t which = 0;
     ta_critical crit;
     long sims = 0;
-    ta_status st = ta_smallest_critical_angle(sim, cins, (size_t)n_pc + 1, wall_lo - margin_m, TA_CRITICAL_MAX_DEG,
-                                              &which, &crit, &sims, msg, msg_len);
+    ta_status st = ta_smallest_critical_angle(sim, ins, (size_t)n_pc + 1, wall_lo - margin_m,
+                                              ta_critical_search_max_deg(angle_max_deg), &which, &crit, &sims, msg,
+                                              msg_len);
     c.simulations += sims;
-    if (st == TA_OK && crit.found) {
-        out->has_critical = true;
-        out->critical_angle_deg = crit.angle_deg;
-        cpts[which][0] = crit.angle_deg;
-        params_from(cpts[which], wall_lo, &out->critical_at);
-    }
     if (st != TA_OK)
         return st;
+    if (crit.found) {
+        out->has_critical = true;
+        out->critical_angle_deg = crit.angle_deg;
+        pts[which][0] = crit.angle_deg;
+        params_from(&c, pts[which], wall_lo, &out->critical_at);
+    }
     out->simulations = c.simulations;
     return TA_OK;
 }

@@ -41,9 +41,11 @@
  *   v             (falling) back on the floor; armed once v > 0 (it is 0 at O)
  *   |vel| - 1e-4 s0 (falling, with friction only) the runner has stopped:
  *                 Coulomb friction has no direction at rest, so this is an error
+ *   v_end - v     (falling, surfaces that end only) the end of a measured
+ *                 profile reached still in contact
  * Several in one step: the earliest decides; at one instant the geometric ones
  * win (at v = v_top the wall takes over whatever N does; at v = 0 the floor).
- * A surface that ends somewhere else adds one function to this table.
+ * Another way for a surface to end is one more function in eval_events.
  *
  * Work bounds hold per trajectory: more than max_steps steps, or contact beyond
  * max_time_s (CVODE's stop time), fails that trajectory only.  If CVODE itself
@@ -59,9 +61,9 @@
 #include "ta_cvode.h"
 #include "ta_sim.h"
 
-enum { NS_MAX = 6, NEVENT = 4, NCLASS = 7 }; /* ensemble capacities 1, 2, 4, ..., 64 */
+enum { NS_MAX = 6, NEVENT = 5, NCLASS = 7 }; /* ensemble capacities 1, 2, 4, ..., 64 */
 enum { IU, IV, IUP, IVP, IPATH, IFWORK };
-enum { EV_CONTACT, EV_TOP, EV_FLOOR, EV_STOPPED };
+enum { EV_CONTACT, EV_TOP, EV_FLOOR, EV_STOPPED, EV_END };
 #define STOP_FRACTION 1e-4 /* of s0: below this speed the runner has stopped */
 #define QMAX 12            /* Adams' largest order */
 
@@ -83,6 +85,9 @@ typedef struct {
     int floor_armed;
     double h[NEVENT];  /* event functions at the last step's end, oriented: > 0 before the event */
     double energy0, momentum0;
+    double atol[NS_MAX]; /* absolute tolerance per state (see integrate) */
+    double t_back, n_back; /* N/m one step further back, for the grazing test */
+    int have_back;
 } traj;
 
 struct ta_sim {
@@ -104,22 +109,13 @@ static double dot3(const double a[3], const double b[3])
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
-static void set_msg(char *msg, size_t len, const char *fmt, ...)
-{
-    if (!msg || len == 0)
-        return;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, len, fmt, ap);
-    va_end(ap);
-}
-
 const char *ta_event_name(ta_event e)
 {
     switch (e) {
     case TA_EVENT_TOP_OF_FILLET: return "top_of_fillet";
     case TA_EVENT_CONTACT_LOST: return "contact_lost";
     case TA_EVENT_RETURNED_TO_FLOOR: return "returned_to_floor";
+    case TA_EVENT_END_OF_SURFACE: return "end_of_profile";
     }
     return "unknown";
 }
@@ -197,6 +193,7 @@ static void eval_events(const ta_sim_input *in, const double *y, double h[NEVENT
     h[EV_TOP] = in->surface.v_top_rad - y[IV];
     h[EV_FLOOR] = y[IV];
     h[EV_STOPPED] = in->friction_coeff > 0.0 ? m.speed - STOP_FRACTION * in->speed_mps : 1.0;
+    h[EV_END] = in->surface.has_v_end ? in->surface.v_end - y[IV] : 1.0;
 }
 
 static int rhs(sunrealtype t, N_Vector yv, N_Vector ydot, void *user)
@@ -236,14 +233,15 @@ static int weights(N_Vector yv, N_Vector ewt, void *user)
 {
     const ta_sim *sim = user;
     const int ns = sim->cur->ns, cap = sim->cur->cap;
-    const double rtol = sim->settings.rel_tol, atol = sim->settings.abs_tol;
+    const double rtol = sim->settings.rel_tol;
     const double *y = NV_DATA_S(yv);
     double *w = NV_DATA_S(ewt);
     for (int i = 0; i < cap; i++) {
         int on = i < sim->n_tr && sim->tr[i].running;
+        const double *atol = sim->tr[i].atol;
         for (int j = 0; j < ns; j++) {
             size_t k = (size_t)i * ns + (size_t)j;
-            w[k] = on ? 1.0 / (rtol * fabs(y[k]) + atol) : 0.0;
+            w[k] = on ? 1.0 / (rtol * fabs(y[k]) + atol[j]) : 0.0;
         }
     }
     return 0;
@@ -299,7 +297,7 @@ static ensemble *ensemble_for(ta_sim *sim, int k, int ns)
     e->y = N_VNew_Serial((sunindextype)e->cap * ns, sim->sunctx);
     e->work = e->y ? N_VClone(e->y) : NULL;
     if (!e->y || !e->work) {
-        set_msg(sim->error, sizeof sim->error, "out of memory for an ensemble of %d trajectories", e->cap);
+        ta_fail(sim->error, sizeof sim->error, TA_ERR_NOMEM, "out of memory for an ensemble of %d trajectories", e->cap);
         ensemble_free(e);
         return NULL;
     }
@@ -321,7 +319,7 @@ ta_sim *ta_sim_create(const ta_sim_settings *settings, char *msg, size_t msg_len
 {
     ta_sim *sim = calloc(1, sizeof *sim);
     if (!sim) {
-        set_msg(msg, msg_len, "out of memory creating the simulator");
+        ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory creating the simulator");
         return NULL;
     }
     if (settings)
@@ -330,13 +328,14 @@ ta_sim *ta_sim_create(const ta_sim_settings *settings, char *msg, size_t msg_len
         ta_sim_settings_defaults(&sim->settings);
     int flag = SUNContext_Create(NULL, &sim->sunctx);
     if (flag != 0) {
-        set_msg(msg, msg_len, "could not set up the CVODE integrator: SUNContext_Create failed (%d)", flag);
+        ta_fail(msg, msg_len, TA_ERR_NUMERIC, "could not set up the CVODE integrator: SUNContext_Create failed (%d)",
+                flag);
         free(sim);
         return NULL;
     }
     /* the single-run ensemble now, so that a bad setting shows at once */
     if (!ensemble_for(sim, 1, 5)) {
-        set_msg(msg, msg_len, "%s", sim->error);
+        ta_fail(msg, msg_len, TA_ERR_NUMERIC, "%s", sim->error);
         ta_sim_free(sim);
         return NULL;
     }
@@ -365,43 +364,38 @@ ta_status ta_sim_check_input(const ta_sim_input *in, char *msg, size_t msg_len)
 {
     const ta_surface *s = &in->surface;
     if (!(isfinite(s->turn_radius_m) && s->turn_radius_m > 0.0)) {
-        set_msg(msg, msg_len, "turn radius must be a finite number > 0 m (got %g)", s->turn_radius_m);
-        return TA_ERR_INPUT;
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "turn radius must be a finite number > 0 m (got %g)", s->turn_radius_m);
     }
-    if (!(isfinite(s->fillet_radius_m) && s->fillet_radius_m > 0.0 &&
-          s->fillet_radius_m < s->turn_radius_m)) {
-        set_msg(msg, msg_len, "fillet radius must be > 0 m and smaller than the turn radius %g m (got %g)",
-                s->turn_radius_m, s->fillet_radius_m);
-        return TA_ERR_INPUT;
+    if (!(isfinite(s->length_scale_m) && s->length_scale_m > 0.0 && s->length_scale_m < s->turn_radius_m)) {
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "the fillet's size (radius %g m) must be > 0 m and smaller than the turn radius %g m",
+                       s->length_scale_m, s->turn_radius_m);
     }
     if (!(isfinite(s->slope_rad) && fabs(s->slope_rad) < 1.0)) {
-        set_msg(msg, msg_len, "slope must be a finite number within (-1, 1) rad (got %g)", s->slope_rad);
-        return TA_ERR_INPUT;
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "slope must be a finite number within (-1, 1) rad (got %g)", s->slope_rad);
     }
     if (!(isfinite(in->speed_mps) && in->speed_mps > 0.0 && in->speed_mps <= 100.0)) {
-        set_msg(msg, msg_len, "speed must be > 0 and <= 100 m/s (got %g)", in->speed_mps);
-        return TA_ERR_INPUT;
+        return ta_fail(msg, msg_len, TA_ERR_INPUT, "speed must be > 0 and <= 100 m/s (got %g)", in->speed_mps);
     }
     if (!(isfinite(in->entry_angle_rad) && in->entry_angle_rad > 0.0 && in->entry_angle_rad < M_PI / 2.0)) {
-        set_msg(msg, msg_len, "entry angle must be within (0, 90) degrees (got %g deg)",
-                in->entry_angle_rad * 180.0 / M_PI);
-        return TA_ERR_INPUT;
+        return ta_fail(msg, msg_len, TA_ERR_INPUT, "entry angle must be within (0, 90) degrees (got %g deg)",
+                       in->entry_angle_rad * 180.0 / M_PI);
     }
     if (!(isfinite(in->mass_kg) && in->mass_kg > 0.0)) {
-        set_msg(msg, msg_len, "mass must be > 0 kg (got %g)", in->mass_kg);
-        return TA_ERR_INPUT;
+        return ta_fail(msg, msg_len, TA_ERR_INPUT, "mass must be > 0 kg (got %g)", in->mass_kg);
     }
     if (!(isfinite(in->friction_coeff) && in->friction_coeff >= 0.0 && in->friction_coeff <= 1.0)) {
-        set_msg(msg, msg_len, "friction coefficient must be within [0, 1] (got %g)", in->friction_coeff);
-        return TA_ERR_INPUT;
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "friction coefficient must be within [0, 1] (got %g)", in->friction_coeff);
     }
     if (!(isfinite(in->com_fraction) && in->com_fraction > 0.0 && in->com_fraction <= 1.0)) {
-        set_msg(msg, msg_len, "centre-of-mass fraction must be within (0, 1] (got %g)", in->com_fraction);
-        return TA_ERR_INPUT;
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "centre-of-mass fraction must be within (0, 1] (got %g)", in->com_fraction);
     }
     if (!(isfinite(in->gravity_mps2) && in->gravity_mps2 > 0.0)) {
-        set_msg(msg, msg_len, "gravity must be > 0 m/s^2 (got %g)", in->gravity_mps2);
-        return TA_ERR_INPUT;
+        return ta_fail(msg, msg_len, TA_ERR_INPUT, "gravity must be > 0 m/s^2 (got %g)", in->gravity_mps2);
     }
     return TA_OK;
 }
@@ -577,6 +571,65 @@ static double locate(const ta_sim *sim, const taylor *p, int i, int ev, double t
     return tb;
 }
 
+/* Does the parabola through (t0, n0), (t1, n1), (t2, n2) have its minimum
+ * inside (t1, t2), below half the smaller of n1 and n2?  Then N/m may have
+ * dipped to 0 between two positive step-end values. */
+static int grazing_dip(double t0, double n0, double t1, double n1, double t2, double n2)
+{
+    double d01 = (n1 - n0) / (t1 - t0), d12 = (n2 - n1) / (t2 - t1);
+    double a = (d12 - d01) / (t2 - t0); /* n = n1 + d01' (t - t1) + a (t - t0)(t - t1) ... */
+    if (!(a > 0.0))
+        return 0;
+    /* derivative of the Newton form n0 + d01 (t - t0) + a (t - t0)(t - t1) */
+    double tv = 0.5 * (t0 + t1) - d01 / (2.0 * a);
+    if (!(tv > t1 && tv < t2))
+        return 0;
+    double nv = n0 + d01 * (tv - t0) + a * (tv - t0) * (tv - t1);
+    return nv < 0.5 * fmin(n1, n2);
+}
+
+/* The minimum of N/m of trajectory i over [ta, tb] on the interpolating
+ * polynomial, by golden section; returns 1 with its time and value. */
+static int min_contact(const ta_sim *sim, const taylor *p, int i, double ta, double tb, double *t_min, double *n_min)
+{
+    const double gr = 0.6180339887498949;
+    double a = ta, b = tb, y[NS_MAX], h[NEVENT];
+    double c = b - gr * (b - a), d = a + gr * (b - a);
+    taylor_eval(sim, p, i, c, y);
+    eval_events(sim->tr[i].in, y, h);
+    double fc = h[EV_CONTACT];
+    taylor_eval(sim, p, i, d, y);
+    eval_events(sim->tr[i].in, y, h);
+    double fd = h[EV_CONTACT];
+    for (int it = 0; it < 40 && b - a > 1e-6 * (tb - ta); it++) {
+        if (fc <= 0.0) { /* already below: that is enough for a bracket */
+            *t_min = c;
+            *n_min = fc;
+            return 1;
+        }
+        if (fc < fd) {
+            b = d;
+            d = c;
+            fd = fc;
+            c = b - gr * (b - a);
+            taylor_eval(sim, p, i, c, y);
+            eval_events(sim->tr[i].in, y, h);
+            fc = h[EV_CONTACT];
+        } else {
+            a = c;
+            c = d;
+            fc = fd;
+            d = a + gr * (b - a);
+            taylor_eval(sim, p, i, d, y);
+            eval_events(sim->tr[i].in, y, h);
+            fd = h[EV_CONTACT];
+        }
+    }
+    *t_min = fc < fd ? c : d;
+    *n_min = fmin(fc, fd);
+    return 1;
+}
+
 /* After a step from t_prev to tn: the events of running trajectory i. */
 static int check_events(ta_sim *sim, taylor *p, int i, int batch_index, double t_prev, double tn, double h_step,
                         const double *y_tn, long steps, long rhs_evals, double *t_event)
@@ -590,6 +643,26 @@ static int check_events(ta_sim *sim, taylor *p, int i, int batch_index, double t
         crossed[ev] = armed && tr->h[ev] > 0.0 && h[ev] <= 0.0;
         any |= crossed[ev];
     }
+    /* A grazing loss of contact: N/m can dip below 0 and rise again within
+     * one step, positive at both ends.  The parabola through N at the last
+     * three step ends flags a dip inside this step; then N's minimum on the
+     * interpolating polynomial is found (golden section) and, if it is <= 0,
+     * it ends the bracket. */
+    double t_right = tn, n_right = h[EV_CONTACT];
+    if (!crossed[EV_CONTACT] && tr->have_back && tr->h[EV_CONTACT] > 0.0 && h[EV_CONTACT] > 0.0 &&
+        grazing_dip(tr->t_back, tr->n_back, t_prev, tr->h[EV_CONTACT], tn, h[EV_CONTACT])) {
+        int flag = taylor_prepare(sim, p, tn);
+        if (flag == CV_SUCCESS && min_contact(sim, p, i, t_prev, tn, &t_right, &n_right) && n_right <= 0.0) {
+            crossed[EV_CONTACT] = 1;
+            any = 1;
+        } else {
+            t_right = tn;
+            n_right = h[EV_CONTACT];
+        }
+    }
+    tr->t_back = t_prev;
+    tr->n_back = tr->h[EV_CONTACT];
+    tr->have_back = 1;
     if (!any) {
         if (!tr->floor_armed && h[EV_FLOOR] <= 0.0) {
             /* v never rose above the floor: back on it at once */
@@ -616,7 +689,8 @@ static int check_events(ta_sim *sim, taylor *p, int i, int batch_index, double t
     for (int ev = 0; ev < NEVENT; ev++) {
         if (!crossed[ev])
             continue;
-        t_ev[ev] = ha[ev] > 0.0 ? locate(sim, p, i, ev, t_prev, ha[ev], tn, h[ev], ttol) : t_prev;
+        double tb = ev == EV_CONTACT ? t_right : tn, hb = ev == EV_CONTACT ? n_right : h[ev];
+        t_ev[ev] = ha[ev] > 0.0 ? locate(sim, p, i, ev, t_prev, ha[ev], tb, hb, ttol) : t_prev;
         if (t_ev[ev] < first)
             first = t_ev[ev];
     }
@@ -626,14 +700,15 @@ static int check_events(ta_sim *sim, taylor *p, int i, int batch_index, double t
     double y[NS_MAX];
     taylor_eval(sim, p, i, first, y);
     *t_event = first;
-    if (found[EV_STOPPED] && !found[EV_TOP] && !found[EV_FLOOR]) {
+    if (found[EV_STOPPED] && !found[EV_TOP] && !found[EV_FLOOR] && !found[EV_END]) {
         traj_fail(sim, i, batch_index, TA_ERR_NUMERIC,
                   "the runner stopped on the fillet at t = %.6g s (friction %g): it neither left the fillet "
                   "nor returned to the floor, and the model covers sliding only",
                   first, tr->in->friction_coeff);
         return 1;
     }
-    ta_event ev = found[EV_TOP] ? TA_EVENT_TOP_OF_FILLET
+    ta_event ev = found[EV_TOP]     ? TA_EVENT_TOP_OF_FILLET
+                  : found[EV_END]   ? TA_EVENT_END_OF_SURFACE
                   : found[EV_FLOOR] ? TA_EVENT_RETURNED_TO_FLOOR
                                     : TA_EVENT_CONTACT_LOST;
     finish(sim, i, batch_index, ev, first, y, steps, rhs_evals);
@@ -716,9 +791,18 @@ static int integrate(ta_sim *sim, const ta_sim_input *in, const int *idx, int n,
         tr->momentum0 = axial_momentum(ini, &m0);
         eval_events(ini, yi, tr->h);
         tr->floor_armed = 0;
-        /* A first step from the physics (the time to slide 1e-3 fillet radii),
-         * not CVODE's estimate, which depends on the first output time. */
-        h0 = fmin(h0, 1e-3 * s->fillet_radius_m / s0);
+        /* Absolute tolerances: abs_tol for every state, except that a grazing
+         * entry, whose latitude never rises beyond about r v'(0)^2 / (2 g)
+         * rad, gets the latitude's and its rate's scaled down to that rise:
+         * otherwise a latitude below abs_tol would go uncontrolled and with it
+         * the time back on the floor. */
+        double rise = s->length_scale_m * yi[IVP] * yi[IVP] / (2.0 * g);
+        for (int j = 0; j < NS_MAX; j++)
+            tr->atol[j] = sim->settings.abs_tol * (j == IV || j == IVP ? fmin(1.0, rise) : 1.0);
+        /* A first step from the physics (the time to slide 1e-3 of the
+         * section's length scale, the fillet radius for a quarter circle), not
+         * CVODE's estimate, which depends on the first output time. */
+        h0 = fmin(h0, 1e-3 * s->length_scale_m / s0);
     }
 
     const double t_max = sim->settings.max_time_s;

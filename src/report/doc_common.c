@@ -40,12 +40,29 @@ const char *doc_figure_caption(ta_fig_kind kind)
     return "";
 }
 
+const char *doc_params_text(char *buf, size_t len, const ta_shape *shape, const double *geom, bool all_units)
+{
+    size_t used = 0;
+    buf[0] = '\0';
+    for (int i = 0; shape && i < shape->n_params && used < len; i++) {
+        const ta_shape_param *p = &shape->params[i];
+        bool unit = all_units || strcmp(p->unit, "m") == 0;
+        int k = snprintf(buf + used, len - used, "%s%s %.*f%s%s", i ? ", " : "", p->symbol, p->decimals, geom[i],
+                         unit ? " " : "", unit ? p->unit : "");
+        if (k < 0)
+            break;
+        used += (size_t)k;
+    }
+    return buf;
+}
+
 const char *doc_event_text(ta_event e)
 {
     switch (e) {
     case TA_EVENT_TOP_OF_FILLET: return "top of fillet";
     case TA_EVENT_CONTACT_LOST: return "contact lost";
     case TA_EVENT_RETURNED_TO_FLOOR: return "back on the floor";
+    case TA_EVENT_END_OF_SURFACE: return "end of the measured profile";
     }
     return "unknown";
 }
@@ -231,13 +248,14 @@ void ta_write_figure_svg(FILE *out, const ta_report_doc *doc, size_t track, size
 void doc_flag_advice(FILE *out, const ta_finding *f, const ta_section_figures *fig, ta_flag flag,
                      const char *strong, const char *end_strong)
 {
+    (void)fig; /* the finding carries the requirement over the tolerances */
     fputs(ta_flag_advice(flag), out);
     if (flag == TA_FLAG_NOT_CONTAINED) {
-        fprintf(out, ". Required exit wall: %s%.2f m%s (now %.2f m)", strong, f->required_wall_height_m, end_strong,
-                f->exit_wall_height_m);
-        if (f->worst_case.computed && fig)
-            fprintf(out, "; over the tolerances as well: %s%.2f m%s", strong, fig->required_wall_over_tolerances_m,
-                    end_strong);
+        fprintf(out, ". Required exit wall: %s%.2f m%s%s (now %.2f m", strong, f->required_wall_height_m, end_strong,
+                f->worst_case.computed ? " over the tolerances" : "", f->exit_wall_height_m);
+        if (f->worst_case.computed)
+            fprintf(out, "; at the nominal values alone %.2f m", f->nominal_required_wall_height_m);
+        fputc(')', out);
     }
     if (flag == TA_FLAG_FAILS_WITHIN_TOLERANCE)
         fprintf(out, ". Worst case: h_z %.3f m at %.2f deg and %.2f m/s against a %.2f m wall (margin %+.3f m)",

@@ -130,6 +130,32 @@ static void sens_value(FILE *out, const char *indent, const char *key, const ta_
     fputs(last ? "\n" : ",\n", out);
 }
 
+/* Elasticities (dimensionless) under "zenith_elasticity" and
+ * "critical_angle_elasticity"; a parameter given per unit (the slope, often 0)
+ * gets a derivative instead, under "zenith_derivative" as NAME_m_per_UNIT and
+ * "critical_angle_derivative" as NAME_deg_per_UNIT. */
+static void sens_group(FILE *out, const ta_sensitivity *s, const char *indent, const ta_sens_value *v,
+                       int per_unit, const char *of_unit)
+{
+    int n = 0, last = -1;
+    const char *unit;
+    for (int p = 0; p < s->count; p++)
+        if ((v == s->critical ? p != TA_SENS_ANGLE : 1) && !!ta_sens_per_unit(s, p, &unit) == per_unit)
+            last = p;
+    for (int p = 0; p <= last; p++) {
+        if ((v == s->critical && p == TA_SENS_ANGLE) || !!ta_sens_per_unit(s, p, &unit) != per_unit)
+            continue;
+        char key[96];
+        if (per_unit)
+            snprintf(key, sizeof key, "%s_%s_per_%s", ta_sens_name(s, p), of_unit, unit);
+        else
+            snprintf(key, sizeof key, "%s", ta_sens_name(s, p));
+        sens_value(out, indent, key, &v[p], p == last);
+        n++;
+    }
+    (void)n;
+}
+
 void ta_write_sensitivity_json(FILE *out, const ta_sensitivity *s, const char *indent)
 {
     fprintf(out, "%s  \"zenith_height_m\": ", indent);
@@ -140,15 +166,12 @@ void ta_write_sensitivity_json(FILE *out, const ta_sensitivity *s, const char *i
     else
         fputs("null", out);
     fprintf(out, ",\n%s  \"zenith_elasticity\": {\n", indent);
-    for (int p = 0; p < TA_SENS_COUNT; p++)
-        sens_value(out, indent, p == TA_SENS_SLOPE ? "slope_per_rad" : ta_sens_param_name((ta_sens_param)p),
-                   &s->zenith[p], p == TA_SENS_COUNT - 1);
+    sens_group(out, s, indent, s->zenith, 0, "m");
+    fprintf(out, "%s  },\n%s  \"zenith_derivative\": {\n", indent, indent);
+    sens_group(out, s, indent, s->zenith, 1, "m");
     fprintf(out, "%s  },\n%s  \"critical_angle_elasticity\": {\n", indent, indent);
-    for (int p = 0; p < TA_SENS_COUNT; p++) {
-        if (p == TA_SENS_ANGLE)
-            continue;
-        sens_value(out, indent, p == TA_SENS_SLOPE ? "slope_per_rad" : ta_sens_param_name((ta_sens_param)p),
-                   &s->critical[p], p == TA_SENS_COUNT - 1);
-    }
+    sens_group(out, s, indent, s->critical, 0, "deg");
+    fprintf(out, "%s  },\n%s  \"critical_angle_derivative\": {\n", indent, indent);
+    sens_group(out, s, indent, s->critical, 1, "deg");
     fprintf(out, "%s  },\n%s  \"simulations\": %ld\n", indent, indent, s->simulations);
 }
