@@ -3,6 +3,7 @@
  */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "ta_search.h"
@@ -71,36 +72,23 @@ static double nominal_of(const ta_sim_input *in, int p)
     return in->surface.params[p - TA_SENS_GEOM];
 }
 
-static ta_status zenith_of(sens_ctx *c, const ta_sim_input *in, double *h)
-{
-    ta_sim_result r;
-    c->simulations++;
-    ta_status st = ta_sim_run(c->sim, in, &r, 0.0, NULL, NULL);
-    if (st != TA_OK) {
-        return ta_fail(c->msg, c->msg_len, st, "sensitivity: %s", ta_sim_error(c->sim));
-    }
-    *h = r.zenith_height_m;
-    return TA_OK;
-}
+/* The simulations of a sensitivity analysis are independent: they are
+ * planned first and run as one batch (ta_sim_run_batch). */
+enum { MAX_PLAN = 1 + 2 * TA_SENS_MAX * 4 };
+typedef struct {
+    ta_sim_input in[MAX_PLAN];
+    ta_sim_result out[MAX_PLAN];
+    int n;
+} plan;
 
-/* Central difference of h_z in p with step h, at the input's angle. */
-static ta_status derivative(sens_ctx *c, const ta_sim_input *base, int p, double h, double *d)
-{
-    double f[2];
-    for (int k = 0; k < 2; k++) {
-        ta_sim_input in;
-        ta_status st = moved(c, base, p, k ? -h : h, &in);
-        if (st == TA_OK)
-            st = zenith_of(c, &in, &f[k]);
-        if (st != TA_OK)
-            return st;
-    }
-    *d = (f[0] - f[1]) / (2.0 * h);
-    return TA_OK;
-}
+/* A gradient: dh_z/dp at the input's angle by central differences at steps h
+ * and h/2 (the runs at +h, -h, +h/2, -h/2); stable when the two agree. */
+typedef struct {
+    int idx[4];
+    double h;
+} gradient_plan;
 
-/* dh_z/dp at the input's angle, at steps h and h/2; stable when they agree. */
-static ta_status gradient(sens_ctx *c, const ta_sim_input *base, int p, double *d, bool *stable)
+static ta_status plan_gradient(sens_ctx *c, plan *pl, const ta_sim_input *base, int p, gradient_plan *g)
 {
     double p0 = nominal_of(base, p);
     const ta_shape_param *gp = geom_param(base, p);
@@ -113,13 +101,25 @@ static ta_status gradient(sens_ctx *c, const ta_sim_input *base, int p, double *
         h = fmin(h, 0.5 * (M_PI / 2.0 - p0));
     if (gp)
         h = fmin(h, s->shape->max_step(s->shape_data, s->params, p - TA_SENS_GEOM));
-    double d1 = 0.0, d2 = 0.0;
-    ta_status st = derivative(c, base, p, h, &d1);
-    if (st == TA_OK)
-        st = derivative(c, base, p, 0.5 * h, &d2);
+    g->h = h;
+    const double steps[4] = {h, -h, 0.5 * h, -0.5 * h};
+    for (int k = 0; k < 4; k++) {
+        ta_status st = moved(c, base, p, steps[k], &pl->in[pl->n]);
+        if (st != TA_OK)
+            return st;
+        g->idx[k] = pl->n++;
+    }
+    return TA_OK;
+}
+
+static void gradient_of(const plan *pl, const gradient_plan *g, double *d, bool *stable)
+{
+    const ta_sim_result *r = pl->out;
+    double d1 = (r[g->idx[0]].zenith_height_m - r[g->idx[1]].zenith_height_m) / (2.0 * g->h);
+    double h2 = 0.5 * g->h;
+    double d2 = (r[g->idx[2]].zenith_height_m - r[g->idx[3]].zenith_height_m) / (2.0 * h2);
     *d = d2;
-    *stable = st == TA_OK && fabs(d1 - d2) <= fmax(1e-2 * fabs(d2), 1e-9);
-    return st;
+    *stable = fabs(d1 - d2) <= fmax(1e-2 * fabs(d2), 1e-9);
 }
 
 /* Elasticity from a derivative: dimensionless, or for a parameter given per
@@ -144,53 +144,75 @@ ta_status ta_sensitivity_at(ta_sim *sim, const ta_sim_input *base, double wall_h
     out->shape = base->surface.shape;
     out->count = TA_SENS_GEOM + out->shape->n_params;
 
-    /* h_z at the nominal angle */
-    ta_status st = zenith_of(&c, base, &out->zenith_height_m);
-    const char *unit;
-    for (int p = 0; st == TA_OK && p < out->count; p++) {
-        double d;
-        bool stable;
-        st = gradient(&c, base, p, &d, &stable);
-        if (st == TA_OK)
-            elasticity(ta_sens_per_unit(out, p, &unit), nominal_of(base, p), out->zenith_height_m, d, stable,
-                       1.0, &out->zenith[p]);
-    }
-    if (st != TA_OK)
-        goto done;
-
     /* The critical angle gamma_c solves h_z(gamma_c, p) = h_w, so by the
      * implicit function theorem d gamma_c / dp = -(dh/dp) / (dh/dgamma) at
      * gamma_c: two gradients at the critical point instead of re-solving the
      * critical angle for every step.  Undefined where h_z is flat in gamma. */
+    ta_status st = TA_OK;
     ta_critical cr;
     if (known_critical) {
         cr = *known_critical;
     } else {
         st = ta_critical_angle(sim, base, wall_height_m, TA_CRITICAL_MAX_DEG, &cr, msg, msg_len);
-        c.simulations += cr.simulations;
+        out->simulations += cr.simulations;
+        if (st != TA_OK)
+            return st;
     }
-    if (st != TA_OK || !cr.found)
+
+    /* h_z at the nominal angle and its gradients there, and at the critical
+     * point the gradients in gamma and in the other parameters: one batch */
+    plan *pl = malloc(sizeof *pl);
+    if (!pl)
+        return ta_fail(msg, msg_len, TA_ERR_NOMEM, "sensitivity: out of memory");
+    pl->n = 0;
+    int nominal = pl->n;
+    pl->in[pl->n++] = *base;
+    gradient_plan gz[TA_SENS_MAX], gc[TA_SENS_MAX];
+    for (int p = 0; st == TA_OK && p < out->count; p++)
+        st = plan_gradient(&c, pl, base, p, &gz[p]);
+    ta_sim_input at_crit = *base;
+    if (cr.found) {
+        at_crit.entry_angle_rad = cr.angle_deg * M_PI / 180.0;
+        for (int p = 0; st == TA_OK && p < out->count; p++)
+            st = plan_gradient(&c, pl, &at_crit, p, &gc[p]);
+    }
+    if (st == TA_OK) {
+        st = ta_sim_run_batch(sim, pl->in, (size_t)pl->n, pl->out, NULL);
+        out->simulations += pl->n;
+        if (st != TA_OK)
+            ta_fail(msg, msg_len, st, "sensitivity: %s", ta_sim_error(sim));
+    }
+    if (st != TA_OK)
+        goto done;
+
+    const char *unit;
+    out->zenith_height_m = pl->out[nominal].zenith_height_m;
+    for (int p = 0; p < out->count; p++) {
+        double d;
+        bool stable;
+        gradient_of(pl, &gz[p], &d, &stable);
+        elasticity(ta_sens_per_unit(out, p, &unit), nominal_of(base, p), out->zenith_height_m, d, stable, 1.0,
+                   &out->zenith[p]);
+    }
+    if (!cr.found)
         goto done;
     out->has_critical = true;
     out->critical_angle_deg = cr.angle_deg;
-    ta_sim_input at_crit = *base;
-    at_crit.entry_angle_rad = cr.angle_deg * M_PI / 180.0;
     double dh_dgamma;
     bool stable_gamma;
-    st = gradient(&c, &at_crit, TA_SENS_ANGLE, &dh_dgamma, &stable_gamma);
-    if (st != TA_OK || dh_dgamma <= 0.0)
+    gradient_of(pl, &gc[TA_SENS_ANGLE], &dh_dgamma, &stable_gamma);
+    if (dh_dgamma <= 0.0)
         goto done;
-    for (int p = 0; st == TA_OK && p < out->count; p++) {
+    for (int p = 0; p < out->count; p++) {
         if (p == TA_SENS_ANGLE)
             continue;
         double dh_dp;
         bool stable;
-        st = gradient(&c, &at_crit, p, &dh_dp, &stable);
-        if (st == TA_OK)
-            elasticity(ta_sens_per_unit(out, p, &unit), nominal_of(base, p), at_crit.entry_angle_rad,
-                       -dh_dp / dh_dgamma, stable && stable_gamma, 180.0 / M_PI, &out->critical[p]);
+        gradient_of(pl, &gc[p], &dh_dp, &stable);
+        elasticity(ta_sens_per_unit(out, p, &unit), nominal_of(base, p), at_crit.entry_angle_rad,
+                   -dh_dp / dh_dgamma, stable && stable_gamma, 180.0 / M_PI, &out->critical[p]);
     }
 done:
-    out->simulations = c.simulations;
+    free(pl);
     return st;
 }
