@@ -4,7 +4,7 @@
  *
  * Oracles: a brute-force grid (7 points per varying dimension) for the worst
  * case (must not beat it by more than 1e-3 m), and a fresh simulation at the
- * point it reports (must give its h_z to 1e-9 m); the
+ * point it reports (must give its h_z to twice the accuracy target); the
  * paper's "13% more speed, 27% more height" for the speed elasticity
  * (ln 1.27 / ln 1.13 = 1.96, issue 4 asks 2.0 +- 0.15); physics for the signs.
  */
@@ -104,8 +104,9 @@ static void test_worst_case_beats_grid(void **state)
             assert_true(at[d] >= lo[d] - 1e-12 * fabs(lo[d]));
             assert_true(at[d] <= hi[d] + 1e-12 * fabs(hi[d]));
         }
-        expect_near("h_z re-simulated at the reported worst point (m)", "ta_zenith_at at w.at",
-                    zenith(at[0], at[1], at[2], at[3], at[4]), w.zenith_height_m, 1e-9);
+        expect_rel("h_z re-simulated at the reported worst point (m)",
+                   "ta_zenith_at at w.at, to the simulator's accuracy target (the search runs batches)",
+                   zenith(at[0], at[1], at[2], at[3], at[4]), w.zenith_height_m, 2.0 * TA_SIM_ACCURACY_REL);
     }
 }
 
