@@ -24,6 +24,7 @@
 #include "ta_model.h"
 #include "ta_sensitivity.h"
 #include "ta_sim.h"
+#include "ta_speed.h"
 
 typedef enum {
     TA_FLAG_NOT_CONTAINED = 1u << 0,            /* worst zenith + margin reaches the exit wall */
@@ -31,10 +32,18 @@ typedef enum {
     TA_FLAG_FILLET_RADIUS_NONCOMPLIANT = 1u << 2, /* straight's fillet radius is not the required one */
     TA_FLAG_SQUARE_CORNER = 1u << 3,            /* no fillet: no launch, lateral impact only (information) */
     TA_FLAG_NO_CONTAINMENT_CRITERION = 1u << 4, /* the rules check no containment (information) */
-    TA_FLAG_FAILS_WITHIN_TOLERANCE = 1u << 5    /* contained at nominal values, not over the tolerance box */
+    TA_FLAG_FAILS_WITHIN_TOLERANCE = 1u << 5,   /* contained at nominal values, not over the tolerance box */
+    /* track-level flags (issue 11), in ta_track_audit.flags */
+    TA_FLAG_SPEED_LIMIT_EXCEEDED = 1u << 6,     /* predicted or measured maximum speed above the rules' limit */
+    TA_FLAG_G_LOAD_EXCEEDED = 1u << 7,          /* predicted maximum load above the rules' limit */
+    TA_FLAG_DESIGN_SPEED_BELOW_PREDICTED = 1u << 8 /* speeds.design_max below the prediction by more than
+                                                      the rules' design_tolerance (the Whistler flag) */
 } ta_flag;
 
-#define TA_FLAG_COUNT 6
+#define TA_FLAG_COUNT 9
+/* The track-level flags that fail a track (all three do). */
+#define TA_TRACK_FAILING_FLAGS \
+    (TA_FLAG_SPEED_LIMIT_EXCEEDED | TA_FLAG_G_LOAD_EXCEEDED | TA_FLAG_DESIGN_SPEED_BELOW_PREDICTED)
 const char *ta_flag_name(ta_flag f);  /* "NOT_CONTAINED", "REMOVE_INSIDE_FILLET", ... */
 const char *ta_flag_advice(ta_flag f);/* what to do about it, one sentence */
 
@@ -108,7 +117,45 @@ typedef struct {
     ta_finding *findings;             /* one per section, in file order */
     size_t n_findings;
     size_t n_pass, n_fail;
+    /* The speed prediction along the centreline (issue 11), when the track has
+     * one: the fastest end of its speed model, 5 m samples, every section's station. */
+    bool has_profile;
+    ta_speed_profile profile;
+    unsigned flags;                   /* track-level ta_flag bits (TA_TRACK_FAILING_FLAGS) */
+    bool speed_limit_checked;         /* the rules have max_speed and a maximum was known */
+    double speed_limit_basis_mps;     /* the larger of the predicted and the measured maximum */
+    bool g_load_checked;              /* the rules have max_g_load and the track a centreline */
+    bool design_checked;              /* rules' design_tolerance, design_max and a prediction all given */
+    /* The calibration on the track's timing (information: it does not change the
+     * verdict, which takes the fastest end), when it has >= 2 splits. */
+    bool has_calibration;             /* the fit converged */
+    ta_calibration calibration;
+    ta_speed_profile calibrated;      /* the prediction at the calibrated values */
+    char calibration_error[256];      /* why not, when the track has timing but the fit failed ("" else) */
 } ta_track_audit;
+
+/* The track passes: every section passes and no track-level flag fails it. */
+bool ta_track_audit_passes(const ta_track_audit *a);
+
+/* The speed prediction of a track for the audit (ta_track_speed_params, samples
+ * every TA_SPEED_DEFAULT_INTERVAL_M, the default solver settings).  TA_ERR_INPUT
+ * with a diagnostic naming the track when it has no centreline. */
+ta_status ta_audit_prediction(const ta_track *t, ta_speed_profile *out, ta_diag_list *diags);
+
+/* The track-level checks (limits, design speed) from a prediction (NULL when the
+ * track has no centreline) into out->flags and the *_checked fields. */
+void ta_audit_track_checks(const ta_track *t, const ta_rules *r, const ta_speed_profile *p, ta_track_audit *out);
+
+/* The calibration of a track with timing (ta_calibrate with its defaults) and
+ * the prediction at the fitted values, into out; a failed fit leaves its reason
+ * in out->calibration_error and is not an error of the audit. */
+ta_status ta_audit_calibration(const ta_track *t, ta_track_audit *out, ta_diag_list *diags);
+
+/* The predicted speed the rules' basis names at a section (predicted_max or
+ * predicted_local), before the factor.  TA_ERR_INPUT with a diagnostic when the
+ * section has no station (local) or the sled stops before it. */
+ta_status ta_predicted_basis_speed(const ta_track *t, const ta_section *s, const ta_rules *r,
+                                   const ta_speed_profile *p, double *speed, ta_diag_list *diags);
 
 typedef struct {
     double speed_scale;               /* what-if multiplier on every speed (1: as the rules say) */

@@ -96,7 +96,9 @@ typedef struct {
 typedef enum {
     TA_SPEED_MEASURED_MAX = 0,  /* the track's speeds.measured_max */
     TA_SPEED_DESIGN_MAX = 1,    /* the track's speeds.design_max */
-    TA_SPEED_SECTION = 2        /* each section's own speed */
+    TA_SPEED_SECTION = 2,       /* each section's own speed */
+    TA_SPEED_PREDICTED_MAX = 3, /* the predicted maximum over the centreline (issue 11) */
+    TA_SPEED_PREDICTED_LOCAL = 4 /* the prediction at the section's station */
 } ta_speed_basis;
 
 typedef enum {
@@ -122,6 +124,14 @@ typedef struct {
     double straight_fillet_tolerance_m;   /* allowed deviation from it, >= 0 */
     ta_tolerances min_tol;      /* minimum tolerances the audit assumes (issue 4) */
     double square_corner_radius_m; /* >= 0: a fillet radius at or below this is a square corner (0: r = 0 only) */
+    /* Speed and load limits (issue 11): the predicted (or measured) maximum speed
+     * and the predicted maximum load, flagged when above. */
+    bool has_max_speed;
+    double max_speed_mps;
+    bool has_max_g_load;
+    double max_g_load;
+    bool has_design_tolerance;
+    double design_tolerance;    /* fraction: design_max below predicted max x (1 - it) is flagged */
 } ta_rules;
 
 /* Load and validate.  On TA_ERR_INPUT every problem found is in diags and *out

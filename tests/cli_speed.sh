@@ -105,5 +105,23 @@ check "calibrate without timing says so" grep -q "no timing splits" "$tmp/err"
 "$BIN" speed $T --sample-interval 0 > "$tmp/out" 2>&1; rc=$?
 check "--sample-interval 0 exits 2" [ "$rc" -eq 2 ]
 
+# --- the audit under rules/homologation.yaml ---------------------------------
+"$BIN" audit $T --rules rules/homologation.yaml --format json -o "$tmp/h.json"; rc=$?
+check "homologation audit of the example exits 1" [ "$rc" -eq 1 ]
+check "homologation: track flags, predicted speed" py '
+import json, sys
+d = json.load(open(sys.argv[1]))
+t = d["tracks"][0]
+assert t["flags"] == ["G_LOAD_EXCEEDED", "DESIGN_SPEED_BELOW_PREDICTED"], t["flags"]
+sp = t["speed_prediction"]
+assert all(abs(s["speed_mps"] - sp["max_speed_mps"]) < 1e-9 for s in t["sections"])
+assert sp["limits"]["max_speed_mps"] == 37.5 and sp["limits"]["max_g_load"] == 4.5
+assert sp["calibration"]["friction"] > 0
+' "$tmp/h.json"
+"$BIN" audit tracks/whistler-2010.yaml --rules rules/homologation.yaml > "$tmp/out" 2> "$tmp/err"; rc=$?
+check "predicted basis without centreline exits 2" [ "$rc" -eq 2 ]
+check "predicted basis without centreline names the track" grep -q "track 'Whistler Sliding Centre' has no centreline" "$tmp/err"
+check "predicted basis without centreline: stdout empty" [ ! -s "$tmp/out" ]
+
 echo "cli_speed: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -29,6 +29,12 @@ static const struct {
      "these rules do not check containment: the zenith height is shown for information only"},
     {TA_FLAG_FAILS_WITHIN_TOLERANCE, "FAILS_WITHIN_TOLERANCE",
      "contained at the nominal values only: survey the section or design for the worst case shown"},
+    {TA_FLAG_SPEED_LIMIT_EXCEEDED, "SPEED_LIMIT_EXCEEDED",
+     "the track is faster than the rules allow: reduce the drop or add braking sections, then predict again"},
+    {TA_FLAG_G_LOAD_EXCEEDED, "G_LOAD_EXCEEDED",
+     "a curve loads the slider beyond the rules' limit: open its radius or slow the track before it"},
+    {TA_FLAG_DESIGN_SPEED_BELOW_PREDICTED, "DESIGN_SPEED_BELOW_PREDICTED",
+     "the design speed is below the prediction: audit at the predicted speed (speed.basis: predicted_max)"},
 };
 
 const char *ta_flag_name(ta_flag f)
@@ -101,11 +107,17 @@ void ta_audit_section_input(const ta_section *s, const ta_rules *r, double speed
     in->entry_angle_rad = r->angle_min_deg * DEG2RAD;
 }
 
-/* The speed the rules ask for at this section, or a diagnostic. */
-static ta_status section_speed(const ta_track *t, const ta_section *s, const ta_rules *r, double *speed,
-                               ta_diag_list *diags)
+/* The speed the rules ask for at this section, or a diagnostic.  prof is the
+ * track's speed prediction (NULL when it has no centreline). */
+static ta_status section_speed(const ta_track *t, const ta_section *s, const ta_rules *r,
+                               const ta_speed_profile *prof, double *speed, ta_diag_list *diags)
 {
     switch (r->speed_basis) {
+    case TA_SPEED_PREDICTED_MAX:
+    case TA_SPEED_PREDICTED_LOCAL:
+        if (ta_predicted_basis_speed(t, s, r, prof, speed, diags) != TA_OK)
+            return TA_ERR_INPUT;
+        break;
     case TA_SPEED_MEASURED_MAX:
         if (!t->has_measured_max) {
             ta_diag_add(diags, t->file, 0, 0, "/speeds/measured_max",
@@ -396,13 +408,24 @@ ta_status ta_audit_check(const ta_track *track, const ta_rules *rules, const ta_
     /* The sensitivity's central differences step the speed up by TA_SENS_REL_STEP. */
     const double max_speed = opts->sensitivity ? TA_SENS_MAX_SPEED_MPS : TA_MAX_SPEED_MPS;
     ta_status st = TA_OK;
+    const bool predicted = rules->speed_basis == TA_SPEED_PREDICTED_MAX ||
+                           rules->speed_basis == TA_SPEED_PREDICTED_LOCAL;
+    ta_speed_profile prof;
+    memset(&prof, 0, sizeof prof);
+    bool have_prof = false;
+    if (predicted && track->has_centreline) {
+        if ((st = ta_audit_prediction(track, &prof, diags)) != TA_OK)
+            return st;
+        have_prof = true;
+    }
     for (size_t i = 0; i < track->n_sections; i++) {
         const ta_section *s = &track->sections[i];
         double speed;
-        if (section_speed(track, s, rules, &speed, diags) != TA_OK) {
+        if (section_speed(track, s, rules, have_prof ? &prof : NULL, &speed, diags) != TA_OK) {
             st = TA_ERR_INPUT;
-            if (rules->speed_basis != TA_SPEED_SECTION)
-                return st; /* one missing track-level speed: say it once */
+            if (rules->speed_basis != TA_SPEED_SECTION &&
+                !(rules->speed_basis == TA_SPEED_PREDICTED_LOCAL && have_prof))
+                break; /* one missing track-level speed: say it once */
             continue;
         }
         speed *= opts->speed_scale;
@@ -445,6 +468,7 @@ ta_status ta_audit_check(const ta_track *track, const ta_rules *rules, const ta_
             st = TA_ERR_INPUT;
         }
     }
+    ta_speed_profile_free(&prof);
     return st;
 }
 
@@ -464,8 +488,17 @@ ta_status ta_audit_track(ta_sim *sim, const ta_track *track, const ta_rules *rul
         return TA_ERR_NOMEM;
     }
     ta_status st = ta_audit_check(track, rules, opts, diags);
+    if (st == TA_OK && track->has_centreline) {
+        st = ta_audit_prediction(track, &out->profile, diags);
+        out->has_profile = st == TA_OK;
+    }
+    if (st == TA_OK)
+        ta_audit_track_checks(track, rules, out->has_profile ? &out->profile : NULL, out);
+    if (st == TA_OK)
+        st = ta_audit_calibration(track, out, diags);
     for (size_t i = 0; st == TA_OK && i < track->n_sections; i++)
-        section_speed(track, &track->sections[i], rules, &out->findings[i].speed_mps, NULL);
+        section_speed(track, &track->sections[i], rules, out->has_profile ? &out->profile : NULL,
+                      &out->findings[i].speed_mps, NULL);
     for (size_t i = 0; st == TA_OK && i < track->n_sections; i++)
         out->findings[i].speed_mps *= opts->speed_scale;
     if (st == TA_OK)
@@ -487,5 +520,8 @@ ta_status ta_audit_track(ta_sim *sim, const ta_track *track, const ta_rules *rul
 void ta_track_audit_free(ta_track_audit *a)
 {
     free(a->findings);
+    ta_speed_profile_free(&a->profile);
+    ta_speed_profile_free(&a->calibrated);
+    ta_calibration_free(&a->calibration);
     memset(a, 0, sizeof *a);
 }

@@ -559,6 +559,9 @@ int cmd_audit(int argc, char **argv)
         size_t sections, pass, fail;
         ta_audit_totals(&run, &sections, &pass, &fail);
         rc = fail ? 1 : 0;
+        for (size_t i = 0; i < n_paths; i++)
+            if (!ta_track_audit_passes(&audits[i]))
+                rc = 1; /* a track-level flag (speed or load limit, design speed) */
     }
 
 done:

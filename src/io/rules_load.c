@@ -18,8 +18,10 @@
 static const ta_yf_key RULES_KEYS[] = {
     { "name", true }, { "description", false }, { "speed", true }, { "entry_angle_deg", true },
     { "containment", true }, { "fillets", true }, { "simulation", false }, { "min_tolerances", false },
+    { "limits", false },
 };
-static const ta_yf_key SPEED_KEYS[] = { { "basis", true }, { "factor", false } };
+static const ta_yf_key SPEED_KEYS[] = { { "basis", true }, { "factor", false }, { "design_tolerance", false } };
+static const ta_yf_key LIMIT_KEYS[] = { { "max_speed", false }, { "max_g_load", false } };
 static const ta_yf_key ANGLE_KEYS[] = { { "min", true }, { "max", true } };
 static const ta_yf_key CONTAINMENT_KEYS[] = {
     { "criterion", true }, { "margin", false }, { "com_fraction", false },
@@ -31,7 +33,8 @@ static const ta_yf_key SIMULATION_KEYS[] = { { "friction", false } };
 #define N_OF(a) (sizeof(a) / sizeof((a)[0]))
 
 /* index = the enum value */
-static const char *const BASIS_NAMES[] = { "measured_max", "design_max", "section" };
+static const char *const BASIS_NAMES[] = { "measured_max", "design_max", "section", "predicted_max",
+                                            "predicted_local" };
 static const char *const CRITERION_NAMES[] = { "zenith", "none" };
 static const char *const BEND_NAMES[] = { "allowed", "prohibited" };
 
@@ -42,6 +45,9 @@ static const ta_yf_range COM_FRACTION = { 0.0, 1.0, true, false, "" };
 static const ta_yf_range STRAIGHT_RADIUS = { 0.0, 1.0, true, true, "m" };
 static const ta_yf_range STRAIGHT_TOL = { 0.0, INFINITY, false, false, "m" };
 static const ta_yf_range FRICTION = { 0.0, 0.2, false, false, "" };
+static const ta_yf_range DESIGN_TOL = { 0.0, 1.0, false, true, "" };
+static const ta_yf_range MAX_SPEED = { 0.0, 100.0, true, false, "m/s" };
+static const ta_yf_range MAX_G_LOAD = { 0.0, 20.0, true, false, "" };
 
 /* ==== parts ========================================================================== */
 
@@ -53,6 +59,17 @@ static void parse_speed(ta_yf_ctx *c, const ta_yf_node *n, ta_rules *r)
     if (ta_yf_field_enum(c, n, "/speed", "basis", BASIS_NAMES, N_OF(BASIS_NAMES), &basis) == TA_YF_OK)
         r->speed_basis = (ta_speed_basis)basis;
     ta_yf_field_number(c, n, "/speed", "factor", &FACTOR, &r->speed_factor);
+    r->has_design_tolerance = ta_yf_field_number(c, n, "/speed", "design_tolerance", &DESIGN_TOL,
+                                                 &r->design_tolerance) == TA_YF_OK;
+}
+
+/* limits (issue 11): a maximum speed and a maximum load */
+static void parse_limits(ta_yf_ctx *c, const ta_yf_node *n, ta_rules *r)
+{
+    if (!n || !ta_yf_check_map(c, n, "/limits", LIMIT_KEYS, N_OF(LIMIT_KEYS)))
+        return;
+    r->has_max_speed = ta_yf_field_number(c, n, "/limits", "max_speed", &MAX_SPEED, &r->max_speed_mps) == TA_YF_OK;
+    r->has_max_g_load = ta_yf_field_number(c, n, "/limits", "max_g_load", &MAX_G_LOAD, &r->max_g_load) == TA_YF_OK;
 }
 
 static void parse_angles(ta_yf_ctx *c, const ta_yf_node *n, ta_rules *r)
@@ -131,6 +148,7 @@ static ta_status parse_rules(ta_yf_ctx *c, const char *name, const char *buf, si
         parse_angles(c, ta_yf_get(root, "entry_angle_deg"), &r);
         parse_containment(c, ta_yf_get(root, "containment"), &r);
         parse_fillets(c, ta_yf_get(root, "fillets"), &r);
+        parse_limits(c, ta_yf_get(root, "limits"), &r);
         const ta_yf_node *sim = ta_yf_get(root, "simulation");
         if (sim && ta_yf_check_map(c, sim, "/simulation", SIMULATION_KEYS, N_OF(SIMULATION_KEYS)))
             ta_yf_field_number(c, sim, "/simulation", "friction", &FRICTION, &r.friction_coeff);

@@ -4,6 +4,7 @@
  */
 #include <math.h>
 
+#include "speed_report.h"
 #include "ta_report.h"
 
 void ta_audit_totals(const ta_audit_run *run, size_t *sections, size_t *pass, size_t *fail)
@@ -36,6 +37,8 @@ static const char *basis_name(ta_speed_basis b)
     case TA_SPEED_MEASURED_MAX: return "measured_max";
     case TA_SPEED_DESIGN_MAX: return "design_max";
     case TA_SPEED_SECTION: return "section";
+    case TA_SPEED_PREDICTED_MAX: return "predicted_max";
+    case TA_SPEED_PREDICTED_LOCAL: return "predicted_local";
     }
     return "unknown";
 }
@@ -184,6 +187,7 @@ void ta_write_audit_json(FILE *out, const ta_audit_run *run)
         str(out, "      ", "file", a->track->file);
         str(out, "      ", "state", a->track->state);
         fprintf(out, "      \"pass\": %zu,\n      \"fail\": %zu,\n", a->n_pass, a->n_fail);
+        speed_report_json(out, a, r, "      ");
         fputs("      \"sections\": [\n", out);
         for (size_t k = 0; k < a->n_findings; k++)
             write_finding(out, &a->findings[k], k + 1 == a->n_findings);

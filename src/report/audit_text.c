@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "doc_common.h"
+#include "speed_report.h"
 #include "ta_document.h"
 #include "ta_report.h"
 #include "ta_search.h"
@@ -52,17 +53,11 @@ static int worst_case_text(const ta_finding *f, char *buf, size_t len)
     return 1;
 }
 
-static const char *basis_text(ta_speed_basis b)
-{
-    return b == TA_SPEED_MEASURED_MAX ? "measured maximum" : b == TA_SPEED_DESIGN_MAX ? "design maximum"
-                                                                                      : "section speed";
-}
-
 static void rules_line(FILE *out, const ta_audit_run *run, const char *bullet)
 {
     const ta_rules *r = run->rules;
     fprintf(out, "%srules: %s (%s)\n", bullet, r->name, r->file);
-    fprintf(out, "%sspeed: %s x %.3g", bullet, basis_text(r->speed_basis), r->speed_factor);
+    fprintf(out, "%sspeed: %s x %.3g", bullet, doc_basis_text(r->speed_basis), r->speed_factor);
     if (run->speed_scale != 1.0)
         fprintf(out, " x what-if scale %.3g", run->speed_scale);
     fprintf(out, "; entry angles %.2f-%.2f deg; containment: %s", r->angle_min_deg, r->angle_max_deg,
@@ -96,6 +91,7 @@ void ta_write_audit_text(FILE *out, const ta_audit_run *run)
             if (worst_case_text(f, line, sizeof line))
                 fprintf(out, "          %s\n", line);
         }
+        speed_report_text(out, a, run->rules);
     }
     size_t n, pass, fail;
     ta_audit_totals(run, &n, &pass, &fail);

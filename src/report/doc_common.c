@@ -69,14 +69,26 @@ const char *doc_event_text(ta_event e)
 
 const char *doc_basis_text(ta_speed_basis b)
 {
-    return b == TA_SPEED_MEASURED_MAX ? "measured maximum" : b == TA_SPEED_DESIGN_MAX ? "design maximum"
-                                                                                      : "section speed";
+    switch (b) {
+    case TA_SPEED_MEASURED_MAX: return "measured maximum";
+    case TA_SPEED_DESIGN_MAX: return "design maximum";
+    case TA_SPEED_SECTION: return "section speed";
+    case TA_SPEED_PREDICTED_MAX: return "predicted maximum";
+    case TA_SPEED_PREDICTED_LOCAL: return "predicted speed at the section";
+    }
+    return "unknown";
 }
 
 const char *doc_basis_key(ta_speed_basis b)
 {
-    return b == TA_SPEED_MEASURED_MAX ? "speeds.measured_max" : b == TA_SPEED_DESIGN_MAX ? "speeds.design_max"
-                                                                                         : "speed";
+    switch (b) {
+    case TA_SPEED_MEASURED_MAX: return "speeds.measured_max";
+    case TA_SPEED_DESIGN_MAX: return "speeds.design_max";
+    case TA_SPEED_SECTION: return "speed";
+    case TA_SPEED_PREDICTED_MAX: return "centreline: predicted maximum";
+    case TA_SPEED_PREDICTED_LOCAL: return "centreline: prediction at station";
+    }
+    return "unknown";
 }
 
 /* ------------------------------------------------------- file names */

@@ -195,7 +195,7 @@ void svg_plot_write(FILE *out, const svg_plot *p)
 {
     axes a;
     compute_axes(p, &a);
-    int rows = (int)(p->n_series + p->n_rules + p->n_marks + (p->has_band ? 1 : 0));
+    int rows = (int)(p->n_series + p->n_rules + p->n_marks + (p->has_band ? 1 : 0) + (p->n_ticks ? 1 : 0));
     int h = LEGEND_TOP + rows * LEGEND_ROW;
 
     if (p->standalone)
@@ -261,6 +261,12 @@ void svg_plot_write(FILE *out, const svg_plot *p)
 
     /* data, clipped to the plot area */
     fprintf(out, "<g clip-path=\"url(#%s-clip)\" fill=\"none\">\n", p->id);
+    for (size_t t = 0; t < p->n_ticks; t++) {
+        double x = px(&a, p->tick_x[t]);
+        fputs("<line x1=\"", out); num(out, x, 2);
+        fprintf(out, "\" y1=\"%d\" x2=\"", PT); num(out, x, 2);
+        fprintf(out, "\" y2=\"%d\" stroke=\"#777777\" stroke-width=\"1\" stroke-dasharray=\"1 3\"/>\n", PB);
+    }
     for (size_t r = 0; r < p->n_rules; r++) {
         const svg_rule *ru = &p->rules[r];
         if (ru->vertical) {
@@ -293,7 +299,13 @@ void svg_plot_write(FILE *out, const svg_plot *p)
     }
     fputs("</g>\n", out);
 
-    /* direct labels: rules, then marks (on top) */
+    /* direct labels: ticks, rules, then marks (on top) */
+    for (size_t t = 0; t < p->n_ticks; t++) {
+        char nb[24];
+        snprintf(nb, sizeof nb, "%zu", t + 1);
+        text_at(out, px(&a, p->tick_x[t]), PT + 12 + 11 * (double)(t % 2), "middle",
+                " font-size=\"10\" fill=\"#555555\"", nb);
+    }
     int n_vertical = 0;
     for (size_t r = 0; r < p->n_rules; r++) {
         const svg_rule *ru = &p->rules[r];
@@ -329,6 +341,12 @@ void svg_plot_write(FILE *out, const svg_plot *p)
         fprintf(out, "<rect x=\"%d\" y=\"%.2f\" width=\"36\" height=\"12\" fill=\"#000000\" fill-opacity=\"0.07\" "
                      "stroke=\"#999999\"/>\n", PL, y - 10);
         text_at(out, PL + 44, y, "start", NULL, p->band_label);
+    }
+    if (p->n_ticks) {
+        double y = LEGEND_TOP + row++ * LEGEND_ROW;
+        fprintf(out, "<line x1=\"%d\" y1=\"%.2f\" x2=\"%d\" y2=\"%.2f\" stroke=\"#777777\" stroke-width=\"1\" "
+                     "stroke-dasharray=\"1 3\"/>\n", PL, y - 4, PL + 36, y - 4);
+        text_at(out, PL + 44, y, "start", NULL, p->ticks_label);
     }
     for (size_t m = 0; m < p->n_marks; m++) {
         double y = LEGEND_TOP + row++ * LEGEND_ROW;

@@ -55,6 +55,10 @@ typedef struct {
     const char *band_label;
     svg_mark marks[SVG_MAX_MARKS];
     size_t n_marks;
+    const double *tick_x;          /* thin dotted vertical lines at these x (sections on a track),
+                                      numbered 1, 2, ... at the top of the plot */
+    size_t n_ticks;
+    const char *ticks_label;       /* their legend text */
     bool x_zero, y_zero;           /* the axis range includes 0 */
     bool standalone;               /* a file of its own: XML declaration first */
 } svg_plot;

@@ -1,0 +1,35 @@
+# Pre-homologation review of a new track from its design alone: the audit speed
+# is the speed trackaudit predicts along the centreline (physics.md section 9,
+# Mossner et al. 2011), not the designer's, and the track's top speed and curve
+# loads are held to the published limits.  Containment and the fillet policy are
+# those of rules/containment.yaml.
+#   - 37.5 m/s (135 km/h): the maximum speed the FIL set for new luge tracks (its
+#     instruction for Sochi), as physics.md section 9 quotes it;
+#   - 4.5 g: the largest curve load, from national luge track rules based on the
+#     FIL's, as physics.md section 9 quotes it;
+#   - the design-speed tolerance is an assumption (below).
+name: trackaudit homologation (predicted speed)
+description: >-
+  Test each section at the predicted maximum speed of the track (its fastest
+  case where the speed model gives ranges), hold the predicted top speed to the
+  FIL's 37.5 m/s for new luge tracks and the curve loads to 4.5 g, and flag a
+  design speed that is more than 5% below the prediction (at Whistler the design
+  said 37.86 m/s and the track ran 42.78 m/s: 13% more).
+speed:
+  basis: predicted_max  # the prediction along the centreline, fastest end of the speed_model ranges
+  factor: 1.0           # no extra allowance
+  design_tolerance: 0.05 # assumption: 5% for the model's simplifications (a point mass, no steering losses)
+limits:
+  max_speed: 37.5       # m/s = 135 km/h; FIL maximum for new luge tracks (for Sochi), physics.md section 9
+  max_g_load: 4.5       # N/(m g); national luge track rules based on the FIL's, physics.md section 9
+entry_angle_deg:
+  min: 0.5              # deg; as rules/containment.yaml (assumed envelope of steering errors)
+  max: 12.0             # deg; as rules/containment.yaml
+containment:
+  criterion: zenith     # as rules/containment.yaml
+  margin: 0.0           # m; as rules/containment.yaml
+  com_fraction: 1.0     # as rules/containment.yaml
+fillets:
+  bend_inside_fillets: prohibited   # the paper's conclusion 2, as rules/containment.yaml
+simulation:
+  friction: 0.0         # as rules/containment.yaml (frictionless ice on the fillet)

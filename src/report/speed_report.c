@@ -1,0 +1,302 @@
+/*
+ * speed_report.c - the speed prediction of a track in the audit reports
+ * (issue 11): JSON, text and the SVG figures.  See speed_report.h.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "speed_report.h"
+#include "svg_plot.h"
+#include "ta_report.h"
+
+#define TEXT_INTERVAL_M 50.0   /* the text report's table: every 50 m (the 5 m samples, thinned) */
+
+/* ------------------------------------------------------------------ JSON */
+
+static void jnum(FILE *out, const char *key, double x, const char *sep)
+{
+    fprintf(out, "\"%s\": ", key);
+    ta_json_number(out, x);
+    fputs(sep, out);
+}
+
+static void json_profile_core(FILE *out, const ta_speed_profile *p, const char *in)
+{
+    const ta_speed_result *r = &p->result;
+    fprintf(out, "%s  \"parameters\": {", in);
+    jnum(out, "mass_kg", p->params.mass_kg, ", ");
+    jnum(out, "friction", p->params.friction_coeff, ", ");
+    jnum(out, "drag_area_m2", p->params.drag_area_m2, ", ");
+    jnum(out, "air_density_kgpm3", p->params.air_density_kgpm3, "},\n");
+    fprintf(out, "%s  ", in);
+    jnum(out, "max_speed_mps", r->max_speed_mps, ", ");
+    jnum(out, "max_speed_station_m", r->max_speed_station_m, ",\n");
+    fprintf(out, "%s  ", in);
+    jnum(out, "max_g_load", r->max_g_load, ", ");
+    jnum(out, "max_g_load_station_m", r->max_g_load_station_m, ",\n");
+    fprintf(out, "%s  ", in);
+    jnum(out, "finish_time_s", r->stopped ? NAN : r->finish_time_s, ", ");
+    jnum(out, "stopped_at_m", r->stopped ? r->stopped_at_m : NAN, ",\n");
+}
+
+void speed_report_json(FILE *out, const ta_track_audit *a, const ta_rules *r, const char *in)
+{
+    const ta_track *t = a->track;
+    fprintf(out, "%s\"flags\": [", in);
+    int first = 1;
+    for (unsigned bit = 1; bit < (1u << TA_FLAG_COUNT); bit <<= 1)
+        if (a->flags & bit) {
+            fputs(first ? "" : ", ", out);
+            ta_json_string(out, ta_flag_name((ta_flag)bit));
+            first = 0;
+        }
+    fputs("],\n", out);
+    fprintf(out, "%s\"speed_prediction\": ", in);
+    if (!a->has_profile) {
+        fputs("null,\n", out);
+        return;
+    }
+    const ta_speed_profile *p = &a->profile;
+    fputs("{\n", out);
+    fprintf(out, "%s  \"case\": \"fastest end of the speed_model ranges\",\n", in);
+    json_profile_core(out, p, in);
+    fprintf(out, "%s  \"limits\": {", in);
+    jnum(out, "max_speed_mps", r->has_max_speed ? r->max_speed_mps : NAN, ", ");
+    jnum(out, "speed_checked_mps", a->speed_limit_checked ? a->speed_limit_basis_mps : NAN, ", ");
+    jnum(out, "max_g_load", r->has_max_g_load ? r->max_g_load : NAN, "},\n");
+    fprintf(out, "%s  \"design_speed\": {", in);
+    jnum(out, "design_max_mps", t->has_design_max ? t->design_max_mps : NAN, ", ");
+    jnum(out, "tolerance", r->has_design_tolerance ? r->design_tolerance : NAN, ", ");
+    fprintf(out, "\"checked\": %s},\n", a->design_checked ? "true" : "false");
+    fprintf(out, "%s  \"sections\": [", in);
+    first = 1;
+    for (size_t i = 0; i < t->n_sections; i++) {
+        if (!t->sections[i].has_station)
+            continue;
+        const ta_speed_query *q = &p->sections[i];
+        fprintf(out, "%s\n%s    {\"id\": ", first ? "" : ",", in);
+        first = 0;
+        ta_json_string(out, t->sections[i].id);
+        fputs(", ", out);
+        jnum(out, "station_m", q->station_m, ", ");
+        jnum(out, "predicted_speed_mps", q->reached ? q->at.speed_mps : NAN, ", ");
+        jnum(out, "g_load", q->reached ? q->at.g_load : NAN, "}");
+    }
+    fprintf(out, first ? "],\n" : "\n%s  ],\n", in);
+    fprintf(out, "%s  \"stations\": [", in);
+    for (size_t i = 0; i < p->n_samples; i++) {
+        const ta_speed_sample *s = &p->samples[i];
+        fprintf(out, "%s\n%s    {", i ? "," : "", in);
+        jnum(out, "station_m", s->station_m, ", ");
+        jnum(out, "speed_mps", s->speed_mps, ", ");
+        jnum(out, "time_s", s->time_s, ", ");
+        jnum(out, "g_load", s->g_load, "}");
+    }
+    fprintf(out, "\n%s  ],\n", in);
+    fprintf(out, "%s  \"calibration\": ", in);
+    if (a->has_calibration) {
+        const ta_calibration *c = &a->calibration;
+        fputs("{", out);
+        jnum(out, "friction", c->params.friction_coeff, ", ");
+        jnum(out, "friction_stderr", c->friction_stderr, ", ");
+        jnum(out, "drag_area_m2", c->params.drag_area_m2, ", ");
+        jnum(out, "drag_area_stderr_m2", c->drag_area_stderr_m2, ", ");
+        jnum(out, "rms_residual_s", c->rms_residual_s, ", ");
+        jnum(out, "splits", (double)c->n_splits, ", ");
+        jnum(out, "max_speed_mps", c->max_speed_mps, ", ");
+        jnum(out, "max_speed_stderr_mps", c->max_speed_stderr_mps, "}\n");
+    } else if (a->calibration_error[0]) {
+        fputs("{\"error\": ", out);
+        ta_json_string(out, a->calibration_error);
+        fputs("}\n", out);
+    } else {
+        fputs("null\n", out);
+    }
+    fprintf(out, "%s},\n", in);
+}
+
+/* ------------------------------------------------------------------ text */
+
+static void check_line(FILE *out, const char *what, bool checked, bool exceeded, const char *flag)
+{
+    if (!checked)
+        fprintf(out, "    %s: not checked\n", what);
+    else
+        fprintf(out, "    %s: %s\n", what, exceeded ? flag : "within");
+}
+
+void speed_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r)
+{
+    const ta_track *t = a->track;
+    if (a->flags & TA_TRACK_FAILING_FLAGS) {
+        fputs("  track-level checks: FAIL", out);
+        for (unsigned bit = 1; bit < (1u << TA_FLAG_COUNT); bit <<= 1)
+            if (a->flags & bit)
+                fprintf(out, " %s", ta_flag_name((ta_flag)bit));
+        fputs("\n", out);
+    }
+    if (!a->has_profile) {
+        if (a->flags & TA_FLAG_SPEED_LIMIT_EXCEEDED)
+            fprintf(out, "  measured maximum %.2f m/s is above the limit %.4g m/s\n", t->measured_max_mps,
+                    r->max_speed_mps);
+        return;
+    }
+    const ta_speed_profile *p = &a->profile;
+    const ta_speed_result *res = &p->result;
+    fprintf(out, "\n  speed along the centreline (the fastest end of the speed_model: mass %g kg, friction %g, "
+                 "drag area %g m^2, air density %g kg/m^3):\n",
+            p->params.mass_kg, p->params.friction_coeff, p->params.drag_area_m2, p->params.air_density_kgpm3);
+    fprintf(out, "    predicted max speed %.2f m/s (%.1f km/h) at station %.1f m; max load %.2f g at station %.1f m\n",
+            res->max_speed_mps, 3.6 * res->max_speed_mps, res->max_speed_station_m, res->max_g_load,
+            res->max_g_load_station_m);
+    if (res->stopped)
+        fprintf(out, "    the sled STOPS at station %.1f m\n", res->stopped_at_m);
+    else
+        fprintf(out, "    finish %.3f s at station %.1f m\n", res->finish_time_s, res->last_station_m);
+    char what[160];
+    snprintf(what, sizeof what, "speed limit %.4g m/s (max of predicted and measured %.2f m/s)",
+             r->has_max_speed ? r->max_speed_mps : 0.0, a->speed_limit_basis_mps);
+    check_line(out, r->has_max_speed ? what : "speed limit (none in the rules)", a->speed_limit_checked,
+               a->flags & TA_FLAG_SPEED_LIMIT_EXCEEDED, "SPEED_LIMIT_EXCEEDED");
+    snprintf(what, sizeof what, "load limit %.4g g", r->has_max_g_load ? r->max_g_load : 0.0);
+    check_line(out, r->has_max_g_load ? what : "load limit (none in the rules)", a->g_load_checked,
+               a->flags & TA_FLAG_G_LOAD_EXCEEDED, "G_LOAD_EXCEEDED");
+    if (t->has_design_max) {
+        char tol[32];
+        if (r->has_design_tolerance)
+            snprintf(tol, sizeof tol, "%.3g%%", 100.0 * r->design_tolerance);
+        else
+            snprintf(tol, sizeof tol, "none in the rules");
+        snprintf(what, sizeof what, "design speed %.2f m/s (%.1f%% %s the prediction; tolerance %s)",
+                 t->design_max_mps, 100.0 * fabs(1.0 - t->design_max_mps / res->max_speed_mps),
+                 t->design_max_mps < res->max_speed_mps ? "below" : "above", tol);
+        check_line(out, what, a->design_checked, a->flags & TA_FLAG_DESIGN_SPEED_BELOW_PREDICTED,
+                   "DESIGN_SPEED_BELOW_PREDICTED");
+    }
+    if (a->has_calibration) {
+        const ta_calibration *c = &a->calibration;
+        fprintf(out, "    calibration on %zu splits: friction %.6f +- %.6f, drag area %.5f +- %.5f m^2, rms %.4f s; "
+                     "max speed %.2f +- %.2f m/s\n",
+                c->n_splits, c->params.friction_coeff, c->friction_stderr, c->params.drag_area_m2,
+                c->drag_area_stderr_m2, c->rms_residual_s, c->max_speed_mps, c->max_speed_stderr_mps);
+    } else if (a->calibration_error[0]) {
+        fprintf(out, "    calibration failed: %s\n", a->calibration_error);
+    }
+    fputs("    station m  speed m/s   g-load  sections\n", out);
+    double next = res->first_station_m;
+    for (size_t i = 0; i < p->n_samples; i++) {
+        const ta_speed_sample *s = &p->samples[i];
+        if (s->station_m + 1e-9 < next && i + 1 < p->n_samples)
+            continue;
+        next = s->station_m + TEXT_INTERVAL_M;
+        fprintf(out, "    %9.1f  %9.2f  %7.2f", s->station_m, s->speed_mps, s->g_load);
+        const char *sep = "  ";
+        for (size_t k = 0; k < t->n_sections; k++) {
+            const ta_section *sec = &t->sections[k];
+            if (sec->has_station && sec->station_m >= s->station_m - 0.5 * TEXT_INTERVAL_M &&
+                sec->station_m < s->station_m + 0.5 * TEXT_INTERVAL_M) {
+                fprintf(out, "%s%s@%.0f", sep, sec->id, sec->station_m);
+                sep = " ";
+            }
+        }
+        fputs("\n", out);
+    }
+}
+
+/* ------------------------------------------------------------------ figures */
+
+const char *speed_report_caption(int kind)
+{
+    return kind == SPEED_FIG_SPEED
+               ? "Predicted speed against station (the fastest end of the speed model; the calibrated values "
+                 "where the track has split times), with the limit, the design and measured speeds, and the "
+                 "sections at their stations (numbered in file order)."
+               : "Predicted load N/(m g) against station, with the rules' limit and the sections at their "
+                 "stations (numbered in file order).";
+}
+
+void speed_report_svg(FILE *out, const ta_track_audit *a, const ta_rules *r, int kind, const char *id,
+                      int standalone)
+{
+    const ta_track *t = a->track;
+    const ta_speed_profile *p = &a->profile, *c = a->has_calibration ? &a->calibrated : NULL;
+    size_t n = p->n_samples, nc = c ? c->n_samples : 0;
+    double *x = malloc((n + nc + t->n_sections + 1) * sizeof *x);
+    double *y = malloc((n + nc + 1) * sizeof *y);
+    if (!x || !y) {
+        free(x);
+        free(y);
+        return;
+    }
+    double *xc = x + n, *yc = y + n, *ticks = x + n + nc;
+    for (size_t i = 0; i < n; i++) {
+        x[i] = p->samples[i].station_m;
+        y[i] = kind == SPEED_FIG_SPEED ? p->samples[i].speed_mps : p->samples[i].g_load;
+    }
+    for (size_t i = 0; i < nc; i++) {
+        xc[i] = c->samples[i].station_m;
+        yc[i] = kind == SPEED_FIG_SPEED ? c->samples[i].speed_mps : c->samples[i].g_load;
+    }
+    size_t nt = 0;
+    for (size_t i = 0; i < t->n_sections; i++)
+        if (t->sections[i].has_station)
+            ticks[nt++] = t->sections[i].station_m;
+
+    svg_plot pl;
+    memset(&pl, 0, sizeof pl);
+    pl.id = id;
+    pl.standalone = standalone != 0;
+    pl.x_label = "station along the centreline (m)";
+    pl.x_zero = true;
+    pl.y_zero = true;
+    pl.tick_x = ticks;
+    pl.n_ticks = nt;
+    pl.ticks_label = "sections at their stations (numbered in file order)";
+    char lbl[4][128], note[64], mlabel[128];
+    const ta_speed_result *res = &p->result;
+    if (kind == SPEED_FIG_SPEED) {
+        pl.title = "Speed along the centreline";
+        pl.y_label = "speed (m/s)";
+        pl.series[pl.n_series++] = (svg_series){ x, y, n, "predicted, fastest end of the speed model", 0 };
+        if (c) {
+            snprintf(lbl[0], sizeof lbl[0], "predicted, calibrated on %zu split times", a->calibration.n_splits);
+            pl.series[pl.n_series++] = (svg_series){ xc, yc, nc, lbl[0], 1 };
+        }
+        if (r->has_max_speed) {
+            snprintf(lbl[1], sizeof lbl[1], "limit %.4g m/s (rules)", r->max_speed_mps);
+            pl.rules[pl.n_rules++] = (svg_rule){ false, r->max_speed_mps, lbl[1], 3 };
+        }
+        if (t->has_design_max) {
+            snprintf(lbl[2], sizeof lbl[2], "design speed %.4g m/s (speeds.design_max)", t->design_max_mps);
+            pl.rules[pl.n_rules++] = (svg_rule){ false, t->design_max_mps, lbl[2], 4 };
+        }
+        if (t->has_measured_max) {
+            snprintf(lbl[3], sizeof lbl[3], "measured maximum %.4g m/s", t->measured_max_mps);
+            pl.rules[pl.n_rules++] = (svg_rule){ false, t->measured_max_mps, lbl[3], 5 };
+        }
+        snprintf(note, sizeof note, "%.1f m/s", res->max_speed_mps);
+        snprintf(mlabel, sizeof mlabel, "predicted maximum %.2f m/s at station %.0f m", res->max_speed_mps,
+                 res->max_speed_station_m);
+        pl.marks[pl.n_marks++] = (svg_mark){ res->max_speed_station_m, res->max_speed_mps, note, mlabel };
+    } else {
+        pl.title = "Load along the centreline";
+        pl.y_label = "load N/(m g)";
+        pl.series[pl.n_series++] = (svg_series){ x, y, n, "predicted, fastest end of the speed model", 0 };
+        if (c) {
+            snprintf(lbl[0], sizeof lbl[0], "predicted, calibrated on %zu split times", a->calibration.n_splits);
+            pl.series[pl.n_series++] = (svg_series){ xc, yc, nc, lbl[0], 1 };
+        }
+        if (r->has_max_g_load) {
+            snprintf(lbl[1], sizeof lbl[1], "limit %.3g g (rules)", r->max_g_load);
+            pl.rules[pl.n_rules++] = (svg_rule){ false, r->max_g_load, lbl[1], 3 };
+        }
+        snprintf(note, sizeof note, "%.2f g", res->max_g_load);
+        snprintf(mlabel, sizeof mlabel, "predicted maximum %.2f g at station %.0f m", res->max_g_load,
+                 res->max_g_load_station_m);
+        pl.marks[pl.n_marks++] = (svg_mark){ res->max_g_load_station_m, res->max_g_load, note, mlabel };
+    }
+    svg_plot_write(out, &pl);
+    free(x);
+    free(y);
+}

@@ -1,0 +1,34 @@
+/*
+ * speed_report.h - the speed prediction of a track (issue 11) in the audit
+ * reports: JSON, text, and the figures of speed and load against station for
+ * HTML and Markdown (internal to src/report/).  Writers only: everything shown
+ * was computed by the audit (ta_track_audit: profile, flags, calibration).
+ */
+#ifndef TA_SPEED_REPORT_H
+#define TA_SPEED_REPORT_H
+
+#include <stdio.h>
+
+#include "ta_audit.h"
+
+/* `"flags": [...],` and `"speed_prediction": {...} | null,` lines of a track
+ * object; indent prefixes every line. */
+void speed_report_json(FILE *out, const ta_track_audit *a, const ta_rules *r, const char *indent);
+
+/* The text report's block after a track's table (nothing without a centreline
+ * and without a track-level finding). */
+void speed_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r);
+
+/* Figure kinds of a track with a centreline. */
+enum { SPEED_FIG_SPEED = 0, SPEED_FIG_LOAD = 1, SPEED_FIG_COUNT = 2 };
+
+/* One figure as SVG: speed (or load) against station, with the sections, the
+ * limits and the design speed marked.  id: unique in the document ([a-z0-9-]);
+ * standalone: a file of its own (XML declaration). */
+void speed_report_svg(FILE *out, const ta_track_audit *a, const ta_rules *r, int kind, const char *id,
+                      int standalone);
+
+/* One-line captions (plain text). */
+const char *speed_report_caption(int kind);
+
+#endif

@@ -1,0 +1,159 @@
+/*
+ * test_speed_audit.c - what the audit takes from the speed prediction (issue 11).
+ *
+ * Oracles (exact unless said):
+ *   - predicted_max: every section's speed is the profile's maximum times the
+ *     factor; predicted_local: the profile's value at the section's station;
+ *     both = ta_speed_predict's own numbers (same settings, deterministic);
+ *   - the limits, against numbers chosen around the prediction: max_speed just
+ *     below / above the predicted maximum flags / does not flag
+ *     SPEED_LIMIT_EXCEEDED, likewise max_g_load and G_LOAD_EXCEEDED; a measured
+ *     maximum above the limit flags it without a centreline;
+ *   - design speed: flagged iff design_max < predicted max x (1 - tolerance);
+ *   - predicted bases on a track without centreline: TA_ERR_INPUT naming the track;
+ *   - rules/homologation.yaml on tracks/example-design.yaml: predicted_max,
+ *     37.5 m/s, 4.5 g, G_LOAD_EXCEEDED and DESIGN_SPEED_BELOW_PREDICTED
+ *     (prediction 36.5 m/s and 4.64 g at the fastest end, design 31 m/s).
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "ta_audit.h"
+#include "test_util.h"
+
+static ta_track example, whistler;
+
+static int setup(void **state)
+{
+    (void)state;
+    ta_diag_list d;
+    ta_diag_init(&d);
+    int bad = ta_track_load("tracks/example-design.yaml", &example, &d) != TA_OK;
+    bad |= ta_track_load("tracks/whistler-2010.yaml", &whistler, &d) != TA_OK;
+    if (bad)
+        ta_diag_print_all(stderr, &d);
+    ta_diag_free(&d);
+    return bad ? -1 : 0;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    ta_track_free(&example);
+    ta_track_free(&whistler);
+    return 0;
+}
+
+static ta_rules rules_text(const char *speed, const char *limits)
+{
+    char buf[1024];
+    snprintf(buf, sizeof buf,
+             "name: t\nspeed: {%s}\n%s\nentry_angle_deg: {min: 0.5, max: 12}\n"
+             "containment: {criterion: zenith}\nfillets: {bend_inside_fillets: prohibited}\n", speed, limits);
+    ta_rules r;
+    ta_diag_list d;
+    ta_diag_init(&d);
+    ta_status st = ta_rules_parse("t.yaml", buf, strlen(buf), &r, &d);
+    if (st != TA_OK)
+        ta_diag_print_all(stderr, &d);
+    ta_diag_free(&d);
+    assert_int_equal(st, TA_OK);
+    return r;
+}
+
+static void test_bases(void **state)
+{
+    (void)state;
+    ta_speed_profile p;
+    assert_int_equal(ta_audit_prediction(&example, &p, NULL), TA_OK);
+    ta_rules rmax = rules_text("basis: predicted_max, factor: 1.1", "");
+    ta_rules rloc = rules_text("basis: predicted_local", "");
+    for (size_t i = 0; i < example.n_sections; i++) {
+        double v;
+        assert_int_equal(ta_predicted_basis_speed(&example, &example.sections[i], &rmax, &p, &v, NULL), TA_OK);
+        expect_near("predicted_max basis", "profile maximum", v, p.result.max_speed_mps, 0.0);
+        assert_int_equal(ta_predicted_basis_speed(&example, &example.sections[i], &rloc, &p, &v, NULL), TA_OK);
+        expect_near("predicted_local basis", "profile at the station", v, p.sections[i].at.speed_mps, 0.0);
+        assert_true(v < p.result.max_speed_mps);
+    }
+    assert_int_equal(ta_audit_check(&example, &rmax, NULL, NULL), TA_OK);
+
+    /* no centreline: input error naming the track */
+    ta_diag_list d;
+    ta_diag_init(&d);
+    assert_int_equal(ta_audit_check(&whistler, &rmax, NULL, &d), TA_ERR_INPUT);
+    assert_int_equal(d.count, 1);
+    assert_non_null(strstr(d.items[0].message, "track 'Whistler Sliding Centre' has no centreline"));
+    ta_diag_free(&d);
+    ta_speed_profile_free(&p);
+    ta_rules_free(&rmax);
+    ta_rules_free(&rloc);
+}
+
+static unsigned flags_with(const ta_track *t, const ta_speed_profile *p, const char *speed, const char *limits)
+{
+    ta_rules r = rules_text(speed, limits);
+    ta_track_audit a;
+    memset(&a, 0, sizeof a);
+    ta_audit_track_checks(t, &r, p, &a);
+    ta_rules_free(&r);
+    return a.flags;
+}
+
+static void test_limits(void **state)
+{
+    (void)state;
+    ta_speed_profile p;
+    assert_int_equal(ta_audit_prediction(&example, &p, NULL), TA_OK);
+    double v = p.result.max_speed_mps, g = p.result.max_g_load;
+    char lim[128];
+    snprintf(lim, sizeof lim, "limits: {max_speed: %.9f, max_g_load: %.9f}", v * 0.999, g * 0.999);
+    unsigned f = flags_with(&example, &p, "basis: measured_max", lim);
+    assert_true(f & TA_FLAG_SPEED_LIMIT_EXCEEDED);
+    assert_true(f & TA_FLAG_G_LOAD_EXCEEDED);
+    snprintf(lim, sizeof lim, "limits: {max_speed: %.9f, max_g_load: %.9f}", v * 1.001, g * 1.001);
+    f = flags_with(&example, &p, "basis: measured_max", lim);
+    assert_false(f & (TA_FLAG_SPEED_LIMIT_EXCEEDED | TA_FLAG_G_LOAD_EXCEEDED));
+
+    /* design speed 31 m/s: below v (1 - tol) iff tol < 1 - 31 / v */
+    double edge = 1.0 - example.design_max_mps / v;
+    char sp[128];
+    snprintf(sp, sizeof sp, "basis: measured_max, design_tolerance: %.9f", edge * 0.99);
+    assert_true(flags_with(&example, &p, sp, "") & TA_FLAG_DESIGN_SPEED_BELOW_PREDICTED);
+    snprintf(sp, sizeof sp, "basis: measured_max, design_tolerance: %.9f", edge * 1.01);
+    assert_false(flags_with(&example, &p, sp, "") & TA_FLAG_DESIGN_SPEED_BELOW_PREDICTED);
+
+    /* no centreline: the measured maximum (42.78 m/s) is still held to the limit */
+    f = flags_with(&whistler, NULL, "basis: measured_max", "limits: {max_speed: 37.5, max_g_load: 4.5}");
+    assert_int_equal(f, TA_FLAG_SPEED_LIMIT_EXCEEDED);
+    ta_speed_profile_free(&p);
+}
+
+static void test_homologation_rules(void **state)
+{
+    (void)state;
+    ta_rules r;
+    assert_int_equal(ta_rules_load("rules/homologation.yaml", &r, NULL), TA_OK);
+    assert_int_equal(r.speed_basis, TA_SPEED_PREDICTED_MAX);
+    expect_near("max speed", "FIL for Sochi, 135 km/h (physics.md 9)", r.max_speed_mps, 37.5, 0.0);
+    expect_near("max load", "national luge rules (physics.md 9)", r.max_g_load, 4.5, 0.0);
+    ta_speed_profile p;
+    assert_int_equal(ta_audit_prediction(&example, &p, NULL), TA_OK);
+    ta_track_audit a;
+    memset(&a, 0, sizeof a);
+    ta_audit_track_checks(&example, &r, &p, &a);
+    assert_int_equal(a.flags, TA_FLAG_G_LOAD_EXCEEDED | TA_FLAG_DESIGN_SPEED_BELOW_PREDICTED);
+    assert_true(a.speed_limit_checked && a.g_load_checked && a.design_checked);
+    ta_speed_profile_free(&p);
+    ta_rules_free(&r);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_bases),
+        cmocka_unit_test(test_limits),
+        cmocka_unit_test(test_homologation_rules),
+    };
+    return cmocka_run_group_tests(tests, setup, teardown);
+}
