@@ -187,24 +187,36 @@ ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_p
     out->dimensions = c.n_active;
 
     /* 0. the nominal point (its angle is the nominal worst), so the worst case
-     * can never come out below the nominal result */
-    zenith_full(&c, c.nominal);
-    if (c.status != TA_OK) {
-        return ta_fail(msg, msg_len, c.status, "a simulation failed at the nominal point: %s", ta_sim_error(sim));
-    }
-    /* 1. corners */
+     * can never come out below the nominal result, and 1. every corner: one
+     * batch, in this order (the first of equal maxima wins, as in a loop) */
+    enum { MAXPTS = (1 << NPAR) + 1 };
     int n_corners = 1 << c.n_active;
+    static _Thread_local double pts[MAXPTS][NPAR];
+    static _Thread_local ta_sim_input ins[MAXPTS];
+    static _Thread_local ta_sim_result res[MAXPTS];
+    static _Thread_local ta_status stat[MAXPTS];
+    memcpy(pts[0], c.nominal, sizeof pts[0]);
     for (int m = 0; m < n_corners; m++) {
-        double x[NPAR], full[NPAR];
+        double x[NPAR];
         for (int k = 0; k < c.n_active; k++)
             x[k] = (m >> k) & 1 ? c.hi[c.active[k]] : c.lo[c.active[k]];
-        to_full(&c, x, full);
-        zenith_full(&c, full);
-        if (c.status != TA_OK) {
-            return ta_fail(msg, msg_len, c.status,
-                           "a simulation failed at a tolerance-box corner: %s", ta_sim_error(sim));
-        }
+        to_full(&c, x, pts[m + 1]);
     }
+    for (int m = 0; m <= n_corners; m++) {
+        if (input_at(&c, pts[m], &ins[m], msg, msg_len) != 0)
+            return TA_ERR_NUMERIC;
+        ins[m].entry_angle_rad = pts[m][0] * M_PI / 180.0;
+    }
+    ta_status bst = ta_sim_run_batch(sim, ins, (size_t)n_corners + 1, res, stat);
+    c.simulations += n_corners + 1;
+    if (bst != TA_OK)
+        return ta_fail(msg, msg_len, bst, "a simulation failed at %s: %s",
+                       stat[0] != TA_OK ? "the nominal point" : "a tolerance-box corner", ta_sim_error(sim));
+    for (int m = 0; m <= n_corners; m++)
+        if (res[m].zenith_height_m > c.best_h) {
+            c.best_h = res[m].zenith_height_m;
+            memcpy(c.best, pts[m], sizeof c.best);
+        }
     /* 2. global search, 3. local polish from the best point */
     if (c.n_active > 0) {
         double x[NPAR];
@@ -223,36 +235,39 @@ ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_p
     out->margin_m = wall_lo - (c.best_h + margin_m);
     params_from(&c, c.best, wall_lo, &out->at);
 
-    /* smallest critical angle: corners of the parameter box and the worst point */
+    /* smallest critical angle: corners of the parameter box and the worst
+     * point, their scans as batches (ta_smallest_critical_angle) */
     int n_par_active = 0, par_idx[NPAR];
     for (int k = 0; k < c.n_active; k++)
         if (c.active[k] != 0)
             par_idx[n_par_active++] = c.active[k];
     int n_pc = 1 << n_par_active;
     for (int m = 0; m <= n_pc; m++) {
-        double full[NPAR];
+        double *full = pts[m];
         if (m < n_pc) {
-            memcpy(full, c.nominal, sizeof full);
+            memcpy(full, c.nominal, sizeof pts[m]);
             for (int k = 0; k < n_par_active; k++)
                 full[par_idx[k]] = (m >> k) & 1 ? c.hi[par_idx[k]] : c.lo[par_idx[k]];
         } else {
-            memcpy(full, c.best, sizeof full);
+            memcpy(full, c.best, sizeof pts[m]);
         }
-        ta_sim_input in;
-        if (input_at(&c, full, &in, msg, msg_len) != 0)
+        if (input_at(&c, full, &ins[m], msg, msg_len) != 0)
             return TA_ERR_NUMERIC;
-        ta_critical crit;
-        ta_status st = ta_critical_angle(sim, &in, wall_lo - margin_m, ta_critical_search_max_deg(angle_max_deg), &crit,
-                                         msg, msg_len);
-        c.simulations += crit.simulations;
-        if (st != TA_OK)
-            return st;
-        if (crit.found && (!out->has_critical || crit.angle_deg < out->critical_angle_deg)) {
-            out->has_critical = true;
-            out->critical_angle_deg = crit.angle_deg;
-            full[0] = crit.angle_deg;
-            params_from(&c, full, wall_lo, &out->critical_at);
-        }
+    }
+    size_t which = 0;
+    ta_critical crit;
+    long sims = 0;
+    ta_status st = ta_smallest_critical_angle(sim, ins, (size_t)n_pc + 1, wall_lo - margin_m,
+                                              ta_critical_search_max_deg(angle_max_deg), &which, &crit, &sims, msg,
+                                              msg_len);
+    c.simulations += sims;
+    if (st != TA_OK)
+        return st;
+    if (crit.found) {
+        out->has_critical = true;
+        out->critical_angle_deg = crit.angle_deg;
+        pts[which][0] = crit.angle_deg;
+        params_from(&c, pts[which], wall_lo, &out->critical_at);
     }
     out->simulations = c.simulations;
     return TA_OK;
