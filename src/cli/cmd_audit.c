@@ -613,7 +613,7 @@ int cmd_audit(int argc, char **argv)
         ta_audit_totals(&run, &sections, &pass, &fail);
         rc = fail ? 1 : 0;
         for (size_t i = 0; i < n_paths; i++)
-            if (!ta_track_audit_passes(&audits[i]))
+            if (!ta_track_audit_passes(&r.audits[i]))
                 rc = 1; /* a track-level flag (speed or load limit, design speed) */
     }
 
