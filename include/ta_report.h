@@ -13,6 +13,7 @@
 #include <stdio.h>
 
 #include "ta_audit.h"
+#include "ta_profile.h"
 #include "ta_sensitivity.h"
 #include "ta_sim.h"
 
@@ -36,6 +37,11 @@ void ta_write_sweep_json(FILE *out, const double *angles_deg, const ta_sim_resul
 void ta_write_sweep_csv(FILE *out, const double *angles_deg, const ta_sim_result *rows, size_t n);
 void ta_write_sweep_text(FILE *out, const ta_sim_input *in, const double *angles_deg,
                          const ta_sim_result *rows, size_t n);
+
+/* A measured profile's fit (fit-profile): the keys of issue 12
+ * (fillet_radius_m, fillet_radius_stderr_m, ...), then the smoothing used. */
+void ta_write_profile_fit_json(FILE *out, const ta_profile *p, const char *indent);
+void ta_write_profile_fit_text(FILE *out, const ta_profile *p, const char *name);
 
 /* A whole audit run: what the audit reports are written from. */
 typedef struct {

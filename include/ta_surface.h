@@ -77,12 +77,23 @@ struct ta_surface {
     double v_end;              /* latitude of that end: contact ends there (TA_EVENT_END_OF_SURFACE) */
     /* Fill *f at (u, v).  Must be pure: no state, no allocation. */
     void (*eval)(const ta_surface *s, double u, double v, ta_surface_frame *f);
+    /* The local floor at longitude u (position and normal; heights and launch
+     * speeds are measured on it); NULL: the surface at v = 0.  A measured
+     * profile's floor is its fitted floor line, not the noisy curve at O. */
+    void (*floor_eval)(const ta_surface *s, double u, ta_surface_frame *f);
+    /* The latitude reported for v (the angle of the cross-section's tangent
+     * from the floor); NULL: v itself, as on the quarter circle. */
+    double (*latitude)(const ta_surface *s, double v);
     /* What the surface was built from (ta_surface_build); ta_surface_torus and
      * friends fill in the quarter circle and its vector. */
     const ta_shape *shape;
     const void *shape_data;    /* borrowed: outlives the surface */
     double params[TA_SHAPE_MAX_PARAMS];
+    double derived[4];         /* shape-private numbers its build computes from params (the eval reads them) */
 };
+
+/* The floor frame at longitude u: floor_eval, or eval at v = 0. */
+void ta_surface_floor(const ta_surface *s, double u, ta_surface_frame *f);
 
 /* Build a section's surface from a shape, its data and its parameter vector.
  * Returns 0, or -1 with a message (parameters outside the shape's domain). */

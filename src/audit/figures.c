@@ -49,7 +49,7 @@ static void floor_coordinates(const ta_surface *s, double u, double v, double *h
 {
     ta_surface_frame at, toe;
     s->eval(s, u, v, &at);
-    s->eval(s, u, 0.0, &toe);
+    ta_surface_floor(s, u, &toe);
     double d[3] = {at.r[0] - toe.r[0], at.r[1] - toe.r[1], at.r[2] - toe.r[2]};
     double t_len = sqrt(dot3(toe.r_u, toe.r_u));
     double t[3] = {toe.r_u[0] / t_len, toe.r_u[1] / t_len, toe.r_u[2] / t_len};
@@ -103,7 +103,7 @@ static void normal_speeds(const ta_surface *s, const ta_sim_sample *smp, size_t 
         double up = deriv(t, u, even, j), vp = deriv(t, v, even, j);
         ta_surface_frame at, toe;
         s->eval(s, u[i], v[i], &at);
-        s->eval(s, u[i], 0.0, &toe);
+        ta_surface_floor(s, u[i], &toe);
         double vel[3];
         for (int k = 0; k < 3; k++)
             vel[k] = at.r_u[k] * up + at.r_v[k] * vp;

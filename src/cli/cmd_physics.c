@@ -10,6 +10,7 @@
 
 #include "commands.h"
 #include "options.h"
+#include "ta_profile.h"
 #include "ta_report.h"
 #include "ta_search.h"
 #include "ta_sensitivity.h"
@@ -18,13 +19,15 @@
 #define DEG2RAD (M_PI / 180.0)
 
 /* The physical options shared by the three commands; indices into the table. */
-enum { O_TURN, O_FILLET, O_SPEED, O_SLOPE, O_MASS, O_FRICTION, O_COM, O_FORMAT, N_PHYS };
+enum { O_TURN, O_FILLET, O_PROFILE, O_SPEED, O_SLOPE, O_MASS, O_FRICTION, O_COM, O_FORMAT, N_PHYS };
 
 #define PHYSICAL_OPTIONS(formats)                                                                        \
-    {"--turn-radius", OPT_NUMBER, "m", "turn radius R at the section", true, 0, 10000, true, false, NULL,   \
-     false, 0, NULL},                                                                                     \
-    {"--fillet-radius", OPT_NUMBER, "m", "fillet radius r, smaller than R", true, 0, 10000, true, false,     \
-     NULL, false, 0, NULL},                                                                               \
+    {"--turn-radius", OPT_NUMBER, "m", "turn radius R at the section (with --profile: of the profile's y = 0)", \
+     true, 0, 10000, true, false, NULL, false, 0, NULL},                                                   \
+    {"--fillet-radius", OPT_NUMBER, "m", "fillet radius r of a quarter-circle fillet, smaller than R", false, 0, \
+     10000, true, false, NULL, false, 0, NULL},                                                           \
+    {"--profile", OPT_STRING, "", "measured cross-section, CSV y_m,z_m (instead of --fillet-radius)", false, \
+     0, 0, false, false, NULL, false, 0, NULL},                                                           \
     {"--speed", OPT_NUMBER, "m/s", "speed at first contact", true, 0, 100, true, false, NULL, false, 0,     \
      NULL},                                                                                               \
     {"--slope", OPT_NUMBER, "rad", "floor slope along the track, downhill positive", false, -0.5, 0.5,     \
@@ -37,9 +40,57 @@ enum { O_TURN, O_FILLET, O_SPEED, O_SLOPE, O_MASS, O_FRICTION, O_COM, O_FORMAT, 
      false, 0, 1, true, false, NULL, false, 1.0, NULL},                                                   \
     {"--format", OPT_CHOICE, "", "output format", false, 0, 0, false, false, formats, false, 0, "text"}
 
-/* Build the simulation input from parsed options; checks fillet < turn radius. */
+/* The measured profile of --profile, if any: the surface points into it, so
+ * it lives until the command returns (see the cmd_* wrappers at the end). */
+static ta_profile *cli_profile;
+
+/* The surface of --profile FILE at turn radius R0 and slope; 0 or an exit code. */
+static int profile_surface(const char *command, const opt *o, ta_surface *s)
+{
+    ta_diag_list diags;
+    ta_diag_init(&diags);
+    ta_profile_points pts;
+    ta_status st = ta_profile_csv_load(o[O_PROFILE].text, &pts, &diags);
+    if (st != TA_OK) {
+        ta_diag_print_all(stderr, &diags);
+        ta_diag_free(&diags);
+        return st == TA_ERR_NOMEM || st == TA_ERR_NUMERIC ? 3 : 2;
+    }
+    ta_diag_free(&diags);
+    char msg[256];
+    st = ta_profile_create(pts.y_m, pts.z_m, pts.n, &cli_profile, msg, sizeof msg);
+    ta_profile_points_free(&pts);
+    if (st != TA_OK) {
+        ta_cli_error(command, "--profile %s: %s", o[O_PROFILE].text, msg);
+        return st == TA_ERR_INPUT ? 2 : 3;
+    }
+    if (ta_profile_surface(cli_profile, o[O_TURN].number, o[O_SLOPE].number, s, msg, sizeof msg) != 0) {
+        ta_cli_error(command, "--profile %s: %s", o[O_PROFILE].text, msg);
+        return 2;
+    }
+    return 0;
+}
+
+/* Build the simulation input from parsed options: a quarter circle
+ * (--fillet-radius, smaller than the turn radius) or a measured profile. */
 static int input_from(const char *command, const opt *o, ta_sim_input *in)
 {
+    if (o[O_FILLET].seen == o[O_PROFILE].seen) {
+        ta_cli_error(command, "give the cross-section as --fillet-radius r or as --profile FILE.csv (%s)",
+                     o[O_FILLET].seen ? "not both" : "neither was given");
+        return 2;
+    }
+    if (o[O_PROFILE].seen) {
+        ta_sim_input_defaults(in);
+        int rc = profile_surface(command, o, &in->surface);
+        if (rc != 0)
+            return rc;
+        in->speed_mps = o[O_SPEED].number;
+        in->mass_kg = o[O_MASS].number;
+        in->friction_coeff = o[O_FRICTION].number;
+        in->com_fraction = o[O_COM].number;
+        return 0;
+    }
     if (o[O_FILLET].number >= o[O_TURN].number) {
         ta_cli_error(command, "--fillet-radius: must be > 0 m and smaller than --turn-radius %g m (got %g)",
                      o[O_TURN].number, o[O_FILLET].number);
@@ -109,7 +160,7 @@ static int keep_sample(const ta_sim_sample *s, void *ctx)
     return 0;
 }
 
-int cmd_simulate(int argc, char **argv)
+static int simulate_command(int argc, char **argv)
 {
     opt o[] = {
         PHYSICAL_OPTIONS("text|json|csv"),
@@ -123,15 +174,16 @@ int cmd_simulate(int argc, char **argv)
     if (ta_opts_parse("simulate", o, n, argc, argv, 2, NULL, 0, NULL, &help) != 0)
         return 2;
     if (help) {
-        ta_opts_help("simulate", "--turn-radius R --fillet-radius r --speed S --angle DEG [options]",
+        ta_opts_help("simulate", "--turn-radius R (--fillet-radius r | --profile FILE.csv) --speed S --angle DEG [options]",
                      "Simulate one runner contact with the fillet (CVODE) and its ballistic flight.\n"
                      "csv prints the time history of the contact (the data behind the paper's Figs. 4, 5).",
                      o, n);
         return 0;
     }
     ta_sim_input in;
-    if (input_from("simulate", o, &in) != 0)
-        return 2;
+    int in_rc = input_from("simulate", o, &in);
+    if (in_rc != 0)
+        return in_rc;
     in.entry_angle_rad = o[N_PHYS].number * DEG2RAD;
     const char *format = o[O_FORMAT].text;
     int csv = strcmp(format, "csv") == 0;
@@ -171,7 +223,7 @@ int cmd_simulate(int argc, char **argv)
 
 /* ---------------------------------------------------------------- sweep */
 
-int cmd_sweep(int argc, char **argv)
+static int sweep_command(int argc, char **argv)
 {
     opt o[] = {
         PHYSICAL_OPTIONS("text|json|csv"),
@@ -185,15 +237,16 @@ int cmd_sweep(int argc, char **argv)
     if (ta_opts_parse("sweep", o, n, argc, argv, 2, NULL, 0, NULL, &help) != 0)
         return 2;
     if (help) {
-        ta_opts_help("sweep", "--turn-radius R --fillet-radius r --speed S [--from DEG --to DEG --steps N]",
+        ta_opts_help("sweep", "--turn-radius R (--fillet-radius r | --profile FILE.csv) --speed S [--from DEG --to DEG --steps N]",
                      "Simulate a range of entry angles: the paper's Fig. 6 (release latitude, launch speed,\n"
                      "zenith height, contact time, and how contact ends).",
                      o, n);
         return 0;
     }
     ta_sim_input in;
-    if (input_from("sweep", o, &in) != 0)
-        return 2;
+    int in_rc = input_from("sweep", o, &in);
+    if (in_rc != 0)
+        return in_rc;
     double from = o[N_PHYS].number, to = o[N_PHYS + 1].number;
     size_t steps = (size_t)o[N_PHYS + 2].number;
     if (to < from) {
@@ -235,7 +288,7 @@ int cmd_sweep(int argc, char **argv)
 
 /* ------------------------------------------------------------- critical */
 
-int cmd_critical(int argc, char **argv)
+static int critical_command(int argc, char **argv)
 {
     opt o[] = {
         PHYSICAL_OPTIONS("text|json"),
@@ -249,15 +302,16 @@ int cmd_critical(int argc, char **argv)
     if (ta_opts_parse("critical", o, n, argc, argv, 2, NULL, 0, NULL, &help) != 0)
         return 2;
     if (help) {
-        ta_opts_help("critical", "--turn-radius R --fillet-radius r --speed S --wall-height H [options]",
+        ta_opts_help("critical", "--turn-radius R (--fillet-radius r | --profile FILE.csv) --speed S --wall-height H [options]",
                      "Find the smallest entry angle at which the zenith height reaches the exit wall height\n"
                      "(coarse scan, then NLopt LN_COBYLA inside the first bracket, to 1e-7 deg).",
                      o, n);
         return 0;
     }
     ta_sim_input in;
-    if (input_from("critical", o, &in) != 0)
-        return 2;
+    int in_rc = input_from("critical", o, &in);
+    if (in_rc != 0)
+        return in_rc;
     ta_sim *sim = make_sim("critical");
     if (!sim)
         return 3;
@@ -301,7 +355,7 @@ int cmd_critical(int argc, char **argv)
 
 /* ---------------------------------------------------------- sensitivity */
 
-int cmd_sensitivity(int argc, char **argv)
+static int sensitivity_command(int argc, char **argv)
 {
     opt o[] = {
         PHYSICAL_OPTIONS("text|json"),
@@ -314,7 +368,7 @@ int cmd_sensitivity(int argc, char **argv)
     if (ta_opts_parse("sensitivity", o, n, argc, argv, 2, NULL, 0, NULL, &help) != 0)
         return 2;
     if (help) {
-        ta_opts_help("sensitivity", "--turn-radius R --fillet-radius r --speed S --angle DEG [--wall-height H]",
+        ta_opts_help("sensitivity", "--turn-radius R (--fillet-radius r | --profile FILE.csv) --speed S --angle DEG [--wall-height H]",
                      "Elasticities (% change per % change) of the zenith height and of the critical angle with\n"
                      "respect to each parameter, by central differences checked at two step sizes.\n"
                      "For the slope (often 0) the derivative per radian is given instead.",
@@ -322,8 +376,9 @@ int cmd_sensitivity(int argc, char **argv)
         return 0;
     }
     ta_sim_input in;
-    if (input_from("sensitivity", o, &in) != 0)
-        return 2;
+    int in_rc = input_from("sensitivity", o, &in);
+    if (in_rc != 0)
+        return in_rc;
     in.entry_angle_rad = o[N_PHYS].number * DEG2RAD;
     ta_sim *sim = make_sim("sensitivity");
     if (!sim)
@@ -364,3 +419,19 @@ int cmd_sensitivity(int argc, char **argv)
     printf("\n(central differences, relative step 1e-3 checked against 5e-4; slope: d/dbeta per rad)\n");
     return 0;
 }
+
+/* ------------------------------------------------------------ wrappers */
+
+/* Each command, then the profile its input pointed into is freed. */
+static int with_profile(int (*command)(int, char **), int argc, char **argv)
+{
+    int rc = command(argc, argv);
+    ta_profile_free(cli_profile);
+    cli_profile = NULL;
+    return rc;
+}
+
+int cmd_simulate(int argc, char **argv) { return with_profile(simulate_command, argc, argv); }
+int cmd_sweep(int argc, char **argv) { return with_profile(sweep_command, argc, argv); }
+int cmd_critical(int argc, char **argv) { return with_profile(critical_command, argc, argv); }
+int cmd_sensitivity(int argc, char **argv) { return with_profile(sensitivity_command, argc, argv); }

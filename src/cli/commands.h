@@ -14,5 +14,6 @@ int cmd_critical(int argc, char **argv);
 int cmd_sensitivity(int argc, char **argv);
 int cmd_audit(int argc, char **argv);
 int cmd_validate(int argc, char **argv);
+int cmd_fit_profile(int argc, char **argv);
 
 #endif

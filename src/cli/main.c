@@ -19,6 +19,7 @@ static void usage(FILE *out)
           "  sweep                    a range of entry angles (the paper's Fig. 6)\n"
           "  critical                 the smallest entry angle whose flight reaches the wall\n"
           "  sensitivity              elasticities of the zenith height and the critical angle\n"
+          "  fit-profile FILE.csv     fit floor, wall and a circular fillet to a measured cross-section\n"
           "\n"
           "Run 'trackaudit COMMAND --help' for a command's options.\n"
           "  --help       this text\n"
@@ -53,6 +54,8 @@ int main(int argc, char **argv)
         return cmd_audit(argc, argv);
     if (strcmp(cmd, "validate") == 0)
         return cmd_validate(argc, argv);
+    if (strcmp(cmd, "fit-profile") == 0)
+        return cmd_fit_profile(argc, argv);
     fprintf(stderr, "trackaudit: error: unknown command '%s' (see 'trackaudit --help')\n", cmd);
     return 2;
 }

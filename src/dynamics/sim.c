@@ -452,7 +452,9 @@ ta_status ta_sim_run(ta_sim *sim, const ta_sim_input *in, ta_sim_result *out,
     out->release_u_rad = y[IU];
     /* back on the floor means v = 0 by definition; the root sits within
      * roundoff of it and would print as -0.0000 */
-    out->release_latitude_rad = out->event == TA_EVENT_RETURNED_TO_FLOOR ? 0.0 : y[IV];
+    out->release_latitude_rad = out->event == TA_EVENT_RETURNED_TO_FLOOR ? 0.0
+                                : s->latitude                          ? s->latitude(s, y[IV])
+                                                                       : y[IV];
     out->release_speed_mps = m.speed;
     out->normal_force_release_N = in->mass_kg * m.n_per_m;
     out->contact_path_length_m = y[IPATH];
@@ -468,7 +470,7 @@ ta_status ta_sim_run(ta_sim *sim, const ta_sim_input *in, ta_sim_result *out,
         /* Flight, measured against the local floor at the release longitude:
          * its normal n_f, the height along n_f, gravity's component g n_f.k. */
         ta_surface_frame floor;
-        s->eval(s, y[IU], 0.0, &floor);
+        ta_surface_floor(s, y[IU], &floor);
         double rel[3] = {m.f.r[0] - floor.r[0], m.f.r[1] - floor.r[1], m.f.r[2] - floor.r[2]};
         double g_normal = g * floor.n[2];
         double vn = dot3(m.vel, floor.n);

@@ -36,6 +36,14 @@ int ta_surface_build(const ta_shape *shape, const void *data, const double *para
     return 0;
 }
 
+void ta_surface_floor(const ta_surface *s, double u, ta_surface_frame *f)
+{
+    if (s->floor_eval)
+        s->floor_eval(s, u, f);
+    else
+        s->eval(s, u, 0.0, f);
+}
+
 int ta_surface_with_param(const ta_surface *base, int i, double value, ta_surface *out, char *msg,
                           size_t msg_len)
 {

@@ -31,6 +31,8 @@ void ta_surface_torus(ta_surface *s, double turn_radius_m, double fillet_radius_
     s->has_v_end = 0;
     s->v_end = 0.0;
     s->eval = torus_eval;
+    s->floor_eval = NULL;
+    s->latitude = NULL;
     /* a surface filled directly is still a quarter circle with its vector */
     s->shape = &ta_shape_quarter_circle;
     s->shape_data = NULL;

@@ -1,0 +1,146 @@
+/*
+ * ta_profile.h - measured cross-sections (physics.md section 8).
+ *
+ * A profile is a plane curve (y, z): y horizontal, positive towards the inside
+ * wall (the turn axis), z up, any origin, ordered from the floor to the top of
+ * the wall.  trackaudit
+ *   1. checks the measured points (ta_profile_check);
+ *   2. fits floor line + wall line + circular fillet by least squares on the
+ *      geometric distance (ta_profile_fit_points): the radius with its
+ *      standard error turns a survey into the parametric description;
+ *   3. passes a C2 curve through the points, a smoothing cubic spline in chord
+ *      length whose smoothing comes from the noise the points themselves show,
+ *      and sweeps it round the turn axis and down the floor slope
+ *      (ta_shape_swept) so that the engine runs on the measured shape itself.
+ *
+ * Conventions of the swept surface: v = t - t_origin, the curve parameter
+ * measured from the entry point O where the profile leaves the floor (the
+ * toe of the fitted fillet), in metres of chord length (not radians, whatever
+ * the field names of ta_surface say).  The surface's parameter vector is
+ * (turn_radius R0: plan radius of the profile's y = 0; fillet_radius: the
+ * fitted radius; slope), like the quarter circle's.  Moving fillet_radius to r'
+ * scales the whole profile by r'/r_fit about the fitted corner (the floor
+ * line meets the wall line there): the floor and wall stay where they are and
+ * the fillet grows or shrinks with its shape kept, which is what a
+ * measurement error in the radius means for the tolerance box.
+ */
+#ifndef TA_PROFILE_H
+#define TA_PROFILE_H
+
+#include <stddef.h>
+
+#include "ta_diag.h"
+#include "ta_status.h"
+#include "ta_surface.h"
+
+/* Checks on measured points (documented in tracks/README.md). */
+#define TA_PROFILE_MIN_POINTS 8
+#define TA_PROFILE_MAX_POINTS 100000
+#define TA_PROFILE_NOISE_TOL_M 0.005    /* doubling back by less than this is survey jitter */
+#define TA_PROFILE_MAX_SPACING_M 0.05   /* consecutive points at most this far apart */
+#define TA_PROFILE_MIN_SPACING_M 1e-6   /* and not on top of each other */
+
+/* Called once per problem with the index of the point it concerns (n for the
+ * profile as a whole). */
+typedef void (*ta_profile_report_fn)(size_t index, const char *message, void *ctx);
+
+/* Check n points; every problem goes to report.  Returns the number of
+ * problems (0: the points make a profile). */
+size_t ta_profile_check(const double *y_m, const double *z_m, size_t n, ta_profile_report_fn report, void *ctx);
+
+/* The fit: floor line + wall line + a circular fillet tangent to both. */
+typedef struct {
+    double fillet_radius_m;
+    double fillet_radius_stderr_m;  /* from the Jacobian at the optimum: s^2 (J^T J)^-1, s^2 = RSS / (n - 5) */
+    double floor_z_m;               /* height of the floor line at the corner (where it meets the wall line) */
+    double floor_cross_slope_rad;   /* floor line from horizontal, positive rising towards the inside wall */
+    double wall_y_m;                /* y of the wall line at the corner */
+    double wall_lean_rad;           /* wall line from vertical, positive when its top leans away from the track */
+    double stderr_floor_z_m, stderr_floor_cross_slope_rad, stderr_wall_y_m, stderr_wall_lean_rad;
+    double rms_residual_m;          /* RMS geometric distance of the points from the fitted curve */
+    double non_circularity;         /* largest distance of the smooth curve from the fitted circle along the
+                                       fillet, divided by the radius (0: a true circular arc); see profile_fit.c */
+    size_t n_points;
+    double toe_y_m, toe_z_m;        /* where the fitted fillet meets the floor line: the entry point O */
+    double top_y_m, top_z_m;        /* where it meets the wall line */
+    double centre_y_m, centre_z_m;  /* of the fitted circle */
+    int evaluations;                /* NLopt objective evaluations */
+} ta_profile_fit;
+
+/* Fit n >= 8 points (the non-circularity is left 0: it needs the smooth curve,
+ * see ta_profile_create).  TA_ERR_NUMERIC with a message if the fit fails. */
+ta_status ta_profile_fit_points(const double *y_m, const double *z_m, size_t n, ta_profile_fit *out, char *msg,
+                                size_t msg_len);
+
+/* A plane curve given to the sweep: an exact parametric curve (tests) or the
+ * spline of a measured profile.  eval fills yz = (y, y', y'', z, z', z'')
+ * at parameter t (derivatives in t). */
+typedef struct {
+    void (*eval)(const void *ctx, double t, double yz[6]);
+    const void *ctx;
+    double t_origin;       /* O: the runner's first contact, where the profile leaves the floor */
+    double t_top;          /* first t > t_origin where the tangent turns vertical (y' falls to 0); > t_end: none */
+    double t_end;          /* last point of the curve */
+    double corner_y_m, corner_z_m; /* centre of the scaling by fillet_radius / ref_radius_m */
+    double ref_radius_m;   /* the fillet_radius the curve is drawn at (the fitted radius) */
+    double floor_dir[2];   /* unit (dy, dz) of the floor towards the wall: the local floor heights and
+                              launch speeds are measured on (the fitted floor line); (0, 0): the curve at O */
+} ta_curve;
+
+/* First t in (t_origin, t_end] where y'(t) falls to 0, found on a grid of
+ * TA_CURVE_TOP_GRID steps refined by bisection; t_end + 1 if none. */
+#define TA_CURVE_TOP_GRID 4000
+double ta_curve_find_top(const ta_curve *c);
+
+/* The swept profile: data is a const ta_curve *, parameters (turn_radius R0,
+ * fillet_radius, slope).  Domain: fillet_radius > 0, R0 larger than every
+ * plan offset of the profile, |slope| < 1. */
+extern const ta_shape ta_shape_swept;
+enum { TA_SW_TURN_RADIUS = 0, TA_SW_FILLET_RADIUS = 1, TA_SW_SLOPE = 2 };
+
+/* Measured points with where each one was written (for messages). */
+typedef struct {
+    size_t n;
+    double *y_m, *z_m;
+    int *line, *col;       /* 1-based position of each point in its file */
+} ta_profile_points;
+
+void ta_profile_points_free(ta_profile_points *p);
+
+/* Check points and report every problem as file:line:col: error: path: message,
+ * path being path_prefix + "/" + the point's index (path_prefix NULL: no path).
+ * Returns TA_OK or TA_ERR_INPUT. */
+ta_status ta_profile_points_check(const ta_profile_points *p, const char *file, const char *path_prefix,
+                                  int whole_line, int whole_col, ta_diag_list *diags);
+
+/* A profile CSV: two columns y_m,z_m (metres), a header line naming them,
+ * '#' comments and blank lines allowed.  Every problem is reported (then
+ * TA_ERR_INPUT and *out empty); the points are also checked
+ * (ta_profile_points_check). */
+ta_status ta_profile_csv_parse(const char *name, const char *buf, size_t len, ta_profile_points *out,
+                               ta_diag_list *diags);
+ta_status ta_profile_csv_load(const char *path, ta_profile_points *out, ta_diag_list *diags);
+
+/* A measured profile: its points, the fit and the smoothing spline. */
+typedef struct ta_profile ta_profile;
+
+/* Check, fit and smooth.  TA_ERR_INPUT when the points fail the checks (the
+ * first problem in msg; use ta_profile_check for all of them), TA_ERR_NUMERIC
+ * when the fit fails, TA_ERR_NOMEM. */
+ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_profile **out, char *msg,
+                            size_t msg_len);
+void ta_profile_free(ta_profile *p);
+
+const ta_profile_fit *ta_profile_get_fit(const ta_profile *p);
+const ta_curve *ta_profile_curve(const ta_profile *p);  /* the spline as a ta_curve (lives as long as p) */
+double ta_profile_noise_m(const ta_profile *p);         /* noise estimated from the points (spline weights) */
+double ta_profile_smoothing(const ta_profile *p);       /* the spline's smoothing parameter lambda (0: interpolates) */
+size_t ta_profile_n_points(const ta_profile *p);
+void ta_profile_point(const ta_profile *p, size_t i, double *y_m, double *z_m);
+
+/* The surface of a profile section: turn_radius_m is R0, the plan radius of
+ * the profile's y = 0; the fillet radius is the fitted one. */
+int ta_profile_surface(const ta_profile *p, double turn_radius_m, double slope_rad, ta_surface *s, char *msg,
+                       size_t msg_len);
+
+#endif

@@ -1,0 +1,65 @@
+/*
+ * cmd_profile.c - `fit-profile FILE.csv`: the circle fit of a measured
+ * cross-section (floor line, wall line, circular fillet; ta_profile.h).
+ * Everything is computed before anything is written.
+ */
+#include <stdio.h>
+#include <string.h>
+
+#include "commands.h"
+#include "options.h"
+#include "ta_profile.h"
+#include "ta_report.h"
+
+int cmd_fit_profile(int argc, char **argv)
+{
+    opt o[] = {
+        {"--format", OPT_CHOICE, "", "output format", false, 0, 0, false, false, "text|json", false, 0, "text"},
+    };
+    const size_t n = sizeof o / sizeof o[0];
+    const char *files[1];
+    size_t n_files = 0;
+    bool help;
+    if (ta_opts_parse("fit-profile", o, n, argc, argv, 2, files, 1, &n_files, &help) != 0)
+        return 2;
+    if (help) {
+        ta_opts_help("fit-profile", "FILE.csv [--format text|json]",
+                     "Fit floor line + wall line + circular fillet to a measured cross-section (CSV with the\n"
+                     "header y_m,z_m) by least squares on the geometric distance: the fillet radius with its\n"
+                     "standard error, floor level and cross slope, wall position and lean, RMS residual and\n"
+                     "non-circularity.",
+                     o, n);
+        return 0;
+    }
+    if (n_files != 1) {
+        ta_cli_error("fit-profile", "give one profile file (CSV with columns y_m,z_m)");
+        return 2;
+    }
+    ta_diag_list diags;
+    ta_diag_init(&diags);
+    ta_profile_points pts;
+    ta_status st = ta_profile_csv_load(files[0], &pts, &diags);
+    if (st != TA_OK) {
+        ta_diag_print_all(stderr, &diags);
+        ta_diag_free(&diags);
+        return st == TA_ERR_NOMEM ? 3 : 2;
+    }
+    ta_diag_free(&diags);
+    ta_profile *p;
+    char msg[256];
+    st = ta_profile_create(pts.y_m, pts.z_m, pts.n, &p, msg, sizeof msg);
+    ta_profile_points_free(&pts);
+    if (st != TA_OK) {
+        ta_cli_error("fit-profile", "%s: %s", files[0], msg);
+        return st == TA_ERR_INPUT ? 2 : 3;
+    }
+    if (strcmp(o[0].text, "json") == 0) {
+        fputs("{\n", stdout);
+        ta_write_profile_fit_json(stdout, p, "");
+        fputs("}\n", stdout);
+    } else {
+        ta_write_profile_fit_text(stdout, p, files[0]);
+    }
+    ta_profile_free(p);
+    return 0;
+}

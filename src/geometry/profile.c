@@ -1,0 +1,505 @@
+/*
+ * profile.c - a measured profile: checks, noise, smoothing spline, entry
+ * point, and the swept surface built from it (see ta_profile.h).
+ *
+ * The curve.  The points are parametrised by chord length t (cumulative
+ * distance between consecutive points) and y(t), z(t) are each a natural
+ * smoothing cubic spline with the same smoothing parameter lambda:
+ *
+ *   minimise  sum_i |P(t_i) - p_i|^2 + lambda  integral |P''(t)|^2 dt,
+ *
+ * a C2 curve (what section 8 needs: the engine uses r_vv) that does not
+ * follow the survey's jitter.  Solved by Reinsch's method in the Green and
+ * Silverman form: with Q (n x n-2) and R (n-2 x n-2) the band matrices of the
+ * natural spline, (R + lambda Q^T Q) gamma = Q^T y gives the second
+ * derivatives gamma and the fitted values g = y - lambda Q gamma.
+ *
+ * The smoothing from the data.  lambda is chosen by Reinsch's criterion: the
+ * residual sum of squares equals (n - sqrt(2 n)) sigma^2, the low end of the
+ * range Reinsch recommends (the curve stays as close to the points as their
+ * noise allows).  One sigma^2 per point, not two: the chord-length parameter
+ * follows each point's noise along the curve (t_i - t_0 is the arc length plus
+ * the tangential part of e_i - e_0), so only the normal part of the noise is
+ * left for the curve to absorb.  sigma is the survey noise estimated from the
+ * points themselves:
+ *
+ *   sagitta s_i = signed distance of p_i from the chord p_{i-1} p_{i+1};
+ *   along a smooth curve s_i varies slowly (it is ~h^2 kappa / 2), so the
+ *   difference d_i = s_i - s_{i+1} is noise, with variance 5 sigma^2 for
+ *   independent noise of standard deviation sigma in each coordinate
+ *   (weights 1/2, 3/2, 3/2, 1/2 on four points); sigma = MAD(d) / 0.6745 / sqrt(5).
+ *
+ * The median makes this robust to the few differences where the curvature
+ * jumps (toe and top of the fillet) and to outliers.  Exact points give
+ * sigma = 0 and lambda = 0: the interpolating spline.
+ *
+ * The entry point O is the spline point nearest to the fitted fillet's toe
+ * (where the fitted arc meets the fitted floor line): the place the profile
+ * leaves the floor.
+ */
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ta_profile.h"
+
+struct ta_profile {
+    size_t n;
+    double *y, *z;     /* the points */
+    double *t;         /* chord-length parameter at each point */
+    double *gy, *gz;   /* spline values at the knots */
+    double *my, *mz;   /* spline second derivatives at the knots (0 at both ends) */
+    double noise_m, lambda;
+    ta_profile_fit fit;
+    ta_curve curve;
+};
+
+/* ---------------------------------------------------------------- checks */
+
+static void report(ta_profile_report_fn fn, void *ctx, size_t index, const char *fmt, ...)
+{
+    char buf[256];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    if (fn)
+        fn(index, buf, ctx);
+}
+
+size_t ta_profile_check(const double *y, const double *z, size_t n, ta_profile_report_fn fn, void *ctx)
+{
+    size_t problems = 0;
+    if (n < TA_PROFILE_MIN_POINTS) {
+        report(fn, ctx, n, "a profile needs at least %d points (got %zu)", TA_PROFILE_MIN_POINTS, n);
+        problems++;
+    }
+    if (n > TA_PROFILE_MAX_POINTS) {
+        report(fn, ctx, n, "a profile has at most %d points (got %zu)", TA_PROFILE_MAX_POINTS, n);
+        return problems + 1;
+    }
+    size_t bad = 0;
+    for (size_t i = 0; i < n; i++)
+        if (!isfinite(y[i]) || !isfinite(z[i])) {
+            report(fn, ctx, i, "point %zu: y and z must be finite numbers (got %g, %g)", i, y[i], z[i]);
+            bad++;
+        }
+    if (bad || n == 0)
+        return problems + bad;
+
+    const double tol = TA_PROFILE_NOISE_TOL_M;
+    double ymax = y[0], zmax = z[0], zmin = z[0];
+    size_t izmin = 0;
+    for (size_t i = 1; i < n; i++) {
+        double d = hypot(y[i] - y[i - 1], z[i] - z[i - 1]);
+        if (d > TA_PROFILE_MAX_SPACING_M) {
+            report(fn, ctx, i, "point %zu is %.4g m from point %zu: points must be at most %g m apart", i, d, i - 1,
+                   TA_PROFILE_MAX_SPACING_M);
+            problems++;
+        } else if (d < TA_PROFILE_MIN_SPACING_M) {
+            report(fn, ctx, i, "point %zu repeats point %zu", i, i - 1);
+            problems++;
+        }
+        if (y[i] < ymax - tol) {
+            report(fn, ctx, i, "point %zu: y goes back by %.4g m (more than the %g m survey noise allowed): the "
+                   "profile must run from the floor to the top of the wall without doubling back", i, ymax - y[i], tol);
+            problems++;
+        }
+        if (z[i] < zmax - tol) {
+            report(fn, ctx, i, "point %zu: z goes down by %.4g m (more than the %g m survey noise allowed): the "
+                   "profile must run from the floor to the top of the wall without doubling back", i, zmax - z[i], tol);
+            problems++;
+        }
+        ymax = fmax(ymax, y[i]);
+        zmax = fmax(zmax, z[i]);
+        if (z[i] < zmin) {
+            zmin = z[i];
+            izmin = i;
+        }
+    }
+    if (z[0] > zmin + tol) {
+        report(fn, ctx, izmin, "point %zu is %.4g m below the first point: the profile must start on the floor",
+               izmin, z[0] - zmin);
+        problems++;
+    }
+    if (!(z[n - 1] > z[0] + tol)) {
+        report(fn, ctx, n - 1, "the last point is not higher than the first by more than %g m: the profile must "
+               "end higher than it starts (on the wall)", tol);
+        problems++;
+    }
+    return problems;
+}
+
+/* ---------------------------------------------------------------- spline */
+
+/* Solve the symmetric pentadiagonal positive definite system A x = b (m
+ * unknowns; diagonals a0, a1 (j, j+1), a2 (j, j+2)) by LDL^T; b is
+ * overwritten with x.  work: 3 m doubles. */
+static void penta_solve(size_t m, const double *a0, const double *a1, const double *a2, double *b, double *work)
+{
+    double *d = work, *l1 = work + m, *l2 = work + 2 * m;
+    for (size_t j = 0; j < m; j++) {
+        double dj = a0[j];
+        if (j >= 1)
+            dj -= l1[j - 1] * l1[j - 1] * d[j - 1];
+        if (j >= 2)
+            dj -= l2[j - 2] * l2[j - 2] * d[j - 2];
+        d[j] = dj;
+        if (j + 1 < m) {
+            double v = a1[j];
+            if (j >= 1)
+                v -= l1[j - 1] * l2[j - 1] * d[j - 1];
+            l1[j] = v / dj;
+        }
+        if (j + 2 < m)
+            l2[j] = a2[j] / dj;
+    }
+    for (size_t j = 0; j < m; j++) {
+        if (j >= 1)
+            b[j] -= l1[j - 1] * b[j - 1];
+        if (j >= 2)
+            b[j] -= l2[j - 2] * b[j - 2];
+    }
+    for (size_t j = 0; j < m; j++)
+        b[j] /= d[j];
+    for (size_t jj = m; jj-- > 0;) {
+        if (jj + 1 < m)
+            b[jj] -= l1[jj] * b[jj + 1];
+        if (jj + 2 < m)
+            b[jj] -= l2[jj] * b[jj + 2];
+    }
+}
+
+typedef struct {
+    size_t n, m;
+    const double *t;
+    double *q0, *q1, *q2;   /* Q's column j: rows j, j+1, j+2 */
+    double *r0, *r1;        /* R: diagonal, super-diagonal */
+    double *a0, *a1, *a2;   /* R + lambda Q^T Q */
+    double *rhs, *work;
+} spline_sys;
+
+static int sys_init(spline_sys *s, const double *t, size_t n)
+{
+    memset(s, 0, sizeof *s);
+    s->n = n;
+    s->m = n - 2;
+    s->t = t;
+    size_t m = s->m;
+    double *mem = calloc(13 * m + 8, sizeof *mem);
+    if (!mem)
+        return -1;
+    s->q0 = mem;
+    s->q1 = mem + m;
+    s->q2 = mem + 2 * m;
+    s->r0 = mem + 3 * m;
+    s->r1 = mem + 4 * m;
+    s->a0 = mem + 5 * m;
+    s->a1 = mem + 6 * m;
+    s->a2 = mem + 7 * m;
+    s->rhs = mem + 8 * m;
+    s->work = mem + 9 * m; /* 3 m, plus m spare */
+    for (size_t j = 0; j < m; j++) {
+        double h0 = t[j + 1] - t[j], h1 = t[j + 2] - t[j + 1];
+        s->q0[j] = 1.0 / h0;
+        s->q1[j] = -1.0 / h0 - 1.0 / h1;
+        s->q2[j] = 1.0 / h1;
+        s->r0[j] = (h0 + h1) / 3.0;
+        s->r1[j] = h1 / 6.0;
+    }
+    return 0;
+}
+
+static void sys_free(spline_sys *s)
+{
+    free(s->q0);
+}
+
+/* Second derivatives gamma (interior, m of them) and fitted values g for data
+ * v at smoothing lambda; returns the residual sum of squares. */
+static double smooth(spline_sys *s, double lambda, const double *v, double *g, double *gamma)
+{
+    size_t m = s->m;
+    for (size_t j = 0; j < m; j++) {
+        double qq0 = s->q0[j] * s->q0[j] + s->q1[j] * s->q1[j] + s->q2[j] * s->q2[j];
+        double qq1 = j + 1 < m ? s->q1[j] * s->q0[j + 1] + s->q2[j] * s->q1[j + 1] : 0.0;
+        double qq2 = j + 2 < m ? s->q2[j] * s->q0[j + 2] : 0.0;
+        s->a0[j] = s->r0[j] + lambda * qq0;
+        s->a1[j] = (j + 1 < m ? s->r1[j] : 0.0) + lambda * qq1;
+        s->a2[j] = lambda * qq2;
+        s->rhs[j] = s->q0[j] * v[j] + s->q1[j] * v[j + 1] + s->q2[j] * v[j + 2];
+    }
+    penta_solve(m, s->a0, s->a1, s->a2, s->rhs, s->work);
+    memcpy(gamma, s->rhs, m * sizeof *gamma);
+    double sum = 0.0;
+    for (size_t i = 0; i < s->n; i++) {
+        /* (Q gamma)_i: columns i-2, i-1, i touch row i */
+        double qg = 0.0;
+        if (i < m)
+            qg += s->q0[i] * gamma[i];
+        if (i >= 1 && i - 1 < m)
+            qg += s->q1[i - 1] * gamma[i - 1];
+        if (i >= 2 && i - 2 < m)
+            qg += s->q2[i - 2] * gamma[i - 2];
+        g[i] = v[i] - lambda * qg;
+        sum += (v[i] - g[i]) * (v[i] - g[i]);
+    }
+    return sum;
+}
+
+/* Survey noise from the differences of consecutive sagittas (see the top). */
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static double estimate_noise(const double *y, const double *z, size_t n, double *work)
+{
+    if (n < 5)
+        return 0.0;
+    double *s = work, *d = work + n;
+    for (size_t i = 1; i + 1 < n; i++) {
+        double cy = y[i + 1] - y[i - 1], cz = z[i + 1] - z[i - 1];
+        double py = y[i] - y[i - 1], pz = z[i] - z[i - 1];
+        s[i] = (cy * pz - cz * py) / hypot(cy, cz);
+    }
+    size_t k = 0;
+    for (size_t i = 1; i + 2 < n; i++)
+        d[k++] = fabs(s[i] - s[i + 1]);
+    qsort(d, k, sizeof *d, cmp_double);
+    double med = k % 2 ? d[k / 2] : 0.5 * (d[k / 2 - 1] + d[k / 2]);
+    return med / 0.6745 / sqrt(5.0);
+}
+
+/* -------------------------------------------------------- the curve */
+
+static size_t interval_of(const ta_profile *p, double t)
+{
+    size_t lo = 0, hi = p->n - 1;
+    if (t <= p->t[0])
+        return 0;
+    if (t >= p->t[p->n - 1])
+        return p->n - 2;
+    while (hi - lo > 1) {
+        size_t mid = (lo + hi) / 2;
+        if (p->t[mid] <= t)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return lo;
+}
+
+/* Value, first and second derivative of one coordinate's spline at t;
+ * beyond the ends the natural spline continues as its end tangent line. */
+static void spline_at(const ta_profile *p, const double *g, const double *mm, double t, double out[3])
+{
+    size_t n = p->n;
+    if (t < p->t[0] || t > p->t[n - 1]) {
+        size_t i = t < p->t[0] ? 0 : n - 2;
+        double h = p->t[i + 1] - p->t[i];
+        double slope0 = (g[i + 1] - g[i]) / h - h * (2.0 * mm[i] + mm[i + 1]) / 6.0;
+        double slope1 = (g[i + 1] - g[i]) / h + h * (mm[i] + 2.0 * mm[i + 1]) / 6.0;
+        double te = t < p->t[0] ? p->t[0] : p->t[n - 1], ge = t < p->t[0] ? g[0] : g[n - 1];
+        double sl = t < p->t[0] ? slope0 : slope1;
+        out[0] = ge + sl * (t - te);
+        out[1] = sl;
+        out[2] = 0.0;
+        return;
+    }
+    size_t i = interval_of(p, t);
+    double h = p->t[i + 1] - p->t[i], x = t - p->t[i];
+    double b = (g[i + 1] - g[i]) / h - h * (2.0 * mm[i] + mm[i + 1]) / 6.0;
+    double c = 0.5 * mm[i], d = (mm[i + 1] - mm[i]) / (6.0 * h);
+    out[0] = g[i] + x * (b + x * (c + x * d));
+    out[1] = b + x * (2.0 * c + 3.0 * d * x);
+    out[2] = 2.0 * c + 6.0 * d * x;
+}
+
+static void profile_curve_eval(const void *ctx, double t, double yz[6])
+{
+    const ta_profile *p = ctx;
+    spline_at(p, p->gy, p->my, t, yz);
+    spline_at(p, p->gz, p->mz, t, yz + 3);
+}
+
+/* Parameter of the curve point nearest to (y0, z0): the nearest knot, then
+ * golden-section search on the two intervals either side of it. */
+static double nearest_t(const ta_profile *p, double y0, double z0)
+{
+    size_t best = 0;
+    double bd = HUGE_VAL;
+    for (size_t i = 0; i < p->n; i++) {
+        double d = hypot(p->gy[i] - y0, p->gz[i] - z0);
+        if (d < bd) {
+            bd = d;
+            best = i;
+        }
+    }
+    double a = p->t[best > 0 ? best - 1 : 0], b = p->t[best + 1 < p->n ? best + 1 : p->n - 1];
+    const double gr = 0.5 * (sqrt(5.0) - 1.0);
+    double yz[6];
+    for (int it = 0; it < 100 && b - a > 1e-13; it++) {
+        double c = b - gr * (b - a), d = a + gr * (b - a);
+        profile_curve_eval(p, c, yz);
+        double fc = hypot(yz[0] - y0, yz[3] - z0);
+        profile_curve_eval(p, d, yz);
+        double fd = hypot(yz[0] - y0, yz[3] - z0);
+        if (fc < fd)
+            b = d;
+        else
+            a = c;
+    }
+    return 0.5 * (a + b);
+}
+
+/* Largest distance of the curve from the fitted circle between the fitted
+ * toe and top (their nearest curve points), over the radius. */
+static double non_circularity(const ta_profile *p)
+{
+    const ta_profile_fit *f = &p->fit;
+    double t0 = nearest_t(p, f->toe_y_m, f->toe_z_m), t1 = nearest_t(p, f->top_y_m, f->top_z_m);
+    double worst = 0.0, yz[6];
+    enum { N = 400 };
+    for (int i = 0; i <= N; i++) {
+        double t = t0 + (t1 - t0) * i / N;
+        profile_curve_eval(p, t, yz);
+        worst = fmax(worst, fabs(hypot(yz[0] - f->centre_y_m, yz[3] - f->centre_z_m) - f->fillet_radius_m));
+    }
+    return worst / f->fillet_radius_m;
+}
+
+/* -------------------------------------------------------------- public */
+
+typedef struct {
+    char *msg;
+    size_t len;
+    int first;
+} first_problem;
+
+static void keep_first(size_t index, const char *message, void *ctx)
+{
+    (void)index;
+    first_problem *fp = ctx;
+    if (fp->first && fp->msg && fp->len)
+        snprintf(fp->msg, fp->len, "%s", message);
+    fp->first = 0;
+}
+
+ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_profile **out, char *msg,
+                            size_t msg_len)
+{
+    *out = NULL;
+    first_problem fp = {msg, msg_len, 1};
+    if (ta_profile_check(y_m, z_m, n, keep_first, &fp) != 0)
+        return TA_ERR_INPUT;
+    ta_profile *p = calloc(1, sizeof *p);
+    double *mem = p ? calloc(9 * n, sizeof *mem) : NULL;
+    if (!mem) {
+        free(p);
+        snprintf(msg, msg_len, "out of memory for a profile of %zu points", n);
+        return TA_ERR_NOMEM;
+    }
+    p->n = n;
+    p->y = mem;
+    p->z = mem + n;
+    p->t = mem + 2 * n;
+    p->gy = mem + 3 * n;
+    p->gz = mem + 4 * n;
+    p->my = mem + 5 * n;
+    p->mz = mem + 6 * n;
+    double *work = mem + 7 * n; /* 2 n */
+    memcpy(p->y, y_m, n * sizeof *y_m);
+    memcpy(p->z, z_m, n * sizeof *z_m);
+    p->t[0] = 0.0;
+    for (size_t i = 1; i < n; i++)
+        p->t[i] = p->t[i - 1] + hypot(y_m[i] - y_m[i - 1], z_m[i] - z_m[i - 1]);
+
+    ta_status st = ta_profile_fit_points(y_m, z_m, n, &p->fit, msg, msg_len);
+    if (st != TA_OK) {
+        ta_profile_free(p);
+        return st;
+    }
+
+    p->noise_m = estimate_noise(y_m, z_m, n, work);
+    spline_sys sys;
+    if (sys_init(&sys, p->t, n) != 0) {
+        ta_profile_free(p);
+        snprintf(msg, msg_len, "out of memory for a profile of %zu points", n);
+        return TA_ERR_NOMEM;
+    }
+    double target = ((double)n - sqrt(2.0 * (double)n)) * p->noise_m * p->noise_m;
+    double lambda = 0.0;
+    if (target > 0.0) {
+        /* RSS grows with lambda: bracket the target on a log scale, then bisect */
+        double h = p->t[n - 1] / (double)(n - 1);
+        double lo = 0.0, hi = h * h * h;
+        int it = 0;
+        while (smooth(&sys, hi, y_m, p->gy, p->my + 1) + smooth(&sys, hi, z_m, p->gz, p->mz + 1) < target &&
+               it++ < 60)
+            hi *= 10.0;
+        for (int k = 0; k < 100; k++) {
+            double mid = lo > 0.0 ? sqrt(lo * hi) : 0.5 * hi;
+            if (k > 60 && lo > 0.0 && hi / lo < 1.0 + 1e-9)
+                break;
+            double r = smooth(&sys, mid, y_m, p->gy, p->my + 1) + smooth(&sys, mid, z_m, p->gz, p->mz + 1);
+            if (r < target)
+                lo = mid;
+            else
+                hi = mid;
+        }
+        lambda = lo > 0.0 ? sqrt(lo * hi) : 0.5 * hi;
+    }
+    p->lambda = lambda;
+    smooth(&sys, lambda, y_m, p->gy, p->my + 1);
+    smooth(&sys, lambda, z_m, p->gz, p->mz + 1);
+    p->my[0] = p->my[n - 1] = p->mz[0] = p->mz[n - 1] = 0.0;
+    sys_free(&sys);
+
+    p->curve.eval = profile_curve_eval;
+    p->curve.ctx = p;
+    p->curve.t_origin = nearest_t(p, p->fit.toe_y_m, p->fit.toe_z_m);
+    p->curve.t_end = p->t[n - 1];
+    p->curve.corner_y_m = p->fit.wall_y_m;
+    p->curve.corner_z_m = p->fit.floor_z_m;
+    p->curve.ref_radius_m = p->fit.fillet_radius_m;
+    p->curve.floor_dir[0] = cos(p->fit.floor_cross_slope_rad);
+    p->curve.floor_dir[1] = sin(p->fit.floor_cross_slope_rad);
+    p->curve.t_top = ta_curve_find_top(&p->curve);
+    p->fit.non_circularity = non_circularity(p);
+    *out = p;
+    return TA_OK;
+}
+
+void ta_profile_free(ta_profile *p)
+{
+    if (!p)
+        return;
+    free(p->y);
+    free(p);
+}
+
+const ta_profile_fit *ta_profile_get_fit(const ta_profile *p) { return &p->fit; }
+const ta_curve *ta_profile_curve(const ta_profile *p) { return &p->curve; }
+double ta_profile_noise_m(const ta_profile *p) { return p->noise_m; }
+double ta_profile_smoothing(const ta_profile *p) { return p->lambda; }
+size_t ta_profile_n_points(const ta_profile *p) { return p->n; }
+
+void ta_profile_point(const ta_profile *p, size_t i, double *y_m, double *z_m)
+{
+    *y_m = p->y[i];
+    *z_m = p->z[i];
+}
+
+int ta_profile_surface(const ta_profile *p, double turn_radius_m, double slope_rad, ta_surface *s, char *msg,
+                       size_t msg_len)
+{
+    double params[TA_SHAPE_MAX_PARAMS] = {0};
+    params[TA_SW_TURN_RADIUS] = turn_radius_m;
+    params[TA_SW_FILLET_RADIUS] = p->fit.fillet_radius_m;
+    params[TA_SW_SLOPE] = slope_rad;
+    return ta_surface_build(&ta_shape_swept, &p->curve, params, s, msg, msg_len);
+}
