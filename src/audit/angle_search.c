@@ -47,16 +47,13 @@ static double eval_zenith(search_ctx *c, double angle_deg)
 
 static void sim_failure(search_ctx *c, char *msg, size_t len, double angle_deg)
 {
-    if (msg && len)
-        snprintf(msg, len, "simulation failed at entry angle %.6g deg: %s", angle_deg,
-                 ta_sim_error(c->sim));
+    ta_fail(msg, len, c->status, "simulation failed at entry angle %.6g deg: %s", angle_deg, ta_sim_error(c->sim));
 }
 
 static ta_status nlopt_failure(nlopt_result code, const char *what, char *msg, size_t len)
 {
-    if (msg && len)
-        snprintf(msg, len, "NLopt %s failed: %s (code %d)", what, nlopt_result_to_string(code), (int)code);
-    return TA_ERR_NUMERIC;
+    return ta_fail(msg, len, TA_ERR_NUMERIC, "NLopt %s failed: %s (code %d)", what, nlopt_result_to_string(code),
+                   (int)code);
 }
 
 const char *ta_nlopt_result_name(int code)
@@ -131,12 +128,10 @@ ta_status ta_critical_angle(ta_sim *sim, const ta_sim_input *base, double thresh
                             ta_critical *out, char *msg, size_t msg_len)
 {
     memset(out, 0, sizeof *out);
-    if (!(isfinite(threshold_m) && isfinite(max_deg) && max_deg > 0.0 && max_deg < 90.0)) {
-        if (msg && msg_len)
-            snprintf(msg, msg_len, "critical-angle search needs a finite threshold and 0 < max < 90 deg "
-                     "(got threshold %g m, max %g deg)", threshold_m, max_deg);
-        return TA_ERR_INPUT;
-    }
+    if (!(isfinite(threshold_m) && isfinite(max_deg) && max_deg > 0.0 && max_deg < 90.0))
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "critical-angle search needs a finite threshold and 0 < max < 90 deg "
+                       "(got threshold %g m, max %g deg)", threshold_m, max_deg);
     search_ctx c = {sim, base, threshold_m, TA_OK, 0, NULL};
 
     /* Scan for the first cell [lo, hi] with h_z(lo) < threshold <= h_z(hi). */
@@ -180,15 +175,46 @@ ta_status ta_critical_angle(ta_sim *sim, const ta_sim_input *base, double thresh
         return st;
 
     /* COBYLA's answer may sit within its x tolerance on either side of the
-     * crossing (measured against bisection: < 1e-7 deg, tests/test_search.c). */
-    out->found = true;
-    out->angle_deg = x[0];
-    out->zenith_height_m = eval_zenith(&c, x[0]);
-    out->simulations = c.simulations;
+     * crossing (measured against bisection: < 1e-7 deg, tests/test_search.c).
+     * It is checked against the threshold: where h_z jumps across it (the
+     * returned-to-floor / contact-lost boundary) COBYLA can stop at the
+     * bracket's lower end, where h_z = 0.  Then bisection on the bracket,
+     * keeping h_z(lo) < threshold <= h_z(hi), gives the answer. */
+    double h_at = eval_zenith(&c, x[0]);
     if (c.status != TA_OK) {
         sim_failure(&c, msg, msg_len, x[0]);
         return c.status;
     }
+    if (!(h_at >= threshold_m) || x[0] > hi || x[0] < lo) {
+        double h_hi = NAN;
+        while (hi - lo > TA_ANGLE_XTOL_DEG) {
+            double mid = 0.5 * (lo + hi);
+            if (mid <= lo || mid >= hi)
+                break; /* no double between them */
+            double hm = eval_zenith(&c, mid);
+            if (c.status != TA_OK) {
+                sim_failure(&c, msg, msg_len, mid);
+                return c.status;
+            }
+            if (hm >= threshold_m) {
+                hi = mid;
+                h_hi = hm;
+            } else {
+                lo = mid;
+            }
+        }
+        x[0] = hi;
+        h_at = isnan(h_hi) ? eval_zenith(&c, hi) : h_hi;
+        if (c.status != TA_OK) {
+            sim_failure(&c, msg, msg_len, hi);
+            return c.status;
+        }
+        out->bisected = true;
+    }
+    out->found = true;
+    out->angle_deg = x[0];
+    out->zenith_height_m = h_at;
+    out->simulations = c.simulations;
     return TA_OK;
 }
 
@@ -205,12 +231,9 @@ ta_status ta_worst_in_envelope(ta_sim *sim, const ta_sim_input *base, double min
                                ta_worst *out, char *msg, size_t msg_len)
 {
     memset(out, 0, sizeof *out);
-    if (!(isfinite(min_deg) && isfinite(max_deg) && min_deg > 0.0 && min_deg <= max_deg && max_deg < 90.0)) {
-        if (msg && msg_len)
-            snprintf(msg, msg_len, "entry-angle envelope must satisfy 0 < min <= max < 90 deg (got [%g, %g])",
-                     min_deg, max_deg);
-        return TA_ERR_INPUT;
-    }
+    if (!(isfinite(min_deg) && isfinite(max_deg) && min_deg > 0.0 && min_deg <= max_deg && max_deg < 90.0))
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "entry-angle envelope must satisfy 0 < min <= max < 90 deg (got [%g, %g])", min_deg, max_deg);
     search_ctx c = {sim, base, 0.0, TA_OK, 0, NULL};
     int cells = (int)ceil((max_deg - min_deg) / TA_SCAN_STEP_DEG);
     if (cells < 1)

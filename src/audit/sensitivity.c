@@ -8,7 +8,7 @@
 #include "ta_search.h"
 #include "ta_sensitivity.h"
 
-#define REL_STEP 1e-3
+#define REL_STEP TA_SENS_REL_STEP
 
 typedef struct {
     ta_sim *sim;
@@ -77,8 +77,7 @@ static ta_status zenith_of(sens_ctx *c, const ta_sim_input *in, double *h)
     c->simulations++;
     ta_status st = ta_sim_run(c->sim, in, &r, 0.0, NULL, NULL);
     if (st != TA_OK) {
-        snprintf(c->msg, c->msg_len, "sensitivity: %s", ta_sim_error(c->sim));
-        return st;
+        return ta_fail(c->msg, c->msg_len, st, "sensitivity: %s", ta_sim_error(c->sim));
     }
     *h = r.zenith_height_m;
     return TA_OK;
@@ -123,14 +122,17 @@ static ta_status gradient(sens_ctx *c, const ta_sim_input *base, int p, double *
     return st;
 }
 
-/* Elasticity from a derivative: dimensionless, or per rad for the slope. */
-static void elasticity(int per_unit, double p0, double f0, double d, bool stable, ta_sens_value *out)
+/* Elasticity from a derivative: dimensionless, or for a parameter given per
+ * unit the derivative itself times f_unit (1 for h_z: m per unit; 180/pi for
+ * the critical angle, which d is in rad of: deg per unit, as it is reported). */
+static void elasticity(int per_unit, double p0, double f0, double d, bool stable, double f_unit,
+                       ta_sens_value *out)
 {
     memset(out, 0, sizeof *out);
     if (f0 == 0.0 || (!per_unit && p0 == 0.0))
         return;
     out->defined = true;
-    out->value = per_unit ? d : d * p0 / f0;
+    out->value = per_unit ? d * f_unit : d * p0 / f0;
     out->stable = stable;
 }
 
@@ -151,7 +153,7 @@ ta_status ta_sensitivity_at(ta_sim *sim, const ta_sim_input *base, double wall_h
         st = gradient(&c, base, p, &d, &stable);
         if (st == TA_OK)
             elasticity(ta_sens_per_unit(out, p, &unit), nominal_of(base, p), out->zenith_height_m, d, stable,
-                       &out->zenith[p]);
+                       1.0, &out->zenith[p]);
     }
     if (st != TA_OK)
         goto done;
@@ -186,7 +188,7 @@ ta_status ta_sensitivity_at(ta_sim *sim, const ta_sim_input *base, double wall_h
         st = gradient(&c, &at_crit, p, &dh_dp, &stable);
         if (st == TA_OK)
             elasticity(ta_sens_per_unit(out, p, &unit), nominal_of(base, p), at_crit.entry_angle_rad,
-                       -dh_dp / dh_dgamma, stable && stable_gamma, &out->critical[p]);
+                       -dh_dp / dh_dgamma, stable && stable_gamma, 180.0 / M_PI, &out->critical[p]);
     }
 done:
     out->simulations = c.simulations;

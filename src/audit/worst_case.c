@@ -106,10 +106,8 @@ static ta_status run_nlopt(wc_ctx *c, nlopt_algorithm alg, int maxeval, double *
         ub[k] = c->hi[c->active[k]];
     }
     nlopt_opt opt = nlopt_create(alg, (unsigned)c->n_active);
-    if (!opt) {
-        snprintf(msg, len, "NLopt: out of memory");
-        return TA_ERR_NUMERIC;
-    }
+    if (!opt)
+        return ta_fail(msg, len, TA_ERR_NOMEM, "NLopt: out of memory");
     c->opt = opt;
     nlopt_result code = nlopt_set_lower_bounds(opt, lb);
     if (code > 0) code = nlopt_set_upper_bounds(opt, ub);
@@ -122,14 +120,12 @@ static ta_status run_nlopt(wc_ctx *c, nlopt_algorithm alg, int maxeval, double *
     nlopt_destroy(opt);
     c->opt = NULL;
     if (c->status != TA_OK) {
-        snprintf(msg, len, "a simulation failed during the worst-case search: %s", ta_sim_error(c->sim));
-        return c->status;
+        return ta_fail(msg, len, c->status,
+                       "a simulation failed during the worst-case search: %s", ta_sim_error(c->sim));
     }
-    if (code < 0) {
-        snprintf(msg, len, "NLopt %s failed in the worst-case search: %s", nlopt_algorithm_name(alg),
-                 nlopt_result_to_string(code));
-        return TA_ERR_NUMERIC;
-    }
+    if (code < 0)
+        return ta_fail(msg, len, TA_ERR_NUMERIC, "NLopt %s failed in the worst-case search: %s",
+                       nlopt_algorithm_name(alg), nlopt_result_to_string(code));
     return TA_OK;
 }
 
@@ -177,7 +173,7 @@ ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_p
     /* keep the box physical: the shape's own domain, speeds the engine accepts */
     shape->clamp_box(surf->shape_data, &c.lo[1], &c.hi[1]);
     c.lo[c.n_full - 1] = fmax(c.lo[c.n_full - 1], 0.1);
-    c.hi[c.n_full - 1] = fmin(c.hi[c.n_full - 1], 100.0);
+    c.hi[c.n_full - 1] = fmin(c.hi[c.n_full - 1], TA_MAX_SPEED_MPS);
     for (int i = 0; i < c.n_full; i++)
         if (c.hi[i] > c.lo[i])
             c.active[c.n_active++] = i;
@@ -194,8 +190,7 @@ ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_p
      * can never come out below the nominal result */
     zenith_full(&c, c.nominal);
     if (c.status != TA_OK) {
-        snprintf(msg, msg_len, "a simulation failed at the nominal point: %s", ta_sim_error(sim));
-        return c.status;
+        return ta_fail(msg, msg_len, c.status, "a simulation failed at the nominal point: %s", ta_sim_error(sim));
     }
     /* 1. corners */
     int n_corners = 1 << c.n_active;
@@ -206,8 +201,8 @@ ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_p
         to_full(&c, x, full);
         zenith_full(&c, full);
         if (c.status != TA_OK) {
-            snprintf(msg, msg_len, "a simulation failed at a tolerance-box corner: %s", ta_sim_error(sim));
-            return c.status;
+            return ta_fail(msg, msg_len, c.status,
+                           "a simulation failed at a tolerance-box corner: %s", ta_sim_error(sim));
         }
     }
     /* 2. global search, 3. local polish from the best point */
@@ -247,7 +242,8 @@ ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_p
         if (input_at(&c, full, &in, msg, msg_len) != 0)
             return TA_ERR_NUMERIC;
         ta_critical crit;
-        ta_status st = ta_critical_angle(sim, &in, wall_lo - margin_m, TA_CRITICAL_MAX_DEG, &crit, msg, msg_len);
+        ta_status st = ta_critical_angle(sim, &in, wall_lo - margin_m, ta_critical_search_max_deg(angle_max_deg), &crit,
+                                         msg, msg_len);
         c.simulations += crit.simulations;
         if (st != TA_OK)
             return st;

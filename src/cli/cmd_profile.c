@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "cli_error.h"
 #include "commands.h"
 #include "options.h"
 #include "ta_profile.h"
@@ -32,7 +33,7 @@ int cmd_fit_profile(int argc, char **argv)
         return 0;
     }
     if (n_files != 1) {
-        ta_cli_error("fit-profile", "give one profile file (CSV with columns y_m,z_m)");
+        cli_error("fit-profile", "give one profile file (CSV with columns y_m,z_m)");
         return 2;
     }
     ta_diag_list diags;
@@ -40,19 +41,17 @@ int cmd_fit_profile(int argc, char **argv)
     ta_profile_points pts;
     ta_status st = ta_profile_csv_load(files[0], &pts, &diags);
     if (st != TA_OK) {
-        ta_diag_print_all(stderr, &diags);
+        cli_diags(&diags);
         ta_diag_free(&diags);
-        return st == TA_ERR_NOMEM ? 3 : 2;
+        return cli_exit_code(st);
     }
     ta_diag_free(&diags);
     ta_profile *p;
     char msg[256];
     st = ta_profile_create(pts.y_m, pts.z_m, pts.n, &p, msg, sizeof msg);
     ta_profile_points_free(&pts);
-    if (st != TA_OK) {
-        ta_cli_error("fit-profile", "%s: %s", files[0], msg);
-        return st == TA_ERR_INPUT ? 2 : 3;
-    }
+    if (st != TA_OK)
+        return cli_fail("fit-profile", st, "%s: %s", files[0], msg);
     if (strcmp(o[0].text, "json") == 0) {
         fputs("{\n", stdout);
         ta_write_profile_fit_json(stdout, p, "");

@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "cli_error.h"
 #include "commands.h"
 
 static void usage(FILE *out)
@@ -56,6 +57,6 @@ int main(int argc, char **argv)
         return cmd_validate(argc, argv);
     if (strcmp(cmd, "fit-profile") == 0)
         return cmd_fit_profile(argc, argv);
-    fprintf(stderr, "trackaudit: error: unknown command '%s' (see 'trackaudit --help')\n", cmd);
+    cli_error(NULL, "unknown command '%s' (see 'trackaudit --help')", cmd);
     return 2;
 }
