@@ -36,7 +36,8 @@
 /* Checks on measured points (documented in tracks/README.md). */
 #define TA_PROFILE_MIN_POINTS 8
 #define TA_PROFILE_MAX_POINTS 100000
-#define TA_PROFILE_NOISE_TOL_M 0.005    /* doubling back by less than this is survey jitter */
+#define TA_PROFILE_NOISE_TOL_M 0.005    /* doubling back by less than this is survey jitter ... */
+#define TA_PROFILE_NOISE_SIGMAS 8.0     /* ... or by less than this many times the noise the points show */
 #define TA_PROFILE_MAX_SPACING_M 0.05   /* consecutive points at most this far apart */
 #define TA_PROFILE_MIN_SPACING_M 1e-6   /* and not on top of each other */
 

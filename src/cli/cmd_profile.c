@@ -21,10 +21,10 @@ int cmd_fit_profile(int argc, char **argv)
     const char *files[1];
     size_t n_files = 0;
     bool help;
-    if (ta_opts_parse("fit-profile", o, n, argc, argv, 2, files, 1, &n_files, &help) != 0)
+    if (opts_parse("fit-profile", o, n, argc, argv, 2, files, 1, &n_files, &help) != 0)
         return 2;
     if (help) {
-        ta_opts_help("fit-profile", "FILE.csv [--format text|json]",
+        opts_help("fit-profile", "FILE.csv [--format text|json]",
                      "Fit floor line + wall line + circular fillet to a measured cross-section (CSV with the\n"
                      "header y_m,z_m) by least squares on the geometric distance: the fillet radius with its\n"
                      "standard error, floor level and cross slope, wall position and lean, RMS residual and\n"

@@ -33,9 +33,19 @@
  * jumps (toe and top of the fillet) and to outliers.  Exact points give
  * sigma = 0 and lambda = 0: the interpolating spline.
  *
- * The entry point O is the spline point nearest to the fitted fillet's toe
- * (where the fitted arc meets the fitted floor line): the place the profile
- * leaves the floor.
+ * The entry point O, where the profile leaves the floor, and the floor line
+ * the heights are measured from.  The fitted circle's toe would do for a
+ * circular fillet but not for others (for a quarter ellipse twice as deep as
+ * high it lies 12 cm up the fillet, and its floor line is tilted by the
+ * misfit), and O matters: the entry angle is the heading there.  So O is found
+ * on the smooth curve itself: the tangent's angle from the floor line grows
+ * like kappa s from the toe, so with t1, t2 the first parameters where it
+ * reaches TOE_ANGLE and 2 TOE_ANGLE, the toe is t1 - (t2 - t1) (exact for a
+ * circle, 5 mm past the toe for that ellipse).  The floor line is then fitted
+ * to the points before O (by a quarter of t2 - t1 clear of it) and O found
+ * again with it, four times.  TOE_ANGLE = 0.1 rad keeps
+ * the two angles well above the tangent's noise on a smoothed survey and past
+ * the few millimetres over which a C2 curve rounds the floor's curvature jump.
  */
 #include <math.h>
 #include <stdarg.h>
@@ -69,6 +79,23 @@ static void report(ta_profile_report_fn fn, void *ctx, size_t index, const char 
         fn(index, buf, ctx);
 }
 
+static double estimate_noise(const double *y, const double *z, size_t n, double *work);
+
+/* The doubling-back tolerance: TA_PROFILE_NOISE_TOL_M, or 8 times the noise
+ * the points show when that is larger (a jittery survey of a vertical wall
+ * spans about 6 sigma over a few hundred points; 8 sigma is rarely exceeded
+ * by noise, while a real zig-zag or loop is centimetres). */
+static double back_tolerance(const double *y, const double *z, size_t n)
+{
+    double *work = n >= 5 ? malloc(2 * n * sizeof *work) : NULL;
+    double tol = TA_PROFILE_NOISE_TOL_M;
+    if (work) {
+        tol = fmax(tol, TA_PROFILE_NOISE_SIGMAS * estimate_noise(y, z, n, work));
+        free(work);
+    }
+    return tol;
+}
+
 size_t ta_profile_check(const double *y, const double *z, size_t n, ta_profile_report_fn fn, void *ctx)
 {
     size_t problems = 0;
@@ -89,7 +116,7 @@ size_t ta_profile_check(const double *y, const double *z, size_t n, ta_profile_r
     if (bad || n == 0)
         return problems + bad;
 
-    const double tol = TA_PROFILE_NOISE_TOL_M;
+    const double tol = back_tolerance(y, z, n);
     double ymax = y[0], zmax = z[0], zmin = z[0];
     size_t izmin = 0;
     for (size_t i = 1; i < n; i++) {
@@ -103,12 +130,12 @@ size_t ta_profile_check(const double *y, const double *z, size_t n, ta_profile_r
             problems++;
         }
         if (y[i] < ymax - tol) {
-            report(fn, ctx, i, "point %zu: y goes back by %.4g m (more than the %g m survey noise allowed): the "
+            report(fn, ctx, i, "point %zu: y goes back by %.4g m (more than the %.3g m allowed for survey noise): the "
                    "profile must run from the floor to the top of the wall without doubling back", i, ymax - y[i], tol);
             problems++;
         }
         if (z[i] < zmax - tol) {
-            report(fn, ctx, i, "point %zu: z goes down by %.4g m (more than the %g m survey noise allowed): the "
+            report(fn, ctx, i, "point %zu: z goes down by %.4g m (more than the %.3g m allowed for survey noise): the "
                    "profile must run from the floor to the top of the wall without doubling back", i, zmax - z[i], tol);
             problems++;
         }
@@ -125,7 +152,7 @@ size_t ta_profile_check(const double *y, const double *z, size_t n, ta_profile_r
         problems++;
     }
     if (!(z[n - 1] > z[0] + tol)) {
-        report(fn, ctx, n - 1, "the last point is not higher than the first by more than %g m: the profile must "
+        report(fn, ctx, n - 1, "the last point is not higher than the first by more than %.3g m: the profile must "
                "end higher than it starts (on the wall)", tol);
         problems++;
     }
@@ -356,6 +383,68 @@ static double nearest_t(const ta_profile *p, double y0, double z0)
     return 0.5 * (a + b);
 }
 
+#define TOE_ANGLE 0.1 /* rad */
+
+/* First t >= from where the tangent's angle from the direction floor_rad
+ * reaches angle (grid of TA_CURVE_TOP_GRID steps, then bisection); -1 if never. */
+static double first_turn(const ta_profile *p, double from, double floor_rad, double angle)
+{
+    const double t_end = p->t[p->n - 1];
+    const int n = TA_CURVE_TOP_GRID;
+    double yz[6], prev = from;
+    for (int i = 1; i <= n; i++) {
+        double t = from + (t_end - from) * i / n;
+        profile_curve_eval(p, t, yz);
+        if (atan2(yz[4], yz[1]) - floor_rad >= angle) {
+            double a = prev, b = t;
+            for (int it = 0; it < 60; it++) {
+                double m = 0.5 * (a + b);
+                profile_curve_eval(p, m, yz);
+                if (atan2(yz[4], yz[1]) - floor_rad >= angle)
+                    b = m;
+                else
+                    a = m;
+            }
+            return 0.5 * (a + b);
+        }
+        prev = t;
+    }
+    return -1.0;
+}
+
+/* The toe by extrapolating the tangent's turning back to 0 (see the top);
+ * the fitted circle's toe when the curve never turns that far. */
+static double toe_of(const ta_profile *p, double floor_rad, double *turn_len)
+{
+    double t1 = first_turn(p, p->t[0], floor_rad, TOE_ANGLE);
+    double t2 = t1 >= 0.0 ? first_turn(p, t1, floor_rad, 2.0 * TOE_ANGLE) : -1.0;
+    if (t2 < 0.0) {
+        *turn_len = 0.0;
+        return nearest_t(p, p->fit.toe_y_m, p->fit.toe_z_m);
+    }
+    *turn_len = t2 - t1;
+    return fmax(t1 - (t2 - t1), p->t[0]);
+}
+
+/* Floor line through the points up to parameter t_O (least squares, z on y);
+ * keeps *floor_rad when fewer than 3 points or less than 1 cm of floor. */
+static void floor_before(const ta_profile *p, double t_O, double *floor_rad)
+{
+    double sy = 0, sz = 0, syy = 0, syz = 0;
+    size_t m = 0;
+    for (size_t i = 0; i < p->n && p->t[i] <= t_O; i++, m++) {
+        sy += p->y[i];
+        sz += p->z[i];
+        syy += p->y[i] * p->y[i];
+        syz += p->y[i] * p->z[i];
+    }
+    if (m < 3 || p->y[m - 1] - p->y[0] < 0.01)
+        return;
+    double den = (double)m * syy - sy * sy;
+    if (den > 0.0)
+        *floor_rad = atan(((double)m * syz - sy * sz) / den);
+}
+
 /* Largest distance of the curve from the fitted circle between the fitted
  * toe and top (their nearest curve points), over the radius. */
 static double non_circularity(const ta_profile *p)
@@ -461,13 +550,24 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
 
     p->curve.eval = profile_curve_eval;
     p->curve.ctx = p;
-    p->curve.t_origin = nearest_t(p, p->fit.toe_y_m, p->fit.toe_z_m);
+    double floor_rad = p->fit.floor_cross_slope_rad;
+    double turn_len;
+    double t_O = toe_of(p, floor_rad, &turn_len);
+    /* floor points: a quarter of the turning length clear of the toe, which
+     * the extrapolation may overshoot by a few millimetres; the fitted
+     * circle's floor line that starts this may be tilted by a misfit, so
+     * floor and toe are found again until they settle */
+    for (int it = 0; it < 4; it++) {
+        floor_before(p, t_O - 0.25 * turn_len, &floor_rad);
+        t_O = toe_of(p, floor_rad, &turn_len);
+    }
+    p->curve.t_origin = t_O;
     p->curve.t_end = p->t[n - 1];
     p->curve.corner_y_m = p->fit.wall_y_m;
     p->curve.corner_z_m = p->fit.floor_z_m;
     p->curve.ref_radius_m = p->fit.fillet_radius_m;
-    p->curve.floor_dir[0] = cos(p->fit.floor_cross_slope_rad);
-    p->curve.floor_dir[1] = sin(p->fit.floor_cross_slope_rad);
+    p->curve.floor_dir[0] = cos(floor_rad);
+    p->curve.floor_dir[1] = sin(floor_rad);
     p->curve.t_top = ta_curve_find_top(&p->curve);
     p->fit.non_circularity = non_circularity(p);
     *out = p;

@@ -35,6 +35,7 @@
 
 enum { P_YC, P_ZC, P_AF, P_AW, P_R, NP };
 #define FIT_MAX_EVALS 20000
+#define FIT_GN_STEPS 10
 #define FIT_ANGLE_BOUND 0.6 /* rad: floors and walls further from level / plumb than ~34 deg are not a fillet */
 
 typedef struct {
@@ -181,6 +182,24 @@ static nlopt_result minimise(fit_ctx *c, const double *lb, const double *ub, dou
     return code;
 }
 
+/* Jacobian of the residuals at x by central differences (n x NP, row major). */
+static void jacobian(const double *x, const double *y, const double *z, size_t n, double *J)
+{
+    const double scale[NP] = {1e-2, 1e-2, 1e-3, 1e-3, 1e-2};
+    for (int j = 0; j < NP; j++) {
+        double h = 1e-5 * fmax(fabs(x[j]), scale[j]), xp[NP], xm[NP];
+        memcpy(xp, x, sizeof xp);
+        memcpy(xm, x, sizeof xm);
+        xp[j] += h;
+        xm[j] -= h;
+        geometry gp, gm;
+        geometry_of(xp, &gp);
+        geometry_of(xm, &gm);
+        for (size_t i = 0; i < n; i++)
+            J[i * NP + j] = (residual(&gp, y[i], z[i]) - residual(&gm, y[i], z[i])) / (2.0 * h);
+    }
+}
+
 /* Invert the symmetric positive definite 5x5 matrix a in place (Gauss-Jordan
  * with partial pivoting).  Returns 0, or -1 if singular. */
 static int invert(double a[NP][NP])
@@ -273,27 +292,48 @@ ta_status ta_profile_fit_points(const double *y_m, const double *z_m, size_t n, 
         snprintf(msg, msg_len, "out of memory in the profile fit");
         return TA_ERR_NOMEM;
     }
-    const double scale[NP] = {1e-3, 1e-3, 1e-4, 1e-4, 1e-3};
-    for (int j = 0; j < NP; j++) {
-        double h = 1e-5 * fmax(fabs(best[j]), scale[j] * 10.0), xp[NP], xm[NP];
-        memcpy(xp, best, sizeof xp);
-        memcpy(xm, best, sizeof xm);
-        xp[j] += h;
-        xm[j] -= h;
-        geometry gp, gm;
-        geometry_of(xp, &gp);
-        geometry_of(xm, &gm);
-        for (size_t i = 0; i < n; i++)
-            J[i * NP + j] = (residual(&gp, y_m[i], z_m[i]) - residual(&gm, y_m[i], z_m[i])) / (2.0 * h);
-    }
+    /* Gauss-Newton from NLopt's optimum: the direction of the radius is the
+     * flattest of the sum of squares (the floor and wall points do not see r),
+     * and BOBYQA's trust region can stop short along it by a fraction of a
+     * standard error, which would add scatter the standard error does not
+     * account for.  A few Gauss-Newton steps settle it to rounding. */
     double jtj[NP][NP];
-    for (int a = 0; a < NP; a++)
-        for (int b = 0; b < NP; b++) {
-            double s = 0.0;
-            for (size_t i = 0; i < n; i++)
-                s += J[i * NP + a] * J[i * NP + b];
-            jtj[a][b] = s;
+    for (int it = 0;; it++) {
+        jacobian(best, y_m, z_m, n, J);
+        double g[NP] = {0};
+        geometry gb;
+        geometry_of(best, &gb);
+        for (int a = 0; a < NP; a++)
+            for (int b = 0; b < NP; b++) {
+                double s = 0.0;
+                for (size_t i = 0; i < n; i++)
+                    s += J[i * NP + a] * J[i * NP + b];
+                jtj[a][b] = s;
+            }
+        for (size_t i = 0; i < n; i++) {
+            double e = residual(&gb, y_m[i], z_m[i]);
+            for (int a = 0; a < NP; a++)
+                g[a] += J[i * NP + a] * e;
         }
+        if (it == FIT_GN_STEPS)
+            break;
+        double inv[NP][NP];
+        memcpy(inv, jtj, sizeof inv);
+        if (invert(inv) != 0)
+            break;
+        double x[NP];
+        for (int a = 0; a < NP; a++) {
+            double d = 0.0;
+            for (int b = 0; b < NP; b++)
+                d += inv[a][b] * g[b];
+            x[a] = fmin(fmax(best[a] - d, lb[a]), ub[a]);
+        }
+        double f = rss(x, &c);
+        if (!(f < best_f))
+            break;
+        best_f = f;
+        memcpy(best, x, sizeof best);
+    }
     free(J);
     double s2 = best_f / (double)(n - NP);
     double se[NP] = {0};

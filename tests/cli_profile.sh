@@ -1,0 +1,71 @@
+#!/bin/sh
+# Measured profiles on the command line (issue 12): fit-profile and
+# simulate --profile.  Oracles: the quarter circle the CSV was drawn from
+# (r = 0.125 m) and the torus engine (simulate --fillet-radius) it must
+# reproduce; bad profiles exit 2 with one located error per problem and
+# nothing on stdout.
+BIN=${BIN:-build/trackaudit}
+D=tests/data/profiles
+pass=0; fail=0
+out=$(mktemp); err=$(mktemp)
+trap 'rm -f "$out" "$err"' EXIT
+
+ok() { pass=$((pass + 1)); }
+no() { fail=$((fail + 1)); echo "FAIL: $*"; }
+
+# json_num KEY FILE: the number after "KEY":
+json_num() { sed -n "s/.*\"$1\": \\([-0-9.eE+]*\\).*/\\1/p" "$2" | head -n 1; }
+
+# fit-profile: the JSON keys of the issue, the radius of the drawn circle
+"$BIN" fit-profile $D/quarter-circle-5mm.csv --format json >"$out" 2>"$err"; rc=$?
+if [ $rc -eq 0 ] && [ ! -s "$err" ]; then ok; else no "fit-profile json: rc=$rc $(cat "$err")"; fi
+for k in fillet_radius_m fillet_radius_stderr_m floor_z_m floor_cross_slope_rad wall_y_m wall_lean_rad \
+         rms_residual_m non_circularity n_points; do
+  if grep -q "\"$k\": " "$out"; then ok; else no "fit-profile json: key $k missing"; fi
+done
+r=$(json_num fillet_radius_m "$out")
+if awk -v r="$r" 'BEGIN { exit !(r > 0.125 - 1e-5 && r < 0.125 + 1e-5) }'; then ok
+else no "fit-profile: radius $r, expected 0.125 +- 1e-5 (the circle the points were drawn from)"; fi
+"$BIN" fit-profile $D/quarter-circle-5mm.csv >"$out" 2>"$err"
+if grep -q "fillet radius *0.1250 m" "$out"; then ok; else no "fit-profile text: $(head -c 300 "$out")"; fi
+
+# simulate --profile: same keys as simulate, h_z of the torus within 0.2 % at 8 and 10 deg
+for a in 8 10; do
+  "$BIN" simulate --profile $D/quarter-circle-5mm.csv --turn-radius 38 --speed 39.81 --angle $a --format json \
+    >"$out" 2>"$err" || no "simulate --profile at $a deg: $(cat "$err")"
+  hp=$(json_num zenith_height_m "$out")
+  keys_p=$(grep -o '"[a-z_]*":' "$out" | tr '\n' ' ')
+  "$BIN" simulate --fillet-radius 0.125 --turn-radius 38 --speed 39.81 --angle $a --format json >"$out" 2>"$err"
+  ht=$(json_num zenith_height_m "$out")
+  keys_t=$(grep -o '"[a-z_]*":' "$out" | tr '\n' ' ')
+  if [ "$keys_p" = "$keys_t" ]; then ok; else no "simulate --profile keys differ: $keys_p vs $keys_t"; fi
+  if awk -v p="$hp" -v t="$ht" 'BEGIN { d = p - t; if (d < 0) d = -d; exit !(d <= 2e-3 * t) }'; then ok
+  else no "simulate --profile at $a deg: h_z $hp, torus $ht (0.2 %)"; fi
+done
+# a profile that ends below the top of a circle: end_of_profile.  In a straight
+# (R0 1000 m): in a 38 m bend the hoop curvature term would lose contact where
+# the natural spline straightens over the last interval, before the end.
+head -n 90 $D/quarter-circle-5mm.csv >"$err.csv"
+"$BIN" simulate --profile "$err.csv" --turn-radius 1000 --speed 39.81 --angle 10 --format json >"$out" 2>"$err"
+if grep -q '"event": "end_of_profile"' "$out"; then ok; else no "truncated profile: $(head -c 300 "$out") $(cat "$err")"; fi
+rm -f "$err.csv"
+
+# bad input: exit 2, nothing on stdout, located errors
+bad() {
+  want=$1; shift
+  "$BIN" "$@" >"$out" 2>"$err"; rc=$?
+  if [ $rc -eq 2 ] && [ ! -s "$out" ] && grep -qF -- "$want" "$err"; then ok
+  else no "$*: rc=$rc stdout=$(wc -c <"$out")B: $(cat "$err") (wanted: $want)"; fi
+}
+bad "bad-zigzag.csv:83:1: error: point 80: y goes back" fit-profile $D/bad-zigzag.csv
+bad "bad-nan.csv:4:1: error: point 2: y and z must be finite" fit-profile $D/bad-nan.csv
+bad "bad-few.csv:7:1: error: a profile needs at least 8 points (got 5)" fit-profile $D/bad-few.csv
+bad "bad-header.csv:1:1: error: the first line must be the header y_m,z_m" fit-profile $D/bad-header.csv
+bad "no-such.csv: error: cannot open" fit-profile $D/no-such.csv
+bad "bad-zigzag.csv:83:1: error: point 80" simulate --profile $D/bad-zigzag.csv --turn-radius 38 --speed 40 --angle 8
+bad "not both" simulate --profile $D/quarter-circle-5mm.csv --fillet-radius 0.1 --turn-radius 38 --speed 40 --angle 8
+bad "neither was given" simulate --turn-radius 38 --speed 40 --angle 8
+bad "give one profile file" fit-profile
+
+echo "cli_profile: $pass passed, $fail failed"
+[ "$fail" -eq 0 ]
