@@ -21,6 +21,8 @@ static void usage(FILE *out)
           "  critical                 the smallest entry angle whose flight reaches the wall\n"
           "  sensitivity              elasticities of the zenith height and the critical angle\n"
           "  fit-profile FILE.csv     fit floor, wall and a circular fillet to a measured cross-section\n"
+          "  speed TRACK.yaml         predicted speed and load along the track's centreline\n"
+          "  calibrate TRACK.yaml     fit friction and drag area to the track's split times\n"
           "\n"
           "Run 'trackaudit COMMAND --help' for a command's options.\n"
           "  --help       this text\n"
@@ -57,6 +59,10 @@ int main(int argc, char **argv)
         return cmd_validate(argc, argv);
     if (strcmp(cmd, "fit-profile") == 0)
         return cmd_fit_profile(argc, argv);
+    if (strcmp(cmd, "speed") == 0)
+        return cmd_speed(argc, argv);
+    if (strcmp(cmd, "calibrate") == 0)
+        return cmd_calibrate(argc, argv);
     cli_error(NULL, "unknown command '%s' (see 'trackaudit --help')", cmd);
     return 2;
 }
