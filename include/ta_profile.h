@@ -86,14 +86,14 @@ typedef struct {
     double ref_radius_m;   /* the fillet_radius the curve is drawn at (the fitted radius) */
     double floor_dir[2];   /* unit (dy, dz) of the floor towards the wall: the local floor heights and
                               launch speeds are measured on (the fitted floor line); (0, 0): the curve at O */
-} ta_curve;
+} ta_section_curve;
 
 /* First t in (t_origin, t_end] where y'(t) falls to 0, found on a grid of
- * TA_CURVE_TOP_GRID steps refined by bisection; t_end + 1 if none. */
-#define TA_CURVE_TOP_GRID 4000
-double ta_curve_find_top(const ta_curve *c);
+ * TA_SECTION_CURVE_TOP_GRID steps refined by bisection; t_end + 1 if none. */
+#define TA_SECTION_CURVE_TOP_GRID 4000
+double ta_section_curve_find_top(const ta_section_curve *c);
 
-/* The swept profile: data is a const ta_curve *, parameters (turn_radius R0,
+/* The swept profile: data is a const ta_section_curve *, parameters (turn_radius R0,
  * fillet_radius, slope).  Domain: fillet_radius > 0, R0 larger than every
  * plan offset of the profile, |slope| < 1. */
 extern const ta_shape ta_shape_swept;
@@ -133,7 +133,7 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
 void ta_profile_free(ta_profile *p);
 
 const ta_profile_fit *ta_profile_get_fit(const ta_profile *p);
-const ta_curve *ta_profile_curve(const ta_profile *p);  /* the spline as a ta_curve (lives as long as p) */
+const ta_section_curve *ta_profile_curve(const ta_profile *p);  /* the spline as a ta_section_curve (lives as long as p) */
 double ta_profile_noise_m(const ta_profile *p);         /* noise estimated from the points (spline weights) */
 double ta_profile_smoothing(const ta_profile *p);       /* the spline's smoothing parameter lambda (0: interpolates) */
 size_t ta_profile_n_points(const ta_profile *p);

@@ -74,9 +74,9 @@ static void ellipse_eval(const void *ctx, double t, double yz[6])
     }
 }
 
-static ta_curve ellipse_curve(const ellipse *e, double t_end)
+static ta_section_curve ellipse_curve(const ellipse *e, double t_end)
 {
-    ta_curve c;
+    ta_section_curve c;
     memset(&c, 0, sizeof c);
     c.eval = ellipse_eval;
     c.ctx = e;
@@ -86,11 +86,11 @@ static ta_curve ellipse_curve(const ellipse *e, double t_end)
     c.corner_z_m = 0.0;
     c.ref_radius_m = sqrt(e->a * e->b);
     c.floor_dir[0] = 1.0;
-    c.t_top = ta_curve_find_top(&c);
+    c.t_top = ta_section_curve_find_top(&c);
     return c;
 }
 
-static void surface_of(const ta_curve *c, double R0, double slope, ta_surface *s)
+static void surface_of(const ta_section_curve *c, double R0, double slope, ta_surface *s)
 {
     double p[TA_SHAPE_MAX_PARAMS] = {R0, c->ref_radius_m, slope, 0.0};
     char msg[256];
@@ -197,7 +197,7 @@ static void test_exact_circle_is_torus(void **state)
     const double slopes[] = {0.0, 0.1};
     for (size_t k = 0; k < 2; k++) {
         ellipse e = {0.125, 0.125};
-        ta_curve c = ellipse_curve(&e, M_PI / 2 + 4.0);
+        ta_section_curve c = ellipse_curve(&e, M_PI / 2 + 4.0);
         expect_near("top of the exact circle", "v = pi/2 (tangent vertical)", c.t_top, M_PI / 2, 1e-12);
         ta_surface sw, tor;
         surface_of(&c, 38.0, slopes[k], &sw);
@@ -277,7 +277,7 @@ static void test_closed_form_top(void **state)
     const ellipse shapes[] = {{0.125, 0.125}, {0.30, 0.15}, {0.10, 0.30}, {0.5, 0.1}};
     int exact_tops = 0, spline_tops = 0;
     for (size_t k = 0; k < 4; k++) {
-        ta_curve c = ellipse_curve(&shapes[k], M_PI / 2 + 3.0);
+        ta_section_curve c = ellipse_curve(&shapes[k], M_PI / 2 + 3.0);
         ta_surface s;
         surface_of(&c, 38.0, 0.0, &s);
         const double R_O = 38.0, R_w = 38.0 - shapes[k].a, s0 = 42.78;
@@ -303,7 +303,7 @@ static void test_closed_form_top(void **state)
         ta_surface sp;
         char msg[256];
         assert_int_equal(ta_profile_surface(p, 38.0, 0.0, &sp, msg, sizeof msg), 0);
-        const ta_curve *pc = ta_profile_curve(p);
+        const ta_section_curve *pc = ta_profile_curve(p);
         double yO[6], yT[6];
         pc->eval(pc->ctx, pc->t_origin, yO);
         pc->eval(pc->ctx, pc->t_top, yT);
@@ -335,7 +335,7 @@ static void test_end_of_profile(void **state)
     (void)state;
     ellipse e = {0.125, 0.125};
     const double v_end = 60.0 * DEG, R = 38.0, r = 0.125, s0 = 39.81, g = TA_GRAVITY_MPS2;
-    ta_curve c = ellipse_curve(&e, v_end);
+    ta_section_curve c = ellipse_curve(&e, v_end);
     assert_true(c.t_top > c.t_end); /* no vertical tangent before the end */
     ta_surface s;
     surface_of(&c, R, 0.0, &s);
@@ -389,13 +389,13 @@ static void test_ellipse_exact_vs_spline(void **state)
     const ellipse shapes[] = {{0.30, 0.15}, {0.10, 0.30}};
     for (size_t k = 0; k < 2; k++) {
         ta_profile *p = profile_of(shapes[k].a, shapes[k].b, 0.005, 0.0, 3);
-        const ta_curve *pc = ta_profile_curve(p);
+        const ta_section_curve *pc = ta_profile_curve(p);
         double yO[6];
         pc->eval(pc->ctx, pc->t_origin, yO);
-        ta_curve c = ellipse_curve(&shapes[k], M_PI / 2 + 3.0);
+        ta_section_curve c = ellipse_curve(&shapes[k], M_PI / 2 + 3.0);
         /* start the exact curve where the spline starts (on the floor or on the ellipse) */
         c.t_origin = yO[0] < 0.0 ? yO[0] / shapes[k].a : asin(fmin(yO[0] / shapes[k].a, 1.0));
-        c.t_top = ta_curve_find_top(&c);
+        c.t_top = ta_section_curve_find_top(&c);
         ta_surface ex, sp;
         surface_of(&c, 38.0, 0.0, &ex);
         char msg[256];

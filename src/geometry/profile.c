@@ -63,7 +63,7 @@ struct ta_profile {
     double *my, *mz;   /* spline second derivatives at the knots (0 at both ends) */
     double noise_m, lambda;
     ta_profile_fit fit;
-    ta_curve curve;
+    ta_section_curve curve;
 };
 
 /* ---------------------------------------------------------------- checks */
@@ -386,11 +386,11 @@ static double nearest_t(const ta_profile *p, double y0, double z0)
 #define TOE_ANGLE 0.1 /* rad */
 
 /* First t >= from where the tangent's angle from the direction floor_rad
- * reaches angle (grid of TA_CURVE_TOP_GRID steps, then bisection); -1 if never. */
+ * reaches angle (grid of TA_SECTION_CURVE_TOP_GRID steps, then bisection); -1 if never. */
 static double first_turn(const ta_profile *p, double from, double floor_rad, double angle)
 {
     const double t_end = p->t[p->n - 1];
-    const int n = TA_CURVE_TOP_GRID;
+    const int n = TA_SECTION_CURVE_TOP_GRID;
     double yz[6], prev = from;
     for (int i = 1; i <= n; i++) {
         double t = from + (t_end - from) * i / n;
@@ -568,7 +568,7 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
     p->curve.ref_radius_m = p->fit.fillet_radius_m;
     p->curve.floor_dir[0] = cos(floor_rad);
     p->curve.floor_dir[1] = sin(floor_rad);
-    p->curve.t_top = ta_curve_find_top(&p->curve);
+    p->curve.t_top = ta_section_curve_find_top(&p->curve);
     p->fit.non_circularity = non_circularity(p);
     *out = p;
     return TA_OK;
@@ -583,7 +583,7 @@ void ta_profile_free(ta_profile *p)
 }
 
 const ta_profile_fit *ta_profile_get_fit(const ta_profile *p) { return &p->fit; }
-const ta_curve *ta_profile_curve(const ta_profile *p) { return &p->curve; }
+const ta_section_curve *ta_profile_curve(const ta_profile *p) { return &p->curve; }
 double ta_profile_noise_m(const ta_profile *p) { return p->noise_m; }
 double ta_profile_smoothing(const ta_profile *p) { return p->lambda; }
 size_t ta_profile_n_points(const ta_profile *p) { return p->n; }

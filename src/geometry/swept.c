@@ -27,7 +27,7 @@
 enum { D_SCALE, D_RO, D_PITCH, D_ZO };
 
 /* The curve scaled by k about its corner, at parameter t. */
-static void scaled(const ta_curve *c, double k, double t, double yz[6])
+static void scaled(const ta_section_curve *c, double k, double t, double yz[6])
 {
     c->eval(c->ctx, t, yz);
     yz[0] = c->corner_y_m + k * (yz[0] - c->corner_y_m);
@@ -40,7 +40,7 @@ static void scaled(const ta_curve *c, double k, double t, double yz[6])
 
 static void swept_eval(const ta_surface *s, double u, double v, ta_surface_frame *f)
 {
-    const ta_curve *c = s->shape_data;
+    const ta_section_curve *c = s->shape_data;
     double yz[6];
     scaled(c, s->derived[D_SCALE], c->t_origin + v, yz);
     const double su = sin(u), cu = cos(u);
@@ -83,7 +83,7 @@ static void swept_eval(const ta_surface *s, double u, double v, ta_surface_frame
 /* The floor: the line through O along floor_dir, swept like the curve. */
 static void swept_floor(const ta_surface *s, double u, ta_surface_frame *f)
 {
-    const ta_curve *c = s->shape_data;
+    const ta_section_curve *c = s->shape_data;
     swept_eval(s, u, 0.0, f);
     if (c->floor_dir[0] == 0.0 && c->floor_dir[1] == 0.0)
         return;
@@ -102,7 +102,7 @@ static void swept_floor(const ta_surface *s, double u, ta_surface_frame *f)
  * the latitude v). */
 static double swept_latitude(const ta_surface *s, double v)
 {
-    const ta_curve *c = s->shape_data;
+    const ta_section_curve *c = s->shape_data;
     double yz[6];
     c->eval(c->ctx, c->t_origin + v, yz);
     double a = atan2(yz[4], yz[1]);
@@ -119,7 +119,7 @@ static int fail(char *msg, size_t len, const char *what, double got)
 }
 
 /* Largest y of the scaled curve over its range (the plan radius must stay > 0). */
-static double max_y(const ta_curve *c, double k)
+static double max_y(const ta_section_curve *c, double k)
 {
     double m = -HUGE_VAL, yz[6];
     enum { N = 256 };
@@ -133,7 +133,7 @@ static double max_y(const ta_curve *c, double k)
 
 static int swept_build(const void *data, const double *p, ta_surface *s, char *msg, size_t len)
 {
-    const ta_curve *c = data;
+    const ta_section_curve *c = data;
     const double R0 = p[TA_SW_TURN_RADIUS], r = p[TA_SW_FILLET_RADIUS], beta = p[TA_SW_SLOPE];
     if (!(r > 0.0 && c->ref_radius_m > 0.0))
         return fail(msg, len, "the profile's fillet radius must be > 0 m", r);
@@ -178,7 +178,7 @@ static void swept_clamp_box(const void *data, double *lo, double *hi)
  * between the turn axis and the profile keeps R0 outside it. */
 static double swept_max_step(const void *data, const double *p, int i)
 {
-    const ta_curve *c = data;
+    const ta_section_curve *c = data;
     if (i == TA_SW_FILLET_RADIUS)
         return 0.5 * p[TA_SW_FILLET_RADIUS];
     if (i == TA_SW_TURN_RADIUS)
@@ -199,10 +199,10 @@ const ta_shape ta_shape_swept = {
     swept_max_step,
 };
 
-double ta_curve_find_top(const ta_curve *c)
+double ta_section_curve_find_top(const ta_section_curve *c)
 {
     double yz[6];
-    const int n = TA_CURVE_TOP_GRID;
+    const int n = TA_SECTION_CURVE_TOP_GRID;
     double t_prev = c->t_origin, d_prev;
     c->eval(c->ctx, t_prev, yz);
     d_prev = yz[1];
