@@ -19,16 +19,17 @@
 #include <sundials/sundials_context.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
-#include "ta_sim.h"
 
 /* A CVODE instance for y' = f(t, y), y0 giving the size, with the project's
- * method.  ewt == NULL: scalar tolerances settings->rel_tol, abs_tol; else the
- * weight function ewt (CVodeWFtolerances: a zero weight takes a component out
- * of the error test).  max_steps bounds the steps of one CVode call.  On
- * success returns the CVODE memory and its nonlinear solver in *nls (free both:
- * ta_cvode_free); on failure NULL with the reason in msg. */
-void *ta_cvode_create(SUNContext ctx, CVRhsFn f, N_Vector y0, void *user_data, const ta_sim_settings *settings,
-                      CVEwtFn ewt, SUNNonlinearSolver *nls, char *msg, size_t msg_len);
+ * method.  ewt == NULL: scalar tolerances rel_tol, abs_tol; else the weight
+ * function ewt (CVodeWFtolerances: a zero weight takes a component out of the
+ * error test; rel_tol, abs_tol unused).  max_steps bounds the steps of one
+ * CVode call.  y0's vector operations are replaced by compiled ones
+ * (ta_cvode_fast_serial_ops) before CVODE clones it.  On success returns the
+ * CVODE memory and its nonlinear solver in *nls (free both: ta_cvode_free);
+ * on failure NULL with the reason in msg. */
+void *ta_cvode_create(SUNContext ctx, CVRhsFn f, N_Vector y0, void *user_data, double rel_tol, double abs_tol,
+                      long max_steps, CVEwtFn ewt, SUNNonlinearSolver *nls, char *msg, size_t msg_len);
 void ta_cvode_free(void **cvode_mem, SUNNonlinearSolver *nls);
 
 /* Replace the operations of serial vector v (and of its future clones) by

@@ -27,10 +27,11 @@ void ta_cvode_free(void **cvode_mem, SUNNonlinearSolver *nls)
     }
 }
 
-void *ta_cvode_create(SUNContext ctx, CVRhsFn f, N_Vector y0, void *user_data, const ta_sim_settings *settings,
-                      CVEwtFn ewt, SUNNonlinearSolver *nls, char *msg, size_t msg_len)
+void *ta_cvode_create(SUNContext ctx, CVRhsFn f, N_Vector y0, void *user_data, double rel_tol, double abs_tol,
+                      long max_steps, CVEwtFn ewt, SUNNonlinearSolver *nls, char *msg, size_t msg_len)
 {
     *nls = NULL;
+    ta_cvode_fast_serial_ops(y0);
     int flag = 0;
     const char *step = "CVodeCreate";
     void *mem = CVodeCreate(CV_ADAMS, ctx);
@@ -44,7 +45,7 @@ void *ta_cvode_create(SUNContext ctx, CVRhsFn f, N_Vector y0, void *user_data, c
         flag = CVodeWFtolerances(mem, ewt);
     } else {
         step = "CVodeSStolerances";
-        flag = CVodeSStolerances(mem, settings->rel_tol, settings->abs_tol);
+        flag = CVodeSStolerances(mem, rel_tol, abs_tol);
     }
     if (flag != CV_SUCCESS)
         goto fail;
@@ -59,7 +60,7 @@ void *ta_cvode_create(SUNContext ctx, CVRhsFn f, N_Vector y0, void *user_data, c
     if ((flag = CVodeSetNonlinearSolver(mem, *nls)) != CV_SUCCESS)
         goto fail;
     step = "CVodeSetMaxNumSteps";
-    if ((flag = CVodeSetMaxNumSteps(mem, settings->max_steps)) != CV_SUCCESS)
+    if ((flag = CVodeSetMaxNumSteps(mem, max_steps)) != CV_SUCCESS)
         goto fail;
     /* CVODE prints its own error messages to stderr by default; the library must
      * not print, so errors are reported through return codes only. */
@@ -228,7 +229,8 @@ void ta_cvode_fast_serial_ops(N_Vector v)
     o->nvaddconst = op_addconst;
     o->nvdotprod = op_dotprod;
     o->nvmaxnorm = op_maxnorm;
-    o->nvwrmsnorm = op_wrmsnorm;
+    if (o->nvwrmsnorm == N_VWrmsNorm_Serial) /* not a norm of the caller's own */
+        o->nvwrmsnorm = op_wrmsnorm;
     o->nvlinearcombination = op_linearcombination;
     o->nvscaleaddmulti = op_scaleaddmulti;
 }

@@ -302,12 +302,12 @@ static ensemble *ensemble_for(ta_sim *sim, int k, int ns)
         return NULL;
     }
     N_VConst(0.0, e->y);
-    /* compiled vector operations and the block norm; CVODE's internal vectors
-     * are clones and inherit them */
+    /* compiled vector operations (ta_cvode_create) and the block norm;
+     * CVODE's internal vectors are clones and inherit them */
     ta_cvode_fast_serial_ops(e->y);
     e->y->ops->nvwrmsnorm = ns == 5 ? wrms_blocks5 : wrms_blocks6;
-    e->cvode = ta_cvode_create(sim->sunctx, rhs, e->y, sim, &sim->settings, weights, &e->nls, sim->error,
-                               sizeof sim->error);
+    e->cvode = ta_cvode_create(sim->sunctx, rhs, e->y, sim, sim->settings.rel_tol, sim->settings.abs_tol,
+                               sim->settings.max_steps, weights, &e->nls, sim->error, sizeof sim->error);
     if (!e->cvode) {
         ensemble_free(e);
         return NULL;

@@ -32,6 +32,7 @@
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include "ta_centreline.h"
+#include "ta_cvode.h"
 
 enum { NSTATE = 2, NROOT = 3 };
 enum { IW, IT };
@@ -321,26 +322,14 @@ ta_speed_solver *ta_speed_solver_create(const ta_speed_settings *settings, char 
     if (!sv->y)
         goto fail;
     N_VConst(1.0, sv->y);
-    step = "CVodeCreate";
-    sv->cvode = CVodeCreate(CV_ADAMS, sv->sunctx);
-    if (!sv->cvode)
-        goto fail;
-    step = "CVodeInit";
-    if ((flag = CVodeInit(sv->cvode, rhs, 0.0, sv->y)) != CV_SUCCESS)
-        goto fail;
-    step = "CVodeSStolerances";
-    if ((flag = CVodeSStolerances(sv->cvode, sv->settings.rel_tol, sv->settings.abs_tol)) != CV_SUCCESS)
-        goto fail;
-    step = "CVodeSetUserData";
-    if ((flag = CVodeSetUserData(sv->cvode, sv)) != CV_SUCCESS)
-        goto fail;
-    step = "SUNNonlinSol_FixedPoint";
-    sv->nls = SUNNonlinSol_FixedPoint(sv->y, 0, sv->sunctx);
-    if (!sv->nls)
-        goto fail;
-    step = "CVodeSetNonlinearSolver";
-    if ((flag = CVodeSetNonlinearSolver(sv->cvode, sv->nls)) != CV_SUCCESS)
-        goto fail;
+    /* the project's CVODE set-up (ta_cvode.h): Adams, fixed point, silent,
+     * compiled vector operations */
+    sv->cvode = ta_cvode_create(sv->sunctx, rhs, sv->y, sv, sv->settings.rel_tol, sv->settings.abs_tol,
+                                sv->settings.max_steps, NULL, &sv->nls, msg, msg_len);
+    if (!sv->cvode) {
+        ta_speed_solver_free(sv);
+        return NULL;
+    }
     step = "CVodeRootInit";
     if ((flag = CVodeRootInit(sv->cvode, NROOT, roots)) != CV_SUCCESS)
         goto fail;
@@ -351,12 +340,6 @@ ta_speed_solver *ta_speed_solver_create(const ta_speed_settings *settings, char 
     /* w' or the load slope can be exactly 0 at a piece's start (a balanced curve) */
     step = "CVodeSetNoInactiveRootWarn";
     if ((flag = CVodeSetNoInactiveRootWarn(sv->cvode)) != CV_SUCCESS)
-        goto fail;
-    step = "CVodeSetMaxNumSteps";
-    if ((flag = CVodeSetMaxNumSteps(sv->cvode, sv->settings.max_steps)) != CV_SUCCESS)
-        goto fail;
-    step = "CVodeSetErrFile";
-    if ((flag = CVodeSetErrFile(sv->cvode, NULL)) != CV_SUCCESS)
         goto fail;
     return sv;
 
