@@ -263,6 +263,7 @@ static double critical_grid(size_t i, double max_deg)
 }
 
 enum { CRIT_CHUNK = 32 }; /* scan angles simulated per batch beyond what is known */
+enum { CRIT_ROUND = 4 };  /* grid angles per input and round of ta_smallest_critical_angle */
 
 /* Scan for the first cell [lo, hi] with h_z(lo) < threshold <= h_z(hi),
  * simulating the grid CRIT_CHUNK angles at a time beyond the table.  *state:
@@ -405,34 +406,33 @@ ta_status ta_smallest_critical_angle(ta_sim *sim, const ta_sim_input *inputs, si
     ta_status st = check_critical_args(threshold_m, max_deg, msg, msg_len);
     if (st != TA_OK || n == 0)
         return st;
-    /* The scans of every input, CRIT_CHUNK grid angles of each per round, as
-     * one batch per round (ta_sim_run_batch keeps an input's angles together). */
+    /* The smallest first crossing over the inputs is the first grid angle at
+     * which any input reaches the threshold, so the inputs are scanned in
+     * lockstep, CRIT_ROUND grid angles of each per round (one batch, angle by
+     * angle so that an ensemble holds similar contacts), until a round has a
+     * crossing; the inputs that cross later cannot hold the smallest. */
     size_t grid = critical_grid_size(max_deg);
     int *state = calloc(n, sizeof *state);
     size_t *first = calloc(n, sizeof *first); /* grid index of the first angle reaching the threshold */
-    ta_sim_input *in = malloc(n * CRIT_CHUNK * sizeof *in);
-    ta_sim_result *r = malloc(n * CRIT_CHUNK * sizeof *r);
-    ta_status *stat = malloc(n * CRIT_CHUNK * sizeof *stat);
-    size_t *owner = malloc(n * CRIT_CHUNK * sizeof *owner), *gidx = malloc(n * CRIT_CHUNK * sizeof *gidx);
+    ta_sim_input *in = malloc(n * CRIT_ROUND * sizeof *in);
+    ta_sim_result *r = malloc(n * CRIT_ROUND * sizeof *r);
+    ta_status *stat = malloc(n * CRIT_ROUND * sizeof *stat);
+    size_t *owner = malloc(n * CRIT_ROUND * sizeof *owner), *gidx = malloc(n * CRIT_ROUND * sizeof *gidx);
     if (!state || !first || !in || !r || !stat || !owner || !gidx) {
         st = ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory for %zu critical-angle scans", n);
         goto done;
     }
-    for (size_t g0 = 0; g0 < grid; g0 += CRIT_CHUNK) {
+    bool crossed = false;
+    for (size_t g0 = 0; g0 < grid && !crossed; g0 += CRIT_ROUND) {
         size_t k = 0;
-        for (size_t p = 0; p < n; p++) {
-            if (state[p])
-                continue;
-            for (size_t g = g0; g < grid && g < g0 + CRIT_CHUNK; g++) {
+        for (size_t g = g0; g < grid && g < g0 + CRIT_ROUND; g++)
+            for (size_t p = 0; p < n; p++) {
                 in[k] = inputs[p];
                 in[k].entry_angle_rad = critical_grid(g, max_deg) * M_PI / 180.0;
                 owner[k] = p;
                 gidx[k] = g;
                 k++;
             }
-        }
-        if (k == 0)
-            break;
         st = ta_sim_run_batch(sim, in, k, r, stat);
         *simulations += (long)k;
         if (st != TA_OK) {
@@ -449,6 +449,7 @@ ta_status ta_smallest_critical_angle(ta_sim *sim, const ta_sim_input *inputs, si
             if (!state[p] && r[i].zenith_height_m >= threshold_m) {
                 state[p] = 1;
                 first[p] = gidx[i];
+                crossed = true;
             }
         }
     }

@@ -87,6 +87,7 @@ typedef struct {
     double energy0, momentum0;
     double atol[NS_MAX]; /* absolute tolerance per state (see integrate) */
     double t_back, n_back; /* N/m one step further back, for the grazing test */
+    double n_rhs, speed_rhs; /* N/m and |vel| at the last right-hand side evaluation */
     int have_back;
 } traj;
 
@@ -199,7 +200,7 @@ static void eval_events(const ta_sim_input *in, const double *y, double h[NEVENT
 static int rhs(sunrealtype t, N_Vector yv, N_Vector ydot, void *user)
 {
     (void)t;
-    const ta_sim *sim = user;
+    ta_sim *sim = user;
     const int ns = sim->cur->ns, cap = sim->cur->cap;
     const double *y = NV_DATA_S(yv);
     double *d = NV_DATA_S(ydot);
@@ -220,6 +221,8 @@ static int rhs(sunrealtype t, N_Vector yv, N_Vector ydot, void *user)
         di[IUP] = m.udd;
         di[IVP] = m.vdd;
         di[IPATH] = m.speed;
+        sim->tr[i].n_rhs = m.n_per_m;
+        sim->tr[i].speed_rhs = m.speed;
         if (ns > IFWORK)
             di[IFWORK] = in->friction_coeff * fmax(m.n_per_m, 0.0) * m.speed;
         bad |= !(isfinite(m.udd) && isfinite(m.vdd));
@@ -635,8 +638,17 @@ static int check_events(ta_sim *sim, taylor *p, int i, int batch_index, double t
                         const double *y_tn, long steps, long rhs_evals, double *t_event)
 {
     traj *tr = &sim->tr[i];
+    /* The event functions at the step's end.  N/m and |vel| come from the last
+     * right-hand side evaluation, at the corrector's last iterate, which
+     * differs from y(t_n) by less than the convergence test allows (a small
+     * fraction of the tolerances): it decides only whether an event may have
+     * happened; where it has, the events are located on exact evaluations. */
     double h[NEVENT];
-    eval_events(tr->in, y_tn, h);
+    h[EV_CONTACT] = tr->n_rhs;
+    h[EV_TOP] = tr->in->surface.v_top_rad - y_tn[IV];
+    h[EV_FLOOR] = y_tn[IV];
+    h[EV_STOPPED] = tr->in->friction_coeff > 0.0 ? tr->speed_rhs - STOP_FRACTION * tr->in->speed_mps : 1.0;
+    h[EV_END] = tr->in->surface.has_v_end ? tr->in->surface.v_end - y_tn[IV] : 1.0;
     int crossed[NEVENT] = {0}, any = 0;
     for (int ev = 0; ev < NEVENT; ev++) {
         int armed = ev != EV_FLOOR || tr->floor_armed;
