@@ -3,6 +3,7 @@
 #   make audit      build, then audit every track in tracks/ into reports/ (the main job)
 #   make check      build and run every test
 #   make sanitize   build and run the tests under ASan + UBSan
+#   make tsan       the threaded audit under ThreadSanitizer (--jobs 1 and 4 byte-identical)
 #   make bench      benchmarks (simulation cost, sweep, full audit)
 #   make deps       install the Debian packages the project needs (as root)
 #   make fuzz       libFuzzer harnesses (tests/fuzz/) under ASan + UBSan, FUZZ_SECONDS each
@@ -36,6 +37,8 @@ LIB      := $(BUILD)/libtrackaudit.a
 BIN      := $(BUILD)/trackaudit
 DEPS_OK  := $(BUILD)/.deps-ok
 
+
+.PHONY: tsan
 .PHONY: all deps audit check sanitize bench clean fuzz fuzz-build fuzz-deps valgrind valgrind-deps
 all: $(BIN) $(LIB)
 
@@ -105,6 +108,18 @@ reports: $(BIN)
 # Each tests/test_*.c is a cmocka program; tests/*.sh drive the command line.
 check: $(TESTS) $(BIN)
 	@BIN=$(BIN) BUILD=$(BUILD) sh tests/run_all.sh $(TESTS)
+
+# ThreadSanitizer on the threaded audit: the threads test and the command line
+# with --jobs 1 and --jobs 4, whose reports must be byte-identical.
+TSAN_BUILD := build/tsan
+tsan:
+	$(MAKE) BUILD=$(TSAN_BUILD) OPT="-O1 -fsanitize=thread -fno-omit-frame-pointer" LDFLAGS="-fsanitize=thread" \
+	  $(TSAN_BUILD)/tests/test_worst_case $(TSAN_BUILD)/trackaudit
+	TSAN_OPTIONS="halt_on_error=1 exitcode=66" ./$(TSAN_BUILD)/tests/test_worst_case >/dev/null
+	@set -e; for j in 1 4; do rc=0; TSAN_OPTIONS="halt_on_error=1 exitcode=66" SOURCE_DATE_EPOCH=$(REPORTS_EPOCH) \
+	  ./$(TSAN_BUILD)/trackaudit audit tracks/*.yaml --jobs $$j --format json -o $(TSAN_BUILD)/jobs$$j.json || rc=$$?; \
+	  [ $$rc -le 1 ] || { echo "tsan: trackaudit --jobs $$j exited $$rc"; exit 1; }; done; \
+	cmp $(TSAN_BUILD)/jobs1.json $(TSAN_BUILD)/jobs4.json && echo "tsan: no data races; --jobs 1 and 4 give the same report"
 
 sanitize:
 	$(MAKE) BUILD=build/sanitize OPT="-O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" \

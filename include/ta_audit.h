@@ -49,7 +49,7 @@ typedef struct {
 } ta_params;
 
 /* The worst case over the tolerance box times the entry-angle envelope (issue 4):
- * the largest h_z - h_w, found by NLopt GN_DIRECT_L (fixed budget) over the box,
+ * the largest h_z - h_w, found by DIRECT-L (fixed budget, batched) over the box,
  * a LN_BOBYQA polish from the best point, and every corner of the box. */
 typedef struct {
     bool computed;                    /* false: no tolerances, the nominal result is the worst case */

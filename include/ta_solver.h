@@ -21,10 +21,10 @@
 #define TA_ENVELOPE_MAX_EVALS 200      /* BOBYQA polish budget around the scan's best cell */
 
 /* worst case over the tolerance box (src/audit/worst_case.c) */
-#define TA_WC_GLOBAL_METHOD "NLopt GN_DIRECT_L"
-#define TA_WC_DIRECT_EVALS 300         /* DIRECT_L evaluation budget */
+#define TA_WC_GLOBAL_METHOD "DIRECT-L (Gablonsky and Kelley; each iteration's points as one batch)"
+#define TA_WC_DIRECT_EVALS 300         /* DIRECT-L evaluation budget */
 #define TA_WC_POLISH_METHOD "NLopt LN_BOBYQA"
 #define TA_WC_POLISH_EVALS 120         /* BOBYQA polish budget from the best point */
-#define TA_WC_XTOL_REL 1e-10           /* relative x tolerance of both */
+#define TA_WC_XTOL_REL 1e-10           /* relative x tolerance of the polish (DIRECT-L runs its budget) */
 
 #endif

@@ -34,7 +34,7 @@ for t in tracks/*.yaml; do
   grep -qF "| date (UTC) | $when |" "$md" && ok || no "$md: date $when missing"
   for w in "trackaudit 0.1.0" "CVODE, Adams-Moulton, fixed-point" "accuracy target 1e-06 relative on h_z and s_lz" "rtol 5e-08, atol 5e-08, at most 200000 steps" \
            "NLopt LN_COBYLA" "x tolerance 1e-07 deg" "scan every 0.25 deg" "NLopt LN_BOBYQA polish around" \
-           "NLopt GN_DIRECT_L (300 evaluations), NLopt LN_BOBYQA polish (120 evaluations)"; do
+           "DIRECT-L (Gablonsky and Kelley; each iteration's points as one batch) (300 evaluations), NLopt LN_BOBYQA polish (120 evaluations)"; do
     grep -qF "$w" "$html" && grep -qF "$w" "$md" && ok || no "$name: trail lacks '$w'"
   done
 done

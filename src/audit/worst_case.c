@@ -11,7 +11,8 @@
  * same numbers to the last digit:
  *   1. every corner of the box (h_z is monotone in speed and angle over most of
  *      the envelope, so corners are where the worst case usually sits);
- *   2. NLopt GN_DIRECT_L over the box, TA_WC_DIRECT_EVALS evaluations;
+ *   2. DIRECT-L over the box, TA_WC_DIRECT_EVALS evaluations, each iteration's
+ *      points as one batch (direct_search);
  *   3. NLopt LN_BOBYQA from the best point so far, TA_WC_POLISH_EVALS evaluations.
  * Every evaluation competes for the maximum, so the result is at least as bad
  * as every corner and every point DIRECT tried.
@@ -129,6 +130,180 @@ static ta_status run_nlopt(wc_ctx *c, nlopt_algorithm alg, int maxeval, double *
     return TA_OK;
 }
 
+/* ------------------------------------------------- batched DIRECT-L */
+
+/* DIRECT (Jones, Perttunen and Stuckman 1993) in its locally biased form
+ * DIRECT-L (Gablonsky and Kelley 2001): the box scaled to the unit cube is
+ * divided into hyperrectangles, each sampled at its centre; every iteration
+ * divides the "potentially optimal" ones (the best of each size on the lower
+ * right convex hull of size against value, size = longest side, at most one per
+ * size) by sampling their centre +- a third of a longest side along every
+ * longest side, splitting first where the samples are best.  The samples of
+ * one iteration are independent and run as one batch (NLopt's GN_DIRECT_L
+ * would ask for them one at a time).  Minimises -h_z. */
+enum { DIRECT_MAX_RECT = TA_WC_DIRECT_EVALS + 2 * NPAR + 2 };
+
+typedef struct {
+    double x[NPAR]; /* centre, unit cube, active dimensions */
+    int level[NPAR]; /* side along dimension k is 3^-level[k] */
+    double f;
+} drect;
+
+static int drect_min_level(const drect *r, int n)
+{
+    int m = r->level[0];
+    for (int k = 1; k < n; k++)
+        if (r->level[k] < m)
+            m = r->level[k];
+    return m;
+}
+
+/* Simulate the unit-cube points u[0..n) as one batch; f[i] = -h_z. */
+static ta_status direct_eval(wc_ctx *c, const double (*u)[NPAR], int n, double *f, char *msg, size_t len)
+{
+    static _Thread_local double full[2 * NPAR * DIRECT_MAX_RECT][NPAR];
+    static _Thread_local ta_sim_input in[2 * NPAR * DIRECT_MAX_RECT];
+    static _Thread_local ta_sim_result r[2 * NPAR * DIRECT_MAX_RECT];
+    for (int i = 0; i < n; i++) {
+        double x[NPAR];
+        for (int k = 0; k < c->n_active; k++) {
+            int a = c->active[k];
+            x[k] = c->lo[a] + (c->hi[a] - c->lo[a]) * u[i][k];
+        }
+        to_full(c, x, full[i]);
+        if (input_at(c, full[i], &in[i], msg, len) != 0)
+            return TA_ERR_NUMERIC;
+        in[i].entry_angle_rad = full[i][0] * M_PI / 180.0;
+    }
+    ta_status st = ta_sim_run_batch(c->sim, in, (size_t)n, r, NULL);
+    c->simulations += n;
+    if (st != TA_OK)
+        return ta_fail(msg, len, st, "a simulation failed during the worst-case search: %s", ta_sim_error(c->sim));
+    for (int i = 0; i < n; i++) {
+        if (r[i].zenith_height_m > c->best_h) {
+            c->best_h = r[i].zenith_height_m;
+            memcpy(c->best, full[i], sizeof c->best);
+        }
+        f[i] = -r[i].zenith_height_m;
+    }
+    return TA_OK;
+}
+
+static ta_status direct_search(wc_ctx *c, int budget, char *msg, size_t len)
+{
+    const int n = c->n_active;
+    static _Thread_local drect rect[DIRECT_MAX_RECT];
+    static _Thread_local double pts[2 * NPAR * DIRECT_MAX_RECT][NPAR];
+    static _Thread_local double fv[2 * NPAR * DIRECT_MAX_RECT];
+    int nr = 1, evals = 1;
+    for (int k = 0; k < n; k++) {
+        rect[0].x[k] = 0.5;
+        rect[0].level[k] = 0;
+        pts[0][k] = 0.5;
+    }
+    ta_status st = direct_eval(c, (const double (*)[NPAR])pts, 1, fv, msg, len);
+    if (st != TA_OK)
+        return st;
+    rect[0].f = fv[0];
+    while (evals < budget) {
+        /* the best rectangle of each size (size = longest side = 3^-min level) */
+        int best_of[64], n_sizes = 0, size_level[64];
+        double f_min = rect[0].f;
+        for (int i = 0; i < nr; i++) {
+            if (rect[i].f < f_min)
+                f_min = rect[i].f;
+            int l = drect_min_level(&rect[i], n), g;
+            for (g = 0; g < n_sizes && size_level[g] != l; g++)
+                ;
+            if (g == n_sizes) {
+                if (n_sizes == 64)
+                    continue;
+                size_level[n_sizes] = l;
+                best_of[n_sizes++] = i;
+            } else if (rect[i].f < rect[best_of[g]].f) {
+                best_of[g] = i;
+            }
+        }
+        /* potentially optimal: some K > 0 makes it the best of f - K d, by at
+         * least 1e-4 |f_min| below f_min (Jones' epsilon) */
+        int chosen[64], n_chosen = 0;
+        for (int g = 0; g < n_sizes; g++) {
+            double dg = pow(3.0, -size_level[g]), fg = rect[best_of[g]].f;
+            double k_lo = 0.0, k_hi = INFINITY;
+            for (int h = 0; h < n_sizes; h++) {
+                if (h == g)
+                    continue;
+                double dh = pow(3.0, -size_level[h]), fh = rect[best_of[h]].f;
+                if (dh < dg)
+                    k_lo = fmax(k_lo, (fg - fh) / (dg - dh));
+                else
+                    k_hi = fmin(k_hi, (fh - fg) / (dh - dg));
+            }
+            if (!(k_lo <= k_hi && k_hi > 0.0))
+                continue;
+            if (isfinite(k_hi) && !(fg - k_hi * dg <= f_min - 1e-4 * fabs(f_min)))
+                continue;
+            chosen[n_chosen++] = best_of[g];
+        }
+        if (n_chosen == 0)
+            break;
+        /* sample every chosen rectangle along its longest sides, within budget */
+        int np = 0, first_pt[64], n_dims[64], dims[64][NPAR], n_div = 0;
+        for (int j = 0; j < n_chosen; j++) {
+            drect *r = &rect[chosen[j]];
+            int l = drect_min_level(r, n), nd = 0;
+            for (int k = 0; k < n; k++)
+                if (r->level[k] == l)
+                    dims[n_div][nd++] = k;
+            if (evals + np + 2 * nd > budget || nr + n_div + 2 * nd > DIRECT_MAX_RECT)
+                break;
+            double delta = pow(3.0, -(l + 1));
+            first_pt[n_div] = np;
+            n_dims[n_div] = nd;
+            for (int q = 0; q < nd; q++)
+                for (int sgn = 0; sgn < 2; sgn++) {
+                    memcpy(pts[np], r->x, sizeof pts[np]);
+                    pts[np][dims[n_div][q]] += sgn ? -delta : delta;
+                    np++;
+                }
+            chosen[n_div++] = chosen[j];
+        }
+        if (n_div == 0)
+            break;
+        st = direct_eval(c, (const double (*)[NPAR])pts, np, fv, msg, len);
+        if (st != TA_OK)
+            return st;
+        evals += np;
+        /* divide: along the longest sides in order of the better sample */
+        for (int j = 0; j < n_div; j++) {
+            drect *r = &rect[chosen[j]];
+            int nd = n_dims[j], order[NPAR];
+            double w[NPAR];
+            for (int q = 0; q < nd; q++) {
+                order[q] = q;
+                w[q] = fmin(fv[first_pt[j] + 2 * q], fv[first_pt[j] + 2 * q + 1]);
+            }
+            for (int a = 1; a < nd; a++) /* insertion sort: stable, ties keep dimension order */
+                for (int b = a; b > 0 && w[order[b]] < w[order[b - 1]]; b--) {
+                    int t = order[b];
+                    order[b] = order[b - 1];
+                    order[b - 1] = t;
+                }
+            for (int q = 0; q < nd; q++) {
+                int k = dims[j][order[q]];
+                r->level[k]++;
+                for (int sgn = 0; sgn < 2; sgn++) {
+                    drect *child = &rect[nr++];
+                    *child = *r;
+                    memcpy(child->x, pts[first_pt[j] + 2 * order[q] + sgn], sizeof child->x);
+                    child->f = fv[first_pt[j] + 2 * order[q] + sgn];
+                }
+            }
+        }
+    }
+    return TA_OK;
+}
+
 static void params_from(const wc_ctx *c, const double *full, double wall, ta_params *p)
 {
     memset(p, 0, sizeof *p);
@@ -222,7 +397,7 @@ ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_p
         double x[NPAR];
         for (int k = 0; k < c.n_active; k++)
             x[k] = 0.5 * (c.lo[c.active[k]] + c.hi[c.active[k]]);
-        ta_status st = run_nlopt(&c, NLOPT_GN_DIRECT_L, TA_WC_DIRECT_EVALS, x, msg, msg_len);
+        ta_status st = direct_search(&c, TA_WC_DIRECT_EVALS, msg, msg_len);
         if (st != TA_OK)
             return st;
         for (int k = 0; k < c.n_active; k++)
