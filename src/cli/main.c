@@ -6,6 +6,7 @@
 
 #include "cli_error.h"
 #include "commands.h"
+#include "output_file.h"
 
 static void usage(FILE *out)
 {
@@ -20,6 +21,7 @@ static void usage(FILE *out)
           "  sweep                    a range of entry angles (the paper's Fig. 6)\n"
           "  critical                 the smallest entry angle whose flight reaches the wall\n"
           "  sensitivity              elasticities of the zenith height and the critical angle\n"
+          "  fit-profile FILE.csv     fit floor, wall and a circular fillet to a measured cross-section\n"
           "  speed TRACK.yaml         predicted speed and load along the track's centreline\n"
           "  calibrate TRACK.yaml     fit friction and drag area to the track's split times\n"
           "\n"
@@ -29,7 +31,7 @@ static void usage(FILE *out)
           out);
 }
 
-int main(int argc, char **argv)
+static int run(int argc, char **argv)
 {
     if (argc < 2) {
         usage(stderr);
@@ -56,10 +58,25 @@ int main(int argc, char **argv)
         return cmd_audit(argc, argv);
     if (strcmp(cmd, "validate") == 0)
         return cmd_validate(argc, argv);
+    if (strcmp(cmd, "fit-profile") == 0)
+        return cmd_fit_profile(argc, argv);
     if (strcmp(cmd, "speed") == 0)
         return cmd_speed(argc, argv);
     if (strcmp(cmd, "calibrate") == 0)
         return cmd_calibrate(argc, argv);
     cli_error(NULL, "unknown command '%s' (see 'trackaudit --help')", cmd);
     return 2;
+}
+
+int main(int argc, char **argv)
+{
+    /* a closed stdout makes writes fail (and is reported), never sends them
+     * into the first file the run opens */
+    output_guard_std_fds();
+    int rc = run(argc, argv);
+    /* every write to stdout is checked, the last ones at fflush/fclose: a
+     * failure is a message and exit 2, as in GNU coreutils' close_stdout */
+    if (output_close_stdout() != 0)
+        rc = CLI_EXIT_INPUT;
+    return rc;
 }
