@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "doc_common.h"
+#include "speed_report.h"
 #include "ta_document.h"
 #include "ta_report.h"
 #include "ta_search.h"
@@ -108,6 +109,7 @@ void ta_write_audit_text(FILE *out, const ta_audit_run *run)
             if (worst_case_text(f, line, sizeof line))
                 fprintf(out, "          %s\n", line);
         }
+        speed_report_text(out, a, run->rules);
     }
     size_t n, pass, fail;
     ta_audit_totals(run, &n, &pass, &fail);
