@@ -298,26 +298,30 @@ static bool attach(builder *b, ta_yf_node *n, ta_status *st)
     return true;
 }
 
-static void check_tag(builder *b, struct fy_token *tag, const struct fy_mark *m)
+/* Tags are refused, and anchors like aliases (tracks/README.md): a lone "&x"
+ * would otherwise pass unnoticed.  what: "tags", sigil: how the token is written. */
+static void refuse_token(builder *b, struct fy_token *tok, const struct fy_mark *m, const char *what,
+                         const char *sigil, const char *advice)
 {
-    if (!tag)
+    if (!tok)
         return;
     char s[SHOW_BUF + 16];
-    show_token(s, sizeof s, tag);
+    show_token(s, sizeof s, tok);
+    const struct fy_mark *tm = fy_token_start_mark(tok); /* the token itself, else its node */
+    if (tm)
+        m = tm;
     ta_yf_node at = { .line = m ? m->line + 1 : 0, .col = m ? m->column + 1 : 0 };
-    ta_yf_error(b->c, &at, "", "YAML tags are not supported (got '%s')", s);
+    ta_yf_error(b->c, &at, "", "YAML %s are not supported (got '%s%s')%s", what, sigil, s, advice);
 }
 
-/* Anchors are refused like aliases (tracks/README.md): a lone "&x" would
- * otherwise pass unnoticed. */
+static void check_tag(builder *b, struct fy_token *tag, const struct fy_mark *m)
+{
+    refuse_token(b, tag, m, "tags", "", "");
+}
+
 static void check_anchor(builder *b, struct fy_token *anchor, const struct fy_mark *m)
 {
-    if (!anchor)
-        return;
-    char s[SHOW_BUF + 16];
-    show_token(s, sizeof s, anchor);
-    ta_yf_node at = { .line = m ? m->line + 1 : 0, .col = m ? m->column + 1 : 0 };
-    ta_yf_error(b->c, &at, "", "YAML anchors are not supported (got '&%s'); write the value out", s);
+    refuse_token(b, anchor, m, "anchors", "&", "; write the value out");
 }
 
 /* One event; false: stop. */

@@ -1,0 +1,7 @@
+# a lone anchor, refused like aliases (issue 9, 8)
+name: &x Whistler
+speeds: {measured_max: 42.78}
+turns:
+  - name: "16"
+    sections:
+      - {id: a, turn_radius: 38, fillet_radius: 0.125, in_bend: true, exit_wall_height: 1.0}
