@@ -21,6 +21,7 @@ static void usage(FILE *out)
           "  sweep                    a range of entry angles (the paper's Fig. 6)\n"
           "  critical                 the smallest entry angle whose flight reaches the wall\n"
           "  sensitivity              elasticities of the zenith height and the critical angle\n"
+          "  fit-profile FILE.csv     fit floor, wall and a circular fillet to a measured cross-section\n"
           "  speed TRACK.yaml         predicted speed and load along the track's centreline\n"
           "  calibrate TRACK.yaml     fit friction and drag area to the track's split times\n"
           "\n"
@@ -57,6 +58,8 @@ static int run(int argc, char **argv)
         return cmd_audit(argc, argv);
     if (strcmp(cmd, "validate") == 0)
         return cmd_validate(argc, argv);
+    if (strcmp(cmd, "fit-profile") == 0)
+        return cmd_fit_profile(argc, argv);
     if (strcmp(cmd, "speed") == 0)
         return cmd_speed(argc, argv);
     if (strcmp(cmd, "calibrate") == 0)
