@@ -13,7 +13,7 @@
  *      fillet radius in straights);
  * and gives PASS only if the flight is contained over the whole envelope and
  * no policy is violated.  A square corner (fillet radius 0) launches nothing:
- * the wall's impulse is horizontal (physics.md section 7); its finding carries
+ * the wall's impulse is horizontal (doc/physics.md section 7); its finding carries
  * the lateral impact speed and the equivalent fall height instead.
  */
 #ifndef TA_AUDIT_H
@@ -101,7 +101,7 @@ typedef struct {
     double containment_margin_m;      /* exit wall - required wall; <= 0 means not contained */
     bool has_height_at_exit_wall;     /* the section gives exit_wall_distance and the worst angle launches */
     double height_at_exit_wall_m;     /* flight height when the worst-angle path has covered that distance
-                                         (physics.md section 7; information, the verdict uses the zenith;
+                                         (doc/physics.md section 7; information, the verdict uses the zenith;
                                          0 when it is back on the floor before the wall) */
     double lateral_impact_speed_mps;  /* s sin(gamma_max): speed into the wall at the envelope's largest angle */
     double impact_fall_height_m;      /* (s sin gamma_max)^2 / (2 g): the equivalent fall */

@@ -1,5 +1,5 @@
 /*
- * ta_centreline.h - speed and load along a track's centreline (physics.md
+ * ta_centreline.h - speed and load along a track's centreline (doc/physics.md
  * section 9; Mossner et al. 2011, J. Biomech. 44: 892-896).
  *
  * The sled is a point moving along the centreline.  With s the station (arc

@@ -1,6 +1,6 @@
 /*
  * ta_figures.h - the data behind a report's figures, computed in the audit
- * layer so that writers only draw (style.md: writers compute nothing).
+ * layer so that writers only draw (writers format what was computed and compute nothing, ta_report.h).
  *
  * For a section with a fillet, from its finding and the rules:
  *   - the zenith height against the entry angle (the paper's Fig. 6c): a sweep

@@ -21,7 +21,7 @@
 /* Smallest fillet radius other than 0 (a square corner): a luge runner's edge
  * is about 3 mm wide, and below about 1 mm the particle model's launch (which
  * tends to (s0 sin gamma)^2 / 2g as r -> 0, with meganewton contact forces) is
- * no prediction at all (physics.md section 7).  Also keeps CVODE's time scales
+ * no prediction at all (doc/physics.md section 7).  Also keeps CVODE's time scales
  * (r / s0) far above its tolerances. */
 #define TA_MIN_FILLET_RADIUS_M 1e-3
 /* Smallest entry angle simulated: below it the runner's excursion up the fillet
@@ -100,6 +100,14 @@ typedef enum {
     TA_SPEED_PREDICTED_MAX = 3, /* the predicted maximum over the centreline (issue 11) */
     TA_SPEED_PREDICTED_LOCAL = 4 /* the prediction at the section's station */
 } ta_speed_basis;
+#define TA_SPEED_BASIS_COUNT 5
+
+/* One table (src/io/speed_basis.c): the name in rules files and JSON
+ * ("measured_max"), the reports' words ("measured maximum"), and where the
+ * speed is read ("speeds.measured_max"). */
+const char *ta_speed_basis_name(ta_speed_basis b);
+const char *ta_speed_basis_text(ta_speed_basis b);
+const char *ta_speed_basis_source(ta_speed_basis b);
 
 typedef enum {
     TA_CRITERION_ZENITH = 0,    /* zenith height + margin must not exceed the exit wall height */

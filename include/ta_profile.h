@@ -1,5 +1,5 @@
 /*
- * ta_profile.h - measured cross-sections (physics.md section 8).
+ * ta_profile.h - measured cross-sections (doc/physics.md section 8).
  *
  * A profile is a plane curve (y, z): y horizontal, positive towards the inside
  * wall (the turn axis), z up, any origin, ordered from the floor to the top of

@@ -1,7 +1,7 @@
 /*
  * ta_sim.h - a particle sliding on a fillet surface, integrated by SUNDIALS CVODE.
  *
- * The model is physics.md section 3: a frictionless (optionally Coulomb-friction)
+ * The model is doc/physics.md section 3: a frictionless (optionally Coulomb-friction)
  * point mass on r(u, v) under gravity.  With q = (u, v), A = [r_u r_v] and
  * h = r_uu u'^2 + 2 r_uv u'v' + r_vv v'^2:
  *
@@ -39,7 +39,8 @@ typedef enum {
 } ta_event;
 
 /* "top_of_fillet", "contact_lost", "returned_to_floor", "end_of_profile" */
-const char *ta_event_name(ta_event e);
+const char *ta_event_name(ta_event e); /* "top_of_fillet", ... (JSON, CSV, terminal) */
+const char *ta_event_text(ta_event e); /* "top of fillet", ... (the HTML and Markdown reports) */
 
 /* What is simulated.  All SI; the entry angle is in radians here. */
 typedef struct {
@@ -164,7 +165,7 @@ const ta_sim_settings *ta_sim_get_settings(const ta_sim *sim);
 long ta_sim_count(const ta_sim *sim);
 
 /*
- * Closed-form reduction for a level floor (physics.md section 4): energy and
+ * Closed-form reduction for a level floor (doc/physics.md section 4): energy and
  * angular momentum conservation reduce contact to one variable,
  *   r^2 v'^2 = F(v) = s0^2 - 2 g r (1 - cos v) - L^2 / rho^2,  L = R s0 cos(gamma),
  * and the release latitude is the first v in (0, pi/2] where N = 0 or F = 0.

@@ -112,10 +112,10 @@ int ta_shape_param_index(const ta_shape *shape, const char *name);
 extern const ta_shape ta_shape_quarter_circle;
 enum { TA_QC_TURN_RADIUS = 0, TA_QC_FILLET_RADIUS = 1, TA_QC_SLOPE = 2 };
 
-/* Torus: floor slope 0 (physics.md section 2).  Requires 0 < r < R. */
+/* Torus: floor slope 0 (doc/physics.md section 2).  Requires 0 < r < R. */
 void ta_surface_torus(ta_surface *s, double turn_radius_m, double fillet_radius_m);
 
-/* Helical tube: the torus swept down a floor of slope beta (physics.md section 5),
+/* Helical tube: the torus swept down a floor of slope beta (doc/physics.md section 5),
  * z gains -p u with p = R tan(beta).  beta = 0 gives exactly the torus. */
 void ta_surface_helical_tube(ta_surface *s, double turn_radius_m, double fillet_radius_m,
                              double slope_rad);

@@ -1,12 +1,12 @@
 # Pre-homologation review of a new track from its design alone: the audit speed
-# is the speed trackaudit predicts along the centreline (physics.md section 9,
+# is the speed trackaudit predicts along the centreline (doc/physics.md section 9,
 # Mossner et al. 2011), not the designer's, and the track's top speed and curve
 # loads are held to the published limits.  Containment and the fillet policy are
 # those of rules/containment.yaml.
 #   - 37.5 m/s (135 km/h): the maximum speed the FIL set for new luge tracks (its
-#     instruction for Sochi), as physics.md section 9 quotes it;
+#     instruction for Sochi), as doc/physics.md section 9 quotes it;
 #   - 4.5 g: the largest curve load, from national luge track rules based on the
-#     FIL's, as physics.md section 9 quotes it;
+#     FIL's, as doc/physics.md section 9 quotes it;
 #   - the design-speed tolerance is an assumption (below).
 name: trackaudit homologation (predicted speed)
 description: >-
@@ -20,8 +20,8 @@ speed:
   factor: 1.0           # no extra allowance
   design_tolerance: 0.05 # assumption: 5% for the model's simplifications (a point mass, no steering losses)
 limits:
-  max_speed: 37.5       # m/s = 135 km/h; FIL maximum for new luge tracks (for Sochi), physics.md section 9
-  max_g_load: 4.5       # N/(m g); national luge track rules based on the FIL's, physics.md section 9
+  max_speed: 37.5       # m/s = 135 km/h; FIL maximum for new luge tracks (for Sochi), doc/physics.md section 9
+  max_g_load: 4.5       # N/(m g); national luge track rules based on the FIL's, doc/physics.md section 9
 entry_angle_deg:
   min: 0.5              # deg; as rules/containment.yaml (assumed envelope of steering errors)
   max: 12.0             # deg; as rules/containment.yaml

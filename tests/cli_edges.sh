@@ -4,7 +4,7 @@
 #  - the critical angle is checked against its threshold: where h_z jumps
 #    across it (returned-to-floor / contact-lost boundary) the answer is the
 #    jump, not the bracket's lower end (oracle: the closed form of the level
-#    floor, physics.md section 4, bisected on the angle: 7.69948 deg and
+#    floor, doc/physics.md section 4, bisected on the angle: 7.69948 deg and
 #    2.25340 deg; tolerance 2e-3 deg, the simulator's own event location near
 #    a grazing N = 0 differs from the closed form's by 9e-4 deg at the first);
 #  - the critical-angle search reaches the envelope's top; a square corner

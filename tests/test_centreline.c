@@ -1,5 +1,5 @@
 /*
- * test_centreline.c - the centreline speed model (physics.md section 9) against
+ * test_centreline.c - the centreline speed model (doc/physics.md section 9) against
  * exact oracles.  Solver settings: rtol = atol = 1e-12 unless a test says.
  *
  * Oracles and tolerances:

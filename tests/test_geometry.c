@@ -1,6 +1,6 @@
 /*
  * test_geometry.c - the fillet surfaces against finite differences and the
- * closed forms of physics.md sections 2 and 5.
+ * closed forms of doc/physics.md sections 2 and 5.
  *
  * Oracles:
  *   - central differences: r_u, r_v from r; r_uu, r_uv from r_u; r_uv, r_vv
@@ -10,7 +10,7 @@
  *     v, times R, r or p) is S (h^2 / 6 + 2 eps / h) ~ 6e-11 S; the tolerance
  *     is 1e-9 S, with S = R + r + |p| (1 + |u|) the scale of the components;
  *   - the normal: unit (1e-14), orthogonal to r_u and r_v (1e-14 |r_u|, |r_v|),
- *     equal to physics.md's (sin v sin u, sin v cos u, cos v) on the torus
+ *     equal to doc/physics.md's (sin v sin u, sin v cos u, cos v) on the torus
  *     (1e-15), and pointing into the track (towards the tube's centre line,
  *     i.e. out of the ice): n_z > 0 on the floor, n along the outward radial
  *     direction on the wall (n_y > 0 at u = 0);
@@ -137,7 +137,7 @@ static void check_normal(const ta_surface *s)
             snprintf(q, sizeof q, "%s n.(centre - r)/r at u=%g v=%g (slope %g)", s->name, u, v, s->slope_rad);
             double cosang = dot3(f.n, to_c) / norm3(to_c);
             if (!(cosang > 0.9)) {
-                print_error("%s [physics.md 2: n points into the track, towards the tube centre]: "
+                print_error("%s [doc/physics.md 2: n points into the track, towards the tube centre]: "
                             "cos(angle) = %g, expected > 0.9\n", q, cosang);
                 fail();
             }
@@ -151,14 +151,14 @@ static void check_normal(const ta_surface *s)
             }
             if (s->slope_rad == 0.0) {
                 double want[3] = {sin(v) * sin(u), sin(v) * cos(u), cos(v)};
-                expect_vec("n", "physics.md 2: (sin v sin u, sin v cos u, cos v), 1e-15", s, u, v, f.n, want,
+                expect_vec("n", "doc/physics.md 2: (sin v sin u, sin v cos u, cos v), 1e-15", s, u, v, f.n, want,
                            1e-15);
             }
         }
     }
 }
 
-/* physics.md section 2, in closed form, for the torus (including r_vv with
+/* doc/physics.md section 2, in closed form, for the torus (including r_vv with
  * the paper's sign typo corrected). */
 static void check_torus_closed_form(const ta_surface *s)
 {
@@ -168,7 +168,7 @@ static void check_torus_closed_form(const ta_surface *s)
             double u = US[i], v = VS[j];
             double su = sin(u), cu = cos(u), sv = sin(v), cv = cos(v), rho = R - r * sv;
             ta_surface_frame f = eval_at(s, u, v);
-            const char *o = "physics.md 2 closed form, 1e-14 R";
+            const char *o = "doc/physics.md 2 closed form, 1e-14 R";
             double tol = 1e-14 * R;
             expect_vec("r", o, s, u, v, f.r, (double[3]){rho * su, rho * cu - R, r * (1 - cv)}, tol);
             expect_vec("r_u", o, s, u, v, f.r_u, (double[3]){rho * cu, -rho * su, 0}, tol);
@@ -177,7 +177,7 @@ static void check_torus_closed_form(const ta_surface *s)
             expect_vec("r_uv", o, s, u, v, f.r_uv, (double[3]){-r * cv * cu, r * cv * su, 0}, tol);
             expect_vec("r_vv", o, s, u, v, f.r_vv, (double[3]){r * sv * su, r * sv * cu, r * cv}, tol);
             /* G = diag(rho^2, r^2): r_u . r_v = 0 on the torus */
-            expect_near("torus r_u.r_v", "physics.md 2: G diagonal, 1e-14 R r", dot3(f.r_u, f.r_v), 0.0,
+            expect_near("torus r_u.r_v", "doc/physics.md 2: G diagonal, 1e-14 R r", dot3(f.r_u, f.r_v), 0.0,
                         1e-14 * R * r);
         }
     }
@@ -205,11 +205,11 @@ static void test_helical_derivatives(void **state)
             ta_surface s;
             ta_surface_helical_tube(&s, GEOMS[k][0], GEOMS[k][1], slopes[i]);
             check_derivatives(&s);
-            /* physics.md 5: r_u . r_v = -p r sin v */
+            /* doc/physics.md 5: r_u . r_v = -p r sin v */
             double p = s.turn_radius_m * tan(slopes[i]);
             for (size_t j = 0; j < N_OF(VS); j++) {
                 ta_surface_frame f = eval_at(&s, 0.2, VS[j]);
-                expect_near("helical r_u.r_v", "physics.md 5: -p r sin v, 1e-13 R r", dot3(f.r_u, f.r_v),
+                expect_near("helical r_u.r_v", "doc/physics.md 5: -p r sin v, 1e-13 R r", dot3(f.r_u, f.r_v),
                             -p * s.fillet_radius_m * sin(VS[j]), 1e-13 * s.turn_radius_m * s.fillet_radius_m);
             }
         }
@@ -227,9 +227,9 @@ static void test_normals(void **state)
         for (size_t i = 0; i < N_OF(slopes); i++) {
             ta_surface_helical_tube(&s, GEOMS[k][0], GEOMS[k][1], slopes[i]);
             check_normal(&s);
-            /* physics.md 5: the floor normal is tilted by beta, n_z = cos(beta) */
+            /* doc/physics.md 5: the floor normal is tilted by beta, n_z = cos(beta) */
             ta_surface_frame f = eval_at(&s, 0.3, 0.0);
-            expect_near("helical floor n_z", "physics.md 5: cos(beta), 1e-15", f.n[2], cos(slopes[i]), 1e-15);
+            expect_near("helical floor n_z", "doc/physics.md 5: cos(beta), 1e-15", f.n[2], cos(slopes[i]), 1e-15);
         }
     }
 }

@@ -1,6 +1,6 @@
 /*
  * test_invariants.c - the CVODE contact simulation against the invariants and
- * the closed-form reduction of physics.md sections 4, 5 and 7.
+ * the closed-form reduction of doc/physics.md sections 4, 5 and 7.
  *
  * Oracles and tolerances (default ta_sim_settings: tolerances from the accuracy
  * target TA_SIM_ACCURACY_REL 1e-6, i.e. rtol = atol = 5e-8):
@@ -20,7 +20,7 @@
  *   - sloped floor: energy still conserved to 1e-6 (L is not); h_z to the
  *     accuracy target against the same model at rtol 1e-12 (no closed form);
  *   - continuity in the slope: beta = +-1e-7 moves h_z, s_lz and t_c by
- *     < 1e-5 relative; beta = 0.1 moves h_z by "a few percent" (physics.md 5),
+ *     < 1e-5 relative; beta = 0.1 moves h_z by "a few percent" (doc/physics.md 5),
  *     asserted as between 0.1% and 20%;
  *   - friction: h_z falls strictly as mu goes 0, 0.01, 0.05; energy plus
  *     friction work stays constant to 1e-6;
@@ -93,9 +93,9 @@ typedef struct {
 /* The generalised momentum of u, P = dT/du' = r_u . vel, obeys dP/dt = g p:
  * the surface is invariant under the screw motion (u, z) -> (u + e, z - p e)
  * and only gravity breaks the symmetry, by g p per unit of u.  On the torus
- * (p = 0) this is L = rho^2 u', conserved (physics.md 4); on the helical tube
+ * (p = 0) this is L = rho^2 u', conserved (doc/physics.md 4); on the helical tube
  * P - g p t is conserved, an independent check of the 2x2 solve with a
- * non-diagonal G (physics.md 5).
+ * non-diagonal G (doc/physics.md 5).
  *
  * A sample holds |vel| and z' but not q' = (u', v'); recover them from
  *   z'     = r sin v v' - p u'                           (linear)
@@ -190,11 +190,11 @@ static void test_level_floor_invariants(void **state)
                       cases[i].R, cases[i].r, cases[i].speed, cases[i].angle_deg, ta_event_name(r.event), w.samples,
                       w.max_energy_rel, w.max_P_rel, r.energy_drift_rel, r.angular_momentum_drift_rel);
         assert_true(w.P_samples >= w.samples - 2); /* all but the samples at O and back on the floor (v = 0) */
-        expect_near("max energy drift over samples", "physics.md 4: conserved, 1e-6 rel", w.max_energy_rel, 0.0, SAMPLE_TOL);
-        expect_near("max angular momentum drift over samples", "physics.md 4: rho^2 u' conserved, 1e-6 rel",
+        expect_near("max energy drift over samples", "doc/physics.md 4: conserved, 1e-6 rel", w.max_energy_rel, 0.0, SAMPLE_TOL);
+        expect_near("max angular momentum drift over samples", "doc/physics.md 4: rho^2 u' conserved, 1e-6 rel",
                     w.max_P_rel, 0.0, SAMPLE_TOL);
-        expect_near("energy_drift_rel", "physics.md 4: conserved, 1e-6", r.energy_drift_rel, 0.0, INVARIANT_TOL);
-        expect_near("angular_momentum_drift_rel", "physics.md 4: conserved, 1e-6", r.angular_momentum_drift_rel, 0.0,
+        expect_near("energy_drift_rel", "doc/physics.md 4: conserved, 1e-6", r.energy_drift_rel, 0.0, INVARIANT_TOL);
+        expect_near("angular_momentum_drift_rel", "doc/physics.md 4: conserved, 1e-6", r.angular_momentum_drift_rel, 0.0,
                     INVARIANT_TOL);
     }
 }
@@ -388,9 +388,9 @@ static void test_sloped_floor_energy(void **state)
                           "|d(P - g p t)|/P %.2e; energy_drift_rel %.2e\n",
                           c.slope, c.angle_deg, ta_event_name(r.event), r.zenith_height_m, w.max_energy_rel,
                           w.max_P_rel, r.energy_drift_rel);
-            expect_near("energy_drift_rel", "physics.md 5: energy conserved on a slope, 1e-6", r.energy_drift_rel, 0.0,
+            expect_near("energy_drift_rel", "doc/physics.md 5: energy conserved on a slope, 1e-6", r.energy_drift_rel, 0.0,
                         INVARIANT_TOL);
-            expect_near("max energy drift over samples", "physics.md 5: energy conserved on a slope, 1e-6 rel",
+            expect_near("max energy drift over samples", "doc/physics.md 5: energy conserved on a slope, 1e-6 rel",
                         w.max_energy_rel, 0.0, SAMPLE_TOL);
             expect_near("max drift of P - g p t over samples", "screw symmetry: dP/dt = g p, 1e-6 rel", w.max_P_rel,
                         0.0, SAMPLE_TOL);
@@ -460,7 +460,7 @@ static void test_slope_continuity(void **state)
         print_message("gamma %.0f deg: h_z %.4f m level, %.4f m at slope 0.1 (%+.2f%%)\n", angles[j],
                       level.zenith_height_m, r.zenith_height_m, 100.0 * change);
         expect_near("|relative change of h_z| at slope 0.1 (centre of 0.1%..20%)",
-                    "physics.md 5: a few percent, not negligible: 0.1% to 20%", fabs(change), 0.1005, 0.0995);
+                    "doc/physics.md 5: a few percent, not negligible: 0.1% to 20%", fabs(change), 0.1005, 0.0995);
     }
 }
 

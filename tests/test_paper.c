@@ -48,7 +48,7 @@ static void test_accident_case(void **state)
     double c = cos(8.0 * DEG) * 38.0 / (38.0 - 0.125);
     expect_rel("zenith height m", "closed form at the top of the fillet (energy + L), the accuracy target 1e-6 rel",
                r.zenith_height_m, 39.81 * 39.81 * (1.0 - c * c) / (2.0 * 9.81), TA_SIM_ACCURACY_REL);
-    /* Entry force in closed form (physics.md section 3): m (s0^2 sin^2 gamma / r + g). */
+    /* Entry force in closed form (doc/physics.md section 3): m (s0^2 sin^2 gamma / r + g). */
     double s = 39.81 * sin(8.0 * DEG);
     expect_rel("normal force at entry N", "closed form m(s0^2 sin^2 g / r + g)", r.normal_force_entry_N,
                110.0 * (s * s / 0.125 + 9.81), 1e-12);

@@ -1,15 +1,15 @@
 /*
- * test_profile.c - measured cross-sections (issue 12, physics.md section 8).
+ * test_profile.c - measured cross-sections (issue 12, doc/physics.md section 8).
  *
  * Oracles, each named in its assertions:
  *   - the torus / helical tube (the existing engine): the quarter circle given
  *     to the sweep as an exact curve must be the torus frame for frame, and
  *     given as points (spline) must reproduce its simulations across regimes
  *     and on a slope, to the accuracy stated at each spacing;
- *   - the closed form of physics.md section 7 for profiles whose tangent turns
+ *   - the closed form of doc/physics.md section 7 for profiles whose tangent turns
  *     vertical: h_z = s0^2 (1 - R_O^2 cos^2 gamma / R_w^2) / (2 g);
  *   - energy (always) and angular momentum about the turn axis (level floor);
- *   - the closed-form torus reduction (physics.md section 4) at the end of a
+ *   - the closed-form torus reduction (doc/physics.md section 4) at the end of a
  *     truncated circle (end_of_profile);
  *   - the fit against the known circle of seeded synthetic surveys (coverage
  *     of the 2-standard-error interval, standard error vs observed scatter);
@@ -303,7 +303,7 @@ static void test_closed_form_top(void **state)
             exact_tops++;
             double cg = cos(g * DEG);
             double hz = s0 * s0 * (1.0 - R_O * R_O * cg * cg / (R_w * R_w)) / (2.0 * TA_GRAVITY_MPS2);
-            expect_rel("h_z, exact ellipse", "physics.md 7 closed form, 1e-7", r.zenith_height_m, hz, 1e-7);
+            expect_rel("h_z, exact ellipse", "doc/physics.md 7 closed form, 1e-7", r.zenith_height_m, hz, 1e-7);
             expect_near("energy drift", "conservation, 1e-6", r.energy_drift_rel, 0.0, 1e-6);
             expect_near("angular momentum drift", "conservation, level floor, 1e-6", r.angular_momentum_drift_rel,
                         0.0, 1e-6);
@@ -330,7 +330,7 @@ static void test_closed_form_top(void **state)
             tops++;
             double ro = 38.0 - yO[0], rw = 38.0 - yT[0], cg = cos(g * DEG);
             double hz = s0 * s0 * (1.0 - ro * ro * cg * cg / (rw * rw)) / (2.0 * TA_GRAVITY_MPS2);
-            expect_rel("h_z, spline", "physics.md 7 closed form with the spline's R_O, R_w, 1e-6 (floor line fitted "
+            expect_rel("h_z, spline", "doc/physics.md 7 closed form with the spline's R_O, R_w, 1e-6 (floor line fitted "
                        "to the points)", r.zenith_height_m, hz, 1e-6);
             expect_near("energy drift", "conservation, 1e-6", r.energy_drift_rel, 0.0, 1e-6);
         }
@@ -343,7 +343,7 @@ static void test_closed_form_top(void **state)
 }
 
 /* A circle cut off at 60 deg: the runner reaches the last point still in
- * contact (end_of_profile); the torus reduction (physics.md 4) gives the state
+ * contact (end_of_profile); the torus reduction (doc/physics.md 4) gives the state
  * there: h_z = r (1 - cos v_end) + sin^2 v_end F(v_end) / (2 g). */
 static void test_end_of_profile(void **state)
 {
@@ -360,7 +360,7 @@ static void test_end_of_profile(void **state)
     double L = R * s0 * cos(10.0 * DEG), rho = R - r * sin(v_end);
     double F = s0 * s0 - 2.0 * g * r * (1.0 - cos(v_end)) - L * L / (rho * rho);
     double hz = r * (1.0 - cos(v_end)) + sin(v_end) * sin(v_end) * F / (2.0 * g);
-    expect_rel("h_z at the end of the profile", "torus reduction, physics.md 4: 1e-7", res.zenith_height_m, hz, 1e-7);
+    expect_rel("h_z at the end of the profile", "torus reduction, doc/physics.md 4: 1e-7", res.zenith_height_m, hz, 1e-7);
     expect_near("release latitude", "the tangent's angle at the end: 60 deg, 1e-9", res.release_latitude_rad, v_end,
                 1e-9);
 }

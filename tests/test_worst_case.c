@@ -181,7 +181,7 @@ static void test_fails_within_tolerance(void **state)
     assert_false(f1->worst_case.computed);
     ta_track_audit_free(&a);
 
-    /* Flight height at the exit wall (physics.md section 7): with the wall at
+    /* Flight height at the exit wall (doc/physics.md section 7): with the wall at
      * the distance to the zenith the path is at its zenith there (oracle: the
      * parabola's apex, computed independently from t_f and h_z). */
     sec[1].has_exit_wall_distance = true;

@@ -212,7 +212,7 @@ int cmd_speed(int argc, char **argv)
         return 2;
     if (help) {
         opts_help("speed", "TRACK.yaml [options]",
-                     "Predict speed, time and load (N / m g) along the track's centreline (physics.md section 9,\n"
+                     "Predict speed, time and load (N / m g) along the track's centreline (doc/physics.md section 9,\n"
                      "Mossner et al. 2011).  Where the speed_model gives a range, the fastest end is used:\n"
                      "lowest friction, drag area and air density, highest mass.",
                      o, n);

@@ -1,5 +1,5 @@
 /*
- * closed_form.c - the level-floor fast path and test oracle (physics.md section 4).
+ * closed_form.c - the level-floor fast path and test oracle (doc/physics.md section 4).
  *
  * With no friction and beta = 0, energy and the angular momentum L = rho^2 u'
  * about the turn axis are conserved, so the contact phase reduces to v alone:

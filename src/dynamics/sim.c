@@ -4,7 +4,7 @@
  *
  * State of one trajectory (NS = 5, or 6 with friction):
  *   y = (u, v, u', v', path length[, friction work per unit mass]).
- * Equations (physics.md section 3), for any ta_surface:
+ * Equations (doc/physics.md section 3), for any ta_surface:
  *
  *     h     = r_uu u'^2 + 2 r_uv u'v' + r_vv v'^2
  *     N/m   = n . h + g n_z
@@ -108,17 +108,6 @@ struct ta_sim {
 static double dot3(const double a[3], const double b[3])
 {
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-const char *ta_event_name(ta_event e)
-{
-    switch (e) {
-    case TA_EVENT_TOP_OF_FILLET: return "top_of_fillet";
-    case TA_EVENT_CONTACT_LOST: return "contact_lost";
-    case TA_EVENT_RETURNED_TO_FLOOR: return "returned_to_floor";
-    case TA_EVENT_END_OF_SURFACE: return "end_of_profile";
-    }
-    return "unknown";
 }
 
 void ta_sim_input_defaults(ta_sim_input *in)

@@ -1,5 +1,5 @@
 /*
- * helical_tube.c - the fillet on a floor that falls along the track (physics.md
+ * helical_tube.c - the fillet on a floor that falls along the track (doc/physics.md
  * section 5).  The torus cross-section is swept helically down the turn axis:
  *
  *   z(u,v) = r (1 - cos v) - p u,   p = R tan(beta)

@@ -1,6 +1,6 @@
 /*
  * swept.c - a plane profile swept round the turn axis and down the floor
- * slope (physics.md section 8):
+ * slope (doc/physics.md section 8):
  *
  *   rho(t) = R0 - y(t),   r(u, v) = ( rho sin u,  rho cos u - R_O,  z(t) - z_O - p u ),
  *   t = t_O + v,  R_O = R0 - y(t_O),  p = R_O tan(beta)

@@ -1,5 +1,5 @@
 /*
- * torus.c - the toroidal fillet of a turn with a level floor (physics.md section 2).
+ * torus.c - the toroidal fillet of a turn with a level floor (doc/physics.md section 2).
  *
  *   rho(v) = R - r sin v
  *   r(u,v) = ( rho sin u,  rho cos u - R,  r (1 - cos v) )

@@ -10,7 +10,7 @@
 
 #include "ta_surface.h"
 
-/* The torus frame (physics.md section 2):
+/* The torus frame (doc/physics.md section 2):
  *   rho(v) = R - r sin v
  *   r(u,v) = ( rho sin u,  rho cos u - R,  r (1 - cos v) )
  * with the corrected r_vv = d(r_v)/dv and the closed-form unit normal. */

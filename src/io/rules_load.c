@@ -33,8 +33,6 @@ static const ta_yf_key SIMULATION_KEYS[] = { { "friction", false } };
 #define N_OF(a) (sizeof(a) / sizeof((a)[0]))
 
 /* index = the enum value */
-static const char *const BASIS_NAMES[] = { "measured_max", "design_max", "section", "predicted_max",
-                                            "predicted_local" };
 static const char *const CRITERION_NAMES[] = { "zenith", "none" };
 static const char *const BEND_NAMES[] = { "allowed", "prohibited" };
 
@@ -55,8 +53,11 @@ static void parse_speed(ta_yf_ctx *c, const ta_yf_node *n, ta_rules *r)
 {
     if (!ta_yf_check_map(c, n, "/speed", SPEED_KEYS, N_OF(SPEED_KEYS)))
         return;
+    const char *basis_names[TA_SPEED_BASIS_COUNT];
+    for (int i = 0; i < TA_SPEED_BASIS_COUNT; i++)
+        basis_names[i] = ta_speed_basis_name((ta_speed_basis)i);
     int basis = 0;
-    if (ta_yf_field_enum(c, n, "/speed", "basis", BASIS_NAMES, N_OF(BASIS_NAMES), &basis) == TA_YF_OK)
+    if (ta_yf_field_enum(c, n, "/speed", "basis", basis_names, TA_SPEED_BASIS_COUNT, &basis) == TA_YF_OK)
         r->speed_basis = (ta_speed_basis)basis;
     ta_yf_field_number(c, n, "/speed", "factor", &FACTOR, &r->speed_factor);
     r->has_design_tolerance = ta_yf_field_number(c, n, "/speed", "design_tolerance", &DESIGN_TOL,

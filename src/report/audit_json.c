@@ -7,16 +7,6 @@
 #include "speed_report.h"
 #include "ta_report.h"
 
-void ta_audit_totals(const ta_audit_run *run, size_t *sections, size_t *pass, size_t *fail)
-{
-    *sections = *pass = *fail = 0;
-    for (size_t i = 0; i < run->n_tracks; i++) {
-        *sections += run->tracks[i].n_findings;
-        *pass += run->tracks[i].n_pass;
-        *fail += run->tracks[i].n_fail;
-    }
-}
-
 static void num(FILE *out, const char *indent, const char *key, double x)
 {
     fprintf(out, "%s\"%s\": ", indent, key);
@@ -29,18 +19,6 @@ static void str(FILE *out, const char *indent, const char *key, const char *s)
     fprintf(out, "%s\"%s\": ", indent, key);
     ta_json_string(out, s);
     fputs(",\n", out);
-}
-
-static const char *basis_name(ta_speed_basis b)
-{
-    switch (b) {
-    case TA_SPEED_MEASURED_MAX: return "measured_max";
-    case TA_SPEED_DESIGN_MAX: return "design_max";
-    case TA_SPEED_SECTION: return "section";
-    case TA_SPEED_PREDICTED_MAX: return "predicted_max";
-    case TA_SPEED_PREDICTED_LOCAL: return "predicted_local";
-    }
-    return "unknown";
 }
 
 /* The angle, the section's parameter vector under its shape's names and
@@ -169,7 +147,7 @@ void ta_write_audit_json(FILE *out, const ta_audit_run *run)
     fputs("},\n  \"rules\": {\n", out);
     str(out, "    ", "name", r->name);
     str(out, "    ", "file", r->file);
-    str(out, "    ", "speed_basis", basis_name(r->speed_basis));
+    str(out, "    ", "speed_basis", ta_speed_basis_name(r->speed_basis));
     num(out, "    ", "speed_factor", r->speed_factor);
     num(out, "    ", "speed_scale", run->speed_scale);
     num(out, "    ", "angle_min_deg", r->angle_min_deg);

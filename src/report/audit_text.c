@@ -63,7 +63,7 @@ static void rules_line(FILE *out, const ta_audit_run *run, const char *bullet)
     fputs(" (", out);
     ta_text_write(out, r->file);
     fputs(")\n", out);
-    fprintf(out, "%sspeed: %s x %.3g", bullet, doc_basis_text(r->speed_basis), r->speed_factor);
+    fprintf(out, "%sspeed: %s x %.3g", bullet, ta_speed_basis_text(r->speed_basis), r->speed_factor);
     if (run->speed_scale != 1.0)
         fprintf(out, " x what-if scale %.3g", run->speed_scale);
     fprintf(out, "; entry angles %.2f-%.2f deg; containment: %s", r->angle_min_deg, r->angle_max_deg,

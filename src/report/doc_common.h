@@ -29,8 +29,5 @@ void doc_flag_advice(FILE *out, const ta_finding *f, const ta_section_figures *f
  * units other than metres are left out).  Returns buf. */
 const char *doc_params_text(char *buf, size_t len, const ta_shape *shape, const double *geom, bool all_units);
 
-const char *doc_event_text(ta_event e);        /* "top of fillet", "contact lost", "back on the floor" */
-const char *doc_basis_text(ta_speed_basis b);  /* "measured maximum", ... */
-const char *doc_basis_key(ta_speed_basis b);   /* "speeds.measured_max", ... */
 
 #endif

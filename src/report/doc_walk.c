@@ -156,8 +156,8 @@ static void doc_rules(const walk *w)
     w_key_end(w, T);
 
     w_key(w, T, "audit speed");
-    w_printf(w, "%s (", doc_basis_text(r->speed_basis));
-    w_code(w, doc_basis_key(r->speed_basis));
+    w_printf(w, "%s (", ta_speed_basis_text(r->speed_basis));
+    w_code(w, ta_speed_basis_source(r->speed_basis));
     w_printf(w, ") %s %.3g", sym(w, DOC_TIMES), r->speed_factor);
     if (run->speed_scale != 1.0)
         w_printf(w, " %s what-if scale %.3g", sym(w, DOC_TIMES), run->speed_scale);
@@ -359,7 +359,7 @@ static void part_results(const walk *w)
         w_key(w, L, "worst in the envelope");
         w_printf(w, "h_z %.3f m at %.2f deg (%s, contact %.1f ms, vertical launch speed %.2f m/s, zenith after "
                     "%.2f s and %.1f m)",
-                 f->worst_zenith_height_m, f->worst_angle_deg, doc_event_text(s->event), 1e3 * s->contact_time_s,
+                 f->worst_zenith_height_m, f->worst_angle_deg, ta_event_text(s->event), 1e3 * s->contact_time_s,
                  s->launch_vertical_speed_mps, s->time_to_zenith_s, s->distance_to_zenith_m);
         w_key_end(w, L);
         w_key(w, L, "normal force");
@@ -521,8 +521,8 @@ static void part_inputs(const walk *w)
     w_printf(w, "%s%.2f", pm, r->min_tol.speed_mps);
     w_cell_end(w);
     w_cell(w, DOC_CELL_TEXT);
-    w_printf(w, "%s (", doc_basis_text(r->speed_basis));
-    w_code(w, doc_basis_key(r->speed_basis));
+    w_printf(w, "%s (", ta_speed_basis_text(r->speed_basis));
+    w_code(w, ta_speed_basis_source(r->speed_basis));
     w_put(w, " of ");
     w_literal(w, w->t->file);
     w_printf(w, ") %s %.3g (rules)", sym(w, DOC_TIMES), r->speed_factor);
@@ -552,7 +552,7 @@ static void part_inputs(const walk *w)
     }
     if (s->has_speed && r->speed_basis != TA_SPEED_SECTION) {
         snprintf(value, sizeof value, "%.2f m/s", s->speed_mps);
-        snprintf(why, sizeof why, "information (the rules take the %s)", doc_basis_text(r->speed_basis));
+        snprintf(why, sizeof why, "information (the rules take the %s)", ta_speed_basis_text(r->speed_basis));
         info_row(w, "section speed", value, why);
     }
     w_put(w, m->table_end);

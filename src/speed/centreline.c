@@ -1,5 +1,5 @@
 /*
- * centreline.c - speed, time and load along a centreline (physics.md section 9),
+ * centreline.c - speed, time and load along a centreline (doc/physics.md section 9),
  * integrated by CVODE in the station s.
  *
  * States: w = v^2 (m^2/s^2) and t (s).  Between consecutive breakpoints (grade

@@ -42,7 +42,7 @@ centreline:
     - {start: 1280.0, length: 50.0, radius: 60.0, direction: right, transition: 10.0}
 speed_model:                # a luge single: sled and slider
   mass: 110                 # kg; illustrative
-  friction: [0.0033, 0.0051]  # 0.0042 +- 0.0009, the radar study of physics.md section 9
+  friction: [0.0033, 0.0051]  # 0.0042 +- 0.0009, the radar study of doc/physics.md section 9
   drag_area: [0.06, 0.12]   # m^2, C_d A; illustrative range for a luge slider
   air_density: 1.2          # kg/m^3
 # ILLUSTRATIVE split times, NOT measurements: the model's prediction at friction
