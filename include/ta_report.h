@@ -14,6 +14,7 @@
 
 #include "ta_audit.h"
 #include "ta_profile.h"
+#include "ta_search.h"
 #include "ta_sensitivity.h"
 #include "ta_sim.h"
 
@@ -28,6 +29,14 @@ void ta_write_sensitivity_json(FILE *out, const ta_sensitivity *s, const char *i
 /* One simulation: the keys of issue 2 (event, contact_time_s, ...). */
 void ta_write_sim_json(FILE *out, const ta_sim_result *r, const char *indent);
 void ta_write_sim_text(FILE *out, const ta_sim_input *in, const ta_sim_result *r);
+
+/* What the physics commands print: `simulate --format json` (the angle, then
+ * the simulation's keys), `critical` as JSON or a line of text, `sensitivity`
+ * as a table of elasticities and derivatives. */
+void ta_write_simulate_json(FILE *out, double angle_deg, const ta_sim_result *r);
+void ta_write_critical_json(FILE *out, const ta_critical *c, double wall_height_m, double max_deg);
+void ta_write_critical_text(FILE *out, const ta_critical *c, double wall_height_m, double max_deg);
+void ta_write_sensitivity_text(FILE *out, const ta_sensitivity *s, double angle_deg, double wall_height_m);
 
 /* Contact-phase time history (CSV with header). */
 void ta_write_samples_csv(FILE *out, const ta_sim_sample *s, size_t n);

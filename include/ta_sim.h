@@ -24,6 +24,7 @@
 #ifndef TA_SIM_H
 #define TA_SIM_H
 
+#include <stdbool.h>
 #include <stddef.h>
 
 #include "ta_status.h"
@@ -124,6 +125,19 @@ typedef struct {
 
 /* Return non-zero to stop sampling (the simulation still completes). */
 typedef int (*ta_sim_sample_fn)(const ta_sim_sample *s, void *ctx);
+
+/* The one growable list of samples: pass ta_sample_list_keep and the list to
+ * ta_sim_run.  It stops the sampling (not the run) when max samples are kept
+ * (max 0: no limit; `full` is then set) or memory runs out (`oom`). */
+typedef struct {
+    ta_sim_sample *items;
+    size_t count, cap;
+    size_t max;
+    bool full, oom;
+} ta_sample_list;
+
+int ta_sample_list_keep(const ta_sim_sample *s, void *list);
+void ta_sample_list_free(ta_sample_list *l);
 
 typedef struct ta_sim ta_sim;
 

@@ -55,7 +55,7 @@ struct ta_shape {
     int n_params;
     ta_shape_param params[TA_SHAPE_MAX_PARAMS];
     /* Fill *s from the shape's data and the parameter vector p.  Returns 0, or
-     * -1 with a message when p lies outside the shape's domain. */
+     * TA_ERR_INPUT with a message (ta_fail) when p lies outside the shape's domain. */
     int (*build)(const void *data, const double *p, ta_surface *s, char *msg, size_t msg_len);
     /* Shrink the box [lo, hi] to the shape's domain (tolerance box). */
     void (*clamp_box)(const void *data, double *lo, double *hi);
@@ -96,7 +96,7 @@ struct ta_surface {
 void ta_surface_floor(const ta_surface *s, double u, ta_surface_frame *f);
 
 /* Build a section's surface from a shape, its data and its parameter vector.
- * Returns 0, or -1 with a message (parameters outside the shape's domain). */
+ * Returns 0, or TA_ERR_INPUT with a message (parameters outside the shape's domain). */
 int ta_surface_build(const ta_shape *shape, const void *data, const double *params, ta_surface *s,
                      char *msg, size_t msg_len);
 

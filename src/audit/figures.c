@@ -114,29 +114,6 @@ static void normal_speeds(const ta_surface *s, const ta_sim_sample *smp, size_t 
 
 /* ---------------------------------------------------- contact history */
 
-typedef struct {
-    ta_sim_sample *s;
-    size_t n, cap;
-    int oom;
-} sample_buf;
-
-static int collect(const ta_sim_sample *smp, void *ctx)
-{
-    sample_buf *b = ctx;
-    if (b->n == b->cap) {
-        size_t cap = b->cap ? 2 * b->cap : 256;
-        ta_sim_sample *p = realloc(b->s, cap * sizeof *p);
-        if (!p) {
-            b->oom = 1;
-            return 1;
-        }
-        b->s = p;
-        b->cap = cap;
-    }
-    b->s[b->n++] = *smp;
-    return 0;
-}
-
 static ta_status history(ta_sim *sim, const ta_sim_input *base, const ta_finding *f, ta_section_figures *out,
                          char *msg, size_t len)
 {
@@ -144,46 +121,46 @@ static ta_status history(ta_sim *sim, const ta_sim_input *base, const ta_finding
     in.entry_angle_rad = f->worst_angle_deg * M_PI / 180.0;
     out->history_angle_deg = f->worst_angle_deg;
     double dt = f->worst.contact_time_s / TA_FIG_HISTORY_SAMPLES;
-    sample_buf b = {NULL, 0, 0, 0};
-    ta_status st = ta_sim_run(sim, &in, &out->history, dt, collect, &b);
+    ta_sample_list b = {0};
+    ta_status st = ta_sim_run(sim, &in, &out->history, dt, ta_sample_list_keep, &b);
     if (st != TA_OK || b.oom) {
-        free(b.s);
+        ta_sample_list_free(&b);
         if (b.oom)
             return ta_fail(msg, len, TA_ERR_NOMEM, "figures: out of memory for the contact history");
         return ta_fail(msg, len, TA_ERR_NUMERIC, "figures: simulation failed at entry angle %.6g deg: %s",
                        f->worst_angle_deg, ta_sim_error(sim));
     }
     if (fabs(out->history.zenith_height_m - f->worst_zenith_height_m) > FIG_AGREE_M) {
-        free(b.s);
+        ta_sample_list_free(&b);
         return ta_fail(msg, len, TA_ERR_NUMERIC,
                        "figures: the contact history gives h_z %.9g m at %.6g deg, the audit %.9g m "
                        "(the figure input differs from the audit's)", out->history.zenith_height_m,
                        f->worst_angle_deg, f->worst_zenith_height_m);
     }
-    size_t n = b.n;
+    size_t n = b.count;
     double **cols[] = {&out->time_ms, &out->normal_force_kN, &out->vertical_speed_mps, &out->normal_speed_mps,
                        &out->along_m, &out->height_m, &out->across_m};
     for (size_t c = 0; c < sizeof cols / sizeof cols[0]; c++) {
         *cols[c] = malloc((n ? n : 1) * sizeof(double));
         if (!*cols[c]) {
-            free(b.s);
+            ta_sample_list_free(&b);
             /* the caller frees what was allocated */
             return ta_fail(msg, len, TA_ERR_NOMEM, "figures: out of memory for the contact history");
         }
     }
     for (size_t i = 0; i < n; i++) {
-        const ta_sim_sample *s = &b.s[i];
+        const ta_sim_sample *s = &b.items[i];
         out->time_ms[i] = 1e3 * s->t_s;
         out->normal_force_kN[i] = 1e-3 * s->normal_force_N;
         out->vertical_speed_mps[i] = s->vertical_speed_mps;
         out->along_m[i] = s->x_m;
         floor_coordinates(&in.surface, s->u_rad, s->v_rad, &out->height_m[i], &out->across_m[i]);
     }
-    normal_speeds(&in.surface, b.s, n, out->normal_speed_mps);
+    normal_speeds(&in.surface, b.items, n, out->normal_speed_mps);
     if (n > 0)
         out->normal_speed_mps[n - 1] = out->history.launch_vertical_speed_mps;
     out->n_samples = n;
-    free(b.s);
+    ta_sample_list_free(&b);
     double unused;
     floor_coordinates(&in.surface, 0.0, in.surface.v_top_rad, &out->fillet_height_m, &unused);
     out->weight_kN = 1e-3 * in.mass_kg * in.gravity_mps2;

@@ -1,7 +1,8 @@
 /*
- * cmd_physics.c - `simulate`, `sweep` and `critical`: the engine on one
- * cross-section given on the command line.  All results are computed before
- * anything is written, so an error leaves stdout empty.
+ * cmd_physics.c - `simulate`, `sweep`, `critical` and `sensitivity`: the
+ * engine on one cross-section given on the command line.  All results are
+ * computed before anything is written, so an error leaves stdout empty; the
+ * library's writers (ta_report.h) write them.
  */
 #include <math.h>
 #include <stdio.h>
@@ -135,34 +136,6 @@ static int sim_failed(const char *command, ta_status st, const ta_sim *sim)
  * inside its root tolerance at t0 so that the contact "ended" there. */
 #define MIN_SAMPLE_INTERVAL_S 1e-9
 
-typedef struct {
-    ta_sim_sample *items;
-    size_t count, cap;
-    int oom;
-    int too_many;            /* MAX_SAMPLES reached: sampling stopped */
-} sample_buf;
-
-static int keep_sample(const ta_sim_sample *s, void *ctx)
-{
-    sample_buf *b = ctx;
-    if (b->count >= MAX_SAMPLES) {
-        b->too_many = 1;
-        return 1;
-    }
-    if (b->count == b->cap) {
-        size_t cap = b->cap ? 2 * b->cap : 256;
-        ta_sim_sample *p = realloc(b->items, cap * sizeof *p);
-        if (!p) {
-            b->oom = 1;
-            return 1;
-        }
-        b->items = p;
-        b->cap = cap;
-    }
-    b->items[b->count++] = *s;
-    return 0;
-}
-
 static int simulate_command(int argc, char **argv)
 {
     opt o[] = {
@@ -195,12 +168,13 @@ static int simulate_command(int argc, char **argv)
     if (!sim)
         return 3;
     ta_sim_result res;
-    sample_buf buf = {0};
-    ta_status st = ta_sim_run(sim, &in, &res, csv ? o[N_PHYS + 1].number : 0.0, csv ? keep_sample : NULL, &buf);
+    ta_sample_list buf = {.max = MAX_SAMPLES};
+    ta_status st = ta_sim_run(sim, &in, &res, csv ? o[N_PHYS + 1].number : 0.0, csv ? ta_sample_list_keep : NULL,
+                              &buf);
     int rc = 0;
     if (st != TA_OK) {
         rc = sim_failed("simulate", st, sim);
-    } else if (buf.too_many) {
+    } else if (buf.full) {
         cli_error("simulate", "--sample-interval: the contact lasts %g s, more than %d samples of %g s; "
                      "use a larger --sample-interval", res.contact_time_s, MAX_SAMPLES, o[N_PHYS + 1].number);
         rc = 2;
@@ -209,16 +183,11 @@ static int simulate_command(int argc, char **argv)
     } else if (csv) {
         ta_write_samples_csv(stdout, buf.items, buf.count);
     } else if (strcmp(format, "json") == 0) {
-        fputs("{\n", stdout);
-        fputs("  \"angle_deg\": ", stdout);
-        ta_json_number(stdout, o[N_PHYS].number);
-        fputs(",\n", stdout);
-        ta_write_sim_json(stdout, &res, "");
-        fputs("}\n", stdout);
+        ta_write_simulate_json(stdout, o[N_PHYS].number, &res);
     } else {
         ta_write_sim_text(stdout, &in, &res);
     }
-    free(buf.items);
+    ta_sample_list_free(&buf);
     ta_sim_free(sim);
     return rc;
 }
@@ -325,47 +294,14 @@ static int critical_command(int argc, char **argv)
     ta_sim_free(sim);
     if (st != TA_OK)
         return cli_fail("critical", st, "%s", msg);
-    if (strcmp(o[O_FORMAT].text, "json") == 0) {
-        printf("{\n  \"critical_angle_deg\": ");
-        if (c.found)
-            ta_json_number(stdout, c.angle_deg);
-        else
-            fputs("null", stdout);
-        printf(",\n  \"zenith_height_at_critical_m\": ");
-        if (c.found)
-            ta_json_number(stdout, c.zenith_height_m);
-        else
-            fputs("null", stdout);
-        printf(",\n  \"wall_height_m\": ");
-        ta_json_number(stdout, wall);
-        printf(",\n  \"searched_up_to_deg\": ");
-        ta_json_number(stdout, max_deg);
-        printf(",\n  \"simulations\": %ld,\n  \"nlopt_result\": ", c.simulations);
-        ta_json_string(stdout, c.nlopt_code ? ta_nlopt_result_name(c.nlopt_code) : "none");
-        printf("\n}\n");
-    } else if (c.found) {
-        printf("critical entry angle: %.6f deg (zenith height %.4f m reaches the %.3f m wall; %ld simulations)\n",
-               c.angle_deg, c.zenith_height_m, wall, c.simulations);
-    } else {
-        printf("critical entry angle: none up to %g deg (the zenith stays below the %.3f m wall; %ld "
-               "simulations)\n",
-               max_deg, wall, c.simulations);
-    }
+    if (strcmp(o[O_FORMAT].text, "json") == 0)
+        ta_write_critical_json(stdout, &c, wall, max_deg);
+    else
+        ta_write_critical_text(stdout, &c, wall, max_deg);
     return 0;
 }
 
 /* ---------------------------------------------------------- sensitivity */
-
-/* "+0.1234", "+0.1234 (unstable)" or "n/a"; never "-0.0000" */
-static void sens_text(const ta_sens_value *v, char *buf, size_t len)
-{
-    if (!v->defined) {
-        snprintf(buf, len, "n/a");
-        return;
-    }
-    double x = fabs(v->value) < 5e-5 ? 0.0 : v->value;
-    snprintf(buf, len, "%+.4f%s", x, v->stable ? "" : " (unstable)");
-}
 
 static int sensitivity_command(int argc, char **argv)
 {
@@ -411,32 +347,7 @@ static int sensitivity_command(int argc, char **argv)
         printf("}\n");
         return 0;
     }
-    printf("zenith height %.4f m at %.3f deg; critical angle ", s.zenith_height_m, o[N_PHYS].number);
-    if (s.has_critical)
-        printf("%.4f deg for a %.3f m wall\n\n", s.critical_angle_deg, o[N_PHYS + 1].number);
-    else
-        printf("none up to %.0f deg\n\n", TA_CRITICAL_MAX_DEG);
-    printf("  %-16s %18s %22s\n", "parameter", "elasticity of h_z", "of critical angle");
-    char a[48], b[48];
-    for (int p = 0; p < s.count; p++) {
-        const char *unit;
-        if (ta_sens_per_unit(&s, p, &unit))
-            continue; /* below: a derivative, not an elasticity */
-        sens_text(&s.zenith[p], a, sizeof a);
-        sens_text(&s.critical[p], b, sizeof b);
-        printf("  %-16s %18s %22s\n", ta_sens_name(&s, p), a, p == TA_SENS_ANGLE ? "-" : b);
-    }
-    /* parameters often 0 (the slope): derivatives, not elasticities, each in its unit */
-    for (int p = 0; p < s.count; p++) {
-        const char *unit;
-        if (!ta_sens_per_unit(&s, p, &unit))
-            continue;
-        sens_text(&s.zenith[p], a, sizeof a);
-        sens_text(&s.critical[p], b, sizeof b);
-        printf("\n  %s derivatives: dh_z/d%s %s m/%s, dgamma_c/d%s %s deg/%s", ta_sens_name(&s, p),
-               ta_sens_name(&s, p), a, unit, ta_sens_name(&s, p), b, unit);
-    }
-    printf("\n\n(central differences, relative step 1e-3 checked against 5e-4; slope: absolute step)\n");
+    ta_write_sensitivity_text(stdout, &s, o[N_PHYS].number, o[N_PHYS + 1].number);
     return 0;
 }
 

@@ -11,24 +11,14 @@
 #include "ta_model.h"
 #include "ta_surface.h"
 
-static int fail(char *msg, size_t len, const char *fmt, ...)
-{
-    if (msg && len) {
-        va_list ap;
-        va_start(ap, fmt);
-        vsnprintf(msg, len, fmt, ap);
-        va_end(ap);
-    }
-    return -1;
-}
-
 int ta_surface_build(const ta_shape *shape, const void *data, const double *params, ta_surface *s,
                      char *msg, size_t msg_len)
 {
     memset(s, 0, sizeof *s);
     for (int i = 0; i < shape->n_params; i++)
         if (!isfinite(params[i]))
-            return fail(msg, msg_len, "%s must be a finite number (got %g)", shape->params[i].name, params[i]);
+            return ta_fail(msg, msg_len, TA_ERR_INPUT, "%s must be a finite number (got %g)",
+                           shape->params[i].name, params[i]);
     if (shape->build(data, params, s, msg, msg_len) != 0)
         return -1;
     s->shape = shape;
@@ -49,7 +39,7 @@ int ta_surface_with_param(const ta_surface *base, int i, double value, ta_surfac
                           size_t msg_len)
 {
     if (!base->shape || i < 0 || i >= base->shape->n_params)
-        return fail(msg, msg_len, "surface '%s' has no parameter %d", base->name, i);
+        return ta_fail(msg, msg_len, TA_ERR_INPUT, "surface '%s' has no parameter %d", base->name, i);
     double p[TA_SHAPE_MAX_PARAMS];
     memcpy(p, base->params, sizeof p);
     p[i] = value;
@@ -66,16 +56,26 @@ int ta_shape_param_index(const ta_shape *shape, const char *name)
 
 /* ----------------------------------------------------- the quarter circle */
 
+/* A torus on a level floor, a helical tube on a slope. */
+void ta_surface_for_slope(ta_surface *s, double turn_radius_m, double fillet_radius_m, double slope_rad)
+{
+    if (slope_rad == 0.0)
+        ta_surface_torus(s, turn_radius_m, fillet_radius_m);
+    else
+        ta_surface_helical_tube(s, turn_radius_m, fillet_radius_m, slope_rad);
+}
+
 static int qc_build(const void *data, const double *p, ta_surface *s, char *msg, size_t len)
 {
     (void)data;
     const double R = p[TA_QC_TURN_RADIUS], r = p[TA_QC_FILLET_RADIUS], beta = p[TA_QC_SLOPE];
     if (!(R > 0.0))
-        return fail(msg, len, "turn radius must be a finite number > 0 m (got %g)", R);
+        return ta_fail(msg, len, TA_ERR_INPUT, "turn radius must be a finite number > 0 m (got %g)", R);
     if (!(r > 0.0 && r < R))
-        return fail(msg, len, "fillet radius must be > 0 m and smaller than the turn radius %g m (got %g)", R, r);
+        return ta_fail(msg, len, TA_ERR_INPUT,
+                       "fillet radius must be > 0 m and smaller than the turn radius %g m (got %g)", R, r);
     if (!(fabs(beta) < 1.0))
-        return fail(msg, len, "slope must be a finite number within (-1, 1) rad (got %g)", beta);
+        return ta_fail(msg, len, TA_ERR_INPUT, "slope must be a finite number within (-1, 1) rad (got %g)", beta);
     ta_surface_for_slope(s, R, r, beta);
     return 0;
 }

@@ -111,13 +111,6 @@ static double swept_latitude(const ta_surface *s, double v)
     return a;
 }
 
-static int fail(char *msg, size_t len, const char *what, double got)
-{
-    if (msg && len)
-        snprintf(msg, len, "%s (got %g)", what, got);
-    return -1;
-}
-
 /* Largest y of the scaled curve over its range (the plan radius must stay > 0). */
 static double max_y(const ta_section_curve *c, double k)
 {
@@ -136,16 +129,18 @@ static int swept_build(const void *data, const double *p, ta_surface *s, char *m
     const ta_section_curve *c = data;
     const double R0 = p[TA_SW_TURN_RADIUS], r = p[TA_SW_FILLET_RADIUS], beta = p[TA_SW_SLOPE];
     if (!(r > 0.0 && c->ref_radius_m > 0.0))
-        return fail(msg, len, "the profile's fillet radius must be > 0 m", r);
+        return ta_fail(msg, len, TA_ERR_INPUT, "the profile's fillet radius must be > 0 m (got %g)", r);
     if (!(fabs(beta) < 1.0))
-        return fail(msg, len, "slope must be a finite number within (-1, 1) rad", beta);
+        return ta_fail(msg, len, TA_ERR_INPUT, "slope must be a finite number within (-1, 1) rad (got %g)",
+                       beta);
     const double k = r / c->ref_radius_m;
     double yz[6];
     scaled(c, k, c->t_origin, yz);
     const double R_O = R0 - yz[0];
     if (!(R_O > r && R0 - max_y(c, k) > 0.0))
-        return fail(msg, len, "the turn radius must put the whole profile outside the turn axis, with the entry "
-                              "point's plan radius larger than the fillet radius", R0);
+        return ta_fail(msg, len, TA_ERR_INPUT,
+                       "the turn radius must put the whole profile outside the turn axis, with the entry "
+                       "point's plan radius larger than the fillet radius (got %g)", R0);
     s->name = "swept_profile";
     s->turn_radius_m = R_O;
     s->fillet_radius_m = r;

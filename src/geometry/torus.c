@@ -41,12 +41,3 @@ void ta_surface_torus(ta_surface *s, double turn_radius_m, double fillet_radius_
     s->params[TA_QC_SLOPE] = 0.0;
     s->params[3] = 0.0;
 }
-
-void ta_surface_for_slope(ta_surface *s, double turn_radius_m, double fillet_radius_m,
-                          double slope_rad)
-{
-    if (slope_rad == 0.0)
-        ta_surface_torus(s, turn_radius_m, fillet_radius_m);
-    else
-        ta_surface_helical_tube(s, turn_radius_m, fillet_radius_m, slope_rad);
-}

@@ -4,6 +4,7 @@
 #include <math.h>
 
 #include "ta_report.h"
+#include "ta_search.h"
 
 #define RAD2DEG (180.0 / M_PI)
 
@@ -182,4 +183,89 @@ void ta_write_sensitivity_json(FILE *out, const ta_sensitivity *s, const char *i
     fprintf(out, "%s  },\n%s  \"critical_angle_derivative\": {\n", indent, indent);
     sens_group(out, s, indent, s->critical, 1, "deg");
     fprintf(out, "%s  },\n%s  \"simulations\": %ld\n", indent, indent, s->simulations);
+}
+
+/* ------------------------------------------------- the physics commands */
+
+void ta_write_simulate_json(FILE *out, double angle_deg, const ta_sim_result *r)
+{
+    fputs("{\n", out);
+    fputs("  \"angle_deg\": ", out);
+    ta_json_number(out, angle_deg);
+    fputs(",\n", out);
+    ta_write_sim_json(out, r, "");
+    fputs("}\n", out);
+}
+
+void ta_write_critical_json(FILE *out, const ta_critical *c, double wall_height_m, double max_deg)
+{
+    fprintf(out, "{\n  \"critical_angle_deg\": ");
+    if (c->found)
+        ta_json_number(out, c->angle_deg);
+    else
+        fputs("null", out);
+    fprintf(out, ",\n  \"zenith_height_at_critical_m\": ");
+    if (c->found)
+        ta_json_number(out, c->zenith_height_m);
+    else
+        fputs("null", out);
+    fprintf(out, ",\n  \"wall_height_m\": ");
+    ta_json_number(out, wall_height_m);
+    fprintf(out, ",\n  \"searched_up_to_deg\": ");
+    ta_json_number(out, max_deg);
+    fprintf(out, ",\n  \"simulations\": %ld,\n  \"nlopt_result\": ", c->simulations);
+    ta_json_string(out, c->nlopt_code ? ta_nlopt_result_name(c->nlopt_code) : "none");
+    fprintf(out, "\n}\n");
+}
+
+void ta_write_critical_text(FILE *out, const ta_critical *c, double wall_height_m, double max_deg)
+{
+    if (c->found)
+        fprintf(out, "critical entry angle: %.6f deg (zenith height %.4f m reaches the %.3f m wall; %ld simulations)\n",
+                c->angle_deg, c->zenith_height_m, wall_height_m, c->simulations);
+    else
+        fprintf(out, "critical entry angle: none up to %g deg (the zenith stays below the %.3f m wall; %ld "
+                     "simulations)\n",
+                max_deg, wall_height_m, c->simulations);
+}
+
+/* "+0.1234", "+0.1234 (unstable)" or "n/a"; never "-0.0000" */
+static void sens_text(const ta_sens_value *v, char *buf, size_t len)
+{
+    if (!v->defined) {
+        snprintf(buf, len, "n/a");
+        return;
+    }
+    double x = fabs(v->value) < 5e-5 ? 0.0 : v->value;
+    snprintf(buf, len, "%+.4f%s", x, v->stable ? "" : " (unstable)");
+}
+
+void ta_write_sensitivity_text(FILE *out, const ta_sensitivity *s, double angle_deg, double wall_height_m)
+{
+    fprintf(out, "zenith height %.4f m at %.3f deg; critical angle ", s->zenith_height_m, angle_deg);
+    if (s->has_critical)
+        fprintf(out, "%.4f deg for a %.3f m wall\n\n", s->critical_angle_deg, wall_height_m);
+    else
+        fprintf(out, "none up to %.0f deg\n\n", TA_CRITICAL_MAX_DEG);
+    fprintf(out, "  %-16s %18s %22s\n", "parameter", "elasticity of h_z", "of critical angle");
+    char a[48], b[48];
+    for (int p = 0; p < s->count; p++) {
+        const char *unit;
+        if (ta_sens_per_unit(s, p, &unit))
+            continue; /* below: a derivative, not an elasticity */
+        sens_text(&s->zenith[p], a, sizeof a);
+        sens_text(&s->critical[p], b, sizeof b);
+        fprintf(out, "  %-16s %18s %22s\n", ta_sens_name(s, p), a, p == TA_SENS_ANGLE ? "-" : b);
+    }
+    /* parameters often 0 (the slope): derivatives, not elasticities, each in its unit */
+    for (int p = 0; p < s->count; p++) {
+        const char *unit;
+        if (!ta_sens_per_unit(s, p, &unit))
+            continue;
+        sens_text(&s->zenith[p], a, sizeof a);
+        sens_text(&s->critical[p], b, sizeof b);
+        fprintf(out, "\n  %s derivatives: dh_z/d%s %s m/%s, dgamma_c/d%s %s deg/%s", ta_sens_name(s, p),
+               ta_sens_name(s, p), a, unit, ta_sens_name(s, p), b, unit);
+    }
+    fprintf(out, "\n\n(central differences, relative step 1e-3 checked against 5e-4; slope: absolute step)\n");
 }

@@ -291,21 +291,11 @@ static int roots(sunrealtype s, N_Vector yv, sunrealtype *gout, void *user)
 
 /* ------------------------------------------------------------------ create and destroy */
 
-static void set_msg(char *msg, size_t len, const char *fmt, ...)
-{
-    if (!msg || len == 0)
-        return;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, len, fmt, ap);
-    va_end(ap);
-}
-
 ta_speed_solver *ta_speed_solver_create(const ta_speed_settings *settings, char *msg, size_t msg_len)
 {
     ta_speed_solver *sv = calloc(1, sizeof *sv);
     if (!sv) {
-        set_msg(msg, msg_len, "out of memory creating the speed solver");
+        ta_fail(msg, msg_len, TA_ERR_INPUT, "out of memory creating the speed solver");
         return NULL;
     }
     if (settings)
@@ -345,7 +335,7 @@ ta_speed_solver *ta_speed_solver_create(const ta_speed_settings *settings, char 
 
 fail:;
     char *name = flag ? CVodeGetReturnFlagName(flag) : NULL;
-    set_msg(msg, msg_len, "could not set up the CVODE integrator: %s failed (%s)", step,
+    ta_fail(msg, msg_len, TA_ERR_INPUT, "could not set up the CVODE integrator: %s failed (%s)", step,
             name ? name : "returned NULL");
     free(name);
     ta_speed_solver_free(sv);
