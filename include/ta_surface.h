@@ -15,6 +15,8 @@
 
 #include <stddef.h>
 
+#include "ta_status.h"
+
 /* Position and derivatives of the surface at one (u, v); all lengths in m. */
 typedef struct {
     double r[3];    /* position relative to O */

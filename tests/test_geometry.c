@@ -321,10 +321,10 @@ static void test_shape_vector(void **state)
         expect_near("turn radius kept", "unchanged entry", moved.params[TA_QC_TURN_RADIUS], 38.0, 0.0);
 
         msg[0] = '\0';
-        assert_int_equal(ta_surface_with_param(&built, TA_QC_FILLET_RADIUS, 38.0, &moved, msg, sizeof msg), -1);
+        assert_int_equal(ta_surface_with_param(&built, TA_QC_FILLET_RADIUS, 38.0, &moved, msg, sizeof msg), TA_ERR_INPUT);
         assert_true(msg[0] != '\0');
-        assert_int_equal(ta_surface_with_param(&built, TA_QC_TURN_RADIUS, NAN, &moved, msg, sizeof msg), -1);
-        assert_int_equal(ta_surface_with_param(&built, TA_QC_SLOPE, 1.5, &moved, msg, sizeof msg), -1);
+        assert_int_equal(ta_surface_with_param(&built, TA_QC_TURN_RADIUS, NAN, &moved, msg, sizeof msg), TA_ERR_INPUT);
+        assert_int_equal(ta_surface_with_param(&built, TA_QC_SLOPE, 1.5, &moved, msg, sizeof msg), TA_ERR_INPUT);
     }
 }
 

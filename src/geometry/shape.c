@@ -19,8 +19,9 @@ int ta_surface_build(const ta_shape *shape, const void *data, const double *para
         if (!isfinite(params[i]))
             return ta_fail(msg, msg_len, TA_ERR_INPUT, "%s must be a finite number (got %g)",
                            shape->params[i].name, params[i]);
-    if (shape->build(data, params, s, msg, msg_len) != 0)
-        return -1;
+    int rc = shape->build(data, params, s, msg, msg_len);
+    if (rc != 0)
+        return rc;
     s->shape = shape;
     s->shape_data = data;
     memcpy(s->params, params, (size_t)shape->n_params * sizeof *params);
