@@ -62,6 +62,16 @@ int ta_figure_name_prefix(char *buf, size_t len, const char *base);
  * N-ID-KIND of a figure name, so that it belongs to that base and no other. */
 int ta_figure_name_rest(const char *rest, size_t len);
 
+/* The figures of a track with a centreline (issue 11): speed and load against
+ * station.  Their files are BASE-N-centreline-KIND.svg, N the track's 1-based
+ * number in the report and KIND "speed" or "load" (kinds no section figure
+ * has, so the names never meet a section's). */
+typedef enum { TA_TRACK_FIG_SPEED, TA_TRACK_FIG_LOAD, TA_TRACK_FIG_KIND_COUNT } ta_track_fig_kind;
+const char *ta_track_fig_kind_name(ta_track_fig_kind k); /* "speed", "load" */
+int ta_track_figure_file_name(char *buf, size_t len, const char *base, size_t track_number, ta_track_fig_kind kind);
+/* A track's figure as a standalone SVG file (nothing when it has no centreline). */
+void ta_write_track_figure_svg(FILE *out, const ta_report_doc *doc, size_t track, ta_track_fig_kind kind);
+
 /* Total sections before track i: section k of track i is number offset + k + 1. */
 size_t ta_doc_section_offset(const ta_report_doc *doc, size_t track);
 

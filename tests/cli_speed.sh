@@ -123,5 +123,23 @@ check "predicted basis without centreline exits 2" [ "$rc" -eq 2 ]
 check "predicted basis without centreline names the track" grep -q "track 'Whistler Sliding Centre' has no centreline" "$tmp/err"
 check "predicted basis without centreline: stdout empty" [ ! -s "$tmp/out" ]
 
+# --- every report format of a track with a centreline shows speed and load ---
+"$BIN" audit $T --rules rules/homologation.yaml --format html -o "$tmp/h.html"
+check "html: speed figure inline" grep -q 'id="c1-speed-title"' "$tmp/h.html"
+check "html: load figure inline" grep -q 'id="c1-load-title"' "$tmp/h.html"
+check "html: limit marked" grep -q "limit 37.5 m/s (rules)" "$tmp/h.html"
+check "html: design speed marked" grep -q "design speed 31 m/s" "$tmp/h.html"
+check "html: calibration shown" grep -q "calibration" "$tmp/h.html"
+mkdir -p "$tmp/md"
+"$BIN" audit $T --rules rules/homologation.yaml --format md -o "$tmp/md/h.md"
+check "md: speed figure linked and written" sh -c "grep -q '(h-1-centreline-speed.svg)' '$tmp/md/h.md' && [ -s '$tmp/md/h-1-centreline-speed.svg' ]"
+check "md: load figure linked and written" sh -c "grep -q '(h-1-centreline-load.svg)' '$tmp/md/h.md' && [ -s '$tmp/md/h-1-centreline-load.svg' ]"
+check "md: sections marked in the figure" grep -q "sections at their stations" "$tmp/md/h-1-centreline-speed.svg"
+"$BIN" audit $T --rules rules/homologation.yaml --format text > "$tmp/h.txt"
+check "text: speed along the centreline" grep -q "speed along the centreline" "$tmp/h.txt"
+check "text: track-level flags" grep -q "track-level checks: FAIL G_LOAD_EXCEEDED DESIGN_SPEED_BELOW_PREDICTED" "$tmp/h.txt"
+"$BIN" audit tracks/whistler-2010.yaml --format html -o "$tmp/w.html"
+check "html without centreline: no speed figure" sh -c "! grep -q 'centreline' '$tmp/w.html'"
+
 echo "cli_speed: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -9,6 +9,7 @@
  */
 #include "doc_common.h"
 #include "doc_markup.h"
+#include "speed_report.h"
 #include "svg_plot.h"
 
 static const char CSS[] =
@@ -99,6 +100,16 @@ static void figure(FILE *out, const ta_report_doc *doc, const ta_section_figures
     fprintf(out, "<figcaption>%s</figcaption>\n</figure>\n", caption);
 }
 
+static void track_figure(FILE *out, const ta_report_doc *doc, size_t track, ta_track_fig_kind kind,
+                         const char *caption)
+{
+    char id[32];
+    snprintf(id, sizeof id, "c%zu-%s", track + 1, ta_track_fig_kind_name(kind));
+    fputs("<figure>\n", out);
+    speed_report_svg(out, &doc->run->tracks[track], doc->run->rules, kind, id, 0);
+    fprintf(out, "<figcaption>%s</figcaption>\n</figure>\n", caption);
+}
+
 static const doc_markup HTML = {
     .text = svg_xml_text,
     .sym = {
@@ -144,6 +155,7 @@ static const doc_markup HTML = {
     .section_close = "</section>\n",
     .figures = {"<div class=\"figs\">\n", "</div>\n"},
     .figure = figure,
+    .track_figure = track_figure,
 };
 
 void ta_write_audit_html(FILE *out, const ta_report_doc *doc)

@@ -84,6 +84,15 @@ static void figure(FILE *out, const ta_report_doc *doc, const ta_section_figures
     fprintf(out, "\n![%s](%s)\n\n*%s*\n", ta_fig_kind_name(kind), name, caption);
 }
 
+static void track_figure(FILE *out, const ta_report_doc *doc, size_t track, ta_track_fig_kind kind,
+                         const char *caption)
+{
+    char name[256];
+    if (ta_track_figure_file_name(name, sizeof name, doc->figure_base, track + 1, kind) != 0)
+        return;
+    fprintf(out, "\n![%s](%s)\n\n*%s*\n", ta_track_fig_kind_name(kind), name, caption);
+}
+
 static const doc_markup MD = {
     .text = md_text,
     /* sym: the plain spellings */
@@ -112,6 +121,7 @@ static const doc_markup MD = {
     .cell_empty = " |",
     .can_show_figures = has_figure_files,
     .figure = figure,
+    .track_figure = track_figure,
 };
 
 void ta_write_audit_md_doc(FILE *out, const ta_report_doc *doc)

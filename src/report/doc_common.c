@@ -152,6 +152,11 @@ int ta_figure_name_rest(const char *rest, size_t len)
     for (int k = 0; k < TA_FIG_KIND_COUNT; k++)
         if (strlen(KIND_NAME[k]) == kl && strncmp(last + 1, KIND_NAME[k], kl) == 0)
             return 1;
+    for (int k = 0; k < TA_TRACK_FIG_KIND_COUNT; k++) {
+        const char *name = ta_track_fig_kind_name((ta_track_fig_kind)k);
+        if (strlen(name) == kl && strncmp(last + 1, name, kl) == 0)
+            return 1;
+    }
     return 0;
 }
 

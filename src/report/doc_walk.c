@@ -18,11 +18,13 @@
  * Both the HTML and the Markdown report then have it; neither instance
  * changes unless the part needs markup they lack.
  */
+#include <math.h>
 #include <stdarg.h>
 #include <string.h>
 
 #include "doc_common.h"
 #include "doc_markup.h"
+#include "speed_report.h"
 #include "ta_search.h"
 #include "ta_solver.h"
 
@@ -192,6 +194,22 @@ static void doc_rules(const walk *w)
              r->min_tol.turn_radius_m, pm, r->min_tol.fillet_radius_m, pm, r->min_tol.slope_rad, pm,
              r->min_tol.exit_wall_height_m, pm, r->min_tol.speed_mps);
     w_key_end(w, T);
+
+    if (r->has_max_speed || r->has_max_g_load || r->has_design_tolerance) {
+        w_key(w, T, "track limits");
+        const char *sep = "";
+        if (r->has_max_speed) {
+            w_printf(w, "maximum speed %.4g m/s (predicted or measured)", r->max_speed_mps);
+            sep = "; ";
+        }
+        if (r->has_max_g_load) {
+            w_printf(w, "%smaximum load %.3g g (predicted)", sep, r->max_g_load);
+            sep = "; ";
+        }
+        if (r->has_design_tolerance)
+            w_printf(w, "%sdesign speed at most %.3g%% below the predicted maximum", sep, 100.0 * r->design_tolerance);
+        w_key_end(w, T);
+    }
     w_kv_end(w, T);
 }
 
@@ -217,6 +235,19 @@ static void doc_summary(const walk *w)
     w_printf(w, "%zu section%s: %zu PASS, %zu FAIL.", n, n == 1 ? "" : "s", pass, fail);
     w_put(w, m->strong.close);
     w_put(w, m->para.close);
+    for (size_t i = 0; i < run->n_tracks; i++) {
+        const ta_track_audit *a = &run->tracks[i];
+        if (!(a->flags & TA_TRACK_FAILING_FLAGS))
+            continue;
+        w_put(w, m->para.open);
+        w_put(w, m->strong.open);
+        w_text(w, a->track->name);
+        w_put(w, " fails the track-level checks:");
+        w_put(w, m->strong.close);
+        w_put(w, " ");
+        w_flags(w, a->flags);
+        w_put(w, m->para.close);
+    }
     static const doc_column cols[] = {
         {"#", DOC_CELL_NUM}, {"verdict", DOC_CELL_TEXT}, {"track", DOC_CELL_TEXT}, {"turn", DOC_CELL_TEXT},
         {"section", DOC_CELL_TEXT}, {"speed (m/s)", DOC_CELL_NUM}, {"critical angle (deg)", DOC_CELL_NUM},
@@ -609,6 +640,175 @@ static void section_block(walk *w)
     w_put(w, m->section_close);
 }
 
+/* ------------------------------------------------------------- a track's speed */
+
+/* "within" / the flag / "not checked" */
+static void w_check(const walk *w, bool checked, bool exceeded, ta_flag flag)
+{
+    if (!checked)
+        w_put(w, "not checked");
+    else if (exceeded)
+        w_code(w, ta_flag_name(flag));
+    else
+        w_put(w, "within");
+}
+
+/* The speed prediction along a track's centreline (issue 11): the parameters,
+ * maxima, limits, design speed, calibration, sections and the two figures. */
+static void track_speed(const walk *w, size_t track)
+{
+    const doc_markup *m = w->m;
+    const ta_track_audit *a = &w->doc->run->tracks[track];
+    const ta_rules *r = w->doc->run->rules;
+    const ta_track *t = a->track;
+    const doc_kv L = DOC_KV_LIST;
+    if (!a->has_profile) {
+        if (a->flags & TA_FLAG_SPEED_LIMIT_EXCEEDED) {
+            w_put(w, m->para.open);
+            w_code(w, ta_flag_name(TA_FLAG_SPEED_LIMIT_EXCEEDED));
+            w_printf(w, ": the measured maximum %.2f m/s is above the rules' limit %.4g m/s; ", t->measured_max_mps,
+                     r->max_speed_mps);
+            w_put(w, ta_flag_advice(TA_FLAG_SPEED_LIMIT_EXCEEDED));
+            w_put(w, m->para.close);
+        }
+        return;
+    }
+    const ta_speed_profile *p = &a->profile;
+    const ta_speed_result *res = &p->result;
+    w_heading(w, 3, NULL, "Speed and load along the centreline");
+    w_put(w, m->para.open);
+    w_printf(w, "Predicted by trackaudit (physics.md section 9, after Mossner et al. 2011) at the fastest end of the "
+                "track's speed model: mass %g kg, friction %g, drag area %g m^2, air density %g kg/m^3.",
+             p->params.mass_kg, p->params.friction_coeff, p->params.drag_area_m2, p->params.air_density_kgpm3);
+    w_put(w, m->para.close);
+    w_kv_begin(w, L);
+    w_key(w, L, "predicted maximum speed");
+    w_printf(w, "%.2f m/s (%.1f km/h) at station %.1f m", res->max_speed_mps, 3.6 * res->max_speed_mps,
+             res->max_speed_station_m);
+    w_key_end(w, L);
+    w_key(w, L, "predicted maximum load");
+    w_printf(w, "%.2f g at station %.1f m", res->max_g_load, res->max_g_load_station_m);
+    w_key_end(w, L);
+    w_key(w, L, res->stopped ? "the sled stops" : "finish");
+    if (res->stopped)
+        w_printf(w, "at station %.1f m, before the end of the centreline (%.1f m)", res->stopped_at_m,
+                 res->last_station_m);
+    else
+        w_printf(w, "%.3f s at station %.1f m, %.2f m/s", res->finish_time_s, res->last_station_m,
+                 res->finish_speed_mps);
+    w_key_end(w, L);
+    w_key(w, L, "speed limit");
+    if (r->has_max_speed)
+        w_printf(w, "%.4g m/s (rules) against %.2f m/s, the higher of the predicted and measured maxima: ",
+                 r->max_speed_mps, a->speed_limit_basis_mps);
+    else
+        w_put(w, "none in the rules: ");
+    w_check(w, a->speed_limit_checked, a->flags & TA_FLAG_SPEED_LIMIT_EXCEEDED, TA_FLAG_SPEED_LIMIT_EXCEEDED);
+    w_key_end(w, L);
+    w_key(w, L, "load limit");
+    if (r->has_max_g_load)
+        w_printf(w, "%.3g g (rules): ", r->max_g_load);
+    else
+        w_put(w, "none in the rules: ");
+    w_check(w, a->g_load_checked, a->flags & TA_FLAG_G_LOAD_EXCEEDED, TA_FLAG_G_LOAD_EXCEEDED);
+    w_key_end(w, L);
+    if (t->has_design_max) {
+        w_key(w, L, "design speed");
+        w_printf(w, "%.2f m/s, %.1f%% %s the prediction", t->design_max_mps,
+                 100.0 * fabs(1.0 - t->design_max_mps / res->max_speed_mps),
+                 t->design_max_mps < res->max_speed_mps ? "below" : "above");
+        if (r->has_design_tolerance)
+            w_printf(w, " (the rules allow %.3g%% below): ", 100.0 * r->design_tolerance);
+        else
+            w_put(w, " (no tolerance in the rules): ");
+        w_check(w, a->design_checked, a->flags & TA_FLAG_DESIGN_SPEED_BELOW_PREDICTED,
+                TA_FLAG_DESIGN_SPEED_BELOW_PREDICTED);
+        w_key_end(w, L);
+    }
+    if (a->has_calibration) {
+        const ta_calibration *c = &a->calibration;
+        w_key(w, L, "calibration");
+        w_printf(w, "on %zu split times (%s): friction %.6f ", c->n_splits, c->method, c->params.friction_coeff);
+        w_sym(w, DOC_PLUSMINUS);
+        w_printf(w, " %.6f, drag area %.5f ", c->friction_stderr, c->params.drag_area_m2);
+        w_sym(w, DOC_PLUSMINUS);
+        w_printf(w, " %.5f m^2, rms residual %.4f s; maximum speed with these values %.2f ", c->drag_area_stderr_m2,
+                 c->rms_residual_s, c->max_speed_mps);
+        w_sym(w, DOC_PLUSMINUS);
+        w_printf(w, " %.2f m/s (information: the audit takes the fastest end)", c->max_speed_stderr_mps);
+        w_key_end(w, L);
+    } else if (a->calibration_error[0]) {
+        w_key(w, L, "calibration");
+        w_put(w, "failed: ");
+        w_text(w, a->calibration_error);
+        w_key_end(w, L);
+    }
+    w_kv_end(w, L);
+
+    size_t n_st = 0;
+    for (size_t i = 0; i < t->n_sections; i++)
+        n_st += t->sections[i].has_station;
+    if (n_st) {
+        static const doc_column COLS[] = {
+            {"#", DOC_CELL_NUM}, {"section", DOC_CELL_TEXT}, {"station (m)", DOC_CELL_NUM},
+            {"predicted speed (m/s)", DOC_CELL_NUM}, {"load (g)", DOC_CELL_NUM},
+        };
+        m->table(w->out, COLS, sizeof COLS / sizeof COLS[0]);
+        size_t num = 0;
+        for (size_t i = 0; i < t->n_sections; i++) {
+            if (!t->sections[i].has_station)
+                continue;
+            const ta_speed_query *q = &p->sections[i];
+            w_put(w, m->row.open);
+            w_cell(w, DOC_CELL_NUM);
+            w_printf(w, "%zu", ++num);
+            w_cell_end(w);
+            w_cell(w, DOC_CELL_TEXT);
+            w_text(w, t->sections[i].id);
+            w_cell_end(w);
+            w_cell(w, DOC_CELL_NUM);
+            w_printf(w, "%.1f", q->station_m);
+            w_cell_end(w);
+            w_cell(w, DOC_CELL_NUM);
+            if (q->reached)
+                w_printf(w, "%.2f", q->at.speed_mps);
+            else
+                w_put(w, "not reached");
+            w_cell_end(w);
+            w_cell(w, DOC_CELL_NUM);
+            if (q->reached)
+                w_printf(w, "%.2f", q->at.g_load);
+            w_cell_end(w);
+            w_put(w, m->row.close);
+        }
+        w_put(w, m->table_end);
+    }
+    if (a->flags & TA_TRACK_FAILING_FLAGS) {
+        w_put(w, m->list.open);
+        for (unsigned bit = 1; bit < (1u << TA_FLAG_COUNT); bit <<= 1) {
+            if (!(a->flags & bit))
+                continue;
+            w_put(w, m->item.open);
+            w_code(w, ta_flag_name((ta_flag)bit));
+            w_put(w, " (the track fails): ");
+            w_put(w, ta_flag_advice((ta_flag)bit));
+            w_put(w, m->item.close);
+        }
+        w_put(w, m->list.close);
+    }
+    if (m->can_show_figures && !m->can_show_figures(w->doc)) {
+        w_put(w, m->para.open);
+        w_put(w, "(Figures are written beside the report when it goes to a file.)");
+        w_put(w, m->para.close);
+        return;
+    }
+    w_put(w, m->figures.open);
+    for (int kind = 0; kind < TA_TRACK_FIG_KIND_COUNT; kind++)
+        m->track_figure(w->out, w->doc, track, (ta_track_fig_kind)kind,
+                        speed_report_caption((ta_track_fig_kind)kind));
+    w_put(w, m->figures.close);
+}
+
 static void doc_tracks(const walk *w0)
 {
     const ta_audit_run *run = w0->doc->run;
@@ -638,6 +838,7 @@ static void doc_tracks(const walk *w0)
                 w_span(&w, m->item, t->sources[s], true);
             w_put(&w, m->list.close);
         }
+        track_speed(&w, i);
         size_t off = ta_doc_section_offset(w.doc, i);
         for (size_t k = 0; k < a->n_findings; k++) {
             w.track = i;

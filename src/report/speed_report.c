@@ -206,17 +206,19 @@ void speed_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r)
 
 /* ------------------------------------------------------------------ figures */
 
-const char *speed_report_caption(int kind)
+const char *speed_report_caption(ta_track_fig_kind kind)
 {
-    return kind == SPEED_FIG_SPEED
+    return kind == TA_TRACK_FIG_SPEED
                ? "Predicted speed against station (the fastest end of the speed model; the calibrated values "
                  "where the track has split times), with the limit, the design and measured speeds, and the "
-                 "sections at their stations (numbered in file order)."
+                 "sections at their stations (numbered in file order). Lines join 5 m samples; the maximum "
+                 "is found between them."
                : "Predicted load N/(m g) against station, with the rules' limit and the sections at their "
-                 "stations (numbered in file order).";
+                 "stations (numbered in file order). Lines join 5 m samples; the maximum is found between "
+                 "them, where the load peaks at the end of a curve's constant-radius part.";
 }
 
-void speed_report_svg(FILE *out, const ta_track_audit *a, const ta_rules *r, int kind, const char *id,
+void speed_report_svg(FILE *out, const ta_track_audit *a, const ta_rules *r, ta_track_fig_kind kind, const char *id,
                       int standalone)
 {
     const ta_track *t = a->track;
@@ -232,11 +234,11 @@ void speed_report_svg(FILE *out, const ta_track_audit *a, const ta_rules *r, int
     double *xc = x + n, *yc = y + n, *ticks = x + n + nc;
     for (size_t i = 0; i < n; i++) {
         x[i] = p->samples[i].station_m;
-        y[i] = kind == SPEED_FIG_SPEED ? p->samples[i].speed_mps : p->samples[i].g_load;
+        y[i] = kind == TA_TRACK_FIG_SPEED ? p->samples[i].speed_mps : p->samples[i].g_load;
     }
     for (size_t i = 0; i < nc; i++) {
         xc[i] = c->samples[i].station_m;
-        yc[i] = kind == SPEED_FIG_SPEED ? c->samples[i].speed_mps : c->samples[i].g_load;
+        yc[i] = kind == TA_TRACK_FIG_SPEED ? c->samples[i].speed_mps : c->samples[i].g_load;
     }
     size_t nt = 0;
     for (size_t i = 0; i < t->n_sections; i++)
@@ -255,7 +257,7 @@ void speed_report_svg(FILE *out, const ta_track_audit *a, const ta_rules *r, int
     pl.ticks_label = "sections at their stations (numbered in file order)";
     char lbl[4][128], note[64], mlabel[128];
     const ta_speed_result *res = &p->result;
-    if (kind == SPEED_FIG_SPEED) {
+    if (kind == TA_TRACK_FIG_SPEED) {
         pl.title = "Speed along the centreline";
         pl.y_label = "speed (m/s)";
         pl.series[pl.n_series++] = (svg_series){ x, y, n, "predicted, fastest end of the speed model", 0 };
@@ -299,4 +301,29 @@ void speed_report_svg(FILE *out, const ta_track_audit *a, const ta_rules *r, int
     svg_plot_write(out, &pl);
     free(x);
     free(y);
+}
+
+/* ------------------------------------------------------------------ figure files */
+
+const char *ta_track_fig_kind_name(ta_track_fig_kind k)
+{
+    return k == TA_TRACK_FIG_SPEED ? "speed" : k == TA_TRACK_FIG_LOAD ? "load" : "unknown";
+}
+
+int ta_track_figure_file_name(char *buf, size_t len, const char *base, size_t track_number, ta_track_fig_kind kind)
+{
+    char b[160];
+    if (ta_figure_name_prefix(b, sizeof b, base) != 0)
+        return -1;
+    int n = snprintf(buf, len, "%s%zu-centreline-%s.svg", b, track_number, ta_track_fig_kind_name(kind));
+    return n < 0 || (size_t)n >= len ? -1 : 0;
+}
+
+void ta_write_track_figure_svg(FILE *out, const ta_report_doc *doc, size_t track, ta_track_fig_kind kind)
+{
+    if (track >= doc->run->n_tracks || !doc->run->tracks[track].has_profile)
+        return;
+    char id[32];
+    snprintf(id, sizeof id, "c%zu-%s", track + 1, ta_track_fig_kind_name(kind));
+    speed_report_svg(out, &doc->run->tracks[track], doc->run->rules, kind, id, 1);
 }

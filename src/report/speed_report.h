@@ -10,6 +10,7 @@
 #include <stdio.h>
 
 #include "ta_audit.h"
+#include "ta_document.h"
 
 /* `"flags": [...],` and `"speed_prediction": {...} | null,` lines of a track
  * object; indent prefixes every line. */
@@ -19,16 +20,13 @@ void speed_report_json(FILE *out, const ta_track_audit *a, const ta_rules *r, co
  * and without a track-level finding). */
 void speed_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r);
 
-/* Figure kinds of a track with a centreline. */
-enum { SPEED_FIG_SPEED = 0, SPEED_FIG_LOAD = 1, SPEED_FIG_COUNT = 2 };
-
 /* One figure as SVG: speed (or load) against station, with the sections, the
  * limits and the design speed marked.  id: unique in the document ([a-z0-9-]);
  * standalone: a file of its own (XML declaration). */
-void speed_report_svg(FILE *out, const ta_track_audit *a, const ta_rules *r, int kind, const char *id,
+void speed_report_svg(FILE *out, const ta_track_audit *a, const ta_rules *r, ta_track_fig_kind kind, const char *id,
                       int standalone);
 
 /* One-line captions (plain text). */
-const char *speed_report_caption(int kind);
+const char *speed_report_caption(ta_track_fig_kind kind);
 
 #endif
