@@ -12,15 +12,9 @@
 #  - every write is checked (/dev/full, a closed stdout, EPIPE: message, exit 2);
 #  - text output escapes control characters and cuts at character boundaries.
 # Every wait is bounded (timeout), so the suite cannot hang.
-BIN=${BIN:-build/trackaudit}
-case $BIN in /*) ;; *) BIN=$(pwd)/$BIN ;; esac
+. tests/cli_lib.sh
 ROOT=$(pwd)
-pass=0; fail=0
-tmp=$(mktemp -d)
 trap 'kill $(jobs -p) 2>/dev/null; rm -rf "$tmp"' EXIT
-ok() { pass=$((pass + 1)); }
-ko() { fail=$((fail + 1)); echo "FAIL: $*"; }
-check() { desc=$1; shift; if "$@"; then ok; else ko "$desc"; fi; }
 W=tracks/whistler-2010.yaml
 # a fresh project layout (tracks/, rules/) in $1
 layout() { mkdir -p "$1/reports" && cp -r "$ROOT/tracks" "$ROOT/rules" "$1/"; }
@@ -232,5 +226,4 @@ check "no -0.0000 printed" sh -c "! echo '$out' | grep -q -- '-0\.0000'"
 check "default rules missing: exit 2 (rc $rc)" [ "$rc" -eq 2 ]
 check "... says the path is relative to the working directory" grep -q 'relative to the working directory' "$tmp/err"
 
-echo "cli_output: $pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish cli_output
