@@ -1,6 +1,8 @@
 /*
  * yaml_fields.h - internal to src/io: a YAML document as a small tree with
- * 1-based source positions, and typed, validated access to its fields.
+ * 1-based source positions (built by yaml_tree.c, the only file that knows
+ * libfyaml), typed, validated access to its fields (yaml_fields.c), and the
+ * tolerance blocks of tracks and rules (tolerances_load.c).
  *
  * Every accessor reports what is wrong through the context (never prints) and
  * carries on, so a loader can report every error of a file in one run.
@@ -98,6 +100,11 @@ size_t ta_yf_map_size(const ta_yf_node *map);
 
 /* Short, printable rendering of a scalar for messages (quoted if it was). */
 void ta_yf_show(char *out, size_t size, const ta_yf_node *n);
+/* Printable copy of at most 40 bytes of s (len bytes), cut on a UTF-8 boundary;
+ * size must allow twice that plus 8. */
+void ta_yf_show_text(char *out, size_t size, const char *s, size_t len);
+/* "a mapping", "a sequence", "a scalar" */
+const char *ta_yf_kind_name(const ta_yf_node *n);
 
 /* ---- typed values -------------------------------------------------------------------- */
 
