@@ -142,6 +142,13 @@ ta_status ta_audit_check(const ta_track *track, const ta_rules *rules, const ta_
  * parameter vector (params[0 .. shape->n_params)). */
 const ta_shape *ta_section_shape(const ta_section *s, const void **data, double *params);
 
+/* The tolerances the audit uses for a section: its own (or the track's
+ * defaults), at least the rules' minimum, and for a measured profile at least
+ * the rules' profile_coverage_factor times the fit's standard error of the
+ * radius (a measured tolerance on the shape). */
+void ta_section_tolerances(const ta_section *s, const ta_rules *r, ta_tolerances *out);
+double ta_section_measured_fillet_tolerance(const ta_section *s, const ta_rules *r); /* 0 without a profile */
+
 /* The section has no fillet in the rules' sense: its (declared or fitted)
  * fillet radius is at most the rules' square_corner_radius_m. */
 bool ta_section_is_square_corner(const ta_section *s, const ta_rules *r);

@@ -14,6 +14,8 @@
 
 #include "ta_centreline.h"
 #include "ta_diag.h"
+#include "ta_profile.h"
+#include "ta_sha256.h"
 #include "ta_status.h"
 
 /* Limits of the model's inputs, checked where the input is read (loaders,
@@ -70,6 +72,12 @@ typedef struct {
     double station_m;           /* its place on the track's centreline, when given */
     ta_tolerances tol;          /* section values, else the track's defaults, else 0 */
     int line, col;              /* where the section starts in its file (for messages) */
+    /* A measured cross-section (`profile:` or `profile_file:`), NULL for the
+     * quarter circle of fillet_radius.  With a profile, turn_radius_m is the
+     * plan radius of the profile's y = 0 and fillet_radius_m the fitted radius. */
+    ta_profile *profile;
+    char *profile_file;         /* the CSV as opened (relative to the track file), NULL when inline */
+    char profile_sha256[TA_SHA256_HEX_LEN + 1]; /* of the CSV's bytes ("" when inline) */
 } ta_section;
 
 typedef struct {
@@ -121,7 +129,10 @@ typedef struct {
     double straight_fillet_radius_m;      /* required fillet radius in straights */
     double straight_fillet_tolerance_m;   /* allowed deviation from it, >= 0 */
     ta_tolerances min_tol;      /* minimum tolerances the audit assumes (issue 4) */
-    double square_corner_radius_m; /* >= 0: a fillet radius at or below this is a square corner (0: r = 0 only) */
+    double square_corner_radius_m; /* fillets.square_corner_radius, [0, 0.05] m: a (declared or fitted) fillet
+                                      radius at or below this is a square corner (default 0: r = 0 only) */
+    double profile_coverage_factor; /* fillets.profile_coverage_factor, > 0: a measured profile's fillet radius
+                                      tolerance is at least this times the fit's standard error (default 2) */
 } ta_rules;
 
 /* Load and validate.  On TA_ERR_INPUT every problem found is in diags and *out
@@ -141,6 +152,8 @@ bool ta_is_rules_document(const char *buf, size_t len);
 
 void ta_track_free(ta_track *t);
 void ta_rules_free(ta_rules *r);
+
+#define TA_PROFILE_COVERAGE_DEFAULT 2.0
 
 /* Limits on input size, documented in tracks/README.md. */
 #define TA_MAX_FILE_BYTES (16u * 1024u * 1024u)

@@ -41,6 +41,12 @@
 #define TA_PROFILE_MAX_SPACING_M 0.05   /* consecutive points at most this far apart */
 #define TA_PROFILE_MIN_SPACING_M 1e-6   /* and not on top of each other */
 
+/* The fitted circle stands for the fillet (its toe is the entry point O) when
+ * the smooth curve stays within this many noise sigmas of it, or this many
+ * metres, whichever is larger; otherwise O is found on the curve itself. */
+#define TA_PROFILE_CIRCULAR_SIGMAS 3.0
+#define TA_PROFILE_CIRCULAR_MIN_M 0.002
+
 /* Called once per problem with the index of the point it concerns (n for the
  * profile as a whole). */
 typedef void (*ta_profile_report_fn)(size_t index, const char *message, void *ctx);

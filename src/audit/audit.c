@@ -80,11 +80,35 @@ bool ta_section_is_square_corner(const ta_section *s, const ta_rules *r)
 
 const ta_shape *ta_section_shape(const ta_section *s, const void **data, double *params)
 {
+    if (s->profile) {
+        *data = ta_profile_curve(s->profile);
+        params[TA_SW_TURN_RADIUS] = s->turn_radius_m;
+        params[TA_SW_FILLET_RADIUS] = s->fillet_radius_m; /* the fitted radius: scale 1 */
+        params[TA_SW_SLOPE] = s->slope_rad;
+        return &ta_shape_swept;
+    }
     *data = NULL;
     params[TA_QC_TURN_RADIUS] = s->turn_radius_m;
     params[TA_QC_FILLET_RADIUS] = s->fillet_radius_m;
     params[TA_QC_SLOPE] = s->slope_rad;
     return &ta_shape_quarter_circle;
+}
+
+double ta_section_measured_fillet_tolerance(const ta_section *s, const ta_rules *r)
+{
+    if (!s->profile)
+        return 0.0;
+    return r->profile_coverage_factor * ta_profile_get_fit(s->profile)->fillet_radius_stderr_m;
+}
+
+void ta_section_tolerances(const ta_section *s, const ta_rules *r, ta_tolerances *out)
+{
+    out->turn_radius_m = fmax(s->tol.turn_radius_m, r->min_tol.turn_radius_m);
+    out->fillet_radius_m = fmax(fmax(s->tol.fillet_radius_m, r->min_tol.fillet_radius_m),
+                                ta_section_measured_fillet_tolerance(s, r));
+    out->slope_rad = fmax(s->tol.slope_rad, r->min_tol.slope_rad);
+    out->exit_wall_height_m = fmax(s->tol.exit_wall_height_m, r->min_tol.exit_wall_height_m);
+    out->speed_mps = fmax(s->tol.speed_mps, r->min_tol.speed_mps);
 }
 
 void ta_audit_section_input(const ta_section *s, const ta_rules *r, double speed_mps, ta_sim_input *in)
@@ -165,11 +189,7 @@ static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_section 
     /* The critical-angle search reaches at least to the envelope's top: a
      * section that fails inside the envelope has a critical angle there. */
     f->critical_search_max_deg = ta_critical_search_max_deg(r->angle_max_deg);
-    f->tol.turn_radius_m = fmax(s->tol.turn_radius_m, r->min_tol.turn_radius_m);
-    f->tol.fillet_radius_m = fmax(s->tol.fillet_radius_m, r->min_tol.fillet_radius_m);
-    f->tol.slope_rad = fmax(s->tol.slope_rad, r->min_tol.slope_rad);
-    f->tol.exit_wall_height_m = fmax(s->tol.exit_wall_height_m, r->min_tol.exit_wall_height_m);
-    f->tol.speed_mps = fmax(s->tol.speed_mps, r->min_tol.speed_mps);
+    ta_section_tolerances(s, r, &f->tol);
 
     const bool square = ta_section_is_square_corner(s, r);
     if (square) {
@@ -424,8 +444,9 @@ ta_status ta_audit_check(const ta_track *track, const ta_rules *rules, const ta_
         } box[] = {
             {"turn_radius", "m", s->turn_radius_m, s->tol.turn_radius_m, rules->min_tol.turn_radius_m,
              TA_TURN_RADIUS_MIN_M, TA_TURN_RADIUS_MAX_M, false},
-            {"fillet_radius", "m", s->fillet_radius_m, s->tol.fillet_radius_m, rules->min_tol.fillet_radius_m, 0.0,
-             TA_FILLET_RADIUS_MAX_M, false},
+            {"fillet_radius", "m", s->fillet_radius_m,
+             fmax(s->tol.fillet_radius_m, ta_section_measured_fillet_tolerance(s, rules)),
+             rules->min_tol.fillet_radius_m, 0.0, TA_FILLET_RADIUS_MAX_M, false},
             {"slope", "rad", s->slope_rad, s->tol.slope_rad, rules->min_tol.slope_rad, -TA_SLOPE_MAX_RAD,
              TA_SLOPE_MAX_RAD, false},
             {"exit_wall_height", "m", s->exit_wall_height_m, s->tol.exit_wall_height_m,

@@ -43,7 +43,9 @@
  * reaches TOE_ANGLE and 2 TOE_ANGLE, the toe is t1 - (t2 - t1) (exact for a
  * circle, 5 mm past the toe for that ellipse).  The floor line is then fitted
  * to the points before O (by a quarter of t2 - t1 clear of it) and O found
- * again with it, four times.  TOE_ANGLE = 0.1 rad keeps
+ * again with it, four times.  But when the fitted circle follows the curve to
+ * within TA_PROFILE_CIRCULAR_SIGMAS times the noise (or 2 mm), O is the
+ * circle's toe, which rests on every point of the fillet.  TOE_ANGLE = 0.1 rad keeps
  * the two angles well above the tangent's noise on a smoothed survey and past
  * the few millimetres over which a C2 curve rounds the floor's curvature jump.
  */
@@ -561,6 +563,14 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
         floor_before(p, t_O - 0.25 * turn_len, &floor_rad);
         t_O = toe_of(p, floor_rad, &turn_len);
     }
+    /* When the fitted circle follows the smooth curve to within the survey's
+     * noise, its toe is the better estimate: it rests on every point of the
+     * fillet, while smoothing rounds the curve's own turn (on the synthetic
+     * Whistler survey, 1 mm noise, the turn puts O 1.5 cm early). */
+    p->fit.non_circularity = non_circularity(p);
+    double deviation = p->fit.non_circularity * p->fit.fillet_radius_m;
+    if (deviation <= fmax(TA_PROFILE_CIRCULAR_SIGMAS * p->noise_m, TA_PROFILE_CIRCULAR_MIN_M))
+        t_O = nearest_t(p, p->fit.toe_y_m, p->fit.toe_z_m);
     p->curve.t_origin = t_O;
     p->curve.t_end = p->t[n - 1];
     p->curve.corner_y_m = p->fit.wall_y_m;
@@ -569,7 +579,6 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
     p->curve.floor_dir[0] = cos(floor_rad);
     p->curve.floor_dir[1] = sin(floor_rad);
     p->curve.t_top = ta_section_curve_find_top(&p->curve);
-    p->fit.non_circularity = non_circularity(p);
     *out = p;
     return TA_OK;
 }

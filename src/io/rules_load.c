@@ -26,6 +26,7 @@ static const ta_yf_key CONTAINMENT_KEYS[] = {
 };
 static const ta_yf_key FILLET_KEYS[] = {
     { "bend_inside_fillets", true }, { "straight_radius", false }, { "straight_radius_tolerance", false },
+    { "square_corner_radius", false }, { "profile_coverage_factor", false },
 };
 static const ta_yf_key SIMULATION_KEYS[] = { { "friction", false } };
 #define N_OF(a) (sizeof(a) / sizeof((a)[0]))
@@ -42,6 +43,8 @@ static const ta_yf_range COM_FRACTION = { 0.0, 1.0, true, false, "" };
 static const ta_yf_range STRAIGHT_RADIUS = { 0.0, 1.0, true, true, "m" };
 static const ta_yf_range STRAIGHT_TOL = { 0.0, INFINITY, false, false, "m" };
 static const ta_yf_range FRICTION = { 0.0, 0.2, false, false, "" };
+static const ta_yf_range SQUARE_CORNER = { 0.0, 0.05, false, false, "m" };
+static const ta_yf_range COVERAGE = { 0.0, 10.0, true, false, "" };
 
 /* ==== parts ========================================================================== */
 
@@ -89,6 +92,8 @@ static void parse_fillets(ta_yf_ctx *c, const ta_yf_node *n, ta_rules *r)
     ta_yf_result rad = ta_yf_field_number(c, n, "/fillets", "straight_radius", &STRAIGHT_RADIUS,
                                           &r->straight_fillet_radius_m);
     r->has_straight_fillet_radius = rad == TA_YF_OK;
+    ta_yf_field_number(c, n, "/fillets", "square_corner_radius", &SQUARE_CORNER, &r->square_corner_radius_m);
+    ta_yf_field_number(c, n, "/fillets", "profile_coverage_factor", &COVERAGE, &r->profile_coverage_factor);
     ta_yf_result tol = ta_yf_field_number(c, n, "/fillets", "straight_radius_tolerance", &STRAIGHT_TOL,
                                           &r->straight_fillet_tolerance_m);
     const ta_yf_node *tn = ta_yf_get(n, "straight_radius_tolerance");
@@ -113,6 +118,7 @@ static ta_status parse_rules(ta_yf_ctx *c, const char *name, const char *buf, si
     memset(&r, 0, sizeof r);
     r.speed_factor = 1.0;
     r.com_fraction = 1.0;
+    r.profile_coverage_factor = TA_PROFILE_COVERAGE_DEFAULT;
     size_t nl = strlen(name);
     r.file = malloc(nl + 1);
     if (r.file)

@@ -12,6 +12,7 @@
 
 #include "ta_model.h"
 #include "centreline_load.h"
+#include "profile_load.h"
 #include "yaml_fields.h"
 
 /* ==== the format ==================================================================== */
@@ -23,9 +24,9 @@ static const ta_yf_key TRACK_KEYS[] = {
 static const ta_yf_key SPEEDS_KEYS[] = { { "design_max", false }, { "measured_max", false } };
 static const ta_yf_key TURN_KEYS[] = { { "name", true }, { "sections", true } };
 static const ta_yf_key SECTION_KEYS[] = {
-    { "id", true }, { "turn_radius", true }, { "fillet_radius", true }, { "slope", false },
+    { "id", true }, { "turn_radius", true }, { "fillet_radius", false }, { "slope", false },
     { "in_bend", true }, { "exit_wall_height", true }, { "exit_wall_distance", false },
-    { "speed", false }, { "tolerances", false }, { "station", false },
+    { "speed", false }, { "tolerances", false }, { "station", false }, TA_PROFILE_SECTION_KEYS,
 };
 #define N_OF(a) (sizeof(a) / sizeof((a)[0]))
 
@@ -124,6 +125,9 @@ static void parse_section(ta_yf_ctx *c, const ta_yf_node *n, const char *path, c
         }
     }
 
+    /* or a measured profile (then fillet_radius_m is its fitted radius) */
+    bool measured = ta_yf_section_profile(c, n, path, r_ok, s);
+
     bool b_ok = ta_yf_field_number(c, n, path, "slope", &SLOPE, &s->slope_rad) != TA_YF_BAD;
     ta_yf_field_bool(c, n, path, "in_bend", &s->in_bend);
     bool h_ok = ta_yf_field_number(c, n, path, "exit_wall_height", &WALL_HEIGHT,
@@ -146,7 +150,7 @@ static void parse_section(ta_yf_ctx *c, const ta_yf_node *n, const char *path, c
     static const ta_yf_range FILLET_RANGE = { 0.0, FILLET_MAX_M, false, false, "m" };
     if (r_ok)
         check_tol(c, n, path, "turn_radius", s->turn_radius_m, &TURN_RADIUS, &own, defaults, TA_YF_TOL_TURN_RADIUS);
-    if (f_ok && s->fillet_radius_m > 0.0)
+    if ((f_ok || measured) && s->fillet_radius_m > 0.0)
         check_tol(c, n, path, "fillet_radius", s->fillet_radius_m, &FILLET_RANGE, &own, defaults,
                   TA_YF_TOL_FILLET_RADIUS);
     if (b_ok)
@@ -386,6 +390,8 @@ void ta_track_free(ta_track *t)
     for (size_t i = 0; i < t->n_sections; i++) {
         free(t->sections[i].id);
         free(t->sections[i].turn);
+        ta_profile_free(t->sections[i].profile);
+        free(t->sections[i].profile_file);
     }
     free(t->sections);
     ta_yf_centreline_free(t);
