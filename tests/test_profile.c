@@ -19,6 +19,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ta_audit.h"
+#include "ta_model.h"
 #include "ta_profile.h"
 #include "ta_sim.h"
 #include "test_util.h"
@@ -470,6 +472,61 @@ static void test_checks(void **state)
     assert_true(ta_profile_check(yb, zb, n, count, &t) >= 1 && t.last_index == n - 1);
 }
 
+/* The surveyed Whistler file (synthetic survey of the design) against the
+ * parametric one.  Oracle: tracks/whistler-2010.yaml audited by the torus
+ * engine; the issue's tolerance: the same verdict and flags, zenith height
+ * within 1 %.  Also what was loaded: the CSV relative to the track file, its
+ * hash, the fitted radius, and the illustrative built-up base. */
+static void test_surveyed_whistler(void **state)
+{
+    (void)state;
+    ta_diag_list d;
+    ta_diag_init(&d);
+    ta_track par, sur;
+    ta_rules rules;
+    assert_int_equal(ta_rules_load("rules/containment.yaml", &rules, &d), TA_OK);
+    assert_int_equal(ta_track_load("tracks/whistler-2010.yaml", &par, &d), TA_OK);
+    assert_int_equal(ta_track_load("tracks/whistler-2010-surveyed.yaml", &sur, &d), TA_OK);
+    assert_int_equal(sur.n_sections, 2);
+    const ta_section *s0 = &sur.sections[0], *s1 = &sur.sections[1];
+    assert_non_null(s0->profile);
+    assert_string_equal(s0->profile_file, "tracks/profiles/whistler-t16-exit.csv");
+    assert_int_equal((int)strlen(s0->profile_sha256), TA_SHA256_HEX_LEN);
+    const ta_profile_fit *f = ta_profile_get_fit(s0->profile);
+    expect_near("fitted radius of the synthetic survey", "the design's 0.125 m, within 3 standard errors",
+                f->fillet_radius_m, 0.125, 3.0 * f->fillet_radius_stderr_m);
+    expect_near("section fillet radius", "the fitted one", s0->fillet_radius_m, f->fillet_radius_m, 0.0);
+    /* the illustrative base: deeper than high, and the circle does not describe it */
+    const ta_profile_fit *g = ta_profile_get_fit(s1->profile);
+    assert_null(s1->profile_file);
+    assert_true(g->non_circularity > 0.02);
+
+    ta_audit_options o;
+    ta_audit_options_defaults(&o);
+    ta_track_audit ap, as;
+    assert_int_equal(ta_audit_track(sim, &par, &rules, &o, &ap, &d), TA_OK);
+    assert_int_equal(ta_audit_track(sim, &sur, &rules, &o, &as, &d), TA_OK);
+    const ta_finding *fp = &ap.findings[0], *fs = &as.findings[0];
+    print_message("Whistler T16: parametric %s h_z %.4f m critical %.3f deg; surveyed %s h_z %.4f m critical %.3f deg, "
+                  "fillet tolerance used %.4f m\n", fp->pass ? "PASS" : "FAIL", fp->worst_zenith_height_m,
+                  fp->critical_angle_deg, fs->pass ? "PASS" : "FAIL", fs->worst_zenith_height_m, fs->critical_angle_deg,
+                  fs->tol.fillet_radius_m);
+    assert_int_equal(fs->pass, fp->pass);
+    unsigned verdict_flags = TA_FLAG_NOT_CONTAINED | TA_FLAG_REMOVE_INSIDE_FILLET | TA_FLAG_SQUARE_CORNER;
+    assert_int_equal(fs->flags & verdict_flags, fp->flags & verdict_flags);
+    expect_rel("worst zenith height, surveyed", "parametric file (torus): 1 %", fs->worst_zenith_height_m,
+               fp->worst_zenith_height_m, 0.01);
+    expect_near("measured tolerance on r", "coverage factor 2 x the fit's standard error", fs->tol.fillet_radius_m,
+                2.0 * f->fillet_radius_stderr_m, 1e-15);
+    assert_true(fs->worst_case.computed); /* the measured tolerance makes a box */
+    ta_track_audit_free(&ap);
+    ta_track_audit_free(&as);
+    ta_track_free(&par);
+    ta_track_free(&sur);
+    ta_rules_free(&rules);
+    ta_diag_free(&d);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -480,6 +537,7 @@ int main(void)
         cmocka_unit_test(test_fit_coverage),
         cmocka_unit_test(test_ellipse_exact_vs_spline),
         cmocka_unit_test(test_checks),
+        cmocka_unit_test(test_surveyed_whistler),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -50,6 +50,7 @@
  * the few millimetres over which a C2 curve rounds the floor's curvature jump.
  */
 #include <math.h>
+#include <stdbool.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -120,6 +121,7 @@ size_t ta_profile_check(const double *y, const double *z, size_t n, ta_profile_r
 
     const double tol = back_tolerance(y, z, n);
     double ymax = y[0], zmax = z[0], zmin = z[0];
+    bool y_back = false, z_back = false;
     size_t izmin = 0;
     for (size_t i = 1; i < n; i++) {
         double d = hypot(y[i] - y[i - 1], z[i] - z[i - 1]);
@@ -131,16 +133,20 @@ size_t ta_profile_check(const double *y, const double *z, size_t n, ta_profile_r
             report(fn, ctx, i, "point %zu repeats point %zu", i, i - 1);
             problems++;
         }
-        if (y[i] < ymax - tol) {
+        /* one report per excursion, at its first point, not one per point of it */
+        bool yb = y[i] < ymax - tol, zb = z[i] < zmax - tol;
+        if (yb && !y_back) {
             report(fn, ctx, i, "point %zu: y goes back by %.4g m (more than the %.3g m allowed for survey noise): the "
                    "profile must run from the floor to the top of the wall without doubling back", i, ymax - y[i], tol);
             problems++;
         }
-        if (z[i] < zmax - tol) {
+        if (zb && !z_back) {
             report(fn, ctx, i, "point %zu: z goes down by %.4g m (more than the %.3g m allowed for survey noise): the "
                    "profile must run from the floor to the top of the wall without doubling back", i, zmax - z[i], tol);
             problems++;
         }
+        y_back = yb;
+        z_back = zb;
         ymax = fmax(ymax, y[i]);
         zmax = fmax(zmax, z[i]);
         if (z[i] < zmin) {

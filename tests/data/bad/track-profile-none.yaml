@@ -1,0 +1,9 @@
+# no cross-section at all
+name: bad profile
+turns:
+  - name: "1"
+    sections:
+      - id: s
+        turn_radius: 37.875
+        in_bend: true
+        exit_wall_height: 1.0
