@@ -153,7 +153,7 @@ check "B says it is waiting" grep -q 'waiting for another run' "$tmp/b.err"
 kill -CONT $a; wait $a; wait $b; rc=$?
 check "B finishes after A (rc $rc)" [ "$rc" -le 1 ]
 check "every report is B's, none A's" sh -c "! grep -l '1970-01-01T00:01:40Z' '$tmp'/p5/reports/*.html '$tmp'/p5/reports/*.md"
-check "B's reports complete" [ "$(grep -l '1970-01-01T00:03:20Z' "$tmp"/p5/reports/*.md | wc -l)" -eq 3 ]
+check "B's reports complete" [ "$(grep -l '1970-01-01T00:03:20Z' "$tmp"/p5/reports/*.md | wc -l)" -eq "$(ls "$ROOT"/tracks/*.yaml | wc -l)" ]
 
 # --- 3. read once; '-' and pipes ---------------------------------------------------
 sum=$(sha256sum <$W | cut -c1-64)
