@@ -104,7 +104,9 @@ typedef struct {
 typedef enum {
     TA_SPEED_MEASURED_MAX = 0,  /* the track's speeds.measured_max */
     TA_SPEED_DESIGN_MAX = 1,    /* the track's speeds.design_max */
-    TA_SPEED_SECTION = 2        /* each section's own speed */
+    TA_SPEED_SECTION = 2,       /* each section's own speed */
+    TA_SPEED_PREDICTED_MAX = 3, /* the predicted maximum over the centreline (issue 11) */
+    TA_SPEED_PREDICTED_LOCAL = 4 /* the prediction at the section's station */
 } ta_speed_basis;
 
 typedef enum {
@@ -133,6 +135,14 @@ typedef struct {
                                       radius at or below this is a square corner (default 0: r = 0 only) */
     double profile_coverage_factor; /* fillets.profile_coverage_factor, > 0: a measured profile's fillet radius
                                       tolerance is at least this times the fit's standard error (default 2) */
+    /* Speed and load limits (issue 11): the predicted (or measured) maximum speed
+     * and the predicted maximum load, flagged when above. */
+    bool has_max_speed;
+    double max_speed_mps;
+    bool has_max_g_load;
+    double max_g_load;
+    bool has_design_tolerance;
+    double design_tolerance;    /* fraction: design_max below predicted max x (1 - it) is flagged */
 } ta_rules;
 
 /* Load and validate.  On TA_ERR_INPUT every problem found is in diags and *out
