@@ -127,21 +127,25 @@ sanitize:
 
 # BENCH_BASE=COMMIT (default: the last commit before ensembles) also builds that
 # commit's library from git into build/bench-base and runs the same benchmark
-# sources against it first, so old and new figures come from one run.
+# sources against it first (on that commit's tracks and rules, which the current
+# audit then runs too), so old and new figures come from one run.
 # BENCH_BASE= (empty) runs the current code only.
 BENCH_BASE ?= 47c0bd9
 BASE_DIR := build/bench-base
 bench: $(BENCHES) $(BIN)
 	@if [ -n "$(BENCH_BASE)" ] && git cat-file -e "$(BENCH_BASE)^{commit}" 2>/dev/null; then \
 	  rm -rf $(BASE_DIR)/src && mkdir -p $(BASE_DIR)/src && \
-	  git archive "$(BENCH_BASE)" include src Makefile | tar -x -C $(BASE_DIR)/src && \
+	  git archive "$(BENCH_BASE)" include src Makefile tracks rules | tar -x -C $(BASE_DIR)/src && \
 	  $(MAKE) -s -C $(BASE_DIR)/src BUILD=build build/libtrackaudit.a >/dev/null && \
-	  for b in $(BENCH_SRC); do \
-	    $(CC) -I$(BASE_DIR)/src/include -D_DEFAULT_SOURCE $(CFLAGS) -o $(BASE_DIR)/$$(basename $$b .c) $$b \
-	      $(BASE_DIR)/src/build/libtrackaudit.a $(LDLIBS) || exit 1; done; \
 	  echo "== before: $(BENCH_BASE) ($$(git log -1 --format=%s $(BENCH_BASE)))"; \
-	  for b in $(BENCH_SRC); do ./$(BASE_DIR)/$$(basename $$b .c) || exit 1; done; \
-	  echo "== now: $$(git describe --always --dirty)"; fi
+	  for b in $(BENCH_SRC); do n=$$(basename $$b .c); rm -f $(BASE_DIR)/$$n; \
+	    if $(CC) -I$(BASE_DIR)/src/include -D_DEFAULT_SOURCE $(CFLAGS) -o $(BASE_DIR)/$$n $$b \
+	         $(BASE_DIR)/src/build/libtrackaudit.a $(LDLIBS) 2>/dev/null; then \
+	      (cd $(BASE_DIR)/src && ../$$n) || exit 1; \
+	    else echo "($$n: not available in $(BENCH_BASE))"; fi; done; \
+	  echo "== now, on $(BENCH_BASE)'s tracks and rules (the same work as above)"; \
+	  (cd $(BASE_DIR)/src && $(CURDIR)/$(BUILD)/bench/bench_audit) || exit 1; \
+	  echo "== now: $$(git describe --always --dirty), this checkout's tracks and rules"; fi
 	@for b in $(BENCHES); do ./$$b || exit 1; done
 
 # --- fuzzing -------------------------------------------------------------------

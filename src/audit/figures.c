@@ -29,20 +29,6 @@ static void input_of(const ta_rules *rules, const ta_finding *f, ta_sim_input *i
     ta_audit_section_input(f->section, rules, f->speed_mps, in);
 }
 
-static ta_status point_at(ta_sim *sim, const ta_sim_input *in, double angle_deg, ta_fig_point *p, char *msg,
-                          size_t len)
-{
-    ta_sim_result r;
-    p->angle_deg = angle_deg;
-    if (ta_zenith_at(sim, in, angle_deg, &r) != TA_OK) {
-        return ta_fail(msg, len, TA_ERR_NUMERIC,
-                       "figures: simulation failed at entry angle %.6g deg: %s", angle_deg, ta_sim_error(sim));
-    }
-    p->zenith_height_m = r.zenith_height_m;
-    p->event = r.event;
-    return TA_OK;
-}
-
 /* Height above the floor and distance across from the toe, both measured in
  * the floor's frame at the point's own longitude: works for any ta_surface. */
 static void floor_coordinates(const ta_surface *s, double u, double v, double *height, double *across)
@@ -227,15 +213,28 @@ ta_status ta_section_figures_compute(ta_sim *sim, const ta_rules *rules, const t
     /* gamma = 0 runs along the floor: no launch, h_z = 0 (the engine takes gamma > 0) */
     out->sweep[0].event = TA_EVENT_RETURNED_TO_FLOOR;
     out->n_sweep = 1;
-    for (size_t i = 1; st == TA_OK && i < TA_FIG_SWEEP_POINTS; i++) {
-        double a = top * (double)i / (TA_FIG_SWEEP_POINTS - 1);
-        st = point_at(sim, &in, a, &out->sweep[i], msg, msg_len);
-        if (st == TA_OK)
-            out->n_sweep++;
-    }
-    if (st == TA_OK && TA_FIG_REFERENCE_ANGLE_DEG <= top) {
-        out->has_reference = true;
-        st = point_at(sim, &in, TA_FIG_REFERENCE_ANGLE_DEG, &out->reference, msg, msg_len);
+    /* the sweep and the reference angle: independent, one batch */
+    double angles[TA_FIG_SWEEP_POINTS];
+    ta_sim_result res[TA_FIG_SWEEP_POINTS];
+    size_t n = 0;
+    for (size_t i = 1; i < TA_FIG_SWEEP_POINTS; i++)
+        angles[n++] = top * (double)i / (TA_FIG_SWEEP_POINTS - 1);
+    out->has_reference = TA_FIG_REFERENCE_ANGLE_DEG <= top;
+    if (out->has_reference)
+        angles[n++] = TA_FIG_REFERENCE_ANGLE_DEG;
+    size_t bad = 0;
+    st = ta_zenith_batch(sim, &in, angles, n, res, &bad);
+    if (st != TA_OK) {
+        ta_fail(msg, msg_len, st, "figures: simulation failed at entry angle %.6g deg: %s", angles[bad],
+                ta_sim_error(sim));
+    } else {
+        for (size_t i = 0; i < n; i++) {
+            ta_fig_point *p = i + 1 < TA_FIG_SWEEP_POINTS ? &out->sweep[i + 1] : &out->reference;
+            p->angle_deg = angles[i];
+            p->zenith_height_m = res[i].zenith_height_m;
+            p->event = res[i].event;
+        }
+        out->n_sweep = TA_FIG_SWEEP_POINTS;
     }
     if (st == TA_OK)
         st = history(sim, &in, f, out, msg, msg_len);

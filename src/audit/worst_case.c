@@ -141,7 +141,7 @@ static ta_status run_nlopt(wc_ctx *c, nlopt_algorithm alg, int maxeval, double *
  * longest side, splitting first where the samples are best.  The samples of
  * one iteration are independent and run as one batch (NLopt's GN_DIRECT_L
  * would ask for them one at a time).  Minimises -h_z. */
-enum { DIRECT_MAX_RECT = TA_WC_DIRECT_EVALS + 2 * NPAR + 2 };
+enum { DIRECT_MAX_RECT = TA_WC_DIRECT_EVALS + 2 * NPAR + 2, DIRECT_MAX_PTS = TA_WC_DIRECT_EVALS };
 
 typedef struct {
     double x[NPAR]; /* centre, unit cube, active dimensions */
@@ -161,9 +161,9 @@ static int drect_min_level(const drect *r, int n)
 /* Simulate the unit-cube points u[0..n) as one batch; f[i] = -h_z. */
 static ta_status direct_eval(wc_ctx *c, const double (*u)[NPAR], int n, double *f, char *msg, size_t len)
 {
-    static _Thread_local double full[2 * NPAR * DIRECT_MAX_RECT][NPAR];
-    static _Thread_local ta_sim_input in[2 * NPAR * DIRECT_MAX_RECT];
-    static _Thread_local ta_sim_result r[2 * NPAR * DIRECT_MAX_RECT];
+    static _Thread_local double full[DIRECT_MAX_PTS][NPAR];
+    static _Thread_local ta_sim_input in[DIRECT_MAX_PTS];
+    static _Thread_local ta_sim_result r[DIRECT_MAX_PTS];
     for (int i = 0; i < n; i++) {
         double x[NPAR];
         for (int k = 0; k < c->n_active; k++) {
@@ -193,8 +193,8 @@ static ta_status direct_search(wc_ctx *c, int budget, char *msg, size_t len)
 {
     const int n = c->n_active;
     static _Thread_local drect rect[DIRECT_MAX_RECT];
-    static _Thread_local double pts[2 * NPAR * DIRECT_MAX_RECT][NPAR];
-    static _Thread_local double fv[2 * NPAR * DIRECT_MAX_RECT];
+    static _Thread_local double pts[DIRECT_MAX_PTS][NPAR]; /* one iteration's: within the budget */
+    static _Thread_local double fv[DIRECT_MAX_PTS];
     int nr = 1, evals = 1;
     for (int k = 0; k < n; k++) {
         rect[0].x[k] = 0.5;
@@ -255,7 +255,8 @@ static ta_status direct_search(wc_ctx *c, int budget, char *msg, size_t len)
             for (int k = 0; k < n; k++)
                 if (r->level[k] == l)
                     dims[n_div][nd++] = k;
-            if (evals + np + 2 * nd > budget || nr + n_div + 2 * nd > DIRECT_MAX_RECT)
+            if (evals + np + 2 * nd > budget || np + 2 * nd > DIRECT_MAX_PTS ||
+                nr + np + 2 * nd > DIRECT_MAX_RECT)
                 break;
             double delta = pow(3.0, -(l + 1));
             first_pt[n_div] = np;

@@ -266,13 +266,14 @@ static int sweep_command(int argc, char **argv)
             cli_error("sweep", "out of memory");
         rc = cli_exit_code(TA_ERR_NOMEM);
     }
-    for (size_t i = 0; rc == 0 && i < steps; i++) {
-        angles[i] = steps == 1 ? from : from + (to - from) * (double)i / (double)(steps - 1);
-        in.entry_angle_rad = angles[i] * DEG2RAD;
-        ta_status st = ta_sim_run(sim, &in, &rows[i], 0.0, NULL, NULL);
-        if (st != TA_OK) {
-            rc = cli_fail("sweep", st, "at --angle %g: %s", angles[i], ta_sim_error(sim));
-        }
+    if (rc == 0) {
+        /* independent angles: one batch (ta_sim_run_batch) */
+        for (size_t i = 0; i < steps; i++)
+            angles[i] = steps == 1 ? from : from + (to - from) * (double)i / (double)(steps - 1);
+        size_t bad = 0;
+        ta_status st = ta_zenith_batch(sim, &in, angles, steps, rows, &bad);
+        if (st != TA_OK)
+            rc = cli_fail("sweep", st, "at --angle %g: %s", angles[bad], ta_sim_error(sim));
     }
     if (rc == 0) {
         const char *format = o[O_FORMAT].text;
