@@ -4,7 +4,7 @@
 #  - the critical angle is checked against its threshold: where h_z jumps
 #    across it (returned-to-floor / contact-lost boundary) the answer is the
 #    jump, not the bracket's lower end (oracle: the closed form of the level
-#    floor, physics.md section 4, bisected on the angle: 7.69948 deg and
+#    floor, doc/physics.md section 4, bisected on the angle: 7.69948 deg and
 #    2.25340 deg; tolerance 2e-3 deg, the simulator's own event location near
 #    a grazing N = 0 differs from the closed form's by 9e-4 deg at the first);
 #  - the critical-angle search reaches the envelope's top; a square corner
@@ -14,14 +14,7 @@
 #  - tiny angles, fillets and sample intervals are input errors, not wrong
 #    contacts; tolerances that leave a key's range are refused by validate
 #    and by audit before anything is computed.
-BIN=${BIN:-build/trackaudit}
-case $BIN in /*) ;; *) BIN=$(pwd)/$BIN ;; esac
-pass=0; fail=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-ok() { pass=$((pass + 1)); }
-ko() { fail=$((fail + 1)); echo "FAIL: $*"; }
-check() { desc=$1; shift; if "$@"; then ok; else ko "$desc"; fi; }
+. tests/cli_lib.sh
 near() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= t) }'; }
 json_field() { sed -n "s/.*\"$1\": \"\{0,1\}\([^\",]*\)\"\{0,1\}.*/\1/p" "$2" | head -n 1; }
 
@@ -117,5 +110,4 @@ cp "$tmp/nospeed.yaml" "$tmp/nospeed2.yaml"
 check "missing speeds: exit 2 (rc $rc)" [ "$rc" -eq 2 ]
 check "both files' missing speeds reported" [ "$(grep -c 'measured_max: missing' "$tmp/ns.err")" -eq 2 ]
 
-echo "cli_edges: $pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish cli_edges

@@ -8,24 +8,8 @@
 #include <stdlib.h>
 
 #include "ta_sim.h"
+#include "test_sim.h"
 #include "test_util.h"
-
-static ta_sim *sim;
-
-static int setup(void **state)
-{
-    (void)state;
-    char msg[256];
-    sim = ta_sim_create(NULL, msg, sizeof msg);
-    return sim ? 0 : -1;
-}
-
-static int teardown(void **state)
-{
-    (void)state;
-    ta_sim_free(sim);
-    return 0;
-}
 
 static ta_sim_input paper_input(double angle_deg, double speed)
 {
@@ -64,7 +48,7 @@ static void test_accident_case(void **state)
     double c = cos(8.0 * DEG) * 38.0 / (38.0 - 0.125);
     expect_rel("zenith height m", "closed form at the top of the fillet (energy + L), the accuracy target 1e-6 rel",
                r.zenith_height_m, 39.81 * 39.81 * (1.0 - c * c) / (2.0 * 9.81), TA_SIM_ACCURACY_REL);
-    /* Entry force in closed form (physics.md section 3): m (s0^2 sin^2 gamma / r + g). */
+    /* Entry force in closed form (doc/physics.md section 3): m (s0^2 sin^2 gamma / r + g). */
     double s = 39.81 * sin(8.0 * DEG);
     expect_rel("normal force at entry N", "closed form m(s0^2 sin^2 g / r + g)", r.normal_force_entry_N,
                110.0 * (s * s / 0.125 + 9.81), 1e-12);
@@ -140,5 +124,5 @@ int main(void)
         cmocka_unit_test(test_sensitivity_to_angle),
         cmocka_unit_test(test_sensitivity_to_speed),
     };
-    return cmocka_run_group_tests_name("paper", tests, setup, teardown);
+    return cmocka_run_group_tests_name("paper", tests, sim_setup, sim_teardown);
 }
