@@ -127,7 +127,7 @@ tsan:
 	$(MAKE) BUILD=$(TSAN_BUILD) OPT="-O1 -fsanitize=thread -fno-omit-frame-pointer" LDFLAGS="-fsanitize=thread" \
 	  $(TSAN_BUILD)/tests/test_worst_case $(TSAN_BUILD)/trackaudit
 	TSAN_OPTIONS="halt_on_error=1 exitcode=66" ./$(TSAN_BUILD)/tests/test_worst_case >/dev/null
-	@set -e; for j in 1 4; do rc=0; TSAN_OPTIONS="halt_on_error=1 exitcode=66" SOURCE_DATE_EPOCH=$(REPORTS_EPOCH) \
+	@set -e; for j in 1 4; do rc=0; TSAN_OPTIONS="halt_on_error=1 exitcode=66" SOURCE_DATE_EPOCH=1704067200 \
 	  ./$(TSAN_BUILD)/trackaudit audit tracks/*.yaml --jobs $$j --format json -o $(TSAN_BUILD)/jobs$$j.json || rc=$$?; \
 	  [ $$rc -le 1 ] || { echo "tsan: trackaudit --jobs $$j exited $$rc"; exit 1; }; done; \
 	cmp $(TSAN_BUILD)/jobs1.json $(TSAN_BUILD)/jobs4.json && echo "tsan: no data races; --jobs 1 and 4 give the same report"
