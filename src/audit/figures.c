@@ -29,20 +29,6 @@ static void input_of(const ta_rules *rules, const ta_finding *f, ta_sim_input *i
     ta_audit_section_input(f->section, rules, f->speed_mps, in);
 }
 
-static ta_status point_at(ta_sim *sim, const ta_sim_input *in, double angle_deg, ta_fig_point *p, char *msg,
-                          size_t len)
-{
-    ta_sim_result r;
-    p->angle_deg = angle_deg;
-    if (ta_zenith_at(sim, in, angle_deg, &r) != TA_OK) {
-        return ta_fail(msg, len, TA_ERR_NUMERIC,
-                       "figures: simulation failed at entry angle %.6g deg: %s", angle_deg, ta_sim_error(sim));
-    }
-    p->zenith_height_m = r.zenith_height_m;
-    p->event = r.event;
-    return TA_OK;
-}
-
 /* Height above the floor and distance across from the toe, both measured in
  * the floor's frame at the point's own longitude: works for any ta_surface. */
 static void floor_coordinates(const ta_surface *s, double u, double v, double *height, double *across)
@@ -114,29 +100,6 @@ static void normal_speeds(const ta_surface *s, const ta_sim_sample *smp, size_t 
 
 /* ---------------------------------------------------- contact history */
 
-typedef struct {
-    ta_sim_sample *s;
-    size_t n, cap;
-    int oom;
-} sample_buf;
-
-static int collect(const ta_sim_sample *smp, void *ctx)
-{
-    sample_buf *b = ctx;
-    if (b->n == b->cap) {
-        size_t cap = b->cap ? 2 * b->cap : 256;
-        ta_sim_sample *p = realloc(b->s, cap * sizeof *p);
-        if (!p) {
-            b->oom = 1;
-            return 1;
-        }
-        b->s = p;
-        b->cap = cap;
-    }
-    b->s[b->n++] = *smp;
-    return 0;
-}
-
 static ta_status history(ta_sim *sim, const ta_sim_input *base, const ta_finding *f, ta_section_figures *out,
                          char *msg, size_t len)
 {
@@ -144,46 +107,46 @@ static ta_status history(ta_sim *sim, const ta_sim_input *base, const ta_finding
     in.entry_angle_rad = f->worst_angle_deg * M_PI / 180.0;
     out->history_angle_deg = f->worst_angle_deg;
     double dt = f->worst.contact_time_s / TA_FIG_HISTORY_SAMPLES;
-    sample_buf b = {NULL, 0, 0, 0};
-    ta_status st = ta_sim_run(sim, &in, &out->history, dt, collect, &b);
+    ta_sample_list b = {0};
+    ta_status st = ta_sim_run(sim, &in, &out->history, dt, ta_sample_list_keep, &b);
     if (st != TA_OK || b.oom) {
-        free(b.s);
+        ta_sample_list_free(&b);
         if (b.oom)
             return ta_fail(msg, len, TA_ERR_NOMEM, "figures: out of memory for the contact history");
         return ta_fail(msg, len, TA_ERR_NUMERIC, "figures: simulation failed at entry angle %.6g deg: %s",
                        f->worst_angle_deg, ta_sim_error(sim));
     }
     if (fabs(out->history.zenith_height_m - f->worst_zenith_height_m) > FIG_AGREE_M) {
-        free(b.s);
+        ta_sample_list_free(&b);
         return ta_fail(msg, len, TA_ERR_NUMERIC,
                        "figures: the contact history gives h_z %.9g m at %.6g deg, the audit %.9g m "
                        "(the figure input differs from the audit's)", out->history.zenith_height_m,
                        f->worst_angle_deg, f->worst_zenith_height_m);
     }
-    size_t n = b.n;
+    size_t n = b.count;
     double **cols[] = {&out->time_ms, &out->normal_force_kN, &out->vertical_speed_mps, &out->normal_speed_mps,
                        &out->along_m, &out->height_m, &out->across_m};
     for (size_t c = 0; c < sizeof cols / sizeof cols[0]; c++) {
         *cols[c] = malloc((n ? n : 1) * sizeof(double));
         if (!*cols[c]) {
-            free(b.s);
+            ta_sample_list_free(&b);
             /* the caller frees what was allocated */
             return ta_fail(msg, len, TA_ERR_NOMEM, "figures: out of memory for the contact history");
         }
     }
     for (size_t i = 0; i < n; i++) {
-        const ta_sim_sample *s = &b.s[i];
+        const ta_sim_sample *s = &b.items[i];
         out->time_ms[i] = 1e3 * s->t_s;
         out->normal_force_kN[i] = 1e-3 * s->normal_force_N;
         out->vertical_speed_mps[i] = s->vertical_speed_mps;
         out->along_m[i] = s->x_m;
         floor_coordinates(&in.surface, s->u_rad, s->v_rad, &out->height_m[i], &out->across_m[i]);
     }
-    normal_speeds(&in.surface, b.s, n, out->normal_speed_mps);
+    normal_speeds(&in.surface, b.items, n, out->normal_speed_mps);
     if (n > 0)
         out->normal_speed_mps[n - 1] = out->history.launch_vertical_speed_mps;
     out->n_samples = n;
-    free(b.s);
+    ta_sample_list_free(&b);
     double unused;
     floor_coordinates(&in.surface, 0.0, in.surface.v_top_rad, &out->fillet_height_m, &unused);
     out->weight_kN = 1e-3 * in.mass_kg * in.gravity_mps2;
@@ -227,15 +190,28 @@ ta_status ta_section_figures_compute(ta_sim *sim, const ta_rules *rules, const t
     /* gamma = 0 runs along the floor: no launch, h_z = 0 (the engine takes gamma > 0) */
     out->sweep[0].event = TA_EVENT_RETURNED_TO_FLOOR;
     out->n_sweep = 1;
-    for (size_t i = 1; st == TA_OK && i < TA_FIG_SWEEP_POINTS; i++) {
-        double a = top * (double)i / (TA_FIG_SWEEP_POINTS - 1);
-        st = point_at(sim, &in, a, &out->sweep[i], msg, msg_len);
-        if (st == TA_OK)
-            out->n_sweep++;
-    }
-    if (st == TA_OK && TA_FIG_REFERENCE_ANGLE_DEG <= top) {
-        out->has_reference = true;
-        st = point_at(sim, &in, TA_FIG_REFERENCE_ANGLE_DEG, &out->reference, msg, msg_len);
+    /* the sweep and the reference angle: independent, one batch */
+    double angles[TA_FIG_SWEEP_POINTS];
+    ta_sim_result res[TA_FIG_SWEEP_POINTS];
+    size_t n = 0;
+    for (size_t i = 1; i < TA_FIG_SWEEP_POINTS; i++)
+        angles[n++] = top * (double)i / (TA_FIG_SWEEP_POINTS - 1);
+    out->has_reference = TA_FIG_REFERENCE_ANGLE_DEG <= top;
+    if (out->has_reference)
+        angles[n++] = TA_FIG_REFERENCE_ANGLE_DEG;
+    size_t bad = 0;
+    st = ta_zenith_batch(sim, &in, angles, n, res, &bad);
+    if (st != TA_OK) {
+        ta_fail(msg, msg_len, st, "figures: simulation failed at entry angle %.6g deg: %s", angles[bad],
+                ta_sim_error(sim));
+    } else {
+        for (size_t i = 0; i < n; i++) {
+            ta_fig_point *p = i + 1 < TA_FIG_SWEEP_POINTS ? &out->sweep[i + 1] : &out->reference;
+            p->angle_deg = angles[i];
+            p->zenith_height_m = res[i].zenith_height_m;
+            p->event = res[i].event;
+        }
+        out->n_sweep = TA_FIG_SWEEP_POINTS;
     }
     if (st == TA_OK)
         st = history(sim, &in, f, out, msg, msg_len);
