@@ -18,8 +18,11 @@ OPT      ?= -O2
 CPPFLAGS += -Iinclude -D_DEFAULT_SOURCE
 WARN     := -std=c11 -Wall -Wextra -Wpedantic -Werror
 CFLAGS   += $(WARN) $(OPT) -g -pthread
-# each object and program also writes the headers it read (.d files, included below)
+# each object and program also writes the headers it read (TARGET.d, included
+# below); a target whose .d is missing (never built, or built before it had one)
+# is rebuilt, so a changed header can never leave a stale object behind
 DEPFLAGS  = -MMD -MP -MF $@.d -MT $@
+.SECONDEXPANSION:
 # SUNDIALS 6.4 (libsundials-dev) ships no pkg-config file.
 LDLIBS   += -lsundials_cvode -lsundials_nvecserial -lnlopt -lfyaml -lm
 TEST_LDLIBS = -lcmocka
@@ -62,7 +65,7 @@ $(DEPS_OK):
 	@mkdir -p $(BUILD) && touch $@
 
 # --- library, program, tests --------------------------------------------------
-$(BUILD)/%.o: %.c | $(DEPS_OK)
+$(BUILD)/%.o: %.c $$@.d | $(DEPS_OK)
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(DEPFLAGS) -c $< -o $@
 
@@ -73,23 +76,23 @@ $(LIB): $(LIB_OBJ)
 $(BIN): $(CLI_OBJ) $(LIB)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $(CLI_OBJ) $(LIB) $(LDLIBS)
 
-$(BUILD)/tests/%: tests/%.c $(LIB) | $(DEPS_OK)
+$(BUILD)/tests/%: tests/%.c $$@.d $(LIB) | $(DEPS_OK)
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) -Itests $(CFLAGS) $(DEPFLAGS) $(LDFLAGS) -o $@ $< $(LIB) $(LDLIBS) $(TEST_LDLIBS)
 
 # The regression test also replays command-line parser inputs: it links options.o.
 OPTIONS_OBJ := $(BUILD)/src/cli/options.o $(BUILD)/src/cli/cli_error.o
-$(BUILD)/tests/test_regress: tests/test_regress.c $(OPTIONS_OBJ) $(LIB) | $(DEPS_OK)
+$(BUILD)/tests/test_regress: tests/test_regress.c $$@.d $(OPTIONS_OBJ) $(LIB) | $(DEPS_OK)
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) -Itests -Itests/fuzz -Isrc/cli $(CFLAGS) $(DEPFLAGS) $(LDFLAGS) -o $@ $< $(OPTIONS_OBJ) \
 	  $(LIB) $(LDLIBS) $(TEST_LDLIBS)
 
 # The white-box test of the SVG helpers reads their internal header.
-$(BUILD)/tests/test_svg_plot: tests/test_svg_plot.c $(LIB) | $(DEPS_OK)
+$(BUILD)/tests/test_svg_plot: tests/test_svg_plot.c $$@.d $(LIB) | $(DEPS_OK)
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) -Itests -Isrc/report $(CFLAGS) $(DEPFLAGS) $(LDFLAGS) -o $@ $< $(LIB) $(LDLIBS) $(TEST_LDLIBS)
 
-$(BUILD)/bench/%: tests/bench/%.c $(LIB) | $(DEPS_OK)
+$(BUILD)/bench/%: tests/bench/%.c $$@.d $(LIB) | $(DEPS_OK)
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(DEPFLAGS) $(LDFLAGS) -o $@ $< $(LIB) $(LDLIBS)
 
@@ -188,7 +191,7 @@ fuzz-deps: $(DEPS_OK)
 	  fi; \
 	fi
 
-$(FUZZ_BUILD)/obj/%.o: %.c | fuzz-deps
+$(FUZZ_BUILD)/obj/%.o: %.c $$@.d | fuzz-deps
 	@mkdir -p $(dir $@)
 	$(FUZZ_CC) $(CPPFLAGS) -Isrc/cli -Itests/fuzz $(FUZZ_CFLAGS) $(DEPFLAGS) -c $< -o $@
 
@@ -253,5 +256,10 @@ valgrind: valgrind-deps $(TESTS) $(BIN)
 clean:
 	rm -rf $(BUILD)
 
-# the headers each object and program read, as its compiler wrote them (DEPFLAGS)
+# the headers each object and program read, as its compiler wrote them (DEPFLAGS);
+# named here (not only by a pattern) so that a missing one counts as changed
+DEP_FILES := $(addsuffix .d,$(LIB_OBJ) $(CLI_OBJ) $(TESTS) $(BENCHES) $(FUZZ_LIB_OBJ) \
+               $(patsubst %,$(FUZZ_BUILD)/obj/tests/fuzz/fuzz_%.o,$(FUZZ_NAMES)) $(FUZZ_BUILD)/obj/src/cli/options.o \
+               $(FUZZ_BUILD)/obj/src/cli/cli_error.o)
+$(DEP_FILES): ;
 -include $(shell find $(BUILD) -name '*.d' 2>/dev/null)
