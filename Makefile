@@ -244,6 +244,11 @@ valgrind: valgrind-deps $(TESTS) $(BIN)
 	$(VG_CLI) validate tests/data/bad/track-many-errors.yaml tests/data/regress/track-nul-in-complex-key.yaml \
 	  2>/dev/null || rc=$$?; [ $$rc -eq 2 ]; \
 	$(VG_CLI) sweep --turn-radius 38 --speed 40 2>/dev/null || rc=$$?; [ $$rc -eq 2 ]; \
+	$(VG_CLI) speed tracks/example-design.yaml --format json >/dev/null || rc=$$?; [ $$rc -eq 0 ]; \
+	$(VG_CLI) calibrate tracks/example-design.yaml --format json >/dev/null || rc=$$?; [ $$rc -eq 0 ]; \
+	$(VG_CLI) calibrate tests/data/speed/too-fast-splits.yaml 2>/dev/null || rc=$$?; [ $$rc -eq 3 ]; \
+	$(VG_CLI) audit --rules rules/homologation.yaml --format md -o $(BUILD)/valgrind-h.md tracks/example-design.yaml \
+	  >/dev/null || rc=$$?; [ $$rc -eq 1 ]; \
 	echo "valgrind: 0 errors, 0 bytes definitely lost"
 
 clean:
