@@ -36,11 +36,20 @@ typedef enum {
     /* track-level flags (issue 11), in ta_track_audit.flags */
     TA_FLAG_SPEED_LIMIT_EXCEEDED = 1u << 6,     /* predicted or measured maximum speed above the rules' limit */
     TA_FLAG_G_LOAD_EXCEEDED = 1u << 7,          /* predicted maximum load above the rules' limit */
-    TA_FLAG_DESIGN_SPEED_BELOW_PREDICTED = 1u << 8 /* speeds.design_max below the prediction by more than
+    TA_FLAG_DESIGN_SPEED_BELOW_PREDICTED = 1u << 8, /* speeds.design_max below the prediction by more than
                                                       the rules' design_tolerance (the Whistler flag) */
+    TA_FLAG_PARTICLE_UPPER_BOUND = 1u << 9      /* fillet radius below TA_PARTICLE_MIN_RADIUS_M: the particle
+                                                   model's h_z is an upper bound, not a prediction (information) */
 } ta_flag;
 
-#define TA_FLAG_COUNT 9
+#define TA_FLAG_COUNT 10
+
+/* Below this fillet radius (declared or fitted) the particle model converts
+ * nearly all the lateral speed into vertical speed with contact forces of
+ * meganewtons, while a runner's edge is ~3 mm wide and its contact patch
+ * ~12 cm long: the result is an upper bound, not a prediction (physics.md
+ * section 7, "below a few centimetres"). */
+#define TA_PARTICLE_MIN_RADIUS_M 0.03
 /* The track-level flags that fail a track (all three do). */
 #define TA_TRACK_FAILING_FLAGS \
     (TA_FLAG_SPEED_LIMIT_EXCEEDED | TA_FLAG_G_LOAD_EXCEEDED | TA_FLAG_DESIGN_SPEED_BELOW_PREDICTED)

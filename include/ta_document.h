@@ -41,9 +41,13 @@ typedef struct {
                                                     (ta_figure_file_name); NULL: no figure links */
 } ta_report_doc;
 
-typedef enum { TA_FIG_ZENITH, TA_FIG_FORCE, TA_FIG_VSPEED, TA_FIG_PATH, TA_FIG_KIND_COUNT } ta_fig_kind;
+typedef enum { TA_FIG_ZENITH, TA_FIG_FORCE, TA_FIG_VSPEED, TA_FIG_PATH, TA_FIG_PROFILE, TA_FIG_KIND_COUNT } ta_fig_kind;
 
-const char *ta_fig_kind_name(ta_fig_kind k); /* "zenith", "force", "vspeed", "path" */
+/* The figure kind is drawn for this section: every kind for a section with
+ * figures, the profile only for a measured cross-section. */
+bool ta_fig_applies(const ta_section_figures *fig, ta_fig_kind kind);
+
+const char *ta_fig_kind_name(ta_fig_kind k); /* "zenith", "force", "vspeed", "path", "profile" */
 
 /* Deterministic, filesystem-safe name of one figure file:
  *   BASE-N-ID-KIND.svg

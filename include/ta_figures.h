@@ -32,6 +32,7 @@
 #define TA_FIG_PAST_CRITICAL_DEG 2.0   /* the sweep extends this far past the critical angle */
 #define TA_FIG_REFERENCE_ANGLE_DEG 8.0 /* paper, Results: the accident reconstruction, h_z 1.04 m */
 #define TA_FIG_HISTORY_SAMPLES 200     /* samples over the contact phase */
+#define TA_FIG_CURVE_POINTS 240        /* the profile's smooth curve and fitted circle */
 
 typedef struct {
     double angle_deg;
@@ -70,6 +71,20 @@ typedef struct {
     double *across_m;               /* from the fillet's toe towards the inside wall, in the floor plane */
     double fillet_height_m;         /* height of the top of the fillet above the floor */
     double weight_kN;               /* m g, for scale on the force plot */
+
+    /* The measured cross-section (sections with a profile only): the points,
+     * the smooth curve simulated, the fitted floor + circle + wall, and where
+     * on the curve the runner left the ice at history_angle_deg; profile
+     * coordinates (y towards the inside wall, z up), m. */
+    bool has_profile;
+    size_t n_profile_points;
+    double *profile_y_m, *profile_z_m;
+    size_t n_curve;                 /* TA_FIG_CURVE_POINTS */
+    double *curve_y_m, *curve_z_m;
+    double *circle_y_m, *circle_z_m;/* the fit, n_curve points: floor line, arc, wall line */
+    double release_v;               /* the history run's last latitude (curve parameter for a profile) */
+    double release_y_m, release_z_m;
+    double fit_radius_m, fit_radius_stderr_m;
 
     /* what to do: the nominal exit wall that contains the worst case over the
      * tolerance box (= exit wall - worst_case.margin); the finding's

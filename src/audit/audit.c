@@ -35,6 +35,9 @@ static const struct {
      "a curve loads the slider beyond the rules' limit: open its radius or slow the track before it"},
     {TA_FLAG_DESIGN_SPEED_BELOW_PREDICTED, "DESIGN_SPEED_BELOW_PREDICTED",
      "the design speed is below the prediction: audit at the predicted speed (speed.basis: predicted_max)"},
+    {TA_FLAG_PARTICLE_UPPER_BOUND, "PARTICLE_UPPER_BOUND",
+     "the fillet is smaller than the few centimetres at which the particle model predicts: its zenith height "
+     "is an upper bound, not a prediction; a square corner (r = 0) launches nothing, and the truth lies between"},
 };
 
 const char *ta_flag_name(ta_flag f)
@@ -269,6 +272,8 @@ static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_section 
             f->flags |= TA_FLAG_FAILS_WITHIN_TOLERANCE;
     }
 
+    if (!square && s->fillet_radius_m < TA_PARTICLE_MIN_RADIUS_M)
+        f->flags |= TA_FLAG_PARTICLE_UPPER_BOUND;
     if (!square && s->in_bend && !r->bend_fillets_allowed)
         f->flags |= TA_FLAG_REMOVE_INSIDE_FILLET;
     if (!s->in_bend && r->has_straight_fillet_radius &&

@@ -146,10 +146,89 @@ static ta_status history(ta_sim *sim, const ta_sim_input *base, const ta_finding
     if (n > 0)
         out->normal_speed_mps[n - 1] = out->history.launch_vertical_speed_mps;
     out->n_samples = n;
+    out->release_v = n > 0 ? b.items[n - 1].v_rad : 0.0;
     ta_sample_list_free(&b);
     double unused;
     floor_coordinates(&in.surface, 0.0, in.surface.v_top_rad, &out->fillet_height_m, &unused);
     out->weight_kN = 1e-3 * in.mass_kg * in.gravity_mps2;
+    return TA_OK;
+}
+
+/* ------------------------------------------------------------- profile */
+
+/* The measured cross-section for the report: points, the spline over its
+ * whole range, the fit (floor line from the first point's y to the toe, the
+ * arc, the wall line from the top to the last point's z), and the release
+ * point on the spline at the history run's last latitude. */
+static ta_status profile_data(const ta_profile *p, double release_v, ta_section_figures *out, char *msg, size_t len)
+{
+    const ta_profile_fit *fit = ta_profile_get_fit(p);
+    const ta_section_curve *c = ta_profile_curve(p);
+    size_t n = ta_profile_n_points(p), m = TA_FIG_CURVE_POINTS;
+    double *mem = malloc((2 * n + 4 * m) * sizeof *mem);
+    if (!mem)
+        return ta_fail(msg, len, TA_ERR_NOMEM, "figures: out of memory for the profile");
+    out->profile_y_m = mem;
+    out->profile_z_m = mem + n;
+    out->curve_y_m = mem + 2 * n;
+    out->curve_z_m = out->curve_y_m + m;
+    out->circle_y_m = out->curve_z_m + m;
+    out->circle_z_m = out->circle_y_m + m;
+    /* the window: the fillet with a little floor and wall either side (a
+     * metre of wall would shrink the fillet to a corner of the plot) */
+    const double r = fit->fillet_radius_m;
+    const double y_lo = fit->toe_y_m - 3.0 * r, z_hi = fit->top_z_m + 1.5 * r;
+    size_t k = 0;
+    for (size_t i = 0; i < n; i++) {
+        double y, z;
+        ta_profile_point(p, i, &y, &z);
+        if (y >= y_lo && z <= z_hi) {
+            out->profile_y_m[k] = y;
+            out->profile_z_m[k++] = z;
+        }
+    }
+    out->n_profile_points = k;
+    double yz[6];
+    k = 0;
+    for (size_t i = 0; i < m; i++) {
+        double t = c->t_end * (double)i / (double)(m - 1);
+        c->eval(c->ctx, t, yz);
+        if (yz[0] >= y_lo && yz[3] <= z_hi) {
+            out->curve_y_m[k] = yz[0];
+            out->curve_z_m[k++] = yz[3];
+        }
+    }
+    out->n_curve = k;
+    /* the fit: a quarter of the samples on each line, half on the arc */
+    size_t q = m / 4, arc = m - 2 * q;
+    double y0 = y_lo, z1 = z_hi;
+    for (size_t i = 0; i < q; i++) {
+        double a = (double)i / (double)(q - 1);
+        double y = y0 + a * (fit->toe_y_m - y0);
+        out->circle_y_m[i] = y;
+        out->circle_z_m[i] = fit->toe_z_m + (y - fit->toe_y_m) * tan(fit->floor_cross_slope_rad);
+    }
+    double a0 = atan2(fit->toe_z_m - fit->centre_z_m, fit->toe_y_m - fit->centre_y_m);
+    double a1 = atan2(fit->top_z_m - fit->centre_z_m, fit->top_y_m - fit->centre_y_m);
+    if (a1 < a0)
+        a1 += 2.0 * M_PI;
+    for (size_t i = 0; i < arc; i++) {
+        double a = a0 + (a1 - a0) * (double)i / (double)(arc - 1);
+        out->circle_y_m[q + i] = fit->centre_y_m + fit->fillet_radius_m * cos(a);
+        out->circle_z_m[q + i] = fit->centre_z_m + fit->fillet_radius_m * sin(a);
+    }
+    for (size_t i = 0; i < q; i++) {
+        double a = (double)i / (double)(q - 1);
+        double z = fit->top_z_m + a * (fmax(z1, fit->top_z_m) - fit->top_z_m);
+        out->circle_y_m[q + arc + i] = fit->top_y_m + (z - fit->top_z_m) * tan(fit->wall_lean_rad);
+        out->circle_z_m[q + arc + i] = z;
+    }
+    c->eval(c->ctx, c->t_origin + release_v, yz);
+    out->release_y_m = yz[0];
+    out->release_z_m = yz[3];
+    out->fit_radius_m = fit->fillet_radius_m;
+    out->fit_radius_stderr_m = fit->fillet_radius_stderr_m;
+    out->has_profile = true;
     return TA_OK;
 }
 
@@ -215,6 +294,8 @@ ta_status ta_section_figures_compute(ta_sim *sim, const ta_rules *rules, const t
     }
     if (st == TA_OK)
         st = history(sim, &in, f, out, msg, msg_len);
+    if (st == TA_OK && s->profile)
+        st = profile_data(s->profile, out->release_v, out, msg, msg_len);
     if (st != TA_OK)
         ta_section_figures_free(out);
     return st;
@@ -230,5 +311,6 @@ void ta_section_figures_free(ta_section_figures *fig)
     free(fig->along_m);
     free(fig->height_m);
     free(fig->across_m);
+    free(fig->profile_y_m); /* one block with the other profile arrays */
     memset(fig, 0, sizeof *fig);
 }

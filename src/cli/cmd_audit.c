@@ -149,6 +149,8 @@ static void write_figures(output_set *s, const ta_report_doc *doc, const char *d
             if (!doc->figures[i][k].available)
                 continue;
             for (int kind = 0; kind < TA_FIG_KIND_COUNT; kind++) {
+                if (!ta_fig_applies(&doc->figures[i][k], (ta_fig_kind)kind))
+                    continue;
                 char name[512];
                 if (ta_figure_file_name(name, sizeof name, base, off + k + 1, run->tracks[i].findings[k].section->id,
                                         (ta_fig_kind)kind) != 0) {

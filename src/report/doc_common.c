@@ -8,7 +8,12 @@
 
 #include "doc_common.h"
 
-static const char *const KIND_NAME[TA_FIG_KIND_COUNT] = {"zenith", "force", "vspeed", "path"};
+static const char *const KIND_NAME[TA_FIG_KIND_COUNT] = {"zenith", "force", "vspeed", "path", "profile"};
+
+bool ta_fig_applies(const ta_section_figures *fig, ta_fig_kind kind)
+{
+    return fig && fig->available && (kind != TA_FIG_PROFILE || fig->has_profile);
+}
 
 const char *ta_fig_kind_name(ta_fig_kind k)
 {
@@ -30,6 +35,10 @@ const char *doc_figure_caption(ta_fig_kind kind)
     case TA_FIG_PATH:
         return "Path up the fillet in the same contact: height above the floor and distance across from the "
                "fillet's toe, against distance along the track (a projection of the paper's Fig. 5).";
+    case TA_FIG_PROFILE:
+        return "The measured cross-section: the surveyed points, the smooth curve the runner was simulated on "
+               "(a smoothing spline), the fitted floor line, circle and wall line, and where the runner left the "
+               "ice at the envelope's worst angle.";
     case TA_FIG_KIND_COUNT: break;
     }
     return "";
@@ -136,7 +145,13 @@ void doc_flag_advice(FILE *out, const ta_finding *f, const ta_section_figures *f
         fprintf(out, ". Worst case: h_z %.3f m at %.2f deg and %.2f m/s against a %.2f m wall (margin %+.3f m)",
                 f->worst_case.zenith_height_m, f->worst_case.at.angle_deg, f->worst_case.at.speed_mps,
                 f->worst_case.at.exit_wall_height_m, f->worst_case.margin_m);
+    if (flag == TA_FLAG_PARTICLE_UPPER_BOUND)
+        fprintf(out, " (r = %.3f m%s, below %.2f m)", f->section->fillet_radius_m,
+                f->section->profile ? ", fitted" : "", TA_PARTICLE_MIN_RADIUS_M);
     if (flag == TA_FLAG_SQUARE_CORNER)
         fprintf(out, " (%.1f m/s, equivalent to a %.2f m fall)", f->lateral_impact_speed_mps, f->impact_fall_height_m);
+    if (flag == TA_FLAG_SQUARE_CORNER && f->section->fillet_radius_m > 0.0)
+        fprintf(out, "; its %s rounding of r = %.3f m is within the rules' square-corner radius, so no fillet",
+                f->section->profile ? "measured" : "declared", f->section->fillet_radius_m);
     fputc('.', out);
 }

@@ -5,6 +5,7 @@
  *   force   normal force against time over the contact at the worst angle (Fig. 4)
  *   vspeed  vertical speed against time, same run (Fig. 4)
  *   path    height above the floor and distance across, against distance along track (Fig. 5)
+ *   profile the measured cross-section: points, smooth curve, fitted circle, release point
  */
 #include <string.h>
 
@@ -123,6 +124,26 @@ void doc_figure(FILE *out, const ta_section_figures *fig, const ta_finding *f, s
             snprintf(m[0], sizeof m[0], "release at x %.2f m", fig->along_m[e]);
             p.marks[p.n_marks++] = (svg_mark){fig->along_m[e], fig->height_m[e], m[0], l[2]};
         }
+        break;
+    }
+    case TA_FIG_PROFILE: {
+        if (!fig->has_profile)
+            return;
+        snprintf(title, sizeof title, "%.60s: measured cross-section", sid);
+        p.x_label = "across, towards the inside wall, y (m)";
+        p.y_label = "height z (m)";
+        snprintf(l[0], sizeof l[0], "surveyed points (%zu near the fillet, joined)", fig->n_profile_points);
+        p.series[p.n_series++] =
+            (svg_series){fig->profile_y_m, fig->profile_z_m, fig->n_profile_points, l[0], 5};
+        p.series[p.n_series++] =
+            (svg_series){fig->curve_y_m, fig->curve_z_m, fig->n_curve, "smooth curve simulated (smoothing spline)", 0};
+        snprintf(l[1], sizeof l[1], "fitted floor, circle r %.3f +- %.3f m and wall", fig->fit_radius_m,
+                 fig->fit_radius_stderr_m);
+        p.series[p.n_series++] = (svg_series){fig->circle_y_m, fig->circle_z_m, TA_FIG_CURVE_POINTS, l[1], 1};
+        snprintf(l[2], sizeof l[2], "left the ice (%s) at %.2f deg: y %.3f m, z %.3f m",
+                 ta_event_text(fig->history.event), fig->history_angle_deg, fig->release_y_m, fig->release_z_m);
+        snprintf(m[0], sizeof m[0], "release at %.2f deg", fig->history_angle_deg);
+        p.marks[p.n_marks++] = (svg_mark){fig->release_y_m, fig->release_z_m, m[0], l[2]};
         break;
     }
     case TA_FIG_KIND_COUNT:

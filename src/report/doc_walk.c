@@ -444,7 +444,9 @@ static void part_figures(const walk *w)
     w_heading(w, 4, NULL, "Figures");
     w_put(w, m->figures.open);
     for (int kind = 0; kind < TA_FIG_KIND_COUNT; kind++)
-        m->figure(w->out, w->doc, w->fig, w->f, w->number, (ta_fig_kind)kind, doc_figure_caption((ta_fig_kind)kind));
+        if (ta_fig_applies(w->fig, (ta_fig_kind)kind))
+            m->figure(w->out, w->doc, w->fig, w->f, w->number, (ta_fig_kind)kind,
+                      doc_figure_caption((ta_fig_kind)kind));
     w_put(w, m->figures.close);
 }
 
@@ -498,8 +500,8 @@ static void part_inputs(const walk *w)
     } rows[] = {
         {"turn radius R", "m", DOC_SYM_COUNT, NULL, s->turn_radius_m, f->tol.turn_radius_m, s->tol.turn_radius_m,
          r->min_tol.turn_radius_m, 2},
-        {"fillet radius r", "m", DOC_SYM_COUNT, NULL, s->fillet_radius_m, f->tol.fillet_radius_m,
-         s->tol.fillet_radius_m, r->min_tol.fillet_radius_m, 3},
+        {s->profile ? "fillet radius r (fitted to the profile)" : "fillet radius r", "m", DOC_SYM_COUNT, NULL,
+         s->fillet_radius_m, f->tol.fillet_radius_m, s->tol.fillet_radius_m, r->min_tol.fillet_radius_m, 3},
         {"floor slope ", "rad", DOC_BETA, NULL, s->slope_rad, f->tol.slope_rad, s->tol.slope_rad,
          r->min_tol.slope_rad, 3},
         {"exit wall height ", "m", DOC_SYM_COUNT, "h_w", s->exit_wall_height_m, f->tol.exit_wall_height_m,
@@ -575,8 +577,42 @@ static void part_inputs(const walk *w)
     w_cell_end(w);
     w_put(w, m->row.close);
 
+    /* a measured cross-section: where it comes from and what the fit says */
+    char value[64], why[160];
+    if (s->profile) {
+        const ta_profile_fit *fit = ta_profile_get_fit(s->profile);
+        w_put(w, m->row.open);
+        w_cell(w, DOC_CELL_TEXT);
+        w_put(w, "cross-section");
+        w_cell_end(w);
+        w_cell(w, DOC_CELL_TEXT);
+        w_printf(w, "measured profile, %zu points", fit->n_points);
+        w_cell_end(w);
+        w_empty_cells(w, 3);
+        w_cell(w, DOC_CELL_TEXT);
+        if (s->profile_file) {
+            w_literal(w, s->profile_file);
+            w_printf(w, " (sha256 %.12s...)", s->profile_sha256);
+        } else {
+            source_cell(w);
+            w_put(w, " (inline)");
+        }
+        w_cell_end(w);
+        w_put(w, m->row.close);
+        snprintf(value, sizeof value, "%s%.4f m", pm, fit->fillet_radius_stderr_m);
+        snprintf(why, sizeof why, "standard error of the fitted radius; %.3g times it is a measured tolerance "
+                 "(rules' profile_coverage_factor)", r->profile_coverage_factor);
+        info_row(w, "fitted radius, standard error", value, why);
+        snprintf(value, sizeof value, "%.4f", fit->non_circularity);
+        info_row(w, "non-circularity", value,
+                 "largest distance of the smooth curve from the fitted circle along the fillet, over r");
+        snprintf(value, sizeof value, "%.4f m", fit->rms_residual_m);
+        snprintf(why, sizeof why, "of the points from the fitted floor, circle and wall; survey noise estimated "
+                 "%.4f m (sets the smoothing)", ta_profile_noise_m(s->profile));
+        info_row(w, "RMS residual", value, why);
+    }
+
     /* rows for information only: the verdict does not use them */
-    char value[64], why[128];
     if (s->has_exit_wall_distance) {
         snprintf(value, sizeof value, "%.1f m", s->exit_wall_distance_m);
         info_row(w, "exit wall distance d", value, "information (the verdict uses the zenith height)");
