@@ -527,6 +527,47 @@ static void test_surveyed_whistler(void **state)
     ta_diag_free(&d);
 }
 
+/* r = 0 and r = 1 mm: opposite verdicts, but never unexplained.  Oracle:
+ * physics.md section 7 (below a few centimetres the particle result is an
+ * upper bound): the 1 mm fillet carries PARTICLE_UPPER_BOUND, the square
+ * corner SQUARE_CORNER; and a rules' square_corner_radius of 5 mm makes a
+ * 3 mm measured rounding a square corner. */
+static void test_small_radii(void **state)
+{
+    (void)state;
+    const char *yaml = "name: small\nspeeds: {measured_max: 40}\nturns:\n  - name: t\n    sections:\n"
+                       "      - {id: r0, turn_radius: 38, fillet_radius: 0, in_bend: false, exit_wall_height: 1}\n"
+                       "      - {id: r1mm, turn_radius: 38, fillet_radius: 0.001, in_bend: false, exit_wall_height: 1}\n"
+                       "      - {id: r3mm, turn_radius: 38, fillet_radius: 0.003, in_bend: false, exit_wall_height: 1}\n"
+                       "      - {id: r5cm, turn_radius: 38, fillet_radius: 0.05, in_bend: false, exit_wall_height: 1}\n";
+    ta_diag_list d;
+    ta_diag_init(&d);
+    ta_track t;
+    ta_rules rules;
+    assert_int_equal(ta_track_parse("small.yaml", yaml, strlen(yaml), &t, &d), TA_OK);
+    assert_int_equal(ta_rules_load("rules/containment.yaml", &rules, &d), TA_OK);
+    ta_audit_options o;
+    ta_audit_options_defaults(&o);
+    o.sensitivity = false;
+    ta_track_audit a;
+    assert_int_equal(ta_audit_track(sim, &t, &rules, &o, &a, &d), TA_OK);
+    assert_true(a.findings[0].flags & TA_FLAG_SQUARE_CORNER);
+    assert_true(a.findings[0].pass);
+    assert_true(!a.findings[1].pass && (a.findings[1].flags & TA_FLAG_PARTICLE_UPPER_BOUND));
+    assert_true(a.findings[2].flags & TA_FLAG_PARTICLE_UPPER_BOUND);
+    assert_false(a.findings[3].flags & TA_FLAG_PARTICLE_UPPER_BOUND);
+    ta_track_audit_free(&a);
+    rules.square_corner_radius_m = 0.005;
+    assert_int_equal(ta_audit_track(sim, &t, &rules, &o, &a, &d), TA_OK);
+    assert_true(a.findings[2].flags & TA_FLAG_SQUARE_CORNER);
+    assert_true(a.findings[2].pass);
+    assert_true(a.findings[3].flags == (a.findings[3].flags & ~(unsigned)TA_FLAG_SQUARE_CORNER));
+    ta_track_audit_free(&a);
+    ta_track_free(&t);
+    ta_rules_free(&rules);
+    ta_diag_free(&d);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -538,6 +579,7 @@ int main(void)
         cmocka_unit_test(test_ellipse_exact_vs_spline),
         cmocka_unit_test(test_checks),
         cmocka_unit_test(test_surveyed_whistler),
+        cmocka_unit_test(test_small_radii),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
