@@ -52,6 +52,10 @@ check "-o LINK-TO-/proc/self/fd/1 writes to stdout" grep -q '"verdict"' "$tmp/vi
 check "... and the link stays a link" [ -L "$tmp/fd1" ]
 "$BIN" audit $W --format json -o /dev/stdout >"$tmp/so.json" 2>/dev/null
 check "-o /dev/stdout writes to stdout" grep -q '"verdict"' "$tmp/so.json"
+echo first >"$tmp/append.json"
+"$BIN" audit $W --format json -o /dev/stdout >>"$tmp/append.json" 2>/dev/null
+check "-o /dev/stdout with >> keeps what was there" [ "$(head -n 1 "$tmp/append.json")" = first ]
+check "... and appends the report" grep -q '"verdict"' "$tmp/append.json"
 ls "$tmp" | grep -q '\.tmp\.' && ko "no temporaries beside the targets" || ok
 mkfifo "$tmp/fifo"
 (timeout 20 cat "$tmp/fifo" >"$tmp/from-fifo.json") & reader=$!

@@ -376,12 +376,16 @@ static int load(run_state *r, const char *rules_path, const char **paths, const 
         stdin_uses += strcmp(paths[i], "-") == 0;
     if (stdin_uses > 1)
         return cli_fail("audit", TA_ERR_INPUT, "standard input ('-') can be read only once");
-    int bad = ta_input_read(rules_path, &r->rules_in, &r->diags) != TA_OK;
-    if (!bad)
-        bad = ta_rules_parse(r->rules_in.name, r->rules_in.data, r->rules_in.len, &r->rules, &r->diags) != TA_OK;
-    else if (strcmp(rules_path, DEFAULT_RULES) == 0) {
-        ta_diag_add(&r->diags, rules_path, 0, 0, "", "the default rules path is relative to the working directory: "
-                    "run from the project root, or give --rules FILE");
+    int bad;
+    if (strcmp(rules_path, DEFAULT_RULES) == 0 && access(rules_path, F_OK) != 0) {
+        /* one message that says where the default is looked for */
+        ta_diag_add(&r->diags, rules_path, 0, 0, "", "cannot open: %s (the default rules path is relative to the "
+                    "working directory: run from the project root, or give --rules FILE)", strerror(errno));
+        bad = 1;
+    } else {
+        bad = ta_input_read(rules_path, &r->rules_in, &r->diags) != TA_OK;
+        if (!bad)
+            bad = ta_rules_parse(r->rules_in.name, r->rules_in.data, r->rules_in.len, &r->rules, &r->diags) != TA_OK;
     }
     const int rules_bad = bad;
     for (size_t i = 0; i < r->n; i++) {

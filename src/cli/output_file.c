@@ -188,6 +188,31 @@ static bool written_directly(const char *path, const struct stat *st, bool exist
     return exists && !S_ISREG(st->st_mode);
 }
 
+/* The descriptor a path names when it is one of this process's own:
+ * /dev/stdout, /dev/stderr, /dev/fd/N, /proc/self/fd/N, or a symlink to one.
+ * Writing through a dup of it keeps the caller's offset and O_APPEND (a fresh
+ * open of /dev/stdout would write over a file redirected with >>).  -1: none. */
+static int own_fd(const char *path)
+{
+    char target[PATH_MAX];
+    ssize_t n = readlink(path, target, sizeof target - 1);
+    const char *p = path;
+    if (n > 0 && strncmp(path, "/dev/", 5) != 0 && strncmp(path, "/proc/", 6) != 0) {
+        target[n] = '\0';
+        p = target; /* one level: a user's link to /proc/self/fd/1 */
+    }
+    if (strcmp(p, "/dev/stdout") == 0)
+        return STDOUT_FILENO;
+    if (strcmp(p, "/dev/stderr") == 0)
+        return STDERR_FILENO;
+    const char *num = strncmp(p, "/dev/fd/", 8) == 0 ? p + 8 : strncmp(p, "/proc/self/fd/", 14) == 0 ? p + 14 : NULL;
+    if (!num || !*num)
+        return -1;
+    char *end;
+    long fd = strtol(num, &end, 10);
+    return *end == '\0' && fd >= 0 && fd <= INT_MAX && fcntl((int)fd, F_GETFD) != -1 ? (int)fd : -1;
+}
+
 static const guard *guarded(const output_set *s, const struct stat *st)
 {
     for (size_t i = 0; i < s->n_guards; i++)
@@ -350,7 +375,8 @@ FILE *output_set_open(output_set *s, const char *path)
             return NULL;
         }
         s->n++;
-        int fd = open(path, O_WRONLY | O_NOCTTY | O_CLOEXEC | (exists ? 0 : O_CREAT), s->new_mode);
+        int own = own_fd(path);
+        int fd = own >= 0 ? dup(own) : open(path, O_WRONLY | O_NOCTTY | O_CLOEXEC | (exists ? 0 : O_CREAT), s->new_mode);
         if (fd < 0 || !(f->fp = fdopen(fd, "w"))) {
             if (fd >= 0)
                 close(fd);
