@@ -151,7 +151,9 @@ while [ $n -lt 200 ] && { [ ! -f "$tmp/p5/reports/.trackaudit.lock" ] || flock -
 done
 kill -STOP $a
 (cd "$tmp/p5" && SOURCE_DATE_EPOCH=200 exec timeout 120 "$BIN" audit --quiet >/dev/null 2>"$tmp/b.err") & b=$!
-sleep 1
+n=0   # until B says it waits (bounded: 20 s)
+while [ $n -lt 400 ] && ! grep -q 'waiting for another run' "$tmp/b.err" 2>/dev/null; do sleep 0.05; n=$((n + 1)); done
+sleep 0.5
 check "B waits while A holds the directory" kill -0 $b
 check "B says it is waiting" grep -q 'waiting for another run' "$tmp/b.err"
 kill -CONT $a; wait $a; wait $b; rc=$?
