@@ -10,13 +10,7 @@
 #  - calibrate --format json has exactly the keys; a fit that cannot
 #    converge is exit 3 with the reason; no centreline / no timing is exit 2
 #    naming the track, with nothing on stdout.
-BIN=${BIN:-build/trackaudit}
-pass=0; fail=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-ok() { pass=$((pass + 1)); }
-ko() { fail=$((fail + 1)); echo "FAIL: $*"; }
-check() { desc=$1; shift; if "$@"; then ok; else ko "$desc"; fi; }
+. tests/cli_lib.sh
 py() { python3 -c "$1" "$2"; }
 
 T=tracks/example-design.yaml
@@ -123,5 +117,4 @@ check "predicted basis without centreline exits 2" [ "$rc" -eq 2 ]
 check "predicted basis without centreline names the track" grep -q "track 'Whistler Sliding Centre' has no centreline" "$tmp/err"
 check "predicted basis without centreline: stdout empty" [ ! -s "$tmp/out" ]
 
-echo "cli_speed: $pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish cli_speed
