@@ -311,6 +311,10 @@ static void refuse_token(builder *b, struct fy_token *tok, const struct fy_mark 
     if (tm)
         m = tm;
     ta_yf_node at = { .line = m ? m->line + 1 : 0, .col = m ? m->column + 1 : 0 };
+    /* libfyaml's anchor token starts after its '&': point at the '&' */
+    if (tm && *sigil && tm->input_pos > 0 && tm->input_pos <= b->len && b->buf[tm->input_pos - 1] == *sigil &&
+        at.col > 1)
+        at.col--;
     ta_yf_error(b->c, &at, "", "YAML %s are not supported (got '%s%s')%s", what, sigil, s, advice);
 }
 
