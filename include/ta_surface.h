@@ -15,6 +15,8 @@
 
 #include <stddef.h>
 
+#include "ta_status.h"
+
 /* Position and derivatives of the surface at one (u, v); all lengths in m. */
 typedef struct {
     double r[3];    /* position relative to O */
@@ -55,7 +57,7 @@ struct ta_shape {
     int n_params;
     ta_shape_param params[TA_SHAPE_MAX_PARAMS];
     /* Fill *s from the shape's data and the parameter vector p.  Returns 0, or
-     * -1 with a message when p lies outside the shape's domain. */
+     * TA_ERR_INPUT with a message (ta_fail) when p lies outside the shape's domain. */
     int (*build)(const void *data, const double *p, ta_surface *s, char *msg, size_t msg_len);
     /* Shrink the box [lo, hi] to the shape's domain (tolerance box). */
     void (*clamp_box)(const void *data, double *lo, double *hi);
@@ -96,7 +98,7 @@ struct ta_surface {
 void ta_surface_floor(const ta_surface *s, double u, ta_surface_frame *f);
 
 /* Build a section's surface from a shape, its data and its parameter vector.
- * Returns 0, or -1 with a message (parameters outside the shape's domain). */
+ * Returns 0, or TA_ERR_INPUT with a message (parameters outside the shape's domain). */
 int ta_surface_build(const ta_shape *shape, const void *data, const double *params, ta_surface *s,
                      char *msg, size_t msg_len);
 
@@ -112,10 +114,10 @@ int ta_shape_param_index(const ta_shape *shape, const char *name);
 extern const ta_shape ta_shape_quarter_circle;
 enum { TA_QC_TURN_RADIUS = 0, TA_QC_FILLET_RADIUS = 1, TA_QC_SLOPE = 2 };
 
-/* Torus: floor slope 0 (physics.md section 2).  Requires 0 < r < R. */
+/* Torus: floor slope 0 (doc/physics.md section 2).  Requires 0 < r < R. */
 void ta_surface_torus(ta_surface *s, double turn_radius_m, double fillet_radius_m);
 
-/* Helical tube: the torus swept down a floor of slope beta (physics.md section 5),
+/* Helical tube: the torus swept down a floor of slope beta (doc/physics.md section 5),
  * z gains -p u with p = R tan(beta).  beta = 0 gives exactly the torus. */
 void ta_surface_helical_tube(ta_surface *s, double turn_radius_m, double fillet_radius_m,
                              double slope_rad);
