@@ -224,6 +224,10 @@ check "-- then a file named -dash.yaml (rc $rc)" [ "$rc" -eq 0 ]
 set --; i=0; while [ $i -lt 300 ]; do set -- "$@" $W; i=$((i + 1)); done
 "$BIN" validate "$@" >"$tmp/out" 2>&1; rc=$?
 check "300 files accepted (rc $rc)" [ "$rc" -eq 0 ] && check "300 files validated" [ "$(grep -c 'ok: track' "$tmp/out")" -eq 300 ]
+set --; i=0; while [ $i -lt 300 ]; do set -- "$@" "$tmp/missing-$i.yaml"; i=$((i + 1)); done
+"$BIN" audit "$@" >/dev/null 2>"$tmp/err"; rc=$?
+check "audit takes 300 track arguments, reports every missing one (rc $rc)" \
+  [ "$rc" -eq 2 ] && check "... all 300 of them" [ "$(grep -c 'cannot open' "$tmp/err")" -eq 300 ]
 set --
 out=$("$BIN" simulate --turn-radius 38 --fillet-radius 0.125 --speed 39.81 --angle 7.7004 2>&1; \
       "$BIN" sensitivity --turn-radius 38 --fillet-radius 0.125 --speed 39.81 --angle 8 2>&1)
