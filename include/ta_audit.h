@@ -36,11 +36,20 @@ typedef enum {
     /* track-level flags (issue 11), in ta_track_audit.flags */
     TA_FLAG_SPEED_LIMIT_EXCEEDED = 1u << 6,     /* predicted or measured maximum speed above the rules' limit */
     TA_FLAG_G_LOAD_EXCEEDED = 1u << 7,          /* predicted maximum load above the rules' limit */
-    TA_FLAG_DESIGN_SPEED_BELOW_PREDICTED = 1u << 8 /* speeds.design_max below the prediction by more than
+    TA_FLAG_DESIGN_SPEED_BELOW_PREDICTED = 1u << 8, /* speeds.design_max below the prediction by more than
                                                       the rules' design_tolerance (the Whistler flag) */
+    TA_FLAG_PARTICLE_UPPER_BOUND = 1u << 9      /* fillet radius below TA_PARTICLE_MIN_RADIUS_M: the particle
+                                                   model's h_z is an upper bound, not a prediction (information) */
 } ta_flag;
 
-#define TA_FLAG_COUNT 9
+#define TA_FLAG_COUNT 10
+
+/* Below this fillet radius (declared or fitted) the particle model converts
+ * nearly all the lateral speed into vertical speed with contact forces of
+ * meganewtons, while a runner's edge is ~3 mm wide and its contact patch
+ * ~12 cm long: the result is an upper bound, not a prediction (physics.md
+ * section 7, "below a few centimetres"). */
+#define TA_PARTICLE_MIN_RADIUS_M 0.03
 /* The track-level flags that fail a track (all three do). */
 #define TA_TRACK_FAILING_FLAGS \
     (TA_FLAG_SPEED_LIMIT_EXCEEDED | TA_FLAG_G_LOAD_EXCEEDED | TA_FLAG_DESIGN_SPEED_BELOW_PREDICTED)
@@ -188,6 +197,13 @@ ta_status ta_audit_check(const ta_track *track, const ta_rules *rules, const ta_
 /* The section's cross-section: its shape, the shape's data (*data) and the
  * parameter vector (params[0 .. shape->n_params)). */
 const ta_shape *ta_section_shape(const ta_section *s, const void **data, double *params);
+
+/* The tolerances the audit uses for a section: its own (or the track's
+ * defaults), at least the rules' minimum, and for a measured profile at least
+ * the rules' profile_coverage_factor times the fit's standard error of the
+ * radius (a measured tolerance on the shape). */
+void ta_section_tolerances(const ta_section *s, const ta_rules *r, ta_tolerances *out);
+double ta_section_measured_fillet_tolerance(const ta_section *s, const ta_rules *r); /* 0 without a profile */
 
 /* The section has no fillet in the rules' sense: its (declared or fitted)
  * fillet radius is at most the rules' square_corner_radius_m. */

@@ -29,20 +29,6 @@ static void input_of(const ta_rules *rules, const ta_finding *f, ta_sim_input *i
     ta_audit_section_input(f->section, rules, f->speed_mps, in);
 }
 
-static ta_status point_at(ta_sim *sim, const ta_sim_input *in, double angle_deg, ta_fig_point *p, char *msg,
-                          size_t len)
-{
-    ta_sim_result r;
-    p->angle_deg = angle_deg;
-    if (ta_zenith_at(sim, in, angle_deg, &r) != TA_OK) {
-        return ta_fail(msg, len, TA_ERR_NUMERIC,
-                       "figures: simulation failed at entry angle %.6g deg: %s", angle_deg, ta_sim_error(sim));
-    }
-    p->zenith_height_m = r.zenith_height_m;
-    p->event = r.event;
-    return TA_OK;
-}
-
 /* Height above the floor and distance across from the toe, both measured in
  * the floor's frame at the point's own longitude: works for any ta_surface. */
 static void floor_coordinates(const ta_surface *s, double u, double v, double *height, double *across)
@@ -114,29 +100,6 @@ static void normal_speeds(const ta_surface *s, const ta_sim_sample *smp, size_t 
 
 /* ---------------------------------------------------- contact history */
 
-typedef struct {
-    ta_sim_sample *s;
-    size_t n, cap;
-    int oom;
-} sample_buf;
-
-static int collect(const ta_sim_sample *smp, void *ctx)
-{
-    sample_buf *b = ctx;
-    if (b->n == b->cap) {
-        size_t cap = b->cap ? 2 * b->cap : 256;
-        ta_sim_sample *p = realloc(b->s, cap * sizeof *p);
-        if (!p) {
-            b->oom = 1;
-            return 1;
-        }
-        b->s = p;
-        b->cap = cap;
-    }
-    b->s[b->n++] = *smp;
-    return 0;
-}
-
 static ta_status history(ta_sim *sim, const ta_sim_input *base, const ta_finding *f, ta_section_figures *out,
                          char *msg, size_t len)
 {
@@ -144,49 +107,128 @@ static ta_status history(ta_sim *sim, const ta_sim_input *base, const ta_finding
     in.entry_angle_rad = f->worst_angle_deg * M_PI / 180.0;
     out->history_angle_deg = f->worst_angle_deg;
     double dt = f->worst.contact_time_s / TA_FIG_HISTORY_SAMPLES;
-    sample_buf b = {NULL, 0, 0, 0};
-    ta_status st = ta_sim_run(sim, &in, &out->history, dt, collect, &b);
+    ta_sample_list b = {0};
+    ta_status st = ta_sim_run(sim, &in, &out->history, dt, ta_sample_list_keep, &b);
     if (st != TA_OK || b.oom) {
-        free(b.s);
+        ta_sample_list_free(&b);
         if (b.oom)
             return ta_fail(msg, len, TA_ERR_NOMEM, "figures: out of memory for the contact history");
         return ta_fail(msg, len, TA_ERR_NUMERIC, "figures: simulation failed at entry angle %.6g deg: %s",
                        f->worst_angle_deg, ta_sim_error(sim));
     }
     if (fabs(out->history.zenith_height_m - f->worst_zenith_height_m) > FIG_AGREE_M) {
-        free(b.s);
+        ta_sample_list_free(&b);
         return ta_fail(msg, len, TA_ERR_NUMERIC,
                        "figures: the contact history gives h_z %.9g m at %.6g deg, the audit %.9g m "
                        "(the figure input differs from the audit's)", out->history.zenith_height_m,
                        f->worst_angle_deg, f->worst_zenith_height_m);
     }
-    size_t n = b.n;
+    size_t n = b.count;
     double **cols[] = {&out->time_ms, &out->normal_force_kN, &out->vertical_speed_mps, &out->normal_speed_mps,
                        &out->along_m, &out->height_m, &out->across_m};
     for (size_t c = 0; c < sizeof cols / sizeof cols[0]; c++) {
         *cols[c] = malloc((n ? n : 1) * sizeof(double));
         if (!*cols[c]) {
-            free(b.s);
+            ta_sample_list_free(&b);
             /* the caller frees what was allocated */
             return ta_fail(msg, len, TA_ERR_NOMEM, "figures: out of memory for the contact history");
         }
     }
     for (size_t i = 0; i < n; i++) {
-        const ta_sim_sample *s = &b.s[i];
+        const ta_sim_sample *s = &b.items[i];
         out->time_ms[i] = 1e3 * s->t_s;
         out->normal_force_kN[i] = 1e-3 * s->normal_force_N;
         out->vertical_speed_mps[i] = s->vertical_speed_mps;
         out->along_m[i] = s->x_m;
         floor_coordinates(&in.surface, s->u_rad, s->v_rad, &out->height_m[i], &out->across_m[i]);
     }
-    normal_speeds(&in.surface, b.s, n, out->normal_speed_mps);
+    normal_speeds(&in.surface, b.items, n, out->normal_speed_mps);
     if (n > 0)
         out->normal_speed_mps[n - 1] = out->history.launch_vertical_speed_mps;
     out->n_samples = n;
-    free(b.s);
+    out->release_v = n > 0 ? b.items[n - 1].v_rad : 0.0;
+    ta_sample_list_free(&b);
     double unused;
     floor_coordinates(&in.surface, 0.0, in.surface.v_top_rad, &out->fillet_height_m, &unused);
     out->weight_kN = 1e-3 * in.mass_kg * in.gravity_mps2;
+    return TA_OK;
+}
+
+/* ------------------------------------------------------------- profile */
+
+/* The measured cross-section for the report: points, the spline over its
+ * whole range, the fit (floor line from the first point's y to the toe, the
+ * arc, the wall line from the top to the last point's z), and the release
+ * point on the spline at the history run's last latitude. */
+static ta_status profile_data(const ta_profile *p, double release_v, ta_section_figures *out, char *msg, size_t len)
+{
+    const ta_profile_fit *fit = ta_profile_get_fit(p);
+    const ta_section_curve *c = ta_profile_curve(p);
+    size_t n = ta_profile_n_points(p), m = TA_FIG_CURVE_POINTS;
+    double *mem = malloc((2 * n + 4 * m) * sizeof *mem);
+    if (!mem)
+        return ta_fail(msg, len, TA_ERR_NOMEM, "figures: out of memory for the profile");
+    out->profile_y_m = mem;
+    out->profile_z_m = mem + n;
+    out->curve_y_m = mem + 2 * n;
+    out->curve_z_m = out->curve_y_m + m;
+    out->circle_y_m = out->curve_z_m + m;
+    out->circle_z_m = out->circle_y_m + m;
+    /* the window: the fillet with a little floor and wall either side (a
+     * metre of wall would shrink the fillet to a corner of the plot) */
+    const double r = fit->fillet_radius_m;
+    const double y_lo = fit->toe_y_m - 3.0 * r, z_hi = fit->top_z_m + 1.5 * r;
+    size_t k = 0;
+    for (size_t i = 0; i < n; i++) {
+        double y, z;
+        ta_profile_point(p, i, &y, &z);
+        if (y >= y_lo && z <= z_hi) {
+            out->profile_y_m[k] = y;
+            out->profile_z_m[k++] = z;
+        }
+    }
+    out->n_profile_points = k;
+    double yz[6];
+    k = 0;
+    for (size_t i = 0; i < m; i++) {
+        double t = c->t_end * (double)i / (double)(m - 1);
+        c->eval(c->ctx, t, yz);
+        if (yz[0] >= y_lo && yz[3] <= z_hi) {
+            out->curve_y_m[k] = yz[0];
+            out->curve_z_m[k++] = yz[3];
+        }
+    }
+    out->n_curve = k;
+    /* the fit: a quarter of the samples on each line, half on the arc */
+    size_t q = m / 4, arc = m - 2 * q;
+    double y0 = y_lo, z1 = z_hi;
+    for (size_t i = 0; i < q; i++) {
+        double a = (double)i / (double)(q - 1);
+        double y = y0 + a * (fit->toe_y_m - y0);
+        out->circle_y_m[i] = y;
+        out->circle_z_m[i] = fit->toe_z_m + (y - fit->toe_y_m) * tan(fit->floor_cross_slope_rad);
+    }
+    double a0 = atan2(fit->toe_z_m - fit->centre_z_m, fit->toe_y_m - fit->centre_y_m);
+    double a1 = atan2(fit->top_z_m - fit->centre_z_m, fit->top_y_m - fit->centre_y_m);
+    if (a1 < a0)
+        a1 += 2.0 * M_PI;
+    for (size_t i = 0; i < arc; i++) {
+        double a = a0 + (a1 - a0) * (double)i / (double)(arc - 1);
+        out->circle_y_m[q + i] = fit->centre_y_m + fit->fillet_radius_m * cos(a);
+        out->circle_z_m[q + i] = fit->centre_z_m + fit->fillet_radius_m * sin(a);
+    }
+    for (size_t i = 0; i < q; i++) {
+        double a = (double)i / (double)(q - 1);
+        double z = fit->top_z_m + a * (fmax(z1, fit->top_z_m) - fit->top_z_m);
+        out->circle_y_m[q + arc + i] = fit->top_y_m + (z - fit->top_z_m) * tan(fit->wall_lean_rad);
+        out->circle_z_m[q + arc + i] = z;
+    }
+    c->eval(c->ctx, c->t_origin + release_v, yz);
+    out->release_y_m = yz[0];
+    out->release_z_m = yz[3];
+    out->fit_radius_m = fit->fillet_radius_m;
+    out->fit_radius_stderr_m = fit->fillet_radius_stderr_m;
+    out->has_profile = true;
     return TA_OK;
 }
 
@@ -227,18 +269,33 @@ ta_status ta_section_figures_compute(ta_sim *sim, const ta_rules *rules, const t
     /* gamma = 0 runs along the floor: no launch, h_z = 0 (the engine takes gamma > 0) */
     out->sweep[0].event = TA_EVENT_RETURNED_TO_FLOOR;
     out->n_sweep = 1;
-    for (size_t i = 1; st == TA_OK && i < TA_FIG_SWEEP_POINTS; i++) {
-        double a = top * (double)i / (TA_FIG_SWEEP_POINTS - 1);
-        st = point_at(sim, &in, a, &out->sweep[i], msg, msg_len);
-        if (st == TA_OK)
-            out->n_sweep++;
-    }
-    if (st == TA_OK && TA_FIG_REFERENCE_ANGLE_DEG <= top) {
-        out->has_reference = true;
-        st = point_at(sim, &in, TA_FIG_REFERENCE_ANGLE_DEG, &out->reference, msg, msg_len);
+    /* the sweep and the reference angle: independent, one batch */
+    double angles[TA_FIG_SWEEP_POINTS];
+    ta_sim_result res[TA_FIG_SWEEP_POINTS];
+    size_t n = 0;
+    for (size_t i = 1; i < TA_FIG_SWEEP_POINTS; i++)
+        angles[n++] = top * (double)i / (TA_FIG_SWEEP_POINTS - 1);
+    out->has_reference = TA_FIG_REFERENCE_ANGLE_DEG <= top;
+    if (out->has_reference)
+        angles[n++] = TA_FIG_REFERENCE_ANGLE_DEG;
+    size_t bad = 0;
+    st = ta_zenith_batch(sim, &in, angles, n, res, &bad);
+    if (st != TA_OK) {
+        ta_fail(msg, msg_len, st, "figures: simulation failed at entry angle %.6g deg: %s", angles[bad],
+                ta_sim_error(sim));
+    } else {
+        for (size_t i = 0; i < n; i++) {
+            ta_fig_point *p = i + 1 < TA_FIG_SWEEP_POINTS ? &out->sweep[i + 1] : &out->reference;
+            p->angle_deg = angles[i];
+            p->zenith_height_m = res[i].zenith_height_m;
+            p->event = res[i].event;
+        }
+        out->n_sweep = TA_FIG_SWEEP_POINTS;
     }
     if (st == TA_OK)
         st = history(sim, &in, f, out, msg, msg_len);
+    if (st == TA_OK && s->profile)
+        st = profile_data(s->profile, out->release_v, out, msg, msg_len);
     if (st != TA_OK)
         ta_section_figures_free(out);
     return st;
@@ -254,5 +311,6 @@ void ta_section_figures_free(ta_section_figures *fig)
     free(fig->along_m);
     free(fig->height_m);
     free(fig->across_m);
+    free(fig->profile_y_m); /* one block with the other profile arrays */
     memset(fig, 0, sizeof *fig);
 }
