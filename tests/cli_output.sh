@@ -46,6 +46,10 @@ check "-o LINK-TO-/proc/self/fd/1 writes to stdout" grep -q '"verdict"' "$tmp/vi
 check "... and the link stays a link" [ -L "$tmp/fd1" ]
 "$BIN" audit $W --format json -o /dev/stdout >"$tmp/so.json" 2>/dev/null
 check "-o /dev/stdout writes to stdout" grep -q '"verdict"' "$tmp/so.json"
+echo first >"$tmp/append.json"
+"$BIN" audit $W --format json -o /dev/stdout >>"$tmp/append.json" 2>/dev/null
+check "-o /dev/stdout with >> keeps what was there" [ "$(head -n 1 "$tmp/append.json")" = first ]
+check "... and appends the report" grep -q '"verdict"' "$tmp/append.json"
 ls "$tmp" | grep -q '\.tmp\.' && ko "no temporaries beside the targets" || ok
 mkfifo "$tmp/fifo"
 (timeout 20 cat "$tmp/fifo" >"$tmp/from-fifo.json") & reader=$!
@@ -141,7 +145,9 @@ while [ $n -lt 200 ] && { [ ! -f "$tmp/p5/reports/.trackaudit.lock" ] || flock -
 done
 kill -STOP $a
 (cd "$tmp/p5" && SOURCE_DATE_EPOCH=200 exec timeout 120 "$BIN" audit --quiet >/dev/null 2>"$tmp/b.err") & b=$!
-sleep 1
+n=0   # until B says it waits (bounded: 20 s)
+while [ $n -lt 400 ] && ! grep -q 'waiting for another run' "$tmp/b.err" 2>/dev/null; do sleep 0.05; n=$((n + 1)); done
+sleep 0.5
 check "B waits while A holds the directory" kill -0 $b
 check "B says it is waiting" grep -q 'waiting for another run' "$tmp/b.err"
 kill -CONT $a; wait $a; wait $b; rc=$?
@@ -218,6 +224,10 @@ check "-- then a file named -dash.yaml (rc $rc)" [ "$rc" -eq 0 ]
 set --; i=0; while [ $i -lt 300 ]; do set -- "$@" $W; i=$((i + 1)); done
 "$BIN" validate "$@" >"$tmp/out" 2>&1; rc=$?
 check "300 files accepted (rc $rc)" [ "$rc" -eq 0 ] && check "300 files validated" [ "$(grep -c 'ok: track' "$tmp/out")" -eq 300 ]
+set --; i=0; while [ $i -lt 300 ]; do set -- "$@" "$tmp/missing-$i.yaml"; i=$((i + 1)); done
+"$BIN" audit "$@" >/dev/null 2>"$tmp/err"; rc=$?
+check "audit takes 300 track arguments, reports every missing one (rc $rc)" \
+  [ "$rc" -eq 2 ] && check "... all 300 of them" [ "$(grep -c 'cannot open' "$tmp/err")" -eq 300 ]
 set --
 out=$("$BIN" simulate --turn-radius 38 --fillet-radius 0.125 --speed 39.81 --angle 7.7004 2>&1; \
       "$BIN" sensitivity --turn-radius 38 --fillet-radius 0.125 --speed 39.81 --angle 8 2>&1)
