@@ -134,6 +134,10 @@ typedef struct {
     bool speed_limit_checked;         /* the rules have max_speed and a maximum was known */
     double speed_limit_basis_mps;     /* the larger of the predicted and the measured maximum */
     bool g_load_checked;              /* the rules have max_g_load and the track a centreline */
+    double worst_g_load;              /* the largest load over the speed_model ranges: the larger of the
+                                         fastest and the slowest end's maxima (ta_speed_params_slowest) */
+    double worst_g_load_station_m;
+    bool worst_g_load_slowest;        /* it comes from the slowest end (a crest) */
     bool design_checked;              /* rules' design_tolerance, design_max and a prediction all given */
     /* The calibration on the track's timing (information: it does not change the
      * verdict, which takes the fastest end), when it has >= 2 splits. */
@@ -150,6 +154,11 @@ bool ta_track_audit_passes(const ta_track_audit *a);
  * every TA_SPEED_DEFAULT_INTERVAL_M, the default solver settings).  TA_ERR_INPUT
  * with a diagnostic naming the track when it has no centreline. */
 ta_status ta_audit_prediction(const ta_track *t, ta_speed_profile *out, ta_diag_list *diags);
+
+/* The worst load over the speed_model ranges (the slowest end's run next to the
+ * fastest's p) into out->worst_g_load*.  TA_ERR_NUMERIC with a diagnostic when
+ * the prediction fails. */
+ta_status ta_audit_worst_load(const ta_track *t, const ta_speed_profile *p, ta_track_audit *out, ta_diag_list *diags);
 
 /* The track-level checks (limits, design speed) from a prediction (NULL when the
  * track has no centreline) into out->flags and the *_checked fields. */

@@ -84,6 +84,14 @@ typedef struct {
  * parameter choice at every station (see tracks/README.md for the g-load). */
 void ta_speed_params_fastest(const ta_speed_model *m, double gravity_mps2, ta_speed_params *out);
 
+/* The slowest end: highest friction, drag area and air density, lowest mass.
+ * v^2(s) of every parameter choice in the ranges lies between the slowest and
+ * the fastest end's (same comparison).  The load N^2/m^2 is a convex quadratic
+ * in v^2 at fixed s, so its largest value over the ranges at any station is at
+ * one of the two ends: the worst load over the ranges is the larger of the two
+ * runs' maxima (on a crest the slowest end can give it). */
+void ta_speed_params_slowest(const ta_speed_model *m, double gravity_mps2, ta_speed_params *out);
+
 /* ---- the solver ---------------------------------------------------------------------- */
 
 typedef struct {

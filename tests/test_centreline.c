@@ -23,6 +23,11 @@
  *     cos 0 + v^2 |theta'| / g (1e-8 relative), found with 50 m samples;
  *   - the fastest end: every sample of 20 fixed-seed parameter sets inside
  *     the ranges is no faster than the fastest end's (to 1e-9 relative);
+ *   - the worst load over the ranges: at every sample of the 20 parameter sets,
+ *     N/(mg) <= the larger of the fastest and the slowest end's (1e-9; N^2 is a
+ *     convex quadratic in v^2 at fixed s, and v^2 lies between the two ends'),
+ *     and on a crest without a curve (the grade rising from -4% to 12% over
+ *     100 m: theta' > 0) the slowest end's load is the larger at every sample;
  *   - a query station gives the same values as a sample there (1e-9).
  */
 #include <stdint.h>
@@ -300,6 +305,11 @@ static void test_fastest_end(void **state)
                 fast.air_density_kgpm3 == 1.0);
     samples ref = { 0 };
     ta_speed_result rf = run(&c, &fast, 5.0, &ref);
+    ta_speed_params slowp;
+    ta_speed_params_slowest(&m, G_MPS2, &slowp);
+    samples slow = { 0 };
+    ta_speed_result rs = run(&c, &slowp, 5.0, &slow);
+    assert_int_equal(slow.n, ref.n);
     uint64_t seed = 11;
     for (int k = 0; k < 20; k++) {
         ta_speed_params p = params(0.003 + 0.003 * unit_random(&seed), 0.06 + 0.06 * unit_random(&seed),
@@ -312,9 +322,25 @@ static void test_fastest_end(void **state)
             assert_true(ss.v[i].speed_mps <= ref.v[i].speed_mps * (1.0 + 1e-9));
         assert_true(r.max_speed_mps <= rf.max_speed_mps * (1.0 + 1e-9));
         assert_true(r.finish_time_s >= rf.finish_time_s * (1.0 - 1e-9));
+        for (size_t i = 0; i < ss.n; i++)
+            assert_true(ss.v[i].g_load <= fmax(ref.v[i].g_load, slow.v[i].g_load) + 1e-9);
+        assert_true(r.max_g_load <= fmax(rf.max_g_load, rs.max_g_load) + 1e-9);
         free(ss.v);
     }
+    /* on a crest (theta' > 0: the grade rises from -4% to 12% over 100 m, no
+     * curve) more speed lightens the load: the slower sled is pressed harder */
+    ta_grade_point cg[] = { { 0.0, -4.0 }, { 100.0, 12.0 } };
+    ta_centreline crest = { 20.0, cg, 2, NULL, 0 };
+    samples cf = { 0 }, cs = { 0 };
+    run(&crest, &fast, 10.0, &cf);
+    run(&crest, &slowp, 10.0, &cs);
+    assert_int_equal(cf.n, cs.n);
+    for (size_t i = 1; i < cf.n; i++)
+        assert_true(cs.v[i].g_load > cf.v[i].g_load);
+    free(cf.v);
+    free(cs.v);
     free(ref.v);
+    free(slow.v);
 }
 
 /* ------------------------------------------------------------------ queries */

@@ -517,6 +517,8 @@ ta_status ta_audit_track(ta_sim *sim, const ta_track *track, const ta_rules *rul
         st = ta_audit_prediction(track, &out->profile, diags);
         out->has_profile = st == TA_OK;
     }
+    if (st == TA_OK && out->has_profile)
+        st = ta_audit_worst_load(track, &out->profile, out, diags);
     if (st == TA_OK)
         ta_audit_track_checks(track, rules, out->has_profile ? &out->profile : NULL, out);
     if (st == TA_OK)

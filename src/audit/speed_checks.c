@@ -38,11 +38,40 @@ void ta_audit_track_checks(const ta_track *t, const ta_rules *r, const ta_speed_
     if (out->speed_limit_checked && vmax > r->max_speed_mps)
         out->flags |= TA_FLAG_SPEED_LIMIT_EXCEEDED;
     out->g_load_checked = r->has_max_g_load && p;
-    if (out->g_load_checked && p->result.max_g_load > r->max_g_load)
+    if (out->g_load_checked && fmax(p->result.max_g_load, out->worst_g_load) > r->max_g_load)
         out->flags |= TA_FLAG_G_LOAD_EXCEEDED;
     out->design_checked = r->has_design_tolerance && t->has_design_max && p;
     if (out->design_checked && t->design_max_mps < p->result.max_speed_mps * (1.0 - r->design_tolerance))
         out->flags |= TA_FLAG_DESIGN_SPEED_BELOW_PREDICTED;
+}
+
+ta_status ta_audit_worst_load(const ta_track *t, const ta_speed_profile *p, ta_track_audit *out, ta_diag_list *diags)
+{
+    out->worst_g_load = p->result.max_g_load;
+    out->worst_g_load_station_m = p->result.max_g_load_station_m;
+    out->worst_g_load_slowest = false;
+    ta_speed_params slow;
+    ta_speed_params_slowest(&t->speed_model, p->params.gravity_mps2, &slow);
+    if (memcmp(&slow, &p->params, sizeof slow) == 0)
+        return TA_OK;   /* no ranges: one case */
+    char msg[256];
+    ta_speed_solver *sv = ta_speed_solver_create(NULL, msg, sizeof msg);
+    if (!sv) {
+        ta_diag_add(diags, t->file, 0, 0, "/centreline", "%s", msg);
+        return TA_ERR_NUMERIC;
+    }
+    ta_speed_result r;
+    ta_status st = ta_speed_predict(sv, &t->centreline, &slow, 0.0, NULL, NULL, NULL, 0, &r);
+    if (st != TA_OK)
+        ta_diag_add(diags, t->file, 0, 0, "/centreline", "the slowest-end speed prediction failed: %s",
+                    ta_speed_error(sv));
+    else if (r.max_g_load > out->worst_g_load) {
+        out->worst_g_load = r.max_g_load;
+        out->worst_g_load_station_m = r.max_g_load_station_m;
+        out->worst_g_load_slowest = true;
+    }
+    ta_speed_solver_free(sv);
+    return st;
 }
 
 ta_status ta_predicted_basis_speed(const ta_track *t, const ta_section *s, const ta_rules *r,

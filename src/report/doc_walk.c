@@ -724,6 +724,9 @@ static void track_speed(const walk *w, size_t track)
     w_key_end(w, L);
     w_key(w, L, "predicted maximum load");
     w_printf(w, "%.2f g at station %.1f m", res->max_g_load, res->max_g_load_station_m);
+    if (a->worst_g_load_slowest)
+        w_printf(w, "; over the speed model's ranges %.2f g at station %.1f m, at the slowest end (a crest: more "
+                    "speed lightens the load there)", a->worst_g_load, a->worst_g_load_station_m);
     w_key_end(w, L);
     w_key(w, L, res->stopped ? "the sled stops" : "finish");
     if (res->stopped)

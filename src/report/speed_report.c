@@ -61,6 +61,10 @@ void speed_report_json(FILE *out, const ta_track_audit *a, const ta_rules *r, co
     fputs("{\n", out);
     fprintf(out, "%s  \"case\": \"fastest end of the speed_model ranges\",\n", in);
     json_profile_core(out, p, in);
+    fprintf(out, "%s  ", in);
+    jnum(out, "worst_g_load_over_ranges", a->worst_g_load, ", ");
+    jnum(out, "worst_g_load_station_m", a->worst_g_load_station_m, ", ");
+    fprintf(out, "\"worst_g_load_case\": \"%s\",\n", a->worst_g_load_slowest ? "slowest end" : "fastest end");
     fprintf(out, "%s  \"limits\": {", in);
     jnum(out, "max_speed_mps", r->has_max_speed ? r->max_speed_mps : NAN, ", ");
     jnum(out, "speed_checked_mps", a->speed_limit_checked ? a->speed_limit_basis_mps : NAN, ", ");
@@ -150,6 +154,9 @@ void speed_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r)
     fprintf(out, "    predicted max speed %.2f m/s (%.1f km/h) at station %.1f m; max load %.2f g at station %.1f m\n",
             res->max_speed_mps, 3.6 * res->max_speed_mps, res->max_speed_station_m, res->max_g_load,
             res->max_g_load_station_m);
+    if (a->worst_g_load_slowest)
+        fprintf(out, "    worst load over the speed_model ranges %.2f g at station %.1f m, at the slowest end (a crest)\n",
+                a->worst_g_load, a->worst_g_load_station_m);
     if (res->stopped)
         fprintf(out, "    the sled STOPS at station %.1f m\n", res->stopped_at_m);
     else

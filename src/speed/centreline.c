@@ -76,6 +76,15 @@ void ta_speed_params_fastest(const ta_speed_model *m, double gravity_mps2, ta_sp
     out->gravity_mps2 = gravity_mps2;
 }
 
+void ta_speed_params_slowest(const ta_speed_model *m, double gravity_mps2, ta_speed_params *out)
+{
+    out->mass_kg = m->mass_kg.lo;
+    out->friction_coeff = m->friction_coeff.hi;
+    out->drag_area_m2 = m->drag_area_m2.hi;
+    out->air_density_kgpm3 = m->air_density_kgpm3.hi;
+    out->gravity_mps2 = gravity_mps2;
+}
+
 void ta_speed_settings_defaults(ta_speed_settings *s)
 {
     /* rtol 1e-8 gives the speed to ~1e-8 relative (make bench measures it
