@@ -55,9 +55,9 @@ struct output_set {
 /* The temporaries that exist right now, for the signal handler: it unlinks
  * them (async-signal-safe) and re-raises the signal with its default action.
  * The list only changes with the signals blocked. */
-#define MAX_TEMPS 4096
-static const char *volatile temps[MAX_TEMPS];
+static const char **volatile temps;
 static volatile sig_atomic_t n_temps;
+static size_t cap_temps;
 static const int CLEANUP_SIGNALS[] = {SIGINT, SIGTERM, SIGHUP, SIGPIPE};
 #define N_CLEANUP_SIGNALS (sizeof CLEANUP_SIGNALS / sizeof CLEANUP_SIGNALS[0])
 static bool handlers_installed;
@@ -109,8 +109,17 @@ static void install_handlers(void)
 static bool temp_add(const char *path)
 {
     sigset_t old;
-    block_signals(&old);
-    bool ok = n_temps < MAX_TEMPS;
+    block_signals(&old); /* the handler never sees the list half-grown */
+    bool ok = (size_t)n_temps < cap_temps;
+    if (!ok) {
+        size_t cap = cap_temps ? 2 * cap_temps : 64;
+        const char **p = realloc((void *)temps, cap * sizeof *p);
+        if (p) {
+            temps = p;
+            cap_temps = cap;
+            ok = true;
+        }
+    }
     if (ok) {
         temps[n_temps] = path;
         n_temps = n_temps + 1;
@@ -413,7 +422,8 @@ FILE *output_set_open(output_set *s, const char *path)
         }
         free(f->tmp_path);
         f->tmp_path = NULL;
-        fail(s, TA_ERR_IO, "cannot write %s: %s", f->path, fd < 0 ? strerror(err) : "too many files");
+        fail(s, fd < 0 ? TA_ERR_IO : TA_ERR_NOMEM, "cannot write %s: %s", f->path,
+             fd < 0 ? strerror(err) : "out of memory");
         return NULL;
     }
     /* mkstemp makes 0600: a new file gets 0666 & ~umask, a replaced one keeps its mode */
