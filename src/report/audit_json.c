@@ -116,6 +116,19 @@ static void write_finding(FILE *out, const ta_finding *f, int last)
     fputs(", \"slope_rad\": ", out);
     ta_json_number(out, s->slope_rad);
     fprintf(out, ", \"in_bend\": %s},\n", s->in_bend ? "true" : "false");
+    if (s->profile) { /* a measured cross-section: where from, and the fit (fit-profile's keys) */
+        fprintf(out, "%s\"profile\": {\n%s  \"file\": ", in, in);
+        if (s->profile_file) {
+            ta_json_string(out, s->profile_file);
+            fprintf(out, ",\n%s  \"sha256\": ", in);
+            ta_json_string(out, s->profile_sha256);
+        } else {
+            fputs("null", out);
+        }
+        fputs(",\n", out);
+        ta_write_profile_fit_json(out, s->profile, in);
+        fprintf(out, "%s},\n", in);
+    }
     worst_case_json(out, in, f);
     if (f->has_sensitivity) {
         fprintf(out, "%s\"sensitivity\": {\n", in);

@@ -327,6 +327,19 @@ static void doc_trail(const walk *w)
         w_put(w, "SHA-256 ");
         w_span(w, w->m->hash, file->sha256, false);
         w_key_end(w, T);
+        /* the measured profiles that track reads from CSV files, hashed as read */
+        const ta_track *tr = i == 0 ? NULL : run->tracks[i - 1].track;
+        for (size_t k = 0; tr && k < tr->n_sections; k++) {
+            const ta_section *sec = &tr->sections[k];
+            if (!sec->profile_file)
+                continue;
+            w_key(w, T, "profile file");
+            w_literal(w, sec->profile_file);
+            w_sym(w, DOC_BREAK);
+            w_put(w, "SHA-256 ");
+            w_span(w, w->m->hash, sec->profile_sha256, false);
+            w_key_end(w, T);
+        }
     }
     w_key(w, T, "contact phase");
     w_printf(w, "%s; accuracy target %.3g relative on h_z and s_lz (%.3g m below h_z 0.1 m): rtol %.3g, atol %.3g, "
