@@ -22,9 +22,17 @@ for t in tracks/*.yaml; do
     || ko "$html: rules hash $rules_sum not in the audit trail"
   grep -qF "| track file | $t, SHA-256 \`$sum\` |" "$md" && ok || ko "$md: track hash $sum of $t not in the trail"
   grep -qF "| rules file | rules/containment.yaml, SHA-256 \`$rules_sum\` |" "$md" && ok || ko "$md: rules hash missing"
+  # the profile CSVs the track reads (relative to it), each with its own hash
+  n_prof=0
+  for pf in $(sed -n 's/^ *profile_file: *\([^ #]*\).*/\1/p' "$t" | sort -u); do
+    n_prof=$((n_prof + 1))
+    psum=$(sha256sum "$(dirname "$t")/$pf" | cut -c1-64)
+    grep -qF "<code>$(dirname "$t")/$pf</code><br>SHA-256 <span class=\"hash\">$psum</span>" "$html" && ok \
+      || ko "$html: profile hash $psum of $pf not in the audit trail"
+  done
   # exactly the hashes of this report's inputs, nothing stale
   n=$(grep -oE '[0-9a-f]{64}' "$html" | sort -u | wc -l)
-  [ "$n" -eq 2 ] && ok || ko "$html: $n distinct SHA-256 values, expected 2 (rules, track)"
+  [ "$n" -eq $((2 + n_prof)) ] && ok || ko "$html: $n distinct SHA-256 values, expected $((2 + n_prof)) (rules, track, profiles)"
   grep -qF "<tr><th>date (UTC)</th><td>$when</td></tr>" "$html" && ok || ko "$html: date $when missing"
   grep -qF "| date (UTC) | $when |" "$md" && ok || ko "$md: date $when missing"
   for w in "trackaudit 0.1.0" "CVODE, Adams-Moulton, fixed-point" "accuracy target 1e-06 relative on h_z and s_lz" "rtol 5e-08, atol 5e-08, at most 200000 steps" \
