@@ -3,7 +3,10 @@
  *
  * Oracles: plain bisection on the same simulation (issue 3, done-means 2: agree
  * to 1e-5 deg); the paper's Fig. 6c (critical angle for h_w = 1 m at the accident
- * speed near 7.9 deg); a brute-force grid for the envelope maximum.
+ * speed near 7.9 deg); a brute-force grid for the envelope maximum.  The batched
+ * searches (ta_angle_searches: both scans sharing their angles;
+ * ta_smallest_critical_angle over several inputs) against the same bisection,
+ * 1e-5 deg, and the envelope search run alone (h_z to the accuracy target).
  */
 #include <stdlib.h>
 
@@ -122,12 +125,73 @@ static void test_worst_in_envelope(void **state)
     assert_true(w.at_worst.zenith_height_m >= grid_best - 1e-9);
 }
 
+/* The two scans sharing their angles give what the searches give alone. */
+static void test_angle_searches_combined(void **state)
+{
+    (void)state;
+    for (int i = 0; i < 12; i++) {
+        ta_sim_input in = make_input(15.0 + 13.0 * (i % 6), 0.04 + 0.05 * (i % 3), ((i % 5) - 2) * 0.05,
+                                     22.0 + 3.5 * (i % 7));
+        const double thr = i % 2 ? 0.6 : 3.0;
+        ta_worst w, w_alone;
+        ta_critical c;
+        char msg[256];
+        assert_int_equal(ta_angle_searches(sim, &in, 0.5, 12.0, thr, 30.0, &w, &c, msg, sizeof msg), TA_OK);
+        assert_int_equal(ta_worst_in_envelope(sim, &in, 0.5, 12.0, &w_alone, msg, sizeof msg), TA_OK);
+        double h = w_alone.at_worst.zenith_height_m;
+        expect_near("worst h_z m", "ta_worst_in_envelope alone, accuracy target (1e-6 rel + 1e-7 m)",
+                    w.at_worst.zenith_height_m, h, TA_SIM_ACCURACY_REL * h + TA_SIM_ACCURACY_ABS_M);
+        double ref;
+        int found = bisect_critical(&in, thr, &ref);
+        assert_int_equal(c.found, found);
+        if (found)
+            expect_near("critical angle deg", "bisection on the same simulation", c.angle_deg, ref, 1e-5);
+    }
+}
+
+/* The smallest critical angle over groups of inputs (one batch of scans, only
+ * the candidates refined) is the smallest of the bisected ones. */
+static void test_smallest_critical(void **state)
+{
+    (void)state;
+    enum { GROUP = 6 };
+    for (int g = 0; g < 4; g++) {
+        ta_sim_input in[GROUP];
+        double best = INFINITY;
+        for (int k = 0; k < GROUP; k++) {
+            int i = g * GROUP + k;
+            in[k] = make_input(30.0 + 2.0 * k, 0.10 + 0.01 * (k % 3), 0.02 * (k % 2), 33.0 + 0.5 * (i % 4));
+            double ref;
+            if (bisect_critical(&in[k], 1.2 + 0.5 * g, &ref) && ref < best)
+                best = ref;
+        }
+        size_t which = 0;
+        ta_critical c;
+        long sims = 0;
+        char msg[256];
+        assert_int_equal(ta_smallest_critical_angle(sim, in, GROUP, 1.2 + 0.5 * g, 30.0, &which, &c, &sims, msg,
+                                                    sizeof msg),
+                         TA_OK);
+        assert_int_equal(c.found, isfinite(best));
+        if (!c.found)
+            continue;
+        print_message("group %d: smallest critical angle %.6f deg (input %zu, %ld sims)\n", g, c.angle_deg, which,
+                      sims);
+        expect_near("smallest critical angle deg", "the smallest of the bisected ones", c.angle_deg, best, 1e-5);
+        double own;
+        assert_true(bisect_critical(&in[which], 1.2 + 0.5 * g, &own));
+        expect_near("critical angle of the input named deg", "its bisection", own, best, 1e-5);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_paper_critical),
         cmocka_unit_test(test_critical_against_bisection),
         cmocka_unit_test(test_worst_in_envelope),
+        cmocka_unit_test(test_angle_searches_combined),
+        cmocka_unit_test(test_smallest_critical),
     };
     return cmocka_run_group_tests_name("search", tests, sim_setup, sim_teardown);
 }
