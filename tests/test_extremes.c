@@ -113,6 +113,11 @@ static void test_sim_grid(void **state)
     (void)state;
     tally t = {0, 0, 0};
     char where[256];
+    enum { NGRID = 504 };
+    static ta_sim_input grid[NGRID];
+    static ta_sim_result single[NGRID], batch[NGRID];
+    static ta_status single_st[NGRID], batch_st[NGRID];
+    int n = 0;
     for (size_t a = 0; a < N_OF(TURN_M); a++)
         for (int k = 0; k < 3; k++)
             for (size_t b = 0; b < N_OF(SPEEDS); b++)
@@ -129,7 +134,56 @@ static void test_sim_grid(void **state)
                             if (getenv("TA_VERBOSE") && st != TA_OK) print_message("%s: %s\n", where, ta_sim_error(sim));
                             if (st == TA_OK)
                                 check_result(where, &r);
+                            if (n < NGRID) {
+                                grid[n] = in;
+                                single[n] = r;
+                                single_st[n] = st;
+                                n++;
+                            }
                         }
+    /* The same points as batches (ensembles of 64 mixed geometries, speeds,
+     * frictions, angles): each point fails or succeeds as it does alone, a
+     * failure leaves the others of its ensemble intact, and the successes are
+     * about as accurate as the single runs (oracle: the same model at rtol
+     * 1e-12; same event, h_z within twice the accuracy target, 1e-6 rel + 1e-7
+     * m: at these extremes, gamma 89 deg, r 1 mm at 60 m/s, single runs and
+     * batches alike reach about the target, on either side of it). */
+    assert_int_equal(n, NGRID);
+    ta_sim_run_batch(sim, grid, NGRID, batch, batch_st);
+    ta_sim_settings tight;
+    ta_sim_settings_defaults(&tight);
+    tight.rel_tol = 1e-12;
+    tight.abs_tol = 1e-13;
+    ta_sim *ref_sim = ta_sim_create(&tight, NULL, 0);
+    assert_non_null(ref_sim);
+    int same = 0;
+    double worst_single = 0.0, worst_batch = 0.0;
+    for (int i = 0; i < NGRID; i++) {
+        describe(where, sizeof where, &grid[i]);
+        if (batch_st[i] != single_st[i]) {
+            print_error("%s: batch status %d, single %d\n", where, (int)batch_st[i], (int)single_st[i]);
+            fail();
+        }
+        if (single_st[i] != TA_OK)
+            continue;
+        if (batch[i].event != single[i].event) {
+            print_error("%s: batch event %s, single %s\n", where, ta_event_name(batch[i].event),
+                        ta_event_name(single[i].event));
+            fail();
+        }
+        ta_sim_result ref;
+        if (ta_sim_run(ref_sim, &grid[i], &ref, 0.0, NULL, NULL) != TA_OK || ref.event != batch[i].event)
+            continue; /* the reference itself at its bounds: nothing to compare */
+        double h = ref.zenith_height_m, target = TA_SIM_ACCURACY_REL * h + TA_SIM_ACCURACY_ABS_M;
+        double e_single = fabs(single[i].zenith_height_m - h), e_batch = fabs(batch[i].zenith_height_m - h);
+        worst_single = fmax(worst_single, e_single / target);
+        worst_batch = fmax(worst_batch, e_batch / target);
+        expect_near(where, "rtol 1e-12 run: twice the accuracy target", batch[i].zenith_height_m, h, 2.0 * target);
+        same++;
+    }
+    ta_sim_free(ref_sim);
+    print_message("extremes as batches: %d successes agree with the single runs, %d failures are the same; worst h_z "
+                  "error / target: single %.2f, batch %.2f\n", same, NGRID - same, worst_single, worst_batch);
     print_message("extremes: ta_sim_run %d ok, %d input errors, %d numerical errors\n", t.ok, t.input,
                   t.numeric);
     /* 504 points: 2 R x 3 r x 2 speeds x 3 slopes x 2 frictions x 7 angles */
