@@ -83,10 +83,9 @@ typedef struct {
  * tests/test_invariants.c), but on floors sloped +-0.1 to +-0.3 rad, against
  * a run at rtol 1e-12, it gives up to 3x the target; accuracy / 20 gives at
  * most 0.54 of it there and 0.33 on the level floor, and the error is not
- * monotone in the tolerance (accuracy / 10 gives 2.2x on slope; at the
- * extremes of tests/test_extremes.c, 89 deg entries and 1 mm fillets at 60
- * m/s, single runs reach 1.2x).  Every state
- * is O(1e-2..1e2) in SI units (rad, rad/s, m), so one absolute tolerance equal
+ * monotone in the tolerance (accuracy / 10 gives 2.2x on slopes).  At the
+ * extremes of tests/test_extremes.c (89 deg entries, 1 mm fillets at 60 m/s)
+ * single runs reach 1.2x the target.  Every state is O(1e-2..1e2) in SI units (rad, rad/s, m), so one absolute tolerance equal
  * to rtol serves them all (scaling u's by the turn radius changed nothing). */
 void ta_sim_settings_for_accuracy(ta_sim_settings *s, double accuracy_rel);
 
