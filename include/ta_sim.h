@@ -85,8 +85,10 @@ typedef struct {
  * most 0.54 of it there and 0.33 on the level floor, and the error is not
  * monotone in the tolerance (accuracy / 10 gives 2.2x on slopes).  At the
  * extremes of tests/test_extremes.c (89 deg entries, 1 mm fillets at 60 m/s)
- * single runs reach 1.2x the target.  Every state is O(1e-2..1e2) in SI units (rad, rad/s, m), so one absolute tolerance equal
- * to rtol serves them all (scaling u's by the turn radius changed nothing). */
+ * single runs reach 1.2x the target.  Every state is O(1e-2..1e2) in SI
+ * units (rad, rad/s, m), so one absolute tolerance equal to rtol serves them
+ * all (scaling u's by the turn radius changed nothing); a grazing entry's
+ * latitude gets a smaller one (src/dynamics/sim.c). */
 void ta_sim_settings_for_accuracy(ta_sim_settings *s, double accuracy_rel);
 
 /* The defaults: ta_sim_settings_for_accuracy(TA_SIM_ACCURACY_REL), at most
