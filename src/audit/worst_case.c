@@ -23,6 +23,7 @@
  */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <nlopt.h>
@@ -149,6 +150,16 @@ typedef struct {
     double f;
 } drect;
 
+/* DIRECT-L's work area (heap: some 200 kB) */
+typedef struct {
+    drect rect[DIRECT_MAX_RECT];
+    double pts[DIRECT_MAX_PTS][NPAR]; /* one iteration's samples: within the budget */
+    double fv[DIRECT_MAX_PTS];
+    double full[DIRECT_MAX_PTS][NPAR];
+    ta_sim_input in[DIRECT_MAX_PTS];
+    ta_sim_result r[DIRECT_MAX_PTS];
+} direct_work;
+
 static int drect_min_level(const drect *r, int n)
 {
     int m = r->level[0];
@@ -159,11 +170,12 @@ static int drect_min_level(const drect *r, int n)
 }
 
 /* Simulate the unit-cube points u[0..n) as one batch; f[i] = -h_z. */
-static ta_status direct_eval(wc_ctx *c, const double (*u)[NPAR], int n, double *f, char *msg, size_t len)
+static ta_status direct_eval(wc_ctx *c, direct_work *wk, int n, char *msg, size_t len)
 {
-    static _Thread_local double full[DIRECT_MAX_PTS][NPAR];
-    static _Thread_local ta_sim_input in[DIRECT_MAX_PTS];
-    static _Thread_local ta_sim_result r[DIRECT_MAX_PTS];
+    const double (*u)[NPAR] = (const double (*)[NPAR])wk->pts;
+    double (*full)[NPAR] = wk->full, *f = wk->fv;
+    ta_sim_input *in = wk->in;
+    ta_sim_result *r = wk->r;
     for (int i = 0; i < n; i++) {
         double x[NPAR];
         for (int k = 0; k < c->n_active; k++) {
@@ -192,18 +204,20 @@ static ta_status direct_eval(wc_ctx *c, const double (*u)[NPAR], int n, double *
 static ta_status direct_search(wc_ctx *c, int budget, char *msg, size_t len)
 {
     const int n = c->n_active;
-    static _Thread_local drect rect[DIRECT_MAX_RECT];
-    static _Thread_local double pts[DIRECT_MAX_PTS][NPAR]; /* one iteration's: within the budget */
-    static _Thread_local double fv[DIRECT_MAX_PTS];
+    direct_work *wk = calloc(1, sizeof *wk);
+    if (!wk)
+        return ta_fail(msg, len, TA_ERR_NOMEM, "out of memory for the worst-case search");
+    drect *rect = wk->rect;
+    double (*pts)[NPAR] = wk->pts, *fv = wk->fv;
     int nr = 1, evals = 1;
     for (int k = 0; k < n; k++) {
         rect[0].x[k] = 0.5;
         rect[0].level[k] = 0;
         pts[0][k] = 0.5;
     }
-    ta_status st = direct_eval(c, (const double (*)[NPAR])pts, 1, fv, msg, len);
+    ta_status st = direct_eval(c, wk, 1, msg, len);
     if (st != TA_OK)
-        return st;
+        goto done;
     rect[0].f = fv[0];
     while (evals < budget) {
         /* the best rectangle of each size (size = longest side = 3^-min level) */
@@ -271,9 +285,9 @@ static ta_status direct_search(wc_ctx *c, int budget, char *msg, size_t len)
         }
         if (n_div == 0)
             break;
-        st = direct_eval(c, (const double (*)[NPAR])pts, np, fv, msg, len);
+        st = direct_eval(c, wk, np, msg, len);
         if (st != TA_OK)
-            return st;
+            goto done;
         evals += np;
         /* divide: along the longest sides in order of the better sample */
         for (int j = 0; j < n_div; j++) {
@@ -302,7 +316,9 @@ static ta_status direct_search(wc_ctx *c, int budget, char *msg, size_t len)
             }
         }
     }
-    return TA_OK;
+done:
+    free(wk);
+    return st;
 }
 
 static void params_from(const wc_ctx *c, const double *full, double wall, ta_params *p)
@@ -367,10 +383,19 @@ ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_p
      * batch, in this order (the first of equal maxima wins, as in a loop) */
     enum { MAXPTS = (1 << NPAR) + 1 };
     int n_corners = 1 << c.n_active;
-    static _Thread_local double pts[MAXPTS][NPAR];
-    static _Thread_local ta_sim_input ins[MAXPTS];
-    static _Thread_local ta_sim_result res[MAXPTS];
-    static _Thread_local ta_status stat[MAXPTS];
+    struct corners {
+        double pts[MAXPTS][NPAR];
+        ta_sim_input ins[MAXPTS];
+        ta_sim_result res[MAXPTS];
+        ta_status stat[MAXPTS];
+    } *cw = calloc(1, sizeof *cw);
+    if (!cw)
+        return ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory for the tolerance-box corners");
+    double (*pts)[NPAR] = cw->pts;
+    ta_sim_input *ins = cw->ins;
+    ta_sim_result *res = cw->res;
+    ta_status *stat = cw->stat;
+    ta_status st = TA_OK;
     memcpy(pts[0], c.nominal, sizeof pts[0]);
     for (int m = 0; m < n_corners; m++) {
         double x[NPAR];
@@ -379,15 +404,19 @@ ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_p
         to_full(&c, x, pts[m + 1]);
     }
     for (int m = 0; m <= n_corners; m++) {
-        if (input_at(&c, pts[m], &ins[m], msg, msg_len) != 0)
-            return TA_ERR_NUMERIC;
+        if (input_at(&c, pts[m], &ins[m], msg, msg_len) != 0) {
+            st = TA_ERR_NUMERIC;
+            goto out;
+        }
         ins[m].entry_angle_rad = pts[m][0] * M_PI / 180.0;
     }
     ta_status bst = ta_sim_run_batch(sim, ins, (size_t)n_corners + 1, res, stat);
     c.simulations += n_corners + 1;
-    if (bst != TA_OK)
-        return ta_fail(msg, msg_len, bst, "a simulation failed at %s: %s",
+    if (bst != TA_OK) {
+        st = ta_fail(msg, msg_len, bst, "a simulation failed at %s: %s",
                        stat[0] != TA_OK ? "the nominal point" : "a tolerance-box corner", ta_sim_error(sim));
+        goto out;
+    }
     for (int m = 0; m <= n_corners; m++)
         if (res[m].zenith_height_m > c.best_h) {
             c.best_h = res[m].zenith_height_m;
@@ -398,14 +427,14 @@ ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_p
         double x[NPAR];
         for (int k = 0; k < c.n_active; k++)
             x[k] = 0.5 * (c.lo[c.active[k]] + c.hi[c.active[k]]);
-        ta_status st = direct_search(&c, TA_WC_DIRECT_EVALS, msg, msg_len);
+        st = direct_search(&c, TA_WC_DIRECT_EVALS, msg, msg_len);
         if (st != TA_OK)
-            return st;
+            goto out;
         for (int k = 0; k < c.n_active; k++)
             x[k] = c.best[c.active[k]];
         st = run_nlopt(&c, NLOPT_LN_BOBYQA, TA_WC_POLISH_EVALS, x, msg, msg_len);
         if (st != TA_OK)
-            return st;
+            goto out;
     }
     out->zenith_height_m = c.best_h;
     out->margin_m = wall_lo - (c.best_h + margin_m);
@@ -427,18 +456,20 @@ ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_p
         } else {
             memcpy(full, c.best, sizeof pts[m]);
         }
-        if (input_at(&c, full, &ins[m], msg, msg_len) != 0)
-            return TA_ERR_NUMERIC;
+        if (input_at(&c, full, &ins[m], msg, msg_len) != 0) {
+            st = TA_ERR_NUMERIC;
+            goto out;
+        }
     }
     size_t which = 0;
     ta_critical crit;
     long sims = 0;
-    ta_status st = ta_smallest_critical_angle(sim, ins, (size_t)n_pc + 1, wall_lo - margin_m,
+    st = ta_smallest_critical_angle(sim, ins, (size_t)n_pc + 1, wall_lo - margin_m,
                                               ta_critical_search_max_deg(angle_max_deg), &which, &crit, &sims, msg,
                                               msg_len);
     c.simulations += sims;
     if (st != TA_OK)
-        return st;
+        goto out;
     if (crit.found) {
         out->has_critical = true;
         out->critical_angle_deg = crit.angle_deg;
@@ -446,5 +477,7 @@ ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_p
         params_from(&c, pts[which], wall_lo, &out->critical_at);
     }
     out->simulations = c.simulations;
-    return TA_OK;
+out:
+    free(cw);
+    return st;
 }
