@@ -25,30 +25,12 @@
 #include <string.h>
 #include <time.h>
 
+#include "bench_util.h"
 #include "ta_sim.h"
 
 enum { NANGLES = 200, NRUNS = 2000, NSWEEPS = 30, SWEEP_POINTS = 100, NCASES = 64, MAXK = 256 };
 
 static const double R_M = 38.0, FILLET_M = 0.125, SPEED_MPS = 39.81;
-
-static double cpu_us(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return (double)ts.tv_sec * 1e6 + (double)ts.tv_nsec * 1e-3;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-static double median(double *v, int n)
-{
-    qsort(v, (size_t)n, sizeof *v, cmp_double);
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 static double angle_deg(int i) { return 3.0 + 9.0 * i / (NANGLES - 1); }
 

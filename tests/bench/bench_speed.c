@@ -17,24 +17,12 @@
 #include <string.h>
 #include <time.h>
 
+#include "bench_util.h"
 #include "ta_speed.h"
 
 enum { NRUNS = 400, MAXS = 400 };
 #define LENGTH_M 1400.0
 #define ERR_TARGET 1e-6
-
-static double cpu_us(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return (double)ts.tv_sec * 1e6 + (double)ts.tv_nsec * 1e-3;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
 
 typedef struct {
     double v[MAXS];

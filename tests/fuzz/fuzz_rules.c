@@ -11,11 +11,8 @@
 #include <stdint.h>
 #include <stdio.h>
 
+#include "fuzz_loader.h"
 #include "ta_model.h"
-
-int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
-
-static FILE *sink;
 
 static void check_rules(const ta_rules *r)
 {
@@ -27,22 +24,4 @@ static void check_rules(const ta_rules *r)
     assert(r->friction_coeff >= 0.0 && r->friction_coeff <= 0.2);
 }
 
-int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
-{
-    if (!sink)
-        sink = fopen("/dev/null", "w");
-    ta_rules r;
-    ta_diag_list d;
-    ta_diag_init(&d);
-    ta_status st = ta_rules_parse("fuzz.yaml", (const char *)data, size, &r, &d);
-    if (st == TA_OK) {
-        check_rules(&r);
-        ta_rules_free(&r);
-    } else {
-        assert(d.count > 0);
-    }
-    if (sink)
-        ta_diag_print_all(sink, &d);
-    ta_diag_free(&d);
-    return 0;
-}
+FUZZ_LOADER(ta_rules, ta_rules_parse, check_rules, ta_rules_free)

@@ -12,11 +12,8 @@
 #include <stdint.h>
 #include <stdio.h>
 
+#include "fuzz_loader.h"
 #include "ta_model.h"
-
-int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
-
-static FILE *sink;
 
 static void check_track(const ta_track *t)
 {
@@ -33,22 +30,4 @@ static void check_track(const ta_track *t)
     }
 }
 
-int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
-{
-    if (!sink)
-        sink = fopen("/dev/null", "w");
-    ta_track t;
-    ta_diag_list d;
-    ta_diag_init(&d);
-    ta_status st = ta_track_parse("fuzz.yaml", (const char *)data, size, &t, &d);
-    if (st == TA_OK) {
-        check_track(&t);
-        ta_track_free(&t);
-    } else {
-        assert(d.count > 0);
-    }
-    if (sink)
-        ta_diag_print_all(sink, &d);
-    ta_diag_free(&d);
-    return 0;
-}
+FUZZ_LOADER(ta_track, ta_track_parse, check_track, ta_track_free)
