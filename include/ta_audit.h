@@ -47,7 +47,7 @@ typedef enum {
 /* Below this fillet radius (declared or fitted) the particle model converts
  * nearly all the lateral speed into vertical speed with contact forces of
  * meganewtons, while a runner's edge is ~3 mm wide and its contact patch
- * ~12 cm long: the result is an upper bound, not a prediction (physics.md
+ * ~12 cm long: the result is an upper bound, not a prediction (doc/physics.md
  * section 7, "below a few centimetres"). */
 #define TA_PARTICLE_MIN_RADIUS_M 0.03
 /* The track-level flags that fail a track (all three do). */

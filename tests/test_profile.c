@@ -528,7 +528,7 @@ static void test_surveyed_whistler(void **state)
 }
 
 /* r = 0 and r = 1 mm: opposite verdicts, but never unexplained.  Oracle:
- * physics.md section 7 (below a few centimetres the particle result is an
+ * doc/physics.md section 7 (below a few centimetres the particle result is an
  * upper bound): the 1 mm fillet carries PARTICLE_UPPER_BOUND, the square
  * corner SQUARE_CORNER; and a rules' square_corner_radius of 5 mm makes a
  * 3 mm measured rounding a square corner. */
