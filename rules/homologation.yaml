@@ -31,5 +31,10 @@ containment:
   com_fraction: 1.0     # as rules/containment.yaml
 fillets:
   bend_inside_fillets: prohibited   # the paper's conclusion 2, as rules/containment.yaml
+  # Assumption: a rounding of at most 5 mm between floor and wall (declared, or fitted to a
+  # survey) is a square corner, not a fillet: a runner's edge is about 3 mm wide (the paper),
+  # and an ice corner is never sharper than that.
+  square_corner_radius: 0.005       # m
+  profile_coverage_factor: 2.0      # a survey's fitted radius is known to +- 2 standard errors
 simulation:
   friction: 0.0         # as rules/containment.yaml (frictionless ice on the fillet)
