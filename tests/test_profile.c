@@ -546,6 +546,9 @@ static void test_small_radii(void **state)
     ta_rules rules;
     assert_int_equal(ta_track_parse("small.yaml", yaml, strlen(yaml), &t, &d), TA_OK);
     assert_int_equal(ta_rules_load("rules/containment.yaml", &rules, &d), TA_OK);
+    expect_near("square-corner radius of the bundled rules", "rules/containment.yaml: 5 mm",
+                rules.square_corner_radius_m, 0.005, 0.0);
+    rules.square_corner_radius_m = 0.0; /* first: only r = 0 is a square corner */
     ta_audit_options o;
     ta_audit_options_defaults(&o);
     o.sensitivity = false;
