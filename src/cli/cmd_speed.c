@@ -20,13 +20,13 @@ enum { O_FRICTION, O_DRAG, O_MASS, O_RHO, N_MODEL };
 
 #define MODEL_OPTIONS(what)                                                                                    \
     {"--friction", OPT_NUMBER, "", "ice friction coefficient " what, false, 0, 0.1, false, false, NULL, false, \
-     0, NULL},                                                                                                 \
-    {"--drag-area", OPT_NUMBER, "m^2", "drag area C_d A " what, false, 0, 2, false, false, NULL, false, 0,      \
+     NAN, NULL},                                                                                               \
+    {"--drag-area", OPT_NUMBER, "m^2", "drag area C_d A " what, false, 0, 2, false, false, NULL, false, NAN,    \
      NULL},                                                                                                    \
     {"--mass", OPT_NUMBER, "kg", "mass of sled and slider (overrides speed_model)", false, 1, 1000, false,     \
-     false, NULL, false, 0, NULL},                                                                             \
+     false, NULL, false, NAN, NULL},                                                                           \
     {"--air-density", OPT_NUMBER, "kg/m^3", "air density (overrides speed_model)", false, 0.5, 1.6, false,    \
-     false, NULL, false, 0, NULL}
+     false, NULL, false, NAN, NULL}
 
 /* An option given on the command line replaces the speed_model's value or range. */
 static void apply_overrides(const opt *o, ta_track *t)
@@ -199,7 +199,7 @@ int cmd_speed(int argc, char **argv)
 {
     opt o[] = {
         MODEL_OPTIONS("(overrides speed_model)"),
-        {"--sample-interval", OPT_NUMBER, "m", "distance between samples (default 5 m; text: 50 m)", false, 0.01,
+        {"--sample-interval", OPT_NUMBER, "m", "distance between samples (text: 50 m unless given)", false, 0.01,
          10000, false, false, NULL, false, TA_SPEED_DEFAULT_INTERVAL_M, NULL},
         {"--format", OPT_CHOICE, "", "output format", false, 0, 0, false, false, "text|json|csv", false, 0, "text"},
     };

@@ -193,8 +193,8 @@ void opts_help(const char *command, const char *synopsis, const char *summary, c
         printf("  %-28s %s", left, o->help);
         if (o->required)
             printf(" (required)");
-        else if ((o->kind == OPT_NUMBER || o->kind == OPT_INTEGER))
-            printf(" (default %g)", o->number);
+        else if ((o->kind == OPT_NUMBER || o->kind == OPT_INTEGER) && !isnan(o->number))
+            printf(" (default %g)", o->number);   /* NaN: no default (an override of a file's value) */
         else if (o->kind == OPT_CHOICE || (o->kind == OPT_STRING && o->text))
             printf(" (default %s)", o->text);
         printf("\n");
