@@ -497,8 +497,7 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
     double *mem = p ? calloc(9 * n, sizeof *mem) : NULL;
     if (!mem) {
         free(p);
-        snprintf(msg, msg_len, "out of memory for a profile of %zu points", n);
-        return TA_ERR_NOMEM;
+        return ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory for a profile of %zu points", n);
     }
     p->n = n;
     p->y = mem;
@@ -525,8 +524,7 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
     spline_sys sys;
     if (sys_init(&sys, p->t, n) != 0) {
         ta_profile_free(p);
-        snprintf(msg, msg_len, "out of memory for a profile of %zu points", n);
-        return TA_ERR_NOMEM;
+        return ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory for a profile of %zu points", n);
     }
     double target = ((double)n - sqrt(2.0 * (double)n)) * p->noise_m * p->noise_m;
     double lambda = 0.0;

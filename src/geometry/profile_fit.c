@@ -248,8 +248,8 @@ ta_status ta_profile_fit_points(const double *y_m, const double *z_m, size_t n, 
     memset(out, 0, sizeof *out);
     out->n_points = n;
     if (n < TA_PROFILE_MIN_POINTS) {
-        snprintf(msg, msg_len, "a fit needs at least %d points (got %zu)", TA_PROFILE_MIN_POINTS, n);
-        return TA_ERR_INPUT;
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                     "a fit needs at least %d points (got %zu)", TA_PROFILE_MIN_POINTS, n);
     }
     fit_ctx c = {y_m, z_m, n, 0};
     double ymin = HUGE_VAL, ymax = -HUGE_VAL, zmin = HUGE_VAL, zmax = -HUGE_VAL;
@@ -271,8 +271,7 @@ ta_status ta_profile_fit_points(const double *y_m, const double *z_m, size_t n, 
         start_point(&c, parts[k], x);
         nlopt_result code = minimise(&c, lb, ub, x, &f);
         if (code == NLOPT_OUT_OF_MEMORY) {
-            snprintf(msg, msg_len, "NLopt: out of memory in the profile fit");
-            return TA_ERR_NOMEM;
+            return ta_fail(msg, msg_len, TA_ERR_NOMEM, "NLopt: out of memory in the profile fit");
         }
         last = code;
         if (code > 0 && f < best_f) {
@@ -282,15 +281,14 @@ ta_status ta_profile_fit_points(const double *y_m, const double *z_m, size_t n, 
     }
     out->evaluations = c.evals;
     if (!(best_f < HUGE_VAL)) {
-        snprintf(msg, msg_len, "the profile fit failed: NLopt %s", nlopt_result_to_string(last));
-        return TA_ERR_NUMERIC;
+        return ta_fail(msg, msg_len, TA_ERR_NUMERIC,
+                     "the profile fit failed: NLopt %s", nlopt_result_to_string(last));
     }
 
     /* Jacobian of the residuals by central differences */
     double *J = malloc(n * NP * sizeof *J);
     if (!J) {
-        snprintf(msg, msg_len, "out of memory in the profile fit");
-        return TA_ERR_NOMEM;
+        return ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory in the profile fit");
     }
     /* Gauss-Newton from NLopt's optimum: the direction of the radius is the
      * flattest of the sum of squares (the floor and wall points do not see r),

@@ -23,6 +23,7 @@
 #include <stdio.h>
 
 #include "ta_profile.h"
+#include "tube_frame.h"
 
 enum { D_SCALE, D_RO, D_PITCH, D_ZO };
 
@@ -71,13 +72,7 @@ static void swept_eval(const ta_surface *s, double u, double v, ta_surface_frame
     f->r_vv[1] = -y2 * cu;
     f->r_vv[2] = z2;
 
-    double c0 = f->r_u[1] * f->r_v[2] - f->r_u[2] * f->r_v[1];
-    double c1 = f->r_u[2] * f->r_v[0] - f->r_u[0] * f->r_v[2];
-    double c2 = f->r_u[0] * f->r_v[1] - f->r_u[1] * f->r_v[0];
-    double len = sqrt(c0 * c0 + c1 * c1 + c2 * c2);
-    f->n[0] = -c0 / len;
-    f->n[1] = -c1 / len;
-    f->n[2] = -c2 / len;
+    surface_normal_from_tangents(f);
 }
 
 /* The floor: the line through O along floor_dir, swept like the curve. */

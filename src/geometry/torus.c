@@ -22,22 +22,5 @@ static void torus_eval(const ta_surface *s, double u, double v, ta_surface_frame
 
 void ta_surface_torus(ta_surface *s, double turn_radius_m, double fillet_radius_m)
 {
-    s->name = "torus";
-    s->turn_radius_m = turn_radius_m;
-    s->fillet_radius_m = fillet_radius_m;
-    s->slope_rad = 0.0;
-    s->v_top_rad = M_PI / 2.0;
-    s->length_scale_m = fillet_radius_m;
-    s->has_v_end = 0;
-    s->v_end = 0.0;
-    s->eval = torus_eval;
-    s->floor_eval = NULL;
-    s->latitude = NULL;
-    /* a surface filled directly is still a quarter circle with its vector */
-    s->shape = &ta_shape_quarter_circle;
-    s->shape_data = NULL;
-    s->params[TA_QC_TURN_RADIUS] = turn_radius_m;
-    s->params[TA_QC_FILLET_RADIUS] = fillet_radius_m;
-    s->params[TA_QC_SLOPE] = 0.0;
-    s->params[3] = 0.0;
+    quarter_circle_fill(s, "torus", turn_radius_m, fillet_radius_m, 0.0, torus_eval);
 }

@@ -18,19 +18,17 @@ ta_status ta_input_read_fd(int fd, char **data, size_t *len, char *msg, size_t m
     *len = 0;
     struct stat st;
     if (fstat(fd, &st) != 0) {
-        snprintf(msg, msg_len, "cannot read: %s", strerror(errno));
-        return TA_ERR_IO;
+        return ta_fail(msg, msg_len, TA_ERR_IO, "cannot read: %s", strerror(errno));
     }
     /* type and size first: nothing is read from a directory or from a regular
      * file that is known to be too large (a sparse 1 TB file costs nothing) */
     if (S_ISDIR(st.st_mode)) {
-        snprintf(msg, msg_len, "cannot read: %s", strerror(EISDIR));
-        return TA_ERR_IO;
+        return ta_fail(msg, msg_len, TA_ERR_IO, "cannot read: %s", strerror(EISDIR));
     }
     if (S_ISREG(st.st_mode) && st.st_size > (off_t)TA_MAX_FILE_BYTES) {
-        snprintf(msg, msg_len, "file is too large (%lld bytes; the limit is %u bytes)", (long long)st.st_size,
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                     "file is too large (%lld bytes; the limit is %u bytes)", (long long)st.st_size,
                  TA_MAX_FILE_BYTES);
-        return TA_ERR_INPUT;
     }
     /* everything else is read to EOF, at most one byte past the limit */
     size_t cap = 0, n = 0;
@@ -45,8 +43,7 @@ ta_status ta_input_read_fd(int fd, char **data, size_t *len, char *msg, size_t m
             char *q = realloc(p, ncap);
             if (!q) {
                 free(p);
-                snprintf(msg, msg_len, "out of memory reading the file");
-                return TA_ERR_NOMEM;
+                return ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory reading the file");
             }
             p = q;
             cap = ncap;
@@ -57,8 +54,7 @@ ta_status ta_input_read_fd(int fd, char **data, size_t *len, char *msg, size_t m
         if (got < 0) {
             int e = errno;
             free(p);
-            snprintf(msg, msg_len, "cannot read: %s", strerror(e));
-            return TA_ERR_IO;
+            return ta_fail(msg, msg_len, TA_ERR_IO, "cannot read: %s", strerror(e));
         }
         if (got == 0)
             break;
@@ -66,14 +62,13 @@ ta_status ta_input_read_fd(int fd, char **data, size_t *len, char *msg, size_t m
     }
     if (n > TA_MAX_FILE_BYTES) {
         free(p);
-        snprintf(msg, msg_len, "file is too large (more than %u bytes)", TA_MAX_FILE_BYTES);
-        return TA_ERR_INPUT;
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                     "file is too large (more than %u bytes)", TA_MAX_FILE_BYTES);
     }
     if (!p) {
         p = malloc(1);
         if (!p) {
-            snprintf(msg, msg_len, "out of memory reading the file");
-            return TA_ERR_NOMEM;
+            return ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory reading the file");
         }
     }
     p[n] = '\0';

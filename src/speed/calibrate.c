@@ -114,13 +114,12 @@ ta_status ta_calibrate(const ta_track *t, const ta_calib_options *o, ta_calibrat
     out->method = TA_CALIB_METHOD;
     out->friction_stderr = out->drag_area_stderr_m2 = out->max_speed_stderr_mps = NAN;
     if (!t->has_centreline) {
-        snprintf(msg, msg_len, "track '%s' (%s) has no centreline", t->name, t->file);
-        return TA_ERR_INPUT;
+        return ta_fail(msg, msg_len, TA_ERR_INPUT, "track '%s' (%s) has no centreline", t->name, t->file);
     }
     if (t->n_timing < 2) {
-        snprintf(msg, msg_len, "track '%s' (%s) has %zu timing splits; calibration needs at least 2", t->name,
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                     "track '%s' (%s) has %zu timing splits; calibration needs at least 2", t->name,
                  t->file, t->n_timing);
-        return TA_ERR_INPUT;
     }
     fit_ctx f = { 0 };
     f.t = t;
@@ -130,8 +129,7 @@ ta_status ta_calibrate(const ta_track *t, const ta_calib_options *o, ta_calibrat
     if (o->fit_drag_area)
         f.idx[f.k++] = 1;
     if (f.k == 0) {
-        snprintf(msg, msg_len, "nothing to fit: both friction and drag area are fixed");
-        return TA_ERR_INPUT;
+        return ta_fail(msg, msg_len, TA_ERR_INPUT, "nothing to fit: both friction and drag area are fixed");
     }
     out->fitted[0] = o->fit_friction;
     out->fitted[1] = o->fit_drag_area;
@@ -149,8 +147,7 @@ ta_status ta_calibrate(const ta_track *t, const ta_calib_options *o, ta_calibrat
     f.opt = opt;
     ta_status st = TA_OK;
     if (!f.sv || !f.q || !out->predicted_s || !opt) {
-        snprintf(msg, msg_len, "%s", f.sv ? "out of memory" : smsg);
-        st = f.sv ? TA_ERR_NOMEM : TA_ERR_NUMERIC;
+        st = ta_fail(msg, msg_len, f.sv ? TA_ERR_NOMEM : TA_ERR_NUMERIC, "%s", f.sv ? "out of memory" : smsg);
         goto done;
     }
 
@@ -169,15 +166,14 @@ ta_status ta_calibrate(const ta_track *t, const ta_calib_options *o, ta_calibrat
     nlopt_result res = nlopt_optimize(opt, x, &best);
     out->evaluations = f.evals;
     if (f.st != TA_OK) {
-        snprintf(msg, msg_len, "the fit failed: a prediction failed: %s", f.msg);
-        st = f.st == TA_ERR_INPUT ? TA_ERR_NUMERIC : f.st;
+        st = ta_fail(msg, msg_len, f.st == TA_ERR_INPUT ? TA_ERR_NUMERIC : f.st,
+                     "the fit failed: a prediction failed: %s", f.msg);
         goto done;
     }
     if (res == NLOPT_MAXEVAL_REACHED || res < 0) {
-        snprintf(msg, msg_len, "the fit did not converge: NLopt %s after %d evaluations",
+        st = ta_fail(msg, msg_len, TA_ERR_NUMERIC, "the fit did not converge: NLopt %s after %d evaluations",
                  res == NLOPT_MAXEVAL_REACHED ? "reached its evaluation budget" : nlopt_result_to_string(res),
                  f.evals);
-        st = TA_ERR_NUMERIC;
         goto done;
     }
     out->params = o->base;
@@ -185,10 +181,10 @@ ta_status ta_calibrate(const ta_track *t, const ta_calib_options *o, ta_calibrat
         int w = f.idx[j];
         set_param(&out->params, w, x[j] * SCALE[w]);
         if (x[j] < BOUND_TOL || x[j] > ub[j] - BOUND_TOL) {
-            snprintf(msg, msg_len, "the fit did not converge to an interior optimum: %s ended on its bound %g; "
+            st = ta_fail(msg, msg_len, TA_ERR_NUMERIC,
+                         "the fit did not converge to an interior optimum: %s ended on its bound %g; "
                      "the splits do not determine it (fix it with an option, or check the splits)",
                      param_name(w), x[j] < BOUND_TOL ? 0.0 : UPPER[w]);
-            st = TA_ERR_NUMERIC;
             goto done;
         }
     }
@@ -196,16 +192,15 @@ ta_status ta_calibrate(const ta_track *t, const ta_calib_options *o, ta_calibrat
     /* residuals and the maximum speed at the optimum */
     double vmax = 0.0;
     if (predict(&f, &out->params, &vmax) != TA_OK) {
-        snprintf(msg, msg_len, "the prediction at the optimum failed: %s", f.msg);
-        st = TA_ERR_NUMERIC;
+        st = ta_fail(msg, msg_len, TA_ERR_NUMERIC, "the prediction at the optimum failed: %s", f.msg);
         goto done;
     }
     size_t n = t->n_timing;
     double rss = 0.0;
     for (size_t i = 0; i < n; i++) {
         if (!f.q[i].reached) {
-            snprintf(msg, msg_len, "the fitted sled stops before the split at %g m", t->timing[i].station_m);
-            st = TA_ERR_NUMERIC;
+            st = ta_fail(msg, msg_len, TA_ERR_NUMERIC,
+                         "the fitted sled stops before the split at %g m", t->timing[i].station_m);
             goto done;
         }
         out->predicted_s[i] = f.q[i].at.time_s;
@@ -218,8 +213,7 @@ ta_status ta_calibrate(const ta_track *t, const ta_calib_options *o, ta_calibrat
     /* Jacobian and dv_max/dp by central differences */
     double *jac = calloc(2 * n, sizeof *jac);
     if (!jac) {
-        snprintf(msg, msg_len, "out of memory");
-        st = TA_ERR_NOMEM;
+        st = ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory");
         goto done;
     }
     double gv[2] = { 0.0, 0.0 };
@@ -248,23 +242,23 @@ ta_status ta_calibrate(const ta_track *t, const ta_calib_options *o, ta_calibrat
                 a[j][l] += jac[(size_t)j * n + i] * jac[(size_t)l * n + i];
     free(jac);
     if (st != TA_OK) {
-        snprintf(msg, msg_len, "the Jacobian at the optimum could not be computed: %s", f.msg);
+        st = ta_fail(msg, msg_len, st, "the Jacobian at the optimum could not be computed: %s", f.msg);
         goto done;
     }
     double inv[2][2] = { { 0, 0 }, { 0, 0 } };
     if (f.k == 1) {
         if (!(a[0][0] > 0.0) || !isfinite(a[0][0])) {
-            snprintf(msg, msg_len, "the split times do not depend on %s (zero Jacobian)", param_name(f.idx[0]));
-            st = TA_ERR_NUMERIC;
+            st = ta_fail(msg, msg_len, TA_ERR_NUMERIC,
+                         "the split times do not depend on %s (zero Jacobian)", param_name(f.idx[0]));
             goto done;
         }
         inv[0][0] = 1.0 / a[0][0];
     } else {
         double det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
         if (!(det > 1e-12 * a[0][0] * a[1][1]) || !isfinite(det)) {
-            snprintf(msg, msg_len, "friction and drag area cannot be told apart from these splits (singular "
+            st = ta_fail(msg, msg_len, TA_ERR_NUMERIC,
+                         "friction and drag area cannot be told apart from these splits (singular "
                      "Jacobian); fix one of them with an option");
-            st = TA_ERR_NUMERIC;
             goto done;
         }
         inv[0][0] = a[1][1] / det;

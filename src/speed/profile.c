@@ -44,14 +44,14 @@ ta_status ta_speed_profile_compute(const ta_track *t, const ta_speed_params *par
 {
     memset(out, 0, sizeof *out);
     if (!t->has_centreline) {
-        snprintf(msg, msg_len, "track '%s' (%s) has no centreline", t->name ? t->name : "", t->file ? t->file : "");
-        return TA_ERR_INPUT;
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                     "track '%s' (%s) has no centreline", t->name ? t->name : "", t->file ? t->file : "");
     }
     double length = ta_centreline_length(&t->centreline);
     if (!(interval_m > 0.0) || length / interval_m > (double)TA_SPEED_MAX_SAMPLES) {
-        snprintf(msg, msg_len, "sample interval %g m gives more than %u samples over %g m", interval_m,
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                     "sample interval %g m gives more than %u samples over %g m", interval_m,
                  TA_SPEED_MAX_SAMPLES, length);
-        return TA_ERR_INPUT;
     }
     if (params)
         out->params = *params;
@@ -62,8 +62,7 @@ ta_status ta_speed_profile_compute(const ta_track *t, const ta_speed_params *par
     char smsg[256];
     ta_speed_solver *sv = ta_speed_solver_create(settings, smsg, sizeof smsg);
     if (!sv) {
-        snprintf(msg, msg_len, "%s", smsg);
-        return TA_ERR_NUMERIC;
+        return ta_fail(msg, msg_len, TA_ERR_NUMERIC, "%s", smsg);
     }
     out->n_sections = t->n_sections;
     out->sections = calloc(t->n_sections ? t->n_sections : 1, sizeof *out->sections);
@@ -73,8 +72,7 @@ ta_status ta_speed_profile_compute(const ta_track *t, const ta_speed_params *par
     ta_status st = TA_OK;
     sample_buf buf = { 0 };
     if (!out->sections || !q || !which) {
-        snprintf(msg, msg_len, "out of memory");
-        st = TA_ERR_NOMEM;
+        st = ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory");
         goto done;
     }
     for (size_t i = 0; i < t->n_sections; i++) {
@@ -86,12 +84,11 @@ ta_status ta_speed_profile_compute(const ta_track *t, const ta_speed_params *par
     }
     st = ta_speed_predict(sv, &t->centreline, &out->params, interval_m, keep, &buf, q, nq, &out->result);
     if (st != TA_OK) {
-        snprintf(msg, msg_len, "%s", ta_speed_error(sv));
+        st = ta_fail(msg, msg_len, st, "%s", ta_speed_error(sv));
         goto done;
     }
     if (buf.oom) {
-        snprintf(msg, msg_len, "out of memory storing the samples");
-        st = TA_ERR_NOMEM;
+        st = ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory storing the samples");
         goto done;
     }
     for (size_t k = 0; k < nq; k++)
