@@ -19,56 +19,56 @@
 #define DEFAULT_MASS_KG 110.0   /* the paper's Table 1 */
 #define DEFAULT_AIR_DENSITY 1.2 /* kg/m^3, dry air near 10 C at ~1000 m altitude */
 
-static const ta_yf_key CENTRELINE_KEYS[] = { { "start_speed", true }, { "grade", true }, { "curves", false } };
-static const ta_yf_key CURVE_KEYS[] = {
+static const yf_key CENTRELINE_KEYS[] = { { "start_speed", true }, { "grade", true }, { "curves", false } };
+static const yf_key CURVE_KEYS[] = {
     { "start", true }, { "length", true }, { "radius", true }, { "direction", true }, { "transition", false },
 };
-static const ta_yf_key MODEL_KEYS[] = {
+static const yf_key MODEL_KEYS[] = {
     { "mass", false }, { "friction", true }, { "drag_area", true }, { "air_density", false },
 };
-static const ta_yf_key SPLIT_KEYS[] = { { "station", true }, { "time", true } };
+static const yf_key SPLIT_KEYS[] = { { "station", true }, { "time", true } };
 
-static const ta_yf_range START_SPEED = { 0.0, 30.0, true, false, "m/s" };
-static const ta_yf_range STATION = { -1e5, 1e5, false, false, "m" };
-static const ta_yf_range GRADE = { -50.0, 50.0, false, false, "%" };
-static const ta_yf_range CURVE_LENGTH = { 0.0, 1e4, true, false, "m" };
-static const ta_yf_range CURVE_RADIUS = { 1.0, 1e5, false, false, "m" };
-static const ta_yf_range TRANSITION = { 0.0, 1e4, false, false, "m" };
-static const ta_yf_range MASS = { 1.0, 1000.0, false, false, "kg" };
-static const ta_yf_range FRICTION = { 0.0, 0.1, false, false, "" };
-static const ta_yf_range DRAG_AREA = { 0.0, 2.0, false, false, "m^2" };
-static const ta_yf_range AIR_DENSITY = { 0.5, 1.6, false, false, "kg/m^3" };
-static const ta_yf_range SPLIT_TIME = { 0.0, 600.0, true, false, "s" };
+static const yf_range START_SPEED = { 0.0, 30.0, true, false, "m/s" };
+static const yf_range STATION = { -1e5, 1e5, false, false, "m" };
+static const yf_range GRADE = { -50.0, 50.0, false, false, "%" };
+static const yf_range CURVE_LENGTH = { 0.0, 1e4, true, false, "m" };
+static const yf_range CURVE_RADIUS = { 1.0, 1e5, false, false, "m" };
+static const yf_range TRANSITION = { 0.0, 1e4, false, false, "m" };
+static const yf_range MASS = { 1.0, 1000.0, false, false, "kg" };
+static const yf_range FRICTION = { 0.0, 0.1, false, false, "" };
+static const yf_range DRAG_AREA = { 0.0, 2.0, false, false, "m^2" };
+static const yf_range AIR_DENSITY = { 0.5, 1.6, false, false, "kg/m^3" };
+static const yf_range SPLIT_TIME = { 0.0, 600.0, true, false, "s" };
 static const char *const DIRECTIONS[] = { "left", "right" };
 
-static bool is_seq(ta_yf_ctx *c, const ta_yf_node *n, const char *path, const char *what, size_t min)
+static bool is_seq(yf_ctx *c, const yf_node *n, const char *path, const char *what, size_t min)
 {
     if (!n || n->reported)
         return false;
-    if (n->kind == TA_YF_SEQ && n->n_kids >= min && n->n_kids <= MAX_POINTS)
+    if (n->kind == YF_SEQ && n->n_kids >= min && n->n_kids <= MAX_POINTS)
         return true;
     char got[128];
-    ta_yf_show(got, sizeof got, n);
-    if (n->kind == TA_YF_SEQ && n->n_kids > MAX_POINTS)
-        ta_yf_error(c, n, path, "too many entries (%zu; the limit is %u)", n->n_kids, MAX_POINTS);
-    else if (n->kind == TA_YF_SEQ)
-        ta_yf_error(c, n, path, "must be a sequence of at least %zu %s (got %zu)", min, what, n->n_kids);
+    yf_show(got, sizeof got, n);
+    if (n->kind == YF_SEQ && n->n_kids > MAX_POINTS)
+        yf_error(c, n, path, "too many entries (%zu; the limit is %u)", n->n_kids, MAX_POINTS);
+    else if (n->kind == YF_SEQ)
+        yf_error(c, n, path, "must be a sequence of at least %zu %s (got %zu)", min, what, n->n_kids);
     else
-        ta_yf_error(c, n, path, "must be a sequence of %s (got %s)", what, got);
+        yf_error(c, n, path, "must be a sequence of %s (got %s)", what, got);
     return false;
 }
 
 /* A number node in a range; false (reported) otherwise. */
-static bool number_in(ta_yf_ctx *c, const ta_yf_node *n, const char *path, const ta_yf_range *r, double *out)
+static bool number_in(yf_ctx *c, const yf_node *n, const char *path, const yf_range *r, double *out)
 {
     double v;
-    if (!ta_yf_number(c, n, path, &v))
+    if (!yf_number(c, n, path, &v))
         return false;
-    if (!ta_yf_in_range(v, r)) {
+    if (!yf_in_range(v, r)) {
         char range[128], got[128];
-        ta_yf_range_text(range, sizeof range, r);
-        ta_yf_show(got, sizeof got, n);
-        ta_yf_error(c, n, path, "must be %s (got %s)", range, got);
+        yf_range_text(range, sizeof range, r);
+        yf_show(got, sizeof got, n);
+        yf_error(c, n, path, "must be %s (got %s)", range, got);
         return false;
     }
     *out = v;
@@ -77,7 +77,7 @@ static bool number_in(ta_yf_ctx *c, const ta_yf_node *n, const char *path, const
 
 /* ==== centreline ====================================================================== */
 
-static bool parse_grade(ta_yf_ctx *c, const ta_yf_node *n, ta_centreline *cl)
+static bool parse_grade(yf_ctx *c, const yf_node *n, ta_centreline *cl)
 {
     const char *path = "/centreline/grade";
     if (!is_seq(c, n, path, "[station, grade %] pairs", 2))
@@ -85,34 +85,34 @@ static bool parse_grade(ta_yf_ctx *c, const ta_yf_node *n, ta_centreline *cl)
     cl->grade = calloc(n->n_kids, sizeof *cl->grade);
     if (!cl->grade) {
         c->nomem = true;
-        ta_yf_error(c, n, path, "out of memory");
+        yf_error(c, n, path, "out of memory");
         return false;
     }
     bool ok = true, prev_ok = false;
     for (size_t i = 0; i < n->n_kids; i++) {
-        const ta_yf_node *pt = n->kids[i];
-        char ppath[TA_YF_PATH_MAX], vpath[TA_YF_PATH_MAX];
-        ta_yf_path_index(ppath, path, i);
+        const yf_node *pt = n->kids[i];
+        char ppath[YF_PATH_MAX], vpath[YF_PATH_MAX];
+        yf_path_index(ppath, path, i);
         if (pt->reported) {
             ok = prev_ok = false;
             continue;
         }
-        if (pt->kind != TA_YF_SEQ || pt->n_kids != 2) {
+        if (pt->kind != YF_SEQ || pt->n_kids != 2) {
             char got[128];
-            ta_yf_show(got, sizeof got, pt);
-            ta_yf_error(c, pt, ppath, "must be a pair [station m, grade %%] (got %s)",
-                        pt->kind == TA_YF_SEQ ? "a sequence of another length" : got);
+            yf_show(got, sizeof got, pt);
+            yf_error(c, pt, ppath, "must be a pair [station m, grade %%] (got %s)",
+                        pt->kind == YF_SEQ ? "a sequence of another length" : got);
             ok = prev_ok = false;
             continue;
         }
         ta_grade_point *g = &cl->grade[i];
-        ta_yf_path_index(vpath, ppath, 0);
+        yf_path_index(vpath, ppath, 0);
         bool s_ok = number_in(c, pt->kids[0], vpath, &STATION, &g->station_m);
-        ta_yf_path_index(vpath, ppath, 1);
+        yf_path_index(vpath, ppath, 1);
         bool g_ok = number_in(c, pt->kids[1], vpath, &GRADE, &g->grade_pct);
         if (s_ok && prev_ok && !(g->station_m > cl->grade[i - 1].station_m + 1e-3)) {
-            ta_yf_path_index(vpath, ppath, 0);
-            ta_yf_error(c, pt->kids[0], vpath,
+            yf_path_index(vpath, ppath, 0);
+            yf_error(c, pt->kids[0], vpath,
                         "stations must increase (by at least 1 mm): %g m follows %g m", g->station_m,
                         cl->grade[i - 1].station_m);
             s_ok = false;
@@ -125,7 +125,7 @@ static bool parse_grade(ta_yf_ctx *c, const ta_yf_node *n, ta_centreline *cl)
 }
 
 /* Curves need a valid grade table for the "inside" check (grade_ok). */
-static bool parse_curves(ta_yf_ctx *c, const ta_yf_node *n, ta_centreline *cl, bool grade_ok)
+static bool parse_curves(yf_ctx *c, const yf_node *n, ta_centreline *cl, bool grade_ok)
 {
     const char *path = "/centreline/curves";
     if (!n)
@@ -137,7 +137,7 @@ static bool parse_curves(ta_yf_ctx *c, const ta_yf_node *n, ta_centreline *cl, b
     cl->curves = calloc(n->n_kids, sizeof *cl->curves);
     if (!cl->curves) {
         c->nomem = true;
-        ta_yf_error(c, n, path, "out of memory");
+        yf_error(c, n, path, "out of memory");
         return false;
     }
     cl->n_curves = n->n_kids;
@@ -146,38 +146,38 @@ static bool parse_curves(ta_yf_ctx *c, const ta_yf_node *n, ta_centreline *cl, b
     bool ok = true;
     const ta_curve *prev = NULL;
     for (size_t i = 0; i < n->n_kids; i++) {
-        const ta_yf_node *cn = n->kids[i];
-        char cpath[TA_YF_PATH_MAX], vpath[TA_YF_PATH_MAX];
-        ta_yf_path_index(cpath, path, i);
-        if (!ta_yf_check_map(c, cn, cpath, CURVE_KEYS, N_OF(CURVE_KEYS))) {
+        const yf_node *cn = n->kids[i];
+        char cpath[YF_PATH_MAX], vpath[YF_PATH_MAX];
+        yf_path_index(cpath, path, i);
+        if (!yf_check_map(c, cn, cpath, CURVE_KEYS, N_OF(CURVE_KEYS))) {
             ok = false;
             continue;
         }
         ta_curve *cv = &cl->curves[i];
         size_t before = c->n_errors;
-        bool s_ok = ta_yf_field_number(c, cn, cpath, "start", &STATION, &cv->start_m) == TA_YF_OK;
-        bool l_ok = ta_yf_field_number(c, cn, cpath, "length", &CURVE_LENGTH, &cv->length_m) == TA_YF_OK;
-        ta_yf_field_number(c, cn, cpath, "radius", &CURVE_RADIUS, &cv->radius_m);
+        bool s_ok = yf_field_number(c, cn, cpath, "start", &STATION, &cv->start_m) == YF_OK;
+        bool l_ok = yf_field_number(c, cn, cpath, "length", &CURVE_LENGTH, &cv->length_m) == YF_OK;
+        yf_field_number(c, cn, cpath, "radius", &CURVE_RADIUS, &cv->radius_m);
         int dir = 0;
-        if (ta_yf_field_enum(c, cn, cpath, "direction", DIRECTIONS, N_OF(DIRECTIONS), &dir) == TA_YF_OK)
+        if (yf_field_enum(c, cn, cpath, "direction", DIRECTIONS, N_OF(DIRECTIONS), &dir) == YF_OK)
             cv->direction = dir ? TA_CURVE_RIGHT : TA_CURVE_LEFT;
         cv->transition_m = 0.0;
-        ta_yf_result tr = ta_yf_field_number(c, cn, cpath, "transition", &TRANSITION, &cv->transition_m);
-        if (l_ok && tr == TA_YF_OK && 2.0 * cv->transition_m > cv->length_m) {
-            ta_yf_path_key(vpath, cpath, "transition");
-            ta_yf_error(c, ta_yf_get(cn, "transition"), vpath,
+        yf_result tr = yf_field_number(c, cn, cpath, "transition", &TRANSITION, &cv->transition_m);
+        if (l_ok && tr == YF_OK && 2.0 * cv->transition_m > cv->length_m) {
+            yf_path_key(vpath, cpath, "transition");
+            yf_error(c, yf_get(cn, "transition"), vpath,
                         "2 x transition must not exceed the curve's length %g m (got %g m)", cv->length_m,
                         cv->transition_m);
         }
         if (s_ok && l_ok && grade_ok && (cv->start_m < first || cv->start_m + cv->length_m > last + 1e-9)) {
-            ta_yf_path_key(vpath, cpath, "start");
-            ta_yf_error(c, ta_yf_get(cn, "start"), vpath,
+            yf_path_key(vpath, cpath, "start");
+            yf_error(c, yf_get(cn, "start"), vpath,
                         "the curve [%g, %g] m must lie inside the grade table [%g, %g] m", cv->start_m,
                         cv->start_m + cv->length_m, first, last);
         }
         if (s_ok && prev && cv->start_m < prev->start_m + prev->length_m - 1e-9) {
-            ta_yf_path_key(vpath, cpath, "start");
-            ta_yf_error(c, ta_yf_get(cn, "start"), vpath,
+            yf_path_key(vpath, cpath, "start");
+            yf_error(c, yf_get(cn, "start"), vpath,
                         "curves must be in station order without overlap: this one starts at %g m, before the "
                         "previous one ends (%g m)", cv->start_m, prev->start_m + prev->length_m);
         }
@@ -189,70 +189,70 @@ static bool parse_curves(ta_yf_ctx *c, const ta_yf_node *n, ta_centreline *cl, b
     return ok;
 }
 
-static bool parse_centreline(ta_yf_ctx *c, const ta_yf_node *n, ta_centreline *cl)
+static bool parse_centreline(yf_ctx *c, const yf_node *n, ta_centreline *cl)
 {
-    if (!ta_yf_check_map(c, n, "/centreline", CENTRELINE_KEYS, N_OF(CENTRELINE_KEYS)))
+    if (!yf_check_map(c, n, "/centreline", CENTRELINE_KEYS, N_OF(CENTRELINE_KEYS)))
         return false;
     size_t before = c->n_errors;
-    ta_yf_field_number(c, n, "/centreline", "start_speed", &START_SPEED, &cl->start_speed_mps);
-    bool grade_ok = parse_grade(c, ta_yf_get(n, "grade"), cl);
-    parse_curves(c, ta_yf_get(n, "curves"), cl, grade_ok);
-    return c->n_errors == before && ta_yf_get(n, "start_speed") && grade_ok;
+    yf_field_number(c, n, "/centreline", "start_speed", &START_SPEED, &cl->start_speed_mps);
+    bool grade_ok = parse_grade(c, yf_get(n, "grade"), cl);
+    parse_curves(c, yf_get(n, "curves"), cl, grade_ok);
+    return c->n_errors == before && yf_get(n, "start_speed") && grade_ok;
 }
 
 /* ==== speed model ===================================================================== */
 
 /* A value or a [min, max] range, both ends in r. */
-static bool parse_param(ta_yf_ctx *c, const ta_yf_node *model, const char *key, const ta_yf_range *r,
+static bool parse_param(yf_ctx *c, const yf_node *model, const char *key, const yf_range *r,
                         double fallback, ta_param_range *out)
 {
-    const ta_yf_node *n = ta_yf_get(model, key);
-    char path[TA_YF_PATH_MAX], vpath[TA_YF_PATH_MAX];
-    ta_yf_path_key(path, "/speed_model", key);
+    const yf_node *n = yf_get(model, key);
+    char path[YF_PATH_MAX], vpath[YF_PATH_MAX];
+    yf_path_key(path, "/speed_model", key);
     if (!n) {
         out->lo = out->hi = fallback;
         return true;
     }
     if (n->reported)
         return false;
-    if (n->kind == TA_YF_SCALAR) {
+    if (n->kind == YF_SCALAR) {
         if (!number_in(c, n, path, r, &out->lo))
             return false;
         out->hi = out->lo;
         return true;
     }
-    if (n->kind != TA_YF_SEQ || n->n_kids != 2) {
+    if (n->kind != YF_SEQ || n->n_kids != 2) {
         char got[128];
-        ta_yf_show(got, sizeof got, n);
-        ta_yf_error(c, n, path, "must be a number or a range [min, max] (got %s)",
-                    n->kind == TA_YF_SEQ ? "a sequence of another length" : got);
+        yf_show(got, sizeof got, n);
+        yf_error(c, n, path, "must be a number or a range [min, max] (got %s)",
+                    n->kind == YF_SEQ ? "a sequence of another length" : got);
         return false;
     }
-    ta_yf_path_index(vpath, path, 0);
+    yf_path_index(vpath, path, 0);
     bool lo_ok = number_in(c, n->kids[0], vpath, r, &out->lo);
-    ta_yf_path_index(vpath, path, 1);
+    yf_path_index(vpath, path, 1);
     bool hi_ok = number_in(c, n->kids[1], vpath, r, &out->hi);
     if (lo_ok && hi_ok && out->lo > out->hi) {
-        ta_yf_error(c, n->kids[1], vpath, "the range's max must be >= its min %g (got %g)", out->lo, out->hi);
+        yf_error(c, n->kids[1], vpath, "the range's max must be >= its min %g (got %g)", out->lo, out->hi);
         return false;
     }
     return lo_ok && hi_ok;
 }
 
-static bool parse_model(ta_yf_ctx *c, const ta_yf_node *n, ta_speed_model *m)
+static bool parse_model(yf_ctx *c, const yf_node *n, ta_speed_model *m)
 {
-    if (!ta_yf_check_map(c, n, "/speed_model", MODEL_KEYS, N_OF(MODEL_KEYS)))
+    if (!yf_check_map(c, n, "/speed_model", MODEL_KEYS, N_OF(MODEL_KEYS)))
         return false;
     bool ok = parse_param(c, n, "mass", &MASS, DEFAULT_MASS_KG, &m->mass_kg);
     ok = parse_param(c, n, "friction", &FRICTION, 0.0, &m->friction_coeff) && ok;
     ok = parse_param(c, n, "drag_area", &DRAG_AREA, 0.0, &m->drag_area_m2) && ok;
     ok = parse_param(c, n, "air_density", &AIR_DENSITY, DEFAULT_AIR_DENSITY, &m->air_density_kgpm3) && ok;
-    return ok && ta_yf_get(n, "friction") && ta_yf_get(n, "drag_area");
+    return ok && yf_get(n, "friction") && yf_get(n, "drag_area");
 }
 
 /* ==== timing ========================================================================== */
 
-static void parse_timing(ta_yf_ctx *c, const ta_yf_node *n, ta_track *t, bool line_ok)
+static void parse_timing(yf_ctx *c, const yf_node *n, ta_track *t, bool line_ok)
 {
     const char *path = "/timing";
     if (!is_seq(c, n, path, "splits {station, time}", 2))
@@ -260,7 +260,7 @@ static void parse_timing(ta_yf_ctx *c, const ta_yf_node *n, ta_track *t, bool li
     t->timing = calloc(n->n_kids, sizeof *t->timing);
     if (!t->timing) {
         c->nomem = true;
-        ta_yf_error(c, n, path, "out of memory");
+        yf_error(c, n, path, "out of memory");
         return;
     }
     t->n_timing = n->n_kids;
@@ -268,28 +268,28 @@ static void parse_timing(ta_yf_ctx *c, const ta_yf_node *n, ta_track *t, bool li
     double last = line_ok ? t->centreline.grade[t->centreline.n_grade - 1].station_m : 0.0;
     const ta_split *prev = NULL;
     for (size_t i = 0; i < n->n_kids; i++) {
-        const ta_yf_node *sn = n->kids[i];
-        char spath[TA_YF_PATH_MAX], vpath[TA_YF_PATH_MAX];
-        ta_yf_path_index(spath, path, i);
-        if (!ta_yf_check_map(c, sn, spath, SPLIT_KEYS, N_OF(SPLIT_KEYS)))
+        const yf_node *sn = n->kids[i];
+        char spath[YF_PATH_MAX], vpath[YF_PATH_MAX];
+        yf_path_index(spath, path, i);
+        if (!yf_check_map(c, sn, spath, SPLIT_KEYS, N_OF(SPLIT_KEYS)))
             continue;
         ta_split *sp = &t->timing[i];
-        bool s_ok = ta_yf_field_number(c, sn, spath, "station", &STATION, &sp->station_m) == TA_YF_OK;
-        bool t_ok = ta_yf_field_number(c, sn, spath, "time", &SPLIT_TIME, &sp->time_s) == TA_YF_OK;
-        ta_yf_path_key(vpath, spath, "station");
+        bool s_ok = yf_field_number(c, sn, spath, "station", &STATION, &sp->station_m) == YF_OK;
+        bool t_ok = yf_field_number(c, sn, spath, "time", &SPLIT_TIME, &sp->time_s) == YF_OK;
+        yf_path_key(vpath, spath, "station");
         if (s_ok && line_ok && !(sp->station_m > first && sp->station_m <= last)) {
-            ta_yf_error(c, ta_yf_get(sn, "station"), vpath,
+            yf_error(c, yf_get(sn, "station"), vpath,
                         "must be inside the centreline (%g, %g] m (got %g)", first, last, sp->station_m);
             s_ok = false;
         }
         if (s_ok && prev && !(sp->station_m > prev->station_m)) {
-            ta_yf_error(c, ta_yf_get(sn, "station"), vpath, "split stations must increase: %g m follows %g m",
+            yf_error(c, yf_get(sn, "station"), vpath, "split stations must increase: %g m follows %g m",
                         sp->station_m, prev->station_m);
             s_ok = false;
         }
         if (t_ok && prev && !(sp->time_s > prev->time_s)) {
-            ta_yf_path_key(vpath, spath, "time");
-            ta_yf_error(c, ta_yf_get(sn, "time"), vpath, "split times must increase: %g s follows %g s",
+            yf_path_key(vpath, spath, "time");
+            yf_error(c, yf_get(sn, "time"), vpath, "split times must increase: %g s follows %g s",
                         sp->time_s, prev->time_s);
             t_ok = false;
         }
@@ -300,16 +300,16 @@ static void parse_timing(ta_yf_ctx *c, const ta_yf_node *n, ta_track *t, bool li
 
 /* ==== entry points ===================================================================== */
 
-void ta_yf_track_centreline(ta_yf_ctx *c, const ta_yf_node *root, ta_track *t)
+void yf_track_centreline(yf_ctx *c, const yf_node *root, ta_track *t)
 {
-    const ta_yf_node *cl = ta_yf_get(root, "centreline");
-    const ta_yf_node *model = ta_yf_get(root, "speed_model");
-    const ta_yf_node *timing = ta_yf_get(root, "timing");
+    const yf_node *cl = yf_get(root, "centreline");
+    const yf_node *model = yf_get(root, "speed_model");
+    const yf_node *timing = yf_get(root, "timing");
     if (!cl) {
         if (model)
-            ta_yf_error(c, model, "/speed_model", "a speed_model needs a centreline");
+            yf_error(c, model, "/speed_model", "a speed_model needs a centreline");
         if (timing)
-            ta_yf_error(c, timing, "/timing", "timing needs a centreline");
+            yf_error(c, timing, "/timing", "timing needs a centreline");
         return;
     }
     bool line_ok = parse_centreline(c, cl, &t->centreline);
@@ -317,22 +317,22 @@ void ta_yf_track_centreline(ta_yf_ctx *c, const ta_yf_node *root, ta_track *t)
     if (model)
         model_ok = parse_model(c, model, &t->speed_model);
     else
-        ta_yf_error(c, cl, "/centreline", "a centreline needs a speed_model (mass, friction, drag_area)");
+        yf_error(c, cl, "/centreline", "a centreline needs a speed_model (mass, friction, drag_area)");
     if (timing)
         parse_timing(c, timing, t, line_ok);
     t->has_centreline = line_ok && model_ok;
 }
 
-void ta_yf_section_station(ta_yf_ctx *c, bool centreline_given, const ta_yf_node *sec, const char *path,
+void yf_section_station(yf_ctx *c, bool centreline_given, const yf_node *sec, const char *path,
                            const ta_track *t, ta_section *s)
 {
-    const ta_yf_node *n = ta_yf_get(sec, "station");
+    const yf_node *n = yf_get(sec, "station");
     if (!n)
         return;
-    char spath[TA_YF_PATH_MAX];
-    ta_yf_path_key(spath, path, "station");
+    char spath[YF_PATH_MAX];
+    yf_path_key(spath, path, "station");
     if (!centreline_given) {
-        ta_yf_error(c, n, spath, "a station needs the track's centreline");
+        yf_error(c, n, spath, "a station needs the track's centreline");
         return;
     }
     double v;
@@ -342,7 +342,7 @@ void ta_yf_section_station(ta_yf_ctx *c, bool centreline_given, const ta_yf_node
         const ta_centreline *cl = &t->centreline;
         double first = cl->grade[0].station_m, last = cl->grade[cl->n_grade - 1].station_m;
         if (v < first || v > last) {
-            ta_yf_error(c, n, spath, "must be inside the centreline [%g, %g] m (got %g)", first, last, v);
+            yf_error(c, n, spath, "must be inside the centreline [%g, %g] m (got %g)", first, last, v);
             return;
         }
     }
@@ -350,7 +350,7 @@ void ta_yf_section_station(ta_yf_ctx *c, bool centreline_given, const ta_yf_node
     s->station_m = v;
 }
 
-void ta_yf_centreline_free(ta_track *t)
+void yf_centreline_free(ta_track *t)
 {
     free(t->centreline.grade);
     free(t->centreline.curves);

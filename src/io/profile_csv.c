@@ -96,7 +96,7 @@ static int push(ta_profile_points *p, size_t *cap, double y, double z, int line,
     return 0;
 }
 
-static ta_status parse_csv(ta_yf_ctx *c, const char *name, const char *buf, size_t len, void *out)
+static ta_status parse_csv(yf_ctx *c, const char *name, const char *buf, size_t len, void *out)
 {
     ta_profile_points *p = out;
     memset(p, 0, sizeof *p);
@@ -156,7 +156,7 @@ static ta_status parse_csv(ta_yf_ctx *c, const char *name, const char *buf, size
                 return TA_ERR_NOMEM;
             }
         }
-        if (errors >= TA_YF_MAX_ERRORS)
+        if (errors >= YF_MAX_ERRORS)
             break;
         s = eol + 1;
     }
@@ -177,54 +177,54 @@ static ta_status parse_csv(ta_yf_ctx *c, const char *name, const char *buf, size
 ta_status ta_profile_csv_parse(const char *name, const char *buf, size_t len, ta_profile_points *out,
                                ta_diag_list *diags)
 {
-    return ta_yf_parse_buffer(name, buf, len, parse_csv, out, diags);
+    return yf_parse_buffer(name, buf, len, parse_csv, out, diags);
 }
 
 ta_status ta_profile_csv_load(const char *path, ta_profile_points *out, ta_diag_list *diags)
 {
     memset(out, 0, sizeof *out);
-    return ta_yf_parse_path(path, parse_csv, out, diags);
+    return yf_parse_path(path, parse_csv, out, diags);
 }
 
 /* ==== a section's profile in a track file =========================================== */
 
 /* Inline points: a sequence of [y, z] pairs of numbers. */
-static bool inline_points(ta_yf_ctx *c, const ta_yf_node *n, const char *path, ta_profile_points *p)
+static bool inline_points(yf_ctx *c, const yf_node *n, const char *path, ta_profile_points *p)
 {
     memset(p, 0, sizeof *p);
-    if (n->kind != TA_YF_SEQ) {
+    if (n->kind != YF_SEQ) {
         char got[128];
-        ta_yf_show(got, sizeof got, n);
-        ta_yf_error(c, n, path, "must be a sequence of [y, z] points in m (got %s)", got);
+        yf_show(got, sizeof got, n);
+        yf_error(c, n, path, "must be a sequence of [y, z] points in m (got %s)", got);
         return false;
     }
     if (n->n_kids > TA_PROFILE_MAX_POINTS) {
-        ta_yf_error(c, n, path, "at most %d points (got %zu)", TA_PROFILE_MAX_POINTS, n->n_kids);
+        yf_error(c, n, path, "at most %d points (got %zu)", TA_PROFILE_MAX_POINTS, n->n_kids);
         return false;
     }
     size_t cap = 0;
     bool ok = true;
     for (size_t i = 0; i < n->n_kids; i++) {
-        const ta_yf_node *pt = n->kids[i];
-        char ipath[TA_YF_PATH_MAX];
-        ta_yf_path_index(ipath, path, i);
+        const yf_node *pt = n->kids[i];
+        char ipath[YF_PATH_MAX];
+        yf_path_index(ipath, path, i);
         double v[2] = {0.0, 0.0};
-        if (pt->kind != TA_YF_SEQ || pt->n_kids != 2) {
+        if (pt->kind != YF_SEQ || pt->n_kids != 2) {
             char got[128];
-            ta_yf_show(got, sizeof got, pt);
-            ta_yf_error(c, pt, ipath, "must be a point [y, z] in m (got %s)", got);
+            yf_show(got, sizeof got, pt);
+            yf_error(c, pt, ipath, "must be a point [y, z] in m (got %s)", got);
             ok = false;
             continue;
         }
         for (int k = 0; k < 2; k++) {
-            char kpath[TA_YF_PATH_MAX];
-            ta_yf_path_index(kpath, ipath, (size_t)k);
-            if (!ta_yf_number(c, pt->kids[k], kpath, &v[k]))
+            char kpath[YF_PATH_MAX];
+            yf_path_index(kpath, ipath, (size_t)k);
+            if (!yf_number(c, pt->kids[k], kpath, &v[k]))
                 ok = false;
         }
         if (ok && push(p, &cap, v[0], v[1], pt->line, pt->col) != 0) {
             c->nomem = true;
-            ta_yf_error(c, pt, ipath, "out of memory");
+            yf_error(c, pt, ipath, "out of memory");
             ta_profile_points_free(p);
             return false;
         }
@@ -248,26 +248,26 @@ static char *relative_to(const char *track, const char *rel)
     return out;
 }
 
-bool ta_yf_section_profile(ta_yf_ctx *c, const ta_yf_node *sec, const char *path, bool turn_ok, ta_section *s)
+bool yf_section_profile(yf_ctx *c, const yf_node *sec, const char *path, bool turn_ok, ta_section *s)
 {
-    const ta_yf_node *inl = ta_yf_get(sec, "profile"), *file = ta_yf_get(sec, "profile_file");
-    const ta_yf_node *fil = ta_yf_get(sec, "fillet_radius");
-    char ppath[TA_YF_PATH_MAX];
+    const yf_node *inl = yf_get(sec, "profile"), *file = yf_get(sec, "profile_file");
+    const yf_node *fil = yf_get(sec, "fillet_radius");
+    char ppath[YF_PATH_MAX];
     if (!inl && !file) {
         if (!fil)
-            ta_yf_error(c, sec, path, "give the cross-section: fillet_radius, profile or profile_file");
+            yf_error(c, sec, path, "give the cross-section: fillet_radius, profile or profile_file");
         return false;
     }
     if ((inl != NULL) + (file != NULL) + (fil != NULL) > 1) {
-        const ta_yf_node *second = fil && (inl || file) ? (inl ? inl : file) : file;
-        ta_yf_path_key(ppath, path, second == inl ? "profile" : "profile_file");
-        ta_yf_error(c, second, ppath, "give only one of fillet_radius, profile and profile_file");
+        const yf_node *second = fil && (inl || file) ? (inl ? inl : file) : file;
+        yf_path_key(ppath, path, second == inl ? "profile" : "profile_file");
+        yf_error(c, second, ppath, "give only one of fillet_radius, profile and profile_file");
         return false;
     }
     ta_profile_points pts;
     const char *where;
     if (inl) {
-        ta_yf_path_key(ppath, path, "profile");
+        yf_path_key(ppath, path, "profile");
         if (!inline_points(c, inl, ppath, &pts))
             return false;
         size_t before = c->diags->count;
@@ -278,15 +278,15 @@ bool ta_yf_section_profile(ta_yf_ctx *c, const ta_yf_node *sec, const char *path
         }
         where = c->file;
     } else {
-        ta_yf_path_key(ppath, path, "profile_file");
+        yf_path_key(ppath, path, "profile_file");
         char *rel = NULL;
-        if (!ta_yf_string(c, file, ppath, true, &rel))
+        if (!yf_string(c, file, ppath, true, &rel))
             return false;
         s->profile_file = relative_to(c->file, rel);
         free(rel);
         if (!s->profile_file) {
             c->nomem = true;
-            ta_yf_error(c, file, ppath, "out of memory");
+            yf_error(c, file, ppath, "out of memory");
             return false;
         }
         ta_input in;
@@ -300,7 +300,7 @@ bool ta_yf_section_profile(ta_yf_ctx *c, const ta_yf_node *sec, const char *path
         }
         if (st != TA_OK) {
             /* the track's line first (which section), then the CSV's own located errors */
-            ta_yf_error(c, file, ppath, "the profile %s cannot be used (errors follow)", s->profile_file);
+            yf_error(c, file, ppath, "the profile %s cannot be used (errors follow)", s->profile_file);
             for (size_t k = 0; k < local.count; k++) {
                 const ta_diag *d = &local.items[k];
                 ta_diag_add(c->diags, d->file, d->line, d->col, d->path, "%s", d->message);
@@ -317,20 +317,20 @@ bool ta_yf_section_profile(ta_yf_ctx *c, const ta_yf_node *sec, const char *path
     char msg[256];
     ta_status st = ta_profile_create(pts.y_m, pts.z_m, pts.n, &s->profile, msg, sizeof msg);
     ta_profile_points_free(&pts);
-    const ta_yf_node *at = inl ? inl : file;
+    const yf_node *at = inl ? inl : file;
     if (st != TA_OK) {
         if (st == TA_ERR_NOMEM)
             c->nomem = true;
-        ta_yf_error(c, at, ppath, "%s: the profile cannot be fitted: %s", where, msg);
+        yf_error(c, at, ppath, "%s: the profile cannot be fitted: %s", where, msg);
         return false;
     }
     s->fillet_radius_m = ta_profile_get_fit(s->profile)->fillet_radius_m;
     if (turn_ok) {
         ta_surface surf;
         if (ta_profile_surface(s->profile, s->turn_radius_m, 0.0, &surf, msg, sizeof msg) != 0) {
-            char tpath[TA_YF_PATH_MAX];
-            ta_yf_path_key(tpath, path, "turn_radius");
-            ta_yf_error(c, ta_yf_get(sec, "turn_radius"), tpath, "%s", msg);
+            char tpath[YF_PATH_MAX];
+            yf_path_key(tpath, path, "turn_radius");
+            yf_error(c, yf_get(sec, "turn_radius"), tpath, "%s", msg);
             return false;
         }
     }

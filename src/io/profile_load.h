@@ -16,6 +16,6 @@
  * set to the fitted radius.  Returns true when the section has a usable
  * profile; errors go to c.  turn_ok: s->turn_radius_m is valid (then the
  * profile must lie outside the turn axis). */
-bool ta_yf_section_profile(ta_yf_ctx *c, const ta_yf_node *sec, const char *path, bool turn_ok, ta_section *s);
+bool yf_section_profile(yf_ctx *c, const yf_node *sec, const char *path, bool turn_ok, ta_section *s);
 
 #endif

@@ -15,120 +15,120 @@
 
 /* ==== the format ==================================================================== */
 
-static const ta_yf_key RULES_KEYS[] = {
+static const yf_key RULES_KEYS[] = {
     { "name", true }, { "description", false }, { "speed", true }, { "entry_angle_deg", true },
     { "containment", true }, { "fillets", true }, { "simulation", false }, { "min_tolerances", false },
     { "limits", false },
 };
-static const ta_yf_key SPEED_KEYS[] = { { "basis", true }, { "factor", false }, { "design_tolerance", false } };
-static const ta_yf_key LIMIT_KEYS[] = { { "max_speed", false }, { "max_g_load", false } };
-static const ta_yf_key ANGLE_KEYS[] = { { "min", true }, { "max", true } };
-static const ta_yf_key CONTAINMENT_KEYS[] = {
+static const yf_key SPEED_KEYS[] = { { "basis", true }, { "factor", false }, { "design_tolerance", false } };
+static const yf_key LIMIT_KEYS[] = { { "max_speed", false }, { "max_g_load", false } };
+static const yf_key ANGLE_KEYS[] = { { "min", true }, { "max", true } };
+static const yf_key CONTAINMENT_KEYS[] = {
     { "criterion", true }, { "margin", false }, { "com_fraction", false },
 };
-static const ta_yf_key FILLET_KEYS[] = {
+static const yf_key FILLET_KEYS[] = {
     { "bend_inside_fillets", true }, { "straight_radius", false }, { "straight_radius_tolerance", false },
     { "square_corner_radius", false }, { "profile_coverage_factor", false },
 };
-static const ta_yf_key SIMULATION_KEYS[] = { { "friction", false } };
+static const yf_key SIMULATION_KEYS[] = { { "friction", false } };
 #define N_OF(a) (sizeof(a) / sizeof((a)[0]))
 
 /* index = the enum value */
 static const char *const CRITERION_NAMES[] = { "zenith", "none" };
 static const char *const BEND_NAMES[] = { "allowed", "prohibited" };
 
-static const ta_yf_range FACTOR = { 0.0, 2.0, true, false, "" };
-static const ta_yf_range ANGLE = { TA_MIN_ENTRY_ANGLE_DEG, 90.0, false, true, "deg" };
-static const ta_yf_range MARGIN = { 0.0, 10.0, false, false, "m" };
-static const ta_yf_range COM_FRACTION = { 0.0, 1.0, true, false, "" };
-static const ta_yf_range STRAIGHT_RADIUS = { 0.0, 1.0, true, true, "m" };
-static const ta_yf_range STRAIGHT_TOL = { 0.0, INFINITY, false, false, "m" };
-static const ta_yf_range FRICTION = { 0.0, 0.2, false, false, "" };
-static const ta_yf_range SQUARE_CORNER = { 0.0, 0.05, false, false, "m" };
-static const ta_yf_range COVERAGE = { 0.0, 10.0, true, false, "" };
-static const ta_yf_range DESIGN_TOL = { 0.0, 1.0, false, true, "" };
-static const ta_yf_range MAX_SPEED = { 0.0, 100.0, true, false, "m/s" };
-static const ta_yf_range MAX_G_LOAD = { 0.0, 20.0, true, false, "" };
+static const yf_range FACTOR = { 0.0, 2.0, true, false, "" };
+static const yf_range ANGLE = { TA_MIN_ENTRY_ANGLE_DEG, 90.0, false, true, "deg" };
+static const yf_range MARGIN = { 0.0, 10.0, false, false, "m" };
+static const yf_range COM_FRACTION = { 0.0, 1.0, true, false, "" };
+static const yf_range STRAIGHT_RADIUS = { 0.0, 1.0, true, true, "m" };
+static const yf_range STRAIGHT_TOL = { 0.0, INFINITY, false, false, "m" };
+static const yf_range FRICTION = { 0.0, 0.2, false, false, "" };
+static const yf_range SQUARE_CORNER = { 0.0, 0.05, false, false, "m" };
+static const yf_range COVERAGE = { 0.0, 10.0, true, false, "" };
+static const yf_range DESIGN_TOL = { 0.0, 1.0, false, true, "" };
+static const yf_range MAX_SPEED = { 0.0, 100.0, true, false, "m/s" };
+static const yf_range MAX_G_LOAD = { 0.0, 20.0, true, false, "" };
 
 /* ==== parts ========================================================================== */
 
-static void parse_speed(ta_yf_ctx *c, const ta_yf_node *n, ta_rules *r)
+static void parse_speed(yf_ctx *c, const yf_node *n, ta_rules *r)
 {
-    if (!ta_yf_check_map(c, n, "/speed", SPEED_KEYS, N_OF(SPEED_KEYS)))
+    if (!yf_check_map(c, n, "/speed", SPEED_KEYS, N_OF(SPEED_KEYS)))
         return;
     const char *basis_names[TA_SPEED_BASIS_COUNT];
     for (int i = 0; i < TA_SPEED_BASIS_COUNT; i++)
         basis_names[i] = ta_speed_basis_name((ta_speed_basis)i);
     int basis = 0;
-    if (ta_yf_field_enum(c, n, "/speed", "basis", basis_names, TA_SPEED_BASIS_COUNT, &basis) == TA_YF_OK)
+    if (yf_field_enum(c, n, "/speed", "basis", basis_names, TA_SPEED_BASIS_COUNT, &basis) == YF_OK)
         r->speed_basis = (ta_speed_basis)basis;
-    ta_yf_field_number(c, n, "/speed", "factor", &FACTOR, &r->speed_factor);
-    r->has_design_tolerance = ta_yf_field_number(c, n, "/speed", "design_tolerance", &DESIGN_TOL,
-                                                 &r->design_tolerance) == TA_YF_OK;
+    yf_field_number(c, n, "/speed", "factor", &FACTOR, &r->speed_factor);
+    r->has_design_tolerance = yf_field_number(c, n, "/speed", "design_tolerance", &DESIGN_TOL,
+                                                 &r->design_tolerance) == YF_OK;
 }
 
 /* limits (issue 11): a maximum speed and a maximum load */
-static void parse_limits(ta_yf_ctx *c, const ta_yf_node *n, ta_rules *r)
+static void parse_limits(yf_ctx *c, const yf_node *n, ta_rules *r)
 {
-    if (!n || !ta_yf_check_map(c, n, "/limits", LIMIT_KEYS, N_OF(LIMIT_KEYS)))
+    if (!n || !yf_check_map(c, n, "/limits", LIMIT_KEYS, N_OF(LIMIT_KEYS)))
         return;
-    r->has_max_speed = ta_yf_field_number(c, n, "/limits", "max_speed", &MAX_SPEED, &r->max_speed_mps) == TA_YF_OK;
-    r->has_max_g_load = ta_yf_field_number(c, n, "/limits", "max_g_load", &MAX_G_LOAD, &r->max_g_load) == TA_YF_OK;
+    r->has_max_speed = yf_field_number(c, n, "/limits", "max_speed", &MAX_SPEED, &r->max_speed_mps) == YF_OK;
+    r->has_max_g_load = yf_field_number(c, n, "/limits", "max_g_load", &MAX_G_LOAD, &r->max_g_load) == YF_OK;
 }
 
-static void parse_angles(ta_yf_ctx *c, const ta_yf_node *n, ta_rules *r)
+static void parse_angles(yf_ctx *c, const yf_node *n, ta_rules *r)
 {
-    if (!ta_yf_check_map(c, n, "/entry_angle_deg", ANGLE_KEYS, N_OF(ANGLE_KEYS)))
+    if (!yf_check_map(c, n, "/entry_angle_deg", ANGLE_KEYS, N_OF(ANGLE_KEYS)))
         return;
-    bool lo = ta_yf_field_number(c, n, "/entry_angle_deg", "min", &ANGLE, &r->angle_min_deg) == TA_YF_OK;
-    bool hi = ta_yf_field_number(c, n, "/entry_angle_deg", "max", &ANGLE, &r->angle_max_deg) == TA_YF_OK;
+    bool lo = yf_field_number(c, n, "/entry_angle_deg", "min", &ANGLE, &r->angle_min_deg) == YF_OK;
+    bool hi = yf_field_number(c, n, "/entry_angle_deg", "max", &ANGLE, &r->angle_max_deg) == YF_OK;
     if (lo && hi && r->angle_min_deg > r->angle_max_deg)
-        ta_yf_error(c, ta_yf_get(n, "min"), "/entry_angle_deg/min", "must be <= max %g (got %g)",
+        yf_error(c, yf_get(n, "min"), "/entry_angle_deg/min", "must be <= max %g (got %g)",
                     r->angle_max_deg, r->angle_min_deg);
 }
 
-static void parse_containment(ta_yf_ctx *c, const ta_yf_node *n, ta_rules *r)
+static void parse_containment(yf_ctx *c, const yf_node *n, ta_rules *r)
 {
-    if (!ta_yf_check_map(c, n, "/containment", CONTAINMENT_KEYS, N_OF(CONTAINMENT_KEYS)))
+    if (!yf_check_map(c, n, "/containment", CONTAINMENT_KEYS, N_OF(CONTAINMENT_KEYS)))
         return;
     int crit = 0;
-    if (ta_yf_field_enum(c, n, "/containment", "criterion", CRITERION_NAMES, N_OF(CRITERION_NAMES),
-                         &crit) == TA_YF_OK)
+    if (yf_field_enum(c, n, "/containment", "criterion", CRITERION_NAMES, N_OF(CRITERION_NAMES),
+                         &crit) == YF_OK)
         r->criterion = (ta_criterion)crit;
-    ta_yf_field_number(c, n, "/containment", "margin", &MARGIN, &r->margin_m);
-    ta_yf_field_number(c, n, "/containment", "com_fraction", &COM_FRACTION, &r->com_fraction);
+    yf_field_number(c, n, "/containment", "margin", &MARGIN, &r->margin_m);
+    yf_field_number(c, n, "/containment", "com_fraction", &COM_FRACTION, &r->com_fraction);
 }
 
-static void parse_fillets(ta_yf_ctx *c, const ta_yf_node *n, ta_rules *r)
+static void parse_fillets(yf_ctx *c, const yf_node *n, ta_rules *r)
 {
-    if (!ta_yf_check_map(c, n, "/fillets", FILLET_KEYS, N_OF(FILLET_KEYS)))
+    if (!yf_check_map(c, n, "/fillets", FILLET_KEYS, N_OF(FILLET_KEYS)))
         return;
     int allowed = 0;
-    if (ta_yf_field_enum(c, n, "/fillets", "bend_inside_fillets", BEND_NAMES, N_OF(BEND_NAMES),
-                         &allowed) == TA_YF_OK)
+    if (yf_field_enum(c, n, "/fillets", "bend_inside_fillets", BEND_NAMES, N_OF(BEND_NAMES),
+                         &allowed) == YF_OK)
         r->bend_fillets_allowed = allowed == 0;
-    ta_yf_result rad = ta_yf_field_number(c, n, "/fillets", "straight_radius", &STRAIGHT_RADIUS,
+    yf_result rad = yf_field_number(c, n, "/fillets", "straight_radius", &STRAIGHT_RADIUS,
                                           &r->straight_fillet_radius_m);
-    r->has_straight_fillet_radius = rad == TA_YF_OK;
-    ta_yf_field_number(c, n, "/fillets", "square_corner_radius", &SQUARE_CORNER, &r->square_corner_radius_m);
-    ta_yf_field_number(c, n, "/fillets", "profile_coverage_factor", &COVERAGE, &r->profile_coverage_factor);
-    ta_yf_result tol = ta_yf_field_number(c, n, "/fillets", "straight_radius_tolerance", &STRAIGHT_TOL,
+    r->has_straight_fillet_radius = rad == YF_OK;
+    yf_field_number(c, n, "/fillets", "square_corner_radius", &SQUARE_CORNER, &r->square_corner_radius_m);
+    yf_field_number(c, n, "/fillets", "profile_coverage_factor", &COVERAGE, &r->profile_coverage_factor);
+    yf_result tol = yf_field_number(c, n, "/fillets", "straight_radius_tolerance", &STRAIGHT_TOL,
                                           &r->straight_fillet_tolerance_m);
-    const ta_yf_node *tn = ta_yf_get(n, "straight_radius_tolerance");
-    if (tol == TA_YF_OK && rad == TA_YF_ABSENT)
-        ta_yf_error(c, tn, "/fillets/straight_radius_tolerance",
+    const yf_node *tn = yf_get(n, "straight_radius_tolerance");
+    if (tol == YF_OK && rad == YF_ABSENT)
+        yf_error(c, tn, "/fillets/straight_radius_tolerance",
                     "has no effect without straight_radius; give both or neither");
-    else if (tol == TA_YF_OK && rad == TA_YF_OK &&
+    else if (tol == YF_OK && rad == YF_OK &&
              r->straight_fillet_tolerance_m >= r->straight_fillet_radius_m)
-        ta_yf_error(c, tn, "/fillets/straight_radius_tolerance",
+        yf_error(c, tn, "/fillets/straight_radius_tolerance",
                     "must be >= 0 and smaller than straight_radius %g (got %g)",
                     r->straight_fillet_radius_m, r->straight_fillet_tolerance_m);
 }
 
-static ta_status parse_rules(ta_yf_ctx *c, const char *name, const char *buf, size_t len, ta_rules *out)
+static ta_status parse_rules(yf_ctx *c, const char *name, const char *buf, size_t len, ta_rules *out)
 {
-    ta_yf_node *root = NULL;
-    ta_status st = ta_yf_parse(c, buf, len, &root);
+    yf_node *root = NULL;
+    ta_status st = yf_parse(c, buf, len, &root);
     if (st != TA_OK)
         return st;
 
@@ -144,26 +144,26 @@ static ta_status parse_rules(ta_yf_ctx *c, const char *name, const char *buf, si
     else
         c->nomem = true;
 
-    if (ta_yf_check_map(c, root, "", RULES_KEYS, N_OF(RULES_KEYS))) {
-        ta_yf_field_string(c, root, "", "name", true, &r.name);
-        if (ta_yf_field_string(c, root, "", "description", false, &r.description) == TA_YF_ABSENT) {
+    if (yf_check_map(c, root, "", RULES_KEYS, N_OF(RULES_KEYS))) {
+        yf_field_string(c, root, "", "name", true, &r.name);
+        if (yf_field_string(c, root, "", "description", false, &r.description) == YF_ABSENT) {
             r.description = calloc(1, 1);
             if (!r.description)
                 c->nomem = true;
         }
-        parse_speed(c, ta_yf_get(root, "speed"), &r);
-        parse_angles(c, ta_yf_get(root, "entry_angle_deg"), &r);
-        parse_containment(c, ta_yf_get(root, "containment"), &r);
-        parse_fillets(c, ta_yf_get(root, "fillets"), &r);
-        parse_limits(c, ta_yf_get(root, "limits"), &r);
-        const ta_yf_node *sim = ta_yf_get(root, "simulation");
-        if (sim && ta_yf_check_map(c, sim, "/simulation", SIMULATION_KEYS, N_OF(SIMULATION_KEYS)))
-            ta_yf_field_number(c, sim, "/simulation", "friction", &FRICTION, &r.friction_coeff);
-        ta_yf_tols mt;
-        ta_yf_tolerances(c, ta_yf_get(root, "min_tolerances"), "/min_tolerances", &mt);
-        ta_yf_tols_store(&mt, &r.min_tol);
+        parse_speed(c, yf_get(root, "speed"), &r);
+        parse_angles(c, yf_get(root, "entry_angle_deg"), &r);
+        parse_containment(c, yf_get(root, "containment"), &r);
+        parse_fillets(c, yf_get(root, "fillets"), &r);
+        parse_limits(c, yf_get(root, "limits"), &r);
+        const yf_node *sim = yf_get(root, "simulation");
+        if (sim && yf_check_map(c, sim, "/simulation", SIMULATION_KEYS, N_OF(SIMULATION_KEYS)))
+            yf_field_number(c, sim, "/simulation", "friction", &FRICTION, &r.friction_coeff);
+        yf_tols mt;
+        yf_tolerances(c, yf_get(root, "min_tolerances"), "/min_tolerances", &mt);
+        yf_tols_store(&mt, &r.min_tol);
     }
-    ta_yf_free(root);
+    yf_free(root);
 
     if (c->n_errors > 0 || c->nomem) {
         ta_rules_free(&r);
@@ -176,7 +176,7 @@ static ta_status parse_rules(ta_yf_ctx *c, const char *name, const char *buf, si
 /* ==== public entry points ============================================================== */
 
 /* parse_rules with the untyped signature the shared entry points take */
-static ta_status parse_rules_any(ta_yf_ctx *c, const char *name, const char *buf, size_t len, void *out)
+static ta_status parse_rules_any(yf_ctx *c, const char *name, const char *buf, size_t len, void *out)
 {
     return parse_rules(c, name, buf, len, out);
 }
@@ -184,13 +184,13 @@ static ta_status parse_rules_any(ta_yf_ctx *c, const char *name, const char *buf
 ta_status ta_rules_parse(const char *name, const char *buf, size_t len, ta_rules *out, ta_diag_list *diags)
 {
     memset(out, 0, sizeof *out);
-    return ta_yf_parse_buffer(name, buf, len, parse_rules_any, out, diags);
+    return yf_parse_buffer(name, buf, len, parse_rules_any, out, diags);
 }
 
 ta_status ta_rules_load(const char *path, ta_rules *out, ta_diag_list *diags)
 {
     memset(out, 0, sizeof *out);
-    return ta_yf_parse_path(path, parse_rules_any, out, diags);
+    return yf_parse_path(path, parse_rules_any, out, diags);
 }
 
 void ta_rules_free(ta_rules *r)
@@ -212,18 +212,18 @@ bool ta_is_rules_document(const char *buf, size_t len)
     static const char *const TRACK_ONLY[] = {"turns", "speeds", "default_tolerances", "state", "sources"};
     ta_diag_list quiet;
     ta_diag_init(&quiet);
-    ta_yf_ctx c;
-    ta_yf_ctx_init(&c, "", &quiet);
-    ta_yf_node *root = NULL;
+    yf_ctx c;
+    yf_ctx_init(&c, "", &quiet);
+    yf_node *root = NULL;
     bool rules = false;
-    if (ta_yf_parse(&c, buf, len, &root) == TA_OK && root) {
+    if (yf_parse(&c, buf, len, &root) == TA_OK && root) {
         for (size_t i = 0; i < N_OF(RULES_ONLY); i++)
-            rules |= ta_yf_get(root, RULES_ONLY[i]) != NULL;
+            rules |= yf_get(root, RULES_ONLY[i]) != NULL;
         for (size_t i = 0; i < N_OF(TRACK_ONLY); i++)
-            rules &= ta_yf_get(root, TRACK_ONLY[i]) == NULL;
+            rules &= yf_get(root, TRACK_ONLY[i]) == NULL;
     }
-    ta_yf_free(root);
-    ta_yf_ctx_finish(&c);
+    yf_free(root);
+    yf_ctx_finish(&c);
     ta_diag_free(&quiet);
     return rules;
 }

@@ -17,30 +17,30 @@
 
 /* ==== the format ==================================================================== */
 
-static const ta_yf_key TRACK_KEYS[] = {
+static const yf_key TRACK_KEYS[] = {
     { "name", true }, { "state", false }, { "sources", false }, { "speeds", false },
     { "default_tolerances", false }, { "turns", true }, TA_CENTRELINE_TRACK_KEYS,
 };
-static const ta_yf_key SPEEDS_KEYS[] = { { "design_max", false }, { "measured_max", false } };
-static const ta_yf_key TURN_KEYS[] = { { "name", true }, { "sections", true } };
-static const ta_yf_key SECTION_KEYS[] = {
+static const yf_key SPEEDS_KEYS[] = { { "design_max", false }, { "measured_max", false } };
+static const yf_key TURN_KEYS[] = { { "name", true }, { "sections", true } };
+static const yf_key SECTION_KEYS[] = {
     { "id", true }, { "turn_radius", true }, { "fillet_radius", false }, { "slope", false },
     { "in_bend", true }, { "exit_wall_height", true }, { "exit_wall_distance", false },
     { "speed", false }, { "tolerances", false }, { "station", false }, TA_PROFILE_SECTION_KEYS,
 };
 #define N_OF(a) (sizeof(a) / sizeof((a)[0]))
 
-static const ta_yf_range SPEED = { 0.0, TA_SECTION_SPEED_MAX_MPS, true, false, "m/s" };
-static const ta_yf_range TURN_RADIUS = { TA_TURN_RADIUS_MIN_M, TA_TURN_RADIUS_MAX_M, false, false, "m" };
-static const ta_yf_range SLOPE = { -TA_SLOPE_MAX_RAD, TA_SLOPE_MAX_RAD, false, false, "rad" };
-static const ta_yf_range WALL_HEIGHT = { 0.0, TA_WALL_HEIGHT_MAX_M, true, false, "m" };
-static const ta_yf_range WALL_DISTANCE = { 0.0, 500.0, true, false, "m" };
+static const yf_range SPEED = { 0.0, TA_SECTION_SPEED_MAX_MPS, true, false, "m/s" };
+static const yf_range TURN_RADIUS = { TA_TURN_RADIUS_MIN_M, TA_TURN_RADIUS_MAX_M, false, false, "m" };
+static const yf_range SLOPE = { -TA_SLOPE_MAX_RAD, TA_SLOPE_MAX_RAD, false, false, "rad" };
+static const yf_range WALL_HEIGHT = { 0.0, TA_WALL_HEIGHT_MAX_M, true, false, "m" };
+static const yf_range WALL_DISTANCE = { 0.0, 500.0, true, false, "m" };
 #define FILLET_MAX_M TA_FILLET_RADIUS_MAX_M   /* a larger ice fillet is implausible */
 
 /* Where a section's id is, for the uniqueness check. */
 typedef struct {
     const char *id;
-    const ta_yf_node *node;
+    const yf_node *node;
     size_t turn, index, order;
 } id_ref;
 
@@ -49,35 +49,35 @@ typedef struct {
 /* value +- its tolerance must stay inside the key's allowed range: the
  * tolerance box is then a set of inputs the audit can simulate (a box that
  * validates never fails in the audit for want of a physical input). */
-static void check_tol(ta_yf_ctx *c, const ta_yf_node *sec, const char *spath, const char *key,
-                      double value, const ta_yf_range *range, const ta_yf_tols *own, const ta_yf_tols *defaults,
+static void check_tol(yf_ctx *c, const yf_node *sec, const char *spath, const char *key,
+                      double value, const yf_range *range, const yf_tols *own, const yf_tols *defaults,
                       int k)
 {
-    const ta_yf_tols *t = own->node[k] ? own : defaults->node[k] ? defaults : NULL;
+    const yf_tols *t = own->node[k] ? own : defaults->node[k] ? defaults : NULL;
     if (!t)
         return;
     double tol = t->value[k];
-    if (ta_yf_in_range(value - tol, range) && ta_yf_in_range(value + tol, range))
+    if (yf_in_range(value - tol, range) && yf_in_range(value + tol, range))
         return;
-    char path[TA_YF_PATH_MAX], allowed[96];
-    ta_yf_range_text(allowed, sizeof allowed, range);
-    double bad = ta_yf_in_range(value - tol, range) ? value + tol : value - tol;
+    char path[YF_PATH_MAX], allowed[96];
+    yf_range_text(allowed, sizeof allowed, range);
+    double bad = yf_in_range(value - tol, range) ? value + tol : value - tol;
     if (t == own) {
-        char tpath[TA_YF_PATH_MAX];
-        ta_yf_path_key(tpath, spath, "tolerances");
-        ta_yf_path_key(path, tpath, key);
-        ta_yf_error(c, own->node[k], path, "%s %g +- %g reaches %g: %s +- its tolerance must stay %s (got %g)",
+        char tpath[YF_PATH_MAX];
+        yf_path_key(tpath, spath, "tolerances");
+        yf_path_key(path, tpath, key);
+        yf_error(c, own->node[k], path, "%s %g +- %g reaches %g: %s +- its tolerance must stay %s (got %g)",
                     key, value, tol, bad, key, allowed, tol);
     } else {
-        ta_yf_path_key(path, spath, key);
-        ta_yf_error(c, ta_yf_get(sec, key), path,
+        yf_path_key(path, spath, key);
+        yf_error(c, yf_get(sec, key), path,
                     "+- its tolerance, %g from /default_tolerances/%s at line %d, reaches %g: it must stay %s "
                     "(got %g)", tol, key, defaults->node[k]->line, bad, allowed, value);
     }
 }
 
-static void parse_section(ta_yf_ctx *c, const ta_yf_node *n, const char *path, const char *turn,
-                          const ta_yf_tols *defaults, ta_section *s, const ta_yf_node **id_node)
+static void parse_section(yf_ctx *c, const yf_node *n, const char *path, const char *turn,
+                          const yf_tols *defaults, ta_section *s, const yf_node **id_node)
 {
     *id_node = NULL;
     s->line = n->line;
@@ -86,36 +86,36 @@ static void parse_section(ta_yf_ctx *c, const ta_yf_node *n, const char *path, c
     s->turn = malloc(tl + 1);
     if (!s->turn) {
         c->nomem = true;
-        ta_yf_error(c, n, path, "out of memory");
+        yf_error(c, n, path, "out of memory");
         return;
     }
     memcpy(s->turn, turn, tl + 1);
-    if (!ta_yf_check_map(c, n, path, SECTION_KEYS, N_OF(SECTION_KEYS)))
+    if (!yf_check_map(c, n, path, SECTION_KEYS, N_OF(SECTION_KEYS)))
         return;
 
-    if (ta_yf_field_string(c, n, path, "id", true, &s->id) == TA_YF_OK)
-        *id_node = ta_yf_get(n, "id");
+    if (yf_field_string(c, n, path, "id", true, &s->id) == YF_OK)
+        *id_node = yf_get(n, "id");
 
-    bool r_ok = ta_yf_field_number(c, n, path, "turn_radius", &TURN_RADIUS, &s->turn_radius_m) == TA_YF_OK;
+    bool r_ok = yf_field_number(c, n, path, "turn_radius", &TURN_RADIUS, &s->turn_radius_m) == YF_OK;
 
     /* fillet: 0 <= r < R, and r <= 1 m */
-    const ta_yf_node *fn = ta_yf_get(n, "fillet_radius");
+    const yf_node *fn = yf_get(n, "fillet_radius");
     bool f_ok = false;
     if (fn) {
-        char fpath[TA_YF_PATH_MAX];
-        ta_yf_path_key(fpath, path, "fillet_radius");
+        char fpath[YF_PATH_MAX];
+        yf_path_key(fpath, path, "fillet_radius");
         double r;
-        if (ta_yf_number(c, fn, fpath, &r)) {
+        if (yf_number(c, fn, fpath, &r)) {
             char got[128];
-            ta_yf_show(got, sizeof got, fn);
+            yf_show(got, sizeof got, fn);
             if (r < 0.0 || (r_ok && r >= s->turn_radius_m))
-                ta_yf_error(c, fn, fpath, r_ok ? "must be >= 0 and smaller than turn_radius (got %s)"
+                yf_error(c, fn, fpath, r_ok ? "must be >= 0 and smaller than turn_radius (got %s)"
                                                : "must be >= 0 m (got %s)", got);
             else if (r > FILLET_MAX_M)
-                ta_yf_error(c, fn, fpath, "must be within [0, %g] m; a larger fillet is implausible (got %s)",
+                yf_error(c, fn, fpath, "must be within [0, %g] m; a larger fillet is implausible (got %s)",
                             FILLET_MAX_M, got);
             else if (r > 0.0 && r < TA_MIN_FILLET_RADIUS_M)
-                ta_yf_error(c, fn, fpath, "must be 0 (a square corner) or at least %g m: a runner's edge is "
+                yf_error(c, fn, fpath, "must be 0 (a square corner) or at least %g m: a runner's edge is "
                             "about 3 mm wide, and below that the particle model means nothing (got %s)",
                             TA_MIN_FILLET_RADIUS_M, got);
             else {
@@ -126,40 +126,40 @@ static void parse_section(ta_yf_ctx *c, const ta_yf_node *n, const char *path, c
     }
 
     /* or a measured profile (then fillet_radius_m is its fitted radius) */
-    bool measured = ta_yf_section_profile(c, n, path, r_ok, s);
+    bool measured = yf_section_profile(c, n, path, r_ok, s);
 
-    bool b_ok = ta_yf_field_number(c, n, path, "slope", &SLOPE, &s->slope_rad) != TA_YF_BAD;
-    ta_yf_field_bool(c, n, path, "in_bend", &s->in_bend);
-    bool h_ok = ta_yf_field_number(c, n, path, "exit_wall_height", &WALL_HEIGHT,
-                                   &s->exit_wall_height_m) == TA_YF_OK;
-    s->has_exit_wall_distance = ta_yf_field_number(c, n, path, "exit_wall_distance", &WALL_DISTANCE,
-                                                   &s->exit_wall_distance_m) == TA_YF_OK;
-    s->has_speed = ta_yf_field_number(c, n, path, "speed", &SPEED, &s->speed_mps) == TA_YF_OK;
+    bool b_ok = yf_field_number(c, n, path, "slope", &SLOPE, &s->slope_rad) != YF_BAD;
+    yf_field_bool(c, n, path, "in_bend", &s->in_bend);
+    bool h_ok = yf_field_number(c, n, path, "exit_wall_height", &WALL_HEIGHT,
+                                   &s->exit_wall_height_m) == YF_OK;
+    s->has_exit_wall_distance = yf_field_number(c, n, path, "exit_wall_distance", &WALL_DISTANCE,
+                                                   &s->exit_wall_distance_m) == YF_OK;
+    s->has_speed = yf_field_number(c, n, path, "speed", &SPEED, &s->speed_mps) == YF_OK;
 
     /* tolerances: the section's own, else the track's defaults, else 0 */
-    char tpath[TA_YF_PATH_MAX];
-    ta_yf_path_key(tpath, path, "tolerances");
-    ta_yf_tols own, eff;
-    ta_yf_tolerances(c, ta_yf_get(n, "tolerances"), tpath, &own);
-    for (int k = 0; k < TA_YF_N_TOL; k++) {
+    char tpath[YF_PATH_MAX];
+    yf_path_key(tpath, path, "tolerances");
+    yf_tols own, eff;
+    yf_tolerances(c, yf_get(n, "tolerances"), tpath, &own);
+    for (int k = 0; k < YF_N_TOL; k++) {
         eff.node[k] = own.node[k] ? own.node[k] : defaults->node[k];
         eff.value[k] = own.node[k] ? own.value[k] : defaults->value[k];
     }
-    ta_yf_tols_store(&eff, &s->tol);
+    yf_tols_store(&eff, &s->tol);
 
-    static const ta_yf_range FILLET_RANGE = { 0.0, FILLET_MAX_M, false, false, "m" };
+    static const yf_range FILLET_RANGE = { 0.0, FILLET_MAX_M, false, false, "m" };
     if (r_ok)
-        check_tol(c, n, path, "turn_radius", s->turn_radius_m, &TURN_RADIUS, &own, defaults, TA_YF_TOL_TURN_RADIUS);
+        check_tol(c, n, path, "turn_radius", s->turn_radius_m, &TURN_RADIUS, &own, defaults, YF_TOL_TURN_RADIUS);
     if ((f_ok || measured) && s->fillet_radius_m > 0.0)
         check_tol(c, n, path, "fillet_radius", s->fillet_radius_m, &FILLET_RANGE, &own, defaults,
-                  TA_YF_TOL_FILLET_RADIUS);
+                  YF_TOL_FILLET_RADIUS);
     if (b_ok)
-        check_tol(c, n, path, "slope", s->slope_rad, &SLOPE, &own, defaults, TA_YF_TOL_SLOPE);
+        check_tol(c, n, path, "slope", s->slope_rad, &SLOPE, &own, defaults, YF_TOL_SLOPE);
     if (h_ok)
         check_tol(c, n, path, "exit_wall_height", s->exit_wall_height_m, &WALL_HEIGHT, &own, defaults,
-                  TA_YF_TOL_EXIT_WALL_HEIGHT);
+                  YF_TOL_EXIT_WALL_HEIGHT);
     if (s->has_speed)
-        check_tol(c, n, path, "speed", s->speed_mps, &SPEED, &own, defaults, TA_YF_TOL_SPEED);
+        check_tol(c, n, path, "speed", s->speed_mps, &SPEED, &own, defaults, YF_TOL_SPEED);
 }
 
 /* ==== the track ======================================================================= */
@@ -173,7 +173,7 @@ static int cmp_id(const void *a, const void *b)
     return x->order < y->order ? -1 : x->order > y->order;
 }
 
-static void check_unique_ids(ta_yf_ctx *c, id_ref *ids, size_t n)
+static void check_unique_ids(yf_ctx *c, id_ref *ids, size_t n)
 {
     if (n < 2)
         return;
@@ -184,29 +184,29 @@ static void check_unique_ids(ta_yf_ctx *c, id_ref *ids, size_t n)
             first = i;
             continue;
         }
-        char path[TA_YF_PATH_MAX], p2[TA_YF_PATH_MAX], p3[TA_YF_PATH_MAX];
-        ta_yf_path_index(path, "/turns", ids[i].turn);
-        ta_yf_path_key(p2, path, "sections");
-        ta_yf_path_index(p3, p2, ids[i].index);
-        ta_yf_path_key(path, p3, "id");
-        const ta_yf_node *a = ids[first].node, *b = ids[i].node;
+        char path[YF_PATH_MAX], p2[YF_PATH_MAX], p3[YF_PATH_MAX];
+        yf_path_index(path, "/turns", ids[i].turn);
+        yf_path_key(p2, path, "sections");
+        yf_path_index(p3, p2, ids[i].index);
+        yf_path_key(path, p3, "id");
+        const yf_node *a = ids[first].node, *b = ids[i].node;
         if (a->line == b->line)
-            ta_yf_error(c, b, path, "duplicate section id '%.40s' (first used at line %d, column %d)",
+            yf_error(c, b, path, "duplicate section id '%.40s' (first used at line %d, column %d)",
                         ids[i].id, a->line, a->col);
         else
-            ta_yf_error(c, b, path, "duplicate section id '%.40s' (first used at line %d)",
+            yf_error(c, b, path, "duplicate section id '%.40s' (first used at line %d)",
                         ids[i].id, a->line);
     }
 }
 
-static void parse_sources(ta_yf_ctx *c, const ta_yf_node *n, ta_track *t)
+static void parse_sources(yf_ctx *c, const yf_node *n, ta_track *t)
 {
     if (!n)
         return;
-    if (n->kind != TA_YF_SEQ) {
+    if (n->kind != YF_SEQ) {
         char got[128];
-        ta_yf_show(got, sizeof got, n);
-        ta_yf_error(c, n, "/sources", "must be a sequence of strings (got %s)", got);
+        yf_show(got, sizeof got, n);
+        yf_error(c, n, "/sources", "must be a sequence of strings (got %s)", got);
         return;
     }
     if (n->n_kids == 0)
@@ -214,58 +214,58 @@ static void parse_sources(ta_yf_ctx *c, const ta_yf_node *n, ta_track *t)
     t->sources = calloc(n->n_kids, sizeof *t->sources);
     if (!t->sources) {
         c->nomem = true;
-        ta_yf_error(c, n, "/sources", "out of memory");
+        yf_error(c, n, "/sources", "out of memory");
         return;
     }
     for (size_t i = 0; i < n->n_kids; i++) {
-        char path[TA_YF_PATH_MAX];
-        ta_yf_path_index(path, "/sources", i);
+        char path[YF_PATH_MAX];
+        yf_path_index(path, "/sources", i);
         char *s = NULL;
-        if (ta_yf_string(c, n->kids[i], path, false, &s))
+        if (yf_string(c, n->kids[i], path, false, &s))
             t->sources[t->n_sources++] = s;
     }
 }
 
 /* The sections sequence of a turn, or NULL (reported) when it is not a non-empty one. */
-static const ta_yf_node *turn_sections(ta_yf_ctx *c, const ta_yf_node *turn, const char *tpath, bool report)
+static const yf_node *turn_sections(yf_ctx *c, const yf_node *turn, const char *tpath, bool report)
 {
-    const ta_yf_node *s = ta_yf_get(turn, "sections");
+    const yf_node *s = yf_get(turn, "sections");
     if (!s || s->reported)
         return NULL;
-    if (s->kind == TA_YF_SEQ && s->n_kids > 0)
+    if (s->kind == YF_SEQ && s->n_kids > 0)
         return s;
     if (report) {
-        char path[TA_YF_PATH_MAX], got[128];
-        ta_yf_path_key(path, tpath, "sections");
-        ta_yf_show(got, sizeof got, s);
-        ta_yf_error(c, s, path, "must be a non-empty sequence of sections (got %s)",
-                    s->kind == TA_YF_SEQ ? "an empty sequence" : got);
+        char path[YF_PATH_MAX], got[128];
+        yf_path_key(path, tpath, "sections");
+        yf_show(got, sizeof got, s);
+        yf_error(c, s, path, "must be a non-empty sequence of sections (got %s)",
+                    s->kind == YF_SEQ ? "an empty sequence" : got);
     }
     return NULL;
 }
 
-static void parse_turns(ta_yf_ctx *c, const ta_yf_node *turns, const ta_yf_tols *defaults, bool centreline_given,
+static void parse_turns(yf_ctx *c, const yf_node *turns, const yf_tols *defaults, bool centreline_given,
                         ta_track *t)
 {
     if (!turns || turns->reported)
         return;
-    if (turns->kind != TA_YF_SEQ || turns->n_kids == 0) {
+    if (turns->kind != YF_SEQ || turns->n_kids == 0) {
         char got[128];
-        ta_yf_show(got, sizeof got, turns);
-        ta_yf_error(c, turns, "/turns", "must be a non-empty sequence of turns (got %s)",
-                    turns->kind == TA_YF_SEQ ? "an empty sequence" : got);
+        yf_show(got, sizeof got, turns);
+        yf_error(c, turns, "/turns", "must be a non-empty sequence of turns (got %s)",
+                    turns->kind == YF_SEQ ? "an empty sequence" : got);
         return;
     }
 
     /* count first: the limit, and one allocation */
     size_t total = 0;
     for (size_t i = 0; i < turns->n_kids; i++) {
-        const ta_yf_node *turn = turns->kids[i];
-        const ta_yf_node *s = turn->kind == TA_YF_MAP ? turn_sections(c, turn, "", false) : NULL;
+        const yf_node *turn = turns->kids[i];
+        const yf_node *s = turn->kind == YF_MAP ? turn_sections(c, turn, "", false) : NULL;
         total += s ? s->n_kids : 0;
     }
     if (total > TA_MAX_SECTIONS) {
-        ta_yf_error(c, turns, "/turns", "too many sections (%zu; the limit is %u)", total, TA_MAX_SECTIONS);
+        yf_error(c, turns, "/turns", "too many sections (%zu; the limit is %u)", total, TA_MAX_SECTIONS);
         return;
     }
     id_ref *ids = NULL;
@@ -275,29 +275,29 @@ static void parse_turns(ta_yf_ctx *c, const ta_yf_node *turns, const ta_yf_tols 
         if (!t->sections || !ids) {
             free(ids);
             c->nomem = true;
-            ta_yf_error(c, turns, "/turns", "out of memory");
+            yf_error(c, turns, "/turns", "out of memory");
             return;
         }
     }
     size_t n_ids = 0;
     for (size_t i = 0; i < turns->n_kids; i++) {
-        const ta_yf_node *turn = turns->kids[i];
-        char tpath[TA_YF_PATH_MAX], spath[TA_YF_PATH_MAX];
-        ta_yf_path_index(tpath, "/turns", i);
-        if (!ta_yf_check_map(c, turn, tpath, TURN_KEYS, N_OF(TURN_KEYS)))
+        const yf_node *turn = turns->kids[i];
+        char tpath[YF_PATH_MAX], spath[YF_PATH_MAX];
+        yf_path_index(tpath, "/turns", i);
+        if (!yf_check_map(c, turn, tpath, TURN_KEYS, N_OF(TURN_KEYS)))
             continue;
         char *name = NULL;
-        ta_yf_field_string(c, turn, tpath, "name", true, &name);
-        const ta_yf_node *secs = turn_sections(c, turn, tpath, true);
-        ta_yf_path_key(spath, tpath, "sections");
+        yf_field_string(c, turn, tpath, "name", true, &name);
+        const yf_node *secs = turn_sections(c, turn, tpath, true);
+        yf_path_key(spath, tpath, "sections");
         for (size_t j = 0; secs && j < secs->n_kids; j++) {
-            char path[TA_YF_PATH_MAX];
-            ta_yf_path_index(path, spath, j);
+            char path[YF_PATH_MAX];
+            yf_path_index(path, spath, j);
             ta_section *s = &t->sections[t->n_sections++];
-            const ta_yf_node *idn = NULL;
+            const yf_node *idn = NULL;
             parse_section(c, secs->kids[j], path, name ? name : "", defaults, s, &idn);
-            if (secs->kids[j]->kind == TA_YF_MAP)
-                ta_yf_section_station(c, centreline_given, secs->kids[j], path, t, s);
+            if (secs->kids[j]->kind == YF_MAP)
+                yf_section_station(c, centreline_given, secs->kids[j], path, t, s);
             if (idn) {
                 ids[n_ids] = (id_ref){ s->id, idn, i, j, n_ids };
                 n_ids++;
@@ -309,10 +309,10 @@ static void parse_turns(ta_yf_ctx *c, const ta_yf_node *turns, const ta_yf_tols 
     free(ids);
 }
 
-static ta_status parse_track(ta_yf_ctx *c, const char *name, const char *buf, size_t len, ta_track *out)
+static ta_status parse_track(yf_ctx *c, const char *name, const char *buf, size_t len, ta_track *out)
 {
-    ta_yf_node *root = NULL;
-    ta_status st = ta_yf_parse(c, buf, len, &root);
+    yf_node *root = NULL;
+    ta_status st = yf_parse(c, buf, len, &root);
     if (st != TA_OK)
         return st;
 
@@ -325,29 +325,29 @@ static ta_status parse_track(ta_yf_ctx *c, const char *name, const char *buf, si
     else
         c->nomem = true;
 
-    if (ta_yf_check_map(c, root, "", TRACK_KEYS, N_OF(TRACK_KEYS))) {
-        ta_yf_field_string(c, root, "", "name", true, &t.name);
-        if (ta_yf_field_string(c, root, "", "state", false, &t.state) == TA_YF_ABSENT) {
+    if (yf_check_map(c, root, "", TRACK_KEYS, N_OF(TRACK_KEYS))) {
+        yf_field_string(c, root, "", "name", true, &t.name);
+        if (yf_field_string(c, root, "", "state", false, &t.state) == YF_ABSENT) {
             t.state = calloc(1, 1);
             if (!t.state)
                 c->nomem = true;
         }
-        parse_sources(c, ta_yf_get(root, "sources"), &t);
+        parse_sources(c, yf_get(root, "sources"), &t);
 
-        const ta_yf_node *sp = ta_yf_get(root, "speeds");
-        if (sp && ta_yf_check_map(c, sp, "/speeds", SPEEDS_KEYS, N_OF(SPEEDS_KEYS))) {
-            t.has_design_max = ta_yf_field_number(c, sp, "/speeds", "design_max", &SPEED,
-                                                  &t.design_max_mps) == TA_YF_OK;
-            t.has_measured_max = ta_yf_field_number(c, sp, "/speeds", "measured_max", &SPEED,
-                                                    &t.measured_max_mps) == TA_YF_OK;
+        const yf_node *sp = yf_get(root, "speeds");
+        if (sp && yf_check_map(c, sp, "/speeds", SPEEDS_KEYS, N_OF(SPEEDS_KEYS))) {
+            t.has_design_max = yf_field_number(c, sp, "/speeds", "design_max", &SPEED,
+                                                  &t.design_max_mps) == YF_OK;
+            t.has_measured_max = yf_field_number(c, sp, "/speeds", "measured_max", &SPEED,
+                                                    &t.measured_max_mps) == YF_OK;
         }
 
-        ta_yf_tols defaults;
-        ta_yf_tolerances(c, ta_yf_get(root, "default_tolerances"), "/default_tolerances", &defaults);
-        ta_yf_track_centreline(c, root, &t);
-        parse_turns(c, ta_yf_get(root, "turns"), &defaults, ta_yf_get(root, "centreline") != NULL, &t);
+        yf_tols defaults;
+        yf_tolerances(c, yf_get(root, "default_tolerances"), "/default_tolerances", &defaults);
+        yf_track_centreline(c, root, &t);
+        parse_turns(c, yf_get(root, "turns"), &defaults, yf_get(root, "centreline") != NULL, &t);
     }
-    ta_yf_free(root);
+    yf_free(root);
 
     if (c->n_errors > 0 || c->nomem) {
         ta_track_free(&t);
@@ -360,7 +360,7 @@ static ta_status parse_track(ta_yf_ctx *c, const char *name, const char *buf, si
 /* ==== public entry points ============================================================== */
 
 /* parse_track with the untyped signature the shared entry points take */
-static ta_status parse_track_any(ta_yf_ctx *c, const char *name, const char *buf, size_t len, void *out)
+static ta_status parse_track_any(yf_ctx *c, const char *name, const char *buf, size_t len, void *out)
 {
     return parse_track(c, name, buf, len, out);
 }
@@ -368,13 +368,13 @@ static ta_status parse_track_any(ta_yf_ctx *c, const char *name, const char *buf
 ta_status ta_track_parse(const char *name, const char *buf, size_t len, ta_track *out, ta_diag_list *diags)
 {
     memset(out, 0, sizeof *out);
-    return ta_yf_parse_buffer(name, buf, len, parse_track_any, out, diags);
+    return yf_parse_buffer(name, buf, len, parse_track_any, out, diags);
 }
 
 ta_status ta_track_load(const char *path, ta_track *out, ta_diag_list *diags)
 {
     memset(out, 0, sizeof *out);
-    return ta_yf_parse_path(path, parse_track_any, out, diags);
+    return yf_parse_path(path, parse_track_any, out, diags);
 }
 
 void ta_track_free(ta_track *t)
@@ -394,6 +394,6 @@ void ta_track_free(ta_track *t)
         free(t->sections[i].profile_file);
     }
     free(t->sections);
-    ta_yf_centreline_free(t);
+    yf_centreline_free(t);
     memset(t, 0, sizeof *t);
 }

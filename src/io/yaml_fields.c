@@ -27,7 +27,7 @@
 
 /* ==== context ====================================================================== */
 
-void ta_yf_ctx_init(ta_yf_ctx *c, const char *file, ta_diag_list *diags)
+void yf_ctx_init(yf_ctx *c, const char *file, ta_diag_list *diags)
 {
     c->file = file ? file : "";
     c->diags = diags;
@@ -36,9 +36,9 @@ void ta_yf_ctx_init(ta_yf_ctx *c, const char *file, ta_diag_list *diags)
     c->nomem = false;
 }
 
-void ta_yf_error(ta_yf_ctx *c, const ta_yf_node *at, const char *path, const char *fmt, ...)
+void yf_error(yf_ctx *c, const yf_node *at, const char *path, const char *fmt, ...)
 {
-    if (c->n_errors++ >= TA_YF_MAX_ERRORS)
+    if (c->n_errors++ >= YF_MAX_ERRORS)
         return;
     char msg[1024];
     va_list ap;
@@ -53,9 +53,9 @@ static int before(const ta_diag *a, const ta_diag *b)
     return a->line < b->line || (a->line == b->line && a->col < b->col);
 }
 
-void ta_yf_ctx_finish(ta_yf_ctx *c)
+void yf_ctx_finish(yf_ctx *c)
 {
-    /* insertion sort: stable, and there are at most TA_YF_MAX_ERRORS items */
+    /* insertion sort: stable, and there are at most YF_MAX_ERRORS items */
     ta_diag *d = c->diags->items;
     for (size_t i = c->first + 1; i < c->diags->count; i++) {
         ta_diag x = d[i];
@@ -66,32 +66,32 @@ void ta_yf_ctx_finish(ta_yf_ctx *c)
         }
         d[j] = x;
     }
-    if (c->n_errors > TA_YF_MAX_ERRORS)
+    if (c->n_errors > YF_MAX_ERRORS)
         ta_diag_add(c->diags, c->file, 0, 0, "", "%zu more errors not shown",
-                    c->n_errors - TA_YF_MAX_ERRORS);
+                    c->n_errors - YF_MAX_ERRORS);
 }
 
 /* ==== reading ======================================================================= */
 
-ta_status ta_yf_read_file(ta_yf_ctx *c, const char *path, char **buf, size_t *len)
+ta_status yf_read_file(yf_ctx *c, const char *path, char **buf, size_t *len)
 {
     *buf = NULL;
     *len = 0;
     int fd = open(path, O_RDONLY | O_NOCTTY);
     if (fd < 0) {
-        ta_yf_error(c, NULL, "", "cannot open: %s", strerror(errno));
+        yf_error(c, NULL, "", "cannot open: %s", strerror(errno));
         return TA_ERR_IO;
     }
     char msg[256];
     ta_status st = ta_input_read_fd(fd, buf, len, msg, sizeof msg); /* the one reader (ta_input.h) */
     close(fd);
     if (st != TA_OK)
-        ta_yf_error(c, NULL, "", "%s", msg);
+        yf_error(c, NULL, "", "%s", msg);
     return st;
 }
 
 /* Printable copy of at most SHOW_MAX bytes of s, cut on a UTF-8 boundary. */
-void ta_yf_show_text(char *out, size_t size, const char *s, size_t len)
+void yf_show_text(char *out, size_t size, const char *s, size_t len)
 {
     /* each byte takes at most 2 characters, plus "..." and the NUL */
     size_t max = (size - 4) / 2 < SHOW_MAX ? (size - 4) / 2 : SHOW_MAX, o = 0;
@@ -119,38 +119,38 @@ void ta_yf_show_text(char *out, size_t size, const char *s, size_t len)
     out[o] = '\0';
 }
 
-const char *ta_yf_kind_name(const ta_yf_node *n)
+const char *yf_kind_name(const yf_node *n)
 {
-    return n->kind == TA_YF_MAP ? "a mapping" : n->kind == TA_YF_SEQ ? "a sequence" : "a scalar";
+    return n->kind == YF_MAP ? "a mapping" : n->kind == YF_SEQ ? "a sequence" : "a scalar";
 }
 
 /* ==== paths ========================================================================== */
 
-void ta_yf_path_key(char *out, const char *parent, const char *key)
+void yf_path_key(char *out, const char *parent, const char *key)
 {
-    snprintf(out, TA_YF_PATH_MAX, "%s/%s", parent, key);
+    snprintf(out, YF_PATH_MAX, "%s/%s", parent, key);
 }
 
-void ta_yf_path_index(char *out, const char *parent, size_t index)
+void yf_path_index(char *out, const char *parent, size_t index)
 {
-    snprintf(out, TA_YF_PATH_MAX, "%s/%zu", parent, index);
+    snprintf(out, YF_PATH_MAX, "%s/%zu", parent, index);
 }
 
 /* ==== mappings ======================================================================== */
 
-static bool key_is(const ta_yf_node *k, const char *name)
+static bool key_is(const yf_node *k, const char *name)
 {
-    return k->kind == TA_YF_SCALAR && k->len == strlen(name) && memcmp(k->text, name, k->len) == 0;
+    return k->kind == YF_SCALAR && k->len == strlen(name) && memcmp(k->text, name, k->len) == 0;
 }
 
-size_t ta_yf_map_size(const ta_yf_node *map)
+size_t yf_map_size(const yf_node *map)
 {
-    return map && map->kind == TA_YF_MAP ? map->n_kids / 2 : 0;
+    return map && map->kind == YF_MAP ? map->n_kids / 2 : 0;
 }
 
-const ta_yf_node *ta_yf_get(const ta_yf_node *map, const char *key)
+const yf_node *yf_get(const yf_node *map, const char *key)
 {
-    if (!map || map->kind != TA_YF_MAP)
+    if (!map || map->kind != YF_MAP)
         return NULL;
     for (size_t i = 0; i + 1 < map->n_kids; i += 2)
         if (key_is(map->kids[i], key))
@@ -158,18 +158,18 @@ const ta_yf_node *ta_yf_get(const ta_yf_node *map, const char *key)
     return NULL;
 }
 
-bool ta_yf_check_map(ta_yf_ctx *c, const ta_yf_node *node, const char *path,
-                     const ta_yf_key *keys, size_t n_keys)
+bool yf_check_map(yf_ctx *c, const yf_node *node, const char *path,
+                     const yf_key *keys, size_t n_keys)
 {
     if (!node || node->reported)
         return false;
-    if (node->kind != TA_YF_MAP) {
+    if (node->kind != YF_MAP) {
         char got[SHOW_BUF + 16];
-        ta_yf_show(got, sizeof got, node);
-        ta_yf_error(c, node, path, "must be a mapping (got %s)", got);
+        yf_show(got, sizeof got, node);
+        yf_error(c, node, path, "must be a mapping (got %s)", got);
         return false;
     }
-    const ta_yf_node *seen[MAX_KEYS] = { 0 };
+    const yf_node *seen[MAX_KEYS] = { 0 };
     const char *names[MAX_KEYS];
     if (n_keys > MAX_KEYS)
         n_keys = MAX_KEYS;
@@ -177,11 +177,11 @@ bool ta_yf_check_map(ta_yf_ctx *c, const ta_yf_node *node, const char *path,
         names[i] = keys[i].name;
 
     for (size_t i = 0; i + 1 < node->n_kids; i += 2) {
-        const ta_yf_node *k = node->kids[i];
+        const yf_node *k = node->kids[i];
         if (k->reported)
             continue;
-        if (k->kind != TA_YF_SCALAR) {
-            ta_yf_error(c, k, path, "keys must be scalars (got %s)", ta_yf_kind_name(k));
+        if (k->kind != YF_SCALAR) {
+            yf_error(c, k, path, "keys must be scalars (got %s)", yf_kind_name(k));
             continue;
         }
         size_t idx = n_keys;
@@ -189,32 +189,32 @@ bool ta_yf_check_map(ta_yf_ctx *c, const ta_yf_node *node, const char *path,
             if (key_is(k, keys[j].name))
                 idx = j;
         char shown[SHOW_BUF + 16];
-        ta_yf_show_text(shown, sizeof shown, k->text, k->len);
+        yf_show_text(shown, sizeof shown, k->text, k->len);
         if (idx == n_keys) {
             const char *hint = memchr(k->text, '\0', k->len) ? NULL : ta_suggest(k->text, names, n_keys);
             if (hint) {
-                ta_yf_error(c, k, path, "unknown key '%s'; did you mean '%s'?", shown, hint);
+                yf_error(c, k, path, "unknown key '%s'; did you mean '%s'?", shown, hint);
             } else {
                 char allowed[512];
                 size_t o = 0;
                 allowed[0] = '\0';
                 for (size_t j = 0; j < n_keys && o < sizeof allowed; j++)
                     o += (size_t)snprintf(allowed + o, sizeof allowed - o, "%s%s", j ? ", " : "", names[j]);
-                ta_yf_error(c, k, path, "unknown key '%s' (allowed keys: %s)", shown, allowed);
+                yf_error(c, k, path, "unknown key '%s' (allowed keys: %s)", shown, allowed);
             }
         } else if (seen[idx]) {
             if (seen[idx]->line == k->line)
-                ta_yf_error(c, k, path, "duplicate key '%s' (first given at line %d, column %d)", shown,
+                yf_error(c, k, path, "duplicate key '%s' (first given at line %d, column %d)", shown,
                             seen[idx]->line, seen[idx]->col);
             else
-                ta_yf_error(c, k, path, "duplicate key '%s' (first given at line %d)", shown, seen[idx]->line);
+                yf_error(c, k, path, "duplicate key '%s' (first given at line %d)", shown, seen[idx]->line);
         } else {
             seen[idx] = k;
         }
     }
     for (size_t j = 0; j < n_keys; j++)
         if (keys[j].required && !seen[j])
-            ta_yf_error(c, node, path, "missing required key '%s'", keys[j].name);
+            yf_error(c, node, path, "missing required key '%s'", keys[j].name);
     return true;
 }
 
@@ -225,7 +225,7 @@ static void fmt_num(char *out, size_t size, double v)
     snprintf(out, size, "%g", v);
 }
 
-void ta_yf_range_text(char *out, size_t size, const ta_yf_range *r)
+void yf_range_text(char *out, size_t size, const yf_range *r)
 {
     char lo[32], hi[32];
     fmt_num(lo, sizeof lo, r->lo);
@@ -246,7 +246,7 @@ void ta_yf_range_text(char *out, size_t size, const ta_yf_range *r)
         snprintf(out, size, "a finite number");
 }
 
-bool ta_yf_in_range(double v, const ta_yf_range *r)
+bool yf_in_range(double v, const yf_range *r)
 {
     if (r->lo_open ? !(v > r->lo) : !(v >= r->lo))
         return false;
@@ -267,35 +267,35 @@ static bool yaml_nonfinite(const char *s)
            !strcmp(s, "NaN") || !strcmp(s, "NAN");
 }
 
-bool ta_yf_number(ta_yf_ctx *c, const ta_yf_node *n, const char *path, double *out)
+bool yf_number(yf_ctx *c, const yf_node *n, const char *path, double *out)
 {
     if (!n || n->reported)
         return false;
     char got[SHOW_BUF + 16];
-    ta_yf_show(got, sizeof got, n);
-    if (n->kind != TA_YF_SCALAR || !n->plain || n->len == 0) {
-        ta_yf_error(c, n, path, "must be a number (got %s)", got);
+    yf_show(got, sizeof got, n);
+    if (n->kind != YF_SCALAR || !n->plain || n->len == 0) {
+        yf_error(c, n, path, "must be a number (got %s)", got);
         return false;
     }
     if (yaml_nonfinite(n->text)) {
-        ta_yf_error(c, n, path, "must be a finite number (got %s)", got);
+        yf_error(c, n, path, "must be a finite number (got %s)", got);
         return false;
     }
     char *end = NULL;
     errno = 0;
     double v = strtod(n->text, &end);
     if (end == n->text || end != n->text + n->len || isspace((unsigned char)n->text[0])) {
-        ta_yf_error(c, n, path, "must be a number (got %s)", got);
+        yf_error(c, n, path, "must be a number (got %s)", got);
         return false;
     }
     if (!isfinite(v)) {
-        ta_yf_error(c, n, path, "must be a finite number (got %s)", got);
+        yf_error(c, n, path, "must be a finite number (got %s)", got);
         return false;
     }
     /* strtod turns 1e-400 into 0 (or a subnormal) with ERANGE: a value that
      * cannot be represented is refused, not silently replaced */
     if (errno == ERANGE && fabs(v) < DBL_MIN) {
-        ta_yf_error(c, n, path, "underflows: too small to be represented as a number (got %s); write 0 for zero",
+        yf_error(c, n, path, "underflows: too small to be represented as a number (got %s); write 0 for zero",
                     got);
         return false;
     }
@@ -303,44 +303,44 @@ bool ta_yf_number(ta_yf_ctx *c, const ta_yf_node *n, const char *path, double *o
     return true;
 }
 
-bool ta_yf_bool(ta_yf_ctx *c, const ta_yf_node *n, const char *path, bool *out)
+bool yf_bool(yf_ctx *c, const yf_node *n, const char *path, bool *out)
 {
     if (!n || n->reported)
         return false;
-    if (n->kind == TA_YF_SCALAR && n->plain && key_is(n, "true")) {
+    if (n->kind == YF_SCALAR && n->plain && key_is(n, "true")) {
         *out = true;
         return true;
     }
-    if (n->kind == TA_YF_SCALAR && n->plain && key_is(n, "false")) {
+    if (n->kind == YF_SCALAR && n->plain && key_is(n, "false")) {
         *out = false;
         return true;
     }
     char got[SHOW_BUF + 16];
-    ta_yf_show(got, sizeof got, n);
-    ta_yf_error(c, n, path, "must be true or false (got %s)", got);
+    yf_show(got, sizeof got, n);
+    yf_error(c, n, path, "must be true or false (got %s)", got);
     return false;
 }
 
-bool ta_yf_string(ta_yf_ctx *c, const ta_yf_node *n, const char *path, bool nonempty, char **out)
+bool yf_string(yf_ctx *c, const yf_node *n, const char *path, bool nonempty, char **out)
 {
     if (!n || n->reported)
         return false;
-    if (n->kind != TA_YF_SCALAR) {
-        ta_yf_error(c, n, path, "must be a string (got %s)", ta_yf_kind_name(n));
+    if (n->kind != YF_SCALAR) {
+        yf_error(c, n, path, "must be a string (got %s)", yf_kind_name(n));
         return false;
     }
     if (memchr(n->text, '\0', n->len)) {
-        ta_yf_error(c, n, path, "must not contain NUL characters");
+        yf_error(c, n, path, "must not contain NUL characters");
         return false;
     }
     if (nonempty && n->len == 0) {
-        ta_yf_error(c, n, path, "must not be empty");
+        yf_error(c, n, path, "must not be empty");
         return false;
     }
     char *s = malloc(n->len + 1);
     if (!s) {
         c->nomem = true;
-        ta_yf_error(c, n, path, "out of memory");
+        yf_error(c, n, path, "out of memory");
         return false;
     }
     memcpy(s, n->text, n->len + 1);
@@ -348,111 +348,111 @@ bool ta_yf_string(ta_yf_ctx *c, const ta_yf_node *n, const char *path, bool none
     return true;
 }
 
-ta_yf_result ta_yf_field_number(ta_yf_ctx *c, const ta_yf_node *map, const char *parent,
-                                const char *key, const ta_yf_range *r, double *out)
+yf_result yf_field_number(yf_ctx *c, const yf_node *map, const char *parent,
+                                const char *key, const yf_range *r, double *out)
 {
-    const ta_yf_node *n = ta_yf_get(map, key);
+    const yf_node *n = yf_get(map, key);
     if (!n)
-        return TA_YF_ABSENT;
-    char path[TA_YF_PATH_MAX];
-    ta_yf_path_key(path, parent, key);
+        return YF_ABSENT;
+    char path[YF_PATH_MAX];
+    yf_path_key(path, parent, key);
     double v;
-    if (!ta_yf_number(c, n, path, &v))
-        return TA_YF_BAD;
-    if (r && !ta_yf_in_range(v, r)) {
+    if (!yf_number(c, n, path, &v))
+        return YF_BAD;
+    if (r && !yf_in_range(v, r)) {
         char range[128], got[SHOW_BUF + 16];
-        ta_yf_range_text(range, sizeof range, r);
-        ta_yf_show(got, sizeof got, n);
-        ta_yf_error(c, n, path, "must be %s (got %s)", range, got);
-        return TA_YF_BAD;
+        yf_range_text(range, sizeof range, r);
+        yf_show(got, sizeof got, n);
+        yf_error(c, n, path, "must be %s (got %s)", range, got);
+        return YF_BAD;
     }
     *out = v;
-    return TA_YF_OK;
+    return YF_OK;
 }
 
-ta_yf_result ta_yf_field_bool(ta_yf_ctx *c, const ta_yf_node *map, const char *parent,
+yf_result yf_field_bool(yf_ctx *c, const yf_node *map, const char *parent,
                               const char *key, bool *out)
 {
-    const ta_yf_node *n = ta_yf_get(map, key);
+    const yf_node *n = yf_get(map, key);
     if (!n)
-        return TA_YF_ABSENT;
-    char path[TA_YF_PATH_MAX];
-    ta_yf_path_key(path, parent, key);
-    return ta_yf_bool(c, n, path, out) ? TA_YF_OK : TA_YF_BAD;
+        return YF_ABSENT;
+    char path[YF_PATH_MAX];
+    yf_path_key(path, parent, key);
+    return yf_bool(c, n, path, out) ? YF_OK : YF_BAD;
 }
 
-ta_yf_result ta_yf_field_string(ta_yf_ctx *c, const ta_yf_node *map, const char *parent,
+yf_result yf_field_string(yf_ctx *c, const yf_node *map, const char *parent,
                                 const char *key, bool nonempty, char **out)
 {
-    const ta_yf_node *n = ta_yf_get(map, key);
+    const yf_node *n = yf_get(map, key);
     if (!n)
-        return TA_YF_ABSENT;
-    char path[TA_YF_PATH_MAX];
-    ta_yf_path_key(path, parent, key);
-    return ta_yf_string(c, n, path, nonempty, out) ? TA_YF_OK : TA_YF_BAD;
+        return YF_ABSENT;
+    char path[YF_PATH_MAX];
+    yf_path_key(path, parent, key);
+    return yf_string(c, n, path, nonempty, out) ? YF_OK : YF_BAD;
 }
 
-ta_yf_result ta_yf_field_enum(ta_yf_ctx *c, const ta_yf_node *map, const char *parent,
+yf_result yf_field_enum(yf_ctx *c, const yf_node *map, const char *parent,
                               const char *key, const char *const *names, size_t n_names, int *out)
 {
-    const ta_yf_node *n = ta_yf_get(map, key);
+    const yf_node *n = yf_get(map, key);
     if (!n)
-        return TA_YF_ABSENT;
+        return YF_ABSENT;
     if (n->reported)
-        return TA_YF_BAD;
-    char path[TA_YF_PATH_MAX];
-    ta_yf_path_key(path, parent, key);
-    if (n->kind == TA_YF_SCALAR)
+        return YF_BAD;
+    char path[YF_PATH_MAX];
+    yf_path_key(path, parent, key);
+    if (n->kind == YF_SCALAR)
         for (size_t i = 0; i < n_names; i++)
             if (key_is(n, names[i])) {
                 *out = (int)i;
-                return TA_YF_OK;
+                return YF_OK;
             }
     char allowed[256], got[SHOW_BUF + 16];
     size_t o = 0;
     allowed[0] = '\0';
     for (size_t i = 0; i < n_names && o < sizeof allowed; i++)
         o += (size_t)snprintf(allowed + o, sizeof allowed - o, "%s%s", i ? ", " : "", names[i]);
-    ta_yf_show(got, sizeof got, n);
-    const char *hint = n->kind == TA_YF_SCALAR && !memchr(n->text, '\0', n->len)
+    yf_show(got, sizeof got, n);
+    const char *hint = n->kind == YF_SCALAR && !memchr(n->text, '\0', n->len)
                            ? ta_suggest(n->text, names, n_names) : NULL;
     if (hint)
-        ta_yf_error(c, n, path, "must be one of %s (got %s); did you mean '%s'?", allowed, got, hint);
+        yf_error(c, n, path, "must be one of %s (got %s); did you mean '%s'?", allowed, got, hint);
     else
-        ta_yf_error(c, n, path, "must be one of %s (got %s)", allowed, got);
-    return TA_YF_BAD;
+        yf_error(c, n, path, "must be one of %s (got %s)", allowed, got);
+    return YF_BAD;
 }
 
 /* ==== loader entry points (shared by track_load.c and rules_load.c) ==================== */
 
-ta_status ta_yf_parse_buffer(const char *name, const char *buf, size_t len, ta_yf_parse_fn parse, void *out,
+ta_status yf_parse_buffer(const char *name, const char *buf, size_t len, yf_parse_fn parse, void *out,
                              ta_diag_list *diags)
 {
     ta_diag_list local;
     ta_diag_init(&local);
-    ta_yf_ctx c;
-    ta_yf_ctx_init(&c, name, diags ? diags : &local);
+    yf_ctx c;
+    yf_ctx_init(&c, name, diags ? diags : &local);
     ta_status st = parse(&c, name ? name : "", buf ? buf : "", buf ? len : 0, out);
-    ta_yf_ctx_finish(&c);
+    yf_ctx_finish(&c);
     ta_diag_free(&local);
     return st;
 }
 
-ta_status ta_yf_parse_path(const char *path, ta_yf_parse_fn parse, void *out, ta_diag_list *diags)
+ta_status yf_parse_path(const char *path, yf_parse_fn parse, void *out, ta_diag_list *diags)
 {
     ta_diag_list local;
     ta_diag_init(&local);
-    ta_yf_ctx c;
-    ta_yf_ctx_init(&c, path, diags ? diags : &local);
+    yf_ctx c;
+    yf_ctx_init(&c, path, diags ? diags : &local);
     char *buf = NULL;
     size_t len = 0;
-    ta_status st = path ? ta_yf_read_file(&c, path, &buf, &len) : TA_ERR_IO;
+    ta_status st = path ? yf_read_file(&c, path, &buf, &len) : TA_ERR_IO;
     if (!path)
-        ta_yf_error(&c, NULL, "", "cannot open: no file name given");
+        yf_error(&c, NULL, "", "cannot open: no file name given");
     if (st == TA_OK)
         st = parse(&c, path, buf, len, out);
     free(buf);
-    ta_yf_ctx_finish(&c);
+    yf_ctx_finish(&c);
     ta_diag_free(&local);
     return st;
 }

@@ -1,6 +1,6 @@
 /*
  * yaml_tree.c - the libfyaml quarantine: YAML text to a position-annotated
- * tree (ta_yf_node), and the pre-screens for libfyaml 0.7.12's bugs.  The only
+ * tree (yf_node), and the pre-screens for libfyaml 0.7.12's bugs.  The only
  * file that includes libfyaml.h.
  *
  * Why events and not libfyaml's document tree: the 0.7 public API gives no start
@@ -35,20 +35,20 @@
 
 /* ==== parsing ======================================================================= */
 
-void ta_yf_free(ta_yf_node *n)
+void yf_free(yf_node *n)
 {
     if (!n)
         return;
     for (size_t i = 0; i < n->n_kids; i++)
-        ta_yf_free(n->kids[i]);   /* depth is bounded by MAX_DEPTH */
+        yf_free(n->kids[i]);   /* depth is bounded by MAX_DEPTH */
     free(n->kids);
     free(n->text);
     free(n);
 }
 
-static ta_yf_node *new_node(ta_yf_kind kind, const struct fy_mark *m, const char *text, size_t len)
+static yf_node *new_node(yf_kind kind, const struct fy_mark *m, const char *text, size_t len)
 {
-    ta_yf_node *n = calloc(1, sizeof *n);
+    yf_node *n = calloc(1, sizeof *n);
     if (!n)
         return NULL;
     n->kind = kind;
@@ -66,11 +66,11 @@ static ta_yf_node *new_node(ta_yf_kind kind, const struct fy_mark *m, const char
     return n;
 }
 
-static bool add_kid(ta_yf_node *parent, ta_yf_node *kid)
+static bool add_kid(yf_node *parent, yf_node *kid)
 {
     if (parent->n_kids == parent->cap) {
         size_t cap = parent->cap ? parent->cap * 2 : 4;
-        ta_yf_node **k = realloc(parent->kids, cap * sizeof *k);
+        yf_node **k = realloc(parent->kids, cap * sizeof *k);
         if (!k)
             return false;
         parent->kids = k;
@@ -93,22 +93,22 @@ static void show_token(char *out, size_t size, struct fy_token *t)
 {
     size_t len = 0;
     const char *s = t ? fy_token_get_text(t, &len) : NULL;
-    ta_yf_show_text(out, size, s ? s : "", s ? len : 0);
+    yf_show_text(out, size, s ? s : "", s ? len : 0);
 }
 
 
-void ta_yf_show(char *out, size_t size, const ta_yf_node *n)
+void yf_show(char *out, size_t size, const yf_node *n)
 {
-    if (n->kind != TA_YF_SCALAR) {
-        snprintf(out, size, "%s", ta_yf_kind_name(n));
+    if (n->kind != YF_SCALAR) {
+        snprintf(out, size, "%s", yf_kind_name(n));
     } else if (!n->plain) {
         char s[SHOW_BUF + 16];
-        ta_yf_show_text(s, sizeof s, n->text, n->len);
+        yf_show_text(s, sizeof s, n->text, n->len);
         snprintf(out, size, "string \"%s\"", s);
     } else if (n->len == 0) {
         snprintf(out, size, "an empty value");
     } else {
-        ta_yf_show_text(out, size, n->text, n->len);
+        yf_show_text(out, size, n->text, n->len);
     }
 }
 
@@ -154,17 +154,17 @@ static size_t single_quoted_text(const char *src, size_t n, char *out)
 
 /* What the event parser builds into: the root and the open collections. */
 typedef struct {
-    ta_yf_ctx *c;
+    yf_ctx *c;
     const char *buf;        /* the input, to place quoted scalars */
     size_t len;
-    ta_yf_node *root;
-    ta_yf_node *stack[MAX_DEPTH];
+    yf_node *root;
+    yf_node *stack[MAX_DEPTH];
     int depth;
     int docs;
 } builder;
 
 /* Attach a new node; push it when it is a collection.  false: stop parsing. */
-static bool attach(builder *b, ta_yf_node *n, ta_status *st)
+static bool attach(builder *b, yf_node *n, ta_status *st)
 {
     if (!n) {
         *st = TA_ERR_NOMEM;
@@ -172,28 +172,28 @@ static bool attach(builder *b, ta_yf_node *n, ta_status *st)
     }
     if (b->depth == 0) {
         if (b->root) {          /* cannot happen with one document; be safe */
-            ta_yf_free(n);
+            yf_free(n);
             return true;
         }
         b->root = n;
     } else {
-        ta_yf_node *parent = b->stack[b->depth - 1];
+        yf_node *parent = b->stack[b->depth - 1];
         if (n->line == 0) {
             /* an empty value has no mark of its own: point at its key (or its sequence) */
-            const ta_yf_node *near = parent->kind == TA_YF_MAP && parent->n_kids % 2 == 1
+            const yf_node *near = parent->kind == YF_MAP && parent->n_kids % 2 == 1
                                          ? parent->kids[parent->n_kids - 1] : parent;
             n->line = near->line;
             n->col = near->col;
         }
         if (!add_kid(parent, n)) {
-            ta_yf_free(n);
+            yf_free(n);
             *st = TA_ERR_NOMEM;
             return false;
         }
     }
-    if (n->kind != TA_YF_SCALAR) {
+    if (n->kind != YF_SCALAR) {
         if (b->depth == MAX_DEPTH) {
-            ta_yf_error(b->c, n, "", "nesting deeper than %d levels", MAX_DEPTH);
+            yf_error(b->c, n, "", "nesting deeper than %d levels", MAX_DEPTH);
             *st = TA_ERR_INPUT;
             return false;
         }
@@ -214,12 +214,12 @@ static void refuse_token(builder *b, struct fy_token *tok, const struct fy_mark 
     const struct fy_mark *tm = fy_token_start_mark(tok); /* the token itself, else its node */
     if (tm)
         m = tm;
-    ta_yf_node at = { .line = m ? m->line + 1 : 0, .col = m ? m->column + 1 : 0 };
+    yf_node at = { .line = m ? m->line + 1 : 0, .col = m ? m->column + 1 : 0 };
     /* libfyaml's anchor token starts after its '&': point at the '&' */
     if (tm && *sigil && tm->input_pos > 0 && tm->input_pos <= b->len && b->buf[tm->input_pos - 1] == *sigil &&
         at.col > 1)
         at.col--;
-    ta_yf_error(b->c, &at, "", "YAML %s are not supported (got '%s%s')%s", what, sigil, s, advice);
+    yf_error(b->c, &at, "", "YAML %s are not supported (got '%s%s')%s", what, sigil, s, advice);
 }
 
 static void check_tag(builder *b, struct fy_token *tag, const struct fy_mark *m)
@@ -239,8 +239,8 @@ static bool on_event(builder *b, struct fy_event *ev, ta_status *st)
     switch (ev->type) {
     case FYET_DOCUMENT_START:
         if (++b->docs > 1) {
-            ta_yf_node at = { .line = m ? m->line + 1 : 0, .col = m ? m->column + 1 : 0 };
-            ta_yf_error(b->c, &at, "", "only one YAML document is allowed per file");
+            yf_node at = { .line = m ? m->line + 1 : 0, .col = m ? m->column + 1 : 0 };
+            yf_error(b->c, &at, "", "only one YAML document is allowed per file");
             *st = TA_ERR_INPUT;
             return false;
         }
@@ -248,11 +248,11 @@ static bool on_event(builder *b, struct fy_event *ev, ta_status *st)
     case FYET_MAPPING_START:
         check_tag(b, ev->mapping_start.tag, m);
         check_anchor(b, ev->mapping_start.anchor, m);
-        return attach(b, new_node(TA_YF_MAP, m, "", 0), st);
+        return attach(b, new_node(YF_MAP, m, "", 0), st);
     case FYET_SEQUENCE_START:
         check_tag(b, ev->sequence_start.tag, m);
         check_anchor(b, ev->sequence_start.anchor, m);
-        return attach(b, new_node(TA_YF_SEQ, m, "", 0), st);
+        return attach(b, new_node(YF_SEQ, m, "", 0), st);
     case FYET_MAPPING_END:
     case FYET_SEQUENCE_END:
         if (b->depth > 0)
@@ -264,12 +264,12 @@ static bool on_event(builder *b, struct fy_event *ev, ta_status *st)
         enum fy_scalar_style style = fy_token_scalar_style(ev->scalar.value);
         const struct fy_mark *ts = fy_token_start_mark(ev->scalar.value);
         const struct fy_mark *te = fy_token_end_mark(ev->scalar.value);
-        ta_yf_node *n;
+        yf_node *n;
         if (style == FYSS_SINGLE_QUOTED && ts && te && ts->input_pos <= te->input_pos &&
             te->input_pos <= b->len) {
             size_t raw = te->input_pos - ts->input_pos;
             char *text = malloc(raw + 1);
-            n = text ? new_node(TA_YF_SCALAR, m, text,
+            n = text ? new_node(YF_SCALAR, m, text,
                                 single_quoted_text(b->buf + ts->input_pos, raw, text)) : NULL;
             free(text);
         } else {
@@ -279,7 +279,7 @@ static bool on_event(builder *b, struct fy_event *ev, ta_status *st)
                 text = "";
                 len = 0;
             }
-            n = new_node(TA_YF_SCALAR, m, text, len);
+            n = new_node(YF_SCALAR, m, text, len);
         }
         if (n) {
             n->plain = style == FYSS_PLAIN || style == FYSS_ANY;
@@ -295,11 +295,11 @@ static bool on_event(builder *b, struct fy_event *ev, ta_status *st)
     case FYET_ALIAS: {
         char s[SHOW_BUF + 16];
         show_token(s, sizeof s, ev->alias.anchor);
-        ta_yf_node *n = new_node(TA_YF_SCALAR, m, "", 0);
+        yf_node *n = new_node(YF_SCALAR, m, "", 0);
         if (n) {
             n->reported = true;
             n->plain = true;
-            ta_yf_error(b->c, n, "", "YAML aliases are not supported (got '*%s'); write the value out", s);
+            yf_error(b->c, n, "", "YAML aliases are not supported (got '*%s'); write the value out", s);
         }
         return attach(b, n, st);
     }
@@ -404,20 +404,20 @@ static bool find_explicit_key(const char *buf, size_t len, int *line_out, int *c
  * reserved directive ("%\xff") and crashes in fy_parser_destroy after a NUL
  * byte in a complex key ("? S:\t\0"); both found by tests/fuzz/, both in
  * tests/data/regress/. */
-static bool check_text(ta_yf_ctx *c, const char *buf, size_t len)
+static bool check_text(yf_ctx *c, const char *buf, size_t len)
 {
     const unsigned char *p = (const unsigned char *)buf;
     int line = 1, col = 1;
     for (size_t i = 0; i < len;) {
         unsigned long cp = 0;
         size_t n = utf8_decode(p + i, len - i, &cp);
-        ta_yf_node at = { .line = line, .col = col };
+        yf_node at = { .line = line, .col = col };
         if (n == 0) {
-            ta_yf_error(c, &at, "", "not valid UTF-8 (byte 0x%02X); save the file as UTF-8", p[i]);
+            yf_error(c, &at, "", "not valid UTF-8 (byte 0x%02X); save the file as UTF-8", p[i]);
             return false;
         }
         if (!yaml_printable(cp)) {
-            ta_yf_error(c, &at, "", "control character U+%04lX is not allowed in YAML (only printable "
+            yf_error(c, &at, "", "control character U+%04lX is not allowed in YAML (only printable "
                         "characters, tabs and line breaks)", cp);
             return false;
         }
@@ -430,18 +430,18 @@ static bool check_text(ta_yf_ctx *c, const char *buf, size_t len)
     }
     int kl, kc;
     if (find_explicit_key(buf, len, &kl, &kc)) {
-        ta_yf_node at = { .line = kl, .col = kc };
-        ta_yf_error(c, &at, "", "explicit keys ('? ') are not supported; write 'key: value'");
+        yf_node at = { .line = kl, .col = kc };
+        yf_error(c, &at, "", "explicit keys ('? ') are not supported; write 'key: value'");
         return false;
     }
     return true;
 }
 
-ta_status ta_yf_parse(ta_yf_ctx *c, const char *buf, size_t len, ta_yf_node **root)
+ta_status yf_parse(yf_ctx *c, const char *buf, size_t len, yf_node **root)
 {
     *root = NULL;
     if (len > TA_MAX_FILE_BYTES) {
-        ta_yf_error(c, NULL, "", "file is too large (%zu bytes; the limit is %u bytes)", len,
+        yf_error(c, NULL, "", "file is too large (%zu bytes; the limit is %u bytes)", len,
                     TA_MAX_FILE_BYTES);
         return TA_ERR_INPUT;
     }
@@ -457,7 +457,7 @@ ta_status ta_yf_parse(ta_yf_ctx *c, const char *buf, size_t len, ta_yf_node **ro
     struct fy_diag *diag = fy_diag_create(&dcfg);
     if (!diag) {
         c->nomem = true;
-        ta_yf_error(c, NULL, "", "out of memory creating the YAML parser");
+        yf_error(c, NULL, "", "out of memory creating the YAML parser");
         return TA_ERR_NOMEM;
     }
     fy_diag_set_collect_errors(diag, true);
@@ -472,7 +472,7 @@ ta_status ta_yf_parse(ta_yf_ctx *c, const char *buf, size_t len, ta_yf_node **ro
             fy_parser_destroy(fyp);
         fy_diag_destroy(diag);
         c->nomem = true;
-        ta_yf_error(c, NULL, "", "out of memory creating the YAML parser");
+        yf_error(c, NULL, "", "out of memory creating the YAML parser");
         return TA_ERR_NOMEM;
     }
 
@@ -494,8 +494,8 @@ ta_status ta_yf_parse(ta_yf_ctx *c, const char *buf, size_t len, ta_yf_node **ro
         while ((e = fy_diag_errors_iterate(diag, &it)) != NULL) {
             if (e->type < FYET_ERROR)
                 continue;
-            ta_yf_node at = { .line = e->line, .col = e->column };
-            ta_yf_error(c, &at, "", "invalid YAML: %s", e->msg ? e->msg : "syntax error");
+            yf_node at = { .line = e->line, .col = e->column };
+            yf_error(c, &at, "", "invalid YAML: %s", e->msg ? e->msg : "syntax error");
             any = true;
         }
         if (!any) {
@@ -514,11 +514,11 @@ ta_status ta_yf_parse(ta_yf_ctx *c, const char *buf, size_t len, ta_yf_node **ro
                 ve = v;
                 while (ve < end && ve - v < 16 && *ve != '\n' && *ve != '\r' && *ve != ' ')
                     ve++;
-                ta_yf_node at = { .line = line, .col = 1 };
-                ta_yf_error(c, &at, "", "invalid YAML: unsupported YAML version '%.*s' in the %%YAML directive "
+                yf_node at = { .line = line, .col = 1 };
+                yf_error(c, &at, "", "invalid YAML: unsupported YAML version '%.*s' in the %%YAML directive "
                             "(1.1 and 1.2 are read)", (int)(ve - v), v);
             } else {
-                ta_yf_error(c, NULL, "", "invalid YAML");
+                yf_error(c, NULL, "", "invalid YAML");
             }
         }
     }
@@ -527,25 +527,25 @@ ta_status ta_yf_parse(ta_yf_ctx *c, const char *buf, size_t len, ta_yf_node **ro
 
     if (st == TA_ERR_NOMEM) {
         c->nomem = true;
-        ta_yf_error(c, NULL, "", "out of memory parsing YAML");
+        yf_error(c, NULL, "", "out of memory parsing YAML");
     }
     if (st == TA_OK && c->n_errors > errors_before)
         st = TA_ERR_INPUT;   /* tags, aliases */
     if (st != TA_OK) {
-        ta_yf_free(b.root);
+        yf_free(b.root);
         return st;
     }
-    ta_yf_node *r = b.root;
-    if (!r || (r->kind == TA_YF_SCALAR && r->plain && r->len == 0)) {
-        ta_yf_free(r);
-        ta_yf_error(c, NULL, "", "file is empty (expected a mapping of keys to values)");
+    yf_node *r = b.root;
+    if (!r || (r->kind == YF_SCALAR && r->plain && r->len == 0)) {
+        yf_free(r);
+        yf_error(c, NULL, "", "file is empty (expected a mapping of keys to values)");
         return TA_ERR_INPUT;
     }
-    if (r->kind != TA_YF_MAP) {
+    if (r->kind != YF_MAP) {
         char got[SHOW_BUF + 16];
-        ta_yf_show(got, sizeof got, r);
-        ta_yf_error(c, r, "", "the top level must be a mapping of keys to values (got %s)", got);
-        ta_yf_free(r);
+        yf_show(got, sizeof got, r);
+        yf_error(c, r, "", "the top level must be a mapping of keys to values (got %s)", got);
+        yf_free(r);
         return TA_ERR_INPUT;
     }
     *root = r;
