@@ -57,6 +57,28 @@ static int load_track(const char *command, const char *path, ta_track *t)
     return 0;
 }
 
+/* The start both commands share: parse the options, answer --help, take exactly
+ * one TRACK.yaml and load it.  Returns -1 when the command goes on with *t
+ * loaded, else the exit code (0 after --help, 2 on a usage or input error). */
+static int parse_and_load(const char *command, const char *blurb, opt *o, size_t n, int argc, char **argv,
+                          ta_track *t)
+{
+    bool help;
+    const char *pos[2];
+    size_t n_pos = 0;
+    if (opts_parse(command, o, n, argc, argv, 2, pos, 2, &n_pos, &help) != 0)
+        return 2;
+    if (help) {
+        opts_help(command, "TRACK.yaml [options]", blurb, o, n);
+        return 0;
+    }
+    if (n_pos != 1) {
+        cli_error(command, "expected one TRACK.yaml (got %zu)", n_pos);
+        return 2;
+    }
+    return load_track(command, pos[0], t) != 0 ? 2 : -1;
+}
+
 static void text_number(FILE *out, const char *fmt, double x)
 {
     if (isfinite(x))
@@ -205,26 +227,14 @@ int cmd_speed(int argc, char **argv)
     };
     enum { O_INTERVAL = N_MODEL, O_FORMAT };
     const size_t n = sizeof o / sizeof o[0];
-    bool help;
-    const char *pos[2];
-    size_t n_pos = 0;
-    if (opts_parse("speed", o, n, argc, argv, 2, pos, 2, &n_pos, &help) != 0)
-        return 2;
-    if (help) {
-        opts_help("speed", "TRACK.yaml [options]",
-                     "Predict speed, time and load (N / m g) along the track's centreline (doc/physics.md section 9,\n"
-                     "Mossner et al. 2011).  Where the speed_model gives a range, the fastest end is used:\n"
-                     "lowest friction, drag area and air density, highest mass.",
-                     o, n);
-        return 0;
-    }
-    if (n_pos != 1) {
-        cli_error("speed", "expected one TRACK.yaml (got %zu)", n_pos);
-        return 2;
-    }
     ta_track t;
-    if (load_track("speed", pos[0], &t) != 0)
-        return 2;
+    int early = parse_and_load("speed",
+                               "Predict speed, time and load (N / m g) along the track's centreline (doc/physics.md section 9,\n"
+                               "Mossner et al. 2011).  Where the speed_model gives a range, the fastest end is used:\n"
+                               "lowest friction, drag area and air density, highest mass.",
+                               o, n, argc, argv, &t);
+    if (early >= 0)
+        return early;
     apply_overrides(o, &t);
     const char *format = o[O_FORMAT].text;
     bool text = strcmp(format, "text") == 0;
@@ -235,7 +245,7 @@ int cmd_speed(int argc, char **argv)
     ta_status st = ta_speed_profile_compute(&t, NULL, interval, NULL, &p, msg, sizeof msg);
     int rc = 0;
     if (st != TA_OK) {
-        cli_error("speed", "%s: %s", pos[0], msg);
+        cli_error("speed", "%s: %s", t.file, msg);
         rc = cli_exit_code(st);
     } else if (strcmp(format, "json") == 0) {
         speed_json(stdout, &t, &p);
@@ -320,29 +330,17 @@ int cmd_calibrate(int argc, char **argv)
     };
     enum { O_FORMAT = N_MODEL };
     const size_t n = sizeof o / sizeof o[0];
-    bool help;
-    const char *pos[2];
-    size_t n_pos = 0;
-    if (opts_parse("calibrate", o, n, argc, argv, 2, pos, 2, &n_pos, &help) != 0)
-        return 2;
-    if (help) {
-        opts_help("calibrate", "TRACK.yaml [options]",
-                     "Fit friction and drag area (or one of them, the other fixed by its option) to the track's\n"
-                     "timing splits: least squares with NLopt, standard errors from the Jacobian at the optimum,\n"
-                     "and the predicted maximum speed with its propagated uncertainty.  Exit 3 when the fit\n"
-                     "does not converge.",
-                     o, n);
-        return 0;
-    }
-    if (n_pos != 1) {
-        cli_error("calibrate", "expected one TRACK.yaml (got %zu)", n_pos);
-        return 2;
-    }
     ta_track t;
-    if (load_track("calibrate", pos[0], &t) != 0)
-        return 2;
+    int early = parse_and_load("calibrate",
+                               "Fit friction and drag area (or one of them, the other fixed by its option) to the track's\n"
+                               "timing splits: least squares with NLopt, standard errors from the Jacobian at the optimum,\n"
+                               "and the predicted maximum speed with its propagated uncertainty.  Exit 3 when the fit\n"
+                               "does not converge.",
+                               o, n, argc, argv, &t);
+    if (early >= 0)
+        return early;
     if (t.n_timing < 2) {
-        cli_error("calibrate", "%s: track '%s' has no timing splits (at least 2 are needed)", pos[0], t.name);
+        cli_error("calibrate", "%s: track '%s' has no timing splits (at least 2 are needed)", t.file, t.name);
         ta_track_free(&t);
         return 2;
     }
@@ -361,7 +359,7 @@ int cmd_calibrate(int argc, char **argv)
     char msg[512];
     ta_status st = ta_calibrate(&t, &co, &c, msg, sizeof msg);
     if (st != TA_OK) {
-        cli_error("calibrate", "%s: %s", pos[0], msg);
+        cli_error("calibrate", "%s: %s", t.file, msg);
         rc = cli_exit_code(st);
     } else if (strcmp(o[O_FORMAT].text, "json") == 0) {
         calibrate_json(stdout, &t, &c);
