@@ -1,0 +1,177 @@
+/*
+ * ta_ride.h - the ride: one point mass over the whole track surface
+ * (doc/physics.md section 10), and the entry envelope it gives each fillet.
+ *
+ * The surface is section 9's centreline carrying cross-sections in the
+ * vertical plane normal to the plan heading:
+ *
+ *     X(s, q) = C(s) + y(s, q) N(s) + z(s, q) Z
+ *
+ * q the arc length along the cross-section from the centreline, positive
+ * left.  Each cross-section is a flat floor between toes at y = +-w/2, on each
+ * side a circular corner arc of radius r tangent to the floor, rising to the
+ * vertical wall face at |y| = w/2 + r, and the wall above it up to the side's
+ * height (measured from the floor).  Per-side values blend between given
+ * stations with the smootherstep F(f) = 6f^5 - 15f^4 + 10f^3 and stay constant
+ * before the first and after the last; corner radii below
+ * TA_RIDE_MIN_CORNER_RADIUS_M are ridden as that radius.
+ *
+ * The motion: gravity, the normal force, Coulomb friction mu N against the
+ * velocity, drag rho C_d A v^2 / 2; state (s, q, s', q').  Events: a contact
+ * (crossing a corner's toe going outwards: station, side, speed, entry angle
+ * gamma = atan(lateral / longitudinal speed), lateral along X_q, longitudinal
+ * along X_s), after which the lateral speed into the wall is removed and the
+ * ride goes on; overtopped (height above the floor over the wall's height);
+ * airborne (N falls to 0); stopped; finish.
+ *
+ * Library code: no printing, no exit; every function returns a ta_status with
+ * a message in msg.
+ */
+#ifndef TA_RIDE_H
+#define TA_RIDE_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "ta_centreline.h"
+#include "ta_status.h"
+
+#define TA_RIDE_MIN_CORNER_RADIUS_M 0.02 /* physics.md section 10: the surface needs a tangent everywhere */
+#define TA_RIDE_BANK_MIN_RADIUS_M 0.5    /* a corner at least this large is a bank (below: a fillet) */
+#define TA_RIDE_MAX_CORNER_RADIUS_M 10.0 /* loader limit */
+
+typedef enum { TA_SIDE_LEFT = 0, TA_SIDE_RIGHT = 1 } ta_side;
+const char *ta_side_name(ta_side s);   /* "left", "right" */
+
+/* ---- the surface (track file: centreline.floor_width, centreline.cross_sections) ---- */
+
+typedef struct {
+    double corner_radius_m;     /* >= 0, <= TA_RIDE_MAX_CORNER_RADIUS_M; < 0.5 m a fillet, >= 0.5 m a bank */
+    double height_m;            /* > 0: top of the wall above the floor */
+} ta_ride_wall;
+
+typedef struct {
+    double station_m;           /* strictly increasing, inside the grade table */
+    ta_ride_wall side[2];       /* indexed by ta_side */
+    int line, col;              /* where it was written (messages) */
+} ta_ride_cross_section;
+
+typedef struct {
+    double floor_width_m;       /* > 0: flat floor between the toes */
+    ta_ride_cross_section *sections;
+    size_t n_sections;          /* >= 1 */
+} ta_ride_surface;
+
+/* The blended cross-section at station s (smootherstep between given
+ * stations, constant outside them); radii not yet clamped to the minimum. */
+void ta_ride_surface_at(const ta_ride_surface *surf, double station_m, ta_ride_wall out[2]);
+
+/* ---- one ride ---------------------------------------------------------------------- */
+
+typedef enum {
+    TA_RIDE_END_FINISH = 0,     /* reached the last station of the grade table */
+    TA_RIDE_END_CONTACT,        /* stopped at the first contact (ta_ride_start.stop_at_contact) */
+    TA_RIDE_END_OVERTOPPED,     /* height above the floor exceeded the wall: left the track */
+    TA_RIDE_END_AIRBORNE,       /* N fell to 0: the sled left the ice */
+    TA_RIDE_END_STOPPED,        /* speed fell below the stop speed */
+    TA_RIDE_END_STATION         /* reached ta_ride_start.stop_station_m */
+} ta_ride_end_kind;
+const char *ta_ride_end_name(ta_ride_end_kind k); /* "finish", "contact", "overtopped", "airborne", "stopped",
+                                                     "station" */
+
+typedef struct {
+    double station_m;           /* > first grade station when from a later point */
+    double lateral_m;           /* q, positive left (on the floor: |q| <= w/2) */
+    double speed_mps;           /* > 0: total speed at the start */
+    double lateral_speed_mps;   /* dq/dt, positive left; |.| < speed */
+    ta_speed_params params;     /* mass, friction, drag area, air density, gravity */
+    double sample_interval_m;   /* > 0: a sample every this many metres of station; 0: no samples */
+    double stop_station_m;      /* > station_m: end there (TA_RIDE_END_STATION); <= 0: ride to the finish */
+    bool stop_at_contact;       /* end at the first contact instead of going on */
+} ta_ride_start;
+
+typedef struct {
+    double station_m, time_s;
+    ta_side side;
+    double speed_mps;
+    double entry_angle_deg;     /* atan(lateral / longitudinal speed), > 0 */
+    double lateral_speed_mps;   /* into the wall, before it is removed */
+} ta_ride_contact;
+
+typedef struct {
+    double from_m, to_m;        /* stretch where the side's corner radius is >= TA_RIDE_BANK_MIN_RADIUS_M */
+    ta_side side;
+    double max_height_m;        /* highest point reached on it, above the floor line */
+    double max_height_station_m;
+    double wall_height_m;       /* the wall's height there */
+} ta_ride_bank;
+
+typedef struct {
+    double station_m, time_s;
+    double lateral_m;           /* horizontal offset y from the centreline, positive left */
+    double height_m;            /* vertical height above the floor line */
+    double speed_mps;
+    double g_load;              /* N / (m g) */
+} ta_ride_sample;
+
+typedef struct {
+    ta_ride_end_kind end;
+    double end_station_m;
+    ta_side end_side;           /* for overtopped */
+    double overtop_by_m;        /* for overtopped: how far above the wall */
+    ta_ride_contact *contacts;  /* in order */
+    size_t n_contacts;
+    ta_ride_bank *banks;        /* one per bank stretch of each side */
+    size_t n_banks;
+    ta_ride_sample *samples;    /* every sample_interval_m from the start, and the end */
+    size_t n_samples;
+    /* the state at the end (to start another ride from it) */
+    double end_lateral_m, end_speed_mps, end_lateral_speed_mps, end_time_s;
+    long steps, rhs_evals;      /* integrator work */
+} ta_ride_result;
+
+/* Ride the surface from start.  TA_ERR_INPUT for a start out of its domain,
+ * TA_ERR_NUMERIC when the integrator fails, TA_ERR_NOMEM.  *out is always
+ * safe to ta_ride_result_free. */
+ta_status ta_ride_run(const ta_centreline *c, const ta_ride_surface *surf, const ta_ride_start *start,
+                      ta_ride_result *out, char *msg, size_t msg_len);
+void ta_ride_result_free(ta_ride_result *r);
+
+/* ---- the entry envelope of one fillet -------------------------------------------------- */
+
+/* The rules' ride block (every default a judgement: tracks/README.md). */
+typedef struct {
+    double window_m;            /* start this far before the section, from the nominal ride's state (60) */
+    double lateral_offset_m;    /* perturb the lateral position by up to this (0.3) */
+    double steering_speed_mps;  /* perturb the lateral velocity by up to this (0.5) */
+    double contact_window_m;    /* a contact within this of the section's station counts (10) */
+} ta_ride_rules;
+void ta_ride_rules_defaults(ta_ride_rules *r);
+
+typedef struct {
+    bool reached;               /* some ride of the box touched that wall within the contact window */
+    double worst_angle_deg;     /* when reached */
+    double speed_mps;           /* of that contact */
+    double station_m;
+    double lateral_offset_m;    /* the perturbation that gives it */
+    double lateral_speed_mps;
+    double friction_coeff, drag_area_m2;
+    int rides;                  /* rides run by the search */
+    /* what the search saw on the way (track-level flags) */
+    bool overtopped;
+    double overtop_station_m, overtop_by_m;
+    ta_side overtop_side;
+    bool airborne;
+    double airborne_station_m;
+} ta_ride_envelope;
+
+/* The worst entry angle over the box (lateral offset, lateral speed, friction
+ * and drag area over the speed model's ranges) of a contact on `side` within
+ * rules->contact_window_m of section_station_m, starting window_m before it
+ * from the nominal ride's state (nominal: the speed model's fastest end from
+ * the start at lateral 0).  Global search then local refinement (NLopt). */
+ta_status ta_ride_envelope_of(const ta_centreline *c, const ta_ride_surface *surf, const ta_speed_model *model,
+                              double gravity_mps2, const ta_ride_rules *rules, double section_station_m,
+                              ta_side side, ta_ride_envelope *out, char *msg, size_t msg_len);
+
+#endif
