@@ -15,6 +15,7 @@
 #include "ta_centreline.h"
 #include "ta_diag.h"
 #include "ta_profile.h"
+#include "ta_ride.h"
 #include "ta_sha256.h"
 #include "ta_status.h"
 
@@ -78,6 +79,10 @@ typedef struct {
     ta_profile *profile;
     char *profile_file;         /* the CSV as opened (relative to the track file), NULL when inline */
     char profile_sha256[TA_SHA256_HEX_LEN + 1]; /* of the CSV's bytes ("" when inline) */
+    /* The wall its fillet is on (`side:`), for the ride (doc/physics.md section 10).
+     * When not given, the inside of the curve that contains its station. */
+    bool has_side;
+    ta_side side;
 } ta_section;
 
 typedef struct {
@@ -99,6 +104,10 @@ typedef struct {
     ta_speed_model speed_model;
     ta_split *timing;
     size_t n_timing;
+    /* The track surface (centreline.floor_width and centreline.cross_sections),
+     * for the ride; only with a centreline. */
+    bool has_surface;
+    ta_ride_surface surface;
 } ta_track;
 
 typedef enum {
@@ -121,6 +130,12 @@ typedef enum {
     TA_CRITERION_ZENITH = 0,    /* zenith height + margin must not exceed the exit wall height */
     TA_CRITERION_NONE = 1       /* no containment check (rule sets that have none) */
 } ta_criterion;
+
+/* Where a section's entry angles come from (rules key entry_angles). */
+typedef enum {
+    TA_ENTRY_STATED = 0,        /* the rules' envelope angle_min_deg..angle_max_deg (the default) */
+    TA_ENTRY_COMPUTED = 1       /* the worst contact of the ride envelope (ta_ride_envelope_of) */
+} ta_entry_angles;
 
 typedef struct {
     char *file;
@@ -151,6 +166,8 @@ typedef struct {
     double max_g_load;
     bool has_design_tolerance;
     double design_tolerance;    /* fraction: design_max below predicted max x (1 - it) is flagged */
+    ta_entry_angles entry_angles;
+    ta_ride_rules ride;         /* the rules' ride block (defaults: ta_ride_rules_defaults) */
 } ta_rules;
 
 /* Load and validate.  On TA_ERR_INPUT every problem found is in diags and *out
