@@ -11,6 +11,14 @@
  *     d(v^2)/ds = 2 g sin theta - 2 mu N/m - (rho C_d A / m) v^2
  *     dt/ds     = 1 / v
  *
+ * The ice can only push.  The normal component in the vertical plane,
+ * g cos theta - v^2 theta', falls below 0 on a crest taken too fast: then the
+ * resultant points out of the channel (a banking beyond 90 degrees) and the
+ * sled leaves the ice (LIFT_OFF).  The point model does not follow a flight:
+ * past the first lift-off the prediction is not a prediction, and the load
+ * there (hypot of the two components) is not a curve load, so the maximum load
+ * is taken over the stations in contact only.
+ *
  * The grade is linear in station between the points of the grade table; the
  * curvature is piecewise linear too (clothoid transitions), so both are linear
  * on every piece between consecutive breakpoints and the right-hand side is
@@ -94,6 +102,12 @@ void ta_speed_params_slowest(const ta_speed_model *m, double gravity_mps2, ta_sp
 
 /* ---- the solver ---------------------------------------------------------------------- */
 
+/* Below this speed the sled has stopped (the solver's default stop_speed_mps).
+ * It is also the lowest start speed the model takes: a sled started at or
+ * below it counts as stopped at the first station, and the loader refuses
+ * start_speed <= TA_SPEED_STOP_MPS. */
+#define TA_SPEED_STOP_MPS 0.01
+
 typedef struct {
     double rel_tol;             /* CVODE relative tolerance on v^2 and t */
     double abs_tol;             /* CVODE absolute tolerance (m^2/s^2 and s) */
@@ -108,7 +122,8 @@ typedef struct {
     double station_m;
     double speed_mps;
     double time_s;              /* from the first grade station */
-    double g_load;              /* N / (m g) */
+    double g_load;              /* N / (m g), the resultant (>= 0) */
+    double normal_g;            /* (g cos theta - v^2 theta') / g, signed: < 0 is lift-off */
     double height_m;            /* z relative to the first grade station (<= 0 downhill) */
 } ta_speed_sample;
 
@@ -125,8 +140,13 @@ typedef struct {
 typedef struct {
     double max_speed_mps;       /* over the whole run, found between samples too */
     double max_speed_station_m;
-    double max_g_load;          /* N / (m g), its maximum, between samples too */
+    double max_g_load;          /* N / (m g), its maximum over the stations in contact
+                                   (normal_g >= 0), between samples too */
     double max_g_load_station_m;
+    bool lift_off;              /* normal_g < 0 somewhere: the sled leaves the ice */
+    double lift_off_station_m;  /* the first station where it does, when lift_off */
+    double min_normal_g;        /* the smallest normal_g, between samples too */
+    double min_normal_station_m;
     bool stopped;               /* the sled stopped before the last station */
     double stopped_at_m;        /* station where it stopped, when stopped */
     double finish_time_s;       /* time at the last station, when not stopped */
@@ -139,9 +159,12 @@ typedef struct {
 
 typedef struct ta_speed_solver ta_speed_solver;
 
-/* One CVODE instance, re-initialised at every piece.  NULL + msg on failure.
- * Not thread-safe: one per thread. */
+/* One CVODE instance, re-initialised at every piece.  NULL + msg on failure
+ * (ta_speed_solver_create_status tells why: TA_ERR_NOMEM, or TA_ERR_NUMERIC
+ * when CVODE cannot be set up).  Not thread-safe: one per thread. */
 ta_speed_solver *ta_speed_solver_create(const ta_speed_settings *settings, char *msg, size_t msg_len);
+ta_speed_solver *ta_speed_solver_create_status(const ta_speed_settings *settings, ta_status *st, char *msg,
+                                               size_t msg_len);
 void ta_speed_solver_free(ta_speed_solver *s);
 const char *ta_speed_error(const ta_speed_solver *s);
 const ta_speed_settings *ta_speed_get_settings(const ta_speed_solver *s);
@@ -150,7 +173,8 @@ const ta_speed_settings *ta_speed_get_settings(const ta_speed_solver *s);
  * at the first station, at every multiple of sample_interval_m from it, at the
  * last station (or the stopping station, with speed 0).  queries[] need not be
  * sorted.  TA_ERR_INPUT for a parameter out of its domain or a query outside
- * the centreline, TA_ERR_NUMERIC when CVODE fails (message in ta_speed_error). */
+ * the centreline, TA_ERR_NOMEM when a buffer cannot grow, TA_ERR_NUMERIC when
+ * CVODE fails (message in ta_speed_error). */
 ta_status ta_speed_predict(ta_speed_solver *s, const ta_centreline *c, const ta_speed_params *p,
                            double sample_interval_m, ta_speed_sample_fn on_sample, void *ctx,
                            ta_speed_query *queries, size_t n_queries, ta_speed_result *out);

@@ -13,12 +13,22 @@
  * not stiff: its only decay rates are the drag rate rho C_d A / m ~ 1e-3 /m and
  * mu kappa ~ 1e-3 /m, far slower than the pieces' lengths of metres.
  *
- * Events (CVODE root-finding, all falling):
- *   g0 = w - v_stop^2   the sled has stopped (uphill outrun): a result
- *   g1 = dw/ds          a local maximum of the speed between samples
- *   g2 = d(N^2)/ds / 2  a local maximum of the load between samples
- * The maxima can also sit at a breakpoint (w' and N jump where theta' does),
- * so both one-sided values at every breakpoint are candidates too.
+ * Events (CVODE root-finding):
+ *   g0 = w - v_stop^2   falling: the sled has stopped (uphill outrun): a result
+ *   g1 = dw/ds          falling: a local maximum of the speed between samples
+ *   g2 = d(N^2)/ds / 2  falling: a local maximum of the load between samples
+ *   g3 = A              either way: the normal component g cos theta - w theta'
+ *                       changes sign (lift-off, landing)
+ *   g4 = dA/ds          rising: a local minimum of the normal component
+ * The extrema can also sit at a breakpoint (w' and N jump where theta' does)
+ * or at the stop, so both one-sided values at every breakpoint and the state
+ * at the stop are candidates too.  A load maximum counts only where the sled
+ * is in contact (A >= 0); at the edge of a lift-off (A = 0) the load |B| is
+ * the contact part's supremum there, so it is a candidate too.
+ *
+ * Cost: the curvature at a station is found by bisection over the curves
+ * (ordered, not overlapping), so building the pieces is O(n log n) in the
+ * number of curves and grade points, and the run is linear in the pieces.
  */
 #include <math.h>
 #include <stdarg.h>
@@ -34,7 +44,7 @@
 #include "ta_centreline.h"
 #include "ta_cvode.h"
 
-enum { NSTATE = 2, NROOT = 3 };
+enum { NSTATE = 2, NROOT = 5 };
 enum { IW, IT };
 #define MERGE_M 1e-9   /* breakpoints closer than this are one (stations are given to mm) */
 
@@ -92,7 +102,7 @@ void ta_speed_settings_defaults(ta_speed_settings *s)
     s->rel_tol = 1e-8;
     s->abs_tol = 1e-8;
     s->max_steps = 100000;
-    s->stop_speed_mps = 0.01;
+    s->stop_speed_mps = TA_SPEED_STOP_MPS;
 }
 
 /* ------------------------------------------------------------------ geometry */
@@ -137,9 +147,23 @@ static double curve_kappa(const ta_curve *cv, double s)
 
 double ta_centreline_curvature(const ta_centreline *c, double s)
 {
-    double k = 0.0;
-    for (size_t i = 0; i < c->n_curves; i++)
-        k = fmax(k, curve_kappa(&c->curves[i], s));
+    /* the last curve starting at or before s, by bisection: the curves are
+     * ordered and do not overlap, so only it and the one before it (which may
+     * end exactly where it starts) can contain s */
+    size_t n = c->n_curves;
+    if (n == 0 || s < c->curves[0].start_m)
+        return 0.0;
+    size_t lo = 0, hi = n;   /* curves[lo].start <= s < curves[hi].start (hi = n: none) */
+    while (hi - lo > 1) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (c->curves[mid].start_m <= s)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    double k = curve_kappa(&c->curves[lo], s);
+    if (lo > 0)
+        k = fmax(k, curve_kappa(&c->curves[lo - 1], s));
     return k;
 }
 
@@ -246,6 +270,7 @@ typedef struct {
     double A, B;              /* N/m = hypot(A, B): A = g cos theta - w theta', B = w kappa */
     double n_per_m;
     double dw;                /* d(w)/ds */
+    double dA;                /* dA/ds */
 } mech;
 
 static void eval_mech(const ta_speed_solver *sv, const piece *p, double s, double w, mech *m)
@@ -264,12 +289,17 @@ static void eval_mech(const ta_speed_solver *sv, const piece *p, double s, doubl
     m->dw = 2.0 * sv->g * m->sin_t - 2.0 * sv->mu * m->n_per_m - sv->drag_rate * w;
 }
 
+/* dA/ds = -g sin theta theta' - w' theta' - w theta'' */
+static double normal_slope(const ta_speed_solver *sv, double w, const mech *m)
+{
+    return -sv->g * m->sin_t * m->dtheta - m->dw * m->dtheta - w * m->ddtheta;
+}
+
 /* d(N^2/m^2)/ds / 2 = A A' + B B' */
 static double load_slope(const ta_speed_solver *sv, const piece *p, double w, const mech *m)
 {
-    double dA = -sv->g * m->sin_t * m->dtheta - m->dw * m->dtheta - w * m->ddtheta;
     double dB = m->dw * m->kappa + w * p->dk;
-    return m->A * dA + m->B * dB;
+    return m->A * normal_slope(sv, w, m) + m->B * dB;
 }
 
 static int rhs(sunrealtype s, N_Vector yv, N_Vector ydot, void *user)
@@ -295,6 +325,8 @@ static int roots(sunrealtype s, N_Vector yv, sunrealtype *gout, void *user)
     gout[0] = y[IW] - sv->w_stop;
     gout[1] = m.dw;
     gout[2] = load_slope(sv, sv->pc, y[IW], &m);
+    gout[3] = m.A;
+    gout[4] = normal_slope(sv, y[IW], &m);
     return 0;
 }
 
@@ -302,9 +334,16 @@ static int roots(sunrealtype s, N_Vector yv, sunrealtype *gout, void *user)
 
 ta_speed_solver *ta_speed_solver_create(const ta_speed_settings *settings, char *msg, size_t msg_len)
 {
+    ta_status st;
+    return ta_speed_solver_create_status(settings, &st, msg, msg_len);
+}
+
+ta_speed_solver *ta_speed_solver_create_status(const ta_speed_settings *settings, ta_status *st, char *msg,
+                                               size_t msg_len)
+{
     ta_speed_solver *sv = calloc(1, sizeof *sv);
     if (!sv) {
-        ta_fail(msg, msg_len, TA_ERR_INPUT, "out of memory creating the speed solver");
+        *st = ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory creating the speed solver");
         return NULL;
     }
     if (settings)
@@ -316,23 +355,26 @@ ta_speed_solver *ta_speed_solver_create(const ta_speed_settings *settings, char 
     int flag = SUNContext_Create(NULL, &sv->sunctx);
     if (flag != 0)
         goto fail;
-    step = "N_VNew_Serial";
     sv->y = N_VNew_Serial(NSTATE, sv->sunctx);
-    if (!sv->y)
-        goto fail;
+    if (!sv->y) {
+        *st = ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory creating the speed solver's state vector");
+        ta_speed_solver_free(sv);
+        return NULL;
+    }
     N_VConst(1.0, sv->y);
     /* the project's CVODE set-up (ta_cvode.h): Adams, fixed point, silent,
      * compiled vector operations */
     sv->cvode = ta_cvode_create(sv->sunctx, rhs, sv->y, sv, sv->settings.rel_tol, sv->settings.abs_tol,
                                 sv->settings.max_steps, NULL, &sv->nls, msg, msg_len);
     if (!sv->cvode) {
+        *st = TA_ERR_NUMERIC;   /* the reason is in msg */
         ta_speed_solver_free(sv);
         return NULL;
     }
     step = "CVodeRootInit";
     if ((flag = CVodeRootInit(sv->cvode, NROOT, roots)) != CV_SUCCESS)
         goto fail;
-    int dirs[NROOT] = { -1, -1, -1 };
+    int dirs[NROOT] = { -1, -1, -1, 0, 1 };
     step = "CVodeSetRootDirection";
     if ((flag = CVodeSetRootDirection(sv->cvode, dirs)) != CV_SUCCESS)
         goto fail;
@@ -340,11 +382,12 @@ ta_speed_solver *ta_speed_solver_create(const ta_speed_settings *settings, char 
     step = "CVodeSetNoInactiveRootWarn";
     if ((flag = CVodeSetNoInactiveRootWarn(sv->cvode)) != CV_SUCCESS)
         goto fail;
+    *st = TA_OK;
     return sv;
 
 fail:;
     char *name = flag ? CVodeGetReturnFlagName(flag) : NULL;
-    ta_fail(msg, msg_len, TA_ERR_INPUT, "could not set up the CVODE integrator: %s failed (%s)", step,
+    *st = ta_fail(msg, msg_len, TA_ERR_NUMERIC, "could not set up the CVODE integrator: %s failed (%s)", step,
             name ? name : "returned NULL");
     free(name);
     ta_speed_solver_free(sv);
@@ -396,8 +439,11 @@ static ta_status check_params(ta_speed_solver *sv, const ta_centreline *c, const
         bad = "air density must be >= 0 kg/m^3", got = p->air_density_kgpm3;
     else if (!(isfinite(p->gravity_mps2) && p->gravity_mps2 > 0.0))
         bad = "gravity must be > 0 m/s^2", got = p->gravity_mps2;
-    else if (!(c->n_grade >= 2 && isfinite(c->start_speed_mps) && c->start_speed_mps > sv->settings.stop_speed_mps))
-        bad = "the centreline needs two grade points and a start speed above the stopping speed",
+    else if (c->n_grade < 2)
+        bad = "the centreline needs at least two grade points", got = (double)c->n_grade;
+    else if (!(isfinite(c->start_speed_mps) && c->start_speed_mps > sv->settings.stop_speed_mps))
+        bad = "the start speed must be above the stopping speed (the solver's stop_speed_mps, 0.01 m/s by "
+              "default): at or below it the sled counts as stopped at the first station",
         got = c->start_speed_mps;
     for (size_t i = 1; !bad && i < c->n_grade; i++)
         if (!(c->grade[i].station_m - c->grade[i - 1].station_m > 1e3 * MERGE_M))
@@ -418,6 +464,7 @@ static void fill_sample(const ta_speed_solver *sv, const piece *p, double s, dou
     out->speed_mps = sqrt(fmax(w, 0.0));
     out->time_s = t;
     out->g_load = m.n_per_m / sv->g;
+    out->normal_g = m.A / sv->g;
     out->height_m = p->z0 + height_change(p->a, s, p->G0, m.G);
 }
 
@@ -504,6 +551,33 @@ static void candidate(double value, double station, double *best, double *best_s
     }
 }
 
+/* The extrema of one run, in m^2/s^2 and m/s^2 (scaled at the end). */
+typedef struct {
+    double w_max, w_max_at;
+    double n_max, n_max_at;     /* the load, in contact only */
+    double a_min, a_min_at;     /* the normal component A */
+    bool lift_off;
+    double lift_off_at;
+} extrema;
+
+/* The state (s, w) with its mechanics m as a candidate for every extremum.
+ * edge: a root of A (the edge of a lift-off), where the load counts as in
+ * contact whatever the sign of A's rounding. */
+static void candidates(extrema *e, double s, double w, const mech *m, bool edge)
+{
+    candidate(w, s, &e->w_max, &e->w_max_at);
+    if (m->A >= 0.0 || edge)
+        candidate(edge ? fabs(m->B) : m->n_per_m, s, &e->n_max, &e->n_max_at);
+    if (-m->A > -e->a_min) {
+        e->a_min = m->A;
+        e->a_min_at = s;
+    }
+    if (m->A < 0.0 && !edge && !e->lift_off) {
+        e->lift_off = true;
+        e->lift_off_at = s;
+    }
+}
+
 ta_status ta_speed_predict(ta_speed_solver *sv, const ta_centreline *c, const ta_speed_params *p,
                            double sample_interval_m, ta_speed_sample_fn on_sample, void *ctx,
                            ta_speed_query *queries, size_t n_queries, ta_speed_result *out)
@@ -542,7 +616,7 @@ ta_status ta_speed_predict(ta_speed_solver *sv, const ta_centreline *c, const ta
     double *y = N_VGetArrayPointer(sv->y);
     y[IW] = c->start_speed_mps * c->start_speed_mps;
     y[IT] = 0.0;
-    double w_max = -1.0, w_max_at = first, n_max = -1.0, n_max_at = first;
+    extrema ex = { -1.0, first, -1.0, first, INFINITY, first, false, first };
     long steps_total = 0, rhs_total = 0;
     double s = first;
 
@@ -552,8 +626,7 @@ ta_status ta_speed_predict(ta_speed_solver *sv, const ta_centreline *c, const ta
         sv->pc = pc;
         mech m;
         eval_mech(sv, pc, pc->a, y[IW], &m);
-        candidate(y[IW], pc->a, &w_max, &w_max_at);
-        candidate(m.n_per_m, pc->a, &n_max, &n_max_at);
+        candidates(&ex, pc->a, y[IW], &m, false);
         while (next_output(&o) <= pc->a + MERGE_M)
             emit_at(sv, &o, pc, next_output(&o), y[IW], y[IT]);
 
@@ -575,14 +648,17 @@ ta_status ta_speed_predict(ta_speed_solver *sv, const ta_centreline *c, const ta
             if (flag < 0)
                 return fail_numeric(sv, "integration failed", flag, s);
             if (flag == CV_ROOT_RETURN) {
-                int found[NROOT] = { 0, 0, 0 };
+                int found[NROOT] = { 0, 0, 0, 0, 0 };
                 if ((flag = CVodeGetRootInfo(sv->cvode, found)) != CV_SUCCESS)
                     return fail_numeric(sv, "root information unavailable", flag, s);
                 eval_mech(sv, pc, s, y[IW], &m);
-                if (found[1])
-                    candidate(y[IW], s, &w_max, &w_max_at);
-                if (found[2])
-                    candidate(m.n_per_m, s, &n_max, &n_max_at);
+                /* every kind of root is a candidate for every extremum: a
+                 * candidate that is not an extremum never beats the true one */
+                candidates(&ex, s, y[IW], &m, found[3] != 0);
+                if (found[3] && found[3] < 0 && !ex.lift_off) {
+                    ex.lift_off = true;   /* A falls through 0 here */
+                    ex.lift_off_at = s;
+                }
                 if (found[0]) {
                     stopped = true;
                     break;
@@ -609,6 +685,11 @@ ta_status ta_speed_predict(ta_speed_solver *sv, const ta_centreline *c, const ta
             eval_mech(sv, pc, s, y[IW], &m);
             double ds = m.dw < 0.0 ? y[IW] / -m.dw : 0.0;
             double s_stop = fmin(s + ds, pc->b);
+            /* the stretch from the stop event to the standstill: the load
+             * there is the largest where it rises towards the stop */
+            candidates(&ex, s, y[IW], &m, false);
+            eval_mech(sv, pc, s_stop, 0.0, &m);
+            candidates(&ex, s_stop, 0.0, &m, false);
             if (o.sampling && !o.last_done) {
                 /* v falls as sqrt(s_stop - s): the time to stop is 2 ds / v */
                 ta_speed_sample smp;
@@ -621,8 +702,7 @@ ta_status ta_speed_predict(ta_speed_solver *sv, const ta_centreline *c, const ta
             break;
         }
         eval_mech(sv, pc, pc->b, y[IW], &m);
-        candidate(y[IW], pc->b, &w_max, &w_max_at);
-        candidate(m.n_per_m, pc->b, &n_max, &n_max_at);
+        candidates(&ex, pc->b, y[IW], &m, false);
         if (final_piece) {
             while (next_output(&o) <= pc->b + MERGE_M)
                 emit_at(sv, &o, pc, next_output(&o), y[IW], y[IT]);
@@ -630,10 +710,15 @@ ta_status ta_speed_predict(ta_speed_solver *sv, const ta_centreline *c, const ta
             out->finish_speed_mps = sqrt(y[IW]);
         }
     }
-    out->max_speed_mps = sqrt(w_max);
-    out->max_speed_station_m = w_max_at;
-    out->max_g_load = n_max / sv->g;
-    out->max_g_load_station_m = n_max_at;
+    out->max_speed_mps = sqrt(ex.w_max);
+    out->max_speed_station_m = ex.w_max_at;
+    /* never in contact at all: no load to report (the lift-off says why) */
+    out->max_g_load = ex.n_max >= 0.0 ? ex.n_max / sv->g : 0.0;
+    out->max_g_load_station_m = ex.n_max_at;
+    out->lift_off = ex.lift_off;
+    out->lift_off_station_m = ex.lift_off ? ex.lift_off_at : NAN;
+    out->min_normal_g = ex.a_min / sv->g;
+    out->min_normal_station_m = ex.a_min_at;
     out->steps = steps_total;
     out->rhs_evals = rhs_total;
     if (!isfinite(out->max_speed_mps) || !isfinite(out->max_g_load) ||
