@@ -61,22 +61,33 @@ typedef struct {
     double rms_residual_s;
     size_t n_splits;
     double *predicted_s;            /* per split, in the track's order */
+    int dof;                        /* degrees of freedom: splits - fitted parameters */
+    double t95;                     /* Student's t_{0.975, dof}: the 95% interval is +- t95 standard
+                                       errors (12.7 for 1 dof); NaN when !has_stderr */
     double max_speed_mps;           /* predicted with the fitted values */
+    double max_speed_station_m;     /* where */
     double max_speed_stderr_mps;    /* propagated from the covariance; NaN when !has_stderr */
-    int evaluations;                /* predictions the optimiser asked for */
-    const char *method;             /* "NLopt LN_BOBYQA" */
+    double last_split_m;            /* station of the last split */
+    bool max_speed_extrapolated;    /* the maximum lies beyond the last split: the splits do not
+                                       constrain the speed there, the model alone gives it */
+    int evaluations;                /* speed predictions the fit ran */
+    int iterations;                 /* Levenberg-Marquardt iterations */
+    const char *method;             /* TA_CALIB_METHOD */
 } ta_calibration;
 
+/* Student's t_{0.975, dof} (two-sided 95%), NaN for dof < 1. */
+double ta_student_t95(int dof);
+
 /* Fit to the track's timing.  TA_ERR_INPUT: no centreline, fewer than 2 splits,
- * nothing to fit.  TA_ERR_NUMERIC: the fit did not converge, a parameter ended
- * on its bound, or the Jacobian is singular (the reason is in msg). */
+ * nothing to fit.  TA_ERR_NUMERIC: no parameters within the ranges fit the
+ * splits (the fit ends on a bound, cannot step without stopping the sled, or
+ * cannot tell the parameters apart), with the residual and the point in msg;
+ * TA_ERR_NOMEM. */
 ta_status ta_calibrate(const ta_track *t, const ta_calib_options *o, ta_calibration *out, char *msg,
                        size_t msg_len);
 void ta_calibration_free(ta_calibration *c);
 
-#define TA_CALIB_METHOD "NLopt LN_BOBYQA on the sum of squared split-time residuals"
-#define TA_CALIB_MAX_EVALS 2000
-#define TA_CALIB_XTOL_REL 1e-9
+#define TA_CALIB_METHOD "Levenberg-Marquardt on the split-time residuals, forward-difference Jacobian"
 #define TA_CALIB_FRICTION_MAX 0.1     /* bounds of the fit, those of the loader */
 #define TA_CALIB_DRAG_AREA_MAX_M2 2.0
 

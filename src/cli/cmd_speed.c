@@ -119,6 +119,12 @@ static void speed_json(FILE *out, const ta_track *t, const ta_speed_profile *p)
     ta_json_number(out, r->max_g_load);
     fputs(",\n  \"max_g_load_station_m\": ", out);
     ta_json_number(out, r->max_g_load_station_m);
+    fputs(",\n  \"min_normal_g\": ", out);
+    ta_json_number(out, r->min_normal_g);
+    fputs(",\n  \"min_normal_station_m\": ", out);
+    ta_json_number(out, r->min_normal_station_m);
+    fprintf(out, ",\n  \"lift_off\": %s,\n  \"lift_off_station_m\": ", r->lift_off ? "true" : "false");
+    ta_json_number(out, r->lift_off ? r->lift_off_station_m : NAN);
     fputs(",\n", out);
     write_params_json(out, &p->params, "  ");
     fputs(",\n  \"stations\": [", out);
@@ -132,6 +138,8 @@ static void speed_json(FILE *out, const ta_track *t, const ta_speed_profile *p)
         ta_json_number(out, s->time_s);
         fputs(", \"g_load\": ", out);
         ta_json_number(out, s->g_load);
+        fputs(", \"normal_g\": ", out);
+        ta_json_number(out, s->normal_g);
         fputs("}", out);
     }
     fputs("\n  ],\n  \"sections\": [", out);
@@ -156,10 +164,11 @@ static void speed_json(FILE *out, const ta_track *t, const ta_speed_profile *p)
 
 static void speed_csv(FILE *out, const ta_speed_profile *p)
 {
-    fputs("station_m,speed_mps,time_s,g_load\n", out);
+    fputs("station_m,speed_mps,time_s,g_load,normal_g\n", out);
     for (size_t i = 0; i < p->n_samples; i++) {
         const ta_speed_sample *s = &p->samples[i];
-        fprintf(out, "%.10g,%.10g,%.10g,%.10g\n", s->station_m, s->speed_mps, s->time_s, s->g_load);
+        fprintf(out, "%.10g,%.10g,%.10g,%.10g,%.10g\n", s->station_m, s->speed_mps, s->time_s, s->g_load,
+                s->normal_g);
     }
 }
 
@@ -180,7 +189,14 @@ static void speed_text(FILE *out, const ta_track *t, const ta_speed_profile *p, 
     write_params_text(out, &p->params);
     fprintf(out, "max speed:  %.2f m/s (%.1f km/h) at station %.1f m\n", r->max_speed_mps, 3.6 * r->max_speed_mps,
             r->max_speed_station_m);
-    fprintf(out, "max load:   %.2f g at station %.1f m\n", r->max_g_load, r->max_g_load_station_m);
+    fprintf(out, "max load:   %.2f g at station %.1f m (where the sled is on the ice)\n", r->max_g_load,
+            r->max_g_load_station_m);
+    fprintf(out, "min normal: %.2f g at station %.1f m (g cos theta - v^2 theta', over g)\n", r->min_normal_g,
+            r->min_normal_station_m);
+    if (r->lift_off)
+        fprintf(out, "LIFT_OFF at station %.1f m: the normal component falls below 0 on a crest and the sled "
+                     "leaves the ice; the point model does not follow a flight, so the prediction past it is "
+                     "not physical\n", r->lift_off_station_m);
     if (r->stopped)
         fprintf(out, "the sled STOPS at station %.2f m, before the end of the centreline\n", r->stopped_at_m);
     else
@@ -202,12 +218,12 @@ static void speed_text(FILE *out, const ta_track *t, const ta_speed_profile *p, 
                 fputs("  not reached (the sled stops before it)\n", out);
         }
     }
-    fprintf(out, "\nalong the centreline (every %g m):\n  station m   speed m/s    km/h    time s   g-load\n",
-            p->interval_m);
+    fprintf(out, "\nalong the centreline (every %g m):\n"
+                 "  station m   speed m/s    km/h    time s   g-load  normal g\n", p->interval_m);
     for (size_t i = 0; i < p->n_samples; i++) {
         const ta_speed_sample *s = &p->samples[i];
-        fprintf(out, "  %9.1f   %9.2f  %6.1f  %8.3f   %6.2f\n", s->station_m, s->speed_mps, 3.6 * s->speed_mps,
-                s->time_s, s->g_load);
+        fprintf(out, "  %9.1f   %9.2f  %6.1f  %8.3f   %6.2f  %8.2f\n", s->station_m, s->speed_mps,
+                3.6 * s->speed_mps, s->time_s, s->g_load, s->normal_g);
     }
 }
 

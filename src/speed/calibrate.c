@@ -2,32 +2,41 @@
  * calibrate.c - friction and drag area fitted to split times (issue 11), as
  * Mossner et al. (2011) identified their model on Whistler timing.
  *
- * The fit: minimise S(p) = sum_i (t_pred(s_i; p) - t_i)^2 over p = (mu, C_d A)
- * (or one of them) with NLopt LN_BOBYQA inside [0, 0.1] x [0, 2] m^2, the
- * variables scaled to O(1) (mu / 0.005, C_d A / 0.1) so that one relative x
- * tolerance suits both.  The predictions use rtol 1e-11, so that S is smooth
- * far below the finite-difference steps of the Jacobian.
+ * The fit: minimise S(p) = sum_i r_i(p)^2, r_i = t_pred(s_i; p) - t_i, over
+ * p = (mu, C_d A) (or one of them) inside [0, 0.1] x [0, 2] m^2, by
+ * Levenberg-Marquardt: at x (the variables scaled to O(1), mu / 0.005 and
+ * C_d A / 0.1) solve (J^T J + lambda diag(J^T J)) d = -J^T r, accept x + d
+ * (clamped into the box) when it lowers S and shrink lambda, else grow lambda
+ * and solve again.  J_ij = d t_pred_i / d x_j by forward differences (step
+ * 1e-4 of the scale), so one iteration costs k + 1 predictions; the problem
+ * is nearly linear (split times are smooth and close to linear in mu and
+ * C_d A), so from the middle of the ranges it converges in about 3 iterations.
+ * It stops when the step is below 1e-9 of the scale.  The predictions use
+ * rtol 1e-11: the differences (about 5e-4 s per step) then carry ~1e-6
+ * relative integration noise and the step's truncation error is ~1e-4 relative.
  *
- * Uncertainty: the Jacobian J_ij = d t_pred_i / d p_j by central differences
- * at the optimum (step 1e-4 of the parameter's scale), the residual variance
- * sigma^2 = S / (n - k), the covariance sigma^2 (J^T J)^-1 (the usual
- * linearised least-squares estimate); the maximum speed's standard error is
- * sqrt(g^T C g) with g = d v_max / d p by the same differences.
+ * Uncertainty: the Jacobian of the last iteration (at the optimum to the step
+ * tolerance) gives the usual linearised least-squares covariance
+ * sigma^2 (J^T J)^-1 with sigma^2 = S / (n - k); the maximum speed's standard
+ * error is sqrt(g^T C g) with g = d v_max / d p by the same differences.
+ * With n - k degrees of freedom the 95% interval is t_{0.975, n-k} standard
+ * errors wide (Student's t): 12.7 for 1 degree of freedom, 1.96 in the limit.
  */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include <nlopt.h>
-
 #include "ta_speed.h"
 
 static const double SCALE[2] = { 0.005, 0.1 };   /* typical friction, drag area (m^2) */
 static const double UPPER[2] = { TA_CALIB_FRICTION_MAX, TA_CALIB_DRAG_AREA_MAX_M2 };
-#define FD_STEP 1e-4        /* of SCALE: central differences for J and dv_max/dp */
+#define FD_STEP 1e-4        /* of SCALE: forward differences for J and dv_max/dp */
 #define BOUND_TOL 1e-6      /* of SCALE: a fitted value this close to a bound sits on it */
-#define STOPPED_PENALTY 1e6 /* s^2 per split not reached: far above any real residual */
+#define XTOL 1e-9           /* of SCALE: a step this small has converged */
+#define LAMBDA0 1e-9        /* Marquardt's damping, relative to diag(J^T J): nearly Gauss-Newton */
+#define LAMBDA_MAX 1e12     /* beyond it no step lowers S: the fit is stuck */
+#define MAX_ITER 100
 
 typedef struct {
     const ta_track *t;
@@ -37,9 +46,7 @@ typedef struct {
     int k;                  /* number of variables */
     ta_speed_query *q;
     int evals;
-    nlopt_opt opt;
-    ta_status st;           /* first failure inside the objective */
-    char msg[256];
+    char msg[256];          /* the last failed prediction's reason */
 } fit_ctx;
 
 static void set_param(ta_speed_params *p, int which, double v)
@@ -55,45 +62,90 @@ static double get_param(const ta_speed_params *p, int which)
     return which == 0 ? p->friction_coeff : p->drag_area_m2;
 }
 
-/* Predict the split times (into q) and the maximum speed at p. */
-static ta_status predict(fit_ctx *f, const ta_speed_params *p, double *vmax)
-{
-    ta_speed_result r;
-    for (size_t i = 0; i < f->t->n_timing; i++)
-        f->q[i].station_m = f->t->timing[i].station_m;
-    ta_status st = ta_speed_predict(f->sv, &f->t->centreline, p, 0.0, NULL, NULL, f->q, f->t->n_timing, &r);
-    if (st != TA_OK && f->st == TA_OK) {
-        f->st = st;
-        snprintf(f->msg, sizeof f->msg, "%s", ta_speed_error(f->sv));
-    }
-    if (vmax)
-        *vmax = r.max_speed_mps;
-    return st;
-}
+static const char *param_name(int which) { return which == 0 ? "friction" : "drag area"; }
 
-static double objective(unsigned n, const double *x, double *grad, void *data)
+static ta_speed_params params_at(const fit_ctx *f, const double *x)
 {
-    (void)n;
-    (void)grad;   /* derivative-free */
-    fit_ctx *f = data;
-    f->evals++;
     ta_speed_params p = f->base;
     for (int j = 0; j < f->k; j++)
         set_param(&p, f->idx[j], x[j] * SCALE[f->idx[j]]);
-    if (predict(f, &p, NULL) != TA_OK) {
-        nlopt_force_stop(f->opt);
-        return HUGE_VAL;
+    return p;
+}
+
+/* Predict the split times at x into t_out (n), the maximum speed into *vmax and
+ * its station into *vmax_at (either may be NULL).  Returns the status; a split
+ * the sled never reaches is TA_ERR_INPUT with *unreached its index. */
+static ta_status predict(fit_ctx *f, const double *x, double *t_out, double *vmax, double *vmax_at,
+                         size_t *unreached)
+{
+    ta_speed_params p = params_at(f, x);
+    ta_speed_result r;
+    size_t n = f->t->n_timing;
+    for (size_t i = 0; i < n; i++)
+        f->q[i].station_m = f->t->timing[i].station_m;
+    f->evals++;
+    ta_status st = ta_speed_predict(f->sv, &f->t->centreline, &p, 0.0, NULL, NULL, f->q, n, &r);
+    if (st != TA_OK) {
+        snprintf(f->msg, sizeof f->msg, "%s", ta_speed_error(f->sv));
+        return st == TA_ERR_INPUT ? TA_ERR_NUMERIC : st;
     }
+    for (size_t i = 0; i < n; i++) {
+        if (!f->q[i].reached) {
+            if (unreached)
+                *unreached = i;
+            return TA_ERR_INPUT;
+        }
+        t_out[i] = f->q[i].at.time_s;
+    }
+    if (vmax)
+        *vmax = r.max_speed_mps;
+    if (vmax_at)
+        *vmax_at = r.max_speed_station_m;
+    return TA_OK;
+}
+
+static double sum_sq(const fit_ctx *f, const double *tp)
+{
     double s = 0.0;
     for (size_t i = 0; i < f->t->n_timing; i++) {
-        if (!f->q[i].reached) {
-            s += STOPPED_PENALTY;
-            continue;
-        }
-        double r = f->q[i].at.time_s - f->t->timing[i].time_s;
+        double r = tp[i] - f->t->timing[i].time_s;
         s += r * r;
     }
     return s;
+}
+
+/* Solve the k x k system a d = b (k = 1 or 2).  Returns false when singular. */
+static bool solve(int k, double a[2][2], const double *b, double *d)
+{
+    if (k == 1) {
+        if (!(a[0][0] > 0.0) || !isfinite(a[0][0]))
+            return false;
+        d[0] = b[0] / a[0][0];
+        return true;
+    }
+    double det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+    if (!(det > 1e-12 * a[0][0] * a[1][1]) || !isfinite(det))
+        return false;
+    d[0] = (a[1][1] * b[0] - a[0][1] * b[1]) / det;
+    d[1] = (a[0][0] * b[1] - a[1][0] * b[0]) / det;
+    return true;
+}
+
+double ta_student_t95(int dof)
+{
+    /* t_{0.975, dof}: the two-sided 95% quantile of Student's t (standard
+     * tables, e.g. NIST/SEMATECH e-Handbook 1.3.6.7.2), to 3 decimals; beyond
+     * 30 the Cornish-Fisher expansion about z = 1.959964, within 1e-4 there */
+    static const double T[30] = { 12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+                                  2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
+                                  2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042 };
+    if (dof < 1)
+        return NAN;
+    if (dof <= 30)
+        return T[dof - 1];
+    double z = 1.959963985, n = (double)dof, z2 = z * z;
+    return z + z * (z2 + 1.0) / (4.0 * n) + z * ((5.0 * z2 + 16.0) * z2 + 3.0) / (96.0 * n * n) +
+           z * (((3.0 * z2 + 19.0) * z2 + 17.0) * z2 - 15.0) / (384.0 * n * n * n);
 }
 
 void ta_calib_options_defaults(const ta_track *t, ta_calib_options *o)
@@ -105,7 +157,22 @@ void ta_calib_options_defaults(const ta_track *t, ta_calib_options *o)
     o->base.drag_area_m2 = 0.5 * (t->speed_model.drag_area_m2.lo + t->speed_model.drag_area_m2.hi);
 }
 
-static const char *param_name(int which) { return which == 0 ? "friction" : "drag area"; }
+/* "friction within [0, 0.1] and drag area within [0, 2] m^2" for the fitted ones */
+static void ranges_text(const fit_ctx *f, char *buf, size_t len)
+{
+    if (f->k == 2)
+        snprintf(buf, len, "no friction within [0, %g] and drag area within [0, %g] m^2", UPPER[0], UPPER[1]);
+    else
+        snprintf(buf, len, "no %s within [0, %g]%s", param_name(f->idx[0]), UPPER[f->idx[0]],
+                 f->idx[0] == 1 ? " m^2" : "");
+}
+
+/* "friction 0.0045, drag area 0.085 m^2" at x */
+static void point_text(const fit_ctx *f, const double *x, char *buf, size_t len)
+{
+    ta_speed_params p = params_at(f, x);
+    snprintf(buf, len, "friction %.6g, drag area %.6g m^2", p.friction_coeff, p.drag_area_m2);
+}
 
 ta_status ta_calibrate(const ta_track *t, const ta_calib_options *o, ta_calibration *out, char *msg,
                        size_t msg_len)
@@ -113,13 +180,14 @@ ta_status ta_calibrate(const ta_track *t, const ta_calib_options *o, ta_calibrat
     memset(out, 0, sizeof *out);
     out->method = TA_CALIB_METHOD;
     out->friction_stderr = out->drag_area_stderr_m2 = out->max_speed_stderr_mps = NAN;
+    out->t95 = NAN;
     if (!t->has_centreline) {
         return ta_fail(msg, msg_len, TA_ERR_INPUT, "track '%s' (%s) has no centreline", t->name, t->file);
     }
     if (t->n_timing < 2) {
         return ta_fail(msg, msg_len, TA_ERR_INPUT,
-                     "track '%s' (%s) has %zu timing splits; calibration needs at least 2", t->name,
-                 t->file, t->n_timing);
+                       "track '%s' (%s) has %zu timing splits; calibration needs at least 2", t->name, t->file,
+                       t->n_timing);
     }
     fit_ctx f = { 0 };
     f.t = t;
@@ -133,157 +201,204 @@ ta_status ta_calibrate(const ta_track *t, const ta_calib_options *o, ta_calibrat
     }
     out->fitted[0] = o->fit_friction;
     out->fitted[1] = o->fit_drag_area;
-    out->n_splits = t->n_timing;
+    const size_t n = t->n_timing;
+    out->n_splits = n;
+    out->last_split_m = t->timing[n - 1].station_m;
 
     ta_speed_settings set;
     ta_speed_settings_defaults(&set);
     set.rel_tol = 1e-11;
     set.abs_tol = 1e-11;
-    char smsg[256];
-    f.sv = ta_speed_solver_create(&set, smsg, sizeof smsg);
-    f.q = calloc(t->n_timing, sizeof *f.q);
-    out->predicted_s = calloc(t->n_timing, sizeof *out->predicted_s);
-    nlopt_opt opt = nlopt_create(NLOPT_LN_BOBYQA, (unsigned)f.k);
-    f.opt = opt;
+    char smsg[256] = "";
     ta_status st = TA_OK;
-    if (!f.sv || !f.q || !out->predicted_s || !opt) {
-        st = ta_fail(msg, msg_len, f.sv ? TA_ERR_NOMEM : TA_ERR_NUMERIC, "%s", f.sv ? "out of memory" : smsg);
+    f.sv = ta_speed_solver_create_status(&set, &st, smsg, sizeof smsg);
+    f.q = calloc(n, sizeof *f.q);
+    out->predicted_s = calloc(n, sizeof *out->predicted_s);
+    /* work: t at x, t at the trial point, and k columns of t at x + h e_j */
+    double *work = calloc((2 + 2) * n, sizeof *work);
+    if (!f.sv || !f.q || !out->predicted_s || !work) {
+        st = f.sv ? ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory calibrating")
+                  : ta_fail(msg, msg_len, st, "%s", smsg);
         goto done;
     }
+    double *tx = work, *ttry = work + n, *tj[2] = { work + 2 * n, work + 3 * n };
+    char where[160], range[160];
+    ranges_text(&f, range, sizeof range);
 
-    double x[2], lb[2] = { 0.0, 0.0 }, ub[2];
+    double x[2], ub[2];
     for (int j = 0; j < f.k; j++) {
         int w = f.idx[j];
         ub[j] = UPPER[w] / SCALE[w];
         x[j] = fmin(fmax(get_param(&o->base, w) / SCALE[w], 0.05), ub[j]);
     }
-    double best = HUGE_VAL;
-    nlopt_set_lower_bounds(opt, lb);
-    nlopt_set_upper_bounds(opt, ub);
-    nlopt_set_min_objective(opt, objective, &f);
-    nlopt_set_xtol_rel(opt, TA_CALIB_XTOL_REL);
-    nlopt_set_maxeval(opt, TA_CALIB_MAX_EVALS);
-    nlopt_result res = nlopt_optimize(opt, x, &best);
+    size_t unreached = 0;
+    double vmax = 0.0, vmax_at = 0.0, vj[2] = { 0.0, 0.0 };
+    st = predict(&f, x, tx, &vmax, &vmax_at, &unreached);
+    if (st == TA_ERR_INPUT) {
+        point_text(&f, x, where, sizeof where);
+        st = ta_fail(msg, msg_len, TA_ERR_NUMERIC,
+                     "the fit cannot start: at its start values (%s) the sled stops before the split at %g m",
+                     where, t->timing[unreached].station_m);
+        goto done;
+    }
+    if (st != TA_OK) {
+        st = ta_fail(msg, msg_len, st, "the fit failed: a prediction failed: %s", f.msg);
+        goto done;
+    }
+    double S = sum_sq(&f, tx);
+    double lambda = LAMBDA0;
+    double jtj[2][2] = { { 0, 0 }, { 0, 0 } };
+    bool converged = false, stuck = false;
+    int iter = 0;
+    for (; iter < MAX_ITER && !converged && !stuck; iter++) {
+        /* the Jacobian at x by forward differences */
+        for (int j = 0; j < f.k; j++) {
+            double xp[2] = { x[0], x[1] };
+            /* step inwards at the upper bound, so that the point stays in the box */
+            double h = x[j] + FD_STEP <= ub[j] ? FD_STEP : -FD_STEP;
+            xp[j] += h;
+            st = predict(&f, xp, tj[j], &vj[j], NULL, &unreached);
+            if (st != TA_OK) {
+                point_text(&f, xp, where, sizeof where);
+                st = st == TA_ERR_INPUT
+                         ? ta_fail(msg, msg_len, TA_ERR_NUMERIC,
+                                   "%s fit these splits: at %s the sled stops before the split at %g m "
+                                   "(rms residual %.4g s at the best point found)",
+                                   range, where, t->timing[unreached].station_m, sqrt(S / (double)n))
+                         : ta_fail(msg, msg_len, st, "the fit failed: a prediction failed: %s", f.msg);
+                goto done;
+            }
+            for (size_t i = 0; i < n; i++)
+                tj[j][i] = (tj[j][i] - tx[i]) / h;
+            vj[j] = (vj[j] - vmax) / h;
+        }
+        double g[2] = { 0.0, 0.0 };
+        for (int j = 0; j < f.k; j++) {
+            for (size_t i = 0; i < n; i++)
+                g[j] += tj[j][i] * (tx[i] - t->timing[i].time_s);
+            for (int l = 0; l < f.k; l++) {
+                jtj[j][l] = 0.0;
+                for (size_t i = 0; i < n; i++)
+                    jtj[j][l] += tj[j][i] * tj[l][i];
+            }
+        }
+        /* damped steps until one lowers S */
+        for (;;) {
+            double a[2][2] = { { jtj[0][0] * (1.0 + lambda), jtj[0][1] },
+                               { jtj[1][0], jtj[1][1] * (1.0 + lambda) } };
+            double b[2] = { -g[0], -g[1] }, d[2] = { 0.0, 0.0 };
+            if (!solve(f.k, a, b, d)) {
+                stuck = true;   /* a singular J^T J: reported below */
+                break;
+            }
+            double xt[2] = { x[0], x[1] }, step = 0.0;
+            for (int j = 0; j < f.k; j++) {
+                xt[j] = fmin(fmax(x[j] + d[j], 0.0), ub[j]);
+                step = fmax(step, fabs(xt[j] - x[j]));
+            }
+            if (step <= XTOL) {
+                converged = true;   /* no step left to take: x is the optimum */
+                break;
+            }
+            double vt = 0.0, vt_at = 0.0;
+            st = predict(&f, xt, ttry, &vt, &vt_at, &unreached);
+            if (st != TA_OK && st != TA_ERR_INPUT) {
+                st = ta_fail(msg, msg_len, st, "the fit failed: a prediction failed: %s", f.msg);
+                goto done;
+            }
+            double St = st == TA_OK ? sum_sq(&f, ttry) : INFINITY;   /* a stop is rejected */
+            st = TA_OK;
+            if (St < S) {
+                memcpy(x, xt, sizeof x);
+                memcpy(tx, ttry, n * sizeof *tx);
+                vmax = vt;
+                vmax_at = vt_at;
+                S = St;
+                lambda = fmax(lambda * 0.1, 1e-12);
+                break;
+            }
+            lambda = fmax(lambda * 10.0, 1e-6);
+            if (lambda > LAMBDA_MAX) {
+                stuck = true;
+                break;
+            }
+        }
+    }
     out->evaluations = f.evals;
-    if (f.st != TA_OK) {
-        st = ta_fail(msg, msg_len, f.st == TA_ERR_INPUT ? TA_ERR_NUMERIC : f.st,
-                     "the fit failed: a prediction failed: %s", f.msg);
+    out->iterations = iter;
+    const double rms = sqrt(S / (double)n);
+    point_text(&f, x, where, sizeof where);
+    if (!converged) {
+        double e[2] = { 1.0, 1.0 }, tmp[2];
+        if (!solve(f.k, jtj, e, tmp))
+            st = ta_fail(msg, msg_len, TA_ERR_NUMERIC,
+                         "%s fit these splits: the split times do not tell the parameters apart (singular "
+                         "Jacobian at %s, rms residual %.4g s); fix one of them with an option",
+                         range, where, rms);
+        else if (iter >= MAX_ITER)
+            st = ta_fail(msg, msg_len, TA_ERR_NUMERIC,
+                         "%s fit these splits: no convergence in %d iterations (at %s, rms residual %.4g s)",
+                         range, MAX_ITER, where, rms);
+        else
+            st = ta_fail(msg, msg_len, TA_ERR_NUMERIC,
+                         "%s fit these splits: no step from %s lowers the residual (rms %.4g s) without "
+                         "stopping the sled before a split",
+                         range, where, rms);
         goto done;
     }
-    if (res == NLOPT_MAXEVAL_REACHED || res < 0) {
-        st = ta_fail(msg, msg_len, TA_ERR_NUMERIC, "the fit did not converge: NLopt %s after %d evaluations",
-                 res == NLOPT_MAXEVAL_REACHED ? "reached its evaluation budget" : nlopt_result_to_string(res),
-                 f.evals);
-        goto done;
-    }
-    out->params = o->base;
+    out->params = params_at(&f, x);
     for (int j = 0; j < f.k; j++) {
         int w = f.idx[j];
-        set_param(&out->params, w, x[j] * SCALE[w]);
         if (x[j] < BOUND_TOL || x[j] > ub[j] - BOUND_TOL) {
             st = ta_fail(msg, msg_len, TA_ERR_NUMERIC,
-                         "the fit did not converge to an interior optimum: %s ended on its bound %g; "
-                     "the splits do not determine it (fix it with an option, or check the splits)",
-                     param_name(w), x[j] < BOUND_TOL ? 0.0 : UPPER[w]);
+                         "%s fit these splits: the least-squares fit ends with %s on its bound %g (%s, rms "
+                         "residual %.4g s); check the splits, or fix %s with an option",
+                         range, param_name(w), x[j] < BOUND_TOL ? 0.0 : UPPER[w], where, rms, param_name(w));
             goto done;
         }
     }
-
-    /* residuals and the maximum speed at the optimum */
-    double vmax = 0.0;
-    if (predict(&f, &out->params, &vmax) != TA_OK) {
-        st = ta_fail(msg, msg_len, TA_ERR_NUMERIC, "the prediction at the optimum failed: %s", f.msg);
-        goto done;
-    }
-    size_t n = t->n_timing;
-    double rss = 0.0;
-    for (size_t i = 0; i < n; i++) {
-        if (!f.q[i].reached) {
-            st = ta_fail(msg, msg_len, TA_ERR_NUMERIC,
-                         "the fitted sled stops before the split at %g m", t->timing[i].station_m);
-            goto done;
-        }
-        out->predicted_s[i] = f.q[i].at.time_s;
-        double r = out->predicted_s[i] - t->timing[i].time_s;
-        rss += r * r;
-    }
-    out->rms_residual_s = sqrt(rss / (double)n);
+    memcpy(out->predicted_s, tx, n * sizeof *tx);
+    out->rms_residual_s = rms;
     out->max_speed_mps = vmax;
+    out->max_speed_station_m = vmax_at;
+    /* beyond the last split the splits say nothing: the speed there is the model's */
+    out->max_speed_extrapolated = vmax_at > out->last_split_m + 1e-6;
 
-    /* Jacobian and dv_max/dp by central differences */
-    double *jac = calloc(2 * n, sizeof *jac);
-    if (!jac) {
-        st = ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory");
-        goto done;
-    }
-    double gv[2] = { 0.0, 0.0 };
-    for (int j = 0; j < f.k && st == TA_OK; j++) {
-        int w = f.idx[j];
-        double h = FD_STEP * SCALE[w], v0 = get_param(&out->params, w), vp = 0.0, vm = 0.0;
-        ta_speed_params pp = out->params, pm = out->params;
-        set_param(&pp, w, v0 + h);
-        set_param(&pm, w, v0 - h);
-        double *tp = jac + (size_t)j * n;
-        if (predict(&f, &pp, &vp) != TA_OK)
-            st = TA_ERR_NUMERIC;
-        for (size_t i = 0; st == TA_OK && i < n; i++)
-            tp[i] = f.q[i].reached ? f.q[i].at.time_s : NAN;
-        if (st == TA_OK && predict(&f, &pm, &vm) != TA_OK)
-            st = TA_ERR_NUMERIC;
-        for (size_t i = 0; st == TA_OK && i < n; i++)
-            tp[i] = (tp[i] - (f.q[i].reached ? f.q[i].at.time_s : NAN)) / (2.0 * h);
-        gv[j] = (vp - vm) / (2.0 * h);
-    }
-    /* J^T J and its inverse (1x1 or 2x2) */
-    double a[2][2] = { { 0, 0 }, { 0, 0 } };
-    for (int j = 0; j < f.k; j++)
-        for (int l = 0; l < f.k; l++)
-            for (size_t i = 0; i < n; i++)
-                a[j][l] += jac[(size_t)j * n + i] * jac[(size_t)l * n + i];
-    free(jac);
-    if (st != TA_OK) {
-        st = ta_fail(msg, msg_len, st, "the Jacobian at the optimum could not be computed: %s", f.msg);
-        goto done;
-    }
+    /* the covariance from the last Jacobian, in the parameters' own units */
     double inv[2][2] = { { 0, 0 }, { 0, 0 } };
-    if (f.k == 1) {
-        if (!(a[0][0] > 0.0) || !isfinite(a[0][0])) {
+    for (int l = 0; l < f.k; l++) {
+        double e[2] = { l == 0, l == 1 }, col[2];
+        if (!solve(f.k, jtj, e, col)) {
             st = ta_fail(msg, msg_len, TA_ERR_NUMERIC,
-                         "the split times do not depend on %s (zero Jacobian)", param_name(f.idx[0]));
+                         "%s fit these splits with an uncertainty: the split times do not tell the parameters "
+                         "apart (singular Jacobian at %s, rms residual %.4g s); fix one of them with an option",
+                         range, where, rms);
             goto done;
         }
-        inv[0][0] = 1.0 / a[0][0];
-    } else {
-        double det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
-        if (!(det > 1e-12 * a[0][0] * a[1][1]) || !isfinite(det)) {
-            st = ta_fail(msg, msg_len, TA_ERR_NUMERIC,
-                         "friction and drag area cannot be told apart from these splits (singular "
-                     "Jacobian); fix one of them with an option");
-            goto done;
-        }
-        inv[0][0] = a[1][1] / det;
-        inv[1][1] = a[0][0] / det;
-        inv[0][1] = inv[1][0] = -a[0][1] / det;
+        /* x_j = p_j / SCALE_j: C_p = diag(SCALE) C_x diag(SCALE) */
+        for (int j = 0; j < f.k; j++)
+            inv[j][l] = col[j] * SCALE[f.idx[j]] * SCALE[f.idx[l]];
     }
-    out->has_stderr = n > (size_t)f.k;
+    out->dof = (int)(n - (size_t)f.k);
+    out->has_stderr = out->dof > 0;
     if (out->has_stderr) {
-        double s2 = rss / (double)(n - (size_t)f.k);
+        double s2 = S / (double)out->dof;
         double var_v = 0.0;
         for (int j = 0; j < f.k; j++)
             for (int l = 0; l < f.k; l++) {
                 out->covariance[f.idx[j]][f.idx[l]] = s2 * inv[j][l];
-                var_v += gv[j] * s2 * inv[j][l] * gv[l];
+                var_v += (vj[j] / SCALE[f.idx[j]]) * s2 * inv[j][l] * (vj[l] / SCALE[f.idx[l]]);
             }
         if (o->fit_friction)
             out->friction_stderr = sqrt(out->covariance[0][0]);
         if (o->fit_drag_area)
             out->drag_area_stderr_m2 = sqrt(out->covariance[1][1]);
         out->max_speed_stderr_mps = sqrt(fmax(var_v, 0.0));
+        out->t95 = ta_student_t95(out->dof);
     }
 
 done:
-    if (opt)
-        nlopt_destroy(opt);
+    free(work);
     free(f.q);
     ta_speed_solver_free(f.sv);
     if (st != TA_OK)
