@@ -75,6 +75,12 @@ typedef struct {
     const char *method;             /* TA_CALIB_METHOD */
 } ta_calibration;
 
+/* What the standard errors mean (degrees of freedom, Student's t) or why there
+ * are none, and, when the maximum speed lies beyond the last split, that it is
+ * extrapolated ("" otherwise): one sentence each for the reports. */
+void ta_calibration_uncertainty_note(const ta_calibration *c, char *buf, size_t len);
+void ta_calibration_extrapolation_note(const ta_calibration *c, char *buf, size_t len);
+
 /* Student's t_{0.975, dof} (two-sided 95%), NaN for dof < 1. */
 double ta_student_t95(int dof);
 

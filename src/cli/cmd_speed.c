@@ -303,6 +303,15 @@ static void calibrate_json(FILE *out, const ta_track *t, const ta_calibration *c
     ta_json_number(out, c->max_speed_mps);
     fputs(",\n  \"max_speed_stderr_mps\": ", out);
     ta_json_number(out, c->max_speed_stderr_mps);
+    fputs(",\n  \"max_speed_station_m\": ", out);
+    ta_json_number(out, c->max_speed_station_m);
+    fputs(",\n  \"last_split_m\": ", out);
+    ta_json_number(out, c->last_split_m);
+    fprintf(out, ",\n  \"max_speed_extrapolated\": %s", c->max_speed_extrapolated ? "true" : "false");
+    fprintf(out, ",\n  \"degrees_of_freedom\": %d", c->dof);
+    fputs(",\n  \"t95\": ", out);
+    ta_json_number(out, c->t95);
+    fprintf(out, ",\n  \"predictions\": %d", c->evaluations);
     fputs("\n}\n", out);
 }
 
@@ -326,8 +335,9 @@ static void calibrate_text(FILE *out, const ta_track *t, const ta_calibration *c
         text_number(out, "%.6f", c->drag_area_stderr_m2);
         fputs(" m^2\n", out);
     }
-    if (!c->has_stderr)
-        fputs("(no standard errors: as many splits as fitted parameters leave no degree of freedom)\n", out);
+    char note[256];
+    ta_calibration_uncertainty_note(c, note, sizeof note);
+    fprintf(out, "(%s)\n", note);
     fputs("\n  station m   measured s  predicted s   residual s\n", out);
     for (size_t i = 0; i < c->n_splits; i++)
         fprintf(out, "  %9.1f   %10.3f   %10.4f   %+10.4f\n", t->timing[i].station_m, t->timing[i].time_s,
@@ -335,7 +345,10 @@ static void calibrate_text(FILE *out, const ta_track *t, const ta_calibration *c
     fprintf(out, "rms residual: %.4f s\n", c->rms_residual_s);
     fprintf(out, "predicted max speed with these values: %.2f +- ", c->max_speed_mps);
     text_number(out, "%.2f", c->max_speed_stderr_mps);
-    fprintf(out, " m/s (%.1f km/h)\n", 3.6 * c->max_speed_mps);
+    fprintf(out, " m/s (%.1f km/h) at station %.1f m\n", 3.6 * c->max_speed_mps, c->max_speed_station_m);
+    ta_calibration_extrapolation_note(c, note, sizeof note);
+    if (note[0])
+        fprintf(out, "(%s)\n", note);
 }
 
 int cmd_calibrate(int argc, char **argv)

@@ -282,12 +282,29 @@ ta_status ta_calibrate(const ta_track *t, const ta_calib_options *o, ta_calibrat
                     jtj[j][l] += tj[j][i] * tj[l][i];
             }
         }
+        /* a variable on its bound whose descent points out of the box is held
+         * there (the active set); the others take the step */
+        bool active[2] = { false, false };
+        int n_free = 0, free_j = 0;
+        for (int j = 0; j < f.k; j++) {
+            active[j] = (x[j] <= BOUND_TOL && g[j] > 0.0) || (x[j] >= ub[j] - BOUND_TOL && g[j] < 0.0);
+            if (!active[j]) {
+                n_free++;
+                free_j = j;
+            }
+        }
         /* damped steps until one lowers S */
         for (;;) {
             double a[2][2] = { { jtj[0][0] * (1.0 + lambda), jtj[0][1] },
                                { jtj[1][0], jtj[1][1] * (1.0 + lambda) } };
             double b[2] = { -g[0], -g[1] }, d[2] = { 0.0, 0.0 };
-            if (!solve(f.k, a, b, d)) {
+            bool ok = true;
+            if (n_free == f.k)
+                ok = solve(f.k, a, b, d);
+            else if (n_free == 1)
+                ok = a[free_j][free_j] > 0.0 && isfinite(a[free_j][free_j]) &&
+                     (d[free_j] = b[free_j] / a[free_j][free_j], true);
+            if (!ok) {
                 stuck = true;   /* a singular J^T J: reported below */
                 break;
             }
@@ -404,6 +421,28 @@ done:
     if (st != TA_OK)
         ta_calibration_free(out);
     return st;
+}
+
+void ta_calibration_uncertainty_note(const ta_calibration *c, char *buf, size_t len)
+{
+    int k = (int)c->fitted[0] + (int)c->fitted[1];
+    if (!c->has_stderr)
+        snprintf(buf, len, "no standard errors: %zu splits fit %d parameter%s exactly and leave no degree of "
+                 "freedom for an uncertainty", c->n_splits, k, k == 1 ? "" : "s");
+    else
+        snprintf(buf, len, "standard errors (1 sigma) on %d degree%s of freedom: the 95%% interval is +- %.3g "
+                 "standard errors (Student's t)%s", c->dof, c->dof == 1 ? "" : "s", c->t95,
+                 c->dof <= 2 ? ", and with so few splits the standard errors are themselves rough" : "");
+}
+
+void ta_calibration_extrapolation_note(const ta_calibration *c, char *buf, size_t len)
+{
+    if (c->max_speed_extrapolated)
+        snprintf(buf, len, "the maximum speed lies at station %.1f m, beyond the last split (%.1f m): it is "
+                 "extrapolated by the model, not constrained by the splits", c->max_speed_station_m,
+                 c->last_split_m);
+    else if (len)
+        buf[0] = '\0';
 }
 
 void ta_calibration_free(ta_calibration *c)
