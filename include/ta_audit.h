@@ -38,11 +38,13 @@ typedef enum {
     TA_FLAG_G_LOAD_EXCEEDED = 1u << 7,          /* predicted maximum load above the rules' limit */
     TA_FLAG_DESIGN_SPEED_BELOW_PREDICTED = 1u << 8, /* speeds.design_max below the prediction by more than
                                                       the rules' design_tolerance (the Whistler flag) */
-    TA_FLAG_PARTICLE_UPPER_BOUND = 1u << 9      /* fillet radius below TA_PARTICLE_MIN_RADIUS_M: the particle
+    TA_FLAG_PARTICLE_UPPER_BOUND = 1u << 9,     /* fillet radius below TA_PARTICLE_MIN_RADIUS_M: the particle
                                                    model's h_z is an upper bound, not a prediction (information) */
+    TA_FLAG_LIFT_OFF = 1u << 10                 /* track-level: the predicted sled leaves the ice on a crest
+                                                   (g cos theta - v^2 theta' < 0; ta_speed_result.lift_off) */
 } ta_flag;
 
-#define TA_FLAG_COUNT 10
+#define TA_FLAG_COUNT 11
 
 /* Below this fillet radius (declared or fitted) the particle model converts
  * nearly all the lateral speed into vertical speed with contact forces of
@@ -50,9 +52,10 @@ typedef enum {
  * ~12 cm long: the result is an upper bound, not a prediction (doc/physics.md
  * section 7, "below a few centimetres"). */
 #define TA_PARTICLE_MIN_RADIUS_M 0.03
-/* The track-level flags that fail a track (all three do). */
+/* The track-level flags that fail a track (all four do; LIFT_OFF whatever the
+ * rules: a sled that leaves the ice is outside every rule and every model). */
 #define TA_TRACK_FAILING_FLAGS \
-    (TA_FLAG_SPEED_LIMIT_EXCEEDED | TA_FLAG_G_LOAD_EXCEEDED | TA_FLAG_DESIGN_SPEED_BELOW_PREDICTED)
+    (TA_FLAG_SPEED_LIMIT_EXCEEDED | TA_FLAG_G_LOAD_EXCEEDED | TA_FLAG_DESIGN_SPEED_BELOW_PREDICTED | TA_FLAG_LIFT_OFF)
 const char *ta_flag_name(ta_flag f);  /* "NOT_CONTAINED", "REMOVE_INSIDE_FILLET", ... */
 const char *ta_flag_advice(ta_flag f);/* what to do about it, one sentence */
 

@@ -38,6 +38,8 @@ static const struct {
     {TA_FLAG_PARTICLE_UPPER_BOUND, "PARTICLE_UPPER_BOUND",
      "the fillet is smaller than the few centimetres at which the particle model predicts: its zenith height "
      "is an upper bound, not a prediction; a square corner (r = 0) launches nothing, and the truth lies between"},
+    {TA_FLAG_LIFT_OFF, "LIFT_OFF",
+     "the sled leaves the ice on a crest: round the crest (a longer vertical curve) or slow the track before it"},
 };
 
 const char *ta_flag_name(ta_flag f)

@@ -40,6 +40,11 @@ void ta_audit_track_checks(const ta_track *t, const ta_rules *r, const ta_speed_
     out->g_load_checked = r->has_max_g_load && p;
     if (out->g_load_checked && fmax(p->result.max_g_load, out->worst_g_load) > r->max_g_load)
         out->flags |= TA_FLAG_G_LOAD_EXCEEDED;
+    /* whatever the rules: the fastest end lifts off wherever any parameter
+     * choice does (A = g cos theta - w theta' falls with w where theta' > 0,
+     * and w is largest at the fastest end everywhere) */
+    if (p && p->result.lift_off)
+        out->flags |= TA_FLAG_LIFT_OFF;
     out->design_checked = r->has_design_tolerance && t->has_design_max && p;
     if (out->design_checked && t->design_max_mps < p->result.max_speed_mps * (1.0 - r->design_tolerance))
         out->flags |= TA_FLAG_DESIGN_SPEED_BELOW_PREDICTED;

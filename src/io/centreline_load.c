@@ -28,7 +28,8 @@ static const yf_key MODEL_KEYS[] = {
 };
 static const yf_key SPLIT_KEYS[] = { { "station", true }, { "time", true } };
 
-static const yf_range START_SPEED = { 0.0, 30.0, true, false, "m/s" };
+/* above the speed at which the model counts the sled as stopped (ta_centreline.h) */
+static const yf_range START_SPEED = { TA_SPEED_STOP_MPS, 30.0, true, false, "m/s" };
 static const yf_range STATION = { -1e5, 1e5, false, false, "m" };
 static const yf_range GRADE = { -50.0, 50.0, false, false, "%" };
 static const yf_range CURVE_LENGTH = { 0.0, 1e4, true, false, "m" };

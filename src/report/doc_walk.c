@@ -737,6 +737,13 @@ static void track_speed(const walk *w, size_t track)
     w_key_end(w, L);
     w_key(w, L, "predicted maximum load");
     w_printf(w, "%.2f g at station %.1f m", res->max_g_load, res->max_g_load_station_m);
+    if (res->lift_off) {
+        w_put(w, " where the sled is on the ice; ");
+        w_code(w, ta_flag_name(TA_FLAG_LIFT_OFF));
+        w_printf(w, " at station %.1f m: the normal component g cos theta - v^2 theta' falls to %.2f g (station "
+                    "%.1f m) and the sled leaves the ice; past it the prediction is not physical",
+                 res->lift_off_station_m, res->min_normal_g, res->min_normal_station_m);
+    }
     if (a->worst_g_load_slowest)
         w_printf(w, "; over the speed model's ranges %.2f g at station %.1f m, at the slowest end (a crest: more "
                     "speed lightens the load there)", a->worst_g_load, a->worst_g_load_station_m);
@@ -779,15 +786,26 @@ static void track_speed(const walk *w, size_t track)
     }
     if (a->has_calibration) {
         const ta_calibration *c = &a->calibration;
+        char se[3][32], note[256];
+        speed_report_stderr(se[0], sizeof se[0], "%.6f", c->friction_stderr);
+        speed_report_stderr(se[1], sizeof se[1], "%.5f", c->drag_area_stderr_m2);
+        speed_report_stderr(se[2], sizeof se[2], "%.2f", c->max_speed_stderr_mps);
         w_key(w, L, "calibration");
         w_printf(w, "on %zu split times (%s): friction %.6f ", c->n_splits, c->method, c->params.friction_coeff);
         w_sym(w, DOC_PLUSMINUS);
-        w_printf(w, " %.6f, drag area %.5f ", c->friction_stderr, c->params.drag_area_m2);
+        w_printf(w, " %s, drag area %.5f ", se[0], c->params.drag_area_m2);
         w_sym(w, DOC_PLUSMINUS);
-        w_printf(w, " %.5f m^2, rms residual %.4f s; maximum speed with these values %.2f ", c->drag_area_stderr_m2,
-                 c->rms_residual_s, c->max_speed_mps);
+        w_printf(w, " %s m^2, rms residual %.4f s; maximum speed with these values %.2f ", se[1], c->rms_residual_s,
+                 c->max_speed_mps);
         w_sym(w, DOC_PLUSMINUS);
-        w_printf(w, " %.2f m/s (information: the audit takes the fastest end)", c->max_speed_stderr_mps);
+        w_printf(w, " %s m/s (information: the audit takes the fastest end); ", se[2]);
+        ta_calibration_uncertainty_note(c, note, sizeof note);
+        w_text(w, note);
+        ta_calibration_extrapolation_note(c, note, sizeof note);
+        if (note[0]) {
+            w_put(w, "; ");
+            w_text(w, note);
+        }
         w_key_end(w, L);
     } else if (a->calibration_error[0]) {
         w_key(w, L, "calibration");

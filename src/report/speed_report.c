@@ -36,6 +36,11 @@ static void json_profile_core(FILE *out, const ta_speed_profile *p, const char *
     jnum(out, "max_g_load", r->max_g_load, ", ");
     jnum(out, "max_g_load_station_m", r->max_g_load_station_m, ",\n");
     fprintf(out, "%s  ", in);
+    jnum(out, "min_normal_g", r->min_normal_g, ", ");
+    jnum(out, "min_normal_station_m", r->min_normal_station_m, ", ");
+    fprintf(out, "\"lift_off\": %s, ", r->lift_off ? "true" : "false");
+    jnum(out, "lift_off_station_m", r->lift_off ? r->lift_off_station_m : NAN, ",\n");
+    fprintf(out, "%s  ", in);
     jnum(out, "finish_time_s", r->stopped ? NAN : r->finish_time_s, ", ");
     jnum(out, "stopped_at_m", r->stopped ? r->stopped_at_m : NAN, ",\n");
 }
@@ -109,7 +114,11 @@ void speed_report_json(FILE *out, const ta_track_audit *a, const ta_rules *r, co
         jnum(out, "rms_residual_s", c->rms_residual_s, ", ");
         jnum(out, "splits", (double)c->n_splits, ", ");
         jnum(out, "max_speed_mps", c->max_speed_mps, ", ");
-        jnum(out, "max_speed_stderr_mps", c->max_speed_stderr_mps, "}\n");
+        jnum(out, "max_speed_stderr_mps", c->max_speed_stderr_mps, ", ");
+        jnum(out, "max_speed_station_m", c->max_speed_station_m, ", ");
+        fprintf(out, "\"max_speed_extrapolated\": %s, \"degrees_of_freedom\": %d, ",
+                c->max_speed_extrapolated ? "true" : "false", c->dof);
+        jnum(out, "t95", c->t95, "}\n");
     } else if (a->calibration_error[0]) {
         fputs("{\"error\": ", out);
         ta_json_string(out, a->calibration_error);
@@ -121,6 +130,14 @@ void speed_report_json(FILE *out, const ta_track_audit *a, const ta_rules *r, co
 }
 
 /* ------------------------------------------------------------------ text */
+
+void speed_report_stderr(char *buf, size_t len, const char *fmt, double x)
+{
+    if (isfinite(x))
+        snprintf(buf, len, fmt, x);
+    else
+        snprintf(buf, len, "n/a");
+}
 
 static void check_line(FILE *out, const char *what, bool checked, bool exceeded, const char *flag)
 {
@@ -157,6 +174,10 @@ void speed_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r)
     if (a->worst_g_load_slowest)
         fprintf(out, "    worst load over the speed_model ranges %.2f g at station %.1f m, at the slowest end (a crest)\n",
                 a->worst_g_load, a->worst_g_load_station_m);
+    if (res->lift_off)
+        fprintf(out, "    LIFT_OFF at station %.1f m: the normal component g cos theta - v^2 theta' falls to %.2f g "
+                     "(station %.1f m) and the sled leaves the ice; past it the prediction is not physical\n",
+                res->lift_off_station_m, res->min_normal_g, res->min_normal_station_m);
     if (res->stopped)
         fprintf(out, "    the sled STOPS at station %.1f m\n", res->stopped_at_m);
     else
@@ -183,10 +204,19 @@ void speed_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r)
     }
     if (a->has_calibration) {
         const ta_calibration *c = &a->calibration;
-        fprintf(out, "    calibration on %zu splits: friction %.6f +- %.6f, drag area %.5f +- %.5f m^2, rms %.4f s; "
-                     "max speed %.2f +- %.2f m/s\n",
-                c->n_splits, c->params.friction_coeff, c->friction_stderr, c->params.drag_area_m2,
-                c->drag_area_stderr_m2, c->rms_residual_s, c->max_speed_mps, c->max_speed_stderr_mps);
+        char se[3][32], note[256];
+        speed_report_stderr(se[0], sizeof se[0], "%.6f", c->friction_stderr);
+        speed_report_stderr(se[1], sizeof se[1], "%.5f", c->drag_area_stderr_m2);
+        speed_report_stderr(se[2], sizeof se[2], "%.2f", c->max_speed_stderr_mps);
+        fprintf(out, "    calibration on %zu splits: friction %.6f +- %s, drag area %.5f +- %s m^2, rms %.4f s; "
+                     "max speed %.2f +- %s m/s\n",
+                c->n_splits, c->params.friction_coeff, se[0], c->params.drag_area_m2, se[1], c->rms_residual_s,
+                c->max_speed_mps, se[2]);
+        ta_calibration_uncertainty_note(c, note, sizeof note);
+        fprintf(out, "      (%s)\n", note);
+        ta_calibration_extrapolation_note(c, note, sizeof note);
+        if (note[0])
+            fprintf(out, "      (%s)\n", note);
     } else if (a->calibration_error[0]) {
         fprintf(out, "    calibration failed: %s\n", a->calibration_error);
     }

@@ -26,6 +26,10 @@ void speed_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r);
 void speed_report_svg(FILE *out, const ta_track_audit *a, const ta_rules *r, ta_track_fig_kind kind, const char *id,
                       int standalone);
 
+/* A standard error as fmt would print it, or "n/a" when there is none (NaN:
+ * no degree of freedom left; ta_calibration_uncertainty_note says why). */
+void speed_report_stderr(char *buf, size_t len, const char *fmt, double x);
+
 /* One-line captions (plain text). */
 const char *speed_report_caption(ta_track_fig_kind kind);
 
