@@ -28,7 +28,24 @@
  *     convex quadratic in v^2 at fixed s, and v^2 lies between the two ends'),
  *     and on a crest without a curve (the grade rising from -4% to 12% over
  *     100 m: theta' > 0) the slowest end's load is the larger at every sample;
- *   - a query station gives the same values as a sample there (1e-9).
+ *   - a query station gives the same values as a sample there (1e-9);
+ *   - lift-off (issue 17): grade 30% to 0 over [200, 210] m and 0 to 30% over
+ *     [220, 223] m: the normal component jumps at 220 m to the closed form
+ *     1 - v^2 theta' / g with theta' = 0.1 /m (1e-9), negative: LIFT_OFF at
+ *     220 m (1e-9 m); the maximum load is the sag's, equal to the largest of
+ *     0.02 m samples in contact (1e-6 relative), not the 9.6 g of the crest;
+ *   - the load before a stop (issue 17): on 550 random stopping tracks the
+ *     maximum load is >= every sample's (1e-9 relative; before the fix 74
+ *     failed) and equals the load queried at its station (1e-6, the larger
+ *     side at a breakpoint); the issue's
+ *     reproducer (start 15 m/s, grade -30% to -10%) has its maximum at the
+ *     stop, cos theta there (1e-9), not 0.92 g at 0 m;
+ *   - start speed: from 0.0100001 m/s, just above the stopping speed, a
+ *     frictionless 10% grade gives v = sqrt(v0^2 + 2 g sin theta s) (1e-10)
+ *     and t = (v - v0) / (g sin theta) (1e-8); at 0.01 m/s TA_ERR_INPUT;
+ *   - the curvature by bisection equals the scan over every curve (exact) at
+ *     20,000 random stations and every curve end of 2,000 random curves;
+ *   - a CVODE set-up failure (a negative tolerance) is TA_ERR_NUMERIC.
  */
 #include <stdint.h>
 #include <stdlib.h>
@@ -343,6 +360,209 @@ static void test_fastest_end(void **state)
     free(slow.v);
 }
 
+/* ------------------------------------------------------------------ lift-off */
+
+static void test_lift_off(void **state)
+{
+    (void)state;
+    ta_grade_point g[] = { { 0, 30 }, { 200, 30 }, { 210, 0 }, { 220, 0 }, { 223, 30 }, { 260, 30 } };
+    ta_centreline c = { 4.0, g, 6, NULL, 0 };
+    ta_speed_params p = params(0.004, 0.08, 110.0, 1.2);
+    samples ss = { 0 };
+    ta_speed_query q = { .station_m = 220.0 };
+    ta_speed_result r;
+    assert_int_equal(ta_speed_predict(solver, &c, &p, 0.02, collect, &ss, &q, 1, &r), TA_OK);
+    assert_true(q.reached);
+    double v = q.at.speed_mps;
+    assert_true(r.lift_off);
+    expect_near("lift-off station", "the grade break at 220 m", r.lift_off_station_m, 220.0, 1e-9);
+    expect_rel("min normal component", "1 - v^2 theta'/g, theta' = 0.1 /m", r.min_normal_g,
+               1.0 - v * v * 0.1 / G_MPS2, 1e-9);
+    assert_true(r.min_normal_g < -9.0);
+    double best = -1.0;
+    for (size_t i = 0; i < ss.n; i++)
+        if (ss.v[i].normal_g >= 0.0)
+            best = fmax(best, ss.v[i].g_load);
+    expect_rel("max load in contact", "largest 0.02 m sample in contact", r.max_g_load, best, 1e-6);
+    assert_true(r.max_g_load >= best * (1.0 - 1e-12));
+    assert_true(r.max_g_load_station_m > 200.0 && r.max_g_load_station_m < 210.0);
+    print_message("crest: lift-off at %.3f m, min normal %.3f g, max load %.4f g at %.2f m (in contact)\n",
+                  r.lift_off_station_m, r.min_normal_g, r.max_g_load, r.max_g_load_station_m);
+    free(ss.v);
+
+    /* no crest: no lift-off, and the minimum normal component is positive */
+    ta_centreline e = energy_track(4.0);
+    r = run(&e, &p, 5.0, NULL);
+    assert_false(r.lift_off);
+    assert_true(r.min_normal_g > 0.0);
+}
+
+/* ------------------------------------------------------------------ stops */
+
+/* The maximum load of a run is >= every sample's and equals the load queried at
+ * its station.  Returns false (and prints) when it is not. */
+static bool max_load_holds(const ta_centreline *c, const ta_speed_params *p, double interval, const char *what)
+{
+    samples ss = { 0 };
+    ta_speed_result r = run(c, p, interval, &ss);
+    bool ok = true;
+    for (size_t i = 0; i < ss.n && ok; i++)
+        if (ss.v[i].g_load > r.max_g_load * (1.0 + 1e-9)) {
+            print_message("%s: sample at %.3f m has %.9f g > the maximum %.9f g at %.3f m\n", what,
+                          ss.v[i].station_m, ss.v[i].g_load, r.max_g_load, r.max_g_load_station_m);
+            ok = false;
+        }
+    /* the load at the maximum's station: at a breakpoint the load jumps (theta'
+     * does), and the maximum is the larger one-sided value, so query both sides
+     * 1e-6 m away (the load moves by < 1e-6 g there) */
+    double s0 = r.max_g_load_station_m;
+    ta_speed_query q[3] = { { .station_m = fmax(s0 - 1e-6, c->grade[0].station_m) }, { .station_m = s0 },
+                            { .station_m = fmin(s0 + 1e-6, c->grade[c->n_grade - 1].station_m) } };
+    ta_speed_result r2;
+    assert_int_equal(ta_speed_predict(solver, c, p, 0.0, NULL, NULL, q, 3, &r2), TA_OK);
+    double at = -1.0;
+    for (int i = 0; i < 3; i++)
+        if (q[i].reached)
+            at = fmax(at, q[i].at.g_load);
+    /* at the stop itself the state is extrapolated (v = 0), and queries past
+     * the last reached point are unreached */
+    if (at >= 0.0 && !(s0 == r.stopped_at_m) && !(fabs(at - r.max_g_load) <= 1e-6 * r.max_g_load)) {
+        print_message("%s: the load at the maximum's station %.6f m is %.12f g, not %.12f g\n", what, s0, at,
+                      r.max_g_load);
+        ok = false;
+    }
+    free(ss.v);
+    return ok;
+}
+
+static void test_load_before_stop(void **state)
+{
+    (void)state;
+    /* the issue's reproducer: the load rises all the way to the stop */
+    ta_grade_point g[] = { { 0, -30 }, { 100, -10 } };
+    ta_centreline c = { 15.0, g, 2, NULL, 0 };
+    ta_speed_params p = params(0.004, 0.08, 110.0, 1.2);
+    samples ss = { 0 };
+    ta_speed_result r = run(&c, &p, 10.0, &ss);
+    assert_true(r.stopped);
+    double G = ta_centreline_grade(&c, r.stopped_at_m) / 100.0;
+    expect_rel("max load at the stop", "cos theta at the stopping station", r.max_g_load, 1.0 / sqrt(1.0 + G * G),
+               1e-9);
+    expect_near("its station", "the stopping station", r.max_g_load_station_m, r.stopped_at_m, 1e-9);
+    free(ss.v);
+    assert_true(max_load_holds(&c, &p, 10.0, "reproducer"));
+
+    /* random stopping tracks: a downhill stretch, gentle grade changes (no
+     * lift-off: theta' <= 0.006 /m and v <= 30 m/s keep v^2 theta' < g cos theta),
+     * curves, and a steep uphill at the end */
+    uint64_t seed = 2027;
+    int n_stopped = 0, n_bad = 0;
+    for (int k = 0; k < 550; k++) {
+        ta_grade_point gp[6];
+        ta_curve cv[4];
+        size_t ng = 2 + (size_t)(4.0 * unit_random(&seed));
+        double s = 0.0;
+        for (size_t i = 0; i < ng; i++) {
+            double grade = i + 1 == ng ? -(15.0 + 25.0 * unit_random(&seed)) : -20.0 + 35.0 * unit_random(&seed);
+            if (i > 0) {
+                double need = fabs(grade - gp[i - 1].grade_pct) / 0.6;   /* <= 0.6 %/m */
+                s += fmax(need, 5.0) + 60.0 * unit_random(&seed);
+            }
+            gp[i] = (ta_grade_point){ s, grade };
+        }
+        size_t nc = 0;
+        double at = 0.0;
+        while (nc < 4 && unit_random(&seed) < 0.7) {
+            double start = at + 10.0 * unit_random(&seed), len = 10.0 + 30.0 * unit_random(&seed);
+            if (start + len > s)
+                break;
+            cv[nc++] = (ta_curve){ start, len, 15.0 + 60.0 * unit_random(&seed), len * 0.5 * unit_random(&seed),
+                                   TA_CURVE_LEFT };
+            at = start + len;
+        }
+        ta_centreline rc = { 3.0 + 22.0 * unit_random(&seed), gp, ng, cv, nc };
+        ta_speed_params rp = params(0.002 + 0.008 * unit_random(&seed), 0.05 + 0.1 * unit_random(&seed), 110.0, 1.2);
+        ta_speed_result rr = run(&rc, &rp, 0.0, NULL);
+        if (!rr.stopped)
+            continue;
+        n_stopped++;
+        char what[64];
+        snprintf(what, sizeof what, "random stopping track %d", k);
+        n_bad += !max_load_holds(&rc, &rp, fmax(rr.stopped_at_m / 400.0, 0.01), what);
+    }
+    print_message("stopping tracks: %d of 550 stop; the maximum load misses a sample on %d\n", n_stopped, n_bad);
+    assert_true(n_stopped > 200);
+    assert_int_equal(n_bad, 0);
+}
+
+/* ------------------------------------------------------------------ start speed */
+
+static void test_start_speed(void **state)
+{
+    (void)state;
+    ta_grade_point g[] = { { 0, 10 }, { 100, 10 } };
+    ta_centreline c = { 0.0100001, g, 2, NULL, 0 };
+    ta_speed_params p = params(0.0, 0.0, 110.0, 1.2);
+    ta_speed_result r = run(&c, &p, 0.0, NULL);
+    double a = G_MPS2 * sin(atan(0.1)), v0 = c.start_speed_mps, v = sqrt(v0 * v0 + 2.0 * a * 100.0);
+    expect_rel("finish speed from 0.0100001 m/s", "v0^2 + 2 g sin theta s", r.finish_speed_mps, v, 1e-10);
+    expect_rel("finish time from 0.0100001 m/s", "(v - v0) / (g sin theta)", r.finish_time_s, (v - v0) / a, 1e-8);
+    c.start_speed_mps = TA_SPEED_STOP_MPS;
+    assert_int_equal(ta_speed_predict(solver, &c, &p, 0.0, NULL, NULL, NULL, 0, &r), TA_ERR_INPUT);
+    assert_non_null(strstr(ta_speed_error(solver), "stopping speed"));
+}
+
+/* ------------------------------------------------------------------ curvature */
+
+static void test_curvature_bisection(void **state)
+{
+    (void)state;
+    enum { NC = 2000 };
+    ta_curve *cv = malloc(NC * sizeof *cv);
+    assert_non_null(cv);
+    uint64_t seed = 5;
+    double at = 0.0;
+    for (size_t i = 0; i < NC; i++) {
+        /* a third of them touch the previous one */
+        double start = at + (unit_random(&seed) < 0.33 ? 0.0 : 20.0 * unit_random(&seed));
+        double len = 1.0 + 30.0 * unit_random(&seed);
+        cv[i] = (ta_curve){ start, len, 10.0 + 90.0 * unit_random(&seed), len * 0.5 * unit_random(&seed),
+                            TA_CURVE_RIGHT };
+        at = start + len;
+    }
+    ta_grade_point g[] = { { -10.0, 5.0 }, { at + 10.0, 5.0 } };
+    ta_centreline c = { 10.0, g, 2, cv, NC };
+    for (int k = 0; k < 20000 + 2 * NC; k++) {
+        double s = k < 20000 ? -10.0 + (at + 20.0) * unit_random(&seed)
+                             : (k - 20000) % 2 ? cv[(k - 20000) / 2].start_m
+                                               : cv[(k - 20000) / 2].start_m + cv[(k - 20000) / 2].length_m;
+        ta_centreline one = c;
+        double scan = 0.0;
+        for (size_t i = 0; i < NC; i++) {
+            one.curves = &cv[i];
+            one.n_curves = 1;
+            scan = fmax(scan, ta_centreline_curvature(&one, s));
+        }
+        if (ta_centreline_curvature(&c, s) != scan)
+            fail_msg("curvature at %.9f m: bisection %.17g, scan %.17g", s, ta_centreline_curvature(&c, s), scan);
+    }
+    free(cv);
+}
+
+static void test_setup_failure(void **state)
+{
+    (void)state;
+    ta_speed_settings st;
+    ta_speed_settings_defaults(&st);
+    st.rel_tol = -1.0;
+    ta_status status = TA_OK;
+    char msg[256] = "";
+    ta_speed_solver *sv = ta_speed_solver_create_status(&st, &status, msg, sizeof msg);
+    assert_null(sv);
+    assert_int_equal(status, TA_ERR_NUMERIC);
+    assert_non_null(strstr(msg, "CVODE"));
+}
+
 /* ------------------------------------------------------------------ queries */
 
 static void test_queries(void **state)
@@ -376,6 +596,11 @@ int main(void)
         cmocka_unit_test(test_maxima_between_samples),
         cmocka_unit_test(test_fastest_end),
         cmocka_unit_test(test_queries),
+        cmocka_unit_test(test_lift_off),
+        cmocka_unit_test(test_load_before_stop),
+        cmocka_unit_test(test_start_speed),
+        cmocka_unit_test(test_curvature_bisection),
+        cmocka_unit_test(test_setup_failure),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
