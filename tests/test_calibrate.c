@@ -12,7 +12,22 @@
  *     within one standard error of the bundled splits;
  *   - deterministic: two fits give bit-identical numbers;
  *   - splits 20% faster than any friction >= 0 allows end on the bound
- *     friction = 0: TA_ERR_NUMERIC with the reason; 1 split is TA_ERR_INPUT.
+ *     friction = 0, and 50% slower ones on the bound drag area = 0: both
+ *     TA_ERR_NUMERIC saying that no friction and drag area within the ranges
+ *     fit these splits, with the rms residual (never "singular" or "zero
+ *     Jacobian"); 1 split is TA_ERR_INPUT;
+ *   - the standard errors against an independent Jacobian: central differences
+ *     (step 1e-3 of the value) at the fitted optimum from rtol 1e-12
+ *     predictions give sigma^2 (J^T J)^-1 within 1% (the issue's target: equal
+ *     to the BOBYQA fit's 8.6084e-5 and 4.8140e-4 m^2 within 1%); the example
+ *     fit takes at most 25 predictions;
+ *   - 2 splits: no standard errors (NaN, 0 degrees of freedom) and the note
+ *     says why; 3 splits: 1 degree of freedom, t95 = 12.706205 and the note says
+ *     so; splits only before 400 m: the maximum speed (near 1,000 m) is
+ *     flagged extrapolated;
+ *   - Student's t: ta_student_t95(dof) against the t distribution's CDF by
+ *     Simpson's rule on its density: CDF(t95) = 0.975 within 1e-6 for dof 1-30
+ *     (the 6-decimal table) and 31-200 (the expansion).
  */
 #include <stdlib.h>
 #include <string.h>
@@ -153,18 +168,136 @@ static void test_failures(void **state)
     ta_calib_options o;
     ta_calib_options_defaults(&track, &o);
     double times[64];
-    for (size_t i = 0; i < track.n_timing; i++)
-        times[i] = 0.8 * track.timing[i].time_s;
-    ta_track t = with_times(times);
     ta_calibration c;
     char msg[512] = "";
-    assert_int_equal(ta_calibrate(&t, &o, &c, msg, sizeof msg), TA_ERR_NUMERIC);
-    assert_non_null(strstr(msg, "bound"));
-    print_message("too fast: %s\n", msg);
+    const double factor[2] = { 0.8, 1.5 };
+    for (int k = 0; k < 2; k++) {
+        for (size_t i = 0; i < track.n_timing; i++)
+            times[i] = factor[k] * track.timing[i].time_s;
+        ta_track t = with_times(times);
+        assert_int_equal(ta_calibrate(&t, &o, &c, msg, sizeof msg), TA_ERR_NUMERIC);
+        print_message("splits x %.1f: %s\n", factor[k], msg);
+        assert_non_null(strstr(msg, "no friction within [0, 0.1] and drag area within [0, 2] m^2 fit these splits"));
+        assert_non_null(strstr(msg, "rms residual"));
+        assert_non_null(strstr(msg, k == 0 ? "friction on its bound 0" : "drag area on its bound 0"));
+        assert_null(strstr(msg, "singular"));
+        assert_null(strstr(msg, "zero Jacobian"));
+    }
+    ta_track t = with_times(times);
 
     t.n_timing = 1;
     assert_int_equal(ta_calibrate(&t, &o, &c, msg, sizeof msg), TA_ERR_INPUT);
     assert_non_null(strstr(msg, "at least 2"));
+}
+
+/* The standard errors from an independent Jacobian: central differences at the
+ * fitted optimum, rtol 1e-12. */
+static void test_stderr_oracle(void **state)
+{
+    (void)state;
+    ta_calib_options o;
+    ta_calib_options_defaults(&track, &o);
+    ta_calibration c = fit(&track, &o, TA_OK);
+    assert_true(c.evaluations <= 25);
+    size_t n = track.n_timing;
+    double J[2][64], tp[64], tm[64];
+    for (int j = 0; j < 2; j++) {
+        ta_speed_params pp = c.params, pm = c.params;
+        double v = j ? c.params.drag_area_m2 : c.params.friction_coeff, h = 1e-3 * v;
+        if (j) {
+            pp.drag_area_m2 += h;
+            pm.drag_area_m2 -= h;
+        } else {
+            pp.friction_coeff += h;
+            pm.friction_coeff -= h;
+        }
+        exact_times(&pp, tp);
+        exact_times(&pm, tm);
+        for (size_t i = 0; i < n; i++)
+            J[j][i] = (tp[i] - tm[i]) / (2.0 * h);
+    }
+    double a[2][2] = { { 0, 0 }, { 0, 0 } }, rss = 0.0;
+    for (size_t i = 0; i < n; i++) {
+        for (int j = 0; j < 2; j++)
+            for (int l = 0; l < 2; l++)
+                a[j][l] += J[j][i] * J[l][i];
+        double r = c.predicted_s[i] - track.timing[i].time_s;
+        rss += r * r;
+    }
+    double det = a[0][0] * a[1][1] - a[0][1] * a[1][0], s2 = rss / (double)(n - 2);
+    expect_rel("friction stderr", "central-difference Jacobian, rtol 1e-12", c.friction_stderr,
+               sqrt(s2 * a[1][1] / det), 0.01);
+    expect_rel("drag area stderr", "central-difference Jacobian, rtol 1e-12", c.drag_area_stderr_m2,
+               sqrt(s2 * a[0][0] / det), 0.01);
+    expect_rel("friction stderr", "the BOBYQA fit before (baee4bf)", c.friction_stderr, 8.608426506e-05, 0.01);
+    expect_rel("drag area stderr", "the BOBYQA fit before (baee4bf)", c.drag_area_stderr_m2, 4.813967118e-04, 0.01);
+    assert_int_equal(c.dof, 6);
+    expect_near("t95, 6 dof", "t table", c.t95, 2.446912, 0.0);
+    assert_false(c.max_speed_extrapolated);
+    print_message("%d predictions, %d iterations; stderr %.6e / %.6e\n", c.evaluations, c.iterations,
+                  c.friction_stderr, c.drag_area_stderr_m2);
+    ta_calibration_free(&c);
+}
+
+/* Few splits: none, 1 degree of freedom, only near the start. */
+static void test_few_splits(void **state)
+{
+    (void)state;
+    ta_calib_options o;
+    ta_calib_options_defaults(&track, &o);
+    char note[256];
+    ta_track t = track;
+    ta_split two[2] = { track.timing[0], track.timing[track.n_timing - 1] };
+    t.timing = two;
+    t.n_timing = 2;
+    ta_calibration c = fit(&t, &o, TA_OK);
+    assert_false(c.has_stderr);
+    assert_int_equal(c.dof, 0);
+    assert_true(isnan(c.friction_stderr) && isnan(c.drag_area_stderr_m2) && isnan(c.max_speed_stderr_mps));
+    assert_true(isnan(c.t95));
+    ta_calibration_uncertainty_note(&c, note, sizeof note);
+    assert_non_null(strstr(note, "2 splits fit 2 parameters exactly"));
+    ta_calibration_free(&c);
+
+    t.timing = track.timing;   /* 100, 250, 400 m */
+    t.n_timing = 3;
+    c = fit(&t, &o, TA_OK);
+    assert_true(c.has_stderr);
+    assert_int_equal(c.dof, 1);
+    expect_near("t95, 1 dof", "t table", c.t95, 12.706205, 0.0);
+    ta_calibration_uncertainty_note(&c, note, sizeof note);
+    assert_non_null(strstr(note, "1 degree of freedom"));
+    assert_non_null(strstr(note, "12.7 standard errors"));
+    assert_true(c.max_speed_extrapolated);
+    expect_near("last split", "400 m", c.last_split_m, 400.0, 0.0);
+    assert_true(c.max_speed_station_m > 900.0);
+    ta_calibration_extrapolation_note(&c, note, sizeof note);
+    assert_non_null(strstr(note, "beyond the last split (400.0 m)"));
+    ta_calibration_free(&c);
+}
+
+/* Student's t density (Gamma via lgamma) and its CDF by Simpson's rule. */
+static double t_cdf(double x, int dof)
+{
+    double n = (double)dof, c = exp(lgamma((n + 1.0) / 2.0) - lgamma(n / 2.0)) / sqrt(n * M_PI);
+    int m = 200000;   /* even */
+    double h = x / m, s = 0.0;
+    for (int i = 0; i <= m; i++) {
+        double u = i * h, f = c * pow(1.0 + u * u / n, -(n + 1.0) / 2.0);
+        s += (i == 0 || i == m ? 1.0 : i % 2 ? 4.0 : 2.0) * f;
+    }
+    return 0.5 + s * h / 3.0;
+}
+
+static void test_student_t(void **state)
+{
+    (void)state;
+    assert_true(isnan(ta_student_t95(0)));
+    for (int dof = 1; dof <= 200; dof += dof < 40 ? 1 : 20) {
+        double p = t_cdf(ta_student_t95(dof), dof);
+        if (!(fabs(p - 0.975) <= 1e-6))
+            fail_msg("t95(%d) = %.6f: CDF %.8f, not 0.975", dof, ta_student_t95(dof), p);
+    }
 }
 
 int main(void)
@@ -173,6 +306,9 @@ int main(void)
         cmocka_unit_test(test_bundled_splits),
         cmocka_unit_test(test_noise_free),
         cmocka_unit_test(test_failures),
+        cmocka_unit_test(test_stderr_oracle),
+        cmocka_unit_test(test_few_splits),
+        cmocka_unit_test(test_student_t),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

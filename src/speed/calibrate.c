@@ -133,12 +133,15 @@ static bool solve(int k, double a[2][2], const double *b, double *d)
 
 double ta_student_t95(int dof)
 {
-    /* t_{0.975, dof}: the two-sided 95% quantile of Student's t (standard
-     * tables, e.g. NIST/SEMATECH e-Handbook 1.3.6.7.2), to 3 decimals; beyond
-     * 30 the Cornish-Fisher expansion about z = 1.959964, within 1e-4 there */
-    static const double T[30] = { 12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
-                                  2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
-                                  2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042 };
+    /* t_{0.975, dof}: the two-sided 95% quantile of Student's t to 6 decimals
+     * (the standard tables; tests/test_calibrate.c checks each against the
+     * CDF); beyond 30 the Cornish-Fisher expansion about z = 1.959964, whose
+     * first omitted term is below 1e-6 there */
+    static const double T[30] = { 12.706205, 4.302653, 3.182446, 2.776445, 2.570582, 2.446912, 2.364624,
+                                  2.306004,  2.262157, 2.228139, 2.200985, 2.178813, 2.160369, 2.144787,
+                                  2.131450,  2.119905, 2.109816, 2.100922, 2.093024, 2.085963, 2.079614,
+                                  2.073873,  2.068658, 2.063899, 2.059539, 2.055529, 2.051831, 2.048407,
+                                  2.045230,  2.042272 };
     if (dof < 1)
         return NAN;
     if (dof <= 30)
