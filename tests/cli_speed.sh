@@ -9,7 +9,14 @@
 #    sections beyond it null, exit 0;
 #  - calibrate --format json has exactly the issue's keys; a fit that cannot
 #    converge is exit 3 with the reason; no centreline / no timing is exit 2
-#    naming the track, with nothing on stdout.
+#    naming the track, with nothing on stdout;
+#  - issue 17: lift-off on a crest is LIFT_OFF at its station (speed text and
+#    JSON, audit flags), not G_LOAD_EXCEEDED; the load before a stop; start_speed
+#    0.005 m/s is a located error from validate, speed and audit; 2 splits print
+#    n/a with the reason in every report (JSON null), never nan; splits that no
+#    parameters fit say so with the residual, in calibrate and in the audit;
+#  - issue 20: 1 degree of freedom names Student's t; splits only near the start
+#    say the top speed is extrapolated.
 . tests/cli_lib.sh
 py() { python3 -c "$1" "$2"; }
 
@@ -20,10 +27,12 @@ check "speed json keys" py '
 import json, sys
 d = json.load(open(sys.argv[1]))
 keys = {"max_speed_mps", "max_speed_station_m", "finish_time_s", "stopped_at_m", "max_g_load",
-        "max_g_load_station_m", "parameters", "stations", "sections"}
+        "max_g_load_station_m", "min_normal_g", "min_normal_station_m", "lift_off", "lift_off_station_m",
+        "parameters", "stations", "sections"}
 assert set(d) == keys, set(d) ^ keys
+assert d["lift_off"] is False and d["lift_off_station_m"] is None and d["min_normal_g"] > 0
 st = d["stations"]
-assert all(set(s) == {"station_m", "speed_mps", "time_s", "g_load"} for s in st)
+assert all(set(s) == {"station_m", "speed_mps", "time_s", "g_load", "normal_g"} for s in st)
 xs = [s["station_m"] for s in st]
 assert xs[0] == 0 and xs[-1] == 1350 and len(xs) == 1350 // 7 + 2, (xs[:3], xs[-2:], len(xs))
 assert all(abs(x - 7 * i) < 1e-9 for i, x in enumerate(xs[:-1]))
@@ -38,7 +47,7 @@ assert all(set(s) == {"id", "station_m", "predicted_speed_mps", "g_load"} for s 
 
 "$BIN" speed $T --format csv > "$tmp/s.csv"; rc=$?
 check "speed csv exits 0" [ "$rc" -eq 0 ]
-check "speed csv header" [ "$(head -n 1 "$tmp/s.csv")" = "station_m,speed_mps,time_s,g_load" ]
+check "speed csv header" [ "$(head -n 1 "$tmp/s.csv")" = "station_m,speed_mps,time_s,g_load,normal_g" ]
 check "speed csv: one row per 5 m sample" [ "$(wc -l < "$tmp/s.csv")" -eq 272 ]
 "$BIN" speed $T > "$tmp/s.txt"; rc=$?
 check "speed text exits 0" [ "$rc" -eq 0 ]
@@ -69,8 +78,11 @@ check "calibrate json keys" py '
 import json, sys
 d = json.load(open(sys.argv[1]))
 keys = {"friction", "friction_stderr", "drag_area_m2", "drag_area_stderr_m2", "rms_residual_s", "residuals",
-        "max_speed_mps", "max_speed_stderr_mps"}
+        "max_speed_mps", "max_speed_stderr_mps", "max_speed_station_m", "last_split_m", "max_speed_extrapolated",
+        "degrees_of_freedom", "t95", "predictions"}
 assert set(d) == keys, set(d) ^ keys
+assert d["degrees_of_freedom"] == 6 and d["t95"] == 2.446912 and d["max_speed_extrapolated"] is False
+assert d["predictions"] <= 25
 assert len(d["residuals"]) == 8
 assert all(set(r) == {"station_m", "measured_s", "predicted_s"} for r in d["residuals"])
 assert abs(d["friction"] - 0.0045) <= d["friction_stderr"] and abs(d["drag_area_m2"] - 0.085) <= d["drag_area_stderr_m2"]
@@ -134,5 +146,90 @@ check "text: speed along the centreline" grep -q "speed along the centreline" "$
 check "text: track-level flags" grep -q "track-level checks: FAIL G_LOAD_EXCEEDED DESIGN_SPEED_BELOW_PREDICTED" "$tmp/h.txt"
 "$BIN" audit tracks/whistler-2010.yaml --format html -o "$tmp/w.html"
 check "html without centreline: no speed figure" sh -c "! grep -q 'centreline' '$tmp/w.html'"
+
+# --- issue 17: lift-off on a crest --------------------------------------------
+D=tests/data/speed
+"$BIN" speed $D/crest-lift-off.yaml --format json > "$tmp/lo.json"; rc=$?
+check "lift-off: speed exits 0" [ "$rc" -eq 0 ]
+check "lift-off: signed normal component, LIFT_OFF at 220 m, load on the ice only" py '
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["lift_off"] is True and abs(d["lift_off_station_m"] - 220) < 1e-6, d["lift_off_station_m"]
+assert -9.7 < d["min_normal_g"] < -9.5 and abs(d["min_normal_station_m"] - 220) < 1e-6
+assert 4.2 < d["max_g_load"] < 4.25 and 200 < d["max_g_load_station_m"] < 210, d["max_g_load"]
+assert min(s["normal_g"] for s in d["stations"]) < 0
+' "$tmp/lo.json"
+"$BIN" speed $D/crest-lift-off.yaml > "$tmp/lo.txt"
+check "lift-off: speed text names it" grep -q "^LIFT_OFF at station 220.0 m" "$tmp/lo.txt"
+"$BIN" audit $D/crest-lift-off.yaml --rules rules/homologation.yaml --format json -o "$tmp/lo-a.json"; rc=$?
+check "lift-off: the audit fails the track" [ "$rc" -eq 1 ]
+check "lift-off: audit flags LIFT_OFF, not G_LOAD_EXCEEDED" py '
+import json, sys
+t = json.load(open(sys.argv[1]))["tracks"][0]
+assert "LIFT_OFF" in t["flags"] and "G_LOAD_EXCEEDED" not in t["flags"], t["flags"]
+sp = t["speed_prediction"]
+assert sp["lift_off"] is True and abs(sp["lift_off_station_m"] - 220) < 1e-6 and sp["min_normal_g"] < -9
+' "$tmp/lo-a.json"
+"$BIN" audit $D/crest-lift-off.yaml --rules rules/homologation.yaml > "$tmp/lo-a.txt"
+check "lift-off: audit text" grep -q "LIFT_OFF at station 220.0 m" "$tmp/lo-a.txt"
+"$BIN" audit $D/crest-lift-off.yaml --rules rules/homologation.yaml --format md -o "$tmp/md/lo.md"
+check "lift-off: audit md" grep -q "LIFT_OFF.* at station 220.0 m" "$tmp/md/lo.md"
+
+# --- issue 17: the load before a stop ------------------------------------------
+"$BIN" speed $D/stop-load.yaml --sample-interval 10 --format json > "$tmp/sl.json"
+check "stop: the maximum load is at the stop, above the section's" py '
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["stopped_at_m"] is not None and abs(d["max_g_load_station_m"] - d["stopped_at_m"]) < 1e-6
+assert d["max_g_load"] >= max(s["g_load"] for s in d["stations"]) >= d["sections"][0]["g_load"] > 0.95
+' "$tmp/sl.json"
+
+# --- issue 17: a start speed below the stopping speed --------------------------
+for cmd in validate speed audit; do
+  "$BIN" $cmd $D/start-too-slow.yaml > "$tmp/out" 2> "$tmp/err"; rc=$?
+  check "start_speed 0.005: $cmd exits 2" [ "$rc" -eq 2 ]
+  check "start_speed 0.005: $cmd located" grep -q "start-too-slow.yaml:5:16: error: /centreline/start_speed: must be > 0.01" "$tmp/err"
+  check "start_speed 0.005: $cmd stdout empty" [ ! -s "$tmp/out" ]
+done
+
+# --- issue 17: calibration on 2 splits in every report --------------------------
+"$BIN" calibrate $D/two-splits.yaml > "$tmp/c2.txt"
+check "2 splits: calibrate says n/a and why" grep -q "no standard errors: 2 splits fit 2 parameters exactly" "$tmp/c2.txt"
+for fmt in text md html json; do
+  "$BIN" audit $D/two-splits.yaml --rules rules/homologation.yaml --format $fmt -o "$tmp/md/c2.$fmt"
+  lacks "$tmp/md/c2.$fmt" "nan"
+  [ $fmt = json ] || has "$tmp/md/c2.$fmt" "no standard errors: 2 splits fit 2 parameters exactly"
+  [ $fmt = json ] || has "$tmp/md/c2.$fmt" "n/a"
+done
+check "2 splits: json stderrs null, 0 degrees of freedom" py '
+import json, sys
+c = json.load(open(sys.argv[1]))["tracks"][0]["speed_prediction"]["calibration"]
+assert c["friction_stderr"] is None and c["drag_area_stderr_m2"] is None and c["max_speed_stderr_mps"] is None
+assert c["degrees_of_freedom"] == 0 and c["t95"] is None
+' "$tmp/md/c2.json"
+
+# --- issue 20: 1 degree of freedom, splits only near the start -------------------
+"$BIN" calibrate $D/early-splits.yaml > "$tmp/c3.txt"
+has "$tmp/c3.txt" "on 1 degree of freedom: the 95% interval is +- 12.7 standard errors (Student's t)"
+has "$tmp/c3.txt" "beyond the last split (400.0 m): it is extrapolated"
+"$BIN" audit $D/early-splits.yaml --rules rules/homologation.yaml --format md -o "$tmp/md/c3.md"
+has "$tmp/md/c3.md" "12.7 standard errors"
+has "$tmp/md/c3.md" "beyond the last split (400.0 m)"
+
+# --- issue 17: splits that no parameters fit, in calibrate and in an audit -------
+"$BIN" calibrate $D/too-slow-splits.yaml > "$tmp/out" 2> "$tmp/err"; rc=$?
+check "too slow splits: exit 3" [ "$rc" -eq 3 ]
+has "$tmp/err" "no friction within [0, 0.1] and drag area within [0, 2] m^2 fit these splits"
+has "$tmp/err" "rms residual"
+lacks "$tmp/err" "Jacobian"
+"$BIN" audit $D/too-slow-splits.yaml --rules rules/homologation.yaml > "$tmp/ts.txt"; rc=$?
+check "a failed calibration does not stop the audit (exit 1: sections fail)" [ "$rc" -eq 1 ]
+has "$tmp/ts.txt" "calibration failed: no friction within [0, 0.1] and drag area within [0, 2] m^2 fit these splits"
+"$BIN" audit $D/too-slow-splits.yaml --rules rules/homologation.yaml --format json -o "$tmp/ts.json"
+check "a failed calibration in the audit's json" py '
+import json, sys
+c = json.load(open(sys.argv[1]))["tracks"][0]["speed_prediction"]["calibration"]
+assert "fit these splits" in c["error"] and "rms residual" in c["error"], c
+' "$tmp/ts.json"
 
 finish cli_speed
