@@ -13,7 +13,16 @@
  *   - predicted bases on a track without centreline: TA_ERR_INPUT naming the track;
  *   - rules/homologation.yaml on tracks/example-design.yaml: predicted_max,
  *     37.5 m/s, 4.5 g, G_LOAD_EXCEEDED and DESIGN_SPEED_BELOW_PREDICTED
- *     (prediction 36.5 m/s and 4.64 g at the fastest end, design 31 m/s).
+ *     (prediction 36.5 m/s and 4.64 g at the fastest end, design 31 m/s);
+ *   - the slowest end decides G_LOAD_EXCEEDED (issue 17): on a crest (the grade
+ *     rising from -4% to 12% over 100 m, start 20 m/s) the slowest end of the
+ *     ranges is pressed harder; with the limit halfway between the two ends'
+ *     maxima the fastest end alone passes and the worst over the ranges
+ *     (ta_audit_worst_load) flags it, naming the slowest end;
+ *   - LIFT_OFF (issue 17): the crest of tests/data/speed/crest-lift-off.yaml is
+ *     flagged LIFT_OFF under rules with no load limit too, and fails the track;
+ *   - a calibration that fails inside an audit (splits 50% slow): the audit
+ *     goes on, the reason is in calibration_error, has_calibration is false.
  */
 #include <stdlib.h>
 #include <string.h>
@@ -148,12 +157,94 @@ static void test_homologation_rules(void **state)
     ta_rules_free(&r);
 }
 
+static void test_slowest_end_decides(void **state)
+{
+    (void)state;
+    ta_track t = example;
+    ta_grade_point g[] = { { 0.0, -4.0 }, { 100.0, 12.0 } };
+    t.centreline = (ta_centreline){ 20.0, g, 2, NULL, 0 };
+    t.speed_model = (ta_speed_model){ { 90.0, 120.0 }, { 0.003, 0.006 }, { 0.06, 0.12 }, { 1.0, 1.3 } };
+    t.n_sections = 0;
+    t.n_timing = 0;
+    ta_speed_profile p;
+    assert_int_equal(ta_audit_prediction(&t, &p, NULL), TA_OK);
+    ta_track_audit a;
+    memset(&a, 0, sizeof a);
+    assert_int_equal(ta_audit_worst_load(&t, &p, &a, NULL), TA_OK);
+    assert_true(a.worst_g_load_slowest);
+    assert_true(a.worst_g_load > p.result.max_g_load);
+    print_message("crest: fastest end %.6f g, slowest end %.6f g at %.1f m\n", p.result.max_g_load, a.worst_g_load,
+                  a.worst_g_load_station_m);
+    char lim[128];
+    snprintf(lim, sizeof lim, "limits: {max_g_load: %.9f}", 0.5 * (p.result.max_g_load + a.worst_g_load));
+    ta_rules r = rules_text("basis: measured_max", lim);
+    ta_track_audit fast_only;
+    memset(&fast_only, 0, sizeof fast_only);
+    ta_audit_track_checks(&t, &r, &p, &fast_only);   /* worst_g_load 0: the fastest end alone */
+    assert_false(fast_only.flags & TA_FLAG_G_LOAD_EXCEEDED);
+    ta_audit_track_checks(&t, &r, &p, &a);
+    assert_true(a.flags & TA_FLAG_G_LOAD_EXCEEDED);
+    assert_false(a.flags & TA_FLAG_LIFT_OFF);
+    ta_rules_free(&r);
+    ta_speed_profile_free(&p);
+}
+
+static void test_lift_off_flag(void **state)
+{
+    (void)state;
+    ta_track t;
+    ta_diag_list d;
+    ta_diag_init(&d);
+    assert_int_equal(ta_track_load("tests/data/speed/crest-lift-off.yaml", &t, &d), TA_OK);
+    ta_diag_free(&d);
+    ta_speed_profile p;
+    assert_int_equal(ta_audit_prediction(&t, &p, NULL), TA_OK);
+    assert_true(p.result.lift_off);
+    ta_rules r = rules_text("basis: measured_max", "");   /* no limits at all */
+    ta_track_audit a;
+    memset(&a, 0, sizeof a);
+    a.n_fail = 0;
+    ta_audit_track_checks(&t, &r, &p, &a);
+    assert_int_equal(a.flags, TA_FLAG_LIFT_OFF);
+    assert_false(ta_track_audit_passes(&a));
+    assert_string_equal(ta_flag_name(TA_FLAG_LIFT_OFF), "LIFT_OFF");
+    ta_rules_free(&r);
+    ta_speed_profile_free(&p);
+    ta_track_free(&t);
+}
+
+static void test_calibration_fails_in_audit(void **state)
+{
+    (void)state;
+    ta_track t = example;
+    ta_split slow[64];
+    assert_true(example.n_timing <= 64);
+    for (size_t i = 0; i < example.n_timing; i++)
+        slow[i] = (ta_split){ example.timing[i].station_m, 1.5 * example.timing[i].time_s };
+    t.timing = slow;
+    ta_track_audit a;
+    memset(&a, 0, sizeof a);
+    ta_diag_list d;
+    ta_diag_init(&d);
+    assert_int_equal(ta_audit_calibration(&t, &a, &d), TA_OK);
+    assert_int_equal(d.count, 0);
+    assert_false(a.has_calibration);
+    assert_non_null(strstr(a.calibration_error, "fit these splits"));
+    assert_non_null(strstr(a.calibration_error, "rms residual"));
+    assert_null(a.calibration.predicted_s);
+    print_message("calibration in the audit: %s\n", a.calibration_error);
+    ta_diag_free(&d);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_bases),
         cmocka_unit_test(test_limits),
         cmocka_unit_test(test_homologation_rules),
+        cmocka_unit_test(test_slowest_end_decides),
+        cmocka_unit_test(test_lift_off_flag),
+        cmocka_unit_test(test_calibration_fails_in_audit),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
