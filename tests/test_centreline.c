@@ -45,7 +45,7 @@
  *     and t = (v - v0) / (g sin theta) (1e-8); at 0.01 m/s TA_ERR_INPUT;
  *   - the curvature by bisection equals the scan over every curve (exact) at
  *     20,000 random stations and every curve end of 2,000 random curves;
- *   - a CVODE set-up failure (a negative tolerance) is TA_ERR_NUMERIC.
+ *   - solver settings out of range (a negative tolerance) are TA_ERR_INPUT.
  */
 #include <stdint.h>
 #include <stdlib.h>
@@ -549,7 +549,7 @@ static void test_curvature_bisection(void **state)
     free(cv);
 }
 
-static void test_setup_failure(void **state)
+static void test_bad_settings(void **state)
 {
     (void)state;
     ta_speed_settings st;
@@ -559,8 +559,13 @@ static void test_setup_failure(void **state)
     char msg[256] = "";
     ta_speed_solver *sv = ta_speed_solver_create_status(&st, &status, msg, sizeof msg);
     assert_null(sv);
-    assert_int_equal(status, TA_ERR_NUMERIC);
-    assert_non_null(strstr(msg, "CVODE"));
+    assert_int_equal(status, TA_ERR_INPUT);
+    assert_non_null(strstr(msg, "rel_tol -1"));
+    ta_speed_settings_defaults(&st);
+    sv = ta_speed_solver_create_status(&st, &status, msg, sizeof msg);
+    assert_non_null(sv);
+    assert_int_equal(status, TA_OK);
+    ta_speed_solver_free(sv);
 }
 
 /* ------------------------------------------------------------------ queries */
@@ -600,7 +605,7 @@ int main(void)
         cmocka_unit_test(test_load_before_stop),
         cmocka_unit_test(test_start_speed),
         cmocka_unit_test(test_curvature_bisection),
-        cmocka_unit_test(test_setup_failure),
+        cmocka_unit_test(test_bad_settings),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

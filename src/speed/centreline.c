@@ -1,25 +1,38 @@
 /*
  * centreline.c - speed, time and load along a centreline (doc/physics.md section 9),
- * integrated by CVODE in the station s.
+ * integrated in the station s by an explicit Runge-Kutta method.
  *
  * States: w = v^2 (m^2/s^2) and t (s).  Between consecutive breakpoints (grade
  * stations, curve ends, transition ends) the grade G = tan theta and the plan
  * curvature kappa are linear in s, so the right-hand side is smooth on each
- * piece; CVODE is re-initialised at every breakpoint and never steps across
- * one (CVodeSetStopTime), which is what keeps its error control honest at the
- * kinks of theta' and kappa'.
+ * piece; the integrator steps exactly onto every breakpoint and never across
+ * one, which is what keeps its error control honest at the kinks of theta'
+ * and kappa' (and at the jumps of N where theta' jumps).
  *
- * Solver: Adams-Moulton with the fixed-point nonlinear solver.  The problem is
- * not stiff: its only decay rates are the drag rate rho C_d A / m ~ 1e-3 /m and
- * mu kappa ~ 1e-3 /m, far slower than the pieces' lengths of metres.
+ * Solver: Dormand-Prince 5(4) (Dormand and Prince 1980; Hairer, Norsett and
+ * Wanner, Solving ODEs I, II.5), the 5th-order solution kept, the embedded
+ * 4th-order one for the error estimate, weighted RMS norm with rtol and atol as
+ * CVODE's, step factor 0.9 err^(-1/5) within [0.2, 5].  The problem is not
+ * stiff: its decay rates are the drag rate rho C_d A / m ~ 1e-3 /m and
+ * mu kappa ~ 1e-3 /m.  Why not CVODE (as before): its Adams method restarts at
+ * order 1 at every one of the pieces (76 on a 1,400 m track, 400,000 with
+ * 100,000 curves) and climbs back with ~15 short steps, each paying CVODE's
+ * step machinery (Debian's unoptimised build, ta_cvode.h); a one-step method
+ * starts every piece at full order with the last piece's step size
+ * (tests/bench/bench_speed.c measures both).  Every output station (a sample,
+ * a query) is a step's end, so no interpolant is needed.
  *
- * Events (CVODE root-finding):
+ * Events (sign changes between the ends of an accepted step):
  *   g0 = w - v_stop^2   falling: the sled has stopped (uphill outrun): a result
  *   g1 = dw/ds          falling: a local maximum of the speed between samples
  *   g2 = d(N^2)/ds / 2  falling: a local maximum of the load between samples
  *   g3 = A              either way: the normal component g cos theta - w theta'
  *                       changes sign (lift-off, landing)
  *   g4 = dA/ds          rising: a local minimum of the normal component
+ * A root is located by the Illinois method on g(s_n + u h), each value from a
+ * fresh step of size u h from the step's start (as accurate as the step), to
+ * 1e-9 m; the run goes on from the earliest root.  A function that is 0 at a
+ * step's start has no root in it (a balanced curve keeps w' = 0).
  * The extrema can also sit at a breakpoint (w' and N jump where theta' does)
  * or at the stop, so both one-sided values at every breakpoint and the state
  * at the stop are candidates too.  A load maximum counts only where the sled
@@ -31,18 +44,11 @@
  * number of curves and grade points, and the run is linear in the pieces.
  */
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include <cvode/cvode.h>
-#include <nvector/nvector_serial.h>
-#include <sundials/sundials_context.h>
-#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
-
 #include "ta_centreline.h"
-#include "ta_cvode.h"
 
 enum { NSTATE = 2, NROOT = 5 };
 enum { IW, IT };
@@ -57,14 +63,12 @@ typedef struct {
 } piece;
 
 struct ta_speed_solver {
-    SUNContext sunctx;
-    void *cvode;
-    N_Vector y;
-    SUNNonlinearSolver nls;
     ta_speed_settings settings;
     /* the run in progress */
     const piece *pc;
     double g, mu, drag_rate, w_stop;
+    double h;           /* the step size to try next (carried across pieces) */
+    long steps, rhs_evals;
     /* buffers reused across runs */
     piece *pieces;
     size_t cap_pieces;
@@ -302,24 +306,22 @@ static double load_slope(const ta_speed_solver *sv, const piece *p, double w, co
     return m->A * normal_slope(sv, w, m) + m->B * dB;
 }
 
-static int rhs(sunrealtype s, N_Vector yv, N_Vector ydot, void *user)
+/* y' = f(s, y); false where the state is outside the model (w <= 0: a trial
+ * step overshot the stop) or the result is not finite. */
+static bool rhs(ta_speed_solver *sv, double s, const double *y, double *d)
 {
-    const ta_speed_solver *sv = user;
-    const double *y = N_VGetArrayPointer(yv);
-    double *d = N_VGetArrayPointer(ydot);
-    if (!(y[IW] > 0.0))
-        return 1;   /* recoverable: a trial step overshot the stop; CVODE retries smaller */
+    sv->rhs_evals++;
+    if (!(y[IW] > 0.0) || !isfinite(y[IW]))
+        return false;
     mech m;
     eval_mech(sv, sv->pc, s, y[IW], &m);
     d[IW] = m.dw;
     d[IT] = 1.0 / sqrt(y[IW]);
-    return isfinite(m.dw) ? 0 : 1;
+    return isfinite(m.dw);
 }
 
-static int roots(sunrealtype s, N_Vector yv, sunrealtype *gout, void *user)
+static void roots(const ta_speed_solver *sv, double s, const double *y, double *gout)
 {
-    const ta_speed_solver *sv = user;
-    const double *y = N_VGetArrayPointer(yv);
     mech m;
     eval_mech(sv, sv->pc, s, y[IW], &m);
     gout[0] = y[IW] - sv->w_stop;
@@ -327,7 +329,179 @@ static int roots(sunrealtype s, N_Vector yv, sunrealtype *gout, void *user)
     gout[2] = load_slope(sv, sv->pc, y[IW], &m);
     gout[3] = m.A;
     gout[4] = normal_slope(sv, y[IW], &m);
-    return 0;
+}
+
+/* ------------------------------------------------------------------ Dormand-Prince 5(4) */
+
+static const double C2 = 1.0 / 5, C3 = 3.0 / 10, C4 = 4.0 / 5, C5 = 8.0 / 9;
+static const double A21 = 1.0 / 5;
+static const double A31 = 3.0 / 40, A32 = 9.0 / 40;
+static const double A41 = 44.0 / 45, A42 = -56.0 / 15, A43 = 32.0 / 9;
+static const double A51 = 19372.0 / 6561, A52 = -25360.0 / 2187, A53 = 64448.0 / 6561, A54 = -212.0 / 729;
+static const double A61 = 9017.0 / 3168, A62 = -355.0 / 33, A63 = 46732.0 / 5247, A64 = 49.0 / 176,
+                    A65 = -5103.0 / 18656;
+static const double B1 = 35.0 / 384, B3 = 500.0 / 1113, B4 = 125.0 / 192, B5 = -2187.0 / 6784, B6 = 11.0 / 84;
+/* b - b* (the 4th-order weights 5179/57600, 0, 7571/16695, 393/640,
+ * -92097/339200, 187/2100, 1/40) */
+static const double E1 = 71.0 / 57600, E3 = -71.0 / 16695, E4 = 71.0 / 1920, E5 = -17253.0 / 339200,
+                    E6 = 22.0 / 525, E7 = -1.0 / 40;
+
+/* One step of size h from (s, y) with k1 = f(s, y) given: the 5th-order
+ * y_new and the weighted RMS norm of the error estimate into *err.  false
+ * where a stage leaves the model. */
+static bool dp_step(ta_speed_solver *sv, double s, const double *y, const double *k1, double h, double *y_new,
+                    double *k7, double *err)
+{
+    double k2[NSTATE], k3[NSTATE], k4[NSTATE], k5[NSTATE], k6[NSTATE], z[NSTATE];
+    for (int i = 0; i < NSTATE; i++)
+        z[i] = y[i] + h * A21 * k1[i];
+    if (!rhs(sv, s + C2 * h, z, k2))
+        return false;
+    for (int i = 0; i < NSTATE; i++)
+        z[i] = y[i] + h * (A31 * k1[i] + A32 * k2[i]);
+    if (!rhs(sv, s + C3 * h, z, k3))
+        return false;
+    for (int i = 0; i < NSTATE; i++)
+        z[i] = y[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]);
+    if (!rhs(sv, s + C4 * h, z, k4))
+        return false;
+    for (int i = 0; i < NSTATE; i++)
+        z[i] = y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
+    if (!rhs(sv, s + C5 * h, z, k5))
+        return false;
+    for (int i = 0; i < NSTATE; i++)
+        z[i] = y[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
+    if (!rhs(sv, s + h, z, k6))
+        return false;
+    for (int i = 0; i < NSTATE; i++)
+        y_new[i] = y[i] + h * (B1 * k1[i] + B3 * k3[i] + B4 * k4[i] + B5 * k5[i] + B6 * k6[i]);
+    if (!rhs(sv, s + h, y_new, k7))
+        return false;
+    double sum = 0.0;
+    for (int i = 0; i < NSTATE; i++) {
+        double e = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+        double wt = sv->settings.abs_tol + sv->settings.rel_tol * fmax(fabs(y[i]), fabs(y_new[i]));
+        sum += (e / wt) * (e / wt);
+    }
+    *err = sqrt(sum / NSTATE);
+    return isfinite(*err);
+}
+
+/* Advance from (*s, y) towards target (> *s) by one accepted step, at most to
+ * target, landing on it exactly when the step reaches it.  k1 = f(*s, y) on
+ * entry and f at the new point on return; sv->h is the next step to try.
+ * TA_ERR_NUMERIC when the step size underflows or the steps run out. */
+static ta_status advance(ta_speed_solver *sv, double *s, double *y, double *k1, double target, long *budget)
+{
+    double y_new[NSTATE], k7[NSTATE], err = 0.0;
+    for (;;) {
+        double rest = target - *s;
+        double h = fmin(sv->h, rest);
+        bool last = h >= rest || rest - h < 1e-3 * h;   /* no sliver left before the target */
+        if (last)
+            h = rest;
+        if (--*budget < 0) {
+            snprintf(sv->error, sizeof sv->error, "more than %ld steps in one piece at station %.6g m",
+                     sv->settings.max_steps, *s);
+            return TA_ERR_NUMERIC;
+        }
+        if (!(h > 1e-14 * fmax(fabs(*s), 1.0))) {
+            snprintf(sv->error, sizeof sv->error, "the step size underflows at station %.6g m (v^2 %.3g m^2/s^2)",
+                     *s, y[IW]);
+            return TA_ERR_NUMERIC;
+        }
+        if (!dp_step(sv, *s, y, k1, h, y_new, k7, &err)) {
+            sv->h = 0.25 * h;   /* a stage left the model: overshot the stop */
+            continue;
+        }
+        double factor = err > 0.0 ? 0.9 * pow(err, -0.2) : 5.0;
+        factor = fmin(5.0, fmax(0.2, factor));
+        if (err > 1.0) {
+            sv->h = h * fmin(factor, 0.9);
+            continue;
+        }
+        sv->steps++;
+        *s = last ? target : *s + h;
+        memcpy(y, y_new, sizeof y_new);
+        memcpy(k1, k7, sizeof k7);
+        /* the step to try next: the controller's, not the cut one landing on a target */
+        sv->h = last && h < sv->h ? sv->h : h * factor;
+        return TA_OK;
+    }
+}
+
+/* The state at s0 + u h (0 < u <= 1) by one fresh step from (s0, y0), and
+ * the event functions there.  false when the step leaves the model. */
+static bool state_at(ta_speed_solver *sv, double s0, const double *y0, const double *k0, double h, double u,
+                     double *y, double *g)
+{
+    double k7[NSTATE], err;
+    if (!dp_step(sv, s0, y0, k0, u * h, y, k7, &err))
+        return false;
+    roots(sv, s0 + u * h, y, g);
+    return true;
+}
+
+static bool crosses(int k, double a, double b)
+{
+    static const int DIR[NROOT] = { -1, -1, -1, 0, 1 };   /* falling, falling, falling, either, rising */
+    if (a == 0.0)
+        return false;
+    if (DIR[k] < 0)
+        return a > 0.0 && b <= 0.0;
+    if (DIR[k] > 0)
+        return a < 0.0 && b >= 0.0;
+    return (a > 0.0 && b <= 0.0) || (a < 0.0 && b >= 0.0);
+}
+
+/* The earliest root in the step from (s0, y0) to s1 whose event values are
+ * g0 and g1: *u (fraction of the step), found[k] set for every function
+ * rooted there.  false when there is none. */
+static bool locate(ta_speed_solver *sv, double s0, const double *y0, const double *k0, double s1, const double *ga,
+                   const double *gb, double *u_out, int *found)
+{
+    double h = s1 - s0, best = 2.0;
+    double y[NSTATE], g[NROOT];
+    double ub[NROOT];
+    for (int k = 0; k < NROOT; k++) {
+        ub[k] = 2.0;
+        if (!crosses(k, ga[k], gb[k]))
+            continue;
+        /* Illinois: the false position with the stale end's value halved */
+        double lo = 0.0, hi = 1.0, flo = ga[k], fhi = gb[k];
+        int side = 0;
+        for (int it = 0; it < 100 && (hi - lo) * h > 1e-9; it++) {
+            double u = (flo * hi - fhi * lo) / (flo - fhi);
+            if (!(u > lo && u < hi))
+                u = 0.5 * (lo + hi);
+            if (!state_at(sv, s0, y0, k0, h, u, y, g)) {
+                hi = u;   /* beyond the stop: the root is before */
+                fhi = flo > 0.0 ? -fabs(fhi) : fabs(fhi);
+                continue;
+            }
+            if (crosses(k, flo, g[k]) || g[k] == 0.0) {
+                hi = u;
+                fhi = g[k];
+                if (side == -1)
+                    flo *= 0.5;
+                side = -1;
+            } else {
+                lo = u;
+                flo = g[k];
+                if (side == 1)
+                    fhi *= 0.5;
+                side = 1;
+            }
+        }
+        ub[k] = hi;
+        best = fmin(best, hi);
+    }
+    if (best > 1.0)
+        return false;
+    for (int k = 0; k < NROOT; k++)
+        found[k] = ub[k] <= best + 1e-9 / fabs(h);
+    *u_out = best;
+    return true;
 }
 
 /* ------------------------------------------------------------------ create and destroy */
@@ -341,71 +515,33 @@ ta_speed_solver *ta_speed_solver_create(const ta_speed_settings *settings, char 
 ta_speed_solver *ta_speed_solver_create_status(const ta_speed_settings *settings, ta_status *st, char *msg,
                                                size_t msg_len)
 {
+    ta_speed_settings set;
+    if (settings)
+        set = *settings;
+    else
+        ta_speed_settings_defaults(&set);
+    if (!(set.rel_tol > 0.0 && set.rel_tol < 1.0 && set.abs_tol > 0.0 && isfinite(set.abs_tol) &&
+          set.max_steps > 0 && set.stop_speed_mps > 0.0 && isfinite(set.stop_speed_mps))) {
+        *st = ta_fail(msg, msg_len, TA_ERR_INPUT,
+                      "speed solver settings out of range: rel_tol %g (in (0, 1)), abs_tol %g (> 0), max_steps "
+                      "%ld (> 0), stop speed %g m/s (> 0)", set.rel_tol, set.abs_tol, set.max_steps,
+                      set.stop_speed_mps);
+        return NULL;
+    }
     ta_speed_solver *sv = calloc(1, sizeof *sv);
     if (!sv) {
         *st = ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory creating the speed solver");
         return NULL;
     }
-    if (settings)
-        sv->settings = *settings;
-    else
-        ta_speed_settings_defaults(&sv->settings);
-
-    const char *step = "SUNContext_Create";
-    int flag = SUNContext_Create(NULL, &sv->sunctx);
-    if (flag != 0)
-        goto fail;
-    sv->y = N_VNew_Serial(NSTATE, sv->sunctx);
-    if (!sv->y) {
-        *st = ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory creating the speed solver's state vector");
-        ta_speed_solver_free(sv);
-        return NULL;
-    }
-    N_VConst(1.0, sv->y);
-    /* the project's CVODE set-up (ta_cvode.h): Adams, fixed point, silent,
-     * compiled vector operations */
-    sv->cvode = ta_cvode_create(sv->sunctx, rhs, sv->y, sv, sv->settings.rel_tol, sv->settings.abs_tol,
-                                sv->settings.max_steps, NULL, &sv->nls, msg, msg_len);
-    if (!sv->cvode) {
-        *st = TA_ERR_NUMERIC;   /* the reason is in msg */
-        ta_speed_solver_free(sv);
-        return NULL;
-    }
-    step = "CVodeRootInit";
-    if ((flag = CVodeRootInit(sv->cvode, NROOT, roots)) != CV_SUCCESS)
-        goto fail;
-    int dirs[NROOT] = { -1, -1, -1, 0, 1 };
-    step = "CVodeSetRootDirection";
-    if ((flag = CVodeSetRootDirection(sv->cvode, dirs)) != CV_SUCCESS)
-        goto fail;
-    /* w' or the load slope can be exactly 0 at a piece's start (a balanced curve) */
-    step = "CVodeSetNoInactiveRootWarn";
-    if ((flag = CVodeSetNoInactiveRootWarn(sv->cvode)) != CV_SUCCESS)
-        goto fail;
+    sv->settings = set;
     *st = TA_OK;
     return sv;
-
-fail:;
-    char *name = flag ? CVodeGetReturnFlagName(flag) : NULL;
-    *st = ta_fail(msg, msg_len, TA_ERR_NUMERIC, "could not set up the CVODE integrator: %s failed (%s)", step,
-            name ? name : "returned NULL");
-    free(name);
-    ta_speed_solver_free(sv);
-    return NULL;
 }
 
 void ta_speed_solver_free(ta_speed_solver *sv)
 {
     if (!sv)
         return;
-    if (sv->cvode)
-        CVodeFree(&sv->cvode);
-    if (sv->nls)
-        SUNNonlinSolFree(sv->nls);
-    if (sv->y)
-        N_VDestroy(sv->y);
-    if (sv->sunctx)
-        SUNContext_Free(&sv->sunctx);
     free(sv->pieces);
     free(sv->breaks);
     free(sv->order);
@@ -416,14 +552,6 @@ const char *ta_speed_error(const ta_speed_solver *sv) { return sv->error; }
 const ta_speed_settings *ta_speed_get_settings(const ta_speed_solver *sv) { return &sv->settings; }
 
 /* ------------------------------------------------------------------ the run */
-
-static ta_status fail_numeric(ta_speed_solver *sv, const char *what, int flag, double s)
-{
-    char *name = CVodeGetReturnFlagName(flag);
-    snprintf(sv->error, sizeof sv->error, "CVODE %s at station %.6g m: %s", what, s, name ? name : "unknown flag");
-    free(name);
-    return TA_ERR_NUMERIC;
-}
 
 static ta_status check_params(ta_speed_solver *sv, const ta_centreline *c, const ta_speed_params *p)
 {
@@ -613,11 +741,12 @@ ta_status ta_speed_predict(ta_speed_solver *sv, const ta_centreline *c, const ta
     out->last_station_m = last;
     out->n_pieces = np;
 
-    double *y = N_VGetArrayPointer(sv->y);
-    y[IW] = c->start_speed_mps * c->start_speed_mps;
-    y[IT] = 0.0;
+    double y[NSTATE] = { c->start_speed_mps * c->start_speed_mps, 0.0 }, k1[NSTATE];
     extrema ex = { -1.0, first, -1.0, first, INFINITY, first, false, first };
-    long steps_total = 0, rhs_total = 0;
+    sv->steps = sv->rhs_evals = 0;
+    /* the first step: a few metres, or less on a short piece; the controller
+     * takes it from there and the next pieces start with its last step */
+    sv->h = 1.0;
     double s = first;
 
     for (size_t ip = 0; ip < np; ip++) {
@@ -630,55 +759,67 @@ ta_status ta_speed_predict(ta_speed_solver *sv, const ta_centreline *c, const ta
         while (next_output(&o) <= pc->a + MERGE_M)
             emit_at(sv, &o, pc, next_output(&o), y[IW], y[IT]);
 
-        int flag = CVodeReInit(sv->cvode, pc->a, sv->y);
-        if (flag == CV_SUCCESS)
-            flag = CVodeSetStopTime(sv->cvode, pc->b);
-        if (flag != CV_SUCCESS)
-            return fail_numeric(sv, "re-initialisation failed", flag, pc->a);
-
-        bool stopped = false;
         s = pc->a;
-        for (;;) {
+        if (!rhs(sv, s, y, k1)) {
+            snprintf(sv->error, sizeof sv->error, "the right-hand side is not finite at station %.6g m", s);
+            return TA_ERR_NUMERIC;
+        }
+        double g_prev[NROOT];
+        roots(sv, s, y, g_prev);
+        long budget = sv->settings.max_steps;
+        bool stopped = false;
+        while (s < pc->b) {
+            /* an output within MERGE_M of the piece's end is emitted at the
+             * next piece's start (or below, after the final piece) */
             double x = next_output(&o);
-            if (x <= s + MERGE_M && x < pc->b - MERGE_M) {
+            double target = x < pc->b - MERGE_M ? x : pc->b;
+            if (target <= s + MERGE_M) {
                 emit_at(sv, &o, pc, s, y[IW], y[IT]);   /* already there (a repeated station) */
                 continue;
             }
-            flag = CVode(sv->cvode, fmin(x, pc->b), sv->y, &s, CV_NORMAL);
-            if (flag < 0)
-                return fail_numeric(sv, "integration failed", flag, s);
-            if (flag == CV_ROOT_RETURN) {
-                int found[NROOT] = { 0, 0, 0, 0, 0 };
-                if ((flag = CVodeGetRootInfo(sv->cvode, found)) != CV_SUCCESS)
-                    return fail_numeric(sv, "root information unavailable", flag, s);
+            double s0 = s, y0[NSTATE], k0[NSTATE], g_new[NROOT];
+            memcpy(y0, y, sizeof y0);
+            memcpy(k0, k1, sizeof k0);
+            if ((st = advance(sv, &s, y, k1, target, &budget)) != TA_OK)
+                return st;
+            roots(sv, s, y, g_new);
+            double u;
+            int found[NROOT] = { 0, 0, 0, 0, 0 };
+            if (locate(sv, s0, y0, k0, s, g_prev, g_new, &u, found)) {
+                /* the run goes on from the earliest root */
+                double h = s - s0;
+                if (u < 1.0 && !state_at(sv, s0, y0, k0, h, u, y, g_new)) {
+                    snprintf(sv->error, sizeof sv->error, "the state at a root near %.6g m left the model",
+                             s0 + u * h);
+                    return TA_ERR_NUMERIC;
+                }
+                s = u < 1.0 ? s0 + u * h : s;
+                if (!rhs(sv, s, y, k1)) {
+                    snprintf(sv->error, sizeof sv->error, "the right-hand side is not finite at station %.6g m", s);
+                    return TA_ERR_NUMERIC;
+                }
                 eval_mech(sv, pc, s, y[IW], &m);
                 /* every kind of root is a candidate for every extremum: a
                  * candidate that is not an extremum never beats the true one */
                 candidates(&ex, s, y[IW], &m, found[3] != 0);
-                if (found[3] && found[3] < 0 && !ex.lift_off) {
+                if (found[3] && g_prev[3] > 0.0 && !ex.lift_off) {
                     ex.lift_off = true;   /* A falls through 0 here */
                     ex.lift_off_at = s;
                 }
+                memcpy(g_prev, g_new, sizeof g_prev);
+                for (int k = 0; k < NROOT; k++)
+                    if (found[k])
+                        g_prev[k] = 0.0;   /* this root is behind: no second one from here */
                 if (found[0]) {
                     stopped = true;
                     break;
                 }
                 continue;
             }
-            /* an output within MERGE_M of the piece's end is emitted at the
-             * next piece's start (or below, after the final piece) */
-            if (s >= pc->b - MERGE_M) {
-                s = pc->b;
-                break;
-            }
-            emit_at(sv, &o, pc, s, y[IW], y[IT]);
+            memcpy(g_prev, g_new, sizeof g_prev);
+            if (s < pc->b)
+                emit_at(sv, &o, pc, s, y[IW], y[IT]);
         }
-        long ns = 0, nr = 0;
-        if ((flag = CVodeGetNumSteps(sv->cvode, &ns)) != CV_SUCCESS ||
-            (flag = CVodeGetNumRhsEvals(sv->cvode, &nr)) != CV_SUCCESS)
-            return fail_numeric(sv, "statistics unavailable", flag, s);
-        steps_total += ns;
-        rhs_total += nr;
 
         if (stopped) {
             /* w is smooth and falling through w_stop: extrapolate to w = 0 */
@@ -719,8 +860,8 @@ ta_status ta_speed_predict(ta_speed_solver *sv, const ta_centreline *c, const ta
     out->lift_off_station_m = ex.lift_off ? ex.lift_off_at : NAN;
     out->min_normal_g = ex.a_min / sv->g;
     out->min_normal_station_m = ex.a_min_at;
-    out->steps = steps_total;
-    out->rhs_evals = rhs_total;
+    out->steps = sv->steps;
+    out->rhs_evals = sv->rhs_evals;
     if (!isfinite(out->max_speed_mps) || !isfinite(out->max_g_load) ||
         (!out->stopped && !isfinite(out->finish_time_s))) {
         snprintf(sv->error, sizeof sv->error, "the prediction produced a non-finite result");
