@@ -22,7 +22,9 @@
  * The grade is linear in station between the points of the grade table; the
  * curvature is piecewise linear too (clothoid transitions), so both are linear
  * on every piece between consecutive breakpoints and the right-hand side is
- * smooth there.  CVODE integrates (v^2, t) in s piece by piece.
+ * smooth there.  An explicit Runge-Kutta method (Dormand-Prince 5(4),
+ * src/speed/centreline.c says why not CVODE) integrates (v^2, t) in s piece by
+ * piece, stepping onto every breakpoint and every output station.
  */
 #ifndef TA_CENTRELINE_H
 #define TA_CENTRELINE_H
@@ -109,9 +111,9 @@ void ta_speed_params_slowest(const ta_speed_model *m, double gravity_mps2, ta_sp
 #define TA_SPEED_STOP_MPS 0.01
 
 typedef struct {
-    double rel_tol;             /* CVODE relative tolerance on v^2 and t */
-    double abs_tol;             /* CVODE absolute tolerance (m^2/s^2 and s) */
-    long max_steps;             /* bound on CVODE steps for one piece */
+    double rel_tol;             /* relative tolerance of each step's local error on v^2 and t, in (0, 1) */
+    double abs_tol;             /* absolute tolerance (m^2/s^2 and s), > 0 */
+    long max_steps;             /* bound on the step attempts of one piece */
     double stop_speed_mps;      /* below this speed the sled has stopped */
 } ta_speed_settings;
 
@@ -153,15 +155,15 @@ typedef struct {
     double finish_speed_mps;
     double first_station_m, last_station_m;
     size_t n_pieces;            /* smooth pieces integrated */
-    long steps;                 /* CVODE steps, all pieces */
+    long steps;                 /* accepted steps, all pieces */
     long rhs_evals;
 } ta_speed_result;
 
 typedef struct ta_speed_solver ta_speed_solver;
 
-/* One CVODE instance, re-initialised at every piece.  NULL + msg on failure
- * (ta_speed_solver_create_status tells why: TA_ERR_NOMEM, or TA_ERR_NUMERIC
- * when CVODE cannot be set up).  Not thread-safe: one per thread. */
+/* A solver and its buffers, reused across runs.  NULL + msg on failure
+ * (ta_speed_solver_create_status tells why: TA_ERR_NOMEM, or TA_ERR_INPUT for
+ * settings out of range).  Not thread-safe: one per thread. */
 ta_speed_solver *ta_speed_solver_create(const ta_speed_settings *settings, char *msg, size_t msg_len);
 ta_speed_solver *ta_speed_solver_create_status(const ta_speed_settings *settings, ta_status *st, char *msg,
                                                size_t msg_len);
@@ -174,7 +176,8 @@ const ta_speed_settings *ta_speed_get_settings(const ta_speed_solver *s);
  * last station (or the stopping station, with speed 0).  queries[] need not be
  * sorted.  TA_ERR_INPUT for a parameter out of its domain or a query outside
  * the centreline, TA_ERR_NOMEM when a buffer cannot grow, TA_ERR_NUMERIC when
- * CVODE fails (message in ta_speed_error). */
+ * the integration fails (the step size underflows or the steps run out;
+ * message in ta_speed_error). */
 ta_status ta_speed_predict(ta_speed_solver *s, const ta_centreline *c, const ta_speed_params *p,
                            double sample_interval_m, ta_speed_sample_fn on_sample, void *ctx,
                            ta_speed_query *queries, size_t n_queries, ta_speed_result *out);

@@ -33,7 +33,7 @@ typedef struct {
 
 /* Predict with params (NULL: ta_track_speed_params).  TA_ERR_INPUT when the
  * track has no centreline or the interval gives more than TA_SPEED_MAX_SAMPLES;
- * TA_ERR_NUMERIC when CVODE fails.  On error *out holds nothing to free. */
+ * TA_ERR_NUMERIC when the integration fails.  On error *out holds nothing to free. */
 ta_status ta_speed_profile_compute(const ta_track *t, const ta_speed_params *params, double interval_m,
                                    const ta_speed_settings *settings, ta_speed_profile *out, char *msg,
                                    size_t msg_len);
