@@ -15,7 +15,8 @@
  * centreline of N curves, one every 30 m (20 m long, radius 40-60 m, 5 m
  * transitions), and a grade point every 50 m (alternately 10% and 7%), 5 m
  * samples kept; N = 5,000, 20,000, 100,000, the median of 3 runs (1 at
- * 100,000), a size skipped when the one before it projects past 60 s.
+ * 100,000 or where the size before projects past 5 s), a size skipped when
+ * the one before it projects past 60 s.
  *
  * Calibration (issue 19): ta_calibrate on tracks/example-design.yaml's splits
  * with its defaults, the median of 21 runs, with its predictions and standard
@@ -162,8 +163,8 @@ int main(void)
     const int sizes[3] = { 5000, 20000, 100000 };
     for (int k = 0; k < 3; k++) {
         int nc = sizes[k];
-        if (prev_n && prev_ms * ((double)nc / prev_n) * ((double)nc / prev_n) > 60e3 &&
-            prev_ms * ((double)nc / prev_n) > 60e3 / 8) {
+        double quad_ms = prev_ms * ((double)nc / prev_n) * ((double)nc / prev_n);
+        if (prev_n && quad_ms > 60e3 && prev_ms * ((double)nc / prev_n) > 60e3 / 8) {
             printf("  %6d curves: skipped (%.0f ms at %d: quadratic growth would take minutes)\n", nc, prev_ms,
                    prev_n);
             continue;
@@ -182,7 +183,7 @@ int main(void)
         ta_centreline big = { 5.0, g, ng, cv, (size_t)nc };
         static speeds sink;
         sv = solver(defaults.rel_tol);
-        int runs = nc >= 100000 ? 1 : 3;
+        int runs = nc >= 100000 || (prev_n && quad_ms > 5e3) ? 1 : 3;   /* a slow size once */
         double times[3];
         for (int i = 0; i < runs; i++) {
             sink.n = 0;
