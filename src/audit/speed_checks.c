@@ -60,10 +60,11 @@ ta_status ta_audit_worst_load(const ta_track *t, const ta_speed_profile *p, ta_t
     if (memcmp(&slow, &p->params, sizeof slow) == 0)
         return TA_OK;   /* no ranges: one case */
     char msg[256];
-    ta_speed_solver *sv = ta_speed_solver_create(NULL, msg, sizeof msg);
+    ta_status cst;
+    ta_speed_solver *sv = ta_speed_solver_create_status(NULL, &cst, msg, sizeof msg);
     if (!sv) {
         ta_diag_add(diags, t->file, 0, 0, "/centreline", "%s", msg);
-        return TA_ERR_NUMERIC;
+        return cst;
     }
     ta_speed_result r;
     ta_status st = ta_speed_predict(sv, &t->centreline, &slow, 0.0, NULL, NULL, NULL, 0, &r);

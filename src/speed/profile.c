@@ -60,9 +60,10 @@ ta_status ta_speed_profile_compute(const ta_track *t, const ta_speed_params *par
     out->interval_m = interval_m;
 
     char smsg[256];
-    ta_speed_solver *sv = ta_speed_solver_create(settings, smsg, sizeof smsg);
+    ta_status cst;
+    ta_speed_solver *sv = ta_speed_solver_create_status(settings, &cst, smsg, sizeof smsg);
     if (!sv) {
-        return ta_fail(msg, msg_len, TA_ERR_NUMERIC, "%s", smsg);
+        return ta_fail(msg, msg_len, cst, "%s", smsg);
     }
     out->n_sections = t->n_sections;
     out->sections = calloc(t->n_sections ? t->n_sections : 1, sizeof *out->sections);
