@@ -113,7 +113,7 @@ void ta_speed_params_slowest(const ta_speed_model *m, double gravity_mps2, ta_sp
 typedef struct {
     double rel_tol;             /* relative tolerance of each step's local error on v^2 and t, in (0, 1) */
     double abs_tol;             /* absolute tolerance (m^2/s^2 and s), > 0 */
-    long max_steps;             /* bound on the step attempts of one piece */
+    long max_steps;             /* bound on the step attempts between two outputs (or breakpoints) */
     double stop_speed_mps;      /* below this speed the sled has stopped */
 } ta_speed_settings;
 

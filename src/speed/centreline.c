@@ -401,7 +401,7 @@ static ta_status advance(ta_speed_solver *sv, double *s, double *y, double *k1, 
         if (last)
             h = rest;
         if (--*budget < 0) {
-            snprintf(sv->error, sizeof sv->error, "more than %ld steps in one piece at station %.6g m",
+            snprintf(sv->error, sizeof sv->error, "more than %ld steps without reaching the next output or breakpoint, at station %.6g m",
                      sv->settings.max_steps, *s);
             return TA_ERR_NUMERIC;
         }
@@ -817,8 +817,10 @@ ta_status ta_speed_predict(ta_speed_solver *sv, const ta_centreline *c, const ta
                 continue;
             }
             memcpy(g_prev, g_new, sizeof g_prev);
-            if (s < pc->b)
+            if (s < pc->b && s == target) {
                 emit_at(sv, &o, pc, s, y[IW], y[IT]);
+                budget = sv->settings.max_steps;   /* the bound is between outputs, as CVODE's per call */
+            }
         }
 
         if (stopped) {
