@@ -238,10 +238,18 @@ ta_status ta_calibrate(const ta_track *t, const ta_calib_options *o, ta_calibrat
     double vmax = 0.0, vmax_at = 0.0, vj[2] = { 0.0, 0.0 };
     st = predict(&f, x, tx, &vmax, &vmax_at, &unreached);
     if (st == TA_ERR_INPUT) {
+        /* the sled stops before a split at the start values: start from the
+         * fastest corner of the box instead (no friction, no drag: the sled
+         * goes furthest there, by the comparison argument of ta_centreline.h) */
+        for (int j = 0; j < f.k; j++)
+            x[j] = 0.0;
+        st = predict(&f, x, tx, &vmax, &vmax_at, &unreached);
+    }
+    if (st == TA_ERR_INPUT) {
         point_text(&f, x, where, sizeof where);
         st = ta_fail(msg, msg_len, TA_ERR_NUMERIC,
-                     "the fit cannot start: at its start values (%s) the sled stops before the split at %g m",
-                     where, t->timing[unreached].station_m);
+                     "%s fit these splits: even at %s the sled stops before the split at %g m", range, where,
+                     t->timing[unreached].station_m);
         goto done;
     }
     if (st != TA_OK) {
