@@ -15,7 +15,8 @@
  *     friction = 0, and 50% slower ones on the bound drag area = 0: both
  *     TA_ERR_NUMERIC saying that no friction and drag area within the ranges
  *     fit these splits, with the rms residual (never "singular" or "zero
- *     Jacobian"); 1 split is TA_ERR_INPUT;
+ *     Jacobian"); a split beyond where even friction 0 and drag area 0 stop
+ *     the sled says so; 1 split is TA_ERR_INPUT;
  *   - the standard errors against an independent Jacobian: central differences
  *     (step 1e-3 of the value) at the fitted optimum from rtol 1e-12
  *     predictions give sigma^2 (J^T J)^-1 within 1% (the issue's target: equal
@@ -183,8 +184,19 @@ static void test_failures(void **state)
         assert_null(strstr(msg, "singular"));
         assert_null(strstr(msg, "zero Jacobian"));
     }
-    ta_track t = with_times(times);
+    /* a split beyond where even a sled without friction and drag stops */
+    ta_track s = track;
+    ta_grade_point g[] = { { 0.0, 10.0 }, { 200.0, 10.0 }, { 210.0, -20.0 }, { 500.0, -20.0 } };
+    s.centreline = (ta_centreline){ 4.0, g, 4, NULL, 0 };
+    ta_split beyond[2] = { { 100.0, 9.0 }, { 450.0, 40.0 } };
+    s.timing = beyond;
+    s.n_timing = 2;
+    assert_int_equal(ta_calibrate(&s, &o, &c, msg, sizeof msg), TA_ERR_NUMERIC);
+    print_message("beyond the stop: %s\n", msg);
+    assert_non_null(strstr(msg, "fit these splits: even at friction 0, drag area 0 m^2 the sled stops before the "
+                                "split at 450 m"));
 
+    ta_track t = with_times(times);
     t.n_timing = 1;
     assert_int_equal(ta_calibrate(&t, &o, &c, msg, sizeof msg), TA_ERR_INPUT);
     assert_non_null(strstr(msg, "at least 2"));
