@@ -401,7 +401,8 @@ static ta_status advance(ta_speed_solver *sv, double *s, double *y, double *k1, 
         if (last)
             h = rest;
         if (--*budget < 0) {
-            snprintf(sv->error, sizeof sv->error, "more than %ld steps without reaching the next output or breakpoint, at station %.6g m",
+            snprintf(sv->error, sizeof sv->error,
+                     "more than %ld steps without reaching the next output or breakpoint, at station %.6g m",
                      sv->settings.max_steps, *s);
             return TA_ERR_NUMERIC;
         }
@@ -653,21 +654,41 @@ static void emit_at(const ta_speed_solver *sv, outputs *o, const piece *p, doubl
     }
 }
 
+typedef struct {
+    double station;
+    size_t index;
+} keyed;
+
+static int cmp_keyed(const void *x, const void *y)
+{
+    const keyed *a = x, *b = y;
+    if (a->station != b->station)
+        return (a->station > b->station) - (a->station < b->station);
+    return (a->index > b->index) - (a->index < b->index);
+}
+
 static const size_t *sort_queries(ta_speed_solver *sv, const ta_speed_query *q, size_t n)
 {
     if (grow((void **)&sv->order, &sv->cap_order, n ? n : 1, sizeof *sv->order))
         return NULL;
-    for (size_t i = 0; i < n; i++)
+    bool sorted = true;
+    for (size_t i = 0; i < n; i++) {
         sv->order[i] = i;
-    /* insertion sort: queries are few (sections, splits) and often sorted already */
-    for (size_t i = 1; i < n; i++) {
-        size_t v = sv->order[i], j = i;
-        while (j > 0 && q[sv->order[j - 1]].station_m > q[v].station_m) {
-            sv->order[j] = sv->order[j - 1];
-            j--;
-        }
-        sv->order[j] = v;
+        sorted = sorted && (i == 0 || q[i - 1].station_m <= q[i].station_m);
     }
+    if (sorted)
+        return sv->order;   /* the usual case: sections and splits in station order */
+    /* O(n log n) for any order (a track may have 100,000 sections): by station,
+     * ties in input order */
+    keyed *k = malloc(n * sizeof *k);
+    if (!k)
+        return NULL;
+    for (size_t i = 0; i < n; i++)
+        k[i] = (keyed){ q[i].station_m, i };
+    qsort(k, n, sizeof *k, cmp_keyed);
+    for (size_t i = 0; i < n; i++)
+        sv->order[i] = k[i].index;
+    free(k);
     return sv->order;
 }
 
