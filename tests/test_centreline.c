@@ -34,6 +34,8 @@
  *     1 - v^2 theta' / g with theta' = 0.1 /m (1e-9), negative: LIFT_OFF at
  *     220 m (1e-9 m); the maximum load is the sag's, equal to the largest of
  *     0.02 m samples in contact (1e-6 relative), not the 9.6 g of the crest;
+ *     on 40 random crests, no parameter set of the ranges lifts off where the
+ *     fastest end does not (the fastest end decides lift-off);
  *   - the load before a stop (issue 17): on 550 random stopping tracks the
  *     maximum load is >= every sample's (1e-9 relative; before the fix 74
  *     failed) and equals the load queried at its station (1e-6, the larger
@@ -389,6 +391,33 @@ static void test_lift_off(void **state)
     print_message("crest: lift-off at %.3f m, min normal %.3f g, max load %.4f g at %.2f m (in contact)\n",
                   r.lift_off_station_m, r.min_normal_g, r.max_g_load, r.max_g_load_station_m);
     free(ss.v);
+
+    /* the fastest end decides lift-off over the ranges (tracks/README.md): on
+     * crests of 3-9 m from 0 to 30% taken at 6-14 m/s, some parameter sets
+     * lift off and some do not; none lifts off where the fastest end does not */
+    ta_speed_model rng = { { 90.0, 120.0 }, { 0.003, 0.006 }, { 0.06, 0.12 }, { 1.0, 1.3 } };
+    ta_speed_params fast;
+    ta_speed_params_fastest(&rng, G_MPS2, &fast);
+    uint64_t seed = 99;
+    int n_lift = 0, n_cases = 0;
+    for (int k = 0; k < 40; k++) {
+        double L = 3.0 + 6.0 * unit_random(&seed);
+        ta_grade_point cg[] = { { 0, 0 }, { 20, 0 }, { 20 + L, 30 }, { 60, 30 } };
+        ta_centreline crest = { 6.0 + 8.0 * unit_random(&seed), cg, 4, NULL, 0 };
+        ta_speed_result rf = run(&crest, &fast, 0.0, NULL);
+        for (int j = 0; j < 10; j++) {
+            ta_speed_params q = params(0.003 + 0.003 * unit_random(&seed), 0.06 + 0.06 * unit_random(&seed),
+                                       90.0 + 30.0 * unit_random(&seed), 1.0 + 0.3 * unit_random(&seed));
+            ta_speed_result rq = run(&crest, &q, 0.0, NULL);
+            n_cases++;
+            n_lift += rq.lift_off;
+            if (rq.lift_off && !rf.lift_off)
+                fail_msg("crest %d: a parameter set lifts off at %.3f m, the fastest end does not", k,
+                         rq.lift_off_station_m);
+        }
+    }
+    print_message("crests: %d of %d parameter sets lift off, never without the fastest end\n", n_lift, n_cases);
+    assert_true(n_lift > 0 && n_lift < n_cases);
 
     /* no crest: no lift-off, and the minimum normal component is positive */
     ta_centreline e = energy_track(4.0);
