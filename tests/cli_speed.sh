@@ -16,7 +16,9 @@
 #    n/a with the reason in every report (JSON null), never nan; splits that no
 #    parameters fit say so with the residual, in calibrate and in the audit;
 #  - issue 20: 1 degree of freedom names Student's t; splits only near the start
-#    say the top speed is extrapolated.
+#    say the top speed is extrapolated;
+#  - names and ids with escape sequences are shown escaped in speed, calibrate
+#    and the audit text, and cut between UTF-8 characters.
 . tests/cli_lib.sh
 py() { python3 -c "$1" "$2"; }
 
@@ -231,5 +233,24 @@ import json, sys
 c = json.load(open(sys.argv[1]))["tracks"][0]["speed_prediction"]["calibration"]
 assert "fit these splits" in c["error"] and "rms residual" in c["error"], c
 ' "$tmp/ts.json"
+
+# --- issue 17: terminal safety of names and ids in speed, calibrate and the audit text
+esc=$(printf '\033')
+{ printf 'name: "evil\\e]0;pwned\\a"\n'
+  sed -n '/^centreline:/,$p' tests/data/speed/two-splits.yaml |
+    sed 's/id: t2-apex-inside/id: "x\\u00e9\\u00e9\\u00e9\\u00e9\\u00e9\\u00e9\\u00e9\\u00e9\\u00e9\\u00e9\\u00e9\\u00e9\\u00e9\\u00e9\\u00e9\\u00e9\\u00e9\\u00e9\\u00e9\\u00e9\\u00e9\\u00e9\\u00e9\\e[2J"/'
+} > "$tmp/evil.yaml"
+"$BIN" speed "$tmp/evil.yaml" > "$tmp/evil-s.txt"; rc=$?
+check "escapes: speed exits 0" [ "$rc" -eq 0 ]
+"$BIN" calibrate "$tmp/evil.yaml" > "$tmp/evil-c.txt"
+"$BIN" audit "$tmp/evil.yaml" --rules rules/homologation.yaml > "$tmp/evil-a.txt"
+for f in evil-s evil-c evil-a; do
+  check "escapes: no raw ESC in $f" sh -c "! grep -q '$esc' '$tmp/$f.txt'"
+done
+has "$tmp/evil-s.txt" 'track: evil\e]0;pwned\x07'
+has "$tmp/evil-c.txt" 'track: evil\e]0;pwned\x07'
+has "$tmp/evil-a.txt" '\e[2J@625'
+check "escapes: speed cuts a long id between characters (valid UTF-8)" python3 -c '
+import sys; open(sys.argv[1], "rb").read().decode("utf-8")' "$tmp/evil-s.txt"
 
 finish cli_speed
