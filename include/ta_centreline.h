@@ -144,7 +144,6 @@ typedef struct ta_speed_solver ta_speed_solver;
 ta_speed_solver *ta_speed_solver_create(const ta_speed_settings *settings, char *msg, size_t msg_len);
 void ta_speed_solver_free(ta_speed_solver *s);
 const char *ta_speed_error(const ta_speed_solver *s);
-const ta_speed_settings *ta_speed_get_settings(const ta_speed_solver *s);
 
 /* Predict speed, time and load along the centreline.  Samples (if on_sample)
  * at the first station, at every multiple of sample_interval_m from it, at the
@@ -162,8 +161,6 @@ ta_status ta_speed_predict(ta_speed_solver *s, const ta_centreline *c, const ta_
 double ta_centreline_curvature(const ta_centreline *c, double s);
 /* Grade in percent at station s (linear interpolation; clamped outside). */
 double ta_centreline_grade(const ta_centreline *c, double s);
-/* Height z(s) - z(first station), exact for a grade linear in station. */
-double ta_centreline_height(const ta_centreline *c, double s);
 double ta_centreline_length(const ta_centreline *c);
 
 #endif

@@ -63,7 +63,6 @@ typedef struct {
 
 void ta_write_audit_json(FILE *out, const ta_audit_run *run);
 void ta_write_audit_text(FILE *out, const ta_audit_run *run);
-void ta_write_audit_md(FILE *out, const ta_audit_run *run);
 
 /* Totals over a run. */
 void ta_audit_totals(const ta_audit_run *run, size_t *sections, size_t *pass, size_t *fail);

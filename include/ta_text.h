@@ -24,7 +24,4 @@ size_t ta_text_write(FILE *out, const char *s);
  * whole escapes only), then padded with spaces to width when pad is non-zero. */
 void ta_text_field(FILE *out, const char *s, size_t width, int pad);
 
-/* s escaped into buf (always NUL-terminated, cut at a character boundary). */
-void ta_text_escape(char *buf, size_t len, const char *s);
-
 #endif

@@ -92,20 +92,3 @@ void ta_text_field(FILE *out, const char *s, size_t width, int pad)
     for (; pad && cols < width; cols++)
         fputc(' ', out);
 }
-
-void ta_text_escape(char *buf, size_t len, const char *s)
-{
-    if (!len)
-        return;
-    char shown[16];
-    size_t used = 0, n;
-    while (s && (n = next_shown(s, shown)) > 0) {
-        size_t w = strlen(shown);
-        if (used + w + 1 > len)
-            break;
-        memcpy(buf + used, shown, w);
-        used += w;
-        s += n;
-    }
-    buf[used] = '\0';
-}

@@ -143,11 +143,6 @@ static bool key_is(const yf_node *k, const char *name)
     return k->kind == YF_SCALAR && k->len == strlen(name) && memcmp(k->text, name, k->len) == 0;
 }
 
-size_t yf_map_size(const yf_node *map)
-{
-    return map && map->kind == YF_MAP ? map->n_kids / 2 : 0;
-}
-
 const yf_node *yf_get(const yf_node *map, const char *key)
 {
     if (!map || map->kind != YF_MAP)

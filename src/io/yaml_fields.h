@@ -96,7 +96,6 @@ bool yf_check_map(yf_ctx *c, const yf_node *node, const char *path,
                      const yf_key *keys, size_t n_keys);
 /* The value of key (first occurrence), or NULL. */
 const yf_node *yf_get(const yf_node *map, const char *key);
-size_t yf_map_size(const yf_node *map);
 
 /* Short, printable rendering of a scalar for messages (quoted if it was). */
 void yf_show(char *out, size_t size, const yf_node *n);

@@ -128,9 +128,3 @@ void ta_write_audit_md_doc(FILE *out, const ta_report_doc *doc)
 {
     doc_walk(out, &MD, doc);
 }
-
-void ta_write_audit_md(FILE *out, const ta_audit_run *run)
-{
-    ta_report_doc doc = {run, NULL, NULL, NULL};
-    ta_write_audit_md_doc(out, &doc);
-}

@@ -151,21 +151,6 @@ static double height_change(double a, double b, double Ga, double Gb)
     return -(b - a) * (Ga + Gb) / (sqrt(1.0 + Ga * Ga) + sqrt(1.0 + Gb * Gb));
 }
 
-double ta_centreline_height(const ta_centreline *c, double s)
-{
-    double z = 0.0;
-    for (size_t i = 0; i + 1 < c->n_grade; i++) {
-        double a = c->grade[i].station_m, b = c->grade[i + 1].station_m;
-        if (s <= a)
-            break;
-        double e = fmin(s, b);
-        double Ga = c->grade[i].grade_pct / 100.0;
-        double Ge = ta_centreline_grade(c, e) / 100.0;
-        z += height_change(a, e, Ga, Ge);
-    }
-    return z;
-}
-
 /* ------------------------------------------------------------------ pieces */
 
 static int cmp_double(const void *x, const void *y)
@@ -370,7 +355,6 @@ void ta_speed_solver_free(ta_speed_solver *sv)
 }
 
 const char *ta_speed_error(const ta_speed_solver *sv) { return sv->error; }
-const ta_speed_settings *ta_speed_get_settings(const ta_speed_solver *sv) { return &sv->settings; }
 
 /* ------------------------------------------------------------------ the run */
 
