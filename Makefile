@@ -1,7 +1,14 @@
-# trackaudit - build, test and benchmark.
+# trackaudit - build, test, benchmark, install.
 #
+#   make            build the program and the library (any system with the libraries)
 #   make audit      build, then audit every track in tracks/ into reports/ (the main job)
 #   make check      build and run every test
+#   make install    the program, library, headers, trackaudit.pc, man page, rules and
+#                   tracks (PREFIX=/usr/local, DESTDIR, BINDIR, MANDIR, DATADIR, ...)
+#   make uninstall  remove what install installed
+#   make dist       trackaudit-VERSION.tar.gz, the source that builds and tests on its own
+#   make distcheck  the tarball builds, installs and passes a quick subset of the tests
+#   make coverage   the tests with gcov, then line coverage per source file
 #   make sanitize   build and run the tests under ASan + UBSan
 #   make tsan       the threaded audit under ThreadSanitizer (--jobs 1 and 4 byte-identical)
 #   make bench      benchmarks (simulation cost, sweep, full audit)
@@ -9,25 +16,44 @@
 #   make fuzz       libFuzzer harnesses (tests/fuzz/) under ASan + UBSan, FUZZ_SECONDS each
 #   make valgrind   the tests and the command line under valgrind's leak checker
 #
-# Every build target depends on `deps`, so a fresh Debian 12 machine needs
-# nothing by hand.
+# `make deps` (dpkg and apt-get) runs only for the goals that call it: audit,
+# check, sanitize, tsan, bench, reports, valgrind, fuzz, coverage, distcheck; so
+# a fresh Debian 12 machine needs nothing by hand, and `make` or `make install`
+# works on any system where the libraries are installed.
+#
+# What a make user may set: CC, CFLAGS (placed last, so they win), CPPFLAGS,
+# LDFLAGS, LDLIBS; WERROR=1 makes warnings errors (the default when CI=true, and
+# .ci/run sets it); PKG_CONFIG; SUNDIALS_CFLAGS and SUNDIALS_LIBS (SUNDIALS 6.4
+# ships no pkg-config file).
 
-CC       ?= gcc
+VERSION  := $(shell cat VERSION)
 BUILD    ?= build
 OPT      ?= -O2
-CPPFLAGS += -Iinclude -D_DEFAULT_SOURCE
-WARN     := -std=c11 -Wall -Wextra -Wpedantic -Werror
-CFLAGS   += $(WARN) $(OPT) -g -pthread
+WERROR   ?= $(if $(filter true 1,$(CI)),1,0)
+WARN     := -std=c11 -Wall -Wextra -Wpedantic $(if $(filter 1,$(WERROR)),-Werror)
+# the libraries' flags from pkg-config where they ship a .pc file (NLopt,
+# libfyaml, cmocka), else the plain -l flags
+PKG_CONFIG ?= pkg-config
+pkg_config = $(shell $(PKG_CONFIG) --silence-errors $(1) 2>/dev/null)
+PC_CFLAGS  := $(call pkg_config,--cflags nlopt libfyaml)
+NLOPT_LIBS := $(or $(call pkg_config,--libs nlopt),-lnlopt)
+FYAML_LIBS := $(or $(call pkg_config,--libs libfyaml),-lfyaml)
+CMOCKA_LIBS:= $(or $(call pkg_config,--libs cmocka),-lcmocka)
+SUNDIALS_CFLAGS ?=
+SUNDIALS_LIBS   ?= -lsundials_cvode -lsundials_nvecserial
+# The project's own flags come first and the user's after them (`make
+# CFLAGS=-O0` keeps -std=c11 and the warnings); the recipes use the usual names.
+override CPPFLAGS := -Iinclude -D_DEFAULT_SOURCE $(SUNDIALS_CFLAGS) $(PC_CFLAGS) $(CPPFLAGS)
+override CFLAGS   := $(WARN) $(OPT) -g -pthread $(CFLAGS)
 # each object and program also writes the headers it read (TARGET.d, included
 # below); a target whose .d is missing (never built, or built before it had one)
 # is rebuilt, so a changed header can never leave a stale object behind
 DEPFLAGS  = -MMD -MP -MF $@.d -MT $@
 .SECONDEXPANSION:
-# SUNDIALS 6.4 (libsundials-dev) ships no pkg-config file.
-LDLIBS   += -lsundials_cvode -lsundials_nvecserial -lnlopt -lfyaml -lm
-TEST_LDLIBS = -lcmocka
+override LDLIBS   := $(SUNDIALS_LIBS) $(NLOPT_LIBS) $(FYAML_LIBS) -lm $(LDLIBS)
+TEST_LDLIBS = $(CMOCKA_LIBS)
 
-DEB_PACKAGES = libsundials-dev libnlopt-dev libfyaml-dev libcmocka-dev
+DEB_PACKAGES = libsundials-dev libnlopt-dev libfyaml-dev libcmocka-dev pkg-config
 
 LIB_SRC  := $(sort $(wildcard src/*/*.c))
 LIB_SRC  := $(filter-out src/cli/%,$(LIB_SRC))
@@ -41,17 +67,26 @@ TESTS    := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 BENCHES  := $(patsubst tests/bench/%.c,$(BUILD)/bench/%,$(BENCH_SRC))
 LIB      := $(BUILD)/libtrackaudit.a
 BIN      := $(BUILD)/trackaudit
-DEPS_OK  := $(BUILD)/.deps-ok
+# Objects wait for the package check (order-only prerequisite $(DEPS_OK)) only
+# when a goal that calls deps was asked for; otherwise DEPS_OK is empty.
+DEPS_STAMP := $(BUILD)/.deps-ok
+DEPS_GOALS := deps audit check check-quick sanitize tsan bench reports valgrind coverage distcheck
+DEPS_OK    := $(if $(filter $(DEPS_GOALS),$(MAKECMDGOALS)),$(DEPS_STAMP))
 
 
-.PHONY: tsan
-.PHONY: all deps audit check sanitize bench clean fuzz fuzz-build fuzz-deps valgrind valgrind-deps
+.PHONY: tsan FORCE
+.PHONY: all deps audit check check-quick sanitize bench clean fuzz fuzz-build fuzz-deps valgrind valgrind-deps
+.PHONY: install uninstall dist distcheck coverage
 all: $(BIN) $(LIB)
 
 # --- dependencies -----------------------------------------------------------
-deps: $(DEPS_OK)
-$(DEPS_OK):
-	@missing=""; for p in $(DEB_PACKAGES); do \
+# Without dpkg (not Debian) it only says what the build needs.
+deps: $(DEPS_STAMP)
+$(DEPS_STAMP):
+	@if ! command -v dpkg >/dev/null 2>&1; then \
+	  echo "make deps: no dpkg; the build needs SUNDIALS 6 (CVODE), NLopt, libfyaml and cmocka installed"; \
+	  mkdir -p $(BUILD) && touch $@; exit 0; fi; \
+	missing=""; for p in $(DEB_PACKAGES); do \
 	  dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
 	if [ -n "$$missing" ]; then \
 	  if [ "$$(id -u)" = 0 ]; then \
@@ -96,10 +131,25 @@ $(BUILD)/bench/%: tests/bench/%.c $$@.d $(LIB) | $(DEPS_OK)
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(DEPFLAGS) $(LDFLAGS) -o $@ $< $(LIB) $(LDLIBS)
 
+# --- version and data directory ---------------------------------------------------
+# One generated header holds what the build compiles in: the version (the
+# VERSION file) and the data directory the installed program searches
+# ($(PKGDATADIR), src/cli/datadir.h).  It is rewritten only when a value
+# changes, so that `make install PREFIX=/usr` rebuilds datadir.o alone.
+$(BUILD)/ta_build.h: FORCE
+	@mkdir -p $(dir $@)
+	@case '$(VERSION)$(PKGDATADIR)' in *'"'*|*'\'*) echo "VERSION and DATADIR may not hold \" or \\"; exit 1;; esac; \
+	printf '/* generated by the Makefile: do not edit */\n#define TA_BUILD_VERSION "%s"\n#define TA_BUILD_DATADIR "%s"\n' \
+	  '$(VERSION)' '$(PKGDATADIR)' >$@.new; \
+	if cmp -s $@.new $@; then rm -f $@.new; else mv -f $@.new $@; fi
+$(BUILD)/src/cli/datadir.o: $(BUILD)/ta_build.h
+$(BUILD)/src/cli/datadir.o: override CPPFLAGS += -I$(BUILD)
+FORCE:
+
 # --- the main job -------------------------------------------------------------
 # trackaudit exits 1 when a section FAILS: that is a verdict, not a build
 # failure, so only 2 (bad input) and 3 (numerical failure) fail this target.
-audit: $(BIN)
+audit: deps $(BIN)
 	@$(REPORTS_DATE) ./$(BIN) audit; rc=$$?; \
 	if [ $$rc -eq 1 ]; then echo "(trackaudit exit status 1: at least one section FAILS)"; fi; \
 	[ $$rc -le 1 ]
@@ -114,19 +164,19 @@ audit: $(BIN)
 # is the new commit's.
 REPORTS_DATE = SOURCE_DATE_EPOCH=$${SOURCE_DATE_EPOCH:-$$(sh tools/reports_epoch.sh)}
 .PHONY: reports
-reports: $(BIN)
+reports: deps $(BIN)
 	rm -rf reports && mkdir reports
 	$(REPORTS_DATE) ./$(BIN) audit --quiet >/dev/null; test $$? -le 1
 
 # --- tests --------------------------------------------------------------------
 # Each tests/test_*.c is a cmocka program; tests/*.sh drive the command line.
-check: $(TESTS) $(BIN)
+check: deps $(TESTS) $(BIN)
 	@BIN=$(BIN) BUILD=$(BUILD) sh tests/run_all.sh $(TESTS)
 
 # ThreadSanitizer on the threaded audit: the threads test and the command line
 # with --jobs 1 and --jobs 4, whose reports must be byte-identical.
 TSAN_BUILD := build/tsan
-tsan:
+tsan: deps
 	$(MAKE) BUILD=$(TSAN_BUILD) OPT="-O1 -fsanitize=thread -fno-omit-frame-pointer" LDFLAGS="-fsanitize=thread" \
 	  $(TSAN_BUILD)/tests/test_worst_case $(TSAN_BUILD)/trackaudit
 	TSAN_OPTIONS="halt_on_error=1 exitcode=66" ./$(TSAN_BUILD)/tests/test_worst_case >/dev/null
@@ -135,7 +185,7 @@ tsan:
 	  [ $$rc -le 1 ] || { echo "tsan: trackaudit --jobs $$j exited $$rc"; exit 1; }; done; \
 	cmp $(TSAN_BUILD)/jobs1.json $(TSAN_BUILD)/jobs4.json && echo "tsan: no data races; --jobs 1 and 4 give the same report"
 
-sanitize:
+sanitize: deps
 	$(MAKE) BUILD=build/sanitize OPT="-O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" \
 	  LDFLAGS="-fsanitize=address,undefined" check
 
@@ -146,7 +196,7 @@ sanitize:
 # BENCH_BASE= (empty) runs the current code only.
 BENCH_BASE ?= 47c0bd9
 BASE_DIR := build/bench-base
-bench: $(BENCHES) $(BIN)
+bench: deps $(BENCHES) $(BIN)
 	@if [ -n "$(BENCH_BASE)" ] && git cat-file -e "$(BENCH_BASE)^{commit}" 2>/dev/null; then \
 	  rm -rf $(BASE_DIR)/src && mkdir -p $(BASE_DIR)/src && \
 	  git archive "$(BENCH_BASE)" include src Makefile tracks rules | tar -x -C $(BASE_DIR)/src && \
@@ -179,7 +229,7 @@ FUZZ_BINS    := $(patsubst %,$(FUZZ_BUILD)/fuzz_%,$(FUZZ_NAMES))
 FUZZ_LIB_OBJ := $(patsubst %.c,$(FUZZ_BUILD)/obj/%.o,$(LIB_SRC))
 FUZZ_OPTS    := -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
 
-fuzz-deps: $(DEPS_OK)
+fuzz-deps: $(DEPS_STAMP)
 	@if ! command -v $(FUZZ_CC) >/dev/null 2>&1 || ! dpkg -s libclang-rt-14-dev >/dev/null 2>&1; then \
 	  if [ "$$(id -u)" = 0 ]; then \
 	    echo "installing: clang-14 libclang-rt-14-dev"; \
@@ -238,7 +288,7 @@ valgrind-deps:
 # Exit codes are checked exactly: memcheck's own failure is exit 1.
 VG_CLI = rc=0; $(VALGRIND) ./$(BIN)
 
-valgrind: valgrind-deps $(TESTS) $(BIN)
+valgrind: deps valgrind-deps $(TESTS) $(BIN)
 	@set -e; for t in $(TESTS); do echo "valgrind: $$t"; $(VALGRIND) ./$$t >/dev/null; done
 	@set -e; echo "valgrind: trackaudit on a few inputs"; \
 	$(VG_CLI) audit --format json -o $(BUILD)/valgrind-audit.json tracks/whistler-2010-after.yaml || rc=$$?; [ $$rc -eq 0 ]; \
@@ -258,8 +308,118 @@ valgrind: valgrind-deps $(TESTS) $(BIN)
 	  >/dev/null || rc=$$?; [ $$rc -eq 1 ]; \
 	echo "valgrind: 0 errors, 0 bytes definitely lost"
 
+# --- install (GNU conventions) ----------------------------------------------------
+# `make install PREFIX=/usr DESTDIR=/tmp/stage`: PREFIX is compiled in (the data
+# directory), DESTDIR is not.  Set on the command line, not from the
+# environment (a PREFIX exported by another tool is not taken).
+PREFIX       = /usr/local
+EXEC_PREFIX  = $(PREFIX)
+BINDIR       = $(EXEC_PREFIX)/bin
+LIBDIR       = $(EXEC_PREFIX)/lib
+INCLUDEDIR   = $(PREFIX)/include
+DATAROOTDIR  = $(PREFIX)/share
+DATADIR      = $(DATAROOTDIR)
+MANDIR       = $(DATAROOTDIR)/man
+DOCDIR       = $(DATAROOTDIR)/doc/trackaudit
+PKGCONFIGDIR = $(LIBDIR)/pkgconfig
+PKGDATADIR   = $(DATADIR)/trackaudit
+INSTALL      = install
+
+INST_HEADERS  := $(sort $(wildcard include/*.h))
+INST_RULES    := $(sort $(wildcard rules/*.yaml))
+INST_TRACKS   := $(sort $(wildcard tracks/*.yaml)) tracks/README.md
+INST_PROFILES := $(sort $(wildcard tracks/profiles/*.csv))
+INST_DOCS     := README.md LICENSE doc/physics.md
+# the directories that are trackaudit's own (uninstall removes them when empty)
+INST_OWN_DIRS  = $(PKGDATADIR)/tracks/profiles $(PKGDATADIR)/tracks $(PKGDATADIR)/rules $(PKGDATADIR) \
+                 $(INCLUDEDIR)/trackaudit $(DOCDIR)
+
+# trackaudit.pc: the library is static, so Libs and Requires carry what it
+# links against; NLopt and libfyaml by name when pkg-config knows them.
+PC_REQUIRES := $(if $(call pkg_config,--exists nlopt libfyaml && echo yes),nlopt libfyaml)
+PC_LIBS      = $(SUNDIALS_LIBS) $(if $(PC_REQUIRES),,$(NLOPT_LIBS) $(FYAML_LIBS)) -lm -pthread
+$(BUILD)/trackaudit.pc: trackaudit.pc.in FORCE
+	@mkdir -p $(dir $@)
+	@sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBDIR@|$(LIBDIR)|' -e 's|@INCLUDEDIR@|$(INCLUDEDIR)|' \
+	  -e 's|@VERSION@|$(VERSION)|' -e 's|@REQUIRES@|$(PC_REQUIRES)|' -e 's|@LIBS@|$(PC_LIBS)|' \
+	  -e 's|@CFLAGS@|$(SUNDIALS_CFLAGS)|' trackaudit.pc.in >$@.new; \
+	if cmp -s $@.new $@; then rm -f $@.new; else mv -f $@.new $@; fi
+
+install: $(BIN) $(LIB) $(BUILD)/trackaudit.pc
+	$(INSTALL) -d "$(DESTDIR)$(BINDIR)" "$(DESTDIR)$(LIBDIR)" "$(DESTDIR)$(PKGCONFIGDIR)" \
+	  "$(DESTDIR)$(INCLUDEDIR)/trackaudit" "$(DESTDIR)$(MANDIR)/man1" "$(DESTDIR)$(DOCDIR)" \
+	  "$(DESTDIR)$(PKGDATADIR)/rules" "$(DESTDIR)$(PKGDATADIR)/tracks/profiles"
+	$(INSTALL) -m 755 $(BIN) "$(DESTDIR)$(BINDIR)/trackaudit"
+	$(INSTALL) -m 644 $(LIB) "$(DESTDIR)$(LIBDIR)/libtrackaudit.a"
+	$(INSTALL) -m 644 $(BUILD)/trackaudit.pc "$(DESTDIR)$(PKGCONFIGDIR)/trackaudit.pc"
+	$(INSTALL) -m 644 $(INST_HEADERS) "$(DESTDIR)$(INCLUDEDIR)/trackaudit"
+	$(INSTALL) -m 644 doc/trackaudit.1 "$(DESTDIR)$(MANDIR)/man1/trackaudit.1"
+	$(INSTALL) -m 644 $(INST_DOCS) "$(DESTDIR)$(DOCDIR)"
+	$(INSTALL) -m 644 $(INST_RULES) "$(DESTDIR)$(PKGDATADIR)/rules"
+	$(INSTALL) -m 644 $(INST_TRACKS) "$(DESTDIR)$(PKGDATADIR)/tracks"
+	$(INSTALL) -m 644 $(INST_PROFILES) "$(DESTDIR)$(PKGDATADIR)/tracks/profiles"
+
+uninstall:
+	rm -f "$(DESTDIR)$(BINDIR)/trackaudit" "$(DESTDIR)$(LIBDIR)/libtrackaudit.a" \
+	  "$(DESTDIR)$(PKGCONFIGDIR)/trackaudit.pc" "$(DESTDIR)$(MANDIR)/man1/trackaudit.1"
+	@set -e; for f in $(notdir $(INST_HEADERS)); do rm -f "$(DESTDIR)$(INCLUDEDIR)/trackaudit/$$f"; done; \
+	for f in $(notdir $(INST_DOCS)); do rm -f "$(DESTDIR)$(DOCDIR)/$$f"; done; \
+	for f in $(INST_RULES) $(INST_TRACKS) $(INST_PROFILES); do rm -f "$(DESTDIR)$(PKGDATADIR)/$$f"; done; \
+	for d in $(INST_OWN_DIRS); do \
+	  if [ -d "$(DESTDIR)$$d" ] && ! rmdir "$(DESTDIR)$$d" 2>/dev/null; then \
+	    echo "uninstall: $(DESTDIR)$$d holds files trackaudit did not install: left in place"; fi; done
+
+# --- source tarball ---------------------------------------------------------------
+# The files git tracks (outside git, as in an unpacked tarball: every file but
+# $(BUILD)/ and tarballs), as trackaudit-VERSION/, with sorted names, fixed
+# owner and modes, and the date of the last commit (SOURCE_DATE_EPOCH when set):
+# the same tree gives the same bytes.  distcheck unpacks it in a fresh
+# directory, builds it, installs it (tests/cli_install.sh), runs a quick subset
+# of the tests (CHECK_QUICK; DISTCHECK_GOAL=check for all of them) and checks
+# that its own `make dist` gives the same tarball.
+DIST_NAME := trackaudit-$(VERSION)
+DIST_TAR  := $(DIST_NAME).tar.gz
+DIST_DATE  = $${SOURCE_DATE_EPOCH:-$$(git log -1 --format=%ct 2>/dev/null || stat -c %Y VERSION)}
+DISTCHECK_GOAL ?= check-quick
+dist:
+	@set -e; \
+	if git rev-parse --is-inside-work-tree >/dev/null 2>&1; then files=$$(git ls-files); \
+	else files=$$(find . -path ./$(BUILD) -prune -o -path ./.git -prune -o -type f ! -name '*.tar.gz' -print \
+	  | sed 's|^\./||'); fi; \
+	LC_ALL=C tar --sort=name --owner=0 --group=0 --numeric-owner --mode='u+rw,go=rX' --mtime="@$(DIST_DATE)" \
+	  --transform 's|^|$(DIST_NAME)/|' -cf - $$files | gzip -9n >$(DIST_TAR).new; \
+	mv -f $(DIST_TAR).new $(DIST_TAR); \
+	echo "dist: $(DIST_TAR) ($$(echo $$files | wc -w) files, $$(wc -c <$(DIST_TAR)) bytes)"
+
+distcheck: dist
+	@set -e; d=$$(mktemp -d); trap 'rm -rf "$$d"' EXIT; \
+	tar -xzf $(DIST_TAR) -C "$$d"; cd "$$d/$(DIST_NAME)"; \
+	echo "distcheck: building and testing $(DIST_TAR) in $$d ($(DISTCHECK_GOAL))"; \
+	$(MAKE) --no-print-directory $(DISTCHECK_GOAL); \
+	$(MAKE) --no-print-directory -s dist >/dev/null; \
+	cmp $(DIST_TAR) $(CURDIR)/$(DIST_TAR) || { echo "distcheck: the tarball's own make dist differs"; exit 1; }; \
+	echo "distcheck: $(DIST_TAR) builds, installs, passes $(DISTCHECK_GOAL) and reproduces itself"
+
+# The quick subset: the loaders' test, the command line's arguments, the
+# committed reports, the install.
+CHECK_QUICK_TESTS  := $(BUILD)/tests/test_loaders
+CHECK_QUICK_SUITES := tests/cli_args.sh tests/cli_reports.sh tests/cli_install.sh tests/cli_man.sh
+check-quick: deps $(CHECK_QUICK_TESTS) $(BIN)
+	@BIN=$(BIN) BUILD=$(BUILD) SUITES="$(CHECK_QUICK_SUITES)" sh tests/run_all.sh $(CHECK_QUICK_TESTS)
+
+# --- coverage ---------------------------------------------------------------------
+# Every test (make check) built with gcov's counters into build/coverage, then
+# the executed share of each source file's lines (tools/coverage.sh).
+COV_BUILD := build/coverage
+coverage: deps
+	@find $(COV_BUILD) -name '*.gcda' -delete 2>/dev/null || true
+	$(MAKE) --no-print-directory BUILD=$(COV_BUILD) OPT="-O1 --coverage -fprofile-update=atomic" \
+	  LDFLAGS="--coverage" check
+	@sh tools/coverage.sh $(COV_BUILD)
+
 clean:
 	rm -rf $(BUILD)
+	rm -f $(DIST_TAR)
 
 # the headers each object and program read, as its compiler wrote them (DEPFLAGS);
 # named here (not only by a pattern) so that a missing one counts as changed

@@ -25,6 +25,7 @@
 
 #include "cli_error.h"
 #include "commands.h"
+#include "datadir.h"
 #include "options.h"
 #include "output_file.h"
 #include "ta_audit.h"
@@ -69,15 +70,26 @@ static char *join(const char *dir, const char *name)
     return p;
 }
 
-/* Every *.yaml in tracks/, sorted (so runs are reproducible), into *out
- * (malloc'd, each path malloc'd).  Returns the count, or -1 after an error. */
-static int list_tracks(char ***out)
+/* Every *.yaml in the tracks/ of the data search path (datadir.h), sorted
+ * (so runs are reproducible), into *out (malloc'd, each path malloc'd).
+ * Returns the count, or -1 after an error. */
+static int list_tracks(char ***out, char **tracks_dir)
 {
     *out = NULL;
-    DIR *d = opendir(TRACKS_DIR);
+    char where[1024];
+    bool nomem;
+    const char *dir = *tracks_dir = cli_data_find(TRACKS_DIR, true, &nomem);
+    if (!dir) {
+        if (nomem)
+            cli_fail("audit", TA_ERR_NOMEM, "out of memory");
+        else
+            cli_error("audit", "no %s/ directory found, searched %s: name the track files, or set "
+                      "TRACKAUDIT_DATA", TRACKS_DIR, cli_data_search_path(where, sizeof where));
+        return -1;
+    }
+    DIR *d = opendir(dir);
     if (!d) {
-        cli_error("audit", "cannot open the %s/ directory: %s (it is relative to the working directory: run "
-                  "from the project root, or name the track files)", TRACKS_DIR, strerror(errno));
+        cli_error("audit", "cannot open the %s/ directory: %s", dir, strerror(errno));
         return -1;
     }
     char **paths = NULL;
@@ -87,7 +99,7 @@ static int list_tracks(char ***out)
         size_t len = strlen(e->d_name);
         if (len < 6 || strcmp(e->d_name + len - 5, ".yaml") != 0 || e->d_name[0] == '.')
             continue;
-        char *p = join(TRACKS_DIR, e->d_name);
+        char *p = join(dir, e->d_name);
         if (p && n == cap) {
             cap = cap ? 2 * cap : 16;
             char **q = realloc(paths, cap * sizeof *q);
@@ -103,7 +115,7 @@ static int list_tracks(char ***out)
             for (size_t i = 0; i < n; i++)
                 free(paths[i]);
             free(paths);
-            cli_fail("audit", TA_ERR_NOMEM, "out of memory listing %s/", TRACKS_DIR);
+            cli_fail("audit", TA_ERR_NOMEM, "out of memory listing %s/", dir);
             return -1;
         }
         paths[n++] = p;
@@ -389,16 +401,16 @@ static void run_free(run_state *r)
  * simulating; every diagnostic of every file.  0, or the exit code. */
 static int load(run_state *r, const char *rules_path, const char **paths, const ta_audit_options *aopt)
 {
-    int stdin_uses = strcmp(rules_path, "-") == 0;
+    int stdin_uses = rules_path && strcmp(rules_path, "-") == 0;
     for (size_t i = 0; i < r->n; i++)
         stdin_uses += strcmp(paths[i], "-") == 0;
     if (stdin_uses > 1)
         return cli_fail("audit", TA_ERR_INPUT, "standard input ('-') can be read only once");
     int bad;
-    if (strcmp(rules_path, DEFAULT_RULES) == 0 && access(rules_path, F_OK) != 0) {
-        /* one message that says where the default is looked for */
-        ta_diag_add(&r->diags, rules_path, 0, 0, "", "cannot open: %s (the default rules path is relative to the "
-                    "working directory: run from the project root, or give --rules FILE)", strerror(errno));
+    if (!rules_path) { /* the default rules are nowhere on the data search path */
+        char where[1024];
+        ta_diag_add(&r->diags, DEFAULT_RULES, 0, 0, "", "cannot find the default rules, searched %s: give --rules "
+                    "FILE, or set TRACKAUDIT_DATA", cli_data_search_path(where, sizeof where));
         bad = 1;
     } else {
         bad = ta_input_read(rules_path, &r->rules_in, &r->diags) != TA_OK;
@@ -490,11 +502,11 @@ static int figures_all(run_state *r, progress *prog)
 
 int cmd_audit(int argc, char **argv)
 {
-    char formats[128], extensions[128], synopsis[256], summary[1024];
+    char formats[128], extensions[128], synopsis[256], summary[1536], where[1024];
     format_list(formats, sizeof formats, "|", false);
     format_list(extensions, sizeof extensions, ",", true);
     opt o[] = {
-        {"--rules", OPT_STRING, "FILE", "rule set ('-': standard input); relative to the working directory",
+        {"--rules", OPT_STRING, "FILE", "rule set ('-': standard input); by default found on the data path",
          false, 0, 0, false, false, NULL, false, 0, DEFAULT_RULES},
         {"--format", OPT_CHOICE, "", "report format", false, 0, 0, false, false, formats, false, 0,
          ta_report_formats[0].name},
@@ -533,8 +545,10 @@ int cmd_audit(int argc, char **argv)
                  "all or nothing (a reports directory is locked: a second run waits for the first).\n"
                  "'-' as a track or --rules reads standard input; '--' ends the options.\n"
                  "The report date is SOURCE_DATE_EPOCH when set, else now (UTC).\n"
+                 "The default rules (rules/containment.yaml) and tracks (tracks/) are searched\n"
+                 "%s (see trackaudit --help).\n"
                  "Exit 0 all pass, 1 any fails, 2 bad input or output, 3 numerical failure or out of memory.",
-                 extensions);
+                 extensions, cli_data_search_path(where, sizeof where));
         opts_help("audit", synopsis, summary, o, n);
         return 0;
     }
@@ -555,15 +569,16 @@ int cmd_audit(int argc, char **argv)
         free(positional);
         return 2;
     }
-    char **listed = NULL;
+    char **listed = NULL, *tracks_dir = NULL, *rules_found = NULL;
     int n_listed = 0;
     const char **paths = positional;
     size_t n_paths = n_pos;
     if (default_mode) {
-        n_listed = list_tracks(&listed);
+        n_listed = list_tracks(&listed, &tracks_dir);
         if (n_listed <= 0) {
             if (n_listed == 0)
-                cli_error("audit", "no *.yaml track files in %s/", TRACKS_DIR);
+                cli_error("audit", "no *.yaml track files in %s/", tracks_dir);
+            free(tracks_dir);
             free(positional);
             return 2;
         }
@@ -592,7 +607,16 @@ int cmd_audit(int argc, char **argv)
         goto done;
     }
 
-    /* 1. load, and check the output before the work */
+    /* 1. load, and check the output before the work; the default rules from
+     * the data search path (NULL: found nowhere, load says where it looked) */
+    if (!o[O_RULES].seen) {
+        bool nomem;
+        o[O_RULES].text = rules_found = cli_data_find(DEFAULT_RULES, false, &nomem);
+        if (nomem) {
+            rc = cli_fail("audit", TA_ERR_NOMEM, "out of memory");
+            goto done;
+        }
+    }
     rc = load(&r, o[O_RULES].text, paths, &aopt);
     if (rc == 0 && default_mode)
         rc = output_set_lock_dir(r.out, o[O_DIR].text);
@@ -641,6 +665,8 @@ int cmd_audit(int argc, char **argv)
 
 done:
     run_free(&r);
+    free(rules_found);
+    free(tracks_dir);
     for (int i = 0; i < n_listed; i++)
         free(listed[i]);
     free(listed);

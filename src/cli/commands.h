@@ -7,7 +7,11 @@
 #ifndef TA_CLI_COMMANDS_H
 #define TA_CLI_COMMANDS_H
 
-#define TA_VERSION "0.1.0"
+#include "datadir.h"
+
+/* The version, from the VERSION file (through the Makefile and datadir.c):
+ * --version and the reports' audit trail both show it. */
+#define TA_VERSION cli_version()
 
 int cmd_simulate(int argc, char **argv);
 int cmd_sweep(int argc, char **argv);

@@ -6,6 +6,7 @@
 
 #include "cli_error.h"
 #include "commands.h"
+#include "datadir.h"
 #include "output_file.h"
 
 static void usage(FILE *out)
@@ -27,8 +28,19 @@ static void usage(FILE *out)
           "\n"
           "Run 'trackaudit COMMAND --help' for a command's options.\n"
           "  --help       this text\n"
-          "  --version    print the version\n",
+          "  --version    print the version\n"
+          "\n"
+          "Exit status: 0 success (audit: every section passes), 1 audit: a section fails,\n"
+          "2 bad input or usage, 3 the run could not be completed (numerical failure, out of memory).\n",
           out);
+    /* where the defaults come from, as this run would find them */
+    char where[1024];
+    fprintf(out,
+            "\n"
+            "Default rules (rules/containment.yaml) and tracks (tracks/*.yaml) are searched\n"
+            "%s;\n"
+            "TRACKAUDIT_DATA=DIR searches DIR only.  Manual: man trackaudit.\n",
+            cli_data_search_path(where, sizeof where));
 }
 
 static int run(int argc, char **argv)
