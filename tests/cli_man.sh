@@ -1,0 +1,62 @@
+#!/bin/sh
+# The manual page doc/trackaudit.1 (issue 18): it renders with man-db's
+# `MANWIDTH=80 man --warnings -l` with nothing on stderr and no line wider than
+# 80 columns (groff does not warn about a no-fill line that overflows), it
+# names the version of the VERSION file, and it documents every command of
+# `trackaudit --help` and every option of every `trackaudit COMMAND --help`.
+# man is installed (Debian package man-db) if missing and root; otherwise the
+# suite is skipped (exit 77), or fails when CI=true.
+. tests/cli_lib.sh
+page=doc/trackaudit.1
+
+if ! command -v man >/dev/null 2>&1; then
+  if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
+    echo "cli_man: installing man-db"
+    apt-get update -qq >/dev/null && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq man-db >/dev/null 2>&1
+  fi
+  if ! command -v man >/dev/null 2>&1; then
+    if [ "${CI:-}" = true ]; then
+      echo "FAIL: man is missing (Debian: apt-get install man-db)"; echo "cli_man: 0 passed, 1 failed"; exit 1
+    fi
+    echo "cli_man: SKIPPED: man is missing and cannot be installed here (Debian, as root: apt-get install man-db)"
+    exit 77
+  fi
+fi
+
+MANWIDTH=80 man --warnings -l "$page" >"$tmp/page.txt" 2>"$tmp/warn"; rc=$?
+check "man -l renders the page (rc $rc)" [ "$rc" -eq 0 ]
+if [ -s "$tmp/warn" ]; then ko "man --warnings: $(head -5 "$tmp/warn")"; else ok; fi
+wide=$(awk 'length > 80 { n++ } END { print n + 0 }' "$tmp/page.txt")
+check "no rendered line wider than 80 columns ($wide are)" [ "$wide" -eq 0 ]
+for sec in NAME SYNOPSIS DESCRIPTION COMMANDS "EXIT STATUS" ENVIRONMENT FILES EXAMPLES LICENSE "SEE ALSO"; do
+  check "section $sec" grep -q "^$sec\$" "$tmp/page.txt"
+done
+for code in 0 1 2 3; do
+  check "exit status $code" sh -c "sed -n '/^EXIT STATUS/,/^ENVIRONMENT/p' '$tmp/page.txt' | grep -q '^       $code  '"
+done
+has "$tmp/page.txt" TRACKAUDIT_DATA
+has "$tmp/page.txt" SOURCE_DATE_EPOCH
+version=$(cat VERSION)
+check "the page's version is VERSION's ($version)" grep -q "^\.TH TRACKAUDIT 1 \"[^\"]*\" \"trackaudit $version\"" "$page"
+check "--version prints VERSION's" sh -c "[ \"\$('$BIN' --version)\" = 'trackaudit $version' ]"
+
+# every command and every option, in the page's source with \- as typed
+# (the rendered text may hyphenate a long word at a line's end)
+sed 's/\\-/-/g' "$page" >"$tmp/source"
+"$BIN" --help >"$tmp/help"
+commands=$(sed -n '/^commands:/,/^$/p' "$tmp/help" | awk 'NR > 1 && NF { print $1 }')
+check "--help lists commands" [ -n "$commands" ]
+for c in $commands; do
+  check "the page has a subsection for '$c'" grep -q "^   $c\\( \\|,\\|\$\\)" "$tmp/page.txt"
+  # the subsections whose title names the command (the physical options
+  # are one subsection for four commands)
+  awk -v c="$c" '/^\.SS/ { n = split(substr($0, 5), w, /[ ",:]+/); on = 0
+                            for (i = 1; i <= n; i++) if (w[i] == c) on = 1 }
+                 on' "$tmp/source" >"$tmp/sub"
+  "$BIN" "$c" --help >"$tmp/chelp" 2>&1
+  for o in $(grep -o -- '^  --*[a-z][a-z-]*\|^  -[a-z]' "$tmp/chelp" | sed 's/^  //' | sort -u); do
+    [ "$o" = --help ] && continue
+    check "'$c' option $o is in its subsection of the page" grep -q -- "$o" "$tmp/sub"
+  done
+done
+finish cli_man
