@@ -7,19 +7,28 @@
 # (non-white pixels) in its first 1500 rows (tests/png_ink.py).  A hostile track's report is loaded too:
 # its DOM must hold no <script> element, only the escaped text.
 # Screenshots are kept in $BUILD/screenshots/ for a human to look at.
-# Chromium (Debian package `chromium`) is installed if missing (needs root).
+# Chromium (Debian package `chromium`) is installed if missing and root.  When
+# no browser can be had (not root, or the installation fails), the suite is
+# skipped with a message (exit 77, counted as skipped by run_all.sh); under CI
+# (CI=true) that is a failure, since CI must render the reports.
 . tests/cli_lib.sh
 BUILD=${BUILD:-build}
 
 if ! command -v chromium >/dev/null 2>&1; then
-  if [ "$(id -u)" = 0 ]; then
+  if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
     echo "cli_report_html: installing chromium"
     apt-get update -qq >/dev/null && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null 2>&1
   fi
   if ! command -v chromium >/dev/null 2>&1; then
-    echo "FAIL: chromium is missing (as root: apt-get update && apt-get install -y chromium)"
-    echo "cli_report_html: 0 passed, 1 failed"
-    exit 1
+    how="as root: apt-get update && apt-get install -y chromium"
+    if [ "${CI:-}" = true ]; then
+      echo "FAIL: chromium is missing and could not be installed ($how)"
+      echo "cli_report_html: 0 passed, 1 failed"
+      exit 1
+    fi
+    if [ "$(id -u)" = 0 ]; then why="installing it failed"; else why="not root, so it cannot be installed"; fi
+    echo "cli_report_html: SKIPPED: no chromium to render the HTML reports ($why; $how)"
+    exit 77
   fi
 fi
 
