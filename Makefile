@@ -386,6 +386,7 @@ dist:
 	if git rev-parse --is-inside-work-tree >/dev/null 2>&1; then files=$$(git ls-files); \
 	else files=$$(find . -path ./$(BUILD) -prune -o -path ./.git -prune -o -type f ! -name '*.tar.gz' -print \
 	  | sed 's|^\./||'); fi; \
+	files=$$(printf '%s\n' $$files | LC_ALL=C sort); \
 	LC_ALL=C tar --sort=name --owner=0 --group=0 --numeric-owner --mode='u+rw,go=rX' --mtime="@$(DIST_DATE)" \
 	  --transform 's|^|$(DIST_NAME)/|' -cf - $$files | gzip -9n >$(DIST_TAR).new; \
 	mv -f $(DIST_TAR).new $(DIST_TAR); \
