@@ -171,7 +171,7 @@ reports: deps $(BIN)
 # --- tests --------------------------------------------------------------------
 # Each tests/test_*.c is a cmocka program; tests/*.sh drive the command line.
 check: deps $(TESTS) $(BIN)
-	@BIN=$(BIN) BUILD=$(BUILD) sh tests/run_all.sh $(TESTS)
+	@BIN=$(BIN) BUILD=$(BUILD) MAKE_OPT='$(OPT)' MAKE_LDFLAGS='$(LDFLAGS)' sh tests/run_all.sh $(TESTS)
 
 # ThreadSanitizer on the threaded audit: the threads test and the command line
 # with --jobs 1 and --jobs 4, whose reports must be byte-identical.
@@ -406,7 +406,8 @@ distcheck: dist
 CHECK_QUICK_TESTS  := $(BUILD)/tests/test_loaders
 CHECK_QUICK_SUITES := tests/cli_args.sh tests/cli_reports.sh tests/cli_install.sh tests/cli_man.sh
 check-quick: deps $(CHECK_QUICK_TESTS) $(BIN)
-	@BIN=$(BIN) BUILD=$(BUILD) SUITES="$(CHECK_QUICK_SUITES)" sh tests/run_all.sh $(CHECK_QUICK_TESTS)
+	@BIN=$(BIN) BUILD=$(BUILD) MAKE_OPT='$(OPT)' MAKE_LDFLAGS='$(LDFLAGS)' SUITES="$(CHECK_QUICK_SUITES)" \
+	  sh tests/run_all.sh $(CHECK_QUICK_TESTS)
 
 # --- coverage ---------------------------------------------------------------------
 # Every test (make check) built with gcov's counters into build/coverage, then

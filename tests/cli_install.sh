@@ -24,12 +24,11 @@ mkdir -p "$tmp/build"
 for f in src libtrackaudit.a .deps-ok; do
   [ -e "$BUILD/$f" ] && cp -pR "$BUILD/$f" "$tmp/build/"
 done
-# make as the user types it: a parent make's jobserver is not ours
+# make as the user types it (a parent make's jobserver is not ours), with the
+# optimisation and link flags the objects were built with (make check passes
+# them: under make sanitize they are instrumented)
 inst() { env -u MAKEFLAGS -u MAKELEVEL -u MFLAGS make --no-print-directory -s -C "$ROOT" BUILD="$tmp/build" \
-           ${SAN_OPT:+OPT="$SAN_OPT"} ${SAN_LDFLAGS:+LDFLAGS="$SAN_LDFLAGS"} "$@"; }
-# under `make sanitize` the objects are instrumented: link them the same way
-case $BUILD in *sanitize*) SAN_OPT="-O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all"
-                           SAN_LDFLAGS="-fsanitize=address,undefined" ;; esac
+           ${MAKE_OPT:+OPT="$MAKE_OPT"} ${MAKE_LDFLAGS:+LDFLAGS="$MAKE_LDFLAGS"} "$@"; }
 
 # ---------------------------------------------------------------- 1. DESTDIR
 stage=$tmp/stage
@@ -121,7 +120,7 @@ int main(void)
 C
   pc() { PKG_CONFIG_PATH=$stage/usr/lib/pkgconfig PKG_CONFIG_SYSROOT_DIR=$stage pkg-config "$@"; }
   check "pkg-config knows trackaudit $version" [ "$(pc --modversion trackaudit 2>&1)" = "$version" ]
-  ${CC:-cc} -std=c11 -Wall -Wextra -Wpedantic -Werror $SAN_LDFLAGS -o "$tmp/paper" "$tmp/paper.c" \
+  ${CC:-cc} -std=c11 -Wall -Wextra -Wpedantic -Werror $MAKE_LDFLAGS -o "$tmp/paper" "$tmp/paper.c" \
     $(pc --cflags --libs trackaudit) 2>"$tmp/cc.err"; rc=$?
   check "a program builds with pkg-config --cflags --libs trackaudit (rc $rc: $(head -3 "$tmp/cc.err"))" [ "$rc" -eq 0 ]
   hz=$("$tmp/paper"); rc=$?
