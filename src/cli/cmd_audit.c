@@ -401,13 +401,13 @@ static void run_free(run_state *r)
  * simulating; every diagnostic of every file.  0, or the exit code. */
 static int load(run_state *r, const char *rules_path, const char **paths, const ta_audit_options *aopt)
 {
-    int stdin_uses = rules_path && strcmp(rules_path, "-") == 0;
+    int stdin_uses = strcmp(rules_path, "-") == 0;
     for (size_t i = 0; i < r->n; i++)
         stdin_uses += strcmp(paths[i], "-") == 0;
     if (stdin_uses > 1)
         return cli_fail("audit", TA_ERR_INPUT, "standard input ('-') can be read only once");
     int bad;
-    if (!rules_path) { /* the default rules are nowhere on the data search path */
+    if (!*rules_path) { /* the default rules are nowhere on the data search path */
         char where[1024];
         ta_diag_add(&r->diags, DEFAULT_RULES, 0, 0, "", "cannot find the default rules, searched %s: give --rules "
                     "FILE, or set TRACKAUDIT_DATA", cli_data_search_path(where, sizeof where));
@@ -569,7 +569,7 @@ int cmd_audit(int argc, char **argv)
         free(positional);
         return 2;
     }
-    char **listed = NULL, *tracks_dir = NULL, *rules_found = NULL;
+    char **listed = NULL, *tracks_dir = NULL;
     int n_listed = 0;
     const char **paths = positional;
     size_t n_paths = n_pos;
@@ -585,6 +585,13 @@ int cmd_audit(int argc, char **argv)
         paths = (const char **)listed;
         n_paths = (size_t)n_listed;
     }
+
+    /* the default rules from the data search path (datadir.h); "" when found
+     * nowhere, and load says where it looked */
+    bool rules_nomem = false;
+    char *rules_found = o[O_RULES].seen ? NULL : cli_data_find(DEFAULT_RULES, false, &rules_nomem);
+    if (!o[O_RULES].seen)
+        o[O_RULES].text = rules_found ? rules_found : "";
 
     int rc = 0;
     run_state r;
@@ -602,21 +609,12 @@ int cmd_audit(int argc, char **argv)
     ta_audit_options_defaults(&aopt);
     aopt.speed_scale = o[O_SCALE].number;
     aopt.threads = (int)o[O_JOBS].number;
-    if (!r.track_in || !r.tracks || !r.audits || !r.hashes || !r.figs || !r.out) {
+    if (!r.track_in || !r.tracks || !r.audits || !r.hashes || !r.figs || !r.out || rules_nomem) {
         rc = cli_fail("audit", TA_ERR_NOMEM, "out of memory");
         goto done;
     }
 
-    /* 1. load, and check the output before the work; the default rules from
-     * the data search path (NULL: found nowhere, load says where it looked) */
-    if (!o[O_RULES].seen) {
-        bool nomem;
-        o[O_RULES].text = rules_found = cli_data_find(DEFAULT_RULES, false, &nomem);
-        if (nomem) {
-            rc = cli_fail("audit", TA_ERR_NOMEM, "out of memory");
-            goto done;
-        }
-    }
+    /* 1. load, and check the output before the work */
     rc = load(&r, o[O_RULES].text, paths, &aopt);
     if (rc == 0 && default_mode)
         rc = output_set_lock_dir(r.out, o[O_DIR].text);
