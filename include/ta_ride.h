@@ -112,6 +112,7 @@ typedef struct {
     double height_m;            /* vertical height above the floor line */
     double speed_mps;
     double g_load;              /* N / (m g) */
+    double plan_x_m, plan_y_m;  /* the sled in plan: the first station at the origin, heading along +x there */
 } ta_ride_sample;
 
 typedef struct {

@@ -1,0 +1,774 @@
+/*
+ * ride.c - one point mass over the whole track surface (doc/physics.md
+ * section 10), integrated by CVODE in the station s.
+ *
+ * The equations of section 3 on X(s, q) (ride_surface.h), with A = [X_s X_q],
+ * G = A^T A, h = X_ss s'^2 + 2 X_sq s' q' + X_qq q'^2 (' = d/dt here):
+ *
+ *     G (s'', q'') = -A^T (g Z + h) - c G (s', q'),   c = (mu N/m + rho C_d A |v|^2 / (2 m)) / |v|
+ *     N/m          = n . (h + g Z)
+ *
+ * (friction and drag lie along the velocity A (s', q'), so their tangent
+ * projection is c G (s', q')).  The station always increases on a ride (the
+ * sled stops first), so the independent variable is s and the state
+ * (t, q, u = ds/dt, w = dq/dt) with dt/ds = 1/u, dq/ds = w/u, du/ds = s''/u,
+ * dw/ds = q''/u; three more states integrate the plan heading psi' = k and
+ * the centreline's plan position (x', y') = cos(theta) (cos psi, sin psi).
+ *
+ * Piece by piece: CVODE is re-initialised wherever the right-hand side is not
+ * smooth, and never steps across such a place.  In s these are the grade
+ * stations, the curves' ends and transition ends, the cross-section stations
+ * (r'' jumps), the stations where a blended radius crosses the 2 cm minimum
+ * and where a bank stretch begins or ends (to read the height there); in q
+ * they are the toes and the arcs' tops (the profile's curvature jumps), found
+ * by root-finding, after which the next part's formulas take over.
+ *
+ * Root functions (g in s):
+ *   0, 1  q - toe_left, q - toe_right       a toe crossed (contact or a bank's foot)
+ *   2, 3  q - top_left(s), q - top_right(s) an arc's top crossed (arc <-> wall)
+ *   4     N/m                falling: airborne
+ *   5     z - wall height    rising, on a side: overtopped
+ *   6     u - u_stop         falling: stopped
+ *   7     dz/ds              falling, on a side: a highest point (bank maxima)
+ *   8, 9  q -+ (b - REARM)   inwards: a side's contact re-armed
+ *
+ * A contact is the crossing of a fillet's toe (blended corner radius below
+ * TA_RIDE_BANK_MIN_RADIUS_M) going outwards.  Its lateral speed w (along X_q,
+ * which is orthogonal to X_s on the floor) is recorded and removed; the side
+ * is then disarmed until the sled has moved REARM_M back onto the floor, so a
+ * sled pressed against a wall (a fillet on the outside of a curve) rides up
+ * the fillet instead of touching it again and again at vanishing angles.
+ *
+ * Solver: Adams-Moulton, fixed point (the project's set-up, ta_cvode.h); the
+ * problem is not stiff (the slowest lateral period on a 2 cm fillet at 30 m/s
+ * is ~1.5 m of station).
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ride_engine.h"
+#include "ride_surface.h"
+#include "ta_cvode.h"
+
+enum { IT, IQ, IU, IW, IPSI, IPX, IPY, NSTATE };
+enum { NROOT = 10 };
+#define MERGE_M 1e-9
+#define REL_TOL 1e-10
+#define ABS_TOL 1e-10
+#define MAX_STEPS 200000L
+#define STOP_SPEED_MPS 0.05    /* below this station rate the sled has stopped */
+#define REARM_M 0.05           /* a judgement: 5 cm back onto the floor re-arms a side's contact */
+#define NUDGE_M 1e-9           /* after a contact the sled is put this far inside the toe */
+#define MAX_SAMPLES 1000000u
+
+typedef struct {
+    double a, b;
+    double G0, dG, k0, dk;
+} piece;
+
+typedef struct {
+    double from, to;
+    ta_side side;
+} stretch;
+
+struct ride_engine {
+    const ta_centreline *c;
+    const ta_ride_surface *surf;
+    SUNContext sunctx;
+    void *cvode;
+    N_Vector y;
+    SUNNonlinearSolver nls;
+    piece *pieces;
+    size_t n_pieces;
+    stretch *banks;
+    size_t n_banks;
+    /* the ride in progress */
+    const piece *pc;
+    rs_region reg;
+    double g, mu, drag_k;      /* drag_k = rho C_d A / (2 m) */
+    bool armed[2];
+};
+
+/* ------------------------------------------------------------------ mechanics */
+
+typedef struct {
+    rs_section x;
+    rs_geom geo;
+    double sdd, qdd;            /* s'', q'' */
+    double n_per_m;
+    double speed;
+    double cos_t;
+    double k;
+} mech;
+
+static void eval_mech(const ride_engine *e, double s, double q, double u, double w, mech *m)
+{
+    const piece *p = e->pc;
+    double d = s - p->a;
+    rs_line L;
+    rs_line_make(p->G0 + p->dG * d, p->dG, p->k0 + p->dk * d, p->dk, &L);
+    rs_section_at(e->surf, s, &m->x);
+    rs_geom *g = &m->geo;
+    rs_eval(&L, &m->x, q, e->reg, g);
+    double G11 = 0, G12 = 0, G22 = 0, r1 = 0, r2 = 0, nh = 0;
+    for (int i = 0; i < 3; i++) {
+        double h = g->Xss[i] * u * u + 2.0 * g->Xsq[i] * u * w + g->Xqq[i] * w * w;
+        double f = -h - (i == 2 ? e->g : 0.0);
+        G11 += g->Xs[i] * g->Xs[i];
+        G12 += g->Xs[i] * g->Xq[i];
+        G22 += g->Xq[i] * g->Xq[i];
+        r1 += g->Xs[i] * f;
+        r2 += g->Xq[i] * f;
+        nh += g->n[i] * h;
+    }
+    double det = G11 * G22 - G12 * G12;
+    m->sdd = (G22 * r1 - G12 * r2) / det;
+    m->qdd = (G11 * r2 - G12 * r1) / det;
+    m->n_per_m = nh + e->g * g->n[2];
+    double v2 = G11 * u * u + 2.0 * G12 * u * w + G22 * w * w;
+    m->speed = sqrt(fmax(v2, 0.0));
+    if (m->speed > 0.0) {
+        double c = (e->mu * fmax(m->n_per_m, 0.0) + e->drag_k * v2) / m->speed;
+        m->sdd -= c * u;
+        m->qdd -= c * w;
+    }
+    m->cos_t = L.cos_t;
+    m->k = L.k;
+}
+
+static int rhs(sunrealtype s, N_Vector yv, N_Vector ydot, void *user)
+{
+    const ride_engine *e = user;
+    const double *y = N_VGetArrayPointer(yv);
+    double *d = N_VGetArrayPointer(ydot);
+    double u = y[IU];
+    if (!(u > 0.0))
+        return 1;   /* recoverable: a trial step overshot the stop; CVODE retries smaller */
+    mech m;
+    eval_mech(e, s, y[IQ], u, y[IW], &m);
+    d[IT] = 1.0 / u;
+    d[IQ] = y[IW] / u;
+    d[IU] = m.sdd / u;
+    d[IW] = m.qdd / u;
+    d[IPSI] = m.k;
+    d[IPX] = m.cos_t * cos(y[IPSI]);
+    d[IPY] = m.cos_t * sin(y[IPSI]);
+    return isfinite(d[IU]) && isfinite(d[IW]) ? 0 : 1;
+}
+
+static int roots(sunrealtype s, N_Vector yv, sunrealtype *gout, void *user)
+{
+    const ride_engine *e = user;
+    const double *y = N_VGetArrayPointer(yv);
+    mech m;
+    double u = y[IU] > 0.0 ? y[IU] : 1e-300;
+    eval_mech(e, s, y[IQ], u, y[IW], &m);
+    double q = y[IQ];
+    gout[0] = q - rs_toe_q(&m.x, TA_SIDE_LEFT);
+    gout[1] = q - rs_toe_q(&m.x, TA_SIDE_RIGHT);
+    gout[2] = q - rs_top_q(&m.x, TA_SIDE_LEFT);
+    gout[3] = q - rs_top_q(&m.x, TA_SIDE_RIGHT);
+    gout[4] = m.n_per_m;
+    bool on_side = e->reg.part != RS_FLOOR;
+    gout[5] = on_side ? m.geo.z - m.x.height[e->reg.side] : -1.0;
+    gout[6] = y[IU] - STOP_SPEED_MPS;
+    gout[7] = on_side ? m.geo.z_s + m.geo.z_q * y[IW] / u : 1.0;
+    gout[8] = q - (m.x.half_w - REARM_M);
+    gout[9] = q + (m.x.half_w - REARM_M);
+    return 0;
+}
+
+/* ------------------------------------------------------------------ pieces */
+
+static int cmp_double(const void *x, const void *y)
+{
+    double a = *(const double *)x, b = *(const double *)y;
+    return (a > b) - (a < b);
+}
+
+/* The station in (a, b) where the blend of one side's radius from ra to rb
+ * crosses level (it is monotone: the smootherstep is), by bisection. */
+static double blend_crossing(double a, double b, double ra, double rb, double level)
+{
+    double lo = 0.0, hi = 1.0, d1, d2;
+    for (int i = 0; i < 60; i++) {
+        double f = 0.5 * (lo + hi);
+        double r = ra + (rb - ra) * rs_smootherstep(f, &d1, &d2);
+        if ((r - level) * (rb - ra) < 0.0)
+            lo = f;
+        else
+            hi = f;
+    }
+    return a + 0.5 * (lo + hi) * (b - a);
+}
+
+/* Stations where a side's radius crosses level, into out (count returned). */
+static size_t level_crossings(const ta_ride_surface *sf, int side, double level, double *out)
+{
+    size_t k = 0;
+    for (size_t i = 0; i + 1 < sf->n_sections; i++) {
+        double ra = sf->sections[i].side[side].corner_radius_m, rb = sf->sections[i + 1].side[side].corner_radius_m;
+        if ((ra - level) * (rb - level) < 0.0)
+            out[k++] = blend_crossing(sf->sections[i].station_m, sf->sections[i + 1].station_m, ra, rb, level);
+    }
+    return k;
+}
+
+static bool build_banks(ride_engine *e)
+{
+    const ta_ride_surface *sf = e->surf;
+    const double first = e->c->grade[0].station_m, last = e->c->grade[e->c->n_grade - 1].station_m;
+    size_t cap = 2 * (sf->n_sections + 1);
+    e->banks = calloc(cap, sizeof *e->banks);
+    double *x = malloc((sf->n_sections + 2) * sizeof *x);
+    if (!e->banks || !x) {
+        free(x);
+        return false;
+    }
+    for (int side = 0; side < 2; side++) {
+        size_t nx = level_crossings(sf, side, TA_RIDE_BANK_MIN_RADIUS_M, x);
+        /* walk the crossings; the radius at `first` says whether a bank is open */
+        ta_ride_wall w[2];
+        ta_ride_surface_at(sf, first, w);
+        bool open = w[side].corner_radius_m >= TA_RIDE_BANK_MIN_RADIUS_M;
+        double from = first;
+        for (size_t i = 0; i <= nx; i++) {
+            double at = i < nx ? x[i] : last;
+            if (at <= first)
+                continue;
+            at = fmin(at, last);
+            if (open && at > from)
+                e->banks[e->n_banks++] = (stretch){ from, at, (ta_side)side };
+            open = !open;
+            from = at;
+            if (at >= last)
+                break;
+        }
+    }
+    free(x);
+    return true;
+}
+
+static bool build_pieces(ride_engine *e)
+{
+    const ta_centreline *c = e->c;
+    const ta_ride_surface *sf = e->surf;
+    size_t nb = c->n_grade + 4 * c->n_curves + 5 * sf->n_sections + 4 + 2 * e->n_banks;
+    double *br = malloc(nb * sizeof *br);
+    if (!br)
+        return false;
+    const double first = c->grade[0].station_m, last = c->grade[c->n_grade - 1].station_m;
+    size_t k = 0;
+    for (size_t i = 0; i < c->n_grade; i++)
+        br[k++] = c->grade[i].station_m;
+    for (size_t i = 0; i < c->n_curves; i++) {
+        const ta_curve *cv = &c->curves[i];
+        br[k++] = cv->start_m;
+        br[k++] = cv->start_m + cv->transition_m;
+        br[k++] = cv->start_m + cv->length_m - cv->transition_m;
+        br[k++] = cv->start_m + cv->length_m;
+    }
+    for (size_t i = 0; i < sf->n_sections; i++)
+        br[k++] = sf->sections[i].station_m;
+    for (int side = 0; side < 2; side++)
+        k += level_crossings(sf, side, TA_RIDE_MIN_CORNER_RADIUS_M, br + k);
+    for (size_t i = 0; i < e->n_banks; i++) {
+        br[k++] = e->banks[i].from;
+        br[k++] = e->banks[i].to;
+    }
+    size_t m = 0;
+    for (size_t i = 0; i < k; i++)
+        if (br[i] > first && br[i] < last)
+            br[m++] = br[i];
+    br[m++] = first;
+    br[m++] = last;
+    qsort(br, m, sizeof *br, cmp_double);
+    size_t n = 1;
+    for (size_t i = 1; i < m; i++)
+        if (br[i] - br[n - 1] > MERGE_M)
+            br[n++] = br[i];
+    br[n - 1] = last;
+    e->pieces = calloc(n, sizeof *e->pieces);
+    if (!e->pieces) {
+        free(br);
+        return false;
+    }
+    for (size_t i = 0; i + 1 < n; i++) {
+        piece *p = &e->pieces[i];
+        p->a = br[i];
+        p->b = br[i + 1];
+        double L = p->b - p->a;
+        double Ga = ta_centreline_grade(c, p->a) / 100.0, Gb = ta_centreline_grade(c, p->b) / 100.0;
+        p->G0 = Ga;
+        p->dG = (Gb - Ga) / L;
+        /* the curvature from interior points: exact for a linear function and
+         * blind to a jump at an end (a curve without transition) */
+        double k1 = rs_curvature_signed(c, p->a + 0.25 * L), k3 = rs_curvature_signed(c, p->a + 0.75 * L);
+        p->dk = (k3 - k1) / (0.5 * L);
+        p->k0 = k1 - p->dk * 0.25 * L;
+    }
+    e->n_pieces = n - 1;
+    free(br);
+    return true;
+}
+
+/* ------------------------------------------------------------------ create and destroy */
+
+void ride_engine_free(ride_engine *e)
+{
+    if (!e)
+        return;
+    ta_cvode_free(&e->cvode, &e->nls);
+    if (e->y)
+        N_VDestroy(e->y);
+    if (e->sunctx)
+        SUNContext_Free(&e->sunctx);
+    free(e->pieces);
+    free(e->banks);
+    free(e);
+}
+
+ta_status ride_engine_create(const ta_centreline *c, const ta_ride_surface *surf, ride_engine **out, char *msg,
+                             size_t msg_len)
+{
+    *out = NULL;
+    if (!c || c->n_grade < 2 || !surf || surf->n_sections < 1 || !(surf->floor_width_m > 0.0))
+        return ta_fail(msg, msg_len, TA_ERR_INPUT, "the ride needs a centreline (2 grade points) and a surface "
+                                                   "(floor width > 0, at least one cross-section)");
+    ride_engine *e = calloc(1, sizeof *e);
+    if (!e)
+        return ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory creating the ride");
+    e->c = c;
+    e->surf = surf;
+    if (!build_banks(e) || !build_pieces(e)) {
+        ride_engine_free(e);
+        return ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory creating the ride");
+    }
+    if (SUNContext_Create(NULL, &e->sunctx) != 0 || !(e->y = N_VNew_Serial(NSTATE, e->sunctx))) {
+        ride_engine_free(e);
+        return ta_fail(msg, msg_len, TA_ERR_NOMEM, "could not create the ride's CVODE context");
+    }
+    N_VConst(1.0, e->y);
+    e->pc = &e->pieces[0];
+    e->cvode = ta_cvode_create(e->sunctx, rhs, e->y, e, REL_TOL, ABS_TOL, MAX_STEPS, NULL, &e->nls, msg, msg_len);
+    if (!e->cvode) {
+        ride_engine_free(e);
+        return TA_ERR_NUMERIC;
+    }
+    int flag = CVodeRootInit(e->cvode, NROOT, roots);
+    int dirs[NROOT] = { 0, 0, 0, 0, -1, 1, -1, -1, 0, 0 };
+    if (flag == CV_SUCCESS)
+        flag = CVodeSetRootDirection(e->cvode, dirs);
+    if (flag == CV_SUCCESS)
+        flag = CVodeSetNoInactiveRootWarn(e->cvode);
+    if (flag != CV_SUCCESS) {
+        ta_cvode_message(msg, msg_len, "root set-up", flag, 0.0);
+        ride_engine_free(e);
+        return TA_ERR_NUMERIC;
+    }
+    *out = e;
+    return TA_OK;
+}
+
+/* ------------------------------------------------------------------ the ride */
+
+const char *ta_ride_end_name(ta_ride_end_kind k)
+{
+    static const char *const names[] = { "finish", "contact", "overtopped", "airborne", "stopped", "station" };
+    return (unsigned)k < sizeof names / sizeof *names ? names[k] : "unknown";
+}
+
+void ta_ride_result_free(ta_ride_result *r)
+{
+    if (!r)
+        return;
+    free(r->contacts);
+    free(r->banks);
+    free(r->samples);
+    r->contacts = NULL;
+    r->banks = NULL;
+    r->samples = NULL;
+    r->n_contacts = r->n_banks = r->n_samples = 0;
+}
+
+typedef struct {
+    ta_ride_result *out;
+    size_t cap_contacts, cap_samples;
+    bool nomem;
+} collector;
+
+static void add_contact(collector *col, const ta_ride_contact *ct)
+{
+    ta_ride_result *r = col->out;
+    if (r->n_contacts == col->cap_contacts) {
+        size_t n = col->cap_contacts ? 2 * col->cap_contacts : 8;
+        void *p = realloc(r->contacts, n * sizeof *r->contacts);
+        if (!p) {
+            col->nomem = true;
+            return;
+        }
+        r->contacts = p;
+        col->cap_contacts = n;
+    }
+    r->contacts[r->n_contacts++] = *ct;
+}
+
+static void add_sample(collector *col, const ta_ride_sample *sm)
+{
+    ta_ride_result *r = col->out;
+    if (r->n_samples == col->cap_samples) {
+        size_t n = col->cap_samples ? 2 * col->cap_samples : 64;
+        void *p = realloc(r->samples, n * sizeof *r->samples);
+        if (!p) {
+            col->nomem = true;
+            return;
+        }
+        r->samples = p;
+        col->cap_samples = n;
+    }
+    r->samples[r->n_samples++] = *sm;
+}
+
+static size_t piece_of(const ride_engine *e, double s)
+{
+    size_t lo = 0, hi = e->n_pieces;   /* pieces[lo].a <= s */
+    while (hi - lo > 1) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (e->pieces[mid].a <= s + MERGE_M)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return lo;
+}
+
+static void make_sample(const ride_engine *e, double s, const double *y, ta_ride_sample *out)
+{
+    mech m;
+    eval_mech(e, s, y[IQ], y[IU], y[IW], &m);
+    out->station_m = s;
+    out->time_s = y[IT];
+    out->lateral_m = m.geo.y;
+    out->height_m = m.geo.z;
+    out->speed_mps = m.speed;
+    out->g_load = m.n_per_m / e->g;
+    out->plan_x_m = y[IPX] - sin(y[IPSI]) * m.geo.y;
+    out->plan_y_m = y[IPY] + cos(y[IPSI]) * m.geo.y;
+}
+
+/* The height on the current side counts for the bank stretch that holds s. */
+static void note_height(const ride_engine *e, ta_ride_result *r, double s, const double *y)
+{
+    if (e->reg.part == RS_FLOOR)
+        return;
+    for (size_t i = 0; i < r->n_banks; i++) {
+        ta_ride_bank *b = &r->banks[i];
+        if (b->side != e->reg.side || s < b->from_m - MERGE_M || s > b->to_m + MERGE_M)
+            continue;
+        mech m;
+        eval_mech(e, s, y[IQ], y[IU], y[IW], &m);
+        if (m.geo.z > b->max_height_m) {
+            b->max_height_m = m.geo.z;
+            b->max_height_station_m = s;
+            b->wall_height_m = m.x.height[b->side];
+        }
+    }
+}
+
+static ta_status check_start(const ta_centreline *c, const ta_ride_start *st, char *msg, size_t msg_len)
+{
+    const ta_speed_params *p = &st->params;
+    const double first = c->grade[0].station_m, last = c->grade[c->n_grade - 1].station_m;
+    const char *bad = NULL;
+    double got = 0.0;
+    if (!(isfinite(st->station_m) && st->station_m >= first && st->station_m < last))
+        bad = "the start station must be inside the centreline, before its last station", got = st->station_m;
+    else if (!(isfinite(st->lateral_m)))
+        bad = "the lateral offset must be a number", got = st->lateral_m;
+    else if (!(isfinite(st->speed_mps) && st->speed_mps > STOP_SPEED_MPS))
+        bad = "the start speed must be > 0.05 m/s", got = st->speed_mps;
+    else if (!(isfinite(st->lateral_speed_mps) && fabs(st->lateral_speed_mps) < st->speed_mps))
+        bad = "the lateral speed must be smaller than the speed", got = st->lateral_speed_mps;
+    else if (!(isfinite(st->sample_interval_m) && st->sample_interval_m >= 0.0))
+        bad = "the sample interval must be >= 0 m", got = st->sample_interval_m;
+    else if (st->sample_interval_m > 0.0 && (last - st->station_m) / st->sample_interval_m > MAX_SAMPLES)
+        bad = "the sample interval gives more than 1,000,000 samples", got = st->sample_interval_m;
+    else if (!(isfinite(p->mass_kg) && p->mass_kg > 0.0))
+        bad = "mass must be > 0 kg", got = p->mass_kg;
+    else if (!(isfinite(p->friction_coeff) && p->friction_coeff >= 0.0 && p->friction_coeff <= 1.0))
+        bad = "friction must be within [0, 1]", got = p->friction_coeff;
+    else if (!(isfinite(p->drag_area_m2) && p->drag_area_m2 >= 0.0))
+        bad = "drag area must be >= 0 m^2", got = p->drag_area_m2;
+    else if (!(isfinite(p->air_density_kgpm3) && p->air_density_kgpm3 >= 0.0))
+        bad = "air density must be >= 0 kg/m^3", got = p->air_density_kgpm3;
+    else if (!(isfinite(p->gravity_mps2) && p->gravity_mps2 > 0.0))
+        bad = "gravity must be > 0 m/s^2", got = p->gravity_mps2;
+    else if (!isfinite(st->stop_station_m))
+        bad = "the stop station must be a number", got = st->stop_station_m;
+    if (bad)
+        return ta_fail(msg, msg_len, TA_ERR_INPUT, "ride: %s (got %g)", bad, got);
+    return TA_OK;
+}
+
+ta_status ride_engine_run(ride_engine *e, const ta_ride_start *st, ta_ride_result *out, char *msg, size_t msg_len)
+{
+    memset(out, 0, sizeof *out);
+    ta_status status = check_start(e->c, st, msg, msg_len);
+    if (status != TA_OK)
+        return status;
+    const ta_centreline *c = e->c;
+    const double last = c->grade[c->n_grade - 1].station_m;
+    const double end_s = st->stop_station_m > st->station_m ? fmin(st->stop_station_m, last) : last;
+    const ta_ride_end_kind end_kind = st->stop_station_m > st->station_m && st->stop_station_m < last
+                                          ? TA_RIDE_END_STATION
+                                          : TA_RIDE_END_FINISH;
+    e->g = st->params.gravity_mps2;
+    e->mu = st->params.friction_coeff;
+    e->drag_k = st->params.air_density_kgpm3 * st->params.drag_area_m2 / (2.0 * st->params.mass_kg);
+    e->armed[0] = e->armed[1] = true;
+    collector col = { out, 0, 0, false };
+
+    /* the banks this ride passes */
+    out->banks = calloc(e->n_banks ? e->n_banks : 1, sizeof *out->banks);
+    if (!out->banks)
+        return ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory for the ride");
+    for (size_t i = 0; i < e->n_banks; i++) {
+        const stretch *b = &e->banks[i];
+        if (b->to <= st->station_m || b->from >= end_s)
+            continue;
+        ta_ride_bank *rb = &out->banks[out->n_banks++];
+        rb->from_m = b->from;
+        rb->to_m = b->to;
+        rb->side = b->side;
+        rb->max_height_m = 0.0;
+        rb->max_height_station_m = fmax(b->from, st->station_m);
+        ta_ride_wall w[2];
+        ta_ride_surface_at(e->surf, rb->max_height_station_m, w);
+        rb->wall_height_m = w[b->side].height_m;
+    }
+
+    /* the start state: u from the total speed, G and the lateral speed */
+    double s = st->station_m;
+    size_t ip = piece_of(e, s);
+    e->pc = &e->pieces[ip];
+    double *y = N_VGetArrayPointer(e->y);
+    memset(y, 0, NSTATE * sizeof *y);
+    y[IQ] = st->lateral_m;
+    y[IW] = st->lateral_speed_mps;
+    {
+        rs_section x;
+        rs_section_at(e->surf, s, &x);
+        e->reg = rs_region_of(&x, y[IQ], y[IW]);
+        mech m;
+        eval_mech(e, s, y[IQ], 1.0, 0.0, &m);
+        const rs_geom *g = &m.geo;
+        double G11 = 0, G12 = 0, G22 = 0;
+        for (int i = 0; i < 3; i++) {
+            G11 += g->Xs[i] * g->Xs[i];
+            G12 += g->Xs[i] * g->Xq[i];
+            G22 += g->Xq[i] * g->Xq[i];
+        }
+        double w = st->lateral_speed_mps, v = st->speed_mps;
+        double disc = G12 * G12 * w * w - G11 * (G22 * w * w - v * v);
+        if (e->reg.part != RS_FLOOR && g->z > x.height[e->reg.side])
+            return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                           "ride: the start (station %g m, lateral %g m) is above the %s wall", s, st->lateral_m,
+                           ta_side_name(e->reg.side));
+        if (!(disc > 0.0) || !((-G12 * w + sqrt(disc)) / G11 > STOP_SPEED_MPS))
+            return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                           "ride: the start's lateral speed %g m/s leaves no speed along the track", w);
+        y[IU] = (-G12 * w + sqrt(disc)) / G11;
+    }
+    /* plan position: the heading integrated from the first station (psi = 0 there) */
+    {
+        double psi = 0.0, px = 0.0, py = 0.0;
+        const double first = c->grade[0].station_m;
+        const int n = 2000;
+        double h = (s - first) / n;
+        for (int i = 0; i < n && h > 0.0; i++) {   /* midpoint rule: the start is rarely not the first station */
+            double sm = first + (i + 0.5) * h;
+            double G = ta_centreline_grade(c, sm) / 100.0, ct = 1.0 / sqrt(1.0 + G * G);
+            double pm = psi + 0.5 * h * rs_curvature_signed(c, sm);
+            px += h * ct * cos(pm);
+            py += h * ct * sin(pm);
+            psi += h * rs_curvature_signed(c, sm);
+        }
+        y[IPSI] = psi;
+        y[IPX] = px;
+        y[IPY] = py;
+    }
+
+    const double interval = st->sample_interval_m;
+    double next_sample = interval > 0.0 ? s : INFINITY;
+    long k_sample = 0;
+    ta_ride_end_kind end = end_kind;
+    ta_ride_sample smp;
+    bool started = false;
+    {
+        mech m;
+        eval_mech(e, s, y[IQ], y[IU], y[IW], &m);
+        if (!(m.n_per_m > 0.0)) {
+            end = TA_RIDE_END_AIRBORNE;
+            goto done;
+        }
+    }
+
+    bool reinit = true;
+    while (true) {
+        if (reinit) {
+            if (started) {   /* CVodeReInit resets the counters */
+                long nst = 0, nfe = 0;
+                CVodeGetNumSteps(e->cvode, &nst);
+                CVodeGetNumRhsEvals(e->cvode, &nfe);
+                out->steps += nst;
+                out->rhs_evals += nfe;
+            }
+            started = true;
+            int flag = CVodeReInit(e->cvode, s, e->y);
+            if (flag == CV_SUCCESS)
+                flag = CVodeSetStopTime(e->cvode, fmin(e->pc->b, end_s));
+            if (flag != CV_SUCCESS) {
+                ta_cvode_message(msg, msg_len, "re-initialisation", flag, s);
+                status = TA_ERR_NUMERIC;
+                goto done;
+            }
+            reinit = false;
+            note_height(e, out, s, y);
+        }
+        while (next_sample <= s + MERGE_M) {
+            make_sample(e, next_sample < s ? s : next_sample, y, &smp);
+            smp.station_m = next_sample;
+            add_sample(&col, &smp);
+            next_sample = st->station_m + (double)(++k_sample) * interval;
+        }
+        double piece_end = fmin(e->pc->b, end_s);
+        double tout = fmin(piece_end, next_sample);
+        double sret = s;
+        int flag = CVode(e->cvode, tout, e->y, &sret, CV_NORMAL);
+        if (flag < 0) {
+            ta_cvode_message(msg, msg_len, "integration", flag, sret);
+            status = TA_ERR_NUMERIC;
+            goto done;
+        }
+        s = sret;
+        if (flag == CV_ROOT_RETURN) {
+            int found[NROOT];
+            CVodeGetRootInfo(e->cvode, found);
+            mech m;
+            eval_mech(e, s, y[IQ], y[IU] > 0.0 ? y[IU] : 1e-300, y[IW], &m);
+            if (found[6]) {
+                end = TA_RIDE_END_STOPPED;
+                goto done;
+            }
+            if (found[4]) {
+                end = TA_RIDE_END_AIRBORNE;
+                goto done;
+            }
+            if (found[5]) {
+                end = TA_RIDE_END_OVERTOPPED;
+                out->end_side = e->reg.side;
+                /* how far above the wall the sled would rise: (dz/dt)^2 / (2 g) */
+                double vz = m.geo.z_s * y[IU] + m.geo.z_q * y[IW];
+                out->overtop_by_m = vz > 0.0 ? vz * vz / (2.0 * e->g) : 0.0;
+                note_height(e, out, s, y);
+                goto done;
+            }
+            if (found[7])
+                note_height(e, out, s, y);
+            for (int side = 0; side < 2; side++)
+                if (found[8 + side] && (side == TA_SIDE_LEFT ? y[IW] < 0.0 : y[IW] > 0.0))
+                    e->armed[side] = true;
+            for (int side = 0; side < 2; side++) {
+                if (!found[side] && !found[2 + side])
+                    continue;
+                double sg = side == TA_SIDE_LEFT ? 1.0 : -1.0;
+                bool outwards = sg * y[IW] > 0.0;
+                if (found[side] && outwards && e->reg.part == RS_FLOOR && e->armed[side] &&
+                    m.x.r_raw[side] < TA_RIDE_BANK_MIN_RADIUS_M) {
+                    /* a contact: record, remove the lateral speed into the wall, go on */
+                    double along = y[IU] * sqrt(m.geo.Xs[0] * m.geo.Xs[0] + m.geo.Xs[1] * m.geo.Xs[1] +
+                                                m.geo.Xs[2] * m.geo.Xs[2]);
+                    ta_ride_contact ct = { .station_m = s,
+                                           .time_s = y[IT],
+                                           .side = (ta_side)side,
+                                           .speed_mps = m.speed,
+                                           .entry_angle_deg = atan2(fabs(y[IW]), along) * 180.0 / M_PI,
+                                           .lateral_speed_mps = fabs(y[IW]) };
+                    add_contact(&col, &ct);
+                    y[IW] = 0.0;
+                    y[IQ] = rs_toe_q(&m.x, (ta_side)side) - sg * NUDGE_M;
+                    e->armed[side] = false;
+                    if (st->stop_at_contact) {
+                        end = TA_RIDE_END_CONTACT;
+                        goto done;
+                    }
+                }
+            }
+            rs_region nr = rs_region_of(&m.x, y[IQ], y[IW]);
+            if (nr.part != e->reg.part || nr.side != e->reg.side || found[0] || found[1]) {
+                note_height(e, out, s, y);
+                e->reg = nr;
+                reinit = true;
+            }
+            continue;
+        }
+        /* reached tout: a sample, a piece's end, or the ride's end */
+        if (s >= end_s - MERGE_M) {
+            s = end_s;
+            end = end_kind;
+            goto done;
+        }
+        if (s >= e->pc->b - MERGE_M) {
+            note_height(e, out, s, y);
+            ip++;
+            e->pc = &e->pieces[ip];
+            reinit = true;
+        }
+    }
+
+done:
+    if (status == TA_OK && started) {
+        long nst = 0, nfe = 0;
+        CVodeGetNumSteps(e->cvode, &nst);
+        CVodeGetNumRhsEvals(e->cvode, &nfe);
+        out->steps += nst;
+        out->rhs_evals += nfe;
+    }
+    if (status == TA_OK) {
+        note_height(e, out, s, y);
+        if (interval > 0.0) {
+            make_sample(e, s, y, &smp);
+            if (end == TA_RIDE_END_STOPPED)
+                smp.speed_mps = 0.0;
+            if (out->n_samples == 0 || out->samples[out->n_samples - 1].station_m < s - MERGE_M)
+                add_sample(&col, &smp);
+        }
+        out->end = end;
+        out->end_station_m = s;
+        out->end_lateral_m = y[IQ];
+        out->end_lateral_speed_mps = y[IW];
+        out->end_time_s = y[IT];
+        mech m;
+        eval_mech(e, s, y[IQ], y[IU] > 0.0 ? y[IU] : 1e-300, y[IW], &m);
+        out->end_speed_mps = end == TA_RIDE_END_STOPPED ? 0.0 : m.speed;
+        if (col.nomem)
+            status = ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory for the ride's results");
+    }
+    if (status != TA_OK)
+        ta_ride_result_free(out);
+    return status;
+}
+
+ta_status ta_ride_run(const ta_centreline *c, const ta_ride_surface *surf, const ta_ride_start *start,
+                      ta_ride_result *out, char *msg, size_t msg_len)
+{
+    memset(out, 0, sizeof *out);
+    ride_engine *e;
+    ta_status st = ride_engine_create(c, surf, &e, msg, msg_len);
+    if (st != TA_OK)
+        return st;
+    st = ride_engine_run(e, start, out, msg, msg_len);
+    ride_engine_free(e);
+    return st;
+}

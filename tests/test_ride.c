@@ -1,0 +1,364 @@
+/*
+ * test_ride.c - the ride (doc/physics.md section 10) against its own checks.
+ *
+ * Oracles and tolerances:
+ *   - energy: mu = 0, no drag: v^2/2 + g (C_z(s) + z) is constant at every
+ *     1 m sample to 1e-6 relative, on a track whose grade changes (down, up),
+ *     with curves (transitions), a bank blending in and out on the outside of
+ *     each curve, and a start with lateral speed so that the sled climbs them;
+ *     each contact removes the lateral speed into the wall and with it
+ *     w^2/2 of the energy, which the check adds back;
+ *   - a straight line on a level floor without curvature: with friction and
+ *     drag (both act along the velocity, so dq/ds = w/u is constant),
+ *     q(s) = q0 + (w0/u0)(s - s0) at every sample to 1e-7 m, and the contact
+ *     with the fillet at s0 + (toe - q0) u0/w0 (1e-6 m), gamma = atan(w0/u0)
+ *     (1e-7 deg), after which the lateral speed is gone (q stays at the toe);
+ *   - the equilibrium on a constant bank: level track, constant curvature,
+ *     a 3 m bank on the outside, no friction or drag: started at the arc angle
+ *     phi with tan(phi) = v^2 / (g R_l) (R_l the plan radius there) moving along
+ *     the track, the height stays within 1e-6 m over 300 m; started 2 deg higher,
+ *     it oscillates about it: the height goes below and above the equilibrium
+ *     height at least twice each, within the energy bound;
+ *   - the drop bound: on a level straight the along-track speed is conserved
+ *     (the surface does not change along it), so a sled released on a bank at
+ *     height h meets the far fillet at exactly tan(gamma) = sqrt(2 g h) / v
+ *     (1e-6 relative), which is the bound gamma <= atan(sqrt(2 g h) / v) of
+ *     section 10 met with equality; at 39.8 m/s, h = 1.59 m gives 8.0 deg
+ *     (section 10 rounds the 1.595 m of 8 deg to 1.59 m: to 0.015 deg);
+ *   - the 1-D model of section 9: on the centreline of a straight with grade
+ *     changes, friction and drag, the ride's speed and time agree with
+ *     ta_speed_predict's to 1e-7 relative at every 5 m sample;
+ *   - events: an uphill outrun stops the sled (the stopping station agrees
+ *     with the 1-D model's to 0.05 m); a crest the sled cannot follow
+ *     (v^2 theta' > g cos theta) ends it airborne where N = 0, at the station
+ *     where u^2 theta' = g cos theta from energy (1e-4 m); a low wall on a bank
+ *     is overtopped; bad starts are refused with TA_ERR_INPUT.
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "ta_ride.h"
+#include "test_util.h"
+
+#define G 9.81
+
+static ta_speed_params params(double mu, double cda)
+{
+    return (ta_speed_params){ .mass_kg = 110.0, .friction_coeff = mu, .drag_area_m2 = cda,
+                              .air_density_kgpm3 = 1.2, .gravity_mps2 = G };
+}
+
+static ta_ride_start start_at(double s, double q, double v, double w, ta_speed_params p)
+{
+    return (ta_ride_start){ .station_m = s, .lateral_m = q, .speed_mps = v, .lateral_speed_mps = w,
+                            .params = p, .sample_interval_m = 1.0, .stop_station_m = 0.0 };
+}
+
+static void ride_ok(const ta_centreline *c, const ta_ride_surface *sf, const ta_ride_start *st,
+                    ta_ride_result *r)
+{
+    char msg[256] = "";
+    ta_status s = ta_ride_run(c, sf, st, r, msg, sizeof msg);
+    if (s != TA_OK)
+        fprintf(stderr, "ta_ride_run: %s\n", msg);
+    assert_int_equal(s, TA_OK);
+}
+
+/* ---- energy ----------------------------------------------------------------------- */
+
+static void test_energy(void **state)
+{
+    (void)state;
+    ta_grade_point gr[] = { { 0, 8 }, { 100, 14 }, { 200, 4 }, { 260, -6 }, { 320, 10 }, { 500, 10 } };
+    ta_curve cv[] = { { 40, 80, 50, 15, TA_CURVE_LEFT }, { 200, 60, 60, 12, TA_CURVE_RIGHT },
+                      { 330, 100, 60, 20, TA_CURVE_LEFT } };
+    ta_centreline c = { 10.0, gr, 6, cv, 3 };
+    /* banks on the outside of each curve (right, left, right), blending from fillets */
+    ta_ride_cross_section xs[] = {
+        { 0, { { 0.10, 10 }, { 0.10, 10 } }, 0, 0 },     { 40, { { 0.10, 10 }, { 3.0, 10 } }, 0, 0 },
+        { 130, { { 0.10, 10 }, { 0.10, 10 } }, 0, 0 },   { 190, { { 4.0, 10 }, { 0.10, 10 } }, 0, 0 },
+        { 270, { { 0.15, 10 }, { 0.10, 10 } }, 0, 0 },   { 330, { { 0.10, 10 }, { 2.5, 10 } }, 0, 0 },
+    };
+    ta_ride_surface sf = { 1.4, xs, 6 };
+    ta_ride_start st = start_at(0.0, 0.0, 15.0, -0.8, params(0.0, 0.0));
+    ta_ride_result r;
+    ride_ok(&c, &sf, &st, &r);
+    if (r.end != TA_RIDE_END_FINISH)
+        fprintf(stderr, "ended %s at %g m\n", ta_ride_end_name(r.end), r.end_station_m);
+    assert_int_equal(r.end, TA_RIDE_END_FINISH);
+    assert_true(r.n_samples > 400);
+    double E0 = 0.5 * 15.0 * 15.0;
+    double zmax = 0.0, lost = 0.0;
+    size_t ic = 0;
+    for (size_t i = 0; i < r.n_samples; i++) {
+        const ta_ride_sample *p = &r.samples[i];
+        /* a contact removes the lateral speed into the wall, and its energy */
+        for (; ic < r.n_contacts && r.contacts[ic].station_m <= p->station_m; ic++)
+            lost += 0.5 * r.contacts[ic].lateral_speed_mps * r.contacts[ic].lateral_speed_mps;
+        double E = 0.5 * p->speed_mps * p->speed_mps + G * (ta_centreline_height(&c, p->station_m) + p->height_m);
+        expect_rel("v^2/2 + g (C_z + z) + lost", "energy, mu = 0, no drag (section 10)", E + lost, E0, 1e-6);
+        zmax = fmax(zmax, p->height_m);
+    }
+    assert_true(zmax > 0.3);        /* it did climb the banks */
+    assert_true(r.n_banks >= 3);
+    assert_true(r.n_contacts >= 2);  /* and met fillets, whose lateral energy is accounted for */
+    ta_ride_result_free(&r);
+}
+
+/* ---- straight line, contact -------------------------------------------------------- */
+
+static void test_straight_line(void **state)
+{
+    (void)state;
+    ta_grade_point gr[] = { { 0, 0 }, { 300, 0 } };
+    ta_centreline c = { 10.0, gr, 2, NULL, 0 };
+    ta_ride_cross_section xs[] = { { 0, { { 0.10, 1.2 }, { 0.10, 1.2 } }, 0, 0 } };
+    ta_ride_surface sf = { 1.4, xs, 1 };
+    const double q0 = -0.3, v0 = 30.0, w0 = 0.4, u0 = sqrt(v0 * v0 - w0 * w0);
+    ta_ride_start st = start_at(10.0, q0, v0, w0, params(0.005, 0.1));
+    ta_ride_result r;
+    ride_ok(&c, &sf, &st, &r);
+    double s_hit = 10.0 + (0.7 - q0) * u0 / w0;
+    assert_true(r.n_contacts >= 1);
+    expect_near("contact station", "straight line: s0 + (toe - q0) u0 / w0", r.contacts[0].station_m, s_hit, 1e-6);
+    expect_near("entry angle", "atan(w0 / u0)", r.contacts[0].entry_angle_deg, atan(w0 / u0) / DEG, 1e-7);
+    assert_int_equal(r.contacts[0].side, TA_SIDE_LEFT);
+    for (size_t i = 0; i < r.n_samples; i++) {
+        const ta_ride_sample *p = &r.samples[i];
+        double want = p->station_m < s_hit ? q0 + (w0 / u0) * (p->station_m - 10.0) : 0.7;
+        expect_near("lateral", "straight line on a level floor", p->lateral_m, want, 1e-7);
+    }
+    assert_int_equal(r.n_contacts, 1);
+    ta_ride_result_free(&r);
+
+    /* on a slope without lateral speed: the line q = q0 */
+    gr[1].grade_pct = 12.0;
+    gr[0].grade_pct = 12.0;
+    st = start_at(0.0, 0.25, 10.0, 0.0, params(0.005, 0.1));
+    ride_ok(&c, &sf, &st, &r);
+    for (size_t i = 0; i < r.n_samples; i++)
+        expect_near("lateral", "no lateral force on a straight", r.samples[i].lateral_m, 0.25, 1e-9);
+    ta_ride_result_free(&r);
+}
+
+/* ---- equilibrium on a bank ----------------------------------------------------------- */
+
+static void test_bank_equilibrium(void **state)
+{
+    (void)state;
+    const double R = 30.0, rb = 3.0, b = 0.7, phi = 40.0 * DEG;
+    ta_grade_point gr[] = { { 0, 0 }, { 400, 0 } };
+    ta_curve cv[] = { { 0, 400, R, 0, TA_CURVE_LEFT } };
+    ta_centreline c = { 10.0, gr, 2, cv, 1 };
+    ta_ride_cross_section xs[] = { { 0, { { 0.10, 1.2 }, { rb, 6.0 } }, 0, 0 } };
+    ta_ride_surface sf = { 2 * b, xs, 1 };
+    double Y = b + rb * sin(phi), Rl = R + Y;          /* the right side is the outside of a left curve */
+    double v = sqrt(G * Rl * tan(phi));
+    double q = -(b + rb * phi), z_eq = rb * (1 - cos(phi));
+    ta_ride_start st = start_at(20.0, q, v, 0.0, params(0.0, 0.0));
+    st.stop_station_m = 320.0;
+    ta_ride_result r;
+    ride_ok(&c, &sf, &st, &r);
+    assert_int_equal(r.end, TA_RIDE_END_STATION);
+    for (size_t i = 0; i < r.n_samples; i++) {
+        expect_near("height on the bank", "tan(phi) = v^2 / (g R_l)", r.samples[i].height_m, z_eq, 1e-6);
+        expect_near("lateral y", "equilibrium", r.samples[i].lateral_m, -Y, 1e-6);
+    }
+    ta_ride_result_free(&r);
+
+    /* 2 deg higher: an oscillation about the equilibrium height */
+    double phi2 = phi + 2.0 * DEG;
+    st.lateral_m = -(b + rb * phi2);
+    ride_ok(&c, &sf, &st, &r);
+    int below = 0, above = 0, side = 1;
+    double z2 = rb * (1 - cos(phi2));
+    for (size_t i = 0; i < r.n_samples; i++) {
+        double z = r.samples[i].height_m;
+        int now = z > z_eq ? 1 : -1;
+        if (now != side) {
+            if (now > 0)
+                above++;
+            else
+                below++;
+            side = now;
+        }
+        /* the sled starts at rest across the track at z2: energy keeps it at or below z2
+         * only if it started at its highest point, which it does (w = 0 at the top) */
+        assert_true(z <= z2 + 1e-6);
+    }
+    if (below < 2 || above < 2)
+        print_error("crossings of the equilibrium height: %d down, %d up\n", below, above);
+    assert_true(below >= 2 && above >= 2);
+    ta_ride_result_free(&r);
+}
+
+/* ---- the drop bound ---------------------------------------------------------------- */
+
+static void test_drop_bound(void **state)
+{
+    (void)state;
+    ta_grade_point gr[] = { { 0, 0 }, { 600, 0 } };
+    ta_centreline c = { 10.0, gr, 2, NULL, 0 };
+    const double rb = 4.0, b = 0.7;
+    ta_ride_cross_section xs[] = { { 0, { { 0.10, 1.2 }, { rb, 6.0 } }, 0, 0 } };
+    ta_ride_surface sf = { 2 * b, xs, 1 };
+    /* released on the right bank at height h, moving along the track at v */
+    const double v = 39.8, h_list[] = { 1.59, 0.5, 2.5 };
+    for (int k = 0; k < 3; k++) {
+        double h = h_list[k], phi = acos(1.0 - h / rb);
+        ta_ride_start st = start_at(10.0, -(b + rb * phi), v, 0.0, params(0.0, 0.0));
+        st.stop_at_contact = true;
+        ta_ride_result r;
+        ride_ok(&c, &sf, &st, &r);
+        assert_int_equal(r.end, TA_RIDE_END_CONTACT);
+        assert_int_equal(r.contacts[0].side, TA_SIDE_LEFT);
+        double want = atan(sqrt(2 * G * h) / v) / DEG;
+        expect_rel("entry angle", "tan(gamma) = sqrt(2 g h) / v (level straight)", r.contacts[0].entry_angle_deg,
+                   want, 1e-6);
+        if (k == 0)
+            expect_near("entry angle", "section 10: 8 deg is a drop of 1.59 m at 39.8 m/s (1.595 m, rounded)",
+                        r.contacts[0].entry_angle_deg, 8.0, 0.015);
+        ta_ride_result_free(&r);
+    }
+}
+
+/* ---- the 1-D model --------------------------------------------------------------------- */
+
+typedef struct {
+    ta_speed_sample s[400];
+    size_t n;
+} samples_1d;
+
+static int keep(const ta_speed_sample *s, void *ctx)
+{
+    samples_1d *o = ctx;
+    if (o->n < 400)
+        o->s[o->n++] = *s;
+    return 0;
+}
+
+static void test_agrees_with_1d(void **state)
+{
+    (void)state;
+    ta_grade_point gr[] = { { 0, 3 }, { 60, 15 }, { 200, 9 }, { 300, 12 }, { 500, 6 } };
+    ta_centreline c = { 8.0, gr, 5, NULL, 0 };
+    ta_ride_cross_section xs[] = { { 0, { { 0.10, 1.2 }, { 0.10, 1.2 } }, 0, 0 } };
+    ta_ride_surface sf = { 1.4, xs, 1 };
+    ta_speed_params p = params(0.0045, 0.09);
+    ta_speed_settings set;
+    ta_speed_settings_defaults(&set);
+    set.rel_tol = set.abs_tol = 1e-11;
+    char msg[256];
+    ta_speed_solver *sv = ta_speed_solver_create(&set, msg, sizeof msg);
+    assert_non_null(sv);
+    samples_1d *o = calloc(1, sizeof *o);
+    ta_speed_result res;
+    assert_int_equal(ta_speed_predict(sv, &c, &p, 5.0, keep, o, NULL, 0, &res), TA_OK);
+    ta_ride_start st = start_at(0.0, 0.0, 8.0, 0.0, p);
+    st.sample_interval_m = 5.0;
+    ta_ride_result r;
+    ride_ok(&c, &sf, &st, &r);
+    assert_int_equal(r.n_samples, o->n);
+    for (size_t i = 0; i < r.n_samples; i++) {
+        expect_near("station", "same sampling", r.samples[i].station_m, o->s[i].station_m, 1e-9);
+        expect_rel("speed", "section 9's model on the centreline of a straight", r.samples[i].speed_mps,
+                   o->s[i].speed_mps, 1e-7);
+        if (i > 0)
+            expect_rel("time", "section 9's model", r.samples[i].time_s, o->s[i].time_s, 1e-7);
+        expect_rel("g load", "section 9's model", r.samples[i].g_load, o->s[i].g_load, 1e-7);
+    }
+    free(o);
+    ta_ride_result_free(&r);
+    ta_speed_solver_free(sv);
+}
+
+/* ---- events ------------------------------------------------------------------------------ */
+
+static void test_events(void **state)
+{
+    (void)state;
+    ta_ride_cross_section xs[] = { { 0, { { 0.10, 1.2 }, { 0.10, 1.2 } }, 0, 0 } };
+    ta_ride_surface sf = { 1.4, xs, 1 };
+    ta_ride_result r;
+
+    /* stopped on an uphill outrun: the 1-D model's stopping station */
+    {
+        ta_grade_point gr[] = { { 0, -12 }, { 400, -12 } };
+        ta_centreline c = { 20.0, gr, 2, NULL, 0 };
+        ta_speed_params p = params(0.005, 0.1);
+        ta_ride_start st = start_at(0.0, 0.0, 20.0, 0.0, p);
+        ride_ok(&c, &sf, &st, &r);
+        assert_int_equal(r.end, TA_RIDE_END_STOPPED);
+        char msg[256];
+        ta_speed_solver *sv = ta_speed_solver_create(NULL, msg, sizeof msg);
+        ta_speed_result res;
+        assert_int_equal(ta_speed_predict(sv, &c, &p, 0.0, NULL, NULL, NULL, 0, &res), TA_OK);
+        assert_true(res.stopped);
+        expect_near("stopping station", "section 9's model", r.end_station_m, res.stopped_at_m, 0.05);
+        ta_speed_solver_free(sv);
+        ta_ride_result_free(&r);
+    }
+    /* airborne over a crest: the grade rises from -20% to +40% over 20 m (theta' > 0) */
+    {
+        ta_grade_point gr[] = { { 0, -20 }, { 20, 40 }, { 100, 40 } };
+        ta_centreline c = { 30.0, gr, 3, NULL, 0 };
+        ta_ride_start st = start_at(0.0, 0.0, 30.0, 0.0, params(0.0, 0.0));
+        ride_ok(&c, &sf, &st, &r);
+        assert_int_equal(r.end, TA_RIDE_END_AIRBORNE);
+        /* N/m = g cos(theta) - u^2 theta' = 0, u^2 = v0^2 - 2 g C_z(s) */
+        double lo = 0.0, hi = 20.0;
+        for (int i = 0; i < 200; i++) {
+            double s = 0.5 * (lo + hi), Gs = ta_centreline_grade(&c, s) / 100.0, dG = 0.6 / 20.0;
+            double u2 = 900.0 - 2 * G * ta_centreline_height(&c, s);
+            double nm = G / sqrt(1 + Gs * Gs) - u2 * dG / (1 + Gs * Gs);
+            if (nm > 0)
+                lo = s;
+            else
+                hi = s;
+        }
+        expect_near("airborne station", "N = 0 from energy", r.end_station_m, lo, 1e-4);
+        ta_ride_result_free(&r);
+    }
+    /* a low wall on a bank: overtopped */
+    {
+        ta_grade_point gr[] = { { 0, 0 }, { 200, 0 } };
+        ta_centreline c = { 30.0, gr, 2, NULL, 0 };
+        ta_ride_cross_section low[] = { { 0, { { 2.0, 0.8 }, { 0.10, 1.2 } }, 0, 0 } };
+        ta_ride_surface sl = { 1.4, low, 1 };
+        ta_ride_start st = start_at(0.0, 0.0, 30.0, 5.0, params(0.0, 0.0));
+        ride_ok(&c, &sl, &st, &r);
+        assert_int_equal(r.end, TA_RIDE_END_OVERTOPPED);
+        assert_int_equal(r.end_side, TA_SIDE_LEFT);
+        /* 5 m/s across rises 5^2 / (2 g) = 1.27 m: 0.47 m over the 0.8 m wall at zero friction,
+         * the rest of the lateral speed carried vertically at the lip */
+        assert_true(r.overtop_by_m > 0.0 && r.overtop_by_m < 25.0 / (2 * G) - 0.8 + 1e-9);
+        assert_int_equal(r.n_banks, 1);
+        expect_near("highest point", "the wall", r.banks[0].max_height_m, 0.8, 1e-6);
+        ta_ride_result_free(&r);
+    }
+    /* bad starts */
+    {
+        ta_grade_point gr[] = { { 0, 0 }, { 200, 0 } };
+        ta_centreline c = { 30.0, gr, 2, NULL, 0 };
+        char msg[256];
+        ta_ride_start st = start_at(0.0, 0.0, 30.0, 31.0, params(0.0, 0.0));
+        assert_int_equal(ta_ride_run(&c, &sf, &st, &r, msg, sizeof msg), TA_ERR_INPUT);
+        st = start_at(250.0, 0.0, 30.0, 0.0, params(0.0, 0.0));
+        assert_int_equal(ta_ride_run(&c, &sf, &st, &r, msg, sizeof msg), TA_ERR_INPUT);
+        st = start_at(0.0, 3.0, 30.0, 0.0, params(0.0, 0.0));   /* above the 1.2 m wall */
+        assert_int_equal(ta_ride_run(&c, &sf, &st, &r, msg, sizeof msg), TA_ERR_INPUT);
+        st = start_at(0.0, 0.0, NAN, 0.0, params(0.0, 0.0));
+        assert_int_equal(ta_ride_run(&c, &sf, &st, &r, msg, sizeof msg), TA_ERR_INPUT);
+        ta_ride_result_free(&r);
+    }
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_energy),          cmocka_unit_test(test_straight_line),
+        cmocka_unit_test(test_bank_equilibrium), cmocka_unit_test(test_drop_bound),
+        cmocka_unit_test(test_agrees_with_1d),  cmocka_unit_test(test_events),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
