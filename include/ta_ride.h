@@ -39,6 +39,7 @@
 #define TA_RIDE_MIN_CORNER_RADIUS_M 0.02 /* physics.md section 10: the surface needs a tangent everywhere */
 #define TA_RIDE_BANK_MIN_RADIUS_M 0.5    /* a corner at least this large is a bank (below: a fillet) */
 #define TA_RIDE_MAX_CORNER_RADIUS_M 10.0 /* loader limit */
+#define TA_RIDE_AIRBORNE_G 0.02          /* airborne below N = -0.02 m g (ride.c says why: a wall carries N = 0) */
 
 typedef enum { TA_SIDE_LEFT = 0, TA_SIDE_RIGHT = 1 } ta_side;
 const char *ta_side_name(ta_side s);   /* "left", "right" */
@@ -72,7 +73,7 @@ typedef enum {
     TA_RIDE_END_FINISH = 0,     /* reached the last station of the grade table */
     TA_RIDE_END_CONTACT,        /* stopped at the first contact (ta_ride_start.stop_at_contact) */
     TA_RIDE_END_OVERTOPPED,     /* height above the floor exceeded the wall: left the track */
-    TA_RIDE_END_AIRBORNE,       /* N fell to 0: the sled left the ice */
+    TA_RIDE_END_AIRBORNE,       /* N fell below -TA_RIDE_AIRBORNE_G m g: the sled left the ice */
     TA_RIDE_END_STOPPED,        /* speed fell below the stop speed */
     TA_RIDE_END_STATION         /* reached ta_ride_start.stop_station_m */
 } ta_ride_end_kind;

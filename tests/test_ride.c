@@ -30,8 +30,9 @@
  *     ta_speed_predict's to 1e-7 relative at every 5 m sample;
  *   - events: an uphill outrun stops the sled (the stopping station agrees
  *     with the 1-D model's to 0.05 m); a crest the sled cannot follow
- *     (v^2 theta' > g cos theta) ends it airborne where N = 0, at the station
- *     where u^2 theta' = g cos theta from energy (1e-4 m); a low wall on a bank
+ *     (v^2 theta' > g cos theta) ends it airborne where N = -0.02 m g
+ *     (TA_RIDE_AIRBORNE_G), at the station where u^2 theta' = (g cos theta +
+ *     0.02 g) from energy (1e-4 m); a low wall on a bank
  *     is overtopped; bad starts are refused with TA_ERR_INPUT.
  */
 #include <stdlib.h>
@@ -305,18 +306,18 @@ static void test_events(void **state)
         ta_ride_start st = start_at(0.0, 0.0, 30.0, 0.0, params(0.0, 0.0));
         ride_ok(&c, &sf, &st, &r);
         assert_int_equal(r.end, TA_RIDE_END_AIRBORNE);
-        /* N/m = g cos(theta) - u^2 theta' = 0, u^2 = v0^2 - 2 g C_z(s) */
+        /* N/m = g cos(theta) - u^2 theta' = -0.02 g (TA_RIDE_AIRBORNE_G), u^2 = v0^2 - 2 g C_z(s) */
         double lo = 0.0, hi = 20.0;
         for (int i = 0; i < 200; i++) {
             double s = 0.5 * (lo + hi), Gs = ta_centreline_grade(&c, s) / 100.0, dG = 0.6 / 20.0;
             double u2 = 900.0 - 2 * G * ta_centreline_height(&c, s);
-            double nm = G / sqrt(1 + Gs * Gs) - u2 * dG / (1 + Gs * Gs);
+            double nm = G / sqrt(1 + Gs * Gs) - u2 * dG / (1 + Gs * Gs) + TA_RIDE_AIRBORNE_G * G;
             if (nm > 0)
                 lo = s;
             else
                 hi = s;
         }
-        expect_near("airborne station", "N = 0 from energy", r.end_station_m, lo, 1e-4);
+        expect_near("airborne station", "N = -0.02 m g from energy", r.end_station_m, lo, 1e-4);
         ta_ride_result_free(&r);
     }
     /* a low wall on a bank: overtopped */

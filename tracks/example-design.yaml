@@ -52,6 +52,69 @@ centreline:
     - {start: 1150.0, length: 45.0, radius: 30.0, direction: right, transition: 10.0}
     - {start: 1205.0, length: 35.0, radius: 45.0, direction: left, transition: 8.0}
     - {start: 1280.0, length: 50.0, radius: 60.0, direction: right, transition: 10.0}
+  # The track surface for `trackaudit ride` (doc/physics.md section 10), ILLUSTRATIVE:
+  # a 1.4 m floor; in the straights 10 cm fillets and 1.2 m walls on both sides; in
+  # each curve a 0.5 m bank on its outer side that carries its sliders, its wall high
+  # enough for the nominal ride, and a 10 cm fillet with a 1.2 m wall on its inner
+  # side.  A bank blends in over its curve's entry transition; it is held 20 m past
+  # the curve's end and blends out over the next 30 m where the straight is long
+  # enough, else it is held until the next curve's entry transition.  Not a real design.
+  floor_width: 1.4          # m; illustrative
+  cross_sections:           # illustrative
+    - {station: 0.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.10, height: 1.2}}
+    - {station: 60.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.10, height: 1.2}}   # curve 1: radius 40 m, left
+    - {station: 70.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.5}}
+    - {station: 105.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.5}}
+    - {station: 110.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.5}}   # curve 2: radius 28 m, right
+    - {station: 122.0, left: {corner_radius: 0.5, height: 1.5}, right: {corner_radius: 0.10, height: 1.2}}
+    - {station: 170.0, left: {corner_radius: 0.5, height: 1.5}, right: {corner_radius: 0.10, height: 1.2}}
+    - {station: 200.0, left: {corner_radius: 0.5, height: 1.5}, right: {corner_radius: 0.10, height: 1.2}}   # curve 3: radius 60 m, left
+    - {station: 210.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.5}}
+    - {station: 240.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.5}}
+    - {station: 260.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.5}}
+    - {station: 290.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.10, height: 1.2}}   # curve 4: radius 80 m, right
+    - {station: 310.0, left: {corner_radius: 0.5, height: 1.5}, right: {corner_radius: 0.10, height: 1.2}}
+    - {station: 370.0, left: {corner_radius: 0.5, height: 1.5}, right: {corner_radius: 0.10, height: 1.2}}
+    - {station: 400.0, left: {corner_radius: 0.5, height: 1.5}, right: {corner_radius: 0.10, height: 1.2}}   # curve 5: radius 35 m, left
+    - {station: 412.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.6}}
+    - {station: 450.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.6}}
+    - {station: 470.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.6}}   # curve 6: radius 32 m, right
+    - {station: 480.0, left: {corner_radius: 0.5, height: 4.5}, right: {corner_radius: 0.10, height: 1.2}}
+    - {station: 510.0, left: {corner_radius: 0.5, height: 4.5}, right: {corner_radius: 0.10, height: 1.2}}
+    - {station: 530.0, left: {corner_radius: 0.5, height: 4.5}, right: {corner_radius: 0.10, height: 1.2}}
+    - {station: 560.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.10, height: 1.2}}
+    - {station: 590.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.10, height: 1.2}}   # curve 7: radius 23 m, left
+    - {station: 605.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.5}}
+    - {station: 665.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.5}}
+    - {station: 700.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.5}}   # curve 8: radius 40 m, right
+    - {station: 710.0, left: {corner_radius: 0.5, height: 1.6}, right: {corner_radius: 0.10, height: 1.2}}
+    - {station: 740.0, left: {corner_radius: 0.5, height: 1.6}, right: {corner_radius: 0.10, height: 1.2}}
+    - {station: 760.0, left: {corner_radius: 0.5, height: 1.6}, right: {corner_radius: 0.10, height: 1.2}}   # curve 9: radius 32 m, left
+    - {station: 772.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.5}}
+    - {station: 810.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.5}}
+    - {station: 830.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.5}}   # curve 10: radius 26 m, right
+    - {station: 844.0, left: {corner_radius: 0.5, height: 2.0}, right: {corner_radius: 0.10, height: 1.2}}
+    - {station: 890.0, left: {corner_radius: 0.5, height: 2.0}, right: {corner_radius: 0.10, height: 1.2}}
+    - {station: 910.0, left: {corner_radius: 0.5, height: 2.0}, right: {corner_radius: 0.10, height: 1.2}}   # curve 11: radius 35 m, left
+    - {station: 920.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.9}}
+    - {station: 955.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.9}}
+    - {station: 975.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.9}}
+    - {station: 1005.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.10, height: 1.2}}
+    - {station: 1020.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.10, height: 1.2}}   # curve 12: radius 50 m, right
+    - {station: 1032.0, left: {corner_radius: 0.5, height: 1.5}, right: {corner_radius: 0.10, height: 1.2}}
+    - {station: 1080.0, left: {corner_radius: 0.5, height: 1.5}, right: {corner_radius: 0.10, height: 1.2}}
+    - {station: 1100.0, left: {corner_radius: 0.5, height: 1.5}, right: {corner_radius: 0.10, height: 1.2}}   # curve 13: radius 32 m, left
+    - {station: 1110.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 2.2}}
+    - {station: 1140.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 2.2}}
+    - {station: 1150.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 2.2}}   # curve 14: radius 30 m, right
+    - {station: 1160.0, left: {corner_radius: 0.5, height: 2.1}, right: {corner_radius: 0.10, height: 1.2}}
+    - {station: 1195.0, left: {corner_radius: 0.5, height: 2.1}, right: {corner_radius: 0.10, height: 1.2}}
+    - {station: 1205.0, left: {corner_radius: 0.5, height: 2.1}, right: {corner_radius: 0.10, height: 1.2}}   # curve 15: radius 45 m, left
+    - {station: 1213.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.5}}
+    - {station: 1240.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.5}}
+    - {station: 1280.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.5}}   # curve 16: radius 60 m, right
+    - {station: 1290.0, left: {corner_radius: 0.5, height: 1.5}, right: {corner_radius: 0.10, height: 1.2}}
+    - {station: 1330.0, left: {corner_radius: 0.5, height: 1.5}, right: {corner_radius: 0.10, height: 1.2}}
 speed_model:                # a luge single: sled and slider
   mass: 110                 # kg; illustrative
   friction: [0.0033, 0.0051]  # 0.0042 +- 0.0009, the radar study of doc/physics.md section 9

@@ -19,7 +19,8 @@
 #define DEFAULT_MASS_KG 110.0   /* the paper's Table 1 */
 #define DEFAULT_AIR_DENSITY 1.2 /* kg/m^3, dry air near 10 C at ~1000 m altitude */
 
-static const yf_key CENTRELINE_KEYS[] = { { "start_speed", true }, { "grade", true }, { "curves", false } };
+static const yf_key CENTRELINE_KEYS[] = { { "start_speed", true }, { "grade", true }, { "curves", false },
+                                          { "floor_width", false }, { "cross_sections", false } };
 static const yf_key CURVE_KEYS[] = {
     { "start", true }, { "length", true }, { "radius", true }, { "direction", true }, { "transition", false },
 };
@@ -40,6 +41,13 @@ static const yf_range DRAG_AREA = { 0.0, 2.0, false, false, "m^2" };
 static const yf_range AIR_DENSITY = { 0.5, 1.6, false, false, "kg/m^3" };
 static const yf_range SPLIT_TIME = { 0.0, 600.0, true, false, "s" };
 static const char *const DIRECTIONS[] = { "left", "right" };
+
+/* The track surface for the ride (doc/physics.md section 10; tracks/README.md). */
+static const yf_key XSECTION_KEYS[] = { { "station", true }, { "left", true }, { "right", true } };
+static const yf_key WALL_KEYS[] = { { "corner_radius", true }, { "height", true } };
+static const yf_range FLOOR_WIDTH = { 0.0, 10.0, true, false, "m" };
+static const yf_range CORNER_RADIUS = { 0.0, TA_RIDE_MAX_CORNER_RADIUS_M, false, false, "m" };
+static const yf_range WALL_HEIGHT = { 0.0, 20.0, true, false, "m" };
 
 static bool is_seq(yf_ctx *c, const yf_node *n, const char *path, const char *what, size_t min)
 {
@@ -200,6 +208,88 @@ static bool parse_centreline(yf_ctx *c, const yf_node *n, ta_centreline *cl)
     return c->n_errors == before && yf_get(n, "start_speed") && grade_ok;
 }
 
+/* ==== the track surface (the ride) ===================================================== */
+
+/* One side's {corner_radius, height}.  A fillet (radius below the bank
+ * threshold) must fit under its wall; a bank's arc may rise above the top of
+ * its wall (the wall cuts the arc: a banked lip), so no such check there. */
+static bool parse_wall(yf_ctx *c, const yf_node *xs, const char *xpath, const char *key, ta_ride_wall *w)
+{
+    const yf_node *n = yf_get(xs, key);
+    char path[YF_PATH_MAX];
+    yf_path_key(path, xpath, key);
+    if (!yf_check_map(c, n, path, WALL_KEYS, N_OF(WALL_KEYS)))
+        return false;
+    size_t before = c->n_errors;
+    bool r_ok = yf_field_number(c, n, path, "corner_radius", &CORNER_RADIUS, &w->corner_radius_m) == YF_OK;
+    bool h_ok = yf_field_number(c, n, path, "height", &WALL_HEIGHT, &w->height_m) == YF_OK;
+    if (r_ok && h_ok && w->corner_radius_m < TA_RIDE_BANK_MIN_RADIUS_M && w->height_m < w->corner_radius_m) {
+        char vpath[YF_PATH_MAX];
+        yf_path_key(vpath, path, "height");
+        yf_error(c, yf_get(n, "height"), vpath,
+                 "a wall must be at least as high as its fillet's radius %g m (got %g m)", w->corner_radius_m,
+                 w->height_m);
+    }
+    return c->n_errors == before;
+}
+
+static void parse_surface(yf_ctx *c, const yf_node *cl, ta_track *t, bool grade_ok)
+{
+    const yf_node *fw = yf_get(cl, "floor_width"), *xn = yf_get(cl, "cross_sections");
+    if (!fw && !xn)
+        return;
+    if (!fw || !xn) {
+        yf_error(c, fw ? fw : xn, fw ? "/centreline/floor_width" : "/centreline/cross_sections",
+                 "floor_width and cross_sections come together (the ride's surface needs both)");
+        return;
+    }
+    size_t before = c->n_errors;
+    ta_ride_surface *sf = &t->surface;
+    yf_field_number(c, cl, "/centreline", "floor_width", &FLOOR_WIDTH, &sf->floor_width_m);
+    const char *path = "/centreline/cross_sections";
+    if (!is_seq(c, xn, path, "cross-sections {station, left, right}", 1))
+        return;
+    sf->sections = calloc(xn->n_kids, sizeof *sf->sections);
+    if (!sf->sections) {
+        c->nomem = true;
+        yf_error(c, xn, path, "out of memory");
+        return;
+    }
+    sf->n_sections = xn->n_kids;
+    const ta_centreline *line = &t->centreline;
+    double first = grade_ok ? line->grade[0].station_m : 0.0;
+    double last = grade_ok ? line->grade[line->n_grade - 1].station_m : 0.0;
+    const ta_ride_cross_section *prev = NULL;
+    for (size_t i = 0; i < xn->n_kids; i++) {
+        const yf_node *xs = xn->kids[i];
+        char xpath[YF_PATH_MAX], vpath[YF_PATH_MAX];
+        yf_path_index(xpath, path, i);
+        if (!yf_check_map(c, xs, xpath, XSECTION_KEYS, N_OF(XSECTION_KEYS)))
+            continue;
+        ta_ride_cross_section *x = &sf->sections[i];
+        x->line = xs->line;
+        x->col = xs->col;
+        bool s_ok = yf_field_number(c, xs, xpath, "station", &STATION, &x->station_m) == YF_OK;
+        yf_path_key(vpath, xpath, "station");
+        if (s_ok && grade_ok && (x->station_m < first || x->station_m > last)) {
+            yf_error(c, yf_get(xs, "station"), vpath, "must be inside the grade table [%g, %g] m (got %g)", first,
+                     last, x->station_m);
+            s_ok = false;
+        }
+        if (s_ok && prev && !(x->station_m > prev->station_m + 1e-3)) {
+            yf_error(c, yf_get(xs, "station"), vpath,
+                     "cross-section stations must increase (by at least 1 mm): %g m follows %g m", x->station_m,
+                     prev->station_m);
+            s_ok = false;
+        }
+        parse_wall(c, xs, xpath, "left", &x->side[TA_SIDE_LEFT]);
+        parse_wall(c, xs, xpath, "right", &x->side[TA_SIDE_RIGHT]);
+        if (s_ok)
+            prev = x;   /* the last cross-section whose station is known */
+    }
+    t->has_surface = c->n_errors == before;
+}
+
 /* ==== speed model ===================================================================== */
 
 /* A value or a [min, max] range, both ends in r. */
@@ -313,6 +403,8 @@ void yf_track_centreline(yf_ctx *c, const yf_node *root, ta_track *t)
         return;
     }
     bool line_ok = parse_centreline(c, cl, &t->centreline);
+    if (yf_get(cl, "grade") && cl->kind == YF_MAP)
+        parse_surface(c, cl, t, line_ok);
     bool model_ok = false;
     if (model)
         model_ok = parse_model(c, model, &t->speed_model);
@@ -355,6 +447,10 @@ void yf_centreline_free(ta_track *t)
     free(t->centreline.grade);
     free(t->centreline.curves);
     free(t->timing);
+    free(t->surface.sections);
+    t->surface.sections = NULL;
+    t->surface.n_sections = 0;
+    t->has_surface = false;
     t->centreline.grade = NULL;
     t->centreline.curves = NULL;
     t->timing = NULL;

@@ -26,7 +26,7 @@
  * Root functions (g in s):
  *   0, 1  q - toe_left, q - toe_right       a toe crossed (contact or a bank's foot)
  *   2, 3  q - top_left(s), q - top_right(s) an arc's top crossed (arc <-> wall)
- *   4     N/m                falling: airborne
+ *   4     N/(m g) + AIRBORNE_G   falling: airborne
  *   5     z - wall height    rising, on a side: overtopped
  *   6     u - u_stop         falling: stopped
  *   7     dz/ds              falling, on a side: a highest point (bank maxima)
@@ -59,7 +59,15 @@ enum { NROOT = 10 };
 #define MAX_STEPS 200000L
 #define STOP_SPEED_MPS 0.05    /* below this station rate the sled has stopped */
 #define REARM_M 0.05           /* a judgement: 5 cm back onto the floor re-arms a side's contact */
-#define NUDGE_M 1e-9           /* after a contact the sled is put this far inside the toe */
+#define NUDGE_M 1e-9
+/* Airborne when N/(m g) falls below -AIRBORNE_G, a judgement: a vertical wall
+ * in a straight carries a sled with N = 0 exactly (its fall down the wall is
+ * then the constrained motion too), so "N falls to 0" would end every ride that
+ * leaves a curve high on the wall, where the sled only slides down the wall
+ * onto the bank; a pull of more than 2% of the weight means the surface falls
+ * away faster than the free path (a crest, a wall curving away), and the sled
+ * leaves it. */
+#define AIRBORNE_G TA_RIDE_AIRBORNE_G           /* after a contact the sled is put this far inside the toe */
 #define MAX_SAMPLES 1000000u
 
 typedef struct {
@@ -169,7 +177,7 @@ static int roots(sunrealtype s, N_Vector yv, sunrealtype *gout, void *user)
     gout[1] = q - rs_toe_q(&m.x, TA_SIDE_RIGHT);
     gout[2] = q - rs_top_q(&m.x, TA_SIDE_LEFT);
     gout[3] = q - rs_top_q(&m.x, TA_SIDE_RIGHT);
-    gout[4] = m.n_per_m;
+    gout[4] = m.n_per_m / e->g + AIRBORNE_G;
     bool on_side = e->reg.part != RS_FLOOR;
     gout[5] = on_side ? m.geo.z - m.x.height[e->reg.side] : -1.0;
     gout[6] = y[IU] - STOP_SPEED_MPS;
@@ -215,38 +223,47 @@ static size_t level_crossings(const ta_ride_surface *sf, int side, double level,
     return k;
 }
 
+/* The stretches where a side's blended radius is >= the bank threshold: walk
+ * the cross-sections with the state at the first station; a blend toggles it
+ * where it crosses the threshold (at a station itself when a given radius is
+ * exactly the threshold). */
 static bool build_banks(ride_engine *e)
 {
     const ta_ride_surface *sf = e->surf;
     const double first = e->c->grade[0].station_m, last = e->c->grade[e->c->n_grade - 1].station_m;
-    size_t cap = 2 * (sf->n_sections + 1);
-    e->banks = calloc(cap, sizeof *e->banks);
-    double *x = malloc((sf->n_sections + 2) * sizeof *x);
-    if (!e->banks || !x) {
-        free(x);
+    const double level = TA_RIDE_BANK_MIN_RADIUS_M;
+    e->banks = calloc(sf->n_sections + 2, 2 * sizeof *e->banks);
+    if (!e->banks)
         return false;
-    }
     for (int side = 0; side < 2; side++) {
-        size_t nx = level_crossings(sf, side, TA_RIDE_BANK_MIN_RADIUS_M, x);
-        /* walk the crossings; the radius at `first` says whether a bank is open */
-        ta_ride_wall w[2];
-        ta_ride_surface_at(sf, first, w);
-        bool open = w[side].corner_radius_m >= TA_RIDE_BANK_MIN_RADIUS_M;
-        double from = first;
-        for (size_t i = 0; i <= nx; i++) {
-            double at = i < nx ? x[i] : last;
-            if (at <= first)
+        bool open = sf->sections[0].side[side].corner_radius_m >= level;
+        double from = sf->sections[0].station_m;
+        for (size_t i = 0; i + 1 < sf->n_sections; i++) {
+            const ta_ride_cross_section *a = &sf->sections[i], *b = &sf->sections[i + 1];
+            double ra = a->side[side].corner_radius_m, rb = b->side[side].corner_radius_m;
+            if (open == (rb >= level))
                 continue;
-            at = fmin(at, last);
+            double at = blend_crossing(a->station_m, b->station_m, ra, rb, level);
             if (open && at > from)
                 e->banks[e->n_banks++] = (stretch){ from, at, (ta_side)side };
             open = !open;
             from = at;
-            if (at >= last)
-                break;
         }
+        if (open)
+            e->banks[e->n_banks++] = (stretch){ from, last, (ta_side)side };
     }
-    free(x);
+    /* clip to the centreline (constant values extend a bank before the first station) */
+    size_t k = 0;
+    for (size_t i = 0; i < e->n_banks; i++) {
+        stretch b = e->banks[i];
+        if (e->banks[i].from <= first + MERGE_M && sf->sections[0].side[b.side].corner_radius_m >= level)
+            b.from = first;
+        b.from = fmax(b.from, first);
+        b.to = fmin(b.to, last);
+        if (b.to > b.from)
+            e->banks[k++] = b;
+    }
+    e->n_banks = k;
     return true;
 }
 
@@ -608,7 +625,7 @@ ta_status ride_engine_run(ride_engine *e, const ta_ride_start *st, ta_ride_resul
     {
         mech m;
         eval_mech(e, s, y[IQ], y[IU], y[IW], &m);
-        if (!(m.n_per_m > 0.0)) {
+        if (!(m.n_per_m / e->g > -AIRBORNE_G)) {
             end = TA_RIDE_END_AIRBORNE;
             goto done;
         }
