@@ -158,7 +158,10 @@ typedef struct {
     double lateral_offset_m;    /* the perturbation that gives it */
     double lateral_speed_mps;
     double friction_coeff, drag_area_m2;
-    int rides;                  /* rides run by the search */
+    int rides;                  /* rides run by the search (the nominal one included) */
+    bool from_nominal;          /* true: the search started from the nominal ride's state; false: that
+                                   ride left the track (or stopped) before the window, and the search
+                                   started on the centreline at the section 9 model's speed there */
     /* what the search saw on the way (track-level flags) */
     bool overtopped;
     double overtop_station_m, overtop_by_m;

@@ -33,12 +33,20 @@
  *     (v^2 theta' > g cos theta) ends it airborne where N = -0.02 m g
  *     (TA_RIDE_AIRBORNE_G), at the station where u^2 theta' = (g cos theta +
  *     0.02 g) from energy (1e-4 m); a low wall on a bank
- *     is overtopped; bad starts are refused with TA_ERR_INPUT.
+ *     is overtopped; bad starts are refused with TA_ERR_INPUT;
+ *   - the envelope (ta_ride_envelope_of) on three fillets of the example design
+ *     that its nominal ride meets: its worst angle is >= every point of a
+ *     brute-force grid over the box (7 x 7 lateral offsets and speeds x 3 x 3
+ *     frictions and drag areas, from the same nominal state), to 1e-9 deg; the
+ *     perturbation it reports gives its angle again (1e-9 deg); a wall no ride
+ *     meets (the inside of the example's curve 2) is "not reached".
  */
 #include <stdlib.h>
 #include <string.h>
 
+#include "ta_model.h"
 #include "ta_ride.h"
+#include "ta_speed.h"
 #include "test_util.h"
 
 #define G 9.81
@@ -354,12 +362,107 @@ static void test_events(void **state)
     }
 }
 
+/* ---- the envelope against a brute-force grid ---------------------------------------------- */
+
+/* The value the envelope maximises, for one box point: the largest entry angle
+ * of a contact on `side` within the contact window, from the nominal state. */
+static double grid_value(const ta_track *t, const ta_ride_rules *rr, const ta_ride_start *base, double station,
+                         ta_side side, const double x[4])
+{
+    ta_ride_start st = *base;
+    st.lateral_m += x[0];
+    st.lateral_speed_mps += x[1];
+    st.params.friction_coeff = x[2];
+    st.params.drag_area_m2 = x[3];
+    ta_ride_result r;
+    char msg[256];
+    if (ta_ride_run(&t->centreline, &t->surface, &st, &r, msg, sizeof msg) != TA_OK)
+        return 0.0;
+    double v = 0.0;
+    for (size_t i = 0; i < r.n_contacts; i++)
+        if (r.contacts[i].side == side && fabs(r.contacts[i].station_m - station) <= rr->contact_window_m)
+            v = fmax(v, r.contacts[i].entry_angle_deg);
+    ta_ride_result_free(&r);
+    return v;
+}
+
+static void test_envelope_vs_grid(void **state)
+{
+    (void)state;
+    ta_track t;
+    ta_diag_list d;
+    ta_diag_init(&d);
+    assert_int_equal(ta_track_load("tracks/example-design.yaml", &t, &d), TA_OK);
+    ta_diag_free(&d);
+    ta_ride_rules rr;
+    ta_ride_rules_defaults(&rr);
+    /* three fillets the example's nominal ride meets (trackaudit ride tracks/example-design.yaml) */
+    const struct { double station; ta_side side; } sec[] = { { 540.0, TA_SIDE_RIGHT }, { 920.0, TA_SIDE_RIGHT },
+                                                             { 1158.0, TA_SIDE_LEFT } };
+    for (int k = 0; k < 3; k++) {
+        ta_ride_envelope e;
+        char msg[256];
+        assert_int_equal(ta_ride_envelope_of(&t.centreline, &t.surface, &t.speed_model, G, &rr, sec[k].station,
+                                             sec[k].side, &e, msg, sizeof msg),
+                         TA_OK);
+        assert_true(e.reached && e.from_nominal);
+        assert_true(fabs(e.station_m - sec[k].station) <= rr.contact_window_m);
+        assert_true(fabs(e.lateral_offset_m) <= rr.lateral_offset_m && fabs(e.lateral_speed_mps) <= rr.steering_speed_mps);
+        /* the nominal state at the window's start */
+        ta_ride_start nom = { .station_m = 0.0, .speed_mps = t.centreline.start_speed_mps,
+                              .stop_station_m = sec[k].station - rr.window_m };
+        ta_track_speed_params(&t, &nom.params);
+        ta_ride_result r;
+        assert_int_equal(ta_ride_run(&t.centreline, &t.surface, &nom, &r, msg, sizeof msg), TA_OK);
+        assert_int_equal(r.end, TA_RIDE_END_STATION);
+        ta_ride_start base = { .station_m = r.end_station_m, .lateral_m = r.end_lateral_m,
+                               .speed_mps = r.end_speed_mps, .lateral_speed_mps = r.end_lateral_speed_mps,
+                               .params = nom.params, .stop_station_m = sec[k].station + rr.contact_window_m };
+        ta_ride_result_free(&r);
+        /* the grid: 7 x 7 over lateral offset and speed, at 3 x 3 over friction and drag area */
+        const ta_speed_model *m = &t.speed_model;
+        double worst = 0.0;
+        for (int i = 0; i < 7; i++)
+            for (int j = 0; j < 7; j++)
+                for (int a = 0; a < 3; a++)
+                    for (int b = 0; b < 3; b++) {
+                        double x[4] = { rr.lateral_offset_m * (i / 3.0 - 1.0), rr.steering_speed_mps * (j / 3.0 - 1.0),
+                                        m->friction_coeff.lo + 0.5 * a * (m->friction_coeff.hi - m->friction_coeff.lo),
+                                        m->drag_area_m2.lo + 0.5 * b * (m->drag_area_m2.hi - m->drag_area_m2.lo) };
+                        worst = fmax(worst, grid_value(&t, &rr, &base, sec[k].station, sec[k].side, x));
+                    }
+        if (!(e.worst_angle_deg >= worst - 1e-9))
+            print_error("station %g: envelope %.6f deg < grid %.6f deg (%d rides)\n", sec[k].station,
+                        e.worst_angle_deg, worst, e.rides);
+        assert_true(e.worst_angle_deg >= worst - 1e-9);
+        assert_true(worst > 0.0);
+        if (getenv("TEST_RIDE_VERBOSE"))
+            fprintf(stderr, "station %g %s: envelope %.4f deg (%d rides), grid %.4f deg\n", sec[k].station,
+                    ta_side_name(sec[k].side), e.worst_angle_deg, e.rides, worst);
+        /* the perturbation it reports gives that angle again */
+        double x[4] = { e.lateral_offset_m, e.lateral_speed_mps, e.friction_coeff, e.drag_area_m2 };
+        expect_near("worst angle", "a ride from the reported perturbation", grid_value(&t, &rr, &base, sec[k].station,
+                                                                                       sec[k].side, x),
+                    e.worst_angle_deg, 1e-9);
+    }
+    /* a wall no ride of the box meets: not reached */
+    ta_ride_envelope e;
+    char msg[256];
+    assert_int_equal(ta_ride_envelope_of(&t.centreline, &t.surface, &t.speed_model, G, &rr, 160.0, TA_SIDE_RIGHT, &e,
+                                         msg, sizeof msg),
+                     TA_OK);
+    assert_false(e.reached);
+    assert_true(e.rides > 100);
+    ta_track_free(&t);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_energy),          cmocka_unit_test(test_straight_line),
         cmocka_unit_test(test_bank_equilibrium), cmocka_unit_test(test_drop_bound),
         cmocka_unit_test(test_agrees_with_1d),  cmocka_unit_test(test_events),
+        cmocka_unit_test(test_envelope_vs_grid),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -54,8 +54,8 @@
 enum { IT, IQ, IU, IW, IPSI, IPX, IPY, NSTATE };
 enum { NROOT = 10 };
 #define MERGE_M 1e-9
-#define REL_TOL 1e-10
-#define ABS_TOL 1e-10
+#define REL_TOL 1e-9
+#define ABS_TOL 1e-9
 #define MAX_STEPS 200000L
 #define STOP_SPEED_MPS 0.05    /* below this station rate the sled has stopped */
 #define REARM_M 0.05           /* a judgement: 5 cm back onto the floor re-arms a side's contact */
