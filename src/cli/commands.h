@@ -18,5 +18,6 @@ int cmd_validate(int argc, char **argv);
 int cmd_fit_profile(int argc, char **argv);
 int cmd_speed(int argc, char **argv);
 int cmd_calibrate(int argc, char **argv);
+int cmd_ride(int argc, char **argv);
 
 #endif

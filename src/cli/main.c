@@ -24,6 +24,7 @@ static void usage(FILE *out)
           "  fit-profile FILE.csv     fit floor, wall and a circular fillet to a measured cross-section\n"
           "  speed TRACK.yaml         predicted speed and load along the track's centreline\n"
           "  calibrate TRACK.yaml     fit friction and drag area to the track's split times\n"
+          "  ride TRACK.yaml          one sled over the whole track surface: its line, banks and contacts\n"
           "\n"
           "Run 'trackaudit COMMAND --help' for a command's options.\n"
           "  --help       this text\n"
@@ -64,6 +65,8 @@ static int run(int argc, char **argv)
         return cmd_speed(argc, argv);
     if (strcmp(cmd, "calibrate") == 0)
         return cmd_calibrate(argc, argv);
+    if (strcmp(cmd, "ride") == 0)
+        return cmd_ride(argc, argv);
     cli_error(NULL, "unknown command '%s' (see 'trackaudit --help')", cmd);
     return 2;
 }

@@ -1,0 +1,382 @@
+/*
+ * cmd_ride.c - `ride`: one point mass over the whole track surface
+ * (doc/physics.md section 10), from the start or from --from STATION at the
+ * section 9 model's speed there.  Everything is computed before anything is
+ * written, so an error leaves stdout empty.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli_error.h"
+#include "commands.h"
+#include "options.h"
+#include "ta_report.h"
+#include "ta_ride.h"
+#include "ta_speed.h"
+
+#define CMD "ride"
+
+/* The wall a section's fillet is on: its `side`, else the inside of the curve
+ * that holds its station; false for a section in a straight without one. */
+static bool section_side(const ta_track *t, const ta_section *s, ta_side *out)
+{
+    if (s->has_side) {
+        *out = s->side;
+        return true;
+    }
+    if (!s->has_station)
+        return false;
+    for (size_t i = 0; i < t->centreline.n_curves; i++) {
+        const ta_curve *cv = &t->centreline.curves[i];
+        if (s->station_m >= cv->start_m && s->station_m <= cv->start_m + cv->length_m) {
+            *out = cv->direction == TA_CURVE_LEFT ? TA_SIDE_LEFT : TA_SIDE_RIGHT;
+            return true;
+        }
+    }
+    return false;
+}
+
+/* The section on that side nearest a contact within the window, or NULL. */
+static const ta_section *contact_section(const ta_track *t, const ta_ride_contact *c, double window_m)
+{
+    const ta_section *best = NULL;
+    double best_d = INFINITY;
+    for (size_t i = 0; i < t->n_sections; i++) {
+        const ta_section *s = &t->sections[i];
+        ta_side side;
+        if (!s->has_station || !section_side(t, s, &side) || side != c->side)
+            continue;
+        double d = fabs(s->station_m - c->station_m);
+        if (d <= window_m && d < best_d) {
+            best = s;
+            best_d = d;
+        }
+    }
+    return best;
+}
+
+typedef struct {
+    const ta_track *t;
+    ta_ride_start start;
+    ta_ride_result r;
+    double window_m;
+} ride_run;
+
+/* ------------------------------------------------------------------ json and csv */
+
+static void ride_json(FILE *out, const ride_run *w)
+{
+    const ta_ride_result *r = &w->r;
+    const ta_ride_start *st = &w->start;
+    fputs("{\n  \"end\": {\"kind\": ", out);
+    ta_json_string(out, ta_ride_end_name(r->end));
+    fputs(", \"station_m\": ", out);
+    ta_json_number(out, r->end_station_m);
+    fputs("},\n  \"contacts\": [", out);
+    for (size_t i = 0; i < r->n_contacts; i++) {
+        const ta_ride_contact *c = &r->contacts[i];
+        fputs(i ? ",\n    {\"station_m\": " : "\n    {\"station_m\": ", out);
+        ta_json_number(out, c->station_m);
+        fputs(", \"side\": ", out);
+        ta_json_string(out, ta_side_name(c->side));
+        fputs(", \"speed_mps\": ", out);
+        ta_json_number(out, c->speed_mps);
+        fputs(", \"entry_angle_deg\": ", out);
+        ta_json_number(out, c->entry_angle_deg);
+        fputs(", \"section\": ", out);
+        const ta_section *s = contact_section(w->t, c, w->window_m);
+        if (s)
+            ta_json_string(out, s->id);
+        else
+            fputs("null", out);
+        fputs("}", out);
+    }
+    fputs(r->n_contacts ? "\n  ],\n  \"banks\": [" : "],\n  \"banks\": [", out);
+    for (size_t i = 0; i < r->n_banks; i++) {
+        const ta_ride_bank *b = &r->banks[i];
+        fputs(i ? ",\n    {\"from_m\": " : "\n    {\"from_m\": ", out);
+        ta_json_number(out, b->from_m);
+        fputs(", \"to_m\": ", out);
+        ta_json_number(out, b->to_m);
+        fputs(", \"side\": ", out);
+        ta_json_string(out, ta_side_name(b->side));
+        fputs(", \"max_height_m\": ", out);
+        ta_json_number(out, b->max_height_m);
+        fputs(", \"wall_height_m\": ", out);
+        ta_json_number(out, b->wall_height_m);
+        fputs("}", out);
+    }
+    fputs(r->n_banks ? "\n  ],\n  \"stations\": [" : "],\n  \"stations\": [", out);
+    for (size_t i = 0; i < r->n_samples; i++) {
+        const ta_ride_sample *s = &r->samples[i];
+        fputs(i ? ",\n    {\"station_m\": " : "\n    {\"station_m\": ", out);
+        ta_json_number(out, s->station_m);
+        fputs(", \"time_s\": ", out);
+        ta_json_number(out, s->time_s);
+        fputs(", \"lateral_m\": ", out);
+        ta_json_number(out, s->lateral_m);
+        fputs(", \"height_m\": ", out);
+        ta_json_number(out, s->height_m);
+        fputs(", \"speed_mps\": ", out);
+        ta_json_number(out, s->speed_mps);
+        fputs(", \"g_load\": ", out);
+        ta_json_number(out, s->g_load);
+        fputs("}", out);
+    }
+    fputs(r->n_samples ? "\n  ],\n  \"parameters\": {\"from_m\": " : "],\n  \"parameters\": {\"from_m\": ", out);
+    ta_json_number(out, st->station_m);
+    fputs(", \"speed_mps\": ", out);
+    ta_json_number(out, st->speed_mps);
+    fputs(", \"lateral_offset_m\": ", out);
+    ta_json_number(out, st->lateral_m);
+    fputs(", \"lateral_speed_mps\": ", out);
+    ta_json_number(out, st->lateral_speed_mps);
+    fputs(", \"mass_kg\": ", out);
+    ta_json_number(out, st->params.mass_kg);
+    fputs(", \"friction\": ", out);
+    ta_json_number(out, st->params.friction_coeff);
+    fputs(", \"drag_area_m2\": ", out);
+    ta_json_number(out, st->params.drag_area_m2);
+    fputs(", \"air_density_kgpm3\": ", out);
+    ta_json_number(out, st->params.air_density_kgpm3);
+    fputs(", \"gravity_mps2\": ", out);
+    ta_json_number(out, st->params.gravity_mps2);
+    fputs(", \"sample_interval_m\": ", out);
+    ta_json_number(out, st->sample_interval_m);
+    fputs(", \"contact_window_m\": ", out);
+    ta_json_number(out, w->window_m);
+    fputs("}\n}\n", out);
+}
+
+static void ride_csv(FILE *out, const ta_ride_result *r)
+{
+    fputs("station_m,time_s,lateral_m,height_m,speed_mps,g_load\n", out);
+    for (size_t i = 0; i < r->n_samples; i++) {
+        const ta_ride_sample *s = &r->samples[i];
+        fprintf(out, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", s->station_m, s->time_s, s->lateral_m, s->height_m,
+                s->speed_mps, s->g_load);
+    }
+}
+
+/* ------------------------------------------------------------------ text */
+
+static const char *end_text(const ta_ride_result *r)
+{
+    switch (r->end) {
+    case TA_RIDE_END_FINISH: return "reached the finish (the last grade station)";
+    case TA_RIDE_END_OVERTOPPED: return "OVERTOPPED a wall: the sled leaves the track";
+    case TA_RIDE_END_AIRBORNE: return "AIRBORNE: the surface falls away under the sled";
+    case TA_RIDE_END_STOPPED: return "stopped";
+    case TA_RIDE_END_CONTACT: return "ended at its first contact";
+    case TA_RIDE_END_STATION: return "reached the stop station";
+    }
+    return "ended";
+}
+
+static void ride_text(FILE *out, const ride_run *w)
+{
+    const ta_track *t = w->t;
+    const ta_ride_result *r = &w->r;
+    const ta_ride_start *st = &w->start;
+    fprintf(out, "track: %s (%s)\n", t->name, t->file);
+    fprintf(out, "ride: from station %.1f m at %.2f m/s, lateral offset %+.2f m, lateral speed %+.2f m/s "
+                 "(left positive)\n",
+            st->station_m, st->speed_mps, st->lateral_m, st->lateral_speed_mps);
+    fprintf(out, "parameters: mass %g kg, friction %g, drag area %g m^2, air density %g kg/m^3, g %g m/s^2\n",
+            st->params.mass_kg, st->params.friction_coeff, st->params.drag_area_m2, st->params.air_density_kgpm3,
+            st->params.gravity_mps2);
+    fprintf(out, "end: %s at station %.2f m, %.2f s, %.2f m/s", end_text(r), r->end_station_m, r->end_time_s,
+            r->end_speed_mps);
+    if (r->end == TA_RIDE_END_OVERTOPPED)
+        fprintf(out, "; the %s wall, rising %.2f m above it", ta_side_name(r->end_side), r->overtop_by_m);
+    fputs("\n", out);
+
+    /* the line through each curve, from the samples inside it */
+    const ta_centreline *c = &t->centreline;
+    if (c->n_curves) {
+        fprintf(out, "\nthe line through each curve (y: offset from the centreline, + left; every %g m):\n",
+                st->sample_interval_m);
+        fputs("  curve  from m    to m  turns  radius m   y in m   y out m   outwards y m  highest m  at m\n", out);
+        for (size_t i = 0; i < c->n_curves; i++) {
+            const ta_curve *cv = &c->curves[i];
+            double a = cv->start_m, b = cv->start_m + cv->length_m, sg = cv->direction == TA_CURVE_LEFT ? -1 : 1;
+            const ta_ride_sample *in = NULL, *outp = NULL, *far = NULL, *high = NULL;
+            for (size_t k = 0; k < r->n_samples; k++) {
+                const ta_ride_sample *s = &r->samples[k];
+                if (s->station_m < a || s->station_m > b)
+                    continue;
+                if (!in)
+                    in = s;
+                outp = s;
+                if (!far || sg * s->lateral_m > sg * far->lateral_m)
+                    far = s;
+                if (!high || s->height_m > high->height_m)
+                    high = s;
+            }
+            fprintf(out, "  %5zu %7.1f %7.1f  %-5s %9.1f", i + 1, a, b,
+                    cv->direction == TA_CURVE_LEFT ? "left" : "right", cv->radius_m);
+            if (!in)
+                fputs("   (not ridden)\n", out);
+            else
+                fprintf(out, "  %+7.2f  %+8.2f  %+13.2f  %9.2f  %6.1f\n", in->lateral_m, outp->lateral_m,
+                        far->lateral_m, high->height_m, high->station_m);
+        }
+    }
+    if (r->n_banks) {
+        fputs("\nbanks (corner radius >= 0.5 m): the highest point reached against the wall\n", out);
+        fputs("  side    from m    to m  highest m    at m  wall m  below the top m\n", out);
+        for (size_t i = 0; i < r->n_banks; i++) {
+            const ta_ride_bank *b = &r->banks[i];
+            fprintf(out, "  %-5s %8.1f %7.1f  %9.2f %7.1f  %6.2f  %15.2f\n", ta_side_name(b->side), b->from_m,
+                    b->to_m, b->max_height_m, b->max_height_station_m, b->wall_height_m,
+                    b->wall_height_m - b->max_height_m);
+        }
+    }
+    fputs("\ncontacts with a fillet (its toe crossed outwards; the lateral speed into the wall is then lost):\n", out);
+    if (!r->n_contacts)
+        fputs("  none\n", out);
+    else
+        fputs("  station m  side   speed m/s  entry angle deg  lateral m/s  section\n", out);
+    for (size_t i = 0; i < r->n_contacts; i++) {
+        const ta_ride_contact *ct = &r->contacts[i];
+        const ta_section *s = contact_section(t, ct, w->window_m);
+        fprintf(out, "  %9.2f  %-5s  %9.2f  %15.2f  %11.2f  %s\n", ct->station_m, ta_side_name(ct->side),
+                ct->speed_mps, ct->entry_angle_deg, ct->lateral_speed_mps, s ? s->id : "-");
+    }
+}
+
+/* ------------------------------------------------------------------ the command */
+
+/* The section 9 model's speed at station `at` with the ride's parameters. */
+static int speed_at(const ta_track *t, const ta_speed_params *p, double at, double *v)
+{
+    char msg[512];
+    ta_speed_solver *sv = ta_speed_solver_create(NULL, msg, sizeof msg);
+    if (!sv)
+        return cli_fail(CMD, TA_ERR_NOMEM, "%s", msg);
+    ta_speed_query q = { .station_m = at };
+    ta_speed_result res;
+    ta_status st = ta_speed_predict(sv, &t->centreline, p, 0.0, NULL, NULL, &q, 1, &res);
+    int rc = 0;
+    if (st != TA_OK)
+        rc = cli_fail(CMD, st, "%s: the speed model: %s", t->file, ta_speed_error(sv));
+    else if (!q.reached)
+        rc = cli_fail(CMD, TA_ERR_INPUT, "--from: the sled stops at station %g m, before %g m", res.stopped_at_m, at);
+    else
+        *v = q.at.speed_mps;
+    ta_speed_solver_free(sv);
+    return rc;
+}
+
+int cmd_ride(int argc, char **argv)
+{
+    opt o[] = {
+        {"--from", OPT_NUMBER, "m", "start station (default: the first grade station, at the start speed)", false,
+         -1e5, 1e5, false, false, NULL, false, NAN, NULL},
+        {"--lateral-offset", OPT_NUMBER, "m", "start offset on the floor, positive left", false, -10, 10, false,
+         false, NULL, false, 0, NULL},
+        {"--lateral-speed", OPT_NUMBER, "m/s", "start lateral speed, positive left", false, -30, 30, false, false,
+         NULL, false, 0, NULL},
+        {"--friction", OPT_NUMBER, "", "ice friction coefficient (default: the speed_model's fastest end)", false, 0,
+         0.1, false, false, NULL, false, NAN, NULL},
+        {"--drag-area", OPT_NUMBER, "m^2", "drag area C_d A (default: the speed_model's fastest end)", false, 0, 2,
+         false, false, NULL, false, NAN, NULL},
+        {"--sample-interval", OPT_NUMBER, "m", "distance between samples", false, 0.01, 10000, false, false, NULL,
+         false, 5.0, NULL},
+        {"--format", OPT_CHOICE, "", "output format", false, 0, 0, false, false, "text|json|csv", false, 0, "text"},
+    };
+    enum { O_FROM, O_OFFSET, O_LSPEED, O_FRICTION, O_DRAG, O_INTERVAL, O_FORMAT };
+    const size_t n = sizeof o / sizeof o[0];
+    bool help;
+    const char *pos[2];
+    size_t n_pos = 0;
+    if (opts_parse(CMD, o, n, argc, argv, 2, pos, 2, &n_pos, &help) != 0)
+        return 2;
+    if (help) {
+        opts_help(CMD, "TRACK.yaml [options]",
+                  "Ride one point mass over the whole track surface (doc/physics.md section 10): the\n"
+                  "centreline of section 9 carrying the cross-sections of centreline.cross_sections.\n"
+                  "Gravity, the normal force, ice friction and drag; the line through each curve, the\n"
+                  "highest point on each bank against its wall, and each contact with a fillet (station,\n"
+                  "side, speed, entry angle).  Ends at the finish, or where the sled overtops a wall, leaves\n"
+                  "the ice (airborne) or stops.  Contacts are matched to the track's sections on that wall\n"
+                  "within 10 m (the rules' default contact_window_m).",
+                  o, n);
+        return 0;
+    }
+    if (n_pos != 1)
+        return cli_fail(CMD, TA_ERR_INPUT, "expected one TRACK.yaml (got %zu)", n_pos);
+    ta_track t;
+    ta_diag_list diags;
+    ta_diag_init(&diags);
+    ta_status ls = ta_track_load(pos[0], &t, &diags);
+    cli_diags(&diags);
+    ta_diag_free(&diags);
+    if (ls != TA_OK)
+        return cli_exit_code(ls);
+    int rc = 0;
+    if (!t.has_centreline)
+        rc = cli_fail(CMD, TA_ERR_INPUT, "%s: track '%s' has no centreline (see tracks/README.md, \"The centreline\")",
+                      t.file, t.name);
+    else if (!t.has_surface)
+        rc = cli_fail(CMD, TA_ERR_INPUT,
+                      "%s: track '%s' has no centreline.cross_sections and centreline.floor_width (the ride's "
+                      "surface; see tracks/README.md, \"The track surface\")",
+                      t.file, t.name);
+    if (rc) {
+        ta_track_free(&t);
+        return rc;
+    }
+    ride_run w = { .t = &t };
+    ta_ride_rules rules;
+    ta_ride_rules_defaults(&rules);
+    w.window_m = rules.contact_window_m;
+    ta_ride_start *st = &w.start;
+    ta_track_speed_params(&t, &st->params);
+    if (o[O_FRICTION].seen)
+        st->params.friction_coeff = o[O_FRICTION].number;
+    if (o[O_DRAG].seen)
+        st->params.drag_area_m2 = o[O_DRAG].number;
+    const ta_centreline *c = &t.centreline;
+    const double first = c->grade[0].station_m, last = c->grade[c->n_grade - 1].station_m;
+    const double half_w = 0.5 * t.surface.floor_width_m;
+    st->station_m = o[O_FROM].seen ? o[O_FROM].number : first;
+    st->lateral_m = o[O_OFFSET].number;
+    st->lateral_speed_mps = o[O_LSPEED].number;
+    st->sample_interval_m = o[O_INTERVAL].number;
+    st->speed_mps = c->start_speed_mps;
+    if (!(st->station_m >= first && st->station_m < last))
+        rc = cli_fail(CMD, TA_ERR_INPUT, "--from: must be inside the centreline [%g, %g) m (got %g)", first, last,
+                      st->station_m);
+    else if (fabs(st->lateral_m) > half_w)
+        rc = cli_fail(CMD, TA_ERR_INPUT, "--lateral-offset: must be on the floor, within +-%g m (got %g)", half_w,
+                      st->lateral_m);
+    else if ((last - st->station_m) / st->sample_interval_m > 1e6)
+        rc = cli_fail(CMD, TA_ERR_INPUT, "--sample-interval: gives more than 1,000,000 samples (got %g m)",
+                      st->sample_interval_m);
+    else if (st->station_m > first)
+        rc = speed_at(&t, &st->params, st->station_m, &st->speed_mps);
+    if (!rc && !(fabs(st->lateral_speed_mps) < st->speed_mps))
+        rc = cli_fail(CMD, TA_ERR_INPUT, "--lateral-speed: must be smaller than the speed %.3g m/s at the start (got %g)",
+                      st->speed_mps, st->lateral_speed_mps);
+    if (!rc) {
+        char msg[512];
+        ta_status s = ta_ride_run(c, &t.surface, st, &w.r, msg, sizeof msg);
+        if (s != TA_OK)
+            rc = cli_fail(CMD, s, "%s: %s", t.file, msg);
+    }
+    if (!rc) {
+        const char *format = o[O_FORMAT].text;
+        if (strcmp(format, "json") == 0)
+            ride_json(stdout, &w);
+        else if (strcmp(format, "csv") == 0)
+            ride_csv(stdout, &w.r);
+        else
+            ride_text(stdout, &w);
+        ta_ride_result_free(&w.r);
+    }
+    ta_track_free(&t);
+    return rc;
+}

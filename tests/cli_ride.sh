@@ -1,0 +1,106 @@
+#!/bin/sh
+# `trackaudit ride` end to end (issue 16):
+#  - --format json has exactly the issue's keys (end, contacts, banks, stations,
+#    parameters) and theirs; a sample every --sample-interval from the start and
+#    at the end; end.kind one of the issue's; the parameters default to the
+#    speed model's fastest end; a contact's section is null or the id of a
+#    section on that wall within 10 m;
+#  - csv has one row per sample; text has the curves, banks and contacts tables;
+#  - --from starts at the section 9 model's speed there; --friction overrides;
+#  - bad input: exit 2, a located file:line:col message or the option named,
+#    and nothing on stdout.
+. tests/cli_lib.sh
+py() { python3 -c "$1" "$2"; }
+
+T=tracks/example-design.yaml
+"$BIN" ride $T --format json --sample-interval 7 > "$tmp/r.json"; rc=$?
+check "ride json exits 0" [ "$rc" -eq 0 ]
+check "ride json keys" py '
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert set(d) == {"end", "contacts", "banks", "stations", "parameters"}, set(d)
+assert set(d["end"]) == {"kind", "station_m"}
+assert d["end"]["kind"] in ("finish", "contact", "overtopped", "airborne", "stopped")
+assert all(set(c) == {"station_m", "side", "speed_mps", "entry_angle_deg", "section"} for c in d["contacts"])
+assert all(set(b) == {"from_m", "to_m", "side", "max_height_m", "wall_height_m"} for b in d["banks"])
+assert all(set(s) == {"station_m", "time_s", "lateral_m", "height_m", "speed_mps", "g_load"} for s in d["stations"])
+xs = [s["station_m"] for s in d["stations"]]
+assert xs[0] == 0 and all(abs(x - 7 * i) < 1e-9 for i, x in enumerate(xs[:-1])), xs[:3]
+assert abs(xs[-1] - d["end"]["station_m"]) < 1e-9
+p = d["parameters"]
+assert p["friction"] == 0.0033 and p["drag_area_m2"] == 0.06 and p["from_m"] == 0 and p["speed_mps"] == 4
+cs = [c["station_m"] for c in d["contacts"]]
+assert cs == sorted(cs) and len(cs) > 0
+assert all(c["side"] in ("left", "right") and 0 < c["entry_angle_deg"] < 90 for c in d["contacts"])
+for b in d["banks"]:
+    assert b["from_m"] < b["to_m"] and 0 <= b["max_height_m"] <= b["wall_height_m"]
+' "$tmp/r.json"
+check "contact sections: null or a section on that wall within 10 m" py '
+import json, sys, re
+d = json.load(open(sys.argv[1]))
+y = open("tracks/example-design.yaml").read()
+st = dict(re.findall(r"id: (\S+)\n\s+station: ([\d.]+)", y))
+for c in d["contacts"]:
+    if c["section"] is not None:
+        assert abs(float(st[c["section"]]) - c["station_m"]) <= 10, c
+' "$tmp/r.json"
+
+"$BIN" ride $T --format csv > "$tmp/r.csv"; rc=$?
+check "ride csv exits 0" [ "$rc" -eq 0 ]
+check "ride csv header" [ "$(head -n 1 "$tmp/r.csv")" = "station_m,time_s,lateral_m,height_m,speed_mps,g_load" ]
+check "ride csv: one row per 5 m sample" [ "$(wc -l < "$tmp/r.csv")" -eq 272 ]
+"$BIN" ride $T > "$tmp/r.txt"; rc=$?
+check "ride text exits 0" [ "$rc" -eq 0 ]
+has "$tmp/r.txt" "the line through each curve"
+has "$tmp/r.txt" "the highest point reached against the wall"
+has "$tmp/r.txt" "contacts with a fillet"
+has "$tmp/r.txt" "end: reached the finish"
+
+"$BIN" ride $T --from 500 --friction 0.005 --format json > "$tmp/f.json"; rc=$?
+"$BIN" speed $T --friction 0.005 --format json > "$tmp/s.json"
+check "ride --from exits 0" [ "$rc" -eq 0 ]
+check "--from starts at the speed model's speed there" py '
+import json, sys
+d = json.load(open(sys.argv[1])); s = json.load(open(sys.argv[1].replace("f.json", "s.json")))
+v = [x["speed_mps"] for x in s["stations"] if x["station_m"] == 500][0]
+p = d["parameters"]
+assert p["from_m"] == 500 and p["friction"] == 0.005 and abs(p["speed_mps"] - v) < 1e-6 * v, (p, v)
+assert d["stations"][0]["station_m"] == 500
+' "$tmp/f.json"
+"$BIN" ride $T --lateral-speed 0.5 --lateral-offset 0.2 --format json > "$tmp/l.json"; rc=$?
+check "--lateral-speed: an earlier first contact, on the left" py '
+import json, sys
+d = json.load(open(sys.argv[1])); n = json.load(open(sys.argv[1].replace("l.json", "r.json")))
+assert d["contacts"][0]["side"] == "left" and d["contacts"][0]["station_m"] < n["contacts"][0]["station_m"]
+assert d["parameters"]["lateral_offset_m"] == 0.2 and d["parameters"]["lateral_speed_mps"] == 0.5
+' "$tmp/l.json"
+"$BIN" ride --help > "$tmp/help"; rc=$?
+check "ride --help exits 0" [ "$rc" -eq 0 ]
+has "$tmp/help" "--lateral-offset"
+
+# --- bad input: exit 2, located, nothing written ----------------------------
+for f in track-surface track-surface-half; do
+  "$BIN" ride tests/data/bad/$f.yaml > "$tmp/out" 2> "$tmp/err"; rc=$?
+  check "$f: exit 2" [ "$rc" -eq 2 ]
+  check "$f: stdout empty" [ ! -s "$tmp/out" ]
+done
+"$BIN" ride tests/data/bad/track-surface.yaml > /dev/null 2> "$tmp/err"
+has "$tmp/err" "track-surface.yaml:8:17: error: /centreline/cross_sections/1/station: cross-section stations must increase"
+has "$tmp/err" "track-surface.yaml:10:88: error: /centreline/cross_sections/3/right/corner_radius: must be within [0, 10] m (got 12.0)"
+has "$tmp/err" "track-surface.yaml:11:58: error: /centreline/cross_sections/4/left/height: a wall must be at least as high as its fillet's radius"
+"$BIN" ride tests/data/speed/stops.yaml > "$tmp/out" 2> "$tmp/err"; rc=$?
+check "no cross-sections: exit 2" [ "$rc" -eq 2 ]
+check "no cross-sections: stdout empty" [ ! -s "$tmp/out" ]
+has "$tmp/err" "track 'stops in the outrun' has no centreline.cross_sections"
+"$BIN" ride tracks/whistler-2010.yaml > "$tmp/out" 2> "$tmp/err"; rc=$?
+check "no centreline: exit 2" [ "$rc" -eq 2 ]
+has "$tmp/err" "has no centreline"
+for args in "--from 2000" "--from -5" "--lateral-offset 0.8" "--lateral-speed 4.5" "--sample-interval 0" \
+            "--friction 0.5" "--format yaml" "--lateral-speed nan"; do
+  "$BIN" ride $T $args > "$tmp/out" 2> "$tmp/err"; rc=$?
+  check "ride $args: exit 2" [ "$rc" -eq 2 ]
+  check "ride $args: stdout empty" [ ! -s "$tmp/out" ]
+  check "ride $args: names the option" grep -q -- "${args%% *}" "$tmp/err"
+done
+
+finish cli_ride
