@@ -16,7 +16,7 @@
  * smooth: it jumps where a contact enters or leaves the window, or where a
  * ride meets the other wall first.  So the search is
  *
- *   1. a grid over (dq, dw) at both ends of the speed model (GRID x GRID x 2):
+ *   1. a grid over (dq, dw) at both ends of the speed model (4 x 4 x 2):
  *      it sees every basin of the box at a known resolution;
  *   2. NLopt GN_DIRECT_L over the whole box (a bounded number of rides), a
  *      deterministic global search that refines where f is large;
@@ -40,9 +40,9 @@
 #include "ride_surface.h"
 #include "ta_ride.h"
 
-#define GRID 5                  /* grid stage: GRID x GRID lateral offsets and speeds, at 2 ends */
-#define DIRECT_EVALS 100        /* global stage's budget (rides) */
-#define LOCAL_EVALS 40          /* local stage's budget per start (rides) */
+#define GRID 4                  /* grid stage: GRID x GRID lateral offsets and speeds, at 2 ends */
+#define DIRECT_EVALS 80         /* global stage's budget (rides) */
+#define LOCAL_EVALS 30          /* local stage's budget per start (rides) */
 #define LOCAL_STARTS 2
 #define XTOL_ABS 1e-4           /* local stage: box units (m, m/s, -, m^2) scaled to [0, 1] */
 
