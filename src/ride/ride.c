@@ -69,6 +69,7 @@ enum { NROOT = 10 };
  * leaves it. */
 #define AIRBORNE_G TA_RIDE_AIRBORNE_G           /* after a contact the sled is put this far inside the toe */
 #define MAX_SAMPLES 1000000u
+#define MAX_EVENTS 100000L     /* root returns in one ride: far more than any track has toes and tops */
 
 typedef struct {
     double a, b;
@@ -546,25 +547,6 @@ ta_status ride_engine_run(ride_engine *e, const ta_ride_start *st, ta_ride_resul
     e->armed[0] = e->armed[1] = true;
     collector col = { out, 0, 0, false };
 
-    /* the banks this ride passes */
-    out->banks = calloc(e->n_banks ? e->n_banks : 1, sizeof *out->banks);
-    if (!out->banks)
-        return ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory for the ride");
-    for (size_t i = 0; i < e->n_banks; i++) {
-        const stretch *b = &e->banks[i];
-        if (b->to <= st->station_m || b->from >= end_s)
-            continue;
-        ta_ride_bank *rb = &out->banks[out->n_banks++];
-        rb->from_m = b->from;
-        rb->to_m = b->to;
-        rb->side = b->side;
-        rb->max_height_m = 0.0;
-        rb->max_height_station_m = fmax(b->from, st->station_m);
-        ta_ride_wall w[2];
-        ta_ride_surface_at(e->surf, rb->max_height_station_m, w);
-        rb->wall_height_m = w[b->side].height_m;
-    }
-
     /* the start state: u from the total speed, G and the lateral speed */
     double s = st->station_m;
     size_t ip = piece_of(e, s);
@@ -616,6 +598,25 @@ ta_status ride_engine_run(ride_engine *e, const ta_ride_start *st, ta_ride_resul
         y[IPY] = py;
     }
 
+    /* the banks this ride passes */
+    out->banks = calloc(e->n_banks ? e->n_banks : 1, sizeof *out->banks);
+    if (!out->banks)
+        return ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory for the ride");
+    for (size_t i = 0; i < e->n_banks; i++) {
+        const stretch *b = &e->banks[i];
+        if (b->to <= st->station_m || b->from >= end_s)
+            continue;
+        ta_ride_bank *rb = &out->banks[out->n_banks++];
+        rb->from_m = b->from;
+        rb->to_m = b->to;
+        rb->side = b->side;
+        rb->max_height_m = 0.0;
+        rb->max_height_station_m = fmax(b->from, st->station_m);
+        ta_ride_wall w[2];
+        ta_ride_surface_at(e->surf, rb->max_height_station_m, w);
+        rb->wall_height_m = w[b->side].height_m;
+    }
+
     const double interval = st->sample_interval_m;
     double next_sample = interval > 0.0 ? s : INFINITY;
     long k_sample = 0;
@@ -632,6 +633,7 @@ ta_status ride_engine_run(ride_engine *e, const ta_ride_start *st, ta_ride_resul
     }
 
     bool reinit = true;
+    long events = 0;
     while (true) {
         if (reinit) {
             if (started) {   /* CVodeReInit resets the counters */
@@ -670,6 +672,12 @@ ta_status ride_engine_run(ride_engine *e, const ta_ride_start *st, ta_ride_resul
         }
         s = sret;
         if (flag == CV_ROOT_RETURN) {
+            if (++events > MAX_EVENTS) {
+                status = ta_fail(msg, msg_len, TA_ERR_NUMERIC,
+                                 "ride: more than %ld events (toes, arc tops, contacts) before station %g m", MAX_EVENTS,
+                                 s);
+                goto done;
+            }
             int found[NROOT];
             CVodeGetRootInfo(e->cvode, found);
             mech m;
