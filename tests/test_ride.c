@@ -16,7 +16,9 @@
  *   - the equilibrium on a constant bank: level track, constant curvature,
  *     a 3 m bank on the outside, no friction or drag: started at the arc angle
  *     phi with tan(phi) = v^2 / (g R_l) (R_l the plan radius there) moving along
- *     the track, the height stays within 1e-6 m over 300 m; started 2 deg higher,
+ *     the track, the height stays within 1e-6 m over 300 m, and in plan it runs
+ *     on the circle of radius R_l about the curve's centre (1e-6 m: the plan
+ *     position the figures draw); started 2 deg higher,
  *     it oscillates about it: the height goes below and above the equilibrium
  *     height at least twice each, within the energy bound;
  *   - the drop bound: on a level straight the along-track speed is conserved
@@ -170,8 +172,13 @@ static void test_bank_equilibrium(void **state)
     ride_ok(&c, &sf, &st, &r);
     assert_int_equal(r.end, TA_RIDE_END_STATION);
     for (size_t i = 0; i < r.n_samples; i++) {
-        expect_near("height on the bank", "tan(phi) = v^2 / (g R_l)", r.samples[i].height_m, z_eq, 1e-6);
-        expect_near("lateral y", "equilibrium", r.samples[i].lateral_m, -Y, 1e-6);
+        const ta_ride_sample *p = &r.samples[i];
+        expect_near("height on the bank", "tan(phi) = v^2 / (g R_l)", p->height_m, z_eq, 1e-6);
+        expect_near("lateral y", "equilibrium", p->lateral_m, -Y, 1e-6);
+        /* in plan: a circle of radius R_l about the curve's centre (0, R) */
+        double psi = p->station_m / R;
+        expect_near("plan x", "circle of radius R_l", p->plan_x_m, Rl * sin(psi), 1e-6);
+        expect_near("plan y", "circle of radius R_l", p->plan_y_m, R - Rl * cos(psi), 1e-6);
     }
     ta_ride_result_free(&r);
 
