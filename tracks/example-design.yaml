@@ -57,8 +57,11 @@ centreline:
   # each curve a 0.5 m bank on its outer side that carries its sliders, its wall high
   # enough for the nominal ride, and a 10 cm fillet with a 1.2 m wall on its inner
   # side.  A bank blends in over its curve's entry transition; it is held 20 m past
-  # the curve's end and blends out over the next 30 m where the straight is long
-  # enough, else it is held until the next curve's entry transition.  Not a real design.
+  # the curve's end and blends out over the next 30 m where the straight is at least
+  # 50 m long, else it is held until the next curve's entry transition (a passive
+  # point mass leaves a curve high on its wall, and a bank that narrows under it
+  # throws it off: `trackaudit ride` shows it).  Wall heights: the nominal ride's
+  # highest point on each bank plus 0.5 m, at least 1.5 m.  Not a real design.
   floor_width: 1.4          # m; illustrative
   cross_sections:           # illustrative
     - {station: 0.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.10, height: 1.2}}
