@@ -35,7 +35,10 @@
  *     (v^2 theta' > g cos theta) ends it airborne where N = -0.02 m g
  *     (TA_RIDE_AIRBORNE_G), at the station where u^2 theta' = (g cos theta +
  *     0.02 g) from energy (1e-4 m); a low wall on a bank
- *     is overtopped; bad starts are refused with TA_ERR_INPUT;
+ *     is overtopped; a fillet on the outside of a curve gives one contact, after
+ *     which the sled stays in the corner, swinging up onto the wall that carries
+ *     it (there the load is v^2/(g R_l), 1%), to the finish; bad starts are
+ *     refused with TA_ERR_INPUT;
  *   - the envelope (ta_ride_envelope_of) on three fillets of the example design
  *     that its nominal ride meets: its worst angle is >= every point of a
  *     brute-force grid over the box (7 x 7 lateral offsets and speeds x 3 x 3
@@ -350,6 +353,37 @@ static void test_events(void **state)
         assert_true(r.overtop_by_m > 0.0 && r.overtop_by_m < 25.0 / (2 * G) - 0.8 + 1e-9);
         assert_int_equal(r.n_banks, 1);
         expect_near("highest point", "the wall", r.banks[0].max_height_m, 0.8, 1e-6);
+        ta_ride_result_free(&r);
+    }
+    /* a fillet on the outside of a curve: one contact, then the sled rides up the
+     * fillet and along the wall that carries it (no stream of vanishing contacts) */
+    {
+        ta_grade_point gr[] = { { 0, 0 }, { 300, 0 } };
+        ta_curve cv[] = { { 0, 300, 30, 0, TA_CURVE_LEFT } };
+        ta_centreline c = { 20.0, gr, 2, cv, 1 };
+        ta_ride_cross_section out[] = { { 0, { { 0.10, 1.2 }, { 0.10, 3.0 } }, 0, 0 } };
+        ta_ride_surface so = { 1.4, out, 1 };
+        ta_ride_start st = start_at(0.0, 0.0, 20.0, 0.0, params(0.0, 0.0));
+        ride_ok(&c, &so, &st, &r);
+        assert_int_equal(r.n_contacts, 1);
+        assert_int_equal(r.contacts[0].side, TA_SIDE_RIGHT);
+        assert_int_equal(r.end, TA_RIDE_END_FINISH);
+        /* it stays in the outer corner (tan phi = v^2/(g R) puts its balance at 54 deg up the
+         * fillet, about which it swings onto the wall and back); on the vertical wall the load
+         * is the centripetal one, v^2 / (g R_l) */
+        int on_wall = 0;
+        for (size_t i = 0; i < r.n_samples; i++) {
+            const ta_ride_sample *p = &r.samples[i];
+            if (p->station_m <= r.contacts[0].station_m)
+                continue;
+            assert_true(p->lateral_m <= -0.69 && p->lateral_m >= -0.8 - 1e-9);
+            if (p->height_m > 0.1 + 1e-3) {
+                double Rl = 30.0 - p->lateral_m, want = p->speed_mps * p->speed_mps / (G * Rl);
+                expect_rel("load on the outer wall", "centripetal, v^2 / (g R_l)", p->g_load, want, 0.01);
+                on_wall++;
+            }
+        }
+        assert_true(on_wall > 3);
         ta_ride_result_free(&r);
     }
     /* bad starts */
