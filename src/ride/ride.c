@@ -54,12 +54,15 @@
 enum { IT, IQ, IU, IW, IPSI, IPX, IPY, NSTATE };
 enum { NROOT = 10 };
 #define MERGE_M 1e-9
+/* rtol = atol = 1e-9: the energy with mu = 0 holds to 4e-8 relative on the
+ * test track of tests/test_ride.c (its check asks 1e-6; 1e-8 gave 2.4e-7 and
+ * 1e-10 6.8e-9, for about 15% fewer or 20% more steps: restarts dominate) */
 #define REL_TOL 1e-9
 #define ABS_TOL 1e-9
 #define MAX_STEPS 200000L
 #define STOP_SPEED_MPS 0.05    /* below this station rate the sled has stopped */
 #define REARM_M 0.05           /* a judgement: 5 cm back onto the floor re-arms a side's contact */
-#define NUDGE_M 1e-9
+#define NUDGE_M 1e-9           /* after a contact the sled is put this far inside the toe */
 /* Airborne when N/(m g) falls below -AIRBORNE_G, a judgement: a vertical wall
  * in a straight carries a sled with N = 0 exactly (its fall down the wall is
  * then the constrained motion too), so "N falls to 0" would end every ride that
@@ -67,7 +70,7 @@ enum { NROOT = 10 };
  * onto the bank; a pull of more than 2% of the weight means the surface falls
  * away faster than the free path (a crest, a wall curving away), and the sled
  * leaves it. */
-#define AIRBORNE_G TA_RIDE_AIRBORNE_G           /* after a contact the sled is put this far inside the toe */
+#define AIRBORNE_G TA_RIDE_AIRBORNE_G
 #define MAX_SAMPLES 1000000u
 #define MAX_EVENTS 100000L     /* root returns in one ride: far more than any track has toes and tops */
 
