@@ -56,6 +56,24 @@
 
 #define G 9.81
 
+
+/* Oracle: the centreline's height z(s) - z(first station), in closed form for
+ * a grade G linear in station: dz/ds = -sin(atan G) = -G / sqrt(1 + G^2), whose
+ * integral between a and b is -(b - a)(G_a + G_b) / (sqrt(1 + G_a^2) + sqrt(1 + G_b^2)). */
+static double centreline_height(const ta_centreline *c, double s)
+{
+    double z = 0.0;
+    for (size_t i = 0; i + 1 < c->n_grade; i++) {
+        double a = c->grade[i].station_m, b = c->grade[i + 1].station_m;
+        if (s <= a)
+            break;
+        double e = fmin(s, b);
+        double Ga = c->grade[i].grade_pct / 100.0, Ge = ta_centreline_grade(c, e) / 100.0;
+        z += -(e - a) * (Ga + Ge) / (sqrt(1.0 + Ga * Ga) + sqrt(1.0 + Ge * Ge));
+    }
+    return z;
+}
+
 static ta_speed_params params(double mu, double cda)
 {
     return (ta_speed_params){ .mass_kg = 110.0, .friction_coeff = mu, .drag_area_m2 = cda,
@@ -109,7 +127,7 @@ static void test_energy(void **state)
         /* a contact removes the lateral speed into the wall, and its energy */
         for (; ic < r.n_contacts && r.contacts[ic].station_m <= p->station_m; ic++)
             lost += 0.5 * r.contacts[ic].lateral_speed_mps * r.contacts[ic].lateral_speed_mps;
-        double E = 0.5 * p->speed_mps * p->speed_mps + G * (ta_centreline_height(&c, p->station_m) + p->height_m);
+        double E = 0.5 * p->speed_mps * p->speed_mps + G * (centreline_height(&c, p->station_m) + p->height_m);
         expect_rel("v^2/2 + g (C_z + z) + lost", "energy, mu = 0, no drag (section 10)", E + lost, E0, 1e-6);
         zmax = fmax(zmax, p->height_m);
     }
@@ -328,7 +346,7 @@ static void test_events(void **state)
         double lo = 0.0, hi = 20.0;
         for (int i = 0; i < 200; i++) {
             double s = 0.5 * (lo + hi), Gs = ta_centreline_grade(&c, s) / 100.0, dG = 0.6 / 20.0;
-            double u2 = 900.0 - 2 * G * ta_centreline_height(&c, s);
+            double u2 = 900.0 - 2 * G * centreline_height(&c, s);
             double nm = G / sqrt(1 + Gs * Gs) - u2 * dG / (1 + Gs * Gs) + TA_RIDE_AIRBORNE_G * G;
             if (nm > 0)
                 lo = s;
