@@ -38,11 +38,17 @@ typedef enum {
     TA_FLAG_G_LOAD_EXCEEDED = 1u << 7,          /* predicted maximum load above the rules' limit */
     TA_FLAG_DESIGN_SPEED_BELOW_PREDICTED = 1u << 8, /* speeds.design_max below the prediction by more than
                                                       the rules' design_tolerance (the Whistler flag) */
-    TA_FLAG_PARTICLE_UPPER_BOUND = 1u << 9      /* fillet radius below TA_PARTICLE_MIN_RADIUS_M: the particle
+    TA_FLAG_PARTICLE_UPPER_BOUND = 1u << 9,     /* fillet radius below TA_PARTICLE_MIN_RADIUS_M: the particle
                                                    model's h_z is an upper bound, not a prediction (information) */
+    /* the computed entry (rules entry_angles: computed; doc/physics.md section 10) */
+    TA_FLAG_NOT_REACHED = 1u << 10,             /* no ride of the envelope box touches the section's wall within
+                                                   the contact window: nothing meets the fillet (it passes) */
+    TA_FLAG_BANK_OVERTOPPED = 1u << 11,         /* track: the nominal ride or a ride of an envelope search went
+                                                   over a wall (ta_track_audit.ride_events) */
+    TA_FLAG_AIRBORNE = 1u << 12                 /* track: a ride left the ice (the normal force fell to 0) */
 } ta_flag;
 
-#define TA_FLAG_COUNT 10
+#define TA_FLAG_COUNT 13
 
 /* Below this fillet radius (declared or fitted) the particle model converts
  * nearly all the lateral speed into vertical speed with contact forces of
@@ -50,9 +56,11 @@ typedef enum {
  * ~12 cm long: the result is an upper bound, not a prediction (doc/physics.md
  * section 7, "below a few centimetres"). */
 #define TA_PARTICLE_MIN_RADIUS_M 0.03
-/* The track-level flags that fail a track (all three do). */
+/* The track-level flags that fail a track (all of them: a sled over a wall or
+ * off the ice is as much a failure of the design as a speed over the limit). */
 #define TA_TRACK_FAILING_FLAGS \
-    (TA_FLAG_SPEED_LIMIT_EXCEEDED | TA_FLAG_G_LOAD_EXCEEDED | TA_FLAG_DESIGN_SPEED_BELOW_PREDICTED)
+    (TA_FLAG_SPEED_LIMIT_EXCEEDED | TA_FLAG_G_LOAD_EXCEEDED | TA_FLAG_DESIGN_SPEED_BELOW_PREDICTED | \
+     TA_FLAG_BANK_OVERTOPPED | TA_FLAG_AIRBORNE)
 const char *ta_flag_name(ta_flag f);  /* "NOT_CONTAINED", "REMOVE_INSIDE_FILLET", ... */
 const char *ta_flag_advice(ta_flag f);/* what to do about it, one sentence */
 
@@ -116,10 +124,31 @@ typedef struct {
     double impact_fall_height_m;      /* (s sin gamma_max)^2 / (2 g): the equivalent fall */
     ta_tolerances tol;                /* tolerances used: the section's, at least the rules' minimum */
     ta_worst_case worst_case;         /* over the tolerance box; decides the verdict when computed */
+    /* The entry angles tested: the rules' envelope, or (computed entry) the
+     * worst computed angle at both ends. */
+    double angle_lo_deg, angle_hi_deg;
+    /* The computed entry (rules entry_angles: computed, a section with a
+     * station): the ride envelope of its wall.  When reached, the section is
+     * simulated at the worst contact's angle and speed (x the rules' factor and
+     * the speed scale); when not, it passes with TA_FLAG_NOT_REACHED and
+     * critical_angle_deg is at the basis speed (information). */
+    bool has_computed_entry;
+    ta_side entry_side;
+    ta_ride_envelope entry;
     bool has_sensitivity;             /* computed for fillets when the options ask for it */
     ta_sensitivity sensitivity;       /* elasticities at the nominal point, h_z at the worst angle */
     long simulations;                 /* simulations spent on this section */
 } ta_finding;
+
+/* A ride that went over a wall or left the ice (track flags BANK_OVERTOPPED
+ * and AIRBORNE): the nominal ride's, then each envelope search's, in section order. */
+typedef struct {
+    ta_ride_end_kind kind;            /* TA_RIDE_END_OVERTOPPED or TA_RIDE_END_AIRBORNE */
+    long section;                     /* the section whose envelope search saw it; -1: the nominal ride */
+    double station_m;
+    ta_side side;                     /* overtopped: which wall */
+    double by_m;                      /* overtopped: how far above the wall's top */
+} ta_ride_event;
 
 typedef struct {
     const ta_track *track;
@@ -145,7 +174,16 @@ typedef struct {
     ta_calibration calibration;
     ta_speed_profile calibrated;      /* the prediction at the calibrated values */
     char calibration_error[256];      /* why not, when the track has timing but the fit failed ("" else) */
+    /* The ride (rules entry_angles: computed): the nominal ride from the start
+     * at lateral 0, the speed model's fastest end, samples every
+     * TA_RIDE_AUDIT_SAMPLE_M, and what the rides saw. */
+    bool has_ride;
+    ta_ride_result ride;
+    ta_ride_event *ride_events;
+    size_t n_ride_events;
 } ta_track_audit;
+
+#define TA_RIDE_AUDIT_SAMPLE_M 5.0    /* the nominal ride's samples (the figures) */
 
 /* The track passes: every section passes and no track-level flag fails it. */
 bool ta_track_audit_passes(const ta_track_audit *a);
@@ -225,5 +263,24 @@ ta_status ta_audit_track(ta_sim *sim, const ta_track *track, const ta_rules *rul
                          const ta_audit_options *opts, ta_track_audit *out, ta_diag_list *diags);
 
 void ta_track_audit_free(ta_track_audit *a);
+
+/* ---- the computed entry (src/audit/ride_entry.c) ----------------------------------- */
+
+/* The nominal ride of a track with a surface: from the first grade station at
+ * its start speed, lateral 0, the fastest end of the speed model. */
+ta_status ta_audit_nominal_ride(const ta_track *t, ta_ride_result *out, char *msg, size_t msg_len);
+
+/* The envelope of section s's wall (its side), ta_ride_envelope_of with the
+ * rules' ride block.  s must have a station and a side. */
+ta_status ta_audit_entry_envelope(const ta_track *t, const ta_section *s, const ta_rules *r, ta_ride_envelope *out,
+                                  char *msg, size_t msg_len);
+
+/* The computed entry's input checks of ta_audit_check: a surface, and a side
+ * for every section with a station.  TA_ERR_INPUT with diagnostics. */
+ta_status ta_audit_check_ride(const ta_track *t, const ta_rules *r, ta_diag_list *diags);
+
+/* BANK_OVERTOPPED and AIRBORNE from the nominal ride and the findings'
+ * envelopes into a->ride_events and a->flags.  TA_ERR_NOMEM. */
+ta_status ta_audit_ride_events(ta_track_audit *a);
 
 #endif

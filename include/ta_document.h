@@ -70,10 +70,20 @@ int ta_figure_name_rest(const char *rest, size_t len);
  * station.  Their files are BASE-N-centreline-KIND.svg, N the track's 1-based
  * number in the report and KIND "speed" or "load" (kinds no section figure
  * has, so the names never meet a section's). */
-typedef enum { TA_TRACK_FIG_SPEED, TA_TRACK_FIG_LOAD, TA_TRACK_FIG_KIND_COUNT } ta_track_fig_kind;
-const char *ta_track_fig_kind_name(ta_track_fig_kind k); /* "speed", "load" */
+/* With a ride (rules entry_angles: computed, doc/physics.md section 10) a track
+ * also has: the plan view with the nominal ride's line ("plan"), the height
+ * reached on each wall against station with the walls' heights ("walls"), and
+ * each section's worst computed entry angle against its critical angle ("entry"). */
+typedef enum {
+    TA_TRACK_FIG_SPEED, TA_TRACK_FIG_LOAD, TA_TRACK_FIG_PLAN, TA_TRACK_FIG_WALLS, TA_TRACK_FIG_ENTRY,
+    TA_TRACK_FIG_KIND_COUNT
+} ta_track_fig_kind;
+const char *ta_track_fig_kind_name(ta_track_fig_kind k); /* "speed", "load", "plan", "walls", "entry" */
+/* The figure is drawn for this track: speed and load with a prediction, the
+ * ride's three with a ride. */
+bool ta_track_fig_applies(const ta_track_audit *a, ta_track_fig_kind k);
 int ta_track_figure_file_name(char *buf, size_t len, const char *base, size_t track_number, ta_track_fig_kind kind);
-/* A track's figure as a standalone SVG file (nothing when it has no centreline). */
+/* A track's figure as a standalone SVG file (nothing when it does not apply). */
 void ta_write_track_figure_svg(FILE *out, const ta_report_doc *doc, size_t track, ta_track_fig_kind kind);
 
 /* Total sections before track i: section k of track i is number offset + k + 1. */

@@ -38,6 +38,15 @@ static const struct {
     {TA_FLAG_PARTICLE_UPPER_BOUND, "PARTICLE_UPPER_BOUND",
      "the fillet is smaller than the few centimetres at which the particle model predicts: its zenith height "
      "is an upper bound, not a prediction; a square corner (r = 0) launches nothing, and the truth lies between"},
+    {TA_FLAG_NOT_REACHED, "NOT_REACHED",
+     "no ride of the envelope meets this wall here: nothing is launched; keep the fillet as built and audit it "
+     "again when the design of the curves before it changes"},
+    {TA_FLAG_BANK_OVERTOPPED, "BANK_OVERTOPPED",
+     "a ride goes over a wall: raise the wall where shown, or open the curve's radius or bank so that the line "
+     "stays lower"},
+    {TA_FLAG_AIRBORNE, "AIRBORNE",
+     "a ride leaves the ice: smooth the bank or the grade where shown so that the surface does not drop away "
+     "under the sled"},
 };
 
 const char *ta_flag_name(ta_flag f)
@@ -190,23 +199,117 @@ static bool height_at_distance(const ta_sim_result *r, double slope_rad, double 
     return true;
 }
 
+/* The fillet policy (step 5) and the verdict. */
+static void fillet_policy(const ta_section *s, const ta_rules *r, bool square, ta_finding *f)
+{
+    if (!square && s->fillet_radius_m < TA_PARTICLE_MIN_RADIUS_M && !(f->flags & TA_FLAG_NOT_REACHED))
+        f->flags |= TA_FLAG_PARTICLE_UPPER_BOUND;
+    if (!square && s->in_bend && !r->bend_fillets_allowed)
+        f->flags |= TA_FLAG_REMOVE_INSIDE_FILLET;
+    if (!s->in_bend && r->has_straight_fillet_radius &&
+        fabs(s->fillet_radius_m - r->straight_fillet_radius_m) > r->straight_fillet_tolerance_m + 1e-12)
+        f->flags |= TA_FLAG_FILLET_RADIUS_NONCOMPLIANT;
+
+    const unsigned failing = TA_FLAG_NOT_CONTAINED | TA_FLAG_REMOVE_INSIDE_FILLET | TA_FLAG_FILLET_RADIUS_NONCOMPLIANT;
+    f->pass = (f->flags & failing) == 0;
+}
+
+/* The worst computed angle as the fillet check takes it: at least
+ * TA_MIN_ENTRY_ANGLE_DEG (a graze below it is simulated there, which can only
+ * raise the zenith), and below 90 deg (the ride's contacts move forwards). */
+static ta_status computed_angle(const ta_track *t, const ta_section *s, const ta_ride_envelope *e, double *angle_deg,
+                                ta_diag_list *diags)
+{
+    double a = e->worst_angle_deg;
+    if (!(isfinite(a) && a > 0.0 && a < 90.0 && isfinite(e->speed_mps) && e->speed_mps > 0.0 &&
+          e->speed_mps <= TA_MAX_SPEED_MPS)) {
+        ta_diag_add(diags, t->file, s->line, s->col, "",
+                    "section '%s': the entry envelope gave a contact the fillet check cannot take (%g deg at %g "
+                    "m/s; it needs (0, 90) deg and (0, %g] m/s)", s->id, a, e->speed_mps, TA_MAX_SPEED_MPS);
+        return TA_ERR_NUMERIC;
+    }
+    *angle_deg = a < TA_MIN_ENTRY_ANGLE_DEG ? TA_MIN_ENTRY_ANGLE_DEG : a;
+    return TA_OK;
+}
+
+/* A section whose wall no ride of its envelope meets (computed entry): nothing
+ * meets the fillet, so nothing is launched and containment is not at issue;
+ * the fillet policy still applies (it is a rule about the ice, not about the
+ * line).  The critical angle at the rules' basis speed is computed for
+ * information: how far the design is from a launch should the line change. */
+static ta_status not_reached(ta_sim *sim, const ta_track *t, const ta_section *s, const ta_rules *r, double speed,
+                             bool square, ta_finding *f, ta_diag_list *diags)
+{
+    f->flags |= TA_FLAG_NOT_REACHED;
+    f->speed_mps = speed;
+    f->worst_angle_deg = 0.0;
+    f->critical_search_max_deg = ta_critical_search_max_deg(r->angle_max_deg);
+    if (square) {
+        f->flags |= TA_FLAG_SQUARE_CORNER;
+    } else {
+        ta_sim_input in;
+        ta_audit_section_input(s, r, speed, &in);
+        char msg[512];
+        ta_critical c;
+        ta_status st = ta_critical_angle(sim, &in, s->exit_wall_height_m - r->margin_m, f->critical_search_max_deg,
+                                         &c, msg, sizeof msg);
+        if (st != TA_OK) {
+            ta_diag_add(diags, t->file, s->line, s->col, "", "section '%s' at %.4g m/s: %s", s->id, speed, msg);
+            return st;
+        }
+        f->simulations += c.simulations;
+        f->has_critical = c.found;
+        f->critical_angle_deg = c.found ? c.angle_deg : 0.0;
+    }
+    f->nominal_required_wall_height_m = r->margin_m;
+    f->required_wall_height_m = r->margin_m;
+    f->containment_margin_m = s->exit_wall_height_m - r->margin_m;
+    if (r->criterion == TA_CRITERION_NONE)
+        f->flags |= TA_FLAG_NO_CONTAINMENT_CRITERION;
+    fillet_policy(s, r, square, f);
+    return TA_OK;
+}
+
 static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_section *s, const ta_rules *r,
                                const ta_audit_options *opts, double speed, ta_finding *f, ta_diag_list *diags)
 {
     memset(f, 0, sizeof *f);
     f->section = s;
-    f->speed_mps = speed;
     f->exit_wall_height_m = s->exit_wall_height_m;
-    double s_lat = speed * sin(r->angle_max_deg * DEG2RAD);
+    f->angle_lo_deg = r->angle_min_deg;
+    f->angle_hi_deg = r->angle_max_deg;
+    ta_section_tolerances(s, r, &f->tol);
+    const bool square = ta_section_is_square_corner(s, r);
+
+    /* The computed entry: the section is simulated at its worst contact's
+     * angle and speed, or not at all when no ride reaches its wall. */
+    if (r->entry_angles == TA_ENTRY_COMPUTED && s->has_station) {
+        char msg[512];
+        ta_status st = ta_audit_entry_envelope(t, s, r, &f->entry, msg, sizeof msg);
+        if (st != TA_OK) {
+            ta_diag_add(diags, t->file, s->line, s->col, "", "section '%s' at station %g m: the entry envelope: %s",
+                        s->id, s->station_m, msg);
+            return st;
+        }
+        f->has_computed_entry = true;
+        f->entry_side = s->side;
+        if (!f->entry.reached)
+            return not_reached(sim, t, s, r, speed, square, f, diags);
+        ta_status cst = computed_angle(t, s, &f->entry, &f->angle_lo_deg, diags);
+        if (cst != TA_OK)
+            return cst;
+        f->angle_hi_deg = f->angle_lo_deg;
+        speed = f->entry.speed_mps * r->speed_factor * opts->speed_scale;
+    }
+    f->speed_mps = speed;
+    double s_lat = speed * sin(f->angle_hi_deg * DEG2RAD);
     f->lateral_impact_speed_mps = s_lat;
     f->impact_fall_height_m = s_lat * s_lat / (2.0 * TA_GRAVITY_MPS2);
-    f->worst_angle_deg = r->angle_max_deg;
+    f->worst_angle_deg = f->angle_hi_deg;
     /* The critical-angle search reaches at least to the envelope's top: a
      * section that fails inside the envelope has a critical angle there. */
-    f->critical_search_max_deg = ta_critical_search_max_deg(r->angle_max_deg);
-    ta_section_tolerances(s, r, &f->tol);
+    f->critical_search_max_deg = ta_critical_search_max_deg(f->angle_hi_deg);
 
-    const bool square = ta_section_is_square_corner(s, r);
     if (square) {
         f->flags |= TA_FLAG_SQUARE_CORNER;
     } else {
@@ -216,7 +319,7 @@ static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_section 
         char msg[512];
         ta_worst w;
         ta_critical c;
-        ta_status st = ta_angle_searches(sim, &in, r->angle_min_deg, r->angle_max_deg,
+        ta_status st = ta_angle_searches(sim, &in, f->angle_lo_deg, f->angle_hi_deg,
                                          s->exit_wall_height_m - r->margin_m, f->critical_search_max_deg, &w, &c,
                                          msg, sizeof msg);
         if (st == TA_OK) {
@@ -229,7 +332,7 @@ static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_section 
         }
         if (st == TA_OK) {
             ta_params nominal = {f->worst_angle_deg, speed, s->exit_wall_height_m, {0}};
-            st = ta_worst_case_search(sim, &in, &nominal, &f->tol, r->angle_min_deg, r->angle_max_deg, r->margin_m,
+            st = ta_worst_case_search(sim, &in, &nominal, &f->tol, f->angle_lo_deg, f->angle_hi_deg, r->margin_m,
                                       &f->worst_case, msg, sizeof msg);
             f->simulations += f->worst_case.simulations;
         }
@@ -272,16 +375,7 @@ static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_section 
             f->flags |= TA_FLAG_FAILS_WITHIN_TOLERANCE;
     }
 
-    if (!square && s->fillet_radius_m < TA_PARTICLE_MIN_RADIUS_M)
-        f->flags |= TA_FLAG_PARTICLE_UPPER_BOUND;
-    if (!square && s->in_bend && !r->bend_fillets_allowed)
-        f->flags |= TA_FLAG_REMOVE_INSIDE_FILLET;
-    if (!s->in_bend && r->has_straight_fillet_radius &&
-        fabs(s->fillet_radius_m - r->straight_fillet_radius_m) > r->straight_fillet_tolerance_m + 1e-12)
-        f->flags |= TA_FLAG_FILLET_RADIUS_NONCOMPLIANT;
-
-    const unsigned failing = TA_FLAG_NOT_CONTAINED | TA_FLAG_REMOVE_INSIDE_FILLET | TA_FLAG_FILLET_RADIUS_NONCOMPLIANT;
-    f->pass = (f->flags & failing) == 0;
+    fillet_policy(s, r, square, f);
     return TA_OK;
 }
 
@@ -494,6 +588,8 @@ ta_status ta_audit_check(const ta_track *track, const ta_rules *rules, const ta_
         }
     }
     ta_speed_profile_free(&prof);
+    if (ta_audit_check_ride(track, rules, diags) != TA_OK)
+        st = TA_ERR_INPUT;
     return st;
 }
 
@@ -528,6 +624,13 @@ ta_status ta_audit_track(ta_sim *sim, const ta_track *track, const ta_rules *rul
                       &out->findings[i].speed_mps, NULL);
     for (size_t i = 0; st == TA_OK && i < track->n_sections; i++)
         out->findings[i].speed_mps *= opts->speed_scale;
+    if (st == TA_OK && rules->entry_angles == TA_ENTRY_COMPUTED) {
+        char msg[512];
+        st = ta_audit_nominal_ride(track, &out->ride, msg, sizeof msg);
+        if (st != TA_OK)
+            ta_diag_add(diags, track->file, 0, 0, "", "the nominal ride: %s", msg);
+        out->has_ride = st == TA_OK;
+    }
     if (st == TA_OK)
         st = audit_sections(sim, track, rules, opts, out, diags);
     for (size_t i = 0; st == TA_OK && i < track->n_sections; i++) {
@@ -536,6 +639,10 @@ ta_status ta_audit_track(ta_sim *sim, const ta_track *track, const ta_rules *rul
             out->n_pass++;
         else
             out->n_fail++;
+    }
+    if (st == TA_OK && ta_audit_ride_events(out) != TA_OK) {
+        ta_diag_add(diags, track->file, 0, 0, "", "out of memory for the rides' events");
+        st = TA_ERR_NOMEM;
     }
     if (st != TA_OK) {
         ta_track_audit_free(out);
@@ -550,5 +657,7 @@ void ta_track_audit_free(ta_track_audit *a)
     ta_speed_profile_free(&a->profile);
     ta_speed_profile_free(&a->calibrated);
     ta_calibration_free(&a->calibration);
+    ta_ride_result_free(&a->ride); /* safe on a ride that failed or never ran */
+    free(a->ride_events);
     memset(a, 0, sizeof *a);
 }

@@ -242,21 +242,22 @@ ta_status ta_section_figures_compute(ta_sim *sim, const ta_rules *rules, const t
     out->exit_wall_height_m = f->exit_wall_height_m;
     out->required_wall_over_tolerances_m =
         f->worst_case.computed ? f->exit_wall_height_m - f->worst_case.margin_m : f->required_wall_height_m;
-    if (ta_section_is_square_corner(s, rules))
-        return TA_OK; /* square corner: no launch, no figures */
+    if (ta_section_is_square_corner(s, rules) || (f->flags & TA_FLAG_NOT_REACHED))
+        return TA_OK; /* square corner, or no ride meets the wall: no launch, no figures */
     out->available = true;
 
     ta_sim_input in;
     input_of(rules, f, &in);
-    out->envelope_min_deg = rules->angle_min_deg;
-    out->envelope_max_deg = rules->angle_max_deg;
+    /* the angles the audit tested: the rules' envelope, or the computed entry angle */
+    out->envelope_min_deg = f->angle_lo_deg;
+    out->envelope_max_deg = f->angle_hi_deg;
     out->threshold_m = f->exit_wall_height_m - rules->margin_m;
     out->has_critical = f->has_critical;
     out->critical_angle_deg = f->critical_angle_deg;
     out->worst.angle_deg = f->worst_angle_deg;
     out->worst.zenith_height_m = f->worst_zenith_height_m;
     out->worst.event = f->worst.event;
-    double top = rules->angle_max_deg;
+    double top = f->angle_hi_deg;
     if (f->has_critical && f->critical_angle_deg + TA_FIG_PAST_CRITICAL_DEG > top)
         top = f->critical_angle_deg + TA_FIG_PAST_CRITICAL_DEG;
     out->sweep_max_deg = top;

@@ -167,8 +167,10 @@ static void write_figures(output_set *s, const ta_report_doc *doc, const char *d
                     return;
             }
         }
-        /* the track's own figures: speed and load along the centreline (issue 11) */
-        for (int kind = 0; run->tracks[i].has_profile && kind < TA_TRACK_FIG_KIND_COUNT; kind++) {
+        /* the track's own figures: speed and load along the centreline (issue 11), the ride's */
+        for (int kind = 0; kind < TA_TRACK_FIG_KIND_COUNT; kind++) {
+            if (!ta_track_fig_applies(&run->tracks[i], (ta_track_fig_kind)kind))
+                continue;
             char name[512];
             if (ta_track_figure_file_name(name, sizeof name, base, i + 1, (ta_track_fig_kind)kind) != 0) {
                 cli_error("audit", "figure file name too long for '%s'", base);

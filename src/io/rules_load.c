@@ -18,7 +18,7 @@
 static const yf_key RULES_KEYS[] = {
     { "name", true }, { "description", false }, { "speed", true }, { "entry_angle_deg", true },
     { "containment", true }, { "fillets", true }, { "simulation", false }, { "min_tolerances", false },
-    { "limits", false },
+    { "limits", false }, { "entry_angles", false }, { "ride", false },
 };
 static const yf_key SPEED_KEYS[] = { { "basis", true }, { "factor", false }, { "design_tolerance", false } };
 static const yf_key LIMIT_KEYS[] = { { "max_speed", false }, { "max_g_load", false } };
@@ -31,11 +31,16 @@ static const yf_key FILLET_KEYS[] = {
     { "square_corner_radius", false }, { "profile_coverage_factor", false },
 };
 static const yf_key SIMULATION_KEYS[] = { { "friction", false } };
+static const yf_key RIDE_KEYS[] = {
+    { "window_m", false }, { "lateral_offset_m", false }, { "steering_speed_mps", false },
+    { "contact_window_m", false },
+};
 #define N_OF(a) (sizeof(a) / sizeof((a)[0]))
 
 /* index = the enum value */
 static const char *const CRITERION_NAMES[] = { "zenith", "none" };
 static const char *const BEND_NAMES[] = { "allowed", "prohibited" };
+static const char *const ENTRY_NAMES[] = { "stated", "computed" };
 
 static const yf_range FACTOR = { 0.0, 2.0, true, false, "" };
 static const yf_range ANGLE = { TA_MIN_ENTRY_ANGLE_DEG, 90.0, false, true, "deg" };
@@ -49,6 +54,14 @@ static const yf_range COVERAGE = { 0.0, 10.0, true, false, "" };
 static const yf_range DESIGN_TOL = { 0.0, 1.0, false, true, "" };
 static const yf_range MAX_SPEED = { 0.0, 100.0, true, false, "m/s" };
 static const yf_range MAX_G_LOAD = { 0.0, 20.0, true, false, "" };
+/* The ride block's limits (judgements, tracks/README.md): a window of a few
+ * curves, offsets within a floor's width, steering inputs up to a lateral
+ * speed a slider cannot exceed on purpose, and a contact window shorter than
+ * the window the rides start from. */
+static const yf_range RIDE_WINDOW = { 0.0, 500.0, true, false, "m" };
+static const yf_range RIDE_OFFSET = { 0.0, 2.0, false, false, "m" };
+static const yf_range RIDE_STEERING = { 0.0, 5.0, false, false, "m/s" };
+static const yf_range RIDE_CONTACT_WINDOW = { 0.0, 100.0, true, false, "m" };
 
 /* ==== parts ========================================================================== */
 
@@ -125,6 +138,36 @@ static void parse_fillets(yf_ctx *c, const yf_node *n, ta_rules *r)
                     r->straight_fillet_radius_m, r->straight_fillet_tolerance_m);
 }
 
+/* entry_angles (stated | computed) and the ride block; the block only means
+ * something to computed entry angles, so with stated ones it is an error (as
+ * a misspelt key would be), and its window must reach past the contact window. */
+static void parse_entry(yf_ctx *c, const yf_node *root, ta_rules *r)
+{
+    int kind = 0;
+    yf_result e = yf_field_enum(c, root, "", "entry_angles", ENTRY_NAMES, N_OF(ENTRY_NAMES), &kind);
+    if (e == YF_OK)
+        r->entry_angles = kind ? TA_ENTRY_COMPUTED : TA_ENTRY_STATED;
+    const yf_node *n = yf_get(root, "ride");
+    if (!n)
+        return;
+    if (!yf_check_map(c, n, "/ride", RIDE_KEYS, N_OF(RIDE_KEYS)))
+        return;
+    if (r->entry_angles != TA_ENTRY_COMPUTED && e != YF_BAD)
+        yf_error(c, n, "/ride", "has no effect without entry_angles: computed; give both or neither");
+    ta_ride_rules *ride = &r->ride;
+    bool w_ok = yf_field_number(c, n, "/ride", "window_m", &RIDE_WINDOW, &ride->window_m) != YF_BAD;
+    yf_field_number(c, n, "/ride", "lateral_offset_m", &RIDE_OFFSET, &ride->lateral_offset_m);
+    yf_field_number(c, n, "/ride", "steering_speed_mps", &RIDE_STEERING, &ride->steering_speed_mps);
+    bool cw_ok = yf_field_number(c, n, "/ride", "contact_window_m", &RIDE_CONTACT_WINDOW,
+                                 &ride->contact_window_m) != YF_BAD;
+    if (w_ok && cw_ok && !(ride->window_m > ride->contact_window_m)) {
+        const yf_node *at = yf_get(n, "window_m") ? yf_get(n, "window_m") : yf_get(n, "contact_window_m");
+        yf_error(c, at, yf_get(n, "window_m") ? "/ride/window_m" : "/ride/contact_window_m",
+                 "window_m (%g m) must be larger than contact_window_m (%g m): the rides start before the "
+                 "contacts that count", ride->window_m, ride->contact_window_m);
+    }
+}
+
 static ta_status parse_rules(yf_ctx *c, const char *name, const char *buf, size_t len, ta_rules *out)
 {
     yf_node *root = NULL;
@@ -137,6 +180,8 @@ static ta_status parse_rules(yf_ctx *c, const char *name, const char *buf, size_
     r.speed_factor = 1.0;
     r.com_fraction = 1.0;
     r.profile_coverage_factor = TA_PROFILE_COVERAGE_DEFAULT;
+    r.entry_angles = TA_ENTRY_STATED;
+    ta_ride_rules_defaults(&r.ride);
     size_t nl = strlen(name);
     r.file = malloc(nl + 1);
     if (r.file)
@@ -156,6 +201,7 @@ static ta_status parse_rules(yf_ctx *c, const char *name, const char *buf, size_
         parse_containment(c, yf_get(root, "containment"), &r);
         parse_fillets(c, yf_get(root, "fillets"), &r);
         parse_limits(c, yf_get(root, "limits"), &r);
+        parse_entry(c, root, &r);
         const yf_node *sim = yf_get(root, "simulation");
         if (sim && yf_check_map(c, sim, "/simulation", SIMULATION_KEYS, N_OF(SIMULATION_KEYS)))
             yf_field_number(c, sim, "/simulation", "friction", &FRICTION, &r.friction_coeff);
@@ -208,7 +254,7 @@ bool ta_is_rules_document(const char *buf, size_t len)
     /* The parsed document decides, whatever its style (block or flow): a
      * top-level key that only rule sets have, and none that only tracks have. */
     static const char *const RULES_ONLY[] = {"speed", "entry_angle_deg", "containment", "fillets", "simulation",
-                                             "min_tolerances"};
+                                             "min_tolerances", "entry_angles", "ride"};
     static const char *const TRACK_ONLY[] = {"turns", "speeds", "default_tolerances", "state", "sources"};
     ta_diag_list quiet;
     ta_diag_init(&quiet);

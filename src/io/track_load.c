@@ -27,6 +27,7 @@ static const yf_key SECTION_KEYS[] = {
     { "id", true }, { "turn_radius", true }, { "fillet_radius", false }, { "slope", false },
     { "in_bend", true }, { "exit_wall_height", true }, { "exit_wall_distance", false },
     { "speed", false }, { "tolerances", false }, { "station", false }, TA_PROFILE_SECTION_KEYS,
+    { "side", false },
 };
 #define N_OF(a) (sizeof(a) / sizeof((a)[0]))
 
@@ -35,6 +36,7 @@ static const yf_range TURN_RADIUS = { TA_TURN_RADIUS_MIN_M, TA_TURN_RADIUS_MAX_M
 static const yf_range SLOPE = { -TA_SLOPE_MAX_RAD, TA_SLOPE_MAX_RAD, false, false, "rad" };
 static const yf_range WALL_HEIGHT = { 0.0, TA_WALL_HEIGHT_MAX_M, true, false, "m" };
 static const yf_range WALL_DISTANCE = { 0.0, 500.0, true, false, "m" };
+static const char *const SIDE_NAMES[] = { "left", "right" }; /* index = ta_side */
 #define FILLET_MAX_M TA_FILLET_RADIUS_MAX_M   /* a larger ice fillet is implausible */
 
 /* Where a section's id is, for the uniqueness check. */
@@ -135,6 +137,11 @@ static void parse_section(yf_ctx *c, const yf_node *n, const char *path, const c
     s->has_exit_wall_distance = yf_field_number(c, n, path, "exit_wall_distance", &WALL_DISTANCE,
                                                    &s->exit_wall_distance_m) == YF_OK;
     s->has_speed = yf_field_number(c, n, path, "speed", &SPEED, &s->speed_mps) == YF_OK;
+    int side = 0;
+    if (yf_field_enum(c, n, path, "side", SIDE_NAMES, N_OF(SIDE_NAMES), &side) == YF_OK) {
+        s->has_side = true;
+        s->side = side ? TA_SIDE_RIGHT : TA_SIDE_LEFT;
+    }
 
     /* tolerances: the section's own, else the track's defaults, else 0 */
     char tpath[YF_PATH_MAX];
@@ -163,6 +170,26 @@ static void parse_section(yf_ctx *c, const yf_node *n, const char *path, const c
 }
 
 /* ==== the track ======================================================================= */
+
+/* A section without `side:` whose station lies in a curve has its fillet on
+ * the inside wall of that curve (the centre of curvature's side: a left curve's
+ * inside is the left wall).  The earlier curve wins where one ends and the next
+ * starts.  A section in a straight keeps has_side false: the audit asks for it
+ * where the ride is used (rules with entry_angles: computed). */
+static void default_side(const ta_track *t, ta_section *s)
+{
+    if (s->has_side || !s->has_station || !t->has_centreline)
+        return;
+    const ta_centreline *cl = &t->centreline;
+    for (size_t i = 0; i < cl->n_curves; i++) {
+        const ta_curve *cv = &cl->curves[i];
+        if (s->station_m >= cv->start_m && s->station_m <= cv->start_m + cv->length_m) {
+            s->has_side = true;
+            s->side = cv->direction == TA_CURVE_LEFT ? TA_SIDE_LEFT : TA_SIDE_RIGHT;
+            return;
+        }
+    }
+}
 
 static int cmp_id(const void *a, const void *b)
 {
@@ -298,6 +325,7 @@ static void parse_turns(yf_ctx *c, const yf_node *turns, const yf_tols *defaults
             parse_section(c, secs->kids[j], path, name ? name : "", defaults, s, &idn);
             if (secs->kids[j]->kind == YF_MAP)
                 yf_section_station(c, centreline_given, secs->kids[j], path, t, s);
+            default_side(t, s);
             if (idn) {
                 ids[n_ids] = (id_ref){ s->id, idn, i, j, n_ids };
                 n_ids++;

@@ -9,6 +9,7 @@
  */
 #include "doc_common.h"
 #include "doc_markup.h"
+#include "ride_report.h"
 #include "speed_report.h"
 #include "svg_plot.h"
 
@@ -106,7 +107,7 @@ static void track_figure(FILE *out, const ta_report_doc *doc, size_t track, ta_t
     char id[32];
     snprintf(id, sizeof id, "c%zu-%s", track + 1, ta_track_fig_kind_name(kind));
     fputs("<figure>\n", out);
-    speed_report_svg(out, &doc->run->tracks[track], doc->run->rules, kind, id, 0);
+    track_figure_svg(out, &doc->run->tracks[track], doc->run->rules, kind, id, 0);
     fprintf(out, "<figcaption>%s</figcaption>\n</figure>\n", caption);
 }
 

@@ -4,6 +4,7 @@
  */
 #include <math.h>
 
+#include "ride_report.h"
 #include "speed_report.h"
 #include "ta_report.h"
 
@@ -137,6 +138,7 @@ static void write_finding(FILE *out, const ta_finding *f, int last)
     } else {
         fprintf(out, "%s\"sensitivity\": null,\n", in);
     }
+    ride_entry_json(out, f, in);
     fprintf(out, "%s\"simulations\": %ld,\n", in, f->simulations);
     fprintf(out, "%s\"flags\": [", in);
     int first = 1;
@@ -165,6 +167,18 @@ void ta_write_audit_json(FILE *out, const ta_audit_run *run)
     num(out, "    ", "speed_scale", run->speed_scale);
     num(out, "    ", "angle_min_deg", r->angle_min_deg);
     num(out, "    ", "angle_max_deg", r->angle_max_deg);
+    str(out, "    ", "entry_angles", r->entry_angles == TA_ENTRY_COMPUTED ? "computed" : "stated");
+    if (r->entry_angles == TA_ENTRY_COMPUTED) {
+        fputs("    \"ride\": {\"window_m\": ", out);
+        ta_json_number(out, r->ride.window_m);
+        fputs(", \"lateral_offset_m\": ", out);
+        ta_json_number(out, r->ride.lateral_offset_m);
+        fputs(", \"steering_speed_mps\": ", out);
+        ta_json_number(out, r->ride.steering_speed_mps);
+        fputs(", \"contact_window_m\": ", out);
+        ta_json_number(out, r->ride.contact_window_m);
+        fputs("},\n", out);
+    }
     str(out, "    ", "criterion", r->criterion == TA_CRITERION_ZENITH ? "zenith" : "none");
     num(out, "    ", "margin_m", r->margin_m);
     num(out, "    ", "com_fraction", r->com_fraction);
@@ -179,6 +193,7 @@ void ta_write_audit_json(FILE *out, const ta_audit_run *run)
         str(out, "      ", "state", a->track->state);
         fprintf(out, "      \"pass\": %zu,\n      \"fail\": %zu,\n", a->n_pass, a->n_fail);
         speed_report_json(out, a, r, "      ");
+        ride_report_json(out, a, "      ");
         fputs("      \"sections\": [\n", out);
         for (size_t k = 0; k < a->n_findings; k++)
             write_finding(out, &a->findings[k], k + 1 == a->n_findings);

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "doc_common.h"
+#include "ride_report.h"
 #include "speed_report.h"
 #include "ta_document.h"
 #include "ta_report.h"
@@ -66,8 +67,12 @@ static void rules_line(FILE *out, const ta_audit_run *run, const char *bullet)
     fprintf(out, "%sspeed: %s x %.3g", bullet, ta_speed_basis_text(r->speed_basis), r->speed_factor);
     if (run->speed_scale != 1.0)
         fprintf(out, " x what-if scale %.3g", run->speed_scale);
-    fprintf(out, "; entry angles %.2f-%.2f deg; containment: %s", r->angle_min_deg, r->angle_max_deg,
-            r->criterion == TA_CRITERION_ZENITH ? "zenith height vs exit wall" : "none");
+    if (r->entry_angles == TA_ENTRY_COMPUTED)
+        fprintf(out, "; entry angles computed by the ride (the worst contact's angle and speed; %.2f-%.2f deg where "
+                     "a section has no station)", r->angle_min_deg, r->angle_max_deg);
+    else
+        fprintf(out, "; entry angles %.2f-%.2f deg", r->angle_min_deg, r->angle_max_deg);
+    fprintf(out, "; containment: %s", r->criterion == TA_CRITERION_ZENITH ? "zenith height vs exit wall" : "none");
     if (r->criterion == TA_CRITERION_ZENITH)
         fprintf(out, ", margin %.2f m, centre-of-mass fraction %.2f", r->margin_m, r->com_fraction);
     fprintf(out, "; inside-wall fillets in bends %s\n", r->bend_fillets_allowed ? "allowed" : "prohibited");
@@ -89,10 +94,18 @@ void ta_write_audit_text(FILE *out, const ta_audit_run *run)
             ta_text_write(out, a->track->state);
         }
         fputc('\n', out);
-        fprintf(out, "  %-7s %-6s %-22s %7s %9s %9s %7s %8s %8s  %s\n", "verdict", "turn", "section", "speed",
-                "critical", "worst h_z", "at", "wall", "needed", "flags");
-        fprintf(out, "  %-7s %-6s %-22s %7s %9s %9s %7s %8s %8s\n", "", "", "", "m/s", "deg", "m", "deg", "m",
-                "m");
+        const bool computed = run->rules->entry_angles == TA_ENTRY_COMPUTED;
+        if (computed) {
+            fprintf(out, "  %-7s %-6s %-22s %7s %11s %9s %7s %9s %8s %8s  %s\n", "verdict", "turn", "section",
+                    "speed", "computed", "critical", "margin", "worst h_z", "wall", "needed", "flags");
+            fprintf(out, "  %-7s %-6s %-22s %7s %11s %9s %7s %9s %8s %8s\n", "", "", "", "m/s", "deg", "deg", "deg",
+                    "m", "m", "m");
+        } else {
+            fprintf(out, "  %-7s %-6s %-22s %7s %9s %9s %7s %8s %8s  %s\n", "verdict", "turn", "section", "speed",
+                    "critical", "worst h_z", "at", "wall", "needed", "flags");
+            fprintf(out, "  %-7s %-6s %-22s %7s %9s %9s %7s %8s %8s\n", "", "", "", "m/s", "deg", "m", "deg", "m",
+                    "m");
+        }
         for (size_t k = 0; k < a->n_findings; k++) {
             const ta_finding *f = &a->findings[k];
             char crit[32], flags[256];
@@ -103,13 +116,22 @@ void ta_write_audit_text(FILE *out, const ta_audit_run *run)
             ta_text_field(out, f->section->turn, 6, 1);
             fputc(' ', out);
             ta_text_field(out, f->section->id, 22, 1);
-            fprintf(out, " %7.2f %9s %9.3f %7.2f %8.2f %8.2f  %s\n", f->speed_mps, crit, f->worst_zenith_height_m,
-                    f->worst_angle_deg, f->exit_wall_height_m, f->required_wall_height_m, flags);
+            if (computed) {
+                char angle[32], margin[32];
+                ride_angle_text(angle, sizeof angle, f);
+                ride_margin_text(margin, sizeof margin, f);
+                fprintf(out, " %7.2f %11s %9s %7s %9.3f %8.2f %8.2f  %s\n", f->speed_mps, angle, crit, margin,
+                        f->worst_zenith_height_m, f->exit_wall_height_m, f->required_wall_height_m, flags);
+            } else {
+                fprintf(out, " %7.2f %9s %9.3f %7.2f %8.2f %8.2f  %s\n", f->speed_mps, crit, f->worst_zenith_height_m,
+                        f->worst_angle_deg, f->exit_wall_height_m, f->required_wall_height_m, flags);
+            }
             char line[256];
             if (worst_case_text(f, line, sizeof line))
                 fprintf(out, "          %s\n", line);
         }
         speed_report_text(out, a, run->rules);
+        ride_report_text(out, a, run->rules);
     }
     size_t n, pass, fail;
     ta_audit_totals(run, &n, &pass, &fail);

@@ -52,14 +52,23 @@ void doc_figure(FILE *out, const ta_section_figures *fig, const ta_finding *f, s
             snprintf(l[3], sizeof l[3], "critical angle %.2f deg", fig->critical_angle_deg);
             p.rules[p.n_rules++] = (svg_rule){true, fig->critical_angle_deg, l[3], 2};
         }
-        p.has_band = true;
-        p.band_lo = fig->envelope_min_deg;
-        p.band_hi = fig->envelope_max_deg;
-        snprintf(l[4], sizeof l[4], "entry-angle envelope %.2f-%.2f deg (rules)", fig->envelope_min_deg,
-                 fig->envelope_max_deg);
-        p.band_label = l[4];
-        snprintf(l[5], sizeof l[5], "worst in envelope: h_z %.2f m at %.2f deg", fig->worst.zenith_height_m,
-                 fig->worst.angle_deg);
+        if (f->has_computed_entry) {
+            /* the computed entry: one angle, the worst contact of the ride envelope */
+            snprintf(l[4], sizeof l[4], "worst computed entry angle %.2f deg (the ride, %s wall)",
+                     fig->envelope_max_deg, ta_side_name(f->entry_side));
+            p.rules[p.n_rules++] = (svg_rule){true, fig->envelope_max_deg, l[4], 3};
+            snprintf(l[5], sizeof l[5], "at the computed entry: h_z %.2f m at %.2f deg", fig->worst.zenith_height_m,
+                     fig->worst.angle_deg);
+        } else {
+            p.has_band = true;
+            p.band_lo = fig->envelope_min_deg;
+            p.band_hi = fig->envelope_max_deg;
+            snprintf(l[4], sizeof l[4], "entry-angle envelope %.2f-%.2f deg (rules)", fig->envelope_min_deg,
+                     fig->envelope_max_deg);
+            p.band_label = l[4];
+            snprintf(l[5], sizeof l[5], "worst in envelope: h_z %.2f m at %.2f deg", fig->worst.zenith_height_m,
+                     fig->worst.angle_deg);
+        }
         snprintf(m[0], sizeof m[0], "h_z %.2f m at %.2f deg", fig->worst.zenith_height_m, fig->worst.angle_deg);
         p.marks[p.n_marks++] = (svg_mark){fig->worst.angle_deg, fig->worst.zenith_height_m, m[0], l[5]};
         if (fig->has_reference) {

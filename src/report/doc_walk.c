@@ -855,7 +855,7 @@ static void track_speed(const walk *w, size_t track)
         return;
     }
     w_put(w, m->figures.open);
-    for (int kind = 0; kind < TA_TRACK_FIG_KIND_COUNT; kind++)
+    for (int kind = TA_TRACK_FIG_SPEED; kind <= TA_TRACK_FIG_LOAD; kind++)
         m->track_figure(w->out, w->doc, track, (ta_track_fig_kind)kind,
                         speed_report_caption((ta_track_fig_kind)kind));
     w_put(w, m->figures.close);

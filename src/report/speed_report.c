@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ride_report.h"
 #include "speed_report.h"
 #include "svg_plot.h"
 #include "ta_report.h"
@@ -314,7 +315,15 @@ void speed_report_svg(FILE *out, const ta_track_audit *a, const ta_rules *r, ta_
 
 const char *ta_track_fig_kind_name(ta_track_fig_kind k)
 {
-    return k == TA_TRACK_FIG_SPEED ? "speed" : k == TA_TRACK_FIG_LOAD ? "load" : "unknown";
+    static const char *const NAMES[TA_TRACK_FIG_KIND_COUNT] = {"speed", "load", "plan", "walls", "entry"};
+    return (unsigned)k < TA_TRACK_FIG_KIND_COUNT ? NAMES[k] : "unknown";
+}
+
+bool ta_track_fig_applies(const ta_track_audit *a, ta_track_fig_kind k)
+{
+    if (k == TA_TRACK_FIG_SPEED || k == TA_TRACK_FIG_LOAD)
+        return a->has_profile;
+    return a->has_ride && (unsigned)k < TA_TRACK_FIG_KIND_COUNT;
 }
 
 int ta_track_figure_file_name(char *buf, size_t len, const char *base, size_t track_number, ta_track_fig_kind kind)
@@ -328,9 +337,9 @@ int ta_track_figure_file_name(char *buf, size_t len, const char *base, size_t tr
 
 void ta_write_track_figure_svg(FILE *out, const ta_report_doc *doc, size_t track, ta_track_fig_kind kind)
 {
-    if (track >= doc->run->n_tracks || !doc->run->tracks[track].has_profile)
+    if (track >= doc->run->n_tracks || !ta_track_fig_applies(&doc->run->tracks[track], kind))
         return;
     char id[32];
     snprintf(id, sizeof id, "c%zu-%s", track + 1, ta_track_fig_kind_name(kind));
-    speed_report_svg(out, &doc->run->tracks[track], doc->run->rules, kind, id, 1);
+    track_figure_svg(out, &doc->run->tracks[track], doc->run->rules, kind, id, 1);
 }

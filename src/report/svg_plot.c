@@ -137,6 +137,35 @@ static void compute_axes(const svg_plot *p, axes *a)
     svg_nice_axis(xl, xh, 6, &a->x_lo, &a->x_hi, &a->x_step);
     /* room above the highest point for the labels */
     svg_nice_axis(yl, yh + 0.08 * (yh - yl), 5, &a->y_lo, &a->y_hi, &a->y_step);
+    if (p->equal_aspect) {
+        /* one step for both, and the axis with fewer units per pixel widened
+         * about its centre to the other's scale */
+        double step = fmax(a->x_step, a->y_step);
+        a->x_step = a->y_step = step;
+        double ux = (a->x_hi - a->x_lo) / (PR - PL), uy = (a->y_hi - a->y_lo) / (PB - PT);
+        if (ux > uy) {
+            double c = 0.5 * (a->y_lo + a->y_hi), h = 0.5 * ux * (PB - PT);
+            a->y_lo = c - h;
+            a->y_hi = c + h;
+        } else {
+            double c = 0.5 * (a->x_lo + a->x_hi), h = 0.5 * uy * (PR - PL);
+            a->x_lo = c - h;
+            a->x_hi = c + h;
+        }
+    }
+}
+
+/* The ticks of an axis: first value and count.  A nice axis starts on a
+ * multiple of its step; a widened one (equal_aspect) has them inside it. */
+static void tick_range(const svg_plot *p, double lo, double hi, double step, double *first, long *count)
+{
+    if (!p->equal_aspect) {
+        *first = lo;
+        *count = lround((hi - lo) / step);
+        return;
+    }
+    *first = ceil(lo / step - 1e-9) * step;
+    *count = (long)floor((hi - *first) / step + 1e-9);
 }
 
 static void stroke_attrs(FILE *out, int style)
@@ -182,6 +211,21 @@ static void text_at(FILE *out, double x, double y, const char *anchor, const cha
     fputs("</text>\n", out);
 }
 
+/* A point of a points-only series: its style's colour, a shape of its own. */
+static void series_marker(FILE *out, int style, double x, double y)
+{
+    int s = style >= 0 && style < SVG_STYLES ? style : 0;
+    fputs("<path d=\"", out);
+    if (s % 2 == 0) {
+        fputs("M", out); num(out, x - 4.5, 2); fputc(',', out); num(out, y, 2);
+        fputs("a4.5,4.5 0 1,0 9,0a4.5,4.5 0 1,0 -9,0z", out);
+    } else {
+        fputs("M", out); num(out, x - 4, 2); fputc(',', out); num(out, y - 4, 2);
+        fputs("h8v8h-8z", out);
+    }
+    fprintf(out, "\" fill=\"%s\" stroke=\"#ffffff\" stroke-width=\"1\"/>\n", STYLE[s].colour);
+}
+
 static void legend_line(FILE *out, int row, int style, const char *label)
 {
     double y = LEGEND_TOP + row * LEGEND_ROW;
@@ -220,16 +264,19 @@ void svg_plot_write(FILE *out, const svg_plot *p)
         fprintf(out, "\" height=\"%d\" fill=\"#000000\" fill-opacity=\"0.07\"/>\n", PB - PT);
     }
     int xd = decimals_for(a.x_step), yd = decimals_for(a.y_step);
-    long nx = lround((a.x_hi - a.x_lo) / a.x_step), ny = lround((a.y_hi - a.y_lo) / a.y_step);
+    double x0, y0;
+    long nx, ny;
+    tick_range(p, a.x_lo, a.x_hi, a.x_step, &x0, &nx);
+    tick_range(p, a.y_lo, a.y_hi, a.y_step, &y0, &ny);
     fputs("<g stroke=\"#d9d9d9\" stroke-width=\"1\">\n", out);
     for (long i = 0; i <= nx; i++) {
-        double x = px(&a, a.x_lo + (double)i * a.x_step);
+        double x = px(&a, x0 + (double)i * a.x_step);
         fputs("<line x1=\"", out); num(out, x, 2);
         fprintf(out, "\" y1=\"%d\" x2=\"", PT); num(out, x, 2);
         fprintf(out, "\" y2=\"%d\"/>\n", PB);
     }
     for (long i = 0; i <= ny; i++) {
-        double y = py(&a, a.y_lo + (double)i * a.y_step);
+        double y = py(&a, y0 + (double)i * a.y_step);
         fprintf(out, "<line x1=\"%d\" y1=\"", PL); num(out, y, 2);
         fprintf(out, "\" x2=\"%d\" y2=\"", PR); num(out, y, 2);
         fputs("\"/>\n", out);
@@ -239,7 +286,7 @@ void svg_plot_write(FILE *out, const svg_plot *p)
                  "stroke-width=\"1\"/>\n", PL, PT, PR - PL, PB - PT);
     char buf[64];
     for (long i = 0; i <= nx; i++) {
-        double v = a.x_lo + (double)i * a.x_step, x = px(&a, v);
+        double v = x0 + (double)i * a.x_step, x = px(&a, v);
         fputs("<line x1=\"", out); num(out, x, 2);
         fprintf(out, "\" y1=\"%d\" x2=\"", PB); num(out, x, 2);
         fprintf(out, "\" y2=\"%d\" stroke=\"#000000\"/>\n", PB + 5);
@@ -247,7 +294,7 @@ void svg_plot_write(FILE *out, const svg_plot *p)
         text_at(out, x, PB + 20, "middle", NULL, buf);
     }
     for (long i = 0; i <= ny; i++) {
-        double v = a.y_lo + (double)i * a.y_step, y = py(&a, v);
+        double v = y0 + (double)i * a.y_step, y = py(&a, v);
         fprintf(out, "<line x1=\"%d\" y1=\"", PL - 5); num(out, y, 2);
         fprintf(out, "\" x2=\"%d\" y2=\"", PL); num(out, y, 2);
         fputs("\" stroke=\"#000000\"/>\n", out);
@@ -285,6 +332,8 @@ void svg_plot_write(FILE *out, const svg_plot *p)
     }
     for (size_t s = 0; s < p->n_series; s++) {
         const svg_series *se = &p->series[s];
+        if (p->points & (1u << s))
+            continue; /* drawn with the marks, on top */
         fputs("<polyline points=\"", out);
         for (size_t i = 0; i < se->n; i++) {
             if (i)
@@ -320,6 +369,11 @@ void svg_plot_write(FILE *out, const svg_plot *p)
                     ru->label);
         }
     }
+    for (size_t s = 0; s < p->n_series; s++) {
+        const svg_series *se = &p->series[s];
+        for (size_t i = 0; (p->points & (1u << s)) && i < se->n; i++)
+            series_marker(out, se->style, px(&a, se->x[i]), py(&a, se->y[i]));
+    }
     for (size_t m = 0; m < p->n_marks; m++) {
         const svg_mark *mk = &p->marks[m];
         double x = px(&a, mk->x), y = py(&a, mk->y);
@@ -332,8 +386,15 @@ void svg_plot_write(FILE *out, const svg_plot *p)
 
     /* legend */
     int row = 0;
-    for (size_t s = 0; s < p->n_series; s++)
-        legend_line(out, row++, p->series[s].style, p->series[s].label);
+    for (size_t s = 0; s < p->n_series; s++) {
+        if (p->points & (1u << s)) {
+            double y = LEGEND_TOP + row++ * LEGEND_ROW;
+            series_marker(out, p->series[s].style, PL + 18, y - 4);
+            text_at(out, PL + 44, y, "start", NULL, p->series[s].label);
+        } else {
+            legend_line(out, row++, p->series[s].style, p->series[s].label);
+        }
+    }
     for (size_t r = 0; r < p->n_rules; r++)
         legend_line(out, row++, p->rules[r].style, p->rules[r].label);
     if (p->has_band) {

@@ -17,7 +17,7 @@
 #include <stddef.h>
 #include <stdio.h>
 
-#define SVG_MAX_SERIES 3
+#define SVG_MAX_SERIES 4
 #define SVG_MAX_RULES 4
 #define SVG_MAX_MARKS 4
 #define SVG_STYLES 6
@@ -48,6 +48,8 @@ typedef struct {
     const char *x_label, *y_label; /* with units: "entry angle (deg)" */
     svg_series series[SVG_MAX_SERIES];
     size_t n_series;
+    unsigned points;    /* bit s set: series s is drawn as a marker at each point (shape by style), no line:
+                           values that are not a curve */
     svg_rule rules[SVG_MAX_RULES];
     size_t n_rules;
     bool has_band;
@@ -60,6 +62,8 @@ typedef struct {
     size_t n_ticks;
     const char *ticks_label;       /* their legend text */
     bool x_zero, y_zero;           /* the axis range includes 0 */
+    bool equal_aspect;             /* one unit is as long on both axes (a plan view); ticks at the
+                                      x step's multiples inside the widened range */
     bool standalone;               /* a file of its own: XML declaration first */
 } svg_plot;
 

@@ -1,0 +1,115 @@
+/*
+ * ride_entry.c - the computed entry of the audit (rules entry_angles: computed;
+ * doc/physics.md section 10): the nominal ride of a track, each section's
+ * entry envelope, the inputs they need, and the track-level flags of what the
+ * rides saw (BANK_OVERTOPPED, AIRBORNE).
+ *
+ * The ride itself (the surface, the motion, the envelope's search) is
+ * src/ride/ (ta_ride.h); this file only decides what the audit asks of it.
+ * The nominal ride is the one every envelope starts from (ta_ride_envelope_of:
+ * the speed model's fastest end from the start at lateral 0), ridden once more
+ * here for the report's figures and the nominal ride's own flags.
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "ta_audit.h"
+
+ta_status ta_audit_nominal_ride(const ta_track *t, ta_ride_result *out, char *msg, size_t msg_len)
+{
+    memset(out, 0, sizeof *out);
+    if (!t->has_centreline || !t->has_surface)
+        return ta_fail(msg, msg_len, TA_ERR_INPUT, "the track has no surface to ride");
+    ta_ride_start st;
+    memset(&st, 0, sizeof st);
+    st.station_m = t->centreline.grade[0].station_m;
+    st.lateral_m = 0.0;
+    st.speed_mps = t->centreline.start_speed_mps;
+    st.lateral_speed_mps = 0.0;
+    ta_speed_params_fastest(&t->speed_model, TA_GRAVITY_MPS2, &st.params);
+    st.sample_interval_m = TA_RIDE_AUDIT_SAMPLE_M;
+    st.stop_station_m = 0.0; /* to the finish */
+    st.stop_at_contact = false;
+    return ta_ride_run(&t->centreline, &t->surface, &st, out, msg, msg_len);
+}
+
+ta_status ta_audit_entry_envelope(const ta_track *t, const ta_section *s, const ta_rules *r, ta_ride_envelope *out,
+                                  char *msg, size_t msg_len)
+{
+    memset(out, 0, sizeof *out);
+    if (!t->has_centreline || !t->has_surface || !s->has_station || !s->has_side)
+        return ta_fail(msg, msg_len, TA_ERR_INPUT, "section '%s': no surface, station or side to ride to", s->id);
+    return ta_ride_envelope_of(&t->centreline, &t->surface, &t->speed_model, TA_GRAVITY_MPS2, &r->ride, s->station_m,
+                               s->side, out, msg, msg_len);
+}
+
+ta_status ta_audit_check_ride(const ta_track *t, const ta_rules *r, ta_diag_list *diags)
+{
+    if (r->entry_angles != TA_ENTRY_COMPUTED)
+        return TA_OK;
+    if (!t->has_centreline || !t->has_surface) {
+        /* the track as a whole: no position in it to point at */
+        ta_diag_add(diags, t->file, 0, 0, t->has_centreline ? "/centreline/cross_sections" : "/centreline",
+                    "missing: rules '%s' (%s) compute the entry angles by riding the track surface "
+                    "(entry_angles: computed), which needs centreline.floor_width and centreline.cross_sections",
+                    r->name, r->file);
+        return TA_ERR_INPUT;
+    }
+    ta_status st = TA_OK;
+    for (size_t i = 0; i < t->n_sections; i++) {
+        const ta_section *s = &t->sections[i];
+        if (!s->has_station || s->has_side)
+            continue;
+        ta_diag_add(diags, t->file, s->line, s->col, "",
+                    "section '%s' at station %g m is in a straight: rules '%s' (%s) ride to its fillet "
+                    "(entry_angles: computed) and need its side: give side: left | right", s->id, s->station_m,
+                    r->name, r->file);
+        st = TA_ERR_INPUT;
+    }
+    return st;
+}
+
+static int add_event(ta_track_audit *a, size_t *cap, ta_ride_event e)
+{
+    if (a->n_ride_events == *cap) {
+        size_t n = *cap ? 2 * *cap : 8;
+        ta_ride_event *p = realloc(a->ride_events, n * sizeof *p);
+        if (!p)
+            return -1;
+        a->ride_events = p;
+        *cap = n;
+    }
+    a->ride_events[a->n_ride_events++] = e;
+    return 0;
+}
+
+ta_status ta_audit_ride_events(ta_track_audit *a)
+{
+    if (!a->has_ride)
+        return TA_OK;
+    size_t cap = 0;
+    const ta_ride_result *n = &a->ride;
+    int bad = 0;
+    if (n->end == TA_RIDE_END_OVERTOPPED)
+        bad |= add_event(a, &cap, (ta_ride_event){TA_RIDE_END_OVERTOPPED, -1, n->end_station_m, n->end_side,
+                                                  n->overtop_by_m});
+    if (n->end == TA_RIDE_END_AIRBORNE)
+        bad |= add_event(a, &cap, (ta_ride_event){TA_RIDE_END_AIRBORNE, -1, n->end_station_m, TA_SIDE_LEFT, 0.0});
+    for (size_t i = 0; i < a->n_findings; i++) {
+        const ta_finding *f = &a->findings[i];
+        if (!f->has_computed_entry)
+            continue;
+        const ta_ride_envelope *e = &f->entry;
+        if (e->overtopped)
+            bad |= add_event(a, &cap, (ta_ride_event){TA_RIDE_END_OVERTOPPED, (long)i, e->overtop_station_m,
+                                                      e->overtop_side, e->overtop_by_m});
+        if (e->airborne)
+            bad |= add_event(a, &cap, (ta_ride_event){TA_RIDE_END_AIRBORNE, (long)i, e->airborne_station_m,
+                                                      TA_SIDE_LEFT, 0.0});
+    }
+    if (bad)
+        return TA_ERR_NOMEM;
+    for (size_t i = 0; i < a->n_ride_events; i++)
+        a->flags |= a->ride_events[i].kind == TA_RIDE_END_OVERTOPPED ? TA_FLAG_BANK_OVERTOPPED : TA_FLAG_AIRBORNE;
+    return TA_OK;
+}

@@ -1,0 +1,399 @@
+/*
+ * ride_report.c - the ride in the audit reports (see ride_report.h).
+ *
+ * The plan view needs the centreline's plan, which the audit does not keep:
+ * it is integrated here from the curvature (doc/physics.md section 10:
+ * heading' = k(s), signed, left positive; C' = cos(theta) H in plan), with
+ * RK2 (midpoint) steps of PLAN_STEP_M.  The curvature is piecewise linear, the
+ * heading therefore piecewise quadratic, and the midpoint rule on a 0.5 m step
+ * is exact for the heading and within ~1e-4 m per curve for the position:
+ * far below a pixel of the figure.  Geometry for a drawing, not a result.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ride_report.h"
+#include "speed_report.h"
+#include "svg_plot.h"
+#include "ta_report.h"
+
+#define PLAN_STEP_M 0.5
+#define PLAN_LATERAL_SCALE 20.0 /* the ride line's offset from the centreline, exaggerated to be seen */
+
+/* ------------------------------------------------------------------ JSON */
+
+static void jnum(FILE *out, const char *key, double x, const char *sep)
+{
+    fprintf(out, "\"%s\": ", key);
+    ta_json_number(out, x);
+    fputs(sep, out);
+}
+
+void ride_entry_json(FILE *out, const ta_finding *f, const char *in)
+{
+    fprintf(out, "%s\"computed_entry\": ", in);
+    if (!f->has_computed_entry) {
+        fputs("null,\n", out);
+        return;
+    }
+    const ta_ride_envelope *e = &f->entry;
+    const double na = NAN;
+    fputs("{", out);
+    jnum(out, "worst_angle_deg", e->reached ? e->worst_angle_deg : na, ", ");
+    jnum(out, "speed_mps", e->reached ? e->speed_mps : na, ", ");
+    jnum(out, "station_m", e->reached ? e->station_m : na, ", ");
+    jnum(out, "lateral_offset_m", e->reached ? e->lateral_offset_m : na, ", ");
+    jnum(out, "lateral_speed_mps", e->reached ? e->lateral_speed_mps : na, ", ");
+    fprintf(out, "\"rides\": %d, \"reached\": %s, \"side\": \"%s\", ", e->rides, e->reached ? "true" : "false",
+            ta_side_name(f->entry_side));
+    jnum(out, "friction_coeff", e->reached ? e->friction_coeff : na, ", ");
+    jnum(out, "drag_area_m2", e->reached ? e->drag_area_m2 : na, ", ");
+    jnum(out, "margin_deg", e->reached && f->has_critical ? f->critical_angle_deg - f->worst_angle_deg : na, "},\n");
+}
+
+static const char *event_kind(ta_ride_end_kind k)
+{
+    return k == TA_RIDE_END_OVERTOPPED ? "overtopped" : "airborne";
+}
+
+void ride_report_json(FILE *out, const ta_track_audit *a, const char *in)
+{
+    fprintf(out, "%s\"ride\": ", in);
+    if (!a->has_ride) {
+        fputs("null,\n", out);
+        return;
+    }
+    const ta_ride_result *r = &a->ride;
+    fprintf(out, "{\n%s  \"nominal\": {\"end\": {\"kind\": ", in);
+    ta_json_string(out, ta_ride_end_name(r->end));
+    fputs(", ", out);
+    jnum(out, "station_m", r->end_station_m, "}, ");
+    fprintf(out, "\"contacts\": [");
+    for (size_t i = 0; i < r->n_contacts; i++) {
+        const ta_ride_contact *c = &r->contacts[i];
+        fprintf(out, "%s\n%s    {", i ? "," : "", in);
+        jnum(out, "station_m", c->station_m, ", ");
+        fprintf(out, "\"side\": \"%s\", ", ta_side_name(c->side));
+        jnum(out, "speed_mps", c->speed_mps, ", ");
+        jnum(out, "entry_angle_deg", c->entry_angle_deg, "}");
+    }
+    fprintf(out, r->n_contacts ? "\n%s  ], \"banks\": [" : "%s], \"banks\": [", r->n_contacts ? in : "");
+    for (size_t i = 0; i < r->n_banks; i++) {
+        const ta_ride_bank *b = &r->banks[i];
+        fprintf(out, "%s\n%s    {", i ? "," : "", in);
+        jnum(out, "from_m", b->from_m, ", ");
+        jnum(out, "to_m", b->to_m, ", ");
+        fprintf(out, "\"side\": \"%s\", ", ta_side_name(b->side));
+        jnum(out, "max_height_m", b->max_height_m, ", ");
+        jnum(out, "wall_height_m", b->wall_height_m, "}");
+    }
+    fprintf(out, r->n_banks ? "\n%s  ]},\n" : "%s]},\n", r->n_banks ? in : "");
+    fprintf(out, "%s  \"events\": [", in);
+    const ta_track *t = a->track;
+    for (size_t i = 0; i < a->n_ride_events; i++) {
+        const ta_ride_event *e = &a->ride_events[i];
+        fprintf(out, "%s\n%s    {\"kind\": \"%s\", \"ride\": ", i ? "," : "", in, event_kind(e->kind));
+        if (e->section < 0)
+            fputs("\"nominal\"", out);
+        else {
+            fputs("{\"envelope_of\": ", out);
+            ta_json_string(out, t->sections[e->section].id);
+            fputs("}", out);
+        }
+        fputs(", ", out);
+        if (e->kind == TA_RIDE_END_OVERTOPPED) {
+            jnum(out, "station_m", e->station_m, ", ");
+            fprintf(out, "\"side\": \"%s\", ", ta_side_name(e->side));
+            jnum(out, "by_m", e->by_m, "}");
+        } else {
+            jnum(out, "station_m", e->station_m, "}");
+        }
+    }
+    fprintf(out, a->n_ride_events ? "\n%s  ]\n%s},\n" : "%s]\n%s},\n", a->n_ride_events ? in : "", in);
+}
+
+/* ------------------------------------------------------------------ text */
+
+void ride_angle_text(char *buf, size_t len, const ta_finding *f)
+{
+    if (!f->has_computed_entry)
+        snprintf(buf, len, "stated");
+    else if (!f->entry.reached)
+        snprintf(buf, len, "not reached");
+    else
+        snprintf(buf, len, "%.2f", f->worst_angle_deg);
+}
+
+void ride_margin_text(char *buf, size_t len, const ta_finding *f)
+{
+    if (!f->has_computed_entry || !f->entry.reached || (f->flags & TA_FLAG_SQUARE_CORNER))
+        snprintf(buf, len, "-");
+    else if (f->has_critical)
+        snprintf(buf, len, "%+.2f", f->critical_angle_deg - f->worst_angle_deg);
+    else
+        snprintf(buf, len, ">%.2f", f->critical_search_max_deg - f->worst_angle_deg);
+}
+
+static void event_text(FILE *out, const ta_track_audit *a, const ta_ride_event *e)
+{
+    if (e->kind == TA_RIDE_END_OVERTOPPED)
+        fprintf(out, "    BANK_OVERTOPPED: over the %s wall by %.3f m at station %.1f m", ta_side_name(e->side), e->by_m,
+                e->station_m);
+    else
+        fprintf(out, "    AIRBORNE: leaves the ice at station %.1f m", e->station_m);
+    if (e->section < 0)
+        fputs(", the nominal ride\n", out);
+    else
+        fprintf(out, ", a ride of the envelope of section %s\n", a->track->sections[e->section].id);
+}
+
+void ride_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r)
+{
+    if (!a->has_ride)
+        return;
+    const ta_ride_result *n = &a->ride;
+    fprintf(out, "\n  the ride over the track surface (doc/physics.md section 10; entry envelope: window %g m, lateral "
+                 "offset +-%g m, steering +-%g m/s, contact window %g m):\n",
+            r->ride.window_m, r->ride.lateral_offset_m, r->ride.steering_speed_mps, r->ride.contact_window_m);
+    fprintf(out, "    nominal ride (from the start at lateral 0, the fastest end of the speed_model): ends %s at "
+                 "station %.1f m, %zu contacts\n",
+            ta_ride_end_name(n->end), n->end_station_m, n->n_contacts);
+    for (size_t i = 0; i < n->n_banks; i++) {
+        const ta_ride_bank *b = &n->banks[i];
+        fprintf(out, "    bank %s %.1f-%.1f m: highest %.2f m (station %.1f m) of a %.2f m wall\n", ta_side_name(b->side),
+                b->from_m, b->to_m, b->max_height_m, b->max_height_station_m, b->wall_height_m);
+    }
+    for (size_t i = 0; i < n->n_contacts; i++) {
+        const ta_ride_contact *c = &n->contacts[i];
+        fprintf(out, "    contact %s wall at station %.1f m: %.2f deg at %.2f m/s\n", ta_side_name(c->side),
+                c->station_m, c->entry_angle_deg, c->speed_mps);
+    }
+    for (size_t i = 0; i < a->n_ride_events; i++)
+        event_text(out, a, &a->ride_events[i]);
+}
+
+/* ------------------------------------------------------------------ figures */
+
+const char *ride_report_caption(ta_track_fig_kind kind)
+{
+    switch (kind) {
+    case TA_TRACK_FIG_PLAN:
+        return "Plan view of the centreline and the nominal ride's line (the speed model's fastest end, from the "
+               "start at lateral 0); the line's offset from the centreline is drawn 20 times larger than it is, so "
+               "that it can be seen at the scale of the track.";
+    case TA_TRACK_FIG_WALLS:
+        return "Height the nominal ride reaches on each wall against station (above the floor line; 0 on the "
+               "floor), with each wall's height: where the line touches its wall's top, the ride goes over.";
+    case TA_TRACK_FIG_ENTRY:
+        return "Each section's worst computed entry angle (the worst contact of its ride envelope) against its "
+               "critical angle, at the sections' stations: a section is contained while its computed angle stays "
+               "below its critical angle.";
+    default:
+        return speed_report_caption(kind);
+    }
+}
+
+/* Signed plan curvature at s: left positive (ta_centreline_curvature is 1/R). */
+static double signed_curvature(const ta_centreline *c, double s)
+{
+    double k = ta_centreline_curvature(c, s);
+    for (size_t i = 0; i < c->n_curves; i++) {
+        const ta_curve *cv = &c->curves[i];
+        if (s >= cv->start_m && s <= cv->start_m + cv->length_m)
+            return cv->direction == TA_CURVE_RIGHT ? -k : k;
+    }
+    return k;
+}
+
+typedef struct {
+    double s0, step;
+    size_t n;
+    double *x, *y, *psi; /* n points each, at s0 + i step */
+} plan;
+
+static int plan_build(const ta_centreline *c, plan *p)
+{
+    double s0 = c->grade[0].station_m, s1 = c->grade[c->n_grade - 1].station_m;
+    p->s0 = s0;
+    p->step = PLAN_STEP_M;
+    p->n = (size_t)ceil((s1 - s0) / PLAN_STEP_M) + 1;
+    p->x = malloc(3 * p->n * sizeof *p->x);
+    if (!p->x)
+        return -1;
+    p->y = p->x + p->n;
+    p->psi = p->y + p->n;
+    p->x[0] = p->y[0] = p->psi[0] = 0.0;
+    for (size_t i = 1; i < p->n; i++) {
+        double a = s0 + (double)(i - 1) * PLAN_STEP_M, b = fmin(s0 + (double)i * PLAN_STEP_M, s1), h = b - a;
+        double m = 0.5 * (a + b);
+        double psi_m = p->psi[i - 1] + 0.5 * h * signed_curvature(c, a);
+        double ct = cos(atan(ta_centreline_grade(c, m) / 100.0));
+        p->x[i] = p->x[i - 1] + h * ct * cos(psi_m);
+        p->y[i] = p->y[i - 1] + h * ct * sin(psi_m);
+        p->psi[i] = p->psi[i - 1] + h * signed_curvature(c, m);
+    }
+    return 0;
+}
+
+/* The plan position of station s, lateral q (left positive). */
+static void plan_at(const plan *p, double s, double q, double *x, double *y)
+{
+    double f = (s - p->s0) / p->step;
+    size_t i = f <= 0 ? 0 : (size_t)f;
+    if (i >= p->n - 1)
+        i = p->n > 1 ? p->n - 2 : 0;
+    double w = p->n > 1 ? f - (double)i : 0.0;
+    w = w < 0 ? 0 : w > 1 ? 1 : w;
+    size_t j = p->n > 1 ? i + 1 : i;
+    double cx = p->x[i] + w * (p->x[j] - p->x[i]), cy = p->y[i] + w * (p->y[j] - p->y[i]);
+    double psi = p->psi[i] + w * (p->psi[j] - p->psi[i]);
+    *x = cx - q * sin(psi);
+    *y = cy + q * cos(psi);
+}
+
+static void plan_svg(FILE *out, const ta_track_audit *a, svg_plot *pl)
+{
+    const ta_track *t = a->track;
+    const ta_ride_result *r = &a->ride;
+    plan p;
+    if (plan_build(&t->centreline, &p) != 0)
+        return;
+    size_t nc = p.n, nr = r->n_samples;
+    double *mem = malloc((2 * nc + 2 * nr + 2 * 4 + 1) * sizeof *mem);
+    if (!mem) {
+        free(p.x);
+        return;
+    }
+    double *cx = mem, *cy = cx + nc, *rx = cy + nc, *ry = rx + nr;
+    memcpy(cx, p.x, nc * sizeof *cx);
+    memcpy(cy, p.y, nc * sizeof *cy);
+    for (size_t i = 0; i < nr; i++)
+        plan_at(&p, r->samples[i].station_m, PLAN_LATERAL_SCALE * r->samples[i].lateral_m, &rx[i], &ry[i]);
+    pl->title = "Plan view with the nominal ride";
+    pl->x_label = "east (m, from the start)";
+    pl->y_label = "north (m)";
+    pl->equal_aspect = true;
+    pl->series[pl->n_series++] = (svg_series){cx, cy, nc, "centreline", 5};
+    pl->series[pl->n_series++] =
+        (svg_series){rx, ry, nr, "nominal ride's line (its offset from the centreline x 20)", 0};
+    static char notes[2][64], labels[2][160];
+    double sx, sy, ex, ey;
+    plan_at(&p, p.s0, 0.0, &sx, &sy);
+    snprintf(notes[0], sizeof notes[0], "start");
+    snprintf(labels[0], sizeof labels[0], "start, station %.0f m", p.s0);
+    pl->marks[pl->n_marks++] = (svg_mark){sx, sy, notes[0], labels[0]};
+    plan_at(&p, r->end_station_m, PLAN_LATERAL_SCALE * r->end_lateral_m, &ex, &ey);
+    snprintf(notes[1], sizeof notes[1], "%s", ta_ride_end_name(r->end));
+    snprintf(labels[1], sizeof labels[1], "the nominal ride ends (%s) at station %.1f m", ta_ride_end_name(r->end),
+             r->end_station_m);
+    pl->marks[pl->n_marks++] = (svg_mark){ex, ey, notes[1], labels[1]};
+    svg_plot_write(out, pl);
+    free(mem);
+    free(p.x);
+}
+
+static void walls_svg(FILE *out, const ta_track_audit *a, svg_plot *pl)
+{
+    const ta_track *t = a->track;
+    const ta_ride_result *r = &a->ride;
+    size_t n = r->n_samples;
+    double *mem = malloc((5 * n + 1) * sizeof *mem);
+    if (!mem)
+        return;
+    double *x = mem, *hl = x + n, *hr = hl + n, *wl = hr + n, *wr = wl + n;
+    for (size_t i = 0; i < n; i++) {
+        const ta_ride_sample *s = &r->samples[i];
+        ta_ride_wall w[2];
+        ta_ride_surface_at(&t->surface, s->station_m, w);
+        x[i] = s->station_m;
+        hl[i] = s->lateral_m > 0.0 ? s->height_m : 0.0;
+        hr[i] = s->lateral_m < 0.0 ? s->height_m : 0.0;
+        wl[i] = w[TA_SIDE_LEFT].height_m;
+        wr[i] = w[TA_SIDE_RIGHT].height_m;
+    }
+    pl->title = "Height on each wall along the nominal ride";
+    pl->x_label = "station along the centreline (m)";
+    pl->y_label = "height above the floor (m)";
+    pl->x_zero = pl->y_zero = true;
+    pl->series[pl->n_series++] = (svg_series){x, hl, n, "height reached on the left wall", 0};
+    pl->series[pl->n_series++] = (svg_series){x, hr, n, "height reached on the right wall", 1};
+    pl->series[pl->n_series++] = (svg_series){x, wl, n, "left wall's height", 2};
+    pl->series[pl->n_series++] = (svg_series){x, wr, n, "right wall's height", 3};
+    static char notes[4][64], labels[4][160];
+    for (size_t i = 0; i < a->n_ride_events && pl->n_marks < SVG_MAX_MARKS; i++) {
+        const ta_ride_event *e = &a->ride_events[i];
+        if (e->section >= 0 || e->kind != TA_RIDE_END_OVERTOPPED)
+            continue; /* the nominal ride's only: the envelopes' rides are not drawn */
+        ta_ride_wall w[2];
+        ta_ride_surface_at(&t->surface, e->station_m, w);
+        size_t m = pl->n_marks;
+        snprintf(notes[m], sizeof notes[m], "over by %.2f m", e->by_m);
+        snprintf(labels[m], sizeof labels[m], "over the %s wall at station %.1f m, by %.3f m", ta_side_name(e->side),
+                 e->station_m, e->by_m);
+        pl->marks[pl->n_marks++] = (svg_mark){e->station_m, w[e->side].height_m + e->by_m, notes[m], labels[m]};
+    }
+    svg_plot_write(out, pl);
+    free(mem);
+}
+
+static void entry_svg(FILE *out, const ta_track_audit *a, svg_plot *pl)
+{
+    const ta_track *t = a->track;
+    size_t n = a->n_findings;
+    double *mem = malloc((5 * n + 1) * sizeof *mem);
+    if (!mem)
+        return;
+    double *xw = mem, *yw = xw + n, *xc = yw + n, *yc = xc + n, *ticks = yc + n;
+    size_t nw = 0, ncr = 0, nt = 0;
+    for (size_t i = 0; i < t->n_sections; i++)
+        if (t->sections[i].has_station)
+            ticks[nt++] = t->sections[i].station_m;
+    for (size_t i = 0; i < n; i++) {
+        const ta_finding *f = &a->findings[i];
+        if (!f->has_computed_entry)
+            continue;
+        double st = f->section->station_m;
+        if (f->entry.reached) {
+            xw[nw] = st;
+            yw[nw++] = f->worst_angle_deg;
+        }
+        if (f->has_critical && !(f->flags & TA_FLAG_SQUARE_CORNER)) {
+            xc[ncr] = st;
+            yc[ncr++] = f->critical_angle_deg;
+        }
+    }
+    pl->title = "Worst computed entry angle and critical angle";
+    pl->x_label = "station along the centreline (m)";
+    pl->y_label = "angle (deg)";
+    pl->x_zero = pl->y_zero = true;
+    pl->tick_x = ticks;
+    pl->n_ticks = nt;
+    pl->ticks_label = "sections at their stations (numbered in file order)";
+    pl->points = 3u; /* values per section, not curves */
+    pl->series[pl->n_series++] = (svg_series){xw, yw, nw, "worst computed entry angle (the ride envelope)", 0};
+    pl->series[pl->n_series++] = (svg_series){xc, yc, ncr, "critical angle (the flight reaches the exit wall)", 1};
+    svg_plot_write(out, pl);
+    free(mem);
+}
+
+void track_figure_svg(FILE *out, const ta_track_audit *a, const ta_rules *r, ta_track_fig_kind kind, const char *id,
+                      int standalone)
+{
+    if (kind == TA_TRACK_FIG_SPEED || kind == TA_TRACK_FIG_LOAD) {
+        speed_report_svg(out, a, r, kind, id, standalone);
+        return;
+    }
+    if (!a->has_ride)
+        return;
+    svg_plot pl;
+    memset(&pl, 0, sizeof pl);
+    pl.id = id;
+    pl.standalone = standalone != 0;
+    if (kind == TA_TRACK_FIG_PLAN)
+        plan_svg(out, a, &pl);
+    else if (kind == TA_TRACK_FIG_WALLS)
+        walls_svg(out, a, &pl);
+    else if (kind == TA_TRACK_FIG_ENTRY)
+        entry_svg(out, a, &pl);
+}

@@ -1,0 +1,40 @@
+/*
+ * ride_report.h - the ride (rules entry_angles: computed; doc/physics.md
+ * section 10) in the audit reports: a section's computed entry and the
+ * track's nominal ride and events in JSON and text, and the ride's three
+ * figures (plan, walls, entry) for HTML and Markdown (internal to src/report/).
+ * Writers only: the audit computed everything shown (ta_track_audit.ride,
+ * ride_events, ta_finding.entry).
+ */
+#ifndef TA_RIDE_REPORT_H
+#define TA_RIDE_REPORT_H
+
+#include <stdio.h>
+
+#include "ta_audit.h"
+#include "ta_document.h"
+
+/* `"computed_entry": {...} | null,` of a section object; in prefixes the line. */
+void ride_entry_json(FILE *out, const ta_finding *f, const char *in);
+
+/* `"ride": {...} | null,` of a track object. */
+void ride_report_json(FILE *out, const ta_track_audit *a, const char *in);
+
+/* The text report's block on the ride (nothing without one). */
+void ride_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r);
+
+/* The margin of the worst computed angle to the critical angle, in degrees, as
+ * the tables show it: "+2.31", ">23.50" (no critical angle up to the search's
+ * end), "-" (not reached, or no computed entry). */
+void ride_margin_text(char *buf, size_t len, const ta_finding *f);
+/* The worst computed angle as the tables show it: "5.12", "not reached", "stated" (no station). */
+void ride_angle_text(char *buf, size_t len, const ta_finding *f);
+
+/* Any track figure as SVG (speed and load: speed_report_svg; the ride's: here). */
+void track_figure_svg(FILE *out, const ta_track_audit *a, const ta_rules *r, ta_track_fig_kind kind, const char *id,
+                      int standalone);
+
+/* One-line caption of a ride figure (plain text). */
+const char *ride_report_caption(ta_track_fig_kind kind);
+
+#endif
