@@ -148,8 +148,11 @@ void doc_flag_advice(FILE *out, const ta_finding *f, const ta_section_figures *f
     if (flag == TA_FLAG_PARTICLE_UPPER_BOUND)
         fprintf(out, " (r = %.3f m%s, below %.2f m)", f->section->fillet_radius_m,
                 f->section->profile ? ", fitted" : "", TA_PARTICLE_MIN_RADIUS_M);
-    if (flag == TA_FLAG_SQUARE_CORNER)
+    if (flag == TA_FLAG_SQUARE_CORNER && !(f->flags & TA_FLAG_NOT_REACHED))
         fprintf(out, " (%.1f m/s, equivalent to a %.2f m fall)", f->lateral_impact_speed_mps, f->impact_fall_height_m);
+    if (flag == TA_FLAG_NOT_REACHED)
+        fprintf(out, " (basis: %d rides of the envelope box, none touching the %s wall within the contact window of "
+                     "station %.1f m)", f->entry.rides, ta_side_name(f->entry_side), f->section->station_m);
     if (flag == TA_FLAG_SQUARE_CORNER && f->section->fillet_radius_m > 0.0)
         fprintf(out, "; its %s rounding of r = %.3f m is within the rules' square-corner radius, so no fillet",
                 f->section->profile ? "measured" : "declared", f->section->fillet_radius_m);

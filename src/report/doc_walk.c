@@ -24,6 +24,7 @@
 
 #include "doc_common.h"
 #include "doc_markup.h"
+#include "ride_report.h"
 #include "speed_report.h"
 #include "ta_search.h"
 #include "ta_solver.h"
@@ -165,9 +166,21 @@ static void doc_rules(const walk *w)
         w_printf(w, " %s what-if scale %.3g", sym(w, DOC_TIMES), run->speed_scale);
     w_key_end(w, T);
 
-    w_key(w, T, "entry-angle envelope");
-    w_printf(w, "%.2f%s%.2f deg", r->angle_min_deg, sym(w, DOC_DASH), r->angle_max_deg);
-    w_key_end(w, T);
+    if (r->entry_angles == TA_ENTRY_COMPUTED) {
+        w_key(w, T, "entry angles");
+        w_printf(w, "computed: the worst contact of each section's ride envelope (doc/physics.md section 10), its "
+                    "angle and speed; rides start %g m before the section from the nominal ride, lateral offset %s%g m, "
+                    "steering %s%g m/s, friction and drag area over the speed model's ranges; contacts within %g m "
+                    "count. Sections without a station: %.2f%s%.2f deg",
+                 r->ride.window_m, sym(w, DOC_PLUSMINUS), r->ride.lateral_offset_m, sym(w, DOC_PLUSMINUS),
+                 r->ride.steering_speed_mps, r->ride.contact_window_m, r->angle_min_deg, sym(w, DOC_DASH),
+                 r->angle_max_deg);
+        w_key_end(w, T);
+    } else {
+        w_key(w, T, "entry-angle envelope");
+        w_printf(w, "%.2f%s%.2f deg", r->angle_min_deg, sym(w, DOC_DASH), r->angle_max_deg);
+        w_key_end(w, T);
+    }
 
     w_key(w, T, "containment");
     if (r->criterion == TA_CRITERION_ZENITH)
@@ -254,7 +267,18 @@ static void doc_summary(const walk *w)
         {"worst h_z (m)", DOC_CELL_NUM}, {"at (deg)", DOC_CELL_NUM}, {"exit wall (m)", DOC_CELL_NUM},
         {"wall needed (m)", DOC_CELL_NUM}, {"flags", DOC_CELL_TEXT},
     };
-    m->table(w->out, cols, sizeof cols / sizeof cols[0]);
+    /* computed entry angles: the computed angle beside the critical one, and the margin between */
+    static const doc_column ccols[] = {
+        {"#", DOC_CELL_NUM}, {"verdict", DOC_CELL_TEXT}, {"track", DOC_CELL_TEXT}, {"turn", DOC_CELL_TEXT},
+        {"section", DOC_CELL_TEXT}, {"speed (m/s)", DOC_CELL_NUM}, {"computed entry angle (deg)", DOC_CELL_NUM},
+        {"critical angle (deg)", DOC_CELL_NUM}, {"margin (deg)", DOC_CELL_NUM}, {"worst h_z (m)", DOC_CELL_NUM},
+        {"exit wall (m)", DOC_CELL_NUM}, {"wall needed (m)", DOC_CELL_NUM}, {"flags", DOC_CELL_TEXT},
+    };
+    const bool computed = run->rules->entry_angles == TA_ENTRY_COMPUTED;
+    if (computed)
+        m->table(w->out, ccols, sizeof ccols / sizeof ccols[0]);
+    else
+        m->table(w->out, cols, sizeof cols / sizeof cols[0]);
     for (size_t i = 0; i < run->n_tracks; i++) {
         const ta_track_audit *a = &run->tracks[i];
         size_t off = ta_doc_section_offset(w->doc, i);
@@ -284,15 +308,36 @@ static void doc_summary(const walk *w)
             w_cell(w, DOC_CELL_NUM);
             w_printf(w, "%.2f", f->speed_mps);
             w_cell_end(w);
-            w_cell(w, DOC_CELL_NUM);
-            critical_cell(w, f);
-            w_cell_end(w);
-            const double nums[] = {f->worst_zenith_height_m, f->worst_angle_deg, f->exit_wall_height_m,
-                                   f->required_wall_height_m};
-            for (int c = 0; c < 4; c++) {
+            if (computed) {
+                char angle[32], margin[32];
+                ride_angle_text(angle, sizeof angle, f);
+                ride_margin_text(margin, sizeof margin, f);
                 w_cell(w, DOC_CELL_NUM);
-                w_printf(w, c == 0 ? "%.3f" : "%.2f", nums[c]);
+                w_put(w, angle);
                 w_cell_end(w);
+                w_cell(w, DOC_CELL_NUM);
+                critical_cell(w, f);
+                w_cell_end(w);
+                w_cell(w, DOC_CELL_NUM);
+                w_put(w, margin);
+                w_cell_end(w);
+                const double cn[] = {f->worst_zenith_height_m, f->exit_wall_height_m, f->required_wall_height_m};
+                for (int c = 0; c < 3; c++) {
+                    w_cell(w, DOC_CELL_NUM);
+                    w_printf(w, c == 0 ? "%.3f" : "%.2f", cn[c]);
+                    w_cell_end(w);
+                }
+            } else {
+                w_cell(w, DOC_CELL_NUM);
+                critical_cell(w, f);
+                w_cell_end(w);
+                const double nums[] = {f->worst_zenith_height_m, f->worst_angle_deg, f->exit_wall_height_m,
+                                       f->required_wall_height_m};
+                for (int c = 0; c < 4; c++) {
+                    w_cell(w, DOC_CELL_NUM);
+                    w_printf(w, c == 0 ? "%.3f" : "%.2f", nums[c]);
+                    w_cell_end(w);
+                }
             }
             w_cell(w, DOC_CELL_TEXT);
             w_flags(w, f->flags);
@@ -377,13 +422,45 @@ static void part_results(const walk *w)
     const doc_kv L = DOC_KV_LIST;
     w_heading(w, 4, NULL, "Results");
     w_kv_begin(w, L);
-    if (f->flags & TA_FLAG_SQUARE_CORNER) {
+    if (f->has_computed_entry) {
+        const ta_ride_envelope *e = &f->entry;
+        w_key(w, L, "computed entry");
+        if (e->reached) {
+            w_printf(w, "worst contact %.2f deg at %.2f m/s on the %s wall at station %.1f m (section at %.1f m); from "
+                        "lateral offset %+.3f m and lateral speed %+.3f m/s, friction %.4g, drag area %.4g m^2; %d rides",
+                     e->worst_angle_deg, e->speed_mps, ta_side_name(f->entry_side), e->station_m,
+                     f->section->station_m, e->lateral_offset_m, e->lateral_speed_mps, e->friction_coeff,
+                     e->drag_area_m2, e->rides);
+            if (!(f->flags & TA_FLAG_SQUARE_CORNER)) {
+                char margin[32];
+                ride_margin_text(margin, sizeof margin, f);
+                w_printf(w, "; margin to the critical angle %s deg", margin);
+            }
+        } else {
+            w_printf(w, "not reached: no ride of %d touches the %s wall within %g m of station %.1f m", e->rides,
+                     ta_side_name(f->entry_side), r->ride.contact_window_m, f->section->station_m);
+        }
+        w_key_end(w, L);
+    }
+    if (f->flags & TA_FLAG_NOT_REACHED) {
+        w_key(w, L, "speed");
+        w_printf(w, "%.2f m/s (the rules' basis: the critical angle below is for information)", f->speed_mps);
+        w_key_end(w, L);
+        w_key(w, L, "critical angle");
+        if (f->flags & TA_FLAG_SQUARE_CORNER)
+            w_put(w, "none (square corner)");
+        else if (f->has_critical)
+            w_printf(w, "%.2f deg", f->critical_angle_deg);
+        else
+            w_printf(w, "none up to %.0f deg", f->critical_search_max_deg);
+        w_key_end(w, L);
+    } else if (f->flags & TA_FLAG_SQUARE_CORNER) {
         w_key(w, L, "fillet");
         w_put(w, "none (square corner): nothing is launched; the wall's impulse is horizontal");
         w_key_end(w, L);
         w_key(w, L, "lateral impact speed");
-        w_printf(w, "%.2f m/s at %.2f deg, the envelope's largest angle", f->lateral_impact_speed_mps,
-                 r->angle_max_deg);
+        w_printf(w, "%.2f m/s at %.2f deg, %s", f->lateral_impact_speed_mps, f->angle_hi_deg,
+                 f->has_computed_entry ? "the computed entry angle" : "the envelope's largest angle");
         w_key_end(w, L);
         w_key(w, L, "equivalent fall height");
         w_printf(w, "%.2f m", f->impact_fall_height_m);
@@ -400,7 +477,7 @@ static void part_results(const walk *w)
         else
             w_printf(w, "none up to %.0f deg: the exit wall is never reached", f->critical_search_max_deg);
         w_key_end(w, L);
-        w_key(w, L, "worst in the envelope");
+        w_key(w, L, f->has_computed_entry ? "at the computed entry" : "worst in the envelope");
         w_printf(w, "h_z %.3f m at %.2f deg (%s, contact %.1f ms, vertical launch speed %.2f m/s, zenith after "
                     "%.2f s and %.1f m)",
                  f->worst_zenith_height_m, f->worst_angle_deg, ta_event_text(s->event), 1e3 * s->contact_time_s,
@@ -861,6 +938,66 @@ static void track_speed(const walk *w, size_t track)
     w_put(w, m->figures.close);
 }
 
+/* The ride over the track surface (computed entry angles, doc/physics.md
+ * section 10): the nominal ride, what the rides saw, and the three figures. */
+static void track_ride(const walk *w, size_t track)
+{
+    const doc_markup *m = w->m;
+    const ta_track_audit *a = &w->doc->run->tracks[track];
+    if (!a->has_ride)
+        return;
+    const ta_ride_result *n = &a->ride;
+    const doc_kv L = DOC_KV_LIST;
+    w_heading(w, 3, NULL, "The ride over the track surface");
+    w_put(w, m->para.open);
+    w_put(w, "A point mass ridden over the whole surface (doc/physics.md section 10): the centreline carrying "
+             "cross-sections of floor, corner arcs and walls. The nominal ride starts at the first station at "
+             "lateral 0, at the fastest end of the speed model; each section's entry envelope starts rides from "
+             "its state before the section.");
+    w_put(w, m->para.close);
+    w_kv_begin(w, L);
+    w_key(w, L, "nominal ride");
+    w_printf(w, "ends (%s) at station %.1f m; %zu contacts", ta_ride_end_name(n->end), n->end_station_m,
+             n->n_contacts);
+    w_key_end(w, L);
+    for (size_t i = 0; i < n->n_banks; i++) {
+        const ta_ride_bank *b = &n->banks[i];
+        w_key(w, L, "bank");
+        w_printf(w, "%s, stations %.1f%s%.1f m: highest %.2f m at station %.1f m, wall %.2f m", ta_side_name(b->side),
+                 b->from_m, sym(w, DOC_DASH), b->to_m, b->max_height_m, b->max_height_station_m, b->wall_height_m);
+        w_key_end(w, L);
+    }
+    for (size_t i = 0; i < a->n_ride_events; i++) {
+        const ta_ride_event *e = &a->ride_events[i];
+        w_key(w, L, e->kind == TA_RIDE_END_OVERTOPPED ? "over a wall" : "off the ice");
+        w_code(w, ta_flag_name(e->kind == TA_RIDE_END_OVERTOPPED ? TA_FLAG_BANK_OVERTOPPED : TA_FLAG_AIRBORNE));
+        if (e->kind == TA_RIDE_END_OVERTOPPED)
+            w_printf(w, ": the %s wall, by %.3f m, at station %.1f m", ta_side_name(e->side), e->by_m, e->station_m);
+        else
+            w_printf(w, ": at station %.1f m", e->station_m);
+        if (e->section < 0) {
+            w_put(w, ", the nominal ride");
+        } else {
+            w_put(w, ", a ride of the envelope of section ");
+            w_literal(w, a->track->sections[e->section].id);
+        }
+        w_put(w, " (the track fails): ");
+        w_put(w, ta_flag_advice(e->kind == TA_RIDE_END_OVERTOPPED ? TA_FLAG_BANK_OVERTOPPED : TA_FLAG_AIRBORNE));
+        w_key_end(w, L);
+    }
+    w_kv_end(w, L);
+    if (m->can_show_figures && !m->can_show_figures(w->doc)) {
+        w_put(w, m->para.open);
+        w_put(w, "(Figures are written beside the report when it goes to a file.)");
+        w_put(w, m->para.close);
+        return;
+    }
+    w_put(w, m->figures.open);
+    for (int kind = TA_TRACK_FIG_PLAN; kind <= TA_TRACK_FIG_ENTRY; kind++)
+        m->track_figure(w->out, w->doc, track, (ta_track_fig_kind)kind, ride_report_caption((ta_track_fig_kind)kind));
+    w_put(w, m->figures.close);
+}
+
 static void doc_tracks(const walk *w0)
 {
     const ta_audit_run *run = w0->doc->run;
@@ -891,6 +1028,7 @@ static void doc_tracks(const walk *w0)
             w_put(&w, m->list.close);
         }
         track_speed(&w, i);
+        track_ride(&w, i);
         size_t off = ta_doc_section_offset(w.doc, i);
         for (size_t k = 0; k < a->n_findings; k++) {
             w.track = i;
