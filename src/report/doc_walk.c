@@ -962,6 +962,8 @@ static void track_ride(const walk *w, size_t track)
     w_key_end(w, L);
     for (size_t i = 0; i < n->n_banks; i++) {
         const ta_ride_bank *b = &n->banks[i];
+        if (b->from_m > n->end_station_m)
+            continue; /* after the ride's end: not ridden */
         w_key(w, L, "bank");
         w_printf(w, "%s, stations %.1f%s%.1f m: highest %.2f m at station %.1f m, wall %.2f m", ta_side_name(b->side),
                  b->from_m, sym(w, DOC_DASH), b->to_m, b->max_height_m, b->max_height_station_m, b->wall_height_m);

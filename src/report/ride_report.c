@@ -19,6 +19,7 @@
 #include "ta_report.h"
 
 #define PLAN_STEP_M 0.5
+#define PLAN_DRAW_EVERY 4        /* plan points drawn: every 2 m */
 #define PLAN_LATERAL_SCALE 20.0 /* the ride line's offset from the centreline, exaggerated to be seen */
 
 /* ------------------------------------------------------------------ JSON */
@@ -161,6 +162,8 @@ void ride_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r)
             ta_ride_end_name(n->end), n->end_station_m, n->n_contacts);
     for (size_t i = 0; i < n->n_banks; i++) {
         const ta_ride_bank *b = &n->banks[i];
+        if (b->from_m > n->end_station_m)
+            continue; /* after the ride's end: not ridden */
         fprintf(out, "    bank %s %.1f-%.1f m: highest %.2f m (station %.1f m) of a %.2f m wall\n", ta_side_name(b->side),
                 b->from_m, b->to_m, b->max_height_m, b->max_height_station_m, b->wall_height_m);
     }
@@ -259,15 +262,24 @@ static void plan_svg(FILE *out, const ta_track_audit *a, svg_plot *pl)
     plan p;
     if (plan_build(&t->centreline, &p) != 0)
         return;
-    size_t nc = p.n, nr = r->n_samples;
+    /* the centreline drawn every PLAN_DRAW_EVERY steps (2 m) and at its end */
+    size_t nc = (p.n + PLAN_DRAW_EVERY - 1) / PLAN_DRAW_EVERY + 1, nr = r->n_samples;
     double *mem = malloc((2 * nc + 2 * nr + 2 * 4 + 1) * sizeof *mem);
     if (!mem) {
         free(p.x);
         return;
     }
     double *cx = mem, *cy = cx + nc, *rx = cy + nc, *ry = rx + nr;
-    memcpy(cx, p.x, nc * sizeof *cx);
-    memcpy(cy, p.y, nc * sizeof *cy);
+    size_t k = 0;
+    for (size_t i = 0; i < p.n; i += PLAN_DRAW_EVERY, k++) {
+        cx[k] = p.x[i];
+        cy[k] = p.y[i];
+    }
+    if ((p.n - 1) % PLAN_DRAW_EVERY) {
+        cx[k] = p.x[p.n - 1];
+        cy[k++] = p.y[p.n - 1];
+    }
+    nc = k;
     for (size_t i = 0; i < nr; i++)
         plan_at(&p, r->samples[i].station_m, PLAN_LATERAL_SCALE * r->samples[i].lateral_m, &rx[i], &ry[i]);
     pl->title = "Plan view with the nominal ride";

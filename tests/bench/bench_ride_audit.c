@@ -1,0 +1,90 @@
+/*
+ * bench_ride_audit.c - cost of the audit with computed entry angles (issue 16).
+ *
+ *  1. tracks/example-design.yaml under rules/homologation.yaml (entry_angles:
+ *     computed: one nominal ride, one entry envelope per section with a
+ *     station, then the fillet checks at the computed contacts) on 2 threads:
+ *     median wall-clock and process CPU time over NRUNS runs, against the
+ *     issue's target of 2 s on 2 threads;
+ *  2. where it goes: each section's envelope alone (one thread, thread CPU
+ *     time) and its rides.
+ * Run from the project root (make bench does).
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+
+#include "bench_util.h"
+#include "ta_audit.h"
+#include "ta_model.h"
+
+enum { NRUNS = 3 };
+#define TARGET_S 2.0 /* issue 16: the example design under homologation rules, 2 threads */
+
+static double clock_s(clockid_t id)
+{
+    struct timespec ts;
+    clock_gettime(id, &ts);
+    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+}
+
+static int fail(const char *what, ta_diag_list *d)
+{
+    fprintf(stderr, "bench_ride_audit: %s\n", what);
+    ta_diag_print_all(stderr, d);
+    return 1;
+}
+
+int main(void)
+{
+    ta_diag_list diags;
+    ta_diag_init(&diags);
+    ta_track t;
+    ta_rules r;
+    if (ta_track_load("tracks/example-design.yaml", &t, &diags) != TA_OK ||
+        ta_rules_load("rules/homologation.yaml", &r, &diags) != TA_OK)
+        return fail("cannot load the example design or the homologation rules", &diags);
+    ta_sim *sim = ta_sim_create(NULL, NULL, 0);
+    ta_audit_options opts;
+    ta_audit_options_defaults(&opts);
+    opts.threads = 2;
+    double wall[NRUNS], cpu[NRUNS];
+    size_t pass = 0, fail_n = 0;
+    for (int k = 0; k < NRUNS; k++) {
+        double w0 = clock_s(CLOCK_MONOTONIC), c0 = clock_s(CLOCK_PROCESS_CPUTIME_ID);
+        ta_track_audit a;
+        if (ta_audit_track(sim, &t, &r, &opts, &a, &diags) != TA_OK)
+            return fail("the audit failed", &diags);
+        wall[k] = clock_s(CLOCK_MONOTONIC) - w0;
+        cpu[k] = clock_s(CLOCK_PROCESS_CPUTIME_ID) - c0;
+        pass = a.n_pass;
+        fail_n = a.n_fail;
+        ta_track_audit_free(&a);
+    }
+    qsort(wall, NRUNS, sizeof *wall, cmp_double);
+    qsort(cpu, NRUNS, sizeof *cpu, cmp_double);
+    printf("example design under rules/homologation.yaml (computed entry angles), 2 threads: median %.3f s wall, "
+           "%.3f s CPU over %d runs (target <= %.1f s: %s); %zu PASS, %zu FAIL\n",
+           wall[NRUNS / 2], cpu[NRUNS / 2], NRUNS, TARGET_S, wall[NRUNS / 2] <= TARGET_S ? "met" : "NOT MET", pass,
+           fail_n);
+
+    for (size_t i = 0; i < t.n_sections; i++) {
+        const ta_section *s = &t.sections[i];
+        if (!s->has_station || !s->has_side)
+            continue;
+        ta_ride_envelope e;
+        char msg[256];
+        double c0 = clock_s(CLOCK_THREAD_CPUTIME_ID);
+        if (ta_audit_entry_envelope(&t, s, &r, &e, msg, sizeof msg) != TA_OK) {
+            fprintf(stderr, "bench_ride_audit: envelope of %s: %s\n", s->id, msg);
+            return 1;
+        }
+        printf("  envelope of %-18s %s wall at %6.1f m: %.3f s CPU, %d rides, %s\n", s->id, ta_side_name(s->side),
+               s->station_m, clock_s(CLOCK_THREAD_CPUTIME_ID) - c0, e.rides, e.reached ? "reached" : "not reached");
+    }
+    ta_sim_free(sim);
+    ta_track_free(&t);
+    ta_rules_free(&r);
+    ta_diag_free(&diags);
+    return 0;
+}
