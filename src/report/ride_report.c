@@ -353,11 +353,11 @@ static void entry_svg(FILE *out, const ta_track_audit *a, svg_plot *pl)
 {
     const ta_track *t = a->track;
     size_t n = a->n_findings;
-    double *mem = malloc((5 * n + 1) * sizeof *mem);
+    double *mem = malloc((7 * n + 1) * sizeof *mem);
     if (!mem)
         return;
-    double *xw = mem, *yw = xw + n, *xc = yw + n, *yc = xc + n, *ticks = yc + n;
-    size_t nw = 0, ncr = 0, nt = 0;
+    double *xw = mem, *yw = xw + n, *xc = yw + n, *yc = xc + n, *ticks = yc + n, *xn = ticks + n, *yn = xn + n;
+    size_t nw = 0, ncr = 0, nt = 0, nn = 0;
     for (size_t i = 0; i < t->n_sections; i++)
         if (t->sections[i].has_station)
             ticks[nt++] = t->sections[i].station_m;
@@ -369,6 +369,9 @@ static void entry_svg(FILE *out, const ta_track_audit *a, svg_plot *pl)
         if (f->entry.reached) {
             xw[nw] = st;
             yw[nw++] = f->worst_angle_deg;
+        } else {
+            xn[nn] = st;
+            yn[nn++] = 0.0;
         }
         if (f->has_critical && !(f->flags & TA_FLAG_SQUARE_CORNER)) {
             xc[ncr] = st;
@@ -385,6 +388,10 @@ static void entry_svg(FILE *out, const ta_track_audit *a, svg_plot *pl)
     pl->points = 3u; /* values per section, not curves */
     pl->series[pl->n_series++] = (svg_series){xw, yw, nw, "worst computed entry angle (the ride envelope)", 0};
     pl->series[pl->n_series++] = (svg_series){xc, yc, ncr, "critical angle (the flight reaches the exit wall)", 1};
+    if (nn) {
+        pl->points |= 4u;
+        pl->series[pl->n_series++] = (svg_series){xn, yn, nn, "not reached: no ride meets the wall (drawn at 0)", 2};
+    }
     svg_plot_write(out, pl);
     free(mem);
 }

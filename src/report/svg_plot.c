@@ -211,17 +211,21 @@ static void text_at(FILE *out, double x, double y, const char *anchor, const cha
     fputs("</text>\n", out);
 }
 
-/* A point of a points-only series: its style's colour, a shape of its own. */
+/* A point of a points-only series: its style's colour and a shape by style
+ * (circle, square, diamond), so that no two series differ by colour alone. */
 static void series_marker(FILE *out, int style, double x, double y)
 {
     int s = style >= 0 && style < SVG_STYLES ? style : 0;
     fputs("<path d=\"", out);
-    if (s % 2 == 0) {
+    if (s % 3 == 0) {
         fputs("M", out); num(out, x - 4.5, 2); fputc(',', out); num(out, y, 2);
         fputs("a4.5,4.5 0 1,0 9,0a4.5,4.5 0 1,0 -9,0z", out);
-    } else {
+    } else if (s % 3 == 1) {
         fputs("M", out); num(out, x - 4, 2); fputc(',', out); num(out, y - 4, 2);
         fputs("h8v8h-8z", out);
+    } else {
+        fputs("M", out); num(out, x, 2); fputc(',', out); num(out, y - 5.5, 2);
+        fputs("l5.5,5.5l-5.5,5.5l-5.5,-5.5z", out);
     }
     fprintf(out, "\" fill=\"%s\" stroke=\"#ffffff\" stroke-width=\"1\"/>\n", STYLE[s].colour);
 }
