@@ -39,8 +39,8 @@ static const struct {
      "the fillet is smaller than the few centimetres at which the particle model predicts: its zenith height "
      "is an upper bound, not a prediction; a square corner (r = 0) launches nothing, and the truth lies between"},
     {TA_FLAG_NOT_REACHED, "NOT_REACHED",
-     "no ride of the envelope meets this wall here: nothing is launched; keep the fillet as built and audit it "
-     "again when the design of the curves before it changes"},
+     "no ride of the envelope meets this wall here, so nothing is launched from it; audit it again when the "
+     "curves before it change"},
     {TA_FLAG_BANK_OVERTOPPED, "BANK_OVERTOPPED",
      "a ride goes over a wall: raise the wall where shown, or open the curve's radius or bank so that the line "
      "stays lower"},
@@ -300,6 +300,14 @@ static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_section 
             return cst;
         f->angle_hi_deg = f->angle_lo_deg;
         speed = f->entry.speed_mps * r->speed_factor * opts->speed_scale;
+        const double max_speed = opts->sensitivity ? TA_SENS_MAX_SPEED_MPS : TA_MAX_SPEED_MPS;
+        if (!(speed > 0.0 && speed <= max_speed)) {
+            ta_diag_add(diags, t->file, s->line, s->col, "",
+                        "section '%s': the computed contact's speed %.6g m/s (x factor %g x scale %g) is outside "
+                        "(0, %.6g] m/s, the simulator's range", s->id, speed, r->speed_factor, opts->speed_scale,
+                        max_speed);
+            return TA_ERR_INPUT;
+        }
     }
     f->speed_mps = speed;
     double s_lat = speed * sin(f->angle_hi_deg * DEG2RAD);
