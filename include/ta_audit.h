@@ -147,7 +147,8 @@ typedef struct {
     long section;                     /* the section whose envelope search saw it; -1: the nominal ride */
     double station_m;
     ta_side side;                     /* overtopped: which wall */
-    double by_m;                      /* overtopped: how far above the wall's top */
+    double by_m;                      /* overtopped: how far above the wall's top the sled would rise
+                                         (ta_ride_result.overtop_by_m: (dz/dt)^2 / 2g there) */
 } ta_ride_event;
 
 typedef struct {

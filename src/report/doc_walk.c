@@ -974,7 +974,8 @@ static void track_ride(const walk *w, size_t track)
         w_key(w, L, e->kind == TA_RIDE_END_OVERTOPPED ? "over a wall" : "off the ice");
         w_code(w, ta_flag_name(e->kind == TA_RIDE_END_OVERTOPPED ? TA_FLAG_BANK_OVERTOPPED : TA_FLAG_AIRBORNE));
         if (e->kind == TA_RIDE_END_OVERTOPPED)
-            w_printf(w, ": the %s wall, by %.3f m, at station %.1f m", ta_side_name(e->side), e->by_m, e->station_m);
+            w_printf(w, ": the %s wall at station %.1f m, rising %.3f m above its top", ta_side_name(e->side),
+                     e->station_m, e->by_m);
         else
             w_printf(w, ": at station %.1f m", e->station_m);
         if (e->section < 0) {

@@ -139,8 +139,8 @@ void ride_margin_text(char *buf, size_t len, const ta_finding *f)
 static void event_text(FILE *out, const ta_track_audit *a, const ta_ride_event *e)
 {
     if (e->kind == TA_RIDE_END_OVERTOPPED)
-        fprintf(out, "    BANK_OVERTOPPED: over the %s wall by %.3f m at station %.1f m", ta_side_name(e->side), e->by_m,
-                e->station_m);
+        fprintf(out, "    BANK_OVERTOPPED: over the %s wall at station %.1f m, rising %.3f m above its top",
+                ta_side_name(e->side), e->station_m, e->by_m);
     else
         fprintf(out, "    AIRBORNE: leaves the ice at station %.1f m", e->station_m);
     if (e->section < 0)
@@ -340,10 +340,10 @@ static void walls_svg(FILE *out, const ta_track_audit *a, svg_plot *pl)
         ta_ride_wall w[2];
         ta_ride_surface_at(&t->surface, e->station_m, w);
         size_t m = pl->n_marks;
-        snprintf(notes[m], sizeof notes[m], "over by %.2f m", e->by_m);
-        snprintf(labels[m], sizeof labels[m], "over the %s wall at station %.1f m, by %.3f m", ta_side_name(e->side),
-                 e->station_m, e->by_m);
-        pl->marks[pl->n_marks++] = (svg_mark){e->station_m, w[e->side].height_m + e->by_m, notes[m], labels[m]};
+        snprintf(notes[m], sizeof notes[m], "over the wall");
+        snprintf(labels[m], sizeof labels[m], "over the %s wall at station %.1f m, rising %.3f m above its top",
+                 ta_side_name(e->side), e->station_m, e->by_m);
+        pl->marks[pl->n_marks++] = (svg_mark){e->station_m, w[e->side].height_m, notes[m], labels[m]};
     }
     svg_plot_write(out, pl);
     free(mem);
