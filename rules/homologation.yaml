@@ -1,8 +1,9 @@
 # Pre-homologation review of a new track from its design alone: the audit speed
 # is the speed trackaudit predicts along the centreline (doc/physics.md section 9,
 # Mossner et al. 2011), not the designer's, and the track's top speed and curve
-# loads are held to the published limits.  Containment and the fillet policy are
-# those of rules/containment.yaml.
+# loads are held to the published limits.  The entry angle at each fillet is the
+# one the track's geometry produces (the ride, doc/physics.md section 10).
+# Containment and the fillet policy are those of rules/containment.yaml.
 #   - 37.5 m/s (135 km/h): the maximum speed the FIL set for new luge tracks (its
 #     instruction for Sochi), as doc/physics.md section 9 quotes it;
 #   - 4.5 g: the largest curve load, from national luge track rules based on the
@@ -22,6 +23,17 @@ speed:
 limits:
   max_speed: 37.5       # m/s = 135 km/h; FIL maximum for new luge tracks (for Sochi), doc/physics.md section 9
   max_g_load: 4.5       # N/(m g); national luge track rules based on the FIL's, doc/physics.md section 9
+# The entry angles come from the design itself (doc/physics.md section 10): each
+# section is checked at the worst contact of its ride envelope, the angle and
+# speed at which the track's own curves send sliders into that wall.  No source
+# gives the envelope's size: every number of the ride block is a judgement.
+entry_angles: computed
+ride:
+  window_m: 60              # m; judgement: the rides start 60 m before the section, about one curve and its exit
+  lateral_offset_m: 0.3     # m; judgement: a slider off the nominal line by up to a sled's half-width
+  steering_speed_mps: 0.5   # m/s; judgement: a steering input, a sideways speed a slider can give the sled
+  contact_window_m: 10      # m; judgement: a contact this close to the section's station is at its fillet
+# For sections without a station (none in the bundled tracks) the stated envelope:
 entry_angle_deg:
   min: 0.5              # deg; as rules/containment.yaml (assumed envelope of steering errors)
   max: 12.0             # deg; as rules/containment.yaml

@@ -106,9 +106,13 @@ check "homologation: track flags, predicted speed" py '
 import json, sys
 d = json.load(open(sys.argv[1]))
 t = d["tracks"][0]
-assert t["flags"] == ["G_LOAD_EXCEEDED", "DESIGN_SPEED_BELOW_PREDICTED"], t["flags"]
+assert t["flags"][:2] == ["G_LOAD_EXCEEDED", "DESIGN_SPEED_BELOW_PREDICTED"], t["flags"]
 sp = t["speed_prediction"]
-assert all(abs(s["speed_mps"] - sp["max_speed_mps"]) < 1e-9 for s in t["sections"])
+# the predicted maximum, but where the computed entry gives a contact: its speed
+for s in t["sections"]:
+    e = s["computed_entry"]
+    want = e["speed_mps"] if e and e["reached"] else sp["max_speed_mps"]
+    assert abs(s["speed_mps"] - want) < 1e-9, s["id"]
 assert sp["limits"]["max_speed_mps"] == 37.5 and sp["limits"]["max_g_load"] == 4.5
 assert sp["calibration"]["friction"] > 0
 ' "$tmp/h.json"

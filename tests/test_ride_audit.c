@@ -18,13 +18,25 @@
  *   - reports: computed_entry is null under stated and carries the envelope's
  *     numbers (written back exactly, %.10g) under computed; a section not
  *     reached has nulls for the contact and "reached": false; the margin is
- *     critical - computed angle; the text table shows both angles.
+ *     critical - computed angle; the text table shows both angles;
+ *   - the audit on a synthetic track (a straight, a left curve banked on the
+ *     right, a straight): a section placed at the nominal ride's first contact
+ *     gets a computed angle at least the nominal contact's (the box holds the
+ *     nominal ride: 1e-6 relative), and is simulated at that angle and the
+ *     contact's speed: h_z and the critical angle equal ta_zenith_at and
+ *     ta_critical_angle there exactly; a section in the first straight is
+ *     NOT_REACHED and passes: on a straight without curvature the lateral
+ *     position after t seconds is at most offset + steering x t (a straight
+ *     line), 0.05 + 0.05 x 7.2 s = 0.41 m < the toe at 0.7 m; 1 and 2 threads
+ *     give the same findings to the bit; under stated rules every
+ *     computed_entry is null.
  */
 #include <stdlib.h>
 #include <string.h>
 
 #include "ta_audit.h"
 #include "ta_report.h"
+#include "ta_search.h"
 #include "test_util.h"
 
 /* A track with a left curve over [100, 160] m and a right one over [200, 260] m. */
@@ -286,6 +298,173 @@ static void test_report_plumbing(void **state)
     ta_track_free(&t);
 }
 
+/* ---- the audit on a synthetic track ------------------------------------------------------ */
+
+static const char TRACK2[] =
+    "name: synthetic ride track\n"
+    "centreline:\n"
+    "  start_speed: 4.0\n"
+    "  grade: [[0.0, 10.0], [500.0, 10.0]]\n"
+    "  curves:\n"
+    "    - {start: 150.0, length: 80.0, radius: 60.0, direction: left, transition: 15.0}\n"
+    "speed_model: {friction: [0.003, 0.005], drag_area: [0.06, 0.10]}\n"
+    "turns:\n"
+    "  - name: \"1\"\n"
+    "    sections:\n"
+    "      - {id: exit, station: 300.0, side: left, turn_radius: 60, fillet_radius: 0.1, in_bend: false,\n"
+    "         exit_wall_height: 1.2}\n"
+    "      - {id: early, station: 100.0, side: left, turn_radius: 80, fillet_radius: 0.1, in_bend: false,\n"
+    "         exit_wall_height: 1.2}\n";
+
+static const char RULES2[] =
+    "name: computed, small box\n"
+    "speed: {basis: predicted_max}\n"
+    "entry_angle_deg: {min: 0.5, max: 12}\n"
+    "containment: {criterion: zenith}\n"
+    "fillets: {bend_inside_fillets: allowed}\n"
+    "entry_angles: computed\n"
+    "ride: {window_m: 60, lateral_offset_m: 0.05, steering_speed_mps: 0.05, contact_window_m: 10}\n";
+
+/* Fillets of 0.1 m and 1.5 m walls, a 2.5 m bank on the curve's outside
+ * (right), kept to the curve's end and blended out over the 50 m after it. */
+static ta_ride_cross_section XS2[] = {
+    {0.0, {{0.1, 1.5}, {0.1, 1.5}}, 0, 0},   {150.0, {{0.1, 1.5}, {0.1, 1.5}}, 0, 0},
+    {165.0, {{0.1, 1.5}, {2.5, 3.0}}, 0, 0}, {230.0, {{0.1, 1.5}, {2.5, 3.0}}, 0, 0},
+    {280.0, {{0.1, 1.5}, {0.1, 1.5}}, 0, 0},
+};
+
+static void load_track2(ta_track *t)
+{
+    ta_diag_list d;
+    ta_diag_init(&d);
+    ta_status st = ta_track_parse("synthetic-ride.yaml", TRACK2, strlen(TRACK2), t, &d);
+    if (st != TA_OK)
+        ta_diag_print_all(stderr, &d);
+    assert_int_equal(st, TA_OK);
+    ta_diag_free(&d);
+    t->has_surface = true;
+    t->surface.floor_width_m = 1.4;
+    t->surface.sections = XS2;
+    t->surface.n_sections = sizeof XS2 / sizeof XS2[0];
+}
+
+static void free_track2(ta_track *t)
+{
+    t->has_surface = false; /* the surface is static here */
+    memset(&t->surface, 0, sizeof t->surface);
+    ta_track_free(t);
+}
+
+static ta_status audit_with(ta_sim *sim, const ta_track *t, const ta_rules *r, int threads, ta_track_audit *a)
+{
+    ta_audit_options o;
+    ta_audit_options_defaults(&o);
+    o.sensitivity = false;
+    o.threads = threads;
+    ta_diag_list d;
+    ta_diag_init(&d);
+    ta_status st = ta_audit_track(sim, t, r, &o, a, &d);
+    if (st != TA_OK)
+        ta_diag_print_all(stderr, &d);
+    ta_diag_free(&d);
+    return st;
+}
+
+static void test_audit_synthetic(void **state)
+{
+    (void)state;
+    ta_track t;
+    ta_rules r;
+    load_track2(&t);
+    load_rules(RULES2, &r);
+    char msg[256];
+    /* the nominal ride's first contact after the curve: the exit section goes there */
+    ta_ride_result nom;
+    assert_int_equal(ta_audit_nominal_ride(&t, &nom, msg, sizeof msg), TA_OK);
+    const ta_ride_contact *c = NULL;
+    for (size_t i = 0; i < nom.n_contacts && !c; i++)
+        if (nom.contacts[i].station_m > 150.0)
+            c = &nom.contacts[i];
+    if (!c)
+        fail_msg("the synthetic track's nominal ride makes no contact after its curve (ends %s at %g m)",
+                 ta_ride_end_name(nom.end), nom.end_station_m);
+    t.sections[0].station_m = c->station_m;
+    t.sections[0].side = c->side;
+    const double nominal_angle = c->entry_angle_deg;
+    ta_ride_result_free(&nom);
+
+    ta_sim *sim = ta_sim_create(NULL, msg, sizeof msg);
+    assert_non_null(sim);
+    ta_track_audit a, b;
+    assert_int_equal(audit_with(sim, &t, &r, 1, &a), TA_OK);
+    assert_true(a.has_ride);
+    const ta_finding *fx = &a.findings[0], *fe = &a.findings[1];
+
+    assert_true(fx->has_computed_entry);
+    assert_true(fx->entry.reached);
+    if (!(fx->entry.worst_angle_deg >= nominal_angle * (1.0 - 1e-6)))
+        fail_msg("computed %.9g deg below the nominal ride's contact %.9g deg [the box holds the nominal ride]",
+                 fx->entry.worst_angle_deg, nominal_angle);
+    expect_near("angle tested", "the computed entry, at both ends", fx->angle_lo_deg, fx->entry.worst_angle_deg, 0.0);
+    expect_near("angle tested", "the computed entry, at both ends", fx->angle_hi_deg, fx->entry.worst_angle_deg, 0.0);
+    expect_near("speed", "the contact's, factor 1", fx->speed_mps, fx->entry.speed_mps, 0.0);
+    ta_sim_input in;
+    ta_audit_section_input(fx->section, &r, fx->speed_mps, &in);
+    ta_sim_result z;
+    assert_int_equal(ta_zenith_at(sim, &in, fx->entry.worst_angle_deg, &z), TA_OK);
+    expect_near("h_z", "ta_zenith_at at the computed contact", fx->worst_zenith_height_m, z.zenith_height_m, 0.0);
+    ta_critical cr;
+    assert_int_equal(ta_critical_angle(sim, &in, fx->exit_wall_height_m - r.margin_m, fx->critical_search_max_deg,
+                                       &cr, msg, sizeof msg), TA_OK);
+    assert_int_equal(fx->has_critical, cr.found);
+    if (cr.found)
+        expect_near("critical angle", "ta_critical_angle at the contact's speed", fx->critical_angle_deg,
+                    cr.angle_deg, 0.0);
+    assert_int_equal(fx->pass, fx->containment_margin_m > 0.0);
+
+    assert_true(fe->has_computed_entry);
+    assert_false(fe->entry.reached);
+    assert_true(fe->flags & TA_FLAG_NOT_REACHED);
+    assert_true(fe->pass);
+    assert_true(fe->entry.rides > 0);
+
+    /* 2 threads: the same findings to the bit */
+    assert_int_equal(audit_with(sim, &t, &r, 2, &b), TA_OK);
+    for (size_t i = 0; i < a.n_findings; i++) {
+        const ta_finding *p = &a.findings[i], *q = &b.findings[i];
+        assert_int_equal(p->flags, q->flags);
+        assert_memory_equal(&p->entry, &q->entry, sizeof p->entry);
+        assert_memory_equal(&p->worst_zenith_height_m, &q->worst_zenith_height_m, sizeof(double));
+        assert_memory_equal(&p->critical_angle_deg, &q->critical_angle_deg, sizeof(double));
+    }
+    assert_int_equal(a.flags, b.flags);
+    assert_int_equal(a.n_ride_events, b.n_ride_events);
+    ta_track_audit_free(&b);
+
+    /* stated: no computed entry, null in JSON */
+    ta_rules st;
+    load_rules(RULES_STATED, &st);
+    assert_int_equal(audit_with(sim, &t, &st, 1, &b), TA_OK);
+    assert_false(b.has_ride);
+    char *json = run_report(&st, &b, ta_write_audit_json);
+    const char *p = json;
+    int nulls = 0;
+    while ((p = strstr(p, "\"computed_entry\": null,")) != NULL) {
+        nulls++;
+        p++;
+    }
+    assert_int_equal(nulls, 2);
+    assert_non_null(strstr(json, "\"ride\": null"));
+    free(json);
+    ta_track_audit_free(&b);
+    ta_rules_free(&st);
+
+    ta_track_audit_free(&a);
+    ta_sim_free(sim);
+    ta_rules_free(&r);
+    free_track2(&t);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -293,6 +472,7 @@ int main(void)
         cmocka_unit_test(test_rules_entry),
         cmocka_unit_test(test_check_inputs),
         cmocka_unit_test(test_report_plumbing),
+        cmocka_unit_test(test_audit_synthetic),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

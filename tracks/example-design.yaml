@@ -156,14 +156,16 @@ turns:
   - name: "S1"
     sections:
       - id: s1-left
-        station: 320.0              # m along the centreline; illustrative
+        side: left                  # the left wall (its station lies in curve 4, whose inside is the right)
+        station: 310.0              # m; illustrative: where the ride meets the left wall of S1 (trackaudit ride)
         turn_radius: 80.0        # m; a near-straight transition, illustrative
         fillet_radius: 0.10      # m; the FIBT 2007 straight fillet (16.14)
         slope: 0.12              # rad; illustrative steep straight
         in_bend: false
         exit_wall_height: 2.8    # m; illustrative
       - id: s1-right
-        station: 340.0              # m along the centreline; illustrative
+        side: right                 # the right wall of the straight after curve 4
+        station: 375.0              # m; illustrative: where the ride meets the right wall after curve 4
         turn_radius: 80.0        # m; illustrative
         fillet_radius: 0.15      # m; illustrative, larger than the FIBT 10 cm
         slope: 0.12              # rad; illustrative
@@ -179,7 +181,7 @@ turns:
         in_bend: true
         exit_wall_height: 3.0    # m; illustrative
       - id: t2-exit-inside
-        station: 655.0              # m along the centreline; illustrative
+        station: 665.0              # m; illustrative: the end of curve 7, where the ride meets its inside wall
         turn_radius: 18.0        # m; illustrative
         fillet_radius: 0.0       # square corner
         slope: -0.05             # rad; illustrative
@@ -198,6 +200,7 @@ turns:
   - name: "outrun"
     sections:
       - id: outrun-left
+        side: left                  # the left wall (its station lies in the last curve, whose inside is the right)
         station: 1310.0             # m along the centreline; illustrative
         turn_radius: 60.0        # m; illustrative
         fillet_radius: 0.10      # m; illustrative
