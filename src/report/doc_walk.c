@@ -644,11 +644,16 @@ static void part_inputs(const walk *w)
     w_printf(w, "%s%.2f", pm, r->min_tol.speed_mps);
     w_cell_end(w);
     w_cell(w, DOC_CELL_TEXT);
-    w_printf(w, "%s (", ta_speed_basis_text(r->speed_basis));
-    w_code(w, ta_speed_basis_source(r->speed_basis));
-    w_put(w, " of ");
-    w_literal(w, w->t->file);
-    w_printf(w, ") %s %.3g (rules)", sym(w, DOC_TIMES), r->speed_factor);
+    if (f->has_computed_entry && f->entry.reached) {
+        w_printf(w, "the worst computed contact's speed, %.2f m/s (the ride envelope) %s %.3g (rules)", f->entry.speed_mps,
+                 sym(w, DOC_TIMES), r->speed_factor);
+    } else {
+        w_printf(w, "%s (", ta_speed_basis_text(r->speed_basis));
+        w_code(w, ta_speed_basis_source(r->speed_basis));
+        w_put(w, " of ");
+        w_literal(w, w->t->file);
+        w_printf(w, ") %s %.3g (rules)", sym(w, DOC_TIMES), r->speed_factor);
+    }
     if (run->speed_scale != 1.0)
         w_printf(w, " %s what-if %.3g", sym(w, DOC_TIMES), run->speed_scale);
     w_cell_end(w);
