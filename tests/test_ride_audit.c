@@ -19,6 +19,9 @@
  *     numbers (written back exactly, %.10g) under computed; a section not
  *     reached has nulls for the contact and "reached": false; the margin is
  *     critical - computed angle; the text table shows both angles;
+ *   - track flags: the nominal ride's end, then each envelope's overtopping and
+ *     leaving the ice in section order, each setting BANK_OVERTOPPED or
+ *     AIRBORNE (both fail the track), in JSON and text;
  *   - the audit on a synthetic track (a straight, a left curve banked on the
  *     right, a straight): a section placed at the nominal ride's first contact
  *     gets a computed angle at least the nominal contact's (the box holds the
@@ -298,6 +301,78 @@ static void test_report_plumbing(void **state)
     ta_track_free(&t);
 }
 
+/* ---- the track flags from what the rides saw ------------------------------------------------ */
+
+/* The nominal ride's end first, then each envelope in section order; each
+ * event sets its flag; a track without a ride has none (exact). */
+static void test_ride_events(void **state)
+{
+    (void)state;
+    ta_track t;
+    load_track(&t);
+    ta_rules r;
+    load_rules(RULES_COMPUTED, &r);
+    ta_finding f[3];
+    memset(f, 0, sizeof f);
+    for (int i = 0; i < 3; i++) {
+        f[i].section = &t.sections[i];
+        f[i].has_computed_entry = true;
+    }
+    f[0].entry.airborne = true;
+    f[0].entry.airborne_station_m = 150.5;
+    f[2].entry.overtopped = true;
+    f[2].entry.overtop_station_m = 240.25;
+    f[2].entry.overtop_side = TA_SIDE_LEFT;
+    f[2].entry.overtop_by_m = 0.75;
+    ta_track_audit a;
+    memset(&a, 0, sizeof a);
+    a.track = &t;
+    a.findings = f;
+    a.n_findings = 3;
+    assert_int_equal(ta_audit_ride_events(&a), TA_OK);
+    assert_int_equal(a.n_ride_events, 0); /* no ride: nothing */
+    assert_int_equal(a.flags, 0);
+
+    a.has_ride = true;
+    a.ride.end = TA_RIDE_END_OVERTOPPED;
+    a.ride.end_station_m = 120.0;
+    a.ride.end_side = TA_SIDE_RIGHT;
+    a.ride.overtop_by_m = 0.5;
+    assert_int_equal(ta_audit_ride_events(&a), TA_OK);
+    assert_int_equal(a.n_ride_events, 3);
+    assert_int_equal(a.flags, TA_FLAG_BANK_OVERTOPPED | TA_FLAG_AIRBORNE);
+    assert_true(ta_track_audit_passes(&a) == false);
+    const ta_ride_event *e = a.ride_events;
+    assert_int_equal(e[0].kind, TA_RIDE_END_OVERTOPPED);
+    assert_int_equal(e[0].section, -1);
+    assert_int_equal(e[0].side, TA_SIDE_RIGHT);
+    expect_near("nominal overtop", "the ride's end", e[0].station_m, 120.0, 0.0);
+    expect_near("nominal overtop by", "the ride's end", e[0].by_m, 0.5, 0.0);
+    assert_int_equal(e[1].kind, TA_RIDE_END_AIRBORNE);
+    assert_int_equal(e[1].section, 0);
+    expect_near("airborne", "section 0's envelope", e[1].station_m, 150.5, 0.0);
+    assert_int_equal(e[2].kind, TA_RIDE_END_OVERTOPPED);
+    assert_int_equal(e[2].section, 2);
+    assert_int_equal(e[2].side, TA_SIDE_LEFT);
+    expect_near("overtop by", "section 2's envelope", e[2].by_m, 0.75, 0.0);
+
+    a.n_pass = 3;
+    char *json = run_report(&r, &a, ta_write_audit_json);
+    assert_non_null(strstr(json, "{\"kind\": \"overtopped\", \"ride\": \"nominal\", \"station_m\": 120, "
+                                 "\"side\": \"right\", \"by_m\": 0.5}"));
+    assert_non_null(strstr(json, "{\"kind\": \"airborne\", \"ride\": {\"envelope_of\": \"in-left\"}, "
+                                 "\"station_m\": 150.5}"));
+    assert_non_null(strstr(json, "\"flags\": [\"BANK_OVERTOPPED\", \"AIRBORNE\"]"));
+    free(json);
+    char *text = run_report(&r, &a, ta_write_audit_text);
+    assert_non_null(strstr(text, "AIRBORNE: leaves the ice at station 150.5 m, a ride of the envelope of section in-left"));
+    assert_non_null(strstr(text, "track-level checks: FAIL BANK_OVERTOPPED AIRBORNE"));
+    free(text);
+    free(a.ride_events);
+    ta_rules_free(&r);
+    ta_track_free(&t);
+}
+
 /* ---- the audit on a synthetic track ------------------------------------------------------ */
 
 static const char TRACK2[] =
@@ -472,6 +547,7 @@ int main(void)
         cmocka_unit_test(test_rules_entry),
         cmocka_unit_test(test_check_inputs),
         cmocka_unit_test(test_report_plumbing),
+        cmocka_unit_test(test_ride_events),
         cmocka_unit_test(test_audit_synthetic),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
