@@ -440,6 +440,9 @@ static void part_results(const walk *w)
             w_printf(w, "not reached: no ride of %d touches the %s wall within %g m of station %.1f m", e->rides,
                      ta_side_name(f->entry_side), r->ride.contact_window_m, f->section->station_m);
         }
+        if (!e->from_nominal)
+            w_put(w, " (the nominal ride left the track before the window: the rides started on the centreline at "
+                     "the speed model's speed there)");
         w_key_end(w, L);
     }
     if (f->flags & TA_FLAG_NOT_REACHED) {

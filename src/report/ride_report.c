@@ -46,8 +46,8 @@ void ride_entry_json(FILE *out, const ta_finding *f, const char *in)
     jnum(out, "station_m", e->reached ? e->station_m : na, ", ");
     jnum(out, "lateral_offset_m", e->reached ? e->lateral_offset_m : na, ", ");
     jnum(out, "lateral_speed_mps", e->reached ? e->lateral_speed_mps : na, ", ");
-    fprintf(out, "\"rides\": %d, \"reached\": %s, \"side\": \"%s\", ", e->rides, e->reached ? "true" : "false",
-            ta_side_name(f->entry_side));
+    fprintf(out, "\"rides\": %d, \"reached\": %s, \"side\": \"%s\", \"from_nominal\": %s, ", e->rides,
+            e->reached ? "true" : "false", ta_side_name(f->entry_side), e->from_nominal ? "true" : "false");
     jnum(out, "friction_coeff", e->reached ? e->friction_coeff : na, ", ");
     jnum(out, "drag_area_m2", e->reached ? e->drag_area_m2 : na, ", ");
     jnum(out, "margin_deg", e->reached && f->has_critical ? f->critical_angle_deg - f->worst_angle_deg : na, "},\n");
