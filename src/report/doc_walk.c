@@ -138,8 +138,13 @@ static void doc_head(const walk *w)
     w_sym(w, DOC_LQUOTE);
     w_put(w, "Luge Track Safety");
     w_sym(w, DOC_RQUOTE);
-    w_put(w, "): each fillet location is simulated over the rules' entry-angle envelope and its flight compared "
-             "with the exit wall.");
+    if (w->doc->run->rules->entry_angles == TA_ENTRY_COMPUTED)
+        w_put(w, "): each fillet location is simulated at the entry angle and speed its ride envelope computes "
+                 "(the worst contact the track's own geometry sends into it) and its flight compared with the exit "
+                 "wall.");
+    else
+        w_put(w, "): each fillet location is simulated over the rules' entry-angle envelope and its flight compared "
+                 "with the exit wall.");
     w_put(w, w->m->note.close);
 }
 
