@@ -20,6 +20,7 @@
  */
 #include <math.h>
 #include <stdarg.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "doc_common.h"
@@ -517,7 +518,7 @@ static void part_results(const walk *w)
             w_printf(w, "no critical angle up to %.0f deg", f->critical_search_max_deg);
         w_printf(w, " (%d parameters varied)", wc->dimensions);
         w_key_end(w, L);
-    } else if (!(f->flags & TA_FLAG_SQUARE_CORNER)) {
+    } else if (!(f->flags & (TA_FLAG_SQUARE_CORNER | TA_FLAG_NOT_REACHED))) {
         w_key(w, L, "worst case over the tolerances");
         w_put(w, "no tolerances: the nominal result is the worst case");
         w_key_end(w, L);
@@ -973,8 +974,10 @@ static void track_ride(const walk *w, size_t track)
     w_printf(w, "ends (%s) at station %.1f m; %zu contacts", ta_ride_end_name(n->end), n->end_station_m,
              n->n_contacts);
     w_key_end(w, L);
-    for (size_t i = 0; i < n->n_banks; i++) {
-        const ta_ride_bank *b = &n->banks[i];
+    size_t *order = malloc((n->n_banks + 1) * sizeof *order);
+    size_t nb = ride_bank_order(n, order, n->n_banks);
+    for (size_t i = 0; i < nb; i++) {
+        const ta_ride_bank *b = &n->banks[order[i]];
         if (b->from_m > n->end_station_m)
             continue; /* after the ride's end: not ridden */
         w_key(w, L, "bank");
@@ -982,6 +985,7 @@ static void track_ride(const walk *w, size_t track)
                  b->from_m, sym(w, DOC_DASH), b->to_m, b->max_height_m, b->max_height_station_m, b->wall_height_m);
         w_key_end(w, L);
     }
+    free(order);
     for (size_t i = 0; i < a->n_ride_events; i++) {
         const ta_ride_event *e = &a->ride_events[i];
         w_key(w, L, e->kind == TA_RIDE_END_OVERTOPPED ? "over a wall" : "off the ice");

@@ -116,6 +116,28 @@ void ride_report_json(FILE *out, const ta_track_audit *a, const char *in)
 
 /* ------------------------------------------------------------------ text */
 
+size_t ride_bank_order(const ta_ride_result *r, size_t *idx, size_t cap)
+{
+    if (!idx || cap < r->n_banks)
+        return 0;
+    for (size_t i = 0; i < r->n_banks; i++)
+        idx[i] = i;
+    /* insertion sort: a ride has a few dozen banks */
+    for (size_t i = 1; i < r->n_banks; i++) {
+        size_t k = idx[i], j = i;
+        const ta_ride_bank *b = &r->banks[k];
+        while (j > 0) {
+            const ta_ride_bank *a = &r->banks[idx[j - 1]];
+            if (a->from_m < b->from_m || (a->from_m == b->from_m && a->side <= b->side))
+                break;
+            idx[j] = idx[j - 1];
+            j--;
+        }
+        idx[j] = k;
+    }
+    return r->n_banks;
+}
+
 void ride_angle_text(char *buf, size_t len, const ta_finding *f)
 {
     if (!f->has_computed_entry)
@@ -160,13 +182,16 @@ void ride_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r)
     fprintf(out, "    nominal ride (from the start at lateral 0, the fastest end of the speed_model): ends %s at "
                  "station %.1f m, %zu contacts\n",
             ta_ride_end_name(n->end), n->end_station_m, n->n_contacts);
-    for (size_t i = 0; i < n->n_banks; i++) {
-        const ta_ride_bank *b = &n->banks[i];
+    size_t *order = malloc((n->n_banks + 1) * sizeof *order);
+    size_t nb = ride_bank_order(n, order, n->n_banks);
+    for (size_t i = 0; i < nb; i++) {
+        const ta_ride_bank *b = &n->banks[order[i]];
         if (b->from_m > n->end_station_m)
             continue; /* after the ride's end: not ridden */
         fprintf(out, "    bank %s %.1f-%.1f m: highest %.2f m (station %.1f m) of a %.2f m wall\n", ta_side_name(b->side),
                 b->from_m, b->to_m, b->max_height_m, b->max_height_station_m, b->wall_height_m);
     }
+    free(order);
     for (size_t i = 0; i < n->n_contacts; i++) {
         const ta_ride_contact *c = &n->contacts[i];
         fprintf(out, "    contact %s wall at station %.1f m: %.2f deg at %.2f m/s\n", ta_side_name(c->side),

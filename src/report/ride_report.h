@@ -30,6 +30,10 @@ void ride_margin_text(char *buf, size_t len, const ta_finding *f);
 /* The worst computed angle as the tables show it: "5.12", "not reached", "stated" (no station). */
 void ride_angle_text(char *buf, size_t len, const ta_finding *f);
 
+/* The ride's banks in station order (then left before right): idx[0..n) of
+ * r->banks, n = r->n_banks; idx NULL or too small (cap) gives 0. */
+size_t ride_bank_order(const ta_ride_result *r, size_t *idx, size_t cap);
+
 /* Any track figure as SVG (speed and load: speed_report_svg; the ride's: here). */
 void track_figure_svg(FILE *out, const ta_track_audit *a, const ta_rules *r, ta_track_fig_kind kind, const char *id,
                       int standalone);
