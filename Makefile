@@ -92,6 +92,18 @@ $(BUILD)/tests/test_svg_plot: tests/test_svg_plot.c $$@.d $(LIB) | $(DEPS_OK)
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) -Itests -Isrc/report $(CFLAGS) $(DEPFLAGS) $(LDFLAGS) -o $@ $< $(LIB) $(LDLIBS) $(TEST_LDLIBS)
 
+# Allocation-failure injection (tests/test_alloc.c): ld's --wrap sends the
+# library's calls to these allocators through the test's counting wrappers.
+ALLOC_WRAP := malloc calloc realloc free N_VNew_Serial N_VClone SUNContext_Create SUNContext_Free \
+  CVodeCreate CVodeFree CVodeInit CVodeRootInit CVodeGetReturnFlagName SUNNonlinSol_FixedPoint SUNNonlinSolFree \
+  nlopt_create nlopt_destroy nlopt_optimize nlopt_add_inequality_constraint nlopt_set_initial_step \
+  nlopt_set_xtol_abs1
+$(BUILD)/tests/test_alloc: tests/test_alloc.c $$@.d $(LIB) | $(DEPS_OK)
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) -Itests $(CFLAGS) $(DEPFLAGS) $(LDFLAGS) $(patsubst %,-Wl$(comma)--wrap=%,$(ALLOC_WRAP)) \
+	  -o $@ $< $(LIB) $(LDLIBS) $(TEST_LDLIBS)
+comma := ,
+
 $(BUILD)/bench/%: tests/bench/%.c $$@.d $(LIB) | $(DEPS_OK)
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(DEPFLAGS) $(LDFLAGS) -o $@ $< $(LIB) $(LDLIBS)

@@ -40,6 +40,14 @@ void ta_cvode_free(void **cvode_mem, SUNNonlinearSolver *nls);
  * method with the fixed-point solver uses, fused ones included. */
 void ta_cvode_fast_serial_ops(N_Vector v);
 
+/* A new serial vector like w (its length, context and operations: the fast
+ * ones and a norm of the caller's own), or NULL when memory runs out.  Use it
+ * instead of N_VClone, which in SUNDIALS 6.4 writes through the clone before
+ * checking it (sundials_nvector.c; fixed in 7.1), so that running out of
+ * memory there is a crash.  CVODE's own clones (CVodeInit and the nonlinear
+ * solver's) go through N_VClone and cannot be made safe from here. */
+N_Vector ta_cvode_clone(N_Vector w);
+
 /* "CVODE <what> at t = ...: <flag name>" into msg. */
 void ta_cvode_message(char *msg, size_t msg_len, const char *what, int flag, double t);
 

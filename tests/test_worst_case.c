@@ -281,11 +281,23 @@ static void test_sensitivity(void **state)
                 log(up / dn) / (2.0 * log(1.01)), 0.01);
 }
 
+/* What the progress callback saw.  It runs in the audit's worker threads (under
+ * the audit's lock), where a cmocka assertion would longjmp across threads: it
+ * only records, and the main thread asserts. */
+typedef struct {
+    size_t calls;
+    size_t out_of_range; /* calls with done outside [1, total] */
+    size_t last_done;    /* done of the last call: the counter only grows */
+    size_t not_growing;  /* calls whose done was not above the previous one */
+} progress_seen;
+
 static void count_progress(size_t done, size_t total, void *ctx)
 {
-    size_t *calls = ctx;
-    assert_true(done >= 1 && done <= total);
-    (*calls)++;
+    progress_seen *p = ctx;
+    p->out_of_range += !(done >= 1 && done <= total);
+    p->not_growing += p->calls > 0 && !(done > p->last_done);
+    p->last_done = done;
+    p->calls++;
 }
 
 /* Sections audited in parallel give the same report, byte for byte, as in
@@ -301,13 +313,14 @@ static void test_threads_same_result(void **state)
     assert_int_equal(ta_rules_load("rules/containment.yaml", &r, &diags), TA_OK);
     char *buf[2] = {NULL, NULL};
     size_t len[2];
-    size_t progress_calls[2] = {0, 0};
+    progress_seen progress[2];
+    memset(progress, 0, sizeof progress);
     for (int k = 0; k < 2; k++) {
         ta_audit_options o;
         ta_audit_options_defaults(&o);
         o.threads = k ? 3 : 1;
         o.progress = count_progress;
-        o.progress_ctx = &progress_calls[k];
+        o.progress_ctx = &progress[k];
         ta_track_audit a;
         assert_int_equal(ta_audit_track(sim, &t, &r, &o, &a, &diags), TA_OK);
         FILE *mf = open_memstream(&buf[k], &len[k]);
@@ -316,8 +329,12 @@ static void test_threads_same_result(void **state)
         fclose(mf);
         ta_track_audit_free(&a);
     }
-    assert_int_equal(progress_calls[0], t.n_sections);
-    assert_int_equal(progress_calls[1], t.n_sections);
+    for (int k = 0; k < 2; k++) {
+        assert_int_equal(progress[k].calls, t.n_sections);
+        assert_int_equal(progress[k].out_of_range, 0);
+        assert_int_equal(progress[k].not_growing, 0);
+        assert_int_equal(progress[k].last_done, t.n_sections);
+    }
     assert_int_equal(len[0], len[1]);
     assert_memory_equal(buf[0], buf[1], len[0]);
     free(buf[0]);

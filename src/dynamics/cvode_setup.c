@@ -17,6 +17,16 @@ void ta_cvode_message(char *msg, size_t msg_len, const char *what, int flag, dou
     free(name);
 }
 
+N_Vector ta_cvode_clone(N_Vector w)
+{
+    N_Vector v = N_VNew_Serial(N_VGetLength(w), w->sunctx);
+    if (v && N_VCopyOps(w, v) != 0) {
+        N_VDestroy(v);
+        v = NULL;
+    }
+    return v;
+}
+
 void ta_cvode_free(void **cvode_mem, SUNNonlinearSolver *nls)
 {
     if (cvode_mem && *cvode_mem)
@@ -36,6 +46,14 @@ void *ta_cvode_create(SUNContext ctx, CVRhsFn f, N_Vector y0, void *user_data, d
     const char *step = "CVodeCreate";
     void *mem = CVodeCreate(CV_ADAMS, ctx);
     if (!mem)
+        goto fail;
+    /* CVODE prints its error messages to stderr until told otherwise, and the
+     * library must not print: silence it before any call that can fail
+     * (CVodeInit's allocations, say), so that errors come back through return
+     * codes only.  Only CVodeCreate itself, failing, still prints: it has no
+     * memory to hold the setting (SUNDIALS 6.4, cvProcessError with NULL). */
+    step = "CVodeSetErrFile";
+    if ((flag = CVodeSetErrFile(mem, NULL)) != CV_SUCCESS)
         goto fail;
     step = "CVodeInit";
     if ((flag = CVodeInit(mem, f, 0.0, y0)) != CV_SUCCESS)
@@ -61,11 +79,6 @@ void *ta_cvode_create(SUNContext ctx, CVRhsFn f, N_Vector y0, void *user_data, d
         goto fail;
     step = "CVodeSetMaxNumSteps";
     if ((flag = CVodeSetMaxNumSteps(mem, max_steps)) != CV_SUCCESS)
-        goto fail;
-    /* CVODE prints its own error messages to stderr by default; the library must
-     * not print, so errors are reported through return codes only. */
-    step = "CVodeSetErrFile";
-    if ((flag = CVodeSetErrFile(mem, NULL)) != CV_SUCCESS)
         goto fail;
     return mem;
 

@@ -251,8 +251,10 @@ static sunrealtype wrms_blocks(N_Vector x, N_Vector w, int ns)
             double p = xd[b + j] * wd[b + j];
             s += p * p;
         }
-        if (s > worst)
-            worst = s;
+        if (s > worst || isnan(s))
+            worst = s; /* a NaN stays: it must fail the error test, as in the RMS norm */
+        if (isnan(worst))
+            break;
     }
     return sqrt(worst / ns);
 }
@@ -275,23 +277,25 @@ static void ensemble_free(ensemble *e)
     memset(e, 0, sizeof *e);
 }
 
-/* The ensemble for k trajectories of ns states, created on first use. */
-static ensemble *ensemble_for(ta_sim *sim, int k, int ns)
+/* The ensemble for k trajectories of ns states in *out, created on first use;
+ * on failure its status, with the reason in msg. */
+static ta_status ensemble_for(ta_sim *sim, int k, int ns, ensemble **out, char *msg, size_t msg_len)
 {
     int c = 0;
     while ((1 << c) < k)
         c++;
     ensemble *e = &sim->ens[c][ns == NS_MAX];
+    *out = e;
     if (e->cvode)
-        return e;
+        return TA_OK;
+    *out = NULL;
     e->cap = 1 << c;
     e->ns = ns;
     e->y = N_VNew_Serial((sunindextype)e->cap * ns, sim->sunctx);
-    e->work = e->y ? N_VClone(e->y) : NULL;
+    e->work = e->y ? ta_cvode_clone(e->y) : NULL;
     if (!e->y || !e->work) {
-        ta_fail(sim->error, sizeof sim->error, TA_ERR_NOMEM, "out of memory for an ensemble of %d trajectories", e->cap);
         ensemble_free(e);
-        return NULL;
+        return ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory for an ensemble of %d trajectories", 1 << c);
     }
     N_VConst(0.0, e->y);
     /* compiled vector operations (ta_cvode_create) and the block norm;
@@ -299,12 +303,13 @@ static ensemble *ensemble_for(ta_sim *sim, int k, int ns)
     ta_cvode_fast_serial_ops(e->y);
     e->y->ops->nvwrmsnorm = ns == 5 ? wrms_blocks5 : wrms_blocks6;
     e->cvode = ta_cvode_create(sim->sunctx, rhs, e->y, sim, sim->settings.rel_tol, sim->settings.abs_tol,
-                               sim->settings.max_steps, weights, &e->nls, sim->error, sizeof sim->error);
+                               sim->settings.max_steps, weights, &e->nls, msg, msg_len);
     if (!e->cvode) {
         ensemble_free(e);
-        return NULL;
+        return TA_ERR_NUMERIC;
     }
-    return e;
+    *out = e;
+    return TA_OK;
 }
 
 ta_sim *ta_sim_create(const ta_sim_settings *settings, char *msg, size_t msg_len)
@@ -326,8 +331,8 @@ ta_sim *ta_sim_create(const ta_sim_settings *settings, char *msg, size_t msg_len
         return NULL;
     }
     /* the single-run ensemble now, so that a bad setting shows at once */
-    if (!ensemble_for(sim, 1, 5)) {
-        ta_fail(msg, msg_len, TA_ERR_NUMERIC, "%s", sim->error);
+    ensemble *e;
+    if (ensemble_for(sim, 1, 5, &e, msg, msg_len) != TA_OK) {
         ta_sim_free(sim);
         return NULL;
     }
@@ -505,7 +510,7 @@ static int taylor_prepare(ta_sim *sim, taylor *p, double tn)
     if (flag != CV_SUCCESS)
         return flag;
     for (int k = 0; k <= q; k++) {
-        if (!e->dky[k] && !(e->dky[k] = N_VClone(e->y)))
+        if (!e->dky[k] && !(e->dky[k] = ta_cvode_clone(e->y)))
             return CV_MEM_FAIL;
         if ((flag = CVodeGetDky(e->cvode, tn, k, e->dky[k])) != CV_SUCCESS)
             return flag;
@@ -514,6 +519,19 @@ static int taylor_prepare(ta_sim *sim, taylor *p, double tn)
     p->q = q;
     p->tn = tn;
     return CV_SUCCESS;
+}
+
+/* Trajectory i fails: the polynomial could not be had (flag from taylor_prepare). */
+static void taylor_failed(ta_sim *sim, int i, int batch_index, int flag, double tn)
+{
+    if (flag == CV_MEM_FAIL) {
+        traj_fail(sim, i, batch_index, TA_ERR_NOMEM, "out of memory for the interpolating polynomial at t = %.6g s",
+                  tn);
+        return;
+    }
+    char msg[200];
+    ta_cvode_message(msg, sizeof msg, "interpolation failed", flag, tn);
+    traj_fail(sim, i, batch_index, TA_ERR_NUMERIC, "%s", msg);
 }
 
 /* Trajectory i's block of the polynomial at t, into y[ns]. */
@@ -655,7 +673,12 @@ static int check_events(ta_sim *sim, taylor *p, int i, int batch_index, double t
     if (!crossed[EV_CONTACT] && tr->have_back && tr->h[EV_CONTACT] > 0.0 && h[EV_CONTACT] > 0.0 &&
         grazing_dip(tr->t_back, tr->n_back, t_prev, tr->h[EV_CONTACT], tn, h[EV_CONTACT])) {
         int flag = taylor_prepare(sim, p, tn);
-        if (flag == CV_SUCCESS && min_contact(sim, p, i, t_prev, tn, &t_right, &n_right) && n_right <= 0.0) {
+        if (flag != CV_SUCCESS) {
+            /* without the polynomial a dip cannot be ruled out: no quiet guess */
+            taylor_failed(sim, i, batch_index, flag, tn);
+            return 1;
+        }
+        if (min_contact(sim, p, i, t_prev, tn, &t_right, &n_right) && n_right <= 0.0) {
             crossed[EV_CONTACT] = 1;
             any = 1;
         } else {
@@ -679,9 +702,7 @@ static int check_events(ta_sim *sim, taylor *p, int i, int batch_index, double t
     }
     int flag = taylor_prepare(sim, p, tn);
     if (flag != CV_SUCCESS) {
-        char msg[200];
-        ta_cvode_message(msg, sizeof msg, "interpolation failed", flag, tn);
-        traj_fail(sim, i, batch_index, TA_ERR_NUMERIC, "%s", msg);
+        taylor_failed(sim, i, batch_index, flag, tn);
         return 1;
     }
     const double ttol = 100.0 * 2.220446049250313e-16 * (fabs(tn) + fabs(h_step));
@@ -751,19 +772,28 @@ static int emit_samples(ta_sim *sim, sampler *sm, double t_end)
  * indices in the caller's batch are idx[].  Returns the number still running
  * when CVODE failed (their indices in idx[] are compacted into retry[]), 0
  * when every trajectory finished or failed on its own. */
-static int integrate(ta_sim *sim, const ta_sim_input *in, const int *idx, int n, ta_sim_result *out,
-                     ta_status *status, sampler *sm, int *retry)
+static int integrate(ta_sim *sim, const ta_sim_input *in, const int *idx, int n, ta_sim_result *out, sampler *sm,
+                     int *retry)
 {
     int ns = 5;
     for (int i = 0; i < n; i++)
         if (in[idx[i]].friction_coeff > 0.0)
             ns = NS_MAX;
-    ensemble *e = ensemble_for(sim, n, ns);
-    if (!e) {
+    for (int i = 0; i < n; i++) {
+        traj *tr = &sim->tr[i];
+        memset(tr, 0, sizeof *tr);
+        tr->in = &in[idx[i]];
+        tr->out = &out[idx[i]];
+        tr->running = 1;
+        memset(tr->out, 0, sizeof *tr->out);
+    }
+    ensemble *e;
+    char why[256];
+    ta_status est = ensemble_for(sim, n, ns, &e, why, sizeof why);
+    if (est != TA_OK) {
+        /* every trajectory fails with the reason; batch() reads their statuses */
         for (int i = 0; i < n; i++)
-            status[idx[i]] = TA_ERR_NOMEM;
-        if (sim->error_at < 0 || sim->error_at > idx[0])
-            sim->error_at = idx[0];
+            traj_fail(sim, i, idx[i], est, "%s", why);
         return 0;
     }
     sim->cur = e;
@@ -773,12 +803,7 @@ static int integrate(ta_sim *sim, const ta_sim_input *in, const int *idx, int n,
     double h0 = INFINITY;
     for (int i = 0; i < n; i++) {
         traj *tr = &sim->tr[i];
-        const ta_sim_input *ini = &in[idx[i]];
-        memset(tr, 0, sizeof *tr);
-        tr->in = ini;
-        tr->out = &out[idx[i]];
-        tr->running = 1;
-        memset(tr->out, 0, sizeof *tr->out);
+        const ta_sim_input *ini = tr->in;
         const ta_surface *s = &ini->surface;
         const double s0 = ini->speed_mps, gam = ini->entry_angle_rad, g = ini->gravity_mps2;
         double *yi = y + (size_t)i * ns;
@@ -924,13 +949,13 @@ static ta_status batch(ta_sim *sim, const ta_sim_input *in, size_t k, ta_sim_res
         }
         if (n == 0)
             continue;
-        int n_retry = integrate(sim, in, idx, n, out, status, sm, retry);
+        int n_retry = integrate(sim, in, idx, n, out, sm, retry);
         for (int i = 0; i < n; i++)
             status[idx[i]] = sim->tr[i].status;
         /* CVODE failed on the ensemble: its running trajectories one by one */
         for (int r = 0; r < n_retry; r++) {
             int one = retry[r];
-            integrate(sim, in, &one, 1, out, status, NULL, NULL);
+            integrate(sim, in, &one, 1, out, NULL, NULL);
             status[one] = sim->tr[0].status;
         }
     }
