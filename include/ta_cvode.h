@@ -5,7 +5,7 @@
  * nonlinear solver (the contact problems are small and not stiff), error
  * messages silenced (library code never prints), the tolerances derived from a
  * stated accuracy target (ta_sim_settings_for_accuracy in ta_sim.h).  The
- * contact simulator (src/dynamics/sim.c) uses it; any other model that
+ * ensemble engine (src/dynamics/ensemble.c) uses it; any other model that
  * integrates an ODE with CVODE (a centreline speed model, say) should too, so
  * that its accuracy statement and its audit-trail line are the same.
  */

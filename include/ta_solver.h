@@ -9,7 +9,7 @@
 #ifndef TA_SOLVER_H
 #define TA_SOLVER_H
 
-/* contact phase (src/dynamics/sim.c) */
+/* contact phase (src/dynamics/sim.c on the engine of src/dynamics/ensemble.c) */
 #define TA_SIM_METHOD "SUNDIALS CVODE, Adams-Moulton, fixed-point nonlinear solver, ensembles of up to 64 trajectories, contact events located on the dense output"
 
 /* critical angle (src/audit/angle_search.c) */
