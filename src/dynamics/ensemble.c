@@ -418,7 +418,9 @@ static void min_event(const ta_ensemble *e, const taylor *p, int i, int ev, doub
 }
 
 /* After a step from t_prev to tn: the events of running slot i.  Returns 1
- * when the trajectory ended (finished or failed) with its time in *t_event. */
+ * when the trajectory ended (finished or failed) with its time in *t_event.
+ * Runs for every trajectory at every step: the sets of events are bit masks,
+ * and only the events a flag names are looked at for it. */
 static int check_events(ta_ensemble *e, taylor *p, int i, double t_prev, double tn, double h_step,
                         const double *y_tn, long steps, long rhs_evals, double *t_event)
 {
@@ -427,22 +429,20 @@ static int check_events(ta_ensemble *e, taylor *p, int i, double t_prev, double 
     slot_state *s = &e->sl[i];
     double h[TA_ENSEMBLE_EVENTS_MAX];
     m->events(e->ctx, i, y_tn, 0, h);
-    int crossed[TA_ENSEMBLE_EVENTS_MAX] = {0}, any = 0;
-    for (int ev = 0; ev < ne; ev++) {
-        int armed = !(m->from_zero >> ev & 1u) || (s->armed >> ev & 1u);
-        crossed[ev] = armed && s->h[ev] > 0.0 && h[ev] <= 0.0;
-        any |= crossed[ev];
-    }
+    const unsigned armed = ~m->from_zero | s->armed;
+    unsigned crossed = 0;
+    for (int ev = 0; ev < ne; ev++)
+        if ((armed >> ev & 1u) && s->h[ev] > 0.0 && h[ev] <= 0.0)
+            crossed |= 1u << ev;
     /* A grazing event: positive at both ends of the step, it may have dipped
      * below 0 inside it.  The parabola through its last three step-end values
      * flags a dip; then its minimum on the polynomial is found and, if <= 0,
-     * it ends the bracket. */
-    double t_right[TA_ENSEMBLE_EVENTS_MAX], h_right[TA_ENSEMBLE_EVENTS_MAX];
-    for (int ev = 0; ev < ne; ev++) {
-        t_right[ev] = tn;
-        h_right[ev] = h[ev];
-        if (!(m->grazing >> ev & 1u) || crossed[ev] || !s->have_back || !(s->h[ev] > 0.0) || !(h[ev] > 0.0) ||
-            !grazing_dip(s->t_back, s->h_back[ev], t_prev, s->h[ev], tn, h[ev]))
+     * it ends the bracket (t_dip, h_dip). */
+    double t_dip[TA_ENSEMBLE_EVENTS_MAX], h_dip[TA_ENSEMBLE_EVENTS_MAX];
+    unsigned dipped = 0;
+    for (unsigned g = s->have_back ? m->grazing & ~crossed : 0; g; g &= g - 1) {
+        const int ev = __builtin_ctz(g);
+        if (!(s->h[ev] > 0.0 && h[ev] > 0.0 && grazing_dip(s->t_back, s->h_back[ev], t_prev, s->h[ev], tn, h[ev])))
             continue;
         int flag = taylor_prepare(e, p, tn);
         if (flag != CV_SUCCESS) {
@@ -450,31 +450,30 @@ static int check_events(ta_ensemble *e, taylor *p, int i, double t_prev, double 
             taylor_failed(e, i, flag, tn);
             return 1;
         }
-        min_event(e, p, i, ev, t_prev, tn, &t_right[ev], &h_right[ev]);
-        if (h_right[ev] <= 0.0) {
-            crossed[ev] = 1;
-            any = 1;
-        } else {
-            t_right[ev] = tn;
-            h_right[ev] = h[ev];
-        }
+        min_event(e, p, i, ev, t_prev, tn, &t_dip[ev], &h_dip[ev]);
+        if (h_dip[ev] <= 0.0)
+            dipped |= 1u << ev;
     }
+    crossed |= dipped;
     s->t_back = t_prev;
-    memcpy(s->h_back, s->h, sizeof s->h);
+    for (unsigned g = m->grazing; g; g &= g - 1)
+        s->h_back[__builtin_ctz(g)] = s->h[__builtin_ctz(g)];
     s->have_back = 1;
-    if (!any) {
-        for (int ev = 0; ev < ne; ev++)
-            if ((m->from_zero >> ev & 1u) && !(s->armed >> ev & 1u) && h[ev] <= 0.0) {
+    if (!crossed) {
+        for (unsigned z = m->from_zero & ~s->armed; z; z &= z - 1) {
+            const int ev = __builtin_ctz(z);
+            if (h[ev] <= 0.0) {
                 /* never rose above 0: it happens at once */
                 s->running = 0;
                 m->on_event(e->ctx, i, 1u << ev, tn, y_tn, steps, rhs_evals);
                 *t_event = tn;
                 return 1;
             }
-        memcpy(s->h, h, sizeof h);
-        for (int ev = 0; ev < ne; ev++)
-            if (h[ev] > 0.0)
-                s->armed |= (m->from_zero & 1u << ev);
+        }
+        memcpy(s->h, h, sizeof(double) * (size_t)ne);
+        for (unsigned z = m->from_zero & ~s->armed; z; z &= z - 1)
+            if (h[__builtin_ctz(z)] > 0.0)
+                s->armed |= z & -z;
         return 0;
     }
     int flag = taylor_prepare(e, p, tn);
@@ -487,17 +486,18 @@ static int check_events(ta_ensemble *e, taylor *p, int i, double t_prev, double 
     double ya[TA_ENSEMBLE_NS_MAX], ha[TA_ENSEMBLE_EVENTS_MAX];
     taylor_eval(e, p, i, t_prev, ya);
     m->events(e->ctx, i, ya, 1, ha);
-    for (int ev = 0; ev < ne; ev++) {
-        if (!crossed[ev])
-            continue;
-        t_ev[ev] = ha[ev] > 0.0 ? locate(e, p, i, ev, t_prev, ha[ev], t_right[ev], h_right[ev], ttol) : t_prev;
+    for (unsigned c = crossed; c; c &= c - 1) {
+        const int ev = __builtin_ctz(c);
+        const int dip = dipped >> ev & 1u;
+        t_ev[ev] = ha[ev] > 0.0 ? locate(e, p, i, ev, t_prev, ha[ev], dip ? t_dip[ev] : tn, dip ? h_dip[ev] : h[ev], ttol)
+                                : t_prev;
         if (t_ev[ev] < first)
             first = t_ev[ev];
     }
     unsigned found = 0;
-    for (int ev = 0; ev < ne; ev++)
-        if (crossed[ev] && t_ev[ev] <= first + ttol)
-            found |= 1u << ev;
+    for (unsigned c = crossed; c; c &= c - 1)
+        if (t_ev[__builtin_ctz(c)] <= first + ttol)
+            found |= c & -c;
     double y[TA_ENSEMBLE_NS_MAX];
     taylor_eval(e, p, i, first, y);
     *t_event = first;
