@@ -15,11 +15,11 @@
  * local floor.
  *
  * Many trajectories per CVODE instance: ta_sim_run_batch integrates K inputs as
- * one ODE system of K independent blocks (an ensemble), which costs far less
- * per trajectory than K single runs; ta_sim_run is the batch of one.  A ta_sim
- * owns its CVODE instances (one per ensemble size class, created on first use
- * and re-initialised for every batch).  A ta_sim is not thread-safe; use one
- * per thread.
+ * one ODE system of K independent blocks (an ensemble, by the engine of
+ * ta_ensemble.h), which costs far less per trajectory than K single runs;
+ * ta_sim_run is the batch of one.  A ta_sim owns its CVODE instances (one per
+ * ensemble size class, created on first use and re-initialised for every
+ * batch).  A ta_sim is not thread-safe; use one per thread.
  */
 #ifndef TA_SIM_H
 #define TA_SIM_H

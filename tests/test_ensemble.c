@@ -436,6 +436,10 @@ static void test_engine_failures(void **state)
     assert_int_equal(ta_ensemble_run(e, 1, 2, &one, st, 0.0), TA_ERR_NUMERIC);
     assert_non_null(strstr(ta_ensemble_error(e), "(5 steps): still flying; step bound reached (CV_TOO_MUCH_WORK)"));
     assert_true(strncmp(ta_ensemble_error(e), "no event within ", 16) == 0);
+    /* a flag naming an event the model does not have is refused */
+    m.grazing = 1u << P_NEVENT;
+    assert_null(ta_ensemble_create(&m, &p, &s, 2, msg, sizeof msg));
+    assert_non_null(strstr(msg, "its flags naming only those"));
     /* bad sizes are refused, not run */
     int many[TA_ENSEMBLE_MAX + 1] = {0};
     ta_status many_st[TA_ENSEMBLE_MAX + 1];

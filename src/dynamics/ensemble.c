@@ -226,8 +226,9 @@ ta_ensemble *ta_ensemble_create(const ta_ensemble_model *m, void *ctx, const ta_
                                 char *msg, size_t msg_len)
 {
     if (!(m->n_events >= 1 && m->n_events <= TA_ENSEMBLE_EVENTS_MAX && ns_first >= 1 &&
-          ns_first <= TA_ENSEMBLE_NS_MAX)) {
-        ta_fail(msg, msg_len, TA_ERR_INPUT, "an ensemble model needs 1 to %d events and 1 to %d states",
+          ns_first <= TA_ENSEMBLE_NS_MAX && ((m->grazing | m->from_zero) >> m->n_events) == 0)) {
+        ta_fail(msg, msg_len, TA_ERR_INPUT,
+                "an ensemble model needs 1 to %d events (its flags naming only those) and 1 to %d states",
                 TA_ENSEMBLE_EVENTS_MAX, TA_ENSEMBLE_NS_MAX);
         return NULL;
     }
