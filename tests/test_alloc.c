@@ -34,6 +34,7 @@
 #include "ta_audit.h"
 #include "ta_centreline.h"
 #include "ta_profile.h"
+#include "ta_report.h"
 #include "ta_search.h"
 #include "ta_sim.h"
 #include "test_util.h"
@@ -746,6 +747,65 @@ static int profile_equal(const void *a, const void *b)
 
 #define OPERATION(name, run, equal, type) {name, run, equal, sizeof(type)}
 
+/* ta_audit_track on a loaded track (one thread), its JSON report the result:
+ * the searches, the worst case, the sensitivities and the verdicts together */
+static ta_track audit_track;
+static ta_rules audit_rules;
+static const char *audit_file;
+typedef struct {
+    char json[1 << 16];
+    size_t len;
+} audit_res;
+
+static ta_status op_audit(void *res, char *msg, size_t len)
+{
+    audit_res *out = res;
+    ta_sim *sim = ta_sim_create(NULL, msg, len);
+    if (!sim)
+        return TA_ERR_NOMEM;
+    ta_diag_list diags;
+    ta_diag_init(&diags);
+    ta_audit_options o;
+    ta_audit_options_defaults(&o);
+    o.threads = 1;
+    ta_track_audit a;
+    ta_status st = ta_audit_track(sim, &audit_track, &audit_rules, &o, &a, &diags);
+    if (st == TA_OK) {
+        FILE *mf = fmemopen(out->json, sizeof out->json, "w");
+        ta_audit_run run = {"test", &audit_rules, &a, 1, 1.0};
+        ta_write_audit_json(mf, &run);
+        out->len = (size_t)ftell(mf);
+        fclose(mf);
+        ta_track_audit_free(&a);
+    } else {
+        snprintf(msg, len, "%s", diags.count ? diags.items[0].message : "(no diagnostic)");
+    }
+    ta_diag_free(&diags);
+    ta_sim_free(sim);
+    return st;
+}
+static int audit_equal(const void *a, const void *b)
+{
+    const audit_res *x = a, *y = b;
+    return x->len == y->len && memcmp(x->json, y->json, x->len) == 0;
+}
+
+static void test_audit(void **state)
+{
+    (void)state;
+    ta_diag_list diags;
+    ta_diag_init(&diags);
+    audit_file = "tracks/whistler-2010.yaml";
+    assert_int_equal(ta_track_load(audit_file, &audit_track, &diags), TA_OK);
+    assert_int_equal(ta_rules_load("rules/containment.yaml", &audit_rules, &diags), TA_OK);
+    const operation op = OPERATION("ta_audit_track", op_audit, audit_equal, audit_res);
+    exercise(&op);
+    ta_track_free(&audit_track);
+    ta_rules_free(&audit_rules);
+    ta_diag_free(&diags);
+}
+
+
 static void test_sim_run(void **state)
 {
     (void)state;
@@ -852,6 +912,7 @@ int main(void)
         cmocka_unit_test(test_worst_case),
         cmocka_unit_test(test_speed_predict),
         cmocka_unit_test(test_profile),
+        cmocka_unit_test(test_audit),
     };
     return cmocka_run_group_tests_name("alloc", tests, NULL, NULL);
 }
