@@ -5,7 +5,7 @@
  * nonlinear solver (the contact problems are small and not stiff), error
  * messages silenced (library code never prints), the tolerances derived from a
  * stated accuracy target (ta_sim_settings_for_accuracy in ta_sim.h).  The
- * contact simulator (src/dynamics/sim.c) uses it; any other model that
+ * ensemble engine (src/dynamics/ensemble.c) uses it; any other model that
  * integrates an ODE with CVODE (a centreline speed model, say) should too, so
  * that its accuracy statement and its audit-trail line are the same.
  */
@@ -39,6 +39,14 @@ void ta_cvode_free(void **cvode_mem, SUNNonlinearSolver *nls);
  * were over half of a simulation's cost.  Covers every operation CVODE's Adams
  * method with the fixed-point solver uses, fused ones included. */
 void ta_cvode_fast_serial_ops(N_Vector v);
+
+/* A new serial vector like w (its length, context and operations: the fast
+ * ones and a norm of the caller's own), or NULL when memory runs out.  Use it
+ * instead of N_VClone, which in SUNDIALS 6.4 writes through the clone before
+ * checking it (sundials_nvector.c; fixed in 7.1), so that running out of
+ * memory there is a crash.  CVODE's own clones (CVodeInit and the nonlinear
+ * solver's) go through N_VClone and cannot be made safe from here. */
+N_Vector ta_cvode_clone(N_Vector w);
 
 /* "CVODE <what> at t = ...: <flag name>" into msg. */
 void ta_cvode_message(char *msg, size_t msg_len, const char *what, int flag, double t);
