@@ -167,7 +167,7 @@ assert min(s["normal_g"] for s in d["stations"]) < 0
 ' "$tmp/lo.json"
 "$BIN" speed $D/crest-lift-off.yaml > "$tmp/lo.txt"
 check "lift-off: speed text names it" grep -q "^LIFT_OFF at station 220.0 m" "$tmp/lo.txt"
-"$BIN" audit $D/crest-lift-off.yaml --rules rules/homologation.yaml --format json -o "$tmp/lo-a.json"; rc=$?
+"$BIN" audit $D/crest-lift-off.yaml --rules $D/predicted-rules.yaml --format json -o "$tmp/lo-a.json"; rc=$?
 check "lift-off: the audit fails the track" [ "$rc" -eq 1 ]
 check "lift-off: audit flags LIFT_OFF, not G_LOAD_EXCEEDED" py '
 import json, sys
@@ -176,9 +176,9 @@ assert "LIFT_OFF" in t["flags"] and "G_LOAD_EXCEEDED" not in t["flags"], t["flag
 sp = t["speed_prediction"]
 assert sp["lift_off"] is True and abs(sp["lift_off_station_m"] - 220) < 1e-6 and sp["min_normal_g"] < -9
 ' "$tmp/lo-a.json"
-"$BIN" audit $D/crest-lift-off.yaml --rules rules/homologation.yaml > "$tmp/lo-a.txt"
+"$BIN" audit $D/crest-lift-off.yaml --rules $D/predicted-rules.yaml > "$tmp/lo-a.txt"
 check "lift-off: audit text" grep -q "LIFT_OFF at station 220.0 m" "$tmp/lo-a.txt"
-"$BIN" audit $D/crest-lift-off.yaml --rules rules/homologation.yaml --format md -o "$tmp/md/lo.md"
+"$BIN" audit $D/crest-lift-off.yaml --rules $D/predicted-rules.yaml --format md -o "$tmp/md/lo.md"
 check "lift-off: audit md" grep -q "LIFT_OFF.* at station 220.0 m" "$tmp/md/lo.md"
 
 # --- issue 17: the load before a stop ------------------------------------------
@@ -202,7 +202,7 @@ done
 "$BIN" calibrate $D/two-splits.yaml > "$tmp/c2.txt"
 check "2 splits: calibrate says n/a and why" grep -q "no standard errors: 2 splits fit 2 parameters exactly" "$tmp/c2.txt"
 for fmt in text md html json; do
-  "$BIN" audit $D/two-splits.yaml --rules rules/homologation.yaml --format $fmt -o "$tmp/md/c2.$fmt"
+  "$BIN" audit $D/two-splits.yaml --rules $D/predicted-rules.yaml --format $fmt -o "$tmp/md/c2.$fmt"
   lacks "$tmp/md/c2.$fmt" "nan"
   [ $fmt = json ] || has "$tmp/md/c2.$fmt" "no standard errors: 2 splits fit 2 parameters exactly"
   [ $fmt = json ] || has "$tmp/md/c2.$fmt" "n/a"
@@ -218,7 +218,7 @@ assert c["degrees_of_freedom"] == 0 and c["t95"] is None
 "$BIN" calibrate $D/early-splits.yaml > "$tmp/c3.txt"
 has "$tmp/c3.txt" "on 1 degree of freedom: the 95% interval is +- 12.7 standard errors (Student's t)"
 has "$tmp/c3.txt" "beyond the last split (400.0 m): it is extrapolated"
-"$BIN" audit $D/early-splits.yaml --rules rules/homologation.yaml --format md -o "$tmp/md/c3.md"
+"$BIN" audit $D/early-splits.yaml --rules $D/predicted-rules.yaml --format md -o "$tmp/md/c3.md"
 has "$tmp/md/c3.md" "12.7 standard errors"
 has "$tmp/md/c3.md" "beyond the last split (400.0 m)"
 
@@ -228,10 +228,10 @@ check "too slow splits: exit 3" [ "$rc" -eq 3 ]
 has "$tmp/err" "no friction within [0, 0.1] and drag area within [0, 2] m^2 fit these splits"
 has "$tmp/err" "rms residual"
 lacks "$tmp/err" "Jacobian"
-"$BIN" audit $D/too-slow-splits.yaml --rules rules/homologation.yaml > "$tmp/ts.txt"; rc=$?
+"$BIN" audit $D/too-slow-splits.yaml --rules $D/predicted-rules.yaml > "$tmp/ts.txt"; rc=$?
 check "a failed calibration does not stop the audit (exit 1: sections fail)" [ "$rc" -eq 1 ]
 has "$tmp/ts.txt" "calibration failed: no friction within [0, 0.1] and drag area within [0, 2] m^2 fit these splits"
-"$BIN" audit $D/too-slow-splits.yaml --rules rules/homologation.yaml --format json -o "$tmp/ts.json"
+"$BIN" audit $D/too-slow-splits.yaml --rules $D/predicted-rules.yaml --format json -o "$tmp/ts.json"
 check "a failed calibration in the audit's json" py '
 import json, sys
 c = json.load(open(sys.argv[1]))["tracks"][0]["speed_prediction"]["calibration"]
@@ -247,7 +247,7 @@ esc=$(printf '\033')
 "$BIN" speed "$tmp/evil.yaml" > "$tmp/evil-s.txt"; rc=$?
 check "escapes: speed exits 0" [ "$rc" -eq 0 ]
 "$BIN" calibrate "$tmp/evil.yaml" > "$tmp/evil-c.txt"
-"$BIN" audit "$tmp/evil.yaml" --rules rules/homologation.yaml > "$tmp/evil-a.txt"
+"$BIN" audit "$tmp/evil.yaml" --rules $D/predicted-rules.yaml > "$tmp/evil-a.txt"
 for f in evil-s evil-c evil-a; do
   check "escapes: no raw ESC in $f" sh -c "! grep -q '$esc' '$tmp/$f.txt'"
 done

@@ -1,0 +1,45 @@
+# rules/homologation.yaml with the stated entry-angle envelope instead of the computed
+# one, for the speed tests' tracks, which have no cross-sections (tests/cli_speed.sh).
+# Pre-homologation review of a new track from its design alone: the audit speed
+# is the speed trackaudit predicts along the centreline (doc/physics.md section 9,
+# Mossner et al. 2011), not the designer's, and the track's top speed and curve
+# loads are held to the published limits.
+# Containment and the fillet policy are those of rules/containment.yaml.
+#   - 37.5 m/s (135 km/h): the maximum speed the FIL set for new luge tracks (its
+#     instruction for Sochi), as doc/physics.md section 9 quotes it;
+#   - 4.5 g: the largest curve load, from national luge track rules based on the
+#     FIL's, as doc/physics.md section 9 quotes it;
+#   - the design-speed tolerance is an assumption (below).
+# Here the entry angles are the stated envelope of rules/containment.yaml, not
+# computed by the ride.
+name: homologation limits, stated entry angles (speed tests)
+description: >-
+  Test each section at the predicted maximum speed of the track (its fastest
+  case where the speed model gives ranges), hold the predicted top speed to the
+  FIL's 37.5 m/s for new luge tracks and the curve loads to 4.5 g, and flag a
+  design speed that is more than 5% below the prediction (at Whistler the design
+  said 37.86 m/s and the track ran 42.78 m/s: 13% more).
+speed:
+  basis: predicted_max  # the prediction along the centreline, fastest end of the speed_model ranges
+  factor: 1.0           # no extra allowance
+  design_tolerance: 0.05 # assumption: 5% for the model's simplifications (a point mass, no steering losses)
+limits:
+  max_speed: 37.5       # m/s = 135 km/h; FIL maximum for new luge tracks (for Sochi), doc/physics.md section 9
+  max_g_load: 4.5       # N/(m g); national luge track rules based on the FIL's, doc/physics.md section 9
+# The stated envelope of entry angles:
+entry_angle_deg:
+  min: 0.5              # deg; as rules/containment.yaml (assumed envelope of steering errors)
+  max: 12.0             # deg; as rules/containment.yaml
+containment:
+  criterion: zenith     # as rules/containment.yaml
+  margin: 0.0           # m; as rules/containment.yaml
+  com_fraction: 1.0     # as rules/containment.yaml
+fillets:
+  bend_inside_fillets: prohibited   # the paper's conclusion 2, as rules/containment.yaml
+  # Assumption: a rounding of at most 5 mm between floor and wall (declared, or fitted to a
+  # survey) is a square corner, not a fillet: a runner's edge is about 3 mm wide (the paper),
+  # and an ice corner is never sharper than that.
+  square_corner_radius: 0.005       # m
+  profile_coverage_factor: 2.0      # a survey's fitted radius is known to +- 2 standard errors
+simulation:
+  friction: 0.0         # as rules/containment.yaml (frictionless ice on the fillet)
