@@ -67,6 +67,20 @@ typedef struct {
  * stations, constant outside them); radii not yet clamped to the minimum. */
 void ta_ride_surface_at(const ta_ride_surface *surf, double station_m, ta_ride_wall out[2]);
 
+/* A curve too tight for its cross-section: the surface folds over itself on
+ * the curve's inside (the inside wall's face, floor_width / 2 + the corner
+ * radius from the centreline, at least R cos(theta) away). */
+typedef struct {
+    size_t curve;               /* index in the centreline's curves */
+    ta_side side;               /* the curve's inside */
+    double reach_m;             /* the inside wall's offset from the centreline (its largest over the curve) */
+    double limit_m;             /* R cos(theta), theta the curve's steepest grade */
+} ta_ride_fold;
+
+/* True (and *out) for the first curve where the surface folds; the loader
+ * refuses such a track, and ta_ride_run too. */
+bool ta_ride_surface_folds(const ta_centreline *c, const ta_ride_surface *surf, ta_ride_fold *out);
+
 /* ---- one ride ---------------------------------------------------------------------- */
 
 typedef enum {

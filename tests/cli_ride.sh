@@ -103,4 +103,70 @@ for args in "--from 2000" "--from -5" "--lateral-offset 0.8" "--lateral-speed 4.
   check "ride $args: names the option" grep -q -- "${args%% *}" "$tmp/err"
 done
 
+# --- what a careless user or an attacker can give ---------------------------
+# escape sequences in the track's name and a section's id reach the text table
+# escaped (ta_text.h), never raw to the terminal
+cat > "$tmp/esc.yaml" <<'EOF'
+name: "evil\e]0;pwned\aname\e[2J"
+centreline:
+  start_speed: 10.0
+  grade: [[0.0, 5.0], [100.0, 5.0]]
+  curves: [{start: 0.0, length: 50.0, radius: 100.0, direction: left}]
+  floor_width: 1.4
+  cross_sections:
+    - {station: 0.0, left: {corner_radius: 0.1, height: 1.2}, right: {corner_radius: 0.1, height: 1.2}}
+speed_model: {mass: 110, friction: 0.005, drag_area: 0.1}
+turns:
+  - name: "1"
+    sections:
+      - {id: "x\e[31my", station: 3.0, turn_radius: 100.0, fillet_radius: 0.1, in_bend: true, exit_wall_height: 1.2}
+EOF
+"$BIN" ride "$tmp/esc.yaml" --lateral-speed 2 > "$tmp/esc.txt" 2> "$tmp/err"; rc=$?
+check "escapes: exit 0" [ "$rc" -eq 0 ]
+check "escapes: no ESC or BEL byte in the text" py '
+import sys
+b = open(sys.argv[1], "rb").read()
+assert b"\x1b" not in b and b"\x07" not in b, b[:200]
+' "$tmp/esc.txt"
+has "$tmp/esc.txt" 'track: evil\e]0;pwned\x07name\e[2J'
+has "$tmp/esc.txt" 'x\e[31my'
+
+# JSON stays JSON (no NaN, no Infinity) on the edges of every option
+strict='
+import json, sys
+def bad(c): raise ValueError("not JSON: " + c)
+d = json.load(open(sys.argv[1]), parse_constant=bad)
+assert d["end"]["kind"] in ("finish", "contact", "overtopped", "airborne", "stopped"), d["end"]
+assert len(d["stations"]) >= 2 and d["stations"][-1]["station_m"] == d["end"]["station_m"]
+'
+i=0
+for args in "--lateral-speed 3.999" "--lateral-speed -3.999" "--friction 0.1 --drag-area 2" \
+            "--friction 0 --drag-area 0" "--lateral-offset 0.7" "--lateral-offset -0.7 --lateral-speed -3" \
+            "--from 1349.999" "--from 1000 --lateral-speed -5" "--sample-interval 10000" "--sample-interval 0.01"; do
+  i=$((i + 1))
+  "$BIN" ride $T $args --format json > "$tmp/e$i.json" 2> "$tmp/err"; rc=$?
+  check "ride $args: exit 0" [ "$rc" -eq 0 ]
+  check "ride $args: strict JSON" py "$strict" "$tmp/e$i.json"
+done
+check "high friction and drag: the sled stops, at speed 0" py '
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["end"]["kind"] == "stopped" and d["stations"][-1]["speed_mps"] == 0, d["end"]
+' "$tmp/e3.json"
+
+# a curve too tight for its cross-section: located, exit 2, nothing written
+"$BIN" ride tests/data/bad/track-surface-folded.yaml > "$tmp/out" 2> "$tmp/err"; rc=$?
+check "folded surface: exit 2" [ "$rc" -eq 2 ]
+check "folded surface: stdout empty" [ ! -s "$tmp/out" ]
+has "$tmp/err" "track-surface-folded.yaml:10:43: error: /centreline/curves/0/radius: too tight for the cross-sections"
+
+# write errors: a full disk and a closed pipe are reported, never silent
+for f in text json csv; do
+  "$BIN" ride $T --format $f > /dev/full 2> "$tmp/err"; rc=$?
+  check "ride --format $f > /dev/full: exit 2" [ "$rc" -eq 2 ]
+  has "$tmp/err" "write error on standard output"
+done
+(trap '' PIPE; "$BIN" ride $T --format json --sample-interval 0.01 2> "$tmp/err" | head -n 1 > /dev/null)
+has "$tmp/err" "write error on standard output: Broken pipe"
+
 finish cli_ride

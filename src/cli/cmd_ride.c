@@ -15,8 +15,30 @@
 #include "ta_report.h"
 #include "ta_ride.h"
 #include "ta_speed.h"
+#include "ta_text.h"
 
 #define CMD "ride"
+
+/* The first curve holding station s (curves are ordered and do not overlap,
+ * ta_centreline.h; where one ends where the next begins, the earlier), or
+ * NULL: a binary search, since a track can have 100,000 curves and sections. */
+static const ta_curve *curve_at(const ta_centreline *c, double s)
+{
+    if (c->n_curves == 0 || s < c->curves[0].start_m)
+        return NULL;
+    size_t lo = 0, hi = c->n_curves;   /* curves[lo].start_m <= s < curves[hi].start_m */
+    while (hi - lo > 1) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (c->curves[mid].start_m <= s)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    for (size_t i = lo > 0 ? lo - 1 : lo; i <= lo; i++)
+        if (s >= c->curves[i].start_m && s <= c->curves[i].start_m + c->curves[i].length_m)
+            return &c->curves[i];
+    return NULL;
+}
 
 /* The wall a section's fillet is on: its `side`, else the inside of the curve
  * that holds its station; false for a section in a straight without one. */
@@ -28,33 +50,43 @@ static bool section_side(const ta_track *t, const ta_section *s, ta_side *out)
     }
     if (!s->has_station)
         return false;
-    for (size_t i = 0; i < t->centreline.n_curves; i++) {
-        const ta_curve *cv = &t->centreline.curves[i];
-        if (s->station_m >= cv->start_m && s->station_m <= cv->start_m + cv->length_m) {
-            *out = cv->direction == TA_CURVE_LEFT ? TA_SIDE_LEFT : TA_SIDE_RIGHT;
-            return true;
-        }
-    }
-    return false;
+    const ta_curve *cv = curve_at(&t->centreline, s->station_m);
+    if (!cv)
+        return false;
+    *out = cv->direction == TA_CURVE_LEFT ? TA_SIDE_LEFT : TA_SIDE_RIGHT;
+    return true;
 }
 
-/* The section on that side nearest a contact within the window, or NULL. */
-static const ta_section *contact_section(const ta_track *t, const ta_ride_contact *c, double window_m)
+/* A section that can match a contact: it has a station and a wall. */
+typedef struct {
+    double station_m;
+    ta_side side;
+    size_t index;               /* in the track's sections */
+} walled_section;
+
+static int cmp_walled(const void *x, const void *y)
 {
-    const ta_section *best = NULL;
-    double best_d = INFINITY;
+    const walled_section *a = x, *b = y;
+    if (a->station_m != b->station_m)
+        return a->station_m < b->station_m ? -1 : 1;
+    return (a->index > b->index) - (a->index < b->index);
+}
+
+/* Those sections sorted by station (then by their order in the file); NULL
+ * only when out of memory. */
+static walled_section *walled_sections(const ta_track *t, size_t *n)
+{
+    walled_section *w = malloc((t->n_sections ? t->n_sections : 1) * sizeof *w);
+    *n = 0;
+    if (!w)
+        return NULL;
     for (size_t i = 0; i < t->n_sections; i++) {
-        const ta_section *s = &t->sections[i];
         ta_side side;
-        if (!s->has_station || !section_side(t, s, &side) || side != c->side)
-            continue;
-        double d = fabs(s->station_m - c->station_m);
-        if (d <= window_m && d < best_d) {
-            best = s;
-            best_d = d;
-        }
+        if (t->sections[i].has_station && section_side(t, &t->sections[i], &side))
+            w[(*n)++] = (walled_section){ t->sections[i].station_m, side, i };
     }
-    return best;
+    qsort(w, *n, sizeof *w, cmp_walled);
+    return w;
 }
 
 typedef struct {
@@ -62,7 +94,38 @@ typedef struct {
     ta_ride_start start;
     ta_ride_result r;
     double window_m;
+    walled_section *walled;     /* sorted by station */
+    size_t n_walled;
 } ride_run;
+
+/* The section on that side nearest a contact within the window (the first in
+ * the file among equally near ones), or NULL: a binary search for the
+ * window's start, since a ride can have thousands of contacts and a track
+ * 100,000 sections. */
+static const ta_section *contact_section(const ride_run *w, const ta_ride_contact *c)
+{
+    size_t lo = 0, hi = w->n_walled;   /* the first with station >= contact - window */
+    while (lo < hi) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (w->walled[mid].station_m < c->station_m - w->window_m)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    const walled_section *best = NULL;
+    double best_d = INFINITY;
+    for (size_t i = lo; i < w->n_walled && w->walled[i].station_m <= c->station_m + w->window_m; i++) {
+        const walled_section *ws = &w->walled[i];
+        double d = fabs(ws->station_m - c->station_m);
+        if (ws->side != c->side || d > w->window_m)
+            continue;
+        if (d < best_d || (d == best_d && ws->index < best->index)) {
+            best = ws;
+            best_d = d;
+        }
+    }
+    return best ? &w->t->sections[best->index] : NULL;
+}
 
 /* ------------------------------------------------------------------ json and csv */
 
@@ -86,7 +149,7 @@ static void ride_json(FILE *out, const ride_run *w)
         fputs(", \"entry_angle_deg\": ", out);
         ta_json_number(out, c->entry_angle_deg);
         fputs(", \"section\": ", out);
-        const ta_section *s = contact_section(w->t, c, w->window_m);
+        const ta_section *s = contact_section(w, c);
         if (s)
             ta_json_string(out, s->id);
         else
@@ -180,7 +243,12 @@ static void ride_text(FILE *out, const ride_run *w)
     const ta_track *t = w->t;
     const ta_ride_result *r = &w->r;
     const ta_ride_start *st = &w->start;
-    fprintf(out, "track: %s (%s)\n", t->name, t->file);
+    /* the name and the file as a terminal shows them safely (ta_text.h) */
+    fputs("track: ", out);
+    ta_text_write(out, t->name);
+    fputs(" (", out);
+    ta_text_write(out, t->file);
+    fputs(")\n", out);
     fprintf(out, "ride: from station %.1f m at %.2f m/s, lateral offset %+.2f m, lateral speed %+.2f m/s "
                  "(left positive)\n",
             st->station_m, st->speed_mps, st->lateral_m, st->lateral_speed_mps);
@@ -203,10 +271,18 @@ static void ride_text(FILE *out, const ride_run *w)
             const ta_curve *cv = &c->curves[i];
             double a = cv->start_m, b = cv->start_m + cv->length_m, sg = cv->direction == TA_CURVE_LEFT ? -1 : 1;
             const ta_ride_sample *in = NULL, *outp = NULL, *far = NULL, *high = NULL;
-            for (size_t k = 0; k < r->n_samples; k++) {
+            /* the samples are in station order: start at the first inside the
+             * curve (a scan of all samples per curve is quadratic) */
+            size_t lo = 0, hi = r->n_samples;
+            while (lo < hi) {
+                size_t mid = lo + (hi - lo) / 2;
+                if (r->samples[mid].station_m < a)
+                    lo = mid + 1;
+                else
+                    hi = mid;
+            }
+            for (size_t k = lo; k < r->n_samples && r->samples[k].station_m <= b; k++) {
                 const ta_ride_sample *s = &r->samples[k];
-                if (s->station_m < a || s->station_m > b)
-                    continue;
                 if (!in)
                     in = s;
                 outp = s;
@@ -241,9 +317,11 @@ static void ride_text(FILE *out, const ride_run *w)
         fputs("  station m  side   speed m/s  entry angle deg  lateral m/s  section\n", out);
     for (size_t i = 0; i < r->n_contacts; i++) {
         const ta_ride_contact *ct = &r->contacts[i];
-        const ta_section *s = contact_section(t, ct, w->window_m);
-        fprintf(out, "  %9.2f  %-5s  %9.2f  %15.2f  %11.2f  %s\n", ct->station_m, ta_side_name(ct->side),
-                ct->speed_mps, ct->entry_angle_deg, ct->lateral_speed_mps, s ? s->id : "-");
+        const ta_section *s = contact_section(w, ct);
+        fprintf(out, "  %9.2f  %-5s  %9.2f  %15.2f  %11.2f  ", ct->station_m, ta_side_name(ct->side),
+                ct->speed_mps, ct->entry_angle_deg, ct->lateral_speed_mps);
+        ta_text_write(out, s ? s->id : "-");
+        fputs("\n", out);
     }
 }
 
@@ -330,6 +408,11 @@ int cmd_ride(int argc, char **argv)
         return rc;
     }
     ride_run w = { .t = &t };
+    w.walled = walled_sections(&t, &w.n_walled);
+    if (!w.walled) {
+        ta_track_free(&t);
+        return cli_fail(CMD, TA_ERR_NOMEM, "out of memory");
+    }
     ta_ride_rules rules;
     ta_ride_rules_defaults(&rules);
     w.window_m = rules.contact_window_m;
@@ -377,6 +460,7 @@ int cmd_ride(int argc, char **argv)
             ride_text(stdout, &w);
         ta_ride_result_free(&w.r);
     }
+    free(w.walled);
     ta_track_free(&t);
     return rc;
 }

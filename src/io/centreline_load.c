@@ -287,6 +287,22 @@ static void parse_surface(yf_ctx *c, const yf_node *cl, ta_track *t, bool grade_
         if (s_ok)
             prev = x;   /* the last cross-section whose station is known */
     }
+    /* a curve too tight for its cross-section folds the surface over itself
+     * on its inside (ta_ride_surface_folds); said at the curve's radius */
+    ta_ride_fold fold;
+    const yf_node *curves = yf_get(cl, "curves");
+    if (c->n_errors == before && grade_ok && curves && ta_ride_surface_folds(line, sf, &fold) &&
+        fold.curve < curves->n_kids) {
+        char rpath[YF_PATH_MAX], cpath[YF_PATH_MAX];
+        yf_path_index(cpath, "/centreline/curves", fold.curve);
+        yf_path_key(rpath, cpath, "radius");
+        const ta_curve *cv = &line->curves[fold.curve];
+        yf_error(c, yf_get(curves->kids[fold.curve], "radius"), rpath,
+                 "too tight for the cross-sections: its %s (inside) wall stands %g m from the centreline "
+                 "(floor_width / 2 + corner_radius), so the track surface folds over itself; that must be less "
+                 "than radius x cos(grade) = %g m (got radius %g m)",
+                 ta_side_name(fold.side), fold.reach_m, fold.limit_m, cv->radius_m);
+    }
     t->has_surface = c->n_errors == before;
 }
 

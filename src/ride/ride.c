@@ -100,6 +100,7 @@ struct ride_engine {
     rs_region reg;
     double g, mu, drag_k;      /* drag_k = rho C_d A / (2 m) */
     bool armed[2];
+    size_t n_left_banks;       /* of the ride's result: the left side's banks come first */
 };
 
 /* ------------------------------------------------------------------ mechanics */
@@ -357,6 +358,14 @@ ta_status ride_engine_create(const ta_centreline *c, const ta_ride_surface *surf
     if (!c || c->n_grade < 2 || !surf || surf->n_sections < 1 || !(surf->floor_width_m > 0.0))
         return ta_fail(msg, msg_len, TA_ERR_INPUT, "the ride needs a centreline (2 grade points) and a surface "
                                                    "(floor width > 0, at least one cross-section)");
+    ta_ride_fold fold;
+    if (ta_ride_surface_folds(c, surf, &fold))
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "curve %zu (from %g m, radius %g m): its %s wall stands %g m from the centreline (half the "
+                       "floor width and the corner radius), so the surface folds over itself there; it must stay "
+                       "within radius x cos(grade) = %g m",
+                       fold.curve + 1, c->curves[fold.curve].start_m, c->curves[fold.curve].radius_m,
+                       ta_side_name(fold.side), fold.reach_m, fold.limit_m);
     ride_engine *e = calloc(1, sizeof *e);
     if (!e)
         return ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory creating the ride");
@@ -478,15 +487,27 @@ static void make_sample(const ride_engine *e, double s, const double *y, ta_ride
     out->plan_y_m = y[IPY] + cos(y[IPSI]) * m.geo.y;
 }
 
-/* The height on the current side counts for the bank stretch that holds s. */
+/* The height on the current side counts for the bank stretch that holds s.
+ * The result's banks are the left side's in station order, then the right
+ * side's (e->n_left_banks of them are left), without overlap: a binary search
+ * finds the first that can hold s, since this runs at every event and piece
+ * end, and a track can have ~10^5 banks and ~10^5 pieces. */
 static void note_height(const ride_engine *e, ta_ride_result *r, double s, const double *y)
 {
     if (e->reg.part == RS_FLOOR)
         return;
-    for (size_t i = 0; i < r->n_banks; i++) {
+    size_t lo = e->reg.side == TA_SIDE_LEFT ? 0 : e->n_left_banks;
+    size_t hi = e->reg.side == TA_SIDE_LEFT ? e->n_left_banks : r->n_banks;
+    while (lo < hi) {   /* the first bank of the side with to_m + MERGE_M >= s */
+        size_t mid = lo + (hi - lo) / 2;
+        if (r->banks[mid].to_m + MERGE_M < s)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    const size_t end = e->reg.side == TA_SIDE_LEFT ? e->n_left_banks : r->n_banks;
+    for (size_t i = lo; i < end && r->banks[i].from_m - MERGE_M <= s; i++) {
         ta_ride_bank *b = &r->banks[i];
-        if (b->side != e->reg.side || s < b->from_m - MERGE_M || s > b->to_m + MERGE_M)
-            continue;
         mech m;
         eval_mech(e, s, y[IQ], y[IU], y[IW], &m);
         if (m.geo.z > b->max_height_m) {
@@ -601,7 +622,8 @@ ta_status ride_engine_run(ride_engine *e, const ta_ride_start *st, ta_ride_resul
         y[IPY] = py;
     }
 
-    /* the banks this ride passes */
+    /* the banks this ride passes (e->banks: the left side's, then the right side's) */
+    e->n_left_banks = 0;
     out->banks = calloc(e->n_banks ? e->n_banks : 1, sizeof *out->banks);
     if (!out->banks)
         return ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory for the ride");
@@ -610,6 +632,8 @@ ta_status ride_engine_run(ride_engine *e, const ta_ride_start *st, ta_ride_resul
         if (b->to <= st->station_m || b->from >= end_s)
             continue;
         ta_ride_bank *rb = &out->banks[out->n_banks++];
+        if (b->side == TA_SIDE_LEFT)
+            e->n_left_banks = out->n_banks;
         rb->from_m = b->from;
         rb->to_m = b->to;
         rb->side = b->side;

@@ -23,6 +23,7 @@
  * tests/test_ride.c checks every derivative against finite differences.
  */
 #include <math.h>
+#include <stdbool.h>
 
 #include "ride_surface.h"
 
@@ -235,19 +236,94 @@ void rs_eval(const rs_line *L, const rs_section *x, double q, rs_region reg, rs_
     g->n[2] = c2 / m;
 }
 
+/* One curve's signed curvature at s, or 0 outside it (*inside says which). */
+static double curve_curvature(const ta_curve *cv, double s, bool *inside)
+{
+    double u = s - cv->start_m, L = cv->length_m, T = cv->transition_m;
+    *inside = !(u < 0.0 || u > L);
+    if (!*inside)
+        return 0.0;
+    double k = 1.0 / cv->radius_m;
+    if (T > 0.0 && u < T)
+        k *= u / T;
+    else if (T > 0.0 && u > L - T)
+        k *= (L - u) / T;
+    return cv->direction == TA_CURVE_LEFT ? k : -k;
+}
+
+/* The curves are ordered by start and do not overlap (ta_centreline.h), so a
+ * binary search finds the last one starting at or before s; where one curve
+ * ends exactly where the next begins both hold s, and the earlier one counts
+ * (as a scan from the first would find).  A scan costs O(curves) per call, and
+ * a track of 100,000 curves makes ~10^6 calls building its pieces. */
 double rs_curvature_signed(const ta_centreline *c, double s)
 {
+    const ta_curve *cv = c->curves;
+    size_t n = c->n_curves;
+    if (n == 0 || s < cv[0].start_m)
+        return 0.0;
+    size_t lo = 0, hi = n;   /* cv[lo].start_m <= s < cv[hi].start_m */
+    while (hi - lo > 1) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (cv[mid].start_m <= s)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    bool inside;
+    if (lo > 0) {
+        double k = curve_curvature(&cv[lo - 1], s, &inside);
+        if (inside)
+            return k;
+    }
+    return curve_curvature(&cv[lo], s, &inside);
+}
+
+/* ------------------------------------------------------------------ the surface must not fold */
+
+/* Inside a curve the surface's length along the track at offset y is
+ * (cos theta - k y) per metre of station (X_s's along-track component,
+ * rs_eval): it falls to 0, and the surface folds over itself, where the
+ * inside wall stands R cos(theta) from the centreline.  The wall's face is
+ * at |y| = b + r, at every height.  Over a curve the blended radius is
+ * monotone between given stations and constant outside them, and the grade
+ * linear between grade points, so the largest b + r and the steepest grade
+ * are at the curve's ends or at a station inside it: the check is exact for
+ * the full curvature 1/R and conservative in the transitions. */
+bool ta_ride_surface_folds(const ta_centreline *c, const ta_ride_surface *surf, ta_ride_fold *out)
+{
+    const double b = 0.5 * surf->floor_width_m;
     for (size_t i = 0; i < c->n_curves; i++) {
         const ta_curve *cv = &c->curves[i];
-        double u = s - cv->start_m, L = cv->length_m, T = cv->transition_m;
-        if (u < 0.0 || u > L)
-            continue;
-        double k = 1.0 / cv->radius_m;
-        if (T > 0.0 && u < T)
-            k *= u / T;
-        else if (T > 0.0 && u > L - T)
-            k *= (L - u) / T;
-        return cv->direction == TA_CURVE_LEFT ? k : -k;
+        const double a = cv->start_m, e = cv->start_m + cv->length_m;
+        const int in = cv->direction == TA_CURVE_LEFT ? TA_SIDE_LEFT : TA_SIDE_RIGHT;
+        ta_ride_wall w[2];
+        ta_ride_surface_at(surf, a, w);
+        double r = w[in].corner_radius_m;
+        ta_ride_surface_at(surf, e, w);
+        r = fmax(r, w[in].corner_radius_m);
+        /* the stations inside the curve: from the first after a (curves do
+         * not overlap, so this walks each station about once) */
+        size_t k0 = find_station(surf, a);
+        for (size_t k = k0 == (size_t)-1 ? 0 : k0 + 1; k < surf->n_sections && surf->sections[k].station_m < e; k++)
+            r = fmax(r, surf->sections[k].side[in].corner_radius_m);
+        double G = fmax(fabs(ta_centreline_grade(c, a)), fabs(ta_centreline_grade(c, e)));
+        size_t lo = 0, hi = c->n_grade;   /* the first grade point after a */
+        while (lo < hi) {
+            size_t mid = lo + (hi - lo) / 2;
+            if (c->grade[mid].station_m <= a)
+                lo = mid + 1;
+            else
+                hi = mid;
+        }
+        for (size_t k = lo; k < c->n_grade && c->grade[k].station_m < e; k++)
+            G = fmax(G, fabs(c->grade[k].grade_pct));
+        const double reach = b + fmax(r, TA_RIDE_MIN_CORNER_RADIUS_M);
+        const double limit = cv->radius_m / sqrt(1.0 + G * G / 1e4);
+        if (!(reach < limit)) {
+            *out = (ta_ride_fold){ .curve = i, .reach_m = reach, .limit_m = limit, .side = (ta_side)in };
+            return true;
+        }
     }
-    return 0.0;
+    return false;
 }

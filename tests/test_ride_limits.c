@@ -1,0 +1,239 @@
+/*
+ * test_ride_limits.c - the ride (doc/physics.md section 10) at the edges of
+ * its inputs: the example design without losses, a track as large as the
+ * loader allows, a curve too tight for its cross-section.
+ *
+ * Oracles and tolerances:
+ *   - energy on tracks/example-design.yaml itself with mu = 0 and no drag
+ *     (the section 10 invariant, as test_ride.c checks it on its own track):
+ *     v^2/2 + g (C_z(s) + z) + the w^2/2 each contact removes is constant at
+ *     every 1 m sample to 1e-6 relative, from the start to the ride's end
+ *     (without losses the sled overtops a wall at ~727 m: the energy holds to
+ *     there), C_z in closed form per linear grade piece;
+ *   - a track of 100,000 curves and 100,000 cross-sections (the loader's
+ *     limits): the plan curvature the ride uses equals a scan of every curve
+ *     (the definition, the first curve holding s) at 400,000 stations,
+ *     exactly (the same arithmetic); one ride is created and run over all of
+ *     it in under 20 s of CPU (it takes ~1-2 s; looking curves and banks up
+ *     by scanning took hours: O(curves x pieces));
+ *   - the fold: inside a curve of radius R at grade theta the surface's
+ *     length along the track at offset y is cos(theta) - y / R per metre of
+ *     station, zero at y = R cos(theta): a cross-section whose inside wall
+ *     stands there or beyond (floor_width / 2 + corner radius) is refused with
+ *     TA_ERR_INPUT (exact at the boundary: 1.0 + 1.0 = 2 cos(theta) R with R
+ *     at that value is refused, 1e-9 m more is ridden); the outside never
+ *     folds (a curve the other way with the same surface is ridden).
+ */
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "ride_surface.h"
+#include "ta_model.h"
+#include "ta_ride.h"
+#include "ta_speed.h"
+#include "test_util.h"
+
+#define G 9.81
+
+/* Oracle: the centreline's height, closed form per linear grade piece
+ * (as tests/test_ride.c). */
+static double centreline_height(const ta_centreline *c, double s)
+{
+    double z = 0.0;
+    for (size_t i = 0; i + 1 < c->n_grade; i++) {
+        double a = c->grade[i].station_m, b = c->grade[i + 1].station_m;
+        if (s <= a)
+            break;
+        double e = fmin(s, b);
+        double Ga = c->grade[i].grade_pct / 100.0, Ge = ta_centreline_grade(c, e) / 100.0;
+        z += -(e - a) * (Ga + Ge) / (sqrt(1.0 + Ga * Ga) + sqrt(1.0 + Ge * Ge));
+    }
+    return z;
+}
+
+static ta_speed_params params(double mu, double cda)
+{
+    return (ta_speed_params){ .mass_kg = 110.0, .friction_coeff = mu, .drag_area_m2 = cda,
+                              .air_density_kgpm3 = 1.2, .gravity_mps2 = G };
+}
+
+/* ---- energy on the example design ------------------------------------------------- */
+
+static void test_example_energy(void **state)
+{
+    (void)state;
+    ta_track t;
+    ta_diag_list d;
+    ta_diag_init(&d);
+    assert_int_equal(ta_track_load("tracks/example-design.yaml", &t, &d), TA_OK);
+    ta_diag_free(&d);
+    assert_true(t.has_surface);
+    const ta_centreline *c = &t.centreline;
+    ta_ride_start st = { .station_m = c->grade[0].station_m, .speed_mps = c->start_speed_mps,
+                         .params = params(0.0, 0.0), .sample_interval_m = 1.0 };
+    ta_ride_result r;
+    char msg[256] = "";
+    ta_status s = ta_ride_run(c, &t.surface, &st, &r, msg, sizeof msg);
+    if (s != TA_OK)
+        fprintf(stderr, "ta_ride_run: %s\n", msg);
+    assert_int_equal(s, TA_OK);
+    fprintf(stderr, "  example, mu = 0, no drag: %s at %.2f m, %zu contacts, %zu samples\n",
+            ta_ride_end_name(r.end), r.end_station_m, r.n_contacts, r.n_samples);
+    assert_true(r.n_samples > 500);   /* a long stretch of the track, through curves and banks */
+    const double E0 = 0.5 * st.speed_mps * st.speed_mps;
+    double lost = 0.0, worst = 0.0, zmax = 0.0;
+    size_t ic = 0;
+    for (size_t i = 0; i < r.n_samples; i++) {
+        const ta_ride_sample *p = &r.samples[i];
+        for (; ic < r.n_contacts && r.contacts[ic].station_m <= p->station_m; ic++)
+            lost += 0.5 * r.contacts[ic].lateral_speed_mps * r.contacts[ic].lateral_speed_mps;
+        /* relative to the kinetic energy there: the start's 8 J/kg is not the
+         * scale 100 m of drop later */
+        const double K = 0.5 * p->speed_mps * p->speed_mps;
+        double E = K + G * (centreline_height(c, p->station_m) + p->height_m);
+        expect_near("v^2/2 + g (C_z + z) + lost", "energy, mu = 0, no drag (section 10), example design",
+                    E + lost, E0, 1e-6 * K);
+        worst = fmax(worst, fabs(E + lost - E0) / K);
+        zmax = fmax(zmax, p->height_m);
+    }
+    fprintf(stderr, "  largest energy error %.2e of v^2/2, highest point %.2f m\n", worst, zmax);
+    assert_true(zmax > 0.3);          /* it climbed the banks */
+    assert_true(r.n_contacts >= 3);   /* and met fillets */
+    ta_ride_result_free(&r);
+    ta_track_free(&t);
+}
+
+/* ---- a track as large as the loader allows ------------------------------------------- */
+
+#define N_BIG 100000
+
+/* The definition: the first curve holding s, by a scan. */
+static double curvature_scan(const ta_centreline *c, double s)
+{
+    for (size_t i = 0; i < c->n_curves; i++) {
+        const ta_curve *cv = &c->curves[i];
+        double u = s - cv->start_m, L = cv->length_m, T = cv->transition_m;
+        if (u < 0.0 || u > L)
+            continue;
+        double k = 1.0 / cv->radius_m;
+        if (T > 0.0 && u < T)
+            k *= u / T;
+        else if (T > 0.0 && u > L - T)
+            k *= (L - u) / T;
+        return cv->direction == TA_CURVE_LEFT ? k : -k;
+    }
+    return 0.0;
+}
+
+static void test_many_curves(void **state)
+{
+    (void)state;
+    /* 100,000 curves of 12 m, 8 m apart or touching (every fourth ends where
+     * the next begins), some without transitions; cross-sections every 20 m
+     * turning each side from a fillet into a bank and back */
+    ta_curve *cv = calloc(N_BIG, sizeof *cv);
+    ta_ride_cross_section *xs = calloc(N_BIG, sizeof *xs);
+    assert_non_null(cv);
+    assert_non_null(xs);
+    double s = 0.0;
+    for (size_t i = 0; i < N_BIG; i++) {
+        cv[i] = (ta_curve){ .start_m = s, .length_m = 12.0, .radius_m = 150.0 + (double)(i % 7),
+                            .transition_m = i % 3 ? 3.0 : 0.0, .direction = i % 2 ? TA_CURVE_RIGHT : TA_CURVE_LEFT };
+        s += i % 4 == 3 ? 12.0 : 20.0;
+    }
+    const double last = s + 10.0;
+    for (size_t i = 0; i < N_BIG; i++) {
+        double r = i % 2 ? 0.6 : 0.1;
+        xs[i] = (ta_ride_cross_section){ .station_m = (double)i * (last / N_BIG),
+                                         .side = { { r, 1.5 }, { 0.7 - r, 1.5 } } };
+    }
+    ta_grade_point gr[] = { { 0.0, 1.5 }, { last, 1.5 } };
+    ta_centreline c = { 10.0, gr, 2, cv, N_BIG };
+    ta_ride_surface sf = { 1.4, xs, N_BIG };
+
+    /* the curvature: a binary search against the scan, at the curves' ends
+     * (shared ends included), their transitions' ends and between */
+    for (size_t i = 0; i < N_BIG; i += 250) {
+        const ta_curve *k = &cv[i];
+        double at[] = { k->start_m - 1.0, k->start_m, k->start_m + 1.0, k->start_m + k->transition_m,
+                        k->start_m + 6.0, k->start_m + k->length_m - 1.0, k->start_m + k->length_m,
+                        k->start_m + k->length_m + 0.5 };
+        for (size_t j = 0; j < sizeof at / sizeof *at; j++)
+            assert_true(rs_curvature_signed(&c, at[j]) == curvature_scan(&c, at[j]));
+    }
+
+    clock_t t0 = clock();
+    ta_ride_start st = { .station_m = 0.0, .speed_mps = 10.0, .params = params(0.004, 0.1),
+                         .sample_interval_m = 100.0, .stop_station_m = 20000.0 };
+    ta_ride_result r;
+    char msg[256] = "";
+    ta_status status = ta_ride_run(&c, &sf, &st, &r, msg, sizeof msg);
+    double cpu_s = (double)(clock() - t0) / CLOCKS_PER_SEC;
+    if (status != TA_OK)
+        fprintf(stderr, "ta_ride_run: %s\n", msg);
+    assert_int_equal(status, TA_OK);
+    fprintf(stderr, "  100,000 curves, 100,000 cross-sections: %s at %.0f m, %zu contacts, %zu banks, %.2f s CPU\n",
+            ta_ride_end_name(r.end), r.end_station_m, r.n_contacts, r.n_banks, cpu_s);
+    assert_true(r.end == TA_RIDE_END_STATION && r.n_banks > 1000 && r.n_contacts > 100);
+    assert_true(cpu_s < 20.0);
+    ta_ride_result_free(&r);
+    free(cv);
+    free(xs);
+}
+
+/* ---- a curve too tight for its cross-section ---------------------------------------- */
+
+static void test_fold(void **state)
+{
+    (void)state;
+    const double grade_pct = 5.0, cos_t = 1.0 / sqrt(1.0 + 0.05 * 0.05);
+    const double reach = 1.5 + 1.0;   /* floor 3 m, a 1 m corner on the left */
+    ta_grade_point gr[] = { { 0.0, grade_pct }, { 200.0, grade_pct } };
+    ta_ride_cross_section xs[] = { { 0.0, { { 1.0, 3.0 }, { 0.0, 3.0 } }, 0, 0 } };
+    ta_ride_surface sf = { 3.0, xs, 1 };
+    ta_ride_start st = { .station_m = 0.0, .speed_mps = 10.0, .params = params(0.005, 0.1),
+                         .sample_interval_m = 5.0 };
+    ta_ride_result r;
+    char msg[512] = "";
+
+    /* a left curve: its inside, the left wall, at R cos(theta) exactly folds */
+    ta_curve cv = { 50.0, 30.0, reach / cos_t, 0.0, TA_CURVE_LEFT };
+    ta_centreline c = { 10.0, gr, 2, &cv, 1 };
+    ta_ride_fold f;
+    assert_true(ta_ride_surface_folds(&c, &sf, &f));
+    assert_int_equal(f.curve, 0);
+    assert_int_equal(f.side, TA_SIDE_LEFT);
+    expect_near("inside wall's offset", "floor_width / 2 + corner radius", f.reach_m, reach, 1e-12);
+    expect_rel("fold limit", "R cos(theta)", f.limit_m, cv.radius_m * cos_t, 1e-12);
+    assert_int_equal(ta_ride_run(&c, &sf, &st, &r, msg, sizeof msg), TA_ERR_INPUT);
+    assert_non_null(strstr(msg, "folds over itself"));
+    ta_ride_result_free(&r);
+    cv.radius_m = 2.0;   /* well inside: the case the command line met (NaN-free nonsense before) */
+    assert_int_equal(ta_ride_run(&c, &sf, &st, &r, msg, sizeof msg), TA_ERR_INPUT);
+    ta_ride_result_free(&r);
+
+    /* 1e-9 m more radius: no fold */
+    cv.radius_m = reach / cos_t + 1e-9;
+    assert_false(ta_ride_surface_folds(&c, &sf, &f));
+    /* the same radius turning right: the 1 m corner is outside, the inside has 2 cm */
+    cv.radius_m = 2.0;
+    cv.direction = TA_CURVE_RIGHT;
+    assert_false(ta_ride_surface_folds(&c, &sf, &f));
+    msg[0] = '\0';
+    ta_status s = ta_ride_run(&c, &sf, &st, &r, msg, sizeof msg);
+    if (s != TA_OK)
+        fprintf(stderr, "ta_ride_run: %s\n", msg);
+    assert_int_equal(s, TA_OK);
+    ta_ride_result_free(&r);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_example_energy),
+        cmocka_unit_test(test_many_curves),
+        cmocka_unit_test(test_fold),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
