@@ -22,7 +22,12 @@
  *     stands there or beyond (floor_width / 2 + corner radius) is refused with
  *     TA_ERR_INPUT (exact at the boundary: 1.0 + 1.0 = 2 cos(theta) R with R
  *     at that value is refused, 1e-9 m more is ridden); the outside never
- *     folds (a curve the other way with the same surface is ridden).
+ *     folds (a curve the other way with the same surface is ridden);
+ *   - a start exactly on a toe (the floor's edge) is the ride from 1e-9 m
+ *     inside it: the same contacts (station and angle, 1e-6) and samples
+ *     (lateral and height, 1e-6 m); moving outwards onto a fillet, a contact
+ *     at the start at gamma = atan(w / sqrt(v^2 - w^2)) on a straight
+ *     (1e-9 deg).
  */
 #include <stdlib.h>
 #include <string.h>
@@ -228,12 +233,80 @@ static void test_fold(void **state)
     ta_ride_result_free(&r);
 }
 
+/* ---- a start exactly on a toe ------------------------------------------------------- */
+
+/* The ride from q, and from q moved 1e-9 m onto the floor: the same ride
+ * (the toe is the floor's edge), sample by sample. */
+static void same_as_just_inside(const ta_centreline *c, const ta_ride_surface *sf, ta_ride_start st,
+                                ta_ride_result *r)
+{
+    char msg[256] = "";
+    ta_ride_result in;
+    assert_int_equal(ta_ride_run(c, sf, &st, r, msg, sizeof msg), TA_OK);
+    st.lateral_m -= copysign(1e-9, st.lateral_m);
+    assert_int_equal(ta_ride_run(c, sf, &st, &in, msg, sizeof msg), TA_OK);
+    assert_int_equal(r->end, in.end);
+    assert_int_equal(r->n_contacts, in.n_contacts);
+    for (size_t i = 0; i < r->n_contacts; i++) {
+        assert_int_equal(r->contacts[i].side, in.contacts[i].side);
+        expect_near("contact station", "the start 1e-9 m inside the toe", r->contacts[i].station_m,
+                    in.contacts[i].station_m, 1e-6);
+        expect_near("entry angle", "the start 1e-9 m inside the toe", r->contacts[i].entry_angle_deg,
+                    in.contacts[i].entry_angle_deg, 1e-6);
+    }
+    assert_int_equal(r->n_samples, in.n_samples);
+    for (size_t i = 0; i < r->n_samples; i++) {
+        expect_near("lateral", "the start 1e-9 m inside the toe", r->samples[i].lateral_m, in.samples[i].lateral_m,
+                    1e-6);
+        expect_near("height", "the start 1e-9 m inside the toe", r->samples[i].height_m, in.samples[i].height_m,
+                    1e-6);
+    }
+    ta_ride_result_free(&in);
+}
+
+static void test_start_on_toe(void **state)
+{
+    (void)state;
+    ta_grade_point gr[] = { { 0.0, 5.0 }, { 300.0, 5.0 } };
+    ta_curve cv = { 50.0, 60.0, 30.0, 10.0, TA_CURVE_LEFT };
+    ta_centreline c = { 10.0, gr, 2, &cv, 1 };
+    ta_ride_cross_section xs[] = { { 0.0, { { 0.0, 1.2 }, { 0.0, 1.2 } }, 0, 0 } };
+    ta_ride_surface sf = { 1.4, xs, 1 };
+    ta_ride_result r;
+
+    /* moving outwards onto a fillet: a contact there and then, at
+     * gamma = atan(w / u) (on the floor |X_s| u = sqrt(v^2 - w^2): 1e-9 deg) */
+    ta_ride_start st = { .station_m = 0.0, .lateral_m = 0.7, .speed_mps = 4.0, .lateral_speed_mps = 1.0,
+                         .params = params(0.005, 0.1), .sample_interval_m = 0.5, .stop_station_m = 40.0 };
+    same_as_just_inside(&c, &sf, st, &r);
+    assert_true(r.n_contacts >= 1);
+    assert_int_equal(r.contacts[0].side, TA_SIDE_LEFT);
+    expect_near("contact station", "the start", r.contacts[0].station_m, 0.0, 1e-9);
+    expect_near("entry angle", "atan(w / sqrt(v^2 - w^2))", r.contacts[0].entry_angle_deg,
+                atan(1.0 / sqrt(15.0)) / DEG, 1e-9);
+    ta_ride_result_free(&r);
+    st.lateral_m = -0.7, st.lateral_speed_mps = -1.0;   /* the other side */
+    same_as_just_inside(&c, &sf, st, &r);
+    assert_true(r.n_contacts >= 1 && r.contacts[0].side == TA_SIDE_RIGHT && r.contacts[0].station_m == 0.0);
+    ta_ride_result_free(&r);
+
+    /* at rest laterally on the outer toe in the curve, pushed outwards: it
+     * leaves the floor onto the fillet, not along the floor's formulas past
+     * the toe (before: 1.7 cm past it at height 0, 1.8 cm off the surface
+     * a metre later) */
+    st = (ta_ride_start){ .station_m = 80.0, .lateral_m = -0.7, .speed_mps = 12.6, .lateral_speed_mps = 0.0,
+                          .params = params(0.005, 0.1), .sample_interval_m = 0.5, .stop_station_m = 100.0 };
+    same_as_just_inside(&c, &sf, st, &r);
+    ta_ride_result_free(&r);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_example_energy),
         cmocka_unit_test(test_many_curves),
         cmocka_unit_test(test_fold),
+        cmocka_unit_test(test_start_on_toe),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -518,6 +518,26 @@ static void note_height(const ride_engine *e, ta_ride_result *r, double s, const
     }
 }
 
+/* A contact at s, m evaluated there on the floor: record it, remove the
+ * lateral speed into the wall, put the sled just inside the toe, and disarm
+ * the side. */
+static void make_contact(ride_engine *e, collector *col, double s, double *y, const mech *m, ta_side side)
+{
+    const double sg = side == TA_SIDE_LEFT ? 1.0 : -1.0;
+    double along = y[IU] * sqrt(m->geo.Xs[0] * m->geo.Xs[0] + m->geo.Xs[1] * m->geo.Xs[1] +
+                                m->geo.Xs[2] * m->geo.Xs[2]);
+    ta_ride_contact ct = { .station_m = s,
+                           .time_s = y[IT],
+                           .side = side,
+                           .speed_mps = m->speed,
+                           .entry_angle_deg = atan2(fabs(y[IW]), along) * 180.0 / M_PI,
+                           .lateral_speed_mps = fabs(y[IW]) };
+    add_contact(col, &ct);
+    y[IW] = 0.0;
+    y[IQ] = rs_toe_q(&m->x, side) - sg * NUDGE_M;
+    e->armed[side] = false;
+}
+
 static ta_status check_start(const ta_centreline *c, const ta_ride_start *st, char *msg, size_t msg_len)
 {
     const ta_speed_params *p = &st->params;
@@ -650,6 +670,33 @@ ta_status ride_engine_run(ride_engine *e, const ta_ride_start *st, ta_ride_resul
     ta_ride_end_kind end = end_kind;
     ta_ride_sample smp;
     bool started = false;
+    /* A start exactly on a toe.  CVODE does not report a root whose function
+     * is 0 where it starts (it masks it until it moves away), so the sled
+     * would cross the toe unseen, and on the floor's formulas if it starts
+     * there.  The toe is the floor's edge: moving outwards onto a fillet the
+     * sled meets it there and then (what a start 1e-9 m inside gives), and
+     * onto a bank it starts on the arc (rs_region_of); otherwise it starts
+     * NUDGE_M inside the toe, where the root finder sees it leave. */
+    for (int side = 0; side < 2; side++) {
+        rs_section x;
+        rs_section_at(e->surf, s, &x);
+        const double sg = side == TA_SIDE_LEFT ? 1.0 : -1.0;
+        if (y[IQ] != rs_toe_q(&x, (ta_side)side))
+            continue;
+        if (sg * y[IW] > 0.0 && x.r_raw[side] < TA_RIDE_BANK_MIN_RADIUS_M) {
+            mech m;
+            e->reg = (rs_region){ RS_FLOOR, (ta_side)side };   /* the toe is C1: floor and arc agree there */
+            eval_mech(e, s, y[IQ], y[IU], y[IW], &m);
+            make_contact(e, &col, s, y, &m, (ta_side)side);
+            e->reg = rs_region_of(&x, y[IQ], y[IW]);   /* the floor, just inside the toe */
+            if (st->stop_at_contact) {
+                end = TA_RIDE_END_CONTACT;
+                goto done;
+            }
+        } else if (!(sg * y[IW] > 0.0)) {
+            y[IQ] -= sg * NUDGE_M;
+        }
+    }
     {
         mech m;
         eval_mech(e, s, y[IQ], y[IU], y[IW], &m);
@@ -738,19 +785,7 @@ ta_status ride_engine_run(ride_engine *e, const ta_ride_start *st, ta_ride_resul
                 bool outwards = sg * y[IW] > 0.0;
                 if (found[side] && outwards && e->reg.part == RS_FLOOR && e->armed[side] &&
                     m.x.r_raw[side] < TA_RIDE_BANK_MIN_RADIUS_M) {
-                    /* a contact: record, remove the lateral speed into the wall, go on */
-                    double along = y[IU] * sqrt(m.geo.Xs[0] * m.geo.Xs[0] + m.geo.Xs[1] * m.geo.Xs[1] +
-                                                m.geo.Xs[2] * m.geo.Xs[2]);
-                    ta_ride_contact ct = { .station_m = s,
-                                           .time_s = y[IT],
-                                           .side = (ta_side)side,
-                                           .speed_mps = m.speed,
-                                           .entry_angle_deg = atan2(fabs(y[IW]), along) * 180.0 / M_PI,
-                                           .lateral_speed_mps = fabs(y[IW]) };
-                    add_contact(&col, &ct);
-                    y[IW] = 0.0;
-                    y[IQ] = rs_toe_q(&m.x, (ta_side)side) - sg * NUDGE_M;
-                    e->armed[side] = false;
+                    make_contact(e, &col, s, y, &m, (ta_side)side);
                     if (st->stop_at_contact) {
                         end = TA_RIDE_END_CONTACT;
                         goto done;
