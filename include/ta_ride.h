@@ -39,6 +39,8 @@
 #define TA_RIDE_MIN_CORNER_RADIUS_M 0.02 /* physics.md section 10: the surface needs a tangent everywhere */
 #define TA_RIDE_BANK_MIN_RADIUS_M 0.5    /* a corner at least this large is a bank (below: a fillet) */
 #define TA_RIDE_MAX_CORNER_RADIUS_M 10.0 /* loader limit */
+#define TA_RIDE_MIN_FLOOR_WIDTH_M 0.2    /* a judgement: no sled is narrower; the ride re-arms a side 5 cm onto
+                                            the floor, and resolves a toe only on a floor of some width */
 #define TA_RIDE_AIRBORNE_G 0.02          /* airborne below N = -0.02 m g (ride.c says why: a wall carries N = 0) */
 
 typedef enum { TA_SIDE_LEFT = 0, TA_SIDE_RIGHT = 1 } ta_side;
@@ -58,7 +60,7 @@ typedef struct {
 } ta_ride_cross_section;
 
 typedef struct {
-    double floor_width_m;       /* > 0: flat floor between the toes */
+    double floor_width_m;       /* >= TA_RIDE_MIN_FLOOR_WIDTH_M: flat floor between the toes */
     ta_ride_cross_section *sections;
     size_t n_sections;          /* >= 1 */
 } ta_ride_surface;

@@ -79,12 +79,14 @@ check "ride --help exits 0" [ "$rc" -eq 0 ]
 has "$tmp/help" "--lateral-offset"
 
 # --- bad input: exit 2, located, nothing written ----------------------------
-for f in track-surface track-surface-half; do
+for f in track-surface track-surface-half track-surface-folded track-surface-floor; do
   "$BIN" ride tests/data/bad/$f.yaml > "$tmp/out" 2> "$tmp/err"; rc=$?
   check "$f: exit 2" [ "$rc" -eq 2 ]
   check "$f: stdout empty" [ ! -s "$tmp/out" ]
 done
 "$BIN" ride tests/data/bad/track-surface.yaml > /dev/null 2> "$tmp/err"
+"$BIN" ride tests/data/bad/track-surface-floor.yaml > /dev/null 2> "$tmp/err2"
+has "$tmp/err2" "track-surface-floor.yaml:7:16: error: /centreline/floor_width: must be within [0.2, 10] m (got 1e-300)"
 has "$tmp/err" "track-surface.yaml:8:17: error: /centreline/cross_sections/1/station: cross-section stations must increase"
 has "$tmp/err" "track-surface.yaml:10:88: error: /centreline/cross_sections/3/right/corner_radius: must be within [0, 10] m (got 12.0)"
 has "$tmp/err" "track-surface.yaml:11:58: error: /centreline/cross_sections/4/left/height: a wall must be at least as high as its fillet's radius"

@@ -27,7 +27,11 @@
  *     inside it: the same contacts (station and angle, 1e-6) and samples
  *     (lateral and height, 1e-6 m); moving outwards onto a fillet, a contact
  *     at the start at gamma = atan(w / sqrt(v^2 - w^2)) on a straight
- *     (1e-9 deg).
+ *     (1e-9 deg);
+ *   - a surface built by hand is checked as the loader checks a file: a floor
+ *     narrower than TA_RIDE_MIN_FLOOR_WIDTH_M (1e-300 m rode with no contact
+ *     and ended airborne), NaN, unsorted stations, radii outside [0, 10] m,
+ *     heights not > 0 are TA_ERR_INPUT naming what is wrong.
  */
 #include <stdlib.h>
 #include <string.h>
@@ -300,6 +304,49 @@ static void test_start_on_toe(void **state)
     ta_ride_result_free(&r);
 }
 
+/* ---- a surface built by hand: the loader's checks again ------------------------------- */
+
+static void test_bad_surface(void **state)
+{
+    (void)state;
+    ta_grade_point gr[] = { { 0.0, 5.0 }, { 100.0, 5.0 } };
+    ta_centreline c = { 10.0, gr, 2, NULL, 0 };
+    ta_ride_start st = { .station_m = 0.0, .speed_mps = 10.0, .params = params(0.005, 0.1),
+                         .sample_interval_m = 5.0 };
+    ta_ride_result r;
+    char msg[512];
+    const ta_ride_cross_section good = { 10.0, { { 0.1, 1.2 }, { 0.1, 1.2 } }, 0, 0 };
+    struct {
+        double floor_width_m;
+        ta_ride_cross_section x[2];
+        const char *what;
+    } bad[] = {
+        { 1e-300, { good, good }, "floor width" },   /* below the toe's resolution: no contact, airborne */
+        { 0.19, { good, good }, "floor width" },
+        { NAN, { good, good }, "floor width" },
+        { 1.4, { good, { NAN, { { 0.1, 1.2 }, { 0.1, 1.2 } }, 0, 0 } }, "cross-section 2" },
+        { 1.4, { good, { 5.0, { { 0.1, 1.2 }, { 0.1, 1.2 } }, 0, 0 } }, "cross-section 2" },
+        { 1.4, { good, { 20.0, { { NAN, 1.2 }, { 0.1, 1.2 } }, 0, 0 } }, "cross-section 2" },
+        { 1.4, { good, { 20.0, { { 0.1, 1.2 }, { -0.1, 1.2 } }, 0, 0 } }, "cross-section 2" },
+        { 1.4, { good, { 20.0, { { 0.1, 1.2 }, { 11.0, 1.2 } }, 0, 0 } }, "cross-section 2" },
+        { 1.4, { good, { 20.0, { { 0.1, 0.0 }, { 0.1, 1.2 } }, 0, 0 } }, "cross-section 2" },
+        { 1.4, { good, { 20.0, { { 0.1, 1.2 }, { 0.1, INFINITY } }, 0, 0 } }, "cross-section 2" },
+    };
+    for (size_t i = 0; i < sizeof bad / sizeof *bad; i++) {
+        ta_ride_surface sf = { bad[i].floor_width_m, bad[i].x, 2 };
+        msg[0] = '\0';
+        assert_int_equal(ta_ride_run(&c, &sf, &st, &r, msg, sizeof msg), TA_ERR_INPUT);
+        if (!strstr(msg, bad[i].what))
+            fail_msg("case %zu: '%s' does not name %s", i, msg, bad[i].what);
+        ta_ride_result_free(&r);
+    }
+    ta_ride_cross_section ok[2] = { good, good };
+    ok[1].station_m = 20.0;
+    ta_ride_surface sf = { TA_RIDE_MIN_FLOOR_WIDTH_M, ok, 2 };
+    assert_int_equal(ta_ride_run(&c, &sf, &st, &r, msg, sizeof msg), TA_OK);
+    ta_ride_result_free(&r);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -307,6 +354,7 @@ int main(void)
         cmocka_unit_test(test_many_curves),
         cmocka_unit_test(test_fold),
         cmocka_unit_test(test_start_on_toe),
+        cmocka_unit_test(test_bad_surface),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

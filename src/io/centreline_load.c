@@ -45,7 +45,7 @@ static const char *const DIRECTIONS[] = { "left", "right" };
 /* The track surface for the ride (doc/physics.md section 10; tracks/README.md). */
 static const yf_key XSECTION_KEYS[] = { { "station", true }, { "left", true }, { "right", true } };
 static const yf_key WALL_KEYS[] = { { "corner_radius", true }, { "height", true } };
-static const yf_range FLOOR_WIDTH = { 0.0, 10.0, true, false, "m" };
+static const yf_range FLOOR_WIDTH = { TA_RIDE_MIN_FLOOR_WIDTH_M, 10.0, false, false, "m" };
 static const yf_range CORNER_RADIUS = { 0.0, TA_RIDE_MAX_CORNER_RADIUS_M, false, false, "m" };
 static const yf_range WALL_HEIGHT = { 0.0, 20.0, true, false, "m" };
 

@@ -355,9 +355,27 @@ ta_status ride_engine_create(const ta_centreline *c, const ta_ride_surface *surf
                              size_t msg_len)
 {
     *out = NULL;
-    if (!c || c->n_grade < 2 || !surf || surf->n_sections < 1 || !(surf->floor_width_m > 0.0))
-        return ta_fail(msg, msg_len, TA_ERR_INPUT, "the ride needs a centreline (2 grade points) and a surface "
-                                                   "(floor width > 0, at least one cross-section)");
+    if (!c || c->n_grade < 2 || !surf || surf->n_sections < 1 ||
+        !(surf->floor_width_m >= TA_RIDE_MIN_FLOOR_WIDTH_M && surf->floor_width_m <= 1e3))
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "the ride needs a centreline (2 grade points) and a surface (floor width within [%g, 1000] m, "
+                       "at least one cross-section)",
+                       TA_RIDE_MIN_FLOOR_WIDTH_M);
+    /* the loader's checks again, for callers that build a surface themselves:
+     * a NaN or an unsorted station would give nonsense, not an error */
+    for (size_t i = 0; i < surf->n_sections; i++) {
+        const ta_ride_cross_section *x = &surf->sections[i];
+        bool ok = isfinite(x->station_m) && (i == 0 || x->station_m > surf->sections[i - 1].station_m);
+        for (int k = 0; k < 2; k++)
+            ok = ok && x->side[k].corner_radius_m >= 0.0 && x->side[k].corner_radius_m <= TA_RIDE_MAX_CORNER_RADIUS_M &&
+                 x->side[k].height_m > 0.0 && x->side[k].height_m <= 1e3;
+        if (!ok)
+            return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                           "cross-section %zu: stations finite and increasing, corner radii within [0, %g] m, "
+                           "heights > 0 (got station %g m, radii %g and %g m, heights %g and %g m)",
+                           i + 1, TA_RIDE_MAX_CORNER_RADIUS_M, x->station_m, x->side[0].corner_radius_m,
+                           x->side[1].corner_radius_m, x->side[0].height_m, x->side[1].height_m);
+    }
     ta_ride_fold fold;
     if (ta_ride_surface_folds(c, surf, &fold))
         return ta_fail(msg, msg_len, TA_ERR_INPUT,
