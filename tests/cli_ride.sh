@@ -140,11 +140,14 @@ def bad(c): raise ValueError("not JSON: " + c)
 d = json.load(open(sys.argv[1]), parse_constant=bad)
 assert d["end"]["kind"] in ("finish", "contact", "overtopped", "airborne", "stopped"), d["end"]
 assert len(d["stations"]) >= 2 and d["stations"][-1]["station_m"] == d["end"]["station_m"]
+# only the banks the ride reached (one that ends early did not ride those after)
+assert all(b["from_m"] < d["end"]["station_m"] or b["from_m"] <= d["parameters"]["from_m"] for b in d["banks"])
 '
 i=0
 for args in "--lateral-speed 3.999" "--lateral-speed -3.999" "--friction 0.1 --drag-area 2" \
             "--friction 0 --drag-area 0" "--lateral-offset 0.7" "--lateral-offset -0.7 --lateral-speed -3" \
-            "--from 1349.999" "--from 1000 --lateral-speed -5" "--sample-interval 10000" "--sample-interval 0.01"; do
+            "--from 1349.999" "--from 1000 --lateral-speed -5" "--sample-interval 10000" "--sample-interval 0.01" \
+            "--from 500 --lateral-speed 30"; do
   i=$((i + 1))
   "$BIN" ride $T $args --format json > "$tmp/e$i.json" 2> "$tmp/err"; rc=$?
   check "ride $args: exit 0" [ "$rc" -eq 0 ]
@@ -155,6 +158,17 @@ import json, sys
 d = json.load(open(sys.argv[1]))
 assert d["end"]["kind"] == "stopped" and d["stations"][-1]["speed_mps"] == 0, d["end"]
 ' "$tmp/e3.json"
+
+"$BIN" ride $T --lateral-offset -0 --lateral-speed -0 --friction -0 --format csv > "$tmp/z.csv"
+"$BIN" ride $T --lateral-offset -0 --lateral-speed -0 --friction -0 > "$tmp/z.txt"
+check "-0 given: no -0 in the csv" py '
+import sys
+assert all("-0," not in l and not l.endswith("-0") for l in open(sys.argv[1]).read().split("\n")), "-0"
+' "$tmp/z.csv"
+has "$tmp/z.txt" "lateral offset +0.00 m, lateral speed +0.00 m/s"
+has "$tmp/z.txt" "friction 0, drag area"
+"$BIN" ride $T --lateral-offset 0.7000001 > /dev/null 2> "$tmp/err"
+has "$tmp/err" "(got 0.7000001)"
 
 # a curve too tight for its cross-section: located, exit 2, nothing written
 "$BIN" ride tests/data/bad/track-surface-folded.yaml > "$tmp/out" 2> "$tmp/err"; rc=$?

@@ -213,13 +213,26 @@ static void ride_json(FILE *out, const ride_run *w)
     fputs("}\n}\n", out);
 }
 
+/* A csv field as ta_json_number writes a number: no "-0", and an empty field
+ * (never "nan") for a value that is not finite. */
+static void csv_number(FILE *out, double x, const char *after)
+{
+    if (isfinite(x))
+        fprintf(out, "%.10g", x == 0.0 ? 0.0 : x);
+    fputs(after, out);
+}
+
 static void ride_csv(FILE *out, const ta_ride_result *r)
 {
     fputs("station_m,time_s,lateral_m,height_m,speed_mps,g_load\n", out);
     for (size_t i = 0; i < r->n_samples; i++) {
         const ta_ride_sample *s = &r->samples[i];
-        fprintf(out, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", s->station_m, s->time_s, s->lateral_m, s->height_m,
-                s->speed_mps, s->g_load);
+        csv_number(out, s->station_m, ",");
+        csv_number(out, s->time_s, ",");
+        csv_number(out, s->lateral_m, ",");
+        csv_number(out, s->height_m, ",");
+        csv_number(out, s->speed_mps, ",");
+        csv_number(out, s->g_load, "\n");
     }
 }
 
@@ -305,9 +318,10 @@ static void ride_text(FILE *out, const ride_run *w)
         fputs("  side    from m    to m  highest m    at m  wall m  below the top m\n", out);
         for (size_t i = 0; i < r->n_banks; i++) {
             const ta_ride_bank *b = &r->banks[i];
+            double below = b->wall_height_m - b->max_height_m;   /* < 0 only when overtopped */
             fprintf(out, "  %-5s %8.1f %7.1f  %9.2f %7.1f  %6.2f  %15.2f\n", ta_side_name(b->side), b->from_m,
                     b->to_m, b->max_height_m, b->max_height_station_m, b->wall_height_m,
-                    b->wall_height_m - b->max_height_m);
+                    fabs(below) < 0.005 ? 0.0 : below);
         }
     }
     fputs("\ncontacts with a fillet (its toe crossed outwards; the lateral speed into the wall is then lost):\n", out);
@@ -418,23 +432,24 @@ int cmd_ride(int argc, char **argv)
     w.window_m = rules.contact_window_m;
     ta_ride_start *st = &w.start;
     ta_track_speed_params(&t, &st->params);
+    /* + 0.0: a "-0" given makes 0, not "-0" in the text and csv */
     if (o[O_FRICTION].seen)
-        st->params.friction_coeff = o[O_FRICTION].number;
+        st->params.friction_coeff = o[O_FRICTION].number + 0.0;
     if (o[O_DRAG].seen)
-        st->params.drag_area_m2 = o[O_DRAG].number;
+        st->params.drag_area_m2 = o[O_DRAG].number + 0.0;
     const ta_centreline *c = &t.centreline;
     const double first = c->grade[0].station_m, last = c->grade[c->n_grade - 1].station_m;
     const double half_w = 0.5 * t.surface.floor_width_m;
-    st->station_m = o[O_FROM].seen ? o[O_FROM].number : first;
-    st->lateral_m = o[O_OFFSET].number;
-    st->lateral_speed_mps = o[O_LSPEED].number;
+    st->station_m = o[O_FROM].seen ? o[O_FROM].number + 0.0 : first;
+    st->lateral_m = o[O_OFFSET].number + 0.0;
+    st->lateral_speed_mps = o[O_LSPEED].number + 0.0;
     st->sample_interval_m = o[O_INTERVAL].number;
     st->speed_mps = c->start_speed_mps;
     if (!(st->station_m >= first && st->station_m < last))
-        rc = cli_fail(CMD, TA_ERR_INPUT, "--from: must be inside the centreline [%g, %g) m (got %g)", first, last,
+        rc = cli_fail(CMD, TA_ERR_INPUT, "--from: must be inside the centreline [%g, %g) m (got %.10g)", first, last,
                       st->station_m);
     else if (fabs(st->lateral_m) > half_w)
-        rc = cli_fail(CMD, TA_ERR_INPUT, "--lateral-offset: must be on the floor, within +-%g m (got %g)", half_w,
+        rc = cli_fail(CMD, TA_ERR_INPUT, "--lateral-offset: must be on the floor, within +-%.10g m (got %.10g)", half_w,
                       st->lateral_m);
     else if ((last - st->station_m) / st->sample_interval_m > 1e6)
         rc = cli_fail(CMD, TA_ERR_INPUT, "--sample-interval: gives more than 1,000,000 samples (got %g m)",
@@ -442,7 +457,7 @@ int cmd_ride(int argc, char **argv)
     else if (st->station_m > first)
         rc = speed_at(&t, &st->params, st->station_m, &st->speed_mps);
     if (!rc && !(fabs(st->lateral_speed_mps) < st->speed_mps))
-        rc = cli_fail(CMD, TA_ERR_INPUT, "--lateral-speed: must be smaller than the speed %.3g m/s at the start (got %g)",
+        rc = cli_fail(CMD, TA_ERR_INPUT, "--lateral-speed: must be smaller than the speed %.10g m/s at the start (got %.10g)",
                       st->speed_mps, st->lateral_speed_mps);
     if (!rc) {
         char msg[512];

@@ -842,6 +842,14 @@ done:
     }
     if (status == TA_OK) {
         note_height(e, out, s, y);
+        /* only the banks the ride reached: one that ends early (overtopped,
+         * airborne, stopped) never rode those after its end, and "highest
+         * 0.00 m" would say it passed them on the floor */
+        size_t kept = 0;
+        for (size_t i = 0; i < out->n_banks; i++)
+            if (out->banks[i].from_m < s || out->banks[i].from_m <= st->station_m)
+                out->banks[kept++] = out->banks[i];
+        out->n_banks = kept;
         if (interval > 0.0) {
             make_sample(e, s, y, &smp);
             if (end == TA_RIDE_END_STOPPED)
