@@ -170,6 +170,13 @@ has "$tmp/z.txt" "friction 0, drag area"
 "$BIN" ride $T --lateral-offset 0.7000001 > /dev/null 2> "$tmp/err"
 has "$tmp/err" "(got 0.7000001)"
 
+# a ride to the finish rides every curve, sampled or not
+"$BIN" ride $T --sample-interval 100 > "$tmp/s100.txt"
+lacks "$tmp/s100.txt" "(not ridden)"
+has "$tmp/s100.txt" "2   110.0   170.0  right      28.0   (no sample inside"
+"$BIN" ride $T --from 500 --lateral-speed 30 > "$tmp/early.txt"
+has "$tmp/early.txt" "7   590.0   665.0  left       23.0   (not ridden)"
+
 # a curve too tight for its cross-section: located, exit 2, nothing written
 "$BIN" ride tests/data/bad/track-surface-folded.yaml > "$tmp/out" 2> "$tmp/err"; rc=$?
 check "folded surface: exit 2" [ "$rc" -eq 2 ]

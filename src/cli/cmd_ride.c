@@ -306,8 +306,10 @@ static void ride_text(FILE *out, const ride_run *w)
             }
             fprintf(out, "  %5zu %7.1f %7.1f  %-5s %9.1f", i + 1, a, b,
                     cv->direction == TA_CURVE_LEFT ? "left" : "right", cv->radius_m);
-            if (!in)
+            if (!in && (b < st->station_m || a > r->end_station_m))
                 fputs("   (not ridden)\n", out);
+            else if (!in)   /* ridden between two samples */
+                fputs("   (no sample inside: a shorter --sample-interval shows it)\n", out);
             else
                 fprintf(out, "  %+7.2f  %+8.2f  %+13.2f  %9.2f  %6.1f\n", in->lateral_m, outp->lateral_m,
                         far->lateral_m, high->height_m, high->station_m);
