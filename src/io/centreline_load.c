@@ -276,9 +276,10 @@ static void parse_surface(yf_ctx *c, const yf_node *cl, ta_track *t, bool grade_
                      last, x->station_m);
             s_ok = false;
         }
-        if (s_ok && prev && !(x->station_m > prev->station_m + 1e-3)) {
+        /* 1 mm as written: 100.001 after 100 differs by 0.000999999... in binary */
+        if (s_ok && prev && !(x->station_m - prev->station_m > 1e-3 - 1e-9)) {
             yf_error(c, yf_get(xs, "station"), vpath,
-                     "cross-section stations must increase (by at least 1 mm): %g m follows %g m", x->station_m,
+                     "cross-section stations must increase (by at least 1 mm): %.10g m follows %.10g m", x->station_m,
                      prev->station_m);
             s_ok = false;
         }
