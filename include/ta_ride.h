@@ -90,7 +90,8 @@ typedef enum {
     TA_RIDE_END_CONTACT,        /* stopped at the first contact (ta_ride_start.stop_at_contact) */
     TA_RIDE_END_OVERTOPPED,     /* height above the floor exceeded the wall: left the track */
     TA_RIDE_END_AIRBORNE,       /* N fell below -TA_RIDE_AIRBORNE_G m g: the sled left the ice */
-    TA_RIDE_END_STOPPED,        /* speed fell below the stop speed */
+    TA_RIDE_END_STOPPED,        /* the along-track speed fell below 0.05 m/s (end_speed_mps: 0 at rest, else the
+                                   speed it still has across the track, from where it would slide back) */
     TA_RIDE_END_STATION         /* reached ta_ride_start.stop_station_m */
 } ta_ride_end_kind;
 const char *ta_ride_end_name(ta_ride_end_kind k); /* "finish", "contact", "overtopped", "airborne", "stopped",

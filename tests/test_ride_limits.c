@@ -31,7 +31,12 @@
  *   - a surface built by hand is checked as the loader checks a file: a floor
  *     narrower than TA_RIDE_MIN_FLOOR_WIDTH_M (1e-300 m rode with no contact
  *     and ended airborne), NaN, unsorted stations, radii outside [0, 10] m,
- *     heights not > 0 are TA_ERR_INPUT naming what is wrong.
+ *     heights not > 0 are TA_ERR_INPUT naming what is wrong;
+ *   - "stopped" going forward while still moving across the track (an uphill
+ *     outrun between banks, no losses): the end speed is the energy's,
+ *     sqrt(v0^2 - 2 g (C_z + z)), to 1e-6 relative (it was reported as 0);
+ *     straight up the floor the sled is at rest (0) where
+ *     v0^2 - 0.05^2 = 2 g sin(theta) L (the stop speed, 1e-3 m).
  */
 #include <stdlib.h>
 #include <string.h>
@@ -347,6 +352,41 @@ static void test_bad_surface(void **state)
     ta_ride_result_free(&r);
 }
 
+/* ---- stopped going forward, still moving across --------------------------------------- */
+
+static void test_stop_moving_across(void **state)
+{
+    (void)state;
+    /* an uphill outrun between two 1 m banks, no losses: started across the
+     * floor at 3 m/s it stops going forward with its lateral speed intact */
+    ta_grade_point gr[] = { { 0.0, -12.0 }, { 300.0, -12.0 } };
+    ta_centreline c = { 6.0, gr, 2, NULL, 0 };
+    ta_ride_cross_section xs[] = { { 0.0, { { 1.0, 3.0 }, { 1.0, 3.0 } }, 0, 0 } };
+    ta_ride_surface sf = { 1.4, xs, 1 };
+    ta_ride_start st = { .station_m = 0.0, .speed_mps = 6.0, .lateral_speed_mps = 3.0, .params = params(0.0, 0.0),
+                         .sample_interval_m = 0.1 };
+    ta_ride_result r;
+    char msg[256] = "";
+    assert_int_equal(ta_ride_run(&c, &sf, &st, &r, msg, sizeof msg), TA_OK);
+    assert_int_equal(r.end, TA_RIDE_END_STOPPED);
+    const ta_ride_sample *e = &r.samples[r.n_samples - 1];
+    double v2 = 36.0 - 2.0 * G * (centreline_height(&c, r.end_station_m) + e->height_m);
+    fprintf(stderr, "  stopped going forward at %.3f m, %.3f m/s across (energy: %.3f m/s)\n", r.end_station_m,
+            r.end_speed_mps, sqrt(v2));
+    assert_true(v2 > 1.0);   /* it is moving: the case */
+    expect_rel("speed at the stop", "energy, mu = 0, no drag", r.end_speed_mps, sqrt(v2), 1e-6);
+    expect_rel("last sample's speed", "energy, mu = 0, no drag", e->speed_mps, sqrt(v2), 1e-6);
+    ta_ride_result_free(&r);
+    /* straight up the floor: at rest */
+    st.lateral_speed_mps = 0.0;
+    assert_int_equal(ta_ride_run(&c, &sf, &st, &r, msg, sizeof msg), TA_OK);
+    assert_int_equal(r.end, TA_RIDE_END_STOPPED);
+    assert_true(r.end_speed_mps == 0.0 && r.samples[r.n_samples - 1].speed_mps == 0.0);
+    expect_near("stopping station", "v0^2 / (2 g sin(theta))", r.end_station_m,
+                (36.0 - 0.05 * 0.05) / (2.0 * G * 0.12 / sqrt(1.0 + 0.12 * 0.12)), 1e-3);
+    ta_ride_result_free(&r);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -355,6 +395,7 @@ int main(void)
         cmocka_unit_test(test_fold),
         cmocka_unit_test(test_start_on_toe),
         cmocka_unit_test(test_bad_surface),
+        cmocka_unit_test(test_stop_moving_across),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -268,8 +268,13 @@ static void ride_text(FILE *out, const ride_run *w)
     fprintf(out, "parameters: mass %g kg, friction %g, drag area %g m^2, air density %g kg/m^3, g %g m/s^2\n",
             st->params.mass_kg, st->params.friction_coeff, st->params.drag_area_m2, st->params.air_density_kgpm3,
             st->params.gravity_mps2);
-    fprintf(out, "end: %s at station %.2f m, %.2f s, %.2f m/s", end_text(r), r->end_station_m, r->end_time_s,
-            r->end_speed_mps);
+    if (r->end == TA_RIDE_END_STOPPED && r->end_speed_mps > 0.0)   /* stopped along the track, not across it */
+        fprintf(out, "end: stopped going forward at station %.2f m, %.2f s, still moving across the track at %.2f m/s "
+                     "(it slides back from there, which the ride does not follow)",
+                r->end_station_m, r->end_time_s, r->end_speed_mps);
+    else
+        fprintf(out, "end: %s at station %.2f m, %.2f s, %.2f m/s", end_text(r), r->end_station_m, r->end_time_s,
+                r->end_speed_mps);
     if (r->end == TA_RIDE_END_OVERTOPPED)
         fprintf(out, "; the %s wall, rising %.2f m above it", ta_side_name(r->end_side), r->overtop_by_m);
     fputs("\n", out);

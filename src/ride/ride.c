@@ -850,9 +850,17 @@ done:
             if (out->banks[i].from_m < s || out->banks[i].from_m <= st->station_m)
                 out->banks[kept++] = out->banks[i];
         out->n_banks = kept;
+        /* "stopped" is the along-track speed falling below STOP_SPEED_MPS.
+         * The sled is at rest then unless it still moves across the track
+         * (swinging between banks on an uphill outrun, sliding down a wall):
+         * its speed is then the speed it has, not 0 (2.5 m/s across the
+         * floor was reported as 0). */
+        mech m;
+        eval_mech(e, s, y[IQ], y[IU] > 0.0 ? y[IU] : 1e-300, y[IW], &m);
+        const bool at_rest = end == TA_RIDE_END_STOPPED && m.speed < 2.0 * STOP_SPEED_MPS;
         if (interval > 0.0) {
             make_sample(e, s, y, &smp);
-            if (end == TA_RIDE_END_STOPPED)
+            if (at_rest)
                 smp.speed_mps = 0.0;
             if (out->n_samples == 0 || out->samples[out->n_samples - 1].station_m < s - MERGE_M)
                 add_sample(&col, &smp);
@@ -862,9 +870,7 @@ done:
         out->end_lateral_m = y[IQ];
         out->end_lateral_speed_mps = y[IW];
         out->end_time_s = y[IT];
-        mech m;
-        eval_mech(e, s, y[IQ], y[IU] > 0.0 ? y[IU] : 1e-300, y[IW], &m);
-        out->end_speed_mps = end == TA_RIDE_END_STOPPED ? 0.0 : m.speed;
+        out->end_speed_mps = at_rest ? 0.0 : m.speed;
         if (col.nomem)
             status = ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory for the ride's results");
     }
