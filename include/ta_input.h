@@ -39,6 +39,16 @@ ta_status ta_input_read(const char *path, ta_input *out, ta_diag_list *diags);
 /* Read an open descriptor (the same checks); the message goes to msg. */
 ta_status ta_input_read_fd(int fd, char **data, size_t *len, char *msg, size_t msg_len);
 
+/* Read a file that another input names (a track's profile_file): it must be
+ * a regular file, checked before it is opened and again on the open
+ * descriptor (opened non-blocking), so that a FIFO, a device, a directory or
+ * "-" is refused and nothing ever waits; with inside_dir non-NULL, the file
+ * must also lie inside that folder once every symbolic link is resolved.
+ * TA_OK, or TA_ERR_IO / TA_ERR_INPUT / TA_ERR_NOMEM with the reason in msg
+ * (no file name in it: the caller locates it). */
+ta_status ta_input_read_regular(const char *path, const char *inside_dir, ta_input *out, char *msg,
+                                size_t msg_len);
+
 void ta_input_free(ta_input *in);
 
 #endif

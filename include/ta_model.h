@@ -11,6 +11,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include <sys/types.h>
 
 #include "ta_centreline.h"
 #include "ta_diag.h"
@@ -79,6 +80,8 @@ typedef struct {
     ta_profile *profile;
     char *profile_file;         /* the CSV as opened (relative to the track file), NULL when inline */
     char profile_sha256[TA_SHA256_HEX_LEN + 1]; /* of the CSV's bytes ("" when inline) */
+    dev_t profile_dev;          /* the CSV's identity as read, so that no output replaces it */
+    ino_t profile_ino;
     /* The wall its fillet is on (`side:`), for the ride (doc/physics.md section 10).
      * When not given, the inside of the curve that contains its station. */
     bool has_side;
@@ -178,6 +181,23 @@ ta_status ta_rules_load(const char *path, ta_rules *out, ta_diag_list *diags);
 
 /* Same, from a buffer (used by the fuzzers); name is used in messages. */
 ta_status ta_track_parse(const char *name, const char *buf, size_t len, ta_track *out, ta_diag_list *diags);
+
+/* How a track file may name other files.  A section's profile_file is
+ * resolved against the track file's folder (the working directory for
+ * standard input) and, by default, must stay inside it: an absolute path, a
+ * `..` component or a symbolic link that leads outside is refused.
+ * profiles_anywhere lifts that (the command line's --allow-outside-profiles).
+ * Either way a profile must be a regular file ("-", a FIFO or a device is
+ * refused before anything is read). */
+typedef struct {
+    bool profiles_anywhere;
+} ta_track_load_options;
+
+/* ta_track_parse / ta_track_load with options (NULL: the defaults above). */
+ta_status ta_track_parse_opt(const char *name, const char *buf, size_t len, const ta_track_load_options *opt,
+                             ta_track *out, ta_diag_list *diags);
+ta_status ta_track_load_opt(const char *path, const ta_track_load_options *opt, ta_track *out,
+                            ta_diag_list *diags);
 ta_status ta_rules_parse(const char *name, const char *buf, size_t len, ta_rules *out, ta_diag_list *diags);
 
 /* Whether a parsed document is a rule set rather than a track: it has a

@@ -387,7 +387,8 @@ static void run_free(run_state *r)
 
 /* Phase 1: read every input once, parse it, check what can be checked before
  * simulating; every diagnostic of every file.  0, or the exit code. */
-static int load(run_state *r, const char *rules_path, const char **paths, const ta_audit_options *aopt)
+static int load(run_state *r, const char *rules_path, const char **paths, const ta_audit_options *aopt,
+                const ta_track_load_options *lo)
 {
     int stdin_uses = strcmp(rules_path, "-") == 0;
     for (size_t i = 0; i < r->n; i++)
@@ -409,8 +410,8 @@ static int load(run_state *r, const char *rules_path, const char **paths, const 
     for (size_t i = 0; i < r->n; i++) {
         int track_bad = ta_input_read(paths[i], &r->track_in[i], &r->diags) != TA_OK;
         if (!track_bad)
-            track_bad = ta_track_parse(r->track_in[i].name, r->track_in[i].data, r->track_in[i].len, &r->tracks[i],
-                                       &r->diags) != TA_OK;
+            track_bad = ta_track_parse_opt(r->track_in[i].name, r->track_in[i].data, r->track_in[i].len, lo,
+                                           &r->tracks[i], &r->diags) != TA_OK;
         /* what the audit can tell from the inputs alone, for every track */
         if (!rules_bad && !track_bad)
             track_bad = ta_audit_check(&r->tracks[i], &r->rules, aopt, &r->diags) != TA_OK;
@@ -430,6 +431,12 @@ static int load(run_state *r, const char *rules_path, const char **paths, const 
     for (size_t i = 0; rc == 0 && i < r->n; i++)
         if (r->track_in[i].regular)
             rc = output_set_guard(r->out, r->track_in[i].name, r->track_in[i].dev, r->track_in[i].ino);
+    for (size_t i = 0; i < r->n; i++) /* a profile CSV is an input too */
+        for (size_t k = 0; rc == 0 && k < r->tracks[i].n_sections; k++) {
+            const ta_section *s = &r->tracks[i].sections[k];
+            if (s->profile_file)
+                rc = output_set_guard(r->out, s->profile_file, s->profile_dev, s->profile_ino);
+        }
     return rc;
 }
 
@@ -508,8 +515,9 @@ int cmd_audit(int argc, char **argv)
          false, NULL, false, 0, NULL},
         {"--jobs", OPT_INTEGER, "", "sections audited in parallel (results do not depend on it)", false, 1, 64,
          false, false, NULL, false, 1, NULL},
+        OPT_ALLOW_OUTSIDE_PROFILES,
     };
-    enum { O_RULES, O_FORMAT, O_OUT, O_SCALE, O_DIR, O_QUIET, O_JOBS };
+    enum { O_RULES, O_FORMAT, O_OUT, O_SCALE, O_DIR, O_QUIET, O_JOBS, O_ANYWHERE };
     /* default: one job per online processor, at most 8 */
     long cpus = sysconf(_SC_NPROCESSORS_ONLN);
     o[O_JOBS].number = cpus < 1 ? 1 : cpus > 8 ? 8 : (double)cpus;
@@ -593,7 +601,8 @@ int cmd_audit(int argc, char **argv)
     }
 
     /* 1. load, and check the output before the work */
-    rc = load(&r, o[O_RULES].text, paths, &aopt);
+    ta_track_load_options lo = {o[O_ANYWHERE].seen};
+    rc = load(&r, o[O_RULES].text, paths, &aopt, &lo);
     if (rc == 0 && default_mode)
         rc = output_set_lock_dir(r.out, o[O_DIR].text);
     else if (rc == 0 && o[O_OUT].seen)

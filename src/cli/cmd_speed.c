@@ -39,11 +39,11 @@ static void apply_overrides(const opt *o, ta_track *t)
 }
 
 /* Load one track that has a centreline: 0, or 2 after printing why not. */
-static int load_track(const char *command, const char *path, ta_track *t)
+static int load_track(const char *command, const char *path, const ta_track_load_options *lo, ta_track *t)
 {
     ta_diag_list diags;
     ta_diag_init(&diags);
-    ta_status st = ta_track_load(path, t, &diags);
+    ta_status st = ta_track_load_opt(path, lo, t, &diags);
     cli_diags(&diags);
     ta_diag_free(&diags);
     if (st != TA_OK)
@@ -76,7 +76,9 @@ static int parse_and_load(const char *command, const char *blurb, opt *o, size_t
         cli_error(command, "expected one TRACK.yaml (got %zu)", n_pos);
         return 2;
     }
-    return load_track(command, pos[0], t) != 0 ? 2 : -1;
+    const opt *anywhere = opt_find(o, n, OPT_ALLOW_OUTSIDE_PROFILES_NAME);
+    ta_track_load_options lo = {anywhere && anywhere->seen};
+    return load_track(command, pos[0], &lo, t) != 0 ? 2 : -1;
 }
 
 static void text_number(FILE *out, const char *fmt, double x)
@@ -224,6 +226,7 @@ int cmd_speed(int argc, char **argv)
         {"--sample-interval", OPT_NUMBER, "m", "distance between samples (text: 50 m unless given)", false, 0.01,
          10000, false, false, NULL, false, TA_SPEED_DEFAULT_INTERVAL_M, NULL},
         {"--format", OPT_CHOICE, "", "output format", false, 0, 0, false, false, "text|json|csv", false, 0, "text"},
+        OPT_ALLOW_OUTSIDE_PROFILES,
     };
     enum { O_INTERVAL = N_MODEL, O_FORMAT };
     const size_t n = sizeof o / sizeof o[0];
@@ -327,6 +330,7 @@ int cmd_calibrate(int argc, char **argv)
     opt o[] = {
         MODEL_OPTIONS("(fixed at this value, not fitted)"),
         {"--format", OPT_CHOICE, "", "output format", false, 0, 0, false, false, "text|json", false, 0, "text"},
+        OPT_ALLOW_OUTSIDE_PROFILES,
     };
     enum { O_FORMAT = N_MODEL };
     const size_t n = sizeof o / sizeof o[0];

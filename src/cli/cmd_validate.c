@@ -22,7 +22,8 @@ int cmd_validate(int argc, char **argv)
         return cli_fail("validate", TA_ERR_NOMEM, "out of memory");
     size_t n_files = 0;
     bool help;
-    if (opts_parse("validate", NULL, 0, argc, argv, 2, files, (size_t)argc, &n_files, &help) != 0) {
+    opt o[] = {OPT_ALLOW_OUTSIDE_PROFILES};
+    if (opts_parse("validate", o, 1, argc, argv, 2, files, (size_t)argc, &n_files, &help) != 0) {
         free(files);
         return 2;
     }
@@ -36,12 +37,13 @@ int cmd_validate(int argc, char **argv)
                   "Check track and rule files without simulating.  A document with a top-level key only\n"
                   "rule sets have (speed, entry_angle_deg, containment, fillets, ...) is a rule set, else\n"
                   "a track.  '-' reads standard input.  Exit 0 all valid, 2 otherwise.",
-                  NULL, 0);
+                  o, 1);
         return 0;
     }
     ta_diag_list diags;
     ta_diag_init(&diags);
     int bad = 0, stdin_used = 0;
+    ta_track_load_options lo = {o[0].seen};
     for (size_t i = 0; i < n_files; i++) {
         if (strcmp(files[i], "-") == 0 && stdin_used++) {
             ta_diag_add(&diags, TA_STDIN_NAME, 0, 0, "", "standard input ('-') given more than once");
@@ -66,7 +68,7 @@ int cmd_validate(int argc, char **argv)
             }
         } else {
             ta_track t;
-            if (ta_track_parse(in.name, in.data, in.len, &t, &diags) == TA_OK) {
+            if (ta_track_parse_opt(in.name, in.data, in.len, &lo, &t, &diags) == TA_OK) {
                 ta_text_write(stdout, in.name);
                 fputs(": ok: track '", stdout);
                 ta_text_write(stdout, t.name);

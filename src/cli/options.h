@@ -40,4 +40,11 @@ void opts_help(const char *command, const char *synopsis, const char *summary, c
 
 opt *opt_find(opt *opts, size_t n, const char *name);
 
+/* The option of every command that loads tracks (ta_track_load_options). */
+#define OPT_ALLOW_OUTSIDE_PROFILES_NAME "--allow-outside-profiles"
+#define OPT_ALLOW_OUTSIDE_PROFILES                                                                               \
+    {OPT_ALLOW_OUTSIDE_PROFILES_NAME, OPT_FLAG, "",                                                              \
+     "a profile_file may be absolute, contain '..' or lead outside the track file's folder", false, 0, 0, false, \
+     false, NULL, false, 0, NULL}
+
 #endif

@@ -518,6 +518,11 @@ static void remove_stale(output_set *s)
             if (!p)
                 break;
             snprintf(p, need, "%s/%s", o->dir, e->d_name);
+            struct stat st;
+            if (stat(p, &st) == 0 && guarded(s, &st)) { /* an input is never removed, whatever its name */
+                free(p);
+                continue;
+            }
             if (unlink(p) != 0 && errno != ENOENT)
                 cli_error(s->command, "cannot remove the stale %s: %s", p, strerror(errno));
             free(p);

@@ -105,6 +105,78 @@ ta_status ta_input_read(const char *path, ta_input *out, ta_diag_list *diags)
     return TA_OK;
 }
 
+static const char *file_kind(mode_t m)
+{
+    return S_ISDIR(m) ? "a directory" : S_ISFIFO(m) ? "a FIFO (named pipe)" : S_ISCHR(m) ? "a character device"
+         : S_ISBLK(m) ? "a block device" : S_ISSOCK(m) ? "a socket" : "not a regular file";
+}
+
+/* Is the resolved path real inside the resolved folder dir? */
+static bool is_inside(const char *real, const char *dir)
+{
+    size_t n = strlen(dir);
+    if (n == 1 && dir[0] == '/')
+        return true;
+    return strncmp(real, dir, n) == 0 && real[n] == '/';
+}
+
+ta_status ta_input_read_regular(const char *path, const char *inside_dir, ta_input *out, char *msg,
+                                size_t msg_len)
+{
+    memset(out, 0, sizeof *out);
+    out->name = path;
+    if (strcmp(path, "-") == 0)
+        return ta_fail(msg, msg_len, TA_ERR_INPUT, "'-' (standard input) is not read here: name a file");
+    /* the type before the open: opening a device or a FIFO can block or act */
+    struct stat st;
+    if (stat(path, &st) != 0)
+        return ta_fail(msg, msg_len, TA_ERR_IO, "cannot open %s: %s", path, strerror(errno));
+    if (!S_ISREG(st.st_mode))
+        return ta_fail(msg, msg_len, TA_ERR_INPUT, "%s is %s, not a regular file: nothing was read from it", path,
+                       file_kind(st.st_mode));
+    if (inside_dir) {
+        char *dir = realpath(inside_dir, NULL);
+        char *real = dir ? realpath(path, NULL) : NULL;
+        if (!real) {
+            int e = errno;
+            free(dir);
+            return ta_fail(msg, msg_len, e == ENOMEM ? TA_ERR_NOMEM : TA_ERR_IO, "cannot resolve %s: %s", path,
+                           strerror(e));
+        }
+        bool inside = is_inside(real, dir);
+        struct stat rst;
+        bool same = stat(real, &rst) == 0 && rst.st_dev == st.st_dev && rst.st_ino == st.st_ino;
+        ta_status s = TA_OK;
+        if (!inside)
+            s = ta_fail(msg, msg_len, TA_ERR_INPUT,
+                        "%s leads outside the folder %s (it is %s, through a symbolic link)", path, dir, real);
+        else if (!same)
+            s = ta_fail(msg, msg_len, TA_ERR_IO, "%s changed while it was being opened", path);
+        free(real);
+        free(dir);
+        if (s != TA_OK)
+            return s;
+    }
+    int fd = open(path, O_RDONLY | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0)
+        return ta_fail(msg, msg_len, TA_ERR_IO, "cannot open %s: %s", path, strerror(errno));
+    /* the same file as the one checked (not swapped since), and still regular */
+    struct stat fst;
+    if (fstat(fd, &fst) != 0 || !S_ISREG(fst.st_mode) || fst.st_dev != st.st_dev || fst.st_ino != st.st_ino) {
+        close(fd);
+        return ta_fail(msg, msg_len, TA_ERR_IO, "%s changed while it was being opened", path);
+    }
+    ta_status s = ta_input_read_fd(fd, &out->data, &out->len, msg, msg_len);
+    close(fd);
+    if (s != TA_OK)
+        return s;
+    out->dev = fst.st_dev;
+    out->ino = fst.st_ino;
+    out->regular = true;
+    ta_sha256_hex(out->data, out->len, out->sha256);
+    return TA_OK;
+}
+
 void ta_input_free(ta_input *in)
 {
     free(in->data);

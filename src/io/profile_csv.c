@@ -12,6 +12,7 @@
 #include "profile_load.h"
 #include "ta_input.h"
 #include "ta_profile.h"
+#include "ta_text.h"
 #include "yaml_fields.h"
 
 void ta_profile_points_free(ta_profile_points *p)
@@ -96,6 +97,14 @@ static int push(ta_profile_points *p, size_t *cap, double y, double z, int line,
     return 0;
 }
 
+/* Does the file's name end in .csv (any case)? */
+static bool named_csv(const char *name)
+{
+    size_t n = strlen(name);
+    return n >= 4 && name[n - 4] == '.' && tolower((unsigned char)name[n - 3]) == 'c' &&
+           tolower((unsigned char)name[n - 2]) == 's' && tolower((unsigned char)name[n - 1]) == 'v';
+}
+
 static ta_status parse_csv(yf_ctx *c, const char *name, const char *buf, size_t len, void *out)
 {
     ta_profile_points *p = out;
@@ -125,13 +134,21 @@ static ta_status parse_csv(yf_ctx *c, const char *name, const char *buf, size_t 
                 if (!isspace((unsigned char)*q))
                     h[k++] = *q;
             h[k] = '\0';
-            if (strcmp(h, "y_m,z_m") != 0) {
+            if (strcmp(h, "y_m,z_m") != 0 && !named_csv(name)) {
+                /* not a CSV by its name: say nothing of what it holds (a
+                 * profile_file: /etc/shadow must not print its first line) */
+                ta_diag_add(c->diags, name, line, (int)(t - s) + 1, "",
+                            "the first line must be the header y_m,z_m (not a .csv file: its content is not shown)");
+                errors++;
+            } else if (strcmp(h, "y_m,z_m") != 0) {
                 ta_diag_add(c->diags, name, line, (int)(t - s) + 1, "",
                             "the first line must be the header y_m,z_m (got '%.*s')", (int)(e - t > 40 ? 40 : e - t),
                             t);
                 errors++;
             }
             header = 1;
+            if (errors)
+                break; /* not a profile: its other lines are not read (nor shown) */
         } else {
             const char *comma = memchr(t, ',', (size_t)(e - t));
             double y, z;
@@ -234,6 +251,19 @@ static bool inline_points(yf_ctx *c, const yf_node *n, const char *path, ta_prof
     return ok;
 }
 
+/* The folder of the track file ("." for a bare name or standard input), malloc'd. */
+static char *folder_of(const char *track)
+{
+    const char *slash = strrchr(track, '/');
+    size_t dl = !slash ? 1 : slash == track ? 1 : (size_t)(slash - track);
+    char *out = malloc(dl + 1);
+    if (out) {
+        memcpy(out, slash ? track : ".", dl);
+        out[dl] = '\0';
+    }
+    return out;
+}
+
 /* dirname(track) + "/" + rel, or rel when it is absolute or the track has no directory. */
 static char *relative_to(const char *track, const char *rel)
 {
@@ -246,6 +276,39 @@ static char *relative_to(const char *track, const char *rel)
         memcpy(out + dl, rel, rl + 1);
     }
     return out;
+}
+
+/* Does rel have a ".." component? */
+static bool climbs(const char *rel)
+{
+    for (const char *p = rel; *p;) {
+        const char *e = strchr(p, '/');
+        size_t n = e ? (size_t)(e - p) : strlen(p);
+        if (n == 2 && p[0] == '.' && p[1] == '.')
+            return true;
+        p += n;
+        while (*p == '/')
+            p++;
+    }
+    return false;
+}
+
+/* Why the profile_file value rel is refused before any file is touched, or NULL.
+ * A track names its profiles beside it (tracks/README.md, "Measured profiles"):
+ * a track from elsewhere must not make the audit read /etc/shadow. */
+static const char *refused_name(const char *rel, size_t len, bool anywhere)
+{
+    if (strlen(rel) != len)
+        return "contains a NUL byte";
+    if (strcmp(rel, "-") == 0)
+        return "'-' (standard input) is not read for a profile: name a CSV file beside the track";
+    if (!anywhere && rel[0] == '/')
+        return "an absolute path: a profile_file is relative to the track file's folder and stays inside it "
+               "(the option --allow-outside-profiles allows it)";
+    if (!anywhere && climbs(rel))
+        return "'..' leads outside the track file's folder: a profile_file stays inside it "
+               "(the option --allow-outside-profiles allows it)";
+    return NULL;
 }
 
 bool yf_section_profile(yf_ctx *c, const yf_node *sec, const char *path, bool turn_ok, ta_section *s)
@@ -282,9 +345,19 @@ bool yf_section_profile(yf_ctx *c, const yf_node *sec, const char *path, bool tu
         char *rel = NULL;
         if (!yf_string(c, file, ppath, true, &rel))
             return false;
+        const char *why = refused_name(rel, file->len, c->profiles_anywhere);
+        if (why) {
+            char shown[160];
+            ta_text_escape(shown, sizeof shown, rel);
+            yf_error(c, file, ppath, "'%s': %s", shown, why);
+            free(rel);
+            return false;
+        }
         s->profile_file = relative_to(c->file, rel);
         free(rel);
-        if (!s->profile_file) {
+        char *folder = c->profiles_anywhere ? NULL : folder_of(c->file);
+        if (!s->profile_file || (!c->profiles_anywhere && !folder)) {
+            free(folder);
             c->nomem = true;
             yf_error(c, file, ppath, "out of memory");
             return false;
@@ -292,12 +365,21 @@ bool yf_section_profile(yf_ctx *c, const yf_node *sec, const char *path, bool tu
         ta_input in;
         ta_diag_list local;
         ta_diag_init(&local);
-        ta_status st = ta_input_read(s->profile_file, &in, &local);
-        if (st == TA_OK) {
-            memcpy(s->profile_sha256, in.sha256, sizeof s->profile_sha256);
-            st = ta_profile_csv_parse(s->profile_file, in.data, in.len, &pts, &local);
-            ta_input_free(&in);
+        char msg[512];
+        ta_status st = ta_input_read_regular(s->profile_file, folder, &in, msg, sizeof msg);
+        free(folder);
+        if (st != TA_OK) {
+            /* refused or unreadable: one error at the track's line, nothing of the file shown */
+            yf_error(c, file, ppath, "%s", msg);
+            if (st == TA_ERR_NOMEM)
+                c->nomem = true;
+            return false;
         }
+        memcpy(s->profile_sha256, in.sha256, sizeof s->profile_sha256);
+        s->profile_dev = in.dev;
+        s->profile_ino = in.ino;
+        st = ta_profile_csv_parse(s->profile_file, in.data, in.len, &pts, &local);
+        ta_input_free(&in);
         if (st != TA_OK) {
             /* the track's line first (which section), then the CSV's own located errors */
             yf_error(c, file, ppath, "the profile %s cannot be used (errors follow)", s->profile_file);

@@ -360,21 +360,42 @@ static ta_status parse_track(yf_ctx *c, const char *name, const char *buf, size_
 /* ==== public entry points ============================================================== */
 
 /* parse_track with the untyped signature the shared entry points take */
+typedef struct {
+    ta_track *track;
+    const ta_track_load_options *opt;
+} track_job;
+
 static ta_status parse_track_any(yf_ctx *c, const char *name, const char *buf, size_t len, void *out)
 {
-    return parse_track(c, name, buf, len, out);
+    track_job *job = out;
+    c->profiles_anywhere = job->opt && job->opt->profiles_anywhere;
+    return parse_track(c, name, buf, len, job->track);
+}
+
+ta_status ta_track_parse_opt(const char *name, const char *buf, size_t len, const ta_track_load_options *opt,
+                             ta_track *out, ta_diag_list *diags)
+{
+    memset(out, 0, sizeof *out);
+    track_job job = {out, opt};
+    return yf_parse_buffer(name, buf, len, parse_track_any, &job, diags);
+}
+
+ta_status ta_track_load_opt(const char *path, const ta_track_load_options *opt, ta_track *out,
+                            ta_diag_list *diags)
+{
+    memset(out, 0, sizeof *out);
+    track_job job = {out, opt};
+    return yf_parse_path(path, parse_track_any, &job, diags);
 }
 
 ta_status ta_track_parse(const char *name, const char *buf, size_t len, ta_track *out, ta_diag_list *diags)
 {
-    memset(out, 0, sizeof *out);
-    return yf_parse_buffer(name, buf, len, parse_track_any, out, diags);
+    return ta_track_parse_opt(name, buf, len, NULL, out, diags);
 }
 
 ta_status ta_track_load(const char *path, ta_track *out, ta_diag_list *diags)
 {
-    memset(out, 0, sizeof *out);
-    return yf_parse_path(path, parse_track_any, out, diags);
+    return ta_track_load_opt(path, NULL, out, diags);
 }
 
 void ta_track_free(ta_track *t)

@@ -34,6 +34,7 @@ void yf_ctx_init(yf_ctx *c, const char *file, ta_diag_list *diags)
     c->first = diags->count;
     c->n_errors = 0;
     c->nomem = false;
+    c->profiles_anywhere = false;
 }
 
 void yf_error(yf_ctx *c, const yf_node *at, const char *path, const char *fmt, ...)

@@ -44,6 +44,7 @@ typedef struct {
     size_t first;           /* index of this file's first diagnostic in diags */
     size_t n_errors;        /* errors reported, including suppressed ones */
     bool nomem;             /* an allocation failed (the status becomes TA_ERR_NOMEM) */
+    bool profiles_anywhere; /* a track's profile_file may lie outside its folder (ta_track_load_options) */
 } yf_ctx;
 
 void yf_ctx_init(yf_ctx *c, const char *file, ta_diag_list *diags);
