@@ -20,6 +20,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -237,19 +238,27 @@ static int write_report_file(output_set *s, const ta_report_doc *doc, const ta_r
 {
     ta_report_doc d = *doc;
     char *dir = NULL, *base = NULL;
+    char *real = NULL;
     if (fmt->figure_files) {
-        const char *slash = strrchr(path, '/');
-        size_t dl = slash ? (slash == path ? 1 : (size_t)(slash - path)) : 1;
+        /* the figures go beside the file the report is really written to (a
+         * symlink's target, as output_set_open replaces it), so its links work */
+        struct stat st;
+        if (stat(path, &st) == 0 && S_ISREG(st.st_mode))
+            real = realpath(path, NULL);
+        const char *where = real ? real : path;
+        const char *slash = strrchr(where, '/');
+        size_t dl = slash ? (slash == where ? 1 : (size_t)(slash - where)) : 1;
         char ext[32];
         snprintf(ext, sizeof ext, ".%s", fmt->extension);
         dir = malloc(dl + 1);
-        base = stem(path, ext);
+        base = stem(where, ext);
         if (!dir || !base) {
             free(dir);
             free(base);
+            free(real);
             return cli_fail("audit", TA_ERR_NOMEM, "out of memory");
         }
-        memcpy(dir, slash ? path : ".", dl);
+        memcpy(dir, slash ? where : ".", dl);
         dir[dl] = '\0';
         d.figure_base = base;
     }
@@ -262,6 +271,7 @@ static int write_report_file(output_set *s, const ta_report_doc *doc, const ta_r
         write_figures(s, &d, dir, base);
     free(dir);
     free(base);
+    free(real);
     return output_set_commit(s);
 }
 

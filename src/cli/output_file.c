@@ -1,7 +1,6 @@
 /*
  * output_file.c - a run's output files as one all-or-nothing set (output_file.h).
  */
-#define _GNU_SOURCE /* syncfs: one flush of the file system for all the temporaries */
 #include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
@@ -24,6 +23,7 @@ typedef struct {
     char *path;      /* final name (a symlink's target once resolved) */
     char *tmp_path;  /* temporary beside it; NULL when written directly or once renamed */
     FILE *fp;        /* open while being written */
+    bool renamed;    /* the temporary was renamed into place */
 } out_file;
 
 typedef struct {
@@ -445,6 +445,10 @@ int output_set_close(output_set *s)
     errno = 0;
     int flushed = fflush(f->fp);
     int bad = flushed != 0 || ferror(f->fp) ? (errno ? errno : EIO) : 0;
+    /* a temporary reaches the disk before it may replace anything (a file
+     * written directly, a FIFO or a terminal, has nothing to sync) */
+    if (!bad && f->tmp_path && fsync(fileno(f->fp)) != 0)
+        bad = errno;
     if (fclose(f->fp) != 0 && !bad)
         bad = errno ? errno : EIO;
     f->fp = NULL;
@@ -531,17 +535,46 @@ static void remove_stale(output_set *s)
     }
 }
 
-static void sync_dir(const char *path)
+/* fsync the directory of every renamed file, each directory once, so that the
+ * renames reach the disk.  A file system that cannot sync a directory
+ * (EINVAL: some network and FUSE file systems) is not an error; any other
+ * failure is, as the new names may not survive a power cut. */
+static void sync_dirs(output_set *s)
 {
-    char *dir = dir_of(path);
-    if (!dir)
+    char **done = calloc(s->n ? s->n : 1, sizeof *done);
+    size_t n_done = 0;
+    if (!done) {
+        oom(s);
         return;
-    int fd = open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    if (fd >= 0) {
-        fsync(fd); /* best effort: the renames are already done */
-        close(fd);
     }
-    free(dir);
+    for (size_t i = 0; i < s->n; i++) {
+        if (!s->files[i].renamed)
+            continue;
+        char *dir = dir_of(s->files[i].path);
+        if (!dir) {
+            oom(s);
+            break;
+        }
+        bool seen = false;
+        for (size_t k = 0; k < n_done && !seen; k++)
+            seen = strcmp(done[k], dir) == 0;
+        if (seen) {
+            free(dir);
+            continue;
+        }
+        done[n_done++] = dir;
+        int fd = open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+        if (fd < 0 || (fsync(fd) != 0 && errno != EINVAL)) {
+            int err = errno;
+            fail(s, TA_ERR_IO, "the files are in place, but their directory %s cannot be synced to disk: %s", dir,
+                 strerror(err));
+        }
+        if (fd >= 0)
+            close(fd);
+    }
+    for (size_t k = 0; k < n_done; k++)
+        free(done[k]);
+    free(done);
 }
 
 int output_set_commit(output_set *s)
@@ -551,26 +584,7 @@ int output_set_commit(output_set *s)
     for (size_t i = 0; i < s->n; i++)
         if (s->files[i].fp && output_set_close(s) != 0)
             return s->rc;
-    /* The temporaries reach the disk before they replace anything.  Every
-     * file of a set lives in one directory (an -o file and its figures, or a
-     * reports directory), so one syncfs covers them all (an fsync per file
-     * costs ~20 ms on a busy disk: seconds for a reports directory). */
-    for (size_t i = 0; i < s->n; i++) {
-        if (!s->files[i].tmp_path)
-            continue;
-        char *dir = dir_of(s->files[i].path);
-        int fd = dir ? open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC) : -1;
-        int synced = fd >= 0 && syncfs(fd) == 0;
-        int err = errno;
-        if (fd >= 0)
-            close(fd);
-        if (!synced)
-            fail(s, TA_ERR_IO, "cannot write %s: %s", dir ? dir : s->files[i].path, strerror(err));
-        free(dir);
-        if (s->rc)
-            return s->rc;
-        break;
-    }
+    /* every temporary was fsync'd when it was closed (output_set_close) */
     /* The rename phase: the signals that would clean up are held, so that a
      * signal now neither leaves a half-renamed set by choice nor a temporary;
      * it is delivered once the set is complete. */
@@ -584,14 +598,14 @@ int output_set_commit(output_set *s)
             fail(s, TA_ERR_IO, "cannot write %s: %s", f->path, strerror(errno));
             break;
         }
+        f->renamed = true;
         temp_remove(f->tmp_path);
         free(f->tmp_path);
         f->tmp_path = NULL;
     }
     if (s->rc == 0)
         remove_stale(s);
-    if (s->n > 0)
-        sync_dir(s->files[0].path); /* the renames reach the disk: one directory per set */
+    sync_dirs(s);
     restore_signals(&old);
     return s->rc;
 }

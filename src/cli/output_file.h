@@ -12,11 +12,15 @@
  *      with every error checked.  A character device, a FIFO or a path under
  *      /dev or /proc (/dev/stdout) is written directly, as `sort -o` does; a
  *      symlink is followed and its target replaced;
- *   3. output_set_commit(): only when every file was written, rename them all
- *      into place with SIGINT, SIGTERM, SIGHUP and SIGPIPE held, remove the
- *      figures of sections that no longer exist (output_set_own()), and fsync
- *      the directories.  A failure before the renames leaves every target as
- *      it was; a signal at any time leaves no temporary file behind.
+ *   3. output_set_commit(): only when every file was written (and each
+ *      temporary fsync'd, at its close), rename them all into place with
+ *      SIGINT, SIGTERM, SIGHUP and SIGPIPE held, remove the figures of
+ *      sections that no longer exist (output_set_own()), and fsync the
+ *      directory of every renamed file, each directory once (a failure there
+ *      is reported, exit 2: the files are in place but may not survive a
+ *      power cut; EINVAL, a file system that cannot sync a directory, is not
+ *      a failure).  A failure before the renames leaves every target as it
+ *      was; a signal at any time leaves no temporary file behind.
  *
  * What the rename phase can still leave behind after a crash or a power cut
  * (SIGKILL, a kernel panic): renames are atomic one by one, not as a set, so a
@@ -53,7 +57,8 @@ int output_set_lock_dir(output_set *s, const char *dir);
 
 /* Start writing path (copied).  Returns the stream, or NULL after an error. */
 FILE *output_set_open(output_set *s, const char *path);
-/* Finish the file opened last: flush, fsync, close, every error checked. */
+/* Finish the file opened last: flush, fsync (a temporary; a file written
+ * directly is not synced), close, every error checked. */
 int output_set_close(output_set *s);
 
 /* Files in dir named PREFIX*SUFFIX belong to this set: at commit, those that
