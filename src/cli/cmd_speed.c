@@ -14,6 +14,7 @@
 #include "options.h"
 #include "ta_report.h"
 #include "ta_speed.h"
+#include "ta_text.h"
 
 /* The speed-model overrides both commands take; indices into their tables. */
 enum { O_FRICTION, O_DRAG, O_MASS, O_RHO, N_MODEL };
@@ -171,10 +172,20 @@ static void write_params_text(FILE *out, const ta_speed_params *p)
             p->friction_coeff, p->drag_area_m2, p->air_density_kgpm3, p->gravity_mps2);
 }
 
+/* "track: NAME (FILE)", both from the input: escaped for the terminal (ta_text.h) */
+static void write_track_line(FILE *out, const ta_track *t)
+{
+    fputs("track: ", out);
+    ta_text_write(out, t->name);
+    fputs(" (", out);
+    ta_text_write(out, t->file);
+    fputs(")\n", out);
+}
+
 static void speed_text(FILE *out, const ta_track *t, const ta_speed_profile *p, bool ranged)
 {
     const ta_speed_result *r = &p->result;
-    fprintf(out, "track: %s (%s)\n", t->name, t->file);
+    write_track_line(out, t);
     fprintf(out, "centreline: %g m from station %g to %g m, start speed %g m/s, %zu curves\n",
             r->last_station_m - r->first_station_m, r->first_station_m, r->last_station_m,
             t->centreline.start_speed_mps, t->centreline.n_curves);
@@ -197,7 +208,9 @@ static void speed_text(FILE *out, const ta_track *t, const ta_speed_profile *p, 
             if (!t->sections[i].has_station)
                 continue;
             const ta_speed_query *q = &p->sections[i];
-            fprintf(out, "  %-24.24s %9.1f   ", t->sections[i].id, q->station_m);
+            fputs("  ", out);
+            ta_text_field(out, t->sections[i].id, 24, 1); /* cut at a character, escaped */
+            fprintf(out, " %9.1f   ", q->station_m);
             if (q->reached)
                 fprintf(out, "%9.2f  %6.1f   %6.2f\n", q->at.speed_mps, 3.6 * q->at.speed_mps, q->at.g_load);
             else
@@ -295,7 +308,7 @@ static void calibrate_json(FILE *out, const ta_track *t, const ta_calibration *c
 
 static void calibrate_text(FILE *out, const ta_track *t, const ta_calibration *c)
 {
-    fprintf(out, "track: %s (%s)\n", t->name, t->file);
+    write_track_line(out, t);
     fprintf(out, "calibration on %zu split times: %s, %d predictions\n", c->n_splits, c->method, c->evaluations);
     fprintf(out, "fixed: mass %g kg, air density %g kg/m^3", c->params.mass_kg, c->params.air_density_kgpm3);
     if (!c->fitted[0])

@@ -9,6 +9,7 @@
 #include "speed_report.h"
 #include "svg_plot.h"
 #include "ta_report.h"
+#include "ta_text.h"
 
 #define TEXT_INTERVAL_M 50.0   /* the text report's table: every 50 m (the 5 m samples, thinned) */
 
@@ -203,7 +204,9 @@ void speed_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r)
             const ta_section *sec = &t->sections[k];
             if (sec->has_station && sec->station_m >= s->station_m - 0.5 * TEXT_INTERVAL_M &&
                 sec->station_m < s->station_m + 0.5 * TEXT_INTERVAL_M) {
-                fprintf(out, "%s%s@%.0f", sep, sec->id, sec->station_m);
+                fputs(sep, out);
+                ta_text_write(out, sec->id); /* from the input: escaped for the terminal */
+                fprintf(out, "@%.0f", sec->station_m);
                 sep = " ";
             }
         }
