@@ -120,7 +120,10 @@ static bool parse_grade(yf_ctx *c, const yf_node *n, ta_centreline *cl)
         ok = ok && s_ok && g_ok;
         prev_ok = s_ok;
     }
-    cl->n_grade = n->n_kids;
+    /* n_grade counts only a valid table: the centreline's extent is then
+     * known, and the splits and section stations are checked against it even
+     * when something else of the centreline is wrong (every error in one run) */
+    cl->n_grade = ok ? n->n_kids : 0;
     return ok;
 }
 
@@ -300,6 +303,12 @@ static void parse_timing(yf_ctx *c, const yf_node *n, ta_track *t, bool line_ok)
 
 /* ==== entry points ===================================================================== */
 
+/* The grade table is valid: the centreline runs from its first to its last station. */
+static bool extent_known(const ta_centreline *cl)
+{
+    return cl->grade && cl->n_grade >= 2;
+}
+
 void yf_track_centreline(yf_ctx *c, const yf_node *root, ta_track *t)
 {
     const yf_node *cl = yf_get(root, "centreline");
@@ -319,7 +328,7 @@ void yf_track_centreline(yf_ctx *c, const yf_node *root, ta_track *t)
     else
         yf_error(c, cl, "/centreline", "a centreline needs a speed_model (mass, friction, drag_area)");
     if (timing)
-        parse_timing(c, timing, t, line_ok);
+        parse_timing(c, timing, t, extent_known(&t->centreline));
     t->has_centreline = line_ok && model_ok;
 }
 
@@ -338,7 +347,7 @@ void yf_section_station(yf_ctx *c, bool centreline_given, const yf_node *sec, co
     double v;
     if (!number_in(c, n, spath, &STATION, &v))
         return;
-    if (t->has_centreline) {
+    if (extent_known(&t->centreline)) {
         const ta_centreline *cl = &t->centreline;
         double first = cl->grade[0].station_m, last = cl->grade[cl->n_grade - 1].station_m;
         if (v < first || v > last) {

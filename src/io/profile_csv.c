@@ -6,6 +6,8 @@
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -29,11 +31,15 @@ typedef struct {
     const char *file, *prefix;
     int whole_line, whole_col;
     ta_diag_list *diags;
+    size_t budget;      /* at most this many are recorded ... */
+    size_t count;       /* ... of this many found */
 } check_ctx;
 
 static void located(size_t index, const char *message, void *ctx)
 {
     check_ctx *c = ctx;
+    if (c->count++ >= c->budget)
+        return;
     char path[64] = "";
     if (c->prefix)
         snprintf(path, sizeof path, "%s/%zu", c->prefix, index < c->p->n ? index : c->p->n);
@@ -44,11 +50,44 @@ static void located(size_t index, const char *message, void *ctx)
         ta_diag_add(c->diags, c->file, c->whole_line, c->whole_col, c->prefix ? c->prefix : "", "%s", message);
 }
 
+/* The check, recording at most budget errors; returns how many it found. */
+static size_t points_check(const ta_profile_points *p, const char *file, const char *path_prefix, int whole_line,
+                           int whole_col, ta_diag_list *diags, size_t budget)
+{
+    check_ctx c = {p, file, path_prefix, whole_line, whole_col, diags, budget, 0};
+    bool bad = ta_profile_check(p->y_m, p->z_m, p->n, located, &c);
+    return bad && c.count == 0 ? 1 : c.count;
+}
+
+/* A file's error budget left in c (YF_MAX_ERRORS per file), after which
+ * errors are counted for yf_ctx_finish's "N more errors not shown". */
+static size_t budget_left(const yf_ctx *c)
+{
+    return c->n_errors < YF_MAX_ERRORS ? YF_MAX_ERRORS - c->n_errors : 0;
+}
+
 ta_status ta_profile_points_check(const ta_profile_points *p, const char *file, const char *path_prefix,
                                   int whole_line, int whole_col, ta_diag_list *diags)
 {
-    check_ctx c = {p, file, path_prefix, whole_line, whole_col, diags};
-    return ta_profile_check(p->y_m, p->z_m, p->n, located, &c) ? TA_ERR_INPUT : TA_OK;
+    return points_check(p, file, path_prefix, whole_line, whole_col, diags, (size_t)-1) ? TA_ERR_INPUT : TA_OK;
+}
+
+/* One error of the CSV at line:col, counted in c (recorded within the budget). */
+static void csv_error(yf_ctx *c, const char *name, int line, int col, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 5, 6)))
+#endif
+    ;
+static void csv_error(yf_ctx *c, const char *name, int line, int col, const char *fmt, ...)
+{
+    if (c->n_errors++ >= YF_MAX_ERRORS)
+        return;
+    char msg[512];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    ta_diag_add(c->diags, name, line, col, "", "%s", msg);
 }
 
 /* One field [s, e) as a finite number; 0 on success. */
@@ -122,7 +161,7 @@ static ta_status parse_csv(yf_ctx *c, const char *name, const char *buf, size_t 
         while (t < e && isspace((unsigned char)*t))
             t++;
         if (memchr(s, '\0', (size_t)(e - s))) {
-            ta_diag_add(c->diags, name, line, 1, "", "the line contains a NUL byte: not a text CSV file");
+            csv_error(c, name, line, 1, "the line contains a NUL byte: not a text CSV file");
             errors++;
         } else if (t == e || *t == '#') {
             /* blank line or comment */
@@ -137,11 +176,11 @@ static ta_status parse_csv(yf_ctx *c, const char *name, const char *buf, size_t 
             if (strcmp(h, "y_m,z_m") != 0 && !named_csv(name)) {
                 /* not a CSV by its name: say nothing of what it holds (a
                  * profile_file: /etc/shadow must not print its first line) */
-                ta_diag_add(c->diags, name, line, (int)(t - s) + 1, "",
+                csv_error(c, name, line, (int)(t - s) + 1,
                             "the first line must be the header y_m,z_m (not a .csv file: its content is not shown)");
                 errors++;
             } else if (strcmp(h, "y_m,z_m") != 0) {
-                ta_diag_add(c->diags, name, line, (int)(t - s) + 1, "",
+                csv_error(c, name, line, (int)(t - s) + 1,
                             "the first line must be the header y_m,z_m (got '%.*s')", (int)(e - t > 40 ? 40 : e - t),
                             t);
                 errors++;
@@ -153,37 +192,38 @@ static ta_status parse_csv(yf_ctx *c, const char *name, const char *buf, size_t 
             const char *comma = memchr(t, ',', (size_t)(e - t));
             double y, z;
             if (!comma || memchr(comma + 1, ',', (size_t)(e - comma - 1))) {
-                ta_diag_add(c->diags, name, line, (int)(t - s) + 1, "", "expected two columns y_m,z_m");
+                csv_error(c, name, line, (int)(t - s) + 1, "expected two columns y_m,z_m");
                 errors++;
             } else if (number(t, comma, &y) != 0) {
-                ta_diag_add(c->diags, name, line, (int)(t - s) + 1, "", "y_m: not a number ('%.*s')",
+                csv_error(c, name, line, (int)(t - s) + 1, "y_m: not a number ('%.*s')",
                             (int)(comma - t > 40 ? 40 : comma - t), t);
                 errors++;
             } else if (number(comma + 1, e, &z) != 0) {
-                ta_diag_add(c->diags, name, line, (int)(comma + 1 - s) + 1, "", "z_m: not a number ('%.*s')",
+                csv_error(c, name, line, (int)(comma + 1 - s) + 1, "z_m: not a number ('%.*s')",
                             (int)(e - comma - 1 > 40 ? 40 : e - comma - 1), comma + 1);
                 errors++;
             } else if (p->n >= TA_PROFILE_MAX_POINTS) {
-                ta_diag_add(c->diags, name, line, 1, "", "more than %d points", TA_PROFILE_MAX_POINTS);
+                csv_error(c, name, line, 1, "more than %d points", TA_PROFILE_MAX_POINTS);
                 errors++;
                 break;
             } else if (push(p, &cap, y, z, line, (int)(t - s) + 1) != 0) {
-                ta_diag_add(c->diags, name, line, 1, "", "out of memory reading the profile");
+                csv_error(c, name, line, 1, "out of memory reading the profile");
                 ta_profile_points_free(p);
                 return TA_ERR_NOMEM;
             }
         }
-        if (errors >= YF_MAX_ERRORS)
-            break;
-        s = eol + 1;
+        s = eol + 1; /* on to the end: every error is counted (the first YF_MAX_ERRORS shown) */
     }
     if (!header && !errors) {
-        ta_diag_add(c->diags, name, 0, 0, "", "empty: a profile CSV has a header y_m,z_m and at least %d points",
+        csv_error(c, name, 0, 0, "empty: a profile CSV has a header y_m,z_m and at least %d points",
                     TA_PROFILE_MIN_POINTS);
         errors++;
     }
-    if (!errors && ta_profile_points_check(p, name, NULL, line, 1, c->diags) != TA_OK)
-        errors++;
+    if (!errors) {
+        size_t found = points_check(p, name, NULL, line, 1, c->diags, budget_left(c));
+        c->n_errors += found;
+        errors += found;
+    }
     if (errors) {
         ta_profile_points_free(p);
         return TA_ERR_INPUT;
@@ -333,9 +373,9 @@ bool yf_section_profile(yf_ctx *c, const yf_node *sec, const char *path, bool tu
         yf_path_key(ppath, path, "profile");
         if (!inline_points(c, inl, ppath, &pts))
             return false;
-        size_t before = c->diags->count;
-        if (ta_profile_points_check(&pts, c->file, ppath, inl->line, inl->col, c->diags) != TA_OK) {
-            c->n_errors += c->diags->count - before;
+        size_t found = points_check(&pts, c->file, ppath, inl->line, inl->col, c->diags, budget_left(c));
+        if (found) {
+            c->n_errors += found;
             ta_profile_points_free(&pts);
             return false;
         }
@@ -383,10 +423,12 @@ bool yf_section_profile(yf_ctx *c, const yf_node *sec, const char *path, bool tu
         if (st != TA_OK) {
             /* the track's line first (which section), then the CSV's own located errors */
             yf_error(c, file, ppath, "the profile %s cannot be used (errors follow)", s->profile_file);
-            for (size_t k = 0; k < local.count; k++) {
+            /* the CSV's errors were counted and capped by its own context
+             * (with its own "N more errors not shown"): not again here */
+            bool shown = c->n_errors <= YF_MAX_ERRORS; /* the line above was recorded */
+            for (size_t k = 0; shown && k < local.count; k++) {
                 const ta_diag *d = &local.items[k];
                 ta_diag_add(c->diags, d->file, d->line, d->col, d->path, "%s", d->message);
-                c->n_errors++;
             }
             ta_diag_free(&local);
             if (st == TA_ERR_NOMEM)

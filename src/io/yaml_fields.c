@@ -49,23 +49,50 @@ void yf_error(yf_ctx *c, const yf_node *at, const char *path, const char *fmt, .
     ta_diag_add(c->diags, c->file, at ? at->line : 0, at ? at->col : 0, path ? path : "", "%s", msg);
 }
 
-static int before(const ta_diag *a, const ta_diag *b)
+/* Where a diagnostic sorts: its own line and column, or, for one of another
+ * file (a profile CSV's, added right after the track's line that reads it),
+ * that line's place and then its order in the group ("errors follow"). */
+typedef struct {
+    int line, col;
+    size_t sub;
+} sort_key;
+
+static int before(const sort_key *a, const sort_key *b)
 {
-    return a->line < b->line || (a->line == b->line && a->col < b->col);
+    return a->line < b->line || (a->line == b->line && (a->col < b->col || (a->col == b->col && a->sub < b->sub)));
 }
 
 void yf_ctx_finish(yf_ctx *c)
 {
-    /* insertion sort: stable, and there are at most YF_MAX_ERRORS items */
     ta_diag *d = c->diags->items;
-    for (size_t i = c->first + 1; i < c->diags->count; i++) {
-        ta_diag x = d[i];
-        size_t j = i;
-        while (j > c->first && before(&x, &d[j - 1])) {
-            d[j] = d[j - 1];
-            j--;
+    size_t n = c->diags->count - c->first;
+    sort_key *k = n ? malloc(n * sizeof *k) : NULL;
+    if (k) { /* out of memory: left in the order found */
+        sort_key anchor = {0, 0, 0};
+        for (size_t i = 0; i < n; i++) {
+            const ta_diag *x = &d[c->first + i];
+            if (!x->file || strcmp(x->file, c->file) == 0) {
+                anchor = (sort_key){x->line, x->col, 0};
+                k[i] = anchor;
+            } else {
+                anchor.sub++;
+                k[i] = anchor;
+            }
         }
-        d[j] = x;
+        /* insertion sort: stable, and a file's own items are at most YF_MAX_ERRORS */
+        for (size_t i = 1; i < n; i++) {
+            ta_diag x = d[c->first + i];
+            sort_key kx = k[i];
+            size_t j = i;
+            while (j > 0 && before(&kx, &k[j - 1])) {
+                d[c->first + j] = d[c->first + j - 1];
+                k[j] = k[j - 1];
+                j--;
+            }
+            d[c->first + j] = x;
+            k[j] = kx;
+        }
+        free(k);
     }
     if (c->n_errors > YF_MAX_ERRORS)
         ta_diag_add(c->diags, c->file, 0, 0, "", "%zu more errors not shown",
