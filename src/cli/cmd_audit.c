@@ -187,9 +187,81 @@ static void write_figures(output_set *s, const ta_report_doc *doc, const char *d
     }
 }
 
+/* Is c a character of an ISO 8601 date at the place where the pattern has p? */
+static bool date_char(char p, char c)
+{
+    return p >= '0' && p <= '9' ? c >= '0' && c <= '9' : c == p;
+}
+
+/* Does the file at path hold exactly new_text but for the date: every place
+ * where new_text has date holds another date of the same shape, the same
+ * one everywhere (and the same as *old when it is set already)?  Then that
+ * date is copied to old (len bytes). */
+static bool same_but_date(const char *path, const char *new_text, size_t new_len, const char *date, char *old,
+                          size_t len)
+{
+    FILE *fp = fopen(path, "rb");
+    if (!fp)
+        return false;
+    char *have = malloc(new_len + 1);
+    size_t got = have ? fread(have, 1, new_len + 1, fp) : 0;
+    fclose(fp);
+    bool same = have && got == new_len;
+    size_t dl = strlen(date);
+    for (size_t i = 0; same && i < new_len;) {
+        if (i + dl <= new_len && memcmp(new_text + i, date, dl) == 0) {
+            for (size_t k = 0; same && k < dl; k++)
+                same = date_char(date[k], have[i + k]);
+            if (same && old[0])
+                same = strncmp(old, have + i, dl) == 0;
+            else if (same && dl < len) {
+                memcpy(old, have + i, dl);
+                old[dl] = '\0';
+            }
+            i += dl;
+        } else {
+            same = new_text[i] == have[i];
+            i++;
+        }
+    }
+    free(have);
+    return same;
+}
+
+/* The date a track's reports keep: when every report of the track in dir
+ * would change only in its date, the date they have (into old), so that an
+ * audit of unchanged inputs rewrites nothing, run by hand or by make
+ * (README.md, "Output files").  false: write them with the run's date. */
+static bool kept_date(const ta_report_doc *one, const char *dir, const char *base, char *old, size_t len)
+{
+    const char *date = one->trail ? one->trail->date_utc : NULL;
+    if (!date || !*date)
+        return false;
+    old[0] = '\0';
+    bool same = true;
+    for (size_t k = 0; same && k < ta_report_format_count; k++) {
+        const ta_report_format *fmt = &ta_report_formats[k];
+        char *text = NULL;
+        size_t text_len = 0;
+        FILE *mem = open_memstream(&text, &text_len);
+        if (!mem)
+            return false;
+        fmt->write(mem, one);
+        bool written = fclose(mem) == 0 && text;
+        char *path = written ? malloc(strlen(dir) + strlen(base) + strlen(fmt->extension) + 3) : NULL;
+        if (path)
+            sprintf(path, "%s/%s.%s", dir, base, fmt->extension);
+        same = path && same_but_date(path, text, text_len, date, old, len);
+        free(path);
+        free(text);
+    }
+    return same && old[0];
+}
+
 /* dir/NAME.EXT per track in every format, and the figure files of the
- * formats that have them. */
-static int write_default_reports(output_set *s, const ta_report_doc *doc, const char *dir)
+ * formats that have them.  keep_dates: a track's reports that would change
+ * only in their date keep it (kept_date). */
+static int write_default_reports(output_set *s, const ta_report_doc *doc, const char *dir, bool keep_dates)
 {
     bool figure_files = false;
     for (size_t k = 0; k < ta_report_format_count; k++)
@@ -208,6 +280,9 @@ static int write_default_reports(output_set *s, const ta_report_doc *doc, const 
         if (!base)
             return cli_fail("audit", TA_ERR_NOMEM, "out of memory");
         ta_report_doc one = {&one_run, doc->trail ? &one_trail : NULL, &doc->figures[i], base};
+        char old_date[32];
+        if (keep_dates && doc->trail && kept_date(&one, dir, base, old_date, sizeof old_date))
+            one_trail.date_utc = old_date;
         for (size_t k = 0; k < ta_report_format_count; k++) {
             const ta_report_format *fmt = &ta_report_formats[k];
             size_t need = strlen(dir) + strlen(base) + strlen(fmt->extension) + 3;
@@ -637,7 +712,8 @@ int cmd_audit(int argc, char **argv)
     ta_audit_run run = {TA_VERSION, &r.rules, r.audits, n_paths, aopt.speed_scale};
     ta_report_doc doc = {&run, &trail, want_figures ? r.figs : NULL, NULL};
     if (default_mode) {
-        rc = write_default_reports(r.out, &doc, o[O_DIR].text);
+        const char *epoch = getenv("SOURCE_DATE_EPOCH");
+        rc = write_default_reports(r.out, &doc, o[O_DIR].text, !epoch || !*epoch);
         if (rc == 0) {
             fmt->write(stdout, &doc);
             if (strcmp(fmt->name, "text") == 0) /* a terminal summary, not a report */
