@@ -144,6 +144,18 @@ static bool named_csv(const char *name)
            tolower((unsigned char)name[n - 2]) == 's' && tolower((unsigned char)name[n - 1]) == 'v';
 }
 
+/* Does [s, e) look like a CSV header (names and separators, at most 40 bytes)?
+ * Only such a line is quoted back in an error. */
+static bool header_like(const char *s, const char *e)
+{
+    if (e - s > 40)
+        return false;
+    for (; s < e; s++)
+        if (!isalnum((unsigned char)*s) && !strchr("_ ,;\t\"'.()-", *s))
+            return false;
+    return true;
+}
+
 static ta_status parse_csv(yf_ctx *c, const char *name, const char *buf, size_t len, void *out)
 {
     ta_profile_points *p = out;
@@ -173,16 +185,15 @@ static ta_status parse_csv(yf_ctx *c, const char *name, const char *buf, size_t 
                 if (!isspace((unsigned char)*q))
                     h[k++] = *q;
             h[k] = '\0';
-            if (strcmp(h, "y_m,z_m") != 0 && !named_csv(name)) {
-                /* not a CSV by its name: say nothing of what it holds (a
-                 * profile_file: /etc/shadow must not print its first line) */
+            if (strcmp(h, "y_m,z_m") != 0 && !(named_csv(name) && header_like(t, e))) {
+                /* not a CSV header in a .csv file: say nothing of what it holds
+                 * (a profile_file: /etc/shadow must not print its first line) */
                 csv_error(c, name, line, (int)(t - s) + 1,
-                            "the first line must be the header y_m,z_m (not a .csv file: its content is not shown)");
+                          "the first line must be the header y_m,z_m (it is not a CSV header: not shown)");
                 errors++;
             } else if (strcmp(h, "y_m,z_m") != 0) {
-                csv_error(c, name, line, (int)(t - s) + 1,
-                            "the first line must be the header y_m,z_m (got '%.*s')", (int)(e - t > 40 ? 40 : e - t),
-                            t);
+                csv_error(c, name, line, (int)(t - s) + 1, "the first line must be the header y_m,z_m (got '%.*s')",
+                          (int)(e - t), t);
                 errors++;
             }
             header = 1;
