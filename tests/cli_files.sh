@@ -172,5 +172,15 @@ lacks "$tmp/d/reports/whistler-2010.md" "| date (UTC) | 2024-01-01T00:00:00Z |"
 has "$tmp/d/reports/example-design.md" "| date (UTC) | 2024-01-01T00:00:00Z |"
 (cd "$tmp/d" && SOURCE_DATE_EPOCH=1704153600 timeout 300 "$BIN" audit --quiet >/dev/null 2>&1)
 has "$tmp/d/reports/example-design.md" "| date (UTC) | 2024-01-02T00:00:00Z |"
+# tools/reports_epoch.sh sees a profile CSV as an input: edited, no date (make's date is not stale)
+if git --version >/dev/null 2>&1; then
+  mkdir -p "$tmp/git"; cp -r tools tracks rules "$tmp/git/"
+  (cd "$tmp/git" && git init -q && git add -A && git -c user.name=t -c user.email=t@t commit -qm t) >/dev/null 2>&1
+  e1=$(cd "$tmp/git" && sh tools/reports_epoch.sh)
+  echo "# edited" >>"$tmp/git/$CSV"
+  e2=$(cd "$tmp/git" && sh tools/reports_epoch.sh)
+  check "reports_epoch.sh: committed inputs give a date ($e1), an edited profile CSV none ('$e2')" \
+    [ -n "$e1" -a -z "$e2" ]
+fi
 
 finish cli_files

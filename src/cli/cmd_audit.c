@@ -12,7 +12,10 @@
  *   4. write: every file to a temporary, then all renamed into place.
  * Progress ("audit: section 3/12") goes to stderr only when it is a terminal,
  * and not with --quiet.  The report date is SOURCE_DATE_EPOCH when set (so
- * that reports are reproducible), else the current time.
+ * that reports are reproducible), else the current time; with no track
+ * argument and no SOURCE_DATE_EPOCH, a track's reports that would change only
+ * in their date keep the date they have (kept_date), so that an audit run by
+ * hand on unchanged inputs rewrites nothing of the committed reports/.
  * Exit: 0 all sections pass, 1 any fails, 2 bad input or usage, 3 numerical failure.
  */
 #include <dirent.h>
@@ -625,7 +628,9 @@ int cmd_audit(int argc, char **argv)
                  "reports/NAME.{%s} and the Markdown reports' figures to reports/NAME-*.svg,\n"
                  "all or nothing (a reports directory is locked: a second run waits for the first).\n"
                  "'-' as a track or --rules reads standard input; '--' ends the options.\n"
-                 "The report date is SOURCE_DATE_EPOCH when set, else now (UTC).\n"
+                 "The report date is SOURCE_DATE_EPOCH when set, else now (UTC); with no track argument,\n"
+                 "a track's reports that would change only in their date keep it (nothing is rewritten).\n"
+                 "A profile_file stays inside its track file's folder unless --allow-outside-profiles.\n"
                  "Exit 0 all pass, 1 any fails, 2 bad input or output, 3 numerical failure or out of memory.",
                  extensions);
         opts_help("audit", synopsis, summary, o, n);
