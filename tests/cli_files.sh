@@ -172,6 +172,14 @@ lacks "$tmp/d/reports/whistler-2010.md" "| date (UTC) | 2024-01-01T00:00:00Z |"
 has "$tmp/d/reports/example-design.md" "| date (UTC) | 2024-01-01T00:00:00Z |"
 (cd "$tmp/d" && SOURCE_DATE_EPOCH=1704153600 timeout 300 "$BIN" audit --quiet >/dev/null 2>&1)
 has "$tmp/d/reports/example-design.md" "| date (UTC) | 2024-01-02T00:00:00Z |"
+# a FIFO in place of a report: written directly (output_file.h), and the date check never blocks on it
+rm "$tmp/d/reports/whistler-2010.md"; mkfifo "$tmp/d/reports/whistler-2010.md"
+(timeout 120 cat "$tmp/d/reports/whistler-2010.md" >"$tmp/from-fifo.md") & reader=$!
+(cd "$tmp/d" && unset SOURCE_DATE_EPOCH && timeout 120 "$BIN" audit --quiet >/dev/null 2>&1); rc=$?
+wait $reader
+check "a FIFO as reports/NAME.md: the audit completes (rc $rc) and writes the report into it" \
+  [ "$rc" -le 1 -a -s "$tmp/from-fifo.md" ]
+
 # tools/reports_epoch.sh sees a profile CSV as an input: edited, no date (make's date is not stale)
 if git --version >/dev/null 2>&1; then
   mkdir -p "$tmp/git"; cp -r tools tracks rules "$tmp/git/"

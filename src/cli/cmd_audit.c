@@ -20,6 +20,7 @@
  */
 #include <dirent.h>
 #include <errno.h>
+#include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -203,9 +204,15 @@ static bool date_char(char p, char c)
 static bool same_but_date(const char *path, const char *new_text, size_t new_len, const char *date, char *old,
                           size_t len)
 {
-    FILE *fp = fopen(path, "rb");
-    if (!fp)
+    /* only a regular file is compared: a FIFO there must not block the run */
+    int fd = open(path, O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+    struct stat st;
+    FILE *fp = fd >= 0 && fstat(fd, &st) == 0 && S_ISREG(st.st_mode) ? fdopen(fd, "rb") : NULL;
+    if (!fp) {
+        if (fd >= 0)
+            close(fd);
         return false;
+    }
     char *have = malloc(new_len + 1);
     size_t got = have ? fread(have, 1, new_len + 1, fp) : 0;
     fclose(fp);
