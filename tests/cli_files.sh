@@ -15,7 +15,8 @@
 #  - one run reports a bad curve and the split and station errors behind it;
 #    a CSV of 598 errors shows 200 and says "398 more errors not shown";
 #  - an audit by hand of unchanged inputs rewrites nothing (the date is kept).
-# Every wait is bounded (timeout), so the suite cannot hang.
+# Every wait is bounded (timeout), so the suite cannot hang.  Under strace,
+# LeakSanitizer cannot run (it needs ptrace itself): detect_leaks=0 there.
 . tests/cli_lib.sh
 ROOT=$(pwd)
 S=tracks/whistler-2010-surveyed.yaml
@@ -107,7 +108,7 @@ check "... every figure link of b/real.md ($n) is a file in b/ ($missing missing
 # --- 4. fsync before the renames, the directory after -------------------------------
 if strace -f -o /dev/null true 2>/dev/null; then
   mkdir -p "$tmp/fs"; echo old >"$tmp/fs/r.md"
-  strace -f -y -e trace=fsync,rename -o "$tmp/trace" \
+  ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0 strace -f -y -e trace=fsync,rename -o "$tmp/trace" \
     timeout 120 "$BIN" audit tracks/whistler-2010.yaml --format md -o "$tmp/fs/r.md" >/dev/null 2>&1
   # every rename's temporary was fsync'd before the first rename; the directory after the last
   sum=$(awk -v dir="$tmp/fs" '
@@ -119,7 +120,7 @@ if strace -f -o /dev/null true 2>/dev/null; then
   check "every temporary fsync'd before the renames, the directory after ($sum)" [ "$rc" -eq 0 ]
   # a failing fsync (EIO on the third): exit 2, nothing replaced, no temporary left
   echo old >"$tmp/fs/r.md"
-  strace -f -o /dev/null -e trace=fsync -e inject=fsync:error=EIO:when=3 \
+  ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0 strace -f -o /dev/null -e trace=fsync -e inject=fsync:error=EIO:when=3 \
     timeout 120 "$BIN" audit tracks/whistler-2010.yaml --format md -o "$tmp/fs/r.md" >/dev/null 2>"$tmp/err"; rc=$?
   check "fsync failing: exit 2 (rc $rc)" [ "$rc" -eq 2 ]
   has "$tmp/err" "Input/output error"
