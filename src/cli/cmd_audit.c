@@ -258,9 +258,10 @@ static bool kept_date(const ta_report_doc *one, const char *dir, const char *bas
             return false;
         fmt->write(mem, one);
         bool written = fclose(mem) == 0 && text;
-        char *path = written ? malloc(strlen(dir) + strlen(base) + strlen(fmt->extension) + 3) : NULL;
+        size_t need = strlen(dir) + strlen(base) + strlen(fmt->extension) + 3;
+        char *path = written ? malloc(need) : NULL;
         if (path)
-            sprintf(path, "%s/%s.%s", dir, base, fmt->extension);
+            snprintf(path, need, "%s/%s.%s", dir, base, fmt->extension);
         same = path && same_but_date(path, text, text_len, date, old, len);
         free(path);
         free(text);
