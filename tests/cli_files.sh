@@ -140,6 +140,13 @@ for c in speed calibrate audit; do
   check "... $c prints no escape byte" [ "$(grep -c "$E" "$tmp/$c.out")" -eq 0 ]
   check "... $c output is valid UTF-8" iconv -f UTF-8 -t UTF-8 "$tmp/$c.out" -o /dev/null
 done
+cp $CSV "$tmp/ev${E}il.csv"
+"$BIN" fit-profile "$tmp/ev${E}il.csv" >"$tmp/fit.out"
+check "fit-profile prints no escape byte from the file name" [ "$(grep -c "$E" "$tmp/fit.out")" -eq 0 ]
+mkdir -p "$tmp/e/tracks" "$tmp/e/r${E}d"; cp -r rules "$tmp/e/"; cp tracks/whistler-2010.yaml "$tmp/e/tracks/"
+(cd "$tmp/e" && timeout 120 "$BIN" audit --reports-dir "r${E}d" >"$tmp/sum.out" 2>&1)
+check "the audit summary prints no escape byte from --reports-dir" [ "$(grep -c "$E" "$tmp/sum.out")" -eq 0 ]
+has "$tmp/sum.out" 'reports written to r\ed/'
 has "$tmp/speed.out" 'track: Evil\e[31mRED ('
 has "$tmp/calibrate.out" 'track: Evil\e[31mRED ('
 has "$tmp/speed.out" '\e[2Jzz-'

@@ -38,6 +38,7 @@
 #include "ta_input.h"
 #include "ta_model.h"
 #include "ta_report.h"
+#include "ta_text.h"
 
 #define DEFAULT_RULES "rules/containment.yaml"
 #define TRACKS_DIR "tracks"
@@ -729,9 +730,11 @@ int cmd_audit(int argc, char **argv)
         rc = write_default_reports(r.out, &doc, o[O_DIR].text, !epoch || !*epoch);
         if (rc == 0) {
             fmt->write(stdout, &doc);
-            if (strcmp(fmt->name, "text") == 0) /* a terminal summary, not a report */
-                printf("reports written to %s/ (%s per track; svg figures)\n", o[O_DIR].text,
-                       format_list(extensions, sizeof extensions, ", ", true));
+            if (strcmp(fmt->name, "text") == 0) { /* a terminal summary, not a report */
+                fputs("reports written to ", stdout);
+                ta_text_write(stdout, o[O_DIR].text);
+                printf("/ (%s per track; svg figures)\n", format_list(extensions, sizeof extensions, ", ", true));
+            }
         }
     } else if (o[O_OUT].seen) {
         rc = write_report_file(r.out, &doc, fmt, o[O_OUT].text);

@@ -2,6 +2,7 @@
  * profile_output.c - a measured profile's fit as JSON and text (fit-profile).
  */
 #include "ta_report.h"
+#include "ta_text.h"
 
 static void num(FILE *out, const char *indent, const char *key, double x, int last)
 {
@@ -37,7 +38,9 @@ void ta_write_profile_fit_json(FILE *out, const ta_profile *p, const char *inden
 void ta_write_profile_fit_text(FILE *out, const ta_profile *p, const char *name)
 {
     const ta_profile_fit *f = ta_profile_get_fit(p);
-    fprintf(out, "profile %s: %zu points\n\n", name, f->n_points);
+    fputs("profile ", out);
+    ta_text_write(out, name); /* a file name: escaped for the terminal */
+    fprintf(out, ": %zu points\n\n", f->n_points);
     fprintf(out, "  %-34s %10.4f m  +- %.4f m (standard error)\n", "fillet radius", f->fillet_radius_m,
             f->fillet_radius_stderr_m);
     fprintf(out, "  %-34s %10.4f m  +- %.4f m\n", "floor level (at the corner)", f->floor_z_m, f->stderr_floor_z_m);
