@@ -14,7 +14,6 @@
 #include "profile_load.h"
 #include "ta_input.h"
 #include "ta_profile.h"
-#include "ta_text.h"
 #include "yaml_fields.h"
 
 void ta_profile_points_free(ta_profile_points *p)
@@ -398,9 +397,8 @@ bool yf_section_profile(yf_ctx *c, const yf_node *sec, const char *path, bool tu
             return false;
         const char *why = refused_name(rel, file->len, c->profiles_anywhere);
         if (why) {
-            char shown[160];
-            ta_text_escape(shown, sizeof shown, rel);
-            yf_error(c, file, ppath, "'%s': %s", shown, why);
+            /* rel is escaped where the diagnostic is printed (ta_diag_print) */
+            yf_error(c, file, ppath, "'%.160s': %s", rel, why);
             free(rel);
             return false;
         }
