@@ -7,9 +7,11 @@
  *   - energy on tracks/example-design.yaml itself with mu = 0 and no drag
  *     (the section 10 invariant, as test_ride.c checks it on its own track):
  *     v^2/2 + g (C_z(s) + z) + the w^2/2 each contact removes is constant at
- *     every 1 m sample to 1e-6 relative, from the start to the ride's end
- *     (without losses the sled overtops a wall at ~727 m: the energy holds to
- *     there), C_z in closed form per linear grade piece;
+ *     every 1 m sample to 1e-6 of v^2/2 there, from the start to the ride's
+ *     end (without losses the sled overtops a wall at ~727 m: the energy holds
+ *     to there), and from two perturbed starts (0.3 m left steering left at
+ *     0.8 m/s; from 500 m at 25 m/s steering right), C_z in closed form per
+ *     linear grade piece;
  *   - a track of 100,000 curves and 100,000 cross-sections (the loader's
  *     limits): the plan curvature the ride uses equals a scan of every curve
  *     (the definition, the first curve holding s) at 400,000 stations,
@@ -84,37 +86,51 @@ static void test_example_energy(void **state)
     ta_diag_free(&d);
     assert_true(t.has_surface);
     const ta_centreline *c = &t.centreline;
-    ta_ride_start st = { .station_m = c->grade[0].station_m, .speed_mps = c->start_speed_mps,
-                         .params = params(0.0, 0.0), .sample_interval_m = 1.0 };
-    ta_ride_result r;
-    char msg[256] = "";
-    ta_status s = ta_ride_run(c, &t.surface, &st, &r, msg, sizeof msg);
-    if (s != TA_OK)
-        fprintf(stderr, "ta_ride_run: %s\n", msg);
-    assert_int_equal(s, TA_OK);
-    fprintf(stderr, "  example, mu = 0, no drag: %s at %.2f m, %zu contacts, %zu samples\n",
-            ta_ride_end_name(r.end), r.end_station_m, r.n_contacts, r.n_samples);
-    assert_true(r.n_samples > 500);   /* a long stretch of the track, through curves and banks */
-    const double E0 = 0.5 * st.speed_mps * st.speed_mps;
-    double lost = 0.0, worst = 0.0, zmax = 0.0;
-    size_t ic = 0;
-    for (size_t i = 0; i < r.n_samples; i++) {
-        const ta_ride_sample *p = &r.samples[i];
-        for (; ic < r.n_contacts && r.contacts[ic].station_m <= p->station_m; ic++)
-            lost += 0.5 * r.contacts[ic].lateral_speed_mps * r.contacts[ic].lateral_speed_mps;
-        /* relative to the kinetic energy there: the start's 8 J/kg is not the
-         * scale 100 m of drop later */
-        const double K = 0.5 * p->speed_mps * p->speed_mps;
-        double E = K + G * (centreline_height(c, p->station_m) + p->height_m);
-        expect_near("v^2/2 + g (C_z + z) + lost", "energy, mu = 0, no drag (section 10), example design",
-                    E + lost, E0, 1e-6 * K);
-        worst = fmax(worst, fabs(E + lost - E0) / K);
-        zmax = fmax(zmax, p->height_m);
+    /* the nominal start, one off-centre and steering left, one from 500 m
+     * steering right at 25 m/s */
+    const ta_ride_start starts[] = {
+        { .station_m = c->grade[0].station_m, .speed_mps = c->start_speed_mps, .params = params(0.0, 0.0),
+          .sample_interval_m = 1.0 },
+        { .station_m = c->grade[0].station_m, .lateral_m = 0.3, .speed_mps = c->start_speed_mps,
+          .lateral_speed_mps = 0.8, .params = params(0.0, 0.0), .sample_interval_m = 1.0 },
+        { .station_m = 500.0, .lateral_m = -0.2, .speed_mps = 25.0, .lateral_speed_mps = -1.0,
+          .params = params(0.0, 0.0), .sample_interval_m = 1.0 },
+    };
+    for (size_t k = 0; k < sizeof starts / sizeof *starts; k++) {
+        const ta_ride_start *st = &starts[k];
+        ta_ride_result r;
+        char msg[256] = "";
+        ta_status s = ta_ride_run(c, &t.surface, st, &r, msg, sizeof msg);
+        if (s != TA_OK)
+            fprintf(stderr, "ta_ride_run: %s\n", msg);
+        assert_int_equal(s, TA_OK);
+        const double E0 = 0.5 * st->speed_mps * st->speed_mps + G * centreline_height(c, st->station_m);
+        double lost = 0.0, worst = 0.0, zmax = 0.0;
+        size_t ic = 0;
+        for (size_t i = 0; i < r.n_samples; i++) {
+            const ta_ride_sample *p = &r.samples[i];
+            for (; ic < r.n_contacts && r.contacts[ic].station_m <= p->station_m; ic++)
+                lost += 0.5 * r.contacts[ic].lateral_speed_mps * r.contacts[ic].lateral_speed_mps;
+            /* relative to the kinetic energy there: the start's 8 J/kg is not
+             * the scale 100 m of drop later */
+            const double K = 0.5 * p->speed_mps * p->speed_mps;
+            double E = K + G * (centreline_height(c, p->station_m) + p->height_m);
+            expect_near("v^2/2 + g (C_z + z) + lost", "energy, mu = 0, no drag (section 10), example design",
+                        E + lost, E0, 1e-6 * K);
+            worst = fmax(worst, fabs(E + lost - E0) / K);
+            zmax = fmax(zmax, p->height_m);
+        }
+        fprintf(stderr,
+                "  example from %g m, y %g m, w %g m/s, mu = 0, no drag: %s at %.2f m, %zu contacts, %zu samples; "
+                "largest energy error %.2e of v^2/2, highest point %.2f m\n",
+                st->station_m, st->lateral_m, st->lateral_speed_mps, ta_ride_end_name(r.end), r.end_station_m,
+                r.n_contacts, r.n_samples, worst, zmax);
+        assert_true(r.n_samples > 20);    /* a stretch of the track */
+        assert_true(r.n_contacts >= 1);   /* whose contacts' energy is accounted for */
+        if (k == 0)
+            assert_true(r.n_samples > 500 && zmax > 0.3 && r.n_contacts >= 3);   /* through curves and banks */
+        ta_ride_result_free(&r);
     }
-    fprintf(stderr, "  largest energy error %.2e of v^2/2, highest point %.2f m\n", worst, zmax);
-    assert_true(zmax > 0.3);          /* it climbed the banks */
-    assert_true(r.n_contacts >= 3);   /* and met fillets */
-    ta_ride_result_free(&r);
     ta_track_free(&t);
 }
 
