@@ -39,13 +39,18 @@
 #define TA_PROFILE_NOISE_TOL_M 0.005    /* doubling back by less than this is survey jitter ... */
 #define TA_PROFILE_NOISE_SIGMAS 8.0     /* ... or by less than this many times the noise the points show */
 #define TA_PROFILE_MAX_SPACING_M 0.05   /* consecutive points at most this far apart */
-#define TA_PROFILE_MIN_SPACING_M 1e-6   /* and not on top of each other */
+#define TA_PROFILE_MIN_SPACING_M 1e-6   /* a point closer than this to the one before it repeats it: left out */
 
 /* The fitted circle stands for the fillet (its toe is the entry point O) when
  * the smooth curve stays within this many noise sigmas of it, or this many
  * metres, whichever is larger; otherwise O is found on the curve itself. */
 #define TA_PROFILE_CIRCULAR_SIGMAS 3.0
 #define TA_PROFILE_CIRCULAR_MIN_M 0.002
+
+/* The smoothing floor: the spline is smoothed at least until the survey's
+ * noise (scatter and rounding) makes curvature noise (RMS) of no more than
+ * this fraction of the fitted fillet's curvature 1 / r (profile.c). */
+#define TA_PROFILE_CURVATURE_NOISE 0.1
 
 /* Called once per problem with the index of the point it concerns (n for the
  * profile as a whole). */
@@ -140,7 +145,9 @@ void ta_profile_free(ta_profile *p);
 
 const ta_profile_fit *ta_profile_get_fit(const ta_profile *p);
 const ta_section_curve *ta_profile_curve(const ta_profile *p);  /* the spline as a ta_section_curve (lives as long as p) */
-double ta_profile_noise_m(const ta_profile *p);         /* noise estimated from the points (spline weights) */
+double ta_profile_noise_m(const ta_profile *p);         /* survey noise per coordinate: scatter and rounding */
+double ta_profile_scatter_m(const ta_profile *p);       /* the scatter the points show (sagitta differences) */
+double ta_profile_rounding_m(const ta_profile *p);      /* rounding step of the coordinates (0: none found) */
 double ta_profile_smoothing(const ta_profile *p);       /* the spline's smoothing parameter lambda (0: interpolates) */
 size_t ta_profile_n_points(const ta_profile *p);
 void ta_profile_point(const ta_profile *p, size_t i, double *y_m, double *z_m);

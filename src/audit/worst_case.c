@@ -125,7 +125,10 @@ static ta_status run_nlopt(wc_ctx *c, nlopt_algorithm alg, int maxeval, double *
         return ta_fail(msg, len, c->status,
                        "a simulation failed during the worst-case search: %s", ta_sim_error(c->sim));
     }
-    if (code < 0)
+    /* ROUNDOFF_LIMITED: the polish stalled on a flat or noisy objective (a
+     * measured profile's spline); the point it returns is still the best it
+     * evaluated, and the search keeps the best of every point anyway */
+    if (code < 0 && code != NLOPT_ROUNDOFF_LIMITED)
         return ta_fail(msg, len, TA_ERR_NUMERIC, "NLopt %s failed in the worst-case search: %s",
                        nlopt_algorithm_name(alg), nlopt_result_to_string(code));
     return TA_OK;

@@ -64,7 +64,11 @@ struct ta_profile {
     double *t;         /* chord-length parameter at each point */
     double *gy, *gz;   /* spline values at the knots */
     double *my, *mz;   /* spline second derivatives at the knots (0 at both ends) */
-    double noise_m, lambda;
+    double noise_m;    /* survey noise per coordinate: scatter and rounding together */
+    double scatter_m;  /* the part the points show (sagitta differences) */
+    double rounding_m; /* rounding step of the written coordinates (0: none found) */
+    double lambda;     /* the smoothing used: the larger of the two below */
+    double lambda_reinsch, lambda_curvature;
     ta_profile_fit fit;
     ta_section_curve curve;
 };
@@ -83,17 +87,24 @@ static void report(ta_profile_report_fn fn, void *ctx, size_t index, const char 
 }
 
 static double estimate_noise(const double *y, const double *z, size_t n, double *work);
+static double estimate_noise_spacing(const double *y, const double *z, size_t n, double *work, double *spacing);
 
 /* The doubling-back tolerance: TA_PROFILE_NOISE_TOL_M, or 8 times the noise
  * the points show when that is larger (a jittery survey of a vertical wall
  * spans about 6 sigma over a few hundred points; 8 sigma is rarely exceeded
- * by noise, while a real zig-zag or loop is centimetres). */
+ * by noise, while a real zig-zag or loop is centimetres).  On a scan dense
+ * next to its noise, W points lie within 8 sigma of each other along the
+ * curve, and the largest of W deviates grows like sqrt(2 ln W) sigma: the
+ * tolerance is then (4 + 2 sqrt(2 ln W)) sigma (10 sigma for W = 100). */
 static double back_tolerance(const double *y, const double *z, size_t n)
 {
     double *work = n >= 5 ? malloc(2 * n * sizeof *work) : NULL;
     double tol = TA_PROFILE_NOISE_TOL_M;
     if (work) {
-        tol = fmax(tol, TA_PROFILE_NOISE_SIGMAS * estimate_noise(y, z, n, work));
+        double h, sigma = estimate_noise_spacing(y, z, n, work, &h);
+        double w = h > 0.0 ? TA_PROFILE_NOISE_SIGMAS * sigma / h : 1.0;
+        double k = fmax(TA_PROFILE_NOISE_SIGMAS, w > 1.0 ? 4.0 + 2.0 * sqrt(2.0 * log(w)) : 0.0);
+        tol = fmax(tol, k * sigma);
         free(work);
     }
     return tol;
@@ -128,9 +139,6 @@ size_t ta_profile_check(const double *y, const double *z, size_t n, ta_profile_r
         if (d > TA_PROFILE_MAX_SPACING_M) {
             report(fn, ctx, i, "point %zu is %.4g m from point %zu: points must be at most %g m apart", i, d, i - 1,
                    TA_PROFILE_MAX_SPACING_M);
-            problems++;
-        } else if (d < TA_PROFILE_MIN_SPACING_M) {
-            report(fn, ctx, i, "point %zu repeats point %zu", i, i - 1);
             problems++;
         }
         /* one report per excursion, at its first point, not one per point of it */
@@ -291,22 +299,66 @@ static int cmp_double(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-static double estimate_noise(const double *y, const double *z, size_t n, double *work)
+/* The estimate on the points i, i + k, i + 2k, ... (every offset), whose
+ * sagittas are taken on chords 2k points long; *chord: their median length. */
+static double noise_at_stride(const double *y, const double *z, size_t n, size_t k, double *work, double *chord)
 {
+    double *s = work, *d = work + n;
+    size_t m = 0;
+    for (size_t i = k; i + k < n; i++) {
+        double cy = y[i + k] - y[i - k], cz = z[i + k] - z[i - k];
+        double py = y[i] - y[i - k], pz = z[i] - z[i - k];
+        double c = hypot(cy, cz);
+        s[i] = c > 0.0 ? (cy * pz - cz * py) / c : 0.0;
+        d[m++] = c;
+    }
+    *chord = 0.0;
+    if (m == 0)
+        return 0.0;
+    qsort(d, m, sizeof *d, cmp_double);
+    *chord = d[m / 2];
+    m = 0;
+    for (size_t i = k; i + 2 * k < n; i++)
+        d[m++] = fabs(s[i] - s[i + k]);
+    if (m == 0)
+        return 0.0;
+    qsort(d, m, sizeof *d, cmp_double);
+    double med = m % 2 ? d[m / 2] : 0.5 * (d[m / 2 - 1] + d[m / 2]);
+    return med / 0.6745 / sqrt(5.0);
+}
+
+/* The sagitta of a point is a linear function of the noise only while its
+ * chord is long next to the noise; on a dense noisy scan (points 0.16 mm
+ * apart, 2 mm of noise) the chord itself is noise and the estimate falls to
+ * about half.  So the stride doubles while the median chord is shorter than
+ * NOISE_CHORD_SIGMAS times the estimate, up to chords of NOISE_CHORD_MAX_M
+ * (beyond which the fillet's own curvature would enter). */
+#define NOISE_CHORD_SIGMAS 10.0
+#define NOISE_CHORD_MAX_M 0.02
+
+static double estimate_noise_spacing(const double *y, const double *z, size_t n, double *work, double *spacing)
+{
+    *spacing = 0.0;
     if (n < 5)
         return 0.0;
-    double *s = work, *d = work + n;
-    for (size_t i = 1; i + 1 < n; i++) {
-        double cy = y[i + 1] - y[i - 1], cz = z[i + 1] - z[i - 1];
-        double py = y[i] - y[i - 1], pz = z[i] - z[i - 1];
-        s[i] = (cy * pz - cz * py) / hypot(cy, cz);
+    size_t k = 1;
+    double chord, sigma = noise_at_stride(y, z, n, 1, work, &chord);
+    for (size_t k2 = 2; 4 * k2 < n && chord < NOISE_CHORD_SIGMAS * sigma; k2 *= 2) {
+        double c2, s2 = noise_at_stride(y, z, n, k2, work, &c2);
+        if (c2 > NOISE_CHORD_MAX_M)
+            break;
+        sigma = s2;
+        chord = c2;
+        k = k2;
     }
-    size_t k = 0;
-    for (size_t i = 1; i + 2 < n; i++)
-        d[k++] = fabs(s[i] - s[i + 1]);
-    qsort(d, k, sizeof *d, cmp_double);
-    double med = k % 2 ? d[k / 2] : 0.5 * (d[k / 2 - 1] + d[k / 2]);
-    return med / 0.6745 / sqrt(5.0);
+    *spacing = chord / (double)(2 * k);
+    return sigma;
+}
+
+static double estimate_noise(const double *y, const double *z, size_t n, double *work)
+{
+    double spacing;
+    return estimate_noise_spacing(y, z, n, work, &spacing);
 }
 
 /* -------------------------------------------------------- the curve */
@@ -486,6 +538,107 @@ static void keep_first(size_t index, const char *message, void *ctx)
     fp->first = 0;
 }
 
+/* The rounding step of the written coordinates: the largest d of
+ * 5, 2, 1 x 10^-k m (1 cm down to 1 nm) of which every coordinate is a
+ * whole multiple; 0 when none is (points computed, not written). */
+static double rounding_step(const double *y, const double *z, size_t n)
+{
+    static const double mant[] = {5.0, 2.0, 1.0};
+    for (int e = 2; e <= 9; e++)
+        for (int k = 0; k < 3; k++) {
+            double d = mant[k] * pow(10.0, -e);
+            size_t i = 0;
+            for (; i < n; i++) {
+                double a = y[i] / d, b = z[i] / d;
+                if (fabs(a - nearbyint(a)) > 1e-6 * fmax(1.0, fabs(a)) ||
+                    fabs(b - nearbyint(b)) > 1e-6 * fmax(1.0, fabs(b)))
+                    break;
+            }
+            if (i == n)
+                return d;
+        }
+    return 0.0;
+}
+
+/* Deterministic N(0, 1) deviates (splitmix64 and Box-Muller) for measuring
+ * how the smoother passes noise into curvature. */
+static double unit_noise(unsigned long long *state)
+{
+    double u[2];
+    for (int k = 0; k < 2; k++) {
+        unsigned long long x = (*state += 0x9E3779B97F4A7C15ULL);
+        x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+        x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+        x ^= x >> 31;
+        u[k] = ((double)(x >> 11) + 0.5) / 9007199254740992.0;
+    }
+    return sqrt(-2.0 * log(u[0])) * cos(6.283185307179586 * u[1]);
+}
+
+/* RMS second derivative the smoother at lambda makes of unit white noise
+ * (e: n deviates; g, gamma: scratch). */
+static double curvature_gain(spline_sys *sys, double lambda, const double *e, double *g, double *gamma)
+{
+    smooth(sys, lambda, e, g, gamma);
+    double s = 0.0;
+    for (size_t j = 0; j < sys->m; j++)
+        s += gamma[j] * gamma[j];
+    return sqrt(s / (double)sys->m);
+}
+
+/* lambda by Reinsch's criterion (see the top) for noise sigma. */
+static double reinsch_lambda(spline_sys *sys, const ta_profile *p, double sigma, double *g, double *gamma)
+{
+    const size_t n = p->n;
+    double target = ((double)n - sqrt(2.0 * (double)n)) * sigma * sigma;
+    if (!(target > 0.0))
+        return 0.0;
+    /* RSS grows with lambda: bracket the target on a log scale, then bisect */
+    double h = sys->t[n - 1] / (double)(n - 1);
+    double lo = 0.0, hi = h * h * h;
+    int it = 0;
+    while (smooth(sys, hi, p->y, g, gamma) + smooth(sys, hi, p->z, g, gamma) < target && it++ < 60)
+        hi *= 10.0;
+    for (int k = 0; k < 100; k++) {
+        double mid = lo > 0.0 ? sqrt(lo * hi) : 0.5 * hi;
+        if (k > 60 && lo > 0.0 && hi / lo < 1.0 + 1e-9)
+            break;
+        double r = smooth(sys, mid, p->y, g, gamma) + smooth(sys, mid, p->z, g, gamma);
+        if (r < target)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return lo > 0.0 ? sqrt(lo * hi) : 0.5 * hi;
+}
+
+/* The least lambda at which noise sigma makes curvature noise (RMS) of at
+ * most kappa_max: the smoothing floor (see the top). */
+static double curvature_lambda(spline_sys *sys, double sigma, double kappa_max, const double *e, double *g,
+                               double *gamma)
+{
+    if (!(sigma > 0.0))
+        return 0.0;
+    const size_t n = sys->n;
+    double h = sys->t[n - 1] / (double)(n - 1);
+    double lo = 0.0, hi = h * h * h;
+    int it = 0;
+    while (sigma * curvature_gain(sys, hi, e, g, gamma) > kappa_max && it++ < 80)
+        hi *= 10.0;
+    if (hi == h * h * h && sigma * curvature_gain(sys, 0.0, e, g, gamma) <= kappa_max)
+        return 0.0;
+    for (int k = 0; k < 80; k++) {
+        double mid = lo > 0.0 ? sqrt(lo * hi) : 0.5 * hi;
+        if (lo > 0.0 && hi / lo < 1.0 + 1e-6)
+            break;
+        if (sigma * curvature_gain(sys, mid, e, g, gamma) > kappa_max)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return hi;
+}
+
 ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_profile **out, char *msg,
                             size_t msg_len)
 {
@@ -494,12 +647,11 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
     if (ta_profile_check(y_m, z_m, n, keep_first, &fp) != 0)
         return TA_ERR_INPUT;
     ta_profile *p = calloc(1, sizeof *p);
-    double *mem = p ? calloc(9 * n, sizeof *mem) : NULL;
+    double *mem = p ? calloc(10 * n, sizeof *mem) : NULL;
     if (!mem) {
         free(p);
         return ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory for a profile of %zu points", n);
     }
-    p->n = n;
     p->y = mem;
     p->z = mem + n;
     p->t = mem + 2 * n;
@@ -507,9 +659,27 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
     p->gz = mem + 4 * n;
     p->my = mem + 5 * n;
     p->mz = mem + 6 * n;
-    double *work = mem + 7 * n; /* 2 n */
-    memcpy(p->y, y_m, n * sizeof *y_m);
-    memcpy(p->z, z_m, n * sizeof *z_m);
+    double *work = mem + 7 * n; /* 3 n */
+    /* A point on top of the one before it (closer than TA_PROFILE_MIN_SPACING_M)
+     * adds nothing to the curve and would make a zero knot interval: a dense
+     * scan written rounded repeats points where the noise does not move them
+     * by a rounding step.  The repeat is left out. */
+    size_t kept = 0;
+    for (size_t i = 0; i < n; i++) {
+        if (kept > 0 && hypot(y_m[i] - p->y[kept - 1], z_m[i] - p->z[kept - 1]) < TA_PROFILE_MIN_SPACING_M)
+            continue;
+        p->y[kept] = y_m[i];
+        p->z[kept] = z_m[i];
+        kept++;
+    }
+    if (kept < TA_PROFILE_MIN_POINTS) {
+        ta_profile_free(p);
+        return ta_fail(msg, msg_len, TA_ERR_INPUT, "a profile needs at least %d distinct points (got %zu)",
+                       TA_PROFILE_MIN_POINTS, kept);
+    }
+    p->n = n = kept;
+    y_m = p->y;
+    z_m = p->z;
     p->t[0] = 0.0;
     for (size_t i = 1; i < n; i++)
         p->t[i] = p->t[i - 1] + hypot(y_m[i] - y_m[i - 1], z_m[i] - z_m[i - 1]);
@@ -520,39 +690,43 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
         return st;
     }
 
-    p->noise_m = estimate_noise(y_m, z_m, n, work);
-    spline_sys sys;
-    if (sys_init(&sys, p->t, n) != 0) {
-        ta_profile_free(p);
-        return ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory for a profile of %zu points", n);
-    }
-    double target = ((double)n - sqrt(2.0 * (double)n)) * p->noise_m * p->noise_m;
+    /* the noise: what the points show, and the rounding of their coordinates */
+    p->scatter_m = estimate_noise(y_m, z_m, n, work);
+    p->rounding_m = rounding_step(y_m, z_m, n);
+    p->noise_m = sqrt(p->scatter_m * p->scatter_m + p->rounding_m * p->rounding_m / 12.0);
+    double *e = work, *g = work + n, *gamma = work + 2 * n;
+    unsigned long long seed = 0x5eedULL;
+    for (size_t i = 0; i < n; i++)
+        e[i] = unit_noise(&seed);
+    const double kappa_max = TA_PROFILE_CURVATURE_NOISE / p->fit.fillet_radius_m;
     double lambda = 0.0;
-    if (target > 0.0) {
-        /* RSS grows with lambda: bracket the target on a log scale, then bisect */
-        double h = p->t[n - 1] / (double)(n - 1);
-        double lo = 0.0, hi = h * h * h;
-        int it = 0;
-        while (smooth(&sys, hi, y_m, p->gy, p->my + 1) + smooth(&sys, hi, z_m, p->gz, p->mz + 1) < target &&
-               it++ < 60)
-            hi *= 10.0;
-        for (int k = 0; k < 100; k++) {
-            double mid = lo > 0.0 ? sqrt(lo * hi) : 0.5 * hi;
-            if (k > 60 && lo > 0.0 && hi / lo < 1.0 + 1e-9)
-                break;
-            double r = smooth(&sys, mid, y_m, p->gy, p->my + 1) + smooth(&sys, mid, z_m, p->gz, p->mz + 1);
-            if (r < target)
-                lo = mid;
-            else
-                hi = mid;
+    for (int pass = 0; pass < 2; pass++) {
+        spline_sys sys;
+        if (sys_init(&sys, p->t, n) != 0) {
+            ta_profile_free(p);
+            return ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory for a profile of %zu points", n);
         }
-        lambda = lo > 0.0 ? sqrt(lo * hi) : 0.5 * hi;
+        p->lambda_reinsch = reinsch_lambda(&sys, p, p->noise_m, g, gamma);
+        p->lambda_curvature = curvature_lambda(&sys, p->noise_m, kappa_max, e, g, gamma);
+        lambda = fmax(p->lambda_reinsch, p->lambda_curvature);
+        smooth(&sys, lambda, y_m, p->gy, p->my + 1);
+        smooth(&sys, lambda, z_m, p->gz, p->mz + 1);
+        sys_free(&sys);
+        if (pass == 1 || lambda == 0.0)
+            break;
+        /* Parameter correction: the chord length of noisy points counts the
+         * noise along the curve too (on a dense scan many times the arc
+         * length); once smoothed, the chord length of the smoothed points
+         * is the arc length, and the spline is fitted again on it. */
+        double mean = 0.0;
+        for (size_t i = 1; i < n; i++)
+            mean += hypot(p->gy[i] - p->gy[i - 1], p->gz[i] - p->gz[i - 1]);
+        mean /= (double)(n - 1);
+        for (size_t i = 1; i < n; i++)
+            p->t[i] = p->t[i - 1] + fmax(hypot(p->gy[i] - p->gy[i - 1], p->gz[i] - p->gz[i - 1]), 1e-3 * mean);
     }
     p->lambda = lambda;
-    smooth(&sys, lambda, y_m, p->gy, p->my + 1);
-    smooth(&sys, lambda, z_m, p->gz, p->mz + 1);
     p->my[0] = p->my[n - 1] = p->mz[0] = p->mz[n - 1] = 0.0;
-    sys_free(&sys);
 
     p->curve.eval = profile_curve_eval;
     p->curve.ctx = p;
@@ -598,6 +772,8 @@ void ta_profile_free(ta_profile *p)
 const ta_profile_fit *ta_profile_get_fit(const ta_profile *p) { return &p->fit; }
 const ta_section_curve *ta_profile_curve(const ta_profile *p) { return &p->curve; }
 double ta_profile_noise_m(const ta_profile *p) { return p->noise_m; }
+double ta_profile_scatter_m(const ta_profile *p) { return p->scatter_m; }
+double ta_profile_rounding_m(const ta_profile *p) { return p->rounding_m; }
 double ta_profile_smoothing(const ta_profile *p) { return p->lambda; }
 size_t ta_profile_n_points(const ta_profile *p) { return p->n; }
 

@@ -1,0 +1,289 @@
+/*
+ * test_profile_survey.c - the verdict must not depend on how a fillet was
+ * surveyed (issue 17, section 1).
+ *
+ * The Whistler Turn 16 fillet (quarter circle r = 0.125 m, plan radius of the
+ * toe R_O = 38 m, level floor), entered at 8 deg and 39.81 m/s, surveyed the
+ * ways surveys come:
+ *   - points 2, 5 and 10 mm apart along the curve;
+ *   - coordinates written rounded to 0.01, 0.1 and 1 mm;
+ *   - Gaussian noise of 0, 0.5, 1 and 2 mm in each coordinate (5 seeds each
+ *     when there is noise);
+ *   - 10,000-point scans (0.155 mm apart) with the same noise, written to
+ *     7 decimals, 0.01, 0.1 and 1 mm (rounded to 1 mm, a scan that dense
+ *     repeats points, which the profile leaves out).
+ *
+ * Oracle: the parametric twin, the torus R = 38 m, r = 0.125 m, simulated by
+ * the same engine (doc/physics.md section 2; the paper's 1.04 m): every survey
+ * gives a zenith height within 3 % of it.  And the verdict: each survey as a
+ * section of a track (exit wall 1 m, rules/containment.yaml) FAILS with
+ * NOT_CONTAINED, as the parametric section does.
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "ta_audit.h"
+#include "ta_model.h"
+#include "ta_profile.h"
+#include "ta_sim.h"
+#include "test_util.h"
+
+static ta_sim *sim;
+static double h_parametric; /* the torus twin's zenith height */
+
+#define R_FILLET 0.125
+#define R_TOE 38.0
+#define SPEED 39.81
+#define ANGLE_DEG 8.0
+#define FLOOR_LEN 0.475 /* floor from y = -0.6 to the toe at -0.125 */
+#define WALL_LEN 0.88
+
+static int setup(void **state)
+{
+    (void)state;
+    char msg[256];
+    sim = ta_sim_create(NULL, msg, sizeof msg);
+    if (!sim)
+        return -1;
+    ta_sim_input in;
+    ta_sim_input_defaults(&in);
+    ta_surface_torus(&in.surface, R_TOE, R_FILLET);
+    in.speed_mps = SPEED;
+    in.entry_angle_rad = ANGLE_DEG * DEG;
+    ta_sim_result r;
+    if (ta_sim_run(sim, &in, &r, 0.0, NULL, NULL) != TA_OK)
+        return -1;
+    h_parametric = r.zenith_height_m;
+    return 0;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    ta_sim_free(sim);
+    return 0;
+}
+
+/* splitmix64 + Box-Muller (independent deviates for neighbouring points) */
+static unsigned long long rng;
+static double uniform01(void)
+{
+    unsigned long long z = (rng += 0x9E3779B97F4A7C15ULL);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    z ^= z >> 31;
+    return ((double)(z >> 11) + 0.5) / 9007199254740992.0;
+}
+static double gauss(void)
+{
+    return sqrt(-2.0 * log(uniform01())) * cos(2.0 * M_PI * uniform01());
+}
+
+/* The point at arc length s along floor, quarter circle and wall; y = 0 is
+ * the wall face, z = 0 the floor. */
+static void curve_at(double s, double *y, double *z)
+{
+    const double arc = R_FILLET * M_PI / 2;
+    if (s <= FLOOR_LEN) {
+        *y = -0.6 + s;
+        *z = 0.0;
+    } else if (s <= FLOOR_LEN + arc) {
+        double v = (s - FLOOR_LEN) / R_FILLET;
+        *y = -R_FILLET + R_FILLET * sin(v);
+        *z = R_FILLET * (1.0 - cos(v));
+    } else {
+        *y = 0.0;
+        *z = R_FILLET + (s - FLOOR_LEN - arc);
+    }
+}
+
+static double round_to(double x, double d)
+{
+    return d > 0.0 ? nearbyint(x / d) * d : x;
+}
+
+/* n points spacing h apart (arc length), noise sd, rounded to d (0: not). */
+static size_t survey(double h, size_t n_scan, double sd, double d, unsigned long long seed, double **yo, double **zo)
+{
+    const double len = FLOOR_LEN + R_FILLET * M_PI / 2 + WALL_LEN;
+    size_t n = n_scan ? n_scan : (size_t)floor(len / h) + 1;
+    if (n_scan)
+        h = len / (double)(n - 1);
+    double *y = malloc(n * sizeof *y), *z = malloc(n * sizeof *z);
+    assert_non_null(y);
+    assert_non_null(z);
+    rng = seed;
+    for (size_t i = 0; i < n; i++) {
+        double yy, zz;
+        curve_at(h * (double)i, &yy, &zz);
+        if (sd > 0.0) {
+            yy += sd * gauss();
+            zz += sd * gauss();
+        }
+        y[i] = round_to(yy, d);
+        z[i] = round_to(zz, d);
+    }
+    *yo = y;
+    *zo = z;
+    return n;
+}
+
+static ta_rules rules;
+
+/* The audit of one section built on the profile: its finding. */
+static void audit_section(ta_profile *p, ta_finding *out, char *why, size_t why_len)
+{
+    ta_section sec;
+    memset(&sec, 0, sizeof sec);
+    sec.id = "survey";
+    sec.turn = "16";
+    sec.turn_radius_m = R_TOE - R_FILLET; /* the profile's y = 0 is the wall face */
+    sec.fillet_radius_m = ta_profile_get_fit(p)->fillet_radius_m;
+    sec.in_bend = false;
+    sec.exit_wall_height_m = 1.0;
+    sec.has_speed = true;
+    sec.speed_mps = SPEED;
+    sec.profile = p;
+    ta_track t;
+    memset(&t, 0, sizeof t);
+    t.file = "survey.yaml";
+    t.name = "survey";
+    t.state = "";
+    t.has_measured_max = true; /* the rules' speed basis */
+    t.measured_max_mps = SPEED;
+    t.sections = &sec;
+    t.n_sections = 1;
+    ta_audit_options o;
+    ta_audit_options_defaults(&o);
+    o.sensitivity = false;
+    ta_diag_list d;
+    ta_diag_init(&d);
+    ta_track_audit a;
+    ta_status st = ta_audit_track(sim, &t, &rules, &o, &a, &d);
+    if (st != TA_OK) {
+        snprintf(why, why_len, ", audit failed (%d)", (int)st);
+        ta_diag_print_all(stderr, &d);
+        memset(out, 0, sizeof *out);
+        out->pass = true;
+    } else {
+        *out = a.findings[0];
+        out->section = NULL;
+        ta_track_audit_free(&a);
+    }
+    ta_diag_free(&d);
+}
+
+typedef struct {
+    int cases, refused, failed;
+    double worst_rel;
+} tally;
+
+/* One survey: its zenith height within 3 % of the parametric twin's, its
+ * section NOT_CONTAINED; or refused as an input error (counted, reason shown). */
+static void one_case(tally *tl, double h, size_t n_scan, double sd, double d, unsigned long long seed,
+                     int expect_refusal, int audit)
+{
+    double *y, *z;
+    size_t n = survey(h, n_scan, sd, d, seed, &y, &z);
+    ta_profile *p = NULL;
+    char msg[512];
+    ta_status st = ta_profile_create(y, z, n, &p, msg, sizeof msg);
+    free(y);
+    free(z);
+    tl->cases++;
+    if (st != TA_OK) {
+        tl->refused++;
+        if (!expect_refusal || st != TA_ERR_INPUT) {
+            print_error("spacing %.4g mm, %zu points, noise %.3g mm, rounding %.3g mm, seed %llu: refused (%d): %s\n",
+                        h * 1e3, n, sd * 1e3, d * 1e3, seed, (int)st, msg);
+            tl->failed++;
+        }
+        return;
+    }
+    if (expect_refusal) {
+        print_error("spacing %.4g mm, %zu points, rounding %.3g mm: accepted, expected an input error\n", h * 1e3,
+                    n, d * 1e3);
+        tl->failed++;
+    }
+    ta_surface s;
+    assert_int_equal(ta_profile_surface(p, R_TOE - R_FILLET, 0.0, &s, msg, sizeof msg), 0);
+    ta_sim_input in;
+    ta_sim_input_defaults(&in);
+    in.surface = s;
+    in.speed_mps = SPEED;
+    in.entry_angle_rad = ANGLE_DEG * DEG;
+    ta_sim_result r;
+    assert_int_equal(ta_sim_run(sim, &in, &r, 0.0, NULL, NULL), TA_OK);
+    double rel = r.zenith_height_m / h_parametric - 1.0;
+    tl->worst_rel = fmax(tl->worst_rel, fabs(rel));
+    int bad = !(fabs(rel) <= 0.03);
+    ta_finding f;
+    char why[128] = "";
+    if (audit) {
+        audit_section(p, &f, why, sizeof why);
+        bad |= f.pass || !(f.flags & TA_FLAG_NOT_CONTAINED);
+    }
+    if (bad || getenv("TA_SURVEY_VERBOSE"))
+        print_message("%sspacing %.4g mm, %zu points, noise %.3g mm, rounding %.3g mm, seed %llu: h_z %.4f m "
+                      "(%+.2f %% of %.4f), %s at %.2f deg, noise est %.3g mm, lambda %.3g%s%s\n",
+                      bad ? "FAILED: " : "", h * 1e3, n, sd * 1e3, d * 1e3, seed, r.zenith_height_m, 100 * rel,
+                      h_parametric, ta_event_name(r.event), r.release_latitude_rad / DEG,
+                      ta_profile_noise_m(p) * 1e3, ta_profile_smoothing(p),
+                      audit ? (f.pass ? ", section PASSES" : ", section fails") : "", why);
+    tl->failed += bad;
+    ta_profile_free(p);
+}
+
+static const double NOISE[] = {0.0, 0.0005, 0.001, 0.002};
+static const double ROUND[] = {0.00001, 0.0001, 0.001};
+static const double SPACING[] = {0.002, 0.005, 0.010};
+
+static void test_survey_matrix(void **state)
+{
+    (void)state;
+    tally tl = {0};
+    for (int is = 0; is < 3; is++)
+        for (int ir = 0; ir < 3; ir++)
+            for (int in = 0; in < 4; in++)
+                for (int seed = 1; seed <= (NOISE[in] > 0.0 ? 5 : 1); seed++)
+                    one_case(&tl, SPACING[is], 0, NOISE[in], ROUND[ir], (unsigned long long)seed * 7919, 0,
+                             seed == 1);
+    print_message("survey matrix: %d cases, %d refused, %d failed; worst |h_z / parametric - 1| = %.2f %% "
+                  "(parametric %.4f m)\n", tl.cases, tl.refused, tl.failed, 100 * tl.worst_rel, h_parametric);
+    assert_int_equal(tl.failed, 0);
+    assert_int_equal(tl.refused, 0);
+}
+
+static void test_scans(void **state)
+{
+    (void)state;
+    tally tl = {0};
+    static const double SCAN_ROUND[] = {1e-7, 0.00001, 0.0001, 0.001};
+    for (int ir = 0; ir < 4; ir++)
+        for (int in = 0; in < 4; in++)
+            for (int seed = 1; seed <= (NOISE[in] > 0.0 ? 5 : 1); seed++)
+                one_case(&tl, 0.0, 10000, NOISE[in], SCAN_ROUND[ir], (unsigned long long)seed * 104729, 0,
+                         seed == 1);
+    print_message("10,000-point scans: %d cases, %d failed; worst |h_z / parametric - 1| = %.2f %%\n", tl.cases,
+                  tl.failed, 100 * tl.worst_rel);
+    assert_int_equal(tl.failed, 0);
+    assert_int_equal(tl.refused, 0);
+}
+
+int main(void)
+{
+    ta_diag_list d;
+    ta_diag_init(&d);
+    if (ta_rules_load("rules/containment.yaml", &rules, &d) != TA_OK) {
+        fprintf(stderr, "rules/containment.yaml did not load\n");
+        return 1;
+    }
+    ta_diag_free(&d);
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_survey_matrix),
+        cmocka_unit_test(test_scans),
+    };
+    int rc = cmocka_run_group_tests(tests, setup, teardown);
+    ta_rules_free(&rules);
+    return rc;
+}
