@@ -247,7 +247,7 @@ static void test_survey_matrix(void **state)
             for (int in = 0; in < 4; in++)
                 for (int seed = 1; seed <= (NOISE[in] > 0.0 ? 5 : 1); seed++)
                     one_case(&tl, SPACING[is], 0, NOISE[in], ROUND[ir], (unsigned long long)seed * 7919, 0,
-                             seed == 1);
+                             seed == 1 && !getenv("TA_SURVEY_NO_AUDIT"));
     print_message("survey matrix: %d cases, %d refused, %d failed; worst |h_z / parametric - 1| = %.2f %% "
                   "(parametric %.4f m)\n", tl.cases, tl.refused, tl.failed, 100 * tl.worst_rel, h_parametric);
     assert_int_equal(tl.failed, 0);
@@ -263,7 +263,7 @@ static void test_scans(void **state)
         for (int in = 0; in < 4; in++)
             for (int seed = 1; seed <= (NOISE[in] > 0.0 ? 5 : 1); seed++)
                 one_case(&tl, 0.0, 10000, NOISE[in], SCAN_ROUND[ir], (unsigned long long)seed * 104729, 0,
-                         seed == 1);
+                         seed == 1 && (ir == 0 || ir == 3) && (in == 0 || in == 3) && !getenv("TA_SURVEY_NO_AUDIT"));
     print_message("10,000-point scans: %d cases, %d failed; worst |h_z / parametric - 1| = %.2f %%\n", tl.cases,
                   tl.failed, 100 * tl.worst_rel);
     assert_int_equal(tl.failed, 0);

@@ -73,6 +73,13 @@ struct ta_profile {
     ta_section_curve curve;
 };
 
+/* sqrt(a^2 + b^2): metres, far from overflow; libm's hypot costs several
+ * times more in the loops over every point. */
+static inline double len2(double a, double b)
+{
+    return sqrt(a * a + b * b);
+}
+
 /* ---------------------------------------------------------------- checks */
 
 static void report(ta_profile_report_fn fn, void *ctx, size_t index, const char *fmt, ...)
@@ -135,7 +142,7 @@ size_t ta_profile_check(const double *y, const double *z, size_t n, ta_profile_r
     bool y_back = false, z_back = false;
     size_t izmin = 0;
     for (size_t i = 1; i < n; i++) {
-        double d = hypot(y[i] - y[i - 1], z[i] - z[i - 1]);
+        double d = len2(y[i] - y[i - 1], z[i] - z[i - 1]);
         if (d > TA_PROFILE_MAX_SPACING_M) {
             report(fn, ctx, i, "point %zu is %.4g m from point %zu: points must be at most %g m apart", i, d, i - 1,
                    TA_PROFILE_MAX_SPACING_M);
@@ -308,7 +315,7 @@ static double noise_at_stride(const double *y, const double *z, size_t n, size_t
     for (size_t i = k; i + k < n; i++) {
         double cy = y[i + k] - y[i - k], cz = z[i + k] - z[i - k];
         double py = y[i] - y[i - k], pz = z[i] - z[i - k];
-        double c = hypot(cy, cz);
+        double c = len2(cy, cz);
         s[i] = c > 0.0 ? (cy * pz - cz * py) / c : 0.0;
         d[m++] = c;
     }
@@ -420,7 +427,7 @@ static double nearest_t(const ta_profile *p, double y0, double z0)
     size_t best = 0;
     double bd = HUGE_VAL;
     for (size_t i = 0; i < p->n; i++) {
-        double d = hypot(p->gy[i] - y0, p->gz[i] - z0);
+        double dy = p->gy[i] - y0, dz = p->gz[i] - z0, d = dy * dy + dz * dz;
         if (d < bd) {
             bd = d;
             best = i;
@@ -432,9 +439,9 @@ static double nearest_t(const ta_profile *p, double y0, double z0)
     for (int it = 0; it < 100 && b - a > 1e-13; it++) {
         double c = b - gr * (b - a), d = a + gr * (b - a);
         profile_curve_eval(p, c, yz);
-        double fc = hypot(yz[0] - y0, yz[3] - z0);
+        double fc = len2(yz[0] - y0, yz[3] - z0);
         profile_curve_eval(p, d, yz);
-        double fd = hypot(yz[0] - y0, yz[3] - z0);
+        double fd = len2(yz[0] - y0, yz[3] - z0);
         if (fc < fd)
             b = d;
         else
@@ -516,7 +523,7 @@ static double non_circularity(const ta_profile *p)
     for (int i = 0; i <= N; i++) {
         double t = t0 + (t1 - t0) * i / N;
         profile_curve_eval(p, t, yz);
-        worst = fmax(worst, fabs(hypot(yz[0] - f->centre_y_m, yz[3] - f->centre_z_m) - f->fillet_radius_m));
+        worst = fmax(worst, fabs(len2(yz[0] - f->centre_y_m, yz[3] - f->centre_z_m) - f->fillet_radius_m));
     }
     return worst / f->fillet_radius_m;
 }
@@ -599,9 +606,10 @@ static double reinsch_lambda(spline_sys *sys, const ta_profile *p, double sigma,
     int it = 0;
     while (smooth(sys, hi, p->y, g, gamma) + smooth(sys, hi, p->z, g, gamma) < target && it++ < 60)
         hi *= 10.0;
+    /* to 0.1 %: the smoothing's effect is a power 1/4 of lambda */
     for (int k = 0; k < 100; k++) {
         double mid = lo > 0.0 ? sqrt(lo * hi) : 0.5 * hi;
-        if (k > 60 && lo > 0.0 && hi / lo < 1.0 + 1e-9)
+        if (lo > 0.0 && hi / lo < 1.0 + 1e-3)
             break;
         double r = smooth(sys, mid, p->y, g, gamma) + smooth(sys, mid, p->z, g, gamma);
         if (r < target)
@@ -629,7 +637,7 @@ static double curvature_lambda(spline_sys *sys, double sigma, double kappa_max, 
         return 0.0;
     for (int k = 0; k < 80; k++) {
         double mid = lo > 0.0 ? sqrt(lo * hi) : 0.5 * hi;
-        if (lo > 0.0 && hi / lo < 1.0 + 1e-6)
+        if (lo > 0.0 && hi / lo < 1.0 + 1e-3)
             break;
         if (sigma * curvature_gain(sys, mid, e, g, gamma) > kappa_max)
             lo = mid;
@@ -666,7 +674,7 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
      * by a rounding step.  The repeat is left out. */
     size_t kept = 0;
     for (size_t i = 0; i < n; i++) {
-        if (kept > 0 && hypot(y_m[i] - p->y[kept - 1], z_m[i] - p->z[kept - 1]) < TA_PROFILE_MIN_SPACING_M)
+        if (kept > 0 && len2(y_m[i] - p->y[kept - 1], z_m[i] - p->z[kept - 1]) < TA_PROFILE_MIN_SPACING_M)
             continue;
         p->y[kept] = y_m[i];
         p->z[kept] = z_m[i];
@@ -682,7 +690,7 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
     z_m = p->z;
     p->t[0] = 0.0;
     for (size_t i = 1; i < n; i++)
-        p->t[i] = p->t[i - 1] + hypot(y_m[i] - y_m[i - 1], z_m[i] - z_m[i - 1]);
+        p->t[i] = p->t[i - 1] + len2(y_m[i] - y_m[i - 1], z_m[i] - z_m[i - 1]);
 
     ta_status st = ta_profile_fit_points(y_m, z_m, n, &p->fit, msg, msg_len);
     if (st != TA_OK) {
@@ -720,10 +728,10 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
          * is the arc length, and the spline is fitted again on it. */
         double mean = 0.0;
         for (size_t i = 1; i < n; i++)
-            mean += hypot(p->gy[i] - p->gy[i - 1], p->gz[i] - p->gz[i - 1]);
+            mean += len2(p->gy[i] - p->gy[i - 1], p->gz[i] - p->gz[i - 1]);
         mean /= (double)(n - 1);
         for (size_t i = 1; i < n; i++)
-            p->t[i] = p->t[i - 1] + fmax(hypot(p->gy[i] - p->gy[i - 1], p->gz[i] - p->gz[i - 1]), 1e-3 * mean);
+            p->t[i] = p->t[i - 1] + fmax(len2(p->gy[i] - p->gy[i - 1], p->gz[i] - p->gz[i - 1]), 1e-3 * mean);
     }
     p->lambda = lambda;
     p->my[0] = p->my[n - 1] = p->mz[0] = p->mz[n - 1] = 0.0;

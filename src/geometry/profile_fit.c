@@ -38,6 +38,13 @@ enum { P_YC, P_ZC, P_AF, P_AW, P_R, NP };
 #define FIT_GN_STEPS 10
 #define FIT_ANGLE_BOUND 0.6 /* rad: floors and walls further from level / plumb than ~34 deg are not a fillet */
 
+/* sqrt(a^2 + b^2): the coordinates are metres, far from overflow, and
+ * libm's hypot costs several times more in the fit's inner loop. */
+static inline double len2(double a, double b)
+{
+    return sqrt(a * a + b * b);
+}
+
 typedef struct {
     const double *y, *z;
     size_t n;
@@ -63,7 +70,7 @@ static void geometry_of(const double *x, geometry *g)
     double half = 0.5 * (M_PI / 2.0 + x[P_AF] + x[P_AW]);
     double L = x[P_R] / tan(half), D = x[P_R] / sin(half);
     double b[2] = {g->df[0] + g->dw[0], g->df[1] + g->dw[1]};
-    double bl = hypot(b[0], b[1]);
+    double bl = len2(b[0], b[1]);
     for (int i = 0; i < 2; i++) {
         g->tf[i] = (i ? x[P_ZC] : x[P_YC]) + L * g->df[i];
         g->tw[i] = (i ? x[P_ZC] : x[P_YC]) + L * g->dw[i];
@@ -80,7 +87,7 @@ static double residual(const geometry *g, double py, double pz)
     double q[2] = {py - g->tf[0], pz - g->tf[1]};
     double s = q[0] * g->df[0] + q[1] * g->df[1];
     double h = q[0] * g->nf[0] + q[1] * g->nf[1];
-    double d = s >= 0.0 ? h : copysign(hypot(q[0], q[1]), h);
+    double d = s >= 0.0 ? h : copysign(len2(q[0], q[1]), h);
     best = d;
     double sf = s;
     /* wall ray from the top of the fillet along d_w */
@@ -88,12 +95,12 @@ static double residual(const geometry *g, double py, double pz)
     q[1] = pz - g->tw[1];
     s = q[0] * g->dw[0] + q[1] * g->dw[1];
     h = q[0] * g->nw[0] + q[1] * g->nw[1];
-    d = s >= 0.0 ? h : copysign(hypot(q[0], q[1]), h);
+    d = s >= 0.0 ? h : copysign(len2(q[0], q[1]), h);
     if (fabs(d) < fabs(best))
         best = d;
     /* the arc, for points in its sector (behind both tangent points' normals) */
     if (sf < 0.0 && s < 0.0) {
-        d = g->r - hypot(py - g->centre[0], pz - g->centre[1]);
+        d = g->r - len2(py - g->centre[0], pz - g->centre[1]);
         if (fabs(d) < fabs(best))
             best = d;
     }
@@ -155,7 +162,7 @@ static void start_point(const fit_ctx *c, double part, double *x)
     x[P_AW] = fmax(fmin(atan(yw1), FIT_ANGLE_BOUND), -FIT_ANGLE_BOUND);
     double dmin = HUGE_VAL;
     for (size_t i = 0; i < c->n; i++)
-        dmin = fmin(dmin, hypot(c->y[i] - yc, c->z[i] - zc));
+        dmin = fmin(dmin, len2(c->y[i] - yc, c->z[i] - zc));
     double half = 0.5 * (M_PI / 2.0 + x[P_AF] + x[P_AW]);
     x[P_R] = fmax(dmin / (1.0 / sin(half) - 1.0), 1e-3);
 }
