@@ -174,7 +174,7 @@ FUZZ_SECONDS ?= 60
 FUZZ_BUILD   := build/fuzz
 FUZZ_SAN     := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 FUZZ_CFLAGS  := $(WARN) -O1 -g $(FUZZ_SAN) -fsanitize=fuzzer-no-link
-FUZZ_NAMES   := track rules options
+FUZZ_NAMES   := track rules options profile_csv
 FUZZ_BINS    := $(patsubst %,$(FUZZ_BUILD)/fuzz_%,$(FUZZ_NAMES))
 FUZZ_LIB_OBJ := $(patsubst %.c,$(FUZZ_BUILD)/obj/%.o,$(LIB_SRC))
 FUZZ_OPTS    := -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
@@ -210,10 +210,12 @@ fuzz-run-%: $(FUZZ_BUILD)/fuzz_%
 	@case $* in \
 	  track) cp tracks/*.yaml tests/data/bad/track-*.yaml $(FUZZ_BUILD)/corpus/$*/ ;; \
 	  rules) cp rules/*.yaml tests/data/bad/rules-*.yaml $(FUZZ_BUILD)/corpus/$*/ ;; \
+	  profile_csv) cp tracks/profiles/*.csv tests/data/profiles/*.csv $(FUZZ_BUILD)/corpus/$*/ ;; \
 	esac; \
 	if [ -d tests/data/regress ]; then cp tests/data/regress/$*-* $(FUZZ_BUILD)/corpus/$*/ 2>/dev/null; fi; \
 	if [ -d tests/fuzz/seeds/$* ]; then cp tests/fuzz/seeds/$*/* $(FUZZ_BUILD)/corpus/$*/; fi; \
 	case $* in options) extra="-dict=tests/fuzz/options.dict -close_fd_mask=2" ;; \
+	  profile_csv) extra= ;; \
 	  *) extra=-dict=tests/fuzz/yaml.dict ;; esac; \
 	echo "fuzz_$*: $(FUZZ_SECONDS) s"; \
 	./$< $(FUZZ_OPTS) $$extra -artifact_prefix=$(FUZZ_BUILD)/artifacts/$*- \

@@ -47,6 +47,12 @@
 #define TA_PROFILE_CIRCULAR_SIGMAS 3.0
 #define TA_PROFILE_CIRCULAR_MIN_M 0.002
 
+/* What makes the points a fillet (else TA_ERR_INPUT with the reason). */
+#define TA_PROFILE_MIN_RADIUS_M 0.001     /* fitted radius at least this (the track file's minimum fillet) */
+#define TA_PROFILE_MIN_FLOOR_POINTS 3     /* points of floor before the entry point O ... */
+#define TA_PROFILE_MIN_FLOOR_M 0.01       /* ... spanning at least this */
+#define TA_PROFILE_MIN_TURN_RAD 0.7853981633974483 /* the tangent turns up from the floor by at least 45 deg */
+
 /* The smoothing floor: the spline is smoothed at least until the survey's
  * noise (scatter and rounding) makes curvature noise (RMS) of no more than
  * this fraction of the fitted fillet's curvature 1 / r (profile.c). */
@@ -149,7 +155,10 @@ double ta_profile_noise_m(const ta_profile *p);         /* survey noise per coor
 double ta_profile_scatter_m(const ta_profile *p);       /* the scatter the points show (sagitta differences) */
 double ta_profile_rounding_m(const ta_profile *p);      /* rounding step of the coordinates (0: none found) */
 double ta_profile_smoothing(const ta_profile *p);       /* the spline's smoothing parameter lambda (0: interpolates) */
-size_t ta_profile_n_points(const ta_profile *p);
+size_t ta_profile_n_points(const ta_profile *p);         /* points kept (a repeat of the one before is left out) */
+/* The entry point O the simulation starts from, on the smooth curve. */
+double ta_profile_entry_y(const ta_profile *p);
+double ta_profile_entry_z(const ta_profile *p);
 void ta_profile_point(const ta_profile *p, size_t i, double *y_m, double *z_m);
 
 /* The surface of a profile section: turn_radius_m is R0, the plan radius of

@@ -61,5 +61,18 @@ bad "bad-zigzag.csv:83:1: error: point 80" simulate --profile $D/bad-zigzag.csv 
 bad "not both" simulate --profile $D/quarter-circle-5mm.csv --fillet-radius 0.1 --turn-radius 38 --speed 40 --angle 8
 bad "neither was given" simulate --turn-radius 38 --speed 40 --angle 8
 bad "give one profile file" fit-profile
+# degenerate profiles (issue 17): refused with the reason, by fit-profile and simulate alike
+bad "turns up from its floor by only 0.0 deg" fit-profile $D/bad-sloped-line.csv
+bad "no floor before the fillet" simulate --profile $D/bad-pure-wall.csv --turn-radius 38 --speed 39.81 --angle 8
+bad "below the 0.001 m a fillet needs: the points show a square corner" \
+  simulate --profile $D/bad-square-corner.csv --turn-radius 38 --speed 39.81 --angle 8
+
+# a UTF-8 byte order mark (Excel) is accepted: the same h_z as without it
+"$BIN" simulate --profile $D/quarter-circle-5mm-bom.csv --turn-radius 38 --speed 39.81 --angle 8 --format json \
+  >"$out" 2>"$err"; rc=$?
+hb=$(json_num zenith_height_m "$out")
+"$BIN" simulate --profile $D/quarter-circle-5mm.csv --turn-radius 38 --speed 39.81 --angle 8 --format json >"$out"
+hn=$(json_num zenith_height_m "$out")
+if [ $rc -eq 0 ] && [ -n "$hb" ] && [ "$hb" = "$hn" ]; then ok; else ko "BOM: rc=$rc h_z '$hb' vs '$hn' $(cat "$err")"; fi
 
 finish cli_profile

@@ -806,6 +806,11 @@ static int integrate(ta_sim *sim, const ta_sim_input *in, const int *idx, int n,
          * section's length scale, the fillet radius for a quarter circle), not
          * CVODE's estimate, which depends on the first output time. */
         h0 = fmin(h0, 1e-3 * s->length_scale_m / s0);
+        /* Contact needs N > 0 from the start: where the surface at O already
+         * curves away faster than gravity holds the runner (a wall face
+         * leaning over the track), the runner is released at O itself. */
+        if (!(m0.n_per_m > 0.0))
+            finish(sim, i, idx[i], TA_EVENT_CONTACT_LOST, 0.0, yi, 0, 0);
     }
 
     const double t_max = sim->settings.max_time_s;
@@ -829,7 +834,9 @@ static int integrate(ta_sim *sim, const ta_sim_input *in, const int *idx, int n,
         sm->next = 1;
     }
 
-    int running = n;
+    int running = 0;
+    for (int i = 0; i < n; i++)
+        running += sim->tr[i].running;
     long steps = 0;
     double t = 0.0;
     while (running > 0) {

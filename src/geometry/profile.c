@@ -528,6 +528,44 @@ static double non_circularity(const ta_profile *p)
     return worst / f->fillet_radius_m;
 }
 
+/* What a profile must show to be a fillet the runner can meet (issue 17):
+ * a fillet of at least TA_PROFILE_MIN_RADIUS_M (a square corner below it:
+ * the particle model means nothing there, doc/physics.md section 7), a floor
+ * before the entry point O, and a turn up from that floor.  A straight
+ * sloped line, a pure wall and a square corner fail, each with its reason. */
+static ta_status check_shape(const ta_profile *p, double floor_rad, char *msg, size_t msg_len)
+{
+    size_t m = 0;
+    while (m < p->n && p->t[m] < p->curve.t_origin)
+        m++;
+    double floor_len = m > 0 ? len2(p->y[m - 1] - p->y[0], p->z[m - 1] - p->z[0]) : 0.0;
+    if (m < TA_PROFILE_MIN_FLOOR_POINTS || floor_len < TA_PROFILE_MIN_FLOOR_M)
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "no floor before the fillet: %zu points over %.3g m before the entry point O (%.4f, %.4f) m, "
+                       "and a profile must start with at least %d points over %g m of floor", m, floor_len,
+                       ta_profile_entry_y(p), ta_profile_entry_z(p), TA_PROFILE_MIN_FLOOR_POINTS,
+                       TA_PROFILE_MIN_FLOOR_M);
+    const double r = p->fit.fillet_radius_m;
+    if (!(r >= TA_PROFILE_MIN_RADIUS_M))
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "the fitted fillet radius is %.2g m, below the %g m a fillet needs: the points show a "
+                       "square corner (give the section fillet_radius: 0) or too little of the fillet",
+                       r, TA_PROFILE_MIN_RADIUS_M);
+    double turn = 0.0, yz[6];
+    enum { N = 2000 };
+    for (int i = 0; i <= N; i++) {
+        double t = p->curve.t_origin + (p->curve.t_end - p->curve.t_origin) * i / N;
+        profile_curve_eval(p, t, yz);
+        turn = fmax(turn, atan2(yz[4], yz[1]) - floor_rad);
+    }
+    if (!(turn >= TA_PROFILE_MIN_TURN_RAD))
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "the profile turns up from its floor by only %.1f deg (at least %.0f deg needed): a fillet "
+                       "rises from the floor towards the wall, and a straight sloped line is not one",
+                       turn * 57.29577951308232, TA_PROFILE_MIN_TURN_RAD * 57.29577951308232);
+    return TA_OK;
+}
+
 /* -------------------------------------------------------------- public */
 
 typedef struct {
@@ -765,6 +803,11 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
     p->curve.floor_dir[0] = cos(floor_rad);
     p->curve.floor_dir[1] = sin(floor_rad);
     p->curve.t_top = ta_section_curve_find_top(&p->curve);
+    st = check_shape(p, floor_rad, msg, msg_len);
+    if (st != TA_OK) {
+        ta_profile_free(p);
+        return st;
+    }
     *out = p;
     return TA_OK;
 }
@@ -778,6 +821,20 @@ void ta_profile_free(ta_profile *p)
 }
 
 const ta_profile_fit *ta_profile_get_fit(const ta_profile *p) { return &p->fit; }
+
+double ta_profile_entry_y(const ta_profile *p)
+{
+    double yz[6];
+    profile_curve_eval(p, p->curve.t_origin, yz);
+    return yz[0];
+}
+
+double ta_profile_entry_z(const ta_profile *p)
+{
+    double yz[6];
+    profile_curve_eval(p, p->curve.t_origin, yz);
+    return yz[3];
+}
 const ta_section_curve *ta_profile_curve(const ta_profile *p) { return &p->curve; }
 double ta_profile_noise_m(const ta_profile *p) { return p->noise_m; }
 double ta_profile_scatter_m(const ta_profile *p) { return p->scatter_m; }

@@ -103,6 +103,9 @@ static ta_status parse_csv(yf_ctx *c, const char *name, const char *buf, size_t 
     size_t cap = 0, errors = 0;
     int line = 0, header = 0;
     const char *s = buf, *end = buf + len;
+    /* a UTF-8 byte order mark (Excel writes one) is not part of the header */
+    if (len >= 3 && memcmp(buf, "\xEF\xBB\xBF", 3) == 0)
+        s += 3;
     while (s < end) {
         const char *eol = memchr(s, '\n', (size_t)(end - s));
         if (!eol)
