@@ -159,6 +159,10 @@ size_t ta_profile_n_points(const ta_profile *p);         /* points kept (a repea
 /* The entry point O the simulation starts from, on the smooth curve. */
 double ta_profile_entry_y(const ta_profile *p);
 double ta_profile_entry_z(const ta_profile *p);
+double ta_profile_entry_station_m(const ta_profile *p); /* O's station along the curve from its first point, m */
+/* Half-width of the band where the toe (and so O) may lie, along the curve
+ * (m): the tolerance of the entry_point parameter. */
+double ta_profile_entry_band_m(const ta_profile *p);
 void ta_profile_point(const ta_profile *p, size_t i, double *y_m, double *z_m);
 
 /* The surface of a profile section: turn_radius_m is R0, the plan radius of

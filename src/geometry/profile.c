@@ -69,6 +69,7 @@ struct ta_profile {
     double rounding_m; /* rounding step of the written coordinates (0: none found) */
     double lambda;     /* the smoothing used: the larger of the two below */
     double lambda_reinsch, lambda_curvature;
+    double entry_band_m; /* half-width of the band of O, in the curve parameter (chord length, m) */
     ta_profile_fit fit;
     ta_section_curve curve;
 };
@@ -512,6 +513,97 @@ static void floor_before(const ta_profile *p, double t_O, double *floor_rad)
         *floor_rad = atan(((double)m * syz - sy * sz) / den);
 }
 
+/* The toe measured on the points (issue 20).  Heights h and stations x of
+ * the points on the floor line (least squares on the points before t_floor,
+ * else the fitted one); the departure is the first point of a run of three
+ * higher than delta = max(4 sigma, 2 um) above the floor.  Near its toe a
+ * fillet rises like h = kappa (x - x0)^2 / 2 whatever its shape, so sqrt(h)
+ * is linear in x and the line through the first points past the departure
+ * (h up to max(8 delta, r / 4), at least three points) meets 0 at the toe
+ * x0.  *t_toe: the curve parameter there; *half: its uncertainty along the
+ * floor, twice the intercept's standard error, at least a quarter of the
+ * spacing there and TOE_MIN_BAND_M.  Returns 0 when the points show no
+ * departure or too few points past it. */
+#define TOE_MIN_BAND_M 0.0005
+#define TOE_PINNED_M 0.002
+/* sqrt(h (1 - h / 2r)) = s / sqrt(2 r) exactly on a circle of radius r
+ * (s along the floor from its toe), and sqrt(h) to first order on any curve. */
+static double toe_q(double h, double r)
+{
+    return sqrt(h * fmax(0.0, 1.0 - h / (2.0 * r)));
+}
+
+static int toe_on_points(const ta_profile *p, double floor_rad, double t_floor, double *t_toe, double *half)
+{
+    const double cf = cos(floor_rad), sf = sin(floor_rad);
+    /* the floor line's offset: mean of the normal coordinate of the floor points */
+    double off = 0.0;
+    size_t m = 0;
+    for (size_t i = 0; i < p->n && p->t[i] <= t_floor; i++, m++)
+        off += -sf * p->y[i] + cf * p->z[i];
+    if (m >= 3)
+        off /= (double)m;
+    else
+        off = -sf * p->fit.wall_y_m + cf * p->fit.floor_z_m;
+    const double delta = fmax(4.0 * p->noise_m, 2e-6);
+    size_t dep = p->n;
+    for (size_t i = 1; i + 2 < p->n; i++) {
+        int run = 1;
+        for (size_t j = i; j < i + 3; j++)
+            run &= -sf * p->y[j] + cf * p->z[j] - off > delta;
+        if (run) {
+            dep = i;
+            break;
+        }
+    }
+    if (dep >= p->n)
+        return 0;
+    const double hmax = fmax(8.0 * delta, 0.25 * p->fit.fillet_radius_m);
+    double sx = 0, sq = 0, sxx = 0, sxq = 0;
+    size_t k = 0;
+    for (size_t j = dep; j < p->n; j++) {
+        double h = -sf * p->y[j] + cf * p->z[j] - off;
+        if (h > hmax && k >= 3)
+            break;
+        if (!(h > 0.0))
+            continue;
+        double x = cf * p->y[j] + sf * p->z[j], q = toe_q(h, p->fit.fillet_radius_m);
+        sx += x;
+        sq += q;
+        sxx += x * x;
+        sxq += x * q;
+        k++;
+    }
+    if (k < 3)
+        return 0;
+    double kk = (double)k, den = kk * sxx - sx * sx;
+    if (!(den > 0.0))
+        return 0;
+    double c1 = (kk * sxq - sx * sq) / den, c0 = (sq - c1 * sx) / kk;
+    if (!(c1 > 0.0))
+        return 0;
+    double x0 = -c0 / c1;
+    /* residual scatter of the line, and the intercept's standard error by the delta method */
+    double rss = 0.0;
+    size_t kr = 0;
+    for (size_t j = dep; j < p->n && kr < k; j++) {
+        double h = -sf * p->y[j] + cf * p->z[j] - off;
+        if (!(h > 0.0))
+            continue;
+        double x = cf * p->y[j] + sf * p->z[j], e = toe_q(h, p->fit.fillet_radius_m) - (c0 + c1 * x);
+        rss += e * e;
+        kr++;
+    }
+    double s2 = k > 2 ? rss / (kk - 2.0) : 0.0, xm = sx / kk;
+    double se = sqrt(s2 * (1.0 / kk + (x0 - xm) * (x0 - xm) / (sxx - kk * xm * xm))) / c1;
+    double spacing = len2(p->y[dep] - p->y[dep - 1], p->z[dep] - p->z[dep - 1]);
+    *half = fmax(fmax(2.0 * se, 0.25 * spacing), TOE_MIN_BAND_M);
+    /* the curve point over x0 on the floor line */
+    double y0 = cf * x0 - sf * off, z0 = sf * x0 + cf * off;
+    *t_toe = nearest_t(p, y0, z0);
+    return isfinite(*t_toe) && isfinite(*half);
+}
+
 /* Largest distance of the curve from the fitted circle between the fitted
  * toe and top (their nearest curve points), over the radius. */
 static double non_circularity(const ta_profile *p)
@@ -793,8 +885,43 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
      * Whistler survey, 1 mm noise, the turn puts O 1.5 cm early). */
     p->fit.non_circularity = non_circularity(p);
     double deviation = p->fit.non_circularity * p->fit.fillet_radius_m;
-    if (deviation <= fmax(TA_PROFILE_CIRCULAR_SIGMAS * p->noise_m, TA_PROFILE_CIRCULAR_MIN_M))
-        t_O = nearest_t(p, p->fit.toe_y_m, p->fit.toe_z_m);
+    /* The entry point O and its band (issue 20).  Candidates: the toe
+     * measured on the points (toe_on_points), the fitted circle's toe when
+     * the circle follows the curve to within 3 sigma, and the curve's own
+     * turn when neither is available.  The band is every candidate with its
+     * uncertainty; O is its middle, and the tolerance box moves O over it
+     * (entry_point), so the verdict covers wherever the toe could be. */
+    double lo = HUGE_VAL, hi = -HUGE_VAL, t_pts = t_O, half_pts = 0.0, t_nominal;
+    int have = 0;
+    if (toe_on_points(p, floor_rad, t_O - 0.25 * turn_len, &t_pts, &half_pts)) {
+        lo = fmin(lo, t_pts - half_pts);
+        hi = fmax(hi, t_pts + half_pts);
+        have = 1;
+    }
+    /* the points pin the toe to within TOE_PINNED_M: the circle's toe, which
+     * lies 13 mm up a 0.1 x 0.08 m quarter ellipse, adds nothing but its error */
+    int pinned = have && half_pts <= TOE_PINNED_M;
+    if (!pinned && (deviation <= fmax(TA_PROFILE_CIRCULAR_SIGMAS * p->noise_m, TA_PROFILE_CIRCULAR_MIN_M) || !have)) {
+        double t_c = deviation <= fmax(TA_PROFILE_CIRCULAR_SIGMAS * p->noise_m, TA_PROFILE_CIRCULAR_MIN_M)
+                         ? nearest_t(p, p->fit.toe_y_m, p->fit.toe_z_m)
+                         : t_O;
+        /* the circle's toe rests on every point of the fillet: its
+         * uncertainty is the radius's standard error (the toe moves with r) */
+        double half_c = fmax(2.0 * p->fit.fillet_radius_stderr_m, TOE_MIN_BAND_M);
+        if (!have && t_c == t_O)
+            half_c = fmax(half_c, 0.25 * turn_len);
+        lo = fmin(lo, t_c - half_c);
+        hi = fmax(hi, t_c + half_c);
+        t_nominal = t_c;
+    } else {
+        t_nominal = t_pts;
+    }
+    /* O: the circle's toe when it stands for the fillet (it rests on every
+     * point of it; the toe on the points is the noisier estimate), else the
+     * toe on the points; the band, symmetric about O, covers every candidate */
+    t_O = fmax(t_nominal, p->t[0]);
+    p->entry_band_m = fmax(fmax(t_O - lo, hi - t_O), 0.0);
+    p->entry_band_m = fmin(p->entry_band_m, t_O - p->t[0]);
     p->curve.t_origin = t_O;
     p->curve.t_end = p->t[n - 1];
     p->curve.corner_y_m = p->fit.wall_y_m;
@@ -828,6 +955,10 @@ double ta_profile_entry_y(const ta_profile *p)
     profile_curve_eval(p, p->curve.t_origin, yz);
     return yz[0];
 }
+
+double ta_profile_entry_band_m(const ta_profile *p) { return p->entry_band_m; }
+
+double ta_profile_entry_station_m(const ta_profile *p) { return p->curve.t_origin - p->t[0]; }
 
 double ta_profile_entry_z(const ta_profile *p)
 {
