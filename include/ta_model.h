@@ -49,6 +49,8 @@ typedef struct {
     double slope_rad;
     double exit_wall_height_m;
     double speed_mps;
+    double entry_point_m;   /* a measured profile's entry point O along its curve: the toe's band (not a
+                               track-file key; from the profile, ta_section_tolerances) */
 } ta_tolerances;
 
 /* The tolerance on the parameter called name ("turn_radius", "fillet_radius",

@@ -103,6 +103,7 @@ typedef struct {
     double ref_radius_m;   /* the fillet_radius the curve is drawn at (the fitted radius) */
     double floor_dir[2];   /* unit (dy, dz) of the floor towards the wall: the local floor heights and
                               launch speeds are measured on (the fitted floor line); (0, 0): the curve at O */
+    double entry_band_m;   /* the toe may lie anywhere in t_origin +- this (the entry_point parameter's range) */
 } ta_section_curve;
 
 /* First t in (t_origin, t_end] where y'(t) falls to 0, found on a grid of
@@ -111,10 +112,11 @@ typedef struct {
 double ta_section_curve_find_top(const ta_section_curve *c);
 
 /* The swept profile: data is a const ta_section_curve *, parameters (turn_radius R0,
- * fillet_radius, slope).  Domain: fillet_radius > 0, R0 larger than every
+ * fillet_radius, slope, entry_point: the shift of O along the curve from
+ * t_origin, m, within +- entry_band_m).  Domain: fillet_radius > 0, R0 larger than every
  * plan offset of the profile, |slope| < 1. */
 extern const ta_shape ta_shape_swept;
-enum { TA_SW_TURN_RADIUS = 0, TA_SW_FILLET_RADIUS = 1, TA_SW_SLOPE = 2 };
+enum { TA_SW_TURN_RADIUS = 0, TA_SW_FILLET_RADIUS = 1, TA_SW_SLOPE = 2, TA_SW_ENTRY_POINT = 3 };
 
 /* Measured points with where each one was written (for messages). */
 typedef struct {

@@ -10,11 +10,21 @@
  *   - N <= 0 ends contact, at entry too (doc/physics.md section 1: contact
  *     lost when N falls to 0): a surface that curves away from the runner at
  *     O faster than gravity holds it releases the runner at O, at t = 0;
- *   - the reader: a UTF-8 byte order mark changes nothing.
+ *   - the reader: a UTF-8 byte order mark changes nothing;
+ *   - the entry point O (issue 20): on 30 seeded quarter ellipses (a/b from
+ *     0.2 to 5, exact points) the tool's worst case over the band of its toe
+ *     against an independent reference: the reduction of doc/physics.md
+ *     section 4 generalised to any level profile (energy and angular momentum
+ *     about the turn axis, so r'^2 = F(v) in closed form along the exact
+ *     ellipse, N from it, the release found by scanning v), started at each
+ *     point of the band with the entry angle there, and at the exact tangent
+ *     point; and issue 20's p1 reproducer against section 7's closed form at
+ *     the true toe (1.146 m).
  */
 #include <stdlib.h>
 #include <string.h>
 
+#include "ta_audit.h"
 #include "ta_profile.h"
 #include "ta_sim.h"
 #include "test_util.h"
@@ -171,12 +181,269 @@ static void test_bom(void **state)
     ta_diag_free(&d);
 }
 
+
+/* ------------------------------------------------------- the entry point O */
+
+#define G 9.81
+#define S0 39.81
+#define GAMMA (8.0 * DEG)
+
+/* Floor (v < 0, speed a), quarter ellipse y = -a + a sin v, z = b (1 - cos v)
+ * (a deep across, b high; y = 0 is the wall face), wall (v > pi/2, speed b). */
+static void ell(double a, double b, double v, double c[6])
+{
+    if (v < 0.0) {
+        c[0] = -a + a * v, c[1] = a, c[2] = 0.0, c[3] = 0.0, c[4] = 0.0, c[5] = 0.0;
+    } else if (v <= M_PI / 2) {
+        c[0] = -a + a * sin(v), c[1] = a * cos(v), c[2] = -a * sin(v);
+        c[3] = b * (1.0 - cos(v)), c[4] = b * sin(v), c[5] = b * cos(v);
+    } else {
+        c[0] = 0.0, c[1] = 0.0, c[2] = 0.0, c[3] = b + b * (v - M_PI / 2), c[4] = b, c[5] = 0.0;
+    }
+}
+
+/* The reference: the runner starts at v_s at speed S0, GAMMA from the
+ * along-track direction towards the wall, on the exact profile swept about
+ * an axis at plan radius R0 from y = 0, level floor.  L = rho^2 u' and
+ * E = |vel|^2 / 2 + g z are conserved, so v'^2 = F(v) = (2E - 2 g z - L^2 / rho^2) / |c'|^2
+ * and N/m = ((y' z'' - z' y'') F - z' L^2 / rho^3 + g y') / |c'|.  Contact ends at
+ * the first v > v_s where N <= 0 (lost), F <= 0 (back to the floor: 0) or
+ * v = pi/2 (the tangent turns vertical: top); h_z = z + (z' sqrt F)^2 / 2g. */
+static double ref_n(double a, double b, double R0, double L, double E2, double v, double *F)
+{
+    double c[6];
+    ell(a, b, v, c);
+    double rho = R0 - c[0], cc = c[1] * c[1] + c[4] * c[4];
+    *F = (E2 - 2.0 * G * c[3] - L * L / (rho * rho)) / cc;
+    return ((c[1] * c[5] - c[4] * c[2]) * *F - c[4] * L * L / (rho * rho * rho) + G * c[1]) / sqrt(cc);
+}
+
+static double ref_hz(double a, double b, double R0, double v_s)
+{
+    double c[6];
+    ell(a, b, v_s, c);
+    double L = (R0 - c[0]) * S0 * cos(GAMMA), E2 = S0 * S0 + 2.0 * G * c[3];
+    double F, v = v_s, dv = 2e-5;
+    for (;;) {
+        double v1 = fmin(v + dv, M_PI / 2);
+        double n1 = ref_n(a, b, R0, L, E2, v1, &F);
+        if (!(n1 > 0.0) || !(F > 0.0)) {
+            double lo = v, hi = v1;
+            for (int it = 0; it < 60; it++) {
+                double mid = 0.5 * (lo + hi), Fm, nm = ref_n(a, b, R0, L, E2, mid, &Fm);
+                if (nm > 0.0 && Fm > 0.0)
+                    lo = mid;
+                else
+                    hi = mid;
+            }
+            ref_n(a, b, R0, L, E2, lo, &F);
+            if (!(n1 > 0.0) && F > 0.0) { /* contact lost */
+                ell(a, b, lo, c);
+                double zd = c[4] * sqrt(F);
+                return c[3] + zd * zd / (2.0 * G);
+            }
+            return 0.0; /* back to the floor */
+        }
+        if (v1 >= M_PI / 2) {
+            ell(a, b, M_PI / 2, c);
+            double zd = c[4] * sqrt(F);
+            return c[3] + zd * zd / (2.0 * G);
+        }
+        v = v1;
+    }
+}
+
+/* Exact points: 0.3 m of floor 5 mm apart, the ellipse in angle steps of
+ * chords about 5 mm, 0.6 m of wall. */
+static size_t ellipse_points(double a, double b, double *y, double *z, size_t cap)
+{
+    size_t n = 0;
+    for (int i = 60; i > 0 && n < cap; i--, n++) {
+        y[n] = -a - 0.005 * i;
+        z[n] = 0.0;
+    }
+    double len = 0.0, c0[6], c1[6];
+    for (int i = 0; i < 2000; i++) {
+        ell(a, b, M_PI / 2 * i / 2000, c0);
+        ell(a, b, M_PI / 2 * (i + 1) / 2000, c1);
+        len += hypot(c1[0] - c0[0], c1[3] - c0[3]);
+    }
+    int m = (int)ceil(len / 0.005);
+    double acc = 0.0, v = 0.0;
+    for (int k = 0; k <= m && n < cap; k++, n++) {
+        while (acc < len * k / m - 1e-15 && v < M_PI / 2) {
+            double v1 = fmin(v + M_PI / 2 / 40000, M_PI / 2);
+            ell(a, b, v, c0);
+            ell(a, b, v1, c1);
+            acc += hypot(c1[0] - c0[0], c1[3] - c0[3]);
+            v = v1;
+        }
+        ell(a, b, k == m ? M_PI / 2 : v, c0);
+        y[n] = c0[0];
+        z[n] = c0[3];
+    }
+    for (int i = 1; i <= 120 && n < cap; i++, n++) {
+        y[n] = 0.0;
+        z[n] = b + 0.005 * i;
+    }
+    return n;
+}
+
+/* The exact curve's parameter nearest the spline's point (y, z). */
+static double exact_v(double a, double b, double y, double z)
+{
+    if (y <= -a + 1e-12 && z < 1e-9)
+        return (y + a) / a;
+    double best = 0.0, bd = HUGE_VAL, c[6];
+    for (int i = 0; i <= 20000; i++) {
+        double v = M_PI / 2 * i / 20000;
+        ell(a, b, v, c);
+        double d = hypot(c[0] - y, c[3] - z);
+        if (d < bd) {
+            bd = d;
+            best = v;
+        }
+    }
+    return best;
+}
+
+static unsigned long long rng = 20;
+static double uniform01(void)
+{
+    unsigned long long x = (rng += 0x9E3779B97F4A7C15ULL);
+    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+    x ^= x >> 31;
+    return ((double)(x >> 11) + 0.5) / 9007199254740992.0;
+}
+
+static void test_entry_point_ellipses(void **state)
+{
+    (void)state;
+    enum { CASES = 30, CAP = 1200 };
+    static double y[CAP], z[CAP];
+    int bad = 0;
+    double worst_band = 0.0, worst_exact = 0.0;
+    for (int k = 0; k < CASES; k++) {
+        double ratio = exp(log(0.2) + log(25.0) * (k + uniform01()) / CASES); /* a / b, spread over [0.2, 5] */
+        double size = 0.06 + 0.2 * uniform01();                              /* sqrt(a b) */
+        double a = size * sqrt(ratio), b = size / sqrt(ratio), R0 = 38.0 - a; /* R_O = 38 m at the exact toe */
+        size_t n = ellipse_points(a, b, y, z, CAP);
+        ta_profile *p = NULL;
+        char msg[256];
+        if (ta_profile_create(y, z, n, &p, msg, sizeof msg) != TA_OK) {
+            print_error("ellipse a %.3f b %.3f: %s\n", a, b, msg);
+            fail();
+        }
+        const ta_section_curve *cv = ta_profile_curve(p);
+        double band = ta_profile_entry_band_m(p);
+        /* the reference over the band, and at the exact toe */
+        double h_band = 0.0, yz[6];
+        for (int j = 0; j <= 20; j++) {
+            double t = cv->t_origin + band * (2.0 * j / 20 - 1.0);
+            cv->eval(cv->ctx, t, yz);
+            h_band = fmax(h_band, ref_hz(a, b, R0, exact_v(a, b, yz[0], yz[3])));
+        }
+        double h_exact = ref_hz(a, b, R0, 0.0);
+        /* the tool: the worst case over the toe's band at 8 deg, 39.81 m/s */
+        ta_sim_input in;
+        ta_sim_input_defaults(&in);
+        assert_int_equal(ta_profile_surface(p, R0, 0.0, &in.surface, msg, sizeof msg), 0);
+        in.speed_mps = S0;
+        in.entry_angle_rad = GAMMA;
+        ta_params nom;
+        memset(&nom, 0, sizeof nom);
+        nom.angle_deg = 8.0;
+        nom.speed_mps = S0;
+        nom.exit_wall_height_m = 1.0;
+        ta_tolerances tol;
+        memset(&tol, 0, sizeof tol);
+        tol.entry_point_m = band;
+        ta_worst_case wc;
+        assert_int_equal(ta_worst_case_search(sim, &in, &nom, &tol, 8.0, 8.0, 0.0, &wc, msg, sizeof msg), TA_OK);
+        double h_tool = wc.computed ? wc.zenith_height_m : 0.0;
+        if (!wc.computed) {
+            ta_sim_result r;
+            assert_int_equal(ta_sim_run(sim, &in, &r, 0.0, NULL, NULL), TA_OK);
+            h_tool = r.zenith_height_m;
+        }
+        double e_band = h_tool - h_band, e_exact = h_tool - h_exact;
+        double tol_band = 0.01 * h_band + 1e-3, tol_exact = 0.01 * h_exact + 1e-3;
+        double yO0 = ta_profile_entry_y(p);
+        /* the band holds the tangent point (on the floor, station = y) */
+        int ok_case = fabs(e_band) <= tol_band && e_exact >= -tol_exact && fabs(yO0 + a) <= band + 1e-4;
+        bad += !ok_case;
+        if (h_band > 0.0)
+            worst_band = fmax(worst_band, fabs(e_band) / h_band);
+        if (h_exact > 0.0)
+            worst_exact = fmin(worst_exact, e_exact / h_exact);
+        double yO = ta_profile_entry_y(p);
+        if (!ok_case || getenv("TA_ENTRY_VERBOSE"))
+            print_message("%sa/b %.2f (a %.3f b %.3f): O at y %+.4f m (exact toe %+.4f), band +-%.4f m; h_z tool %.4f, "
+                          "reference over the band %.4f (%+.2f %%), at the exact toe %.4f (%+.2f %%)\n",
+                          ok_case ? "" : "FAILED: ", a / b, a, b, yO, -a, band, h_tool, h_band,
+                          h_band > 0 ? 100 * e_band / h_band : 0.0, h_exact, h_exact > 0 ? 100 * e_exact / h_exact : 0.0);
+        ta_profile_free(p);
+    }
+    print_message("30 quarter ellipses: worst |tool - reference over the band| %.2f %%, lowest tool vs exact toe "
+                  "%+.2f %%\n", 100 * worst_band, 100 * worst_exact);
+    assert_int_equal(bad, 0);
+}
+
+/* Issue 20's reproducer: an ellipse 0.1 m deep and 0.08 m high, exact points
+ * written to 6 decimals, R0 37.9 m.  At the true toe section 7's closed form
+ * gives h_z = s0^2 (1 - R_O^2 cos^2 gamma / R_w^2) / (2 g) with R_O = 38.0,
+ * R_w = 37.9: 1.146 m; the tool gave 1.199 m with O 12.6 mm up the fillet. */
+static void test_p1(void **state)
+{
+    (void)state;
+    static double y[200], z[200];
+    size_t n = 0;
+    const double a = 0.1, b = 0.08;
+    char buf[64];
+    for (int i = 0; i < 30; i++, n++) {
+        y[n] = -(a + 0.3) + 0.3 * i / 30;
+        z[n] = 0.0;
+    }
+    for (int k = 0; k < 40; k++, n++) {
+        double v = k * M_PI / 78;
+        snprintf(buf, sizeof buf, "%.6f %.6f", -a * (1 - sin(v)), b * (1 - cos(v)));
+        assert_int_equal(sscanf(buf, "%lf %lf", &y[n], &z[n]), 2);
+    }
+    for (int i = 1; i <= 50; i++, n++) {
+        snprintf(buf, sizeof buf, "%.6f", b + 0.5 * i / 50);
+        y[n] = 0.0;
+        z[n] = atof(buf);
+    }
+    ta_profile *p = NULL;
+    char msg[256];
+    assert_int_equal(ta_profile_create(y, z, n, &p, msg, sizeof msg), TA_OK);
+    ta_sim_input in;
+    ta_sim_input_defaults(&in);
+    assert_int_equal(ta_profile_surface(p, 37.9, 0.0, &in.surface, msg, sizeof msg), 0);
+    in.speed_mps = S0;
+    in.entry_angle_rad = GAMMA;
+    ta_sim_result r;
+    assert_int_equal(ta_sim_run(sim, &in, &r, 0.0, NULL, NULL), TA_OK);
+    double RO = 38.0, Rw = 37.9;
+    double h7 = S0 * S0 * (1.0 - RO * RO * cos(GAMMA) * cos(GAMMA) / (Rw * Rw)) / (2.0 * G);
+    print_message("p1: O at y %.4f m (true toe -0.1000), band +-%.4f m; h_z %.4f m, section 7 at the true toe %.4f m\n",
+                  ta_profile_entry_y(p), ta_profile_entry_band_m(p), r.zenith_height_m, h7);
+    expect_near("y_O", "the ellipse's tangent point y = -a, within the band", ta_profile_entry_y(p), -0.1,
+                ta_profile_entry_band_m(p));
+    expect_rel("h_z at O", "doc/physics.md section 7 at the true toe: 1 %", r.zenith_height_m, h7, 0.01);
+    expect_near("section 7 value", "issue 20: 1.146 m", h7, 1.146, 5e-4);
+    ta_profile_free(p);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_degenerate_refused),
         cmocka_unit_test(test_negative_normal_at_entry),
         cmocka_unit_test(test_bom),
+        cmocka_unit_test(test_entry_point_ellipses),
+        cmocka_unit_test(test_p1),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -67,6 +67,7 @@ double ta_tolerance_of(const ta_tolerances *t, const char *name)
         {"slope", offsetof(ta_tolerances, slope_rad)},
         {"exit_wall_height", offsetof(ta_tolerances, exit_wall_height_m)},
         {"speed", offsetof(ta_tolerances, speed_mps)},
+        {"entry_point", offsetof(ta_tolerances, entry_point_m)},
     };
     for (size_t i = 0; i < sizeof KEYS / sizeof KEYS[0]; i++)
         if (strcmp(KEYS[i].name, name) == 0)
@@ -94,6 +95,7 @@ const ta_shape *ta_section_shape(const ta_section *s, const void **data, double 
         params[TA_SW_TURN_RADIUS] = s->turn_radius_m;
         params[TA_SW_FILLET_RADIUS] = s->fillet_radius_m; /* the fitted radius: scale 1 */
         params[TA_SW_SLOPE] = s->slope_rad;
+        params[TA_SW_ENTRY_POINT] = 0.0; /* O where the profile puts it; the box covers its band */
         return &ta_shape_swept;
     }
     *data = NULL;
@@ -118,6 +120,8 @@ void ta_section_tolerances(const ta_section *s, const ta_rules *r, ta_tolerances
     out->slope_rad = fmax(s->tol.slope_rad, r->min_tol.slope_rad);
     out->exit_wall_height_m = fmax(s->tol.exit_wall_height_m, r->min_tol.exit_wall_height_m);
     out->speed_mps = fmax(s->tol.speed_mps, r->min_tol.speed_mps);
+    /* a measured profile's entry point O: the band where its toe may lie */
+    out->entry_point_m = s->profile ? ta_profile_entry_band_m(s->profile) : 0.0;
 }
 
 void ta_audit_section_input(const ta_section *s, const ta_rules *r, double speed_mps, ta_sim_input *in)

@@ -533,69 +533,103 @@ static double toe_q(double h, double r)
     return sqrt(h * fmax(0.0, 1.0 - h / (2.0 * r)));
 }
 
-static int toe_on_points(const ta_profile *p, double floor_rad, double t_floor, double *t_toe, double *half)
+static int toe_on_points(const ta_profile *p, double *floor_rad, double t_floor, double *t_toe, double *half)
 {
-    const double cf = cos(floor_rad), sf = sin(floor_rad);
-    /* the floor line's offset: mean of the normal coordinate of the floor points */
-    double off = 0.0;
-    size_t m = 0;
-    for (size_t i = 0; i < p->n && p->t[i] <= t_floor; i++, m++)
-        off += -sf * p->y[i] + cf * p->z[i];
-    if (m >= 3)
-        off /= (double)m;
-    else
-        off = -sf * p->fit.wall_y_m + cf * p->fit.floor_z_m;
+    /* the floor line: least squares (z on y) on the points before the
+     * departure, found again with each new line (it starts from the points
+     * before t_floor, and the fitted floor line when there are too few) */
+    size_t end = 0;
+    while (end < p->n && p->t[end] <= t_floor)
+        end++;
+    double fr = *floor_rad, cf = cos(fr), sf = sin(fr);
+    double off = -sf * p->fit.wall_y_m + cf * p->fit.floor_z_m;
     const double delta = fmax(4.0 * p->noise_m, 2e-6);
     size_t dep = p->n;
-    for (size_t i = 1; i + 2 < p->n; i++) {
-        int run = 1;
-        for (size_t j = i; j < i + 3; j++)
-            run &= -sf * p->y[j] + cf * p->z[j] - off > delta;
-        if (run) {
-            dep = i;
-            break;
+    for (int it = 0; it < 12; it++) {
+        if (end >= 3) {
+            double sy = 0, sz = 0, syy = 0, syz = 0, m = (double)end;
+            for (size_t i = 0; i < end; i++) {
+                sy += p->y[i];
+                sz += p->z[i];
+                syy += p->y[i] * p->y[i];
+                syz += p->y[i] * p->z[i];
+            }
+            double den = m * syy - sy * sy;
+            if (den > 0.0) {
+                double slope = (m * syz - sy * sz) / den, icpt = (sz - slope * sy) / m;
+                fr = atan(slope);
+                cf = cos(fr);
+                sf = sin(fr);
+                off = icpt * cf; /* the normal offset of z = icpt + slope y */
+            }
         }
-    }
-    if (dep >= p->n)
-        return 0;
-    const double hmax = fmax(8.0 * delta, 0.25 * p->fit.fillet_radius_m);
-    double sx = 0, sq = 0, sxx = 0, sxq = 0;
-    size_t k = 0;
-    for (size_t j = dep; j < p->n; j++) {
-        double h = -sf * p->y[j] + cf * p->z[j] - off;
-        if (h > hmax && k >= 3)
+        size_t d = p->n;
+        for (size_t i = 1; i + 2 < p->n; i++) {
+            int run = 1;
+            for (size_t j = i; j < i + 3; j++)
+                run &= -sf * p->y[j] + cf * p->z[j] - off > delta;
+            if (run) {
+                d = i;
+                break;
+            }
+        }
+        if (d >= p->n)
+            return 0;
+        if (d < 3 && end > 3) {
+            /* the line leans on points of the fillet: the floor points
+             * themselves rise above it; fit it to the first half of them */
+            end = end / 2 > 3 ? end / 2 : 3;
+            dep = p->n;
+            continue;
+        }
+        if (d == dep)
             break;
-        if (!(h > 0.0))
-            continue;
-        double x = cf * p->y[j] + sf * p->z[j], q = toe_q(h, p->fit.fillet_radius_m);
-        sx += x;
-        sq += q;
-        sxx += x * x;
-        sxq += x * q;
-        k++;
+        dep = d;
+        end = dep;
     }
-    if (k < 3)
+    if (dep < 3 || !(fabs(fr) < 0.6))
         return 0;
-    double kk = (double)k, den = kk * sxx - sx * sx;
-    if (!(den > 0.0))
-        return 0;
-    double c1 = (kk * sxq - sx * sq) / den, c0 = (sq - c1 * sx) / kk;
-    if (!(c1 > 0.0))
-        return 0;
-    double x0 = -c0 / c1;
-    /* residual scatter of the line, and the intercept's standard error by the delta method */
-    double rss = 0.0;
-    size_t kr = 0;
-    for (size_t j = dep; j < p->n && kr < k; j++) {
-        double h = -sf * p->y[j] + cf * p->z[j] - off;
-        if (!(h > 0.0))
-            continue;
-        double x = cf * p->y[j] + sf * p->z[j], e = toe_q(h, p->fit.fillet_radius_m) - (c0 + c1 * x);
-        rss += e * e;
-        kr++;
+    *floor_rad = fr;
+    /* the line through q = toe_q(h, r_loc) over h up to hmax, three times:
+     * r_loc starts as the fitted radius and becomes the local radius of
+     * curvature at the toe the line implies (q = sqrt(kappa / 2) (x - x0)),
+     * and the points used stay where h <= max(8 delta, r_loc / 8), the
+     * near-parabolic part (a flat ellipse's toe curves far less than its
+     * fitted circle) */
+    double r_loc = p->fit.fillet_radius_m, x0 = 0.0, se = 0.0;
+    for (int pass = 0; pass < 3; pass++) {
+        const double hmax = fmax(8.0 * delta, fmin(r_loc, p->fit.fillet_radius_m) / 32.0);
+        double sx = 0, sq = 0, sxx = 0, sxq = 0, sqq = 0;
+        size_t k = 0;
+        for (size_t j = dep; j < p->n; j++) {
+            double h = -sf * p->y[j] + cf * p->z[j] - off;
+            if (h > hmax && k >= 3)
+                break;
+            if (!(h > 0.0))
+                continue;
+            double x = cf * p->y[j] + sf * p->z[j], q = toe_q(h, r_loc);
+            sx += x;
+            sq += q;
+            sxx += x * x;
+            sxq += x * q;
+            sqq += q * q;
+            k++;
+        }
+        if (k < 3)
+            return 0;
+        double kk = (double)k, den = kk * sxx - sx * sx;
+        if (!(den > 0.0))
+            return 0;
+        double c1 = (kk * sxq - sx * sq) / den, c0 = (sq - c1 * sx) / kk;
+        if (!(c1 > 0.0))
+            return 0;
+        x0 = -c0 / c1;
+        /* the intercept's standard error by the delta method, from the line's residual scatter */
+        double rss = fmax(sqq - c0 * sq - c1 * sxq, 0.0);
+        double s2 = k > 2 ? rss / (kk - 2.0) : 0.0, xm = sx / kk;
+        se = sqrt(s2 * (1.0 / kk + (x0 - xm) * (x0 - xm) / (sxx - kk * xm * xm))) / c1;
+        r_loc = fmax(1.0 / (2.0 * c1 * c1), 1e-4);
     }
-    double s2 = k > 2 ? rss / (kk - 2.0) : 0.0, xm = sx / kk;
-    double se = sqrt(s2 * (1.0 / kk + (x0 - xm) * (x0 - xm) / (sxx - kk * xm * xm))) / c1;
     double spacing = len2(p->y[dep] - p->y[dep - 1], p->z[dep] - p->z[dep - 1]);
     *half = fmax(fmax(2.0 * se, 0.25 * spacing), TOE_MIN_BAND_M);
     /* the curve point over x0 on the floor line */
@@ -893,7 +927,7 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
      * (entry_point), so the verdict covers wherever the toe could be. */
     double lo = HUGE_VAL, hi = -HUGE_VAL, t_pts = t_O, half_pts = 0.0, t_nominal;
     int have = 0;
-    if (toe_on_points(p, floor_rad, t_O - 0.25 * turn_len, &t_pts, &half_pts)) {
+    if (toe_on_points(p, &floor_rad, t_O - 0.25 * turn_len, &t_pts, &half_pts)) {
         lo = fmin(lo, t_pts - half_pts);
         hi = fmax(hi, t_pts + half_pts);
         have = 1;
@@ -923,6 +957,7 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
     p->entry_band_m = fmax(fmax(t_O - lo, hi - t_O), 0.0);
     p->entry_band_m = fmin(p->entry_band_m, t_O - p->t[0]);
     p->curve.t_origin = t_O;
+    p->curve.entry_band_m = p->entry_band_m;
     p->curve.t_end = p->t[n - 1];
     p->curve.corner_y_m = p->fit.wall_y_m;
     p->curve.corner_z_m = p->fit.floor_z_m;
@@ -986,5 +1021,6 @@ int ta_profile_surface(const ta_profile *p, double turn_radius_m, double slope_r
     params[TA_SW_TURN_RADIUS] = turn_radius_m;
     params[TA_SW_FILLET_RADIUS] = p->fit.fillet_radius_m;
     params[TA_SW_SLOPE] = slope_rad;
+    params[TA_SW_ENTRY_POINT] = 0.0;
     return ta_surface_build(&ta_shape_swept, &p->curve, params, s, msg, msg_len);
 }

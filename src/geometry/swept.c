@@ -17,7 +17,8 @@
  *
  * and the normal is -(r_u x r_v) / |r_u x r_v|, the helical tube's choice.
  * The fillet_radius parameter scales the curve by k = r / r_ref about its
- * corner (ta_profile.h).
+ * corner (ta_profile.h); the entry_point parameter moves O along the curve
+ * (t_O = t_origin + entry_point, within the toe's band +- entry_band_m).
  */
 #include <math.h>
 #include <stdio.h>
@@ -43,7 +44,7 @@ static void swept_eval(const ta_surface *s, double u, double v, ta_surface_frame
 {
     const ta_section_curve *c = s->shape_data;
     double yz[6];
-    scaled(c, s->derived[D_SCALE], c->t_origin + v, yz);
+    scaled(c, s->derived[D_SCALE], c->t_origin + s->params[TA_SW_ENTRY_POINT] + v, yz);
     const double su = sin(u), cu = cos(u);
     const double rho = s->params[TA_SW_TURN_RADIUS] - yz[0], p = s->derived[D_PITCH];
     const double y1 = yz[1], y2 = yz[2], z1 = yz[4], z2 = yz[5];
@@ -99,7 +100,7 @@ static double swept_latitude(const ta_surface *s, double v)
 {
     const ta_section_curve *c = s->shape_data;
     double yz[6];
-    c->eval(c->ctx, c->t_origin + v, yz);
+    c->eval(c->ctx, c->t_origin + s->params[TA_SW_ENTRY_POINT] + v, yz);
     double a = atan2(yz[4], yz[1]);
     if (c->floor_dir[0] != 0.0 || c->floor_dir[1] != 0.0)
         a -= atan2(c->floor_dir[1], c->floor_dir[0]);
@@ -128,9 +129,14 @@ static int swept_build(const void *data, const double *p, ta_surface *s, char *m
     if (!(fabs(beta) < 1.0))
         return ta_fail(msg, len, TA_ERR_INPUT, "slope must be a finite number within (-1, 1) rad (got %g)",
                        beta);
-    const double k = r / c->ref_radius_m;
+    const double k = r / c->ref_radius_m, shift = p[TA_SW_ENTRY_POINT], t_O = c->t_origin + shift;
+    if (!(isfinite(shift) && t_O >= c->t_origin - c->entry_band_m - 1e-12 &&
+          t_O <= c->t_origin + c->entry_band_m + 1e-12 && t_O < c->t_end))
+        return ta_fail(msg, len, TA_ERR_INPUT,
+                       "the entry point's shift must lie within the band of the toe, +-%.4g m (got %g)",
+                       c->entry_band_m, shift);
     double yz[6];
-    scaled(c, k, c->t_origin, yz);
+    scaled(c, k, t_O, yz);
     const double R_O = R0 - yz[0];
     if (!(R_O > r && R0 - max_y(c, k) > 0.0))
         return ta_fail(msg, len, TA_ERR_INPUT,
@@ -142,13 +148,14 @@ static int swept_build(const void *data, const double *p, ta_surface *s, char *m
     s->slope_rad = beta;
     s->length_scale_m = r;
     s->has_v_end = 1;
-    s->v_end = c->t_end - c->t_origin;
-    s->v_top_rad = c->t_top <= c->t_end ? c->t_top - c->t_origin : s->v_end + 1.0;
+    s->v_end = c->t_end - t_O;
+    s->v_top_rad = c->t_top <= c->t_end && c->t_top > t_O ? c->t_top - t_O : s->v_end + 1.0;
     s->derived[D_SCALE] = k;
     s->derived[D_RO] = R_O;
     s->derived[D_PITCH] = R_O * tan(beta);
     s->derived[D_ZO] = yz[3];
-    s->params[TA_SW_TURN_RADIUS] = R0; /* swept_eval reads it before ta_surface_build copies the vector */
+    s->params[TA_SW_TURN_RADIUS] = R0; /* swept_eval reads them before ta_surface_build copies the vector */
+    s->params[TA_SW_ENTRY_POINT] = shift;
     s->eval = swept_eval;
     s->floor_eval = swept_floor;
     s->latitude = swept_latitude;
@@ -159,7 +166,9 @@ static int swept_build(const void *data, const double *p, ta_surface *s, char *m
  * the radius at most a tenth of the smallest turn radius. */
 static void swept_clamp_box(const void *data, double *lo, double *hi)
 {
-    (void)data;
+    const ta_section_curve *c = data;
+    lo[TA_SW_ENTRY_POINT] = fmax(lo[TA_SW_ENTRY_POINT], -c->entry_band_m);
+    hi[TA_SW_ENTRY_POINT] = fmin(hi[TA_SW_ENTRY_POINT], c->entry_band_m);
     lo[TA_SW_FILLET_RADIUS] = fmax(lo[TA_SW_FILLET_RADIUS], 1e-4);
     hi[TA_SW_FILLET_RADIUS] = fmin(hi[TA_SW_FILLET_RADIUS], 0.1 * lo[TA_SW_TURN_RADIUS]);
 }
@@ -173,16 +182,19 @@ static double swept_max_step(const void *data, const double *p, int i)
         return 0.5 * p[TA_SW_FILLET_RADIUS];
     if (i == TA_SW_TURN_RADIUS)
         return 0.25 * (p[TA_SW_TURN_RADIUS] - max_y(c, p[TA_SW_FILLET_RADIUS] / c->ref_radius_m));
+    if (i == TA_SW_ENTRY_POINT) /* stay in the band (a band of 0: a one-sided step of 0, no sensitivity) */
+        return fmax(0.0, c->entry_band_m - fabs(p[TA_SW_ENTRY_POINT]));
     return HUGE_VAL;
 }
 
 const ta_shape ta_shape_swept = {
     "profile",
-    3,
+    4,
     {
         {"turn_radius", "R", "m", 2, 0.0, 0},
         {"fillet_radius", "r", "m", 3, 0.0, 0},
         {"slope", "slope", "rad", 3, 1e-3, 1},
+        {"entry_point", "O", "m", 4, 5e-4, 1},
     },
     swept_build,
     swept_clamp_box,
