@@ -165,6 +165,12 @@ double ta_profile_entry_station_m(const ta_profile *p); /* O's station along the
 /* Half-width of the band where the toe (and so O) may lie, along the curve
  * (m): the tolerance of the entry_point parameter. */
 double ta_profile_entry_band_m(const ta_profile *p);
+/* Curvature of the fillet just past its toe (1/m): where the points pin the
+ * toe, the local curvature their rise shows; else the fitted circle's 1 / r.
+ * The smoothing spline rounds the floor's curvature jump at O, so the normal
+ * force at first contact is m (w^2 kappa + g n_z) with this kappa, not the
+ * spline's. */
+double ta_profile_toe_curvature(const ta_profile *p);
 void ta_profile_point(const ta_profile *p, size_t i, double *y_m, double *z_m);
 
 /* The surface of a profile section: turn_radius_m is R0, the plan radius of

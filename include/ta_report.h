@@ -52,6 +52,21 @@ void ta_write_sweep_text(FILE *out, const ta_sim_input *in, const double *angles
 void ta_write_profile_fit_json(FILE *out, const ta_profile *p, const char *indent);
 void ta_write_profile_fit_text(FILE *out, const ta_profile *p, const char *name);
 
+/* simulate --profile: the entry point O the simulation used, its band, what
+ * h_z does over it and the normal force at first contact from the toe's
+ * curvature (issue 20). */
+typedef struct {
+    double zenith_band_lo_m, zenith_band_hi_m; /* h_z with O at the early and the late end of its band */
+    double dhz_dO;                             /* dh_z / dO, central difference, m per m along the curve */
+    double normal_force_first_N;               /* m (w^2 kappa_toe + g), w the lateral speed at O */
+} ta_profile_entry_result;
+void ta_write_profile_entry_text(FILE *out, const ta_profile *p, const ta_profile_entry_result *e);
+void ta_write_profile_entry_json(FILE *out, const ta_profile *p, const ta_profile_entry_result *e,
+                                 const char *indent);
+/* simulate's JSON with the entry point block of a profile (p NULL: none). */
+void ta_write_simulate_profile_json(FILE *out, double angle_deg, const ta_sim_result *r, const ta_profile *p,
+                                    const ta_profile_entry_result *e);
+
 /* A whole audit run: what the audit reports are written from. */
 typedef struct {
     const char *tool_version;

@@ -23,13 +23,21 @@ if awk -v r="$r" 'BEGIN { exit !(r > 0.125 - 1e-5 && r < 0.125 + 1e-5) }'; then 
 else ko "fit-profile: radius $r, expected 0.125 +- 1e-5 (the circle the points were drawn from)"; fi
 "$BIN" fit-profile $D/quarter-circle-5mm.csv >"$out" 2>"$err"
 if grep -q "fillet radius *0.1250 m" "$out"; then ok; else ko "fit-profile text: $(head -c 300 "$out")"; fi
+# the entry point O the simulation uses, not the fitted circle's toe under that name (issue 20)
+if grep -q "entry point O (simulated) *(0.0000, 0.0000) m" "$out" && grep -q "toe of the fitted circle" "$out"; then ok
+else ko "fit-profile text: O: $(grep -i 'toe\|entry' "$out")"; fi
 
 # simulate --profile: same keys as simulate, h_z of the torus within 0.2 % at 8 and 10 deg
 for a in 8 10; do
   "$BIN" simulate --profile $D/quarter-circle-5mm.csv --turn-radius 38 --speed 39.81 --angle $a --format json \
     >"$out" 2>"$err" || ko "simulate --profile at $a deg: $(cat "$err")"
   hp=$(json_num zenith_height_m "$out")
-  keys_p=$(grep -o '"[a-z_]*":' "$out" | tr '\n' ' ')
+  # the simulation's keys are the torus's; the profile adds its entry point O (issue 20)
+  keys_p=$(sed '/"entry_point": {/,/}/d' "$out" | grep -o '"[a-z_]*":' | tr '\n' ' ')
+  for k in station_m y_m z_m band_m zenith_height_band_lo_m zenith_height_band_hi_m dzenith_height_dO \
+           normal_force_first_contact_N; do
+    if sed -n '/"entry_point": {/,/}/p' "$out" | grep -q "\"$k\": "; then ok; else ko "simulate --profile: entry_point.$k missing"; fi
+  done
   "$BIN" simulate --fillet-radius 0.125 --turn-radius 38 --speed 39.81 --angle $a --format json >"$out" 2>"$err"
   ht=$(json_num zenith_height_m "$out")
   keys_t=$(grep -o '"[a-z_]*":' "$out" | tr '\n' ' ')

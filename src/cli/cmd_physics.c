@@ -130,6 +130,37 @@ static int sim_failed(const char *command, ta_status st, const ta_sim *sim)
 
 /* ------------------------------------------------------------- simulate */
 
+/* What the entry point O does (issue 20): h_z with O at either end of the
+ * toe's band, dh_z/dO by central differences over +-1 mm (or the band, if
+ * narrower), and the normal force at first contact from the curvature of
+ * the points at the toe, m (w^2 kappa + g cos(floor)) with w = s0 sin(gamma). */
+static ta_status entry_effect(ta_sim *sim, const ta_sim_input *in, ta_profile_entry_result *e)
+{
+    memset(e, 0, sizeof *e);
+    const double band = ta_profile_entry_band_m(cli_profile), d = fmin(band, 1e-3);
+    const double shifts[4] = {-band, band, -d, d};
+    double h[4];
+    for (int k = 0; k < 4; k++) {
+        ta_sim_input x = *in;
+        if (ta_surface_with_param(&in->surface, TA_SW_ENTRY_POINT, shifts[k], &x.surface, NULL, 0) != 0)
+            return TA_ERR_NUMERIC;
+        ta_sim_result r;
+        ta_status st = ta_sim_run(sim, &x, &r, 0.0, NULL, NULL);
+        if (st != TA_OK)
+            return st;
+        h[k] = r.zenith_height_m;
+    }
+    e->zenith_band_lo_m = h[0];
+    e->zenith_band_hi_m = h[1];
+    e->dhz_dO = d > 0.0 ? (h[3] - h[2]) / (2.0 * d) : 0.0;
+    ta_surface_frame f;
+    ta_surface_floor(&in->surface, 0.0, &f);
+    const double w = in->speed_mps * sin(in->entry_angle_rad);
+    e->normal_force_first_N =
+        in->mass_kg * (w * w * ta_profile_toe_curvature(cli_profile) + in->gravity_mps2 * f.n[2]);
+    return TA_OK;
+}
+
 #define MAX_SAMPLES 1000000  /* ~80 MB; a finer --sample-interval would run for minutes */
 /* Finer than this is never useful (a contact lasts milliseconds, MAX_SAMPLES
  * caps the count) and, below ~1e-22 s, made CVODE's first output time land
@@ -182,10 +213,17 @@ static int simulate_command(int argc, char **argv)
         rc = cli_fail("simulate", TA_ERR_NOMEM, "out of memory storing samples (use a larger --sample-interval)");
     } else if (csv) {
         ta_write_samples_csv(stdout, buf.items, buf.count);
-    } else if (strcmp(format, "json") == 0) {
-        ta_write_simulate_json(stdout, o[N_PHYS].number, &res);
     } else {
-        ta_write_sim_text(stdout, &in, &res);
+        ta_profile_entry_result ent;
+        if (cli_profile && entry_effect(sim, &in, &ent) != TA_OK)
+            rc = sim_failed("simulate", TA_ERR_NUMERIC, sim);
+        else if (strcmp(format, "json") == 0)
+            ta_write_simulate_profile_json(stdout, o[N_PHYS].number, &res, cli_profile, &ent);
+        else {
+            ta_write_sim_text(stdout, &in, &res);
+            if (cli_profile)
+                ta_write_profile_entry_text(stdout, cli_profile, &ent);
+        }
     }
     ta_sample_list_free(&buf);
     ta_sim_free(sim);

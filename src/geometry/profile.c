@@ -70,6 +70,7 @@ struct ta_profile {
     double lambda;     /* the smoothing used: the larger of the two below */
     double lambda_reinsch, lambda_curvature;
     double entry_band_m; /* half-width of the band of O, in the curve parameter (chord length, m) */
+    double toe_curvature; /* 1/m: of the fillet just past its toe, from the points (or the fitted circle) */
     ta_profile_fit fit;
     ta_section_curve curve;
 };
@@ -533,7 +534,8 @@ static double toe_q(double h, double r)
     return sqrt(h * fmax(0.0, 1.0 - h / (2.0 * r)));
 }
 
-static int toe_on_points(const ta_profile *p, double *floor_rad, double t_floor, double *t_toe, double *half)
+static int toe_on_points(const ta_profile *p, double *floor_rad, double t_floor, double *t_toe, double *half,
+                         double *kappa)
 {
     /* the floor line: least squares (z on y) on the points before the
      * departure, found again with each new line (it starts from the points
@@ -630,6 +632,7 @@ static int toe_on_points(const ta_profile *p, double *floor_rad, double t_floor,
         se = sqrt(s2 * (1.0 / kk + (x0 - xm) * (x0 - xm) / (sxx - kk * xm * xm))) / c1;
         r_loc = fmax(1.0 / (2.0 * c1 * c1), 1e-4);
     }
+    *kappa = 1.0 / r_loc;
     double spacing = len2(p->y[dep] - p->y[dep - 1], p->z[dep] - p->z[dep - 1]);
     *half = fmax(fmax(2.0 * se, 0.25 * spacing), TOE_MIN_BAND_M);
     /* the curve point over x0 on the floor line */
@@ -927,7 +930,8 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
      * (entry_point), so the verdict covers wherever the toe could be. */
     double lo = HUGE_VAL, hi = -HUGE_VAL, t_pts = t_O, half_pts = 0.0, t_nominal;
     int have = 0;
-    if (toe_on_points(p, &floor_rad, t_O - 0.25 * turn_len, &t_pts, &half_pts)) {
+    double kappa_pts = 0.0;
+    if (toe_on_points(p, &floor_rad, t_O - 0.25 * turn_len, &t_pts, &half_pts, &kappa_pts)) {
         lo = fmin(lo, t_pts - half_pts);
         hi = fmax(hi, t_pts + half_pts);
         have = 1;
@@ -947,8 +951,10 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
         lo = fmin(lo, t_c - half_c);
         hi = fmax(hi, t_c + half_c);
         t_nominal = t_c;
+        p->toe_curvature = 1.0 / p->fit.fillet_radius_m;
     } else {
         t_nominal = t_pts;
+        p->toe_curvature = kappa_pts;
     }
     /* O: the circle's toe when it stands for the fillet (it rests on every
      * point of it; the toe on the points is the noisier estimate), else the
@@ -992,6 +998,7 @@ double ta_profile_entry_y(const ta_profile *p)
 }
 
 double ta_profile_entry_band_m(const ta_profile *p) { return p->entry_band_m; }
+double ta_profile_toe_curvature(const ta_profile *p) { return p->toe_curvature; }
 
 double ta_profile_entry_station_m(const ta_profile *p) { return p->curve.t_origin - p->t[0]; }
 

@@ -108,6 +108,14 @@ void ta_write_audit_text(FILE *out, const ta_audit_run *run)
             char line[256];
             if (worst_case_text(f, line, sizeof line))
                 fprintf(out, "          %s\n", line);
+            if (f->section->profile) {
+                /* the measured entry point: where the entry angle is taken, and the band the box covers */
+                const ta_profile *p = f->section->profile;
+                double yo = ta_profile_entry_y(p), zo = ta_profile_entry_z(p);
+                fprintf(out, "          profile: entry point O (%.4f, %.4f) m, station %.4f m +- %.4f m (the toe's "
+                        "band, in the tolerances); entry angle = heading at O\n", fabs(yo) < 5e-5 ? 0.0 : yo,
+                        fabs(zo) < 5e-5 ? 0.0 : zo, ta_profile_entry_station_m(p), ta_profile_entry_band_m(p));
+            }
         }
         speed_report_text(out, a, run->rules);
     }

@@ -591,7 +591,7 @@ static void part_inputs(const walk *w)
     w_put(w, m->row.close);
 
     /* a measured cross-section: where it comes from and what the fit says */
-    char value[64], why[160];
+    char value[64], why[320];
     if (s->profile) {
         const ta_profile_fit *fit = ta_profile_get_fit(s->profile);
         w_put(w, m->row.open);
@@ -623,6 +623,14 @@ static void part_inputs(const walk *w)
         snprintf(why, sizeof why, "of the points from the fitted floor, circle and wall; survey noise estimated "
                  "%.4f m (sets the smoothing)", ta_profile_noise_m(s->profile));
         info_row(w, "RMS residual", value, why);
+        snprintf(value, sizeof value, "(%.4f, %.4f) m",
+                 fabs(ta_profile_entry_y(s->profile)) < 5e-5 ? 0.0 : ta_profile_entry_y(s->profile),
+                 fabs(ta_profile_entry_z(s->profile)) < 5e-5 ? 0.0 : ta_profile_entry_z(s->profile));
+        snprintf(why, sizeof why, "where the profile leaves the floor, station %.4f m along the curve, band %s%.4f m "
+                 "(a tolerance: the worst case moves O over it); the entry angle is the heading at O, from the "
+                 "along-track direction towards the wall", ta_profile_entry_station_m(s->profile), pm,
+                 ta_profile_entry_band_m(s->profile));
+        info_row(w, "entry point O (y, z)", value, why);
     }
 
     /* rows for information only: the verdict does not use them */

@@ -1,6 +1,8 @@
 /*
  * profile_output.c - a measured profile's fit as JSON and text (fit-profile).
  */
+#include <math.h>
+
 #include "ta_report.h"
 
 static void num(FILE *out, const char *indent, const char *key, double x, int last)
@@ -26,12 +28,25 @@ void ta_write_profile_fit_json(FILE *out, const ta_profile *p, const char *inden
     num(out, indent, "floor_cross_slope_stderr_rad", f->stderr_floor_cross_slope_rad, 0);
     num(out, indent, "wall_y_stderr_m", f->stderr_wall_y_m, 0);
     num(out, indent, "wall_lean_stderr_rad", f->stderr_wall_lean_rad, 0);
-    num(out, indent, "toe_y_m", f->toe_y_m, 0);
+    num(out, indent, "toe_y_m", f->toe_y_m, 0); /* the fitted circle's toe */
     num(out, indent, "toe_z_m", f->toe_z_m, 0);
+    num(out, indent, "entry_point_station_m", ta_profile_entry_station_m(p), 0); /* O as simulated */
+    num(out, indent, "entry_point_y_m", ta_profile_entry_y(p), 0);
+    num(out, indent, "entry_point_z_m", ta_profile_entry_z(p), 0);
+    num(out, indent, "entry_point_band_m", ta_profile_entry_band_m(p), 0);
+    num(out, indent, "toe_curvature_per_m", ta_profile_toe_curvature(p), 0);
     num(out, indent, "top_y_m", f->top_y_m, 0);
     num(out, indent, "top_z_m", f->top_z_m, 0);
     num(out, indent, "noise_estimate_m", ta_profile_noise_m(p), 0);
+    num(out, indent, "scatter_m", ta_profile_scatter_m(p), 0);
+    num(out, indent, "rounding_step_m", ta_profile_rounding_m(p), 0);
     num(out, indent, "smoothing_lambda", ta_profile_smoothing(p), 1);
+}
+
+/* x, or 0 when it would print as -0.0000 at 4 decimals */
+static double z4(double x)
+{
+    return fabs(x) < 5e-5 ? 0.0 : x;
 }
 
 void ta_write_profile_fit_text(FILE *out, const ta_profile *p, const char *name)
@@ -49,8 +64,48 @@ void ta_write_profile_fit_text(FILE *out, const ta_profile *p, const char *name)
     fprintf(out, "  %-34s %10.4f m\n", "RMS residual", f->rms_residual_m);
     fprintf(out, "  %-34s %10.4f (largest distance of the smooth curve from the circle / r)\n", "non-circularity",
             f->non_circularity);
-    fprintf(out, "  %-34s (%.4f, %.4f) m\n", "toe of the fillet (entry point O)", f->toe_y_m, f->toe_z_m);
-    fprintf(out, "  %-34s (%.4f, %.4f) m\n", "top of the fillet", f->top_y_m, f->top_z_m);
-    fprintf(out, "  %-34s %10.4f m (smoothing of the curve simulated)\n", "survey noise estimated",
-            ta_profile_noise_m(p));
+    fprintf(out, "  %-34s (%.4f, %.4f) m\n", "toe of the fitted circle", z4(f->toe_y_m), z4(f->toe_z_m));
+    fprintf(out, "  %-34s (%.4f, %.4f) m\n", "top of the fitted circle", z4(f->top_y_m), z4(f->top_z_m));
+    fprintf(out, "  %-34s (%.4f, %.4f) m, station %.4f m +- %.4f m (the toe's band)\n",
+            "entry point O (simulated)", z4(ta_profile_entry_y(p)), z4(ta_profile_entry_z(p)),
+            ta_profile_entry_station_m(p),
+            ta_profile_entry_band_m(p));
+    fprintf(out, "  %-34s %10.4f 1/m (the points' rise past O, or 1 / r where the circle gives O)\n",
+            "curvature at the toe",
+            ta_profile_toe_curvature(p));
+    fprintf(out, "  %-34s %10.4f m (scatter %.4f m, rounding step %.2g m: sets the smoothing)\n",
+            "survey noise estimated", ta_profile_noise_m(p), ta_profile_scatter_m(p), ta_profile_rounding_m(p));
+}
+
+/* ------------------------------------------- the entry point in simulate */
+
+void ta_write_profile_entry_text(FILE *out, const ta_profile *p, const ta_profile_entry_result *e)
+{
+    fprintf(out, "\nentry point O (where the profile leaves the floor; the entry angle is the heading there, from\n"
+                 "the along-track direction towards the wall):\n");
+    fprintf(out, "  %-32s %12.4f m along the curve from its first point, +- %.4f m (the toe's band)\n", "station of O",
+            ta_profile_entry_station_m(p), ta_profile_entry_band_m(p));
+    fprintf(out, "  %-32s %12.4f m\n", "y_O", z4(ta_profile_entry_y(p)));
+    fprintf(out, "  %-32s %12.4f m\n", "z_O", z4(ta_profile_entry_z(p)));
+    fprintf(out, "  %-32s %12.4f .. %.4f m (O at either end of its band)\n", "zenith height over the band",
+            e->zenith_band_lo_m, e->zenith_band_hi_m);
+    fprintf(out, "  %-32s %12.4f m per m of O along the curve (towards the wall)\n", "dh_z/dO", e->dhz_dO);
+    fprintf(out, "  %-32s %12.4f kN (m (w^2 kappa + g), kappa %.3f 1/m at the toe; the spline's is rounded)\n",
+            "normal force at first contact", e->normal_force_first_N / 1000.0, ta_profile_toe_curvature(p));
+}
+
+void ta_write_profile_entry_json(FILE *out, const ta_profile *p, const ta_profile_entry_result *e,
+                                 const char *indent)
+{
+    fprintf(out, "%s\"entry_point\": {\n", indent);
+    num(out, indent, "station_m", ta_profile_entry_station_m(p), 0);
+    num(out, indent, "y_m", ta_profile_entry_y(p), 0);
+    num(out, indent, "z_m", ta_profile_entry_z(p), 0);
+    num(out, indent, "band_m", ta_profile_entry_band_m(p), 0);
+    num(out, indent, "zenith_height_band_lo_m", e->zenith_band_lo_m, 0);
+    num(out, indent, "zenith_height_band_hi_m", e->zenith_band_hi_m, 0);
+    num(out, indent, "dzenith_height_dO", e->dhz_dO, 0);
+    num(out, indent, "toe_curvature_per_m", ta_profile_toe_curvature(p), 0);
+    num(out, indent, "normal_force_first_contact_N", e->normal_force_first_N, 1);
+    fprintf(out, "%s}", indent);
 }

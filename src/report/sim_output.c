@@ -197,6 +197,21 @@ void ta_write_simulate_json(FILE *out, double angle_deg, const ta_sim_result *r)
     fputs("}\n", out);
 }
 
+void ta_write_simulate_profile_json(FILE *out, double angle_deg, const ta_sim_result *r, const ta_profile *p,
+                                    const ta_profile_entry_result *e)
+{
+    fputs("{\n", out);
+    fputs("  \"angle_deg\": ", out);
+    ta_json_number(out, angle_deg);
+    fputs(",\n", out);
+    if (p) {
+        ta_write_profile_entry_json(out, p, e, "  ");
+        fputs(",\n", out);
+    }
+    ta_write_sim_json(out, r, "");
+    fputs("}\n", out);
+}
+
 void ta_write_critical_json(FILE *out, const ta_critical *c, double wall_height_m, double max_deg)
 {
     fprintf(out, "{\n  \"critical_angle_deg\": ");
