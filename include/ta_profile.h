@@ -52,6 +52,8 @@
 #define TA_PROFILE_MIN_FLOOR_POINTS 3     /* points of floor before the entry point O ... */
 #define TA_PROFILE_MIN_FLOOR_M 0.01       /* ... spanning at least this */
 #define TA_PROFILE_MIN_TURN_RAD 0.7853981633974483 /* the tangent turns up from the floor by at least 45 deg */
+#define TA_PROFILE_MIN_FILLET_POINTS 5    /* points on the fitted arc: fewer cannot show its shape (too sparse) */
+#define TA_PROFILE_MAX_SMOOTHING 0.2      /* the smoothing may spread the curve over at most this times r (too noisy) */
 
 /* The smoothing floor: the spline is smoothed at least until the survey's
  * noise (scatter and rounding) makes curvature noise (RMS) of no more than
@@ -157,6 +159,7 @@ double ta_profile_noise_m(const ta_profile *p);         /* survey noise per coor
 double ta_profile_scatter_m(const ta_profile *p);       /* the scatter the points show (sagitta differences) */
 double ta_profile_rounding_m(const ta_profile *p);      /* rounding step of the coordinates (0: none found) */
 double ta_profile_smoothing(const ta_profile *p);       /* the spline's smoothing parameter lambda (0: interpolates) */
+double ta_profile_smoothing_length_m(const ta_profile *p); /* (lambda h)^(1/4): the smoothing's reach along the curve */
 size_t ta_profile_n_points(const ta_profile *p);         /* points kept (a repeat of the one before is left out) */
 /* The entry point O the simulation starts from, on the smooth curve. */
 double ta_profile_entry_y(const ta_profile *p);

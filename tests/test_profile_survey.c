@@ -270,6 +270,48 @@ static void test_scans(void **state)
     assert_int_equal(tl.refused, 0);
 }
 
+
+/* What a survey cannot support is an input error with its reason, never a
+ * quiet verdict: 5 mm of noise on points 1 cm apart needs smoothing over
+ * more than 0.2 r (measured: such surveys put h_z up to 6 % low), and a
+ * 3 cm fillet surveyed 2 cm apart has fewer than 5 points on its arc. */
+static void test_refused_surveys(void **state)
+{
+    (void)state;
+    double *y, *z;
+    char msg[512];
+    ta_profile *p = NULL;
+    size_t n = survey(0.010, 0, 0.005, 0.0001, 11, &y, &z);
+    ta_status st = ta_profile_create(y, z, n, &p, msg, sizeof msg);
+    free(y);
+    free(z);
+    if (st != TA_ERR_INPUT || !strstr(msg, "too noisy for its spacing")) {
+        print_error("5 mm noise, 1 cm apart: status %d '%s'\n", (int)st, msg);
+        fail();
+    }
+    static double ys[200], zs[200];
+    size_t m = 0;
+    for (int i = 0; i < 20; i++, m++) { /* floor, a 3 cm quarter circle, wall; 2 cm apart */
+        ys[m] = -0.43 + 0.02 * i;
+        zs[m] = 0.0;
+    }
+    for (int k = 1; k <= 2; k++, m++) {
+        double v = k * 0.02 / 0.03;
+        ys[m] = -0.03 + 0.03 * sin(v);
+        zs[m] = 0.03 * (1.0 - cos(v));
+    }
+    for (int i = 0; i < 30; i++, m++) {
+        ys[m] = 0.0;
+        zs[m] = 0.03 + 0.02 * i;
+    }
+    st = ta_profile_create(ys, zs, m, &p, msg, sizeof msg);
+    if (st != TA_ERR_INPUT || !strstr(msg, "too sparse")) {
+        print_error("3 cm fillet 2 cm apart: status %d '%s'\n", (int)st, msg);
+        fail();
+    }
+    assert_null(p);
+}
+
 int main(void)
 {
     ta_diag_list d;
@@ -282,6 +324,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_survey_matrix),
         cmocka_unit_test(test_scans),
+        cmocka_unit_test(test_refused_surveys),
     };
     int rc = cmocka_run_group_tests(tests, setup, teardown);
     ta_rules_free(&rules);

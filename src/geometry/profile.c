@@ -69,6 +69,7 @@ struct ta_profile {
     double rounding_m; /* rounding step of the written coordinates (0: none found) */
     double lambda;     /* the smoothing used: the larger of the two below */
     double lambda_reinsch, lambda_curvature;
+    double smoothing_length_m; /* (lambda_curvature h)^(1/4): how far the smoothing the noise demands spreads the curve */
     double entry_band_m; /* half-width of the band of O, in the curve parameter (chord length, m) */
     double toe_curvature; /* 1/m: of the fillet just past its toe, from the points (or the fitted circle) */
     ta_profile_fit fit;
@@ -692,6 +693,29 @@ static ta_status check_shape(const ta_profile *p, double floor_rad, char *msg, s
                        "the profile turns up from its floor by only %.1f deg (at least %.0f deg needed): a fillet "
                        "rises from the floor towards the wall, and a straight sloped line is not one",
                        turn * 57.29577951308232, TA_PROFILE_MIN_TURN_RAD * 57.29577951308232);
+    if (p->smoothing_length_m > TA_PROFILE_MAX_SMOOTHING * r)
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "the survey is too noisy for its spacing to resolve a fillet of radius %.3f m: noise %.2g m "
+                       "(scatter %.2g m, rounding %.2g m) on points %.3g m apart needs smoothing over %.3g m, more "
+                       "than %.2g r, to keep the curvature's noise below %g of 1 / r; survey more densely or more "
+                       "precisely (tracks/README.md, Measured profiles)", r, p->noise_m, p->scatter_m, p->rounding_m,
+                       p->t[p->n - 1] / (double)(p->n - 1), p->smoothing_length_m, TA_PROFILE_MAX_SMOOTHING,
+                       TA_PROFILE_CURVATURE_NOISE);
+    size_t on_arc = 0;
+    for (size_t i = 0; i < p->n; i++) {
+        double d = len2(p->y[i] - p->fit.centre_y_m, p->z[i] - p->fit.centre_z_m);
+        /* inside the fitted arc's angle: between the rays to its toe and its top */
+        double ay = p->fit.toe_y_m - p->fit.centre_y_m, az = p->fit.toe_z_m - p->fit.centre_z_m;
+        double by = p->fit.top_y_m - p->fit.centre_y_m, bz = p->fit.top_z_m - p->fit.centre_z_m;
+        double qy = p->y[i] - p->fit.centre_y_m, qz = p->z[i] - p->fit.centre_z_m;
+        int inside = (ay * qz - az * qy) * (ay * bz - az * by) >= 0.0 && (qy * bz - qz * by) * (ay * bz - az * by) >= 0.0;
+        on_arc += inside && d < 2.0 * r;
+    }
+    if (on_arc < TA_PROFILE_MIN_FILLET_POINTS)
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "too sparse: %zu points on the fitted fillet (radius %.3f m, %.3g m of arc), at least %d "
+                       "needed; survey the fillet more densely", on_arc, r, r * 1.5707963267948966,
+                       TA_PROFILE_MIN_FILLET_POINTS);
     return TA_OK;
 }
 
@@ -902,6 +926,10 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
     }
     p->lambda = lambda;
     p->my[0] = p->my[n - 1] = p->mz[0] = p->mz[n - 1] = 0.0;
+    /* the reach of the smoothing the noise demands (the curvature floor):
+     * a smoothing spline is a kernel smoother of bandwidth (lambda h)^(1/4)
+     * for points h apart (Silverman 1984) */
+    p->smoothing_length_m = pow(p->lambda_curvature * p->t[n - 1] / (double)(n - 1), 0.25);
 
     p->curve.eval = profile_curve_eval;
     p->curve.ctx = p;
@@ -928,33 +956,37 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
      * turn when neither is available.  The band is every candidate with its
      * uncertainty; O is its middle, and the tolerance box moves O over it
      * (entry_point), so the verdict covers wherever the toe could be. */
-    double lo = HUGE_VAL, hi = -HUGE_VAL, t_pts = t_O, half_pts = 0.0, t_nominal;
-    int have = 0;
-    double kappa_pts = 0.0;
-    if (toe_on_points(p, &floor_rad, t_O - 0.25 * turn_len, &t_pts, &half_pts, &kappa_pts)) {
-        lo = fmin(lo, t_pts - half_pts);
-        hi = fmax(hi, t_pts + half_pts);
-        have = 1;
-    }
-    /* the points pin the toe to within TOE_PINNED_M: the circle's toe, which
-     * lies 13 mm up a 0.1 x 0.08 m quarter ellipse, adds nothing but its error */
-    int pinned = have && half_pts <= TOE_PINNED_M;
-    if (!pinned && (deviation <= fmax(TA_PROFILE_CIRCULAR_SIGMAS * p->noise_m, TA_PROFILE_CIRCULAR_MIN_M) || !have)) {
-        double t_c = deviation <= fmax(TA_PROFILE_CIRCULAR_SIGMAS * p->noise_m, TA_PROFILE_CIRCULAR_MIN_M)
-                         ? nearest_t(p, p->fit.toe_y_m, p->fit.toe_z_m)
-                         : t_O;
-        /* the circle's toe rests on every point of the fillet: its
-         * uncertainty is the radius's standard error (the toe moves with r) */
-        double half_c = fmax(2.0 * p->fit.fillet_radius_stderr_m, TOE_MIN_BAND_M);
-        if (!have && t_c == t_O)
-            half_c = fmax(half_c, 0.25 * turn_len);
-        lo = fmin(lo, t_c - half_c);
-        hi = fmax(hi, t_c + half_c);
-        t_nominal = t_c;
-        p->toe_curvature = 1.0 / p->fit.fillet_radius_m;
-    } else {
+    double lo, hi, t_pts = t_O, half_pts = 0.0, t_nominal, kappa_pts = 0.0;
+    int have = toe_on_points(p, &floor_rad, t_O - 0.25 * turn_len, &t_pts, &half_pts, &kappa_pts);
+    int circular = deviation <= fmax(TA_PROFILE_CIRCULAR_SIGMAS * p->noise_m, TA_PROFILE_CIRCULAR_MIN_M);
+    /* the circle's toe rests on every point of the fillet: its uncertainty
+     * is the radius's standard error (the toe moves with r) */
+    double half_c = fmax(2.0 * p->fit.fillet_radius_stderr_m, TOE_MIN_BAND_M);
+    if (have && (half_pts <= TOE_PINNED_M || !circular)) {
+        /* the points pin the toe (the circle's toe, 13 mm up a 0.1 x 0.08 m
+         * quarter ellipse, adds nothing but its error), or the circle does
+         * not stand for the fillet */
+        lo = t_pts - half_pts;
+        hi = t_pts + half_pts;
         t_nominal = t_pts;
         p->toe_curvature = kappa_pts;
+    } else if (circular) {
+        t_nominal = nearest_t(p, p->fit.toe_y_m, p->fit.toe_z_m);
+        lo = t_nominal - half_c;
+        hi = t_nominal + half_c;
+        /* a noisy survey's own toe widens the band while it says something
+         * (its band within a tenth of the radius) */
+        if (have && half_pts <= 0.1 * p->fit.fillet_radius_m) {
+            lo = fmin(lo, t_pts - half_pts);
+            hi = fmax(hi, t_pts + half_pts);
+        }
+        p->toe_curvature = 1.0 / p->fit.fillet_radius_m;
+    } else {
+        /* neither: the curve's own turn, a quarter of its turning length either way */
+        t_nominal = t_O;
+        lo = t_O - fmax(half_c, 0.25 * turn_len);
+        hi = t_O + fmax(half_c, 0.25 * turn_len);
+        p->toe_curvature = 1.0 / p->fit.fillet_radius_m;
     }
     /* O: the circle's toe when it stands for the fillet (it rests on every
      * point of it; the toe on the points is the noisier estimate), else the
@@ -1013,6 +1045,7 @@ double ta_profile_noise_m(const ta_profile *p) { return p->noise_m; }
 double ta_profile_scatter_m(const ta_profile *p) { return p->scatter_m; }
 double ta_profile_rounding_m(const ta_profile *p) { return p->rounding_m; }
 double ta_profile_smoothing(const ta_profile *p) { return p->lambda; }
+double ta_profile_smoothing_length_m(const ta_profile *p) { return p->smoothing_length_m; }
 size_t ta_profile_n_points(const ta_profile *p) { return p->n; }
 
 void ta_profile_point(const ta_profile *p, size_t i, double *y_m, double *z_m)
