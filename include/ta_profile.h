@@ -174,6 +174,11 @@ double ta_profile_entry_band_m(const ta_profile *p);
  * force at first contact is m (w^2 kappa + g n_z) with this kappa, not the
  * spline's. */
 double ta_profile_toe_curvature(const ta_profile *p);
+/* The normal force at first contact, m (w^2 kappa_toe + g cos(floor)) with
+ * w = speed sin(angle) the lateral speed at O (level floor along the track;
+ * doc/physics.md section 3: N/m = s0^2 sin^2(gamma) / r + g at O). */
+double ta_profile_first_contact_N(const ta_profile *p, double speed_mps, double angle_rad, double mass_kg,
+                                  double gravity_mps2);
 void ta_profile_point(const ta_profile *p, size_t i, double *y_m, double *z_m);
 
 /* The surface of a profile section: turn_radius_m is R0, the plan radius of

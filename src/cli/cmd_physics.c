@@ -153,11 +153,8 @@ static ta_status entry_effect(ta_sim *sim, const ta_sim_input *in, ta_profile_en
     e->zenith_band_lo_m = h[0];
     e->zenith_band_hi_m = h[1];
     e->dhz_dO = d > 0.0 ? (h[3] - h[2]) / (2.0 * d) : 0.0;
-    ta_surface_frame f;
-    ta_surface_floor(&in->surface, 0.0, &f);
-    const double w = in->speed_mps * sin(in->entry_angle_rad);
     e->normal_force_first_N =
-        in->mass_kg * (w * w * ta_profile_toe_curvature(cli_profile) + in->gravity_mps2 * f.n[2]);
+        ta_profile_first_contact_N(cli_profile, in->speed_mps, in->entry_angle_rad, in->mass_kg, in->gravity_mps2);
     return TA_OK;
 }
 

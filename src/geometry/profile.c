@@ -1032,6 +1032,13 @@ double ta_profile_entry_y(const ta_profile *p)
 double ta_profile_entry_band_m(const ta_profile *p) { return p->entry_band_m; }
 double ta_profile_toe_curvature(const ta_profile *p) { return p->toe_curvature; }
 
+double ta_profile_first_contact_N(const ta_profile *p, double speed_mps, double angle_rad, double mass_kg,
+                                  double gravity_mps2)
+{
+    const double w = speed_mps * sin(angle_rad);
+    return mass_kg * (w * w * p->toe_curvature + gravity_mps2 * p->curve.floor_dir[0]);
+}
+
 double ta_profile_entry_station_m(const ta_profile *p) { return p->curve.t_origin - p->t[0]; }
 
 double ta_profile_entry_z(const ta_profile *p)

@@ -127,6 +127,14 @@ static void write_finding(FILE *out, const ta_finding *f, int last)
             fputs("null", out);
         }
         fputs(",\n", out);
+        {
+            ta_sim_input d;
+            ta_sim_input_defaults(&d);
+            fprintf(out, "%s  \"normal_force_first_contact_N\": ", in);
+            ta_json_number(out, ta_profile_first_contact_N(s->profile, f->speed_mps, f->worst_angle_deg * M_PI / 180.0,
+                                                           d.mass_kg, d.gravity_mps2));
+            fputs(",\n", out);
+        }
         ta_write_profile_fit_json(out, s->profile, in);
         fprintf(out, "%s},\n", in);
     }

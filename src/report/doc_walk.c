@@ -493,8 +493,21 @@ static void part_results(const walk *w)
                  s->launch_vertical_speed_mps, s->time_to_zenith_s, s->distance_to_zenith_m);
         w_key_end(w, L);
         w_key(w, L, "normal force");
-        w_printf(w, "%.1f kN at first contact, %.1f kN at release", 1e-3 * s->normal_force_entry_N,
-                 1e-3 * s->normal_force_release_N);
+        if (f->section->profile) {
+            /* a measured profile: at first contact from the curvature of the
+             * points at the toe, which the smoothing spline rounds */
+            ta_sim_input d;
+            ta_sim_input_defaults(&d);
+            w_printf(w, "%.1f kN at first contact (the toe's curvature %.2f 1/m; the smoothed curve gives %.1f kN), "
+                        "%.1f kN at release",
+                     1e-3 * ta_profile_first_contact_N(f->section->profile, f->speed_mps, f->worst_angle_deg * M_PI / 180.0,
+                                                       d.mass_kg, d.gravity_mps2),
+                     ta_profile_toe_curvature(f->section->profile), 1e-3 * s->normal_force_entry_N,
+                     1e-3 * s->normal_force_release_N);
+        } else {
+            w_printf(w, "%.1f kN at first contact, %.1f kN at release", 1e-3 * s->normal_force_entry_N,
+                     1e-3 * s->normal_force_release_N);
+        }
         w_key_end(w, L);
     }
     w_key(w, L, "wall needed");
