@@ -13,12 +13,14 @@
  *      and sweeps it round the turn axis and down the floor slope
  *      (ta_shape_swept) so that the engine runs on the measured shape itself.
  *
- * Conventions of the swept surface: v = t - t_origin, the curve parameter
+ * Conventions of the swept surface: v = t - t_O, the curve parameter
  * measured from the entry point O where the profile leaves the floor (the
- * toe of the fitted fillet), in metres of chord length (not radians, whatever
- * the field names of ta_surface say).  The surface's parameter vector is
- * (turn_radius R0: plan radius of the profile's y = 0; fillet_radius: the
- * fitted radius; slope), like the quarter circle's.  Moving fillet_radius to r'
+ * toe measured on the points, or the fitted circle's; profile.c), in metres
+ * of chord length (not radians, whatever the field names of ta_surface say).
+ * The surface's parameter vector is (turn_radius R0: plan radius of the
+ * profile's y = 0; fillet_radius: the fitted radius; slope; entry_point: O's
+ * shift along the curve within the toe's band), like the quarter circle's
+ * with one more.  Moving fillet_radius to r'
  * scales the whole profile by r'/r_fit about the fitted corner (the floor
  * line meets the wall line there): the floor and wall stay where they are and
  * the fillet grows or shrinks with its shape kept, which is what a

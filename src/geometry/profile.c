@@ -30,24 +30,44 @@
  *   (weights 1/2, 3/2, 3/2, 1/2 on four points); sigma = MAD(d) / 0.6745 / sqrt(5).
  *
  * The median makes this robust to the few differences where the curvature
- * jumps (toe and top of the fillet) and to outliers.  Exact points give
- * sigma = 0 and lambda = 0: the interpolating spline.
+ * jumps (toe and top of the fillet) and to outliers.  On a scan dense next to
+ * its noise the chord is itself noise and the estimate falls; it is then
+ * taken on every 2nd, 4th, ... point (estimate_noise_spacing).  The rounding
+ * of the written coordinates is noise too: rounding to d adds d^2 / 12 to
+ * sigma^2 in each coordinate (rounding_step finds d), so exact floor and wall
+ * points written to 0.1 mm no longer give sigma = 0 (issue 17: the
+ * interpolating spline of such a survey of the Whistler fillet had curvature
+ * wiggles at its knots that made N cross 0 at 6 deg and the section PASS).
+ *
+ * The smoothing floor.  Reinsch's criterion is about the curve, not its
+ * curvature, and the engine feels the curvature: the normal force is ~
+ * kappa w^2.  So lambda is at least the least value at which the noise sigma
+ * makes curvature noise (RMS second derivative of the smoother applied to
+ * seeded unit noise, times sigma) of TA_PROFILE_CURVATURE_NOISE / r: the
+ * knot-scale curvature spikes that could release the runner stay a tenth of
+ * the fillet's own curvature.  After a first smoothing, the parameter becomes
+ * the chord length of the smoothed points (parameter correction: on a noisy
+ * scan the raw chord length counts the noise many times over) and the spline
+ * is fitted again.  Exact points (no noise, no rounding) give lambda = 0: the
+ * interpolating spline.  Where the smoothing the noise needs reaches over more
+ * than TA_PROFILE_MAX_SMOOTHING r ((lambda h)^(1/4), the spline's kernel
+ * bandwidth), the survey cannot resolve the fillet and is refused.
  *
  * The entry point O, where the profile leaves the floor, and the floor line
- * the heights are measured from.  The fitted circle's toe would do for a
- * circular fillet but not for others (for a quarter ellipse twice as deep as
- * high it lies 12 cm up the fillet, and its floor line is tilted by the
- * misfit), and O matters: the entry angle is the heading there.  So O is found
- * on the smooth curve itself: the tangent's angle from the floor line grows
- * like kappa s from the toe, so with t1, t2 the first parameters where it
- * reaches TOE_ANGLE and 2 TOE_ANGLE, the toe is t1 - (t2 - t1) (exact for a
- * circle, 5 mm past the toe for that ellipse).  The floor line is then fitted
- * to the points before O (by a quarter of t2 - t1 clear of it) and O found
- * again with it, four times.  But when the fitted circle follows the curve to
- * within TA_PROFILE_CIRCULAR_SIGMAS times the noise (or 2 mm), O is the
- * circle's toe, which rests on every point of the fillet.  TOE_ANGLE = 0.1 rad keeps
- * the two angles well above the tangent's noise on a smoothed survey and past
- * the few millimetres over which a C2 curve rounds the floor's curvature jump.
+ * the heights are measured from.  O matters: the entry angle is the heading
+ * there, and h_z moves about 4 m per metre of O at Whistler speeds (issue
+ * 20).  O is measured on the points (toe_on_points): near its toe a fillet
+ * rises like kappa (x - x0)^2 / 2 above the floor line, so the square root of
+ * the height is linear in the station and its line meets 0 at the toe x0,
+ * with a standard error; the floor line is fitted to the points before the
+ * departure.  When those points do not pin the toe to TOE_PINNED_M and the
+ * fitted circle follows the curve to within TA_PROFILE_CIRCULAR_SIGMAS times
+ * the noise (or 2 mm), O is the circle's toe, which rests on every point of
+ * the fillet.  Failing both, the curve's own turn: the tangent's angle from
+ * the floor line grows like kappa s from the toe, so with t1, t2 the first
+ * parameters where it reaches TOE_ANGLE and 2 TOE_ANGLE, the toe is
+ * t1 - (t2 - t1).  The band of O (the candidates with their uncertainties)
+ * is the tolerance of the swept shape's entry_point parameter.
  */
 #include <math.h>
 #include <stdbool.h>
