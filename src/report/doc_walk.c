@@ -725,7 +725,8 @@ static void part_inputs(const walk *w)
                  "largest distance of the smooth curve from the fitted circle along the fillet, over r");
         snprintf(value, sizeof value, "%.4f m", fit->rms_residual_m);
         snprintf(why, sizeof why, "of the points from the fitted floor, circle and wall; survey noise estimated "
-                 "%.4f m (sets the smoothing)", ta_profile_noise_m(s->profile));
+                 "%.2g m (scatter %.2g m, rounding step %.2g m; sets the smoothing)", ta_profile_noise_m(s->profile),
+                 ta_profile_scatter_m(s->profile), ta_profile_rounding_m(s->profile));
         info_row(w, "RMS residual", value, why);
         snprintf(value, sizeof value, "(%.4f, %.4f) m",
                  fabs(ta_profile_entry_y(s->profile)) < 5e-5 ? 0.0 : ta_profile_entry_y(s->profile),

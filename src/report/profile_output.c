@@ -73,7 +73,7 @@ void ta_write_profile_fit_text(FILE *out, const ta_profile *p, const char *name)
     fprintf(out, "  %-34s %10.4f 1/m (the points' rise past O, or 1 / r where the circle gives O)\n",
             "curvature at the toe",
             ta_profile_toe_curvature(p));
-    fprintf(out, "  %-34s %10.4f m (scatter %.4f m, rounding step %.2g m: sets the smoothing)\n",
+    fprintf(out, "  %-34s %10.2g m (scatter %.2g m, rounding step %.2g m: sets the smoothing)\n",
             "survey noise estimated", ta_profile_noise_m(p), ta_profile_scatter_m(p), ta_profile_rounding_m(p));
 }
 
