@@ -222,6 +222,9 @@ static void one_case(tally *tl, double h, size_t n_scan, double sd, double d, un
     if (audit) {
         audit_section(p, &f, why, sizeof why);
         bad |= f.pass || !(f.flags & TA_FLAG_NOT_CONTAINED);
+        /* the toe's band is in the box, and the worst case stays inside it */
+        bad |= !(f.tol.entry_point_m == ta_profile_entry_band_m(p) && f.tol.entry_point_m > 0.0 &&
+                 f.worst_case.computed && fabs(f.worst_case.at.geom[TA_SW_ENTRY_POINT]) <= f.tol.entry_point_m);
     }
     if (bad || getenv("TA_SURVEY_VERBOSE"))
         print_message("%sspacing %.4g mm, %zu points, noise %.3g mm, rounding %.3g mm, seed %llu: h_z %.4f m "

@@ -60,7 +60,7 @@ static int profile_surface(const char *command, const opt *o, ta_surface *s)
         return cli_exit_code(st);
     }
     ta_diag_free(&diags);
-    char msg[256];
+    char msg[512];
     st = ta_profile_create(pts.y_m, pts.z_m, pts.n, &cli_profile, msg, sizeof msg);
     ta_profile_points_free(&pts);
     if (st != TA_OK)

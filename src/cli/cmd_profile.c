@@ -47,7 +47,7 @@ int cmd_fit_profile(int argc, char **argv)
     }
     ta_diag_free(&diags);
     ta_profile *p;
-    char msg[256];
+    char msg[512];
     st = ta_profile_create(pts.y_m, pts.z_m, pts.n, &p, msg, sizeof msg);
     ta_profile_points_free(&pts);
     if (st != TA_OK)

@@ -716,11 +716,9 @@ static ta_status check_shape(const ta_profile *p, double floor_rad, char *msg, s
     if (p->smoothing_length_m > TA_PROFILE_MAX_SMOOTHING * r)
         return ta_fail(msg, msg_len, TA_ERR_INPUT,
                        "the survey is too noisy for its spacing to resolve a fillet of radius %.3f m: noise %.2g m "
-                       "(scatter %.2g m, rounding %.2g m) on points %.3g m apart needs smoothing over %.3g m, more "
-                       "than %.2g r, to keep the curvature's noise below %g of 1 / r; survey more densely or more "
-                       "precisely (tracks/README.md, Measured profiles)", r, p->noise_m, p->scatter_m, p->rounding_m,
-                       p->t[p->n - 1] / (double)(p->n - 1), p->smoothing_length_m, TA_PROFILE_MAX_SMOOTHING,
-                       TA_PROFILE_CURVATURE_NOISE);
+                       "(rounding step %.2g m) on points %.3g m apart needs smoothing over %.2g m, more than %.2g r; "
+                       "survey more densely or more precisely", r, p->noise_m, p->rounding_m,
+                       p->t[p->n - 1] / (double)(p->n - 1), p->smoothing_length_m, TA_PROFILE_MAX_SMOOTHING);
     size_t on_arc = 0;
     for (size_t i = 0; i < p->n; i++) {
         double d = len2(p->y[i] - p->fit.centre_y_m, p->z[i] - p->fit.centre_z_m);

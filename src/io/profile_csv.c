@@ -317,14 +317,16 @@ bool yf_section_profile(yf_ctx *c, const yf_node *sec, const char *path, bool tu
         ta_diag_free(&local);
         where = s->profile_file;
     }
-    char msg[256];
+    char msg[512];
     ta_status st = ta_profile_create(pts.y_m, pts.z_m, pts.n, &s->profile, msg, sizeof msg);
     ta_profile_points_free(&pts);
     const yf_node *at = inl ? inl : file;
     if (st != TA_OK) {
         if (st == TA_ERR_NOMEM)
             c->nomem = true;
-        yf_error(c, at, ppath, "%s: the profile cannot be fitted: %s", where, msg);
+        /* an input error is a profile that is no fillet or a survey that cannot support a verdict */
+        yf_error(c, at, ppath, "%s: %s: %s", where,
+                 st == TA_ERR_INPUT ? "the profile is refused" : "the profile cannot be fitted", msg);
         return false;
     }
     s->fillet_radius_m = ta_profile_get_fit(s->profile)->fillet_radius_m;
