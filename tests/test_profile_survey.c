@@ -274,6 +274,37 @@ static void test_scans(void **state)
 }
 
 
+/* A survey like issue 17's reproducer (5 mm apart, written to 0.1 mm) across the
+ * regimes: back to the floor, contact lost, top of the fillet, against the
+ * torus (3 %, or 1 mm for the grazing launches).  Before the fix: h_z
+ * 0.007-0.041 m from 5 to 12 deg (the torus: 0.14-2.98 m). */
+static void test_reproducer_angles(void **state)
+{
+    (void)state;
+    double *y, *z;
+    size_t n = survey(0.005, 0, 0.0, 0.0001, 1, &y, &z);
+    ta_profile *p = NULL;
+    char msg[512];
+    assert_int_equal(ta_profile_create(y, z, n, &p, msg, sizeof msg), TA_OK);
+    free(y);
+    free(z);
+    ta_sim_input pin, tin;
+    ta_sim_input_defaults(&pin);
+    ta_sim_input_defaults(&tin);
+    assert_int_equal(ta_profile_surface(p, R_TOE - R_FILLET, 0.0, &pin.surface, msg, sizeof msg), 0);
+    ta_surface_torus(&tin.surface, R_TOE, R_FILLET);
+    pin.speed_mps = tin.speed_mps = SPEED;
+    for (double a = 2.0; a <= 12.0; a += 1.0) {
+        pin.entry_angle_rad = tin.entry_angle_rad = a * DEG;
+        ta_sim_result rp, rt;
+        assert_int_equal(ta_sim_run(sim, &pin, &rp, 0.0, NULL, NULL), TA_OK);
+        assert_int_equal(ta_sim_run(sim, &tin, &rt, 0.0, NULL, NULL), TA_OK);
+        expect_near("h_z of the 5 mm / 0.1 mm survey", "the torus twin: 3 % or 1 mm", rp.zenith_height_m,
+                    rt.zenith_height_m, fmax(0.03 * rt.zenith_height_m, 1e-3));
+    }
+    ta_profile_free(p);
+}
+
 /* What a survey cannot support is an input error with its reason, never a
  * quiet verdict: 5 mm of noise on points 1 cm apart needs smoothing over
  * more than 0.2 r (measured: such surveys put h_z up to 6 % low), and a
@@ -328,6 +359,7 @@ int main(void)
         cmocka_unit_test(test_survey_matrix),
         cmocka_unit_test(test_scans),
         cmocka_unit_test(test_refused_surveys),
+        cmocka_unit_test(test_reproducer_angles),
     };
     int rc = cmocka_run_group_tests(tests, setup, teardown);
     ta_rules_free(&rules);
