@@ -12,14 +12,19 @@
  *   4. write: every file to a temporary, then all renamed into place.
  * Progress ("audit: section 3/12") goes to stderr only when it is a terminal,
  * and not with --quiet.  The report date is SOURCE_DATE_EPOCH when set (so
- * that reports are reproducible), else the current time.
+ * that reports are reproducible), else the current time; with no track
+ * argument and no SOURCE_DATE_EPOCH, a track's reports that would change only
+ * in their date keep the date they have (kept_date), so that an audit run by
+ * hand on unchanged inputs rewrites nothing of the committed reports/.
  * Exit: 0 all sections pass, 1 any fails, 2 bad input or usage, 3 numerical failure.
  */
 #include <dirent.h>
 #include <errno.h>
+#include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -34,6 +39,7 @@
 #include "ta_input.h"
 #include "ta_model.h"
 #include "ta_report.h"
+#include "ta_text.h"
 
 #define DEFAULT_RULES "rules/containment.yaml"
 #define TRACKS_DIR "tracks"
@@ -200,9 +206,88 @@ static void write_figures(output_set *s, const ta_report_doc *doc, const char *d
     }
 }
 
+/* Is c a character of an ISO 8601 date at the place where the pattern has p? */
+static bool date_char(char p, char c)
+{
+    return p >= '0' && p <= '9' ? c >= '0' && c <= '9' : c == p;
+}
+
+/* Does the file at path hold exactly new_text but for the date: every place
+ * where new_text has date holds another date of the same shape, the same
+ * one everywhere (and the same as *old when it is set already)?  Then that
+ * date is copied to old (len bytes). */
+static bool same_but_date(const char *path, const char *new_text, size_t new_len, const char *date, char *old,
+                          size_t len)
+{
+    /* only a regular file is compared: a FIFO there must not block the run */
+    int fd = open(path, O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+    struct stat st;
+    FILE *fp = fd >= 0 && fstat(fd, &st) == 0 && S_ISREG(st.st_mode) ? fdopen(fd, "rb") : NULL;
+    if (!fp) {
+        if (fd >= 0)
+            close(fd);
+        return false;
+    }
+    char *have = malloc(new_len + 1);
+    size_t got = have ? fread(have, 1, new_len + 1, fp) : 0;
+    fclose(fp);
+    bool same = have && got == new_len;
+    size_t dl = strlen(date);
+    for (size_t i = 0; same && i < new_len;) {
+        if (i + dl <= new_len && memcmp(new_text + i, date, dl) == 0) {
+            for (size_t k = 0; same && k < dl; k++)
+                same = date_char(date[k], have[i + k]);
+            if (same && old[0])
+                same = strncmp(old, have + i, dl) == 0;
+            else if (same && dl < len) {
+                memcpy(old, have + i, dl);
+                old[dl] = '\0';
+            }
+            i += dl;
+        } else {
+            same = new_text[i] == have[i];
+            i++;
+        }
+    }
+    free(have);
+    return same;
+}
+
+/* The date a track's reports keep: when every report of the track in dir
+ * would change only in its date, the date they have (into old), so that an
+ * audit of unchanged inputs rewrites nothing, run by hand or by make
+ * (README.md, "Output files").  false: write them with the run's date. */
+static bool kept_date(const ta_report_doc *one, const char *dir, const char *base, char *old, size_t len)
+{
+    const char *date = one->trail ? one->trail->date_utc : NULL;
+    if (!date || !*date)
+        return false;
+    old[0] = '\0';
+    bool same = true;
+    for (size_t k = 0; same && k < ta_report_format_count; k++) {
+        const ta_report_format *fmt = &ta_report_formats[k];
+        char *text = NULL;
+        size_t text_len = 0;
+        FILE *mem = open_memstream(&text, &text_len);
+        if (!mem)
+            return false;
+        fmt->write(mem, one);
+        bool written = fclose(mem) == 0 && text;
+        size_t need = strlen(dir) + strlen(base) + strlen(fmt->extension) + 3;
+        char *path = written ? malloc(need) : NULL;
+        if (path)
+            snprintf(path, need, "%s/%s.%s", dir, base, fmt->extension);
+        same = path && same_but_date(path, text, text_len, date, old, len);
+        free(path);
+        free(text);
+    }
+    return same && old[0];
+}
+
 /* dir/NAME.EXT per track in every format, and the figure files of the
- * formats that have them. */
-static int write_default_reports(output_set *s, const ta_report_doc *doc, const char *dir)
+ * formats that have them.  keep_dates: a track's reports that would change
+ * only in their date keep it (kept_date). */
+static int write_default_reports(output_set *s, const ta_report_doc *doc, const char *dir, bool keep_dates)
 {
     bool figure_files = false;
     for (size_t k = 0; k < ta_report_format_count; k++)
@@ -221,6 +306,9 @@ static int write_default_reports(output_set *s, const ta_report_doc *doc, const 
         if (!base)
             return cli_fail("audit", TA_ERR_NOMEM, "out of memory");
         ta_report_doc one = {&one_run, doc->trail ? &one_trail : NULL, &doc->figures[i], base};
+        char old_date[32];
+        if (keep_dates && doc->trail && kept_date(&one, dir, base, old_date, sizeof old_date))
+            one_trail.date_utc = old_date;
         for (size_t k = 0; k < ta_report_format_count; k++) {
             const ta_report_format *fmt = &ta_report_formats[k];
             size_t need = strlen(dir) + strlen(base) + strlen(fmt->extension) + 3;
@@ -251,19 +339,27 @@ static int write_report_file(output_set *s, const ta_report_doc *doc, const ta_r
 {
     ta_report_doc d = *doc;
     char *dir = NULL, *base = NULL;
+    char *real = NULL;
     if (fmt->figure_files) {
-        const char *slash = strrchr(path, '/');
-        size_t dl = slash ? (slash == path ? 1 : (size_t)(slash - path)) : 1;
+        /* the figures go beside the file the report is really written to (a
+         * symlink's target, as output_set_open replaces it), so its links work */
+        struct stat st;
+        if (stat(path, &st) == 0 && S_ISREG(st.st_mode))
+            real = realpath(path, NULL);
+        const char *where = real ? real : path;
+        const char *slash = strrchr(where, '/');
+        size_t dl = slash ? (slash == where ? 1 : (size_t)(slash - where)) : 1;
         char ext[32];
         snprintf(ext, sizeof ext, ".%s", fmt->extension);
         dir = malloc(dl + 1);
-        base = stem(path, ext);
+        base = stem(where, ext);
         if (!dir || !base) {
             free(dir);
             free(base);
+            free(real);
             return cli_fail("audit", TA_ERR_NOMEM, "out of memory");
         }
-        memcpy(dir, slash ? path : ".", dl);
+        memcpy(dir, slash ? where : ".", dl);
         dir[dl] = '\0';
         d.figure_base = base;
     }
@@ -276,6 +372,7 @@ static int write_report_file(output_set *s, const ta_report_doc *doc, const ta_r
         write_figures(s, &d, dir, base);
     free(dir);
     free(base);
+    free(real);
     return output_set_commit(s);
 }
 
@@ -401,7 +498,8 @@ static void run_free(run_state *r)
 
 /* Phase 1: read every input once, parse it, check what can be checked before
  * simulating; every diagnostic of every file.  0, or the exit code. */
-static int load(run_state *r, const char *rules_path, const char **paths, const ta_audit_options *aopt)
+static int load(run_state *r, const char *rules_path, const char **paths, const ta_audit_options *aopt,
+                const ta_track_load_options *lo)
 {
     int stdin_uses = strcmp(rules_path, "-") == 0;
     for (size_t i = 0; i < r->n; i++)
@@ -423,8 +521,8 @@ static int load(run_state *r, const char *rules_path, const char **paths, const 
     for (size_t i = 0; i < r->n; i++) {
         int track_bad = ta_input_read(paths[i], &r->track_in[i], &r->diags) != TA_OK;
         if (!track_bad)
-            track_bad = ta_track_parse(r->track_in[i].name, r->track_in[i].data, r->track_in[i].len, &r->tracks[i],
-                                       &r->diags) != TA_OK;
+            track_bad = ta_track_parse_opt(r->track_in[i].name, r->track_in[i].data, r->track_in[i].len, lo,
+                                           &r->tracks[i], &r->diags) != TA_OK;
         /* what the audit can tell from the inputs alone, for every track */
         if (!rules_bad && !track_bad)
             track_bad = ta_audit_check(&r->tracks[i], &r->rules, aopt, &r->diags) != TA_OK;
@@ -444,6 +542,12 @@ static int load(run_state *r, const char *rules_path, const char **paths, const 
     for (size_t i = 0; rc == 0 && i < r->n; i++)
         if (r->track_in[i].regular)
             rc = output_set_guard(r->out, r->track_in[i].name, r->track_in[i].dev, r->track_in[i].ino);
+    for (size_t i = 0; i < r->n; i++) /* a profile CSV is an input too */
+        for (size_t k = 0; rc == 0 && k < r->tracks[i].n_sections; k++) {
+            const ta_section *s = &r->tracks[i].sections[k];
+            if (s->profile_file)
+                rc = output_set_guard(r->out, s->profile_file, s->profile_dev, s->profile_ino);
+        }
     return rc;
 }
 
@@ -522,8 +626,9 @@ int cmd_audit(int argc, char **argv)
          false, NULL, false, 0, NULL},
         {"--jobs", OPT_INTEGER, "", "sections audited in parallel (results do not depend on it)", false, 1, 64,
          false, false, NULL, false, 1, NULL},
+        OPT_ALLOW_OUTSIDE_PROFILES,
     };
-    enum { O_RULES, O_FORMAT, O_OUT, O_SCALE, O_DIR, O_QUIET, O_JOBS };
+    enum { O_RULES, O_FORMAT, O_OUT, O_SCALE, O_DIR, O_QUIET, O_JOBS, O_ANYWHERE };
     /* default: one job per online processor, at most 8 */
     long cpus = sysconf(_SC_NPROCESSORS_ONLN);
     o[O_JOBS].number = cpus < 1 ? 1 : cpus > 8 ? 8 : (double)cpus;
@@ -546,7 +651,9 @@ int cmd_audit(int argc, char **argv)
                  "reports/NAME.{%s} and the Markdown reports' figures to reports/NAME-*.svg,\n"
                  "all or nothing (a reports directory is locked: a second run waits for the first).\n"
                  "'-' as a track or --rules reads standard input; '--' ends the options.\n"
-                 "The report date is SOURCE_DATE_EPOCH when set, else now (UTC).\n"
+                 "The report date is SOURCE_DATE_EPOCH when set, else now (UTC); with no track argument,\n"
+                 "a track's reports that would change only in their date keep it (nothing is rewritten).\n"
+                 "A profile_file stays inside its track file's folder unless --allow-outside-profiles.\n"
                  "The default rules (rules/containment.yaml) and tracks (tracks/) are searched\n"
                  "%s (see trackaudit --help).\n"
                  "Exit 0 all pass, 1 any fails, 2 bad input or output, 3 numerical failure or out of memory.",
@@ -617,7 +724,8 @@ int cmd_audit(int argc, char **argv)
     }
 
     /* 1. load, and check the output before the work */
-    rc = load(&r, o[O_RULES].text, paths, &aopt);
+    ta_track_load_options lo = {o[O_ANYWHERE].seen};
+    rc = load(&r, o[O_RULES].text, paths, &aopt, &lo);
     if (rc == 0 && default_mode)
         rc = output_set_lock_dir(r.out, o[O_DIR].text);
     else if (rc == 0 && o[O_OUT].seen)
@@ -642,12 +750,15 @@ int cmd_audit(int argc, char **argv)
     ta_audit_run run = {TA_VERSION, &r.rules, r.audits, n_paths, aopt.speed_scale};
     ta_report_doc doc = {&run, &trail, want_figures ? r.figs : NULL, NULL};
     if (default_mode) {
-        rc = write_default_reports(r.out, &doc, o[O_DIR].text);
+        const char *epoch = getenv("SOURCE_DATE_EPOCH");
+        rc = write_default_reports(r.out, &doc, o[O_DIR].text, !epoch || !*epoch);
         if (rc == 0) {
             fmt->write(stdout, &doc);
-            if (strcmp(fmt->name, "text") == 0) /* a terminal summary, not a report */
-                printf("reports written to %s/ (%s per track; svg figures)\n", o[O_DIR].text,
-                       format_list(extensions, sizeof extensions, ", ", true));
+            if (strcmp(fmt->name, "text") == 0) { /* a terminal summary, not a report */
+                fputs("reports written to ", stdout);
+                ta_text_write(stdout, o[O_DIR].text);
+                printf("/ (%s per track; svg figures)\n", format_list(extensions, sizeof extensions, ", ", true));
+            }
         }
     } else if (o[O_OUT].seen) {
         rc = write_report_file(r.out, &doc, fmt, o[O_OUT].text);
