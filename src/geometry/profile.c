@@ -30,24 +30,44 @@
  *   (weights 1/2, 3/2, 3/2, 1/2 on four points); sigma = MAD(d) / 0.6745 / sqrt(5).
  *
  * The median makes this robust to the few differences where the curvature
- * jumps (toe and top of the fillet) and to outliers.  Exact points give
- * sigma = 0 and lambda = 0: the interpolating spline.
+ * jumps (toe and top of the fillet) and to outliers.  On a scan dense next to
+ * its noise the chord is itself noise and the estimate falls; it is then
+ * taken on every 2nd, 4th, ... point (estimate_noise_spacing).  The rounding
+ * of the written coordinates is noise too: rounding to d adds d^2 / 12 to
+ * sigma^2 in each coordinate (rounding_step finds d), so exact floor and wall
+ * points written to 0.1 mm no longer give sigma = 0 (issue 17: the
+ * interpolating spline of such a survey of the Whistler fillet had curvature
+ * wiggles at its knots that made N cross 0 at 6 deg and the section PASS).
+ *
+ * The smoothing floor.  Reinsch's criterion is about the curve, not its
+ * curvature, and the engine feels the curvature: the normal force is ~
+ * kappa w^2.  So lambda is at least the least value at which the noise sigma
+ * makes curvature noise (RMS second derivative of the smoother applied to
+ * seeded unit noise, times sigma) of TA_PROFILE_CURVATURE_NOISE / r: the
+ * knot-scale curvature spikes that could release the runner stay a tenth of
+ * the fillet's own curvature.  After a first smoothing, the parameter becomes
+ * the chord length of the smoothed points (parameter correction: on a noisy
+ * scan the raw chord length counts the noise many times over) and the spline
+ * is fitted again.  Exact points (no noise, no rounding) give lambda = 0: the
+ * interpolating spline.  Where the smoothing the noise needs reaches over more
+ * than TA_PROFILE_MAX_SMOOTHING r ((lambda h)^(1/4), the spline's kernel
+ * bandwidth), the survey cannot resolve the fillet and is refused.
  *
  * The entry point O, where the profile leaves the floor, and the floor line
- * the heights are measured from.  The fitted circle's toe would do for a
- * circular fillet but not for others (for a quarter ellipse twice as deep as
- * high it lies 12 cm up the fillet, and its floor line is tilted by the
- * misfit), and O matters: the entry angle is the heading there.  So O is found
- * on the smooth curve itself: the tangent's angle from the floor line grows
- * like kappa s from the toe, so with t1, t2 the first parameters where it
- * reaches TOE_ANGLE and 2 TOE_ANGLE, the toe is t1 - (t2 - t1) (exact for a
- * circle, 5 mm past the toe for that ellipse).  The floor line is then fitted
- * to the points before O (by a quarter of t2 - t1 clear of it) and O found
- * again with it, four times.  But when the fitted circle follows the curve to
- * within TA_PROFILE_CIRCULAR_SIGMAS times the noise (or 2 mm), O is the
- * circle's toe, which rests on every point of the fillet.  TOE_ANGLE = 0.1 rad keeps
- * the two angles well above the tangent's noise on a smoothed survey and past
- * the few millimetres over which a C2 curve rounds the floor's curvature jump.
+ * the heights are measured from.  O matters: the entry angle is the heading
+ * there, and h_z moves about 4 m per metre of O at Whistler speeds (issue
+ * 20).  O is measured on the points (toe_on_points): near its toe a fillet
+ * rises like kappa (x - x0)^2 / 2 above the floor line, so the square root of
+ * the height is linear in the station and its line meets 0 at the toe x0,
+ * with a standard error; the floor line is fitted to the points before the
+ * departure.  When those points do not pin the toe to TOE_PINNED_M and the
+ * fitted circle follows the curve to within TA_PROFILE_CIRCULAR_SIGMAS times
+ * the noise (or 2 mm), O is the circle's toe, which rests on every point of
+ * the fillet.  Failing both, the curve's own turn: the tangent's angle from
+ * the floor line grows like kappa s from the toe, so with t1, t2 the first
+ * parameters where it reaches TOE_ANGLE and 2 TOE_ANGLE, the toe is
+ * t1 - (t2 - t1).  The band of O (the candidates with their uncertainties)
+ * is the tolerance of the swept shape's entry_point parameter.
  */
 #include <math.h>
 #include <stdbool.h>
@@ -64,10 +84,24 @@ struct ta_profile {
     double *t;         /* chord-length parameter at each point */
     double *gy, *gz;   /* spline values at the knots */
     double *my, *mz;   /* spline second derivatives at the knots (0 at both ends) */
-    double noise_m, lambda;
+    double noise_m;    /* survey noise per coordinate: scatter and rounding together */
+    double scatter_m;  /* the part the points show (sagitta differences) */
+    double rounding_m; /* rounding step of the written coordinates (0: none found) */
+    double lambda;     /* the smoothing used: the larger of the two below */
+    double lambda_reinsch, lambda_curvature;
+    double smoothing_length_m; /* (lambda_curvature h)^(1/4): how far the smoothing the noise demands spreads the curve */
+    double entry_band_m; /* half-width of the band of O, in the curve parameter (chord length, m) */
+    double toe_curvature; /* 1/m: of the fillet just past its toe, from the points (or the fitted circle) */
     ta_profile_fit fit;
     ta_section_curve curve;
 };
+
+/* sqrt(a^2 + b^2): metres, far from overflow; libm's hypot costs several
+ * times more in the loops over every point. */
+static inline double len2(double a, double b)
+{
+    return sqrt(a * a + b * b);
+}
 
 /* ---------------------------------------------------------------- checks */
 
@@ -83,17 +117,24 @@ static void report(ta_profile_report_fn fn, void *ctx, size_t index, const char 
 }
 
 static double estimate_noise(const double *y, const double *z, size_t n, double *work);
+static double estimate_noise_spacing(const double *y, const double *z, size_t n, double *work, double *spacing);
 
 /* The doubling-back tolerance: TA_PROFILE_NOISE_TOL_M, or 8 times the noise
  * the points show when that is larger (a jittery survey of a vertical wall
  * spans about 6 sigma over a few hundred points; 8 sigma is rarely exceeded
- * by noise, while a real zig-zag or loop is centimetres). */
+ * by noise, while a real zig-zag or loop is centimetres).  On a scan dense
+ * next to its noise, W points lie within 8 sigma of each other along the
+ * curve, and the largest of W deviates grows like sqrt(2 ln W) sigma: the
+ * tolerance is then (4 + 2 sqrt(2 ln W)) sigma (10 sigma for W = 100). */
 static double back_tolerance(const double *y, const double *z, size_t n)
 {
     double *work = n >= 5 ? malloc(2 * n * sizeof *work) : NULL;
     double tol = TA_PROFILE_NOISE_TOL_M;
     if (work) {
-        tol = fmax(tol, TA_PROFILE_NOISE_SIGMAS * estimate_noise(y, z, n, work));
+        double h, sigma = estimate_noise_spacing(y, z, n, work, &h);
+        double w = h > 0.0 ? TA_PROFILE_NOISE_SIGMAS * sigma / h : 1.0;
+        double k = fmax(TA_PROFILE_NOISE_SIGMAS, w > 1.0 ? 4.0 + 2.0 * sqrt(2.0 * log(w)) : 0.0);
+        tol = fmax(tol, k * sigma);
         free(work);
     }
     return tol;
@@ -124,13 +165,10 @@ size_t ta_profile_check(const double *y, const double *z, size_t n, ta_profile_r
     bool y_back = false, z_back = false;
     size_t izmin = 0;
     for (size_t i = 1; i < n; i++) {
-        double d = hypot(y[i] - y[i - 1], z[i] - z[i - 1]);
+        double d = len2(y[i] - y[i - 1], z[i] - z[i - 1]);
         if (d > TA_PROFILE_MAX_SPACING_M) {
             report(fn, ctx, i, "point %zu is %.4g m from point %zu: points must be at most %g m apart", i, d, i - 1,
                    TA_PROFILE_MAX_SPACING_M);
-            problems++;
-        } else if (d < TA_PROFILE_MIN_SPACING_M) {
-            report(fn, ctx, i, "point %zu repeats point %zu", i, i - 1);
             problems++;
         }
         /* one report per excursion, at its first point, not one per point of it */
@@ -291,22 +329,66 @@ static int cmp_double(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-static double estimate_noise(const double *y, const double *z, size_t n, double *work)
+/* The estimate on the points i, i + k, i + 2k, ... (every offset), whose
+ * sagittas are taken on chords 2k points long; *chord: their median length. */
+static double noise_at_stride(const double *y, const double *z, size_t n, size_t k, double *work, double *chord)
 {
+    double *s = work, *d = work + n;
+    size_t m = 0;
+    for (size_t i = k; i + k < n; i++) {
+        double cy = y[i + k] - y[i - k], cz = z[i + k] - z[i - k];
+        double py = y[i] - y[i - k], pz = z[i] - z[i - k];
+        double c = len2(cy, cz);
+        s[i] = c > 0.0 ? (cy * pz - cz * py) / c : 0.0;
+        d[m++] = c;
+    }
+    *chord = 0.0;
+    if (m == 0)
+        return 0.0;
+    qsort(d, m, sizeof *d, cmp_double);
+    *chord = d[m / 2];
+    m = 0;
+    for (size_t i = k; i + 2 * k < n; i++)
+        d[m++] = fabs(s[i] - s[i + k]);
+    if (m == 0)
+        return 0.0;
+    qsort(d, m, sizeof *d, cmp_double);
+    double med = m % 2 ? d[m / 2] : 0.5 * (d[m / 2 - 1] + d[m / 2]);
+    return med / 0.6745 / sqrt(5.0);
+}
+
+/* The sagitta of a point is a linear function of the noise only while its
+ * chord is long next to the noise; on a dense noisy scan (points 0.16 mm
+ * apart, 2 mm of noise) the chord itself is noise and the estimate falls to
+ * about half.  So the stride doubles while the median chord is shorter than
+ * NOISE_CHORD_SIGMAS times the estimate, up to chords of NOISE_CHORD_MAX_M
+ * (beyond which the fillet's own curvature would enter). */
+#define NOISE_CHORD_SIGMAS 10.0
+#define NOISE_CHORD_MAX_M 0.02
+
+static double estimate_noise_spacing(const double *y, const double *z, size_t n, double *work, double *spacing)
+{
+    *spacing = 0.0;
     if (n < 5)
         return 0.0;
-    double *s = work, *d = work + n;
-    for (size_t i = 1; i + 1 < n; i++) {
-        double cy = y[i + 1] - y[i - 1], cz = z[i + 1] - z[i - 1];
-        double py = y[i] - y[i - 1], pz = z[i] - z[i - 1];
-        s[i] = (cy * pz - cz * py) / hypot(cy, cz);
+    size_t k = 1;
+    double chord, sigma = noise_at_stride(y, z, n, 1, work, &chord);
+    for (size_t k2 = 2; 4 * k2 < n && chord < NOISE_CHORD_SIGMAS * sigma; k2 *= 2) {
+        double c2, s2 = noise_at_stride(y, z, n, k2, work, &c2);
+        if (c2 > NOISE_CHORD_MAX_M)
+            break;
+        sigma = s2;
+        chord = c2;
+        k = k2;
     }
-    size_t k = 0;
-    for (size_t i = 1; i + 2 < n; i++)
-        d[k++] = fabs(s[i] - s[i + 1]);
-    qsort(d, k, sizeof *d, cmp_double);
-    double med = k % 2 ? d[k / 2] : 0.5 * (d[k / 2 - 1] + d[k / 2]);
-    return med / 0.6745 / sqrt(5.0);
+    *spacing = chord / (double)(2 * k);
+    return sigma;
+}
+
+static double estimate_noise(const double *y, const double *z, size_t n, double *work)
+{
+    double spacing;
+    return estimate_noise_spacing(y, z, n, work, &spacing);
 }
 
 /* -------------------------------------------------------- the curve */
@@ -368,7 +450,7 @@ static double nearest_t(const ta_profile *p, double y0, double z0)
     size_t best = 0;
     double bd = HUGE_VAL;
     for (size_t i = 0; i < p->n; i++) {
-        double d = hypot(p->gy[i] - y0, p->gz[i] - z0);
+        double dy = p->gy[i] - y0, dz = p->gz[i] - z0, d = dy * dy + dz * dz;
         if (d < bd) {
             bd = d;
             best = i;
@@ -380,9 +462,9 @@ static double nearest_t(const ta_profile *p, double y0, double z0)
     for (int it = 0; it < 100 && b - a > 1e-13; it++) {
         double c = b - gr * (b - a), d = a + gr * (b - a);
         profile_curve_eval(p, c, yz);
-        double fc = hypot(yz[0] - y0, yz[3] - z0);
+        double fc = len2(yz[0] - y0, yz[3] - z0);
         profile_curve_eval(p, d, yz);
-        double fd = hypot(yz[0] - y0, yz[3] - z0);
+        double fd = len2(yz[0] - y0, yz[3] - z0);
         if (fc < fd)
             b = d;
         else
@@ -453,6 +535,133 @@ static void floor_before(const ta_profile *p, double t_O, double *floor_rad)
         *floor_rad = atan(((double)m * syz - sy * sz) / den);
 }
 
+/* The toe measured on the points (issue 20).  Heights h and stations x of
+ * the points on the floor line (least squares on the points before t_floor,
+ * else the fitted one); the departure is the first point of a run of three
+ * higher than delta = max(4 sigma, 2 um) above the floor.  Near its toe a
+ * fillet rises like h = kappa (x - x0)^2 / 2 whatever its shape, so sqrt(h)
+ * is linear in x and the line through the first points past the departure
+ * (h up to max(8 delta, r / 4), at least three points) meets 0 at the toe
+ * x0.  *t_toe: the curve parameter there; *half: its uncertainty along the
+ * floor, twice the intercept's standard error, at least a quarter of the
+ * spacing there and TOE_MIN_BAND_M.  Returns 0 when the points show no
+ * departure or too few points past it. */
+#define TOE_MIN_BAND_M 0.0005
+#define TOE_PINNED_M 0.002
+/* sqrt(h (1 - h / 2r)) = s / sqrt(2 r) exactly on a circle of radius r
+ * (s along the floor from its toe), and sqrt(h) to first order on any curve. */
+static double toe_q(double h, double r)
+{
+    return sqrt(h * fmax(0.0, 1.0 - h / (2.0 * r)));
+}
+
+static int toe_on_points(const ta_profile *p, double *floor_rad, double t_floor, double *t_toe, double *half,
+                         double *kappa)
+{
+    /* the floor line: least squares (z on y) on the points before the
+     * departure, found again with each new line (it starts from the points
+     * before t_floor, and the fitted floor line when there are too few) */
+    size_t end = 0;
+    while (end < p->n && p->t[end] <= t_floor)
+        end++;
+    double fr = *floor_rad, cf = cos(fr), sf = sin(fr);
+    double off = -sf * p->fit.wall_y_m + cf * p->fit.floor_z_m;
+    const double delta = fmax(4.0 * p->noise_m, 2e-6);
+    size_t dep = p->n;
+    for (int it = 0; it < 12; it++) {
+        if (end >= 3) {
+            double sy = 0, sz = 0, syy = 0, syz = 0, m = (double)end;
+            for (size_t i = 0; i < end; i++) {
+                sy += p->y[i];
+                sz += p->z[i];
+                syy += p->y[i] * p->y[i];
+                syz += p->y[i] * p->z[i];
+            }
+            double den = m * syy - sy * sy;
+            if (den > 0.0) {
+                double slope = (m * syz - sy * sz) / den, icpt = (sz - slope * sy) / m;
+                fr = atan(slope);
+                cf = cos(fr);
+                sf = sin(fr);
+                off = icpt * cf; /* the normal offset of z = icpt + slope y */
+            }
+        }
+        size_t d = p->n;
+        for (size_t i = 1; i + 2 < p->n; i++) {
+            int run = 1;
+            for (size_t j = i; j < i + 3; j++)
+                run &= -sf * p->y[j] + cf * p->z[j] - off > delta;
+            if (run) {
+                d = i;
+                break;
+            }
+        }
+        if (d >= p->n)
+            return 0;
+        if (d < 3 && end > 3) {
+            /* the line leans on points of the fillet: the floor points
+             * themselves rise above it; fit it to the first half of them */
+            end = end / 2 > 3 ? end / 2 : 3;
+            dep = p->n;
+            continue;
+        }
+        if (d == dep)
+            break;
+        dep = d;
+        end = dep;
+    }
+    if (dep < 3 || !(fabs(fr) < 0.6))
+        return 0;
+    *floor_rad = fr;
+    /* the line through q = toe_q(h, r_loc) over h up to hmax, three times:
+     * r_loc starts as the fitted radius and becomes the local radius of
+     * curvature at the toe the line implies (q = sqrt(kappa / 2) (x - x0)),
+     * and the points used stay where h <= max(8 delta, r_loc / 8), the
+     * near-parabolic part (a flat ellipse's toe curves far less than its
+     * fitted circle) */
+    double r_loc = p->fit.fillet_radius_m, x0 = 0.0, se = 0.0;
+    for (int pass = 0; pass < 3; pass++) {
+        const double hmax = fmax(8.0 * delta, fmin(r_loc, p->fit.fillet_radius_m) / 32.0);
+        double sx = 0, sq = 0, sxx = 0, sxq = 0, sqq = 0;
+        size_t k = 0;
+        for (size_t j = dep; j < p->n; j++) {
+            double h = -sf * p->y[j] + cf * p->z[j] - off;
+            if (h > hmax && k >= 3)
+                break;
+            if (!(h > 0.0))
+                continue;
+            double x = cf * p->y[j] + sf * p->z[j], q = toe_q(h, r_loc);
+            sx += x;
+            sq += q;
+            sxx += x * x;
+            sxq += x * q;
+            sqq += q * q;
+            k++;
+        }
+        if (k < 3)
+            return 0;
+        double kk = (double)k, den = kk * sxx - sx * sx;
+        if (!(den > 0.0))
+            return 0;
+        double c1 = (kk * sxq - sx * sq) / den, c0 = (sq - c1 * sx) / kk;
+        if (!(c1 > 0.0))
+            return 0;
+        x0 = -c0 / c1;
+        /* the intercept's standard error by the delta method, from the line's residual scatter */
+        double rss = fmax(sqq - c0 * sq - c1 * sxq, 0.0);
+        double s2 = k > 2 ? rss / (kk - 2.0) : 0.0, xm = sx / kk;
+        se = sqrt(s2 * (1.0 / kk + (x0 - xm) * (x0 - xm) / (sxx - kk * xm * xm))) / c1;
+        r_loc = fmax(1.0 / (2.0 * c1 * c1), 1e-4);
+    }
+    *kappa = 1.0 / r_loc;
+    double spacing = len2(p->y[dep] - p->y[dep - 1], p->z[dep] - p->z[dep - 1]);
+    *half = fmax(fmax(2.0 * se, 0.25 * spacing), TOE_MIN_BAND_M);
+    /* the curve point over x0 on the floor line */
+    double y0 = cf * x0 - sf * off, z0 = sf * x0 + cf * off;
+    *t_toe = nearest_t(p, y0, z0);
+    return isfinite(*t_toe) && isfinite(*half);
+}
+
 /* Largest distance of the curve from the fitted circle between the fitted
  * toe and top (their nearest curve points), over the radius. */
 static double non_circularity(const ta_profile *p)
@@ -464,9 +673,68 @@ static double non_circularity(const ta_profile *p)
     for (int i = 0; i <= N; i++) {
         double t = t0 + (t1 - t0) * i / N;
         profile_curve_eval(p, t, yz);
-        worst = fmax(worst, fabs(hypot(yz[0] - f->centre_y_m, yz[3] - f->centre_z_m) - f->fillet_radius_m));
+        worst = fmax(worst, fabs(len2(yz[0] - f->centre_y_m, yz[3] - f->centre_z_m) - f->fillet_radius_m));
     }
     return worst / f->fillet_radius_m;
+}
+
+/* What a profile must show to be a fillet the runner can meet (issue 17):
+ * a fillet of at least TA_PROFILE_MIN_RADIUS_M (a square corner below it:
+ * the particle model means nothing there, doc/physics.md section 7), a floor
+ * before the entry point O, and a turn up from that floor.  A straight
+ * sloped line, a pure wall and a square corner fail, each with its reason. */
+static ta_status check_shape(const ta_profile *p, double floor_rad, char *msg, size_t msg_len)
+{
+    size_t m = 0;
+    while (m < p->n && p->t[m] < p->curve.t_origin)
+        m++;
+    double floor_len = m > 0 ? len2(p->y[m - 1] - p->y[0], p->z[m - 1] - p->z[0]) : 0.0;
+    if (m < TA_PROFILE_MIN_FLOOR_POINTS || floor_len < TA_PROFILE_MIN_FLOOR_M)
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "no floor before the fillet: %zu points over %.3g m before the entry point O (%.4f, %.4f) m, "
+                       "and a profile must start with at least %d points over %g m of floor", m, floor_len,
+                       ta_profile_entry_y(p), ta_profile_entry_z(p), TA_PROFILE_MIN_FLOOR_POINTS,
+                       TA_PROFILE_MIN_FLOOR_M);
+    const double r = p->fit.fillet_radius_m;
+    if (!(r >= TA_PROFILE_MIN_RADIUS_M))
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "the fitted fillet radius is %.2g m, below the %g m a fillet needs: the points show a "
+                       "square corner (give the section fillet_radius: 0) or too little of the fillet",
+                       r, TA_PROFILE_MIN_RADIUS_M);
+    double turn = 0.0, yz[6];
+    enum { N = 2000 };
+    for (int i = 0; i <= N; i++) {
+        double t = p->curve.t_origin + (p->curve.t_end - p->curve.t_origin) * i / N;
+        profile_curve_eval(p, t, yz);
+        turn = fmax(turn, atan2(yz[4], yz[1]) - floor_rad);
+    }
+    if (!(turn >= TA_PROFILE_MIN_TURN_RAD))
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "the profile turns up from its floor by only %.1f deg (at least %.0f deg needed): a fillet "
+                       "rises from the floor towards the wall, and a straight sloped line is not one",
+                       turn * 57.29577951308232, TA_PROFILE_MIN_TURN_RAD * 57.29577951308232);
+    if (p->smoothing_length_m > TA_PROFILE_MAX_SMOOTHING * r)
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "the survey is too noisy for its spacing to resolve a fillet of radius %.3f m: noise %.2g m "
+                       "(rounding step %.2g m) on points %.3g m apart needs smoothing over %.2g m, more than %.2g r; "
+                       "survey more densely or more precisely", r, p->noise_m, p->rounding_m,
+                       p->t[p->n - 1] / (double)(p->n - 1), p->smoothing_length_m, TA_PROFILE_MAX_SMOOTHING);
+    size_t on_arc = 0;
+    for (size_t i = 0; i < p->n; i++) {
+        double d = len2(p->y[i] - p->fit.centre_y_m, p->z[i] - p->fit.centre_z_m);
+        /* inside the fitted arc's angle: between the rays to its toe and its top */
+        double ay = p->fit.toe_y_m - p->fit.centre_y_m, az = p->fit.toe_z_m - p->fit.centre_z_m;
+        double by = p->fit.top_y_m - p->fit.centre_y_m, bz = p->fit.top_z_m - p->fit.centre_z_m;
+        double qy = p->y[i] - p->fit.centre_y_m, qz = p->z[i] - p->fit.centre_z_m;
+        int inside = (ay * qz - az * qy) * (ay * bz - az * by) >= 0.0 && (qy * bz - qz * by) * (ay * bz - az * by) >= 0.0;
+        on_arc += inside && d < 2.0 * r;
+    }
+    if (on_arc < TA_PROFILE_MIN_FILLET_POINTS)
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "too sparse: %zu points on the fitted fillet (radius %.3f m, %.3g m of arc), at least %d "
+                       "needed; survey the fillet more densely", on_arc, r, r * 1.5707963267948966,
+                       TA_PROFILE_MIN_FILLET_POINTS);
+    return TA_OK;
 }
 
 /* -------------------------------------------------------------- public */
@@ -486,6 +754,108 @@ static void keep_first(size_t index, const char *message, void *ctx)
     fp->first = 0;
 }
 
+/* The rounding step of the written coordinates: the largest d of
+ * 5, 2, 1 x 10^-k m (1 cm down to 1 nm) of which every coordinate is a
+ * whole multiple; 0 when none is (points computed, not written). */
+static double rounding_step(const double *y, const double *z, size_t n)
+{
+    static const double mant[] = {5.0, 2.0, 1.0};
+    for (int e = 2; e <= 9; e++)
+        for (int k = 0; k < 3; k++) {
+            double d = mant[k] * pow(10.0, -e);
+            size_t i = 0;
+            for (; i < n; i++) {
+                double a = y[i] / d, b = z[i] / d;
+                if (fabs(a - nearbyint(a)) > 1e-6 * fmax(1.0, fabs(a)) ||
+                    fabs(b - nearbyint(b)) > 1e-6 * fmax(1.0, fabs(b)))
+                    break;
+            }
+            if (i == n)
+                return d;
+        }
+    return 0.0;
+}
+
+/* Deterministic N(0, 1) deviates (splitmix64 and Box-Muller) for measuring
+ * how the smoother passes noise into curvature. */
+static double unit_noise(unsigned long long *state)
+{
+    double u[2];
+    for (int k = 0; k < 2; k++) {
+        unsigned long long x = (*state += 0x9E3779B97F4A7C15ULL);
+        x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+        x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+        x ^= x >> 31;
+        u[k] = ((double)(x >> 11) + 0.5) / 9007199254740992.0;
+    }
+    return sqrt(-2.0 * log(u[0])) * cos(6.283185307179586 * u[1]);
+}
+
+/* RMS second derivative the smoother at lambda makes of unit white noise
+ * (e: n deviates; g, gamma: scratch). */
+static double curvature_gain(spline_sys *sys, double lambda, const double *e, double *g, double *gamma)
+{
+    smooth(sys, lambda, e, g, gamma);
+    double s = 0.0;
+    for (size_t j = 0; j < sys->m; j++)
+        s += gamma[j] * gamma[j];
+    return sqrt(s / (double)sys->m);
+}
+
+/* lambda by Reinsch's criterion (see the top) for noise sigma. */
+static double reinsch_lambda(spline_sys *sys, const ta_profile *p, double sigma, double *g, double *gamma)
+{
+    const size_t n = p->n;
+    double target = ((double)n - sqrt(2.0 * (double)n)) * sigma * sigma;
+    if (!(target > 0.0))
+        return 0.0;
+    /* RSS grows with lambda: bracket the target on a log scale, then bisect */
+    double h = sys->t[n - 1] / (double)(n - 1);
+    double lo = 0.0, hi = h * h * h;
+    int it = 0;
+    while (smooth(sys, hi, p->y, g, gamma) + smooth(sys, hi, p->z, g, gamma) < target && it++ < 60)
+        hi *= 10.0;
+    /* to 0.1 %: the smoothing's effect is a power 1/4 of lambda */
+    for (int k = 0; k < 100; k++) {
+        double mid = lo > 0.0 ? sqrt(lo * hi) : 0.5 * hi;
+        if (lo > 0.0 && hi / lo < 1.0 + 1e-3)
+            break;
+        double r = smooth(sys, mid, p->y, g, gamma) + smooth(sys, mid, p->z, g, gamma);
+        if (r < target)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return lo > 0.0 ? sqrt(lo * hi) : 0.5 * hi;
+}
+
+/* The least lambda at which noise sigma makes curvature noise (RMS) of at
+ * most kappa_max: the smoothing floor (see the top). */
+static double curvature_lambda(spline_sys *sys, double sigma, double kappa_max, const double *e, double *g,
+                               double *gamma)
+{
+    if (!(sigma > 0.0))
+        return 0.0;
+    const size_t n = sys->n;
+    double h = sys->t[n - 1] / (double)(n - 1);
+    double lo = 0.0, hi = h * h * h;
+    int it = 0;
+    while (sigma * curvature_gain(sys, hi, e, g, gamma) > kappa_max && it++ < 80)
+        hi *= 10.0;
+    if (hi == h * h * h && sigma * curvature_gain(sys, 0.0, e, g, gamma) <= kappa_max)
+        return 0.0;
+    for (int k = 0; k < 80; k++) {
+        double mid = lo > 0.0 ? sqrt(lo * hi) : 0.5 * hi;
+        if (lo > 0.0 && hi / lo < 1.0 + 1e-3)
+            break;
+        if (sigma * curvature_gain(sys, mid, e, g, gamma) > kappa_max)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return hi;
+}
+
 ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_profile **out, char *msg,
                             size_t msg_len)
 {
@@ -494,12 +864,11 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
     if (ta_profile_check(y_m, z_m, n, keep_first, &fp) != 0)
         return TA_ERR_INPUT;
     ta_profile *p = calloc(1, sizeof *p);
-    double *mem = p ? calloc(9 * n, sizeof *mem) : NULL;
+    double *mem = p ? calloc(10 * n, sizeof *mem) : NULL;
     if (!mem) {
         free(p);
         return ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory for a profile of %zu points", n);
     }
-    p->n = n;
     p->y = mem;
     p->z = mem + n;
     p->t = mem + 2 * n;
@@ -507,12 +876,30 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
     p->gz = mem + 4 * n;
     p->my = mem + 5 * n;
     p->mz = mem + 6 * n;
-    double *work = mem + 7 * n; /* 2 n */
-    memcpy(p->y, y_m, n * sizeof *y_m);
-    memcpy(p->z, z_m, n * sizeof *z_m);
+    double *work = mem + 7 * n; /* 3 n */
+    /* A point on top of the one before it (closer than TA_PROFILE_MIN_SPACING_M)
+     * adds nothing to the curve and would make a zero knot interval: a dense
+     * scan written rounded repeats points where the noise does not move them
+     * by a rounding step.  The repeat is left out. */
+    size_t kept = 0;
+    for (size_t i = 0; i < n; i++) {
+        if (kept > 0 && len2(y_m[i] - p->y[kept - 1], z_m[i] - p->z[kept - 1]) < TA_PROFILE_MIN_SPACING_M)
+            continue;
+        p->y[kept] = y_m[i];
+        p->z[kept] = z_m[i];
+        kept++;
+    }
+    if (kept < TA_PROFILE_MIN_POINTS) {
+        ta_profile_free(p);
+        return ta_fail(msg, msg_len, TA_ERR_INPUT, "a profile needs at least %d distinct points (got %zu)",
+                       TA_PROFILE_MIN_POINTS, kept);
+    }
+    p->n = n = kept;
+    y_m = p->y;
+    z_m = p->z;
     p->t[0] = 0.0;
     for (size_t i = 1; i < n; i++)
-        p->t[i] = p->t[i - 1] + hypot(y_m[i] - y_m[i - 1], z_m[i] - z_m[i - 1]);
+        p->t[i] = p->t[i - 1] + len2(y_m[i] - y_m[i - 1], z_m[i] - z_m[i - 1]);
 
     ta_status st = ta_profile_fit_points(y_m, z_m, n, &p->fit, msg, msg_len);
     if (st != TA_OK) {
@@ -520,39 +907,47 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
         return st;
     }
 
-    p->noise_m = estimate_noise(y_m, z_m, n, work);
-    spline_sys sys;
-    if (sys_init(&sys, p->t, n) != 0) {
-        ta_profile_free(p);
-        return ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory for a profile of %zu points", n);
-    }
-    double target = ((double)n - sqrt(2.0 * (double)n)) * p->noise_m * p->noise_m;
+    /* the noise: what the points show, and the rounding of their coordinates */
+    p->scatter_m = estimate_noise(y_m, z_m, n, work);
+    p->rounding_m = rounding_step(y_m, z_m, n);
+    p->noise_m = sqrt(p->scatter_m * p->scatter_m + p->rounding_m * p->rounding_m / 12.0);
+    double *e = work, *g = work + n, *gamma = work + 2 * n;
+    unsigned long long seed = 0x5eedULL;
+    for (size_t i = 0; i < n; i++)
+        e[i] = unit_noise(&seed);
+    const double kappa_max = TA_PROFILE_CURVATURE_NOISE / p->fit.fillet_radius_m;
     double lambda = 0.0;
-    if (target > 0.0) {
-        /* RSS grows with lambda: bracket the target on a log scale, then bisect */
-        double h = p->t[n - 1] / (double)(n - 1);
-        double lo = 0.0, hi = h * h * h;
-        int it = 0;
-        while (smooth(&sys, hi, y_m, p->gy, p->my + 1) + smooth(&sys, hi, z_m, p->gz, p->mz + 1) < target &&
-               it++ < 60)
-            hi *= 10.0;
-        for (int k = 0; k < 100; k++) {
-            double mid = lo > 0.0 ? sqrt(lo * hi) : 0.5 * hi;
-            if (k > 60 && lo > 0.0 && hi / lo < 1.0 + 1e-9)
-                break;
-            double r = smooth(&sys, mid, y_m, p->gy, p->my + 1) + smooth(&sys, mid, z_m, p->gz, p->mz + 1);
-            if (r < target)
-                lo = mid;
-            else
-                hi = mid;
+    for (int pass = 0; pass < 2; pass++) {
+        spline_sys sys;
+        if (sys_init(&sys, p->t, n) != 0) {
+            ta_profile_free(p);
+            return ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory for a profile of %zu points", n);
         }
-        lambda = lo > 0.0 ? sqrt(lo * hi) : 0.5 * hi;
+        p->lambda_reinsch = reinsch_lambda(&sys, p, p->noise_m, g, gamma);
+        p->lambda_curvature = curvature_lambda(&sys, p->noise_m, kappa_max, e, g, gamma);
+        lambda = fmax(p->lambda_reinsch, p->lambda_curvature);
+        smooth(&sys, lambda, y_m, p->gy, p->my + 1);
+        smooth(&sys, lambda, z_m, p->gz, p->mz + 1);
+        sys_free(&sys);
+        if (pass == 1 || lambda == 0.0)
+            break;
+        /* Parameter correction: the chord length of noisy points counts the
+         * noise along the curve too (on a dense scan many times the arc
+         * length); once smoothed, the chord length of the smoothed points
+         * is the arc length, and the spline is fitted again on it. */
+        double mean = 0.0;
+        for (size_t i = 1; i < n; i++)
+            mean += len2(p->gy[i] - p->gy[i - 1], p->gz[i] - p->gz[i - 1]);
+        mean /= (double)(n - 1);
+        for (size_t i = 1; i < n; i++)
+            p->t[i] = p->t[i - 1] + fmax(len2(p->gy[i] - p->gy[i - 1], p->gz[i] - p->gz[i - 1]), 1e-3 * mean);
     }
     p->lambda = lambda;
-    smooth(&sys, lambda, y_m, p->gy, p->my + 1);
-    smooth(&sys, lambda, z_m, p->gz, p->mz + 1);
     p->my[0] = p->my[n - 1] = p->mz[0] = p->mz[n - 1] = 0.0;
-    sys_free(&sys);
+    /* the reach of the smoothing the noise demands (the curvature floor):
+     * a smoothing spline is a kernel smoother of bandwidth (lambda h)^(1/4)
+     * for points h apart (Silverman 1984) */
+    p->smoothing_length_m = pow(p->lambda_curvature * p->t[n - 1] / (double)(n - 1), 0.25);
 
     p->curve.eval = profile_curve_eval;
     p->curve.ctx = p;
@@ -573,9 +968,52 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
      * Whistler survey, 1 mm noise, the turn puts O 1.5 cm early). */
     p->fit.non_circularity = non_circularity(p);
     double deviation = p->fit.non_circularity * p->fit.fillet_radius_m;
-    if (deviation <= fmax(TA_PROFILE_CIRCULAR_SIGMAS * p->noise_m, TA_PROFILE_CIRCULAR_MIN_M))
-        t_O = nearest_t(p, p->fit.toe_y_m, p->fit.toe_z_m);
+    /* The entry point O and its band (issue 20).  Candidates: the toe
+     * measured on the points (toe_on_points), the fitted circle's toe when
+     * the circle follows the curve to within 3 sigma, and the curve's own
+     * turn when neither is available.  The band is every candidate with its
+     * uncertainty; O is its middle, and the tolerance box moves O over it
+     * (entry_point), so the verdict covers wherever the toe could be. */
+    double lo, hi, t_pts = t_O, half_pts = 0.0, t_nominal, kappa_pts = 0.0;
+    int have = toe_on_points(p, &floor_rad, t_O - 0.25 * turn_len, &t_pts, &half_pts, &kappa_pts);
+    int circular = deviation <= fmax(TA_PROFILE_CIRCULAR_SIGMAS * p->noise_m, TA_PROFILE_CIRCULAR_MIN_M);
+    /* the circle's toe rests on every point of the fillet: its uncertainty
+     * is the radius's standard error (the toe moves with r) */
+    double half_c = fmax(2.0 * p->fit.fillet_radius_stderr_m, TOE_MIN_BAND_M);
+    if (have && (half_pts <= TOE_PINNED_M || !circular)) {
+        /* the points pin the toe (the circle's toe, 13 mm up a 0.1 x 0.08 m
+         * quarter ellipse, adds nothing but its error), or the circle does
+         * not stand for the fillet */
+        lo = t_pts - half_pts;
+        hi = t_pts + half_pts;
+        t_nominal = t_pts;
+        p->toe_curvature = kappa_pts;
+    } else if (circular) {
+        t_nominal = nearest_t(p, p->fit.toe_y_m, p->fit.toe_z_m);
+        lo = t_nominal - half_c;
+        hi = t_nominal + half_c;
+        /* a noisy survey's own toe widens the band while it says something
+         * (its band within a tenth of the radius) */
+        if (have && half_pts <= 0.1 * p->fit.fillet_radius_m) {
+            lo = fmin(lo, t_pts - half_pts);
+            hi = fmax(hi, t_pts + half_pts);
+        }
+        p->toe_curvature = 1.0 / p->fit.fillet_radius_m;
+    } else {
+        /* neither: the curve's own turn, a quarter of its turning length either way */
+        t_nominal = t_O;
+        lo = t_O - fmax(half_c, 0.25 * turn_len);
+        hi = t_O + fmax(half_c, 0.25 * turn_len);
+        p->toe_curvature = 1.0 / p->fit.fillet_radius_m;
+    }
+    /* O: the circle's toe when it stands for the fillet (it rests on every
+     * point of it; the toe on the points is the noisier estimate), else the
+     * toe on the points; the band, symmetric about O, covers every candidate */
+    t_O = fmax(t_nominal, p->t[0]);
+    p->entry_band_m = fmax(fmax(t_O - lo, hi - t_O), 0.0);
+    p->entry_band_m = fmin(p->entry_band_m, t_O - p->t[0]);
     p->curve.t_origin = t_O;
+    p->curve.entry_band_m = p->entry_band_m;
     p->curve.t_end = p->t[n - 1];
     p->curve.corner_y_m = p->fit.wall_y_m;
     p->curve.corner_z_m = p->fit.floor_z_m;
@@ -583,6 +1021,11 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
     p->curve.floor_dir[0] = cos(floor_rad);
     p->curve.floor_dir[1] = sin(floor_rad);
     p->curve.t_top = ta_section_curve_find_top(&p->curve);
+    st = check_shape(p, floor_rad, msg, msg_len);
+    if (st != TA_OK) {
+        ta_profile_free(p);
+        return st;
+    }
     *out = p;
     return TA_OK;
 }
@@ -596,9 +1039,38 @@ void ta_profile_free(ta_profile *p)
 }
 
 const ta_profile_fit *ta_profile_get_fit(const ta_profile *p) { return &p->fit; }
+
+double ta_profile_entry_y(const ta_profile *p)
+{
+    double yz[6];
+    profile_curve_eval(p, p->curve.t_origin, yz);
+    return yz[0];
+}
+
+double ta_profile_entry_band_m(const ta_profile *p) { return p->entry_band_m; }
+double ta_profile_toe_curvature(const ta_profile *p) { return p->toe_curvature; }
+
+double ta_profile_first_contact_N(const ta_profile *p, double speed_mps, double angle_rad, double mass_kg,
+                                  double gravity_mps2)
+{
+    const double w = speed_mps * sin(angle_rad);
+    return mass_kg * (w * w * p->toe_curvature + gravity_mps2 * p->curve.floor_dir[0]);
+}
+
+double ta_profile_entry_station_m(const ta_profile *p) { return p->curve.t_origin - p->t[0]; }
+
+double ta_profile_entry_z(const ta_profile *p)
+{
+    double yz[6];
+    profile_curve_eval(p, p->curve.t_origin, yz);
+    return yz[3];
+}
 const ta_section_curve *ta_profile_curve(const ta_profile *p) { return &p->curve; }
 double ta_profile_noise_m(const ta_profile *p) { return p->noise_m; }
+double ta_profile_scatter_m(const ta_profile *p) { return p->scatter_m; }
+double ta_profile_rounding_m(const ta_profile *p) { return p->rounding_m; }
 double ta_profile_smoothing(const ta_profile *p) { return p->lambda; }
+double ta_profile_smoothing_length_m(const ta_profile *p) { return p->smoothing_length_m; }
 size_t ta_profile_n_points(const ta_profile *p) { return p->n; }
 
 void ta_profile_point(const ta_profile *p, size_t i, double *y_m, double *z_m)
@@ -614,5 +1086,6 @@ int ta_profile_surface(const ta_profile *p, double turn_radius_m, double slope_r
     params[TA_SW_TURN_RADIUS] = turn_radius_m;
     params[TA_SW_FILLET_RADIUS] = p->fit.fillet_radius_m;
     params[TA_SW_SLOPE] = slope_rad;
+    params[TA_SW_ENTRY_POINT] = 0.0;
     return ta_surface_build(&ta_shape_swept, &p->curve, params, s, msg, msg_len);
 }
