@@ -39,6 +39,8 @@
 #define TA_RIDE_MIN_CORNER_RADIUS_M 0.02 /* physics.md section 10: the surface needs a tangent everywhere */
 #define TA_RIDE_BANK_MIN_RADIUS_M 0.5    /* a corner at least this large is a bank (below: a fillet) */
 #define TA_RIDE_MAX_CORNER_RADIUS_M 10.0 /* loader limit */
+#define TA_RIDE_MIN_FLOOR_WIDTH_M 0.2    /* a judgement: no sled is narrower; the ride re-arms a side 5 cm onto
+                                            the floor, and resolves a toe only on a floor of some width */
 #define TA_RIDE_AIRBORNE_G 0.02          /* airborne below N = -0.02 m g (ride.c says why: a wall carries N = 0) */
 
 typedef enum { TA_SIDE_LEFT = 0, TA_SIDE_RIGHT = 1 } ta_side;
@@ -58,7 +60,7 @@ typedef struct {
 } ta_ride_cross_section;
 
 typedef struct {
-    double floor_width_m;       /* > 0: flat floor between the toes */
+    double floor_width_m;       /* >= TA_RIDE_MIN_FLOOR_WIDTH_M: flat floor between the toes */
     ta_ride_cross_section *sections;
     size_t n_sections;          /* >= 1 */
 } ta_ride_surface;
@@ -67,6 +69,20 @@ typedef struct {
  * stations, constant outside them); radii not yet clamped to the minimum. */
 void ta_ride_surface_at(const ta_ride_surface *surf, double station_m, ta_ride_wall out[2]);
 
+/* A curve too tight for its cross-section: the surface folds over itself on
+ * the curve's inside (the inside wall's face, floor_width / 2 + the corner
+ * radius from the centreline, at least R cos(theta) away). */
+typedef struct {
+    size_t curve;               /* index in the centreline's curves */
+    ta_side side;               /* the curve's inside */
+    double reach_m;             /* the inside wall's offset from the centreline (its largest over the curve) */
+    double limit_m;             /* R cos(theta), theta the curve's steepest grade */
+} ta_ride_fold;
+
+/* True (and *out) for the first curve where the surface folds; the loader
+ * refuses such a track, and ta_ride_run too. */
+bool ta_ride_surface_folds(const ta_centreline *c, const ta_ride_surface *surf, ta_ride_fold *out);
+
 /* ---- one ride ---------------------------------------------------------------------- */
 
 typedef enum {
@@ -74,7 +90,8 @@ typedef enum {
     TA_RIDE_END_CONTACT,        /* stopped at the first contact (ta_ride_start.stop_at_contact) */
     TA_RIDE_END_OVERTOPPED,     /* height above the floor exceeded the wall: left the track */
     TA_RIDE_END_AIRBORNE,       /* N fell below -TA_RIDE_AIRBORNE_G m g: the sled left the ice */
-    TA_RIDE_END_STOPPED,        /* speed fell below the stop speed */
+    TA_RIDE_END_STOPPED,        /* the along-track speed fell below 0.05 m/s (end_speed_mps: 0 at rest, else the
+                                   speed it still has across the track, from where it would slide back) */
     TA_RIDE_END_STATION         /* reached ta_ride_start.stop_station_m */
 } ta_ride_end_kind;
 const char *ta_ride_end_name(ta_ride_end_kind k); /* "finish", "contact", "overtopped", "airborne", "stopped",

@@ -493,8 +493,21 @@ static void part_results(const walk *w)
                  s->launch_vertical_speed_mps, s->time_to_zenith_s, s->distance_to_zenith_m);
         w_key_end(w, L);
         w_key(w, L, "normal force");
-        w_printf(w, "%.1f kN at first contact, %.1f kN at release", 1e-3 * s->normal_force_entry_N,
-                 1e-3 * s->normal_force_release_N);
+        if (f->section->profile) {
+            /* a measured profile: at first contact from the curvature of the
+             * points at the toe, which the smoothing spline rounds */
+            ta_sim_input d;
+            ta_sim_input_defaults(&d);
+            w_printf(w, "%.1f kN at first contact (the toe's curvature %.2f 1/m; the smoothed curve gives %.1f kN), "
+                        "%.1f kN at release",
+                     1e-3 * ta_profile_first_contact_N(f->section->profile, f->speed_mps, f->worst_angle_deg * M_PI / 180.0,
+                                                       d.mass_kg, d.gravity_mps2),
+                     ta_profile_toe_curvature(f->section->profile), 1e-3 * s->normal_force_entry_N,
+                     1e-3 * s->normal_force_release_N);
+        } else {
+            w_printf(w, "%.1f kN at first contact, %.1f kN at release", 1e-3 * s->normal_force_entry_N,
+                     1e-3 * s->normal_force_release_N);
+        }
         w_key_end(w, L);
     }
     w_key(w, L, "wall needed");
@@ -682,7 +695,7 @@ static void part_inputs(const walk *w)
     w_put(w, m->row.close);
 
     /* a measured cross-section: where it comes from and what the fit says */
-    char value[64], why[160];
+    char value[64], why[320];
     if (s->profile) {
         const ta_profile_fit *fit = ta_profile_get_fit(s->profile);
         w_put(w, m->row.open);
@@ -712,8 +725,17 @@ static void part_inputs(const walk *w)
                  "largest distance of the smooth curve from the fitted circle along the fillet, over r");
         snprintf(value, sizeof value, "%.4f m", fit->rms_residual_m);
         snprintf(why, sizeof why, "of the points from the fitted floor, circle and wall; survey noise estimated "
-                 "%.4f m (sets the smoothing)", ta_profile_noise_m(s->profile));
+                 "%.2g m (scatter %.2g m, rounding step %.2g m; sets the smoothing)", ta_profile_noise_m(s->profile),
+                 ta_profile_scatter_m(s->profile), ta_profile_rounding_m(s->profile));
         info_row(w, "RMS residual", value, why);
+        snprintf(value, sizeof value, "(%.4f, %.4f) m",
+                 fabs(ta_profile_entry_y(s->profile)) < 5e-5 ? 0.0 : ta_profile_entry_y(s->profile),
+                 fabs(ta_profile_entry_z(s->profile)) < 5e-5 ? 0.0 : ta_profile_entry_z(s->profile));
+        snprintf(why, sizeof why, "where the profile leaves the floor, station %.4f m along the curve, band %s%.4f m "
+                 "(a tolerance: the worst case moves O over it); the entry angle is the heading at O, from the "
+                 "along-track direction towards the wall", ta_profile_entry_station_m(s->profile), pm,
+                 ta_profile_entry_band_m(s->profile));
+        info_row(w, "entry point O (y, z)", value, why);
     }
 
     /* rows for information only: the verdict does not use them */

@@ -236,7 +236,7 @@ void speed_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r)
             if (sec->has_station && sec->station_m >= s->station_m - 0.5 * TEXT_INTERVAL_M &&
                 sec->station_m < s->station_m + 0.5 * TEXT_INTERVAL_M) {
                 fputs(sep, out);
-                ta_text_write(out, sec->id);   /* escaped for the terminal (ta_text.h) */
+                ta_text_write(out, sec->id); /* from the input: escaped for the terminal */
                 fprintf(out, "@%.0f", sec->station_m);
                 sep = " ";
             }

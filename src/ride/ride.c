@@ -100,6 +100,7 @@ struct ride_engine {
     rs_region reg;
     double g, mu, drag_k;      /* drag_k = rho C_d A / (2 m) */
     bool armed[2];
+    size_t n_left_banks;       /* of the ride's result: the left side's banks come first */
 };
 
 /* ------------------------------------------------------------------ mechanics */
@@ -354,9 +355,35 @@ ta_status ride_engine_create(const ta_centreline *c, const ta_ride_surface *surf
                              size_t msg_len)
 {
     *out = NULL;
-    if (!c || c->n_grade < 2 || !surf || surf->n_sections < 1 || !(surf->floor_width_m > 0.0))
-        return ta_fail(msg, msg_len, TA_ERR_INPUT, "the ride needs a centreline (2 grade points) and a surface "
-                                                   "(floor width > 0, at least one cross-section)");
+    if (!c || c->n_grade < 2 || !surf || surf->n_sections < 1 ||
+        !(surf->floor_width_m >= TA_RIDE_MIN_FLOOR_WIDTH_M && surf->floor_width_m <= 1e3))
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "the ride needs a centreline (2 grade points) and a surface (floor width within [%g, 1000] m, "
+                       "at least one cross-section)",
+                       TA_RIDE_MIN_FLOOR_WIDTH_M);
+    /* the loader's checks again, for callers that build a surface themselves:
+     * a NaN or an unsorted station would give nonsense, not an error */
+    for (size_t i = 0; i < surf->n_sections; i++) {
+        const ta_ride_cross_section *x = &surf->sections[i];
+        bool ok = isfinite(x->station_m) && (i == 0 || x->station_m > surf->sections[i - 1].station_m);
+        for (int k = 0; k < 2; k++)
+            ok = ok && x->side[k].corner_radius_m >= 0.0 && x->side[k].corner_radius_m <= TA_RIDE_MAX_CORNER_RADIUS_M &&
+                 x->side[k].height_m > 0.0 && x->side[k].height_m <= 1e3;
+        if (!ok)
+            return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                           "cross-section %zu: stations finite and increasing, corner radii within [0, %g] m, "
+                           "heights > 0 (got station %g m, radii %g and %g m, heights %g and %g m)",
+                           i + 1, TA_RIDE_MAX_CORNER_RADIUS_M, x->station_m, x->side[0].corner_radius_m,
+                           x->side[1].corner_radius_m, x->side[0].height_m, x->side[1].height_m);
+    }
+    ta_ride_fold fold;
+    if (ta_ride_surface_folds(c, surf, &fold))
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "curve %zu (from %g m, radius %g m): its %s wall stands %g m from the centreline (half the "
+                       "floor width and the corner radius), so the surface folds over itself there; it must stay "
+                       "within radius x cos(grade) = %g m",
+                       fold.curve + 1, c->curves[fold.curve].start_m, c->curves[fold.curve].radius_m,
+                       ta_side_name(fold.side), fold.reach_m, fold.limit_m);
     ride_engine *e = calloc(1, sizeof *e);
     if (!e)
         return ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory creating the ride");
@@ -478,15 +505,27 @@ static void make_sample(const ride_engine *e, double s, const double *y, ta_ride
     out->plan_y_m = y[IPY] + cos(y[IPSI]) * m.geo.y;
 }
 
-/* The height on the current side counts for the bank stretch that holds s. */
+/* The height on the current side counts for the bank stretch that holds s.
+ * The result's banks are the left side's in station order, then the right
+ * side's (e->n_left_banks of them are left), without overlap: a binary search
+ * finds the first that can hold s, since this runs at every event and piece
+ * end, and a track can have ~10^5 banks and ~10^5 pieces. */
 static void note_height(const ride_engine *e, ta_ride_result *r, double s, const double *y)
 {
     if (e->reg.part == RS_FLOOR)
         return;
-    for (size_t i = 0; i < r->n_banks; i++) {
+    size_t lo = e->reg.side == TA_SIDE_LEFT ? 0 : e->n_left_banks;
+    size_t hi = e->reg.side == TA_SIDE_LEFT ? e->n_left_banks : r->n_banks;
+    while (lo < hi) {   /* the first bank of the side with to_m + MERGE_M >= s */
+        size_t mid = lo + (hi - lo) / 2;
+        if (r->banks[mid].to_m + MERGE_M < s)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    const size_t end = e->reg.side == TA_SIDE_LEFT ? e->n_left_banks : r->n_banks;
+    for (size_t i = lo; i < end && r->banks[i].from_m - MERGE_M <= s; i++) {
         ta_ride_bank *b = &r->banks[i];
-        if (b->side != e->reg.side || s < b->from_m - MERGE_M || s > b->to_m + MERGE_M)
-            continue;
         mech m;
         eval_mech(e, s, y[IQ], y[IU], y[IW], &m);
         if (m.geo.z > b->max_height_m) {
@@ -495,6 +534,26 @@ static void note_height(const ride_engine *e, ta_ride_result *r, double s, const
             b->wall_height_m = m.x.height[b->side];
         }
     }
+}
+
+/* A contact at s, m evaluated there on the floor: record it, remove the
+ * lateral speed into the wall, put the sled just inside the toe, and disarm
+ * the side. */
+static void make_contact(ride_engine *e, collector *col, double s, double *y, const mech *m, ta_side side)
+{
+    const double sg = side == TA_SIDE_LEFT ? 1.0 : -1.0;
+    double along = y[IU] * sqrt(m->geo.Xs[0] * m->geo.Xs[0] + m->geo.Xs[1] * m->geo.Xs[1] +
+                                m->geo.Xs[2] * m->geo.Xs[2]);
+    ta_ride_contact ct = { .station_m = s,
+                           .time_s = y[IT],
+                           .side = side,
+                           .speed_mps = m->speed,
+                           .entry_angle_deg = atan2(fabs(y[IW]), along) * 180.0 / M_PI,
+                           .lateral_speed_mps = fabs(y[IW]) };
+    add_contact(col, &ct);
+    y[IW] = 0.0;
+    y[IQ] = rs_toe_q(&m->x, side) - sg * NUDGE_M;
+    e->armed[side] = false;
 }
 
 static ta_status check_start(const ta_centreline *c, const ta_ride_start *st, char *msg, size_t msg_len)
@@ -601,7 +660,8 @@ ta_status ride_engine_run(ride_engine *e, const ta_ride_start *st, ta_ride_resul
         y[IPY] = py;
     }
 
-    /* the banks this ride passes */
+    /* the banks this ride passes (e->banks: the left side's, then the right side's) */
+    e->n_left_banks = 0;
     out->banks = calloc(e->n_banks ? e->n_banks : 1, sizeof *out->banks);
     if (!out->banks)
         return ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory for the ride");
@@ -610,6 +670,8 @@ ta_status ride_engine_run(ride_engine *e, const ta_ride_start *st, ta_ride_resul
         if (b->to <= st->station_m || b->from >= end_s)
             continue;
         ta_ride_bank *rb = &out->banks[out->n_banks++];
+        if (b->side == TA_SIDE_LEFT)
+            e->n_left_banks = out->n_banks;
         rb->from_m = b->from;
         rb->to_m = b->to;
         rb->side = b->side;
@@ -626,6 +688,33 @@ ta_status ride_engine_run(ride_engine *e, const ta_ride_start *st, ta_ride_resul
     ta_ride_end_kind end = end_kind;
     ta_ride_sample smp;
     bool started = false;
+    /* A start exactly on a toe.  CVODE does not report a root whose function
+     * is 0 where it starts (it masks it until it moves away), so the sled
+     * would cross the toe unseen, and on the floor's formulas if it starts
+     * there.  The toe is the floor's edge: moving outwards onto a fillet the
+     * sled meets it there and then (what a start 1e-9 m inside gives), and
+     * onto a bank it starts on the arc (rs_region_of); otherwise it starts
+     * NUDGE_M inside the toe, where the root finder sees it leave. */
+    for (int side = 0; side < 2; side++) {
+        rs_section x;
+        rs_section_at(e->surf, s, &x);
+        const double sg = side == TA_SIDE_LEFT ? 1.0 : -1.0;
+        if (y[IQ] != rs_toe_q(&x, (ta_side)side))
+            continue;
+        if (sg * y[IW] > 0.0 && x.r_raw[side] < TA_RIDE_BANK_MIN_RADIUS_M) {
+            mech m;
+            e->reg = (rs_region){ RS_FLOOR, (ta_side)side };   /* the toe is C1: floor and arc agree there */
+            eval_mech(e, s, y[IQ], y[IU], y[IW], &m);
+            make_contact(e, &col, s, y, &m, (ta_side)side);
+            e->reg = rs_region_of(&x, y[IQ], y[IW]);   /* the floor, just inside the toe */
+            if (st->stop_at_contact) {
+                end = TA_RIDE_END_CONTACT;
+                goto done;
+            }
+        } else if (!(sg * y[IW] > 0.0)) {
+            y[IQ] -= sg * NUDGE_M;
+        }
+    }
     {
         mech m;
         eval_mech(e, s, y[IQ], y[IU], y[IW], &m);
@@ -714,19 +803,7 @@ ta_status ride_engine_run(ride_engine *e, const ta_ride_start *st, ta_ride_resul
                 bool outwards = sg * y[IW] > 0.0;
                 if (found[side] && outwards && e->reg.part == RS_FLOOR && e->armed[side] &&
                     m.x.r_raw[side] < TA_RIDE_BANK_MIN_RADIUS_M) {
-                    /* a contact: record, remove the lateral speed into the wall, go on */
-                    double along = y[IU] * sqrt(m.geo.Xs[0] * m.geo.Xs[0] + m.geo.Xs[1] * m.geo.Xs[1] +
-                                                m.geo.Xs[2] * m.geo.Xs[2]);
-                    ta_ride_contact ct = { .station_m = s,
-                                           .time_s = y[IT],
-                                           .side = (ta_side)side,
-                                           .speed_mps = m.speed,
-                                           .entry_angle_deg = atan2(fabs(y[IW]), along) * 180.0 / M_PI,
-                                           .lateral_speed_mps = fabs(y[IW]) };
-                    add_contact(&col, &ct);
-                    y[IW] = 0.0;
-                    y[IQ] = rs_toe_q(&m.x, (ta_side)side) - sg * NUDGE_M;
-                    e->armed[side] = false;
+                    make_contact(e, &col, s, y, &m, (ta_side)side);
                     if (st->stop_at_contact) {
                         end = TA_RIDE_END_CONTACT;
                         goto done;
@@ -765,9 +842,25 @@ done:
     }
     if (status == TA_OK) {
         note_height(e, out, s, y);
+        /* only the banks the ride reached: one that ends early (overtopped,
+         * airborne, stopped) never rode those after its end, and "highest
+         * 0.00 m" would say it passed them on the floor */
+        size_t kept = 0;
+        for (size_t i = 0; i < out->n_banks; i++)
+            if (out->banks[i].from_m < s || out->banks[i].from_m <= st->station_m)
+                out->banks[kept++] = out->banks[i];
+        out->n_banks = kept;
+        /* "stopped" is the along-track speed falling below STOP_SPEED_MPS.
+         * The sled is at rest then unless it still moves across the track
+         * (swinging between banks on an uphill outrun, sliding down a wall):
+         * its speed is then the speed it has, not 0 (2.5 m/s across the
+         * floor was reported as 0). */
+        mech m;
+        eval_mech(e, s, y[IQ], y[IU] > 0.0 ? y[IU] : 1e-300, y[IW], &m);
+        const bool at_rest = end == TA_RIDE_END_STOPPED && m.speed < 2.0 * STOP_SPEED_MPS;
         if (interval > 0.0) {
             make_sample(e, s, y, &smp);
-            if (end == TA_RIDE_END_STOPPED)
+            if (at_rest)
                 smp.speed_mps = 0.0;
             if (out->n_samples == 0 || out->samples[out->n_samples - 1].station_m < s - MERGE_M)
                 add_sample(&col, &smp);
@@ -777,9 +870,7 @@ done:
         out->end_lateral_m = y[IQ];
         out->end_lateral_speed_mps = y[IW];
         out->end_time_s = y[IT];
-        mech m;
-        eval_mech(e, s, y[IQ], y[IU] > 0.0 ? y[IU] : 1e-300, y[IW], &m);
-        out->end_speed_mps = end == TA_RIDE_END_STOPPED ? 0.0 : m.speed;
+        out->end_speed_mps = at_rest ? 0.0 : m.speed;
         if (col.nomem)
             status = ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory for the ride's results");
     }
