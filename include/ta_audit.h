@@ -240,8 +240,9 @@ void ta_audit_section_input(const ta_section *s, const ta_rules *r, double speed
  * speed the rules name exists, the audit speed (basis x factor x scale, and the
  * sensitivity's steps) is in the simulator's range, and value +- tolerance
  * (the section's, at least the rules' minimum) stays in each key's allowed
- * range.  TA_ERR_INPUT with every diagnostic, else TA_OK.  ta_audit_track
- * calls it; callers with several tracks call it on all of them first. */
+ * range.  TA_ERR_INPUT with every diagnostic, else TA_OK (a failed speed
+ * prediction the rules' basis needs: its status).  It is ta_audit_prepare with
+ * the prediction thrown away. */
 ta_status ta_audit_check(const ta_track *track, const ta_rules *rules, const ta_audit_options *opts,
                          ta_diag_list *diags);
 
@@ -262,9 +263,21 @@ bool ta_section_is_square_corner(const ta_section *s, const ta_rules *r);
 
 /* Audit one track under one rule set.  TA_ERR_INPUT (with diagnostics) when the
  * rules need a speed the track does not give; TA_ERR_NUMERIC when a simulation
- * or a search fails (diagnostic names the section).  On error *out is empty. */
+ * or a search fails (diagnostic names the section).  On error *out is empty.
+ * It is ta_audit_prepare then ta_audit_complete. */
 ta_status ta_audit_track(ta_sim *sim, const ta_track *track, const ta_rules *rules,
                          const ta_audit_options *opts, ta_track_audit *out, ta_diag_list *diags);
+
+/* The two halves of ta_audit_track, for callers with several tracks that
+ * check all of them before simulating any (the command line).  Prepare: the
+ * checks of ta_audit_check into *out (out->track set), keeping the speed
+ * prediction when the rules' basis needed it, so that it is computed once.
+ * Run: everything else, on a prepared *out with the same rules and options.
+ * On error either leaves *out empty. */
+ta_status ta_audit_prepare(const ta_track *track, const ta_rules *rules, const ta_audit_options *opts,
+                           ta_track_audit *out, ta_diag_list *diags);
+ta_status ta_audit_complete(ta_sim *sim, const ta_rules *rules, const ta_audit_options *opts, ta_track_audit *out,
+                       ta_diag_list *diags);
 
 void ta_track_audit_free(ta_track_audit *a);
 

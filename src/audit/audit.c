@@ -529,34 +529,21 @@ static bool box_inside(double value, double tol, double lo, bool lo_open, double
     return (lo_open ? a > lo : a >= lo) && b <= hi;
 }
 
-ta_status ta_audit_check(const ta_track *track, const ta_rules *rules, const ta_audit_options *opts,
-                         ta_diag_list *diags)
+/* ta_audit_check's checks.  prof is the track's prediction when the rules'
+ * speed basis needs one (NULL: they do not, or the track has no centreline). */
+static ta_status check_inputs(const ta_track *track, const ta_rules *rules, const ta_audit_options *opts,
+                              const ta_speed_profile *prof, ta_diag_list *diags)
 {
-    ta_audit_options defaults;
-    if (!opts) {
-        ta_audit_options_defaults(&defaults);
-        opts = &defaults;
-    }
     /* The sensitivity's central differences step the speed up by TA_SENS_REL_STEP. */
     const double max_speed = opts->sensitivity ? TA_SENS_MAX_SPEED_MPS : TA_MAX_SPEED_MPS;
     ta_status st = TA_OK;
-    const bool predicted = rules->speed_basis == TA_SPEED_PREDICTED_MAX ||
-                           rules->speed_basis == TA_SPEED_PREDICTED_LOCAL;
-    ta_speed_profile prof;
-    memset(&prof, 0, sizeof prof);
-    bool have_prof = false;
-    if (predicted && track->has_centreline) {
-        if ((st = ta_audit_prediction(track, &prof, diags)) != TA_OK)
-            return st;
-        have_prof = true;
-    }
     for (size_t i = 0; i < track->n_sections; i++) {
         const ta_section *s = &track->sections[i];
         double speed;
-        if (section_speed(track, s, rules, have_prof ? &prof : NULL, &speed, diags) != TA_OK) {
+        if (section_speed(track, s, rules, prof, &speed, diags) != TA_OK) {
             st = TA_ERR_INPUT;
             if (rules->speed_basis != TA_SPEED_SECTION &&
-                !(rules->speed_basis == TA_SPEED_PREDICTED_LOCAL && have_prof))
+                !(rules->speed_basis == TA_SPEED_PREDICTED_LOCAL && prof))
                 break; /* one missing track-level speed: say it once */
             continue;
         }
@@ -601,29 +588,62 @@ ta_status ta_audit_check(const ta_track *track, const ta_rules *rules, const ta_
             st = TA_ERR_INPUT;
         }
     }
-    ta_speed_profile_free(&prof);
     if (ta_audit_check_ride(track, rules, diags) != TA_OK)
         st = TA_ERR_INPUT;
     return st;
 }
 
-ta_status ta_audit_track(ta_sim *sim, const ta_track *track, const ta_rules *rules,
-                         const ta_audit_options *opts, ta_track_audit *out, ta_diag_list *diags)
+ta_status ta_audit_prepare(const ta_track *track, const ta_rules *rules, const ta_audit_options *opts,
+                           ta_track_audit *out, ta_diag_list *diags)
 {
     memset(out, 0, sizeof *out);
+    out->track = track;
     ta_audit_options defaults;
     if (!opts) {
         ta_audit_options_defaults(&defaults);
         opts = &defaults;
     }
-    out->track = track;
+    const bool predicted = rules->speed_basis == TA_SPEED_PREDICTED_MAX ||
+                           rules->speed_basis == TA_SPEED_PREDICTED_LOCAL;
+    ta_status st = TA_OK;
+    if (predicted && track->has_centreline) {
+        st = ta_audit_prediction(track, &out->profile, diags);
+        out->has_profile = st == TA_OK;
+    }
+    if (st == TA_OK)
+        st = check_inputs(track, rules, opts, out->has_profile ? &out->profile : NULL, diags);
+    if (st != TA_OK)
+        ta_track_audit_free(out);
+    return st;
+}
+
+ta_status ta_audit_check(const ta_track *track, const ta_rules *rules, const ta_audit_options *opts,
+                         ta_diag_list *diags)
+{
+    ta_track_audit a;
+    ta_status st = ta_audit_prepare(track, rules, opts, &a, diags);
+    ta_track_audit_free(&a);
+    return st;
+}
+
+ta_status ta_audit_complete(ta_sim *sim, const ta_rules *rules, const ta_audit_options *opts, ta_track_audit *out,
+                       ta_diag_list *diags)
+{
+    const ta_track *track = out->track;
+    ta_audit_options defaults;
+    if (!opts) {
+        ta_audit_options_defaults(&defaults);
+        opts = &defaults;
+    }
+    ta_status st = TA_OK;
     out->findings = calloc(track->n_sections ? track->n_sections : 1, sizeof *out->findings);
     if (!out->findings) {
         ta_diag_add(diags, track->file, 0, 0, "", "out of memory for %zu sections", track->n_sections);
-        return TA_ERR_NOMEM;
+        st = TA_ERR_NOMEM;
     }
-    ta_status st = ta_audit_check(track, rules, opts, diags);
-    if (st == TA_OK && track->has_centreline) {
+    /* the prediction is part of every report of a track with a centreline:
+     * computed here unless the rules' speed basis needed it in the check */
+    if (st == TA_OK && track->has_centreline && !out->has_profile) {
         st = ta_audit_prediction(track, &out->profile, diags);
         out->has_profile = st == TA_OK;
     }
@@ -663,6 +683,13 @@ ta_status ta_audit_track(ta_sim *sim, const ta_track *track, const ta_rules *rul
         return st;
     }
     return TA_OK;
+}
+
+ta_status ta_audit_track(ta_sim *sim, const ta_track *track, const ta_rules *rules,
+                         const ta_audit_options *opts, ta_track_audit *out, ta_diag_list *diags)
+{
+    ta_status st = ta_audit_prepare(track, rules, opts, out, diags);
+    return st == TA_OK ? ta_audit_complete(sim, rules, opts, out, diags) : st;
 }
 
 void ta_track_audit_free(ta_track_audit *a)

@@ -4,7 +4,7 @@
  *   1. load: every input (rules, tracks) is read once into memory, parsed from
  *      that buffer and hashed from it for the audit trail; every problem of
  *      every file, and everything the audit can tell from the inputs alone
- *      (ta_audit_check), is reported before anything is computed.  The output
+ *      (ta_audit_prepare), is reported before anything is computed.  The output
  *      is checked too, before the work: -o must not be an input and must be
  *      writable; a reports directory is locked (output_file.h);
  *   2. audit every track (a numerical failure stops here, nothing written);
@@ -525,7 +525,7 @@ static int load(run_state *r, const char *rules_path, const char **paths, const 
                                            &r->tracks[i], &r->diags) != TA_OK;
         /* what the audit can tell from the inputs alone, for every track */
         if (!rules_bad && !track_bad)
-            track_bad = ta_audit_check(&r->tracks[i], &r->rules, aopt, &r->diags) != TA_OK;
+            track_bad = ta_audit_prepare(&r->tracks[i], &r->rules, aopt, &r->audits[i], &r->diags) != TA_OK;
         bad |= track_bad;
     }
     if (bad) {
@@ -565,7 +565,7 @@ static int audit_all(run_state *r, ta_audit_options *aopt, progress *prog, ta_si
     aopt->progress = on_audited;
     aopt->progress_ctx = &tprog;
     for (size_t i = 0; i < r->n; i++) {
-        ta_status st = ta_audit_track(r->sim, &r->tracks[i], &r->rules, aopt, &r->audits[i], &r->diags);
+        ta_status st = ta_audit_complete(r->sim, &r->rules, aopt, &r->audits[i], &r->diags);
         tprog.offset += r->tracks[i].n_sections;
         if (st != TA_OK) {
             progress_end(prog);
