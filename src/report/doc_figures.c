@@ -6,10 +6,13 @@
  *   vspeed  vertical speed against time, same run (Fig. 4)
  *   path    height above the floor and distance across, against distance along track (Fig. 5)
  *   profile the measured cross-section: points, smooth curve, fitted circle, release point
+ * and any figure, a section's or a track's (ride_report.c's track_figure_svg),
+ * as a file of its own.
  */
 #include <string.h>
 
 #include "doc_common.h"
+#include "ride_report.h"
 #include "svg_plot.h"
 
 void doc_figure(FILE *out, const ta_section_figures *fig, const ta_finding *f, size_t number, ta_fig_kind kind,
@@ -169,3 +172,11 @@ void ta_write_figure_svg(FILE *out, const ta_report_doc *doc, size_t track, size
                ta_doc_section_offset(doc, track) + k + 1, kind, true);
 }
 
+void ta_write_track_figure_svg(FILE *out, const ta_report_doc *doc, size_t track, ta_track_fig_kind kind)
+{
+    if (track >= doc->run->n_tracks || !ta_track_fig_applies(&doc->run->tracks[track], kind))
+        return;
+    char id[32];
+    snprintf(id, sizeof id, "c%zu-%s", track + 1, ta_track_fig_kind_name(kind));
+    track_figure_svg(out, &doc->run->tracks[track], doc->run->rules, kind, id, 1);
+}

@@ -6,7 +6,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "ride_report.h"
 #include "speed_report.h"
 #include "svg_plot.h"
 #include "ta_report.h"
@@ -342,37 +341,4 @@ void speed_report_svg(FILE *out, const ta_track_audit *a, const ta_rules *r, ta_
     svg_plot_write(out, &pl);
     free(x);
     free(y);
-}
-
-/* ------------------------------------------------------------------ figure files */
-
-const char *ta_track_fig_kind_name(ta_track_fig_kind k)
-{
-    static const char *const NAMES[TA_TRACK_FIG_KIND_COUNT] = {"speed", "load", "plan", "walls", "entry"};
-    return (unsigned)k < TA_TRACK_FIG_KIND_COUNT ? NAMES[k] : "unknown";
-}
-
-bool ta_track_fig_applies(const ta_track_audit *a, ta_track_fig_kind k)
-{
-    if (k == TA_TRACK_FIG_SPEED || k == TA_TRACK_FIG_LOAD)
-        return a->has_profile;
-    return a->has_ride && (unsigned)k < TA_TRACK_FIG_KIND_COUNT;
-}
-
-int ta_track_figure_file_name(char *buf, size_t len, const char *base, size_t track_number, ta_track_fig_kind kind)
-{
-    char b[160];
-    if (ta_figure_name_prefix(b, sizeof b, base) != 0)
-        return -1;
-    int n = snprintf(buf, len, "%s%zu-centreline-%s.svg", b, track_number, ta_track_fig_kind_name(kind));
-    return n < 0 || (size_t)n >= len ? -1 : 0;
-}
-
-void ta_write_track_figure_svg(FILE *out, const ta_report_doc *doc, size_t track, ta_track_fig_kind kind)
-{
-    if (track >= doc->run->n_tracks || !ta_track_fig_applies(&doc->run->tracks[track], kind))
-        return;
-    char id[32];
-    snprintf(id, sizeof id, "c%zu-%s", track + 1, ta_track_fig_kind_name(kind));
-    track_figure_svg(out, &doc->run->tracks[track], doc->run->rules, kind, id, 1);
 }
