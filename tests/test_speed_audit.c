@@ -22,7 +22,11 @@
  *   - LIFT_OFF (issue 17): the crest of tests/data/speed/crest-lift-off.yaml is
  *     flagged LIFT_OFF under rules with no load limit too, and fails the track;
  *   - a calibration that fails inside an audit (splits 50% slow): the audit
- *     goes on, the reason is in calibration_error, has_calibration is false.
+ *     goes on, the reason is in calibration_error, has_calibration is false;
+ *   - the prediction is computed once: ta_audit_prepare keeps it under a
+ *     predicted basis (bit for bit ta_audit_prediction's) and not under a
+ *     measured one, ta_audit_complete keeps that very buffer, and prepare then
+ *     complete gives ta_audit_track's findings bit for bit (same computation).
  */
 #include <stdlib.h>
 #include <string.h>
@@ -107,6 +111,52 @@ static unsigned flags_with(const ta_track *t, const ta_speed_profile *p, const c
     ta_audit_track_checks(t, &r, p, &a);
     ta_rules_free(&r);
     return a.flags;
+}
+
+static void test_prediction_once(void **state)
+{
+    (void)state;
+    ta_rules rmax = rules_text("basis: predicted_max", "");
+    ta_rules rmeas = rules_text("basis: measured_max", "");
+    ta_speed_profile p;
+    assert_int_equal(ta_audit_prediction(&example, &p, NULL), TA_OK);
+    ta_track_audit a, b;
+    assert_int_equal(ta_audit_prepare(&example, &rmeas, NULL, &a, NULL), TA_OK);
+    assert_false(a.has_profile); /* the measured basis needs none: the check computes none */
+    ta_track_audit_free(&a);
+    assert_int_equal(ta_audit_prepare(&example, &rmax, NULL, &a, NULL), TA_OK);
+    assert_true(a.has_profile && a.track == &example);
+    assert_int_equal(a.profile.n_samples, p.n_samples);
+    assert_memory_equal(&a.profile.result, &p.result, sizeof p.result);
+    const ta_speed_sample *kept = a.profile.samples;
+
+    ta_audit_options o;
+    ta_audit_options_defaults(&o);
+    o.sensitivity = false;
+    ta_sim_settings set;
+    ta_sim_settings_defaults(&set);
+    char msg[256];
+    ta_sim *sim = ta_sim_create(&set, msg, sizeof msg);
+    assert_non_null(sim);
+    assert_int_equal(ta_audit_complete(sim, &rmax, &o, &a, NULL), TA_OK);
+    assert_ptr_equal(a.profile.samples, kept); /* not computed again */
+    assert_int_equal(ta_audit_track(sim, &example, &rmax, &o, &b, NULL), TA_OK);
+    assert_int_equal(a.n_findings, example.n_sections);
+    assert_int_equal(b.n_findings, a.n_findings);
+    assert_int_equal(a.flags, b.flags);
+    for (size_t i = 0; i < a.n_findings; i++) {
+        assert_int_equal(a.findings[i].flags, b.findings[i].flags);
+        assert_memory_equal(&a.findings[i].speed_mps, &b.findings[i].speed_mps, sizeof(double));
+        assert_memory_equal(&a.findings[i].worst_zenith_height_m, &b.findings[i].worst_zenith_height_m,
+                            sizeof(double));
+        assert_memory_equal(&a.findings[i].critical_angle_deg, &b.findings[i].critical_angle_deg, sizeof(double));
+    }
+    ta_track_audit_free(&a);
+    ta_track_audit_free(&b);
+    ta_sim_free(sim);
+    ta_speed_profile_free(&p);
+    ta_rules_free(&rmax);
+    ta_rules_free(&rmeas);
 }
 
 static void test_limits(void **state)
@@ -240,6 +290,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_bases),
+        cmocka_unit_test(test_prediction_once),
         cmocka_unit_test(test_limits),
         cmocka_unit_test(test_homologation_rules),
         cmocka_unit_test(test_slowest_end_decides),
