@@ -1,0 +1,154 @@
+/*
+ * test_profile_speed.c - a measured profile must be simulated as accurately,
+ * and nearly as cheaply, as the torus it stands for (issue 19).
+ *
+ * Case: the bundled synthetic Whistler survey (tracks/profiles/whistler-t16-exit.csv,
+ * 171 points 1 cm apart, 1 mm noise, written to 0.1 mm) swept at R0 37.875 m
+ * (the toe at 38 m), and its parametric twin, the torus R 38 m, r 0.125 m;
+ * 39.81 m/s, entry angles 3-12 deg by 1 deg, engine defaults.
+ *
+ *   accuracy: oracle an rtol = atol = 1e-12 run on the same curve; the
+ *     default run's h_z within the tool's own target, TA_SIM_ACCURACY_REL
+ *     (1e-6) relative, or TA_SIM_ACCURACY_ABS_M (1e-7 m) below 0.1 m.
+ *   cost: CVODE steps summed over the 10 angles.  Issue 19's target is 1.5x
+ *     the torus's; measured 5.35x with the cubic spline at the default
+ *     tolerance (and 7x the accuracy target), 3.96x now (quintic curve at
+ *     accuracy / 100, inside the target).  Asserted: no worse than 4.2x, so
+ *     that a regression shows; make bench reports the target as not met.
+ *   smoothness: the curve the engine runs on is C4 (src/geometry/profile.c):
+ *     by Taylor, the second difference of y'' and z'' at spacing d is
+ *     O(d^2) for a C4 curve but O(d) across a jump of the third derivative
+ *     (a cubic spline's knots); the largest one over the fillet must fall by
+ *     at least 50x when d falls 10x (100x for O(d^2), 10x for O(d)).
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "ta_profile.h"
+#include "ta_sim.h"
+#include "test_util.h"
+
+#define SPEED 39.81
+#define R0_PROFILE 37.875
+#define R_TORUS 38.0
+#define R_FILLET 0.125
+
+static ta_profile *prof;
+static ta_surface surf_profile, surf_torus;
+static ta_sim *sim, *ref;
+
+static int setup(void **state)
+{
+    (void)state;
+    char msg[256];
+    ta_profile_points pts;
+    ta_diag_list d;
+    ta_diag_init(&d);
+    if (ta_profile_csv_load("tracks/profiles/whistler-t16-exit.csv", &pts, &d) != TA_OK)
+        return -1;
+    ta_diag_free(&d);
+    if (ta_profile_create(pts.y_m, pts.z_m, pts.n, &prof, msg, sizeof msg) != TA_OK)
+        return -1;
+    ta_profile_points_free(&pts);
+    if (ta_profile_surface(prof, R0_PROFILE, 0.0, &surf_profile, msg, sizeof msg) != 0)
+        return -1;
+    ta_surface_torus(&surf_torus, R_TORUS, R_FILLET);
+    sim = ta_sim_create(NULL, msg, sizeof msg);
+    ta_sim_settings tight;
+    ta_sim_settings_defaults(&tight);
+    tight.accuracy_rel = 0.0;
+    tight.rel_tol = tight.abs_tol = 1e-12;
+    ref = ta_sim_create(&tight, msg, sizeof msg);
+    return sim && ref ? 0 : -1;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    ta_sim_free(sim);
+    ta_sim_free(ref);
+    ta_profile_free(prof);
+    return 0;
+}
+
+static ta_sim_result run(ta_sim *s, const ta_surface *surf, double angle_deg)
+{
+    ta_sim_input in;
+    ta_sim_input_defaults(&in);
+    in.surface = *surf;
+    in.speed_mps = SPEED;
+    in.entry_angle_rad = angle_deg * DEG;
+    ta_sim_result r;
+    assert_int_equal(ta_sim_run(s, &in, &r, 0.0, NULL, NULL), TA_OK);
+    return r;
+}
+
+static void test_accuracy(void **state)
+{
+    (void)state;
+    double worst = 0.0, worst_deg = 0.0;
+    for (int a = 3; a <= 12; a++) {
+        double h = run(sim, &surf_profile, a).zenith_height_m, h_ref = run(ref, &surf_profile, a).zenith_height_m;
+        double allowed = h_ref < 0.1 ? TA_SIM_ACCURACY_ABS_M : TA_SIM_ACCURACY_REL * h_ref;
+        double ratio = fabs(h - h_ref) / allowed;
+        if (ratio > worst) {
+            worst = ratio;
+            worst_deg = a;
+        }
+    }
+    printf("Whistler survey, default tolerances against rtol 1e-12: worst error %.2f of the target (%.0f deg)\n",
+           worst, worst_deg);
+    assert_true(worst <= 1.0);
+}
+
+static void test_steps(void **state)
+{
+    (void)state;
+    long steps_profile = 0, steps_torus = 0;
+    for (int a = 3; a <= 12; a++) {
+        steps_profile += run(sim, &surf_profile, a).steps;
+        steps_torus += run(sim, &surf_torus, a).steps;
+    }
+    printf("CVODE steps over 3-12 deg: profile %ld, torus %ld (%.2fx)\n", steps_profile, steps_torus,
+           (double)steps_profile / (double)steps_torus);
+    assert_true((double)steps_profile <= 4.2 * (double)steps_torus);
+}
+
+/* Largest |f''(t + d) - 2 f''(t) + f''(t - d)| over the fillet, for y and z. */
+static double second_diff_max(const ta_section_curve *c, double d)
+{
+    double worst = 0.0;
+    double t_hi = fmin(c->t_top, c->t_end) - d;
+    /* a step of d / 2 puts every knot within d / 4 of a sample, so a jump J of
+     * the third derivative shows as at least 0.75 J d */
+    for (double t = c->t_origin - 0.05; t < t_hi; t += 0.5 * d) {
+        double m[6], o[6], p[6];
+        c->eval(c->ctx, t - d, m);
+        c->eval(c->ctx, t, o);
+        c->eval(c->ctx, t + d, p);
+        worst = fmax(worst, fabs(p[2] - 2.0 * o[2] + m[2]));
+        worst = fmax(worst, fabs(p[5] - 2.0 * o[5] + m[5]));
+    }
+    return worst;
+}
+
+static void test_c4(void **state)
+{
+    (void)state;
+    const ta_section_curve *c = ta_profile_curve(prof);
+    double coarse = second_diff_max(c, 1e-4), fine = second_diff_max(c, 1e-5);
+    printf("second difference of r'' over the fillet: %.3g at d = 1e-4 m, %.3g at 1e-5 m (%.0fx)\n", coarse, fine,
+           coarse / fine);
+    assert_true(coarse / fine >= 50.0);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_accuracy),
+        cmocka_unit_test(test_steps),
+        cmocka_unit_test(test_c4),
+    };
+    return cmocka_run_group_tests(tests, setup, teardown);
+}
