@@ -49,6 +49,7 @@ typedef struct {
     double t_back;
     int have_back;
     double atol[TA_ENSEMBLE_NS_MAX];       /* absolute tolerance per state (the model's) */
+    double rtol;                           /* relative tolerance: settings.rel_tol unless the model lowers it */
 } slot_state;
 
 struct ta_ensemble {
@@ -72,6 +73,12 @@ static void keep_error(ta_ensemble *e, int item, const char *fmt, va_list ap)
         return;
     e->error_at = item;
     vsnprintf(e->error, sizeof e->error, fmt, ap);
+}
+
+void ta_ensemble_scale_rel_tol(ta_ensemble *e, int slot, double factor)
+{
+    if (factor > 0.0 && factor < 1.0)
+        e->sl[slot].rtol = e->settings.rel_tol * factor;
 }
 
 void ta_ensemble_fail(ta_ensemble *e, int slot, ta_status st, const char *fmt, ...)
@@ -129,12 +136,11 @@ static int weights(N_Vector yv, N_Vector ewt, void *user)
 {
     const ta_ensemble *e = user;
     const int ns = e->cur->ns, cap = e->cur->cap;
-    const double rtol = e->settings.rel_tol;
     const double *y = NV_DATA_S(yv);
     double *w = NV_DATA_S(ewt);
     for (int i = 0; i < cap; i++) {
         int on = i < e->n && e->sl[i].running;
-        const double *atol = e->sl[i].atol;
+        const double *atol = e->sl[i].atol, rtol = on ? e->sl[i].rtol : 0.0;
         for (int j = 0; j < ns; j++) {
             size_t k = (size_t)i * ns + (size_t)j;
             w[k] = on ? 1.0 / (rtol * fabs(y[k]) + atol[j]) : 0.0;
@@ -559,6 +565,7 @@ static int integrate(ta_ensemble *e, int n, int ns, const int *item, sampler *sm
     for (int i = 0; i < n; i++) {
         slot_state *s = &e->sl[i];
         double *yi = y + (size_t)i * ns;
+        s->rtol = e->settings.rel_tol;
         h0 = fmin(h0, e->m->init(e->ctx, i, item[i], ns, yi, s->atol));
         e->m->events(e->ctx, i, yi, 1, s->h);
         /* An event whose function is already <= 0 at the start (other than

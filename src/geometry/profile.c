@@ -84,6 +84,7 @@ struct ta_profile {
     double *t;         /* chord-length parameter at each point */
     double *gy, *gz;   /* spline values at the knots */
     double *my, *mz;   /* spline second derivatives at the knots (0 at both ends) */
+    double *qy, *qz;   /* the C4 quintic through (gy, gz) the engine runs on: 6 coefficients per interval */
     double noise_m;    /* survey noise per coordinate: scatter and rounding together */
     double scatter_m;  /* the part the points show (sagitta differences) */
     double rounding_m; /* rounding step of the written coordinates (0: none found) */
@@ -410,37 +411,132 @@ static size_t interval_of(const ta_profile *p, double t)
     return lo;
 }
 
-/* Value, first and second derivative of one coordinate's spline at t;
- * beyond the ends the natural spline continues as its end tangent line. */
-static void spline_at(const ta_profile *p, const double *g, const double *mm, double t, double out[3])
+/* ------------------------------------------------------- quintic C4 curve */
+
+/* The curve the engine runs on is not the cubic smoothing spline itself but
+ * the quintic spline through its values at the knots, with the cubic's slope
+ * and (zero) second derivative at both ends: C4, where the cubic is C2 with a
+ * jump of its third derivative at every knot.  The engine integrates over
+ * r_vv(v), and a kink in r_vv at each knot makes the Adams steps collapse
+ * there (issue 19: on the Whistler survey 5.3x the torus's steps, and 7x the
+ * accuracy target against an rtol 1e-12 run on the same curve); the
+ * quintic's first jump is in its fifth derivative.  The two curves share the
+ * knot values; between knots they differ by O(h^4) times the fourth
+ * derivative, far inside the smoothing (measured in tests/test_profile_speed.c).
+ *
+ * On [t_i, t_i + h] with x = t - t_i: p = sum c_k x^k, c0 = f_i, c1 = d_i,
+ * c2 = s_i / 2 and, with A = f_{i+1} - f_i - d_i h - s_i h^2 / 2,
+ * B = d_{i+1} - d_i - s_i h, C = s_{i+1} - s_i (quintic Hermite):
+ *   c3 = 10 A / h^3 - 4 B / h^2 + C / (2 h),
+ *   c4 = -15 A / h^4 + 7 B / h^3 - C / h^2,
+ *   c5 = 6 A / h^5 - 3 B / h^4 + C / (2 h^3).
+ * Continuity of p''' (E3) and p'''' (E4) at each interior knot i, with
+ * a = h_{i-1}, b = h_i and df the value differences either side:
+ *   E4: -168/a^3 d_{i-1} - 24/a^2 s_{i-1} - (192/a^3 + 192/b^3) d_i
+ *       + (36/a^2 - 36/b^2) s_i - 168/b^3 d_{i+1} + 24/b^2 s_{i+1}
+ *       = -360 df_R / b^4 - 360 df_L / a^4,
+ *   E3: -24/a^2 d_{i-1} - 3/a s_{i-1} + (36/b^2 - 36/a^2) d_i + (9/a + 9/b) s_i
+ *       + 24/b^2 d_{i+1} - 3/b s_{i+1} = 60 df_R / b^3 - 60 df_L / a^3:
+ * block tridiagonal in 2 x 2 blocks, block diagonally dominant (E4 on d, E3
+ * on s; 384 against 336 and 18 against 6 on even knots), solved by block
+ * elimination without pivoting.  d_0, d_{n-1}: the cubic's end slopes. */
+static void quintic_build(const double *t, const double *f, size_t n, double d0, double dn, double *coef,
+                          double *work)
+{
+    double *d = work, *s = work + n, *X = work + 2 * n; /* X: 4 per knot, D^-1 U after elimination */
+    d[0] = d0;
+    s[0] = 0.0;
+    d[n - 1] = dn;
+    s[n - 1] = 0.0;
+    const double *px = NULL;
+    for (size_t i = 1; i + 1 < n; i++) {
+        double a = t[i] - t[i - 1], b = t[i + 1] - t[i];
+        double dfl = f[i] - f[i - 1], dfr = f[i + 1] - f[i];
+        double a2 = a * a, a3 = a2 * a, b2 = b * b, b3 = b2 * b;
+        /* rows (E4, E3) on (d, s): blocks of knot i-1 (L), i (D), i+1 (U) */
+        const double L[4] = {-168.0 / a3, -24.0 / a2, -24.0 / a2, -3.0 / a};
+        double D[4] = {-192.0 / a3 - 192.0 / b3, 36.0 / a2 - 36.0 / b2, 36.0 / b2 - 36.0 / a2, 9.0 / a + 9.0 / b};
+        double U[4] = {-168.0 / b3, 24.0 / b2, 24.0 / b2, -3.0 / b};
+        double r[2] = {-360.0 * dfr / (b2 * b2) - 360.0 * dfl / (a2 * a2), 60.0 * dfr / b3 - 60.0 * dfl / a3};
+        if (!px) { /* knot 0 is known */
+            r[0] -= L[0] * d[0] + L[1] * s[0];
+            r[1] -= L[2] * d[0] + L[3] * s[0];
+        } else { /* eliminate knot i-1: D -= L X_{i-1}, r -= L y_{i-1} */
+            D[0] -= L[0] * px[0] + L[1] * px[2];
+            D[1] -= L[0] * px[1] + L[1] * px[3];
+            D[2] -= L[2] * px[0] + L[3] * px[2];
+            D[3] -= L[2] * px[1] + L[3] * px[3];
+            r[0] -= L[0] * d[i - 1] + L[1] * s[i - 1];
+            r[1] -= L[2] * d[i - 1] + L[3] * s[i - 1];
+        }
+        if (i + 2 == n) { /* knot n-1 is known */
+            r[0] -= U[0] * d[n - 1] + U[1] * s[n - 1];
+            r[1] -= U[2] * d[n - 1] + U[3] * s[n - 1];
+            U[0] = U[1] = U[2] = U[3] = 0.0;
+        }
+        double det = D[0] * D[3] - D[1] * D[2];
+        double inv[4] = {D[3] / det, -D[1] / det, -D[2] / det, D[0] / det};
+        double *x = X + 4 * i;
+        x[0] = inv[0] * U[0] + inv[1] * U[2];
+        x[1] = inv[0] * U[1] + inv[1] * U[3];
+        x[2] = inv[2] * U[0] + inv[3] * U[2];
+        x[3] = inv[2] * U[1] + inv[3] * U[3];
+        d[i] = inv[0] * r[0] + inv[1] * r[1]; /* y_i until the back substitution */
+        s[i] = inv[2] * r[0] + inv[3] * r[1];
+        px = x;
+    }
+    for (size_t i = n - 3; i >= 1 && i + 2 < n; i--) { /* x_i = y_i - X_i x_{i+1}; x_{n-2} = y_{n-2} */
+        const double *x = X + 4 * i;
+        d[i] -= x[0] * d[i + 1] + x[1] * s[i + 1];
+        s[i] -= x[2] * d[i + 1] + x[3] * s[i + 1];
+    }
+    for (size_t i = 0; i + 1 < n; i++) {
+        double h = t[i + 1] - t[i], h2 = h * h, h3 = h2 * h;
+        double A = f[i + 1] - f[i] - d[i] * h - 0.5 * s[i] * h2, B = d[i + 1] - d[i] - s[i] * h,
+               C = s[i + 1] - s[i];
+        double *c = coef + 6 * i;
+        c[0] = f[i];
+        c[1] = d[i];
+        c[2] = 0.5 * s[i];
+        c[3] = 10.0 * A / h3 - 4.0 * B / h2 + C / (2.0 * h);
+        c[4] = -15.0 * A / (h2 * h2) + 7.0 * B / h3 - C / h2;
+        c[5] = 6.0 * A / (h3 * h2) - 3.0 * B / (h2 * h2) + C / (2.0 * h3);
+    }
+}
+
+/* Value, first and second derivative of one coordinate's quintic at t;
+ * beyond the ends the curve continues as its end tangent line (its second
+ * derivative is 0 there, like the natural cubic's). */
+static void spline_at(const ta_profile *p, const double *coef, double t, double out[3])
 {
     size_t n = p->n;
     if (t < p->t[0] || t > p->t[n - 1]) {
-        size_t i = t < p->t[0] ? 0 : n - 2;
-        double h = p->t[i + 1] - p->t[i];
-        double slope0 = (g[i + 1] - g[i]) / h - h * (2.0 * mm[i] + mm[i + 1]) / 6.0;
-        double slope1 = (g[i + 1] - g[i]) / h + h * (mm[i] + 2.0 * mm[i + 1]) / 6.0;
-        double te = t < p->t[0] ? p->t[0] : p->t[n - 1], ge = t < p->t[0] ? g[0] : g[n - 1];
-        double sl = t < p->t[0] ? slope0 : slope1;
+        double te = p->t[0], ge = coef[0], sl = coef[1];
+        if (t > p->t[n - 1]) {
+            const double *c = coef + 6 * (n - 2);
+            double h = p->t[n - 1] - p->t[n - 2];
+            te = p->t[n - 1];
+            ge = c[0] + h * (c[1] + h * (c[2] + h * (c[3] + h * (c[4] + h * c[5]))));
+            sl = c[1] + h * (2.0 * c[2] + h * (3.0 * c[3] + h * (4.0 * c[4] + h * 5.0 * c[5])));
+        }
         out[0] = ge + sl * (t - te);
         out[1] = sl;
         out[2] = 0.0;
         return;
     }
     size_t i = interval_of(p, t);
-    double h = p->t[i + 1] - p->t[i], x = t - p->t[i];
-    double b = (g[i + 1] - g[i]) / h - h * (2.0 * mm[i] + mm[i + 1]) / 6.0;
-    double c = 0.5 * mm[i], d = (mm[i + 1] - mm[i]) / (6.0 * h);
-    out[0] = g[i] + x * (b + x * (c + x * d));
-    out[1] = b + x * (2.0 * c + 3.0 * d * x);
-    out[2] = 2.0 * c + 6.0 * d * x;
+    const double *c = coef + 6 * i;
+    double x = t - p->t[i];
+    out[0] = c[0] + x * (c[1] + x * (c[2] + x * (c[3] + x * (c[4] + x * c[5]))));
+    out[1] = c[1] + x * (2.0 * c[2] + x * (3.0 * c[3] + x * (4.0 * c[4] + x * 5.0 * c[5])));
+    out[2] = 2.0 * c[2] + x * (6.0 * c[3] + x * (12.0 * c[4] + x * 20.0 * c[5]));
 }
 
 static void profile_curve_eval(const void *ctx, double t, double yz[6])
 {
     const ta_profile *p = ctx;
-    spline_at(p, p->gy, p->my, t, yz);
-    spline_at(p, p->gz, p->mz, t, yz + 3);
+    spline_at(p, p->qy, t, yz);
+    spline_at(p, p->qz, t, yz + 3);
 }
 
 /* Parameter of the curve point nearest to (y0, z0): the nearest knot, then
@@ -864,7 +960,7 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
     if (ta_profile_check(y_m, z_m, n, keep_first, &fp) != 0)
         return TA_ERR_INPUT;
     ta_profile *p = calloc(1, sizeof *p);
-    double *mem = p ? calloc(10 * n, sizeof *mem) : NULL;
+    double *mem = p ? calloc(27 * n, sizeof *mem) : NULL;
     if (!mem) {
         free(p);
         return ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory for a profile of %zu points", n);
@@ -876,7 +972,9 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
     p->gz = mem + 4 * n;
     p->my = mem + 5 * n;
     p->mz = mem + 6 * n;
-    double *work = mem + 7 * n; /* 3 n */
+    double *work = mem + 7 * n; /* 8 n */
+    p->qy = mem + 15 * n;
+    p->qz = mem + 21 * n;
     /* A point on top of the one before it (closer than TA_PROFILE_MIN_SPACING_M)
      * adds nothing to the curve and would make a zero knot interval: a dense
      * scan written rounded repeats points where the noise does not move them
@@ -944,6 +1042,16 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
     }
     p->lambda = lambda;
     p->my[0] = p->my[n - 1] = p->mz[0] = p->mz[n - 1] = 0.0;
+    {
+        double h0 = p->t[1] - p->t[0], h1 = p->t[n - 1] - p->t[n - 2];
+        /* the cubic's end slopes (natural: second derivative 0 at the ends) */
+        double sy0 = (p->gy[1] - p->gy[0]) / h0 - h0 * p->my[1] / 6.0;
+        double sz0 = (p->gz[1] - p->gz[0]) / h0 - h0 * p->mz[1] / 6.0;
+        double sy1 = (p->gy[n - 1] - p->gy[n - 2]) / h1 + h1 * p->my[n - 2] / 6.0;
+        double sz1 = (p->gz[n - 1] - p->gz[n - 2]) / h1 + h1 * p->mz[n - 2] / 6.0;
+        quintic_build(p->t, p->gy, n, sy0, sy1, p->qy, work);
+        quintic_build(p->t, p->gz, n, sz0, sz1, p->qz, work);
+    }
     /* the reach of the smoothing the noise demands (the curvature floor):
      * a smoothing spline is a kernel smoother of bandwidth (lambda h)^(1/4)
      * for points h apart (Silverman 1984) */

@@ -111,4 +111,5 @@ const ta_shape ta_shape_quarter_circle = {
     qc_build,
     qc_clamp_box,
     qc_max_step,
+    0.0, /* the engine's tolerances are measured on this shape (ta_sim_settings_for_accuracy) */
 };

@@ -199,6 +199,10 @@ const ta_shape ta_shape_swept = {
     swept_build,
     swept_clamp_box,
     swept_max_step,
+    /* rtol = accuracy / 100: on the Whistler survey (3-12 deg) accuracy / 20
+     * gives 2.5x the accuracy target against rtol 1e-12, accuracy / 100 0.79x
+     * (the exact 5 mm quarter circle: 1.4x and 0.62x) */
+    0.2,
 };
 
 double ta_section_curve_find_top(const ta_section_curve *c)
