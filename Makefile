@@ -11,7 +11,8 @@
 #   make coverage   the tests with gcov, then line coverage per source file
 #   make sanitize   build and run the tests under ASan + UBSan
 #   make tsan       the threaded audit under ThreadSanitizer (--jobs 1 and 4 byte-identical)
-#   make bench      benchmarks (simulation cost, sweep, full audit)
+#   make bench      one table of the benchmarks against their targets (quick, CI)
+#   make bench-full every benchmark at full size, with the old figures (BENCH_BASE)
 #   make deps       install the Debian packages the project needs (as root)
 #   make fuzz       libFuzzer harnesses (tests/fuzz/) under ASan + UBSan, FUZZ_SECONDS each
 #   make valgrind   the tests and the command line under valgrind's leak checker
@@ -70,12 +71,12 @@ BIN      := $(BUILD)/trackaudit
 # Objects wait for the package check (order-only prerequisite $(DEPS_OK)) only
 # when a goal that calls deps was asked for; otherwise DEPS_OK is empty.
 DEPS_STAMP := $(BUILD)/.deps-ok
-DEPS_GOALS := deps audit check check-quick sanitize tsan bench reports valgrind coverage distcheck
+DEPS_GOALS := deps audit check check-quick sanitize tsan bench bench-full reports valgrind coverage distcheck
 DEPS_OK    := $(if $(filter $(DEPS_GOALS),$(MAKECMDGOALS)),$(DEPS_STAMP))
 
 
 .PHONY: tsan FORCE
-.PHONY: all deps audit check check-quick sanitize bench clean fuzz fuzz-build fuzz-deps valgrind valgrind-deps
+.PHONY: all deps audit check check-quick sanitize bench bench-full clean fuzz fuzz-build fuzz-deps valgrind valgrind-deps
 .PHONY: install uninstall dist distcheck coverage
 all: $(BIN) $(LIB)
 
@@ -213,7 +214,14 @@ sanitize: deps
 # BENCH_BASE= (empty) runs the current code only.
 BENCH_BASE ?= 47c0bd9
 BASE_DIR := build/bench-base
+# make bench: the smoke run for CI (BENCH_QUICK sizes, under 30 s): ONE table of
+# benchmark, median, previous figure (tests/bench/previous.tsv), target, met?,
+# with the core count and load (tests/bench/table.sh).
 bench: deps $(BENCHES) $(BIN)
+	@sh tests/bench/table.sh $(BUILD)/bench
+
+# make bench-full: every benchmark at full size, against BENCH_BASE too.
+bench-full: deps $(BENCHES) $(BIN)
 	@if [ -n "$(BENCH_BASE)" ] && git cat-file -e "$(BENCH_BASE)^{commit}" 2>/dev/null; then \
 	  rm -rf $(BASE_DIR)/src && mkdir -p $(BASE_DIR)/src && \
 	  git archive "$(BENCH_BASE)" include src Makefile tracks rules | tar -x -C $(BASE_DIR)/src && \

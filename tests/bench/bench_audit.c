@@ -100,7 +100,14 @@ int main(void)
            "over %d runs; %.0f simulations per section on average (%ld in all)\n",
            n, sections, times[NRUNS / 2], cpu[NRUNS / 2], NRUNS, (double)sims / (double)sections, sims);
 
-    /* 10,000 sections */
+    /* 10,000 sections: make bench-full only (make bench sets BENCH_QUICK) */
+    if (getenv("BENCH_QUICK")) {
+        ta_sim_free(sim);
+        for (int i = 0; i < n; i++)
+            free(paths[i]);
+        ta_diag_free(&diags);
+        return 0;
+    }
     size_t cap = (size_t)BIG_SECTIONS * 260 + 1024, len = 0;
     char *yaml = malloc(cap);
     len += (size_t)snprintf(yaml + len, cap - len,

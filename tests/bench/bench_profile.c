@@ -7,7 +7,10 @@
  * 171 points 1 cm apart, 1 mm noise) and the exact quarter circle 5 mm apart
  * (tests/data/profiles/quarter-circle-5mm.csv); torus: R 38 m, r 0.125 m.
  * Same speed (39.81 m/s) and angles (3-12 deg, cycled over 200), engine
- * defaults.  Thread CPU time, medians over NRUNS runs.
+ * defaults.  Thread CPU time, medians over NRUNS runs.  Also the accuracy of
+ * each profile at the defaults against an rtol 1e-12 run on the same curve
+ * (worst over 3-12 deg by 1 deg, as a fraction of the 1e-6 target: the oracle
+ * of tests/test_profile_speed.c) and its cost against the torus's.
  */
 #include <math.h>
 #include <stdio.h>
@@ -22,8 +25,29 @@ enum { NANGLES = 200, NRUNS = 2000, NLOADS = 21 };
 
 static double angle_deg(int i) { return 3.0 + 9.0 * i / (NANGLES - 1); }
 
+/* Worst |h_z - h_z(rtol 1e-12)| over 3-12 deg as a fraction of the target. */
+static double accuracy(ta_sim *sim, ta_sim *ref, const ta_surface *s)
+{
+    double worst = 0.0;
+    for (int a = 3; a <= 12; a++) {
+        ta_sim_input in;
+        ta_sim_input_defaults(&in);
+        in.surface = *s;
+        in.speed_mps = 39.81;
+        in.entry_angle_rad = a * M_PI / 180.0;
+        ta_sim_result r, rr;
+        if (ta_sim_run(sim, &in, &r, 0.0, NULL, NULL) != TA_OK || ta_sim_run(ref, &in, &rr, 0.0, NULL, NULL) != TA_OK) {
+            fprintf(stderr, "bench_profile: %s %s\n", ta_sim_error(sim), ta_sim_error(ref));
+            exit(1);
+        }
+        double h = rr.zenith_height_m;
+        worst = fmax(worst, fabs(r.zenith_height_m - h) / (h < 0.1 ? TA_SIM_ACCURACY_ABS_M : TA_SIM_ACCURACY_REL * h));
+    }
+    return worst;
+}
+
 /* Median CPU per run and mean CVODE steps on a surface. */
-static void time_surface(ta_sim *sim, const ta_surface *s, const char *what)
+static double time_surface(ta_sim *sim, const ta_surface *s, const char *what)
 {
     static double cost[NRUNS];
     double steps = 0.0;
@@ -44,8 +68,9 @@ static void time_surface(ta_sim *sim, const ta_surface *s, const char *what)
             steps += (double)r.steps;
         }
     }
-    printf("  %-44s median %6.1f us CPU per simulation (mean %.0f CVODE steps)\n", what, median(cost, NRUNS),
-           steps / NRUNS);
+    double med = median(cost, NRUNS);
+    printf("  %-44s median %6.1f us CPU per simulation (mean %.0f CVODE steps)\n", what, med, steps / NRUNS);
+    return med;
 }
 
 static ta_profile *load(const char *path, double *load_us)
@@ -83,10 +108,19 @@ int main(void)
         fprintf(stderr, "bench_profile: %s\n", msg);
         return 1;
     }
+    ta_sim_settings tight;
+    ta_sim_settings_defaults(&tight);
+    tight.accuracy_rel = 0.0;
+    tight.rel_tol = tight.abs_tol = 1e-12;
+    ta_sim *ref = ta_sim_create(&tight, msg, sizeof msg);
+    if (!ref) {
+        fprintf(stderr, "bench_profile: %s\n", msg);
+        return 1;
+    }
     printf("profile vs torus, 39.81 m/s, 3-12 deg:\n");
     ta_surface torus;
     ta_surface_torus(&torus, 38.0, 0.125);
-    time_surface(sim, &torus, "torus R 38 m, r 0.125 m");
+    double us_torus = time_surface(sim, &torus, "torus R 38 m, r 0.125 m");
     const char *files[2] = {"tracks/profiles/whistler-t16-exit.csv", "tests/data/profiles/quarter-circle-5mm.csv"};
     const double R0[2] = {37.875, 38.0};
     for (int k = 0; k < 2; k++) {
@@ -100,10 +134,13 @@ int main(void)
         char what[160];
         snprintf(what, sizeof what, "profile %s (%zu points)", k ? "quarter circle, exact" : "Whistler, synthetic",
                  ta_profile_n_points(p));
-        time_surface(sim, &s, what);
+        double us = time_surface(sim, &s, what);
+        printf("  %-44s %.2fx the torus; h_z error %.2f of the 1e-6 target against rtol 1e-12\n", "  ", us / us_torus,
+               accuracy(sim, ref, &s));
         printf("  %-44s median %6.1f us CPU (check, fit, noise, spline, entry point)\n", "  reading it", load_us);
         ta_profile_free(p);
     }
     ta_sim_free(sim);
+    ta_sim_free(ref);
     return 0;
 }
