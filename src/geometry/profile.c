@@ -1051,6 +1051,12 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
         double sz1 = (p->gz[n - 1] - p->gz[n - 2]) / h1 + h1 * p->mz[n - 2] / 6.0;
         quintic_build(p->t, p->gy, n, sy0, sy1, p->qy, work);
         quintic_build(p->t, p->gz, n, sz0, sz1, p->qz, work);
+        for (size_t i = 0; i < 6 * (n - 1); i++)
+            if (!isfinite(p->qy[i]) || !isfinite(p->qz[i])) {
+                ta_profile_free(p);
+                return ta_fail(msg, msg_len, TA_ERR_NUMERIC, "the profile's C4 curve could not be built "
+                               "(knot spacing too uneven near point %zu)", i / 6);
+            }
     }
     /* the reach of the smoothing the noise demands (the curvature floor):
      * a smoothing spline is a kernel smoother of bandwidth (lambda h)^(1/4)
