@@ -6,7 +6,7 @@
  *      every file, and everything the audit can tell from the inputs alone
  *      (ta_audit_check), is reported before anything is computed.  The output
  *      is checked too, before the work: -o must not be an input and must be
- *      writable; a reports directory is locked (output_file.h);
+ *      writable; a reports directory is locked (ta_output.h);
  *   2. audit every track (a numerical failure stops here, nothing written);
  *   3. the figures, when an HTML or Markdown report is written;
  *   4. write: every file to a temporary, then all renamed into place.
@@ -151,14 +151,22 @@ static char *stem(const char *path, const char *ext)
 
 /* ---------------------------------------------------- reports to files */
 
+/* Rename the set's files into place: 0, or the first failure printed and its
+ * exit code (a failure while writing stops the writing and is reported here,
+ * once). */
+static int commit(ta_output_set *s)
+{
+    return cli_output_rc("audit", s, ta_output_commit(s), "");
+}
+
 /* The SVG figures of a Markdown report, in dir, named after base; the
  * figures of base that this run does not write (sections renamed or gone)
  * are removed when the set is committed. */
-static void write_figures(output_set *s, const ta_report_doc *doc, const char *dir, const char *base)
+static void write_figures(ta_output_set *s, const ta_report_doc *doc, const char *dir, const char *base)
 {
     char prefix[160];
     if (ta_figure_name_prefix(prefix, sizeof prefix, base) != 0 ||
-        output_set_own(s, dir, prefix, ".svg", ta_figure_name_rest) != 0)
+        ta_output_own(s, dir, prefix, ".svg", ta_figure_name_rest) != TA_OK)
         return;
     const ta_audit_run *run = doc->run;
     for (size_t i = 0; i < run->n_tracks; i++) {
@@ -176,12 +184,14 @@ static void write_figures(output_set *s, const ta_report_doc *doc, const char *d
                     return;
                 }
                 char *path = join(dir, name);
-                FILE *fp = path ? output_set_open(s, path) : NULL;
+                FILE *fp = NULL;
+                if (path)
+                    ta_output_open(s, path, &fp);
                 free(path);
                 if (!fp)
                     return;
                 ta_write_figure_svg(fp, doc, i, k, (ta_fig_kind)kind);
-                if (output_set_close(s) != 0)
+                if (ta_output_close(s) != TA_OK)
                     return;
             }
         }
@@ -195,12 +205,14 @@ static void write_figures(output_set *s, const ta_report_doc *doc, const char *d
                 return;
             }
             char *path = join(dir, name);
-            FILE *fp = path ? output_set_open(s, path) : NULL;
+            FILE *fp = NULL;
+            if (path)
+                ta_output_open(s, path, &fp);
             free(path);
             if (!fp)
                 return;
             ta_write_track_figure_svg(fp, doc, i, (ta_track_fig_kind)kind);
-            if (output_set_close(s) != 0)
+            if (ta_output_close(s) != TA_OK)
                 return;
         }
     }
@@ -287,7 +299,7 @@ static bool kept_date(const ta_report_doc *one, const char *dir, const char *bas
 /* dir/NAME.EXT per track in every format, and the figure files of the
  * formats that have them.  keep_dates: a track's reports that would change
  * only in their date keep it (kept_date). */
-static int write_default_reports(output_set *s, const ta_report_doc *doc, const char *dir, bool keep_dates)
+static int write_default_reports(ta_output_set *s, const ta_report_doc *doc, const char *dir, bool keep_dates)
 {
     bool figure_files = false;
     for (size_t k = 0; k < ta_report_format_count; k++)
@@ -318,31 +330,32 @@ static int write_default_reports(output_set *s, const ta_report_doc *doc, const 
                 return cli_fail("audit", TA_ERR_NOMEM, "out of memory");
             }
             snprintf(path, need, "%s/%s.%s", dir, base, fmt->extension);
-            FILE *fp = output_set_open(s, path);
+            FILE *fp;
+            ta_status st = ta_output_open(s, path, &fp);
             free(path);
-            if (!fp) {
+            if (st != TA_OK) {
                 free(base);
-                return output_set_commit(s); /* commits nothing: the error's exit code */
+                return commit(s); /* commits nothing: the error's exit code */
             }
             fmt->write(fp, &one);
-            output_set_close(s);
+            ta_output_close(s);
         }
         if (figure_files)
             write_figures(s, &one, dir, base);
         free(base);
     }
-    return output_set_commit(s);
+    return commit(s);
 }
 
 /* One report at path; a format with figure files gets them beside it. */
-static int write_report_file(output_set *s, const ta_report_doc *doc, const ta_report_format *fmt, const char *path)
+static int write_report_file(ta_output_set *s, const ta_report_doc *doc, const ta_report_format *fmt, const char *path)
 {
     ta_report_doc d = *doc;
     char *dir = NULL, *base = NULL;
     char *real = NULL;
     if (fmt->figure_files) {
         /* the figures go beside the file the report is really written to (a
-         * symlink's target, as output_set_open replaces it), so its links work */
+         * symlink's target, as ta_output_open replaces it), so its links work */
         struct stat st;
         if (stat(path, &st) == 0 && S_ISREG(st.st_mode))
             real = realpath(path, NULL);
@@ -363,17 +376,17 @@ static int write_report_file(output_set *s, const ta_report_doc *doc, const ta_r
         dir[dl] = '\0';
         d.figure_base = base;
     }
-    FILE *fp = output_set_open(s, path);
-    if (fp) {
+    FILE *fp;
+    if (ta_output_open(s, path, &fp) == TA_OK) {
         fmt->write(fp, &d);
-        output_set_close(s);
+        ta_output_close(s);
     }
     if (fp && fmt->figure_files)
         write_figures(s, &d, dir, base);
     free(dir);
     free(base);
     free(real);
-    return output_set_commit(s);
+    return commit(s);
 }
 
 /* ------------------------------------------------------------ trail */
@@ -468,7 +481,7 @@ typedef struct {
     size_t n;
     ta_diag_list diags;
     ta_sim *sim;
-    output_set *out;
+    ta_output_set *out;
 } run_state;
 
 static void run_free(run_state *r)
@@ -493,7 +506,7 @@ static void run_free(run_state *r)
     free(r->track_in);
     ta_rules_free(&r->rules);
     ta_diag_free(&r->diags);
-    output_set_free(r->out);
+    ta_output_free(r->out);
 }
 
 /* Phase 1: read every input once, parse it, check what can be checked before
@@ -538,17 +551,18 @@ static int load(run_state *r, const char *rules_path, const char **paths, const 
         memcpy(r->hashes[i].sha256, r->track_in[i].sha256, sizeof r->hashes[i].sha256);
     }
     /* no output may replace an input */
-    int rc = r->rules_in.regular ? output_set_guard(r->out, r->rules_in.name, r->rules_in.dev, r->rules_in.ino) : 0;
-    for (size_t i = 0; rc == 0 && i < r->n; i++)
+    ta_status st = r->rules_in.regular ? ta_output_guard(r->out, r->rules_in.name, r->rules_in.dev, r->rules_in.ino)
+                                       : TA_OK;
+    for (size_t i = 0; st == TA_OK && i < r->n; i++)
         if (r->track_in[i].regular)
-            rc = output_set_guard(r->out, r->track_in[i].name, r->track_in[i].dev, r->track_in[i].ino);
+            st = ta_output_guard(r->out, r->track_in[i].name, r->track_in[i].dev, r->track_in[i].ino);
     for (size_t i = 0; i < r->n; i++) /* a profile CSV is an input too */
-        for (size_t k = 0; rc == 0 && k < r->tracks[i].n_sections; k++) {
+        for (size_t k = 0; st == TA_OK && k < r->tracks[i].n_sections; k++) {
             const ta_section *s = &r->tracks[i].sections[k];
             if (s->profile_file)
-                rc = output_set_guard(r->out, s->profile_file, s->profile_dev, s->profile_ino);
+                st = ta_output_guard(r->out, s->profile_file, s->profile_dev, s->profile_ino);
         }
-    return rc;
+    return cli_output_rc("audit", r->out, st, "");
 }
 
 /* Phase 2: audit every track.  0, or the exit code. */
@@ -712,7 +726,7 @@ int cmd_audit(int argc, char **argv)
     r.audits = calloc(n_paths, sizeof *r.audits);
     r.hashes = calloc(n_paths, sizeof *r.hashes);
     r.figs = calloc(n_paths, sizeof *r.figs);
-    r.out = output_set_create("audit");
+    r.out = cli_output_create("audit");
     progress prog = {isatty(STDERR_FILENO) && !o[O_QUIET].seen, "section", 0, 0, 0};
     ta_audit_options aopt;
     ta_audit_options_defaults(&aopt);
@@ -726,10 +740,12 @@ int cmd_audit(int argc, char **argv)
     /* 1. load, and check the output before the work */
     ta_track_load_options lo = {o[O_ANYWHERE].seen};
     rc = load(&r, o[O_RULES].text, paths, &aopt, &lo);
-    if (rc == 0 && default_mode)
-        rc = output_set_lock_dir(r.out, o[O_DIR].text);
-    else if (rc == 0 && o[O_OUT].seen)
-        rc = output_set_check_target(r.out, o[O_OUT].text, fmt->figure_files);
+    if (rc == 0 && default_mode) {
+        rc = cli_output_rc("audit", r.out, ta_output_check_dir(r.out, o[O_DIR].text), "--reports-dir ");
+        if (rc == 0)
+            rc = cli_output_rc("audit", r.out, ta_output_lock_dir(r.out, o[O_DIR].text), "");
+    } else if (rc == 0 && o[O_OUT].seen)
+        rc = cli_output_rc("audit", r.out, ta_output_check_target(r.out, o[O_OUT].text, fmt->figure_files), "-o ");
     if (rc != 0)
         goto done;
     ta_audit_trail trail;

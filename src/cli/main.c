@@ -87,11 +87,11 @@ int main(int argc, char **argv)
 {
     /* a closed stdout makes writes fail (and is reported), never sends them
      * into the first file the run opens */
-    output_guard_std_fds();
+    ta_output_guard_std_fds();
     int rc = run(argc, argv);
     /* every write to stdout is checked, the last ones at fflush/fclose: a
      * failure is a message and exit 2, as in GNU coreutils' close_stdout */
-    if (output_close_stdout() != 0)
+    if (cli_output_close_stdout() != 0)
         rc = CLI_EXIT_INPUT;
     return rc;
 }
