@@ -144,6 +144,12 @@ $(BUILD)/tests/test_alloc: tests/test_alloc.c $$@.d $(LIB) | $(DEPS_OK)
 	  -o $@ $< $(LIB) $(LDLIBS) $(TEST_LDLIBS)
 comma := ,
 
+# The output set's test sees (and fails) fsync and rename through ld's --wrap.
+$(BUILD)/tests/test_output: tests/test_output.c $$@.d $(LIB) | $(DEPS_OK)
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) -Itests $(CFLAGS) $(DEPFLAGS) $(LDFLAGS) -Wl,--wrap=fsync -Wl,--wrap=rename \
+	  -o $@ $< $(LIB) $(LDLIBS) $(TEST_LDLIBS)
+
 $(BUILD)/bench/%: tests/bench/%.c $$@.d $(LIB) | $(DEPS_OK)
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(DEPFLAGS) $(LDFLAGS) -o $@ $< $(LIB) $(LDLIBS)
