@@ -150,6 +150,11 @@ $(BUILD)/tests/test_output: tests/test_output.c $$@.d $(LIB) | $(DEPS_OK)
 	$(CC) $(CPPFLAGS) -Itests $(CFLAGS) $(DEPFLAGS) $(LDFLAGS) -Wl,--wrap=fsync -Wl,--wrap=rename \
 	  -o $@ $< $(LIB) $(LDLIBS) $(TEST_LDLIBS)
 
+# Files of src/ that call or include each other in a loop (tools/include_cycles.sh).
+.PHONY: cycles
+cycles: $(LIB_OBJ) $(CLI_OBJ)
+	tools/include_cycles.sh $(BUILD)
+
 $(BUILD)/bench/%: tests/bench/%.c $$@.d $(LIB) | $(DEPS_OK)
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(DEPFLAGS) $(LDFLAGS) -o $@ $< $(LIB) $(LDLIBS)

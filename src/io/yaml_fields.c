@@ -1,9 +1,10 @@
 /*
- * yaml_fields.c - format-neutral access to a parsed input file: the
- * diagnostics context, reading a file, JSON-pointer paths, mappings with
- * their allowed keys ("did you mean"), typed values checked against their
- * ranges, and the loaders' two entry points.  The tree itself comes from
- * yaml_tree.c, the only file that knows libfyaml.
+ * yaml_fields.c - format-neutral access to a parsed input file: reading a
+ * file, JSON-pointer paths, mappings with their allowed keys ("did you
+ * mean"), typed values checked against their ranges, and the loaders' two
+ * entry points.  The tree and the context where errors go are the layer
+ * below (yaml_node.c); the tree is built by yaml_tree.c, the only file that
+ * knows libfyaml.
  */
 #include <ctype.h>
 #include <errno.h>
@@ -20,84 +21,7 @@
 #include "ta_input.h"
 #include "yaml_fields.h"
 
-#define MAX_DEPTH 64       /* nesting deeper than this is not a track file */
 #define MAX_KEYS 32        /* per mapping kind; the loaders use at most ~10 */
-#define SHOW_MAX 40        /* bytes of a value quoted back in a message */
-#define SHOW_BUF (2 * SHOW_MAX + 8)
-
-/* ==== context ====================================================================== */
-
-void yf_ctx_init(yf_ctx *c, const char *file, ta_diag_list *diags)
-{
-    c->file = file ? file : "";
-    c->diags = diags;
-    c->first = diags->count;
-    c->n_errors = 0;
-    c->nomem = false;
-    c->profiles_anywhere = false;
-}
-
-void yf_error(yf_ctx *c, const yf_node *at, const char *path, const char *fmt, ...)
-{
-    if (c->n_errors++ >= YF_MAX_ERRORS)
-        return;
-    char msg[1024];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, sizeof msg, fmt, ap);
-    va_end(ap);
-    ta_diag_add(c->diags, c->file, at ? at->line : 0, at ? at->col : 0, path ? path : "", "%s", msg);
-}
-
-/* Where a diagnostic sorts: its own line and column, or, for one of another
- * file (a profile CSV's, added right after the track's line that reads it),
- * that line's place and then its order in the group ("errors follow"). */
-typedef struct {
-    int line, col;
-    size_t sub;
-} sort_key;
-
-static int before(const sort_key *a, const sort_key *b)
-{
-    return a->line < b->line || (a->line == b->line && (a->col < b->col || (a->col == b->col && a->sub < b->sub)));
-}
-
-void yf_ctx_finish(yf_ctx *c)
-{
-    ta_diag *d = c->diags->items;
-    size_t n = c->diags->count - c->first;
-    sort_key *k = n ? malloc(n * sizeof *k) : NULL;
-    if (k) { /* out of memory: left in the order found */
-        sort_key anchor = {0, 0, 0};
-        for (size_t i = 0; i < n; i++) {
-            const ta_diag *x = &d[c->first + i];
-            if (!x->file || strcmp(x->file, c->file) == 0) {
-                anchor = (sort_key){x->line, x->col, 0};
-                k[i] = anchor;
-            } else {
-                anchor.sub++;
-                k[i] = anchor;
-            }
-        }
-        /* insertion sort: stable, and a file's own items are at most YF_MAX_ERRORS */
-        for (size_t i = 1; i < n; i++) {
-            ta_diag x = d[c->first + i];
-            sort_key kx = k[i];
-            size_t j = i;
-            while (j > 0 && before(&kx, &k[j - 1])) {
-                d[c->first + j] = d[c->first + j - 1];
-                k[j] = k[j - 1];
-                j--;
-            }
-            d[c->first + j] = x;
-            k[j] = kx;
-        }
-        free(k);
-    }
-    if (c->n_errors > YF_MAX_ERRORS)
-        ta_diag_add(c->diags, c->file, 0, 0, "", "%zu more errors not shown",
-                    c->n_errors - YF_MAX_ERRORS);
-}
 
 /* ==== reading ======================================================================= */
 
@@ -116,40 +40,6 @@ ta_status yf_read_file(yf_ctx *c, const char *path, char **buf, size_t *len)
     if (st != TA_OK)
         yf_error(c, NULL, "", "%s", msg);
     return st;
-}
-
-/* Printable copy of at most SHOW_MAX bytes of s, cut on a UTF-8 boundary. */
-void yf_show_text(char *out, size_t size, const char *s, size_t len)
-{
-    /* each byte takes at most 2 characters, plus "..." and the NUL */
-    size_t max = (size - 4) / 2 < SHOW_MAX ? (size - 4) / 2 : SHOW_MAX, o = 0;
-    size_t n = len;
-    bool cut = false;
-    if (n > max) {
-        n = max;
-        while (n > 0 && ((unsigned char)s[n] & 0xC0) == 0x80)
-            n--;
-        cut = true;
-    }
-    for (size_t i = 0; i < n; i++) {
-        unsigned char ch = (unsigned char)s[i];
-        if (ch == '\n' || ch == '\t') {
-            out[o++] = '\\';
-            out[o++] = ch == '\n' ? 'n' : 't';
-        } else {
-            out[o++] = (ch < 0x20 || ch == 0x7f) ? '?' : (char)ch;
-        }
-    }
-    if (cut) {
-        memcpy(out + o, "...", 3);
-        o += 3;
-    }
-    out[o] = '\0';
-}
-
-const char *yf_kind_name(const yf_node *n)
-{
-    return n->kind == YF_MAP ? "a mapping" : n->kind == YF_SEQ ? "a sequence" : "a scalar";
 }
 
 /* ==== paths ========================================================================== */
@@ -187,7 +77,7 @@ bool yf_check_map(yf_ctx *c, const yf_node *node, const char *path,
     if (!node || node->reported)
         return false;
     if (node->kind != YF_MAP) {
-        char got[SHOW_BUF + 16];
+        char got[YF_SHOW_BUF + 16];
         yf_show(got, sizeof got, node);
         yf_error(c, node, path, "must be a mapping (got %s)", got);
         return false;
@@ -211,7 +101,7 @@ bool yf_check_map(yf_ctx *c, const yf_node *node, const char *path,
         for (size_t j = 0; j < n_keys; j++)
             if (key_is(k, keys[j].name))
                 idx = j;
-        char shown[SHOW_BUF + 16];
+        char shown[YF_SHOW_BUF + 16];
         yf_show_text(shown, sizeof shown, k->text, k->len);
         if (idx == n_keys) {
             const char *hint = memchr(k->text, '\0', k->len) ? NULL : ta_suggest(k->text, names, n_keys);
@@ -294,7 +184,7 @@ bool yf_number(yf_ctx *c, const yf_node *n, const char *path, double *out)
 {
     if (!n || n->reported)
         return false;
-    char got[SHOW_BUF + 16];
+    char got[YF_SHOW_BUF + 16];
     yf_show(got, sizeof got, n);
     if (n->kind != YF_SCALAR || !n->plain || n->len == 0) {
         yf_error(c, n, path, "must be a number (got %s)", got);
@@ -338,7 +228,7 @@ bool yf_bool(yf_ctx *c, const yf_node *n, const char *path, bool *out)
         *out = false;
         return true;
     }
-    char got[SHOW_BUF + 16];
+    char got[YF_SHOW_BUF + 16];
     yf_show(got, sizeof got, n);
     yf_error(c, n, path, "must be true or false (got %s)", got);
     return false;
@@ -383,7 +273,7 @@ yf_result yf_field_number(yf_ctx *c, const yf_node *map, const char *parent,
     if (!yf_number(c, n, path, &v))
         return YF_BAD;
     if (r && !yf_in_range(v, r)) {
-        char range[128], got[SHOW_BUF + 16];
+        char range[128], got[YF_SHOW_BUF + 16];
         yf_range_text(range, sizeof range, r);
         yf_show(got, sizeof got, n);
         yf_error(c, n, path, "must be %s (got %s)", range, got);
@@ -431,7 +321,7 @@ yf_result yf_field_enum(yf_ctx *c, const yf_node *map, const char *parent,
                 *out = (int)i;
                 return YF_OK;
             }
-    char allowed[256], got[SHOW_BUF + 16];
+    char allowed[256], got[YF_SHOW_BUF + 16];
     size_t o = 0;
     allowed[0] = '\0';
     for (size_t i = 0; i < n_names && o < sizeof allowed; i++)

@@ -1,8 +1,9 @@
 /*
- * yaml_fields.h - internal to src/io: a YAML document as a small tree with
- * 1-based source positions (built by yaml_tree.c, the only file that knows
- * libfyaml), typed, validated access to its fields (yaml_fields.c), and the
- * tolerance blocks of tracks and rules (tolerances_load.c).
+ * yaml_fields.h - internal to src/io, what the loaders include: typed,
+ * validated access to the fields of a YAML document (yaml_fields.c), and the
+ * tolerance blocks of tracks and rules (tolerances_load.c).  The layers below
+ * it: the tree, its context and messages (yaml_node.h), and the parser that
+ * builds the tree (yaml_tree.h, the only file that knows libfyaml).
  *
  * Every accessor reports what is wrong through the context (never prints) and
  * carries on, so a loader can report every error of a file in one run.
@@ -16,46 +17,8 @@
 #include "ta_diag.h"
 #include "ta_model.h"
 #include "ta_status.h"
-
-/* ---- the tree ---------------------------------------------------------------- */
-
-typedef enum { YF_SCALAR, YF_SEQ, YF_MAP } yf_kind;
-
-typedef struct yf_node yf_node;
-struct yf_node {
-    yf_kind kind;
-    int line, col;          /* 1-based start mark of the node */
-    bool plain;             /* scalar written without quotes (or block style) */
-    bool reported;          /* an error was already given for it (alias): stay quiet */
-    char *text;             /* scalar content, NUL-terminated ("" for others) */
-    size_t len;             /* its length in bytes (may contain NULs) */
-    yf_node **kids;      /* sequence: the items; mapping: key, value, key, value... */
-    size_t n_kids, cap;
-};
-
-/* ---- the context: where errors go ---------------------------------------------- */
-
-#define YF_MAX_ERRORS 200u   /* per file; the rest are counted, not recorded */
-#define YF_PATH_MAX 128      /* enough for the longest path the loaders build */
-
-typedef struct {
-    const char *file;
-    ta_diag_list *diags;
-    size_t first;           /* index of this file's first diagnostic in diags */
-    size_t n_errors;        /* errors reported, including suppressed ones */
-    bool nomem;             /* an allocation failed (the status becomes TA_ERR_NOMEM) */
-    bool profiles_anywhere; /* a track's profile_file may lie outside its folder (ta_track_load_options) */
-} yf_ctx;
-
-void yf_ctx_init(yf_ctx *c, const char *file, ta_diag_list *diags);
-/* Report an error at a node's start (at == NULL: no position). */
-void yf_error(yf_ctx *c, const yf_node *at, const char *path, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 4, 5)))
-#endif
-    ;
-/* Sort this file's diagnostics into file order and note suppressed ones. */
-void yf_ctx_finish(yf_ctx *c);
+#include "yaml_node.h"
+#include "yaml_tree.h"
 
 /* ---- reading and parsing --------------------------------------------------------- */
 
@@ -72,10 +35,6 @@ ta_status yf_parse_buffer(const char *name, const char *buf, size_t len, yf_pars
                              ta_diag_list *diags);
 ta_status yf_parse_path(const char *path, yf_parse_fn parse, void *out, ta_diag_list *diags);
 
-/* Parse one YAML document.  *root is NULL on failure (errors reported) and also for
- * an empty file (reported as such).  Non-mapping top levels are reported too. */
-ta_status yf_parse(yf_ctx *c, const char *buf, size_t len, yf_node **root);
-void yf_free(yf_node *n);
 
 /* ---- paths ------------------------------------------------------------------------- */
 
@@ -98,13 +57,6 @@ bool yf_check_map(yf_ctx *c, const yf_node *node, const char *path,
 /* The value of key (first occurrence), or NULL. */
 const yf_node *yf_get(const yf_node *map, const char *key);
 
-/* Short, printable rendering of a scalar for messages (quoted if it was). */
-void yf_show(char *out, size_t size, const yf_node *n);
-/* Printable copy of at most 40 bytes of s (len bytes), cut on a UTF-8 boundary;
- * size must allow twice that plus 8. */
-void yf_show_text(char *out, size_t size, const char *s, size_t len);
-/* "a mapping", "a sequence", "a scalar" */
-const char *yf_kind_name(const yf_node *n);
 
 /* ---- typed values -------------------------------------------------------------------- */
 

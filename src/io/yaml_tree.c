@@ -25,13 +25,10 @@
 
 #include <libfyaml.h>
 
-#include "ta_input.h"
-#include "yaml_fields.h"
+#include "ta_model.h"
+#include "yaml_tree.h"
 
 #define MAX_DEPTH 64       /* nesting deeper than this is not a track file */
-#define MAX_KEYS 32        /* per mapping kind; the loaders use at most ~10 */
-#define SHOW_MAX 40        /* bytes of a value quoted back in a message */
-#define SHOW_BUF (2 * SHOW_MAX + 8)
 
 /* ==== parsing ======================================================================= */
 
@@ -96,21 +93,6 @@ static void show_token(char *out, size_t size, struct fy_token *t)
     yf_show_text(out, size, s ? s : "", s ? len : 0);
 }
 
-
-void yf_show(char *out, size_t size, const yf_node *n)
-{
-    if (n->kind != YF_SCALAR) {
-        snprintf(out, size, "%s", yf_kind_name(n));
-    } else if (!n->plain) {
-        char s[SHOW_BUF + 16];
-        yf_show_text(s, sizeof s, n->text, n->len);
-        snprintf(out, size, "string \"%s\"", s);
-    } else if (n->len == 0) {
-        snprintf(out, size, "an empty value");
-    } else {
-        yf_show_text(out, size, n->text, n->len);
-    }
-}
 
 /* The content of a single-quoted scalar (the text between the quotes, src[0..n))
  * with '' unescaped and line breaks folded (YAML 1.2, 7.3.2), into out (n + 1
@@ -209,7 +191,7 @@ static void refuse_token(builder *b, struct fy_token *tok, const struct fy_mark 
 {
     if (!tok)
         return;
-    char s[SHOW_BUF + 16];
+    char s[YF_SHOW_BUF + 16];
     show_token(s, sizeof s, tok);
     const struct fy_mark *tm = fy_token_start_mark(tok); /* the token itself, else its node */
     if (tm)
@@ -293,7 +275,7 @@ static bool on_event(builder *b, struct fy_event *ev, ta_status *st)
         return attach(b, n, st);
     }
     case FYET_ALIAS: {
-        char s[SHOW_BUF + 16];
+        char s[YF_SHOW_BUF + 16];
         show_token(s, sizeof s, ev->alias.anchor);
         yf_node *n = new_node(YF_SCALAR, m, "", 0);
         if (n) {
@@ -542,7 +524,7 @@ ta_status yf_parse(yf_ctx *c, const char *buf, size_t len, yf_node **root)
         return TA_ERR_INPUT;
     }
     if (r->kind != YF_MAP) {
-        char got[SHOW_BUF + 16];
+        char got[YF_SHOW_BUF + 16];
         yf_show(got, sizeof got, r);
         yf_error(c, r, "", "the top level must be a mapping of keys to values (got %s)", got);
         yf_free(r);

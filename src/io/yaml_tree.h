@@ -1,0 +1,16 @@
+/*
+ * yaml_tree.h - internal to src/io: YAML text to a yf_node tree (yaml_tree.c,
+ * the only file that knows libfyaml).
+ */
+#ifndef TA_IO_YAML_TREE_H
+#define TA_IO_YAML_TREE_H
+
+#include "ta_status.h"
+#include "yaml_node.h"
+
+/* Parse one YAML document.  *root is NULL on failure (errors reported) and also for
+ * an empty file (reported as such).  Non-mapping top levels are reported too. */
+ta_status yf_parse(yf_ctx *c, const char *buf, size_t len, yf_node **root);
+void yf_free(yf_node *n);
+
+#endif
