@@ -24,24 +24,28 @@
 /* The physical options shared by the three commands; indices into the table. */
 enum { O_TURN, O_FILLET, O_PROFILE, O_SPEED, O_SLOPE, O_MASS, O_FRICTION, O_COM, O_FORMAT, N_PHYS };
 
-#define PHYSICAL_OPTIONS(formats)                                                                        \
-    {"--turn-radius", OPT_NUMBER, "m", "turn radius R at the section (with --profile: of the profile's y = 0)", \
-     true, 0, 10000, true, false, NULL, false, 0, NULL},                                                   \
-    {"--fillet-radius", OPT_NUMBER, "m", "fillet radius r of a quarter-circle fillet, smaller than R", false,  \
-     TA_MIN_FILLET_RADIUS_M, 10000, false, false, NULL, false, 0, NULL},                                  \
-    {"--profile", OPT_STRING, "", "measured cross-section, CSV y_m,z_m (instead of --fillet-radius)", false, \
-     0, 0, false, false, NULL, false, 0, NULL},                                                           \
-    {"--speed", OPT_NUMBER, "m/s", "speed at first contact", true, 0, 100, true, false, NULL, false, 0,     \
-     NULL},                                                                                               \
-    {"--slope", OPT_NUMBER, "rad", "floor slope along the track, downhill positive", false, -0.5, 0.5,     \
-     false, false, NULL, false, 0.0, NULL},                                                               \
-    {"--mass", OPT_NUMBER, "kg", "mass of slider and sled (forces only)", false, 0, 1000, true, false,     \
-     NULL, false, 110.0, NULL},                                                                           \
-    {"--friction", OPT_NUMBER, "", "ice friction coefficient", false, 0, 0.5, false, false, NULL, false,  \
-     0.0, NULL},                                                                                          \
-    {"--com-fraction", OPT_NUMBER, "", "share of the runner's launch speed the centre of mass gets",      \
-     false, 0, 1, true, false, NULL, false, 1.0, NULL},                                                   \
-    {"--format", OPT_CHOICE, "", "output format", false, 0, 0, false, false, formats, false, 0, "text"}
+#define PHYSICAL_OPTIONS(formats)                                                                                    \
+    {.name = "--turn-radius", .kind = OPT_NUMBER, .unit = "m",                                                       \
+     .help = "turn radius R at the section (with --profile: of the profile's y = 0)", .required = true, .min = 0,    \
+     .max = 10000, .min_open = true},                                                                                \
+    {.name = "--fillet-radius", .kind = OPT_NUMBER, .unit = "m",                                                     \
+     .help = "fillet radius r of a quarter-circle fillet, smaller than R", .min = TA_MIN_FILLET_RADIUS_M,            \
+     .max = 10000},                                                                                                  \
+    {.name = "--profile", .kind = OPT_STRING, .unit = "",                                                            \
+     .help = "measured cross-section, CSV y_m,z_m (instead of --fillet-radius)"},                                    \
+    {.name = "--speed", .kind = OPT_NUMBER, .unit = "m/s", .help = "speed at first contact", .required = true,       \
+     .min = 0, .max = 100, .min_open = true},                                                                        \
+    {.name = "--slope", .kind = OPT_NUMBER, .unit = "rad", .help = "floor slope along the track, downhill positive", \
+     .min = -0.5, .max = 0.5},                                                                                       \
+    {.name = "--mass", .kind = OPT_NUMBER, .unit = "kg", .help = "mass of slider and sled (forces only)", .min = 0,  \
+     .max = 1000, .min_open = true, .number = 110.0},                                                                \
+    {.name = "--friction", .kind = OPT_NUMBER, .unit = "", .help = "ice friction coefficient", .min = 0,             \
+     .max = 0.5},                                                                                                    \
+    {.name = "--com-fraction", .kind = OPT_NUMBER, .unit = "",                                                       \
+     .help = "share of the runner's launch speed the centre of mass gets", .min = 0, .max = 1, .min_open = true,     \
+     .number = 1.0},                                                                                                 \
+    {.name = "--format", .kind = OPT_CHOICE, .unit = "", .help = "output format", .choices = formats,                \
+     .text = "text"}
 
 /* The measured profile of --profile, if any: the surface points into it, so
  * it lives until the command returns (see the cmd_* wrappers at the end). */
@@ -140,10 +144,11 @@ static int simulate_command(int argc, char **argv)
 {
     opt o[] = {
         PHYSICAL_OPTIONS("text|json|csv"),
-        {"--angle", OPT_NUMBER, "deg", "entry angle from the along-track direction", true, TA_MIN_ENTRY_ANGLE_DEG,
-         90, false, true, NULL, false, 0, NULL},
-        {"--sample-interval", OPT_NUMBER, "s", "csv: time between samples of the contact phase", false,
-         MIN_SAMPLE_INTERVAL_S, 1, false, false, NULL, false, 0.0005, NULL},
+        {.name = "--angle", .kind = OPT_NUMBER, .unit = "deg", .help = "entry angle from the along-track direction",
+         .required = true, .min = TA_MIN_ENTRY_ANGLE_DEG, .max = 90, .max_open = true},
+        {.name = "--sample-interval", .kind = OPT_NUMBER, .unit = "s",
+         .help = "csv: time between samples of the contact phase", .min = MIN_SAMPLE_INTERVAL_S, .max = 1,
+         .number = 0.0005},
     };
     const size_t n = sizeof o / sizeof o[0];
     bool help;
@@ -198,12 +203,12 @@ static int sweep_command(int argc, char **argv)
 {
     opt o[] = {
         PHYSICAL_OPTIONS("text|json|csv"),
-        {"--from", OPT_NUMBER, "deg", "first entry angle", false, TA_MIN_ENTRY_ANGLE_DEG, 90, false, true, NULL,
-         false, 0.1, NULL},
-        {"--to", OPT_NUMBER, "deg", "last entry angle", false, TA_MIN_ENTRY_ANGLE_DEG, 90, false, true, NULL, false,
-         10.0, NULL},
-        {"--steps", OPT_INTEGER, "", "number of angles (evenly spaced, both ends included)", false, 1, 100000,
-         false, false, NULL, false, 100, NULL},
+        {.name = "--from", .kind = OPT_NUMBER, .unit = "deg", .help = "first entry angle",
+         .min = TA_MIN_ENTRY_ANGLE_DEG, .max = 90, .max_open = true, .number = 0.1},
+        {.name = "--to", .kind = OPT_NUMBER, .unit = "deg", .help = "last entry angle",
+         .min = TA_MIN_ENTRY_ANGLE_DEG, .max = 90, .max_open = true, .number = 10.0},
+        {.name = "--steps", .kind = OPT_INTEGER, .unit = "",
+         .help = "number of angles (evenly spaced, both ends included)", .min = 1, .max = 100000, .number = 100},
     };
     const size_t n = sizeof o / sizeof o[0];
     bool help;
@@ -265,10 +270,10 @@ static int critical_command(int argc, char **argv)
 {
     opt o[] = {
         PHYSICAL_OPTIONS("text|json"),
-        {"--wall-height", OPT_NUMBER, "m", "exit wall height the flight must clear", true, 0, 100, true, false,
-         NULL, false, 0, NULL},
-        {"--max-angle", OPT_NUMBER, "deg", "search the entry angle up to this", false, 0, 90, true, true, NULL,
-         false, TA_CRITICAL_MAX_DEG, NULL},
+        {.name = "--wall-height", .kind = OPT_NUMBER, .unit = "m", .help = "exit wall height the flight must clear",
+         .required = true, .min = 0, .max = 100, .min_open = true},
+        {.name = "--max-angle", .kind = OPT_NUMBER, .unit = "deg", .help = "search the entry angle up to this",
+         .min = 0, .max = 90, .min_open = true, .max_open = true, .number = TA_CRITICAL_MAX_DEG},
     };
     const size_t n = sizeof o / sizeof o[0];
     bool help;
@@ -308,10 +313,10 @@ static int sensitivity_command(int argc, char **argv)
 {
     opt o[] = {
         PHYSICAL_OPTIONS("text|json"),
-        {"--angle", OPT_NUMBER, "deg", "nominal entry angle", true, TA_MIN_ENTRY_ANGLE_DEG, 90, false, true, NULL,
-         false, 0, NULL},
-        {"--wall-height", OPT_NUMBER, "m", "exit wall height, for the critical angle", false, 0, 100, true, false,
-         NULL, false, 1.0, NULL},
+        {.name = "--angle", .kind = OPT_NUMBER, .unit = "deg", .help = "nominal entry angle", .required = true,
+         .min = TA_MIN_ENTRY_ANGLE_DEG, .max = 90, .max_open = true},
+        {.name = "--wall-height", .kind = OPT_NUMBER, .unit = "m",
+         .help = "exit wall height, for the critical angle", .min = 0, .max = 100, .min_open = true, .number = 1.0},
     };
     /* the central differences step the speed up by TA_SENS_REL_STEP */
     o[O_SPEED].max = TA_SENS_MAX_SPEED_MPS;

@@ -15,7 +15,8 @@
 int cmd_fit_profile(int argc, char **argv)
 {
     opt o[] = {
-        {"--format", OPT_CHOICE, "", "output format", false, 0, 0, false, false, "text|json", false, 0, "text"},
+        {.name = "--format", .kind = OPT_CHOICE, .unit = "", .help = "output format", .choices = "text|json",
+         .text = "text"},
     };
     const size_t n = sizeof o / sizeof o[0];
     const char *files[1];

@@ -273,19 +273,22 @@ static int speed_at(const ta_track *t, const ta_speed_params *p, double at, doub
 int cmd_ride(int argc, char **argv)
 {
     opt o[] = {
-        {"--from", OPT_NUMBER, "m", "start station (default: the first grade station, at the start speed)", false,
-         -1e5, 1e5, false, false, NULL, false, NAN, NULL},
-        {"--lateral-offset", OPT_NUMBER, "m", "start offset on the floor, positive left", false, -10, 10, false,
-         false, NULL, false, 0, NULL},
-        {"--lateral-speed", OPT_NUMBER, "m/s", "start lateral speed, positive left", false, -30, 30, false, false,
-         NULL, false, 0, NULL},
-        {"--friction", OPT_NUMBER, "", "ice friction coefficient (default: the speed_model's fastest end)", false, 0,
-         0.1, false, false, NULL, false, NAN, NULL},
-        {"--drag-area", OPT_NUMBER, "m^2", "drag area C_d A (default: the speed_model's fastest end)", false, 0, 2,
-         false, false, NULL, false, NAN, NULL},
-        {"--sample-interval", OPT_NUMBER, "m", "distance between samples", false, 0.01, 10000, false, false, NULL,
-         false, 5.0, NULL},
-        {"--format", OPT_CHOICE, "", "output format", false, 0, 0, false, false, "text|json|csv", false, 0, "text"},
+        {.name = "--from", .kind = OPT_NUMBER, .unit = "m",
+         .help = "start station (default: the first grade station, at the start speed)", .min = -1e5, .max = 1e5,
+         .number = NAN},
+        {.name = "--lateral-offset", .kind = OPT_NUMBER, .unit = "m",
+         .help = "start offset on the floor, positive left", .min = -10, .max = 10},
+        {.name = "--lateral-speed", .kind = OPT_NUMBER, .unit = "m/s", .help = "start lateral speed, positive left",
+         .min = -30, .max = 30},
+        {.name = "--friction", .kind = OPT_NUMBER, .unit = "",
+         .help = "ice friction coefficient (default: the speed_model's fastest end)", .min = 0, .max = 0.1,
+         .number = NAN},
+        {.name = "--drag-area", .kind = OPT_NUMBER, .unit = "m^2",
+         .help = "drag area C_d A (default: the speed_model's fastest end)", .min = 0, .max = 2, .number = NAN},
+        {.name = "--sample-interval", .kind = OPT_NUMBER, .unit = "m", .help = "distance between samples",
+         .min = 0.01, .max = 10000, .number = 5.0},
+        {.name = "--format", .kind = OPT_CHOICE, .unit = "", .help = "output format", .choices = "text|json|csv",
+         .text = "text"},
     };
     enum { O_FROM, O_OFFSET, O_LSPEED, O_FRICTION, O_DRAG, O_INTERVAL, O_FORMAT };
     const size_t n = sizeof o / sizeof o[0];

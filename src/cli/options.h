@@ -43,8 +43,7 @@ opt *opt_find(opt *opts, size_t n, const char *name);
 /* The option of every command that loads tracks (ta_track_load_options). */
 #define OPT_ALLOW_OUTSIDE_PROFILES_NAME "--allow-outside-profiles"
 #define OPT_ALLOW_OUTSIDE_PROFILES                                                                               \
-    {OPT_ALLOW_OUTSIDE_PROFILES_NAME, OPT_FLAG, "",                                                              \
-     "a profile_file may be absolute, contain '..' or lead outside the track file's folder", false, 0, 0, false, \
-     false, NULL, false, 0, NULL}
+    {.name = OPT_ALLOW_OUTSIDE_PROFILES_NAME, .kind = OPT_FLAG, .unit = "",                                      \
+     .help = "a profile_file may be absolute, contain '..' or lead outside the track file's folder"}
 
 #endif

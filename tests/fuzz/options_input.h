@@ -36,15 +36,20 @@ static int opts_in_range(const opt *o)
 static int opts_run_input(const unsigned char *data, size_t size)
 {
     opt o[] = {
-        {"--turn-radius", OPT_NUMBER, "m", "turn radius", true, 0, 10000, true, false, NULL, false, 0, NULL},
-        {"--fillet-radius", OPT_NUMBER, "m", "fillet radius", false, 0, 10000, true, false, NULL, false, 0, NULL},
-        {"--speed", OPT_NUMBER, "m/s", "speed", false, 0, 100, true, false, NULL, false, 0, NULL},
-        {"--slope", OPT_NUMBER, "rad", "slope", false, -0.5, 0.5, false, false, NULL, false, 0.0, NULL},
-        {"--angle", OPT_NUMBER, "deg", "angle", false, 0, 90, true, true, NULL, false, 0, NULL},
-        {"--steps", OPT_INTEGER, "", "steps", false, 1, 10000, false, false, NULL, false, 10, NULL},
-        {"--format", OPT_CHOICE, "", "format", false, 0, 0, false, false, "text|json|csv", false, 0, "text"},
-        {"--output", OPT_STRING, "FILE", "output", false, 0, 0, false, false, NULL, false, 0, NULL},
-        {"--verbose", OPT_FLAG, "", "verbose", false, 0, 0, false, false, NULL, false, 0, NULL},
+        {.name = "--turn-radius", .kind = OPT_NUMBER, .unit = "m", .help = "turn radius", .required = true,
+         .min = 0, .max = 10000, .min_open = true},
+        {.name = "--fillet-radius", .kind = OPT_NUMBER, .unit = "m", .help = "fillet radius", .min = 0,
+         .max = 10000, .min_open = true},
+        {.name = "--speed", .kind = OPT_NUMBER, .unit = "m/s", .help = "speed", .min = 0, .max = 100,
+         .min_open = true},
+        {.name = "--slope", .kind = OPT_NUMBER, .unit = "rad", .help = "slope", .min = -0.5, .max = 0.5},
+        {.name = "--angle", .kind = OPT_NUMBER, .unit = "deg", .help = "angle", .min = 0, .max = 90,
+         .min_open = true, .max_open = true},
+        {.name = "--steps", .kind = OPT_INTEGER, .unit = "", .help = "steps", .min = 1, .max = 10000, .number = 10},
+        {.name = "--format", .kind = OPT_CHOICE, .unit = "", .help = "format", .choices = "text|json|csv",
+         .text = "text"},
+        {.name = "--output", .kind = OPT_STRING, .unit = "FILE", .help = "output"},
+        {.name = "--verbose", .kind = OPT_FLAG, .unit = "", .help = "verbose"},
     };
     const size_t n = sizeof o / sizeof o[0];
 
