@@ -33,7 +33,7 @@ typedef enum {
     TA_FLAG_SQUARE_CORNER = 1u << 3,            /* no fillet: no launch, lateral impact only (information) */
     TA_FLAG_NO_CONTAINMENT_CRITERION = 1u << 4, /* the rules check no containment (information) */
     TA_FLAG_FAILS_WITHIN_TOLERANCE = 1u << 5,   /* contained at nominal values, not over the tolerance box */
-    /* track-level flags (issue 11), in ta_track_audit.flags */
+    /* track-level flags (from the speed prediction), in ta_track_audit.flags */
     TA_FLAG_SPEED_LIMIT_EXCEEDED = 1u << 6,     /* predicted or measured maximum speed above the rules' limit */
     TA_FLAG_G_LOAD_EXCEEDED = 1u << 7,          /* predicted maximum load above the rules' limit */
     TA_FLAG_DESIGN_SPEED_BELOW_PREDICTED = 1u << 8, /* speeds.design_max below the prediction by more than
@@ -74,7 +74,7 @@ typedef struct {
     double geom[TA_SHAPE_MAX_PARAMS];
 } ta_params;
 
-/* The worst case over the tolerance box times the entry-angle envelope (issue 4):
+/* The worst case over the tolerance box times the entry-angle envelope:
  * the largest h_z - h_w, found by DIRECT-L (fixed budget, batched) over the box,
  * a LN_BOBYQA polish from the best point, and every corner of the box. */
 typedef struct {
@@ -156,7 +156,7 @@ typedef struct {
     ta_finding *findings;             /* one per section, in file order */
     size_t n_findings;
     size_t n_pass, n_fail;
-    /* The speed prediction along the centreline (issue 11), when the track has
+    /* The speed prediction along the centreline, when the track has
      * one: the fastest end of its speed model, 5 m samples, every section's station. */
     bool has_profile;
     ta_speed_profile profile;

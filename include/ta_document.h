@@ -1,7 +1,7 @@
 /*
  * ta_document.h - the full audit report: an audit run, the data of its
  * figures and its audit trail, written as one self-contained HTML file or as
- * Markdown with the figures as SVG files beside it (issue 5).
+ * Markdown with the figures as SVG files beside it.
  *
  * Like every writer (ta_report.h) these format what the audit computed and
  * compute nothing.  The output depends only on the document: the date is the
@@ -66,7 +66,7 @@ int ta_figure_name_prefix(char *buf, size_t len, const char *base);
  * N-ID-KIND of a figure name, so that it belongs to that base and no other. */
 int ta_figure_name_rest(const char *rest, size_t len);
 
-/* The figures of a track with a centreline (issue 11): speed and load against
+/* The figures of a track with a centreline: speed and load against
  * station.  Their files are BASE-N-centreline-KIND.svg, N the track's 1-based
  * number in the report and KIND "speed" or "load" (kinds no section figure
  * has, so the names never meet a section's). */

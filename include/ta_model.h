@@ -42,7 +42,7 @@
 #define TA_WALL_HEIGHT_MAX_M 20.0
 #define TA_SECTION_SPEED_MAX_MPS 60.0
 
-/* Plus-or-minus tolerances on a section's parameters (issue 4), in the
+/* Plus-or-minus tolerances on a section's parameters (the audit's box), in the
  * parameter's unit; 0 means exact. */
 typedef struct {
     double turn_radius_m;
@@ -100,7 +100,7 @@ typedef struct {
     double measured_max_mps;    /* speeds.measured_max */
     ta_section *sections;       /* all sections of all turns, in file order */
     size_t n_sections;
-    /* The centreline (issue 11): speed_model comes with it; timing is optional
+    /* The centreline (tracks/README.md): speed_model comes with it; timing is optional
      * (>= 2 splits, stations and times increasing, inside the centreline). */
     bool has_centreline;
     ta_centreline centreline;
@@ -117,7 +117,7 @@ typedef enum {
     TA_SPEED_MEASURED_MAX = 0,  /* the track's speeds.measured_max */
     TA_SPEED_DESIGN_MAX = 1,    /* the track's speeds.design_max */
     TA_SPEED_SECTION = 2,       /* each section's own speed */
-    TA_SPEED_PREDICTED_MAX = 3, /* the predicted maximum over the centreline (issue 11) */
+    TA_SPEED_PREDICTED_MAX = 3, /* the predicted maximum over the centreline */
     TA_SPEED_PREDICTED_LOCAL = 4 /* the prediction at the section's station */
 } ta_speed_basis;
 #define TA_SPEED_BASIS_COUNT 5
@@ -156,12 +156,12 @@ typedef struct {
     bool has_straight_fillet_radius;
     double straight_fillet_radius_m;      /* required fillet radius in straights */
     double straight_fillet_tolerance_m;   /* allowed deviation from it, >= 0 */
-    ta_tolerances min_tol;      /* minimum tolerances the audit assumes (issue 4) */
+    ta_tolerances min_tol;      /* the least tolerances the audit assumes: a section's own are raised to them */
     double square_corner_radius_m; /* fillets.square_corner_radius, [0, 0.05] m: a (declared or fitted) fillet
                                       radius at or below this is a square corner (default 0: r = 0 only) */
     double profile_coverage_factor; /* fillets.profile_coverage_factor, > 0: a measured profile's fillet radius
                                       tolerance is at least this times the fit's standard error (default 2) */
-    /* Speed and load limits (issue 11): the predicted (or measured) maximum speed
+    /* Speed and load limits: the predicted (or measured) maximum speed
      * and the predicted maximum load, flagged when above. */
     bool has_max_speed;
     double max_speed_mps;

@@ -26,7 +26,12 @@ void ta_json_number(FILE *out, double x);
  * zenith_elasticity, critical_angle_elasticity); indent prefixes every line. */
 void ta_write_sensitivity_json(FILE *out, const ta_sensitivity *s, const char *indent);
 
-/* One simulation: the keys of issue 2 (event, contact_time_s, ...). */
+/* One simulation as JSON members at indent: event, contact_time_s,
+ * release_latitude_rad, release_height_m, launch_vertical_speed_mps,
+ * com_vertical_speed_mps, zenith_height_m, time_to_zenith_s,
+ * distance_to_zenith_m, normal_force_entry_N, normal_force_release_N,
+ * contact_path_length_m, release_speed_mps, energy_drift_rel, cvode_steps,
+ * in that order (a non-finite number is null). */
 void ta_write_sim_json(FILE *out, const ta_sim_result *r, const char *indent);
 void ta_write_sim_text(FILE *out, const ta_sim_input *in, const ta_sim_result *r);
 
@@ -47,8 +52,12 @@ void ta_write_sweep_csv(FILE *out, const double *angles_deg, const ta_sim_result
 void ta_write_sweep_text(FILE *out, const ta_sim_input *in, const double *angles_deg,
                          const ta_sim_result *rows, size_t n);
 
-/* A measured profile's fit (fit-profile): the keys of issue 12
- * (fillet_radius_m, fillet_radius_stderr_m, ...), then the smoothing used. */
+/* A measured profile's fit (fit-profile) as JSON members at indent: the
+ * circle fit (fillet_radius_m, fillet_radius_stderr_m, floor_z_m,
+ * floor_cross_slope_rad, wall_y_m, wall_lean_rad, rms_residual_m,
+ * non_circularity, n_points), the standard errors of the floor and wall,
+ * the fillet's toe and top points, then the noise estimate and the
+ * smoothing used (noise_estimate_m, smoothing_lambda). */
 void ta_write_profile_fit_json(FILE *out, const ta_profile *p, const char *indent);
 void ta_write_profile_fit_text(FILE *out, const ta_profile *p, const char *name);
 

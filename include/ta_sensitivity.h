@@ -1,6 +1,6 @@
 /*
  * ta_sensitivity.h - how strongly the zenith height and the critical angle
- * depend on each parameter at a nominal point (issue 4).
+ * depend on each parameter at a nominal point.
  *
  * Elasticity E = (df/dp) (p / f): the percentage change of f per percent of p
  * (the paper's "13% more speed, 27% more height" is a speed elasticity of h_z

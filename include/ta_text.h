@@ -1,5 +1,5 @@
 /*
- * ta_text.h - text from input files, made safe for a terminal (issue 9, 7).
+ * ta_text.h - text from input files, made safe for a terminal.
  *
  * Names, ids and messages can carry anything a YAML string can: escape
  * sequences that set a terminal's title or clear its screen, newlines that

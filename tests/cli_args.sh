@@ -1,5 +1,5 @@
 #!/bin/sh
-# Bad command-line arguments (issue 2, done-means 5): each case must exit 2,
+# Bad command-line arguments: each case must exit 2,
 # print nothing on stdout, and print one line on stderr that names the option
 # and the allowed range.  Oracle: the option table in src/cli/cmd_physics.c.
 . tests/cli_lib.sh

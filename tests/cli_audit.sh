@@ -1,8 +1,8 @@
 #!/bin/sh
-# The audit command end to end (issue 3, done-means 1, 3 and 4; issue 4, 4):
+# The audit command end to end:
 #  - whistler-2010 FAILS under rules/containment.yaml, critical angle ~7.5 deg
 #    at the measured maximum 42.78 m/s (oracle: the paper's Fig. 6c read at
-#    h_w = 1 m, issue 3) and PASSES the FIBT 2007 rules (compliant yet unsafe:
+#    h_w = 1 m) and PASSES the FIBT 2007 rules (compliant yet unsafe:
 #    the paper's point); whistler-2010-after PASSES containment;
 #  - every bad file in tests/data/bad/ gives its expected messages, exit 2 and
 #    no output file;

@@ -1,6 +1,6 @@
 #!/bin/sh
-# Numbers at the edges, and "what validate accepts, audit audits" (issue 9,
-# sections 4 and 6).  Each check is one of the issue's reproducers.
+# Numbers at the edges, and "what validate accepts, audit audits".  Each
+# check is the reproducer of a bug once found.
 #  - the critical angle is checked against its threshold: where h_z jumps
 #    across it (returned-to-floor / contact-lost boundary) the answer is the
 #    jump, not the bracket's lower end (oracle: the closed form of the level

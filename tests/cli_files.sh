@@ -1,6 +1,6 @@
 #!/bin/sh
-# Files and output (issue 17, section 3): each check is one of the issue's
-# reproducers, and each failed before its fix.
+# Files and output: each check is the reproducer of a bug once found, and
+# each failed before its fix.
 #  - profile_file is resolved inside the track file's folder: an absolute
 #    path, '..' or a symlink leading outside is refused unless
 #    --allow-outside-profiles; '-' is not standard input; a FIFO or a device

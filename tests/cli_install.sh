@@ -1,5 +1,5 @@
 #!/bin/sh
-# make install and make uninstall (issue 18), as a packager and as a user:
+# make install and make uninstall, as a packager and as a user:
 #   1. `make install DESTDIR=$stage PREFIX=/usr`: every file where the GNU
 #      conventions put it (binary, library, headers, trackaudit.pc, man page,
 #      rules, tracks and profiles under share/trackaudit, the docs), nothing

@@ -1,5 +1,5 @@
 #!/bin/sh
-# The manual page doc/trackaudit.1 (issue 18): it renders with man-db's
+# The manual page doc/trackaudit.1: it renders with man-db's
 # `MANWIDTH=80 man --warnings -l` with nothing on stderr and no line wider than
 # 80 columns (groff does not warn about a no-fill line that overflows), it
 # names the version of the VERSION file, and it documents every command of

@@ -1,6 +1,6 @@
 #!/bin/sh
-# Nothing lost, nothing half-written, nothing read twice (issue 9, sections 1,
-# 2, 3, 5, 7 and 8): each check is one of the issue's reproducers.
+# Nothing lost, nothing half-written, nothing read twice: each check is the
+# reproducer of a way output was once lost or an input read twice.
 #  - -o never replaces an input (however spelt) nor a device, FIFO or link;
 #    modes follow the umask or the replaced file; a bad -o fails before the work;
 #  - a report set is all or nothing; a signal leaves no temporary; two runs on

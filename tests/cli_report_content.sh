@@ -1,5 +1,5 @@
 #!/bin/sh
-# What the HTML and Markdown reports show (issue 5, done-means 3-4).
+# What the HTML and Markdown reports show.
 #  - the paper's case (tracks/whistler-2010.yaml at its own speed 39.81 m/s,
 #    tests/data/paper-rules.yaml): the Fig. 6c plot shows h_z 1.04 m at 8 deg
 #    as a labelled point (paper, Results: 1.04 m), the critical angle (the

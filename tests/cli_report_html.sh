@@ -1,6 +1,6 @@
 #!/bin/sh
-# The HTML report of every bundled track renders in a real browser (issue 5,
-# done-means 1): headless Chromium loads each report (generated afresh from
+# The HTML report of every bundled track renders in a real browser:
+# headless Chromium loads each report (generated afresh from
 # tracks/*.yaml through `trackaudit audit`), takes a full-page screenshot and
 # logs the console.  A report fails on any console message, a non-zero exit, or
 # a page that is empty: a small PNG, a short one, or too little ink

@@ -1,5 +1,5 @@
 #!/bin/sh
-# The audit trail and reproducibility of the reports (issue 5, done-means 2-3).
+# The audit trail and reproducibility of the reports.
 # Oracles: sha256sum(1) of each input file; date(1) for the ISO 8601 form of
 # SOURCE_DATE_EPOCH; a second run for byte-identical output.
 . tests/cli_lib.sh

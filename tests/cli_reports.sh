@@ -1,5 +1,5 @@
 #!/bin/sh
-# The committed reports/ are exactly what `make reports` makes (issue 5):
+# The committed reports/ are exactly what `make reports` makes:
 # regenerate every report of every tracks/*.yaml into a temporary directory,
 # through the same code path (`trackaudit audit` with no track argument), and
 # compare byte for byte, the list of files included.  Fix a failure with

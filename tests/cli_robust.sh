@@ -1,5 +1,5 @@
 #!/bin/sh
-# Robustness of the command line (issue 6):
+# Robustness of the command line:
 #  - no report ever contains nan or inf: simulate, sweep, critical, sensitivity
 #    and audit --format json over inputs at the edges of their ranges; every run
 #    either exits 0 with clean JSON or exits 2/3 with a message and no stdout;

@@ -1,5 +1,5 @@
 /*
- * test_extremes.c - numerical extremes (issue 6): every answer is finite or a
+ * test_extremes.c - numerical extremes: every answer is finite or a
  * documented error, never a hang or a NaN.
  *
  * Grid (the ranges the loaders accept, and their edges):

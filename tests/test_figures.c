@@ -217,7 +217,7 @@ static void test_file_names(void **state)
     assert_int_equal(ta_figure_file_name(buf, sizeof buf, "x", 3, longid, TA_FIG_VSPEED), 0);
     assert_int_equal(strlen(buf), strlen("x-3--vspeed.svg") + 40);
     assert_int_equal(ta_figure_file_name(buf, 10, "x", 3, "id", TA_FIG_VSPEED), -1);
-    /* unique across tracks (issue 9): track a, section b-1-c vs track a-1-b, section c */
+    /* unique across tracks: track a, section b-1-c vs track a-1-b, section c */
     char other[256];
     assert_int_equal(ta_figure_file_name(buf, sizeof buf, "a", 1, "b-1-c", TA_FIG_ZENITH), 0);
     assert_int_equal(ta_figure_file_name(other, sizeof other, "a-1-b", 1, "c", TA_FIG_ZENITH), 0);

@@ -326,7 +326,7 @@ static void test_quiet(void **state)
     ta_diag_free(&d);
 }
 
-/* ---- the centreline (issue 11) ----------------------------------------------------- */
+/* ---- the centreline ----------------------------------------------------------------- */
 
 /* Oracle: the values written in the buffer; defaults as tracks/README.md gives them
  * (mass 110 kg, air density 1.2 kg/m^3, transition 0). */

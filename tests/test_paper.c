@@ -2,8 +2,8 @@
  * test_paper.c - the engine against Hubbard's paper (Results section, Table 1).
  *
  * Oracle: the paper's quoted figures for the Whistler Turn 16 case
- * (R 38 m, r 0.125 m, beta 0, s0 39.81 m/s, m 110 kg, g 9.81), with the
- * tolerances of issue 2 ("done means" 1 and 2).
+ * (R 38 m, r 0.125 m, beta 0, s0 39.81 m/s, m 110 kg, g 9.81), each to the
+ * last digit the paper quotes (the tolerance given at each check).
  */
 #include <stdlib.h>
 

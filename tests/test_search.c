@@ -1,8 +1,7 @@
 /*
  * test_search.c - critical angle and worst case over an envelope.
  *
- * Oracles: plain bisection on the same simulation (issue 3, done-means 2: agree
- * to 1e-5 deg); the paper's Fig. 6c (critical angle for h_w = 1 m at the accident
+ * Oracles: plain bisection on the same simulation (they agree to 1e-5 deg); the paper's Fig. 6c (critical angle for h_w = 1 m at the accident
  * speed near 7.9 deg); a brute-force grid for the envelope maximum.  The batched
  * searches (ta_angle_searches: both scans sharing their angles;
  * ta_smallest_critical_angle over several inputs) against the same bisection,
@@ -69,7 +68,7 @@ static void test_paper_critical(void **state)
     in.speed_mps = 42.78;
     assert_int_equal(ta_critical_angle(sim, &in, 1.0, 30.0, &c, msg, sizeof msg), TA_OK);
     print_message("critical angle at 42.78 m/s: %.6f deg\n", c.angle_deg);
-    expect_near("critical angle deg", "issue 3: about 7.5 deg at the measured maximum", c.angle_deg, 7.5, 0.15);
+    expect_near("critical angle deg", "paper, Fig. 6c read at h_w = 1 m: about 7.5 deg at the measured maximum", c.angle_deg, 7.5, 0.15);
 }
 
 static void test_critical_against_bisection(void **state)

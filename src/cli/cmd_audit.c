@@ -195,7 +195,7 @@ static void write_figures(ta_output_set *s, const ta_report_doc *doc, const char
                     return;
             }
         }
-        /* the track's own figures: speed and load along the centreline (issue 11), the ride's */
+        /* the track's own figures: speed and load along the centreline, the ride's */
         for (int kind = 0; kind < TA_TRACK_FIG_KIND_COUNT; kind++) {
             if (!ta_track_fig_applies(&run->tracks[i], (ta_track_fig_kind)kind))
                 continue;

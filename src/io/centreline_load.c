@@ -1,6 +1,6 @@
 /*
  * centreline_load.c - the centreline, speed_model and timing of a track file
- * (issue 11; the format is in tracks/README.md, "The centreline").
+ * (the format is in tracks/README.md, "The centreline").
  *
  * Checks each value's type and range, then the relations: grade stations
  * strictly increasing; each curve inside the grade table, 2 x transition <=

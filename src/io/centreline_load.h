@@ -1,6 +1,6 @@
 /*
  * centreline_load.h - internal to src/io: the centreline, speed_model and timing
- * keys of a track file (issue 11), and a section's station.  Kept apart from
+ * keys of a track file (tracks/README.md, "The centreline"), and a section's station.  Kept apart from
  * track_load.c so that the centreline's format is one file.
  */
 #ifndef TA_IO_CENTRELINE_LOAD_H

@@ -80,7 +80,7 @@ static void parse_speed(yf_ctx *c, const yf_node *n, ta_rules *r)
                                                  &r->design_tolerance) == YF_OK;
 }
 
-/* limits (issue 11): a maximum speed and a maximum load */
+/* limits: a maximum speed (MAX_SPEED, m/s) and a maximum load (MAX_G_LOAD, in g), each optional */
 static void parse_limits(yf_ctx *c, const yf_node *n, ta_rules *r)
 {
     if (!n || !yf_check_map(c, n, "/limits", LIMIT_KEYS, N_OF(LIMIT_KEYS)))

@@ -1,5 +1,5 @@
 /*
- * audit_html.c - the audit as one self-contained HTML file (issue 5): inline
+ * audit_html.c - the audit as one self-contained HTML file: inline
  * CSS and SVG, no scripts, no fonts or images fetched, printable.
  *
  * This file says only how the document looks in HTML (a doc_markup

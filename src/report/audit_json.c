@@ -1,6 +1,8 @@
 /*
- * audit_json.c - the machine-readable audit report (issue 3's shape, plus
- * inputs and details).  Deterministic: the same inputs give the same bytes.
+ * audit_json.c - the machine-readable audit report: per section its verdict,
+ * zenith and wall heights, critical angle and flags, plus the inputs and the
+ * details behind them; SI units named in every key, a non-finite number as
+ * null.  Deterministic: the same inputs give the same bytes.
  */
 #include <math.h>
 

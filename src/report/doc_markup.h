@@ -87,7 +87,7 @@ typedef struct doc_markup {
     doc_span figures;
     void (*figure)(FILE *out, const ta_report_doc *doc, const ta_section_figures *fig, const ta_finding *f,
                    size_t number, ta_fig_kind kind, const char *caption);
-    /* a track's figure (speed or load against station, issue 11); track indexes doc->run->tracks */
+    /* a track's figure (speed or load against station); track indexes doc->run->tracks */
     void (*track_figure)(FILE *out, const ta_report_doc *doc, size_t track, ta_track_fig_kind kind,
                          const char *caption);
 } doc_markup;

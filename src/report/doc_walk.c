@@ -793,7 +793,7 @@ static void w_check(const walk *w, bool checked, bool exceeded, ta_flag flag)
         w_put(w, "within");
 }
 
-/* The speed prediction along a track's centreline (issue 11): the parameters,
+/* The speed prediction along a track's centreline: the parameters,
  * maxima, limits, design speed, calibration, sections and the two figures. */
 static void track_speed(const walk *w, size_t track)
 {

@@ -1,5 +1,5 @@
 # one bad curve must not hide the split and section-station errors behind it
-# (issue 17: only the curve's error was reported, one run at a time)
+# (once only the curve's error was reported, one run at a time)
 name: bad curve and more
 centreline:
   start_speed: 4.0

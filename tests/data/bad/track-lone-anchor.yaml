@@ -1,4 +1,4 @@
-# a lone anchor, refused like aliases (issue 9, 8)
+# a lone anchor, refused like aliases
 name: &x Whistler
 speeds: {measured_max: 42.78}
 turns:

@@ -1,4 +1,4 @@
-# profile_file: an absolute path is not read (issue 17: /etc/shadow was, and its first line shown)
+# profile_file: an absolute path is not read (/etc/shadow once was, and its first line shown)
 name: bad profile
 turns:
   - name: "1"

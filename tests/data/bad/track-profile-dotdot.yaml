@@ -1,4 +1,4 @@
-# profile_file: '..' leads outside the track's folder (issue 17)
+# profile_file: '..' leads outside the track's folder
 name: bad profile
 turns:
   - name: "1"

@@ -1,4 +1,4 @@
-# profile_file: '-' is not standard input (issue 17: it read stdin)
+# profile_file: '-' is not standard input (it once read stdin)
 name: bad profile
 turns:
   - name: "1"

@@ -1,5 +1,5 @@
 %YAML 9.9
 ---
-# an unsupported YAML version: refused with its position (issue 9, 8)
+# an unsupported YAML version: refused with its position
 name: x
 turns: []
