@@ -79,12 +79,14 @@ check "ride --help exits 0" [ "$rc" -eq 0 ]
 has "$tmp/help" "--lateral-offset"
 
 # --- bad input: exit 2, located, nothing written ----------------------------
-for f in track-surface track-surface-half; do
+for f in track-surface track-surface-half track-surface-folded track-surface-floor; do
   "$BIN" ride tests/data/bad/$f.yaml > "$tmp/out" 2> "$tmp/err"; rc=$?
   check "$f: exit 2" [ "$rc" -eq 2 ]
   check "$f: stdout empty" [ ! -s "$tmp/out" ]
 done
 "$BIN" ride tests/data/bad/track-surface.yaml > /dev/null 2> "$tmp/err"
+"$BIN" ride tests/data/bad/track-surface-floor.yaml > /dev/null 2> "$tmp/err2"
+has "$tmp/err2" "track-surface-floor.yaml:7:16: error: /centreline/floor_width: must be within [0.2, 10] m (got 1e-300)"
 has "$tmp/err" "track-surface.yaml:8:17: error: /centreline/cross_sections/1/station: cross-section stations must increase"
 has "$tmp/err" "track-surface.yaml:10:88: error: /centreline/cross_sections/3/right/corner_radius: must be within [0, 10] m (got 12.0)"
 has "$tmp/err" "track-surface.yaml:11:58: error: /centreline/cross_sections/4/left/height: a wall must be at least as high as its fillet's radius"
@@ -102,5 +104,92 @@ for args in "--from 2000" "--from -5" "--lateral-offset 0.8" "--lateral-speed 4.
   check "ride $args: stdout empty" [ ! -s "$tmp/out" ]
   check "ride $args: names the option" grep -q -- "${args%% *}" "$tmp/err"
 done
+
+# --- what a careless user or an attacker can give ---------------------------
+# escape sequences in the track's name and a section's id reach the text table
+# escaped (ta_text.h), never raw to the terminal
+cat > "$tmp/esc.yaml" <<'EOF'
+name: "evil\e]0;pwned\aname\e[2J"
+centreline:
+  start_speed: 10.0
+  grade: [[0.0, 5.0], [100.0, 5.0]]
+  curves: [{start: 0.0, length: 50.0, radius: 100.0, direction: left}]
+  floor_width: 1.4
+  cross_sections:
+    - {station: 0.0, left: {corner_radius: 0.1, height: 1.2}, right: {corner_radius: 0.1, height: 1.2}}
+speed_model: {mass: 110, friction: 0.005, drag_area: 0.1}
+turns:
+  - name: "1"
+    sections:
+      - {id: "x\e[31my", station: 3.0, turn_radius: 100.0, fillet_radius: 0.1, in_bend: true, exit_wall_height: 1.2}
+EOF
+"$BIN" ride "$tmp/esc.yaml" --lateral-speed 2 > "$tmp/esc.txt" 2> "$tmp/err"; rc=$?
+check "escapes: exit 0" [ "$rc" -eq 0 ]
+check "escapes: no ESC or BEL byte in the text" py '
+import sys
+b = open(sys.argv[1], "rb").read()
+assert b"\x1b" not in b and b"\x07" not in b, b[:200]
+' "$tmp/esc.txt"
+has "$tmp/esc.txt" 'track: evil\e]0;pwned\x07name\e[2J'
+has "$tmp/esc.txt" 'x\e[31my'
+
+# JSON stays JSON (no NaN, no Infinity) on the edges of every option
+strict='
+import json, sys
+def bad(c): raise ValueError("not JSON: " + c)
+d = json.load(open(sys.argv[1]), parse_constant=bad)
+assert d["end"]["kind"] in ("finish", "contact", "overtopped", "airborne", "stopped"), d["end"]
+assert len(d["stations"]) >= 2 and d["stations"][-1]["station_m"] == d["end"]["station_m"]
+# only the banks the ride reached (one that ends early did not ride those after)
+assert all(b["from_m"] < d["end"]["station_m"] or b["from_m"] <= d["parameters"]["from_m"] for b in d["banks"])
+'
+i=0
+for args in "--lateral-speed 3.999" "--lateral-speed -3.999" "--friction 0.1 --drag-area 2" \
+            "--friction 0 --drag-area 0" "--lateral-offset 0.7" "--lateral-offset -0.7 --lateral-speed -3" \
+            "--from 1349.999" "--from 1000 --lateral-speed -5" "--sample-interval 10000" "--sample-interval 0.01" \
+            "--from 500 --lateral-speed 30"; do
+  i=$((i + 1))
+  "$BIN" ride $T $args --format json > "$tmp/e$i.json" 2> "$tmp/err"; rc=$?
+  check "ride $args: exit 0" [ "$rc" -eq 0 ]
+  check "ride $args: strict JSON" py "$strict" "$tmp/e$i.json"
+done
+check "high friction and drag: the sled stops, at speed 0" py '
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["end"]["kind"] == "stopped" and d["stations"][-1]["speed_mps"] == 0, d["end"]
+' "$tmp/e3.json"
+
+"$BIN" ride $T --lateral-offset -0 --lateral-speed -0 --friction -0 --format csv > "$tmp/z.csv"
+"$BIN" ride $T --lateral-offset -0 --lateral-speed -0 --friction -0 > "$tmp/z.txt"
+check "-0 given: no -0 in the csv" py '
+import sys
+assert all("-0," not in l and not l.endswith("-0") for l in open(sys.argv[1]).read().split("\n")), "-0"
+' "$tmp/z.csv"
+has "$tmp/z.txt" "lateral offset +0.00 m, lateral speed +0.00 m/s"
+has "$tmp/z.txt" "friction 0, drag area"
+"$BIN" ride $T --lateral-offset 0.7000001 > /dev/null 2> "$tmp/err"
+has "$tmp/err" "(got 0.7000001)"
+
+# a ride to the finish rides every curve, sampled or not
+"$BIN" ride $T --sample-interval 100 > "$tmp/s100.txt"
+lacks "$tmp/s100.txt" "(not ridden)"
+has "$tmp/s100.txt" "2   110.0   170.0  right      28.0   (no sample inside"
+"$BIN" ride $T --from 500 --lateral-speed 30 > "$tmp/early.txt"
+has "$tmp/early.txt" "7   590.0   665.0  left       23.0   (not ridden)"
+
+# a curve too tight for its cross-section: located, exit 2, nothing written
+"$BIN" ride tests/data/bad/track-surface-folded.yaml > "$tmp/out" 2> "$tmp/err"; rc=$?
+check "folded surface: exit 2" [ "$rc" -eq 2 ]
+check "folded surface: stdout empty" [ ! -s "$tmp/out" ]
+has "$tmp/err" "track-surface-folded.yaml:10:43: error: /centreline/curves/0/radius: too tight for the cross-sections"
+
+# write errors: a full disk and a closed pipe are reported, never silent
+for f in text json csv; do
+  "$BIN" ride $T --format $f > /dev/full 2> "$tmp/err"; rc=$?
+  check "ride --format $f > /dev/full: exit 2" [ "$rc" -eq 2 ]
+  has "$tmp/err" "write error on standard output"
+done
+(trap '' PIPE; "$BIN" ride $T --format json --sample-interval 0.01 2> "$tmp/err" | head -n 1 > /dev/null)
+has "$tmp/err" "write error on standard output: Broken pipe"
 
 finish cli_ride

@@ -15,8 +15,30 @@
 #include "ta_report.h"
 #include "ta_ride.h"
 #include "ta_speed.h"
+#include "ta_text.h"
 
 #define CMD "ride"
+
+/* The first curve holding station s (curves are ordered and do not overlap,
+ * ta_centreline.h; where one ends where the next begins, the earlier), or
+ * NULL: a binary search, since a track can have 100,000 curves and sections. */
+static const ta_curve *curve_at(const ta_centreline *c, double s)
+{
+    if (c->n_curves == 0 || s < c->curves[0].start_m)
+        return NULL;
+    size_t lo = 0, hi = c->n_curves;   /* curves[lo].start_m <= s < curves[hi].start_m */
+    while (hi - lo > 1) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (c->curves[mid].start_m <= s)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    for (size_t i = lo > 0 ? lo - 1 : lo; i <= lo; i++)
+        if (s >= c->curves[i].start_m && s <= c->curves[i].start_m + c->curves[i].length_m)
+            return &c->curves[i];
+    return NULL;
+}
 
 /* The wall a section's fillet is on: its `side`, else the inside of the curve
  * that holds its station; false for a section in a straight without one. */
@@ -28,33 +50,43 @@ static bool section_side(const ta_track *t, const ta_section *s, ta_side *out)
     }
     if (!s->has_station)
         return false;
-    for (size_t i = 0; i < t->centreline.n_curves; i++) {
-        const ta_curve *cv = &t->centreline.curves[i];
-        if (s->station_m >= cv->start_m && s->station_m <= cv->start_m + cv->length_m) {
-            *out = cv->direction == TA_CURVE_LEFT ? TA_SIDE_LEFT : TA_SIDE_RIGHT;
-            return true;
-        }
-    }
-    return false;
+    const ta_curve *cv = curve_at(&t->centreline, s->station_m);
+    if (!cv)
+        return false;
+    *out = cv->direction == TA_CURVE_LEFT ? TA_SIDE_LEFT : TA_SIDE_RIGHT;
+    return true;
 }
 
-/* The section on that side nearest a contact within the window, or NULL. */
-static const ta_section *contact_section(const ta_track *t, const ta_ride_contact *c, double window_m)
+/* A section that can match a contact: it has a station and a wall. */
+typedef struct {
+    double station_m;
+    ta_side side;
+    size_t index;               /* in the track's sections */
+} walled_section;
+
+static int cmp_walled(const void *x, const void *y)
 {
-    const ta_section *best = NULL;
-    double best_d = INFINITY;
+    const walled_section *a = x, *b = y;
+    if (a->station_m != b->station_m)
+        return a->station_m < b->station_m ? -1 : 1;
+    return (a->index > b->index) - (a->index < b->index);
+}
+
+/* Those sections sorted by station (then by their order in the file); NULL
+ * only when out of memory. */
+static walled_section *walled_sections(const ta_track *t, size_t *n)
+{
+    walled_section *w = malloc((t->n_sections ? t->n_sections : 1) * sizeof *w);
+    *n = 0;
+    if (!w)
+        return NULL;
     for (size_t i = 0; i < t->n_sections; i++) {
-        const ta_section *s = &t->sections[i];
         ta_side side;
-        if (!s->has_station || !section_side(t, s, &side) || side != c->side)
-            continue;
-        double d = fabs(s->station_m - c->station_m);
-        if (d <= window_m && d < best_d) {
-            best = s;
-            best_d = d;
-        }
+        if (t->sections[i].has_station && section_side(t, &t->sections[i], &side))
+            w[(*n)++] = (walled_section){ t->sections[i].station_m, side, i };
     }
-    return best;
+    qsort(w, *n, sizeof *w, cmp_walled);
+    return w;
 }
 
 typedef struct {
@@ -62,7 +94,38 @@ typedef struct {
     ta_ride_start start;
     ta_ride_result r;
     double window_m;
+    walled_section *walled;     /* sorted by station */
+    size_t n_walled;
 } ride_run;
+
+/* The section on that side nearest a contact within the window (the first in
+ * the file among equally near ones), or NULL: a binary search for the
+ * window's start, since a ride can have thousands of contacts and a track
+ * 100,000 sections. */
+static const ta_section *contact_section(const ride_run *w, const ta_ride_contact *c)
+{
+    size_t lo = 0, hi = w->n_walled;   /* the first with station >= contact - window */
+    while (lo < hi) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (w->walled[mid].station_m < c->station_m - w->window_m)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    const walled_section *best = NULL;
+    double best_d = INFINITY;
+    for (size_t i = lo; i < w->n_walled && w->walled[i].station_m <= c->station_m + w->window_m; i++) {
+        const walled_section *ws = &w->walled[i];
+        double d = fabs(ws->station_m - c->station_m);
+        if (ws->side != c->side || d > w->window_m)
+            continue;
+        if (d < best_d || (d == best_d && ws->index < best->index)) {
+            best = ws;
+            best_d = d;
+        }
+    }
+    return best ? &w->t->sections[best->index] : NULL;
+}
 
 /* ------------------------------------------------------------------ json and csv */
 
@@ -86,7 +149,7 @@ static void ride_json(FILE *out, const ride_run *w)
         fputs(", \"entry_angle_deg\": ", out);
         ta_json_number(out, c->entry_angle_deg);
         fputs(", \"section\": ", out);
-        const ta_section *s = contact_section(w->t, c, w->window_m);
+        const ta_section *s = contact_section(w, c);
         if (s)
             ta_json_string(out, s->id);
         else
@@ -150,13 +213,26 @@ static void ride_json(FILE *out, const ride_run *w)
     fputs("}\n}\n", out);
 }
 
+/* A csv field as ta_json_number writes a number: no "-0", and an empty field
+ * (never "nan") for a value that is not finite. */
+static void csv_number(FILE *out, double x, const char *after)
+{
+    if (isfinite(x))
+        fprintf(out, "%.10g", x == 0.0 ? 0.0 : x);
+    fputs(after, out);
+}
+
 static void ride_csv(FILE *out, const ta_ride_result *r)
 {
     fputs("station_m,time_s,lateral_m,height_m,speed_mps,g_load\n", out);
     for (size_t i = 0; i < r->n_samples; i++) {
         const ta_ride_sample *s = &r->samples[i];
-        fprintf(out, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", s->station_m, s->time_s, s->lateral_m, s->height_m,
-                s->speed_mps, s->g_load);
+        csv_number(out, s->station_m, ",");
+        csv_number(out, s->time_s, ",");
+        csv_number(out, s->lateral_m, ",");
+        csv_number(out, s->height_m, ",");
+        csv_number(out, s->speed_mps, ",");
+        csv_number(out, s->g_load, "\n");
     }
 }
 
@@ -180,15 +256,25 @@ static void ride_text(FILE *out, const ride_run *w)
     const ta_track *t = w->t;
     const ta_ride_result *r = &w->r;
     const ta_ride_start *st = &w->start;
-    fprintf(out, "track: %s (%s)\n", t->name, t->file);
+    /* the name and the file as a terminal shows them safely (ta_text.h) */
+    fputs("track: ", out);
+    ta_text_write(out, t->name);
+    fputs(" (", out);
+    ta_text_write(out, t->file);
+    fputs(")\n", out);
     fprintf(out, "ride: from station %.1f m at %.2f m/s, lateral offset %+.2f m, lateral speed %+.2f m/s "
                  "(left positive)\n",
             st->station_m, st->speed_mps, st->lateral_m, st->lateral_speed_mps);
     fprintf(out, "parameters: mass %g kg, friction %g, drag area %g m^2, air density %g kg/m^3, g %g m/s^2\n",
             st->params.mass_kg, st->params.friction_coeff, st->params.drag_area_m2, st->params.air_density_kgpm3,
             st->params.gravity_mps2);
-    fprintf(out, "end: %s at station %.2f m, %.2f s, %.2f m/s", end_text(r), r->end_station_m, r->end_time_s,
-            r->end_speed_mps);
+    if (r->end == TA_RIDE_END_STOPPED && r->end_speed_mps > 0.0)   /* stopped along the track, not across it */
+        fprintf(out, "end: stopped going forward at station %.2f m, %.2f s, still moving across the track at %.2f m/s "
+                     "(it slides back from there, which the ride does not follow)",
+                r->end_station_m, r->end_time_s, r->end_speed_mps);
+    else
+        fprintf(out, "end: %s at station %.2f m, %.2f s, %.2f m/s", end_text(r), r->end_station_m, r->end_time_s,
+                r->end_speed_mps);
     if (r->end == TA_RIDE_END_OVERTOPPED)
         fprintf(out, "; the %s wall, rising %.2f m above it", ta_side_name(r->end_side), r->overtop_by_m);
     fputs("\n", out);
@@ -203,10 +289,18 @@ static void ride_text(FILE *out, const ride_run *w)
             const ta_curve *cv = &c->curves[i];
             double a = cv->start_m, b = cv->start_m + cv->length_m, sg = cv->direction == TA_CURVE_LEFT ? -1 : 1;
             const ta_ride_sample *in = NULL, *outp = NULL, *far = NULL, *high = NULL;
-            for (size_t k = 0; k < r->n_samples; k++) {
+            /* the samples are in station order: start at the first inside the
+             * curve (a scan of all samples per curve is quadratic) */
+            size_t lo = 0, hi = r->n_samples;
+            while (lo < hi) {
+                size_t mid = lo + (hi - lo) / 2;
+                if (r->samples[mid].station_m < a)
+                    lo = mid + 1;
+                else
+                    hi = mid;
+            }
+            for (size_t k = lo; k < r->n_samples && r->samples[k].station_m <= b; k++) {
                 const ta_ride_sample *s = &r->samples[k];
-                if (s->station_m < a || s->station_m > b)
-                    continue;
                 if (!in)
                     in = s;
                 outp = s;
@@ -217,8 +311,10 @@ static void ride_text(FILE *out, const ride_run *w)
             }
             fprintf(out, "  %5zu %7.1f %7.1f  %-5s %9.1f", i + 1, a, b,
                     cv->direction == TA_CURVE_LEFT ? "left" : "right", cv->radius_m);
-            if (!in)
+            if (!in && (b < st->station_m || a > r->end_station_m))
                 fputs("   (not ridden)\n", out);
+            else if (!in)   /* ridden between two samples */
+                fputs("   (no sample inside: a shorter --sample-interval shows it)\n", out);
             else
                 fprintf(out, "  %+7.2f  %+8.2f  %+13.2f  %9.2f  %6.1f\n", in->lateral_m, outp->lateral_m,
                         far->lateral_m, high->height_m, high->station_m);
@@ -229,9 +325,10 @@ static void ride_text(FILE *out, const ride_run *w)
         fputs("  side    from m    to m  highest m    at m  wall m  below the top m\n", out);
         for (size_t i = 0; i < r->n_banks; i++) {
             const ta_ride_bank *b = &r->banks[i];
+            double below = b->wall_height_m - b->max_height_m;   /* < 0 only when overtopped */
             fprintf(out, "  %-5s %8.1f %7.1f  %9.2f %7.1f  %6.2f  %15.2f\n", ta_side_name(b->side), b->from_m,
                     b->to_m, b->max_height_m, b->max_height_station_m, b->wall_height_m,
-                    b->wall_height_m - b->max_height_m);
+                    fabs(below) < 0.005 ? 0.0 : below);
         }
     }
     fputs("\ncontacts with a fillet (its toe crossed outwards; the lateral speed into the wall is then lost):\n", out);
@@ -241,9 +338,11 @@ static void ride_text(FILE *out, const ride_run *w)
         fputs("  station m  side   speed m/s  entry angle deg  lateral m/s  section\n", out);
     for (size_t i = 0; i < r->n_contacts; i++) {
         const ta_ride_contact *ct = &r->contacts[i];
-        const ta_section *s = contact_section(t, ct, w->window_m);
-        fprintf(out, "  %9.2f  %-5s  %9.2f  %15.2f  %11.2f  %s\n", ct->station_m, ta_side_name(ct->side),
-                ct->speed_mps, ct->entry_angle_deg, ct->lateral_speed_mps, s ? s->id : "-");
+        const ta_section *s = contact_section(w, ct);
+        fprintf(out, "  %9.2f  %-5s  %9.2f  %15.2f  %11.2f  ", ct->station_m, ta_side_name(ct->side),
+                ct->speed_mps, ct->entry_angle_deg, ct->lateral_speed_mps);
+        ta_text_write(out, s ? s->id : "-");
+        fputs("\n", out);
     }
 }
 
@@ -333,28 +432,34 @@ int cmd_ride(int argc, char **argv)
         return rc;
     }
     ride_run w = { .t = &t };
+    w.walled = walled_sections(&t, &w.n_walled);
+    if (!w.walled) {
+        ta_track_free(&t);
+        return cli_fail(CMD, TA_ERR_NOMEM, "out of memory");
+    }
     ta_ride_rules rules;
     ta_ride_rules_defaults(&rules);
     w.window_m = rules.contact_window_m;
     ta_ride_start *st = &w.start;
     ta_track_speed_params(&t, &st->params);
+    /* + 0.0: a "-0" given makes 0, not "-0" in the text and csv */
     if (o[O_FRICTION].seen)
-        st->params.friction_coeff = o[O_FRICTION].number;
+        st->params.friction_coeff = o[O_FRICTION].number + 0.0;
     if (o[O_DRAG].seen)
-        st->params.drag_area_m2 = o[O_DRAG].number;
+        st->params.drag_area_m2 = o[O_DRAG].number + 0.0;
     const ta_centreline *c = &t.centreline;
     const double first = c->grade[0].station_m, last = c->grade[c->n_grade - 1].station_m;
     const double half_w = 0.5 * t.surface.floor_width_m;
-    st->station_m = o[O_FROM].seen ? o[O_FROM].number : first;
-    st->lateral_m = o[O_OFFSET].number;
-    st->lateral_speed_mps = o[O_LSPEED].number;
+    st->station_m = o[O_FROM].seen ? o[O_FROM].number + 0.0 : first;
+    st->lateral_m = o[O_OFFSET].number + 0.0;
+    st->lateral_speed_mps = o[O_LSPEED].number + 0.0;
     st->sample_interval_m = o[O_INTERVAL].number;
     st->speed_mps = c->start_speed_mps;
     if (!(st->station_m >= first && st->station_m < last))
-        rc = cli_fail(CMD, TA_ERR_INPUT, "--from: must be inside the centreline [%g, %g) m (got %g)", first, last,
+        rc = cli_fail(CMD, TA_ERR_INPUT, "--from: must be inside the centreline [%g, %g) m (got %.10g)", first, last,
                       st->station_m);
     else if (fabs(st->lateral_m) > half_w)
-        rc = cli_fail(CMD, TA_ERR_INPUT, "--lateral-offset: must be on the floor, within +-%g m (got %g)", half_w,
+        rc = cli_fail(CMD, TA_ERR_INPUT, "--lateral-offset: must be on the floor, within +-%.10g m (got %.10g)", half_w,
                       st->lateral_m);
     else if ((last - st->station_m) / st->sample_interval_m > 1e6)
         rc = cli_fail(CMD, TA_ERR_INPUT, "--sample-interval: gives more than 1,000,000 samples (got %g m)",
@@ -362,7 +467,7 @@ int cmd_ride(int argc, char **argv)
     else if (st->station_m > first)
         rc = speed_at(&t, &st->params, st->station_m, &st->speed_mps);
     if (!rc && !(fabs(st->lateral_speed_mps) < st->speed_mps))
-        rc = cli_fail(CMD, TA_ERR_INPUT, "--lateral-speed: must be smaller than the speed %.3g m/s at the start (got %g)",
+        rc = cli_fail(CMD, TA_ERR_INPUT, "--lateral-speed: must be smaller than the speed %.10g m/s at the start (got %.10g)",
                       st->speed_mps, st->lateral_speed_mps);
     if (!rc) {
         char msg[512];
@@ -380,6 +485,7 @@ int cmd_ride(int argc, char **argv)
             ride_text(stdout, &w);
         ta_ride_result_free(&w.r);
     }
+    free(w.walled);
     ta_track_free(&t);
     return rc;
 }

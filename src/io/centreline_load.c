@@ -45,7 +45,7 @@ static const char *const DIRECTIONS[] = { "left", "right" };
 /* The track surface for the ride (doc/physics.md section 10; tracks/README.md). */
 static const yf_key XSECTION_KEYS[] = { { "station", true }, { "left", true }, { "right", true } };
 static const yf_key WALL_KEYS[] = { { "corner_radius", true }, { "height", true } };
-static const yf_range FLOOR_WIDTH = { 0.0, 10.0, true, false, "m" };
+static const yf_range FLOOR_WIDTH = { TA_RIDE_MIN_FLOOR_WIDTH_M, 10.0, false, false, "m" };
 static const yf_range CORNER_RADIUS = { 0.0, TA_RIDE_MAX_CORNER_RADIUS_M, false, false, "m" };
 static const yf_range WALL_HEIGHT = { 0.0, 20.0, true, false, "m" };
 
@@ -279,9 +279,10 @@ static void parse_surface(yf_ctx *c, const yf_node *cl, ta_track *t, bool grade_
                      last, x->station_m);
             s_ok = false;
         }
-        if (s_ok && prev && !(x->station_m > prev->station_m + 1e-3)) {
+        /* 1 mm as written: 100.001 after 100 differs by 0.000999999... in binary */
+        if (s_ok && prev && !(x->station_m - prev->station_m > 1e-3 - 1e-9)) {
             yf_error(c, yf_get(xs, "station"), vpath,
-                     "cross-section stations must increase (by at least 1 mm): %g m follows %g m", x->station_m,
+                     "cross-section stations must increase (by at least 1 mm): %.10g m follows %.10g m", x->station_m,
                      prev->station_m);
             s_ok = false;
         }
@@ -289,6 +290,22 @@ static void parse_surface(yf_ctx *c, const yf_node *cl, ta_track *t, bool grade_
         parse_wall(c, xs, xpath, "right", &x->side[TA_SIDE_RIGHT]);
         if (s_ok)
             prev = x;   /* the last cross-section whose station is known */
+    }
+    /* a curve too tight for its cross-section folds the surface over itself
+     * on its inside (ta_ride_surface_folds); said at the curve's radius */
+    ta_ride_fold fold;
+    const yf_node *curves = yf_get(cl, "curves");
+    if (c->n_errors == before && grade_ok && curves && ta_ride_surface_folds(line, sf, &fold) &&
+        fold.curve < curves->n_kids) {
+        char rpath[YF_PATH_MAX], cpath[YF_PATH_MAX];
+        yf_path_index(cpath, "/centreline/curves", fold.curve);
+        yf_path_key(rpath, cpath, "radius");
+        const ta_curve *cv = &line->curves[fold.curve];
+        yf_error(c, yf_get(curves->kids[fold.curve], "radius"), rpath,
+                 "too tight for the cross-sections: its %s (inside) wall stands %g m from the centreline "
+                 "(floor_width / 2 + corner_radius), so the track surface folds over itself; that must be less "
+                 "than radius x cos(grade) = %g m (got radius %g m)",
+                 ta_side_name(fold.side), fold.reach_m, fold.limit_m, cv->radius_m);
     }
     t->has_surface = c->n_errors == before;
 }
