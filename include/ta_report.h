@@ -63,7 +63,7 @@ void ta_write_profile_fit_text(FILE *out, const ta_profile *p, const char *name)
 
 /* simulate --profile: the entry point O the simulation used, its band, what
  * h_z does over it and the normal force at first contact from the toe's
- * curvature (issue 20). */
+ * curvature. */
 typedef struct {
     double zenith_band_lo_m, zenith_band_hi_m; /* h_z with O at the early and the late end of its band */
     double dhz_dO;                             /* dh_z / dO, central difference, m per m along the curve */

@@ -134,7 +134,7 @@ static int sim_failed(const char *command, ta_status st, const ta_sim *sim)
 
 /* ------------------------------------------------------------- simulate */
 
-/* What the entry point O does (issue 20): h_z with O at either end of the
+/* What the entry point O does: h_z with O at either end of the
  * toe's band, dh_z/dO by central differences over +-1 mm (or the band, if
  * narrower), and the normal force at first contact from the curvature of
  * the points at the toe, m (w^2 kappa + g cos(floor)) with w = s0 sin(gamma). */

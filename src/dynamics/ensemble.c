@@ -563,7 +563,7 @@ static int integrate(ta_ensemble *e, int n, int ns, const int *item, sampler *sm
         e->m->events(e->ctx, i, yi, 1, s->h);
         /* An event whose function is already <= 0 at the start (other than
          * one that starts at 0) has happened there: the trajectory ends at
-         * t = 0 (a contact whose normal force is <= 0 at entry, issue 17).
+         * t = 0 (a contact whose normal force is <= 0 at entry).
          * A sign change from > 0 would never come. */
         unsigned at_start = 0;
         for (int ev = 0; ev < e->m->n_events; ev++)
