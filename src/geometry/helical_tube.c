@@ -7,13 +7,15 @@
  * so r_u gains a z-component -p; all second derivatives are those of the torus.
  * The first fundamental matrix is no longer diagonal (r_u . r_v = -p r sin v), and
  * the normal is computed from the cross product rather than in closed form.
+ * The evaluator only: ta_surface_helical_tube, which fills a surface with it,
+ * is the quarter-circle shape's (shape.c).
  */
 #include <math.h>
 
 #include "ta_surface.h"
 #include "tube_frame.h"
 
-static void helical_eval(const ta_surface *s, double u, double v, ta_surface_frame *f)
+void ta_helical_tube_eval(const ta_surface *s, double u, double v, ta_surface_frame *f)
 {
     const double p = s->turn_radius_m * tan(s->slope_rad);
     ta_tube_frame(s->turn_radius_m, s->fillet_radius_m, u, v, f);
@@ -21,10 +23,4 @@ static void helical_eval(const ta_surface *s, double u, double v, ta_surface_fra
     f->r_u[2] = -p;
 
     surface_normal_from_tangents(f); /* at p = 0 exactly the torus normal */
-}
-
-void ta_surface_helical_tube(ta_surface *s, double turn_radius_m, double fillet_radius_m,
-                             double slope_rad)
-{
-    quarter_circle_fill(s, "helical_tube", turn_radius_m, fillet_radius_m, slope_rad, helical_eval);
 }

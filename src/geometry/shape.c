@@ -10,6 +10,7 @@
 
 #include "ta_model.h"
 #include "ta_surface.h"
+#include "tube_frame.h"
 
 int ta_surface_build(const ta_shape *shape, const void *data, const double *params, ta_surface *s,
                      char *msg, size_t msg_len)
@@ -56,6 +57,41 @@ int ta_shape_param_index(const ta_shape *shape, const char *name)
 }
 
 /* ----------------------------------------------------- the quarter circle */
+
+/* Fill a quarter-circle surface (torus or helical tube) with its parameter vector:
+ * a surface filled directly is still a quarter circle (ta_shape_quarter_circle). */
+static void quarter_circle_fill(ta_surface *s, const char *name, double turn_radius_m,
+                                double fillet_radius_m, double slope_rad,
+                                void (*eval)(const ta_surface *, double, double, ta_surface_frame *))
+{
+    s->name = name;
+    s->turn_radius_m = turn_radius_m;
+    s->fillet_radius_m = fillet_radius_m;
+    s->slope_rad = slope_rad;
+    s->v_top_rad = M_PI / 2.0;
+    s->length_scale_m = fillet_radius_m;
+    s->has_v_end = 0;
+    s->v_end = 0.0;
+    s->eval = eval;
+    s->floor_eval = NULL;
+    s->latitude = NULL;
+    s->shape = &ta_shape_quarter_circle;
+    s->shape_data = NULL;
+    s->params[TA_QC_TURN_RADIUS] = turn_radius_m;
+    s->params[TA_QC_FILLET_RADIUS] = fillet_radius_m;
+    s->params[TA_QC_SLOPE] = slope_rad;
+    s->params[3] = 0.0;
+}
+
+void ta_surface_torus(ta_surface *s, double turn_radius_m, double fillet_radius_m)
+{
+    quarter_circle_fill(s, "torus", turn_radius_m, fillet_radius_m, 0.0, ta_torus_eval);
+}
+
+void ta_surface_helical_tube(ta_surface *s, double turn_radius_m, double fillet_radius_m, double slope_rad)
+{
+    quarter_circle_fill(s, "helical_tube", turn_radius_m, fillet_radius_m, slope_rad, ta_helical_tube_eval);
+}
 
 /* A torus on a level floor, a helical tube on a slope. */
 void ta_surface_for_slope(ta_surface *s, double turn_radius_m, double fillet_radius_m, double slope_rad)

@@ -8,19 +8,15 @@
  * height r: the floor z = 0 is tangent at v = 0 and the inside wall (the cylinder
  * of radius R - r) at v = pi/2.  Note r_vv: the paper prints its x and y signs
  * wrong; tube_frame.h uses d(r_v)/dv, checked against finite differences in
- * tests/test_geometry.c.
+ * tests/test_geometry.c.  The evaluator only: ta_surface_torus, which fills a
+ * surface with it, is the quarter-circle shape's (shape.c).
  */
 #include <math.h>
 
 #include "ta_surface.h"
 #include "tube_frame.h"
 
-static void torus_eval(const ta_surface *s, double u, double v, ta_surface_frame *f)
+void ta_torus_eval(const ta_surface *s, double u, double v, ta_surface_frame *f)
 {
     ta_tube_frame(s->turn_radius_m, s->fillet_radius_m, u, v, f);
-}
-
-void ta_surface_torus(ta_surface *s, double turn_radius_m, double fillet_radius_m)
-{
-    quarter_circle_fill(s, "torus", turn_radius_m, fillet_radius_m, 0.0, torus_eval);
 }

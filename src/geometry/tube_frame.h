@@ -63,30 +63,10 @@ static inline void surface_normal_from_tangents(ta_surface_frame *f)
     f->n[2] = -c2 / len;
 }
 
-/* Fill a quarter-circle surface (torus or helical tube) with its parameter vector:
- * a surface filled directly is still a quarter circle (ta_shape_quarter_circle). */
-static inline void quarter_circle_fill(ta_surface *s, const char *name, double turn_radius_m,
-                                       double fillet_radius_m, double slope_rad,
-                                       void (*eval)(const ta_surface *, double, double,
-                                                    ta_surface_frame *))
-{
-    s->name = name;
-    s->turn_radius_m = turn_radius_m;
-    s->fillet_radius_m = fillet_radius_m;
-    s->slope_rad = slope_rad;
-    s->v_top_rad = M_PI / 2.0;
-    s->length_scale_m = fillet_radius_m;
-    s->has_v_end = 0;
-    s->v_end = 0.0;
-    s->eval = eval;
-    s->floor_eval = NULL;
-    s->latitude = NULL;
-    s->shape = &ta_shape_quarter_circle;
-    s->shape_data = NULL;
-    s->params[TA_QC_TURN_RADIUS] = turn_radius_m;
-    s->params[TA_QC_FILLET_RADIUS] = fillet_radius_m;
-    s->params[TA_QC_SLOPE] = slope_rad;
-    s->params[3] = 0.0;
-}
+/* The two evaluators of the quarter-circle shape (its constructors and its
+ * descriptor are shape.c's): the torus on a level floor (torus.c) and the
+ * helical tube on a slope (helical_tube.c). */
+void ta_torus_eval(const ta_surface *s, double u, double v, ta_surface_frame *f);
+void ta_helical_tube_eval(const ta_surface *s, double u, double v, ta_surface_frame *f);
 
 #endif
