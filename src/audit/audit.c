@@ -47,6 +47,8 @@ static const struct {
     {TA_FLAG_AIRBORNE, "AIRBORNE",
      "a ride leaves the ice: smooth the bank or the grade where shown so that the surface does not drop away "
      "under the sled"},
+    {TA_FLAG_LIFT_OFF, "LIFT_OFF",
+     "the sled leaves the ice on a crest: round the crest (a longer vertical curve) or slow the track before it"},
 };
 
 const char *ta_flag_name(ta_flag f)
