@@ -33,7 +33,7 @@ typedef enum {
     TA_FLAG_SQUARE_CORNER = 1u << 3,            /* no fillet: no launch, lateral impact only (information) */
     TA_FLAG_NO_CONTAINMENT_CRITERION = 1u << 4, /* the rules check no containment (information) */
     TA_FLAG_FAILS_WITHIN_TOLERANCE = 1u << 5,   /* contained at nominal values, not over the tolerance box */
-    /* track-level flags (issue 11), in ta_track_audit.flags */
+    /* track-level flags (from the speed prediction), in ta_track_audit.flags */
     TA_FLAG_SPEED_LIMIT_EXCEEDED = 1u << 6,     /* predicted or measured maximum speed above the rules' limit */
     TA_FLAG_G_LOAD_EXCEEDED = 1u << 7,          /* predicted maximum load above the rules' limit */
     TA_FLAG_DESIGN_SPEED_BELOW_PREDICTED = 1u << 8, /* speeds.design_max below the prediction by more than
@@ -45,10 +45,12 @@ typedef enum {
                                                    the contact window: nothing meets the fillet (it passes) */
     TA_FLAG_BANK_OVERTOPPED = 1u << 11,         /* track: the nominal ride or a ride of an envelope search went
                                                    over a wall (ta_track_audit.ride_events) */
-    TA_FLAG_AIRBORNE = 1u << 12                 /* track: a ride left the ice (the normal force fell to 0) */
+    TA_FLAG_AIRBORNE = 1u << 12,                /* track: a ride left the ice (the normal force fell to 0) */
+    TA_FLAG_LIFT_OFF = 1u << 13                 /* track: the centreline prediction leaves the ice on a crest
+                                                   (g cos theta - v^2 theta' < 0; ta_speed_result.lift_off) */
 } ta_flag;
 
-#define TA_FLAG_COUNT 13
+#define TA_FLAG_COUNT 14
 
 /* Below this fillet radius (declared or fitted) the particle model converts
  * nearly all the lateral speed into vertical speed with contact forces of
@@ -57,10 +59,11 @@ typedef enum {
  * section 7, "below a few centimetres"). */
 #define TA_PARTICLE_MIN_RADIUS_M 0.03
 /* The track-level flags that fail a track (all of them: a sled over a wall or
- * off the ice is as much a failure of the design as a speed over the limit). */
+ * off the ice is as much a failure of the design as a speed over the limit;
+ * LIFT_OFF whatever the rules). */
 #define TA_TRACK_FAILING_FLAGS \
     (TA_FLAG_SPEED_LIMIT_EXCEEDED | TA_FLAG_G_LOAD_EXCEEDED | TA_FLAG_DESIGN_SPEED_BELOW_PREDICTED | \
-     TA_FLAG_BANK_OVERTOPPED | TA_FLAG_AIRBORNE)
+     TA_FLAG_BANK_OVERTOPPED | TA_FLAG_AIRBORNE | TA_FLAG_LIFT_OFF)
 const char *ta_flag_name(ta_flag f);  /* "NOT_CONTAINED", "REMOVE_INSIDE_FILLET", ... */
 const char *ta_flag_advice(ta_flag f);/* what to do about it, one sentence */
 
@@ -74,7 +77,7 @@ typedef struct {
     double geom[TA_SHAPE_MAX_PARAMS];
 } ta_params;
 
-/* The worst case over the tolerance box times the entry-angle envelope (issue 4):
+/* The worst case over the tolerance box times the entry-angle envelope:
  * the largest h_z - h_w, found by DIRECT-L (fixed budget, batched) over the box,
  * a LN_BOBYQA polish from the best point, and every corner of the box. */
 typedef struct {
@@ -156,7 +159,7 @@ typedef struct {
     ta_finding *findings;             /* one per section, in file order */
     size_t n_findings;
     size_t n_pass, n_fail;
-    /* The speed prediction along the centreline (issue 11), when the track has
+    /* The speed prediction along the centreline, when the track has
      * one: the fastest end of its speed model, 5 m samples, every section's station. */
     bool has_profile;
     ta_speed_profile profile;

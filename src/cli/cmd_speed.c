@@ -122,6 +122,12 @@ static void speed_json(FILE *out, const ta_track *t, const ta_speed_profile *p)
     ta_json_number(out, r->max_g_load);
     fputs(",\n  \"max_g_load_station_m\": ", out);
     ta_json_number(out, r->max_g_load_station_m);
+    fputs(",\n  \"min_normal_g\": ", out);
+    ta_json_number(out, r->min_normal_g);
+    fputs(",\n  \"min_normal_station_m\": ", out);
+    ta_json_number(out, r->min_normal_station_m);
+    fprintf(out, ",\n  \"lift_off\": %s,\n  \"lift_off_station_m\": ", r->lift_off ? "true" : "false");
+    ta_json_number(out, r->lift_off ? r->lift_off_station_m : NAN);
     fputs(",\n", out);
     write_params_json(out, &p->params, "  ");
     fputs(",\n  \"stations\": [", out);
@@ -135,6 +141,8 @@ static void speed_json(FILE *out, const ta_track *t, const ta_speed_profile *p)
         ta_json_number(out, s->time_s);
         fputs(", \"g_load\": ", out);
         ta_json_number(out, s->g_load);
+        fputs(", \"normal_g\": ", out);
+        ta_json_number(out, s->normal_g);
         fputs("}", out);
     }
     fputs("\n  ],\n  \"sections\": [", out);
@@ -159,10 +167,11 @@ static void speed_json(FILE *out, const ta_track *t, const ta_speed_profile *p)
 
 static void speed_csv(FILE *out, const ta_speed_profile *p)
 {
-    fputs("station_m,speed_mps,time_s,g_load\n", out);
+    fputs("station_m,speed_mps,time_s,g_load,normal_g\n", out);
     for (size_t i = 0; i < p->n_samples; i++) {
         const ta_speed_sample *s = &p->samples[i];
-        fprintf(out, "%.10g,%.10g,%.10g,%.10g\n", s->station_m, s->speed_mps, s->time_s, s->g_load);
+        fprintf(out, "%.10g,%.10g,%.10g,%.10g,%.10g\n", s->station_m, s->speed_mps, s->time_s, s->g_load,
+                s->normal_g);
     }
 }
 
@@ -193,7 +202,14 @@ static void speed_text(FILE *out, const ta_track *t, const ta_speed_profile *p, 
     write_params_text(out, &p->params);
     fprintf(out, "max speed:  %.2f m/s (%.1f km/h) at station %.1f m\n", r->max_speed_mps, 3.6 * r->max_speed_mps,
             r->max_speed_station_m);
-    fprintf(out, "max load:   %.2f g at station %.1f m\n", r->max_g_load, r->max_g_load_station_m);
+    fprintf(out, "max load:   %.2f g at station %.1f m (where the sled is on the ice)\n", r->max_g_load,
+            r->max_g_load_station_m);
+    fprintf(out, "min normal: %.2f g at station %.1f m (g cos theta - v^2 theta', over g)\n", r->min_normal_g,
+            r->min_normal_station_m);
+    if (r->lift_off)
+        fprintf(out, "LIFT_OFF at station %.1f m: the normal component falls below 0 on a crest and the sled "
+                     "leaves the ice; the point model does not follow a flight, so the prediction past it is "
+                     "not physical\n", r->lift_off_station_m);
     if (r->stopped)
         fprintf(out, "the sled STOPS at station %.2f m, before the end of the centreline\n", r->stopped_at_m);
     else
@@ -217,12 +233,12 @@ static void speed_text(FILE *out, const ta_track *t, const ta_speed_profile *p, 
                 fputs("  not reached (the sled stops before it)\n", out);
         }
     }
-    fprintf(out, "\nalong the centreline (every %g m):\n  station m   speed m/s    km/h    time s   g-load\n",
-            p->interval_m);
+    fprintf(out, "\nalong the centreline (every %g m):\n"
+                 "  station m   speed m/s    km/h    time s   g-load  normal g\n", p->interval_m);
     for (size_t i = 0; i < p->n_samples; i++) {
         const ta_speed_sample *s = &p->samples[i];
-        fprintf(out, "  %9.1f   %9.2f  %6.1f  %8.3f   %6.2f\n", s->station_m, s->speed_mps, 3.6 * s->speed_mps,
-                s->time_s, s->g_load);
+        fprintf(out, "  %9.1f   %9.2f  %6.1f  %8.3f   %6.2f  %8.2f\n", s->station_m, s->speed_mps,
+                3.6 * s->speed_mps, s->time_s, s->g_load, s->normal_g);
     }
 }
 
@@ -303,6 +319,15 @@ static void calibrate_json(FILE *out, const ta_track *t, const ta_calibration *c
     ta_json_number(out, c->max_speed_mps);
     fputs(",\n  \"max_speed_stderr_mps\": ", out);
     ta_json_number(out, c->max_speed_stderr_mps);
+    fputs(",\n  \"max_speed_station_m\": ", out);
+    ta_json_number(out, c->max_speed_station_m);
+    fputs(",\n  \"last_split_m\": ", out);
+    ta_json_number(out, c->last_split_m);
+    fprintf(out, ",\n  \"max_speed_extrapolated\": %s", c->max_speed_extrapolated ? "true" : "false");
+    fprintf(out, ",\n  \"degrees_of_freedom\": %d", c->dof);
+    fputs(",\n  \"t95\": ", out);
+    ta_json_number(out, c->t95);
+    fprintf(out, ",\n  \"predictions\": %d", c->evaluations);
     fputs("\n}\n", out);
 }
 
@@ -326,8 +351,9 @@ static void calibrate_text(FILE *out, const ta_track *t, const ta_calibration *c
         text_number(out, "%.6f", c->drag_area_stderr_m2);
         fputs(" m^2\n", out);
     }
-    if (!c->has_stderr)
-        fputs("(no standard errors: as many splits as fitted parameters leave no degree of freedom)\n", out);
+    char note[256];
+    ta_calibration_uncertainty_note(c, note, sizeof note);
+    fprintf(out, "(%s)\n", note);
     fputs("\n  station m   measured s  predicted s   residual s\n", out);
     for (size_t i = 0; i < c->n_splits; i++)
         fprintf(out, "  %9.1f   %10.3f   %10.4f   %+10.4f\n", t->timing[i].station_m, t->timing[i].time_s,
@@ -335,7 +361,10 @@ static void calibrate_text(FILE *out, const ta_track *t, const ta_calibration *c
     fprintf(out, "rms residual: %.4f s\n", c->rms_residual_s);
     fprintf(out, "predicted max speed with these values: %.2f +- ", c->max_speed_mps);
     text_number(out, "%.2f", c->max_speed_stderr_mps);
-    fprintf(out, " m/s (%.1f km/h)\n", 3.6 * c->max_speed_mps);
+    fprintf(out, " m/s (%.1f km/h) at station %.1f m\n", 3.6 * c->max_speed_mps, c->max_speed_station_m);
+    ta_calibration_extrapolation_note(c, note, sizeof note);
+    if (note[0])
+        fprintf(out, "(%s)\n", note);
 }
 
 int cmd_calibrate(int argc, char **argv)
