@@ -31,6 +31,11 @@
  * the spline's knots cost accuracy: h_z within 1.3e-4 of the tight value at
  * 12 deg, 42.78 m/s (measured; the audit's margins are centimetres). */
 static ta_sim *sim, *tight;
+/* The defaults' tolerances set by hand (accuracy_rel 0), so that every shape
+ * runs at them: the engine otherwise runs a swept profile at a tighter rtol
+ * (ta_shape.rel_tol_scale), and the exact circle swept would no longer be the
+ * torus run for run. */
+static ta_sim *same;
 
 static int setup(void **state)
 {
@@ -41,7 +46,10 @@ static int setup(void **state)
     ta_sim_settings_for_accuracy(&st, 1e-9);
     sim = ta_sim_create(NULL, msg, sizeof msg);
     tight = ta_sim_create(&st, msg, sizeof msg);
-    return sim && tight ? 0 : -1;
+    ta_sim_settings_defaults(&st);
+    st.accuracy_rel = 0.0;
+    same = ta_sim_create(&st, msg, sizeof msg);
+    return sim && tight && same ? 0 : -1;
 }
 
 static int teardown(void **state)
@@ -49,6 +57,7 @@ static int teardown(void **state)
     (void)state;
     ta_sim_free(sim);
     ta_sim_free(tight);
+    ta_sim_free(same);
     return 0;
 }
 
@@ -234,7 +243,7 @@ static void test_exact_circle_is_torus(void **state)
             }
         const double angles[] = {2.0, 4.0, 8.0, 10.0};
         for (size_t i = 0; i < 4; i++) {
-            ta_sim_result a = run(&sw, 39.81, angles[i]), b = run(&tor, 39.81, angles[i]);
+            ta_sim_result a = run_with(same, &sw, 39.81, angles[i]), b = run_with(same, &tor, 39.81, angles[i]);
             assert_int_equal(a.event, b.event);
             expect_near("h_z m", "torus engine, same surface: solver and event tolerance 1e-6 m", a.zenith_height_m,
                         b.zenith_height_m, 1e-6);
