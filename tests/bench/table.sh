@@ -35,6 +35,14 @@ function num(file, pat, after,    line, s) {   # first number after `after` on t
         }
     close(file); return ""
 }
+function numre(file, pat, re,    line, s) {  # first number inside the first match of re on the line matching pat
+    while ((getline line < file) > 0)
+        if (line ~ pat && match(line, re)) {
+            s = substr(line, RSTART, RLENGTH); sub(/^[^0-9.]*/, "", s); sub(/[^0-9.eE+-].*$/, "", s)
+            close(file); return s
+        }
+    close(file); return ""
+}
 function row(key, label, v, unit, target, cmp,    p, met) {
     p = (key in prev) ? prev[key] : "-"
     if (v == "") { met = "not measured"; v = "-" }
@@ -61,7 +69,9 @@ BEGIN {
     row("profile_accuracy", "profile: Whistler h_z error / target", num(P, "x the torus", "h_z error"), "", 1, "<=")
     row("audit_cpu_s", "audit: 4 bundled tracks, containment (CPU)", num(A, "^audit of the bundled", "wall,"), "s", 0.08, "<=")
     row("speed_prediction_ms", "speed: one prediction, 1,400 m (defaults)", num(V, "default settings", "median"), "ms", 0.5, "<=")
-    row("calibration_ms", "speed: calibration of the example", num(V, "calibrat", "median"), "ms", 20, "<=")
+    row("calibration_ms", "speed: calibration of the example", num(V, "calibration of", "median"), "ms", 20, "<=")
+    row("calibration_predictions", "speed: calibration, predictions", numre(V, "calibration of", "[0-9]+ predictions"), "", 25, "<=")
+    row("speed_100k_ms", "speed: one prediction, 100,000 curves", num(V, "^ *100000 curves", "km:"), "ms", 2000, "<=")
     row("ride_nominal_ms", "ride: one nominal ride", num(R, "over .* rides", "median"), "ms", 20, "<=")
     row("ride_envelope_ms", "ride: one entry envelope", num(R, "envelopes", "median"), "ms", 200, "<=")
     row("homologation_s", "homologation audit, 2 threads (wall)", num(H, "^example design", "median"), "s", 2.0, "<=")
