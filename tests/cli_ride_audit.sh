@@ -98,4 +98,32 @@ check "without side: nothing written" [ ! -e "$tmp/ns.json" ]
 "$BIN" audit "$tmp/noside.yaml" --format json -o "$tmp/ns.json"; rc=$?
 check "the same track under stated rules audits (exit 0 or 1)" [ "$rc" -le 1 ]
 
+# --- the ride block's limits -----------------------------------------------------
+# the rules bound the perturbations without knowing the track (offset <= 1 m,
+# steering <= 5 m/s, windows > 0 and bounded, finite); each bad value is a
+# located error naming its key
+ride_rule() { sed "s/^  $1: [0-9.]*/  $1: $2/" $H > "$tmp/rr.yaml"; }
+for bad in "lateral_offset_m 1.5" "lateral_offset_m 10" "lateral_offset_m -0.1" "steering_speed_mps 5.5" \
+           "steering_speed_mps 100" "window_m 0" "window_m 501" "window_m .inf" "contact_window_m 0" \
+           "contact_window_m 101" "contact_window_m .nan"; do
+  set -- $bad
+  ride_rule "$1" "$2"; rm -f "$tmp/rr.json"
+  line=$(grep -n "^  $1:" "$tmp/rr.yaml" | cut -d: -f1)
+  "$BIN" audit $T --rules "$tmp/rr.yaml" --format json -o "$tmp/rr.json" >"$tmp/out" 2>"$tmp/err"; rc=$?
+  check "ride.$1: $2 refused: exit 2" [ "$rc" -eq 2 ]
+  check "ride.$1: $2: located error" grep -q "^$tmp/rr.yaml:$line:[0-9]*: error: /ride/$1: " "$tmp/err"
+  check "ride.$1: $2: nothing written" [ ! -e "$tmp/rr.json" ]
+done
+# 1 m is within the rules' limit but beyond the example's floor (1.4 m wide):
+# an input error naming the track and the rules key, nothing written
+ride_rule lateral_offset_m 0.8; rm -f "$tmp/rr.json"
+"$BIN" audit $T --rules "$tmp/rr.yaml" --format json -o "$tmp/rr.json" >"$tmp/out" 2>"$tmp/err"; rc=$?
+check "an offset beyond the track's floor: exit 2" [ "$rc" -eq 2 ]
+has "$tmp/err" "$T: error: /centreline/floor_width: track 'Example Design (illustrative)'"
+has "$tmp/err" "ride.lateral_offset_m 0.8 m starts rides beyond the floor (floor_width 1.4 m: at most 0.7 m"
+check "an offset beyond the floor: nothing written" [ ! -e "$tmp/rr.json" ]
+check "an offset beyond the floor: stdout empty" [ ! -s "$tmp/out" ]
+"$BIN" validate $T "$tmp/rr.yaml" >"$tmp/out" 2>&1; rc=$?
+check "validate alone accepts 0.8 m (the rules do not know the track)" [ "$rc" -eq 0 ]
+
 finish cli_ride_audit

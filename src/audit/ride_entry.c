@@ -56,6 +56,19 @@ ta_status ta_audit_check_ride(const ta_track *t, const ta_rules *r, ta_diag_list
         return TA_ERR_INPUT;
     }
     ta_status st = TA_OK;
+    /* The rules bound the offset without knowing the track (at most 1 m); on
+     * this track a start that far off the centreline must still be on the
+     * floor, or the envelope starts sleds up on a wall and reports angles no
+     * run arriving on the floor can have (46-62 deg with 10 m).  The floor
+     * width is the same at every station, so this is the narrowest floor. */
+    const double half_w = 0.5 * t->surface.floor_width_m;
+    if (r->ride.lateral_offset_m > half_w) {
+        ta_diag_add(diags, t->file, 0, 0, "/centreline/floor_width",
+                    "track '%s': rules '%s' (%s) ride.lateral_offset_m %g m starts rides beyond the floor (floor_width "
+                    "%g m: at most %g m off the centreline); lower ride.lateral_offset_m or widen the floor",
+                    t->name, r->name, r->file, r->ride.lateral_offset_m, t->surface.floor_width_m, half_w);
+        st = TA_ERR_INPUT;
+    }
     for (size_t i = 0; i < t->n_sections; i++) {
         const ta_section *s = &t->sections[i];
         if (!s->has_station || s->has_side)

@@ -55,11 +55,16 @@ static const yf_range DESIGN_TOL = { 0.0, 1.0, false, true, "" };
 static const yf_range MAX_SPEED = { 0.0, 100.0, true, false, "m/s" };
 static const yf_range MAX_G_LOAD = { 0.0, 20.0, true, false, "" };
 /* The ride block's limits (judgements, tracks/README.md): a window of a few
- * curves, offsets within a floor's width, steering inputs up to a lateral
- * speed a slider cannot exceed on purpose, and a contact window shorter than
- * the window the rides start from. */
+ * curves; an offset of at most 1 m, since a rules file cannot know the track
+ * and 1 m is half the floor of the widest bobsleigh floors (about 2 m): a
+ * larger "offset" starts the sled on a wall of every track, not off its line
+ * on the floor (the audit refuses an offset beyond the floor of the track it
+ * rides, ta_audit_check_ride); steering inputs up to 5 m/s, a sideways speed
+ * no slider gives a sled on purpose (at 20 m/s a 14 deg heading, beyond the
+ * stated envelope's 12 deg); and a contact window shorter than the window the
+ * rides start from. */
 static const yf_range RIDE_WINDOW = { 0.0, 500.0, true, false, "m" };
-static const yf_range RIDE_OFFSET = { 0.0, 2.0, false, false, "m" };
+static const yf_range RIDE_OFFSET = { 0.0, 1.0, false, false, "m" };
 static const yf_range RIDE_STEERING = { 0.0, 5.0, false, false, "m/s" };
 static const yf_range RIDE_CONTACT_WINDOW = { 0.0, 100.0, true, false, "m" };
 
