@@ -116,25 +116,34 @@ void ride_report_json(FILE *out, const ta_track_audit *a, const char *in)
 
 /* ------------------------------------------------------------------ text */
 
+/* The ride being sorted, for the comparator (qsort has no context argument;
+ * thread-local, since reports may be written from several threads). */
+static _Thread_local const ta_ride_result *bank_sort_ride;
+
+/* By station, then side; ties by index, so the order is total and qsort
+ * gives what a stable sort would (the insertion sort this replaced). */
+static int cmp_bank(const void *x, const void *y)
+{
+    size_t i = *(const size_t *)x, j = *(const size_t *)y;
+    const ta_ride_bank *a = &bank_sort_ride->banks[i], *b = &bank_sort_ride->banks[j];
+    if (a->from_m != b->from_m)
+        return a->from_m < b->from_m ? -1 : 1;
+    if (a->side != b->side)
+        return a->side < b->side ? -1 : 1;
+    return (i > j) - (i < j);
+}
+
 size_t ride_bank_order(const ta_ride_result *r, size_t *idx, size_t cap)
 {
     if (!idx || cap < r->n_banks)
         return 0;
     for (size_t i = 0; i < r->n_banks; i++)
         idx[i] = i;
-    /* insertion sort: a ride has a few dozen banks */
-    for (size_t i = 1; i < r->n_banks; i++) {
-        size_t k = idx[i], j = i;
-        const ta_ride_bank *b = &r->banks[k];
-        while (j > 0) {
-            const ta_ride_bank *a = &r->banks[idx[j - 1]];
-            if (a->from_m < b->from_m || (a->from_m == b->from_m && a->side <= b->side))
-                break;
-            idx[j] = idx[j - 1];
-            j--;
-        }
-        idx[j] = k;
-    }
+    /* qsort, not an insertion sort: a track can have ~10^5 banks */
+    bank_sort_ride = r;
+    if (r->n_banks > 1)
+        qsort(idx, r->n_banks, sizeof *idx, cmp_bank);
+    bank_sort_ride = NULL;
     return r->n_banks;
 }
 
