@@ -192,4 +192,46 @@ done
 (trap '' PIPE; "$BIN" ride $T --format json --sample-interval 0.01 2> "$tmp/err" | head -n 1 > /dev/null)
 has "$tmp/err" "write error on standard output: Broken pipe"
 
+# --rules: the contact window is the rules' ride.contact_window_m (default 10 m);
+# the wall of a section is the loader's (a given side, else the inside of the
+# curve holding its station), the rule the audit uses
+printf 'name: wide\nspeed: {basis: predicted_max}\nentry_angle_deg: {min: 0.5, max: 12}\ncontainment: {criterion: zenith}\nfillets: {bend_inside_fillets: prohibited}\nentry_angles: computed\nride: {window_m: 200, contact_window_m: 100}\n' > "$tmp/wide.yaml"
+"$BIN" ride $T --rules "$tmp/wide.yaml" --format json > "$tmp/w.json"; rc=$?
+check "ride --rules exits 0" [ "$rc" -eq 0 ]
+check "--rules: contact_window_m 100 matches by the loader's walls" py '
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["parameters"]["contact_window_m"] == 100, d["parameters"]
+c = {round(x["station_m"]): x for x in d["contacts"]}
+# 187 m, right wall: t1-exit-inside (160 m, 27 m away) has no side: the inside
+# of the right curve holding it
+assert c[187]["side"] == "right" and c[187]["section"] == "t1-exit-inside", c[187]
+# 116 m, left wall: t1-entry-inside (118 m) is on the right (the inside), so
+# only s1-left (310 m, given left) could match, and it is 194 m away
+assert c[116]["side"] == "left" and c[116]["section"] is None, c[116]
+# 295 m, left: s1-left (given side left, 15 m)
+assert c[295]["section"] == "s1-left", c[295]
+' "$tmp/w.json"
+"$BIN" ride $T --format json > "$tmp/d.json"
+check "no --rules: the ride block default (10 m), no section within it" py '
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["parameters"]["contact_window_m"] == 10
+assert all(x["section"] is None for x in d["contacts"])
+' "$tmp/d.json"
+"$BIN" ride $T --rules rules/containment.yaml --format json > "$tmp/c.json"
+check "rules without a ride block: the default 10 m" py '
+import json, sys
+assert json.load(open(sys.argv[1]))["parameters"]["contact_window_m"] == 10
+' "$tmp/c.json"
+sed 's/contact_window_m: 100/contact_window_m: 0/' "$tmp/wide.yaml" > "$tmp/bad.yaml"
+"$BIN" ride $T --rules "$tmp/bad.yaml" > "$tmp/out" 2> "$tmp/err"; rc=$?
+check "--rules with a bad ride block: exit 2" [ "$rc" -eq 2 ]
+check "--rules with a bad ride block: stdout empty" [ ! -s "$tmp/out" ]
+has "$tmp/err" "bad.yaml:7:"
+has "$tmp/err" "error: /ride/contact_window_m: must be > 0"
+"$BIN" ride $T --rules "$tmp/none.yaml" > "$tmp/out" 2> "$tmp/err"; rc=$?
+check "--rules with a missing file: exit 2" [ "$rc" -eq 2 ]
+check "--rules with a missing file: stdout empty" [ ! -s "$tmp/out" ]
+
 finish cli_ride

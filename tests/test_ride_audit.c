@@ -124,6 +124,61 @@ static void test_side_defaults(void **state)
     ta_track_free(&t);
 }
 
+/* Curves end to end: where one ends and the next starts, the earlier one's
+ * inside (the rule the loader applies for the audit and `trackaudit ride`:
+ * tracks/README.md); either end of a curve is in it, a station just outside
+ * every curve is in a straight.  Oracle: the rule as written, station by
+ * station. */
+static const char TRACK_ADJACENT[] =
+    "name: adjacent curves\n"
+    "centreline:\n"
+    "  start_speed: 4.0\n"
+    "  grade: [[0.0, 10.0], [400.0, 10.0]]\n"
+    "  curves:\n"
+    "    - {start: 100.0, length: 60.0, radius: 40.0, direction: left, transition: 10.0}\n"
+    "    - {start: 160.0, length: 60.0, radius: 40.0, direction: right, transition: 10.0}\n"
+    "    - {start: 220.0, length: 60.0, radius: 40.0, direction: left, transition: 10.0}\n"
+    "speed_model: {friction: 0.004, drag_area: 0.08}\n"
+    "turns:\n"
+    "  - name: \"1\"\n"
+    "    sections:\n"
+    "      - {id: a, station: 99.999, turn_radius: 40, fillet_radius: 0.1, in_bend: false, exit_wall_height: 1.5}\n"
+    "      - {id: b, station: 100.0, turn_radius: 40, fillet_radius: 0.1, in_bend: true, exit_wall_height: 1.5}\n"
+    "      - {id: c, station: 160.0, turn_radius: 40, fillet_radius: 0.1, in_bend: true, exit_wall_height: 1.5}\n"
+    "      - {id: d, station: 160.001, turn_radius: 40, fillet_radius: 0.1, in_bend: true, exit_wall_height: 1.5}\n"
+    "      - {id: e, station: 220.0, turn_radius: 40, fillet_radius: 0.1, in_bend: true, exit_wall_height: 1.5}\n"
+    "      - {id: f, station: 280.0, turn_radius: 40, fillet_radius: 0.1, in_bend: true, exit_wall_height: 1.5}\n"
+    "      - {id: g, station: 280.001, turn_radius: 40, fillet_radius: 0.1, in_bend: false, exit_wall_height: 1.5}\n"
+    "      - {id: h, station: 0.0, turn_radius: 40, fillet_radius: 0.1, in_bend: false, exit_wall_height: 1.5}\n";
+
+static void test_side_adjacent_curves(void **state)
+{
+    (void)state;
+    ta_track t;
+    ta_diag_list d;
+    ta_diag_init(&d);
+    ta_status st = ta_track_parse("adjacent.yaml", TRACK_ADJACENT, strlen(TRACK_ADJACENT), &t, &d);
+    if (st != TA_OK)
+        ta_diag_print_all(stderr, &d);
+    assert_int_equal(st, TA_OK);
+    ta_diag_free(&d);
+    assert_int_equal(t.n_sections, 8);
+    const struct {
+        bool has;
+        ta_side side;
+    } want[8] = { { false, 0 }, { true, TA_SIDE_LEFT }, { true, TA_SIDE_LEFT }, { true, TA_SIDE_RIGHT },
+                  { true, TA_SIDE_RIGHT }, { true, TA_SIDE_LEFT }, { false, 0 }, { false, 0 } };
+    for (size_t i = 0; i < 8; i++) {
+        if (t.sections[i].has_side != want[i].has)
+            fail_msg("section '%s' at %g m: has_side %d, want %d", t.sections[i].id, t.sections[i].station_m,
+                     t.sections[i].has_side, want[i].has);
+        if (want[i].has && t.sections[i].side != want[i].side)
+            fail_msg("section '%s' at %g m: side %s, want %s", t.sections[i].id, t.sections[i].station_m,
+                     ta_side_name(t.sections[i].side), ta_side_name(want[i].side));
+    }
+    ta_track_free(&t);
+}
+
 /* ---- the rules ---------------------------------------------------------------------- */
 
 static void test_rules_entry(void **state)
@@ -544,6 +599,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_side_defaults),
+        cmocka_unit_test(test_side_adjacent_curves),
         cmocka_unit_test(test_rules_entry),
         cmocka_unit_test(test_check_inputs),
         cmocka_unit_test(test_report_plumbing),

@@ -19,44 +19,6 @@
 
 #define CMD "ride"
 
-/* The first curve holding station s (curves are ordered and do not overlap,
- * ta_centreline.h; where one ends where the next begins, the earlier), or
- * NULL: a binary search, since a track can have 100,000 curves and sections. */
-static const ta_curve *curve_at(const ta_centreline *c, double s)
-{
-    if (c->n_curves == 0 || s < c->curves[0].start_m)
-        return NULL;
-    size_t lo = 0, hi = c->n_curves;   /* curves[lo].start_m <= s < curves[hi].start_m */
-    while (hi - lo > 1) {
-        size_t mid = lo + (hi - lo) / 2;
-        if (c->curves[mid].start_m <= s)
-            lo = mid;
-        else
-            hi = mid;
-    }
-    for (size_t i = lo > 0 ? lo - 1 : lo; i <= lo; i++)
-        if (s >= c->curves[i].start_m && s <= c->curves[i].start_m + c->curves[i].length_m)
-            return &c->curves[i];
-    return NULL;
-}
-
-/* The wall a section's fillet is on: its `side`, else the inside of the curve
- * that holds its station; false for a section in a straight without one. */
-static bool section_side(const ta_track *t, const ta_section *s, ta_side *out)
-{
-    if (s->has_side) {
-        *out = s->side;
-        return true;
-    }
-    if (!s->has_station)
-        return false;
-    const ta_curve *cv = curve_at(&t->centreline, s->station_m);
-    if (!cv)
-        return false;
-    *out = cv->direction == TA_CURVE_LEFT ? TA_SIDE_LEFT : TA_SIDE_RIGHT;
-    return true;
-}
-
 /* A section that can match a contact: it has a station and a wall. */
 typedef struct {
     double station_m;
@@ -81,9 +43,11 @@ static walled_section *walled_sections(const ta_track *t, size_t *n)
     if (!w)
         return NULL;
     for (size_t i = 0; i < t->n_sections; i++) {
-        ta_side side;
-        if (t->sections[i].has_station && section_side(t, &t->sections[i], &side))
-            w[(*n)++] = (walled_section){ t->sections[i].station_m, side, i };
+        /* the wall as the loader resolved it (a given side, else the inside of
+         * the curve holding the station: the rule the audit uses too) */
+        const ta_section *s = &t->sections[i];
+        if (s->has_station && s->has_side)
+            w[(*n)++] = (walled_section){ s->station_m, s->side, i };
     }
     qsort(w, *n, sizeof *w, cmp_walled);
     return w;
@@ -385,8 +349,10 @@ int cmd_ride(int argc, char **argv)
         {"--sample-interval", OPT_NUMBER, "m", "distance between samples", false, 0.01, 10000, false, false, NULL,
          false, 5.0, NULL},
         {"--format", OPT_CHOICE, "", "output format", false, 0, 0, false, false, "text|json|csv", false, 0, "text"},
+        {"--rules", OPT_STRING, "FILE", "rule set whose ride.contact_window_m matches contacts to sections "
+         "(default: the ride block's default, 10 m)", false, 0, 0, false, false, NULL, false, 0, NULL},
     };
-    enum { O_FROM, O_OFFSET, O_LSPEED, O_FRICTION, O_DRAG, O_INTERVAL, O_FORMAT };
+    enum { O_FROM, O_OFFSET, O_LSPEED, O_FRICTION, O_DRAG, O_INTERVAL, O_FORMAT, O_RULES };
     const size_t n = sizeof o / sizeof o[0];
     bool help;
     const char *pos[2];
@@ -401,15 +367,29 @@ int cmd_ride(int argc, char **argv)
                   "highest point on each bank against its wall, and each contact with a fillet (station,\n"
                   "side, speed, entry angle).  Ends at the finish, or where the sled overtops a wall, leaves\n"
                   "the ice (airborne) or stops.  Contacts are matched to the track's sections on that wall\n"
-                  "within 10 m (the rules' default contact_window_m).",
+                  "within the rules' ride.contact_window_m (--rules; without it the default, 10 m).",
                   o, n);
         return 0;
     }
     if (n_pos != 1)
         return cli_fail(CMD, TA_ERR_INPUT, "expected one TRACK.yaml (got %zu)", n_pos);
-    ta_track t;
+    /* the contact window: the rules' ride block (its default without one) */
+    ta_ride_rules rules;
+    ta_ride_rules_defaults(&rules);
     ta_diag_list diags;
     ta_diag_init(&diags);
+    if (o[O_RULES].seen) {
+        ta_rules rs;
+        ta_status rst = ta_rules_load(o[O_RULES].text, &rs, &diags);
+        cli_diags(&diags);
+        ta_diag_free(&diags);
+        if (rst != TA_OK)
+            return cli_exit_code(rst);
+        rules = rs.ride;
+        ta_rules_free(&rs);
+        ta_diag_init(&diags);
+    }
+    ta_track t;
     ta_status ls = ta_track_load(pos[0], &t, &diags);
     cli_diags(&diags);
     ta_diag_free(&diags);
@@ -434,8 +414,6 @@ int cmd_ride(int argc, char **argv)
         ta_track_free(&t);
         return cli_fail(CMD, TA_ERR_NOMEM, "out of memory");
     }
-    ta_ride_rules rules;
-    ta_ride_rules_defaults(&rules);
     w.window_m = rules.contact_window_m;
     ta_ride_start *st = &w.start;
     ta_track_speed_params(&t, &st->params);

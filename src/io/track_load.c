@@ -175,19 +175,29 @@ static void parse_section(yf_ctx *c, const yf_node *n, const char *path, const c
  * the inside wall of that curve (the centre of curvature's side: a left curve's
  * inside is the left wall).  The earlier curve wins where one ends and the next
  * starts.  A section in a straight keeps has_side false: the audit asks for it
- * where the ride is used (rules with entry_angles: computed). */
+ * where the ride is used (rules with entry_angles: computed).  This is the one
+ * place the rule lives: the audit and `trackaudit ride` read has_side.
+ *
+ * The curves are ordered and do not overlap (ta_centreline.h), so their ends
+ * do not decrease: the first curve ending at or after the station is the only
+ * one that can be the first holding it (a binary search, since a track can
+ * have 100,000 curves and sections). */
 static void default_side(const ta_track *t, ta_section *s)
 {
     if (s->has_side || !s->has_station || !t->has_centreline)
         return;
     const ta_centreline *cl = &t->centreline;
-    for (size_t i = 0; i < cl->n_curves; i++) {
-        const ta_curve *cv = &cl->curves[i];
-        if (s->station_m >= cv->start_m && s->station_m <= cv->start_m + cv->length_m) {
-            s->has_side = true;
-            s->side = cv->direction == TA_CURVE_LEFT ? TA_SIDE_LEFT : TA_SIDE_RIGHT;
-            return;
-        }
+    size_t lo = 0, hi = cl->n_curves;   /* the first curve with start + length >= station */
+    while (lo < hi) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (cl->curves[mid].start_m + cl->curves[mid].length_m < s->station_m)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    if (lo < cl->n_curves && cl->curves[lo].start_m <= s->station_m) {
+        s->has_side = true;
+        s->side = cl->curves[lo].direction == TA_CURVE_LEFT ? TA_SIDE_LEFT : TA_SIDE_RIGHT;
     }
 }
 
