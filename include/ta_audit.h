@@ -180,6 +180,7 @@ typedef struct {
      * TA_RIDE_AUDIT_SAMPLE_M, and what the rides saw. */
     bool has_ride;
     ta_ride_result ride;
+    ta_ride_nominal *ride_nominal;    /* the same ride once more, without samples: every envelope starts from it */
     ta_ride_event *ride_events;
     size_t n_ride_events;
 } ta_track_audit;
@@ -271,10 +272,13 @@ void ta_track_audit_free(ta_track_audit *a);
  * its start speed, lateral 0, the fastest end of the speed model. */
 ta_status ta_audit_nominal_ride(const ta_track *t, ta_ride_result *out, char *msg, size_t msg_len);
 
-/* The envelope of section s's wall (its side), ta_ride_envelope_of with the
- * rules' ride block.  s must have a station and a side. */
-ta_status ta_audit_entry_envelope(const ta_track *t, const ta_section *s, const ta_rules *r, ta_ride_envelope *out,
-                                  char *msg, size_t msg_len);
+/* The envelope of section s's wall (its side) with the rules' ride block:
+ * ta_ride_envelope_from the track's nominal ride (made once per track by
+ * ta_audit_track), or ta_ride_envelope_of when nominal is NULL (the same
+ * result, riding the track to the window first).  s must have a station and a
+ * side. */
+ta_status ta_audit_entry_envelope(const ta_track *t, const ta_ride_nominal *nominal, const ta_section *s,
+                                  const ta_rules *r, ta_ride_envelope *out, char *msg, size_t msg_len);
 
 /* The computed entry's input checks of ta_audit_check: a surface, and a side
  * for every section with a station.  TA_ERR_INPUT with diagnostics. */

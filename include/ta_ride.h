@@ -187,11 +187,32 @@ typedef struct {
     double airborne_station_m;
 } ta_ride_envelope;
 
+/* The nominal ride of a track: the speed model's fastest end from the start
+ * at lateral 0, to the finish.  It is the same for every section, so it is
+ * ridden once per track and handed to each section's envelope
+ * (ta_ride_envelope_from), which resumes it just before its window and gets
+ * the state there exactly as a ride from the start gives it.  c, surf must
+ * outlive it; model is copied.  Read-only once made: envelopes of one nominal
+ * ride may run in different threads.  A failure of the ride itself (it
+ * cannot be integrated somewhere) is not this call's: each envelope that
+ * rides that far fails as it would alone. */
+typedef struct ta_ride_nominal ta_ride_nominal;
+ta_status ta_ride_nominal_create(const ta_centreline *c, const ta_ride_surface *surf, const ta_speed_model *model,
+                                 double gravity_mps2, ta_ride_nominal **out, char *msg, size_t msg_len);
+void ta_ride_nominal_free(ta_ride_nominal *n);
+
+/* ta_ride_envelope_of on the nominal ride's track, surface, speed model and
+ * gravity, with the same result bit for bit; O(its own rides), where
+ * ta_ride_envelope_of also rides the track up to the window. */
+ta_status ta_ride_envelope_from(const ta_ride_nominal *nominal, const ta_ride_rules *rules, double section_station_m,
+                                ta_side side, ta_ride_envelope *out, char *msg, size_t msg_len);
+
 /* The worst entry angle over the box (lateral offset, lateral speed, friction
  * and drag area over the speed model's ranges) of a contact on `side` within
  * rules->contact_window_m of section_station_m, starting window_m before it
  * from the nominal ride's state (nominal: the speed model's fastest end from
- * the start at lateral 0).  Global search then local refinement (NLopt). */
+ * the start at lateral 0).  Global search then local refinement (NLopt).
+ * One call: ta_ride_nominal_create, ta_ride_envelope_from, ta_ride_nominal_free. */
 ta_status ta_ride_envelope_of(const ta_centreline *c, const ta_ride_surface *surf, const ta_speed_model *model,
                               double gravity_mps2, const ta_ride_rules *rules, double section_station_m,
                               ta_side side, ta_ride_envelope *out, char *msg, size_t msg_len);

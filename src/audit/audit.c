@@ -270,8 +270,9 @@ static ta_status not_reached(ta_sim *sim, const ta_track *t, const ta_section *s
     return TA_OK;
 }
 
-static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_section *s, const ta_rules *r,
-                               const ta_audit_options *opts, double speed, ta_finding *f, ta_diag_list *diags)
+static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_ride_nominal *nominal, const ta_section *s,
+                               const ta_rules *r, const ta_audit_options *opts, double speed, ta_finding *f,
+                               ta_diag_list *diags)
 {
     memset(f, 0, sizeof *f);
     f->section = s;
@@ -285,7 +286,7 @@ static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_section 
      * angle and speed, or not at all when no ride reaches its wall. */
     if (r->entry_angles == TA_ENTRY_COMPUTED && s->has_station) {
         char msg[512];
-        ta_status st = ta_audit_entry_envelope(t, s, r, &f->entry, msg, sizeof msg);
+        ta_status st = ta_audit_entry_envelope(t, nominal, s, r, &f->entry, msg, sizeof msg);
         if (st != TA_OK) {
             ta_diag_add(diags, t->file, s->line, s->col, "", "section '%s' at station %g m: the entry envelope: %s",
                         s->id, s->station_m, msg);
@@ -431,7 +432,8 @@ static void *work(void *arg)
         ta_diag_list d;
         ta_diag_init(&d);
         ta_finding *f = &q->out->findings[i];
-        ta_status st = audit_section(w->sim, q->track, &q->track->sections[i], q->rules, q->opts, f->speed_mps, f, &d);
+        ta_status st = audit_section(w->sim, q->track, q->out->ride_nominal, &q->track->sections[i], q->rules, q->opts,
+                                     f->speed_mps, f, &d);
         pthread_mutex_lock(&q->lock);
         if (st != TA_OK && i < q->failed_at) {
             ta_diag_free(&q->failed_diags);
@@ -638,6 +640,13 @@ ta_status ta_audit_track(ta_sim *sim, const ta_track *track, const ta_rules *rul
         if (st != TA_OK)
             ta_diag_add(diags, track->file, 0, 0, "", "the nominal ride: %s", msg);
         out->has_ride = st == TA_OK;
+        /* the nominal ride once for every envelope (ta_ride_envelope_from) */
+        if (st == TA_OK) {
+            st = ta_ride_nominal_create(&track->centreline, &track->surface, &track->speed_model, TA_GRAVITY_MPS2,
+                                        &out->ride_nominal, msg, sizeof msg);
+            if (st != TA_OK)
+                ta_diag_add(diags, track->file, 0, 0, "", "the nominal ride: %s", msg);
+        }
     }
     if (st == TA_OK)
         st = audit_sections(sim, track, rules, opts, out, diags);
@@ -666,6 +675,7 @@ void ta_track_audit_free(ta_track_audit *a)
     ta_speed_profile_free(&a->calibrated);
     ta_calibration_free(&a->calibration);
     ta_ride_result_free(&a->ride); /* safe on a ride that failed or never ran */
+    ta_ride_nominal_free(a->ride_nominal);
     free(a->ride_events);
     memset(a, 0, sizeof *a);
 }

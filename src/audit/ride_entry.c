@@ -6,9 +6,12 @@
  *
  * The ride itself (the surface, the motion, the envelope's search) is
  * src/ride/ (ta_ride.h); this file only decides what the audit asks of it.
- * The nominal ride is the one every envelope starts from (ta_ride_envelope_of:
- * the speed model's fastest end from the start at lateral 0), ridden once more
- * here for the report's figures and the nominal ride's own flags.
+ * The nominal ride is the one every envelope starts from (the speed model's
+ * fastest end from the start at lateral 0): ridden once per track without
+ * samples for the envelopes (ta_ride_nominal_create), and once with them here
+ * for the report's figures and the nominal ride's own flags (samples change
+ * the integrator's steps, so the two are kept apart: the envelopes' starts
+ * stay what a ride from the start gives).
  */
 #include <stdlib.h>
 #include <string.h>
@@ -33,12 +36,14 @@ ta_status ta_audit_nominal_ride(const ta_track *t, ta_ride_result *out, char *ms
     return ta_ride_run(&t->centreline, &t->surface, &st, out, msg, msg_len);
 }
 
-ta_status ta_audit_entry_envelope(const ta_track *t, const ta_section *s, const ta_rules *r, ta_ride_envelope *out,
-                                  char *msg, size_t msg_len)
+ta_status ta_audit_entry_envelope(const ta_track *t, const ta_ride_nominal *nominal, const ta_section *s,
+                                  const ta_rules *r, ta_ride_envelope *out, char *msg, size_t msg_len)
 {
     memset(out, 0, sizeof *out);
     if (!t->has_centreline || !t->has_surface || !s->has_station || !s->has_side)
         return ta_fail(msg, msg_len, TA_ERR_INPUT, "section '%s': no surface, station or side to ride to", s->id);
+    if (nominal)
+        return ta_ride_envelope_from(nominal, &r->ride, s->station_m, s->side, out, msg, msg_len);
     return ta_ride_envelope_of(&t->centreline, &t->surface, &t->speed_model, TA_GRAVITY_MPS2, &r->ride, s->station_m,
                                s->side, out, msg, msg_len);
 }

@@ -30,6 +30,15 @@
  * stopped), the windowed rides start on the centreline at the speed the
  * section 9 model predicts there (from_nominal = false); the nominal ride's
  * own event is reported in the flags.
+ *
+ * The nominal ride is the same for every section of a track: it is ridden
+ * once (ta_ride_nominal_create, traced: ride_engine.h), and each envelope
+ * resumes it at its last re-initialisation before the window's start, which
+ * gives the state there bit for bit as a ride from the start would (an
+ * envelope costs its own rides, not also a ride over the track before it:
+ * the audit was quadratic in the sections).  Its engine's pieces are shared
+ * by every envelope's engine (their own CVODE instances), so an envelope does
+ * not rebuild the track's pieces either.
  */
 #include <math.h>
 #include <nlopt.h>
@@ -55,8 +64,20 @@ void ta_ride_rules_defaults(ta_ride_rules *r)
     r->contact_window_m = 10.0;
 }
 
+/* The nominal ride of a track, shared by its envelopes (read-only once made). */
+struct ta_ride_nominal {
+    const ta_centreline *c;
+    const ta_ride_surface *surf;
+    ta_speed_model model;
+    double gravity_mps2;
+    ta_speed_params fast;       /* the speed model's fastest end */
+    ride_engine *proto;         /* its pieces serve every envelope's engine */
+    ride_trace *trace;          /* the nominal ride's checkpoints (NULL: none could be kept) */
+};
+
 typedef struct {
     ride_engine *eng;
+    const ta_ride_nominal *nominal;
     const ta_ride_rules *rules;
     double station, window_start, stop;
     ta_side side;
@@ -159,10 +180,11 @@ static ta_status window_start(search *S, const ta_centreline *c, const ta_speed_
     if (S->window_start <= first + 1e-9)
         return TA_OK;
     ta_ride_result r;
-    ta_status s = ride_engine_run(S->eng, &st, &r, msg, msg_len);
+    ta_status s = S->nominal->trace ? ride_engine_resume(S->eng, S->nominal->trace, S->window_start, &r, msg, msg_len)
+                                    : ride_engine_run(S->eng, &st, &r, msg, msg_len);
     if (s != TA_OK)
         return s;
-    S->out->rides++;
+    S->out->rides++;   /* the nominal ride to the window (resumed, but that ride) */
     ta_ride_envelope *o = S->out;
     if (r.end == TA_RIDE_END_STATION) {
         S->base.station_m = r.end_station_m;
@@ -204,6 +226,49 @@ static ta_status window_start(search *S, const ta_centreline *c, const ta_speed_
     return TA_OK;
 }
 
+void ta_ride_nominal_free(ta_ride_nominal *n)
+{
+    if (!n)
+        return;
+    ride_trace_free(n->trace);
+    ride_engine_free(n->proto);
+    free(n);
+}
+
+ta_status ta_ride_nominal_create(const ta_centreline *c, const ta_ride_surface *surf, const ta_speed_model *model,
+                                 double gravity_mps2, ta_ride_nominal **out, char *msg, size_t msg_len)
+{
+    *out = NULL;
+    if (!c || !surf || !model || c->n_grade < 2)
+        return ta_fail(msg, msg_len, TA_ERR_INPUT, "ride envelope: no centreline or surface");
+    ta_ride_nominal *n = calloc(1, sizeof *n);
+    if (!n)
+        return ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory for the nominal ride");
+    n->c = c;
+    n->surf = surf;
+    n->model = *model;
+    n->gravity_mps2 = gravity_mps2;
+    ta_speed_params_fastest(model, gravity_mps2, &n->fast);
+    ta_status st = ride_engine_create(c, surf, &n->proto, msg, msg_len);
+    if (st != TA_OK) {
+        free(n);
+        return st;
+    }
+    /* the nominal ride to the finish, traced.  Its failure is not this
+     * call's: an envelope whose window starts before the failure never rides
+     * that far (ride_engine_resume fails exactly where the ride from the start
+     * would); only what keeps the trace from being made is. */
+    ta_ride_start rs = { .station_m = c->grade[0].station_m, .lateral_m = 0.0, .speed_mps = c->start_speed_mps,
+                         .lateral_speed_mps = 0.0, .params = n->fast, .sample_interval_m = 0.0,
+                         .stop_station_m = 0.0, .stop_at_contact = false };
+    ta_ride_result r;
+    char rmsg[256];
+    ride_engine_trace(n->proto, &rs, &n->trace, &r, rmsg, sizeof rmsg);
+    ta_ride_result_free(&r);
+    *out = n;
+    return TA_OK;
+}
+
 ta_status ta_ride_envelope_of(const ta_centreline *c, const ta_ride_surface *surf, const ta_speed_model *model,
                               double gravity_mps2, const ta_ride_rules *rules, double section_station_m,
                               ta_side side, ta_ride_envelope *out, char *msg, size_t msg_len)
@@ -211,6 +276,24 @@ ta_status ta_ride_envelope_of(const ta_centreline *c, const ta_ride_surface *sur
     memset(out, 0, sizeof *out);
     if (!c || !surf || !model || !rules || c->n_grade < 2)
         return ta_fail(msg, msg_len, TA_ERR_INPUT, "ride envelope: no centreline or surface");
+    ta_ride_nominal *n;
+    ta_status st = ta_ride_nominal_create(c, surf, model, gravity_mps2, &n, msg, msg_len);
+    if (st != TA_OK)
+        return st;
+    st = ta_ride_envelope_from(n, rules, section_station_m, side, out, msg, msg_len);
+    ta_ride_nominal_free(n);
+    return st;
+}
+
+ta_status ta_ride_envelope_from(const ta_ride_nominal *nominal, const ta_ride_rules *rules, double section_station_m,
+                                ta_side side, ta_ride_envelope *out, char *msg, size_t msg_len)
+{
+    memset(out, 0, sizeof *out);
+    if (!nominal || !rules)
+        return ta_fail(msg, msg_len, TA_ERR_INPUT, "ride envelope: no nominal ride or rules");
+    const ta_centreline *c = nominal->c;
+    const ta_speed_model *model = &nominal->model;
+    const double gravity_mps2 = nominal->gravity_mps2;
     const double first = c->grade[0].station_m, last = c->grade[c->n_grade - 1].station_m;
     if (!(isfinite(section_station_m) && section_station_m >= first && section_station_m <= last))
         return ta_fail(msg, msg_len, TA_ERR_INPUT, "ride envelope: station %g m is outside the centreline [%g, %g] m",
@@ -222,6 +305,7 @@ ta_status ta_ride_envelope_of(const ta_centreline *c, const ta_ride_surface *sur
                                                    "contact_window_m > 0, the perturbations >= 0");
     search S = { 0 };
     S.rules = rules;
+    S.nominal = nominal;
     S.station = section_station_m;
     S.side = side;
     S.out = out;
@@ -231,12 +315,10 @@ ta_status ta_ride_envelope_of(const ta_centreline *c, const ta_ride_surface *sur
     S.best = -1.0;
     S.window_start = fmax(first, section_station_m - rules->window_m);
     S.stop = fmin(last, section_station_m + rules->contact_window_m);
-    ta_status st = ride_engine_create(c, surf, &S.eng, msg, msg_len);
+    ta_status st = ride_engine_clone(nominal->proto, &S.eng, msg, msg_len);
     if (st != TA_OK)
         return st;
-    ta_speed_params fast;
-    ta_speed_params_fastest(model, gravity_mps2, &fast);
-    st = window_start(&S, c, &fast, gravity_mps2, msg, msg_len);
+    st = window_start(&S, c, &nominal->fast, gravity_mps2, msg, msg_len);
     if (st != TA_OK || !(S.base.speed_mps > 0.0) || S.stop <= S.base.station_m) {
         ride_engine_free(S.eng);
         return st;

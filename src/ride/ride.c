@@ -95,6 +95,7 @@ struct ride_engine {
     size_t n_pieces;
     stretch *banks;
     size_t n_banks;
+    bool owns_geometry;        /* false: pieces and banks are another engine's (ride_engine_clone) */
     /* the ride in progress */
     const piece *pc;
     rs_region reg;
@@ -346,10 +347,14 @@ void ride_engine_free(ride_engine *e)
         N_VDestroy(e->y);
     if (e->sunctx)
         SUNContext_Free(&e->sunctx);
-    free(e->pieces);
-    free(e->banks);
+    if (e->owns_geometry) {
+        free(e->pieces);
+        free(e->banks);
+    }
     free(e);
 }
+
+static ta_status create_solver(ride_engine *e, ride_engine **out, char *msg, size_t msg_len);
 
 ta_status ride_engine_create(const ta_centreline *c, const ta_ride_surface *surf, ride_engine **out, char *msg,
                              size_t msg_len)
@@ -389,10 +394,33 @@ ta_status ride_engine_create(const ta_centreline *c, const ta_ride_surface *surf
         return ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory creating the ride");
     e->c = c;
     e->surf = surf;
+    e->owns_geometry = true;
     if (!build_banks(e) || !build_pieces(e)) {
         ride_engine_free(e);
         return ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory creating the ride");
     }
+    return create_solver(e, out, msg, msg_len);
+}
+
+ta_status ride_engine_clone(const ride_engine *proto, ride_engine **out, char *msg, size_t msg_len)
+{
+    *out = NULL;
+    ride_engine *e = calloc(1, sizeof *e);
+    if (!e)
+        return ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory creating the ride");
+    e->c = proto->c;
+    e->surf = proto->surf;
+    e->pieces = proto->pieces;
+    e->n_pieces = proto->n_pieces;
+    e->banks = proto->banks;
+    e->n_banks = proto->n_banks;
+    e->owns_geometry = false;
+    return create_solver(e, out, msg, msg_len);
+}
+
+/* The engine's own CVODE instance (e freed on failure). */
+static ta_status create_solver(ride_engine *e, ride_engine **out, char *msg, size_t msg_len)
+{
     if (SUNContext_Create(NULL, &e->sunctx) != 0 || !(e->y = N_VNew_Serial(NSTATE, e->sunctx))) {
         ride_engine_free(e);
         return ta_fail(msg, msg_len, TA_ERR_NOMEM, "could not create the ride's CVODE context");
@@ -556,6 +584,69 @@ static void make_contact(ride_engine *e, collector *col, double s, double *y, co
     e->armed[side] = false;
 }
 
+/* ---- the trace: where a ride re-initialised CVODE, to resume it there
+ *
+ * Everything the ride's future depends on is the state at a
+ * re-initialisation (CVODE keeps no history across one): the station, the
+ * states, the piece, the part of the surface, the armed sides and the event
+ * count.  A ride that ends at a station W follows the ride to the finish
+ * exactly (the same steps: the same stop times and output stations) up to its
+ * first re-initialisation in a piece that ends after W, where its stop time
+ * becomes W instead of the piece's end; from there on it differs.  So
+ * resuming at that checkpoint with the stop W gives, bit for bit, the ride
+ * from the start to W (tests/test_ride_nominal.c checks it at every section
+ * of the example and at stations on and around every checkpoint). */
+typedef struct {
+    double s;
+    double y[NSTATE];
+    size_t ip;
+    rs_region reg;
+    bool armed[2];
+    long events;
+    bool piece_end;            /* made at a piece's end: a ride ending there stops before it */
+} checkpoint;
+
+struct ride_trace {
+    ta_ride_start start;       /* of the traced ride (to the finish, no samples) */
+    checkpoint *cp;
+    size_t n, cap;
+    bool nomem;
+};
+
+void ride_trace_free(ride_trace *t)
+{
+    if (!t)
+        return;
+    free(t->cp);
+    free(t);
+}
+
+static void trace_add(ride_trace *t, const ride_engine *e, double s, const double *y, size_t ip, long events,
+                      bool piece_end)
+{
+    if (t->nomem)
+        return;
+    if (t->n == t->cap) {
+        size_t n = t->cap ? 2 * t->cap : 256;
+        void *p = realloc(t->cp, n * sizeof *t->cp);
+        if (!p) {
+            t->nomem = true;
+            return;
+        }
+        t->cp = p;
+        t->cap = n;
+    }
+    checkpoint *c = &t->cp[t->n++];
+    c->s = s;
+    memcpy(c->y, y, sizeof c->y);
+    c->ip = ip;
+    c->reg = e->reg;
+    c->armed[0] = e->armed[0];
+    c->armed[1] = e->armed[1];
+    c->events = events;
+    c->piece_end = piece_end;
+}
+
 static ta_status check_start(const ta_centreline *c, const ta_ride_start *st, char *msg, size_t msg_len)
 {
     const ta_speed_params *p = &st->params;
@@ -591,7 +682,10 @@ static ta_status check_start(const ta_centreline *c, const ta_ride_start *st, ch
     return TA_OK;
 }
 
-ta_status ride_engine_run(ride_engine *e, const ta_ride_start *st, ta_ride_result *out, char *msg, size_t msg_len)
+/* The ride from st, or (from != NULL) from that checkpoint of a ride from st;
+ * rec != NULL: record every re-initialisation into it. */
+static ta_status run(ride_engine *e, const ta_ride_start *st, const checkpoint *from, ride_trace *rec,
+                     ta_ride_result *out, char *msg, size_t msg_len)
 {
     memset(out, 0, sizeof *out);
     ta_status status = check_start(e->c, st, msg, msg_len);
@@ -609,11 +703,21 @@ ta_status ride_engine_run(ride_engine *e, const ta_ride_start *st, ta_ride_resul
     e->armed[0] = e->armed[1] = true;
     collector col = { out, 0, 0, false };
 
-    /* the start state: u from the total speed, G and the lateral speed */
     double s = st->station_m;
     size_t ip = piece_of(e, s);
-    e->pc = &e->pieces[ip];
     double *y = N_VGetArrayPointer(e->y);
+    if (from) {   /* the state where the traced ride re-initialised */
+        s = from->s;
+        ip = from->ip;
+        memcpy(y, from->y, NSTATE * sizeof *y);
+        e->reg = from->reg;
+        e->armed[0] = from->armed[0];
+        e->armed[1] = from->armed[1];
+    }
+    e->pc = &e->pieces[ip];
+    if (from)
+        goto banks;
+    /* the start state: u from the total speed, G and the lateral speed */
     memset(y, 0, NSTATE * sizeof *y);
     y[IQ] = st->lateral_m;
     y[IW] = st->lateral_speed_mps;
@@ -660,6 +764,7 @@ ta_status ride_engine_run(ride_engine *e, const ta_ride_start *st, ta_ride_resul
         y[IPY] = py;
     }
 
+banks:
     /* the banks this ride passes (e->banks: the left side's, then the right side's) */
     e->n_left_banks = 0;
     out->banks = calloc(e->n_banks ? e->n_banks : 1, sizeof *out->banks);
@@ -688,6 +793,22 @@ ta_status ride_engine_run(ride_engine *e, const ta_ride_start *st, ta_ride_resul
     ta_ride_end_kind end = end_kind;
     ta_ride_sample smp;
     bool started = false;
+    bool reinit = true, at_piece_end = false;
+    long events = 0;
+    if (from) {
+        events = from->events;
+        at_piece_end = from->piece_end;
+        /* the ride from the start would have ended at the end of the piece
+         * before (and evaluates its end there, on that piece's line) */
+        if (at_piece_end && s >= end_s - MERGE_M && ip > 0) {
+            ip--;
+            e->pc = &e->pieces[ip];
+            s = end_s;
+            end = end_kind;
+            goto done;
+        }
+        goto loop;
+    }
     /* A start exactly on a toe.  CVODE does not report a root whose function
      * is 0 where it starts (it masks it until it moves away), so the sled
      * would cross the toe unseen, and on the floor's formulas if it starts
@@ -724,10 +845,12 @@ ta_status ride_engine_run(ride_engine *e, const ta_ride_start *st, ta_ride_resul
         }
     }
 
-    bool reinit = true;
-    long events = 0;
+loop:
     while (true) {
         if (reinit) {
+            if (rec)
+                trace_add(rec, e, s, y, ip, events, at_piece_end);
+            at_piece_end = false;
             if (started) {   /* CVodeReInit resets the counters */
                 long nst = 0, nfe = 0;
                 CVodeGetNumSteps(e->cvode, &nst);
@@ -829,6 +952,7 @@ ta_status ride_engine_run(ride_engine *e, const ta_ride_start *st, ta_ride_resul
             ip++;
             e->pc = &e->pieces[ip];
             reinit = true;
+            at_piece_end = true;
         }
     }
 
@@ -877,6 +1001,51 @@ done:
     if (status != TA_OK)
         ta_ride_result_free(out);
     return status;
+}
+
+ta_status ride_engine_run(ride_engine *e, const ta_ride_start *st, ta_ride_result *out, char *msg, size_t msg_len)
+{
+    return run(e, st, NULL, NULL, out, msg, msg_len);
+}
+
+ta_status ride_engine_trace(ride_engine *e, const ta_ride_start *st, ride_trace **trace, ta_ride_result *out,
+                            char *msg, size_t msg_len)
+{
+    memset(out, 0, sizeof *out);
+    *trace = NULL;
+    if (!(st->sample_interval_m == 0.0 && st->stop_station_m <= st->station_m && !st->stop_at_contact))
+        return ta_fail(msg, msg_len, TA_ERR_INPUT, "ride: a traced ride goes to the finish without samples");
+    ride_trace *t = calloc(1, sizeof *t);
+    if (!t)
+        return ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory for the ride's trace");
+    t->start = *st;
+    ta_status status = run(e, st, NULL, t, out, msg, msg_len);
+    *trace = t;   /* also after a failure: the checkpoints up to it are right */
+    return status;
+}
+
+ta_status ride_engine_resume(ride_engine *e, const ride_trace *t, double stop_station_m, ta_ride_result *out,
+                             char *msg, size_t msg_len)
+{
+    ta_ride_start st = t->start;
+    st.stop_station_m = stop_station_m;
+    if (t->nomem || t->n == 0)   /* no usable checkpoint: ride from the start */
+        return run(e, &st, NULL, NULL, out, msg, msg_len);
+    const double last = e->c->grade[e->c->n_grade - 1].station_m;
+    const double end_s = stop_station_m > st.station_m ? fmin(stop_station_m, last) : last;
+    /* the first checkpoint in a piece that ends after end_s (the pieces of the
+     * checkpoints never decrease), else the last one */
+    size_t lo = 0, hi = t->n;
+    while (lo < hi) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (e->pieces[t->cp[mid].ip].b > end_s)
+            hi = mid;
+        else
+            lo = mid + 1;
+    }
+    if (lo == t->n)
+        lo = t->n - 1;
+    return run(e, &st, &t->cp[lo], NULL, out, msg, msg_len);
 }
 
 ta_status ta_ride_run(const ta_centreline *c, const ta_ride_surface *surf, const ta_ride_start *start,

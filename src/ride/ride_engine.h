@@ -19,4 +19,27 @@ ta_status ride_engine_run(ride_engine *e, const ta_ride_start *start, ta_ride_re
                           size_t msg_len);
 void ride_engine_free(ride_engine *e);
 
+/* A new engine (its own CVODE instance) on proto's surface, sharing its
+ * pieces: proto must outlive it, and is only read (engines on one proto may
+ * run in different threads). */
+ta_status ride_engine_clone(const ride_engine *proto, ride_engine **out, char *msg, size_t msg_len);
+
+/* The ride to the finish without samples (st: sample_interval_m 0,
+ * stop_station_m <= station_m, no stop at contact), recording where it
+ * re-initialises CVODE.  *trace is set whenever it could be allocated, also
+ * when the ride fails (its checkpoints up to the failure are right). */
+typedef struct ride_trace ride_trace;
+ta_status ride_engine_trace(ride_engine *e, const ta_ride_start *st, ride_trace **trace, ta_ride_result *out,
+                            char *msg, size_t msg_len);
+/* ride_engine_run of the traced ride's start with stop_station_m, from the
+ * last checkpoint that ride shares with the traced one: a ride to a station
+ * in O(one piece) instead of O(the track).  The end (kind, station, side,
+ * overtop height) and the end state (lateral position and speed, speed,
+ * time) are those of the ride from the start bit for bit, and so is a
+ * failure; the contacts, banks and work counters are only those after the
+ * checkpoint.  e: the tracing engine or a clone of it (the same pieces). */
+ta_status ride_engine_resume(ride_engine *e, const ride_trace *t, double stop_station_m, ta_ride_result *out,
+                             char *msg, size_t msg_len);
+void ride_trace_free(ride_trace *t);
+
 #endif

@@ -7,7 +7,12 @@
  *     median wall-clock and process CPU time over NRUNS runs, against the
  *     issue's target of 2 s on 2 threads;
  *  2. where it goes: each section's envelope alone (one thread, thread CPU
- *     time) and its rides.
+ *     time) and its rides;
+ *  3. the nominal ride shared: every section's envelope by
+ *     ta_ride_envelope_of (each rides the track from the start to its window)
+ *     against ta_ride_envelope_from one ta_ride_nominal (made once, its time
+ *     included), thread CPU time, the median of NRUNS; the results must be
+ *     identical field by field.
  * Run from the project root (make bench does).
  */
 #include <stdio.h>
@@ -17,6 +22,7 @@
 #include "bench_util.h"
 #include "ta_audit.h"
 #include "ta_model.h"
+#include "ta_ride.h"
 
 enum { NRUNS = 3 };
 #define TARGET_S 2.0 /* issue 16: the example design under homologation rules, 2 threads */
@@ -75,13 +81,66 @@ int main(void)
         ta_ride_envelope e;
         char msg[256];
         double c0 = clock_s(CLOCK_THREAD_CPUTIME_ID);
-        if (ta_audit_entry_envelope(&t, s, &r, &e, msg, sizeof msg) != TA_OK) {
+        if (ta_audit_entry_envelope(&t, NULL, s, &r, &e, msg, sizeof msg) != TA_OK) {
             fprintf(stderr, "bench_ride_audit: envelope of %s: %s\n", s->id, msg);
             return 1;
         }
         printf("  envelope of %-18s %s wall at %6.1f m: %.3f s CPU, %d rides, %s\n", s->id, ta_side_name(s->side),
                s->station_m, clock_s(CLOCK_THREAD_CPUTIME_ID) - c0, e.rides, e.reached ? "reached" : "not reached");
     }
+
+    double t_of[NRUNS], t_from[NRUNS];
+    for (int k = 0; k < NRUNS; k++) {
+        double c0 = clock_s(CLOCK_THREAD_CPUTIME_ID);
+        ta_ride_envelope e_of[64];
+        size_t n = 0;
+        char msg[256];
+        for (size_t i = 0; i < t.n_sections && n < 64; i++) {
+            const ta_section *s = &t.sections[i];
+            if (!s->has_station || !s->has_side)
+                continue;
+            if (ta_ride_envelope_of(&t.centreline, &t.surface, &t.speed_model, TA_GRAVITY_MPS2, &r.ride, s->station_m,
+                                    s->side, &e_of[n++], msg, sizeof msg) != TA_OK) {
+                fprintf(stderr, "bench_ride_audit: %s\n", msg);
+                return 1;
+            }
+        }
+        t_of[k] = clock_s(CLOCK_THREAD_CPUTIME_ID) - c0;
+        c0 = clock_s(CLOCK_THREAD_CPUTIME_ID);
+        ta_ride_nominal *nom;
+        if (ta_ride_nominal_create(&t.centreline, &t.surface, &t.speed_model, TA_GRAVITY_MPS2, &nom, msg,
+                                   sizeof msg) != TA_OK) {
+            fprintf(stderr, "bench_ride_audit: %s\n", msg);
+            return 1;
+        }
+        n = 0;
+        int same = 1;
+        for (size_t i = 0; i < t.n_sections && n < 64; i++) {
+            const ta_section *s = &t.sections[i];
+            if (!s->has_station || !s->has_side)
+                continue;
+            ta_ride_envelope e;
+            if (ta_ride_envelope_from(nom, &r.ride, s->station_m, s->side, &e, msg, sizeof msg) != TA_OK) {
+                fprintf(stderr, "bench_ride_audit: %s\n", msg);
+                return 1;
+            }
+            const ta_ride_envelope *o = &e_of[n++];
+            same &= e.reached == o->reached && e.worst_angle_deg == o->worst_angle_deg &&
+                    e.speed_mps == o->speed_mps && e.station_m == o->station_m && e.rides == o->rides &&
+                    e.lateral_offset_m == o->lateral_offset_m && e.lateral_speed_mps == o->lateral_speed_mps;
+        }
+        ta_ride_nominal_free(nom);
+        t_from[k] = clock_s(CLOCK_THREAD_CPUTIME_ID) - c0;
+        if (!same) {
+            fprintf(stderr, "bench_ride_audit: ta_ride_envelope_from differs from ta_ride_envelope_of\n");
+            return 1;
+        }
+    }
+    qsort(t_of, NRUNS, sizeof *t_of, cmp_double);
+    qsort(t_from, NRUNS, sizeof *t_from, cmp_double);
+    printf("every envelope, one thread: %.3f s CPU riding the track to each window (ta_ride_envelope_of), %.3f s "
+           "from one nominal ride (ta_ride_envelope_from, its ride included); identical results\n",
+           t_of[NRUNS / 2], t_from[NRUNS / 2]);
     ta_sim_free(sim);
     ta_track_free(&t);
     ta_rules_free(&r);
