@@ -212,7 +212,9 @@ ta_status ta_ride_envelope_from(const ta_ride_nominal *nominal, const ta_ride_ru
  * rules->contact_window_m of section_station_m, starting window_m before it
  * from the nominal ride's state (nominal: the speed model's fastest end from
  * the start at lateral 0).  Global search then local refinement (NLopt).
- * One call: ta_ride_nominal_create, ta_ride_envelope_from, ta_ride_nominal_free. */
+ * The same as ta_ride_envelope_from a ta_ride_nominal of these inputs, but
+ * riding the nominal ride from the start to this window only: for one
+ * section; for several, ride the nominal once (ta_ride_nominal_create). */
 ta_status ta_ride_envelope_of(const ta_centreline *c, const ta_ride_surface *surf, const ta_speed_model *model,
                               double gravity_mps2, const ta_ride_rules *rules, double section_station_m,
                               ta_side side, ta_ride_envelope *out, char *msg, size_t msg_len);

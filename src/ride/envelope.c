@@ -235,8 +235,10 @@ void ta_ride_nominal_free(ta_ride_nominal *n)
     free(n);
 }
 
-ta_status ta_ride_nominal_create(const ta_centreline *c, const ta_ride_surface *surf, const ta_speed_model *model,
-                                 double gravity_mps2, ta_ride_nominal **out, char *msg, size_t msg_len)
+/* traced false: no nominal ride now; each envelope rides from the start to
+ * its window (ta_ride_envelope_of: one envelope, the ride to its window only) */
+static ta_status nominal_make(const ta_centreline *c, const ta_ride_surface *surf, const ta_speed_model *model,
+                              double gravity_mps2, bool traced, ta_ride_nominal **out, char *msg, size_t msg_len)
 {
     *out = NULL;
     if (!c || !surf || !model || c->n_grade < 2)
@@ -258,6 +260,10 @@ ta_status ta_ride_nominal_create(const ta_centreline *c, const ta_ride_surface *
      * call's: an envelope whose window starts before the failure never rides
      * that far (ride_engine_resume fails exactly where the ride from the start
      * would); only what keeps the trace from being made is. */
+    if (!traced) {
+        *out = n;
+        return TA_OK;
+    }
     ta_ride_start rs = { .station_m = c->grade[0].station_m, .lateral_m = 0.0, .speed_mps = c->start_speed_mps,
                          .lateral_speed_mps = 0.0, .params = n->fast, .sample_interval_m = 0.0,
                          .stop_station_m = 0.0, .stop_at_contact = false };
@@ -269,6 +275,12 @@ ta_status ta_ride_nominal_create(const ta_centreline *c, const ta_ride_surface *
     return TA_OK;
 }
 
+ta_status ta_ride_nominal_create(const ta_centreline *c, const ta_ride_surface *surf, const ta_speed_model *model,
+                                 double gravity_mps2, ta_ride_nominal **out, char *msg, size_t msg_len)
+{
+    return nominal_make(c, surf, model, gravity_mps2, true, out, msg, msg_len);
+}
+
 ta_status ta_ride_envelope_of(const ta_centreline *c, const ta_ride_surface *surf, const ta_speed_model *model,
                               double gravity_mps2, const ta_ride_rules *rules, double section_station_m,
                               ta_side side, ta_ride_envelope *out, char *msg, size_t msg_len)
@@ -277,7 +289,7 @@ ta_status ta_ride_envelope_of(const ta_centreline *c, const ta_ride_surface *sur
     if (!c || !surf || !model || !rules || c->n_grade < 2)
         return ta_fail(msg, msg_len, TA_ERR_INPUT, "ride envelope: no centreline or surface");
     ta_ride_nominal *n;
-    ta_status st = ta_ride_nominal_create(c, surf, model, gravity_mps2, &n, msg, msg_len);
+    ta_status st = nominal_make(c, surf, model, gravity_mps2, false, &n, msg, msg_len);
     if (st != TA_OK)
         return st;
     st = ta_ride_envelope_from(n, rules, section_station_m, side, out, msg, msg_len);
