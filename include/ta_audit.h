@@ -45,10 +45,12 @@ typedef enum {
                                                    the contact window: nothing meets the fillet (it passes) */
     TA_FLAG_BANK_OVERTOPPED = 1u << 11,         /* track: the nominal ride or a ride of an envelope search went
                                                    over a wall (ta_track_audit.ride_events) */
-    TA_FLAG_AIRBORNE = 1u << 12                 /* track: a ride left the ice (the normal force fell to 0) */
+    TA_FLAG_AIRBORNE = 1u << 12,                /* track: a ride left the ice (the normal force fell to 0) */
+    TA_FLAG_LIFT_OFF = 1u << 13                 /* track: the centreline prediction leaves the ice on a crest
+                                                   (g cos theta - v^2 theta' < 0; ta_speed_result.lift_off) */
 } ta_flag;
 
-#define TA_FLAG_COUNT 13
+#define TA_FLAG_COUNT 14
 
 /* Below this fillet radius (declared or fitted) the particle model converts
  * nearly all the lateral speed into vertical speed with contact forces of
@@ -57,10 +59,11 @@ typedef enum {
  * section 7, "below a few centimetres"). */
 #define TA_PARTICLE_MIN_RADIUS_M 0.03
 /* The track-level flags that fail a track (all of them: a sled over a wall or
- * off the ice is as much a failure of the design as a speed over the limit). */
+ * off the ice is as much a failure of the design as a speed over the limit;
+ * LIFT_OFF whatever the rules). */
 #define TA_TRACK_FAILING_FLAGS \
     (TA_FLAG_SPEED_LIMIT_EXCEEDED | TA_FLAG_G_LOAD_EXCEEDED | TA_FLAG_DESIGN_SPEED_BELOW_PREDICTED | \
-     TA_FLAG_BANK_OVERTOPPED | TA_FLAG_AIRBORNE)
+     TA_FLAG_BANK_OVERTOPPED | TA_FLAG_AIRBORNE | TA_FLAG_LIFT_OFF)
 const char *ta_flag_name(ta_flag f);  /* "NOT_CONTAINED", "REMOVE_INSIDE_FILLET", ... */
 const char *ta_flag_advice(ta_flag f);/* what to do about it, one sentence */
 

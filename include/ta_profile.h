@@ -13,12 +13,14 @@
  *      and sweeps it round the turn axis and down the floor slope
  *      (ta_shape_swept) so that the engine runs on the measured shape itself.
  *
- * Conventions of the swept surface: v = t - t_origin, the curve parameter
+ * Conventions of the swept surface: v = t - t_O, the curve parameter
  * measured from the entry point O where the profile leaves the floor (the
- * toe of the fitted fillet), in metres of chord length (not radians, whatever
- * the field names of ta_surface say).  The surface's parameter vector is
- * (turn_radius R0: plan radius of the profile's y = 0; fillet_radius: the
- * fitted radius; slope), like the quarter circle's.  Moving fillet_radius to r'
+ * toe measured on the points, or the fitted circle's; profile.c), in metres
+ * of chord length (not radians, whatever the field names of ta_surface say).
+ * The surface's parameter vector is (turn_radius R0: plan radius of the
+ * profile's y = 0; fillet_radius: the fitted radius; slope; entry_point: O's
+ * shift along the curve within the toe's band), like the quarter circle's
+ * with one more.  Moving fillet_radius to r'
  * scales the whole profile by r'/r_fit about the fitted corner (the floor
  * line meets the wall line there): the floor and wall stay where they are and
  * the fillet grows or shrinks with its shape kept, which is what a
@@ -39,13 +41,26 @@
 #define TA_PROFILE_NOISE_TOL_M 0.005    /* doubling back by less than this is survey jitter ... */
 #define TA_PROFILE_NOISE_SIGMAS 8.0     /* ... or by less than this many times the noise the points show */
 #define TA_PROFILE_MAX_SPACING_M 0.05   /* consecutive points at most this far apart */
-#define TA_PROFILE_MIN_SPACING_M 1e-6   /* and not on top of each other */
+#define TA_PROFILE_MIN_SPACING_M 1e-6   /* a point closer than this to the one before it repeats it: left out */
 
 /* The fitted circle stands for the fillet (its toe is the entry point O) when
  * the smooth curve stays within this many noise sigmas of it, or this many
  * metres, whichever is larger; otherwise O is found on the curve itself. */
 #define TA_PROFILE_CIRCULAR_SIGMAS 3.0
 #define TA_PROFILE_CIRCULAR_MIN_M 0.002
+
+/* What makes the points a fillet (else TA_ERR_INPUT with the reason). */
+#define TA_PROFILE_MIN_RADIUS_M 0.001     /* fitted radius at least this (the track file's minimum fillet) */
+#define TA_PROFILE_MIN_FLOOR_POINTS 3     /* points of floor before the entry point O ... */
+#define TA_PROFILE_MIN_FLOOR_M 0.01       /* ... spanning at least this */
+#define TA_PROFILE_MIN_TURN_RAD 0.7853981633974483 /* the tangent turns up from the floor by at least 45 deg */
+#define TA_PROFILE_MIN_FILLET_POINTS 5    /* points on the fitted arc: fewer cannot show its shape (too sparse) */
+#define TA_PROFILE_MAX_SMOOTHING 0.2      /* the smoothing may spread the curve over at most this times r (too noisy) */
+
+/* The smoothing floor: the spline is smoothed at least until the survey's
+ * noise (scatter and rounding) makes curvature noise (RMS) of no more than
+ * this fraction of the fitted fillet's curvature 1 / r (profile.c). */
+#define TA_PROFILE_CURVATURE_NOISE 0.1
 
 /* Called once per problem with the index of the point it concerns (n for the
  * profile as a whole). */
@@ -92,6 +107,7 @@ typedef struct {
     double ref_radius_m;   /* the fillet_radius the curve is drawn at (the fitted radius) */
     double floor_dir[2];   /* unit (dy, dz) of the floor towards the wall: the local floor heights and
                               launch speeds are measured on (the fitted floor line); (0, 0): the curve at O */
+    double entry_band_m;   /* the toe may lie anywhere in t_origin +- this (the entry_point parameter's range) */
 } ta_section_curve;
 
 /* First t in (t_origin, t_end] where y'(t) falls to 0, found on a grid of
@@ -100,10 +116,11 @@ typedef struct {
 double ta_section_curve_find_top(const ta_section_curve *c);
 
 /* The swept profile: data is a const ta_section_curve *, parameters (turn_radius R0,
- * fillet_radius, slope).  Domain: fillet_radius > 0, R0 larger than every
+ * fillet_radius, slope, entry_point: the shift of O along the curve from
+ * t_origin, m, within +- entry_band_m).  Domain: fillet_radius > 0, R0 larger than every
  * plan offset of the profile, |slope| < 1. */
 extern const ta_shape ta_shape_swept;
-enum { TA_SW_TURN_RADIUS = 0, TA_SW_FILLET_RADIUS = 1, TA_SW_SLOPE = 2 };
+enum { TA_SW_TURN_RADIUS = 0, TA_SW_FILLET_RADIUS = 1, TA_SW_SLOPE = 2, TA_SW_ENTRY_POINT = 3 };
 
 /* Measured points with where each one was written (for messages). */
 typedef struct {
@@ -140,9 +157,30 @@ void ta_profile_free(ta_profile *p);
 
 const ta_profile_fit *ta_profile_get_fit(const ta_profile *p);
 const ta_section_curve *ta_profile_curve(const ta_profile *p);  /* the spline as a ta_section_curve (lives as long as p) */
-double ta_profile_noise_m(const ta_profile *p);         /* noise estimated from the points (spline weights) */
+double ta_profile_noise_m(const ta_profile *p);         /* survey noise per coordinate: scatter and rounding */
+double ta_profile_scatter_m(const ta_profile *p);       /* the scatter the points show (sagitta differences) */
+double ta_profile_rounding_m(const ta_profile *p);      /* rounding step of the coordinates (0: none found) */
 double ta_profile_smoothing(const ta_profile *p);       /* the spline's smoothing parameter lambda (0: interpolates) */
-size_t ta_profile_n_points(const ta_profile *p);
+double ta_profile_smoothing_length_m(const ta_profile *p); /* (lambda h)^(1/4): the smoothing's reach along the curve */
+size_t ta_profile_n_points(const ta_profile *p);         /* points kept (a repeat of the one before is left out) */
+/* The entry point O the simulation starts from, on the smooth curve. */
+double ta_profile_entry_y(const ta_profile *p);
+double ta_profile_entry_z(const ta_profile *p);
+double ta_profile_entry_station_m(const ta_profile *p); /* O's station along the curve from its first point, m */
+/* Half-width of the band where the toe (and so O) may lie, along the curve
+ * (m): the tolerance of the entry_point parameter. */
+double ta_profile_entry_band_m(const ta_profile *p);
+/* Curvature of the fillet just past its toe (1/m): where the points pin the
+ * toe, the local curvature their rise shows; else the fitted circle's 1 / r.
+ * The smoothing spline rounds the floor's curvature jump at O, so the normal
+ * force at first contact is m (w^2 kappa + g n_z) with this kappa, not the
+ * spline's. */
+double ta_profile_toe_curvature(const ta_profile *p);
+/* The normal force at first contact, m (w^2 kappa_toe + g cos(floor)) with
+ * w = speed sin(angle) the lateral speed at O (level floor along the track;
+ * doc/physics.md section 3: N/m = s0^2 sin^2(gamma) / r + g at O). */
+double ta_profile_first_contact_N(const ta_profile *p, double speed_mps, double angle_rad, double mass_kg,
+                                  double gravity_mps2);
 void ta_profile_point(const ta_profile *p, size_t i, double *y_m, double *z_m);
 
 /* The surface of a profile section: turn_radius_m is R0, the plan radius of

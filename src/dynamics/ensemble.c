@@ -561,6 +561,18 @@ static int integrate(ta_ensemble *e, int n, int ns, const int *item, sampler *sm
         double *yi = y + (size_t)i * ns;
         h0 = fmin(h0, e->m->init(e->ctx, i, item[i], ns, yi, s->atol));
         e->m->events(e->ctx, i, yi, 1, s->h);
+        /* An event whose function is already <= 0 at the start (other than
+         * one that starts at 0) has happened there: the trajectory ends at
+         * t = 0 (a contact whose normal force is <= 0 at entry, issue 17).
+         * A sign change from > 0 would never come. */
+        unsigned at_start = 0;
+        for (int ev = 0; ev < e->m->n_events; ev++)
+            if (!(e->m->from_zero >> ev & 1u) && !(s->h[ev] > 0.0))
+                at_start |= 1u << ev;
+        if (at_start) {
+            s->running = 0;
+            e->m->on_event(e->ctx, i, at_start, 0.0, yi, 0, 0);
+        }
     }
 
     const double t_max = e->settings.max_time_s;
@@ -582,7 +594,9 @@ static int integrate(ta_ensemble *e, int n, int ns, const int *item, sampler *sm
         sm->next = 1;
     }
 
-    int running = n;
+    int running = 0;
+    for (int i = 0; i < n; i++)
+        running += e->sl[i].running;
     long steps = 0;
     double t = 0.0;
     while (running > 0) {

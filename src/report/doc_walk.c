@@ -493,8 +493,21 @@ static void part_results(const walk *w)
                  s->launch_vertical_speed_mps, s->time_to_zenith_s, s->distance_to_zenith_m);
         w_key_end(w, L);
         w_key(w, L, "normal force");
-        w_printf(w, "%.1f kN at first contact, %.1f kN at release", 1e-3 * s->normal_force_entry_N,
-                 1e-3 * s->normal_force_release_N);
+        if (f->section->profile) {
+            /* a measured profile: at first contact from the curvature of the
+             * points at the toe, which the smoothing spline rounds */
+            ta_sim_input d;
+            ta_sim_input_defaults(&d);
+            w_printf(w, "%.1f kN at first contact (the toe's curvature %.2f 1/m; the smoothed curve gives %.1f kN), "
+                        "%.1f kN at release",
+                     1e-3 * ta_profile_first_contact_N(f->section->profile, f->speed_mps, f->worst_angle_deg * M_PI / 180.0,
+                                                       d.mass_kg, d.gravity_mps2),
+                     ta_profile_toe_curvature(f->section->profile), 1e-3 * s->normal_force_entry_N,
+                     1e-3 * s->normal_force_release_N);
+        } else {
+            w_printf(w, "%.1f kN at first contact, %.1f kN at release", 1e-3 * s->normal_force_entry_N,
+                     1e-3 * s->normal_force_release_N);
+        }
         w_key_end(w, L);
     }
     w_key(w, L, "wall needed");
@@ -682,7 +695,7 @@ static void part_inputs(const walk *w)
     w_put(w, m->row.close);
 
     /* a measured cross-section: where it comes from and what the fit says */
-    char value[64], why[160];
+    char value[64], why[320];
     if (s->profile) {
         const ta_profile_fit *fit = ta_profile_get_fit(s->profile);
         w_put(w, m->row.open);
@@ -712,8 +725,17 @@ static void part_inputs(const walk *w)
                  "largest distance of the smooth curve from the fitted circle along the fillet, over r");
         snprintf(value, sizeof value, "%.4f m", fit->rms_residual_m);
         snprintf(why, sizeof why, "of the points from the fitted floor, circle and wall; survey noise estimated "
-                 "%.4f m (sets the smoothing)", ta_profile_noise_m(s->profile));
+                 "%.2g m (scatter %.2g m, rounding step %.2g m; sets the smoothing)", ta_profile_noise_m(s->profile),
+                 ta_profile_scatter_m(s->profile), ta_profile_rounding_m(s->profile));
         info_row(w, "RMS residual", value, why);
+        snprintf(value, sizeof value, "(%.4f, %.4f) m",
+                 fabs(ta_profile_entry_y(s->profile)) < 5e-5 ? 0.0 : ta_profile_entry_y(s->profile),
+                 fabs(ta_profile_entry_z(s->profile)) < 5e-5 ? 0.0 : ta_profile_entry_z(s->profile));
+        snprintf(why, sizeof why, "where the profile leaves the floor, station %.4f m along the curve, band %s%.4f m "
+                 "(a tolerance: the worst case moves O over it); the entry angle is the heading at O, from the "
+                 "along-track direction towards the wall", ta_profile_entry_station_m(s->profile), pm,
+                 ta_profile_entry_band_m(s->profile));
+        info_row(w, "entry point O (y, z)", value, why);
     }
 
     /* rows for information only: the verdict does not use them */
@@ -828,6 +850,13 @@ static void track_speed(const walk *w, size_t track)
     w_key_end(w, L);
     w_key(w, L, "predicted maximum load");
     w_printf(w, "%.2f g at station %.1f m", res->max_g_load, res->max_g_load_station_m);
+    if (res->lift_off) {
+        w_put(w, " where the sled is on the ice; ");
+        w_code(w, ta_flag_name(TA_FLAG_LIFT_OFF));
+        w_printf(w, " at station %.1f m: the normal component g cos theta - v^2 theta' falls to %.2f g (station "
+                    "%.1f m) and the sled leaves the ice; past it the prediction is not physical",
+                 res->lift_off_station_m, res->min_normal_g, res->min_normal_station_m);
+    }
     if (a->worst_g_load_slowest)
         w_printf(w, "; over the speed model's ranges %.2f g at station %.1f m, at the slowest end (a crest: more "
                     "speed lightens the load there)", a->worst_g_load, a->worst_g_load_station_m);
@@ -870,15 +899,26 @@ static void track_speed(const walk *w, size_t track)
     }
     if (a->has_calibration) {
         const ta_calibration *c = &a->calibration;
+        char se[3][32], note[256];
+        speed_report_stderr(se[0], sizeof se[0], "%.6f", c->friction_stderr);
+        speed_report_stderr(se[1], sizeof se[1], "%.5f", c->drag_area_stderr_m2);
+        speed_report_stderr(se[2], sizeof se[2], "%.2f", c->max_speed_stderr_mps);
         w_key(w, L, "calibration");
         w_printf(w, "on %zu split times (%s): friction %.6f ", c->n_splits, c->method, c->params.friction_coeff);
         w_sym(w, DOC_PLUSMINUS);
-        w_printf(w, " %.6f, drag area %.5f ", c->friction_stderr, c->params.drag_area_m2);
+        w_printf(w, " %s, drag area %.5f ", se[0], c->params.drag_area_m2);
         w_sym(w, DOC_PLUSMINUS);
-        w_printf(w, " %.5f m^2, rms residual %.4f s; maximum speed with these values %.2f ", c->drag_area_stderr_m2,
-                 c->rms_residual_s, c->max_speed_mps);
+        w_printf(w, " %s m^2, rms residual %.4f s; maximum speed with these values %.2f ", se[1], c->rms_residual_s,
+                 c->max_speed_mps);
         w_sym(w, DOC_PLUSMINUS);
-        w_printf(w, " %.2f m/s (information: the audit takes the fastest end)", c->max_speed_stderr_mps);
+        w_printf(w, " %s m/s (information: the audit takes the fastest end); ", se[2]);
+        ta_calibration_uncertainty_note(c, note, sizeof note);
+        w_text(w, note);
+        ta_calibration_extrapolation_note(c, note, sizeof note);
+        if (note[0]) {
+            w_put(w, "; ");
+            w_text(w, note);
+        }
         w_key_end(w, L);
     } else if (a->calibration_error[0]) {
         w_key(w, L, "calibration");
