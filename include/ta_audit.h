@@ -283,8 +283,10 @@ ta_status ta_audit_nominal_ride(const ta_track *t, ta_ride_result *out, char *ms
 ta_status ta_audit_entry_envelope(const ta_track *t, const ta_ride_nominal *nominal, const ta_section *s,
                                   const ta_rules *r, ta_ride_envelope *out, char *msg, size_t msg_len);
 
-/* The computed entry's input checks of ta_audit_check: a surface, and a side
- * for every section with a station.  TA_ERR_INPUT with diagnostics. */
+/* The computed entry's input checks of ta_audit_check: a surface, a rules
+ * ride.lateral_offset_m that keeps a start off the centreline on the track's
+ * floor (at most floor_width / 2), and a side for every section with a
+ * station.  TA_ERR_INPUT with diagnostics. */
 ta_status ta_audit_check_ride(const ta_track *t, const ta_rules *r, ta_diag_list *diags);
 
 /* BANK_OVERTOPPED and AIRBORNE from the nominal ride and the findings'
