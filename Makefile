@@ -144,6 +144,17 @@ $(BUILD)/tests/test_alloc: tests/test_alloc.c $$@.d $(LIB) | $(DEPS_OK)
 	  -o $@ $< $(LIB) $(LDLIBS) $(TEST_LDLIBS)
 comma := ,
 
+# The output set's test sees (and fails) fsync and rename through ld's --wrap.
+$(BUILD)/tests/test_output: tests/test_output.c $$@.d $(LIB) | $(DEPS_OK)
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) -Itests $(CFLAGS) $(DEPFLAGS) $(LDFLAGS) -Wl,--wrap=fsync -Wl,--wrap=rename \
+	  -o $@ $< $(LIB) $(LDLIBS) $(TEST_LDLIBS)
+
+# Files of src/ that call or include each other in a loop (tools/include_cycles.sh).
+.PHONY: cycles
+cycles: $(LIB_OBJ) $(CLI_OBJ)
+	tools/include_cycles.sh $(BUILD)
+
 $(BUILD)/bench/%: tests/bench/%.c $$@.d $(LIB) | $(DEPS_OK)
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(DEPFLAGS) $(LDFLAGS) -o $@ $< $(LIB) $(LDLIBS)
