@@ -6,9 +6,12 @@
  *
  * The ride itself (the surface, the motion, the envelope's search) is
  * src/ride/ (ta_ride.h); this file only decides what the audit asks of it.
- * The nominal ride is the one every envelope starts from (ta_ride_envelope_of:
- * the speed model's fastest end from the start at lateral 0), ridden once more
- * here for the report's figures and the nominal ride's own flags.
+ * The nominal ride is the one every envelope starts from (the speed model's
+ * fastest end from the start at lateral 0): ridden once per track without
+ * samples for the envelopes (ta_ride_nominal_create), and once with them here
+ * for the report's figures and the nominal ride's own flags (samples change
+ * the integrator's steps, so the two are kept apart: the envelopes' starts
+ * stay what a ride from the start gives).
  */
 #include <stdlib.h>
 #include <string.h>
@@ -33,12 +36,14 @@ ta_status ta_audit_nominal_ride(const ta_track *t, ta_ride_result *out, char *ms
     return ta_ride_run(&t->centreline, &t->surface, &st, out, msg, msg_len);
 }
 
-ta_status ta_audit_entry_envelope(const ta_track *t, const ta_section *s, const ta_rules *r, ta_ride_envelope *out,
-                                  char *msg, size_t msg_len)
+ta_status ta_audit_entry_envelope(const ta_track *t, const ta_ride_nominal *nominal, const ta_section *s,
+                                  const ta_rules *r, ta_ride_envelope *out, char *msg, size_t msg_len)
 {
     memset(out, 0, sizeof *out);
     if (!t->has_centreline || !t->has_surface || !s->has_station || !s->has_side)
         return ta_fail(msg, msg_len, TA_ERR_INPUT, "section '%s': no surface, station or side to ride to", s->id);
+    if (nominal)
+        return ta_ride_envelope_from(nominal, &r->ride, s->station_m, s->side, out, msg, msg_len);
     return ta_ride_envelope_of(&t->centreline, &t->surface, &t->speed_model, TA_GRAVITY_MPS2, &r->ride, s->station_m,
                                s->side, out, msg, msg_len);
 }
@@ -56,6 +61,19 @@ ta_status ta_audit_check_ride(const ta_track *t, const ta_rules *r, ta_diag_list
         return TA_ERR_INPUT;
     }
     ta_status st = TA_OK;
+    /* The rules bound the offset without knowing the track (at most 1 m); on
+     * this track a start that far off the centreline must still be on the
+     * floor, or the envelope starts sleds up on a wall and reports angles no
+     * run arriving on the floor can have (46-62 deg with 10 m).  The floor
+     * width is the same at every station, so this is the narrowest floor. */
+    const double half_w = 0.5 * t->surface.floor_width_m;
+    if (r->ride.lateral_offset_m > half_w) {
+        ta_diag_add(diags, t->file, 0, 0, "/centreline/floor_width",
+                    "track '%s': rules '%s' (%s) ride.lateral_offset_m %g m starts rides beyond the floor (floor_width "
+                    "%g m: at most %g m off the centreline); lower ride.lateral_offset_m or widen the floor",
+                    t->name, r->name, r->file, r->ride.lateral_offset_m, t->surface.floor_width_m, half_w);
+        st = TA_ERR_INPUT;
+    }
     for (size_t i = 0; i < t->n_sections; i++) {
         const ta_section *s = &t->sections[i];
         if (!s->has_station || s->has_side)
