@@ -33,7 +33,7 @@ typedef enum {
     TA_FLAG_SQUARE_CORNER = 1u << 3,            /* no fillet: no launch, lateral impact only (information) */
     TA_FLAG_NO_CONTAINMENT_CRITERION = 1u << 4, /* the rules check no containment (information) */
     TA_FLAG_FAILS_WITHIN_TOLERANCE = 1u << 5,   /* contained at nominal values, not over the tolerance box */
-    /* track-level flags (issue 11), in ta_track_audit.flags */
+    /* track-level flags (from the speed prediction), in ta_track_audit.flags */
     TA_FLAG_SPEED_LIMIT_EXCEEDED = 1u << 6,     /* predicted or measured maximum speed above the rules' limit */
     TA_FLAG_G_LOAD_EXCEEDED = 1u << 7,          /* predicted maximum load above the rules' limit */
     TA_FLAG_DESIGN_SPEED_BELOW_PREDICTED = 1u << 8, /* speeds.design_max below the prediction by more than
@@ -77,7 +77,7 @@ typedef struct {
     double geom[TA_SHAPE_MAX_PARAMS];
 } ta_params;
 
-/* The worst case over the tolerance box times the entry-angle envelope (issue 4):
+/* The worst case over the tolerance box times the entry-angle envelope:
  * the largest h_z - h_w, found by DIRECT-L (fixed budget, batched) over the box,
  * a LN_BOBYQA polish from the best point, and every corner of the box. */
 typedef struct {
@@ -159,7 +159,7 @@ typedef struct {
     ta_finding *findings;             /* one per section, in file order */
     size_t n_findings;
     size_t n_pass, n_fail;
-    /* The speed prediction along the centreline (issue 11), when the track has
+    /* The speed prediction along the centreline, when the track has
      * one: the fastest end of its speed model, 5 m samples, every section's station. */
     bool has_profile;
     ta_speed_profile profile;
@@ -183,6 +183,7 @@ typedef struct {
      * TA_RIDE_AUDIT_SAMPLE_M, and what the rides saw. */
     bool has_ride;
     ta_ride_result ride;
+    ta_ride_nominal *ride_nominal;    /* the same ride once more, without samples: every envelope starts from it */
     ta_ride_event *ride_events;
     size_t n_ride_events;
 } ta_track_audit;
@@ -287,13 +288,18 @@ void ta_track_audit_free(ta_track_audit *a);
  * its start speed, lateral 0, the fastest end of the speed model. */
 ta_status ta_audit_nominal_ride(const ta_track *t, ta_ride_result *out, char *msg, size_t msg_len);
 
-/* The envelope of section s's wall (its side), ta_ride_envelope_of with the
- * rules' ride block.  s must have a station and a side. */
-ta_status ta_audit_entry_envelope(const ta_track *t, const ta_section *s, const ta_rules *r, ta_ride_envelope *out,
-                                  char *msg, size_t msg_len);
+/* The envelope of section s's wall (its side) with the rules' ride block:
+ * ta_ride_envelope_from the track's nominal ride (made once per track by
+ * ta_audit_track), or ta_ride_envelope_of when nominal is NULL (the same
+ * result, riding the track to the window first).  s must have a station and a
+ * side. */
+ta_status ta_audit_entry_envelope(const ta_track *t, const ta_ride_nominal *nominal, const ta_section *s,
+                                  const ta_rules *r, ta_ride_envelope *out, char *msg, size_t msg_len);
 
-/* The computed entry's input checks of ta_audit_check: a surface, and a side
- * for every section with a station.  TA_ERR_INPUT with diagnostics. */
+/* The computed entry's input checks of ta_audit_check: a surface, a rules
+ * ride.lateral_offset_m that keeps a start off the centreline on the track's
+ * floor (at most floor_width / 2), and a side for every section with a
+ * station.  TA_ERR_INPUT with diagnostics. */
 ta_status ta_audit_check_ride(const ta_track *t, const ta_rules *r, ta_diag_list *diags);
 
 /* BANK_OVERTOPPED and AIRBORNE from the nominal ride and the findings'
