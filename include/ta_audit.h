@@ -93,6 +93,13 @@ typedef struct {
     long simulations;
 } ta_worst_case;
 
+/* The tolerance on the parameter called name ("turn_radius", "fillet_radius",
+ * "slope", "exit_wall_height", "speed": the track-file keys; "entry_point": a
+ * measured profile's band); 0 for a name that has none.  The tolerance box's
+ * lookup: each entry of a shape's parameter vector varies by the tolerance of
+ * its name (worst_case.c). */
+double ta_tolerance_of(const ta_tolerances *t, const char *name);
+
 /* Search the worst case for a section with plus-or-minus tolerances *tol.
  * The nominal geometry is base->surface (its shape and parameter vector; each
  * parameter varies by the tolerance of its name, ta_tolerance_of); *nominal

@@ -54,11 +54,6 @@ typedef struct {
                                track-file key; from the profile, ta_section_tolerances) */
 } ta_tolerances;
 
-/* The tolerance on the parameter called name ("turn_radius", "fillet_radius",
- * "slope", "exit_wall_height", "speed": the track-file keys); 0 for a name
- * that has none. */
-double ta_tolerance_of(const ta_tolerances *t, const char *name);
-
 /* One cross-section at a fillet location. */
 typedef struct {
     char *id;                   /* unique within the track */

@@ -67,25 +67,6 @@ const char *ta_flag_advice(ta_flag f)
     return "";
 }
 
-double ta_tolerance_of(const ta_tolerances *t, const char *name)
-{
-    static const struct {
-        const char *name;
-        size_t offset;
-    } KEYS[] = {
-        {"turn_radius", offsetof(ta_tolerances, turn_radius_m)},
-        {"fillet_radius", offsetof(ta_tolerances, fillet_radius_m)},
-        {"slope", offsetof(ta_tolerances, slope_rad)},
-        {"exit_wall_height", offsetof(ta_tolerances, exit_wall_height_m)},
-        {"speed", offsetof(ta_tolerances, speed_mps)},
-        {"entry_point", offsetof(ta_tolerances, entry_point_m)},
-    };
-    for (size_t i = 0; i < sizeof KEYS / sizeof KEYS[0]; i++)
-        if (strcmp(KEYS[i].name, name) == 0)
-            return *(const double *)((const char *)t + KEYS[i].offset);
-    return 0.0;
-}
-
 void ta_audit_options_defaults(ta_audit_options *o)
 {
     memset(o, 0, sizeof *o);

@@ -22,6 +22,7 @@
  * global minimum, and reported as such.
  */
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -31,6 +32,25 @@
 #include "ta_audit.h"
 #include "ta_search.h"
 #include "ta_solver.h"
+
+double ta_tolerance_of(const ta_tolerances *t, const char *name)
+{
+    static const struct {
+        const char *name;
+        size_t offset;
+    } KEYS[] = {
+        {"turn_radius", offsetof(ta_tolerances, turn_radius_m)},
+        {"fillet_radius", offsetof(ta_tolerances, fillet_radius_m)},
+        {"slope", offsetof(ta_tolerances, slope_rad)},
+        {"exit_wall_height", offsetof(ta_tolerances, exit_wall_height_m)},
+        {"speed", offsetof(ta_tolerances, speed_mps)},
+        {"entry_point", offsetof(ta_tolerances, entry_point_m)},
+    };
+    for (size_t i = 0; i < sizeof KEYS / sizeof KEYS[0]; i++)
+        if (strcmp(KEYS[i].name, name) == 0)
+            return *(const double *)((const char *)t + KEYS[i].offset);
+    return 0.0;
+}
 
 /* The search vector: the angle, the section's parameter vector (its shape
  * names the entries: turn radius, fillet radius, slope for the quarter circle),
