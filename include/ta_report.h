@@ -21,6 +21,11 @@
 /* JSON primitives */
 void ta_json_string(FILE *out, const char *s);
 void ta_json_number(FILE *out, double x);
+/* One member of an object: indent, "key": value, after.  indent is the line's
+ * indentation ("" inside a line), after what follows the value (",\n", ", ",
+ * "\n", "},\n", ...).  The key is the writer's own literal: not escaped. */
+void ta_json_key_number(FILE *out, const char *indent, const char *key, double x, const char *after);
+void ta_json_key_string(FILE *out, const char *indent, const char *key, const char *s, const char *after);
 
 /* Elasticities as a JSON object body (keys zenith_height_m, critical_angle_deg,
  * zenith_elasticity, critical_angle_elasticity); indent prefixes every line. */

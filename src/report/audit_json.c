@@ -10,20 +10,6 @@
 #include "speed_report.h"
 #include "ta_report.h"
 
-static void num(FILE *out, const char *indent, const char *key, double x)
-{
-    fprintf(out, "%s\"%s\": ", indent, key);
-    ta_json_number(out, x);
-    fputs(",\n", out);
-}
-
-static void str(FILE *out, const char *indent, const char *key, const char *s)
-{
-    fprintf(out, "%s\"%s\": ", indent, key);
-    ta_json_string(out, s);
-    fputs(",\n", out);
-}
-
 /* The angle, the section's parameter vector under its shape's names and
  * units ("turn_radius_m", ...), the speed and the wall. */
 static void params_json(FILE *out, const ta_shape *shape, const ta_params *p)
@@ -85,33 +71,34 @@ static void write_finding(FILE *out, const ta_finding *f, int last)
     const ta_section *s = f->section;
     const char *in = "          ";
     fputs("        {\n", out);
-    str(out, in, "id", s->id);
-    str(out, in, "turn", s->turn);
-    str(out, in, "verdict", f->pass ? "PASS" : "FAIL");
-    num(out, in, "speed_mps", f->speed_mps);
+    ta_json_key_string(out, in, "id", s->id, ",\n");
+    ta_json_key_string(out, in, "turn", s->turn, ",\n");
+    ta_json_key_string(out, in, "verdict", f->pass ? "PASS" : "FAIL", ",\n");
+    ta_json_key_number(out, in, "speed_mps", f->speed_mps, ",\n");
     fprintf(out, "%s\"critical_angle_deg\": ", in);
     if (f->has_critical)
         ta_json_number(out, f->critical_angle_deg);
     else
         fputs("null", out);
     fputs(",\n", out);
-    num(out, in, "critical_search_max_deg", f->critical_search_max_deg);
-    num(out, in, "worst_zenith_height_m", f->worst_zenith_height_m);
-    num(out, in, "worst_angle_deg", f->worst_angle_deg);
-    str(out, in, "worst_event", (f->flags & TA_FLAG_SQUARE_CORNER) ? "square_corner" : ta_event_name(f->worst.event));
-    num(out, in, "worst_launch_vertical_speed_mps", f->worst.launch_vertical_speed_mps);
-    num(out, in, "exit_wall_height_m", f->exit_wall_height_m);
-    num(out, in, "required_wall_height_m", f->required_wall_height_m);
-    num(out, in, "nominal_required_wall_height_m", f->nominal_required_wall_height_m);
-    num(out, in, "containment_margin_m", f->containment_margin_m);
+    ta_json_key_number(out, in, "critical_search_max_deg", f->critical_search_max_deg, ",\n");
+    ta_json_key_number(out, in, "worst_zenith_height_m", f->worst_zenith_height_m, ",\n");
+    ta_json_key_number(out, in, "worst_angle_deg", f->worst_angle_deg, ",\n");
+    ta_json_key_string(out, in, "worst_event",
+                       (f->flags & TA_FLAG_SQUARE_CORNER) ? "square_corner" : ta_event_name(f->worst.event), ",\n");
+    ta_json_key_number(out, in, "worst_launch_vertical_speed_mps", f->worst.launch_vertical_speed_mps, ",\n");
+    ta_json_key_number(out, in, "exit_wall_height_m", f->exit_wall_height_m, ",\n");
+    ta_json_key_number(out, in, "required_wall_height_m", f->required_wall_height_m, ",\n");
+    ta_json_key_number(out, in, "nominal_required_wall_height_m", f->nominal_required_wall_height_m, ",\n");
+    ta_json_key_number(out, in, "containment_margin_m", f->containment_margin_m, ",\n");
     fprintf(out, "%s\"height_at_exit_wall_m\": ", in);
     if (f->has_height_at_exit_wall)
         ta_json_number(out, f->height_at_exit_wall_m);
     else
         fputs("null", out);
     fputs(",\n", out);
-    num(out, in, "lateral_impact_speed_mps", f->lateral_impact_speed_mps);
-    num(out, in, "impact_fall_height_m", f->impact_fall_height_m);
+    ta_json_key_number(out, in, "lateral_impact_speed_mps", f->lateral_impact_speed_mps, ",\n");
+    ta_json_key_number(out, in, "impact_fall_height_m", f->impact_fall_height_m, ",\n");
     fprintf(out, "%s\"geometry\": {\"turn_radius_m\": ", in);
     ta_json_number(out, s->turn_radius_m);
     fputs(", \"fillet_radius_m\": ", out);
@@ -170,14 +157,15 @@ void ta_write_audit_json(FILE *out, const ta_audit_run *run)
     fputs("{\n  \"tool\": {\"name\": \"trackaudit\", \"version\": ", out);
     ta_json_string(out, run->tool_version);
     fputs("},\n  \"rules\": {\n", out);
-    str(out, "    ", "name", r->name);
-    str(out, "    ", "file", r->file);
-    str(out, "    ", "speed_basis", ta_speed_basis_name(r->speed_basis));
-    num(out, "    ", "speed_factor", r->speed_factor);
-    num(out, "    ", "speed_scale", run->speed_scale);
-    num(out, "    ", "angle_min_deg", r->angle_min_deg);
-    num(out, "    ", "angle_max_deg", r->angle_max_deg);
-    str(out, "    ", "entry_angles", r->entry_angles == TA_ENTRY_COMPUTED ? "computed" : "stated");
+    ta_json_key_string(out, "    ", "name", r->name, ",\n");
+    ta_json_key_string(out, "    ", "file", r->file, ",\n");
+    ta_json_key_string(out, "    ", "speed_basis", ta_speed_basis_name(r->speed_basis), ",\n");
+    ta_json_key_number(out, "    ", "speed_factor", r->speed_factor, ",\n");
+    ta_json_key_number(out, "    ", "speed_scale", run->speed_scale, ",\n");
+    ta_json_key_number(out, "    ", "angle_min_deg", r->angle_min_deg, ",\n");
+    ta_json_key_number(out, "    ", "angle_max_deg", r->angle_max_deg, ",\n");
+    ta_json_key_string(out, "    ", "entry_angles", r->entry_angles == TA_ENTRY_COMPUTED ? "computed" : "stated",
+                       ",\n");
     if (r->entry_angles == TA_ENTRY_COMPUTED) {
         fputs("    \"ride\": {\"window_m\": ", out);
         ta_json_number(out, r->ride.window_m);
@@ -189,18 +177,18 @@ void ta_write_audit_json(FILE *out, const ta_audit_run *run)
         ta_json_number(out, r->ride.contact_window_m);
         fputs("},\n", out);
     }
-    str(out, "    ", "criterion", r->criterion == TA_CRITERION_ZENITH ? "zenith" : "none");
-    num(out, "    ", "margin_m", r->margin_m);
-    num(out, "    ", "com_fraction", r->com_fraction);
-    num(out, "    ", "friction_coeff", r->friction_coeff);
+    ta_json_key_string(out, "    ", "criterion", r->criterion == TA_CRITERION_ZENITH ? "zenith" : "none", ",\n");
+    ta_json_key_number(out, "    ", "margin_m", r->margin_m, ",\n");
+    ta_json_key_number(out, "    ", "com_fraction", r->com_fraction, ",\n");
+    ta_json_key_number(out, "    ", "friction_coeff", r->friction_coeff, ",\n");
     fprintf(out, "    \"bend_inside_fillets\": \"%s\"\n  },\n", r->bend_fillets_allowed ? "allowed" : "prohibited");
     fputs("  \"tracks\": [\n", out);
     for (size_t i = 0; i < run->n_tracks; i++) {
         const ta_track_audit *a = &run->tracks[i];
         fputs("    {\n", out);
-        str(out, "      ", "name", a->track->name);
-        str(out, "      ", "file", a->track->file);
-        str(out, "      ", "state", a->track->state);
+        ta_json_key_string(out, "      ", "name", a->track->name, ",\n");
+        ta_json_key_string(out, "      ", "file", a->track->file, ",\n");
+        ta_json_key_string(out, "      ", "state", a->track->state, ",\n");
         fprintf(out, "      \"pass\": %zu,\n      \"fail\": %zu,\n", a->n_pass, a->n_fail);
         speed_report_json(out, a, r, "      ");
         ride_report_json(out, a, "      ");

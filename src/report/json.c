@@ -1,5 +1,6 @@
 /*
- * json.c - the two JSON primitives every writer uses.
+ * json.c - the JSON primitives every writer uses: strings, numbers, and an
+ * object's members with their layout.
  */
 #include <math.h>
 
@@ -36,4 +37,18 @@ void ta_json_number(FILE *out, double x)
     if (x == 0.0)
         x = 0.0; /* no "-0" */
     fprintf(out, "%.10g", x);
+}
+
+void ta_json_key_number(FILE *out, const char *indent, const char *key, double x, const char *after)
+{
+    fprintf(out, "%s\"%s\": ", indent, key);
+    ta_json_number(out, x);
+    fputs(after, out);
+}
+
+void ta_json_key_string(FILE *out, const char *indent, const char *key, const char *s, const char *after)
+{
+    fprintf(out, "%s\"%s\": ", indent, key);
+    ta_json_string(out, s);
+    fputs(after, out);
 }

@@ -6,42 +6,37 @@
 #include "ta_report.h"
 #include "ta_text.h"
 
-static void num(FILE *out, const char *indent, const char *key, double x, int last)
-{
-    fprintf(out, "%s  \"%s\": ", indent, key);
-    ta_json_number(out, x);
-    fputs(last ? "\n" : ",\n", out);
-}
-
 void ta_write_profile_fit_json(FILE *out, const ta_profile *p, const char *indent)
 {
+    char in[64]; /* the members, one level in */
+    snprintf(in, sizeof in, "%s  ", indent);
     const ta_profile_fit *f = ta_profile_get_fit(p);
-    num(out, indent, "fillet_radius_m", f->fillet_radius_m, 0);
-    num(out, indent, "fillet_radius_stderr_m", f->fillet_radius_stderr_m, 0);
-    num(out, indent, "floor_z_m", f->floor_z_m, 0);
-    num(out, indent, "floor_cross_slope_rad", f->floor_cross_slope_rad, 0);
-    num(out, indent, "wall_y_m", f->wall_y_m, 0);
-    num(out, indent, "wall_lean_rad", f->wall_lean_rad, 0);
-    num(out, indent, "rms_residual_m", f->rms_residual_m, 0);
-    num(out, indent, "non_circularity", f->non_circularity, 0);
+    ta_json_key_number(out, in, "fillet_radius_m", f->fillet_radius_m, ",\n");
+    ta_json_key_number(out, in, "fillet_radius_stderr_m", f->fillet_radius_stderr_m, ",\n");
+    ta_json_key_number(out, in, "floor_z_m", f->floor_z_m, ",\n");
+    ta_json_key_number(out, in, "floor_cross_slope_rad", f->floor_cross_slope_rad, ",\n");
+    ta_json_key_number(out, in, "wall_y_m", f->wall_y_m, ",\n");
+    ta_json_key_number(out, in, "wall_lean_rad", f->wall_lean_rad, ",\n");
+    ta_json_key_number(out, in, "rms_residual_m", f->rms_residual_m, ",\n");
+    ta_json_key_number(out, in, "non_circularity", f->non_circularity, ",\n");
     fprintf(out, "%s  \"n_points\": %zu,\n", indent, f->n_points);
-    num(out, indent, "floor_z_stderr_m", f->stderr_floor_z_m, 0);
-    num(out, indent, "floor_cross_slope_stderr_rad", f->stderr_floor_cross_slope_rad, 0);
-    num(out, indent, "wall_y_stderr_m", f->stderr_wall_y_m, 0);
-    num(out, indent, "wall_lean_stderr_rad", f->stderr_wall_lean_rad, 0);
-    num(out, indent, "toe_y_m", f->toe_y_m, 0); /* the fitted circle's toe */
-    num(out, indent, "toe_z_m", f->toe_z_m, 0);
-    num(out, indent, "entry_point_station_m", ta_profile_entry_station_m(p), 0); /* O as simulated */
-    num(out, indent, "entry_point_y_m", ta_profile_entry_y(p), 0);
-    num(out, indent, "entry_point_z_m", ta_profile_entry_z(p), 0);
-    num(out, indent, "entry_point_band_m", ta_profile_entry_band_m(p), 0);
-    num(out, indent, "toe_curvature_per_m", ta_profile_toe_curvature(p), 0);
-    num(out, indent, "top_y_m", f->top_y_m, 0);
-    num(out, indent, "top_z_m", f->top_z_m, 0);
-    num(out, indent, "noise_estimate_m", ta_profile_noise_m(p), 0);
-    num(out, indent, "scatter_m", ta_profile_scatter_m(p), 0);
-    num(out, indent, "rounding_step_m", ta_profile_rounding_m(p), 0);
-    num(out, indent, "smoothing_lambda", ta_profile_smoothing(p), 1);
+    ta_json_key_number(out, in, "floor_z_stderr_m", f->stderr_floor_z_m, ",\n");
+    ta_json_key_number(out, in, "floor_cross_slope_stderr_rad", f->stderr_floor_cross_slope_rad, ",\n");
+    ta_json_key_number(out, in, "wall_y_stderr_m", f->stderr_wall_y_m, ",\n");
+    ta_json_key_number(out, in, "wall_lean_stderr_rad", f->stderr_wall_lean_rad, ",\n");
+    ta_json_key_number(out, in, "toe_y_m", f->toe_y_m, ",\n"); /* the fitted circle's toe */
+    ta_json_key_number(out, in, "toe_z_m", f->toe_z_m, ",\n");
+    ta_json_key_number(out, in, "entry_point_station_m", ta_profile_entry_station_m(p), ",\n"); /* O as simulated */
+    ta_json_key_number(out, in, "entry_point_y_m", ta_profile_entry_y(p), ",\n");
+    ta_json_key_number(out, in, "entry_point_z_m", ta_profile_entry_z(p), ",\n");
+    ta_json_key_number(out, in, "entry_point_band_m", ta_profile_entry_band_m(p), ",\n");
+    ta_json_key_number(out, in, "toe_curvature_per_m", ta_profile_toe_curvature(p), ",\n");
+    ta_json_key_number(out, in, "top_y_m", f->top_y_m, ",\n");
+    ta_json_key_number(out, in, "top_z_m", f->top_z_m, ",\n");
+    ta_json_key_number(out, in, "noise_estimate_m", ta_profile_noise_m(p), ",\n");
+    ta_json_key_number(out, in, "scatter_m", ta_profile_scatter_m(p), ",\n");
+    ta_json_key_number(out, in, "rounding_step_m", ta_profile_rounding_m(p), ",\n");
+    ta_json_key_number(out, in, "smoothing_lambda", ta_profile_smoothing(p), "\n");
 }
 
 /* x, or 0 when it would print as -0.0000 at 4 decimals */
@@ -100,15 +95,17 @@ void ta_write_profile_entry_text(FILE *out, const ta_profile *p, const ta_profil
 void ta_write_profile_entry_json(FILE *out, const ta_profile *p, const ta_profile_entry_result *e,
                                  const char *indent)
 {
+    char in[64]; /* the members, one level in */
+    snprintf(in, sizeof in, "%s  ", indent);
     fprintf(out, "%s\"entry_point\": {\n", indent);
-    num(out, indent, "station_m", ta_profile_entry_station_m(p), 0);
-    num(out, indent, "y_m", ta_profile_entry_y(p), 0);
-    num(out, indent, "z_m", ta_profile_entry_z(p), 0);
-    num(out, indent, "band_m", ta_profile_entry_band_m(p), 0);
-    num(out, indent, "zenith_height_band_lo_m", e->zenith_band_lo_m, 0);
-    num(out, indent, "zenith_height_band_hi_m", e->zenith_band_hi_m, 0);
-    num(out, indent, "dzenith_height_dO", e->dhz_dO, 0);
-    num(out, indent, "toe_curvature_per_m", ta_profile_toe_curvature(p), 0);
-    num(out, indent, "normal_force_first_contact_N", e->normal_force_first_N, 1);
+    ta_json_key_number(out, in, "station_m", ta_profile_entry_station_m(p), ",\n");
+    ta_json_key_number(out, in, "y_m", ta_profile_entry_y(p), ",\n");
+    ta_json_key_number(out, in, "z_m", ta_profile_entry_z(p), ",\n");
+    ta_json_key_number(out, in, "band_m", ta_profile_entry_band_m(p), ",\n");
+    ta_json_key_number(out, in, "zenith_height_band_lo_m", e->zenith_band_lo_m, ",\n");
+    ta_json_key_number(out, in, "zenith_height_band_hi_m", e->zenith_band_hi_m, ",\n");
+    ta_json_key_number(out, in, "dzenith_height_dO", e->dhz_dO, ",\n");
+    ta_json_key_number(out, in, "toe_curvature_per_m", ta_profile_toe_curvature(p), ",\n");
+    ta_json_key_number(out, in, "normal_force_first_contact_N", e->normal_force_first_N, "\n");
     fprintf(out, "%s}", indent);
 }

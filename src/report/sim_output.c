@@ -8,31 +8,26 @@
 
 #define RAD2DEG (180.0 / M_PI)
 
-static void key_num(FILE *out, const char *indent, const char *key, double x, int last)
-{
-    fprintf(out, "%s  \"%s\": ", indent, key);
-    ta_json_number(out, x);
-    fputs(last ? "\n" : ",\n", out);
-}
-
 void ta_write_sim_json(FILE *out, const ta_sim_result *r, const char *indent)
 {
+    char in[64]; /* the members, one level in */
+    snprintf(in, sizeof in, "%s  ", indent);
     fprintf(out, "%s  \"event\": ", indent);
     ta_json_string(out, ta_event_name(r->event));
     fputs(",\n", out);
-    key_num(out, indent, "contact_time_s", r->contact_time_s, 0);
-    key_num(out, indent, "release_latitude_rad", r->release_latitude_rad, 0);
-    key_num(out, indent, "release_height_m", r->release_height_m, 0);
-    key_num(out, indent, "launch_vertical_speed_mps", r->launch_vertical_speed_mps, 0);
-    key_num(out, indent, "com_vertical_speed_mps", r->com_vertical_speed_mps, 0);
-    key_num(out, indent, "zenith_height_m", r->zenith_height_m, 0);
-    key_num(out, indent, "time_to_zenith_s", r->time_to_zenith_s, 0);
-    key_num(out, indent, "distance_to_zenith_m", r->distance_to_zenith_m, 0);
-    key_num(out, indent, "normal_force_entry_N", r->normal_force_entry_N, 0);
-    key_num(out, indent, "normal_force_release_N", r->normal_force_release_N, 0);
-    key_num(out, indent, "contact_path_length_m", r->contact_path_length_m, 0);
-    key_num(out, indent, "release_speed_mps", r->release_speed_mps, 0);
-    key_num(out, indent, "energy_drift_rel", r->energy_drift_rel, 0);
+    ta_json_key_number(out, in, "contact_time_s", r->contact_time_s, ",\n");
+    ta_json_key_number(out, in, "release_latitude_rad", r->release_latitude_rad, ",\n");
+    ta_json_key_number(out, in, "release_height_m", r->release_height_m, ",\n");
+    ta_json_key_number(out, in, "launch_vertical_speed_mps", r->launch_vertical_speed_mps, ",\n");
+    ta_json_key_number(out, in, "com_vertical_speed_mps", r->com_vertical_speed_mps, ",\n");
+    ta_json_key_number(out, in, "zenith_height_m", r->zenith_height_m, ",\n");
+    ta_json_key_number(out, in, "time_to_zenith_s", r->time_to_zenith_s, ",\n");
+    ta_json_key_number(out, in, "distance_to_zenith_m", r->distance_to_zenith_m, ",\n");
+    ta_json_key_number(out, in, "normal_force_entry_N", r->normal_force_entry_N, ",\n");
+    ta_json_key_number(out, in, "normal_force_release_N", r->normal_force_release_N, ",\n");
+    ta_json_key_number(out, in, "contact_path_length_m", r->contact_path_length_m, ",\n");
+    ta_json_key_number(out, in, "release_speed_mps", r->release_speed_mps, ",\n");
+    ta_json_key_number(out, in, "energy_drift_rel", r->energy_drift_rel, ",\n");
     fprintf(out, "%s  \"cvode_steps\": %ld\n", indent, r->steps);
 }
 

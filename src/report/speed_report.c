@@ -15,35 +15,28 @@
 
 /* ------------------------------------------------------------------ JSON */
 
-static void jnum(FILE *out, const char *key, double x, const char *sep)
-{
-    fprintf(out, "\"%s\": ", key);
-    ta_json_number(out, x);
-    fputs(sep, out);
-}
-
 static void json_profile_core(FILE *out, const ta_speed_profile *p, const char *in)
 {
     const ta_speed_result *r = &p->result;
     fprintf(out, "%s  \"parameters\": {", in);
-    jnum(out, "mass_kg", p->params.mass_kg, ", ");
-    jnum(out, "friction", p->params.friction_coeff, ", ");
-    jnum(out, "drag_area_m2", p->params.drag_area_m2, ", ");
-    jnum(out, "air_density_kgpm3", p->params.air_density_kgpm3, "},\n");
+    ta_json_key_number(out, "", "mass_kg", p->params.mass_kg, ", ");
+    ta_json_key_number(out, "", "friction", p->params.friction_coeff, ", ");
+    ta_json_key_number(out, "", "drag_area_m2", p->params.drag_area_m2, ", ");
+    ta_json_key_number(out, "", "air_density_kgpm3", p->params.air_density_kgpm3, "},\n");
     fprintf(out, "%s  ", in);
-    jnum(out, "max_speed_mps", r->max_speed_mps, ", ");
-    jnum(out, "max_speed_station_m", r->max_speed_station_m, ",\n");
+    ta_json_key_number(out, "", "max_speed_mps", r->max_speed_mps, ", ");
+    ta_json_key_number(out, "", "max_speed_station_m", r->max_speed_station_m, ",\n");
     fprintf(out, "%s  ", in);
-    jnum(out, "max_g_load", r->max_g_load, ", ");
-    jnum(out, "max_g_load_station_m", r->max_g_load_station_m, ",\n");
+    ta_json_key_number(out, "", "max_g_load", r->max_g_load, ", ");
+    ta_json_key_number(out, "", "max_g_load_station_m", r->max_g_load_station_m, ",\n");
     fprintf(out, "%s  ", in);
-    jnum(out, "min_normal_g", r->min_normal_g, ", ");
-    jnum(out, "min_normal_station_m", r->min_normal_station_m, ", ");
+    ta_json_key_number(out, "", "min_normal_g", r->min_normal_g, ", ");
+    ta_json_key_number(out, "", "min_normal_station_m", r->min_normal_station_m, ", ");
     fprintf(out, "\"lift_off\": %s, ", r->lift_off ? "true" : "false");
-    jnum(out, "lift_off_station_m", r->lift_off ? r->lift_off_station_m : NAN, ",\n");
+    ta_json_key_number(out, "", "lift_off_station_m", r->lift_off ? r->lift_off_station_m : NAN, ",\n");
     fprintf(out, "%s  ", in);
-    jnum(out, "finish_time_s", r->stopped ? NAN : r->finish_time_s, ", ");
-    jnum(out, "stopped_at_m", r->stopped ? r->stopped_at_m : NAN, ",\n");
+    ta_json_key_number(out, "", "finish_time_s", r->stopped ? NAN : r->finish_time_s, ", ");
+    ta_json_key_number(out, "", "stopped_at_m", r->stopped ? r->stopped_at_m : NAN, ",\n");
 }
 
 void speed_report_json(FILE *out, const ta_track_audit *a, const ta_rules *r, const char *in)
@@ -68,16 +61,16 @@ void speed_report_json(FILE *out, const ta_track_audit *a, const ta_rules *r, co
     fprintf(out, "%s  \"case\": \"fastest end of the speed_model ranges\",\n", in);
     json_profile_core(out, p, in);
     fprintf(out, "%s  ", in);
-    jnum(out, "worst_g_load_over_ranges", a->worst_g_load, ", ");
-    jnum(out, "worst_g_load_station_m", a->worst_g_load_station_m, ", ");
+    ta_json_key_number(out, "", "worst_g_load_over_ranges", a->worst_g_load, ", ");
+    ta_json_key_number(out, "", "worst_g_load_station_m", a->worst_g_load_station_m, ", ");
     fprintf(out, "\"worst_g_load_case\": \"%s\",\n", a->worst_g_load_slowest ? "slowest end" : "fastest end");
     fprintf(out, "%s  \"limits\": {", in);
-    jnum(out, "max_speed_mps", r->has_max_speed ? r->max_speed_mps : NAN, ", ");
-    jnum(out, "speed_checked_mps", a->speed_limit_checked ? a->speed_limit_basis_mps : NAN, ", ");
-    jnum(out, "max_g_load", r->has_max_g_load ? r->max_g_load : NAN, "},\n");
+    ta_json_key_number(out, "", "max_speed_mps", r->has_max_speed ? r->max_speed_mps : NAN, ", ");
+    ta_json_key_number(out, "", "speed_checked_mps", a->speed_limit_checked ? a->speed_limit_basis_mps : NAN, ", ");
+    ta_json_key_number(out, "", "max_g_load", r->has_max_g_load ? r->max_g_load : NAN, "},\n");
     fprintf(out, "%s  \"design_speed\": {", in);
-    jnum(out, "design_max_mps", t->has_design_max ? t->design_max_mps : NAN, ", ");
-    jnum(out, "tolerance", r->has_design_tolerance ? r->design_tolerance : NAN, ", ");
+    ta_json_key_number(out, "", "design_max_mps", t->has_design_max ? t->design_max_mps : NAN, ", ");
+    ta_json_key_number(out, "", "tolerance", r->has_design_tolerance ? r->design_tolerance : NAN, ", ");
     fprintf(out, "\"checked\": %s},\n", a->design_checked ? "true" : "false");
     fprintf(out, "%s  \"sections\": [", in);
     first = 1;
@@ -89,37 +82,37 @@ void speed_report_json(FILE *out, const ta_track_audit *a, const ta_rules *r, co
         first = 0;
         ta_json_string(out, t->sections[i].id);
         fputs(", ", out);
-        jnum(out, "station_m", q->station_m, ", ");
-        jnum(out, "predicted_speed_mps", q->reached ? q->at.speed_mps : NAN, ", ");
-        jnum(out, "g_load", q->reached ? q->at.g_load : NAN, "}");
+        ta_json_key_number(out, "", "station_m", q->station_m, ", ");
+        ta_json_key_number(out, "", "predicted_speed_mps", q->reached ? q->at.speed_mps : NAN, ", ");
+        ta_json_key_number(out, "", "g_load", q->reached ? q->at.g_load : NAN, "}");
     }
     fprintf(out, first ? "],\n" : "\n%s  ],\n", in);
     fprintf(out, "%s  \"stations\": [", in);
     for (size_t i = 0; i < p->n_samples; i++) {
         const ta_speed_sample *s = &p->samples[i];
         fprintf(out, "%s\n%s    {", i ? "," : "", in);
-        jnum(out, "station_m", s->station_m, ", ");
-        jnum(out, "speed_mps", s->speed_mps, ", ");
-        jnum(out, "time_s", s->time_s, ", ");
-        jnum(out, "g_load", s->g_load, "}");
+        ta_json_key_number(out, "", "station_m", s->station_m, ", ");
+        ta_json_key_number(out, "", "speed_mps", s->speed_mps, ", ");
+        ta_json_key_number(out, "", "time_s", s->time_s, ", ");
+        ta_json_key_number(out, "", "g_load", s->g_load, "}");
     }
     fprintf(out, "\n%s  ],\n", in);
     fprintf(out, "%s  \"calibration\": ", in);
     if (a->has_calibration) {
         const ta_calibration *c = &a->calibration;
         fputs("{", out);
-        jnum(out, "friction", c->params.friction_coeff, ", ");
-        jnum(out, "friction_stderr", c->friction_stderr, ", ");
-        jnum(out, "drag_area_m2", c->params.drag_area_m2, ", ");
-        jnum(out, "drag_area_stderr_m2", c->drag_area_stderr_m2, ", ");
-        jnum(out, "rms_residual_s", c->rms_residual_s, ", ");
-        jnum(out, "splits", (double)c->n_splits, ", ");
-        jnum(out, "max_speed_mps", c->max_speed_mps, ", ");
-        jnum(out, "max_speed_stderr_mps", c->max_speed_stderr_mps, ", ");
-        jnum(out, "max_speed_station_m", c->max_speed_station_m, ", ");
+        ta_json_key_number(out, "", "friction", c->params.friction_coeff, ", ");
+        ta_json_key_number(out, "", "friction_stderr", c->friction_stderr, ", ");
+        ta_json_key_number(out, "", "drag_area_m2", c->params.drag_area_m2, ", ");
+        ta_json_key_number(out, "", "drag_area_stderr_m2", c->drag_area_stderr_m2, ", ");
+        ta_json_key_number(out, "", "rms_residual_s", c->rms_residual_s, ", ");
+        ta_json_key_number(out, "", "splits", (double)c->n_splits, ", ");
+        ta_json_key_number(out, "", "max_speed_mps", c->max_speed_mps, ", ");
+        ta_json_key_number(out, "", "max_speed_stderr_mps", c->max_speed_stderr_mps, ", ");
+        ta_json_key_number(out, "", "max_speed_station_m", c->max_speed_station_m, ", ");
         fprintf(out, "\"max_speed_extrapolated\": %s, \"degrees_of_freedom\": %d, ",
                 c->max_speed_extrapolated ? "true" : "false", c->dof);
-        jnum(out, "t95", c->t95, "}\n");
+        ta_json_key_number(out, "", "t95", c->t95, "}\n");
     } else if (a->calibration_error[0]) {
         fputs("{\"error\": ", out);
         ta_json_string(out, a->calibration_error);
