@@ -1,0 +1,66 @@
+/*
+ * test_json.c - the JSON primitives and the member emitter every writer uses
+ * (src/report/json.c).
+ *
+ * Oracles (exact strings): RFC 8259 (a string escapes '"', '\' and the
+ * control characters; JSON has no NaN or infinity, so a non-finite number is
+ * null), the documented number format (%.10g, never "-0"), and the member
+ * layout of ta_report.h: indent, "key": value, then what follows.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ta_report.h"
+#include "test_util.h"
+
+/* What stmt writes to out, as a string in buf (freed by the caller). */
+#define CAPTURE(buf, stmt)                                   \
+    do {                                                     \
+        size_t len_;                                         \
+        FILE *out = open_memstream(&(buf), &len_);           \
+        assert_non_null(out);                                \
+        stmt;                                                \
+        assert_int_equal(fclose(out), 0);                    \
+    } while (0)
+
+static void test_numbers(void **state)
+{
+    (void)state;
+    char *s;
+    CAPTURE(s, (ta_json_number(out, 1.5), fputc(' ', out), ta_json_number(out, -0.0), fputc(' ', out),
+                ta_json_number(out, NAN), fputc(' ', out), ta_json_number(out, -INFINITY), fputc(' ', out),
+                ta_json_number(out, 1.0 / 3.0), fputc(' ', out), ta_json_number(out, 6.02214076e23)));
+    assert_string_equal(s, "1.5 0 null null 0.3333333333 6.02214076e+23");
+    free(s);
+}
+
+static void test_strings(void **state)
+{
+    (void)state;
+    char *s;
+    CAPTURE(s, (ta_json_string(out, "a\"b\\c\n\t\x01"), ta_json_string(out, NULL)));
+    assert_string_equal(s, "\"a\\\"b\\\\c\\n\\t\\u0001\"\"\"");
+    free(s);
+}
+
+static void test_members(void **state)
+{
+    (void)state;
+    char *s;
+    CAPTURE(s, (ta_json_key_number(out, "  ", "speed_mps", 39.8, ",\n"),
+                ta_json_key_string(out, "  ", "id", "t\"16", ",\n"), ta_json_key_number(out, "", "x", NAN, ", "),
+                ta_json_key_number(out, "", "y", 2.0, "}\n")));
+    assert_string_equal(s, "  \"speed_mps\": 39.8,\n  \"id\": \"t\\\"16\",\n\"x\": null, \"y\": 2}\n");
+    free(s);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_numbers),
+        cmocka_unit_test(test_strings),
+        cmocka_unit_test(test_members),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
