@@ -23,17 +23,12 @@ static void text_number(FILE *out, const char *fmt, double x)
 
 static void write_params_json(FILE *out, const ta_speed_params *p, const char *indent)
 {
-    fprintf(out, "%s\"parameters\": {\"mass_kg\": ", indent);
-    ta_json_number(out, p->mass_kg);
-    fputs(", \"friction\": ", out);
-    ta_json_number(out, p->friction_coeff);
-    fputs(", \"drag_area_m2\": ", out);
-    ta_json_number(out, p->drag_area_m2);
-    fputs(", \"air_density_kgpm3\": ", out);
-    ta_json_number(out, p->air_density_kgpm3);
-    fputs(", \"gravity_mps2\": ", out);
-    ta_json_number(out, p->gravity_mps2);
-    fputs("}", out);
+    fprintf(out, "%s\"parameters\": {", indent);
+    ta_json_key_number(out, "", "mass_kg", p->mass_kg, ", ");
+    ta_json_key_number(out, "", "friction", p->friction_coeff, ", ");
+    ta_json_key_number(out, "", "drag_area_m2", p->drag_area_m2, ", ");
+    ta_json_key_number(out, "", "air_density_kgpm3", p->air_density_kgpm3, ", ");
+    ta_json_key_number(out, "", "gravity_mps2", p->gravity_mps2, "}");
 }
 
 /* ------------------------------------------------------------------ speed */
@@ -41,40 +36,27 @@ static void write_params_json(FILE *out, const ta_speed_params *p, const char *i
 void ta_write_speed_json(FILE *out, const ta_track *t, const ta_speed_profile *p)
 {
     const ta_speed_result *r = &p->result;
-    fputs("{\n  \"max_speed_mps\": ", out);
-    ta_json_number(out, r->max_speed_mps);
-    fputs(",\n  \"max_speed_station_m\": ", out);
-    ta_json_number(out, r->max_speed_station_m);
-    fputs(",\n  \"finish_time_s\": ", out);
-    ta_json_number(out, r->stopped ? NAN : r->finish_time_s);
-    fputs(",\n  \"stopped_at_m\": ", out);
-    ta_json_number(out, r->stopped ? r->stopped_at_m : NAN);
-    fputs(",\n  \"max_g_load\": ", out);
-    ta_json_number(out, r->max_g_load);
-    fputs(",\n  \"max_g_load_station_m\": ", out);
-    ta_json_number(out, r->max_g_load_station_m);
-    fputs(",\n  \"min_normal_g\": ", out);
-    ta_json_number(out, r->min_normal_g);
-    fputs(",\n  \"min_normal_station_m\": ", out);
-    ta_json_number(out, r->min_normal_station_m);
-    fprintf(out, ",\n  \"lift_off\": %s,\n  \"lift_off_station_m\": ", r->lift_off ? "true" : "false");
-    ta_json_number(out, r->lift_off ? r->lift_off_station_m : NAN);
-    fputs(",\n", out);
+    fputs("{\n", out);
+    ta_json_key_number(out, "  ", "max_speed_mps", r->max_speed_mps, ",\n");
+    ta_json_key_number(out, "  ", "max_speed_station_m", r->max_speed_station_m, ",\n");
+    ta_json_key_number(out, "  ", "finish_time_s", r->stopped ? NAN : r->finish_time_s, ",\n");
+    ta_json_key_number(out, "  ", "stopped_at_m", r->stopped ? r->stopped_at_m : NAN, ",\n");
+    ta_json_key_number(out, "  ", "max_g_load", r->max_g_load, ",\n");
+    ta_json_key_number(out, "  ", "max_g_load_station_m", r->max_g_load_station_m, ",\n");
+    ta_json_key_number(out, "  ", "min_normal_g", r->min_normal_g, ",\n");
+    ta_json_key_number(out, "  ", "min_normal_station_m", r->min_normal_station_m, ",\n");
+    fprintf(out, "  \"lift_off\": %s,\n", r->lift_off ? "true" : "false");
+    ta_json_key_number(out, "  ", "lift_off_station_m", r->lift_off ? r->lift_off_station_m : NAN, ",\n");
     write_params_json(out, &p->params, "  ");
     fputs(",\n  \"stations\": [", out);
     for (size_t i = 0; i < p->n_samples; i++) {
         const ta_speed_sample *s = &p->samples[i];
-        fputs(i ? ",\n    {\"station_m\": " : "\n    {\"station_m\": ", out);
-        ta_json_number(out, s->station_m);
-        fputs(", \"speed_mps\": ", out);
-        ta_json_number(out, s->speed_mps);
-        fputs(", \"time_s\": ", out);
-        ta_json_number(out, s->time_s);
-        fputs(", \"g_load\": ", out);
-        ta_json_number(out, s->g_load);
-        fputs(", \"normal_g\": ", out);
-        ta_json_number(out, s->normal_g);
-        fputs("}", out);
+        fputs(i ? ",\n    {" : "\n    {", out);
+        ta_json_key_number(out, "", "station_m", s->station_m, ", ");
+        ta_json_key_number(out, "", "speed_mps", s->speed_mps, ", ");
+        ta_json_key_number(out, "", "time_s", s->time_s, ", ");
+        ta_json_key_number(out, "", "g_load", s->g_load, ", ");
+        ta_json_key_number(out, "", "normal_g", s->normal_g, "}");
     }
     fputs("\n  ],\n  \"sections\": [", out);
     int first = 1;
@@ -82,16 +64,12 @@ void ta_write_speed_json(FILE *out, const ta_track *t, const ta_speed_profile *p
         if (!t->sections[i].has_station)
             continue;
         const ta_speed_query *q = &p->sections[i];
-        fputs(first ? "\n    {\"id\": " : ",\n    {\"id\": ", out);
+        fputs(first ? "\n    {" : ",\n    {", out);
         first = 0;
-        ta_json_string(out, t->sections[i].id);
-        fputs(", \"station_m\": ", out);
-        ta_json_number(out, q->station_m);
-        fputs(", \"predicted_speed_mps\": ", out);
-        ta_json_number(out, q->reached ? q->at.speed_mps : NAN);
-        fputs(", \"g_load\": ", out);
-        ta_json_number(out, q->reached ? q->at.g_load : NAN);
-        fputs("}", out);
+        ta_json_key_string(out, "", "id", t->sections[i].id, ", ");
+        ta_json_key_number(out, "", "station_m", q->station_m, ", ");
+        ta_json_key_number(out, "", "predicted_speed_mps", q->reached ? q->at.speed_mps : NAN, ", ");
+        ta_json_key_number(out, "", "g_load", q->reached ? q->at.g_load : NAN, "}");
     }
     fputs(first ? "]\n}\n" : "\n  ]\n}\n", out);
 }
@@ -184,40 +162,28 @@ void ta_write_speed_text(FILE *out, const ta_track *t, const ta_speed_profile *p
 
 void ta_write_calibration_json(FILE *out, const ta_track *t, const ta_calibration *c)
 {
-    fputs("{\n  \"friction\": ", out);
-    ta_json_number(out, c->params.friction_coeff);
-    fputs(",\n  \"friction_stderr\": ", out);
-    ta_json_number(out, c->friction_stderr);
-    fputs(",\n  \"drag_area_m2\": ", out);
-    ta_json_number(out, c->params.drag_area_m2);
-    fputs(",\n  \"drag_area_stderr_m2\": ", out);
-    ta_json_number(out, c->drag_area_stderr_m2);
-    fputs(",\n  \"rms_residual_s\": ", out);
-    ta_json_number(out, c->rms_residual_s);
-    fputs(",\n  \"residuals\": [", out);
+    fputs("{\n", out);
+    ta_json_key_number(out, "  ", "friction", c->params.friction_coeff, ",\n");
+    ta_json_key_number(out, "  ", "friction_stderr", c->friction_stderr, ",\n");
+    ta_json_key_number(out, "  ", "drag_area_m2", c->params.drag_area_m2, ",\n");
+    ta_json_key_number(out, "  ", "drag_area_stderr_m2", c->drag_area_stderr_m2, ",\n");
+    ta_json_key_number(out, "  ", "rms_residual_s", c->rms_residual_s, ",\n");
+    fputs("  \"residuals\": [", out);
     for (size_t i = 0; i < c->n_splits; i++) {
-        fputs(i ? ",\n    {\"station_m\": " : "\n    {\"station_m\": ", out);
-        ta_json_number(out, t->timing[i].station_m);
-        fputs(", \"measured_s\": ", out);
-        ta_json_number(out, t->timing[i].time_s);
-        fputs(", \"predicted_s\": ", out);
-        ta_json_number(out, c->predicted_s[i]);
-        fputs("}", out);
+        fputs(i ? ",\n    {" : "\n    {", out);
+        ta_json_key_number(out, "", "station_m", t->timing[i].station_m, ", ");
+        ta_json_key_number(out, "", "measured_s", t->timing[i].time_s, ", ");
+        ta_json_key_number(out, "", "predicted_s", c->predicted_s[i], "}");
     }
-    fputs("\n  ],\n  \"max_speed_mps\": ", out);
-    ta_json_number(out, c->max_speed_mps);
-    fputs(",\n  \"max_speed_stderr_mps\": ", out);
-    ta_json_number(out, c->max_speed_stderr_mps);
-    fputs(",\n  \"max_speed_station_m\": ", out);
-    ta_json_number(out, c->max_speed_station_m);
-    fputs(",\n  \"last_split_m\": ", out);
-    ta_json_number(out, c->last_split_m);
-    fprintf(out, ",\n  \"max_speed_extrapolated\": %s", c->max_speed_extrapolated ? "true" : "false");
-    fprintf(out, ",\n  \"degrees_of_freedom\": %d", c->dof);
-    fputs(",\n  \"t95\": ", out);
-    ta_json_number(out, c->t95);
-    fprintf(out, ",\n  \"predictions\": %d", c->evaluations);
-    fputs("\n}\n", out);
+    fputs("\n  ],\n", out);
+    ta_json_key_number(out, "  ", "max_speed_mps", c->max_speed_mps, ",\n");
+    ta_json_key_number(out, "  ", "max_speed_stderr_mps", c->max_speed_stderr_mps, ",\n");
+    ta_json_key_number(out, "  ", "max_speed_station_m", c->max_speed_station_m, ",\n");
+    ta_json_key_number(out, "  ", "last_split_m", c->last_split_m, ",\n");
+    fprintf(out, "  \"max_speed_extrapolated\": %s,\n", c->max_speed_extrapolated ? "true" : "false");
+    fprintf(out, "  \"degrees_of_freedom\": %d,\n", c->dof);
+    ta_json_key_number(out, "  ", "t95", c->t95, ",\n");
+    fprintf(out, "  \"predictions\": %d\n}\n", c->evaluations);
 }
 
 void ta_write_calibration_text(FILE *out, const ta_track *t, const ta_calibration *c)
