@@ -168,8 +168,8 @@ typedef struct {
     size_t n_pass, n_fail;
     /* The speed prediction along the centreline, when the track has
      * one: the fastest end of its speed model, 5 m samples, every section's station. */
-    bool has_profile;
-    ta_speed_profile profile;
+    bool has_speed_prediction;
+    ta_speed_prediction speed_prediction;
     unsigned flags;                   /* track-level ta_flag bits (TA_TRACK_FAILING_FLAGS) */
     bool speed_limit_checked;         /* the rules have max_speed and a maximum was known */
     double speed_limit_basis_mps;     /* the larger of the predicted and the measured maximum */
@@ -183,7 +183,7 @@ typedef struct {
      * verdict, which takes the fastest end), when it has >= 2 splits. */
     bool has_calibration;             /* the fit converged */
     ta_calibration calibration;
-    ta_speed_profile calibrated;      /* the prediction at the calibrated values */
+    ta_speed_prediction calibrated;      /* the prediction at the calibrated values */
     char calibration_error[256];      /* why not, when the track has timing but the fit failed ("" else) */
     /* The ride (rules entry_angles: computed): the nominal ride from the start
      * at lateral 0, the speed model's fastest end, samples every
@@ -203,16 +203,16 @@ bool ta_track_audit_passes(const ta_track_audit *a);
 /* The speed prediction of a track for the audit (ta_track_speed_params, samples
  * every TA_SPEED_DEFAULT_INTERVAL_M, the default solver settings).  TA_ERR_INPUT
  * with a diagnostic naming the track when it has no centreline. */
-ta_status ta_audit_prediction(const ta_track *t, ta_speed_profile *out, ta_diag_list *diags);
+ta_status ta_audit_prediction(const ta_track *t, ta_speed_prediction *out, ta_diag_list *diags);
 
 /* The worst load over the speed_model ranges (the slowest end's run next to the
  * fastest's p) into out->worst_g_load*.  TA_ERR_NUMERIC with a diagnostic when
  * the prediction fails. */
-ta_status ta_audit_worst_load(const ta_track *t, const ta_speed_profile *p, ta_track_audit *out, ta_diag_list *diags);
+ta_status ta_audit_worst_load(const ta_track *t, const ta_speed_prediction *p, ta_track_audit *out, ta_diag_list *diags);
 
 /* The track-level checks (limits, design speed) from a prediction (NULL when the
  * track has no centreline) into out->flags and the *_checked fields. */
-void ta_audit_track_checks(const ta_track *t, const ta_rules *r, const ta_speed_profile *p, ta_track_audit *out);
+void ta_audit_track_checks(const ta_track *t, const ta_rules *r, const ta_speed_prediction *p, ta_track_audit *out);
 
 /* The calibration of a track with timing (ta_calibrate with its defaults) and
  * the prediction at the fitted values, into out; a failed fit leaves its reason
@@ -223,7 +223,7 @@ ta_status ta_audit_calibration(const ta_track *t, ta_track_audit *out, ta_diag_l
  * predicted_local), before the factor.  TA_ERR_INPUT with a diagnostic when the
  * section has no station (local) or the sled stops before it. */
 ta_status ta_predicted_basis_speed(const ta_track *t, const ta_section *s, const ta_rules *r,
-                                   const ta_speed_profile *p, double *speed, ta_diag_list *diags);
+                                   const ta_speed_prediction *p, double *speed, ta_diag_list *diags);
 
 typedef struct {
     double speed_scale;               /* what-if multiplier on every speed (1: as the rules say) */

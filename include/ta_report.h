@@ -81,13 +81,13 @@ void ta_write_profile_entry_json(FILE *out, const ta_profile *p, const ta_profil
 void ta_write_simulate_profile_json(FILE *out, double angle_deg, const ta_sim_result *r, const ta_profile *p,
                                     const ta_profile_entry_result *e);
 
-/* What `speed` prints: a track's prediction p (ta_speed_profile_compute on t)
+/* What `speed` prints: a track's prediction p (ta_speed_prediction_compute on t)
  * as JSON (the maxima, the parameters, every sample, every section with a
  * station), CSV (the samples) or text (a summary, the sections, the samples;
  * "the fastest end of every range" when t's speed_model has ranges). */
-void ta_write_speed_json(FILE *out, const ta_track *t, const ta_speed_profile *p);
-void ta_write_speed_csv(FILE *out, const ta_speed_profile *p);
-void ta_write_speed_text(FILE *out, const ta_track *t, const ta_speed_profile *p);
+void ta_write_speed_json(FILE *out, const ta_track *t, const ta_speed_prediction *p);
+void ta_write_speed_csv(FILE *out, const ta_speed_prediction *p);
+void ta_write_speed_text(FILE *out, const ta_track *t, const ta_speed_prediction *p);
 
 /* What `calibrate` prints: the fit c on t's timing splits as JSON or text. */
 void ta_write_calibration_json(FILE *out, const ta_track *t, const ta_calibration *c);

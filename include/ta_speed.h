@@ -1,5 +1,6 @@
 /*
- * ta_speed.h - a track's predicted speed profile and the calibration of its
+ * ta_speed.h - a track's speed prediction (speed, time and load along its
+ * centreline; "profile" is a cross-section elsewhere) and the calibration of its
  * speed model on split times (issue 11), on top of ta_centreline.h.
  *
  * Library code: never prints, never exits; messages go into the caller's buffer.
@@ -29,15 +30,15 @@ typedef struct {
     ta_speed_query *sections;      /* one per section of the track (reached false without a station) */
     size_t n_sections;
     double interval_m;
-} ta_speed_profile;
+} ta_speed_prediction;
 
 /* Predict with params (NULL: ta_track_speed_params).  TA_ERR_INPUT when the
  * track has no centreline or the interval gives more than TA_SPEED_MAX_SAMPLES;
  * TA_ERR_NUMERIC when the integration fails.  On error *out holds nothing to free. */
-ta_status ta_speed_profile_compute(const ta_track *t, const ta_speed_params *params, double interval_m,
-                                   const ta_speed_settings *settings, ta_speed_profile *out, char *msg,
+ta_status ta_speed_prediction_compute(const ta_track *t, const ta_speed_params *params, double interval_m,
+                                   const ta_speed_settings *settings, ta_speed_prediction *out, char *msg,
                                    size_t msg_len);
-void ta_speed_profile_free(ta_speed_profile *p);
+void ta_speed_prediction_free(ta_speed_prediction *p);
 
 /* ---- calibration on split times ------------------------------------------------------- */
 

@@ -2,8 +2,8 @@
  * test_speed_audit.c - what the audit takes from the speed prediction (issue 11).
  *
  * Oracles (exact unless said):
- *   - predicted_max: every section's speed is the profile's maximum times the
- *     factor; predicted_local: the profile's value at the section's station;
+ *   - predicted_max: every section's speed is the prediction's maximum times the
+ *     factor; predicted_local: the prediction's value at the section's station;
  *     both = ta_speed_predict's own numbers (same settings, deterministic);
  *   - the limits, against numbers chosen around the prediction: max_speed just
  *     below / above the predicted maximum flags / does not flag
@@ -77,16 +77,16 @@ static ta_rules rules_text(const char *speed, const char *limits)
 static void test_bases(void **state)
 {
     (void)state;
-    ta_speed_profile p;
+    ta_speed_prediction p;
     assert_int_equal(ta_audit_prediction(&example, &p, NULL), TA_OK);
     ta_rules rmax = rules_text("basis: predicted_max, factor: 1.1", "");
     ta_rules rloc = rules_text("basis: predicted_local", "");
     for (size_t i = 0; i < example.n_sections; i++) {
         double v;
         assert_int_equal(ta_predicted_basis_speed(&example, &example.sections[i], &rmax, &p, &v, NULL), TA_OK);
-        expect_near("predicted_max basis", "profile maximum", v, p.result.max_speed_mps, 0.0);
+        expect_near("predicted_max basis", "prediction maximum", v, p.result.max_speed_mps, 0.0);
         assert_int_equal(ta_predicted_basis_speed(&example, &example.sections[i], &rloc, &p, &v, NULL), TA_OK);
-        expect_near("predicted_local basis", "profile at the station", v, p.sections[i].at.speed_mps, 0.0);
+        expect_near("predicted_local basis", "prediction at the station", v, p.sections[i].at.speed_mps, 0.0);
         assert_true(v < p.result.max_speed_mps);
     }
     assert_int_equal(ta_audit_check(&example, &rmax, NULL, NULL), TA_OK);
@@ -98,12 +98,12 @@ static void test_bases(void **state)
     assert_int_equal(d.count, 1);
     assert_non_null(strstr(d.items[0].message, "track 'Whistler Sliding Centre' has no centreline"));
     ta_diag_free(&d);
-    ta_speed_profile_free(&p);
+    ta_speed_prediction_free(&p);
     ta_rules_free(&rmax);
     ta_rules_free(&rloc);
 }
 
-static unsigned flags_with(const ta_track *t, const ta_speed_profile *p, const char *speed, const char *limits)
+static unsigned flags_with(const ta_track *t, const ta_speed_prediction *p, const char *speed, const char *limits)
 {
     ta_rules r = rules_text(speed, limits);
     ta_track_audit a;
@@ -118,17 +118,17 @@ static void test_prediction_once(void **state)
     (void)state;
     ta_rules rmax = rules_text("basis: predicted_max", "");
     ta_rules rmeas = rules_text("basis: measured_max", "");
-    ta_speed_profile p;
+    ta_speed_prediction p;
     assert_int_equal(ta_audit_prediction(&example, &p, NULL), TA_OK);
     ta_track_audit a, b;
     assert_int_equal(ta_audit_prepare(&example, &rmeas, NULL, &a, NULL), TA_OK);
-    assert_false(a.has_profile); /* the measured basis needs none: the check computes none */
+    assert_false(a.has_speed_prediction); /* the measured basis needs none: the check computes none */
     ta_track_audit_free(&a);
     assert_int_equal(ta_audit_prepare(&example, &rmax, NULL, &a, NULL), TA_OK);
-    assert_true(a.has_profile && a.track == &example);
-    assert_int_equal(a.profile.n_samples, p.n_samples);
-    assert_memory_equal(&a.profile.result, &p.result, sizeof p.result);
-    const ta_speed_sample *kept = a.profile.samples;
+    assert_true(a.has_speed_prediction && a.track == &example);
+    assert_int_equal(a.speed_prediction.n_samples, p.n_samples);
+    assert_memory_equal(&a.speed_prediction.result, &p.result, sizeof p.result);
+    const ta_speed_sample *kept = a.speed_prediction.samples;
 
     ta_audit_options o;
     ta_audit_options_defaults(&o);
@@ -139,7 +139,7 @@ static void test_prediction_once(void **state)
     ta_sim *sim = ta_sim_create(&set, msg, sizeof msg);
     assert_non_null(sim);
     assert_int_equal(ta_audit_complete(sim, &rmax, &o, &a, NULL), TA_OK);
-    assert_ptr_equal(a.profile.samples, kept); /* not computed again */
+    assert_ptr_equal(a.speed_prediction.samples, kept); /* not computed again */
     assert_int_equal(ta_audit_track(sim, &example, &rmax, &o, &b, NULL), TA_OK);
     assert_int_equal(a.n_findings, example.n_sections);
     assert_int_equal(b.n_findings, a.n_findings);
@@ -154,7 +154,7 @@ static void test_prediction_once(void **state)
     ta_track_audit_free(&a);
     ta_track_audit_free(&b);
     ta_sim_free(sim);
-    ta_speed_profile_free(&p);
+    ta_speed_prediction_free(&p);
     ta_rules_free(&rmax);
     ta_rules_free(&rmeas);
 }
@@ -162,7 +162,7 @@ static void test_prediction_once(void **state)
 static void test_limits(void **state)
 {
     (void)state;
-    ta_speed_profile p;
+    ta_speed_prediction p;
     assert_int_equal(ta_audit_prediction(&example, &p, NULL), TA_OK);
     double v = p.result.max_speed_mps, g = p.result.max_g_load;
     char lim[128];
@@ -185,7 +185,7 @@ static void test_limits(void **state)
     /* no centreline: the measured maximum (42.78 m/s) is still held to the limit */
     f = flags_with(&whistler, NULL, "basis: measured_max", "limits: {max_speed: 37.5, max_g_load: 4.5}");
     assert_int_equal(f, TA_FLAG_SPEED_LIMIT_EXCEEDED);
-    ta_speed_profile_free(&p);
+    ta_speed_prediction_free(&p);
 }
 
 static void test_homologation_rules(void **state)
@@ -196,14 +196,14 @@ static void test_homologation_rules(void **state)
     assert_int_equal(r.speed_basis, TA_SPEED_PREDICTED_MAX);
     expect_near("max speed", "FIL for Sochi, 135 km/h (doc/physics.md 9)", r.max_speed_mps, 37.5, 0.0);
     expect_near("max load", "national luge rules (doc/physics.md 9)", r.max_g_load, 4.5, 0.0);
-    ta_speed_profile p;
+    ta_speed_prediction p;
     assert_int_equal(ta_audit_prediction(&example, &p, NULL), TA_OK);
     ta_track_audit a;
     memset(&a, 0, sizeof a);
     ta_audit_track_checks(&example, &r, &p, &a);
     assert_int_equal(a.flags, TA_FLAG_G_LOAD_EXCEEDED | TA_FLAG_DESIGN_SPEED_BELOW_PREDICTED);
     assert_true(a.speed_limit_checked && a.g_load_checked && a.design_checked);
-    ta_speed_profile_free(&p);
+    ta_speed_prediction_free(&p);
     ta_rules_free(&r);
 }
 
@@ -216,7 +216,7 @@ static void test_slowest_end_decides(void **state)
     t.speed_model = (ta_speed_model){ { 90.0, 120.0 }, { 0.003, 0.006 }, { 0.06, 0.12 }, { 1.0, 1.3 } };
     t.n_sections = 0;
     t.n_timing = 0;
-    ta_speed_profile p;
+    ta_speed_prediction p;
     assert_int_equal(ta_audit_prediction(&t, &p, NULL), TA_OK);
     ta_track_audit a;
     memset(&a, 0, sizeof a);
@@ -236,7 +236,7 @@ static void test_slowest_end_decides(void **state)
     assert_true(a.flags & TA_FLAG_G_LOAD_EXCEEDED);
     assert_false(a.flags & TA_FLAG_LIFT_OFF);
     ta_rules_free(&r);
-    ta_speed_profile_free(&p);
+    ta_speed_prediction_free(&p);
 }
 
 static void test_lift_off_flag(void **state)
@@ -247,7 +247,7 @@ static void test_lift_off_flag(void **state)
     ta_diag_init(&d);
     assert_int_equal(ta_track_load("tests/data/speed/crest-lift-off.yaml", &t, &d), TA_OK);
     ta_diag_free(&d);
-    ta_speed_profile p;
+    ta_speed_prediction p;
     assert_int_equal(ta_audit_prediction(&t, &p, NULL), TA_OK);
     assert_true(p.result.lift_off);
     ta_rules r = rules_text("basis: measured_max", "");   /* no limits at all */
@@ -259,7 +259,7 @@ static void test_lift_off_flag(void **state)
     assert_false(ta_track_audit_passes(&a));
     assert_string_equal(ta_flag_name(TA_FLAG_LIFT_OFF), "LIFT_OFF");
     ta_rules_free(&r);
-    ta_speed_profile_free(&p);
+    ta_speed_prediction_free(&p);
     ta_track_free(&t);
 }
 

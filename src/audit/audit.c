@@ -130,15 +130,15 @@ void ta_audit_section_input(const ta_section *s, const ta_rules *r, double speed
     in->entry_angle_rad = r->angle_min_deg * DEG2RAD;
 }
 
-/* The speed the rules ask for at this section, or a diagnostic.  prof is the
+/* The speed the rules ask for at this section, or a diagnostic.  prediction is the
  * track's speed prediction (NULL when it has no centreline). */
 static ta_status section_speed(const ta_track *t, const ta_section *s, const ta_rules *r,
-                               const ta_speed_profile *prof, double *speed, ta_diag_list *diags)
+                               const ta_speed_prediction *prediction, double *speed, ta_diag_list *diags)
 {
     switch (r->speed_basis) {
     case TA_SPEED_PREDICTED_MAX:
     case TA_SPEED_PREDICTED_LOCAL:
-        if (ta_predicted_basis_speed(t, s, r, prof, speed, diags) != TA_OK)
+        if (ta_predicted_basis_speed(t, s, r, prediction, speed, diags) != TA_OK)
             return TA_ERR_INPUT;
         break;
     case TA_SPEED_MEASURED_MAX:
@@ -512,10 +512,10 @@ static bool box_inside(double value, double tol, double lo, bool lo_open, double
     return (lo_open ? a > lo : a >= lo) && b <= hi;
 }
 
-/* ta_audit_check's checks.  prof is the track's prediction when the rules'
+/* ta_audit_check's checks.  prediction is the track's prediction when the rules'
  * speed basis needs one (NULL: they do not, or the track has no centreline). */
 static ta_status check_inputs(const ta_track *track, const ta_rules *rules, const ta_audit_options *opts,
-                              const ta_speed_profile *prof, ta_diag_list *diags)
+                              const ta_speed_prediction *prediction, ta_diag_list *diags)
 {
     /* The sensitivity's central differences step the speed up by TA_SENS_REL_STEP. */
     const double max_speed = opts->sensitivity ? TA_SENS_MAX_SPEED_MPS : TA_MAX_SPEED_MPS;
@@ -523,10 +523,10 @@ static ta_status check_inputs(const ta_track *track, const ta_rules *rules, cons
     for (size_t i = 0; i < track->n_sections; i++) {
         const ta_section *s = &track->sections[i];
         double speed;
-        if (section_speed(track, s, rules, prof, &speed, diags) != TA_OK) {
+        if (section_speed(track, s, rules, prediction, &speed, diags) != TA_OK) {
             st = TA_ERR_INPUT;
             if (rules->speed_basis != TA_SPEED_SECTION &&
-                !(rules->speed_basis == TA_SPEED_PREDICTED_LOCAL && prof))
+                !(rules->speed_basis == TA_SPEED_PREDICTED_LOCAL && prediction))
                 break; /* one missing track-level speed: say it once */
             continue;
         }
@@ -590,11 +590,11 @@ ta_status ta_audit_prepare(const ta_track *track, const ta_rules *rules, const t
                            rules->speed_basis == TA_SPEED_PREDICTED_LOCAL;
     ta_status st = TA_OK;
     if (predicted && track->has_centreline) {
-        st = ta_audit_prediction(track, &out->profile, diags);
-        out->has_profile = st == TA_OK;
+        st = ta_audit_prediction(track, &out->speed_prediction, diags);
+        out->has_speed_prediction = st == TA_OK;
     }
     if (st == TA_OK)
-        st = check_inputs(track, rules, opts, out->has_profile ? &out->profile : NULL, diags);
+        st = check_inputs(track, rules, opts, out->has_speed_prediction ? &out->speed_prediction : NULL, diags);
     if (st != TA_OK)
         ta_track_audit_free(out);
     return st;
@@ -626,18 +626,18 @@ ta_status ta_audit_complete(ta_sim *sim, const ta_rules *rules, const ta_audit_o
     }
     /* the prediction is part of every report of a track with a centreline:
      * computed here unless the rules' speed basis needed it in the check */
-    if (st == TA_OK && track->has_centreline && !out->has_profile) {
-        st = ta_audit_prediction(track, &out->profile, diags);
-        out->has_profile = st == TA_OK;
+    if (st == TA_OK && track->has_centreline && !out->has_speed_prediction) {
+        st = ta_audit_prediction(track, &out->speed_prediction, diags);
+        out->has_speed_prediction = st == TA_OK;
     }
-    if (st == TA_OK && out->has_profile)
-        st = ta_audit_worst_load(track, &out->profile, out, diags);
+    if (st == TA_OK && out->has_speed_prediction)
+        st = ta_audit_worst_load(track, &out->speed_prediction, out, diags);
     if (st == TA_OK)
-        ta_audit_track_checks(track, rules, out->has_profile ? &out->profile : NULL, out);
+        ta_audit_track_checks(track, rules, out->has_speed_prediction ? &out->speed_prediction : NULL, out);
     if (st == TA_OK)
         st = ta_audit_calibration(track, out, diags);
     for (size_t i = 0; st == TA_OK && i < track->n_sections; i++)
-        section_speed(track, &track->sections[i], rules, out->has_profile ? &out->profile : NULL,
+        section_speed(track, &track->sections[i], rules, out->has_speed_prediction ? &out->speed_prediction : NULL,
                       &out->findings[i].speed_mps, NULL);
     for (size_t i = 0; st == TA_OK && i < track->n_sections; i++)
         out->findings[i].speed_mps *= opts->speed_scale;
@@ -685,8 +685,8 @@ ta_status ta_audit_track(ta_sim *sim, const ta_track *track, const ta_rules *rul
 void ta_track_audit_free(ta_track_audit *a)
 {
     free(a->findings);
-    ta_speed_profile_free(&a->profile);
-    ta_speed_profile_free(&a->calibrated);
+    ta_speed_prediction_free(&a->speed_prediction);
+    ta_speed_prediction_free(&a->calibrated);
     ta_calibration_free(&a->calibration);
     ta_ride_result_free(&a->ride); /* safe on a ride that failed or never ran */
     ta_ride_nominal_free(a->ride_nominal);

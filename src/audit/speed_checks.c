@@ -14,17 +14,17 @@ bool ta_track_audit_passes(const ta_track_audit *a)
     return a->n_fail == 0 && !(a->flags & TA_TRACK_FAILING_FLAGS);
 }
 
-ta_status ta_audit_prediction(const ta_track *t, ta_speed_profile *out, ta_diag_list *diags)
+ta_status ta_audit_prediction(const ta_track *t, ta_speed_prediction *out, ta_diag_list *diags)
 {
     char msg[512];
-    ta_status st = ta_speed_profile_compute(t, NULL, TA_SPEED_DEFAULT_INTERVAL_M, NULL, out, msg, sizeof msg);
+    ta_status st = ta_speed_prediction_compute(t, NULL, TA_SPEED_DEFAULT_INTERVAL_M, NULL, out, msg, sizeof msg);
     if (st != TA_OK)
         ta_diag_add(diags, t->file, 0, 0, t->has_centreline ? "/centreline" : "",
                     "the speed prediction failed: %s", msg);
     return st;
 }
 
-void ta_audit_track_checks(const ta_track *t, const ta_rules *r, const ta_speed_profile *p, ta_track_audit *out)
+void ta_audit_track_checks(const ta_track *t, const ta_rules *r, const ta_speed_prediction *p, ta_track_audit *out)
 {
     out->flags = 0;
     /* the limit applies to the fastest known maximum: predicted or measured */
@@ -50,7 +50,7 @@ void ta_audit_track_checks(const ta_track *t, const ta_rules *r, const ta_speed_
         out->flags |= TA_FLAG_DESIGN_SPEED_BELOW_PREDICTED;
 }
 
-ta_status ta_audit_worst_load(const ta_track *t, const ta_speed_profile *p, ta_track_audit *out, ta_diag_list *diags)
+ta_status ta_audit_worst_load(const ta_track *t, const ta_speed_prediction *p, ta_track_audit *out, ta_diag_list *diags)
 {
     out->worst_g_load = p->result.max_g_load;
     out->worst_g_load_station_m = p->result.max_g_load_station_m;
@@ -81,7 +81,7 @@ ta_status ta_audit_worst_load(const ta_track *t, const ta_speed_profile *p, ta_t
 }
 
 ta_status ta_predicted_basis_speed(const ta_track *t, const ta_section *s, const ta_rules *r,
-                                   const ta_speed_profile *p, double *speed, ta_diag_list *diags)
+                                   const ta_speed_prediction *p, double *speed, ta_diag_list *diags)
 {
     const char *basis = r->speed_basis == TA_SPEED_PREDICTED_MAX ? "predicted_max" : "predicted_local";
     if (!t->has_centreline || !p) {
@@ -124,7 +124,7 @@ ta_status ta_audit_calibration(const ta_track *t, ta_track_audit *out, ta_diag_l
     if (st != TA_OK)
         return TA_OK;   /* the reason is in calibration_error; the audit goes on */
     char msg[512];
-    st = ta_speed_profile_compute(t, &out->calibration.params, TA_SPEED_DEFAULT_INTERVAL_M, NULL, &out->calibrated,
+    st = ta_speed_prediction_compute(t, &out->calibration.params, TA_SPEED_DEFAULT_INTERVAL_M, NULL, &out->calibrated,
                                   msg, sizeof msg);
     if (st != TA_OK) {
         ta_calibration_free(&out->calibration);

@@ -108,9 +108,9 @@ int cmd_speed(int argc, char **argv)
     bool text = strcmp(format, "text") == 0;
     double interval = o[O_INTERVAL].seen || !text ? o[O_INTERVAL].number : 50.0;
 
-    ta_speed_profile p;
+    ta_speed_prediction p;
     char msg[512];
-    ta_status st = ta_speed_profile_compute(&t, NULL, interval, NULL, &p, msg, sizeof msg);
+    ta_status st = ta_speed_prediction_compute(&t, NULL, interval, NULL, &p, msg, sizeof msg);
     int rc = 0;
     if (st != TA_OK) {
         cli_error("speed", "%s: %s", t.file, msg);
@@ -122,7 +122,7 @@ int cmd_speed(int argc, char **argv)
     } else {
         ta_write_speed_text(stdout, &t, &p);
     }
-    ta_speed_profile_free(&p);
+    ta_speed_prediction_free(&p);
     ta_track_free(&t);
     return rc;
 }

@@ -824,7 +824,7 @@ static void track_speed(const walk *w, size_t track)
     const ta_rules *r = w->doc->run->rules;
     const ta_track *t = a->track;
     const doc_kv L = DOC_KV_LIST;
-    if (!a->has_profile) {
+    if (!a->has_speed_prediction) {
         if (a->flags & TA_FLAG_SPEED_LIMIT_EXCEEDED) {
             w_put(w, m->para.open);
             w_code(w, ta_flag_name(TA_FLAG_SPEED_LIMIT_EXCEEDED));
@@ -835,7 +835,7 @@ static void track_speed(const walk *w, size_t track)
         }
         return;
     }
-    const ta_speed_profile *p = &a->profile;
+    const ta_speed_prediction *p = &a->speed_prediction;
     const ta_speed_result *res = &p->result;
     w_heading(w, 3, NULL, "Speed and load along the centreline");
     w_put(w, m->para.open);

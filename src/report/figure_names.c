@@ -33,7 +33,7 @@ const char *ta_track_fig_kind_name(ta_track_fig_kind k)
 bool ta_track_fig_applies(const ta_track_audit *a, ta_track_fig_kind k)
 {
     if (k == TA_TRACK_FIG_SPEED || k == TA_TRACK_FIG_LOAD)
-        return a->has_profile;
+        return a->has_speed_prediction;
     return a->has_ride && (unsigned)k < TA_TRACK_FIG_KIND_COUNT;
 }
 

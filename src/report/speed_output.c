@@ -33,7 +33,7 @@ static void write_params_json(FILE *out, const ta_speed_params *p, const char *i
 
 /* ------------------------------------------------------------------ speed */
 
-void ta_write_speed_json(FILE *out, const ta_track *t, const ta_speed_profile *p)
+void ta_write_speed_json(FILE *out, const ta_track *t, const ta_speed_prediction *p)
 {
     const ta_speed_result *r = &p->result;
     fputs("{\n", out);
@@ -74,7 +74,7 @@ void ta_write_speed_json(FILE *out, const ta_track *t, const ta_speed_profile *p
     fputs(first ? "]\n}\n" : "\n  ]\n}\n", out);
 }
 
-void ta_write_speed_csv(FILE *out, const ta_speed_profile *p)
+void ta_write_speed_csv(FILE *out, const ta_speed_prediction *p)
 {
     fputs("station_m,speed_mps,time_s,g_load,normal_g\n", out);
     for (size_t i = 0; i < p->n_samples; i++) {
@@ -106,7 +106,7 @@ static bool has_range(const ta_speed_model *m)
            m->drag_area_m2.lo != m->drag_area_m2.hi || m->air_density_kgpm3.lo != m->air_density_kgpm3.hi;
 }
 
-void ta_write_speed_text(FILE *out, const ta_track *t, const ta_speed_profile *p)
+void ta_write_speed_text(FILE *out, const ta_track *t, const ta_speed_prediction *p)
 {
     const bool ranged = has_range(&t->speed_model);
     const ta_speed_result *r = &p->result;

@@ -15,7 +15,7 @@
 
 /* ------------------------------------------------------------------ JSON */
 
-static void json_profile_core(FILE *out, const ta_speed_profile *p, const char *in)
+static void json_prediction_core(FILE *out, const ta_speed_prediction *p, const char *in)
 {
     const ta_speed_result *r = &p->result;
     fprintf(out, "%s  \"parameters\": {", in);
@@ -52,14 +52,14 @@ void speed_report_json(FILE *out, const ta_track_audit *a, const ta_rules *r, co
         }
     fputs("],\n", out);
     fprintf(out, "%s\"speed_prediction\": ", in);
-    if (!a->has_profile) {
+    if (!a->has_speed_prediction) {
         fputs("null,\n", out);
         return;
     }
-    const ta_speed_profile *p = &a->profile;
+    const ta_speed_prediction *p = &a->speed_prediction;
     fputs("{\n", out);
     fprintf(out, "%s  \"case\": \"fastest end of the speed_model ranges\",\n", in);
-    json_profile_core(out, p, in);
+    json_prediction_core(out, p, in);
     fprintf(out, "%s  ", in);
     ta_json_key_number(out, "", "worst_g_load_over_ranges", a->worst_g_load, ", ");
     ta_json_key_number(out, "", "worst_g_load_station_m", a->worst_g_load_station_m, ", ");
@@ -151,13 +151,13 @@ void speed_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r)
                 fprintf(out, " %s", ta_flag_name((ta_flag)bit));
         fputs("\n", out);
     }
-    if (!a->has_profile) {
+    if (!a->has_speed_prediction) {
         if (a->flags & TA_FLAG_SPEED_LIMIT_EXCEEDED)
             fprintf(out, "  measured maximum %.2f m/s is above the limit %.4g m/s\n", t->measured_max_mps,
                     r->max_speed_mps);
         return;
     }
-    const ta_speed_profile *p = &a->profile;
+    const ta_speed_prediction *p = &a->speed_prediction;
     const ta_speed_result *res = &p->result;
     fprintf(out, "\n  speed along the centreline (the fastest end of the speed_model: mass %g kg, friction %g, "
                  "drag area %g m^2, air density %g kg/m^3):\n",
@@ -255,7 +255,7 @@ void speed_report_svg(FILE *out, const ta_track_audit *a, const ta_rules *r, ta_
                       int standalone)
 {
     const ta_track *t = a->track;
-    const ta_speed_profile *p = &a->profile, *c = a->has_calibration ? &a->calibrated : NULL;
+    const ta_speed_prediction *p = &a->speed_prediction, *c = a->has_calibration ? &a->calibrated : NULL;
     size_t n = p->n_samples, nc = c ? c->n_samples : 0;
     double *x = malloc((n + nc + t->n_sections + 1) * sizeof *x);
     double *y = malloc((n + nc + 1) * sizeof *y);

@@ -1,5 +1,5 @@
 /*
- * profile.c - a track's speed profile: its centreline and speed model through
+ * prediction.c - a track's speed prediction: its centreline and speed model through
  * ta_speed_predict, with a query at every section's station.
  */
 #include <math.h>
@@ -38,8 +38,8 @@ static int keep(const ta_speed_sample *s, void *ctx)
     return 0;
 }
 
-ta_status ta_speed_profile_compute(const ta_track *t, const ta_speed_params *params, double interval_m,
-                                   const ta_speed_settings *settings, ta_speed_profile *out, char *msg,
+ta_status ta_speed_prediction_compute(const ta_track *t, const ta_speed_params *params, double interval_m,
+                                   const ta_speed_settings *settings, ta_speed_prediction *out, char *msg,
                                    size_t msg_len)
 {
     memset(out, 0, sizeof *out);
@@ -104,11 +104,11 @@ done:
     free(which);
     ta_speed_solver_free(sv);
     if (st != TA_OK)
-        ta_speed_profile_free(out);
+        ta_speed_prediction_free(out);
     return st;
 }
 
-void ta_speed_profile_free(ta_speed_profile *p)
+void ta_speed_prediction_free(ta_speed_prediction *p)
 {
     if (!p)
         return;
