@@ -120,7 +120,11 @@ double ta_section_curve_find_top(const ta_section_curve *c);
  * t_origin, m, within +- entry_band_m).  Domain: fillet_radius > 0, R0 larger than every
  * plan offset of the profile, |slope| < 1. */
 extern const ta_shape ta_shape_swept;
-enum { TA_SW_TURN_RADIUS = 0, TA_SW_FILLET_RADIUS = 1, TA_SW_SLOPE = 2, TA_SW_ENTRY_POINT = 3 };
+/* The profile's own names for the entries of ta_shape_params (ta_surface.h). */
+enum {
+    TA_SW_TURN_RADIUS = TA_PARAM_TURN_RADIUS, TA_SW_FILLET_RADIUS = TA_PARAM_FILLET_RADIUS, TA_SW_SLOPE = TA_PARAM_SLOPE,
+    TA_SW_ENTRY_POINT = TA_PARAM_ENTRY_POINT
+};
 
 /* Measured points with where each one was written (for messages). */
 typedef struct {

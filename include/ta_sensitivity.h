@@ -31,9 +31,9 @@ typedef enum {
     TA_SENS_SPEED = 0,
     TA_SENS_ANGLE = 1,
     TA_SENS_GEOM = 2,                                  /* first entry of the parameter vector */
-    TA_SENS_TURN_RADIUS = TA_SENS_GEOM + TA_QC_TURN_RADIUS,
-    TA_SENS_FILLET_RADIUS = TA_SENS_GEOM + TA_QC_FILLET_RADIUS,
-    TA_SENS_SLOPE = TA_SENS_GEOM + TA_QC_SLOPE,
+    TA_SENS_TURN_RADIUS = TA_SENS_GEOM + TA_PARAM_TURN_RADIUS,
+    TA_SENS_FILLET_RADIUS = TA_SENS_GEOM + TA_PARAM_FILLET_RADIUS,
+    TA_SENS_SLOPE = TA_SENS_GEOM + TA_PARAM_SLOPE,
     TA_SENS_MAX = TA_SENS_GEOM + TA_SHAPE_MAX_PARAMS  /* array size */
 } ta_sens_param;
 

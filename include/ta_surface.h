@@ -55,7 +55,7 @@ typedef struct ta_shape ta_shape;
 struct ta_shape {
     const char *name;                           /* "quarter_circle", "profile" */
     int n_params;
-    ta_shape_param params[TA_SHAPE_MAX_PARAMS];
+    const ta_shape_param *params;               /* n_params entries of ta_shape_params */
     /* Fill *s from the shape's data and the parameter vector p.  Returns 0, or
      * TA_ERR_INPUT with a message (ta_fail) when p lies outside the shape's domain. */
     int (*build)(const void *data, const double *p, ta_surface *s, char *msg, size_t msg_len);
@@ -113,10 +113,16 @@ int ta_surface_with_param(const ta_surface *base, int i, double value, ta_surfac
 /* Index of the parameter called name in shape, or -1. */
 int ta_shape_param_index(const ta_shape *shape, const char *name);
 
+/* The entries of a section's parameter vector, the same for every shape: the
+ * quarter circle has the first three, a measured profile (ta_shape_swept) all
+ * four.  ta_shape_params is their one table (names, symbols, units, steps);
+ * a shape's params points into it. */
+enum { TA_PARAM_TURN_RADIUS = 0, TA_PARAM_FILLET_RADIUS = 1, TA_PARAM_SLOPE = 2, TA_PARAM_ENTRY_POINT = 3 };
+extern const ta_shape_param ta_shape_params[TA_SHAPE_MAX_PARAMS];
+
 /* The quarter circle: parameters (turn_radius R, fillet_radius r, slope beta);
  * a torus when beta == 0, a helical tube otherwise.  Domain 0 < r < R. */
 extern const ta_shape ta_shape_quarter_circle;
-enum { TA_QC_TURN_RADIUS = 0, TA_QC_FILLET_RADIUS = 1, TA_QC_SLOPE = 2 };
 
 /* Torus: floor slope 0 (doc/physics.md section 2).  Requires 0 < r < R. */
 void ta_surface_torus(ta_surface *s, double turn_radius_m, double fillet_radius_m);

@@ -22,6 +22,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ta_profile.h"
 #include "ta_surface.h"
 #include "test_util.h"
 
@@ -298,10 +299,18 @@ static void test_shape_vector(void **state)
     (void)state;
     const ta_shape *qc = &ta_shape_quarter_circle;
     assert_int_equal(qc->n_params, 3);
-    assert_int_equal(ta_shape_param_index(qc, "turn_radius"), TA_QC_TURN_RADIUS);
-    assert_int_equal(ta_shape_param_index(qc, "fillet_radius"), TA_QC_FILLET_RADIUS);
-    assert_int_equal(ta_shape_param_index(qc, "slope"), TA_QC_SLOPE);
+    assert_int_equal(ta_shape_param_index(qc, "turn_radius"), TA_PARAM_TURN_RADIUS);
+    assert_int_equal(ta_shape_param_index(qc, "fillet_radius"), TA_PARAM_FILLET_RADIUS);
+    assert_int_equal(ta_shape_param_index(qc, "slope"), TA_PARAM_SLOPE);
     assert_int_equal(ta_shape_param_index(qc, "depth"), -1);
+    /* one table: both shapes name their entries from ta_shape_params, the
+     * profile with the entry point O after the quarter circle's three */
+    const ta_shape *sw = &ta_shape_swept;
+    assert_int_equal(sw->n_params, 4);
+    assert_ptr_equal(qc->params, ta_shape_params);
+    assert_ptr_equal(sw->params, ta_shape_params);
+    assert_int_equal(ta_shape_param_index(sw, "entry_point"), TA_PARAM_ENTRY_POINT);
+    assert_int_equal(ta_shape_param_index(qc, "entry_point"), -1);
     const double slopes[] = {0.0, 0.1};
     for (size_t i = 0; i < N_OF(slopes); i++) {
         double p[TA_SHAPE_MAX_PARAMS] = {38.0, 0.125, slopes[i], 0.0};
@@ -315,16 +324,16 @@ static void test_shape_vector(void **state)
         expect_frames_close(&built, &direct, 0.3, 0.7, 0.0, 0.0, "ta_surface_for_slope, exactly");
 
         ta_surface moved;
-        assert_int_equal(ta_surface_with_param(&built, TA_QC_FILLET_RADIUS, 0.2, &moved, msg, sizeof msg), 0);
+        assert_int_equal(ta_surface_with_param(&built, TA_PARAM_FILLET_RADIUS, 0.2, &moved, msg, sizeof msg), 0);
         ta_surface_for_slope(&direct, 38.0, 0.2, slopes[i]);
         expect_frames_close(&moved, &direct, 0.3, 0.7, 0.0, 0.0, "r moved to 0.2: ta_surface_for_slope, exactly");
-        expect_near("turn radius kept", "unchanged entry", moved.params[TA_QC_TURN_RADIUS], 38.0, 0.0);
+        expect_near("turn radius kept", "unchanged entry", moved.params[TA_PARAM_TURN_RADIUS], 38.0, 0.0);
 
         msg[0] = '\0';
-        assert_int_equal(ta_surface_with_param(&built, TA_QC_FILLET_RADIUS, 38.0, &moved, msg, sizeof msg), TA_ERR_INPUT);
+        assert_int_equal(ta_surface_with_param(&built, TA_PARAM_FILLET_RADIUS, 38.0, &moved, msg, sizeof msg), TA_ERR_INPUT);
         assert_true(msg[0] != '\0');
-        assert_int_equal(ta_surface_with_param(&built, TA_QC_TURN_RADIUS, NAN, &moved, msg, sizeof msg), TA_ERR_INPUT);
-        assert_int_equal(ta_surface_with_param(&built, TA_QC_SLOPE, 1.5, &moved, msg, sizeof msg), TA_ERR_INPUT);
+        assert_int_equal(ta_surface_with_param(&built, TA_PARAM_TURN_RADIUS, NAN, &moved, msg, sizeof msg), TA_ERR_INPUT);
+        assert_int_equal(ta_surface_with_param(&built, TA_PARAM_SLOPE, 1.5, &moved, msg, sizeof msg), TA_ERR_INPUT);
     }
 }
 

@@ -98,8 +98,8 @@ static void test_worst_case_beats_grid(void **state)
          * there gives the reported h_z (oracle: ta_zenith_at, independent of the
          * search's bookkeeping; fails if the search reports one point's value at
          * another point, or leaves the box). */
-        const double at[5] = {w.at.angle_deg, w.at.geom[TA_QC_TURN_RADIUS], w.at.geom[TA_QC_FILLET_RADIUS],
-                              w.at.geom[TA_QC_SLOPE], w.at.speed_mps};
+        const double at[5] = {w.at.angle_deg, w.at.geom[TA_PARAM_TURN_RADIUS], w.at.geom[TA_PARAM_FILLET_RADIUS],
+                              w.at.geom[TA_PARAM_SLOPE], w.at.speed_mps};
         for (int d = 0; d < 5; d++) {
             assert_true(at[d] >= lo[d] - 1e-12 * fabs(lo[d]));
             assert_true(at[d] <= hi[d] + 1e-12 * fabs(hi[d]));

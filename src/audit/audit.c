@@ -82,18 +82,15 @@ bool ta_section_is_square_corner(const ta_section *s, const ta_rules *r)
 
 const ta_shape *ta_section_shape(const ta_section *s, const void **data, double *params)
 {
+    params[TA_PARAM_TURN_RADIUS] = s->turn_radius_m;
+    params[TA_PARAM_FILLET_RADIUS] = s->fillet_radius_m; /* a profile's: the fitted radius, scale 1 */
+    params[TA_PARAM_SLOPE] = s->slope_rad;
     if (s->profile) {
         *data = ta_profile_curve(s->profile);
-        params[TA_SW_TURN_RADIUS] = s->turn_radius_m;
-        params[TA_SW_FILLET_RADIUS] = s->fillet_radius_m; /* the fitted radius: scale 1 */
-        params[TA_SW_SLOPE] = s->slope_rad;
-        params[TA_SW_ENTRY_POINT] = 0.0; /* O where the profile puts it; the box covers its band */
+        params[TA_PARAM_ENTRY_POINT] = 0.0; /* O where the profile puts it; the box covers its band */
         return &ta_shape_swept;
     }
     *data = NULL;
-    params[TA_QC_TURN_RADIUS] = s->turn_radius_m;
-    params[TA_QC_FILLET_RADIUS] = s->fillet_radius_m;
-    params[TA_QC_SLOPE] = s->slope_rad;
     return &ta_shape_quarter_circle;
 }
 

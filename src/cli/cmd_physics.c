@@ -103,9 +103,9 @@ static int input_from(const char *command, const opt *o, ta_sim_input *in)
     }
     ta_sim_input_defaults(in);
     double p[TA_SHAPE_MAX_PARAMS] = {0};
-    p[TA_QC_TURN_RADIUS] = o[O_TURN].number;
-    p[TA_QC_FILLET_RADIUS] = o[O_FILLET].number;
-    p[TA_QC_SLOPE] = o[O_SLOPE].number;
+    p[TA_PARAM_TURN_RADIUS] = o[O_TURN].number;
+    p[TA_PARAM_FILLET_RADIUS] = o[O_FILLET].number;
+    p[TA_PARAM_SLOPE] = o[O_SLOPE].number;
     char why[256];
     if (ta_surface_build(&ta_shape_quarter_circle, NULL, p, &in->surface, why, sizeof why) != 0) {
         cli_error(command, "%s", why);
@@ -146,7 +146,7 @@ static ta_status entry_effect(ta_sim *sim, const ta_sim_input *in, ta_profile_en
     double h[4];
     for (int k = 0; k < 4; k++) {
         ta_sim_input x = *in;
-        if (ta_surface_with_param(&in->surface, TA_SW_ENTRY_POINT, shifts[k], &x.surface, NULL, 0) != 0)
+        if (ta_surface_with_param(&in->surface, TA_PARAM_ENTRY_POINT, shifts[k], &x.surface, NULL, 0) != 0)
             return TA_ERR_NUMERIC;
         ta_sim_result r;
         ta_status st = ta_sim_run(sim, &x, &r, 0.0, NULL, NULL);

@@ -48,6 +48,13 @@ int ta_surface_with_param(const ta_surface *base, int i, double value, ta_surfac
     return ta_surface_build(base->shape, base->shape_data, p, out, msg, msg_len);
 }
 
+const ta_shape_param ta_shape_params[TA_SHAPE_MAX_PARAMS] = {
+    [TA_PARAM_TURN_RADIUS] = {"turn_radius", "R", "m", 2, 0.0, 0},
+    [TA_PARAM_FILLET_RADIUS] = {"fillet_radius", "r", "m", 3, 0.0, 0},
+    [TA_PARAM_SLOPE] = {"slope", "slope", "rad", 3, 1e-3, 1},
+    [TA_PARAM_ENTRY_POINT] = {"entry_point", "O", "m", 4, 5e-4, 1},
+};
+
 int ta_shape_param_index(const ta_shape *shape, const char *name)
 {
     for (int i = 0; i < shape->n_params; i++)
@@ -77,9 +84,9 @@ static void quarter_circle_fill(ta_surface *s, const char *name, double turn_rad
     s->latitude = NULL;
     s->shape = &ta_shape_quarter_circle;
     s->shape_data = NULL;
-    s->params[TA_QC_TURN_RADIUS] = turn_radius_m;
-    s->params[TA_QC_FILLET_RADIUS] = fillet_radius_m;
-    s->params[TA_QC_SLOPE] = slope_rad;
+    s->params[TA_PARAM_TURN_RADIUS] = turn_radius_m;
+    s->params[TA_PARAM_FILLET_RADIUS] = fillet_radius_m;
+    s->params[TA_PARAM_SLOPE] = slope_rad;
     s->params[3] = 0.0;
 }
 
@@ -105,7 +112,7 @@ void ta_surface_for_slope(ta_surface *s, double turn_radius_m, double fillet_rad
 static int qc_build(const void *data, const double *p, ta_surface *s, char *msg, size_t len)
 {
     (void)data;
-    const double R = p[TA_QC_TURN_RADIUS], r = p[TA_QC_FILLET_RADIUS], beta = p[TA_QC_SLOPE];
+    const double R = p[TA_PARAM_TURN_RADIUS], r = p[TA_PARAM_FILLET_RADIUS], beta = p[TA_PARAM_SLOPE];
     if (!(R > 0.0))
         return ta_fail(msg, len, TA_ERR_INPUT, "turn radius must be a finite number > 0 m (got %g)", R);
     if (!(r > 0.0 && r < R))
@@ -123,27 +130,23 @@ static int qc_build(const void *data, const double *p, ta_surface *s, char *msg,
 static void qc_clamp_box(const void *data, double *lo, double *hi)
 {
     (void)data;
-    lo[TA_QC_FILLET_RADIUS] = fmax(lo[TA_QC_FILLET_RADIUS], TA_MIN_FILLET_RADIUS_M);
-    hi[TA_QC_FILLET_RADIUS] = fmin(hi[TA_QC_FILLET_RADIUS], 0.5 * lo[TA_QC_TURN_RADIUS]);
+    lo[TA_PARAM_FILLET_RADIUS] = fmax(lo[TA_PARAM_FILLET_RADIUS], TA_MIN_FILLET_RADIUS_M);
+    hi[TA_PARAM_FILLET_RADIUS] = fmin(hi[TA_PARAM_FILLET_RADIUS], 0.5 * lo[TA_PARAM_TURN_RADIUS]);
 }
 
 /* Moving R or r by a quarter of R - r keeps the fillet inside its turn. */
 static double qc_max_step(const void *data, const double *p, int i)
 {
     (void)data;
-    if (i == TA_QC_TURN_RADIUS || i == TA_QC_FILLET_RADIUS)
-        return 0.25 * (p[TA_QC_TURN_RADIUS] - p[TA_QC_FILLET_RADIUS]);
+    if (i == TA_PARAM_TURN_RADIUS || i == TA_PARAM_FILLET_RADIUS)
+        return 0.25 * (p[TA_PARAM_TURN_RADIUS] - p[TA_PARAM_FILLET_RADIUS]);
     return HUGE_VAL;
 }
 
 const ta_shape ta_shape_quarter_circle = {
     "quarter_circle",
     3,
-    {
-        {"turn_radius", "R", "m", 2, 0.0, 0},
-        {"fillet_radius", "r", "m", 3, 0.0, 0},
-        {"slope", "slope", "rad", 3, 1e-3, 1},
-    },
+    ta_shape_params,
     qc_build,
     qc_clamp_box,
     qc_max_step,

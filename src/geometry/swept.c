@@ -190,12 +190,7 @@ static double swept_max_step(const void *data, const double *p, int i)
 const ta_shape ta_shape_swept = {
     "profile",
     4,
-    {
-        {"turn_radius", "R", "m", 2, 0.0, 0},
-        {"fillet_radius", "r", "m", 3, 0.0, 0},
-        {"slope", "slope", "rad", 3, 1e-3, 1},
-        {"entry_point", "O", "m", 4, 5e-4, 1},
-    },
+    ta_shape_params,
     swept_build,
     swept_clamp_box,
     swept_max_step,
