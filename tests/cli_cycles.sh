@@ -58,4 +58,10 @@ has "$tmp/out" "no loop"
 mkdir -p "$tmp/none/src"
 (cd "$tmp/none" && sh "$script" build >"$tmp/out" 2>&1); rc=$?
 check "no objects: exit 2 (rc $rc)" [ "$rc" -eq 2 ]
+# the real tree (make cycles): no two files of src/ call or include each other in a loop
+if [ -d "${BUILD:-build}/src" ]; then
+  sh "$script" "${BUILD:-build}" >"$tmp/out" 2>&1; rc=$?
+  check "src/ has no loop between its files (rc $rc)" [ "$rc" -eq 0 ]
+  [ "$rc" -eq 0 ] || cat "$tmp/out"
+fi
 finish cli_cycles
