@@ -102,6 +102,12 @@ void ta_speed_params_fastest(const ta_speed_model *m, double gravity_mps2, ta_sp
  * runs' maxima (on a crest the slowest end can give it). */
 void ta_speed_params_slowest(const ta_speed_model *m, double gravity_mps2, ta_speed_params *out);
 
+/* What is wrong with p (mass > 0, friction in [0, 1], drag area and air density
+ * >= 0, gravity > 0, all finite), with the offending value in *got; NULL when
+ * nothing is.  The one check of these parameters: the speed model's and the
+ * ride's. */
+const char *ta_speed_params_problem(const ta_speed_params *p, double *got);
+
 /* ---- the solver ---------------------------------------------------------------------- */
 
 /* Below this speed the sled has stopped (the solver's default stop_speed_mps).

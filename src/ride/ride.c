@@ -665,18 +665,10 @@ static ta_status check_start(const ta_centreline *c, const ta_ride_start *st, ch
         bad = "the sample interval must be >= 0 m", got = st->sample_interval_m;
     else if (st->sample_interval_m > 0.0 && (last - st->station_m) / st->sample_interval_m > MAX_SAMPLES)
         bad = "the sample interval gives more than 1,000,000 samples", got = st->sample_interval_m;
-    else if (!(isfinite(p->mass_kg) && p->mass_kg > 0.0))
-        bad = "mass must be > 0 kg", got = p->mass_kg;
-    else if (!(isfinite(p->friction_coeff) && p->friction_coeff >= 0.0 && p->friction_coeff <= 1.0))
-        bad = "friction must be within [0, 1]", got = p->friction_coeff;
-    else if (!(isfinite(p->drag_area_m2) && p->drag_area_m2 >= 0.0))
-        bad = "drag area must be >= 0 m^2", got = p->drag_area_m2;
-    else if (!(isfinite(p->air_density_kgpm3) && p->air_density_kgpm3 >= 0.0))
-        bad = "air density must be >= 0 kg/m^3", got = p->air_density_kgpm3;
-    else if (!(isfinite(p->gravity_mps2) && p->gravity_mps2 > 0.0))
-        bad = "gravity must be > 0 m/s^2", got = p->gravity_mps2;
     else if (!isfinite(st->stop_station_m))
         bad = "the stop station must be a number", got = st->stop_station_m;
+    else
+        bad = ta_speed_params_problem(p, &got);
     if (bad)
         return ta_fail(msg, msg_len, TA_ERR_INPUT, "ride: %s (got %g)", bad, got);
     return TA_OK;

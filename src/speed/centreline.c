@@ -538,23 +538,29 @@ const char *ta_speed_error(const ta_speed_solver *sv) { return sv->error; }
 
 /* ------------------------------------------------------------------ the run */
 
-static ta_status check_params(ta_speed_solver *sv, const ta_centreline *c, const ta_speed_params *p)
+const char *ta_speed_params_problem(const ta_speed_params *p, double *got)
 {
     const char *bad = NULL;
-    double got = 0.0;
     if (!(isfinite(p->mass_kg) && p->mass_kg > 0.0))
-        bad = "mass must be > 0 kg", got = p->mass_kg;
+        bad = "mass must be > 0 kg", *got = p->mass_kg;
     else if (!(isfinite(p->friction_coeff) && p->friction_coeff >= 0.0 && p->friction_coeff <= 1.0))
-        bad = "friction must be within [0, 1]", got = p->friction_coeff;
+        bad = "friction must be within [0, 1]", *got = p->friction_coeff;
     else if (!(isfinite(p->drag_area_m2) && p->drag_area_m2 >= 0.0))
-        bad = "drag area must be >= 0 m^2", got = p->drag_area_m2;
+        bad = "drag area must be >= 0 m^2", *got = p->drag_area_m2;
     else if (!(isfinite(p->air_density_kgpm3) && p->air_density_kgpm3 >= 0.0))
-        bad = "air density must be >= 0 kg/m^3", got = p->air_density_kgpm3;
+        bad = "air density must be >= 0 kg/m^3", *got = p->air_density_kgpm3;
     else if (!(isfinite(p->gravity_mps2) && p->gravity_mps2 > 0.0))
-        bad = "gravity must be > 0 m/s^2", got = p->gravity_mps2;
-    else if (c->n_grade < 2)
+        bad = "gravity must be > 0 m/s^2", *got = p->gravity_mps2;
+    return bad;
+}
+
+static ta_status check_params(ta_speed_solver *sv, const ta_centreline *c, const ta_speed_params *p)
+{
+    double got = 0.0;
+    const char *bad = ta_speed_params_problem(p, &got);
+    if (!bad && c->n_grade < 2)
         bad = "the centreline needs at least two grade points", got = (double)c->n_grade;
-    else if (!(isfinite(c->start_speed_mps) && c->start_speed_mps > sv->settings.stop_speed_mps))
+    else if (!bad && !(isfinite(c->start_speed_mps) && c->start_speed_mps > sv->settings.stop_speed_mps))
         bad = "the start speed must be above the stopping speed (the solver's stop_speed_mps, 0.01 m/s by "
               "default): at or below it the sled counts as stopped at the first station",
         got = c->start_speed_mps;
