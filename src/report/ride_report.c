@@ -24,13 +24,6 @@
 
 /* ------------------------------------------------------------------ JSON */
 
-static void jnum(FILE *out, const char *key, double x, const char *sep)
-{
-    fprintf(out, "\"%s\": ", key);
-    ta_json_number(out, x);
-    fputs(sep, out);
-}
-
 void ride_entry_json(FILE *out, const ta_finding *f, const char *in)
 {
     fprintf(out, "%s\"computed_entry\": ", in);
@@ -41,16 +34,16 @@ void ride_entry_json(FILE *out, const ta_finding *f, const char *in)
     const ta_ride_envelope *e = &f->entry;
     const double na = NAN;
     fputs("{", out);
-    jnum(out, "worst_angle_deg", e->reached ? e->worst_angle_deg : na, ", ");
-    jnum(out, "speed_mps", e->reached ? e->speed_mps : na, ", ");
-    jnum(out, "station_m", e->reached ? e->station_m : na, ", ");
-    jnum(out, "lateral_offset_m", e->reached ? e->lateral_offset_m : na, ", ");
-    jnum(out, "lateral_speed_mps", e->reached ? e->lateral_speed_mps : na, ", ");
+    ta_json_key_number(out, "", "worst_angle_deg", e->reached ? e->worst_angle_deg : na, ", ");
+    ta_json_key_number(out, "", "speed_mps", e->reached ? e->speed_mps : na, ", ");
+    ta_json_key_number(out, "", "station_m", e->reached ? e->station_m : na, ", ");
+    ta_json_key_number(out, "", "lateral_offset_m", e->reached ? e->lateral_offset_m : na, ", ");
+    ta_json_key_number(out, "", "lateral_speed_mps", e->reached ? e->lateral_speed_mps : na, ", ");
     fprintf(out, "\"rides\": %d, \"reached\": %s, \"side\": \"%s\", \"from_nominal\": %s, ", e->rides,
             e->reached ? "true" : "false", ta_side_name(f->entry_side), e->from_nominal ? "true" : "false");
-    jnum(out, "friction_coeff", e->reached ? e->friction_coeff : na, ", ");
-    jnum(out, "drag_area_m2", e->reached ? e->drag_area_m2 : na, ", ");
-    jnum(out, "margin_deg", e->reached && f->has_critical ? f->critical_angle_deg - f->worst_angle_deg : na, "},\n");
+    ta_json_key_number(out, "", "friction_coeff", e->reached ? e->friction_coeff : na, ", ");
+    ta_json_key_number(out, "", "drag_area_m2", e->reached ? e->drag_area_m2 : na, ", ");
+    ta_json_key_number(out, "", "margin_deg", e->reached && f->has_critical ? f->critical_angle_deg - f->worst_angle_deg : na, "},\n");
 }
 
 static const char *event_kind(ta_ride_end_kind k)
@@ -69,25 +62,25 @@ void ride_report_json(FILE *out, const ta_track_audit *a, const char *in)
     fprintf(out, "{\n%s  \"nominal\": {\"end\": {\"kind\": ", in);
     ta_json_string(out, ta_ride_end_name(r->end));
     fputs(", ", out);
-    jnum(out, "station_m", r->end_station_m, "}, ");
+    ta_json_key_number(out, "", "station_m", r->end_station_m, "}, ");
     fprintf(out, "\"contacts\": [");
     for (size_t i = 0; i < r->n_contacts; i++) {
         const ta_ride_contact *c = &r->contacts[i];
         fprintf(out, "%s\n%s    {", i ? "," : "", in);
-        jnum(out, "station_m", c->station_m, ", ");
+        ta_json_key_number(out, "", "station_m", c->station_m, ", ");
         fprintf(out, "\"side\": \"%s\", ", ta_side_name(c->side));
-        jnum(out, "speed_mps", c->speed_mps, ", ");
-        jnum(out, "entry_angle_deg", c->entry_angle_deg, "}");
+        ta_json_key_number(out, "", "speed_mps", c->speed_mps, ", ");
+        ta_json_key_number(out, "", "entry_angle_deg", c->entry_angle_deg, "}");
     }
     fprintf(out, r->n_contacts ? "\n%s  ], \"banks\": [" : "%s], \"banks\": [", r->n_contacts ? in : "");
     for (size_t i = 0; i < r->n_banks; i++) {
         const ta_ride_bank *b = &r->banks[i];
         fprintf(out, "%s\n%s    {", i ? "," : "", in);
-        jnum(out, "from_m", b->from_m, ", ");
-        jnum(out, "to_m", b->to_m, ", ");
+        ta_json_key_number(out, "", "from_m", b->from_m, ", ");
+        ta_json_key_number(out, "", "to_m", b->to_m, ", ");
         fprintf(out, "\"side\": \"%s\", ", ta_side_name(b->side));
-        jnum(out, "max_height_m", b->max_height_m, ", ");
-        jnum(out, "wall_height_m", b->wall_height_m, "}");
+        ta_json_key_number(out, "", "max_height_m", b->max_height_m, ", ");
+        ta_json_key_number(out, "", "wall_height_m", b->wall_height_m, "}");
     }
     fprintf(out, r->n_banks ? "\n%s  ]},\n" : "%s]},\n", r->n_banks ? in : "");
     fprintf(out, "%s  \"events\": [", in);
@@ -104,11 +97,11 @@ void ride_report_json(FILE *out, const ta_track_audit *a, const char *in)
         }
         fputs(", ", out);
         if (e->kind == TA_RIDE_END_OVERTOPPED) {
-            jnum(out, "station_m", e->station_m, ", ");
+            ta_json_key_number(out, "", "station_m", e->station_m, ", ");
             fprintf(out, "\"side\": \"%s\", ", ta_side_name(e->side));
-            jnum(out, "by_m", e->by_m, "}");
+            ta_json_key_number(out, "", "by_m", e->by_m, "}");
         } else {
-            jnum(out, "station_m", e->station_m, "}");
+            ta_json_key_number(out, "", "station_m", e->station_m, "}");
         }
     }
     fprintf(out, a->n_ride_events ? "\n%s  ]\n%s},\n" : "%s]\n%s},\n", a->n_ride_events ? in : "", in);
