@@ -54,31 +54,7 @@
 #include "ta_speed.h"
 #include "test_util.h"
 
-#define G 9.81
-
-
-/* Oracle: the centreline's height z(s) - z(first station), in closed form for
- * a grade G linear in station: dz/ds = -sin(atan G) = -G / sqrt(1 + G^2), whose
- * integral between a and b is -(b - a)(G_a + G_b) / (sqrt(1 + G_a^2) + sqrt(1 + G_b^2)). */
-static double centreline_height(const ta_centreline *c, double s)
-{
-    double z = 0.0;
-    for (size_t i = 0; i + 1 < c->n_grade; i++) {
-        double a = c->grade[i].station_m, b = c->grade[i + 1].station_m;
-        if (s <= a)
-            break;
-        double e = fmin(s, b);
-        double Ga = c->grade[i].grade_pct / 100.0, Ge = ta_centreline_grade(c, e) / 100.0;
-        z += -(e - a) * (Ga + Ge) / (sqrt(1.0 + Ga * Ga) + sqrt(1.0 + Ge * Ge));
-    }
-    return z;
-}
-
-static ta_speed_params params(double mu, double cda)
-{
-    return (ta_speed_params){ .mass_kg = 110.0, .friction_coeff = mu, .drag_area_m2 = cda,
-                              .air_density_kgpm3 = 1.2, .gravity_mps2 = G };
-}
+#include "ride_oracles.h"
 
 static ta_ride_start start_at(double s, double q, double v, double w, ta_speed_params p)
 {
