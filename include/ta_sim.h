@@ -66,6 +66,13 @@ typedef struct {
     double abs_tol;     /* CVODE absolute tolerance on every state */
     long max_steps;     /* bound on CVODE steps for one contact phase (per trajectory) */
     double max_time_s;  /* bound on the contact time; a longer contact is an error */
+    /* Non-zero: a contact on a surface of revolution (a level floor) without
+     * friction is solved from its conserved angular momentum and energy
+     * (doc/physics.md sections 4 and 8, src/dynamics/level_floor.c): exact,
+     * and several times cheaper than integrating, most of all on measured
+     * profiles.  Zero: every contact is integrated (tests of the integrator).
+     * Runs that sample the trajectory are always integrated. */
+    int level_floor_reduction;
 } ta_sim_settings;
 
 /* The accuracy the audit asks for: launch vertical speed and zenith height
@@ -92,7 +99,8 @@ typedef struct {
 void ta_sim_settings_for_accuracy(ta_sim_settings *s, double accuracy_rel);
 
 /* The defaults: ta_sim_settings_for_accuracy(TA_SIM_ACCURACY_REL), at most
- * 200000 steps and 120 s of contact per trajectory. */
+ * 200000 steps and 120 s of contact per trajectory, the level-floor
+ * reduction on. */
 void ta_sim_settings_defaults(ta_sim_settings *s);
 
 typedef struct {
@@ -112,9 +120,12 @@ typedef struct {
     double contact_path_length_m;     /* arc length of the path on the fillet */
     double energy_drift_rel;          /* at release: (E + friction work - E_0) / E_0, E = |vel|^2/2 + g z */
     double angular_momentum_drift_rel;/* |L - L0| / |L0| at release, L about the turn axis (conserved on a torus only) */
-    long steps;                       /* CVODE steps taken until this trajectory's event */
+    long steps;                       /* CVODE steps taken until this trajectory's event
+                                         (0: solved by the level-floor reduction) */
     long rhs_evals;                   /* right-hand side evaluations until then (of the whole
-                                         ensemble: each evaluates every trajectory) */
+                                         ensemble: each evaluates every trajectory); the
+                                         reduction: its evaluations of the surface */
+    bool reduced;                     /* solved by the level-floor reduction, not integrated */
 } ta_sim_result;
 
 /* One sample of the contact phase, from CVODE's dense output. */

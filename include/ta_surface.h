@@ -80,6 +80,9 @@ struct ta_surface {
     double length_scale_m;     /* size of the curved part of the section (r for the quarter circle):
                                   sets the integrator's first step */
     int has_v_end;             /* the surface ends (a measured profile's last point) */
+    int revolution;            /* a surface of revolution about the turn axis (a level floor: no pitch), so
+                                  that the angular momentum about the axis is conserved without friction
+                                  (the level-floor reduction, ta_sim.h); 0 when unknown */
     double v_end;              /* latitude of that end: contact ends there (TA_EVENT_END_OF_SURFACE) */
     /* Fill *f at (u, v).  Must be pure: no state, no allocation. */
     void (*eval)(const ta_surface *s, double u, double v, ta_surface_frame *f);

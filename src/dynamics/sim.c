@@ -38,6 +38,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "level_floor.h"
 #include "ta_ensemble.h"
 #include "ta_sim.h"
 
@@ -99,6 +100,7 @@ void ta_sim_settings_defaults(ta_sim_settings *s)
     ta_sim_settings_for_accuracy(s, TA_SIM_ACCURACY_REL);
     s->max_steps = 200000;
     s->max_time_s = 120.0; /* a fillet tens of metres high takes seconds to ride up and down */
+    s->level_floor_reduction = 1;
 }
 
 /* ----------------------------------------------------------- the mechanics */
@@ -218,8 +220,9 @@ static double axial_momentum(const ta_sim_input *in, const mechanics *m)
     return m->f.r[0] * m->vel[1] - (m->f.r[1] + in->surface.turn_radius_m) * m->vel[0];
 }
 
-/* The result of the trajectory in slot i from its state y at release time t. */
-static void finish(ta_sim *sim, int i, ta_event ev, double t, const double *y, long steps, long rhs_evals)
+/* The result of the trajectory in slot i from its state y at release time t;
+ * 0 if it is not finite. */
+static int finish(ta_sim *sim, int i, ta_event ev, double t, const double *y, long steps, long rhs_evals)
 {
     traj *tr = &sim->tr[i];
     const ta_sim_input *in = tr->in;
@@ -266,16 +269,16 @@ static void finish(ta_sim *sim, int i, ta_event ev, double t, const double *y, l
         double horizontal = sqrt(fmax(m.speed * m.speed - vn * vn, 0.0));
         out->distance_to_zenith_m = horizontal * out->time_to_zenith_s;
     }
-    if (!isfinite(out->zenith_height_m) || !isfinite(out->contact_time_s) || !isfinite(out->energy_drift_rel))
-        ta_ensemble_fail(sim->engine, i, TA_ERR_NUMERIC, "the simulation produced a non-finite result");
+    return isfinite(out->zenith_height_m) && isfinite(out->contact_time_s) && isfinite(out->energy_drift_rel);
 }
 
 /* ------------------------------------------------- the engine's callbacks */
 
-/* Initial conditions at O: speed s0 at angle gamma from r_u towards r_v. */
-static double model_init(void *ctx, int slot, int item, int ns, double *yi, double *atol)
+/* Start the trajectory of item in slot: its initial state at O (speed s0 at
+ * angle gamma from r_u towards r_v), the normal force there and the
+ * conserved quantities the result is checked against. */
+static void start_traj(ta_sim *sim, int slot, int item, int ns, double *yi)
 {
-    ta_sim *sim = ctx;
     traj *tr = &sim->tr[slot];
     const ta_sim_input *ini = &sim->in[item];
     memset(tr, 0, sizeof *tr);
@@ -295,6 +298,15 @@ static double model_init(void *ctx, int slot, int item, int ns, double *yi, doub
     tr->out->normal_force_entry_N = ini->mass_kg * m0.n_per_m;
     tr->energy0 = 0.5 * m0.speed * m0.speed + g * m0.f.r[2];
     tr->momentum0 = axial_momentum(ini, &m0);
+}
+
+static double model_init(void *ctx, int slot, int item, int ns, double *yi, double *atol)
+{
+    ta_sim *sim = ctx;
+    start_traj(sim, slot, item, ns, yi);
+    const ta_sim_input *ini = &sim->in[item];
+    const ta_surface *s = &ini->surface;
+    const double s0 = ini->speed_mps, g = ini->gravity_mps2;
     /* Absolute tolerances: abs_tol for every state, except that a grazing
      * entry, whose latitude never rises beyond about r v'(0)^2 / (2 g)
      * rad, gets the latitude's and its rate's scaled down to that rise:
@@ -361,7 +373,8 @@ static void model_event(void *ctx, int slot, unsigned found, double t, const dou
                   : found & EV_BIT(EV_END)   ? TA_EVENT_END_OF_SURFACE
                   : found & EV_BIT(EV_FLOOR) ? TA_EVENT_RETURNED_TO_FLOOR
                                              : TA_EVENT_CONTACT_LOST;
-    finish(sim, slot, ev, t, y, steps, rhs_evals);
+    if (!finish(sim, slot, ev, t, y, steps, rhs_evals))
+        ta_ensemble_fail(sim->engine, slot, TA_ERR_NUMERIC, "the simulation produced a non-finite result");
 }
 
 static int model_sample(void *ctx, double t, const double *y)
@@ -423,6 +436,31 @@ const ta_sim_settings *ta_sim_get_settings(const ta_sim *sim) { return &sim->set
 
 /* ----------------------------------------------------------------- runs */
 
+/* One contact by the level-floor reduction (level_floor.c): its release
+ * state, finished as an integrated one would be (the same result code). */
+static ta_status reduce(ta_sim *sim, int item)
+{
+    double y0[NS_MAX];
+    sim->ns = 5;
+    start_traj(sim, 0, item, sim->ns, y0);
+    ta_level_floor_release rel;
+    char msg[256];
+    ta_status st = ta_level_floor_contact(&sim->in[item], sim->settings.max_time_s, &rel, msg, sizeof msg);
+    if (st == TA_OK) {
+        if (finish(sim, 0, rel.event, rel.t_s, rel.y, 0, rel.evals)) {
+            sim->out[item].reduced = true;
+        } else {
+            st = TA_ERR_NUMERIC;
+            snprintf(msg, sizeof msg, "the simulation produced a non-finite result");
+        }
+    }
+    if (st != TA_OK) {
+        memset(&sim->out[item], 0, sizeof sim->out[item]);
+        ta_ensemble_note(sim->engine, item, "%s", msg);
+    }
+    return st;
+}
+
 static ta_status batch(ta_sim *sim, const ta_sim_input *in, size_t k, ta_sim_result *out, ta_status *status,
                        double sample_interval_s)
 {
@@ -444,6 +482,10 @@ static ta_status batch(ta_sim *sim, const ta_sim_input *in, size_t k, ta_sim_res
                 continue;
             }
             sim->runs++;
+            if (sim->settings.level_floor_reduction && sample_interval_s <= 0.0 && ta_level_floor_applies(&in[pos])) {
+                status[pos] = reduce(sim, (int)pos);
+                continue;
+            }
             idx[n++] = (int)pos;
         }
         if (n == 0)

@@ -85,6 +85,8 @@ struct ta_profile {
     double *gy, *gz;   /* spline values at the knots */
     double *my, *mz;   /* spline second derivatives at the knots (0 at both ends) */
     double *qy, *qz;   /* the C4 quintic through (gy, gz) the engine runs on: 6 coefficients per interval */
+    size_t *bin;       /* n - 1 equal bins of [t_0, t_{n-1}]: the knot interval at each bin's start */
+    double bin_scale;  /* bins per metre of t */
     double noise_m;    /* survey noise per coordinate: scatter and rounding together */
     double scatter_m;  /* the part the points show (sagitta differences) */
     double rounding_m; /* rounding step of the written coordinates (0: none found) */
@@ -394,21 +396,40 @@ static double estimate_noise(const double *y, const double *z, size_t n, double 
 
 /* -------------------------------------------------------- the curve */
 
+/* The knot interval [t_i, t_i+1] holding t (the last one with t_i <= t,
+ * i <= n - 2).  Every evaluation of the curve starts here, hundreds of times
+ * per simulation: chord-length knots are close to evenly spaced, so the bin
+ * of t gives i to within a step or two, where a bisection over the knots
+ * cost half the time of a simulation on the bundled survey.  The answer is
+ * the bisection's exactly. */
 static size_t interval_of(const ta_profile *p, double t)
 {
-    size_t lo = 0, hi = p->n - 1;
-    if (t <= p->t[0])
+    const size_t last = p->n - 2;
+    if (!(t > p->t[0]))
         return 0;
     if (t >= p->t[p->n - 1])
-        return p->n - 2;
-    while (hi - lo > 1) {
-        size_t mid = (lo + hi) / 2;
-        if (p->t[mid] <= t)
-            lo = mid;
-        else
-            hi = mid;
+        return last;
+    double k = (t - p->t[0]) * p->bin_scale;
+    size_t i = p->bin[k < (double)last ? (size_t)k : last];
+    while (i > 0 && p->t[i] > t)
+        i--;
+    while (i < last && p->t[i + 1] <= t)
+        i++;
+    return i;
+}
+
+/* The bins of interval_of, once the knots are known. */
+static void bins_build(ta_profile *p)
+{
+    const size_t nb = p->n - 1;
+    p->bin_scale = (double)nb / (p->t[p->n - 1] - p->t[0]);
+    size_t i = 0;
+    for (size_t k = 0; k < nb; k++) {
+        double tk = p->t[0] + (double)k / p->bin_scale;
+        while (i < p->n - 2 && p->t[i + 1] <= tk)
+            i++;
+        p->bin[k] = i;
     }
-    return lo;
 }
 
 /* ------------------------------------------------------- quintic C4 curve */
@@ -507,7 +528,7 @@ static void quintic_build(const double *t, const double *f, size_t n, double d0,
 /* Value, first and second derivative of one coordinate's quintic at t;
  * beyond the ends the curve continues as its end tangent line (its second
  * derivative is 0 there, like the natural cubic's). */
-static void spline_at(const ta_profile *p, const double *coef, double t, double out[3])
+static void spline_at(const ta_profile *p, const double *coef, size_t i, double t, double out[3])
 {
     size_t n = p->n;
     if (t < p->t[0] || t > p->t[n - 1]) {
@@ -524,7 +545,6 @@ static void spline_at(const ta_profile *p, const double *coef, double t, double 
         out[2] = 0.0;
         return;
     }
-    size_t i = interval_of(p, t);
     const double *c = coef + 6 * i;
     double x = t - p->t[i];
     out[0] = c[0] + x * (c[1] + x * (c[2] + x * (c[3] + x * (c[4] + x * c[5]))));
@@ -535,8 +555,9 @@ static void spline_at(const ta_profile *p, const double *coef, double t, double 
 static void profile_curve_eval(const void *ctx, double t, double yz[6])
 {
     const ta_profile *p = ctx;
-    spline_at(p, p->qy, t, yz);
-    spline_at(p, p->qz, t, yz + 3);
+    size_t i = interval_of(p, t);
+    spline_at(p, p->qy, i, t, yz);
+    spline_at(p, p->qz, i, t, yz + 3);
 }
 
 /* Parameter of the curve point nearest to (y0, z0): the nearest knot, then
@@ -975,6 +996,11 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
     double *work = mem + 7 * n; /* 8 n */
     p->qy = mem + 15 * n;
     p->qz = mem + 21 * n;
+    p->bin = malloc(n * sizeof *p->bin);
+    if (!p->bin) {
+        ta_profile_free(p);
+        return ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory for a profile of %zu points", n);
+    }
     /* A point on top of the one before it (closer than TA_PROFILE_MIN_SPACING_M)
      * adds nothing to the curve and would make a zero knot interval: a dense
      * scan written rounded repeats points where the noise does not move them
@@ -998,6 +1024,7 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
     p->t[0] = 0.0;
     for (size_t i = 1; i < n; i++)
         p->t[i] = p->t[i - 1] + len2(y_m[i] - y_m[i - 1], z_m[i] - z_m[i - 1]);
+    bins_build(p);
 
     ta_status st = ta_profile_fit_points(y_m, z_m, n, &p->fit, msg, msg_len);
     if (st != TA_OK) {
@@ -1149,6 +1176,7 @@ void ta_profile_free(ta_profile *p)
     if (!p)
         return;
     free(p->y);
+    free(p->bin);
     free(p);
 }
 

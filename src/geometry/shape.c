@@ -79,6 +79,7 @@ static void quarter_circle_fill(ta_surface *s, const char *name, double turn_rad
     s->length_scale_m = fillet_radius_m;
     s->has_v_end = 0;
     s->v_end = 0.0;
+    s->revolution = slope_rad == 0.0;
     s->eval = eval;
     s->floor_eval = NULL;
     s->latitude = NULL;

@@ -148,6 +148,7 @@ static int swept_build(const void *data, const double *p, ta_surface *s, char *m
     s->slope_rad = beta;
     s->length_scale_m = r;
     s->has_v_end = 1;
+    s->revolution = beta == 0.0;
     s->v_end = c->t_end - t_O;
     s->v_top_rad = c->t_top <= c->t_end && c->t_top > t_O ? c->t_top - t_O : s->v_end + 1.0;
     s->derived[D_SCALE] = k;

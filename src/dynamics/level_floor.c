@@ -1,0 +1,336 @@
+/*
+ * level_floor.c - the contact phase on a surface of revolution, from its two
+ * conserved quantities instead of an integration.
+ *
+ * On a level floor (beta = 0) every fillet the tool builds - the torus, the
+ * helical tube at zero pitch, a measured profile swept round the turn axis -
+ * is a surface of revolution about the turn axis.  Without friction the
+ * normal force has no component along r_u and gravity is parallel to the
+ * axis, so with rho(v) = |r_u| and r_u . r_v = 0:
+ *
+ *   L        = rho^2 u'                          angular momentum about the axis
+ *   |vel|^2  = s0^2 - 2 g (z(v) - z(0))          energy
+ *   G22 v'^2 = F(v) = |vel|^2 - L^2 / rho^2      (G22 = r_v . r_v)
+ *   N/m      = n . (r_uu u'^2 + 2 r_uv u'v' + r_vv v'^2) + g n_z
+ *
+ * and everything at a latitude v is a function of v alone (doc/physics.md
+ * section 4 writes it for the torus; section 8 says every formula holds on a
+ * swept profile).  The release is the first v in (0, v_stop] where N falls to
+ * 0 (contact lost) or F does (a turning point: the runner slides back to the
+ * floor along the mirror image of its way up), else v_stop (top of the
+ * fillet, or the end of a measured profile).  These are roots of known
+ * functions of v, located to the last bit on the surface itself: no
+ * integration error at all.  Only the time, the longitude and the path
+ * length need an integral, dt = sqrt(G22 / F) dv.
+ *
+ * Why: an integrator on a measured profile resolves the curve's structure at
+ * its knot spacing (0.4 ms steps on the 1 cm Whistler survey against 1.9 ms on
+ * the torus: 4-9x the torus's cost, issue 19), while the reduction costs a
+ * few hundred evaluations of the surface on any shape.  It is exact for
+ * every level-floor section without friction, which is what the paper and the
+ * containment rules audit.  A sloped floor breaks the conservation of L and
+ * friction that of energy: those contacts stay with the integrator, and the
+ * two are each other's oracle (tests/test_level_floor.c).
+ *
+ * Roots: a scan on a grid of SCAN_PER_SCALE points per length scale of the
+ * section (the fillet radius; at least SCAN_MIN in all), each sign change
+ * refined by Brent's method to the last bits, and a dip test on each triple
+ * of grid values (the parabola through them has its minimum between them,
+ * below half the middle value: golden-section search for the minimum), so
+ * that N or F touching 0 between two grid points is not missed.  That is the
+ * integrator's grazing test (ensemble.c), made on the surface instead of on
+ * the steps.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "level_floor.h"
+
+enum {
+    SCAN_PER_SCALE = 64, /* grid points per length scale (r): 2 mm on a 0.125 m fillet */
+    SCAN_MIN = 48,
+    SCAN_MAX = 8192,
+    QUAD_NODES = 8,      /* Gauss-Legendre nodes per panel */
+    QUAD_MIN_PANELS = 8,
+};
+
+/* Gauss-Legendre, 8 nodes on [-1, 1]: the positive half (node, weight). */
+static const double GL8[4][2] = {
+    {0.1834346424956498, 0.3626837833783620},
+    {0.5255324099163290, 0.3137066458778873},
+    {0.7966664774136267, 0.2223810344533745},
+    {0.9602898564975363, 0.1012285362903763},
+};
+
+typedef struct {
+    const ta_sim_input *in;
+    double s0sq, z0, L, g;
+    long evals;
+} reduction;
+
+/* The motion at latitude v on the way up (v' >= 0). */
+typedef struct {
+    double rho, G22, speed_sq, F, N, up, vp;
+} point;
+
+static double dot3(const double a[3], const double b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+static void at(reduction *c, double v, point *p)
+{
+    ta_surface_frame f;
+    c->in->surface.eval(&c->in->surface, 0.0, v, &f);
+    c->evals++;
+    p->rho = sqrt(dot3(f.r_u, f.r_u));
+    p->G22 = dot3(f.r_v, f.r_v);
+    p->speed_sq = c->s0sq - 2.0 * c->g * (f.r[2] - c->z0);
+    p->up = c->L / (p->rho * p->rho);
+    p->F = p->speed_sq - c->L * p->up;
+    double vp2 = fmax(p->F, 0.0) / p->G22;
+    p->vp = sqrt(vp2);
+    double h[3];
+    for (int i = 0; i < 3; i++)
+        h[i] = f.r_uu[i] * p->up * p->up + 2.0 * f.r_uv[i] * p->up * p->vp + f.r_vv[i] * vp2;
+    p->N = dot3(f.n, h) + c->g * f.n[2];
+}
+
+enum { FN_N, FN_F };
+
+static double value(reduction *c, int fn, double v)
+{
+    point p;
+    at(c, v, &p);
+    return fn == FN_N ? p.N : p.F;
+}
+
+/* The root of fn on [a, b], fa > 0 >= fb: Brent's method (zeroin), to a few
+ * ulps of it.  The integrals end there too: F within rounding of 0 at a
+ * turning point is what the substitution of the quadrature expects. */
+static double root(reduction *c, int fn, double a, double fa, double b, double fb)
+{
+    double cc = a, fc = fa, d = b - a, e = d;
+    for (int it = 0; it < 200; it++) {
+        if ((fb > 0.0) == (fc > 0.0)) { /* keep [b, cc] a bracket */
+            cc = a;
+            fc = fa;
+            d = e = b - a;
+        }
+        if (fabs(fc) < fabs(fb)) { /* b the better end */
+            a = b;
+            b = cc;
+            cc = a;
+            fa = fb;
+            fb = fc;
+            fc = fa;
+        }
+        double tol = 4.0 * 2.220446049250313e-16 * fabs(b) + 1e-300;
+        double m = 0.5 * (cc - b);
+        if (fabs(m) <= tol || fb == 0.0)
+            break;
+        if (fabs(e) >= tol && fabs(fa) > fabs(fb)) { /* secant or inverse quadratic step */
+            double s = fb / fa, p, q;
+            if (a == cc) {
+                p = 2.0 * m * s;
+                q = 1.0 - s;
+            } else {
+                double qq = fa / fc, r = fb / fc;
+                p = s * (2.0 * m * qq * (qq - r) - (b - a) * (r - 1.0));
+                q = (qq - 1.0) * (r - 1.0) * (s - 1.0);
+            }
+            if (p > 0.0)
+                q = -q;
+            else
+                p = -p;
+            if (2.0 * p < fmin(3.0 * m * q - fabs(tol * q), fabs(e * q))) {
+                e = d;
+                d = p / q;
+            } else {
+                d = m;
+                e = m;
+            }
+        } else { /* bisection */
+            d = m;
+            e = m;
+        }
+        a = b;
+        fa = fb;
+        b += fabs(d) > tol ? d : (m > 0.0 ? tol : -tol);
+        fb = value(c, fn, b);
+    }
+    return b;
+}
+
+/* Does the parabola through (x0, f0), (x1, f1), (x2, f2) have its minimum
+ * between x0 and x2 and below half of f1?  Then fn may dip to 0 there. */
+static int dip(double x0, double f0, double x1, double f1, double x2, double f2)
+{
+    if (!(f1 <= f0 && f1 <= f2 && f1 > 0.0))
+        return 0;
+    double d01 = (f1 - f0) / (x1 - x0), d12 = (f2 - f1) / (x2 - x1);
+    double a = (d12 - d01) / (x2 - x0);
+    if (!(a > 0.0))
+        return 0;
+    double xv = 0.5 * (x0 + x1) - d01 / (2.0 * a);
+    if (!(xv > x0 && xv < x2))
+        return 0;
+    double fv = f0 + d01 * (xv - x0) + a * (xv - x0) * (xv - x1);
+    return fv < 0.5 * f1;
+}
+
+/* Golden-section search for the minimum of fn on [a, b]; stops as soon as a
+ * value <= 0 is found.  Returns that point (or the minimum) and its value. */
+static double dip_min(reduction *c, int fn, double a, double b, double *fmin_out)
+{
+    const double gr = 0.6180339887498949;
+    double x1 = b - gr * (b - a), x2 = a + gr * (b - a);
+    double f1 = value(c, fn, x1), f2 = value(c, fn, x2);
+    for (int it = 0; it < 60 && b - a > 1e-9 * fabs(b); it++) {
+        if (f1 <= 0.0)
+            break;
+        if (f2 <= 0.0) {
+            x1 = x2;
+            f1 = f2;
+            break;
+        }
+        if (f1 < f2) {
+            b = x2;
+            x2 = x1;
+            f2 = f1;
+            x1 = b - gr * (b - a);
+            f1 = value(c, fn, x1);
+        } else {
+            a = x1;
+            x1 = x2;
+            f1 = f2;
+            x2 = a + gr * (b - a);
+            f2 = value(c, fn, x2);
+        }
+    }
+    if (f2 < f1) {
+        x1 = x2;
+        f1 = f2;
+    }
+    *fmin_out = f1;
+    return x1;
+}
+
+int ta_level_floor_applies(const ta_sim_input *in)
+{
+    return in->surface.revolution && in->friction_coeff == 0.0;
+}
+
+/* First event in the grid cell (x0, x1] of fn (values f0 > 0 and f1), or in
+ * a dip of the triple (x0, x1, x2): its latitude, or -1. */
+static double first_in(reduction *c, int fn, double x0, double f0, double x1, double f1, int have2, double x2,
+                       double f2)
+{
+    if (!(f1 > 0.0))
+        return root(c, fn, x0, f0, x1, f1);
+    if (have2 && f2 > 0.0 && dip(x0, f0, x1, f1, x2, f2)) {
+        double fm;
+        double xm = dip_min(c, fn, x0, x2, &fm);
+        if (!(fm > 0.0))
+            return root(c, fn, x0, f0, xm, fm);
+    }
+    return -1.0;
+}
+
+ta_status ta_level_floor_contact(const ta_sim_input *in, double max_time_s, ta_level_floor_release *out,
+                                 char *msg, size_t msg_len)
+{
+    memset(out, 0, sizeof *out);
+    const ta_surface *s = &in->surface;
+    reduction c = {in, in->speed_mps * in->speed_mps, 0.0, 0.0, in->gravity_mps2, 0};
+    ta_surface_frame f0;
+    s->eval(s, 0.0, 0.0, &f0);
+    c.evals++;
+    c.z0 = f0.r[2];
+    const double rho0 = sqrt(dot3(f0.r_u, f0.r_u)), rv0 = sqrt(dot3(f0.r_v, f0.r_v));
+    const double up0 = in->speed_mps * cos(in->entry_angle_rad) / rho0;
+    const double vp0 = in->speed_mps * sin(in->entry_angle_rad) / rv0;
+    c.L = rho0 * rho0 * up0;
+
+    point p0;
+    at(&c, 0.0, &p0);
+    const double v_stop = fmin(s->v_top_rad, s->has_v_end ? s->v_end : INFINITY);
+    if (!(p0.N > 0.0) || !(v_stop > 0.0)) {
+        /* N <= 0 at entry (the engine's start-of-run check): contact ends at O */
+        out->event = !(p0.N > 0.0) ? TA_EVENT_CONTACT_LOST
+                     : s->v_top_rad <= v_stop ? TA_EVENT_TOP_OF_FILLET : TA_EVENT_END_OF_SURFACE;
+        double y[5] = {0.0, 0.0, up0, vp0, 0.0};
+        memcpy(out->y, y, sizeof y);
+        out->evals = c.evals;
+        return TA_OK;
+    }
+
+    /* 1. the first root of N or F on (0, v_stop] */
+    double arc = rv0 * v_stop;
+    double want = ceil(SCAN_PER_SCALE * arc / s->length_scale_m);
+    int n = want < SCAN_MIN ? SCAN_MIN : want > SCAN_MAX ? SCAN_MAX : (int)want;
+    double dv = v_stop / n;
+    ta_event ev = s->v_top_rad <= v_stop ? TA_EVENT_TOP_OF_FILLET : TA_EVENT_END_OF_SURFACE;
+    double v_rel = v_stop; /* the release (the turning point if the runner returns) */
+    point prev = p0, cur, next;
+    double x_prev = 0.0, x_cur = dv;
+    at(&c, x_cur, &cur);
+    for (int i = 1; i <= n; i++) {
+        int have_next = i < n;
+        double x_next = i + 1 == n ? v_stop : (i + 1) * dv;
+        if (have_next)
+            at(&c, x_next, &next);
+        double rN = first_in(&c, FN_N, x_prev, prev.N, x_cur, cur.N, have_next, x_next, have_next ? next.N : 0.0);
+        double rF = first_in(&c, FN_F, x_prev, prev.F, x_cur, cur.F, have_next, x_next, have_next ? next.F : 0.0);
+        if (rN >= 0.0 || rF >= 0.0) {
+            /* both in one cell: the first wins (a turning point where N is
+             * still > 0 returns the runner to the floor) */
+            ev = rF >= 0.0 && (rN < 0.0 || rF <= rN) ? TA_EVENT_RETURNED_TO_FLOOR : TA_EVENT_CONTACT_LOST;
+            v_rel = ev == TA_EVENT_RETURNED_TO_FLOOR ? rF : rN;
+            break;
+        }
+        prev = cur;
+        x_prev = x_cur;
+        cur = next;
+        x_cur = x_next;
+    }
+
+    /* 2. time, longitude and path length up to v_rel: v = v_rel (1 - w^2)
+     * takes the inverse square root of F at a turning point into a smooth
+     * integrand in w; composite Gauss-Legendre in w */
+    int panels = n / 16 > QUAD_MIN_PANELS ? n / 16 : QUAD_MIN_PANELS;
+    double T = 0.0, U = 0.0, P = 0.0;
+    for (int k = 0; k < panels; k++) {
+        double wa = (double)k / panels, wb = (double)(k + 1) / panels, wm = 0.5 * (wa + wb), wh = 0.5 * (wb - wa);
+        for (int j = 0; j < QUAD_NODES; j++) {
+            double x = j < 4 ? -GL8[3 - j][0] : GL8[j - 4][0], wt = j < 4 ? GL8[3 - j][1] : GL8[j - 4][1];
+            double w = wm + wh * x;
+            point q;
+            at(&c, v_rel * (1.0 - w * w), &q);
+            double dt = q.F > 0.0 ? 2.0 * v_rel * w * sqrt(q.G22 / q.F) : 0.0;
+            T += wt * wh * dt;
+            U += wt * wh * dt * q.up;
+            P += wt * wh * dt * sqrt(fmax(q.speed_sq, 0.0));
+        }
+    }
+    point r;
+    at(&c, v_rel, &r);
+    if (ev == TA_EVENT_RETURNED_TO_FLOOR) {
+        /* the way down mirrors the way up: v(t_r + s) = v(t_r - s), u' the same */
+        double y[5] = {2.0 * U, 0.0, up0, -vp0, 2.0 * P};
+        memcpy(out->y, y, sizeof y);
+        out->t_s = 2.0 * T;
+    } else {
+        double y[5] = {U, v_rel, r.up, r.vp, P};
+        memcpy(out->y, y, sizeof y);
+        out->t_s = T;
+    }
+    out->event = ev;
+    out->evals = c.evals;
+    if (!(isfinite(out->t_s) && isfinite(out->y[0]) && isfinite(out->y[4]) && isfinite(r.N)))
+        return ta_fail(msg, msg_len, TA_ERR_NUMERIC, "the level-floor reduction produced a non-finite result");
+    if (out->t_s > max_time_s)
+        return ta_fail(msg, msg_len, TA_ERR_NUMERIC,
+                       "time bound reached: the contact lasts %.6g s, more than the %g s allowed (the particle "
+                       "neither left the fillet nor returned to the floor in time)",
+                       out->t_s, max_time_s);
+    return TA_OK;
+}

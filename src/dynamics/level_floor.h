@@ -1,0 +1,35 @@
+/*
+ * level_floor.h - the contact phase on a level floor without integrating
+ * (doc/physics.md sections 4 and 8; src/dynamics/level_floor.c).
+ *
+ * Private to src/dynamics: sim.c routes a contact here when it holds
+ * (ta_level_floor_applies) and builds the result from the release state.
+ */
+#ifndef TA_LEVEL_FLOOR_H
+#define TA_LEVEL_FLOOR_H
+
+#include <stddef.h>
+
+#include "ta_sim.h"
+
+/* The release: the event, the contact time and the state the ODE would have
+ * there, y = (u, v, u', v', path length), and the surface evaluations used. */
+typedef struct {
+    ta_event event;
+    double t_s;
+    double y[5];
+    long evals;
+} ta_level_floor_release;
+
+/* Non-zero when the reduction is exact for in: a surface of revolution
+ * about the turn axis (ta_surface.revolution) and no friction. */
+int ta_level_floor_applies(const ta_sim_input *in);
+
+/* The release of the contact described by in (which has passed
+ * ta_sim_check_input and ta_level_floor_applies).  TA_OK, or TA_ERR_NUMERIC
+ * with a message when the contact lasts beyond max_time_s or a value is not
+ * finite. */
+ta_status ta_level_floor_contact(const ta_sim_input *in, double max_time_s, ta_level_floor_release *out,
+                                 char *msg, size_t msg_len);
+
+#endif
