@@ -12,6 +12,10 @@
 /* contact phase (src/dynamics/sim.c on the engine of src/dynamics/ensemble.c) */
 #define TA_SIM_METHOD "SUNDIALS CVODE, Adams-Moulton, fixed-point nonlinear solver, ensembles of up to 64 trajectories, contact events located on the dense output"
 
+/* contact phase on a level floor without friction, when the settings ask
+ * for it (ta_sim_settings.level_floor_reduction; src/dynamics/level_floor.c) */
+#define TA_LEVEL_FLOOR_METHOD "the level-floor reduction (conserved angular momentum and energy, doc/physics.md sections 4 and 8): release at the first root of N or F on the surface, by a scan of 64 points per fillet radius and Brent's method; contact time and path by Gauss-Legendre quadrature"
+
 /* critical angle (src/audit/angle_search.c) */
 #define TA_CRITICAL_METHOD "NLopt LN_COBYLA"
 #define TA_CRITICAL_MAX_EVALS 500      /* COBYLA evaluation budget inside the bracket */

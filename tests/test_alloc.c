@@ -865,7 +865,10 @@ static void test_batch_ensemble_out_of_memory(void **state)
 {
     (void)state;
     char msg[256];
-    ta_sim *sim = ta_sim_create(NULL, msg, sizeof msg); /* its single-run ensemble has 5 states */
+    ta_sim_settings ode;
+    ta_sim_settings_defaults(&ode);
+    ode.level_floor_reduction = 0; /* level floors too go to the ensembles under test */
+    ta_sim *sim = ta_sim_create(&ode, msg, sizeof msg); /* its single-run ensemble has 5 states */
     assert_non_null(sim);
     ta_sim_input in[8];
     for (int i = 0; i < 8; i++)
@@ -894,7 +897,7 @@ static void test_batch_ensemble_out_of_memory(void **state)
     /* the simulator still works for a single run afterwards (oracle: a fresh one) */
     ta_sim_result one, fresh;
     assert_int_equal(ta_sim_run(sim, &in[3], &one, 0.0, NULL, NULL), TA_OK);
-    ta_sim *sim2 = ta_sim_create(NULL, msg, sizeof msg);
+    ta_sim *sim2 = ta_sim_create(&ode, msg, sizeof msg);
     assert_non_null(sim2);
     assert_int_equal(ta_sim_run(sim2, &in[3], &fresh, 0.0, NULL, NULL), TA_OK);
     assert_true(results_equal(&one, &fresh, 1));

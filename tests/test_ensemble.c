@@ -18,6 +18,7 @@
 
 #include "ta_ensemble.h"
 #include "ta_sim.h"
+#define TEST_SIM_INTEGRATOR /* tests of the integrator: level floors integrated too */
 #include "test_sim.h"
 #include "test_util.h"
 
@@ -160,6 +161,7 @@ static void test_step_bound(void **state)
     (void)state;
     ta_sim_settings s;
     ta_sim_settings_defaults(&s);
+    s.level_floor_reduction = 0; /* the integrator */
     s.max_steps = 20;
     char msg[256];
     ta_sim *tight = ta_sim_create(&s, msg, sizeof msg);

@@ -26,6 +26,7 @@
 #include <string.h>
 
 #include "ta_search.h"
+#define TEST_SIM_INTEGRATOR /* tests of the integrator: level floors integrated too */
 #include "test_sim.h"
 #include "test_util.h"
 
@@ -152,6 +153,7 @@ static void test_sim_grid(void **state)
     ta_sim_run_batch(sim, grid, NGRID, batch, batch_st);
     ta_sim_settings tight;
     ta_sim_settings_defaults(&tight);
+    tight.level_floor_reduction = 0; /* the integrator */
     tight.rel_tol = 1e-12;
     tight.abs_tol = 1e-13;
     ta_sim *ref_sim = ta_sim_create(&tight, NULL, 0);
@@ -306,6 +308,7 @@ static void test_step_bound(void **state)
     (void)state;
     ta_sim_settings set;
     ta_sim_settings_defaults(&set);
+    set.level_floor_reduction = 0; /* the integrator */
     set.max_steps = 5;
     ta_sim *tight = ta_sim_create(&set, NULL, 0);
     assert_non_null(tight);
@@ -325,6 +328,7 @@ static void test_step_bound(void **state)
 
     /* a contact-time bound shorter than the contact */
     ta_sim_settings_defaults(&set);
+    set.level_floor_reduction = 0; /* the integrator */
     set.max_time_s = 1e-4;
     tight = ta_sim_create(&set, NULL, 0);
     assert_non_null(tight);

@@ -94,7 +94,10 @@ static void test_paper_figures(void **state)
                 a.findings[0].worst_zenith_height_m, 1e-6);
     assert_true(fig.n_samples >= TA_FIG_HISTORY_SAMPLES && fig.n_samples <= TA_FIG_HISTORY_SAMPLES + 3);
     size_t e = fig.n_samples - 1;
-    expect_near("last sample time, ms", "the contact time", fig.time_ms[e], 1e3 * fig.history.contact_time_s, 1e-9);
+    /* the samples are the integrator's, the result the level-floor reduction's:
+     * they agree within the integrator's accuracy target (1e-6 relative) */
+    expect_rel("last sample time, ms", "the contact time, 1e-6 relative", fig.time_ms[e],
+               1e3 * fig.history.contact_time_s, TA_SIM_ACCURACY_REL);
     assert_int_equal(fig.history.event, TA_EVENT_TOP_OF_FILLET);
     expect_near("fillet height, m", "quarter round: r", fig.fillet_height_m, 0.125, 1e-12);
     expect_near("release height, m", "top of fillet: r", fig.height_m[e], 0.125, 1e-6);

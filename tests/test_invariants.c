@@ -32,6 +32,7 @@
 #include <string.h>
 
 #include "ta_sim.h"
+#define TEST_SIM_INTEGRATOR /* tests of the integrator: level floors integrated too */
 #include "test_sim.h"
 #include "test_util.h"
 
@@ -350,6 +351,7 @@ static void test_batch_failures(void **state)
     }
     ta_sim_settings st;
     ta_sim_settings_defaults(&st);
+    st.level_floor_reduction = 0; /* the integrator */
     st.max_steps = (most + fewest) / 2;
     ta_sim *tight = ta_sim_create(&st, NULL, 0);
     assert_non_null(tight);
@@ -407,6 +409,7 @@ static void test_sloped_accuracy(void **state)
     (void)state;
     ta_sim_settings st;
     ta_sim_settings_defaults(&st);
+    st.level_floor_reduction = 0; /* the integrator */
     st.rel_tol = 1e-12;
     st.abs_tol = 1e-13;
     ta_sim *ref = ta_sim_create(&st, NULL, 0);
@@ -519,6 +522,7 @@ static void test_time_bound(void **state)
     (void)state;
     ta_sim_settings st;
     ta_sim_settings_defaults(&st);
+    st.level_floor_reduction = 0; /* the integrator */
     st.max_time_s = 0.01; /* the paper's contact lasts 0.041 s */
     ta_sim *short_sim = ta_sim_create(&st, NULL, 0);
     assert_non_null(short_sim);

@@ -54,9 +54,13 @@ static int setup(void **state)
     if (ta_profile_surface(prof, R0_PROFILE, 0.0, &surf_profile, msg, sizeof msg) != 0)
         return -1;
     ta_surface_torus(&surf_torus, R_TORUS, R_FILLET);
-    sim = ta_sim_create(NULL, msg, sizeof msg);
+    ta_sim_settings ode;
+    ta_sim_settings_defaults(&ode);
+    ode.level_floor_reduction = 0; /* this is about the integrator on a profile */
+    sim = ta_sim_create(&ode, msg, sizeof msg);
     ta_sim_settings tight;
     ta_sim_settings_defaults(&tight);
+    tight.level_floor_reduction = 0;
     tight.accuracy_rel = 0.0;
     tight.rel_tol = tight.abs_tol = 1e-12;
     ref = ta_sim_create(&tight, msg, sizeof msg);

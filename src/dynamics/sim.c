@@ -535,5 +535,11 @@ ta_status ta_sim_run(ta_sim *sim, const ta_sim_input *in, ta_sim_result *out,
     sim->on_sample = on_sample;
     sim->sample_ctx = ctx;
     ta_status st;
-    return batch(sim, in, 1, out, &st, sampling ? sample_interval_s : 0.0);
+    ta_status first = batch(sim, in, 1, out, &st, sampling ? sample_interval_s : 0.0);
+    /* The samples come from the integrator; where the reduction holds, the
+     * result is still the reduction's, so that a sampled run (a figure)
+     * gives the numbers of the unsampled one (the audit). */
+    if (first == TA_OK && sampling && sim->settings.level_floor_reduction && ta_level_floor_applies(in))
+        first = batch(sim, in, 1, out, &st, 0.0);
+    return first;
 }

@@ -396,6 +396,8 @@ static void doc_trail(const walk *w)
     w_printf(w, "%s; accuracy target %.3g relative on h_z and s_lz (%.3g m below h_z 0.1 m): rtol %.3g, atol %.3g, "
                 "at most %ld steps and %.3g s per contact", TA_SIM_METHOD, t->sim.accuracy_rel, TA_SIM_ACCURACY_ABS_M,
              t->sim.rel_tol, t->sim.abs_tol, t->sim.max_steps, t->sim.max_time_s);
+    if (t->sim.level_floor_reduction)
+        w_printf(w, "; on a level floor without friction %s", TA_LEVEL_FLOOR_METHOD);
     w_key_end(w, T);
     w_key(w, T, "critical angle");
     w_printf(w, "scan every %.3g deg up to %.0f deg (or the envelope's top if higher), then %s inside the first "

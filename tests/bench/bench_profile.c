@@ -11,6 +11,9 @@
  * each profile at the defaults against an rtol 1e-12 run on the same curve
  * (worst over 3-12 deg by 1 deg, as a fraction of the 1e-6 target: the oracle
  * of tests/test_profile_speed.c) and its cost against the torus's.
+ * Each case twice: with the defaults (on this level floor the level-floor
+ * reduction, src/dynamics/level_floor.c) and integrated (level_floor_reduction
+ * = 0: what a sloped floor or friction costs).
  */
 #include <math.h>
 #include <stdio.h>
@@ -100,27 +103,39 @@ static ta_profile *load(const char *path, double *load_us)
     return p;
 }
 
+static ta_sim *make(int reduction, double rtol)
+{
+    char msg[256];
+    ta_sim_settings st;
+    ta_sim_settings_defaults(&st);
+    st.level_floor_reduction = reduction;
+    if (rtol > 0.0) {
+        st.accuracy_rel = 0.0;
+        st.rel_tol = st.abs_tol = rtol;
+    }
+    ta_sim *sim = ta_sim_create(&st, msg, sizeof msg);
+    if (!sim) {
+        fprintf(stderr, "bench_profile: %s\n", msg);
+        exit(1);
+    }
+    return sim;
+}
+
 int main(void)
 {
     char msg[256];
-    ta_sim *sim = ta_sim_create(NULL, msg, sizeof msg);
-    if (!sim) {
-        fprintf(stderr, "bench_profile: %s\n", msg);
-        return 1;
-    }
-    ta_sim_settings tight;
-    ta_sim_settings_defaults(&tight);
-    tight.accuracy_rel = 0.0;
-    tight.rel_tol = tight.abs_tol = 1e-12;
-    ta_sim *ref = ta_sim_create(&tight, msg, sizeof msg);
-    if (!ref) {
-        fprintf(stderr, "bench_profile: %s\n", msg);
-        return 1;
-    }
-    printf("profile vs torus, 39.81 m/s, 3-12 deg:\n");
+    ta_sim *sim[2] = {make(1, 0.0), make(0, 0.0)}, *ref = make(0, 1e-12);
+    const char *how[2] = {"reduction", "integrated"};
+    printf("profile vs torus, 39.81 m/s, 3-12 deg; reduction: the defaults on this level floor (level-floor "
+           "reduction), integrated: every contact integrated (a sloped floor, friction):\n");
     ta_surface torus;
     ta_surface_torus(&torus, 38.0, 0.125);
-    double us_torus = time_surface(sim, &torus, "torus R 38 m, r 0.125 m");
+    double us_torus[2];
+    for (int m = 0; m < 2; m++) {
+        char what[96];
+        snprintf(what, sizeof what, "torus R 38 m, r 0.125 m, %s", how[m]);
+        us_torus[m] = time_surface(sim[m], &torus, what);
+    }
     const char *files[2] = {"tracks/profiles/whistler-t16-exit.csv", "tests/data/profiles/quarter-circle-5mm.csv"};
     const double R0[2] = {37.875, 38.0};
     for (int k = 0; k < 2; k++) {
@@ -131,16 +146,19 @@ int main(void)
             fprintf(stderr, "bench_profile: %s\n", msg);
             return 1;
         }
-        char what[160];
-        snprintf(what, sizeof what, "profile %s (%zu points)", k ? "quarter circle, exact" : "Whistler, synthetic",
-                 ta_profile_n_points(p));
-        double us = time_surface(sim, &s, what);
-        printf("  %-44s %.2fx the torus; h_z error %.2f of the 1e-6 target against rtol 1e-12\n", "  ", us / us_torus,
-               accuracy(sim, ref, &s));
+        for (int m = 0; m < 2; m++) {
+            char what[160];
+            snprintf(what, sizeof what, "profile %s (%zu points), %s", k ? "quarter circle, exact" : "Whistler, synthetic",
+                     ta_profile_n_points(p), how[m]);
+            double us = time_surface(sim[m], &s, what);
+            printf("  %-44s %s: %.2fx the torus; h_z error %.2g of the 1e-6 target against rtol 1e-12\n", "  ", how[m],
+                   us / us_torus[m], accuracy(sim[m], ref, &s));
+        }
         printf("  %-44s median %6.1f us CPU (check, fit, noise, spline, entry point)\n", "  reading it", load_us);
         ta_profile_free(p);
     }
-    ta_sim_free(sim);
+    for (int m = 0; m < 2; m++)
+        ta_sim_free(sim[m]);
     ta_sim_free(ref);
     return 0;
 }

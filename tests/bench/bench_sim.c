@@ -176,12 +176,23 @@ static void time_sweep(ta_sim *sim)
 int main(void)
 {
     char msg[256];
-    ta_sim *sim = ta_sim_create(NULL, msg, sizeof msg);
-    if (!sim) {
+    /* the integrator on every contact: this is the engine's benchmark */
+    ta_sim_settings st;
+    ta_sim_settings_defaults(&st);
+    st.level_floor_reduction = 0;
+    ta_sim *sim = ta_sim_create(&st, msg, sizeof msg);
+    /* the defaults: the level floor by the level-floor reduction */
+    ta_sim *reduced = ta_sim_create(NULL, msg, sizeof msg);
+    if (!sim || !reduced) {
         fprintf(stderr, "bench_sim: %s\n", msg);
         return 1;
     }
     accuracy(sim);
+    printf("level-floor reduction: ");
+    accuracy(reduced);
+    printf("level-floor reduction: ");
+    time_single(reduced, 0.0);
+    ta_sim_free(reduced);
     time_single(sim, 0.0);
     time_single(sim, 0.1);
     const int ks[] = {8, 32, 64, 128, 256};

@@ -59,14 +59,18 @@ BEGIN {
     S = out "/sim.txt"; P = out "/profile.txt"; A = out "/audit.txt"
     V = out "/speed.txt"; R = out "/ride.txt"; H = out "/ride_audit.txt"
     row("sim_accuracy", "torus: closed-form h_z error / target", num(S, "^accuracy", "single h_z"), "", 1, "<=")
-    row("sim_single_us", "torus: one simulation", num(S, "slope 0\\)", "median"), "us", "", "")
+    row("sim_single_us", "torus: one simulation, integrated", num(S, "^single simulation \\(slope 0\\)", "median"), "us", "", "")
+    row("reduced_accuracy", "torus: reduction, closed-form h_z error / target", num(S, "^level-floor reduction: accuracy", "single h_z"), "", 1, "<=")
+    row("reduced_single_us", "torus: one simulation, level-floor reduction", num(S, "^level-floor reduction: single", "median"), "us", "", "")
     row("sim_batch256_us", "torus: batch of 256, per trajectory", num(S, "K = 256", "median"), "us", "", "")
     row("sim_sweep_ms", "torus: sweep of 100 angles", num(S, "^sweep", "median"), "ms", "", "")
-    tor = num(P, "torus R 38", "median")
-    row("profile_us", "profile: Whistler survey, one simulation", num(P, "Whistler", "median"), "us", \
+    tor = num(P, "torus R 38.*reduction", "median")
+    row("profile_us", "profile: Whistler survey, one simulation", num(P, "Whistler.*reduction", "median"), "us", \
         (tor == "" ? "" : sprintf("%.1f", 1.5 * tor)), (tor == "" ? "" : "<="))
-    row("profile_ratio", "profile: Whistler / torus (same run)", num(P, "x the torus", ""), "x", 1.5, "<=")
-    row("profile_accuracy", "profile: Whistler h_z error / target", num(P, "x the torus", "h_z error"), "", 1, "<=")
+    row("profile_ratio", "profile: Whistler / torus, defaults (same run)", num(P, "reduction: .*x the torus", "reduction:"), "x", 1.5, "<=")
+    row("profile_accuracy", "profile: Whistler h_z error / target", num(P, "reduction: .*x the torus", "h_z error"), "", 1, "<=")
+    row("profile_ode_ratio", "profile: Whistler / torus, integrated", num(P, "integrated: .*x the torus", "integrated:"), "x", 1.5, "<=")
+    row("profile_ode_accuracy", "profile: integrated h_z error / target", num(P, "integrated: .*x the torus", "h_z error"), "", 1, "<=")
     row("audit_cpu_s", "audit: 4 bundled tracks, containment (CPU)", num(A, "^audit of the bundled", "wall,"), "s", 0.08, "<=")
     row("speed_prediction_ms", "speed: one prediction, 1,400 m (defaults)", num(V, "default settings", "median"), "ms", 0.5, "<=")
     row("calibration_ms", "speed: calibration of the example", num(V, "calibration of", "median"), "ms", 20, "<=")
