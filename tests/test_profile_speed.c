@@ -12,9 +12,12 @@
  *     (1e-6) relative, or TA_SIM_ACCURACY_ABS_M (1e-7 m) below 0.1 m.
  *   cost: CVODE steps summed over the 10 angles.  Issue 19's target is 1.5x
  *     the torus's; measured 5.35x with the cubic spline at the default
- *     tolerance (and 7x the accuracy target), 3.96x now (quintic curve at
- *     accuracy / 100, inside the target).  Asserted: no worse than 4.2x, so
- *     that a regression shows; make bench reports the target as not met.
+ *     tolerance (and 7x the accuracy target), 3.96x with the quintic curve at
+ *     accuracy / 100 (inside the target at 3-12 deg, 1.26x it over the whole
+ *     range: test_accuracy_range), 4.28x at accuracy / 200.  Asserted: no
+ *     worse than 4.5x, so that a regression shows.  Level floors without
+ *     friction no longer integrate (the level-floor reduction: 1.3x the
+ *     torus's cost, make bench); sloped ones pay this.
  *   smoothness: the curve the engine runs on is C4 (src/geometry/profile.c):
  *     by Taylor, the second difference of y'' and z'' at spacing d is
  *     O(d^2) for a C4 curve but O(d) across a jump of the third derivative
@@ -106,6 +109,45 @@ static void test_accuracy(void **state)
     assert_true(worst <= 1.0);
 }
 
+/* The same oracle over the audit's whole range: 0.25-30 deg by 0.25 deg, at
+ * 20, 39.81 and 42.78 m/s, on slopes 0 and +-0.1 rad (the integrator serves
+ * sloped floors; a level floor is integrated here only because the test
+ * asks).  At rtol = accuracy / 100 this reached 1.26x the target (5.25 deg,
+ * 42.78 m/s, slope -0.1); accuracy / 200: 0.86x. */
+static void test_accuracy_range(void **state)
+{
+    (void)state;
+    const double speeds[3] = {20.0, 39.81, 42.78}, slopes[3] = {0.0, 0.1, -0.1};
+    double worst = 0.0, at_deg = 0.0, at_speed = 0.0, at_slope = 0.0;
+    for (int k = 0; k < 3; k++) {
+        ta_surface s;
+        char msg[256];
+        assert_int_equal(ta_profile_surface(prof, R0_PROFILE, slopes[k], &s, msg, sizeof msg), 0);
+        for (int si = 0; si < 3; si++)
+            for (int a = 1; a <= 120; a++) {
+                ta_sim_input in;
+                ta_sim_input_defaults(&in);
+                in.surface = s;
+                in.speed_mps = speeds[si];
+                in.entry_angle_rad = 0.25 * a * DEG;
+                ta_sim_result r, rr;
+                assert_int_equal(ta_sim_run(sim, &in, &r, 0.0, NULL, NULL), TA_OK);
+                assert_int_equal(ta_sim_run(ref, &in, &rr, 0.0, NULL, NULL), TA_OK);
+                double h = rr.zenith_height_m;
+                double ratio = fabs(r.zenith_height_m - h) / (h < 0.1 ? TA_SIM_ACCURACY_ABS_M : TA_SIM_ACCURACY_REL * h);
+                if (ratio > worst) {
+                    worst = ratio;
+                    at_deg = 0.25 * a;
+                    at_speed = speeds[si];
+                    at_slope = slopes[k];
+                }
+            }
+    }
+    printf("Whistler survey, 0.25-30 deg, 3 speeds, 3 slopes: worst error %.2f of the target (%.2f deg, %.2f m/s, "
+           "slope %.1f)\n", worst, at_deg, at_speed, at_slope);
+    assert_true(worst <= 1.0);
+}
+
 static void test_steps(void **state)
 {
     (void)state;
@@ -116,7 +158,7 @@ static void test_steps(void **state)
     }
     printf("CVODE steps over 3-12 deg: profile %ld, torus %ld (%.2fx)\n", steps_profile, steps_torus,
            (double)steps_profile / (double)steps_torus);
-    assert_true((double)steps_profile <= 4.2 * (double)steps_torus);
+    assert_true((double)steps_profile <= 4.5 * (double)steps_torus);
 }
 
 /* Largest |f''(t + d) - 2 f''(t) + f''(t - d)| over the fillet, for y and z. */
@@ -151,6 +193,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_accuracy),
+        cmocka_unit_test(test_accuracy_range),
         cmocka_unit_test(test_steps),
         cmocka_unit_test(test_c4),
     };

@@ -195,10 +195,15 @@ const ta_shape ta_shape_swept = {
     swept_build,
     swept_clamp_box,
     swept_max_step,
-    /* rtol = accuracy / 100: on the Whistler survey (3-12 deg) accuracy / 20
-     * gives 2.5x the accuracy target against rtol 1e-12, accuracy / 100 0.79x
-     * (the exact 5 mm quarter circle: 1.4x and 0.62x) */
-    0.2,
+    /* rtol = accuracy / 200: on the Whistler survey (3-12 deg) accuracy / 20
+     * gives 2.5x the accuracy target against rtol 1e-12 and accuracy / 100
+     * 0.79x, but over 0.25-30 deg at 20, 39.81 and 42.78 m/s and slopes 0,
+     * +-0.1 accuracy / 100 reaches 1.26x (5.25 deg, 42.78 m/s, slope -0.1)
+     * and accuracy / 200 0.86x (the exact 5 mm quarter circle: 1.3x and
+     * 0.66x).  Not monotone: accuracy / 400 gives 2.5x on the quarter circle
+     * at 16.5 deg.  Measured in tests/test_profile_speed.c.  Level floors
+     * without friction do not integrate at all (the level-floor reduction). */
+    0.1,
 };
 
 double ta_section_curve_find_top(const ta_section_curve *c)
