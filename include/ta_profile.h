@@ -108,6 +108,8 @@ typedef struct {
     double floor_dir[2];   /* unit (dy, dz) of the floor towards the wall: the local floor heights and
                               launch speeds are measured on (the fitted floor line); (0, 0): the curve at O */
     double entry_band_m;   /* the toe may lie anywhere in t_origin +- this (the entry_point parameter's range) */
+    double detail_m;       /* the finest detail along t the curve can have between the toe's band and the
+                              top (a spline's smallest knot interval there); 0: none finer than the radius */
 } ta_section_curve;
 
 /* First t in (t_origin, t_end] where y'(t) falls to 0, found on a grid of

@@ -79,6 +79,9 @@ struct ta_surface {
                                   a shape without one puts it beyond v_end */
     double length_scale_m;     /* size of the curved part of the section (r for the quarter circle):
                                   sets the integrator's first step */
+    double detail_m;           /* the finest detail of the cross-section along its arc (a measured
+                                  profile's knot spacing, m); 0: nothing finer than length_scale_m.
+                                  The level-floor reduction's scan resolves it */
     int has_v_end;             /* the surface ends (a measured profile's last point) */
     int revolution;            /* a surface of revolution about the turn axis (a level floor: no pitch), so
                                   that the angular momentum about the axis is conserved without friction

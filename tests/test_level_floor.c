@@ -21,6 +21,7 @@
  * the integrator gives - returns the reduction's result.
  */
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -148,6 +149,91 @@ static void test_against_integrator(void **state)
     }
 }
 
+/* Random profiles, the hostile part: superellipse fillets (exponent 1.5-3.5)
+ * of radius 0.03-0.3 m with ripples (up to 3 mm, wavelength 1-6 cm) and
+ * noise (up to 1 mm), points 2-20 mm apart, turn radii 15-80 m, speeds 5-50
+ * m/s, angles 0.001-35.5 deg; profiles the tool refuses are skipped.  A
+ * ripple turns N up and down at the knot scale and the first dip to 0 ends
+ * the contact: the scan must not miss it (with 4 grid points per median knot
+ * interval it did, on 1 contact in 4,000).  Oracle: an rtol 1e-11
+ * integration; events equal, h_z within 0.1 of the accuracy target
+ * (measured worst 0.037 over 50,000 such contacts). */
+static uint64_t lcg = 20100212; /* fixed seed: the date of the accident */
+static double uniform(void)
+{
+    lcg = lcg * 6364136223846793005ULL + 1442695040888963407ULL;
+    return (double)(lcg >> 11) / 9007199254740992.0;
+}
+static double gaussian(void) { return sqrt(-2.0 * log(uniform() + 1e-300)) * cos(2.0 * M_PI * uniform()); }
+
+static void test_random_profiles(void **state)
+{
+    (void)state;
+    enum { PROFILES = 60, CONTACTS = 6, MAXP = 4000 };
+    static double y[MAXP], z[MAXP];
+    char msg[256];
+    ta_sim_settings st;
+    ta_sim_settings_defaults(&st);
+    st.level_floor_reduction = 0;
+    st.accuracy_rel = 0.0;
+    st.rel_tol = st.abs_tol = 1e-11;
+    ta_sim *oracle = ta_sim_create(&st, msg, sizeof msg);
+    assert_non_null(oracle);
+    int used = 0, contacts = 0;
+    double worst = 0.0;
+    for (int k = 0; k < PROFILES; k++) {
+        double r = 0.03 + 0.27 * uniform(), sp = 0.002 + 0.018 * uniform();
+        double noise = uniform() < 0.3 ? 0.0 : 0.001 * uniform();
+        double amp = uniform() < 0.5 ? 0.0 : 0.003 * uniform(), wl = 0.01 + 0.05 * uniform();
+        double ex = 1.5 + 2.0 * uniform(), wall = 0.2 + 0.8 * uniform();
+        int n = 0;
+        for (double yy = -r - 0.3; yy < -r && n < MAXP - 10; yy += sp, n++) {
+            y[n] = yy;
+            z[n] = noise * gaussian();
+        }
+        int na = (int)(M_PI / 2.0 * r / sp) + 2;
+        for (int i = 0; i <= na && n < MAXP - 10; i++, n++) {
+            double th = M_PI / 2.0 * i / na, rr = r + amp * sin(2.0 * M_PI * th * r / wl);
+            y[n] = -r + rr * pow(sin(th), 2.0 / ex) + noise * gaussian();
+            z[n] = r - rr * pow(cos(th), 2.0 / ex) + noise * gaussian();
+        }
+        for (double zz = r + sp; zz < r + wall && n < MAXP - 10; zz += sp, n++) {
+            y[n] = noise * gaussian();
+            z[n] = zz;
+        }
+        double R0 = 15.0 + 65.0 * uniform();
+        ta_profile *p = NULL;
+        ta_surface s;
+        if (ta_profile_create(y, z, (size_t)n, &p, msg, sizeof msg) != TA_OK ||
+            ta_profile_surface(p, R0, 0.0, &s, msg, sizeof msg) != 0) {
+            ta_profile_free(p);
+            continue; /* refused (too noisy for its spacing, too sparse): the tool's answer, not the subject */
+        }
+        used++;
+        for (int j = 0; j < CONTACTS; j++) {
+            double speed = 5.0 + 45.0 * uniform();
+            double angle = uniform() < 0.2 ? 1e-3 + 0.5 * uniform() : 0.5 + 35.0 * uniform();
+            ta_sim_input in = input(&s, speed, angle);
+            ta_sim_result r1, r2;
+            assert_int_equal(ta_sim_run(fast, &in, &r1, 0.0, NULL, NULL), TA_OK);
+            assert_int_equal(ta_sim_run(oracle, &in, &r2, 0.0, NULL, NULL), TA_OK);
+            if (r1.event != r2.event)
+                print_error("profile %d (r %.3f, exponent %.2f, ripple %.4f m, noise %.4f m, spacing %.4f m), "
+                            "%.2f m/s, %.4f deg: event %s, the integrator's %s\n", k, r, ex, amp, noise, sp, speed,
+                            angle, ta_event_name(r1.event), ta_event_name(r2.event));
+            assert_int_equal(r1.event, r2.event);
+            worst = fmax(worst, of_target(r1.zenith_height_m, r2.zenith_height_m));
+            contacts++;
+        }
+        ta_profile_free(p);
+    }
+    print_message("random profiles: %d of %d used, %d contacts: worst h_z error %.3g of the target\n", used, PROFILES,
+                  contacts, worst);
+    assert_true(used >= PROFILES / 2);
+    expect_near("h_z / accuracy target", "rtol 1e-11 integration, 0.1 of the target", worst, 0.0, 0.1);
+    ta_sim_free(oracle);
+}
+
 static void test_closed_form(void **state)
 {
     (void)state;
@@ -262,6 +348,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_against_integrator),
+        cmocka_unit_test(test_random_profiles),
         cmocka_unit_test(test_closed_form),
         cmocka_unit_test(test_paper_case),
         cmocka_unit_test(test_routing),

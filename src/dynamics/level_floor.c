@@ -33,7 +33,9 @@
  * two are each other's oracle (tests/test_level_floor.c).
  *
  * Roots: a scan on a grid of SCAN_PER_SCALE points per length scale of the
- * section (the fillet radius; at least SCAN_MIN in all), each sign change
+ * section (the fillet radius) and SCAN_PER_DETAIL per finest detail (a
+ * measured profile's knot interval: a noisy survey's N wiggles at that
+ * scale; at least SCAN_MIN points in all), each sign change
  * refined by Brent's method to the last bits, and a dip test on each triple
  * of grid values (the parabola through them has its minimum between them,
  * below half the middle value: golden-section search for the minimum), so
@@ -49,10 +51,16 @@
 
 enum {
     SCAN_PER_SCALE = 64, /* grid points per length scale (r): 2 mm on a 0.125 m fillet */
+    SCAN_PER_DETAIL = 8, /* ... and per detail (a profile's median knot interval).  Measured against
+                            rtol 1e-11 integrations on 50,000 contacts with 5,000 random profiles
+                            (ripples, noise, superellipses; the generator of tests/test_level_floor.c):
+                            4 and 6 missed a dip of N to 0 (a wrong event, h_z 20-180x the target
+                            off at micrometre heights), 8 and 12 none */
     SCAN_MIN = 48,
     SCAN_MAX = 8192,
     QUAD_NODES = 8,      /* Gauss-Legendre nodes per panel */
-    QUAD_MIN_PANELS = 8,
+    QUAD_PANELS = 8,     /* panels in w: 64 nodes (measured: contact times within 2.4e-7 of an rtol 1e-12 run on
+                            the 5 mm quarter circle, 1e-8 on the Whistler survey and the torus) */
 };
 
 /* Gauss-Legendre, 8 nodes on [-1, 1]: the positive half (node, weight). */
@@ -235,6 +243,28 @@ static double first_in(reduction *c, int fn, double x0, double f0, double x1, do
     return -1.0;
 }
 
+/* The earlier of the roots r[FN_N], r[FN_F] found from x0 (-1: none), and
+ * which function it is; -1 if neither.  A root found by a dip test may lie
+ * beyond a sign change of the other function that its own cell did not show
+ * (N dipping in the next cell after the turning point, where the runner never
+ * gets): the other function is checked at the root, and if it is <= 0
+ * there, its own first root on [x0, root] comes first. */
+static double earliest(reduction *c, double x0, double n0, double f0, const double r[2], int *which)
+{
+    int fn = r[FN_N] < 0.0 ? FN_F : r[FN_F] < 0.0 ? FN_N : r[FN_F] <= r[FN_N] ? FN_F : FN_N;
+    double x = r[fn];
+    if (x < 0.0)
+        return -1.0;
+    int other = 1 - fn;
+    double g0 = other == FN_N ? n0 : f0, gx = value(c, other, x);
+    if (!(gx > 0.0) && g0 > 0.0) {
+        x = root(c, other, x0, g0, x, gx);
+        fn = other;
+    }
+    *which = fn;
+    return x;
+}
+
 ta_status ta_level_floor_contact(const ta_sim_input *in, double max_time_s, ta_level_floor_release *out,
                                  char *msg, size_t msg_len)
 {
@@ -264,8 +294,10 @@ ta_status ta_level_floor_contact(const ta_sim_input *in, double max_time_s, ta_l
     }
 
     /* 1. the first root of N or F on (0, v_stop] */
-    double arc = rv0 * v_stop;
-    double want = ceil(SCAN_PER_SCALE * arc / s->length_scale_m);
+    double arc = rv0 * v_stop, spacing = s->length_scale_m / SCAN_PER_SCALE;
+    if (s->detail_m > 0.0)
+        spacing = fmin(spacing, s->detail_m / SCAN_PER_DETAIL);
+    double want = ceil(arc / spacing);
     int n = want < SCAN_MIN ? SCAN_MIN : want > SCAN_MAX ? SCAN_MAX : (int)want;
     double dv = v_stop / n;
     ta_event ev = s->v_top_rad <= v_stop ? TA_EVENT_TOP_OF_FILLET : TA_EVENT_END_OF_SURFACE;
@@ -273,30 +305,53 @@ ta_status ta_level_floor_contact(const ta_sim_input *in, double max_time_s, ta_l
     point prev = p0, cur, next;
     double x_prev = 0.0, x_cur = dv;
     at(&c, x_cur, &cur);
-    for (int i = 1; i <= n; i++) {
+    /* A dip inside the first cell that rises again before its end is no
+     * local minimum of the grid: a smoothed toe can turn N negative within
+     * micrometres of O.  Two probes, at dv/256 and dv/16, give the first cell
+     * the same tests as the rest (a sign change, a dip of a triple). */
+    /* the first cell, probed at dv/256 and dv/16 */
+    double xs[4] = {0.0, dv / 256.0, dv / 16.0, dv}, fs[2][4];
+    point probe;
+    for (int j = 0; j < 4; j++) {
+        if (j == 1 || j == 2)
+            at(&c, xs[j], &probe);
+        const point *q = j == 0 ? &p0 : j == 3 ? &cur : &probe;
+        fs[FN_N][j] = q->N;
+        fs[FN_F][j] = q->F;
+    }
+    double found = -1.0;
+    int first_fn = FN_N;
+    for (int j = 1; j <= 3 && found < 0.0; j++) {
+        double r[2];
+        for (int fn = FN_N; fn <= FN_F; fn++)
+            r[fn] = first_in(&c, fn, xs[j - 1], fs[fn][j - 1], xs[j], fs[fn][j], j < 3, j < 3 ? xs[j + 1] : 0.0,
+                             j < 3 ? fs[fn][j + 1] : 0.0);
+        found = earliest(&c, xs[j - 1], fs[FN_N][j - 1], fs[FN_F][j - 1], r, &first_fn);
+    }
+    for (int i = 1; i <= n && found < 0.0; i++) {
         int have_next = i < n;
         double x_next = i + 1 == n ? v_stop : (i + 1) * dv;
         if (have_next)
             at(&c, x_next, &next);
-        double rN = first_in(&c, FN_N, x_prev, prev.N, x_cur, cur.N, have_next, x_next, have_next ? next.N : 0.0);
-        double rF = first_in(&c, FN_F, x_prev, prev.F, x_cur, cur.F, have_next, x_next, have_next ? next.F : 0.0);
-        if (rN >= 0.0 || rF >= 0.0) {
-            /* both in one cell: the first wins (a turning point where N is
-             * still > 0 returns the runner to the floor) */
-            ev = rF >= 0.0 && (rN < 0.0 || rF <= rN) ? TA_EVENT_RETURNED_TO_FLOOR : TA_EVENT_CONTACT_LOST;
-            v_rel = ev == TA_EVENT_RETURNED_TO_FLOOR ? rF : rN;
-            break;
-        }
+        double r[2];
+        r[FN_N] = first_in(&c, FN_N, x_prev, prev.N, x_cur, cur.N, have_next, x_next, have_next ? next.N : 0.0);
+        r[FN_F] = first_in(&c, FN_F, x_prev, prev.F, x_cur, cur.F, have_next, x_next, have_next ? next.F : 0.0);
+        found = earliest(&c, x_prev, prev.N, prev.F, r, &first_fn);
         prev = cur;
         x_prev = x_cur;
         cur = next;
         x_cur = x_next;
     }
+    if (found >= 0.0) {
+        /* a turning point where N is still > 0 returns the runner to the floor */
+        ev = first_fn == FN_F ? TA_EVENT_RETURNED_TO_FLOOR : TA_EVENT_CONTACT_LOST;
+        v_rel = found;
+    }
 
     /* 2. time, longitude and path length up to v_rel: v = v_rel (1 - w^2)
      * takes the inverse square root of F at a turning point into a smooth
      * integrand in w; composite Gauss-Legendre in w */
-    int panels = n / 16 > QUAD_MIN_PANELS ? n / 16 : QUAD_MIN_PANELS;
+    int panels = QUAD_PANELS;
     double T = 0.0, U = 0.0, P = 0.0;
     for (int k = 0; k < panels; k++) {
         double wa = (double)k / panels, wb = (double)(k + 1) / panels, wm = 0.5 * (wa + wb), wh = 0.5 * (wb - wa);

@@ -1162,6 +1162,16 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
     p->curve.floor_dir[0] = cos(floor_rad);
     p->curve.floor_dir[1] = sin(floor_rad);
     p->curve.t_top = ta_section_curve_find_top(&p->curve);
+    /* the knot interval a contact crosses, from the toe's band to the top (or
+     * the end): their median (the scale of a noisy survey's wiggles; one
+     * short interval between two points that nearly repeat is not) */
+    double t_lo = t_O - p->entry_band_m, t_hi = fmin(p->curve.t_top, p->curve.t_end);
+    size_t m = 0;
+    for (size_t i = 0; i + 1 < n; i++)
+        if (p->t[i + 1] > t_lo && p->t[i] < t_hi)
+            work[m++] = p->t[i + 1] - p->t[i];
+    qsort(work, m, sizeof *work, cmp_double);
+    p->curve.detail_m = m ? work[m / 2] : 0.0;
     st = check_shape(p, floor_rad, msg, msg_len);
     if (st != TA_OK) {
         ta_profile_free(p);

@@ -77,6 +77,7 @@ static void quarter_circle_fill(ta_surface *s, const char *name, double turn_rad
     s->slope_rad = slope_rad;
     s->v_top_rad = M_PI / 2.0;
     s->length_scale_m = fillet_radius_m;
+    s->detail_m = 0.0;
     s->has_v_end = 0;
     s->v_end = 0.0;
     s->revolution = slope_rad == 0.0;

@@ -147,6 +147,7 @@ static int swept_build(const void *data, const double *p, ta_surface *s, char *m
     s->fillet_radius_m = r;
     s->slope_rad = beta;
     s->length_scale_m = r;
+    s->detail_m = k * c->detail_m;
     s->has_v_end = 1;
     s->revolution = beta == 0.0;
     s->v_end = c->t_end - t_O;
