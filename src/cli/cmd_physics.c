@@ -184,7 +184,7 @@ static int simulate_command(int argc, char **argv)
         return 2;
     if (help) {
         opts_help("simulate", "--turn-radius R (--fillet-radius r | --profile FILE.csv) --speed S --angle DEG [options]",
-                     "Simulate one runner contact with the fillet (CVODE) and its ballistic flight.\n"
+                     "Simulate one runner contact with the fillet and its ballistic flight: CVODE, or on a level floor without\nfriction the exact level-floor reduction (doc/physics.md 4, 8).\n"
                      "csv prints the time history of the contact (the data behind the paper's Figs. 4, 5).",
                      o, n);
         return 0;

@@ -28,6 +28,7 @@ void ta_write_sim_json(FILE *out, const ta_sim_result *r, const char *indent)
     ta_json_key_number(out, in, "contact_path_length_m", r->contact_path_length_m, ",\n");
     ta_json_key_number(out, in, "release_speed_mps", r->release_speed_mps, ",\n");
     ta_json_key_number(out, in, "energy_drift_rel", r->energy_drift_rel, ",\n");
+    fprintf(out, "%s  \"method\": \"%s\",\n", indent, r->reduced ? "level_floor_reduction" : "cvode");
     fprintf(out, "%s  \"cvode_steps\": %ld\n", indent, r->steps);
 }
 
@@ -66,6 +67,10 @@ void ta_write_sim_text(FILE *out, const ta_sim_input *in, const ta_sim_result *r
     text_num(out, "normal force at release", r->normal_force_release_N / 1000.0, "kN");
     text_num(out, "path length on the fillet", r->contact_path_length_m, "m");
     fprintf(out, "  %-32s %12.2e (relative)\n", "energy drift", r->energy_drift_rel);
+    if (r->reduced)
+        fprintf(out, "  %-32s %s\n", "solved by", "the level-floor reduction (exact: doc/physics.md 4, 8)");
+    else
+        fprintf(out, "  %-32s CVODE, %ld steps\n", "solved by", r->steps);
 }
 
 void ta_write_samples_csv(FILE *out, const ta_sim_sample *s, size_t n)
