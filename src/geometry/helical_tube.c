@@ -17,7 +17,7 @@
 
 void ta_helical_tube_eval(const ta_surface *s, double u, double v, ta_surface_frame *f)
 {
-    const double p = s->turn_radius_m * tan(s->slope_rad);
+    const double p = s->derived[0]; /* R tan(beta), from its fill (shape.c): tan was 4% of a sloped audit */
     ta_tube_frame(s->turn_radius_m, s->fillet_radius_m, u, v, f);
     f->r[2] -= p * u;
     f->r_u[2] = -p;

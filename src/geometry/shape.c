@@ -90,6 +90,7 @@ static void quarter_circle_fill(ta_surface *s, const char *name, double turn_rad
     s->params[TA_PARAM_FILLET_RADIUS] = fillet_radius_m;
     s->params[TA_PARAM_SLOPE] = slope_rad;
     s->params[3] = 0.0;
+    s->derived[0] = turn_radius_m * tan(slope_rad); /* the helix's pitch p, once (ta_helical_tube_eval) */
 }
 
 void ta_surface_torus(ta_surface *s, double turn_radius_m, double fillet_radius_m)
