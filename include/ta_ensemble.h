@@ -122,8 +122,8 @@ ta_status ta_ensemble_run(ta_ensemble *e, int n, int ns, const int *item, ta_sta
 /* From the model's init only: run the trajectory in slot at factor times
  * rel_tol (0 < factor < 1; anything else leaves rel_tol).  A surface whose
  * error estimate is less reliable than the quarter circle's (a measured
- * profile: ta_shape.rel_tol_scale) needs a tighter tolerance to meet the
- * same accuracy target. */
+ * profile: ta_shape.tol_scale, which the model applies to its absolute
+ * tolerances too) needs tighter tolerances to meet the same accuracy target. */
 void ta_ensemble_scale_rel_tol(ta_ensemble *e, int slot, double factor);
 /* Fail the trajectory in slot (from a callback): it stops, and its message
  * is kept if it is the first failure by item since the last clear. */

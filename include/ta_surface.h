@@ -64,10 +64,12 @@ struct ta_shape {
     /* Largest step by which parameter i may move either way from p and stay
      * in the domain (sensitivities); HUGE_VAL for no bound. */
     double (*max_step)(const void *data, const double *p, int i);
-    /* The engine runs this shape at rel_tol_scale times its relative
-     * tolerance (0: 1): the factor that keeps h_z within TA_SIM_ACCURACY_REL
-     * of an rtol 1e-12 run on the shape (measured: tests/test_profile_speed.c). */
-    double rel_tol_scale;
+    /* The engine integrates this shape at tol_scale times its relative and
+     * absolute tolerances (0: 1): the factor that keeps h_z within
+     * TA_SIM_ACCURACY_REL of an rtol 1e-12 run on the shape (measured:
+     * tests/test_profile_speed.c).  Both: a profile's latitude is arc length
+     * in metres, and below |y| = atol / rtol the absolute tolerance decides. */
+    double tol_scale;
 };
 
 struct ta_surface {

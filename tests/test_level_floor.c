@@ -21,13 +21,13 @@
  * the integrator gives - returns the reduction's result.
  */
 #include <math.h>
-#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "ta_profile.h"
 #include "ta_sim.h"
+#include "random_profile.h"
 #include "test_util.h"
 
 static ta_sim *fast, *ref;
@@ -158,14 +158,6 @@ static void test_against_integrator(void **state)
  * interval it did, on 1 contact in 4,000).  Oracle: an rtol 1e-11
  * integration; events equal, h_z within 0.1 of the accuracy target
  * (measured worst 0.037 over 50,000 such contacts). */
-static uint64_t lcg = 20100212; /* fixed seed: the date of the accident */
-static double uniform(void)
-{
-    lcg = lcg * 6364136223846793005ULL + 1442695040888963407ULL;
-    return (double)(lcg >> 11) / 9007199254740992.0;
-}
-static double gaussian(void) { return sqrt(-2.0 * log(uniform() + 1e-300)) * cos(2.0 * M_PI * uniform()); }
-
 static void test_random_profiles(void **state)
 {
     (void)state;
@@ -182,26 +174,9 @@ static void test_random_profiles(void **state)
     int used = 0, contacts = 0;
     double worst = 0.0;
     for (int k = 0; k < PROFILES; k++) {
-        double r = 0.03 + 0.27 * uniform(), sp = 0.002 + 0.018 * uniform();
-        double noise = uniform() < 0.3 ? 0.0 : 0.001 * uniform();
-        double amp = uniform() < 0.5 ? 0.0 : 0.003 * uniform(), wl = 0.01 + 0.05 * uniform();
-        double ex = 1.5 + 2.0 * uniform(), wall = 0.2 + 0.8 * uniform();
-        int n = 0;
-        for (double yy = -r - 0.3; yy < -r && n < MAXP - 10; yy += sp, n++) {
-            y[n] = yy;
-            z[n] = noise * gaussian();
-        }
-        int na = (int)(M_PI / 2.0 * r / sp) + 2;
-        for (int i = 0; i <= na && n < MAXP - 10; i++, n++) {
-            double th = M_PI / 2.0 * i / na, rr = r + amp * sin(2.0 * M_PI * th * r / wl);
-            y[n] = -r + rr * pow(sin(th), 2.0 / ex) + noise * gaussian();
-            z[n] = r - rr * pow(cos(th), 2.0 / ex) + noise * gaussian();
-        }
-        for (double zz = r + sp; zz < r + wall && n < MAXP - 10; zz += sp, n++) {
-            y[n] = noise * gaussian();
-            z[n] = zz;
-        }
-        double R0 = 15.0 + 65.0 * uniform();
+        random_profile rp;
+        int n = random_profile_make(&rp, y, z, MAXP);
+        double R0 = 15.0 + 65.0 * random_uniform();
         ta_profile *p = NULL;
         ta_surface s;
         if (ta_profile_create(y, z, (size_t)n, &p, msg, sizeof msg) != TA_OK ||
@@ -211,15 +186,16 @@ static void test_random_profiles(void **state)
         }
         used++;
         for (int j = 0; j < CONTACTS; j++) {
-            double speed = 5.0 + 45.0 * uniform();
-            double angle = uniform() < 0.2 ? 1e-3 + 0.5 * uniform() : 0.5 + 35.0 * uniform();
+            double speed = 5.0 + 45.0 * random_uniform();
+            double angle = random_uniform() < 0.2 ? 1e-3 + 0.5 * random_uniform() : 0.5 + 35.0 * random_uniform();
             ta_sim_input in = input(&s, speed, angle);
             ta_sim_result r1, r2;
             assert_int_equal(ta_sim_run(fast, &in, &r1, 0.0, NULL, NULL), TA_OK);
             assert_int_equal(ta_sim_run(oracle, &in, &r2, 0.0, NULL, NULL), TA_OK);
             if (r1.event != r2.event)
                 print_error("profile %d (r %.3f, exponent %.2f, ripple %.4f m, noise %.4f m, spacing %.4f m), "
-                            "%.2f m/s, %.4f deg: event %s, the integrator's %s\n", k, r, ex, amp, noise, sp, speed,
+                            "%.2f m/s, %.4f deg: event %s, the integrator's %s\n", k, rp.r, rp.exponent, rp.ripple,
+                            rp.noise, rp.spacing, speed,
                             angle, ta_event_name(r1.event), ta_event_name(r2.event));
             assert_int_equal(r1.event, r2.event);
             worst = fmax(worst, of_target(r1.zenith_height_m, r2.zenith_height_m));

@@ -33,7 +33,7 @@
 static ta_sim *sim, *tight;
 /* The defaults' tolerances set by hand (accuracy_rel 0), so that every shape
  * runs at them: the engine otherwise runs a swept profile at a tighter rtol
- * (ta_shape.rel_tol_scale), and the exact circle swept would no longer be the
+ * (ta_shape.tol_scale), and the exact circle swept would no longer be the
  * torus run for run. */
 static ta_sim *same;
 

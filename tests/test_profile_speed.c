@@ -13,11 +13,12 @@
  *   cost: CVODE steps summed over the 10 angles.  Issue 19's target is 1.5x
  *     the torus's; measured 5.35x with the cubic spline at the default
  *     tolerance (and 7x the accuracy target), 3.96x with the quintic curve at
- *     accuracy / 100 (inside the target at 3-12 deg, 1.26x it over the whole
- *     range: test_accuracy_range), 4.28x at accuracy / 200.  Asserted: no
- *     worse than 4.5x, so that a regression shows.  Level floors without
- *     friction no longer integrate (the level-floor reduction: 1.3x the
- *     torus's cost, make bench); sloped ones pay this.
+ *     rtol = accuracy / 100 (inside the target at 3-12 deg, 1.26x it over the
+ *     whole range: test_accuracy_range), 5.77x at rtol = atol = accuracy /
+ *     2000 (0.10x over the whole range, and random sloped profiles inside
+ *     the target: test_random_sloped).  Asserted: no worse than 6x, so that
+ *     a regression shows.  Level floors without friction no longer integrate
+ *     (the level-floor reduction, make bench); sloped ones pay this.
  *   smoothness: the curve the engine runs on is C4 (src/geometry/profile.c):
  *     by Taylor, the second difference of y'' and z'' at spacing d is
  *     O(d^2) for a C4 curve but O(d) across a jump of the third derivative
@@ -30,6 +31,7 @@
 
 #include "ta_profile.h"
 #include "ta_sim.h"
+#include "random_profile.h"
 #include "test_util.h"
 
 #define SPEED 39.81
@@ -148,6 +150,64 @@ static void test_accuracy_range(void **state)
     assert_true(worst <= 1.0);
 }
 
+/* Random sloped profiles (tests/random_profile.h: superellipses, ripples,
+ * noise), where the integrator is the only path: 40 profiles, slopes drawn
+ * in [-0.12, 0.12] rad, 6 contacts each (5-50 m/s, 0.001-35.5 deg), against
+ * rtol = atol = 1e-11 runs.  Events equal and h_z within the accuracy target.
+ * Measured over 5,000 such contacts at rtol = atol = accuracy / 2000: 1 at
+ * 1.36x the target; at rtol = accuracy / 200 (atol the quarter circle's) 112,
+ * up to 17x. */
+static void test_random_sloped(void **state)
+{
+    (void)state;
+    enum { PROFILES = 40, CONTACTS = 6, MAXP = 4000 };
+    static double y[MAXP], z[MAXP];
+    char msg[256];
+    ta_sim_settings st;
+    ta_sim_settings_defaults(&st);
+    st.level_floor_reduction = 0;
+    st.accuracy_rel = 0.0;
+    st.rel_tol = st.abs_tol = 1e-11;
+    ta_sim *oracle = ta_sim_create(&st, msg, sizeof msg);
+    assert_non_null(oracle);
+    random_state = 19; /* not test_level_floor's profiles */
+    double worst = 0.0;
+    int used = 0, contacts = 0;
+    for (int k = 0; k < PROFILES; k++) {
+        random_profile rp;
+        int n = random_profile_make(&rp, y, z, MAXP);
+        double R0 = 15.0 + 65.0 * random_uniform(), slope = -0.12 + 0.24 * random_uniform();
+        ta_profile *p = NULL;
+        ta_surface s;
+        if (ta_profile_create(y, z, (size_t)n, &p, msg, sizeof msg) != TA_OK ||
+            ta_profile_surface(p, R0, slope, &s, msg, sizeof msg) != 0) {
+            ta_profile_free(p);
+            continue; /* refused: the tool's answer, not the subject */
+        }
+        used++;
+        for (int j = 0; j < CONTACTS; j++) {
+            ta_sim_input in;
+            ta_sim_input_defaults(&in);
+            in.surface = s;
+            in.speed_mps = 5.0 + 45.0 * random_uniform();
+            in.entry_angle_rad = (random_uniform() < 0.2 ? 1e-3 + 0.5 * random_uniform() : 0.5 + 35.0 * random_uniform()) * DEG;
+            ta_sim_result r, rr;
+            assert_int_equal(ta_sim_run(sim, &in, &r, 0.0, NULL, NULL), TA_OK);
+            assert_int_equal(ta_sim_run(oracle, &in, &rr, 0.0, NULL, NULL), TA_OK);
+            assert_int_equal(r.event, rr.event);
+            double h = rr.zenith_height_m;
+            worst = fmax(worst, fabs(r.zenith_height_m - h) / (h < 0.1 ? TA_SIM_ACCURACY_ABS_M : TA_SIM_ACCURACY_REL * h));
+            contacts++;
+        }
+        ta_profile_free(p);
+    }
+    printf("random sloped profiles: %d of %d used, %d contacts: worst h_z error %.2f of the target\n", used, PROFILES,
+           contacts, worst);
+    assert_true(used >= PROFILES / 2);
+    assert_true(worst <= 1.0);
+    ta_sim_free(oracle);
+}
+
 static void test_steps(void **state)
 {
     (void)state;
@@ -158,7 +218,7 @@ static void test_steps(void **state)
     }
     printf("CVODE steps over 3-12 deg: profile %ld, torus %ld (%.2fx)\n", steps_profile, steps_torus,
            (double)steps_profile / (double)steps_torus);
-    assert_true((double)steps_profile <= 4.5 * (double)steps_torus);
+    assert_true((double)steps_profile <= 6.0 * (double)steps_torus);
 }
 
 /* Largest |f''(t + d) - 2 f''(t) + f''(t - d)| over the fillet, for y and z. */
@@ -194,6 +254,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_accuracy),
         cmocka_unit_test(test_accuracy_range),
+        cmocka_unit_test(test_random_sloped),
         cmocka_unit_test(test_steps),
         cmocka_unit_test(test_c4),
     };

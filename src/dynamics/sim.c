@@ -315,8 +315,12 @@ static double model_init(void *ctx, int slot, int item, int ns, double *yi, doub
     double rise = s->length_scale_m * yi[IVP] * yi[IVP] / (2.0 * g);
     for (int j = 0; j < ns; j++)
         atol[j] = sim->settings.abs_tol * (j == IV || j == IVP ? fmin(1.0, rise) : 1.0);
-    if (s->shape && sim->settings.accuracy_rel > 0.0) /* tolerances set by hand are taken as they are */
-        ta_ensemble_scale_rel_tol(sim->engine, slot, s->shape->rel_tol_scale);
+    const double scale = s->shape ? s->shape->tol_scale : 0.0;
+    if (scale > 0.0 && scale < 1.0 && sim->settings.accuracy_rel > 0.0) { /* tolerances set by hand stay */
+        ta_ensemble_scale_rel_tol(sim->engine, slot, scale);
+        for (int j = 0; j < ns; j++)
+            atol[j] *= scale;
+    }
     /* A first step from the physics (the time to slide 1e-3 of the
      * section's length scale, the fillet radius for a quarter circle), not
      * CVODE's estimate, which depends on the first output time. */

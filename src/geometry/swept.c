@@ -196,15 +196,18 @@ const ta_shape ta_shape_swept = {
     swept_build,
     swept_clamp_box,
     swept_max_step,
-    /* rtol = accuracy / 200: on the Whistler survey (3-12 deg) accuracy / 20
-     * gives 2.5x the accuracy target against rtol 1e-12 and accuracy / 100
-     * 0.79x, but over 0.25-30 deg at 20, 39.81 and 42.78 m/s and slopes 0,
-     * +-0.1 accuracy / 100 reaches 1.26x (5.25 deg, 42.78 m/s, slope -0.1)
-     * and accuracy / 200 0.86x (the exact 5 mm quarter circle: 1.3x and
-     * 0.66x).  Not monotone: accuracy / 400 gives 2.5x on the quarter circle
-     * at 16.5 deg.  Measured in tests/test_profile_speed.c.  Level floors
-     * without friction do not integrate at all (the level-floor reduction). */
-    0.1,
+    /* rtol = atol = accuracy / 2000.  Scaling rtol alone stalls: below
+     * |y| = atol / rtol the absolute tolerance decides, and a profile's
+     * latitude is arc length in metres (0.2 m where the torus's is 1.6 rad).
+     * Measured on 5,000 contacts with 600 random sloped profiles (slopes 0.1
+     * and -0.1; the generator of tests/test_level_floor.c) against rtol 1e-11:
+     * rtol alone at 1/10, 1/100, 1/300 of the quarter circle's: 112, 36, 28
+     * contacts over the target (worst 17x); both at 1/10, 1/30, 1/100: 46, 8,
+     * 1 (worst 1.36x), at 124, 153, 177 steps per contact.  The Whistler
+     * survey over 0.25-30 deg, 3 speeds, slopes 0 and +-0.1:
+     * tests/test_profile_speed.c.  Level floors without friction do not
+     * integrate at all (the level-floor reduction). */
+    0.01,
 };
 
 double ta_section_curve_find_top(const ta_section_curve *c)
