@@ -13,6 +13,9 @@
 #include <math.h>
 #include <stdint.h>
 
+#include "ta_profile.h"
+#include "ta_sim.h"
+
 static uint64_t random_state = 20100212; /* the date of the accident */
 
 static double random_uniform(void)
@@ -57,6 +60,38 @@ static int random_profile_make(random_profile *rp, double *y, double *z, int max
         z[n] = zz;
     }
     return n;
+}
+
+/* The oracle: the integrator at rtol = atol = tol on every contact. */
+static ta_sim *random_oracle(double tol)
+{
+    ta_sim_settings st;
+    ta_sim_settings_defaults(&st);
+    st.level_floor_reduction = 0;
+    st.accuracy_rel = 0.0;
+    st.rel_tol = st.abs_tol = tol;
+    char msg[256];
+    return ta_sim_create(&st, msg, sizeof msg);
+}
+
+/* Draw a profile, a turn radius (15-80 m) and, when slope_max > 0, a slope
+ * in [-slope_max, slope_max]; build its section into *p and *s.  Returns 0
+ * when the tool refuses the profile (too noisy for its spacing, too sparse:
+ * the tool's answer, not the subject of the test; *p is then NULL). */
+static int random_section(random_profile *rp, double *y, double *z, int max, double slope_max, ta_profile **p,
+                          ta_surface *s)
+{
+    char msg[256];
+    int n = random_profile_make(rp, y, z, max);
+    double R0 = 15.0 + 65.0 * random_uniform();
+    double slope = slope_max > 0.0 ? slope_max * (2.0 * random_uniform() - 1.0) : 0.0;
+    *p = NULL;
+    if (ta_profile_create(y, z, (size_t)n, p, msg, sizeof msg) == TA_OK &&
+        ta_profile_surface(*p, R0, slope, s, msg, sizeof msg) == 0)
+        return 1;
+    ta_profile_free(*p);
+    *p = NULL;
+    return 0;
 }
 
 #endif

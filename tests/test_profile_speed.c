@@ -162,28 +162,17 @@ static void test_random_sloped(void **state)
     (void)state;
     enum { PROFILES = 40, CONTACTS = 6, MAXP = 4000 };
     static double y[MAXP], z[MAXP];
-    char msg[256];
-    ta_sim_settings st;
-    ta_sim_settings_defaults(&st);
-    st.level_floor_reduction = 0;
-    st.accuracy_rel = 0.0;
-    st.rel_tol = st.abs_tol = 1e-11;
-    ta_sim *oracle = ta_sim_create(&st, msg, sizeof msg);
+    ta_sim *oracle = random_oracle(1e-11);
     assert_non_null(oracle);
     random_state = 19; /* not test_level_floor's profiles */
     double worst = 0.0;
     int used = 0, contacts = 0;
     for (int k = 0; k < PROFILES; k++) {
         random_profile rp;
-        int n = random_profile_make(&rp, y, z, MAXP);
-        double R0 = 15.0 + 65.0 * random_uniform(), slope = -0.12 + 0.24 * random_uniform();
-        ta_profile *p = NULL;
+        ta_profile *p;
         ta_surface s;
-        if (ta_profile_create(y, z, (size_t)n, &p, msg, sizeof msg) != TA_OK ||
-            ta_profile_surface(p, R0, slope, &s, msg, sizeof msg) != 0) {
-            ta_profile_free(p);
-            continue; /* refused: the tool's answer, not the subject */
-        }
+        if (!random_section(&rp, y, z, MAXP, 0.12, &p, &s))
+            continue;
         used++;
         for (int j = 0; j < CONTACTS; j++) {
             ta_sim_input in;
