@@ -305,11 +305,11 @@ ta_status ta_level_floor_contact(const ta_sim_input *in, double max_time_s, ta_l
     point prev = p0, cur, next;
     double x_prev = 0.0, x_cur = dv;
     at(&c, x_cur, &cur);
+    next = cur; /* the last cell has no next point */
     /* A dip inside the first cell that rises again before its end is no
      * local minimum of the grid: a smoothed toe can turn N negative within
      * micrometres of O.  Two probes, at dv/256 and dv/16, give the first cell
      * the same tests as the rest (a sign change, a dip of a triple). */
-    /* the first cell, probed at dv/256 and dv/16 */
     double xs[4] = {0.0, dv / 256.0, dv / 16.0, dv}, fs[2][4];
     point probe;
     for (int j = 0; j < 4; j++) {
