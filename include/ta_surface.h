@@ -98,6 +98,13 @@ struct ta_surface {
     /* The latitude reported for v (the angle of the cross-section's tangent
      * from the floor); NULL: v itself, as on the quarter circle. */
     double (*latitude)(const ta_surface *s, double v);
+    /* A surface of revolution's meridian at latitude v (optional, NULL: none):
+     * m = (rho, rho', rho'', z, z', z''), the plan radius and the height
+     * relative to O and their derivatives in v, so that
+     *   r(u, v) = (rho sin u, rho cos u - turn_radius_m, z).
+     * Exactly what eval gives at u = 0, without the 3D frame: the level-floor
+     * reduction evaluates only there, hundreds of times per contact. */
+    void (*meridian)(const ta_surface *s, double v, double m[6]);
     /* What the surface was built from (ta_surface_build); ta_surface_torus and
      * friends fill in the quarter circle and its vector. */
     const ta_shape *shape;

@@ -199,6 +199,47 @@ static void test_random_profiles(void **state)
     ta_sim_free(oracle);
 }
 
+/* The meridian (ta_surface.meridian, what the reduction evaluates) is the
+ * frame of eval at u = 0: r, its four derivatives and the normal, within
+ * 1e-12 (m, or unit vectors), on every surface above; and the reduction
+ * through eval instead (meridian removed) gives the same contacts. */
+static void test_meridian(void **state)
+{
+    (void)state;
+    for (int k = 0; k < 4; k++) {
+        const ta_surface *s = &surfaces[k];
+        assert_non_null(s->meridian);
+        double v_stop = fmin(s->v_top_rad, s->has_v_end ? s->v_end : INFINITY), worst = 0.0;
+        for (int i = 0; i <= 200; i++) {
+            double v = v_stop * i / 200.0, m[6];
+            ta_surface_frame f;
+            s->eval(s, 0.0, v, &f);
+            s->meridian(s, v, m);
+            double len = sqrt(m[1] * m[1] + m[4] * m[4]);
+            const double want[7][3] = {
+                {0.0, m[0] - s->turn_radius_m, m[3]}, {m[0], 0.0, 0.0}, {0.0, m[1], m[4]}, {0.0, -m[0], 0.0},
+                {m[1], 0.0, 0.0}, {0.0, m[2], m[5]}, {0.0, m[4] / len, -m[1] / len}};
+            const double *got[7] = {f.r, f.r_u, f.r_v, f.r_uu, f.r_uv, f.r_vv, f.n};
+            for (int q = 0; q < 7; q++)
+                for (int j = 0; j < 3; j++)
+                    worst = fmax(worst, fabs(got[q][j] - want[q][j]) / fmax(1.0, fabs(want[q][j])));
+        }
+        print_message("%s: meridian against eval at u = 0, 201 latitudes: worst %.2g\n", names[k], worst);
+        expect_near("meridian - eval", "eval at u = 0, 1e-12", worst, 0.0, 1e-12);
+        ta_surface plain = *s;
+        plain.meridian = NULL;
+        for (int a = 1; a <= 30; a++) {
+            ta_sim_input in = input(s, 39.81, a), in_plain = input(&plain, 39.81, a);
+            ta_sim_result r, rp;
+            assert_int_equal(ta_sim_run(fast, &in, &r, 0.0, NULL, NULL), TA_OK);
+            assert_int_equal(ta_sim_run(fast, &in_plain, &rp, 0.0, NULL, NULL), TA_OK);
+            assert_int_equal(r.event, rp.event);
+            expect_rel("h_z through eval", "the meridian's, 1e-12", rp.zenith_height_m, r.zenith_height_m, 1e-12);
+            expect_rel("contact time through eval", "the meridian's, 1e-12", rp.contact_time_s, r.contact_time_s, 1e-12);
+        }
+    }
+}
+
 static void test_closed_form(void **state)
 {
     (void)state;
@@ -314,6 +355,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_against_integrator),
         cmocka_unit_test(test_random_profiles),
+        cmocka_unit_test(test_meridian),
         cmocka_unit_test(test_closed_form),
         cmocka_unit_test(test_paper_case),
         cmocka_unit_test(test_routing),

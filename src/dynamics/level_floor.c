@@ -84,22 +84,44 @@ typedef struct {
 
 static double dot3(const double a[3], const double b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
-static void at(reduction *c, double v, point *p)
+/* N/m from the frame at u = 0, with u' and v' of the way up. */
+static void motion(reduction *c, point *p, double z, const double n[3], const double h_uu[3], const double h_uv[3],
+                   const double h_vv[3])
 {
-    ta_surface_frame f;
-    c->in->surface.eval(&c->in->surface, 0.0, v, &f);
-    c->evals++;
-    p->rho = sqrt(dot3(f.r_u, f.r_u));
-    p->G22 = dot3(f.r_v, f.r_v);
-    p->speed_sq = c->s0sq - 2.0 * c->g * (f.r[2] - c->z0);
+    p->speed_sq = c->s0sq - 2.0 * c->g * (z - c->z0);
     p->up = c->L / (p->rho * p->rho);
     p->F = p->speed_sq - c->L * p->up;
     double vp2 = fmax(p->F, 0.0) / p->G22;
     p->vp = sqrt(vp2);
     double h[3];
     for (int i = 0; i < 3; i++)
-        h[i] = f.r_uu[i] * p->up * p->up + 2.0 * f.r_uv[i] * p->up * p->vp + f.r_vv[i] * vp2;
-    p->N = dot3(f.n, h) + c->g * f.n[2];
+        h[i] = h_uu[i] * p->up * p->up + 2.0 * h_uv[i] * p->up * p->vp + h_vv[i] * vp2;
+    p->N = dot3(n, h) + c->g * n[2];
+}
+
+static void at(reduction *c, double v, point *p)
+{
+    const ta_surface *s = &c->in->surface;
+    c->evals++;
+    if (s->meridian) {
+        /* at u = 0: r_u = (rho, 0, 0), r_v = (0, rho', z'), r_uu = (0, -rho, 0),
+         * r_uv = (rho', 0, 0), r_vv = (0, rho'', z''), n = -(r_u x r_v) / |.|
+         * = (0, z', -rho') / |r_v| */
+        double m[6];
+        s->meridian(s, v, m);
+        p->rho = m[0];
+        p->G22 = m[1] * m[1] + m[4] * m[4];
+        const double len = sqrt(p->G22);
+        const double n[3] = {0.0, m[4] / len, -m[1] / len};
+        const double h_uu[3] = {0.0, -m[0], 0.0}, h_uv[3] = {m[1], 0.0, 0.0}, h_vv[3] = {0.0, m[2], m[5]};
+        motion(c, p, m[3], n, h_uu, h_uv, h_vv);
+        return;
+    }
+    ta_surface_frame f;
+    s->eval(s, 0.0, v, &f);
+    p->rho = sqrt(dot3(f.r_u, f.r_u));
+    p->G22 = dot3(f.r_v, f.r_v);
+    motion(c, p, f.r[2], f.n, f.r_uu, f.r_uv, f.r_vv);
 }
 
 enum { FN_N, FN_F };

@@ -81,6 +81,7 @@ static void quarter_circle_fill(ta_surface *s, const char *name, double turn_rad
     s->has_v_end = 0;
     s->v_end = 0.0;
     s->revolution = slope_rad == 0.0;
+    s->meridian = s->revolution ? ta_torus_meridian : NULL;
     s->eval = eval;
     s->floor_eval = NULL;
     s->latitude = NULL;

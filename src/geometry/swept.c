@@ -76,6 +76,20 @@ static void swept_eval(const ta_surface *s, double u, double v, ta_surface_frame
     surface_normal_from_tangents(f);
 }
 
+/* The meridian of the level-floor sweep: swept_eval at u = 0 (pitch 0). */
+static void swept_meridian(const ta_surface *s, double v, double m[6])
+{
+    const ta_section_curve *c = s->shape_data;
+    double yz[6];
+    scaled(c, s->derived[D_SCALE], c->t_origin + s->params[TA_SW_ENTRY_POINT] + v, yz);
+    m[0] = s->params[TA_SW_TURN_RADIUS] - yz[0];
+    m[1] = -yz[1];
+    m[2] = -yz[2];
+    m[3] = yz[3] - s->derived[D_ZO];
+    m[4] = yz[4];
+    m[5] = yz[5];
+}
+
 /* The floor: the line through O along floor_dir, swept like the curve. */
 static void swept_floor(const ta_surface *s, double u, ta_surface_frame *f)
 {
@@ -161,6 +175,7 @@ static int swept_build(const void *data, const double *p, ta_surface *s, char *m
     s->eval = swept_eval;
     s->floor_eval = swept_floor;
     s->latitude = swept_latitude;
+    s->meridian = beta == 0.0 ? swept_meridian : NULL;
     return 0;
 }
 

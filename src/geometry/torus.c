@@ -20,3 +20,15 @@ void ta_torus_eval(const ta_surface *s, double u, double v, ta_surface_frame *f)
 {
     ta_tube_frame(s->turn_radius_m, s->fillet_radius_m, u, v, f);
 }
+
+/* rho = R - r sin v, z = r (1 - cos v): ta_tube_frame at u = 0 */
+void ta_torus_meridian(const ta_surface *s, double v, double m[6])
+{
+    const double r = s->fillet_radius_m, sv = sin(v), cv = cos(v);
+    m[0] = s->turn_radius_m - r * sv;
+    m[1] = -r * cv;
+    m[2] = r * sv;
+    m[3] = r * (1.0 - cv);
+    m[4] = r * sv;
+    m[5] = r * cv;
+}

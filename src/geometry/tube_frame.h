@@ -68,5 +68,6 @@ static inline void surface_normal_from_tangents(ta_surface_frame *f)
  * helical tube on a slope (helical_tube.c). */
 void ta_torus_eval(const ta_surface *s, double u, double v, ta_surface_frame *f);
 void ta_helical_tube_eval(const ta_surface *s, double u, double v, ta_surface_frame *f);
+void ta_torus_meridian(const ta_surface *s, double v, double m[6]); /* the torus's (ta_surface.meridian) */
 
 #endif
