@@ -41,7 +41,11 @@
  * below half the middle value: golden-section search for the minimum), so
  * that N or F touching 0 between two grid points is not missed.  That is the
  * integrator's grazing test (ensemble.c), made on the surface instead of on
- * the steps.
+ * the steps.  The first cell gets two probes (a smoothed toe can dip N within
+ * micrometres of O), and a dip's root counts only if the other function has
+ * not crossed 0 before it (beyond a turning point the runner never gets).
+ * Every evaluation is of the surface's meridian (ta_surface.meridian) where
+ * it has one, else of eval at u = 0.
  */
 #include <math.h>
 #include <stdio.h>
@@ -53,14 +57,15 @@ enum {
     SCAN_PER_SCALE = 64, /* grid points per length scale (r): 2 mm on a 0.125 m fillet */
     SCAN_PER_DETAIL = 8, /* ... and per detail (a profile's median knot interval).  Measured against
                             rtol 1e-11 integrations on 50,000 contacts with 5,000 random profiles
-                            (ripples, noise, superellipses; the generator of tests/test_level_floor.c):
+                            (ripples, noise, superellipses; the generator of tests/random_profile.h):
                             4 and 6 missed a dip of N to 0 (a wrong event, h_z 20-180x the target
                             off at micrometre heights), 8 and 12 none */
     SCAN_MIN = 48,
     SCAN_MAX = 8192,
     QUAD_NODES = 8,      /* Gauss-Legendre nodes per panel */
     QUAD_PANELS = 8,     /* panels in w: 64 nodes (measured: contact times within 2.4e-7 of an rtol 1e-12 run on
-                            the 5 mm quarter circle, 1e-8 on the Whistler survey and the torus) */
+                            the 5 mm quarter circle, 1e-8 on the Whistler survey and the torus; 4 panels
+                            gave 2e-6 on the torus at 20 m/s) */
 };
 
 /* Gauss-Legendre, 8 nodes on [-1, 1]: the positive half (node, weight). */
