@@ -15,6 +15,7 @@
 
 #include "ta_profile.h"
 #include "ta_sim.h"
+#include "test_util.h"
 
 static uint64_t random_state = 20100212; /* the date of the accident */
 
@@ -92,6 +93,61 @@ static int random_section(random_profile *rp, double *y, double *z, int max, dou
     ta_profile_free(*p);
     *p = NULL;
     return 0;
+}
+
+/* |got - want| as a fraction of the tool's accuracy target at want (1e-6
+ * relative, 1e-7 m below h_z 0.1 m). */
+static double accuracy_fraction(double got, double want)
+{
+    return fabs(got - want) / (fabs(want) < 0.1 ? TA_SIM_ACCURACY_ABS_M : TA_SIM_ACCURACY_REL * fabs(want));
+}
+
+typedef struct {
+    int used, contacts; /* profiles the tool accepted, contacts compared */
+    double worst;       /* largest h_z error, as a fraction of the accuracy target */
+} random_comparison;
+
+/* sim against an rtol = atol = 1e-11 integration on `profiles` random
+ * sections (slopes up to slope_max), `contacts` contacts each (5-50 m/s,
+ * 0.001-35.5 deg): the events must be equal (a cmocka assertion, with the
+ * case printed). */
+static random_comparison random_compare(ta_sim *sim, int profiles, int contacts, double slope_max)
+{
+    enum { MAXP = 4000 };
+    static double y[MAXP], z[MAXP];
+    random_comparison out = {0, 0, 0.0};
+    ta_sim *oracle = random_oracle(1e-11);
+    assert_non_null(oracle);
+    for (int k = 0; k < profiles; k++) {
+        random_profile rp;
+        ta_profile *p;
+        ta_surface s;
+        if (!random_section(&rp, y, z, MAXP, slope_max, &p, &s))
+            continue;
+        out.used++;
+        for (int j = 0; j < contacts; j++) {
+            ta_sim_input in;
+            ta_sim_input_defaults(&in);
+            in.surface = s;
+            in.speed_mps = 5.0 + 45.0 * random_uniform();
+            double angle = random_uniform() < 0.2 ? 1e-3 + 0.5 * random_uniform() : 0.5 + 35.0 * random_uniform();
+            in.entry_angle_rad = angle * M_PI / 180.0;
+            ta_sim_result r, rr;
+            assert_int_equal(ta_sim_run(sim, &in, &r, 0.0, NULL, NULL), TA_OK);
+            assert_int_equal(ta_sim_run(oracle, &in, &rr, 0.0, NULL, NULL), TA_OK);
+            if (r.event != rr.event)
+                print_error("profile %d (r %.3f, exponent %.2f, ripple %.4f m, noise %.4f m, spacing %.4f m, slope "
+                            "%.4f), %.2f m/s, %.4f deg: event %s, the oracle's %s\n", k, rp.r, rp.exponent, rp.ripple,
+                            rp.noise, rp.spacing, s.slope_rad, in.speed_mps, angle, ta_event_name(r.event),
+                            ta_event_name(rr.event));
+            assert_int_equal(r.event, rr.event);
+            out.worst = fmax(out.worst, accuracy_fraction(r.zenith_height_m, rr.zenith_height_m));
+            out.contacts++;
+        }
+        ta_profile_free(p);
+    }
+    ta_sim_free(oracle);
+    return out;
 }
 
 #endif

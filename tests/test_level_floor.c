@@ -96,12 +96,6 @@ static ta_sim_input input(const ta_surface *s, double speed, double angle_deg)
     return in;
 }
 
-/* |got - want| as a fraction of the accuracy target at want */
-static double of_target(double got, double want)
-{
-    return fabs(got - want) / (fabs(want) < 0.1 ? TA_SIM_ACCURACY_ABS_M : TA_SIM_ACCURACY_REL * fabs(want));
-}
-
 static double rel(double got, double want) { return want == 0.0 ? fabs(got) : fabs(got - want) / fabs(want); }
 
 static void test_against_integrator(void **state)
@@ -125,7 +119,7 @@ static void test_against_integrator(void **state)
                                 0.25 * a, ta_event_name(r.event), ta_event_name(rr.event));
                 assert_int_equal(r.event, rr.event);
                 count[r.event]++;
-                worst_h = fmax(worst_h, of_target(r.zenith_height_m, rr.zenith_height_m));
+                worst_h = fmax(worst_h, accuracy_fraction(r.zenith_height_m, rr.zenith_height_m));
                 worst_s = fmax(worst_s, fabs(r.launch_vertical_speed_mps - rr.launch_vertical_speed_mps) /
                                             (TA_SIM_ACCURACY_REL * fmax(fabs(rr.launch_vertical_speed_mps), 1.0)));
                 worst_t = fmax(worst_t, rel(r.contact_time_s, rr.contact_time_s));
@@ -155,48 +149,18 @@ static void test_against_integrator(void **state)
  * m/s, angles 0.001-35.5 deg; profiles the tool refuses are skipped.  A
  * ripple turns N up and down at the knot scale and the first dip to 0 ends
  * the contact: the scan must not miss it (with 4 grid points per median knot
- * interval it did, on 1 contact in 4,000).  Oracle: an rtol 1e-11
- * integration; events equal, h_z within 0.1 of the accuracy target
- * (measured worst 0.037 over 50,000 such contacts). */
+ * interval it did, on 1 contact in 25,000).  Oracle: an rtol 1e-11
+ * integration (tests/random_profile.h); events equal, h_z within 0.1 of
+ * the accuracy target (measured worst 0.037 over 84,000 such contacts,
+ * micrometre-height grazes aside). */
 static void test_random_profiles(void **state)
 {
     (void)state;
-    enum { PROFILES = 60, CONTACTS = 6, MAXP = 4000 };
-    static double y[MAXP], z[MAXP];
-    ta_sim *oracle = random_oracle(1e-11);
-    assert_non_null(oracle);
-    int used = 0, contacts = 0;
-    double worst = 0.0;
-    for (int k = 0; k < PROFILES; k++) {
-        random_profile rp;
-        ta_profile *p;
-        ta_surface s;
-        if (!random_section(&rp, y, z, MAXP, 0.0, &p, &s))
-            continue;
-        used++;
-        for (int j = 0; j < CONTACTS; j++) {
-            double speed = 5.0 + 45.0 * random_uniform();
-            double angle = random_uniform() < 0.2 ? 1e-3 + 0.5 * random_uniform() : 0.5 + 35.0 * random_uniform();
-            ta_sim_input in = input(&s, speed, angle);
-            ta_sim_result r1, r2;
-            assert_int_equal(ta_sim_run(fast, &in, &r1, 0.0, NULL, NULL), TA_OK);
-            assert_int_equal(ta_sim_run(oracle, &in, &r2, 0.0, NULL, NULL), TA_OK);
-            if (r1.event != r2.event)
-                print_error("profile %d (r %.3f, exponent %.2f, ripple %.4f m, noise %.4f m, spacing %.4f m), "
-                            "%.2f m/s, %.4f deg: event %s, the integrator's %s\n", k, rp.r, rp.exponent, rp.ripple,
-                            rp.noise, rp.spacing, speed,
-                            angle, ta_event_name(r1.event), ta_event_name(r2.event));
-            assert_int_equal(r1.event, r2.event);
-            worst = fmax(worst, of_target(r1.zenith_height_m, r2.zenith_height_m));
-            contacts++;
-        }
-        ta_profile_free(p);
-    }
-    print_message("random profiles: %d of %d used, %d contacts: worst h_z error %.3g of the target\n", used, PROFILES,
-                  contacts, worst);
-    assert_true(used >= PROFILES / 2);
-    expect_near("h_z / accuracy target", "rtol 1e-11 integration, 0.1 of the target", worst, 0.0, 0.1);
-    ta_sim_free(oracle);
+    random_comparison c = random_compare(fast, 60, 6, 0.0);
+    print_message("random profiles: %d of 60 used, %d contacts: worst h_z error %.3g of the target\n", c.used,
+                  c.contacts, c.worst);
+    assert_true(c.used >= 30);
+    expect_near("h_z / accuracy target", "rtol 1e-11 integration, 0.1 of the target", c.worst, 0.0, 0.1);
 }
 
 /* The meridian (ta_surface.meridian, what the reduction evaluates) is the
@@ -303,7 +267,7 @@ static void test_routing(void **state)
     for (int i = 0; i < 3; i++) {
         assert_int_equal(ta_sim_run(fast, &batch[i], &one, 0.0, NULL, NULL), TA_OK);
         assert_int_equal(out[i].reduced, one.reduced);
-        expect_near("h_z in a mixed batch", "the single run, 1e-6 of the target", of_target(out[i].zenith_height_m,
+        expect_near("h_z in a mixed batch", "the single run, 1e-6 of the target", accuracy_fraction(out[i].zenith_height_m,
                     one.zenith_height_m), 0.0, out[i].reduced ? 1e-9 : 1.0);
     }
 }

@@ -99,8 +99,7 @@ static void test_accuracy(void **state)
     double worst = 0.0, worst_deg = 0.0;
     for (int a = 3; a <= 12; a++) {
         double h = run(sim, &surf_profile, a).zenith_height_m, h_ref = run(ref, &surf_profile, a).zenith_height_m;
-        double allowed = h_ref < 0.1 ? TA_SIM_ACCURACY_ABS_M : TA_SIM_ACCURACY_REL * h_ref;
-        double ratio = fabs(h - h_ref) / allowed;
+        double ratio = accuracy_fraction(h, h_ref);
         if (ratio > worst) {
             worst = ratio;
             worst_deg = a;
@@ -135,8 +134,7 @@ static void test_accuracy_range(void **state)
                 ta_sim_result r, rr;
                 assert_int_equal(ta_sim_run(sim, &in, &r, 0.0, NULL, NULL), TA_OK);
                 assert_int_equal(ta_sim_run(ref, &in, &rr, 0.0, NULL, NULL), TA_OK);
-                double h = rr.zenith_height_m;
-                double ratio = fabs(r.zenith_height_m - h) / (h < 0.1 ? TA_SIM_ACCURACY_ABS_M : TA_SIM_ACCURACY_REL * h);
+                double ratio = accuracy_fraction(r.zenith_height_m, rr.zenith_height_m);
                 if (ratio > worst) {
                     worst = ratio;
                     at_deg = 0.25 * a;
@@ -160,41 +158,12 @@ static void test_accuracy_range(void **state)
 static void test_random_sloped(void **state)
 {
     (void)state;
-    enum { PROFILES = 40, CONTACTS = 6, MAXP = 4000 };
-    static double y[MAXP], z[MAXP];
-    ta_sim *oracle = random_oracle(1e-11);
-    assert_non_null(oracle);
     random_state = 19; /* not test_level_floor's profiles */
-    double worst = 0.0;
-    int used = 0, contacts = 0;
-    for (int k = 0; k < PROFILES; k++) {
-        random_profile rp;
-        ta_profile *p;
-        ta_surface s;
-        if (!random_section(&rp, y, z, MAXP, 0.12, &p, &s))
-            continue;
-        used++;
-        for (int j = 0; j < CONTACTS; j++) {
-            ta_sim_input in;
-            ta_sim_input_defaults(&in);
-            in.surface = s;
-            in.speed_mps = 5.0 + 45.0 * random_uniform();
-            in.entry_angle_rad = (random_uniform() < 0.2 ? 1e-3 + 0.5 * random_uniform() : 0.5 + 35.0 * random_uniform()) * DEG;
-            ta_sim_result r, rr;
-            assert_int_equal(ta_sim_run(sim, &in, &r, 0.0, NULL, NULL), TA_OK);
-            assert_int_equal(ta_sim_run(oracle, &in, &rr, 0.0, NULL, NULL), TA_OK);
-            assert_int_equal(r.event, rr.event);
-            double h = rr.zenith_height_m;
-            worst = fmax(worst, fabs(r.zenith_height_m - h) / (h < 0.1 ? TA_SIM_ACCURACY_ABS_M : TA_SIM_ACCURACY_REL * h));
-            contacts++;
-        }
-        ta_profile_free(p);
-    }
-    printf("random sloped profiles: %d of %d used, %d contacts: worst h_z error %.2f of the target\n", used, PROFILES,
-           contacts, worst);
-    assert_true(used >= PROFILES / 2);
-    assert_true(worst <= 1.0);
-    ta_sim_free(oracle);
+    random_comparison c = random_compare(sim, 40, 6, 0.12);
+    printf("random sloped profiles: %d of 40 used, %d contacts: worst h_z error %.2f of the target\n", c.used,
+           c.contacts, c.worst);
+    assert_true(c.used >= 20);
+    assert_true(c.worst <= 1.0);
 }
 
 static void test_steps(void **state)

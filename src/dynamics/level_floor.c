@@ -58,8 +58,8 @@ enum {
     SCAN_PER_DETAIL = 8, /* ... and per detail (a profile's median knot interval).  Measured against
                             rtol 1e-11 integrations on 50,000 contacts with 5,000 random profiles
                             (ripples, noise, superellipses; the generator of tests/random_profile.h):
-                            4 and 6 missed a dip of N to 0 (a wrong event, h_z 20-180x the target
-                            off at micrometre heights), 8 and 12 none */
+                            4 and 6 missed a dip of N to 0 (1 and 2 wrong events in 25,000 and 42,000
+                            contacts, h_z 20-180x the target off at micrometre heights), 8 and 12 none */
     SCAN_MIN = 48,
     SCAN_MAX = 8192,
     QUAD_NODES = 8,      /* Gauss-Legendre nodes per panel */
@@ -292,8 +292,8 @@ static double earliest(reduction *c, double x0, double n0, double f0, const doub
     return x;
 }
 
-ta_status ta_level_floor_contact(const ta_sim_input *in, double max_time_s, ta_level_floor_release *out,
-                                 char *msg, size_t msg_len)
+ta_status ta_level_floor_contact(const ta_sim_input *in, double up0, double vp0, double max_time_s,
+                                 ta_level_floor_release *out, char *msg, size_t msg_len)
 {
     memset(out, 0, sizeof *out);
     const ta_surface *s = &in->surface;
@@ -303,8 +303,6 @@ ta_status ta_level_floor_contact(const ta_sim_input *in, double max_time_s, ta_l
     c.evals++;
     c.z0 = f0.r[2];
     const double rho0 = sqrt(dot3(f0.r_u, f0.r_u)), rv0 = sqrt(dot3(f0.r_v, f0.r_v));
-    const double up0 = in->speed_mps * cos(in->entry_angle_rad) / rho0;
-    const double vp0 = in->speed_mps * sin(in->entry_angle_rad) / rv0;
     c.L = rho0 * rho0 * up0;
 
     point p0;

@@ -26,10 +26,11 @@ typedef struct {
 int ta_level_floor_applies(const ta_sim_input *in);
 
 /* The release of the contact described by in (which has passed
- * ta_sim_check_input and ta_level_floor_applies).  TA_OK, or TA_ERR_NUMERIC
- * with a message when the contact lasts beyond max_time_s or a value is not
- * finite. */
-ta_status ta_level_floor_contact(const ta_sim_input *in, double max_time_s, ta_level_floor_release *out,
-                                 char *msg, size_t msg_len);
+ * ta_sim_check_input and ta_level_floor_applies), from its rates at O, u'(0)
+ * and v'(0) (the integrator's initial state, sim.c).  TA_OK, or
+ * TA_ERR_NUMERIC with a message when the contact lasts beyond max_time_s or
+ * a value is not finite. */
+ta_status ta_level_floor_contact(const ta_sim_input *in, double up0, double vp0, double max_time_s,
+                                 ta_level_floor_release *out, char *msg, size_t msg_len);
 
 #endif

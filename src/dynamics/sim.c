@@ -449,7 +449,8 @@ static ta_status reduce(ta_sim *sim, int item)
     start_traj(sim, 0, item, sim->ns, y0);
     ta_level_floor_release rel;
     char msg[256];
-    ta_status st = ta_level_floor_contact(&sim->in[item], sim->settings.max_time_s, &rel, msg, sizeof msg);
+    ta_status st = ta_level_floor_contact(&sim->in[item], y0[IUP], y0[IVP], sim->settings.max_time_s, &rel, msg,
+                                          sizeof msg);
     if (st == TA_OK) {
         if (finish(sim, 0, rel.event, rel.t_s, rel.y, 0, rel.evals)) {
             sim->out[item].reduced = true;

@@ -218,7 +218,7 @@ const ta_shape ta_shape_swept = {
      * and -0.1; the generator of tests/test_level_floor.c) against rtol 1e-11:
      * rtol alone at 1/10, 1/100, 1/300 of the quarter circle's: 112, 36, 28
      * contacts over the target (worst 17x); both at 1/10, 1/30, 1/100: 46, 8,
-     * 1 (worst 1.36x), at 124, 153, 177 steps per contact.  The Whistler
+     * 1 (worst 1.36x), at 128, 153, 177 steps per contact.  The Whistler
      * survey over 0.25-30 deg, 3 speeds, slopes 0 and +-0.1:
      * tests/test_profile_speed.c.  Level floors without friction do not
      * integrate at all (the level-floor reduction). */
