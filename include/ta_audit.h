@@ -161,6 +161,13 @@ typedef struct {
                                          (ta_ride_result.overtop_by_m: (dz/dt)^2 / 2g there) */
 } ta_ride_event;
 
+/* What an audit judges (ta_judged_items_make, below). */
+typedef struct {
+    ta_section *items;
+    bool *owned_id;
+    size_t n;
+} ta_judged_items;
+
 typedef struct {
     const ta_track *track;
     ta_finding *findings;             /* one per section, in file order */
@@ -193,6 +200,7 @@ typedef struct {
     ta_ride_nominal *ride_nominal;    /* the same ride once more, without samples: every envelope starts from it */
     ta_ride_event *ride_events;
     size_t n_ride_events;
+    ta_judged_items judged;           /* what the findings judge: findings[i].section == &judged.items[i] */
 } ta_track_audit;
 
 #define TA_RIDE_AUDIT_SAMPLE_M 5.0    /* the nominal ride's samples (the figures) */
@@ -312,5 +320,37 @@ ta_status ta_audit_check_ride(const ta_track *t, const ta_rules *r, ta_diag_list
 /* BANK_OVERTOPPED and AIRBORNE from the nominal ride and the findings'
  * envelopes into a->ride_events and a->flags.  TA_ERR_NOMEM. */
 ta_status ta_audit_ride_events(ta_track_audit *a);
+
+/* ---- fillet locations of the surface (locations.c; issue 24) ---- */
+
+typedef enum { TA_CORNER_SQUARE = 0, TA_CORNER_FILLET, TA_CORNER_BANK } ta_corner_kind;
+const char *ta_corner_kind_name(ta_corner_kind k);   /* "square corner", "fillet", "bank" */
+
+/* A maximal stretch of one wall whose corner is of one kind. */
+typedef struct {
+    ta_corner_kind kind;
+    ta_side side;
+    double from_m, to_m;
+} ta_corner_stretch;
+
+/* The stretch of `side` containing station s (t has a surface). */
+void ta_corner_stretch_at(const ta_track *t, const ta_rules *rules, ta_side side, double s, ta_corner_stretch *out);
+/* The surface's geometry of a fillet on `side` at station s, into out's
+ * fillet_radius_m, exit_wall_height_m (the opposite wall), slope_rad,
+ * in_bend, turn_radius_m, station_m, side (the rest untouched). */
+void ta_location_geometry_at(const ta_track *t, ta_side side, double s, ta_section *out);
+/* The curve overlapping [a, b] most, 1-based; 0 when none. */
+int ta_track_curve_of(const ta_track *t, double a, double b);
+/* Declared sections against the surface: each value that disagrees beyond
+ * its tolerance, a bank under a section, two sections naming one location:
+ * TA_ERR_INPUT with a located diagnostic each. */
+ta_status ta_locations_check(const ta_track *t, const ta_rules *rules, ta_diag_list *diags);
+
+/* What an audit judges: under computed entries on a track with a surface,
+ * every fillet location of the surface (named by the declared section in it,
+ * if any), then the declared sections on no fillet stretch; otherwise the
+ * declared sections.  Items are copies; ids of unnamed locations are owned. */
+ta_status ta_judged_items_make(const ta_track *t, const ta_rules *rules, ta_judged_items *out, ta_diag_list *diags);
+void ta_judged_items_free(ta_judged_items *j);
 
 #endif

@@ -83,6 +83,15 @@ typedef struct {
      * When not given, the inside of the curve that contains its station. */
     bool has_side;
     ta_side side;
+    /* What the audit judges (ta_judged_items_make): a fillet location of the
+     * surface is the wall `side` between station_from_m and station_to_m
+     * (derived true; station_m then the station whose geometry is judged); a
+     * declared section elsewhere has station_from_m = station_to_m =
+     * station_m, or the surface's square-corner stretch it lies in.  The
+     * loader leaves these 0. */
+    bool derived;
+    double station_from_m, station_to_m;
+    int curve;                  /* the curve it lies in (1-based, the centreline's order); 0: a straight */
 } ta_section;
 
 typedef struct {

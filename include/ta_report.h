@@ -107,5 +107,7 @@ void ta_write_audit_text(FILE *out, const ta_audit_run *run);
 
 /* Totals over a run. */
 void ta_audit_totals(const ta_audit_run *run, size_t *sections, size_t *pass, size_t *fail);
+/* How many tracks of a run fail (ta_track_audit_passes false). */
+size_t ta_audit_failing_tracks(const ta_audit_run *run);
 
 #endif

@@ -160,25 +160,45 @@ void ta_ride_result_free(ta_ride_result *r);
 
 /* The rules' ride block (every default a judgement: tracks/README.md). */
 typedef struct {
-    double window_m;            /* start this far before the section, from the nominal ride's state (60) */
+    double window_m;            /* start this far before a location, from the nominal ride's state (60) */
     double lateral_offset_m;    /* perturb the lateral position by up to this (0.3) */
     double steering_speed_mps;  /* perturb the lateral velocity by up to this (0.5) */
-    double contact_window_m;    /* a contact within this of the section's station counts (10) */
+    double contact_window_m;    /* `trackaudit ride` only: a contact within this of a declared section's
+                                   station is listed with it (10); the audit has no window (issue 24) */
+    int reference_grid;         /* tests only: > 1 replaces the lattice search by an n x n x 3 x 3 grid and a
+                                   compass search from its 3 best points (envelope.c); 0 in rules files */
 } ta_ride_rules;
 void ta_ride_rules_defaults(ta_ride_rules *r);
 
+/* One contact of an envelope ride on the location's wall, and the ride that made it. */
 typedef struct {
-    bool reached;               /* some ride of the box touched that wall within the contact window */
-    double worst_angle_deg;     /* when reached */
+    double station_m, speed_mps, entry_angle_deg;
+    double lateral_offset_m;    /* the ride's perturbation (box point) */
+    double lateral_speed_mps;
+    double friction_coeff, drag_area_m2;
+    double start_station_m;     /* where the ride started */
+} ta_envelope_contact;
+
+typedef struct {
+    bool reached;               /* some ride of the box touched that wall on the location */
+    double worst_angle_deg;     /* when reached: the largest entry angle of a contact (the audit replaces
+                                   these with the contact it judges worst: the largest h_z - h_w) */
     double speed_mps;           /* of that contact */
     double station_m;
     double lateral_offset_m;    /* the perturbation that gives it */
     double lateral_speed_mps;
     double friction_coeff, drag_area_m2;
-    int rides;                  /* rides run by the search (the nominal one included) */
-    bool from_nominal;          /* true: the search started from the nominal ride's state; false: that
-                                   ride left the track (or stopped) before the window, and the search
-                                   started on the centreline at the section 9 model's speed there */
+    int rides;                  /* rides run by the search (the resumed nominal rides to the starts included) */
+    int starts;                 /* stations the rides start from (window_m before, then window_m apart) */
+    int rides_left_track;       /* rides that overtopped or went airborne before the location's end */
+    int rides_off_surface;      /* perturbed starts that were not on the surface (not ridden) */
+    int rides_retried;          /* rides CVODE could not begin, ridden again from 1 um onto the floor */
+    double converged_deg;       /* the worst angle's change over the search's last refinement (deg) */
+    bool from_nominal;          /* true: every start is the nominal ride's state; false: that ride left the
+                                   track (or stopped) before a start, and the rides from there start on the
+                                   centreline at the section 9 model's speed */
+    ta_envelope_contact *contacts; /* every contact on the location's wall (owned: ta_ride_envelope_free) */
+    size_t n_contacts;
     /* what the search saw on the way (track-level flags) */
     bool overtopped;
     double overtop_station_m, overtop_by_m;
@@ -186,11 +206,12 @@ typedef struct {
     bool airborne;
     double airborne_station_m;
 } ta_ride_envelope;
+void ta_ride_envelope_free(ta_ride_envelope *e);   /* the contacts; safe twice */
 
 /* The nominal ride of a track: the speed model's fastest end from the start
- * at lateral 0, to the finish.  It is the same for every section, so it is
- * ridden once per track and handed to each section's envelope
- * (ta_ride_envelope_from), which resumes it just before its window and gets
+ * at lateral 0, to the finish.  It is the same for every location, so it is
+ * ridden once per track and handed to each location's envelope
+ * (ta_ride_envelope_from), which resumes it just before each start and gets
  * the state there exactly as a ride from the start gives it.  c, surf must
  * outlive it; model is copied.  Read-only once made: envelopes of one nominal
  * ride may run in different threads.  A failure of the ride itself (it
@@ -201,22 +222,21 @@ ta_status ta_ride_nominal_create(const ta_centreline *c, const ta_ride_surface *
                                  double gravity_mps2, ta_ride_nominal **out, char *msg, size_t msg_len);
 void ta_ride_nominal_free(ta_ride_nominal *n);
 
-/* ta_ride_envelope_of on the nominal ride's track, surface, speed model and
- * gravity, with the same result bit for bit; O(its own rides), where
- * ta_ride_envelope_of also rides the track up to the window. */
-ta_status ta_ride_envelope_from(const ta_ride_nominal *nominal, const ta_ride_rules *rules, double section_station_m,
-                                ta_side side, ta_ride_envelope *out, char *msg, size_t msg_len);
+/* The envelope of the location [from_m, to_m] on `side`: every contact on
+ * that wall between those stations of every ride of the box (lateral offset,
+ * lateral speed, friction and drag area over the speed model's ranges),
+ * started window_m before the location (and window_m apart along a longer
+ * one) from the nominal ride's state.  The search is a lattice of the box
+ * refined by halving (envelope.c).  out->contacts is owned by the caller
+ * (ta_ride_envelope_free), also on failure (then empty). */
+ta_status ta_ride_envelope_from(const ta_ride_nominal *nominal, const ta_ride_rules *rules, double from_m,
+                                double to_m, ta_side side, ta_ride_envelope *out, char *msg, size_t msg_len);
 
-/* The worst entry angle over the box (lateral offset, lateral speed, friction
- * and drag area over the speed model's ranges) of a contact on `side` within
- * rules->contact_window_m of section_station_m, starting window_m before it
- * from the nominal ride's state (nominal: the speed model's fastest end from
- * the start at lateral 0).  Global search then local refinement (NLopt).
- * The same as ta_ride_envelope_from a ta_ride_nominal of these inputs, but
- * riding the nominal ride from the start to this window only: for one
- * section; for several, ride the nominal once (ta_ride_nominal_create). */
+/* ta_ride_envelope_from a ta_ride_nominal of these inputs, with the same
+ * result bit for bit, riding the nominal ride from the start to this
+ * location only: for one location; for several, ride the nominal once. */
 ta_status ta_ride_envelope_of(const ta_centreline *c, const ta_ride_surface *surf, const ta_speed_model *model,
-                              double gravity_mps2, const ta_ride_rules *rules, double section_station_m,
+                              double gravity_mps2, const ta_ride_rules *rules, double from_m, double to_m,
                               ta_side side, ta_ride_envelope *out, char *msg, size_t msg_len);
 
 #endif

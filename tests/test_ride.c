@@ -400,7 +400,9 @@ static void test_events(void **state)
 /* ---- the envelope against a brute-force grid ---------------------------------------------- */
 
 /* The value the envelope maximises, for one box point: the largest entry angle
- * of a contact on `side` within the contact window, from the nominal state. */
+ * of a contact on `side` between station - HALF_M and station + HALF_M (the
+ * location), from the nominal state. */
+#define HALF_M 10.0
 static double grid_value(const ta_track *t, const ta_ride_rules *rr, const ta_ride_start *base, double station,
                          ta_side side, const double x[4])
 {
@@ -415,7 +417,7 @@ static double grid_value(const ta_track *t, const ta_ride_rules *rr, const ta_ri
         return 0.0;
     double v = 0.0;
     for (size_t i = 0; i < r.n_contacts; i++)
-        if (r.contacts[i].side == side && fabs(r.contacts[i].station_m - station) <= rr->contact_window_m)
+        if (r.contacts[i].side == side && fabs(r.contacts[i].station_m - station) <= HALF_M)
             v = fmax(v, r.contacts[i].entry_angle_deg);
     ta_ride_result_free(&r);
     return v;
@@ -437,22 +439,23 @@ static void test_envelope_vs_grid(void **state)
     for (int k = 0; k < 3; k++) {
         ta_ride_envelope e;
         char msg[256];
-        assert_int_equal(ta_ride_envelope_of(&t.centreline, &t.surface, &t.speed_model, G, &rr, sec[k].station,
-                                             sec[k].side, &e, msg, sizeof msg),
+        assert_int_equal(ta_ride_envelope_of(&t.centreline, &t.surface, &t.speed_model, G, &rr, sec[k].station - HALF_M,
+                                             sec[k].station + HALF_M, sec[k].side, &e, msg, sizeof msg),
                          TA_OK);
+        ta_ride_envelope_free(&e);
         assert_true(e.reached && e.from_nominal);
-        assert_true(fabs(e.station_m - sec[k].station) <= rr.contact_window_m);
+        assert_true(fabs(e.station_m - sec[k].station) <= HALF_M);
         assert_true(fabs(e.lateral_offset_m) <= rr.lateral_offset_m && fabs(e.lateral_speed_mps) <= rr.steering_speed_mps);
         /* the nominal state at the window's start */
         ta_ride_start nom = { .station_m = 0.0, .speed_mps = t.centreline.start_speed_mps,
-                              .stop_station_m = sec[k].station - rr.window_m };
+                              .stop_station_m = sec[k].station - HALF_M - rr.window_m };
         ta_track_speed_params(&t, &nom.params);
         ta_ride_result r;
         assert_int_equal(ta_ride_run(&t.centreline, &t.surface, &nom, &r, msg, sizeof msg), TA_OK);
         assert_int_equal(r.end, TA_RIDE_END_STATION);
         ta_ride_start base = { .station_m = r.end_station_m, .lateral_m = r.end_lateral_m,
                                .speed_mps = r.end_speed_mps, .lateral_speed_mps = r.end_lateral_speed_mps,
-                               .params = nom.params, .stop_station_m = sec[k].station + rr.contact_window_m };
+                               .params = nom.params, .stop_station_m = sec[k].station + HALF_M };
         ta_ride_result_free(&r);
         /* the grid: 7 x 7 over lateral offset and speed, at 3 x 3 over friction and drag area */
         const ta_speed_model *m = &t.speed_model;
@@ -483,10 +486,11 @@ static void test_envelope_vs_grid(void **state)
     /* a wall no ride of the box meets: not reached */
     ta_ride_envelope e;
     char msg[256];
-    assert_int_equal(ta_ride_envelope_of(&t.centreline, &t.surface, &t.speed_model, G, &rr, 160.0, TA_SIDE_RIGHT, &e,
-                                         msg, sizeof msg),
+    assert_int_equal(ta_ride_envelope_of(&t.centreline, &t.surface, &t.speed_model, G, &rr, 150.0, 170.0, TA_SIDE_RIGHT,
+                                         &e, msg, sizeof msg),
                      TA_OK);
     assert_false(e.reached);
+    assert_int_equal(e.n_contacts, 0);
     assert_true(e.rides > 100);
     ta_track_free(&t);
 }

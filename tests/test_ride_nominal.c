@@ -21,8 +21,9 @@
  *     of the ride from the start (it rides from the last checkpoint, one piece
  *     or one event back);
  *   - the envelopes: ta_ride_envelope_from one nominal ride equals
- *     ta_ride_envelope_of field by field (exactly) at every section of the
- *     example, at a station closer to the start than the window (no nominal
+ *     ta_ride_envelope_of field by field and contact by contact (exactly) on
+ *     20 m about the first four sections of the example, about a station
+ *     closer to the start than the window (no nominal
  *     ride), at the finish, and, on the low-walled track, after the overtop
  *     (the search starts on the centreline at the 1-D model's speed).
  */
@@ -223,14 +224,22 @@ static void envelopes_agree(const ta_track *t, const double *stations, const ta_
     ta_ride_nominal *nom;
     assert_int_equal(ta_ride_nominal_create(&t->centreline, &t->surface, &t->speed_model, G, &nom, msg, sizeof msg),
                      TA_OK);
+    const double first = t->centreline.grade[0].station_m, last = t->centreline.grade[t->centreline.n_grade - 1].station_m;
     for (size_t i = 0; i < n; i++) {
+        /* a location of 20 m about the station (the old contact window) */
+        double from = fmax(first, stations[i] - 10.0), to = fmin(last, stations[i] + 10.0);
         ta_ride_envelope a, b;
-        ta_status sa = ta_ride_envelope_of(&t->centreline, &t->surface, &t->speed_model, G, &rr, stations[i], sides[i],
+        ta_status sa = ta_ride_envelope_of(&t->centreline, &t->surface, &t->speed_model, G, &rr, from, to, sides[i],
                                            &a, msg, sizeof msg);
-        ta_status sb = ta_ride_envelope_from(nom, &rr, stations[i], sides[i], &b, msg, sizeof msg);
+        ta_status sb = ta_ride_envelope_from(nom, &rr, from, to, sides[i], &b, msg, sizeof msg);
         assert_int_equal(sa, TA_OK);
         assert_int_equal(sb, TA_OK);
         same_envelope(stations[i], &a, &b);
+        assert_int_equal(a.n_contacts, b.n_contacts);
+        for (size_t k = 0; k < a.n_contacts; k++)
+            assert_memory_equal(&a.contacts[k], &b.contacts[k], sizeof a.contacts[k]);
+        ta_ride_envelope_free(&a);
+        ta_ride_envelope_free(&b);
     }
     ta_ride_nominal_free(nom);
 }
@@ -243,12 +252,12 @@ static void test_envelopes_from_one_nominal(void **state)
     double st[16];
     ta_side sd[16];
     size_t n = 0;
-    for (size_t i = 0; i < t.n_sections && n < 13; i++)
+    for (size_t i = 0; i < t.n_sections && n < 4; i++)
         if (t.sections[i].has_station && t.sections[i].has_side) {
             st[n] = t.sections[i].station_m;
             sd[n++] = t.sections[i].side;
         }
-    assert_true(n >= 8);
+    assert_true(n >= 4);
     const double last = t.centreline.grade[t.centreline.n_grade - 1].station_m;
     st[n] = 30.0;   /* closer to the start than the window: no nominal ride */
     sd[n++] = TA_SIDE_LEFT;

@@ -139,77 +139,67 @@ default_tolerances:     # illustrative build tolerances of a hand-maintained ice
   fillet_radius: 0.02   # m
   exit_wall_height: 0.05 # m
   speed: 0.5            # m/s
+# The sections name fillet locations of the surface above (the cross-sections are
+# the track: every value a section declares must agree with them at its station;
+# trackaudit says where it does not).  Under rules with entry_angles: computed the
+# audit judges every fillet location of the surface, named here or not.
 turns:
   - name: "1"
     sections:
-      - id: t1-entry-inside
-        station: 118.0              # m along the centreline; illustrative
-        turn_radius: 25.0        # m; illustrative
-        fillet_radius: 0.0       # square corner: no launch
-        slope: 0.10              # rad; illustrative downhill
-        in_bend: true
-        exit_wall_height: 1.5    # m; illustrative
       - id: t1-exit-inside
-        station: 160.0              # m along the centreline; illustrative
-        turn_radius: 30.0        # m; illustrative
-        fillet_radius: 0.10      # m; illustrative fillet at the inside wall of a bend
-        slope: 0.08              # rad; illustrative
+        station: 160.0           # m along the centreline; in curve 2 (right), its inside wall
+        turn_radius: 32.9        # m; the plan radius at the right toe: 1 / (1/28 m) + ... (the centreline's)
+        fillet_radius: 0.10      # m; the cross-sections' 10 cm inside fillet
+        slope: 0.125             # rad; the grade there
         in_bend: true
-        exit_wall_height: 2.2    # m; illustrative
+        exit_wall_height: 1.5    # m; the opposite (left) wall there
   - name: "S1"
     sections:
       - id: s1-left
-        side: left                  # the left wall (its station lies in curve 4, whose inside is the right)
-        station: 310.0              # m; illustrative: where the ride meets the left wall of S1 (trackaudit ride)
-        turn_radius: 80.0        # m; a near-straight transition, illustrative
+        side: left                  # the left wall of the straight between curves 3 and 4
+        station: 280.0              # m
+        turn_radius: 1000.0      # m; a straight (the largest radius trackaudit takes)
         fillet_radius: 0.10      # m; the FIBT 2007 straight fillet (16.14)
-        slope: 0.12              # rad; illustrative steep straight
+        slope: 0.133             # rad
         in_bend: false
-        exit_wall_height: 2.8    # m; illustrative
+        exit_wall_height: 1.26   # m; the right wall, rising into curve 4's bank
       - id: s1-right
-        side: right                 # the right wall of the straight after curve 4
-        station: 375.0              # m; illustrative: where the ride meets the right wall after curve 4
-        turn_radius: 80.0        # m; illustrative
-        fillet_radius: 0.15      # m; illustrative, larger than the FIBT 10 cm
-        slope: 0.12              # rad; illustrative
+        side: right                 # the right wall after curve 4 (the outside of curve 5's entry)
+        station: 375.0              # m
+        turn_radius: 1000.0      # m; a straight
+        fillet_radius: 0.10      # m
+        slope: 0.13              # rad
         in_bend: false
-        exit_wall_height: 1.2    # m; illustrative: too low for this speed
+        exit_wall_height: 1.5    # m
   - name: "2"
     sections:
       - id: t2-apex-inside
-        station: 625.0              # m along the centreline; illustrative
-        turn_radius: 15.0        # m; illustrative tight hairpin
-        fillet_radius: 0.05      # m; illustrative
-        slope: -0.05             # rad; illustrative slight uphill
+        station: 625.0              # m; in curve 7 (left, 23 m), its inside wall
+        turn_radius: 22.3        # m; the plan radius at the left toe
+        fillet_radius: 0.10      # m
+        slope: -0.04             # rad; slight uphill
         in_bend: true
-        exit_wall_height: 3.0    # m; illustrative
-      - id: t2-exit-inside
-        station: 665.0              # m; illustrative: the end of curve 7, where the ride meets its inside wall
-        turn_radius: 18.0        # m; illustrative
-        fillet_radius: 0.0       # square corner
-        slope: -0.05             # rad; illustrative
-        in_bend: true
-        exit_wall_height: 1.0    # m; illustrative
+        exit_wall_height: 1.5    # m
   - name: "3"
     sections:
       - id: t3-exit-inside
-        station: 1065.0             # m along the centreline; illustrative
-        turn_radius: 50.0        # m; illustrative
-        fillet_radius: 0.125     # m; illustrative: the Whistler fillet radius
-        slope: 0.0               # rad; illustrative
+        station: 1065.0             # m; in curve 12 (right, 50 m), its inside wall
+        turn_radius: 49.3        # m
+        fillet_radius: 0.10      # m
+        slope: 0.01              # rad
         in_bend: true
-        exit_wall_height: 1.0    # m; illustrative
+        exit_wall_height: 1.5    # m
         speed: 31.0              # m/s; illustrative local speed
   - name: "outrun"
     sections:
-      - id: outrun-left
-        side: left                  # the left wall (its station lies in the last curve, whose inside is the right)
-        station: 1310.0             # m along the centreline; illustrative
-        turn_radius: 60.0        # m; illustrative
-        fillet_radius: 0.10      # m; illustrative
-        slope: -0.12             # rad; illustrative uphill braking stretch
+      - id: outrun-right
+        side: right                 # the right wall after the last curve
+        station: 1340.0             # m
+        turn_radius: 990.0       # m; a straight (1000 m, the largest radius, less the tolerance below)
+        fillet_radius: 0.10      # m
+        slope: -0.12             # rad; uphill braking stretch
         in_bend: false
-        exit_wall_height: 2.5    # m; illustrative
+        exit_wall_height: 1.5    # m
         tolerances:
-          turn_radius: 2.0       # m; illustrative survey uncertainty
+          turn_radius: 10.0      # m; illustrative survey uncertainty
           slope: 0.01            # rad; illustrative

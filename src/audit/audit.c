@@ -254,17 +254,78 @@ static ta_status not_reached(ta_sim *sim, const ta_track *t, const ta_section *s
     return TA_OK;
 }
 
-static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_ride_nominal *nominal, const ta_section *s,
+/* The contact of a computed entry judged worst: the largest h_z + margin -
+ * h_w, each contact simulated at its own speed and at the geometry of its
+ * station (the surface's, for a location of it; the declared section's
+ * otherwise).  Sets s's geometry and f->entry's contact to it. */
+static ta_status judge_contacts(ta_sim *sim, const ta_track *t, ta_section *s, const ta_rules *r,
+                                const ta_audit_options *opts, ta_finding *f, ta_diag_list *diags)
+{
+    ta_ride_envelope *e = &f->entry;
+    const double max_speed = opts->sensitivity ? TA_SENS_MAX_SPEED_MPS : TA_MAX_SPEED_MPS;
+    double best = -INFINITY;
+    size_t best_i = 0;
+    ta_section best_geom = *s;
+    for (size_t i = 0; i < e->n_contacts; i++) {
+        const ta_envelope_contact *c = &e->contacts[i];
+        ta_section g = *s;
+        if (s->derived) {
+            double declared_radius = s->fillet_radius_m;
+            ta_location_geometry_at(t, s->side, c->station_m, &g);
+            if (s->profile)
+                g.fillet_radius_m = declared_radius;   /* the survey: the fillet as built */
+        }
+        double speed = c->speed_mps * r->speed_factor * opts->speed_scale;
+        double a = c->entry_angle_deg;
+        if (!(isfinite(a) && a > 0.0 && a < 90.0 && speed > 0.0 && speed <= max_speed)) {
+            ta_diag_add(diags, t->file, s->line, s->col, "",
+                        "section '%s': the entry envelope gave a contact the fillet check cannot take (%g deg at %g "
+                        "m/s at station %g m; it needs (0, 90) deg and (0, %g] m/s)", s->id, a, speed, c->station_m,
+                        max_speed);
+            return TA_ERR_NUMERIC;
+        }
+        if (a < TA_MIN_ENTRY_ANGLE_DEG)
+            a = TA_MIN_ENTRY_ANGLE_DEG;
+        double value = -g.exit_wall_height_m + r->margin_m;   /* a square corner launches nothing */
+        if (!ta_section_is_square_corner(&g, r)) {
+            ta_sim_input in;
+            ta_audit_section_input(&g, r, speed, &in);
+            ta_sim_result res;
+            ta_status st = ta_zenith_at(sim, &in, a, &res);
+            f->simulations++;
+            if (st != TA_OK) {
+                ta_diag_add(diags, t->file, s->line, s->col, "", "section '%s': the contact at station %g m (%g deg, "
+                            "%g m/s): the simulation failed", s->id, c->station_m, a, speed);
+                return st;
+            }
+            value += res.zenith_height_m;
+        }
+        /* the larger value; at a tie the larger angle (the fillet check then searches no less) */
+        if (value > best || (value == best && c->entry_angle_deg > e->contacts[best_i].entry_angle_deg)) {
+            best = value;
+            best_i = i;
+            best_geom = g;
+        }
+    }
+    const ta_envelope_contact *c = &e->contacts[best_i];
+    e->worst_angle_deg = c->entry_angle_deg;
+    e->speed_mps = c->speed_mps;
+    e->station_m = c->station_m;
+    e->lateral_offset_m = c->lateral_offset_m;
+    e->lateral_speed_mps = c->lateral_speed_mps;
+    e->friction_coeff = c->friction_coeff;
+    e->drag_area_m2 = c->drag_area_m2;
+    best_geom.in_bend = s->in_bend;   /* the fillet policy: the location's (ta_judged_items_make) */
+    *s = best_geom;
+    return TA_OK;
+}
+
+static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_ride_nominal *nominal, ta_section *s,
                                const ta_rules *r, const ta_audit_options *opts, double speed, ta_finding *f,
                                ta_diag_list *diags)
 {
     memset(f, 0, sizeof *f);
     f->section = s;
-    f->exit_wall_height_m = s->exit_wall_height_m;
-    f->angle_lo_deg = r->angle_min_deg;
-    f->angle_hi_deg = r->angle_max_deg;
-    ta_section_tolerances(s, r, &f->tol);
-    const bool square = ta_section_is_square_corner(s, r);
 
     /* The computed entry: the section is simulated at its worst contact's
      * angle and speed, or not at all when no ride reaches its wall. */
@@ -272,12 +333,24 @@ static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_ride_nom
         char msg[512];
         ta_status st = ta_audit_entry_envelope(t, nominal, s, r, &f->entry, msg, sizeof msg);
         if (st != TA_OK) {
-            ta_diag_add(diags, t->file, s->line, s->col, "", "section '%s' at station %g m: the entry envelope: %s",
-                        s->id, s->station_m, msg);
+            ta_diag_add(diags, t->file, s->line, s->col, "", "section '%s' at stations %g-%g m: the entry envelope: %s",
+                        s->id, s->station_from_m, s->station_to_m, msg);
             return st;
         }
         f->has_computed_entry = true;
         f->entry_side = s->side;
+        if (f->entry.reached)
+            st = judge_contacts(sim, t, s, r, opts, f, diags);
+        ta_ride_envelope_free(&f->entry);   /* the contacts are judged: the worst is kept */
+        if (st != TA_OK)
+            return st;
+    }
+    f->exit_wall_height_m = s->exit_wall_height_m;
+    f->angle_lo_deg = r->angle_min_deg;
+    f->angle_hi_deg = r->angle_max_deg;
+    ta_section_tolerances(s, r, &f->tol);
+    const bool square = ta_section_is_square_corner(s, r);
+    if (f->has_computed_entry) {
         if (!f->entry.reached)
             return not_reached(sim, t, s, r, speed, square, f, diags);
         ta_status cst = computed_angle(t, s, &f->entry, &f->angle_lo_deg, diags);
@@ -285,14 +358,6 @@ static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_ride_nom
             return cst;
         f->angle_hi_deg = f->angle_lo_deg;
         speed = f->entry.speed_mps * r->speed_factor * opts->speed_scale;
-        const double max_speed = opts->sensitivity ? TA_SENS_MAX_SPEED_MPS : TA_MAX_SPEED_MPS;
-        if (!(speed > 0.0 && speed <= max_speed)) {
-            ta_diag_add(diags, t->file, s->line, s->col, "",
-                        "section '%s': the computed contact's speed %.6g m/s (x factor %g x scale %g) is outside "
-                        "(0, %.6g] m/s, the simulator's range", s->id, speed, r->speed_factor, opts->speed_scale,
-                        max_speed);
-            return TA_ERR_INPUT;
-        }
     }
     f->speed_mps = speed;
     double s_lat = speed * sin(f->angle_hi_deg * DEG2RAD);
@@ -400,7 +465,7 @@ typedef struct {
 static int take(section_queue *q, size_t *i)
 {
     pthread_mutex_lock(&q->lock);
-    int ok = q->next < q->track->n_sections && q->failed_at == q->track->n_sections;
+    int ok = q->next < q->out->judged.n && q->failed_at == q->out->judged.n;
     if (ok)
         *i = q->next++;
     pthread_mutex_unlock(&q->lock);
@@ -416,7 +481,7 @@ static void *work(void *arg)
         ta_diag_list d;
         ta_diag_init(&d);
         ta_finding *f = &q->out->findings[i];
-        ta_status st = audit_section(w->sim, q->track, q->out->ride_nominal, &q->track->sections[i], q->rules, q->opts,
+        ta_status st = audit_section(w->sim, q->track, q->out->ride_nominal, &q->out->judged.items[i], q->rules, q->opts,
                                      f->speed_mps, f, &d);
         pthread_mutex_lock(&q->lock);
         if (st != TA_OK && i < q->failed_at) {
@@ -428,7 +493,7 @@ static void *work(void *arg)
         }
         q->done++;
         if (st == TA_OK && q->opts->progress)
-            q->opts->progress(q->done, q->track->n_sections, q->opts->progress_ctx);
+            q->opts->progress(q->done, q->out->judged.n, q->opts->progress_ctx);
         pthread_mutex_unlock(&q->lock);
         ta_diag_free(&d);
     }
@@ -446,7 +511,7 @@ static ta_status audit_sections(ta_sim *sim, const ta_track *track, const ta_rul
     q.rules = rules;
     q.opts = opts;
     q.out = out;
-    q.failed_at = track->n_sections;
+    q.failed_at = out->judged.n;
     q.failed_status = TA_OK;
     ta_diag_init(&q.failed_diags);
     if (pthread_mutex_init(&q.lock, NULL) != 0) {
@@ -454,8 +519,8 @@ static ta_status audit_sections(ta_sim *sim, const ta_track *track, const ta_rul
         return TA_ERR_NOMEM;
     }
     int n = opts->threads < 1 ? 1 : opts->threads > MAX_THREADS ? MAX_THREADS : opts->threads;
-    if ((size_t)n > track->n_sections)
-        n = track->n_sections ? (int)track->n_sections : 1;
+    if ((size_t)n > out->judged.n)
+        n = out->judged.n ? (int)out->judged.n : 1;
     worker workers[MAX_THREADS];
     pthread_t threads[MAX_THREADS];
     int started = 0;
@@ -483,14 +548,14 @@ static ta_status audit_sections(ta_sim *sim, const ta_track *track, const ta_rul
         work(&workers[0]);
     else {
         pthread_mutex_lock(&q.lock);
-        q.next = track->n_sections; /* stop the others */
+        q.next = out->judged.n; /* stop the others */
         pthread_mutex_unlock(&q.lock);
     }
     for (int k = 1; k <= started; k++) {
         pthread_join(threads[k], NULL);
         ta_sim_free(workers[k].sim);
     }
-    if (st == TA_OK && q.failed_at < track->n_sections) {
+    if (st == TA_OK && q.failed_at < out->judged.n) {
         for (size_t k = 0; k < q.failed_diags.count; k++) {
             const ta_diag *d = &q.failed_diags.items[k];
             ta_diag_add(diags, d->file, d->line, d->col, d->path, "%s", d->message);
@@ -570,6 +635,8 @@ static ta_status check_inputs(const ta_track *track, const ta_rules *rules, cons
     }
     if (ta_audit_check_ride(track, rules, diags) != TA_OK)
         st = TA_ERR_INPUT;
+    if (ta_locations_check(track, rules, diags) != TA_OK)
+        st = TA_ERR_INPUT;
     return st;
 }
 
@@ -615,10 +682,11 @@ ta_status ta_audit_complete(ta_sim *sim, const ta_rules *rules, const ta_audit_o
         ta_audit_options_defaults(&defaults);
         opts = &defaults;
     }
-    ta_status st = TA_OK;
-    out->findings = calloc(track->n_sections ? track->n_sections : 1, sizeof *out->findings);
-    if (!out->findings) {
-        ta_diag_add(diags, track->file, 0, 0, "", "out of memory for %zu sections", track->n_sections);
+    ta_status st = ta_judged_items_make(track, rules, &out->judged, diags);
+    const size_t n_items = out->judged.n;
+    out->findings = st == TA_OK ? calloc(n_items ? n_items : 1, sizeof *out->findings) : NULL;
+    if (st == TA_OK && !out->findings) {
+        ta_diag_add(diags, track->file, 0, 0, "", "out of memory for %zu sections", n_items);
         st = TA_ERR_NOMEM;
     }
     /* the prediction is part of every report of a track with a centreline:
@@ -633,10 +701,10 @@ ta_status ta_audit_complete(ta_sim *sim, const ta_rules *rules, const ta_audit_o
         ta_audit_track_checks(track, rules, out->has_speed_prediction ? &out->speed_prediction : NULL, out);
     if (st == TA_OK)
         st = ta_audit_calibration(track, out, diags);
-    for (size_t i = 0; st == TA_OK && i < track->n_sections; i++)
-        section_speed(track, &track->sections[i], rules, out->has_speed_prediction ? &out->speed_prediction : NULL,
+    for (size_t i = 0; st == TA_OK && i < n_items; i++)
+        section_speed(track, &out->judged.items[i], rules, out->has_speed_prediction ? &out->speed_prediction : NULL,
                       &out->findings[i].speed_mps, NULL);
-    for (size_t i = 0; st == TA_OK && i < track->n_sections; i++)
+    for (size_t i = 0; st == TA_OK && i < n_items; i++)
         out->findings[i].speed_mps *= opts->speed_scale;
     if (st == TA_OK && rules->entry_angles == TA_ENTRY_COMPUTED) {
         char msg[512];
@@ -654,7 +722,7 @@ ta_status ta_audit_complete(ta_sim *sim, const ta_rules *rules, const ta_audit_o
     }
     if (st == TA_OK)
         st = audit_sections(sim, track, rules, opts, out, diags);
-    for (size_t i = 0; st == TA_OK && i < track->n_sections; i++) {
+    for (size_t i = 0; st == TA_OK && i < n_items; i++) {
         out->n_findings++;
         if (out->findings[i].pass)
             out->n_pass++;
@@ -681,7 +749,10 @@ ta_status ta_audit_track(ta_sim *sim, const ta_track *track, const ta_rules *rul
 
 void ta_track_audit_free(ta_track_audit *a)
 {
+    for (size_t i = 0; a->findings && i < a->judged.n; i++)
+        ta_ride_envelope_free(&a->findings[i].entry);
     free(a->findings);
+    ta_judged_items_free(&a->judged);
     ta_speed_prediction_free(&a->speed_prediction);
     ta_speed_prediction_free(&a->calibrated);
     ta_calibration_free(&a->calibration);

@@ -42,9 +42,13 @@ ta_status ta_audit_entry_envelope(const ta_track *t, const ta_ride_nominal *nomi
     memset(out, 0, sizeof *out);
     if (!t->has_centreline || !t->has_surface || !s->has_station || !s->has_side)
         return ta_fail(msg, msg_len, TA_ERR_INPUT, "section '%s': no surface, station or side to ride to", s->id);
+    /* a location's stations; a declared point section's own station */
+    double from = s->station_from_m, to = s->station_to_m;
+    if (!(to >= from) || (from == 0.0 && to == 0.0))
+        from = to = s->station_m;
     if (nominal)
-        return ta_ride_envelope_from(nominal, &r->ride, s->station_m, s->side, out, msg, msg_len);
-    return ta_ride_envelope_of(&t->centreline, &t->surface, &t->speed_model, TA_GRAVITY_MPS2, &r->ride, s->station_m,
+        return ta_ride_envelope_from(nominal, &r->ride, from, to, s->side, out, msg, msg_len);
+    return ta_ride_envelope_of(&t->centreline, &t->surface, &t->speed_model, TA_GRAVITY_MPS2, &r->ride, from, to,
                                s->side, out, msg, msg_len);
 }
 
@@ -79,9 +83,9 @@ ta_status ta_audit_check_ride(const ta_track *t, const ta_rules *r, ta_diag_list
         if (!s->has_station || s->has_side)
             continue;
         ta_diag_add(diags, t->file, s->line, s->col, "",
-                    "section '%s' at station %g m is in a straight: rules '%s' (%s) ride to its fillet "
-                    "(entry_angles: computed) and need its side: give side: left | right", s->id, s->station_m,
-                    r->name, r->file);
+                    "section '%s' at station %g m is %s: rules '%s' (%s) ride to its fillet "
+                    "(entry_angles: computed) and need its wall: give side: left | right", s->id, s->station_m,
+                    s->in_bend ? "in a straight" : "not on a curve's inside wall (in_bend: false)", r->name, r->file);
         st = TA_ERR_INPUT;
     }
     return st;

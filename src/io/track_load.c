@@ -174,7 +174,8 @@ static void parse_section(yf_ctx *c, const yf_node *n, const char *path, const c
 /* A section without `side:` whose station lies in a curve has its fillet on
  * the inside wall of that curve (the centre of curvature's side: a left curve's
  * inside is the left wall).  The earlier curve wins where one ends and the next
- * starts.  A section in a straight keeps has_side false: the audit asks for it
+ * starts.  A section in a straight, or one that says in_bend: false (its
+ * fillet is not on a curve's inside), keeps has_side false: the audit asks for it
  * where the ride is used (rules with entry_angles: computed).  This is the one
  * place the rule lives: the audit and `trackaudit ride` read has_side.
  *
@@ -184,7 +185,7 @@ static void parse_section(yf_ctx *c, const yf_node *n, const char *path, const c
  * have 100,000 curves and sections). */
 static void default_side(const ta_track *t, ta_section *s)
 {
-    if (s->has_side || !s->has_station || !t->has_centreline)
+    if (s->has_side || !s->has_station || !t->has_centreline || !s->in_bend)
         return;
     const ta_centreline *cl = &t->centreline;
     size_t lo = 0, hi = cl->n_curves;   /* the first curve with start + length >= station */

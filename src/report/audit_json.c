@@ -74,6 +74,23 @@ static void write_finding(FILE *out, const ta_finding *f, int last)
     ta_json_key_string(out, in, "id", s->id, ",\n");
     ta_json_key_string(out, in, "turn", s->turn, ",\n");
     ta_json_key_string(out, in, "verdict", f->pass ? "PASS" : "FAIL", ",\n");
+    if (s->has_side)
+        ta_json_key_string(out, in, "side", ta_side_name(s->side), ",\n");
+    else
+        fprintf(out, "%s\"side\": null,\n", in);
+    if (s->has_station) {
+        bool interval = s->station_to_m > s->station_from_m;
+        ta_json_key_number(out, in, "station_m", s->station_m, ",\n");
+        ta_json_key_number(out, in, "station_from_m", interval ? s->station_from_m : s->station_m, ",\n");
+        ta_json_key_number(out, in, "station_to_m", interval ? s->station_to_m : s->station_m, ",\n");
+    } else {
+        fprintf(out, "%s\"station_m\": null,\n%s\"station_from_m\": null,\n%s\"station_to_m\": null,\n", in, in, in);
+    }
+    fprintf(out, "%s\"derived\": %s,\n", in, s->derived ? "true" : "false");
+    if (s->curve > 0)
+        fprintf(out, "%s\"curve\": %d,\n", in, s->curve);
+    else
+        fprintf(out, "%s\"curve\": null,\n", in);
     ta_json_key_number(out, in, "speed_mps", f->speed_mps, ",\n");
     fprintf(out, "%s\"critical_angle_deg\": ", in);
     if (f->has_critical)
@@ -173,8 +190,6 @@ void ta_write_audit_json(FILE *out, const ta_audit_run *run)
         ta_json_number(out, r->ride.lateral_offset_m);
         fputs(", \"steering_speed_mps\": ", out);
         ta_json_number(out, r->ride.steering_speed_mps);
-        fputs(", \"contact_window_m\": ", out);
-        ta_json_number(out, r->ride.contact_window_m);
         fputs("},\n", out);
     }
     ta_json_key_string(out, "    ", "criterion", r->criterion == TA_CRITERION_ZENITH ? "zenith" : "none", ",\n");
@@ -189,6 +204,7 @@ void ta_write_audit_json(FILE *out, const ta_audit_run *run)
         ta_json_key_string(out, "      ", "name", a->track->name, ",\n");
         ta_json_key_string(out, "      ", "file", a->track->file, ",\n");
         ta_json_key_string(out, "      ", "state", a->track->state, ",\n");
+        fprintf(out, "      \"verdict\": \"%s\",\n", ta_track_audit_passes(a) ? "PASS" : "FAIL");
         fprintf(out, "      \"pass\": %zu,\n      \"fail\": %zu,\n", a->n_pass, a->n_fail);
         speed_report_json(out, a, r, "      ");
         ride_report_json(out, a, "      ");
@@ -200,5 +216,8 @@ void ta_write_audit_json(FILE *out, const ta_audit_run *run)
     }
     size_t n, pass, fail;
     ta_audit_totals(run, &n, &pass, &fail);
-    fprintf(out, "  ],\n  \"summary\": {\"sections\": %zu, \"pass\": %zu, \"fail\": %zu}\n}\n", n, pass, fail);
+    size_t failing = ta_audit_failing_tracks(run);
+    fprintf(out, "  ],\n  \"summary\": {\"verdict\": \"%s\", \"tracks\": %zu, \"tracks_failing\": %zu, "
+                 "\"sections\": %zu, \"pass\": %zu, \"fail\": %zu}\n}\n",
+            failing ? "FAIL" : "PASS", run->n_tracks, failing, n, pass, fail);
 }

@@ -15,6 +15,14 @@ void ta_audit_totals(const ta_audit_run *run, size_t *sections, size_t *pass, si
     }
 }
 
+size_t ta_audit_failing_tracks(const ta_audit_run *run)
+{
+    size_t n = 0;
+    for (size_t i = 0; i < run->n_tracks; i++)
+        n += !ta_track_audit_passes(&run->tracks[i]);
+    return n;
+}
+
 size_t ta_doc_section_offset(const ta_report_doc *doc, size_t track)
 {
     size_t n = 0;

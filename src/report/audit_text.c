@@ -96,10 +96,11 @@ void ta_write_audit_text(FILE *out, const ta_audit_run *run)
         fputc('\n', out);
         const bool computed = run->rules->entry_angles == TA_ENTRY_COMPUTED;
         if (computed) {
-            fprintf(out, "  %-7s %-6s %-22s %7s %11s %9s %7s %9s %8s %8s  %s\n", "verdict", "turn", "section",
-                    "speed", "computed", "critical", "margin", "worst h_z", "wall", "needed", "flags");
-            fprintf(out, "  %-7s %-6s %-22s %7s %11s %9s %7s %9s %8s %8s\n", "", "", "", "m/s", "deg", "deg", "deg",
-                    "m", "m", "m");
+            fprintf(out, "  %-7s %-6s %-22s %-5s %15s %7s %11s %9s %7s %9s %8s %8s  %s\n", "verdict", "turn",
+                    "section", "side", "stations", "speed", "computed", "critical", "margin", "worst h_z", "wall",
+                    "needed", "flags");
+            fprintf(out, "  %-7s %-6s %-22s %-5s %15s %7s %11s %9s %7s %9s %8s %8s\n", "", "", "", "", "m", "m/s",
+                    "deg", "deg", "deg", "m", "m", "m");
         } else {
             fprintf(out, "  %-7s %-6s %-22s %7s %9s %9s %7s %8s %8s  %s\n", "verdict", "turn", "section", "speed",
                     "critical", "worst h_z", "at", "wall", "needed", "flags");
@@ -113,10 +114,25 @@ void ta_write_audit_text(FILE *out, const ta_audit_run *run)
             flags_text(f->flags, flags, sizeof flags);
             /* the turn and id columns: escaped, cut at a character boundary */
             fprintf(out, "  %-7s ", f->pass ? "PASS" : "FAIL");
-            ta_text_field(out, f->section->turn, 6, 1);
+            const ta_section *sec = f->section;
+            if (*sec->turn || sec->curve <= 0) {
+                ta_text_field(out, *sec->turn ? sec->turn : "-", 6, 1);
+            } else {
+                char c[16];
+                snprintf(c, sizeof c, "c%d", sec->curve);   /* a location of the surface: its curve */
+                ta_text_field(out, c, 6, 1);
+            }
             fputc(' ', out);
-            ta_text_field(out, f->section->id, 22, 1);
+            ta_text_field(out, sec->id, 22, 1);
             if (computed) {
+                char stations[48];
+                if (sec->station_to_m > sec->station_from_m)
+                    snprintf(stations, sizeof stations, "%.1f-%.1f", sec->station_from_m, sec->station_to_m);
+                else if (sec->has_station)
+                    snprintf(stations, sizeof stations, "%.1f", sec->station_m);
+                else
+                    snprintf(stations, sizeof stations, "-");
+                fprintf(out, " %-5s %15s", sec->has_side ? ta_side_name(sec->side) : "-", stations);
                 char angle[32], margin[32];
                 ride_angle_text(angle, sizeof angle, f);
                 ride_margin_text(margin, sizeof margin, f);
@@ -143,5 +159,23 @@ void ta_write_audit_text(FILE *out, const ta_audit_run *run)
     }
     size_t n, pass, fail;
     ta_audit_totals(run, &n, &pass, &fail);
-    fprintf(out, "\nsummary: %zu sections, %zu PASS, %zu FAIL\n", n, pass, fail);
+    fprintf(out, "\nsummary: %zu sections, %zu PASS, %zu FAIL", n, pass, fail);
+    for (size_t i = 0; i < run->n_tracks; i++) {
+        const ta_track_audit *a = &run->tracks[i];
+        fprintf(out, "; track %s: %s", a->track->name, ta_track_audit_passes(a) ? "PASS" : "FAIL");
+        if (ta_track_audit_passes(a))
+            continue;
+        const char *sep = " (";
+        if (a->n_fail) {
+            fprintf(out, "%s%zu section%s", sep, a->n_fail, a->n_fail == 1 ? "" : "s");
+            sep = ", ";
+        }
+        for (unsigned bit = 1; bit < (1u << TA_FLAG_COUNT); bit <<= 1)
+            if (a->flags & bit & TA_TRACK_FAILING_FLAGS) {
+                fprintf(out, "%s%s", sep, ta_flag_name((ta_flag)bit));
+                sep = ", ";
+            }
+        fputs(")", out);
+    }
+    fputs("\n", out);
 }

@@ -1041,7 +1041,7 @@ static void track_ride(const walk *w, size_t track)
             w_put(w, ", the nominal ride");
         } else {
             w_put(w, ", a ride of the envelope of section ");
-            w_literal(w, a->track->sections[e->section].id);
+            w_literal(w, a->findings[e->section].section->id);
         }
         w_put(w, " (the track fails): ");
         w_put(w, ta_flag_advice(e->kind == TA_RIDE_END_OVERTOPPED ? TA_FLAG_BANK_OVERTOPPED : TA_FLAG_AIRBORNE));

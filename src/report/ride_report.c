@@ -43,7 +43,10 @@ void ride_entry_json(FILE *out, const ta_finding *f, const char *in)
             e->reached ? "true" : "false", ta_side_name(f->entry_side), e->from_nominal ? "true" : "false");
     ta_json_key_number(out, "", "friction_coeff", e->reached ? e->friction_coeff : na, ", ");
     ta_json_key_number(out, "", "drag_area_m2", e->reached ? e->drag_area_m2 : na, ", ");
-    ta_json_key_number(out, "", "margin_deg", e->reached && f->has_critical ? f->critical_angle_deg - f->worst_angle_deg : na, "},\n");
+    ta_json_key_number(out, "", "margin_deg", e->reached && f->has_critical ? f->critical_angle_deg - f->worst_angle_deg : na, ", ");
+    fprintf(out, "\"starts\": %d, \"rides_left_track\": %d, \"rides_off_surface\": %d, ", e->starts,
+            e->rides_left_track, e->rides_off_surface);
+    ta_json_key_number(out, "", "converged_deg", e->converged_deg, "},\n");
 }
 
 static const char *event_kind(ta_ride_end_kind k)
@@ -84,7 +87,6 @@ void ride_report_json(FILE *out, const ta_track_audit *a, const char *in)
     }
     fprintf(out, r->n_banks ? "\n%s  ]},\n" : "%s]},\n", r->n_banks ? in : "");
     fprintf(out, "%s  \"events\": [", in);
-    const ta_track *t = a->track;
     for (size_t i = 0; i < a->n_ride_events; i++) {
         const ta_ride_event *e = &a->ride_events[i];
         fprintf(out, "%s\n%s    {\"kind\": \"%s\", \"ride\": ", i ? "," : "", in, event_kind(e->kind));
@@ -92,7 +94,7 @@ void ride_report_json(FILE *out, const ta_track_audit *a, const char *in)
             fputs("\"nominal\"", out);
         else {
             fputs("{\"envelope_of\": ", out);
-            ta_json_string(out, t->sections[e->section].id);
+            ta_json_string(out, a->findings[e->section].section->id);
             fputs("}", out);
         }
         fputs(", ", out);
@@ -170,7 +172,7 @@ static void event_text(FILE *out, const ta_track_audit *a, const ta_ride_event *
     if (e->section < 0)
         fputs(", the nominal ride\n", out);
     else
-        fprintf(out, ", a ride of the envelope of section %s\n", a->track->sections[e->section].id);
+        fprintf(out, ", a ride of the envelope of section %s\n", a->findings[e->section].section->id);
 }
 
 void ride_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r)

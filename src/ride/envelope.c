@@ -1,47 +1,58 @@
 /*
- * envelope.c - the entry envelope of one fillet (issue 16): the worst entry
- * angle of a contact on the section's wall over the ways a run can arrive.
+ * envelope.c - the entry envelope of one fillet location (issues 16, 24): every
+ * contact on the location's wall, over the ways a run can arrive.
  *
- * The nominal ride (the speed model's fastest end, from the start on the
- * centreline) gives the state window_m before the section.  From there the
- * box of perturbations
+ * A location is a side's wall between two stations [from, to] (a fillet
+ * stretch of the surface, or a declared section's).  The nominal ride (the
+ * speed model's fastest end, from the start on the centreline) gives the
+ * state window_m before the location; for a location longer than window_m
+ * the rides also start from stations along it, window_m apart, so that no
+ * stretch of it is more than window_m of riding from a start.  From each
+ * start the box of perturbations
  *
  *     x = (dq, dw, mu, C_d A) in [-lateral_offset, +] x [-steering_speed, +]
  *                                x friction range x drag area range
  *
  * starts one ride each (lateral position q_nom + dq, lateral speed w_nom + dw,
- * the nominal speed), ridden to contact_window_m past the section.  Its value
- * f(x) is the largest entry angle of a contact on `side` within
- * contact_window_m of the station, 0 when there is none.  f is piecewise
- * smooth: it jumps where a contact enters or leaves the window, or where a
- * ride meets the other wall first.  So the search is
+ * the nominal speed), ridden to the location's last station.  Every contact a
+ * ride makes on the location's wall between its first and last station is
+ * kept (out->contacts): the audit judges each at the geometry of its station.
+ * The search is steered by f(x), the largest entry angle of those contacts
+ * (0 without one).
  *
- *   1. a grid over (dq, dw) at both ends of the speed model (4 x 4 x 2):
- *      it sees every basin of the box at a known resolution;
- *   2. NLopt GN_DIRECT_L over the whole box (a bounded number of rides), a
- *      deterministic global search that refines where f is large;
- *   3. NLopt LN_BOBYQA from the best points of 1 and 2 (on the side's value,
- *      which is smooth inside a basin), bounded by the box.
+ * The search is a fixed lattice of the box, refined by halving, so that every
+ * point of a coarser level stays in the finer set and a refinement can only
+ * raise the worst (the search is monotone in its own work):
  *
- * The worst value any ride gave is the result (every ride counts, not only the
- * optimiser's final point).  The rides of all stages are counted.
+ *   level 0   every corner of the box, and the nominal ride (dq = dw = 0 at
+ *             the fastest end of the speed model);
+ *   level 1   3 points per dimension (3^4);
+ *   level 2   5 x 5 in (dq, dw) times 3 x 3 in (mu, C_d A);
+ *   level l   (3 <= l <= MAX_LEVEL) the lattice neighbours at spacing 2^-l
+ *             of the box of the REFINE_POINTS best points so far: the 8 in
+ *             the (dq, dw) plane and +-1 step in mu and in C_d A.
  *
- * When the nominal ride ends before the window starts (it left the track, or
- * stopped), the windowed rides start on the centreline at the speed the
- * section 9 model predicts there (from_nominal = false); the nominal ride's
- * own event is reported in the flags.
+ * It stops after level 4 once a level raised the worst angle by less than
+ * CONVERGED_DEG (out->converged_deg is that last change).  Points live on one
+ * integer lattice of 2^LATTICE_BITS steps per dimension, so no point is ridden
+ * twice.  A dimension of zero width (a friction or drag area given as one
+ * value) has one point.
  *
- * The nominal ride is the same for every section of a track: it is ridden
- * once (ta_ride_nominal_create, traced: ride_engine.h), and each envelope
- * resumes it at its last re-initialisation before the window's start, which
- * gives the state there bit for bit as a ride from the start would (an
- * envelope costs its own rides, not also a ride over the track before it:
- * the audit was quadratic in the sections).  Its engine's pieces are shared
- * by every envelope's engine (their own CVODE instances), so an envelope does
- * not rebuild the track's pieces either.
+ * A ride that goes over a wall or leaves the ice before the location's last
+ * station makes no contact there: it is counted (rides_left_track) and its
+ * event kept for the track's flags, never silently dropped.
+ *
+ * When the nominal ride ends before a start (it left the track, or stopped),
+ * the rides from there start on the centreline at the speed the section 9
+ * model predicts there (from_nominal = false).
+ *
+ * The nominal ride is the same for every location of a track: it is ridden
+ * once (ta_ride_nominal_create, traced: ride_engine.h), and each start resumes
+ * it at its last re-initialisation before the start, which gives the state
+ * there bit for bit as a ride from the start would.
  */
 #include <math.h>
-#include <nlopt.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -49,11 +60,14 @@
 #include "ride_surface.h"
 #include "ta_ride.h"
 
-#define GRID 4                  /* grid stage: GRID x GRID lateral offsets and speeds, at 2 ends */
-#define DIRECT_EVALS 80         /* global stage's budget (rides) */
-#define LOCAL_EVALS 30          /* local stage's budget per start (rides) */
-#define LOCAL_STARTS 2
-#define XTOL_ABS 1e-4           /* local stage: box units (m, m/s, -, m^2) scaled to [0, 1] */
+#define LATTICE_BITS 12         /* the finest lattice: 2^12 steps per box dimension */
+#define LATTICE_N (1 << LATTICE_BITS)
+#define FULL_LEVEL 3            /* levels 0..3 are ridden whole */
+#define REFINE_POINTS 4         /* the best points refined at each level */
+#define COMPASS_RIDES 400       /* the local refinement's budget per point (rides) */
+#define COMPASS_LEVEL 10        /* the compass's finest step: 2^-10 of the box (0.6 mm of offset, 1 mm/s) */
+#define STATION_EPS_M 1e-9
+#define RETRY_NUDGE_M 1e-6      /* a start that CVODE cannot begin: retried this much further onto the floor */
 
 void ta_ride_rules_defaults(ta_ride_rules *r)
 {
@@ -62,6 +76,7 @@ void ta_ride_rules_defaults(ta_ride_rules *r)
     r->lateral_offset_m = 0.3;
     r->steering_speed_mps = 0.5;
     r->contact_window_m = 10.0;
+    r->reference_grid = 0;
 }
 
 /* The nominal ride of a track, shared by its envelopes (read-only once made). */
@@ -76,29 +91,54 @@ struct ta_ride_nominal {
 };
 
 typedef struct {
+    int k[4];                   /* lattice coordinates, 0..LATTICE_N */
+    double value;               /* f: the largest entry angle on the location, deg (0: none) */
+} lattice_point;
+
+typedef struct {
     ride_engine *eng;
     const ta_ride_nominal *nominal;
     const ta_ride_rules *rules;
-    double station, window_start, stop;
+    double from, to;            /* the location */
+    double window_start, stop;  /* this start's station, and where its rides end */
     ta_side side;
-    ta_ride_start base;             /* the windowed rides' start, before the perturbation */
-    double lo[4], hi[4];            /* the box */
+    ta_ride_start base;         /* this start's rides, before the perturbation */
+    double lo[4], hi[4];        /* the box */
     ta_ride_envelope *out;
+    size_t contacts_cap;
     ta_status status;
     char *msg;
     size_t msg_len;
-    /* the best ride so far */
-    double best;
-    double best_x[4];
+    lattice_point *pts;         /* this start's ridden points */
+    size_t n_pts, pts_cap;
 } search;
 
-static void to_box(const search *S, const double *u, double *x)
+static void to_box(const search *S, const int *k, double *x)
 {
     for (int i = 0; i < 4; i++)
-        x[i] = S->lo[i] + u[i] * (S->hi[i] - S->lo[i]);
+        x[i] = S->hi[i] > S->lo[i] ? S->lo[i] + (S->hi[i] - S->lo[i]) * ((double)k[i] / LATTICE_N) : S->lo[i];
 }
 
-/* One ride at box point x; its value (deg), 0 without a contact that counts. */
+static ta_status keep_contact(search *S, const ta_ride_contact *c, const double *x)
+{
+    ta_ride_envelope *o = S->out;
+    if (o->n_contacts == S->contacts_cap) {
+        size_t n = S->contacts_cap ? 2 * S->contacts_cap : 64;
+        ta_envelope_contact *p = realloc(o->contacts, n * sizeof *p);
+        if (!p)
+            return ta_fail(S->msg, S->msg_len, TA_ERR_NOMEM, "out of memory for the envelope's contacts");
+        o->contacts = p;
+        S->contacts_cap = n;
+    }
+    o->contacts[o->n_contacts++] = (ta_envelope_contact){
+        .station_m = c->station_m, .speed_mps = c->speed_mps, .entry_angle_deg = c->entry_angle_deg,
+        .lateral_offset_m = x[0], .lateral_speed_mps = x[1], .friction_coeff = x[2], .drag_area_m2 = x[3],
+        .start_station_m = S->window_start };
+    return TA_OK;
+}
+
+/* One ride at box point x: its contacts on the location kept, its value
+ * (deg) returned, 0 without a contact there. */
 static double ride_value(search *S, const double *x)
 {
     if (S->status != TA_OK)
@@ -111,19 +151,33 @@ static double ride_value(search *S, const double *x)
     ta_ride_result r;
     char msg[256];
     ta_status s = ride_engine_run(S->eng, &st, &r, msg, sizeof msg);
+    if (s == TA_ERR_NUMERIC) {
+        /* A start exactly where the nominal ride left a contact (q on the
+         * toe less 1e-9 m, no lateral speed) can give CVODE a root function
+         * that is zero at and very near a station (CV_ILL_INPUT): the same
+         * run from 1 um further onto the floor is the physical one. */
+        ta_ride_result_free(&r);
+        st.lateral_m -= (st.lateral_m > 0.0 ? 1.0 : -1.0) * RETRY_NUDGE_M;
+        s = ride_engine_run(S->eng, &st, &r, msg, sizeof msg);
+        S->out->rides_retried++;
+    }
     S->out->rides++;
-    if (s == TA_ERR_INPUT)
-        return 0.0;   /* a perturbed start off the surface (above a wall): no run arrives that way */
+    if (s == TA_ERR_INPUT) {
+        /* a perturbed start off the surface (above a wall): no run arrives that way */
+        S->out->rides_off_surface++;
+        return 0.0;
+    }
     if (s != TA_OK) {
-        S->status = ta_fail(S->msg, S->msg_len, s, "ride envelope at station %g m: %s", S->station, msg);
+        S->status = ta_fail(S->msg, S->msg_len, s, "ride envelope at stations %g-%g m: %s", S->from, S->to, msg);
         return 0.0;
     }
     double v = 0.0;
     ta_ride_envelope *o = S->out;
-    for (size_t i = 0; i < r.n_contacts; i++) {
+    for (size_t i = 0; i < r.n_contacts && S->status == TA_OK; i++) {
         const ta_ride_contact *c = &r.contacts[i];
-        if (c->side != S->side || fabs(c->station_m - S->station) > S->rules->contact_window_m)
+        if (c->side != S->side || c->station_m < S->from - STATION_EPS_M || c->station_m > S->to + STATION_EPS_M)
             continue;
+        S->status = keep_contact(S, c, x);
         if (c->entry_angle_deg > v)
             v = c->entry_angle_deg;
         if (!o->reached || c->entry_angle_deg > o->worst_angle_deg) {
@@ -137,6 +191,8 @@ static double ride_value(search *S, const double *x)
             o->drag_area_m2 = x[3];
         }
     }
+    if (r.end == TA_RIDE_END_OVERTOPPED || r.end == TA_RIDE_END_AIRBORNE)
+        o->rides_left_track++;
     if (r.end == TA_RIDE_END_OVERTOPPED && (!o->overtopped || r.overtop_by_m > o->overtop_by_m)) {
         o->overtopped = true;
         o->overtop_station_m = r.end_station_m;
@@ -147,26 +203,272 @@ static double ride_value(search *S, const double *x)
         o->airborne = true;
         o->airborne_station_m = r.end_station_m;
     }
-    if (v > S->best) {
-        S->best = v;
-        memcpy(S->best_x, x, sizeof S->best_x);
-    }
     ta_ride_result_free(&r);
     return v;
 }
 
-static double objective(unsigned n, const double *u, double *grad, void *data)
+/* Ride lattice point k unless it was ridden already; its value. */
+static double visit(search *S, const int *k)
 {
-    (void)n;
-    (void)grad;
-    search *S = data;
+    for (size_t i = 0; i < S->n_pts; i++)
+        if (memcmp(S->pts[i].k, k, sizeof S->pts[i].k) == 0)
+            return S->pts[i].value;
+    if (S->status != TA_OK)
+        return 0.0;
+    if (S->n_pts == S->pts_cap) {
+        size_t n = S->pts_cap ? 2 * S->pts_cap : 256;
+        lattice_point *p = realloc(S->pts, n * sizeof *p);
+        if (!p) {
+            S->status = ta_fail(S->msg, S->msg_len, TA_ERR_NOMEM, "out of memory for the envelope's lattice");
+            return 0.0;
+        }
+        S->pts = p;
+        S->pts_cap = n;
+    }
     double x[4];
-    to_box(S, u, x);
+    to_box(S, k, x);
+    double v = ride_value(S, x);
+    lattice_point *p = &S->pts[S->n_pts++];
+    memcpy(p->k, k, sizeof p->k);
+    p->value = v;
+    return v;
+}
+
+static double best_value(const search *S)
+{
+    double b = 0.0;
+    for (size_t i = 0; i < S->n_pts; i++)
+        b = fmax(b, S->pts[i].value);
+    return b;
+}
+
+/* Every point of the lattice with steps_qw intervals per dimension in
+ * (dq, dw) and steps_mc in (mu, C_d A). */
+static void full_level(search *S, int steps_qw, int steps_mc)
+{
+    const int sq = LATTICE_N / steps_qw, sm = LATTICE_N / steps_mc;
+    for (int a = 0; a <= steps_qw; a++)
+        for (int b = 0; b <= steps_qw; b++)
+            for (int c = 0; c <= steps_mc; c++)
+                for (int d = 0; d <= steps_mc; d++) {
+                    int k[4] = { a * sq, b * sq, c * sm, d * sm };
+                    for (int i = 0; i < 4; i++)
+                        if (!(S->hi[i] > S->lo[i]))
+                            k[i] = 0;   /* one point in a dimension of zero width */
+                    visit(S, k);
+                }
+}
+
+static int by_value_desc(const void *a, const void *b)
+{
+    const lattice_point *p = a, *q = b;
+    return (p->value < q->value) - (p->value > q->value);
+}
+
+static bool on_lattice(const search *S, const int *k)
+{
+    for (int i = 0; i < 4; i++)
+        if (k[i] < 0 || k[i] > LATTICE_N || (!(S->hi[i] > S->lo[i]) && k[i] != 0))
+            return false;
+    return true;
+}
+
+/* One exploratory sweep around p at step h: a move along each of the 4
+ * dimensions and the 4 diagonals of the (dq, dw) plane, either way, taken
+ * greedily when it raises f. */
+static lattice_point explore(search *S, lattice_point p, int h)
+{
+    static const int dirs[12][4] = {
+        { 1, 0, 0, 0 }, { -1, 0, 0, 0 }, { 0, 1, 0, 0 }, { 0, -1, 0, 0 }, { 0, 0, 1, 0 }, { 0, 0, -1, 0 },
+        { 0, 0, 0, 1 }, { 0, 0, 0, -1 }, { 1, 1, 0, 0 }, { 1, -1, 0, 0 }, { -1, 1, 0, 0 }, { -1, -1, 0, 0 },
+    };
+    for (int d = 0; d < 12 && S->status == TA_OK; d++) {
+        int k[4];
+        for (int i = 0; i < 4; i++)
+            k[i] = p.k[i] + dirs[d][i] * h;
+        if (!on_lattice(S, k))
+            continue;
+        double v = visit(S, k);
+        if (v > p.value) {
+            memcpy(p.k, k, sizeof k);
+            p.value = v;
+        }
+    }
+    return p;
+}
+
+/* The local refinement of one point on the lattice, a pattern search
+ * (Hooke and Jeeves): exploratory sweeps at a step h (from the level-3
+ * spacing's half down to LATTICE_N >> COMPASS_LEVEL), and after a sweep that
+ * moved, a jump by the same move again (the worst often lies on a ridge, a
+ * contact just at the location's end, which coordinate moves follow only
+ * slowly); the step halves when a sweep does not move.  At most
+ * COMPASS_RIDES new rides.  Returns its convergence figure: the rise of f
+ * over the sweeps at the finest step (0 when they raised nothing). */
+static double compass(search *S, lattice_point p, double *final)
+{
+    const size_t budget_end = S->n_pts + COMPASS_RIDES;
+    double last_rise = 0.0;
+    for (int h = LATTICE_N >> (FULL_LEVEL + 1); h >= LATTICE_N >> COMPASS_LEVEL && S->status == TA_OK; h /= 2) {
+        double at_start = p.value;
+        for (;;) {
+            lattice_point q = explore(S, p, h);
+            if (!(q.value > p.value) || S->n_pts >= budget_end)
+                break;
+            /* pattern moves along q - p while they pay */
+            while (S->status == TA_OK && S->n_pts < budget_end) {
+                lattice_point r = q;
+                bool ok = true;
+                for (int i = 0; i < 4; i++)
+                    r.k[i] = 2 * q.k[i] - p.k[i];
+                ok = on_lattice(S, r.k);
+                p = q;
+                if (!ok)
+                    break;
+                r.value = visit(S, r.k);
+                lattice_point t = explore(S, r, h);
+                if (!(t.value > p.value))
+                    break;
+                q = t;
+            }
+        }
+        last_rise = p.value - at_start;
+        if (S->n_pts >= budget_end)
+            break;
+    }
+    *final = p.value;
+    return last_rise;
+}
+
+/* The lattice search from one start (S->base); out->converged_deg raised to
+ * this start's figure. */
+static void lattice_start(search *S)
+{
+    S->n_pts = 0;
+    /* level 0: every corner, and the nominal ride */
+    full_level(S, 1, 1);
+    int nominal[4] = { LATTICE_N / 2, LATTICE_N / 2, 0, 0 };
+    visit(S, nominal);
+    full_level(S, 2, 2);                    /* level 1: 3^4 */
+    full_level(S, 4, 2);                    /* level 2: 5 x 5 x 3 x 3 */
+    /* level 3: 9 x 9 in (dq, dw) at the corners and the centre of (mu, C_d A) */
+    for (int c = 0; c < 5; c++) {
+        static const int mc[5][2] = { { 0, 0 }, { 0, 2 }, { 2, 0 }, { 2, 2 }, { 1, 1 } };
+        for (int a = 0; a <= 1 << FULL_LEVEL; a++)
+            for (int b = 0; b <= 1 << FULL_LEVEL; b++) {
+                int k[4] = { a * (LATTICE_N >> FULL_LEVEL), b * (LATTICE_N >> FULL_LEVEL), mc[c][0] * (LATTICE_N / 2),
+                             mc[c][1] * (LATTICE_N / 2) };
+                for (int i = 2; i < 4; i++)
+                    if (!(S->hi[i] > S->lo[i]))
+                        k[i] = 0;
+                visit(S, k);
+            }
+    }
+    if (!(best_value(S) > 0.0) || S->status != TA_OK)
+        return;
+    /* the compass refinement from the REFINE_POINTS best points */
+    lattice_point *sorted = malloc(S->n_pts * sizeof *sorted);
+    if (!sorted) {
+        S->status = ta_fail(S->msg, S->msg_len, TA_ERR_NOMEM, "out of memory for the envelope's lattice");
+        return;
+    }
+    memcpy(sorted, S->pts, S->n_pts * sizeof *sorted);
+    qsort(sorted, S->n_pts, sizeof *sorted, by_value_desc);
+    /* the best points of distinct neighbourhoods: none within a level-3
+     * spacing of one already refined, in (dq, dw) */
+    const int sep = LATTICE_N >> FULL_LEVEL;
+    lattice_point chosen[REFINE_POINTS];
+    size_t n = 0;
+    for (size_t i = 0; i < S->n_pts && n < REFINE_POINTS && sorted[i].value > 0.0; i++) {
+        bool near = false;
+        for (size_t j = 0; j < n && !near; j++)
+            near = abs(sorted[i].k[0] - chosen[j].k[0]) <= sep && abs(sorted[i].k[1] - chosen[j].k[1]) <= sep;
+        if (!near)
+            chosen[n++] = sorted[i];
+    }
+    /* the convergence figure: the finest step's rise of the refinement that
+     * gave the start's worst */
+    double conv = 0.0, best = -1.0;
+    for (size_t i = 0; i < n && S->status == TA_OK; i++) {
+        double final;
+        double rise = compass(S, chosen[i], &final);
+        if (final > best) {
+            best = final;
+            conv = rise;
+        }
+    }
+    free(sorted);
+    if (conv > S->out->converged_deg)
+        S->out->converged_deg = conv;
+}
+
+/* ---- the reference search (tests only: ta_ride_rules.reference_grid > 0) ----
+ * An independent check of the lattice: an n x n grid over (dq, dw) times 3 x 3
+ * over (mu, C_d A), every point ridden, then a compass search from each of the
+ * 3 best grid points (steps halving from one grid spacing to 1e-4 of the box,
+ * in all four dimensions), off any lattice. */
+static double unit_value(search *S, const double *u)
+{
+    double x[4];
+    for (int i = 0; i < 4; i++)
+        x[i] = S->hi[i] > S->lo[i] ? S->lo[i] + (S->hi[i] - S->lo[i]) * u[i] : S->lo[i];
     return ride_value(S, x);
 }
 
-/* The state window_m before the section: the nominal ride's, or the 1-D
- * model's on the centreline when the nominal ride does not get there. */
+typedef struct {
+    double u[4], value;
+} unit_point;
+
+static void reference_start(search *S, int n)
+{
+    const int n3 = 3;
+    unit_point top[3] = { { {0}, -1.0 }, { {0}, -1.0 }, { {0}, -1.0 } };
+    for (int a = 0; a < n && S->status == TA_OK; a++)
+        for (int b = 0; b < n; b++)
+            for (int c = 0; c < n3; c++)
+                for (int d = 0; d < n3; d++) {
+                    unit_point p = { { (double)a / (n - 1), (double)b / (n - 1), 0.5 * c, 0.5 * d }, 0.0 };
+                    p.value = unit_value(S, p.u);
+                    for (int k = 0; k < 3; k++)
+                        if (p.value > top[k].value) {
+                            for (int m = 2; m > k; m--)
+                                top[m] = top[m - 1];
+                            top[k] = p;
+                            break;
+                        }
+                }
+    for (int k = 0; k < 3 && S->status == TA_OK; k++) {
+        unit_point p = top[k];
+        if (!(p.value > 0.0))
+            break;
+        for (double h = 1.0 / (n - 1); h >= 1e-4 && S->status == TA_OK;) {
+            bool better = false;
+            for (int i = 0; i < 4 && !better; i++)
+                for (int sgn = -1; sgn <= 1 && !better; sgn += 2) {
+                    unit_point q = p;
+                    q.u[i] = fmin(1.0, fmax(0.0, q.u[i] + sgn * h));
+                    if (q.u[i] == p.u[i])
+                        continue;
+                    q.value = unit_value(S, q.u);
+                    if (q.value > p.value) {
+                        p = q;
+                        better = true;
+                    }
+                }
+            if (!better)
+                h *= 0.5;
+        }
+    }
+}
+
+static void search_start(search *S)
+{
+    if (S->rules->reference_grid > 1)
+        reference_start(S, S->rules->reference_grid);
+    else
+        lattice_start(S);
+}
+
 static ta_status window_start(search *S, const ta_centreline *c, const ta_speed_params *fast, double gravity,
                               char *msg, size_t msg_len)
 {
@@ -176,7 +478,6 @@ static ta_status window_start(search *S, const ta_centreline *c, const ta_speed_
                          .stop_station_m = S->window_start, .stop_at_contact = false };
     S->base = st;
     S->base.stop_station_m = S->stop;
-    S->out->from_nominal = true;
     if (S->window_start <= first + 1e-9)
         return TA_OK;
     ta_ride_result r;
@@ -281,8 +582,17 @@ ta_status ta_ride_nominal_create(const ta_centreline *c, const ta_ride_surface *
     return nominal_make(c, surf, model, gravity_mps2, true, out, msg, msg_len);
 }
 
+void ta_ride_envelope_free(ta_ride_envelope *e)
+{
+    if (!e)
+        return;
+    free(e->contacts);
+    e->contacts = NULL;
+    e->n_contacts = 0;
+}
+
 ta_status ta_ride_envelope_of(const ta_centreline *c, const ta_ride_surface *surf, const ta_speed_model *model,
-                              double gravity_mps2, const ta_ride_rules *rules, double section_station_m,
+                              double gravity_mps2, const ta_ride_rules *rules, double from_m, double to_m,
                               ta_side side, ta_ride_envelope *out, char *msg, size_t msg_len)
 {
     memset(out, 0, sizeof *out);
@@ -292,13 +602,13 @@ ta_status ta_ride_envelope_of(const ta_centreline *c, const ta_ride_surface *sur
     ta_status st = nominal_make(c, surf, model, gravity_mps2, false, &n, msg, msg_len);
     if (st != TA_OK)
         return st;
-    st = ta_ride_envelope_from(n, rules, section_station_m, side, out, msg, msg_len);
+    st = ta_ride_envelope_from(n, rules, from_m, to_m, side, out, msg, msg_len);
     ta_ride_nominal_free(n);
     return st;
 }
 
-ta_status ta_ride_envelope_from(const ta_ride_nominal *nominal, const ta_ride_rules *rules, double section_station_m,
-                                ta_side side, ta_ride_envelope *out, char *msg, size_t msg_len)
+ta_status ta_ride_envelope_from(const ta_ride_nominal *nominal, const ta_ride_rules *rules, double from_m,
+                                double to_m, ta_side side, ta_ride_envelope *out, char *msg, size_t msg_len)
 {
     memset(out, 0, sizeof *out);
     if (!nominal || !rules)
@@ -307,34 +617,24 @@ ta_status ta_ride_envelope_from(const ta_ride_nominal *nominal, const ta_ride_ru
     const ta_speed_model *model = &nominal->model;
     const double gravity_mps2 = nominal->gravity_mps2;
     const double first = c->grade[0].station_m, last = c->grade[c->n_grade - 1].station_m;
-    if (!(isfinite(section_station_m) && section_station_m >= first && section_station_m <= last))
-        return ta_fail(msg, msg_len, TA_ERR_INPUT, "ride envelope: station %g m is outside the centreline [%g, %g] m",
-                       section_station_m, first, last);
+    if (!(isfinite(from_m) && isfinite(to_m) && from_m >= first && to_m <= last && from_m <= to_m))
+        return ta_fail(msg, msg_len, TA_ERR_INPUT, "ride envelope: stations %g-%g m are not an interval inside "
+                       "the centreline [%g, %g] m", from_m, to_m, first, last);
     if (!(rules->window_m > 0.0 && rules->lateral_offset_m >= 0.0 && rules->steering_speed_mps >= 0.0 &&
-          rules->contact_window_m > 0.0 && isfinite(rules->window_m + rules->lateral_offset_m +
-                                                    rules->steering_speed_mps + rules->contact_window_m)))
-        return ta_fail(msg, msg_len, TA_ERR_INPUT, "ride envelope: the ride rules must be finite, window_m and "
-                                                   "contact_window_m > 0, the perturbations >= 0");
+          isfinite(rules->window_m + rules->lateral_offset_m + rules->steering_speed_mps)))
+        return ta_fail(msg, msg_len, TA_ERR_INPUT, "ride envelope: the ride rules must be finite, window_m > 0, "
+                                                   "the perturbations >= 0");
     search S = { 0 };
     S.rules = rules;
     S.nominal = nominal;
-    S.station = section_station_m;
+    S.from = from_m;
+    S.to = to_m;
     S.side = side;
     S.out = out;
     S.msg = msg;
     S.msg_len = msg_len;
     S.status = TA_OK;
-    S.best = -1.0;
-    S.window_start = fmax(first, section_station_m - rules->window_m);
-    S.stop = fmin(last, section_station_m + rules->contact_window_m);
-    ta_status st = ride_engine_clone(nominal->proto, &S.eng, msg, msg_len);
-    if (st != TA_OK)
-        return st;
-    st = window_start(&S, c, &nominal->fast, gravity_mps2, msg, msg_len);
-    if (st != TA_OK || !(S.base.speed_mps > 0.0) || S.stop <= S.base.station_m) {
-        ride_engine_free(S.eng);
-        return st;
-    }
+    S.stop = to_m > first ? to_m : fmin(last, first + STATION_EPS_M);
     S.lo[0] = -rules->lateral_offset_m;
     S.hi[0] = rules->lateral_offset_m;
     S.lo[1] = -rules->steering_speed_mps;
@@ -343,54 +643,34 @@ ta_status ta_ride_envelope_from(const ta_ride_nominal *nominal, const ta_ride_ru
     S.hi[2] = model->friction_coeff.hi;
     S.lo[3] = model->drag_area_m2.lo;
     S.hi[3] = model->drag_area_m2.hi;
-
-    /* 1. the grid, at both ends of the speed model */
-    for (int e = 0; e < 2 && S.status == TA_OK; e++)
-        for (int i = 0; i < GRID; i++)
-            for (int j = 0; j < GRID; j++) {
-                double u[4] = { (double)i / (GRID - 1), (double)j / (GRID - 1), (double)e, (double)e }, x[4];
-                to_box(&S, u, x);
-                ride_value(&S, x);
-            }
-    /* 2. the global search */
-    double u[4], f;
-    double lb[4] = { 0, 0, 0, 0 }, ub[4] = { 1, 1, 1, 1 };
-    unsigned dim = 4;
-    nlopt_opt opt = S.status == TA_OK ? nlopt_create(NLOPT_GN_DIRECT_L, dim) : NULL;
-    if (opt) {
-        nlopt_set_lower_bounds(opt, lb);
-        nlopt_set_upper_bounds(opt, ub);
-        nlopt_set_max_objective(opt, objective, &S);
-        nlopt_set_maxeval(opt, DIRECT_EVALS);
-        for (int i = 0; i < 4; i++)
-            u[i] = 0.5;
-        nlopt_optimize(opt, u, &f);   /* its result is in S (every ride counts); a budget stop is normal */
-        nlopt_destroy(opt);
-    }
-    /* 3. local refinement from the best point, then from the best grid corner
-     * of the other sign of steering (a second basin) */
-    for (int k = 0; k < LOCAL_STARTS && S.status == TA_OK && S.best > 0.0; k++) {
-        double x0[4];
-        memcpy(x0, S.best_x, sizeof x0);
-        if (k == 1)
-            x0[1] = -x0[1];
-        for (int i = 0; i < 4; i++) {
-            double w = S.hi[i] - S.lo[i];
-            u[i] = w > 0.0 ? (x0[i] - S.lo[i]) / w : 0.5;
-        }
-        opt = nlopt_create(NLOPT_LN_BOBYQA, dim);
-        if (!opt)
+    out->from_nominal = true;
+    ta_status st = ride_engine_clone(nominal->proto, &S.eng, msg, msg_len);
+    if (st != TA_OK)
+        return st;
+    /* the starts: window_m before the location, then window_m apart while a
+     * stretch of it lies more than window_m past the last start */
+    const double w = rules->window_m;
+    for (int j = 0; S.status == TA_OK; j++) {
+        double start = from_m - w + j * w;
+        if (j > 0 && !(start + w < to_m))
             break;
-        nlopt_set_lower_bounds(opt, lb);
-        nlopt_set_upper_bounds(opt, ub);
-        nlopt_set_max_objective(opt, objective, &S);
-        nlopt_set_maxeval(opt, LOCAL_EVALS);
-        nlopt_set_xtol_abs1(opt, XTOL_ABS);
-        double step[4] = { 0.05, 0.05, 0.05, 0.05 };
-        nlopt_set_initial_step(opt, step);
-        nlopt_optimize(opt, u, &f);
-        nlopt_destroy(opt);
+        if (j > 0 && start <= first)
+            continue;   /* the first start is already at the centreline's first station */
+        S.window_start = fmax(first, start);
+        out->starts++;
+        st = window_start(&S, c, &nominal->fast, gravity_mps2, msg, msg_len);   /* from_nominal false once
+                                                                                   a start is not the nominal's */
+        if (st != TA_OK) {
+            S.status = st;
+            break;
+        }
+        if (!(S.base.speed_mps > 0.0) || S.stop <= S.base.station_m)
+            continue;   /* the sled stops before this start: no run arrives from it */
+        search_start(&S);
     }
+    free(S.pts);
     ride_engine_free(S.eng);
+    if (S.status != TA_OK)
+        ta_ride_envelope_free(out);
     return S.status;
 }

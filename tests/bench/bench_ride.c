@@ -85,17 +85,19 @@ int main(void)
     ta_ride_rules rules;
     ta_ride_rules_defaults(&rules);
     double et[NENV];
-    ta_ride_envelope e;
+    ta_ride_envelope e = { 0 };
     for (int i = 0; i < NENV; i++) {
         double t0 = cpu_us();
-        if (ta_ride_envelope_of(c, &t.surface, &t.speed_model, TA_GRAVITY_MPS2, &rules, station, side, &e, msg,
-                                sizeof msg) != TA_OK) {
+        ta_ride_envelope_free(&e);
+        if (ta_ride_envelope_of(c, &t.surface, &t.speed_model, TA_GRAVITY_MPS2, &rules, station - 10.0, station + 10.0,
+                                side, &e, msg, sizeof msg) != TA_OK) {
             fprintf(stderr, "bench_ride: %s\n", msg);
             return 1;
         }
         et[i] = cpu_us() - t0;
     }
-    printf("bench_ride: the entry envelope at station %.0f m, %s wall (window %g m, +-%g m, +-%g m/s): worst %.2f deg "
+    ta_ride_envelope_free(&e);
+    printf("bench_ride: the entry envelope of stations %.0f +- 10 m, %s wall (window %g m, +-%g m, +-%g m/s): worst %.2f deg "
            "at %.2f m/s, %d rides\n",
            station, ta_side_name(side), rules.window_m, rules.lateral_offset_m, rules.steering_speed_mps,
            e.worst_angle_deg, e.speed_mps, e.rides);

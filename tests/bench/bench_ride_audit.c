@@ -74,8 +74,18 @@ int main(void)
            wall[NRUNS / 2], cpu[NRUNS / 2], NRUNS, TARGET_S, wall[NRUNS / 2] <= TARGET_S ? "met" : "NOT MET", pass,
            fail_n);
 
-    for (size_t i = 0; i < t.n_sections; i++) {
-        const ta_section *s = &t.sections[i];
+    ta_judged_items items;
+    {
+        ta_diag_list dj;
+        ta_diag_init(&dj);
+        if (ta_judged_items_make(&t, &r, &items, &dj) != TA_OK) {
+            fprintf(stderr, "bench_ride_audit: the fillet locations: out of memory\n");
+            return 1;
+        }
+        ta_diag_free(&dj);
+    }
+    for (size_t i = 0; i < items.n; i++) {
+        const ta_section *s = &items.items[i];
         if (!s->has_station || !s->has_side)
             continue;
         ta_ride_envelope e;
@@ -85,8 +95,10 @@ int main(void)
             fprintf(stderr, "bench_ride_audit: envelope of %s: %s\n", s->id, msg);
             return 1;
         }
-        printf("  envelope of %-18s %s wall at %6.1f m: %.3f s CPU, %d rides, %s\n", s->id, ta_side_name(s->side),
-               s->station_m, clock_s(CLOCK_THREAD_CPUTIME_ID) - c0, e.rides, e.reached ? "reached" : "not reached");
+        printf("  envelope of %-20s %-5s wall %6.1f-%6.1f m: %.3f s CPU, %d rides, %s\n", s->id, ta_side_name(s->side),
+               s->station_from_m, s->station_to_m, clock_s(CLOCK_THREAD_CPUTIME_ID) - c0, e.rides,
+               e.reached ? "reached" : "not reached");
+        ta_ride_envelope_free(&e);
     }
 
     double t_of[NRUNS], t_from[NRUNS];
@@ -95,15 +107,16 @@ int main(void)
         ta_ride_envelope e_of[64];
         size_t n = 0;
         char msg[256];
-        for (size_t i = 0; i < t.n_sections && n < 64; i++) {
-            const ta_section *s = &t.sections[i];
+        for (size_t i = 0; i < items.n && n < 64; i++) {
+            const ta_section *s = &items.items[i];
             if (!s->has_station || !s->has_side)
                 continue;
-            if (ta_ride_envelope_of(&t.centreline, &t.surface, &t.speed_model, TA_GRAVITY_MPS2, &r.ride, s->station_m,
-                                    s->side, &e_of[n++], msg, sizeof msg) != TA_OK) {
+            if (ta_ride_envelope_of(&t.centreline, &t.surface, &t.speed_model, TA_GRAVITY_MPS2, &r.ride,
+                                    s->station_from_m, s->station_to_m, s->side, &e_of[n], msg, sizeof msg) != TA_OK) {
                 fprintf(stderr, "bench_ride_audit: %s\n", msg);
                 return 1;
             }
+            ta_ride_envelope_free(&e_of[n++]);
         }
         t_of[k] = clock_s(CLOCK_THREAD_CPUTIME_ID) - c0;
         c0 = clock_s(CLOCK_THREAD_CPUTIME_ID);
@@ -115,12 +128,13 @@ int main(void)
         }
         n = 0;
         int same = 1;
-        for (size_t i = 0; i < t.n_sections && n < 64; i++) {
-            const ta_section *s = &t.sections[i];
+        for (size_t i = 0; i < items.n && n < 64; i++) {
+            const ta_section *s = &items.items[i];
             if (!s->has_station || !s->has_side)
                 continue;
             ta_ride_envelope e;
-            if (ta_ride_envelope_from(nom, &r.ride, s->station_m, s->side, &e, msg, sizeof msg) != TA_OK) {
+            if (ta_ride_envelope_from(nom, &r.ride, s->station_from_m, s->station_to_m, s->side, &e, msg, sizeof msg) !=
+                TA_OK) {
                 fprintf(stderr, "bench_ride_audit: %s\n", msg);
                 return 1;
             }
@@ -128,6 +142,7 @@ int main(void)
             same &= e.reached == o->reached && e.worst_angle_deg == o->worst_angle_deg &&
                     e.speed_mps == o->speed_mps && e.station_m == o->station_m && e.rides == o->rides &&
                     e.lateral_offset_m == o->lateral_offset_m && e.lateral_speed_mps == o->lateral_speed_mps;
+            ta_ride_envelope_free(&e);
         }
         ta_ride_nominal_free(nom);
         t_from[k] = clock_s(CLOCK_THREAD_CPUTIME_ID) - c0;
@@ -141,6 +156,7 @@ int main(void)
     printf("every envelope, one thread: %.3f s CPU riding the track to each window (ta_ride_envelope_of), %.3f s "
            "from one nominal ride (ta_ride_envelope_from, its ride included); identical results\n",
            t_of[NRUNS / 2], t_from[NRUNS / 2]);
+    ta_judged_items_free(&items);
     ta_sim_free(sim);
     ta_track_free(&t);
     ta_rules_free(&r);

@@ -1,0 +1,131 @@
+/*
+ * test_envelope_search.c - the entry envelope's lattice search (src/ride/
+ * envelope.c, issue 24) against an independent search, on every fillet
+ * location of the example design's surface.
+ *
+ * Oracle: brute force.  The reference search (ta_ride_rules.reference_grid)
+ * rides an n x n grid over (lateral offset, lateral speed) times 3 x 3 over
+ * (friction, drag area), every point, then a compass search in all four
+ * dimensions from its 3 best points down to steps of 1e-4 of the box: a
+ * search that shares nothing with the lattice but the ride.  Checks:
+ *   - the lattice's worst angle is no more than 0.05 deg (issue 24) below the
+ *     reference's, on every location (with TA_FULL_REFERENCE=1, n = 41 on all
+ *     locations: the issue's figure; without it, n = 21 on every location:
+ *     the same check at a quarter of the cost, for make check);
+ *   - nested boxes: the worst over a box (offset +-0.3 m, lateral speed
+ *     +-0.5 m/s) is never below the worst over the box inside it (+-0.2 m,
+ *     +-0.35 m/s) by more than the same 0.05 deg, and a location that the
+ *     inner box reaches is reached by the outer;
+ *   - the search reports its convergence: converged_deg < 0.05 deg.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ta_audit.h"
+#include "ta_model.h"
+#include "test_util.h"
+
+#define TOL_DEG 0.05   /* issue 24: agree with the brute-force grid within 0.05 deg */
+
+static ta_track track;
+static ta_rules rules;
+static ta_ride_nominal *nominal;
+static ta_judged_items items;
+
+static int setup(void **state)
+{
+    (void)state;
+    ta_diag_list d;
+    ta_diag_init(&d);
+    if (ta_track_load("tracks/example-design.yaml", &track, &d) != TA_OK ||
+        ta_rules_load("rules/homologation.yaml", &rules, &d) != TA_OK) {
+        ta_diag_print_all(stderr, &d);
+        return -1;
+    }
+    char msg[256];
+    if (ta_ride_nominal_create(&track.centreline, &track.surface, &track.speed_model, TA_GRAVITY_MPS2, &nominal, msg,
+                               sizeof msg) != TA_OK)
+        return -1;
+    if (ta_judged_items_make(&track, &rules, &items, &d) != TA_OK)
+        return -1;
+    ta_diag_free(&d);
+    return 0;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    ta_judged_items_free(&items);
+    ta_ride_nominal_free(nominal);
+    ta_rules_free(&rules);
+    ta_track_free(&track);
+    return 0;
+}
+
+static ta_ride_envelope envelope(const ta_section *s, const ta_ride_rules *rr)
+{
+    ta_ride_envelope e;
+    char msg[256];
+    ta_status st = ta_ride_envelope_from(nominal, rr, s->station_from_m, s->station_to_m, s->side, &e, msg, sizeof msg);
+    if (st != TA_OK)
+        fail_msg("%s: %s", s->id, msg);
+    ta_ride_envelope_free(&e);
+    return e;
+}
+
+static void test_lattice_against_reference(void **state)
+{
+    (void)state;
+    setvbuf(stdout, NULL, _IOLBF, 0);
+    const bool full = getenv("TA_FULL_REFERENCE") && strcmp(getenv("TA_FULL_REFERENCE"), "1") == 0;
+    int n_loc = 0;
+    double worst_gap = 0.0;
+    for (size_t i = 0; i < items.n; i++) {
+        const ta_section *s = &items.items[i];
+        if (!s->derived)
+            continue;
+        n_loc++;
+        ta_ride_rules lat = rules.ride, ref = rules.ride;
+        ref.reference_grid = full ? 41 : 21;
+        ta_ride_envelope a = envelope(s, &lat), b = envelope(s, &ref);
+        double va = a.reached ? a.worst_angle_deg : 0.0, vb = b.reached ? b.worst_angle_deg : 0.0;
+        printf("  %-22s %s %7.1f-%7.1f m: lattice %8.4f deg (%4d rides, converged %.4f), reference %dx%dx3x3 "
+               "%8.4f deg (%5d rides)\n", s->id, ta_side_name(s->side), s->station_from_m, s->station_to_m, va,
+               a.rides, a.converged_deg, ref.reference_grid, ref.reference_grid, vb, b.rides);
+        expect_near("lattice worst angle, deg", "brute-force grid + compass refinement", fmin(va, vb), vb, TOL_DEG);
+        assert_true(a.converged_deg < TOL_DEG);
+        if (vb - va > worst_gap)
+            worst_gap = vb - va;
+    }
+    printf("  %d locations; largest shortfall of the lattice %.4f deg (tolerance %.2f)\n", n_loc, worst_gap, TOL_DEG);
+    assert_true(n_loc >= 10);
+}
+
+static void test_nested_boxes(void **state)
+{
+    (void)state;
+    for (size_t i = 0; i < items.n; i++) {
+        const ta_section *s = &items.items[i];
+        if (!s->derived)
+            continue;
+        ta_ride_rules outer = rules.ride, inner = rules.ride;
+        inner.lateral_offset_m = 0.2;
+        inner.steering_speed_mps = 0.35;
+        ta_ride_envelope a = envelope(s, &outer), b = envelope(s, &inner);
+        if (b.reached)
+            assert_true(a.reached);
+        if (a.reached && b.reached)
+            expect_near("worst angle, inner box less outer box", "a box inside another: never larger", fmax(
+                            b.worst_angle_deg - a.worst_angle_deg, 0.0), 0.0, TOL_DEG);
+    }
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_lattice_against_reference),
+        cmocka_unit_test(test_nested_boxes),
+    };
+    return cmocka_run_group_tests(tests, setup, teardown);
+}
