@@ -192,7 +192,6 @@ typedef struct {
     int starts;                 /* stations the rides start from (window_m before, then window_m apart) */
     int rides_left_track;       /* rides that overtopped or went airborne before the location's end */
     int rides_off_surface;      /* perturbed starts that were not on the surface (not ridden) */
-    int rides_retried;          /* rides CVODE could not begin, ridden again from 1 um onto the floor */
     double converged_deg;       /* the worst angle's change over the search's last refinement (deg) */
     bool from_nominal;          /* true: every start is the nominal ride's state; false: that ride left the
                                    track (or stopped) before a start, and the rides from there start on the

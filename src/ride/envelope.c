@@ -20,23 +20,26 @@
  * The search is steered by f(x), the largest entry angle of those contacts
  * (0 without one).
  *
- * The search is a fixed lattice of the box, refined by halving, so that every
- * point of a coarser level stays in the finer set and a refinement can only
- * raise the worst (the search is monotone in its own work):
+ * The search rides a fixed lattice of the box (2^LATTICE_BITS steps per
+ * dimension, so that no point is ridden twice), coarse levels whole, then
+ * refines; every point ridden counts, so a refinement can only raise the
+ * worst:
  *
  *   level 0   every corner of the box, and the nominal ride (dq = dw = 0 at
  *             the fastest end of the speed model);
  *   level 1   3 points per dimension (3^4);
  *   level 2   5 x 5 in (dq, dw) times 3 x 3 in (mu, C_d A);
- *   level l   (3 <= l <= MAX_LEVEL) the lattice neighbours at spacing 2^-l
- *             of the box of the REFINE_POINTS best points so far: the 8 in
- *             the (dq, dw) plane and +-1 step in mu and in C_d A.
+ *   refine    from each of the REFINE_POINTS best points of distinct
+ *             neighbourhoods, a pattern search on the lattice (compass():
+ *             steps of 2^-4 of the box halving to 2^-10, moves along each
+ *             dimension and the (dq, dw) diagonals, pattern jumps, and the
+ *             bisection of a cliff's edge near the location's ends, where
+ *             the worst lies on a ridge: explore()).
  *
- * It stops after level 4 once a level raised the worst angle by less than
- * CONVERGED_DEG (out->converged_deg is that last change).  Points live on one
- * integer lattice of 2^LATTICE_BITS steps per dimension, so no point is ridden
- * twice.  A dimension of zero width (a friction or drag area given as one
- * value) has one point.
+ * out->converged_deg is the rise of the worst at the finest step.  A
+ * dimension of zero width (a friction or drag area given as one value) has
+ * one point.  Checked against an independent brute-force search
+ * (reference_start, tests/test_envelope_search.c).
  *
  * A ride that goes over a wall or leaves the ice before the location's last
  * station makes no contact there: it is counted (rides_left_track) and its
@@ -62,12 +65,13 @@
 
 #define LATTICE_BITS 12         /* the finest lattice: 2^12 steps per box dimension */
 #define LATTICE_N (1 << LATTICE_BITS)
-#define FULL_LEVEL 3            /* levels 0..3 are ridden whole */
-#define REFINE_POINTS 4         /* the best points refined at each level */
-#define COMPASS_RIDES 400       /* the local refinement's budget per point (rides) */
+#define REFINE_POINTS 3         /* the best points of distinct neighbourhoods refined */
+#define SEPARATION_LEVEL 3      /* ... none within 2^-3 of the box of another in (dq, dw) */
+#define COMPASS_FIRST_LEVEL 4   /* the pattern search's first step: 2^-4 of the box */
+#define COMPASS_RIDES 150       /* its budget per point (rides) */
 #define COMPASS_LEVEL 10        /* the compass's finest step: 2^-10 of the box (0.6 mm of offset, 1 mm/s) */
 #define STATION_EPS_M 1e-9
-#define RETRY_NUDGE_M 1e-6      /* a start that CVODE cannot begin: retried this much further onto the floor */
+#define CLIFF_M 10.0            /* a contact this close to a location's end may sit below a cliff (explore) */
 
 void ta_ride_rules_defaults(ta_ride_rules *r)
 {
@@ -93,6 +97,7 @@ struct ta_ride_nominal {
 typedef struct {
     int k[4];                   /* lattice coordinates, 0..LATTICE_N */
     double value;               /* f: the largest entry angle on the location, deg (0: none) */
+    double station;             /* that contact's station (NAN: none) */
 } lattice_point;
 
 typedef struct {
@@ -139,8 +144,9 @@ static ta_status keep_contact(search *S, const ta_ride_contact *c, const double 
 
 /* One ride at box point x: its contacts on the location kept, its value
  * (deg) returned, 0 without a contact there. */
-static double ride_value(search *S, const double *x)
+static double ride_value(search *S, const double *x, double *station)
 {
+    *station = NAN;
     if (S->status != TA_OK)
         return 0.0;
     ta_ride_start st = S->base;
@@ -151,16 +157,6 @@ static double ride_value(search *S, const double *x)
     ta_ride_result r;
     char msg[256];
     ta_status s = ride_engine_run(S->eng, &st, &r, msg, sizeof msg);
-    if (s == TA_ERR_NUMERIC) {
-        /* A start exactly where the nominal ride left a contact (q on the
-         * toe less 1e-9 m, no lateral speed) can give CVODE a root function
-         * that is zero at and very near a station (CV_ILL_INPUT): the same
-         * run from 1 um further onto the floor is the physical one. */
-        ta_ride_result_free(&r);
-        st.lateral_m -= (st.lateral_m > 0.0 ? 1.0 : -1.0) * RETRY_NUDGE_M;
-        s = ride_engine_run(S->eng, &st, &r, msg, sizeof msg);
-        S->out->rides_retried++;
-    }
     S->out->rides++;
     if (s == TA_ERR_INPUT) {
         /* a perturbed start off the surface (above a wall): no run arrives that way */
@@ -178,8 +174,10 @@ static double ride_value(search *S, const double *x)
         if (c->side != S->side || c->station_m < S->from - STATION_EPS_M || c->station_m > S->to + STATION_EPS_M)
             continue;
         S->status = keep_contact(S, c, x);
-        if (c->entry_angle_deg > v)
+        if (c->entry_angle_deg > v) {
             v = c->entry_angle_deg;
+            *station = c->station_m;
+        }
         if (!o->reached || c->entry_angle_deg > o->worst_angle_deg) {
             o->reached = true;
             o->worst_angle_deg = c->entry_angle_deg;
@@ -207,31 +205,36 @@ static double ride_value(search *S, const double *x)
     return v;
 }
 
-/* Ride lattice point k unless it was ridden already; its value. */
-static double visit(search *S, const int *k)
+/* Ride lattice point k unless it was ridden already; the point. */
+static lattice_point visit_point(search *S, const int *k)
 {
+    lattice_point none = { { k[0], k[1], k[2], k[3] }, 0.0, NAN };
     for (size_t i = 0; i < S->n_pts; i++)
         if (memcmp(S->pts[i].k, k, sizeof S->pts[i].k) == 0)
-            return S->pts[i].value;
+            return S->pts[i];
     if (S->status != TA_OK)
-        return 0.0;
+        return none;
     if (S->n_pts == S->pts_cap) {
         size_t n = S->pts_cap ? 2 * S->pts_cap : 256;
         lattice_point *p = realloc(S->pts, n * sizeof *p);
         if (!p) {
             S->status = ta_fail(S->msg, S->msg_len, TA_ERR_NOMEM, "out of memory for the envelope's lattice");
-            return 0.0;
+            return none;
         }
         S->pts = p;
         S->pts_cap = n;
     }
     double x[4];
     to_box(S, k, x);
-    double v = ride_value(S, x);
     lattice_point *p = &S->pts[S->n_pts++];
     memcpy(p->k, k, sizeof p->k);
-    p->value = v;
-    return v;
+    p->value = ride_value(S, x, &p->station);
+    return *p;
+}
+
+static double visit(search *S, const int *k)
+{
+    return visit_point(S, k).value;
 }
 
 static double best_value(const search *S)
@@ -273,9 +276,44 @@ static bool on_lattice(const search *S, const int *k)
     return true;
 }
 
+/* Whether a contact at station lies within CLIFF_M of the location's ends:
+ * there f can fall off a cliff (past the end the contact is not on the
+ * location), and its supremum is at the cliff's edge. */
+static bool near_end(const search *S, double station)
+{
+    return isfinite(station) && (station >= S->to - CLIFF_M || station <= S->from + CLIFF_M);
+}
+
 /* One exploratory sweep around p at step h: a move along each of the 4
  * dimensions and the 4 diagonals of the (dq, dw) plane, either way, taken
- * greedily when it raises f. */
+ * greedily when it raises f.  Where a move lowers f from a contact near the
+ * location's end, the edge of the cliff between is found by bisection (to
+ * one lattice step) and taken when it raises f: near the end f climbs
+ * steeply as the contact moves towards it (1.2 to 7.1 deg over 1/40 of the
+ * box on the example's first right fillet) and then drops to the next
+ * contact's angle, so its supremum is a ridge a fixed step only ever
+ * approaches. */
+static lattice_point cliff_edge(search *S, lattice_point p, const int *dir, int h)
+{
+    /* between p (t = 0) and p + h dir, where f fell below f(p) */
+    int lo = 0, hi = h, k[4];
+    lattice_point best = p;
+    while (hi - lo > 1 && S->status == TA_OK) {
+        int mid = lo + (hi - lo) / 2;
+        for (int i = 0; i < 4; i++)
+            k[i] = p.k[i] + dir[i] * mid;
+        lattice_point m = visit_point(S, k);
+        if (m.value >= p.value) {
+            lo = mid;
+            if (m.value > best.value)
+                best = m;
+        } else {
+            hi = mid;
+        }
+    }
+    return best;
+}
+
 static lattice_point explore(search *S, lattice_point p, int h)
 {
     static const int dirs[12][4] = {
@@ -288,11 +326,13 @@ static lattice_point explore(search *S, lattice_point p, int h)
             k[i] = p.k[i] + dirs[d][i] * h;
         if (!on_lattice(S, k))
             continue;
-        double v = visit(S, k);
-        if (v > p.value) {
-            memcpy(p.k, k, sizeof k);
-            p.value = v;
+        lattice_point q = visit_point(S, k);
+        if (q.value > p.value) {
+            p = q;
+            continue;
         }
+        if (p.value > 0.0 && near_end(S, p.station))
+            p = cliff_edge(S, p, dirs[d], h);
     }
     return p;
 }
@@ -309,7 +349,7 @@ static double compass(search *S, lattice_point p, double *final)
 {
     const size_t budget_end = S->n_pts + COMPASS_RIDES;
     double last_rise = 0.0;
-    for (int h = LATTICE_N >> (FULL_LEVEL + 1); h >= LATTICE_N >> COMPASS_LEVEL && S->status == TA_OK; h /= 2) {
+    for (int h = LATTICE_N >> COMPASS_FIRST_LEVEL; h >= LATTICE_N >> COMPASS_LEVEL && S->status == TA_OK; h /= 2) {
         double at_start = p.value;
         for (;;) {
             lattice_point q = explore(S, p, h);
@@ -351,19 +391,6 @@ static void lattice_start(search *S)
     visit(S, nominal);
     full_level(S, 2, 2);                    /* level 1: 3^4 */
     full_level(S, 4, 2);                    /* level 2: 5 x 5 x 3 x 3 */
-    /* level 3: 9 x 9 in (dq, dw) at the corners and the centre of (mu, C_d A) */
-    for (int c = 0; c < 5; c++) {
-        static const int mc[5][2] = { { 0, 0 }, { 0, 2 }, { 2, 0 }, { 2, 2 }, { 1, 1 } };
-        for (int a = 0; a <= 1 << FULL_LEVEL; a++)
-            for (int b = 0; b <= 1 << FULL_LEVEL; b++) {
-                int k[4] = { a * (LATTICE_N >> FULL_LEVEL), b * (LATTICE_N >> FULL_LEVEL), mc[c][0] * (LATTICE_N / 2),
-                             mc[c][1] * (LATTICE_N / 2) };
-                for (int i = 2; i < 4; i++)
-                    if (!(S->hi[i] > S->lo[i]))
-                        k[i] = 0;
-                visit(S, k);
-            }
-    }
     if (!(best_value(S) > 0.0) || S->status != TA_OK)
         return;
     /* the compass refinement from the REFINE_POINTS best points */
@@ -376,7 +403,7 @@ static void lattice_start(search *S)
     qsort(sorted, S->n_pts, sizeof *sorted, by_value_desc);
     /* the best points of distinct neighbourhoods: none within a level-3
      * spacing of one already refined, in (dq, dw) */
-    const int sep = LATTICE_N >> FULL_LEVEL;
+    const int sep = LATTICE_N >> SEPARATION_LEVEL;
     lattice_point chosen[REFINE_POINTS];
     size_t n = 0;
     for (size_t i = 0; i < S->n_pts && n < REFINE_POINTS && sorted[i].value > 0.0; i++) {
@@ -412,7 +439,8 @@ static double unit_value(search *S, const double *u)
     double x[4];
     for (int i = 0; i < 4; i++)
         x[i] = S->hi[i] > S->lo[i] ? S->lo[i] + (S->hi[i] - S->lo[i]) * u[i] : S->lo[i];
-    return ride_value(S, x);
+    double station;
+    return ride_value(S, x, &station);
 }
 
 typedef struct {

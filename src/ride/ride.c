@@ -62,6 +62,7 @@ enum { NROOT = 10 };
 #define MAX_STEPS 200000L
 #define STOP_SPEED_MPS 0.05    /* below this station rate the sled has stopped */
 #define REARM_M 0.05           /* a judgement: 5 cm back onto the floor re-arms a side's contact */
+#define MAX_CLOSE_ROOTS 8      /* tangential event crossings a ride steps over (CV_ILL_INPUT, below) */
 #define NUDGE_M 1e-9           /* after a contact the sled is put this far inside the toe */
 /* Airborne when N/(m g) falls below -AIRBORNE_G, a judgement: a vertical wall
  * in a straight carries a sled with N = 0 exactly (its fall down the wall is
@@ -787,6 +788,7 @@ banks:
     bool started = false;
     bool reinit = true, at_piece_end = false;
     long events = 0;
+    int close_roots = 0;
     if (from) {
         events = from->events;
         at_piece_end = from->piece_end;
@@ -872,6 +874,18 @@ loop:
         double tout = fmin(piece_end, next_sample);
         double sret = s;
         int flag = CVode(e->cvode, tout, e->y, &sret, CV_NORMAL);
+        if (flag == CV_ILL_INPUT && close_roots < MAX_CLOSE_ROOTS &&
+            CVodeGetDky(e->cvode, sret, 0, e->y) == CV_SUCCESS) {
+            /* CVODE's "root found at and very near t": an event line crossed
+             * tangentially (the sled drifting across a re-arm line at 1e-4
+             * m/s, its root function changing by 1e-14 over the step).  Go on
+             * from there: the re-initialisation masks a root that is zero
+             * where it starts, until it moves away. */
+            close_roots++;
+            s = sret;
+            reinit = true;
+            continue;
+        }
         if (flag < 0) {
             ta_cvode_message(msg, msg_len, "integration", flag, sret);
             status = TA_ERR_NUMERIC;
