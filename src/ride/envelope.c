@@ -71,6 +71,7 @@
 #define COMPASS_RIDES 150       /* its budget per point (rides) */
 #define COMPASS_LEVEL 10        /* the compass's finest step: 2^-10 of the box (0.6 mm of offset, 1 mm/s) */
 #define STATION_EPS_M 1e-9
+#define EDGE_LEVEL 8            /* the coarse contact set's edges are found to 2^-8 of the box */
 #define CLIFF_M 10.0            /* a contact this close to a location's end may sit below a cliff (explore) */
 
 void ta_ride_rules_defaults(ta_ride_rules *r)
@@ -293,17 +294,22 @@ static bool near_end(const search *S, double station)
  * box on the example's first right fillet) and then drops to the next
  * contact's angle, so its supremum is a ridge a fixed step only ever
  * approaches. */
-static lattice_point cliff_edge(search *S, lattice_point p, const int *dir, int h)
+static lattice_point cliff_edge(search *S, lattice_point p, const int *dir, int h, int min_step)
 {
-    /* between p (t = 0) and p + h dir, where f fell below f(p) */
+    /* between p (t = 0) and q = p + h dir: where q has no contact on the
+     * location, the edge of the set that has one (the top of a ramp to a
+     * cliff); else where f falls below f(p) */
     int lo = 0, hi = h, k[4];
+    for (int i = 0; i < 4; i++)
+        k[i] = p.k[i] + dir[i] * h;
+    const bool to_none = !(visit(S, k) > 0.0);
     lattice_point best = p;
-    while (hi - lo > 1 && S->status == TA_OK) {
+    while (hi - lo > min_step && S->status == TA_OK) {
         int mid = lo + (hi - lo) / 2;
         for (int i = 0; i < 4; i++)
             k[i] = p.k[i] + dir[i] * mid;
         lattice_point m = visit_point(S, k);
-        if (m.value >= p.value) {
+        if (to_none ? m.value > 0.0 : m.value >= p.value) {
             lo = mid;
             if (m.value > best.value)
                 best = m;
@@ -312,6 +318,39 @@ static lattice_point cliff_edge(search *S, lattice_point p, const int *dir, int 
         }
     }
     return best;
+}
+
+/* The edges of the coarse lattice's contact set: between level-2
+ * neighbours in (dq, dw) of which one has a contact on the location and
+ * the other none, bisected to 2^-8 of the box.  Past such an edge the
+ * contact has left the location (or the wall is no longer met), and just
+ * before it f can peak on a ramp narrower than the coarse spacing (on the
+ * example's first right fillet f climbs from 0.65 to 7.1 deg over the last
+ * 1/16 of the lateral speed's range before the contact passes the fillet's
+ * end), which no coarse point samples. */
+static void edge_stage(search *S)
+{
+    static const int dirs[4][4] = { { 1, 0, 0, 0 }, { -1, 0, 0, 0 }, { 0, 1, 0, 0 }, { 0, -1, 0, 0 } };
+    const int h = LATTICE_N >> 2;
+    size_t n = S->n_pts;
+    lattice_point *coarse = malloc(n * sizeof *coarse);
+    if (!coarse) {
+        S->status = ta_fail(S->msg, S->msg_len, TA_ERR_NOMEM, "out of memory for the envelope's lattice");
+        return;
+    }
+    memcpy(coarse, S->pts, n * sizeof *coarse);
+    for (size_t i = 0; i < n && S->status == TA_OK; i++) {
+        if (!(coarse[i].value > 0.0))
+            continue;
+        for (int d = 0; d < 4; d++) {
+            int k[4];
+            for (int j = 0; j < 4; j++)
+                k[j] = coarse[i].k[j] + dirs[d][j] * h;
+            if (on_lattice(S, k) && !(visit(S, k) > 0.0))
+                cliff_edge(S, coarse[i], dirs[d], h, LATTICE_N >> EDGE_LEVEL);
+        }
+    }
+    free(coarse);
 }
 
 static lattice_point explore(search *S, lattice_point p, int h)
@@ -332,7 +371,7 @@ static lattice_point explore(search *S, lattice_point p, int h)
             continue;
         }
         if (p.value > 0.0 && near_end(S, p.station))
-            p = cliff_edge(S, p, dirs[d], h);
+            p = cliff_edge(S, p, dirs[d], h, h >= 16 ? h / 16 : 1);
     }
     return p;
 }
@@ -393,6 +432,7 @@ static void lattice_start(search *S)
     full_level(S, 4, 2);                    /* level 2: 5 x 5 x 3 x 3 */
     if (!(best_value(S) > 0.0) || S->status != TA_OK)
         return;
+    edge_stage(S);
     /* the compass refinement from the REFINE_POINTS best points */
     lattice_point *sorted = malloc(S->n_pts * sizeof *sorted);
     if (!sorted) {
