@@ -308,6 +308,11 @@ ta_status ta_audit_nominal_ride(const ta_track *t, ta_ride_result *out, char *ms
  * ta_audit_track), or ta_ride_envelope_of when nominal is NULL (the same
  * result, riding the track to the window first).  s must have a station and a
  * side. */
+/* The reach margin of a computed entry no ride of the box reaches
+ * (ta_ride_reach_margin at the critical angle angle_deg) into entry's reach_*
+ * fields; its rides added to entry->rides. */
+ta_status ta_audit_reach_margin(const ta_track *t, const ta_ride_nominal *nominal, const ta_section *s,
+                                const ta_rules *r, double angle_deg, ta_ride_envelope *entry, char *msg, size_t msg_len);
 ta_status ta_audit_entry_envelope(const ta_track *t, const ta_ride_nominal *nominal, const ta_section *s,
                                   const ta_rules *r, ta_ride_envelope *out, char *msg, size_t msg_len);
 

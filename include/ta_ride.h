@@ -197,6 +197,10 @@ typedef struct {
                                    track (or stopped) before a start, and the rides from there start on the
                                    centreline at the section 9 model's speed */
     ta_envelope_contact *contacts; /* every contact on the location's wall (owned: ta_ride_envelope_free) */
+    /* the reach margin (ta_ride_reach_margin; a location no ride of the box reaches) */
+    bool reach_found;           /* some lateral speed up to reach_limit_mps reaches the wall at the angle */
+    double reach_margin_mps;    /* the smallest such lateral speed perturbation found */
+    double reach_limit_mps;     /* searched up to this (5 x the box's steering_speed_mps) */
     size_t n_contacts;
     /* what the search saw on the way (track-level flags) */
     bool overtopped;
@@ -230,6 +234,15 @@ void ta_ride_nominal_free(ta_ride_nominal *n);
  * (ta_ride_envelope_free), also on failure (then empty). */
 ta_status ta_ride_envelope_from(const ta_ride_nominal *nominal, const ta_ride_rules *rules, double from_m,
                                 double to_m, ta_side side, ta_ride_envelope *out, char *msg, size_t msg_len);
+
+/* The reach margin of a location no ride of the box reaches: the smallest
+ * lateral speed perturbation |w| (m/s; the lateral offset free within the
+ * box, friction and drag area at the fastest end) at which a ride meets its
+ * wall at angle_deg or more, searched up to 5 x the box's steering speed
+ * (envelope.c).  Into out->reach_found, reach_margin_mps, reach_limit_mps
+ * (and rides, starts); out holds no contacts. */
+ta_status ta_ride_reach_margin(const ta_ride_nominal *nominal, const ta_ride_rules *rules, double from_m, double to_m,
+                               ta_side side, double angle_deg, ta_ride_envelope *out, char *msg, size_t msg_len);
 
 /* ta_ride_envelope_from a ta_ride_nominal of these inputs, with the same
  * result bit for bit, riding the nominal ride from the start to this

@@ -44,9 +44,44 @@ for s in t["sections"]:
         assert (s["verdict"] == "PASS") == (not policy), s["id"]
 ' "$tmp/h1.json"
 check "no nan or inf in the computed report" sh -c "! grep -qiE 'nan|inf[^o]' '$tmp/h1.json'"
+# issue 24: every fillet location of the surface is judged, named or not;
+# every contact of the nominal ride lies on a judged location of its wall;
+# the track's verdict is in the JSON (and fails when a location fails)
+check "every fillet location judged, every nominal contact on one, the track's verdict" py '
+import json, sys
+d = json.load(open(sys.argv[1]))
+t = d["tracks"][0]
+secs = t["sections"]
+for s in secs:
+    for k in ("id", "side", "station_from_m", "station_to_m", "derived", "curve", "verdict", "worst_zenith_height_m",
+              "computed_entry", "reach_margin_mps"):
+        assert k in s, (s["id"], k)
+    for k in ("worst_angle_deg", "speed_mps", "station_m", "lateral_offset_m", "lateral_speed_mps", "friction_coeff",
+              "drag_area_m2", "rides", "reached", "converged_deg", "rides_left_track"):
+        assert k in s["computed_entry"], (s["id"], k)
+    assert s["station_from_m"] <= s["station_to_m"], s["id"]
+    e = s["computed_entry"]
+    if e["reached"]:
+        assert s["station_from_m"] - 1e-6 <= e["station_m"] <= s["station_to_m"] + 1e-6, s["id"]
+        assert e["converged_deg"] < 0.05, (s["id"], e["converged_deg"])
+derived = [s for s in secs if s["derived"]]
+assert len(derived) >= 15, len(derived)
+for c in t["ride"]["nominal"]["contacts"]:
+    on = [s for s in derived if s["side"] == c["side"] and s["station_from_m"] - 1e-6 <= c["station_m"] <= s["station_to_m"] + 1e-6]
+    assert len(on) == 1, c
+    # the nominal ride is a ride of the box: the location judged no lower
+    assert on[0]["computed_entry"]["reached"], c
+# the right-wall fillet after curve 6 (the nominal ride meets it at 540.6 m,
+# 17.4 deg): no section names it, and it fails
+hit = [s for s in derived if s["side"] == "right" and s["station_from_m"] < 540.6 < s["station_to_m"]]
+assert len(hit) == 1 and hit[0]["verdict"] == "FAIL" and "NOT_CONTAINED" in hit[0]["flags"], hit
+assert t["verdict"] == "FAIL" and d["summary"]["verdict"] == "FAIL"
+' "$tmp/h1.json"
 
 "$BIN" audit $T --rules $H --format text > "$tmp/h.txt"
 has "$tmp/h.txt" "computed  critical  margin"
+has "$tmp/h.txt" "side         stations"
+has "$tmp/h.txt" "; track Example Design (illustrative): FAIL ("
 has "$tmp/h.txt" "the ride over the track surface"
 "$BIN" audit $T --rules $H --format html -o "$tmp/h.html"
 for k in plan walls entry; do has "$tmp/h.html" "id=\"c1-$k-title\""; done
@@ -98,14 +133,40 @@ check "without side: nothing written" [ ! -e "$tmp/ns.json" ]
 "$BIN" audit "$tmp/noside.yaml" --format json -o "$tmp/ns.json"; rc=$?
 check "the same track under stated rules audits (exit 0 or 1)" [ "$rc" -le 1 ]
 
+# issue 24: a declared section that contradicts the surface is a located
+# error naming both values (any rules); one on a bank; two naming one location
+sed 's/^        fillet_radius: 0.10      # m; the cross-sections. 10 cm inside fillet/        fillet_radius: 0.0/' $T > "$tmp/contra.yaml"
+line=$(grep -n 'id: t1-exit-inside' "$tmp/contra.yaml" | cut -d: -f1)
+for rules in $H rules/containment.yaml; do
+  rm -f "$tmp/c.json"
+  "$BIN" audit "$tmp/contra.yaml" --rules $rules --format json -o "$tmp/c.json" >"$tmp/out" 2>"$tmp/err"; rc=$?
+  check "a section's fillet_radius 0 on a 10 cm fillet ($rules): exit 2" [ "$rc" -eq 2 ]
+  has "$tmp/err" "$tmp/contra.yaml:$line:9: error: section 't1-exit-inside': fillet_radius 0 m, but the surface's right wall at station 160 m has a corner radius of 0.1 m"
+  check "a contradicting section: nothing written" [ ! -e "$tmp/c.json" ]
+done
+sed 's/^        station: 1340.0 /        station: 1310.0 /; s/^        side: right                 # the right wall after the last curve/        side: left/' $T > "$tmp/bank.yaml"
+"$BIN" audit "$tmp/bank.yaml" --rules $H --format json -o "$tmp/c.json" >"$tmp/out" 2>"$tmp/err"; rc=$?
+check "a section on a bank: exit 2" [ "$rc" -eq 2 ]
+has "$tmp/err" "error: section 'outrun-right': the surface has a bank on the left wall at station 1310 m"
+sed 's/^        station: 375.0 /        station: 300.0 /' $T > "$tmp/two.yaml"
+"$BIN" audit "$tmp/two.yaml" --rules $H --format json -o "$tmp/c.json" >"$tmp/out" 2>"$tmp/err"; rc=$?
+check "two sections naming one location: exit 2" [ "$rc" -eq 2 ]
+has "$tmp/err" "one section per location"
+# a section in a curve with in_bend: false and no side: asked for its wall
+{ cat $T; printf '  - name: "nb"\n    sections:\n'
+  printf '      - {id: nb, station: 625.0, turn_radius: 1000, fillet_radius: 0.1, slope: -0.04, in_bend: false, exit_wall_height: 1.5}\n'
+} > "$tmp/nb.yaml"
+"$BIN" audit "$tmp/nb.yaml" --rules $H --format json -o "$tmp/c.json" >"$tmp/out" 2>"$tmp/err"; rc=$?
+check "in a curve, in_bend: false, no side: exit 2" [ "$rc" -eq 2 ]
+has "$tmp/err" "section 'nb' at station 625 m is in a curve but says in_bend: false"
+
 # --- the ride block's limits -----------------------------------------------------
 # the rules bound the perturbations without knowing the track (offset <= 1 m,
 # steering <= 5 m/s, windows > 0 and bounded, finite); each bad value is a
 # located error naming its key
 ride_rule() { sed "s/^  $1: [0-9.]*/  $1: $2/" $H > "$tmp/rr.yaml"; }
 for bad in "lateral_offset_m 1.5" "lateral_offset_m 10" "lateral_offset_m -0.1" "steering_speed_mps 5.5" \
-           "steering_speed_mps 100" "window_m 0" "window_m 501" "window_m .inf" "contact_window_m 0" \
-           "contact_window_m 101" "contact_window_m .nan"; do
+           "steering_speed_mps 100" "window_m 0" "window_m 501" "window_m .inf"; do
   set -- $bad
   ride_rule "$1" "$2"; rm -f "$tmp/rr.json"
   line=$(grep -n "^  $1:" "$tmp/rr.yaml" | cut -d: -f1)

@@ -183,7 +183,7 @@ static void test_progress_audit(void **state)
     assert_int_equal(calls, 3);
     assert_int_equal(a.n_pass, b.n_pass);
     assert_int_equal(a.n_fail, b.n_fail);
-    assert_ptr_equal(b.findings[2].section, &sec[2]);
+    assert_string_equal(b.findings[2].section->id, sec[2].id);   /* the judged items are copies, in order */
     char *ja = json_of(&rules, &a, &la), *jb = json_of(&rules, &b, &lb);
     assert_int_equal(la, lb);
     assert_memory_equal(ja, jb, la);

@@ -403,8 +403,8 @@ static void test_events(void **state)
  * of a contact on `side` between station - HALF_M and station + HALF_M (the
  * location), from the nominal state. */
 #define HALF_M 10.0
-static double grid_value(const ta_track *t, const ta_ride_rules *rr, const ta_ride_start *base, double station,
-                         ta_side side, const double x[4])
+static double grid_value(const ta_track *t, const ta_ride_start *base, double station, ta_side side,
+                         const double x[4])
 {
     ta_ride_start st = *base;
     st.lateral_m += x[0];
@@ -467,7 +467,7 @@ static void test_envelope_vs_grid(void **state)
                         double x[4] = { rr.lateral_offset_m * (i / 3.0 - 1.0), rr.steering_speed_mps * (j / 3.0 - 1.0),
                                         m->friction_coeff.lo + 0.5 * a * (m->friction_coeff.hi - m->friction_coeff.lo),
                                         m->drag_area_m2.lo + 0.5 * b * (m->drag_area_m2.hi - m->drag_area_m2.lo) };
-                        worst = fmax(worst, grid_value(&t, &rr, &base, sec[k].station, sec[k].side, x));
+                        worst = fmax(worst, grid_value(&t, &base, sec[k].station, sec[k].side, x));
                     }
         if (!(e.worst_angle_deg >= worst - 1e-9))
             print_error("station %g: envelope %.6f deg < grid %.6f deg (%d rides)\n", sec[k].station,
@@ -479,7 +479,7 @@ static void test_envelope_vs_grid(void **state)
                     ta_side_name(sec[k].side), e.worst_angle_deg, e.rides, worst);
         /* the perturbation it reports gives that angle again */
         double x[4] = { e.lateral_offset_m, e.lateral_speed_mps, e.friction_coeff, e.drag_area_m2 };
-        expect_near("worst angle", "a ride from the reported perturbation", grid_value(&t, &rr, &base, sec[k].station,
+        expect_near("worst angle", "a ride from the reported perturbation", grid_value(&t, &base, sec[k].station,
                                                                                        sec[k].side, x),
                     e.worst_angle_deg, 1e-9);
     }

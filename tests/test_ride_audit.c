@@ -322,7 +322,7 @@ static void test_report_plumbing(void **state)
     assert_non_null(strstr(json, "\"computed_entry\": {\"worst_angle_deg\": 6.25, \"speed_mps\": 31.25, "
                                  "\"station_m\": 133.5, \"lateral_offset_m\": -0.125, \"lateral_speed_mps\": 0.5, "
                                  "\"rides\": 77, \"reached\": true, \"side\": \"left\""));
-    assert_non_null(strstr(json, "\"margin_deg\": 3.25}"));
+    assert_non_null(strstr(json, "\"margin_deg\": 3.25, \"starts\": "));
     assert_non_null(strstr(json, "\"computed_entry\": {\"worst_angle_deg\": null, \"speed_mps\": null, "
                                  "\"station_m\": null, \"lateral_offset_m\": null, \"lateral_speed_mps\": null, "
                                  "\"rides\": 41, \"reached\": false, \"side\": \"right\""));
@@ -422,7 +422,15 @@ static void test_ride_events(void **state)
     char *text = run_report(&r, &a, ta_write_audit_text);
     assert_non_null(strstr(text, "AIRBORNE: leaves the ice at station 150.5 m, a ride of the envelope of section in-left"));
     assert_non_null(strstr(text, "track-level checks: FAIL BANK_OVERTOPPED AIRBORNE"));
+    /* issue 24: every section passes, yet the track fails, and says so in its summary and JSON */
+    assert_int_equal(a.n_fail, 0);
+    assert_non_null(strstr(text, "3 PASS, 0 FAIL; track "));
+    assert_non_null(strstr(text, ": FAIL (BANK_OVERTOPPED, AIRBORNE)"));
     free(text);
+    json = run_report(&r, &a, ta_write_audit_json);
+    assert_non_null(strstr(json, "      \"verdict\": \"FAIL\",\n      \"pass\": 3,"));
+    assert_non_null(strstr(json, "\"summary\": {\"verdict\": \"FAIL\", \"tracks\": 1, \"tracks_failing\": 1,"));
+    free(json);
     free(a.ride_events);
     ta_rules_free(&r);
     ta_track_free(&t);
@@ -441,10 +449,8 @@ static const char TRACK2[] =
     "turns:\n"
     "  - name: \"1\"\n"
     "    sections:\n"
-    "      - {id: exit, station: 300.0, side: left, turn_radius: 60, fillet_radius: 0.1, in_bend: false,\n"
-    "         exit_wall_height: 1.2}\n"
-    "      - {id: early, station: 100.0, side: left, turn_radius: 80, fillet_radius: 0.1, in_bend: false,\n"
-    "         exit_wall_height: 1.2}\n";
+    "      - {id: exit, station: 300.0, side: left, turn_radius: 1000, fillet_radius: 0.1, in_bend: false,\n"
+    "         slope: 0.0997, exit_wall_height: 1.5}\n";
 
 static const char RULES2[] =
     "name: computed, small box\n"
@@ -508,33 +514,25 @@ static void test_audit_synthetic(void **state)
     load_track2(&t);
     load_rules(RULES2, &r);
     char msg[256];
-    /* the nominal ride's first contact after the curve: the exit section goes there */
-    ta_ride_result nom;
-    assert_int_equal(ta_audit_nominal_ride(&t, &nom, msg, sizeof msg), TA_OK);
-    const ta_ride_contact *c = NULL;
-    for (size_t i = 0; i < nom.n_contacts && !c; i++)
-        if (nom.contacts[i].station_m > 150.0)
-            c = &nom.contacts[i];
-    if (!c)
-        fail_msg("the synthetic track's nominal ride makes no contact after its curve (ends %s at %g m)",
-                 ta_ride_end_name(nom.end), nom.end_station_m);
-    t.sections[0].station_m = c->station_m;
-    t.sections[0].side = c->side;
-    const double nominal_angle = c->entry_angle_deg;
-    ta_ride_result_free(&nom);
-
     ta_sim *sim = ta_sim_create(NULL, msg, sizeof msg);
     assert_non_null(sim);
     ta_track_audit a, b;
     assert_int_equal(audit_with(sim, &t, &r, 1, &a), TA_OK);
     assert_true(a.has_ride);
-    const ta_finding *fx = &a.findings[0], *fe = &a.findings[1];
+    /* the surface's locations: the left wall's fillet all along (named by
+     * the section 'exit'), the right wall's before and after its bank */
+    const ta_finding *fx = NULL;
+    for (size_t i = 0; i < a.n_findings; i++)
+        if (strcmp(a.findings[i].section->id, "exit") == 0)
+            fx = &a.findings[i];
+    assert_non_null(fx);
+    assert_true(a.n_findings >= 3);
+    assert_true(fx->section->derived);
+    expect_near("location start", "the left fillet's stretch", fx->section->station_from_m, 0.0, 0.0);
+    expect_near("location end", "the left fillet's stretch", fx->section->station_to_m, 500.0, 0.0);
 
     assert_true(fx->has_computed_entry);
     assert_true(fx->entry.reached);
-    if (!(fx->entry.worst_angle_deg >= nominal_angle * (1.0 - 1e-6)))
-        fail_msg("computed %.9g deg below the nominal ride's contact %.9g deg [the box holds the nominal ride]",
-                 fx->entry.worst_angle_deg, nominal_angle);
     expect_near("angle tested", "the computed entry, at both ends", fx->angle_lo_deg, fx->entry.worst_angle_deg, 0.0);
     expect_near("angle tested", "the computed entry, at both ends", fx->angle_hi_deg, fx->entry.worst_angle_deg, 0.0);
     expect_near("speed", "the contact's, factor 1", fx->speed_mps, fx->entry.speed_mps, 0.0);
@@ -542,8 +540,31 @@ static void test_audit_synthetic(void **state)
     ta_audit_section_input(fx->section, &r, fx->speed_mps, &in);
     ta_sim_result z;
     assert_int_equal(ta_zenith_at(sim, &in, fx->entry.worst_angle_deg, &z), TA_OK);
-    expect_near("h_z", "ta_zenith_at at the computed contact", fx->worst_zenith_height_m, z.zenith_height_m, 0.0);
+    expect_near("h_z", "ta_zenith_at at the judged contact and its station's geometry", fx->worst_zenith_height_m,
+                z.zenith_height_m, 0.0);
+    /* the judged contact is the worst (h_z - h_w): no contact of the nominal
+     * ride (a ride of the box) on that wall is worse */
+    ta_ride_result nom;
+    assert_int_equal(ta_audit_nominal_ride(&t, &nom, msg, sizeof msg), TA_OK);
+    int seen = 0;
+    for (size_t i = 0; i < nom.n_contacts; i++) {
+        const ta_ride_contact *c = &nom.contacts[i];
+        if (c->side != TA_SIDE_LEFT)
+            continue;
+        ta_section g = *fx->section;
+        ta_location_geometry_at(&t, TA_SIDE_LEFT, c->station_m, &g);
+        ta_audit_section_input(&g, &r, c->speed_mps, &in);
+        assert_int_equal(ta_zenith_at(sim, &in, fmax(c->entry_angle_deg, TA_MIN_ENTRY_ANGLE_DEG), &z), TA_OK);
+        double excess = z.zenith_height_m - g.exit_wall_height_m;
+        if (!(fx->worst_zenith_height_m - fx->exit_wall_height_m >= excess - 1e-9))
+            fail_msg("the nominal ride's contact at %g m (%g deg) has h_z - h_w %.9g m, above the judged %.9g m",
+                     c->station_m, c->entry_angle_deg, excess, fx->worst_zenith_height_m - fx->exit_wall_height_m);
+        seen++;
+    }
+    assert_true(seen > 0);
+    ta_ride_result_free(&nom);
     ta_critical cr;
+    ta_audit_section_input(fx->section, &r, fx->speed_mps, &in);
     assert_int_equal(ta_critical_angle(sim, &in, fx->exit_wall_height_m - r.margin_m, fx->critical_search_max_deg,
                                        &cr, msg, sizeof msg), TA_OK);
     assert_int_equal(fx->has_critical, cr.found);
@@ -552,11 +573,26 @@ static void test_audit_synthetic(void **state)
                     cr.angle_deg, 0.0);
     assert_int_equal(fx->pass, fx->containment_margin_m > 0.0);
 
-    assert_true(fe->has_computed_entry);
-    assert_false(fe->entry.reached);
-    assert_true(fe->flags & TA_FLAG_NOT_REACHED);
-    assert_true(fe->pass);
-    assert_true(fe->entry.rides > 0);
+    /* issue 24: the section that names the location moved 10.4 m along it
+     * judges the same location: the same contact, the same verdict (with a
+     * +-10 m contact window it became NOT_REACHED and passed) */
+    {
+        ta_track_audit m;
+        const double was = t.sections[0].station_m;
+        t.sections[0].station_m = was + 10.4;
+        assert_int_equal(audit_with(sim, &t, &r, 1, &m), TA_OK);
+        t.sections[0].station_m = was;
+        const ta_finding *fm = NULL;
+        for (size_t i = 0; i < m.n_findings; i++)
+            if (strcmp(m.findings[i].section->id, "exit") == 0)
+                fm = &m.findings[i];
+        assert_non_null(fm);
+        assert_int_equal(fm->pass, fx->pass);
+        assert_int_equal(fm->flags, fx->flags);
+        assert_memory_equal(&fm->entry, &fx->entry, sizeof fm->entry);
+        assert_memory_equal(&fm->worst_zenith_height_m, &fx->worst_zenith_height_m, sizeof(double));
+        ta_track_audit_free(&m);
+    }
 
     /* 2 threads: the same findings to the bit */
     assert_int_equal(audit_with(sim, &t, &r, 2, &b), TA_OK);
@@ -583,7 +619,7 @@ static void test_audit_synthetic(void **state)
         nulls++;
         p++;
     }
-    assert_int_equal(nulls, 2);
+    assert_int_equal(nulls, 1);   /* stated angles judge the declared section alone */
     assert_non_null(strstr(json, "\"ride\": null"));
     free(json);
     ta_track_audit_free(&b);
@@ -593,6 +629,110 @@ static void test_audit_synthetic(void **state)
     ta_sim_free(sim);
     ta_rules_free(&r);
     free_track2(&t);
+}
+
+/* ---- the reach margin (issue 24): a 12 cm wall no ride of the box reaches ----------------- */
+
+/* A straight: the left wall a 0.6 m bank but for a 10 cm fillet at
+ * 100-120 m, opposite which the right wall is 12 cm high. */
+static const char TRACK3[] =
+    "name: straight, a 12 cm wall\n"
+    "centreline:\n"
+    "  start_speed: 20.0\n"
+    "  grade: [[0.0, 10.0], [200.0, 10.0]]\n"
+    "  floor_width: 1.4\n"
+    "  cross_sections:\n"
+    "    - {station: 0.0, left: {corner_radius: 0.6, height: 1.0}, right: {corner_radius: 0.1, height: 1.0}}\n"
+    "    - {station: 90.0, left: {corner_radius: 0.6, height: 1.0}, right: {corner_radius: 0.1, height: 1.0}}\n"
+    "    - {station: 95.0, left: {corner_radius: 0.35, height: 1.0}, right: {corner_radius: 0.1, height: 0.12}}\n"
+    "    - {station: 100.0, left: {corner_radius: 0.1, height: 1.0}, right: {corner_radius: 0.1, height: 0.12}}\n"
+    "    - {station: 120.0, left: {corner_radius: 0.1, height: 1.0}, right: {corner_radius: 0.1, height: 0.12}}\n"
+    "    - {station: 125.0, left: {corner_radius: 0.35, height: 1.0}, right: {corner_radius: 0.1, height: 0.12}}\n"
+    "    - {station: 130.0, left: {corner_radius: 0.6, height: 1.0}, right: {corner_radius: 0.1, height: 1.0}}\n"
+    "speed_model: {friction: 0.004, drag_area: 0.08}\n"
+    "turns:\n"
+    "  - name: \"1\"\n"
+    "    sections:\n"
+    "      - {id: low, station: 110.0, side: left, turn_radius: 1000, fillet_radius: 0.1, in_bend: false,\n"
+    "         slope: 0.0997, exit_wall_height: 0.12}\n";
+
+/* rides from 10 m before: +-0.32 m/s drift at most 0.55 m in the 1.5 s to the
+ * fillet's end, short of the 0.7 m to its toe */
+static const char RULES3[] =
+    "name: computed, short window\n"
+    "speed: {basis: predicted_max}\n"
+    "entry_angle_deg: {min: 0.5, max: 12}\n"
+    "containment: {criterion: zenith}\n"
+    "fillets: {bend_inside_fillets: allowed}\n"
+    "entry_angles: computed\n"
+    "ride: {window_m: 10, lateral_offset_m: 0.05, steering_speed_mps: 0.32, contact_window_m: 5}\n";
+
+static void test_reach_margin(void **state)
+{
+    (void)state;
+    ta_track t;
+    ta_rules r;
+    ta_diag_list d;
+    ta_diag_init(&d);
+    ta_status st = ta_track_parse("straight-low.yaml", TRACK3, strlen(TRACK3), &t, &d);
+    if (st != TA_OK)
+        ta_diag_print_all(stderr, &d);
+    assert_int_equal(st, TA_OK);
+    ta_diag_free(&d);
+    load_rules(RULES3, &r);
+    char msg[256];
+    ta_sim *sim = ta_sim_create(NULL, msg, sizeof msg);
+    assert_non_null(sim);
+    ta_track_audit a;
+    assert_int_equal(audit_with(sim, &t, &r, 1, &a), TA_OK);
+    /* the left fillet, named 'low': no ride of the box reaches it; it passes
+     * as not reached, with its margin */
+    const ta_finding *f = NULL;
+    for (size_t i = 0; i < a.n_findings; i++)
+        if (strcmp(a.findings[i].section->id, "low") == 0)
+            f = &a.findings[i];
+    assert_non_null(f);
+    {
+        const ta_ride_envelope *e = &f->entry;
+        assert_true(f->has_computed_entry);
+        assert_false(e->reached);
+        assert_true(f->flags & TA_FLAG_NOT_REACHED);
+        assert_true(f->pass);
+        assert_true(f->has_critical);
+        assert_true(e->reach_found);
+        expect_near("reach limit", "5 x the box's lateral speed", e->reach_limit_mps, 1.6, 1e-12);
+        /* oracle: on a flat floor in a straight the lateral speed is kept
+         * until the contact, so a ride meets the wall at atan(w / u): the
+         * margin is u tan(critical angle), u the speed at the fillet (the
+         * section 9 prediction, the same point mass in a straight) */
+        double tc = tan(f->critical_angle_deg * M_PI / 180.0), u_lo = INFINITY, u_hi = 0.0;
+        assert_true(a.has_speed_prediction);
+        for (size_t k = 0; k < a.speed_prediction.n_samples; k++) {
+            const ta_speed_sample *q = &a.speed_prediction.samples[k];
+            if (q->station_m >= 95.0 && q->station_m <= 125.0) {
+                u_lo = fmin(u_lo, q->speed_mps);
+                u_hi = fmax(u_hi, q->speed_mps);
+            }
+        }
+        if (!(e->reach_margin_mps >= u_lo * tc && e->reach_margin_mps <= u_hi * tc))
+            fail_msg("%s: reach margin %.6g m/s, critical angle %.4g deg: expected u tan(critical), u %.4g-%.4g m/s "
+                     "(the speed prediction at 95-125 m)", f->section->id, e->reach_margin_mps, f->critical_angle_deg,
+                     u_lo, u_hi);
+        /* and no larger than the box's bound could show: above it */
+        assert_true(e->reach_margin_mps > r.ride.steering_speed_mps);
+    }
+    /* the JSON carries it */
+    char *json = run_report(&r, &a, ta_write_audit_json);
+    assert_non_null(strstr(json, "\"reach_margin_mps\": 1."));
+    assert_non_null(strstr(json, "\"reach_margin_limit_mps\": 1.6,"));
+    free(json);
+    char *text = run_report(&r, &a, ta_write_audit_text);
+    assert_non_null(strstr(text, "reach margin: a lateral speed of "));
+    free(text);
+    ta_track_audit_free(&a);
+    ta_sim_free(sim);
+    ta_rules_free(&r);
+    ta_track_free(&t);
 }
 
 int main(void)
@@ -605,6 +745,7 @@ int main(void)
         cmocka_unit_test(test_report_plumbing),
         cmocka_unit_test(test_ride_events),
         cmocka_unit_test(test_audit_synthetic),
+        cmocka_unit_test(test_reach_margin),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -351,8 +351,17 @@ static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_ride_nom
     ta_section_tolerances(s, r, &f->tol);
     const bool square = ta_section_is_square_corner(s, r);
     if (f->has_computed_entry) {
-        if (!f->entry.reached)
-            return not_reached(sim, t, s, r, speed, square, f, diags);
+        if (!f->entry.reached) {
+            ta_status st = not_reached(sim, t, s, r, speed, square, f, diags);
+            if (st == TA_OK && f->has_critical && nominal) {
+                /* how far from being reached: the reach margin (issue 24) */
+                char msg[512];
+                st = ta_audit_reach_margin(t, nominal, s, r, f->critical_angle_deg, &f->entry, msg, sizeof msg);
+                if (st != TA_OK)
+                    ta_diag_add(diags, t->file, s->line, s->col, "", "section '%s': the reach margin: %s", s->id, msg);
+            }
+            return st;
+        }
         ta_status cst = computed_angle(t, s, &f->entry, &f->angle_lo_deg, diags);
         if (cst != TA_OK)
             return cst;

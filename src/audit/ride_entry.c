@@ -52,6 +52,24 @@ ta_status ta_audit_entry_envelope(const ta_track *t, const ta_ride_nominal *nomi
                                s->side, out, msg, msg_len);
 }
 
+ta_status ta_audit_reach_margin(const ta_track *t, const ta_ride_nominal *nominal, const ta_section *s,
+                                const ta_rules *r, double angle_deg, ta_ride_envelope *entry, char *msg, size_t msg_len)
+{
+    double from = s->station_from_m, to = s->station_to_m;
+    if (!(to >= from) || (from == 0.0 && to == 0.0))
+        from = to = s->station_m;
+    (void)t;
+    ta_ride_envelope m;
+    ta_status st = ta_ride_reach_margin(nominal, &r->ride, from, to, s->side, angle_deg, &m, msg, msg_len);
+    if (st != TA_OK)
+        return st;
+    entry->reach_found = m.reach_found;
+    entry->reach_margin_mps = m.reach_margin_mps;
+    entry->reach_limit_mps = m.reach_limit_mps;
+    entry->rides += m.rides;
+    return TA_OK;
+}
+
 ta_status ta_audit_check_ride(const ta_track *t, const ta_rules *r, ta_diag_list *diags)
 {
     if (r->entry_angles != TA_ENTRY_COMPUTED)
@@ -85,7 +103,9 @@ ta_status ta_audit_check_ride(const ta_track *t, const ta_rules *r, ta_diag_list
         ta_diag_add(diags, t->file, s->line, s->col, "",
                     "section '%s' at station %g m is %s: rules '%s' (%s) ride to its fillet "
                     "(entry_angles: computed) and need its wall: give side: left | right", s->id, s->station_m,
-                    s->in_bend ? "in a straight" : "not on a curve's inside wall (in_bend: false)", r->name, r->file);
+                    ta_track_curve_of(t, s->station_m, s->station_m) == 0 ? "in a straight"
+                                                                           : "in a curve but says in_bend: false",
+                    r->name, r->file);
         st = TA_ERR_INPUT;
     }
     return st;

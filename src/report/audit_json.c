@@ -153,6 +153,11 @@ static void write_finding(FILE *out, const ta_finding *f, int last)
         fprintf(out, "%s\"sensitivity\": null,\n", in);
     }
     ride_entry_json(out, f, in);
+    /* the reach margin of a location no ride reaches (null: reached, no critical angle, or none up to the limit) */
+    const ta_ride_envelope *e = &f->entry;
+    const bool margin = f->has_computed_entry && !e->reached && e->reach_limit_mps > 0.0;
+    ta_json_key_number(out, in, "reach_margin_mps", margin && e->reach_found ? e->reach_margin_mps : NAN, ",\n");
+    ta_json_key_number(out, in, "reach_margin_limit_mps", margin ? e->reach_limit_mps : NAN, ",\n");
     fprintf(out, "%s\"simulations\": %ld,\n", in, f->simulations);
     fprintf(out, "%s\"flags\": [", in);
     int first = 1;

@@ -145,6 +145,15 @@ void ta_write_audit_text(FILE *out, const ta_audit_run *run)
             char line[256];
             if (worst_case_text(f, line, sizeof line))
                 fprintf(out, "          %s\n", line);
+            const ta_ride_envelope *e = &f->entry;
+            if (f->has_computed_entry && !e->reached && e->reach_limit_mps > 0.0) {
+                if (e->reach_found)
+                    fprintf(out, "          reach margin: a lateral speed of %.3f m/s (the box: +-%.3g m/s) meets this "
+                            "wall at the critical angle\n", e->reach_margin_mps, run->rules->ride.steering_speed_mps);
+                else
+                    fprintf(out, "          reach margin: > %.3g m/s (no lateral speed up to 5x the box's meets this "
+                            "wall at the critical angle)\n", e->reach_limit_mps);
+            }
             if (f->section->profile) {
                 /* the measured entry point: where the entry angle is taken, and the band the box covers */
                 const ta_profile *p = f->section->profile;

@@ -55,6 +55,7 @@
  * there bit for bit as a ride from the start would.
  */
 #include <math.h>
+#include <nlopt.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -71,6 +72,7 @@
 #define COMPASS_RIDES 150       /* its budget per point (rides) */
 #define COMPASS_LEVEL 10        /* the compass's finest step: 2^-10 of the box (0.6 mm of offset, 1 mm/s) */
 #define STATION_EPS_M 1e-9
+#define REACH_MIN_MPS 0.1        /* the reach margin's first step when the box has no lateral speed */
 #define EDGE_LEVEL 8            /* the coarse contact set's edges are found to 2^-8 of the box */
 #define CLIFF_M 10.0            /* a contact this close to a location's end may sit below a cliff (explore) */
 
@@ -115,6 +117,7 @@ typedef struct {
     ta_status status;
     char *msg;
     size_t msg_len;
+    double reach_angle_deg;     /* the reach margin's target angle (ta_ride_reach_margin) */
     lattice_point *pts;         /* this start's ridden points */
     size_t n_pts, pts_cap;
 } search;
@@ -675,15 +678,16 @@ ta_status ta_ride_envelope_of(const ta_centreline *c, const ta_ride_surface *sur
     return st;
 }
 
-ta_status ta_ride_envelope_from(const ta_ride_nominal *nominal, const ta_ride_rules *rules, double from_m,
-                                double to_m, ta_side side, ta_ride_envelope *out, char *msg, size_t msg_len)
+/* The search's set-up shared by the envelope and the reach margin. */
+static ta_status search_setup(search *S, const ta_ride_nominal *nominal, const ta_ride_rules *rules, double from_m,
+                              double to_m, ta_side side, ta_ride_envelope *out, char *msg, size_t msg_len)
 {
     memset(out, 0, sizeof *out);
+    memset(S, 0, sizeof *S);
     if (!nominal || !rules)
         return ta_fail(msg, msg_len, TA_ERR_INPUT, "ride envelope: no nominal ride or rules");
     const ta_centreline *c = nominal->c;
     const ta_speed_model *model = &nominal->model;
-    const double gravity_mps2 = nominal->gravity_mps2;
     const double first = c->grade[0].station_m, last = c->grade[c->n_grade - 1].station_m;
     if (!(isfinite(from_m) && isfinite(to_m) && from_m >= first && to_m <= last && from_m <= to_m))
         return ta_fail(msg, msg_len, TA_ERR_INPUT, "ride envelope: stations %g-%g m are not an interval inside "
@@ -692,53 +696,182 @@ ta_status ta_ride_envelope_from(const ta_ride_nominal *nominal, const ta_ride_ru
           isfinite(rules->window_m + rules->lateral_offset_m + rules->steering_speed_mps)))
         return ta_fail(msg, msg_len, TA_ERR_INPUT, "ride envelope: the ride rules must be finite, window_m > 0, "
                                                    "the perturbations >= 0");
-    search S = { 0 };
-    S.rules = rules;
-    S.nominal = nominal;
-    S.from = from_m;
-    S.to = to_m;
-    S.side = side;
-    S.out = out;
-    S.msg = msg;
-    S.msg_len = msg_len;
-    S.status = TA_OK;
-    S.stop = to_m > first ? to_m : fmin(last, first + STATION_EPS_M);
-    S.lo[0] = -rules->lateral_offset_m;
-    S.hi[0] = rules->lateral_offset_m;
-    S.lo[1] = -rules->steering_speed_mps;
-    S.hi[1] = rules->steering_speed_mps;
-    S.lo[2] = model->friction_coeff.lo;
-    S.hi[2] = model->friction_coeff.hi;
-    S.lo[3] = model->drag_area_m2.lo;
-    S.hi[3] = model->drag_area_m2.hi;
+    S->rules = rules;
+    S->nominal = nominal;
+    S->from = from_m;
+    S->to = to_m;
+    S->side = side;
+    S->out = out;
+    S->msg = msg;
+    S->msg_len = msg_len;
+    S->status = TA_OK;
+    S->stop = to_m > first ? to_m : fmin(last, first + STATION_EPS_M);
+    S->lo[0] = -rules->lateral_offset_m;
+    S->hi[0] = rules->lateral_offset_m;
+    S->lo[1] = -rules->steering_speed_mps;
+    S->hi[1] = rules->steering_speed_mps;
+    S->lo[2] = model->friction_coeff.lo;
+    S->hi[2] = model->friction_coeff.hi;
+    S->lo[3] = model->drag_area_m2.lo;
+    S->hi[3] = model->drag_area_m2.hi;
     out->from_nominal = true;
-    ta_status st = ride_engine_clone(nominal->proto, &S.eng, msg, msg_len);
-    if (st != TA_OK)
-        return st;
-    /* the starts: window_m before the location, then window_m apart while a
-     * stretch of it lies more than window_m past the last start */
-    const double w = rules->window_m;
-    for (int j = 0; S.status == TA_OK; j++) {
-        double start = from_m - w + j * w;
-        if (j > 0 && !(start + w < to_m))
+    return ride_engine_clone(nominal->proto, &S->eng, msg, msg_len);
+}
+
+/* Each start of the location (window_m before it, then window_m apart while
+ * a stretch of it lies more than window_m past the last start), S->base set
+ * there, then per_start(S). */
+static void each_start(search *S, void (*per_start)(search *S))
+{
+    const ta_centreline *c = S->nominal->c;
+    const double first = c->grade[0].station_m;
+    const double w = S->rules->window_m;
+    for (int j = 0; S->status == TA_OK; j++) {
+        double start = S->from - w + j * w;
+        if (j > 0 && !(start + w < S->to))
             break;
         if (j > 0 && start <= first)
             continue;   /* the first start is already at the centreline's first station */
-        S.window_start = fmax(first, start);
-        out->starts++;
-        st = window_start(&S, c, &nominal->fast, gravity_mps2, msg, msg_len);   /* from_nominal false once
-                                                                                   a start is not the nominal's */
-        if (st != TA_OK) {
-            S.status = st;
+        S->window_start = fmax(first, start);
+        S->out->starts++;
+        ta_status st = window_start(S, c, &S->nominal->fast, S->nominal->gravity_mps2, S->msg, S->msg_len);
+        if (st != TA_OK) {   /* from_nominal false once a start is not the nominal's */
+            S->status = st;
             break;
         }
-        if (!(S.base.speed_mps > 0.0) || S.stop <= S.base.station_m)
+        if (!(S->base.speed_mps > 0.0) || S->stop <= S->base.station_m)
             continue;   /* the sled stops before this start: no run arrives from it */
-        search_start(&S);
+        per_start(S);
     }
+}
+
+ta_status ta_ride_envelope_from(const ta_ride_nominal *nominal, const ta_ride_rules *rules, double from_m,
+                                double to_m, ta_side side, ta_ride_envelope *out, char *msg, size_t msg_len)
+{
+    search S;
+    ta_status st = search_setup(&S, nominal, rules, from_m, to_m, side, out, msg, msg_len);
+    if (st != TA_OK)
+        return st;
+    each_start(&S, search_start);
     free(S.pts);
     ride_engine_free(S.eng);
     if (S.status != TA_OK)
         ta_ride_envelope_free(out);
+    return S.status;
+}
+
+/* ---- the reach margin of a location no ride of the box reaches ----------------------------
+ *
+ * g(w) = the largest entry angle on the location over the lateral offsets of
+ * the box, of the rides whose lateral speed perturbation is w (friction and
+ * drag area at the speed model's fastest end): a 9-point scan of the offset,
+ * then NLopt's BOBYQA from its best point (REACH_LOCAL_EVALS rides).  The
+ * margin is the smallest |w| with g(w) >= the critical angle: scanned at
+ * REACH_STEPS steps from the box's bound to REACH_FACTOR times it, each sign,
+ * and the first bracket bisected REACH_BISECTIONS times (its upper end is the
+ * figure: a lateral speed known to reach the wall at that angle). */
+#define REACH_FACTOR 5.0
+#define REACH_STEPS 16
+#define REACH_BISECTIONS 8
+#define REACH_OFFSETS 9
+#define REACH_LOCAL_EVALS 12
+
+typedef struct {
+    search *S;
+    double w;
+} reach_ctx;
+
+static double reach_objective(unsigned n, const double *u, double *grad, void *data)
+{
+    (void)n;
+    (void)grad;
+    reach_ctx *r = data;
+    search *S = r->S;
+    double x[4] = { S->lo[0] + (S->hi[0] - S->lo[0]) * u[0], r->w, S->lo[2], S->lo[3] }, station;
+    return ride_value(S, x, &station);
+}
+
+static double reach_g(search *S, double w)
+{
+    reach_ctx r = { S, w };
+    double best = 0.0, bu = 0.5;
+    for (int i = 0; i < REACH_OFFSETS && S->status == TA_OK; i++) {
+        double u = (double)i / (REACH_OFFSETS - 1);
+        double v = reach_objective(1, &u, NULL, &r);
+        if (v > best) {
+            best = v;
+            bu = u;
+        }
+    }
+    if (!(S->hi[0] > S->lo[0]) || S->status != TA_OK)
+        return best;
+    nlopt_opt opt = nlopt_create(NLOPT_LN_BOBYQA, 1);
+    if (!opt) {
+        S->status = ta_fail(S->msg, S->msg_len, TA_ERR_NOMEM, "reach margin: nlopt_create failed");
+        return best;
+    }
+    double lb = 0.0, ub = 1.0, step = 0.5 / (REACH_OFFSETS - 1), f = 0.0;
+    if (nlopt_set_lower_bounds(opt, &lb) < 0 || nlopt_set_upper_bounds(opt, &ub) < 0 ||
+        nlopt_set_max_objective(opt, reach_objective, &r) < 0 || nlopt_set_maxeval(opt, REACH_LOCAL_EVALS) < 0 ||
+        nlopt_set_initial_step(opt, &step) < 0 || nlopt_set_xtol_abs1(opt, 1e-4) < 0) {
+        nlopt_destroy(opt);
+        S->status = ta_fail(S->msg, S->msg_len, TA_ERR_NUMERIC, "reach margin: NLopt refused its set-up");
+        return best;
+    }
+    nlopt_result res = nlopt_optimize(opt, &bu, &f);
+    nlopt_destroy(opt);
+    /* a budget stop (NLOPT_MAXEVAL_REACHED) is normal; a failure is not */
+    if (res < 0 && res != NLOPT_ROUNDOFF_LIMITED) {
+        S->status = ta_fail(S->msg, S->msg_len, TA_ERR_NUMERIC, "reach margin: NLopt failed (%d)", (int)res);
+        return best;
+    }
+    return fmax(best, f);
+}
+
+static void reach_start(search *S)
+{
+    ta_ride_envelope *o = S->out;
+    const double w0 = S->rules->steering_speed_mps > 0.0 ? S->rules->steering_speed_mps : REACH_MIN_MPS;
+    const double target = S->reach_angle_deg;
+    for (int sg = -1; sg <= 1 && S->status == TA_OK; sg += 2) {
+        double prev = 0.0;   /* |w| known not to reach (the box did not) */
+        for (int k = 0; k <= REACH_STEPS && S->status == TA_OK; k++) {
+            double w = w0 * (1.0 + (REACH_FACTOR - 1.0) * k / REACH_STEPS);
+            if (o->reach_found && w >= o->reach_margin_mps)
+                break;   /* no smaller than the one found already */
+            if (!(reach_g(S, sg * w) >= target)) {
+                prev = w;
+                continue;
+            }
+            double lo = prev, hi = w;
+            for (int b = 0; b < REACH_BISECTIONS && S->status == TA_OK; b++) {
+                double m = 0.5 * (lo + hi);
+                if (reach_g(S, sg * m) >= target)
+                    hi = m;
+                else
+                    lo = m;
+            }
+            if (!o->reach_found || hi < o->reach_margin_mps) {
+                o->reach_found = true;
+                o->reach_margin_mps = hi;
+            }
+            break;
+        }
+    }
+    o->reach_limit_mps = REACH_FACTOR * w0;
+}
+
+ta_status ta_ride_reach_margin(const ta_ride_nominal *nominal, const ta_ride_rules *rules, double from_m, double to_m,
+                               ta_side side, double angle_deg, ta_ride_envelope *out, char *msg, size_t msg_len)
+{
+    search S;
+    ta_status st = search_setup(&S, nominal, rules, from_m, to_m, side, out, msg, msg_len);
+    if (st != TA_OK)
+        return st;
+    S.reach_angle_deg = angle_deg;
+    each_start(&S, reach_start);
+    free(S.pts);
+    ride_engine_free(S.eng);
+    ta_ride_envelope_free(out);   /* its contacts: the margin is the result */
     return S.status;
 }
