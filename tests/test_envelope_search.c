@@ -105,6 +105,7 @@ static void test_lattice_against_reference(void **state)
 static void test_nested_boxes(void **state)
 {
     (void)state;
+    setvbuf(stdout, NULL, _IOLBF, 0);
     for (size_t i = 0; i < items.n; i++) {
         const ta_section *s = &items.items[i];
         if (!s->derived)
@@ -113,6 +114,8 @@ static void test_nested_boxes(void **state)
         inner.lateral_offset_m = 0.2;
         inner.steering_speed_mps = 0.35;
         ta_ride_envelope a = envelope(s, &outer), b = envelope(s, &inner);
+        printf("  %-22s outer %8.4f deg (%d rides), inner %8.4f deg (%d rides)\n", s->id, a.reached ? a.worst_angle_deg : 0.0,
+               a.rides, b.reached ? b.worst_angle_deg : 0.0, b.rides);
         if (b.reached)
             assert_true(a.reached);
         if (a.reached && b.reached)
@@ -127,5 +130,7 @@ int main(void)
         cmocka_unit_test(test_lattice_against_reference),
         cmocka_unit_test(test_nested_boxes),
     };
+    if (getenv("TEST_FILTER"))
+        cmocka_set_test_filter(getenv("TEST_FILTER"));   /* one test of these: TEST_FILTER=test_nested_boxes */
     return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -29,6 +29,8 @@
  *             the fastest end of the speed model);
  *   level 1   3 points per dimension (3^4);
  *   level 2   5 x 5 in (dq, dw) times 3 x 3 in (mu, C_d A);
+ *   level 3   9 x 9 in (dq, dw) at the 4 corners and the centre of (mu, C_d A);
+ *   edges     the edges of the coarse contact set, bisected (edge_stage);
  *   refine    from each of the REFINE_POINTS best points of distinct
  *             neighbourhoods, a pattern search on the lattice (compass():
  *             steps of 2^-4 of the box halving to 2^-10, moves along each
@@ -70,7 +72,10 @@
 #define SEPARATION_LEVEL 3      /* ... none within 2^-3 of the box of another in (dq, dw) */
 #define COMPASS_FIRST_LEVEL 4   /* the pattern search's first step: 2^-4 of the box */
 #define COMPASS_RIDES 150       /* its budget per point (rides) */
-#define COMPASS_LEVEL 10        /* the compass's finest step: 2^-10 of the box (0.6 mm of offset, 1 mm/s) */
+#define COMPASS_CONTINUATIONS 3 /* the best run continued while unconverged */
+#define COMPASS_LEVEL 10        /* the pattern search stops at a step of 2^-10 of the box (0.6 mm of offset,
+                                   1 mm/s) or finer once a step raises f by less than CONVERGED_DEG ... */
+#define CONVERGED_DEG 0.01      /* ... down to one lattice step */
 #define STATION_EPS_M 1e-9
 #define REACH_MIN_MPS 0.1        /* the reach margin's first step when the box has no lateral speed */
 #define EDGE_LEVEL 8            /* the coarse contact set's edges are found to 2^-8 of the box */
@@ -381,17 +386,18 @@ static lattice_point explore(search *S, lattice_point p, int h)
 
 /* The local refinement of one point on the lattice, a pattern search
  * (Hooke and Jeeves): exploratory sweeps at a step h (from the level-3
- * spacing's half down to LATTICE_N >> COMPASS_LEVEL), and after a sweep that
+ * spacing's half down to LATTICE_N >> COMPASS_LEVEL, or finer, to one
+ * lattice step, while a step still raises f by CONVERGED_DEG), and after a sweep that
  * moved, a jump by the same move again (the worst often lies on a ridge, a
  * contact just at the location's end, which coordinate moves follow only
  * slowly); the step halves when a sweep does not move.  At most
  * COMPASS_RIDES new rides.  Returns its convergence figure: the rise of f
  * over the sweeps at the finest step (0 when they raised nothing). */
-static double compass(search *S, lattice_point p, double *final)
+static double compass(search *S, lattice_point p, lattice_point *final)
 {
     const size_t budget_end = S->n_pts + COMPASS_RIDES;
     double last_rise = 0.0;
-    for (int h = LATTICE_N >> COMPASS_FIRST_LEVEL; h >= LATTICE_N >> COMPASS_LEVEL && S->status == TA_OK; h /= 2) {
+    for (int h = LATTICE_N >> COMPASS_FIRST_LEVEL; h >= 1 && S->status == TA_OK; h /= 2) {
         double at_start = p.value;
         for (;;) {
             lattice_point q = explore(S, p, h);
@@ -417,8 +423,11 @@ static double compass(search *S, lattice_point p, double *final)
         last_rise = p.value - at_start;
         if (S->n_pts >= budget_end)
             break;
+        /* converged: a step of at most 2^-COMPASS_LEVEL raised f by less than CONVERGED_DEG */
+        if (h <= LATTICE_N >> COMPASS_LEVEL && last_rise < CONVERGED_DEG)
+            break;
     }
-    *final = p.value;
+    *final = p;
     return last_rise;
 }
 
@@ -433,6 +442,20 @@ static void lattice_start(search *S)
     visit(S, nominal);
     full_level(S, 2, 2);                    /* level 1: 3^4 */
     full_level(S, 4, 2);                    /* level 2: 5 x 5 x 3 x 3 */
+    /* level 3: 9 x 9 in (dq, dw) at the corners and the centre of (mu, C_d A)
+     * (without it the example's right fillet after curve 6 missed a basin at
+     * dw = +0.35 m/s of 0.31 deg that the box +-0.35 m/s inside found) */
+    static const int mc[5][2] = { { 0, 0 }, { 0, 2 }, { 2, 0 }, { 2, 2 }, { 1, 1 } };
+    for (int c = 0; c < 5 && S->status == TA_OK; c++)
+        for (int a = 0; a <= 8; a++)
+            for (int b = 0; b <= 8; b++) {
+                int k[4] = { a * (LATTICE_N >> 3), b * (LATTICE_N >> 3), mc[c][0] * (LATTICE_N / 2),
+                             mc[c][1] * (LATTICE_N / 2) };
+                for (int i = 2; i < 4; i++)
+                    if (!(S->hi[i] > S->lo[i]))
+                        k[i] = 0;
+                visit(S, k);
+            }
     if (!(best_value(S) > 0.0) || S->status != TA_OK)
         return;
     edge_stage(S);
@@ -458,15 +481,20 @@ static void lattice_start(search *S)
     }
     /* the convergence figure: the finest step's rise of the refinement that
      * gave the start's worst */
-    double conv = 0.0, best = -1.0;
+    double conv = 0.0;
+    lattice_point best = { { 0, 0, 0, 0 }, -1.0, NAN };
     for (size_t i = 0; i < n && S->status == TA_OK; i++) {
-        double final;
+        lattice_point final;
         double rise = compass(S, chosen[i], &final);
-        if (final > best) {
+        if (final.value > best.value) {
             best = final;
             conv = rise;
         }
     }
+    /* the best run out of budget while still rising: continued from where it
+     * stopped, at most COMPASS_CONTINUATIONS times */
+    for (int k = 0; k < COMPASS_CONTINUATIONS && conv >= CONVERGED_DEG && S->status == TA_OK; k++)
+        conv = compass(S, best, &best);
     free(sorted);
     if (conv > S->out->converged_deg)
         S->out->converged_deg = conv;
