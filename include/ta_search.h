@@ -39,6 +39,8 @@ typedef struct {
     long simulations;           /* simulations spent by the search */
     int nlopt_code;             /* NLopt's result code of the refinement (0 if none ran) */
     bool bisected;              /* COBYLA's answer failed the threshold check: bisection gave it */
+    int warm_fallbacks;         /* ta_smallest_critical_angle: inputs whose warm start failed its check
+                                   and were scanned from 0.01 deg (doc/physics.md section 11) */
 } ta_critical;
 
 typedef struct {
@@ -78,10 +80,24 @@ ta_status ta_angle_searches(ta_sim *sim, const ta_sim_input *base, double min_de
  * refinement only of the inputs whose first bracket can hold the smallest
  * (an input whose bracket starts at or above another's end cannot).  *which is
  * the input it belongs to; out->found is false if no input reaches the
- * threshold.  *simulations counts every simulation. */
+ * threshold.  *simulations counts every simulation.
+ * Warm-started (doc/physics.md section 11): a level, frictionless quarter
+ * circle's scan starts where ta_zenith_bound_m first may reach the
+ * threshold (h_z is below it at every grid angle before: proven); a sloped
+ * or rough quarter circle's WARM_CELLS grid cells below that, once h_z there
+ * is checked to be below the threshold (h_z nondecreasing in the angle:
+ * tested, tests/test_warm_start.c), else from 0.01 deg; a measured profile's
+ * from 0.01 deg (its h_z is not monotone).  Same brackets as the full scan,
+ * so the same answer (the angle is refined from the same bracket). */
 ta_status ta_smallest_critical_angle(ta_sim *sim, const ta_sim_input *inputs, size_t n, double threshold_m,
                                      double max_deg, size_t *which, ta_critical *out, long *simulations,
                                      char *msg, size_t msg_len);
+
+/* An upper bound on h_z at angle_deg for input *in, proven where it is
+ * finite (doc/physics.md section 11): on a level quarter circle (a torus)
+ * without friction, energy and the angular momentum about the turn axis give
+ * h_z <= s0^2 sin^2(gamma) / (2 g) whatever the regime.  INFINITY elsewhere. */
+double ta_zenith_bound_m(const ta_sim_input *in, double angle_deg);
 
 /* NLopt result code by name ("NLOPT_XTOL_REACHED" -> "XTOL_REACHED"). */
 const char *ta_nlopt_result_name(int code);

@@ -397,6 +397,61 @@ ta_status ta_critical_angle(ta_sim *sim, const ta_sim_input *base, double thresh
     return st;
 }
 
+/* ------------------------------------------------ warm start (doc/physics.md 11) */
+
+double ta_zenith_bound_m(const ta_sim_input *in, double angle_deg)
+{
+    const ta_surface *s = &in->surface;
+    if (s->shape != &ta_shape_quarter_circle || s->slope_rad != 0.0 || in->friction_coeff != 0.0 ||
+        !(in->com_fraction <= 1.0) || !(in->gravity_mps2 > 0.0))
+        return INFINITY;
+    double sg = sin(angle_deg * M_PI / 180.0);
+    return in->speed_mps * in->speed_mps * sg * sg / (2.0 * in->gravity_mps2);
+}
+
+/* Can the simulated h_z reach thr where the bound is b?  The simulation is
+ * within TA_SIM_ACCURACY_REL (+ TA_SIM_ACCURACY_ABS_M) of the model; ten
+ * times that is the margin. */
+static bool bound_may_reach(double b, double thr)
+{
+    return b * (1.0 + 10.0 * TA_SIM_ACCURACY_REL) + 10.0 * TA_SIM_ACCURACY_ABS_M >= thr;
+}
+
+/* The level-floor bound's first grid index that may reach thr: proven below
+ * it on a level quarter circle without friction, an estimate elsewhere (the
+ * bound of the same section levelled, friction ignored). */
+static size_t bound_first_index(const ta_sim_input *in, double thr, double max_deg, size_t grid)
+{
+    ta_sim_input level = *in;
+    level.surface.slope_rad = 0.0;
+    level.friction_coeff = 0.0;
+    for (size_t g = 0; g < grid; g++)
+        if (bound_may_reach(ta_zenith_bound_m(&level, critical_grid(g, max_deg)), thr))
+            return g;
+    return grid;
+}
+
+enum { WARM_CELLS = 2 }; /* a monotone-class scan starts this many cells below the bound's index */
+
+/* Where input *in's scan may start.  *verify: the start rests on the
+ * monotonicity of doc/physics.md section 11, so h_z at the start must be
+ * below the threshold (else the scan falls back to 0.01 deg). */
+static size_t warm_start_index(const ta_sim_input *in, double thr, double max_deg, size_t grid, bool *verify)
+{
+    *verify = false;
+    const ta_surface *s = &in->surface;
+    if (!(thr > 0.0) || s->shape != &ta_shape_quarter_circle)
+        return 0; /* a measured profile: h_z is not monotone (section 11), the full scan */
+    size_t g = bound_first_index(in, thr, max_deg, grid);
+    if (isfinite(ta_zenith_bound_m(in, 1.0)))
+        return g; /* proven: h_z < thr at every grid angle below */
+    if (g >= grid)
+        g = grid - 1;
+    g = g > WARM_CELLS ? g - WARM_CELLS : 0;
+    *verify = g > 0;
+    return g;
+}
+
 ta_status ta_smallest_critical_angle(ta_sim *sim, const ta_sim_input *inputs, size_t n, double threshold_m,
                                      double max_deg, size_t *which, ta_critical *out, long *simulations,
                                      char *msg, size_t msg_len)
@@ -410,31 +465,85 @@ ta_status ta_smallest_critical_angle(ta_sim *sim, const ta_sim_input *inputs, si
      * which any input reaches the threshold, so the inputs are scanned in
      * lockstep, CRIT_ROUND grid angles of each per round (one batch, angle by
      * angle so that an ensemble holds similar contacts), until a round has a
-     * crossing; the inputs that cross later cannot hold the smallest. */
+     * crossing; the inputs that cross later cannot hold the smallest.
+     * Warm start (doc/physics.md section 11): input p's scan begins at
+     * start[p], below which h_z < threshold is proven (a level quarter circle
+     * without friction: the bound ta_zenith_bound_m) or follows from the
+     * monotonicity of h_z once h_z(start[p]) < threshold is checked (a
+     * sloped quarter circle, friction); a check that fails sends the input
+     * back to the full scan from 0.01 deg.  Measured profiles always scan in
+     * full.  The brackets, and so the answer, are the full scan's. */
     size_t grid = critical_grid_size(max_deg);
+    size_t cap = n * (CRIT_ROUND > 1 ? CRIT_ROUND : 1);
     int *state = calloc(n, sizeof *state);
     size_t *first = calloc(n, sizeof *first); /* grid index of the first angle reaching the threshold */
-    ta_sim_input *in = malloc(n * CRIT_ROUND * sizeof *in);
-    ta_sim_result *r = malloc(n * CRIT_ROUND * sizeof *r);
-    ta_status *stat = malloc(n * CRIT_ROUND * sizeof *stat);
-    size_t *owner = malloc(n * CRIT_ROUND * sizeof *owner), *gidx = malloc(n * CRIT_ROUND * sizeof *gidx);
-    if (!state || !first || !in || !r || !stat || !owner || !gidx) {
+    size_t *start = calloc(n, sizeof *start);
+    bool *verify = calloc(n, sizeof *verify);
+    ta_sim_input *in = malloc(cap * sizeof *in);
+    ta_sim_result *r = malloc(cap * sizeof *r);
+    ta_status *stat = malloc(cap * sizeof *stat);
+    size_t *owner = malloc(cap * sizeof *owner), *gidx = malloc(cap * sizeof *gidx);
+    if (!state || !first || !start || !verify || !in || !r || !stat || !owner || !gidx) {
         st = ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory for %zu critical-angle scans", n);
         goto done;
     }
+    /* the starts; the monotone ones checked in one batch */
+    size_t k = 0;
+    for (size_t p = 0; p < n; p++) {
+        start[p] = warm_start_index(&inputs[p], threshold_m, max_deg, grid, &verify[p]);
+        if (verify[p]) {
+            in[k] = inputs[p];
+            in[k].entry_angle_rad = critical_grid(start[p], max_deg) * M_PI / 180.0;
+            owner[k] = p;
+            gidx[k] = start[p];
+            k++;
+        }
+    }
     bool crossed = false;
-    for (size_t g0 = 0; g0 < grid && !crossed; g0 += CRIT_ROUND) {
-        size_t k = 0;
-        for (size_t g = g0; g < grid && g < g0 + CRIT_ROUND; g++)
-            for (size_t p = 0; p < n; p++) {
-                in[k] = inputs[p];
-                in[k].entry_angle_rad = critical_grid(g, max_deg) * M_PI / 180.0;
-                owner[k] = p;
-                gidx[k] = g;
-                k++;
+    for (int pass = 0; pass < 2; pass++) {
+        if (pass == 1) { /* the rounds: every input from its start */
+            size_t g0 = grid;
+            for (size_t p = 0; p < n; p++)
+                g0 = start[p] < g0 ? start[p] : g0;
+            for (; g0 < grid && !crossed && st == TA_OK; g0 += CRIT_ROUND) {
+                k = 0;
+                for (size_t g = g0; g < grid && g < g0 + CRIT_ROUND; g++)
+                    for (size_t p = 0; p < n; p++)
+                        if (g >= start[p]) {
+                            in[k] = inputs[p];
+                            in[k].entry_angle_rad = critical_grid(g, max_deg) * M_PI / 180.0;
+                            owner[k] = p;
+                            gidx[k] = g;
+                            k++;
+                        }
+                if (k == 0)
+                    continue;
+                st = ta_sim_run_batch(sim, in, k, r, stat);
+                *simulations += (long)k;
+                if (st != TA_OK)
+                    break;
+                for (size_t i = 0; i < k; i++) {
+                    size_t p = owner[i];
+                    if (!state[p] && r[i].zenith_height_m >= threshold_m) {
+                        state[p] = 1;
+                        first[p] = gidx[i];
+                        crossed = true;
+                    }
+                }
             }
-        st = ta_sim_run_batch(sim, in, k, r, stat);
-        *simulations += (long)k;
+        } else if (k > 0) { /* the checks */
+            st = ta_sim_run_batch(sim, in, k, r, stat);
+            *simulations += (long)k;
+            for (size_t i = 0; i < k && st == TA_OK; i++) {
+                size_t p = owner[i];
+                if (r[i].zenith_height_m >= threshold_m) {
+                    start[p] = 0; /* the bracket failed: the full scan */
+                    out->warm_fallbacks++;
+                } else {
+                    start[p]++; /* known below the threshold */
+                }
+            }
+        }
         if (st != TA_OK) {
             for (size_t i = 0; i < k; i++)
                 if (stat[i] != TA_OK) {
@@ -443,14 +552,6 @@ ta_status ta_smallest_critical_angle(ta_sim *sim, const ta_sim_input *inputs, si
                     break;
                 }
             goto done;
-        }
-        for (size_t i = 0; i < k; i++) {
-            size_t p = owner[i];
-            if (!state[p] && r[i].zenith_height_m >= threshold_m) {
-                state[p] = 1;
-                first[p] = gidx[i];
-                crossed = true;
-            }
         }
     }
     /* Each input's critical angle lies in its bracket [grid(first - 1),
@@ -461,6 +562,7 @@ ta_status ta_smallest_critical_angle(ta_sim *sim, const ta_sim_input *inputs, si
         if (state[p])
             min_hi = fmin(min_hi, critical_grid(first[p], max_deg));
     bool have = false;
+    int fallbacks = out->warm_fallbacks;
     for (size_t p = 0; p < n && st == TA_OK; p++) {
         if (!state[p])
             continue;
@@ -488,9 +590,12 @@ ta_status ta_smallest_critical_angle(ta_sim *sim, const ta_sim_input *inputs, si
             *which = p;
         }
     }
+    out->warm_fallbacks = fallbacks;
 done:
     free(state);
     free(first);
+    free(start);
+    free(verify);
     free(in);
     free(r);
     free(stat);
