@@ -72,6 +72,7 @@ BEGIN {
     row("profile_ode_ratio", "profile: Whistler / torus, integrated", num(P, "integrated: .*x the torus", "integrated:"), "x", 1.5, "<=")
     row("profile_ode_accuracy", "profile: integrated h_z error / target", num(P, "integrated: .*x the torus", "h_z error"), "", 1, "<=")
     row("audit_cpu_s", "audit: 4 bundled tracks, containment (CPU)", num(A, "^audit of the bundled", "wall,"), "s", 0.08, "<=")
+    row("audit_simulations", "audit: 4 bundled tracks, simulations", numre(A, "^audit of the bundled", "[0-9]+ in all"), "", "", "")
     row("speed_prediction_ms", "speed: one prediction, 1,400 m (defaults)", num(V, "default settings", "median"), "ms", 0.5, "<=")
     row("calibration_ms", "speed: calibration of the example", num(V, "calibration of", "median"), "ms", 20, "<=")
     row("calibration_predictions", "speed: calibration, predictions", numre(V, "calibration of", "[0-9]+ predictions"), "", 25, "<=")
