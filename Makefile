@@ -25,7 +25,7 @@
 # What a make user may set: CC, CFLAGS (placed last, so they win), CPPFLAGS,
 # LDFLAGS, LDLIBS; WERROR=1 makes warnings errors (the default when CI=true, and
 # .ci/run sets it); PKG_CONFIG; SUNDIALS_CFLAGS and SUNDIALS_LIBS (SUNDIALS 6.4
-# ships no pkg-config file).
+# ships no pkg-config file); SUNDIALS_O2=0 (the system's SUNDIALS, not the -O2 build).
 
 VERSION  := $(shell cat VERSION)
 BUILD    ?= build
@@ -40,8 +40,22 @@ PC_CFLAGS  := $(call pkg_config,--cflags nlopt libfyaml)
 NLOPT_LIBS := $(or $(call pkg_config,--libs nlopt),-lnlopt)
 FYAML_LIBS := $(or $(call pkg_config,--libs libfyaml),-lfyaml)
 CMOCKA_LIBS:= $(or $(call pkg_config,--libs cmocka),-lcmocka)
+# An -O2 build of the installed SUNDIALS version (CVODE and the serial vector,
+# static) from Debian's own source package: Debian 12's library is compiled
+# without optimisation, and CVODE is about 40% of the audit's instructions
+# (issue 28).  `make deps` runs tools/sundials_o2.sh, whose
+# $(SUNDIALS_O2_DIR)/sundials.mk sets SUNDIALS_CFLAGS and SUNDIALS_LIBS when the
+# build and its check passed, and nothing when anything failed: then the system
+# library, as without it.  SUNDIALS_O2=0, or SUNDIALS_LIBS given, skip it.
+SUNDIALS_O2     ?= 1
+SUNDIALS_O2_DIR ?= $(CURDIR)/build/sundials-o2
+SUNDIALS_O2_USE := $(if $(filter 1,$(SUNDIALS_O2)),$(if $(filter undefined,$(origin SUNDIALS_LIBS)),1))
+ifeq ($(SUNDIALS_O2_USE),1)
+-include $(SUNDIALS_O2_DIR)/sundials.mk
+endif
+SUNDIALS_SYS_LIBS := -lsundials_cvode -lsundials_nvecserial
 SUNDIALS_CFLAGS ?=
-SUNDIALS_LIBS   ?= -lsundials_cvode -lsundials_nvecserial
+SUNDIALS_LIBS   ?= $(SUNDIALS_SYS_LIBS)
 # The project's own flags come first and the user's after them (`make
 # CFLAGS=-O0` keeps -std=c11 and the warnings); the recipes use the usual names.
 override CPPFLAGS := -Iinclude -D_DEFAULT_SOURCE $(SUNDIALS_CFLAGS) $(PC_CFLAGS) $(CPPFLAGS)
@@ -100,6 +114,19 @@ $(DEPS_STAMP):
 	fi
 	@mkdir -p $(BUILD) && touch $@
 
+# The -O2 SUNDIALS (see SUNDIALS_O2 above), made at make's start by the goals
+# that call deps, after the packages; never a failure (the script exits 0).
+ifeq ($(SUNDIALS_O2_USE)$(if $(DEPS_OK),1),11)
+$(SUNDIALS_O2_DIR)/sundials.mk: | $(DEPS_STAMP)
+	@sh tools/sundials_o2.sh $(SUNDIALS_O2_DIR)
+endif
+# The SUNDIALS flags in use: objects and programs are rebuilt when they change.
+$(BUILD)/sundials.flags: FORCE
+	@mkdir -p $(dir $@)
+	@printf '%s\n' '$(SUNDIALS_CFLAGS)' '$(SUNDIALS_LIBS)' >$@.new; \
+	if cmp -s $@.new $@; then rm -f $@.new; else mv -f $@.new $@; fi
+$(LIB_OBJ) $(CLI_OBJ) $(BIN) $(TESTS) $(BENCHES): $(BUILD)/sundials.flags
+
 # --- library, program, tests --------------------------------------------------
 $(BUILD)/%.o: %.c $$@.d | $(DEPS_OK)
 	@mkdir -p $(dir $@)
@@ -135,6 +162,8 @@ $(BUILD)/tests/test_ride%: tests/test_ride%.c $$@.d $(LIB) | $(DEPS_OK)
 
 # Allocation-failure injection (tests/test_alloc.c): ld's --wrap sends the
 # library's calls to these allocators through the test's counting wrappers.
+# It links the system's shared SUNDIALS (the same version as the -O2 build):
+# on a static CVODE --wrap would also catch CVODE's calls inside itself.
 ALLOC_WRAP := malloc calloc realloc free N_VNew_Serial N_VClone SUNContext_Create SUNContext_Free \
   CVodeCreate CVodeFree CVodeInit CVodeRootInit CVodeGetReturnFlagName SUNNonlinSol_FixedPoint SUNNonlinSolFree \
   nlopt_create nlopt_destroy nlopt_optimize nlopt_add_inequality_constraint nlopt_set_initial_step \
@@ -142,7 +171,7 @@ ALLOC_WRAP := malloc calloc realloc free N_VNew_Serial N_VClone SUNContext_Creat
 $(BUILD)/tests/test_alloc: tests/test_alloc.c $$@.d $(LIB) | $(DEPS_OK)
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) -Itests $(CFLAGS) $(DEPFLAGS) $(LDFLAGS) $(patsubst %,-Wl$(comma)--wrap=%,$(ALLOC_WRAP)) \
-	  -o $@ $< $(LIB) $(LDLIBS) $(TEST_LDLIBS)
+	  -o $@ $< $(LIB) $(subst $(SUNDIALS_LIBS),$(SUNDIALS_SYS_LIBS),$(LDLIBS)) $(TEST_LDLIBS)
 comma := ,
 
 # The output set's test sees (and fails) fsync and rename through ld's --wrap.
@@ -375,12 +404,13 @@ INST_OWN_DIRS  = $(PKGDATADIR)/tracks/profiles $(PKGDATADIR)/tracks $(PKGDATADIR
 # trackaudit.pc: the library is static, so Libs and Requires carry what it
 # links against; NLopt and libfyaml by name when pkg-config knows them.
 PC_REQUIRES := $(if $(call pkg_config,--exists nlopt libfyaml && echo yes),nlopt libfyaml)
-PC_LIBS      = $(SUNDIALS_LIBS) $(if $(PC_REQUIRES),,$(NLOPT_LIBS) $(FYAML_LIBS)) -lm -pthread
+PC_SUNDIALS  = $(if $(SUNDIALS_O2_VERSION),$(SUNDIALS_SYS_LIBS),$(SUNDIALS_LIBS)) # never the build tree's
+PC_LIBS      = $(PC_SUNDIALS) $(if $(PC_REQUIRES),,$(NLOPT_LIBS) $(FYAML_LIBS)) -lm -pthread
 $(BUILD)/trackaudit.pc: trackaudit.pc.in FORCE
 	@mkdir -p $(dir $@)
 	@sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBDIR@|$(LIBDIR)|' -e 's|@INCLUDEDIR@|$(INCLUDEDIR)|' \
 	  -e 's|@VERSION@|$(VERSION)|' -e 's|@REQUIRES@|$(PC_REQUIRES)|' -e 's|@LIBS@|$(PC_LIBS)|' \
-	  -e 's|@CFLAGS@|$(SUNDIALS_CFLAGS)|' trackaudit.pc.in >$@.new; \
+	  -e 's|@CFLAGS@|$(if $(SUNDIALS_O2_VERSION),,$(SUNDIALS_CFLAGS))|' trackaudit.pc.in >$@.new; \
 	if cmp -s $@.new $@; then rm -f $@.new; else mv -f $@.new $@; fi
 
 install: $(BIN) $(LIB) $(BUILD)/trackaudit.pc
