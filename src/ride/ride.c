@@ -102,6 +102,9 @@ struct ride_engine {
     double g, mu, drag_k;      /* drag_k = rho C_d A / (2 m) */
     bool armed[2];
     size_t n_left_banks;       /* of the ride's result: the left side's banks come first */
+    /* the last start's plan heading and position, which depend on its station only */
+    bool plan_valid;
+    double plan_station_m, plan[3]; /* psi (rad), x, y (m) */
 };
 
 /* ------------------------------------------------------------------ mechanics */
@@ -737,8 +740,13 @@ static ta_status run(ride_engine *e, const ta_ride_start *st, const checkpoint *
                            "ride: the start's lateral speed %g m/s leaves no speed along the track", w);
         y[IU] = (-G12 * w + sqrt(disc)) / G11;
     }
-    /* plan position: the heading integrated from the first station (psi = 0 there) */
-    {
+    /* plan position: the heading integrated from the first station (psi = 0 there);
+     * the rides of an envelope share their station, so the last one is kept */
+    if (e->plan_valid && e->plan_station_m == s) {
+        y[IPSI] = e->plan[0];
+        y[IPX] = e->plan[1];
+        y[IPY] = e->plan[2];
+    } else {
         double psi = 0.0, px = 0.0, py = 0.0;
         const double first = c->grade[0].station_m;
         const int n = 2000;
@@ -751,9 +759,11 @@ static ta_status run(ride_engine *e, const ta_ride_start *st, const checkpoint *
             py += h * ct * sin(pm);
             psi += h * rs_curvature_signed(c, sm);
         }
-        y[IPSI] = psi;
-        y[IPX] = px;
-        y[IPY] = py;
+        y[IPSI] = e->plan[0] = psi;
+        y[IPX] = e->plan[1] = px;
+        y[IPY] = e->plan[2] = py;
+        e->plan_station_m = s;
+        e->plan_valid = true;
     }
 
 banks:
