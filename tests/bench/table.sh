@@ -80,5 +80,6 @@ BEGIN {
     row("ride_nominal_ms", "ride: one nominal ride", num(R, "over .* rides", "median"), "ms", 20, "<=")
     row("ride_envelope_ms", "ride: one entry envelope", num(R, "envelopes", "median"), "ms", 200, "<=")
     row("homologation_s", "homologation audit, 2 threads (wall)", num(H, "^example design", "median"), "s", 2.0, "<=")
+    row("homologation_cpu_s", "homologation audit, 2 threads (CPU)", num(H, "^example design", "wall,"), "s", "", "")
 }' </dev/null
 exit $status
