@@ -72,6 +72,7 @@ BEGIN {
     row("profile_ode_ratio", "profile: Whistler / torus, integrated", num(P, "integrated: .*x the torus", "integrated:"), "x", 1.5, "<=")
     row("profile_ode_accuracy", "profile: integrated h_z error / target", num(P, "integrated: .*x the torus", "h_z error"), "", 1, "<=")
     row("audit_cpu_s", "audit: 4 bundled tracks, containment (CPU)", num(A, "^audit of the bundled", "wall,"), "s", 0.08, "<=")
+    row("audit_simulations", "audit: 4 bundled tracks, simulations", numre(A, "^audit of the bundled", "[0-9]+ in all"), "", "", "")
     row("speed_prediction_ms", "speed: one prediction, 1,400 m (defaults)", num(V, "default settings", "median"), "ms", 0.5, "<=")
     row("calibration_ms", "speed: calibration of the example", num(V, "calibration of", "median"), "ms", 20, "<=")
     row("calibration_predictions", "speed: calibration, predictions", numre(V, "calibration of", "[0-9]+ predictions"), "", 25, "<=")
@@ -79,5 +80,6 @@ BEGIN {
     row("ride_nominal_ms", "ride: one nominal ride", num(R, "over .* rides", "median"), "ms", 20, "<=")
     row("ride_envelope_ms", "ride: one entry envelope", num(R, "envelopes", "median"), "ms", 200, "<=")
     row("homologation_s", "homologation audit, 2 threads (wall)", num(H, "^example design", "median"), "s", 2.0, "<=")
+    row("homologation_cpu_s", "homologation audit, 2 threads (CPU)", num(H, "^example design", "wall,"), "s", "", "")
 }' </dev/null
 exit $status
