@@ -83,6 +83,66 @@ typedef struct {
  * refuses such a track, and ta_ride_run too. */
 bool ta_ride_surface_folds(const ta_centreline *c, const ta_ride_surface *surf, ta_ride_fold *out);
 
+/* ---- the steered sled (doc/physics.md section 11) ----------------------------------- */
+
+typedef enum {
+    TA_RIDE_POINT_MASS = 0,     /* section 10: the passive point mass (the default, a zeroed start) */
+    TA_RIDE_SLED = 1            /* section 11: runners that grip, a driver who follows the quasi-static line */
+} ta_ride_model;
+const char *ta_ride_model_name(ta_ride_model m);   /* "point_mass", "sled" */
+
+/* The driver (section 11's defaults, all judgements: ta_ride_sled_defaults). */
+typedef struct {
+    double lag_s;               /* tau: first-order lag of the steering (0.2) */
+    double anticipation_s;      /* tau_a: the lag the feed-forward anticipates (0.2; an expert: tau) */
+    double preview_s;           /* T_p: the pure pursuit's preview time (1.0) */
+    double look_ahead_min_m;    /* L_min: the shortest look-ahead (5) */
+    double yaw_rate_max_rad_s;  /* r_max: the steering rate's bound (1) */
+    double line_floor_margin_m; /* m_floor: how far the line keeps inside a fillet's toe (0.15) */
+    double line_top_margin_m;   /* m_top: how far the line keeps below a bank's top (0.2) */
+    double line_min_inclination_deg; /* phi_0: below it the line ramps to the toe (10) */
+} ta_ride_driver;
+
+/* The driver's errors (0 each: none). */
+typedef struct {
+    double late_steer_s;        /* dt_ff: the feed-forward late (> 0) or early (< 0) */
+    double heading_bias_deg;    /* beta: a constant bias of the aimed heading, positive left */
+    double heading_kick_deg;    /* delta psi: a heading kick towards the curve's inside at kick_station_m */
+    double kick_station_m;      /* where the kick happens (only when heading_kick_deg != 0) */
+    double offset_m;            /* dq: an offset of the aim up the outer bank */
+} ta_ride_driver_errors;
+
+typedef struct {
+    double grip;                /* mu_lat: the runners' grip across them, a Coulomb coefficient (0.3) */
+    double slip_speed_mps;      /* v_c: the slip speed of the tanh regularisation (0.1) */
+    ta_ride_driver driver;
+    ta_ride_driver_errors errors;
+    bool heading_given;         /* true: start with heading_rad; false: along the velocity (section 11) */
+    double heading_rad;         /* the runners' start heading against X_s, positive left */
+} ta_ride_sled;
+
+/* Limits (the loaders' and ta_ride_run's): each value in [min, max]. */
+#define TA_RIDE_GRIP_MAX 2.0
+#define TA_RIDE_SLIP_SPEED_MIN_MPS 0.01 /* below it the grip is too stiff for the integrator (section 11) */
+#define TA_RIDE_SLIP_SPEED_MAX_MPS 10.0
+#define TA_RIDE_LAG_MIN_S 0.01          /* tau divides */
+#define TA_RIDE_TIME_MAX_S 5.0          /* lag, anticipation, preview, |late steer| */
+#define TA_RIDE_PREVIEW_MIN_S 0.05
+#define TA_RIDE_LOOK_AHEAD_MIN_M 0.5
+#define TA_RIDE_LOOK_AHEAD_MAX_M 200.0
+#define TA_RIDE_YAW_RATE_MAX_RAD_S 20.0 /* r_max in (0, this] */
+#define TA_RIDE_MARGIN_MAX_M 5.0
+#define TA_RIDE_INCLINATION_MIN_DEG 0.5 /* phi_0 divides */
+#define TA_RIDE_INCLINATION_MAX_DEG 60.0
+#define TA_RIDE_HEADING_ERROR_MAX_DEG 30.0 /* |bias|, |kick| */
+#define TA_RIDE_OFFSET_MAX_M 5.0        /* |dq| */
+
+void ta_ride_sled_defaults(ta_ride_sled *s);
+/* What is wrong with s (a value outside its limits above, or not finite),
+ * with the offending value in *got and its name in section 11's words; NULL
+ * when nothing is. */
+const char *ta_ride_sled_problem(const ta_ride_sled *s, double *got);
+
 /* ---- one ride ---------------------------------------------------------------------- */
 
 typedef enum {
@@ -106,6 +166,8 @@ typedef struct {
     double sample_interval_m;   /* > 0: a sample every this many metres of station; 0: no samples */
     double stop_station_m;      /* > station_m: end there (TA_RIDE_END_STATION); <= 0: ride to the finish */
     bool stop_at_contact;       /* end at the first contact instead of going on */
+    ta_ride_model model;        /* TA_RIDE_POINT_MASS (0) or TA_RIDE_SLED */
+    ta_ride_sled sled;          /* for TA_RIDE_SLED */
 } ta_ride_start;
 
 typedef struct {
@@ -131,6 +193,11 @@ typedef struct {
     double speed_mps;
     double g_load;              /* N / (m g) */
     double plan_x_m, plan_y_m;  /* the sled in plan: the first station at the origin, heading along +x there */
+    /* the sled's (TA_RIDE_SLED; the point mass has the velocity's heading there, 0, 0 and NaN) */
+    double heading_deg;         /* the runners against the track (psi), positive left */
+    double slip_mps;            /* v_perp: the velocity across the runners, positive left */
+    double steering_rad_s;      /* omega: the runners' yaw rate relative to parallel transport */
+    double work_jpkg;           /* friction, drag and grip work done since the start, per unit mass (J/kg) */
 } ta_ride_sample;
 
 typedef struct {

@@ -47,18 +47,28 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
 #include "ride_engine.h"
 #include "ride_surface.h"
 #include "ta_cvode.h"
 
-enum { IT, IQ, IU, IW, IPSI, IPX, IPY, NSTATE };
-enum { NROOT = 10 };
+/* the point mass's states; the sled's add the runners' heading psi, their
+ * yaw rate omega and the work done by friction, drag and grip */
+enum { IT, IQ, IU, IW, IPSI, IPX, IPY, NSTATE, IHD = NSTATE, IOM, IWK, NSTATE_SLED };
+/* the sled's roots add 10, 11: the steering command reaching +-r_max */
+enum { NROOT = 10, NROOT_SLED = 12 };
 #define MERGE_M 1e-9
 /* rtol = atol = 1e-9: the energy with mu = 0 holds to 4e-8 relative on the
  * test track of tests/test_ride.c (its check asks 1e-6; 1e-8 gave 2.4e-7 and
  * 1e-10 6.8e-9, for about 15% fewer or 20% more steps: restarts dominate) */
 #define REL_TOL 1e-9
 #define ABS_TOL 1e-9
+#ifndef SLED_REL_TOL
+#define SLED_REL_TOL 1e-10
+#endif
+#define SLED_ABS_TOL SLED_REL_TOL
 #define MAX_STEPS 200000L
 #define STOP_SPEED_MPS 0.05    /* below this station rate the sled has stopped */
 #define REARM_M 0.05           /* a judgement: 5 cm back onto the floor re-arms a side's contact */
@@ -96,10 +106,17 @@ struct ride_engine {
     stretch *banks;
     size_t n_banks;
     bool owns_geometry;        /* false: pieces and banks are another engine's (ride_engine_clone) */
+    /* the sled's CVODE instance (made at its first ride: BDF, Newton, dense) */
+    void *cvode_sl;
+    N_Vector y_sl;
+    SUNMatrix jac_sl;
+    SUNLinearSolver ls_sl;
     /* the ride in progress */
     const piece *pc;
     rs_region reg;
     double g, mu, drag_k;      /* drag_k = rho C_d A / (2 m) */
+    bool sled;                 /* the ride is the steered sled's (section 11) */
+    ta_ride_sled sp;           /* its parameters (angles in degrees, as given) */
     bool armed[2];
     size_t n_left_banks;       /* of the ride's result: the left side's banks come first */
 };
@@ -151,6 +168,211 @@ static void eval_mech(const ride_engine *e, double s, double q, double u, double
     m->k = L.k;
 }
 
+/* ------------------------------------------------------------------ the sled (section 11) */
+
+static double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+/* The tangent frame: e_q = X_q, e_s the unit part of X_s orthogonal to it
+ * (|X_s - (X_s . e_q) e_q| = a_s), n = e_s x e_q. */
+typedef struct {
+    double es[3], eq[3], n[3];
+    double a_s;
+} sframe;
+
+static void tangent_frame(const rs_geom *g, sframe *f)
+{
+    double c = dot3(g->Xs, g->Xq);
+    double t[3];
+    for (int i = 0; i < 3; i++)
+        t[i] = g->Xs[i] - c * g->Xq[i];
+    f->a_s = sqrt(dot3(t, t));
+    for (int i = 0; i < 3; i++) {
+        f->es[i] = t[i] / f->a_s;
+        f->eq[i] = g->Xq[i];
+    }
+    f->n[0] = f->es[1] * f->eq[2] - f->es[2] * f->eq[1];
+    f->n[1] = f->es[2] * f->eq[0] - f->es[0] * f->eq[2];
+    f->n[2] = f->es[0] * f->eq[1] - f->es[1] * f->eq[0];
+}
+
+/* omega_f = -(X_sq s' + X_qq q') . e_s: the rate at which (e_s, e_q) turns
+ * about n along the path. */
+static double frame_rate(const rs_geom *g, const sframe *f, double u, double w)
+{
+    double r = 0.0;
+    for (int i = 0; i < 3; i++)
+        r += (g->Xsq[i] * u + g->Xqq[i] * w) * f->es[i];
+    return -r;
+}
+
+/* The surface at any station (the look-ahead's): the piece's line inside the
+ * centreline, a straight at the last grade past it ("looking past the finish
+ * sees a straight"); q's part as rs_region_of gives it for moving dir. */
+static void geom_at(const ride_engine *e, double s, double q, double dir, rs_geom *g, rs_section *x)
+{
+    const ta_centreline *c = e->c;
+    const double first = c->grade[0].station_m, last = c->grade[c->n_grade - 1].station_m;
+    rs_line L;
+    if (s >= last) {
+        rs_line_make(ta_centreline_grade(c, last) / 100.0, 0.0, 0.0, 0.0, &L);
+    } else {
+        s = fmax(s, first);
+        size_t lo = 0, hi = e->n_pieces;   /* pieces[lo].a <= s */
+        while (hi - lo > 1) {
+            size_t mid = lo + (hi - lo) / 2;
+            if (e->pieces[mid].a <= s)
+                lo = mid;
+            else
+                hi = mid;
+        }
+        const piece *p = &e->pieces[lo];
+        double d = s - p->a;
+        rs_line_make(p->G0 + p->dG * d, p->dG, p->k0 + p->dk * d, p->dk, &L);
+    }
+    rs_section_at(e->surf, s, x);
+    rs_eval(&L, x, q, rs_region_of(x, q, dir), g);
+}
+
+/* The highest q (unsigned) the driver's line may use on a side: a fillet's
+ * toe less m_floor; a bank's top less m_top, the top being the arc's top or,
+ * on a wall lower than the arc, the arc at the wall's height. */
+static double side_limit(const ride_engine *e, const rs_section *x, int side)
+{
+    const ta_ride_driver *d = &e->sp.driver;
+    double b = x->half_w;
+    if (x->r_raw[side] < TA_RIDE_BANK_MIN_RADIUS_M)
+        return b - d->line_floor_margin_m;
+    double r = x->r[side], h = x->height[side];
+    double top = h < r ? b + r * acos(1.0 - h / r) : b + 0.5 * M_PI * r;
+    return top - d->line_top_margin_m;
+}
+
+/* The quasi-static line q_ref(s, v) and the outer side's sign sigma (0 on a
+ * straight). */
+static double line_ref(const ride_engine *e, double s, double v, double *sigma)
+{
+    const ta_centreline *c = e->c;
+    const double last = c->grade[c->n_grade - 1].station_m;
+    *sigma = 0.0;
+    if (s >= last)
+        return 0.0;
+    double k = rs_curvature_signed(c, s);
+    if (k == 0.0)
+        return 0.0;
+    const double sg = k > 0.0 ? -1.0 : 1.0;
+    const int outer = sg > 0.0 ? TA_SIDE_LEFT : TA_SIDE_RIGHT;
+    *sigma = sg;
+    rs_section x;
+    rs_section_at(e->surf, s, &x);
+    const double b = x.half_w;
+    const bool bank = x.r_raw[outer] >= TA_RIDE_BANK_MIN_RADIUS_M;
+    const double r = bank ? x.r[outer] : 0.0;
+    const double G = ta_centreline_grade(c, s) / 100.0, cos_t = 1.0 / sqrt(1.0 + G * G);
+    const double num = v * v / (e->g * cos_t), R = 1.0 / fabs(k);
+    /* tan(phi) = num / (R + b + r sin phi): the right side falls with phi, so
+     * the root is unique; Newton from the root of r = 0 */
+    double phi = atan(num / (R + b));
+    for (int i = 0; i < 50 && r > 0.0; i++) {
+        double D = R + b + r * sin(phi);
+        double f = tan(phi) * D - num, df = D / (cos(phi) * cos(phi)) + tan(phi) * r * cos(phi);
+        double step = f / df;
+        phi -= step;
+        if (fabs(step) < 1e-15)
+            break;
+    }
+    const double phi0 = e->sp.driver.line_min_inclination_deg * M_PI / 180.0;
+    double uq;
+    if (bank) {
+        uq = phi >= phi0 ? b + r * phi : (b + r * phi0) * phi / phi0;
+        uq = fmin(uq, side_limit(e, &x, outer));
+    } else {
+        uq = (b - e->sp.driver.line_floor_margin_m) * fmin(1.0, phi / phi0);
+    }
+    return sg * uq;
+}
+
+/* The steering command omega_cmd (before the saturation). */
+static double driver_command(const ride_engine *e, double s, const double *y, double v, double a_s)
+{
+    const ta_ride_driver *d = &e->sp.driver;
+    const ta_ride_driver_errors *er = &e->sp.errors;
+    const double q = y[IQ], u = y[IU], w = y[IW];
+    /* feed-forward: the frame's rate where the sled will be, at today's q, s', q' */
+    rs_geom gf;
+    rs_section xf;
+    geom_at(e, s + v * (d->anticipation_s - er->late_steer_s), q, w, &gf, &xf);
+    sframe ff;
+    tangent_frame(&gf, &ff);
+    const double om_ff = frame_rate(&gf, &ff, u, w);
+    /* pure pursuit of the line L_d ahead, kept inside the corridor */
+    const double Ld = fmax(v * d->preview_s, d->look_ahead_min_m);
+    double sigma;
+    double qa = line_ref(e, s + Ld, v, &sigma) + sigma * er->offset_m;
+    for (int i = 1; i <= 8; i++) {
+        const double f = i / 8.0;
+        rs_section xc;
+        rs_section_at(e->surf, s + f * Ld, &xc);
+        for (int side = 0; side < 2; side++) {
+            const double sg = side == TA_SIDE_LEFT ? 1.0 : -1.0, lim = side_limit(e, &xc, side);
+            if (sg * (q + f * (qa - q)) > lim && sg * q < lim)
+                qa = q + (sg * lim - q) / f;
+        }
+    }
+    const double psi_des = atan2(qa - q, a_s * Ld) + er->heading_bias_deg * M_PI / 180.0;
+    return om_ff + (2.0 / d->preview_s) * sin(psi_des - y[IHD]);
+}
+
+void ride_sled_frame(const ride_engine *e, double s, double q, double u, double w, double es[3], double eq[3],
+                     double n[3], double *omega_f)
+{
+    rs_geom g;
+    rs_section x;
+    geom_at(e, s, q, w, &g, &x);
+    sframe f;
+    tangent_frame(&g, &f);
+    memcpy(es, f.es, sizeof f.es);
+    memcpy(eq, f.eq, sizeof f.eq);
+    memcpy(n, f.n, sizeof f.n);
+    *omega_f = frame_rate(&g, &f, u, w);
+}
+
+/* The sled's terms at one state, m from eval_mech there: the grip added to
+ * (s'', q''), the heading's and the steering's rates (d/dt) and the power of
+ * friction, drag and grip (per unit mass). */
+typedef struct {
+    double omega_f, cmd, v_perp, power;
+    double dpsi, domega;
+} sled_terms;
+
+static void eval_sled(const ride_engine *e, double s, const double *y, mech *m, sled_terms *t)
+{
+    const rs_geom *g = &m->geo;
+    const double u = y[IU], w = y[IW], psi = y[IHD];
+    sframe fr;
+    tangent_frame(g, &fr);
+    double l[3], V[3];
+    for (int i = 0; i < 3; i++) {
+        l[i] = -sin(psi) * fr.es[i] + cos(psi) * fr.eq[i];
+        V[i] = g->Xs[i] * u + g->Xq[i] * w;
+    }
+    const double v = m->speed, np = fmax(m->n_per_m, 0.0);
+    t->v_perp = dot3(V, l);
+    const double th = tanh(t->v_perp / e->sp.slip_speed_mps), F = e->sp.grip * np * th;
+    /* G (s'', q'') += A^T (-F l) */
+    const double G11 = dot3(g->Xs, g->Xs), G12 = dot3(g->Xs, g->Xq), G22 = dot3(g->Xq, g->Xq);
+    const double det = G11 * G22 - G12 * G12;
+    const double r1 = -F * dot3(g->Xs, l), r2 = -F * dot3(g->Xq, l);
+    m->sdd += (G22 * r1 - G12 * r2) / det;
+    m->qdd += (G11 * r2 - G12 * r1) / det;
+    t->omega_f = frame_rate(g, &fr, u, w);
+    t->cmd = driver_command(e, s, y, v, fr.a_s);
+    const double rmax = e->sp.driver.yaw_rate_max_rad_s;
+    const double sat = fmax(-rmax, fmin(rmax, t->cmd));
+    t->dpsi = y[IOM] - t->omega_f;
+    t->domega = (sat - y[IOM]) / e->sp.driver.lag_s;
+    t->power = e->mu * np * v + e->drag_k * v * v * v + e->sp.grip * np * t->v_perp * th;
+}
+
 static int rhs(sunrealtype s, N_Vector yv, N_Vector ydot, void *user)
 {
     const ride_engine *e = user;
@@ -168,6 +390,17 @@ static int rhs(sunrealtype s, N_Vector yv, N_Vector ydot, void *user)
     d[IPSI] = m.k;
     d[IPX] = m.cos_t * cos(y[IPSI]);
     d[IPY] = m.cos_t * sin(y[IPSI]);
+    if (e->sled) {
+        sled_terms t;
+        eval_sled(e, s, y, &m, &t);
+        d[IU] = m.sdd / u;
+        d[IW] = m.qdd / u;
+        d[IHD] = t.dpsi / u;
+        d[IOM] = t.domega / u;
+        d[IWK] = t.power / u;
+        if (!isfinite(d[IHD]) || !isfinite(d[IOM]))
+            return 1;
+    }
     return isfinite(d[IU]) && isfinite(d[IW]) ? 0 : 1;
 }
 
@@ -190,6 +423,15 @@ static int roots(sunrealtype s, N_Vector yv, sunrealtype *gout, void *user)
     gout[7] = on_side ? m.geo.z_s + m.geo.z_q * y[IW] / u : 1.0;
     gout[8] = q - (m.x.half_w - REARM_M);
     gout[9] = q + (m.x.half_w - REARM_M);
+    if (e->sled) {
+        sled_terms t;
+        double yy[NSTATE_SLED];
+        memcpy(yy, y, sizeof yy);
+        yy[IU] = u;
+        eval_sled(e, s, yy, &m, &t);
+        gout[10] = t.cmd - e->sp.driver.yaw_rate_max_rad_s;
+        gout[11] = t.cmd + e->sp.driver.yaw_rate_max_rad_s;
+    }
     return 0;
 }
 
@@ -345,6 +587,14 @@ void ride_engine_free(ride_engine *e)
     ta_cvode_free(&e->cvode, &e->nls);
     if (e->y)
         N_VDestroy(e->y);
+    if (e->cvode_sl)
+        CVodeFree(&e->cvode_sl);
+    if (e->ls_sl)
+        SUNLinSolFree(e->ls_sl);
+    if (e->jac_sl)
+        SUNMatDestroy(e->jac_sl);
+    if (e->y_sl)
+        N_VDestroy(e->y_sl);
     if (e->sunctx)
         SUNContext_Free(&e->sunctx);
     if (e->owns_geometry) {
@@ -447,7 +697,134 @@ static ta_status create_solver(ride_engine *e, ride_engine **out, char *msg, siz
     return TA_OK;
 }
 
+/* The sled's CVODE instance: BDF with Newton iteration and a dense linear
+ * solver (the grip relaxes the slip at mu_lat N / (m v_c), 90-430 1/s:
+ * stiff, section 11), the point mass's tolerances. */
+static ta_status create_sled_solver(ride_engine *e, char *msg, size_t msg_len)
+{
+    const char *step = "N_VNew_Serial";
+    int flag = 0;
+    if (!(e->y_sl = N_VNew_Serial(NSTATE_SLED, e->sunctx)))
+        goto fail;
+    N_VConst(1.0, e->y_sl);
+    ta_cvode_fast_serial_ops(e->y_sl);
+    step = "CVodeCreate";
+    if (!(e->cvode_sl = CVodeCreate(CV_BDF, e->sunctx)))
+        goto fail;
+    step = "CVodeSetErrFile";
+    if ((flag = CVodeSetErrFile(e->cvode_sl, NULL)) != CV_SUCCESS)
+        goto fail;
+    step = "CVodeInit";
+    if ((flag = CVodeInit(e->cvode_sl, rhs, 0.0, e->y_sl)) != CV_SUCCESS)
+        goto fail;
+    step = "CVodeSStolerances";
+    if ((flag = CVodeSStolerances(e->cvode_sl, SLED_REL_TOL, SLED_ABS_TOL)) != CV_SUCCESS)
+        goto fail;
+    step = "CVodeSetUserData";
+    if ((flag = CVodeSetUserData(e->cvode_sl, e)) != CV_SUCCESS)
+        goto fail;
+    step = "SUNDenseMatrix";
+    if (!(e->jac_sl = SUNDenseMatrix(NSTATE_SLED, NSTATE_SLED, e->sunctx)))
+        goto fail;
+    step = "SUNLinSol_Dense";
+    if (!(e->ls_sl = SUNLinSol_Dense(e->y_sl, e->jac_sl, e->sunctx)))
+        goto fail;
+    step = "CVodeSetLinearSolver";
+    if ((flag = CVodeSetLinearSolver(e->cvode_sl, e->ls_sl, e->jac_sl)) != CV_SUCCESS)
+        goto fail;
+    step = "CVodeSetMaxNumSteps";
+    if ((flag = CVodeSetMaxNumSteps(e->cvode_sl, MAX_STEPS)) != CV_SUCCESS)
+        goto fail;
+    step = "CVodeRootInit";
+    if ((flag = CVodeRootInit(e->cvode_sl, NROOT_SLED, roots)) != CV_SUCCESS)
+        goto fail;
+    int dirs[NROOT_SLED] = { 0, 0, 0, 0, -1, 1, -1, -1, 0, 0, 0, 0 };
+    step = "CVodeSetRootDirection";
+    if ((flag = CVodeSetRootDirection(e->cvode_sl, dirs)) != CV_SUCCESS)
+        goto fail;
+    step = "CVodeSetNoInactiveRootWarn";
+    if ((flag = CVodeSetNoInactiveRootWarn(e->cvode_sl)) != CV_SUCCESS)
+        goto fail;
+    return TA_OK;
+fail:;
+    char *name = flag ? CVodeGetReturnFlagName(flag) : NULL;
+    ta_status st = ta_fail(msg, msg_len, flag ? TA_ERR_NUMERIC : TA_ERR_NOMEM,
+                           "could not set up the sled's CVODE integrator: %s failed (%s)", step,
+                           name ? name : "returned NULL");
+    free(name);
+    if (e->cvode_sl)
+        CVodeFree(&e->cvode_sl);
+    if (e->ls_sl)
+        SUNLinSolFree(e->ls_sl);
+    if (e->jac_sl)
+        SUNMatDestroy(e->jac_sl);
+    if (e->y_sl)
+        N_VDestroy(e->y_sl);
+    e->cvode_sl = NULL;
+    e->ls_sl = NULL;
+    e->jac_sl = NULL;
+    e->y_sl = NULL;
+    return st;
+}
+
 /* ------------------------------------------------------------------ the ride */
+
+const char *ta_ride_model_name(ta_ride_model m) { return m == TA_RIDE_SLED ? "sled" : "point_mass"; }
+
+void ta_ride_sled_defaults(ta_ride_sled *s)
+{
+    memset(s, 0, sizeof *s);
+    s->grip = 0.3;
+    s->slip_speed_mps = 0.1;
+    s->driver = (ta_ride_driver){ .lag_s = 0.2,
+                                  .anticipation_s = 0.2,
+                                  .preview_s = 1.0,
+                                  .look_ahead_min_m = 5.0,
+                                  .yaw_rate_max_rad_s = 1.0,
+                                  .line_floor_margin_m = 0.15,
+                                  .line_top_margin_m = 0.2,
+                                  .line_min_inclination_deg = 10.0 };
+}
+
+const char *ta_ride_sled_problem(const ta_ride_sled *s, double *got)
+{
+    const ta_ride_driver *d = &s->driver;
+    const ta_ride_driver_errors *r = &s->errors;
+    struct {
+        double x, lo, hi;
+        const char *what;
+    } c[] = {
+        { s->grip, 0.0, TA_RIDE_GRIP_MAX, "the grip mu_lat must be within [0, 2]" },
+        { s->slip_speed_mps, TA_RIDE_SLIP_SPEED_MIN_MPS, TA_RIDE_SLIP_SPEED_MAX_MPS,
+          "the grip's slip speed v_c must be within [0.01, 10] m/s" },
+        { d->lag_s, TA_RIDE_LAG_MIN_S, TA_RIDE_TIME_MAX_S, "the driver's lag must be within [0.01, 5] s" },
+        { d->anticipation_s, 0.0, TA_RIDE_TIME_MAX_S, "the driver's anticipation must be within [0, 5] s" },
+        { d->preview_s, TA_RIDE_PREVIEW_MIN_S, TA_RIDE_TIME_MAX_S, "the driver's preview must be within [0.05, 5] s" },
+        { d->look_ahead_min_m, TA_RIDE_LOOK_AHEAD_MIN_M, TA_RIDE_LOOK_AHEAD_MAX_M,
+          "the driver's shortest look-ahead must be within [0.5, 200] m" },
+        { d->yaw_rate_max_rad_s, 1e-3, TA_RIDE_YAW_RATE_MAX_RAD_S,
+          "the driver's yaw-rate bound must be within [0.001, 20] rad/s" },
+        { d->line_floor_margin_m, 0.0, TA_RIDE_MARGIN_MAX_M, "the line's floor margin must be within [0, 5] m" },
+        { d->line_top_margin_m, 0.0, TA_RIDE_MARGIN_MAX_M, "the line's top margin must be within [0, 5] m" },
+        { d->line_min_inclination_deg, TA_RIDE_INCLINATION_MIN_DEG, TA_RIDE_INCLINATION_MAX_DEG,
+          "the line's least inclination must be within [0.5, 60] deg" },
+        { r->late_steer_s, -TA_RIDE_TIME_MAX_S, TA_RIDE_TIME_MAX_S, "the late steer must be within [-5, 5] s" },
+        { r->heading_bias_deg, -TA_RIDE_HEADING_ERROR_MAX_DEG, TA_RIDE_HEADING_ERROR_MAX_DEG,
+          "the heading bias must be within [-30, 30] deg" },
+        { r->heading_kick_deg, -TA_RIDE_HEADING_ERROR_MAX_DEG, TA_RIDE_HEADING_ERROR_MAX_DEG,
+          "the heading kick must be within [-30, 30] deg" },
+        { r->offset_m, -TA_RIDE_OFFSET_MAX_M, TA_RIDE_OFFSET_MAX_M, "the line offset must be within [-5, 5] m" },
+        { r->kick_station_m, -1e7, 1e7, "the kick station must be a number" },
+        { s->heading_given ? s->heading_rad : 0.0, -0.5 * M_PI, 0.5 * M_PI,
+          "the start heading must be within [-pi/2, pi/2]" },
+    };
+    for (size_t i = 0; i < sizeof c / sizeof *c; i++)
+        if (!(c[i].x >= c[i].lo && c[i].x <= c[i].hi)) {
+            *got = c[i].x;
+            return c[i].what;
+        }
+    return NULL;
+}
 
 const char *ta_ride_end_name(ta_ride_end_kind k)
 {
@@ -531,6 +908,21 @@ static void make_sample(const ride_engine *e, double s, const double *y, ta_ride
     out->g_load = m.n_per_m / e->g;
     out->plan_x_m = y[IPX] - sin(y[IPSI]) * m.geo.y;
     out->plan_y_m = y[IPY] + cos(y[IPSI]) * m.geo.y;
+    if (e->sled) {
+        sled_terms t;
+        eval_sled(e, s, y, &m, &t);
+        out->heading_deg = y[IHD] * 180.0 / M_PI;
+        out->slip_mps = t.v_perp;
+        out->steering_rad_s = y[IOM];
+        out->work_jpkg = y[IWK];
+    } else {
+        sframe fr;
+        tangent_frame(&m.geo, &fr);
+        out->heading_deg = atan2(y[IW], fr.a_s * y[IU]) * 180.0 / M_PI;
+        out->slip_mps = 0.0;
+        out->steering_rad_s = 0.0;
+        out->work_jpkg = NAN;
+    }
 }
 
 /* The height on the current side counts for the bank stretch that holds s.
@@ -581,6 +973,8 @@ static void make_contact(ride_engine *e, collector *col, double s, double *y, co
     add_contact(col, &ct);
     y[IW] = 0.0;
     y[IQ] = rs_toe_q(&m->x, side) - sg * NUDGE_M;
+    if (e->sled)   /* section 11: or the leftover slip gives a spurious lateral impulse */
+        y[IHD] = 0.0;
     e->armed[side] = false;
 }
 
@@ -598,12 +992,13 @@ static void make_contact(ride_engine *e, collector *col, double s, double *y, co
  * of the example and at stations on and around every checkpoint). */
 typedef struct {
     double s;
-    double y[NSTATE];
+    double y[NSTATE_SLED];     /* the point mass's first NSTATE */
     size_t ip;
     rs_region reg;
     bool armed[2];
     long events;
     bool piece_end;            /* made at a piece's end: a ride ending there stops before it */
+    bool kicked;               /* the sled's heading kick is behind */
 } checkpoint;
 
 struct ride_trace {
@@ -622,7 +1017,7 @@ void ride_trace_free(ride_trace *t)
 }
 
 static void trace_add(ride_trace *t, const ride_engine *e, double s, const double *y, size_t ip, long events,
-                      bool piece_end)
+                      bool piece_end, bool kicked)
 {
     if (t->nomem)
         return;
@@ -638,13 +1033,14 @@ static void trace_add(ride_trace *t, const ride_engine *e, double s, const doubl
     }
     checkpoint *c = &t->cp[t->n++];
     c->s = s;
-    memcpy(c->y, y, sizeof c->y);
+    memcpy(c->y, y, (e->sled ? NSTATE_SLED : NSTATE) * sizeof *y);
     c->ip = ip;
     c->reg = e->reg;
     c->armed[0] = e->armed[0];
     c->armed[1] = e->armed[1];
     c->events = events;
     c->piece_end = piece_end;
+    c->kicked = kicked;
 }
 
 static ta_status check_start(const ta_centreline *c, const ta_ride_start *st, char *msg, size_t msg_len)
@@ -667,8 +1063,10 @@ static ta_status check_start(const ta_centreline *c, const ta_ride_start *st, ch
         bad = "the sample interval gives more than 1,000,000 samples", got = st->sample_interval_m;
     else if (!isfinite(st->stop_station_m))
         bad = "the stop station must be a number", got = st->stop_station_m;
-    else
-        bad = ta_speed_params_problem(p, &got);
+    else if (st->model != TA_RIDE_POINT_MASS && st->model != TA_RIDE_SLED)
+        bad = "the model must be the point mass or the sled", got = (double)st->model;
+    else if (!(bad = ta_speed_params_problem(p, &got)) && st->model == TA_RIDE_SLED)
+        bad = ta_ride_sled_problem(&st->sled, &got);
     if (bad)
         return ta_fail(msg, msg_len, TA_ERR_INPUT, "ride: %s (got %g)", bad, got);
     return TA_OK;
@@ -693,15 +1091,39 @@ static ta_status run(ride_engine *e, const ta_ride_start *st, const checkpoint *
     e->mu = st->params.friction_coeff;
     e->drag_k = st->params.air_density_kgpm3 * st->params.drag_area_m2 / (2.0 * st->params.mass_kg);
     e->armed[0] = e->armed[1] = true;
+    e->sled = st->model == TA_RIDE_SLED;
+    if (e->sled) {
+        e->sp = st->sled;
+        if (!e->cvode_sl && (status = create_sled_solver(e, msg, msg_len)) != TA_OK)
+            return status;
+    }
+    void *const cv = e->sled ? e->cvode_sl : e->cvode;
+    N_Vector const yv = e->sled ? e->y_sl : e->y;
+    const int nstate = e->sled ? NSTATE_SLED : NSTATE;
     collector col = { out, 0, 0, false };
+
+    /* the sled's heading kick: a station event psi += sign(k) delta_psi, k the
+     * curvature there or, on a straight, the last curve's before it */
+    const double kick_rad = e->sled ? st->sled.errors.heading_kick_deg * M_PI / 180.0 : 0.0;
+    const double kick_s = st->sled.errors.kick_station_m;
+    bool kicked = !(kick_rad != 0.0 && kick_s > st->station_m && kick_s < end_s);
+    double kick_sign = 0.0;
+    if (!kicked) {
+        double k = rs_curvature_signed(c, kick_s);
+        for (size_t i = 0; i < c->n_curves && k == 0.0; i++)
+            if (c->curves[i].start_m <= kick_s && (i + 1 == c->n_curves || c->curves[i + 1].start_m > kick_s))
+                k = c->curves[i].direction == TA_CURVE_LEFT ? 1.0 : -1.0;
+        kick_sign = (k > 0.0) - (k < 0.0);
+    }
 
     double s = st->station_m;
     size_t ip = piece_of(e, s);
-    double *y = N_VGetArrayPointer(e->y);
+    double *y = N_VGetArrayPointer(yv);
     if (from) {   /* the state where the traced ride re-initialised */
         s = from->s;
         ip = from->ip;
-        memcpy(y, from->y, NSTATE * sizeof *y);
+        memcpy(y, from->y, (size_t)nstate * sizeof *y);
+        kicked = from->kicked;
         e->reg = from->reg;
         e->armed[0] = from->armed[0];
         e->armed[1] = from->armed[1];
@@ -710,7 +1132,7 @@ static ta_status run(ride_engine *e, const ta_ride_start *st, const checkpoint *
     if (from)
         goto banks;
     /* the start state: u from the total speed, G and the lateral speed */
-    memset(y, 0, NSTATE * sizeof *y);
+    memset(y, 0, (size_t)nstate * sizeof *y);
     y[IQ] = st->lateral_m;
     y[IW] = st->lateral_speed_mps;
     {
@@ -736,6 +1158,14 @@ static ta_status run(ride_engine *e, const ta_ride_start *st, const checkpoint *
             return ta_fail(msg, msg_len, TA_ERR_INPUT,
                            "ride: the start's lateral speed %g m/s leaves no speed along the track", w);
         y[IU] = (-G12 * w + sqrt(disc)) / G11;
+        if (e->sled) {   /* section 11: the runners along the velocity, omega = omega_f */
+            eval_mech(e, s, y[IQ], y[IU], y[IW], &m);
+            sframe fr;
+            tangent_frame(&m.geo, &fr);
+            y[IHD] = st->sled.heading_given ? st->sled.heading_rad : atan2(y[IW], fr.a_s * y[IU]);
+            y[IOM] = frame_rate(&m.geo, &fr, y[IU], y[IW]);
+            y[IWK] = 0.0;
+        }
     }
     /* plan position: the heading integrated from the first station (psi = 0 there) */
     {
@@ -841,19 +1271,19 @@ loop:
     while (true) {
         if (reinit) {
             if (rec)
-                trace_add(rec, e, s, y, ip, events, at_piece_end);
+                trace_add(rec, e, s, y, ip, events, at_piece_end, kicked);
             at_piece_end = false;
             if (started) {   /* CVodeReInit resets the counters */
                 long nst = 0, nfe = 0;
-                CVodeGetNumSteps(e->cvode, &nst);
-                CVodeGetNumRhsEvals(e->cvode, &nfe);
+                CVodeGetNumSteps(cv, &nst);
+                CVodeGetNumRhsEvals(cv, &nfe);
                 out->steps += nst;
                 out->rhs_evals += nfe;
             }
             started = true;
-            int flag = CVodeReInit(e->cvode, s, e->y);
+            int flag = CVodeReInit(cv, s, yv);
             if (flag == CV_SUCCESS)
-                flag = CVodeSetStopTime(e->cvode, fmin(e->pc->b, end_s));
+                flag = CVodeSetStopTime(cv, fmin(e->pc->b, end_s));
             if (flag != CV_SUCCESS) {
                 ta_cvode_message(msg, msg_len, "re-initialisation", flag, s);
                 status = TA_ERR_NUMERIC;
@@ -870,8 +1300,10 @@ loop:
         }
         double piece_end = fmin(e->pc->b, end_s);
         double tout = fmin(piece_end, next_sample);
+        if (!kicked)
+            tout = fmin(tout, kick_s);
         double sret = s;
-        int flag = CVode(e->cvode, tout, e->y, &sret, CV_NORMAL);
+        int flag = CVode(cv, tout, yv, &sret, CV_NORMAL);
         if (flag < 0) {
             ta_cvode_message(msg, msg_len, "integration", flag, sret);
             status = TA_ERR_NUMERIC;
@@ -885,8 +1317,8 @@ loop:
                                  s);
                 goto done;
             }
-            int found[NROOT];
-            CVodeGetRootInfo(e->cvode, found);
+            int found[NROOT_SLED] = { 0 };
+            CVodeGetRootInfo(cv, found);
             mech m;
             eval_mech(e, s, y[IQ], y[IU] > 0.0 ? y[IU] : 1e-300, y[IW], &m);
             if (found[6]) {
@@ -926,6 +1358,8 @@ loop:
                 }
             }
             rs_region nr = rs_region_of(&m.x, y[IQ], y[IW]);
+            if (e->sled && (found[10] || found[11]))   /* the steering saturates or stops saturating */
+                reinit = true;
             if (nr.part != e->reg.part || nr.side != e->reg.side || found[0] || found[1]) {
                 note_height(e, out, s, y);
                 e->reg = nr;
@@ -933,7 +1367,12 @@ loop:
             }
             continue;
         }
-        /* reached tout: a sample, a piece's end, or the ride's end */
+        /* reached tout: a sample, the kick, a piece's end, or the ride's end */
+        if (!kicked && s >= kick_s - MERGE_M) {
+            y[IHD] += kick_sign * kick_rad;
+            kicked = true;
+            reinit = true;
+        }
         if (s >= end_s - MERGE_M) {
             s = end_s;
             end = end_kind;
@@ -951,8 +1390,8 @@ loop:
 done:
     if (status == TA_OK && started) {
         long nst = 0, nfe = 0;
-        CVodeGetNumSteps(e->cvode, &nst);
-        CVodeGetNumRhsEvals(e->cvode, &nfe);
+        CVodeGetNumSteps(cv, &nst);
+        CVodeGetNumRhsEvals(cv, &nfe);
         out->steps += nst;
         out->rhs_evals += nfe;
     }

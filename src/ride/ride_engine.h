@@ -42,4 +42,11 @@ ta_status ride_engine_resume(ride_engine *e, const ride_trace *t, double stop_st
                              char *msg, size_t msg_len);
 void ride_trace_free(ride_trace *t);
 
+/* Section 11's tangent frame (e_s, e_q, n in the (H, N, Z) components at s)
+ * and omega_f = -(X_sq s' + X_qq q') . e_s at (s, q) moving at (s', q') =
+ * (u, w) on e's surface, q's part as for moving outwards-or-in with w (for
+ * the tests, tests/test_ride_sled.c). */
+void ride_sled_frame(const ride_engine *e, double s, double q, double u, double w, double es[3], double eq[3],
+                     double n[3], double *omega_f);
+
 #endif
