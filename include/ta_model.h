@@ -102,6 +102,8 @@ typedef struct {
     bool has_centreline;
     ta_centreline centreline;
     ta_speed_model speed_model;
+    ta_param_range grip;        /* speed_model.grip: the steered sled's mu_lat (0.3; doc/physics.md section 11) */
+    double grip_slip_speed_mps; /* speed_model.grip_slip_speed: its v_c (0.1 m/s) */
     ta_split *timing;
     size_t n_timing;
     /* The track surface (centreline.floor_width and centreline.cross_sections),

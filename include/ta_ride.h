@@ -231,8 +231,17 @@ typedef struct {
     double lateral_offset_m;    /* perturb the lateral position by up to this (0.3) */
     double steering_speed_mps;  /* perturb the lateral velocity by up to this (0.5) */
     double contact_window_m;    /* a contact within this of the section's station counts (10) */
+    /* the model the rules ride (ride.model, ride.driver, ride.errors; doc/physics.md section 11) */
+    ta_ride_model model;        /* TA_RIDE_POINT_MASS (the default) or TA_RIDE_SLED */
+    ta_ride_driver driver;      /* the sled's driver (section 11's defaults) */
+    ta_param_range late_steer_s;      /* the errors' box: a value or [min, max] each ([0, 0] when not given) */
+    ta_param_range heading_kick_deg;
+    ta_param_range offset_m;
 } ta_ride_rules;
 void ta_ride_rules_defaults(ta_ride_rules *r);
+/* The model's fields of r: the point mass, section 11's driver, no errors
+ * (ta_ride_rules_defaults sets the others). */
+void ta_ride_rules_model_defaults(ta_ride_rules *r);
 
 typedef struct {
     bool reached;               /* some ride of the box touched that wall within the contact window */

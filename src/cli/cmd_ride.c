@@ -1,8 +1,9 @@
 /*
- * cmd_ride.c - `ride`: one point mass over the whole track surface
- * (doc/physics.md section 10), from the start or from --from STATION at the
- * section 9 model's speed there.  Everything is computed before anything is
- * written, so an error leaves stdout empty.
+ * cmd_ride.c - `ride`: one point mass (doc/physics.md section 10) or the
+ * steered sled (section 11, --model sled) over the whole track surface, from
+ * the start or from --from STATION at the section 9 model's speed there.
+ * Everything is computed before anything is written, so an error leaves
+ * stdout empty.
  */
 #include <math.h>
 #include <stdio.h>
@@ -150,6 +151,14 @@ static void ride_json(FILE *out, const ride_run *w)
         ta_json_number(out, s->speed_mps);
         fputs(", \"g_load\": ", out);
         ta_json_number(out, s->g_load);
+        if (st->model == TA_RIDE_SLED) {
+            fputs(", \"heading_deg\": ", out);
+            ta_json_number(out, s->heading_deg);
+            fputs(", \"slip_mps\": ", out);
+            ta_json_number(out, s->slip_mps);
+            fputs(", \"steering_rad_s\": ", out);
+            ta_json_number(out, s->steering_rad_s);
+        }
         fputs("}", out);
     }
     fputs(r->n_samples ? "\n  ],\n  \"parameters\": {\"from_m\": " : "],\n  \"parameters\": {\"from_m\": ", out);
@@ -174,6 +183,33 @@ static void ride_json(FILE *out, const ride_run *w)
     ta_json_number(out, st->sample_interval_m);
     fputs(", \"contact_window_m\": ", out);
     ta_json_number(out, w->window_m);
+    if (st->model == TA_RIDE_SLED) {
+        const ta_ride_sled *sl = &st->sled;
+        const struct {
+            const char *key;
+            double v;
+        } kv[] = {
+            { "grip", sl->grip },
+            { "grip_slip_speed_mps", sl->slip_speed_mps },
+            { "lag_s", sl->driver.lag_s },
+            { "anticipation_s", sl->driver.anticipation_s },
+            { "preview_s", sl->driver.preview_s },
+            { "look_ahead_min_m", sl->driver.look_ahead_min_m },
+            { "yaw_rate_max_rad_s", sl->driver.yaw_rate_max_rad_s },
+            { "line_floor_margin_m", sl->driver.line_floor_margin_m },
+            { "line_top_margin_m", sl->driver.line_top_margin_m },
+            { "line_min_inclination_deg", sl->driver.line_min_inclination_deg },
+            { "late_steer_s", sl->errors.late_steer_s },
+            { "heading_kick_deg", sl->errors.heading_kick_deg },
+            { "kick_station_m", sl->errors.kick_station_m },
+            { "offset_m", sl->errors.offset_m },
+        };
+        fputs(", \"model\": \"sled\"", out);
+        for (size_t i = 0; i < sizeof kv / sizeof *kv; i++) {
+            fprintf(out, ", \"%s\": ", kv[i].key);
+            ta_json_number(out, kv[i].v);
+        }
+    }
     fputs("}\n}\n", out);
 }
 
@@ -186,9 +222,11 @@ static void csv_number(FILE *out, double x, const char *after)
     fputs(after, out);
 }
 
-static void ride_csv(FILE *out, const ta_ride_result *r)
+static void ride_csv(FILE *out, const ta_ride_result *r, bool sled)
 {
-    fputs("station_m,time_s,lateral_m,height_m,speed_mps,g_load\n", out);
+    fputs(sled ? "station_m,time_s,lateral_m,height_m,speed_mps,g_load,heading_deg,slip_mps,steering_rad_s\n"
+               : "station_m,time_s,lateral_m,height_m,speed_mps,g_load\n",
+          out);
     for (size_t i = 0; i < r->n_samples; i++) {
         const ta_ride_sample *s = &r->samples[i];
         csv_number(out, s->station_m, ",");
@@ -196,7 +234,12 @@ static void ride_csv(FILE *out, const ta_ride_result *r)
         csv_number(out, s->lateral_m, ",");
         csv_number(out, s->height_m, ",");
         csv_number(out, s->speed_mps, ",");
-        csv_number(out, s->g_load, "\n");
+        csv_number(out, s->g_load, sled ? "," : "\n");
+        if (sled) {
+            csv_number(out, s->heading_deg, ",");
+            csv_number(out, s->slip_mps, ",");
+            csv_number(out, s->steering_rad_s, "\n");
+        }
     }
 }
 
@@ -232,6 +275,18 @@ static void ride_text(FILE *out, const ride_run *w)
     fprintf(out, "parameters: mass %g kg, friction %g, drag area %g m^2, air density %g kg/m^3, g %g m/s^2\n",
             st->params.mass_kg, st->params.friction_coeff, st->params.drag_area_m2, st->params.air_density_kgpm3,
             st->params.gravity_mps2);
+    if (st->model == TA_RIDE_SLED) {
+        const ta_ride_sled *sl = &st->sled;
+        fprintf(out, "model: the steered sled (doc/physics.md section 11): grip %g, slip speed %g m/s; driver: lag %g s, "
+                     "anticipation %g s, preview %g s, look-ahead >= %g m, yaw rate <= %g rad/s\n",
+                sl->grip, sl->slip_speed_mps, sl->driver.lag_s, sl->driver.anticipation_s, sl->driver.preview_s,
+                sl->driver.look_ahead_min_m, sl->driver.yaw_rate_max_rad_s);
+        fprintf(out, "driver errors: late steer %g s, offset %g m", sl->errors.late_steer_s, sl->errors.offset_m);
+        if (sl->errors.heading_kick_deg != 0.0)
+            fprintf(out, ", heading kick %g deg towards the inside at station %g m", sl->errors.heading_kick_deg,
+                    sl->errors.kick_station_m);
+        fputs("\n", out);
+    }
     if (r->end == TA_RIDE_END_STOPPED && r->end_speed_mps > 0.0)   /* stopped along the track, not across it */
         fprintf(out, "end: stopped going forward at station %.2f m, %.2f s, still moving across the track at %.2f m/s "
                      "(it slides back from there, which the ride does not follow)",
@@ -354,9 +409,38 @@ int cmd_ride(int argc, char **argv)
          .text = "text"},
         {.name = "--rules", .kind = OPT_STRING, .unit = "FILE",
          .help = "rule set whose ride.contact_window_m matches contacts to sections (default: the ride block's "
-                 "default, 10 m)"},
+                 "default, 10 m), and whose ride.model and ride.driver the ride takes"},
+        {.name = "--model", .kind = OPT_CHOICE, .unit = "",
+         .help = "the passive point mass (section 10) or the steered sled (section 11); default: the rules' "
+                 "ride.model, else point_mass",
+         .choices = "point_mass|sled", .text = "point_mass"},
+        {.name = "--grip", .kind = OPT_NUMBER, .unit = "",
+         .help = "sled: the runners' grip mu_lat (default: the speed_model's grip, its lowest end)", .min = 0,
+         .max = TA_RIDE_GRIP_MAX, .number = NAN},
+        {.name = "--slip-speed", .kind = OPT_NUMBER, .unit = "m/s",
+         .help = "sled: the grip's slip speed v_c (default: the speed_model's grip_slip_speed, 0.1)",
+         .min = TA_RIDE_SLIP_SPEED_MIN_MPS, .max = TA_RIDE_SLIP_SPEED_MAX_MPS, .number = NAN},
+        {.name = "--lag", .kind = OPT_NUMBER, .unit = "s",
+         .help = "sled: the driver's steering lag tau (default: the rules' ride.driver.lag_s, 0.2)",
+         .min = TA_RIDE_LAG_MIN_S, .max = TA_RIDE_TIME_MAX_S, .number = NAN},
+        {.name = "--anticipation", .kind = OPT_NUMBER, .unit = "s",
+         .help = "sled: the lag the driver's feed-forward anticipates tau_a (default: ride.driver.anticipation_s, "
+                 "0.2; 0: an uncompensated lag)",
+         .min = 0, .max = TA_RIDE_TIME_MAX_S, .number = NAN},
+        {.name = "--late-steer", .kind = OPT_NUMBER, .unit = "s",
+         .help = "sled: the feed-forward this late (< 0: early)", .min = -TA_RIDE_TIME_MAX_S,
+         .max = TA_RIDE_TIME_MAX_S},
+        {.name = "--heading-kick", .kind = OPT_NUMBER, .unit = "deg",
+         .help = "sled: a heading kick towards the curve's inside at --kick-station", .min = -TA_RIDE_HEADING_ERROR_MAX_DEG,
+         .max = TA_RIDE_HEADING_ERROR_MAX_DEG},
+        {.name = "--kick-station", .kind = OPT_NUMBER, .unit = "m", .help = "sled: where the heading kick happens",
+         .min = -1e5, .max = 1e5, .number = NAN},
+        {.name = "--offset", .kind = OPT_NUMBER, .unit = "m",
+         .help = "sled: the driver's aim this far up the outer bank", .min = -TA_RIDE_OFFSET_MAX_M,
+         .max = TA_RIDE_OFFSET_MAX_M},
     };
-    enum { O_FROM, O_OFFSET, O_LSPEED, O_FRICTION, O_DRAG, O_INTERVAL, O_FORMAT, O_RULES };
+    enum { O_FROM, O_OFFSET, O_LSPEED, O_FRICTION, O_DRAG, O_INTERVAL, O_FORMAT, O_RULES, O_MODEL, O_GRIP, O_SLIP,
+           O_LAG, O_ANTICIPATION, O_LATE, O_KICK, O_KICK_AT, O_AIM_OFFSET };
     const size_t n = sizeof o / sizeof o[0];
     bool help;
     const char *pos[2];
@@ -365,7 +449,9 @@ int cmd_ride(int argc, char **argv)
         return 2;
     if (help) {
         opts_help(CMD, "TRACK.yaml [options]",
-                  "Ride one point mass over the whole track surface (doc/physics.md section 10): the\n"
+                  "Ride one point mass over the whole track surface (doc/physics.md section 10), or with\n"
+                  "--model sled the steered sled of section 11 (runners that grip, a driver who follows the\n"
+                  "quasi-static line; the --grip ... --offset options are its): the\n"
                   "centreline of section 9 carrying the cross-sections of centreline.cross_sections.\n"
                   "Gravity, the normal force, ice friction and drag; the line through each curve, the\n"
                   "highest point on each bank against its wall, and each contact with a fillet (station,\n"
@@ -380,6 +466,7 @@ int cmd_ride(int argc, char **argv)
     /* the contact window: the rules' ride block (its default without one) */
     ta_ride_rules rules;
     ta_ride_rules_defaults(&rules);
+    ta_ride_rules_model_defaults(&rules);
     ta_diag_list diags;
     ta_diag_init(&diags);
     if (o[O_RULES].seen) {
@@ -434,7 +521,33 @@ int cmd_ride(int argc, char **argv)
     st->lateral_speed_mps = o[O_LSPEED].number + 0.0;
     st->sample_interval_m = o[O_INTERVAL].number;
     st->speed_mps = c->start_speed_mps;
-    if (!(st->station_m >= first && st->station_m < last))
+    /* the model: --model, else the rules'; the sled's parameters: the options,
+     * else the track's grip and the rules' driver */
+    st->model = o[O_MODEL].seen ? (strcmp(o[O_MODEL].text, "sled") == 0 ? TA_RIDE_SLED : TA_RIDE_POINT_MASS)
+                                : rules.model;
+    ta_ride_sled_defaults(&st->sled);
+    st->sled.grip = o[O_GRIP].seen ? o[O_GRIP].number + 0.0 : t.grip.lo;
+    st->sled.slip_speed_mps = o[O_SLIP].seen ? o[O_SLIP].number : t.grip_slip_speed_mps;
+    st->sled.driver = rules.driver;
+    if (o[O_LAG].seen)
+        st->sled.driver.lag_s = o[O_LAG].number;
+    if (o[O_ANTICIPATION].seen)
+        st->sled.driver.anticipation_s = o[O_ANTICIPATION].number + 0.0;
+    st->sled.errors.late_steer_s = o[O_LATE].number + 0.0;
+    st->sled.errors.heading_kick_deg = o[O_KICK].number + 0.0;
+    st->sled.errors.kick_station_m = o[O_KICK_AT].seen ? o[O_KICK_AT].number + 0.0 : 0.0;
+    st->sled.errors.offset_m = o[O_AIM_OFFSET].number + 0.0;
+    static const int sled_only[] = { O_GRIP, O_SLIP, O_LAG, O_ANTICIPATION, O_LATE, O_KICK, O_KICK_AT, O_AIM_OFFSET };
+    for (size_t i = 0; i < sizeof sled_only / sizeof *sled_only && !rc; i++)
+        if (o[sled_only[i]].seen && st->model != TA_RIDE_SLED)
+            rc = cli_fail(CMD, TA_ERR_INPUT, "%s: only for the sled (--model sled, or rules with ride.model: sled)",
+                          o[sled_only[i]].name);
+    if (!rc && o[O_KICK].seen != o[O_KICK_AT].seen)
+        rc = cli_fail(CMD, TA_ERR_INPUT, "%s: needs %s too", o[O_KICK].seen ? "--heading-kick" : "--kick-station",
+                      o[O_KICK].seen ? "--kick-station" : "--heading-kick");
+    if (rc)
+        ;
+    else if (!(st->station_m >= first && st->station_m < last))
         rc = cli_fail(CMD, TA_ERR_INPUT, "--from: must be inside the centreline [%g, %g) m (got %.10g)", first, last,
                       st->station_m);
     else if (fabs(st->lateral_m) > half_w)
@@ -459,7 +572,7 @@ int cmd_ride(int argc, char **argv)
         if (strcmp(format, "json") == 0)
             ride_json(stdout, &w);
         else if (strcmp(format, "csv") == 0)
-            ride_csv(stdout, &w.r);
+            ride_csv(stdout, &w.r, st->model == TA_RIDE_SLED);
         else
             ride_text(stdout, &w);
         ta_ride_result_free(&w.r);

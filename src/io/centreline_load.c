@@ -26,6 +26,7 @@ static const yf_key CURVE_KEYS[] = {
 };
 static const yf_key MODEL_KEYS[] = {
     { "mass", false }, { "friction", true }, { "drag_area", true }, { "air_density", false },
+    { "grip", false }, { "grip_slip_speed", false },
 };
 static const yf_key SPLIT_KEYS[] = { { "station", true }, { "time", true } };
 
@@ -39,6 +40,9 @@ static const yf_range TRANSITION = { 0.0, 1e4, false, false, "m" };
 static const yf_range MASS = { 1.0, 1000.0, false, false, "kg" };
 static const yf_range FRICTION = { 0.0, 0.1, false, false, "" };
 static const yf_range DRAG_AREA = { 0.0, 2.0, false, false, "m^2" };
+/* the steered sled's grip and its slip speed (ta_ride.h's limits) */
+static const yf_range GRIP = { 0.0, TA_RIDE_GRIP_MAX, false, false, "" };
+static const yf_range GRIP_SLIP_SPEED = { TA_RIDE_SLIP_SPEED_MIN_MPS, TA_RIDE_SLIP_SPEED_MAX_MPS, false, false, "m/s" };
 static const yf_range AIR_DENSITY = { 0.5, 1.6, false, false, "kg/m^3" };
 static const yf_range SPLIT_TIME = { 0.0, 600.0, true, false, "s" };
 static const char *const DIRECTIONS[] = { "left", "right" };
@@ -350,7 +354,7 @@ static bool parse_param(yf_ctx *c, const yf_node *model, const char *key, const 
     return lo_ok && hi_ok;
 }
 
-static bool parse_model(yf_ctx *c, const yf_node *n, ta_speed_model *m)
+static bool parse_model(yf_ctx *c, const yf_node *n, ta_speed_model *m, ta_track *t)
 {
     if (!yf_check_map(c, n, "/speed_model", MODEL_KEYS, N_OF(MODEL_KEYS)))
         return false;
@@ -358,6 +362,12 @@ static bool parse_model(yf_ctx *c, const yf_node *n, ta_speed_model *m)
     ok = parse_param(c, n, "friction", &FRICTION, 0.0, &m->friction_coeff) && ok;
     ok = parse_param(c, n, "drag_area", &DRAG_AREA, 0.0, &m->drag_area_m2) && ok;
     ok = parse_param(c, n, "air_density", &AIR_DENSITY, DEFAULT_AIR_DENSITY, &m->air_density_kgpm3) && ok;
+    ta_ride_sled d;
+    ta_ride_sled_defaults(&d);
+    ok = parse_param(c, n, "grip", &GRIP, d.grip, &t->grip) && ok;
+    t->grip_slip_speed_mps = d.slip_speed_mps;
+    ok = yf_field_number(c, n, "/speed_model", "grip_slip_speed", &GRIP_SLIP_SPEED, &t->grip_slip_speed_mps) != YF_BAD &&
+         ok;
     return ok && yf_get(n, "friction") && yf_get(n, "drag_area");
 }
 
@@ -434,7 +444,7 @@ void yf_track_centreline(yf_ctx *c, const yf_node *root, ta_track *t)
         parse_surface(c, cl, t, line_ok);
     bool model_ok = false;
     if (model)
-        model_ok = parse_model(c, model, &t->speed_model);
+        model_ok = parse_model(c, model, &t->speed_model, t);
     else
         yf_error(c, cl, "/centreline", "a centreline needs a speed_model (mass, friction, drag_area)");
     if (timing)

@@ -33,14 +33,21 @@ static const yf_key FILLET_KEYS[] = {
 static const yf_key SIMULATION_KEYS[] = { { "friction", false } };
 static const yf_key RIDE_KEYS[] = {
     { "window_m", false }, { "lateral_offset_m", false }, { "steering_speed_mps", false },
-    { "contact_window_m", false },
+    { "contact_window_m", false }, { "model", false }, { "driver", false }, { "errors", false },
 };
+static const yf_key DRIVER_KEYS[] = {
+    { "lag_s", false }, { "anticipation_s", false }, { "preview_s", false }, { "look_ahead_min_m", false },
+    { "yaw_rate_max_rad_s", false }, { "line_floor_margin_m", false }, { "line_top_margin_m", false },
+    { "line_min_inclination_deg", false },
+};
+static const yf_key ERROR_KEYS[] = { { "late_steer_s", false }, { "heading_kick_deg", false }, { "offset_m", false } };
 #define N_OF(a) (sizeof(a) / sizeof((a)[0]))
 
 /* index = the enum value */
 static const char *const CRITERION_NAMES[] = { "zenith", "none" };
 static const char *const BEND_NAMES[] = { "allowed", "prohibited" };
 static const char *const ENTRY_NAMES[] = { "stated", "computed" };
+static const char *const MODEL_NAMES[] = { "point_mass", "sled" };   /* = ta_ride_model */
 
 static const yf_range FACTOR = { 0.0, 2.0, true, false, "" };
 static const yf_range ANGLE = { TA_MIN_ENTRY_ANGLE_DEG, 90.0, false, true, "deg" };
@@ -67,6 +74,18 @@ static const yf_range RIDE_WINDOW = { 0.0, 500.0, true, false, "m" };
 static const yf_range RIDE_OFFSET = { 0.0, 1.0, false, false, "m" };
 static const yf_range RIDE_STEERING = { 0.0, 5.0, false, false, "m/s" };
 static const yf_range RIDE_CONTACT_WINDOW = { 0.0, 100.0, true, false, "m" };
+/* The sled's driver and errors (doc/physics.md section 11): ta_ride.h's limits */
+static const yf_range DRIVER_LAG = { TA_RIDE_LAG_MIN_S, TA_RIDE_TIME_MAX_S, false, false, "s" };
+static const yf_range DRIVER_ANTICIPATION = { 0.0, TA_RIDE_TIME_MAX_S, false, false, "s" };
+static const yf_range DRIVER_PREVIEW = { TA_RIDE_PREVIEW_MIN_S, TA_RIDE_TIME_MAX_S, false, false, "s" };
+static const yf_range DRIVER_LOOK_AHEAD = { TA_RIDE_LOOK_AHEAD_MIN_M, TA_RIDE_LOOK_AHEAD_MAX_M, false, false, "m" };
+static const yf_range DRIVER_YAW_RATE = { 0.0, TA_RIDE_YAW_RATE_MAX_RAD_S, true, false, "rad/s" };
+static const yf_range DRIVER_MARGIN = { 0.0, TA_RIDE_MARGIN_MAX_M, false, false, "m" };
+static const yf_range DRIVER_INCLINATION = { TA_RIDE_INCLINATION_MIN_DEG, TA_RIDE_INCLINATION_MAX_DEG, false, false,
+                                             "deg" };
+static const yf_range ERR_LATE_STEER = { -TA_RIDE_TIME_MAX_S, TA_RIDE_TIME_MAX_S, false, false, "s" };
+static const yf_range ERR_KICK = { -TA_RIDE_HEADING_ERROR_MAX_DEG, TA_RIDE_HEADING_ERROR_MAX_DEG, false, false, "deg" };
+static const yf_range ERR_OFFSET = { -TA_RIDE_OFFSET_MAX_M, TA_RIDE_OFFSET_MAX_M, false, false, "m" };
 
 /* ==== parts ========================================================================== */
 
@@ -143,6 +162,83 @@ static void parse_fillets(yf_ctx *c, const yf_node *n, ta_rules *r)
                     r->straight_fillet_radius_m, r->straight_fillet_tolerance_m);
 }
 
+/* A number or a [min, max] range, each end in r, at parent/key of map. */
+static void range_field(yf_ctx *c, const yf_node *map, const char *parent, const char *key, const yf_range *r,
+                        ta_param_range *out)
+{
+    const yf_node *n = yf_get(map, key);
+    if (!n || n->reported)
+        return;
+    char path[YF_PATH_MAX], vpath[YF_PATH_MAX];
+    yf_path_key(path, parent, key);
+    if (n->kind == YF_SCALAR) {
+        double v = 0.0;
+        if (yf_field_number(c, map, parent, key, r, &v) == YF_OK)
+            out->lo = out->hi = v;
+        return;
+    }
+    if (n->kind != YF_SEQ || n->n_kids != 2) {
+        char got[128];
+        yf_show(got, sizeof got, n);
+        yf_error(c, n, path, "must be a number or a range [min, max] (got %s)",
+                 n->kind == YF_SEQ ? "a sequence of another length" : got);
+        return;
+    }
+    double v[2];
+    bool ok = true;
+    for (size_t i = 0; i < 2; i++) {
+        yf_path_index(vpath, path, i);
+        if (!yf_number(c, n->kids[i], vpath, &v[i])) {
+            ok = false;
+        } else if (!yf_in_range(v[i], r)) {
+            char range[128], got[YF_SHOW_BUF + 16];
+            yf_range_text(range, sizeof range, r);
+            yf_show(got, sizeof got, n->kids[i]);
+            yf_error(c, n->kids[i], vpath, "must be %s (got %s)", range, got);
+            ok = false;
+        }
+    }
+    if (ok && v[0] > v[1]) {
+        yf_path_index(vpath, path, 1);
+        yf_error(c, n->kids[1], vpath, "the range's max must be >= its min %g (got %g)", v[0], v[1]);
+        ok = false;
+    }
+    if (ok) {
+        out->lo = v[0];
+        out->hi = v[1];
+    }
+}
+
+/* ride.model, ride.driver, ride.errors (doc/physics.md section 11) */
+static void parse_ride_model(yf_ctx *c, const yf_node *n, ta_ride_rules *ride)
+{
+    int model = 0;
+    if (yf_field_enum(c, n, "/ride", "model", MODEL_NAMES, N_OF(MODEL_NAMES), &model) == YF_OK)
+        ride->model = (ta_ride_model)model;
+    const yf_node *d = yf_get(n, "driver");
+    if (d && yf_check_map(c, d, "/ride/driver", DRIVER_KEYS, N_OF(DRIVER_KEYS))) {
+        const char *p = "/ride/driver";
+        ta_ride_driver *dr = &ride->driver;
+        yf_field_number(c, d, p, "lag_s", &DRIVER_LAG, &dr->lag_s);
+        yf_field_number(c, d, p, "anticipation_s", &DRIVER_ANTICIPATION, &dr->anticipation_s);
+        yf_field_number(c, d, p, "preview_s", &DRIVER_PREVIEW, &dr->preview_s);
+        yf_field_number(c, d, p, "look_ahead_min_m", &DRIVER_LOOK_AHEAD, &dr->look_ahead_min_m);
+        yf_field_number(c, d, p, "yaw_rate_max_rad_s", &DRIVER_YAW_RATE, &dr->yaw_rate_max_rad_s);
+        yf_field_number(c, d, p, "line_floor_margin_m", &DRIVER_MARGIN, &dr->line_floor_margin_m);
+        yf_field_number(c, d, p, "line_top_margin_m", &DRIVER_MARGIN, &dr->line_top_margin_m);
+        yf_field_number(c, d, p, "line_min_inclination_deg", &DRIVER_INCLINATION, &dr->line_min_inclination_deg);
+    }
+    const yf_node *e = yf_get(n, "errors");
+    if (e && yf_check_map(c, e, "/ride/errors", ERROR_KEYS, N_OF(ERROR_KEYS))) {
+        range_field(c, e, "/ride/errors", "late_steer_s", &ERR_LATE_STEER, &ride->late_steer_s);
+        range_field(c, e, "/ride/errors", "heading_kick_deg", &ERR_KICK, &ride->heading_kick_deg);
+        range_field(c, e, "/ride/errors", "offset_m", &ERR_OFFSET, &ride->offset_m);
+    }
+    if ((d || e) && ride->model != TA_RIDE_SLED && !yf_get(n, "model"))
+        yf_error(c, d ? d : e, d ? "/ride/driver" : "/ride/errors",
+                 "has no effect without model: sled; give model: sled or leave it out");
+}
+
 /* entry_angles (stated | computed) and the ride block; the block only means
  * something to computed entry angles, so with stated ones it is an error (as
  * a misspelt key would be), and its window must reach past the contact window. */
@@ -171,6 +267,7 @@ static void parse_entry(yf_ctx *c, const yf_node *root, ta_rules *r)
                  "window_m (%g m) must be larger than contact_window_m (%g m): the rides start before the "
                  "contacts that count", ride->window_m, ride->contact_window_m);
     }
+    parse_ride_model(c, n, ride);
 }
 
 static ta_status parse_rules(yf_ctx *c, const char *name, const char *buf, size_t len, ta_rules *out)
@@ -187,6 +284,7 @@ static ta_status parse_rules(yf_ctx *c, const char *name, const char *buf, size_
     r.profile_coverage_factor = TA_PROFILE_COVERAGE_DEFAULT;
     r.entry_angles = TA_ENTRY_STATED;
     ta_ride_rules_defaults(&r.ride);
+    ta_ride_rules_model_defaults(&r.ride);
     size_t nl = strlen(name);
     r.file = malloc(nl + 1);
     if (r.file)

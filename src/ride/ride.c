@@ -65,9 +65,10 @@ enum { NROOT = 10, NROOT_SLED = 12 };
  * 1e-10 6.8e-9, for about 15% fewer or 20% more steps: restarts dominate) */
 #define REL_TOL 1e-9
 #define ABS_TOL 1e-9
-#ifndef SLED_REL_TOL
+/* the sled's: BDF at 1e-9 met the point mass's first contact (mu_lat = 0) 3.7e-5 m away, the
+ * check asks 1e-5; at 1e-10, 1e-6 m (tests/test_ride_sled.c).  Adams (Newton) at 1e-9 took 45% of
+ * BDF's steps but let v_perp drift 7e-9 off an equilibrium the check holds to 1e-9. */
 #define SLED_REL_TOL 1e-10
-#endif
 #define SLED_ABS_TOL SLED_REL_TOL
 #define MAX_STEPS 200000L
 #define STOP_SPEED_MPS 0.05    /* below this station rate the sled has stopped */
@@ -177,6 +178,7 @@ static double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1]
 typedef struct {
     double es[3], eq[3], n[3];
     double a_s;
+    double xs_q;                /* X_s . e_q: the track's own direction climbs at atan2(xs_q, a_s) in the frame */
 } sframe;
 
 static void tangent_frame(const rs_geom *g, sframe *f)
@@ -186,6 +188,7 @@ static void tangent_frame(const rs_geom *g, sframe *f)
     for (int i = 0; i < 3; i++)
         t[i] = g->Xs[i] - c * g->Xq[i];
     f->a_s = sqrt(dot3(t, t));
+    f->xs_q = c;
     for (int i = 0; i < 3; i++) {
         f->es[i] = t[i] / f->a_s;
         f->eq[i] = g->Xq[i];
@@ -292,7 +295,7 @@ static double line_ref(const ride_engine *e, double s, double v, double *sigma)
 }
 
 /* The steering command omega_cmd (before the saturation). */
-static double driver_command(const ride_engine *e, double s, const double *y, double v, double a_s)
+static double driver_command(const ride_engine *e, double s, const double *y, double v, const sframe *fr)
 {
     const ta_ride_driver *d = &e->sp.driver;
     const ta_ride_driver_errors *er = &e->sp.errors;
@@ -308,8 +311,13 @@ static double driver_command(const ride_engine *e, double s, const double *y, do
     const double Ld = fmax(v * d->preview_s, d->look_ahead_min_m);
     double sigma;
     double qa = line_ref(e, s + Ld, v, &sigma) + sigma * er->offset_m;
+    /* every side's limit is at least b - max(m_floor, m_top) (a bank's top is above the toe): a side the
+     * whole aim line stays inside of needs no cross-section */
+    const double lim_low = 0.5 * e->surf->floor_width_m - fmax(d->line_floor_margin_m, d->line_top_margin_m);
     for (int i = 1; i <= 8; i++) {
         const double f = i / 8.0;
+        if (fabs(q) <= lim_low && fabs(qa) <= lim_low)
+            break;
         rs_section xc;
         rs_section_at(e->surf, s + f * Ld, &xc);
         for (int side = 0; side < 2; side++) {
@@ -318,7 +326,10 @@ static double driver_command(const ride_engine *e, double s, const double *y, do
                 qa = q + (sg * lim - q) / f;
         }
     }
-    const double psi_des = atan2(qa - q, a_s * Ld) + er->heading_bias_deg * M_PI / 180.0;
+    /* the aim point X(s + L_d, q_aim) - X(s, q) = a_s L_d e_s + ((X_s . e_q) L_d + q_aim - q) e_q to first
+     * order: section 11's atan2(q_aim - q, a_s L_d) leaves out X_s . e_q, which is 0 on the floor but
+     * -sin(theta) z_q on a bank (doc/physics.md, this project's reading) */
+    const double psi_des = atan2(qa - q + fr->xs_q * Ld, fr->a_s * Ld) + er->heading_bias_deg * M_PI / 180.0;
     return om_ff + (2.0 / d->preview_s) * sin(psi_des - y[IHD]);
 }
 
@@ -365,7 +376,7 @@ static void eval_sled(const ride_engine *e, double s, const double *y, mech *m, 
     m->sdd += (G22 * r1 - G12 * r2) / det;
     m->qdd += (G11 * r2 - G12 * r1) / det;
     t->omega_f = frame_rate(g, &fr, u, w);
-    t->cmd = driver_command(e, s, y, v, fr.a_s);
+    t->cmd = driver_command(e, s, y, v, &fr);
     const double rmax = e->sp.driver.yaw_rate_max_rad_s;
     const double sat = fmax(-rmax, fmin(rmax, t->cmd));
     t->dpsi = y[IOM] - t->omega_f;
@@ -786,6 +797,15 @@ void ta_ride_sled_defaults(ta_ride_sled *s)
                                   .line_min_inclination_deg = 10.0 };
 }
 
+void ta_ride_rules_model_defaults(ta_ride_rules *r)
+{
+    ta_ride_sled d;
+    ta_ride_sled_defaults(&d);
+    r->model = TA_RIDE_POINT_MASS;
+    r->driver = d.driver;
+    r->late_steer_s = r->heading_kick_deg = r->offset_m = (ta_param_range){ 0.0, 0.0 };
+}
+
 const char *ta_ride_sled_problem(const ta_ride_sled *s, double *got)
 {
     const ta_ride_driver *d = &s->driver;
@@ -911,14 +931,16 @@ static void make_sample(const ride_engine *e, double s, const double *y, ta_ride
     if (e->sled) {
         sled_terms t;
         eval_sled(e, s, y, &m, &t);
-        out->heading_deg = y[IHD] * 180.0 / M_PI;
+        sframe fr;
+        tangent_frame(&m.geo, &fr);
+        out->heading_deg = (y[IHD] - atan2(fr.xs_q, fr.a_s)) * 180.0 / M_PI;   /* against X_s */
         out->slip_mps = t.v_perp;
         out->steering_rad_s = y[IOM];
         out->work_jpkg = y[IWK];
     } else {
         sframe fr;
         tangent_frame(&m.geo, &fr);
-        out->heading_deg = atan2(y[IW], fr.a_s * y[IU]) * 180.0 / M_PI;
+        out->heading_deg = (atan2(y[IW] + fr.xs_q * y[IU], fr.a_s * y[IU]) - atan2(fr.xs_q, fr.a_s)) * 180.0 / M_PI;
         out->slip_mps = 0.0;
         out->steering_rad_s = 0.0;
         out->work_jpkg = NAN;
@@ -1162,7 +1184,8 @@ static ta_status run(ride_engine *e, const ta_ride_start *st, const checkpoint *
             eval_mech(e, s, y[IQ], y[IU], y[IW], &m);
             sframe fr;
             tangent_frame(&m.geo, &fr);
-            y[IHD] = st->sled.heading_given ? st->sled.heading_rad : atan2(y[IW], fr.a_s * y[IU]);
+            y[IHD] = st->sled.heading_given ? st->sled.heading_rad
+                                            : atan2(y[IW] + fr.xs_q * y[IU], fr.a_s * y[IU]);   /* along V */
             y[IOM] = frame_rate(&m.geo, &fr, y[IU], y[IW]);
             y[IWK] = 0.0;
         }
