@@ -234,4 +234,59 @@ has "$tmp/err" "error: /ride/contact_window_m: must be > 0"
 check "--rules with a missing file: exit 2" [ "$rc" -eq 2 ]
 check "--rules with a missing file: stdout empty" [ ! -s "$tmp/out" ]
 
+# the steered sled (doc/physics.md section 11): --model sled and its options
+"$BIN" ride $T --model sled --late-steer 0.2 --heading-kick 1 --kick-station 300 --offset 0.1 --grip 0.4 \
+    --format json --sample-interval 20 > "$tmp/sl.json"; rc=$?
+check "ride --model sled exits 0" [ "$rc" -eq 0 ]
+check "sled json: stations gain heading_deg, slip_mps, steering_rad_s; contacts keep their keys" py '
+import json, sys
+d = json.load(open(sys.argv[1]))
+keys = {"station_m", "time_s", "lateral_m", "height_m", "speed_mps", "g_load", "heading_deg", "slip_mps",
+        "steering_rad_s"}
+assert all(set(s) == keys for s in d["stations"]), d["stations"][0]
+assert all(set(c) == {"station_m", "side", "speed_mps", "entry_angle_deg", "section"} for c in d["contacts"])
+p = d["parameters"]
+assert p["model"] == "sled" and p["grip"] == 0.4 and p["late_steer_s"] == 0.2 and p["heading_kick_deg"] == 1
+assert p["kick_station_m"] == 300 and p["offset_m"] == 0.1 and p["lag_s"] == 0.2 and p["grip_slip_speed_mps"] == 0.1
+assert all(abs(s["heading_deg"]) < 90 for s in d["stations"])
+' "$tmp/sl.json"
+"$BIN" ride $T --model sled --format csv --sample-interval 50 > "$tmp/sl.csv"; rc=$?
+check "sled csv exits 0" [ "$rc" -eq 0 ]
+check "sled csv header" [ "$(head -n 1 "$tmp/sl.csv")" = \
+    "station_m,time_s,lateral_m,height_m,speed_mps,g_load,heading_deg,slip_mps,steering_rad_s" ]
+"$BIN" ride $T --model sled --lag 0.3 --anticipation 0 > "$tmp/sl.txt"; rc=$?
+check "sled text exits 0" [ "$rc" -eq 0 ]
+has "$tmp/sl.txt" "model: the steered sled (doc/physics.md section 11): grip 0.3, slip speed 0.1 m/s; driver: lag 0.3 s, anticipation 0 s"
+"$BIN" ride $T --model point_mass --format json --sample-interval 7 > "$tmp/pm.json"
+check "--model point_mass is the default ride, byte for byte" cmp -s "$tmp/pm.json" "$tmp/r.json"
+for o in "--grip 0.4" "--slip-speed 0.2" "--lag 0.3" "--anticipation 0" "--late-steer 0.3" "--offset 0.1"; do
+    "$BIN" ride $T $o > "$tmp/out" 2> "$tmp/err"; rc=$?
+    check "$o without the sled: exit 2" [ "$rc" -eq 2 ]
+    check "$o without the sled: stdout empty" [ ! -s "$tmp/out" ]
+    has "$tmp/err" "only for the sled"
+done
+"$BIN" ride $T --model sled --heading-kick 2 > "$tmp/out" 2> "$tmp/err"; rc=$?
+check "--heading-kick without --kick-station: exit 2" [ "$rc" -eq 2 ]
+has "$tmp/err" "--heading-kick: needs --kick-station too"
+"$BIN" ride $T --model sled --grip 3 > "$tmp/out" 2> "$tmp/err"; rc=$?
+check "--grip 3: exit 2" [ "$rc" -eq 2 ]
+has "$tmp/err" "--grip"
+cat > "$tmp/sled-rules.yaml" <<'YAML'
+name: sled rules
+speed: {basis: measured_max}
+entry_angle_deg: {min: 0.5, max: 12}
+containment: {criterion: zenith}
+fillets: {bend_inside_fillets: prohibited}
+entry_angles: computed
+ride:
+  model: sled
+  driver: {lag_s: 0.25}
+YAML
+"$BIN" ride $T --rules "$tmp/sled-rules.yaml" --format json --sample-interval 100 > "$tmp/rs.json"; rc=$?
+check "rules with ride.model: sled ride the sled" py '
+import json, sys
+p = json.load(open(sys.argv[1]))["parameters"]
+assert p["model"] == "sled" and p["lag_s"] == 0.25, p
+' "$tmp/rs.json"
+
 finish cli_ride

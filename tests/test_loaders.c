@@ -532,6 +532,74 @@ static void test_rules_defaults(void **state)
     ta_rules_free(&r);
 }
 
+/* The steered sled's inputs (doc/physics.md section 11): the rules' ride.model,
+ * ride.driver (unset keys: section 11's defaults) and ride.errors (a value or a
+ * range); the track's speed_model.grip and grip_slip_speed (defaults 0.3 and 0.1). */
+static void test_sled_inputs(void **state)
+{
+    (void)state;
+    const char *y =
+        "name: sled\n"
+        "speed: {basis: section}\n"
+        "entry_angle_deg: {min: 5, max: 5}\n"
+        "containment: {criterion: zenith}\n"
+        "fillets: {bend_inside_fillets: allowed}\n"
+        "entry_angles: computed\n"
+        "ride:\n"
+        "  model: sled\n"
+        "  driver: {lag_s: 0.3, line_min_inclination_deg: 12}\n"
+        "  errors: {late_steer_s: [0, 0.4], heading_kick_deg: 2, offset_m: [0, 0.3]}\n";
+    ta_rules r;
+    assert_int_equal(ta_rules_parse("inline.yaml", y, strlen(y), &r, NULL), TA_OK);
+    assert_int_equal(r.ride.model, TA_RIDE_SLED);
+    expect_near("lag", "file", r.ride.driver.lag_s, 0.3, EXACT);
+    expect_near("phi_0", "file", r.ride.driver.line_min_inclination_deg, 12.0, EXACT);
+    expect_near("anticipation", "section 11's default", r.ride.driver.anticipation_s, 0.2, EXACT);
+    expect_near("preview", "section 11's default", r.ride.driver.preview_s, 1.0, EXACT);
+    expect_near("r_max", "section 11's default", r.ride.driver.yaw_rate_max_rad_s, 1.0, EXACT);
+    expect_near("late steer max", "file", r.ride.late_steer_s.hi, 0.4, EXACT);
+    expect_near("kick", "file (a value)", r.ride.heading_kick_deg.lo, 2.0, EXACT);
+    expect_near("kick", "file (a value)", r.ride.heading_kick_deg.hi, 2.0, EXACT);
+    expect_near("offset max", "file", r.ride.offset_m.hi, 0.3, EXACT);
+    ta_rules_free(&r);
+    const char *m = "name: minimal\n"
+                    "speed: {basis: section}\n"
+                    "entry_angle_deg: {min: 5, max: 5}\n"
+                    "containment: {criterion: zenith}\n"
+                    "fillets: {bend_inside_fillets: allowed}\n";
+    assert_int_equal(ta_rules_parse("inline.yaml", m, strlen(m), &r, NULL), TA_OK);
+    assert_int_equal(r.ride.model, TA_RIDE_POINT_MASS);
+    expect_near("lag", "section 11's default", r.ride.driver.lag_s, 0.2, EXACT);
+    expect_near("late steer", "none", r.ride.late_steer_s.hi, 0.0, EXACT);
+    ta_rules_free(&r);
+
+    const char *t = "name: grip\n"
+                    "centreline:\n"
+                    "  start_speed: 4.0\n"
+                    "  grade: [[0.0, 2.0], [100.0, 12.0]]\n"
+                    "speed_model: {friction: 0.004, drag_area: 0.1, grip: [0.3, 0.5], grip_slip_speed: 0.2}\n"
+                    "turns: [{name: '1', sections: [{id: a, turn_radius: 30.0, fillet_radius: 0.1, in_bend: true, "
+                    "exit_wall_height: 1.5}]}]\n";
+    ta_track tr;
+    assert_int_equal(ta_track_parse("inline.yaml", t, strlen(t), &tr, NULL), TA_OK);
+    expect_near("grip min", "file", tr.grip.lo, 0.3, EXACT);
+    expect_near("grip max", "file", tr.grip.hi, 0.5, EXACT);
+    expect_near("v_c", "file", tr.grip_slip_speed_mps, 0.2, EXACT);
+    ta_track_free(&tr);
+    const char *t2 = "name: grip\n"
+                     "centreline:\n"
+                     "  start_speed: 4.0\n"
+                     "  grade: [[0.0, 2.0], [100.0, 12.0]]\n"
+                     "speed_model: {friction: 0.004, drag_area: 0.1}\n"
+                     "turns: [{name: '1', sections: [{id: a, turn_radius: 30.0, fillet_radius: 0.1, in_bend: true, "
+                     "exit_wall_height: 1.5}]}]\n";
+    assert_int_equal(ta_track_parse("inline.yaml", t2, strlen(t2), &tr, NULL), TA_OK);
+    expect_near("grip", "section 11's default", tr.grip.lo, 0.3, EXACT);
+    expect_near("grip", "section 11's default", tr.grip.hi, 0.3, EXACT);
+    expect_near("v_c", "section 11's default", tr.grip_slip_speed_mps, 0.1, EXACT);
+    ta_track_free(&tr);
+}
+
 /* True when all n bytes at p are zero. */
 static bool all_zero(const void *p, size_t n)
 {
@@ -618,6 +686,7 @@ int main(void)
         cmocka_unit_test(test_centreline_values),
         cmocka_unit_test(test_tolerance_defaults),
         cmocka_unit_test(test_rules_defaults),
+        cmocka_unit_test(test_sled_inputs),
         cmocka_unit_test(test_free_zeroed),
         cmocka_unit_test(test_diag_print),
     };
