@@ -1,6 +1,8 @@
 /*
  * ta_ride.h - the ride: one point mass over the whole track surface
- * (doc/physics.md section 10), and the entry envelope it gives each fillet.
+ * (doc/physics.md section 10) or the steered sled (section 11: runners that
+ * grip, a driver who follows the quasi-static line; ta_ride_start.model), and
+ * the entry envelope it gives each fillet.
  *
  * The surface is section 9's centreline carrying cross-sections in the
  * vertical plane normal to the plan heading:

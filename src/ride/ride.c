@@ -42,6 +42,28 @@
  * Solver: Adams-Moulton, fixed point (the project's set-up, ta_cvode.h); the
  * problem is not stiff (the slowest lateral period on a 2 cm fillet at 30 m/s
  * is ~1.5 m of station).
+ *
+ * The steered sled (model TA_RIDE_SLED, doc/physics.md section 11 as this
+ * project reads it there) adds the runners' heading psi (from e_s towards e_q
+ * in the tangent frame e_q = X_q, e_s = the unit part of X_s orthogonal to it,
+ * n = e_s x e_q), their yaw rate omega and the work W done by friction, drag
+ * and grip, all in s like the rest:
+ *
+ *     G (s'', q'') += A^T (-mu_lat (N+/m) tanh(v_perp / v_c) l),   l = n x d,  d = cos psi e_s + sin psi e_q
+ *     psi'   = omega - omega_f,   omega_f = -(X_sq s' + X_qq q') . e_s
+ *     omega' = (sat(omega_cmd, r_max) - omega) / tau
+ *     omega_cmd = omega_f(s + v (tau_a - dt_ff); q, s', q') + (2 / T_p) sin(psi_des - psi)
+ *     psi_des   = atan2(q_aim - q + (X_s . e_q) L_d, a_s L_d) + beta,   L_d = max(v T_p, L_min)
+ *     W'     = mu (N+/m) v + k_d v^3 + mu_lat (N+/m) v_perp tanh(v_perp / v_c)
+ *
+ * q_aim the quasi-static line L_d ahead (plus an offset up the outer bank),
+ * clamped to the corridor.  It has its own CVODE instance: BDF with Newton
+ * iteration and a dense linear solver, since the grip relaxes the slip at
+ * mu_lat N / (m v_c), 90-430 1/s; two more root functions re-start it where
+ * omega_cmd reaches +-r_max.  A contact also sets psi = 0; a heading kick is a
+ * station where psi jumps by sign(k) delta_psi.  With mu_lat = 0 the motion is
+ * the point mass's, and the point mass's own instance and states are untouched,
+ * so model TA_RIDE_POINT_MASS is the ride of before bit for bit.
  */
 #include <math.h>
 #include <stdlib.h>
