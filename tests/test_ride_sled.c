@@ -15,13 +15,17 @@
  *     work (the sled's work_jpkg, which integrates section 11's power) is
  *     constant to 1e-5 relative; with friction and drag too, energy plus all
  *     the works constant to 1e-5 relative;
+ *   - the heading kick: the heading at the kick station is the unkicked ride's
+ *     plus 2 deg (1e-6 deg), in a left curve and on the straight after it;
  *   - the constant-bank equilibrium: level, curvature 1/R, a 3 m bank on the
  *     outside, no friction or drag: started on the quasi-static line (tan phi
  *     = v^2 / (g R_l)) the height stays at equilibrium and v_perp at 0 within
  *     1e-9 over 400 m; started 0.1 rad below, the steered sled is within 1 mm
  *     of the line at its speed (the equilibrium height for the sample's speed)
  *     200 m on, where the passive point mass still oscillates by more than
- *     0.1 m;
+ *     0.1 m; with the aim 0.3 m up the bank the settled heading is pure
+ *     pursuit's aim angle (1e-4 m of q) and the sled at least 0.2 m above the
+ *     line;
  *   - omega_f on a bank's horizontal circle is v cos(phi) / R_l (1e-12
  *     relative) and a central difference of the frame (with the turning of
  *     the (H, N, Z) axes, k s' Z x e_s) agrees to 1e-7 relative;
@@ -207,6 +211,44 @@ static void test_energy(void **state)
     energy_check(&c, &sf, &st, true, "mu = 0.0042, mu_lat = 0.3, drag");
 }
 
+/* ---- the heading kick -------------------------------------------------------------- */
+
+/* Section 11: a kick is a station event psi += sign(k) delta_psi, towards the
+ * curve's inside (left in a left curve); on a straight after a curve, towards
+ * that curve's inside.  Oracle: the same ride without the kick, to the kick
+ * station; the heading there differs by delta_psi (1e-6 deg: both rides
+ * integrate the same motion to it within their tolerance). */
+static void test_heading_kick(void **state)
+{
+    (void)state;
+    bank_track t;
+    bank_track_make(&t, 30.0, 40.0, 1.5);   /* left curve 60-300 m, straight after it */
+    const double at[] = { 150.0, 320.0 };
+    for (int i = 0; i < 2; i++) {
+        ta_ride_start st = sled_start(0.0, 0.0, 22.0, 0.0, params(0.0042, 0.1));
+        ta_ride_result a, b;
+        ride_ok(&t.c, &t.sf, &st, &a);
+        st.sled.errors.heading_kick_deg = 2.0;
+        st.sled.errors.kick_station_m = at[i];
+        ride_ok(&t.c, &t.sf, &st, &b);
+        const ta_ride_sample *pa = NULL, *pb = NULL;
+        for (size_t k = 0; k < a.n_samples; k++)
+            if (a.samples[k].station_m == at[i])
+                pa = &a.samples[k];
+        for (size_t k = 0; k < b.n_samples; k++)
+            if (b.samples[k].station_m == at[i])
+                pb = &b.samples[k];
+        assert_non_null(pa);
+        assert_non_null(pb);
+        printf("# kick of 2 deg at %.0f m: heading %.9f deg against %.9f deg without it\n", at[i], pb->heading_deg,
+               pa->heading_deg);
+        expect_near("heading jump", "section 11: psi += sign(k) delta_psi (left curve, and the straight after it)",
+                    pb->heading_deg - pa->heading_deg, 2.0, 1e-6);
+        ta_ride_result_free(&a);
+        ta_ride_result_free(&b);
+    }
+}
+
 /* ---- the constant bank ------------------------------------------------------------- */
 
 static void test_bank_equilibrium(void **state)
@@ -248,6 +290,32 @@ static void test_bank_equilibrium(void **state)
     printf("# 0.1 rad below: 200 m on, |z - z_eq(v)| <= %.3g m\n", worst_after);
     expect_near("height 200 m after a start 0.1 rad below", "section 11: regains the line", worst_after, 0.0, 1e-3);
     ta_ride_result_free(&r);
+    /* an offset of the aim up the outer bank.  Held off the equilibrium, the
+     * sled needs a slip, so a heading psi = v_perp / v off the track, and pure
+     * pursuit settles where its aim angle is that heading: tan(psi) a_s L_d =
+     * q_aim - q, q_aim = q_line(v) - 0.3 m (the outer side is the right),
+     * L_d = v T_p, a_s = (R + |y|) / R (1e-4 m after 200 m); and it sits at
+     * least 0.2 m of q above the line */
+    st.sled.errors.offset_m = 0.3;
+    ride_ok(&c, &sf, &st, &r);
+    double worst_off = 0.0, least_up = INFINITY;
+    for (size_t i = 0; i < r.n_samples; i++) {
+        const ta_ride_sample *p = &r.samples[i];
+        if (p->station_m < 220.0)
+            continue;
+        const double v = p->speed_mps, q = -(b + rb * acos(1.0 - p->height_m / rb));
+        const double q_line = -(b + rb * equilibrium_phi(v, R, b, rb)), q_aim = q_line - 0.3;
+        const double a_s = (R + fabs(p->lateral_m)) / R, Ld = v * st.sled.driver.preview_s;
+        worst_off = fmax(worst_off, fabs(tan(p->heading_deg * DEG) * a_s * Ld - (q_aim - q)));
+        least_up = fmin(least_up, q_line - q);
+    }
+    printf("# offset 0.3 m: 200 m on, the aim angle is the heading to %.3g m; q at least %.3f m above the line\n",
+           worst_off, least_up);
+    expect_near("aim angle against heading, offset 0.3 m", "section 11: pure pursuit of q_ref + sigma dq settled",
+                worst_off, 0.0, 1e-4);
+    assert_true(least_up >= 0.2);
+    ta_ride_result_free(&r);
+    st.sled.errors.offset_m = 0.0;
     st.model = TA_RIDE_POINT_MASS;
     ride_ok(&c, &sf, &st, &r);
     double lo = INFINITY, hi = -INFINITY;
@@ -382,6 +450,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_no_grip_is_point_mass),
         cmocka_unit_test(test_energy),
+        cmocka_unit_test(test_heading_kick),
         cmocka_unit_test(test_bank_equilibrium),
         cmocka_unit_test(test_frame_rate),
         cmocka_unit_test(test_bank_entries),
