@@ -40,7 +40,7 @@ typedef struct {
     int nlopt_code;             /* NLopt's result code of the refinement (0 if none ran) */
     bool bisected;              /* COBYLA's answer failed the threshold check: bisection gave it */
     int warm_fallbacks;         /* ta_smallest_critical_angle: inputs whose warm start failed its check
-                                   and were scanned from 0.01 deg (doc/physics.md section 11) */
+                                   and were scanned from 0.01 deg (doc/physics.md section 12) */
 } ta_critical;
 
 typedef struct {
@@ -81,7 +81,7 @@ ta_status ta_angle_searches(ta_sim *sim, const ta_sim_input *base, double min_de
  * (an input whose bracket starts at or above another's end cannot).  *which is
  * the input it belongs to; out->found is false if no input reaches the
  * threshold.  *simulations counts every simulation.
- * Warm-started (doc/physics.md section 11): a level, frictionless quarter
+ * Warm-started (doc/physics.md section 12): a level, frictionless quarter
  * circle's scan starts where ta_zenith_bound_m first may reach the
  * threshold (h_z is below it at every grid angle before: proven); a sloped
  * or rough quarter circle's WARM_CELLS grid cells below that, once h_z there
@@ -94,7 +94,7 @@ ta_status ta_smallest_critical_angle(ta_sim *sim, const ta_sim_input *inputs, si
                                      char *msg, size_t msg_len);
 
 /* An upper bound on h_z at angle_deg for input *in, proven where it is
- * finite (doc/physics.md section 11): on a level quarter circle (a torus)
+ * finite (doc/physics.md section 12): on a level quarter circle (a torus)
  * without friction, energy and the angular momentum about the turn axis give
  * h_z <= s0^2 sin^2(gamma) / (2 g) whatever the regime.  INFINITY elsewhere. */
 double ta_zenith_bound_m(const ta_sim_input *in, double angle_deg);

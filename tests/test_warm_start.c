@@ -1,10 +1,10 @@
 /*
  * test_warm_start.c - the warm start of the tolerance box's critical-angle
- * scans (ta_smallest_critical_angle, doc/physics.md section 11).
+ * scans (ta_smallest_critical_angle, doc/physics.md section 12).
  *
  * Oracles:
  *  - the bound: h_z <= s0^2 sin^2(gamma) / (2 g) on a level quarter circle
- *    without friction (energy and angular momentum, section 11), checked on
+ *    without friction (energy and angular momentum, section 12), checked on
  *    the simulation itself (reduction and integrator) within its accuracy
  *    target (TA_SIM_ACCURACY_REL, TA_SIM_ACCURACY_ABS_M);
  *  - the warm-started search against the full scan from 0.01 deg: the
@@ -48,7 +48,7 @@ static void test_bound(void **state)
         if (res.zenith_height_m > b + tol)
             print_error("R %g r %g s0 %g f %g gamma %g: h_z %.9g > bound %.9g\n", R, r, in.speed_mps,
                         in.com_fraction, a, res.zenith_height_m, b);
-        expect_near("h_z above the bound, m", "section 11: h_z <= s0^2 sin^2(gamma) / (2 g), accuracy target",
+        expect_near("h_z above the bound, m", "section 12: h_z <= s0^2 sin^2(gamma) / (2 g), accuracy target",
                     fmax(res.zenith_height_m - b, 0.0), 0.0, tol);
         if (b > 0.01)
             worst = fmax(worst, res.zenith_height_m / b);

@@ -397,7 +397,7 @@ ta_status ta_critical_angle(ta_sim *sim, const ta_sim_input *base, double thresh
     return st;
 }
 
-/* ------------------------------------------------ warm start (doc/physics.md 11) */
+/* ------------------------------------------------ warm start (doc/physics.md 12) */
 
 double ta_zenith_bound_m(const ta_sim_input *in, double angle_deg)
 {
@@ -434,14 +434,14 @@ static size_t bound_first_index(const ta_sim_input *in, double thr, double max_d
 enum { WARM_CELLS = 2 }; /* a monotone-class scan starts this many cells below the bound's index */
 
 /* Where input *in's scan may start.  *verify: the start rests on the
- * monotonicity of doc/physics.md section 11, so h_z at the start must be
+ * monotonicity of doc/physics.md section 12, so h_z at the start must be
  * below the threshold (else the scan falls back to 0.01 deg). */
 static size_t warm_start_index(const ta_sim_input *in, double thr, double max_deg, size_t grid, bool *verify)
 {
     *verify = false;
     const ta_surface *s = &in->surface;
     if (!(thr > 0.0) || s->shape != &ta_shape_quarter_circle)
-        return 0; /* a measured profile: h_z is not monotone (section 11), the full scan */
+        return 0; /* a measured profile: h_z is not monotone (section 12), the full scan */
     size_t g = bound_first_index(in, thr, max_deg, grid);
     if (isfinite(ta_zenith_bound_m(in, 1.0)))
         return g; /* proven: h_z < thr at every grid angle below */
@@ -466,7 +466,7 @@ ta_status ta_smallest_critical_angle(ta_sim *sim, const ta_sim_input *inputs, si
      * lockstep, CRIT_ROUND grid angles of each per round (one batch, angle by
      * angle so that an ensemble holds similar contacts), until a round has a
      * crossing; the inputs that cross later cannot hold the smallest.
-     * Warm start (doc/physics.md section 11): input p's scan begins at
+     * Warm start (doc/physics.md section 12): input p's scan begins at
      * start[p], below which h_z < threshold is proven (a level quarter circle
      * without friction: the bound ta_zenith_bound_m) or follows from the
      * monotonicity of h_z once h_z(start[p]) < threshold is checked (a
