@@ -23,16 +23,16 @@ speed:
 limits:
   max_speed: 37.5       # m/s = 135 km/h; FIL maximum for new luge tracks (for Sochi), doc/physics.md section 9
   max_g_load: 4.5       # N/(m g); national luge track rules based on the FIL's, doc/physics.md section 9
-# The entry angles come from the design itself (doc/physics.md section 10): each
-# section is checked at the worst contact of its ride envelope, the angle and
-# speed at which the track's own curves send sliders into that wall.  No source
-# gives the envelope's size: every number of the ride block is a judgement.
+# The entry angles come from the design itself (doc/physics.md section 10): every
+# fillet location of the track surface is checked at the worst contact of its
+# ride envelope, the angle and speed at which the track's own curves send
+# sliders into that wall.  No source gives the envelope's size: every number of
+# the ride block is a judgement.
 entry_angles: computed
 ride:
   window_m: 60              # m; judgement: the rides start 60 m before the section, about one curve and its exit
   lateral_offset_m: 0.3     # m; judgement: a slider off the nominal line by up to a sled's half-width
   steering_speed_mps: 0.5   # m/s; judgement: a steering input, a sideways speed a slider can give the sled
-  contact_window_m: 10      # m; judgement: a contact this close to the section's station is at its fillet
 # For sections without a station (none in the bundled tracks) the stated envelope:
 entry_angle_deg:
   min: 0.5              # deg; as rules/containment.yaml (assumed envelope of steering errors)

@@ -160,6 +160,13 @@ has "$tmp/err" "one section per location"
 check "in a curve, in_bend: false, no side: exit 2" [ "$rc" -eq 2 ]
 has "$tmp/err" "section 'nb' at station 625 m is in a curve but says in_bend: false"
 
+# --speed-scale under computed entries: refused with the reason (the contacts are the
+# rides' at the speed model's speeds)
+"$BIN" audit $T --rules $H --speed-scale 1.1 --format json -o "$tmp/c.json" >"$tmp/out" 2>"$tmp/err"; rc=$?
+check "--speed-scale under computed entries: exit 2" [ "$rc" -eq 2 ]
+has "$tmp/err" "error: --speed-scale 1.1: rules 'trackaudit homologation (predicted speed)'"
+check "--speed-scale refused: nothing written" [ ! -e "$tmp/c.json" ]
+
 # --- the ride block's limits -----------------------------------------------------
 # the rules bound the perturbations without knowing the track (offset <= 1 m,
 # steering <= 5 m/s, windows > 0 and bounded, finite); each bad value is a

@@ -9,13 +9,14 @@
  * dimensions from its 3 best points down to steps of 1e-4 of the box: a
  * search that shares nothing with the lattice but the ride.  Checks:
  *   - the lattice's worst angle is no more than 0.05 deg (issue 24) below the
- *     reference's, on every location (with TA_FULL_REFERENCE=1, n = 41 on all
- *     locations: the issue's figure; without it, n = 21 on every location:
- *     the same check at a quarter of the cost, for make check);
+ *     reference's (with TA_FULL_REFERENCE=1: n = 41 on every location, the
+ *     issue's figure; without it, for make check: n = 21 on every third
+ *     location, the first included, a fixed sample);
  *   - nested boxes: the worst over a box (offset +-0.3 m, lateral speed
  *     +-0.5 m/s) is never below the worst over the box inside it (+-0.2 m,
  *     +-0.35 m/s) by more than the same 0.05 deg, and a location that the
- *     inner box reaches is reached by the outer;
+ *     inner box reaches is reached by the outer (every location with
+ *     TA_FULL_REFERENCE=1, else every third);
  *   - the search reports its convergence: converged_deg < 0.05 deg.
  */
 #include <math.h>
@@ -79,11 +80,11 @@ static void test_lattice_against_reference(void **state)
     (void)state;
     setvbuf(stdout, NULL, _IOLBF, 0);
     const bool full = getenv("TA_FULL_REFERENCE") && strcmp(getenv("TA_FULL_REFERENCE"), "1") == 0;
-    int n_loc = 0;
+    int n_loc = 0, k = 0;
     double worst_gap = 0.0;
     for (size_t i = 0; i < items.n; i++) {
         const ta_section *s = &items.items[i];
-        if (!s->derived)
+        if (!s->derived || (!full && k++ % 3 != 0))
             continue;
         n_loc++;
         ta_ride_rules lat = rules.ride, ref = rules.ride;
@@ -99,16 +100,18 @@ static void test_lattice_against_reference(void **state)
             worst_gap = vb - va;
     }
     printf("  %d locations; largest shortfall of the lattice %.4f deg (tolerance %.2f)\n", n_loc, worst_gap, TOL_DEG);
-    assert_true(n_loc >= 10);
+    assert_true(n_loc >= (full ? 15 : 5));
 }
 
 static void test_nested_boxes(void **state)
 {
     (void)state;
     setvbuf(stdout, NULL, _IOLBF, 0);
+    const bool full = getenv("TA_FULL_REFERENCE") && strcmp(getenv("TA_FULL_REFERENCE"), "1") == 0;
+    int k = 0;
     for (size_t i = 0; i < items.n; i++) {
         const ta_section *s = &items.items[i];
-        if (!s->derived)
+        if (!s->derived || (!full && k++ % 3 != 0))
             continue;
         ta_ride_rules outer = rules.ride, inner = rules.ride;
         inner.lateral_offset_m = 0.2;

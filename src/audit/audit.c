@@ -644,6 +644,17 @@ static ta_status check_inputs(const ta_track *track, const ta_rules *rules, cons
     }
     if (ta_audit_check_ride(track, rules, diags) != TA_OK)
         st = TA_ERR_INPUT;
+    if (rules->entry_angles == TA_ENTRY_COMPUTED && opts->speed_scale != 1.0) {
+        /* the entries are the rides' contacts at the speed model's speeds: a
+         * scaled speed would need other rides (another line), not a scaled
+         * contact, so the what-if is refused rather than half done */
+        ta_diag_add(diags, track->file, 0, 0, "",
+                    "--speed-scale %g: rules '%s' (%s) compute the entry angles by riding the track, at the speed "
+                    "model's speeds; a what-if speed needs other rides, not scaled contacts: change the track's "
+                    "speed_model (friction, drag_area) instead, or use stated entry angles", opts->speed_scale,
+                    rules->name, rules->file);
+        st = TA_ERR_INPUT;
+    }
     if (ta_locations_check(track, rules, diags) != TA_OK)
         st = TA_ERR_INPUT;
     return st;
