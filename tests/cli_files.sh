@@ -150,11 +150,11 @@ has "$tmp/sum.out" 'reports written to r\ed/'
 has "$tmp/speed.out" 'track: Evil\e[31mRED ('
 has "$tmp/calibrate.out" 'track: Evil\e[31mRED ('
 has "$tmp/speed.out" '\e[2Jzz-'
-has "$tmp/audit.out" '\e[2Jzz-ééééééééééééééééééééééééééé@118'
+has "$tmp/audit.out" '\e[2Jzz-ééééééééééééééééééééééééééé@80'
 
 # --- 6. diagnostics --------------------------------------------------------------------
 sed -e 's/radius: 30.0, direction/radius: -5, direction/' -e 's/station: 1270.0, time/station: 99999.0, time/' \
-    -e 's/station: 118.0 /station: 88888.0 /' tracks/example-design.yaml >"$tmp/bc.yaml"
+    -e 's/station: 80.0 /station: 88888.0 /' tracks/example-design.yaml >"$tmp/bc.yaml"
 "$BIN" validate "$tmp/bc.yaml" 2>"$tmp/err"
 has "$tmp/err" "/centreline/curves/13/radius: must be within"
 has "$tmp/err" "/timing/7/station: must be inside the centreline"

@@ -206,9 +206,9 @@ c = {round(x["station_m"]): x for x in d["contacts"]}
 # 187 m, right wall: t1-exit-inside (160 m, 27 m away) has no side: the inside
 # of the right curve holding it
 assert c[187]["side"] == "right" and c[187]["section"] == "t1-exit-inside", c[187]
-# 116 m, left wall: t1-entry-inside (118 m) is on the right (the inside), so
-# only s1-left (310 m, given left) could match, and it is 194 m away
-assert c[116]["side"] == "left" and c[116]["section"] is None, c[116]
+# 116 m, left wall: t1-entry-inside (80 m, no side: the inside of the left
+# curve 1 holding it), 36 m away; s1-left (280 m, given left) is 164 m away
+assert c[116]["side"] == "left" and c[116]["section"] == "t1-entry-inside", c[116]
 # 295 m, left: s1-left (given side left, 15 m)
 assert c[295]["section"] == "s1-left", c[295]
 ' "$tmp/w.json"

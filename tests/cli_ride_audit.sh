@@ -144,11 +144,11 @@ for rules in $H rules/containment.yaml; do
   has "$tmp/err" "$tmp/contra.yaml:$line:9: error: section 't1-exit-inside': fillet_radius 0 m, but the surface's right wall at station 160 m has a corner radius of 0.1 m"
   check "a contradicting section: nothing written" [ ! -e "$tmp/c.json" ]
 done
-sed 's/^        station: 1340.0 /        station: 1310.0 /; s/^        side: right                 # the right wall after the last curve/        side: left/' $T > "$tmp/bank.yaml"
+sed 's/^        station: 1345.0 /        station: 1310.0 /; s/^        side: right                 # the right wall after the last curve/        side: left/' $T > "$tmp/bank.yaml"
 "$BIN" audit "$tmp/bank.yaml" --rules $H --format json -o "$tmp/c.json" >"$tmp/out" 2>"$tmp/err"; rc=$?
 check "a section on a bank: exit 2" [ "$rc" -eq 2 ]
 has "$tmp/err" "error: section 'outrun-right': the surface has a bank on the left wall at station 1310 m"
-sed 's/^        station: 375.0 /        station: 300.0 /' $T > "$tmp/two.yaml"
+sed 's/^        station: 280.0 /        station: 100.0 /' $T > "$tmp/two.yaml"
 "$BIN" audit "$tmp/two.yaml" --rules $H --format json -o "$tmp/c.json" >"$tmp/out" 2>"$tmp/err"; rc=$?
 check "two sections naming one location: exit 2" [ "$rc" -eq 2 ]
 has "$tmp/err" "one section per location"

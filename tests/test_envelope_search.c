@@ -1,7 +1,8 @@
 /*
  * test_envelope_search.c - the entry envelope's lattice search (src/ride/
- * envelope.c, issue 24) against an independent search, on every fillet
- * location of the example design's surface.
+ * envelope.c, issue 24) against an independent search, on the fillet
+ * locations of the example design and four synthetic S-bend tracks
+ * (tests/data/tracks/, tools/test_tracks.py).
  *
  * Oracle: brute force.  The reference search (ta_ride_rules.reference_grid)
  * rides an n x n grid over (lateral offset, lateral speed) times 3 x 3 over
@@ -10,13 +11,13 @@
  * search that shares nothing with the lattice but the ride.  Checks:
  *   - the lattice's worst angle is no more than 0.05 deg (issue 24) below the
  *     reference's (with TA_FULL_REFERENCE=1: n = 41 on every location, the
- *     issue's figure; without it, for make check: n = 21 on every third
- *     location, the first included, a fixed sample);
+ *     issue's figure, on every track; without it, for make check: n = 21 on
+ *     every third location of the example, the first included, a fixed
+ *     sample);
  *   - nested boxes: the worst over a box (offset +-0.3 m, lateral speed
  *     +-0.5 m/s) is never below the worst over the box inside it (+-0.2 m,
  *     +-0.35 m/s) by more than the same 0.05 deg, and a location that the
- *     inner box reaches is reached by the outer (every location with
- *     TA_FULL_REFERENCE=1, else every third);
+ *     inner box reaches is reached by the outer (the same locations);
  *   - the search reports its convergence: converged_deg < 0.05 deg.
  */
 #include <math.h>
@@ -29,27 +30,46 @@
 
 #define TOL_DEG 0.05   /* issue 24: agree with the brute-force grid within 0.05 deg */
 
-static ta_track track;
+static const char *const TRACKS[] = {
+    "tracks/example-design.yaml",
+    /* synthetic S-bends of 2-8 curves, fillets on both walls (tools/test_tracks.py) */
+    "tests/data/tracks/two-curves.yaml", "tests/data/tracks/s-bends-4.yaml", "tests/data/tracks/s-bends-6.yaml",
+    "tests/data/tracks/eight-curves.yaml",
+};
+#define N_TRACKS (sizeof TRACKS / sizeof TRACKS[0])
+
+typedef struct {
+    ta_track track;
+    ta_ride_nominal *nominal;
+    ta_judged_items items;
+} one_track;
+
 static ta_rules rules;
-static ta_ride_nominal *nominal;
-static ta_judged_items items;
+static one_track tracks[N_TRACKS];
+static bool full;   /* TA_FULL_REFERENCE=1: every track and location at n = 41 */
 
 static int setup(void **state)
 {
     (void)state;
+    setvbuf(stdout, NULL, _IOLBF, 0);
+    full = getenv("TA_FULL_REFERENCE") && strcmp(getenv("TA_FULL_REFERENCE"), "1") == 0;
     ta_diag_list d;
     ta_diag_init(&d);
-    if (ta_track_load("tracks/example-design.yaml", &track, &d) != TA_OK ||
-        ta_rules_load("rules/homologation.yaml", &rules, &d) != TA_OK) {
+    if (ta_rules_load("rules/homologation.yaml", &rules, &d) != TA_OK) {
         ta_diag_print_all(stderr, &d);
         return -1;
     }
-    char msg[256];
-    if (ta_ride_nominal_create(&track.centreline, &track.surface, &track.speed_model, TA_GRAVITY_MPS2, &nominal, msg,
-                               sizeof msg) != TA_OK)
-        return -1;
-    if (ta_judged_items_make(&track, &rules, &items, &d) != TA_OK)
-        return -1;
+    for (size_t k = 0; k < N_TRACKS; k++) {
+        one_track *o = &tracks[k];
+        char msg[256];
+        if (ta_track_load(TRACKS[k], &o->track, &d) != TA_OK ||
+            ta_ride_nominal_create(&o->track.centreline, &o->track.surface, &o->track.speed_model, TA_GRAVITY_MPS2,
+                                   &o->nominal, msg, sizeof msg) != TA_OK ||
+            ta_judged_items_make(&o->track, &rules, &o->items, &d) != TA_OK) {
+            ta_diag_print_all(stderr, &d);
+            return -1;
+        }
+    }
     ta_diag_free(&d);
     return 0;
 }
@@ -57,73 +77,87 @@ static int setup(void **state)
 static int teardown(void **state)
 {
     (void)state;
-    ta_judged_items_free(&items);
-    ta_ride_nominal_free(nominal);
+    for (size_t k = 0; k < N_TRACKS; k++) {
+        ta_judged_items_free(&tracks[k].items);
+        ta_ride_nominal_free(tracks[k].nominal);
+        ta_track_free(&tracks[k].track);
+    }
     ta_rules_free(&rules);
-    ta_track_free(&track);
     return 0;
 }
 
-static ta_ride_envelope envelope(const ta_section *s, const ta_ride_rules *rr)
+static ta_ride_envelope envelope(const one_track *o, const ta_section *s, const ta_ride_rules *rr)
 {
     ta_ride_envelope e;
     char msg[256];
-    ta_status st = ta_ride_envelope_from(nominal, rr, s->station_from_m, s->station_to_m, s->side, &e, msg, sizeof msg);
+    ta_status st = ta_ride_envelope_from(o->nominal, rr, s->station_from_m, s->station_to_m, s->side, &e, msg,
+                                         sizeof msg);
     if (st != TA_OK)
         fail_msg("%s: %s", s->id, msg);
     ta_ride_envelope_free(&e);
     return e;
 }
 
+/* The locations checked: every one with TA_FULL_REFERENCE=1; else every
+ * third of the example design's, the first included (a fixed sample). */
+static bool sampled(size_t track, int *k)
+{
+    if (full)
+        return true;
+    return track == 0 && (*k)++ % 3 == 0;
+}
+
 static void test_lattice_against_reference(void **state)
 {
     (void)state;
-    setvbuf(stdout, NULL, _IOLBF, 0);
-    const bool full = getenv("TA_FULL_REFERENCE") && strcmp(getenv("TA_FULL_REFERENCE"), "1") == 0;
-    int n_loc = 0, k = 0;
+    int n_loc = 0;
     double worst_gap = 0.0;
-    for (size_t i = 0; i < items.n; i++) {
-        const ta_section *s = &items.items[i];
-        if (!s->derived || (!full && k++ % 3 != 0))
-            continue;
-        n_loc++;
-        ta_ride_rules lat = rules.ride, ref = rules.ride;
-        ref.reference_grid = full ? 41 : 21;
-        ta_ride_envelope a = envelope(s, &lat), b = envelope(s, &ref);
-        double va = a.reached ? a.worst_angle_deg : 0.0, vb = b.reached ? b.worst_angle_deg : 0.0;
-        printf("  %-22s %s %7.1f-%7.1f m: lattice %8.4f deg (%4d rides, converged %.4f), reference %dx%dx3x3 "
-               "%8.4f deg (%5d rides)\n", s->id, ta_side_name(s->side), s->station_from_m, s->station_to_m, va,
-               a.rides, a.converged_deg, ref.reference_grid, ref.reference_grid, vb, b.rides);
-        expect_near("lattice worst angle, deg", "brute-force grid + compass refinement", fmin(va, vb), vb, TOL_DEG);
-        assert_true(a.converged_deg < TOL_DEG);
-        if (vb - va > worst_gap)
-            worst_gap = vb - va;
+    for (size_t t = 0; t < N_TRACKS; t++) {
+        int k = 0;
+        for (size_t i = 0; i < tracks[t].items.n; i++) {
+            const ta_section *s = &tracks[t].items.items[i];
+            if (!s->derived || !sampled(t, &k))
+                continue;
+            n_loc++;
+            ta_ride_rules lat = rules.ride, ref = rules.ride;
+            ref.reference_grid = full ? 41 : 21;
+            ta_ride_envelope a = envelope(&tracks[t], s, &lat), b = envelope(&tracks[t], s, &ref);
+            double va = a.reached ? a.worst_angle_deg : 0.0, vb = b.reached ? b.worst_angle_deg : 0.0;
+            printf("  %-14.14s %-22s %-5s %7.1f-%7.1f m: lattice %8.4f deg (%4d rides, converged %.4f), reference "
+                   "%dx%dx3x3 %8.4f deg (%5d rides)\n", tracks[t].track.name, s->id, ta_side_name(s->side),
+                   s->station_from_m, s->station_to_m, va, a.rides, a.converged_deg, ref.reference_grid,
+                   ref.reference_grid, vb, b.rides);
+            expect_near("lattice worst angle, deg", "brute-force grid + compass refinement", fmin(va, vb), vb, TOL_DEG);
+            assert_true(a.converged_deg < TOL_DEG);
+            if (vb - va > worst_gap)
+                worst_gap = vb - va;
+        }
     }
     printf("  %d locations; largest shortfall of the lattice %.4f deg (tolerance %.2f)\n", n_loc, worst_gap, TOL_DEG);
-    assert_true(n_loc >= (full ? 15 : 5));
+    assert_true(n_loc >= (full ? 30 : 5));
 }
 
 static void test_nested_boxes(void **state)
 {
     (void)state;
-    setvbuf(stdout, NULL, _IOLBF, 0);
-    const bool full = getenv("TA_FULL_REFERENCE") && strcmp(getenv("TA_FULL_REFERENCE"), "1") == 0;
-    int k = 0;
-    for (size_t i = 0; i < items.n; i++) {
-        const ta_section *s = &items.items[i];
-        if (!s->derived || (!full && k++ % 3 != 0))
-            continue;
-        ta_ride_rules outer = rules.ride, inner = rules.ride;
-        inner.lateral_offset_m = 0.2;
-        inner.steering_speed_mps = 0.35;
-        ta_ride_envelope a = envelope(s, &outer), b = envelope(s, &inner);
-        printf("  %-22s outer %8.4f deg (%d rides), inner %8.4f deg (%d rides)\n", s->id, a.reached ? a.worst_angle_deg : 0.0,
-               a.rides, b.reached ? b.worst_angle_deg : 0.0, b.rides);
-        if (b.reached)
-            assert_true(a.reached);
-        if (a.reached && b.reached)
-            expect_near("worst angle, inner box less outer box", "a box inside another: never larger", fmax(
-                            b.worst_angle_deg - a.worst_angle_deg, 0.0), 0.0, TOL_DEG);
+    for (size_t t = 0; t < N_TRACKS; t++) {
+        int k = 0;
+        for (size_t i = 0; i < tracks[t].items.n; i++) {
+            const ta_section *s = &tracks[t].items.items[i];
+            if (!s->derived || !sampled(t, &k))
+                continue;
+            ta_ride_rules outer = rules.ride, inner = rules.ride;
+            inner.lateral_offset_m = 0.2;
+            inner.steering_speed_mps = 0.35;
+            ta_ride_envelope a = envelope(&tracks[t], s, &outer), b = envelope(&tracks[t], s, &inner);
+            printf("  %-14.14s %-22s outer %8.4f deg (%d rides), inner %8.4f deg (%d rides)\n", tracks[t].track.name,
+                   s->id, a.reached ? a.worst_angle_deg : 0.0, a.rides, b.reached ? b.worst_angle_deg : 0.0, b.rides);
+            if (b.reached)
+                assert_true(a.reached);
+            if (a.reached && b.reached)
+                expect_near("worst angle, inner box less outer box", "a box inside another: never larger",
+                            fmax(b.worst_angle_deg - a.worst_angle_deg, 0.0), 0.0, TOL_DEG);
+        }
     }
 }
 

@@ -76,9 +76,9 @@ centreline:
     - {station: 240.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.5}}
     - {station: 260.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.5}}
     - {station: 290.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.10, height: 1.2}}   # curve 4: radius 80 m, right
-    - {station: 310.0, left: {corner_radius: 0.5, height: 1.5}, right: {corner_radius: 0.10, height: 1.2}}
-    - {station: 370.0, left: {corner_radius: 0.5, height: 1.5}, right: {corner_radius: 0.10, height: 1.2}}
-    - {station: 400.0, left: {corner_radius: 0.5, height: 1.5}, right: {corner_radius: 0.10, height: 1.2}}   # curve 5: radius 35 m, left
+    - {station: 310.0, left: {corner_radius: 0.5, height: 3.5}, right: {corner_radius: 0.10, height: 1.2}}
+    - {station: 370.0, left: {corner_radius: 0.5, height: 3.5}, right: {corner_radius: 0.10, height: 1.2}}
+    - {station: 400.0, left: {corner_radius: 0.5, height: 3.5}, right: {corner_radius: 0.10, height: 1.2}}   # curve 5: radius 35 m, left
     - {station: 412.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.6}}
     - {station: 450.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.6}}
     - {station: 470.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.6}}   # curve 6: radius 32 m, right
@@ -87,9 +87,9 @@ centreline:
     - {station: 530.0, left: {corner_radius: 0.5, height: 4.5}, right: {corner_radius: 0.10, height: 1.2}}
     - {station: 560.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.10, height: 1.2}}
     - {station: 590.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.10, height: 1.2}}   # curve 7: radius 23 m, left
-    - {station: 605.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.5}}
-    - {station: 665.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.5}}
-    - {station: 700.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.5}}   # curve 8: radius 40 m, right
+    - {station: 605.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 2.07}}
+    - {station: 665.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 2.07}}
+    - {station: 700.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 2.07}}   # curve 8: radius 40 m, right
     - {station: 710.0, left: {corner_radius: 0.5, height: 1.6}, right: {corner_radius: 0.10, height: 1.2}}
     - {station: 740.0, left: {corner_radius: 0.5, height: 1.6}, right: {corner_radius: 0.10, height: 1.2}}
     - {station: 760.0, left: {corner_radius: 0.5, height: 1.6}, right: {corner_radius: 0.10, height: 1.2}}   # curve 9: radius 32 m, left
@@ -118,6 +118,7 @@ centreline:
     - {station: 1280.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.5}}   # curve 16: radius 60 m, right
     - {station: 1290.0, left: {corner_radius: 0.5, height: 1.5}, right: {corner_radius: 0.10, height: 1.2}}
     - {station: 1330.0, left: {corner_radius: 0.5, height: 1.5}, right: {corner_radius: 0.10, height: 1.2}}
+    - {station: 1340.0, left: {corner_radius: 0.5, height: 1.5}, right: {corner_radius: 0.0, height: 1.2}}   # the outrun's right wall squared off
 speed_model:                # a luge single: sled and slider
   mass: 110                 # kg; illustrative
   friction: [0.0033, 0.0051]  # 0.0042 +- 0.0009, the radar study of doc/physics.md section 9
@@ -146,6 +147,13 @@ default_tolerances:     # illustrative build tolerances of a hand-maintained ice
 turns:
   - name: "1"
     sections:
+      - id: t1-entry-inside
+        station: 80.0            # m along the centreline; in curve 1 (left, 40 m), its inside wall
+        turn_radius: 39.3        # m; the plan radius at the left toe (40 m less half the 1.4 m floor)
+        fillet_radius: 0.10      # m; the cross-sections' 10 cm inside fillet
+        slope: 0.135             # rad; the grade there
+        in_bend: true
+        exit_wall_height: 1.5    # m; the opposite (right) wall, curve 1's bank
       - id: t1-exit-inside
         station: 160.0           # m along the centreline; in curve 2 (right), its inside wall
         turn_radius: 32.9        # m; the plan radius at the right toe: 1 / (1/28 m) + ... (the centreline's)
@@ -170,7 +178,7 @@ turns:
         fillet_radius: 0.10      # m
         slope: 0.13              # rad
         in_bend: false
-        exit_wall_height: 1.5    # m
+        exit_wall_height: 3.5    # m; the left wall: curve 4's bank, built high
   - name: "2"
     sections:
       - id: t2-apex-inside
@@ -179,7 +187,14 @@ turns:
         fillet_radius: 0.10      # m
         slope: -0.04             # rad; slight uphill
         in_bend: true
-        exit_wall_height: 1.5    # m
+        exit_wall_height: 2.07   # m; the right wall, curve 7's bank
+      - id: t2-exit-inside
+        station: 720.0              # m; in curve 8 (right, 40 m), its inside wall
+        turn_radius: 39.3        # m
+        fillet_radius: 0.10      # m
+        slope: 0.119             # rad
+        in_bend: true
+        exit_wall_height: 1.6    # m; the left wall, curve 8's bank
   - name: "3"
     sections:
       - id: t3-exit-inside
@@ -194,9 +209,9 @@ turns:
     sections:
       - id: outrun-right
         side: right                 # the right wall after the last curve
-        station: 1340.0             # m
+        station: 1345.0             # m
         turn_radius: 990.0       # m; a straight (1000 m, the largest radius, less the tolerance below)
-        fillet_radius: 0.10      # m
+        fillet_radius: 0.0       # square corner: the surface's right wall squared off from 1340 m
         slope: -0.12             # rad; uphill braking stretch
         in_bend: false
         exit_wall_height: 1.5    # m

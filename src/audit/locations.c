@@ -270,7 +270,7 @@ static ta_status check_declared(const ta_track *t, const ta_rules *rules, const 
     }
     if (!s->profile) {
         double tol = fmax(s->tol.fillet_radius_m, FILLET_TOL_MIN_M);
-        bool declared_square = ta_section_is_square_corner(s, rules);
+        bool declared_square = s->fillet_radius_m <= rules->square_corner_radius_m;   /* as the audit's test */
         if ((declared_square != (st->kind == TA_CORNER_SQUARE)) || fabs(s->fillet_radius_m - g.fillet_radius_m) > tol) {
             ta_diag_add(diags, t->file, s->line, s->col, "",
                         "section '%s': fillet_radius %g m, but the surface's %s wall at station %g m has a corner "

@@ -19,7 +19,7 @@
 
 static const yf_key TRACK_KEYS[] = {
     { "name", true }, { "state", false }, { "sources", false }, { "speeds", false },
-    { "default_tolerances", false }, { "turns", true }, TA_CENTRELINE_TRACK_KEYS,
+    { "default_tolerances", false }, { "turns", false }, TA_CENTRELINE_TRACK_KEYS,
 };
 static const yf_key SPEEDS_KEYS[] = { { "design_max", false }, { "measured_max", false } };
 static const yf_key TURN_KEYS[] = { { "name", true }, { "sections", true } };
@@ -384,7 +384,15 @@ static ta_status parse_track(yf_ctx *c, const char *name, const char *buf, size_
         yf_tols defaults;
         yf_tolerances(c, yf_get(root, "default_tolerances"), "/default_tolerances", &defaults);
         yf_track_centreline(c, root, &t);
-        parse_turns(c, yf_get(root, "turns"), &defaults, yf_get(root, "centreline") != NULL, &t);
+        /* A track with a surface needs no turns: its fillet locations come
+         * from the cross-sections (the audit's ta_judged_items_make), the
+         * sections only name them.  Without one the sections are the track. */
+        const yf_node *turns = yf_get(root, "turns");
+        if (turns)
+            parse_turns(c, turns, &defaults, yf_get(root, "centreline") != NULL, &t);
+        else if (!(t.has_centreline && t.has_surface) && !yf_get(yf_get(root, "centreline"), "cross_sections"))
+            yf_error(c, root, "", "missing required key 'turns' (a track without centreline.cross_sections is its "
+                                  "sections)");
     }
     yf_free(root);
 

@@ -171,7 +171,9 @@ void ta_write_audit_text(FILE *out, const ta_audit_run *run)
     fprintf(out, "\nsummary: %zu sections, %zu PASS, %zu FAIL", n, pass, fail);
     for (size_t i = 0; i < run->n_tracks; i++) {
         const ta_track_audit *a = &run->tracks[i];
-        fprintf(out, "; track %s: %s", a->track->name, ta_track_audit_passes(a) ? "PASS" : "FAIL");
+        fputs("; track ", out);
+        ta_text_write(out, a->track->name);   /* escaped for the terminal (ta_text.h) */
+        fprintf(out, ": %s", ta_track_audit_passes(a) ? "PASS" : "FAIL");
         if (ta_track_audit_passes(a))
             continue;
         const char *sep = " (";
