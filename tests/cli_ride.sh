@@ -139,6 +139,9 @@ import json, sys
 def bad(c): raise ValueError("not JSON: " + c)
 d = json.load(open(sys.argv[1]), parse_constant=bad)
 assert d["end"]["kind"] in ("finish", "contact", "overtopped", "airborne", "stopped"), d["end"]
+# issue 24: an overtopped end says which wall and by how much
+assert (d["end"]["kind"] == "overtopped") == ("side" in d["end"] and "overtop_by_m" in d["end"]), d["end"]
+assert d["end"].get("side", "left") in ("left", "right") and d["end"].get("overtop_by_m", 0) >= 0, d["end"]
 assert len(d["stations"]) >= 2 and d["stations"][-1]["station_m"] == d["end"]["station_m"]
 # only the banks the ride reached (one that ends early did not ride those after)
 assert all(b["from_m"] < d["end"]["station_m"] or b["from_m"] <= d["parameters"]["from_m"] for b in d["banks"])

@@ -102,6 +102,12 @@ static void ride_json(FILE *out, const ride_run *w)
     ta_json_string(out, ta_ride_end_name(r->end));
     fputs(", \"station_m\": ", out);
     ta_json_number(out, r->end_station_m);
+    if (r->end == TA_RIDE_END_OVERTOPPED) {   /* which wall, and how far above its top the sled would rise */
+        fputs(", \"side\": ", out);
+        ta_json_string(out, ta_side_name(r->end_side));
+        fputs(", \"overtop_by_m\": ", out);
+        ta_json_number(out, r->overtop_by_m);
+    }
     fputs("},\n  \"contacts\": [", out);
     for (size_t i = 0; i < r->n_contacts; i++) {
         const ta_ride_contact *c = &r->contacts[i];

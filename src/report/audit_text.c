@@ -146,6 +146,9 @@ void ta_write_audit_text(FILE *out, const ta_audit_run *run)
             if (worst_case_text(f, line, sizeof line))
                 fprintf(out, "          %s\n", line);
             const ta_ride_envelope *e = &f->entry;
+            if (f->has_computed_entry && e->rides_left_track > 0)
+                fprintf(out, "          %d of its %d rides left the track before its end (their points: the track's "
+                        "BANK_OVERTOPPED / AIRBORNE below); its contacts are the other rides'\n", e->rides_left_track, e->rides);
             if (f->has_computed_entry && !e->reached && e->reach_limit_mps > 0.0) {
                 if (e->reach_found)
                     fprintf(out, "          reach margin: a lateral speed of %.3f m/s (the box: +-%.3g m/s) meets this "
