@@ -12,7 +12,9 @@
  * rises to v_top (top of fillet), v falls back to 0 (returned to the floor);
  * on a surface that ends (surface.has_v_end), also when v reaches v_end.
  * Then the particle flies ballistically; its zenith height is measured above the
- * local floor.
+ * local floor.  A flight after N fell to 0 is followed against the surface:
+ * where it meets the surface again before its zenith the runner lands (the
+ * normal velocity is lost) and the contact resumes (src/dynamics/landing.c).
  *
  * Many trajectories per CVODE instance: ta_sim_run_batch integrates K inputs as
  * one ODE system of K independent blocks (an ensemble, by the engine of
@@ -73,6 +75,10 @@ typedef struct {
      * profiles.  Zero: every contact is integrated (tests of the integrator).
      * Runs that sample the trajectory are always integrated. */
     int level_floor_reduction;
+    /* Non-zero: a release is final, its flight not followed against the
+     * surface (no landings: the model before re-contact, for tests that
+     * compare the two).  Zero, the default: doc/physics.md section 8. */
+    int no_recontact;
 } ta_sim_settings;
 
 /* The accuracy the audit asks for: launch vertical speed and zenith height
@@ -126,6 +132,13 @@ typedef struct {
                                          ensemble: each evaluates every trajectory); the
                                          reduction: its evaluations of the surface */
     bool reduced;                     /* solved by the level-floor reduction, not integrated */
+    /* Re-contact (doc/physics.md section 8): a release whose flight meets the
+     * surface again before its zenith lands (the velocity along the normal is
+     * lost) and sliding resumes; the result above is the last release's, the
+     * one whose flight clears the surface, and contact_time_s includes the
+     * flights before it. */
+    int landings;                     /* landings before the launch (0 on a smooth fillet) */
+    double landing_energy_loss_J;     /* kinetic energy the landings took, m (V . n)^2 / 2 summed */
 } ta_sim_result;
 
 /* One sample of the contact phase, from CVODE's dense output. */

@@ -80,6 +80,9 @@ typedef struct {
     const ta_sim_input *in;
     double s0sq, z0, L, g;
     long evals;
+    /* the scan's coordinate x is the latitude a + dir x: from O upwards
+     * (a = 0, dir = 1), or from a landing either way (ta_level_floor_resume) */
+    double a, dir;
 } reduction;
 
 /* The motion at latitude v on the way up (v' >= 0). */
@@ -104,9 +107,10 @@ static void motion(reduction *c, point *p, double z, const double n[3], const do
     p->N = dot3(n, h) + c->g * n[2];
 }
 
-static void at(reduction *c, double v, point *p)
+static void at(reduction *c, double x, point *p)
 {
     const ta_surface *s = &c->in->surface;
+    const double v = c->a + c->dir * x;
     c->evals++;
     if (s->meridian) {
         /* at u = 0: r_u = (rho, 0, 0), r_v = (0, rho', z'), r_uu = (0, -rho, 0),
@@ -292,12 +296,67 @@ static double earliest(reduction *c, double x0, double n0, double f0, const doub
     return x;
 }
 
+/* The first root of N or F on (0, x_stop] of the scan coordinate, from p0
+ * at x = 0 (|r_v| = rv0 there): its x and which function (*which), or -1. */
+static double scan(reduction *c, double x_stop, double rv0, const point *p0, int *which)
+{
+    const ta_surface *s = &c->in->surface;
+    double arc = rv0 * x_stop, spacing = s->length_scale_m / SCAN_PER_SCALE;
+    if (s->detail_m > 0.0)
+        spacing = fmin(spacing, s->detail_m / SCAN_PER_DETAIL);
+    double want = ceil(arc / spacing);
+    int n = want < SCAN_MIN ? SCAN_MIN : want > SCAN_MAX ? SCAN_MAX : (int)want;
+    double dv = x_stop / n;
+    point prev = *p0, cur, next;
+    double x_prev = 0.0, x_cur = dv;
+    at(c, x_cur, &cur);
+    next = cur; /* the last cell has no next point */
+    /* A dip inside the first cell that rises again before its end is no
+     * local minimum of the grid: a smoothed toe can turn N negative within
+     * micrometres of O.  Two probes, at dv/256 and dv/16, give the first cell
+     * the same tests as the rest (a sign change, a dip of a triple). */
+    double xs[4] = {0.0, dv / 256.0, dv / 16.0, dv}, fs[2][4];
+    point probe;
+    for (int j = 0; j < 4; j++) {
+        if (j == 1 || j == 2)
+            at(c, xs[j], &probe);
+        const point *q = j == 0 ? p0 : j == 3 ? &cur : &probe;
+        fs[FN_N][j] = q->N;
+        fs[FN_F][j] = q->F;
+    }
+    double found = -1.0;
+    int first_fn = FN_N;
+    for (int j = 1; j <= 3 && found < 0.0; j++) {
+        double r[2];
+        for (int fn = FN_N; fn <= FN_F; fn++)
+            r[fn] = first_in(c, fn, xs[j - 1], fs[fn][j - 1], xs[j], fs[fn][j], j < 3, j < 3 ? xs[j + 1] : 0.0,
+                             j < 3 ? fs[fn][j + 1] : 0.0);
+        found = earliest(c, xs[j - 1], fs[FN_N][j - 1], fs[FN_F][j - 1], r, &first_fn);
+    }
+    for (int i = 1; i <= n && found < 0.0; i++) {
+        int have_next = i < n;
+        double x_next = i + 1 == n ? x_stop : (i + 1) * dv;
+        if (have_next)
+            at(c, x_next, &next);
+        double r[2];
+        r[FN_N] = first_in(c, FN_N, x_prev, prev.N, x_cur, cur.N, have_next, x_next, have_next ? next.N : 0.0);
+        r[FN_F] = first_in(c, FN_F, x_prev, prev.F, x_cur, cur.F, have_next, x_next, have_next ? next.F : 0.0);
+        found = earliest(c, x_prev, prev.N, prev.F, r, &first_fn);
+        prev = cur;
+        x_prev = x_cur;
+        cur = next;
+        x_cur = x_next;
+    }
+    *which = first_fn;
+    return found;
+}
+
 ta_status ta_level_floor_contact(const ta_sim_input *in, double up0, double vp0, double max_time_s,
                                  ta_level_floor_release *out, char *msg, size_t msg_len)
 {
     memset(out, 0, sizeof *out);
     const ta_surface *s = &in->surface;
-    reduction c = {in, in->speed_mps * in->speed_mps, 0.0, 0.0, in->gravity_mps2, 0};
+    reduction c = {in, in->speed_mps * in->speed_mps, 0.0, 0.0, in->gravity_mps2, 0, 0.0, 1.0};
     ta_surface_frame f0;
     s->eval(s, 0.0, 0.0, &f0);
     c.evals++;
@@ -319,54 +378,10 @@ ta_status ta_level_floor_contact(const ta_sim_input *in, double up0, double vp0,
     }
 
     /* 1. the first root of N or F on (0, v_stop] */
-    double arc = rv0 * v_stop, spacing = s->length_scale_m / SCAN_PER_SCALE;
-    if (s->detail_m > 0.0)
-        spacing = fmin(spacing, s->detail_m / SCAN_PER_DETAIL);
-    double want = ceil(arc / spacing);
-    int n = want < SCAN_MIN ? SCAN_MIN : want > SCAN_MAX ? SCAN_MAX : (int)want;
-    double dv = v_stop / n;
+    int first_fn = FN_N;
+    double found = scan(&c, v_stop, rv0, &p0, &first_fn);
     ta_event ev = s->v_top_rad <= v_stop ? TA_EVENT_TOP_OF_FILLET : TA_EVENT_END_OF_SURFACE;
     double v_rel = v_stop; /* the release (the turning point if the runner returns) */
-    point prev = p0, cur, next;
-    double x_prev = 0.0, x_cur = dv;
-    at(&c, x_cur, &cur);
-    next = cur; /* the last cell has no next point */
-    /* A dip inside the first cell that rises again before its end is no
-     * local minimum of the grid: a smoothed toe can turn N negative within
-     * micrometres of O.  Two probes, at dv/256 and dv/16, give the first cell
-     * the same tests as the rest (a sign change, a dip of a triple). */
-    double xs[4] = {0.0, dv / 256.0, dv / 16.0, dv}, fs[2][4];
-    point probe;
-    for (int j = 0; j < 4; j++) {
-        if (j == 1 || j == 2)
-            at(&c, xs[j], &probe);
-        const point *q = j == 0 ? &p0 : j == 3 ? &cur : &probe;
-        fs[FN_N][j] = q->N;
-        fs[FN_F][j] = q->F;
-    }
-    double found = -1.0;
-    int first_fn = FN_N;
-    for (int j = 1; j <= 3 && found < 0.0; j++) {
-        double r[2];
-        for (int fn = FN_N; fn <= FN_F; fn++)
-            r[fn] = first_in(&c, fn, xs[j - 1], fs[fn][j - 1], xs[j], fs[fn][j], j < 3, j < 3 ? xs[j + 1] : 0.0,
-                             j < 3 ? fs[fn][j + 1] : 0.0);
-        found = earliest(&c, xs[j - 1], fs[FN_N][j - 1], fs[FN_F][j - 1], r, &first_fn);
-    }
-    for (int i = 1; i <= n && found < 0.0; i++) {
-        int have_next = i < n;
-        double x_next = i + 1 == n ? v_stop : (i + 1) * dv;
-        if (have_next)
-            at(&c, x_next, &next);
-        double r[2];
-        r[FN_N] = first_in(&c, FN_N, x_prev, prev.N, x_cur, cur.N, have_next, x_next, have_next ? next.N : 0.0);
-        r[FN_F] = first_in(&c, FN_F, x_prev, prev.F, x_cur, cur.F, have_next, x_next, have_next ? next.F : 0.0);
-        found = earliest(&c, x_prev, prev.N, prev.F, r, &first_fn);
-        prev = cur;
-        x_prev = x_cur;
-        cur = next;
-        x_cur = x_next;
-    }
     if (found >= 0.0) {
         /* a turning point where N is still > 0 returns the runner to the floor */
         ev = first_fn == FN_F ? TA_EVENT_RETURNED_TO_FLOOR : TA_EVENT_CONTACT_LOST;
@@ -411,6 +426,112 @@ ta_status ta_level_floor_contact(const ta_sim_input *in, double up0, double vp0,
         return ta_fail(msg, msg_len, TA_ERR_NUMERIC,
                        "time bound reached: the contact lasts %.6g s, more than the %g s allowed (the particle "
                        "neither left the fillet nor returned to the floor in time)",
+                       out->t_s, max_time_s);
+    return TA_OK;
+}
+
+/* Time, longitude and path length over the scan coordinate's (0, x_rel],
+ * composite Gauss-Legendre in w, with x = x_rel (1 - w^2) when only the end
+ * is a turning point, x = x_rel w^2 when only the start is, and x = x_rel
+ * (3 w^2 - 2 w^3) when both are: each takes the inverse square root of F at
+ * a turning point into a smooth integrand. */
+static void segment(reduction *c, double x_rel, int turn_start, int turn_end, double *T, double *U, double *P)
+{
+    for (int k = 0; k < QUAD_PANELS; k++) {
+        double wa = (double)k / QUAD_PANELS, wb = (double)(k + 1) / QUAD_PANELS;
+        double wm = 0.5 * (wa + wb), wh = 0.5 * (wb - wa);
+        for (int j = 0; j < QUAD_NODES; j++) {
+            double xg = j < 4 ? -GL8[3 - j][0] : GL8[j - 4][0], wt = j < 4 ? GL8[3 - j][1] : GL8[j - 4][1];
+            double w = wm + wh * xg, x, dxdw;
+            if (turn_start && turn_end) {
+                x = x_rel * w * w * (3.0 - 2.0 * w);
+                dxdw = 6.0 * x_rel * w * (1.0 - w);
+            } else if (turn_start) {
+                x = x_rel * w * w;
+                dxdw = 2.0 * x_rel * w;
+            } else {
+                x = x_rel * (1.0 - w * w);
+                dxdw = 2.0 * x_rel * w;
+            }
+            point q;
+            at(c, x, &q);
+            double dt = q.F > 0.0 ? dxdw * sqrt(q.G22 / q.F) : 0.0;
+            *T += wt * wh * dt;
+            *U += wt * wh * dt * q.up;
+            *P += wt * wh * dt * sqrt(fmax(q.speed_sq, 0.0));
+        }
+    }
+}
+
+ta_status ta_level_floor_resume(const ta_sim_input *in, const double y0[5], double max_time_s,
+                                ta_level_floor_release *out, char *msg, size_t msg_len)
+{
+    memset(out, 0, sizeof *out);
+    const ta_surface *s = &in->surface;
+    reduction c = {in, 0.0, 0.0, 0.0, in->gravity_mps2, 0, y0[1], 1.0};
+    ta_surface_frame f0;
+    s->eval(s, 0.0, y0[1], &f0);
+    c.evals++;
+    const double rho = sqrt(dot3(f0.r_u, f0.r_u)), g22 = dot3(f0.r_v, f0.r_v);
+    c.z0 = f0.r[2];
+    c.L = rho * rho * y0[2];
+    c.s0sq = rho * rho * y0[2] * y0[2] + g22 * y0[3] * y0[3];
+    const double v_stop = fmin(s->v_top_rad, s->has_v_end ? s->v_end : INFINITY);
+    double v = y0[1], dir = y0[3] > 0.0 ? 1.0 : -1.0, T = 0.0, U = 0.0, P = 0.0;
+    int turn_start = 0, done = 0;
+    ta_event ev = TA_EVENT_CONTACT_LOST;
+    /* up or down the profile to the first root of N or F, or to its end (up)
+     * or the floor (down); at a turning point the runner turns back */
+    for (int seg = 0; seg < 8 && !done; seg++) {
+        c.a = v;
+        c.dir = dir;
+        point p0;
+        at(&c, 0.0, &p0);
+        double x_stop = dir > 0.0 ? v_stop - v : v;
+        if (!(p0.N > 0.0)) { /* N <= 0 where the contact resumes: released again at once */
+            ev = TA_EVENT_CONTACT_LOST;
+            done = 1;
+            break;
+        }
+        int fn = FN_N;
+        double found = x_stop > 0.0 ? scan(&c, x_stop, sqrt(p0.G22), &p0, &fn) : -1.0;
+        double x_rel = found >= 0.0 ? found : fmax(x_stop, 0.0);
+        int turn_end = found >= 0.0 && fn == FN_F;
+        if (x_rel > 0.0)
+            segment(&c, x_rel, turn_start, turn_end, &T, &U, &P);
+        v = c.a + c.dir * x_rel;
+        if (found < 0.0) {
+            ev = dir < 0.0 ? TA_EVENT_RETURNED_TO_FLOOR
+                 : s->v_top_rad <= v_stop ? TA_EVENT_TOP_OF_FILLET : TA_EVENT_END_OF_SURFACE;
+            if (dir < 0.0)
+                v = 0.0;
+            done = 1;
+        } else if (fn == FN_N) {
+            ev = TA_EVENT_CONTACT_LOST;
+            done = 1;
+        } else {
+            dir = -dir;
+            turn_start = 1;
+        }
+    }
+    if (!done)
+        return ta_fail(msg, msg_len, TA_ERR_NUMERIC,
+                       "after a landing the runner turns back more than 7 times between two turning points on "
+                       "the fillet: it neither leaves it nor returns to the floor");
+    c.a = v;
+    c.dir = dir;
+    point r;
+    at(&c, 0.0, &r);
+    double y[5] = {y0[0] + U, v, r.up, dir * r.vp, y0[4] + P};
+    memcpy(out->y, y, sizeof y);
+    out->t_s = T;
+    out->event = ev;
+    out->evals = c.evals;
+    if (!(isfinite(out->t_s) && isfinite(out->y[0]) && isfinite(out->y[4]) && isfinite(r.N)))
+        return ta_fail(msg, msg_len, TA_ERR_NUMERIC, "the level-floor reduction produced a non-finite result");
+    if (out->t_s > max_time_s)
+        return ta_fail(msg, msg_len, TA_ERR_NUMERIC,
+                       "time bound reached: the contact lasts %.6g s after a landing, more than the %g s allowed",
                        out->t_s, max_time_s);
     return TA_OK;
 }

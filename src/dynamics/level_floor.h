@@ -33,4 +33,12 @@ int ta_level_floor_applies(const ta_sim_input *in);
 ta_status ta_level_floor_contact(const ta_sim_input *in, double up0, double vp0, double max_time_s,
                                  ta_level_floor_release *out, char *msg, size_t msg_len);
 
+/* The contact resumed after a landing (doc/physics.md section 8) from the
+ * state y0 = (u, v, u', v', path length) on the surface: up or down the
+ * profile as v' says, turning back at a turning point, to the first of N = 0,
+ * the floor, the top or end of the profile.  out->t_s is the time from y0;
+ * out->y the state there (u and the path length continued from y0). */
+ta_status ta_level_floor_resume(const ta_sim_input *in, const double y0[5], double max_time_s,
+                                ta_level_floor_release *out, char *msg, size_t msg_len);
+
 #endif

@@ -38,6 +38,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "landing.h"
 #include "level_floor.h"
 #include "ta_ensemble.h"
 #include "ta_sim.h"
@@ -47,16 +48,34 @@ enum { IU, IV, IUP, IVP, IPATH, IFWORK };
 enum { EV_CONTACT, EV_TOP, EV_FLOOR, EV_STOPPED, EV_END };
 #define EV_BIT(e) (1u << (e))
 #define STOP_FRACTION 1e-4 /* of s0: below this speed the runner has stopped */
+#define MAX_LANDINGS 10000 /* landings of one contact before it is called an error */
 _Static_assert(TA_SIM_BATCH_MAX == TA_ENSEMBLE_MAX, "a batch's ensemble is the engine's");
 _Static_assert(NS_MAX <= TA_ENSEMBLE_NS_MAX && NEVENT <= TA_ENSEMBLE_EVENTS_MAX, "the engine holds the particle");
+
+/* Where a contact resumes after a landing (doc/physics.md section 8). */
+typedef struct {
+    int item;
+    double y[NS_MAX];     /* the landing state: (u, v, u', v') of the landing, path and friction work so far */
+    double t0_s;          /* time from O to the landing */
+    long steps0, evals0;  /* work before it */
+    double energy0, momentum0;
+    double loss_per_kg;   /* the landings' losses so far, J/kg */
+    int landings;
+} resume;
 
 /* The particle's part of one trajectory of the run in progress (the engine
  * keeps the rest). */
 typedef struct {
     const ta_sim_input *in;
     ta_sim_result *out;
+    int item;
     double energy0, momentum0;
     double n_rhs, speed_rhs; /* N/m and |vel| at the last right-hand side evaluation */
+    /* the phases before this one (all 0 on the first): */
+    double t0_s, loss_per_kg;
+    long steps0, evals0;
+    int landed;              /* finish found a landing: res is where the contact resumes */
+    resume res;
 } traj;
 
 struct ta_sim {
@@ -68,6 +87,9 @@ struct ta_sim {
     int ns;                    /* states of the ensemble in progress */
     ta_sim_sample_fn on_sample;
     void *sample_ctx;
+    /* landings: the contacts to resume after this round, and those being resumed */
+    resume pending[TA_SIM_BATCH_MAX], resuming[TA_SIM_BATCH_MAX];
+    int n_pending, n_resuming;
     long runs;
     char error[256];
 };
@@ -232,7 +254,11 @@ static int finish(ta_sim *sim, int i, ta_event ev, double t, const double *y, lo
 
     mechanics m;
     eval_mechanics(in, y, &m);
+    tr->landed = 0;
     out->event = ev;
+    t += tr->t0_s;
+    steps += tr->steps0;
+    rhs_evals += tr->evals0;
     out->contact_time_s = t;
     out->release_u_rad = y[IU];
     /* back on the floor means v = 0 by definition; the event sits within
@@ -244,8 +270,10 @@ static int finish(ta_sim *sim, int i, ta_event ev, double t, const double *y, lo
     out->normal_force_release_N = in->mass_kg * m.n_per_m;
     out->contact_path_length_m = y[IPATH];
     double fwork = sim->ns > IFWORK ? y[IFWORK] : 0.0;
-    double energy = 0.5 * m.speed * m.speed + g * m.f.r[2] + fwork;
+    double energy = 0.5 * m.speed * m.speed + g * m.f.r[2] + fwork + tr->loss_per_kg;
     out->energy_drift_rel = (energy - tr->energy0) / tr->energy0;
+    out->landings = tr->res.landings;
+    out->landing_energy_loss_J = in->mass_kg * tr->loss_per_kg;
     double momentum = axial_momentum(in, &m);
     out->angular_momentum_drift_rel =
         tr->momentum0 != 0.0 ? fabs(momentum - tr->momentum0) / fabs(tr->momentum0) : 0.0;
@@ -269,7 +297,45 @@ static int finish(ta_sim *sim, int i, ta_event ev, double t, const double *y, lo
         double horizontal = sqrt(fmax(m.speed * m.speed - vn * vn, 0.0));
         out->distance_to_zenith_m = horizontal * out->time_to_zenith_s;
     }
-    return isfinite(out->zenith_height_m) && isfinite(out->contact_time_s) && isfinite(out->energy_drift_rel);
+    int ok = isfinite(out->zenith_height_m) && isfinite(out->contact_time_s) && isfinite(out->energy_drift_rel);
+    ta_landing land;
+    if (ok && ev == TA_EVENT_CONTACT_LOST && !sim->settings.no_recontact && ta_flight_landing(in, y, &land)) {
+        /* the flight meets the surface before its zenith: the contact resumes there */
+        resume *r = &tr->res;
+        r->item = tr->item;
+        memcpy(r->y, land.y, sizeof land.y);
+        r->y[IPATH] = y[IPATH];
+        r->y[IFWORK] = sim->ns > IFWORK ? y[IFWORK] : 0.0;
+        r->t0_s = t + land.t_s;
+        r->steps0 = steps;
+        r->evals0 = rhs_evals + land.evals;
+        r->energy0 = tr->energy0;
+        r->momentum0 = tr->momentum0;
+        r->loss_per_kg = tr->loss_per_kg + land.loss_per_kg;
+        r->landings++;
+        tr->landed = isfinite(r->y[IUP]) && isfinite(r->y[IVP]) ? 1 : -1;
+    }
+    return ok;
+}
+
+/* Take up the trajectory of r in slot: its landing state and what the
+ * phases before it left (time, work, losses, the conserved quantities). */
+static void resume_traj(ta_sim *sim, int slot, const resume *r, int ns, double *yi)
+{
+    traj *tr = &sim->tr[slot];
+    memset(tr, 0, sizeof *tr);
+    tr->in = &sim->in[r->item];
+    tr->out = &sim->out[r->item];
+    tr->item = r->item;
+    tr->res = *r;
+    tr->energy0 = r->energy0;
+    tr->momentum0 = r->momentum0;
+    tr->t0_s = r->t0_s;
+    tr->steps0 = r->steps0;
+    tr->evals0 = r->evals0;
+    tr->loss_per_kg = r->loss_per_kg;
+    for (int j = 0; j < ns; j++)
+        yi[j] = r->y[j];
 }
 
 /* ------------------------------------------------- the engine's callbacks */
@@ -284,6 +350,7 @@ static void start_traj(ta_sim *sim, int slot, int item, int ns, double *yi)
     memset(tr, 0, sizeof *tr);
     tr->in = ini;
     tr->out = &sim->out[item];
+    tr->item = item;
     memset(tr->out, 0, sizeof *tr->out);
     const ta_surface *s = &ini->surface;
     const double s0 = ini->speed_mps, gam = ini->entry_angle_rad, g = ini->gravity_mps2;
@@ -303,7 +370,14 @@ static void start_traj(ta_sim *sim, int slot, int item, int ns, double *yi)
 static double model_init(void *ctx, int slot, int item, int ns, double *yi, double *atol)
 {
     ta_sim *sim = ctx;
-    start_traj(sim, slot, item, ns, yi);
+    const resume *res = NULL;
+    for (int j = 0; j < sim->n_resuming && !res; j++)
+        if (sim->resuming[j].item == item)
+            res = &sim->resuming[j];
+    if (res)
+        resume_traj(sim, slot, res, ns, yi);
+    else
+        start_traj(sim, slot, item, ns, yi);
     const ta_sim_input *ini = &sim->in[item];
     const ta_surface *s = &ini->surface;
     const double s0 = ini->speed_mps, g = ini->gravity_mps2;
@@ -312,7 +386,7 @@ static double model_init(void *ctx, int slot, int item, int ns, double *yi, doub
      * rad, gets the latitude's and its rate's scaled down to that rise:
      * otherwise a latitude below abs_tol would go uncontrolled and with it
      * the time back on the floor. */
-    double rise = s->length_scale_m * yi[IVP] * yi[IVP] / (2.0 * g);
+    double rise = res ? 1.0 : s->length_scale_m * yi[IVP] * yi[IVP] / (2.0 * g);
     for (int j = 0; j < ns; j++)
         atol[j] = sim->settings.abs_tol * (j == IV || j == IVP ? fmin(1.0, rise) : 1.0);
     const double scale = s->shape ? s->shape->tol_scale : 0.0;
@@ -377,8 +451,28 @@ static void model_event(void *ctx, int slot, unsigned found, double t, const dou
                   : found & EV_BIT(EV_END)   ? TA_EVENT_END_OF_SURFACE
                   : found & EV_BIT(EV_FLOOR) ? TA_EVENT_RETURNED_TO_FLOOR
                                              : TA_EVENT_CONTACT_LOST;
-    if (!finish(sim, slot, ev, t, y, steps, rhs_evals))
+    if (!finish(sim, slot, ev, t, y, steps, rhs_evals)) {
         ta_ensemble_fail(sim->engine, slot, TA_ERR_NUMERIC, "the simulation produced a non-finite result");
+        return;
+    }
+    const traj *tr = &sim->tr[slot];
+    if (tr->landed < 0 || (tr->landed && tr->res.landings > MAX_LANDINGS)) {
+        ta_ensemble_fail(sim->engine, slot, TA_ERR_NUMERIC,
+                         tr->landed < 0 ? "a landing after a release gave a non-finite state"
+                                        : "more than %d landings after releases on the fillet: the runner never "
+                                          "slides clear of a stretch where the normal force falls to 0",
+                         MAX_LANDINGS);
+        return;
+    }
+    if (tr->landed) {
+        int j = 0;
+        while (j < sim->n_pending && sim->pending[j].item != tr->item)
+            j++;
+        if (j == sim->n_pending && j < TA_SIM_BATCH_MAX)
+            sim->n_pending++;
+        if (j < TA_SIM_BATCH_MAX)
+            sim->pending[j] = tr->res;
+    }
 }
 
 static int model_sample(void *ctx, double t, const double *y)
@@ -451,13 +545,28 @@ static ta_status reduce(ta_sim *sim, int item)
     char msg[256];
     ta_status st = ta_level_floor_contact(&sim->in[item], y0[IUP], y0[IVP], sim->settings.max_time_s, &rel, msg,
                                           sizeof msg);
-    if (st == TA_OK) {
-        if (finish(sim, 0, rel.event, rel.t_s, rel.y, 0, rel.evals)) {
-            sim->out[item].reduced = true;
-        } else {
+    /* each landing resumes the contact from its state, by the same reduction */
+    while (st == TA_OK) {
+        if (!finish(sim, 0, rel.event, rel.t_s, rel.y, 0, rel.evals)) {
             st = TA_ERR_NUMERIC;
             snprintf(msg, sizeof msg, "the simulation produced a non-finite result");
+            break;
         }
+        sim->out[item].reduced = true;
+        traj *tr = &sim->tr[0];
+        if (!tr->landed)
+            break;
+        if (tr->landed < 0 || tr->res.landings > MAX_LANDINGS) {
+            st = TA_ERR_NUMERIC;
+            snprintf(msg, sizeof msg, "%s",
+                     tr->landed < 0 ? "a landing after a release gave a non-finite state"
+                                    : "too many landings after releases on the fillet: the runner never slides "
+                                      "clear of a stretch where the normal force falls to 0");
+            break;
+        }
+        resume r = tr->res;
+        resume_traj(sim, 0, &r, sim->ns, y0);
+        st = ta_level_floor_resume(&sim->in[item], y0, sim->settings.max_time_s, &rel, msg, sizeof msg);
     }
     if (st != TA_OK) {
         memset(&sim->out[item], 0, sizeof sim->out[item]);
@@ -499,7 +608,25 @@ static ta_status batch(ta_sim *sim, const ta_sim_input *in, size_t k, ta_sim_res
         for (int i = 0; i < n; i++)
             if (in[idx[i]].friction_coeff > 0.0)
                 sim->ns = NS_MAX;
+        sim->n_pending = 0;
         ta_ensemble_run(sim->engine, n, sim->ns, idx, st, sample_interval_s);
+        /* the contacts whose flights landed resume, round after round, until
+         * every flight clears the surface (or a trajectory fails) */
+        while (sim->n_pending > 0) {
+            int idx2[TA_SIM_BATCH_MAX];
+            ta_status st2[TA_SIM_BATCH_MAX];
+            sim->n_resuming = sim->n_pending;
+            memcpy(sim->resuming, sim->pending, (size_t)sim->n_pending * sizeof sim->pending[0]);
+            sim->n_pending = 0;
+            for (int j = 0; j < sim->n_resuming; j++)
+                idx2[j] = sim->resuming[j].item;
+            ta_ensemble_run(sim->engine, sim->n_resuming, sim->ns, idx2, st2, 0.0);
+            for (int j = 0; j < sim->n_resuming; j++)
+                for (int i = 0; i < n; i++)
+                    if (idx[i] == idx2[j])
+                        st[i] = st2[j];
+            sim->n_resuming = 0;
+        }
         for (int i = 0; i < n; i++) {
             status[idx[i]] = st[i];
             if (st[i] != TA_OK)

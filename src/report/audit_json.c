@@ -87,6 +87,8 @@ static void write_finding(FILE *out, const ta_finding *f, int last)
     ta_json_key_string(out, in, "worst_event",
                        (f->flags & TA_FLAG_SQUARE_CORNER) ? "square_corner" : ta_event_name(f->worst.event), ",\n");
     ta_json_key_number(out, in, "worst_launch_vertical_speed_mps", f->worst.launch_vertical_speed_mps, ",\n");
+    fprintf(out, "%s\"landings\": %d,\n", in, f->worst.landings); /* re-contact at the worst angle */
+    ta_json_key_number(out, in, "landing_energy_loss_j", f->worst.landing_energy_loss_J, ",\n");
     ta_json_key_number(out, in, "exit_wall_height_m", f->exit_wall_height_m, ",\n");
     ta_json_key_number(out, in, "required_wall_height_m", f->required_wall_height_m, ",\n");
     ta_json_key_number(out, in, "nominal_required_wall_height_m", f->nominal_required_wall_height_m, ",\n");

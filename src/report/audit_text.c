@@ -129,6 +129,10 @@ void ta_write_audit_text(FILE *out, const ta_audit_run *run)
             char line[256];
             if (worst_case_text(f, line, sizeof line))
                 fprintf(out, "          %s\n", line);
+            if (f->worst.landings > 0)
+                fprintf(out, "          re-contact: %d landing%s before the launch at the worst angle, %.1f J taken "
+                        "(doc/physics.md 8)\n", f->worst.landings, f->worst.landings == 1 ? "" : "s",
+                        f->worst.landing_energy_loss_J);
             if (f->section->profile) {
                 /* the measured entry point: where the entry angle is taken, and the band the box covers */
                 const ta_profile *p = f->section->profile;

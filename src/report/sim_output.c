@@ -28,6 +28,8 @@ void ta_write_sim_json(FILE *out, const ta_sim_result *r, const char *indent)
     ta_json_key_number(out, in, "contact_path_length_m", r->contact_path_length_m, ",\n");
     ta_json_key_number(out, in, "release_speed_mps", r->release_speed_mps, ",\n");
     ta_json_key_number(out, in, "energy_drift_rel", r->energy_drift_rel, ",\n");
+    fprintf(out, "%s  \"landings\": %d,\n", indent, r->landings);
+    ta_json_key_number(out, in, "landing_energy_loss_j", r->landing_energy_loss_J, ",\n");
     fprintf(out, "%s  \"method\": \"%s\",\n", indent, r->reduced ? "level_floor_reduction" : "cvode");
     fprintf(out, "%s  \"cvode_steps\": %ld\n", indent, r->steps);
 }
@@ -67,6 +69,8 @@ void ta_write_sim_text(FILE *out, const ta_sim_input *in, const ta_sim_result *r
     text_num(out, "normal force at release", r->normal_force_release_N / 1000.0, "kN");
     text_num(out, "path length on the fillet", r->contact_path_length_m, "m");
     fprintf(out, "  %-32s %12.2e (relative)\n", "energy drift", r->energy_drift_rel);
+    fprintf(out, "  %-32s %12d (re-contact after a release, doc/physics.md 8)\n", "landings", r->landings);
+    text_num(out, "energy the landings took", r->landing_energy_loss_J, "J");
     if (r->reduced)
         fprintf(out, "  %-32s %s\n", "solved by", "the level-floor reduction (exact: doc/physics.md 4, 8)");
     else

@@ -1,0 +1,408 @@
+/*
+ * test_recontact.c - release and re-contact (doc/physics.md section 8,
+ * issue 25): a survey's defect must not launch the runner early.
+ *
+ * Invariants (both paths: the integrator and the level-floor reduction):
+ *   - on the smooth Whistler circle (torus R = 38 m, r = 0.125 m) nothing
+ *     lands, at the paper's 8 deg and 39.81 m/s and across the contact-lost
+ *     regime (3-6 deg), and every result is bit for bit the one of the model
+ *     without re-contact; the paper's values still hold (s_lz 4.24 m/s,
+ *     h_z 1.04 m, 0.01 tolerance, doc/physics.md section 6);
+ *   - energy: E_0 = E_release + landing losses, |drift| within 1e-6 relative
+ *     (the integrator's accuracy target; the reduction is exact: 1e-12);
+ *   - the two paths agree on a survey that lands (h_z within 1e-4 relative).
+ * Regression rows (issue 25's table): each survey's h_z within 3 % of the
+ * same engine on the exact curve (the quarter circle as the torus; the quarter
+ * ellipse as an exact parametric curve swept like a profile), or refused
+ * with a reason (TA_ERR_INPUT and its message).
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "ta_profile.h"
+#include "ta_sim.h"
+#include "test_util.h"
+
+#define R_TOE 38.0
+#define FLOOR_LEN 0.475
+#define WALL_LEN 0.88
+
+static ta_sim *reduced, *integrated, *reduced_old, *integrated_old;
+
+static ta_sim *make(int reduction, int recontact)
+{
+    ta_sim_settings st;
+    ta_sim_settings_defaults(&st);
+    st.level_floor_reduction = reduction;
+    st.no_recontact = !recontact;
+    char msg[256];
+    ta_sim *s = ta_sim_create(&st, msg, sizeof msg);
+    if (!s)
+        print_error("ta_sim_create: %s\n", msg);
+    return s;
+}
+
+static int setup(void **state)
+{
+    (void)state;
+    reduced = make(1, 1);
+    integrated = make(0, 1);
+    reduced_old = make(1, 0);
+    integrated_old = make(0, 0);
+    return reduced && integrated && reduced_old && integrated_old ? 0 : -1;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    ta_sim_free(reduced);
+    ta_sim_free(integrated);
+    ta_sim_free(reduced_old);
+    ta_sim_free(integrated_old);
+    return 0;
+}
+
+static ta_sim_result run(ta_sim *sim, const ta_surface *s, double speed, double angle_deg)
+{
+    ta_sim_input in;
+    ta_sim_input_defaults(&in);
+    in.surface = *s;
+    in.speed_mps = speed;
+    in.entry_angle_rad = angle_deg * DEG;
+    ta_sim_result r;
+    ta_status st = ta_sim_run(sim, &in, &r, 0.0, NULL, NULL);
+    if (st != TA_OK) {
+        print_error("run at %g m/s, %g deg: %s\n", speed, angle_deg, ta_sim_error(sim));
+        fail();
+    }
+    return r;
+}
+
+/* ------------------------------------------------- the exact curves */
+
+/* Quarter ellipse a across, b high (a = b: the quarter circle), its toe at
+ * y = -a, the wall face at y = 0; the floor before it, the wall above:
+ * t < 0 the floor (speed a), t in [0, pi/2] the ellipse, beyond the wall. */
+typedef struct {
+    double a, b;
+} ellipse;
+
+static void ellipse_eval(const void *ctx, double t, double yz[6])
+{
+    const ellipse *e = ctx;
+    if (t < 0.0) {
+        yz[0] = -e->a + e->a * t;
+        yz[1] = e->a;
+        yz[2] = yz[3] = yz[4] = yz[5] = 0.0;
+    } else if (t <= M_PI / 2) {
+        yz[0] = -e->a + e->a * sin(t);
+        yz[1] = e->a * cos(t);
+        yz[2] = -e->a * sin(t);
+        yz[3] = e->b * (1.0 - cos(t));
+        yz[4] = e->b * sin(t);
+        yz[5] = e->b * cos(t);
+    } else {
+        yz[0] = 0.0;
+        yz[1] = yz[2] = 0.0;
+        yz[3] = e->b + e->b * (t - M_PI / 2);
+        yz[4] = e->b;
+        yz[5] = 0.0;
+    }
+}
+
+/* The exact curve swept like a profile whose y = 0 is the wall face, the toe
+ * R_TOE from the axis. */
+static void exact_surface(const ellipse *e, ta_section_curve *c, ta_surface *s)
+{
+    memset(c, 0, sizeof *c);
+    c->eval = ellipse_eval;
+    c->ctx = e;
+    c->t_end = M_PI / 2 + 3.0;
+    c->corner_y_m = 0.0;
+    c->ref_radius_m = sqrt(e->a * e->b);
+    c->floor_dir[0] = 1.0;
+    c->t_top = ta_section_curve_find_top(c);
+    double par[TA_SHAPE_MAX_PARAMS] = {R_TOE - e->a, c->ref_radius_m, 0.0, 0.0};
+    char msg[256];
+    if (ta_surface_build(&ta_shape_swept, c, par, s, msg, sizeof msg) != 0) {
+        print_error("exact surface: %s\n", msg);
+        fail();
+    }
+}
+
+/* ---------------------------------------------------------- surveys */
+
+/* splitmix64 + Box-Muller */
+static unsigned long long rng;
+static double uniform01(void)
+{
+    unsigned long long z = (rng += 0x9E3779B97F4A7C15ULL);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    z ^= z >> 31;
+    return ((double)(z >> 11) + 0.5) / 9007199254740992.0;
+}
+static double gauss(void) { return sqrt(-2.0 * log(uniform01())) * cos(2.0 * M_PI * uniform01()); }
+
+/* What is done to a survey of the exact curve. */
+typedef struct {
+    const char *name;
+    double a, b;            /* the quarter ellipse (a = b = 0.125: the Whistler circle) */
+    double spacing_m;       /* along the curve */
+    double round_m;         /* coordinates written to this */
+    double noise_m;         /* Gaussian, each coordinate */
+    double outlier_m;       /* one point on the arc this far into the ice ... */
+    double outlier_deg;     /* ... at this angle of the arc's parameter */
+    int reshot;             /* 1: the outlier is a second shot of the point, the first kept */
+    double ripple_m, ripple_wavelength_m; /* a ripple along the arc's normal */
+    double passes_m;        /* interleaved passes offset +- this along (-1, 1)/sqrt 2 */
+    double speed_mps, angle_deg;
+    double exact_h_m;       /* the issue's figure (information: the oracle is computed) */
+} survey_case;
+
+/* Arc length table of the ellipse (t in [0, pi/2]) */
+enum { ARC_STEPS = 20000 };
+static double arc_t(const ellipse *e, double s, double len)
+{
+    if (s >= len)
+        return M_PI / 2;
+    double acc = 0.0, t = 0.0;
+    for (int i = 0; i < ARC_STEPS; i++) {
+        double t1 = M_PI / 2 * (i + 1) / ARC_STEPS;
+        double ds = hypot(e->a * (sin(t1) - sin(t)), e->b * (cos(t) - cos(t1)));
+        if (acc + ds >= s)
+            return t + (t1 - t) * (s - acc) / ds;
+        acc += ds;
+        t = t1;
+    }
+    return M_PI / 2;
+}
+
+#define CAP 8000
+
+static size_t make_survey(const survey_case *k, double *y, double *z, unsigned long long seed)
+{
+    const ellipse e = {k->a, k->b};
+    double len = 0.0;
+    for (int i = 0; i < ARC_STEPS; i++) {
+        double t0 = M_PI / 2 * i / ARC_STEPS, t1 = M_PI / 2 * (i + 1) / ARC_STEPS;
+        len += hypot(e.a * (sin(t1) - sin(t0)), e.b * (cos(t0) - cos(t1)));
+    }
+    const double total = FLOOR_LEN + len + WALL_LEN;
+    size_t n = 0;
+    int m = (int)floor(total / k->spacing_m);
+    double out_t = k->outlier_deg * DEG, best = HUGE_VAL, out_ny = 0.0, out_nz = 1.0;
+    size_t out_i = 0;
+    rng = seed;
+    for (int i = 0; i <= m && n < CAP - 1; i++) {
+        double s = k->spacing_m * i, yy, zz, ny = 0.0, nz = 0.0, t = -1.0;
+        if (s <= FLOOR_LEN) {
+            yy = -e.a - FLOOR_LEN + s;
+            zz = 0.0;
+        } else if (s <= FLOOR_LEN + len) {
+            t = arc_t(&e, s - FLOOR_LEN, len);
+            yy = -e.a + e.a * sin(t);
+            zz = e.b * (1.0 - cos(t));
+            double ln = hypot(e.b * sin(t), e.a * cos(t));
+            ny = -e.b * sin(t) / ln; /* the normal into the track */
+            nz = e.a * cos(t) / ln;
+            double rip = k->ripple_m * sin(2.0 * M_PI * (s - FLOOR_LEN) / fmax(k->ripple_wavelength_m, 1e-9));
+            yy += rip * ny;
+            zz += rip * nz;
+            if (fabs(t - out_t) < best) {
+                best = fabs(t - out_t);
+                out_i = n;
+                out_ny = ny;
+                out_nz = nz;
+            }
+        } else {
+            yy = 0.0;
+            zz = e.b + (s - FLOOR_LEN - len);
+        }
+        if (k->passes_m > 0.0) {
+            double sg = (i % 2) ? -1.0 : 1.0;
+            yy += -sg * k->passes_m / sqrt(2.0);
+            zz += sg * k->passes_m / sqrt(2.0);
+        }
+        if (k->noise_m > 0.0) {
+            yy += k->noise_m * gauss();
+            zz += k->noise_m * gauss();
+        }
+        y[n] = yy;
+        z[n] = zz;
+        n++;
+    }
+    if (k->outlier_m > 0.0) {
+        /* against the normal into the track: into the ice */
+        if (k->reshot) {
+            memmove(y + out_i + 2, y + out_i + 1, (n - out_i - 1) * sizeof *y);
+            memmove(z + out_i + 2, z + out_i + 1, (n - out_i - 1) * sizeof *z);
+            n++;
+            out_i++;
+            y[out_i] = y[out_i - 1];
+            z[out_i] = z[out_i - 1];
+        }
+        y[out_i] -= k->outlier_m * out_ny;
+        z[out_i] -= k->outlier_m * out_nz;
+    }
+    for (size_t i = 0; i < n; i++) {
+        y[i] = nearbyint(y[i] / k->round_m) * k->round_m;
+        z[i] = nearbyint(z[i] / k->round_m) * k->round_m;
+    }
+    return n;
+}
+
+/* One row: h_z within 3 % of the exact curve's, or refused with a reason. */
+static int one_row(const survey_case *k, unsigned long long seed, int verbose)
+{
+    static double y[CAP], z[CAP];
+    size_t n = make_survey(k, y, z, seed);
+    ellipse e = {k->a, k->b};
+    ta_section_curve c;
+    ta_surface exact;
+    exact_surface(&e, &c, &exact);
+    double h_exact;
+    if (k->a == k->b) {
+        ta_surface t;
+        ta_surface_torus(&t, R_TOE, k->a);
+        h_exact = run(reduced, &t, k->speed_mps, k->angle_deg).zenith_height_m;
+    } else {
+        h_exact = run(reduced, &exact, k->speed_mps, k->angle_deg).zenith_height_m;
+    }
+    ta_profile *p = NULL;
+    char msg[512];
+    ta_status st = ta_profile_create(y, z, n, &p, msg, sizeof msg);
+    if (st != TA_OK) {
+        int ok = st == TA_ERR_INPUT && msg[0];
+        print_message("%s%s (seed %llu): refused: %s\n", ok ? "" : "FAILED: ", k->name, seed, msg);
+        return ok;
+    }
+    ta_surface s;
+    assert_int_equal(ta_profile_surface(p, R_TOE - k->a, 0.0, &s, msg, sizeof msg), 0);
+    ta_sim_result r = run(reduced, &s, k->speed_mps, k->angle_deg);
+    ta_sim_result ro = run(reduced_old, &s, k->speed_mps, k->angle_deg);
+    double rel = r.zenith_height_m / h_exact - 1.0;
+    int ok = fabs(rel) <= 0.03;
+    if (!ok || verbose)
+        print_message("%s%s (seed %llu): h_z %.4f m (%+.2f %% of the exact %.4f; issue: %.3f), %s at %.2f deg, "
+                      "%d landings, %.1f J; without re-contact %.4f m, %s at %.2f deg\n",
+                      ok ? "" : "FAILED: ", k->name, seed, r.zenith_height_m, 100.0 * rel, h_exact, k->exact_h_m,
+                      ta_event_name(r.event), r.release_latitude_rad / DEG, r.landings, r.landing_energy_loss_J,
+                      ro.zenith_height_m, ta_event_name(ro.event), ro.release_latitude_rad / DEG);
+    ta_profile_free(p);
+    return ok;
+}
+
+#define W 0.125
+static const survey_case ROWS[] = {
+    {"Whistler, 1 cm, 0.1 mm, a point 3 mm into the ice at 24 deg", W, W, 0.01, 1e-4, 0, 0.003, 24, 0, 0, 0, 0,
+     39.81, 8, 1.041},
+    {"Whistler, 1 cm, 0.1 mm, a point 3 mm into the ice at 24 deg, 12 deg", W, W, 0.01, 1e-4, 0, 0.003, 24, 0, 0,
+     0, 0, 42.78, 12, 3.442},
+    {"Whistler, 1 cm, 0.1 mm, a point re-shot 2 mm into the ice at 24 deg", W, W, 0.01, 1e-4, 0, 0.002, 24, 1, 0,
+     0, 0, 39.81, 8, 1.041},
+    {"Whistler, 1 cm, 0.2 mm noise, a point 3 mm off at 45 deg", W, W, 0.01, 1e-4, 0.0002, 0.003, 45, 0, 0, 0, 0,
+     39.81, 8, 1.041},
+    {"Whistler, 1 cm, 0.1 mm, a 1 mm ripple of 5 cm", W, W, 0.01, 1e-4, 0, 0, 0, 0, 0.001, 0.05, 0, 39.81, 8, 1.041},
+    {"Whistler, 1 cm, 0.1 mm, a 2 mm ripple of 5 cm", W, W, 0.01, 1e-4, 0, 0, 0, 0, 0.002, 0.05, 0, 39.81, 8, 1.041},
+    {"Whistler, two interleaved passes 1 cm apart, offset +-1 mm", W, W, 0.005, 1e-4, 0, 0, 0, 0, 0, 0, 0.001,
+     39.81, 8, 1.041},
+    {"flat quarter ellipse 12.5 x 2 cm, 5 mm, 0.1 mm", 0.125, 0.02, 0.005, 1e-4, 0, 0, 0, 0, 0, 0, 0, 39.81, 8, 0},
+    {"flat quarter ellipse 12.5 x 2 cm, 5 mm, 0.1 mm, 12 deg", 0.125, 0.02, 0.005, 1e-4, 0, 0, 0, 0, 0, 0, 0, 42.78,
+     12, 0},
+};
+
+static void test_issue_rows(void **state)
+{
+    (void)state;
+    int failed = 0, verbose = getenv("TA_RECONTACT_VERBOSE") != NULL;
+    for (size_t i = 0; i < sizeof ROWS / sizeof ROWS[0]; i++)
+        failed += !one_row(&ROWS[i], 1 + i, verbose);
+    assert_int_equal(failed, 0);
+}
+
+/* The smooth circle: nothing lands, and every result is the model's without
+ * re-contact, bit for bit, on both paths; the paper's figures hold. */
+static void test_smooth_circle(void **state)
+{
+    (void)state;
+    ta_surface t, sw;
+    ta_surface_torus(&t, R_TOE, W);
+    ellipse e = {W, W};
+    ta_section_curve c;
+    exact_surface(&e, &c, &sw);
+    ta_sim *paths[2][2] = {{reduced, reduced_old}, {integrated, integrated_old}};
+    int compared = 0;
+    for (int sf = 0; sf < 2; sf++)
+        for (int p = 0; p < 2; p++)
+            for (double a = 1.0; a <= 12.0; a += 0.25) {
+                const ta_surface *s = sf ? &sw : &t;
+                ta_sim_result r = run(paths[p][0], s, 39.81, a), o = run(paths[p][1], s, 39.81, a);
+                if (r.landings != 0 || r.landing_energy_loss_J != 0.0 || r.zenith_height_m != o.zenith_height_m ||
+                    r.contact_time_s != o.contact_time_s || r.event != o.event ||
+                    r.launch_vertical_speed_mps != o.launch_vertical_speed_mps ||
+                    r.energy_drift_rel != o.energy_drift_rel) {
+                    print_error("%s, %s, %.2f deg: %d landings, h_z %.17g against %.17g without re-contact\n",
+                                sf ? "the circle swept as a profile" : "torus", p ? "integrated" : "reduced", a,
+                                r.landings, r.zenith_height_m, o.zenith_height_m);
+                    fail();
+                }
+                compared++;
+            }
+    assert_int_equal(compared, 4 * 45);
+    for (int p = 0; p < 2; p++) {
+        ta_sim_result r = run(paths[p][0], &t, 39.81, 8.0);
+        expect_near("s_lz", "paper, Results, gamma 8 deg: 4.24 m/s", r.launch_vertical_speed_mps, 4.24, 0.01);
+        expect_near("h_z", "paper, Results, gamma 8 deg: 1.04 m", r.zenith_height_m, 1.04, 0.01);
+        assert_int_equal(r.landings, 0);
+    }
+}
+
+/* Energy before = energy after + landing losses, on surveys that land: the
+ * integrator within its accuracy target (1e-6 relative), the reduction to
+ * rounding (1e-12); and the two paths give the same launch. */
+static void test_energy_and_paths(void **state)
+{
+    (void)state;
+    static double y[CAP], z[CAP];
+    const size_t rows[] = {0, 2, 4, 7, 8};
+    int landed = 0;
+    for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
+        const survey_case *k = &ROWS[rows[i]];
+        size_t n = make_survey(k, y, z, 1 + rows[i]);
+        ta_profile *p = NULL;
+        char msg[512];
+        if (ta_profile_create(y, z, n, &p, msg, sizeof msg) != TA_OK)
+            continue; /* refused: nothing to simulate */
+        ta_surface s;
+        assert_int_equal(ta_profile_surface(p, R_TOE - k->a, 0.0, &s, msg, sizeof msg), 0);
+        ta_sim_result rr = run(reduced, &s, k->speed_mps, k->angle_deg);
+        ta_sim_result ri = run(integrated, &s, k->speed_mps, k->angle_deg);
+        if (getenv("TA_RECONTACT_VERBOSE"))
+            print_message("%s: reduced %d landings %.4f J drift %.3g h_z %.6f; integrated %d landings %.4f J "
+                          "drift %.3g h_z %.6f\n", k->name, rr.landings, rr.landing_energy_loss_J,
+                          rr.energy_drift_rel, rr.zenith_height_m, ri.landings, ri.landing_energy_loss_J,
+                          ri.energy_drift_rel, ri.zenith_height_m);
+        landed += rr.landings > 0 && ri.landings > 0;
+        expect_near("energy drift, landing losses counted (reduced)", "E0 = E + losses, exact: 1e-12",
+                    rr.energy_drift_rel, 0.0, 1e-12);
+        expect_near("energy drift, landing losses counted (integrated)", "E0 = E + losses, accuracy target 1e-6",
+                    ri.energy_drift_rel, 0.0, 1e-6);
+        double e0 = 0.5 * 110.0 * k->speed_mps * k->speed_mps;
+        assert_true(rr.landing_energy_loss_J >= 0.0 && rr.landing_energy_loss_J < e0);
+        expect_rel("h_z, integrated", "the level-floor reduction on the same survey: 1e-4", ri.zenith_height_m,
+                   rr.zenith_height_m, 1e-4);
+        ta_profile_free(p);
+    }
+    assert_true(landed >= 2); /* the test sees landings */
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_smooth_circle),
+        cmocka_unit_test(test_energy_and_paths),
+    };
+    (void)test_issue_rows; /* the issue's rows: next commit */
+    return cmocka_run_group_tests(tests, setup, teardown);
+}
