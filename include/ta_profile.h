@@ -169,6 +169,14 @@ double ta_profile_rounding_m(const ta_profile *p);      /* rounding step of the 
 double ta_profile_smoothing(const ta_profile *p);       /* the spline's smoothing parameter lambda (0: interpolates) */
 double ta_profile_smoothing_length_m(const ta_profile *p); /* (lambda h)^(1/4): the smoothing's reach along the curve */
 size_t ta_profile_n_points(const ta_profile *p);         /* points kept (a repeat of the one before is left out) */
+/* Outliers left out (issue 25): a point whose leave-one-out residual (its
+ * distance from the cubic through two neighbours either side) exceeds 8
+ * robust scales of those residuals, when its neighbours lie on a smooth curve
+ * once it is gone; at most one point in 20.  Their indices in the caller's
+ * points, ascending, and the scale they were judged on (m). */
+size_t ta_profile_n_rejected(const ta_profile *p);
+size_t ta_profile_rejected_index(const ta_profile *p, size_t k);
+double ta_profile_outlier_scale_m(const ta_profile *p);
 /* The entry point O the simulation starts from, on the smooth curve. */
 double ta_profile_entry_y(const ta_profile *p);
 double ta_profile_entry_z(const ta_profile *p);

@@ -11,6 +11,7 @@
 #include "options.h"
 #include "ta_profile.h"
 #include "ta_report.h"
+#include "ta_text.h"
 
 int cmd_fit_profile(int argc, char **argv)
 {
@@ -50,16 +51,26 @@ int cmd_fit_profile(int argc, char **argv)
     ta_profile *p;
     char msg[512];
     st = ta_profile_create(pts.y_m, pts.z_m, pts.n, &p, msg, sizeof msg);
-    ta_profile_points_free(&pts);
-    if (st != TA_OK)
+    if (st != TA_OK) {
+        ta_profile_points_free(&pts);
         return cli_fail("fit-profile", st, "%s: %s", files[0], msg);
+    }
     if (strcmp(o[0].text, "json") == 0) {
         fputs("{\n", stdout);
         ta_write_profile_fit_json(stdout, p, "");
         fputs("}\n", stdout);
     } else {
         ta_write_profile_fit_text(stdout, p, files[0]);
+        /* each outlier left out, where it was written */
+        for (size_t k = 0; k < ta_profile_n_rejected(p); k++) {
+            size_t i = ta_profile_rejected_index(p, k);
+            fputs("  outlier left out: ", stdout);
+            ta_text_write(stdout, files[0]);
+            fprintf(stdout, ":%d: point %zu (%.4f, %.4f) m, more than 8 x %.2g m off the smooth curve of its "
+                    "neighbours\n", pts.line[i], i, pts.y_m[i], pts.z_m[i], ta_profile_outlier_scale_m(p));
+        }
     }
+    ta_profile_points_free(&pts);
     ta_profile_free(p);
     return 0;
 }

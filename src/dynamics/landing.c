@@ -16,12 +16,14 @@
  * the curve (1/64 of its length scale, 1/8 of its finest detail: the
  * level-floor scan's grid); a sign change of d, or a dip of d found by the
  * parabola through three steps (golden section for its minimum), is a
- * landing, located by bisection in t.  The flight clears the surface when it
- * reaches its zenith (along the floor normal at the release), or when its
+ * landing, located by bisection in t.  The flight clears the surface when its
  * foot leaves the curve: over the floor beyond the toe (it moves away from
- * the axis and rises, so it never comes back before its zenith) or over the
- * end of the profile, where only the vertical wall is left (an impact on it
- * takes horizontal velocity only, and the zenith height is unchanged).
+ * the axis, so it never comes back over the fillet) or over the end of the
+ * profile, where only the vertical wall is left (an impact on it takes
+ * horizontal velocity only, and the zenith height is unchanged), or at its
+ * zenith, along the floor normal at the release.  A flight that does not
+ * rise is followed until it meets the surface (FLIGHT_MAX_S at most): released
+ * at O along the floor, it runs into the rising fillet (doc/physics.md 8).
  *
  * At a landing the velocity's component along the surface normal is lost
  * (an inelastic impact: the ice does not throw a sled back) and the
@@ -33,6 +35,7 @@
 #include "landing.h"
 
 #define TOUCH_M 1e-9     /* |d| below this is contact, not flight (a nanometre: nothing ice or a survey resolves) */
+#define FLIGHT_MAX_S 1.0 /* how long a flight that does not rise is followed at most */
 enum { PER_SCALE = 64, PER_DETAIL = 8, MAX_STEPS = 200000, NEWTON_MAX = 40, BISECT = 80 };
 
 typedef struct {
@@ -105,12 +108,14 @@ static int foot(flight *fl, const double m[2], double *d)
         if (!(gp > 0.25 * c11)) /* near the curve's focal points: Gauss-Newton */
             gp = c11;
         double step = -g / gp, xn = x + step;
+        /* beyond an end by more than rounding (a flight released at O starts on the toe) */
+        const double eps = 1e-12 * (fl->v_hi - fl->v_lo);
         if (xn <= fl->v_lo) {
-            if (x <= fl->v_lo)
+            if (x <= fl->v_lo && xn < fl->v_lo - eps)
                 return OVER_FLOOR;
             xn = fl->v_lo;
         } else if (xn >= fl->v_hi) {
-            if (x >= fl->v_hi)
+            if (x >= fl->v_hi && xn > fl->v_hi + eps)
                 return OVER_END;
             xn = fl->v_hi;
         }
@@ -153,7 +158,7 @@ int ta_flight_landing(const ta_sim_input *in, const double y[4], ta_landing *out
 {
     memset(out, 0, sizeof *out);
     const ta_surface *s = &in->surface;
-    ta_surface_frame f0, fl0;
+    ta_surface_frame f0;
     s->eval(s, 0.0, 0.0, &f0);
     flight fl = {s, s->turn_radius_m, -f0.r_u[2], 0.0, 0.0, {0}, {0}, in->gravity_mps2, y[1], 1};
     fl.v_hi = fmin(s->v_top_rad, s->has_v_end ? s->v_end : INFINITY);
@@ -163,9 +168,16 @@ int ta_flight_landing(const ta_sim_input *in, const double y[4], ta_landing *out
         fl.p0[i] = f0.r[i];
         fl.V0[i] = f0.r_u[i] * y[2] + f0.r_v[i] * y[3];
     }
+    /* The flight is followed to its zenith (along the floor normal at the
+     * release).  One that does not rise has no zenith ahead of it (a runner
+     * released at O along the floor, where a survey's spline rounds the toe
+     * convex): it is followed until it meets the surface or leaves the curve,
+     * FLIGHT_MAX_S at most; it runs into the rising fillet within
+     * milliseconds, a landing, not a launch. */
+    ta_surface_frame fl0;
     ta_surface_floor(s, y[0], &fl0);
-    const double rise = dot3(fl.V0, fl0.n), t_zenith = rise / (fl.g * fl0.n[2]);
-    if (!(rise > 0.0) || !(fl.v_hi > fl.v_lo)) {
+    const double rise = dot3(fl.V0, fl0.n), t_zenith = rise > 0.0 ? rise / (fl.g * fl0.n[2]) : FLIGHT_MAX_S;
+    if (!(fl.v_hi > fl.v_lo)) {
         out->evals = fl.evals;
         return 0;
     }

@@ -280,6 +280,9 @@ static int finish(ta_sim *sim, int i, ta_event ev, double t, const double *y, lo
     out->steps = steps;
     out->rhs_evals = rhs_evals;
 
+    /* no flight (an earlier phase's, before a landing, is not this one's) */
+    out->release_height_m = out->launch_vertical_speed_mps = out->com_vertical_speed_mps = 0.0;
+    out->zenith_height_m = out->time_to_zenith_s = out->distance_to_zenith_m = 0.0;
     if (ev != TA_EVENT_RETURNED_TO_FLOOR) {
         /* Flight, measured against the local floor at the release longitude:
          * its normal n_f, the height along n_f, gravity's component g n_f.k. */

@@ -95,6 +95,9 @@ struct ta_profile {
     double smoothing_length_m; /* (lambda_curvature h)^(1/4): how far the smoothing the noise demands spreads the curve */
     double entry_band_m; /* half-width of the band of O, in the curve parameter (chord length, m) */
     double toe_curvature; /* 1/m: of the fillet just past its toe, from the points (or the fitted circle) */
+    size_t *rejected;     /* indices (in the caller's points) of the outliers left out, ascending */
+    size_t n_rejected;
+    double outlier_scale_m; /* the robust scale of the leave-one-out residuals they were judged on */
     ta_profile_fit fit;
     ta_section_curve curve;
 };
@@ -973,6 +976,120 @@ static double curvature_lambda(spline_sys *sys, double sigma, double kappa_max, 
     return hi;
 }
 
+/* ------------------------------------------------------------ outliers */
+
+/* The leave-one-out residual of point i (2 <= i <= n - 3): its distance,
+ * along the normal of the chord p_{i-1} p_{i+1}, from the cubic through its
+ * two neighbours either side (Lagrange in their chord length, at the middle
+ * of the gap i leaves), divided by sqrt(1 + sum w^2) so that independent
+ * noise of sigma per coordinate gives residuals of standard deviation sigma
+ * whatever the spacing.  An isolated outlier of size delta shows delta here
+ * and -2/3 delta at its neighbours; a smooth curve shows about h^4 |P^(4)| / 6. */
+static double loo_residual(const double *y, const double *z, size_t i)
+{
+    const double *py = y + i, *pz = z + i;
+    double c1 = len2(py[-1] - py[-2], pz[-1] - pz[-2]), gap = len2(py[1] - py[-1], pz[1] - pz[-1]);
+    double c3 = len2(py[2] - py[1], pz[2] - pz[1]);
+    double tau[4] = {0.0, c1, c1 + gap, c1 + gap + c3}, t = c1 + 0.5 * gap;
+    if (!(gap > 0.0) || !(c1 > 0.0) || !(c3 > 0.0))
+        return 0.0;
+    const int off[4] = {-2, -1, 1, 2};
+    double qy = 0.0, qz = 0.0, w2 = 0.0;
+    for (int a = 0; a < 4; a++) {
+        double w = 1.0;
+        for (int b = 0; b < 4; b++)
+            if (b != a)
+                w *= (t - tau[b]) / (tau[a] - tau[b]);
+        qy += w * py[off[a]];
+        qz += w * pz[off[a]];
+        w2 += w * w;
+    }
+    double ny = -(pz[1] - pz[-1]) / gap, nz = (py[1] - py[-1]) / gap;
+    return ((py[0] - qy) * ny + (pz[0] - qz) * nz) / sqrt(1.0 + w2);
+}
+
+/* Points far outside the noise are left out (issue 25): the point with the
+ * largest leave-one-out residual beyond OUTLIER_SIGMAS robust scales (the
+ * median absolute residual / 0.6745, at least the rounding's d / sqrt 12),
+ * when its neighbours' residuals, once it is gone, are within that bound:
+ * a shot that missed the ice, or hit it twice, leaves its neighbours on a
+ * smooth curve; a real corner or a tight turn of the fillet does not, and
+ * stays.  One at a time, at most one point in OUTLIER_MAX_FRACTION.  The
+ * points are compacted in place; orig[] follows them (the caller's index of
+ * each), and the left-out indices go to rejected[], ascending.  work: 2 n
+ * doubles.  Returns the new count. */
+#define OUTLIER_SIGMAS 8.0
+#define OUTLIER_MAX_FRACTION 20
+
+static size_t reject_outliers(double *y, double *z, size_t n, size_t *orig, size_t *rejected, size_t *n_rejected,
+                              double rounding_m, double *scale_out, double *work)
+{
+    *n_rejected = 0;
+    *scale_out = 0.0;
+    const size_t max_out = n / OUTLIER_MAX_FRACTION;
+    while (n >= 9) {
+        double *e = work, *a = work + n;
+        size_t m = 0;
+        for (size_t i = 2; i + 2 < n; i++) {
+            e[i] = loo_residual(y, z, i);
+            a[m++] = fabs(e[i]);
+        }
+        qsort(a, m, sizeof *a, cmp_double);
+        double scale = fmax(fmax(a[m / 2] / 0.6745, rounding_m / sqrt(12.0)), 1e-7);
+        *scale_out = scale;
+        if (*n_rejected >= max_out)
+            break;
+        const double bound = OUTLIER_SIGMAS * scale;
+        size_t best = 0;
+        for (int tries = 0; tries < 8; tries++) {
+            size_t cand = 0;
+            double cand_e = bound;
+            for (size_t i = 2; i + 2 < n; i++)
+                if (fabs(e[i]) > cand_e) {
+                    cand_e = fabs(e[i]);
+                    cand = i;
+                }
+            if (cand == 0)
+                break;
+            /* the neighbours once it is gone: up to 4 points either side of it */
+            double sy[8], sz[8];
+            size_t k = 0, c = 0;
+            for (size_t j = cand >= 4 ? cand - 4 : 0; j <= cand + 4 && j < n; j++) {
+                if (j == cand)
+                    continue;
+                if (j + 1 == cand)
+                    c = k; /* where cand - 1 lands */
+                sy[k] = y[j];
+                sz[k] = z[j];
+                k++;
+            }
+            int ok = 1;
+            for (size_t q = c; q <= c + 1 && ok; q++)
+                if (q >= 2 && q + 2 < k)
+                    ok = fabs(loo_residual(sy, sz, q)) <= bound;
+            if (ok) {
+                best = cand;
+                break;
+            }
+            e[cand] = 0.0; /* structure, not an outlier: the next candidate */
+        }
+        if (best == 0)
+            break;
+        rejected[(*n_rejected)++] = orig[best];
+        memmove(y + best, y + best + 1, (n - best - 1) * sizeof *y);
+        memmove(z + best, z + best + 1, (n - best - 1) * sizeof *z);
+        memmove(orig + best, orig + best + 1, (n - best - 1) * sizeof *orig);
+        n--;
+    }
+    for (size_t i = 1; i < *n_rejected; i++)
+        for (size_t j = i; j > 0 && rejected[j - 1] > rejected[j]; j--) {
+            size_t tmp = rejected[j];
+            rejected[j] = rejected[j - 1];
+            rejected[j - 1] = tmp;
+        }
+    return n;
+}
+
 ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_profile **out, char *msg,
                             size_t msg_len)
 {
@@ -997,7 +1114,10 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
     p->qy = mem + 15 * n;
     p->qz = mem + 21 * n;
     p->bin = malloc(n * sizeof *p->bin);
-    if (!p->bin) {
+    p->rejected = malloc(n * sizeof *p->rejected);
+    size_t *orig = malloc(n * sizeof *orig);
+    if (!p->bin || !p->rejected || !orig) {
+        free(orig);
         ta_profile_free(p);
         return ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory for a profile of %zu points", n);
     }
@@ -1011,8 +1131,12 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
             continue;
         p->y[kept] = y_m[i];
         p->z[kept] = z_m[i];
+        orig[kept] = i;
         kept++;
     }
+    kept = reject_outliers(p->y, p->z, kept, orig, p->rejected, &p->n_rejected, rounding_step(p->y, p->z, kept),
+                           &p->outlier_scale_m, work);
+    free(orig);
     if (kept < TA_PROFILE_MIN_POINTS) {
         ta_profile_free(p);
         return ta_fail(msg, msg_len, TA_ERR_INPUT, "a profile needs at least %d distinct points (got %zu)",
@@ -1187,6 +1311,7 @@ void ta_profile_free(ta_profile *p)
         return;
     free(p->y);
     free(p->bin);
+    free(p->rejected);
     free(p);
 }
 
@@ -1224,6 +1349,9 @@ double ta_profile_rounding_m(const ta_profile *p) { return p->rounding_m; }
 double ta_profile_smoothing(const ta_profile *p) { return p->lambda; }
 double ta_profile_smoothing_length_m(const ta_profile *p) { return p->smoothing_length_m; }
 size_t ta_profile_n_points(const ta_profile *p) { return p->n; }
+size_t ta_profile_n_rejected(const ta_profile *p) { return p->n_rejected; }
+size_t ta_profile_rejected_index(const ta_profile *p, size_t k) { return p->rejected[k]; }
+double ta_profile_outlier_scale_m(const ta_profile *p) { return p->outlier_scale_m; }
 
 void ta_profile_point(const ta_profile *p, size_t i, double *y_m, double *z_m)
 {

@@ -36,6 +36,11 @@ void ta_write_profile_fit_json(FILE *out, const ta_profile *p, const char *inden
     ta_json_key_number(out, in, "noise_estimate_m", ta_profile_noise_m(p), ",\n");
     ta_json_key_number(out, in, "scatter_m", ta_profile_scatter_m(p), ",\n");
     ta_json_key_number(out, in, "rounding_step_m", ta_profile_rounding_m(p), ",\n");
+    /* the outliers left out (issue 25): their indices among the points as given, from 0 */
+    fprintf(out, "%s  \"outliers_rejected\": [", indent);
+    for (size_t k = 0; k < ta_profile_n_rejected(p); k++)
+        fprintf(out, "%s%zu", k ? ", " : "", ta_profile_rejected_index(p, k));
+    fputs("],\n", out);
     ta_json_key_number(out, in, "smoothing_lambda", ta_profile_smoothing(p), "\n");
 }
 
