@@ -71,6 +71,7 @@ static ta_sim *random_oracle(double tol)
     st.level_floor_reduction = 0;
     st.accuracy_rel = 0.0;
     st.rel_tol = st.abs_tol = tol;
+    st.no_recontact = 1; /* the contact phase (see random_compare) */
     char msg[256];
     return ta_sim_create(&st, msg, sizeof msg);
 }
@@ -111,13 +112,22 @@ typedef struct {
  * sections (slopes up to slope_max), `contacts` contacts each (5-50 m/s,
  * 0.001-35.5 deg): the events must be equal (a cmocka assertion, with the
  * case printed). */
-static random_comparison random_compare(ta_sim *sim, int profiles, int contacts, double slope_max)
+static random_comparison random_compare(ta_sim *sim_in, int profiles, int contacts, double slope_max)
 {
     enum { MAXP = 4000 };
     static double y[MAXP], z[MAXP];
     random_comparison out = {0, 0, 0.0};
     ta_sim *oracle = random_oracle(1e-11);
     assert_non_null(oracle);
+    /* The contact phase up to the first release, without re-contact: on these
+     * rippled, noisy profiles a landing sequence turns on the last bits of
+     * the release state, so two correct paths can end in different events;
+     * the re-contact of the two paths is compared in tests/test_recontact.c. */
+    ta_sim_settings st = *ta_sim_get_settings(sim_in);
+    st.no_recontact = 1;
+    char emsg[256];
+    ta_sim *sim = ta_sim_create(&st, emsg, sizeof emsg);
+    assert_non_null(sim);
     for (int k = 0; k < profiles; k++) {
         random_profile rp;
         ta_profile *p;
@@ -147,6 +157,7 @@ static random_comparison random_compare(ta_sim *sim, int profiles, int contacts,
         ta_profile_free(p);
     }
     ta_sim_free(oracle);
+    ta_sim_free(sim);
     return out;
 }
 
