@@ -3,6 +3,7 @@
  */
 #include <math.h>
 
+#include "ta_profile.h"
 #include "ta_report.h"
 #include "ta_search.h"
 
@@ -65,7 +66,11 @@ void ta_write_sim_text(FILE *out, const ta_sim_input *in, const ta_sim_result *r
     text_num(out, "zenith height above floor", r->zenith_height_m, "m");
     text_num(out, "time to zenith", r->time_to_zenith_s, "s");
     text_num(out, "distance to zenith", r->distance_to_zenith_m, "m");
-    text_num(out, "normal force at entry", r->normal_force_entry_N / 1000.0, "kN");
+    /* on a measured profile the smoothing spline rounds the toe's curvature: its
+     * value is not the normal force at first contact (the entry point's own
+     * figure below is, from the points' toe curvature; issue 25) */
+    text_num(out, s->shape == &ta_shape_swept ? "N just past O, smoothed curve" : "normal force at entry",
+             r->normal_force_entry_N / 1000.0, "kN");
     text_num(out, "normal force at release", r->normal_force_release_N / 1000.0, "kN");
     text_num(out, "path length on the fillet", r->contact_path_length_m, "m");
     fprintf(out, "  %-32s %12.2e (relative)\n", "energy drift", r->energy_drift_rel);
