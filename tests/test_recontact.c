@@ -560,6 +560,65 @@ static void measure_ellipse_matrix(void)
                   cases, within, refused, off, low20, 100 * worst);
 }
 
+/* A measurement, not a test (TA_RECONTACT_DEFECTS=1; it asserts nothing):
+ * the Whistler circle and quarter ellipses a/b 0.2-8 (area of the 0.125 m
+ * circle's quarter), each surveyed 5 mm apart, written to 0.1 mm, with (a)
+ * one point 1-4 mm into the ice at 20, 45, 70 deg, (b) that point re-shot
+ * 2 mm in, (d) two interleaved passes offset +-0.5, 1, 1.5 mm, (e) 0.5 mm of
+ * noise at 2.5, 5, 10 mm; at 8 deg and 39.81 m/s against the exact curve. */
+static void measure_defect_matrix(void)
+{
+    static const double RATIO[] = {0.2, 0.5, 1.0, 2.0, 4.0, 8.0};
+    int cases = 0, within = 0, refused = 0, low = 0, high = 0;
+    for (int ir = 0; ir < 6; ir++) {
+        double a = 0.125 * sqrt(RATIO[ir]), b = 0.125 / sqrt(RATIO[ir]);
+        survey_case ks[32];
+        int nk = 0;
+        for (int i = 1; i <= 4; i++)
+            for (int j = 0; j < 3; j++)
+                ks[nk++] = (survey_case){"outlier", a, b, 0.005, 1e-4, 0, 0.001 * i, 20.0 + 25.0 * j, 0, 0, 0, 0,
+                                         39.81, 8, 0, 0};
+        for (int j = 0; j < 3; j++)
+            ks[nk++] = (survey_case){"re-shot", a, b, 0.005, 1e-4, 0, 0.002, 20.0 + 25.0 * j, 1, 0, 0, 0, 39.81, 8, 0, 0};
+        for (int j = 1; j <= 3; j++)
+            ks[nk++] = (survey_case){"passes", a, b, 0.005, 1e-4, 0, 0, 0, 0, 0, 0, 0.0005 * j, 39.81, 8, 0, 0};
+        for (int j = 0; j < 3; j++)
+            ks[nk++] = (survey_case){"noise", a, b, 0.0025 * (1 << j), 1e-4, 0.0005, 0, 0, 0, 0, 0, 0, 39.81, 8, 0, 0};
+        ellipse e = {a, b, 0.0, 0.0};
+        ta_section_curve c;
+        ta_surface exact;
+        exact_surface(&e, &c, &exact);
+        double h_exact = run(reduced, &exact, 39.81, 8.0).zenith_height_m;
+        for (int q = 0; q < nk; q++) {
+            static double y[CAP], z[CAP];
+            size_t n = make_survey(&ks[q], y, z, 500 + (unsigned long long)(ir * 32 + q));
+            ta_profile *p = NULL;
+            char msg[512];
+            ta_surface s;
+            cases++;
+            if (ta_profile_create(y, z, n, &p, msg, sizeof msg) != TA_OK ||
+                ta_profile_surface(p, R_TOE - a, 0.0, &s, msg, sizeof msg) != 0) {
+                refused++;
+                ta_profile_free(p);
+                continue;
+            }
+            ta_sim_result r = run(reduced, &s, 39.81, 8.0);
+            double rel = r.zenith_height_m / h_exact - 1.0;
+            within += fabs(rel) <= 0.03;
+            low += rel < -0.03;
+            high += rel > 0.03;
+            if (fabs(rel) > 0.03)
+                print_message("a/b %.1f %s (%.1f mm, %.0f deg, passes %.1f, spacing %.1f): h_z %.4f (%+.1f %% of %.4f), "
+                              "%zu left out, %d landings\n", RATIO[ir], ks[q].name, 1e3 * ks[q].outlier_m,
+                              ks[q].outlier_deg, 1e3 * ks[q].passes_m, 1e3 * ks[q].spacing_m, r.zenith_height_m,
+                              100 * rel, h_exact, ta_profile_n_rejected(p), r.landings);
+            ta_profile_free(p);
+        }
+    }
+    print_message("defect matrix: %d surveys, %d within 3 %%, %d refused, %d low, %d high\n", cases, within, refused,
+                  low, high);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -568,9 +627,12 @@ int main(void)
         cmocka_unit_test(test_outliers),
         cmocka_unit_test(test_issue_rows),
     };
-    if (getenv("TA_RECONTACT_MATRIX")) {
+    if (getenv("TA_RECONTACT_MATRIX") || getenv("TA_RECONTACT_DEFECTS")) {
         setup(NULL);
-        measure_ellipse_matrix();
+        if (getenv("TA_RECONTACT_MATRIX"))
+            measure_ellipse_matrix();
+        if (getenv("TA_RECONTACT_DEFECTS"))
+            measure_defect_matrix();
         teardown(NULL);
     }
     return cmocka_run_group_tests(tests, setup, teardown);
