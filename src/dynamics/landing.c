@@ -34,6 +34,7 @@
 
 #include "landing.h"
 
+#define FOOT_TOL_M 1e-10 /* the foot to this: d is stationary in it, so d is good to ~1e-20 m */
 #define TOUCH_M 1e-9     /* |d| below this is contact, not flight (a nanometre: nothing ice or a survey resolves) */
 #define FLIGHT_MAX_S 1.0 /* how long a flight that does not rise is followed at most */
 enum { PER_SCALE = 64, PER_DETAIL = 8, MAX_STEPS = 200000, NEWTON_MAX = 40, BISECT = 80 };
@@ -78,15 +79,26 @@ static void meridian_of(const flight *fl, const double P[3], const double V[3], 
 /* The curve at v: C, C', C'' and the unit normal into the track. */
 static void curve(flight *fl, double v, double C[2], double C1[2], double C2[2], double n2[2])
 {
-    ta_surface_frame f;
-    fl->s->eval(fl->s, 0.0, v, &f);
     fl->evals++;
-    C[0] = f.r[1] + fl->R;
-    C[1] = f.r[2];
-    C1[0] = f.r_v[1];
-    C1[1] = f.r_v[2];
-    C2[0] = f.r_vv[1];
-    C2[1] = f.r_vv[2];
+    if (fl->s->meridian) { /* a surface of revolution: its meridian, without the 3D frame */
+        double m[6];
+        fl->s->meridian(fl->s, v, m);
+        C[0] = m[0];
+        C[1] = m[3];
+        C1[0] = m[1];
+        C1[1] = m[4];
+        C2[0] = m[2];
+        C2[1] = m[5];
+    } else {
+        ta_surface_frame f;
+        fl->s->eval(fl->s, 0.0, v, &f);
+        C[0] = f.r[1] + fl->R;
+        C[1] = f.r[2];
+        C1[0] = f.r_v[1];
+        C1[1] = f.r_v[2];
+        C2[0] = f.r_vv[1];
+        C2[1] = f.r_vv[2];
+    }
     double len = hypot(C1[0], C1[1]);
     n2[0] = C1[1] / len;
     n2[1] = -C1[0] / len;
@@ -119,10 +131,12 @@ static int foot(flight *fl, const double m[2], double *d)
                 return OVER_END;
             xn = fl->v_hi;
         }
-        int done = fabs(xn - x) * sqrt(c11) < 1e-14;
+        if (fabs(xn - x) * sqrt(c11) < FOOT_TOL_M) { /* converged: d at x (d is stationary in the foot) */
+            fl->v_foot = x;
+            *d = (m[0] - C[0]) * n2[0] + (m[1] - C[1]) * n2[1];
+            return ON_CURVE;
+        }
         x = xn;
-        if (done)
-            break;
     }
     curve(fl, x, C, C1, C2, n2);
     fl->v_foot = x;
@@ -194,10 +208,13 @@ int ta_flight_landing(const ta_sim_input *in, const double y[4], ta_landing *out
         double P[3], V[3], m[2], u, rate[2];
         state_at(&fl, t_p, P, V);
         meridian_of(&fl, P, V, m, &u, rate);
-        double dt = spacing / fmax(hypot(rate[0], rate[1]), 1e-6);
+        /* a point d off the curve must move d to reach it: half of that a step */
+        double dt = fmax(spacing, 0.5 * d_p) / fmax(hypot(rate[0], rate[1]), 1e-6);
         if (k_probe < 2)
             dt *= k_probe++ == 0 ? 1.0 / 256.0 : 15.0 / 256.0;
         double t_n = fmin(t_p + dt, t_zenith), d_n;
+        if (k >= 2 && t_p > t_pp) /* the foot extrapolated: Newton starts next to it */
+            fl.v_foot = fmin(fmax(vf_p + (vf_p - vf_pp) * (t_n - t_p) / (t_p - t_pp), fl.v_lo), fl.v_hi);
         int where = dist(&fl, t_n, &d_n);
         if (where != ON_CURVE) {
             out->evals = fl.evals;
