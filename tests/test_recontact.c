@@ -9,8 +9,9 @@
  *     without re-contact; the paper's values still hold (s_lz 4.24 m/s,
  *     h_z 1.04 m, 0.01 tolerance, doc/physics.md section 6);
  *   - energy: E_0 = E_release + landing losses, |drift| within 1e-6 relative
- *     (the integrator's accuracy target; the reduction is exact: 1e-12);
- *   - the two paths agree on a survey that lands (h_z within 1e-4 relative).
+ *     (the integrator's accuracy target; the reduction is exact: 1e-13), on
+ *     surveys that land 3-35 times, level and sloped +-0.1;
+ *   - the two paths agree on a survey that lands (h_z within 1e-5 relative).
  * Regression rows (issue 25's table): each survey's h_z within 3 % of the
  * same engine on the exact curve (the quarter circle as the torus; the quarter
  * ellipse as an exact parametric curve swept like a profile), or refused
@@ -400,12 +401,12 @@ static void test_smooth_circle(void **state)
 
 /* Energy before = energy after + landing losses, on surveys that land: the
  * integrator within its accuracy target (1e-6 relative), the reduction to
- * rounding (1e-12); and the two paths give the same launch. */
+ * rounding (1e-13); and the two paths give the same launch (1e-5). */
 static void test_energy_and_paths(void **state)
 {
     (void)state;
     static double y[CAP], z[CAP];
-    const size_t rows[] = {0, 2, 4, 7, 8};
+    const size_t rows[] = {4, 5, 12, 13, 15}; /* ripples, the flat ellipse, interleaved passes: they land */
     int landed = 0;
     for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
         const survey_case *k = &ROWS[rows[i]];
@@ -424,17 +425,45 @@ static void test_energy_and_paths(void **state)
                           rr.energy_drift_rel, rr.zenith_height_m, ri.landings, ri.landing_energy_loss_J,
                           ri.energy_drift_rel, ri.zenith_height_m);
         landed += rr.landings > 0 && ri.landings > 0;
-        expect_near("energy drift, landing losses counted (reduced)", "E0 = E + losses, exact: 1e-12",
-                    rr.energy_drift_rel, 0.0, 1e-12);
+        expect_near("energy drift, landing losses counted (reduced)", "E0 = E + losses, exact: 1e-13",
+                    rr.energy_drift_rel, 0.0, 1e-13);
         expect_near("energy drift, landing losses counted (integrated)", "E0 = E + losses, accuracy target 1e-6",
                     ri.energy_drift_rel, 0.0, 1e-6);
         double e0 = 0.5 * 110.0 * k->speed_mps * k->speed_mps;
         assert_true(rr.landing_energy_loss_J >= 0.0 && rr.landing_energy_loss_J < e0);
-        expect_rel("h_z, integrated", "the level-floor reduction on the same survey: 1e-4", ri.zenith_height_m,
-                   rr.zenith_height_m, 1e-4);
+        expect_rel("h_z, integrated", "the level-floor reduction on the same survey: 1e-5", ri.zenith_height_m,
+                   rr.zenith_height_m, 1e-5);
         ta_profile_free(p);
     }
-    assert_true(landed >= 2); /* the test sees landings */
+    assert_true(landed == 5); /* the test sees landings */
+
+    /* on a sloped floor (the integrator: L is not conserved) the flat ellipse
+     * lands too, and launches as the exact ellipse does at that slope */
+    const survey_case *k = &ROWS[12];
+    assert_true(strstr(k->name, "flat quarter ellipse") != NULL);
+    size_t n = make_survey(k, y, z, 13);
+    ta_profile *p = NULL;
+    char msg[512];
+    assert_int_equal(ta_profile_create(y, z, n, &p, msg, sizeof msg), TA_OK);
+    ellipse e = {k->a, k->b, 0.0, 0.0};
+    ta_section_curve c;
+    ta_surface exact;
+    exact_surface(&e, &c, &exact);
+    for (int sg = -1; sg <= 1; sg += 2) {
+        ta_surface s, ex;
+        char m2[256];
+        assert_int_equal(ta_profile_surface(p, R_TOE - k->a, 0.1 * sg, &s, msg, sizeof msg), 0);
+        assert_int_equal(ta_surface_with_param(&exact, TA_PARAM_SLOPE, 0.1 * sg, &ex, m2, sizeof m2), 0);
+        ta_sim_result r = run(reduced, &s, k->speed_mps, k->angle_deg);
+        ta_sim_result rx = run(reduced, &ex, k->speed_mps, k->angle_deg);
+        assert_false(r.reduced);
+        assert_true(r.landings > 0);
+        expect_near("energy drift on a slope, landing losses counted", "E0 = E + losses, accuracy target 1e-6",
+                    r.energy_drift_rel, 0.0, 1e-6);
+        expect_rel("h_z on a slope of +-0.1", "the exact ellipse on that slope, 3 %", r.zenith_height_m,
+                   rx.zenith_height_m, 0.03);
+    }
+    ta_profile_free(p);
 }
 
 /* Outliers (issue 25 item 3): exact and noisy surveys of quarter ellipses

@@ -108,7 +108,7 @@ enum { ON_CURVE, OVER_FLOOR, OVER_END };
 
 /* The foot of m on the curve from the last foot: where it lies and the
  * signed distance d (> 0 on the track's side). */
-static int foot(flight *fl, const double m[2], double *d)
+static int foot(flight *fl, const double m[2], double *d, double tol_m)
 {
     double x = fl->v_foot, C[2], C1[2], C2[2], n2[2];
     for (int it = 0; it < NEWTON_MAX; it++) {
@@ -131,7 +131,7 @@ static int foot(flight *fl, const double m[2], double *d)
                 return OVER_END;
             xn = fl->v_hi;
         }
-        if (fabs(xn - x) * sqrt(c11) < FOOT_TOL_M) { /* converged: d at x (d is stationary in the foot) */
+        if (fabs(xn - x) * sqrt(c11) < tol_m) { /* converged: d at x (d is stationary in the foot) */
             fl->v_foot = x;
             *d = (m[0] - C[0]) * n2[0] + (m[1] - C[1]) * n2[1];
             return ON_CURVE;
@@ -150,7 +150,7 @@ static int dist(flight *fl, double t, double *d)
     double P[3], V[3], m[2], u;
     state_at(fl, t, P, V);
     meridian_of(fl, P, V, m, &u, NULL);
-    return foot(fl, m, d);
+    return foot(fl, m, d, FOOT_TOL_M);
 }
 
 /* Does the parabola through three (t, d) have its minimum inside, below half the middle value? */
@@ -282,7 +282,7 @@ int ta_flight_landing(const ta_sim_input *in, const double y[4], ta_landing *out
     double P[3], V[3], m[2], u;
     state_at(&fl, tb, P, V);
     meridian_of(&fl, P, V, m, &u, NULL);
-    foot(&fl, m, &dd);
+    foot(&fl, m, &dd, 1e-14); /* the landing point itself: its height enters the energy */
     ta_surface_frame f;
     s->eval(s, u, fl.v_foot, &f);
     fl.evals++;
