@@ -648,6 +648,32 @@ static void measure_defect_matrix(void)
                   low, high);
 }
 
+/* A measurement (TA_RECONTACT_TOE=1): the normal force at first contact
+ * from the survey's toe curvature against the exact ellipse's, m (w^2 b/a^2
+ * + g), at 8 deg and 39.81 m/s. */
+static void measure_toe_force(void)
+{
+    static const double RATIO[] = {0.2, 0.5, 1.0, 2.0, 4.0, 8.0}, SP[] = {0.0025, 0.005, 0.01};
+    for (int ir = 0; ir < 6; ir++)
+        for (int is = 0; is < 3; is++)
+            for (int noisy = 0; noisy < 2; noisy++) {
+                double a = 0.125 * sqrt(RATIO[ir]), b = 0.125 / sqrt(RATIO[ir]);
+                survey_case k = {"toe", a, b, SP[is], 1e-4, noisy ? 0.0005 : 0.0, 0, 0, 0, 0, 0, 0, 39.81, 8, 0, 0};
+                static double y[CAP], z[CAP];
+                size_t n = make_survey(&k, y, z, 900 + (unsigned long long)(ir * 6 + is * 2 + noisy));
+                ta_profile *p = NULL;
+                char msg[512];
+                if (ta_profile_create(y, z, n, &p, msg, sizeof msg) != TA_OK)
+                    continue;
+                double w = 39.81 * sin(8.0 * DEG), exact = 110.0 * (w * w * b / (a * a) + 9.81);
+                double got = ta_profile_first_contact_N(p, 39.81, 8.0 * DEG, 110.0, 9.81);
+                print_message("toe: a/b %.1f, %.1f mm, noise %d: N %.0f against %.0f (%+.1f %%), kappa %.3f against %.3f\n",
+                              RATIO[ir], 1e3 * SP[is], noisy, got, exact, 100 * (got / exact - 1),
+                              ta_profile_toe_curvature(p), b / (a * a));
+                ta_profile_free(p);
+            }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -656,8 +682,10 @@ int main(void)
         cmocka_unit_test(test_outliers),
         cmocka_unit_test(test_issue_rows),
     };
-    if (getenv("TA_RECONTACT_MATRIX") || getenv("TA_RECONTACT_DEFECTS")) {
+    if (getenv("TA_RECONTACT_MATRIX") || getenv("TA_RECONTACT_DEFECTS") || getenv("TA_RECONTACT_TOE")) {
         setup(NULL);
+        if (getenv("TA_RECONTACT_TOE"))
+            measure_toe_force();
         if (getenv("TA_RECONTACT_MATRIX"))
             measure_ellipse_matrix();
         if (getenv("TA_RECONTACT_DEFECTS"))
