@@ -87,7 +87,37 @@ static ta_sim_result run(ta_sim *sim, const ta_surface *s, double speed, double 
 typedef struct {
     double a, b;
     double ripple_m, wavelength_m; /* the circle (a = b) with a ripple along its normal, d = A sin(2 pi s / L) */
+    double r2, t1;  /* r2 > 0: a compound fillet, the arc of radius a up to the angle t1, then one of radius r2 */
 } ellipse;
+
+/* The fillet's arc at t in [0, pi/2] (the toe at y = -width, z = 0; the top
+ * at y = 0, z = height): position and its first two derivatives in t. */
+static double arc_width(const ellipse *e) { return e->r2 > 0.0 ? (e->a - e->r2) * sin(e->t1) + e->r2 : e->a; }
+static double arc_height(const ellipse *e) { return e->r2 > 0.0 ? e->a - (e->a - e->r2) * cos(e->t1) : e->b; }
+static void arc_point(const ellipse *e, double t, double P[2], double D1[2], double D2[2])
+{
+    double ra = e->a, rb = e->b, yc = -arc_width(e), zc = 0.0;
+    if (e->r2 > 0.0) {
+        rb = e->a;
+        if (t > e->t1) { /* the second arc's centre keeps position and tangent continuous at t1 */
+            yc += (e->a - e->r2) * sin(e->t1);
+            ra = e->r2;
+            P[0] = yc + ra * sin(t);
+            P[1] = e->a - (e->a - e->r2) * cos(e->t1) - ra * cos(t);
+            D1[0] = ra * cos(t);
+            D1[1] = ra * sin(t);
+            D2[0] = -ra * sin(t);
+            D2[1] = ra * cos(t);
+            return;
+        }
+    }
+    P[0] = yc + ra * sin(t);
+    P[1] = zc + rb * (1.0 - cos(t));
+    D1[0] = ra * cos(t);
+    D1[1] = rb * sin(t);
+    D2[0] = -ra * sin(t);
+    D2[1] = rb * cos(t);
+}
 
 static void ellipse_eval(const void *ctx, double t, double yz[6])
 {
@@ -105,22 +135,26 @@ static void ellipse_eval(const void *ctx, double t, double yz[6])
         yz[5] = -r2 * cos(t) + 2.0 * r1 * sin(t) + rho * cos(t);
         return;
     }
+    double P[2], D1[2], D2[2];
     if (t < 0.0) {
-        yz[0] = -e->a + e->a * t;
-        yz[1] = e->a;
+        arc_point(e, 0.0, P, D1, D2);
+        yz[0] = -arc_width(e) + D1[0] * t;
+        yz[1] = D1[0];
         yz[2] = yz[3] = yz[4] = yz[5] = 0.0;
     } else if (t <= M_PI / 2) {
-        yz[0] = -e->a + e->a * sin(t);
-        yz[1] = e->a * cos(t);
-        yz[2] = -e->a * sin(t);
-        yz[3] = e->b * (1.0 - cos(t));
-        yz[4] = e->b * sin(t);
-        yz[5] = e->b * cos(t);
+        arc_point(e, t, P, D1, D2);
+        yz[0] = P[0];
+        yz[1] = D1[0];
+        yz[2] = D2[0];
+        yz[3] = P[1];
+        yz[4] = D1[1];
+        yz[5] = D2[1];
     } else {
+        arc_point(e, M_PI / 2, P, D1, D2);
         yz[0] = 0.0;
         yz[1] = yz[2] = 0.0;
-        yz[3] = e->b + e->b * (t - M_PI / 2);
-        yz[4] = e->b;
+        yz[3] = arc_height(e) + D1[1] * (t - M_PI / 2);
+        yz[4] = D1[1];
         yz[5] = 0.0;
     }
 }
@@ -134,10 +168,10 @@ static void exact_surface(const ellipse *e, ta_section_curve *c, ta_surface *s)
     c->ctx = e;
     c->t_end = M_PI / 2 + 3.0;
     c->corner_y_m = 0.0;
-    c->ref_radius_m = sqrt(e->a * e->b);
+    c->ref_radius_m = sqrt(arc_width(e) * arc_height(e));
     c->floor_dir[0] = 1.0;
     c->t_top = ta_section_curve_find_top(c);
-    double par[TA_SHAPE_MAX_PARAMS] = {R_TOE - e->a, c->ref_radius_m, 0.0, 0.0};
+    double par[TA_SHAPE_MAX_PARAMS] = {R_TOE - arc_width(e), c->ref_radius_m, 0.0, 0.0};
     char msg[256];
     if (ta_surface_build(&ta_shape_swept, c, par, s, msg, sizeof msg) != 0) {
         print_error("exact surface: %s\n", msg);
@@ -174,10 +208,18 @@ typedef struct {
     double speed_mps, angle_deg;
     double exact_h_m;       /* the issue's figure (information: the oracle is computed) */
     int one_sided;          /* 1: only "not more than 3 % below the exact curve's" is met (see ROWS) */
+    double r2_m, turn1_deg; /* r2_m > 0: a compound fillet (radius a up to turn1_deg, then r2_m) */
 } survey_case;
 
 /* Arc length table of the ellipse (t in [0, pi/2]) */
 enum { ARC_STEPS = 20000 };
+static double arc_ds(const ellipse *e, double t0, double t1)
+{
+    double P0[2], P1[2], D[2], D2[2];
+    arc_point(e, t0, P0, D, D2);
+    arc_point(e, t1, P1, D, D2);
+    return hypot(P1[0] - P0[0], P1[1] - P0[1]);
+}
 static double arc_t(const ellipse *e, double s, double len)
 {
     if (s >= len)
@@ -185,7 +227,7 @@ static double arc_t(const ellipse *e, double s, double len)
     double acc = 0.0, t = 0.0;
     for (int i = 0; i < ARC_STEPS; i++) {
         double t1 = M_PI / 2 * (i + 1) / ARC_STEPS;
-        double ds = hypot(e->a * (sin(t1) - sin(t)), e->b * (cos(t) - cos(t1)));
+        double ds = arc_ds(e, t, t1);
         if (acc + ds >= s)
             return t + (t1 - t) * (s - acc) / ds;
         acc += ds;
@@ -198,12 +240,11 @@ static double arc_t(const ellipse *e, double s, double len)
 
 static size_t make_survey(const survey_case *k, double *y, double *z, unsigned long long seed)
 {
-    const ellipse e = {k->a, k->b, 0.0, 0.0};
+    const ellipse e = {k->a, k->b, 0.0, 0.0, k->r2_m, k->turn1_deg * DEG};
+    const double width = arc_width(&e), height = arc_height(&e);
     double len = 0.0;
-    for (int i = 0; i < ARC_STEPS; i++) {
-        double t0 = M_PI / 2 * i / ARC_STEPS, t1 = M_PI / 2 * (i + 1) / ARC_STEPS;
-        len += hypot(e.a * (sin(t1) - sin(t0)), e.b * (cos(t0) - cos(t1)));
-    }
+    for (int i = 0; i < ARC_STEPS; i++)
+        len += arc_ds(&e, M_PI / 2 * i / ARC_STEPS, M_PI / 2 * (i + 1) / ARC_STEPS);
     const double total = FLOOR_LEN + len + WALL_LEN;
     size_t n = 0;
     int m = (int)floor(total / k->spacing_m);
@@ -213,15 +254,17 @@ static size_t make_survey(const survey_case *k, double *y, double *z, unsigned l
     for (int i = 0; i <= m && n < CAP - 1; i++) {
         double s = k->spacing_m * i, yy, zz, ny = 0.0, nz = 0.0, t = -1.0;
         if (s <= FLOOR_LEN) {
-            yy = -e.a - FLOOR_LEN + s;
+            yy = -width - FLOOR_LEN + s;
             zz = 0.0;
         } else if (s <= FLOOR_LEN + len) {
             t = arc_t(&e, s - FLOOR_LEN, len);
-            yy = -e.a + e.a * sin(t);
-            zz = e.b * (1.0 - cos(t));
-            double ln = hypot(e.b * sin(t), e.a * cos(t));
-            ny = -e.b * sin(t) / ln; /* the normal into the track */
-            nz = e.a * cos(t) / ln;
+            double P[2], D1[2], D2[2];
+            arc_point(&e, t, P, D1, D2);
+            yy = P[0];
+            zz = P[1];
+            double ln = hypot(D1[0], D1[1]);
+            ny = -D1[1] / ln; /* the normal into the track */
+            nz = D1[0] / ln;
             double rip = k->ripple_m * sin(2.0 * M_PI * (s - FLOOR_LEN) / fmax(k->ripple_wavelength_m, 1e-9));
             yy += rip * ny;
             zz += rip * nz;
@@ -233,7 +276,7 @@ static size_t make_survey(const survey_case *k, double *y, double *z, unsigned l
             }
         } else {
             yy = 0.0;
-            zz = e.b + (s - FLOOR_LEN - len);
+            zz = height + (s - FLOOR_LEN - len);
         }
         if (k->passes_m > 0.0) {
             double sg = (i % 2) ? -1.0 : 1.0;
@@ -273,12 +316,12 @@ static int one_row(const survey_case *k, unsigned long long seed, int verbose)
 {
     static double y[CAP], z[CAP];
     size_t n = make_survey(k, y, z, seed);
-    ellipse e = {k->a, k->b, k->ripple_m, k->ripple_wavelength_m};
+    ellipse e = {k->a, k->b, k->ripple_m, k->ripple_wavelength_m, k->r2_m, k->turn1_deg * DEG};
     ta_section_curve c;
     ta_surface exact;
     exact_surface(&e, &c, &exact);
     double h_exact;
-    if (k->a == k->b && k->ripple_m == 0.0) {
+    if (k->a == k->b && k->ripple_m == 0.0 && k->r2_m == 0.0) {
         ta_surface t;
         ta_surface_torus(&t, R_TOE, k->a);
         h_exact = run(reduced, &t, k->speed_mps, k->angle_deg).zenith_height_m;
@@ -294,7 +337,7 @@ static int one_row(const survey_case *k, unsigned long long seed, int verbose)
         return ok;
     }
     ta_surface s;
-    assert_int_equal(ta_profile_surface(p, R_TOE - k->a, 0.0, &s, msg, sizeof msg), 0);
+    assert_int_equal(ta_profile_surface(p, R_TOE - arc_width(&e), 0.0, &s, msg, sizeof msg), 0);
     ta_sim_result r = run(reduced, &s, k->speed_mps, k->angle_deg);
     ta_sim_result ro = run(reduced_old, &s, k->speed_mps, k->angle_deg);
     double rel = r.zenith_height_m / h_exact - 1.0;
@@ -322,36 +365,58 @@ static int one_row(const survey_case *k, unsigned long long seed, int verbose)
  * cannot reproduce to 3 % (5-6 points per wavelength; the landing sequence
  * is sensitive to the ripple's exact shape): their h_z is 7-18 % above the
  * exact curve's (on the safe side); the test holds them to "not more than 3 %
- * below".  The issue asks for 3 % both ways: not met for these. */
+ * below".  The issue asks for 3 % both ways: not met for these.  Compound
+ * fillets of two arcs (matrix f; exact curve: the two arcs, tangent at the
+ * joint): within 0.25 %, no landings (the splines through these exact points
+ * do not release the runner at the curvature jump). */
 #define W 0.125
 static const survey_case ROWS[] = {
     {"Whistler, 1 cm, 0.1 mm, a point 3 mm into the ice at 24 deg", W, W, 0.01, 1e-4, 0, 0.003, 24, 0, 0, 0, 0,
-     39.81, 8, 1.041, 0},
+     39.81, 8, 1.041, 0, 0, 0},
     {"Whistler, 1 cm, 0.1 mm, a point 3 mm into the ice at 24 deg, 12 deg", W, W, 0.01, 1e-4, 0, 0.003, 24, 0, 0,
-     0, 0, 42.78, 12, 3.442, 0},
+     0, 0, 42.78, 12, 3.442, 0, 0, 0},
     {"Whistler, 1 cm, 0.1 mm, a point re-shot 2 mm into the ice at 24 deg", W, W, 0.01, 1e-4, 0, 0.002, 24, 1, 0,
-     0, 0, 39.81, 8, 1.041, 0},
+     0, 0, 39.81, 8, 1.041, 0, 0, 0},
     {"Whistler, 1 cm, 0.2 mm noise, a point 3 mm off at 45 deg", W, W, 0.01, 1e-4, 0.0002, 0.003, 45, 0, 0, 0, 0,
-     39.81, 8, 1.041, 0},
-    {"Whistler, 1 cm, 0.1 mm, a 1 mm ripple of 5 cm", W, W, 0.01, 1e-4, 0, 0, 0, 0, 0.001, 0.05, 0, 39.81, 8, 1.041, 1},
-    {"Whistler, 1 cm, 0.1 mm, a 2 mm ripple of 5 cm", W, W, 0.01, 1e-4, 0, 0, 0, 0, 0.002, 0.05, 0, 39.81, 8, 1.041, 0},
-    {"Whistler, 5 mm, 0.1 mm, a 1 mm ripple of 5 cm", W, W, 0.005, 1e-4, 0, 0, 0, 0, 0.001, 0.05, 0, 39.81, 8, 1.041, 1},
-    {"Whistler, 5 mm, 0.1 mm, a 0.5 mm ripple of 3 cm", W, W, 0.005, 1e-4, 0, 0, 0, 0, 0.0005, 0.03, 0, 39.81, 8, 1.041, 1},
-    {"Whistler, 5 mm, 0.1 mm, a 2 mm ripple of 8 cm", W, W, 0.005, 1e-4, 0, 0, 0, 0, 0.002, 0.08, 0, 39.81, 8, 1.041, 0},
-    {"Whistler, 1 cm, 0.1 mm, a 1 mm ripple of 8 cm", W, W, 0.01, 1e-4, 0, 0, 0, 0, 0.001, 0.08, 0, 39.81, 8, 1.041, 0},
-    {"Whistler, 1 cm, 0.1 mm, a 0.5 mm ripple of 5 cm", W, W, 0.01, 1e-4, 0, 0, 0, 0, 0.0005, 0.05, 0, 39.81, 8, 1.041, 0},
+     39.81, 8, 1.041, 0, 0, 0},
+    {"Whistler, 1 cm, 0.1 mm, a 1 mm ripple of 5 cm", W, W, 0.01, 1e-4, 0, 0, 0, 0, 0.001, 0.05, 0, 39.81, 8, 1.041, 1, 0, 0},
+    {"Whistler, 1 cm, 0.1 mm, a 2 mm ripple of 5 cm", W, W, 0.01, 1e-4, 0, 0, 0, 0, 0.002, 0.05, 0, 39.81, 8, 1.041, 0, 0, 0},
+    {"Whistler, 5 mm, 0.1 mm, a 1 mm ripple of 5 cm", W, W, 0.005, 1e-4, 0, 0, 0, 0, 0.001, 0.05, 0, 39.81, 8, 1.041, 1, 0, 0},
+    {"Whistler, 5 mm, 0.1 mm, a 0.5 mm ripple of 3 cm", W, W, 0.005, 1e-4, 0, 0, 0, 0, 0.0005, 0.03, 0, 39.81, 8, 1.041, 1, 0, 0},
+    {"Whistler, 5 mm, 0.1 mm, a 2 mm ripple of 8 cm", W, W, 0.005, 1e-4, 0, 0, 0, 0, 0.002, 0.08, 0, 39.81, 8, 1.041, 0, 0, 0},
+    {"Whistler, 1 cm, 0.1 mm, a 1 mm ripple of 8 cm", W, W, 0.01, 1e-4, 0, 0, 0, 0, 0.001, 0.08, 0, 39.81, 8, 1.041, 0, 0, 0},
+    {"Whistler, 1 cm, 0.1 mm, a 0.5 mm ripple of 5 cm", W, W, 0.01, 1e-4, 0, 0, 0, 0, 0.0005, 0.05, 0, 39.81, 8, 1.041, 0, 0, 0},
     {"Whistler, two interleaved passes 1 cm apart, offset +-1 mm", W, W, 0.005, 1e-4, 0, 0, 0, 0, 0, 0, 0.001,
-     39.81, 8, 1.041, 0},
-    {"flat quarter ellipse 12.5 x 2 cm, 5 mm, 0.1 mm", 0.125, 0.02, 0.005, 1e-4, 0, 0, 0, 0, 0, 0, 0, 39.81, 8, 0, 0},
+     39.81, 8, 1.041, 0, 0, 0},
+    {"flat quarter ellipse 12.5 x 2 cm, 5 mm, 0.1 mm", 0.125, 0.02, 0.005, 1e-4, 0, 0, 0, 0, 0, 0, 0, 39.81, 8, 0, 0, 0, 0},
     {"flat quarter ellipse 12.5 x 2 cm, 5 mm, 0.1 mm, 12 deg", 0.125, 0.02, 0.005, 1e-4, 0, 0, 0, 0, 0, 0, 0, 42.78,
-     12, 0, 0},
+     12, 0, 0, 0, 0},
+    {"compound fillet, r 0.25 m to 30 deg then 0.08 m, 5 mm, 0.1 mm", 0.25, 0.25, 0.005, 1e-4, 0, 0, 0, 0, 0, 0, 0,
+     39.81, 8, 0, 0, 0.08, 30},
+    {"compound fillet, r 0.25 m to 30 deg then 0.08 m, 1 cm, 0.1 mm, 12 deg", 0.25, 0.25, 0.01, 1e-4, 0, 0, 0, 0, 0,
+     0, 0, 42.78, 12, 0, 0, 0.08, 30},
+    {"compound fillet, r 0.08 m to 45 deg then 0.25 m, 5 mm, 0.1 mm", 0.08, 0.08, 0.005, 1e-4, 0, 0, 0, 0, 0, 0, 0,
+     39.81, 8, 0, 0, 0.25, 45},
+    {"compound fillet, r 0.08 m to 45 deg then 0.25 m, 1 cm, 0.1 mm, 12 deg", 0.08, 0.08, 0.01, 1e-4, 0, 0, 0, 0, 0,
+     0, 0, 42.78, 12, 0, 0, 0.25, 45},
     {"Whistler, two interleaved passes 2 mm apart, offset +-1 mm", W, W, 0.001, 1e-4, 0, 0, 0, 0, 0, 0, 0.001,
-     39.81, 8, 1.041, 0},
+     39.81, 8, 1.041, 0, 0, 0},
     {"Whistler, two interleaved passes 4 mm apart, offset +-1 mm", W, W, 0.002, 1e-4, 0, 0, 0, 0, 0, 0, 0.001,
-     39.81, 8, 1.041, 0},
+     39.81, 8, 1.041, 0, 0, 0},
     {"Whistler, two interleaved passes 1 mm apart, offset +-1 mm", W, W, 0.0005, 1e-4, 0, 0, 0, 0, 0, 0, 0.001,
-     39.81, 8, 1.041, 0},
+     39.81, 8, 1.041, 0, 0, 0},
 };
+
+/* The row called name (the test fails if there is none). */
+static size_t row_named(const char *name)
+{
+    for (size_t i = 0; i < sizeof ROWS / sizeof ROWS[0]; i++)
+        if (strcmp(ROWS[i].name, name) == 0)
+            return i;
+    print_error("no row '%s'\n", name);
+    fail();
+    return 0;
+}
 
 static void test_issue_rows(void **state)
 {
@@ -369,7 +434,7 @@ static void test_smooth_circle(void **state)
     (void)state;
     ta_surface t, sw;
     ta_surface_torus(&t, R_TOE, W);
-    ellipse e = {W, W, 0.0, 0.0};
+    ellipse e = {W, W, 0.0, 0.0, 0.0, 0.0};
     ta_section_curve c;
     exact_surface(&e, &c, &sw);
     ta_sim *paths[2][2] = {{reduced, reduced_old}, {integrated, integrated_old}};
@@ -406,7 +471,12 @@ static void test_energy_and_paths(void **state)
 {
     (void)state;
     static double y[CAP], z[CAP];
-    const size_t rows[] = {4, 5, 12, 13, 15}; /* ripples, the flat ellipse, interleaved passes: they land */
+    /* ripples, the flat ellipse, interleaved passes: they land */
+    const size_t rows[] = {row_named("Whistler, 1 cm, 0.1 mm, a 1 mm ripple of 5 cm"),
+                           row_named("Whistler, 1 cm, 0.1 mm, a 2 mm ripple of 5 cm"),
+                           row_named("flat quarter ellipse 12.5 x 2 cm, 5 mm, 0.1 mm"),
+                           row_named("flat quarter ellipse 12.5 x 2 cm, 5 mm, 0.1 mm, 12 deg"),
+                           row_named("Whistler, two interleaved passes 4 mm apart, offset +-1 mm")};
     int landed = 0;
     for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
         const survey_case *k = &ROWS[rows[i]];
@@ -439,13 +509,13 @@ static void test_energy_and_paths(void **state)
 
     /* on a sloped floor (the integrator: L is not conserved) the flat ellipse
      * lands too, and launches as the exact ellipse does at that slope */
-    const survey_case *k = &ROWS[12];
-    assert_true(strstr(k->name, "flat quarter ellipse") != NULL);
-    size_t n = make_survey(k, y, z, 13);
+    const size_t flat = row_named("flat quarter ellipse 12.5 x 2 cm, 5 mm, 0.1 mm");
+    const survey_case *k = &ROWS[flat];
+    size_t n = make_survey(k, y, z, 1 + flat);
     ta_profile *p = NULL;
     char msg[512];
     assert_int_equal(ta_profile_create(y, z, n, &p, msg, sizeof msg), TA_OK);
-    ellipse e = {k->a, k->b, 0.0, 0.0};
+    ellipse e = {k->a, k->b, 0.0, 0.0, 0.0, 0.0};
     ta_section_curve c;
     ta_surface exact;
     exact_surface(&e, &c, &exact);
@@ -481,7 +551,7 @@ static void test_outliers(void **state)
             for (int noisy = 0; noisy < 2; noisy++) {
                 double b = 0.125 / sqrt(RATIO[ir]), a = 0.125 * sqrt(RATIO[ir]);
                 survey_case k = {"ellipse", a, b, SPACING[is], 1e-4, noisy ? 0.0005 : 0.0, 0, 0, 0, 0, 0, 0,
-                                 39.81, 8, 0, 0};
+                                 39.81, 8, 0, 0, 0, 0};
                 size_t n = make_survey(&k, y, z, 77 + (unsigned long long)(ir * 6 + is));
                 ta_profile *p = NULL;
                 char msg[512];
@@ -504,7 +574,7 @@ static void test_outliers(void **state)
     static const double SIZE[] = {0.001, 0.002, 0.003, 0.004}, AT[] = {20.0, 45.0, 70.0};
     for (int i = 0; i < 4; i++)
         for (int j = 0; j < 3; j++) {
-            survey_case k = {"outlier", W, W, 0.01, 1e-4, 0, SIZE[i], AT[j], 0, 0, 0, 0, 39.81, 8, 0, 0};
+            survey_case k = {"outlier", W, W, 0.01, 1e-4, 0, SIZE[i], AT[j], 0, 0, 0, 0, 39.81, 8, 0, 0, 0, 0};
             size_t n = make_survey(&k, y, z, 5);
             ta_profile *p = NULL;
             char msg[512];
@@ -547,10 +617,10 @@ static void measure_ellipse_matrix(void)
         for (int ib = 0; ib < 4; ib++)
             for (int is = 0; is < 2; is++)
                 for (int in = 0; in < 3; in++) {
-                    survey_case k = {"matrix", A[ia], B[ib], SP[is], 1e-4, NOISE[in], 0, 0, 0, 0, 0, 0, 42.78, 12, 0, 0};
+                    survey_case k = {"matrix", A[ia], B[ib], SP[is], 1e-4, NOISE[in], 0, 0, 0, 0, 0, 0, 42.78, 12, 0, 0, 0, 0};
                     static double y[CAP], z[CAP];
                     size_t n = make_survey(&k, y, z, 1000 + (unsigned long long)(((ia * 4 + ib) * 2 + is) * 3 + in));
-                    ellipse e = {A[ia], B[ib], 0.0, 0.0};
+                    ellipse e = {A[ia], B[ib], 0.0, 0.0, 0.0, 0.0};
                     ta_section_curve c;
                     ta_surface exact, s;
                     exact_surface(&e, &c, &exact);
@@ -606,14 +676,14 @@ static void measure_defect_matrix(void)
         for (int i = 1; i <= 4; i++)
             for (int j = 0; j < 3; j++)
                 ks[nk++] = (survey_case){"outlier", a, b, 0.005, 1e-4, 0, 0.001 * i, 20.0 + 25.0 * j, 0, 0, 0, 0,
-                                         39.81, 8, 0, 0};
+                                         39.81, 8, 0, 0, 0, 0};
         for (int j = 0; j < 3; j++)
-            ks[nk++] = (survey_case){"re-shot", a, b, 0.005, 1e-4, 0, 0.002, 20.0 + 25.0 * j, 1, 0, 0, 0, 39.81, 8, 0, 0};
+            ks[nk++] = (survey_case){"re-shot", a, b, 0.005, 1e-4, 0, 0.002, 20.0 + 25.0 * j, 1, 0, 0, 0, 39.81, 8, 0, 0, 0, 0};
         for (int j = 1; j <= 3; j++)
-            ks[nk++] = (survey_case){"passes", a, b, 0.005, 1e-4, 0, 0, 0, 0, 0, 0, 0.0005 * j, 39.81, 8, 0, 0};
+            ks[nk++] = (survey_case){"passes", a, b, 0.005, 1e-4, 0, 0, 0, 0, 0, 0, 0.0005 * j, 39.81, 8, 0, 0, 0, 0};
         for (int j = 0; j < 3; j++)
-            ks[nk++] = (survey_case){"noise", a, b, 0.0025 * (1 << j), 1e-4, 0.0005, 0, 0, 0, 0, 0, 0, 39.81, 8, 0, 0};
-        ellipse e = {a, b, 0.0, 0.0};
+            ks[nk++] = (survey_case){"noise", a, b, 0.0025 * (1 << j), 1e-4, 0.0005, 0, 0, 0, 0, 0, 0, 39.81, 8, 0, 0, 0, 0};
+        ellipse e = {a, b, 0.0, 0.0, 0.0, 0.0};
         ta_section_curve c;
         ta_surface exact;
         exact_surface(&e, &c, &exact);
@@ -658,7 +728,7 @@ static void measure_toe_force(void)
         for (int is = 0; is < 3; is++)
             for (int noisy = 0; noisy < 2; noisy++) {
                 double a = 0.125 * sqrt(RATIO[ir]), b = 0.125 / sqrt(RATIO[ir]);
-                survey_case k = {"toe", a, b, SP[is], 1e-4, noisy ? 0.0005 : 0.0, 0, 0, 0, 0, 0, 0, 39.81, 8, 0, 0};
+                survey_case k = {"toe", a, b, SP[is], 1e-4, noisy ? 0.0005 : 0.0, 0, 0, 0, 0, 0, 0, 39.81, 8, 0, 0, 0, 0};
                 static double y[CAP], z[CAP];
                 size_t n = make_survey(&k, y, z, 900 + (unsigned long long)(ir * 6 + is * 2 + noisy));
                 ta_profile *p = NULL;
