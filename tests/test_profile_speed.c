@@ -62,12 +62,18 @@ static int setup(void **state)
     ta_sim_settings ode;
     ta_sim_settings_defaults(&ode);
     ode.level_floor_reduction = 0; /* this is about the integrator on a profile */
+    /* ... on the contact phase: without re-contact, whose outcome at a grazing
+     * flight turns on a threshold (at 15 deg, 42.78 m/s, slope 0.1, under -O1
+     * one tolerance lands with 9e-7 J and the other does not: h_z 4.8e-6
+     * apart; doc/physics.md 8) */
+    ode.no_recontact = 1;
     sim = ta_sim_create(&ode, msg, sizeof msg);
     ta_sim_settings tight;
     ta_sim_settings_defaults(&tight);
     tight.level_floor_reduction = 0;
     tight.accuracy_rel = 0.0;
     tight.rel_tol = tight.abs_tol = 1e-12;
+    tight.no_recontact = 1;
     ref = ta_sim_create(&tight, msg, sizeof msg);
     return sim && ref ? 0 : -1;
 }
