@@ -157,6 +157,10 @@ void ta_write_audit_text(FILE *out, const ta_audit_run *run)
                     fprintf(out, "          reach margin: > %.3g m/s (no lateral speed up to 5x the box's meets this "
                             "wall at the critical angle)\n", e->reach_limit_mps);
             }
+            if (f->worst.landings > 0)
+                fprintf(out, "          re-contact: %d landing%s before the launch at the worst angle, %.1f J taken "
+                        "(doc/physics.md 8)\n", f->worst.landings, f->worst.landings == 1 ? "" : "s",
+                        f->worst.landing_energy_loss_J);
             if (f->section->profile) {
                 /* the measured entry point: where the entry angle is taken, and the band the box covers */
                 const ta_profile *p = f->section->profile;
