@@ -102,6 +102,9 @@ static ta_ride_envelope envelope(const one_track *o, const ta_section *s, const 
  * third of the example design's, the first included (a fixed sample). */
 static bool sampled(size_t track, int *k)
 {
+    const char *only = getenv("TA_REFERENCE_TRACKS");   /* a measurement's choice: "1234" */
+    if (only && !strchr(only, (int)('0' + track)))
+        return false;
     if (full)
         return true;
     return track == 0 && (*k)++ % 3 == 0;
@@ -121,6 +124,8 @@ static void test_lattice_against_reference(void **state)
             n_loc++;
             ta_ride_rules lat = rules.ride, ref = rules.ride;
             ref.reference_grid = full ? 41 : 21;
+            if (getenv("TA_REFERENCE_N"))
+                ref.reference_grid = atoi(getenv("TA_REFERENCE_N"));   /* a measurement's choice */
             ta_ride_envelope a = envelope(&tracks[t], s, &lat), b = envelope(&tracks[t], s, &ref);
             double va = a.reached ? a.worst_angle_deg : 0.0, vb = b.reached ? b.worst_angle_deg : 0.0;
             printf("  %-14.14s %-22s %-5s %7.1f-%7.1f m: lattice %8.4f deg (%4d rides, converged %.4f), reference "
