@@ -54,7 +54,12 @@ DEPFLAGS  = -MMD -MP -MF $@.d -MT $@
 override LDLIBS   := $(SUNDIALS_LIBS) $(NLOPT_LIBS) $(FYAML_LIBS) -lm $(LDLIBS)
 TEST_LDLIBS = $(CMOCKA_LIBS)
 
-DEB_PACKAGES = libsundials-dev libnlopt-dev libfyaml-dev libcmocka-dev pkg-config
+# the libraries, then what the tests run (tests/cli_*.sh: `need TOOL` skips a
+# suite without its tool, and fails under CI=true): the browser of
+# cli_report_html.sh, man of cli_man.sh, strace of cli_files.sh, nm of
+# cli_cycles.sh, python3 of the JSON and PNG checks
+DEB_PACKAGES = libsundials-dev libnlopt-dev libfyaml-dev libcmocka-dev pkg-config \
+               chromium man-db strace python3 binutils
 
 LIB_SRC  := $(sort $(wildcard src/*/*.c))
 LIB_SRC  := $(filter-out src/cli/%,$(LIB_SRC))

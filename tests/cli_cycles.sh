@@ -4,6 +4,7 @@
 # a file that includes the private header of another that calls it back, and
 # a chain with no loop (exit 0, nothing listed).
 . tests/cli_lib.sh
+need nm binutils || { finish cli_cycles; exit; }
 script=$(pwd)/tools/include_cycles.sh
 CC=${CC:-cc}
 
@@ -59,7 +60,7 @@ mkdir -p "$tmp/none/src"
 (cd "$tmp/none" && sh "$script" build >"$tmp/out" 2>&1); rc=$?
 check "no objects: exit 2 (rc $rc)" [ "$rc" -eq 2 ]
 # the real tree (make cycles): no two files of src/ call or include each other in a loop
-if [ -d "${BUILD:-build}/src" ]; then
+if [ -d "${BUILD:-build}/src" ] || lacking "no objects in ${BUILD:-build}/src to check for loops (make first)" make; then
   sh "$script" "${BUILD:-build}" >"$tmp/out" 2>&1; rc=$?
   check "src/ has no loop between its files (rc $rc)" [ "$rc" -eq 0 ]
   [ "$rc" -eq 0 ] || cat "$tmp/out"

@@ -60,7 +60,15 @@ d=$(sed -n 's/.*"slope_deg_per_rad": {"value": \([^,]*\),.*/\1/p' "$tmp/s.json")
 cp=$("$BIN" critical $P --slope 0.001 --wall-height 1 --format json | sed -n 's/.*"critical_angle_deg": \([^,]*\),/\1/p')
 cm=$("$BIN" critical $P --slope -0.001 --wall-height 1 --format json | sed -n 's/.*"critical_angle_deg": \([^,]*\),/\1/p')
 fd=$(awk -v p="$cp" -v m="$cm" 'BEGIN { print (p - m) / 0.002 }')
-check "dgamma_c/dbeta in deg/rad: $d vs re-solved $fd" awk -v a="$d" -v b="$fd" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= 0.02 * (b < 0 ? -b : b)) }'
+# both must be numbers and the slope effect non-zero (an empty or unparsed value
+# is a failure, not 0 = 0).  Tolerance 0.1% of the ~0.152 deg/rad: each critical
+# angle is solved to TA_ANGLE_XTOL_DEG = 1e-7 deg, so the quotient over 0.002 rad
+# is good to 2e-7 / 0.002 = 1e-4 deg/rad (0.07%); printed to 10 digits (5e-7
+# deg/rad); its O(h^2) error at h = 0.001 rad is below 1e-6 (h/2 agrees to 2e-6)
+num='^-\{0,1\}[0-9][0-9.]*\([eE][-+]\{0,1\}[0-9]*\)\{0,1\}$'
+check "sensitivity JSON gives slope_deg_per_rad as a number (got '$d')" sh -c "echo '$d' | grep -q '$num'"
+check "critical --slope +-0.001 give two numbers (got '$cp', '$cm')" sh -c "echo '$cp' | grep -q '$num' && echo '$cm' | grep -q '$num'"
+check "dgamma_c/dbeta in deg/rad: $d vs re-solved $fd" awk -v a="$d" -v b="$fd" 'BEGIN { if (a == "" || b == "" || b + 0 == 0) exit 1; d = a - b; if (d < 0) d = -d; exit !(d <= 0.001 * (b < 0 ? -b : b)) }'
 check "sensitivity --speed 100 refused up front" sh -c "'$BIN' sensitivity --turn-radius 38 --fillet-radius 0.125 --speed 100 --angle 8 >/dev/null 2>&1; [ \$? -eq 2 ]"
 check "sensitivity --speed 99.9 runs" sh -c "'$BIN' sensitivity --turn-radius 38 --fillet-radius 0.125 --speed 99.9 --angle 8 >/dev/null 2>&1"
 

@@ -106,7 +106,7 @@ done
 check "... every figure link of b/real.md ($n) is a file in b/ ($missing missing)" [ "$n" -gt 0 -a "$missing" -eq 0 ]
 
 # --- 4. fsync before the renames, the directory after -------------------------------
-if strace -f -o /dev/null true 2>/dev/null; then
+if need strace strace && can "strace cannot trace here (ptrace refused?)" strace -f -o /dev/null true; then
   mkdir -p "$tmp/fs"; echo old >"$tmp/fs/r.md"
   ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0 strace -f -y -e trace=fsync,rename -o "$tmp/trace" \
     timeout 120 "$BIN" audit tracks/whistler-2010.yaml --format md -o "$tmp/fs/r.md" >/dev/null 2>&1
@@ -126,8 +126,6 @@ if strace -f -o /dev/null true 2>/dev/null; then
   has "$tmp/err" "Input/output error"
   check "... r.md is the old one" [ "$(cat "$tmp/fs/r.md")" = "old" ]
   check "... no temporary left" [ -z "$(ls "$tmp/fs" | grep '\.tmp\.')" ]
-else
-  echo "cli_files: strace cannot trace here: the fsync checks are skipped"
 fi
 
 # --- 5. terminal safety ----------------------------------------------------------------

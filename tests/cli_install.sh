@@ -93,7 +93,7 @@ has "$tmp/err" "searched relative to the working directory, then under /usr/shar
 check "... nothing on stdout" [ ! -s "$tmp/out" ]
 
 # a program against the installed library, through pkg-config
-if command -v pkg-config >/dev/null 2>&1; then
+if need pkg-config pkg-config; then
   cat >"$tmp/paper.c" <<'C'
 /* the paper's Results, gamma = 8 deg at 39.81 m/s: h_z = 1.04 m +- 0.01 */
 #include <math.h>
@@ -125,10 +125,8 @@ C
   check "a program builds with pkg-config --cflags --libs trackaudit (rc $rc: $(head -3 "$tmp/cc.err"))" [ "$rc" -eq 0 ]
   hz=$("$tmp/paper"); rc=$?
   check "... and gives the paper's h_z 1.04 +- 0.01 m at 8 deg (got $hz)" [ "$rc" -eq 0 ]
-else
-  echo "cli_install: pkg-config is missing: the pkg-config check is skipped"
 fi
-if command -v man >/dev/null 2>&1; then
+if need man man-db; then
   check "man finds the installed page" sh -c "MANPATH='$stage/usr/share/man' man -w trackaudit | grep -q '$stage'"
 fi
 

@@ -7,10 +7,16 @@
 #   check DESC CMD [ARG..]  run CMD: pass if it succeeds, else ko DESC
 #   has FILE TEXT           pass if FILE contains TEXT (fixed string)
 #   lacks FILE TEXT         pass if FILE does not contain TEXT (any case)
-#   finish NAME             print "NAME: N passed, N failed"; the script's status
+#   need TOOL [PACKAGE]     TOOL is on PATH: else a skip (say so, return 1; finish
+#                           then exits 77), or a failure under CI=true
+#   can DESC CMD [ARG..]    CMD runs (a probe, e.g. strace may trace): else as need
+#   finish NAME             print "NAME: N passed, N failed"; the script's status:
+#                           0, 1 on a failure, 77 when something was skipped
+# A skip is for a machine without a tool; `make deps` (as root) installs every
+# tool the suites need, and CI (CI=true) must run everything, so there it fails.
 BIN=${BIN:-build/trackaudit}
 case $BIN in /*) ;; *) BIN=$(pwd)/$BIN ;; esac
-pass=0; fail=0
+pass=0; fail=0; skips=0
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 ok() { pass=$((pass + 1)); }
@@ -18,4 +24,16 @@ ko() { fail=$((fail + 1)); echo "FAIL: $*"; }
 check() { desc=$1; shift; if "$@"; then ok; else ko "$desc"; fi; }
 has() { if grep -qF -- "$2" "$1"; then ok; else ko "$1 lacks: $2"; fi; }
 lacks() { if grep -qiF -- "$2" "$1"; then ko "$1 contains: $2"; else ok; fi; }
-finish() { echo "$1: $pass passed, $fail failed"; [ "$fail" -eq 0 ]; }
+lacking() {
+  if [ "${CI:-}" = true ]; then ko "$1 (CI=true: nothing may be skipped; as root: make deps)"
+  else skips=$((skips + 1)); echo "SKIPPED: $1 (as root: make deps, or apt-get install $2)"; fi
+  return 1
+}
+need() { command -v "$1" >/dev/null 2>&1 || lacking "$1 is missing" "${2:-$1}"; }
+can() { desc=$1; shift; "$@" >/dev/null 2>&1 || lacking "$desc" "$1"; }
+finish() {
+  if [ "$skips" -gt 0 ]; then echo "$1: $pass passed, $fail failed, $skips skipped"
+  else echo "$1: $pass passed, $fail failed"; fi
+  [ "$fail" -eq 0 ] || return 1
+  [ "$skips" -eq 0 ] || return 77
+}

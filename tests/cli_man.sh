@@ -4,24 +4,12 @@
 # 80 columns (groff does not warn about a no-fill line that overflows), it
 # names the version of the VERSION file, and it documents every command of
 # `trackaudit --help` and every option of every `trackaudit COMMAND --help`.
-# man is installed (Debian package man-db) if missing and root; otherwise the
-# suite is skipped (exit 77), or fails when CI=true.
+# man (Debian package man-db) is installed by `make deps`; without it the suite
+# is skipped (exit 77), or fails when CI=true.
 . tests/cli_lib.sh
 page=doc/trackaudit.1
 
-if ! command -v man >/dev/null 2>&1; then
-  if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
-    echo "cli_man: installing man-db"
-    apt-get update -qq >/dev/null && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq man-db >/dev/null 2>&1
-  fi
-  if ! command -v man >/dev/null 2>&1; then
-    if [ "${CI:-}" = true ]; then
-      echo "FAIL: man is missing (Debian: apt-get install man-db)"; echo "cli_man: 0 passed, 1 failed"; exit 1
-    fi
-    echo "cli_man: SKIPPED: man is missing and cannot be installed here (Debian, as root: apt-get install man-db)"
-    exit 77
-  fi
-fi
+need man man-db || { finish cli_man; exit; }
 
 MANWIDTH=80 man --warnings -l "$page" >"$tmp/page.txt" 2>"$tmp/warn"; rc=$?
 check "man -l renders the page (rc $rc)" [ "$rc" -eq 0 ]

@@ -7,32 +7,16 @@
 # (non-white pixels) in its first 1500 rows (tests/png_ink.py).  A hostile track's report is loaded too:
 # its DOM must hold no <script> element, only the escaped text.
 # Screenshots are kept in $BUILD/screenshots/ for a human to look at.
-# Chromium (Debian package `chromium`) is installed if missing and root.  When
-# no browser can be had (not root, or the installation fails), the suite is
-# skipped with a message (exit 77, counted as skipped by run_all.sh); under CI
-# (CI=true) that is a failure, since CI must render the reports.
+# One browser at a time, each page under its own timeout (HTML_PAGE_TIMEOUT,
+# 300 s: a page takes about 5 s alone on 2 cores, 30 s at load 8), so that a
+# loaded machine makes the suite slow, never failed.  Chromium (Debian package
+# `chromium`) is installed by `make deps`; without it the suite is skipped
+# (exit 77), and under CI (CI=true) that is a failure.
 . tests/cli_lib.sh
 BUILD=${BUILD:-build}
+page_timeout=${HTML_PAGE_TIMEOUT:-300}
+need chromium chromium && need python3 python3 || { finish cli_report_html; exit; }
 
-if ! command -v chromium >/dev/null 2>&1; then
-  if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
-    echo "cli_report_html: installing chromium"
-    apt-get update -qq >/dev/null && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null 2>&1
-  fi
-  if ! command -v chromium >/dev/null 2>&1; then
-    how="as root: apt-get update && apt-get install -y chromium"
-    if [ "${CI:-}" = true ]; then
-      echo "FAIL: chromium is missing and could not be installed ($how)"
-      echo "cli_report_html: 0 passed, 1 failed"
-      exit 1
-    fi
-    if [ "$(id -u)" = 0 ]; then why="installing it failed"; else why="not root, so it cannot be installed"; fi
-    echo "cli_report_html: SKIPPED: no chromium to render the HTML reports ($why; $how)"
-    exit 77
-  fi
-fi
-
-pids=""
 shots="$BUILD/screenshots"
 mkdir -p "$shots" "$tmp/reports"
 SOURCE_DATE_EPOCH=1704067200 "$BIN" audit --quiet --reports-dir "$tmp/reports" >/dev/null 2>"$tmp/err"; rc=$?
@@ -42,20 +26,19 @@ SOURCE_DATE_EPOCH=1704067200 "$BIN" audit --quiet --reports-dir "$tmp/reports" >
 browse() {
   prefix=$1; url=$2; height=$3; shift 3
   profile=$(mktemp -d "$tmp/profile.XXXXXX")
-  timeout 60 chromium --headless --no-sandbox --disable-gpu --no-first-run --disable-background-networking \
+  timeout "$page_timeout" chromium --headless --no-sandbox --disable-gpu --no-first-run --disable-background-networking \
     --disable-component-update --disable-sync --disable-quic --disable-extensions --hide-scrollbars \
     --user-data-dir="$profile" --enable-logging=stderr --v=0 --window-size=1280,"$height" "$@" "$url" \
     >"$prefix.out" 2>"$prefix.log"
   echo $? >"$prefix.rc"
 }
 
-# all pages at once: each browser is its own process with its own profile
+# one page after the other: each browser with its own profile
 for t in tracks/*.yaml; do
   name=$(basename "$t" .yaml)
   sections=$(grep -c '^      - id:' "$t")
   height=$((1500 + 1700 * sections)); [ "$height" -gt 16000 ] && height=16000
-  browse "$tmp/$name" "file://$tmp/reports/$name.html" "$height" --screenshot="$tmp/$name.png" &
-  pids="$pids $!"
+  browse "$tmp/$name" "file://$tmp/reports/$name.html" "$height" --screenshot="$tmp/$name.png"
 done
 cat >"$tmp/evil.yaml" <<'YAML'
 name: "<script>console.error('escaped? no')</script>"
@@ -68,14 +51,13 @@ turns:
          in_bend: true, exit_wall_height: 1.0}
 YAML
 "$BIN" audit "$tmp/evil.yaml" --format html -o "$tmp/evil.html" >/dev/null 2>&1
-browse "$tmp/evil" "file://$tmp/evil.html" 3000 --dump-dom &
-pids="$pids $!"
-wait $pids
+browse "$tmp/evil" "file://$tmp/evil.html" 3000 --dump-dom
 
 for t in tracks/*.yaml; do
   name=$(basename "$t" .yaml)
   p="$tmp/$name"
-  [ "$(cat "$p.rc")" = 0 ] && ok || ko "$name: chromium exit $(cat "$p.rc"): $(tail -3 "$p.log")"
+  rc=$(cat "$p.rc")
+  [ "$rc" = 0 ] && ok || ko "$name: chromium exit $rc$([ "$rc" = 124 ] && echo " (timed out after $page_timeout s)"): $(tail -3 "$p.log")"
   if grep -q 'CONSOLE' "$p.log"; then ko "$name: console messages: $(grep 'CONSOLE' "$p.log" | head -3)"; else ok; fi
   size=$(wc -c <"$p.png" 2>/dev/null || echo 0)
   [ "$size" -gt 50000 ] && ok || ko "$name: screenshot only $size bytes (empty page?)"

@@ -66,7 +66,7 @@ SOURCE_DATE_EPOCH=yesterday "$BIN" audit tracks/whistler-2010.yaml --format html
 # --- progress: only on a terminal, and not with --quiet ---
 "$BIN" audit tracks/example-design.yaml --format json >/dev/null 2>"$tmp/err"
 [ ! -s "$tmp/err" ] && ok || ko "progress or noise on a non-terminal stderr: $(cat "$tmp/err")"
-if command -v script >/dev/null 2>&1; then
+if need script bsdutils; then
   script -qec "$BIN audit tracks/example-design.yaml --format json >/dev/null" /dev/null >"$tmp/tty" 2>&1
   grep -q "audit: section 8/8" "$tmp/tty" && grep -q "audit: section 1/8" "$tmp/tty" && ok \
     || ko "no 'audit: section k/8' progress on a terminal: $(head -c 300 "$tmp/tty")"

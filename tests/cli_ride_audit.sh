@@ -96,7 +96,20 @@ has "$tmp/err" "$tmp/noside.yaml:$line:9: error: section 'flat' at station 560 m
 has "$tmp/err" "side: left | right"
 check "without side: nothing written" [ ! -e "$tmp/ns.json" ]
 "$BIN" audit "$tmp/noside.yaml" --format json -o "$tmp/ns.json"; rc=$?
-check "the same track under stated rules audits (exit 0 or 1)" [ "$rc" -le 1 ]
+# under the stated rules (33.5 m/s, up to 12 deg) the flat section's runner reaches
+# the top of its fillet, where h_z = s^2 (1 - R^2 cos^2 g / (R - r)^2) / (2 g) =
+# 2.3355 m (doc/physics.md 7) over its 1.5 m wall: FAIL, so the audit exits 1
+check "the same track under stated rules: exit 1, a section fails (rc $rc)" [ "$rc" -eq 1 ]
+check "... flat: FAIL at h_z = the top-of-fillet formula's, to 1e-5 m" py '
+import json, math, sys
+d = json.load(open(sys.argv[1]))
+s = [x for x in d["tracks"][0]["sections"] if x["id"] == "flat"][0]
+v, R, r, g = 33.5, 80.0, 0.1, 9.81
+c = R * math.cos(math.radians(12.0)) / (R - r)
+h = v * v * (1 - c * c) / (2 * g)
+assert s["verdict"] == "FAIL" and s["worst_event"] == "top_of_fillet", s["verdict"]
+assert abs(s["worst_zenith_height_m"] - h) <= 1e-5, (s["worst_zenith_height_m"], h)
+' "$tmp/ns.json"
 
 # --- the ride block's limits -----------------------------------------------------
 # the rules bound the perturbations without knowing the track (offset <= 1 m,

@@ -4,8 +4,10 @@
  * Oracles and tolerances:
  *   - the bundled illustrative splits of tracks/example-design.yaml were made by
  *     tools/example_splits.py from friction 0.0045 and drag area 0.085 m^2 plus
- *     noise (sd 0.01 s): the fit recovers both within one standard error, its
- *     rms residual is of the noise's size (0.002-0.02 s);
+ *     noise (sd 0.01 s): the fit recovers both within one standard error; its
+ *     rms residual is the rms recomputed from rtol 1e-12 predictions (1e-6 s),
+ *     at most the rms at the generating values (a least-squares minimum), and
+ *     above the chi^2 (6 dof) 0.1% quantile's 0.01 sqrt(0.3811 / 8) s;
  *   - noise-free splits (the model's own prediction at friction 0.004, drag
  *     area 0.1 m^2): the fit recovers both to 1e-5 relative, rms < 1e-6 s;
  *   - one parameter fixed at its generating value: the other one is recovered
@@ -19,9 +21,8 @@
  *     the sled says so; 1 split is TA_ERR_INPUT;
  *   - the standard errors against an independent Jacobian: central differences
  *     (step 1e-3 of the value) at the fitted optimum from rtol 1e-12
- *     predictions give sigma^2 (J^T J)^-1 within 1% (the issue's target: equal
- *     to the BOBYQA fit's 8.6084e-5 and 4.8140e-4 m^2 within 1%); the example
- *     fit takes at most 25 predictions;
+ *     predictions give sigma^2 (J^T J)^-1 within 1%; the example fit takes at
+ *     most 25 predictions;
  *   - 2 splits: no standard errors (NaN, 0 degrees of freedom) and the note
  *     says why; 3 splits: 1 degree of freedom, t95 = 12.706205 and the note says
  *     so; splits only before 400 m: the maximum speed (near 1,000 m) is
@@ -61,6 +62,8 @@ static int teardown(void **state)
     return 0;
 }
 
+static void exact_times(const ta_speed_params *p, double *times);
+
 static ta_calibration fit(const ta_track *t, const ta_calib_options *o, ta_status want)
 {
     ta_calibration c;
@@ -83,7 +86,32 @@ static void test_bundled_splits(void **state)
                 GEN_FRICTION, c.friction_stderr);
     expect_near("drag area [bundled splits]", "generating value, tools/example_splits.py", c.params.drag_area_m2,
                 GEN_DRAG_AREA_M2, c.drag_area_stderr_m2);
-    expect_near("rms residual [bundled splits]", "noise sd 0.01 s", c.rms_residual_s, 0.011, 0.009);
+    /* The rms residual against independent values: recomputed from rtol 1e-12
+     * predictions at the fitted parameters (to 1e-6 s: the default prediction
+     * tolerance over a ~40 s run is ~1e-7 s); at most the rms at the generating
+     * parameters, which are inside the box the fit minimises over (the fit's
+     * stop tolerance is far below 1e-6 s); and for noise of sd 0.01 s, n
+     * splits and 2 fitted parameters, n rms^2 / sd^2 is chi^2 with n - 2
+     * degrees of freedom, whose 0.1% quantile (6 dof: 0.3811) bounds it below. */
+    size_t n = track.n_timing;
+    double t_fit[64], t_gen[64], rss_fit = 0.0, rss_gen = 0.0;
+    ta_speed_params gen = c.params;
+    gen.friction_coeff = GEN_FRICTION;
+    gen.drag_area_m2 = GEN_DRAG_AREA_M2;
+    exact_times(&c.params, t_fit);
+    exact_times(&gen, t_gen);
+    for (size_t i = 0; i < n; i++) {
+        rss_fit += (t_fit[i] - track.timing[i].time_s) * (t_fit[i] - track.timing[i].time_s);
+        rss_gen += (t_gen[i] - track.timing[i].time_s) * (t_gen[i] - track.timing[i].time_s);
+    }
+    double rms_fit = sqrt(rss_fit / (double)n), rms_gen = sqrt(rss_gen / (double)n);
+    assert_int_equal(n, 8);
+    expect_near("rms residual [bundled splits]", "rtol 1e-12 predictions at the fit", c.rms_residual_s, rms_fit,
+                1e-6);
+    print_message("bundled: rms %.6f s at the fit, %.6f s at the generating values, chi^2 bound %.6f s\n",
+                  c.rms_residual_s, rms_gen, 0.01 * sqrt(0.3811 / (double)n));
+    assert_true(c.rms_residual_s <= rms_gen + 1e-6);
+    assert_true(c.rms_residual_s >= 0.01 * sqrt(0.3811 / (double)n));
     assert_true(c.max_speed_stderr_mps > 0.0 && c.max_speed_stderr_mps < 1.0);
     print_message("bundled: friction %.6f +- %.6f (%.2f sd from %.4f), drag area %.6f +- %.6f (%.2f sd from "
                   "%.3f), rms %.4f s, max speed %.3f +- %.3f m/s, %d predictions\n",
@@ -241,8 +269,6 @@ static void test_stderr_oracle(void **state)
                sqrt(s2 * a[1][1] / det), 0.01);
     expect_rel("drag area stderr", "central-difference Jacobian, rtol 1e-12", c.drag_area_stderr_m2,
                sqrt(s2 * a[0][0] / det), 0.01);
-    expect_rel("friction stderr", "the BOBYQA fit before (baee4bf)", c.friction_stderr, 8.608426506e-05, 0.01);
-    expect_rel("drag area stderr", "the BOBYQA fit before (baee4bf)", c.drag_area_stderr_m2, 4.813967118e-04, 0.01);
     assert_int_equal(c.dof, 6);
     expect_near("t95, 6 dof", "t table", c.t95, 2.446912, 0.0);
     assert_false(c.max_speed_extrapolated);

@@ -18,9 +18,11 @@
  * and no contact event within max_time_s, 120 s, on a fillet almost as large as
  * the turn).
  *
- * The tallies are pinned: which points are answered and which are refused is
- * the engine's behaviour on its edges, so a change in a count is a change to
- * look at (then update the count here with the reason in the commit).
+ * Which points are refused is checked against the physics, not a past run's
+ * tally: without friction (energy conserved, the runner starting at its lowest
+ * point) no runner can stop, so every frictionless point is answered; every
+ * refused point is a runner stopped by friction (its message).  Each answered
+ * point agrees with an rtol 1e-12 reference run, which must answer it too.
  */
 #include <stdlib.h>
 #include <string.h>
@@ -174,8 +176,15 @@ static void test_sim_grid(void **state)
             fail();
         }
         ta_sim_result ref;
-        if (ta_sim_run(ref_sim, &grid[i], &ref, 0.0, NULL, NULL) != TA_OK || ref.event != batch[i].event)
-            continue; /* the reference itself at its bounds: nothing to compare */
+        /* the reference answers every point the default settings answer, with the
+         * same event: the edges are exactly where a comparison is wanted */
+        ta_status rst = ta_sim_run(ref_sim, &grid[i], &ref, 0.0, NULL, NULL);
+        if (rst != TA_OK || ref.event != batch[i].event) {
+            print_error("%s: the rtol 1e-12 reference gives status %d, event %s (the run: %s)\n", where, (int)rst,
+                        rst == TA_OK ? ta_event_name(ref.event) : ta_sim_error(ref_sim),
+                        ta_event_name(batch[i].event));
+            fail();
+        }
         double h = ref.zenith_height_m, target = TA_SIM_ACCURACY_REL * h + TA_SIM_ACCURACY_ABS_M;
         double e_single = fabs(single[i].zenith_height_m - h), e_batch = fabs(batch[i].zenith_height_m - h);
         worst_single = fmax(worst_single, e_single / target);
@@ -188,11 +197,41 @@ static void test_sim_grid(void **state)
                   "error / target: single %.2f, batch %.2f\n", same, NGRID - same, worst_single, worst_batch);
     print_message("extremes: ta_sim_run %d ok, %d input errors, %d numerical errors\n", t.ok, t.input,
                   t.numeric);
-    /* 504 points: 2 R x 3 r x 2 speeds x 3 slopes x 2 frictions x 7 angles */
+    /* 504 points: 2 R x 3 r x 2 speeds x 3 slopes x 2 frictions x 7 angles; every
+     * one is inside the loaders' ranges, so none is an input error */
     assert_int_equal(t.ok + t.input + t.numeric, 504);
-    assert_int_equal(t.ok, 478);
     assert_int_equal(t.input, 0);
-    assert_int_equal(t.numeric, 26);
+    /* Which points may be refused, from the physics, not from a past run's
+     * tally: the only refusal is a runner that friction stops on the fillet
+     * (the model covers sliding only).  Without friction the energy
+     * v^2/2 + g z is conserved; on a level or falling floor (slope >= 0) the
+     * runner enters at the lowest height it can reach (z only grows up the
+     * fillet, and the floor only falls along the track), so its speed never
+     * falls below the entry speed: it cannot stop, and every frictionless point
+     * there (168 of the 504) is answered.  A refused point, run again, must give
+     * the stop's message. */
+    int frictionless_refused = 0, refused_unstopped = 0, refused = 0;
+    for (int i = 0; i < NGRID; i++) {
+        if (single_st[i] == TA_OK)
+            continue;
+        refused++;
+        describe(where, sizeof where, &grid[i]);
+        if (grid[i].friction_coeff == 0.0 && grid[i].surface.slope_rad >= 0.0) {
+            print_error("%s: refused without friction (energy is conserved: it cannot stop)\n", where);
+            frictionless_refused++;
+        }
+        ta_sim_result again;
+        ta_status st = ta_sim_run(sim, &grid[i], &again, 0.0, NULL, NULL);
+        if (st != TA_ERR_NUMERIC || !strstr(ta_sim_error(sim), "the runner stopped on the fillet")) {
+            print_error("%s: refused (status %d: %s), but not as a runner stopped by friction\n", where, (int)st,
+                        ta_sim_error(sim));
+            refused_unstopped++;
+        }
+    }
+    print_message("extremes: %d refused, each a runner stopped by friction\n", refused);
+    assert_int_equal(frictionless_refused, 0);
+    assert_int_equal(refused_unstopped, 0);
+    assert_int_equal(t.ok + t.numeric, 504);
 }
 
 static void test_search_grid(void **state)

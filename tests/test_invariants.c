@@ -462,8 +462,24 @@ static void test_slope_continuity(void **state)
         double change = r.zenith_height_m / level.zenith_height_m - 1.0;
         print_message("gamma %.0f deg: h_z %.4f m level, %.4f m at slope 0.1 (%+.2f%%)\n", angles[j],
                       level.zenith_height_m, r.zenith_height_m, 100.0 * change);
-        expect_near("|relative change of h_z| at slope 0.1 (centre of 0.1%..20%)",
-                    "doc/physics.md 5: a few percent, not negligible: 0.1% to 20%", fabs(change), 0.1005, 0.0995);
+    }
+    /* The size of the slope's effect at 8 deg, 39.81 m/s against the
+     * independent integration of doc/physics.md 5 (+0.4% at beta 0.1, +1.6% at
+     * -0.1, +7.6% and +11% at +-0.3): half a unit of the last digit quoted
+     * (0.05%, and 0.5% for the 11%) plus 0.01% for everything else (the
+     * accuracy target, 1e-6 rel on each h_z, is 2e-4% of the ratio). */
+    const struct {
+        double slope, change, tol;
+    } doc[] = {{0.1, 0.004, 0.0006}, {-0.1, 0.016, 0.0006}, {0.3, 0.076, 0.0006}, {-0.3, 0.11, 0.0051}};
+    contact c = {38.0, 0.125, 0.0, 39.81, 8.0};
+    double level = run(c).zenith_height_m;
+    for (size_t k = 0; k < sizeof doc / sizeof doc[0]; k++) {
+        c.slope = doc[k].slope;
+        double change = run(c).zenith_height_m / level - 1.0;
+        char q[96];
+        snprintf(q, sizeof q, "relative change of h_z at slope %+.1f, 8 deg", doc[k].slope);
+        expect_near(q, "doc/physics.md 5, an independent integration, to its quoted digits", change, doc[k].change,
+                    doc[k].tol);
     }
 }
 

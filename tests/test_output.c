@@ -607,8 +607,14 @@ static void test_close_stream(void **state)
 {
     (void)state;
     FILE *fp = fopen("/dev/full", "w");
-    if (!fp)
+    if (!fp) {
+        /* a machine without /dev/full (a bare container) skips; CI may not */
+        const char *ci = getenv("CI");
+        print_message("no /dev/full: %s\n", strerror(errno));
+        if (ci && strcmp(ci, "true") == 0)
+            fail_msg("CI=true: test_close_stream may not be skipped (no /dev/full)");
         skip();
+    }
     fputs("x", fp);
     char msg[128];
     assert_int_equal(ta_output_close_stream(fp, msg, sizeof msg), TA_ERR_IO);

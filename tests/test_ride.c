@@ -3,11 +3,11 @@
  *
  * Oracles and tolerances:
  *   - energy: mu = 0, no drag: v^2/2 + g (C_z(s) + z) is constant at every
- *     1 m sample to 1e-6 relative, on a track whose grade changes (down, up),
- *     with curves (transitions), a bank blending in and out on the outside of
- *     each curve, and a start with lateral speed so that the sled climbs them;
- *     each contact removes the lateral speed into the wall and with it
- *     w^2/2 of the energy, which the check adds back;
+ *     1 m sample between two contacts to 1e-6 relative, on a track whose
+ *     grade changes (down, up), with curves (transitions), a bank blending in
+ *     and out on the outside of each curve, and a start with lateral speed so
+ *     that the sled climbs them; across a contact the samples' energy falls by
+ *     (v sin gamma)^2 / 2 of the contact's speed and entry angle (1e-5 rel);
  *   - a straight line on a level floor without curvature: with friction and
  *     drag (both act along the velocity, so dq/ds = w/u is constant),
  *     q(s) = q0 + (w0/u0)(s - s0) at every sample to 1e-7 m, and the contact
@@ -95,16 +95,31 @@ static void test_energy(void **state)
         fprintf(stderr, "ended %s at %g m\n", ta_ride_end_name(r.end), r.end_station_m);
     assert_int_equal(r.end, TA_RIDE_END_FINISH);
     assert_true(r.n_samples > 400);
-    double E0 = 0.5 * 15.0 * 15.0;
-    double zmax = 0.0, lost = 0.0;
+    /* Oracle: energy, mu = 0, no drag (section 10), from the samples alone (not
+     * the losses the ride reports): v^2/2 + g (C_z + z) is constant between two
+     * contacts, to 1e-6 rel (the ride's rtol 1e-9 holds it to 4e-8, ride.c);
+     * across a contact it falls, by the kinetic energy of the lateral speed
+     * into the wall, 0.5 (v_c sin(entry angle))^2 of the contact's speed and
+     * angle: 1e-5 rel (each E holds to 4e-8 of ~110 J/kg, 5e-6 J/kg, so the
+     * difference of two is good to 1e-5 J/kg, 1.3e-6 of a ~7.5 J/kg drop). */
+    double E_ref = 0.5 * 15.0 * 15.0, E_prev = E_ref, zmax = 0.0;
     size_t ic = 0;
     for (size_t i = 0; i < r.n_samples; i++) {
         const ta_ride_sample *p = &r.samples[i];
-        /* a contact removes the lateral speed into the wall, and its energy */
-        for (; ic < r.n_contacts && r.contacts[ic].station_m <= p->station_m; ic++)
-            lost += 0.5 * r.contacts[ic].lateral_speed_mps * r.contacts[ic].lateral_speed_mps;
         double E = 0.5 * p->speed_mps * p->speed_mps + G * (centreline_height(&c, p->station_m) + p->height_m);
-        expect_rel("v^2/2 + g (C_z + z) + lost", "energy, mu = 0, no drag (section 10)", E + lost, E0, 1e-6);
+        double drop = 0.0;
+        int crossed = 0;
+        for (; ic < r.n_contacts && r.contacts[ic].station_m <= p->station_m; ic++, crossed++) {
+            double w = r.contacts[ic].speed_mps * sin(r.contacts[ic].entry_angle_deg * DEG);
+            drop += 0.5 * w * w;
+        }
+        if (crossed) {
+            expect_rel("energy lost at the contacts since the last sample", "0.5 (v sin gamma)^2 of each contact",
+                       E_prev - E, drop, 1e-5);
+            E_ref = E;
+        }
+        expect_rel("v^2/2 + g (C_z + z) between contacts", "energy, mu = 0, no drag (section 10)", E, E_ref, 1e-6);
+        E_prev = E;
         zmax = fmax(zmax, p->height_m);
     }
     assert_true(zmax > 0.3);        /* it did climb the banks */

@@ -234,8 +234,23 @@ static void test_sensitivity(void **state)
     print_message("elasticity of the critical angle: speed %.4f R %.4f r %.4f\n", s.critical[TA_SENS_SPEED].value,
                   s.critical[TA_SENS_TURN_RADIUS].value, s.critical[TA_SENS_FILLET_RADIUS].value);
     assert_true(s.zenith[TA_SENS_SPEED].defined && s.zenith[TA_SENS_SPEED].stable);
-    expect_near("speed elasticity of h_z", "paper: +13% speed -> +27% h_z, i.e. ~2", s.zenith[TA_SENS_SPEED].value,
-                2.0, 0.15);
+    /* At 8 deg the runner reaches the top of the fillet, where energy and
+     * angular momentum give h_z = s0^2 (1 - R^2 cos^2 gamma / (R - r)^2) / (2 g)
+     * (doc/physics.md 7): exactly s0^2, an elasticity of exactly 2 (the paper's
+     * +13% speed, +27% h_z is 1.13^2).  Checked first: the event and h_z
+     * against that formula to the accuracy target (1e-6 rel + 1e-7 m); then
+     * the elasticity, a central difference at +-TA_SENS_REL_STEP / 2 of the
+     * speed, exact for s0^2, so only each h_z's error (<= 1e-6 rel) remains:
+     * 2 x 1e-6 / (2 x 5e-4) = 2e-3. */
+    ta_sim_result top;
+    assert_int_equal(ta_sim_run(sim, &in, &top, 0.0, NULL, NULL), TA_OK);
+    assert_int_equal(top.event, TA_EVENT_TOP_OF_FILLET);
+    double cg = 38.0 * cos(8.0 * DEG) / (38.0 - 0.125);
+    double h_top = 39.81 * 39.81 * (1.0 - cg * cg) / (2.0 * in.gravity_mps2);
+    expect_near("h_z at the top of the fillet, 8 deg", "energy and angular momentum (doc/physics.md 7)",
+                top.zenith_height_m, h_top, TA_SIM_ACCURACY_REL * h_top + TA_SIM_ACCURACY_ABS_M);
+    expect_near("speed elasticity of h_z", "exactly 2 (h_z = s0^2 (...)), central differences of h_z to 1e-6 rel",
+                s.zenith[TA_SENS_SPEED].value, 2.0, 2e-3);
     assert_true(s.zenith[TA_SENS_ANGLE].value > 0.0);        /* higher angle, higher flight */
     assert_true(s.critical[TA_SENS_SPEED].value < 0.0);      /* faster: a smaller angle suffices */
     assert_int_equal(s.count, 5); /* speed, angle and the quarter circle's R, r, beta */
