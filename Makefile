@@ -2,7 +2,9 @@
 #
 #   make            build the program and the library (any system with the libraries)
 #   make audit      build, then audit every track in tracks/ into reports/ (the main job)
-#   make check      build and run every test
+#   make check      build and run the tests (a quick sample of the big matrices, about
+#                   40 s on 2 cores; T=test_ride runs one; make -j2 check in parallel)
+#   make check-full every test in full (the browser suite, the big matrices)
 #   make install    the program, library, headers, trackaudit.pc, man page, rules and
 #                   tracks (PREFIX=/usr/local, DESTDIR, BINDIR, MANDIR, DATADIR, ...)
 #   make uninstall  remove what install installed
@@ -76,12 +78,12 @@ BIN      := $(BUILD)/trackaudit
 # Objects wait for the package check (order-only prerequisite $(DEPS_OK)) only
 # when a goal that calls deps was asked for; otherwise DEPS_OK is empty.
 DEPS_STAMP := $(BUILD)/.deps-ok
-DEPS_GOALS := deps audit check check-quick sanitize tsan bench bench-full reports valgrind coverage distcheck
+DEPS_GOALS := deps audit check check-full check-quick sanitize tsan bench bench-full reports valgrind coverage distcheck
 DEPS_OK    := $(if $(filter $(DEPS_GOALS),$(MAKECMDGOALS)),$(DEPS_STAMP))
 
 
 .PHONY: tsan FORCE
-.PHONY: all deps audit check check-quick sanitize bench bench-full clean fuzz fuzz-build fuzz-deps valgrind valgrind-deps
+.PHONY: all deps audit check check-full check-quick sanitize bench bench-full clean fuzz fuzz-smoke fuzz-build fuzz-deps valgrind valgrind-deps
 .PHONY: install uninstall dist distcheck coverage
 all: $(BIN) $(LIB)
 
@@ -203,9 +205,35 @@ reports: deps $(BIN)
 	$(REPORTS_DATE) ./$(BIN) audit --quiet >/dev/null; test $$? -le 1
 
 # --- tests --------------------------------------------------------------------
-# Each tests/test_*.c is a cmocka program; tests/*.sh drive the command line.
-check: deps $(TESTS) $(BIN)
-	@BIN=$(BIN) BUILD=$(BUILD) MAKE_OPT='$(OPT)' MAKE_LDFLAGS='$(LDFLAGS)' sh tests/run_all.sh $(TESTS)
+# Each tests/test_*.c is a cmocka program; tests/cli_*.sh drive the command line.
+# Every one is an item (test_ride, cli_edges), run on its own, output into
+# $(BUILD)/check/ITEM.log, its time printed; `make check` runs them CHECK_JOBS
+# at a time (2; `make -j2 check` uses make's own jobs), then prints the output
+# of each one that failed.  T=ITEM... runs only those (`make check T=test_ride`).
+# `make check-full` (TA_CHECK_FULL=1) adds the big matrices: the browser suite,
+# the survey matrix's every seed and audit, the ride resumed every 3.7 m; `make
+# check` runs a fixed seeded sample of them (tests/test_util.h).
+CHECK_JOBS   ?= 2
+CHECK_SUITES := $(filter-out tests/cli_lib.sh,$(sort $(wildcard tests/cli_*.sh)))
+CHECK_ALL    := $(notdir $(TESTS)) $(basename $(notdir $(CHECK_SUITES)))
+CHECK_FULL_ONLY := cli_report_html
+T ?=
+check_items   = $(or $(T),$(if $(filter 1,$(TA_CHECK_FULL)),$(CHECK_ALL),$(filter-out $(CHECK_FULL_ONLY),$(CHECK_ALL))))
+check_needs   = $(if $(T),$(filter $(addprefix $(BUILD)/tests/,$(T)),$(TESTS)) $(if $(filter cli_%,$(T)),$(LIB)),$(TESTS))
+# a make given no -j runs the items CHECK_JOBS at a time; under make -jN its jobs
+check_jobs    = $(if $(findstring jobserver,$(MAKEFLAGS)),,-j$(CHECK_JOBS))
+CHECK_ENV     = BIN=$(BIN) BUILD=$(BUILD) MAKE_OPT='$(OPT)' MAKE_LDFLAGS='$(LDFLAGS)' TA_CHECK_FULL=$(TA_CHECK_FULL)
+TA_CHECK_FULL ?= 0
+check: deps $$(check_needs) $(BIN)
+	@bad=$$(for t in $(T); do case " $(CHECK_ALL) " in *" $$t "*) ;; *) echo $$t;; esac; done); \
+	if [ -n "$$bad" ]; then echo "make check: no such test: $$bad (the items: $(CHECK_ALL))"; exit 2; fi
+	@rm -rf $(BUILD)/check && mkdir -p $(BUILD)/check
+	@$(MAKE) --no-print-directory $(check_jobs) $(addprefix check-item-,$(check_items)) TA_CHECK_FULL=$(TA_CHECK_FULL)
+	@sh tests/run_all.sh --summary $(BUILD)/check $(check_items)
+check-full:
+	@$(MAKE) --no-print-directory check TA_CHECK_FULL=1
+check-item-%: FORCE
+	@$(CHECK_ENV) sh tests/run_all.sh --one $* $(BUILD)/check
 
 # ThreadSanitizer on the threaded audit: the threads test and the command line
 # with --jobs 1 and --jobs 4, whose reports must be byte-identical.
@@ -315,6 +343,10 @@ fuzz-run-%: $(FUZZ_BUILD)/fuzz_%
 	if [ $$rc -ne 0 ]; then tail -40 $(FUZZ_BUILD)/fuzz_$*.log; echo "fuzz_$*: FAILED (see $(FUZZ_BUILD)/fuzz_$*.log)"; exit 1; fi
 
 fuzz: $(patsubst %,fuzz-run-%,$(FUZZ_NAMES))
+# CI's smoke run: every harness for FUZZ_SMOKE_SECONDS in all (30: 7 s each of 4)
+FUZZ_SMOKE_SECONDS ?= 30
+fuzz-smoke:
+	@$(MAKE) --no-print-directory fuzz FUZZ_SECONDS=$$(( $(FUZZ_SMOKE_SECONDS) / $(words $(FUZZ_NAMES)) ))
 
 # --- valgrind -------------------------------------------------------------------
 # The cmocka programs and the command line on a few inputs under memcheck: any

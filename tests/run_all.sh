@@ -1,22 +1,81 @@
 #!/bin/sh
-# Run every test program given as arguments, then the command-line suites
-# (every tests/cli_*.sh but the helper library cli_lib.sh, or the list in
-# $SUITES), and print one closing line "suites: N passed, N failed, N skipped"
-# (suites, not assertions).  A suite that exits 77 was skipped (it said why);
-# exit non-zero if any failed.
-passed=0; failed=0; skipped=0
-for t in "$@"; do
-  if "$t"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAILED: $t"; fi
-done
-for s in ${SUITES:-tests/cli_*.sh}; do
-  [ -f "$s" ] || { [ -n "${SUITES:-}" ] && { failed=$((failed + 1)); echo "FAILED: $s: no such suite"; }; continue; }
-  [ "$s" = tests/cli_lib.sh ] && continue # sourced by the suites, not one itself
-  sh "$s"; rc=$?
-  case $rc in
-    0) passed=$((passed + 1)) ;;
-    77) skipped=$((skipped + 1)); echo "SKIPPED: $s" ;;
-    *) failed=$((failed + 1)); echo "FAILED: $s" ;;
+# The test runner.  Three ways to call it:
+#
+#   run_all.sh PROGRAM...        run each cmocka program given, then the
+#                                command-line suites (every tests/cli_*.sh but
+#                                the helper library cli_lib.sh, or the list in
+#                                $SUITES), one after the other
+#   run_all.sh --one NAME DIR    run one item (NAME: test_ride for
+#                                $BUILD/tests/test_ride, cli_edges for
+#                                tests/cli_edges.sh), its output into
+#                                DIR/NAME.log, "STATUS SECONDS" into DIR/NAME.rc;
+#                                print one line: the verdict and the time
+#   run_all.sh --summary DIR NAME...  the items' verdicts, the output of each
+#                                one that failed or skipped, and the closing line
+#
+# `make check` runs --one for every item (in parallel under make -j2) and then
+# --summary.  Each item's time is printed, the closing line is "suites: N
+# passed, N failed, N skipped" (suites, not assertions).  A suite that exits 77
+# was skipped (it said why); exit non-zero if any failed.
+BUILD=${BUILD:-build}
+
+now() { date +%s.%N; }
+secs() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.1f", b - a }'; }
+
+# run_item NAME: run it, output on stdout, status as its own
+run_item() {
+  case $1 in
+    cli_*) sh "tests/$1.sh" ;;
+    *) "$BUILD/tests/$1" ;;
   esac
-done
-echo "suites: $passed passed, $failed failed, $skipped skipped"
-[ "$failed" -eq 0 ]
+}
+
+verdict() {
+  case $1 in 0) echo ok ;; 77) echo SKIPPED ;; *) echo FAILED ;; esac
+}
+
+case ${1:-} in
+--one)
+  name=$2; dir=$3
+  t0=$(now)
+  run_item "$name" >"$dir/$name.log" 2>&1; rc=$?
+  t=$(secs "$t0" "$(now)")
+  echo "$rc $t" >"$dir/$name.rc"
+  printf '%-8s %-28s %6s s\n' "$(verdict $rc)" "$name" "$t"
+  exit 0 ;;
+--summary)
+  dir=$2; shift 2
+  passed=0; failed=0; skipped=0; total=0
+  for name in "$@"; do
+    if [ -f "$dir/$name.rc" ]; then read -r rc t <"$dir/$name.rc"; else rc=1; t=0; echo "(no result)" >>"$dir/$name.log"; fi
+    total=$(awk -v a="$total" -v b="$t" 'BEGIN { print a + b }')
+    case $rc in
+      0) passed=$((passed + 1)) ;;
+      77) skipped=$((skipped + 1)); echo "SKIPPED: $name ($t s):"; grep -i 'skipped' "$dir/$name.log" | sed 's/^/  /' ;;
+      *) failed=$((failed + 1)); echo "FAILED: $name ($t s), its output ($dir/$name.log):"; sed 's/^/  /' "$dir/$name.log" ;;
+    esac
+  done
+  echo "suites: $passed passed, $failed failed, $skipped skipped ($total s of test time)"
+  [ "$failed" -eq 0 ] ;;
+*)
+  passed=0; failed=0; skipped=0
+  for t in "$@"; do
+    t0=$(now)
+    if "$t"; then passed=$((passed + 1)); v=ok; else failed=$((failed + 1)); v=FAILED; echo "FAILED: $t"; fi
+    echo "time: $t: $(secs "$t0" "$(now)") s ($v)"
+  done
+  for s in ${SUITES:-tests/cli_*.sh}; do
+    [ -f "$s" ] || { [ -n "${SUITES:-}" ] && { failed=$((failed + 1)); echo "FAILED: $s: no such suite"; }; continue; }
+    [ "$s" = tests/cli_lib.sh ] && continue # sourced by the suites, not one itself
+    t0=$(now)
+    sh "$s"; rc=$?
+    echo "time: $s: $(secs "$t0" "$(now)") s ($(verdict $rc))"
+    case $rc in
+      0) passed=$((passed + 1)) ;;
+      77) skipped=$((skipped + 1)); echo "SKIPPED: $s" ;;
+      *) failed=$((failed + 1)); echo "FAILED: $s" ;;
+    esac
+  done
+  echo "suites: $passed passed, $failed failed, $skipped skipped"
+  [ "$failed" -eq 0 ] ;;
+esac

@@ -8,10 +8,14 @@
  *   - points 2, 5 and 10 mm apart along the curve;
  *   - coordinates written rounded to 0.01, 0.1 and 1 mm;
  *   - Gaussian noise of 0, 0.5, 1 and 2 mm in each coordinate (5 seeds each
- *     when there is noise);
+ *     when there is noise under make check-full, the first under make check);
  *   - 10,000-point scans (0.155 mm apart) with the same noise, written to
  *     7 decimals, 0.01, 0.1 and 1 mm (rounded to 1 mm, a scan that dense
  *     repeats points, which the profile leaves out).
+ *
+ * Each first-seed survey is also audited as a section under make check-full
+ * (1 in 6 of them, a fixed sample, under make check), and the scans at the
+ * extremes of noise and rounding (under make check the noisiest, roundest one).
  *
  * Oracle: the parametric twin, the torus R = 38 m, r = 0.125 m, simulated by
  * the same engine (doc/physics.md section 2; the paper's 1.04 m): every survey
@@ -249,8 +253,10 @@ static void test_survey_matrix(void **state)
         for (int ir = 0; ir < 3; ir++)
             for (int in = 0; in < 4; in++)
                 for (int seed = 1; seed <= (NOISE[in] > 0.0 ? 5 : 1); seed++)
+                    if (seed == 1 || ta_check_full()) /* make check: the first seed */
                     one_case(&tl, SPACING[is], 0, NOISE[in], ROUND[ir], (unsigned long long)seed * 7919, 0,
-                             seed == 1 && !getenv("TA_SURVEY_NO_AUDIT"));
+                             seed == 1 && ta_check_keep((unsigned)((is * 3 + ir) * 4 + in), 6) &&
+                                 !getenv("TA_SURVEY_NO_AUDIT"));
     print_message("survey matrix: %d cases, %d refused, %d failed; worst |h_z / parametric - 1| = %.2f %% "
                   "(parametric %.4f m)\n", tl.cases, tl.refused, tl.failed, 100 * tl.worst_rel, h_parametric);
     assert_int_equal(tl.failed, 0);
@@ -265,8 +271,10 @@ static void test_scans(void **state)
     for (int ir = 0; ir < 4; ir++)
         for (int in = 0; in < 4; in++)
             for (int seed = 1; seed <= (NOISE[in] > 0.0 ? 5 : 1); seed++)
+                if (seed == 1 || ta_check_full()) /* make check: the first seed */
                 one_case(&tl, 0.0, 10000, NOISE[in], SCAN_ROUND[ir], (unsigned long long)seed * 104729, 0,
-                         seed == 1 && (ir == 0 || ir == 3) && (in == 0 || in == 3) && !getenv("TA_SURVEY_NO_AUDIT"));
+                         seed == 1 && (ir == 0 || ir == 3) && (in == 0 || in == 3) &&
+                             (ta_check_full() || (ir == 3 && in == 3)) && !getenv("TA_SURVEY_NO_AUDIT"));
     print_message("10,000-point scans: %d cases, %d failed; worst |h_z / parametric - 1| = %.2f %%\n", tl.cases,
                   tl.failed, 100 * tl.worst_rel);
     assert_int_equal(tl.failed, 0);

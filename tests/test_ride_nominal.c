@@ -142,8 +142,15 @@ static void test_resume_is_the_ride(void **state)
     assert_int_equal(full.end, TA_RIDE_END_FINISH);
     ta_ride_result_free(&full);
     const double first = t.centreline.grade[0].station_m, last = t.centreline.grade[t.centreline.n_grade - 1].station_m;
-    for (double w = first + 0.5; w < last; w += 3.7)
-        check_at(e, tr, &st, w, NULL, NULL);
+    /* every 3.7 m under make check-full; 1 station in 10 of those (a fixed
+     * sample, test_util.h) under make check */
+    int kept = 0;
+    for (unsigned long k = 0; first + 0.5 + 3.7 * (double)k < last; k++)
+        if (ta_check_keep(k, 10)) {
+            check_at(e, tr, &st, first + 0.5 + 3.7 * (double)k, NULL, NULL);
+            kept++;
+        }
+    print_message("resumed at %d stations 3.7 m apart%s\n", kept, ta_check_full() ? "" : " (a sample: make check-full for all)");
     check_breaks(e, tr, &st, &t);
     check_at(e, tr, &st, last, NULL, NULL);   /* to the finish */
     long run_steps = 0, resumed_steps = 0;
