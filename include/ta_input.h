@@ -5,9 +5,9 @@
  * a pipe finds it empty).  "-" is standard input.
  *
  * The file's type and size are checked before it is read: a directory is
- * refused, a regular file larger than TA_MAX_FILE_BYTES is refused without
- * reading it, anything else (a pipe, a character device) is read up to one
- * byte past the limit, so that /dev/zero is refused in milliseconds.
+ * refused, a device or a socket is refused before it is opened, a regular file
+ * larger than TA_MAX_FILE_BYTES is refused without reading it, a pipe is read
+ * up to one byte past the limit.
  */
 #ifndef TA_INPUT_H
 #define TA_INPUT_H
@@ -48,6 +48,12 @@ ta_status ta_input_read_fd(int fd, char **data, size_t *len, char *msg, size_t m
  * (no file name in it: the caller locates it). */
 ta_status ta_input_read_regular(const char *path, const char *inside_dir, ta_input *out, char *msg,
                                 size_t msg_len);
+
+/* Read a file found on the data search path (a bundled track, the default or a
+ * named rule set): as ta_input_read_regular, with no folder, so that a FIFO, a
+ * device or anything but a regular file there is refused without opening it
+ * (never a hang); the diagnostic goes to diags. */
+ta_status ta_input_read_file(const char *path, ta_input *out, ta_diag_list *diags);
 
 void ta_input_free(ta_input *in);
 

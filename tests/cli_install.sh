@@ -146,9 +146,16 @@ P=$prefix/share/trackaudit
 (cd / && "$B" audit "$P/tracks/whistler-2010-after.yaml" --format json) >"$tmp/a.json" 2>"$tmp/err"; rc=$?
 check "from /, no options: the compiled-in default rules (rc $rc: $(head -2 "$tmp/err"))" [ "$rc" -eq 0 ]
 has "$tmp/a.json" "\"file\": \"$P/rules/containment.yaml\""
+# an installed rule set by its name (issue 27: only a full path worked)
+(cd / && "$B" audit "$P/tracks/whistler-2010.yaml" --rules fibt-2007.yaml --format json) >"$tmp/h.json" \
+  2>"$tmp/err"; rc=$?
+check "from /, --rules fibt-2007.yaml: the installed rule set, Whistler passes (rc $rc: $(head -2 "$tmp/err"))" [ "$rc" -eq 0 ]
+has "$tmp/h.json" "\"file\": \"$P/rules/fibt-2007.yaml\""
+(cd / && "$B" rules) >"$tmp/out" 2>&1
+check "trackaudit rules lists the installed homologation" grep -q "^homologation  *$P/rules/homologation.yaml\$" "$tmp/out"
 # no track argument: the bundled tracks, reports into the working directory's
-# reports/ (which must exist, as in the checkout)
-mkdir -p "$tmp/elsewhere/reports" "$tmp/home/proj/reports"
+# reports/ (made when missing)
+mkdir -p "$tmp/elsewhere" "$tmp/home/proj"
 (cd "$tmp/elsewhere" && SOURCE_DATE_EPOCH=1704067200 "$B" audit --quiet) >"$tmp/out" 2>"$tmp/err"; rc=$?
 check "no argument: every bundled track audited (rc $rc: $(head -2 "$tmp/err"))" [ "$rc" -eq 1 ]
 check "... reports written to ./reports" [ -f "$tmp/elsewhere/reports/whistler-2010.html" ]

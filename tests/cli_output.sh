@@ -176,8 +176,12 @@ check "validate - reads stdin" grep -q '<stdin>: ok: track' "$tmp/out"
 for dev in /dev/zero /dev/urandom; do
   timeout 10 "$BIN" validate $dev >/dev/null 2>"$tmp/err"; rc=$?
   check "validate $dev refused at once (rc $rc)" [ "$rc" -eq 2 ]
-  check "... as too large" grep -q 'too large' "$tmp/err"
+  check "... unread, as a device" grep -q 'is a character device, not a regular file or a pipe: nothing was read' "$tmp/err"
 done
+# a pipe is still read to one byte past the limit (then refused as too large)
+timeout 20 sh -c "head -c 16777300 /dev/zero | '$BIN' validate -" >/dev/null 2>"$tmp/err"; rc=$?
+check "validate of a 16 MiB + 84 B pipe: refused (rc $rc)" [ "$rc" -eq 2 ]
+check "... as too large" grep -q 'too large' "$tmp/err"
 truncate -s 1T "$tmp/sparse.yaml" 2>/dev/null && {
   timeout 10 "$BIN" validate "$tmp/sparse.yaml" >/dev/null 2>&1; rc=$?
   check "validate 1 TB sparse file refused at once (rc $rc)" [ "$rc" -eq 2 ]

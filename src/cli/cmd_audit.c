@@ -482,6 +482,8 @@ typedef struct {
     ta_diag_list diags;
     ta_sim *sim;
     ta_output_set *out;
+    bool rules_found;   /* the rules came from the data search path: a regular file only */
+    bool tracks_listed; /* the tracks are those listed in tracks/ of the data search path: regular files only */
 } run_state;
 
 static void run_free(run_state *r)
@@ -526,13 +528,15 @@ static int load(run_state *r, const char *rules_path, const char **paths, const 
                     "FILE, or set TRACKAUDIT_DATA", cli_data_search_path(where, sizeof where));
         bad = 1;
     } else {
-        bad = ta_input_read(rules_path, &r->rules_in, &r->diags) != TA_OK;
+        bad = (r->rules_found ? ta_input_read_file(rules_path, &r->rules_in, &r->diags)
+                              : ta_input_read(rules_path, &r->rules_in, &r->diags)) != TA_OK;
         if (!bad)
             bad = ta_rules_parse(r->rules_in.name, r->rules_in.data, r->rules_in.len, &r->rules, &r->diags) != TA_OK;
     }
     const int rules_bad = bad;
     for (size_t i = 0; i < r->n; i++) {
-        int track_bad = ta_input_read(paths[i], &r->track_in[i], &r->diags) != TA_OK;
+        int track_bad = (r->tracks_listed ? ta_input_read_file(paths[i], &r->track_in[i], &r->diags)
+                                          : ta_input_read(paths[i], &r->track_in[i], &r->diags)) != TA_OK;
         if (!track_bad)
             track_bad = ta_track_parse_opt(r->track_in[i].name, r->track_in[i].data, r->track_in[i].len, lo,
                                            &r->tracks[i], &r->diags) != TA_OK;
@@ -626,8 +630,9 @@ int cmd_audit(int argc, char **argv)
     format_list(formats, sizeof formats, "|", false);
     format_list(extensions, sizeof extensions, ",", true);
     opt o[] = {
-        {.name = "--rules", .kind = OPT_STRING, .unit = "FILE",
-         .help = "rule set ('-': standard input); by default found on the data path", .text = DEFAULT_RULES},
+        {.name = "--rules", .kind = OPT_STRING, .unit = "FILE|NAME",
+         .help = "rule set: a file ('-': standard input), or the NAME of one on the data path "
+                 "(trackaudit rules lists them); by default containment", .text = DEFAULT_RULES},
         {.name = "--format", .kind = OPT_CHOICE, .unit = "", .help = "report format", .choices = formats,
          .text = ta_report_formats[0].name},
         {.name = "-o", .kind = OPT_STRING, .unit = "FILE",
@@ -711,9 +716,10 @@ int cmd_audit(int argc, char **argv)
 
     /* the default rules from the data search path (datadir.h); "" when found
      * nowhere, and load says where it looked */
-    bool rules_nomem = false;
-    char *rules_found = o[O_RULES].seen ? NULL : cli_data_find(DEFAULT_RULES, false, &rules_nomem);
-    if (!o[O_RULES].seen)
+    bool rules_nomem = false, rules_by_name = false;
+    char *rules_found = o[O_RULES].seen ? cli_rules_resolve(o[O_RULES].text, &rules_by_name, &rules_nomem)
+                                        : cli_data_find(DEFAULT_RULES, false, &rules_nomem);
+    if (rules_found || !o[O_RULES].seen)
         o[O_RULES].text = rules_found ? rules_found : "";
 
     int rc = 0;
@@ -721,6 +727,8 @@ int cmd_audit(int argc, char **argv)
     memset(&r, 0, sizeof r);
     ta_diag_init(&r.diags);
     r.n = n_paths;
+    r.rules_found = !o[O_RULES].seen || rules_by_name;
+    r.tracks_listed = default_mode;
     r.track_in = calloc(n_paths, sizeof *r.track_in);
     r.tracks = calloc(n_paths, sizeof *r.tracks);
     r.audits = calloc(n_paths, sizeof *r.audits);
@@ -741,7 +749,20 @@ int cmd_audit(int argc, char **argv)
     ta_track_load_options lo = {o[O_ANYWHERE].seen};
     rc = load(&r, o[O_RULES].text, paths, &aopt, &lo);
     if (rc == 0 && default_mode) {
-        rc = cli_output_rc("audit", r.out, ta_output_check_dir(r.out, o[O_DIR].text), "--reports-dir ");
+        /* a missing reports directory is made (one level, as mkdir does); an
+         * error names the directory, and says when it is the default */
+        char prefix[160];
+        if (o[O_DIR].seen)
+            snprintf(prefix, sizeof prefix, "--reports-dir ");
+        else
+            snprintf(prefix, sizeof prefix, "the reports directory (the default, %s/; --reports-dir DIR to choose "
+                     "another): ", REPORTS_DIR);
+        struct stat dst;
+        if (lstat(o[O_DIR].text, &dst) != 0 && errno == ENOENT && mkdir(o[O_DIR].text, 0777) != 0) {
+            rc = cli_fail("audit", TA_ERR_IO, "%s%s: cannot create it: %s", prefix, o[O_DIR].text, strerror(errno));
+            goto done;
+        }
+        rc = cli_output_rc("audit", r.out, ta_output_check_dir(r.out, o[O_DIR].text), prefix);
         if (rc == 0)
             rc = cli_output_rc("audit", r.out, ta_output_lock_dir(r.out, o[O_DIR].text), "");
     } else if (rc == 0 && o[O_OUT].seen)

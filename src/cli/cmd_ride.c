@@ -11,6 +11,7 @@
 
 #include "cli_error.h"
 #include "commands.h"
+#include "datadir.h"
 #include "options.h"
 #include "ta_report.h"
 #include "ta_ride.h"
@@ -352,8 +353,8 @@ int cmd_ride(int argc, char **argv)
          .min = 0.01, .max = 10000, .number = 5.0},
         {.name = "--format", .kind = OPT_CHOICE, .unit = "", .help = "output format", .choices = "text|json|csv",
          .text = "text"},
-        {.name = "--rules", .kind = OPT_STRING, .unit = "FILE",
-         .help = "rule set whose ride.contact_window_m matches contacts to sections (default: the ride block's "
+        {.name = "--rules", .kind = OPT_STRING, .unit = "FILE|NAME",
+         .help = "rule set (a file, or the NAME of one on the data path) whose ride.contact_window_m matches contacts to sections (default: the ride block's "
                  "default, 10 m)"},
     };
     enum { O_FROM, O_OFFSET, O_LSPEED, O_FRICTION, O_DRAG, O_INTERVAL, O_FORMAT, O_RULES };
@@ -384,7 +385,12 @@ int cmd_ride(int argc, char **argv)
     ta_diag_init(&diags);
     if (o[O_RULES].seen) {
         ta_rules rs;
-        ta_status rst = ta_rules_load(o[O_RULES].text, &rs, &diags);
+        bool by_name, nomem;
+        char *found = cli_rules_resolve(o[O_RULES].text, &by_name, &nomem);
+        if (nomem)
+            return cli_fail(CMD, TA_ERR_NOMEM, "out of memory");
+        ta_status rst = ta_rules_load(found ? found : o[O_RULES].text, &rs, &diags);
+        free(found);
         cli_diags(&diags);
         ta_diag_free(&diags);
         if (rst != TA_OK)

@@ -5,11 +5,13 @@
  * work), and the parsed document decides whether it is a rule set or a track.
  * Exit 0 all valid, 2 otherwise.
  */
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "cli_error.h"
 #include "commands.h"
+#include "datadir.h"
 #include "options.h"
 #include "ta_input.h"
 #include "ta_model.h"
@@ -84,4 +86,44 @@ int cmd_validate(int argc, char **argv)
     ta_diag_free(&diags);
     free(files);
     return bad ? 2 : 0;
+}
+
+/* ------------------------------------------------------------- rules */
+
+static void list_one(const char *name, const char *path, void *arg)
+{
+    int *n = arg;
+    ta_text_write(stdout, name);
+    printf("%*s", name && strlen(name) < 16 ? (int)(16 - strlen(name)) : 1, "");
+    ta_text_write(stdout, path);
+    putchar('\n');
+    (*n)++;
+}
+
+/* `rules`: the rule sets on the data search path, by the name --rules takes. */
+int cmd_rules(int argc, char **argv)
+{
+    bool help;
+    size_t n_pos = 0;
+    const char *pos[1];
+    char where[1024];
+    if (opts_parse("rules", NULL, 0, argc, argv, 2, pos, 0, &n_pos, &help) != 0)
+        return 2;
+    if (help) {
+        char summary[1400];
+        snprintf(summary, sizeof summary,
+                 "List the rule sets on the data search path (rules/*.yaml, searched %s):\n"
+                 "one line each, its NAME (what --rules NAME takes) and its file.",
+                 cli_data_search_path(where, sizeof where));
+        opts_help("rules", "", summary, NULL, 0);
+        return 0;
+    }
+    int n = 0;
+    if (cli_rules_each(list_one, &n) != 0)
+        return cli_fail("rules", TA_ERR_INPUT, "no rules/ directory found, searched %s (or out of memory)",
+                        cli_data_search_path(where, sizeof where));
+    if (n == 0)
+        return cli_fail("rules", TA_ERR_INPUT, "no rules/*.yaml found, searched %s",
+                        cli_data_search_path(where, sizeof where));
+    return 0;
 }

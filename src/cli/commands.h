@@ -23,5 +23,6 @@ int cmd_fit_profile(int argc, char **argv);
 int cmd_speed(int argc, char **argv);
 int cmd_calibrate(int argc, char **argv);
 int cmd_ride(int argc, char **argv);
+int cmd_rules(int argc, char **argv);
 
 #endif

@@ -5,6 +5,7 @@
  */
 #include "datadir.h"
 
+#include <dirent.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -70,6 +71,109 @@ char *cli_data_find(const char *rel, bool want_dir, bool *nomem)
         free(p);
     }
     return NULL;
+}
+
+char *cli_rules_resolve(const char *arg, bool *by_name, bool *nomem)
+{
+    *by_name = false;
+    *nomem = false;
+    if (strcmp(arg, "-") == 0 || strchr(arg, '/') || !*arg)
+        return NULL;
+    struct stat st;
+    if (lstat(arg, &st) == 0) /* a file of the working directory, as named */
+        return NULL;
+    size_t len = strlen(arg);
+    const bool has_ext = len > 5 && strcmp(arg + len - 5, ".yaml") == 0;
+    char *rel = malloc(len + sizeof "rules/.yaml");
+    if (!rel) {
+        *nomem = true;
+        return NULL;
+    }
+    snprintf(rel, len + sizeof "rules/.yaml", "rules/%s%s", arg, has_ext ? "" : ".yaml");
+    char *p = cli_data_find(rel, false, nomem);
+    free(rel);
+    *by_name = p != NULL;
+    return p;
+}
+
+static int cmp_name(const void *a, const void *b)
+{
+    return strcmp(*(char *const *)a, *(char *const *)b);
+}
+
+int cli_rules_each(void (*fn)(const char *name, const char *path, void *arg), void *arg)
+{
+    const char *env = env_data();
+    const char *dirs[2] = {env ? env : ".", env ? NULL : cli_datadir()};
+    char **names = NULL;
+    size_t n = 0, cap = 0;
+    int rc = -1, found_dir = 0;
+    for (size_t i = 0; i < 2; i++) {
+        if (!dirs[i])
+            continue;
+        bool nomem = false;
+        char *rd = join(dirs[i], "rules", &nomem);
+        if (!rd)
+            goto out;
+        DIR *d = opendir(rd);
+        free(rd);
+        if (!d)
+            continue;
+        found_dir = 1;
+        struct dirent *e;
+        while ((e = readdir(d)) != NULL) {
+            size_t len = strlen(e->d_name);
+            if (len < 6 || strcmp(e->d_name + len - 5, ".yaml") != 0 || e->d_name[0] == '.')
+                continue;
+            char *name = malloc(len - 4);
+            if (!name) {
+                closedir(d);
+                goto out;
+            }
+            memcpy(name, e->d_name, len - 5);
+            name[len - 5] = '\0';
+            int dup = 0;
+            for (size_t k = 0; k < n && !dup; k++)
+                dup = strcmp(names[k], name) == 0;
+            if (dup) {
+                free(name);
+                continue;
+            }
+            if (n == cap) {
+                cap = cap ? 2 * cap : 8;
+                char **q = realloc(names, cap * sizeof *q);
+                if (!q) {
+                    free(name);
+                    closedir(d);
+                    goto out;
+                }
+                names = q;
+            }
+            names[n++] = name;
+        }
+        closedir(d);
+    }
+    if (!found_dir)
+        goto out;
+    qsort(names, n, sizeof *names, cmp_name);
+    for (size_t k = 0; k < n; k++) {
+        bool by_name, nomem;
+        char *p = cli_rules_resolve(names[k], &by_name, &nomem);
+        if (nomem)
+            goto out;
+        if (p && holds(p, false)) {
+            struct stat st;
+            if (stat(p, &st) == 0 && S_ISREG(st.st_mode))
+                fn(names[k], p, arg);
+        }
+        free(p);
+    }
+    rc = 0;
+out:
+    for (size_t k = 0; k < n; k++)
+        free(names[k]);
+    free(names);
+    return rc;
 }
 
 const char *cli_data_search_path(char *buf, size_t len)

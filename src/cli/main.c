@@ -26,6 +26,7 @@ static void usage(FILE *out)
           "  speed TRACK.yaml         predicted speed and load along the track's centreline\n"
           "  calibrate TRACK.yaml     fit friction and drag area to the track's split times\n"
           "  ride TRACK.yaml          one sled over the whole track surface: its line, banks and contacts\n"
+          "  rules                    the rule sets on the data path, by the name --rules takes\n"
           "\n"
           "Run 'trackaudit COMMAND --help' for a command's options.\n"
           "  --help       this text\n"
@@ -79,6 +80,8 @@ static int run(int argc, char **argv)
         return cmd_calibrate(argc, argv);
     if (strcmp(cmd, "ride") == 0)
         return cmd_ride(argc, argv);
+    if (strcmp(cmd, "rules") == 0)
+        return cmd_rules(argc, argv);
     cli_error(NULL, "unknown command '%s' (see 'trackaudit --help')", cmd);
     return 2;
 }

@@ -175,6 +175,18 @@ int opts_parse(const char *command, opt *opts, size_t n_opts, int argc, char **a
     return 0;
 }
 
+/* The placeholder of a number without a unit in the help: its usual symbol. */
+static const char *metavar(const char *name)
+{
+    static const struct {
+        const char *name, *var;
+    } known[] = {{"--friction", "MU"}, {"--com-fraction", "F"}, {"--speed-scale", "FACTOR"}};
+    for (size_t i = 0; i < sizeof known / sizeof known[0]; i++)
+        if (strcmp(name, known[i].name) == 0)
+            return known[i].var;
+    return "X";
+}
+
 void opts_help(const char *command, const char *synopsis, const char *summary, const opt *opts,
                   size_t n_opts)
 {
@@ -182,13 +194,16 @@ void opts_help(const char *command, const char *synopsis, const char *summary, c
     for (size_t i = 0; i < n_opts; i++) {
         const opt *o = &opts[i];
         char value[96] = "";
-        if (o->kind == OPT_NUMBER || o->kind == OPT_INTEGER)
+        if (o->kind == OPT_NUMBER && !*o->unit)
+            /* a pure number says so: --friction MU reads as newtons otherwise */
+            snprintf(value, sizeof value, " %s (dimensionless)", metavar(o->name));
+        else if (o->kind == OPT_NUMBER || o->kind == OPT_INTEGER)
             snprintf(value, sizeof value, " %s", *o->unit ? o->unit : "N");
         else if (o->kind == OPT_CHOICE)
             snprintf(value, sizeof value, " %s", o->choices);
         else if (o->kind == OPT_STRING)
             snprintf(value, sizeof value, " %s", o->unit && *o->unit ? o->unit : "VALUE");
-        char left[128];
+        char left[160];
         snprintf(left, sizeof left, "%s%s", o->name, value);
         printf("  %-28s %s", left, o->help);
         if (o->required)

@@ -77,12 +77,24 @@ ta_status ta_input_read_fd(int fd, char **data, size_t *len, char *msg, size_t m
     return TA_OK;
 }
 
+static const char *file_kind(mode_t m);
+
 ta_status ta_input_read(const char *path, ta_input *out, ta_diag_list *diags)
 {
     memset(out, 0, sizeof *out);
     const bool is_stdin = strcmp(path, "-") == 0;
     out->name = is_stdin ? TA_STDIN_NAME : path;
     char msg[256];
+    /* the type before the open: a device or a socket is never opened (opening
+     * one can block or act); a regular file or a pipe (a FIFO, process
+     * substitution's /dev/fd/N) the user named is read */
+    struct stat pre;
+    if (!is_stdin && stat(path, &pre) == 0 && !S_ISREG(pre.st_mode) && !S_ISFIFO(pre.st_mode) &&
+        !S_ISDIR(pre.st_mode)) {
+        ta_diag_add(diags, out->name, 0, 0, "", "is %s, not a regular file or a pipe: nothing was read from it",
+                    file_kind(pre.st_mode));
+        return TA_ERR_INPUT;
+    }
     int fd = is_stdin ? STDIN_FILENO : open(path, O_RDONLY | O_NOCTTY);
     if (fd < 0) {
         ta_diag_add(diags, out->name, 0, 0, "", "cannot open: %s", strerror(errno));
@@ -175,6 +187,15 @@ ta_status ta_input_read_regular(const char *path, const char *inside_dir, ta_inp
     out->regular = true;
     ta_sha256_hex(out->data, out->len, out->sha256);
     return TA_OK;
+}
+
+ta_status ta_input_read_file(const char *path, ta_input *out, ta_diag_list *diags)
+{
+    char msg[512];
+    ta_status st = ta_input_read_regular(path, NULL, out, msg, sizeof msg);
+    if (st != TA_OK)
+        ta_diag_add(diags, path, 0, 0, "", "%s", msg);
+    return st;
 }
 
 void ta_input_free(ta_input *in)

@@ -130,7 +130,25 @@ static void parse_section(yf_ctx *c, const yf_node *n, const char *path, const c
     /* or a measured profile (then fillet_radius_m is its fitted radius) */
     bool measured = yf_section_profile(c, n, path, r_ok, s);
 
-    bool b_ok = yf_field_number(c, n, path, "slope", &SLOPE, &s->slope_rad) != YF_BAD;
+    /* a slope over 1 rad (57 deg: no track) is a percentage or degrees written
+     * as radians: the error asks, so that `slope: 12` is not just "out of range" */
+    double slope = s->slope_rad;
+    yf_result sr = yf_field_number(c, n, path, "slope", NULL, &slope);
+    bool b_ok = sr != YF_BAD;
+    if (sr == YF_OK && !yf_in_range(slope, &SLOPE)) {
+        char range[128], spath[YF_PATH_MAX], got[YF_SHOW_BUF + 16];
+        const yf_node *sn = yf_get(n, "slope");
+        yf_range_text(range, sizeof range, &SLOPE);
+        yf_path_key(spath, path, "slope");
+        yf_show(got, sizeof got, sn);
+        if (fabs(slope) > 1.0)
+            yf_error(c, sn, spath, "must be %s (got %s): percent? slopes are in rad (%s%% is %.4g rad)", range, got,
+                     got, atan(slope / 100.0));
+        else
+            yf_error(c, sn, spath, "must be %s (got %s)", range, got);
+        b_ok = false;
+    } else if (sr == YF_OK)
+        s->slope_rad = slope;
     yf_field_bool(c, n, path, "in_bend", &s->in_bend);
     bool h_ok = yf_field_number(c, n, path, "exit_wall_height", &WALL_HEIGHT,
                                    &s->exit_wall_height_m) == YF_OK;

@@ -524,8 +524,14 @@ ta_status yf_parse(yf_ctx *c, const char *buf, size_t len, yf_node **root)
         return TA_ERR_INPUT;
     }
     if (r->kind != YF_MAP) {
-        char got[YF_SHOW_BUF + 16];
-        yf_show(got, sizeof got, r);
+        /* its kind and size only, never its text: a file that is not YAML at all
+         * (a track symlinked to /etc/passwd) parses as one plain scalar, and
+         * its first bytes must not reach the terminal or a log */
+        char got[96];
+        if (r->kind == YF_SCALAR)
+            snprintf(got, sizeof got, "text of %zu bytes, not shown: is it a YAML file?", r->len);
+        else
+            snprintf(got, sizeof got, "a sequence");
         yf_error(c, r, "", "the top level must be a mapping of keys to values (got %s)", got);
         yf_free(r);
         return TA_ERR_INPUT;
