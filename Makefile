@@ -239,7 +239,7 @@ check-item-%: FORCE
 # with --jobs 1 and --jobs 4, whose reports must be byte-identical.
 TSAN_BUILD := build/tsan
 tsan: deps
-	$(MAKE) BUILD=$(TSAN_BUILD) OPT="-O1 -fsanitize=thread -fno-omit-frame-pointer" LDFLAGS="-fsanitize=thread" \
+	$(MAKE) BUILD=$(TSAN_BUILD) OPT="-O1 -fsanitize=thread -fno-omit-frame-pointer $(ASSERTS)" LDFLAGS="-fsanitize=thread" \
 	  $(TSAN_BUILD)/tests/test_worst_case $(TSAN_BUILD)/trackaudit
 	TSAN_OPTIONS="halt_on_error=1 exitcode=66" ./$(TSAN_BUILD)/tests/test_worst_case >/dev/null
 	@set -e; for j in 1 4; do rc=0; TSAN_OPTIONS="halt_on_error=1 exitcode=66" SOURCE_DATE_EPOCH=1704067200 \
@@ -247,8 +247,11 @@ tsan: deps
 	  [ $$rc -le 1 ] || { echo "tsan: trackaudit --jobs $$j exited $$rc"; exit 1; }; done; \
 	cmp $(TSAN_BUILD)/jobs1.json $(TSAN_BUILD)/jobs4.json && echo "tsan: no data races; --jobs 1 and 4 give the same report"
 
+# The sanitizer, coverage and tsan builds check the internal invariants
+# (src/base/ta_assert.h: TA_ASSERT); the plain build compiles them out.
+ASSERTS := -DTA_ASSERTS
 sanitize: deps
-	$(MAKE) BUILD=build/sanitize OPT="-O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" \
+	$(MAKE) BUILD=build/sanitize OPT="-O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all $(ASSERTS)" \
 	  LDFLAGS="-fsanitize=address,undefined" check
 
 # BENCH_BASE=COMMIT (default: the last commit before ensembles) also builds that
@@ -490,7 +493,7 @@ check-quick: deps $(CHECK_QUICK_TESTS) $(BIN)
 COV_BUILD := build/coverage
 coverage: deps
 	@find $(COV_BUILD) -name '*.gcda' -delete 2>/dev/null || true
-	$(MAKE) --no-print-directory BUILD=$(COV_BUILD) OPT="-O1 --coverage -fprofile-update=atomic" \
+	$(MAKE) --no-print-directory BUILD=$(COV_BUILD) OPT="-O1 --coverage -fprofile-update=atomic $(ASSERTS)" \
 	  LDFLAGS="--coverage" check
 	@sh tools/coverage.sh $(COV_BUILD)
 

@@ -84,19 +84,21 @@ const char *ta_track_fig_kind_name(ta_track_fig_kind k); /* "speed", "load", "pl
 bool ta_track_fig_applies(const ta_track_audit *a, ta_track_fig_kind k);
 int ta_track_figure_file_name(char *buf, size_t len, const char *base, size_t track_number, ta_track_fig_kind kind);
 /* A track's figure as a standalone SVG file (nothing when it does not apply). */
-void ta_write_track_figure_svg(FILE *out, const ta_report_doc *doc, size_t track, ta_track_fig_kind kind);
+ta_status ta_write_track_figure_svg(FILE *out, const ta_report_doc *doc, size_t track, ta_track_fig_kind kind);
 
 /* Total sections before track i: section k of track i is number offset + k + 1. */
 size_t ta_doc_section_offset(const ta_report_doc *doc, size_t track);
 
-void ta_write_audit_html(FILE *out, const ta_report_doc *doc);
-void ta_write_audit_md_doc(FILE *out, const ta_report_doc *doc);
+/* TA_OK, or TA_ERR_NOMEM when a part could not be written (a figure, the
+ * ride's banks): the document is not whole and must not be kept. */
+ta_status ta_write_audit_html(FILE *out, const ta_report_doc *doc);
+ta_status ta_write_audit_md_doc(FILE *out, const ta_report_doc *doc);
 
 /* An audit report format: the table is src/report/formats.c. */
 typedef struct {
     const char *name;      /* the --format value: "html" */
     const char *extension; /* of its file in the reports directory, without the dot: "html", "txt" */
-    void (*write)(FILE *out, const ta_report_doc *doc);
+    ta_status (*write)(FILE *out, const ta_report_doc *doc); /* TA_OK, or why it is not whole */
     bool needs_figures;    /* the figures are computed for it (doc->figures) */
     bool figure_files;     /* its figures are SVG files beside the report (named after doc->figure_base) */
 } ta_report_format;

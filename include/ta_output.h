@@ -90,6 +90,11 @@ ta_status ta_output_close(ta_output_set *s);
 ta_status ta_output_own(ta_output_set *s, const char *dir, const char *prefix, const char *suffix,
                         int (*match)(const char *middle, size_t len));
 
+/* A writer's failure (st != TA_OK: the file it wrote is not whole, e.g. out of
+ * memory) stops the set as its own errors do: nothing is committed, why is
+ * the message.  Returns the set's status. */
+ta_status ta_output_abandon(ta_output_set *s, ta_status st, const char *why);
+
 /* Rename every file into place (see 3. above). */
 ta_status ta_output_commit(ta_output_set *s);
 

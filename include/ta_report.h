@@ -102,8 +102,10 @@ typedef struct {
     double speed_scale;           /* what-if factor applied on top of the rules (1: none) */
 } ta_audit_run;
 
-void ta_write_audit_json(FILE *out, const ta_audit_run *run);
-void ta_write_audit_text(FILE *out, const ta_audit_run *run);
+/* The JSON and text reports.  TA_OK, or TA_ERR_NOMEM when the report could
+ * not be written whole (the caller must not take it as written). */
+ta_status ta_write_audit_json(FILE *out, const ta_audit_run *run);
+ta_status ta_write_audit_text(FILE *out, const ta_audit_run *run);
 
 /* Totals over a run. */
 void ta_audit_totals(const ta_audit_run *run, size_t *sections, size_t *pass, size_t *fail);

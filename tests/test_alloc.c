@@ -32,6 +32,7 @@
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include "ta_audit.h"
+#include "ta_document.h"
 #include "ta_centreline.h"
 #include "ta_profile.h"
 #include "ta_report.h"
@@ -905,6 +906,79 @@ static void test_batch_ensemble_out_of_memory(void **state)
     ta_sim_free(sim);
 }
 
+/* The report writers (issue 27): out of memory, every format and every track
+ * figure returns TA_ERR_NOMEM, never TA_OK with rows or figures missing.
+ * Oracle: the example design under the homologation rules (a speed prediction,
+ * a ride with banks and contacts), audited once without injection; then each
+ * writer with its k-th allocation failing, k = 1, 2, ... until one injects
+ * nothing (then it must give TA_OK and the output of the run without
+ * injection). */
+static void test_writers(void **state)
+{
+    (void)state;
+    ta_diag_list diags;
+    ta_diag_init(&diags);
+    ta_track t;
+    ta_rules r;
+    assert_int_equal(ta_track_load("tracks/example-design.yaml", &t, &diags), TA_OK);
+    assert_int_equal(ta_rules_load("rules/homologation.yaml", &r, &diags), TA_OK);
+    char msg[256];
+    ta_sim *sim = ta_sim_create(NULL, msg, sizeof msg);
+    assert_non_null(sim);
+    ta_audit_options o;
+    ta_audit_options_defaults(&o);
+    o.threads = 1;
+    ta_track_audit a;
+    assert_int_equal(ta_audit_track(sim, &t, &r, &o, &a, &diags), TA_OK);
+    assert_true(a.has_ride && a.ride.n_banks > 0);
+    ta_audit_run run = {"test", &r, &a, 1, 1.0};
+    ta_report_doc doc = {&run, NULL, NULL, "example-design"};
+    static char want[1 << 20], got[1 << 20];
+    int writers = 0, failures = 0;
+    for (size_t f = 0; f < ta_report_format_count + TA_TRACK_FIG_KIND_COUNT; f++) {
+        const int is_fig = f >= ta_report_format_count;
+        const ta_track_fig_kind kind = (ta_track_fig_kind)(f - ta_report_format_count);
+        if (is_fig && !ta_track_fig_applies(&a, kind))
+            continue;
+        FILE *mf = fmemopen(want, sizeof want, "w");
+        ta_status st0 = is_fig ? ta_write_track_figure_svg(mf, &doc, 0, kind) : ta_report_formats[f].write(mf, &doc);
+        long want_len = ftell(mf);
+        fclose(mf);
+        assert_int_equal(st0, TA_OK);
+        writers++;
+        for (long k = 1;; k++) {
+            mf = fmemopen(got, sizeof got, "w");
+            inj.count = 0;
+            inj.failed = 0;
+            inj.fail_at = k;
+            inj.persist = 0;
+            inj.on = 1;
+            ta_status st = is_fig ? ta_write_track_figure_svg(mf, &doc, 0, kind) : ta_report_formats[f].write(mf, &doc);
+            inj.on = 0;
+            long got_len = ftell(mf);
+            fclose(mf);
+            if (!inj.failed) { /* past the writer's last allocation */
+                assert_int_equal(st, TA_OK);
+                assert_true(got_len == want_len && memcmp(got, want, (size_t)want_len) == 0);
+                break;
+            }
+            failures++;
+            if (st != TA_ERR_NOMEM)
+                fail_msg("%s: allocation %ld failed, status %d (not TA_ERR_NOMEM)",
+                         is_fig ? ta_track_fig_kind_name(kind) : ta_report_formats[f].name, k, (int)st);
+        }
+    }
+    print_message("writers: %d (formats and track figures), %d injected failures, each TA_ERR_NOMEM\n", writers,
+                  failures);
+    assert_true(failures > 0);
+    inj.fail_at = 0;
+    ta_track_audit_free(&a);
+    ta_sim_free(sim);
+    ta_rules_free(&r);
+    ta_track_free(&t);
+    ta_diag_free(&diags);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -916,6 +990,7 @@ int main(void)
         cmocka_unit_test(test_speed_predict),
         cmocka_unit_test(test_profile),
         cmocka_unit_test(test_audit),
+        cmocka_unit_test(test_writers),
     };
     return cmocka_run_group_tests_name("alloc", tests, NULL, NULL);
 }

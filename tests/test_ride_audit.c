@@ -270,14 +270,14 @@ static void test_check_inputs(void **state)
 
 /* ---- the reports' plumbing -------------------------------------------------------------- */
 
-static char *run_report(const ta_rules *r, const ta_track_audit *a, void (*write)(FILE *, const ta_audit_run *))
+static char *run_report(const ta_rules *r, const ta_track_audit *a, ta_status (*write)(FILE *, const ta_audit_run *))
 {
     char *buf = NULL;
     size_t len = 0;
     FILE *f = open_memstream(&buf, &len);
     assert_non_null(f);
     ta_audit_run run = {"test", r, a, 1, 1.0};
-    write(f, &run);
+    assert_int_equal(write(f, &run), TA_OK);
     fclose(f);
     return buf;
 }

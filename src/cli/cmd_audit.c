@@ -211,8 +211,9 @@ static void write_figures(ta_output_set *s, const ta_report_doc *doc, const char
             free(path);
             if (!fp)
                 return;
-            ta_write_track_figure_svg(fp, doc, i, (ta_track_fig_kind)kind);
-            if (ta_output_close(s) != TA_OK)
+            ta_status wst = ta_write_track_figure_svg(fp, doc, i, (ta_track_fig_kind)kind);
+            if (ta_output_close(s) != TA_OK ||
+                ta_output_abandon(s, wst, "out of memory drawing a track figure") != TA_OK)
                 return;
         }
     }
@@ -283,8 +284,8 @@ static bool kept_date(const ta_report_doc *one, const char *dir, const char *bas
         FILE *mem = open_memstream(&text, &text_len);
         if (!mem)
             return false;
-        fmt->write(mem, one);
-        bool written = fclose(mem) == 0 && text;
+        ta_status wst = fmt->write(mem, one);
+        bool written = fclose(mem) == 0 && text && wst == TA_OK;
         size_t need = strlen(dir) + strlen(base) + strlen(fmt->extension) + 3;
         char *path = written ? malloc(need) : NULL;
         if (path)
@@ -337,14 +338,36 @@ static int write_default_reports(ta_output_set *s, const ta_report_doc *doc, con
                 free(base);
                 return commit(s); /* commits nothing: the error's exit code */
             }
-            fmt->write(fp, &one);
+            ta_status wst = fmt->write(fp, &one);
             ta_output_close(s);
+            if (ta_output_abandon(s, wst, "out of memory writing a report: nothing written") != TA_OK) {
+                free(base);
+                return commit(s);
+            }
         }
         if (figure_files)
             write_figures(s, &one, dir, base);
         free(base);
     }
     return commit(s);
+}
+
+/* The report on standard output, whole or not at all: written to memory
+ * first, so that a writer that fails (out of memory) leaves no partial report. */
+static int write_stdout(const ta_report_format *fmt, const ta_report_doc *doc)
+{
+    char *text = NULL;
+    size_t len = 0;
+    FILE *mem = open_memstream(&text, &len);
+    if (!mem)
+        return cli_fail("audit", TA_ERR_NOMEM, "out of memory");
+    ta_status st = fmt->write(mem, doc);
+    if (fclose(mem) != 0 || !text)
+        st = TA_ERR_NOMEM;
+    if (st == TA_OK)
+        fwrite(text, 1, len, stdout); /* checked at exit (cli_output_close_stdout) */
+    free(text);
+    return st == TA_OK ? 0 : cli_fail("audit", st, "out of memory writing the report: nothing written");
 }
 
 /* One report at path; a format with figure files gets them beside it. */
@@ -378,8 +401,9 @@ static int write_report_file(ta_output_set *s, const ta_report_doc *doc, const t
     }
     FILE *fp;
     if (ta_output_open(s, path, &fp) == TA_OK) {
-        fmt->write(fp, &d);
+        ta_status wst = fmt->write(fp, &d);
         ta_output_close(s);
+        ta_output_abandon(s, wst, "out of memory writing the report: nothing written");
     }
     if (fp && fmt->figure_files)
         write_figures(s, &d, dir, base);
@@ -789,8 +813,9 @@ int cmd_audit(int argc, char **argv)
     if (default_mode) {
         const char *epoch = getenv("SOURCE_DATE_EPOCH");
         rc = write_default_reports(r.out, &doc, o[O_DIR].text, !epoch || !*epoch);
+        if (rc == 0)
+            rc = write_stdout(fmt, &doc);
         if (rc == 0) {
-            fmt->write(stdout, &doc);
             if (strcmp(fmt->name, "text") == 0) { /* a terminal summary, not a report */
                 fputs("reports written to ", stdout);
                 ta_text_write(stdout, o[O_DIR].text);
@@ -800,7 +825,7 @@ int cmd_audit(int argc, char **argv)
     } else if (o[O_OUT].seen) {
         rc = write_report_file(r.out, &doc, fmt, o[O_OUT].text);
     } else {
-        fmt->write(stdout, &doc);
+        rc = write_stdout(fmt, &doc);
     }
     if (rc == 0) {
         size_t sections, pass, fail;

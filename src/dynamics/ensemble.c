@@ -22,6 +22,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "../base/ta_assert.h"
 #include "ta_cvode.h"
 #include "ta_ensemble.h"
 
@@ -115,6 +116,7 @@ static int rhs(sunrealtype t, N_Vector yv, N_Vector ydot, void *user)
     (void)t;
     ta_ensemble *e = user;
     const int ns = e->cur->ns, cap = e->cur->cap;
+    TA_ASSERT(e->n <= cap && N_VGetLength(yv) == (sunindextype)cap * ns);
     const double *y = NV_DATA_S(yv);
     double *d = NV_DATA_S(ydot);
     int bad = 0;
@@ -433,6 +435,7 @@ static int check_events(ta_ensemble *e, taylor *p, int i, double t_prev, double 
 {
     const ta_ensemble_model *m = e->m;
     const int ne = m->n_events;
+    TA_ASSERT(i >= 0 && i < e->n && e->n <= e->cur->cap);
     slot_state *s = &e->sl[i];
     double h[TA_ENSEMBLE_EVENTS_MAX];
     m->events(e->ctx, i, y_tn, 0, h);

@@ -76,6 +76,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "../base/ta_assert.h"
 #include "ta_profile.h"
 
 struct ta_profile {
@@ -415,6 +416,7 @@ static size_t interval_of(const ta_profile *p, double t)
         i--;
     while (i < last && p->t[i + 1] <= t)
         i++;
+    TA_ASSERT(i <= last && p->t[i] <= t && (i == last || t < p->t[i + 1]));
     return i;
 }
 

@@ -187,6 +187,13 @@ static ta_status oom(ta_output_set *s)
     return fail(s, TA_ERR_NOMEM, "out of memory");
 }
 
+ta_status ta_output_abandon(ta_output_set *s, ta_status st, const char *why)
+{
+    if (st == TA_OK)
+        return s->rc;
+    return fail(s, st, "%s", why && *why ? why : "a file could not be written whole");
+}
+
 /* A failure that does not stop the set, to the on_warning hook. */
 static void warn(ta_output_set *s, const char *fmt, ...) PRINTF_LIKE(2, 3);
 static void warn(ta_output_set *s, const char *fmt, ...)

@@ -101,14 +101,15 @@ static void figure(FILE *out, const ta_report_doc *doc, const ta_section_figures
     fprintf(out, "<figcaption>%s</figcaption>\n</figure>\n", caption);
 }
 
-static void track_figure(FILE *out, const ta_report_doc *doc, size_t track, ta_track_fig_kind kind,
-                         const char *caption)
+static ta_status track_figure(FILE *out, const ta_report_doc *doc, size_t track, ta_track_fig_kind kind,
+                              const char *caption)
 {
     char id[32];
     snprintf(id, sizeof id, "c%zu-%s", track + 1, ta_track_fig_kind_name(kind));
     fputs("<figure>\n", out);
-    track_figure_svg(out, &doc->run->tracks[track], doc->run->rules, kind, id, 0);
+    ta_status st = track_figure_svg(out, &doc->run->tracks[track], doc->run->rules, kind, id, 0);
     fprintf(out, "<figcaption>%s</figcaption>\n</figure>\n", caption);
+    return st;
 }
 
 static const doc_markup HTML = {
@@ -159,7 +160,7 @@ static const doc_markup HTML = {
     .track_figure = track_figure,
 };
 
-void ta_write_audit_html(FILE *out, const ta_report_doc *doc)
+ta_status ta_write_audit_html(FILE *out, const ta_report_doc *doc)
 {
-    doc_walk(out, &HTML, doc);
+    return doc_walk(out, &HTML, doc);
 }

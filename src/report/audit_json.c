@@ -151,7 +151,7 @@ static void write_finding(FILE *out, const ta_finding *f, int last)
     fputs(last ? "        }\n" : "        },\n", out);
 }
 
-void ta_write_audit_json(FILE *out, const ta_audit_run *run)
+ta_status ta_write_audit_json(FILE *out, const ta_audit_run *run)
 {
     const ta_rules *r = run->rules;
     fputs("{\n  \"tool\": {\"name\": \"trackaudit\", \"version\": ", out);
@@ -201,4 +201,5 @@ void ta_write_audit_json(FILE *out, const ta_audit_run *run)
     size_t n, pass, fail;
     ta_audit_totals(run, &n, &pass, &fail);
     fprintf(out, "  ],\n  \"summary\": {\"sections\": %zu, \"pass\": %zu, \"fail\": %zu}\n}\n", n, pass, fail);
+    return TA_OK; /* it allocates nothing */
 }

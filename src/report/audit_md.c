@@ -84,13 +84,14 @@ static void figure(FILE *out, const ta_report_doc *doc, const ta_section_figures
     fprintf(out, "\n![%s](%s)\n\n*%s*\n", ta_fig_kind_name(kind), name, caption);
 }
 
-static void track_figure(FILE *out, const ta_report_doc *doc, size_t track, ta_track_fig_kind kind,
-                         const char *caption)
+static ta_status track_figure(FILE *out, const ta_report_doc *doc, size_t track, ta_track_fig_kind kind,
+                              const char *caption)
 {
     char name[256];
     if (ta_track_figure_file_name(name, sizeof name, doc->figure_base, track + 1, kind) != 0)
-        return;
+        return TA_OK; /* no file name for it: no figure file either (doc_figures.c) */
     fprintf(out, "\n![%s](%s)\n\n*%s*\n", ta_track_fig_kind_name(kind), name, caption);
+    return TA_OK;
 }
 
 static const doc_markup MD = {
@@ -124,7 +125,7 @@ static const doc_markup MD = {
     .track_figure = track_figure,
 };
 
-void ta_write_audit_md_doc(FILE *out, const ta_report_doc *doc)
+ta_status ta_write_audit_md_doc(FILE *out, const ta_report_doc *doc)
 {
-    doc_walk(out, &MD, doc);
+    return doc_walk(out, &MD, doc);
 }

@@ -78,8 +78,9 @@ static void rules_line(FILE *out, const ta_audit_run *run, const char *bullet)
     fprintf(out, "; inside-wall fillets in bends %s\n", r->bend_fillets_allowed ? "allowed" : "prohibited");
 }
 
-void ta_write_audit_text(FILE *out, const ta_audit_run *run)
+ta_status ta_write_audit_text(FILE *out, const ta_audit_run *run)
 {
+    ta_status st = TA_OK;
     fprintf(out, "trackaudit %s\n", run->tool_version);
     rules_line(out, run, "");
     for (size_t i = 0; i < run->n_tracks; i++) {
@@ -139,9 +140,12 @@ void ta_write_audit_text(FILE *out, const ta_audit_run *run)
             }
         }
         speed_report_text(out, a, run->rules);
-        ride_report_text(out, a, run->rules);
+        ta_status rs = ride_report_text(out, a, run->rules);
+        if (st == TA_OK)
+            st = rs;
     }
     size_t n, pass, fail;
     ta_audit_totals(run, &n, &pass, &fail);
     fprintf(out, "\nsummary: %zu sections, %zu PASS, %zu FAIL\n", n, pass, fail);
+    return st;
 }

@@ -172,11 +172,11 @@ void ta_write_figure_svg(FILE *out, const ta_report_doc *doc, size_t track, size
                ta_doc_section_offset(doc, track) + k + 1, kind, true);
 }
 
-void ta_write_track_figure_svg(FILE *out, const ta_report_doc *doc, size_t track, ta_track_fig_kind kind)
+ta_status ta_write_track_figure_svg(FILE *out, const ta_report_doc *doc, size_t track, ta_track_fig_kind kind)
 {
     if (track >= doc->run->n_tracks || !ta_track_fig_applies(&doc->run->tracks[track], kind))
-        return;
+        return TA_OK;
     char id[32];
     snprintf(id, sizeof id, "c%zu-%s", track + 1, ta_track_fig_kind_name(kind));
-    track_figure_svg(out, &doc->run->tracks[track], doc->run->rules, kind, id, 1);
+    return track_figure_svg(out, &doc->run->tracks[track], doc->run->rules, kind, id, 1);
 }

@@ -87,12 +87,13 @@ typedef struct doc_markup {
     doc_span figures;
     void (*figure)(FILE *out, const ta_report_doc *doc, const ta_section_figures *fig, const ta_finding *f,
                    size_t number, ta_fig_kind kind, const char *caption);
-    /* a track's figure (speed or load against station); track indexes doc->run->tracks */
-    void (*track_figure)(FILE *out, const ta_report_doc *doc, size_t track, ta_track_fig_kind kind,
+    /* a track's figure (speed or load against station); track indexes
+     * doc->run->tracks; TA_ERR_NOMEM when it cannot be drawn */
+    ta_status (*track_figure)(FILE *out, const ta_report_doc *doc, size_t track, ta_track_fig_kind kind,
                          const char *caption);
 } doc_markup;
 
 /* The whole audit document of doc through m. */
-void doc_walk(FILE *out, const doc_markup *m, const ta_report_doc *doc);
+ta_status doc_walk(FILE *out, const doc_markup *m, const ta_report_doc *doc);
 
 #endif

@@ -39,9 +39,17 @@ typedef struct {
     const ta_track *t;
     const ta_finding *f;
     const ta_section_figures *fig;
+    ta_status *status;  /* the first failure (out of memory): the document is not whole */
 } walk;
 
 /* ------------------------------------------------------------ helpers */
+
+/* Keep the first failure of the document. */
+static void w_status(const walk *w, ta_status st)
+{
+    if (st != TA_OK && *w->status == TA_OK)
+        *w->status = st;
+}
 
 /* An instance leaves a string NULL where its format writes nothing. */
 static void w_put(const walk *w, const char *s)
@@ -989,8 +997,8 @@ static void track_speed(const walk *w, size_t track)
     }
     w_put(w, m->figures.open);
     for (int kind = TA_TRACK_FIG_SPEED; kind <= TA_TRACK_FIG_LOAD; kind++)
-        m->track_figure(w->out, w->doc, track, (ta_track_fig_kind)kind,
-                        speed_report_caption((ta_track_fig_kind)kind));
+        w_status(w, m->track_figure(w->out, w->doc, track, (ta_track_fig_kind)kind,
+                                    speed_report_caption((ta_track_fig_kind)kind)));
     w_put(w, m->figures.close);
 }
 
@@ -1017,6 +1025,10 @@ static void track_ride(const walk *w, size_t track)
              n->n_contacts);
     w_key_end(w, L);
     size_t *order = malloc((n->n_banks + 1) * sizeof *order);
+    if (!order) { /* never the ride without its banks */
+        w_status(w, TA_ERR_NOMEM);
+        return;
+    }
     size_t nb = ride_bank_order(n, order, n->n_banks);
     for (size_t i = 0; i < nb; i++) {
         const ta_ride_bank *b = &n->banks[order[i]];
@@ -1056,7 +1068,8 @@ static void track_ride(const walk *w, size_t track)
     }
     w_put(w, m->figures.open);
     for (int kind = TA_TRACK_FIG_PLAN; kind <= TA_TRACK_FIG_ENTRY; kind++)
-        m->track_figure(w->out, w->doc, track, (ta_track_fig_kind)kind, ride_report_caption((ta_track_fig_kind)kind));
+        w_status(w, m->track_figure(w->out, w->doc, track, (ta_track_fig_kind)kind,
+                                    ride_report_caption((ta_track_fig_kind)kind)));
     w_put(w, m->figures.close);
 }
 
@@ -1113,10 +1126,12 @@ static void (*const DOC_PARTS[])(const walk *w) = {
     doc_trail,
 };
 
-void doc_walk(FILE *out, const doc_markup *m, const ta_report_doc *doc)
+ta_status doc_walk(FILE *out, const doc_markup *m, const ta_report_doc *doc)
 {
-    walk w = {out, m, doc, 0, 0, 0, NULL, NULL, NULL};
+    ta_status st = TA_OK;
+    walk w = {out, m, doc, 0, 0, 0, NULL, NULL, NULL, &st};
     for (size_t p = 0; p < sizeof DOC_PARTS / sizeof DOC_PARTS[0]; p++)
         DOC_PARTS[p](&w);
     w_put(&w, m->end);
+    return st;
 }

@@ -10,8 +10,8 @@
 
 #include "ta_document.h"
 
-static void write_text(FILE *out, const ta_report_doc *doc) { ta_write_audit_text(out, doc->run); }
-static void write_json(FILE *out, const ta_report_doc *doc) { ta_write_audit_json(out, doc->run); }
+static ta_status write_text(FILE *out, const ta_report_doc *doc) { return ta_write_audit_text(out, doc->run); }
+static ta_status write_json(FILE *out, const ta_report_doc *doc) { return ta_write_audit_json(out, doc->run); }
 
 /* The first row is the default; the order is the order of the help text. */
 const ta_report_format ta_report_formats[] = {

@@ -173,18 +173,20 @@ static void event_text(FILE *out, const ta_track_audit *a, const ta_ride_event *
         fprintf(out, ", a ride of the envelope of section %s\n", a->track->sections[e->section].id);
 }
 
-void ride_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r)
+ta_status ride_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r)
 {
     if (!a->has_ride)
-        return;
+        return TA_OK;
     const ta_ride_result *n = &a->ride;
+    size_t *order = malloc((n->n_banks + 1) * sizeof *order);
+    if (!order)
+        return TA_ERR_NOMEM; /* never a report without its banks */
     fprintf(out, "\n  the ride over the track surface (doc/physics.md section 10; entry envelope: window %g m, lateral "
                  "offset +-%g m, steering +-%g m/s, contact window %g m):\n",
             r->ride.window_m, r->ride.lateral_offset_m, r->ride.steering_speed_mps, r->ride.contact_window_m);
     fprintf(out, "    nominal ride (from the start at lateral 0, the fastest end of the speed_model): ends %s at "
                  "station %.1f m, %zu contacts\n",
             ta_ride_end_name(n->end), n->end_station_m, n->n_contacts);
-    size_t *order = malloc((n->n_banks + 1) * sizeof *order);
     size_t nb = ride_bank_order(n, order, n->n_banks);
     for (size_t i = 0; i < nb; i++) {
         const ta_ride_bank *b = &n->banks[order[i]];
@@ -201,6 +203,7 @@ void ride_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r)
     }
     for (size_t i = 0; i < a->n_ride_events; i++)
         event_text(out, a, &a->ride_events[i]);
+    return TA_OK;
 }
 
 /* ------------------------------------------------------------------ figures */
@@ -282,19 +285,19 @@ static void plan_at(const plan *p, double s, double q, double *x, double *y)
     *y = cy + q * cos(psi);
 }
 
-static void plan_svg(FILE *out, const ta_track_audit *a, svg_plot *pl)
+static ta_status plan_svg(FILE *out, const ta_track_audit *a, svg_plot *pl)
 {
     const ta_track *t = a->track;
     const ta_ride_result *r = &a->ride;
     plan p;
     if (plan_build(&t->centreline, &p) != 0)
-        return;
+        return TA_ERR_NOMEM;
     /* the centreline drawn every PLAN_DRAW_EVERY steps (2 m) and at its end */
     size_t nc = (p.n + PLAN_DRAW_EVERY - 1) / PLAN_DRAW_EVERY + 1, nr = r->n_samples;
     double *mem = malloc((2 * nc + 2 * nr + 2 * 4 + 1) * sizeof *mem);
     if (!mem) {
         free(p.x);
-        return;
+        return TA_ERR_NOMEM;
     }
     double *cx = mem, *cy = cx + nc, *rx = cy + nc, *ry = rx + nr;
     size_t k = 0;
@@ -330,16 +333,17 @@ static void plan_svg(FILE *out, const ta_track_audit *a, svg_plot *pl)
     svg_plot_write(out, pl);
     free(mem);
     free(p.x);
+    return TA_OK;
 }
 
-static void walls_svg(FILE *out, const ta_track_audit *a, svg_plot *pl)
+static ta_status walls_svg(FILE *out, const ta_track_audit *a, svg_plot *pl)
 {
     const ta_track *t = a->track;
     const ta_ride_result *r = &a->ride;
     size_t n = r->n_samples;
     double *mem = malloc((5 * n + 1) * sizeof *mem);
     if (!mem)
-        return;
+        return TA_ERR_NOMEM;
     double *x = mem, *hl = x + n, *hr = hl + n, *wl = hr + n, *wr = wl + n;
     for (size_t i = 0; i < n; i++) {
         const ta_ride_sample *s = &r->samples[i];
@@ -374,15 +378,16 @@ static void walls_svg(FILE *out, const ta_track_audit *a, svg_plot *pl)
     }
     svg_plot_write(out, pl);
     free(mem);
+    return TA_OK;
 }
 
-static void entry_svg(FILE *out, const ta_track_audit *a, svg_plot *pl)
+static ta_status entry_svg(FILE *out, const ta_track_audit *a, svg_plot *pl)
 {
     const ta_track *t = a->track;
     size_t n = a->n_findings;
     double *mem = malloc((7 * n + 1) * sizeof *mem);
     if (!mem)
-        return;
+        return TA_ERR_NOMEM;
     double *xw = mem, *yw = xw + n, *xc = yw + n, *yc = xc + n, *ticks = yc + n, *xn = ticks + n, *yn = xn + n;
     size_t nw = 0, ncr = 0, nt = 0, nn = 0;
     for (size_t i = 0; i < t->n_sections; i++)
@@ -421,25 +426,25 @@ static void entry_svg(FILE *out, const ta_track_audit *a, svg_plot *pl)
     }
     svg_plot_write(out, pl);
     free(mem);
+    return TA_OK;
 }
 
-void track_figure_svg(FILE *out, const ta_track_audit *a, const ta_rules *r, ta_track_fig_kind kind, const char *id,
-                      int standalone)
+ta_status track_figure_svg(FILE *out, const ta_track_audit *a, const ta_rules *r, ta_track_fig_kind kind,
+                           const char *id, int standalone)
 {
-    if (kind == TA_TRACK_FIG_SPEED || kind == TA_TRACK_FIG_LOAD) {
-        speed_report_svg(out, a, r, kind, id, standalone);
-        return;
-    }
+    if (kind == TA_TRACK_FIG_SPEED || kind == TA_TRACK_FIG_LOAD)
+        return speed_report_svg(out, a, r, kind, id, standalone);
     if (!a->has_ride)
-        return;
+        return TA_OK;
     svg_plot pl;
     memset(&pl, 0, sizeof pl);
     pl.id = id;
     pl.standalone = standalone != 0;
     if (kind == TA_TRACK_FIG_PLAN)
-        plan_svg(out, a, &pl);
-    else if (kind == TA_TRACK_FIG_WALLS)
-        walls_svg(out, a, &pl);
-    else if (kind == TA_TRACK_FIG_ENTRY)
-        entry_svg(out, a, &pl);
+        return plan_svg(out, a, &pl);
+    if (kind == TA_TRACK_FIG_WALLS)
+        return walls_svg(out, a, &pl);
+    if (kind == TA_TRACK_FIG_ENTRY)
+        return entry_svg(out, a, &pl);
+    return TA_OK;
 }

@@ -251,8 +251,8 @@ const char *speed_report_caption(ta_track_fig_kind kind)
                  "them, where the load peaks at the end of a curve's constant-radius part.";
 }
 
-void speed_report_svg(FILE *out, const ta_track_audit *a, const ta_rules *r, ta_track_fig_kind kind, const char *id,
-                      int standalone)
+ta_status speed_report_svg(FILE *out, const ta_track_audit *a, const ta_rules *r, ta_track_fig_kind kind,
+                           const char *id, int standalone)
 {
     const ta_track *t = a->track;
     const ta_speed_prediction *p = &a->speed_prediction, *c = a->has_calibration ? &a->calibrated : NULL;
@@ -262,7 +262,7 @@ void speed_report_svg(FILE *out, const ta_track_audit *a, const ta_rules *r, ta_
     if (!x || !y) {
         free(x);
         free(y);
-        return;
+        return TA_ERR_NOMEM; /* a figure is never drawn without its curves */
     }
     double *xc = x + n, *yc = y + n, *ticks = x + n + nc;
     for (size_t i = 0; i < n; i++) {
@@ -334,4 +334,5 @@ void speed_report_svg(FILE *out, const ta_track_audit *a, const ta_rules *r, ta_
     svg_plot_write(out, &pl);
     free(x);
     free(y);
+    return TA_OK;
 }

@@ -23,7 +23,7 @@ void speed_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r);
 /* One figure as SVG: speed (or load) against station, with the sections, the
  * limits and the design speed marked.  id: unique in the document ([a-z0-9-]);
  * standalone: a file of its own (XML declaration). */
-void speed_report_svg(FILE *out, const ta_track_audit *a, const ta_rules *r, ta_track_fig_kind kind, const char *id,
+ta_status speed_report_svg(FILE *out, const ta_track_audit *a, const ta_rules *r, ta_track_fig_kind kind, const char *id,
                       int standalone);
 
 /* A standard error as fmt would print it, or "n/a" when there is none (NaN:
