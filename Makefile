@@ -90,7 +90,8 @@ all: $(BIN) $(LIB)
 # --- dependencies -----------------------------------------------------------
 # Without dpkg (not Debian) it only says what the build needs.
 deps: $(DEPS_STAMP)
-$(DEPS_STAMP):
+# checked again when the Makefile (its package list) changes
+$(DEPS_STAMP): Makefile
 	@if ! command -v dpkg >/dev/null 2>&1; then \
 	  echo "make deps: no dpkg; the build needs SUNDIALS 6 (CVODE), NLopt, libfyaml and cmocka installed"; \
 	  mkdir -p $(BUILD) && touch $@; exit 0; fi; \
