@@ -15,7 +15,7 @@
  *
  * Each first-seed survey is also audited as a section under make check-full
  * (1 in 6 of them, a fixed sample, under make check), and the scans at the
- * extremes of noise and rounding (under make check the noisiest, roundest one).
+ * extremes of noise and rounding (make check-full only: 6 s each).
  *
  * Oracle: the parametric twin, the torus R = 38 m, r = 0.125 m, simulated by
  * the same engine (doc/physics.md section 2; the paper's 1.04 m): every survey
@@ -274,7 +274,7 @@ static void test_scans(void **state)
                 if (seed == 1 || ta_check_full()) /* make check: the first seed */
                 one_case(&tl, 0.0, 10000, NOISE[in], SCAN_ROUND[ir], (unsigned long long)seed * 104729, 0,
                          seed == 1 && (ir == 0 || ir == 3) && (in == 0 || in == 3) &&
-                             (ta_check_full() || (ir == 3 && in == 3)) && !getenv("TA_SURVEY_NO_AUDIT"));
+                             ta_check_full() && !getenv("TA_SURVEY_NO_AUDIT"));
     print_message("10,000-point scans: %d cases, %d failed; worst |h_z / parametric - 1| = %.2f %%\n", tl.cases,
                   tl.failed, 100 * tl.worst_rel);
     assert_int_equal(tl.failed, 0);
