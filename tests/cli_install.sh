@@ -93,7 +93,7 @@ has "$tmp/err" "searched relative to the working directory, then under /usr/shar
 check "... nothing on stdout" [ ! -s "$tmp/out" ]
 
 # a program against the installed library, through pkg-config
-if command -v pkg-config >/dev/null 2>&1; then
+if need pkg-config pkg-config; then
   cat >"$tmp/paper.c" <<'C'
 /* the paper's Results, gamma = 8 deg at 39.81 m/s: h_z = 1.04 m +- 0.01 */
 #include <math.h>
@@ -125,10 +125,8 @@ C
   check "a program builds with pkg-config --cflags --libs trackaudit (rc $rc: $(head -3 "$tmp/cc.err"))" [ "$rc" -eq 0 ]
   hz=$("$tmp/paper"); rc=$?
   check "... and gives the paper's h_z 1.04 +- 0.01 m at 8 deg (got $hz)" [ "$rc" -eq 0 ]
-else
-  echo "cli_install: pkg-config is missing: the pkg-config check is skipped"
 fi
-if command -v man >/dev/null 2>&1; then
+if need man man-db; then
   check "man finds the installed page" sh -c "MANPATH='$stage/usr/share/man' man -w trackaudit | grep -q '$stage'"
 fi
 
@@ -148,9 +146,16 @@ P=$prefix/share/trackaudit
 (cd / && "$B" audit "$P/tracks/whistler-2010-after.yaml" --format json) >"$tmp/a.json" 2>"$tmp/err"; rc=$?
 check "from /, no options: the compiled-in default rules (rc $rc: $(head -2 "$tmp/err"))" [ "$rc" -eq 0 ]
 has "$tmp/a.json" "\"file\": \"$P/rules/containment.yaml\""
+# an installed rule set by its name (issue 27: only a full path worked)
+(cd / && "$B" audit "$P/tracks/whistler-2010.yaml" --rules fibt-2007.yaml --format json) >"$tmp/h.json" \
+  2>"$tmp/err"; rc=$?
+check "from /, --rules fibt-2007.yaml: the installed rule set, Whistler passes (rc $rc: $(head -2 "$tmp/err"))" [ "$rc" -eq 0 ]
+has "$tmp/h.json" "\"file\": \"$P/rules/fibt-2007.yaml\""
+(cd / && "$B" rules) >"$tmp/out" 2>&1
+check "trackaudit rules lists the installed homologation" grep -q "^homologation  *$P/rules/homologation.yaml\$" "$tmp/out"
 # no track argument: the bundled tracks, reports into the working directory's
-# reports/ (which must exist, as in the checkout)
-mkdir -p "$tmp/elsewhere/reports" "$tmp/home/proj/reports"
+# reports/ (made when missing)
+mkdir -p "$tmp/elsewhere" "$tmp/home/proj"
 (cd "$tmp/elsewhere" && SOURCE_DATE_EPOCH=1704067200 "$B" audit --quiet) >"$tmp/out" 2>"$tmp/err"; rc=$?
 check "no argument: every bundled track audited (rc $rc: $(head -2 "$tmp/err"))" [ "$rc" -eq 1 ]
 check "... reports written to ./reports" [ -f "$tmp/elsewhere/reports/whistler-2010.html" ]

@@ -175,7 +175,7 @@ static void write_finding(FILE *out, const ta_finding *f, int last)
     fputs(last ? "        }\n" : "        },\n", out);
 }
 
-void ta_write_audit_json(FILE *out, const ta_audit_run *run)
+ta_status ta_write_audit_json(FILE *out, const ta_audit_run *run)
 {
     const ta_rules *r = run->rules;
     fputs("{\n  \"tool\": {\"name\": \"trackaudit\", \"version\": ", out);
@@ -227,4 +227,5 @@ void ta_write_audit_json(FILE *out, const ta_audit_run *run)
     fprintf(out, "  ],\n  \"summary\": {\"verdict\": \"%s\", \"tracks\": %zu, \"tracks_failing\": %zu, "
                  "\"sections\": %zu, \"pass\": %zu, \"fail\": %zu}\n}\n",
             failing ? "FAIL" : "PASS", run->n_tracks, failing, n, pass, fail);
+    return TA_OK; /* it allocates nothing */
 }
