@@ -10,10 +10,11 @@
  * dimensions from its 3 best points down to steps of 1e-4 of the box: a
  * search that shares nothing with the lattice but the ride.  Checks:
  *   - the lattice's worst angle is no more than 0.05 deg (issue 24) below the
- *     reference's (with TA_FULL_REFERENCE=1: n = 41 on every location, the
- *     issue's figure, on every track; without it, for make check: n = 21 on
- *     every third location of the example, the first included, a fixed
- *     sample);
+ *     reference's: make check, n = 11 on every sixth location of the example
+ *     (the first included: a fixed sample); make check-full (TA_CHECK_FULL=1),
+ *     n = 21 on every location of the example; TA_FULL_REFERENCE=1 (a
+ *     measurement, about two hours on 2 cores), n = 41, the issue's figure,
+ *     on every location of the five tracks;
  *   - nested boxes: the worst over a box (offset +-0.3 m, lateral speed
  *     +-0.5 m/s) is never below the worst over the box inside it (+-0.2 m,
  *     +-0.35 m/s) by more than the same 0.05 deg, and a location that the
@@ -47,12 +48,14 @@ typedef struct {
 static ta_rules rules;
 static one_track tracks[N_TRACKS];
 static bool full;   /* TA_FULL_REFERENCE=1: every track and location at n = 41 */
+static bool check_full;   /* TA_CHECK_FULL=1 (make check-full): every location of the example at n = 21 */
 
 static int setup(void **state)
 {
     (void)state;
     setvbuf(stdout, NULL, _IOLBF, 0);
     full = getenv("TA_FULL_REFERENCE") && strcmp(getenv("TA_FULL_REFERENCE"), "1") == 0;
+    check_full = getenv("TA_CHECK_FULL") && strcmp(getenv("TA_CHECK_FULL"), "1") == 0;
     ta_diag_list d;
     ta_diag_init(&d);
     if (ta_rules_load("rules/homologation.yaml", &rules, &d) != TA_OK) {
@@ -98,8 +101,9 @@ static ta_ride_envelope envelope(const one_track *o, const ta_section *s, const 
     return e;
 }
 
-/* The locations checked: every one with TA_FULL_REFERENCE=1; else every
- * third of the example design's, the first included (a fixed sample). */
+/* The locations checked: every one of every track with TA_FULL_REFERENCE=1;
+ * every one of the example's with TA_CHECK_FULL=1; else every sixth of the
+ * example's, the first included (a fixed sample). */
 static bool sampled(size_t track, int *k)
 {
     const char *only = getenv("TA_REFERENCE_TRACKS");   /* a measurement's choice: "1234" */
@@ -107,7 +111,7 @@ static bool sampled(size_t track, int *k)
         return false;
     if (full)
         return true;
-    return track == 0 && (*k)++ % 3 == 0;
+    return track == 0 && (check_full || (*k)++ % 6 == 0);
 }
 
 static void test_lattice_against_reference(void **state)
@@ -123,7 +127,7 @@ static void test_lattice_against_reference(void **state)
                 continue;
             n_loc++;
             ta_ride_rules lat = rules.ride, ref = rules.ride;
-            ref.reference_grid = full ? 41 : 21;
+            ref.reference_grid = full ? 41 : check_full ? 21 : 11;
             if (getenv("TA_REFERENCE_N"))
                 ref.reference_grid = atoi(getenv("TA_REFERENCE_N"));   /* a measurement's choice */
             ta_ride_envelope a = envelope(&tracks[t], s, &lat), b = envelope(&tracks[t], s, &ref);
@@ -139,7 +143,7 @@ static void test_lattice_against_reference(void **state)
         }
     }
     printf("  %d locations; largest shortfall of the lattice %.4f deg (tolerance %.2f)\n", n_loc, worst_gap, TOL_DEG);
-    assert_true(n_loc >= (full ? 30 : 5));
+    assert_true(n_loc >= (full ? 30 : check_full ? 15 : 3));
 }
 
 static void test_nested_boxes(void **state)
