@@ -29,7 +29,7 @@
  *             the fastest end of the speed model);
  *   level 1   3 points per dimension (3^4);
  *   level 2   5 x 5 in (dq, dw) times 3 x 3 in (mu, C_d A);
- *   level 3   9 x 9 in (dq, dw) at the 4 corners and the centre of (mu, C_d A);
+ *   level 3   9 x 9 in (dq, dw) times 3 x 3 in (mu, C_d A);
  *   edges     the edges of the coarse contact set, bisected (edge_stage);
  *   refine    from each of the REFINE_POINTS best points of distinct
  *             neighbourhoods, a pattern search on the lattice (compass():
@@ -68,7 +68,8 @@
 
 #define LATTICE_BITS 12         /* the finest lattice: 2^12 steps per box dimension */
 #define LATTICE_N (1 << LATTICE_BITS)
-#define REFINE_POINTS 3         /* the best points of distinct neighbourhoods refined */
+#define REFINE_POINTS 6         /* the best points of distinct neighbourhoods refined (3 missed 0.07-0.14 deg
+                                   on two fillets of the test tracks) */
 #define SEPARATION_LEVEL 3      /* ... none within 2^-3 of the box of another in (dq, dw) */
 #define COMPASS_FIRST_LEVEL 4   /* the pattern search's first step: 2^-4 of the box */
 #define COMPASS_RIDES 150       /* its budget per point (rides) */
@@ -442,20 +443,11 @@ static void lattice_start(search *S)
     visit(S, nominal);
     full_level(S, 2, 2);                    /* level 1: 3^4 */
     full_level(S, 4, 2);                    /* level 2: 5 x 5 x 3 x 3 */
-    /* level 3: 9 x 9 in (dq, dw) at the corners and the centre of (mu, C_d A)
-     * (without it the example's right fillet after curve 6 missed a basin at
-     * dw = +0.35 m/s of 0.31 deg that the box +-0.35 m/s inside found) */
-    static const int mc[5][2] = { { 0, 0 }, { 0, 2 }, { 2, 0 }, { 2, 2 }, { 1, 1 } };
-    for (int c = 0; c < 5 && S->status == TA_OK; c++)
-        for (int a = 0; a <= 8; a++)
-            for (int b = 0; b <= 8; b++) {
-                int k[4] = { a * (LATTICE_N >> 3), b * (LATTICE_N >> 3), mc[c][0] * (LATTICE_N / 2),
-                             mc[c][1] * (LATTICE_N / 2) };
-                for (int i = 2; i < 4; i++)
-                    if (!(S->hi[i] > S->lo[i]))
-                        k[i] = 0;
-                visit(S, k);
-            }
+    /* level 3: 9 x 9 x 3 x 3 (without it the example's right fillet after
+     * curve 6 missed a basin at dw = +0.35 m/s by 0.31 deg that the box
+     * +-0.35 m/s inside found; at the corners and centre of (mu, C_d A) alone
+     * a fillet of the eight-curve test track missed 0.05-0.14 deg) */
+    full_level(S, 8, 2);
     if (!(best_value(S) > 0.0) || S->status != TA_OK)
         return;
     edge_stage(S);
