@@ -78,8 +78,8 @@ BEGIN {
     row("calibration_predictions", "speed: calibration, predictions", numre(V, "calibration of", "[0-9]+ predictions"), "", 25, "<=")
     row("speed_100k_ms", "speed: one prediction, 100,000 curves", num(V, "^ *100000 curves", "km:"), "ms", 2000, "<=")
     row("ride_nominal_ms", "ride: one nominal ride", num(R, "over .* rides", "median"), "ms", 20, "<=")
-    row("ride_envelope_ms", "ride: one entry envelope", num(R, "envelopes", "median"), "ms", 200, "<=")
-    row("homologation_s", "homologation audit, 2 threads (wall)", num(H, "^example design", "median"), "s", 2.0, "<=")
+    row("ride_envelope_ms", "ride: one entry envelope (a 20 m location; issue 24: <= 100 ms)", num(R, "envelopes", "median"), "ms", 100, "<=")
+    row("homologation_s", "homologation audit, every location, 2 threads (wall; issue 24: <= 3 s)", num(H, "^example design", "median"), "s", 3.0, "<=")
     row("homologation_cpu_s", "homologation audit, 2 threads (CPU)", num(H, "^example design", "wall,"), "s", "", "")
 }' </dev/null
 exit $status
