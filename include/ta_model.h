@@ -105,6 +105,8 @@ typedef struct {
     bool has_measured_max;
     double measured_max_mps;    /* speeds.measured_max */
     ta_section *sections;       /* all sections of all turns, in file order */
+    ta_tolerances default_tol;  /* default_tolerances (0 where not given): what a section, or a fillet
+                                   location of the surface no section names, has where it gives none */
     size_t n_sections;
     /* The centreline (tracks/README.md): speed_model comes with it; timing is optional
      * (>= 2 splits, stations and times increasing, inside the centreline). */

@@ -76,6 +76,12 @@ for c in t["ride"]["nominal"]["contacts"]:
 hit = [s for s in derived if s["side"] == "right" and s["station_from_m"] < 540.6 < s["station_to_m"]]
 assert len(hit) == 1 and hit[0]["verdict"] == "FAIL" and "NOT_CONTAINED" in hit[0]["flags"], hit
 assert t["verdict"] == "FAIL" and d["summary"]["verdict"] == "FAIL"
+# a location no section names takes the default_tolerances of the track (0.02 m, 0.05 m, 0.5 m/s)
+for s in derived:
+    if s["id"].startswith(("curve", "straight")):
+        tol = s["tolerances"]
+        assert (tol["fillet_radius_m"], tol["exit_wall_height_m"], tol["speed_mps"]) == (0.02, 0.05, 0.5), (s["id"], tol)
+        assert s["worst_case"]["computed"] or "NOT_REACHED" in s["flags"], s["id"]
 ' "$tmp/h1.json"
 
 "$BIN" audit $T --rules $H --format text > "$tmp/h.txt"

@@ -366,6 +366,7 @@ static ta_status location_item(const ta_track *t, const ta_corner_stretch *st, c
         *owned = false;
     } else {
         memset(out, 0, sizeof *out);
+        out->tol = t->default_tol;   /* the track's default_tolerances, as a section without its own */
         *owned = true;
     }
     double at = named ? named->station_m : 0.5 * (st->from_m + st->to_m);

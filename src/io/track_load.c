@@ -401,6 +401,7 @@ static ta_status parse_track(yf_ctx *c, const char *name, const char *buf, size_
 
         yf_tols defaults;
         yf_tolerances(c, yf_get(root, "default_tolerances"), "/default_tolerances", &defaults);
+        yf_tols_store(&defaults, &t.default_tol);   /* a fillet location no section names takes these */
         yf_track_centreline(c, root, &t);
         /* A track with a surface needs no turns: its fillet locations come
          * from the cross-sections (the audit's ta_judged_items_make), the
