@@ -98,6 +98,9 @@ for k in plan walls entry; do
   check "md: $k figure linked and written" sh -c "grep -q '(h-1-centreline-$k.svg)' '$tmp/md/h.md' && [ -s '$tmp/md/h-1-centreline-$k.svg' ]"
 done
 has "$tmp/md/h.md" "| margin (deg) |"
+# issue 24: the plan view marks the fillet locations by verdict
+has "$tmp/md/h-1-centreline-plan.svg" "fillet locations that FAIL, on their wall"
+has "$tmp/md/h-1-centreline-plan.svg" "fillet locations that PASS, on their wall"
 
 # --- stated: null --------------------------------------------------------------
 "$BIN" audit $T --format json -o "$tmp/s.json"

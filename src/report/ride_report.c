@@ -21,6 +21,7 @@
 #define PLAN_STEP_M 0.5
 #define PLAN_DRAW_EVERY 4        /* plan points drawn: every 2 m */
 #define PLAN_LATERAL_SCALE 20.0 /* the ride line's offset from the centreline, exaggerated to be seen */
+#define PLAN_LOCATION_STEP_M 5.0 /* a fillet location's markers on the plan view, this far apart */
 
 /* ------------------------------------------------------------------ JSON */
 
@@ -314,13 +315,56 @@ static ta_status plan_svg(FILE *out, const ta_track_audit *a, svg_plot *pl)
     nc = k;
     for (size_t i = 0; i < nr; i++)
         plan_at(&p, r->samples[i].station_m, PLAN_LATERAL_SCALE * r->samples[i].lateral_m, &rx[i], &ry[i]);
-    pl->title = "Plan view with the nominal ride";
+    pl->title = "Plan view with the nominal ride and the fillet locations";
     pl->x_label = "east (m, from the start)";
     pl->y_label = "north (m)";
     pl->equal_aspect = true;
     pl->series[pl->n_series++] = (svg_series){cx, cy, nc, "centreline", 5};
     pl->series[pl->n_series++] =
         (svg_series){rx, ry, nr, "nominal ride's line (its offset from the centreline x 20)", 0};
+    /* the judged locations on their walls (at the toe, the offset x 20 like the
+     * ride's), a marker every PLAN_LOCATION_STEP_M, in two series by verdict */
+    size_t np = 0;
+    for (size_t i = 0; i < a->n_findings; i++) {
+        const ta_section *sec = a->findings[i].section;
+        if (sec->has_side && sec->has_station && sec->station_to_m >= sec->station_from_m)
+            np += (size_t)((sec->station_to_m - sec->station_from_m) / PLAN_LOCATION_STEP_M) + 2;
+    }
+    double *lm = malloc((4 * np + 1) * sizeof *lm);
+    if (!lm) {
+        free(mem);
+        free(p.x);
+        return TA_ERR_NOMEM;
+    }
+    double *fx = lm, *fy = fx + np, *px = fy + np, *py = px + np;
+    size_t nf = 0, npass = 0;
+    const double half_w = 0.5 * t->surface.floor_width_m;
+    for (size_t i = 0; i < a->n_findings; i++) {
+        const ta_finding *f = &a->findings[i];
+        const ta_section *sec = f->section;
+        if (!(sec->has_side && sec->has_station && sec->station_to_m >= sec->station_from_m))
+            continue;
+        double from = sec->station_to_m > sec->station_from_m ? sec->station_from_m : sec->station_m;
+        double to = sec->station_to_m > sec->station_from_m ? sec->station_to_m : sec->station_m;
+        double q = (sec->side == TA_SIDE_LEFT ? 1.0 : -1.0) * PLAN_LATERAL_SCALE * half_w;
+        for (double st = from;; st += PLAN_LOCATION_STEP_M) {
+            double at = st < to ? st : to;
+            double *xs = f->pass ? px : fx, *ys = f->pass ? py : fy;
+            size_t *nn = f->pass ? &npass : &nf;
+            plan_at(&p, at, q, &xs[*nn], &ys[*nn]);
+            (*nn)++;
+            if (!(st < to))
+                break;
+        }
+    }
+    if (nf) {
+        pl->points |= 1u << pl->n_series;
+        pl->series[pl->n_series++] = (svg_series){fx, fy, nf, "fillet locations that FAIL, on their wall", 1};
+    }
+    if (npass) {
+        pl->points |= 1u << pl->n_series;
+        pl->series[pl->n_series++] = (svg_series){px, py, npass, "fillet locations that PASS, on their wall", 2};
+    }
     static char notes[2][64], labels[2][160];
     double sx, sy, ex, ey;
     plan_at(&p, p.s0, 0.0, &sx, &sy);
@@ -333,6 +377,7 @@ static ta_status plan_svg(FILE *out, const ta_track_audit *a, svg_plot *pl)
              r->end_station_m);
     pl->marks[pl->n_marks++] = (svg_mark){ex, ey, notes[1], labels[1]};
     svg_plot_write(out, pl);
+    free(lm);
     free(mem);
     free(p.x);
     return TA_OK;
