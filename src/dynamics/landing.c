@@ -33,6 +33,7 @@
 #include <string.h>
 
 #include "landing.h"
+#include "level_floor.h"
 
 #define FOOT_TOL_M 1e-10 /* the foot to this: d is stationary in it, so d is good to ~1e-20 m */
 #define TOUCH_M 1e-9     /* |d| below this is contact, not flight (a nanometre: nothing ice or a survey resolves) */
@@ -153,20 +154,6 @@ static int dist(flight *fl, double t, double *d)
     return foot(fl, m, d, FOOT_TOL_M);
 }
 
-/* Does the parabola through three (t, d) have its minimum inside, below half the middle value? */
-static int dip(double x0, double f0, double x1, double f1, double x2, double f2)
-{
-    if (!(f1 <= f0 && f1 <= f2 && f1 > 0.0))
-        return 0;
-    double d01 = (f1 - f0) / (x1 - x0), d12 = (f2 - f1) / (x2 - x1);
-    double a = (d12 - d01) / (x2 - x0);
-    if (!(a > 0.0))
-        return 0;
-    double xv = 0.5 * (x0 + x1) - d01 / (2.0 * a);
-    if (!(xv > x0 && xv < x2))
-        return 0;
-    return f0 + d01 * (xv - x0) + a * (xv - x0) * (xv - x1) < 0.5 * f1;
-}
 
 int ta_flight_landing(const ta_sim_input *in, const double y[4], ta_landing *out)
 {
@@ -226,7 +213,7 @@ int ta_flight_landing(const ta_sim_input *in, const double y[4], ta_landing *out
             tb = t_n;
             break;
         }
-        if (k >= 1 && d_p > TOUCH_M && dip(t_pp, d_pp, t_p, d_p, t_n, d_n)) {
+        if (k >= 1 && d_p > TOUCH_M && ta_parabola_dips(t_pp, d_pp, t_p, d_p, t_n, d_n)) {
             /* golden section for the minimum of d on (t_pp, t_n) */
             const double gr = 0.6180339887498949;
             double a = t_pp, b = t_n, x1 = b - gr * (b - a), x2 = a + gr * (b - a), f1, f2;

@@ -201,7 +201,7 @@ static double root(reduction *c, int fn, double a, double fa, double b, double f
 
 /* Does the parabola through (x0, f0), (x1, f1), (x2, f2) have its minimum
  * between x0 and x2 and below half of f1?  Then fn may dip to 0 there. */
-static int dip(double x0, double f0, double x1, double f1, double x2, double f2)
+int ta_parabola_dips(double x0, double f0, double x1, double f1, double x2, double f2)
 {
     if (!(f1 <= f0 && f1 <= f2 && f1 > 0.0))
         return 0;
@@ -265,7 +265,7 @@ static double first_in(reduction *c, int fn, double x0, double f0, double x1, do
 {
     if (!(f1 > 0.0))
         return root(c, fn, x0, f0, x1, f1);
-    if (have2 && f2 > 0.0 && dip(x0, f0, x1, f1, x2, f2)) {
+    if (have2 && f2 > 0.0 && ta_parabola_dips(x0, f0, x1, f1, x2, f2)) {
         double fm;
         double xm = dip_min(c, fn, x0, x2, &fm);
         if (!(fm > 0.0))

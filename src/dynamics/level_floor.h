@@ -25,6 +25,11 @@ typedef struct {
  * about the turn axis (ta_surface.revolution) and no friction. */
 int ta_level_floor_applies(const ta_sim_input *in);
 
+/* Whether the parabola through (x0, f0), (x1, f1), (x2, f2) has its minimum
+ * between x0 and x2 and below half of f1 (a sampled distance that may dip to 0
+ * between samples): the scans of level_floor.c and landing.c. */
+int ta_parabola_dips(double x0, double f0, double x1, double f1, double x2, double f2);
+
 /* The release of the contact described by in (which has passed
  * ta_sim_check_input and ta_level_floor_applies), from its rates at O, u'(0)
  * and v'(0) (the integrator's initial state, sim.c).  TA_OK, or
