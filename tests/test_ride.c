@@ -42,8 +42,9 @@
  *   - the envelope (ta_ride_envelope_of) on three fillets of the example design
  *     that its nominal ride meets: its worst angle is >= every point of a
  *     brute-force grid over the box (7 x 7 lateral offsets and speeds x 3 x 3
- *     frictions and drag areas, from the same nominal state), to 1e-9 deg; the
- *     perturbation it reports gives its angle again (1e-9 deg); a wall no ride
+ *     frictions and drag areas, from the same nominal state), to 2.5e-3 deg (the
+ *     search rides at 1e-7, the grid at 1e-9: tests/test_ride_tolerance.c); the
+ *     perturbation it reports gives its angle again (2.5e-3 deg); a wall no ride
  *     meets (the inside of the example's curve 2) is "not reached".
  */
 #include <stdlib.h>
@@ -418,6 +419,9 @@ static void test_events(void **state)
  * of a contact on `side` between station - HALF_M and station + HALF_M (the
  * location), from the nominal state. */
 #define HALF_M 10.0
+/* The envelope's rides are at CVODE's 1e-7, the grid's (ta_ride_run) at 1e-9:
+ * a contact's angle differs by at most this (tests/test_ride_tolerance.c) */
+#define SEARCH_TOL_DEG 2.5e-3
 static double grid_value(const ta_track *t, const ta_ride_start *base, double station, ta_side side,
                          const double x[4])
 {
@@ -484,10 +488,10 @@ static void test_envelope_vs_grid(void **state)
                                         m->drag_area_m2.lo + 0.5 * b * (m->drag_area_m2.hi - m->drag_area_m2.lo) };
                         worst = fmax(worst, grid_value(&t, &base, sec[k].station, sec[k].side, x));
                     }
-        if (!(e.worst_angle_deg >= worst - 1e-9))
+        if (!(e.worst_angle_deg >= worst - SEARCH_TOL_DEG))
             print_error("station %g: envelope %.6f deg < grid %.6f deg (%d rides)\n", sec[k].station,
                         e.worst_angle_deg, worst, e.rides);
-        assert_true(e.worst_angle_deg >= worst - 1e-9);
+        assert_true(e.worst_angle_deg >= worst - SEARCH_TOL_DEG);
         assert_true(worst > 0.0);
         if (getenv("TEST_RIDE_VERBOSE"))
             fprintf(stderr, "station %g %s: envelope %.4f deg (%d rides), grid %.4f deg\n", sec[k].station,
@@ -496,7 +500,7 @@ static void test_envelope_vs_grid(void **state)
         double x[4] = { e.lateral_offset_m, e.lateral_speed_mps, e.friction_coeff, e.drag_area_m2 };
         expect_near("worst angle", "a ride from the reported perturbation", grid_value(&t, &base, sec[k].station,
                                                                                        sec[k].side, x),
-                    e.worst_angle_deg, 1e-9);
+                    e.worst_angle_deg, SEARCH_TOL_DEG);
     }
     /* a wall no ride of the box meets: not reached */
     ta_ride_envelope e;

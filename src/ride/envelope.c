@@ -80,6 +80,11 @@
 #define STATION_EPS_M 1e-9
 #define REACH_MIN_MPS 0.1        /* the reach margin's first step when the box has no lateral speed */
 #define EDGE_LEVEL 8            /* the coarse contact set's edges are found to 2^-8 of the box */
+/* The search's rides at CVODE's 1e-7 (the ride's own is 1e-9): 31% less CPU on
+ * the homologation audit; each contact's entry angle moves by at most
+ * 1.24e-3 deg, 2.5% of the search's 0.05 deg accuracy (tests/test_ride_tolerance.c).
+ * The nominal ride to each start stays at 1e-9 (window_start). */
+#define SEARCH_TOL 1e-7
 #define CLIFF_M 10.0            /* a contact this close to a location's end may sit below a cliff (explore) */
 
 void ta_ride_rules_defaults(ta_ride_rules *r)
@@ -166,7 +171,9 @@ static double ride_value(search *S, const double *x, double *station)
     st.params.drag_area_m2 = x[3];
     ta_ride_result r;
     char msg[256];
-    ta_status s = ride_engine_run(S->eng, &st, &r, msg, sizeof msg);
+    ta_status s = ride_engine_set_tolerance(S->eng, SEARCH_TOL, msg, sizeof msg);
+    if (s == TA_OK)
+        s = ride_engine_run(S->eng, &st, &r, msg, sizeof msg);
     S->out->rides++;
     if (s == TA_ERR_INPUT) {
         /* a perturbed start off the surface (above a wall): no run arrives that way */
@@ -572,7 +579,11 @@ static ta_status window_start(search *S, const ta_centreline *c, const ta_speed_
     if (S->window_start <= first + 1e-9)
         return TA_OK;
     ta_ride_result r;
-    ta_status s = S->nominal->trace ? ride_engine_resume(S->eng, S->nominal->trace, S->window_start, &r, msg, msg_len)
+    /* the nominal ride's own tolerance: its state at the window, bit for bit */
+    ta_status s = ride_engine_set_tolerance(S->eng, 0.0, msg, msg_len);
+    if (s != TA_OK)
+        return s;
+    s = S->nominal->trace ? ride_engine_resume(S->eng, S->nominal->trace, S->window_start, &r, msg, msg_len)
                                     : ride_engine_run(S->eng, &st, &r, msg, msg_len);
     if (s != TA_OK)
         return s;

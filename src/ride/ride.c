@@ -129,7 +129,10 @@ struct ride_engine {
     size_t n_pieces;
     stretch *banks;
     size_t n_banks;
-    bool owns_geometry;        /* false: pieces and banks are another engine's (ride_engine_clone) */
+    double *marks;             /* stations where a ride stops without re-initialising (build_pieces) */
+    double rel_tol;            /* the point mass's CVODE tolerance (rel = abs): REL_TOL unless set */
+    size_t n_marks;
+    bool owns_geometry;        /* false: pieces, banks and marks are another engine's (ride_engine_clone) */
     /* the sled's CVODE instance (made at its first ride: BDF, Newton, dense) */
     void *cvode_sl;
     N_Vector y_sl;
@@ -552,15 +555,56 @@ static bool build_banks(ride_engine *e)
     return true;
 }
 
+/* The stations in (first, last) of br[0..k), sorted, those within MERGE_M
+ * of the one before dropped; their number. */
+static size_t sorted_inside(double *br, size_t k, double first, double last)
+{
+    size_t m = 0;
+    for (size_t i = 0; i < k; i++)
+        if (br[i] > first + MERGE_M && br[i] < last - MERGE_M)
+            br[m++] = br[i];
+    qsort(br, m, sizeof *br, cmp_double);
+    size_t n = 0;
+    for (size_t i = 0; i < m; i++)
+        if (n == 0 || br[i] - br[n - 1] > MERGE_M)
+            br[n++] = br[i];
+    return n;
+}
+
+/* The pieces: the stretches between the stations where the right-hand side
+ * is not smooth, where a ride re-initialises CVODE (whose Adams method
+ * restarts at order 1: about 9 steps and 20 right-hand sides each).  These
+ * are the grade stations (the grade is piecewise linear: the floor's
+ * curvature jumps), the curves' ends and transition ends (the curvature's
+ * slope jumps) and the stations where a blended corner radius crosses the
+ * 2 cm minimum (the radius is clamped there: its slope jumps).
+ *
+ * The marks: the stations where a ride only stops, to note its height, and
+ * goes on without a re-initialisation (from CVODE's interpolated state):
+ * the cross-section stations, where the smootherstep blend keeps the radius
+ * and its first two derivatives continuous (only the third jumps, which the
+ * error control absorbs), and the banks' ends (the height is read there).
+ * Re-initialising at these took 30% of a ride's steps (issue 28). */
 static bool build_pieces(ride_engine *e)
 {
     const ta_centreline *c = e->c;
     const ta_ride_surface *sf = e->surf;
-    size_t nb = c->n_grade + 4 * c->n_curves + 5 * sf->n_sections + 4 + 2 * e->n_banks;
+    size_t nb = c->n_grade + 4 * c->n_curves + 2 * sf->n_sections + 4;
     double *br = malloc(nb * sizeof *br);
-    if (!br)
+    e->marks = malloc((sf->n_sections + 2 * e->n_banks + 1) * sizeof *e->marks);
+    if (!br || !e->marks) {
+        free(br);
         return false;
+    }
     const double first = c->grade[0].station_m, last = c->grade[c->n_grade - 1].station_m;
+    size_t nm = 0;
+    for (size_t i = 0; i < sf->n_sections; i++)
+        e->marks[nm++] = sf->sections[i].station_m;
+    for (size_t i = 0; i < e->n_banks; i++) {
+        e->marks[nm++] = e->banks[i].from;
+        e->marks[nm++] = e->banks[i].to;
+    }
+    e->n_marks = sorted_inside(e->marks, nm, first, last);
     size_t k = 0;
     for (size_t i = 0; i < c->n_grade; i++)
         br[k++] = c->grade[i].station_m;
@@ -571,26 +615,13 @@ static bool build_pieces(ride_engine *e)
         br[k++] = cv->start_m + cv->length_m - cv->transition_m;
         br[k++] = cv->start_m + cv->length_m;
     }
-    for (size_t i = 0; i < sf->n_sections; i++)
-        br[k++] = sf->sections[i].station_m;
     for (int side = 0; side < 2; side++)
         k += level_crossings(sf, side, TA_RIDE_MIN_CORNER_RADIUS_M, br + k);
-    for (size_t i = 0; i < e->n_banks; i++) {
-        br[k++] = e->banks[i].from;
-        br[k++] = e->banks[i].to;
-    }
-    size_t m = 0;
-    for (size_t i = 0; i < k; i++)
-        if (br[i] > first && br[i] < last)
-            br[m++] = br[i];
-    br[m++] = first;
-    br[m++] = last;
-    qsort(br, m, sizeof *br, cmp_double);
-    size_t n = 1;
-    for (size_t i = 1; i < m; i++)
-        if (br[i] - br[n - 1] > MERGE_M)
-            br[n++] = br[i];
-    br[n - 1] = last;
+    size_t inner = sorted_inside(br, k, first, last);
+    memmove(br + 1, br, inner * sizeof *br);
+    br[0] = first;
+    br[inner + 1] = last;
+    size_t n = inner + 2;
     e->pieces = calloc(n, sizeof *e->pieces);
     if (!e->pieces) {
         free(br);
@@ -637,6 +668,7 @@ void ride_engine_free(ride_engine *e)
     if (e->owns_geometry) {
         free(e->pieces);
         free(e->banks);
+        free(e->marks);
     }
     free(e);
 }
@@ -689,6 +721,23 @@ ta_status ride_engine_create(const ta_centreline *c, const ta_ride_surface *surf
     return create_solver(e, out, msg, msg_len);
 }
 
+ta_status ride_engine_set_tolerance(ride_engine *e, double tol, char *msg, size_t msg_len)
+{
+    if (tol == 0.0)
+        tol = REL_TOL;
+    if (!(tol >= REL_TOL && tol <= 1e-4))
+        return ta_fail(msg, msg_len, TA_ERR_INPUT, "ride: a tolerance within [%g, 1e-4] (got %g)", REL_TOL, tol);
+    if (tol == e->rel_tol)
+        return TA_OK;
+    int flag = CVodeSStolerances(e->cvode, tol, tol);
+    if (flag != CV_SUCCESS) {
+        ta_cvode_message(msg, msg_len, "tolerances", flag, 0.0);
+        return TA_ERR_NUMERIC;
+    }
+    e->rel_tol = tol;
+    return TA_OK;
+}
+
 ta_status ride_engine_clone(const ride_engine *proto, ride_engine **out, char *msg, size_t msg_len)
 {
     *out = NULL;
@@ -701,6 +750,8 @@ ta_status ride_engine_clone(const ride_engine *proto, ride_engine **out, char *m
     e->n_pieces = proto->n_pieces;
     e->banks = proto->banks;
     e->n_banks = proto->n_banks;
+    e->marks = proto->marks;
+    e->n_marks = proto->n_marks;
     e->owns_geometry = false;
     return create_solver(e, out, msg, msg_len);
 }
@@ -714,6 +765,7 @@ static ta_status create_solver(ride_engine *e, ride_engine **out, char *msg, siz
     }
     N_VConst(1.0, e->y);
     e->pc = &e->pieces[0];
+    e->rel_tol = REL_TOL;
     e->cvode = ta_cvode_create(e->sunctx, rhs, e->y, e, REL_TOL, ABS_TOL, MAX_STEPS, NULL, &e->nls, msg, msg_len);
     if (!e->cvode) {
         ride_engine_free(e);
@@ -927,6 +979,20 @@ static void add_sample(collector *col, const ta_ride_sample *sm)
         col->cap_samples = n;
     }
     r->samples[r->n_samples++] = *sm;
+}
+
+/* The first mark past s (e->n_marks: none). */
+static size_t first_mark_after(const ride_engine *e, double s)
+{
+    size_t lo = 0, hi = e->n_marks;
+    while (lo < hi) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (e->marks[mid] <= s + MERGE_M)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    return lo;
 }
 
 static size_t piece_of(const ride_engine *e, double s)
@@ -1177,6 +1243,7 @@ static ta_status run(ride_engine *e, const ta_ride_start *st, const checkpoint *
         e->armed[1] = from->armed[1];
     }
     e->pc = &e->pieces[ip];
+    size_t im = first_mark_after(e, s);
     if (from)
         goto banks;
     /* the start state: u from the total speed, G and the lateral speed */
@@ -1359,6 +1426,8 @@ loop:
         double tout = fmin(piece_end, next_sample);
         if (!kicked)
             tout = fmin(tout, kick_s);
+        if (im < e->n_marks)
+            tout = fmin(tout, e->marks[im]);
         double sret = s;
         int flag = CVode(cv, tout, yv, &sret, CV_NORMAL);
         if (flag == CV_ILL_INPUT && close_roots < MAX_CLOSE_ROOTS &&
@@ -1436,7 +1505,11 @@ loop:
             }
             continue;
         }
-        /* reached tout: a sample, the kick, a piece's end, or the ride's end */
+        /* reached tout: a sample, a mark, the kick, a piece's end, or the ride's end */
+        if (im < e->n_marks && s >= e->marks[im] - MERGE_M) {
+            note_height(e, out, s, y);
+            im = first_mark_after(e, s);
+        }
         if (!kicked && s >= kick_s - MERGE_M) {
             y[IHD] += kick_sign * kick_rad;
             kicked = true;

@@ -18,6 +18,10 @@ ta_status ride_engine_create(const ta_centreline *c, const ta_ride_surface *surf
 ta_status ride_engine_run(ride_engine *e, const ta_ride_start *start, ta_ride_result *out, char *msg,
                           size_t msg_len);
 void ride_engine_free(ride_engine *e);
+/* The point mass's CVODE tolerance (relative = absolute) for the engine's
+ * next rides: 0 for the default (1e-9, the ride's own), else within
+ * [1e-9, 1e-4].  The sled keeps its own. */
+ta_status ride_engine_set_tolerance(ride_engine *e, double tol, char *msg, size_t msg_len);
 
 /* A new engine (its own CVODE instance) on proto's surface, sharing its
  * pieces: proto must outlive it, and is only read (engines on one proto may
