@@ -131,6 +131,9 @@ struct ride_engine {
     size_t n_banks;
     double *marks;             /* stations where a ride stops without re-initialising (build_pieces) */
     double rel_tol;            /* the point mass's CVODE tolerance (rel = abs): REL_TOL unless set */
+    size_t *section_hint;      /* where the last look-up found its cross-sections (rs_section_near); it
+                                  points into the engine, so that a const engine may update it */
+    size_t section_hint_store;
     size_t n_marks;
     bool owns_geometry;        /* false: pieces, banks and marks are another engine's (ride_engine_clone) */
     /* the sled's CVODE instance (made at its first ride: BDF, Newton, dense) */
@@ -143,6 +146,9 @@ struct ride_engine {
     rs_region reg;
     double g, mu, drag_k;      /* drag_k = rho C_d A / (2 m) */
     bool sled;                 /* the ride is the steered sled's (section 11) */
+    bool plan_ridden;          /* the plan position is integrated: only the samples report it, so a ride
+                                  without samples (every envelope ride) keeps it constant (a sincos per
+                                  right-hand side, 5% of a ride) */
     ta_ride_sled sp;           /* its parameters (angles in degrees, as given) */
     bool armed[2];
     size_t n_left_banks;       /* of the ride's result: the left side's banks come first */
@@ -169,7 +175,7 @@ static void eval_mech(const ride_engine *e, double s, double q, double u, double
     double d = s - p->a;
     rs_line L;
     rs_line_make(p->G0 + p->dG * d, p->dG, p->k0 + p->dk * d, p->dk, &L);
-    rs_section_at(e->surf, s, &m->x);
+    rs_section_near(e->surf, s, e->section_hint, &m->x);
     rs_geom *g = &m->geo;
     rs_eval(&L, &m->x, q, e->reg, g);
     double G11 = 0, G12 = 0, G22 = 0, r1 = 0, r2 = 0, nh = 0;
@@ -427,9 +433,13 @@ static int rhs(sunrealtype s, N_Vector yv, N_Vector ydot, void *user)
     d[IQ] = y[IW] / u;
     d[IU] = m.sdd / u;
     d[IW] = m.qdd / u;
-    d[IPSI] = m.k;
-    d[IPX] = m.cos_t * cos(y[IPSI]);
-    d[IPY] = m.cos_t * sin(y[IPSI]);
+    if (e->plan_ridden) {
+        d[IPSI] = m.k;
+        d[IPX] = m.cos_t * cos(y[IPSI]);
+        d[IPY] = m.cos_t * sin(y[IPSI]);
+    } else {
+        d[IPSI] = d[IPX] = d[IPY] = 0.0;
+    }
     if (e->sled) {
         sled_terms t;
         eval_sled(e, s, y, &m, &t);
@@ -759,6 +769,7 @@ ta_status ride_engine_clone(const ride_engine *proto, ride_engine **out, char *m
 /* The engine's own CVODE instance (e freed on failure). */
 static ta_status create_solver(ride_engine *e, ride_engine **out, char *msg, size_t msg_len)
 {
+    e->section_hint = &e->section_hint_store;
     if (SUNContext_Create(NULL, &e->sunctx) != 0 || !(e->y = N_VNew_Serial(NSTATE, e->sunctx))) {
         ride_engine_free(e);
         return ta_fail(msg, msg_len, TA_ERR_NOMEM, "could not create the ride's CVODE context");
@@ -1206,6 +1217,7 @@ static ta_status run(ride_engine *e, const ta_ride_start *st, const checkpoint *
     e->drag_k = st->params.air_density_kgpm3 * st->params.drag_area_m2 / (2.0 * st->params.mass_kg);
     e->armed[0] = e->armed[1] = true;
     e->sled = st->model == TA_RIDE_SLED;
+    e->plan_ridden = st->sample_interval_m > 0.0;
     if (e->sled) {
         e->sp = st->sled;
         if (!e->cvode_sl && (status = create_sled_solver(e, msg, msg_len)) != TA_OK)

@@ -61,6 +61,9 @@ void rs_line_make(double G, double dG, double k, double dk, rs_line *out);
 
 /* The cross-section at station s (smootherstep blends; constant outside). */
 void rs_section_at(const ta_ride_surface *surf, double s, rs_section *out);
+/* The same, looking first where the last call found its interval (*hint:
+ * any value to start with; the caller's own, one per thread). */
+void rs_section_near(const ta_ride_surface *surf, double s, size_t *hint, rs_section *out);
 
 /* q of the toe and of the top of the corner arc on a side (signed). */
 double rs_toe_q(const rs_section *x, ta_side side);

@@ -70,11 +70,36 @@ void ta_ride_surface_at(const ta_ride_surface *surf, double station_m, ta_ride_w
     }
 }
 
+/* find_station, trying *hint and the interval after it first: a ride asks for
+ * stations close to the last one (its right-hand side, 3-4 times a step), and
+ * the binary search was 6% of a ride's time. */
+static size_t find_station_near(const ta_ride_surface *surf, double s, size_t *hint)
+{
+    const ta_ride_cross_section *x = surf->sections;
+    const size_t n = surf->n_sections, h = *hint;
+    for (size_t i = h; i < n - 1 && i <= h + 1; i++)
+        if (x[i].station_m <= s && s < x[i + 1].station_m)
+            return *hint = i;
+    return *hint = find_station(surf, s);
+}
+
+static void section_of(const ta_ride_surface *surf, size_t i, double s, rs_section *out);
+
 void rs_section_at(const ta_ride_surface *surf, double s, rs_section *out)
+{
+    section_of(surf, find_station(surf, s), s, out);
+}
+
+void rs_section_near(const ta_ride_surface *surf, double s, size_t *hint, rs_section *out)
+{
+    section_of(surf, find_station_near(surf, s, hint), s, out);
+}
+
+/* The blended section at s, which lies in interval i (find_station). */
+static void section_of(const ta_ride_surface *surf, size_t i, double s, rs_section *out)
 {
     const ta_ride_cross_section *xs = surf->sections;
     size_t n = surf->n_sections;
-    size_t i = find_station(surf, s);
     out->half_w = 0.5 * surf->floor_width_m;
     for (int k = 0; k < 2; k++) {
         double r, dr = 0.0, ddr = 0.0, h;
