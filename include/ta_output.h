@@ -30,7 +30,7 @@
  * mix of new and old files, the temporaries not yet renamed, and stale
  * figures not yet removed.  Each file is either complete old or complete new
  * (fsync before rename).  The window is the time of the renames, tens of
- * microseconds for a reports directory (README.md, "Output files").
+ * microseconds for a reports directory (HACKING.md, "Output files").
  *
  * Errors: every function returns a ta_status; the first failure is sticky
  * (the set refuses further files and commits nothing) and its message is

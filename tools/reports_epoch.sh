@@ -8,7 +8,7 @@
 #   that auditing unchanged inputs rewrites the reports byte for byte;
 #   otherwise (an input was edited, or no git): nothing, and the audit keeps
 #   the date of a track's reports that would change only in their date, and
-#   dates the others now (README.md).
+#   dates the others now (HACKING.md, "Reports").
 #
 # The one home of the reports' date: `make audit`, `make reports` and
 # tests/cli_reports.sh all ask this script.

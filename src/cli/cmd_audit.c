@@ -269,7 +269,7 @@ static bool same_but_date(const char *path, const char *new_text, size_t new_len
 /* The date a track's reports keep: when every report of the track in dir
  * would change only in its date, the date they have (into old), so that an
  * audit of unchanged inputs rewrites nothing, run by hand or by make
- * (README.md, "Output files").  false: write them with the run's date. */
+ * (HACKING.md, "Reports").  false: write them with the run's date. */
 static bool kept_date(const ta_report_doc *one, const char *dir, const char *base, char *old, size_t len)
 {
     const char *date = one->trail ? one->trail->date_utc : NULL;
