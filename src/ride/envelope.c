@@ -131,6 +131,8 @@ typedef struct {
     double reach_angle_deg;     /* the reach margin's target angle (ta_ride_reach_margin) */
     lattice_point *pts;         /* this start's ridden points */
     size_t n_pts, pts_cap;
+    size_t *index;              /* open addressing: the points by lattice coordinates (SIZE_MAX: empty) */
+    size_t index_cap;           /* a power of 2, at least twice pts_cap */
 } search;
 
 static void to_box(const search *S, const int *k, double *x)
@@ -222,27 +224,62 @@ static double ride_value(search *S, const double *x, double *station)
     return v;
 }
 
+/* The slot of lattice coordinates k in S->index: the one holding them, or
+ * the empty one where they go (a start rides up to ~6,000 points, and a
+ * linear scan of them at every visit cost more than hashing). */
+static size_t index_slot(const search *S, const int *k)
+{
+    uint64_t h = 0;
+    for (int i = 0; i < 4; i++)
+        h = (h << 13 | (uint64_t)(unsigned)k[i]) * 0x9E3779B97F4A7C15ULL;
+    size_t mask = S->index_cap - 1, j = (size_t)(h >> 20) & mask;
+    while (S->index[j] != SIZE_MAX && memcmp(S->pts[S->index[j]].k, k, sizeof S->pts[0].k) != 0)
+        j = (j + 1) & mask;
+    return j;
+}
+
+/* Room for one more point (and its index entry); false: out of memory. */
+static bool grow_points(search *S)
+{
+    if (S->n_pts < S->pts_cap)
+        return true;
+    size_t n = S->pts_cap ? 2 * S->pts_cap : 256;
+    lattice_point *p = realloc(S->pts, n * sizeof *p);
+    if (!p)
+        return false;
+    S->pts = p;
+    S->pts_cap = n;
+    size_t *ix = malloc(4 * n * sizeof *ix);
+    if (!ix)
+        return false;
+    free(S->index);
+    S->index = ix;
+    S->index_cap = 4 * n;
+    for (size_t j = 0; j < S->index_cap; j++)
+        ix[j] = SIZE_MAX;
+    for (size_t i = 0; i < S->n_pts; i++)
+        ix[index_slot(S, S->pts[i].k)] = i;
+    return true;
+}
+
 /* Ride lattice point k unless it was ridden already; the point. */
 static lattice_point visit_point(search *S, const int *k)
 {
     lattice_point none = { { k[0], k[1], k[2], k[3] }, 0.0, NAN };
-    for (size_t i = 0; i < S->n_pts; i++)
-        if (memcmp(S->pts[i].k, k, sizeof S->pts[i].k) == 0)
-            return S->pts[i];
+    if (S->index_cap) {
+        size_t j = index_slot(S, k);
+        if (S->index[j] != SIZE_MAX)
+            return S->pts[S->index[j]];
+    }
     if (S->status != TA_OK)
         return none;
-    if (S->n_pts == S->pts_cap) {
-        size_t n = S->pts_cap ? 2 * S->pts_cap : 256;
-        lattice_point *p = realloc(S->pts, n * sizeof *p);
-        if (!p) {
-            S->status = ta_fail(S->msg, S->msg_len, TA_ERR_NOMEM, "out of memory for the envelope's lattice");
-            return none;
-        }
-        S->pts = p;
-        S->pts_cap = n;
+    if (!grow_points(S)) {
+        S->status = ta_fail(S->msg, S->msg_len, TA_ERR_NOMEM, "out of memory for the envelope's lattice");
+        return none;
     }
     double x[4];
     to_box(S, k, x);
+    S->index[index_slot(S, k)] = S->n_pts;
     lattice_point *p = &S->pts[S->n_pts++];
     memcpy(p->k, k, sizeof p->k);
     p->value = ride_value(S, x, &p->station);
@@ -444,6 +481,8 @@ static double compass(search *S, lattice_point p, lattice_point *final)
 static void lattice_start(search *S)
 {
     S->n_pts = 0;
+    for (size_t j = 0; j < S->index_cap; j++)
+        S->index[j] = SIZE_MAX;
     /* level 0: every corner, and the nominal ride */
     full_level(S, 1, 1);
     int nominal[4] = { LATTICE_N / 2, LATTICE_N / 2, 0, 0 };
@@ -785,6 +824,7 @@ ta_status ta_ride_envelope_from(const ta_ride_nominal *nominal, const ta_ride_ru
         return st;
     each_start(&S, search_start);
     free(S.pts);
+    free(S.index);
     ride_engine_free(S.eng);
     if (S.status != TA_OK)
         ta_ride_envelope_free(out);
@@ -902,6 +942,7 @@ ta_status ta_ride_reach_margin(const ta_ride_nominal *nominal, const ta_ride_rul
     S.reach_angle_deg = angle_deg;
     each_start(&S, reach_start);
     free(S.pts);
+    free(S.index);
     ride_engine_free(S.eng);
     ta_ride_envelope_free(out);   /* its contacts: the margin is the result */
     return S.status;
