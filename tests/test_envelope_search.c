@@ -19,7 +19,9 @@
  *     +-0.5 m/s) is never below the worst over the box inside it (+-0.2 m,
  *     +-0.35 m/s) by more than the same 0.05 deg, and a location that the
  *     inner box reaches is reached by the outer (the same locations);
- *   - the search reports its convergence: converged_deg < 0.05 deg.
+ *   - the search reports its convergence: converged_deg < 0.05 deg;
+ *   - the one miss the full measurement found (a crest into the box's side,
+ *     test_crest_into_the_side), against its grid.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -170,11 +172,46 @@ static void test_nested_boxes(void **state)
     }
 }
 
+/* The case that the full measurement found missed (issue 24's only one over
+ * the tolerance): s-bends-6, right wall 250-410 m, where a crest of f rises
+ * towards the box's side dq = +0.3 m askew to the search's moves (falling 23
+ * deg per box width on one side, rising 1.3 deg per box width along it); the
+ * search in the box stopped at 11.3797 deg, 0.0547 below the 41 x 41 x 3 x 3
+ * grid's 11.4344 deg, until the faces were refined (envelope.c).  make check
+ * holds the lattice to that grid's figure, as the full measurement gave it
+ * (TA_FULL_REFERENCE=1, at SEARCH_TOL 1e-7); make check-full rides the grid
+ * again. */
+static void test_crest_into_the_side(void **state)
+{
+    (void)state;
+    const one_track *o = &tracks[3];
+    const ta_section *loc = NULL;
+    for (size_t i = 0; i < o->items.n; i++)
+        if (o->items.items[i].derived && o->items.items[i].side == TA_SIDE_RIGHT &&
+            fabs(o->items.items[i].station_from_m - 250.0) < 0.5)
+            loc = &o->items.items[i];
+    assert_non_null(loc);
+    ta_ride_rules lat = rules.ride, ref = rules.ride;
+    ta_ride_envelope a = envelope(o, loc, &lat);
+    double grid = 11.4344;
+    if (check_full || full) {
+        ref.reference_grid = 41;
+        ta_ride_envelope b = envelope(o, loc, &ref);
+        grid = b.worst_angle_deg;
+    }
+    printf("  s-bends-6 %s: lattice %.4f deg (%d rides, dq %+.4f m, dw %+.4f m/s), grid 41x41x3x3 %.4f deg%s\n",
+           loc->id, a.worst_angle_deg, a.rides, a.lateral_offset_m, a.lateral_speed_mps, grid,
+           check_full || full ? "" : " (as measured)");
+    expect_near("lattice worst angle, deg", "brute-force grid + compass refinement", fmin(a.worst_angle_deg, grid),
+                grid, TOL_DEG);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_lattice_against_reference),
         cmocka_unit_test(test_nested_boxes),
+        cmocka_unit_test(test_crest_into_the_side),
     };
     if (getenv("TEST_FILTER"))
         cmocka_set_test_filter(getenv("TEST_FILTER"));   /* one test of these: TEST_FILTER=test_nested_boxes */

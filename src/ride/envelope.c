@@ -129,6 +129,7 @@ typedef struct {
     char *msg;
     size_t msg_len;
     double reach_angle_deg;     /* the reach margin's target angle (ta_ride_reach_margin) */
+    int frozen;                 /* the dimension a face's refinement keeps (-1: none) */
     lattice_point *pts;         /* this start's ridden points */
     size_t n_pts, pts_cap;
     size_t *index;              /* open addressing: the points by lattice coordinates (SIZE_MAX: empty) */
@@ -416,7 +417,7 @@ static lattice_point explore(search *S, lattice_point p, int h)
         int k[4];
         for (int i = 0; i < 4; i++)
             k[i] = p.k[i] + dirs[d][i] * h;
-        if (!on_lattice(S, k))
+        if (!on_lattice(S, k) || (S->frozen >= 0 && dirs[d][S->frozen] != 0))
             continue;
         lattice_point q = visit_point(S, k);
         if (q.value > p.value) {
@@ -534,6 +535,31 @@ static void lattice_start(search *S)
     for (int k = 0; k < COMPASS_CONTINUATIONS && conv >= CONVERGED_DEG && S->status == TA_OK; k++)
         conv = compass(S, best, &best);
     free(sorted);
+    /* the faces of (dq, dw): from the best point ridden on each, the same
+     * pattern search within the face.  A ridge of f that runs into the box's
+     * side has its supremum there, and a search in the box approaches a
+     * ridge askew to its moves only in ever smaller steps (s-bends-6, right
+     * wall 250-410 m: a crest rising 1.3 deg per box width towards
+     * dq = +0.3 m, falling 23 deg per box width on one side; the box's
+     * pattern search stopped 0.055 deg below the brute-force grid), while
+     * within the face the crest is a peak of one variable. */
+    for (int dim = 0; dim < 2 && S->status == TA_OK; dim++)
+        for (int end = 0; end <= LATTICE_N && S->hi[dim] > S->lo[dim]; end += LATTICE_N) {
+            lattice_point face = { { 0, 0, 0, 0 }, 0.0, NAN };
+            for (size_t i = 0; i < S->n_pts; i++)
+                if (S->pts[i].k[dim] == end && S->pts[i].value > face.value)
+                    face = S->pts[i];
+            if (!(face.value > 0.0))
+                continue;
+            lattice_point final;
+            S->frozen = dim;
+            double rise = compass(S, face, &final);
+            S->frozen = -1;
+            if (final.value > best.value) {
+                best = final;
+                conv = rise;
+            }
+        }
     if (conv > S->out->converged_deg)
         S->out->converged_deg = conv;
 }
@@ -775,6 +801,7 @@ static ta_status search_setup(search *S, const ta_ride_nominal *nominal, const t
     S->msg = msg;
     S->msg_len = msg_len;
     S->status = TA_OK;
+    S->frozen = -1;
     S->stop = to_m > first ? to_m : fmin(last, first + STATION_EPS_M);
     S->lo[0] = -rules->lateral_offset_m;
     S->hi[0] = rules->lateral_offset_m;
