@@ -33,21 +33,10 @@
 
 #include "ride_engine.h"
 #include "ta_model.h"
+#include "example_track.h"
 #include "test_util.h"
 
 #define G 9.80665
-
-static void load(ta_track *t)
-{
-    ta_diag_list d;
-    ta_diag_init(&d);
-    ta_status st = ta_track_load("tracks/example-design.yaml", t, &d);
-    if (st != TA_OK)
-        ta_diag_print_all(stderr, &d);
-    assert_int_equal(st, TA_OK);
-    assert_true(t->has_surface);
-    ta_diag_free(&d);
-}
 
 static ta_ride_start nominal_start(const ta_track *t)
 {
@@ -131,7 +120,7 @@ static void test_resume_is_the_ride(void **state)
 {
     (void)state;
     ta_track t;
-    load(&t);
+    load_example_design(&t);
     ride_engine *e;
     char msg[256];
     assert_int_equal(ride_engine_create(&t.centreline, &t.surface, &e, msg, sizeof msg), TA_OK);
@@ -180,7 +169,7 @@ static void test_resume_after_overtop(void **state)
 {
     (void)state;
     ta_track t;
-    load(&t);
+    load_example_design(&t);
     lower_walls(&t);
     ride_engine *e;
     char msg[256];
@@ -255,7 +244,7 @@ static void test_envelopes_from_one_nominal(void **state)
 {
     (void)state;
     ta_track t;
-    load(&t);
+    load_example_design(&t);
     double st[16];
     ta_side sd[16];
     size_t n = 0;

@@ -32,6 +32,7 @@
 
 #include "ride_engine.h"
 #include "ta_model.h"
+#include "example_track.h"
 #include "test_util.h"
 
 #define G 9.80665
@@ -40,18 +41,6 @@
 #define STATION_TOL_M 1e-2
 #define SPEED_TOL_MPS 1e-3
 #define GRAZING_DEG 0.05
-
-static void load(ta_track *t)
-{
-    ta_diag_list d;
-    ta_diag_init(&d);
-    ta_status st = ta_track_load("tracks/example-design.yaml", t, &d);
-    if (st != TA_OK)
-        ta_diag_print_all(stderr, &d);
-    assert_int_equal(st, TA_OK);
-    assert_true(t->has_surface);
-    ta_diag_free(&d);
-}
 
 static void ride(ride_engine *e, double tol, const ta_ride_start *st, ta_ride_result *r)
 {
@@ -116,14 +105,32 @@ static void compare(const ta_ride_start *st, const ta_ride_result *tight, const 
     }
 }
 
+static ta_track t;
+static ride_engine *e;
+
+static int setup(void **state)
+{
+    (void)state;
+    load_example_design(&t);
+    char msg[256];
+    if (ride_engine_create(&t.centreline, &t.surface, &e, msg, sizeof msg) != TA_OK) {
+        fprintf(stderr, "%s\n", msg);
+        return -1;
+    }
+    return 0;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    ride_engine_free(e);
+    ta_track_free(&t);
+    return 0;
+}
+
 static void test_search_rides_at_loose_tolerance(void **state)
 {
     (void)state;
-    ta_track t;
-    load(&t);
-    ride_engine *e;
-    char msg[256];
-    assert_int_equal(ride_engine_create(&t.centreline, &t.surface, &e, msg, sizeof msg), TA_OK);
     const ta_param_range mu = t.speed_model.friction_coeff, cda = t.speed_model.drag_area_m2;
     for (int k = 1; k * 25.0 <= 1275.0; k++) {
         if (!ta_check_full() && k % 4 != 1)
@@ -169,26 +176,18 @@ static void test_search_rides_at_loose_tolerance(void **state)
                   "largest entry angle change %.2e deg (at %.1f m; tolerance %g)\n",
                   pairs, contacts, grazing, GRAZING_DEG, worst_seen_deg, worst_station_m, ANGLE_TOL_DEG);
     assert_true(contacts > 100);   /* the cases reach the fillets */
-    ride_engine_free(e);
-    ta_track_free(&t);
 }
 
 /* The tolerance's domain: 0 (the default), [1e-9, 1e-4]; anything else is refused. */
 static void test_tolerance_domain(void **state)
 {
     (void)state;
-    ta_track t;
-    load(&t);
-    ride_engine *e;
     char msg[256];
-    assert_int_equal(ride_engine_create(&t.centreline, &t.surface, &e, msg, sizeof msg), TA_OK);
     const double bad[] = { -1e-6, 1e-10, 1e-3, NAN, INFINITY };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++)
         assert_int_equal(ride_engine_set_tolerance(e, bad[i], msg, sizeof msg), TA_ERR_INPUT);
     assert_int_equal(ride_engine_set_tolerance(e, 1e-4, msg, sizeof msg), TA_OK);
     assert_int_equal(ride_engine_set_tolerance(e, 0.0, msg, sizeof msg), TA_OK);
-    ride_engine_free(e);
-    ta_track_free(&t);
 }
 
 int main(void)
@@ -197,5 +196,5 @@ int main(void)
         cmocka_unit_test(test_search_rides_at_loose_tolerance),
         cmocka_unit_test(test_tolerance_domain),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return cmocka_run_group_tests(tests, setup, teardown);
 }
