@@ -433,6 +433,9 @@ PKGCONFIGDIR = $(LIBDIR)/pkgconfig
 PKGDATADIR   = $(DATADIR)/trackaudit
 INSTALL      = install
 
+# the installed API: include/ holds only it, trackaudit.h and the (at most 11)
+# headers it includes, each needing only the C and POSIX headers; the internal
+# headers live in src/ beside their code (issue 27, tests/cli_install.sh)
 INST_HEADERS  := $(sort $(wildcard include/*.h))
 INST_RULES    := $(sort $(wildcard rules/*.yaml))
 INST_TRACKS   := $(sort $(wildcard tracks/*.yaml)) tracks/README.md
@@ -443,7 +446,8 @@ INST_OWN_DIRS  = $(PKGDATADIR)/tracks/profiles $(PKGDATADIR)/tracks $(PKGDATADIR
                  $(INCLUDEDIR)/trackaudit $(DOCDIR)
 
 # trackaudit.pc: the library is static, so Libs and Requires carry what it
-# links against; NLopt and libfyaml by name when pkg-config knows them.
+# links against; NLopt and libfyaml by name when pkg-config knows them.  Cflags
+# is the include directory alone: no installed header includes SUNDIALS's.
 PC_REQUIRES := $(if $(call pkg_config,--exists nlopt libfyaml && echo yes),nlopt libfyaml)
 PC_SUNDIALS  = $(if $(SUNDIALS_O2_VERSION),$(SUNDIALS_SYS_LIBS),$(SUNDIALS_LIBS)) # never the build tree's
 PC_LIBS      = $(PC_SUNDIALS) $(if $(PC_REQUIRES),,$(NLOPT_LIBS) $(FYAML_LIBS)) -lm -pthread
@@ -451,7 +455,7 @@ $(BUILD)/trackaudit.pc: trackaudit.pc.in FORCE
 	@mkdir -p $(dir $@)
 	@sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBDIR@|$(LIBDIR)|' -e 's|@INCLUDEDIR@|$(INCLUDEDIR)|' \
 	  -e 's|@VERSION@|$(VERSION)|' -e 's|@REQUIRES@|$(PC_REQUIRES)|' -e 's|@LIBS@|$(PC_LIBS)|' \
-	  -e 's|@CFLAGS@|$(if $(SUNDIALS_O2_VERSION),,$(SUNDIALS_CFLAGS))|' trackaudit.pc.in >$@.new; \
+	  trackaudit.pc.in >$@.new; \
 	if cmp -s $@.new $@; then rm -f $@.new; else mv -f $@.new $@; fi
 
 install: $(BIN) $(LIB) $(BUILD)/trackaudit.pc

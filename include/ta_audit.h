@@ -22,7 +22,7 @@
 #include <stdbool.h>
 
 #include "ta_model.h"
-#include "ta_sensitivity.h"
+#include "ta_search.h"
 #include "ta_sim.h"
 #include "ta_speed.h"
 
@@ -323,8 +323,9 @@ ta_status ta_audit_entry_envelope(const ta_track *t, const ta_ride_nominal *nomi
 ta_status ta_audit_check_ride(const ta_track *t, const ta_rules *r, ta_diag_list *diags);
 
 /* BANK_OVERTOPPED and AIRBORNE from the nominal ride and the findings'
- * envelopes into a->ride_events and a->flags.  TA_ERR_NOMEM. */
-ta_status ta_audit_ride_events(ta_track_audit *a);
+ * envelopes into a->ride_events and a->flags.  TA_OK, or TA_ERR_NOMEM with
+ * the reason in msg. */
+ta_status ta_audit_ride_events(ta_track_audit *a, char *msg, size_t msg_len);
 
 /* ---- fillet locations of the surface (locations.c; issue 24) ---- */
 

@@ -14,11 +14,13 @@
 #include <sys/types.h>
 
 #include "ta_centreline.h"
-#include "ta_diag.h"
 #include "ta_profile.h"
 #include "ta_ride.h"
-#include "ta_sha256.h"
 #include "ta_status.h"
+
+/* Hex digits of a SHA-256 digest (the audit trail names every input file by
+ * it); a buffer needs one more for the '\0'. */
+#define TA_SHA256_HEX_LEN 64
 
 /* Limits of the model's inputs, checked where the input is read (loaders,
  * command-line options) so that what validates can be simulated. */

@@ -31,7 +31,6 @@
 
 #include <stddef.h>
 
-#include "ta_diag.h"
 #include "ta_status.h"
 #include "ta_surface.h"
 
@@ -199,7 +198,7 @@ void ta_profile_point(const ta_profile *p, size_t i, double *y_m, double *z_m);
 
 /* The surface of a profile section: turn_radius_m is R0, the plan radius of
  * the profile's y = 0; the fillet radius is the fitted one. */
-int ta_profile_surface(const ta_profile *p, double turn_radius_m, double slope_rad, ta_surface *s, char *msg,
-                       size_t msg_len);
+ta_status ta_profile_surface(const ta_profile *p, double turn_radius_m, double slope_rad, ta_surface *s,
+                             char *msg, size_t msg_len);
 
 #endif

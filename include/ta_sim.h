@@ -18,10 +18,10 @@
  *
  * Many trajectories per CVODE instance: ta_sim_run_batch integrates K inputs as
  * one ODE system of K independent blocks (an ensemble, by the engine of
- * ta_ensemble.h), which costs far less per trajectory than K single runs;
- * ta_sim_run is the batch of one.  A ta_sim owns its CVODE instances (one per
- * ensemble size class, created on first use and re-initialised for every
- * batch).  A ta_sim is not thread-safe; use one per thread.
+ * src/dynamics/ensemble.c), which costs far less per trajectory than K single
+ * runs; ta_sim_run is the batch of one.  A ta_sim owns its CVODE instances
+ * (one per ensemble size class, created on first use and re-initialised for
+ * every batch).  A ta_sim is not thread-safe; use one per thread.
  */
 #ifndef TA_SIM_H
 #define TA_SIM_H
@@ -168,9 +168,11 @@ void ta_sample_list_free(ta_sample_list *l);
 
 typedef struct ta_sim ta_sim;
 
-/* Create a simulator (one CVODE instance).  On failure returns NULL and, if msg
- * is not NULL, writes the reason into msg[0..msg_len). */
-ta_sim *ta_sim_create(const ta_sim_settings *settings, char *msg, size_t msg_len);
+/* A simulator (its CVODE instances) into *out; settings NULL: the defaults
+ * (ta_sim_settings_defaults).  TA_OK, or TA_ERR_NOMEM, TA_ERR_NUMERIC (CVODE
+ * could not be set up with these settings) with *out NULL and the reason in
+ * msg[0..msg_len) (msg may be NULL). */
+ta_status ta_sim_create(const ta_sim_settings *settings, ta_sim **out, char *msg, size_t msg_len);
 void ta_sim_free(ta_sim *sim);
 
 /* Check that an input is physically meaningful; TA_ERR_INPUT with a message if not. */
@@ -212,9 +214,10 @@ long ta_sim_count(const ta_sim *sim);
  * and the release latitude is the first v in (0, pi/2] where N = 0 or F = 0.
  * Frictionless only.  Fills event, release_latitude_rad, release_height_m,
  * launch_vertical_speed_mps (runner, before com_fraction) and zenith_height_m.
+ * TA_ERR_INPUT with the reason in msg for an argument outside its domain.
  */
 ta_status ta_closed_form_torus(double turn_radius_m, double fillet_radius_m, double speed_mps,
                                double entry_angle_rad, double gravity_mps2, double com_fraction,
-                               ta_sim_result *out);
+                               ta_sim_result *out, char *msg, size_t msg_len);
 
 #endif

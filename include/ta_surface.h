@@ -56,9 +56,10 @@ struct ta_shape {
     const char *name;                           /* "quarter_circle", "profile" */
     int n_params;
     const ta_shape_param *params;               /* n_params entries of ta_shape_params */
-    /* Fill *s from the shape's data and the parameter vector p.  Returns 0, or
-     * TA_ERR_INPUT with a message (ta_fail) when p lies outside the shape's domain. */
-    int (*build)(const void *data, const double *p, ta_surface *s, char *msg, size_t msg_len);
+    /* Fill *s from the shape's data and the parameter vector p.  Returns TA_OK,
+     * or TA_ERR_INPUT with a message (ta_fail) when p lies outside the shape's
+     * domain. */
+    ta_status (*build)(const void *data, const double *p, ta_surface *s, char *msg, size_t msg_len);
     /* Shrink the box [lo, hi] to the shape's domain (tolerance box). */
     void (*clamp_box)(const void *data, double *lo, double *hi);
     /* Largest step by which parameter i may move either way from p and stay
@@ -117,13 +118,14 @@ struct ta_surface {
 void ta_surface_floor(const ta_surface *s, double u, ta_surface_frame *f);
 
 /* Build a section's surface from a shape, its data and its parameter vector.
- * Returns 0, or TA_ERR_INPUT with a message (parameters outside the shape's domain). */
-int ta_surface_build(const ta_shape *shape, const void *data, const double *params, ta_surface *s,
-                     char *msg, size_t msg_len);
+ * Returns TA_OK, or TA_ERR_INPUT with a message (parameters outside the
+ * shape's domain). */
+ta_status ta_surface_build(const ta_shape *shape, const void *data, const double *params, ta_surface *s,
+                           char *msg, size_t msg_len);
 
 /* The same surface with parameter i set to value (same shape and data). */
-int ta_surface_with_param(const ta_surface *base, int i, double value, ta_surface *out, char *msg,
-                          size_t msg_len);
+ta_status ta_surface_with_param(const ta_surface *base, int i, double value, ta_surface *out, char *msg,
+                                size_t msg_len);
 
 /* Index of the parameter called name in shape, or -1. */
 int ta_shape_param_index(const ta_shape *shape, const char *name);

@@ -5,9 +5,12 @@
 #      rules, tracks and profiles under share/trackaudit, the docs), nothing
 #      else; the installed binary, run from another directory, audits a
 #      bundled track (its profile CSV found beside it) exactly as the checkout
-#      does, and a user's own file; a program builds against the installed
-#      library through pkg-config and reproduces the paper's zenith height;
-#      `make uninstall` leaves no file behind;
+#      does, and a user's own file; the installed API is small (issue 27): at
+#      most 12 headers, the umbrella <trackaudit.h> including every other one,
+#      each compiling on its own, and no global symbol of the installed
+#      library without the ta_ prefix; a program that includes <trackaudit.h>
+#      builds against the installed library through pkg-config and reproduces
+#      the paper's zenith height; `make uninstall` leaves no file behind;
 #   2. `make install PREFIX=$prefix` (no DESTDIR): the binary finds its default
 #      rules and tracks under the compiled-in data directory with no help, from
 #      `/` and from a user's project; TRACKAUDIT_DATA overrides it; errors name
@@ -35,16 +38,37 @@ stage=$tmp/stage
 inst install DESTDIR="$stage" PREFIX=/usr >"$tmp/log" 2>&1; rc=$?
 check "make install DESTDIR PREFIX=/usr (rc $rc: $(tail -3 "$tmp/log"))" [ "$rc" -eq 0 ]
 D=$stage/usr/share/trackaudit
-for f in bin/trackaudit lib/libtrackaudit.a lib/pkgconfig/trackaudit.pc include/trackaudit/ta_sim.h \
-         include/trackaudit/ta_audit.h share/man/man1/trackaudit.1 share/trackaudit/rules/containment.yaml \
-         share/trackaudit/rules/homologation.yaml share/trackaudit/tracks/whistler-2010.yaml \
-         share/trackaudit/tracks/README.md share/trackaudit/tracks/profiles/whistler-t16-exit.csv \
+for f in bin/trackaudit lib/libtrackaudit.a lib/pkgconfig/trackaudit.pc include/trackaudit/trackaudit.h \
+         include/trackaudit/ta_sim.h include/trackaudit/ta_audit.h share/man/man1/trackaudit.1 \
+         share/trackaudit/rules/containment.yaml share/trackaudit/rules/homologation.yaml \
+         share/trackaudit/tracks/whistler-2010.yaml share/trackaudit/tracks/README.md \
+         share/trackaudit/tracks/profiles/whistler-t16-exit.csv \
          share/doc/trackaudit/LICENSE share/doc/trackaudit/README.md share/doc/trackaudit/physics.md; do
   check "installed: /usr/$f" [ -f "$stage/usr/$f" ]
 done
 check "the binary is executable" [ -x "$stage/usr/bin/trackaudit" ]
 n_headers=$(ls include/*.h | wc -l)
 check "every header installed ($n_headers)" [ "$(ls "$stage/usr/include/trackaudit" | wc -l)" -eq "$n_headers" ]
+# the installed API (issue 27): at most 12 headers, the umbrella includes
+# every other one, none names a header that is not installed
+I=$stage/usr/include/trackaudit
+check "at most 12 installed headers (got $n_headers)" [ "$n_headers" -le 12 ]
+for h in "$I"/*.h; do
+  b=${h##*/}
+  [ "$b" = trackaudit.h ] || check "trackaudit.h includes $b" grep -q "^#include \"$b\"\$" "$I/trackaudit.h"
+  for inc in $(sed -n 's/^#include "\([^"]*\)".*/\1/p' "$h"); do
+    check "$b includes $inc, which is installed" [ -f "$I/$inc" ]
+  done
+done
+# every global symbol the installed library defines starts with ta_ (nm's
+# defined externals: T text, D/B/R/C data, W/V weak, ...)
+if need nm binutils; then
+  bare=$(nm -g --defined-only "$stage/usr/lib/libtrackaudit.a" | awk 'NF == 3 && $3 !~ /^ta_/ { print $3 }' | sort -u)
+  check "every global symbol of the installed libtrackaudit.a starts with ta_ ($(echo $bare | cut -c1-200))" \
+    [ -z "$bare" ]
+  n_ta=$(nm -g --defined-only "$stage/usr/lib/libtrackaudit.a" | awk 'NF == 3 && $3 ~ /^ta_/' | wc -l)
+  check "... and it defines some ($n_ta)" [ "$n_ta" -gt 100 ]
+fi
 check "every rule set installed" [ "$(ls "$D/rules" | wc -l)" -eq "$(ls rules/*.yaml | wc -l)" ]
 check "every bundled track installed" [ "$(ls "$D/tracks"/*.yaml | wc -l)" -eq "$(ls tracks/*.yaml | wc -l)" ]
 outside=$(cd "$stage" && find . -type f | grep -v '^\./usr/')
@@ -98,14 +122,17 @@ if need pkg-config pkg-config; then
 /* the paper's Results, gamma = 8 deg at 39.81 m/s: h_z = 1.04 m +- 0.01 */
 #include <math.h>
 #include <stdio.h>
-#include <ta_sim.h>
+#include <trackaudit.h>
 int main(void)
 {
     char msg[256];
     ta_sim_settings st;
     ta_sim_settings_defaults(&st);
-    ta_sim *sim = ta_sim_create(&st, msg, sizeof msg);
-    if (!sim) return 2;
+    ta_sim *sim;
+    if (ta_sim_create(&st, &sim, msg, sizeof msg) != TA_OK) {
+        fprintf(stderr, "%s\n", msg);
+        return 2;
+    }
     ta_sim_input in;
     ta_sim_input_defaults(&in);
     ta_surface_torus(&in.surface, 38.0, 0.125);
@@ -125,6 +152,13 @@ C
   check "a program builds with pkg-config --cflags --libs trackaudit (rc $rc: $(head -3 "$tmp/cc.err"))" [ "$rc" -eq 0 ]
   hz=$("$tmp/paper"); rc=$?
   check "... and gives the paper's h_z 1.04 +- 0.01 m at 8 deg (got $hz)" [ "$rc" -eq 0 ]
+  # each installed header on its own, as strict as the program
+  for h in "$I"/*.h; do
+    printf '#include <%s>\nint main(void) { return 0; }\n' "${h##*/}" >"$tmp/one.c"
+    ${CC:-cc} -std=c11 -Wall -Wextra -Wpedantic -Werror -fsyntax-only "$tmp/one.c" $(pc --cflags trackaudit) \
+      2>"$tmp/cc.err"; rc=$?
+    check "<${h##*/}> compiles alone (rc $rc: $(head -2 "$tmp/cc.err"))" [ "$rc" -eq 0 ]
+  done
 fi
 if need man man-db; then
   check "man finds the installed page" sh -c "MANPATH='$stage/usr/share/man' man -w trackaudit | grep -q '$stage'"

@@ -73,7 +73,9 @@ static ta_sim *random_oracle(double tol)
     st.rel_tol = st.abs_tol = tol;
     st.no_recontact = 1; /* the contact phase (see random_compare) */
     char msg[256];
-    return ta_sim_create(&st, msg, sizeof msg);
+    ta_sim *sim;
+    ta_sim_create(&st, &sim, msg, sizeof msg); /* NULL on failure */
+    return sim;
 }
 
 /* Draw a profile, a turn radius (15-80 m) and, when slope_max > 0, a slope
@@ -89,7 +91,7 @@ static int random_section(random_profile *rp, double *y, double *z, int max, dou
     double slope = slope_max > 0.0 ? slope_max * (2.0 * random_uniform() - 1.0) : 0.0;
     *p = NULL;
     if (ta_profile_create(y, z, (size_t)n, p, msg, sizeof msg) == TA_OK &&
-        ta_profile_surface(*p, R0, slope, s, msg, sizeof msg) == 0)
+        ta_profile_surface(*p, R0, slope, s, msg, sizeof msg) == TA_OK)
         return 1;
     ta_profile_free(*p);
     *p = NULL;
@@ -126,8 +128,8 @@ static random_comparison random_compare(ta_sim *sim_in, int profiles, int contac
     ta_sim_settings st = *ta_sim_get_settings(sim_in);
     st.no_recontact = 1;
     char emsg[256];
-    ta_sim *sim = ta_sim_create(&st, emsg, sizeof emsg);
-    assert_non_null(sim);
+    ta_sim *sim = NULL;
+    assert_int_equal(ta_sim_create(&st, &sim, emsg, sizeof emsg), TA_OK);
     for (int k = 0; k < profiles; k++) {
         random_profile rp;
         ta_profile *p;

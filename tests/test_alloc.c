@@ -32,7 +32,6 @@
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include "ta_audit.h"
-#include "ta_document.h"
 #include "ta_centreline.h"
 #include "ta_profile.h"
 #include "ta_report.h"
@@ -474,9 +473,10 @@ typedef struct {
 static ta_status single_run(void *res, char *msg, size_t len, double friction)
 {
     single_res *out = res;
-    ta_sim *sim = ta_sim_create(NULL, msg, len);
-    if (!sim)
-        return TA_ERR_NOMEM;
+    ta_sim *sim;
+    ta_status created = ta_sim_create(NULL, &sim, msg, len);
+    if (created != TA_OK)
+        return created;
     ta_sim_input in;
     whistler(&in, 8.0, friction);
     ta_status st = ta_sim_run(sim, &in, &out->r, 0.0, NULL, NULL);
@@ -506,9 +506,10 @@ typedef struct {
 static ta_status op_run_sampled(void *res, char *msg, size_t len)
 {
     sampled_res *out = res;
-    ta_sim *sim = ta_sim_create(NULL, msg, len);
-    if (!sim)
-        return TA_ERR_NOMEM;
+    ta_sim *sim;
+    ta_status created = ta_sim_create(NULL, &sim, msg, len);
+    if (created != TA_OK)
+        return created;
     ta_sim_input in;
     whistler(&in, 8.0, 0.0);
     ta_sample_list l = {NULL, 0, 0, 0, false, false};
@@ -545,9 +546,10 @@ static void batch_inputs(ta_sim_input *in)
 static ta_status batch_run(void *res, char *msg, size_t len, int with_status)
 {
     batch_res *out = res;
-    ta_sim *sim = ta_sim_create(NULL, msg, len);
-    if (!sim)
-        return TA_ERR_NOMEM;
+    ta_sim *sim;
+    ta_status created = ta_sim_create(NULL, &sim, msg, len);
+    if (created != TA_OK)
+        return created;
     ta_sim_input in[NB];
     batch_inputs(in);
     ta_status st = ta_sim_run_batch(sim, in, NB, out->r, with_status ? out->status : NULL);
@@ -589,9 +591,10 @@ typedef struct {
 static ta_status op_angle_searches(void *res, char *msg, size_t len)
 {
     search_res *out = res;
-    ta_sim *sim = ta_sim_create(NULL, msg, len);
-    if (!sim)
-        return TA_ERR_NOMEM;
+    ta_sim *sim;
+    ta_status created = ta_sim_create(NULL, &sim, msg, len);
+    if (created != TA_OK)
+        return created;
     ta_sim_input in;
     whistler(&in, 8.0, 0.0);
     ta_status st = ta_angle_searches(sim, &in, 4.0, 9.0, 1.0, 30.0, &out->worst, &out->crit, msg, len);
@@ -614,9 +617,10 @@ typedef struct {
 static ta_status op_worst_case(void *res, char *msg, size_t len)
 {
     wc_res *out = res;
-    ta_sim *sim = ta_sim_create(NULL, msg, len);
-    if (!sim)
-        return TA_ERR_NOMEM;
+    ta_sim *sim;
+    ta_status created = ta_sim_create(NULL, &sim, msg, len);
+    if (created != TA_OK)
+        return created;
     ta_sim_input base;
     whistler(&base, 8.0, 0.0);
     ta_params nominal = {8.0, 39.81, 1.0, {0}};
@@ -721,10 +725,9 @@ static ta_status op_profile(void *res, char *msg, size_t len)
     whistler(&in, 8.0, 0.0);
     st = ta_profile_surface(p, 37.875, 0.0, &in.surface, msg, len);
     if (st == TA_OK) {
-        ta_sim *sim = ta_sim_create(NULL, msg, len);
-        if (!sim) {
-            st = TA_ERR_NOMEM;
-        } else {
+        ta_sim *sim;
+        st = ta_sim_create(NULL, &sim, msg, len);
+        if (st == TA_OK) {
             st = ta_sim_run(sim, &in, &out->r, 0.0, NULL, NULL);
             if (st != TA_OK)
                 snprintf(msg, len, "%s", ta_sim_error(sim));
@@ -761,9 +764,10 @@ typedef struct {
 static ta_status op_audit(void *res, char *msg, size_t len)
 {
     audit_res *out = res;
-    ta_sim *sim = ta_sim_create(NULL, msg, len);
-    if (!sim)
-        return TA_ERR_NOMEM;
+    ta_sim *sim;
+    ta_status created = ta_sim_create(NULL, &sim, msg, len);
+    if (created != TA_OK)
+        return created;
     ta_diag_list diags;
     ta_diag_init(&diags);
     ta_audit_options o;
@@ -869,8 +873,8 @@ static void test_batch_ensemble_out_of_memory(void **state)
     ta_sim_settings ode;
     ta_sim_settings_defaults(&ode);
     ode.level_floor_reduction = 0; /* level floors too go to the ensembles under test */
-    ta_sim *sim = ta_sim_create(&ode, msg, sizeof msg); /* its single-run ensemble has 5 states */
-    assert_non_null(sim);
+    ta_sim *sim = NULL; /* its single-run ensemble has 5 states */
+    assert_int_equal(ta_sim_create(&ode, &sim, msg, sizeof msg), TA_OK);
     ta_sim_input in[8];
     for (int i = 0; i < 8; i++)
         whistler(&in[i], 4.0 + i, 0.0);
@@ -898,8 +902,8 @@ static void test_batch_ensemble_out_of_memory(void **state)
     /* the simulator still works for a single run afterwards (oracle: a fresh one) */
     ta_sim_result one, fresh;
     assert_int_equal(ta_sim_run(sim, &in[3], &one, 0.0, NULL, NULL), TA_OK);
-    ta_sim *sim2 = ta_sim_create(&ode, msg, sizeof msg);
-    assert_non_null(sim2);
+    ta_sim *sim2 = NULL;
+    assert_int_equal(ta_sim_create(&ode, &sim2, msg, sizeof msg), TA_OK);
     assert_int_equal(ta_sim_run(sim2, &in[3], &fresh, 0.0, NULL, NULL), TA_OK);
     assert_true(results_equal(&one, &fresh, 1));
     ta_sim_free(sim2);
@@ -923,8 +927,8 @@ static void test_writers(void **state)
     assert_int_equal(ta_track_load("tracks/example-design.yaml", &t, &diags), TA_OK);
     assert_int_equal(ta_rules_load("rules/homologation.yaml", &r, &diags), TA_OK);
     char msg[256];
-    ta_sim *sim = ta_sim_create(NULL, msg, sizeof msg);
-    assert_non_null(sim);
+    ta_sim *sim = NULL;
+    assert_int_equal(ta_sim_create(NULL, &sim, msg, sizeof msg), TA_OK);
     ta_audit_options o;
     ta_audit_options_defaults(&o);
     o.threads = 1;

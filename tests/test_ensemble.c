@@ -16,7 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "ta_ensemble.h"
+#include "../src/dynamics/ta_ensemble.h"
 #include "ta_sim.h"
 #define TEST_SIM_INTEGRATOR /* tests of the integrator: level floors integrated too */
 #include "test_sim.h"
@@ -164,8 +164,8 @@ static void test_step_bound(void **state)
     s.level_floor_reduction = 0; /* the integrator */
     s.max_steps = 20;
     char msg[256];
-    ta_sim *tight = ta_sim_create(&s, msg, sizeof msg);
-    assert_non_null(tight);
+    ta_sim *tight = NULL;
+    assert_int_equal(ta_sim_create(&s, &tight, msg, sizeof msg), TA_OK);
     ta_sim_input in[12];
     ta_sim_result r[12];
     ta_status status[12];
@@ -286,8 +286,7 @@ static ta_ensemble *proj_engine(projectile *p, unsigned grazing)
     m.grazing = grazing;
     ta_ensemble_settings s = {1e-8, 1e-10, 10000, 100.0};
     char msg[256];
-    p->engine = ta_ensemble_create(&m, p, &s, 2, msg, sizeof msg);
-    if (!p->engine)
+    if (ta_ensemble_create(&m, p, &s, 2, &p->engine, msg, sizeof msg) != TA_OK)
         print_error("ta_ensemble_create: %s\n", msg);
     assert_non_null(p->engine);
     p->fail_item = -1;
@@ -430,8 +429,8 @@ static void test_engine_failures(void **state)
     m = PROJECTILE;
     ta_ensemble_settings s = {1e-8, 1e-10, 5, 100.0};
     char msg[256];
-    p.engine = e = ta_ensemble_create(&m, &p, &s, 2, msg, sizeof msg);
-    assert_non_null(e);
+    assert_int_equal(ta_ensemble_create(&m, &p, &s, 2, &e, msg, sizeof msg), TA_OK);
+    p.engine = e;
     p.fail_item = -1;
     p.enabled[0] = 0;
     int one = 0;
@@ -440,7 +439,9 @@ static void test_engine_failures(void **state)
     assert_true(strncmp(ta_ensemble_error(e), "no event within ", 16) == 0);
     /* a flag naming an event the model does not have is refused */
     m.grazing = 1u << P_NEVENT;
-    assert_null(ta_ensemble_create(&m, &p, &s, 2, msg, sizeof msg));
+    ta_ensemble *refused = e;
+    assert_int_equal(ta_ensemble_create(&m, &p, &s, 2, &refused, msg, sizeof msg), TA_ERR_INPUT);
+    assert_null(refused);
     assert_non_null(strstr(msg, "its flags naming only those"));
     /* bad sizes are refused, not run */
     int many[TA_ENSEMBLE_MAX + 1] = {0};

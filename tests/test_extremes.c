@@ -158,8 +158,8 @@ static void test_sim_grid(void **state)
     tight.level_floor_reduction = 0; /* the integrator */
     tight.rel_tol = 1e-12;
     tight.abs_tol = 1e-13;
-    ta_sim *ref_sim = ta_sim_create(&tight, NULL, 0);
-    assert_non_null(ref_sim);
+    ta_sim *ref_sim = NULL;
+    assert_int_equal(ta_sim_create(&tight, &ref_sim, NULL, 0), TA_OK);
     int same = 0;
     double worst_single = 0.0, worst_batch = 0.0;
     for (int i = 0; i < NGRID; i++) {
@@ -349,8 +349,8 @@ static void test_step_bound(void **state)
     ta_sim_settings_defaults(&set);
     set.level_floor_reduction = 0; /* the integrator */
     set.max_steps = 5;
-    ta_sim *tight = ta_sim_create(&set, NULL, 0);
-    assert_non_null(tight);
+    ta_sim *tight = NULL;
+    assert_int_equal(ta_sim_create(&set, &tight, NULL, 0), TA_OK);
     ta_sim_input in = make_input(38.0, 0.125, 0.0, 39.81, 0.0);
     in.entry_angle_rad = 8.0 * DEG;
     ta_sim_result r;
@@ -369,8 +369,7 @@ static void test_step_bound(void **state)
     ta_sim_settings_defaults(&set);
     set.level_floor_reduction = 0; /* the integrator */
     set.max_time_s = 1e-4;
-    tight = ta_sim_create(&set, NULL, 0);
-    assert_non_null(tight);
+    assert_int_equal(ta_sim_create(&set, &tight, NULL, 0), TA_OK);
     assert_int_equal(ta_sim_run(tight, &in, &r, 0.0, NULL, NULL), TA_ERR_NUMERIC);
     assert_non_null(strstr(ta_sim_error(tight), "no contact event"));
     ta_sim_free(tight);

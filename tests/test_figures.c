@@ -11,8 +11,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "ta_document.h"
-#include "ta_figures.h"
 #include "ta_report.h"
 #include "test_sim.h"
 #include "test_util.h"

@@ -11,7 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "ta_diag.h"
+#include "ta_status.h"
 #include "test_util.h"
 
 /* The whole file, NUL-terminated (its length in *len), or NULL. */

@@ -316,7 +316,7 @@ static void test_shape_vector(void **state)
         double p[TA_SHAPE_MAX_PARAMS] = {38.0, 0.125, slopes[i], 0.0};
         ta_surface built, direct;
         char msg[128];
-        assert_int_equal(ta_surface_build(qc, NULL, p, &built, msg, sizeof msg), 0);
+        assert_int_equal(ta_surface_build(qc, NULL, p, &built, msg, sizeof msg), TA_OK);
         ta_surface_for_slope(&direct, 38.0, 0.125, slopes[i]);
         assert_ptr_equal(built.eval, direct.eval);
         assert_ptr_equal(built.shape, qc);
@@ -324,7 +324,7 @@ static void test_shape_vector(void **state)
         expect_frames_close(&built, &direct, 0.3, 0.7, 0.0, 0.0, "ta_surface_for_slope, exactly");
 
         ta_surface moved;
-        assert_int_equal(ta_surface_with_param(&built, TA_PARAM_FILLET_RADIUS, 0.2, &moved, msg, sizeof msg), 0);
+        assert_int_equal(ta_surface_with_param(&built, TA_PARAM_FILLET_RADIUS, 0.2, &moved, msg, sizeof msg), TA_OK);
         ta_surface_for_slope(&direct, 38.0, 0.2, slopes[i]);
         expect_frames_close(&moved, &direct, 0.3, 0.7, 0.0, 0.0, "r moved to 0.2: ta_surface_for_slope, exactly");
         expect_near("turn radius kept", "unchanged entry", moved.params[TA_PARAM_TURN_RADIUS], 38.0, 0.0);

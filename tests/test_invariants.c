@@ -76,8 +76,8 @@ static ta_sim_result run(contact c)
 static ta_sim_result closed_form(contact c, double com_fraction)
 {
     ta_sim_result cf;
-    assert_int_equal(ta_closed_form_torus(c.R, c.r, c.speed, c.angle_deg * DEG, TA_GRAVITY_MPS2, com_fraction, &cf),
-                     TA_OK);
+    assert_int_equal(
+        ta_closed_form_torus(c.R, c.r, c.speed, c.angle_deg * DEG, TA_GRAVITY_MPS2, com_fraction, &cf, NULL, 0), TA_OK);
     return cf;
 }
 
@@ -353,8 +353,8 @@ static void test_batch_failures(void **state)
     ta_sim_settings_defaults(&st);
     st.level_floor_reduction = 0; /* the integrator */
     st.max_steps = (most + fewest) / 2;
-    ta_sim *tight = ta_sim_create(&st, NULL, 0);
-    assert_non_null(tight);
+    ta_sim *tight = NULL;
+    assert_int_equal(ta_sim_create(&st, &tight, NULL, 0), TA_OK);
     assert_int_equal(ta_sim_run_batch(tight, in, 5, res, status), TA_ERR_NUMERIC);
     assert_non_null(strstr(ta_sim_error(tight), "CV_TOO_MUCH_WORK"));
     int failed = 0;
@@ -412,8 +412,8 @@ static void test_sloped_accuracy(void **state)
     st.level_floor_reduction = 0; /* the integrator */
     st.rel_tol = 1e-12;
     st.abs_tol = 1e-13;
-    ta_sim *ref = ta_sim_create(&st, NULL, 0);
-    assert_non_null(ref);
+    ta_sim *ref = NULL;
+    assert_int_equal(ta_sim_create(&st, &ref, NULL, 0), TA_OK);
     const double slopes[] = {-0.3, -0.1, 0.1, 0.3};
     enum { NA = 29 };
     double worst = 0.0;
@@ -540,8 +540,8 @@ static void test_time_bound(void **state)
     ta_sim_settings_defaults(&st);
     st.level_floor_reduction = 0; /* the integrator */
     st.max_time_s = 0.01; /* the paper's contact lasts 0.041 s */
-    ta_sim *short_sim = ta_sim_create(&st, NULL, 0);
-    assert_non_null(short_sim);
+    ta_sim *short_sim = NULL;
+    assert_int_equal(ta_sim_create(&st, &short_sim, NULL, 0), TA_OK);
     ta_sim_input in;
     ta_sim_input_defaults(&in);
     ta_surface_torus(&in.surface, 38.0, 0.125);

@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "../src/report/json.h"
 #include "ta_report.h"
 #include "test_util.h"
 

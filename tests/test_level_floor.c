@@ -57,21 +57,21 @@ static int setup(void **state)
 {
     (void)state;
     char msg[256];
-    fast = ta_sim_create(NULL, msg, sizeof msg);
+    ta_sim_create(NULL, &fast, msg, sizeof msg);
     ta_sim_settings tight;
     ta_sim_settings_defaults(&tight);
     tight.level_floor_reduction = 0;
     tight.accuracy_rel = 0.0;
     tight.rel_tol = tight.abs_tol = 1e-12;
-    ref = ta_sim_create(&tight, msg, sizeof msg);
+    ta_sim_create(&tight, &ref, msg, sizeof msg);
     whistler = load("tracks/profiles/whistler-t16-exit.csv");
     circle = load("tests/data/profiles/quarter-circle-5mm.csv");
     if (!fast || !ref || !whistler || !circle)
         return -1;
     ta_surface_torus(&surfaces[0], 38.0, 0.125);
     ta_surface_helical_tube(&surfaces[1], 38.0, 0.125, 0.0);
-    if (ta_profile_surface(whistler, 37.875, 0.0, &surfaces[2], msg, sizeof msg) != 0 ||
-        ta_profile_surface(circle, 38.0, 0.0, &surfaces[3], msg, sizeof msg) != 0)
+    if (ta_profile_surface(whistler, 37.875, 0.0, &surfaces[2], msg, sizeof msg) != TA_OK ||
+        ta_profile_surface(circle, 38.0, 0.0, &surfaces[3], msg, sizeof msg) != TA_OK)
         return -1;
     return 0;
 }
@@ -212,7 +212,8 @@ static void test_closed_form(void **state)
         ta_sim_input in = input(&surfaces[0], 39.81, 0.5 * a);
         ta_sim_result r, cf;
         assert_int_equal(ta_sim_run(fast, &in, &r, 0.0, NULL, NULL), TA_OK);
-        assert_int_equal(ta_closed_form_torus(38.0, 0.125, 39.81, in.entry_angle_rad, in.gravity_mps2, 1.0, &cf),
+        assert_int_equal(ta_closed_form_torus(38.0, 0.125, 39.81, in.entry_angle_rad, in.gravity_mps2, 1.0, &cf,
+                                             NULL, 0),
                          TA_OK);
         assert_int_equal(r.event, cf.event);
         worst = fmax(worst, fabs(r.zenith_height_m - cf.zenith_height_m) / fmax(cf.zenith_height_m, 0.1));
@@ -253,7 +254,7 @@ static void test_routing(void **state)
     assert_false(r.reduced); /* nor the energy with friction */
     char msg[256];
     ta_surface swept_slope;
-    assert_int_equal(ta_profile_surface(whistler, 37.875, 0.05, &swept_slope, msg, sizeof msg), 0);
+    assert_int_equal(ta_profile_surface(whistler, 37.875, 0.05, &swept_slope, msg, sizeof msg), TA_OK);
     ta_sim_input profile_slope = input(&swept_slope, 39.81, 8.0);
     assert_int_equal(ta_sim_run(fast, &profile_slope, &r, 0.0, NULL, NULL), TA_OK);
     assert_false(r.reduced);
@@ -301,8 +302,8 @@ static void test_time_bound(void **state)
     ta_sim_settings_defaults(&s);
     s.max_time_s = 1e-3;
     char msg[256];
-    ta_sim *short_sim = ta_sim_create(&s, msg, sizeof msg);
-    assert_non_null(short_sim);
+    ta_sim *short_sim = NULL;
+    assert_int_equal(ta_sim_create(&s, &short_sim, msg, sizeof msg), TA_OK);
     ta_sim_input in = input(&surfaces[2], 39.81, 8.0);
     ta_sim_result r;
     memset(&r, 0x5a, sizeof r);

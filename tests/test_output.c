@@ -24,7 +24,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "ta_output.h"
+#include "../src/io/ta_output.h"
 #include "test_util.h"
 
 /* ------------------------------------------- the wrapped system calls */

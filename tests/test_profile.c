@@ -44,11 +44,11 @@ static int setup(void **state)
     ta_sim_settings st;
     ta_sim_settings_defaults(&st);
     ta_sim_settings_for_accuracy(&st, 1e-9);
-    sim = ta_sim_create(NULL, msg, sizeof msg);
-    tight = ta_sim_create(&st, msg, sizeof msg);
+    ta_sim_create(NULL, &sim, msg, sizeof msg);
+    ta_sim_create(&st, &tight, msg, sizeof msg);
     ta_sim_settings_defaults(&st);
     st.accuracy_rel = 0.0;
-    same = ta_sim_create(&st, msg, sizeof msg);
+    ta_sim_create(&st, &same, msg, sizeof msg);
     return sim && tight && same ? 0 : -1;
 }
 
@@ -115,7 +115,7 @@ static void surface_of(const ta_section_curve *c, double R0, double slope, ta_su
 {
     double p[TA_SHAPE_MAX_PARAMS] = {R0, c->ref_radius_m, slope, 0.0};
     char msg[256];
-    if (ta_surface_build(&ta_shape_swept, c, p, s, msg, sizeof msg) != 0) {
+    if (ta_surface_build(&ta_shape_swept, c, p, s, msg, sizeof msg) != TA_OK) {
         print_error("swept surface: %s\n", msg);
         fail();
     }
@@ -269,7 +269,7 @@ static void test_points_reproduce_torus(void **state)
     for (size_t k = 0; k < 2; k++) {
         ta_surface sp, tor;
         char msg[256];
-        assert_int_equal(ta_profile_surface(p, 38.0, slopes[k], &sp, msg, sizeof msg), 0);
+        assert_int_equal(ta_profile_surface(p, 38.0, slopes[k], &sp, msg, sizeof msg), TA_OK);
         ta_surface_for_slope(&tor, 38.0, 0.125, slopes[k]);
         for (size_t i = 0; i < 6; i++) {
             ta_sim_result a = run(&sp, 39.81, angles[i]), b = run(&tor, 39.81, angles[i]);
@@ -328,7 +328,7 @@ static void test_closed_form_top(void **state)
         ta_profile *p = profile_of(shapes[k].a, shapes[k].b, 0.005, 0.0, 2);
         ta_surface sp;
         char msg[256];
-        assert_int_equal(ta_profile_surface(p, 38.0, 0.0, &sp, msg, sizeof msg), 0);
+        assert_int_equal(ta_profile_surface(p, 38.0, 0.0, &sp, msg, sizeof msg), TA_OK);
         const ta_section_curve *pc = ta_profile_curve(p);
         double yO[6], yT[6];
         pc->eval(pc->ctx, pc->t_origin, yO);
@@ -425,7 +425,7 @@ static void test_ellipse_exact_vs_spline(void **state)
         ta_surface ex, sp;
         surface_of(&c, 38.0, 0.0, &ex);
         char msg[256];
-        assert_int_equal(ta_profile_surface(p, 38.0, 0.0, &sp, msg, sizeof msg), 0);
+        assert_int_equal(ta_profile_surface(p, 38.0, 0.0, &sp, msg, sizeof msg), TA_OK);
         expect_near("entry plan radius", "same R_O for both, 1e-6 m", sp.turn_radius_m, ex.turn_radius_m, 1e-6);
         const double angles[] = {3.0, 6.0, 9.0, 12.0};
         for (size_t i = 0; i < 4; i++) {

@@ -35,8 +35,7 @@ static int setup(void **state)
 {
     (void)state;
     char msg[256];
-    sim = ta_sim_create(NULL, msg, sizeof msg);
-    return sim ? 0 : -1;
+    return ta_sim_create(NULL, &sim, msg, sizeof msg) == TA_OK ? 0 : -1;
 }
 
 static int teardown(void **state)
@@ -146,7 +145,7 @@ static void test_negative_normal_at_entry(void **state)
     ta_sim_input in;
     ta_sim_input_defaults(&in);
     char msg[256];
-    assert_int_equal(ta_surface_build(&ta_shape_swept, &c, par, &in.surface, msg, sizeof msg), 0);
+    assert_int_equal(ta_surface_build(&ta_shape_swept, &c, par, &in.surface, msg, sizeof msg), TA_OK);
     in.speed_mps = 39.81;
     in.entry_angle_rad = 8.0 * DEG;
     ta_sim_result r;
@@ -348,7 +347,7 @@ static void test_entry_point_ellipses(void **state)
         /* the tool: the worst case over the toe's band at 8 deg, 39.81 m/s */
         ta_sim_input in;
         ta_sim_input_defaults(&in);
-        assert_int_equal(ta_profile_surface(p, R0, 0.0, &in.surface, msg, sizeof msg), 0);
+        assert_int_equal(ta_profile_surface(p, R0, 0.0, &in.surface, msg, sizeof msg), TA_OK);
         in.speed_mps = S0;
         in.entry_angle_rad = GAMMA;
         ta_params nom;
@@ -420,7 +419,7 @@ static void test_p1(void **state)
     assert_int_equal(ta_profile_create(y, z, n, &p, msg, sizeof msg), TA_OK);
     ta_sim_input in;
     ta_sim_input_defaults(&in);
-    assert_int_equal(ta_profile_surface(p, 37.9, 0.0, &in.surface, msg, sizeof msg), 0);
+    assert_int_equal(ta_profile_surface(p, 37.9, 0.0, &in.surface, msg, sizeof msg), TA_OK);
     in.speed_mps = S0;
     in.entry_angle_rad = GAMMA;
     ta_sim_result r;

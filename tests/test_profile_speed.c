@@ -56,7 +56,7 @@ static int setup(void **state)
     if (ta_profile_create(pts.y_m, pts.z_m, pts.n, &prof, msg, sizeof msg) != TA_OK)
         return -1;
     ta_profile_points_free(&pts);
-    if (ta_profile_surface(prof, R0_PROFILE, 0.0, &surf_profile, msg, sizeof msg) != 0)
+    if (ta_profile_surface(prof, R0_PROFILE, 0.0, &surf_profile, msg, sizeof msg) != TA_OK)
         return -1;
     ta_surface_torus(&surf_torus, R_TORUS, R_FILLET);
     ta_sim_settings ode;
@@ -67,14 +67,14 @@ static int setup(void **state)
      * one tolerance lands with 9e-7 J and the other does not: h_z 4.8e-6
      * apart; doc/physics.md 8) */
     ode.no_recontact = 1;
-    sim = ta_sim_create(&ode, msg, sizeof msg);
+    ta_sim_create(&ode, &sim, msg, sizeof msg);
     ta_sim_settings tight;
     ta_sim_settings_defaults(&tight);
     tight.level_floor_reduction = 0;
     tight.accuracy_rel = 0.0;
     tight.rel_tol = tight.abs_tol = 1e-12;
     tight.no_recontact = 1;
-    ref = ta_sim_create(&tight, msg, sizeof msg);
+    ta_sim_create(&tight, &ref, msg, sizeof msg);
     return sim && ref ? 0 : -1;
 }
 
@@ -129,7 +129,7 @@ static void test_accuracy_range(void **state)
     for (int k = 0; k < 3; k++) {
         ta_surface s;
         char msg[256];
-        assert_int_equal(ta_profile_surface(prof, R0_PROFILE, slopes[k], &s, msg, sizeof msg), 0);
+        assert_int_equal(ta_profile_surface(prof, R0_PROFILE, slopes[k], &s, msg, sizeof msg), TA_OK);
         for (int si = 0; si < 3; si++)
             for (int a = 1; a <= 120; a++) {
                 ta_sim_input in;

@@ -46,8 +46,7 @@ static int setup(void **state)
 {
     (void)state;
     char msg[256];
-    sim = ta_sim_create(NULL, msg, sizeof msg);
-    if (!sim)
+    if (ta_sim_create(NULL, &sim, msg, sizeof msg) != TA_OK)
         return -1;
     ta_sim_input in;
     ta_sim_input_defaults(&in);
@@ -210,7 +209,7 @@ static void one_case(tally *tl, double h, size_t n_scan, double sd, double d, un
         tl->failed++;
     }
     ta_surface s;
-    assert_int_equal(ta_profile_surface(p, R_TOE - R_FILLET, 0.0, &s, msg, sizeof msg), 0);
+    assert_int_equal(ta_profile_surface(p, R_TOE - R_FILLET, 0.0, &s, msg, sizeof msg), TA_OK);
     ta_sim_input in;
     ta_sim_input_defaults(&in);
     in.surface = s;
@@ -299,7 +298,7 @@ static void test_reproducer_angles(void **state)
     ta_sim_input pin, tin;
     ta_sim_input_defaults(&pin);
     ta_sim_input_defaults(&tin);
-    assert_int_equal(ta_profile_surface(p, R_TOE - R_FILLET, 0.0, &pin.surface, msg, sizeof msg), 0);
+    assert_int_equal(ta_profile_surface(p, R_TOE - R_FILLET, 0.0, &pin.surface, msg, sizeof msg), TA_OK);
     ta_surface_torus(&tin.surface, R_TOE, R_FILLET);
     pin.speed_mps = tin.speed_mps = SPEED;
     for (double a = 2.0; a <= 12.0; a += 1.0) {

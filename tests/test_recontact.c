@@ -37,8 +37,8 @@ static ta_sim *make(int reduction, int recontact)
     st.level_floor_reduction = reduction;
     st.no_recontact = !recontact;
     char msg[256];
-    ta_sim *s = ta_sim_create(&st, msg, sizeof msg);
-    if (!s)
+    ta_sim *s;
+    if (ta_sim_create(&st, &s, msg, sizeof msg) != TA_OK)
         print_error("ta_sim_create: %s\n", msg);
     return s;
 }
@@ -173,7 +173,7 @@ static void exact_surface(const ellipse *e, ta_section_curve *c, ta_surface *s)
     c->t_top = ta_section_curve_find_top(c);
     double par[TA_SHAPE_MAX_PARAMS] = {R_TOE - arc_width(e), c->ref_radius_m, 0.0, 0.0};
     char msg[256];
-    if (ta_surface_build(&ta_shape_swept, c, par, s, msg, sizeof msg) != 0) {
+    if (ta_surface_build(&ta_shape_swept, c, par, s, msg, sizeof msg) != TA_OK) {
         print_error("exact surface: %s\n", msg);
         fail();
     }
@@ -337,7 +337,7 @@ static int one_row(const survey_case *k, unsigned long long seed, int verbose)
         return ok;
     }
     ta_surface s;
-    assert_int_equal(ta_profile_surface(p, R_TOE - arc_width(&e), 0.0, &s, msg, sizeof msg), 0);
+    assert_int_equal(ta_profile_surface(p, R_TOE - arc_width(&e), 0.0, &s, msg, sizeof msg), TA_OK);
     ta_sim_result r = run(reduced, &s, k->speed_mps, k->angle_deg);
     ta_sim_result ro = run(reduced_old, &s, k->speed_mps, k->angle_deg);
     double rel = r.zenith_height_m / h_exact - 1.0;
@@ -490,7 +490,7 @@ static void test_energy_and_paths(void **state)
         if (ta_profile_create(y, z, n, &p, msg, sizeof msg) != TA_OK)
             continue; /* refused: nothing to simulate */
         ta_surface s;
-        assert_int_equal(ta_profile_surface(p, R_TOE - k->a, 0.0, &s, msg, sizeof msg), 0);
+        assert_int_equal(ta_profile_surface(p, R_TOE - k->a, 0.0, &s, msg, sizeof msg), TA_OK);
         ta_sim_result rr = run(reduced, &s, k->speed_mps, k->angle_deg);
         ta_sim_result ri = run(integrated, &s, k->speed_mps, k->angle_deg);
         if (getenv("TA_RECONTACT_VERBOSE"))
@@ -526,8 +526,8 @@ static void test_energy_and_paths(void **state)
     for (int sg = -1; sg <= 1; sg += 2) {
         ta_surface s, ex;
         char m2[256];
-        assert_int_equal(ta_profile_surface(p, R_TOE - k->a, 0.1 * sg, &s, msg, sizeof msg), 0);
-        assert_int_equal(ta_surface_with_param(&exact, TA_PARAM_SLOPE, 0.1 * sg, &ex, m2, sizeof m2), 0);
+        assert_int_equal(ta_profile_surface(p, R_TOE - k->a, 0.1 * sg, &s, msg, sizeof msg), TA_OK);
+        assert_int_equal(ta_surface_with_param(&exact, TA_PARAM_SLOPE, 0.1 * sg, &ex, m2, sizeof m2), TA_OK);
         ta_sim_result r = run(reduced, &s, k->speed_mps, k->angle_deg);
         ta_sim_result rx = run(reduced, &ex, k->speed_mps, k->angle_deg);
         assert_false(r.reduced);
@@ -593,7 +593,7 @@ static void test_outliers(void **state)
             expect_near("distance of the point left out from the circle", "the survey's outlier, 0.1 mm rounding",
                         hypot(y[o] + W, z[o] - W) - W, SIZE[i], 1e-4);
             ta_surface s;
-            assert_int_equal(ta_profile_surface(p, R_TOE - W, 0.0, &s, msg, sizeof msg), 0);
+            assert_int_equal(ta_profile_surface(p, R_TOE - W, 0.0, &s, msg, sizeof msg), TA_OK);
             expect_rel("h_z with the outlier left out", "the torus twin, 3 %",
                        run(reduced, &s, 39.81, 8.0).zenith_height_m, h_torus, 0.03);
             ta_profile_free(p);
@@ -639,7 +639,7 @@ static void measure_ellipse_matrix(void)
                                           1e3 * SP[is], 1e3 * NOISE[in], msg);
                         continue;
                     }
-                    if (ta_profile_surface(p, R_TOE - A[ia], 0.0, &s, msg, sizeof msg) != 0) {
+                    if (ta_profile_surface(p, R_TOE - A[ia], 0.0, &s, msg, sizeof msg) != TA_OK) {
                         ta_profile_free(p);
                         continue;
                     }
@@ -700,7 +700,7 @@ static void measure_defect_matrix(void)
             ta_surface s;
             cases++;
             if (ta_profile_create(y, z, n, &p, msg, sizeof msg) != TA_OK ||
-                ta_profile_surface(p, R_TOE - a, 0.0, &s, msg, sizeof msg) != 0) {
+                ta_profile_surface(p, R_TOE - a, 0.0, &s, msg, sizeof msg) != TA_OK) {
                 refused++;
                 ta_profile_free(p);
                 continue;

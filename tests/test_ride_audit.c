@@ -384,7 +384,7 @@ static void test_ride_events(void **state)
     a.track = &t;
     a.findings = f;
     a.n_findings = 3;
-    assert_int_equal(ta_audit_ride_events(&a), TA_OK);
+    assert_int_equal(ta_audit_ride_events(&a, NULL, 0), TA_OK);
     assert_int_equal(a.n_ride_events, 0); /* no ride: nothing */
     assert_int_equal(a.flags, 0);
 
@@ -393,7 +393,7 @@ static void test_ride_events(void **state)
     a.ride.end_station_m = 120.0;
     a.ride.end_side = TA_SIDE_RIGHT;
     a.ride.overtop_by_m = 0.5;
-    assert_int_equal(ta_audit_ride_events(&a), TA_OK);
+    assert_int_equal(ta_audit_ride_events(&a, NULL, 0), TA_OK);
     assert_int_equal(a.n_ride_events, 3);
     assert_int_equal(a.flags, TA_FLAG_BANK_OVERTOPPED | TA_FLAG_AIRBORNE);
     assert_true(ta_track_audit_passes(&a) == false);
@@ -514,8 +514,8 @@ static void test_audit_synthetic(void **state)
     load_track2(&t);
     load_rules(RULES2, &r);
     char msg[256];
-    ta_sim *sim = ta_sim_create(NULL, msg, sizeof msg);
-    assert_non_null(sim);
+    ta_sim *sim = NULL;
+    assert_int_equal(ta_sim_create(NULL, &sim, msg, sizeof msg), TA_OK);
     ta_track_audit a, b;
     assert_int_equal(audit_with(sim, &t, &r, 1, &a), TA_OK);
     assert_true(a.has_ride);
@@ -681,8 +681,8 @@ static void test_reach_margin(void **state)
     ta_diag_free(&d);
     load_rules(RULES3, &r);
     char msg[256];
-    ta_sim *sim = ta_sim_create(NULL, msg, sizeof msg);
-    assert_non_null(sim);
+    ta_sim *sim = NULL;
+    assert_int_equal(ta_sim_create(NULL, &sim, msg, sizeof msg), TA_OK);
     ta_track_audit a;
     assert_int_equal(audit_with(sim, &t, &r, 1, &a), TA_OK);
     /* the left fillet, named 'low': no ride of the box reaches it; it passes

@@ -1,6 +1,6 @@
 /*
  * test_ride_bank_order.c - the order in which the reports list a ride's banks
- * (src/report/ride_report.c, ride_bank_order): by station, then side (left
+ * (src/report/ride_report.c, ta_ride_bank_order): by station, then side (left
  * first), ties in the ride's order.
  *
  * Oracles:
@@ -55,7 +55,7 @@ static void test_order_definition(void **state)
     assert_non_null(ref);
     ta_ride_result r;
     fill(&r, b, N, 7u, false);
-    assert_int_equal(ride_bank_order(&r, idx, N), N);
+    assert_int_equal(ta_ride_bank_order(&r, idx, N), N);
     for (size_t i = 0; i + 1 < N; i++)
         assert_true(before(&r, idx[i], idx[i + 1]));
     /* the insertion sort the reports used before (stable by index) */
@@ -75,8 +75,8 @@ static void test_order_definition(void **state)
     }
     assert_memory_equal(idx, ref, N * sizeof *idx);
     /* a capacity too small, no array: nothing */
-    assert_int_equal(ride_bank_order(&r, idx, N - 1), 0);
-    assert_int_equal(ride_bank_order(&r, NULL, N), 0);
+    assert_int_equal(ta_ride_bank_order(&r, idx, N - 1), 0);
+    assert_int_equal(ta_ride_bank_order(&r, NULL, N), 0);
     free(b);
     free(idx);
     free(ref);
@@ -93,7 +93,7 @@ static void test_order_cost(void **state)
     ta_ride_result r;
     fill(&r, b, N, 11u, true);
     clock_t t0 = clock();
-    assert_int_equal(ride_bank_order(&r, idx, N), N);
+    assert_int_equal(ta_ride_bank_order(&r, idx, N), N);
     double cpu_s = (double)(clock() - t0) / CLOCKS_PER_SEC;
     for (size_t i = 0; i < N; i++)
         assert_int_equal(idx[i], N - 1 - i);

@@ -168,7 +168,7 @@ static void test_many_curves(void **state)
                         k->start_m + 6.0, k->start_m + k->length_m - 1.0, k->start_m + k->length_m,
                         k->start_m + k->length_m + 0.5 };
         for (size_t j = 0; j < sizeof at / sizeof *at; j++)
-            assert_true(rs_curvature_signed(&c, at[j]) == curvature_scan(&c, at[j]));
+            assert_true(ta_rs_curvature_signed(&c, at[j]) == curvature_scan(&c, at[j]));
     }
 
     clock_t t0 = clock();

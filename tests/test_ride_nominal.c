@@ -1,10 +1,10 @@
 /*
  * test_ride_nominal.c - the nominal ride ridden once per track and resumed
- * (src/ride/ride.c ride_engine_trace / ride_engine_resume; envelope.c
+ * (src/ride/ride.c ta_ride_engine_trace / ta_ride_engine_resume; envelope.c
  * ta_ride_nominal, ta_ride_envelope_from).
  *
  * Oracle: the ride from the start itself.  A ride from the start that ends at
- * a station W (ride_engine_run with stop_station_m = W) is what every
+ * a station W (ta_ride_engine_run with stop_station_m = W) is what every
  * envelope starts from; resuming the traced nominal ride must give it bit for
  * bit (tolerance 0: the same end, station, states and time, and its contacts
  * after the checkpoint the same as the last ones of the ride from the start), so that
@@ -88,8 +88,8 @@ static void check_at(ride_engine *e, const ride_trace *tr, const ta_ride_start *
     ta_ride_start s2 = *st;
     s2.stop_station_m = w;
     ta_ride_result a, b;
-    ta_status sa = ride_engine_run(e, &s2, &a, msg, sizeof msg);
-    ta_status sb = ride_engine_resume(e, tr, w, &b, msg, sizeof msg);
+    ta_status sa = ta_ride_engine_run(e, &s2, &a, msg, sizeof msg);
+    ta_status sb = ta_ride_engine_resume(e, tr, w, &b, msg, sizeof msg);
     assert_int_equal(sa, sb);
     if (sa == TA_OK)
         same_ride(w, &a, &b);
@@ -134,11 +134,11 @@ static void test_resume_is_the_ride(void **state)
     load(&t);
     ride_engine *e;
     char msg[256];
-    assert_int_equal(ride_engine_create(&t.centreline, &t.surface, &e, msg, sizeof msg), TA_OK);
+    assert_int_equal(ta_ride_engine_create(&t.centreline, &t.surface, &e, msg, sizeof msg), TA_OK);
     ta_ride_start st = nominal_start(&t);
     ride_trace *tr;
     ta_ride_result full;
-    assert_int_equal(ride_engine_trace(e, &st, &tr, &full, msg, sizeof msg), TA_OK);
+    assert_int_equal(ta_ride_engine_trace(e, &st, &tr, &full, msg, sizeof msg), TA_OK);
     assert_non_null(tr);
     assert_int_equal(full.end, TA_RIDE_END_FINISH);
     ta_ride_result_free(&full);
@@ -162,10 +162,10 @@ static void test_resume_is_the_ride(void **state)
     ride_trace *bad;
     ta_ride_start s2 = st;
     s2.sample_interval_m = 5.0;
-    assert_int_equal(ride_engine_trace(e, &s2, &bad, &full, msg, sizeof msg), TA_ERR_INPUT);
+    assert_int_equal(ta_ride_engine_trace(e, &s2, &bad, &full, msg, sizeof msg), TA_ERR_INPUT);
     assert_null(bad);
-    ride_trace_free(tr);
-    ride_engine_free(e);
+    ta_ride_trace_free(tr);
+    ta_ride_engine_free(e);
     ta_track_free(&t);
 }
 
@@ -184,11 +184,11 @@ static void test_resume_after_overtop(void **state)
     lower_walls(&t);
     ride_engine *e;
     char msg[256];
-    assert_int_equal(ride_engine_create(&t.centreline, &t.surface, &e, msg, sizeof msg), TA_OK);
+    assert_int_equal(ta_ride_engine_create(&t.centreline, &t.surface, &e, msg, sizeof msg), TA_OK);
     ta_ride_start st = nominal_start(&t);
     ride_trace *tr;
     ta_ride_result full;
-    assert_int_equal(ride_engine_trace(e, &st, &tr, &full, msg, sizeof msg), TA_OK);
+    assert_int_equal(ta_ride_engine_trace(e, &st, &tr, &full, msg, sizeof msg), TA_OK);
     assert_int_equal(full.end, TA_RIDE_END_OVERTOPPED);   /* the premise: the nominal ride leaves the track */
     const double over = full.end_station_m, last = t.centreline.grade[t.centreline.n_grade - 1].station_m;
     ta_ride_result_free(&full);
@@ -198,8 +198,8 @@ static void test_resume_after_overtop(void **state)
     check_at(e, tr, &st, over + 1e-9, NULL, NULL);
     check_at(e, tr, &st, over - 1e-9, NULL, NULL);
     check_breaks(e, tr, &st, &t);
-    ride_trace_free(tr);
-    ride_engine_free(e);
+    ta_ride_trace_free(tr);
+    ta_ride_engine_free(e);
     ta_track_free(&t);
 }
 

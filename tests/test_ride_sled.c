@@ -342,21 +342,21 @@ static void test_frame_rate(void **state)
     ta_ride_surface sf = { 2 * b, xs, 1 };
     ride_engine *e;
     char msg[256];
-    assert_int_equal(ride_engine_create(&c, &sf, &e, msg, sizeof msg), TA_OK);
+    assert_int_equal(ta_ride_engine_create(&c, &sf, &e, msg, sizeof msg), TA_OK);
     double worst_cf = 0.0, worst_fd = 0.0, worst_fd2 = 0.0;
     const double phis[] = { 0.2, 0.7, 1.2 }, ws[] = { 0.0, 0.8, -1.5 };
     for (int i = 0; i < 3; i++) {
         const double phi = phis[i], q = -(b + rb * phi), Rl = R + b + rb * sin(phi);
         const double u = 20.0, v = u * Rl / R;   /* |X_s| = 1 - k y = R_l / R on the bank, level */
         double es[3], eq[3], n[3], om;
-        ride_sled_frame(e, 100.0, q, u, 0.0, es, eq, n, &om);
+        ta_ride_sled_frame(e, 100.0, q, u, 0.0, es, eq, n, &om);
         worst_cf = fmax(worst_cf, fabs(om - v * cos(phi) / Rl) / (v * cos(phi) / Rl));
         for (int j = 0; j < 3; j++) {   /* a finite difference, moving across the bank too */
             const double w = ws[j], h = 1e-4;
             double ep[3], em[3], e0[3], q0[3], d[3];
-            ride_sled_frame(e, 100.0, q, u, w, e0, q0, n, &om);
-            ride_sled_frame(e, 100.0 + u * h, q + w * h, u, w, ep, d, n, &(double){ 0 });
-            ride_sled_frame(e, 100.0 - u * h, q - w * h, u, w, em, d, n, &(double){ 0 });
+            ta_ride_sled_frame(e, 100.0, q, u, w, e0, q0, n, &om);
+            ta_ride_sled_frame(e, 100.0 + u * h, q + w * h, u, w, ep, d, n, &(double){ 0 });
+            ta_ride_sled_frame(e, 100.0 - u * h, q - w * h, u, w, em, d, n, &(double){ 0 });
             const double k = 1.0 / R;
             double de[3];
             for (int m = 0; m < 3; m++)
@@ -367,7 +367,7 @@ static void test_frame_rate(void **state)
             worst_fd = fmax(worst_fd, fabs(fd - om) / fabs(om));
         }
     }
-    ride_engine_free(e);
+    ta_ride_engine_free(e);
 
     /* the finite difference where e_s turns with s and q: grade changes, a
      * transition, a bank blending in (test_energy's track) */
@@ -377,16 +377,16 @@ static void test_frame_rate(void **state)
     ta_ride_cross_section xs2[] = { { 0, { { 0.10, 10 }, { 0.10, 10 } }, 0, 0 }, { 40, { { 0.10, 10 }, { 3.0, 10 } }, 0, 0 },
                                     { 130, { { 0.10, 10 }, { 0.10, 10 } }, 0, 0 } };
     ta_ride_surface sf2 = { 1.4, xs2, 3 };
-    assert_int_equal(ride_engine_create(&c2, &sf2, &e, msg, sizeof msg), TA_OK);
+    assert_int_equal(ta_ride_engine_create(&c2, &sf2, &e, msg, sizeof msg), TA_OK);
     const double stations[] = { 45.0, 60.0, 90.0, 110.0 }, qs[] = { 0.2, -1.2, -2.5, -4.0 };
     for (int i = 0; i < 4; i++)
         for (int j = 0; j < 4; j++) {
             const double s0 = stations[i], q = qs[j], u = 20.0, w = ws[(i + j) % 3], h = 1e-4;
             double e0[3], q0[3], n[3], ep[3], em[3], d[3], om, x;
-            ride_sled_frame(e, s0, q, u, w, e0, q0, n, &om);
-            ride_sled_frame(e, s0 + u * h, q + w * h, u, w, ep, d, n, &x);
-            ride_sled_frame(e, s0 - u * h, q - w * h, u, w, em, d, n, &x);
-            const double k = rs_curvature_signed(&c2, s0);
+            ta_ride_sled_frame(e, s0, q, u, w, e0, q0, n, &om);
+            ta_ride_sled_frame(e, s0 + u * h, q + w * h, u, w, ep, d, n, &x);
+            ta_ride_sled_frame(e, s0 - u * h, q - w * h, u, w, em, d, n, &x);
+            const double k = ta_rs_curvature_signed(&c2, s0);
             double de[3];
             for (int m = 0; m < 3; m++)
                 de[m] = (ep[m] - em[m]) / (2 * h);
@@ -401,7 +401,7 @@ static void test_frame_rate(void **state)
                 1e-6);
     expect_near("omega_f", "section 11: v cos(phi) / R_l on a bank's horizontal circle", worst_cf, 0.0, 1e-12);
     expect_near("omega_f", "central difference of e_s . e_q (h = 1e-4 s)", worst_fd, 0.0, 1e-7);
-    ride_engine_free(e);
+    ta_ride_engine_free(e);
 }
 
 /* ---- banks entered through transitions ---------------------------------------------- */

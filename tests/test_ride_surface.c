@@ -39,15 +39,15 @@ static ta_ride_surface SURF = { .floor_width_m = 1.4, .sections = XS, .n_section
 /* the line at s: G = G0 + dG s, k = k0 + dk s */
 static const double G0 = 0.10, DG = 0.002, K0 = 0.01, DK = 0.0007;
 
-static void line_at(double s, rs_line *L) { rs_line_make(G0 + DG * s, DG, K0 + DK * s, DK, L); }
+static void line_at(double s, rs_line *L) { ta_rs_line_make(G0 + DG * s, DG, K0 + DK * s, DK, L); }
 
 static void geom_at(double s, double q, rs_region reg, rs_geom *g)
 {
     rs_line L;
     rs_section x;
     line_at(s, &L);
-    rs_section_at(&SURF, s, &x);
-    rs_eval(&L, &x, q, reg, g);
+    ta_rs_section_at(&SURF, s, &x);
+    ta_rs_eval(&L, &x, q, reg, g);
 }
 
 /* d/ds of a moving-frame vector from central differences of its components */
@@ -130,7 +130,7 @@ static void test_derivatives(void **state)
     for (size_t i = 0; i < sizeof stations / sizeof *stations; i++) {
         double s = stations[i];
         rs_section x;
-        rs_section_at(&SURF, s, &x);
+        ta_rs_section_at(&SURF, s, &x);
         assert_true(fabs(x.dr[0]) > 1e-4 && fabs(x.ddr[0]) > 1e-6);   /* a real blend */
         check_point(s, 0.3, (rs_region){ RS_FLOOR, TA_SIDE_LEFT });
         check_point(s, -0.5, (rs_region){ RS_FLOOR, TA_SIDE_RIGHT });
@@ -148,10 +148,10 @@ static void test_c1_at_boundaries(void **state)
     (void)state;
     for (double s = 5.0; s < 100.0; s += 17.0) {
         rs_section x;
-        rs_section_at(&SURF, s, &x);
+        ta_rs_section_at(&SURF, s, &x);
         for (int side = 0; side < 2; side++) {
             rs_geom a, b;
-            double toe = rs_toe_q(&x, (ta_side)side), top = rs_top_q(&x, (ta_side)side);
+            double toe = ta_rs_toe_q(&x, (ta_side)side), top = ta_rs_top_q(&x, (ta_side)side);
             geom_at(s, toe, (rs_region){ RS_FLOOR, (ta_side)side }, &a);
             geom_at(s, toe, (rs_region){ RS_ARC, (ta_side)side }, &b);
             for (int i = 0; i < 3; i++) {
@@ -166,9 +166,9 @@ static void test_c1_at_boundaries(void **state)
                 expect_near("X_q at the arc's top", "C1: arc = wall", a.Xq[i], b.Xq[i], 1e-12);
             }
             /* the region of a boundary point follows the direction of motion */
-            assert_int_equal(rs_region_of(&x, toe, side == 0 ? 1.0 : -1.0).part, RS_ARC);
-            assert_int_equal(rs_region_of(&x, toe, side == 0 ? -1.0 : 1.0).part, RS_FLOOR);
-            assert_int_equal(rs_region_of(&x, top, side == 0 ? 1.0 : -1.0).part, RS_WALL);
+            assert_int_equal(ta_rs_region_of(&x, toe, side == 0 ? 1.0 : -1.0).part, RS_ARC);
+            assert_int_equal(ta_rs_region_of(&x, toe, side == 0 ? -1.0 : 1.0).part, RS_FLOOR);
+            assert_int_equal(ta_rs_region_of(&x, top, side == 0 ? 1.0 : -1.0).part, RS_WALL);
         }
     }
 }
@@ -177,13 +177,13 @@ static void test_blend(void **state)
 {
     (void)state;
     double d1, d2;
-    expect_near("F(0)", "smootherstep", rs_smootherstep(0.0, &d1, &d2), 0.0, 0.0);
-    expect_near("F(1/2)", "smootherstep", rs_smootherstep(0.5, &d1, &d2), 0.5, 1e-15);
-    expect_near("F(1)", "smootherstep", rs_smootherstep(1.0, &d1, &d2), 1.0, 0.0);
+    expect_near("F(0)", "smootherstep", ta_rs_smootherstep(0.0, &d1, &d2), 0.0, 0.0);
+    expect_near("F(1/2)", "smootherstep", ta_rs_smootherstep(0.5, &d1, &d2), 0.5, 1e-15);
+    expect_near("F(1)", "smootherstep", ta_rs_smootherstep(1.0, &d1, &d2), 1.0, 0.0);
     for (double f = 0.05; f < 1.0; f += 0.1) {
         double a1, a2, b1, b2, h = 1e-5;
-        rs_smootherstep(f, &d1, &d2);
-        double Fm = rs_smootherstep(f - h, &a1, &a2), Fp = rs_smootherstep(f + h, &b1, &b2);
+        ta_rs_smootherstep(f, &d1, &d2);
+        double Fm = ta_rs_smootherstep(f - h, &a1, &a2), Fp = ta_rs_smootherstep(f + h, &b1, &b2);
         expect_near("F'", "finite differences", d1, (Fp - Fm) / (2 * h), 1e-7);
         expect_near("F''", "finite differences", d2, (b1 - a1) / (2 * h), 1e-7);
     }
@@ -196,7 +196,7 @@ static void test_blend(void **state)
     ta_ride_surface_at(&SURF, 500.0, w);
     expect_near("r after the last station", "constant", w[1].corner_radius_m, 2.0, 0.0);
     rs_section x;
-    rs_section_at(&SURF, 500.0, &x);
+    ta_rs_section_at(&SURF, 500.0, &x);
     expect_near("r ridden", "section 10: 2 cm minimum", x.r[0], TA_RIDE_MIN_CORNER_RADIUS_M, 0.0);
     expect_near("r as given", "blend", x.r_raw[0], 0.005, 0.0);
     assert_string_equal(ta_side_name(TA_SIDE_LEFT), "left");

@@ -56,8 +56,8 @@ static void load(ta_track *t)
 static void ride(ride_engine *e, double tol, const ta_ride_start *st, ta_ride_result *r)
 {
     char msg[256];
-    assert_int_equal(ride_engine_set_tolerance(e, tol, msg, sizeof msg), TA_OK);
-    ta_status s = ride_engine_run(e, st, r, msg, sizeof msg);
+    assert_int_equal(ta_ride_engine_set_tolerance(e, tol, msg, sizeof msg), TA_OK);
+    ta_status s = ta_ride_engine_run(e, st, r, msg, sizeof msg);
     if (s != TA_OK && s != TA_ERR_INPUT)
         fail_msg("ride from %g m: %s", st->station_m, msg);
     if (s == TA_ERR_INPUT)
@@ -123,7 +123,7 @@ static void test_search_rides_at_loose_tolerance(void **state)
     load(&t);
     ride_engine *e;
     char msg[256];
-    assert_int_equal(ride_engine_create(&t.centreline, &t.surface, &e, msg, sizeof msg), TA_OK);
+    assert_int_equal(ta_ride_engine_create(&t.centreline, &t.surface, &e, msg, sizeof msg), TA_OK);
     const ta_param_range mu = t.speed_model.friction_coeff, cda = t.speed_model.drag_area_m2;
     for (int k = 1; k * 25.0 <= 1275.0; k++) {
         if (!ta_check_full() && k % 4 != 1)
@@ -169,7 +169,7 @@ static void test_search_rides_at_loose_tolerance(void **state)
                   "largest entry angle change %.2e deg (at %.1f m; tolerance %g)\n",
                   pairs, contacts, grazing, GRAZING_DEG, worst_seen_deg, worst_station_m, ANGLE_TOL_DEG);
     assert_true(contacts > 100);   /* the cases reach the fillets */
-    ride_engine_free(e);
+    ta_ride_engine_free(e);
     ta_track_free(&t);
 }
 
@@ -181,13 +181,13 @@ static void test_tolerance_domain(void **state)
     load(&t);
     ride_engine *e;
     char msg[256];
-    assert_int_equal(ride_engine_create(&t.centreline, &t.surface, &e, msg, sizeof msg), TA_OK);
+    assert_int_equal(ta_ride_engine_create(&t.centreline, &t.surface, &e, msg, sizeof msg), TA_OK);
     const double bad[] = { -1e-6, 1e-10, 1e-3, NAN, INFINITY };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++)
-        assert_int_equal(ride_engine_set_tolerance(e, bad[i], msg, sizeof msg), TA_ERR_INPUT);
-    assert_int_equal(ride_engine_set_tolerance(e, 1e-4, msg, sizeof msg), TA_OK);
-    assert_int_equal(ride_engine_set_tolerance(e, 0.0, msg, sizeof msg), TA_OK);
-    ride_engine_free(e);
+        assert_int_equal(ta_ride_engine_set_tolerance(e, bad[i], msg, sizeof msg), TA_ERR_INPUT);
+    assert_int_equal(ta_ride_engine_set_tolerance(e, 1e-4, msg, sizeof msg), TA_OK);
+    assert_int_equal(ta_ride_engine_set_tolerance(e, 0.0, msg, sizeof msg), TA_OK);
+    ta_ride_engine_free(e);
     ta_track_free(&t);
 }
 

@@ -9,7 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "ta_sha256.h"
+#include "../src/io/ta_sha256.h"
 #include "test_util.h"
 
 static void expect_hex(const char *what, const void *buf, size_t len, const char *want)

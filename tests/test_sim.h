@@ -27,8 +27,7 @@ static int sim_setup(void **state)
 #ifdef TEST_SIM_INTEGRATOR
     settings.level_floor_reduction = 0;
 #endif
-    sim = ta_sim_create(&settings, msg, sizeof msg);
-    if (!sim)
+    if (ta_sim_create(&settings, &sim, msg, sizeof msg) != TA_OK)
         print_error("ta_sim_create: %s\n", msg);
     return sim ? 0 : -1;
 }

@@ -136,8 +136,8 @@ static void test_prediction_once(void **state)
     ta_sim_settings set;
     ta_sim_settings_defaults(&set);
     char msg[256];
-    ta_sim *sim = ta_sim_create(&set, msg, sizeof msg);
-    assert_non_null(sim);
+    ta_sim *sim = NULL;
+    assert_int_equal(ta_sim_create(&set, &sim, msg, sizeof msg), TA_OK);
     assert_int_equal(ta_audit_complete(sim, &rmax, &o, &a, NULL), TA_OK);
     assert_ptr_equal(a.speed_prediction.samples, kept); /* not computed again */
     assert_int_equal(ta_audit_track(sim, &example, &rmax, &o, &b, NULL), TA_OK);

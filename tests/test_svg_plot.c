@@ -27,7 +27,7 @@ static void test_nice_axis(void **state)
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         double lo, hi, step;
         int target = 6;
-        svg_nice_axis(cases[i].min, cases[i].max, target, &lo, &hi, &step);
+        ta_svg_nice_axis(cases[i].min, cases[i].max, target, &lo, &hi, &step);
         double m = step / pow(10.0, floor(log10(step) + 1e-12));
         assert_true(fabs(m - 1) < 1e-9 || fabs(m - 2) < 1e-9 || fabs(m - 5) < 1e-9);
         assert_true(lo <= cases[i].min && hi >= cases[i].max);
@@ -44,7 +44,7 @@ static void test_xml_escaping(void **state)
     size_t len;
     FILE *mf = open_memstream(&out, &len);
     assert_non_null(mf);
-    svg_xml_text(mf, "<script>a & \"b\" 'c'</script>\x01");
+    ta_svg_xml_text(mf, "<script>a & \"b\" 'c'</script>\x01");
     fclose(mf);
     assert_string_equal(out, "&lt;script&gt;a &amp; &quot;b&quot; &#39;c&#39;&lt;/script&gt; ");
     free(out);

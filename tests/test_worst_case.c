@@ -14,7 +14,6 @@
 #include "ta_audit.h"
 #include "ta_report.h"
 #include "ta_search.h"
-#include "ta_sensitivity.h"
 #include "test_sim.h"
 #include "test_util.h"
 

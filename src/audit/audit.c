@@ -541,10 +541,9 @@ static ta_status audit_sections(ta_sim *sim, const ta_track *track, const ta_rul
         if (k == 0)
             continue; /* the caller's thread, with the caller's simulator */
         char msg[256];
-        workers[k].sim = ta_sim_create(ta_sim_get_settings(sim), msg, sizeof msg);
-        if (!workers[k].sim) {
+        st = ta_sim_create(ta_sim_get_settings(sim), &workers[k].sim, msg, sizeof msg);
+        if (st != TA_OK) {
             ta_diag_add(diags, track->file, 0, 0, "", "%s", msg);
-            st = TA_ERR_NUMERIC;
             break;
         }
         if (pthread_create(&threads[k], NULL, work, &workers[k]) != 0) {
@@ -749,10 +748,9 @@ ta_status ta_audit_complete(ta_sim *sim, const ta_rules *rules, const ta_audit_o
         else
             out->n_fail++;
     }
-    if (st == TA_OK && ta_audit_ride_events(out) != TA_OK) {
-        ta_diag_add(diags, track->file, 0, 0, "", "out of memory for the rides' events");
-        st = TA_ERR_NOMEM;
-    }
+    char msg[128];
+    if (st == TA_OK && (st = ta_audit_ride_events(out, msg, sizeof msg)) != TA_OK)
+        ta_diag_add(diags, track->file, 0, 0, "", "%s", msg);
     if (st != TA_OK) {
         ta_track_audit_free(out);
         return st;

@@ -1,5 +1,5 @@
 /*
- * figures.c - the data of a section's figures (see ta_figures.h).
+ * figures.c - the data of a section's figures (see ta_report.h).
  *
  * Everything here is simulation and geometry; the writers only draw it.  The
  * input is rebuilt from the finding the way audit.c builds it (surface for the
@@ -12,7 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "ta_figures.h"
+#include "ta_report.h"
 #include "ta_search.h"
 
 #define FIG_AGREE_M 1e-6 /* history run vs the audit's worst zenith height */

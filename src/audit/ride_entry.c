@@ -125,7 +125,7 @@ static int add_event(ta_track_audit *a, size_t *cap, ta_ride_event e)
     return 0;
 }
 
-ta_status ta_audit_ride_events(ta_track_audit *a)
+ta_status ta_audit_ride_events(ta_track_audit *a, char *msg, size_t msg_len)
 {
     if (!a->has_ride)
         return TA_OK;
@@ -150,7 +150,7 @@ ta_status ta_audit_ride_events(ta_track_audit *a)
                                                       TA_SIDE_LEFT, 0.0});
     }
     if (bad)
-        return TA_ERR_NOMEM;
+        return ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory for the rides' events");
     for (size_t i = 0; i < a->n_ride_events; i++)
         a->flags |= a->ride_events[i].kind == TA_RIDE_END_OVERTOPPED ? TA_FLAG_BANK_OVERTOPPED : TA_FLAG_AIRBORNE;
     return TA_OK;

@@ -1,5 +1,5 @@
 /*
- * sensitivity.c - elasticities by central differences.  See ta_sensitivity.h.
+ * sensitivity.c - elasticities by central differences.  See ta_search.h.
  */
 #include <math.h>
 #include <stdio.h>
@@ -7,7 +7,6 @@
 #include <string.h>
 
 #include "ta_search.h"
-#include "ta_sensitivity.h"
 
 #define REL_STEP TA_SENS_REL_STEP
 

@@ -11,7 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "ta_diag.h"
+#include "ta_status.h"
 #include "ta_text.h"
 
 static char oom_text[] = "out of memory while recording diagnostics";

@@ -4,7 +4,7 @@
  */
 #include <string.h>
 
-#include "ta_diag.h"
+#include "ta_status.h"
 
 #define MAX_NAME 64
 

@@ -12,7 +12,6 @@
 #ifndef CLI_ERROR_H
 #define CLI_ERROR_H
 
-#include "ta_diag.h"
 #include "ta_status.h"
 
 /* Exit codes (also in README.md and commands.h):

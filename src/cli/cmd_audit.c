@@ -28,18 +28,16 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "../base/ta_text.h"
+#include "../io/ta_input.h"
 #include "cli_error.h"
 #include "commands.h"
 #include "datadir.h"
 #include "options.h"
 #include "output_file.h"
 #include "ta_audit.h"
-#include "ta_document.h"
-#include "ta_figures.h"
-#include "ta_input.h"
 #include "ta_model.h"
 #include "ta_report.h"
-#include "ta_text.h"
 
 #define DEFAULT_RULES "rules/containment.yaml"
 #define TRACKS_DIR "tracks"
@@ -598,9 +596,9 @@ static int audit_all(run_state *r, ta_audit_options *aopt, progress *prog, ta_si
 {
     char msg[512];
     ta_sim_settings_defaults(settings);
-    r->sim = ta_sim_create(settings, msg, sizeof msg);
-    if (!r->sim)
-        return cli_fail("audit", TA_ERR_NUMERIC, "%s", msg);
+    ta_status created = ta_sim_create(settings, &r->sim, msg, sizeof msg);
+    if (created != TA_OK)
+        return cli_fail("audit", created, "%s", msg);
     for (size_t i = 0; i < r->n; i++)
         prog->total += r->tracks[i].n_sections;
     track_progress tprog = {prog, 0};

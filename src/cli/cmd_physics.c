@@ -16,7 +16,6 @@
 #include "ta_profile.h"
 #include "ta_report.h"
 #include "ta_search.h"
-#include "ta_sensitivity.h"
 #include "ta_sim.h"
 
 #define DEG2RAD (M_PI / 180.0)
@@ -69,7 +68,7 @@ static int profile_surface(const char *command, const opt *o, ta_surface *s)
     ta_profile_points_free(&pts);
     if (st != TA_OK)
         return cli_fail(command, st, "--profile %s: %s", o[O_PROFILE].text, msg);
-    if (ta_profile_surface(cli_profile, o[O_TURN].number, o[O_SLOPE].number, s, msg, sizeof msg) != 0) {
+    if (ta_profile_surface(cli_profile, o[O_TURN].number, o[O_SLOPE].number, s, msg, sizeof msg) != TA_OK) {
         cli_error(command, "--profile %s: %s", o[O_PROFILE].text, msg);
         return CLI_EXIT_INPUT;
     }
@@ -107,7 +106,7 @@ static int input_from(const char *command, const opt *o, ta_sim_input *in)
     p[TA_PARAM_FILLET_RADIUS] = o[O_FILLET].number;
     p[TA_PARAM_SLOPE] = o[O_SLOPE].number;
     char why[256];
-    if (ta_surface_build(&ta_shape_quarter_circle, NULL, p, &in->surface, why, sizeof why) != 0) {
+    if (ta_surface_build(&ta_shape_quarter_circle, NULL, p, &in->surface, why, sizeof why) != TA_OK) {
         cli_error(command, "%s", why);
         return 2;
     }
@@ -121,8 +120,8 @@ static int input_from(const char *command, const opt *o, ta_sim_input *in)
 static ta_sim *make_sim(const char *command)
 {
     char msg[256];
-    ta_sim *sim = ta_sim_create(NULL, msg, sizeof msg);
-    if (!sim)
+    ta_sim *sim;
+    if (ta_sim_create(NULL, &sim, msg, sizeof msg) != TA_OK)
         cli_error(command, "%s", msg);
     return sim;
 }
@@ -146,7 +145,7 @@ static ta_status entry_effect(ta_sim *sim, const ta_sim_input *in, ta_profile_en
     double h[4];
     for (int k = 0; k < 4; k++) {
         ta_sim_input x = *in;
-        if (ta_surface_with_param(&in->surface, TA_PARAM_ENTRY_POINT, shifts[k], &x.surface, NULL, 0) != 0)
+        if (ta_surface_with_param(&in->surface, TA_PARAM_ENTRY_POINT, shifts[k], &x.surface, NULL, 0) != TA_OK)
             return TA_ERR_NUMERIC;
         ta_sim_result r;
         ta_status st = ta_sim_run(sim, &x, &r, 0.0, NULL, NULL);

@@ -6,12 +6,12 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "../base/ta_text.h"
 #include "cli_error.h"
 #include "commands.h"
 #include "options.h"
 #include "ta_profile.h"
 #include "ta_report.h"
-#include "ta_text.h"
 
 int cmd_fit_profile(int argc, char **argv)
 {

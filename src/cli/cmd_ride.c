@@ -10,6 +10,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "../base/ta_text.h"
+#include "../report/json.h"
 #include "cli_error.h"
 #include "commands.h"
 #include "datadir.h"
@@ -17,7 +19,6 @@
 #include "ta_report.h"
 #include "ta_ride.h"
 #include "ta_speed.h"
-#include "ta_text.h"
 
 #define CMD "ride"
 

@@ -9,13 +9,13 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "../base/ta_text.h"
+#include "../io/ta_input.h"
 #include "cli_error.h"
 #include "commands.h"
 #include "datadir.h"
 #include "options.h"
-#include "ta_input.h"
 #include "ta_model.h"
-#include "ta_text.h"
 
 int cmd_validate(int argc, char **argv)
 {

@@ -10,7 +10,7 @@
 
 #include "cli_error.h"
 #include "options.h"
-#include "ta_diag.h"
+#include "ta_status.h"
 
 /* more options than any command has; names past it are not suggested */
 #define MAX_OPTS 64

@@ -7,7 +7,7 @@
 #ifndef TA_CLI_OUTPUT_FILE_H
 #define TA_CLI_OUTPUT_FILE_H
 
-#include "ta_output.h"
+#include "../io/ta_output.h"
 
 /* A new set for command, whose waits and warnings are printed as notes and
  * errors of command; SIGINT, SIGTERM, SIGHUP and SIGPIPE remove every

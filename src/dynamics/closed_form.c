@@ -54,12 +54,15 @@ static double bisect(const reduced *p, double (*fn)(const reduced *, double), do
 
 ta_status ta_closed_form_torus(double turn_radius_m, double fillet_radius_m, double speed_mps,
                                double entry_angle_rad, double gravity_mps2, double com_fraction,
-                               ta_sim_result *out)
+                               ta_sim_result *out, char *msg, size_t msg_len)
 {
     memset(out, 0, sizeof *out);
     if (!(fillet_radius_m > 0.0 && fillet_radius_m < turn_radius_m && speed_mps > 0.0 &&
           entry_angle_rad > 0.0 && entry_angle_rad < M_PI / 2.0 && gravity_mps2 > 0.0))
-        return TA_ERR_INPUT;
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "the closed form needs 0 < fillet radius < turn radius, speed > 0, an entry angle in "
+                       "(0, pi/2) and g > 0 (got r %g m, R %g m, %g m/s, %g rad, g %g)",
+                       fillet_radius_m, turn_radius_m, speed_mps, entry_angle_rad, gravity_mps2);
     reduced p = {turn_radius_m, fillet_radius_m, speed_mps,
                  turn_radius_m * speed_mps * cos(entry_angle_rad), gravity_mps2};
 

@@ -230,38 +230,36 @@ static ta_status instance_for(ta_ensemble *e, int k, int ns, instance **out, cha
     return TA_OK;
 }
 
-ta_ensemble *ta_ensemble_create(const ta_ensemble_model *m, void *ctx, const ta_ensemble_settings *s, int ns_first,
-                                char *msg, size_t msg_len)
+ta_status ta_ensemble_create(const ta_ensemble_model *m, void *ctx, const ta_ensemble_settings *s, int ns_first,
+                             ta_ensemble **out, char *msg, size_t msg_len)
 {
+    *out = NULL;
     if (!(m->n_events >= 1 && m->n_events <= TA_ENSEMBLE_EVENTS_MAX && ns_first >= 1 &&
-          ns_first <= TA_ENSEMBLE_NS_MAX && ((m->grazing | m->from_zero) >> m->n_events) == 0)) {
-        ta_fail(msg, msg_len, TA_ERR_INPUT,
-                "an ensemble model needs 1 to %d events (its flags naming only those) and 1 to %d states",
-                TA_ENSEMBLE_EVENTS_MAX, TA_ENSEMBLE_NS_MAX);
-        return NULL;
-    }
+          ns_first <= TA_ENSEMBLE_NS_MAX && ((m->grazing | m->from_zero) >> m->n_events) == 0))
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "an ensemble model needs 1 to %d events (its flags naming only those) and 1 to %d states",
+                       TA_ENSEMBLE_EVENTS_MAX, TA_ENSEMBLE_NS_MAX);
     ta_ensemble *e = calloc(1, sizeof *e);
-    if (!e) {
-        ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory creating the simulator");
-        return NULL;
-    }
+    if (!e)
+        return ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory creating the simulator");
     e->m = m;
     e->ctx = ctx;
     e->settings = *s;
     ta_ensemble_clear_error(e);
     int flag = SUNContext_Create(NULL, &e->sunctx);
     if (flag != 0) {
-        ta_fail(msg, msg_len, TA_ERR_NUMERIC, "could not set up the CVODE integrator: SUNContext_Create failed (%d)",
-                flag);
         free(e);
-        return NULL;
+        return ta_fail(msg, msg_len, TA_ERR_NUMERIC,
+                       "could not set up the CVODE integrator: SUNContext_Create failed (%d)", flag);
     }
     instance *x;
-    if (instance_for(e, 1, ns_first, &x, msg, msg_len) != TA_OK) {
+    ta_status st = instance_for(e, 1, ns_first, &x, msg, msg_len);
+    if (st != TA_OK) {
         ta_ensemble_free(e);
-        return NULL;
+        return st;
     }
-    return e;
+    *out = e;
+    return TA_OK;
 }
 
 void ta_ensemble_free(ta_ensemble *e)

@@ -501,13 +501,12 @@ static const ta_ensemble_model PARTICLE = {
 
 /* ------------------------------------------------------ create and destroy */
 
-ta_sim *ta_sim_create(const ta_sim_settings *settings, char *msg, size_t msg_len)
+ta_status ta_sim_create(const ta_sim_settings *settings, ta_sim **out, char *msg, size_t msg_len)
 {
+    *out = NULL;
     ta_sim *sim = calloc(1, sizeof *sim);
-    if (!sim) {
-        ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory creating the simulator");
-        return NULL;
-    }
+    if (!sim)
+        return ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory creating the simulator");
     if (settings)
         sim->settings = *settings;
     else
@@ -515,12 +514,13 @@ ta_sim *ta_sim_create(const ta_sim_settings *settings, char *msg, size_t msg_len
     const ta_ensemble_settings es = {sim->settings.rel_tol, sim->settings.abs_tol, sim->settings.max_steps,
                                      sim->settings.max_time_s};
     /* the single-run ensemble now, so that a bad setting shows at once */
-    sim->engine = ta_ensemble_create(&PARTICLE, sim, &es, 5, msg, msg_len);
-    if (!sim->engine) {
+    ta_status st = ta_ensemble_create(&PARTICLE, sim, &es, 5, &sim->engine, msg, msg_len);
+    if (st != TA_OK) {
         free(sim);
-        return NULL;
+        return st;
     }
-    return sim;
+    *out = sim;
+    return TA_OK;
 }
 
 void ta_sim_free(ta_sim *sim)

@@ -1361,8 +1361,8 @@ void ta_profile_point(const ta_profile *p, size_t i, double *y_m, double *z_m)
     *z_m = p->z[i];
 }
 
-int ta_profile_surface(const ta_profile *p, double turn_radius_m, double slope_rad, ta_surface *s, char *msg,
-                       size_t msg_len)
+ta_status ta_profile_surface(const ta_profile *p, double turn_radius_m, double slope_rad, ta_surface *s,
+                             char *msg, size_t msg_len)
 {
     double params[TA_SHAPE_MAX_PARAMS] = {0};
     params[TA_SW_TURN_RADIUS] = turn_radius_m;

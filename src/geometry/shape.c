@@ -12,21 +12,21 @@
 #include "ta_surface.h"
 #include "tube_frame.h"
 
-int ta_surface_build(const ta_shape *shape, const void *data, const double *params, ta_surface *s,
-                     char *msg, size_t msg_len)
+ta_status ta_surface_build(const ta_shape *shape, const void *data, const double *params, ta_surface *s,
+                           char *msg, size_t msg_len)
 {
     memset(s, 0, sizeof *s);
     for (int i = 0; i < shape->n_params; i++)
         if (!isfinite(params[i]))
             return ta_fail(msg, msg_len, TA_ERR_INPUT, "%s must be a finite number (got %g)",
                            shape->params[i].name, params[i]);
-    int rc = shape->build(data, params, s, msg, msg_len);
-    if (rc != 0)
-        return rc;
+    ta_status st = shape->build(data, params, s, msg, msg_len);
+    if (st != TA_OK)
+        return st;
     s->shape = shape;
     s->shape_data = data;
     memcpy(s->params, params, (size_t)shape->n_params * sizeof *params);
-    return 0;
+    return TA_OK;
 }
 
 void ta_surface_floor(const ta_surface *s, double u, ta_surface_frame *f)
@@ -37,8 +37,8 @@ void ta_surface_floor(const ta_surface *s, double u, ta_surface_frame *f)
         s->eval(s, u, 0.0, f);
 }
 
-int ta_surface_with_param(const ta_surface *base, int i, double value, ta_surface *out, char *msg,
-                          size_t msg_len)
+ta_status ta_surface_with_param(const ta_surface *base, int i, double value, ta_surface *out, char *msg,
+                                size_t msg_len)
 {
     if (!base->shape || i < 0 || i >= base->shape->n_params)
         return ta_fail(msg, msg_len, TA_ERR_INPUT, "surface '%s' has no parameter %d", base->name, i);
@@ -113,7 +113,7 @@ void ta_surface_for_slope(ta_surface *s, double turn_radius_m, double fillet_rad
         ta_surface_helical_tube(s, turn_radius_m, fillet_radius_m, slope_rad);
 }
 
-static int qc_build(const void *data, const double *p, ta_surface *s, char *msg, size_t len)
+static ta_status qc_build(const void *data, const double *p, ta_surface *s, char *msg, size_t len)
 {
     (void)data;
     const double R = p[TA_PARAM_TURN_RADIUS], r = p[TA_PARAM_FILLET_RADIUS], beta = p[TA_PARAM_SLOPE];
@@ -125,7 +125,7 @@ static int qc_build(const void *data, const double *p, ta_surface *s, char *msg,
     if (!(fabs(beta) < 1.0))
         return ta_fail(msg, len, TA_ERR_INPUT, "slope must be a finite number within (-1, 1) rad (got %g)", beta);
     ta_surface_for_slope(s, R, r, beta);
-    return 0;
+    return TA_OK;
 }
 
 /* The tolerance box stays physical: a fillet of at least TA_MIN_FILLET_RADIUS_M

@@ -134,7 +134,7 @@ static double max_y(const ta_section_curve *c, double k)
     return m;
 }
 
-static int swept_build(const void *data, const double *p, ta_surface *s, char *msg, size_t len)
+static ta_status swept_build(const void *data, const double *p, ta_surface *s, char *msg, size_t len)
 {
     const ta_section_curve *c = data;
     const double R0 = p[TA_SW_TURN_RADIUS], r = p[TA_SW_FILLET_RADIUS], beta = p[TA_SW_SLOPE];
@@ -176,7 +176,7 @@ static int swept_build(const void *data, const double *p, ta_surface *s, char *m
     s->floor_eval = swept_floor;
     s->latitude = swept_latitude;
     s->meridian = beta == 0.0 ? swept_meridian : NULL;
-    return 0;
+    return TA_OK;
 }
 
 /* The fillet stays at least 0.1 mm and the profile outside the turn axis:

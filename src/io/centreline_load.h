@@ -14,14 +14,14 @@
 
 /* Parse and validate centreline, speed_model and timing of the root mapping into
  * t (has_centreline set when all of it is valid).  Call before the sections. */
-void yf_track_centreline(yf_ctx *c, const yf_node *root, ta_track *t);
+void ta_yf_track_centreline(yf_ctx *c, const yf_node *root, ta_track *t);
 
 /* A section's optional `station` (sec its mapping, path its path): a number
  * inside t's centreline; an error when the track has no centreline key
  * (centreline_given false; when it is given but invalid, that was reported). */
-void yf_section_station(yf_ctx *c, bool centreline_given, const yf_node *sec, const char *path,
+void ta_yf_section_station(yf_ctx *c, bool centreline_given, const yf_node *sec, const char *path,
                            const ta_track *t, ta_section *s);
 
-void yf_centreline_free(ta_track *t);
+void ta_yf_centreline_free(ta_track *t);
 
 #endif

@@ -59,7 +59,7 @@ static size_t points_check(const ta_profile_points *p, const char *file, const c
 }
 
 /* A file's error budget left in c (YF_MAX_ERRORS per file), after which
- * errors are counted for yf_ctx_finish's "N more errors not shown". */
+ * errors are counted for ta_yf_ctx_finish's "N more errors not shown". */
 static size_t budget_left(const yf_ctx *c)
 {
     return c->n_errors < YF_MAX_ERRORS ? YF_MAX_ERRORS - c->n_errors : 0;
@@ -247,13 +247,13 @@ static ta_status parse_csv(yf_ctx *c, const char *name, const char *buf, size_t 
 ta_status ta_profile_csv_parse(const char *name, const char *buf, size_t len, ta_profile_points *out,
                                ta_diag_list *diags)
 {
-    return yf_parse_buffer(name, buf, len, parse_csv, out, diags);
+    return ta_yf_parse_buffer(name, buf, len, parse_csv, out, diags);
 }
 
 ta_status ta_profile_csv_load(const char *path, ta_profile_points *out, ta_diag_list *diags)
 {
     memset(out, 0, sizeof *out);
-    return yf_parse_path(path, parse_csv, out, diags);
+    return ta_yf_parse_path(path, parse_csv, out, diags);
 }
 
 /* ==== a section's profile in a track file =========================================== */
@@ -264,12 +264,12 @@ static bool inline_points(yf_ctx *c, const yf_node *n, const char *path, ta_prof
     memset(p, 0, sizeof *p);
     if (n->kind != YF_SEQ) {
         char got[128];
-        yf_show(got, sizeof got, n);
-        yf_error(c, n, path, "must be a sequence of [y, z] points in m (got %s)", got);
+        ta_yf_show(got, sizeof got, n);
+        ta_yf_error(c, n, path, "must be a sequence of [y, z] points in m (got %s)", got);
         return false;
     }
     if (n->n_kids > TA_PROFILE_MAX_POINTS) {
-        yf_error(c, n, path, "at most %d points (got %zu)", TA_PROFILE_MAX_POINTS, n->n_kids);
+        ta_yf_error(c, n, path, "at most %d points (got %zu)", TA_PROFILE_MAX_POINTS, n->n_kids);
         return false;
     }
     size_t cap = 0;
@@ -277,24 +277,24 @@ static bool inline_points(yf_ctx *c, const yf_node *n, const char *path, ta_prof
     for (size_t i = 0; i < n->n_kids; i++) {
         const yf_node *pt = n->kids[i];
         char ipath[YF_PATH_MAX];
-        yf_path_index(ipath, path, i);
+        ta_yf_path_index(ipath, path, i);
         double v[2] = {0.0, 0.0};
         if (pt->kind != YF_SEQ || pt->n_kids != 2) {
             char got[128];
-            yf_show(got, sizeof got, pt);
-            yf_error(c, pt, ipath, "must be a point [y, z] in m (got %s)", got);
+            ta_yf_show(got, sizeof got, pt);
+            ta_yf_error(c, pt, ipath, "must be a point [y, z] in m (got %s)", got);
             ok = false;
             continue;
         }
         for (int k = 0; k < 2; k++) {
             char kpath[YF_PATH_MAX];
-            yf_path_index(kpath, ipath, (size_t)k);
-            if (!yf_number(c, pt->kids[k], kpath, &v[k]))
+            ta_yf_path_index(kpath, ipath, (size_t)k);
+            if (!ta_yf_number(c, pt->kids[k], kpath, &v[k]))
                 ok = false;
         }
         if (ok && push(p, &cap, v[0], v[1], pt->line, pt->col) != 0) {
             c->nomem = true;
-            yf_error(c, pt, ipath, "out of memory");
+            ta_yf_error(c, pt, ipath, "out of memory");
             ta_profile_points_free(p);
             return false;
         }
@@ -364,26 +364,26 @@ static const char *refused_name(const char *rel, size_t len, bool anywhere)
     return NULL;
 }
 
-bool yf_section_profile(yf_ctx *c, const yf_node *sec, const char *path, bool turn_ok, ta_section *s)
+bool ta_yf_section_profile(yf_ctx *c, const yf_node *sec, const char *path, bool turn_ok, ta_section *s)
 {
-    const yf_node *inl = yf_get(sec, "profile"), *file = yf_get(sec, "profile_file");
-    const yf_node *fil = yf_get(sec, "fillet_radius");
+    const yf_node *inl = ta_yf_get(sec, "profile"), *file = ta_yf_get(sec, "profile_file");
+    const yf_node *fil = ta_yf_get(sec, "fillet_radius");
     char ppath[YF_PATH_MAX];
     if (!inl && !file) {
         if (!fil)
-            yf_error(c, sec, path, "give the cross-section: fillet_radius, profile or profile_file");
+            ta_yf_error(c, sec, path, "give the cross-section: fillet_radius, profile or profile_file");
         return false;
     }
     if ((inl != NULL) + (file != NULL) + (fil != NULL) > 1) {
         const yf_node *second = fil && (inl || file) ? (inl ? inl : file) : file;
-        yf_path_key(ppath, path, second == inl ? "profile" : "profile_file");
-        yf_error(c, second, ppath, "give only one of fillet_radius, profile and profile_file");
+        ta_yf_path_key(ppath, path, second == inl ? "profile" : "profile_file");
+        ta_yf_error(c, second, ppath, "give only one of fillet_radius, profile and profile_file");
         return false;
     }
     ta_profile_points pts;
     const char *where;
     if (inl) {
-        yf_path_key(ppath, path, "profile");
+        ta_yf_path_key(ppath, path, "profile");
         if (!inline_points(c, inl, ppath, &pts))
             return false;
         size_t found = points_check(&pts, c->file, ppath, inl->line, inl->col, c->diags, budget_left(c));
@@ -394,14 +394,14 @@ bool yf_section_profile(yf_ctx *c, const yf_node *sec, const char *path, bool tu
         }
         where = c->file;
     } else {
-        yf_path_key(ppath, path, "profile_file");
+        ta_yf_path_key(ppath, path, "profile_file");
         char *rel = NULL;
-        if (!yf_string(c, file, ppath, true, &rel))
+        if (!ta_yf_string(c, file, ppath, true, &rel))
             return false;
         const char *why = refused_name(rel, file->len, c->profiles_anywhere);
         if (why) {
             /* rel is escaped where the diagnostic is printed (ta_diag_print) */
-            yf_error(c, file, ppath, "'%.160s': %s", rel, why);
+            ta_yf_error(c, file, ppath, "'%.160s': %s", rel, why);
             free(rel);
             return false;
         }
@@ -411,7 +411,7 @@ bool yf_section_profile(yf_ctx *c, const yf_node *sec, const char *path, bool tu
         if (!s->profile_file || (!c->profiles_anywhere && !folder)) {
             free(folder);
             c->nomem = true;
-            yf_error(c, file, ppath, "out of memory");
+            ta_yf_error(c, file, ppath, "out of memory");
             return false;
         }
         ta_input in;
@@ -422,7 +422,7 @@ bool yf_section_profile(yf_ctx *c, const yf_node *sec, const char *path, bool tu
         free(folder);
         if (st != TA_OK) {
             /* refused or unreadable: one error at the track's line, nothing of the file shown */
-            yf_error(c, file, ppath, "%s", msg);
+            ta_yf_error(c, file, ppath, "%s", msg);
             if (st == TA_ERR_NOMEM)
                 c->nomem = true;
             return false;
@@ -434,7 +434,7 @@ bool yf_section_profile(yf_ctx *c, const yf_node *sec, const char *path, bool tu
         ta_input_free(&in);
         if (st != TA_OK) {
             /* the track's line first (which section), then the CSV's own located errors */
-            yf_error(c, file, ppath, "the profile %s cannot be used (errors follow)", s->profile_file);
+            ta_yf_error(c, file, ppath, "the profile %s cannot be used (errors follow)", s->profile_file);
             /* the CSV's errors were counted and capped by its own context
              * (with its own "N more errors not shown"): not again here */
             bool shown = c->n_errors <= YF_MAX_ERRORS; /* the line above was recorded */
@@ -458,17 +458,17 @@ bool yf_section_profile(yf_ctx *c, const yf_node *sec, const char *path, bool tu
         if (st == TA_ERR_NOMEM)
             c->nomem = true;
         /* an input error is a profile that is no fillet or a survey that cannot support a verdict */
-        yf_error(c, at, ppath, "%s: %s: %s", where,
+        ta_yf_error(c, at, ppath, "%s: %s: %s", where,
                  st == TA_ERR_INPUT ? "the profile is refused" : "the profile cannot be fitted", msg);
         return false;
     }
     s->fillet_radius_m = ta_profile_get_fit(s->profile)->fillet_radius_m;
     if (turn_ok) {
         ta_surface surf;
-        if (ta_profile_surface(s->profile, s->turn_radius_m, 0.0, &surf, msg, sizeof msg) != 0) {
+        if (ta_profile_surface(s->profile, s->turn_radius_m, 0.0, &surf, msg, sizeof msg) != TA_OK) {
             char tpath[YF_PATH_MAX];
-            yf_path_key(tpath, path, "turn_radius");
-            yf_error(c, yf_get(sec, "turn_radius"), tpath, "%s", msg);
+            ta_yf_path_key(tpath, path, "turn_radius");
+            ta_yf_error(c, ta_yf_get(sec, "turn_radius"), tpath, "%s", msg);
             return false;
         }
     }

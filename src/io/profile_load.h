@@ -20,6 +20,6 @@
  * c->profiles_anywhere (ta_track_load_options); it must be a regular file,
  * read with ta_input_read_regular, and its identity is kept in s so that no
  * output of the run replaces it. */
-bool yf_section_profile(yf_ctx *c, const yf_node *sec, const char *path, bool turn_ok, ta_section *s);
+bool ta_yf_section_profile(yf_ctx *c, const yf_node *sec, const char *path, bool turn_ok, ta_section *s);
 
 #endif

@@ -91,73 +91,73 @@ static const yf_range ERR_OFFSET = { -TA_RIDE_OFFSET_MAX_M, TA_RIDE_OFFSET_MAX_M
 
 static void parse_speed(yf_ctx *c, const yf_node *n, ta_rules *r)
 {
-    if (!yf_check_map(c, n, "/speed", SPEED_KEYS, N_OF(SPEED_KEYS)))
+    if (!ta_yf_check_map(c, n, "/speed", SPEED_KEYS, N_OF(SPEED_KEYS)))
         return;
     const char *basis_names[TA_SPEED_BASIS_COUNT];
     for (int i = 0; i < TA_SPEED_BASIS_COUNT; i++)
         basis_names[i] = ta_speed_basis_name((ta_speed_basis)i);
     int basis = 0;
-    if (yf_field_enum(c, n, "/speed", "basis", basis_names, TA_SPEED_BASIS_COUNT, &basis) == YF_OK)
+    if (ta_yf_field_enum(c, n, "/speed", "basis", basis_names, TA_SPEED_BASIS_COUNT, &basis) == YF_OK)
         r->speed_basis = (ta_speed_basis)basis;
-    yf_field_number(c, n, "/speed", "factor", &FACTOR, &r->speed_factor);
-    r->has_design_tolerance = yf_field_number(c, n, "/speed", "design_tolerance", &DESIGN_TOL,
+    ta_yf_field_number(c, n, "/speed", "factor", &FACTOR, &r->speed_factor);
+    r->has_design_tolerance = ta_yf_field_number(c, n, "/speed", "design_tolerance", &DESIGN_TOL,
                                                  &r->design_tolerance) == YF_OK;
 }
 
 /* limits: a maximum speed (MAX_SPEED, m/s) and a maximum load (MAX_G_LOAD, in g), each optional */
 static void parse_limits(yf_ctx *c, const yf_node *n, ta_rules *r)
 {
-    if (!n || !yf_check_map(c, n, "/limits", LIMIT_KEYS, N_OF(LIMIT_KEYS)))
+    if (!n || !ta_yf_check_map(c, n, "/limits", LIMIT_KEYS, N_OF(LIMIT_KEYS)))
         return;
-    r->has_max_speed = yf_field_number(c, n, "/limits", "max_speed", &MAX_SPEED, &r->max_speed_mps) == YF_OK;
-    r->has_max_g_load = yf_field_number(c, n, "/limits", "max_g_load", &MAX_G_LOAD, &r->max_g_load) == YF_OK;
+    r->has_max_speed = ta_yf_field_number(c, n, "/limits", "max_speed", &MAX_SPEED, &r->max_speed_mps) == YF_OK;
+    r->has_max_g_load = ta_yf_field_number(c, n, "/limits", "max_g_load", &MAX_G_LOAD, &r->max_g_load) == YF_OK;
 }
 
 static void parse_angles(yf_ctx *c, const yf_node *n, ta_rules *r)
 {
-    if (!yf_check_map(c, n, "/entry_angle_deg", ANGLE_KEYS, N_OF(ANGLE_KEYS)))
+    if (!ta_yf_check_map(c, n, "/entry_angle_deg", ANGLE_KEYS, N_OF(ANGLE_KEYS)))
         return;
-    bool lo = yf_field_number(c, n, "/entry_angle_deg", "min", &ANGLE, &r->angle_min_deg) == YF_OK;
-    bool hi = yf_field_number(c, n, "/entry_angle_deg", "max", &ANGLE, &r->angle_max_deg) == YF_OK;
+    bool lo = ta_yf_field_number(c, n, "/entry_angle_deg", "min", &ANGLE, &r->angle_min_deg) == YF_OK;
+    bool hi = ta_yf_field_number(c, n, "/entry_angle_deg", "max", &ANGLE, &r->angle_max_deg) == YF_OK;
     if (lo && hi && r->angle_min_deg > r->angle_max_deg)
-        yf_error(c, yf_get(n, "min"), "/entry_angle_deg/min", "must be <= max %g (got %g)",
+        ta_yf_error(c, ta_yf_get(n, "min"), "/entry_angle_deg/min", "must be <= max %g (got %g)",
                     r->angle_max_deg, r->angle_min_deg);
 }
 
 static void parse_containment(yf_ctx *c, const yf_node *n, ta_rules *r)
 {
-    if (!yf_check_map(c, n, "/containment", CONTAINMENT_KEYS, N_OF(CONTAINMENT_KEYS)))
+    if (!ta_yf_check_map(c, n, "/containment", CONTAINMENT_KEYS, N_OF(CONTAINMENT_KEYS)))
         return;
     int crit = 0;
-    if (yf_field_enum(c, n, "/containment", "criterion", CRITERION_NAMES, N_OF(CRITERION_NAMES),
+    if (ta_yf_field_enum(c, n, "/containment", "criterion", CRITERION_NAMES, N_OF(CRITERION_NAMES),
                          &crit) == YF_OK)
         r->criterion = (ta_criterion)crit;
-    yf_field_number(c, n, "/containment", "margin", &MARGIN, &r->margin_m);
-    yf_field_number(c, n, "/containment", "com_fraction", &COM_FRACTION, &r->com_fraction);
+    ta_yf_field_number(c, n, "/containment", "margin", &MARGIN, &r->margin_m);
+    ta_yf_field_number(c, n, "/containment", "com_fraction", &COM_FRACTION, &r->com_fraction);
 }
 
 static void parse_fillets(yf_ctx *c, const yf_node *n, ta_rules *r)
 {
-    if (!yf_check_map(c, n, "/fillets", FILLET_KEYS, N_OF(FILLET_KEYS)))
+    if (!ta_yf_check_map(c, n, "/fillets", FILLET_KEYS, N_OF(FILLET_KEYS)))
         return;
     int allowed = 0;
-    if (yf_field_enum(c, n, "/fillets", "bend_inside_fillets", BEND_NAMES, N_OF(BEND_NAMES),
+    if (ta_yf_field_enum(c, n, "/fillets", "bend_inside_fillets", BEND_NAMES, N_OF(BEND_NAMES),
                          &allowed) == YF_OK)
         r->bend_fillets_allowed = allowed == 0;
-    yf_result rad = yf_field_number(c, n, "/fillets", "straight_radius", &STRAIGHT_RADIUS,
+    yf_result rad = ta_yf_field_number(c, n, "/fillets", "straight_radius", &STRAIGHT_RADIUS,
                                           &r->straight_fillet_radius_m);
     r->has_straight_fillet_radius = rad == YF_OK;
-    yf_field_number(c, n, "/fillets", "square_corner_radius", &SQUARE_CORNER, &r->square_corner_radius_m);
-    yf_field_number(c, n, "/fillets", "profile_coverage_factor", &COVERAGE, &r->profile_coverage_factor);
-    yf_result tol = yf_field_number(c, n, "/fillets", "straight_radius_tolerance", &STRAIGHT_TOL,
+    ta_yf_field_number(c, n, "/fillets", "square_corner_radius", &SQUARE_CORNER, &r->square_corner_radius_m);
+    ta_yf_field_number(c, n, "/fillets", "profile_coverage_factor", &COVERAGE, &r->profile_coverage_factor);
+    yf_result tol = ta_yf_field_number(c, n, "/fillets", "straight_radius_tolerance", &STRAIGHT_TOL,
                                           &r->straight_fillet_tolerance_m);
-    const yf_node *tn = yf_get(n, "straight_radius_tolerance");
+    const yf_node *tn = ta_yf_get(n, "straight_radius_tolerance");
     if (tol == YF_OK && rad == YF_ABSENT)
-        yf_error(c, tn, "/fillets/straight_radius_tolerance",
+        ta_yf_error(c, tn, "/fillets/straight_radius_tolerance",
                     "has no effect without straight_radius; give both or neither");
     else if (tol == YF_OK && rad == YF_OK &&
              r->straight_fillet_tolerance_m >= r->straight_fillet_radius_m)
-        yf_error(c, tn, "/fillets/straight_radius_tolerance",
+        ta_yf_error(c, tn, "/fillets/straight_radius_tolerance",
                     "must be >= 0 and smaller than straight_radius %g (got %g)",
                     r->straight_fillet_radius_m, r->straight_fillet_tolerance_m);
 }
@@ -166,41 +166,41 @@ static void parse_fillets(yf_ctx *c, const yf_node *n, ta_rules *r)
 static void range_field(yf_ctx *c, const yf_node *map, const char *parent, const char *key, const yf_range *r,
                         ta_param_range *out)
 {
-    const yf_node *n = yf_get(map, key);
+    const yf_node *n = ta_yf_get(map, key);
     if (!n || n->reported)
         return;
     char path[YF_PATH_MAX], vpath[YF_PATH_MAX];
-    yf_path_key(path, parent, key);
+    ta_yf_path_key(path, parent, key);
     if (n->kind == YF_SCALAR) {
         double v = 0.0;
-        if (yf_field_number(c, map, parent, key, r, &v) == YF_OK)
+        if (ta_yf_field_number(c, map, parent, key, r, &v) == YF_OK)
             out->lo = out->hi = v;
         return;
     }
     if (n->kind != YF_SEQ || n->n_kids != 2) {
         char got[128];
-        yf_show(got, sizeof got, n);
-        yf_error(c, n, path, "must be a number or a range [min, max] (got %s)",
+        ta_yf_show(got, sizeof got, n);
+        ta_yf_error(c, n, path, "must be a number or a range [min, max] (got %s)",
                  n->kind == YF_SEQ ? "a sequence of another length" : got);
         return;
     }
     double v[2];
     bool ok = true;
     for (size_t i = 0; i < 2; i++) {
-        yf_path_index(vpath, path, i);
-        if (!yf_number(c, n->kids[i], vpath, &v[i])) {
+        ta_yf_path_index(vpath, path, i);
+        if (!ta_yf_number(c, n->kids[i], vpath, &v[i])) {
             ok = false;
-        } else if (!yf_in_range(v[i], r)) {
+        } else if (!ta_yf_in_range(v[i], r)) {
             char range[128], got[YF_SHOW_BUF + 16];
-            yf_range_text(range, sizeof range, r);
-            yf_show(got, sizeof got, n->kids[i]);
-            yf_error(c, n->kids[i], vpath, "must be %s (got %s)", range, got);
+            ta_yf_range_text(range, sizeof range, r);
+            ta_yf_show(got, sizeof got, n->kids[i]);
+            ta_yf_error(c, n->kids[i], vpath, "must be %s (got %s)", range, got);
             ok = false;
         }
     }
     if (ok && v[0] > v[1]) {
-        yf_path_index(vpath, path, 1);
-        yf_error(c, n->kids[1], vpath, "the range's max must be >= its min %g (got %g)", v[0], v[1]);
+        ta_yf_path_index(vpath, path, 1);
+        ta_yf_error(c, n->kids[1], vpath, "the range's max must be >= its min %g (got %g)", v[0], v[1]);
         ok = false;
     }
     if (ok) {
@@ -213,29 +213,29 @@ static void range_field(yf_ctx *c, const yf_node *map, const char *parent, const
 static void parse_ride_model(yf_ctx *c, const yf_node *n, ta_ride_rules *ride)
 {
     int model = 0;
-    if (yf_field_enum(c, n, "/ride", "model", MODEL_NAMES, N_OF(MODEL_NAMES), &model) == YF_OK)
+    if (ta_yf_field_enum(c, n, "/ride", "model", MODEL_NAMES, N_OF(MODEL_NAMES), &model) == YF_OK)
         ride->model = (ta_ride_model)model;
-    const yf_node *d = yf_get(n, "driver");
-    if (d && yf_check_map(c, d, "/ride/driver", DRIVER_KEYS, N_OF(DRIVER_KEYS))) {
+    const yf_node *d = ta_yf_get(n, "driver");
+    if (d && ta_yf_check_map(c, d, "/ride/driver", DRIVER_KEYS, N_OF(DRIVER_KEYS))) {
         const char *p = "/ride/driver";
         ta_ride_driver *dr = &ride->driver;
-        yf_field_number(c, d, p, "lag_s", &DRIVER_LAG, &dr->lag_s);
-        yf_field_number(c, d, p, "anticipation_s", &DRIVER_ANTICIPATION, &dr->anticipation_s);
-        yf_field_number(c, d, p, "preview_s", &DRIVER_PREVIEW, &dr->preview_s);
-        yf_field_number(c, d, p, "look_ahead_min_m", &DRIVER_LOOK_AHEAD, &dr->look_ahead_min_m);
-        yf_field_number(c, d, p, "yaw_rate_max_rad_s", &DRIVER_YAW_RATE, &dr->yaw_rate_max_rad_s);
-        yf_field_number(c, d, p, "line_floor_margin_m", &DRIVER_MARGIN, &dr->line_floor_margin_m);
-        yf_field_number(c, d, p, "line_top_margin_m", &DRIVER_MARGIN, &dr->line_top_margin_m);
-        yf_field_number(c, d, p, "line_min_inclination_deg", &DRIVER_INCLINATION, &dr->line_min_inclination_deg);
+        ta_yf_field_number(c, d, p, "lag_s", &DRIVER_LAG, &dr->lag_s);
+        ta_yf_field_number(c, d, p, "anticipation_s", &DRIVER_ANTICIPATION, &dr->anticipation_s);
+        ta_yf_field_number(c, d, p, "preview_s", &DRIVER_PREVIEW, &dr->preview_s);
+        ta_yf_field_number(c, d, p, "look_ahead_min_m", &DRIVER_LOOK_AHEAD, &dr->look_ahead_min_m);
+        ta_yf_field_number(c, d, p, "yaw_rate_max_rad_s", &DRIVER_YAW_RATE, &dr->yaw_rate_max_rad_s);
+        ta_yf_field_number(c, d, p, "line_floor_margin_m", &DRIVER_MARGIN, &dr->line_floor_margin_m);
+        ta_yf_field_number(c, d, p, "line_top_margin_m", &DRIVER_MARGIN, &dr->line_top_margin_m);
+        ta_yf_field_number(c, d, p, "line_min_inclination_deg", &DRIVER_INCLINATION, &dr->line_min_inclination_deg);
     }
-    const yf_node *e = yf_get(n, "errors");
-    if (e && yf_check_map(c, e, "/ride/errors", ERROR_KEYS, N_OF(ERROR_KEYS))) {
+    const yf_node *e = ta_yf_get(n, "errors");
+    if (e && ta_yf_check_map(c, e, "/ride/errors", ERROR_KEYS, N_OF(ERROR_KEYS))) {
         range_field(c, e, "/ride/errors", "late_steer_s", &ERR_LATE_STEER, &ride->late_steer_s);
         range_field(c, e, "/ride/errors", "heading_kick_deg", &ERR_KICK, &ride->heading_kick_deg);
         range_field(c, e, "/ride/errors", "offset_m", &ERR_OFFSET, &ride->offset_m);
     }
-    if ((d || e) && ride->model != TA_RIDE_SLED && !yf_get(n, "model"))
-        yf_error(c, d ? d : e, d ? "/ride/driver" : "/ride/errors",
+    if ((d || e) && ride->model != TA_RIDE_SLED && !ta_yf_get(n, "model"))
+        ta_yf_error(c, d ? d : e, d ? "/ride/driver" : "/ride/errors",
                  "has no effect without model: sled; give model: sled or leave it out");
 }
 
@@ -245,25 +245,25 @@ static void parse_ride_model(yf_ctx *c, const yf_node *n, ta_ride_rules *ride)
 static void parse_entry(yf_ctx *c, const yf_node *root, ta_rules *r)
 {
     int kind = 0;
-    yf_result e = yf_field_enum(c, root, "", "entry_angles", ENTRY_NAMES, N_OF(ENTRY_NAMES), &kind);
+    yf_result e = ta_yf_field_enum(c, root, "", "entry_angles", ENTRY_NAMES, N_OF(ENTRY_NAMES), &kind);
     if (e == YF_OK)
         r->entry_angles = kind ? TA_ENTRY_COMPUTED : TA_ENTRY_STATED;
-    const yf_node *n = yf_get(root, "ride");
+    const yf_node *n = ta_yf_get(root, "ride");
     if (!n)
         return;
-    if (!yf_check_map(c, n, "/ride", RIDE_KEYS, N_OF(RIDE_KEYS)))
+    if (!ta_yf_check_map(c, n, "/ride", RIDE_KEYS, N_OF(RIDE_KEYS)))
         return;
     if (r->entry_angles != TA_ENTRY_COMPUTED && e != YF_BAD)
-        yf_error(c, n, "/ride", "has no effect without entry_angles: computed; give both or neither");
+        ta_yf_error(c, n, "/ride", "has no effect without entry_angles: computed; give both or neither");
     ta_ride_rules *ride = &r->ride;
-    bool w_ok = yf_field_number(c, n, "/ride", "window_m", &RIDE_WINDOW, &ride->window_m) != YF_BAD;
-    yf_field_number(c, n, "/ride", "lateral_offset_m", &RIDE_OFFSET, &ride->lateral_offset_m);
-    yf_field_number(c, n, "/ride", "steering_speed_mps", &RIDE_STEERING, &ride->steering_speed_mps);
-    bool cw_ok = yf_field_number(c, n, "/ride", "contact_window_m", &RIDE_CONTACT_WINDOW,
+    bool w_ok = ta_yf_field_number(c, n, "/ride", "window_m", &RIDE_WINDOW, &ride->window_m) != YF_BAD;
+    ta_yf_field_number(c, n, "/ride", "lateral_offset_m", &RIDE_OFFSET, &ride->lateral_offset_m);
+    ta_yf_field_number(c, n, "/ride", "steering_speed_mps", &RIDE_STEERING, &ride->steering_speed_mps);
+    bool cw_ok = ta_yf_field_number(c, n, "/ride", "contact_window_m", &RIDE_CONTACT_WINDOW,
                                  &ride->contact_window_m) != YF_BAD;
     if (w_ok && cw_ok && !(ride->window_m > ride->contact_window_m)) {
-        const yf_node *at = yf_get(n, "window_m") ? yf_get(n, "window_m") : yf_get(n, "contact_window_m");
-        yf_error(c, at, yf_get(n, "window_m") ? "/ride/window_m" : "/ride/contact_window_m",
+        const yf_node *at = ta_yf_get(n, "window_m") ? ta_yf_get(n, "window_m") : ta_yf_get(n, "contact_window_m");
+        ta_yf_error(c, at, ta_yf_get(n, "window_m") ? "/ride/window_m" : "/ride/contact_window_m",
                  "window_m (%g m) must be larger than contact_window_m (%g m): the rides start before the "
                  "contacts that count", ride->window_m, ride->contact_window_m);
     }
@@ -273,7 +273,7 @@ static void parse_entry(yf_ctx *c, const yf_node *root, ta_rules *r)
 static ta_status parse_rules(yf_ctx *c, const char *name, const char *buf, size_t len, ta_rules *out)
 {
     yf_node *root = NULL;
-    ta_status st = yf_parse(c, buf, len, &root);
+    ta_status st = ta_yf_parse(c, buf, len, &root);
     if (st != TA_OK)
         return st;
 
@@ -292,27 +292,27 @@ static ta_status parse_rules(yf_ctx *c, const char *name, const char *buf, size_
     else
         c->nomem = true;
 
-    if (yf_check_map(c, root, "", RULES_KEYS, N_OF(RULES_KEYS))) {
-        yf_field_string(c, root, "", "name", true, &r.name);
-        if (yf_field_string(c, root, "", "description", false, &r.description) == YF_ABSENT) {
+    if (ta_yf_check_map(c, root, "", RULES_KEYS, N_OF(RULES_KEYS))) {
+        ta_yf_field_string(c, root, "", "name", true, &r.name);
+        if (ta_yf_field_string(c, root, "", "description", false, &r.description) == YF_ABSENT) {
             r.description = calloc(1, 1);
             if (!r.description)
                 c->nomem = true;
         }
-        parse_speed(c, yf_get(root, "speed"), &r);
-        parse_angles(c, yf_get(root, "entry_angle_deg"), &r);
-        parse_containment(c, yf_get(root, "containment"), &r);
-        parse_fillets(c, yf_get(root, "fillets"), &r);
-        parse_limits(c, yf_get(root, "limits"), &r);
+        parse_speed(c, ta_yf_get(root, "speed"), &r);
+        parse_angles(c, ta_yf_get(root, "entry_angle_deg"), &r);
+        parse_containment(c, ta_yf_get(root, "containment"), &r);
+        parse_fillets(c, ta_yf_get(root, "fillets"), &r);
+        parse_limits(c, ta_yf_get(root, "limits"), &r);
         parse_entry(c, root, &r);
-        const yf_node *sim = yf_get(root, "simulation");
-        if (sim && yf_check_map(c, sim, "/simulation", SIMULATION_KEYS, N_OF(SIMULATION_KEYS)))
-            yf_field_number(c, sim, "/simulation", "friction", &FRICTION, &r.friction_coeff);
+        const yf_node *sim = ta_yf_get(root, "simulation");
+        if (sim && ta_yf_check_map(c, sim, "/simulation", SIMULATION_KEYS, N_OF(SIMULATION_KEYS)))
+            ta_yf_field_number(c, sim, "/simulation", "friction", &FRICTION, &r.friction_coeff);
         yf_tols mt;
-        yf_tolerances(c, yf_get(root, "min_tolerances"), "/min_tolerances", &mt);
-        yf_tols_store(&mt, &r.min_tol);
+        ta_yf_tolerances(c, ta_yf_get(root, "min_tolerances"), "/min_tolerances", &mt);
+        ta_yf_tols_store(&mt, &r.min_tol);
     }
-    yf_free(root);
+    ta_yf_free(root);
 
     if (c->n_errors > 0 || c->nomem) {
         ta_rules_free(&r);
@@ -333,13 +333,13 @@ static ta_status parse_rules_any(yf_ctx *c, const char *name, const char *buf, s
 ta_status ta_rules_parse(const char *name, const char *buf, size_t len, ta_rules *out, ta_diag_list *diags)
 {
     memset(out, 0, sizeof *out);
-    return yf_parse_buffer(name, buf, len, parse_rules_any, out, diags);
+    return ta_yf_parse_buffer(name, buf, len, parse_rules_any, out, diags);
 }
 
 ta_status ta_rules_load(const char *path, ta_rules *out, ta_diag_list *diags)
 {
     memset(out, 0, sizeof *out);
-    return yf_parse_path(path, parse_rules_any, out, diags);
+    return ta_yf_parse_path(path, parse_rules_any, out, diags);
 }
 
 void ta_rules_free(ta_rules *r)
@@ -362,17 +362,17 @@ bool ta_is_rules_document(const char *buf, size_t len)
     ta_diag_list quiet;
     ta_diag_init(&quiet);
     yf_ctx c;
-    yf_ctx_init(&c, "", &quiet);
+    ta_yf_ctx_init(&c, "", &quiet);
     yf_node *root = NULL;
     bool rules = false;
-    if (yf_parse(&c, buf, len, &root) == TA_OK && root) {
+    if (ta_yf_parse(&c, buf, len, &root) == TA_OK && root) {
         for (size_t i = 0; i < N_OF(RULES_ONLY); i++)
-            rules |= yf_get(root, RULES_ONLY[i]) != NULL;
+            rules |= ta_yf_get(root, RULES_ONLY[i]) != NULL;
         for (size_t i = 0; i < N_OF(TRACK_ONLY); i++)
-            rules &= yf_get(root, TRACK_ONLY[i]) == NULL;
+            rules &= ta_yf_get(root, TRACK_ONLY[i]) == NULL;
     }
-    yf_free(root);
-    yf_ctx_finish(&c);
+    ta_yf_free(root);
+    ta_yf_ctx_finish(&c);
     ta_diag_free(&quiet);
     return rules;
 }

@@ -8,30 +8,30 @@
 
 #include "yaml_fields.h"
 
-const char *const yf_tol_keys[YF_N_TOL] = {
+static const char *const yf_tol_keys[YF_N_TOL] = {
     "turn_radius", "fillet_radius", "slope", "exit_wall_height", "speed"
 };
-const char *const yf_tol_units[YF_N_TOL] = { "m", "m", "rad", "m", "m/s" };
+static const char *const yf_tol_units[YF_N_TOL] = { "m", "m", "rad", "m", "m/s" };
 
-void yf_tolerances(yf_ctx *c, const yf_node *node, const char *path, yf_tols *out)
+void ta_yf_tolerances(yf_ctx *c, const yf_node *node, const char *path, yf_tols *out)
 {
     memset(out, 0, sizeof *out);
     yf_key keys[YF_N_TOL];
     for (size_t i = 0; i < YF_N_TOL; i++)
         keys[i] = (yf_key){ yf_tol_keys[i], false };
-    if (!node || !yf_check_map(c, node, path, keys, YF_N_TOL))
+    if (!node || !ta_yf_check_map(c, node, path, keys, YF_N_TOL))
         return;
     for (size_t i = 0; i < YF_N_TOL; i++) {
         yf_range r = { 0.0, INFINITY, false, false, yf_tol_units[i] };
         double v;
-        if (yf_field_number(c, node, path, yf_tol_keys[i], &r, &v) == YF_OK) {
+        if (ta_yf_field_number(c, node, path, yf_tol_keys[i], &r, &v) == YF_OK) {
             out->value[i] = v;
-            out->node[i] = yf_get(node, yf_tol_keys[i]);
+            out->node[i] = ta_yf_get(node, yf_tol_keys[i]);
         }
     }
 }
 
-void yf_tols_store(const yf_tols *t, ta_tolerances *out)
+void ta_yf_tols_store(const yf_tols *t, ta_tolerances *out)
 {
     out->turn_radius_m = t->value[YF_TOL_TURN_RADIUS];
     out->fillet_radius_m = t->value[YF_TOL_FILLET_RADIUS];

@@ -10,9 +10,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "ta_model.h"
 #include "centreline_load.h"
 #include "profile_load.h"
+#include "ta_model.h"
 #include "yaml_fields.h"
 
 /* ==== the format ==================================================================== */
@@ -59,20 +59,20 @@ static void check_tol(yf_ctx *c, const yf_node *sec, const char *spath, const ch
     if (!t)
         return;
     double tol = t->value[k];
-    if (yf_in_range(value - tol, range) && yf_in_range(value + tol, range))
+    if (ta_yf_in_range(value - tol, range) && ta_yf_in_range(value + tol, range))
         return;
     char path[YF_PATH_MAX], allowed[96];
-    yf_range_text(allowed, sizeof allowed, range);
-    double bad = yf_in_range(value - tol, range) ? value + tol : value - tol;
+    ta_yf_range_text(allowed, sizeof allowed, range);
+    double bad = ta_yf_in_range(value - tol, range) ? value + tol : value - tol;
     if (t == own) {
         char tpath[YF_PATH_MAX];
-        yf_path_key(tpath, spath, "tolerances");
-        yf_path_key(path, tpath, key);
-        yf_error(c, own->node[k], path, "%s %g +- %g reaches %g: %s +- its tolerance must stay %s (got %g)",
+        ta_yf_path_key(tpath, spath, "tolerances");
+        ta_yf_path_key(path, tpath, key);
+        ta_yf_error(c, own->node[k], path, "%s %g +- %g reaches %g: %s +- its tolerance must stay %s (got %g)",
                     key, value, tol, bad, key, allowed, tol);
     } else {
-        yf_path_key(path, spath, key);
-        yf_error(c, yf_get(sec, key), path,
+        ta_yf_path_key(path, spath, key);
+        ta_yf_error(c, ta_yf_get(sec, key), path,
                     "+- its tolerance, %g from /default_tolerances/%s at line %d, reaches %g: it must stay %s "
                     "(got %g)", tol, key, defaults->node[k]->line, bad, allowed, value);
     }
@@ -88,36 +88,36 @@ static void parse_section(yf_ctx *c, const yf_node *n, const char *path, const c
     s->turn = malloc(tl + 1);
     if (!s->turn) {
         c->nomem = true;
-        yf_error(c, n, path, "out of memory");
+        ta_yf_error(c, n, path, "out of memory");
         return;
     }
     memcpy(s->turn, turn, tl + 1);
-    if (!yf_check_map(c, n, path, SECTION_KEYS, N_OF(SECTION_KEYS)))
+    if (!ta_yf_check_map(c, n, path, SECTION_KEYS, N_OF(SECTION_KEYS)))
         return;
 
-    if (yf_field_string(c, n, path, "id", true, &s->id) == YF_OK)
-        *id_node = yf_get(n, "id");
+    if (ta_yf_field_string(c, n, path, "id", true, &s->id) == YF_OK)
+        *id_node = ta_yf_get(n, "id");
 
-    bool r_ok = yf_field_number(c, n, path, "turn_radius", &TURN_RADIUS, &s->turn_radius_m) == YF_OK;
+    bool r_ok = ta_yf_field_number(c, n, path, "turn_radius", &TURN_RADIUS, &s->turn_radius_m) == YF_OK;
 
     /* fillet: 0 <= r < R, and r <= 1 m */
-    const yf_node *fn = yf_get(n, "fillet_radius");
+    const yf_node *fn = ta_yf_get(n, "fillet_radius");
     bool f_ok = false;
     if (fn) {
         char fpath[YF_PATH_MAX];
-        yf_path_key(fpath, path, "fillet_radius");
+        ta_yf_path_key(fpath, path, "fillet_radius");
         double r;
-        if (yf_number(c, fn, fpath, &r)) {
+        if (ta_yf_number(c, fn, fpath, &r)) {
             char got[128];
-            yf_show(got, sizeof got, fn);
+            ta_yf_show(got, sizeof got, fn);
             if (r < 0.0 || (r_ok && r >= s->turn_radius_m))
-                yf_error(c, fn, fpath, r_ok ? "must be >= 0 and smaller than turn_radius (got %s)"
+                ta_yf_error(c, fn, fpath, r_ok ? "must be >= 0 and smaller than turn_radius (got %s)"
                                                : "must be >= 0 m (got %s)", got);
             else if (r > FILLET_MAX_M)
-                yf_error(c, fn, fpath, "must be within [0, %g] m; a larger fillet is implausible (got %s)",
+                ta_yf_error(c, fn, fpath, "must be within [0, %g] m; a larger fillet is implausible (got %s)",
                             FILLET_MAX_M, got);
             else if (r > 0.0 && r < TA_MIN_FILLET_RADIUS_M)
-                yf_error(c, fn, fpath, "must be 0 (a square corner) or at least %g m: a runner's edge is "
+                ta_yf_error(c, fn, fpath, "must be 0 (a square corner) or at least %g m: a runner's edge is "
                             "about 3 mm wide, and below that the particle model means nothing (got %s)",
                             TA_MIN_FILLET_RADIUS_M, got);
             else {
@@ -128,49 +128,49 @@ static void parse_section(yf_ctx *c, const yf_node *n, const char *path, const c
     }
 
     /* or a measured profile (then fillet_radius_m is its fitted radius) */
-    bool measured = yf_section_profile(c, n, path, r_ok, s);
+    bool measured = ta_yf_section_profile(c, n, path, r_ok, s);
 
     /* a slope over 1 rad (57 deg: no track) is a percentage or degrees written
      * as radians: the error asks, so that `slope: 12` is not just "out of range" */
     double slope = s->slope_rad;
-    yf_result sr = yf_field_number(c, n, path, "slope", NULL, &slope);
+    yf_result sr = ta_yf_field_number(c, n, path, "slope", NULL, &slope);
     bool b_ok = sr != YF_BAD;
-    if (sr == YF_OK && !yf_in_range(slope, &SLOPE)) {
+    if (sr == YF_OK && !ta_yf_in_range(slope, &SLOPE)) {
         char range[128], spath[YF_PATH_MAX], got[YF_SHOW_BUF + 16];
-        const yf_node *sn = yf_get(n, "slope");
-        yf_range_text(range, sizeof range, &SLOPE);
-        yf_path_key(spath, path, "slope");
-        yf_show(got, sizeof got, sn);
+        const yf_node *sn = ta_yf_get(n, "slope");
+        ta_yf_range_text(range, sizeof range, &SLOPE);
+        ta_yf_path_key(spath, path, "slope");
+        ta_yf_show(got, sizeof got, sn);
         if (fabs(slope) > 1.0)
-            yf_error(c, sn, spath, "must be %s (got %s): percent? slopes are in rad (%s%% is %.4g rad)", range, got,
+            ta_yf_error(c, sn, spath, "must be %s (got %s): percent? slopes are in rad (%s%% is %.4g rad)", range, got,
                      got, atan(slope / 100.0));
         else
-            yf_error(c, sn, spath, "must be %s (got %s)", range, got);
+            ta_yf_error(c, sn, spath, "must be %s (got %s)", range, got);
         b_ok = false;
     } else if (sr == YF_OK)
         s->slope_rad = slope;
-    yf_field_bool(c, n, path, "in_bend", &s->in_bend);
-    bool h_ok = yf_field_number(c, n, path, "exit_wall_height", &WALL_HEIGHT,
+    ta_yf_field_bool(c, n, path, "in_bend", &s->in_bend);
+    bool h_ok = ta_yf_field_number(c, n, path, "exit_wall_height", &WALL_HEIGHT,
                                    &s->exit_wall_height_m) == YF_OK;
-    s->has_exit_wall_distance = yf_field_number(c, n, path, "exit_wall_distance", &WALL_DISTANCE,
+    s->has_exit_wall_distance = ta_yf_field_number(c, n, path, "exit_wall_distance", &WALL_DISTANCE,
                                                    &s->exit_wall_distance_m) == YF_OK;
-    s->has_speed = yf_field_number(c, n, path, "speed", &SPEED, &s->speed_mps) == YF_OK;
+    s->has_speed = ta_yf_field_number(c, n, path, "speed", &SPEED, &s->speed_mps) == YF_OK;
     int side = 0;
-    if (yf_field_enum(c, n, path, "side", SIDE_NAMES, N_OF(SIDE_NAMES), &side) == YF_OK) {
+    if (ta_yf_field_enum(c, n, path, "side", SIDE_NAMES, N_OF(SIDE_NAMES), &side) == YF_OK) {
         s->has_side = true;
         s->side = side ? TA_SIDE_RIGHT : TA_SIDE_LEFT;
     }
 
     /* tolerances: the section's own, else the track's defaults, else 0 */
     char tpath[YF_PATH_MAX];
-    yf_path_key(tpath, path, "tolerances");
+    ta_yf_path_key(tpath, path, "tolerances");
     yf_tols own, eff;
-    yf_tolerances(c, yf_get(n, "tolerances"), tpath, &own);
+    ta_yf_tolerances(c, ta_yf_get(n, "tolerances"), tpath, &own);
     for (int k = 0; k < YF_N_TOL; k++) {
         eff.node[k] = own.node[k] ? own.node[k] : defaults->node[k];
         eff.value[k] = own.node[k] ? own.value[k] : defaults->value[k];
     }
-    yf_tols_store(&eff, &s->tol);
+    ta_yf_tols_store(&eff, &s->tol);
 
     static const yf_range FILLET_RANGE = { 0.0, FILLET_MAX_M, false, false, "m" };
     if (r_ok)
@@ -241,16 +241,16 @@ static void check_unique_ids(yf_ctx *c, id_ref *ids, size_t n)
             continue;
         }
         char path[YF_PATH_MAX], p2[YF_PATH_MAX], p3[YF_PATH_MAX];
-        yf_path_index(path, "/turns", ids[i].turn);
-        yf_path_key(p2, path, "sections");
-        yf_path_index(p3, p2, ids[i].index);
-        yf_path_key(path, p3, "id");
+        ta_yf_path_index(path, "/turns", ids[i].turn);
+        ta_yf_path_key(p2, path, "sections");
+        ta_yf_path_index(p3, p2, ids[i].index);
+        ta_yf_path_key(path, p3, "id");
         const yf_node *a = ids[first].node, *b = ids[i].node;
         if (a->line == b->line)
-            yf_error(c, b, path, "duplicate section id '%.40s' (first used at line %d, column %d)",
+            ta_yf_error(c, b, path, "duplicate section id '%.40s' (first used at line %d, column %d)",
                         ids[i].id, a->line, a->col);
         else
-            yf_error(c, b, path, "duplicate section id '%.40s' (first used at line %d)",
+            ta_yf_error(c, b, path, "duplicate section id '%.40s' (first used at line %d)",
                         ids[i].id, a->line);
     }
 }
@@ -261,8 +261,8 @@ static void parse_sources(yf_ctx *c, const yf_node *n, ta_track *t)
         return;
     if (n->kind != YF_SEQ) {
         char got[128];
-        yf_show(got, sizeof got, n);
-        yf_error(c, n, "/sources", "must be a sequence of strings (got %s)", got);
+        ta_yf_show(got, sizeof got, n);
+        ta_yf_error(c, n, "/sources", "must be a sequence of strings (got %s)", got);
         return;
     }
     if (n->n_kids == 0)
@@ -270,14 +270,14 @@ static void parse_sources(yf_ctx *c, const yf_node *n, ta_track *t)
     t->sources = calloc(n->n_kids, sizeof *t->sources);
     if (!t->sources) {
         c->nomem = true;
-        yf_error(c, n, "/sources", "out of memory");
+        ta_yf_error(c, n, "/sources", "out of memory");
         return;
     }
     for (size_t i = 0; i < n->n_kids; i++) {
         char path[YF_PATH_MAX];
-        yf_path_index(path, "/sources", i);
+        ta_yf_path_index(path, "/sources", i);
         char *s = NULL;
-        if (yf_string(c, n->kids[i], path, false, &s))
+        if (ta_yf_string(c, n->kids[i], path, false, &s))
             t->sources[t->n_sources++] = s;
     }
 }
@@ -285,16 +285,16 @@ static void parse_sources(yf_ctx *c, const yf_node *n, ta_track *t)
 /* The sections sequence of a turn, or NULL (reported) when it is not a non-empty one. */
 static const yf_node *turn_sections(yf_ctx *c, const yf_node *turn, const char *tpath, bool report)
 {
-    const yf_node *s = yf_get(turn, "sections");
+    const yf_node *s = ta_yf_get(turn, "sections");
     if (!s || s->reported)
         return NULL;
     if (s->kind == YF_SEQ && s->n_kids > 0)
         return s;
     if (report) {
         char path[YF_PATH_MAX], got[128];
-        yf_path_key(path, tpath, "sections");
-        yf_show(got, sizeof got, s);
-        yf_error(c, s, path, "must be a non-empty sequence of sections (got %s)",
+        ta_yf_path_key(path, tpath, "sections");
+        ta_yf_show(got, sizeof got, s);
+        ta_yf_error(c, s, path, "must be a non-empty sequence of sections (got %s)",
                     s->kind == YF_SEQ ? "an empty sequence" : got);
     }
     return NULL;
@@ -307,8 +307,8 @@ static void parse_turns(yf_ctx *c, const yf_node *turns, const yf_tols *defaults
         return;
     if (turns->kind != YF_SEQ || turns->n_kids == 0) {
         char got[128];
-        yf_show(got, sizeof got, turns);
-        yf_error(c, turns, "/turns", "must be a non-empty sequence of turns (got %s)",
+        ta_yf_show(got, sizeof got, turns);
+        ta_yf_error(c, turns, "/turns", "must be a non-empty sequence of turns (got %s)",
                     turns->kind == YF_SEQ ? "an empty sequence" : got);
         return;
     }
@@ -321,7 +321,7 @@ static void parse_turns(yf_ctx *c, const yf_node *turns, const yf_tols *defaults
         total += s ? s->n_kids : 0;
     }
     if (total > TA_MAX_SECTIONS) {
-        yf_error(c, turns, "/turns", "too many sections (%zu; the limit is %u)", total, TA_MAX_SECTIONS);
+        ta_yf_error(c, turns, "/turns", "too many sections (%zu; the limit is %u)", total, TA_MAX_SECTIONS);
         return;
     }
     id_ref *ids = NULL;
@@ -331,7 +331,7 @@ static void parse_turns(yf_ctx *c, const yf_node *turns, const yf_tols *defaults
         if (!t->sections || !ids) {
             free(ids);
             c->nomem = true;
-            yf_error(c, turns, "/turns", "out of memory");
+            ta_yf_error(c, turns, "/turns", "out of memory");
             return;
         }
     }
@@ -339,21 +339,21 @@ static void parse_turns(yf_ctx *c, const yf_node *turns, const yf_tols *defaults
     for (size_t i = 0; i < turns->n_kids; i++) {
         const yf_node *turn = turns->kids[i];
         char tpath[YF_PATH_MAX], spath[YF_PATH_MAX];
-        yf_path_index(tpath, "/turns", i);
-        if (!yf_check_map(c, turn, tpath, TURN_KEYS, N_OF(TURN_KEYS)))
+        ta_yf_path_index(tpath, "/turns", i);
+        if (!ta_yf_check_map(c, turn, tpath, TURN_KEYS, N_OF(TURN_KEYS)))
             continue;
         char *name = NULL;
-        yf_field_string(c, turn, tpath, "name", true, &name);
+        ta_yf_field_string(c, turn, tpath, "name", true, &name);
         const yf_node *secs = turn_sections(c, turn, tpath, true);
-        yf_path_key(spath, tpath, "sections");
+        ta_yf_path_key(spath, tpath, "sections");
         for (size_t j = 0; secs && j < secs->n_kids; j++) {
             char path[YF_PATH_MAX];
-            yf_path_index(path, spath, j);
+            ta_yf_path_index(path, spath, j);
             ta_section *s = &t->sections[t->n_sections++];
             const yf_node *idn = NULL;
             parse_section(c, secs->kids[j], path, name ? name : "", defaults, s, &idn);
             if (secs->kids[j]->kind == YF_MAP)
-                yf_section_station(c, centreline_given, secs->kids[j], path, t, s);
+                ta_yf_section_station(c, centreline_given, secs->kids[j], path, t, s);
             default_side(t, s);
             if (idn) {
                 ids[n_ids] = (id_ref){ s->id, idn, i, j, n_ids };
@@ -369,7 +369,7 @@ static void parse_turns(yf_ctx *c, const yf_node *turns, const yf_tols *defaults
 static ta_status parse_track(yf_ctx *c, const char *name, const char *buf, size_t len, ta_track *out)
 {
     yf_node *root = NULL;
-    ta_status st = yf_parse(c, buf, len, &root);
+    ta_status st = ta_yf_parse(c, buf, len, &root);
     if (st != TA_OK)
         return st;
 
@@ -382,38 +382,38 @@ static ta_status parse_track(yf_ctx *c, const char *name, const char *buf, size_
     else
         c->nomem = true;
 
-    if (yf_check_map(c, root, "", TRACK_KEYS, N_OF(TRACK_KEYS))) {
-        yf_field_string(c, root, "", "name", true, &t.name);
-        if (yf_field_string(c, root, "", "state", false, &t.state) == YF_ABSENT) {
+    if (ta_yf_check_map(c, root, "", TRACK_KEYS, N_OF(TRACK_KEYS))) {
+        ta_yf_field_string(c, root, "", "name", true, &t.name);
+        if (ta_yf_field_string(c, root, "", "state", false, &t.state) == YF_ABSENT) {
             t.state = calloc(1, 1);
             if (!t.state)
                 c->nomem = true;
         }
-        parse_sources(c, yf_get(root, "sources"), &t);
+        parse_sources(c, ta_yf_get(root, "sources"), &t);
 
-        const yf_node *sp = yf_get(root, "speeds");
-        if (sp && yf_check_map(c, sp, "/speeds", SPEEDS_KEYS, N_OF(SPEEDS_KEYS))) {
-            t.has_design_max = yf_field_number(c, sp, "/speeds", "design_max", &SPEED,
+        const yf_node *sp = ta_yf_get(root, "speeds");
+        if (sp && ta_yf_check_map(c, sp, "/speeds", SPEEDS_KEYS, N_OF(SPEEDS_KEYS))) {
+            t.has_design_max = ta_yf_field_number(c, sp, "/speeds", "design_max", &SPEED,
                                                   &t.design_max_mps) == YF_OK;
-            t.has_measured_max = yf_field_number(c, sp, "/speeds", "measured_max", &SPEED,
+            t.has_measured_max = ta_yf_field_number(c, sp, "/speeds", "measured_max", &SPEED,
                                                     &t.measured_max_mps) == YF_OK;
         }
 
         yf_tols defaults;
-        yf_tolerances(c, yf_get(root, "default_tolerances"), "/default_tolerances", &defaults);
-        yf_tols_store(&defaults, &t.default_tol);   /* a fillet location no section names takes these */
-        yf_track_centreline(c, root, &t);
+        ta_yf_tolerances(c, ta_yf_get(root, "default_tolerances"), "/default_tolerances", &defaults);
+        ta_yf_tols_store(&defaults, &t.default_tol);   /* a fillet location no section names takes these */
+        ta_yf_track_centreline(c, root, &t);
         /* A track with a surface needs no turns: its fillet locations come
          * from the cross-sections (the audit's ta_judged_items_make), the
          * sections only name them.  Without one the sections are the track. */
-        const yf_node *turns = yf_get(root, "turns");
+        const yf_node *turns = ta_yf_get(root, "turns");
         if (turns)
-            parse_turns(c, turns, &defaults, yf_get(root, "centreline") != NULL, &t);
-        else if (!(t.has_centreline && t.has_surface) && !yf_get(yf_get(root, "centreline"), "cross_sections"))
-            yf_error(c, root, "", "missing required key 'turns' (a track without centreline.cross_sections is its "
+            parse_turns(c, turns, &defaults, ta_yf_get(root, "centreline") != NULL, &t);
+        else if (!(t.has_centreline && t.has_surface) && !ta_yf_get(ta_yf_get(root, "centreline"), "cross_sections"))
+            ta_yf_error(c, root, "", "missing required key 'turns' (a track without centreline.cross_sections is its "
                                   "sections)");
     }
-    yf_free(root);
+    ta_yf_free(root);
 
     if (c->n_errors > 0 || c->nomem) {
         ta_track_free(&t);
@@ -443,7 +443,7 @@ ta_status ta_track_parse_opt(const char *name, const char *buf, size_t len, cons
 {
     memset(out, 0, sizeof *out);
     track_job job = {out, opt};
-    return yf_parse_buffer(name, buf, len, parse_track_any, &job, diags);
+    return ta_yf_parse_buffer(name, buf, len, parse_track_any, &job, diags);
 }
 
 ta_status ta_track_load_opt(const char *path, const ta_track_load_options *opt, ta_track *out,
@@ -451,7 +451,7 @@ ta_status ta_track_load_opt(const char *path, const ta_track_load_options *opt, 
 {
     memset(out, 0, sizeof *out);
     track_job job = {out, opt};
-    return yf_parse_path(path, parse_track_any, &job, diags);
+    return ta_yf_parse_path(path, parse_track_any, &job, diags);
 }
 
 ta_status ta_track_parse(const char *name, const char *buf, size_t len, ta_track *out, ta_diag_list *diags)
@@ -481,6 +481,6 @@ void ta_track_free(ta_track *t)
         free(t->sections[i].profile_file);
     }
     free(t->sections);
-    yf_centreline_free(t);
+    ta_yf_centreline_free(t);
     memset(t, 0, sizeof *t);
 }

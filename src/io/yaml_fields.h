@@ -14,7 +14,6 @@
 #include <stdbool.h>
 #include <stddef.h>
 
-#include "ta_diag.h"
 #include "ta_model.h"
 #include "ta_status.h"
 #include "yaml_node.h"
@@ -22,25 +21,21 @@
 
 /* ---- reading and parsing --------------------------------------------------------- */
 
-/* Read a whole file (at most TA_MAX_FILE_BYTES).  TA_ERR_IO or TA_ERR_INPUT with a
- * diagnostic on failure. */
-ta_status yf_read_file(yf_ctx *c, const char *path, char **buf, size_t *len);
-
 /* A document parser: fills *out from buf, errors into c. */
 typedef ta_status (*yf_parse_fn)(yf_ctx *c, const char *name, const char *buf, size_t len, void *out);
 
 /* The public entry points of both loaders: parse a buffer (name for messages)
  * or a file, collecting diagnostics into diags (which may be NULL). */
-ta_status yf_parse_buffer(const char *name, const char *buf, size_t len, yf_parse_fn parse, void *out,
+ta_status ta_yf_parse_buffer(const char *name, const char *buf, size_t len, yf_parse_fn parse, void *out,
                              ta_diag_list *diags);
-ta_status yf_parse_path(const char *path, yf_parse_fn parse, void *out, ta_diag_list *diags);
+ta_status ta_yf_parse_path(const char *path, yf_parse_fn parse, void *out, ta_diag_list *diags);
 
 
 /* ---- paths ------------------------------------------------------------------------- */
 
 /* out = parent + "/" + key, or parent + "/" + index; out has YF_PATH_MAX bytes. */
-void yf_path_key(char *out, const char *parent, const char *key);
-void yf_path_index(char *out, const char *parent, size_t index);
+void ta_yf_path_key(char *out, const char *parent, const char *key);
+void ta_yf_path_index(char *out, const char *parent, size_t index);
 
 /* ---- mappings ------------------------------------------------------------------------ */
 
@@ -52,10 +47,10 @@ typedef struct {
 /* Check that node is a mapping whose keys are scalars, known (else "unknown key,
  * did you mean"), and not repeated, and that every required key is present.
  * Returns false (reported) when node is not a mapping. */
-bool yf_check_map(yf_ctx *c, const yf_node *node, const char *path,
+bool ta_yf_check_map(yf_ctx *c, const yf_node *node, const char *path,
                      const yf_key *keys, size_t n_keys);
 /* The value of key (first occurrence), or NULL. */
-const yf_node *yf_get(const yf_node *map, const char *key);
+const yf_node *ta_yf_get(const yf_node *map, const char *key);
 
 
 /* ---- typed values -------------------------------------------------------------------- */
@@ -70,23 +65,23 @@ typedef struct {
 } yf_range;
 
 /* Range text, e.g. "> 0 and <= 60 m/s" or "within [-0.35, 0.35] rad". */
-void yf_range_text(char *out, size_t size, const yf_range *r);
-bool yf_in_range(double v, const yf_range *r);
+void ta_yf_range_text(char *out, size_t size, const yf_range *r);
+bool ta_yf_in_range(double v, const yf_range *r);
 
-/* A node as a number/bool/string.  Reports and returns false when it is not one. */
-bool yf_number(yf_ctx *c, const yf_node *n, const char *path, double *out);
-bool yf_bool(yf_ctx *c, const yf_node *n, const char *path, bool *out);
-bool yf_string(yf_ctx *c, const yf_node *n, const char *path, bool nonempty, char **out);
+/* A node as a number or a string (ta_yf_field_bool reads a bool).  Reports and
+ * returns false when it is not one. */
+bool ta_yf_number(yf_ctx *c, const yf_node *n, const char *path, double *out);
+bool ta_yf_string(yf_ctx *c, const yf_node *n, const char *path, bool nonempty, char **out);
 
 /* Field `key` of mapping `map` (path of map: parent).  ABSENT leaves *out alone. */
-yf_result yf_field_number(yf_ctx *c, const yf_node *map, const char *parent,
+yf_result ta_yf_field_number(yf_ctx *c, const yf_node *map, const char *parent,
                                 const char *key, const yf_range *r, double *out);
-yf_result yf_field_bool(yf_ctx *c, const yf_node *map, const char *parent,
+yf_result ta_yf_field_bool(yf_ctx *c, const yf_node *map, const char *parent,
                               const char *key, bool *out);
-yf_result yf_field_string(yf_ctx *c, const yf_node *map, const char *parent,
+yf_result ta_yf_field_string(yf_ctx *c, const yf_node *map, const char *parent,
                                 const char *key, bool nonempty, char **out);
 /* One of names[]; *out is the index. */
-yf_result yf_field_enum(yf_ctx *c, const yf_node *map, const char *parent,
+yf_result ta_yf_field_enum(yf_ctx *c, const yf_node *map, const char *parent,
                               const char *key, const char *const *names, size_t n, int *out);
 
 /* ---- model pieces shared by the track and rules loaders ------------------------------ */
@@ -94,16 +89,13 @@ yf_result yf_field_enum(yf_ctx *c, const yf_node *map, const char *parent,
 enum { YF_TOL_TURN_RADIUS, YF_TOL_FILLET_RADIUS, YF_TOL_SLOPE,
        YF_TOL_EXIT_WALL_HEIGHT, YF_TOL_SPEED, YF_N_TOL };
 
-extern const char *const yf_tol_keys[YF_N_TOL];
-extern const char *const yf_tol_units[YF_N_TOL];
-
 typedef struct {
     double value[YF_N_TOL];
     const yf_node *node[YF_N_TOL];  /* NULL: not given (or invalid) */
 } yf_tols;
 
 /* A tolerances mapping (all keys optional, each >= 0).  node may be NULL (absent). */
-void yf_tolerances(yf_ctx *c, const yf_node *node, const char *path, yf_tols *out);
-void yf_tols_store(const yf_tols *t, ta_tolerances *out);
+void ta_yf_tolerances(yf_ctx *c, const yf_node *node, const char *path, yf_tols *out);
+void ta_yf_tols_store(const yf_tols *t, ta_tolerances *out);
 
 #endif

@@ -12,7 +12,7 @@
 
 /* ==== context ====================================================================== */
 
-void yf_ctx_init(yf_ctx *c, const char *file, ta_diag_list *diags)
+void ta_yf_ctx_init(yf_ctx *c, const char *file, ta_diag_list *diags)
 {
     c->file = file ? file : "";
     c->diags = diags;
@@ -22,7 +22,7 @@ void yf_ctx_init(yf_ctx *c, const char *file, ta_diag_list *diags)
     c->profiles_anywhere = false;
 }
 
-void yf_error(yf_ctx *c, const yf_node *at, const char *path, const char *fmt, ...)
+void ta_yf_error(yf_ctx *c, const yf_node *at, const char *path, const char *fmt, ...)
 {
     if (c->n_errors++ >= YF_MAX_ERRORS)
         return;
@@ -47,7 +47,7 @@ static int before(const sort_key *a, const sort_key *b)
     return a->line < b->line || (a->line == b->line && (a->col < b->col || (a->col == b->col && a->sub < b->sub)));
 }
 
-void yf_ctx_finish(yf_ctx *c)
+void ta_yf_ctx_finish(yf_ctx *c)
 {
     ta_diag *d = c->diags->items;
     size_t n = c->diags->count - c->first;
@@ -87,7 +87,7 @@ void yf_ctx_finish(yf_ctx *c)
 /* ==== showing values ==================================================================== */
 
 /* Printable copy of at most YF_SHOW_MAX bytes of s, cut on a UTF-8 boundary. */
-void yf_show_text(char *out, size_t size, const char *s, size_t len)
+void ta_yf_show_text(char *out, size_t size, const char *s, size_t len)
 {
     /* each byte takes at most 2 characters, plus "..." and the NUL */
     size_t max = (size - 4) / 2 < YF_SHOW_MAX ? (size - 4) / 2 : YF_SHOW_MAX, o = 0;
@@ -115,22 +115,22 @@ void yf_show_text(char *out, size_t size, const char *s, size_t len)
     out[o] = '\0';
 }
 
-const char *yf_kind_name(const yf_node *n)
+const char *ta_yf_kind_name(const yf_node *n)
 {
     return n->kind == YF_MAP ? "a mapping" : n->kind == YF_SEQ ? "a sequence" : "a scalar";
 }
 
-void yf_show(char *out, size_t size, const yf_node *n)
+void ta_yf_show(char *out, size_t size, const yf_node *n)
 {
     if (n->kind != YF_SCALAR) {
-        snprintf(out, size, "%s", yf_kind_name(n));
+        snprintf(out, size, "%s", ta_yf_kind_name(n));
     } else if (!n->plain) {
         char s[YF_SHOW_BUF + 16];
-        yf_show_text(s, sizeof s, n->text, n->len);
+        ta_yf_show_text(s, sizeof s, n->text, n->len);
         snprintf(out, size, "string \"%s\"", s);
     } else if (n->len == 0) {
         snprintf(out, size, "an empty value");
     } else {
-        yf_show_text(out, size, n->text, n->len);
+        ta_yf_show_text(out, size, n->text, n->len);
     }
 }

@@ -12,7 +12,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
-#include "ta_diag.h"
+#include "ta_status.h"
 
 /* ---- the tree ---------------------------------------------------------------- */
 
@@ -44,27 +44,27 @@ typedef struct {
     bool profiles_anywhere; /* a track's profile_file may lie outside its folder (ta_track_load_options) */
 } yf_ctx;
 
-void yf_ctx_init(yf_ctx *c, const char *file, ta_diag_list *diags);
+void ta_yf_ctx_init(yf_ctx *c, const char *file, ta_diag_list *diags);
 /* Report an error at a node's start (at == NULL: no position). */
-void yf_error(yf_ctx *c, const yf_node *at, const char *path, const char *fmt, ...)
+void ta_yf_error(yf_ctx *c, const yf_node *at, const char *path, const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 4, 5)))
 #endif
     ;
 /* Sort this file's diagnostics into file order and note suppressed ones. */
-void yf_ctx_finish(yf_ctx *c);
+void ta_yf_ctx_finish(yf_ctx *c);
 
 /* ---- messages: how a value is shown ------------------------------------------------ */
 
 #define YF_SHOW_MAX 40                      /* bytes of a value quoted back in a message */
-#define YF_SHOW_BUF (2 * YF_SHOW_MAX + 8)   /* the buffer yf_show_text needs for them */
+#define YF_SHOW_BUF (2 * YF_SHOW_MAX + 8)   /* the buffer ta_yf_show_text needs for them */
 
 /* Short, printable rendering of a scalar for messages (quoted if it was). */
-void yf_show(char *out, size_t size, const yf_node *n);
+void ta_yf_show(char *out, size_t size, const yf_node *n);
 /* Printable copy of at most YF_SHOW_MAX bytes of s (len bytes), cut on a UTF-8
  * boundary; size must allow twice that plus 8 (YF_SHOW_BUF). */
-void yf_show_text(char *out, size_t size, const char *s, size_t len);
+void ta_yf_show_text(char *out, size_t size, const char *s, size_t len);
 /* "a mapping", "a sequence", "a scalar" */
-const char *yf_kind_name(const yf_node *n);
+const char *ta_yf_kind_name(const yf_node *n);
 
 #endif

@@ -32,12 +32,12 @@
 
 /* ==== parsing ======================================================================= */
 
-void yf_free(yf_node *n)
+void ta_yf_free(yf_node *n)
 {
     if (!n)
         return;
     for (size_t i = 0; i < n->n_kids; i++)
-        yf_free(n->kids[i]);   /* depth is bounded by MAX_DEPTH */
+        ta_yf_free(n->kids[i]);   /* depth is bounded by MAX_DEPTH */
     free(n->kids);
     free(n->text);
     free(n);
@@ -90,7 +90,7 @@ static void show_token(char *out, size_t size, struct fy_token *t)
 {
     size_t len = 0;
     const char *s = t ? fy_token_get_text(t, &len) : NULL;
-    yf_show_text(out, size, s ? s : "", s ? len : 0);
+    ta_yf_show_text(out, size, s ? s : "", s ? len : 0);
 }
 
 
@@ -154,7 +154,7 @@ static bool attach(builder *b, yf_node *n, ta_status *st)
     }
     if (b->depth == 0) {
         if (b->root) {          /* cannot happen with one document; be safe */
-            yf_free(n);
+            ta_yf_free(n);
             return true;
         }
         b->root = n;
@@ -168,14 +168,14 @@ static bool attach(builder *b, yf_node *n, ta_status *st)
             n->col = near->col;
         }
         if (!add_kid(parent, n)) {
-            yf_free(n);
+            ta_yf_free(n);
             *st = TA_ERR_NOMEM;
             return false;
         }
     }
     if (n->kind != YF_SCALAR) {
         if (b->depth == MAX_DEPTH) {
-            yf_error(b->c, n, "", "nesting deeper than %d levels", MAX_DEPTH);
+            ta_yf_error(b->c, n, "", "nesting deeper than %d levels", MAX_DEPTH);
             *st = TA_ERR_INPUT;
             return false;
         }
@@ -201,7 +201,7 @@ static void refuse_token(builder *b, struct fy_token *tok, const struct fy_mark 
     if (tm && *sigil && tm->input_pos > 0 && tm->input_pos <= b->len && b->buf[tm->input_pos - 1] == *sigil &&
         at.col > 1)
         at.col--;
-    yf_error(b->c, &at, "", "YAML %s are not supported (got '%s%s')%s", what, sigil, s, advice);
+    ta_yf_error(b->c, &at, "", "YAML %s are not supported (got '%s%s')%s", what, sigil, s, advice);
 }
 
 static void check_tag(builder *b, struct fy_token *tag, const struct fy_mark *m)
@@ -222,7 +222,7 @@ static bool on_event(builder *b, struct fy_event *ev, ta_status *st)
     case FYET_DOCUMENT_START:
         if (++b->docs > 1) {
             yf_node at = { .line = m ? m->line + 1 : 0, .col = m ? m->column + 1 : 0 };
-            yf_error(b->c, &at, "", "only one YAML document is allowed per file");
+            ta_yf_error(b->c, &at, "", "only one YAML document is allowed per file");
             *st = TA_ERR_INPUT;
             return false;
         }
@@ -281,7 +281,7 @@ static bool on_event(builder *b, struct fy_event *ev, ta_status *st)
         if (n) {
             n->reported = true;
             n->plain = true;
-            yf_error(b->c, n, "", "YAML aliases are not supported (got '*%s'); write the value out", s);
+            ta_yf_error(b->c, n, "", "YAML aliases are not supported (got '*%s'); write the value out", s);
         }
         return attach(b, n, st);
     }
@@ -395,11 +395,11 @@ static bool check_text(yf_ctx *c, const char *buf, size_t len)
         size_t n = utf8_decode(p + i, len - i, &cp);
         yf_node at = { .line = line, .col = col };
         if (n == 0) {
-            yf_error(c, &at, "", "not valid UTF-8 (byte 0x%02X); save the file as UTF-8", p[i]);
+            ta_yf_error(c, &at, "", "not valid UTF-8 (byte 0x%02X); save the file as UTF-8", p[i]);
             return false;
         }
         if (!yaml_printable(cp)) {
-            yf_error(c, &at, "", "control character U+%04lX is not allowed in YAML (only printable "
+            ta_yf_error(c, &at, "", "control character U+%04lX is not allowed in YAML (only printable "
                         "characters, tabs and line breaks)", cp);
             return false;
         }
@@ -413,17 +413,17 @@ static bool check_text(yf_ctx *c, const char *buf, size_t len)
     int kl, kc;
     if (find_explicit_key(buf, len, &kl, &kc)) {
         yf_node at = { .line = kl, .col = kc };
-        yf_error(c, &at, "", "explicit keys ('? ') are not supported; write 'key: value'");
+        ta_yf_error(c, &at, "", "explicit keys ('? ') are not supported; write 'key: value'");
         return false;
     }
     return true;
 }
 
-ta_status yf_parse(yf_ctx *c, const char *buf, size_t len, yf_node **root)
+ta_status ta_yf_parse(yf_ctx *c, const char *buf, size_t len, yf_node **root)
 {
     *root = NULL;
     if (len > TA_MAX_FILE_BYTES) {
-        yf_error(c, NULL, "", "file is too large (%zu bytes; the limit is %u bytes)", len,
+        ta_yf_error(c, NULL, "", "file is too large (%zu bytes; the limit is %u bytes)", len,
                     TA_MAX_FILE_BYTES);
         return TA_ERR_INPUT;
     }
@@ -439,7 +439,7 @@ ta_status yf_parse(yf_ctx *c, const char *buf, size_t len, yf_node **root)
     struct fy_diag *diag = fy_diag_create(&dcfg);
     if (!diag) {
         c->nomem = true;
-        yf_error(c, NULL, "", "out of memory creating the YAML parser");
+        ta_yf_error(c, NULL, "", "out of memory creating the YAML parser");
         return TA_ERR_NOMEM;
     }
     fy_diag_set_collect_errors(diag, true);
@@ -454,7 +454,7 @@ ta_status yf_parse(yf_ctx *c, const char *buf, size_t len, yf_node **root)
             fy_parser_destroy(fyp);
         fy_diag_destroy(diag);
         c->nomem = true;
-        yf_error(c, NULL, "", "out of memory creating the YAML parser");
+        ta_yf_error(c, NULL, "", "out of memory creating the YAML parser");
         return TA_ERR_NOMEM;
     }
 
@@ -477,7 +477,7 @@ ta_status yf_parse(yf_ctx *c, const char *buf, size_t len, yf_node **root)
             if (e->type < FYET_ERROR)
                 continue;
             yf_node at = { .line = e->line, .col = e->column };
-            yf_error(c, &at, "", "invalid YAML: %s", e->msg ? e->msg : "syntax error");
+            ta_yf_error(c, &at, "", "invalid YAML: %s", e->msg ? e->msg : "syntax error");
             any = true;
         }
         if (!any) {
@@ -497,10 +497,10 @@ ta_status yf_parse(yf_ctx *c, const char *buf, size_t len, yf_node **root)
                 while (ve < end && ve - v < 16 && *ve != '\n' && *ve != '\r' && *ve != ' ')
                     ve++;
                 yf_node at = { .line = line, .col = 1 };
-                yf_error(c, &at, "", "invalid YAML: unsupported YAML version '%.*s' in the %%YAML directive "
+                ta_yf_error(c, &at, "", "invalid YAML: unsupported YAML version '%.*s' in the %%YAML directive "
                             "(1.1 and 1.2 are read)", (int)(ve - v), v);
             } else {
-                yf_error(c, NULL, "", "invalid YAML");
+                ta_yf_error(c, NULL, "", "invalid YAML");
             }
         }
     }
@@ -509,18 +509,18 @@ ta_status yf_parse(yf_ctx *c, const char *buf, size_t len, yf_node **root)
 
     if (st == TA_ERR_NOMEM) {
         c->nomem = true;
-        yf_error(c, NULL, "", "out of memory parsing YAML");
+        ta_yf_error(c, NULL, "", "out of memory parsing YAML");
     }
     if (st == TA_OK && c->n_errors > errors_before)
         st = TA_ERR_INPUT;   /* tags, aliases */
     if (st != TA_OK) {
-        yf_free(b.root);
+        ta_yf_free(b.root);
         return st;
     }
     yf_node *r = b.root;
     if (!r || (r->kind == YF_SCALAR && r->plain && r->len == 0)) {
-        yf_free(r);
-        yf_error(c, NULL, "", "file is empty (expected a mapping of keys to values)");
+        ta_yf_free(r);
+        ta_yf_error(c, NULL, "", "file is empty (expected a mapping of keys to values)");
         return TA_ERR_INPUT;
     }
     if (r->kind != YF_MAP) {
@@ -532,8 +532,8 @@ ta_status yf_parse(yf_ctx *c, const char *buf, size_t len, yf_node **root)
             snprintf(got, sizeof got, "text of %zu bytes, not shown: is it a YAML file?", r->len);
         else
             snprintf(got, sizeof got, "a sequence");
-        yf_error(c, r, "", "the top level must be a mapping of keys to values (got %s)", got);
-        yf_free(r);
+        ta_yf_error(c, r, "", "the top level must be a mapping of keys to values (got %s)", got);
+        ta_yf_free(r);
         return TA_ERR_INPUT;
     }
     *root = r;

@@ -10,7 +10,7 @@
 
 /* Parse one YAML document.  *root is NULL on failure (errors reported) and also for
  * an empty file (reported as such).  Non-mapping top levels are reported too. */
-ta_status yf_parse(yf_ctx *c, const char *buf, size_t len, yf_node **root);
-void yf_free(yf_node *n);
+ta_status ta_yf_parse(yf_ctx *c, const char *buf, size_t len, yf_node **root);
+void ta_yf_free(yf_node *n);
 
 #endif

@@ -5,7 +5,7 @@
  * This file says only how the document looks in HTML (a doc_markup
  * instance); what it says, and in which order, is doc_walk.c's.  Verdicts are
  * a word and a symbol, never colour alone.  Every text from an input file goes
- * through svg_xml_text.
+ * through ta_svg_xml_text.
  */
 #include "doc_common.h"
 #include "doc_markup.h"
@@ -53,7 +53,7 @@ static void verdict(FILE *out, bool pass)
 static void aside(FILE *out, const char *text)
 {
     fputs("<br><span class=\"note\">", out);
-    svg_xml_text(out, text);
+    ta_svg_xml_text(out, text);
     fputs("</span>", out);
 }
 
@@ -65,7 +65,7 @@ static void begin(FILE *out, const ta_report_doc *doc)
     for (size_t i = 0; i < run->n_tracks; i++) {
         if (i)
             fputs("; ", out);
-        svg_xml_text(out, run->tracks[i].track->name);
+        ta_svg_xml_text(out, run->tracks[i].track->name);
     }
     fprintf(out, "</title>\n<style>\n%s</style>\n</head>\n<body>\n", CSS);
 }
@@ -97,7 +97,7 @@ static void figure(FILE *out, const ta_report_doc *doc, const ta_section_figures
 {
     (void)doc;
     fputs("<figure>\n", out);
-    doc_figure(out, fig, f, number, kind, false);
+    ta_doc_figure(out, fig, f, number, kind, false);
     fprintf(out, "<figcaption>%s</figcaption>\n</figure>\n", caption);
 }
 
@@ -107,13 +107,13 @@ static ta_status track_figure(FILE *out, const ta_report_doc *doc, size_t track,
     char id[32];
     snprintf(id, sizeof id, "c%zu-%s", track + 1, ta_track_fig_kind_name(kind));
     fputs("<figure>\n", out);
-    ta_status st = track_figure_svg(out, &doc->run->tracks[track], doc->run->rules, kind, id, 0);
+    ta_status st = ta_track_figure_svg(out, &doc->run->tracks[track], doc->run->rules, kind, id, 0);
     fprintf(out, "<figcaption>%s</figcaption>\n</figure>\n", caption);
     return st;
 }
 
 static const doc_markup HTML = {
-    .text = svg_xml_text,
+    .text = ta_svg_xml_text,
     .sym = {
         [DOC_TIMES] = "&#215;",
         [DOC_PLUSMINUS] = "&#177;",
@@ -162,5 +162,5 @@ static const doc_markup HTML = {
 
 ta_status ta_write_audit_html(FILE *out, const ta_report_doc *doc)
 {
-    return doc_walk(out, &HTML, doc);
+    return ta_doc_walk(out, &HTML, doc);
 }

@@ -6,6 +6,7 @@
  */
 #include <math.h>
 
+#include "json.h"
 #include "ride_report.h"
 #include "speed_report.h"
 #include "ta_report.h"
@@ -154,7 +155,7 @@ static void write_finding(FILE *out, const ta_finding *f, int last)
     } else {
         fprintf(out, "%s\"sensitivity\": null,\n", in);
     }
-    ride_entry_json(out, f, in);
+    ta_ride_entry_json(out, f, in);
     /* the reach margin of a location no ride reaches (null: reached, no critical angle, or none up to the limit) */
     const ta_ride_envelope *e = &f->entry;
     const bool margin = f->has_computed_entry && !e->reached && e->reach_limit_mps > 0.0;
@@ -213,8 +214,8 @@ ta_status ta_write_audit_json(FILE *out, const ta_audit_run *run)
         ta_json_key_string(out, "      ", "state", a->track->state, ",\n");
         fprintf(out, "      \"verdict\": \"%s\",\n", ta_track_audit_passes(a) ? "PASS" : "FAIL");
         fprintf(out, "      \"pass\": %zu,\n      \"fail\": %zu,\n", a->n_pass, a->n_fail);
-        speed_report_json(out, a, r, "      ");
-        ride_report_json(out, a, "      ");
+        ta_speed_report_json(out, a, r, "      ");
+        ta_ride_report_json(out, a, "      ");
         fputs("      \"sections\": [\n", out);
         for (size_t k = 0; k < a->n_findings; k++)
             write_finding(out, &a->findings[k], k + 1 == a->n_findings);

@@ -127,5 +127,5 @@ static const doc_markup MD = {
 
 ta_status ta_write_audit_md_doc(FILE *out, const ta_report_doc *doc)
 {
-    return doc_walk(out, &MD, doc);
+    return ta_doc_walk(out, &MD, doc);
 }

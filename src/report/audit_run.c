@@ -2,7 +2,6 @@
  * audit_run.c - an audit run as every writer sees it: its totals, and the
  * numbering of its sections across tracks.
  */
-#include "ta_document.h"
 #include "ta_report.h"
 
 void ta_audit_totals(const ta_audit_run *run, size_t *sections, size_t *pass, size_t *fail)

@@ -5,14 +5,13 @@
 #include <math.h>
 #include <string.h>
 
+#include "../audit/ta_solver.h"
+#include "../base/ta_text.h"
 #include "doc_common.h"
 #include "ride_report.h"
 #include "speed_report.h"
-#include "ta_document.h"
 #include "ta_report.h"
 #include "ta_search.h"
-#include "ta_solver.h"
-#include "ta_text.h"
 
 static void critical_text(const ta_finding *f, char *buf, size_t len)
 {
@@ -51,7 +50,7 @@ static int worst_case_text(const ta_finding *f, char *buf, size_t len)
     snprintf(buf, len, "over tolerances: h_z %.3f m vs wall %.2f m (margin %+.3f m) at %.2f deg, %.2f m/s, %s; "
              "critical %s",
              w->zenith_height_m, w->at.exit_wall_height_m, w->margin_m, w->at.angle_deg, w->at.speed_mps,
-             doc_params_text(geom, sizeof geom, w->shape, w->at.geom, false), crit);
+             ta_doc_params_text(geom, sizeof geom, w->shape, w->at.geom, false), crit);
     return 1;
 }
 
@@ -135,8 +134,8 @@ ta_status ta_write_audit_text(FILE *out, const ta_audit_run *run)
                     snprintf(stations, sizeof stations, "-");
                 fprintf(out, " %-5s %15s", sec->has_side ? ta_side_name(sec->side) : "-", stations);
                 char angle[32], margin[32];
-                ride_angle_text(angle, sizeof angle, f);
-                ride_margin_text(margin, sizeof margin, f);
+                ta_ride_angle_text(angle, sizeof angle, f);
+                ta_ride_margin_text(margin, sizeof margin, f);
                 fprintf(out, " %7.2f %11s %9s %7s %9.3f %8.2f %8.2f  %s\n", f->speed_mps, angle, crit, margin,
                         f->worst_zenith_height_m, f->exit_wall_height_m, f->required_wall_height_m, flags);
             } else {
@@ -171,8 +170,8 @@ ta_status ta_write_audit_text(FILE *out, const ta_audit_run *run)
                         fabs(zo) < 5e-5 ? 0.0 : zo, ta_profile_entry_station_m(p), ta_profile_entry_band_m(p));
             }
         }
-        speed_report_text(out, a, run->rules);
-        ta_status rs = ride_report_text(out, a, run->rules);
+        ta_speed_report_text(out, a, run->rules);
+        ta_status rs = ta_ride_report_text(out, a, run->rules);
         if (st == TA_OK)
             st = rs;
     }

@@ -7,7 +7,7 @@
 
 #include "doc_common.h"
 
-const char *doc_figure_caption(ta_fig_kind kind)
+const char *ta_doc_figure_caption(ta_fig_kind kind)
 {
     switch (kind) {
     case TA_FIG_ZENITH:
@@ -31,7 +31,7 @@ const char *doc_figure_caption(ta_fig_kind kind)
     return "";
 }
 
-const char *doc_params_text(char *buf, size_t len, const ta_shape *shape, const double *geom, bool all_units)
+const char *ta_doc_params_text(char *buf, size_t len, const ta_shape *shape, const double *geom, bool all_units)
 {
     size_t used = 0;
     buf[0] = '\0';
@@ -47,7 +47,7 @@ const char *doc_params_text(char *buf, size_t len, const ta_shape *shape, const 
     return buf;
 }
 
-void doc_flag_advice(FILE *out, const ta_finding *f, const ta_section_figures *fig, ta_flag flag,
+void ta_doc_flag_advice(FILE *out, const ta_finding *f, const ta_section_figures *fig, ta_flag flag,
                      const char *strong, const char *end_strong)
 {
     (void)fig; /* the finding carries the requirement over the tolerances */

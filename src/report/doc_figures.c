@@ -1,12 +1,12 @@
 /*
  * doc_figures.c - the four figures of a section as SVG, inline in the HTML
- * report or as files beside the Markdown one (ta_figures.h has the data):
+ * report or as files beside the Markdown one (ta_report.h has the data):
  *   zenith  h_z against the entry angle, exit wall, envelope, critical angle (Fig. 6c)
  *   force   normal force against time over the contact at the worst angle (Fig. 4)
  *   vspeed  vertical speed against time, same run (Fig. 4)
  *   path    height above the floor and distance across, against distance along track (Fig. 5)
  *   profile the measured cross-section: points, smooth curve, fitted circle, release point
- * and any figure, a section's or a track's (ride_report.c's track_figure_svg),
+ * and any figure, a section's or a track's (ride_report.c's ta_track_figure_svg),
  * as a file of its own.
  */
 #include <string.h>
@@ -15,7 +15,7 @@
 #include "ride_report.h"
 #include "svg_plot.h"
 
-void doc_figure(FILE *out, const ta_section_figures *fig, const ta_finding *f, size_t number, ta_fig_kind kind,
+void ta_doc_figure(FILE *out, const ta_section_figures *fig, const ta_finding *f, size_t number, ta_fig_kind kind,
                 bool standalone)
 {
     if (!fig || !fig->available)
@@ -161,14 +161,14 @@ void doc_figure(FILE *out, const ta_section_figures *fig, const ta_finding *f, s
     case TA_FIG_KIND_COUNT:
         return;
     }
-    svg_plot_write(out, &p);
+    ta_svg_plot_write(out, &p);
 }
 
 void ta_write_figure_svg(FILE *out, const ta_report_doc *doc, size_t track, size_t k, ta_fig_kind kind)
 {
     if (!doc->figures || track >= doc->run->n_tracks || k >= doc->run->tracks[track].n_findings)
         return;
-    doc_figure(out, &doc->figures[track][k], &doc->run->tracks[track].findings[k],
+    ta_doc_figure(out, &doc->figures[track][k], &doc->run->tracks[track].findings[k],
                ta_doc_section_offset(doc, track) + k + 1, kind, true);
 }
 
@@ -178,5 +178,5 @@ ta_status ta_write_track_figure_svg(FILE *out, const ta_report_doc *doc, size_t 
         return TA_OK;
     char id[32];
     snprintf(id, sizeof id, "c%zu-%s", track + 1, ta_track_fig_kind_name(kind));
-    return track_figure_svg(out, &doc->run->tracks[track], doc->run->rules, kind, id, 1);
+    return ta_track_figure_svg(out, &doc->run->tracks[track], doc->run->rules, kind, id, 1);
 }

@@ -15,7 +15,7 @@
 #include <stdbool.h>
 #include <stdio.h>
 
-#include "ta_document.h"
+#include "ta_report.h"
 
 /* Characters and separators a format may spell its own way (doc_markup.sym);
  * where it leaves one NULL the walker writes the plain spelling given here. */
@@ -94,6 +94,6 @@ typedef struct doc_markup {
 } doc_markup;
 
 /* The whole audit document of doc through m. */
-ta_status doc_walk(FILE *out, const doc_markup *m, const ta_report_doc *doc);
+ta_status ta_doc_walk(FILE *out, const doc_markup *m, const ta_report_doc *doc);
 
 #endif

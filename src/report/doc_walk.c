@@ -23,12 +23,12 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "../audit/ta_solver.h"
 #include "doc_common.h"
 #include "doc_markup.h"
 #include "ride_report.h"
 #include "speed_report.h"
 #include "ta_search.h"
-#include "ta_solver.h"
 
 typedef struct {
     FILE *out;
@@ -324,8 +324,8 @@ static void doc_summary(const walk *w)
             w_cell_end(w);
             if (computed) {
                 char angle[32], margin[32];
-                ride_angle_text(angle, sizeof angle, f);
-                ride_margin_text(margin, sizeof margin, f);
+                ta_ride_angle_text(angle, sizeof angle, f);
+                ta_ride_margin_text(margin, sizeof margin, f);
                 w_cell(w, DOC_CELL_NUM);
                 w_put(w, angle);
                 w_cell_end(w);
@@ -449,7 +449,7 @@ static void part_results(const walk *w)
                      e->drag_area_m2, e->rides);
             if (!(f->flags & TA_FLAG_SQUARE_CORNER)) {
                 char margin[32];
-                ride_margin_text(margin, sizeof margin, f);
+                ta_ride_margin_text(margin, sizeof margin, f);
                 w_printf(w, "; margin to the critical angle %s deg", margin);
             }
         } else {
@@ -534,7 +534,7 @@ static void part_results(const walk *w)
         w_printf(w, "h_z %.3f m against the exit wall at its lowest, %.2f m (margin %+.3f m), at %.2f deg, %.2f m/s, "
                     "%s; ",
                  wc->zenith_height_m, wc->at.exit_wall_height_m, wc->margin_m, wc->at.angle_deg, wc->at.speed_mps,
-                 doc_params_text(geom, sizeof geom, wc->shape, wc->at.geom, true));
+                 ta_doc_params_text(geom, sizeof geom, wc->shape, wc->at.geom, true));
         if (wc->has_critical)
             w_printf(w, "smallest critical angle found %.2f deg", wc->critical_angle_deg);
         else
@@ -568,7 +568,7 @@ static void part_figures(const walk *w)
     for (int kind = 0; kind < TA_FIG_KIND_COUNT; kind++)
         if (ta_fig_applies(w->fig, (ta_fig_kind)kind))
             m->figure(w->out, w->doc, w->fig, w->f, w->number, (ta_fig_kind)kind,
-                      doc_figure_caption((ta_fig_kind)kind));
+                      ta_doc_figure_caption((ta_fig_kind)kind));
     w_put(w, m->figures.close);
 }
 
@@ -779,7 +779,7 @@ static void part_todo(const walk *w)
         w_put(w, m->item.open);
         w_code(w, ta_flag_name((ta_flag)bit));
         w_put(w, ": ");
-        doc_flag_advice(w->out, f, w->fig, (ta_flag)bit, m->strong.open, m->strong.close);
+        ta_doc_flag_advice(w->out, f, w->fig, (ta_flag)bit, m->strong.open, m->strong.close);
         w_put(w, m->item.close);
     }
     w_put(w, m->list.close);
@@ -910,9 +910,9 @@ static void track_speed(const walk *w, size_t track)
     if (a->has_calibration) {
         const ta_calibration *c = &a->calibration;
         char se[3][32], note[256];
-        speed_report_stderr(se[0], sizeof se[0], "%.6f", c->friction_stderr);
-        speed_report_stderr(se[1], sizeof se[1], "%.5f", c->drag_area_stderr_m2);
-        speed_report_stderr(se[2], sizeof se[2], "%.2f", c->max_speed_stderr_mps);
+        ta_speed_report_stderr(se[0], sizeof se[0], "%.6f", c->friction_stderr);
+        ta_speed_report_stderr(se[1], sizeof se[1], "%.5f", c->drag_area_stderr_m2);
+        ta_speed_report_stderr(se[2], sizeof se[2], "%.2f", c->max_speed_stderr_mps);
         w_key(w, L, "calibration");
         w_printf(w, "on %zu split times (%s): friction %.6f ", c->n_splits, c->method, c->params.friction_coeff);
         w_sym(w, DOC_PLUSMINUS);
@@ -998,7 +998,7 @@ static void track_speed(const walk *w, size_t track)
     w_put(w, m->figures.open);
     for (int kind = TA_TRACK_FIG_SPEED; kind <= TA_TRACK_FIG_LOAD; kind++)
         w_status(w, m->track_figure(w->out, w->doc, track, (ta_track_fig_kind)kind,
-                                    speed_report_caption((ta_track_fig_kind)kind)));
+                                    ta_speed_report_caption((ta_track_fig_kind)kind)));
     w_put(w, m->figures.close);
 }
 
@@ -1029,7 +1029,7 @@ static void track_ride(const walk *w, size_t track)
         w_status(w, TA_ERR_NOMEM);
         return;
     }
-    size_t nb = ride_bank_order(n, order, n->n_banks);
+    size_t nb = ta_ride_bank_order(n, order, n->n_banks);
     for (size_t i = 0; i < nb; i++) {
         const ta_ride_bank *b = &n->banks[order[i]];
         if (b->from_m > n->end_station_m)
@@ -1069,7 +1069,7 @@ static void track_ride(const walk *w, size_t track)
     w_put(w, m->figures.open);
     for (int kind = TA_TRACK_FIG_PLAN; kind <= TA_TRACK_FIG_ENTRY; kind++)
         w_status(w, m->track_figure(w->out, w->doc, track, (ta_track_fig_kind)kind,
-                                    ride_report_caption((ta_track_fig_kind)kind)));
+                                    ta_ride_report_caption((ta_track_fig_kind)kind)));
     w_put(w, m->figures.close);
 }
 
@@ -1126,7 +1126,7 @@ static void (*const DOC_PARTS[])(const walk *w) = {
     doc_trail,
 };
 
-ta_status doc_walk(FILE *out, const doc_markup *m, const ta_report_doc *doc)
+ta_status ta_doc_walk(FILE *out, const doc_markup *m, const ta_report_doc *doc)
 {
     ta_status st = TA_OK;
     walk w = {out, m, doc, 0, 0, 0, NULL, NULL, NULL, &st};

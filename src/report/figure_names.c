@@ -1,6 +1,6 @@
 /*
  * figure_names.c - which figures a report has and what their files are
- * called (ta_document.h): the section figures' kinds, the track figures'
+ * called (ta_report.h): the section figures' kinds, the track figures'
  * kinds, and the file names the Markdown report links and the reports
  * directory owns.  Names only: the figures are doc_figures.c's,
  * speed_report.c's and ride_report.c's.
@@ -8,7 +8,7 @@
 #include <ctype.h>
 #include <string.h>
 
-#include "ta_document.h"
+#include "ta_report.h"
 
 /* ------------------------------------------------------- kinds */
 

@@ -1,5 +1,5 @@
 /*
- * formats.c - the audit report formats, one row each (ta_document.h).
+ * formats.c - the audit report formats, one row each (ta_report.h).
  *
  * A new format is one new file with its writer, declared and listed here:
  * `audit --format NAME`, `-o FILE`, the reports directory and the help text
@@ -8,7 +8,7 @@
  */
 #include <string.h>
 
-#include "ta_document.h"
+#include "ta_report.h"
 
 static ta_status write_text(FILE *out, const ta_report_doc *doc) { return ta_write_audit_text(out, doc->run); }
 static ta_status write_json(FILE *out, const ta_report_doc *doc) { return ta_write_audit_json(out, doc->run); }

@@ -4,7 +4,7 @@
  */
 #include <math.h>
 
-#include "ta_report.h"
+#include "json.h"
 
 void ta_json_string(FILE *out, const char *s)
 {

@@ -3,8 +3,9 @@
  */
 #include <math.h>
 
+#include "../base/ta_text.h"
+#include "json.h"
 #include "ta_report.h"
-#include "ta_text.h"
 
 void ta_write_profile_fit_json(FILE *out, const ta_profile *p, const char *indent)
 {

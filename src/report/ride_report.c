@@ -13,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "json.h"
 #include "ride_report.h"
 #include "speed_report.h"
 #include "svg_plot.h"
@@ -25,7 +26,7 @@
 
 /* ------------------------------------------------------------------ JSON */
 
-void ride_entry_json(FILE *out, const ta_finding *f, const char *in)
+void ta_ride_entry_json(FILE *out, const ta_finding *f, const char *in)
 {
     fprintf(out, "%s\"computed_entry\": ", in);
     if (!f->has_computed_entry) {
@@ -55,7 +56,7 @@ static const char *event_kind(ta_ride_end_kind k)
     return k == TA_RIDE_END_OVERTOPPED ? "overtopped" : "airborne";
 }
 
-void ride_report_json(FILE *out, const ta_track_audit *a, const char *in)
+void ta_ride_report_json(FILE *out, const ta_track_audit *a, const char *in)
 {
     fprintf(out, "%s\"ride\": ", in);
     if (!a->has_ride) {
@@ -129,7 +130,7 @@ static int cmp_bank(const void *x, const void *y)
     return (i > j) - (i < j);
 }
 
-size_t ride_bank_order(const ta_ride_result *r, size_t *idx, size_t cap)
+size_t ta_ride_bank_order(const ta_ride_result *r, size_t *idx, size_t cap)
 {
     if (!idx || cap < r->n_banks)
         return 0;
@@ -143,7 +144,7 @@ size_t ride_bank_order(const ta_ride_result *r, size_t *idx, size_t cap)
     return r->n_banks;
 }
 
-void ride_angle_text(char *buf, size_t len, const ta_finding *f)
+void ta_ride_angle_text(char *buf, size_t len, const ta_finding *f)
 {
     if (!f->has_computed_entry)
         snprintf(buf, len, "stated");
@@ -153,7 +154,7 @@ void ride_angle_text(char *buf, size_t len, const ta_finding *f)
         snprintf(buf, len, "%.2f", f->worst_angle_deg);
 }
 
-void ride_margin_text(char *buf, size_t len, const ta_finding *f)
+void ta_ride_margin_text(char *buf, size_t len, const ta_finding *f)
 {
     if (!f->has_computed_entry || !f->entry.reached || (f->flags & TA_FLAG_SQUARE_CORNER))
         snprintf(buf, len, "-");
@@ -176,7 +177,7 @@ static void event_text(FILE *out, const ta_track_audit *a, const ta_ride_event *
         fprintf(out, ", a ride of the envelope of section %s\n", a->findings[e->section].section->id);
 }
 
-ta_status ride_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r)
+ta_status ta_ride_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r)
 {
     if (!a->has_ride)
         return TA_OK;
@@ -190,7 +191,7 @@ ta_status ride_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r
     fprintf(out, "    nominal ride (from the start at lateral 0, the fastest end of the speed_model): ends %s at "
                  "station %.1f m, %zu contacts\n",
             ta_ride_end_name(n->end), n->end_station_m, n->n_contacts);
-    size_t nb = ride_bank_order(n, order, n->n_banks);
+    size_t nb = ta_ride_bank_order(n, order, n->n_banks);
     for (size_t i = 0; i < nb; i++) {
         const ta_ride_bank *b = &n->banks[order[i]];
         if (b->from_m > n->end_station_m)
@@ -211,7 +212,7 @@ ta_status ride_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r
 
 /* ------------------------------------------------------------------ figures */
 
-const char *ride_report_caption(ta_track_fig_kind kind)
+const char *ta_ride_report_caption(ta_track_fig_kind kind)
 {
     switch (kind) {
     case TA_TRACK_FIG_PLAN:
@@ -226,7 +227,7 @@ const char *ride_report_caption(ta_track_fig_kind kind)
                "critical angle, at the sections' stations: a section is contained while its computed angle stays "
                "below its critical angle.";
     default:
-        return speed_report_caption(kind);
+        return ta_speed_report_caption(kind);
     }
 }
 
@@ -376,7 +377,7 @@ static ta_status plan_svg(FILE *out, const ta_track_audit *a, svg_plot *pl)
     snprintf(labels[1], sizeof labels[1], "the nominal ride ends (%s) at station %.1f m", ta_ride_end_name(r->end),
              r->end_station_m);
     pl->marks[pl->n_marks++] = (svg_mark){ex, ey, notes[1], labels[1]};
-    svg_plot_write(out, pl);
+    ta_svg_plot_write(out, pl);
     free(lm);
     free(mem);
     free(p.x);
@@ -423,7 +424,7 @@ static ta_status walls_svg(FILE *out, const ta_track_audit *a, svg_plot *pl)
                  ta_side_name(e->side), e->station_m, e->by_m);
         pl->marks[pl->n_marks++] = (svg_mark){e->station_m, w[e->side].height_m, notes[m], labels[m]};
     }
-    svg_plot_write(out, pl);
+    ta_svg_plot_write(out, pl);
     free(mem);
     return TA_OK;
 }
@@ -471,16 +472,16 @@ static ta_status entry_svg(FILE *out, const ta_track_audit *a, svg_plot *pl)
         pl->points |= 4u;
         pl->series[pl->n_series++] = (svg_series){xn, yn, nn, "not reached: no ride meets the wall (drawn at 0)", 2};
     }
-    svg_plot_write(out, pl);
+    ta_svg_plot_write(out, pl);
     free(mem);
     return TA_OK;
 }
 
-ta_status track_figure_svg(FILE *out, const ta_track_audit *a, const ta_rules *r, ta_track_fig_kind kind,
+ta_status ta_track_figure_svg(FILE *out, const ta_track_audit *a, const ta_rules *r, ta_track_fig_kind kind,
                            const char *id, int standalone)
 {
     if (kind == TA_TRACK_FIG_SPEED || kind == TA_TRACK_FIG_LOAD)
-        return speed_report_svg(out, a, r, kind, id, standalone);
+        return ta_speed_report_svg(out, a, r, kind, id, standalone);
     if (!a->has_ride)
         return TA_OK;
     svg_plot pl;

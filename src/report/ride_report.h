@@ -12,35 +12,35 @@
 #include <stdio.h>
 
 #include "ta_audit.h"
-#include "ta_document.h"
+#include "ta_report.h"
 
 /* `"computed_entry": {...} | null,` of a section object; in prefixes the line. */
-void ride_entry_json(FILE *out, const ta_finding *f, const char *in);
+void ta_ride_entry_json(FILE *out, const ta_finding *f, const char *in);
 
 /* `"ride": {...} | null,` of a track object. */
-void ride_report_json(FILE *out, const ta_track_audit *a, const char *in);
+void ta_ride_report_json(FILE *out, const ta_track_audit *a, const char *in);
 
 /* The text report's block on the ride (nothing without one).  TA_ERR_NOMEM
  * when it cannot be written whole (then nothing of its banks is). */
-ta_status ride_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r);
+ta_status ta_ride_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r);
 
 /* The margin of the worst computed angle to the critical angle, in degrees, as
  * the tables show it: "+2.31", ">23.50" (no critical angle up to the search's
  * end), "-" (not reached, or no computed entry). */
-void ride_margin_text(char *buf, size_t len, const ta_finding *f);
+void ta_ride_margin_text(char *buf, size_t len, const ta_finding *f);
 /* The worst computed angle as the tables show it: "5.12", "not reached", "stated" (no station). */
-void ride_angle_text(char *buf, size_t len, const ta_finding *f);
+void ta_ride_angle_text(char *buf, size_t len, const ta_finding *f);
 
 /* The ride's banks in station order (then left before right): idx[0..n) of
  * r->banks, n = r->n_banks; idx NULL or too small (cap) gives 0. */
-size_t ride_bank_order(const ta_ride_result *r, size_t *idx, size_t cap);
+size_t ta_ride_bank_order(const ta_ride_result *r, size_t *idx, size_t cap);
 
-/* Any track figure as SVG (speed and load: speed_report_svg; the ride's: here).
+/* Any track figure as SVG (speed and load: ta_speed_report_svg; the ride's: here).
  * TA_ERR_NOMEM when it cannot be drawn (nothing is written). */
-ta_status track_figure_svg(FILE *out, const ta_track_audit *a, const ta_rules *r, ta_track_fig_kind kind,
+ta_status ta_track_figure_svg(FILE *out, const ta_track_audit *a, const ta_rules *r, ta_track_fig_kind kind,
                            const char *id, int standalone);
 
 /* One-line caption of a ride figure (plain text). */
-const char *ride_report_caption(ta_track_fig_kind kind);
+const char *ta_ride_report_caption(ta_track_fig_kind kind);
 
 #endif

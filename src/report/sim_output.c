@@ -3,6 +3,7 @@
  */
 #include <math.h>
 
+#include "json.h"
 #include "ta_profile.h"
 #include "ta_report.h"
 #include "ta_search.h"

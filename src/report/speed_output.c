@@ -7,9 +7,10 @@
 #include <stdbool.h>
 #include <stdio.h>
 
+#include "../base/ta_text.h"
+#include "json.h"
 #include "ta_report.h"
 #include "ta_speed.h"
-#include "ta_text.h"
 
 /* ------------------------------------------------------------------ shared */
 

@@ -6,10 +6,11 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "../base/ta_text.h"
+#include "json.h"
 #include "speed_report.h"
 #include "svg_plot.h"
 #include "ta_report.h"
-#include "ta_text.h"
 
 #define TEXT_INTERVAL_M 50.0   /* the text report's table: every 50 m (the 5 m samples, thinned) */
 
@@ -39,7 +40,7 @@ static void json_prediction_core(FILE *out, const ta_speed_prediction *p, const 
     ta_json_key_number(out, "", "stopped_at_m", r->stopped ? r->stopped_at_m : NAN, ",\n");
 }
 
-void speed_report_json(FILE *out, const ta_track_audit *a, const ta_rules *r, const char *in)
+void ta_speed_report_json(FILE *out, const ta_track_audit *a, const ta_rules *r, const char *in)
 {
     const ta_track *t = a->track;
     fprintf(out, "%s\"flags\": [", in);
@@ -125,7 +126,7 @@ void speed_report_json(FILE *out, const ta_track_audit *a, const ta_rules *r, co
 
 /* ------------------------------------------------------------------ text */
 
-void speed_report_stderr(char *buf, size_t len, const char *fmt, double x)
+void ta_speed_report_stderr(char *buf, size_t len, const char *fmt, double x)
 {
     if (isfinite(x))
         snprintf(buf, len, fmt, x);
@@ -141,7 +142,7 @@ static void check_line(FILE *out, const char *what, bool checked, bool exceeded,
         fprintf(out, "    %s: %s\n", what, exceeded ? flag : "within");
 }
 
-void speed_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r)
+void ta_speed_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r)
 {
     const ta_track *t = a->track;
     if (a->flags & TA_TRACK_FAILING_FLAGS) {
@@ -199,9 +200,9 @@ void speed_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r)
     if (a->has_calibration) {
         const ta_calibration *c = &a->calibration;
         char se[3][32], note[256];
-        speed_report_stderr(se[0], sizeof se[0], "%.6f", c->friction_stderr);
-        speed_report_stderr(se[1], sizeof se[1], "%.5f", c->drag_area_stderr_m2);
-        speed_report_stderr(se[2], sizeof se[2], "%.2f", c->max_speed_stderr_mps);
+        ta_speed_report_stderr(se[0], sizeof se[0], "%.6f", c->friction_stderr);
+        ta_speed_report_stderr(se[1], sizeof se[1], "%.5f", c->drag_area_stderr_m2);
+        ta_speed_report_stderr(se[2], sizeof se[2], "%.2f", c->max_speed_stderr_mps);
         fprintf(out, "    calibration on %zu splits: friction %.6f +- %s, drag area %.5f +- %s m^2, rms %.4f s; "
                      "max speed %.2f +- %s m/s\n",
                 c->n_splits, c->params.friction_coeff, se[0], c->params.drag_area_m2, se[1], c->rms_residual_s,
@@ -239,7 +240,7 @@ void speed_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r)
 
 /* ------------------------------------------------------------------ figures */
 
-const char *speed_report_caption(ta_track_fig_kind kind)
+const char *ta_speed_report_caption(ta_track_fig_kind kind)
 {
     return kind == TA_TRACK_FIG_SPEED
                ? "Predicted speed against station (the fastest end of the speed model; the calibrated values "
@@ -251,7 +252,7 @@ const char *speed_report_caption(ta_track_fig_kind kind)
                  "them, where the load peaks at the end of a curve's constant-radius part.";
 }
 
-ta_status speed_report_svg(FILE *out, const ta_track_audit *a, const ta_rules *r, ta_track_fig_kind kind,
+ta_status ta_speed_report_svg(FILE *out, const ta_track_audit *a, const ta_rules *r, ta_track_fig_kind kind,
                            const char *id, int standalone)
 {
     const ta_track *t = a->track;
@@ -331,7 +332,7 @@ ta_status speed_report_svg(FILE *out, const ta_track_audit *a, const ta_rules *r
                  res->max_g_load_station_m);
         pl.marks[pl.n_marks++] = (svg_mark){ res->max_g_load_station_m, res->max_g_load, note, mlabel };
     }
-    svg_plot_write(out, &pl);
+    ta_svg_plot_write(out, &pl);
     free(x);
     free(y);
     return TA_OK;

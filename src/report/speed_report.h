@@ -10,27 +10,27 @@
 #include <stdio.h>
 
 #include "ta_audit.h"
-#include "ta_document.h"
+#include "ta_report.h"
 
 /* `"flags": [...],` and `"speed_prediction": {...} | null,` lines of a track
  * object; indent prefixes every line. */
-void speed_report_json(FILE *out, const ta_track_audit *a, const ta_rules *r, const char *indent);
+void ta_speed_report_json(FILE *out, const ta_track_audit *a, const ta_rules *r, const char *indent);
 
 /* The text report's block after a track's table (nothing without a centreline
  * and without a track-level finding). */
-void speed_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r);
+void ta_speed_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r);
 
 /* One figure as SVG: speed (or load) against station, with the sections, the
  * limits and the design speed marked.  id: unique in the document ([a-z0-9-]);
  * standalone: a file of its own (XML declaration). */
-ta_status speed_report_svg(FILE *out, const ta_track_audit *a, const ta_rules *r, ta_track_fig_kind kind, const char *id,
+ta_status ta_speed_report_svg(FILE *out, const ta_track_audit *a, const ta_rules *r, ta_track_fig_kind kind, const char *id,
                       int standalone);
 
 /* A standard error as fmt would print it, or "n/a" when there is none (NaN:
  * no degree of freedom left; ta_calibration_uncertainty_note says why). */
-void speed_report_stderr(char *buf, size_t len, const char *fmt, double x);
+void ta_speed_report_stderr(char *buf, size_t len, const char *fmt, double x);
 
 /* One-line captions (plain text). */
-const char *speed_report_caption(ta_track_fig_kind kind);
+const char *ta_speed_report_caption(ta_track_fig_kind kind);
 
 #endif

@@ -29,7 +29,7 @@ static const struct {
     {"#000000", "4 2 4 6", 1.5},   /* black, paired dash */
 };
 
-void svg_xml_text(FILE *out, const char *s)
+void ta_svg_xml_text(FILE *out, const char *s)
 {
     for (; s && *s; s++) {
         switch (*s) {
@@ -48,7 +48,7 @@ void svg_xml_text(FILE *out, const char *s)
     }
 }
 
-void svg_nice_axis(double min, double max, int target, double *lo, double *hi, double *step)
+void ta_svg_nice_axis(double min, double max, int target, double *lo, double *hi, double *step)
 {
     if (!(max > min)) {
         double pad = fabs(min) > 0.0 ? 0.1 * fabs(min) : 1.0;
@@ -134,9 +134,9 @@ static void compute_axes(const svg_plot *p, axes *a)
         extend(0.0, &xl, &xh, &xa);
     if (p->y_zero)
         extend(0.0, &yl, &yh, &ya);
-    svg_nice_axis(xl, xh, 6, &a->x_lo, &a->x_hi, &a->x_step);
+    ta_svg_nice_axis(xl, xh, 6, &a->x_lo, &a->x_hi, &a->x_step);
     /* room above the highest point for the labels */
-    svg_nice_axis(yl, yh + 0.08 * (yh - yl), 5, &a->y_lo, &a->y_hi, &a->y_step);
+    ta_svg_nice_axis(yl, yh + 0.08 * (yh - yl), 5, &a->y_lo, &a->y_hi, &a->y_step);
     if (p->equal_aspect) {
         /* one step for both, and the axis with fewer units per pixel widened
          * about its centre to the other's scale */
@@ -207,7 +207,7 @@ static void text_at(FILE *out, double x, double y, const char *anchor, const cha
     fputs("\" y=\"", out);
     num(out, y, 2);
     fprintf(out, "\" text-anchor=\"%s\"%s>", anchor, extra ? extra : "");
-    svg_xml_text(out, s);
+    ta_svg_xml_text(out, s);
     fputs("</text>\n", out);
 }
 
@@ -239,7 +239,7 @@ static void legend_line(FILE *out, int row, int style, const char *label)
     text_at(out, PL + 44, y, "start", NULL, label);
 }
 
-void svg_plot_write(FILE *out, const svg_plot *p)
+void ta_svg_plot_write(FILE *out, const svg_plot *p)
 {
     axes a;
     compute_axes(p, &a);
@@ -252,7 +252,7 @@ void svg_plot_write(FILE *out, const svg_plot *p)
                  "role=\"img\" aria-labelledby=\"%s-title\" font-family=\"%s\" font-size=\"13\">\n",
             W, h, W, h, p->id, FONT);
     fprintf(out, "<title id=\"%s-title\">", p->id);
-    svg_xml_text(out, p->title);
+    ta_svg_xml_text(out, p->title);
     fputs("</title>\n", out);
     fprintf(out, "<rect x=\"0\" y=\"0\" width=\"%d\" height=\"%d\" fill=\"#ffffff\"/>\n", W, h);
     text_at(out, W / 2.0, 22, "middle", " font-size=\"15\" font-weight=\"bold\"", p->title);

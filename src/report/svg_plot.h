@@ -67,13 +67,13 @@ typedef struct {
     bool standalone;               /* a file of its own: XML declaration first */
 } svg_plot;
 
-void svg_plot_write(FILE *out, const svg_plot *p);
+void ta_svg_plot_write(FILE *out, const svg_plot *p);
 
 /* Text with & < > " ' escaped: safe in XML/HTML text and quoted attributes. */
-void svg_xml_text(FILE *out, const char *s);
+void ta_svg_xml_text(FILE *out, const char *s);
 
 /* Nice axis: ticks lo, lo + step, ..., hi covering [min, max] with about
  * target intervals; step is 1, 2 or 5 times a power of ten. */
-void svg_nice_axis(double min, double max, int target, double *lo, double *hi, double *step);
+void ta_svg_nice_axis(double min, double max, int target, double *lo, double *hi, double *step);
 
 #endif

@@ -171,9 +171,9 @@ static double ride_value(search *S, const double *x, double *station)
     st.params.drag_area_m2 = x[3];
     ta_ride_result r;
     char msg[256];
-    ta_status s = ride_engine_set_tolerance(S->eng, SEARCH_TOL, msg, sizeof msg);
+    ta_status s = ta_ride_engine_set_tolerance(S->eng, SEARCH_TOL, msg, sizeof msg);
     if (s == TA_OK)
-        s = ride_engine_run(S->eng, &st, &r, msg, sizeof msg);
+        s = ta_ride_engine_run(S->eng, &st, &r, msg, sizeof msg);
     S->out->rides++;
     if (s == TA_ERR_INPUT) {
         /* a perturbed start off the surface (above a wall): no run arrives that way */
@@ -580,11 +580,11 @@ static ta_status window_start(search *S, const ta_centreline *c, const ta_speed_
         return TA_OK;
     ta_ride_result r;
     /* the nominal ride's own tolerance: its state at the window, bit for bit */
-    ta_status s = ride_engine_set_tolerance(S->eng, 0.0, msg, msg_len);
+    ta_status s = ta_ride_engine_set_tolerance(S->eng, 0.0, msg, msg_len);
     if (s != TA_OK)
         return s;
-    s = S->nominal->trace ? ride_engine_resume(S->eng, S->nominal->trace, S->window_start, &r, msg, msg_len)
-                                    : ride_engine_run(S->eng, &st, &r, msg, msg_len);
+    s = S->nominal->trace ? ta_ride_engine_resume(S->eng, S->nominal->trace, S->window_start, &r, msg, msg_len)
+                                    : ta_ride_engine_run(S->eng, &st, &r, msg, msg_len);
     if (s != TA_OK)
         return s;
     S->out->rides++;   /* the nominal ride to the window (resumed, but that ride) */
@@ -633,8 +633,8 @@ void ta_ride_nominal_free(ta_ride_nominal *n)
 {
     if (!n)
         return;
-    ride_trace_free(n->trace);
-    ride_engine_free(n->proto);
+    ta_ride_trace_free(n->trace);
+    ta_ride_engine_free(n->proto);
     free(n);
 }
 
@@ -654,14 +654,14 @@ static ta_status nominal_make(const ta_centreline *c, const ta_ride_surface *sur
     n->model = *model;
     n->gravity_mps2 = gravity_mps2;
     ta_speed_params_fastest(model, gravity_mps2, &n->fast);
-    ta_status st = ride_engine_create(c, surf, &n->proto, msg, msg_len);
+    ta_status st = ta_ride_engine_create(c, surf, &n->proto, msg, msg_len);
     if (st != TA_OK) {
         free(n);
         return st;
     }
     /* the nominal ride to the finish, traced.  Its failure is not this
      * call's: an envelope whose window starts before the failure never rides
-     * that far (ride_engine_resume fails exactly where the ride from the start
+     * that far (ta_ride_engine_resume fails exactly where the ride from the start
      * would); only what keeps the trace from being made is. */
     if (!traced) {
         *out = n;
@@ -672,7 +672,7 @@ static ta_status nominal_make(const ta_centreline *c, const ta_ride_surface *sur
                          .stop_station_m = 0.0, .stop_at_contact = false };
     ta_ride_result r;
     char rmsg[256];
-    ride_engine_trace(n->proto, &rs, &n->trace, &r, rmsg, sizeof rmsg);
+    ta_ride_engine_trace(n->proto, &rs, &n->trace, &r, rmsg, sizeof rmsg);
     ta_ride_result_free(&r);
     *out = n;
     return TA_OK;
@@ -746,7 +746,7 @@ static ta_status search_setup(search *S, const ta_ride_nominal *nominal, const t
     S->lo[3] = model->drag_area_m2.lo;
     S->hi[3] = model->drag_area_m2.hi;
     out->from_nominal = true;
-    return ride_engine_clone(nominal->proto, &S->eng, msg, msg_len);
+    return ta_ride_engine_clone(nominal->proto, &S->eng, msg, msg_len);
 }
 
 /* Each start of the location (window_m before it, then window_m apart while
@@ -785,7 +785,7 @@ ta_status ta_ride_envelope_from(const ta_ride_nominal *nominal, const ta_ride_ru
         return st;
     each_start(&S, search_start);
     free(S.pts);
-    ride_engine_free(S.eng);
+    ta_ride_engine_free(S.eng);
     if (S.status != TA_OK)
         ta_ride_envelope_free(out);
     return S.status;
@@ -902,7 +902,7 @@ ta_status ta_ride_reach_margin(const ta_ride_nominal *nominal, const ta_ride_rul
     S.reach_angle_deg = angle_deg;
     each_start(&S, reach_start);
     free(S.pts);
-    ride_engine_free(S.eng);
+    ta_ride_engine_free(S.eng);
     ta_ride_envelope_free(out);   /* its contacts: the margin is the result */
     return S.status;
 }

@@ -72,9 +72,9 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include "../dynamics/ta_cvode.h"
 #include "ride_engine.h"
 #include "ride_surface.h"
-#include "ta_cvode.h"
 
 /* the point mass's states; the sled's add the runners' heading psi, their
  * yaw rate omega and the work done by friction, drag and grip */
@@ -131,11 +131,11 @@ struct ride_engine {
     size_t n_banks;
     double *marks;             /* stations where a ride stops without re-initialising (build_pieces) */
     double rel_tol;            /* the point mass's CVODE tolerance (rel = abs): REL_TOL unless set */
-    size_t *section_hint;      /* where the last look-up found its cross-sections (rs_section_near); it
+    size_t *section_hint;      /* where the last look-up found its cross-sections (ta_rs_section_near); it
                                   points into the engine, so that a const engine may update it */
     size_t section_hint_store;
     size_t n_marks;
-    bool owns_geometry;        /* false: pieces, banks and marks are another engine's (ride_engine_clone) */
+    bool owns_geometry;        /* false: pieces, banks and marks are another engine's (ta_ride_engine_clone) */
     /* the sled's CVODE instance (made at its first ride: BDF, Newton, dense) */
     void *cvode_sl;
     N_Vector y_sl;
@@ -174,10 +174,10 @@ static void eval_mech(const ride_engine *e, double s, double q, double u, double
     const piece *p = e->pc;
     double d = s - p->a;
     rs_line L;
-    rs_line_make(p->G0 + p->dG * d, p->dG, p->k0 + p->dk * d, p->dk, &L);
-    rs_section_near(e->surf, s, e->section_hint, &m->x);
+    ta_rs_line_make(p->G0 + p->dG * d, p->dG, p->k0 + p->dk * d, p->dk, &L);
+    ta_rs_section_near(e->surf, s, e->section_hint, &m->x);
     rs_geom *g = &m->geo;
-    rs_eval(&L, &m->x, q, e->reg, g);
+    ta_rs_eval(&L, &m->x, q, e->reg, g);
     double G11 = 0, G12 = 0, G22 = 0, r1 = 0, r2 = 0, nh = 0;
     for (int i = 0; i < 3; i++) {
         double h = g->Xss[i] * u * u + 2.0 * g->Xsq[i] * u * w + g->Xqq[i] * w * w;
@@ -245,14 +245,14 @@ static double frame_rate(const rs_geom *g, const sframe *f, double u, double w)
 
 /* The surface at any station (the look-ahead's): the piece's line inside the
  * centreline, a straight at the last grade past it ("looking past the finish
- * sees a straight"); q's part as rs_region_of gives it for moving dir. */
+ * sees a straight"); q's part as ta_rs_region_of gives it for moving dir. */
 static void geom_at(const ride_engine *e, double s, double q, double dir, rs_geom *g, rs_section *x)
 {
     const ta_centreline *c = e->c;
     const double first = c->grade[0].station_m, last = c->grade[c->n_grade - 1].station_m;
     rs_line L;
     if (s >= last) {
-        rs_line_make(ta_centreline_grade(c, last) / 100.0, 0.0, 0.0, 0.0, &L);
+        ta_rs_line_make(ta_centreline_grade(c, last) / 100.0, 0.0, 0.0, 0.0, &L);
     } else {
         s = fmax(s, first);
         size_t lo = 0, hi = e->n_pieces;   /* pieces[lo].a <= s */
@@ -265,10 +265,10 @@ static void geom_at(const ride_engine *e, double s, double q, double dir, rs_geo
         }
         const piece *p = &e->pieces[lo];
         double d = s - p->a;
-        rs_line_make(p->G0 + p->dG * d, p->dG, p->k0 + p->dk * d, p->dk, &L);
+        ta_rs_line_make(p->G0 + p->dG * d, p->dG, p->k0 + p->dk * d, p->dk, &L);
     }
-    rs_section_at(e->surf, s, x);
-    rs_eval(&L, x, q, rs_region_of(x, q, dir), g);
+    ta_rs_section_at(e->surf, s, x);
+    ta_rs_eval(&L, x, q, ta_rs_region_of(x, q, dir), g);
 }
 
 /* The highest q (unsigned) the driver's line may use on a side: a fillet's
@@ -294,14 +294,14 @@ static double line_ref(const ride_engine *e, double s, double v, double *sigma)
     *sigma = 0.0;
     if (s >= last)
         return 0.0;
-    double k = rs_curvature_signed(c, s);
+    double k = ta_rs_curvature_signed(c, s);
     if (k == 0.0)
         return 0.0;
     const double sg = k > 0.0 ? -1.0 : 1.0;
     const int outer = sg > 0.0 ? TA_SIDE_LEFT : TA_SIDE_RIGHT;
     *sigma = sg;
     rs_section x;
-    rs_section_at(e->surf, s, &x);
+    ta_rs_section_at(e->surf, s, &x);
     const double b = x.half_w;
     const bool bank = x.r_raw[outer] >= TA_RIDE_BANK_MIN_RADIUS_M;
     const double r = bank ? x.r[outer] : 0.0;
@@ -354,7 +354,7 @@ static double driver_command(const ride_engine *e, double s, const double *y, do
         if (fabs(q) <= lim_low && fabs(qa) <= lim_low)
             break;
         rs_section xc;
-        rs_section_at(e->surf, s + f * Ld, &xc);
+        ta_rs_section_at(e->surf, s + f * Ld, &xc);
         for (int side = 0; side < 2; side++) {
             const double sg = side == TA_SIDE_LEFT ? 1.0 : -1.0, lim = side_limit(e, &xc, side);
             if (sg * (q + f * (qa - q)) > lim && sg * q < lim)
@@ -368,7 +368,7 @@ static double driver_command(const ride_engine *e, double s, const double *y, do
     return om_ff + (2.0 / d->preview_s) * sin(psi_des - y[IHD]);
 }
 
-void ride_sled_frame(const ride_engine *e, double s, double q, double u, double w, double es[3], double eq[3],
+void ta_ride_sled_frame(const ride_engine *e, double s, double q, double u, double w, double es[3], double eq[3],
                      double n[3], double *omega_f)
 {
     rs_geom g;
@@ -462,10 +462,10 @@ static int roots(sunrealtype s, N_Vector yv, sunrealtype *gout, void *user)
     double u = y[IU] > 0.0 ? y[IU] : 1e-300;
     eval_mech(e, s, y[IQ], u, y[IW], &m);
     double q = y[IQ];
-    gout[0] = q - rs_toe_q(&m.x, TA_SIDE_LEFT);
-    gout[1] = q - rs_toe_q(&m.x, TA_SIDE_RIGHT);
-    gout[2] = q - rs_top_q(&m.x, TA_SIDE_LEFT);
-    gout[3] = q - rs_top_q(&m.x, TA_SIDE_RIGHT);
+    gout[0] = q - ta_rs_toe_q(&m.x, TA_SIDE_LEFT);
+    gout[1] = q - ta_rs_toe_q(&m.x, TA_SIDE_RIGHT);
+    gout[2] = q - ta_rs_top_q(&m.x, TA_SIDE_LEFT);
+    gout[3] = q - ta_rs_top_q(&m.x, TA_SIDE_RIGHT);
     gout[4] = m.n_per_m / e->g + AIRBORNE_G;
     bool on_side = e->reg.part != RS_FLOOR;
     gout[5] = on_side ? m.geo.z - m.x.height[e->reg.side] : -1.0;
@@ -500,7 +500,7 @@ static double blend_crossing(double a, double b, double ra, double rb, double le
     double lo = 0.0, hi = 1.0, d1, d2;
     for (int i = 0; i < 60; i++) {
         double f = 0.5 * (lo + hi);
-        double r = ra + (rb - ra) * rs_smootherstep(f, &d1, &d2);
+        double r = ra + (rb - ra) * ta_rs_smootherstep(f, &d1, &d2);
         if ((r - level) * (rb - ra) < 0.0)
             lo = f;
         else
@@ -647,7 +647,7 @@ static bool build_pieces(ride_engine *e)
         p->dG = (Gb - Ga) / L;
         /* the curvature from interior points: exact for a linear function and
          * blind to a jump at an end (a curve without transition) */
-        double k1 = rs_curvature_signed(c, p->a + 0.25 * L), k3 = rs_curvature_signed(c, p->a + 0.75 * L);
+        double k1 = ta_rs_curvature_signed(c, p->a + 0.25 * L), k3 = ta_rs_curvature_signed(c, p->a + 0.75 * L);
         p->dk = (k3 - k1) / (0.5 * L);
         p->k0 = k1 - p->dk * 0.25 * L;
     }
@@ -658,7 +658,7 @@ static bool build_pieces(ride_engine *e)
 
 /* ------------------------------------------------------------------ create and destroy */
 
-void ride_engine_free(ride_engine *e)
+void ta_ride_engine_free(ride_engine *e)
 {
     if (!e)
         return;
@@ -685,7 +685,7 @@ void ride_engine_free(ride_engine *e)
 
 static ta_status create_solver(ride_engine *e, ride_engine **out, char *msg, size_t msg_len);
 
-ta_status ride_engine_create(const ta_centreline *c, const ta_ride_surface *surf, ride_engine **out, char *msg,
+ta_status ta_ride_engine_create(const ta_centreline *c, const ta_ride_surface *surf, ride_engine **out, char *msg,
                              size_t msg_len)
 {
     *out = NULL;
@@ -725,13 +725,13 @@ ta_status ride_engine_create(const ta_centreline *c, const ta_ride_surface *surf
     e->surf = surf;
     e->owns_geometry = true;
     if (!build_banks(e) || !build_pieces(e)) {
-        ride_engine_free(e);
+        ta_ride_engine_free(e);
         return ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory creating the ride");
     }
     return create_solver(e, out, msg, msg_len);
 }
 
-ta_status ride_engine_set_tolerance(ride_engine *e, double tol, char *msg, size_t msg_len)
+ta_status ta_ride_engine_set_tolerance(ride_engine *e, double tol, char *msg, size_t msg_len)
 {
     if (tol == 0.0)
         tol = REL_TOL;
@@ -748,7 +748,7 @@ ta_status ride_engine_set_tolerance(ride_engine *e, double tol, char *msg, size_
     return TA_OK;
 }
 
-ta_status ride_engine_clone(const ride_engine *proto, ride_engine **out, char *msg, size_t msg_len)
+ta_status ta_ride_engine_clone(const ride_engine *proto, ride_engine **out, char *msg, size_t msg_len)
 {
     *out = NULL;
     ride_engine *e = calloc(1, sizeof *e);
@@ -771,7 +771,7 @@ static ta_status create_solver(ride_engine *e, ride_engine **out, char *msg, siz
 {
     e->section_hint = &e->section_hint_store;
     if (SUNContext_Create(NULL, &e->sunctx) != 0 || !(e->y = N_VNew_Serial(NSTATE, e->sunctx))) {
-        ride_engine_free(e);
+        ta_ride_engine_free(e);
         return ta_fail(msg, msg_len, TA_ERR_NOMEM, "could not create the ride's CVODE context");
     }
     N_VConst(1.0, e->y);
@@ -779,7 +779,7 @@ static ta_status create_solver(ride_engine *e, ride_engine **out, char *msg, siz
     e->rel_tol = REL_TOL;
     e->cvode = ta_cvode_create(e->sunctx, rhs, e->y, e, REL_TOL, ABS_TOL, MAX_STEPS, NULL, &e->nls, msg, msg_len);
     if (!e->cvode) {
-        ride_engine_free(e);
+        ta_ride_engine_free(e);
         return TA_ERR_NUMERIC;
     }
     int flag = CVodeRootInit(e->cvode, NROOT, roots);
@@ -790,7 +790,7 @@ static ta_status create_solver(ride_engine *e, ride_engine **out, char *msg, siz
         flag = CVodeSetNoInactiveRootWarn(e->cvode);
     if (flag != CV_SUCCESS) {
         ta_cvode_message(msg, msg_len, "root set-up", flag, 0.0);
-        ride_engine_free(e);
+        ta_ride_engine_free(e);
         return TA_ERR_NUMERIC;
     }
     *out = e;
@@ -1097,7 +1097,7 @@ static void make_contact(ride_engine *e, collector *col, double s, double *y, co
                            .lateral_speed_mps = fabs(y[IW]) };
     add_contact(col, &ct);
     y[IW] = 0.0;
-    y[IQ] = rs_toe_q(&m->x, side) - sg * NUDGE_M;
+    y[IQ] = ta_rs_toe_q(&m->x, side) - sg * NUDGE_M;
     if (e->sled)   /* section 11: or the leftover slip gives a spurious lateral impulse */
         y[IHD] = 0.0;
     e->armed[side] = false;
@@ -1133,7 +1133,7 @@ struct ride_trace {
     bool nomem;
 };
 
-void ride_trace_free(ride_trace *t)
+void ta_ride_trace_free(ride_trace *t)
 {
     if (!t)
         return;
@@ -1235,7 +1235,7 @@ static ta_status run(ride_engine *e, const ta_ride_start *st, const checkpoint *
     bool kicked = !(kick_rad != 0.0 && kick_s > st->station_m && kick_s < end_s);
     double kick_sign = 0.0;
     if (!kicked) {
-        double k = rs_curvature_signed(c, kick_s);
+        double k = ta_rs_curvature_signed(c, kick_s);
         for (size_t i = 0; i < c->n_curves && k == 0.0; i++)
             if (c->curves[i].start_m <= kick_s && (i + 1 == c->n_curves || c->curves[i + 1].start_m > kick_s))
                 k = c->curves[i].direction == TA_CURVE_LEFT ? 1.0 : -1.0;
@@ -1264,8 +1264,8 @@ static ta_status run(ride_engine *e, const ta_ride_start *st, const checkpoint *
     y[IW] = st->lateral_speed_mps;
     {
         rs_section x;
-        rs_section_at(e->surf, s, &x);
-        e->reg = rs_region_of(&x, y[IQ], y[IW]);
+        ta_rs_section_at(e->surf, s, &x);
+        e->reg = ta_rs_region_of(&x, y[IQ], y[IW]);
         mech m;
         eval_mech(e, s, y[IQ], 1.0, 0.0, &m);
         const rs_geom *g = &m.geo;
@@ -1309,10 +1309,10 @@ static ta_status run(ride_engine *e, const ta_ride_start *st, const checkpoint *
         for (int i = 0; i < n && h > 0.0; i++) {   /* midpoint rule: the start is rarely not the first station */
             double sm = first + (i + 0.5) * h;
             double G = ta_centreline_grade(c, sm) / 100.0, ct = 1.0 / sqrt(1.0 + G * G);
-            double pm = psi + 0.5 * h * rs_curvature_signed(c, sm);
+            double pm = psi + 0.5 * h * ta_rs_curvature_signed(c, sm);
             px += h * ct * cos(pm);
             py += h * ct * sin(pm);
-            psi += h * rs_curvature_signed(c, sm);
+            psi += h * ta_rs_curvature_signed(c, sm);
         }
         y[IPSI] = e->plan[0] = psi;
         y[IPX] = e->plan[1] = px;
@@ -1372,20 +1372,20 @@ banks:
      * would cross the toe unseen, and on the floor's formulas if it starts
      * there.  The toe is the floor's edge: moving outwards onto a fillet the
      * sled meets it there and then (what a start 1e-9 m inside gives), and
-     * onto a bank it starts on the arc (rs_region_of); otherwise it starts
+     * onto a bank it starts on the arc (ta_rs_region_of); otherwise it starts
      * NUDGE_M inside the toe, where the root finder sees it leave. */
     for (int side = 0; side < 2; side++) {
         rs_section x;
-        rs_section_at(e->surf, s, &x);
+        ta_rs_section_at(e->surf, s, &x);
         const double sg = side == TA_SIDE_LEFT ? 1.0 : -1.0;
-        if (y[IQ] != rs_toe_q(&x, (ta_side)side))
+        if (y[IQ] != ta_rs_toe_q(&x, (ta_side)side))
             continue;
         if (sg * y[IW] > 0.0 && x.r_raw[side] < TA_RIDE_BANK_MIN_RADIUS_M) {
             mech m;
             e->reg = (rs_region){ RS_FLOOR, (ta_side)side };   /* the toe is C1: floor and arc agree there */
             eval_mech(e, s, y[IQ], y[IU], y[IW], &m);
             make_contact(e, &col, s, y, &m, (ta_side)side);
-            e->reg = rs_region_of(&x, y[IQ], y[IW]);   /* the floor, just inside the toe */
+            e->reg = ta_rs_region_of(&x, y[IQ], y[IW]);   /* the floor, just inside the toe */
             if (st->stop_at_contact) {
                 end = TA_RIDE_END_CONTACT;
                 goto done;
@@ -1507,7 +1507,7 @@ loop:
                     }
                 }
             }
-            rs_region nr = rs_region_of(&m.x, y[IQ], y[IW]);
+            rs_region nr = ta_rs_region_of(&m.x, y[IQ], y[IW]);
             if (e->sled && (found[10] || found[11]))   /* the steering saturates or stops saturating */
                 reinit = true;
             if (nr.part != e->reg.part || nr.side != e->reg.side || found[0] || found[1]) {
@@ -1588,12 +1588,12 @@ done:
     return status;
 }
 
-ta_status ride_engine_run(ride_engine *e, const ta_ride_start *st, ta_ride_result *out, char *msg, size_t msg_len)
+ta_status ta_ride_engine_run(ride_engine *e, const ta_ride_start *st, ta_ride_result *out, char *msg, size_t msg_len)
 {
     return run(e, st, NULL, NULL, out, msg, msg_len);
 }
 
-ta_status ride_engine_trace(ride_engine *e, const ta_ride_start *st, ride_trace **trace, ta_ride_result *out,
+ta_status ta_ride_engine_trace(ride_engine *e, const ta_ride_start *st, ride_trace **trace, ta_ride_result *out,
                             char *msg, size_t msg_len)
 {
     memset(out, 0, sizeof *out);
@@ -1609,7 +1609,7 @@ ta_status ride_engine_trace(ride_engine *e, const ta_ride_start *st, ride_trace 
     return status;
 }
 
-ta_status ride_engine_resume(ride_engine *e, const ride_trace *t, double stop_station_m, ta_ride_result *out,
+ta_status ta_ride_engine_resume(ride_engine *e, const ride_trace *t, double stop_station_m, ta_ride_result *out,
                              char *msg, size_t msg_len)
 {
     ta_ride_start st = t->start;
@@ -1638,10 +1638,10 @@ ta_status ta_ride_run(const ta_centreline *c, const ta_ride_surface *surf, const
 {
     memset(out, 0, sizeof *out);
     ride_engine *e;
-    ta_status st = ride_engine_create(c, surf, &e, msg, msg_len);
+    ta_status st = ta_ride_engine_create(c, surf, &e, msg, msg_len);
     if (st != TA_OK)
         return st;
-    st = ride_engine_run(e, start, out, msg, msg_len);
-    ride_engine_free(e);
+    st = ta_ride_engine_run(e, start, out, msg, msg_len);
+    ta_ride_engine_free(e);
     return st;
 }

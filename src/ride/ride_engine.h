@@ -13,44 +13,44 @@ typedef struct ride_engine ride_engine;
 
 /* *out NULL and the reason in msg on failure (a centreline or surface that
  * cannot be ridden: TA_ERR_INPUT; no memory; CVODE's set-up failed). */
-ta_status ride_engine_create(const ta_centreline *c, const ta_ride_surface *surf, ride_engine **out, char *msg,
+ta_status ta_ride_engine_create(const ta_centreline *c, const ta_ride_surface *surf, ride_engine **out, char *msg,
                              size_t msg_len);
-ta_status ride_engine_run(ride_engine *e, const ta_ride_start *start, ta_ride_result *out, char *msg,
+ta_status ta_ride_engine_run(ride_engine *e, const ta_ride_start *start, ta_ride_result *out, char *msg,
                           size_t msg_len);
-void ride_engine_free(ride_engine *e);
+void ta_ride_engine_free(ride_engine *e);
 /* The point mass's CVODE tolerance (relative = absolute) for the engine's
  * next rides: 0 for the default (1e-9, the ride's own), else within
  * [1e-9, 1e-4].  The sled keeps its own. */
-ta_status ride_engine_set_tolerance(ride_engine *e, double tol, char *msg, size_t msg_len);
+ta_status ta_ride_engine_set_tolerance(ride_engine *e, double tol, char *msg, size_t msg_len);
 
 /* A new engine (its own CVODE instance) on proto's surface, sharing its
  * pieces: proto must outlive it, and is only read (engines on one proto may
  * run in different threads). */
-ta_status ride_engine_clone(const ride_engine *proto, ride_engine **out, char *msg, size_t msg_len);
+ta_status ta_ride_engine_clone(const ride_engine *proto, ride_engine **out, char *msg, size_t msg_len);
 
 /* The ride to the finish without samples (st: sample_interval_m 0,
  * stop_station_m <= station_m, no stop at contact), recording where it
  * re-initialises CVODE.  *trace is set whenever it could be allocated, also
  * when the ride fails (its checkpoints up to the failure are right). */
 typedef struct ride_trace ride_trace;
-ta_status ride_engine_trace(ride_engine *e, const ta_ride_start *st, ride_trace **trace, ta_ride_result *out,
+ta_status ta_ride_engine_trace(ride_engine *e, const ta_ride_start *st, ride_trace **trace, ta_ride_result *out,
                             char *msg, size_t msg_len);
-/* ride_engine_run of the traced ride's start with stop_station_m, from the
+/* ta_ride_engine_run of the traced ride's start with stop_station_m, from the
  * last checkpoint that ride shares with the traced one: a ride to a station
  * in O(one piece) instead of O(the track).  The end (kind, station, side,
  * overtop height) and the end state (lateral position and speed, speed,
  * time) are those of the ride from the start bit for bit, and so is a
  * failure; the contacts, banks and work counters are only those after the
  * checkpoint.  e: the tracing engine or a clone of it (the same pieces). */
-ta_status ride_engine_resume(ride_engine *e, const ride_trace *t, double stop_station_m, ta_ride_result *out,
+ta_status ta_ride_engine_resume(ride_engine *e, const ride_trace *t, double stop_station_m, ta_ride_result *out,
                              char *msg, size_t msg_len);
-void ride_trace_free(ride_trace *t);
+void ta_ride_trace_free(ride_trace *t);
 
 /* Section 11's tangent frame (e_s, e_q, n in the (H, N, Z) components at s)
  * and omega_f = -(X_sq s' + X_qq q') . e_s at (s, q) moving at (s', q') =
  * (u, w) on e's surface, q's part as for moving outwards-or-in with w (for
  * the tests, tests/test_ride_sled.c). */
-void ride_sled_frame(const ride_engine *e, double s, double q, double u, double w, double es[3], double eq[3],
+void ta_ride_sled_frame(const ride_engine *e, double s, double q, double u, double w, double es[3], double eq[3],
                      double n[3], double *omega_f);
 
 #endif

@@ -57,29 +57,29 @@ typedef struct {
 
 /* Line from the grade G (fraction), its slope dG (per m), the signed curvature
  * k and its slope dk. */
-void rs_line_make(double G, double dG, double k, double dk, rs_line *out);
+void ta_rs_line_make(double G, double dG, double k, double dk, rs_line *out);
 
 /* The cross-section at station s (smootherstep blends; constant outside). */
-void rs_section_at(const ta_ride_surface *surf, double s, rs_section *out);
+void ta_rs_section_at(const ta_ride_surface *surf, double s, rs_section *out);
 /* The same, looking first where the last call found its interval (*hint:
  * any value to start with; the caller's own, one per thread). */
-void rs_section_near(const ta_ride_surface *surf, double s, size_t *hint, rs_section *out);
+void ta_rs_section_near(const ta_ride_surface *surf, double s, size_t *hint, rs_section *out);
 
 /* q of the toe and of the top of the corner arc on a side (signed). */
-double rs_toe_q(const rs_section *x, ta_side side);
-double rs_top_q(const rs_section *x, ta_side side);
+double ta_rs_toe_q(const rs_section *x, ta_side side);
+double ta_rs_top_q(const rs_section *x, ta_side side);
 
 /* The region of q; on a boundary the one dir (the sign of dq) leads into. */
-rs_region rs_region_of(const rs_section *x, double q, double dir);
+rs_region ta_rs_region_of(const rs_section *x, double q, double dir);
 
 /* The surface and its derivatives at (s, q) with region's formulas. */
-void rs_eval(const rs_line *L, const rs_section *x, double q, rs_region reg, rs_geom *g);
+void ta_rs_eval(const rs_line *L, const rs_section *x, double q, rs_region reg, rs_geom *g);
 
 /* Signed plan curvature (left positive) at s, and its one-sided slope on the
  * piece that starts at or before s (curves are piecewise linear). */
-double rs_curvature_signed(const ta_centreline *c, double s);
+double ta_rs_curvature_signed(const ta_centreline *c, double s);
 
 /* The smootherstep F(f) = 6f^5 - 15f^4 + 10f^3 and its derivatives. */
-double rs_smootherstep(double f, double *d1, double *d2);
+double ta_rs_smootherstep(double f, double *d1, double *d2);
 
 #endif

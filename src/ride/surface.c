@@ -29,7 +29,7 @@
 
 const char *ta_side_name(ta_side s) { return s == TA_SIDE_RIGHT ? "right" : "left"; }
 
-double rs_smootherstep(double f, double *d1, double *d2)
+double ta_rs_smootherstep(double f, double *d1, double *d2)
 {
     if (f <= 0.0 || f >= 1.0) {
         *d1 = *d2 = 0.0;
@@ -63,7 +63,7 @@ static size_t find_station(const ta_ride_surface *surf, double s)
 void ta_ride_surface_at(const ta_ride_surface *surf, double station_m, ta_ride_wall out[2])
 {
     rs_section x;
-    rs_section_at(surf, station_m, &x);
+    ta_rs_section_at(surf, station_m, &x);
     for (int k = 0; k < 2; k++) {
         out[k].corner_radius_m = x.r_raw[k];
         out[k].height_m = x.height[k];
@@ -85,12 +85,12 @@ static size_t find_station_near(const ta_ride_surface *surf, double s, size_t *h
 
 static void section_of(const ta_ride_surface *surf, size_t i, double s, rs_section *out);
 
-void rs_section_at(const ta_ride_surface *surf, double s, rs_section *out)
+void ta_rs_section_at(const ta_ride_surface *surf, double s, rs_section *out)
 {
     section_of(surf, find_station(surf, s), s, out);
 }
 
-void rs_section_near(const ta_ride_surface *surf, double s, size_t *hint, rs_section *out)
+void ta_rs_section_near(const ta_ride_surface *surf, double s, size_t *hint, rs_section *out)
 {
     section_of(surf, find_station_near(surf, s, hint), s, out);
 }
@@ -110,7 +110,7 @@ static void section_of(const ta_ride_surface *surf, size_t i, double s, rs_secti
         } else {
             const ta_ride_cross_section *a = &xs[i], *b = &xs[i + 1];
             double L = b->station_m - a->station_m;
-            double d1, d2, F = rs_smootherstep((s - a->station_m) / L, &d1, &d2);
+            double d1, d2, F = ta_rs_smootherstep((s - a->station_m) / L, &d1, &d2);
             double dR = b->side[k].corner_radius_m - a->side[k].corner_radius_m;
             r = a->side[k].corner_radius_m + dR * F;
             dr = dR * d1 / L;
@@ -129,15 +129,15 @@ static void section_of(const ta_ride_surface *surf, size_t i, double s, rs_secti
     }
 }
 
-double rs_toe_q(const rs_section *x, ta_side side) { return side == TA_SIDE_LEFT ? x->half_w : -x->half_w; }
+double ta_rs_toe_q(const rs_section *x, ta_side side) { return side == TA_SIDE_LEFT ? x->half_w : -x->half_w; }
 
-double rs_top_q(const rs_section *x, ta_side side)
+double ta_rs_top_q(const rs_section *x, ta_side side)
 {
     double Q = x->half_w + 0.5 * M_PI * x->r[side];
     return side == TA_SIDE_LEFT ? Q : -Q;
 }
 
-rs_region rs_region_of(const rs_section *x, double q, double dir)
+rs_region ta_rs_region_of(const rs_section *x, double q, double dir)
 {
     rs_region r = { RS_FLOOR, q >= 0.0 ? TA_SIDE_LEFT : TA_SIDE_RIGHT };
     double Q = fabs(q);
@@ -153,7 +153,7 @@ rs_region rs_region_of(const rs_section *x, double q, double dir)
     return r;
 }
 
-void rs_line_make(double G, double dG, double k, double dk, rs_line *out)
+void ta_rs_line_make(double G, double dG, double k, double dk, rs_line *out)
 {
     double q = 1.0 + G * G;
     out->cos_t = 1.0 / sqrt(q);
@@ -203,7 +203,7 @@ static void profile(double b, double r, double Q, rs_part part, side_profile *p)
     }
 }
 
-void rs_eval(const rs_line *L, const rs_section *x, double q, rs_region reg, rs_geom *g)
+void ta_rs_eval(const rs_line *L, const rs_section *x, double q, rs_region reg, rs_geom *g)
 {
     /* y, z and their partials in (s, q) */
     double y, z, y_q, z_q, y_qq, z_qq, y_s = 0.0, z_s = 0.0, y_ss = 0.0, z_ss = 0.0, y_sq = 0.0, z_sq = 0.0;
@@ -281,7 +281,7 @@ static double curve_curvature(const ta_curve *cv, double s, bool *inside)
  * ends exactly where the next begins both hold s, and the earlier one counts
  * (as a scan from the first would find).  A scan costs O(curves) per call, and
  * a track of 100,000 curves makes ~10^6 calls building its pieces. */
-double rs_curvature_signed(const ta_centreline *c, double s)
+double ta_rs_curvature_signed(const ta_centreline *c, double s)
 {
     const ta_curve *cv = c->curves;
     size_t n = c->n_curves;
@@ -308,7 +308,7 @@ double rs_curvature_signed(const ta_centreline *c, double s)
 
 /* Inside a curve the surface's length along the track at offset y is
  * (cos theta - k y) per metre of station (X_s's along-track component,
- * rs_eval): it falls to 0, and the surface folds over itself, where the
+ * ta_rs_eval): it falls to 0, and the surface folds over itself, where the
  * inside wall stands R cos(theta) from the centreline.  The wall's face is
  * at |y| = b + r, at every height.  Over a curve the blended radius is
  * monotone between given stations and constant outside them, and the grade

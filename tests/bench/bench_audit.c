@@ -66,7 +66,9 @@ int main(void)
 
     ta_diag_list diags;
     ta_diag_init(&diags);
-    ta_sim *sim = ta_sim_create(NULL, NULL, 0);
+    ta_sim *sim;
+    if (ta_sim_create(NULL, &sim, NULL, 0) != TA_OK)
+        return fail("cannot create the simulator", &diags);
     double times[NRUNS], cpu[NRUNS];
     long sims = 0;
     size_t sections = 0;

@@ -113,8 +113,8 @@ static ta_sim *make(int reduction, double rtol)
         st.accuracy_rel = 0.0;
         st.rel_tol = st.abs_tol = rtol;
     }
-    ta_sim *sim = ta_sim_create(&st, msg, sizeof msg);
-    if (!sim) {
+    ta_sim *sim;
+    if (ta_sim_create(&st, &sim, msg, sizeof msg) != TA_OK) {
         fprintf(stderr, "bench_profile: %s\n", msg);
         exit(1);
     }
@@ -142,7 +142,7 @@ int main(void)
         double load_us;
         ta_profile *p = load(files[k], &load_us);
         ta_surface s;
-        if (ta_profile_surface(p, R0[k], 0.0, &s, msg, sizeof msg) != 0) {
+        if (ta_profile_surface(p, R0[k], 0.0, &s, msg, sizeof msg) != TA_OK) {
             fprintf(stderr, "bench_profile: %s\n", msg);
             return 1;
         }

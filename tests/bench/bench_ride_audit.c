@@ -50,7 +50,9 @@ int main(void)
     if (ta_track_load("tracks/example-design.yaml", &t, &diags) != TA_OK ||
         ta_rules_load("rules/homologation.yaml", &r, &diags) != TA_OK)
         return fail("cannot load the example design or the homologation rules", &diags);
-    ta_sim *sim = ta_sim_create(NULL, NULL, 0);
+    ta_sim *sim;
+    if (ta_sim_create(NULL, &sim, NULL, 0) != TA_OK)
+        return fail("cannot create the simulator", &diags);
     ta_audit_options opts;
     ta_audit_options_defaults(&opts);
     opts.threads = 2;

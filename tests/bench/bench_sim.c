@@ -94,7 +94,7 @@ static void accuracy(ta_sim *sim)
         ta_sim_result cf;
         const ta_surface *sf = &in[i].surface;
         if (ta_closed_form_torus(sf->turn_radius_m, sf->fillet_radius_m, in[i].speed_mps, in[i].entry_angle_rad,
-                                 TA_GRAVITY_MPS2, 1.0, &cf) != TA_OK) {
+                                 TA_GRAVITY_MPS2, 1.0, &cf, NULL, 0) != TA_OK) {
             fprintf(stderr, "bench_sim: closed form failed\n");
             exit(1);
         }
@@ -180,10 +180,10 @@ int main(void)
     ta_sim_settings st;
     ta_sim_settings_defaults(&st);
     st.level_floor_reduction = 0;
-    ta_sim *sim = ta_sim_create(&st, msg, sizeof msg);
-    /* the defaults: the level floor by the level-floor reduction */
-    ta_sim *reduced = ta_sim_create(NULL, msg, sizeof msg);
-    if (!sim || !reduced) {
+    /* and reduced, the defaults: the level floor by the level-floor reduction */
+    ta_sim *sim, *reduced = NULL;
+    if (ta_sim_create(&st, &sim, msg, sizeof msg) != TA_OK ||
+        ta_sim_create(NULL, &reduced, msg, sizeof msg) != TA_OK) {
         fprintf(stderr, "bench_sim: %s\n", msg);
         return 1;
     }

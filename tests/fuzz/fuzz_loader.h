@@ -14,7 +14,7 @@
 #include <stdint.h>
 #include <stdio.h>
 
-#include "ta_diag.h"
+#include "ta_status.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 

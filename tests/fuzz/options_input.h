@@ -16,7 +16,7 @@
 #include <string.h>
 
 #include "options.h"
-#include "ta_diag.h"
+#include "ta_status.h"
 
 #define OPTS_MAX_ARGS 64
 

@@ -5,6 +5,9 @@
  * The integrator's tolerances and step bound are not here: they live in
  * ta_sim_settings (ta_sim_settings_defaults), and the critical-angle scan step
  * and x tolerance in ta_search.h (TA_SCAN_STEP_DEG, TA_ANGLE_XTOL_DEG).
+ *
+ * Internal to the library (src/): not installed, not part of the API of
+ * include/trackaudit.h.
  */
 #ifndef TA_SOLVER_H
 #define TA_SOLVER_H

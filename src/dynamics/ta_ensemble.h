@@ -46,6 +46,9 @@
  * a model one trajectory per ensemble and restart it from the event.
  *
  * Not thread-safe: one engine per thread.  Library code: nothing printed.
+ *
+ * Internal to the library (src/): not installed, not part of the API of
+ * include/trackaudit.h.
  */
 #ifndef TA_ENSEMBLE_H
 #define TA_ENSEMBLE_H
@@ -100,11 +103,13 @@ typedef struct {
     double max_time_s;  /* per trajectory: CVODE's stop time */
 } ta_ensemble_settings;
 
-/* An engine for model m with context ctx (both must outlive it).  Its
- * single-trajectory instance of ns_first states is made at once, so that a
- * bad setting shows here.  NULL with the reason in msg on failure. */
-ta_ensemble *ta_ensemble_create(const ta_ensemble_model *m, void *ctx, const ta_ensemble_settings *s, int ns_first,
-                                char *msg, size_t msg_len);
+/* An engine for model m with context ctx (both must outlive it) into *out.
+ * Its single-trajectory instance of ns_first states is made at once, so that
+ * a bad setting shows here.  TA_OK, or TA_ERR_INPUT (a bad model or size),
+ * TA_ERR_NOMEM or TA_ERR_NUMERIC (CVODE's set-up) with *out NULL and the
+ * reason in msg. */
+ta_status ta_ensemble_create(const ta_ensemble_model *m, void *ctx, const ta_ensemble_settings *s, int ns_first,
+                             ta_ensemble **out, char *msg, size_t msg_len);
 void ta_ensemble_free(ta_ensemble *e);
 
 /* Forget the last run's error: a new batch of items starts. */

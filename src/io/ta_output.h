@@ -36,6 +36,9 @@
  * (the set refuses further files and commits nothing) and its message is
  * ta_output_error().  Nothing here prints; a failure that does not stop the
  * set (a stale file that cannot be removed) goes to the on_warning hook.
+ *
+ * Internal to the library (src/): not installed, not part of the API of
+ * include/trackaudit.h.
  */
 #ifndef TA_OUTPUT_H
 #define TA_OUTPUT_H

@@ -10,6 +10,9 @@
  *   - a byte that does not start a valid UTF-8 sequence is shown as \xHH;
  *   - fields are cut at character boundaries, never inside a character.
  * The HTML, Markdown and JSON writers have their own escaping.
+ *
+ * Internal to the library (src/): not installed, not part of the API of
+ * include/trackaudit.h.
  */
 #ifndef TA_TEXT_H
 #define TA_TEXT_H

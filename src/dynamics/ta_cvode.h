@@ -8,6 +8,9 @@
  * ensemble engine (src/dynamics/ensemble.c) uses it; any other model that
  * integrates an ODE with CVODE (a centreline speed model, say) should too, so
  * that its accuracy statement and its audit-trail line are the same.
+ *
+ * Internal to the library (src/): not installed, not part of the API of
+ * include/trackaudit.h.
  */
 #ifndef TA_CVODE_H
 #define TA_CVODE_H

@@ -8,6 +8,9 @@
  * refused, a device or a socket is refused before it is opened, a regular file
  * larger than TA_MAX_FILE_BYTES is refused without reading it, a pipe is read
  * up to one byte past the limit.
+ *
+ * Internal to the library (src/): not installed, not part of the API of
+ * include/trackaudit.h.
  */
 #ifndef TA_INPUT_H
 #define TA_INPUT_H
@@ -16,7 +19,6 @@
 #include <stddef.h>
 #include <sys/types.h>
 
-#include "ta_diag.h"
 #include "ta_sha256.h"
 #include "ta_status.h"
 

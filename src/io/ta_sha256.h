@@ -1,6 +1,7 @@
 /*
  * ta_sha256.h - SHA-256 (FIPS 180-4), for the audit trail: a report names the
- * exact bytes of every input file it was computed from.
+ * exact bytes of every input file it was computed from.  Internal: not
+ * installed (TA_SHA256_HEX_LEN, the digest's length, is ta_model.h's).
  */
 #ifndef TA_SHA256_H
 #define TA_SHA256_H
@@ -8,9 +9,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "ta_model.h"
 #include "ta_status.h"
-
-#define TA_SHA256_HEX_LEN 64 /* hex digits; a buffer needs one more for the '\0' */
 
 typedef struct {
     uint32_t h[8];        /* chaining state */
