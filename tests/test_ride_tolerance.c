@@ -30,9 +30,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "example_track.h"
 #include "ride_engine.h"
 #include "ta_model.h"
-#include "example_track.h"
 #include "test_util.h"
 
 #define G 9.80665
@@ -45,8 +45,8 @@
 static void ride(ride_engine *e, double tol, const ta_ride_start *st, ta_ride_result *r)
 {
     char msg[256];
-    assert_int_equal(ride_engine_set_tolerance(e, tol, msg, sizeof msg), TA_OK);
-    ta_status s = ride_engine_run(e, st, r, msg, sizeof msg);
+    assert_int_equal(ta_ride_engine_set_tolerance(e, tol, msg, sizeof msg), TA_OK);
+    ta_status s = ta_ride_engine_run(e, st, r, msg, sizeof msg);
     if (s != TA_OK && s != TA_ERR_INPUT)
         fail_msg("ride from %g m: %s", st->station_m, msg);
     if (s == TA_ERR_INPUT)
@@ -113,7 +113,7 @@ static int setup(void **state)
     (void)state;
     load_example_design(&t);
     char msg[256];
-    if (ride_engine_create(&t.centreline, &t.surface, &e, msg, sizeof msg) != TA_OK) {
+    if (ta_ride_engine_create(&t.centreline, &t.surface, &e, msg, sizeof msg) != TA_OK) {
         fprintf(stderr, "%s\n", msg);
         return -1;
     }
@@ -123,7 +123,7 @@ static int setup(void **state)
 static int teardown(void **state)
 {
     (void)state;
-    ride_engine_free(e);
+    ta_ride_engine_free(e);
     ta_track_free(&t);
     return 0;
 }
@@ -185,9 +185,9 @@ static void test_tolerance_domain(void **state)
     char msg[256];
     const double bad[] = { -1e-6, 1e-10, 1e-3, NAN, INFINITY };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++)
-        assert_int_equal(ride_engine_set_tolerance(e, bad[i], msg, sizeof msg), TA_ERR_INPUT);
-    assert_int_equal(ride_engine_set_tolerance(e, 1e-4, msg, sizeof msg), TA_OK);
-    assert_int_equal(ride_engine_set_tolerance(e, 0.0, msg, sizeof msg), TA_OK);
+        assert_int_equal(ta_ride_engine_set_tolerance(e, bad[i], msg, sizeof msg), TA_ERR_INPUT);
+    assert_int_equal(ta_ride_engine_set_tolerance(e, 1e-4, msg, sizeof msg), TA_OK);
+    assert_int_equal(ta_ride_engine_set_tolerance(e, 0.0, msg, sizeof msg), TA_OK);
 }
 
 int main(void)
