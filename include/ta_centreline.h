@@ -165,6 +165,16 @@ typedef struct {
     long rhs_evals;
 } ta_speed_result;
 
+/* The extrema of a run over one curve, its stations [start, start + length]
+ * (transitions included), found as the run's own maxima are (between samples
+ * too; src/speed/centreline.c). */
+typedef struct {
+    bool reached;               /* the sled got into the curve (false: it stopped before; all else 0) */
+    double max_speed_mps, max_speed_station_m;
+    double max_g_load;          /* N / (m g), its maximum over the curve's stations in contact; 0 when none */
+    double max_g_load_station_m;
+} ta_speed_curve_extrema;
+
 typedef struct ta_speed_solver ta_speed_solver;
 
 /* A solver and its buffers, reused across runs.  NULL + msg on failure
@@ -186,6 +196,12 @@ const char *ta_speed_error(const ta_speed_solver *s);
 ta_status ta_speed_predict(ta_speed_solver *s, const ta_centreline *c, const ta_speed_params *p,
                            double sample_interval_m, ta_speed_sample_fn on_sample, void *ctx,
                            ta_speed_query *queries, size_t n_queries, ta_speed_result *out);
+
+/* The last successful ta_speed_predict's extrema per curve of its centreline,
+ * in the curves' order (*n = n_curves); valid until the solver's next run or
+ * ta_speed_solver_free.  NULL (*n = 0) before a run, after a failed one, or
+ * for a centreline without curves. */
+const ta_speed_curve_extrema *ta_speed_curve_extrema_of(const ta_speed_solver *s, size_t *n);
 
 /* ---- the geometry, shared with reports and tests ------------------------------------ */
 

@@ -29,6 +29,8 @@ typedef struct {
     size_t n_samples;
     ta_speed_query *sections;      /* one per section of the track (reached false without a station) */
     size_t n_sections;
+    ta_speed_curve_extrema *curves; /* one per curve of the centreline, in its order (ta_speed_curve_extrema_of) */
+    size_t n_curves;
     double interval_m;
 } ta_speed_prediction;
 

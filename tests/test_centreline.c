@@ -28,6 +28,12 @@
  *     convex quadratic in v^2 at fixed s, and v^2 lies between the two ends'),
  *     and on a crest without a curve (the grade rising from -4% to 12% over
  *     100 m: theta' > 0) the slowest end's load is the larger at every sample;
+ *   - each curve's extrema (ta_speed_curve_extrema_of): on the sag inside a
+ *     curve of radius 1e9 m, the sag's maxima (as above, 50 m samples); on 120
+ *     random tracks (sags, crests, 1-6 curves, some stopping), >= every 0.05 m
+ *     sample in the curve (1e-9 relative), at a station inside it, the load
+ *     there equal to a query's (1e-6), the run's maximum its curve's
+ *     (exact); a curve after the stop is not reached; none without curves;
  *   - a query station gives the same values as a sample there (1e-9);
  *   - lift-off (issue 17): grade 30% to 0 over [200, 210] m and 0 to 30% over
  *     [220, 223] m: the normal component jumps at 220 m to the closed form
@@ -597,6 +603,160 @@ static void test_bad_settings(void **state)
     ta_speed_solver_free(sv);
 }
 
+/* ------------------------------------------------------------------ curves */
+
+/* Each curve's extrema of a run (ta_speed_curve_extrema_of) against samples
+ * every `fine` m inside it: >= each (1e-9 relative), and at the extremum's
+ * station inside the curve; the load there equals a query's (1e-6, the larger
+ * side at a breakpoint).  The run's maximum, when in a curve, is its curve's
+ * (exact).  Returns false (and prints) when not. */
+static bool curve_extrema_hold(const ta_centreline *c, const ta_speed_params *p, double fine, const char *what)
+{
+    samples ss = { 0 };
+    ta_speed_result r = run(c, p, fine, &ss);
+    size_t n;
+    const ta_speed_curve_extrema *ce = ta_speed_curve_extrema_of(solver, &n);
+    assert_int_equal(n, c->n_curves);
+    ta_speed_curve_extrema *e = malloc((n ? n : 1) * sizeof *e);
+    assert_non_null(e);
+    if (n)
+        memcpy(e, ce, n * sizeof *e);   /* the queries below run the solver again */
+    bool ok = true;
+    for (size_t k = 0; k < n && ok; k++) {
+        const ta_curve *cv = &c->curves[k];
+        double a = cv->start_m, b = cv->start_m + cv->length_m;
+        bool any = false;
+        for (size_t i = 0; i < ss.n; i++) {
+            const ta_speed_sample *q = &ss.v[i];
+            if (q->station_m < a || q->station_m > b)
+                continue;
+            any = true;
+            if (q->speed_mps > e[k].max_speed_mps * (1.0 + 1e-9) ||
+                (q->normal_g >= 0.0 && q->g_load > e[k].max_g_load * (1.0 + 1e-9))) {
+                print_message("%s: curve %zu: the sample at %.3f m (%.9f m/s, %.9f g) is above its maxima "
+                              "(%.9f m/s, %.9f g)\n", what, k + 1, q->station_m, q->speed_mps, q->g_load,
+                              e[k].max_speed_mps, e[k].max_g_load);
+                ok = false;
+            }
+        }
+        if (any != e[k].reached) {
+            print_message("%s: curve %zu: reached %d, samples inside %d\n", what, k + 1, e[k].reached, any);
+            ok = false;
+        }
+        if (!e[k].reached)
+            continue;
+        if (!(e[k].max_speed_station_m >= a - 1e-9 && e[k].max_speed_station_m <= b + 1e-9 &&
+              e[k].max_g_load_station_m >= a - 1e-9 && e[k].max_g_load_station_m <= b + 1e-9)) {
+            print_message("%s: curve %zu [%g, %g]: maxima at %.6f and %.6f m\n", what, k + 1, a, b,
+                          e[k].max_speed_station_m, e[k].max_g_load_station_m);
+            ok = false;
+        }
+        if (r.max_g_load_station_m > a && r.max_g_load_station_m < b &&
+            !(e[k].max_g_load == r.max_g_load && e[k].max_g_load_station_m == r.max_g_load_station_m)) {
+            print_message("%s: curve %zu holds the run's maximum load %.12f g, its own is %.12f g\n", what, k + 1,
+                          r.max_g_load, e[k].max_g_load);
+            ok = false;
+        }
+        double s0 = e[k].max_g_load_station_m;
+        ta_speed_query q[3] = { { .station_m = fmax(s0 - 1e-6, a) }, { .station_m = s0 },
+                                { .station_m = fmin(s0 + 1e-6, b) } };
+        ta_speed_result r2;
+        assert_int_equal(ta_speed_predict(solver, c, p, 0.0, NULL, NULL, q, 3, &r2), TA_OK);
+        double at = -1.0;
+        for (int i = 0; i < 3; i++)
+            if (q[i].reached && q[i].at.normal_g >= 0.0)
+                at = fmax(at, q[i].at.g_load);
+        if (at >= 0.0 && !(r.stopped && s0 == r.stopped_at_m) && !(fabs(at - e[k].max_g_load) <= 1e-6 * e[k].max_g_load)) {
+            print_message("%s: curve %zu: the load at its maximum's station %.6f m is %.12f g, not %.12f g\n", what,
+                          k + 1, s0, at, e[k].max_g_load);
+            ok = false;
+        }
+    }
+    free(e);
+    free(ss.v);
+    return ok;
+}
+
+static void test_curve_extrema(void **state)
+{
+    (void)state;
+    /* the sag of test_maxima_between_samples inside one curve of a radius so
+     * large that its v^2 / R is nothing: the curve's maxima are the sag's,
+     * between 50 m samples (as the example design's curve 16, whose 5 m
+     * samples miss its load by 0.6 g) */
+    ta_grade_point gp[] = { { 0.0, 10.0 }, { 10.0, 10.0 }, { 110.0, -10.0 }, { 137.0, -10.0 } };
+    ta_curve big[] = { { 5.0, 120.0, 1e9, 0.0, TA_CURVE_RIGHT } };
+    ta_centreline c = { 5.0, gp, 4, big, 1 };
+    ta_speed_params p = params(0.0, 0.0, 110.0, 1.2);
+    run(&c, &p, 50.0, NULL);
+    size_t n;
+    const ta_speed_curve_extrema *e = ta_speed_curve_extrema_of(solver, &n);
+    assert_int_equal(n, 1);
+    assert_true(e[0].reached);
+    double z = oracle_height(gp, 4, 60.0), w = 25.0 - 2.0 * G_MPS2 * z;
+    expect_near("curve's max speed station [sag]", "grade 0 at 60 m", e[0].max_speed_station_m, 60.0, 1e-6);
+    expect_rel("curve's max speed [sag]", "sqrt(v0^2 + 2 g (z0 - z))", e[0].max_speed_mps, sqrt(w), 1e-8);
+    expect_near("curve's max load station [sag]", "grade 0 at 60 m", e[0].max_g_load_station_m, 60.0, 1e-5);
+    expect_rel("curve's max load [sag]", "cos 0 + v^2 |theta'| / g", e[0].max_g_load, 1.0 + w * 0.2 / 100.0 / G_MPS2,
+               1e-8);
+
+    /* a curve after the stop is not reached; one the sled stops in is */
+    ta_grade_point up[] = { { 0.0, -10.0 }, { 300.0, -10.0 } };
+    ta_curve two[] = { { 20.0, 30.0, 30.0, 5.0, TA_CURVE_LEFT }, { 200.0, 40.0, 30.0, 5.0, TA_CURVE_LEFT } };
+    ta_centreline cu = { 12.0, up, 2, two, 2 };
+    ta_speed_result r = run(&cu, &p, 5.0, NULL);
+    assert_true(r.stopped && r.stopped_at_m > 50.0 && r.stopped_at_m < 200.0);
+    e = ta_speed_curve_extrema_of(solver, &n);
+    assert_int_equal(n, 2);
+    assert_true(e[0].reached && !e[1].reached);
+    assert_true(e[1].max_speed_mps == 0.0 && e[1].max_g_load == 0.0);
+    expect_near("curve 1 on the way up: the speed at its start", "the speed falls uphill", e[0].max_speed_station_m,
+                20.0, 1e-9);
+    /* no curves: none */
+    ta_centreline straight = { 5.0, gp, 4, NULL, 0 };
+    run(&straight, &p, 5.0, NULL);
+    assert_null(ta_speed_curve_extrema_of(solver, &n));
+    assert_int_equal(n, 0);
+
+    /* random tracks: grades down and up (sags and crests without lift-off),
+     * 1-6 curves of both directions, with and without transitions, some
+     * stopping */
+    uint64_t seed = 4242;
+    int n_bad = 0, n_stop = 0;
+    for (int k = 0; k < 120; k++) {
+        ta_grade_point g[7];
+        ta_curve cv[6];
+        size_t ng = 2 + (size_t)(5.0 * unit_random(&seed));
+        double s = 0.0;
+        for (size_t i = 0; i < ng; i++) {
+            double grade = -8.0 + 24.0 * unit_random(&seed);
+            if (i > 0)
+                s += fmax(fabs(grade - g[i - 1].grade_pct) / 0.6, 5.0) + 80.0 * unit_random(&seed);
+            g[i] = (ta_grade_point){ s, grade };
+        }
+        size_t nc = 0;
+        double at = 0.0;
+        while (nc < 6) {
+            double start = at + 15.0 * unit_random(&seed), len = 10.0 + 50.0 * unit_random(&seed);
+            if (start + len > s)
+                break;
+            double tr = unit_random(&seed) < 0.2 ? 0.0 : len * 0.5 * unit_random(&seed);
+            cv[nc++] = (ta_curve){ start, len, 15.0 + 60.0 * unit_random(&seed), tr,
+                                   unit_random(&seed) < 0.5 ? TA_CURVE_LEFT : TA_CURVE_RIGHT };
+            at = start + len;
+        }
+        ta_centreline rc = { 2.0 + 18.0 * unit_random(&seed), g, ng, cv, nc };
+        ta_speed_params rp = params(0.002 + 0.008 * unit_random(&seed), 0.05 + 0.1 * unit_random(&seed), 110.0, 1.2);
+        char what[64];
+        snprintf(what, sizeof what, "random track %d", k);
+        n_bad += !curve_extrema_hold(&rc, &rp, 0.05, what);
+        n_stop += run(&rc, &rp, 0.0, NULL).stopped;
+    }
+    print_message("curve extrema: 120 random tracks (%d stop), %d with a curve's maximum below a sample\n", n_stop,
+                  n_bad);
+    assert_int_equal(n_bad, 0);
+}
+
 /* ------------------------------------------------------------------ queries */
 
 static void test_queries(void **state)
@@ -632,6 +792,7 @@ int main(void)
         cmocka_unit_test(test_queries),
         cmocka_unit_test(test_lift_off),
         cmocka_unit_test(test_load_before_stop),
+        cmocka_unit_test(test_curve_extrema),
         cmocka_unit_test(test_start_speed),
         cmocka_unit_test(test_curvature_bisection),
         cmocka_unit_test(test_bad_settings),

@@ -37,7 +37,10 @@
  * or at the stop, so both one-sided values at every breakpoint and the state
  * at the stop are candidates too.  A load maximum counts only where the sled
  * is in contact (A >= 0); at the edge of a lift-off (A = 0) the load |B| is
- * the contact part's supremum there, so it is a candidate too.
+ * the contact part's supremum there, so it is a candidate too.  A curve's
+ * ends are breakpoints, so every piece lies in one curve or in none, and each
+ * curve's extrema (ta_speed_curve_extrema_of) are the run's candidates on its
+ * pieces: found as exactly as the run's own.
  *
  * Cost: the curvature at a station is found by bisection over the curves
  * (ordered, not overlapping), so building the pieces is O(n log n) in the
@@ -60,6 +63,7 @@ typedef struct {
     double G0, dG;
     double k0, dk;
     double z0;          /* height at a relative to the first station */
+    long curve;         /* the curve it lies in (index in the centreline's curves), -1 in a straight */
 } piece;
 
 struct ta_speed_solver {
@@ -76,6 +80,10 @@ struct ta_speed_solver {
     size_t cap_breaks;
     size_t *order;
     size_t cap_order;
+    /* the last run's extrema per curve: during a run in w (m^2/s^2) and N/m
+     * (m/s^2), -1 where there is none yet; scaled at its end */
+    ta_speed_curve_extrema *curve_ext;
+    size_t cap_curve_ext, n_curve_ext;
     char error[256];
 };
 
@@ -171,6 +179,24 @@ double ta_centreline_curvature(const ta_centreline *c, double s)
     return k;
 }
 
+/* The curve holding station s (the last one starting at or before it, by
+ * bisection, if s is within its length), -1 in a straight. */
+static long curve_at(const ta_centreline *c, double s)
+{
+    size_t n = c->n_curves;
+    if (n == 0 || s < c->curves[0].start_m)
+        return -1;
+    size_t lo = 0, hi = n;
+    while (hi - lo > 1) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (c->curves[mid].start_m <= s)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return s <= c->curves[lo].start_m + c->curves[lo].length_m ? (long)lo : -1;
+}
+
 /* Height change over [a, b] of a grade linear from Ga to Gb (fractions):
  * -integral of sin theta = -(sqrt(1+Gb^2) - sqrt(1+Ga^2)) / G', written so that
  * it neither divides by G' nor cancels when G' is small. */
@@ -245,6 +271,7 @@ static size_t build_pieces(ta_speed_solver *sv, const ta_centreline *c)
         p->dk = (k3 - k1) / (0.5 * L);
         p->k0 = k1 - p->dk * 0.25 * L;
         p->z0 = z;
+        p->curve = curve_at(c, p->a + 0.5 * L);   /* curve ends are breakpoints: a piece is in one or none */
         z += height_change(p->a, p->b, Ga, Gb);
     }
     return m - 1;
@@ -531,10 +558,17 @@ void ta_speed_solver_free(ta_speed_solver *sv)
     free(sv->pieces);
     free(sv->breaks);
     free(sv->order);
+    free(sv->curve_ext);
     free(sv);
 }
 
 const char *ta_speed_error(const ta_speed_solver *sv) { return sv->error; }
+
+const ta_speed_curve_extrema *ta_speed_curve_extrema_of(const ta_speed_solver *sv, size_t *n)
+{
+    *n = sv->n_curve_ext;
+    return sv->n_curve_ext ? sv->curve_ext : NULL;
+}
 
 /* ------------------------------------------------------------------ the run */
 
@@ -699,11 +733,18 @@ typedef struct {
     double lift_off_at;
 } extrema;
 
-/* The state (s, w) with its mechanics m as a candidate for every extremum.
- * edge: a root of A (the edge of a lift-off), where the load counts as in
- * contact whatever the sign of A's rounding. */
-static void candidates(extrema *e, double s, double w, const mech *m, bool edge)
+/* The state (s, w) with its mechanics m as a candidate for every extremum,
+ * the run's and (ce, NULL in a straight) its curve's.  edge: a root of A (the
+ * edge of a lift-off), where the load counts as in contact whatever the sign
+ * of A's rounding. */
+static void candidates(extrema *e, ta_speed_curve_extrema *ce, double s, double w, const mech *m, bool edge)
 {
+    if (ce) {
+        ce->reached = true;
+        candidate(w, s, &ce->max_speed_mps, &ce->max_speed_station_m);
+        if (m->A >= 0.0 || edge)
+            candidate(edge ? fabs(m->B) : m->n_per_m, s, &ce->max_g_load, &ce->max_g_load_station_m);
+    }
     candidate(w, s, &e->w_max, &e->w_max_at);
     if (m->A >= 0.0 || edge)
         candidate(edge ? fabs(m->B) : m->n_per_m, s, &e->n_max, &e->n_max_at);
@@ -735,9 +776,11 @@ ta_status ta_speed_predict(ta_speed_solver *sv, const ta_centreline *c, const ta
             return TA_ERR_INPUT;
         }
     }
+    sv->n_curve_ext = 0;
     size_t np = build_pieces(sv, c);
     const size_t *order = sort_queries(sv, queries, n_queries);
-    if (np == 0 || !order) {
+    if (np == 0 || !order ||
+        grow((void **)&sv->curve_ext, &sv->cap_curve_ext, c->n_curves ? c->n_curves : 1, sizeof *sv->curve_ext)) {
         snprintf(sv->error, sizeof sv->error, "out of memory");
         return TA_ERR_NOMEM;
     }
@@ -754,6 +797,8 @@ ta_status ta_speed_predict(ta_speed_solver *sv, const ta_centreline *c, const ta
 
     double y[NSTATE] = { c->start_speed_mps * c->start_speed_mps, 0.0 }, k1[NSTATE];
     extrema ex = { -1.0, first, -1.0, first, INFINITY, first, false, first };
+    for (size_t i = 0; i < c->n_curves; i++)
+        sv->curve_ext[i] = (ta_speed_curve_extrema){ false, -1.0, c->curves[i].start_m, -1.0, c->curves[i].start_m };
     sv->steps = sv->rhs_evals = 0;
     /* the first step: a few metres, or less on a short piece; the controller
      * takes it from there and the next pieces start with its last step */
@@ -764,9 +809,10 @@ ta_status ta_speed_predict(ta_speed_solver *sv, const ta_centreline *c, const ta
         const piece *pc = &sv->pieces[ip];
         const bool final_piece = ip + 1 == np;
         sv->pc = pc;
+        ta_speed_curve_extrema *ce = pc->curve >= 0 ? &sv->curve_ext[pc->curve] : NULL;
         mech m;
         eval_mech(sv, pc, pc->a, y[IW], &m);
-        candidates(&ex, pc->a, y[IW], &m, false);
+        candidates(&ex, ce, pc->a, y[IW], &m, false);
         while (next_output(&o) <= pc->a + MERGE_M)
             emit_at(sv, &o, pc, next_output(&o), y[IW], y[IT]);
 
@@ -812,7 +858,7 @@ ta_status ta_speed_predict(ta_speed_solver *sv, const ta_centreline *c, const ta
                 eval_mech(sv, pc, s, y[IW], &m);
                 /* every kind of root is a candidate for every extremum: a
                  * candidate that is not an extremum never beats the true one */
-                candidates(&ex, s, y[IW], &m, found[3] != 0);
+                candidates(&ex, ce, s, y[IW], &m, found[3] != 0);
                 if (found[3] && g_prev[3] > 0.0 && !ex.lift_off) {
                     ex.lift_off = true;   /* A falls through 0 here */
                     ex.lift_off_at = s;
@@ -841,9 +887,9 @@ ta_status ta_speed_predict(ta_speed_solver *sv, const ta_centreline *c, const ta
             double s_stop = fmin(s + ds, pc->b);
             /* the stretch from the stop event to the standstill: the load
              * there is the largest where it rises towards the stop */
-            candidates(&ex, s, y[IW], &m, false);
+            candidates(&ex, ce, s, y[IW], &m, false);
             eval_mech(sv, pc, s_stop, 0.0, &m);
-            candidates(&ex, s_stop, 0.0, &m, false);
+            candidates(&ex, ce, s_stop, 0.0, &m, false);
             if (o.sampling && !o.last_done) {
                 /* v falls as sqrt(s_stop - s): the time to stop is 2 ds / v */
                 ta_speed_sample smp;
@@ -856,7 +902,7 @@ ta_status ta_speed_predict(ta_speed_solver *sv, const ta_centreline *c, const ta
             break;
         }
         eval_mech(sv, pc, pc->b, y[IW], &m);
-        candidates(&ex, pc->b, y[IW], &m, false);
+        candidates(&ex, ce, pc->b, y[IW], &m, false);
         if (final_piece) {
             while (next_output(&o) <= pc->b + MERGE_M)
                 emit_at(sv, &o, pc, next_output(&o), y[IW], y[IT]);
@@ -875,10 +921,16 @@ ta_status ta_speed_predict(ta_speed_solver *sv, const ta_centreline *c, const ta
     out->min_normal_station_m = ex.a_min_at;
     out->steps = sv->steps;
     out->rhs_evals = sv->rhs_evals;
+    for (size_t i = 0; i < c->n_curves; i++) {
+        ta_speed_curve_extrema *ce = &sv->curve_ext[i];
+        ce->max_speed_mps = ce->reached ? sqrt(ce->max_speed_mps) : 0.0;
+        ce->max_g_load = ce->max_g_load >= 0.0 ? ce->max_g_load / sv->g : 0.0;
+    }
     if (!isfinite(out->max_speed_mps) || !isfinite(out->max_g_load) ||
         (!out->stopped && !isfinite(out->finish_time_s))) {
         snprintf(sv->error, sizeof sv->error, "the prediction produced a non-finite result");
         return TA_ERR_NUMERIC;
     }
+    sv->n_curve_ext = c->n_curves;
     return TA_OK;
 }

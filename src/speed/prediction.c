@@ -1,6 +1,7 @@
 /*
  * prediction.c - a track's speed prediction: its centreline and speed model through
- * ta_speed_predict, with a query at every section's station.
+ * ta_speed_predict, with a query at every section's station, and the extrema of
+ * each curve.
  */
 #include <math.h>
 #include <stdio.h>
@@ -94,6 +95,17 @@ ta_status ta_speed_prediction_compute(const ta_track *t, const ta_speed_params *
     }
     for (size_t k = 0; k < nq; k++)
         out->sections[which[k]] = q[k];
+    size_t nc;
+    const ta_speed_curve_extrema *ce = ta_speed_curve_extrema_of(sv, &nc);
+    if (nc) {
+        out->curves = malloc(nc * sizeof *out->curves);
+        if (!out->curves) {
+            st = ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory storing the curves' extrema");
+            goto done;
+        }
+        memcpy(out->curves, ce, nc * sizeof *out->curves);
+        out->n_curves = nc;
+    }
     out->samples = buf.v;
     out->n_samples = buf.n;
     buf.v = NULL;
@@ -114,5 +126,6 @@ void ta_speed_prediction_free(ta_speed_prediction *p)
         return;
     free(p->samples);
     free(p->sections);
+    free(p->curves);
     memset(p, 0, sizeof *p);
 }
