@@ -2,16 +2,22 @@
  * svg_plot.c - line plots as SVG (see svg_plot.h).
  *
  * Layout, in SVG user units: a 640-wide figure, title on top, plot area
- * [PL, PR] x [PT, PB], the x-axis label under it, then the legend, one entry
- * per line.  Coordinates are written with two decimals, so equal inputs give
- * equal bytes.
+ * [PL, PR] x [PT, PB] (PB = PT + the plot's height: 286 unless it asks for
+ * another), the x-axis label under it, then the legend, one entry per line.
+ * Coordinates are written with two decimals, so equal inputs give equal bytes.
  */
 #include <math.h>
+#include <stdbool.h>
 #include <string.h>
 
 #include "svg_plot.h"
 
-enum { W = 640, PL = 76, PR = 616, PT = 44, PB = 330, LEGEND_TOP = 394, LEGEND_ROW = 20 };
+enum { W = 640, PL = 76, PR = 616, PT = 44, PLOT_HEIGHT = 286, LEGEND_GAP = 64, LEGEND_ROW = 20 };
+enum { EQUAL_MARGIN = 24 };   /* px around the data of an equal_aspect plot: room for its labels and markers */
+/* a label (svg_label): 12 px bold; a digit is about 0.7 em wide, a capital 0.73 em high */
+#define LABEL_CHAR_W 8.4
+#define LABEL_H 9.0
+#define LABEL_GAP 5.0
 
 #define FONT "DejaVu Sans, Liberation Sans, Arial, Helvetica, sans-serif"
 
@@ -84,6 +90,7 @@ static int decimals_for(double step)
 
 typedef struct {
     double x_lo, x_hi, x_step, y_lo, y_hi, y_step;
+    int pb;             /* the plot area's bottom (PT + its height) */
 } axes;
 
 static double px(const axes *a, double x)
@@ -93,7 +100,7 @@ static double px(const axes *a, double x)
 
 static double py(const axes *a, double y)
 {
-    return PB - (y - a->y_lo) / (a->y_hi - a->y_lo) * (PB - PT);
+    return a->pb - (y - a->y_lo) / (a->y_hi - a->y_lo) * (a->pb - PT);
 }
 
 static void extend(double v, double *lo, double *hi, int *any)
@@ -130,29 +137,37 @@ static void compute_axes(const svg_plot *p, axes *a)
         extend(p->marks[m].x, &xl, &xh, &xa);
         extend(p->marks[m].y, &yl, &yh, &ya);
     }
+    for (size_t l = 0; l < p->n_labels; l++) {
+        extend(p->labels[l].x, &xl, &xh, &xa);
+        extend(p->labels[l].y, &yl, &yh, &ya);
+    }
     if (p->x_zero)
         extend(0.0, &xl, &xh, &xa);
     if (p->y_zero)
         extend(0.0, &yl, &yh, &ya);
+    a->pb = PT + (p->plot_height > 0 ? p->plot_height : PLOT_HEIGHT);
+    if (p->equal_aspect) {
+        /* one scale for both axes, the data's own extent (not a nice axis's)
+         * filling the plot area less the margin along its longer side,
+         * centred; ticks at the nicer (larger) of the two axes' steps */
+        double wp = PR - PL, hp = a->pb - PT;
+        double u = fmax((xh - xl) / (wp - 2 * EQUAL_MARGIN), (yh - yl) / (hp - 2 * EQUAL_MARGIN));
+        if (!(u > 0.0) || !isfinite(u))
+            u = 1.0 / EQUAL_MARGIN;
+        double cx = 0.5 * (xl + xh), cy = 0.5 * (yl + yh);
+        a->x_lo = cx - 0.5 * u * wp;
+        a->x_hi = cx + 0.5 * u * wp;
+        a->y_lo = cy - 0.5 * u * hp;
+        a->y_hi = cy + 0.5 * u * hp;
+        double lo, hi, sx, sy;
+        svg_nice_axis(a->x_lo, a->x_hi, 6, &lo, &hi, &sx);
+        svg_nice_axis(a->y_lo, a->y_hi, 5, &lo, &hi, &sy);
+        a->x_step = a->y_step = fmax(sx, sy);
+        return;
+    }
     svg_nice_axis(xl, xh, 6, &a->x_lo, &a->x_hi, &a->x_step);
     /* room above the highest point for the labels */
     svg_nice_axis(yl, yh + 0.08 * (yh - yl), 5, &a->y_lo, &a->y_hi, &a->y_step);
-    if (p->equal_aspect) {
-        /* one step for both, and the axis with fewer units per pixel widened
-         * about its centre to the other's scale */
-        double step = fmax(a->x_step, a->y_step);
-        a->x_step = a->y_step = step;
-        double ux = (a->x_hi - a->x_lo) / (PR - PL), uy = (a->y_hi - a->y_lo) / (PB - PT);
-        if (ux > uy) {
-            double c = 0.5 * (a->y_lo + a->y_hi), h = 0.5 * ux * (PB - PT);
-            a->y_lo = c - h;
-            a->y_hi = c + h;
-        } else {
-            double c = 0.5 * (a->x_lo + a->x_hi), h = 0.5 * uy * (PR - PL);
-            a->x_lo = c - h;
-            a->x_hi = c + h;
-        }
-    }
 }
 
 /* The ticks of an axis: first value and count.  A nice axis starts on a
@@ -212,27 +227,91 @@ static void text_at(FILE *out, double x, double y, const char *anchor, const cha
 }
 
 /* A point of a points-only series: its style's colour and a shape by style
- * (circle, square, diamond), so that no two series differ by colour alone. */
+ * (circle, square, diamond, triangle up, triangle down, ring), so that no two
+ * series differ by colour alone.  The ring is drawn open, around what it marks. */
 static void series_marker(FILE *out, int style, double x, double y)
 {
     int s = style >= 0 && style < SVG_STYLES ? style : 0;
     fputs("<path d=\"", out);
-    if (s % 3 == 0) {
+    switch (s) {
+    case 0:
         fputs("M", out); num(out, x - 4.5, 2); fputc(',', out); num(out, y, 2);
         fputs("a4.5,4.5 0 1,0 9,0a4.5,4.5 0 1,0 -9,0z", out);
-    } else if (s % 3 == 1) {
+        break;
+    case 1:
         fputs("M", out); num(out, x - 4, 2); fputc(',', out); num(out, y - 4, 2);
         fputs("h8v8h-8z", out);
-    } else {
+        break;
+    case 2:
         fputs("M", out); num(out, x, 2); fputc(',', out); num(out, y - 5.5, 2);
         fputs("l5.5,5.5l-5.5,5.5l-5.5,-5.5z", out);
+        break;
+    case 3:
+        fputs("M", out); num(out, x, 2); fputc(',', out); num(out, y - 6.5, 2);
+        fputs("l6.5,10.5h-13z", out);
+        break;
+    case 4:
+        fputs("M", out); num(out, x, 2); fputc(',', out); num(out, y + 6.5, 2);
+        fputs("l6.5,-10.5h-13z", out);
+        break;
+    default:
+        fputs("M", out); num(out, x - 7, 2); fputc(',', out); num(out, y, 2);
+        fprintf(out, "a7,7 0 1,0 14,0a7,7 0 1,0 -14,0z\" fill=\"none\" stroke=\"%s\" stroke-width=\"2\"/>\n",
+                STYLE[s].colour);
+        return;
     }
     fprintf(out, "\" fill=\"%s\" stroke=\"#ffffff\" stroke-width=\"1\"/>\n", STYLE[s].colour);
 }
 
-static void legend_line(FILE *out, int row, int style, const char *label)
+#define LABEL_ATTRS " font-size=\"12\" font-weight=\"bold\" paint-order=\"stroke\" stroke=\"#ffffff\" stroke-width=\"3\""
+
+/* Where a label goes: its text's centre (*cx, *cy) and half-width (*hw): beside
+ * its point, moved along its direction until the text's box clears the point
+ * by LABEL_GAP, kept inside the plot area. */
+static void label_place(const axes *a, const svg_label *lb, double *cx_out, double *cy_out, double *hw)
 {
-    double y = LEGEND_TOP + row * LEGEND_ROW;
+    double x = px(a, lb->x), y = py(a, lb->y);
+    double ux = lb->dx, uy = -lb->dy, len = hypot(ux, uy); /* on the page y points down */
+    if (!(len > 0.0) || !isfinite(len)) {
+        ux = 0.0;
+        uy = -1.0;
+    } else {
+        ux /= len;
+        uy /= len;
+    }
+    double tw = LABEL_CHAR_W * (double)strlen(lb->text ? lb->text : ""), th = LABEL_H;
+    double d = LABEL_GAP + 0.5 * (fabs(ux) * tw + fabs(uy) * th);
+    double cx = x + ux * d, cy = y + uy * d;
+    *cx_out = fmin(fmax(cx, PL + 0.5 * tw + 2.0), PR - 0.5 * tw - 2.0);
+    *cy_out = fmin(fmax(cy, PT + 0.5 * th + 2.0), a->pb - 0.5 * th - 2.0);
+    *hw = 0.5 * tw;
+}
+
+static void label_at(FILE *out, const axes *a, const svg_label *lb)
+{
+    double cx, cy, hw;
+    label_place(a, lb, &cx, &cy, &hw);
+    text_at(out, cx, cy + 0.5 * LABEL_H, "middle", LABEL_ATTRS, lb->text);
+}
+
+/* A mark's note (13 px bold, about 0.65 em a character) whose baseline starts
+ * (anchor "start") or ends ("end") at (x, y) overlaps a label. */
+static bool note_hits_label(const svg_plot *p, const axes *a, double x, double y, bool end, const char *note)
+{
+    double w = 8.5 * (double)strlen(note ? note : ""), x0 = end ? x - w : x, x1 = end ? x : x + w;
+    double y0 = y - 11.0, y1 = y + 3.0;
+    for (size_t l = 0; l < p->n_labels; l++) {
+        double cx, cy, hw;
+        label_place(a, &p->labels[l], &cx, &cy, &hw);
+        if (x0 < cx + hw && cx - hw < x1 && y0 < cy + 0.5 * LABEL_H + 2.0 && cy - 0.5 * LABEL_H - 2.0 < y1)
+            return true;
+    }
+    return false;
+}
+
+static void legend_line(FILE *out, int top, int row, int style, const char *label)
+{
+    double y = top + row * LEGEND_ROW;
     fprintf(out, "<line x1=\"%d\" y1=\"%.2f\" x2=\"%d\" y2=\"%.2f\"", PL, y - 4, PL + 36, y - 4);
     stroke_attrs(out, style);
     fputs("/>\n", out);
@@ -243,7 +322,9 @@ void svg_plot_write(FILE *out, const svg_plot *p)
 {
     axes a;
     compute_axes(p, &a);
-    int rows = (int)(p->n_series + p->n_rules + p->n_marks + (p->has_band ? 1 : 0) + (p->n_ticks ? 1 : 0));
+    const int PB = a.pb, LEGEND_TOP = a.pb + LEGEND_GAP;
+    int rows = (int)(p->n_series + p->n_rules + p->n_marks + (p->has_band ? 1 : 0) + (p->n_ticks ? 1 : 0) +
+                     (p->n_labels ? 1 : 0));
     int h = LEGEND_TOP + rows * LEGEND_ROW;
 
     if (p->standalone)
@@ -378,12 +459,20 @@ void svg_plot_write(FILE *out, const svg_plot *p)
         for (size_t i = 0; (p->points & (1u << s)) && i < se->n; i++)
             series_marker(out, se->style, px(&a, se->x[i]), py(&a, se->y[i]));
     }
+    for (size_t l = 0; l < p->n_labels; l++)
+        label_at(out, &a, &p->labels[l]);
     for (size_t m = 0; m < p->n_marks; m++) {
         const svg_mark *mk = &p->marks[m];
         double x = px(&a, mk->x), y = py(&a, mk->y);
         marker(out, (int)m, x, y);
         int right = x > (PL + PR) / 2.0;
         double ty = y - 9 < PT + 12 ? y + 20 : y - 9;
+        /* a note over a label goes below its point (or above, when it was below) */
+        if (p->n_labels && note_hits_label(p, &a, right ? x - 9 : x + 9, ty, right, mk->note)) {
+            double alt = ty < y ? y + 20 : y - 9;
+            if (alt < a.pb - 2 && alt > PT + 12 && !note_hits_label(p, &a, right ? x - 9 : x + 9, alt, right, mk->note))
+                ty = alt;
+        }
         text_at(out, right ? x - 9 : x + 9, ty, right ? "end" : "start",
                 " font-weight=\"bold\" paint-order=\"stroke\" stroke=\"#ffffff\" stroke-width=\"4\"", mk->note);
     }
@@ -396,11 +485,11 @@ void svg_plot_write(FILE *out, const svg_plot *p)
             series_marker(out, p->series[s].style, PL + 18, y - 4);
             text_at(out, PL + 44, y, "start", NULL, p->series[s].label);
         } else {
-            legend_line(out, row++, p->series[s].style, p->series[s].label);
+            legend_line(out, LEGEND_TOP, row++, p->series[s].style, p->series[s].label);
         }
     }
     for (size_t r = 0; r < p->n_rules; r++)
-        legend_line(out, row++, p->rules[r].style, p->rules[r].label);
+        legend_line(out, LEGEND_TOP, row++, p->rules[r].style, p->rules[r].label);
     if (p->has_band) {
         double y = LEGEND_TOP + row++ * LEGEND_ROW;
         fprintf(out, "<rect x=\"%d\" y=\"%.2f\" width=\"36\" height=\"12\" fill=\"#000000\" fill-opacity=\"0.07\" "
@@ -412,6 +501,11 @@ void svg_plot_write(FILE *out, const svg_plot *p)
         fprintf(out, "<line x1=\"%d\" y1=\"%.2f\" x2=\"%d\" y2=\"%.2f\" stroke=\"#777777\" stroke-width=\"1\" "
                      "stroke-dasharray=\"1 3\"/>\n", PL, y - 4, PL + 36, y - 4);
         text_at(out, PL + 44, y, "start", NULL, p->ticks_label);
+    }
+    if (p->n_labels) {
+        double y = LEGEND_TOP + row++ * LEGEND_ROW;
+        text_at(out, PL + 18, y, "middle", LABEL_ATTRS, p->labels[0].text);
+        text_at(out, PL + 44, y, "start", NULL, p->labels_legend);
     }
     for (size_t m = 0; m < p->n_marks; m++) {
         double y = LEGEND_TOP + row++ * LEGEND_ROW;

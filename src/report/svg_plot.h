@@ -17,7 +17,7 @@
 #include <stddef.h>
 #include <stdio.h>
 
-#define SVG_MAX_SERIES 4
+#define SVG_MAX_SERIES 8
 #define SVG_MAX_RULES 4
 #define SVG_MAX_MARKS 4
 #define SVG_STYLES 6
@@ -26,7 +26,8 @@ typedef struct {
     const double *x, *y;
     size_t n;
     const char *label;  /* legend text */
-    int style;          /* 0 .. SVG_STYLES-1: colour and dash pattern */
+    int style;          /* 0 .. SVG_STYLES-1: colour and dash pattern; as points (svg_plot.points) colour
+                           and shape: circle, square, diamond, triangle up, triangle down, ring */
 } svg_series;
 
 typedef struct {
@@ -41,6 +42,15 @@ typedef struct {
     const char *note;   /* short text beside the point */
     const char *label;  /* the legend's text */
 } svg_mark;
+
+/* A short text beside a point (a curve's number on a plan): centred on the
+ * point moved from it in the direction (dx, dy) (data units, y up; any
+ * length) until the text clears it. */
+typedef struct {
+    double x, y;
+    double dx, dy;
+    const char *text;
+} svg_label;
 
 typedef struct {
     const char *id;     /* unique within the document, [a-z0-9-] only (clip path ids) */
@@ -61,9 +71,15 @@ typedef struct {
                                       numbered 1, 2, ... at the top of the plot */
     size_t n_ticks;
     const char *ticks_label;       /* their legend text */
+    const svg_label *labels;       /* bold texts at points (n_labels; NULL: none), one legend entry */
+    size_t n_labels;
+    const char *labels_legend;     /* that entry's text (the first label's text shows as its sample) */
+    int plot_height;               /* the plot area's height in px; 0: the default (286) */
     bool x_zero, y_zero;           /* the axis range includes 0 */
-    bool equal_aspect;             /* one unit is as long on both axes (a plan view); ticks at the
-                                      x step's multiples inside the widened range */
+    bool equal_aspect;             /* one unit is as long on both axes (a plan view): the data (series,
+                                      marks, labels) fill the plot area at the scale of the longer
+                                      extent, with a margin for the labels; ticks at the nice step's
+                                      multiples inside the range */
     bool standalone;               /* a file of its own: XML declaration first */
 } svg_plot;
 
