@@ -5,7 +5,14 @@
 #     a reached one is simulated at its contact's speed and angle; one not
 #     reached passes with NOT_REACHED; the reports are byte-identical for
 #     --jobs 1 and 2; the HTML and Markdown reports hold the ride's figures;
-#   - under rules/containment.yaml (stated) every computed_entry is null;
+#     the plan view numbers every curve, rings each location's judged contact
+#     and marks every overtop and airborne point of the JSON (issue 24 item 9);
+#     the table of curves has a row per curve of the track file (its radius),
+#     the prediction's highest speed and load, the bank the nominal ride rides
+#     there as the JSON's; a track whose walls are too low shows the nominal
+#     ride's overtop and its curve not ridden after it;
+#   - under rules/containment.yaml (stated) every computed_entry is null; the
+#     table of curves has no bank columns; a track without centreline none;
 #   - input errors, exit 2, nothing written: a track without cross-sections
 #     (names the track and centreline.cross_sections), a section at a station
 #     in a straight without side (file:line:col of the section, names the key).
@@ -101,6 +108,127 @@ has "$tmp/md/h.md" "| margin (deg) |"
 # issue 24: the plan view marks the fillet locations by verdict
 has "$tmp/md/h-1-centreline-plan.svg" "fillet locations that FAIL, on their wall"
 has "$tmp/md/h-1-centreline-plan.svg" "fillet locations that PASS, on their wall"
+# issue 24 item 9: the plan numbers the curves (one label each, inside the plot
+# area, apart), rings each reached location's judged contact, marks every
+# BANK_OVERTOPPED and AIRBORNE event of the JSON; the same figure is inline in
+# the HTML
+plan_checks='
+import json, re, sys
+svg, js = open(sys.argv[1]).read(), json.load(open(sys.argv[2]))
+t = js["tracks"][0]
+nc = int(sys.argv[3])
+bottom = float(re.search(r"<clipPath id=\"[^\"]*\"><rect x=\"76\" y=\"44\" width=\"540\" height=\"(\d+)\"", svg).group(1)) + 44
+lab = re.findall(r"<text x=\"([-0-9.]+)\" y=\"([-0-9.]+)\" text-anchor=\"middle\" font-size=\"12\" font-weight=\"bold\"[^>]*>(\d+)</text>", svg)
+plot = [(float(x), float(y), int(n)) for x, y, n in lab if float(y) < bottom]
+assert sorted(n for _, _, n in plot) == list(range(1, nc + 1)), sorted(n for _, _, n in plot)
+for x, y, n in plot:
+    assert 76 < x < 616 and 44 < y < bottom, (n, x, y)
+for i in range(len(plot)):
+    for j in range(i):
+        (x1, y1, a), (x2, y2, b) = plot[i], plot[j]
+        assert abs(x1 - x2) > 14 or abs(y1 - y2) > 10, ("labels overlap", a, b)
+assert "curve numbers (the centreline&#39;s order, as in the curves table)" in svg
+def count(tail):
+    return sum(1 for m in re.finditer(r"<path d=\"M[-0-9.]+,([-0-9.]+)" + re.escape(tail), svg) if float(m.group(1)) < bottom)
+reached = sum(1 for s in t["sections"] if s["computed_entry"] and s["computed_entry"]["reached"])
+ev = t["ride"]["events"]
+over = sum(1 for e in ev if e["kind"] == "overtopped")
+air = sum(1 for e in ev if e["kind"] == "airborne")
+assert count("a7,7 0 1,0 14,0") == reached, (count("a7,7 0 1,0 14,0"), reached)
+assert count("l6.5,10.5h-13z") == over, (count("l6.5,10.5h-13z"), over)
+assert count("l6.5,-10.5h-13z") == air, (count("l6.5,-10.5h-13z"), air)
+for k, n in (("the contact each location is judged on", reached), ("a ride goes over the wall here (BANK_OVERTOPPED)", over),
+             ("a ride leaves the ice here (AIRBORNE", air)):
+    assert (k in svg) == (n > 0), k
+'
+check "the example's plan: 16 curves numbered, every judged contact, overtop and airborne point" \
+  py "$plan_checks" "$tmp/md/h-1-centreline-plan.svg" "$tmp/h1.json" 16
+check "the example's plan has overtop and airborne points" py '
+import json, sys
+ev = json.load(open(sys.argv[1]))["tracks"][0]["ride"]["events"]
+assert {e["kind"] for e in ev} == {"overtopped", "airborne"}, ev
+' "$tmp/h1.json"
+check "the plan inline in the HTML is the Markdown's figure" py '
+import sys
+h, s = open(sys.argv[1]).read(), open(sys.argv[2]).read()
+svg = s[s.index("<svg"):]
+assert svg.replace("c1-plan", "X") in h.replace("c1-plan", "X"), "differs"
+' "$tmp/h.html" "$tmp/md/h-1-centreline-plan.svg"
+# ... and the table of curves: a row per curve in the centreline's order, the
+# track file's radius, the prediction's highest speed and load (the track's
+# maximum load in its curve), and the bank the nominal ride rides in it: its
+# highest point and wall as the JSON's bank
+curves_checks='
+import json, re, sys
+kind, doc, js, yml, ride = sys.argv[1], open(sys.argv[2]).read(), json.load(open(sys.argv[3])), open(sys.argv[4]).read(), sys.argv[5] == "ride"
+t = js["tracks"][0]
+curves = [tuple(float(v) for v in m) for m in re.findall(r"\{start: ([0-9.]+), length: ([0-9.]+), radius: ([0-9.]+)", yml)]
+dirs = re.findall(r"\{start: [0-9.]+, length: [0-9.]+, radius: [0-9.]+, direction: (left|right)", yml)
+if kind == "md":
+    part = doc[doc.index("### Curves"):]
+    head = [c.strip() for c in part.split("\n")[4].strip("|").split("|")]
+    lines = part.split("\n")[6:]
+    lines = lines[:lines.index("")]
+    rows = [[c.strip() for c in l.strip("|").split("|")] for l in lines]
+else:
+    part = doc[doc.index("<h3>Curves</h3>"):]
+    part = part[:part.index("</table>")]
+    head = re.findall(r"<th>([^<]*)</th>", part)
+    rows = [re.findall(r"<td[^>]*>([^<]*)</td>", r) for r in re.findall(r"<tr>(<td.*?)</tr>", part)]
+cols = ["curve", "direction", "stations (m)", "radius (m)", "highest predicted speed (m/s)", "highest load (g)"]
+if ride:
+    cols += ["bank", "highest point on the bank (m)", "at station (m)", "wall there (m)"]
+assert head == cols, head
+assert len(rows) == len(curves), (len(rows), len(curves))
+sp = t["speed_prediction"]
+banks = t["ride"]["nominal"]["banks"] if ride else []
+end = t["ride"]["nominal"]["end"]["station_m"] if ride else 0
+for i, (r, (start, length, radius), d) in enumerate(zip(rows, curves, dirs)):
+    assert len(r) == len(cols), r
+    assert r[0] == str(i + 1) and r[1] == d, r
+    assert float(r[3]) == radius, (r, radius)
+    a, b = re.split("-|&#8211;", r[2])
+    assert (float(a), float(b)) == (start, start + length), r
+    assert float(r[4]) <= round(sp["max_speed_mps"], 2), r
+    if start <= sp["max_g_load_station_m"] <= start + length:
+        assert r[5] == "%.2f" % sp["max_g_load"], (r, sp["max_g_load"])
+    else:
+        assert float(r[5]) <= round(sp["max_g_load"], 2), r
+    if not ride:
+        continue
+    if r[6] in ("none", "not ridden"):
+        assert (r[6] == "not ridden") == (start > end), r
+        assert not [k for k in banks if k["from_m"] < start + length and k["to_m"] > start and k["from_m"] <= end], r
+        continue
+    over = [k for k in banks if k["side"] == r[6] and k["from_m"] < start + length and k["to_m"] > start
+            and "%.2f" % k["max_height_m"] == r[7] and "%.2f" % k["wall_height_m"] == r[9]]
+    assert len(over) >= 1, r
+    assert float(r[7]) <= float(r[9]) + 0.005 or any(e["kind"] == "overtopped" for e in t["ride"]["events"]), r
+print(len(rows), "rows")
+'
+check "md: the table of curves (16 rows, curve 1 of radius 40 m)" py "$curves_checks" md "$tmp/md/h.md" "$tmp/h1.json" $T ride
+check "html: the table of curves" py "$curves_checks" html "$tmp/h.html" "$tmp/h1.json" $T ride
+has "$tmp/md/h.md" "| 1 | left | 60.0-105.0 | 40.0 |"
+
+# a track whose nominal ride goes over a bank (two-curves with its banks'
+# walls 0.25 m high): its plan marks each overtop (the nominal ride's among
+# them, at its end), and its curves table says the curve after it is not ridden
+sed 's/height: 2.5}/height: 0.25}/g' tests/data/tracks/two-curves.yaml > "$tmp/low.yaml"
+mkdir -p "$tmp/low"
+"$BIN" audit "$tmp/low.yaml" --rules $H --format json -o "$tmp/low.json"; rc=$?
+check "the low-walled track fails (exit 1)" [ "$rc" -eq 1 ]
+"$BIN" audit "$tmp/low.yaml" --rules $H --format md -o "$tmp/low/low.md"
+check "low walls: the nominal ride overtops" py '
+import json, sys
+t = json.load(open(sys.argv[1]))["tracks"][0]
+assert t["ride"]["nominal"]["end"]["kind"] == "overtopped", t["ride"]["nominal"]["end"]
+assert any(e["kind"] == "overtopped" and e["ride"] == "nominal" for e in t["ride"]["events"])
+' "$tmp/low.json"
+check "low walls: the plan numbers 2 curves and marks every overtop" py "$plan_checks" "$tmp/low/low-1-centreline-plan.svg" "$tmp/low.json" 2
+has "$tmp/low/low-1-centreline-plan.svg" "a ride goes over the wall here (BANK_OVERTOPPED)"
+check "low walls: the table of curves" py "$curves_checks" md "$tmp/low/low.md" "$tmp/low.json" "$tmp/low.yaml" ride
+has "$tmp/low/low.md" "| 2 | right | 130.0-170.0 | 50.0 |"
+has "$tmp/low/low.md" "| not ridden | | | |"
 
 # --- stated: null --------------------------------------------------------------
 "$BIN" audit $T --format json -o "$tmp/s.json"
@@ -112,6 +240,12 @@ t = d["tracks"][0]
 assert t["ride"] is None
 assert all(s["computed_entry"] is None for s in t["sections"])
 ' "$tmp/s.json"
+# the table of curves without a ride: the speed and load only, and what shows the banks
+"$BIN" audit $T --format md -o "$tmp/s.md"
+check "stated: the table of curves, without the banks" py "$curves_checks" md "$tmp/s.md" "$tmp/s.json" $T stated
+has "$tmp/s.md" "the height the nominal ride reaches on each bank is in the report under rules with \`entry_angles: computed\`"
+"$BIN" audit tracks/whistler-2010.yaml --format md -o "$tmp/w.md"
+lacks "$tmp/w.md" "### Curves"
 
 # --- input errors: exit 2, nothing written ---------------------------------------
 "$BIN" audit tracks/whistler-2010.yaml --rules $H --format json -o "$tmp/w.json" >"$tmp/out" 2>"$tmp/err"; rc=$?

@@ -3,7 +3,9 @@
  * order, through a doc_markup (doc_markup.h) that knows how it looks.
  *
  *   head, rules, summary
- *   per track: heading, file, sources
+ *   per track: heading, file, sources; the speed and load along the
+ *     centreline, the ride over the surface (its figures: the plan view...),
+ *     the table of curves
  *     per section: heading and verdict, then the parts of SECTION_PARTS
  *                  (results, figures, inputs, flags and what to do)
  *   audit trail
@@ -1073,6 +1075,114 @@ static void track_ride(const walk *w, size_t track)
     w_put(w, m->figures.close);
 }
 
+/* The curves of a track's centreline, one row each: its geometry, the
+ * speed prediction's highest speed and load in it (ta_speed_curve_extrema,
+ * found between samples) and, with a ride, the bank the nominal ride rides
+ * there: its highest point on it and the wall there (ta_ride_bank). */
+static void track_curves(const walk *w, size_t track)
+{
+    const doc_markup *m = w->m;
+    const ta_track_audit *a = &w->doc->run->tracks[track];
+    const ta_track *t = a->track;
+    const ta_centreline *c = &t->centreline;
+    if (!t->has_centreline || c->n_curves == 0 || !a->has_speed_prediction)
+        return;
+    const ta_speed_prediction *p = &a->speed_prediction;
+    const bool ride = a->has_ride;
+    const ta_ride_result *n = &a->ride;
+    size_t *order = NULL, nb = 0;
+    if (ride) {
+        order = malloc((n->n_banks + 1) * sizeof *order);
+        if (!order) { /* never the table without its banks */
+            w_status(w, TA_ERR_NOMEM);
+            return;
+        }
+        nb = ride_bank_order(n, order, n->n_banks);
+    }
+    w_heading(w, 3, NULL, "Curves");
+    w_put(w, m->para.open);
+    w_put(w, ride ? "Each curve of the centreline, numbered in its order (as on the plan view and in the ids of the "
+                    "fillet locations the audit derives, curveN-SIDE-STATIONm): "
+                  : "Each curve of the centreline, numbered in its order: ");
+    w_put(w, "the highest speed and load the speed prediction gives over its stations (doc/physics.md section 9, the "
+             "fastest end of the speed model; found between samples)");
+    if (ride) {
+        w_put(w, ", and the bank the nominal ride rides in it: the highest point it reaches on that bank (above the "
+                 "floor) and the wall's height there.");
+    } else if (t->has_surface) {
+        w_put(w, ". These rules do not ride the track surface (their entry angles are stated): the height the nominal "
+                 "ride reaches on each bank is in the report under rules with ");
+        w_code(w, "entry_angles: computed");
+        w_put(w, " and in ");
+        w_code(w, "trackaudit ride");
+        w_put(w, ".");
+    } else {
+        w_put(w, ".");
+    }
+    w_put(w, m->para.close);
+    static const doc_column COLS[] = {
+        {"curve", DOC_CELL_NUM}, {"direction", DOC_CELL_TEXT}, {"stations (m)", DOC_CELL_NUM},
+        {"radius (m)", DOC_CELL_NUM}, {"highest predicted speed (m/s)", DOC_CELL_NUM},
+        {"highest load (g)", DOC_CELL_NUM}, {"bank", DOC_CELL_TEXT}, {"highest point on the bank (m)", DOC_CELL_NUM},
+        {"at station (m)", DOC_CELL_NUM}, {"wall there (m)", DOC_CELL_NUM},
+    };
+    m->table(w->out, COLS, ride ? 10 : 6);
+    for (size_t i = 0; i < c->n_curves; i++) {
+        const ta_curve *cv = &c->curves[i];
+        double from = cv->start_m, to = cv->start_m + cv->length_m;
+        w_put(w, m->row.open);
+        w_cell(w, DOC_CELL_NUM);
+        w_printf(w, "%zu", i + 1);
+        w_cell_end(w);
+        w_cell(w, DOC_CELL_TEXT);
+        w_put(w, cv->direction == TA_CURVE_LEFT ? "left" : "right");
+        w_cell_end(w);
+        w_cell(w, DOC_CELL_NUM);
+        w_printf(w, "%.1f%s%.1f", from, sym(w, DOC_DASH), to);
+        w_cell_end(w);
+        w_cell(w, DOC_CELL_NUM);
+        w_printf(w, "%.1f", cv->radius_m);
+        w_cell_end(w);
+        const ta_speed_curve_extrema *e = i < p->n_curves ? &p->curves[i] : NULL;
+        if (e && e->reached) {
+            w_cell(w, DOC_CELL_NUM);
+            w_printf(w, "%.2f", e->max_speed_mps);
+            w_cell_end(w);
+            w_cell(w, DOC_CELL_NUM);
+            w_printf(w, "%.2f", e->max_g_load);
+            w_cell_end(w);
+        } else {
+            w_cell(w, DOC_CELL_NUM);
+            w_put(w, "not reached");
+            w_cell_end(w);
+            w_empty_cells(w, 1);
+        }
+        if (ride) {
+            long k = ride_curve_bank(n, order, nb, from, to);
+            w_cell(w, DOC_CELL_TEXT);
+            if (k >= 0)
+                w_put(w, ta_side_name(n->banks[k].side));
+            else
+                w_put(w, from > n->end_station_m ? "not ridden" : "none");
+            w_cell_end(w);
+            if (k >= 0) {
+                const ta_ride_bank *b = &n->banks[k];
+                const double v[3] = {b->max_height_m, b->max_height_station_m, b->wall_height_m};
+                for (int j = 0; j < 3; j++) {
+                    w_cell(w, DOC_CELL_NUM);
+                    w_printf(w, j == 1 ? "%.1f" : "%.2f", v[j]);
+                    w_cell_end(w);
+                }
+            } else {
+                w_empty_cells(w, 3);
+            }
+        }
+        w_put(w, m->row.close);
+    }
+    w_put(w, m->table_end);
+    free(order);
+}
+
 static void doc_tracks(const walk *w0)
 {
     const ta_audit_run *run = w0->doc->run;
@@ -1104,6 +1214,7 @@ static void doc_tracks(const walk *w0)
         }
         track_speed(&w, i);
         track_ride(&w, i);
+        track_curves(&w, i);
         size_t off = ta_doc_section_offset(w.doc, i);
         for (size_t k = 0; k < a->n_findings; k++) {
             w.track = i;

@@ -143,6 +143,41 @@ size_t ride_bank_order(const ta_ride_result *r, size_t *idx, size_t cap)
     return r->n_banks;
 }
 
+long ride_curve_bank(const ta_ride_result *r, const size_t *order, size_t n, double a, double b)
+{
+    /* the banks starting before b are order[0 .. lo); going back from there,
+     * a side is done at its first bank ending by a (each side's stretches do
+     * not overlap, so its earlier ones end earlier still) */
+    size_t lo = 0, hi = n;
+    while (lo < hi) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (r->banks[order[mid]].from_m < b)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    long best = -1;
+    double best_len = 0.0;
+    bool done[2] = {false, false};
+    for (size_t k = lo; k-- > 0 && !(done[TA_SIDE_LEFT] && done[TA_SIDE_RIGHT]);) {
+        const ta_ride_bank *bk = &r->banks[order[k]];
+        if (done[bk->side])
+            continue;
+        if (bk->to_m <= a) {
+            done[bk->side] = true;
+            continue;
+        }
+        if (bk->from_m > r->end_station_m)
+            continue; /* after the ride's end: not ridden */
+        double len = fmin(bk->to_m, b) - fmax(bk->from_m, a);
+        if (len > best_len || (len == best_len && best >= 0 && bk->max_height_m > r->banks[best].max_height_m)) {
+            best = (long)order[k];
+            best_len = len;
+        }
+    }
+    return best;
+}
+
 void ride_angle_text(char *buf, size_t len, const ta_finding *f)
 {
     if (!f->has_computed_entry)
@@ -216,8 +251,10 @@ const char *ride_report_caption(ta_track_fig_kind kind)
     switch (kind) {
     case TA_TRACK_FIG_PLAN:
         return "Plan view of the centreline and the nominal ride's line (the speed model's fastest end, from the "
-               "start at lateral 0); the line's offset from the centreline is drawn 20 times larger than it is, so "
-               "that it can be seen at the scale of the track.";
+               "start at lateral 0), each curve numbered beside its outer wall; every fillet location on its wall in "
+               "its verdict's colour, a ring where it is judged (the worst contact of its envelope), and where a ride "
+               "goes over a wall or leaves the ice. Offsets from the centreline are drawn 20 times larger than they "
+               "are, so that they can be seen at the scale of the track.";
     case TA_TRACK_FIG_WALLS:
         return "Height the nominal ride reaches on each wall against station (above the floor line; 0 on the "
                "floor), with each wall's height: where the line touches its wall's top, the ride goes over.";
@@ -272,6 +309,19 @@ static int plan_build(const ta_centreline *c, plan *p)
     return 0;
 }
 
+/* The plan heading at station s (interpolated as plan_at's). */
+static double plan_psi(const plan *p, double s)
+{
+    double f = (s - p->s0) / p->step;
+    size_t i = f <= 0 ? 0 : (size_t)f;
+    if (i >= p->n - 1)
+        i = p->n > 1 ? p->n - 2 : 0;
+    double w = p->n > 1 ? f - (double)i : 0.0;
+    w = w < 0 ? 0 : w > 1 ? 1 : w;
+    size_t j = p->n > 1 ? i + 1 : i;
+    return p->psi[i] + w * (p->psi[j] - p->psi[i]);
+}
+
 /* The plan position of station s, lateral q (left positive). */
 static void plan_at(const plan *p, double s, double q, double *x, double *y)
 {
@@ -283,26 +333,53 @@ static void plan_at(const plan *p, double s, double q, double *x, double *y)
     w = w < 0 ? 0 : w > 1 ? 1 : w;
     size_t j = p->n > 1 ? i + 1 : i;
     double cx = p->x[i] + w * (p->x[j] - p->x[i]), cy = p->y[i] + w * (p->y[j] - p->y[i]);
-    double psi = p->psi[i] + w * (p->psi[j] - p->psi[i]);
+    double psi = plan_psi(p, s);
     *x = cx - q * sin(psi);
     *y = cy + q * cos(psi);
 }
 
+/* The plan's lateral offset (x PLAN_LATERAL_SCALE) of a wall's face at station s:
+ * the toe plus the corner's radius, on `side`. */
+static double plan_wall_q(const ta_track *t, ta_side side, double s)
+{
+    ta_ride_wall w[2];
+    ta_ride_surface_at(&t->surface, s, w);
+    return (side == TA_SIDE_LEFT ? 1.0 : -1.0) * PLAN_LATERAL_SCALE *
+           (0.5 * t->surface.floor_width_m + w[side].corner_radius_m);
+}
+
+#define PLAN_LABEL_LEN 24 /* a curve's number as text */
+
 static ta_status plan_svg(FILE *out, const ta_track_audit *a, svg_plot *pl)
 {
     const ta_track *t = a->track;
+    const ta_centreline *c = &t->centreline;
     const ta_ride_result *r = &a->ride;
     plan p;
-    if (plan_build(&t->centreline, &p) != 0)
+    if (plan_build(c, &p) != 0)
         return TA_ERR_NOMEM;
-    /* the centreline drawn every PLAN_DRAW_EVERY steps (2 m) and at its end */
-    size_t nc = (p.n + PLAN_DRAW_EVERY - 1) / PLAN_DRAW_EVERY + 1, nr = r->n_samples;
-    double *mem = malloc((2 * nc + 2 * nr + 2 * 4 + 1) * sizeof *mem);
-    if (!mem) {
+    /* the centreline drawn every PLAN_DRAW_EVERY steps (2 m) and at its end;
+     * the judged locations, a marker every PLAN_LOCATION_STEP_M; their worst
+     * contacts; the rides' events; the curves' numbers */
+    size_t nc = (p.n + PLAN_DRAW_EVERY - 1) / PLAN_DRAW_EVERY + 1, nr = r->n_samples, np = 0;
+    for (size_t i = 0; i < a->n_findings; i++) {
+        const ta_section *sec = a->findings[i].section;
+        if (sec->has_side && sec->has_station && sec->station_to_m >= sec->station_from_m)
+            np += (size_t)((sec->station_to_m - sec->station_from_m) / PLAN_LOCATION_STEP_M) + 2;
+    }
+    size_t nw = a->n_findings, ne = a->n_ride_events, nl = c->n_curves;
+    double *mem = malloc((2 * nc + 2 * nr + 2 * np + 2 * nw + 2 * ne + 1) * sizeof *mem);
+    svg_label *labels = malloc((nl + 1) * sizeof *labels);
+    char *texts = malloc((nl + 1) * PLAN_LABEL_LEN);
+    if (!mem || !labels || !texts) {
+        free(texts);
+        free(labels);
+        free(mem);
         free(p.x);
         return TA_ERR_NOMEM;
     }
     double *cx = mem, *cy = cx + nc, *rx = cy + nc, *ry = rx + nr;
+    double *fx = ry + nr, *fy = fx + np, *wx = fy + np, *wy = wx + nw, *ox = wy + nw, *oy = ox + ne;
     size_t k = 0;
     for (size_t i = 0; i < p.n; i += PLAN_DRAW_EVERY, k++) {
         cx[k] = p.x[i];
@@ -319,26 +396,15 @@ static ta_status plan_svg(FILE *out, const ta_track_audit *a, svg_plot *pl)
     pl->x_label = "east (m, from the start)";
     pl->y_label = "north (m)";
     pl->equal_aspect = true;
+    pl->plot_height = 400;
     pl->series[pl->n_series++] = (svg_series){cx, cy, nc, "centreline", 5};
     pl->series[pl->n_series++] =
         (svg_series){rx, ry, nr, "nominal ride's line (its offset from the centreline x 20)", 0};
     /* the judged locations on their walls (at the toe, the offset x 20 like the
-     * ride's), a marker every PLAN_LOCATION_STEP_M, in two series by verdict */
-    size_t np = 0;
-    for (size_t i = 0; i < a->n_findings; i++) {
-        const ta_section *sec = a->findings[i].section;
-        if (sec->has_side && sec->has_station && sec->station_to_m >= sec->station_from_m)
-            np += (size_t)((sec->station_to_m - sec->station_from_m) / PLAN_LOCATION_STEP_M) + 2;
-    }
-    double *lm = malloc((4 * np + 1) * sizeof *lm);
-    if (!lm) {
-        free(mem);
-        free(p.x);
-        return TA_ERR_NOMEM;
-    }
-    double *fx = lm, *fy = fx + np, *px = fy + np, *py = px + np;
-    size_t nf = 0, npass = 0;
+     * ride's), in two series by verdict: the FAIL ones from the front of the
+     * array, the PASS ones from its back */
     const double half_w = 0.5 * t->surface.floor_width_m;
+    size_t nf = 0, npass = 0;
     for (size_t i = 0; i < a->n_findings; i++) {
         const ta_finding *f = &a->findings[i];
         const ta_section *sec = f->section;
@@ -349,10 +415,8 @@ static ta_status plan_svg(FILE *out, const ta_track_audit *a, svg_plot *pl)
         double q = (sec->side == TA_SIDE_LEFT ? 1.0 : -1.0) * PLAN_LATERAL_SCALE * half_w;
         for (double st = from;; st += PLAN_LOCATION_STEP_M) {
             double at = st < to ? st : to;
-            double *xs = f->pass ? px : fx, *ys = f->pass ? py : fy;
-            size_t *nn = f->pass ? &npass : &nf;
-            plan_at(&p, at, q, &xs[*nn], &ys[*nn]);
-            (*nn)++;
+            size_t slot = f->pass ? np - 1 - npass++ : nf++;
+            plan_at(&p, at, q, &fx[slot], &fy[slot]);
             if (!(st < to))
                 break;
         }
@@ -363,21 +427,79 @@ static ta_status plan_svg(FILE *out, const ta_track_audit *a, svg_plot *pl)
     }
     if (npass) {
         pl->points |= 1u << pl->n_series;
-        pl->series[pl->n_series++] = (svg_series){px, py, npass, "fillet locations that PASS, on their wall", 2};
+        pl->series[pl->n_series++] =
+            (svg_series){fx + np - npass, fy + np - npass, npass, "fillet locations that PASS, on their wall", 2};
     }
-    static char notes[2][64], labels[2][160];
+    /* the contact each location is judged on (its envelope's worst), at the toe of its wall */
+    size_t nwc = 0;
+    for (size_t i = 0; i < a->n_findings; i++) {
+        const ta_finding *f = &a->findings[i];
+        if (!f->has_computed_entry || !f->entry.reached)
+            continue;
+        double q = (f->entry_side == TA_SIDE_LEFT ? 1.0 : -1.0) * PLAN_LATERAL_SCALE * half_w;
+        plan_at(&p, f->entry.station_m, q, &wx[nwc], &wy[nwc]);
+        nwc++;
+    }
+    if (nwc) {
+        pl->points |= 1u << pl->n_series;
+        pl->series[pl->n_series++] =
+            (svg_series){wx, wy, nwc, "the contact each location is judged on (its envelope's worst)", 5};
+    }
+    /* where rides leave the track (the nominal ride's and the envelopes'):
+     * over a wall at that wall's face, the BANK_OVERTOPPED ones from the front
+     * of the array; off the ice, the AIRBORNE ones from its back: the nominal
+     * ride where it is, an envelope's ride on the centreline (its station is
+     * all the audit keeps) */
+    size_t no = 0, nair = 0;
+    for (size_t i = 0; i < ne; i++) {
+        const ta_ride_event *e = &a->ride_events[i];
+        if (e->kind == TA_RIDE_END_OVERTOPPED) {
+            plan_at(&p, e->station_m, plan_wall_q(t, e->side, e->station_m), &ox[no], &oy[no]);
+            no++;
+        } else {
+            size_t slot = ne - 1 - nair++;
+            double q = e->section < 0 ? PLAN_LATERAL_SCALE * r->end_lateral_m : 0.0;
+            plan_at(&p, e->station_m, q, &ox[slot], &oy[slot]);
+        }
+    }
+    if (no) {
+        pl->points |= 1u << pl->n_series;
+        pl->series[pl->n_series++] = (svg_series){ox, oy, no, "a ride goes over the wall here (BANK_OVERTOPPED)", 3};
+    }
+    if (nair) {
+        pl->points |= 1u << pl->n_series;
+        pl->series[pl->n_series++] =
+            (svg_series){ox + ne - nair, oy + ne - nair, nair,
+                         "a ride leaves the ice here (AIRBORNE; an envelope's ride on the centreline)", 4};
+    }
+    /* each curve's number at its middle, outside its outer wall */
+    for (size_t i = 0; i < nl; i++) {
+        const ta_curve *cv = &c->curves[i];
+        double mid = cv->start_m + 0.5 * cv->length_m, psi = plan_psi(&p, mid);
+        ta_side outer = cv->direction == TA_CURVE_LEFT ? TA_SIDE_RIGHT : TA_SIDE_LEFT;
+        double sg = outer == TA_SIDE_LEFT ? 1.0 : -1.0, x, y;
+        plan_at(&p, mid, plan_wall_q(t, outer, mid), &x, &y);
+        char *txt = texts + i * PLAN_LABEL_LEN;
+        snprintf(txt, PLAN_LABEL_LEN, "%zu", i + 1);
+        labels[i] = (svg_label){x, y, -sg * sin(psi), sg * cos(psi), txt};
+    }
+    pl->labels = labels;
+    pl->n_labels = nl;
+    pl->labels_legend = "curve numbers (the centreline's order, as in the curves table)";
+    static char notes[2][64], labels_end[2][160];
     double sx, sy, ex, ey;
     plan_at(&p, p.s0, 0.0, &sx, &sy);
     snprintf(notes[0], sizeof notes[0], "start");
-    snprintf(labels[0], sizeof labels[0], "start, station %.0f m", p.s0);
-    pl->marks[pl->n_marks++] = (svg_mark){sx, sy, notes[0], labels[0]};
+    snprintf(labels_end[0], sizeof labels_end[0], "start, station %.0f m", p.s0);
+    pl->marks[pl->n_marks++] = (svg_mark){sx, sy, notes[0], labels_end[0]};
     plan_at(&p, r->end_station_m, PLAN_LATERAL_SCALE * r->end_lateral_m, &ex, &ey);
     snprintf(notes[1], sizeof notes[1], "%s", ta_ride_end_name(r->end));
-    snprintf(labels[1], sizeof labels[1], "the nominal ride ends (%s) at station %.1f m", ta_ride_end_name(r->end),
-             r->end_station_m);
-    pl->marks[pl->n_marks++] = (svg_mark){ex, ey, notes[1], labels[1]};
+    snprintf(labels_end[1], sizeof labels_end[1], "the nominal ride ends (%s) at station %.1f m",
+             ta_ride_end_name(r->end), r->end_station_m);
+    pl->marks[pl->n_marks++] = (svg_mark){ex, ey, notes[1], labels_end[1]};
     svg_plot_write(out, pl);
-    free(lm);
+    free(texts);
+    free(labels);
     free(mem);
     free(p.x);
     return TA_OK;

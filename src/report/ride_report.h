@@ -35,6 +35,12 @@ void ride_angle_text(char *buf, size_t len, const ta_finding *f);
  * r->banks, n = r->n_banks; idx NULL or too small (cap) gives 0. */
 size_t ride_bank_order(const ta_ride_result *r, size_t *idx, size_t cap);
 
+/* The bank the nominal ride rides in the curve [a, b] (stations): of the
+ * banks it reached (from_m up to its end), the one overlapping [a, b] most
+ * (then the higher reached), as an index of r->banks; -1 when none.  order:
+ * ride_bank_order's n indices. */
+long ride_curve_bank(const ta_ride_result *r, const size_t *order, size_t n, double a, double b);
+
 /* Any track figure as SVG (speed and load: speed_report_svg; the ride's: here).
  * TA_ERR_NOMEM when it cannot be drawn (nothing is written). */
 ta_status track_figure_svg(FILE *out, const ta_track_audit *a, const ta_rules *r, ta_track_fig_kind kind,
