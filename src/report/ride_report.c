@@ -486,7 +486,7 @@ static ta_status plan_svg(FILE *out, const ta_track_audit *a, svg_plot *pl)
     pl->labels = labels;
     pl->n_labels = nl;
     pl->labels_legend = "curve numbers (the centreline's order, as in the curves table)";
-    static char notes[2][64], labels_end[2][160];
+    char notes[2][64], labels_end[2][160]; /* on the stack: figures may be drawn in several threads */
     double sx, sy, ex, ey;
     plan_at(&p, p.s0, 0.0, &sx, &sy);
     snprintf(notes[0], sizeof notes[0], "start");
@@ -532,7 +532,7 @@ static ta_status walls_svg(FILE *out, const ta_track_audit *a, svg_plot *pl)
     pl->series[pl->n_series++] = (svg_series){x, hr, n, "height reached on the right wall", 1};
     pl->series[pl->n_series++] = (svg_series){x, wl, n, "left wall's height", 2};
     pl->series[pl->n_series++] = (svg_series){x, wr, n, "right wall's height", 3};
-    static char notes[4][64], labels[4][160];
+    char notes[4][64], labels[4][160]; /* on the stack: figures may be drawn in several threads */
     for (size_t i = 0; i < a->n_ride_events && pl->n_marks < SVG_MAX_MARKS; i++) {
         const ta_ride_event *e = &a->ride_events[i];
         if (e->section >= 0 || e->kind != TA_RIDE_END_OVERTOPPED)
