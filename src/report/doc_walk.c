@@ -184,12 +184,13 @@ static void doc_rules(const walk *w)
 
     if (r->entry_angles == TA_ENTRY_COMPUTED) {
         w_key(w, T, "entry angles");
-        w_printf(w, "computed: the worst contact of each section's ride envelope (doc/physics.md section 10), its "
-                    "angle and speed; rides start %g m before the section from the nominal ride, lateral offset %s%g m, "
-                    "steering %s%g m/s, friction and drag area over the speed model's ranges; contacts within %g m "
-                    "count. Sections without a station: %.2f%s%.2f deg",
-                 r->ride.window_m, sym(w, DOC_PLUSMINUS), r->ride.lateral_offset_m, sym(w, DOC_PLUSMINUS),
-                 r->ride.steering_speed_mps, r->ride.contact_window_m, r->angle_min_deg, sym(w, DOC_DASH),
+        w_printf(w, "computed: the worst contact of each location's ride envelope (doc/physics.md section 10), its "
+                    "angle and speed; rides start %g m before the location (and %g m apart along a longer one) "
+                    "from the nominal ride, lateral offset %s%g m, steering %s%g m/s, friction and drag area over "
+                    "the speed model's ranges; every contact on the location's wall between its ends counts. "
+                    "Sections without a station: %.2f%s%.2f deg",
+                 r->ride.window_m, r->ride.window_m, sym(w, DOC_PLUSMINUS), r->ride.lateral_offset_m,
+                 sym(w, DOC_PLUSMINUS), r->ride.steering_speed_mps, r->angle_min_deg, sym(w, DOC_DASH),
                  r->angle_max_deg);
         w_key_end(w, T);
     } else {
@@ -436,7 +437,6 @@ static void doc_trail(const walk *w)
 static void part_results(const walk *w)
 {
     const ta_finding *f = w->f;
-    const ta_rules *r = w->doc->run->rules;
     const doc_kv L = DOC_KV_LIST;
     w_heading(w, 4, NULL, "Results");
     w_kv_begin(w, L);
@@ -455,8 +455,8 @@ static void part_results(const walk *w)
                 w_printf(w, "; margin to the critical angle %s deg", margin);
             }
         } else {
-            w_printf(w, "not reached: no ride of %d touches the %s wall within %g m of station %.1f m", e->rides,
-                     ta_side_name(f->entry_side), r->ride.contact_window_m, f->section->station_m);
+            w_printf(w, "not reached: no ride of %d touches the %s wall between stations %.1f and %.1f m", e->rides,
+                     ta_side_name(f->entry_side), f->section->station_from_m, f->section->station_to_m);
         }
         if (!e->from_nominal)
             w_put(w, " (the nominal ride left the track before the window: the rides started on the centreline at "

@@ -221,8 +221,8 @@ ta_status ta_ride_report_text(FILE *out, const ta_track_audit *a, const ta_rules
     if (!order)
         return TA_ERR_NOMEM; /* never a report without its banks */
     fprintf(out, "\n  the ride over the track surface (doc/physics.md section 10; entry envelope: window %g m, lateral "
-                 "offset +-%g m, steering +-%g m/s, contact window %g m):\n",
-            r->ride.window_m, r->ride.lateral_offset_m, r->ride.steering_speed_mps, r->ride.contact_window_m);
+                 "offset +-%g m, steering +-%g m/s; every contact on a location counts):\n",
+            r->ride.window_m, r->ride.lateral_offset_m, r->ride.steering_speed_mps);
     fprintf(out, "    nominal ride (from the start at lateral 0, the fastest end of the speed_model): ends %s at "
                  "station %.1f m, %zu contacts\n",
             ta_ride_end_name(n->end), n->end_station_m, n->n_contacts);
