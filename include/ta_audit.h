@@ -41,8 +41,8 @@ typedef enum {
     TA_FLAG_PARTICLE_UPPER_BOUND = 1u << 9,     /* fillet radius below TA_PARTICLE_MIN_RADIUS_M: the particle
                                                    model's h_z is an upper bound, not a prediction (information) */
     /* the computed entry (rules entry_angles: computed; doc/physics.md section 10) */
-    TA_FLAG_NOT_REACHED = 1u << 10,             /* no ride of the envelope box touches the section's wall within
-                                                   the contact window: nothing meets the fillet (it passes) */
+    TA_FLAG_NOT_REACHED = 1u << 10,             /* no ride of the envelope box touches the location's wall
+                                                   between its ends: nothing meets the fillet (it passes) */
     TA_FLAG_BANK_OVERTOPPED = 1u << 11,         /* track: the nominal ride or a ride of an envelope search went
                                                    over a wall (ta_track_audit.ride_events) */
     TA_FLAG_AIRBORNE = 1u << 12,                /* track: a ride left the ice (the normal force fell to 0) */
