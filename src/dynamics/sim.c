@@ -119,6 +119,9 @@ void ta_sim_settings_for_accuracy(ta_sim_settings *s, double accuracy_rel)
 
 void ta_sim_settings_defaults(ta_sim_settings *s)
 {
+    /* every field: one added later must not be left to the caller's stack
+     * (no_recontact was, and re-contact was then on or off at random) */
+    *s = (ta_sim_settings){ 0 };
     ta_sim_settings_for_accuracy(s, TA_SIM_ACCURACY_REL);
     s->max_steps = 200000;
     s->max_time_s = 120.0; /* a fillet tens of metres high takes seconds to ride up and down */
