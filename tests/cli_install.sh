@@ -19,9 +19,11 @@ BUILD=${BUILD:-build}
 ROOT=$(pwd)
 version=$(cat VERSION)
 
-# a build directory of our own, from the checkout's objects (mtimes kept)
+# a build directory of our own, from the checkout's objects (mtimes kept) and
+# the SUNDIALS flags they were built with (without sundials.flags, written anew,
+# it is newer than every object and all are rebuilt: 14 s of CPU)
 mkdir -p "$tmp/build"
-for f in src libtrackaudit.a .deps-ok; do
+for f in src libtrackaudit.a .deps-ok sundials.flags; do
   [ -e "$BUILD/$f" ] && cp -pR "$BUILD/$f" "$tmp/build/"
 done
 # make as the user types it (a parent make's jobserver is not ours), with the
