@@ -22,19 +22,25 @@ fi
 tmp=$(mktemp -d) || exit 2
 trap 'rm -rf "$tmp"' EXIT
 
-# symbol definitions and uses: "D file sym" and "U file sym"
+# symbol definitions and uses: "D file sym" and "U file sym", from one nm of
+# every object whose source is still there (nm -A: "OBJECT:VALUE TYPE NAME",
+# VALUE blank for an undefined symbol; one nm per object cost 50 ms each)
+live=
 for o in $objs; do
   f=${o#"$BUILD"/}
   f=${f%.o}.c
-  [ -f "$f" ] || continue # the object of a source that is gone
-  nm "$o" | awk -v f="$f" '
+  [ -f "$f" ] && live="$live $o" # else the object of a source that is gone
+done
+if [ -n "$live" ]; then
+  nm -A $live | awk -v b="$BUILD/" '
+    { o = $0; sub(/:.*/, "", o); f = substr(o, length(b) + 1); sub(/\.o$/, ".c", f); sub(/^[^:]*:/, "") }
     $1 == "U" { print "U", f, $2; next }
     NF == 3 && $2 ~ /^[TDBRCGSVW]$/ { print "D", f, $3 }'
-done >"$tmp/syms"
+fi >"$tmp/syms"
 
 # includes of private headers: "I file header.c" when src/DIR/header.h has a .c twin
 for c in $(find src -name '*.c' | sort); do
-  d=$(dirname "$c")
+  d=${c%/*}
   sed -n 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*"\([^"]*\)\.h".*/\1/p' "$c" | while read -r h; do
     [ -f "$d/$h.c" ] && [ "$d/$h.c" != "$c" ] && echo "I $c $d/$h.c"
   done
