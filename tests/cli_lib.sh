@@ -19,6 +19,13 @@ case $BIN in /*) ;; *) BIN=$(pwd)/$BIN ;; esac
 pass=0; fail=0; skips=0
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+# python3 (the JSON and PNG checks) as the interpreter itself: a python3 on PATH
+# that is a launcher (a pyenv shim is a bash script running `pyenv exec`) costs
+# 0.3 s of CPU a call, the interpreter 0.05 s; the suites call it ~40 times
+if command -v python3 >/dev/null 2>&1; then
+  TA_PYTHON3=$(python3 -c 'import sys; print(sys.executable)' 2>/dev/null)
+  if [ -n "$TA_PYTHON3" ] && [ -x "$TA_PYTHON3" ]; then python3() { "$TA_PYTHON3" "$@"; }; fi
+fi
 ok() { pass=$((pass + 1)); }
 ko() { fail=$((fail + 1)); echo "FAIL: $*"; }
 check() { desc=$1; shift; if "$@"; then ok; else ko "$desc"; fi; }
