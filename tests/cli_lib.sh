@@ -12,6 +12,8 @@
 #   can DESC CMD [ARG..]    CMD runs (a probe, e.g. strace may trace): else as need
 #   finish NAME             print "NAME: N passed, N failed"; the script's status:
 #                           0, 1 on a failure, 77 when something was skipped
+#   report_set DIR TRACK [OPTION...]  one audit, every report format (below)
+#   full                    true under make check-full (TA_CHECK_FULL=1)
 # A skip is for a machine without a tool; `make deps` (as root) installs every
 # tool the suites need, and CI (CI=true) must run everything, so there it fails.
 BIN=${BIN:-build/trackaudit}
@@ -26,6 +28,22 @@ if command -v python3 >/dev/null 2>&1; then
   TA_PYTHON3=$(python3 -c 'import sys; print(sys.executable)' 2>/dev/null)
   if [ -n "$TA_PYTHON3" ] && [ -x "$TA_PYTHON3" ]; then python3() { "$TA_PYTHON3" "$@"; }; fi
 fi
+# report_set DIR TRACK [OPTION...]: one audit of TRACK writing every format, as
+# `trackaudit audit` with no track argument does: TRACK copied to DIR/tracks/,
+# the audit run from DIR with the OPTIONs (a --rules path absolute, or relative
+# to DIR), its reports DIR/out/NAME.{txt,json,md,html} and the Markdown's figures
+# DIR/out/NAME-*.svg, its stdout and stderr DIR/stdout and DIR/stderr; the
+# audit's status.  One audit instead of one per format (a homologation audit of
+# the example is ~11 s of CPU); each report is the bytes of `audit TRACK
+# --format F -o FILE` run from DIR (but the Markdown's figure names, from FILE),
+# which the suites check under make check-full.
+report_set() {
+  rs_dir=$1; rs_track=$2; shift 2
+  mkdir -p "$rs_dir/tracks" && cp "$rs_track" "$rs_dir/tracks/" || return 2
+  (cd "$rs_dir" && "$BIN" audit --quiet --reports-dir out "$@") >"$rs_dir/stdout" 2>"$rs_dir/stderr"
+}
+# full: true under make check-full (TA_CHECK_FULL=1), where every case runs
+full() { [ "${TA_CHECK_FULL:-0}" = 1 ]; }
 ok() { pass=$((pass + 1)); }
 ko() { fail=$((fail + 1)); echo "FAIL: $*"; }
 check() { desc=$1; shift; if "$@"; then ok; else ko "$desc"; fi; }

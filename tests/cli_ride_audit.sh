@@ -4,7 +4,12 @@
 #     every section with a station has a computed_entry with the issue's keys;
 #     a reached one is simulated at its contact's speed and angle; one not
 #     reached passes with NOT_REACHED; the reports are byte-identical for
-#     --jobs 1 and 2; the HTML and Markdown reports hold the ride's figures;
+#     --jobs 1 and 2 (make check: on tests/data/tracks/two-curves.yaml; make
+#     check-full: on the example too); the HTML and Markdown reports hold the
+#     ride's figures (make check: one audit writes every format; make
+#     check-full: also each format on its own, the same bytes);
+#   - on that audit, the speed and load checks of issue 11 (the track's flags,
+#     the predicted speed, speed and load in every format: from cli_speed.sh);
 #   - under rules/containment.yaml (stated) every computed_entry is null;
 #   - input errors, exit 2, nothing written: a track without cross-sections
 #     (names the track and centreline.cross_sections), a section at a station
@@ -15,10 +20,31 @@ H=rules/homologation.yaml
 py() { python3 -c "$@"; }
 
 # --- computed entry angles on the example -------------------------------------
-"$BIN" audit $T --rules $H --format json --jobs 1 -o "$tmp/h1.json"; rc=$?
-check "homologation audit of the example exits 1 (it fails)" [ "$rc" -eq 1 ]
-"$BIN" audit $T --rules $H --format json --jobs 2 -o "$tmp/h2.json"
-check "--jobs 1 and 2 give the same report" cmp -s "$tmp/h1.json" "$tmp/h2.json"
+# One audit with --jobs 1 writes every format (report_set, tests/cli_lib.sh);
+# make check-full also writes each format with -o and compares it to the set's
+# (one date for all).
+ROOT=$(pwd)
+export SOURCE_DATE_EPOCH=1704067200
+report_set "$tmp/set" $T --rules "$ROOT/$H" --jobs 1; rc=$?
+check "homologation audit of the example exits 1 (it fails) (rc $rc: $(head -2 "$tmp/set/stderr"))" [ "$rc" -eq 1 ]
+R=$tmp/set/out/example-design
+cp "$R.json" "$tmp/h1.json"
+# --jobs 1 and 2 give the same bytes: on tests/data/tracks/two-curves.yaml (4
+# locations, each a computed entry reached: 2 s), and under make check-full on
+# the example (18 sections, 11 s more)
+W=tests/data/tracks/two-curves.yaml
+"$BIN" audit $W --rules $H --format json --jobs 1 -o "$tmp/w1.json"
+"$BIN" audit $W --rules $H --format json --jobs 2 -o "$tmp/w2.json"
+check "two-curves: a computed entry reached on every location" py '
+import json, sys
+t = json.load(open(sys.argv[1]))["tracks"][0]
+assert len(t["sections"]) == 4 and all(s["computed_entry"]["reached"] for s in t["sections"]), t["sections"]
+' "$tmp/w1.json"
+check "two-curves: --jobs 1 and 2 give the same report" cmp -s "$tmp/w1.json" "$tmp/w2.json"
+if full; then
+  (cd "$tmp/set" && "$BIN" audit $T --rules "$ROOT/$H" --format json --jobs 2 -o "$tmp/h2.json")
+  check "the example: --jobs 1 (the report set's) and 2 give the same report" cmp -s "$R.json" "$tmp/h2.json"
+fi
 check "computed_entry on every section with the issue's keys" py '
 import json, sys
 d = json.load(open(sys.argv[1]))
@@ -84,23 +110,74 @@ for s in derived:
         assert s["worst_case"]["computed"] or "NOT_REACHED" in s["flags"], s["id"]
 ' "$tmp/h1.json"
 
-"$BIN" audit $T --rules $H --format text > "$tmp/h.txt"
+# the text, HTML and Markdown reports of the same audit (the set's; under make
+# check-full also each written on its own with -o: the same bytes, the
+# Markdown's figures named after its file)
+cp "$R.txt" "$tmp/h.txt"; cp "$R.html" "$tmp/h.html"
+if full; then
+  (cd "$tmp/set" && "$BIN" audit $T --rules "$ROOT/$H" --format text) > "$tmp/h-o.txt"
+  check "--format text: the report set's text" cmp -s "$tmp/h-o.txt" "$R.txt"
+  (cd "$tmp/set" && "$BIN" audit $T --rules "$ROOT/$H" --format html -o "$tmp/h-o.html")
+  check "--format html -o: the report set's HTML" cmp -s "$tmp/h-o.html" "$R.html"
+fi
 has "$tmp/h.txt" "computed  critical  margin"
 has "$tmp/h.txt" "side         stations"
 has "$tmp/h.txt" "; track Example Design (illustrative): FAIL ("
 has "$tmp/h.txt" "the ride over the track surface"
-"$BIN" audit $T --rules $H --format html -o "$tmp/h.html"
 for k in plan walls entry; do has "$tmp/h.html" "id=\"c1-$k-title\""; done
 has "$tmp/h.html" "computed entry angle (deg)"
-mkdir -p "$tmp/md"
-"$BIN" audit $T --rules $H --format md -o "$tmp/md/h.md"
-for k in plan walls entry; do
-  check "md: $k figure linked and written" sh -c "grep -q '(h-1-centreline-$k.svg)' '$tmp/md/h.md' && [ -s '$tmp/md/h-1-centreline-$k.svg' ]"
-done
-has "$tmp/md/h.md" "| margin (deg) |"
-# issue 24: the plan view marks the fillet locations by verdict
-has "$tmp/md/h-1-centreline-plan.svg" "fillet locations that FAIL, on their wall"
-has "$tmp/md/h-1-centreline-plan.svg" "fillet locations that PASS, on their wall"
+# md NAME DIR: the Markdown report DIR/NAME.md and its figures DIR/NAME-*.svg
+md() {
+  for k in plan walls entry; do
+    check "md ($1): $k figure linked and written" \
+      sh -c "grep -q '($1-1-centreline-$k.svg)' '$2/$1.md' && [ -s '$2/$1-1-centreline-$k.svg' ]"
+  done
+  has "$2/$1.md" "| margin (deg) |"
+  # issue 24: the plan view marks the fillet locations by verdict
+  has "$2/$1-1-centreline-plan.svg" "fillet locations that FAIL, on their wall"
+  has "$2/$1-1-centreline-plan.svg" "fillet locations that PASS, on their wall"
+  # issue 11 (speed and load)
+  for k in speed load; do
+    check "md ($1): $k figure linked and written" \
+      sh -c "grep -q '($1-1-centreline-$k.svg)' '$2/$1.md' && [ -s '$2/$1-1-centreline-$k.svg' ]"
+  done
+  check "md ($1): sections marked in the speed figure" grep -q "sections at their stations" "$2/$1-1-centreline-speed.svg"
+}
+md example-design "$tmp/set/out"
+if full; then
+  mkdir -p "$tmp/md"
+  (cd "$tmp/set" && "$BIN" audit $T --rules "$ROOT/$H" --format md -o "$tmp/md/h.md")
+  md h "$tmp/md"
+  for k in plan speed; do
+    check "md -o: the report set's $k figure" cmp -s "$tmp/md/h-1-centreline-$k.svg" "$R-1-centreline-$k.svg"
+  done
+fi
+unset SOURCE_DATE_EPOCH
+
+# --- speed and load (issue 11) under the homologation rules, on the same audit ---
+# (moved from tests/cli_speed.sh, which would audit the example once more)
+check "homologation: track flags, predicted speed" py '
+import json, sys
+d = json.load(open(sys.argv[1]))
+t = d["tracks"][0]
+assert t["flags"][:2] == ["G_LOAD_EXCEEDED", "DESIGN_SPEED_BELOW_PREDICTED"], t["flags"]
+sp = t["speed_prediction"]
+# the predicted maximum, but where the computed entry gives a contact: its speed
+for s in t["sections"]:
+    e = s["computed_entry"]
+    want = e["speed_mps"] if e and e["reached"] else sp["max_speed_mps"]
+    assert abs(s["speed_mps"] - want) < 1e-9, s["id"]
+assert sp["limits"]["max_speed_mps"] == 37.5 and sp["limits"]["max_g_load"] == 4.5
+assert sp["calibration"]["friction"] > 0
+' "$tmp/h1.json"
+# every report format of a track with a centreline shows speed and load
+check "html: speed figure inline" grep -q 'id="c1-speed-title"' "$tmp/h.html"
+check "html: load figure inline" grep -q 'id="c1-load-title"' "$tmp/h.html"
+check "html: limit marked" grep -q "limit 37.5 m/s (rules)" "$tmp/h.html"
+check "html: design speed marked" grep -q "design speed 31 m/s" "$tmp/h.html"
+check "html: calibration shown" grep -q "calibration" "$tmp/h.html"
+check "text: speed along the centreline" grep -q "speed along the centreline" "$tmp/h.txt"
+check "text: track-level flags" grep -q "track-level checks: FAIL G_LOAD_EXCEEDED DESIGN_SPEED_BELOW_PREDICTED" "$tmp/h.txt"
 
 # --- stated: null --------------------------------------------------------------
 "$BIN" audit $T --format json -o "$tmp/s.json"

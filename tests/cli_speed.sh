@@ -114,42 +114,14 @@ check "calibrate without timing says so" grep -q "no timing splits" "$tmp/err"
 check "--sample-interval 0 exits 2" [ "$rc" -eq 2 ]
 
 # --- the audit under rules/homologation.yaml ---------------------------------
-"$BIN" audit $T --rules rules/homologation.yaml --format json -o "$tmp/h.json"; rc=$?
-check "homologation audit of the example exits 1" [ "$rc" -eq 1 ]
-check "homologation: track flags, predicted speed" py '
-import json, sys
-d = json.load(open(sys.argv[1]))
-t = d["tracks"][0]
-assert t["flags"][:2] == ["G_LOAD_EXCEEDED", "DESIGN_SPEED_BELOW_PREDICTED"], t["flags"]
-sp = t["speed_prediction"]
-# the predicted maximum, but where the computed entry gives a contact: its speed
-for s in t["sections"]:
-    e = s["computed_entry"]
-    want = e["speed_mps"] if e and e["reached"] else sp["max_speed_mps"]
-    assert abs(s["speed_mps"] - want) < 1e-9, s["id"]
-assert sp["limits"]["max_speed_mps"] == 37.5 and sp["limits"]["max_g_load"] == 4.5
-assert sp["calibration"]["friction"] > 0
-' "$tmp/h.json"
+# The example under the homologation rules (its track flags and predicted speed,
+# the speed and load in every report format) is checked in tests/cli_ride_audit.sh,
+# on the one audit of it that suite makes for both (~11 s of CPU each).
 "$BIN" audit tracks/whistler-2010.yaml --rules rules/homologation.yaml > "$tmp/out" 2> "$tmp/err"; rc=$?
 check "predicted basis without centreline exits 2" [ "$rc" -eq 2 ]
 check "predicted basis without centreline names the track" grep -q "track 'Whistler Sliding Centre' has no centreline" "$tmp/err"
 check "predicted basis without centreline: stdout empty" [ ! -s "$tmp/out" ]
-
-# --- every report format of a track with a centreline shows speed and load ---
-"$BIN" audit $T --rules rules/homologation.yaml --format html -o "$tmp/h.html"
-check "html: speed figure inline" grep -q 'id="c1-speed-title"' "$tmp/h.html"
-check "html: load figure inline" grep -q 'id="c1-load-title"' "$tmp/h.html"
-check "html: limit marked" grep -q "limit 37.5 m/s (rules)" "$tmp/h.html"
-check "html: design speed marked" grep -q "design speed 31 m/s" "$tmp/h.html"
-check "html: calibration shown" grep -q "calibration" "$tmp/h.html"
 mkdir -p "$tmp/md"
-"$BIN" audit $T --rules rules/homologation.yaml --format md -o "$tmp/md/h.md"
-check "md: speed figure linked and written" sh -c "grep -q '(h-1-centreline-speed.svg)' '$tmp/md/h.md' && [ -s '$tmp/md/h-1-centreline-speed.svg' ]"
-check "md: load figure linked and written" sh -c "grep -q '(h-1-centreline-load.svg)' '$tmp/md/h.md' && [ -s '$tmp/md/h-1-centreline-load.svg' ]"
-check "md: sections marked in the figure" grep -q "sections at their stations" "$tmp/md/h-1-centreline-speed.svg"
-"$BIN" audit $T --rules rules/homologation.yaml --format text > "$tmp/h.txt"
-check "text: speed along the centreline" grep -q "speed along the centreline" "$tmp/h.txt"
-check "text: track-level flags" grep -q "track-level checks: FAIL G_LOAD_EXCEEDED DESIGN_SPEED_BELOW_PREDICTED" "$tmp/h.txt"
 "$BIN" audit tracks/whistler-2010.yaml --format html -o "$tmp/w.html"
 check "html without centreline: no speed figure" sh -c "! grep -q 'centreline' '$tmp/w.html'"
 
