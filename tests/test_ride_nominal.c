@@ -13,7 +13,9 @@
  *   - on the example design at a station every 3.7 m, and on, just before and
  *     just after (1e-10 .. 1e-6 m) every grade station, curve end, transition
  *     end and cross-section station, where the pieces (and so the
- *     checkpoints) begin and end;
+ *     checkpoints) begin and end (make check: 1 station in 10 of the 3.7 m
+ *     sweep, and each break station with 1 in 3 of the offsets about it, a
+ *     fixed sample; make check-full: all);
  *   - on the example with every wall at 0.4 of its height, whose nominal ride
  *     goes over a wall: before and after that point (the resumed ride ends the
  *     same way, where the ride from the start does);
@@ -101,7 +103,10 @@ static void check_at(ride_engine *e, const ride_trace *tr, const ta_ride_start *
     ta_ride_result_free(&b);
 }
 
-/* Every station where the pieces can begin or end, and offsets around it. */
+/* Every station where the pieces can begin or end, and offsets around it:
+ * under make check-full every offset of every station; under make check each
+ * station itself and a fixed sample of 1 in 3 of the (station, offset) pairs
+ * off it (ta_check_keep, test_util.h: every offset is kept at some stations). */
 static void check_breaks(ride_engine *e, const ride_trace *tr, const ta_ride_start *st, const ta_track *t)
 {
     const ta_centreline *c = &t->centreline;
@@ -120,10 +125,17 @@ static void check_breaks(ride_engine *e, const ride_trace *tr, const ta_ride_sta
     }
     for (size_t i = 0; i < t->surface.n_sections; i++)
         at[n++] = t->surface.sections[i].station_m;
+    const size_t n_off = sizeof off / sizeof *off;
+    size_t kept[sizeof off / sizeof *off] = { 0 };
     for (size_t i = 0; i < n; i++)
-        for (size_t k = 0; k < sizeof off / sizeof *off; k++)
-            if (at[i] + off[k] > st->station_m)
+        for (size_t k = 0; k < n_off; k++)
+            if (at[i] + off[k] > st->station_m && (k == 0 || ta_check_keep(i * n_off + k, 3))) {
                 check_at(e, tr, st, at[i] + off[k], NULL, NULL);
+                kept[k]++;
+            }
+    for (size_t k = 0; k < n_off; k++)
+        if (kept[k] == 0)
+            fail_msg("offset %g m: no station checked", off[k]);
     free(at);
 }
 
