@@ -117,7 +117,15 @@ static void test_monotone_quarter_circle(void **state)
     print_message("quarter circle: h_z nondecreasing at 0.05 deg steps in %d random cases\n", cases);
 }
 
-/* Measured profiles: h_z is not monotone (a release at a ripple's crest). */
+/* Measured profiles: h_z is not monotone (a release at a ripple's crest).
+ * The search for a counter-example rides the fixed seed's profiles in turn;
+ * under make check it starts at NOT_MONOTONE_FROM, the first found by make
+ * check-full (which rides every one from the first; the simulator's default
+ * settings, re-contact on): those before it are drawn (the same sequence for
+ * the tests after) but not ridden, 16 s of CPU less.  Should the model change
+ * so that it no longer falls, the search goes on to the next (and fails if
+ * none falls): then set it to the one make check-full prints. */
+#define NOT_MONOTONE_FROM 273
 static void test_profiles_not_monotone(void **state)
 {
     (void)state;
@@ -126,6 +134,7 @@ static void test_profiles_not_monotone(void **state)
     static ta_sim_result r[NGRID];
     for (int i = 0; i < NGRID; i++)
         ang[i] = 0.01 + 0.05 * i;
+    const int from_profile = ta_check_full() ? 1 : NOT_MONOTONE_FROM;
     int found = 0, tried = 0;
     for (int c = 0; c < 400 && !found; c++) {
         random_profile rp;
@@ -137,14 +146,20 @@ static void test_profiles_not_monotone(void **state)
         if (!random_section(&rp, y, z, MAXP, slope_max, &p, &in.surface))
             continue;
         tried++;
+        if (tried < from_profile) {
+            ta_profile_free(p);
+            continue;
+        }
         size_t bad = 0;
         double from = 0.0, to = 0.0;
         int at = 0;
         if (ta_zenith_batch(sim, &in, ang, NGRID, r, &bad) == TA_OK && first_drop(r, NGRID, &from, &to, &at) &&
             from - to > 0.1) {
             found = 1;
-            print_message("profile %d (slope %.3f, %.2f m/s): h_z falls from %.4f m to %.4f m at %.2f deg\n",
-                          tried, in.surface.slope_rad, in.speed_mps, from, to, ang[at]);
+            print_message("profile %d (slope %.3f, %.2f m/s): h_z falls from %.4f m to %.4f m at %.2f deg "
+                          "(searched from profile %d%s)\n",
+                          tried, in.surface.slope_rad, in.speed_mps, from, to, ang[at], from_profile,
+                          from_profile > 1 ? ": make check-full from the first" : "");
             /* a threshold between the two: the search still finds the first crossing */
             double thr = 0.5 * (from + to), full = 0.0;
             ta_critical own, warm;
