@@ -3,7 +3,7 @@
 #   make            build the program and the library (any system with the libraries)
 #   make audit      build, then audit every track in tracks/ into reports/ (the main job)
 #   make check      build and run the tests (a fixed sample of the big matrices: about
-#                   70 s of CPU, 2 items at a time; T=test_ride runs one; make -j2 check)
+#                   95 s of CPU, 2 items at a time; T=test_ride runs one; make -j2 check)
 #   make check-full every test in full (the browser suite, the big matrices)
 #   make install    the program, library, headers, trackaudit.pc, man page, rules and
 #                   tracks (PREFIX=/usr/local, DESTDIR, BINDIR, MANDIR, DATADIR, ...)
@@ -247,8 +247,18 @@ CHECK_JOBS   ?= 2
 CHECK_SUITES := $(filter-out tests/cli_lib.sh,$(sort $(wildcard tests/cli_*.sh)))
 CHECK_ALL    := $(notdir $(TESTS)) $(basename $(notdir $(CHECK_SUITES)))
 CHECK_FULL_ONLY := cli_report_html
+# The longest items start first (longest processing time first: the two lanes
+# of -j2 then end together, none left alone with a long item at the end), in
+# the order of their CPU time (build/check/*.rc, the third field) under make
+# check and under make check-full; the others after them.
+CHECK_FIRST      := test_alloc cli_ride_audit test_ride_nominal test_envelope_search cli_output cli_ride \
+                    cli_audit test_ride_audit test_warm_start cli_install cli_robust cli_files cli_cycles
+CHECK_FIRST_FULL := cli_ride_audit test_envelope_search test_alloc test_profile_survey test_warm_start \
+                    cli_report_html test_ride_nominal cli_output cli_ride cli_audit test_ride_audit
+check_first   = $(if $(filter 1,$(TA_CHECK_FULL)),$(CHECK_FIRST_FULL),$(CHECK_FIRST))
+check_order   = $(filter $(1),$(check_first)) $(filter-out $(check_first),$(1))
 T ?=
-check_items   = $(or $(T),$(if $(filter 1,$(TA_CHECK_FULL)),$(CHECK_ALL),$(filter-out $(CHECK_FULL_ONLY),$(CHECK_ALL))))
+check_items   = $(or $(T),$(call check_order,$(if $(filter 1,$(TA_CHECK_FULL)),$(CHECK_ALL),$(filter-out $(CHECK_FULL_ONLY),$(CHECK_ALL)))))
 check_needs   = $(if $(T),$(filter $(addprefix $(BUILD)/tests/,$(T)),$(TESTS)) $(if $(filter cli_%,$(T)),$(LIB)),$(TESTS))
 # a make given no -j runs the items CHECK_JOBS at a time; under make -jN its jobs
 check_jobs    = $(if $(findstring jobserver,$(MAKEFLAGS)),,-j$(CHECK_JOBS))
