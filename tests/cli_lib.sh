@@ -21,13 +21,17 @@ case $BIN in /*) ;; *) BIN=$(pwd)/$BIN ;; esac
 pass=0; fail=0; skips=0
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-# python3 (the JSON and PNG checks) as the interpreter itself: a python3 on PATH
-# that is a launcher (a pyenv shim is a bash script running `pyenv exec`) costs
-# 0.3 s of CPU a call, the interpreter 0.05 s; the suites call it ~40 times
-if command -v python3 >/dev/null 2>&1; then
-  TA_PYTHON3=$(python3 -c 'import sys; print(sys.executable)' 2>/dev/null)
-  if [ -n "$TA_PYTHON3" ] && [ -x "$TA_PYTHON3" ]; then python3() { "$TA_PYTHON3" "$@"; }; fi
-fi
+# python3 (the JSON and PNG checks) as the interpreter itself, found at the first
+# call: a python3 on PATH that is a launcher (a pyenv shim is a bash script
+# running `pyenv exec`) costs 0.3 s of CPU a call, the interpreter 0.05 s; the
+# suites call it ~40 times (a call in a subshell finds it again)
+python3() {
+  if [ -z "${TA_PYTHON3:-}" ]; then
+    TA_PYTHON3=$(command python3 -c 'import sys; print(sys.executable)' 2>/dev/null)
+    [ -n "$TA_PYTHON3" ] && [ -x "$TA_PYTHON3" ] || TA_PYTHON3=python3
+  fi
+  if [ "$TA_PYTHON3" = python3 ]; then command python3 "$@"; else "$TA_PYTHON3" "$@"; fi
+}
 # report_set DIR TRACK [OPTION...]: one audit of TRACK writing every format, as
 # `trackaudit audit` with no track argument does: TRACK copied to DIR/tracks/,
 # the audit run from DIR with the OPTIONs (a --rules path absolute, or relative
@@ -54,7 +58,7 @@ lacking() {
   else skips=$((skips + 1)); echo "SKIPPED: $1 (as root: make deps, or apt-get install $2)"; fi
   return 1
 }
-need() { command -v "$1" >/dev/null 2>&1 || lacking "$1 is missing" "${2:-$1}"; }
+need() { (unset -f "$1" 2>/dev/null; command -v "$1") >/dev/null 2>&1 || lacking "$1 is missing" "${2:-$1}"; } # not a function's name
 can() { desc=$1; shift; "$@" >/dev/null 2>&1 || lacking "$desc" "$1"; }
 finish() {
   if [ "$skips" -gt 0 ]; then echo "$1: $pass passed, $fail failed, $skips skipped"
