@@ -3,7 +3,7 @@
 #   make            build the program and the library (any system with the libraries)
 #   make audit      build, then audit every track in tracks/ into reports/ (the main job)
 #   make check      build and run the tests (a fixed sample of the big matrices: about
-#                   95 s of CPU, 2 items at a time; T=test_ride runs one; make -j2 check)
+#                   90 s of CPU, 2 items at a time; T=test_ride runs one; make -j2 check)
 #   make check-full every test in full (the browser suite, the big matrices)
 #   make install    the program, library, headers, trackaudit.pc, man page, rules and
 #                   tracks (PREFIX=/usr/local, DESTDIR, BINDIR, MANDIR, DATADIR, ...)
