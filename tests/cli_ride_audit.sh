@@ -4,13 +4,18 @@
 #     every section with a station has a computed_entry with the issue's keys;
 #     a reached one is simulated at its contact's speed and angle; one not
 #     reached passes with NOT_REACHED; the reports are byte-identical for
-#     --jobs 1 and 2; the HTML and Markdown reports hold the ride's figures;
+#     --jobs 1 and 2 (make check: on tests/data/tracks/two-curves.yaml; make
+#     check-full: on the example too); the HTML and Markdown reports hold the
+#     ride's figures (make check: one audit writes every format; make
+#     check-full: also each format on its own, the same bytes);
 #     the plan view numbers every curve, rings each location's judged contact
 #     and marks every overtop and airborne point of the JSON (issue 24 item 9);
 #     the table of curves has a row per curve of the track file (its radius),
 #     the prediction's highest speed and load, the bank the nominal ride rides
 #     there as the JSON's; a track whose walls are too low shows the nominal
 #     ride's overtop and its curve not ridden after it;
+#   - on that audit, the speed and load checks of issue 11 (the track's flags,
+#     the predicted speed, speed and load in every format: from cli_speed.sh);
 #   - under rules/containment.yaml (stated) every computed_entry is null; the
 #     table of curves has no bank columns; a track without centreline none;
 #   - input errors, exit 2, nothing written: a track without cross-sections
@@ -22,10 +27,31 @@ H=rules/homologation.yaml
 py() { python3 -c "$@"; }
 
 # --- computed entry angles on the example -------------------------------------
-"$BIN" audit $T --rules $H --format json --jobs 1 -o "$tmp/h1.json"; rc=$?
-check "homologation audit of the example exits 1 (it fails)" [ "$rc" -eq 1 ]
-"$BIN" audit $T --rules $H --format json --jobs 2 -o "$tmp/h2.json"
-check "--jobs 1 and 2 give the same report" cmp -s "$tmp/h1.json" "$tmp/h2.json"
+# One audit with --jobs 1 writes every format (report_set, tests/cli_lib.sh);
+# make check-full also writes each format with -o and compares it to the set's
+# (one date for all).
+ROOT=$(pwd)
+export SOURCE_DATE_EPOCH=1704067200
+report_set "$tmp/set" $T --rules "$ROOT/$H" --jobs 1; rc=$?
+check "homologation audit of the example exits 1 (it fails) (rc $rc: $(head -2 "$tmp/set/stderr"))" [ "$rc" -eq 1 ]
+R=$tmp/set/out/example-design
+cp "$R.json" "$tmp/h1.json"
+# --jobs 1 and 2 give the same bytes: on tests/data/tracks/two-curves.yaml (4
+# locations, each a computed entry reached: 2 s), and under make check-full on
+# the example (18 sections, 11 s more)
+W=tests/data/tracks/two-curves.yaml
+"$BIN" audit $W --rules $H --format json --jobs 1 -o "$tmp/w1.json"
+"$BIN" audit $W --rules $H --format json --jobs 2 -o "$tmp/w2.json"
+check "two-curves: a computed entry reached on every location" py '
+import json, sys
+t = json.load(open(sys.argv[1]))["tracks"][0]
+assert len(t["sections"]) == 4 and all(s["computed_entry"]["reached"] for s in t["sections"]), t["sections"]
+' "$tmp/w1.json"
+check "two-curves: --jobs 1 and 2 give the same report" cmp -s "$tmp/w1.json" "$tmp/w2.json"
+if full; then
+  (cd "$tmp/set" && "$BIN" audit $T --rules "$ROOT/$H" --format json --jobs 2 -o "$tmp/h2.json")
+  check "the example: --jobs 1 (the report set's) and 2 give the same report" cmp -s "$R.json" "$tmp/h2.json"
+fi
 check "computed_entry on every section with the issue's keys" py '
 import json, sys
 d = json.load(open(sys.argv[1]))
@@ -91,23 +117,48 @@ for s in derived:
         assert s["worst_case"]["computed"] or "NOT_REACHED" in s["flags"], s["id"]
 ' "$tmp/h1.json"
 
-"$BIN" audit $T --rules $H --format text > "$tmp/h.txt"
+# the text, HTML and Markdown reports of the same audit (the set's; under make
+# check-full also each written on its own with -o: the same bytes, the
+# Markdown's figures named after its file)
+cp "$R.txt" "$tmp/h.txt"; cp "$R.html" "$tmp/h.html"
+if full; then
+  (cd "$tmp/set" && "$BIN" audit $T --rules "$ROOT/$H" --format text) > "$tmp/h-o.txt"
+  check "--format text: the report set's text" cmp -s "$tmp/h-o.txt" "$R.txt"
+  (cd "$tmp/set" && "$BIN" audit $T --rules "$ROOT/$H" --format html -o "$tmp/h-o.html")
+  check "--format html -o: the report set's HTML" cmp -s "$tmp/h-o.html" "$R.html"
+fi
 has "$tmp/h.txt" "computed  critical  margin"
 has "$tmp/h.txt" "side         stations"
 has "$tmp/h.txt" "; track Example Design (illustrative): FAIL ("
 has "$tmp/h.txt" "the ride over the track surface"
-"$BIN" audit $T --rules $H --format html -o "$tmp/h.html"
 for k in plan walls entry; do has "$tmp/h.html" "id=\"c1-$k-title\""; done
 has "$tmp/h.html" "computed entry angle (deg)"
-mkdir -p "$tmp/md"
-"$BIN" audit $T --rules $H --format md -o "$tmp/md/h.md"
-for k in plan walls entry; do
-  check "md: $k figure linked and written" sh -c "grep -q '(h-1-centreline-$k.svg)' '$tmp/md/h.md' && [ -s '$tmp/md/h-1-centreline-$k.svg' ]"
-done
-has "$tmp/md/h.md" "| margin (deg) |"
-# issue 24: the plan view marks the fillet locations by verdict
-has "$tmp/md/h-1-centreline-plan.svg" "fillet locations that FAIL, on their wall"
-has "$tmp/md/h-1-centreline-plan.svg" "fillet locations that PASS, on their wall"
+# md NAME DIR: the Markdown report DIR/NAME.md and its figures DIR/NAME-*.svg
+md() {
+  for k in plan walls entry; do
+    check "md ($1): $k figure linked and written" \
+      sh -c "grep -q '($1-1-centreline-$k.svg)' '$2/$1.md' && [ -s '$2/$1-1-centreline-$k.svg' ]"
+  done
+  has "$2/$1.md" "| margin (deg) |"
+  # issue 24: the plan view marks the fillet locations by verdict
+  has "$2/$1-1-centreline-plan.svg" "fillet locations that FAIL, on their wall"
+  has "$2/$1-1-centreline-plan.svg" "fillet locations that PASS, on their wall"
+  # issue 11 (speed and load)
+  for k in speed load; do
+    check "md ($1): $k figure linked and written" \
+      sh -c "grep -q '($1-1-centreline-$k.svg)' '$2/$1.md' && [ -s '$2/$1-1-centreline-$k.svg' ]"
+  done
+  check "md ($1): sections marked in the speed figure" grep -q "sections at their stations" "$2/$1-1-centreline-speed.svg"
+}
+md example-design "$tmp/set/out"
+if full; then
+  mkdir -p "$tmp/md"
+  (cd "$tmp/set" && "$BIN" audit $T --rules "$ROOT/$H" --format md -o "$tmp/md/h.md")
+  md h "$tmp/md"
+  for k in plan speed; do
+    check "md -o: the report set's $k figure" cmp -s "$tmp/md/h-1-centreline-$k.svg" "$R-1-centreline-$k.svg"
+  done
+fi
 # issue 24 item 9: the plan numbers the curves (one label each, inside the plot
 # area, apart), rings each reached location's judged contact, marks every
 # BANK_OVERTOPPED and AIRBORNE event of the JSON; the same figure is inline in
@@ -142,7 +193,7 @@ for k, n in (("the contact each location is judged on", reached), ("a ride goes 
     assert (k in svg) == (n > 0), k
 '
 check "the example's plan: 16 curves numbered, every judged contact, overtop and airborne point" \
-  py "$plan_checks" "$tmp/md/h-1-centreline-plan.svg" "$tmp/h1.json" 16
+  py "$plan_checks" "$R-1-centreline-plan.svg" "$tmp/h1.json" 16
 check "the example's plan has overtop and airborne points" py '
 import json, sys
 ev = json.load(open(sys.argv[1]))["tracks"][0]["ride"]["events"]
@@ -153,7 +204,7 @@ import sys
 h, s = open(sys.argv[1]).read(), open(sys.argv[2]).read()
 svg = s[s.index("<svg"):]
 assert svg.replace("c1-plan", "X") in h.replace("c1-plan", "X"), "differs"
-' "$tmp/h.html" "$tmp/md/h-1-centreline-plan.svg"
+' "$tmp/h.html" "$R-1-centreline-plan.svg"
 # ... and the table of curves: a row per curve in the centreline's order, the
 # track file's radius, the prediction's highest speed and load (the track's
 # maximum load in its curve), and the bank the nominal ride rides in it: its
@@ -206,9 +257,9 @@ for i, (r, (start, length, radius), d) in enumerate(zip(rows, curves, dirs)):
     assert float(r[7]) <= float(r[9]) + 0.005 or any(e["kind"] == "overtopped" for e in t["ride"]["events"]), r
 print(len(rows), "rows")
 '
-check "md: the table of curves (16 rows, curve 1 of radius 40 m)" py "$curves_checks" md "$tmp/md/h.md" "$tmp/h1.json" $T ride
+check "md: the table of curves (16 rows, curve 1 of radius 40 m)" py "$curves_checks" md "$R.md" "$tmp/h1.json" $T ride
 check "html: the table of curves" py "$curves_checks" html "$tmp/h.html" "$tmp/h1.json" $T ride
-has "$tmp/md/h.md" "| 1 | left | 60.0-105.0 | 40.0 |"
+has "$R.md" "| 1 | left | 60.0-105.0 | 40.0 |"
 
 # a track whose nominal ride goes over a bank (two-curves with its banks'
 # walls 0.25 m high): its plan marks each overtop (the nominal ride's among
@@ -229,6 +280,32 @@ has "$tmp/low/low-1-centreline-plan.svg" "a ride goes over the wall here (BANK_O
 check "low walls: the table of curves" py "$curves_checks" md "$tmp/low/low.md" "$tmp/low.json" "$tmp/low.yaml" ride
 has "$tmp/low/low.md" "| 2 | right | 130.0-170.0 | 50.0 |"
 has "$tmp/low/low.md" "| not ridden | | | |"
+unset SOURCE_DATE_EPOCH
+
+# --- speed and load (issue 11) under the homologation rules, on the same audit ---
+# (moved from tests/cli_speed.sh, which would audit the example once more)
+check "homologation: track flags, predicted speed" py '
+import json, sys
+d = json.load(open(sys.argv[1]))
+t = d["tracks"][0]
+assert t["flags"][:2] == ["G_LOAD_EXCEEDED", "DESIGN_SPEED_BELOW_PREDICTED"], t["flags"]
+sp = t["speed_prediction"]
+# the predicted maximum, but where the computed entry gives a contact: its speed
+for s in t["sections"]:
+    e = s["computed_entry"]
+    want = e["speed_mps"] if e and e["reached"] else sp["max_speed_mps"]
+    assert abs(s["speed_mps"] - want) < 1e-9, s["id"]
+assert sp["limits"]["max_speed_mps"] == 37.5 and sp["limits"]["max_g_load"] == 4.5
+assert sp["calibration"]["friction"] > 0
+' "$tmp/h1.json"
+# every report format of a track with a centreline shows speed and load
+check "html: speed figure inline" grep -q 'id="c1-speed-title"' "$tmp/h.html"
+check "html: load figure inline" grep -q 'id="c1-load-title"' "$tmp/h.html"
+check "html: limit marked" grep -q "limit 37.5 m/s (rules)" "$tmp/h.html"
+check "html: design speed marked" grep -q "design speed 31 m/s" "$tmp/h.html"
+check "html: calibration shown" grep -q "calibration" "$tmp/h.html"
+check "text: speed along the centreline" grep -q "speed along the centreline" "$tmp/h.txt"
+check "text: track-level flags" grep -q "track-level checks: FAIL G_LOAD_EXCEEDED DESIGN_SPEED_BELOW_PREDICTED" "$tmp/h.txt"
 
 # --- stated: null --------------------------------------------------------------
 "$BIN" audit $T --format json -o "$tmp/s.json"
