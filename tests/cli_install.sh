@@ -63,9 +63,12 @@ for h in "$I"/*.h; do
   done
 done
 # every global symbol the installed library defines starts with ta_ (nm's
-# defined externals: T text, D/B/R/C data, W/V weak, ...)
+# defined externals: T text, D/B/R/C data, W/V weak, ...); a sanitizer build's
+# instrumentation adds its own (__odr_asan.ta_..., __asan_..., __tsan_...), which
+# are the compiler's, not the library's
 if need nm binutils; then
-  bare=$(nm -g --defined-only "$stage/usr/lib/libtrackaudit.a" | awk 'NF == 3 && $3 !~ /^ta_/ { print $3 }' | sort -u)
+  bare=$(nm -g --defined-only "$stage/usr/lib/libtrackaudit.a" |
+    awk 'NF == 3 && $3 !~ /^ta_/ && $3 !~ /^__(odr_asan|asan|ubsan|tsan|sanitizer)/ { print $3 }' | sort -u)
   check "every global symbol of the installed libtrackaudit.a starts with ta_ ($(echo $bare | cut -c1-200))" \
     [ -z "$bare" ]
   n_ta=$(nm -g --defined-only "$stage/usr/lib/libtrackaudit.a" | awk 'NF == 3 && $3 ~ /^ta_/' | wc -l)
