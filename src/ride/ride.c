@@ -17,11 +17,15 @@
  *
  * Piece by piece: CVODE is re-initialised wherever the right-hand side is not
  * smooth, and never steps across such a place.  In s these are the grade
- * stations, the curves' ends and transition ends, the cross-section stations
- * (r'' jumps), the stations where a blended radius crosses the 2 cm minimum
- * and where a bank stretch begins or ends (to read the height there); in q
- * they are the toes and the arcs' tops (the profile's curvature jumps), found
- * by root-finding, after which the next part's formulas take over.
+ * stations, the curves' ends and transition ends and the stations where a
+ * blended radius crosses the 2 cm minimum (build_pieces); in q they are the
+ * toes and the arcs' tops (the profile's curvature jumps), found by
+ * root-finding, after which the next part's formulas take over (CVODE has by
+ * then stepped past the root on the old part's formulas, so only a
+ * re-initialisation at the root gives the state there).  The cross-section
+ * stations, where the blend is C2, and a bank's ends are marks: the ride stops
+ * there (to read the height) without a re-initialisation.  Without samples
+ * the plan position (psi, x, y) is not integrated.
  *
  * Root functions (g in s):
  *   0, 1  q - toe_left, q - toe_right       a toe crossed (contact or a bank's foot)
@@ -594,7 +598,9 @@ static size_t sorted_inside(double *br, size_t k, double first, double last)
  * the cross-section stations, where the smootherstep blend keeps the radius
  * and its first two derivatives continuous (only the third jumps, which the
  * error control absorbs), and the banks' ends (the height is read there).
- * Re-initialising at these took 30% of a ride's steps (issue 28). */
+ * Each re-initialisation costs about 20 right-hand sides (issue 28); on the
+ * example most cross-sections sit on curve and transition ends, which restart
+ * anyway, and the nominal ride went from 4,928 to 4,843 steps. */
 static bool build_pieces(ride_engine *e)
 {
     const ta_centreline *c = e->c;
