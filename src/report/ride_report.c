@@ -310,29 +310,34 @@ static int plan_build(const ta_centreline *c, plan *p)
     return 0;
 }
 
+/* Station s between the plan's points i and j = i + 1 (clamped to its ends),
+ * at weight w of the way from i to j. */
+static void plan_interval(const plan *p, double s, size_t *i, size_t *j, double *w)
+{
+    double f = (s - p->s0) / p->step;
+    *i = f <= 0 ? 0 : (size_t)f;
+    if (*i >= p->n - 1)
+        *i = p->n > 1 ? p->n - 2 : 0;
+    double t = p->n > 1 ? f - (double)*i : 0.0;
+    *w = t < 0 ? 0 : t > 1 ? 1 : t;
+    *j = p->n > 1 ? *i + 1 : *i;
+}
+
 /* The plan heading at station s (interpolated as plan_at's). */
 static double plan_psi(const plan *p, double s)
 {
-    double f = (s - p->s0) / p->step;
-    size_t i = f <= 0 ? 0 : (size_t)f;
-    if (i >= p->n - 1)
-        i = p->n > 1 ? p->n - 2 : 0;
-    double w = p->n > 1 ? f - (double)i : 0.0;
-    w = w < 0 ? 0 : w > 1 ? 1 : w;
-    size_t j = p->n > 1 ? i + 1 : i;
+    size_t i, j;
+    double w;
+    plan_interval(p, s, &i, &j, &w);
     return p->psi[i] + w * (p->psi[j] - p->psi[i]);
 }
 
 /* The plan position of station s, lateral q (left positive). */
 static void plan_at(const plan *p, double s, double q, double *x, double *y)
 {
-    double f = (s - p->s0) / p->step;
-    size_t i = f <= 0 ? 0 : (size_t)f;
-    if (i >= p->n - 1)
-        i = p->n > 1 ? p->n - 2 : 0;
-    double w = p->n > 1 ? f - (double)i : 0.0;
-    w = w < 0 ? 0 : w > 1 ? 1 : w;
-    size_t j = p->n > 1 ? i + 1 : i;
+    size_t i, j;
+    double w;
+    plan_interval(p, s, &i, &j, &w);
     double cx = p->x[i] + w * (p->x[j] - p->x[i]), cy = p->y[i] + w * (p->y[j] - p->y[i]);
     double psi = plan_psi(p, s);
     *x = cx - q * sin(psi);

@@ -157,14 +157,13 @@ static double curve_kappa(const ta_curve *cv, double s)
     return k;
 }
 
-double ta_centreline_curvature(const ta_centreline *c, double s)
+/* The last curve starting at or before s, by bisection (the curves are
+ * ordered and do not overlap); -1 before the first. */
+static long last_curve_from(const ta_centreline *c, double s)
 {
-    /* the last curve starting at or before s, by bisection: the curves are
-     * ordered and do not overlap, so only it and the one before it (which may
-     * end exactly where it starts) can contain s */
     size_t n = c->n_curves;
     if (n == 0 || s < c->curves[0].start_m)
-        return 0.0;
+        return -1;
     size_t lo = 0, hi = n;   /* curves[lo].start <= s < curves[hi].start (hi = n: none) */
     while (hi - lo > 1) {
         size_t mid = lo + (hi - lo) / 2;
@@ -173,6 +172,17 @@ double ta_centreline_curvature(const ta_centreline *c, double s)
         else
             hi = mid;
     }
+    return (long)lo;
+}
+
+double ta_centreline_curvature(const ta_centreline *c, double s)
+{
+    /* only the last curve starting at or before s and the one before it (which
+     * may end exactly where it starts) can contain s */
+    long last = last_curve_from(c, s);
+    if (last < 0)
+        return 0.0;
+    size_t lo = (size_t)last;
     double k = curve_kappa(&c->curves[lo], s);
     if (lo > 0)
         k = fmax(k, curve_kappa(&c->curves[lo - 1], s));
@@ -183,18 +193,8 @@ double ta_centreline_curvature(const ta_centreline *c, double s)
  * bisection, if s is within its length), -1 in a straight. */
 static long curve_at(const ta_centreline *c, double s)
 {
-    size_t n = c->n_curves;
-    if (n == 0 || s < c->curves[0].start_m)
-        return -1;
-    size_t lo = 0, hi = n;
-    while (hi - lo > 1) {
-        size_t mid = lo + (hi - lo) / 2;
-        if (c->curves[mid].start_m <= s)
-            lo = mid;
-        else
-            hi = mid;
-    }
-    return s <= c->curves[lo].start_m + c->curves[lo].length_m ? (long)lo : -1;
+    long lo = last_curve_from(c, s);
+    return lo >= 0 && s <= c->curves[lo].start_m + c->curves[lo].length_m ? lo : -1;
 }
 
 /* Height change over [a, b] of a grade linear from Ga to Gb (fractions):
