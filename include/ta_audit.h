@@ -304,17 +304,28 @@ void ta_track_audit_free(ta_track_audit *a);
 ta_status ta_audit_nominal_ride(const ta_track *t, ta_ride_result *out, char *msg, size_t msg_len);
 
 /* The envelope of section s's wall (its side) with the rules' ride block:
- * ta_ride_envelope_from the track's nominal ride (made once per track by
- * ta_audit_track), or ta_ride_envelope_of when nominal is NULL (the same
- * result, riding the track to the window first).  s must have a station and a
- * side. */
+ * ta_ride_envelope_judged from the track's nominal ride (made once per track
+ * by ta_audit_track) and steered by judge (the audit's: h_z + margin - h_w of
+ * each contact; NULL: by the entry angle), or, when nominal is NULL,
+ * ta_ride_envelope_of (riding the track to the window first; steered by the
+ * entry angle, judge unused).  s must have a station and a side. */
 /* The reach margin of a computed entry no ride of the box reaches
  * (ta_ride_reach_margin at the critical angle angle_deg) into entry's reach_*
  * fields; its rides added to entry->rides. */
 ta_status ta_audit_reach_margin(const ta_track *t, const ta_ride_nominal *nominal, const ta_section *s,
                                 const ta_rules *r, double angle_deg, ta_ride_envelope *entry, char *msg, size_t msg_len);
 ta_status ta_audit_entry_envelope(const ta_track *t, const ta_ride_nominal *nominal, const ta_section *s,
-                                  const ta_rules *r, ta_ride_envelope *out, char *msg, size_t msg_len);
+                                  const ta_rules *r, const ta_contact_judge *judge, ta_ride_envelope *out, char *msg,
+                                  size_t msg_len);
+
+/* The computed entry of one section as the audit makes it: its envelope
+ * searched for the largest h_z + margin - h_w of a contact (the judged
+ * search) and that contact's figures in *out (worst_value_m, worst_angle_deg,
+ * speed_mps, station_m, the perturbation; no contacts kept).  For tests and
+ * measurements of the search: ta_audit_track does the same per section. */
+ta_status ta_audit_judged_envelope(ta_sim *sim, const ta_track *t, const ta_ride_nominal *nominal,
+                                   const ta_section *s, const ta_rules *r, const ta_audit_options *opts,
+                                   ta_ride_envelope *out, ta_diag_list *diags);
 
 /* The computed entry's input checks of ta_audit_check: a surface, a rules
  * ride.lateral_offset_m that keeps a start off the centreline on the track's

@@ -255,6 +255,7 @@ typedef struct {
     double lateral_speed_mps;
     double friction_coeff, drag_area_m2;
     double start_station_m;     /* where the ride started */
+    double value;               /* the judge's value of it (ta_ride_envelope_judged; NAN: not judged) */
 } ta_envelope_contact;
 
 typedef struct {
@@ -270,7 +271,11 @@ typedef struct {
     int starts;                 /* stations the rides start from (window_m before, then window_m apart) */
     int rides_left_track;       /* rides that overtopped or went airborne before the location's end */
     int rides_off_surface;      /* perturbed starts that were not on the surface (not ridden) */
-    double converged_deg;       /* the worst angle's change over the search's last refinement (deg) */
+    double converged_deg;       /* the worst angle's change over the search's last refinement (deg; judged:
+                                   the change of the angle of the contact judged worst) */
+    bool judged;                /* the search was steered by a judge (ta_ride_envelope_judged) */
+    double converged_value;     /* judged: the judge's value's rise over the last refinement (its unit) */
+    double worst_value_m;       /* the audit's: h_z + margin - h_w of the contact it judges worst (m) */
     bool from_nominal;          /* true: every start is the nominal ride's state; false: that ride left the
                                    track (or stopped) before a start, and the rides from there start on the
                                    centreline at the section 9 model's speed */
@@ -312,6 +317,28 @@ void ta_ride_nominal_free(ta_ride_nominal *n);
  * (ta_ride_envelope_free), also on failure (then empty). */
 ta_status ta_ride_envelope_from(const ta_ride_nominal *nominal, const ta_ride_rules *rules, double from_m,
                                 double to_m, ta_side side, ta_ride_envelope *out, char *msg, size_t msg_len);
+
+/* What an envelope search maximises instead of the entry angle: a value per
+ * contact (the audit's: h_z + margin - h_w at the contact's station, m), so
+ * that the search converges on what decides the verdict and not on a proxy
+ * of it.  fn returns TA_OK and *value (finite), or an error (the search stops
+ * with it and fn's message).  converged: the pattern search's stop, a rise of
+ * the value at its finest step below this (the value's unit). */
+typedef ta_status (*ta_contact_judge_fn)(void *ctx, const ta_envelope_contact *c, double *value, char *msg,
+                                         size_t msg_len);
+typedef struct {
+    ta_contact_judge_fn fn;
+    void *ctx;
+    double converged;
+} ta_contact_judge;
+
+/* ta_ride_envelope_from steered by judge: the same lattice, edges and
+ * pattern search, every contact kept with its value (contacts[].value), the
+ * search maximising the largest value of a ride's contacts on the location.
+ * judge NULL: ta_ride_envelope_from. */
+ta_status ta_ride_envelope_judged(const ta_ride_nominal *nominal, const ta_ride_rules *rules, double from_m,
+                                  double to_m, ta_side side, const ta_contact_judge *judge, ta_ride_envelope *out,
+                                  char *msg, size_t msg_len);
 
 /* The reach margin of a location no ride of the box reaches: the smallest
  * lateral speed perturbation |w| (m/s; the lateral offset free within the

@@ -97,6 +97,8 @@ for s in secs:
     if e["reached"]:
         assert s["station_from_m"] - 1e-6 <= e["station_m"] <= s["station_to_m"] + 1e-6, s["id"]
         assert e["converged_deg"] < 0.05, (s["id"], e["converged_deg"])
+        # the audit's search is steered by h_z + margin - h_w: its rise at the finest step under 1 cm
+        assert e["converged_m"] is not None and 0 <= e["converged_m"] < 0.01, (s["id"], e["converged_m"])
 derived = [s for s in secs if s["derived"]]
 assert len(derived) >= 15, len(derived)
 for c in t["ride"]["nominal"]["contacts"]:

@@ -21,7 +21,15 @@
  *     inner box reaches is reached by the outer (the same locations);
  *   - the search reports its convergence: converged_deg < 0.05 deg;
  *   - the one miss the full measurement found (a crest into the box's side,
- *     test_crest_into_the_side), against its grid.
+ *     test_crest_into_the_side), against its grid;
+ *   - the judged search (the audit's: steered by h_z + margin - h_w of each
+ *     contact, the figure the verdict is made of, not by the entry angle):
+ *     against the same grid steered by the same judge, the lattice's worst
+ *     value no more than 0.05 deg's worth of h_z below the grid's (the slope
+ *     of the bound h_z <= v^2 sin^2(gamma) / 2 g, doc/physics.md section 12,
+ *     at the grid's worst contact: v^2 sin(2 gamma) / 2 g per radian, 0.5-4
+ *     cm on these tracks), nested boxes likewise, and the same sample of
+ *     locations as the angle's.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -49,6 +57,7 @@ typedef struct {
 
 static ta_rules rules;
 static one_track tracks[N_TRACKS];
+static ta_sim *sim;   /* the judged search's fillet simulations */
 static bool full;   /* TA_FULL_REFERENCE=1: every track and location at n = 41 */
 static bool check_full;   /* TA_CHECK_FULL=1 (make check-full): every location of the example at n = 21 */
 
@@ -76,6 +85,11 @@ static int setup(void **state)
         }
     }
     ta_diag_free(&d);
+    char msg[256];
+    if (ta_sim_create(NULL, &sim, msg, sizeof msg) != TA_OK) {
+        fprintf(stderr, "%s\n", msg);
+        return -1;
+    }
     return 0;
 }
 
@@ -88,6 +102,7 @@ static int teardown(void **state)
         ta_track_free(&tracks[k].track);
     }
     ta_rules_free(&rules);
+    ta_sim_free(sim);
     return 0;
 }
 
@@ -101,6 +116,34 @@ static ta_ride_envelope envelope(const one_track *o, const ta_section *s, const 
         fail_msg("%s: %s", s->id, msg);
     ta_ride_envelope_free(&e);
     return e;
+}
+
+/* The audit's judged envelope of s with the ride rules rr (the rules'
+ * containment otherwise): worst_value_m is h_z + margin - h_w at its worst
+ * contact. */
+static ta_ride_envelope judged(const one_track *o, const ta_section *s, const ta_ride_rules *rr)
+{
+    ta_rules r = rules;
+    r.ride = *rr;
+    ta_audit_options opts;
+    ta_audit_options_defaults(&opts);
+    ta_diag_list d;
+    ta_diag_init(&d);
+    ta_ride_envelope e;
+    if (ta_audit_judged_envelope(sim, &o->track, o->nominal, s, &r, &opts, &e, &d) != TA_OK) {
+        ta_diag_print_all(stderr, &d);
+        fail_msg("%s: the judged envelope failed", s->id);
+    }
+    ta_diag_free(&d);
+    return e;
+}
+
+/* 0.05 deg of entry angle in h_z at a contact (m): the slope of the bound
+ * h_z <= v^2 sin^2(gamma) / (2 g) (doc/physics.md section 12). */
+static double tol_value_m(const ta_ride_envelope *e)
+{
+    const double v = e->speed_mps * rules.speed_factor, g = e->worst_angle_deg * M_PI / 180.0;
+    return v * v * sin(2.0 * g) / (2.0 * TA_GRAVITY_MPS2) * (TOL_DEG * M_PI / 180.0);
 }
 
 /* The locations checked: every one of every track with TA_FULL_REFERENCE=1;
@@ -172,6 +215,70 @@ static void test_nested_boxes(void **state)
     }
 }
 
+static void test_judged_against_reference(void **state)
+{
+    (void)state;
+    int n_loc = 0;
+    double worst_gap = 0.0, worst_share = 0.0;
+    for (size_t t = 0; t < N_TRACKS; t++) {
+        int k = 0;
+        for (size_t i = 0; i < tracks[t].items.n; i++) {
+            const ta_section *s = &tracks[t].items.items[i];
+            if (!s->derived || !sampled(t, &k))
+                continue;
+            n_loc++;
+            ta_ride_rules lat = rules.ride, ref = rules.ride;
+            ref.reference_grid = full ? 41 : check_full ? 21 : 11;
+            if (getenv("TA_REFERENCE_N"))
+                ref.reference_grid = atoi(getenv("TA_REFERENCE_N"));
+            ta_ride_envelope a = judged(&tracks[t], s, &lat), b = judged(&tracks[t], s, &ref);
+            assert_true(a.judged && b.judged);
+            assert_int_equal(a.reached, b.reached);   /* the same rides reach the wall or none does */
+            if (!b.reached)
+                continue;
+            const double tol = tol_value_m(&b), gap = b.worst_value_m - a.worst_value_m;
+            printf("  %-14.14s %-22s %-5s: lattice %+8.4f m at %7.3f deg (%4d rides, converged %.5f m), reference "
+                   "%dx%dx3x3 %+8.4f m at %7.3f deg (%5d rides); tolerance %.4f m\n", tracks[t].track.name, s->id,
+                   ta_side_name(s->side), a.worst_value_m, a.worst_angle_deg, a.rides, a.converged_value,
+                   ref.reference_grid, ref.reference_grid, b.worst_value_m, b.worst_angle_deg, b.rides, tol);
+            expect_near("judged lattice h_z + margin - h_w, m", "brute-force grid + compass refinement, same judge",
+                        fmin(a.worst_value_m, b.worst_value_m), b.worst_value_m, tol);
+            assert_true(a.converged_value < tol);
+            if (gap > worst_gap)
+                worst_gap = gap;
+            if (gap / tol > worst_share)
+                worst_share = gap / tol;
+        }
+    }
+    printf("  %d locations; largest shortfall of the judged lattice %.4f m (%.0f%% of its tolerance)\n", n_loc,
+           worst_gap, 100.0 * worst_share);
+    assert_true(n_loc >= (full ? 30 : check_full ? 15 : 3));
+}
+
+static void test_judged_nested_boxes(void **state)
+{
+    (void)state;
+    for (size_t t = 0; t < N_TRACKS; t++) {
+        int k = 0;
+        for (size_t i = 0; i < tracks[t].items.n; i++) {
+            const ta_section *s = &tracks[t].items.items[i];
+            if (!s->derived || !sampled(t, &k))
+                continue;
+            ta_ride_rules outer = rules.ride, inner = rules.ride;
+            inner.lateral_offset_m = 0.2;
+            inner.steering_speed_mps = 0.35;
+            ta_ride_envelope a = judged(&tracks[t], s, &outer), b = judged(&tracks[t], s, &inner);
+            printf("  %-14.14s %-22s outer %+8.4f m (%d rides), inner %+8.4f m (%d rides)\n", tracks[t].track.name,
+                   s->id, a.reached ? a.worst_value_m : NAN, a.rides, b.reached ? b.worst_value_m : NAN, b.rides);
+            if (b.reached)
+                assert_true(a.reached);
+            if (a.reached && b.reached)
+                expect_near("judged value, inner box less outer box, m", "a box inside another: never larger",
+                            fmax(b.worst_value_m - a.worst_value_m, 0.0), 0.0, tol_value_m(&b));
+        }
+    }
+}
+
 /* The case that the full measurement found missed (issue 24's only one over
  * the tolerance): s-bends-6, right wall 250-410 m, where a crest of f rises
  * towards the box's side dq = +0.3 m askew to the search's moves (falling 23
@@ -212,6 +319,8 @@ int main(void)
         cmocka_unit_test(test_lattice_against_reference),
         cmocka_unit_test(test_nested_boxes),
         cmocka_unit_test(test_crest_into_the_side),
+        cmocka_unit_test(test_judged_against_reference),
+        cmocka_unit_test(test_judged_nested_boxes),
     };
     if (getenv("TEST_FILTER"))
         cmocka_set_test_filter(getenv("TEST_FILTER"));   /* one test of these: TEST_FILTER=test_nested_boxes */

@@ -254,51 +254,99 @@ static ta_status not_reached(ta_sim *sim, const ta_track *t, const ta_section *s
     return TA_OK;
 }
 
-/* The contact of a computed entry judged worst: the largest h_z + margin -
- * h_w, each contact simulated at its own speed and at the geometry of its
- * station (the surface's, for a location of it; the declared section's
- * otherwise).  Sets s's geometry and f->entry's contact to it. */
-static ta_status judge_contacts(ta_sim *sim, const ta_track *t, ta_section *s, const ta_rules *r,
-                                const ta_audit_options *opts, ta_finding *f, ta_diag_list *diags)
+/* What a contact of a computed entry is worth: h_z + margin - h_w, the
+ * contact simulated at its own speed and at the geometry of its station (the
+ * surface's, for a location of it; the declared section's otherwise; a square
+ * corner launches nothing: margin - h_w).  The envelope search maximises it
+ * (contact_judge), and judge_contacts keeps the largest.  g: the geometry. */
+typedef struct {
+    ta_sim *sim;
+    const ta_track *t;
+    const ta_section *s;
+    const ta_rules *r;
+    const ta_audit_options *opts;
+    ta_finding *f;              /* its simulations counted */
+} judge_ctx;
+
+static void contact_geometry(const judge_ctx *j, const ta_envelope_contact *c, ta_section *g)
 {
+    const ta_section *s = j->s;
+    *g = *s;
+    if (s->derived) {
+        double declared_radius = s->fillet_radius_m;
+        ta_location_geometry_at(j->t, s->side, c->station_m, g);
+        if (s->profile)
+            g->fillet_radius_m = declared_radius;   /* the survey: the fillet as built */
+    }
+}
+
+static ta_status contact_value(judge_ctx *j, const ta_envelope_contact *c, double *value, ta_section *g, char *msg,
+                               size_t msg_len)
+{
+    const ta_rules *r = j->r;
+    const double max_speed = j->opts->sensitivity ? TA_SENS_MAX_SPEED_MPS : TA_MAX_SPEED_MPS;
+    contact_geometry(j, c, g);
+    double speed = c->speed_mps * r->speed_factor * j->opts->speed_scale;
+    double a = c->entry_angle_deg;
+    if (!(isfinite(a) && a > 0.0 && a < 90.0 && speed > 0.0 && speed <= max_speed))
+        return ta_fail(msg, msg_len, TA_ERR_NUMERIC, "the entry envelope gave a contact the fillet check cannot take "
+                       "(%g deg at %g m/s at station %g m; it needs (0, 90) deg and (0, %g] m/s)", a, speed,
+                       c->station_m, max_speed);
+    if (a < TA_MIN_ENTRY_ANGLE_DEG)
+        a = TA_MIN_ENTRY_ANGLE_DEG;
+    *value = -g->exit_wall_height_m + r->margin_m;
+    if (ta_section_is_square_corner(g, r))
+        return TA_OK;
+    ta_sim_input in;
+    ta_audit_section_input(g, r, speed, &in);
+    ta_sim_result res;
+    ta_status st = ta_zenith_at(j->sim, &in, a, &res);
+    j->f->simulations++;
+    if (st != TA_OK)
+        return ta_fail(msg, msg_len, st, "the contact at station %g m (%g deg, %g m/s): the simulation failed",
+                       c->station_m, a, speed);
+    *value += res.zenith_height_m;
+    return TA_OK;
+}
+
+static ta_status contact_judge(void *ctx, const ta_envelope_contact *c, double *value, char *msg, size_t msg_len)
+{
+    ta_section g;
+    return contact_value(ctx, c, value, &g, msg, msg_len);
+}
+
+/* The judged search's stop (envelope.c): a rise of h_z + margin - h_w below
+ * 1 mm at the pattern search's finest step.  The angle search's 0.01 deg is
+ * 0.5-2 mm of h_z at the bundled tracks' 25-37 m/s and 3-20 deg (dh_z/dgamma
+ * about v^2 sin(2 gamma) / 2 g), so this is no coarser. */
+#define JUDGE_CONVERGED_M 0.001
+
+/* The contact of a computed entry judged worst: the largest h_z + margin -
+ * h_w (contact_value; the value the judged search kept with each contact,
+ * bit for bit what contact_value gives).  Sets s's geometry and f->entry's
+ * contact to it, and f->entry.worst_value_m. */
+static ta_status judge_contacts(judge_ctx *j, ta_section *s, ta_diag_list *diags)
+{
+    ta_finding *f = j->f;
     ta_ride_envelope *e = &f->entry;
-    const double max_speed = opts->sensitivity ? TA_SENS_MAX_SPEED_MPS : TA_MAX_SPEED_MPS;
     double best = -INFINITY;
     size_t best_i = 0;
     ta_section best_geom = *s;
     for (size_t i = 0; i < e->n_contacts; i++) {
         const ta_envelope_contact *c = &e->contacts[i];
-        ta_section g = *s;
-        if (s->derived) {
-            double declared_radius = s->fillet_radius_m;
-            ta_location_geometry_at(t, s->side, c->station_m, &g);
-            if (s->profile)
-                g.fillet_radius_m = declared_radius;   /* the survey: the fillet as built */
+        ta_section g;
+        double value;
+        char msg[512];
+        ta_status st = TA_OK;
+        if (e->judged && isfinite(c->value)) {
+            contact_geometry(j, c, &g);
+            value = c->value;
+        } else {
+            st = contact_value(j, c, &value, &g, msg, sizeof msg);
         }
-        double speed = c->speed_mps * r->speed_factor * opts->speed_scale;
-        double a = c->entry_angle_deg;
-        if (!(isfinite(a) && a > 0.0 && a < 90.0 && speed > 0.0 && speed <= max_speed)) {
-            ta_diag_add(diags, t->file, s->line, s->col, "",
-                        "section '%s': the entry envelope gave a contact the fillet check cannot take (%g deg at %g "
-                        "m/s at station %g m; it needs (0, 90) deg and (0, %g] m/s)", s->id, a, speed, c->station_m,
-                        max_speed);
-            return TA_ERR_NUMERIC;
-        }
-        if (a < TA_MIN_ENTRY_ANGLE_DEG)
-            a = TA_MIN_ENTRY_ANGLE_DEG;
-        double value = -g.exit_wall_height_m + r->margin_m;   /* a square corner launches nothing */
-        if (!ta_section_is_square_corner(&g, r)) {
-            ta_sim_input in;
-            ta_audit_section_input(&g, r, speed, &in);
-            ta_sim_result res;
-            ta_status st = ta_zenith_at(sim, &in, a, &res);
-            f->simulations++;
-            if (st != TA_OK) {
-                ta_diag_add(diags, t->file, s->line, s->col, "", "section '%s': the contact at station %g m (%g deg, "
-                            "%g m/s): the simulation failed", s->id, c->station_m, a, speed);
-                return st;
-            }
-            value += res.zenith_height_m;
+        if (st != TA_OK) {
+            ta_diag_add(diags, j->t->file, s->line, s->col, "", "section '%s': %s", s->id, msg);
+            return st;
         }
         /* the larger value; at a tie the larger angle (the fillet check then searches no less) */
         if (value > best || (value == best && c->entry_angle_deg > e->contacts[best_i].entry_angle_deg)) {
@@ -315,9 +363,30 @@ static ta_status judge_contacts(ta_sim *sim, const ta_track *t, ta_section *s, c
     e->lateral_speed_mps = c->lateral_speed_mps;
     e->friction_coeff = c->friction_coeff;
     e->drag_area_m2 = c->drag_area_m2;
+    e->worst_value_m = best;
     best_geom.in_bend = s->in_bend;   /* the fillet policy: the location's (ta_judged_items_make) */
     *s = best_geom;
     return TA_OK;
+}
+
+ta_status ta_audit_judged_envelope(ta_sim *sim, const ta_track *t, const ta_ride_nominal *nominal,
+                                   const ta_section *s, const ta_rules *r, const ta_audit_options *opts,
+                                   ta_ride_envelope *out, ta_diag_list *diags)
+{
+    ta_finding f;
+    memset(&f, 0, sizeof f);
+    ta_section g = *s;
+    judge_ctx jc = { .sim = sim, .t = t, .s = &g, .r = r, .opts = opts, .f = &f };
+    const ta_contact_judge judge = { .fn = contact_judge, .ctx = &jc, .converged = JUDGE_CONVERGED_M };
+    char msg[512];
+    ta_status st = ta_audit_entry_envelope(t, nominal, s, r, &judge, &f.entry, msg, sizeof msg);
+    if (st != TA_OK)
+        ta_diag_add(diags, t->file, s->line, s->col, "", "section '%s': the entry envelope: %s", s->id, msg);
+    if (st == TA_OK && f.entry.reached)
+        st = judge_contacts(&jc, &g, diags);
+    ta_ride_envelope_free(&f.entry);
+    *out = f.entry;
+    return st;
 }
 
 static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_ride_nominal *nominal, ta_section *s,
@@ -331,7 +400,9 @@ static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_ride_nom
      * angle and speed, or not at all when no ride reaches its wall. */
     if (r->entry_angles == TA_ENTRY_COMPUTED && s->has_station) {
         char msg[512];
-        ta_status st = ta_audit_entry_envelope(t, nominal, s, r, &f->entry, msg, sizeof msg);
+        judge_ctx jc = { .sim = sim, .t = t, .s = s, .r = r, .opts = opts, .f = f };
+        const ta_contact_judge judge = { .fn = contact_judge, .ctx = &jc, .converged = JUDGE_CONVERGED_M };
+        ta_status st = ta_audit_entry_envelope(t, nominal, s, r, &judge, &f->entry, msg, sizeof msg);
         if (st != TA_OK) {
             ta_diag_add(diags, t->file, s->line, s->col, "", "section '%s' at stations %g-%g m: the entry envelope: %s",
                         s->id, s->station_from_m, s->station_to_m, msg);
@@ -340,7 +411,7 @@ static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_ride_nom
         f->has_computed_entry = true;
         f->entry_side = s->side;
         if (f->entry.reached)
-            st = judge_contacts(sim, t, s, r, opts, f, diags);
+            st = judge_contacts(&jc, s, diags);
         ta_ride_envelope_free(&f->entry);   /* the contacts are judged: the worst is kept */
         if (st != TA_OK)
             return st;

@@ -37,7 +37,8 @@ ta_status ta_audit_nominal_ride(const ta_track *t, ta_ride_result *out, char *ms
 }
 
 ta_status ta_audit_entry_envelope(const ta_track *t, const ta_ride_nominal *nominal, const ta_section *s,
-                                  const ta_rules *r, ta_ride_envelope *out, char *msg, size_t msg_len)
+                                  const ta_rules *r, const ta_contact_judge *judge, ta_ride_envelope *out, char *msg,
+                                  size_t msg_len)
 {
     memset(out, 0, sizeof *out);
     if (!t->has_centreline || !t->has_surface || !s->has_station || !s->has_side)
@@ -47,7 +48,7 @@ ta_status ta_audit_entry_envelope(const ta_track *t, const ta_ride_nominal *nomi
     if (!(to >= from) || (from == 0.0 && to == 0.0))
         from = to = s->station_m;
     if (nominal)
-        return ta_ride_envelope_from(nominal, &r->ride, from, to, s->side, out, msg, msg_len);
+        return ta_ride_envelope_judged(nominal, &r->ride, from, to, s->side, judge, out, msg, msg_len);
     return ta_ride_envelope_of(&t->centreline, &t->surface, &t->speed_model, TA_GRAVITY_MPS2, &r->ride, from, to,
                                s->side, out, msg, msg_len);
 }

@@ -48,7 +48,9 @@ void ta_ride_entry_json(FILE *out, const ta_finding *f, const char *in)
     ta_json_key_number(out, "", "margin_deg", e->reached && f->has_critical ? f->critical_angle_deg - f->worst_angle_deg : na, ", ");
     fprintf(out, "\"starts\": %d, \"rides_left_track\": %d, \"rides_off_surface\": %d, ", e->starts,
             e->rides_left_track, e->rides_off_surface);
-    ta_json_key_number(out, "", "converged_deg", e->converged_deg, "},\n");
+    ta_json_key_number(out, "", "converged_deg", e->converged_deg, ", ");
+    /* judged: the rise of h_z + margin - h_w, the figure the search maximises, over its last refinement */
+    ta_json_key_number(out, "", "converged_m", e->judged ? e->converged_value : na, "},\n");
 }
 
 static const char *event_kind(ta_ride_end_kind k)

@@ -110,7 +110,10 @@ struct ta_ride_nominal {
 
 typedef struct {
     int k[4];                   /* lattice coordinates, 0..LATTICE_N */
-    double value;               /* f: the largest entry angle on the location, deg (0: none) */
+    bool hit;                   /* the ride has a contact on the location */
+    double value;               /* f: the largest entry angle on the location, deg, or the largest judged
+                                   value (judged search); -INFINITY without a contact */
+    double angle;               /* that contact's entry angle (deg; 0: none) */
     double station;             /* that contact's station (NAN: none) */
 } lattice_point;
 
@@ -118,6 +121,8 @@ typedef struct {
     ride_engine *eng;
     const ta_ride_nominal *nominal;
     const ta_ride_rules *rules;
+    const ta_contact_judge *judge;  /* what f maximises (NULL: the entry angle) */
+    double converged_eps;       /* the pattern search's stop: a finest step's rise below this (f's unit) */
     double from, to;            /* the location */
     double window_start, stop;  /* this start's station, and where its rides end */
     ta_side side;
@@ -142,7 +147,7 @@ static void to_box(const search *S, const int *k, double *x)
         x[i] = S->hi[i] > S->lo[i] ? S->lo[i] + (S->hi[i] - S->lo[i]) * ((double)k[i] / LATTICE_N) : S->lo[i];
 }
 
-static ta_status keep_contact(search *S, const ta_ride_contact *c, const double *x)
+static ta_status keep_contact(search *S, const ta_ride_contact *c, const double *x, double value)
 {
     ta_ride_envelope *o = S->out;
     if (o->n_contacts == S->contacts_cap) {
@@ -156,17 +161,21 @@ static ta_status keep_contact(search *S, const ta_ride_contact *c, const double 
     o->contacts[o->n_contacts++] = (ta_envelope_contact){
         .station_m = c->station_m, .speed_mps = c->speed_mps, .entry_angle_deg = c->entry_angle_deg,
         .lateral_offset_m = x[0], .lateral_speed_mps = x[1], .friction_coeff = x[2], .drag_area_m2 = x[3],
-        .start_station_m = S->window_start };
+        .start_station_m = S->window_start, .value = value };
     return TA_OK;
 }
 
-/* One ride at box point x: its contacts on the location kept, its value
- * (deg) returned, 0 without a contact there. */
-static double ride_value(search *S, const double *x, double *station)
+/* One ride at box point x into p (all but p->k): its contacts on the
+ * location kept, f the largest entry angle of them (deg) or, judged, the
+ * largest of their values; no contact there: p->hit false, f -INFINITY. */
+static void ride_point(search *S, const double *x, lattice_point *p)
 {
-    *station = NAN;
+    p->hit = false;
+    p->value = -INFINITY;
+    p->angle = 0.0;
+    p->station = NAN;
     if (S->status != TA_OK)
-        return 0.0;
+        return;
     ta_ride_start st = S->base;
     st.lateral_m += x[0];
     st.lateral_speed_mps += x[1];
@@ -181,22 +190,39 @@ static double ride_value(search *S, const double *x, double *station)
     if (s == TA_ERR_INPUT) {
         /* a perturbed start off the surface (above a wall): no run arrives that way */
         S->out->rides_off_surface++;
-        return 0.0;
+        return;
     }
     if (s != TA_OK) {
         S->status = ta_fail(S->msg, S->msg_len, s, "ride envelope at stations %g-%g m: %s", S->from, S->to, msg);
-        return 0.0;
+        return;
     }
-    double v = 0.0;
     ta_ride_envelope *o = S->out;
     for (size_t i = 0; i < r.n_contacts && S->status == TA_OK; i++) {
         const ta_ride_contact *c = &r.contacts[i];
         if (c->side != S->side || c->station_m < S->from - STATION_EPS_M || c->station_m > S->to + STATION_EPS_M)
             continue;
-        S->status = keep_contact(S, c, x);
-        if (c->entry_angle_deg > v) {
-            v = c->entry_angle_deg;
-            *station = c->station_m;
+        double v = c->entry_angle_deg;
+        if (S->judge) {
+            ta_envelope_contact ec = {
+                .station_m = c->station_m, .speed_mps = c->speed_mps, .entry_angle_deg = c->entry_angle_deg,
+                .lateral_offset_m = x[0], .lateral_speed_mps = x[1], .friction_coeff = x[2],
+                .drag_area_m2 = x[3], .start_station_m = S->window_start, .value = NAN };
+            ta_status js = S->judge->fn(S->judge->ctx, &ec, &v, msg, sizeof msg);
+            if (js == TA_OK && !isfinite(v))
+                js = ta_fail(msg, sizeof msg, TA_ERR_NUMERIC, "a contact judged %g", v);
+            if (js != TA_OK) {
+                S->status = ta_fail(S->msg, S->msg_len, js, "ride envelope at stations %g-%g m: %s", S->from,
+                                    S->to, msg);
+                break;
+            }
+        }
+        S->status = keep_contact(S, c, x, S->judge ? v : NAN);
+        /* the larger value; at a tie the larger angle (as the audit judges) */
+        if (!p->hit || v > p->value || (v == p->value && c->entry_angle_deg > p->angle)) {
+            p->hit = true;
+            p->value = v;
+            p->angle = c->entry_angle_deg;
+            p->station = c->station_m;
         }
         if (!o->reached || c->entry_angle_deg > o->worst_angle_deg) {
             o->reached = true;
@@ -222,7 +248,6 @@ static double ride_value(search *S, const double *x, double *station)
         o->airborne_station_m = r.end_station_m;
     }
     ta_ride_result_free(&r);
-    return v;
 }
 
 /* The slot of lattice coordinates k in S->index: the one holding them, or
@@ -266,7 +291,7 @@ static bool grow_points(search *S)
 /* Ride lattice point k unless it was ridden already; the point. */
 static lattice_point visit_point(search *S, const int *k)
 {
-    lattice_point none = { { k[0], k[1], k[2], k[3] }, 0.0, NAN };
+    lattice_point none = { { k[0], k[1], k[2], k[3] }, false, -INFINITY, 0.0, NAN };
     if (S->index_cap) {
         size_t j = index_slot(S, k);
         if (S->index[j] != SIZE_MAX)
@@ -283,7 +308,7 @@ static lattice_point visit_point(search *S, const int *k)
     S->index[index_slot(S, k)] = S->n_pts;
     lattice_point *p = &S->pts[S->n_pts++];
     memcpy(p->k, k, sizeof p->k);
-    p->value = ride_value(S, x, &p->station);
+    ride_point(S, x, p);
     return *p;
 }
 
@@ -292,12 +317,17 @@ static double visit(search *S, const int *k)
     return visit_point(S, k).value;
 }
 
-static double best_value(const search *S)
+static bool visit_hits(search *S, const int *k)
 {
-    double b = 0.0;
+    return visit_point(S, k).hit;
+}
+
+static bool any_hit(const search *S)
+{
     for (size_t i = 0; i < S->n_pts; i++)
-        b = fmax(b, S->pts[i].value);
-    return b;
+        if (S->pts[i].hit)
+            return true;
+    return false;
 }
 
 /* Every point of the lattice with steps_qw intervals per dimension in
@@ -317,10 +347,19 @@ static void full_level(search *S, int steps_qw, int steps_mc)
                 }
 }
 
+/* Whether p is a worse point than q: a smaller f, or at an equal f a smaller
+ * angle (a judged f is flat where every contact launches nothing, at a
+ * square corner: there the search still looks for the steepest contact, as
+ * the audit's tie-break does).  With f the angle, p.value < q.value. */
+static bool worse(const lattice_point *p, const lattice_point *q)
+{
+    return p->value < q->value || (p->value == q->value && p->angle < q->angle);
+}
+
 static int by_value_desc(const void *a, const void *b)
 {
     const lattice_point *p = a, *q = b;
-    return (p->value < q->value) - (p->value > q->value);
+    return (int)worse(p, q) - (int)worse(q, p);
 }
 
 static bool on_lattice(const search *S, const int *k)
@@ -356,16 +395,16 @@ static lattice_point cliff_edge(search *S, lattice_point p, const int *dir, int 
     int lo = 0, hi = h, k[4];
     for (int i = 0; i < 4; i++)
         k[i] = p.k[i] + dir[i] * h;
-    const bool to_none = !(visit(S, k) > 0.0);
+    const bool to_none = !visit_hits(S, k);
     lattice_point best = p;
     while (hi - lo > min_step && S->status == TA_OK) {
         int mid = lo + (hi - lo) / 2;
         for (int i = 0; i < 4; i++)
             k[i] = p.k[i] + dir[i] * mid;
         lattice_point m = visit_point(S, k);
-        if (to_none ? m.value > 0.0 : m.value >= p.value) {
+        if (to_none ? m.hit : !worse(&m, &p)) {
             lo = mid;
-            if (m.value > best.value)
+            if (worse(&best, &m))
                 best = m;
         } else {
             hi = mid;
@@ -394,13 +433,13 @@ static void edge_stage(search *S)
     }
     memcpy(coarse, S->pts, n * sizeof *coarse);
     for (size_t i = 0; i < n && S->status == TA_OK; i++) {
-        if (!(coarse[i].value > 0.0))
+        if (!coarse[i].hit)
             continue;
         for (int d = 0; d < 4; d++) {
             int k[4];
             for (int j = 0; j < 4; j++)
                 k[j] = coarse[i].k[j] + dirs[d][j] * h;
-            if (on_lattice(S, k) && !(visit(S, k) > 0.0))
+            if (on_lattice(S, k) && !visit_hits(S, k))
                 cliff_edge(S, coarse[i], dirs[d], h, LATTICE_N >> EDGE_LEVEL);
         }
     }
@@ -420,11 +459,11 @@ static lattice_point explore(search *S, lattice_point p, int h)
         if (!on_lattice(S, k) || (S->frozen >= 0 && dirs[d][S->frozen] != 0))
             continue;
         lattice_point q = visit_point(S, k);
-        if (q.value > p.value) {
+        if (worse(&p, &q)) {
             p = q;
             continue;
         }
-        if (p.value > 0.0 && near_end(S, p.station))
+        if (p.hit && near_end(S, p.station))
             p = cliff_edge(S, p, dirs[d], h, h >= 16 ? h / 16 : 1);
     }
     return p;
@@ -438,39 +477,43 @@ static lattice_point explore(search *S, lattice_point p, int h)
  * contact just at the location's end, which coordinate moves follow only
  * slowly); the step halves when a sweep does not move.  At most
  * COMPASS_RIDES new rides.  Returns its convergence figure: the rise of f
- * over the sweeps at the finest step (0 when they raised nothing). */
-static double compass(search *S, lattice_point p, lattice_point *final)
+ * over the sweeps at the finest step (0 when they raised nothing), and in
+ * *angle_change the change of the best point's entry angle over them (the
+ * same figure when f is the angle). */
+static double compass(search *S, lattice_point p, lattice_point *final, double *angle_change)
 {
     const size_t budget_end = S->n_pts + COMPASS_RIDES;
     double last_rise = 0.0;
+    *angle_change = 0.0;
     for (int h = LATTICE_N >> COMPASS_FIRST_LEVEL; h >= 1 && S->status == TA_OK; h /= 2) {
-        double at_start = p.value;
+        double at_start = p.value, angle_at_start = p.angle;
         for (;;) {
             lattice_point q = explore(S, p, h);
-            if (!(q.value > p.value) || S->n_pts >= budget_end)
+            if (!worse(&p, &q) || S->n_pts >= budget_end)
                 break;
             /* pattern moves along q - p while they pay */
             while (S->status == TA_OK && S->n_pts < budget_end) {
-                lattice_point r = q;
-                bool ok = true;
+                int rk[4];
                 for (int i = 0; i < 4; i++)
-                    r.k[i] = 2 * q.k[i] - p.k[i];
-                ok = on_lattice(S, r.k);
+                    rk[i] = 2 * q.k[i] - p.k[i];
+                const bool ok = on_lattice(S, rk);
                 p = q;
                 if (!ok)
                     break;
-                r.value = visit(S, r.k);
-                lattice_point t = explore(S, r, h);
-                if (!(t.value > p.value))
+                /* the jump's point as ridden (its own contact's station and angle) */
+                lattice_point t = explore(S, visit_point(S, rk), h);
+                if (!worse(&p, &t))
                     break;
                 q = t;
             }
         }
         last_rise = p.value - at_start;
+        *angle_change = fabs(p.angle - angle_at_start);
         if (S->n_pts >= budget_end)
             break;
-        /* converged: a step of at most 2^-COMPASS_LEVEL raised f by less than CONVERGED_DEG */
-        if (h <= LATTICE_N >> COMPASS_LEVEL && last_rise < CONVERGED_DEG)
+        /* converged: a step of at most 2^-COMPASS_LEVEL raised f by less than CONVERGED_DEG (judged:
+         * the judge's figure) */
+        if (h <= LATTICE_N >> COMPASS_LEVEL && last_rise < S->converged_eps)
             break;
     }
     *final = p;
@@ -495,7 +538,7 @@ static void lattice_start(search *S)
      * +-0.35 m/s inside found; at the corners and centre of (mu, C_d A) alone
      * a fillet of the eight-curve test track missed 0.05-0.14 deg) */
     full_level(S, 8, 2);
-    if (!(best_value(S) > 0.0) || S->status != TA_OK)
+    if (!any_hit(S) || S->status != TA_OK)
         return;
     edge_stage(S);
     /* the compass refinement from the REFINE_POINTS best points */
@@ -511,7 +554,7 @@ static void lattice_start(search *S)
     const int sep = LATTICE_N >> SEPARATION_LEVEL;
     lattice_point chosen[REFINE_POINTS];
     size_t n = 0;
-    for (size_t i = 0; i < S->n_pts && n < REFINE_POINTS && sorted[i].value > 0.0; i++) {
+    for (size_t i = 0; i < S->n_pts && n < REFINE_POINTS && sorted[i].hit; i++) {
         bool near = false;
         for (size_t j = 0; j < n && !near; j++)
             near = abs(sorted[i].k[0] - chosen[j].k[0]) <= sep && abs(sorted[i].k[1] - chosen[j].k[1]) <= sep;
@@ -520,20 +563,22 @@ static void lattice_start(search *S)
     }
     /* the convergence figure: the finest step's rise of the refinement that
      * gave the start's worst */
-    double conv = 0.0;
-    lattice_point best = { { 0, 0, 0, 0 }, -1.0, NAN };
+    double conv = 0.0, conv_angle = 0.0;
+    lattice_point best = { { 0, 0, 0, 0 }, false, -INFINITY, 0.0, NAN };
     for (size_t i = 0; i < n && S->status == TA_OK; i++) {
         lattice_point final;
-        double rise = compass(S, chosen[i], &final);
-        if (final.value > best.value) {
+        double da;
+        double rise = compass(S, chosen[i], &final, &da);
+        if (!best.hit || worse(&best, &final)) {
             best = final;
             conv = rise;
+            conv_angle = da;
         }
     }
     /* the best run out of budget while still rising: continued from where it
      * stopped, at most COMPASS_CONTINUATIONS times */
-    for (int k = 0; k < COMPASS_CONTINUATIONS && conv >= CONVERGED_DEG && S->status == TA_OK; k++)
-        conv = compass(S, best, &best);
+    for (int k = 0; k < COMPASS_CONTINUATIONS && conv >= S->converged_eps && S->status == TA_OK; k++)
+        conv = compass(S, best, &best, &conv_angle);
     free(sorted);
     /* the faces of (dq, dw): from the best point ridden on each, the same
      * pattern search within the face.  A ridge of f that runs into the box's
@@ -545,23 +590,27 @@ static void lattice_start(search *S)
      * within the face the crest is a peak of one variable. */
     for (int dim = 0; dim < 2 && S->status == TA_OK; dim++)
         for (int end = 0; end <= LATTICE_N && S->hi[dim] > S->lo[dim]; end += LATTICE_N) {
-            lattice_point face = { { 0, 0, 0, 0 }, 0.0, NAN };
+            lattice_point face = { { 0, 0, 0, 0 }, false, -INFINITY, 0.0, NAN };
             for (size_t i = 0; i < S->n_pts; i++)
-                if (S->pts[i].k[dim] == end && S->pts[i].value > face.value)
+                if (S->pts[i].k[dim] == end && S->pts[i].hit && (!face.hit || worse(&face, &S->pts[i])))
                     face = S->pts[i];
-            if (!(face.value > 0.0))
+            if (!face.hit)
                 continue;
             lattice_point final;
+            double da;
             S->frozen = dim;
-            double rise = compass(S, face, &final);
+            double rise = compass(S, face, &final, &da);
             S->frozen = -1;
-            if (final.value > best.value) {
+            if (worse(&best, &final)) {
                 best = final;
                 conv = rise;
+                conv_angle = da;
             }
         }
-    if (conv > S->out->converged_deg)
-        S->out->converged_deg = conv;
+    if (conv_angle > S->out->converged_deg)
+        S->out->converged_deg = conv_angle;
+    if (S->judge && conv > S->out->converged_value)
+        S->out->converged_value = conv;
 }
 
 /* ---- the reference search (tests only: ta_ride_rules.reference_grid > 0) ----
@@ -569,31 +618,32 @@ static void lattice_start(search *S)
  * over (mu, C_d A), every point ridden, then a compass search from each of the
  * 3 best grid points (steps halving from one grid spacing to 1e-4 of the box,
  * in all four dimensions), off any lattice. */
-static double unit_value(search *S, const double *u)
+typedef struct {
+    double u[4];
+    lattice_point r;            /* the ride's figures (k unused) */
+} unit_point;
+
+static void unit_ride(search *S, unit_point *p)
 {
     double x[4];
     for (int i = 0; i < 4; i++)
-        x[i] = S->hi[i] > S->lo[i] ? S->lo[i] + (S->hi[i] - S->lo[i]) * u[i] : S->lo[i];
-    double station;
-    return ride_value(S, x, &station);
+        x[i] = S->hi[i] > S->lo[i] ? S->lo[i] + (S->hi[i] - S->lo[i]) * p->u[i] : S->lo[i];
+    ride_point(S, x, &p->r);
 }
-
-typedef struct {
-    double u[4], value;
-} unit_point;
 
 static void reference_start(search *S, int n)
 {
     const int n3 = 3;
-    unit_point top[3] = { { {0}, -1.0 }, { {0}, -1.0 }, { {0}, -1.0 } };
+    unit_point top[3];
+    memset(top, 0, sizeof top);   /* hit false */
     for (int a = 0; a < n && S->status == TA_OK; a++)
         for (int b = 0; b < n; b++)
             for (int c = 0; c < n3; c++)
                 for (int d = 0; d < n3; d++) {
-                    unit_point p = { { (double)a / (n - 1), (double)b / (n - 1), 0.5 * c, 0.5 * d }, 0.0 };
-                    p.value = unit_value(S, p.u);
+                    unit_point p = { .u = { (double)a / (n - 1), (double)b / (n - 1), 0.5 * c, 0.5 * d } };
+                    unit_ride(S, &p);
                     for (int k = 0; k < 3; k++)
-                        if (p.value > top[k].value) {
+                        if (p.r.hit && (!top[k].r.hit || worse(&top[k].r, &p.r))) {
                             for (int m = 2; m > k; m--)
                                 top[m] = top[m - 1];
                             top[k] = p;
@@ -602,7 +652,7 @@ static void reference_start(search *S, int n)
                 }
     for (int k = 0; k < 3 && S->status == TA_OK; k++) {
         unit_point p = top[k];
-        if (!(p.value > 0.0))
+        if (!p.r.hit)
             break;
         for (double h = 1.0 / (n - 1); h >= 1e-4 && S->status == TA_OK;) {
             bool better = false;
@@ -612,8 +662,8 @@ static void reference_start(search *S, int n)
                     q.u[i] = fmin(1.0, fmax(0.0, q.u[i] + sgn * h));
                     if (q.u[i] == p.u[i])
                         continue;
-                    q.value = unit_value(S, q.u);
-                    if (q.value > p.value) {
+                    unit_ride(S, &q);
+                    if (q.r.hit && worse(&p.r, &q.r)) {
                         p = q;
                         better = true;
                     }
@@ -802,6 +852,7 @@ static ta_status search_setup(search *S, const ta_ride_nominal *nominal, const t
     S->msg_len = msg_len;
     S->status = TA_OK;
     S->frozen = -1;
+    S->converged_eps = CONVERGED_DEG;
     S->stop = to_m > first ? to_m : fmin(last, first + STATION_EPS_M);
     S->lo[0] = -rules->lateral_offset_m;
     S->hi[0] = rules->lateral_offset_m;
@@ -845,10 +896,27 @@ static void each_start(search *S, void (*per_start)(search *S))
 ta_status ta_ride_envelope_from(const ta_ride_nominal *nominal, const ta_ride_rules *rules, double from_m,
                                 double to_m, ta_side side, ta_ride_envelope *out, char *msg, size_t msg_len)
 {
+    return ta_ride_envelope_judged(nominal, rules, from_m, to_m, side, NULL, out, msg, msg_len);
+}
+
+ta_status ta_ride_envelope_judged(const ta_ride_nominal *nominal, const ta_ride_rules *rules, double from_m,
+                                  double to_m, ta_side side, const ta_contact_judge *judge, ta_ride_envelope *out,
+                                  char *msg, size_t msg_len)
+{
     search S;
     ta_status st = search_setup(&S, nominal, rules, from_m, to_m, side, out, msg, msg_len);
     if (st != TA_OK)
         return st;
+    if (judge) {
+        if (!judge->fn || !(judge->converged > 0.0 && isfinite(judge->converged))) {
+            ta_ride_engine_free(S.eng);
+            return ta_fail(msg, msg_len, TA_ERR_INPUT, "ride envelope: a judge needs a function and a convergence "
+                           "figure > 0");
+        }
+        S.judge = judge;
+        S.converged_eps = judge->converged;
+        out->judged = true;
+    }
     each_start(&S, search_start);
     free(S.pts);
     free(S.index);
@@ -885,8 +953,10 @@ static double reach_objective(unsigned n, const double *u, double *grad, void *d
     (void)grad;
     reach_ctx *r = data;
     search *S = r->S;
-    double x[4] = { S->lo[0] + (S->hi[0] - S->lo[0]) * u[0], r->w, S->lo[2], S->lo[3] }, station;
-    return ride_value(S, x, &station);
+    double x[4] = { S->lo[0] + (S->hi[0] - S->lo[0]) * u[0], r->w, S->lo[2], S->lo[3] };
+    lattice_point p;
+    ride_point(S, x, &p);   /* the entry angle (the reach margin is not judged) */
+    return p.hit ? p.value : 0.0;
 }
 
 static double reach_g(search *S, double w)
