@@ -97,7 +97,7 @@ for s in secs:
     if e["reached"]:
         assert s["station_from_m"] - 1e-6 <= e["station_m"] <= s["station_to_m"] + 1e-6, s["id"]
         assert e["converged_deg"] < 0.05, (s["id"], e["converged_deg"])
-        # the audit's search is steered by h_z + margin - h_w: its rise at the finest step under 1 cm
+        # the audit search is steered by h_z + margin - h_w: its rise at the finest step under 1 cm
         assert e["converged_m"] is not None and 0 <= e["converged_m"] < 0.01, (s["id"], e["converged_m"])
 derived = [s for s in secs if s["derived"]]
 assert len(derived) >= 15, len(derived)
@@ -333,6 +333,14 @@ has "$tmp/err" "tracks/whistler-2010.yaml: error: /centreline: missing: rules 't
 has "$tmp/err" "centreline.cross_sections"
 check "no centreline: nothing written" [ ! -e "$tmp/w.json" ]
 check "no centreline: stdout empty" [ ! -s "$tmp/out" ]
+
+# rules asking for the sled: the audit's envelope rides the point mass only, so it refuses
+# (never the point mass in the sled's name)
+sed 's/^ride:/ride:\n  model: sled/' "$ROOT/$H" > "$tmp/sled-rules.yaml"
+"$BIN" audit $T --rules "$tmp/sled-rules.yaml" --format json -o "$tmp/sled.json" >"$tmp/out" 2>"$tmp/err"; rc=$?
+check "ride.model: sled under audit: exit 2" [ "$rc" -eq 2 ]
+has "$tmp/err" "sled-rules.yaml: error: /ride/model: rules 'trackaudit homologation (predicted speed)': the audit's entry envelope rides the point mass"
+check "ride.model: sled: nothing written" [ ! -e "$tmp/sled.json" ]
 
 # the example without its cross-sections (the whole block cut out)
 awk '/^  cross_sections:/ {skip = 1; next} skip && /^    - / {next} {skip = 0; print}' $T | \

@@ -84,6 +84,17 @@ ta_status ta_audit_check_ride(const ta_track *t, const ta_rules *r, ta_diag_list
         return TA_ERR_INPUT;
     }
     ta_status st = TA_OK;
+    /* The envelope search rides the point mass of section 10 only: rules that
+     * ask for the sled would otherwise be audited silently with another model
+     * (the sled is ridden by `trackaudit ride --model sled`). */
+    if (r->ride.model != TA_RIDE_POINT_MASS) {
+        ta_diag_add(diags, r->file, 0, 0, "/ride/model",
+                    "rules '%s': the audit's entry envelope rides the point mass (doc/physics.md section 10) only; "
+                    "model: %s is ridden by `trackaudit ride --model %s` but not yet searched by the audit: give "
+                    "model: point_mass or leave it out", r->name, ta_ride_model_name(r->ride.model),
+                    ta_ride_model_name(r->ride.model));
+        return TA_ERR_INPUT;
+    }
     /* The rules bound the offset without knowing the track (at most 1 m); on
      * this track a start that far off the centreline must still be on the
      * floor, or the envelope starts sleds up on a wall and reports angles no
