@@ -301,7 +301,11 @@ void ta_track_audit_free(ta_track_audit *a);
 
 /* The nominal ride of a track with a surface: from the first grade station at
  * its start speed, lateral 0, the fastest end of the speed model. */
-ta_status ta_audit_nominal_ride(const ta_track *t, ta_ride_result *out, char *msg, size_t msg_len);
+ta_status ta_audit_nominal_ride(const ta_track *t, const ta_rules *r, ta_ride_result *out, char *msg,
+                                size_t msg_len);
+/* The model the rules ride on track t (r NULL: the point mass): the rules'
+ * ride.model and driver, the track's grip range and slip speed. */
+void ta_audit_ride_model(const ta_track *t, const ta_rules *r, ta_ride_model_setup *out);
 
 /* The envelope of section s's wall (its side) with the rules' ride block:
  * ta_ride_envelope_judged from the track's nominal ride (made once per track

@@ -256,6 +256,8 @@ typedef struct {
     double friction_coeff, drag_area_m2;
     double start_station_m;     /* where the ride started */
     double value;               /* the judge's value of it (ta_ride_envelope_judged; NAN: not judged) */
+    /* the sled's box point (model TA_RIDE_SLED; 0 for the point mass): the driver's errors and the grip */
+    double late_steer_s, kick_deg, kick_station_m, aim_offset_m, grip;
 } ta_envelope_contact;
 
 typedef struct {
@@ -267,6 +269,8 @@ typedef struct {
     double lateral_offset_m;    /* the perturbation that gives it */
     double lateral_speed_mps;
     double friction_coeff, drag_area_m2;
+    ta_ride_model model;        /* the model ridden (the nominal ride's) */
+    double late_steer_s, kick_deg, kick_station_m, aim_offset_m, grip;   /* the sled's box point of that contact */
     int rides;                  /* rides run by the search (the resumed nominal rides to the starts included) */
     int starts;                 /* stations the rides start from (window_m before, then window_m apart) */
     int rides_left_track;       /* rides that overtopped or went airborne before the location's end */
@@ -306,6 +310,23 @@ void ta_ride_envelope_free(ta_ride_envelope *e);   /* the contacts; safe twice *
 typedef struct ta_ride_nominal ta_ride_nominal;
 ta_status ta_ride_nominal_create(const ta_centreline *c, const ta_ride_surface *surf, const ta_speed_model *model,
                                  double gravity_mps2, ta_ride_nominal **out, char *msg, size_t msg_len);
+
+/* The model a nominal ride and its envelopes ride: the point mass, or the
+ * steered sled (doc/physics.md section 11) with this driver, the track's grip
+ * range (speed_model.grip) and slip speed.  The sled's nominal ride has no
+ * driver error and the grip's lowest end; its envelopes search the rules'
+ * errors box (ta_ride_envelope_judged). */
+typedef struct {
+    ta_ride_model model;
+    ta_ride_driver driver;
+    ta_param_range grip;
+    double slip_speed_mps;
+} ta_ride_model_setup;
+/* ta_ride_nominal_create for a model (NULL: the point mass, as ta_ride_nominal_create). */
+ta_status ta_ride_nominal_create_model(const ta_centreline *c, const ta_ride_surface *surf,
+                                       const ta_speed_model *model, double gravity_mps2,
+                                       const ta_ride_model_setup *setup, ta_ride_nominal **out, char *msg,
+                                       size_t msg_len);
 void ta_ride_nominal_free(ta_ride_nominal *n);
 
 /* The envelope of the location [from_m, to_m] on `side`: every contact on

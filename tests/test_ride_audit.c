@@ -545,7 +545,7 @@ static void test_audit_synthetic(void **state)
     /* the judged contact is the worst (h_z - h_w): no contact of the nominal
      * ride (a ride of the box) on that wall is worse */
     ta_ride_result nom;
-    assert_int_equal(ta_audit_nominal_ride(&t, &nom, msg, sizeof msg), TA_OK);
+    assert_int_equal(ta_audit_nominal_ride(&t, NULL, &nom, msg, sizeof msg), TA_OK);
     int seen = 0;
     for (size_t i = 0; i < nom.n_contacts; i++) {
         const ta_ride_contact *c = &nom.contacts[i];

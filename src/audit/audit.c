@@ -363,6 +363,11 @@ static ta_status judge_contacts(judge_ctx *j, ta_section *s, ta_diag_list *diags
     e->lateral_speed_mps = c->lateral_speed_mps;
     e->friction_coeff = c->friction_coeff;
     e->drag_area_m2 = c->drag_area_m2;
+    e->late_steer_s = c->late_steer_s;
+    e->kick_deg = c->kick_deg;
+    e->kick_station_m = c->kick_station_m;
+    e->aim_offset_m = c->aim_offset_m;
+    e->grip = c->grip;
     e->worst_value_m = best;
     best_geom.in_bend = s->in_bend;   /* the fillet policy: the location's (ta_judged_items_make) */
     *s = best_geom;
@@ -798,14 +803,16 @@ ta_status ta_audit_complete(ta_sim *sim, const ta_rules *rules, const ta_audit_o
         out->findings[i].speed_mps *= opts->speed_scale;
     if (st == TA_OK && rules->entry_angles == TA_ENTRY_COMPUTED) {
         char msg[512];
-        st = ta_audit_nominal_ride(track, &out->ride, msg, sizeof msg);
+        st = ta_audit_nominal_ride(track, rules, &out->ride, msg, sizeof msg);
         if (st != TA_OK)
             ta_diag_add(diags, track->file, 0, 0, "", "the nominal ride: %s", msg);
         out->has_ride = st == TA_OK;
         /* the nominal ride once for every envelope (ta_ride_envelope_from) */
         if (st == TA_OK) {
-            st = ta_ride_nominal_create(&track->centreline, &track->surface, &track->speed_model, TA_GRAVITY_MPS2,
-                                        &out->ride_nominal, msg, sizeof msg);
+            ta_ride_model_setup m;
+            ta_audit_ride_model(track, rules, &m);
+            st = ta_ride_nominal_create_model(&track->centreline, &track->surface, &track->speed_model,
+                                              TA_GRAVITY_MPS2, &m, &out->ride_nominal, msg, sizeof msg);
             if (st != TA_OK)
                 ta_diag_add(diags, track->file, 0, 0, "", "the nominal ride: %s", msg);
         }

@@ -18,7 +18,19 @@
 
 #include "ta_audit.h"
 
-ta_status ta_audit_nominal_ride(const ta_track *t, ta_ride_result *out, char *msg, size_t msg_len)
+void ta_audit_ride_model(const ta_track *t, const ta_rules *r, ta_ride_model_setup *out)
+{
+    memset(out, 0, sizeof *out);
+    out->model = r ? r->ride.model : TA_RIDE_POINT_MASS;
+    ta_ride_sled sd;
+    ta_ride_sled_defaults(&sd);
+    out->driver = r ? r->ride.driver : sd.driver;
+    out->grip = t->grip;
+    out->slip_speed_mps = t->grip_slip_speed_mps;
+}
+
+ta_status ta_audit_nominal_ride(const ta_track *t, const ta_rules *r, ta_ride_result *out, char *msg,
+                                size_t msg_len)
 {
     memset(out, 0, sizeof *out);
     if (!t->has_centreline || !t->has_surface)
@@ -33,6 +45,14 @@ ta_status ta_audit_nominal_ride(const ta_track *t, ta_ride_result *out, char *ms
     st.sample_interval_m = TA_RIDE_AUDIT_SAMPLE_M;
     st.stop_station_m = 0.0; /* to the finish */
     st.stop_at_contact = false;
+    /* the rules' model: the sled's nominal has no driver error and the grip's lowest end (as the envelopes') */
+    ta_ride_model_setup m;
+    ta_audit_ride_model(t, r, &m);
+    st.model = m.model;
+    ta_ride_sled_defaults(&st.sled);
+    st.sled.driver = m.driver;
+    st.sled.grip = m.grip.lo;
+    st.sled.slip_speed_mps = m.slip_speed_mps;
     return ta_ride_run(&t->centreline, &t->surface, &st, out, msg, msg_len);
 }
 
@@ -84,17 +104,6 @@ ta_status ta_audit_check_ride(const ta_track *t, const ta_rules *r, ta_diag_list
         return TA_ERR_INPUT;
     }
     ta_status st = TA_OK;
-    /* The envelope search rides the point mass of section 10 only: rules that
-     * ask for the sled would otherwise be audited silently with another model
-     * (the sled is ridden by `trackaudit ride --model sled`). */
-    if (r->ride.model != TA_RIDE_POINT_MASS) {
-        ta_diag_add(diags, r->file, 0, 0, "/ride/model",
-                    "rules '%s': the audit's entry envelope rides the point mass (doc/physics.md section 10) only; "
-                    "model: %s is ridden by `trackaudit ride --model %s` but not yet searched by the audit: give "
-                    "model: point_mass or leave it out", r->name, ta_ride_model_name(r->ride.model),
-                    ta_ride_model_name(r->ride.model));
-        return TA_ERR_INPUT;
-    }
     /* The rules bound the offset without knowing the track (at most 1 m); on
      * this track a start that far off the centreline must still be on the
      * floor, or the envelope starts sleds up on a wall and reports angles no

@@ -50,7 +50,16 @@ void ta_ride_entry_json(FILE *out, const ta_finding *f, const char *in)
             e->rides_left_track, e->rides_off_surface);
     ta_json_key_number(out, "", "converged_deg", e->converged_deg, ", ");
     /* judged: the rise of h_z + margin - h_w, the figure the search maximises, over its last refinement */
-    ta_json_key_number(out, "", "converged_m", e->judged ? e->converged_value : na, "},\n");
+    ta_json_key_number(out, "", "converged_m", e->judged ? e->converged_value : na, "");
+    if (e->model == TA_RIDE_SLED) {   /* the sled's errors box point of that contact (doc/physics.md section 11) */
+        fputs(", \"model\": \"sled\", ", out);
+        ta_json_key_number(out, "", "late_steer_s", e->reached ? e->late_steer_s : na, ", ");
+        ta_json_key_number(out, "", "heading_kick_deg", e->reached ? e->kick_deg : na, ", ");
+        ta_json_key_number(out, "", "kick_station_m", e->reached && e->kick_deg != 0.0 ? e->kick_station_m : na, ", ");
+        ta_json_key_number(out, "", "aim_offset_m", e->reached ? e->aim_offset_m : na, ", ");
+        ta_json_key_number(out, "", "grip", e->reached ? e->grip : na, "");
+    }
+    fputs("},\n", out);
 }
 
 static const char *event_kind(ta_ride_end_kind k)

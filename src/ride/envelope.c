@@ -86,6 +86,10 @@
  * The nominal ride to each start stays at 1e-9 (window_start). */
 #define SEARCH_TOL 1e-7
 #define CLIFF_M 10.0            /* a contact this close to a location's end may sit below a cliff (explore) */
+/* The sled's heading kick happens anywhere from a curve's exit transition to
+ * this far past the curve's end (doc/physics.md section 11's envelope) */
+#define KICK_PAST_EXIT_M 60.0
+#define KICK_MAX_INTERVALS 16   /* a start's kick stretches (one per curve exit within the ride) */
 
 void ta_ride_rules_defaults(ta_ride_rules *r)
 {
@@ -104,6 +108,8 @@ struct ta_ride_nominal {
     ta_speed_model model;
     double gravity_mps2;
     ta_speed_params fast;       /* the speed model's fastest end */
+    ta_ride_model_setup setup;  /* the model ridden (the point mass unless a sled's was given) */
+    ta_ride_sled sled;          /* the sled's nominal: no driver error, the grip's lowest end */
     ride_engine *proto;         /* its pieces serve every envelope's engine */
     ride_trace *trace;          /* the nominal ride's checkpoints (NULL: none could be kept) */
 };
@@ -134,6 +140,13 @@ typedef struct {
     char *msg;
     size_t msg_len;
     double reach_angle_deg;     /* the reach margin's target angle (ta_ride_reach_margin) */
+    /* the sled's box (nominal->setup.model TA_RIDE_SLED): x = (late steer, where the kick happens in
+     * [0, 1] of this start's kick stretches, grip, aim offset), friction and drag at the fastest end */
+    bool sled;
+    double kick_deg;            /* the kick's size: the rules' largest */
+    double kick_a[KICK_MAX_INTERVALS], kick_b[KICK_MAX_INTERVALS];
+    int n_kick;
+    double kick_len;            /* their total length (0: no kick from this start) */
     int frozen;                 /* the dimension a face's refinement keeps (-1: none) */
     lattice_point *pts;         /* this start's ridden points */
     size_t n_pts, pts_cap;
@@ -147,6 +160,88 @@ static void to_box(const search *S, const int *k, double *x)
         x[i] = S->hi[i] > S->lo[i] ? S->lo[i] + (S->hi[i] - S->lo[i]) * ((double)k[i] / LATTICE_N) : S->lo[i];
 }
 
+/* Where the kick happens for u in [0, 1]: that fraction of the way along this
+ * start's kick stretches. */
+static double kick_station(const search *S, double u)
+{
+    double d = u * S->kick_len;
+    for (int i = 0; i < S->n_kick; i++) {
+        double L = S->kick_b[i] - S->kick_a[i];
+        if (d <= L || i + 1 == S->n_kick)
+            return S->kick_a[i] + fmin(d, L);
+        d -= L;
+    }
+    return S->kick_a[0];
+}
+
+/* The ride of box point x from this start. */
+static ta_ride_start box_start(const search *S, const double *x)
+{
+    ta_ride_start st = S->base;
+    if (S->sled && !(S->reach_angle_deg > 0.0)) {
+        st.sled.errors.late_steer_s = x[0];
+        if (S->kick_len > 0.0 && S->kick_deg != 0.0) {
+            st.sled.errors.heading_kick_deg = S->kick_deg;
+            st.sled.errors.kick_station_m = kick_station(S, x[1]);
+        }
+        st.sled.grip = x[2];
+        st.sled.errors.offset_m = x[3];
+        return st;
+    }
+    /* the point mass's box (the sled's reach margin too: a sideways push at the start) */
+    st.lateral_m += x[0];
+    st.lateral_speed_mps += x[1];
+    if (!S->sled) {
+        st.params.friction_coeff = x[2];
+        st.params.drag_area_m2 = x[3];
+    }
+    return st;
+}
+
+/* A contact of the ride of box point x, with that point's coordinates. */
+static ta_envelope_contact box_contact(const search *S, const ta_ride_contact *c, const double *x, double value)
+{
+    ta_envelope_contact e = { .station_m = c->station_m, .speed_mps = c->speed_mps,
+                              .entry_angle_deg = c->entry_angle_deg, .start_station_m = S->window_start,
+                              .value = value };
+    if (S->sled) {
+        const ta_ride_start st = box_start(S, x);
+        e.friction_coeff = st.params.friction_coeff;
+        e.drag_area_m2 = st.params.drag_area_m2;
+        e.late_steer_s = st.sled.errors.late_steer_s;
+        e.kick_deg = st.sled.errors.heading_kick_deg;
+        e.kick_station_m = st.sled.errors.heading_kick_deg != 0.0 ? st.sled.errors.kick_station_m : 0.0;
+        e.aim_offset_m = st.sled.errors.offset_m;
+        e.grip = st.sled.grip;
+        e.lateral_offset_m = st.lateral_m - S->base.lateral_m;
+        e.lateral_speed_mps = st.lateral_speed_mps - S->base.lateral_speed_mps;
+    } else {
+        e.lateral_offset_m = x[0];
+        e.lateral_speed_mps = x[1];
+        e.friction_coeff = x[2];
+        e.drag_area_m2 = x[3];
+    }
+    return e;
+}
+
+/* The worst's figures of the envelope from contact e. */
+static void set_worst(ta_ride_envelope *o, const ta_envelope_contact *e)
+{
+    o->reached = true;
+    o->worst_angle_deg = e->entry_angle_deg;
+    o->speed_mps = e->speed_mps;
+    o->station_m = e->station_m;
+    o->lateral_offset_m = e->lateral_offset_m;
+    o->lateral_speed_mps = e->lateral_speed_mps;
+    o->friction_coeff = e->friction_coeff;
+    o->drag_area_m2 = e->drag_area_m2;
+    o->late_steer_s = e->late_steer_s;
+    o->kick_deg = e->kick_deg;
+    o->kick_station_m = e->kick_station_m;
+    o->aim_offset_m = e->aim_offset_m;
+    o->grip = e->grip;
+}
+
 static ta_status keep_contact(search *S, const ta_ride_contact *c, const double *x, double value)
 {
     ta_ride_envelope *o = S->out;
@@ -158,10 +253,7 @@ static ta_status keep_contact(search *S, const ta_ride_contact *c, const double 
         o->contacts = p;
         S->contacts_cap = n;
     }
-    o->contacts[o->n_contacts++] = (ta_envelope_contact){
-        .station_m = c->station_m, .speed_mps = c->speed_mps, .entry_angle_deg = c->entry_angle_deg,
-        .lateral_offset_m = x[0], .lateral_speed_mps = x[1], .friction_coeff = x[2], .drag_area_m2 = x[3],
-        .start_station_m = S->window_start, .value = value };
+    o->contacts[o->n_contacts++] = box_contact(S, c, x, value);
     return TA_OK;
 }
 
@@ -176,11 +268,7 @@ static void ride_point(search *S, const double *x, lattice_point *p)
     p->station = NAN;
     if (S->status != TA_OK)
         return;
-    ta_ride_start st = S->base;
-    st.lateral_m += x[0];
-    st.lateral_speed_mps += x[1];
-    st.params.friction_coeff = x[2];
-    st.params.drag_area_m2 = x[3];
+    ta_ride_start st = box_start(S, x);
     ta_ride_result r;
     char msg[256];
     ta_status s = ta_ride_engine_set_tolerance(S->eng, SEARCH_TOL, msg, sizeof msg);
@@ -203,10 +291,7 @@ static void ride_point(search *S, const double *x, lattice_point *p)
             continue;
         double v = c->entry_angle_deg;
         if (S->judge) {
-            ta_envelope_contact ec = {
-                .station_m = c->station_m, .speed_mps = c->speed_mps, .entry_angle_deg = c->entry_angle_deg,
-                .lateral_offset_m = x[0], .lateral_speed_mps = x[1], .friction_coeff = x[2],
-                .drag_area_m2 = x[3], .start_station_m = S->window_start, .value = NAN };
+            ta_envelope_contact ec = box_contact(S, c, x, NAN);
             ta_status js = S->judge->fn(S->judge->ctx, &ec, &v, msg, sizeof msg);
             if (js == TA_OK && !isfinite(v))
                 js = ta_fail(msg, sizeof msg, TA_ERR_NUMERIC, "a contact judged %g", v);
@@ -225,14 +310,8 @@ static void ride_point(search *S, const double *x, lattice_point *p)
             p->station = c->station_m;
         }
         if (!o->reached || c->entry_angle_deg > o->worst_angle_deg) {
-            o->reached = true;
-            o->worst_angle_deg = c->entry_angle_deg;
-            o->speed_mps = c->speed_mps;
-            o->station_m = c->station_m;
-            o->lateral_offset_m = x[0];
-            o->lateral_speed_mps = x[1];
-            o->friction_coeff = x[2];
-            o->drag_area_m2 = x[3];
+            ta_envelope_contact ec = box_contact(S, c, x, NAN);
+            set_worst(o, &ec);
         }
     }
     if (r.end == TA_RIDE_END_OVERTOPPED || r.end == TA_RIDE_END_AIRBORNE)
@@ -688,7 +767,8 @@ static ta_status window_start(search *S, const ta_centreline *c, const ta_speed_
     const double first = c->grade[0].station_m;
     ta_ride_start st = { .station_m = first, .lateral_m = 0.0, .speed_mps = c->start_speed_mps,
                          .lateral_speed_mps = 0.0, .params = *fast, .sample_interval_m = 0.0,
-                         .stop_station_m = S->window_start, .stop_at_contact = false };
+                         .stop_station_m = S->window_start, .stop_at_contact = false,
+                         .model = S->nominal->setup.model, .sled = S->nominal->sled };
     S->base = st;
     S->base.stop_station_m = S->stop;
     if (S->window_start <= first + 1e-9)
@@ -756,7 +836,8 @@ void ta_ride_nominal_free(ta_ride_nominal *n)
 /* traced false: no nominal ride now; each envelope rides from the start to
  * its window (ta_ride_envelope_of: one envelope, the ride to its window only) */
 static ta_status nominal_make(const ta_centreline *c, const ta_ride_surface *surf, const ta_speed_model *model,
-                              double gravity_mps2, bool traced, ta_ride_nominal **out, char *msg, size_t msg_len)
+                              double gravity_mps2, const ta_ride_model_setup *setup, bool traced,
+                              ta_ride_nominal **out, char *msg, size_t msg_len)
 {
     *out = NULL;
     if (!c || !surf || !model || c->n_grade < 2)
@@ -769,6 +850,28 @@ static ta_status nominal_make(const ta_centreline *c, const ta_ride_surface *sur
     n->model = *model;
     n->gravity_mps2 = gravity_mps2;
     ta_speed_params_fastest(model, gravity_mps2, &n->fast);
+    ta_ride_sled_defaults(&n->sled);
+    n->setup.model = TA_RIDE_POINT_MASS;
+    n->setup.driver = n->sled.driver;
+    n->setup.grip = (ta_param_range){ n->sled.grip, n->sled.grip };
+    n->setup.slip_speed_mps = n->sled.slip_speed_mps;
+    if (setup && setup->model == TA_RIDE_SLED) {
+        n->setup = *setup;
+        n->sled.driver = setup->driver;
+        n->sled.grip = setup->grip.lo;   /* the nominal: the grip's lowest end, no driver error */
+        n->sled.slip_speed_mps = setup->slip_speed_mps;
+        double got = 0.0;
+        const char *bad = ta_ride_sled_problem(&n->sled, &got);
+        if (!bad && !(setup->grip.hi >= setup->grip.lo && setup->grip.hi <= TA_RIDE_GRIP_MAX)) {
+            bad = "the grip's upper end";
+            got = setup->grip.hi;
+        }
+        if (bad) {
+            free(n);
+            return ta_fail(msg, msg_len, TA_ERR_INPUT, "ride envelope: the sled: %s is out of its range (%g)", bad,
+                           got);
+        }
+    }
     ta_status st = ta_ride_engine_create(c, surf, &n->proto, msg, msg_len);
     if (st != TA_OK) {
         free(n);
@@ -784,7 +887,8 @@ static ta_status nominal_make(const ta_centreline *c, const ta_ride_surface *sur
     }
     ta_ride_start rs = { .station_m = c->grade[0].station_m, .lateral_m = 0.0, .speed_mps = c->start_speed_mps,
                          .lateral_speed_mps = 0.0, .params = n->fast, .sample_interval_m = 0.0,
-                         .stop_station_m = 0.0, .stop_at_contact = false };
+                         .stop_station_m = 0.0, .stop_at_contact = false, .model = n->setup.model,
+                         .sled = n->sled };
     ta_ride_result r;
     char rmsg[256];
     ta_ride_engine_trace(n->proto, &rs, &n->trace, &r, rmsg, sizeof rmsg);
@@ -796,7 +900,15 @@ static ta_status nominal_make(const ta_centreline *c, const ta_ride_surface *sur
 ta_status ta_ride_nominal_create(const ta_centreline *c, const ta_ride_surface *surf, const ta_speed_model *model,
                                  double gravity_mps2, ta_ride_nominal **out, char *msg, size_t msg_len)
 {
-    return nominal_make(c, surf, model, gravity_mps2, true, out, msg, msg_len);
+    return nominal_make(c, surf, model, gravity_mps2, NULL, true, out, msg, msg_len);
+}
+
+ta_status ta_ride_nominal_create_model(const ta_centreline *c, const ta_ride_surface *surf,
+                                       const ta_speed_model *model, double gravity_mps2,
+                                       const ta_ride_model_setup *setup, ta_ride_nominal **out, char *msg,
+                                       size_t msg_len)
+{
+    return nominal_make(c, surf, model, gravity_mps2, setup, true, out, msg, msg_len);
 }
 
 void ta_ride_envelope_free(ta_ride_envelope *e)
@@ -816,7 +928,7 @@ ta_status ta_ride_envelope_of(const ta_centreline *c, const ta_ride_surface *sur
     if (!c || !surf || !model || !rules || c->n_grade < 2)
         return ta_fail(msg, msg_len, TA_ERR_INPUT, "ride envelope: no centreline or surface");
     ta_ride_nominal *n;
-    ta_status st = nominal_make(c, surf, model, gravity_mps2, false, &n, msg, msg_len);
+    ta_status st = nominal_make(c, surf, model, gravity_mps2, NULL, false, &n, msg, msg_len);
     if (st != TA_OK)
         return st;
     st = ta_ride_envelope_from(n, rules, from_m, to_m, side, out, msg, msg_len);
@@ -854,16 +966,73 @@ static ta_status search_setup(search *S, const ta_ride_nominal *nominal, const t
     S->frozen = -1;
     S->converged_eps = CONVERGED_DEG;
     S->stop = to_m > first ? to_m : fmin(last, first + STATION_EPS_M);
-    S->lo[0] = -rules->lateral_offset_m;
-    S->hi[0] = rules->lateral_offset_m;
-    S->lo[1] = -rules->steering_speed_mps;
-    S->hi[1] = rules->steering_speed_mps;
-    S->lo[2] = model->friction_coeff.lo;
-    S->hi[2] = model->friction_coeff.hi;
-    S->lo[3] = model->drag_area_m2.lo;
-    S->hi[3] = model->drag_area_m2.hi;
+    S->sled = nominal->setup.model == TA_RIDE_SLED;
+    if (S->sled != (rules->model == TA_RIDE_SLED))
+        return ta_fail(msg, msg_len, TA_ERR_INPUT, "ride envelope: the rules ride the %s but the nominal ride is "
+                       "the %s's", ta_ride_model_name(rules->model), ta_ride_model_name(nominal->setup.model));
+    out->model = nominal->setup.model;
+    if (S->sled) {
+        /* doc/physics.md section 11's envelope: the errors' box and the grip; friction and drag at the
+         * speed model's fastest end (the base's) */
+        const ta_param_range *ls = &rules->late_steer_s, *kd = &rules->heading_kick_deg, *of = &rules->offset_m;
+        const ta_param_range *gr = &nominal->setup.grip;
+        if (!(isfinite(ls->lo + ls->hi + kd->lo + kd->hi + of->lo + of->hi + gr->lo + gr->hi) && ls->lo <= ls->hi &&
+              kd->lo <= kd->hi && of->lo <= of->hi && gr->lo <= gr->hi))
+            return ta_fail(msg, msg_len, TA_ERR_INPUT, "ride envelope: the sled's errors box must be finite ranges, "
+                           "min <= max");
+        S->lo[0] = ls->lo;
+        S->hi[0] = ls->hi;
+        S->lo[1] = 0.0;
+        S->hi[1] = 1.0;   /* per start: no width where no kick stretch lies on its rides (each_start) */
+        S->lo[2] = gr->lo;
+        S->hi[2] = gr->hi;
+        S->lo[3] = of->lo;
+        S->hi[3] = of->hi;
+        /* the largest kick: a kick turns the runners towards the curve's inside, so a larger one at the same
+         * station sends the sled there more steeply (not proven: the search is held to a grid of the box) */
+        S->kick_deg = fabs(kd->hi) >= fabs(kd->lo) ? kd->hi : kd->lo;
+    } else {
+        S->lo[0] = -rules->lateral_offset_m;
+        S->hi[0] = rules->lateral_offset_m;
+        S->lo[1] = -rules->steering_speed_mps;
+        S->hi[1] = rules->steering_speed_mps;
+        S->lo[2] = model->friction_coeff.lo;
+        S->hi[2] = model->friction_coeff.hi;
+        S->lo[3] = model->drag_area_m2.lo;
+        S->hi[3] = model->drag_area_m2.hi;
+    }
     out->from_nominal = true;
     return ta_ride_engine_clone(nominal->proto, &S->eng, msg, msg_len);
+}
+
+/* The sled's kick stretches of this start: from each curve's exit transition
+ * to KICK_PAST_EXIT_M past its end, inside the rides (a kick is applied
+ * strictly between the start and the stop); the box's kick dimension has no
+ * width where there is none (or no kick). */
+static void kick_stretches(search *S)
+{
+    const ta_centreline *c = S->nominal->c;
+    const double a0 = S->base.station_m + 1e-6, b0 = S->stop - 1e-6;
+    S->n_kick = 0;
+    S->kick_len = 0.0;
+    for (size_t i = 0; i < c->n_curves && S->n_kick < KICK_MAX_INTERVALS; i++) {
+        const ta_curve *cv = &c->curves[i];
+        double end = cv->start_m + cv->length_m;
+        double a = fmax(a0, end - cv->transition_m), b = fmin(b0, end + KICK_PAST_EXIT_M);
+        if (!(b > a))
+            continue;
+        if (S->n_kick > 0 && a <= S->kick_b[S->n_kick - 1]) {   /* overlaps the one before: one stretch */
+            S->kick_b[S->n_kick - 1] = fmax(S->kick_b[S->n_kick - 1], b);
+            continue;
+        }
+        S->kick_a[S->n_kick] = a;
+        S->kick_b[S->n_kick] = b;
+        S->n_kick++;
+    }
+    for (int i = 0; i < S->n_kick; i++)
+        S->kick_len += S->kick_b[i] - S->kick_a[i];
+    S->lo[1] = 0.0;
+    S->hi[1] = S->kick_len > 0.0 && S->kick_deg != 0.0 ? 1.0 : 0.0;
 }
 
 /* Each start of the location (window_m before it, then window_m apart while
@@ -889,6 +1058,8 @@ static void each_start(search *S, void (*per_start)(search *S))
         }
         if (!(S->base.speed_mps > 0.0) || S->stop <= S->base.station_m)
             continue;   /* the sled stops before this start: no run arrives from it */
+        if (S->sled)
+            kick_stretches(S);
         per_start(S);
     }
 }
@@ -1037,6 +1208,10 @@ ta_status ta_ride_reach_margin(const ta_ride_nominal *nominal, const ta_ride_rul
     if (st != TA_OK)
         return st;
     S.reach_angle_deg = angle_deg;
+    if (S.sled) {   /* a sideways push at the start, as the point mass's (box_start) */
+        S.lo[0] = -rules->lateral_offset_m;
+        S.hi[0] = rules->lateral_offset_m;
+    }
     each_start(&S, reach_start);
     free(S.pts);
     free(S.index);
