@@ -218,7 +218,7 @@ static void test_nested_boxes(void **state)
 static void test_judged_against_reference(void **state)
 {
     (void)state;
-    int n_loc = 0;
+    int n_loc = 0, misses = 0;
     double worst_gap = 0.0, worst_share = 0.0;
     for (size_t t = 0; t < N_TRACKS; t++) {
         int k = 0;
@@ -237,21 +237,27 @@ static void test_judged_against_reference(void **state)
             if (!b.reached)
                 continue;
             const double tol = tol_value_m(&b), gap = b.worst_value_m - a.worst_value_m;
-            printf("  %-14.14s %-22s %-5s: lattice %+8.4f m at %7.3f deg (%4d rides, converged %.5f m), reference "
-                   "%dx%dx3x3 %+8.4f m at %7.3f deg (%5d rides); tolerance %.4f m\n", tracks[t].track.name, s->id,
-                   ta_side_name(s->side), a.worst_value_m, a.worst_angle_deg, a.rides, a.converged_value,
-                   ref.reference_grid, ref.reference_grid, b.worst_value_m, b.worst_angle_deg, b.rides, tol);
-            expect_near("judged lattice h_z + margin - h_w, m", "brute-force grid + compass refinement, same judge",
-                        fmin(a.worst_value_m, b.worst_value_m), b.worst_value_m, tol);
-            assert_true(a.converged_value < tol);
+            printf("  %-14.14s %-22s %-5s: lattice %+8.4f m at %7.3f deg, %.2f m/s, %.1f m (%4d rides, converged "
+                   "%.5f m), reference %dx%dx3x3 %+8.4f m at %7.3f deg, %.2f m/s, %.1f m (%5d rides); tolerance "
+                   "%.4f m\n", tracks[t].track.name, s->id, ta_side_name(s->side), a.worst_value_m, a.worst_angle_deg,
+                   a.speed_mps, a.station_m, a.rides, a.converged_value, ref.reference_grid, ref.reference_grid,
+                   b.worst_value_m, b.worst_angle_deg, b.speed_mps, b.station_m, b.rides, tol);
+            /* every location measured before the verdict (a miss is listed, the test fails at the end) */
+            if (gap > tol || !(a.converged_value < tol)) {
+                printf("  MISS: %s %s: %.4f m below the grid (tolerance %.4f), converged %.5f m\n",
+                       tracks[t].track.name, s->id, gap, tol, a.converged_value);
+                misses++;
+            }
             if (gap > worst_gap)
                 worst_gap = gap;
             if (gap / tol > worst_share)
                 worst_share = gap / tol;
         }
     }
-    printf("  %d locations; largest shortfall of the judged lattice %.4f m (%.0f%% of its tolerance)\n", n_loc,
-           worst_gap, 100.0 * worst_share);
+    printf("  %d locations; largest shortfall of the judged lattice %.4f m (%.0f%% of its tolerance); %d over it\n",
+           n_loc, worst_gap, 100.0 * worst_share, misses);
+    expect_near("locations where the judged lattice is short of the grid by more than 0.05 deg's worth of h_z",
+                "brute-force grid + compass refinement, same judge", misses, 0, 0);
     assert_true(n_loc >= (full ? 30 : check_full ? 15 : 3));
 }
 
