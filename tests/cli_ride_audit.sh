@@ -334,13 +334,28 @@ has "$tmp/err" "centreline.cross_sections"
 check "no centreline: nothing written" [ ! -e "$tmp/w.json" ]
 check "no centreline: stdout empty" [ ! -s "$tmp/out" ]
 
-# rules asking for the sled: the audit's envelope rides the point mass only, so it refuses
-# (never the point mass in the sled's name)
-sed 's/^ride:/ride:\n  model: sled/' "$ROOT/$H" > "$tmp/sled-rules.yaml"
-"$BIN" audit $T --rules "$tmp/sled-rules.yaml" --format json -o "$tmp/sled.json" >"$tmp/out" 2>"$tmp/err"; rc=$?
-check "ride.model: sled under audit: exit 2" [ "$rc" -eq 2 ]
-has "$tmp/err" "sled-rules.yaml: error: /ride/model: rules 'trackaudit homologation (predicted speed)': the audit's entry envelope rides the point mass"
-check "ride.model: sled: nothing written" [ ! -e "$tmp/sled.json" ]
+# rules that ride the sled: each location's envelope searches the driver's errors
+# (a late steer box alone here: the sled's rides cost several point-mass ones)
+sed 's/^ride:/ride:\n  model: sled\n  errors: {late_steer_s: [0.0, 0.4]}/' "$ROOT/$H" > "$tmp/sled-rules.yaml"
+"$BIN" audit tests/data/tracks/two-curves.yaml --rules "$tmp/sled-rules.yaml" --format json -o "$tmp/sled.json" \
+  >"$tmp/out" 2>"$tmp/err"; rc=$?
+check "ride.model: sled under audit: a verdict (exit 0 or 1)" [ "$rc" -le 1 ]
+check "ride.model: sled: the sled's box point per location" py '
+import json, sys
+d = json.load(open(sys.argv[1]))
+secs = d["tracks"][0]["sections"]
+assert secs, "no locations"
+reached = 0
+for s in secs:
+    e = s["computed_entry"]
+    assert e["model"] == "sled", (s["id"], e.get("model"))
+    if e["reached"]:
+        reached += 1
+        assert 0.0 <= e["late_steer_s"] <= 0.4, (s["id"], e["late_steer_s"])
+        assert e["heading_kick_deg"] == 0 and e["aim_offset_m"] == 0, s["id"]
+        assert e["grip"] == 0.3, (s["id"], e["grip"])   # the track gives no grip: section 11 default
+assert reached >= 1, "no location reached"
+' "$tmp/sled.json"
 
 # the example without its cross-sections (the whole block cut out)
 awk '/^  cross_sections:/ {skip = 1; next} skip && /^    - / {next} {skip = 0; print}' $T | \
