@@ -101,6 +101,11 @@ typedef struct {
  * not be written whole (the caller must not take it as written). */
 ta_status ta_write_audit_json(FILE *out, const ta_audit_run *run);
 ta_status ta_write_audit_text(FILE *out, const ta_audit_run *run);
+/* The CSV report: a header row, then one row per judged item (each section
+ * of each track) with the JSON report's keys for it as columns (a nested
+ * object's keys prefixed with its name: worst_case_margin_m), numbers as in
+ * the JSON, an empty field for its null; RFC 4180 quoting. */
+ta_status ta_write_audit_csv(FILE *out, const ta_audit_run *run);
 
 /* Totals over a run. */
 void ta_audit_totals(const ta_audit_run *run, size_t *sections, size_t *pass, size_t *fail);

@@ -68,7 +68,7 @@ bad "critical no wall"     "missing required option --wall-height (> 0 and <= 10
 bad "critical wall 0"      "--wall-height: must be > 0 and <= 100 m (got 0)"     critical $P --wall-height 0
 bad "unknown command"      "unknown command 'simulat'"                           simulat $P
 bad "audit bad option"     "unknown option '--rule'; did you mean '--rules'?"    audit --rule x.yaml
-bad "audit bad format"     "--format: must be one of text|json|md|html (got 'pdf')"   audit --format pdf
+bad "audit bad format"     "--format: must be one of text|json|md|html|csv (got 'pdf')"   audit --format pdf
 bad "audit scale"          "--speed-scale: must be >= 0.5 and <= 2 (got 3)"      audit --speed-scale 3
 
 good "version"             "trackaudit "                                         --version

@@ -35,7 +35,7 @@ python3() {
 # report_set DIR TRACK [OPTION...]: one audit of TRACK writing every format, as
 # `trackaudit audit` with no track argument does: TRACK copied to DIR/tracks/,
 # the audit run from DIR with the OPTIONs (a --rules path absolute, or relative
-# to DIR), its reports DIR/out/NAME.{txt,json,md,html} and the Markdown's figures
+# to DIR), its reports DIR/out/NAME.{txt,json,md,html,csv} and the Markdown's figures
 # DIR/out/NAME-*.svg, its stdout and stderr DIR/stdout and DIR/stderr; the
 # audit's status.  One audit instead of one per format (a homologation audit of
 # the example is ~11 s of CPU); each report is the bytes of `audit TRACK

@@ -44,7 +44,7 @@
 #define REPORTS_DIR "reports"
 
 /* The report formats' names from the library's table (ta_report_formats),
- * joined by sep: "text|json|md|html" for --format, or their file extensions. */
+ * joined by sep: "text|json|md|html|csv" for --format, or their file extensions. */
 static const char *format_list(char *buf, size_t len, const char *sep, bool extensions)
 {
     size_t used = 0;

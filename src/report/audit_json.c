@@ -6,6 +6,7 @@
  */
 #include <math.h>
 
+#include "finding_values.h"
 #include "json.h"
 #include "ride_report.h"
 #include "speed_report.h"
@@ -45,16 +46,12 @@ static void worst_case_json(FILE *out, const char *in, const ta_finding *f)
     fputs(", \"speed_mps\": ", out);
     ta_json_number(out, t->speed_mps);
     fputs("},\n", out);
-    fprintf(out, "%s\"worst_case\": {\"computed\": %s, \"margin_m\": ", in, w->computed ? "true" : "false");
-    ta_json_number(out, w->computed ? w->margin_m : f->containment_margin_m);
-    fputs(", \"zenith_height_m\": ", out);
-    ta_json_number(out, w->computed ? w->zenith_height_m : f->worst_zenith_height_m);
-    fputs(", \"critical_angle_deg\": ", out);
-    int has = w->computed ? w->has_critical : f->has_critical;
-    if (has)
-        ta_json_number(out, w->computed ? w->critical_angle_deg : f->critical_angle_deg);
-    else
-        fputs("null", out);
+    ta_finding_values v;
+    ta_finding_values_get(f, &v);
+    fprintf(out, "%s\"worst_case\": {\"computed\": %s, ", in, w->computed ? "true" : "false");
+    ta_json_key_number(out, "", "margin_m", v.worst_case_margin_m, ", ");
+    ta_json_key_number(out, "", "zenith_height_m", v.worst_case_zenith_height_m, ", ");
+    ta_json_key_number(out, "", "critical_angle_deg", v.worst_case_critical_angle_deg, "");
     if (w->computed) {
         fputs(", \"parameters\": ", out);
         params_json(out, w->shape, &w->at);
@@ -79,31 +76,22 @@ static void write_finding(FILE *out, const ta_finding *f, int last)
         ta_json_key_string(out, in, "side", ta_side_name(s->side), ",\n");
     else
         fprintf(out, "%s\"side\": null,\n", in);
-    if (s->has_station) {
-        bool interval = s->station_to_m > s->station_from_m;
-        ta_json_key_number(out, in, "station_m", s->station_m, ",\n");
-        ta_json_key_number(out, in, "station_from_m", interval ? s->station_from_m : s->station_m, ",\n");
-        ta_json_key_number(out, in, "station_to_m", interval ? s->station_to_m : s->station_m, ",\n");
-    } else {
-        fprintf(out, "%s\"station_m\": null,\n%s\"station_from_m\": null,\n%s\"station_to_m\": null,\n", in, in, in);
-    }
+    ta_finding_values v;
+    ta_finding_values_get(f, &v);
+    ta_json_key_number(out, in, "station_m", v.station_m, ",\n");
+    ta_json_key_number(out, in, "station_from_m", v.station_from_m, ",\n");
+    ta_json_key_number(out, in, "station_to_m", v.station_to_m, ",\n");
     fprintf(out, "%s\"derived\": %s,\n", in, s->derived ? "true" : "false");
     if (s->curve > 0)
         fprintf(out, "%s\"curve\": %d,\n", in, s->curve);
     else
         fprintf(out, "%s\"curve\": null,\n", in);
     ta_json_key_number(out, in, "speed_mps", f->speed_mps, ",\n");
-    fprintf(out, "%s\"critical_angle_deg\": ", in);
-    if (f->has_critical)
-        ta_json_number(out, f->critical_angle_deg);
-    else
-        fputs("null", out);
-    fputs(",\n", out);
+    ta_json_key_number(out, in, "critical_angle_deg", v.critical_angle_deg, ",\n");
     ta_json_key_number(out, in, "critical_search_max_deg", f->critical_search_max_deg, ",\n");
     ta_json_key_number(out, in, "worst_zenith_height_m", f->worst_zenith_height_m, ",\n");
     ta_json_key_number(out, in, "worst_angle_deg", f->worst_angle_deg, ",\n");
-    ta_json_key_string(out, in, "worst_event",
-                       (f->flags & TA_FLAG_SQUARE_CORNER) ? "square_corner" : ta_event_name(f->worst.event), ",\n");
+    ta_json_key_string(out, in, "worst_event", v.worst_event, ",\n");
     ta_json_key_number(out, in, "worst_launch_vertical_speed_mps", f->worst.launch_vertical_speed_mps, ",\n");
     fprintf(out, "%s\"landings\": %d,\n", in, f->worst.landings); /* re-contact at the worst angle */
     ta_json_key_number(out, in, "landing_energy_loss_j", f->worst.landing_energy_loss_J, ",\n");
@@ -111,12 +99,7 @@ static void write_finding(FILE *out, const ta_finding *f, int last)
     ta_json_key_number(out, in, "required_wall_height_m", f->required_wall_height_m, ",\n");
     ta_json_key_number(out, in, "nominal_required_wall_height_m", f->nominal_required_wall_height_m, ",\n");
     ta_json_key_number(out, in, "containment_margin_m", f->containment_margin_m, ",\n");
-    fprintf(out, "%s\"height_at_exit_wall_m\": ", in);
-    if (f->has_height_at_exit_wall)
-        ta_json_number(out, f->height_at_exit_wall_m);
-    else
-        fputs("null", out);
-    fputs(",\n", out);
+    ta_json_key_number(out, in, "height_at_exit_wall_m", v.height_at_exit_wall_m, ",\n");
     ta_json_key_number(out, in, "lateral_impact_speed_mps", f->lateral_impact_speed_mps, ",\n");
     ta_json_key_number(out, in, "impact_fall_height_m", f->impact_fall_height_m, ",\n");
     fprintf(out, "%s\"geometry\": {\"turn_radius_m\": ", in);
@@ -156,11 +139,9 @@ static void write_finding(FILE *out, const ta_finding *f, int last)
         fprintf(out, "%s\"sensitivity\": null,\n", in);
     }
     ta_ride_entry_json(out, f, in);
-    /* the reach margin of a location no ride reaches (null: reached, no critical angle, or none up to the limit) */
-    const ta_ride_envelope *e = &f->entry;
-    const bool margin = f->has_computed_entry && !e->reached && e->reach_limit_mps > 0.0;
-    ta_json_key_number(out, in, "reach_margin_mps", margin && e->reach_found ? e->reach_margin_mps : NAN, ",\n");
-    ta_json_key_number(out, in, "reach_margin_limit_mps", margin ? e->reach_limit_mps : NAN, ",\n");
+    /* the reach margin of a location no ride reaches (finding_values.h) */
+    ta_json_key_number(out, in, "reach_margin_mps", v.reach_margin_mps, ",\n");
+    ta_json_key_number(out, in, "reach_margin_limit_mps", v.reach_margin_limit_mps, ",\n");
     fprintf(out, "%s\"simulations\": %ld,\n", in, f->simulations);
     fprintf(out, "%s\"flags\": [", in);
     int first = 1;

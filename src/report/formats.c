@@ -12,6 +12,7 @@
 
 static ta_status write_text(FILE *out, const ta_report_doc *doc) { return ta_write_audit_text(out, doc->run); }
 static ta_status write_json(FILE *out, const ta_report_doc *doc) { return ta_write_audit_json(out, doc->run); }
+static ta_status write_csv(FILE *out, const ta_report_doc *doc) { return ta_write_audit_csv(out, doc->run); }
 
 /* The first row is the default; the order is the order of the help text. */
 const ta_report_format ta_report_formats[] = {
@@ -20,6 +21,7 @@ const ta_report_format ta_report_formats[] = {
     {"json", "json", write_json, false, false},
     {"md", "md", ta_write_audit_md_doc, true, true},
     {"html", "html", ta_write_audit_html, true, false},
+    {"csv", "csv", write_csv, false, false},
 };
 const size_t ta_report_format_count = sizeof ta_report_formats / sizeof ta_report_formats[0];
 

@@ -28,15 +28,21 @@ void ta_json_string(FILE *out, const char *s)
 
 /* %.10g keeps ten significant digits: more than any input is known to, and
  * stable from run to run (reports are compared byte for byte). */
-void ta_json_number(FILE *out, double x)
+const char *ta_json_number_text(char *buf, size_t len, double x)
 {
-    if (!isfinite(x)) {
-        fputs("null", out);
-        return;
-    }
+    if (!isfinite(x))
+        return NULL;
     if (x == 0.0)
         x = 0.0; /* no "-0" */
-    fprintf(out, "%.10g", x);
+    snprintf(buf, len, "%.10g", x);
+    return buf;
+}
+
+void ta_json_number(FILE *out, double x)
+{
+    char buf[TA_JSON_NUMBER_LEN];
+    const char *t = ta_json_number_text(buf, sizeof buf, x);
+    fputs(t ? t : "null", out);
 }
 
 void ta_json_key_number(FILE *out, const char *indent, const char *key, double x, const char *after)

@@ -5,7 +5,14 @@
 #ifndef TA_REPORT_JSON_H
 #define TA_REPORT_JSON_H
 
+#include <stddef.h>
 #include <stdio.h>
+
+/* A number as every report writes it (%.10g, no "-0"), into buf; NULL when x
+ * is not finite (JSON writes null, CSV an empty field).  TA_JSON_NUMBER_LEN
+ * holds any double so written. */
+#define TA_JSON_NUMBER_LEN 32
+const char *ta_json_number_text(char *buf, size_t len, double x);
 
 void ta_json_string(FILE *out, const char *s);
 void ta_json_number(FILE *out, double x);
