@@ -47,4 +47,10 @@ for c in $commands; do
     check "'$c' option $o is in its subsection of the page" grep -q -- "$o" "$tmp/sub"
   done
 done
+# audit's report formats (ta_report_formats): the page lists the same ones, in
+# the same order, as --help
+choices=$("$BIN" audit --help | sed -n 's/^  --format \([a-z|]*\) .*/\1/p')
+check "audit --help names its formats ($choices)" [ -n "$choices" ]
+check "the page's audit --format lists $choices" \
+  grep -qx -- ".BR --format \" \" $(echo "$choices" | sed 's/|/ | /g')" "$tmp/source"
 finish cli_man

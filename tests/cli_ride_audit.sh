@@ -36,6 +36,9 @@ report_set "$tmp/set" $T --rules "$ROOT/$H" --jobs 1; rc=$?
 check "homologation audit of the example exits 1 (it fails) (rc $rc: $(head -2 "$tmp/set/stderr"))" [ "$rc" -eq 1 ]
 R=$tmp/set/out/example-design
 cp "$R.json" "$tmp/h1.json"
+# the CSV of the same audit, with the computed entry's and the reach margin's
+# columns, says what its JSON says (tests/csv_json.py; cli_report_csv the rest)
+check "homologation: the CSV report says what the JSON says" python3 tests/csv_json.py "$R.csv" "$R.json"
 # --jobs 1 and 2 give the same bytes: on tests/data/tracks/two-curves.yaml (4
 # locations, each a computed entry reached: 2 s), and under make check-full on
 # the example (18 sections, 11 s more)
