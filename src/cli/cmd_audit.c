@@ -157,14 +157,34 @@ static int commit(ta_output_set *s)
     return cli_output_rc("audit", s, ta_output_commit(s), "");
 }
 
+/* dir/name opened in the set: the stream, or NULL with the set failed (so
+ * that no report set is committed with a figure missing). */
+static FILE *open_figure(ta_output_set *s, const char *dir, const char *name)
+{
+    char *path = name ? join(dir, name) : NULL;
+    FILE *fp = NULL;
+    if (!name)
+        ta_output_abandon(s, TA_ERR_INPUT, "a figure's file name is too long: nothing written");
+    else if (!path)
+        ta_output_abandon(s, TA_ERR_NOMEM, "out of memory naming a figure: nothing written");
+    else
+        ta_output_open(s, path, &fp);
+    free(path);
+    return fp;
+}
+
 /* The SVG figures of a Markdown report, in dir, named after base; the
  * figures of base that this run does not write (sections renamed or gone)
- * are removed when the set is committed. */
+ * are removed when the set is committed.  Every failure fails the set: the
+ * caller's commit reports it. */
 static void write_figures(ta_output_set *s, const ta_report_doc *doc, const char *dir, const char *base)
 {
-    char prefix[160];
-    if (ta_figure_name_prefix(prefix, sizeof prefix, base) != 0 ||
-        ta_output_own(s, dir, prefix, ".svg", ta_figure_name_rest) != TA_OK)
+    char prefix[160], name[512];
+    if (ta_figure_name_prefix(prefix, sizeof prefix, base) != 0) {
+        open_figure(s, dir, NULL);
+        return;
+    }
+    if (ta_output_own(s, dir, prefix, ".svg", ta_figure_name_rest) != TA_OK)
         return;
     const ta_audit_run *run = doc->run;
     for (size_t i = 0; i < run->n_tracks; i++) {
@@ -175,17 +195,9 @@ static void write_figures(ta_output_set *s, const ta_report_doc *doc, const char
             for (int kind = 0; kind < TA_FIG_KIND_COUNT; kind++) {
                 if (!ta_fig_applies(&doc->figures[i][k], (ta_fig_kind)kind))
                     continue;
-                char name[512];
-                if (ta_figure_file_name(name, sizeof name, base, off + k + 1, run->tracks[i].findings[k].section->id,
-                                        (ta_fig_kind)kind) != 0) {
-                    cli_error("audit", "figure file name too long for '%s'", base);
-                    return;
-                }
-                char *path = join(dir, name);
-                FILE *fp = NULL;
-                if (path)
-                    ta_output_open(s, path, &fp);
-                free(path);
+                bool named = ta_figure_file_name(name, sizeof name, base, off + k + 1,
+                                                 run->tracks[i].findings[k].section->id, (ta_fig_kind)kind) == 0;
+                FILE *fp = open_figure(s, dir, named ? name : NULL);
                 if (!fp)
                     return;
                 ta_write_figure_svg(fp, doc, i, k, (ta_fig_kind)kind);
@@ -197,16 +209,8 @@ static void write_figures(ta_output_set *s, const ta_report_doc *doc, const char
         for (int kind = 0; kind < TA_TRACK_FIG_KIND_COUNT; kind++) {
             if (!ta_track_fig_applies(&run->tracks[i], (ta_track_fig_kind)kind))
                 continue;
-            char name[512];
-            if (ta_track_figure_file_name(name, sizeof name, base, i + 1, (ta_track_fig_kind)kind) != 0) {
-                cli_error("audit", "figure file name too long for '%s'", base);
-                return;
-            }
-            char *path = join(dir, name);
-            FILE *fp = NULL;
-            if (path)
-                ta_output_open(s, path, &fp);
-            free(path);
+            bool named = ta_track_figure_file_name(name, sizeof name, base, i + 1, (ta_track_fig_kind)kind) == 0;
+            FILE *fp = open_figure(s, dir, named ? name : NULL);
             if (!fp)
                 return;
             ta_status wst = ta_write_track_figure_svg(fp, doc, i, (ta_track_fig_kind)kind);
