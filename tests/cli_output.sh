@@ -91,6 +91,25 @@ cp -a "$tmp/p1/reports" "$tmp/p1/before"
 check "a file that cannot be written: exit 2 (rc $rc)" [ "$rc" -eq 2 ]
 check "... and the directory is exactly as it was" diff -r "$tmp/p1/reports" "$tmp/p1/before"
 
+# out of memory naming a figure of the set (the reproducer: the set was
+# committed without that figure, exit 1): exit 3, the message, nothing
+# written.  tests/fail_malloc.c, preloaded, fails every allocation of the size
+# of "out/" + that figure's name + NUL.  Not under a sanitizer (its allocator
+# must come first); the plain build runs it in every make check.
+if nm -u "$BIN" 2>/dev/null | grep -q '__asan_init'; then
+  echo "cli_output: the failing-malloc reproducer runs on the plain build only (this one is sanitized)"
+elif need cc gcc && cc -shared -fPIC -o "$tmp/fail_malloc.so" tests/fail_malloc.c -ldl 2>"$tmp/cc.err"; then
+  mkdir -p "$tmp/oom/tracks" && cp -r rules "$tmp/oom/" && cp $W "$tmp/oom/tracks/"
+  name=whistler-2010-1-exit_inside-force.svg
+  (cd "$tmp/oom" && TA_FAIL_MALLOC_SIZE=$((4 + ${#name} + 1)) LD_PRELOAD="$tmp/fail_malloc.so" \
+    "$BIN" audit --quiet --reports-dir out >/dev/null 2>"$tmp/err"); rc=$?
+  check "out of memory naming a figure: exit 3 (rc $rc)" [ "$rc" -eq 3 ]
+  check "... says so" grep -q 'out of memory naming a figure' "$tmp/err"
+  check "... nothing written" [ -z "$(ls -A "$tmp/oom/out" | grep -v '^\.trackaudit\.lock$')" ]
+else
+  ko "tests/fail_malloc.c does not build: $(head -3 "$tmp/cc.err")"
+fi
+
 # stale figures: a renamed section's SVGs go with its track's reports
 layout "$tmp/p2"
 (cd "$tmp/p2" && "$BIN" audit --quiet >/dev/null 2>&1)
