@@ -84,6 +84,18 @@ void ta_write_speed_json(FILE *out, const ta_track *t, const ta_speed_prediction
 void ta_write_speed_csv(FILE *out, const ta_speed_prediction *p);
 void ta_write_speed_text(FILE *out, const ta_track *t, const ta_speed_prediction *p);
 
+/* What `ride` prints: the ride r from st over track t as JSON (its end, the
+ * contacts, banks and samples, the parameters), CSV (the samples) or text (the
+ * line through each curve, the banks, the contacts).  A contact is matched to
+ * the section of t on its wall nearest it within window_m (the first in the
+ * file among equally near ones; none: null in JSON, "-" in text).  TA_OK, or
+ * TA_ERR_NOMEM before anything is written. */
+ta_status ta_write_ride_json(FILE *out, const ta_track *t, const ta_ride_start *st, const ta_ride_result *r,
+                             double window_m);
+ta_status ta_write_ride_csv(FILE *out, const ta_ride_start *st, const ta_ride_result *r);
+ta_status ta_write_ride_text(FILE *out, const ta_track *t, const ta_ride_start *st, const ta_ride_result *r,
+                             double window_m);
+
 /* What `calibrate` prints: the fit c on t's timing splits as JSON or text. */
 void ta_write_calibration_json(FILE *out, const ta_track *t, const ta_calibration *c);
 void ta_write_calibration_text(FILE *out, const ta_track *t, const ta_calibration *c);

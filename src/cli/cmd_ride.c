@@ -3,15 +3,13 @@
  * steered sled (section 11, --model sled) over the whole track surface, from
  * the start or from --from STATION at the section 9 model's speed there.
  * Everything is computed before anything is written, so an error leaves
- * stdout empty.
+ * stdout empty; the writers are src/report/ride_output.c's.
  */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "../base/ta_text.h"
-#include "../report/json.h"
 #include "cli_error.h"
 #include "commands.h"
 #include "datadir.h"
@@ -21,357 +19,6 @@
 #include "ta_speed.h"
 
 #define CMD "ride"
-
-/* A section that can match a contact: it has a station and a wall. */
-typedef struct {
-    double station_m;
-    ta_side side;
-    size_t index;               /* in the track's sections */
-} walled_section;
-
-static int cmp_walled(const void *x, const void *y)
-{
-    const walled_section *a = x, *b = y;
-    if (a->station_m != b->station_m)
-        return a->station_m < b->station_m ? -1 : 1;
-    return (a->index > b->index) - (a->index < b->index);
-}
-
-/* Those sections sorted by station (then by their order in the file); NULL
- * only when out of memory. */
-static walled_section *walled_sections(const ta_track *t, size_t *n)
-{
-    walled_section *w = malloc((t->n_sections ? t->n_sections : 1) * sizeof *w);
-    *n = 0;
-    if (!w)
-        return NULL;
-    for (size_t i = 0; i < t->n_sections; i++) {
-        /* the wall as the loader resolved it (a given side, else the inside of
-         * the curve holding the station: the rule the audit uses too) */
-        const ta_section *s = &t->sections[i];
-        if (s->has_station && s->has_side)
-            w[(*n)++] = (walled_section){ s->station_m, s->side, i };
-    }
-    qsort(w, *n, sizeof *w, cmp_walled);
-    return w;
-}
-
-typedef struct {
-    const ta_track *t;
-    ta_ride_start start;
-    ta_ride_result r;
-    double window_m;
-    walled_section *walled;     /* sorted by station */
-    size_t n_walled;
-} ride_run;
-
-/* The section on that side nearest a contact within the window (the first in
- * the file among equally near ones), or NULL: a binary search for the
- * window's start, since a ride can have thousands of contacts and a track
- * 100,000 sections. */
-static const ta_section *contact_section(const ride_run *w, const ta_ride_contact *c)
-{
-    size_t lo = 0, hi = w->n_walled;   /* the first with station >= contact - window */
-    while (lo < hi) {
-        size_t mid = lo + (hi - lo) / 2;
-        if (w->walled[mid].station_m < c->station_m - w->window_m)
-            lo = mid + 1;
-        else
-            hi = mid;
-    }
-    const walled_section *best = NULL;
-    double best_d = INFINITY;
-    for (size_t i = lo; i < w->n_walled && w->walled[i].station_m <= c->station_m + w->window_m; i++) {
-        const walled_section *ws = &w->walled[i];
-        double d = fabs(ws->station_m - c->station_m);
-        if (ws->side != c->side || d > w->window_m)
-            continue;
-        if (d < best_d || (d == best_d && ws->index < best->index)) {
-            best = ws;
-            best_d = d;
-        }
-    }
-    return best ? &w->t->sections[best->index] : NULL;
-}
-
-/* ------------------------------------------------------------------ json and csv */
-
-static void ride_json(FILE *out, const ride_run *w)
-{
-    const ta_ride_result *r = &w->r;
-    const ta_ride_start *st = &w->start;
-    fputs("{\n  \"end\": {\"kind\": ", out);
-    ta_json_string(out, ta_ride_end_name(r->end));
-    fputs(", \"station_m\": ", out);
-    ta_json_number(out, r->end_station_m);
-    if (r->end == TA_RIDE_END_OVERTOPPED) {   /* which wall, and how far above its top the sled would rise */
-        fputs(", \"side\": ", out);
-        ta_json_string(out, ta_side_name(r->end_side));
-        fputs(", \"overtop_by_m\": ", out);
-        ta_json_number(out, r->overtop_by_m);
-    }
-    fputs("},\n  \"contacts\": [", out);
-    for (size_t i = 0; i < r->n_contacts; i++) {
-        const ta_ride_contact *c = &r->contacts[i];
-        fputs(i ? ",\n    {\"station_m\": " : "\n    {\"station_m\": ", out);
-        ta_json_number(out, c->station_m);
-        fputs(", \"side\": ", out);
-        ta_json_string(out, ta_side_name(c->side));
-        fputs(", \"speed_mps\": ", out);
-        ta_json_number(out, c->speed_mps);
-        fputs(", \"entry_angle_deg\": ", out);
-        ta_json_number(out, c->entry_angle_deg);
-        fputs(", \"section\": ", out);
-        const ta_section *s = contact_section(w, c);
-        if (s)
-            ta_json_string(out, s->id);
-        else
-            fputs("null", out);
-        fputs("}", out);
-    }
-    fputs(r->n_contacts ? "\n  ],\n  \"banks\": [" : "],\n  \"banks\": [", out);
-    for (size_t i = 0; i < r->n_banks; i++) {
-        const ta_ride_bank *b = &r->banks[i];
-        fputs(i ? ",\n    {\"from_m\": " : "\n    {\"from_m\": ", out);
-        ta_json_number(out, b->from_m);
-        fputs(", \"to_m\": ", out);
-        ta_json_number(out, b->to_m);
-        fputs(", \"side\": ", out);
-        ta_json_string(out, ta_side_name(b->side));
-        fputs(", \"max_height_m\": ", out);
-        ta_json_number(out, b->max_height_m);
-        fputs(", \"wall_height_m\": ", out);
-        ta_json_number(out, b->wall_height_m);
-        fputs("}", out);
-    }
-    fputs(r->n_banks ? "\n  ],\n  \"stations\": [" : "],\n  \"stations\": [", out);
-    for (size_t i = 0; i < r->n_samples; i++) {
-        const ta_ride_sample *s = &r->samples[i];
-        fputs(i ? ",\n    {\"station_m\": " : "\n    {\"station_m\": ", out);
-        ta_json_number(out, s->station_m);
-        fputs(", \"time_s\": ", out);
-        ta_json_number(out, s->time_s);
-        fputs(", \"lateral_m\": ", out);
-        ta_json_number(out, s->lateral_m);
-        fputs(", \"height_m\": ", out);
-        ta_json_number(out, s->height_m);
-        fputs(", \"speed_mps\": ", out);
-        ta_json_number(out, s->speed_mps);
-        fputs(", \"g_load\": ", out);
-        ta_json_number(out, s->g_load);
-        if (st->model == TA_RIDE_SLED) {
-            fputs(", \"heading_deg\": ", out);
-            ta_json_number(out, s->heading_deg);
-            fputs(", \"slip_mps\": ", out);
-            ta_json_number(out, s->slip_mps);
-            fputs(", \"steering_rad_s\": ", out);
-            ta_json_number(out, s->steering_rad_s);
-        }
-        fputs("}", out);
-    }
-    fputs(r->n_samples ? "\n  ],\n  \"parameters\": {\"from_m\": " : "],\n  \"parameters\": {\"from_m\": ", out);
-    ta_json_number(out, st->station_m);
-    fputs(", \"speed_mps\": ", out);
-    ta_json_number(out, st->speed_mps);
-    fputs(", \"lateral_offset_m\": ", out);
-    ta_json_number(out, st->lateral_m);
-    fputs(", \"lateral_speed_mps\": ", out);
-    ta_json_number(out, st->lateral_speed_mps);
-    fputs(", \"mass_kg\": ", out);
-    ta_json_number(out, st->params.mass_kg);
-    fputs(", \"friction\": ", out);
-    ta_json_number(out, st->params.friction_coeff);
-    fputs(", \"drag_area_m2\": ", out);
-    ta_json_number(out, st->params.drag_area_m2);
-    fputs(", \"air_density_kgpm3\": ", out);
-    ta_json_number(out, st->params.air_density_kgpm3);
-    fputs(", \"gravity_mps2\": ", out);
-    ta_json_number(out, st->params.gravity_mps2);
-    fputs(", \"sample_interval_m\": ", out);
-    ta_json_number(out, st->sample_interval_m);
-    fputs(", \"contact_window_m\": ", out);
-    ta_json_number(out, w->window_m);
-    if (st->model == TA_RIDE_SLED) {
-        const ta_ride_sled *sl = &st->sled;
-        const struct {
-            const char *key;
-            double v;
-        } kv[] = {
-            { "grip", sl->grip },
-            { "grip_slip_speed_mps", sl->slip_speed_mps },
-            { "lag_s", sl->driver.lag_s },
-            { "anticipation_s", sl->driver.anticipation_s },
-            { "preview_s", sl->driver.preview_s },
-            { "look_ahead_min_m", sl->driver.look_ahead_min_m },
-            { "yaw_rate_max_rad_s", sl->driver.yaw_rate_max_rad_s },
-            { "line_floor_margin_m", sl->driver.line_floor_margin_m },
-            { "line_top_margin_m", sl->driver.line_top_margin_m },
-            { "line_min_inclination_deg", sl->driver.line_min_inclination_deg },
-            { "late_steer_s", sl->errors.late_steer_s },
-            { "heading_kick_deg", sl->errors.heading_kick_deg },
-            { "kick_station_m", sl->errors.kick_station_m },
-            { "offset_m", sl->errors.offset_m },
-        };
-        fputs(", \"model\": \"sled\"", out);
-        for (size_t i = 0; i < sizeof kv / sizeof *kv; i++) {
-            fprintf(out, ", \"%s\": ", kv[i].key);
-            ta_json_number(out, kv[i].v);
-        }
-    }
-    fputs("}\n}\n", out);
-}
-
-/* A csv field as ta_json_number writes a number: no "-0", and an empty field
- * (never "nan") for a value that is not finite. */
-static void csv_number(FILE *out, double x, const char *after)
-{
-    if (isfinite(x))
-        fprintf(out, "%.10g", x == 0.0 ? 0.0 : x);
-    fputs(after, out);
-}
-
-static void ride_csv(FILE *out, const ta_ride_result *r, bool sled)
-{
-    fputs(sled ? "station_m,time_s,lateral_m,height_m,speed_mps,g_load,heading_deg,slip_mps,steering_rad_s\n"
-               : "station_m,time_s,lateral_m,height_m,speed_mps,g_load\n",
-          out);
-    for (size_t i = 0; i < r->n_samples; i++) {
-        const ta_ride_sample *s = &r->samples[i];
-        csv_number(out, s->station_m, ",");
-        csv_number(out, s->time_s, ",");
-        csv_number(out, s->lateral_m, ",");
-        csv_number(out, s->height_m, ",");
-        csv_number(out, s->speed_mps, ",");
-        csv_number(out, s->g_load, sled ? "," : "\n");
-        if (sled) {
-            csv_number(out, s->heading_deg, ",");
-            csv_number(out, s->slip_mps, ",");
-            csv_number(out, s->steering_rad_s, "\n");
-        }
-    }
-}
-
-/* ------------------------------------------------------------------ text */
-
-static const char *end_text(const ta_ride_result *r)
-{
-    switch (r->end) {
-    case TA_RIDE_END_FINISH: return "reached the finish (the last grade station)";
-    case TA_RIDE_END_OVERTOPPED: return "OVERTOPPED a wall: the sled leaves the track";
-    case TA_RIDE_END_AIRBORNE: return "AIRBORNE: the surface falls away under the sled";
-    case TA_RIDE_END_STOPPED: return "stopped";
-    case TA_RIDE_END_CONTACT: return "ended at its first contact";
-    case TA_RIDE_END_STATION: return "reached the stop station";
-    }
-    return "ended";
-}
-
-static void ride_text(FILE *out, const ride_run *w)
-{
-    const ta_track *t = w->t;
-    const ta_ride_result *r = &w->r;
-    const ta_ride_start *st = &w->start;
-    /* the name and the file as a terminal shows them safely (ta_text.h) */
-    fputs("track: ", out);
-    ta_text_write(out, t->name);
-    fputs(" (", out);
-    ta_text_write(out, t->file);
-    fputs(")\n", out);
-    fprintf(out, "ride: from station %.1f m at %.2f m/s, lateral offset %+.2f m, lateral speed %+.2f m/s "
-                 "(left positive)\n",
-            st->station_m, st->speed_mps, st->lateral_m, st->lateral_speed_mps);
-    fprintf(out, "parameters: mass %g kg, friction %g, drag area %g m^2, air density %g kg/m^3, g %g m/s^2\n",
-            st->params.mass_kg, st->params.friction_coeff, st->params.drag_area_m2, st->params.air_density_kgpm3,
-            st->params.gravity_mps2);
-    if (st->model == TA_RIDE_SLED) {
-        const ta_ride_sled *sl = &st->sled;
-        fprintf(out, "model: the steered sled (doc/physics.md section 11): grip %g, slip speed %g m/s; driver: lag %g s, "
-                     "anticipation %g s, preview %g s, look-ahead >= %g m, yaw rate <= %g rad/s\n",
-                sl->grip, sl->slip_speed_mps, sl->driver.lag_s, sl->driver.anticipation_s, sl->driver.preview_s,
-                sl->driver.look_ahead_min_m, sl->driver.yaw_rate_max_rad_s);
-        fprintf(out, "driver errors: late steer %g s, offset %g m", sl->errors.late_steer_s, sl->errors.offset_m);
-        if (sl->errors.heading_kick_deg != 0.0)
-            fprintf(out, ", heading kick %g deg towards the inside at station %g m", sl->errors.heading_kick_deg,
-                    sl->errors.kick_station_m);
-        fputs("\n", out);
-    }
-    if (r->end == TA_RIDE_END_STOPPED && r->end_speed_mps > 0.0)   /* stopped along the track, not across it */
-        fprintf(out, "end: stopped going forward at station %.2f m, %.2f s, still moving across the track at %.2f m/s "
-                     "(it slides back from there, which the ride does not follow)",
-                r->end_station_m, r->end_time_s, r->end_speed_mps);
-    else
-        fprintf(out, "end: %s at station %.2f m, %.2f s, %.2f m/s", end_text(r), r->end_station_m, r->end_time_s,
-                r->end_speed_mps);
-    if (r->end == TA_RIDE_END_OVERTOPPED)
-        fprintf(out, "; the %s wall, rising %.2f m above it", ta_side_name(r->end_side), r->overtop_by_m);
-    fputs("\n", out);
-
-    /* the line through each curve, from the samples inside it */
-    const ta_centreline *c = &t->centreline;
-    if (c->n_curves) {
-        fprintf(out, "\nthe line through each curve (y: offset from the centreline, + left; every %g m):\n",
-                st->sample_interval_m);
-        fputs("  curve  from m    to m  turns  radius m   y in m   y out m   outwards y m  highest m  at m\n", out);
-        for (size_t i = 0; i < c->n_curves; i++) {
-            const ta_curve *cv = &c->curves[i];
-            double a = cv->start_m, b = cv->start_m + cv->length_m, sg = cv->direction == TA_CURVE_LEFT ? -1 : 1;
-            const ta_ride_sample *in = NULL, *outp = NULL, *far = NULL, *high = NULL;
-            /* the samples are in station order: start at the first inside the
-             * curve (a scan of all samples per curve is quadratic) */
-            size_t lo = 0, hi = r->n_samples;
-            while (lo < hi) {
-                size_t mid = lo + (hi - lo) / 2;
-                if (r->samples[mid].station_m < a)
-                    lo = mid + 1;
-                else
-                    hi = mid;
-            }
-            for (size_t k = lo; k < r->n_samples && r->samples[k].station_m <= b; k++) {
-                const ta_ride_sample *s = &r->samples[k];
-                if (!in)
-                    in = s;
-                outp = s;
-                if (!far || sg * s->lateral_m > sg * far->lateral_m)
-                    far = s;
-                if (!high || s->height_m > high->height_m)
-                    high = s;
-            }
-            fprintf(out, "  %5zu %7.1f %7.1f  %-5s %9.1f", i + 1, a, b,
-                    cv->direction == TA_CURVE_LEFT ? "left" : "right", cv->radius_m);
-            if (!in && (b < st->station_m || a > r->end_station_m))
-                fputs("   (not ridden)\n", out);
-            else if (!in)   /* ridden between two samples */
-                fputs("   (no sample inside: a shorter --sample-interval shows it)\n", out);
-            else
-                fprintf(out, "  %+7.2f  %+8.2f  %+13.2f  %9.2f  %6.1f\n", in->lateral_m, outp->lateral_m,
-                        far->lateral_m, high->height_m, high->station_m);
-        }
-    }
-    if (r->n_banks) {
-        fputs("\nbanks (corner radius >= 0.5 m): the highest point reached against the wall\n", out);
-        fputs("  side    from m    to m  highest m    at m  wall m  below the top m\n", out);
-        for (size_t i = 0; i < r->n_banks; i++) {
-            const ta_ride_bank *b = &r->banks[i];
-            double below = b->wall_height_m - b->max_height_m;   /* < 0 only when overtopped */
-            fprintf(out, "  %-5s %8.1f %7.1f  %9.2f %7.1f  %6.2f  %15.2f\n", ta_side_name(b->side), b->from_m,
-                    b->to_m, b->max_height_m, b->max_height_station_m, b->wall_height_m,
-                    fabs(below) < 0.005 ? 0.0 : below);
-        }
-    }
-    fputs("\ncontacts with a fillet (its toe crossed outwards; the lateral speed into the wall is then lost):\n", out);
-    if (!r->n_contacts)
-        fputs("  none\n", out);
-    else
-        fputs("  station m  side   speed m/s  entry angle deg  lateral m/s  section\n", out);
-    for (size_t i = 0; i < r->n_contacts; i++) {
-        const ta_ride_contact *ct = &r->contacts[i];
-        const ta_section *s = contact_section(w, ct);
-        fprintf(out, "  %9.2f  %-5s  %9.2f  %15.2f  %11.2f  ", ct->station_m, ta_side_name(ct->side),
-                ct->speed_mps, ct->entry_angle_deg, ct->lateral_speed_mps);
-        ta_text_write(out, s ? s->id : "-");
-        fputs("\n", out);
-    }
-}
 
 /* ------------------------------------------------------------------ the command */
 
@@ -513,14 +160,10 @@ int cmd_ride(int argc, char **argv)
         ta_track_free(&t);
         return rc;
     }
-    ride_run w = { .t = &t };
-    w.walled = walled_sections(&t, &w.n_walled);
-    if (!w.walled) {
-        ta_track_free(&t);
-        return cli_fail(CMD, TA_ERR_NOMEM, "out of memory");
-    }
-    w.window_m = rules.contact_window_m;
-    ta_ride_start *st = &w.start;
+    ta_ride_start start;
+    memset(&start, 0, sizeof start);
+    ta_ride_start *st = &start;
+    ta_ride_result ride;
     ta_track_speed_params(&t, &st->params);
     /* + 0.0: a "-0" given makes 0, not "-0" in the text and csv */
     if (o[O_FRICTION].seen)
@@ -577,21 +220,21 @@ int cmd_ride(int argc, char **argv)
                       st->speed_mps, st->lateral_speed_mps);
     if (!rc) {
         char msg[512];
-        ta_status s = ta_ride_run(c, &t.surface, st, &w.r, msg, sizeof msg);
+        ta_status s = ta_ride_run(c, &t.surface, st, &ride, msg, sizeof msg);
         if (s != TA_OK)
             rc = cli_fail(CMD, s, "%s: %s", t.file, msg);
     }
     if (!rc) {
+        /* the writers allocate before they write: a failure leaves stdout empty */
         const char *format = o[O_FORMAT].text;
-        if (strcmp(format, "json") == 0)
-            ride_json(stdout, &w);
-        else if (strcmp(format, "csv") == 0)
-            ride_csv(stdout, &w.r, st->model == TA_RIDE_SLED);
-        else
-            ride_text(stdout, &w);
-        ta_ride_result_free(&w.r);
+        const double window = rules.contact_window_m;
+        ta_status ws = strcmp(format, "json") == 0  ? ta_write_ride_json(stdout, &t, st, &ride, window)
+                       : strcmp(format, "csv") == 0 ? ta_write_ride_csv(stdout, st, &ride)
+                                                    : ta_write_ride_text(stdout, &t, st, &ride, window);
+        if (ws != TA_OK)
+            rc = cli_fail(CMD, ws, "out of memory");
+        ta_ride_result_free(&ride);
     }
-    free(w.walled);
     ta_track_free(&t);
     return rc;
 }

@@ -827,6 +827,25 @@ static void w_check(const walk *w, bool checked, bool exceeded, ta_flag flag)
         w_put(w, "within");
 }
 
+/* The track's figures first..last (in the document, or a note that they
+ * are written beside it when they cannot be); a figure that cannot be drawn
+ * fails the document (w_status). */
+static void track_figures(const walk *w, size_t track, ta_track_fig_kind first, ta_track_fig_kind last)
+{
+    const doc_markup *m = w->m;
+    if (m->can_show_figures && !m->can_show_figures(w->doc)) {
+        w_put(w, m->para.open);
+        w_put(w, "(Figures are written beside the report when it goes to a file.)");
+        w_put(w, m->para.close);
+        return;
+    }
+    w_put(w, m->figures.open);
+    for (int kind = (int)first; kind <= (int)last; kind++) /* the ride's captions give the speed's too */
+        w_status(w, m->track_figure(w->out, w->doc, track, (ta_track_fig_kind)kind,
+                                    ta_ride_report_caption((ta_track_fig_kind)kind)));
+    w_put(w, m->figures.close);
+}
+
 /* The speed prediction along a track's centreline: the parameters,
  * maxima, limits, design speed, calibration, sections and the two figures. */
 static void track_speed(const walk *w, size_t track)
@@ -991,17 +1010,7 @@ static void track_speed(const walk *w, size_t track)
         }
         w_put(w, m->list.close);
     }
-    if (m->can_show_figures && !m->can_show_figures(w->doc)) {
-        w_put(w, m->para.open);
-        w_put(w, "(Figures are written beside the report when it goes to a file.)");
-        w_put(w, m->para.close);
-        return;
-    }
-    w_put(w, m->figures.open);
-    for (int kind = TA_TRACK_FIG_SPEED; kind <= TA_TRACK_FIG_LOAD; kind++)
-        w_status(w, m->track_figure(w->out, w->doc, track, (ta_track_fig_kind)kind,
-                                    ta_speed_report_caption((ta_track_fig_kind)kind)));
-    w_put(w, m->figures.close);
+    track_figures(w, track, TA_TRACK_FIG_SPEED, TA_TRACK_FIG_LOAD);
 }
 
 /* The ride over the track surface (computed entry angles, doc/physics.md
@@ -1062,17 +1071,7 @@ static void track_ride(const walk *w, size_t track)
         w_key_end(w, L);
     }
     w_kv_end(w, L);
-    if (m->can_show_figures && !m->can_show_figures(w->doc)) {
-        w_put(w, m->para.open);
-        w_put(w, "(Figures are written beside the report when it goes to a file.)");
-        w_put(w, m->para.close);
-        return;
-    }
-    w_put(w, m->figures.open);
-    for (int kind = TA_TRACK_FIG_PLAN; kind <= TA_TRACK_FIG_ENTRY; kind++)
-        w_status(w, m->track_figure(w->out, w->doc, track, (ta_track_fig_kind)kind,
-                                    ta_ride_report_caption((ta_track_fig_kind)kind)));
-    w_put(w, m->figures.close);
+    track_figures(w, track, TA_TRACK_FIG_PLAN, TA_TRACK_FIG_ENTRY);
 }
 
 /* The curves of a track's centreline, one row each: its geometry, the

@@ -51,6 +51,23 @@ void ta_ride_entry_json(FILE *out, const ta_finding *f, const char *in)
     ta_json_key_number(out, "", "converged_deg", e->converged_deg, "},\n");
 }
 
+void ta_ride_contact_json(FILE *out, const ta_ride_contact *c)
+{
+    ta_json_key_number(out, "", "station_m", c->station_m, ", ");
+    ta_json_key_string(out, "", "side", ta_side_name(c->side), ", ");
+    ta_json_key_number(out, "", "speed_mps", c->speed_mps, ", ");
+    ta_json_key_number(out, "", "entry_angle_deg", c->entry_angle_deg, "");
+}
+
+void ta_ride_bank_json(FILE *out, const ta_ride_bank *b)
+{
+    ta_json_key_number(out, "{", "from_m", b->from_m, ", ");
+    ta_json_key_number(out, "", "to_m", b->to_m, ", ");
+    ta_json_key_string(out, "", "side", ta_side_name(b->side), ", ");
+    ta_json_key_number(out, "", "max_height_m", b->max_height_m, ", ");
+    ta_json_key_number(out, "", "wall_height_m", b->wall_height_m, "}");
+}
+
 static const char *event_kind(ta_ride_end_kind k)
 {
     return k == TA_RIDE_END_OVERTOPPED ? "overtopped" : "airborne";
@@ -70,22 +87,14 @@ void ta_ride_report_json(FILE *out, const ta_track_audit *a, const char *in)
     ta_json_key_number(out, "", "station_m", r->end_station_m, "}, ");
     fprintf(out, "\"contacts\": [");
     for (size_t i = 0; i < r->n_contacts; i++) {
-        const ta_ride_contact *c = &r->contacts[i];
         fprintf(out, "%s\n%s    {", i ? "," : "", in);
-        ta_json_key_number(out, "", "station_m", c->station_m, ", ");
-        fprintf(out, "\"side\": \"%s\", ", ta_side_name(c->side));
-        ta_json_key_number(out, "", "speed_mps", c->speed_mps, ", ");
-        ta_json_key_number(out, "", "entry_angle_deg", c->entry_angle_deg, "}");
+        ta_ride_contact_json(out, &r->contacts[i]);
+        fputs("}", out);
     }
     fprintf(out, r->n_contacts ? "\n%s  ], \"banks\": [" : "%s], \"banks\": [", r->n_contacts ? in : "");
     for (size_t i = 0; i < r->n_banks; i++) {
-        const ta_ride_bank *b = &r->banks[i];
-        fprintf(out, "%s\n%s    {", i ? "," : "", in);
-        ta_json_key_number(out, "", "from_m", b->from_m, ", ");
-        ta_json_key_number(out, "", "to_m", b->to_m, ", ");
-        fprintf(out, "\"side\": \"%s\", ", ta_side_name(b->side));
-        ta_json_key_number(out, "", "max_height_m", b->max_height_m, ", ");
-        ta_json_key_number(out, "", "wall_height_m", b->wall_height_m, "}");
+        fprintf(out, "%s\n%s    ", i ? "," : "", in);
+        ta_ride_bank_json(out, &r->banks[i]);
     }
     fprintf(out, r->n_banks ? "\n%s  ]},\n" : "%s]},\n", r->n_banks ? in : "");
     fprintf(out, "%s  \"events\": [", in);

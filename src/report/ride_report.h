@@ -17,6 +17,12 @@
 /* `"computed_entry": {...} | null,` of a section object; in prefixes the line. */
 void ta_ride_entry_json(FILE *out, const ta_finding *f, const char *in);
 
+/* One contact's members, `"station_m": X, "side": "left", "speed_mps": X,
+ * "entry_angle_deg": X` (no braces: the ride command adds its section), and
+ * one bank as an object: what the audit's JSON and `ride --format json` share. */
+void ta_ride_contact_json(FILE *out, const ta_ride_contact *c);
+void ta_ride_bank_json(FILE *out, const ta_ride_bank *b);
+
 /* `"ride": {...} | null,` of a track object. */
 void ta_ride_report_json(FILE *out, const ta_track_audit *a, const char *in);
 
