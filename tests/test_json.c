@@ -5,7 +5,8 @@
  * Oracles (exact strings): RFC 8259 (a string escapes '"', '\' and the
  * control characters; JSON has no NaN or infinity, so a non-finite number is
  * null), the documented number format (%.10g, never "-0"), and the member
- * layout of ta_report.h: indent, "key": value, then what follows.
+ * layout of ta_report.h: indent, "key": value, then what follows; the number
+ * as text for the CSV report (the JSON's digits, NULL for its null).
  */
 #include <math.h>
 #include <stdlib.h>
@@ -36,6 +37,20 @@ static void test_numbers(void **state)
     free(s);
 }
 
+/* The number as text, what the CSV report writes: the same digits as the
+ * JSON, NULL (an empty field) where the JSON has null; the longest %.10g of
+ * a double fits TA_JSON_NUMBER_LEN. */
+static void test_number_text(void **state)
+{
+    (void)state;
+    char buf[TA_JSON_NUMBER_LEN];
+    assert_string_equal(ta_json_number_text(buf, sizeof buf, 1.0 / 3.0), "0.3333333333");
+    assert_string_equal(ta_json_number_text(buf, sizeof buf, -0.0), "0");
+    assert_string_equal(ta_json_number_text(buf, sizeof buf, -2.2250738585072014e-308), "-2.225073859e-308");
+    assert_null(ta_json_number_text(buf, sizeof buf, NAN));
+    assert_null(ta_json_number_text(buf, sizeof buf, INFINITY));
+}
+
 static void test_strings(void **state)
 {
     (void)state;
@@ -60,6 +75,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_numbers),
+        cmocka_unit_test(test_number_text),
         cmocka_unit_test(test_strings),
         cmocka_unit_test(test_members),
     };
