@@ -74,6 +74,16 @@ static char *join(const char *dir, const char *name)
     return p;
 }
 
+/* dir/base.EXT, EXT the format's file extension, malloc'd */
+static char *report_path(const char *dir, const char *base, const ta_report_format *fmt)
+{
+    size_t need = strlen(dir) + strlen(base) + strlen(fmt->extension) + 3;
+    char *p = malloc(need);
+    if (p)
+        snprintf(p, need, "%s/%s.%s", dir, base, fmt->extension);
+    return p;
+}
+
 /* Every *.yaml in the tracks/ of the data search path (datadir.h), sorted
  * (so runs are reproducible), into *out (malloc'd, each path malloc'd).
  * Returns the count, or -1 after an error. */
@@ -288,10 +298,7 @@ static bool kept_date(const ta_report_doc *one, const char *dir, const char *bas
             return false;
         ta_status wst = fmt->write(mem, one);
         bool written = fclose(mem) == 0 && text && wst == TA_OK;
-        size_t need = strlen(dir) + strlen(base) + strlen(fmt->extension) + 3;
-        char *path = written ? malloc(need) : NULL;
-        if (path)
-            snprintf(path, need, "%s/%s.%s", dir, base, fmt->extension);
+        char *path = written ? report_path(dir, base, fmt) : NULL;
         same = path && same_but_date(path, text, text_len, date, old, len);
         free(path);
         free(text);
@@ -326,13 +333,11 @@ static int write_default_reports(ta_output_set *s, const ta_report_doc *doc, con
             one_trail.date_utc = old_date;
         for (size_t k = 0; k < ta_report_format_count; k++) {
             const ta_report_format *fmt = &ta_report_formats[k];
-            size_t need = strlen(dir) + strlen(base) + strlen(fmt->extension) + 3;
-            char *path = malloc(need);
+            char *path = report_path(dir, base, fmt);
             if (!path) {
                 free(base);
                 return cli_fail("audit", TA_ERR_NOMEM, "out of memory");
             }
-            snprintf(path, need, "%s/%s.%s", dir, base, fmt->extension);
             FILE *fp;
             ta_status st = ta_output_open(s, path, &fp);
             free(path);
