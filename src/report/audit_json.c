@@ -16,17 +16,13 @@
  * units ("turn_radius_m", ...), the speed and the wall. */
 static void params_json(FILE *out, const ta_shape *shape, const ta_params *p)
 {
-    fputs("{\"angle_deg\": ", out);
-    ta_json_number(out, p->angle_deg);
-    for (int i = 0; shape && i < shape->n_params; i++) {
+    ta_json_key_number(out, "{", "angle_deg", p->angle_deg, "");
+    for (int i = 0; shape && i < shape->n_params; i++) { /* the key is NAME_UNIT */
         fprintf(out, ", \"%s_%s\": ", shape->params[i].name, shape->params[i].unit);
         ta_json_number(out, p->geom[i]);
     }
-    fputs(", \"speed_mps\": ", out);
-    ta_json_number(out, p->speed_mps);
-    fputs(", \"exit_wall_height_m\": ", out);
-    ta_json_number(out, p->exit_wall_height_m);
-    fputs("}", out);
+    ta_json_key_number(out, ", ", "speed_mps", p->speed_mps, "");
+    ta_json_key_number(out, ", ", "exit_wall_height_m", p->exit_wall_height_m, "}");
 }
 
 /* The worst case over the tolerance box.  Without tolerances it is the
@@ -35,17 +31,12 @@ static void worst_case_json(FILE *out, const char *in, const ta_finding *f)
 {
     const ta_worst_case *w = &f->worst_case;
     const ta_tolerances *t = &f->tol;
-    fprintf(out, "%s\"tolerances\": {\"turn_radius_m\": ", in);
-    ta_json_number(out, t->turn_radius_m);
-    fputs(", \"fillet_radius_m\": ", out);
-    ta_json_number(out, t->fillet_radius_m);
-    fputs(", \"slope_rad\": ", out);
-    ta_json_number(out, t->slope_rad);
-    fputs(", \"exit_wall_height_m\": ", out);
-    ta_json_number(out, t->exit_wall_height_m);
-    fputs(", \"speed_mps\": ", out);
-    ta_json_number(out, t->speed_mps);
-    fputs("},\n", out);
+    fprintf(out, "%s\"tolerances\": {", in);
+    ta_json_key_number(out, "", "turn_radius_m", t->turn_radius_m, ", ");
+    ta_json_key_number(out, "", "fillet_radius_m", t->fillet_radius_m, ", ");
+    ta_json_key_number(out, "", "slope_rad", t->slope_rad, ", ");
+    ta_json_key_number(out, "", "exit_wall_height_m", t->exit_wall_height_m, ", ");
+    ta_json_key_number(out, "", "speed_mps", t->speed_mps, "},\n");
     ta_finding_values v;
     ta_finding_values_get(f, &v);
     fprintf(out, "%s\"worst_case\": {\"computed\": %s, ", in, w->computed ? "true" : "false");
@@ -102,13 +93,11 @@ static void write_finding(FILE *out, const ta_finding *f, int last)
     ta_json_key_number(out, in, "height_at_exit_wall_m", v.height_at_exit_wall_m, ",\n");
     ta_json_key_number(out, in, "lateral_impact_speed_mps", f->lateral_impact_speed_mps, ",\n");
     ta_json_key_number(out, in, "impact_fall_height_m", f->impact_fall_height_m, ",\n");
-    fprintf(out, "%s\"geometry\": {\"turn_radius_m\": ", in);
-    ta_json_number(out, s->turn_radius_m);
-    fputs(", \"fillet_radius_m\": ", out);
-    ta_json_number(out, s->fillet_radius_m);
-    fputs(", \"slope_rad\": ", out);
-    ta_json_number(out, s->slope_rad);
-    fprintf(out, ", \"in_bend\": %s},\n", s->in_bend ? "true" : "false");
+    fprintf(out, "%s\"geometry\": {", in);
+    ta_json_key_number(out, "", "turn_radius_m", s->turn_radius_m, ", ");
+    ta_json_key_number(out, "", "fillet_radius_m", s->fillet_radius_m, ", ");
+    ta_json_key_number(out, "", "slope_rad", s->slope_rad, ", ");
+    fprintf(out, "\"in_bend\": %s},\n", s->in_bend ? "true" : "false");
     if (s->profile) { /* a measured cross-section: where from, and the fit (fit-profile's keys) */
         fprintf(out, "%s\"profile\": {\n%s  \"file\": ", in, in);
         if (s->profile_file) {
@@ -173,13 +162,9 @@ ta_status ta_write_audit_json(FILE *out, const ta_audit_run *run)
     ta_json_key_string(out, "    ", "entry_angles", r->entry_angles == TA_ENTRY_COMPUTED ? "computed" : "stated",
                        ",\n");
     if (r->entry_angles == TA_ENTRY_COMPUTED) {
-        fputs("    \"ride\": {\"window_m\": ", out);
-        ta_json_number(out, r->ride.window_m);
-        fputs(", \"lateral_offset_m\": ", out);
-        ta_json_number(out, r->ride.lateral_offset_m);
-        fputs(", \"steering_speed_mps\": ", out);
-        ta_json_number(out, r->ride.steering_speed_mps);
-        fputs("},\n", out);
+        ta_json_key_number(out, "    \"ride\": {", "window_m", r->ride.window_m, ", ");
+        ta_json_key_number(out, "", "lateral_offset_m", r->ride.lateral_offset_m, ", ");
+        ta_json_key_number(out, "", "steering_speed_mps", r->ride.steering_speed_mps, "},\n");
     }
     ta_json_key_string(out, "    ", "criterion", r->criterion == TA_CRITERION_ZENITH ? "zenith" : "none", ",\n");
     ta_json_key_number(out, "    ", "margin_m", r->margin_m, ",\n");
