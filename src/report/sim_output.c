@@ -95,9 +95,7 @@ void ta_write_sweep_json(FILE *out, const double *angles_deg, const ta_sim_resul
 {
     fputs("[\n", out);
     for (size_t i = 0; i < n; i++) {
-        fputs("  {\n    \"angle_deg\": ", out);
-        ta_json_number(out, angles_deg[i]);
-        fputs(",\n", out);
+        ta_json_key_number(out, "  {\n    ", "angle_deg", angles_deg[i], ",\n");
         ta_write_sim_json(out, &rows[i], "  ");
         fputs(i + 1 < n ? "  },\n" : "  }\n", out);
     }
@@ -140,8 +138,7 @@ static void sens_value(FILE *out, const char *indent, const char *key, const ta_
 {
     fprintf(out, "%s    \"%s\": ", indent, key);
     if (v->defined) {
-        fputs("{\"value\": ", out);
-        ta_json_number(out, v->value);
+        ta_json_key_number(out, "{", "value", v->value, "");
         fprintf(out, ", \"stable\": %s}", v->stable ? "true" : "false");
     } else {
         fputs("null", out);
@@ -156,7 +153,7 @@ static void sens_value(FILE *out, const char *indent, const char *key, const ta_
 static void sens_group(FILE *out, const ta_sensitivity *s, const char *indent, const ta_sens_value *v,
                        int per_unit, const char *of_unit)
 {
-    int n = 0, last = -1;
+    int last = -1;
     const char *unit;
     for (int p = 0; p < s->count; p++)
         if ((v == s->critical ? p != TA_SENS_ANGLE : 1) && !!ta_sens_per_unit(s, p, &unit) == per_unit)
@@ -170,21 +167,16 @@ static void sens_group(FILE *out, const ta_sensitivity *s, const char *indent, c
         else
             snprintf(key, sizeof key, "%s", ta_sens_name(s, p));
         sens_value(out, indent, key, &v[p], p == last);
-        n++;
     }
-    (void)n;
 }
 
 void ta_write_sensitivity_json(FILE *out, const ta_sensitivity *s, const char *indent)
 {
-    fprintf(out, "%s  \"zenith_height_m\": ", indent);
-    ta_json_number(out, s->zenith_height_m);
-    fprintf(out, ",\n%s  \"critical_angle_deg\": ", indent);
-    if (s->has_critical)
-        ta_json_number(out, s->critical_angle_deg);
-    else
-        fputs("null", out);
-    fprintf(out, ",\n%s  \"zenith_elasticity\": {\n", indent);
+    char in[64]; /* the members, one level in */
+    snprintf(in, sizeof in, "%s  ", indent);
+    ta_json_key_number(out, in, "zenith_height_m", s->zenith_height_m, ",\n");
+    ta_json_key_number(out, in, "critical_angle_deg", s->has_critical ? s->critical_angle_deg : NAN, ",\n");
+    fprintf(out, "%s\"zenith_elasticity\": {\n", in);
     sens_group(out, s, indent, s->zenith, 0, "m");
     fprintf(out, "%s  },\n%s  \"zenith_derivative\": {\n", indent, indent);
     sens_group(out, s, indent, s->zenith, 1, "m");
@@ -199,21 +191,13 @@ void ta_write_sensitivity_json(FILE *out, const ta_sensitivity *s, const char *i
 
 void ta_write_simulate_json(FILE *out, double angle_deg, const ta_sim_result *r)
 {
-    fputs("{\n", out);
-    fputs("  \"angle_deg\": ", out);
-    ta_json_number(out, angle_deg);
-    fputs(",\n", out);
-    ta_write_sim_json(out, r, "");
-    fputs("}\n", out);
+    ta_write_simulate_profile_json(out, angle_deg, r, NULL, NULL); /* no profile: no entry point block */
 }
 
 void ta_write_simulate_profile_json(FILE *out, double angle_deg, const ta_sim_result *r, const ta_profile *p,
                                     const ta_profile_entry_result *e)
 {
-    fputs("{\n", out);
-    fputs("  \"angle_deg\": ", out);
-    ta_json_number(out, angle_deg);
-    fputs(",\n", out);
+    ta_json_key_number(out, "{\n  ", "angle_deg", angle_deg, ",\n");
     if (p) {
         ta_write_profile_entry_json(out, p, e, "  ");
         fputs(",\n", out);
@@ -224,23 +208,13 @@ void ta_write_simulate_profile_json(FILE *out, double angle_deg, const ta_sim_re
 
 void ta_write_critical_json(FILE *out, const ta_critical *c, double wall_height_m, double max_deg)
 {
-    fprintf(out, "{\n  \"critical_angle_deg\": ");
-    if (c->found)
-        ta_json_number(out, c->angle_deg);
-    else
-        fputs("null", out);
-    fprintf(out, ",\n  \"zenith_height_at_critical_m\": ");
-    if (c->found)
-        ta_json_number(out, c->zenith_height_m);
-    else
-        fputs("null", out);
-    fprintf(out, ",\n  \"wall_height_m\": ");
-    ta_json_number(out, wall_height_m);
-    fprintf(out, ",\n  \"searched_up_to_deg\": ");
-    ta_json_number(out, max_deg);
-    fprintf(out, ",\n  \"simulations\": %ld,\n  \"nlopt_result\": ", c->simulations);
-    ta_json_string(out, c->nlopt_code ? ta_nlopt_result_name(c->nlopt_code) : "none");
-    fprintf(out, "\n}\n");
+    ta_json_key_number(out, "{\n  ", "critical_angle_deg", c->found ? c->angle_deg : NAN, ",\n");
+    ta_json_key_number(out, "  ", "zenith_height_at_critical_m", c->found ? c->zenith_height_m : NAN, ",\n");
+    ta_json_key_number(out, "  ", "wall_height_m", wall_height_m, ",\n");
+    ta_json_key_number(out, "  ", "searched_up_to_deg", max_deg, ",\n");
+    fprintf(out, "  \"simulations\": %ld,\n", c->simulations);
+    ta_json_key_string(out, "  ", "nlopt_result", c->nlopt_code ? ta_nlopt_result_name(c->nlopt_code) : "none",
+                       "\n}\n");
 }
 
 void ta_write_critical_text(FILE *out, const ta_critical *c, double wall_height_m, double max_deg)
