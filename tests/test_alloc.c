@@ -913,10 +913,13 @@ static void test_batch_ensemble_out_of_memory(void **state)
 /* The report writers (issue 27): out of memory, every format and every track
  * figure returns TA_ERR_NOMEM, never TA_OK with rows or figures missing.
  * Oracle: the example design under the homologation rules (a speed prediction,
- * a ride with banks and contacts), audited once without injection; then each
- * writer with its k-th allocation failing, k = 1, 2, ... until one injects
- * nothing (then it must give TA_OK and the output of the run without
- * injection). */
+ * a ride with banks and contacts, every section's figures), audited once
+ * without injection; then each writer with its k-th allocation failing, k = 1,
+ * 2, ... until one injects nothing (then it must give TA_OK and the output of
+ * the run without injection).  The writers that return nothing (a section's
+ * figure, the speed and calibration commands', the sensitivities) must
+ * allocate nothing: out of memory they could not say that they dropped
+ * anything. */
 static void test_writers(void **state)
 {
     (void)state;
@@ -935,8 +938,13 @@ static void test_writers(void **state)
     ta_track_audit a;
     assert_int_equal(ta_audit_track(sim, &t, &r, &o, &a, &diags), TA_OK);
     assert_true(a.has_ride && a.ride.n_banks > 0);
+    ta_section_figures *figs = calloc(a.n_findings, sizeof *figs);
+    assert_non_null(figs);
+    for (size_t k = 0; k < a.n_findings; k++)
+        assert_int_equal(ta_section_figures_compute(sim, &r, &a.findings[k], &figs[k], msg, sizeof msg), TA_OK);
+    ta_section_figures *const track_figs[1] = {figs};
     ta_audit_run run = {"test", &r, &a, 1, 1.0};
-    ta_report_doc doc = {&run, NULL, NULL, "example-design"};
+    ta_report_doc doc = {&run, NULL, track_figs, "example-design"};
     static char want[1 << 20], got[1 << 20];
     int writers = 0, failures = 0;
     for (size_t f = 0; f < ta_report_format_count + TA_TRACK_FIG_KIND_COUNT; f++) {
@@ -949,6 +957,7 @@ static void test_writers(void **state)
         long want_len = ftell(mf);
         fclose(mf);
         assert_int_equal(st0, TA_OK);
+        assert_true(want_len > 0 && (size_t)want_len < sizeof want); /* whole, not cut at the buffer's end */
         writers++;
         for (long k = 1;; k++) {
             mf = fmemopen(got, sizeof got, "w");
@@ -975,7 +984,38 @@ static void test_writers(void **state)
     print_message("writers: %d (formats and track figures), %d injected failures, each TA_ERR_NOMEM\n", writers,
                   failures);
     assert_true(failures > 0);
+    /* the writers that return nothing allocate nothing */
+    FILE *mf = fmemopen(got, sizeof got, "w");
+    int figures = 0;
+    inj.count = 0;
     inj.fail_at = 0;
+    inj.on = 1;
+    for (size_t k = 0; k < a.n_findings; k++)
+        for (int kind = 0; kind < TA_FIG_KIND_COUNT; kind++)
+            if (ta_fig_applies(&figs[k], (ta_fig_kind)kind)) {
+                ta_write_figure_svg(mf, &doc, 0, k, (ta_fig_kind)kind);
+                figures++;
+            }
+    assert_true(a.has_speed_prediction);
+    ta_write_speed_json(mf, &t, &a.speed_prediction);
+    ta_write_speed_csv(mf, &a.speed_prediction);
+    ta_write_speed_text(mf, &t, &a.speed_prediction);
+    if (a.has_calibration) {
+        ta_write_calibration_json(mf, &t, &a.calibration);
+        ta_write_calibration_text(mf, &t, &a.calibration);
+    }
+    for (size_t k = 0; k < a.n_findings; k++)
+        if (a.findings[k].has_sensitivity)
+            ta_write_sensitivity_json(mf, &a.findings[k].sensitivity, "");
+    inj.on = 0;
+    fclose(mf);
+    print_message("void writers (%d section figures, speed, calibration, sensitivities): %ld allocations\n", figures,
+                  inj.count);
+    assert_true(figures > 0);
+    assert_int_equal(inj.count, 0);
+    for (size_t k = 0; k < a.n_findings; k++)
+        ta_section_figures_free(&figs[k]);
+    free(figs);
     ta_track_audit_free(&a);
     ta_sim_free(sim);
     ta_rules_free(&r);
