@@ -44,7 +44,7 @@
 #define REPORTS_DIR "reports"
 
 /* The report formats' names from the library's table (ta_report_formats),
- * joined by sep: "text|json|md|html" for --format, or their file extensions. */
+ * joined by sep: "text|json|md|html|csv" for --format, or their file extensions. */
 static const char *format_list(char *buf, size_t len, const char *sep, bool extensions)
 {
     size_t used = 0;
@@ -71,6 +71,16 @@ static char *join(const char *dir, const char *name)
     char *p = malloc(need);
     if (p)
         snprintf(p, need, "%s/%s", dir, name);
+    return p;
+}
+
+/* dir/base.EXT, EXT the format's file extension, malloc'd */
+static char *report_path(const char *dir, const char *base, const ta_report_format *fmt)
+{
+    size_t need = strlen(dir) + strlen(base) + strlen(fmt->extension) + 3;
+    char *p = malloc(need);
+    if (p)
+        snprintf(p, need, "%s/%s.%s", dir, base, fmt->extension);
     return p;
 }
 
@@ -157,14 +167,34 @@ static int commit(ta_output_set *s)
     return cli_output_rc("audit", s, ta_output_commit(s), "");
 }
 
+/* dir/name opened in the set: the stream, or NULL with the set failed (so
+ * that no report set is committed with a figure missing). */
+static FILE *open_figure(ta_output_set *s, const char *dir, const char *name)
+{
+    char *path = name ? join(dir, name) : NULL;
+    FILE *fp = NULL;
+    if (!name)
+        ta_output_abandon(s, TA_ERR_INPUT, "a figure's file name is too long: nothing written");
+    else if (!path)
+        ta_output_abandon(s, TA_ERR_NOMEM, "out of memory naming a figure: nothing written");
+    else
+        ta_output_open(s, path, &fp);
+    free(path);
+    return fp;
+}
+
 /* The SVG figures of a Markdown report, in dir, named after base; the
  * figures of base that this run does not write (sections renamed or gone)
- * are removed when the set is committed. */
+ * are removed when the set is committed.  Every failure fails the set: the
+ * caller's commit reports it. */
 static void write_figures(ta_output_set *s, const ta_report_doc *doc, const char *dir, const char *base)
 {
-    char prefix[160];
-    if (ta_figure_name_prefix(prefix, sizeof prefix, base) != 0 ||
-        ta_output_own(s, dir, prefix, ".svg", ta_figure_name_rest) != TA_OK)
+    char prefix[160], name[512];
+    if (ta_figure_name_prefix(prefix, sizeof prefix, base) != 0) {
+        open_figure(s, dir, NULL);
+        return;
+    }
+    if (ta_output_own(s, dir, prefix, ".svg", ta_figure_name_rest) != TA_OK)
         return;
     const ta_audit_run *run = doc->run;
     for (size_t i = 0; i < run->n_tracks; i++) {
@@ -175,17 +205,9 @@ static void write_figures(ta_output_set *s, const ta_report_doc *doc, const char
             for (int kind = 0; kind < TA_FIG_KIND_COUNT; kind++) {
                 if (!ta_fig_applies(&doc->figures[i][k], (ta_fig_kind)kind))
                     continue;
-                char name[512];
-                if (ta_figure_file_name(name, sizeof name, base, off + k + 1, run->tracks[i].findings[k].section->id,
-                                        (ta_fig_kind)kind) != 0) {
-                    cli_error("audit", "figure file name too long for '%s'", base);
-                    return;
-                }
-                char *path = join(dir, name);
-                FILE *fp = NULL;
-                if (path)
-                    ta_output_open(s, path, &fp);
-                free(path);
+                bool named = ta_figure_file_name(name, sizeof name, base, off + k + 1,
+                                                 run->tracks[i].findings[k].section->id, (ta_fig_kind)kind) == 0;
+                FILE *fp = open_figure(s, dir, named ? name : NULL);
                 if (!fp)
                     return;
                 ta_write_figure_svg(fp, doc, i, k, (ta_fig_kind)kind);
@@ -197,16 +219,8 @@ static void write_figures(ta_output_set *s, const ta_report_doc *doc, const char
         for (int kind = 0; kind < TA_TRACK_FIG_KIND_COUNT; kind++) {
             if (!ta_track_fig_applies(&run->tracks[i], (ta_track_fig_kind)kind))
                 continue;
-            char name[512];
-            if (ta_track_figure_file_name(name, sizeof name, base, i + 1, (ta_track_fig_kind)kind) != 0) {
-                cli_error("audit", "figure file name too long for '%s'", base);
-                return;
-            }
-            char *path = join(dir, name);
-            FILE *fp = NULL;
-            if (path)
-                ta_output_open(s, path, &fp);
-            free(path);
+            bool named = ta_track_figure_file_name(name, sizeof name, base, i + 1, (ta_track_fig_kind)kind) == 0;
+            FILE *fp = open_figure(s, dir, named ? name : NULL);
             if (!fp)
                 return;
             ta_status wst = ta_write_track_figure_svg(fp, doc, i, (ta_track_fig_kind)kind);
@@ -284,10 +298,7 @@ static bool kept_date(const ta_report_doc *one, const char *dir, const char *bas
             return false;
         ta_status wst = fmt->write(mem, one);
         bool written = fclose(mem) == 0 && text && wst == TA_OK;
-        size_t need = strlen(dir) + strlen(base) + strlen(fmt->extension) + 3;
-        char *path = written ? malloc(need) : NULL;
-        if (path)
-            snprintf(path, need, "%s/%s.%s", dir, base, fmt->extension);
+        char *path = written ? report_path(dir, base, fmt) : NULL;
         same = path && same_but_date(path, text, text_len, date, old, len);
         free(path);
         free(text);
@@ -322,13 +333,11 @@ static int write_default_reports(ta_output_set *s, const ta_report_doc *doc, con
             one_trail.date_utc = old_date;
         for (size_t k = 0; k < ta_report_format_count; k++) {
             const ta_report_format *fmt = &ta_report_formats[k];
-            size_t need = strlen(dir) + strlen(base) + strlen(fmt->extension) + 3;
-            char *path = malloc(need);
+            char *path = report_path(dir, base, fmt);
             if (!path) {
                 free(base);
                 return cli_fail("audit", TA_ERR_NOMEM, "out of memory");
             }
-            snprintf(path, need, "%s/%s.%s", dir, base, fmt->extension);
             FILE *fp;
             ta_status st = ta_output_open(s, path, &fp);
             free(path);
