@@ -492,18 +492,24 @@ static lattice_point cliff_edge(search *S, lattice_point p, const int *dir, int 
     return best;
 }
 
-/* The edges of the coarse lattice's contact set: between level-2
+/* The edges of the coarse lattice's contact set: between level-3
  * neighbours in (dq, dw) of which one has a contact on the location and
  * the other none, bisected to 2^-8 of the box.  Past such an edge the
  * contact has left the location (or the wall is no longer met), and just
  * before it f can peak on a ramp narrower than the coarse spacing (on the
  * example's first right fillet f climbs from 0.65 to 7.1 deg over the last
  * 1/16 of the lateral speed's range before the contact passes the fillet's
- * end), which no coarse point samples. */
+ * end), which no coarse point samples.  Level 3, not 2: on s-bends-6's right
+ * wall 250-410 m a sliver 1/10 of the box wide in dq (where the ride misses
+ * the left wall at 315 m and reaches the right one at the location's end)
+ * holds the most dangerous contact, 8.36 deg at 410.0 m; between level-2
+ * points both ends had contacts, so its edge was never seen, and the judged
+ * search stopped 1.4 cm of h_z - h_w below the 41 x 41 x 3 x 3 grid (1.3%
+ * more rides on the example's homologation audit). */
 static void edge_stage(search *S)
 {
     static const int dirs[4][4] = { { 1, 0, 0, 0 }, { -1, 0, 0, 0 }, { 0, 1, 0, 0 }, { 0, -1, 0, 0 } };
-    const int h = LATTICE_N >> 2;
+    const int h = LATTICE_N >> 3;   /* the level-3 spacing */
     size_t n = S->n_pts;
     lattice_point *coarse = malloc(n * sizeof *coarse);
     if (!coarse) {
