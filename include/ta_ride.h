@@ -297,6 +297,8 @@ typedef struct {
     double airborne_station_m;
 } ta_ride_envelope;
 void ta_ride_envelope_free(ta_ride_envelope *e);   /* the contacts; safe twice */
+/* e's worst (reached, angle, speed, station, the box point) from contact c. */
+void ta_ride_envelope_take(ta_ride_envelope *e, const ta_envelope_contact *c);
 
 /* The nominal ride of a track: the speed model's fastest end from the start
  * at lateral 0, to the finish.  It is the same for every location, so it is

@@ -191,9 +191,13 @@ static void test_lattice_against_reference(void **state)
     assert_true(n_loc >= (full ? 30 : check_full ? 15 : 3));
 }
 
-static void test_nested_boxes(void **state)
+/* Nested boxes: the worst over a box (offset +-0.3 m, lateral speed +-0.5
+ * m/s) is never below the worst over the box inside it (+-0.2 m, +-0.35 m/s)
+ * by more than the tolerance, and a location the inner box reaches is
+ * reached by the outer; by the angle (ta_ride_envelope_from) or judged (the
+ * audit's search, in h_z + margin - h_w, to 0.05 deg's worth of h_z). */
+static void nested_boxes(bool by_judge)
 {
-    (void)state;
     for (size_t t = 0; t < N_TRACKS; t++) {
         int k = 0;
         for (size_t i = 0; i < tracks[t].items.n; i++) {
@@ -203,16 +207,28 @@ static void test_nested_boxes(void **state)
             ta_ride_rules outer = rules.ride, inner = rules.ride;
             inner.lateral_offset_m = 0.2;
             inner.steering_speed_mps = 0.35;
-            ta_ride_envelope a = envelope(&tracks[t], s, &outer), b = envelope(&tracks[t], s, &inner);
-            printf("  %-14.14s %-22s outer %8.4f deg (%d rides), inner %8.4f deg (%d rides)\n", tracks[t].track.name,
-                   s->id, a.reached ? a.worst_angle_deg : 0.0, a.rides, b.reached ? b.worst_angle_deg : 0.0, b.rides);
+            ta_ride_envelope a = by_judge ? judged(&tracks[t], s, &outer) : envelope(&tracks[t], s, &outer);
+            ta_ride_envelope b = by_judge ? judged(&tracks[t], s, &inner) : envelope(&tracks[t], s, &inner);
+            double va = by_judge ? a.worst_value_m : a.worst_angle_deg;
+            double vb = by_judge ? b.worst_value_m : b.worst_angle_deg;
+            printf("  %-14.14s %-22s outer %+8.4f %s (%d rides), inner %+8.4f %s (%d rides)\n", tracks[t].track.name,
+                   s->id, a.reached ? va : NAN, by_judge ? "m" : "deg", a.rides, b.reached ? vb : NAN,
+                   by_judge ? "m" : "deg", b.rides);
             if (b.reached)
                 assert_true(a.reached);
             if (a.reached && b.reached)
-                expect_near("worst angle, inner box less outer box", "a box inside another: never larger",
-                            fmax(b.worst_angle_deg - a.worst_angle_deg, 0.0), 0.0, TOL_DEG);
+                expect_near(by_judge ? "judged value, inner box less outer box, m"
+                                     : "worst angle, inner box less outer box, deg",
+                            "a box inside another: never larger", fmax(vb - va, 0.0), 0.0,
+                            by_judge ? tol_value_m(&b) : TOL_DEG);
         }
     }
+}
+
+static void test_nested_boxes(void **state)
+{
+    (void)state;
+    nested_boxes(false);
 }
 
 static void test_judged_against_reference(void **state)
@@ -264,25 +280,7 @@ static void test_judged_against_reference(void **state)
 static void test_judged_nested_boxes(void **state)
 {
     (void)state;
-    for (size_t t = 0; t < N_TRACKS; t++) {
-        int k = 0;
-        for (size_t i = 0; i < tracks[t].items.n; i++) {
-            const ta_section *s = &tracks[t].items.items[i];
-            if (!s->derived || !sampled(t, &k))
-                continue;
-            ta_ride_rules outer = rules.ride, inner = rules.ride;
-            inner.lateral_offset_m = 0.2;
-            inner.steering_speed_mps = 0.35;
-            ta_ride_envelope a = judged(&tracks[t], s, &outer), b = judged(&tracks[t], s, &inner);
-            printf("  %-14.14s %-22s outer %+8.4f m (%d rides), inner %+8.4f m (%d rides)\n", tracks[t].track.name,
-                   s->id, a.reached ? a.worst_value_m : NAN, a.rides, b.reached ? b.worst_value_m : NAN, b.rides);
-            if (b.reached)
-                assert_true(a.reached);
-            if (a.reached && b.reached)
-                expect_near("judged value, inner box less outer box, m", "a box inside another: never larger",
-                            fmax(b.worst_value_m - a.worst_value_m, 0.0), 0.0, tol_value_m(&b));
-        }
-    }
+    nested_boxes(true);
 }
 
 /* The case that the full measurement found missed (issue 24's only one over

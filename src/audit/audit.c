@@ -355,19 +355,7 @@ static ta_status judge_contacts(judge_ctx *j, ta_section *s, ta_diag_list *diags
             best_geom = g;
         }
     }
-    const ta_envelope_contact *c = &e->contacts[best_i];
-    e->worst_angle_deg = c->entry_angle_deg;
-    e->speed_mps = c->speed_mps;
-    e->station_m = c->station_m;
-    e->lateral_offset_m = c->lateral_offset_m;
-    e->lateral_speed_mps = c->lateral_speed_mps;
-    e->friction_coeff = c->friction_coeff;
-    e->drag_area_m2 = c->drag_area_m2;
-    e->late_steer_s = c->late_steer_s;
-    e->kick_deg = c->kick_deg;
-    e->kick_station_m = c->kick_station_m;
-    e->aim_offset_m = c->aim_offset_m;
-    e->grip = c->grip;
+    ta_ride_envelope_take(e, &e->contacts[best_i]);
     e->worst_value_m = best;
     best_geom.in_bend = s->in_bend;   /* the fillet policy: the location's (ta_judged_items_make) */
     *s = best_geom;

@@ -224,8 +224,7 @@ static ta_envelope_contact box_contact(const search *S, const ta_ride_contact *c
     return e;
 }
 
-/* The worst's figures of the envelope from contact e. */
-static void set_worst(ta_ride_envelope *o, const ta_envelope_contact *e)
+void ta_ride_envelope_take(ta_ride_envelope *o, const ta_envelope_contact *e)
 {
     o->reached = true;
     o->worst_angle_deg = e->entry_angle_deg;
@@ -311,7 +310,7 @@ static void ride_point(search *S, const double *x, lattice_point *p)
         }
         if (!o->reached || c->entry_angle_deg > o->worst_angle_deg) {
             ta_envelope_contact ec = box_contact(S, c, x, NAN);
-            set_worst(o, &ec);
+            ta_ride_envelope_take(o, &ec);
         }
     }
     if (r.end == TA_RIDE_END_OVERTOPPED || r.end == TA_RIDE_END_AIRBORNE)
