@@ -159,6 +159,15 @@ static bool sampled(size_t track, int *k)
     return track == 0 && (check_full || (*k)++ % 6 == 0);
 }
 
+/* The brute-force grid's n: 41 (the issue's) with TA_FULL_REFERENCE=1, 21
+ * under make check-full, else 11; TA_REFERENCE_N=n for a measurement. */
+static int reference_n(void)
+{
+    if (getenv("TA_REFERENCE_N"))
+        return atoi(getenv("TA_REFERENCE_N"));
+    return full ? 41 : check_full ? 21 : 11;
+}
+
 static void test_lattice_against_reference(void **state)
 {
     (void)state;
@@ -172,9 +181,7 @@ static void test_lattice_against_reference(void **state)
                 continue;
             n_loc++;
             ta_ride_rules lat = rules.ride, ref = rules.ride;
-            ref.reference_grid = full ? 41 : check_full ? 21 : 11;
-            if (getenv("TA_REFERENCE_N"))
-                ref.reference_grid = atoi(getenv("TA_REFERENCE_N"));   /* a measurement's choice */
+            ref.reference_grid = reference_n();
             ta_ride_envelope a = envelope(&tracks[t], s, &lat), b = envelope(&tracks[t], s, &ref);
             double va = a.reached ? a.worst_angle_deg : 0.0, vb = b.reached ? b.worst_angle_deg : 0.0;
             printf("  %-14.14s %-22s %-5s %7.1f-%7.1f m: lattice %8.4f deg (%4d rides, converged %.4f), reference "
@@ -244,9 +251,7 @@ static void test_judged_against_reference(void **state)
                 continue;
             n_loc++;
             ta_ride_rules lat = rules.ride, ref = rules.ride;
-            ref.reference_grid = full ? 41 : check_full ? 21 : 11;
-            if (getenv("TA_REFERENCE_N"))
-                ref.reference_grid = atoi(getenv("TA_REFERENCE_N"));
+            ref.reference_grid = reference_n();
             ta_ride_envelope a = judged(&tracks[t], s, &lat), b = judged(&tracks[t], s, &ref);
             assert_true(a.judged && b.judged);
             assert_int_equal(a.reached, b.reached);   /* the same rides reach the wall or none does */
