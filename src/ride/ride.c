@@ -61,10 +61,15 @@
  *     W'     = mu (N+/m) v + k_d v^3 + mu_lat (N+/m) v_perp tanh(v_perp / v_c)
  *
  * q_aim the quasi-static line L_d ahead (plus an offset up the outer bank),
- * clamped to the corridor.  It has its own CVODE instance: BDF with Newton
- * iteration and a dense linear solver, since the grip relaxes the slip at
- * mu_lat N / (m v_c), 90-430 1/s; two more root functions re-start it where
- * omega_cmd reaches +-r_max.  A contact also sets psi = 0; a heading kick is a
+ * clamped to the corridor.  It has its own CVODE instance: Adams-Moulton up
+ * to order 4 with Newton iteration and a dense linear solver, since the grip
+ * relaxes the slip at mu_lat N / (m v_c), 90-430 1/s (see SLED_MAX_ORDER).
+ * What makes omega_cmd jump is locked between re-initialisations (drv_lock:
+ * each look point's bank or fillet, the feed-forward's part of the cross-
+ * section) and root functions re-start the integration where it changes, as
+ * the sled's own part of the surface is; the saturation and the kinks of the
+ * line (omega' continuous, its slope not) are left to the error control.  A
+ * contact also sets psi = 0; a heading kick is a
  * station where psi jumps by sign(k) delta_psi.  With mu_lat = 0 the motion is
  * the point mass's, and the point mass's own instance and states are untouched,
  * so model TA_RIDE_POINT_MASS is the ride of before bit for bit.
@@ -83,19 +88,31 @@
 /* the point mass's states; the sled's add the runners' heading psi, their
  * yaw rate omega and the work done by friction, drag and grip */
 enum { IT, IQ, IU, IW, IPSI, IPX, IPY, NSTATE, IHD = NSTATE, IOM, IWK, NSTATE_SLED };
-/* the sled's roots add 10, 11: the steering command reaching +-r_max */
-enum { NROOT = 10, NROOT_SLED = 12 };
+/* The driver looks at NLOOK points ahead, f L_d for f = i / NLOOK (the corridor's; the last is the line's).
+ * The sled's roots add ROOT_LOOK + i: look point i leaving the stretch between bank ends it was locked in;
+ * ROOT_FF, + 1: q crossing the left or right arc's top at the feed-forward station (its toes are the sled's
+ * own, roots 0 and 1: the floor width is constant). */
+enum { NLOOK = 8 };
+/* The driver's look-up hints (ta_rs_section_near, piece_near): the look points' cross-sections, the
+ * feed-forward's (its geometry, and its root functions), the line's and the feed-forward's pieces. */
+enum { HS_LOOK = 0, HS_FF = NLOOK, HS_FF_ROOT, HP_LINE, HP_FF, NHINT };
+enum { NROOT = 10, ROOT_LOOK = NROOT, ROOT_FF = ROOT_LOOK + NLOOK, NROOT_SLED = ROOT_FF + 2 };
 #define MERGE_M 1e-9
 /* rtol = atol = 1e-9: the energy with mu = 0 holds to 4e-8 relative on the
  * test track of tests/test_ride.c (its check asks 1e-6; 1e-8 gave 2.4e-7 and
  * 1e-10 6.8e-9, for about 15% fewer or 20% more steps: restarts dominate) */
 #define REL_TOL 1e-9
 #define ABS_TOL 1e-9
-/* the sled's: BDF at 1e-9 met the point mass's first contact (mu_lat = 0) 3.7e-5 m away, the
- * check asks 1e-5; at 1e-10, 1e-6 m (tests/test_ride_sled.c).  Adams (Newton) at 1e-9 took 45% of
- * BDF's steps but let v_perp drift 7e-9 off an equilibrium the check holds to 1e-9. */
-#define SLED_REL_TOL 1e-10
+/* The sled's: Adams-Moulton (Newton) at the point mass's 1e-9, its order at most 4.  Its first contact
+ * with mu_lat = 0 is the point mass's to 1.3e-6 m (tests/test_ride_sled.c; the check asks 1e-5): the
+ * Adams methods' high orders are what make 1e-9 accurate enough, where BDF (order <= 5) met it 3.7e-5 m
+ * away at 1e-9 and needed 1e-10, 30,300 steps on the example to 1,178 m against 17,200 here.  Above
+ * order 4 Adams-Moulton's real stability interval (-3 at order 4, -1.8 at 5, -1.2 at 6) no longer holds
+ * the grip's relaxation at the steps taken: orders 5-12 let v_perp drift 7e-9 m/s off the constant-bank
+ * equilibrium that the check holds to 1e-9 (0 to roundoff at 4). */
+#define SLED_REL_TOL 1e-9
 #define SLED_ABS_TOL SLED_REL_TOL
+#define SLED_MAX_ORDER 4
 #define MAX_STEPS 200000L
 #define STOP_SPEED_MPS 0.05    /* below this station rate the sled has stopped */
 #define REARM_M 0.05           /* a judgement: 5 cm back onto the floor re-arms a side's contact */
@@ -134,13 +151,17 @@ struct ride_engine {
     stretch *banks;
     size_t n_banks;
     double *marks;             /* stations where a ride stops without re-initialising (build_pieces) */
+    double *bank_ends;         /* the stations inside the centreline where a side's bank begins or ends, sorted */
+    size_t n_bank_ends;
     double rel_tol;            /* the point mass's CVODE tolerance (rel = abs): REL_TOL unless set */
     size_t *section_hint;      /* where the last look-up found its cross-sections (ta_rs_section_near); it
                                   points into the engine, so that a const engine may update it */
     size_t section_hint_store;
+    size_t *drv_hint;          /* the driver's hints (NHINT of them), like section_hint */
+    size_t drv_hint_store[NHINT];
     size_t n_marks;
-    bool owns_geometry;        /* false: pieces, banks and marks are another engine's (ta_ride_engine_clone) */
-    /* the sled's CVODE instance (made at its first ride: BDF, Newton, dense) */
+    bool owns_geometry;        /* false: pieces, banks, marks and bank ends are another engine's (ta_ride_engine_clone) */
+    /* the sled's CVODE instance (made at its first ride: Adams to order 4, Newton, dense) */
     void *cvode_sl;
     N_Vector y_sl;
     SUNMatrix jac_sl;
@@ -155,6 +176,17 @@ struct ride_engine {
                                   right-hand side, 5% of a ride) */
     ta_ride_sled sp;           /* its parameters (angles in degrees, as given) */
     bool armed[2];
+    /* The sled's driver between two re-initialisations (drv_lock): what makes its command jump is held
+     * fixed, and a root function finds where it changes.  Each look point's side classes (a bank, or a
+     * fillet whose limit is the toe's) hold over the stretch [look_lo, look_hi) between bank ends that it
+     * was in, and the feed-forward uses the part of the cross-section q was on there. */
+    bool look_bank[NLOOK][2];
+    double look_lo[NLOOK], look_hi[NLOOK];
+    rs_region ff_reg;
+    /* The steering command held at cmd_value (sled_jac): Newton's iteration matrix leaves out the driver's
+     * own dependence on the state, which is slow beside the grip's (and costs most of a right-hand side) */
+    bool cmd_frozen;
+    double cmd_value;
     size_t n_left_banks;       /* of the ride's result: the left side's banks come first */
     /* the last start's plan heading and position, which depend on its station only */
     bool plan_valid;
@@ -247,42 +279,67 @@ static double frame_rate(const rs_geom *g, const sframe *f, double u, double w)
     return -r;
 }
 
-/* The surface at any station (the look-ahead's): the piece's line inside the
- * centreline, a straight at the last grade past it ("looking past the finish
- * sees a straight"); q's part as ta_rs_region_of gives it for moving dir. */
-static void geom_at(const ride_engine *e, double s, double q, double dir, rs_geom *g, rs_section *x)
+/* The piece that holds s (pieces[i].a <= s, the first one before the first
+ * station), trying *hint and the one after it first: the driver looks at
+ * stations that move on with the sled. */
+static const piece *piece_near(const ride_engine *e, double s, size_t *hint)
+{
+    const size_t n = e->n_pieces, h = *hint < n ? *hint : 0;
+    for (size_t i = h; i < n && i <= h + 1; i++)
+        if (e->pieces[i].a <= s && (i + 1 == n || s < e->pieces[i + 1].a))
+            return &e->pieces[*hint = i];
+    size_t lo = 0, hi = n;   /* pieces[lo].a <= s */
+    while (hi - lo > 1) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (e->pieces[mid].a <= s)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return &e->pieces[*hint = lo];
+}
+
+/* The centreline at any station s >= the first: the piece's line inside it, a
+ * straight at the last grade past it ("looking past the finish sees a
+ * straight"). */
+static void line_at(const ride_engine *e, double s, size_t *hint, rs_line *L)
 {
     const ta_centreline *c = e->c;
-    const double first = c->grade[0].station_m, last = c->grade[c->n_grade - 1].station_m;
-    rs_line L;
+    const double last = c->grade[c->n_grade - 1].station_m;
     if (s >= last) {
-        ta_rs_line_make(ta_centreline_grade(c, last) / 100.0, 0.0, 0.0, 0.0, &L);
-    } else {
-        s = fmax(s, first);
-        size_t lo = 0, hi = e->n_pieces;   /* pieces[lo].a <= s */
-        while (hi - lo > 1) {
-            size_t mid = lo + (hi - lo) / 2;
-            if (e->pieces[mid].a <= s)
-                lo = mid;
-            else
-                hi = mid;
-        }
-        const piece *p = &e->pieces[lo];
-        double d = s - p->a;
-        ta_rs_line_make(p->G0 + p->dG * d, p->dG, p->k0 + p->dk * d, p->dk, &L);
+        ta_rs_line_make(ta_centreline_grade(c, last) / 100.0, 0.0, 0.0, 0.0, L);
+        return;
     }
-    ta_rs_section_at(e->surf, s, x);
-    ta_rs_eval(&L, x, q, ta_rs_region_of(x, q, dir), g);
+    const piece *p = piece_near(e, s, hint);
+    double d = s - p->a;
+    ta_rs_line_make(p->G0 + p->dG * d, p->dG, p->k0 + p->dk * d, p->dk, L);
+}
+
+/* The surface at any station (the look-ahead's; before the first station,
+ * the first's), the line as line_at; q's part as ta_rs_region_of gives it for
+ * moving dir, or *reg's when reg is given.  hint: the hints (section, piece)
+ * to use, or NULL. */
+static void geom_at(const ride_engine *e, double s, double q, double dir, const rs_region *reg, size_t *hint_x,
+                    size_t *hint_p, rs_geom *g, rs_section *x)
+{
+    size_t hx = 0, hp = 0;
+    s = fmax(s, e->c->grade[0].station_m);
+    rs_line L;
+    line_at(e, s, hint_p ? hint_p : &hp, &L);
+    ta_rs_section_near(e->surf, s, hint_x ? hint_x : &hx, x);
+    ta_rs_eval(&L, x, q, reg ? *reg : ta_rs_region_of(x, q, dir), g);
 }
 
 /* The highest q (unsigned) the driver's line may use on a side: a fillet's
  * toe less m_floor; a bank's top less m_top, the top being the arc's top or,
- * on a wall lower than the arc, the arc at the wall's height. */
-static double side_limit(const ride_engine *e, const rs_section *x, int side)
+ * on a wall lower than the arc, the arc at the wall's height.  bank: the
+ * side's class (the look point's lock, which holds a little past a bank's
+ * end until the root finder stops there: the bank's formula is continued). */
+static double side_limit(const ride_engine *e, const rs_section *x, int side, bool bank)
 {
     const ta_ride_driver *d = &e->sp.driver;
     double b = x->half_w;
-    if (x->r_raw[side] < TA_RIDE_BANK_MIN_RADIUS_M)
+    if (!bank)
         return b - d->line_floor_margin_m;
     double r = x->r[side], h = x->height[side];
     double top = h < r ? b + r * acos(1.0 - h / r) : b + 0.5 * M_PI * r;
@@ -290,27 +347,28 @@ static double side_limit(const ride_engine *e, const rs_section *x, int side)
 }
 
 /* The quasi-static line q_ref(s, v) and the outer side's sign sigma (0 on a
- * straight). */
-static double line_ref(const ride_engine *e, double s, double v, double *sigma)
+ * straight); bank[side]: the sides' classes there (as side_limit). */
+static double line_ref(const ride_engine *e, double s, double v, const bool bank2[2], double *sigma)
 {
     const ta_centreline *c = e->c;
     const double last = c->grade[c->n_grade - 1].station_m;
     *sigma = 0.0;
     if (s >= last)
         return 0.0;
-    double k = ta_rs_curvature_signed(c, s);
+    rs_line L;   /* the piece's line: its curvature is the centreline's (linear on a piece), and its grade */
+    line_at(e, s, &e->drv_hint[HP_LINE], &L);
+    const double k = L.k;
     if (k == 0.0)
         return 0.0;
     const double sg = k > 0.0 ? -1.0 : 1.0;
     const int outer = sg > 0.0 ? TA_SIDE_LEFT : TA_SIDE_RIGHT;
     *sigma = sg;
     rs_section x;
-    ta_rs_section_at(e->surf, s, &x);
+    ta_rs_section_near(e->surf, s, &e->drv_hint[HS_LOOK + NLOOK - 1], &x);
     const double b = x.half_w;
-    const bool bank = x.r_raw[outer] >= TA_RIDE_BANK_MIN_RADIUS_M;
+    const bool bank = bank2[outer];
     const double r = bank ? x.r[outer] : 0.0;
-    const double G = ta_centreline_grade(c, s) / 100.0, cos_t = 1.0 / sqrt(1.0 + G * G);
-    const double num = v * v / (e->g * cos_t), R = 1.0 / fabs(k);
+    const double num = v * v / (e->g * L.cos_t), R = 1.0 / fabs(k);
     /* tan(phi) = num / (R + b + r sin phi): the right side falls with phi, so
      * the root is unique; Newton from the root of r = 0 */
     double phi = atan(num / (R + b));
@@ -326,7 +384,7 @@ static double line_ref(const ride_engine *e, double s, double v, double *sigma)
     double uq;
     if (bank) {
         uq = phi >= phi0 ? b + r * phi : (b + r * phi0) * phi / phi0;
-        uq = fmin(uq, side_limit(e, &x, outer));
+        uq = fmin(uq, side_limit(e, &x, outer, true));
     } else {
         uq = (b - e->sp.driver.line_floor_margin_m) * fmin(1.0, phi / phi0);
     }
@@ -342,25 +400,26 @@ static double driver_command(const ride_engine *e, double s, const double *y, do
     /* feed-forward: the frame's rate where the sled will be, at today's q, s', q' */
     rs_geom gf;
     rs_section xf;
-    geom_at(e, s + v * (d->anticipation_s - er->late_steer_s), q, w, &gf, &xf);
+    geom_at(e, s + v * (d->anticipation_s - er->late_steer_s), q, w, &e->ff_reg, &e->drv_hint[HS_FF],
+            &e->drv_hint[HP_FF], &gf, &xf);
     sframe ff;
     tangent_frame(&gf, &ff);
     const double om_ff = frame_rate(&gf, &ff, u, w);
     /* pure pursuit of the line L_d ahead, kept inside the corridor */
     const double Ld = fmax(v * d->preview_s, d->look_ahead_min_m);
     double sigma;
-    double qa = line_ref(e, s + Ld, v, &sigma) + sigma * er->offset_m;
+    double qa = line_ref(e, s + Ld, v, e->look_bank[NLOOK - 1], &sigma) + sigma * er->offset_m;
     /* every side's limit is at least b - max(m_floor, m_top) (a bank's top is above the toe): a side the
      * whole aim line stays inside of needs no cross-section */
     const double lim_low = 0.5 * e->surf->floor_width_m - fmax(d->line_floor_margin_m, d->line_top_margin_m);
-    for (int i = 1; i <= 8; i++) {
-        const double f = i / 8.0;
+    for (int i = 1; i <= NLOOK; i++) {
+        const double f = (double)i / NLOOK;
         if (fabs(q) <= lim_low && fabs(qa) <= lim_low)
             break;
         rs_section xc;
-        ta_rs_section_at(e->surf, s + f * Ld, &xc);
+        ta_rs_section_near(e->surf, s + f * Ld, &e->drv_hint[HS_LOOK + i - 1], &xc);
         for (int side = 0; side < 2; side++) {
-            const double sg = side == TA_SIDE_LEFT ? 1.0 : -1.0, lim = side_limit(e, &xc, side);
+            const double sg = side == TA_SIDE_LEFT ? 1.0 : -1.0, lim = side_limit(e, &xc, side, e->look_bank[i - 1][side]);
             if (sg * (q + f * (qa - q)) > lim && sg * q < lim)
                 qa = q + (sg * lim - q) / f;
         }
@@ -377,13 +436,59 @@ void ta_ride_sled_frame(const ride_engine *e, double s, double q, double u, doub
 {
     rs_geom g;
     rs_section x;
-    geom_at(e, s, q, w, &g, &x);
+    geom_at(e, s, q, w, NULL, NULL, NULL, &g, &x);
     sframe f;
     tangent_frame(&g, &f);
     memcpy(es, f.es, sizeof f.es);
     memcpy(eq, f.eq, sizeof f.eq);
     memcpy(n, f.n, sizeof f.n);
     *omega_f = frame_rate(&g, &f, u, w);
+}
+
+/* Where the driver looks from s at speed v: the feed-forward's station, and
+ * the look points s + (i / NLOOK) L_d, i = 1..NLOOK, into look[]. */
+static double look_points(const ride_engine *e, double s, double v, double look[NLOOK])
+{
+    const ta_ride_driver *d = &e->sp.driver;
+    const double Ld = fmax(v * d->preview_s, d->look_ahead_min_m);
+    for (int i = 0; i < NLOOK; i++)
+        look[i] = s + (double)(i + 1) / NLOOK * Ld;
+    return s + v * (d->anticipation_s - e->sp.errors.late_steer_s);
+}
+
+/* Lock the driver at (s, y) (see ride_engine's look_bank): each look point's
+ * stretch between bank ends, its sides' classes there (read at the stretch's
+ * middle, not at its ends, where the blend is at the threshold), and the part
+ * q is on at the feed-forward station.  Made at every re-initialisation, and
+ * for the look point or feed-forward whose root was found. */
+static void drv_lock(ride_engine *e, double s, const double *y, double speed)
+{
+    double look[NLOOK];
+    const double sff = look_points(e, s, speed, look);
+    const double *be = e->bank_ends;
+    for (int i = 0; i < NLOOK; i++) {
+        size_t lo = 0, hi = e->n_bank_ends;   /* the first bank end after look[i] */
+        while (lo < hi) {
+            size_t mid = lo + (hi - lo) / 2;
+            if (be[mid] <= look[i])
+                lo = mid + 1;
+            else
+                hi = mid;
+        }
+        e->look_lo[i] = lo > 0 ? be[lo - 1] : -HUGE_VAL;
+        e->look_hi[i] = lo < e->n_bank_ends ? be[lo] : HUGE_VAL;
+        const double at = lo > 0 && lo < e->n_bank_ends ? 0.5 * (be[lo - 1] + be[lo])
+                          : lo > 0                      ? be[lo - 1] + 1.0
+                          : lo < e->n_bank_ends         ? be[lo] - 1.0
+                                                        : look[i];
+        rs_section x;
+        ta_rs_section_at(e->surf, at, &x);
+        for (int side = 0; side < 2; side++)
+            e->look_bank[i][side] = x.r_raw[side] >= TA_RIDE_BANK_MIN_RADIUS_M;
+    }
+    rs_section x;
+    ta_rs_section_at(e->surf, fmax(sff, e->c->grade[0].station_m), &x);   /* as geom_at */
+    e->ff_reg = ta_rs_region_of(&x, y[IQ], y[IW]);
 }
 
 /* The sled's terms at one state, m from eval_mech there: the grip added to
@@ -415,7 +520,7 @@ static void eval_sled(const ride_engine *e, double s, const double *y, mech *m, 
     m->sdd += (G22 * r1 - G12 * r2) / det;
     m->qdd += (G11 * r2 - G12 * r1) / det;
     t->omega_f = frame_rate(g, &fr, u, w);
-    t->cmd = driver_command(e, s, y, v, &fr);
+    t->cmd = e->cmd_frozen ? e->cmd_value : driver_command(e, s, y, v, &fr);
     const double rmax = e->sp.driver.yaw_rate_max_rad_s;
     const double sat = fmax(-rmax, fmin(rmax, t->cmd));
     t->dpsi = y[IOM] - t->omega_f;
@@ -458,6 +563,52 @@ static int rhs(sunrealtype s, N_Vector yv, N_Vector ydot, void *user)
     return isfinite(d[IU]) && isfinite(d[IW]) ? 0 : 1;
 }
 
+/* The sled's Jacobian for CVODE's Newton iteration: forward differences
+ * like CVODE's own (cvLsDenseDQJac: the same increments), with the steering
+ * command held at its value at y (cmd_frozen), and only over the states the
+ * right-hand side depends on (the time, the plan position and the work enter
+ * none).  Only the iteration matrix is approximate: the residuals are the
+ * right-hand side's own, so the solution is not changed, only how fast
+ * Newton converges; the driver's dependence (its gain 2 / T_p through a lag
+ * tau, 10 1/s by default) is small beside the grip's mu_lat N / (m v_c). */
+static int sled_jac(sunrealtype s, N_Vector yv, N_Vector fy, SUNMatrix J, void *user, N_Vector t1, N_Vector t2,
+                    N_Vector t3)
+{
+    ride_engine *e = user;
+    const double *y = N_VGetArrayPointer(yv), *f0 = N_VGetArrayPointer(fy);
+    double *yp = N_VGetArrayPointer(t1), *fp = N_VGetArrayPointer(t2), *ewt = N_VGetArrayPointer(t3);
+    if (!(y[IU] > 0.0))
+        return 1;
+    mech m;
+    sled_terms t;
+    eval_mech(e, s, y[IQ], y[IU], y[IW], &m);
+    eval_sled(e, s, y, &m, &t);
+    double h = 0.0;
+    if (CVodeGetErrWeights(e->cvode_sl, t3) != CV_SUCCESS || CVodeGetCurrentStep(e->cvode_sl, &h) != CV_SUCCESS)
+        return -1;
+    const double fnorm = N_VWrmsNorm(fy, t3), srur = sqrt(SUN_UNIT_ROUNDOFF);
+    const double min_inc = fnorm != 0.0 ? 1000.0 * fabs(h) * SUN_UNIT_ROUNDOFF * NSTATE_SLED * fnorm : 1.0;
+    static const int cols[] = { IQ, IU, IW, IPSI, IHD, IOM };
+    SUNMatZero(J);
+    memcpy(yp, y, NSTATE_SLED * sizeof *y);
+    e->cmd_value = t.cmd;
+    e->cmd_frozen = true;
+    int status = 0;
+    for (size_t c = 0; c < sizeof cols / sizeof *cols && status == 0; c++) {
+        const int j = cols[c];
+        if (j == IPSI && !e->plan_ridden)
+            continue;   /* the plan is not ridden: its rates are 0 */
+        const double inc = fmax(srur * fabs(y[j]), min_inc / ewt[j]);
+        yp[j] = y[j] + inc;
+        status = rhs(s, t1, t2, e);
+        for (int i = 0; i < NSTATE_SLED && status == 0; i++)
+            SM_ELEMENT_D(J, i, j) = (fp[i] - f0[i]) / inc;
+        yp[j] = y[j];
+    }
+    e->cmd_frozen = false;
+    return status;
+}
+
 static int roots(sunrealtype s, N_Vector yv, sunrealtype *gout, void *user)
 {
     const ride_engine *e = user;
@@ -478,13 +629,14 @@ static int roots(sunrealtype s, N_Vector yv, sunrealtype *gout, void *user)
     gout[8] = q - (m.x.half_w - REARM_M);
     gout[9] = q + (m.x.half_w - REARM_M);
     if (e->sled) {
-        sled_terms t;
-        double yy[NSTATE_SLED];
-        memcpy(yy, y, sizeof yy);
-        yy[IU] = u;
-        eval_sled(e, s, yy, &m, &t);
-        gout[10] = t.cmd - e->sp.driver.yaw_rate_max_rad_s;
-        gout[11] = t.cmd + e->sp.driver.yaw_rate_max_rad_s;
+        double look[NLOOK];
+        const double sff = look_points(e, s, m.speed, look);
+        for (int i = 0; i < NLOOK; i++)   /* > 0 inside the locked stretch; finite for CVODE */
+            gout[ROOT_LOOK + i] = fmin(fmin(look[i] - e->look_lo[i], e->look_hi[i] - look[i]), 1e30);
+        rs_section xf;
+        ta_rs_section_near(e->surf, fmax(sff, e->c->grade[0].station_m), &e->drv_hint[HS_FF_ROOT], &xf);
+        gout[ROOT_FF] = q - ta_rs_top_q(&xf, TA_SIDE_LEFT);
+        gout[ROOT_FF + 1] = q - ta_rs_top_q(&xf, TA_SIDE_RIGHT);
     }
     return 0;
 }
@@ -621,6 +773,16 @@ static bool build_pieces(ride_engine *e)
         e->marks[nm++] = e->banks[i].to;
     }
     e->n_marks = sorted_inside(e->marks, nm, first, last);
+    e->bank_ends = malloc((2 * e->n_banks + 1) * sizeof *e->bank_ends);
+    if (!e->bank_ends) {
+        free(br);
+        return false;
+    }
+    for (size_t i = 0; i < e->n_banks; i++) {
+        e->bank_ends[2 * i] = e->banks[i].from;
+        e->bank_ends[2 * i + 1] = e->banks[i].to;
+    }
+    e->n_bank_ends = sorted_inside(e->bank_ends, 2 * e->n_banks, first, last);
     size_t k = 0;
     for (size_t i = 0; i < c->n_grade; i++)
         br[k++] = c->grade[i].station_m;
@@ -685,6 +847,7 @@ void ta_ride_engine_free(ride_engine *e)
         free(e->pieces);
         free(e->banks);
         free(e->marks);
+        free(e->bank_ends);
     }
     free(e);
 }
@@ -768,6 +931,8 @@ ta_status ta_ride_engine_clone(const ride_engine *proto, ride_engine **out, char
     e->n_banks = proto->n_banks;
     e->marks = proto->marks;
     e->n_marks = proto->n_marks;
+    e->bank_ends = proto->bank_ends;
+    e->n_bank_ends = proto->n_bank_ends;
     e->owns_geometry = false;
     return create_solver(e, out, msg, msg_len);
 }
@@ -776,6 +941,7 @@ ta_status ta_ride_engine_clone(const ride_engine *proto, ride_engine **out, char
 static ta_status create_solver(ride_engine *e, ride_engine **out, char *msg, size_t msg_len)
 {
     e->section_hint = &e->section_hint_store;
+    e->drv_hint = e->drv_hint_store;
     if (SUNContext_Create(NULL, &e->sunctx) != 0 || !(e->y = N_VNew_Serial(NSTATE, e->sunctx))) {
         ta_ride_engine_free(e);
         return ta_fail(msg, msg_len, TA_ERR_NOMEM, "could not create the ride's CVODE context");
@@ -803,9 +969,10 @@ static ta_status create_solver(ride_engine *e, ride_engine **out, char *msg, siz
     return TA_OK;
 }
 
-/* The sled's CVODE instance: BDF with Newton iteration and a dense linear
- * solver (the grip relaxes the slip at mu_lat N / (m v_c), 90-430 1/s:
- * stiff, section 11), the point mass's tolerances. */
+/* The sled's CVODE instance: Adams-Moulton to order SLED_MAX_ORDER with
+ * Newton iteration, a dense linear solver and sled_jac (the grip relaxes the
+ * slip at mu_lat N / (m v_c), 90-430 1/s: stiff, section 11), the point
+ * mass's tolerances. */
 static ta_status create_sled_solver(ride_engine *e, char *msg, size_t msg_len)
 {
     const char *step = "N_VNew_Serial";
@@ -815,7 +982,7 @@ static ta_status create_sled_solver(ride_engine *e, char *msg, size_t msg_len)
     N_VConst(1.0, e->y_sl);
     ta_cvode_fast_serial_ops(e->y_sl);
     step = "CVodeCreate";
-    if (!(e->cvode_sl = CVodeCreate(CV_BDF, e->sunctx)))
+    if (!(e->cvode_sl = CVodeCreate(CV_ADAMS, e->sunctx)))
         goto fail;
     step = "CVodeSetErrFile";
     if ((flag = CVodeSetErrFile(e->cvode_sl, NULL)) != CV_SUCCESS)
@@ -838,13 +1005,19 @@ static ta_status create_sled_solver(ride_engine *e, char *msg, size_t msg_len)
     step = "CVodeSetLinearSolver";
     if ((flag = CVodeSetLinearSolver(e->cvode_sl, e->ls_sl, e->jac_sl)) != CV_SUCCESS)
         goto fail;
+    step = "CVodeSetJacFn";
+    if ((flag = CVodeSetJacFn(e->cvode_sl, sled_jac)) != CV_SUCCESS)
+        goto fail;
+    step = "CVodeSetMaxOrd";
+    if ((flag = CVodeSetMaxOrd(e->cvode_sl, SLED_MAX_ORDER)) != CV_SUCCESS)
+        goto fail;
     step = "CVodeSetMaxNumSteps";
     if ((flag = CVodeSetMaxNumSteps(e->cvode_sl, MAX_STEPS)) != CV_SUCCESS)
         goto fail;
     step = "CVodeRootInit";
     if ((flag = CVodeRootInit(e->cvode_sl, NROOT_SLED, roots)) != CV_SUCCESS)
         goto fail;
-    int dirs[NROOT_SLED] = { 0, 0, 0, 0, -1, 1, -1, -1, 0, 0, 0, 0 };
+    int dirs[NROOT_SLED] = { 0, 0, 0, 0, -1, 1, -1, -1, 0, 0 };   /* the rest 0: either way */
     step = "CVodeSetRootDirection";
     if ((flag = CVodeSetRootDirection(e->cvode_sl, dirs)) != CV_SUCCESS)
         goto fail;
@@ -1299,6 +1472,7 @@ static ta_status run(ride_engine *e, const ta_ride_start *st, const checkpoint *
                                             : atan2(y[IW] + fr.xs_q * y[IU], fr.a_s * y[IU]);   /* along V */
             y[IOM] = frame_rate(&m.geo, &fr, y[IU], y[IW]);
             y[IWK] = 0.0;
+            drv_lock(e, s, y, m.speed);   /* for a ride that ends before its first step */
         }
     }
     /* plan position: the heading integrated from the first station (psi = 0 there);
@@ -1423,6 +1597,11 @@ loop:
                 out->rhs_evals += nfe;
             }
             started = true;
+            if (e->sled) {
+                mech m;
+                eval_mech(e, s, y[IQ], y[IU], y[IW], &m);
+                drv_lock(e, s, y, m.speed);
+            }
             int flag = CVodeReInit(cv, s, yv);
             if (flag == CV_SUCCESS)
                 flag = CVodeSetStopTime(cv, fmin(e->pc->b, end_s));
@@ -1514,8 +1693,10 @@ loop:
                 }
             }
             rs_region nr = ta_rs_region_of(&m.x, y[IQ], y[IW]);
-            if (e->sled && (found[10] || found[11]))   /* the steering saturates or stops saturating */
-                reinit = true;
+            /* a look point or the feed-forward's part changes (the command jumps: the re-initialisation
+             * locks the driver afresh) */
+            for (int i = ROOT_LOOK; e->sled && i < NROOT_SLED; i++)
+                reinit = reinit || found[i];
             if (nr.part != e->reg.part || nr.side != e->reg.side || found[0] || found[1]) {
                 note_height(e, out, s, y);
                 e->reg = nr;

@@ -101,16 +101,21 @@ static void section_of(const ta_ride_surface *surf, size_t i, double s, rs_secti
     const ta_ride_cross_section *xs = surf->sections;
     size_t n = surf->n_sections;
     out->half_w = 0.5 * surf->floor_width_m;
+    const bool outside = i == (size_t)-1 || i == n - 1;
+    /* the blend, the same for both sides (the sled's driver looks up ~10 sections per right-hand side) */
+    double L = 0.0, d1 = 0.0, d2 = 0.0, F = 0.0;
+    if (!outside) {
+        L = xs[i + 1].station_m - xs[i].station_m;
+        F = ta_rs_smootherstep((s - xs[i].station_m) / L, &d1, &d2);
+    }
     for (int k = 0; k < 2; k++) {
         double r, dr = 0.0, ddr = 0.0, h;
-        if (i == (size_t)-1 || i == n - 1) {
+        if (outside) {
             const ta_ride_cross_section *e = i == (size_t)-1 ? &xs[0] : &xs[n - 1];
             r = e->side[k].corner_radius_m;
             h = e->side[k].height_m;
         } else {
             const ta_ride_cross_section *a = &xs[i], *b = &xs[i + 1];
-            double L = b->station_m - a->station_m;
-            double d1, d2, F = ta_rs_smootherstep((s - a->station_m) / L, &d1, &d2);
             double dR = b->side[k].corner_radius_m - a->side[k].corner_radius_m;
             r = a->side[k].corner_radius_m + dR * F;
             dr = dR * d1 / L;
