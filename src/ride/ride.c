@@ -182,6 +182,7 @@ struct ride_engine {
      * was in, and the feed-forward uses the part of the cross-section q was on there. */
     bool look_bank[NLOOK][2];
     double look_lo[NLOOK], look_hi[NLOOK];
+    double look_lim_low[NLOOK][2]; /* a lower bound of each side's limit (side_limit) over the stretch */
     rs_region ff_reg;
     /* The steering command held at cmd_value (sled_jac): Newton's iteration matrix leaves out the driver's
      * own dependence on the state, which is slow beside the grip's (and costs most of a right-hand side) */
@@ -416,10 +417,20 @@ static double driver_command(const ride_engine *e, double s, const double *y, do
         const double f = (double)i / NLOOK;
         if (fabs(q) <= lim_low && fabs(qa) <= lim_low)
             break;
+        /* a side whose limit's lower bound over the look point's stretch the aim line does not pass needs
+         * no cross-section (past the stretch's end, until the root finder stops there, there is no bound) */
+        const double at = s + f * Ld;
+        const bool inside = at >= e->look_lo[i - 1] && at < e->look_hi[i - 1];
+        bool have = false;
         rs_section xc;
-        ta_rs_section_near(e->surf, s + f * Ld, &e->drv_hint[HS_LOOK + i - 1], &xc);
         for (int side = 0; side < 2; side++) {
-            const double sg = side == TA_SIDE_LEFT ? 1.0 : -1.0, lim = side_limit(e, &xc, side, e->look_bank[i - 1][side]);
+            const double sg = side == TA_SIDE_LEFT ? 1.0 : -1.0;
+            if (inside && sg * (q + f * (qa - q)) <= e->look_lim_low[i - 1][side])
+                continue;
+            if (!have)
+                ta_rs_section_near(e->surf, at, &e->drv_hint[HS_LOOK + i - 1], &xc);
+            have = true;
+            const double lim = side_limit(e, &xc, side, e->look_bank[i - 1][side]);
             if (sg * (q + f * (qa - q)) > lim && sg * q < lim)
                 qa = q + (sg * lim - q) / f;
         }
@@ -456,6 +467,43 @@ static double look_points(const ride_engine *e, double s, double v, double look[
     return s + v * (d->anticipation_s - e->sp.errors.late_steer_s);
 }
 
+/* A lower bound of side_limit over the stretch (lo, hi) between bank ends,
+ * on a side of class bank there: a fillet's is its own (b - m_floor); a
+ * bank's top b + r acos(1 - h/r) (b + r pi/2 where h >= r) rises with both r
+ * and h, and inside the stretch r >= TA_RIDE_BANK_MIN_RADIUS_M and h is at
+ * least the least height of the cross-sections whose blends reach into it.
+ * -HUGE_VAL (no bound) for a stretch over more than 64 cross-sections, which
+ * would cost more to bound than it saves. */
+static double limit_low(const ride_engine *e, double lo, double hi, int side, bool bank)
+{
+    const ta_ride_driver *d = &e->sp.driver;
+    const ta_ride_surface *sf = e->surf;
+    const double b = 0.5 * sf->floor_width_m;
+    if (!bank)
+        return b - d->line_floor_margin_m;
+    size_t a = 0, z = sf->n_sections;   /* the sections from the last at or before lo to the first after hi */
+    while (a < z) {
+        size_t mid = a + (z - a) / 2;
+        if (sf->sections[mid].station_m <= lo)
+            a = mid + 1;
+        else
+            z = mid;
+    }
+    a = a > 0 ? a - 1 : 0;
+    double h = INFINITY;
+    size_t k = a;
+    for (; k < sf->n_sections && k < a + 64; k++) {
+        h = fmin(h, sf->sections[k].side[side].height_m);
+        if (sf->sections[k].station_m > hi)
+            break;
+    }
+    if (k == a + 64)
+        return -HUGE_VAL;
+    const double r = TA_RIDE_BANK_MIN_RADIUS_M;
+    const double top = h < r ? b + r * acos(1.0 - h / r) : b + 0.5 * M_PI * r;
+    return top - d->line_top_margin_m - 1e-9;   /* the blend's roundoff at the stretch's ends */
+}
+
 /* Lock the driver at (s, y) (see ride_engine's look_bank): each look point's
  * stretch between bank ends, its sides' classes there (read at the stretch's
  * middle, not at its ends, where the blend is at the threshold), and the part
@@ -483,8 +531,10 @@ static void drv_lock(ride_engine *e, double s, const double *y, double speed)
                                                         : look[i];
         rs_section x;
         ta_rs_section_at(e->surf, at, &x);
-        for (int side = 0; side < 2; side++)
+        for (int side = 0; side < 2; side++) {
             e->look_bank[i][side] = x.r_raw[side] >= TA_RIDE_BANK_MIN_RADIUS_M;
+            e->look_lim_low[i][side] = limit_low(e, e->look_lo[i], e->look_hi[i], side, e->look_bank[i][side]);
+        }
     }
     rs_section x;
     ta_rs_section_at(e->surf, fmax(sff, e->c->grade[0].station_m), &x);   /* as geom_at */
@@ -561,6 +611,16 @@ static int rhs(sunrealtype s, N_Vector yv, N_Vector ydot, void *user)
             return 1;
     }
     return isfinite(d[IU]) && isfinite(d[IW]) ? 0 : 1;
+}
+
+/* The steering command omega_cmd at (s, y) (before the saturation). */
+static double sled_command(const ride_engine *e, double s, const double *y)
+{
+    mech m;
+    sled_terms t;
+    eval_mech(e, s, y[IQ], y[IU], y[IW], &m);
+    eval_sled(e, s, y, &m, &t);
+    return t.cmd;
 }
 
 /* The sled's Jacobian for CVODE's Newton iteration: forward differences
@@ -1693,10 +1753,19 @@ loop:
                 }
             }
             rs_region nr = ta_rs_region_of(&m.x, y[IQ], y[IW]);
-            /* a look point or the feed-forward's part changes (the command jumps: the re-initialisation
-             * locks the driver afresh) */
+            /* a look point or the feed-forward's part changes: locked afresh, and re-initialised where
+             * that makes the command jump.  A bank end under a look point whose corridor the aim line does
+             * not reach, or under the line's point on a straight, changes nothing (2/3 of them on the
+             * example): CVODE goes on with its history, which a re-initialisation (order 1, ~10 steps)
+             * would throw away. */
+            bool relock = false;
             for (int i = ROOT_LOOK; e->sled && i < NROOT_SLED; i++)
-                reinit = reinit || found[i];
+                relock = relock || found[i];
+            if (relock) {
+                const double before = sled_command(e, s, y);
+                drv_lock(e, s, y, m.speed);
+                reinit = reinit || sled_command(e, s, y) != before;
+            }
             if (nr.part != e->reg.part || nr.side != e->reg.side || found[0] || found[1]) {
                 note_height(e, out, s, y);
                 e->reg = nr;
