@@ -15,7 +15,7 @@ mkdir -p "$out"
 load0=$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null || echo "?")
 t0=$(date +%s)
 status=0
-for b in sim profile audit speed ride ride_audit; do
+for b in sim profile audit speed ride ride_sled ride_audit; do
     if [ -x "$dir/bench_$b" ]; then
         BENCH_QUICK=1 "$dir/bench_$b" >"$out/$b.txt" 2>&1 || { echo "bench_$b failed:"; cat "$out/$b.txt"; status=1; }
     else
@@ -57,7 +57,7 @@ BEGIN {
     }
     printf "%-48s %10s %-3s %10s %-12s %s\n", "benchmark", "median", "", "previous", "target", "met?"
     S = out "/sim.txt"; P = out "/profile.txt"; A = out "/audit.txt"
-    V = out "/speed.txt"; R = out "/ride.txt"; H = out "/ride_audit.txt"
+    V = out "/speed.txt"; R = out "/ride.txt"; H = out "/ride_audit.txt"; L = out "/ride_sled.txt"
     row("sim_accuracy", "torus: closed-form h_z error / target", num(S, "^accuracy", "single h_z"), "", 1, "<=")
     row("sim_single_us", "torus: one simulation, integrated", num(S, "^single simulation \\(slope 0\\)", "median"), "us", "", "")
     row("reduced_accuracy", "torus: reduction, closed-form h_z error / target", num(S, "^level-floor reduction: accuracy", "single h_z"), "", 1, "<=")
@@ -78,6 +78,9 @@ BEGIN {
     row("calibration_predictions", "speed: calibration, predictions", numre(V, "calibration of", "[0-9]+ predictions"), "", 25, "<=")
     row("speed_100k_ms", "speed: one prediction, 100,000 curves", num(V, "^ *100000 curves", "km:"), "ms", 2000, "<=")
     row("ride_nominal_ms", "ride: one nominal ride", num(R, "over .* rides", "median"), "ms", 20, "<=")
+    row("sled_ride_ms", "ride: one sled ride of the example (to its end)", num(L, "^  sled median", "median"), "ms", "", "")
+    row("sled_point_mass_ms", "ride: the point mass's ride of it (same run)", num(L, "^  point mass median", "median"), "ms", "", "")
+    row("sled_ratio", "ride: sled / point mass (same run; issue 26)", num(L, "^  sled / point mass", "mass:"), "x", 3, "<=")
     row("ride_envelope_ms", "ride: one entry envelope (a 20 m location; issue 24: <= 100 ms)", num(R, "envelopes", "median"), "ms", 100, "<=")
     row("homologation_s", "homologation audit, every location, 2 threads (wall; issue 24: <= 3 s)", num(H, "^example design", "median"), "s", 3.0, "<=")
     row("homologation_cpu_s", "homologation audit, 2 threads (CPU)", num(H, "^example design", "wall,"), "s", "", "")
