@@ -79,7 +79,7 @@ BEGIN {
     row("speed_100k_ms", "speed: one prediction, 100,000 curves", num(V, "^ *100000 curves", "km:"), "ms", 2000, "<=")
     row("ride_nominal_ms", "ride: one nominal ride", num(R, "over .* rides", "median"), "ms", 20, "<=")
     row("sled_ride_ms", "ride: one sled ride of the example (to its end)", num(L, "^  sled median", "median"), "ms", "", "")
-    row("sled_point_mass_ms", "ride: the point mass's ride of it (same run)", num(L, "^  point mass median", "median"), "ms", "", "")
+    row("sled_point_mass_ms", "ride: the point mass on it (same run)", num(L, "^  point mass median", "median"), "ms", "", "")
     row("sled_ratio", "ride: sled / point mass (same run; issue 26)", num(L, "^  sled / point mass", "mass:"), "x", 3, "<=")
     row("ride_envelope_ms", "ride: one entry envelope (a 20 m location; issue 24: <= 100 ms)", num(R, "envelopes", "median"), "ms", 100, "<=")
     row("homologation_s", "homologation audit, every location, 2 threads (wall; issue 24: <= 3 s)", num(H, "^example design", "median"), "s", 3.0, "<=")
