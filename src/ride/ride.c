@@ -62,7 +62,7 @@
  *
  * q_aim the quasi-static line L_d ahead (plus an offset up the outer bank),
  * clamped to the corridor.  It has its own CVODE instance: Adams-Moulton up
- * to order 4 with Newton iteration and a dense linear solver, since the grip
+ * to order 4 with Newton iteration and a structured LU (sled_ls), since the grip
  * relaxes the slip at mu_lat N / (m v_c), 90-430 1/s (see SLED_MAX_ORDER).
  * What makes omega_cmd jump is locked between re-initialisations (drv_lock:
  * each look point's bank or fillet, the feed-forward's part of the cross-
@@ -78,7 +78,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <sunlinsol/sunlinsol_dense.h>
+#include <sundials/sundials_linearsolver.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include "../dynamics/ta_cvode.h"
@@ -1029,8 +1029,166 @@ static ta_status create_solver(ride_engine *e, ride_engine **out, char *msg, siz
     return TA_OK;
 }
 
+/* ---- the sled's linear solver
+ *
+ * Newton's matrix M = I - gamma J (CVODE's, dense) has the sled's structure:
+ * only five states are coupled, q, s', q', psi and omega (the core); the
+ * time, the plan position and the work enter no right-hand side (their
+ * columns are those of I) and the plan heading only the plan position.  So
+ * M x = b is the core's 5 x 5 system, then x_psi_plan, then each of the rest
+ * by substitution: a tenth of a 10 x 10 LU's work (which was a tenth of a
+ * ride's instructions).  Any other pattern (none is expected: sled_jac makes
+ * this one) falls back to the full LU. */
+enum { NCORE = 5 };
+static const int sled_core[NCORE] = { IQ, IU, IW, IHD, IOM };
+static const int sled_rest[] = { IT, IPX, IPY, IWK };
+
+typedef struct {
+    double lu[NSTATE_SLED * NSTATE_SLED]; /* row-major: the core's NCORE x NCORE, or the full matrix */
+    int piv[NSTATE_SLED];
+    bool full;
+} sled_ls;
+
+/* LU with partial pivoting of the n x n row-major a, in place; false if singular. */
+static bool lu_factor(double *a, int n, int *piv)
+{
+    for (int k = 0; k < n; k++) {
+        int p = k;
+        for (int i = k + 1; i < n; i++)
+            if (fabs(a[i * n + k]) > fabs(a[p * n + k]))
+                p = i;
+        piv[k] = p;
+        if (a[p * n + k] == 0.0)
+            return false;
+        if (p != k)
+            for (int j = 0; j < n; j++) {
+                double t = a[k * n + j];
+                a[k * n + j] = a[p * n + j];
+                a[p * n + j] = t;
+            }
+        for (int i = k + 1; i < n; i++) {
+            const double l = a[i * n + k] /= a[k * n + k];
+            for (int j = k + 1; j < n; j++)
+                a[i * n + j] -= l * a[k * n + j];
+        }
+    }
+    return true;
+}
+
+static void lu_solve(const double *a, int n, const int *piv, double *x)
+{
+    for (int k = 0; k < n; k++) {
+        double t = x[piv[k]];
+        x[piv[k]] = x[k];
+        x[k] = t;
+        for (int i = k + 1; i < n; i++)
+            x[i] -= a[i * n + k] * x[k];
+    }
+    for (int k = n - 1; k >= 0; k--) {
+        for (int j = k + 1; j < n; j++)
+            x[k] -= a[k * n + j] * x[j];
+        x[k] /= a[k * n + k];
+    }
+}
+
+static bool is_core(int i) { return i == IQ || i == IU || i == IW || i == IHD || i == IOM; }
+
+static int sled_ls_setup(SUNLinearSolver S, SUNMatrix A)
+{
+    sled_ls *c = S->content;
+    c->full = false;
+    for (int i = 0; i < NSTATE_SLED && !c->full; i++)
+        for (int j = 0; j < NSTATE_SLED && !c->full; j++) {
+            const double a = SM_ELEMENT_D(A, i, j);
+            if (i == j || a == 0.0)
+                continue;
+            /* allowed off the diagonal: core rows in core columns; the rest's rows anywhere but in the
+             * rest's columns (each of which is I's); the plan position's rows in the plan heading's column */
+            const bool rest_col = !is_core(j) && j != IPSI;
+            c->full = (is_core(i) && !is_core(j)) || i == IPSI || rest_col;
+        }
+    if (c->full) {
+        for (int i = 0; i < NSTATE_SLED; i++)
+            for (int j = 0; j < NSTATE_SLED; j++)
+                c->lu[i * NSTATE_SLED + j] = SM_ELEMENT_D(A, i, j);
+        return lu_factor(c->lu, NSTATE_SLED, c->piv) ? SUNLS_SUCCESS : SUNLS_LUFACT_FAIL;
+    }
+    for (int i = 0; i < NCORE; i++)
+        for (int j = 0; j < NCORE; j++)
+            c->lu[i * NCORE + j] = SM_ELEMENT_D(A, sled_core[i], sled_core[j]);
+    return lu_factor(c->lu, NCORE, c->piv) && SM_ELEMENT_D(A, IPSI, IPSI) != 0.0 ? SUNLS_SUCCESS : SUNLS_LUFACT_FAIL;
+}
+
+static int sled_ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector xv, N_Vector bv, sunrealtype tol)
+{
+    (void)tol;
+    const sled_ls *c = S->content;
+    const double *b = N_VGetArrayPointer(bv);
+    double x[NSTATE_SLED];
+    if (c->full) {
+        memcpy(x, b, sizeof x);
+        lu_solve(c->lu, NSTATE_SLED, c->piv, x);
+    } else {
+        double xc[NCORE];
+        for (int k = 0; k < NCORE; k++)
+            xc[k] = b[sled_core[k]];
+        lu_solve(c->lu, NCORE, c->piv, xc);
+        for (int k = 0; k < NCORE; k++)
+            x[sled_core[k]] = xc[k];
+        x[IPSI] = b[IPSI] / SM_ELEMENT_D(A, IPSI, IPSI);
+        for (size_t r = 0; r < sizeof sled_rest / sizeof *sled_rest; r++) {
+            const int p = sled_rest[r];
+            double t = b[p] - SM_ELEMENT_D(A, p, IPSI) * x[IPSI];
+            for (int k = 0; k < NCORE; k++)
+                t -= SM_ELEMENT_D(A, p, sled_core[k]) * x[sled_core[k]];
+            x[p] = t / SM_ELEMENT_D(A, p, p);
+        }
+    }
+    memcpy(N_VGetArrayPointer(xv), x, sizeof x);
+    return SUNLS_SUCCESS;
+}
+
+static SUNLinearSolver_Type sled_ls_type(SUNLinearSolver S)
+{
+    (void)S;
+    return SUNLINEARSOLVER_DIRECT;
+}
+
+static SUNLinearSolver_ID sled_ls_id(SUNLinearSolver S)
+{
+    (void)S;
+    return SUNLINEARSOLVER_CUSTOM;
+}
+
+static int sled_ls_free(SUNLinearSolver S)
+{
+    if (S) {
+        free(S->content);
+        S->content = NULL;
+        SUNLinSolFreeEmpty(S);
+    }
+    return SUNLS_SUCCESS;
+}
+
+static SUNLinearSolver sled_ls_new(SUNContext ctx)
+{
+    SUNLinearSolver S = SUNLinSolNewEmpty(ctx);
+    if (!S)
+        return NULL;
+    if (!(S->content = calloc(1, sizeof(sled_ls)))) {
+        SUNLinSolFreeEmpty(S);
+        return NULL;
+    }
+    S->ops->gettype = sled_ls_type;
+    S->ops->getid = sled_ls_id;
+    S->ops->setup = sled_ls_setup;
+    S->ops->solve = sled_ls_solve;
+    S->ops->free = sled_ls_free;
+    return S;
+}
+
 /* The sled's CVODE instance: Adams-Moulton to order SLED_MAX_ORDER with
- * Newton iteration, a dense linear solver and sled_jac (the grip relaxes the
+ * Newton iteration, sled_ls and sled_jac (the grip relaxes the
  * slip at mu_lat N / (m v_c), 90-430 1/s: stiff, section 11), the point
  * mass's tolerances. */
 static ta_status create_sled_solver(ride_engine *e, char *msg, size_t msg_len)
@@ -1059,8 +1217,8 @@ static ta_status create_sled_solver(ride_engine *e, char *msg, size_t msg_len)
     step = "SUNDenseMatrix";
     if (!(e->jac_sl = SUNDenseMatrix(NSTATE_SLED, NSTATE_SLED, e->sunctx)))
         goto fail;
-    step = "SUNLinSol_Dense";
-    if (!(e->ls_sl = SUNLinSol_Dense(e->y_sl, e->jac_sl, e->sunctx)))
+    step = "the sled's linear solver";
+    if (!(e->ls_sl = sled_ls_new(e->sunctx)))
         goto fail;
     step = "CVodeSetLinearSolver";
     if ((flag = CVodeSetLinearSolver(e->cvode_sl, e->ls_sl, e->jac_sl)) != CV_SUCCESS)
