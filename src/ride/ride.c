@@ -374,8 +374,9 @@ static double line_ref(const ride_engine *e, double s, double v, const bool bank
      * the root is unique; Newton from the root of r = 0 */
     double phi = atan(num / (R + b));
     for (int i = 0; i < 50 && r > 0.0; i++) {
-        double D = R + b + r * sin(phi);
-        double f = tan(phi) * D - num, df = D / (cos(phi) * cos(phi)) + tan(phi) * r * cos(phi);
+        const double sn = sin(phi), cs = cos(phi), tn = sn / cs;   /* one sincos: this runs every right-hand side */
+        double D = R + b + r * sn;
+        double f = tn * D - num, df = D / (cs * cs) + tn * r * cs;
         double step = f / df;
         phi -= step;
         if (fabs(step) < 1e-15)
