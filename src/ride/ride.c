@@ -89,14 +89,16 @@
  * yaw rate omega and the work done by friction, drag and grip */
 enum { IT, IQ, IU, IW, IPSI, IPX, IPY, NSTATE, IHD = NSTATE, IOM, IWK, NSTATE_SLED };
 /* The driver looks at NLOOK points ahead, f L_d for f = i / NLOOK (the corridor's; the last is the line's).
- * The sled's roots add ROOT_LOOK + i: look point i leaving the stretch between bank ends it was locked in;
- * ROOT_FF, + 1: q crossing the left or right arc's top at the feed-forward station (its toes are the sled's
+ * The sled's roots add ROOT_LOOK: a look point leaving the stretch between bank ends it was locked in (the
+ * least distance of any to its stretch's ends: one function, not NLOOK, since CVODE checks every function
+ * at every step and the driver re-locks all its points at any of them); ROOT_FF: q crossing the left or
+ * right arc's top at the feed-forward station (the product of the two distances; its toes are the sled's
  * own, roots 0 and 1: the floor width is constant). */
 enum { NLOOK = 8 };
 /* The driver's look-up hints (ta_rs_section_near, piece_near): the look points' cross-sections, the
  * feed-forward's (its geometry, and its root functions), the line's and the feed-forward's pieces. */
 enum { HS_LOOK = 0, HS_FF = NLOOK, HS_FF_ROOT, HP_LINE, HP_FF, NHINT };
-enum { NROOT = 10, ROOT_LOOK = NROOT, ROOT_FF = ROOT_LOOK + NLOOK, NROOT_SLED = ROOT_FF + 2 };
+enum { NROOT = 10, ROOT_LOOK = NROOT, ROOT_FF, NROOT_SLED };
 #define MERGE_M 1e-9
 /* rtol = atol = 1e-9: the energy with mu = 0 holds to 4e-8 relative on the
  * test track of tests/test_ride.c (its check asks 1e-6; 1e-8 gave 2.4e-7 and
@@ -692,12 +694,16 @@ static int roots(sunrealtype s, N_Vector yv, sunrealtype *gout, void *user)
     if (e->sled) {
         double look[NLOOK];
         const double sff = look_points(e, s, m.speed, look);
-        for (int i = 0; i < NLOOK; i++)   /* > 0 inside the locked stretch; finite for CVODE */
-            gout[ROOT_LOOK + i] = fmin(fmin(look[i] - e->look_lo[i], e->look_hi[i] - look[i]), 1e30);
+        double g = 1e30;   /* > 0 while every look point is inside its locked stretch; finite for CVODE */
+        for (int i = 0; i < NLOOK; i++) {
+            const double a = look[i] - e->look_lo[i], b = e->look_hi[i] - look[i];
+            g = a < g ? a : g;
+            g = b < g ? b : g;
+        }
+        gout[ROOT_LOOK] = g;
         rs_section xf;
         ta_rs_section_near(e->surf, fmax(sff, e->c->grade[0].station_m), &e->drv_hint[HS_FF_ROOT], &xf);
-        gout[ROOT_FF] = q - ta_rs_top_q(&xf, TA_SIDE_LEFT);
-        gout[ROOT_FF + 1] = q - ta_rs_top_q(&xf, TA_SIDE_RIGHT);
+        gout[ROOT_FF] = (q - ta_rs_top_q(&xf, TA_SIDE_LEFT)) * (q - ta_rs_top_q(&xf, TA_SIDE_RIGHT));
     }
     return 0;
 }
