@@ -1048,12 +1048,14 @@ static ta_status create_solver(ride_engine *e, ride_engine **out, char *msg, siz
  * this one) falls back to the full LU. */
 enum { NCORE = 5 };
 static const int sled_core[NCORE] = { IQ, IU, IW, IHD, IOM };
-static const int sled_rest[] = { IT, IPX, IPY, IWK };
+static const int sled_rest[4] = { IT, IPX, IPY, IWK };
 
 typedef struct {
     double lu[NSTATE_SLED * NSTATE_SLED]; /* row-major: the core's NCORE x NCORE, or the full matrix */
     int piv[NSTATE_SLED];
     bool full;
+    double rest[4][NCORE + 2];            /* each of sled_rest's rows: its core columns, plan heading, diagonal */
+    double psi_diag;
 } sled_ls;
 
 /* LU with partial pivoting of the n x n row-major a, in place; false if singular. */
@@ -1100,20 +1102,23 @@ static void lu_solve(const double *a, int n, const int *piv, double *x)
 
 static bool is_core(int i) { return i == IQ || i == IU || i == IW || i == IHD || i == IOM; }
 
+/* The entries of M that may be non-zero for the structured solve (the head comment): the diagonal; core
+ * rows in core columns; the rest's rows anywhere but in the rest's columns (each of which is I's); the
+ * plan heading's row nowhere else. */
+static bool sled_allowed(int i, int j)
+{
+    return i == j || (is_core(i) ? is_core(j) : i != IPSI && (is_core(j) || j == IPSI));
+}
+
 static int sled_ls_setup(SUNLinearSolver S, SUNMatrix A)
 {
     sled_ls *c = S->content;
     c->full = false;
-    for (int i = 0; i < NSTATE_SLED && !c->full; i++)
-        for (int j = 0; j < NSTATE_SLED && !c->full; j++) {
-            const double a = SM_ELEMENT_D(A, i, j);
-            if (i == j || a == 0.0)
-                continue;
-            /* allowed off the diagonal: core rows in core columns; the rest's rows anywhere but in the
-             * rest's columns (each of which is I's); the plan position's rows in the plan heading's column */
-            const bool rest_col = !is_core(j) && j != IPSI;
-            c->full = (is_core(i) && !is_core(j)) || i == IPSI || rest_col;
-        }
+    for (int j = 0; j < NSTATE_SLED && !c->full; j++) {
+        const double *col = SM_COLUMN_D(A, j);
+        for (int i = 0; i < NSTATE_SLED; i++)
+            c->full = c->full || (col[i] != 0.0 && !sled_allowed(i, j));
+    }
     if (c->full) {
         for (int i = 0; i < NSTATE_SLED; i++)
             for (int j = 0; j < NSTATE_SLED; j++)
@@ -1123,11 +1128,20 @@ static int sled_ls_setup(SUNLinearSolver S, SUNMatrix A)
     for (int i = 0; i < NCORE; i++)
         for (int j = 0; j < NCORE; j++)
             c->lu[i * NCORE + j] = SM_ELEMENT_D(A, sled_core[i], sled_core[j]);
-    return lu_factor(c->lu, NCORE, c->piv) && SM_ELEMENT_D(A, IPSI, IPSI) != 0.0 ? SUNLS_SUCCESS : SUNLS_LUFACT_FAIL;
+    for (int r = 0; r < 4; r++) {
+        const int p = sled_rest[r];
+        for (int k = 0; k < NCORE; k++)
+            c->rest[r][k] = SM_ELEMENT_D(A, p, sled_core[k]);
+        c->rest[r][NCORE] = SM_ELEMENT_D(A, p, IPSI);
+        c->rest[r][NCORE + 1] = SM_ELEMENT_D(A, p, p);
+    }
+    c->psi_diag = SM_ELEMENT_D(A, IPSI, IPSI);
+    return lu_factor(c->lu, NCORE, c->piv) && c->psi_diag != 0.0 ? SUNLS_SUCCESS : SUNLS_LUFACT_FAIL;
 }
 
 static int sled_ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector xv, N_Vector bv, sunrealtype tol)
 {
+    (void)A;
     (void)tol;
     const sled_ls *c = S->content;
     const double *b = N_VGetArrayPointer(bv);
@@ -1142,13 +1156,13 @@ static int sled_ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector xv, N_Vector b
         lu_solve(c->lu, NCORE, c->piv, xc);
         for (int k = 0; k < NCORE; k++)
             x[sled_core[k]] = xc[k];
-        x[IPSI] = b[IPSI] / SM_ELEMENT_D(A, IPSI, IPSI);
-        for (size_t r = 0; r < sizeof sled_rest / sizeof *sled_rest; r++) {
+        x[IPSI] = b[IPSI] / c->psi_diag;
+        for (int r = 0; r < 4; r++) {   /* as set up: M is the matrix factored */
             const int p = sled_rest[r];
-            double t = b[p] - SM_ELEMENT_D(A, p, IPSI) * x[IPSI];
+            double t = b[p] - c->rest[r][NCORE] * x[IPSI];
             for (int k = 0; k < NCORE; k++)
-                t -= SM_ELEMENT_D(A, p, sled_core[k]) * x[sled_core[k]];
-            x[p] = t / SM_ELEMENT_D(A, p, p);
+                t -= c->rest[r][k] * xc[k];
+            x[p] = t / c->rest[r][NCORE + 1];
         }
     }
     memcpy(N_VGetArrayPointer(xv), x, sizeof x);
