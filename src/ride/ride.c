@@ -185,6 +185,7 @@ struct ride_engine {
     bool look_bank[NLOOK][2];
     double look_lo[NLOOK], look_hi[NLOOK];
     double look_lim_low[NLOOK][2]; /* a lower bound of each side's limit (side_limit) over the stretch */
+    double look_lim_min[2];        /* the least of them over the look points, per side */
     rs_region ff_reg;
     /* The steering command held at cmd_value (sled_jac): Newton's iteration matrix leaves out the driver's
      * own dependence on the state, which is slow beside the grip's (and costs most of a right-hand side) */
@@ -416,7 +417,14 @@ static double driver_command(const ride_engine *e, double s, const double *y, do
     /* every side's limit is at least b - max(m_floor, m_top) (a bank's top is above the toe): a side the
      * whole aim line stays inside of needs no cross-section */
     const double lim_low = 0.5 * e->surf->floor_width_m - fmax(d->line_floor_margin_m, d->line_top_margin_m);
-    for (int i = 1; i <= NLOOK; i++) {
+    /* the aim line q + f (q_aim - q) reaches max(sg q, sg q_aim) on side sg: below every look point's bound,
+     * with each point inside its stretch, it passes no limit (the loop below would change nothing) */
+    bool clear = fmax(q, qa) <= e->look_lim_min[TA_SIDE_LEFT] && fmax(-q, -qa) <= e->look_lim_min[TA_SIDE_RIGHT];
+    for (int i = 1; i <= NLOOK && clear; i++) {
+        const double at = s + (double)i / NLOOK * Ld;
+        clear = at >= e->look_lo[i - 1] && at < e->look_hi[i - 1];
+    }
+    for (int i = 1; i <= NLOOK && !clear; i++) {
         const double f = (double)i / NLOOK;
         if (fabs(q) <= lim_low && fabs(qa) <= lim_low)
             break;
@@ -538,6 +546,11 @@ static void drv_lock(ride_engine *e, double s, const double *y, double speed)
             e->look_bank[i][side] = x.r_raw[side] >= TA_RIDE_BANK_MIN_RADIUS_M;
             e->look_lim_low[i][side] = limit_low(e, e->look_lo[i], e->look_hi[i], side, e->look_bank[i][side]);
         }
+    }
+    for (int side = 0; side < 2; side++) {
+        e->look_lim_min[side] = HUGE_VAL;
+        for (int i = 0; i < NLOOK; i++)
+            e->look_lim_min[side] = fmin(e->look_lim_min[side], e->look_lim_low[i][side]);
     }
     rs_section x;
     ta_rs_section_at(e->surf, fmax(sff, e->c->grade[0].station_m), &x);   /* as geom_at */
