@@ -34,7 +34,10 @@
  *     at the sled's speed there; through 10-20 m within 1.8x; no contact on
  *     the inside exit fillet, and through 20-80 m the ride reaches the finish
  *     (no overtop, no airborne; through 10 m the 1.5 m bank's 10 m blend-out
- *     leaves the sled airborne at the exit, which is reported, not checked).
+ *     leaves the sled airborne at the exit, which is reported, not checked);
+ *   - a ride resumed from its trace is the ride from the start to the same
+ *     station, bit for bit (ride_engine.h's contract), every 3.7 m of a bank
+ *     entry whose look points cross the bank's ends.
  */
 #include <stdlib.h>
 #include <string.h>
@@ -445,6 +448,57 @@ static void test_bank_entries(void **state)
         }
 }
 
+/* ---- a ride resumed from its trace ------------------------------------------------ */
+
+/* ride_engine.h's contract for the sled: a ride resumed from the trace of the
+ * ride to the finish ends where the ride from the start to the same station
+ * ends, bit for bit.  The sled's driver keeps locks between re-initialisations
+ * and renews them at a look point's root without one where the command does
+ * not jump (src/ride/ride.c, drv_lock), so this holds only if a checkpoint's
+ * locks are what the ride from the start had there.  On the 20 m transition
+ * into a 1.5 m bank with a late feed-forward and the aim 0.2 m up the bank
+ * (look points crossing the bank's ends on both sides of the curve), every
+ * 3.7 m. */
+static void test_resume(void **state)
+{
+    (void)state;
+    bank_track t;
+    bank_track_make(&t, 30.0, 20.0, 1.5);
+    ta_ride_start st = sled_start(0.0, 0.0, 22.0, 0.0, params(0.0042, 0.1));
+    st.sample_interval_m = 0.0;
+    st.sled.errors.late_steer_s = 0.2;
+    st.sled.errors.offset_m = 0.2;
+    char msg[256] = "";
+    ride_engine *e;
+    assert_int_equal(ta_ride_engine_create(&t.c, &t.sf, &e, msg, sizeof msg), TA_OK);
+    ride_trace *tr;
+    ta_ride_result full;
+    assert_int_equal(ta_ride_engine_trace(e, &st, &tr, &full, msg, sizeof msg), TA_OK);
+    int n = 0;
+    for (double w = 1.0; w < full.end_station_m; w += 3.7, n++) {
+        ta_ride_result a, b;
+        ta_ride_start sw = st;
+        sw.stop_station_m = w;
+        assert_int_equal(ta_ride_engine_run(e, &sw, &a, msg, sizeof msg), TA_OK);
+        assert_int_equal(ta_ride_engine_resume(e, tr, w, &b, msg, sizeof msg), TA_OK);
+        const bool same = a.end == b.end && a.end_station_m == b.end_station_m && a.end_lateral_m == b.end_lateral_m &&
+                          a.end_lateral_speed_mps == b.end_lateral_speed_mps && a.end_time_s == b.end_time_s &&
+                          a.end_speed_mps == b.end_speed_mps;
+        if (!same)
+            print_error("resumed to %g m: ends at %.17g m, q %.17g m; from the start %.17g m, q %.17g m\n", w,
+                        b.end_station_m, b.end_lateral_m, a.end_station_m, a.end_lateral_m);
+        assert_true(same);
+        ta_ride_result_free(&a);
+        ta_ride_result_free(&b);
+    }
+    printf("# resumed at %d stations to %.1f m (%s): each the ride from the start bit for bit\n", n,
+           full.end_station_m, ta_ride_end_name(full.end));
+    assert_true(n > 50);
+    ta_ride_result_free(&full);
+    ta_ride_trace_free(tr);
+    ta_ride_engine_free(e);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -454,6 +508,7 @@ int main(void)
         cmocka_unit_test(test_bank_equilibrium),
         cmocka_unit_test(test_frame_rate),
         cmocka_unit_test(test_bank_entries),
+        cmocka_unit_test(test_resume),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
