@@ -62,17 +62,18 @@
  *
  * q_aim the quasi-static line L_d ahead (plus an offset up the outer bank),
  * clamped to the corridor.  It has its own CVODE instance: Adams-Moulton up
- * to order 4 with Newton iteration and a structured LU (sled_ls), since the grip
- * relaxes the slip at mu_lat N / (m v_c), 90-430 1/s (see SLED_MAX_ORDER).
- * What makes omega_cmd jump is locked between re-initialisations (drv_lock:
- * each look point's bank or fillet, the feed-forward's part of the cross-
- * section) and root functions re-start the integration where it changes, as
- * the sled's own part of the surface is; the saturation and the kinks of the
- * line (omega' continuous, its slope not) are left to the error control.  A
- * contact also sets psi = 0; a heading kick is a
- * station where psi jumps by sign(k) delta_psi.  With mu_lat = 0 the motion is
- * the point mass's, and the point mass's own instance and states are untouched,
- * so model TA_RIDE_POINT_MASS is the ride of before bit for bit.
+ * to order 4 with Newton iteration, its own Jacobian (sled_jac) and a
+ * structured LU (sled_ls), since the grip relaxes the slip at mu_lat N /
+ * (m v_c), 90-430 1/s (see SLED_MAX_ORDER).  What makes omega_cmd jump is
+ * locked between re-initialisations (drv_lock: each look point's bank or
+ * fillet, the feed-forward's part of the cross-section) and two more root
+ * functions find where it changes, as the sled's own part of the surface is
+ * found; the integration re-starts there if the command jumps.  The
+ * saturation and the kinks of the line (omega' continuous, its slope not) are
+ * left to the error control.  A contact also sets psi = 0; a heading kick is
+ * a station where psi jumps by sign(k) delta_psi.  With mu_lat = 0 the motion
+ * is the point mass's, and the point mass's own instance and states are
+ * untouched, so model TA_RIDE_POINT_MASS is the ride of before bit for bit.
  */
 #include <math.h>
 #include <stdlib.h>
