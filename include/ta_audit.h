@@ -327,6 +327,12 @@ ta_status ta_audit_entry_envelope(const ta_track *t, const ta_ride_nominal *nomi
  * search) and that contact's figures in *out (worst_value_m, worst_angle_deg,
  * speed_mps, station_m, the perturbation; no contacts kept).  For tests and
  * measurements of the search: ta_audit_track does the same per section. */
+/* What contact c on section s is worth to the audit: h_z + margin - h_w at
+ * c's speed and angle and the geometry at its station (the judged search's
+ * value, bit for bit). */
+ta_status ta_audit_contact_value(ta_sim *sim, const ta_track *t, const ta_section *s, const ta_rules *r,
+                                 const ta_audit_options *opts, const ta_envelope_contact *c, double *value_m,
+                                 char *msg, size_t msg_len);
 ta_status ta_audit_judged_envelope(ta_sim *sim, const ta_track *t, const ta_ride_nominal *nominal,
                                    const ta_section *s, const ta_rules *r, const ta_audit_options *opts,
                                    ta_ride_envelope *out, ta_diag_list *diags);

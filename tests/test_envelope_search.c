@@ -25,11 +25,11 @@
  *   - the judged search (the audit's: steered by h_z + margin - h_w of each
  *     contact, the figure the verdict is made of, not by the entry angle):
  *     against the same grid steered by the same judge, the lattice's worst
- *     value no more than 0.05 deg's worth of h_z below the grid's (the slope
- *     of the bound h_z <= v^2 sin^2(gamma) / 2 g, doc/physics.md section 12,
- *     at the grid's worst contact: v^2 sin(2 gamma) / 2 g per radian, 0.5-4
- *     cm on these tracks), nested boxes likewise, and the same sample of
- *     locations as the angle's.
+ *     value no more than 0.05 deg's worth of h_z below the grid's (the rise
+ *     of the simulated h_z + margin - h_w over 0.05 deg at the grid's worst
+ *     contact, and at least the slope of the bound h_z <= v^2 sin^2(gamma) /
+ *     2 g of doc/physics.md section 12: tol_value_m), nested boxes likewise,
+ *     and the same sample of locations as the angle's.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -138,12 +138,29 @@ static ta_ride_envelope judged(const one_track *o, const ta_section *s, const ta
     return e;
 }
 
-/* 0.05 deg of entry angle in h_z at a contact (m): the slope of the bound
- * h_z <= v^2 sin^2(gamma) / (2 g) (doc/physics.md section 12). */
-static double tol_value_m(const ta_ride_envelope *e)
+/* 0.05 deg of entry angle in h_z at envelope e's worst contact on s (m):
+ * the rise of the audit's value (h_z + margin - h_w, the fillet simulated)
+ * from that contact's angle to 0.05 deg more, and at least the slope of the
+ * bound h_z <= v^2 sin^2(gamma) / (2 g) (doc/physics.md section 12) times
+ * 0.05 deg, where h_z is flat (returned to the floor).  Near a change of
+ * regime h_z rises up to 3x faster than the bound's slope (eight-curves,
+ * right wall 150-252 m: 1.04 cm over 0.032 deg at 15.3 deg and 19 m/s). */
+static double tol_value_m(const one_track *o, const ta_section *s, const ta_ride_envelope *e)
 {
     const double v = e->speed_mps * rules.speed_factor, g = e->worst_angle_deg * M_PI / 180.0;
-    return v * v * sin(2.0 * g) / (2.0 * TA_GRAVITY_MPS2) * (TOL_DEG * M_PI / 180.0);
+    const double bound = v * v * sin(2.0 * g) / (2.0 * TA_GRAVITY_MPS2) * (TOL_DEG * M_PI / 180.0);
+    ta_envelope_contact c = { .station_m = e->station_m, .speed_mps = e->speed_mps,
+                              .entry_angle_deg = e->worst_angle_deg };
+    ta_audit_options opts;
+    ta_audit_options_defaults(&opts);
+    double v0, v1;
+    char msg[512];
+    if (ta_audit_contact_value(sim, &o->track, s, &rules, &opts, &c, &v0, msg, sizeof msg) != TA_OK)
+        fail_msg("%s: %s", s->id, msg);
+    c.entry_angle_deg += TOL_DEG;
+    if (ta_audit_contact_value(sim, &o->track, s, &rules, &opts, &c, &v1, msg, sizeof msg) != TA_OK)
+        fail_msg("%s: %s", s->id, msg);
+    return fmax(v1 - v0, bound);
 }
 
 /* The locations checked: every one of every track with TA_FULL_REFERENCE=1;
@@ -227,7 +244,7 @@ static void nested_boxes(bool by_judge)
                 expect_near(by_judge ? "judged value, inner box less outer box, m"
                                      : "worst angle, inner box less outer box, deg",
                             "a box inside another: never larger", fmax(vb - va, 0.0), 0.0,
-                            by_judge ? tol_value_m(&b) : TOL_DEG);
+                            by_judge ? tol_value_m(&tracks[t], s, &b) : TOL_DEG);
         }
     }
 }
@@ -257,7 +274,7 @@ static void test_judged_against_reference(void **state)
             assert_int_equal(a.reached, b.reached);   /* the same rides reach the wall or none does */
             if (!b.reached)
                 continue;
-            const double tol = tol_value_m(&b), gap = b.worst_value_m - a.worst_value_m;
+            const double tol = tol_value_m(&tracks[t], s, &b), gap = b.worst_value_m - a.worst_value_m;
             printf("  %-14.14s %-22s %-5s: lattice %+8.4f m at %7.3f deg, %.2f m/s, %.1f m (%4d rides, converged "
                    "%.5f m), reference %dx%dx3x3 %+8.4f m at %7.3f deg, %.2f m/s, %.1f m (%5d rides); tolerance "
                    "%.4f m\n", tracks[t].track.name, s->id, ta_side_name(s->side), a.worst_value_m, a.worst_angle_deg,

@@ -362,6 +362,17 @@ static ta_status judge_contacts(judge_ctx *j, ta_section *s, ta_diag_list *diags
     return TA_OK;
 }
 
+ta_status ta_audit_contact_value(ta_sim *sim, const ta_track *t, const ta_section *s, const ta_rules *r,
+                                 const ta_audit_options *opts, const ta_envelope_contact *c, double *value_m,
+                                 char *msg, size_t msg_len)
+{
+    ta_finding f;
+    memset(&f, 0, sizeof f);
+    judge_ctx jc = { .sim = sim, .t = t, .s = s, .r = r, .opts = opts, .f = &f };
+    ta_section g;
+    return contact_value(&jc, c, value_m, &g, msg, msg_len);
+}
+
 ta_status ta_audit_judged_envelope(ta_sim *sim, const ta_track *t, const ta_ride_nominal *nominal,
                                    const ta_section *s, const ta_rules *r, const ta_audit_options *opts,
                                    ta_ride_envelope *out, ta_diag_list *diags)
