@@ -176,6 +176,10 @@ size_t ta_profile_n_points(const ta_profile *p);         /* points kept (a repea
 size_t ta_profile_n_rejected(const ta_profile *p);
 size_t ta_profile_rejected_index(const ta_profile *p, size_t k);
 double ta_profile_outlier_scale_m(const ta_profile *p);
+/* Two interleaved scan passes offset from each other (issue 25): 1 when
+ * found and registered (each pass moved half way to the other), with the
+ * offset of the odd points (as given, from 0) from the even ones, m. */
+int ta_profile_passes_offset(const ta_profile *p, double *dy_m, double *dz_m);
 /* The entry point O the simulation starts from, on the smooth curve. */
 double ta_profile_entry_y(const ta_profile *p);
 double ta_profile_entry_z(const ta_profile *p);

@@ -475,12 +475,13 @@ static void test_energy_and_paths(void **state)
 {
     (void)state;
     static double y[CAP], z[CAP];
-    /* ripples, the flat ellipse, interleaved passes: they land */
+    /* ripples and the flat ellipse: they land (interleaved passes did
+     * before they were registered: 12-16 landings) */
     const size_t rows[] = {row_named("Whistler, 1 cm, 0.1 mm, a 1 mm ripple of 5 cm"),
                            row_named("Whistler, 1 cm, 0.1 mm, a 2 mm ripple of 5 cm"),
                            row_named("flat quarter ellipse 12.5 x 2 cm, 5 mm, 0.1 mm"),
                            row_named("flat quarter ellipse 12.5 x 2 cm, 5 mm, 0.1 mm, 12 deg"),
-                           row_named("Whistler, two interleaved passes 4 mm apart, offset +-1 mm")};
+                           row_named("Whistler, 5 mm, 0.1 mm, a 0.5 mm ripple of 3 cm")};
     int landed = 0;
     for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
         const survey_case *k = &ROWS[rows[i]];
@@ -562,7 +563,11 @@ static void test_outliers(void **state)
                 if (ta_profile_create(y, z, n, &p, msg, sizeof msg) != TA_OK)
                     continue; /* refused (too noisy for its spacing): nothing left out either */
                 cases++;
-                if (ta_profile_n_rejected(p) == 0)
+                double pdy, pdz;
+                if (ta_profile_passes_offset(p, &pdy, &pdz))
+                    print_error("a/b %.1f, %.1f mm, noise %d: passes found, offset (%.3f, %.3f) mm\n", RATIO[ir],
+                                1e3 * SPACING[is], noisy, 1e3 * pdy, 1e3 * pdz);
+                else if (ta_profile_n_rejected(p) == 0)
                     kept_all++;
                 else
                     print_error("a/b %.1f, %.1f mm, noise %d: point %zu left out (scale %.3g m)\n", RATIO[ir],
@@ -598,6 +603,61 @@ static void test_outliers(void **state)
                        run(reduced, &s, 39.81, 8.0).zenith_height_m, h_torus, 0.03);
             ta_profile_free(p);
         }
+}
+
+/* Interleaved passes (issue 25 item 3, matrix d): two scan passes whose
+ * points alternate, the odd ones offset by -2 p (-1, 1) / sqrt 2 from the
+ * even (p = 0.5, 1, 1.5 mm), on the circle and quarter ellipses a/b 0.2-8,
+ * 5 mm apart, written to 0.1 mm, with and without 0.5 mm of noise: the
+ * offset is found (oracle: the offset written; tolerance one rounding step,
+ * 0.1 mm, per coordinate as each pass is rounded on its own, plus 4
+ * standard errors of the noise, 0.5 mm / sqrt(n / 2) per coordinate: 0.2 mm)
+ * and h_z is the exact curve's within 3 % (matrix rows; exact points only,
+ * the noisy rows as in the defect matrix).  The 36 surveys of test_outliers
+ * (no passes) find none: the test can fail both ways. */
+static void test_passes(void **state)
+{
+    (void)state;
+    static double y[CAP], z[CAP];
+    static const double RATIO[] = {0.2, 0.5, 1.0, 2.0, 4.0, 8.0};
+    int found = 0, cases = 0;
+    for (int ir = 0; ir < 6; ir++)
+        for (int j = 1; j <= 3; j++)
+            for (int noisy = 0; noisy < 2; noisy++) {
+                double a = 0.125 * sqrt(RATIO[ir]), b = 0.125 / sqrt(RATIO[ir]), pm = 0.0005 * j;
+                survey_case k = {"passes", a, b, 0.005, 1e-4, noisy ? 0.0005 : 0.0, 0, 0, 0, 0, 0, pm, 39.81, 8, 0,
+                                 0, 0, 0};
+                size_t n = make_survey(&k, y, z, 3000 + (unsigned long long)(ir * 6 + j * 2 + noisy));
+                ta_profile *p = NULL;
+                char msg[512];
+                cases++;
+                if (ta_profile_create(y, z, n, &p, msg, sizeof msg) != TA_OK) {
+                    print_error("a/b %.1f, passes +-%.1f mm, noise %d: refused: %s\n", RATIO[ir], 1e3 * pm, noisy,
+                                msg);
+                    continue;
+                }
+                double dy, dz, tol = noisy ? 0.0003 : 0.0001 + 1e-9;
+                int reg = ta_profile_passes_offset(p, &dy, &dz);
+                double ey = 2.0 * pm / sqrt(2.0), ez = -2.0 * pm / sqrt(2.0);
+                if (reg && fabs(dy - ey) <= tol && fabs(dz - ez) <= tol)
+                    found++;
+                else
+                    print_error("a/b %.1f, passes +-%.1f mm, noise %d: %s, offset (%.3f, %.3f) mm against (%.3f, "
+                                "%.3f)\n", RATIO[ir], 1e3 * pm, noisy, reg ? "registered" : "not found", 1e3 * dy,
+                                1e3 * dz, 1e3 * ey, 1e3 * ez);
+                if (!noisy && RATIO[ir] <= 4.0) {
+                    ellipse e = {a, b, 0.0, 0.0, 0.0, 0.0};
+                    ta_section_curve c;
+                    ta_surface exact, s;
+                    exact_surface(&e, &c, &exact);
+                    assert_int_equal(ta_profile_surface(p, R_TOE - a, 0.0, &s, msg, sizeof msg), TA_OK);
+                    expect_rel("h_z, passes registered", "the same engine on the exact curve, 3 %",
+                               run(reduced, &s, 39.81, 8.0).zenith_height_m,
+                               run(reduced, &exact, 39.81, 8.0).zenith_height_m, 0.03);
+                }
+                ta_profile_free(p);
+            }
+    assert_int_equal(found, cases);
 }
 
 /* A measurement, not a test (run with TA_RECONTACT_MATRIX=1; it asserts
@@ -710,11 +770,15 @@ static void measure_defect_matrix(void)
             within += fabs(rel) <= 0.03;
             low += rel < -0.03;
             high += rel > 0.03;
-            if (fabs(rel) > 0.03)
+            double pdy, pdz;
+            int reg = ta_profile_passes_offset(p, &pdy, &pdz);
+            if (fabs(rel) > 0.03 || getenv("TA_RECONTACT_VERBOSE"))
                 print_message("a/b %.1f %s (%.1f mm, %.0f deg, passes %.1f, spacing %.1f): h_z %.4f (%+.1f %% of %.4f), "
-                              "%zu left out, %d landings\n", RATIO[ir], ks[q].name, 1e3 * ks[q].outlier_m,
-                              ks[q].outlier_deg, 1e3 * ks[q].passes_m, 1e3 * ks[q].spacing_m, r.zenith_height_m,
-                              100 * rel, h_exact, ta_profile_n_rejected(p), r.landings);
+                              "%zu left out, %d landings; passes %s (%.2f, %.2f) mm, noise %.3f mm\n", RATIO[ir],
+                              ks[q].name, 1e3 * ks[q].outlier_m, ks[q].outlier_deg, 1e3 * ks[q].passes_m,
+                              1e3 * ks[q].spacing_m, r.zenith_height_m, 100 * rel, h_exact, ta_profile_n_rejected(p),
+                              r.landings, reg ? "registered" : "not found", 1e3 * pdy, 1e3 * pdz,
+                              1e3 * ta_profile_noise_m(p));
             ta_profile_free(p);
         }
     }
@@ -754,6 +818,7 @@ int main(void)
         cmocka_unit_test(test_smooth_circle),
         cmocka_unit_test(test_energy_and_paths),
         cmocka_unit_test(test_outliers),
+        cmocka_unit_test(test_passes),
         cmocka_unit_test(test_issue_rows),
     };
     if (getenv("TA_RECONTACT_MATRIX") || getenv("TA_RECONTACT_DEFECTS") || getenv("TA_RECONTACT_TOE")) {

@@ -99,6 +99,8 @@ struct ta_profile {
     size_t *rejected;     /* indices (in the caller's points) of the outliers left out, ascending */
     size_t n_rejected;
     double outlier_scale_m; /* the robust scale of the leave-one-out residuals they were judged on */
+    int passes_registered;  /* 1: two interleaved passes were found offset and registered (issue 25) */
+    double passes_offset_m[2]; /* the odd points' offset from the even ones (y, z), m, as found */
     ta_profile_fit fit;
     ta_section_curve curve;
 };
@@ -1092,6 +1094,107 @@ static size_t reject_outliers(double *y, double *z, size_t n, size_t *orig, size
     return n;
 }
 
+/* ------------------------------------------------- interleaved passes */
+
+/* Two scan passes interleaved point by point (issue 25): the points of one
+ * pass sit at a registration offset Delta (a rigid translation: the second
+ * set-up of the scanner) from the other's.  Each pass alone is smooth, so
+ * every noise estimate on every other point sees nothing and the sagittas
+ * of consecutive points alternate in sign: the fitted curve zig-zags with
+ * curvature ~ 8 |Delta| / h^2 and the runner is released or the toe rounded.
+ * Measured here: the residual of each point from the cubic through the
+ * points of the other parity either side (i-3, i-1, i+1, i+3; Lagrange in
+ * their chord length, at the middle of the gap), along the normal of the
+ * chord p_{i-1} p_{i+1}, signed +1 for odd i and -1 for even i, is
+ * Delta . n_i plus the noise (the curve's own h^4 term, smooth in i, flips
+ * sign with i and cancels).  Delta (2 unknowns: floor and wall normals pin
+ * both components) by least squares, the residuals beyond 4 robust scales
+ * left out and refitted (the toe's jump of curvature, an outlier).  Taken
+ * as found when it stands above its standard error by PASSES_SIGMAS
+ * (residuals of consecutive points share their neighbours: the variance is
+ * taken 4 times the independent one) and above the rounding step; then
+ * each pass is moved half way to the other (odd points by -Delta / 2, even
+ * by +Delta / 2): which pass was right is unknown, and a rigid translation
+ * of the whole profile does not change its shape.  parity[i]: the point's
+ * index as given (repeats left out do not shift the passes).  Returns 1 when
+ * registered. */
+#define PASSES_SIGMAS 6.0
+
+static int register_passes(double *y, double *z, size_t n, const size_t *parity, double rounding_m,
+                           double delta[2], double *work)
+{
+    delta[0] = delta[1] = 0.0;
+    if (n < 16)
+        return 0;
+    double *a = work, *ny = work + n, *nz = work + 2 * n, *ab = work + 3 * n;
+    unsigned char *use = (unsigned char *)(work + 4 * n);
+    size_t m = 0;
+    for (size_t i = 3; i + 3 < n; i++) {
+        const double *py = y + i, *pz = z + i;
+        const int off[4] = {-3, -1, 1, 3};
+        double c1 = len2(py[-1] - py[-3], pz[-1] - pz[-3]), gap = len2(py[1] - py[-1], pz[1] - pz[-1]);
+        double c3 = len2(py[3] - py[1], pz[3] - pz[1]);
+        use[i] = 0;
+        if (!(gap > 0.0) || !(c1 > 0.0) || !(c3 > 0.0))
+            continue;
+        double tau[4] = {0.0, c1, c1 + gap, c1 + gap + c3}, t = c1 + 0.5 * gap, qy = 0.0, qz = 0.0;
+        for (int k = 0; k < 4; k++) {
+            double w = 1.0;
+            for (int b = 0; b < 4; b++)
+                if (b != k)
+                    w *= (t - tau[b]) / (tau[k] - tau[b]);
+            qy += w * py[off[k]];
+            qz += w * pz[off[k]];
+        }
+        ny[i] = -(pz[1] - pz[-1]) / gap;
+        nz[i] = (py[1] - py[-1]) / gap;
+        a[i] = (parity[i] % 2 ? 1.0 : -1.0) * ((py[0] - qy) * ny[i] + (pz[0] - qz) * nz[i]);
+        use[i] = 1;
+        m++;
+    }
+    if (m < 12)
+        return 0;
+    double d[2] = {0.0, 0.0}, scale = 0.0, det = 0.0, myy = 0.0, myz = 0.0, mzz = 0.0;
+    for (int it = 0; it < 4; it++) {
+        double by = 0.0, bz = 0.0;
+        myy = myz = mzz = 0.0;
+        for (size_t i = 3; i + 3 < n; i++)
+            if (use[i] == 1) {
+                myy += ny[i] * ny[i];
+                myz += ny[i] * nz[i];
+                mzz += nz[i] * nz[i];
+                by += a[i] * ny[i];
+                bz += a[i] * nz[i];
+            }
+        det = myy * mzz - myz * myz;
+        if (!(det > 1e-6 * (myy + mzz) * (myy + mzz)))
+            return 0; /* one direction only (no floor or no wall): not pinned */
+        d[0] = (mzz * by - myz * bz) / det;
+        d[1] = (myy * bz - myz * by) / det;
+        size_t k = 0;
+        for (size_t i = 3; i + 3 < n; i++)
+            if (use[i])
+                ab[k++] = fabs(a[i] - d[0] * ny[i] - d[1] * nz[i]);
+        qsort(ab, k, sizeof *ab, cmp_double);
+        scale = fmax(ab[k / 2] / 0.6745, fmax(rounding_m / sqrt(12.0), 1e-7));
+        for (size_t i = 3; i + 3 < n; i++)
+            if (use[i])
+                use[i] = fabs(a[i] - d[0] * ny[i] - d[1] * nz[i]) <= 4.0 * scale ? 1 : 2;
+    }
+    /* chi^2 of Delta against its covariance scale^2 (M)^-1, times 4 (see the top) */
+    double chi2 = (d[0] * d[0] * myy + 2.0 * d[0] * d[1] * myz + d[1] * d[1] * mzz) / (4.0 * scale * scale);
+    if (!(chi2 > PASSES_SIGMAS * PASSES_SIGMAS) || !(len2(d[0], d[1]) > rounding_m))
+        return 0;
+    for (size_t i = 0; i < n; i++) {
+        double sg = parity[i] % 2 ? -0.5 : 0.5;
+        y[i] += sg * d[0];
+        z[i] += sg * d[1];
+    }
+    delta[0] = d[0];
+    delta[1] = d[1];
+    return 1;
+}
+
 ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_profile **out, char *msg,
                             size_t msg_len)
 {
@@ -1136,7 +1239,10 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
         orig[kept] = i;
         kept++;
     }
-    kept = reject_outliers(p->y, p->z, kept, orig, p->rejected, &p->n_rejected, rounding_step(p->y, p->z, kept),
+    /* the rounding step of the coordinates as written (registration moves them off its grid) */
+    p->rounding_m = rounding_step(p->y, p->z, kept);
+    p->passes_registered = register_passes(p->y, p->z, kept, orig, p->rounding_m, p->passes_offset_m, work);
+    kept = reject_outliers(p->y, p->z, kept, orig, p->rejected, &p->n_rejected, p->rounding_m,
                            &p->outlier_scale_m, work);
     free(orig);
     if (kept < TA_PROFILE_MIN_POINTS) {
@@ -1160,7 +1266,6 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
 
     /* the noise: what the points show, and the rounding of their coordinates */
     p->scatter_m = estimate_noise(y_m, z_m, n, work);
-    p->rounding_m = rounding_step(y_m, z_m, n);
     p->noise_m = sqrt(p->scatter_m * p->scatter_m + p->rounding_m * p->rounding_m / 12.0);
     double *e = work, *g = work + n, *gamma = work + 2 * n;
     unsigned long long seed = 0x5eedULL;
@@ -1354,6 +1459,12 @@ size_t ta_profile_n_points(const ta_profile *p) { return p->n; }
 size_t ta_profile_n_rejected(const ta_profile *p) { return p->n_rejected; }
 size_t ta_profile_rejected_index(const ta_profile *p, size_t k) { return p->rejected[k]; }
 double ta_profile_outlier_scale_m(const ta_profile *p) { return p->outlier_scale_m; }
+int ta_profile_passes_offset(const ta_profile *p, double *dy_m, double *dz_m)
+{
+    *dy_m = p->passes_offset_m[0];
+    *dz_m = p->passes_offset_m[1];
+    return p->passes_registered;
+}
 
 void ta_profile_point(const ta_profile *p, size_t i, double *y_m, double *z_m)
 {
