@@ -660,6 +660,43 @@ static void test_passes(void **state)
     assert_int_equal(found, cases);
 }
 
+/* A toe sharper than the survey resolves (issue 25 item 2, matrix e): the
+ * quarter ellipse a/b 0.2 (toe radius a^2 / b = 11 mm) with 0.5 mm of noise
+ * 1 cm apart put O 18 mm early (the smooth curve's own turn, the smoother's
+ * kernel) and gave h_z 5.5 % below the exact curve's: now refused with the
+ * reason.  Oracle for the surveys kept: the same engine on the exact
+ * ellipse, 3 %; the same fillet 5 and 2.5 mm apart (same noise) is kept
+ * and within it, so the refusal is not of the shape. */
+static void test_toe_unresolved(void **state)
+{
+    (void)state;
+    static double y[CAP], z[CAP];
+    const double a = 0.125 * sqrt(0.2), b = 0.125 / sqrt(0.2);
+    ellipse e = {a, b, 0.0, 0.0, 0.0, 0.0};
+    ta_section_curve c;
+    ta_surface exact;
+    exact_surface(&e, &c, &exact);
+    const double h_exact = run(reduced, &exact, 39.81, 8.0).zenith_height_m;
+    for (int j = 0; j < 3; j++) {
+        survey_case k = {"noise", a, b, 0.0025 * (1 << j), 1e-4, 0.0005, 0, 0, 0, 0, 0, 0, 39.81, 8, 0, 0, 0, 0};
+        size_t n = make_survey(&k, y, z, 500 + (unsigned long long)(18 + j)); /* the defect matrix's seeds */
+        ta_profile *p = NULL;
+        char msg[512];
+        ta_status st = ta_profile_create(y, z, n, &p, msg, sizeof msg);
+        if (j == 2) {
+            assert_int_equal(st, TA_ERR_INPUT);
+            assert_non_null(strstr(msg, "sharper than the survey resolves"));
+            continue;
+        }
+        assert_int_equal(st, TA_OK);
+        ta_surface s;
+        assert_int_equal(ta_profile_surface(p, R_TOE - a, 0.0, &s, msg, sizeof msg), TA_OK);
+        expect_rel("h_z, a/b 0.2 with 0.5 mm noise", "the same engine on the exact ellipse, 3 %",
+                   run(reduced, &s, 39.81, 8.0).zenith_height_m, h_exact, 0.03);
+        ta_profile_free(p);
+    }
+}
+
 /* A measurement, not a test (run with TA_RECONTACT_MATRIX=1; it asserts
  * nothing): the issue's matrix of 20 quarter ellipses (a 0.15-0.40 m
  * across, b 0.03-0.12 m high), surveyed 5 and 10 mm apart with 0, 0.5 and
@@ -774,11 +811,13 @@ static void measure_defect_matrix(void)
             int reg = ta_profile_passes_offset(p, &pdy, &pdz);
             if (fabs(rel) > 0.03 || getenv("TA_RECONTACT_VERBOSE"))
                 print_message("a/b %.1f %s (%.1f mm, %.0f deg, passes %.1f, spacing %.1f): h_z %.4f (%+.1f %% of %.4f), "
-                              "%zu left out, %d landings; passes %s (%.2f, %.2f) mm, noise %.3f mm\n", RATIO[ir],
+                              "%zu left out, %d landings; passes %s (%.2f, %.2f) mm, noise %.3f mm, smoothing %.1f mm,"
+                              " toe kappa %.1f 1/m (exact %.1f), r %.3f\n", RATIO[ir],
                               ks[q].name, 1e3 * ks[q].outlier_m, ks[q].outlier_deg, 1e3 * ks[q].passes_m,
                               1e3 * ks[q].spacing_m, r.zenith_height_m, 100 * rel, h_exact, ta_profile_n_rejected(p),
                               r.landings, reg ? "registered" : "not found", 1e3 * pdy, 1e3 * pdz,
-                              1e3 * ta_profile_noise_m(p));
+                              1e3 * ta_profile_noise_m(p), 1e3 * ta_profile_smoothing_length_m(p),
+                              ta_profile_toe_curvature(p), b / (a * a), ta_profile_get_fit(p)->fillet_radius_m);
             ta_profile_free(p);
         }
     }
@@ -819,6 +858,7 @@ int main(void)
         cmocka_unit_test(test_energy_and_paths),
         cmocka_unit_test(test_outliers),
         cmocka_unit_test(test_passes),
+        cmocka_unit_test(test_toe_unresolved),
         cmocka_unit_test(test_issue_rows),
     };
     if (getenv("TA_RECONTACT_MATRIX") || getenv("TA_RECONTACT_DEFECTS") || getenv("TA_RECONTACT_TOE")) {

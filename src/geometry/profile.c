@@ -99,6 +99,7 @@ struct ta_profile {
     size_t *rejected;     /* indices (in the caller's points) of the outliers left out, ascending */
     size_t n_rejected;
     double outlier_scale_m; /* the robust scale of the leave-one-out residuals they were judged on */
+    double toe_turn_m;      /* > 0: the toe was found from the curve's own turn, which took this long (0.1 to 0.2 rad) */
     int passes_registered;  /* 1: two interleaved passes were found offset and registered (issue 25) */
     double passes_offset_m[2]; /* the odd points' offset from the even ones (y, z), m, as found */
     ta_profile_fit fit;
@@ -843,6 +844,20 @@ static ta_status check_shape(const ta_profile *p, double floor_rad, char *msg, s
                        "(rounding step %.2g m) on points %.3g m apart needs smoothing over %.2g m, more than %.2g r; "
                        "survey more densely or more precisely", r, p->noise_m, p->rounding_m,
                        p->t[p->n - 1] / (double)(p->n - 1), p->smoothing_length_m, TA_PROFILE_MAX_SMOOTHING);
+    /* The toe from the curve's own turn (neither the points nor the fitted
+     * circle pin it) means nothing when the curve turns within the reach of
+     * its smoothing: the turn is then the smoother's, not the fillet's, and
+     * O lands about a smoothing length early (issue 25's matrix: a quarter
+     * ellipse a/b 0.2, toe radius 11 mm, 1 cm apart with 0.5 mm of noise:
+     * O 18 mm early, h_z 5.5 % low) */
+    if (p->toe_turn_m > 0.0 && p->toe_turn_m < p->smoothing_length_m)
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "the toe is sharper than the survey resolves: the smooth curve turns from %.0f to %.0f deg "
+                       "within %.2g m, inside the %.2g m its smoothing reaches (noise %.2g m, points %.3g m apart), "
+                       "and neither the points nor the fitted circle (radius %.3f m) pin the toe; survey the toe "
+                       "more densely or more precisely", TOE_ANGLE * 57.29577951308232,
+                       2.0 * TOE_ANGLE * 57.29577951308232, p->toe_turn_m, p->smoothing_length_m, p->noise_m,
+                       p->t[p->n - 1] / (double)(p->n - 1), r);
     size_t on_arc = 0;
     for (size_t i = 0; i < p->n; i++) {
         double d = len2(p->y[i] - p->fit.centre_y_m, p->z[i] - p->fit.centre_z_m);
@@ -1374,6 +1389,7 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
     } else {
         /* neither: the curve's own turn, a quarter of its turning length either way */
         t_nominal = t_O;
+        p->toe_turn_m = turn_len;
         lo = t_O - fmax(half_c, 0.25 * turn_len);
         hi = t_O + fmax(half_c, 0.25 * turn_len);
         p->toe_curvature = 1.0 / p->fit.fillet_radius_m;
