@@ -697,6 +697,43 @@ static void test_toe_unresolved(void **state)
     }
 }
 
+/* A release on a convex stretch is followed past its zenith (doc/physics.md
+ * section 8, issue 25): the quarter ellipse a/b 8 (a b = 0.125^2 as the
+ * Whistler circle's; 35 x 4.4 cm) surveyed 1 cm apart with 0.5 mm of
+ * noise, written to 0.1 mm (the defect matrix's seed), was released at its
+ * toe where the spline dips convex, and the flight cleared its zenith
+ * 0.1 mm up: h_z 0.0001 m, against 0.0698 m on the exact curve (oracle:
+ * the same engine on the exact ellipse).  Now the flight comes down onto
+ * the fillet (a landing) and h_z is not below the exact curve's by more
+ * than 3 % (the survey's smoothing leaves it high: 0.156 m; the exact curve
+ * has no convex point, so nothing changes there). */
+static void test_convex_release(void **state)
+{
+    (void)state;
+    static double y[CAP], z[CAP];
+    const double a = 0.125 * sqrt(8.0), b = 0.125 / sqrt(8.0);
+    survey_case k = {"noise", a, b, 0.01, 1e-4, 0.0005, 0, 0, 0, 0, 0, 0, 39.81, 8, 0, 0, 0, 0};
+    size_t n = make_survey(&k, y, z, 500 + (unsigned long long)(5 * 32 + 20));
+    ta_profile *p = NULL;
+    char msg[512];
+    assert_int_equal(ta_profile_create(y, z, n, &p, msg, sizeof msg), TA_OK);
+    ellipse e = {a, b, 0.0, 0.0, 0.0, 0.0};
+    ta_section_curve c;
+    ta_surface exact, s;
+    exact_surface(&e, &c, &exact);
+    assert_int_equal(ta_profile_surface(p, R_TOE - a, 0.0, &s, msg, sizeof msg), TA_OK);
+    const double h_exact = run(reduced, &exact, 39.81, 8.0).zenith_height_m;
+    for (int path = 0; path < 2; path++) {
+        ta_sim_result r = run(path ? integrated : reduced, &s, 39.81, 8.0);
+        print_message("a/b 8, 1 cm, 0.5 mm noise (%s): h_z %.4f m, exact %.4f m, %d landings, %s at %.2f deg\n",
+                      path ? "integrated" : "reduced", r.zenith_height_m, h_exact, r.landings,
+                      ta_event_name(r.event), r.release_latitude_rad / DEG);
+        assert_true(r.landings > 0);
+        assert_true(r.zenith_height_m >= 0.97 * h_exact); /* not more than 3 % below the exact curve's */
+    }
+    ta_profile_free(p);
+}
+
 /* A measurement, not a test (run with TA_RECONTACT_MATRIX=1; it asserts
  * nothing): the issue's matrix of 20 quarter ellipses (a 0.15-0.40 m
  * across, b 0.03-0.12 m high), surveyed 5 and 10 mm apart with 0, 0.5 and
@@ -859,6 +896,7 @@ int main(void)
         cmocka_unit_test(test_outliers),
         cmocka_unit_test(test_passes),
         cmocka_unit_test(test_toe_unresolved),
+        cmocka_unit_test(test_convex_release),
         cmocka_unit_test(test_issue_rows),
     };
     if (getenv("TA_RECONTACT_MATRIX") || getenv("TA_RECONTACT_DEFECTS") || getenv("TA_RECONTACT_TOE")) {

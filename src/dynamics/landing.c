@@ -24,6 +24,8 @@
  * zenith, along the floor normal at the release.  A flight that does not
  * rise is followed until it meets the surface (FLIGHT_MAX_S at most): released
  * at O along the floor, it runs into the rising fillet (doc/physics.md 8).
+ * So is one released where the profile is convex (a bump, a survey's kink):
+ * it comes down onto the concave fillet beyond (issue 25).
  *
  * At a landing the velocity's component along the surface normal is lost
  * (an inelastic impact: the ice does not throw a sled back) and the
@@ -177,7 +179,18 @@ int ta_flight_landing(const ta_sim_input *in, const double y[4], ta_landing *out
      * milliseconds, a landing, not a launch. */
     ta_surface_frame fl0;
     ta_surface_floor(s, y[0], &fl0);
-    const double rise = dot3(fl.V0, fl0.n), t_zenith = rise > 0.0 ? rise / (fl.g * fl0.n[2]) : FLIGHT_MAX_S;
+    /* A release where the profile is convex (its curvature towards the
+     * track negative: a bump, a survey's kink or a toe its spline rounds
+     * convex) is followed past its zenith too: it leaves a local bump, and
+     * the concave fillet beyond it catches the flight as it comes down (a
+     * landing), unless its foot leaves the curve first (doc/physics.md 8).
+     * On a concave profile (the circle: every release is one of the turn's
+     * plan curvature) this changes nothing. */
+    double Cr[2], C1r[2], C2r[2], n2r[2];
+    curve(&fl, y[1], Cr, C1r, C2r, n2r);
+    const int convex = (C2r[0] * n2r[0] + C2r[1] * n2r[1]) < 0.0;
+    const double rise = dot3(fl.V0, fl0.n);
+    const double t_zenith = rise > 0.0 && !convex ? rise / (fl.g * fl0.n[2]) : FLIGHT_MAX_S;
     if (!(fl.v_hi > fl.v_lo)) {
         out->evals = fl.evals;
         return 0;

@@ -22,7 +22,8 @@ typedef struct {
 
 /* The flight from the release state y = (u, v, u', v') of in's surface, up to
  * its zenith (measured along the local floor's normal at the release; a
- * flight that does not rise, until it meets the surface, up to 1 s): 1 if
+ * flight that does not rise or leaves a convex stretch of the profile, until
+ * it meets the surface, up to 1 s): 1 if
  * it meets the profile again before then (*out filled), 0 if it clears it
  * (over the floor beyond the toe, or over the top of the profile, where only
  * the wall remains: an impact on a vertical wall takes only horizontal
