@@ -1371,8 +1371,15 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
         /* the points pin the toe (the circle's toe, 13 mm up a 0.1 x 0.08 m
          * quarter ellipse, adds nothing but its error), or the circle does
          * not stand for the fillet */
-        lo = t_pts - half_pts;
-        hi = t_pts + half_pts;
+        /* the points resolve the toe only to where the fillet has risen by
+         * twice the noise, h = kappa x^2 / 2 = 2 sigma: the band is at least
+         * that x either way (issue 25 item 5: with only the line's standard
+         * error, O was 2-6 mm early on tall quarter ellipses, outside its
+         * band, and h_z up to 1 % below the tangent point's; 10-40 mm late
+         * on flat ones) */
+        double res = kappa_pts > 0.0 ? sqrt(4.0 * p->noise_m / kappa_pts) : 0.0;
+        lo = t_pts - fmax(half_pts, res);
+        hi = t_pts + fmax(half_pts, res);
         t_nominal = t_pts;
         p->toe_curvature = kappa_pts;
     } else if (circular) {
