@@ -40,6 +40,12 @@
 #define TA_PROFILE_NOISE_TOL_M 0.005    /* doubling back by less than this is survey jitter ... */
 #define TA_PROFILE_NOISE_SIGMAS 8.0     /* ... or by less than this many times the noise the points show */
 #define TA_PROFILE_MAX_SPACING_M 0.05   /* consecutive points at most this far apart */
+#define TA_PROFILE_FLOOR_WAVINESS_M 0.002 /* the floor may rise and fall by this either side of its line ... */
+#define TA_PROFILE_FLOOR_BAND_M 0.01      /* ... while within this of the first point (the floor, before the fillet) */
+#define TA_PROFILE_MAX_PLAUSIBLE_RADIUS_M 0.6 /* a fitted fillet larger than this is implausible for metres ... */
+#define TA_PROFILE_MAX_PLAUSIBLE_WALL_M 4.0   /* ... and a wall higher than this (the units are warned of) */
+#define TA_PROFILE_MAX_TILT_RAD 0.017453292519943295 /* a scanner frame tilted up to 1 deg is levelled; more: refused */
+#define TA_PROFILE_MIN_TILT_RAD 8.726646259971648e-4 /* a frame tilt below 0.05 deg is left as it is */
 #define TA_PROFILE_MIN_SPACING_M 1e-6   /* a point closer than this to the one before it repeats it: left out */
 
 /* The fitted circle stands for the fillet (its toe is the entry point O) when
@@ -180,6 +186,16 @@ double ta_profile_outlier_scale_m(const ta_profile *p);
  * found and registered (each pass moved half way to the other), with the
  * offset of the odd points (as given, from 0) from the even ones, m. */
 int ta_profile_passes_offset(const ta_profile *p, double *dy_m, double *dz_m);
+/* The scanner frame's tilt the survey was levelled by (issue 25): the angle
+ * (rad, counter-clockwise in the (y, z) plane) by which the floor and the
+ * wall both turned from level and vertical; 0 when none was found. */
+double ta_profile_frame_tilt_rad(const ta_profile *p);
+/* A warning about the points' units (issue 25): 1 with the message in buf
+ * when the fitted fillet or wall is implausible for metres (over
+ * TA_PROFILE_MAX_PLAUSIBLE_RADIUS_M, TA_PROFILE_MAX_PLAUSIBLE_WALL_M) or
+ * reads far better as millimetres, centimetres, inches or feet (the message
+ * names the unit); 0 and an empty buf otherwise. */
+int ta_profile_unit_warning(const ta_profile *p, char *buf, size_t len);
 /* The entry point O the simulation starts from, on the smooth curve. */
 double ta_profile_entry_y(const ta_profile *p);
 double ta_profile_entry_z(const ta_profile *p);

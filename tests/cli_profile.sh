@@ -83,4 +83,28 @@ hb=$(json_num zenith_height_m "$out")
 hn=$(json_num zenith_height_m "$out")
 if [ $rc -eq 0 ] && [ -n "$hb" ] && [ "$hb" = "$hn" ]; then ok; else ko "BOM: rc=$rc h_z '$hb' vs '$hn' $(cat "$err")"; fi
 
+# frames and units (issue 25 item 4): the 5 mm quarter circle turned by 0.5 deg
+# is levelled and the tilt printed; turned by 2 deg it is refused as a tilted
+# frame (not as doubling back); written in feet it is kept with a warning
+# naming feet; in millimetres it is refused with one located error naming them
+turn() { awk -F, -v a="$1" -v k="$2" '/^#/ || /^y_m/ { print; next }
+  { c = cos(a * atan2(0, -1) / 180); s = sin(a * atan2(0, -1) / 180)
+    printf "%.4f,%.4f\n", k * (c * $1 - s * $2), k * (s * $1 + c * $2) }' $D/quarter-circle-5mm.csv; }
+turn 0.5 1 >"$tmp/tilt.csv"
+"$BIN" fit-profile "$tmp/tilt.csv" >"$out" 2>"$err"; rc=$?
+if [ $rc -eq 0 ] && grep -Eq "scanner frame tilt, levelled +\+0\.(49[0-9]|50[0-9]) deg" "$out"; then ok
+else ko "tilt 0.5 deg: rc=$rc $(grep -i tilt "$out") $(cat "$err")"; fi
+turn 2 1 >"$tmp/tilt2.csv"
+bad "tilt2.csv:4:1: error: tilted frame: the floor and the wall both turn by 2.00 deg" fit-profile "$tmp/tilt2.csv"
+lacks "$err" "doubling back"
+turn 0 3.280839895 >"$tmp/feet.csv"
+"$BIN" fit-profile "$tmp/feet.csv" >"$out" 2>"$err"; rc=$?
+if [ $rc -eq 0 ] && grep -q "warning: .*they look like feet" "$out"; then ok
+else ko "feet: rc=$rc $(grep -i warn "$out") $(cat "$err")"; fi
+"$BIN" fit-profile $D/quarter-circle-5mm.csv >"$out"
+lacks "$out" "warning"
+turn 0 1000 >"$tmp/mm.csv"
+bad "mm.csv:4:1: error: the points are 5 m apart on the median" fit-profile "$tmp/mm.csv"
+has "$err" "they look like millimetres"
+
 finish cli_profile

@@ -353,6 +353,161 @@ static void test_refused_surveys(void **state)
     assert_null(p);
 }
 
+/* Frames (issue 25 item 4).  The Whistler survey 5 mm apart, written to
+ * 0.1 mm, exact or with 0.5 mm of noise:
+ *   - turned by theta about the wall's foot (the scanner's frame not level):
+ *     up to 1 deg it is levelled from its floor and wall points, the tilt is
+ *     reported (oracle: theta, within 0.01 deg exact, written to 0.1 mm, and
+ *     0.05 deg with 0.5 mm of noise: the floor and wall lines' direction from
+ *     0.5 m and 0.9 m of points, whose standard error is about 0.5 mm / 0.5 m
+ *     / sqrt(100 / 12) = 0.02 deg for the floor alone; measured 0.003 deg) and
+ *     h_z is the torus twin's within 3 %; beyond 1 deg it is refused as a
+ *     tilted frame, not as doubling back;
+ *   - with a floor waviness of 1-2 mm (wavelengths 5-20 cm) before the
+ *     fillet: not refused as "no floor", O within 1 cm of the true toe (not
+ *     20 cm out on the floor), h_z within 3 % of the torus. */
+static void rotate(double *y, double *z, size_t n, double theta)
+{
+    double c = cos(theta), sn = sin(theta);
+    for (size_t i = 0; i < n; i++) {
+        double yy = y[i], zz = z[i];
+        y[i] = c * yy - sn * zz;
+        z[i] = sn * yy + c * zz;
+    }
+}
+
+static double h_of(const ta_profile *p)
+{
+    ta_sim_input in;
+    ta_sim_input_defaults(&in);
+    char msg[256];
+    assert_int_equal(ta_profile_surface(p, R_TOE - R_FILLET, 0.0, &in.surface, msg, sizeof msg), TA_OK);
+    in.speed_mps = SPEED;
+    in.entry_angle_rad = ANGLE_DEG * DEG;
+    ta_sim_result r;
+    assert_int_equal(ta_sim_run(sim, &in, &r, 0.0, NULL, NULL), TA_OK);
+    return r.zenith_height_m;
+}
+
+static void test_frames(void **state)
+{
+    (void)state;
+    static const double TILT_DEG[] = {-1.0, -0.5, 0.25, 0.5, 1.0, -1.5, 1.5, -3.0, 3.0};
+    int bad = 0, verbose = getenv("TA_SURVEY_VERBOSE") != NULL;
+    for (size_t it = 0; it < sizeof TILT_DEG / sizeof TILT_DEG[0]; it++)
+        for (int noisy = 0; noisy < 2; noisy++) {
+            double *y, *z, theta = TILT_DEG[it] * DEG;
+            size_t n = survey(0.005, 0, 0.0, 0.0, 0, &y, &z);
+            if (noisy)
+                for (size_t i = 0; i < n; i++) {
+                    rng = 40 + i;
+                    y[i] += 0.0005 * gauss();
+                    z[i] += 0.0005 * gauss();
+                }
+            rotate(y, z, n, theta);
+            for (size_t i = 0; i < n; i++) {
+                y[i] = round_to(y[i], 0.0001);
+                z[i] = round_to(z[i], 0.0001);
+            }
+            ta_profile *p = NULL;
+            char msg[512];
+            ta_status st = ta_profile_create(y, z, n, &p, msg, sizeof msg);
+            free(y);
+            free(z);
+            int ok;
+            if (fabs(TILT_DEG[it]) <= 1.0) {
+                double tilt = st == TA_OK ? ta_profile_frame_tilt_rad(p) : NAN, h = st == TA_OK ? h_of(p) : NAN;
+                char warn[512];
+                ok = st == TA_OK && fabs(tilt - theta) <= (noisy ? 0.05 : 0.01) * DEG &&
+                     fabs(h / h_parametric - 1.0) <= 0.03 && !ta_profile_unit_warning(p, warn, sizeof warn);
+                if (!ok || verbose)
+                    print_message("%stilt %+.2f deg, noise %d: %s; tilt found %+.3f deg, h_z %.4f (%+.2f %%)\n",
+                                  ok ? "" : "FAILED: ", TILT_DEG[it], noisy, st == TA_OK ? "kept" : msg, tilt / DEG, h,
+                                  100 * (h / h_parametric - 1));
+            } else {
+                ok = st == TA_ERR_INPUT && strstr(msg, "tilted frame") && !strstr(msg, "doubling back");
+                if (!ok || verbose)
+                    print_message("%stilt %+.2f deg, noise %d: %s\n", ok ? "" : "FAILED: ", TILT_DEG[it], noisy,
+                                  st == TA_OK ? "kept" : msg);
+            }
+            bad += !ok;
+            ta_profile_free(p);
+        }
+    static const double WAVE_AMP[] = {0.001, 0.002}, WAVE_LEN[] = {0.05, 0.10, 0.20};
+    for (int ia = 0; ia < 2; ia++)
+        for (int il = 0; il < 3; il++)
+            for (int noisy = 0; noisy < 2; noisy++) {
+                double *y, *z;
+                size_t n = survey(0.005, 0, noisy ? 0.0005 : 0.0, 0.0001, 60 + (unsigned long long)(ia * 6 + il * 2 + noisy), &y, &z);
+                for (size_t i = 0; i < n; i++)
+                    if (y[i] < -R_FILLET && z[i] < 0.01) /* the floor, up to the toe */
+                        z[i] = round_to(z[i] + WAVE_AMP[ia] * sin(2.0 * M_PI * (y[i] + 0.6) / WAVE_LEN[il]), 0.0001);
+                ta_profile *p = NULL;
+                char msg[512];
+                ta_status st = ta_profile_create(y, z, n, &p, msg, sizeof msg);
+                free(y);
+                free(z);
+                double yO = st == TA_OK ? ta_profile_entry_y(p) : NAN, h = st == TA_OK ? h_of(p) : NAN;
+                int ok = st == TA_OK && fabs(yO + R_FILLET) <= 0.01 && fabs(h / h_parametric - 1.0) <= 0.03;
+                if (!ok || verbose)
+                    print_message("%sfloor waviness %.0f mm of %.0f cm, noise %d: %s; O at y %+.4f (toe -0.125), band "
+                                  "+-%.4f, h_z %.4f (%+.2f %%)\n", ok ? "" : "FAILED: ", 1e3 * WAVE_AMP[ia],
+                                  1e2 * WAVE_LEN[il], noisy, st == TA_OK ? "kept" : msg, yO,
+                                  st == TA_OK ? ta_profile_entry_band_m(p) : 0.0, h, 100 * (h / h_parametric - 1));
+                bad += !ok;
+                ta_profile_free(p);
+            }
+    assert_int_equal(bad, 0);
+}
+
+/* Units (issue 25 item 4): the Whistler survey written in metres, feet,
+ * inches, centimetres and millimetres (oracle: the unit it was written in).
+ * Metres: no warning (nor on the frames' surveys above: test_frames); feet
+ * 5 mm apart and inches 1 mm apart pass the checks (0.016 and 0.039 "m"
+ * apart): kept, the warning names the unit (a 0.41 m fillet under a 3.3 m
+ * wall; a 4.9 m fillet); inches, centimetres and millimetres 5 mm apart
+ * read as 0.2, 0.5 and 5 m apart: refused with one error naming the unit. */
+static void test_units(void **state)
+{
+    (void)state;
+    static const struct {
+        const char *unit;
+        double per_m, spacing_m;
+        int kept;
+    } U[] = {{"metres", 1.0, 0.005, 1},        {"feet", 1.0 / 0.3048, 0.005, 1},   {"inches", 1.0 / 0.0254, 0.001, 1},
+             {"inches", 1.0 / 0.0254, 0.005, 0}, {"centimetres", 100.0, 0.005, 0}, {"millimetres", 1000.0, 0.005, 0}};
+    for (size_t u = 0; u < sizeof U / sizeof U[0]; u++) {
+        double *y, *z;
+        size_t n = survey(U[u].spacing_m, 0, 0.0, 0.0, 0, &y, &z);
+        for (size_t i = 0; i < n; i++) {
+            y[i] = round_to(y[i] * U[u].per_m, 0.0001);
+            z[i] = round_to(z[i] * U[u].per_m, 0.0001);
+        }
+        ta_profile *p = NULL;
+        char msg[512], warn[512];
+        ta_status st = ta_profile_create(y, z, n, &p, msg, sizeof msg);
+        free(y);
+        free(z);
+        if (U[u].kept) {
+            if (st != TA_OK) {
+                print_error("%s: refused: %s\n", U[u].unit, msg);
+                fail();
+            }
+            int w = ta_profile_unit_warning(p, warn, sizeof warn);
+            print_message("%s: %s\n", U[u].unit, w ? warn : "no warning");
+            if (u == 0)
+                assert_false(w);
+            else
+                assert_true(w && strstr(warn, U[u].unit));
+            ta_profile_free(p);
+        } else {
+            print_message("%s: %s\n", U[u].unit, msg);
+            assert_int_equal(st, TA_ERR_INPUT);
+            assert_non_null(strstr(msg, U[u].unit));
+        }
+    }
+}
+
 int main(void)
 {
     ta_diag_list d;
@@ -367,6 +522,8 @@ int main(void)
         cmocka_unit_test(test_scans),
         cmocka_unit_test(test_refused_surveys),
         cmocka_unit_test(test_reproducer_angles),
+        cmocka_unit_test(test_frames),
+        cmocka_unit_test(test_units),
     };
     int rc = cmocka_run_group_tests(tests, setup, teardown);
     ta_rules_free(&rules);

@@ -100,6 +100,7 @@ struct ta_profile {
     size_t n_rejected;
     double outlier_scale_m; /* the robust scale of the leave-one-out residuals they were judged on */
     double toe_turn_m;      /* > 0: the toe was found from the curve's own turn, which took this long (0.1 to 0.2 rad) */
+    double frame_tilt_rad;  /* the frame's tilt the points were levelled by (0: none) */
     int passes_registered;  /* 1: two interleaved passes were found offset and registered (issue 25) */
     double passes_offset_m[2]; /* the odd points' offset from the even ones (y, z), m, as found */
     ta_profile_fit fit;
@@ -127,6 +128,7 @@ static void report(ta_profile_report_fn fn, void *ctx, size_t index, const char 
 }
 
 static double estimate_noise(const double *y, const double *z, size_t n, double *work);
+static int cmp_double(const void *a, const void *b);
 static double estimate_noise_spacing(const double *y, const double *z, size_t n, double *work, double *spacing);
 
 /* The doubling-back tolerance: TA_PROFILE_NOISE_TOL_M, or 8 times the noise
@@ -150,6 +152,137 @@ static double back_tolerance(const double *y, const double *z, size_t n)
     return tol;
 }
 
+/* The scanner frame's tilt (issue 25): a survey whose floor is not level in
+ * the scanner's frame has its floor line turned by theta from the y axis and
+ * its wall line by the same theta from the z axis.  The floor segment grows
+ * from the first point, the wall segment from the last, while no 3 points in
+ * a row lie more than tol_m from the total-least-squares line through the
+ * points so far (the fillet's toe ends the floor, its top the wall); each
+ * needs 5 points over 5 cm.  Their angles theta_f (floor from +y) and
+ * theta_w (wall from +z, counter-clockwise) are a frame tilt when they agree
+ * within 3 standard errors of their difference and 0.05 deg (a floor with a
+ * cross slope under a plumb wall is the track's shape, not the frame's); the
+ * tilt is their mean weighted by the inverse variances.  Returns 1 with
+ * *tilt and its standard error when found, 0 otherwise. */
+typedef struct {
+    double n, sy, sz, syy, syz, szz;
+} line_sums;
+
+static void line_add(line_sums *l, double y, double z)
+{
+    l->n += 1.0;
+    l->sy += y;
+    l->sz += z;
+    l->syy += y * y;
+    l->syz += y * z;
+    l->szz += z * z;
+}
+
+/* The total-least-squares line: its direction (unit, cy, cz), centroid,
+ * the spread along it (sum of squares) and the residual variance. */
+static void line_fit(const line_sums *l, double *cy, double *cz, double *my, double *mz, double *spread, double *var)
+{
+    *my = l->sy / l->n;
+    *mz = l->sz / l->n;
+    double a = l->syy / l->n - *my * *my, b = l->syz / l->n - *my * *mz, c = l->szz / l->n - *mz * *mz;
+    double phi = 0.5 * atan2(2.0 * b, a - c);
+    *cy = cos(phi);
+    *cz = sin(phi);
+    double along = a * *cy * *cy + 2.0 * b * *cy * *cz + c * *cz * *cz, across = a + c - along;
+    *spread = along * l->n;
+    *var = l->n > 2.0 ? fmax(across, 0.0) * l->n / (l->n - 2.0) : 0.0;
+}
+
+static int grow_line(const double *y, const double *z, size_t n, int from_end, double tol_m, double *ang, double *se,
+                     double *rms)
+{
+    line_sums l = {0};
+    size_t k = 0, misses = 0, used = 0;
+    double cy = 1.0, cz = 0.0, my = 0.0, mz = 0.0, spread = 0.0, var = 0.0;
+    for (; k < n; k++) {
+        size_t i = from_end ? n - 1 - k : k;
+        if (used >= 3) {
+            double d = fabs(-(y[i] - my) * cz + (z[i] - mz) * cy);
+            if (d > tol_m) {
+                if (++misses >= 3)
+                    break;
+                continue;
+            }
+        }
+        misses = 0;
+        line_add(&l, y[i], z[i]);
+        used++;
+        if (used >= 2)
+            line_fit(&l, &cy, &cz, &my, &mz, &spread, &var);
+    }
+    double len = sqrt(12.0 * spread / fmax((double)used, 1.0));
+    if (used < 5 || !(len >= 0.05))
+        return 0;
+    if (from_end) { /* the wall: its direction up (+z), the angle from +z counter-clockwise */
+        if (cz < 0.0) {
+            cy = -cy;
+            cz = -cz;
+        }
+        *ang = atan2(-cy, cz);
+    } else { /* the floor: towards the wall (+y), the angle from +y */
+        if (cy < 0.0) {
+            cy = -cy;
+            cz = -cz;
+        }
+        *ang = atan2(cz, cy);
+    }
+    *se = sqrt(var / fmax(spread, 1e-30));
+    *rms = sqrt(var);
+    return 1;
+}
+
+static int frame_tilt(const double *y, const double *z, size_t n, double tol_m, double *tilt, double *se)
+{
+    double af, sf, aw, sw, rf, rw;
+    *tilt = *se = 0.0;
+    if (!grow_line(y, z, n, 0, tol_m, &af, &sf, &rf) || !grow_line(y, z, n, 1, tol_m, &aw, &sw, &rw))
+        return 0;
+    /* again within 4 times each line's own scatter: the first points of the
+     * fillet that the first tolerance let in bias the angle (0.007 deg on
+     * exact points 5 mm apart) */
+    double a2, s2, r2;
+    if (grow_line(y, z, n, 0, fmin(tol_m, fmax(4.0 * rf, 1e-4)), &a2, &s2, &r2)) {
+        af = a2;
+        sf = s2;
+    }
+    if (grow_line(y, z, n, 1, fmin(tol_m, fmax(4.0 * rw, 1e-4)), &a2, &s2, &r2)) {
+        aw = a2;
+        sw = s2;
+    }
+    double sd = sqrt(sf * sf + sw * sw);
+    if (fabs(af - aw) > 3.0 * sd + TA_PROFILE_MIN_TILT_RAD)
+        return 0;
+    double wf = 1.0 / fmax(sf * sf, 1e-20), ww = 1.0 / fmax(sw * sw, 1e-20);
+    *tilt = (wf * af + ww * aw) / (wf + ww);
+    *se = 1.0 / sqrt(wf + ww);
+    return 1;
+}
+
+/* The tilt to level the points by: found, above 3 standard errors and
+ * TA_PROFILE_MIN_TILT_RAD; 0 otherwise.  sigma: the points' noise. */
+static double tilt_to_level(const double *y, const double *z, size_t n, double sigma)
+{
+    double tilt, se;
+    if (!frame_tilt(y, z, n, fmax(0.003, 4.0 * sigma), &tilt, &se))
+        return 0.0;
+    return fabs(tilt) > fmax(3.0 * se, TA_PROFILE_MIN_TILT_RAD) ? tilt : 0.0;
+}
+
+static void level_points(double *y, double *z, size_t n, double tilt)
+{
+    const double c = cos(tilt), s = sin(tilt);
+    for (size_t i = 0; i < n; i++) {
+        double yy = y[i], zz = z[i];
+        y[i] = c * yy + s * zz;
+        z[i] = -s * yy + c * zz;
+    }
+}
+
 size_t ta_profile_check(const double *y, const double *z, size_t n, ta_profile_report_fn fn, void *ctx)
 {
     size_t problems = 0;
@@ -170,11 +303,78 @@ size_t ta_profile_check(const double *y, const double *z, size_t n, ta_profile_r
     if (bad || n == 0)
         return problems + bad;
 
+    /* points in another unit read as metres (issue 25): when the median
+     * spacing itself is beyond 3 TA_PROFILE_MAX_SPACING_M (no survey of a
+     * fillet is that sparse: inches 5 mm apart read 0.197 m), one error
+     * naming the unit that brings it nearest a survey's 5 mm (0.5-50 mm),
+     * not one per point */
+    if (n >= 2) {
+        double *d = malloc((n - 1) * sizeof *d);
+        if (d) {
+            for (size_t i = 1; i < n; i++)
+                d[i - 1] = len2(y[i] - y[i - 1], z[i] - z[i - 1]);
+            qsort(d, n - 1, sizeof *d, cmp_double);
+            double med = d[(n - 1) / 2];
+            free(d);
+            if (med > 3.0 * TA_PROFILE_MAX_SPACING_M) {
+                static const struct {
+                    const char *name;
+                    double to_m;
+                } UNITS[] = {{"millimetres", 1e-3}, {"centimetres", 1e-2}, {"inches", 0.0254}, {"feet", 0.3048}};
+                int best = -1;
+                double best_score = HUGE_VAL;
+                for (int u = 0; u < 4; u++) {
+                    double h = med * UNITS[u].to_m;
+                    if (h >= 5e-4 && h <= TA_PROFILE_MAX_SPACING_M && fabs(log(h / 0.005)) < best_score) {
+                        best = u;
+                        best_score = fabs(log(h / 0.005));
+                    }
+                }
+                if (best >= 0)
+                    report(fn, ctx, 0, "the points are %.4g m apart on the median, more than the %g m allowed: they "
+                           "look like %s (%.4g m apart); the points must be in metres", med,
+                           TA_PROFILE_MAX_SPACING_M, UNITS[best].name, med * UNITS[best].to_m);
+                else
+                    report(fn, ctx, 0, "the points are %.4g m apart on the median, more than the %g m allowed: check "
+                           "their units (metres)", med, TA_PROFILE_MAX_SPACING_M);
+                return problems + 1;
+            }
+        }
+    }
+    /* a tilted scanner frame: levelled up to TA_PROFILE_MAX_TILT_RAD (the
+     * checks below then see the levelled points), refused beyond it, before
+     * its floor and wall read as doubling back */
+    double *lev = NULL, tilt = 0.0;
+    {
+        double *work = n >= 5 ? malloc(2 * n * sizeof *work) : NULL;
+        if (work) {
+            double h, sigma = estimate_noise_spacing(y, z, n, work, &h);
+            tilt = tilt_to_level(y, z, n, sigma);
+            free(work);
+        }
+    }
+    if (fabs(tilt) > TA_PROFILE_MAX_TILT_RAD + TA_PROFILE_MIN_TILT_RAD) {
+        report(fn, ctx, 0, "tilted frame: the floor and the wall both turn by %.2f deg from level and plumb (the "
+               "scanner's frame was not level); up to %.0f deg is levelled, more must be levelled before the "
+               "survey is given", tilt * 57.29577951308232, TA_PROFILE_MAX_TILT_RAD * 57.29577951308232);
+        return problems + 1;
+    }
+    if (tilt != 0.0 && (lev = malloc(2 * n * sizeof *lev)) != NULL) {
+        memcpy(lev, y, n * sizeof *lev);
+        memcpy(lev + n, z, n * sizeof *lev);
+        level_points(lev, lev + n, n, tilt);
+        y = lev;
+        z = lev + n;
+    }
     const double tol = back_tolerance(y, z, n);
+    /* on the floor (until the points first rise TA_PROFILE_FLOOR_BAND_M above
+     * the first), z may also dip by a floor's waviness, either way */
+    const double tol_floor = tol + 2.0 * TA_PROFILE_FLOOR_WAVINESS_M;
     double ymax = y[0], zmax = z[0], zmin = z[0];
-    bool y_back = false, z_back = false;
+    bool y_back = false, z_back = false, on_floor = true;
     size_t izmin = 0;
     for (size_t i = 1; i < n; i++) {
+        on_floor = on_floor && z[i] <= z[0] + TA_PROFILE_FLOOR_BAND_M;
         double d = len2(y[i] - y[i - 1], z[i] - z[i - 1]);
         if (d > TA_PROFILE_MAX_SPACING_M) {
             report(fn, ctx, i, "point %zu is %.4g m from point %zu: points must be at most %g m apart", i, d, i - 1,
@@ -182,7 +382,7 @@ size_t ta_profile_check(const double *y, const double *z, size_t n, ta_profile_r
             problems++;
         }
         /* one report per excursion, at its first point, not one per point of it */
-        bool yb = y[i] < ymax - tol, zb = z[i] < zmax - tol;
+        bool yb = y[i] < ymax - tol, zb = z[i] < zmax - (on_floor ? tol_floor : tol);
         if (yb && !y_back) {
             report(fn, ctx, i, "point %zu: y goes back by %.4g m (more than the %.3g m allowed for survey noise): the "
                    "profile must run from the floor to the top of the wall without doubling back", i, ymax - y[i], tol);
@@ -202,7 +402,7 @@ size_t ta_profile_check(const double *y, const double *z, size_t n, ta_profile_r
             izmin = i;
         }
     }
-    if (z[0] > zmin + tol) {
+    if (z[0] > zmin + tol_floor) {
         report(fn, ctx, izmin, "point %zu is %.4g m below the first point: the profile must start on the floor",
                izmin, z[0] - zmin);
         problems++;
@@ -212,6 +412,7 @@ size_t ta_profile_check(const double *y, const double *z, size_t n, ta_profile_r
                "end higher than it starts (on the wall)", tol);
         problems++;
     }
+    free(lev);
     return problems;
 }
 
@@ -1254,8 +1455,15 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
         orig[kept] = i;
         kept++;
     }
-    /* the rounding step of the coordinates as written (registration moves them off its grid) */
+    /* the rounding step of the coordinates as written (levelling and
+     * registration move them off its grid) */
     p->rounding_m = rounding_step(p->y, p->z, kept);
+    /* a tilted scanner frame (ta_profile_check refused more than
+     * TA_PROFILE_MAX_TILT_RAD): levelled about the origin, the survey's
+     * reference point, which stays where it is */
+    p->frame_tilt_rad = tilt_to_level(p->y, p->z, kept, estimate_noise(p->y, p->z, kept, work));
+    if (p->frame_tilt_rad != 0.0)
+        level_points(p->y, p->z, kept, p->frame_tilt_rad);
     p->passes_registered = register_passes(p->y, p->z, kept, orig, p->rounding_m, p->passes_offset_m, work);
     kept = reject_outliers(p->y, p->z, kept, orig, p->rejected, &p->n_rejected, p->rounding_m,
                            &p->outlier_scale_m, work);
@@ -1482,6 +1690,61 @@ size_t ta_profile_n_points(const ta_profile *p) { return p->n; }
 size_t ta_profile_n_rejected(const ta_profile *p) { return p->n_rejected; }
 size_t ta_profile_rejected_index(const ta_profile *p, size_t k) { return p->rejected[k]; }
 double ta_profile_outlier_scale_m(const ta_profile *p) { return p->outlier_scale_m; }
+/* Units (issue 25): a fillet over TA_PROFILE_MAX_PLAUSIBLE_RADIUS_M or a
+ * wall over TA_PROFILE_MAX_PLAUSIBLE_WALL_M is implausible for metres, and
+ * values written in millimetres, centimetres, feet or inches read as metres
+ * are 1000, 100, 3.3 or 39 times too large.  Each reading is scored by how
+ * far its fillet radius and wall height lie from a typical fillet (0.125 m)
+ * and wall (1 m) on a log scale; the warning names the unit whose reading is
+ * plausible and scores better than metres by more than ln 4 (a factor 4 on
+ * either), or says that metres are implausible when none is. */
+#define UNIT_MARGIN 1.3862943611198906 /* ln 4 */
+static double unit_score(double r, double wall)
+{
+    return fabs(log(r / 0.125)) + fabs(log(fmax(wall, 1e-6) / 1.0));
+}
+static int unit_plausible(double r, double wall)
+{
+    return r <= TA_PROFILE_MAX_PLAUSIBLE_RADIUS_M && wall <= TA_PROFILE_MAX_PLAUSIBLE_WALL_M && r >= TA_PROFILE_MIN_RADIUS_M;
+}
+
+int ta_profile_unit_warning(const ta_profile *p, char *buf, size_t len)
+{
+    static const struct {
+        const char *name;
+        double to_m;
+    } UNITS[] = {{"millimetres", 1e-3}, {"centimetres", 1e-2}, {"inches", 0.0254}, {"feet", 0.3048}};
+    const double r = p->fit.fillet_radius_m, wall = p->z[p->n - 1] - p->fit.floor_z_m;
+    const int plausible = unit_plausible(r, wall);
+    const double score_m = unit_score(r, wall);
+    int best = -1;
+    double best_score = HUGE_VAL;
+    for (int u = 0; u < 4; u++) {
+        double ru = r * UNITS[u].to_m, wu = wall * UNITS[u].to_m, sc = unit_score(ru, wu);
+        if (unit_plausible(ru, wu) && sc < best_score) {
+            best = u;
+            best_score = sc;
+        }
+    }
+    if (best >= 0 && (!plausible || best_score + UNIT_MARGIN < score_m)) {
+        snprintf(buf, len, "the fitted fillet (radius %.4g) and wall (%.4g high) read as metres are %s; they look "
+                 "like %s (a %.3f m fillet, a %.2f m wall): the points must be in metres", r, wall,
+                 plausible ? "unusual" : "implausible", UNITS[best].name, r * UNITS[best].to_m,
+                 wall * UNITS[best].to_m);
+        return 1;
+    }
+    if (!plausible) {
+        snprintf(buf, len, "the fitted fillet (radius %.4g m) or wall (%.4g m high) is implausible for metres (a "
+                 "fillet over %g m, a wall over %g m): check the units of the points", r, wall,
+                 TA_PROFILE_MAX_PLAUSIBLE_RADIUS_M, TA_PROFILE_MAX_PLAUSIBLE_WALL_M);
+        return 1;
+    }
+    if (len)
+        buf[0] = '\0';
+    return 0;
+}
+
+double ta_profile_frame_tilt_rad(const ta_profile *p) { return p->frame_tilt_rad; }
 int ta_profile_passes_offset(const ta_profile *p, double *dy_m, double *dz_m)
 {
     *dy_m = p->passes_offset_m[0];

@@ -79,6 +79,16 @@ void ta_write_profile_fit_text(FILE *out, const ta_profile *p, const char *name)
             ta_profile_toe_curvature(p));
     fprintf(out, "  %-34s %10.2g m (scatter %.2g m, rounding step %.2g m: sets the smoothing)\n",
             "survey noise estimated", ta_profile_noise_m(p), ta_profile_scatter_m(p), ta_profile_rounding_m(p));
+    if (ta_profile_frame_tilt_rad(p) != 0.0)
+        fprintf(out, "  %-34s %+10.3f deg (the floor and the wall turned alike; the points turned back about the "
+                "origin)\n", "scanner frame tilt, levelled", ta_profile_frame_tilt_rad(p) * 57.29577951308232);
+    double dy, dz;
+    if (ta_profile_passes_offset(p, &dy, &dz))
+        fprintf(out, "  %-34s (%+.4f, %+.4f) m, odd points from even (each pass moved half way)\n",
+                "interleaved passes registered", dy, dz);
+    char warn[512];
+    if (ta_profile_unit_warning(p, warn, sizeof warn))
+        fprintf(out, "  warning: %s\n", warn);
 }
 
 /* ------------------------------------------- the entry point in simulate */
@@ -96,6 +106,9 @@ void ta_write_profile_entry_text(FILE *out, const ta_profile *p, const ta_profil
     fprintf(out, "  %-32s %12.4f m per m of O along the curve (towards the wall)\n", "dh_z/dO", e->dhz_dO);
     fprintf(out, "  %-32s %12.4f kN (m (w^2 kappa + g), kappa %.3f 1/m at the toe; the spline's is rounded)\n",
             "normal force at first contact", e->normal_force_first_N / 1000.0, ta_profile_toe_curvature(p));
+    char warn[512];
+    if (ta_profile_unit_warning(p, warn, sizeof warn))
+        fprintf(out, "  warning: %s\n", warn);
 }
 
 void ta_write_profile_entry_json(FILE *out, const ta_profile *p, const ta_profile_entry_result *e,
