@@ -343,6 +343,8 @@ static void gauss_noise(double *y, double *z, size_t n, double noise_m, double r
     }
 }
 
+static int entry_levelled; /* surveys levelled as if tilted (none is) */
+
 static int entry_one(double ratio, double size, double noise_m, double round_m, entry_case *ec, int *refused)
 {
     enum { CAP = 1200 };
@@ -363,6 +365,10 @@ static int entry_one(double ratio, double size, double noise_m, double round_m, 
     }
     const ta_section_curve *cv = ta_profile_curve(p);
     double band = ta_profile_entry_band_m(p);
+    if (ta_profile_frame_tilt_rad(p) != 0.0) { /* the surveys are level: a tilt found is a false one */
+        print_message("a/b %.2f: levelled by %.3f deg\n", a / b, ta_profile_frame_tilt_rad(p) / DEG);
+        entry_levelled++;
+    }
     /* the reference over the band, and at the exact toe */
     double h_band = 0.0, yz[6];
     for (int j = 0; j <= 20; j++) {
@@ -529,6 +535,10 @@ static void test_entry_point_noisy(void **state)
                   "%+.2f %%\n", cases, bad, refused, flat_misses, 100 * worst_band, 100 * worst_exact);
     assert_true(refused <= cases / 4);
     assert_true(flat_misses <= cases / 10); /* 8 of 90 (2 of the first seed's 30) when written */
+    /* none of these level surveys is levelled (issue 25 item 4: before the
+     * floor and wall lines had each to show the tilt, 8 of the 90 were, by
+     * 0.05-0.08 deg, the wall's line turned by a tall fillet's top) */
+    assert_int_equal(entry_levelled, 0);
     assert_int_equal(bad, 0);
 }
 

@@ -220,6 +220,8 @@ static void one_case(tally *tl, double h, size_t n_scan, double sd, double d, un
     double rel = r.zenith_height_m / h_parametric - 1.0;
     tl->worst_rel = fmax(tl->worst_rel, fabs(rel));
     int bad = !(fabs(rel) <= 0.03);
+    /* the surveys are level: a frame tilt found would be a false one (issue 25) */
+    bad |= ta_profile_frame_tilt_rad(p) != 0.0 || ta_profile_passes_offset(p, &(double){0.0}, &(double){0.0});
     ta_finding f;
     char why[128] = "";
     if (audit) {
@@ -231,10 +233,10 @@ static void one_case(tally *tl, double h, size_t n_scan, double sd, double d, un
     }
     if (bad || getenv("TA_SURVEY_VERBOSE"))
         print_message("%sspacing %.4g mm, %zu points, noise %.3g mm, rounding %.3g mm, seed %llu: h_z %.4f m "
-                      "(%+.2f %% of %.4f), %s at %.2f deg, noise est %.3g mm, lambda %.3g%s%s\n",
+                      "(%+.2f %% of %.4f), %s at %.2f deg, noise est %.3g mm, lambda %.3g, tilt %.3g deg%s%s\n",
                       bad ? "FAILED: " : "", h * 1e3, n, sd * 1e3, d * 1e3, seed, r.zenith_height_m, 100 * rel,
                       h_parametric, ta_event_name(r.event), r.release_latitude_rad / DEG,
-                      ta_profile_noise_m(p) * 1e3, ta_profile_smoothing(p),
+                      ta_profile_noise_m(p) * 1e3, ta_profile_smoothing(p), ta_profile_frame_tilt_rad(p) / DEG,
                       audit ? (f.pass ? ", section PASSES" : ", section fails") : "", why);
     tl->failed += bad;
     ta_profile_free(p);
@@ -360,7 +362,8 @@ static void test_refused_surveys(void **state)
  *     reported (oracle: theta, within 0.01 deg exact, written to 0.1 mm, and
  *     0.05 deg with 0.5 mm of noise: the floor and wall lines' direction from
  *     0.5 m and 0.9 m of points, whose standard error is about 0.5 mm / 0.5 m
- *     / sqrt(100 / 12) = 0.02 deg for the floor alone; measured 0.003 deg) and
+ *     / sqrt(100 / 12) = 0.02 deg for the floor alone; measured 0.001 and
+ *     0.009 deg) and
  *     h_z is the torus twin's within 3 %; beyond 1 deg it is refused as a
  *     tilted frame, not as doubling back;
  *   - with a floor waviness of 1-2 mm (wavelengths 5-20 cm) before the

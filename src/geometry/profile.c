@@ -215,6 +215,24 @@ static int grow_line(const double *y, const double *z, size_t n, int from_end, d
         if (used >= 2)
             line_fit(&l, &cy, &cz, &my, &mz, &spread, &var);
     }
+    /* the line again on the points of the first 80 % of the segment that
+     * lie within tol_m of it: where the fillet merges tangentially (the top
+     * of a tall fillet, the toe of a flat one) its first points pass the
+     * tolerance and turn the line (0.07-0.09 deg on tall quarter ellipses
+     * with 0.5 mm of noise) */
+    if (used >= 10) {
+        const size_t k_end = (size_t)(0.8 * (double)k);
+        line_sums l2 = {0};
+        for (size_t j = 0; j < k_end; j++) {
+            size_t i = from_end ? n - 1 - j : j;
+            if (fabs(-(y[i] - my) * cz + (z[i] - mz) * cy) <= tol_m)
+                line_add(&l2, y[i], z[i]);
+        }
+        if (l2.n >= 5.0) {
+            used = (size_t)l2.n;
+            line_fit(&l2, &cy, &cz, &my, &mz, &spread, &var);
+        }
+    }
     double len = sqrt(12.0 * spread / fmax((double)used, 1.0));
     if (used < 5 || !(len >= 0.05))
         return 0;
@@ -236,6 +254,7 @@ static int grow_line(const double *y, const double *z, size_t n, int from_end, d
     return 1;
 }
 
+#define TILT_AGREE_RAD 1.7453292519943295e-4 /* 0.01 deg: the floor and the wall of a turned frame agree to 0.003 deg */
 static int frame_tilt(const double *y, const double *z, size_t n, double tol_m, double *tilt, double *se)
 {
     double af, sf, aw, sw, rf, rw;
@@ -255,7 +274,8 @@ static int frame_tilt(const double *y, const double *z, size_t n, double tol_m, 
         sw = s2;
     }
     double sd = sqrt(sf * sf + sw * sw);
-    if (fabs(af - aw) > 3.0 * sd + TA_PROFILE_MIN_TILT_RAD)
+    /* each line shows the tilt on its own (3 standard errors), and they agree */
+    if (fabs(af - aw) > 3.0 * sd + TILT_AGREE_RAD || !(fabs(af) > 3.0 * sf) || !(fabs(aw) > 3.0 * sw))
         return 0;
     double wf = 1.0 / fmax(sf * sf, 1e-20), ww = 1.0 / fmax(sw * sw, 1e-20);
     *tilt = (wf * af + ww * aw) / (wf + ww);
