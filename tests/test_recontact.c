@@ -291,7 +291,7 @@ static size_t make_survey(const survey_case *k, double *y, double *z, unsigned l
         z[n] = zz;
         n++;
     }
-    if (k->outlier_m > 0.0) {
+    if (k->outlier_m != 0.0) { /* negative: out of the ice, into the track */
         /* against the normal into the track: into the ice */
         if (k->reshot) {
             memmove(y + out_i + 2, y + out_i + 1, (n - out_i - 1) * sizeof *y);
@@ -705,7 +705,7 @@ static void test_toe_unresolved(void **state)
  * 0.1 mm up: h_z 0.0001 m, against 0.0698 m on the exact curve (oracle:
  * the same engine on the exact ellipse).  Now the flight comes down onto
  * the fillet (a landing) and h_z is not below the exact curve's by more
- * than 3 % (the survey's smoothing leaves it high: 0.156 m; the exact curve
+ * than 3 % (the survey's smoothing leaves it high: 0.167 m; the exact curve
  * has no convex point, so nothing changes there). */
 static void test_convex_release(void **state)
 {
@@ -862,6 +862,69 @@ static void measure_defect_matrix(void)
                   low, high);
 }
 
+/* A shot at the toe (issue 25 item 5: "a toe dip or spike of 3 mm must not
+ * throw O 2-19 cm onto the floor"): one point 3 mm into the ice (a dip) or
+ * out of it (a spike) at 0, 4 or 10 deg of the arc of quarter ellipses a/b
+ * 0.2, 1 and 4, exact points 5 and 10 mm apart written to 0.1 mm.  Oracle:
+ * the same engine on the exact ellipse; O against its tangent point.
+ * Before the floor's shots were left out (reject_floor_outliers) and the
+ * floor line trimmed: a/b 0.2 (toe radius 11 mm) 5 mm apart with a dip at
+ * the toe: O 2 cm early, h_z 34 % low; 1 cm apart: refused as "no floor"
+ * with O on the first point; a spike at the toe: O 8 cm early, h_z 32 %
+ * low.  Now 5 mm apart every case is within 3 % and O within 2 mm of the
+ * tangent point (the band's own width on a/b 4 is 1 cm: O within it).  1 cm
+ * apart: within 3 % or refused with a reason, but for the spikes on the
+ * sharp toe of a/b 0.2 (one point per toe radius: the spike cannot be told
+ * from the toe), 4.4-6.4 % low: not met, held to 7 %. */
+static void test_toe_shots(void **state)
+{
+    (void)state;
+    static const double RATIO[] = {0.2, 1.0, 4.0}, AT[] = {0.0, 4.0, 10.0}, SP[] = {0.005, 0.01};
+    int bad = 0, not_met = 0, refused = 0;
+    for (int ir = 0; ir < 3; ir++) {
+        double a = 0.125 * sqrt(RATIO[ir]), b = 0.125 / sqrt(RATIO[ir]);
+        ellipse e = {a, b, 0.0, 0.0, 0.0, 0.0};
+        ta_section_curve c;
+        ta_surface exact, s;
+        exact_surface(&e, &c, &exact);
+        const double he = run(reduced, &exact, 39.81, 8.0).zenith_height_m;
+        for (int j = 0; j < 3; j++)
+            for (int sg = -1; sg <= 1; sg += 2)
+                for (int is = 0; is < 2; is++) {
+                    survey_case k = {"toe", a, b, SP[is], 1e-4, 0, 0.003 * sg, AT[j], 0, 0, 0, 0, 39.81, 8, 0, 0, 0, 0};
+                    static double y[CAP], z[CAP];
+                    size_t n = make_survey(&k, y, z, 4000 + (unsigned long long)(ir * 12 + j * 4 + is));
+                    ta_profile *p = NULL;
+                    char msg[512];
+                    const char *what = sg > 0 ? "dip" : "spike";
+                    if (ta_profile_create(y, z, n, &p, msg, sizeof msg) != TA_OK) {
+                        int ok = is == 1 && msg[0] && !strstr(msg, "no floor");
+                        refused++;
+                        bad += !ok;
+                        print_message("%s%s: a/b %.1f at %.0f deg, %.0f mm: refused: %s\n", ok ? "" : "FAILED: ",
+                                      what, RATIO[ir], AT[j], 1e3 * SP[is], msg);
+                        continue;
+                    }
+                    assert_int_equal(ta_profile_surface(p, R_TOE - a, 0.0, &s, msg, sizeof msg), TA_OK);
+                    double h = run(reduced, &s, 39.81, 8.0).zenith_height_m, rel = h / he - 1.0;
+                    double dO = fabs(ta_profile_entry_y(p) + a);
+                    int ok = fabs(rel) <= 0.03 && (dO <= 0.002 || dO <= ta_profile_entry_band_m(p));
+                    int known = !ok && is == 1 && ir == 0 && sg < 0 && rel >= -0.07;
+                    not_met += known;
+                    bad += !ok && !known;
+                    if (!ok || getenv("TA_RECONTACT_VERBOSE"))
+                        print_message("%s%s: a/b %.1f at %.0f deg, %.0f mm: O at y %+.4f (tangent point %+.4f), band "
+                                      "%.4f, %zu left out, h_z %.4f (%+.2f %% of %.4f)\n",
+                                      ok ? "" : known ? "not met: " : "FAILED: ", what, RATIO[ir], AT[j],
+                                      1e3 * SP[is], ta_profile_entry_y(p), -a, ta_profile_entry_band_m(p),
+                                      ta_profile_n_rejected(p), h, 100 * rel, he);
+                    ta_profile_free(p);
+                }
+    }
+    assert_true(not_met <= 3 && refused <= 36 / 4);
+    assert_int_equal(bad, 0);
+}
+
 /* A measurement (TA_RECONTACT_TOE=1): the normal force at first contact
  * from the survey's toe curvature against the exact ellipse's, m (w^2 b/a^2
  * + g), at 8 deg and 39.81 m/s. */
@@ -897,6 +960,7 @@ int main(void)
         cmocka_unit_test(test_passes),
         cmocka_unit_test(test_toe_unresolved),
         cmocka_unit_test(test_convex_release),
+        cmocka_unit_test(test_toe_shots),
         cmocka_unit_test(test_issue_rows),
     };
     if (getenv("TA_RECONTACT_MATRIX") || getenv("TA_RECONTACT_DEFECTS") || getenv("TA_RECONTACT_TOE")) {

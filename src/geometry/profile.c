@@ -916,16 +916,32 @@ static int toe_on_points(const ta_profile *p, double *floor_rad, double t_floor,
     size_t dep = p->n;
     for (int it = 0; it < 12; it++) {
         if (end >= 3) {
-            double sy = 0, sz = 0, syy = 0, syz = 0, m = (double)end;
-            for (size_t i = 0; i < end; i++) {
-                sy += p->y[i];
-                sz += p->z[i];
-                syy += p->y[i] * p->y[i];
-                syz += p->y[i] * p->z[i];
+            /* least squares, then again without the points more than delta
+             * off it (twice): a single shot 3 mm into the ice or above it at
+             * the toe of a sharp fillet, which the outlier test cannot tell
+             * from the toe's own turn, tilted the line and threw O 2 cm
+             * early or onto the first point (issue 25 item 5) */
+            double slope = 0.0, icpt = 0.0;
+            int have_line = 0;
+            for (int trim = 0; trim < 3; trim++) {
+                double sy = 0, sz = 0, syy = 0, syz = 0, m = 0;
+                for (size_t i = 0; i < end; i++) {
+                    if (have_line && fabs(p->z[i] - icpt - slope * p->y[i]) > delta)
+                        continue;
+                    sy += p->y[i];
+                    sz += p->z[i];
+                    syy += p->y[i] * p->y[i];
+                    syz += p->y[i] * p->z[i];
+                    m += 1.0;
+                }
+                double den = m * syy - sy * sy;
+                if (!(m >= 3.0 && den > 0.0))
+                    break;
+                slope = (m * syz - sy * sz) / den;
+                icpt = (sz - slope * sy) / m;
+                have_line = 1;
             }
-            double den = m * syy - sy * sy;
-            if (den > 0.0) {
-                double slope = (m * syz - sy * sz) / den, icpt = (sz - slope * sy) / m;
+            if (have_line) {
                 fr = atan(slope);
                 cf = cos(fr);
                 sf = sin(fr);
@@ -934,9 +950,17 @@ static int toe_on_points(const ta_profile *p, double *floor_rad, double t_floor,
         }
         size_t d = p->n;
         for (size_t i = 1; i + 2 < p->n; i++) {
+            /* three points above delta, each not below the one before by
+             * more than the noise allows (3 sigma of a difference): a fillet
+             * rises; a single shot 3 mm above the floor at a sharp toe, with
+             * the fillet's first point lower than it, is not its start */
             int run = 1;
-            for (size_t j = i; j < i + 3; j++)
-                run &= -sf * p->y[j] + cf * p->z[j] - off > delta;
+            double prev = -HUGE_VAL;
+            for (size_t j = i; j < i + 3; j++) {
+                double h = -sf * p->y[j] + cf * p->z[j] - off;
+                run &= h > delta && h >= prev - 3.0 * M_SQRT2 * p->noise_m;
+                prev = h;
+            }
             if (run) {
                 d = i;
                 break;
@@ -1431,6 +1455,101 @@ static int register_passes(double *y, double *z, size_t n, const size_t *parity,
     return 1;
 }
 
+/* Shots at the toe (issue 25 item 5): a point of the floor, before the
+ * fillet rises, more than FLOOR_OUTLIER_M (or 6 sigma) above or below the
+ * floor line is left out: a shot into a hole or onto a chip of ice.  At the
+ * toe of a sharp fillet (a quarter ellipse a/b 0.2, toe radius 11 mm,
+ * points 5 mm apart) the leave-one-out test cannot tell such a point from
+ * the toe's own turn, and a 3 mm dip there threw O 2 cm early (h_z 34 %
+ * low) or onto the first point ("no floor"), a 3 mm spike 8 cm early (h_z
+ * 32 % low).  The floor: least squares (z on y) on the points before the
+ * departure, refitted without those more than delta off it; the departure:
+ * the first of three points above delta, each not below the one before by
+ * more than 3 sigma of a difference (a fillet rises; a spike is followed by
+ * a lower point); only an isolated point is left out (below).  The points
+ * are compacted in place as in
+ * reject_outliers; at most OUTLIER_MAX_FRACTION in all.  Returns the new
+ * count. */
+#define FLOOR_OUTLIER_M 0.001
+
+static size_t reject_floor_outliers(double *y, double *z, size_t n, size_t *orig, size_t *rejected,
+                                    size_t *n_rejected, double sigma)
+{
+    const size_t max_out = n / OUTLIER_MAX_FRACTION;
+    const double delta = fmax(4.0 * sigma, FLOOR_OUTLIER_M), out = fmax(6.0 * sigma, FLOOR_OUTLIER_M);
+    if (n < 12)
+        return n;
+    size_t end = n / 4, dep = n;
+    double slope = 0.0, icpt = z[0];
+    for (int it = 0; it < 8; it++) {
+        int have = 0;
+        for (int trim = 0; trim < 3; trim++) {
+            double sy = 0, sz = 0, syy = 0, syz = 0, m = 0;
+            for (size_t i = 0; i < end; i++) {
+                if (have && fabs(z[i] - icpt - slope * y[i]) > delta)
+                    continue;
+                sy += y[i];
+                sz += z[i];
+                syy += y[i] * y[i];
+                syz += y[i] * z[i];
+                m += 1.0;
+            }
+            double den = m * syy - sy * sy;
+            if (!(m >= 3.0 && den > 0.0))
+                break;
+            slope = (m * syz - sy * sz) / den;
+            icpt = (sz - slope * sy) / m;
+            have = 1;
+        }
+        if (!have || !(fabs(slope) < 0.1))
+            return n;
+        size_t d = n;
+        for (size_t i = 1; i + 2 < n && d == n; i++) {
+            int run = 1;
+            double prev = -HUGE_VAL;
+            for (size_t j = i; j < i + 3; j++) {
+                double h = z[j] - icpt - slope * y[j];
+                run &= h > delta && h >= prev - 3.0 * M_SQRT2 * sigma;
+                prev = h;
+            }
+            if (run)
+                d = i;
+        }
+        if (d >= n || d < 4)
+            return n;
+        if (d == dep)
+            break;
+        dep = end = d;
+    }
+    /* isolated: the point before it on the floor line (within delta), the
+     * points either side less than half as far off it (a ripple or the
+     * fillet's own rise is no shot) */
+    size_t w = 0;
+    double h_prev = 0.0;
+    for (size_t i = 0; i < n; i++) {
+        double h = z[i] - icpt - slope * y[i];
+        double hn = i + 1 < n ? z[i + 1] - icpt - slope * y[i + 1] : 0.0;
+        int drop = i > 0 && i < dep && *n_rejected < max_out && fabs(h) > out && fabs(h_prev) <= delta &&
+                   fabs(h_prev) < 0.5 * fabs(h) && fabs(hn) < 0.5 * fabs(h);
+        h_prev = h;
+        if (drop) {
+            rejected[(*n_rejected)++] = orig[i];
+            continue;
+        }
+        y[w] = y[i];
+        z[w] = z[i];
+        orig[w] = orig[i];
+        w++;
+    }
+    for (size_t i = 1; i < *n_rejected; i++)
+        for (size_t j = i; j > 0 && rejected[j - 1] > rejected[j]; j--) {
+            size_t tmp = rejected[j];
+            rejected[j] = rejected[j - 1];
+            rejected[j - 1] = tmp;
+        }
+    return w;
+}
+
 ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_profile **out, char *msg,
                             size_t msg_len)
 {
@@ -1487,6 +1606,11 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
     p->passes_registered = register_passes(p->y, p->z, kept, orig, p->rounding_m, p->passes_offset_m, work);
     kept = reject_outliers(p->y, p->z, kept, orig, p->rejected, &p->n_rejected, p->rounding_m,
                            &p->outlier_scale_m, work);
+    {
+        double sc = estimate_noise(p->y, p->z, kept, work);
+        kept = reject_floor_outliers(p->y, p->z, kept, orig, p->rejected, &p->n_rejected,
+                                     sqrt(sc * sc + p->rounding_m * p->rounding_m / 12.0));
+    }
     free(orig);
     if (kept < TA_PROFILE_MIN_POINTS) {
         ta_profile_free(p);
