@@ -158,12 +158,14 @@ static double back_tolerance(const double *y, const double *z, size_t n)
  * from the first point, the wall segment from the last, while no 3 points in
  * a row lie more than tol_m from the total-least-squares line through the
  * points so far (the fillet's toe ends the floor, its top the wall); each
- * needs 5 points over 5 cm.  Their angles theta_f (floor from +y) and
- * theta_w (wall from +z, counter-clockwise) are a frame tilt when they agree
- * within 3 standard errors of their difference and 0.05 deg (a floor with a
- * cross slope under a plumb wall is the track's shape, not the frame's); the
- * tilt is their mean weighted by the inverse variances.  Returns 1 with
- * *tilt and its standard error when found, 0 otherwise. */
+ * needs 5 points over 5 cm; each line is fitted again within 4 times its
+ * own scatter, and on the 80 % of it away from the fillet.  Their angles
+ * theta_f (floor from +y) and theta_w (wall from +z, counter-clockwise) are
+ * a frame tilt when each stands above 3 of its standard errors and they
+ * agree within 3 standard errors of their difference and TILT_AGREE_RAD (a
+ * floor with a cross slope under a plumb wall is the track's shape, not the
+ * frame's); the tilt is their mean weighted by the inverse variances.
+ * Returns 1 with *tilt and its standard error when found, 0 otherwise. */
 typedef struct {
     double n, sy, sz, syy, syz, szz;
 } line_sums;
