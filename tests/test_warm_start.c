@@ -125,7 +125,7 @@ static void test_monotone_quarter_circle(void **state)
  * the tests after) but not ridden, 16 s of CPU less.  Should the model change
  * so that it no longer falls, the search goes on to the next (and fails if
  * none falls): then set it to the one make check-full prints. */
-#define NOT_MONOTONE_FROM 273
+#define NOT_MONOTONE_FROM 21
 static void test_profiles_not_monotone(void **state)
 {
     (void)state;
