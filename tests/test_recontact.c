@@ -874,8 +874,10 @@ static void measure_defect_matrix(void)
  * low.  Now 5 mm apart every case is within 3 % and O within 2 mm of the
  * tangent point (the band's own width on a/b 4 is 1 cm: O within it).  1 cm
  * apart: within 3 % or refused with a reason, but for the spikes on the
- * sharp toe of a/b 0.2 (one point per toe radius: the spike cannot be told
- * from the toe), 4.4-6.4 % low: not met, held to 7 %. */
+ * sharp toe of a/b 0.2 (one point per toe radius): at 0 and 4 deg the spike
+ * is left out and h_z is 2.65 % low, but O is 8.8 mm early, outside its 6 mm
+ * band; at 10 deg it stays, 6.4 % low (before the departure's spike test:
+ * all three 4.4-6.4 % low): not met, held to 7 %. */
 static void test_toe_shots(void **state)
 {
     (void)state;

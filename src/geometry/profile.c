@@ -1523,6 +1523,25 @@ static size_t reject_floor_outliers(double *y, double *z, size_t n, size_t *orig
             break;
         dep = end = d;
     }
+    /* a spike at the departure itself (points a toe radius apart, the next
+     * point higher than it): near its toe a fillet's sqrt(h) is linear in the
+     * station (toe_on_points), so the departure's sqrt(h) lies on the line
+     * through the next two; one far above it (by 6 of its standard errors,
+     * sigma / (2 sqrt h), and a quarter of itself: the curve of sqrt(h) on a
+     * shape that is not a circle), and higher than a floor shot must be, is a
+ * shot, not the toe */
+    size_t spike = n;
+    if (dep + 2 < n && fabs(z[dep - 1] - icpt - slope * y[dep - 1]) <= delta) {
+        double q0 = sqrt(fmax(z[dep] - icpt - slope * y[dep], 0.0));
+        double q1 = sqrt(fmax(z[dep + 1] - icpt - slope * y[dep + 1], 0.0));
+        double q2 = sqrt(fmax(z[dep + 2] - icpt - slope * y[dep + 2], 0.0));
+        double x0 = y[dep] + slope * z[dep], x1 = y[dep + 1] + slope * z[dep + 1], x2 = y[dep + 2] + slope * z[dep + 2];
+        if (q2 > q1 && x2 > x1 && x1 > x0 && q0 * q0 > out) {
+            double q_pred = q1 + (q2 - q1) / (x2 - x1) * (x0 - x1);
+            if (q0 - q_pred > 6.0 * sigma / (2.0 * q0) + 0.25 * q0)
+                spike = dep;
+        }
+    }
     /* isolated: the point before it on the floor line (within delta), the
      * points either side less than half as far off it (a ripple or the
      * fillet's own rise is no shot) */
@@ -1531,8 +1550,9 @@ static size_t reject_floor_outliers(double *y, double *z, size_t n, size_t *orig
     for (size_t i = 0; i < n; i++) {
         double h = z[i] - icpt - slope * y[i];
         double hn = i + 1 < n ? z[i + 1] - icpt - slope * y[i + 1] : 0.0;
-        int drop = i > 0 && i < dep && *n_rejected < max_out && fabs(h) > out && fabs(h_prev) <= delta &&
-                   fabs(h_prev) < 0.5 * fabs(h) && fabs(hn) < 0.5 * fabs(h);
+        int drop = *n_rejected < max_out &&
+                   (i == spike || (i > 0 && i < dep && fabs(h) > out && fabs(h_prev) <= delta &&
+                                   fabs(h_prev) < 0.5 * fabs(h) && fabs(hn) < 0.5 * fabs(h)));
         h_prev = h;
         if (drop) {
             rejected[(*n_rejected)++] = orig[i];
