@@ -291,7 +291,7 @@ static size_t make_survey(const survey_case *k, double *y, double *z, unsigned l
         z[n] = zz;
         n++;
     }
-    if (k->outlier_m > 0.0) {
+    if (k->outlier_m != 0.0) { /* negative: out of the ice, into the track */
         /* against the normal into the track: into the ice */
         if (k->reshot) {
             memmove(y + out_i + 2, y + out_i + 1, (n - out_i - 1) * sizeof *y);
@@ -475,12 +475,13 @@ static void test_energy_and_paths(void **state)
 {
     (void)state;
     static double y[CAP], z[CAP];
-    /* ripples, the flat ellipse, interleaved passes: they land */
+    /* ripples and the flat ellipse: they land (interleaved passes did
+     * before they were registered: 12-16 landings) */
     const size_t rows[] = {row_named("Whistler, 1 cm, 0.1 mm, a 1 mm ripple of 5 cm"),
                            row_named("Whistler, 1 cm, 0.1 mm, a 2 mm ripple of 5 cm"),
                            row_named("flat quarter ellipse 12.5 x 2 cm, 5 mm, 0.1 mm"),
                            row_named("flat quarter ellipse 12.5 x 2 cm, 5 mm, 0.1 mm, 12 deg"),
-                           row_named("Whistler, two interleaved passes 4 mm apart, offset +-1 mm")};
+                           row_named("Whistler, 5 mm, 0.1 mm, a 0.5 mm ripple of 3 cm")};
     int landed = 0;
     for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
         const survey_case *k = &ROWS[rows[i]];
@@ -562,7 +563,11 @@ static void test_outliers(void **state)
                 if (ta_profile_create(y, z, n, &p, msg, sizeof msg) != TA_OK)
                     continue; /* refused (too noisy for its spacing): nothing left out either */
                 cases++;
-                if (ta_profile_n_rejected(p) == 0)
+                double pdy, pdz;
+                if (ta_profile_passes_offset(p, &pdy, &pdz))
+                    print_error("a/b %.1f, %.1f mm, noise %d: passes found, offset (%.3f, %.3f) mm\n", RATIO[ir],
+                                1e3 * SPACING[is], noisy, 1e3 * pdy, 1e3 * pdz);
+                else if (ta_profile_n_rejected(p) == 0)
                     kept_all++;
                 else
                     print_error("a/b %.1f, %.1f mm, noise %d: point %zu left out (scale %.3g m)\n", RATIO[ir],
@@ -598,6 +603,135 @@ static void test_outliers(void **state)
                        run(reduced, &s, 39.81, 8.0).zenith_height_m, h_torus, 0.03);
             ta_profile_free(p);
         }
+}
+
+/* Interleaved passes (issue 25 item 3, matrix d): two scan passes whose
+ * points alternate, the odd ones offset by -2 p (-1, 1) / sqrt 2 from the
+ * even (p = 0.5, 1, 1.5 mm), on the circle and quarter ellipses a/b 0.2-8,
+ * 5 mm apart, written to 0.1 mm, with and without 0.5 mm of noise: the
+ * offset is found (oracle: the offset written; tolerance one rounding step,
+ * 0.1 mm, per coordinate as each pass is rounded on its own, plus 4
+ * standard errors of the noise, 0.5 mm / sqrt(n / 2) per coordinate: 0.2 mm)
+ * and h_z is the exact curve's within 3 % (matrix rows; exact points only,
+ * the noisy rows as in the defect matrix).  The 36 surveys of test_outliers
+ * (no passes) find none: the test can fail both ways. */
+static void test_passes(void **state)
+{
+    (void)state;
+    static double y[CAP], z[CAP];
+    static const double RATIO[] = {0.2, 0.5, 1.0, 2.0, 4.0, 8.0};
+    int found = 0, cases = 0;
+    for (int ir = 0; ir < 6; ir++)
+        for (int j = 1; j <= 3; j++)
+            for (int noisy = 0; noisy < 2; noisy++) {
+                double a = 0.125 * sqrt(RATIO[ir]), b = 0.125 / sqrt(RATIO[ir]), pm = 0.0005 * j;
+                survey_case k = {"passes", a, b, 0.005, 1e-4, noisy ? 0.0005 : 0.0, 0, 0, 0, 0, 0, pm, 39.81, 8, 0,
+                                 0, 0, 0};
+                size_t n = make_survey(&k, y, z, 3000 + (unsigned long long)(ir * 6 + j * 2 + noisy));
+                ta_profile *p = NULL;
+                char msg[512];
+                cases++;
+                if (ta_profile_create(y, z, n, &p, msg, sizeof msg) != TA_OK) {
+                    print_error("a/b %.1f, passes +-%.1f mm, noise %d: refused: %s\n", RATIO[ir], 1e3 * pm, noisy,
+                                msg);
+                    continue;
+                }
+                double dy, dz, tol = noisy ? 0.0003 : 0.0001 + 1e-9;
+                int reg = ta_profile_passes_offset(p, &dy, &dz);
+                double ey = 2.0 * pm / sqrt(2.0), ez = -2.0 * pm / sqrt(2.0);
+                if (reg && fabs(dy - ey) <= tol && fabs(dz - ez) <= tol)
+                    found++;
+                else
+                    print_error("a/b %.1f, passes +-%.1f mm, noise %d: %s, offset (%.3f, %.3f) mm against (%.3f, "
+                                "%.3f)\n", RATIO[ir], 1e3 * pm, noisy, reg ? "registered" : "not found", 1e3 * dy,
+                                1e3 * dz, 1e3 * ey, 1e3 * ez);
+                if (!noisy && RATIO[ir] <= 4.0) {
+                    ellipse e = {a, b, 0.0, 0.0, 0.0, 0.0};
+                    ta_section_curve c;
+                    ta_surface exact, s;
+                    exact_surface(&e, &c, &exact);
+                    assert_int_equal(ta_profile_surface(p, R_TOE - a, 0.0, &s, msg, sizeof msg), TA_OK);
+                    expect_rel("h_z, passes registered", "the same engine on the exact curve, 3 %",
+                               run(reduced, &s, 39.81, 8.0).zenith_height_m,
+                               run(reduced, &exact, 39.81, 8.0).zenith_height_m, 0.03);
+                }
+                ta_profile_free(p);
+            }
+    assert_int_equal(found, cases);
+}
+
+/* A toe sharper than the survey resolves (issue 25 item 2, matrix e): the
+ * quarter ellipse a/b 0.2 (toe radius a^2 / b = 11 mm) with 0.5 mm of noise
+ * 1 cm apart put O 18 mm early (the smooth curve's own turn, the smoother's
+ * kernel) and gave h_z 5.5 % below the exact curve's: now refused with the
+ * reason.  Oracle for the surveys kept: the same engine on the exact
+ * ellipse, 3 %; the same fillet 5 and 2.5 mm apart (same noise) is kept
+ * and within it, so the refusal is not of the shape. */
+static void test_toe_unresolved(void **state)
+{
+    (void)state;
+    static double y[CAP], z[CAP];
+    const double a = 0.125 * sqrt(0.2), b = 0.125 / sqrt(0.2);
+    ellipse e = {a, b, 0.0, 0.0, 0.0, 0.0};
+    ta_section_curve c;
+    ta_surface exact;
+    exact_surface(&e, &c, &exact);
+    const double h_exact = run(reduced, &exact, 39.81, 8.0).zenith_height_m;
+    for (int j = 0; j < 3; j++) {
+        survey_case k = {"noise", a, b, 0.0025 * (1 << j), 1e-4, 0.0005, 0, 0, 0, 0, 0, 0, 39.81, 8, 0, 0, 0, 0};
+        size_t n = make_survey(&k, y, z, 500 + (unsigned long long)(18 + j)); /* the defect matrix's seeds */
+        ta_profile *p = NULL;
+        char msg[512];
+        ta_status st = ta_profile_create(y, z, n, &p, msg, sizeof msg);
+        if (j == 2) {
+            assert_int_equal(st, TA_ERR_INPUT);
+            assert_non_null(strstr(msg, "sharper than the survey resolves"));
+            continue;
+        }
+        assert_int_equal(st, TA_OK);
+        ta_surface s;
+        assert_int_equal(ta_profile_surface(p, R_TOE - a, 0.0, &s, msg, sizeof msg), TA_OK);
+        expect_rel("h_z, a/b 0.2 with 0.5 mm noise", "the same engine on the exact ellipse, 3 %",
+                   run(reduced, &s, 39.81, 8.0).zenith_height_m, h_exact, 0.03);
+        ta_profile_free(p);
+    }
+}
+
+/* A release on a convex stretch is followed past its zenith (doc/physics.md
+ * section 8, issue 25): the quarter ellipse a/b 8 (a b = 0.125^2 as the
+ * Whistler circle's; 35 x 4.4 cm) surveyed 1 cm apart with 0.5 mm of
+ * noise, written to 0.1 mm (the defect matrix's seed), was released at its
+ * toe where the spline dips convex, and the flight cleared its zenith
+ * 0.1 mm up: h_z 0.0001 m, against 0.0698 m on the exact curve (oracle:
+ * the same engine on the exact ellipse).  Now the flight comes down onto
+ * the fillet (a landing) and h_z is not below the exact curve's by more
+ * than 3 % (the survey's smoothing leaves it high: 0.167 m; the exact curve
+ * has no convex point, so nothing changes there). */
+static void test_convex_release(void **state)
+{
+    (void)state;
+    static double y[CAP], z[CAP];
+    const double a = 0.125 * sqrt(8.0), b = 0.125 / sqrt(8.0);
+    survey_case k = {"noise", a, b, 0.01, 1e-4, 0.0005, 0, 0, 0, 0, 0, 0, 39.81, 8, 0, 0, 0, 0};
+    size_t n = make_survey(&k, y, z, 500 + (unsigned long long)(5 * 32 + 20));
+    ta_profile *p = NULL;
+    char msg[512];
+    assert_int_equal(ta_profile_create(y, z, n, &p, msg, sizeof msg), TA_OK);
+    ellipse e = {a, b, 0.0, 0.0, 0.0, 0.0};
+    ta_section_curve c;
+    ta_surface exact, s;
+    exact_surface(&e, &c, &exact);
+    assert_int_equal(ta_profile_surface(p, R_TOE - a, 0.0, &s, msg, sizeof msg), TA_OK);
+    const double h_exact = run(reduced, &exact, 39.81, 8.0).zenith_height_m;
+    for (int path = 0; path < 2; path++) {
+        ta_sim_result r = run(path ? integrated : reduced, &s, 39.81, 8.0);
+        print_message("a/b 8, 1 cm, 0.5 mm noise (%s): h_z %.4f m, exact %.4f m, %d landings, %s at %.2f deg\n",
+                      path ? "integrated" : "reduced", r.zenith_height_m, h_exact, r.landings,
+                      ta_event_name(r.event), r.release_latitude_rad / DEG);
+        assert_true(r.landings > 0);
+        assert_true(r.zenith_height_m >= 0.97 * h_exact); /* not more than 3 % below the exact curve's */
+    }
+    ta_profile_free(p);
 }
 
 /* A measurement, not a test (run with TA_RECONTACT_MATRIX=1; it asserts
@@ -710,16 +844,87 @@ static void measure_defect_matrix(void)
             within += fabs(rel) <= 0.03;
             low += rel < -0.03;
             high += rel > 0.03;
-            if (fabs(rel) > 0.03)
+            double pdy, pdz;
+            int reg = ta_profile_passes_offset(p, &pdy, &pdz);
+            if (fabs(rel) > 0.03 || getenv("TA_RECONTACT_VERBOSE"))
                 print_message("a/b %.1f %s (%.1f mm, %.0f deg, passes %.1f, spacing %.1f): h_z %.4f (%+.1f %% of %.4f), "
-                              "%zu left out, %d landings\n", RATIO[ir], ks[q].name, 1e3 * ks[q].outlier_m,
-                              ks[q].outlier_deg, 1e3 * ks[q].passes_m, 1e3 * ks[q].spacing_m, r.zenith_height_m,
-                              100 * rel, h_exact, ta_profile_n_rejected(p), r.landings);
+                              "%zu left out, %d landings; passes %s (%.2f, %.2f) mm, noise %.3f mm, smoothing %.1f mm,"
+                              " toe kappa %.1f 1/m (exact %.1f), r %.3f\n", RATIO[ir],
+                              ks[q].name, 1e3 * ks[q].outlier_m, ks[q].outlier_deg, 1e3 * ks[q].passes_m,
+                              1e3 * ks[q].spacing_m, r.zenith_height_m, 100 * rel, h_exact, ta_profile_n_rejected(p),
+                              r.landings, reg ? "registered" : "not found", 1e3 * pdy, 1e3 * pdz,
+                              1e3 * ta_profile_noise_m(p), 1e3 * ta_profile_smoothing_length_m(p),
+                              ta_profile_toe_curvature(p), b / (a * a), ta_profile_get_fit(p)->fillet_radius_m);
             ta_profile_free(p);
         }
     }
     print_message("defect matrix: %d surveys, %d within 3 %%, %d refused, %d low, %d high\n", cases, within, refused,
                   low, high);
+}
+
+/* A shot at the toe (issue 25 item 5: "a toe dip or spike of 3 mm must not
+ * throw O 2-19 cm onto the floor"): one point 3 mm into the ice (a dip) or
+ * out of it (a spike) at 0, 4 or 10 deg of the arc of quarter ellipses a/b
+ * 0.2, 1 and 4, exact points 5 and 10 mm apart written to 0.1 mm.  Oracle:
+ * the same engine on the exact ellipse; O against its tangent point.
+ * Before the floor's shots were left out (reject_floor_outliers) and the
+ * floor line trimmed: a/b 0.2 (toe radius 11 mm) 5 mm apart with a dip at
+ * the toe: O 2 cm early, h_z 34 % low; 1 cm apart: refused as "no floor"
+ * with O on the first point; a spike at the toe: O 8 cm early, h_z 32 %
+ * low.  Now 5 mm apart every case is within 3 % and O within 2 mm of the
+ * tangent point (the band's own width on a/b 4 is 1 cm: O within it).  1 cm
+ * apart: within 3 % or refused with a reason, but for the spikes on the
+ * sharp toe of a/b 0.2 (one point per toe radius): at 0 and 4 deg the spike
+ * is left out and h_z is 2.65 % low, but O is 8.8 mm early, outside its 6 mm
+ * band; at 10 deg it stays, 6.4 % low (before the departure's spike test:
+ * all three 4.4-6.4 % low): not met, held to 7 %. */
+static void test_toe_shots(void **state)
+{
+    (void)state;
+    static const double RATIO[] = {0.2, 1.0, 4.0}, AT[] = {0.0, 4.0, 10.0}, SP[] = {0.005, 0.01};
+    int bad = 0, not_met = 0, refused = 0;
+    for (int ir = 0; ir < 3; ir++) {
+        double a = 0.125 * sqrt(RATIO[ir]), b = 0.125 / sqrt(RATIO[ir]);
+        ellipse e = {a, b, 0.0, 0.0, 0.0, 0.0};
+        ta_section_curve c;
+        ta_surface exact, s;
+        exact_surface(&e, &c, &exact);
+        const double he = run(reduced, &exact, 39.81, 8.0).zenith_height_m;
+        for (int j = 0; j < 3; j++)
+            for (int sg = -1; sg <= 1; sg += 2)
+                for (int is = 0; is < 2; is++) {
+                    survey_case k = {"toe", a, b, SP[is], 1e-4, 0, 0.003 * sg, AT[j], 0, 0, 0, 0, 39.81, 8, 0, 0, 0, 0};
+                    static double y[CAP], z[CAP];
+                    size_t n = make_survey(&k, y, z, 4000 + (unsigned long long)(ir * 12 + j * 4 + is));
+                    ta_profile *p = NULL;
+                    char msg[512];
+                    const char *what = sg > 0 ? "dip" : "spike";
+                    if (ta_profile_create(y, z, n, &p, msg, sizeof msg) != TA_OK) {
+                        int ok = is == 1 && msg[0] && !strstr(msg, "no floor");
+                        refused++;
+                        bad += !ok;
+                        print_message("%s%s: a/b %.1f at %.0f deg, %.0f mm: refused: %s\n", ok ? "" : "FAILED: ",
+                                      what, RATIO[ir], AT[j], 1e3 * SP[is], msg);
+                        continue;
+                    }
+                    assert_int_equal(ta_profile_surface(p, R_TOE - a, 0.0, &s, msg, sizeof msg), TA_OK);
+                    double h = run(reduced, &s, 39.81, 8.0).zenith_height_m, rel = h / he - 1.0;
+                    double dO = fabs(ta_profile_entry_y(p) + a);
+                    int ok = fabs(rel) <= 0.03 && (dO <= 0.002 || dO <= ta_profile_entry_band_m(p));
+                    int known = !ok && is == 1 && ir == 0 && sg < 0 && rel >= -0.07;
+                    not_met += known;
+                    bad += !ok && !known;
+                    if (!ok || getenv("TA_RECONTACT_VERBOSE"))
+                        print_message("%s%s: a/b %.1f at %.0f deg, %.0f mm: O at y %+.4f (tangent point %+.4f), band "
+                                      "%.4f, %zu left out, h_z %.4f (%+.2f %% of %.4f)\n",
+                                      ok ? "" : known ? "not met: " : "FAILED: ", what, RATIO[ir], AT[j],
+                                      1e3 * SP[is], ta_profile_entry_y(p), -a, ta_profile_entry_band_m(p),
+                                      ta_profile_n_rejected(p), h, 100 * rel, he);
+                    ta_profile_free(p);
+                }
+    }
+    assert_true(not_met <= 3 && refused <= 36 / 4);
+    assert_int_equal(bad, 0);
 }
 
 /* A measurement (TA_RECONTACT_TOE=1): the normal force at first contact
@@ -754,6 +959,10 @@ int main(void)
         cmocka_unit_test(test_smooth_circle),
         cmocka_unit_test(test_energy_and_paths),
         cmocka_unit_test(test_outliers),
+        cmocka_unit_test(test_passes),
+        cmocka_unit_test(test_toe_unresolved),
+        cmocka_unit_test(test_convex_release),
+        cmocka_unit_test(test_toe_shots),
         cmocka_unit_test(test_issue_rows),
     };
     if (getenv("TA_RECONTACT_MATRIX") || getenv("TA_RECONTACT_DEFECTS") || getenv("TA_RECONTACT_TOE")) {

@@ -99,6 +99,10 @@ struct ta_profile {
     size_t *rejected;     /* indices (in the caller's points) of the outliers left out, ascending */
     size_t n_rejected;
     double outlier_scale_m; /* the robust scale of the leave-one-out residuals they were judged on */
+    double toe_turn_m;      /* > 0: the toe was found from the curve's own turn, which took this long (0.1 to 0.2 rad) */
+    double frame_tilt_rad;  /* the frame's tilt the points were levelled by (0: none) */
+    int passes_registered;  /* 1: two interleaved passes were found offset and registered (issue 25) */
+    double passes_offset_m[2]; /* the odd points' offset from the even ones (y, z), m, as found */
     ta_profile_fit fit;
     ta_section_curve curve;
 };
@@ -124,6 +128,7 @@ static void report(ta_profile_report_fn fn, void *ctx, size_t index, const char 
 }
 
 static double estimate_noise(const double *y, const double *z, size_t n, double *work);
+static int cmp_double(const void *a, const void *b);
 static double estimate_noise_spacing(const double *y, const double *z, size_t n, double *work, double *spacing);
 
 /* The doubling-back tolerance: TA_PROFILE_NOISE_TOL_M, or 8 times the noise
@@ -147,6 +152,159 @@ static double back_tolerance(const double *y, const double *z, size_t n)
     return tol;
 }
 
+/* The scanner frame's tilt (issue 25): a survey whose floor is not level in
+ * the scanner's frame has its floor line turned by theta from the y axis and
+ * its wall line by the same theta from the z axis.  The floor segment grows
+ * from the first point, the wall segment from the last, while no 3 points in
+ * a row lie more than tol_m from the total-least-squares line through the
+ * points so far (the fillet's toe ends the floor, its top the wall); each
+ * needs 5 points over 5 cm; each line is fitted again within 4 times its
+ * own scatter, and on the 80 % of it away from the fillet.  Their angles
+ * theta_f (floor from +y) and theta_w (wall from +z, counter-clockwise) are
+ * a frame tilt when each stands above 3 of its standard errors and they
+ * agree within 3 standard errors of their difference and TILT_AGREE_RAD (a
+ * floor with a cross slope under a plumb wall is the track's shape, not the
+ * frame's); the tilt is their mean weighted by the inverse variances.
+ * Returns 1 with *tilt and its standard error when found, 0 otherwise. */
+typedef struct {
+    double n, sy, sz, syy, syz, szz;
+} line_sums;
+
+static void line_add(line_sums *l, double y, double z)
+{
+    l->n += 1.0;
+    l->sy += y;
+    l->sz += z;
+    l->syy += y * y;
+    l->syz += y * z;
+    l->szz += z * z;
+}
+
+/* The total-least-squares line: its direction (unit, cy, cz), centroid,
+ * the spread along it (sum of squares) and the residual variance. */
+static void line_fit(const line_sums *l, double *cy, double *cz, double *my, double *mz, double *spread, double *var)
+{
+    *my = l->sy / l->n;
+    *mz = l->sz / l->n;
+    double a = l->syy / l->n - *my * *my, b = l->syz / l->n - *my * *mz, c = l->szz / l->n - *mz * *mz;
+    double phi = 0.5 * atan2(2.0 * b, a - c);
+    *cy = cos(phi);
+    *cz = sin(phi);
+    double along = a * *cy * *cy + 2.0 * b * *cy * *cz + c * *cz * *cz, across = a + c - along;
+    *spread = along * l->n;
+    *var = l->n > 2.0 ? fmax(across, 0.0) * l->n / (l->n - 2.0) : 0.0;
+}
+
+static int grow_line(const double *y, const double *z, size_t n, int from_end, double tol_m, double *ang, double *se,
+                     double *rms)
+{
+    line_sums l = {0};
+    size_t k = 0, misses = 0, used = 0;
+    double cy = 1.0, cz = 0.0, my = 0.0, mz = 0.0, spread = 0.0, var = 0.0;
+    for (; k < n; k++) {
+        size_t i = from_end ? n - 1 - k : k;
+        if (used >= 3) {
+            double d = fabs(-(y[i] - my) * cz + (z[i] - mz) * cy);
+            if (d > tol_m) {
+                if (++misses >= 3)
+                    break;
+                continue;
+            }
+        }
+        misses = 0;
+        line_add(&l, y[i], z[i]);
+        used++;
+        if (used >= 2)
+            line_fit(&l, &cy, &cz, &my, &mz, &spread, &var);
+    }
+    /* the line again on the points of the first 80 % of the segment that
+     * lie within tol_m of it: where the fillet merges tangentially (the top
+     * of a tall fillet, the toe of a flat one) its first points pass the
+     * tolerance and turn the line (0.07-0.09 deg on tall quarter ellipses
+     * with 0.5 mm of noise) */
+    if (used >= 10) {
+        const size_t k_end = (size_t)(0.8 * (double)k);
+        line_sums l2 = {0};
+        for (size_t j = 0; j < k_end; j++) {
+            size_t i = from_end ? n - 1 - j : j;
+            if (fabs(-(y[i] - my) * cz + (z[i] - mz) * cy) <= tol_m)
+                line_add(&l2, y[i], z[i]);
+        }
+        if (l2.n >= 5.0) {
+            used = (size_t)l2.n;
+            line_fit(&l2, &cy, &cz, &my, &mz, &spread, &var);
+        }
+    }
+    double len = sqrt(12.0 * spread / fmax((double)used, 1.0));
+    if (used < 5 || !(len >= 0.05))
+        return 0;
+    if (from_end) { /* the wall: its direction up (+z), the angle from +z counter-clockwise */
+        if (cz < 0.0) {
+            cy = -cy;
+            cz = -cz;
+        }
+        *ang = atan2(-cy, cz);
+    } else { /* the floor: towards the wall (+y), the angle from +y */
+        if (cy < 0.0) {
+            cy = -cy;
+            cz = -cz;
+        }
+        *ang = atan2(cz, cy);
+    }
+    *se = sqrt(var / fmax(spread, 1e-30));
+    *rms = sqrt(var);
+    return 1;
+}
+
+#define TILT_AGREE_RAD 1.7453292519943295e-4 /* 0.01 deg: the floor and the wall of a turned frame agree to 0.003 deg */
+static int frame_tilt(const double *y, const double *z, size_t n, double tol_m, double *tilt, double *se)
+{
+    double af, sf, aw, sw, rf, rw;
+    *tilt = *se = 0.0;
+    if (!grow_line(y, z, n, 0, tol_m, &af, &sf, &rf) || !grow_line(y, z, n, 1, tol_m, &aw, &sw, &rw))
+        return 0;
+    /* again within 4 times each line's own scatter: the first points of the
+     * fillet that the first tolerance let in bias the angle (0.007 deg on
+     * exact points 5 mm apart) */
+    double a2, s2, r2;
+    if (grow_line(y, z, n, 0, fmin(tol_m, fmax(4.0 * rf, 1e-4)), &a2, &s2, &r2)) {
+        af = a2;
+        sf = s2;
+    }
+    if (grow_line(y, z, n, 1, fmin(tol_m, fmax(4.0 * rw, 1e-4)), &a2, &s2, &r2)) {
+        aw = a2;
+        sw = s2;
+    }
+    double sd = sqrt(sf * sf + sw * sw);
+    /* each line shows the tilt on its own (3 standard errors), and they agree */
+    if (fabs(af - aw) > 3.0 * sd + TILT_AGREE_RAD || !(fabs(af) > 3.0 * sf) || !(fabs(aw) > 3.0 * sw))
+        return 0;
+    double wf = 1.0 / fmax(sf * sf, 1e-20), ww = 1.0 / fmax(sw * sw, 1e-20);
+    *tilt = (wf * af + ww * aw) / (wf + ww);
+    *se = 1.0 / sqrt(wf + ww);
+    return 1;
+}
+
+/* The tilt to level the points by: found, above 3 standard errors and
+ * TA_PROFILE_MIN_TILT_RAD; 0 otherwise.  sigma: the points' noise. */
+static double tilt_to_level(const double *y, const double *z, size_t n, double sigma)
+{
+    double tilt, se;
+    if (!frame_tilt(y, z, n, fmax(0.003, 4.0 * sigma), &tilt, &se))
+        return 0.0;
+    return fabs(tilt) > fmax(3.0 * se, TA_PROFILE_MIN_TILT_RAD) ? tilt : 0.0;
+}
+
+static void level_points(double *y, double *z, size_t n, double tilt)
+{
+    const double c = cos(tilt), s = sin(tilt);
+    for (size_t i = 0; i < n; i++) {
+        double yy = y[i], zz = z[i];
+        y[i] = c * yy + s * zz;
+        z[i] = -s * yy + c * zz;
+    }
+}
+
 size_t ta_profile_check(const double *y, const double *z, size_t n, ta_profile_report_fn fn, void *ctx)
 {
     size_t problems = 0;
@@ -167,11 +325,78 @@ size_t ta_profile_check(const double *y, const double *z, size_t n, ta_profile_r
     if (bad || n == 0)
         return problems + bad;
 
+    /* points in another unit read as metres (issue 25): when the median
+     * spacing itself is beyond 3 TA_PROFILE_MAX_SPACING_M (no survey of a
+     * fillet is that sparse: inches 5 mm apart read 0.197 m), one error
+     * naming the unit that brings it nearest a survey's 5 mm (0.5-50 mm),
+     * not one per point */
+    if (n >= 2) {
+        double *d = malloc((n - 1) * sizeof *d);
+        if (d) {
+            for (size_t i = 1; i < n; i++)
+                d[i - 1] = len2(y[i] - y[i - 1], z[i] - z[i - 1]);
+            qsort(d, n - 1, sizeof *d, cmp_double);
+            double med = d[(n - 1) / 2];
+            free(d);
+            if (med > 3.0 * TA_PROFILE_MAX_SPACING_M) {
+                static const struct {
+                    const char *name;
+                    double to_m;
+                } UNITS[] = {{"millimetres", 1e-3}, {"centimetres", 1e-2}, {"inches", 0.0254}, {"feet", 0.3048}};
+                int best = -1;
+                double best_score = HUGE_VAL;
+                for (int u = 0; u < 4; u++) {
+                    double h = med * UNITS[u].to_m;
+                    if (h >= 5e-4 && h <= TA_PROFILE_MAX_SPACING_M && fabs(log(h / 0.005)) < best_score) {
+                        best = u;
+                        best_score = fabs(log(h / 0.005));
+                    }
+                }
+                if (best >= 0)
+                    report(fn, ctx, 0, "the points are %.4g m apart on the median, more than the %g m allowed: they "
+                           "look like %s (%.4g m apart); the points must be in metres", med,
+                           TA_PROFILE_MAX_SPACING_M, UNITS[best].name, med * UNITS[best].to_m);
+                else
+                    report(fn, ctx, 0, "the points are %.4g m apart on the median, more than the %g m allowed: check "
+                           "their units (metres)", med, TA_PROFILE_MAX_SPACING_M);
+                return problems + 1;
+            }
+        }
+    }
+    /* a tilted scanner frame: levelled up to TA_PROFILE_MAX_TILT_RAD (the
+     * checks below then see the levelled points), refused beyond it, before
+     * its floor and wall read as doubling back */
+    double *lev = NULL, tilt = 0.0;
+    {
+        double *work = n >= 5 ? malloc(2 * n * sizeof *work) : NULL;
+        if (work) {
+            double h, sigma = estimate_noise_spacing(y, z, n, work, &h);
+            tilt = tilt_to_level(y, z, n, sigma);
+            free(work);
+        }
+    }
+    if (fabs(tilt) > TA_PROFILE_MAX_TILT_RAD + TA_PROFILE_MIN_TILT_RAD) {
+        report(fn, ctx, 0, "tilted frame: the floor and the wall both turn by %.2f deg from level and plumb (the "
+               "scanner's frame was not level); up to %.0f deg is levelled, more must be levelled before the "
+               "survey is given", tilt * 57.29577951308232, TA_PROFILE_MAX_TILT_RAD * 57.29577951308232);
+        return problems + 1;
+    }
+    if (tilt != 0.0 && (lev = malloc(2 * n * sizeof *lev)) != NULL) {
+        memcpy(lev, y, n * sizeof *lev);
+        memcpy(lev + n, z, n * sizeof *lev);
+        level_points(lev, lev + n, n, tilt);
+        y = lev;
+        z = lev + n;
+    }
     const double tol = back_tolerance(y, z, n);
+    /* on the floor (until the points first rise TA_PROFILE_FLOOR_BAND_M above
+     * the first), z may also dip by a floor's waviness, either way */
+    const double tol_floor = tol + 2.0 * TA_PROFILE_FLOOR_WAVINESS_M;
     double ymax = y[0], zmax = z[0], zmin = z[0];
-    bool y_back = false, z_back = false;
+    bool y_back = false, z_back = false, on_floor = true;
     size_t izmin = 0;
     for (size_t i = 1; i < n; i++) {
+        on_floor = on_floor && z[i] <= z[0] + TA_PROFILE_FLOOR_BAND_M;
         double d = len2(y[i] - y[i - 1], z[i] - z[i - 1]);
         if (d > TA_PROFILE_MAX_SPACING_M) {
             report(fn, ctx, i, "point %zu is %.4g m from point %zu: points must be at most %g m apart", i, d, i - 1,
@@ -179,7 +404,7 @@ size_t ta_profile_check(const double *y, const double *z, size_t n, ta_profile_r
             problems++;
         }
         /* one report per excursion, at its first point, not one per point of it */
-        bool yb = y[i] < ymax - tol, zb = z[i] < zmax - tol;
+        bool yb = y[i] < ymax - tol, zb = z[i] < zmax - (on_floor ? tol_floor : tol);
         if (yb && !y_back) {
             report(fn, ctx, i, "point %zu: y goes back by %.4g m (more than the %.3g m allowed for survey noise): the "
                    "profile must run from the floor to the top of the wall without doubling back", i, ymax - y[i], tol);
@@ -199,7 +424,7 @@ size_t ta_profile_check(const double *y, const double *z, size_t n, ta_profile_r
             izmin = i;
         }
     }
-    if (z[0] > zmin + tol) {
+    if (z[0] > zmin + tol_floor) {
         report(fn, ctx, izmin, "point %zu is %.4g m below the first point: the profile must start on the floor",
                izmin, z[0] - zmin);
         problems++;
@@ -209,6 +434,7 @@ size_t ta_profile_check(const double *y, const double *z, size_t n, ta_profile_r
                "end higher than it starts (on the wall)", tol);
         problems++;
     }
+    free(lev);
     return problems;
 }
 
@@ -692,16 +918,32 @@ static int toe_on_points(const ta_profile *p, double *floor_rad, double t_floor,
     size_t dep = p->n;
     for (int it = 0; it < 12; it++) {
         if (end >= 3) {
-            double sy = 0, sz = 0, syy = 0, syz = 0, m = (double)end;
-            for (size_t i = 0; i < end; i++) {
-                sy += p->y[i];
-                sz += p->z[i];
-                syy += p->y[i] * p->y[i];
-                syz += p->y[i] * p->z[i];
+            /* least squares, then again without the points more than delta
+             * off it (twice): a single shot 3 mm into the ice or above it at
+             * the toe of a sharp fillet, which the outlier test cannot tell
+             * from the toe's own turn, tilted the line and threw O 2 cm
+             * early or onto the first point (issue 25 item 5) */
+            double slope = 0.0, icpt = 0.0;
+            int have_line = 0;
+            for (int trim = 0; trim < 3; trim++) {
+                double sy = 0, sz = 0, syy = 0, syz = 0, m = 0;
+                for (size_t i = 0; i < end; i++) {
+                    if (have_line && fabs(p->z[i] - icpt - slope * p->y[i]) > delta)
+                        continue;
+                    sy += p->y[i];
+                    sz += p->z[i];
+                    syy += p->y[i] * p->y[i];
+                    syz += p->y[i] * p->z[i];
+                    m += 1.0;
+                }
+                double den = m * syy - sy * sy;
+                if (!(m >= 3.0 && den > 0.0))
+                    break;
+                slope = (m * syz - sy * sz) / den;
+                icpt = (sz - slope * sy) / m;
+                have_line = 1;
             }
-            double den = m * syy - sy * sy;
-            if (den > 0.0) {
-                double slope = (m * syz - sy * sz) / den, icpt = (sz - slope * sy) / m;
+            if (have_line) {
                 fr = atan(slope);
                 cf = cos(fr);
                 sf = sin(fr);
@@ -710,9 +952,17 @@ static int toe_on_points(const ta_profile *p, double *floor_rad, double t_floor,
         }
         size_t d = p->n;
         for (size_t i = 1; i + 2 < p->n; i++) {
+            /* three points above delta, each not below the one before by
+             * more than the noise allows (3 sigma of a difference): a fillet
+             * rises; a single shot 3 mm above the floor at a sharp toe, with
+             * the fillet's first point lower than it, is not its start */
             int run = 1;
-            for (size_t j = i; j < i + 3; j++)
-                run &= -sf * p->y[j] + cf * p->z[j] - off > delta;
+            double prev = -HUGE_VAL;
+            for (size_t j = i; j < i + 3; j++) {
+                double h = -sf * p->y[j] + cf * p->z[j] - off;
+                run &= h > delta && h >= prev - 3.0 * M_SQRT2 * p->noise_m;
+                prev = h;
+            }
             if (run) {
                 d = i;
                 break;
@@ -841,6 +1091,20 @@ static ta_status check_shape(const ta_profile *p, double floor_rad, char *msg, s
                        "(rounding step %.2g m) on points %.3g m apart needs smoothing over %.2g m, more than %.2g r; "
                        "survey more densely or more precisely", r, p->noise_m, p->rounding_m,
                        p->t[p->n - 1] / (double)(p->n - 1), p->smoothing_length_m, TA_PROFILE_MAX_SMOOTHING);
+    /* The toe from the curve's own turn (neither the points nor the fitted
+     * circle pin it) means nothing when the curve turns within the reach of
+     * its smoothing: the turn is then the smoother's, not the fillet's, and
+     * O lands about a smoothing length early (issue 25's matrix: a quarter
+     * ellipse a/b 0.2, toe radius 11 mm, 1 cm apart with 0.5 mm of noise:
+     * O 18 mm early, h_z 5.5 % low) */
+    if (p->toe_turn_m > 0.0 && p->toe_turn_m < p->smoothing_length_m)
+        return ta_fail(msg, msg_len, TA_ERR_INPUT,
+                       "the toe is sharper than the survey resolves: the smooth curve turns from %.0f to %.0f deg "
+                       "within %.2g m, inside the %.2g m its smoothing reaches (noise %.2g m, points %.3g m apart), "
+                       "and neither the points nor the fitted circle (radius %.3f m) pin the toe; survey the toe "
+                       "more densely or more precisely", TOE_ANGLE * 57.29577951308232,
+                       2.0 * TOE_ANGLE * 57.29577951308232, p->toe_turn_m, p->smoothing_length_m, p->noise_m,
+                       p->t[p->n - 1] / (double)(p->n - 1), r);
     size_t on_arc = 0;
     for (size_t i = 0; i < p->n; i++) {
         double d = len2(p->y[i] - p->fit.centre_y_m, p->z[i] - p->fit.centre_z_m);
@@ -1092,6 +1356,222 @@ static size_t reject_outliers(double *y, double *z, size_t n, size_t *orig, size
     return n;
 }
 
+/* ------------------------------------------------- interleaved passes */
+
+/* Two scan passes interleaved point by point (issue 25): the points of one
+ * pass sit at a registration offset Delta (a rigid translation: the second
+ * set-up of the scanner) from the other's.  Each pass alone is smooth, so
+ * every noise estimate on every other point sees nothing and the sagittas
+ * of consecutive points alternate in sign: the fitted curve zig-zags with
+ * curvature ~ 8 |Delta| / h^2 and the runner is released or the toe rounded.
+ * Measured here: the residual of each point from the cubic through the
+ * points of the other parity either side (i-3, i-1, i+1, i+3; Lagrange in
+ * their chord length, at the middle of the gap), along the normal of the
+ * chord p_{i-1} p_{i+1}, signed +1 for odd i and -1 for even i, is
+ * Delta . n_i plus the noise (the curve's own h^4 term, smooth in i, flips
+ * sign with i and cancels).  Delta (2 unknowns: floor and wall normals pin
+ * both components) by least squares, the residuals beyond 4 robust scales
+ * left out and refitted (the toe's jump of curvature, an outlier).  Taken
+ * as found when it stands above its standard error by PASSES_SIGMAS
+ * (residuals of consecutive points share their neighbours: the variance is
+ * taken 4 times the independent one) and above the rounding step; then
+ * each pass is moved half way to the other (odd points by -Delta / 2, even
+ * by +Delta / 2): which pass was right is unknown, and a rigid translation
+ * of the whole profile does not change its shape.  parity[i]: the point's
+ * index as given (repeats left out do not shift the passes).  Returns 1 when
+ * registered. */
+#define PASSES_SIGMAS 6.0
+
+static int register_passes(double *y, double *z, size_t n, const size_t *parity, double rounding_m,
+                           double delta[2], double *work)
+{
+    delta[0] = delta[1] = 0.0;
+    if (n < 16)
+        return 0;
+    double *a = work, *ny = work + n, *nz = work + 2 * n, *ab = work + 3 * n;
+    unsigned char *use = (unsigned char *)(work + 4 * n);
+    size_t m = 0;
+    for (size_t i = 3; i + 3 < n; i++) {
+        const double *py = y + i, *pz = z + i;
+        const int off[4] = {-3, -1, 1, 3};
+        double c1 = len2(py[-1] - py[-3], pz[-1] - pz[-3]), gap = len2(py[1] - py[-1], pz[1] - pz[-1]);
+        double c3 = len2(py[3] - py[1], pz[3] - pz[1]);
+        use[i] = 0;
+        if (!(gap > 0.0) || !(c1 > 0.0) || !(c3 > 0.0))
+            continue;
+        double tau[4] = {0.0, c1, c1 + gap, c1 + gap + c3}, t = c1 + 0.5 * gap, qy = 0.0, qz = 0.0;
+        for (int k = 0; k < 4; k++) {
+            double w = 1.0;
+            for (int b = 0; b < 4; b++)
+                if (b != k)
+                    w *= (t - tau[b]) / (tau[k] - tau[b]);
+            qy += w * py[off[k]];
+            qz += w * pz[off[k]];
+        }
+        ny[i] = -(pz[1] - pz[-1]) / gap;
+        nz[i] = (py[1] - py[-1]) / gap;
+        a[i] = (parity[i] % 2 ? 1.0 : -1.0) * ((py[0] - qy) * ny[i] + (pz[0] - qz) * nz[i]);
+        use[i] = 1;
+        m++;
+    }
+    if (m < 12)
+        return 0;
+    double d[2] = {0.0, 0.0}, scale = 0.0, det = 0.0, myy = 0.0, myz = 0.0, mzz = 0.0;
+    for (int it = 0; it < 4; it++) {
+        double by = 0.0, bz = 0.0;
+        myy = myz = mzz = 0.0;
+        for (size_t i = 3; i + 3 < n; i++)
+            if (use[i] == 1) {
+                myy += ny[i] * ny[i];
+                myz += ny[i] * nz[i];
+                mzz += nz[i] * nz[i];
+                by += a[i] * ny[i];
+                bz += a[i] * nz[i];
+            }
+        det = myy * mzz - myz * myz;
+        if (!(det > 1e-6 * (myy + mzz) * (myy + mzz)))
+            return 0; /* one direction only (no floor or no wall): not pinned */
+        d[0] = (mzz * by - myz * bz) / det;
+        d[1] = (myy * bz - myz * by) / det;
+        size_t k = 0;
+        for (size_t i = 3; i + 3 < n; i++)
+            if (use[i])
+                ab[k++] = fabs(a[i] - d[0] * ny[i] - d[1] * nz[i]);
+        qsort(ab, k, sizeof *ab, cmp_double);
+        scale = fmax(ab[k / 2] / 0.6745, fmax(rounding_m / sqrt(12.0), 1e-7));
+        for (size_t i = 3; i + 3 < n; i++)
+            if (use[i])
+                use[i] = fabs(a[i] - d[0] * ny[i] - d[1] * nz[i]) <= 4.0 * scale ? 1 : 2;
+    }
+    /* chi^2 of Delta against its covariance scale^2 (M)^-1, times 4 (see the top) */
+    double chi2 = (d[0] * d[0] * myy + 2.0 * d[0] * d[1] * myz + d[1] * d[1] * mzz) / (4.0 * scale * scale);
+    if (!(chi2 > PASSES_SIGMAS * PASSES_SIGMAS) || !(len2(d[0], d[1]) > rounding_m))
+        return 0;
+    for (size_t i = 0; i < n; i++) {
+        double sg = parity[i] % 2 ? -0.5 : 0.5;
+        y[i] += sg * d[0];
+        z[i] += sg * d[1];
+    }
+    delta[0] = d[0];
+    delta[1] = d[1];
+    return 1;
+}
+
+/* Shots at the toe (issue 25 item 5): a point of the floor, before the
+ * fillet rises, more than FLOOR_OUTLIER_M (or 6 sigma) above or below the
+ * floor line is left out: a shot into a hole or onto a chip of ice.  At the
+ * toe of a sharp fillet (a quarter ellipse a/b 0.2, toe radius 11 mm,
+ * points 5 mm apart) the leave-one-out test cannot tell such a point from
+ * the toe's own turn, and a 3 mm dip there threw O 2 cm early (h_z 34 %
+ * low) or onto the first point ("no floor"), a 3 mm spike 8 cm early (h_z
+ * 32 % low).  The floor: least squares (z on y) on the points before the
+ * departure, refitted without those more than delta off it; the departure:
+ * the first of three points above delta, each not below the one before by
+ * more than 3 sigma of a difference (a fillet rises; a spike is followed by
+ * a lower point); only an isolated point is left out (below).  The points
+ * are compacted in place as in
+ * reject_outliers; at most OUTLIER_MAX_FRACTION in all.  Returns the new
+ * count. */
+#define FLOOR_OUTLIER_M 0.001
+
+static size_t reject_floor_outliers(double *y, double *z, size_t n, size_t *orig, size_t *rejected,
+                                    size_t *n_rejected, double sigma)
+{
+    const size_t max_out = n / OUTLIER_MAX_FRACTION;
+    const double delta = fmax(4.0 * sigma, FLOOR_OUTLIER_M), out = fmax(6.0 * sigma, FLOOR_OUTLIER_M);
+    if (n < 12)
+        return n;
+    size_t end = n / 4, dep = n;
+    double slope = 0.0, icpt = z[0];
+    for (int it = 0; it < 8; it++) {
+        int have = 0;
+        for (int trim = 0; trim < 3; trim++) {
+            double sy = 0, sz = 0, syy = 0, syz = 0, m = 0;
+            for (size_t i = 0; i < end; i++) {
+                if (have && fabs(z[i] - icpt - slope * y[i]) > delta)
+                    continue;
+                sy += y[i];
+                sz += z[i];
+                syy += y[i] * y[i];
+                syz += y[i] * z[i];
+                m += 1.0;
+            }
+            double den = m * syy - sy * sy;
+            if (!(m >= 3.0 && den > 0.0))
+                break;
+            slope = (m * syz - sy * sz) / den;
+            icpt = (sz - slope * sy) / m;
+            have = 1;
+        }
+        if (!have || !(fabs(slope) < 0.1))
+            return n;
+        size_t d = n;
+        for (size_t i = 1; i + 2 < n && d == n; i++) {
+            int run = 1;
+            double prev = -HUGE_VAL;
+            for (size_t j = i; j < i + 3; j++) {
+                double h = z[j] - icpt - slope * y[j];
+                run &= h > delta && h >= prev - 3.0 * M_SQRT2 * sigma;
+                prev = h;
+            }
+            if (run)
+                d = i;
+        }
+        if (d >= n || d < 4)
+            return n;
+        if (d == dep)
+            break;
+        dep = end = d;
+    }
+    /* a spike at the departure itself (points a toe radius apart, the next
+     * point higher than it): near its toe a fillet's sqrt(h) is linear in the
+     * station (toe_on_points), so the departure's sqrt(h) lies on the line
+     * through the next two; one far above it (by 6 of its standard errors,
+     * sigma / (2 sqrt h), and a quarter of itself: the curve of sqrt(h) on a
+     * shape that is not a circle), and higher than a floor shot must be, is a
+ * shot, not the toe */
+    size_t spike = n;
+    if (dep + 2 < n && fabs(z[dep - 1] - icpt - slope * y[dep - 1]) <= delta) {
+        double q0 = sqrt(fmax(z[dep] - icpt - slope * y[dep], 0.0));
+        double q1 = sqrt(fmax(z[dep + 1] - icpt - slope * y[dep + 1], 0.0));
+        double q2 = sqrt(fmax(z[dep + 2] - icpt - slope * y[dep + 2], 0.0));
+        double x0 = y[dep] + slope * z[dep], x1 = y[dep + 1] + slope * z[dep + 1], x2 = y[dep + 2] + slope * z[dep + 2];
+        if (q2 > q1 && x2 > x1 && x1 > x0 && q0 * q0 > out) {
+            double q_pred = q1 + (q2 - q1) / (x2 - x1) * (x0 - x1);
+            if (q0 - q_pred > 6.0 * sigma / (2.0 * q0) + 0.25 * q0)
+                spike = dep;
+        }
+    }
+    /* isolated: the point before it on the floor line (within delta), the
+     * points either side less than half as far off it (a ripple or the
+     * fillet's own rise is no shot) */
+    size_t w = 0;
+    double h_prev = 0.0;
+    for (size_t i = 0; i < n; i++) {
+        double h = z[i] - icpt - slope * y[i];
+        double hn = i + 1 < n ? z[i + 1] - icpt - slope * y[i + 1] : 0.0;
+        int drop = *n_rejected < max_out &&
+                   (i == spike || (i > 0 && i < dep && fabs(h) > out && fabs(h_prev) <= delta &&
+                                   fabs(h_prev) < 0.5 * fabs(h) && fabs(hn) < 0.5 * fabs(h)));
+        h_prev = h;
+        if (drop) {
+            rejected[(*n_rejected)++] = orig[i];
+            continue;
+        }
+        y[w] = y[i];
+        z[w] = z[i];
+        orig[w] = orig[i];
+        w++;
+    }
+    for (size_t i = 1; i < *n_rejected; i++)
+        for (size_t j = i; j > 0 && rejected[j - 1] > rejected[j]; j--) {
+            size_t tmp = rejected[j];
+            rejected[j] = rejected[j - 1];
+            rejected[j - 1] = tmp;
+        }
+    return w;
+}
+
 ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_profile **out, char *msg,
                             size_t msg_len)
 {
@@ -1136,8 +1616,23 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
         orig[kept] = i;
         kept++;
     }
-    kept = reject_outliers(p->y, p->z, kept, orig, p->rejected, &p->n_rejected, rounding_step(p->y, p->z, kept),
+    /* the rounding step of the coordinates as written (levelling and
+     * registration move them off its grid) */
+    p->rounding_m = rounding_step(p->y, p->z, kept);
+    /* a tilted scanner frame (ta_profile_check refused more than
+     * TA_PROFILE_MAX_TILT_RAD): levelled about the origin, the survey's
+     * reference point, which stays where it is */
+    p->frame_tilt_rad = tilt_to_level(p->y, p->z, kept, estimate_noise(p->y, p->z, kept, work));
+    if (p->frame_tilt_rad != 0.0)
+        level_points(p->y, p->z, kept, p->frame_tilt_rad);
+    p->passes_registered = register_passes(p->y, p->z, kept, orig, p->rounding_m, p->passes_offset_m, work);
+    kept = reject_outliers(p->y, p->z, kept, orig, p->rejected, &p->n_rejected, p->rounding_m,
                            &p->outlier_scale_m, work);
+    {
+        double sc = estimate_noise(p->y, p->z, kept, work);
+        kept = reject_floor_outliers(p->y, p->z, kept, orig, p->rejected, &p->n_rejected,
+                                     sqrt(sc * sc + p->rounding_m * p->rounding_m / 12.0));
+    }
     free(orig);
     if (kept < TA_PROFILE_MIN_POINTS) {
         ta_profile_free(p);
@@ -1160,7 +1655,6 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
 
     /* the noise: what the points show, and the rounding of their coordinates */
     p->scatter_m = estimate_noise(y_m, z_m, n, work);
-    p->rounding_m = rounding_step(y_m, z_m, n);
     p->noise_m = sqrt(p->scatter_m * p->scatter_m + p->rounding_m * p->rounding_m / 12.0);
     double *e = work, *g = work + n, *gamma = work + 2 * n;
     unsigned long long seed = 0x5eedULL;
@@ -1251,8 +1745,15 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
         /* the points pin the toe (the circle's toe, 13 mm up a 0.1 x 0.08 m
          * quarter ellipse, adds nothing but its error), or the circle does
          * not stand for the fillet */
-        lo = t_pts - half_pts;
-        hi = t_pts + half_pts;
+        /* the points resolve the toe only to where the fillet has risen by
+         * twice the noise, h = kappa x^2 / 2 = 2 sigma: the band is at least
+         * that x either way (issue 25 item 5: with only the line's standard
+         * error, O was 2-6 mm early on tall quarter ellipses, outside its
+         * band, and h_z up to 1 % below the tangent point's; 10-40 mm late
+         * on flat ones) */
+        double res = kappa_pts > 0.0 ? sqrt(4.0 * p->noise_m / kappa_pts) : 0.0;
+        lo = t_pts - fmax(half_pts, res);
+        hi = t_pts + fmax(half_pts, res);
         t_nominal = t_pts;
         p->toe_curvature = kappa_pts;
     } else if (circular) {
@@ -1269,6 +1770,7 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
     } else {
         /* neither: the curve's own turn, a quarter of its turning length either way */
         t_nominal = t_O;
+        p->toe_turn_m = turn_len;
         lo = t_O - fmax(half_c, 0.25 * turn_len);
         hi = t_O + fmax(half_c, 0.25 * turn_len);
         p->toe_curvature = 1.0 / p->fit.fillet_radius_m;
@@ -1354,6 +1856,67 @@ size_t ta_profile_n_points(const ta_profile *p) { return p->n; }
 size_t ta_profile_n_rejected(const ta_profile *p) { return p->n_rejected; }
 size_t ta_profile_rejected_index(const ta_profile *p, size_t k) { return p->rejected[k]; }
 double ta_profile_outlier_scale_m(const ta_profile *p) { return p->outlier_scale_m; }
+/* Units (issue 25): a fillet over TA_PROFILE_MAX_PLAUSIBLE_RADIUS_M or a
+ * wall over TA_PROFILE_MAX_PLAUSIBLE_WALL_M is implausible for metres, and
+ * values written in millimetres, centimetres, feet or inches read as metres
+ * are 1000, 100, 3.3 or 39 times too large.  Each reading is scored by how
+ * far its fillet radius and wall height lie from a typical fillet (0.125 m)
+ * and wall (1 m) on a log scale; the warning names the unit whose reading is
+ * plausible and scores better than metres by more than ln 4 (a factor 4 on
+ * either), or says that metres are implausible when none is. */
+#define UNIT_MARGIN 1.3862943611198906 /* ln 4 */
+static double unit_score(double r, double wall)
+{
+    return fabs(log(r / 0.125)) + fabs(log(fmax(wall, 1e-6) / 1.0));
+}
+static int unit_plausible(double r, double wall)
+{
+    return r <= TA_PROFILE_MAX_PLAUSIBLE_RADIUS_M && wall <= TA_PROFILE_MAX_PLAUSIBLE_WALL_M && r >= TA_PROFILE_MIN_RADIUS_M;
+}
+
+int ta_profile_unit_warning(const ta_profile *p, char *buf, size_t len)
+{
+    static const struct {
+        const char *name;
+        double to_m;
+    } UNITS[] = {{"millimetres", 1e-3}, {"centimetres", 1e-2}, {"inches", 0.0254}, {"feet", 0.3048}};
+    const double r = p->fit.fillet_radius_m, wall = p->z[p->n - 1] - p->fit.floor_z_m;
+    const int plausible = unit_plausible(r, wall);
+    const double score_m = unit_score(r, wall);
+    int best = -1;
+    double best_score = HUGE_VAL;
+    for (int u = 0; u < 4; u++) {
+        double ru = r * UNITS[u].to_m, wu = wall * UNITS[u].to_m, sc = unit_score(ru, wu);
+        if (unit_plausible(ru, wu) && sc < best_score) {
+            best = u;
+            best_score = sc;
+        }
+    }
+    if (best >= 0 && (!plausible || best_score + UNIT_MARGIN < score_m)) {
+        snprintf(buf, len, "the fitted fillet (radius %.4g) and wall (%.4g high) read as metres are %s; they look "
+                 "like %s (a %.3f m fillet, a %.2f m wall): the points must be in metres", r, wall,
+                 plausible ? "unusual" : "implausible", UNITS[best].name, r * UNITS[best].to_m,
+                 wall * UNITS[best].to_m);
+        return 1;
+    }
+    if (!plausible) {
+        snprintf(buf, len, "the fitted fillet (radius %.4g m) or wall (%.4g m high) is implausible for metres (a "
+                 "fillet over %g m, a wall over %g m): check the units of the points", r, wall,
+                 TA_PROFILE_MAX_PLAUSIBLE_RADIUS_M, TA_PROFILE_MAX_PLAUSIBLE_WALL_M);
+        return 1;
+    }
+    if (len)
+        buf[0] = '\0';
+    return 0;
+}
+
+double ta_profile_frame_tilt_rad(const ta_profile *p) { return p->frame_tilt_rad; }
+int ta_profile_passes_offset(const ta_profile *p, double *dy_m, double *dz_m)
+{
+    *dy_m = p->passes_offset_m[0];
+    *dz_m = p->passes_offset_m[1];
+    return p->passes_registered;
+}
 
 void ta_profile_point(const ta_profile *p, size_t i, double *y_m, double *z_m)
 {
