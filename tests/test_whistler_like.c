@@ -1,0 +1,206 @@
+/*
+ * test_whistler_like.c - the illustrative Whistler-like reconstruction
+ * (tracks/whistler-like.yaml, tools/whistler_like.py; issue 26 item 5;
+ * doc/physics.md section 11, "A Whistler-like reconstruction") under the
+ * steered sled's homologation rules (rules/homologation-sled.yaml).
+ *
+ * Only Turn 16's inside exit fillet location is checked (the one the
+ * section t16-exit-inside names): the sled's rides are expensive.  Checks,
+ * each with its oracle:
+ *   - the expert driver with no error (the rules' default driver, grip at the
+ *     track's lowest, the speed model's fastest end; what `trackaudit ride
+ *     --model sled` rides) reaches the finish and has no contact on Turn 16's
+ *     inside wall anywhere on the location: the oracle is section 11's claim,
+ *     "an expert driver with no error meets no inside exit fillet on a
+ *     Whistler-like curve"; tolerance: none (a count of contacts, 0); checked
+ *     twice, on one ride from the start at the ride's own tolerance and on the
+ *     audit's no-error envelope (a box of one point) from the nominal ride;
+ *   - under the rules' driver-error envelope (late steer 0-0.4 s, a kick of up
+ *     to 2 deg, offset 0-0.3 m, grip 0.3-0.5) the audit's judged worst contact
+ *     on the location is at 8 deg or more: the oracle is the accident (the
+ *     paper: 8 deg at 39.8 m/s at Turn 16's inside exit fillet) and section 11's
+ *     claim that the envelope contains it; tolerance: the search's accuracy,
+ *     0.05 deg (issue 24), taken against the claim: the worst must be at least
+ *     8.05 deg;
+ *   - that contact's zenith height clears the 1 m outside exit wall (the paper:
+ *     1.04 m at 8 deg and 39.81 m/s over a 1 m wall: the accident): h_z - h_w >
+ *     0 by more than 0.05 deg of entry angle in h_z (tests/test_envelope_search.c's
+ *     tol_value_m), so the location FAILS NOT_CONTAINED; the exit wall at the
+ *     contact's station is the paper's 1 m (within the 5 cm a declared section
+ *     must agree with the surface).
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ta_audit.h"
+#include "ta_model.h"
+#include "test_util.h"
+
+#define TRACK "tracks/whistler-like.yaml"
+#define RULES "rules/homologation-sled.yaml"
+#define LOCATION "t16-exit-inside"
+#define ACCIDENT_ANGLE_DEG 8.0   /* the paper: Turn 16's entry angle */
+#define TOL_SEARCH_DEG 0.05      /* issue 24's accuracy of the search */
+#define PAPER_EXIT_WALL_M 1.0    /* the paper's Table 1 */
+#define TOL_WALL_M 0.05          /* a declared section's exit wall against the surface (tracks/README.md) */
+
+static ta_track track;
+static ta_rules rules;
+static ta_judged_items items;
+static ta_ride_nominal *nominal;
+static ta_sim *sim;
+static const ta_section *t16;
+
+static int setup(void **state)
+{
+    (void)state;
+    setvbuf(stdout, NULL, _IOLBF, 0);
+    ta_diag_list d;
+    ta_diag_init(&d);
+    char msg[256];
+    if (ta_rules_load(RULES, &rules, &d) != TA_OK || ta_track_load(TRACK, &track, &d) != TA_OK ||
+        ta_judged_items_make(&track, &rules, &items, &d) != TA_OK) {
+        ta_diag_print_all(stderr, &d);
+        return -1;
+    }
+    ta_diag_free(&d);
+    ta_ride_model_setup m;
+    ta_audit_ride_model(&track, &rules, &m);
+    if (m.model != TA_RIDE_SLED) {
+        fprintf(stderr, "%s does not ride the sled\n", RULES);
+        return -1;
+    }
+    if (ta_ride_nominal_create_model(&track.centreline, &track.surface, &track.speed_model, TA_GRAVITY_MPS2, &m,
+                                     &nominal, msg, sizeof msg) != TA_OK ||
+        ta_sim_create(NULL, &sim, msg, sizeof msg) != TA_OK) {
+        fprintf(stderr, "%s\n", msg);
+        return -1;
+    }
+    for (size_t i = 0; i < items.n; i++)
+        if (strcmp(items.items[i].id, LOCATION) == 0)
+            t16 = &items.items[i];
+    if (!t16) {
+        fprintf(stderr, "%s: no location %s\n", TRACK, LOCATION);
+        return -1;
+    }
+    return 0;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    ta_sim_free(sim);
+    ta_ride_nominal_free(nominal);
+    ta_judged_items_free(&items);
+    ta_rules_free(&rules);
+    ta_track_free(&track);
+    return 0;
+}
+
+static void test_expert_driver_meets_no_inside_exit_fillet(void **state)
+{
+    (void)state;
+    /* one ride from the start, as `trackaudit ride --model sled` rides it */
+    ta_ride_start st;
+    memset(&st, 0, sizeof st);
+    st.station_m = track.centreline.grade[0].station_m;
+    st.speed_mps = track.centreline.start_speed_mps;
+    ta_speed_params_fastest(&track.speed_model, TA_GRAVITY_MPS2, &st.params);
+    st.model = TA_RIDE_SLED;
+    ta_ride_sled_defaults(&st.sled);
+    st.sled.driver = rules.ride.driver;
+    st.sled.grip = track.grip.lo;
+    st.sled.slip_speed_mps = track.grip_slip_speed_mps;
+    ta_ride_result r;
+    char msg[256];
+    if (ta_ride_run(&track.centreline, &track.surface, &st, &r, msg, sizeof msg) != TA_OK)
+        fail_msg("the nominal sled ride: %s", msg);
+    int on_t16 = 0;
+    for (size_t i = 0; i < r.n_contacts; i++) {
+        const ta_ride_contact *c = &r.contacts[i];
+        bool here = c->side == t16->side && c->station_m >= t16->station_from_m - 1e-9 &&
+                    c->station_m <= t16->station_to_m + 1e-9;
+        on_t16 += here;
+        printf("  contact at %.2f m %s, %.2f deg at %.2f m/s%s\n", c->station_m, ta_side_name(c->side),
+               c->entry_angle_deg, c->speed_mps, here ? " (Turn 16's inside)" : "");
+    }
+    printf("  nominal sled ride (grip %.2f): %s at %.2f m, %zu contacts, %d on %s (%s wall %.1f-%.1f m)\n",
+           st.sled.grip, ta_ride_end_name(r.end), r.end_station_m, r.n_contacts, on_t16, LOCATION,
+           ta_side_name(t16->side), t16->station_from_m, t16->station_to_m);
+    ta_ride_end_kind end = r.end;
+    ta_ride_result_free(&r);
+    assert_int_equal(end, TA_RIDE_END_FINISH);   /* it rides to the finish */
+    assert_int_equal(on_t16, 0);                 /* section 11: no inside exit fillet for the expert */
+
+    /* the audit's no-error box (one point) from the nominal ride: the location is not reached */
+    ta_ride_rules none = rules.ride;
+    none.late_steer_s = none.heading_kick_deg = none.offset_m = (ta_param_range){ 0.0, 0.0 };
+    ta_ride_envelope e;
+    if (ta_ride_envelope_from(nominal, &none, t16->station_from_m, t16->station_to_m, t16->side, &e, msg,
+                              sizeof msg) != TA_OK)
+        fail_msg("%s: %s", LOCATION, msg);
+    ta_ride_envelope_free(&e);
+    printf("  the no-error box from the nominal ride: %s (%d rides)\n", e.reached ? "reached" : "not reached",
+           e.rides);
+    if (e.reached)
+        printf("    %.3f deg at %.2f m, %.2f m/s\n", e.worst_angle_deg, e.station_m, e.speed_mps);
+    assert_false(e.reached);
+}
+
+static void test_error_envelope_fails_turn_16(void **state)
+{
+    (void)state;
+    ta_audit_options opts;
+    ta_audit_options_defaults(&opts);
+    ta_diag_list d;
+    ta_diag_init(&d);
+    ta_rules r = rules;
+    const char *box = "the rules' whole box";
+    if (!ta_check_full()) {
+        /* make check: the box's face at its largest late steer and kick, without offset (the grip and the
+         * kick's station searched): its worst is a lower bound on the whole box's, so the claims below
+         * hold for the rules if they hold here */
+        r.ride.late_steer_s.lo = r.ride.late_steer_s.hi;
+        r.ride.heading_kick_deg.lo = r.ride.heading_kick_deg.hi;
+        r.ride.offset_m.hi = r.ride.offset_m.lo;
+        box = "the box's face at late steer 0.4 s, kick 2 deg, offset 0 (make check-full: the whole box)";
+    }
+    ta_ride_envelope e;
+    if (ta_audit_judged_envelope(sim, &track, nominal, t16, &r, &opts, &e, &d) != TA_OK) {
+        ta_diag_print_all(stderr, &d);
+        fail_msg("%s: the judged envelope failed", LOCATION);
+    }
+    ta_diag_free(&d);
+    ta_section g;
+    ta_location_geometry_at(&track, t16->side, e.station_m, &g);
+    const double h_z = e.worst_value_m - rules.margin_m + g.exit_wall_height_m;
+    printf("  %s under %s, %s: %s; worst %.3f deg at %.2f m, %.2f m/s (late steer %.3f s, kick %.2f deg at %.1f m, "
+           "offset %.3f m, grip %.3f); h_z %.3f m over the %.3f m wall (h_z + margin - h_w %+.3f m); %d rides, "
+           "converged %.2g m\n", LOCATION, RULES, box, e.reached ? "reached" : "not reached", e.worst_angle_deg,
+           e.station_m, e.speed_mps, e.late_steer_s, e.kick_deg, e.kick_station_m, e.aim_offset_m, e.grip, h_z,
+           g.exit_wall_height_m, e.worst_value_m, e.rides, e.converged_value);
+    assert_true(e.reached);
+    assert_int_equal(e.model, TA_RIDE_SLED);
+    /* the accident's 8 deg, with the search's accuracy taken against the claim */
+    assert_true(e.worst_angle_deg >= ACCIDENT_ANGLE_DEG + TOL_SEARCH_DEG);
+    expect_near("the exit wall at the worst contact, m", "the paper's Table 1 (the 1 m outside exit wall)",
+                g.exit_wall_height_m, PAPER_EXIT_WALL_M, TOL_WALL_M);
+    /* NOT_CONTAINED: the zenith over the wall by more than 0.05 deg of entry angle in h_z
+     * (the slope of h_z <= v^2 sin^2(gamma) / (2 g), doc/physics.md section 12) */
+    const double v = e.speed_mps * rules.speed_factor, gam = e.worst_angle_deg * M_PI / 180.0;
+    const double tol_m = v * v * sin(2.0 * gam) / (2.0 * TA_GRAVITY_MPS2) * (TOL_SEARCH_DEG * M_PI / 180.0);
+    printf("  h_z + margin - h_w %.3f m against the search's accuracy %.3f m\n", e.worst_value_m, tol_m);
+    assert_true(e.worst_value_m > tol_m);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_expert_driver_meets_no_inside_exit_fillet),
+        cmocka_unit_test(test_error_envelope_fails_turn_16),
+    };
+    if (getenv("TEST_FILTER"))
+        cmocka_set_test_filter(getenv("TEST_FILTER"));
+    return cmocka_run_group_tests(tests, setup, teardown);
+}
