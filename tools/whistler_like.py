@@ -13,13 +13,28 @@
 #     audit meets Turn 16's inside exit fillet at 8 deg or more and FAILS it over
 #     the 1 m outside exit wall.
 #
-# The redrawn exits (the change from the draft of doc/whistler-like-draft.yaml,
-# which met Turn 16's inside fillet at 10.9 deg on the nominal ride): every bank
-# blends out over its curve's exit transition, with the curvature that needs it,
-# instead of staying full height to the curve's end and blending out over the
-# straight after it (where a sled left high on a bank with nothing to turn it
-# comes down across the floor into the inside wall).  Turn 16's bank comes down
-# to the 1 m outside wall of the paper by the end of its exit transition.
+# The redrawn exits (the change from the draft, doc/whistler-like-draft.yaml,
+# whose nominal sled met Turn 16's inside fillet at 10.9 deg where its 3 m bank
+# blended out under the sled).  What was measured on the way (the sled's nominal
+# ride, trackaudit ride --model sled):
+#   - a bank that blends to a fillet (its corner radius shrinking) while the sled
+#     is still on it sweeps the sled inwards and then leaves it: AIRBORNE, at
+#     every curve with 20-35 m transitions; a wall lowered with its bank leaves a
+#     sled still high above it (OVERTOPPED or AIRBORNE);
+#   - a bank held to the curve's end and blended out over the straight after it
+#     (the draft) lets a sled that comes down late cross the floor into the
+#     inside fillet at 5-9 deg, at almost every curve;
+#   - a curve's outside bank that forms only over its entry transition leaves a
+#     skid into the outside fillet before it (1-4 deg).
+# So: each bank starts to form `pre` (30) m before its curve, while the previous
+# curve's bank, on the other side, blends into this curve's inside fillet: in an
+# S-bend a sled coming down off one bank rides up the next one (30 m
+# transitions; no contact on the nominal ride).  Turn 16, the last curve, into
+# the finish: 45 m transitions, a 2 m bank whose wall is cut down to the paper's
+# 1 m 20 m before the curve's end with the arc kept, the arc then blended to a
+# 10 cm fillet over 18 m (15-20 m rode clean; 12 m overtopped, 25 m went
+# airborne; a 3 m bank cut 5 m before the end met the inside fillet at 7.6 deg
+# just past the finish, measured with an 80 m outrun, runout=80).
 #
 # Usage: python3 tools/whistler_like.py [KEY=VALUE ...] [out.yaml]
 #   keys (for measurements; the defaults write the committed file): drag (m^2),
@@ -116,9 +131,15 @@ w("# the line that is public is Turn 16's 39.81 m/s.")
 w("# INVENTED (illustrative, chosen to be plausible and to give the public figures):")
 w("# the grade table, the other 15 curves' radii, lengths, directions and positions,")
 w("# every transition, every bank, wall and floor width, the friction and drag area.")
-w("# Turn 16's exit is drawn as a designer would: its bank blends out over the exit")
-w("# transition to the 1 m wall (doc/physics.md section 11, \"A Whistler-like")
-w("# reconstruction\").")
+w("# Turn 16's exit is drawn as a designer would (the draft's was not: its 3 m bank")
+w("# blended out under a sled still high on it, which came down across the floor into")
+w("# the inside fillet at 10.9 deg): 45 m transitions, the bank's wall cut down to the")
+w("# paper's 1 m in the exit transition with the arc kept, the arc blended to a fillet")
+w("# once the sled is on the floor (below, and doc/physics.md section 11).")
+w("# What the file is for: an expert driver with no error (the steered sled's nominal)")
+w("# meets no fillet anywhere; the driver errors of rules/homologation-sled.yaml meet")
+w("# Turn 16's inside exit fillet at 8 deg or more and fail it over the 1 m wall")
+w("# (tests/test_whistler_like.c; README.md gives the figures).")
 w("name: Whistler-like reconstruction (illustrative)")
 w("state: illustrative reconstruction from public figures; not a survey")
 w("sources:")
@@ -234,8 +255,9 @@ w("  - name: \"16\"")
 w("    sections:")
 w("      - id: t16-exit-inside")
 w("        side: right                # the inside of Turn 16 (a right curve)")
-w("        station: %.1f            # m; illustrative: in Turn 16's exit transition, where the audit's worst contact lies" % P['st16'])
-w("        turn_radius: %.1f          # m; the surface's plan radius at the inside toe there (the paper: 38 m at the collision)" % R16)
+w("        station: %.1f            # m; illustrative: in Turn 16's exit transition, where the outside wall is down to 1 m;" % P['st16'])
+w("                                   # it names the inside wall's fillet location (from Turn 16's entry to the finish)")
+w("        turn_radius: %.1f          # m; the surface's plan radius at the inside toe there (the paper's 38 m is the curve's)" % R16)
 w("        fillet_radius: 0.125       # m; the paper's Table 1")
 w("        slope: 0.0                 # rad; the paper's Table 1 (estimated): level here")
 w("        in_bend: true")

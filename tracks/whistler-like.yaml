@@ -16,9 +16,15 @@
 # INVENTED (illustrative, chosen to be plausible and to give the public figures):
 # the grade table, the other 15 curves' radii, lengths, directions and positions,
 # every transition, every bank, wall and floor width, the friction and drag area.
-# Turn 16's exit is drawn as a designer would: its bank blends out over the exit
-# transition to the 1 m wall (doc/physics.md section 11, "A Whistler-like
-# reconstruction").
+# Turn 16's exit is drawn as a designer would (the draft's was not: its 3 m bank
+# blended out under a sled still high on it, which came down across the floor into
+# the inside fillet at 10.9 deg): 45 m transitions, the bank's wall cut down to the
+# paper's 1 m in the exit transition with the arc kept, the arc blended to a fillet
+# once the sled is on the floor (below, and doc/physics.md section 11).
+# What the file is for: an expert driver with no error (the steered sled's nominal)
+# meets no fillet anywhere; the driver errors of rules/homologation-sled.yaml meet
+# Turn 16's inside exit fillet at 8 deg or more and fail it over the 1 m wall
+# (tests/test_whistler_like.c; README.md gives the figures).
 name: Whistler-like reconstruction (illustrative)
 state: illustrative reconstruction from public figures; not a survey
 sources:
@@ -135,8 +141,9 @@ turns:
     sections:
       - id: t16-exit-inside
         side: right                # the inside of Turn 16 (a right curve)
-        station: 1412.0            # m; illustrative: in Turn 16's exit transition, where the audit's worst contact lies
-        turn_radius: 94.2          # m; the surface's plan radius at the inside toe there (the paper: 38 m at the collision)
+        station: 1412.0            # m; illustrative: in Turn 16's exit transition, where the outside wall is down to 1 m;
+                                   # it names the inside wall's fillet location (from Turn 16's entry to the finish)
+        turn_radius: 94.2          # m; the surface's plan radius at the inside toe there (the paper's 38 m is the curve's)
         fillet_radius: 0.125       # m; the paper's Table 1
         slope: 0.0                 # rad; the paper's Table 1 (estimated): level here
         in_bend: true
