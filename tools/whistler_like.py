@@ -43,11 +43,12 @@
 #   starts to form, m), T16, core16 (Turn 16's transitions and constant part, m),
 #   bank16 (its bank, m), cut16 (its outside wall is 1 m this far before the
 #   curve's end, m), post16 (the cut-down bank blends to a fillet over this after
-#   it, m), st16 (the declared section's station, m)
+#   it, m), st16 (the declared section's station, m), wall (how far the walls of
+#   curves 1-15 stand above their banks' arcs, m), runout (a longer outrun, m)
 import math, sys
 
 P = {'drag': 0.055, 'T': 30.0, 'core': 0.5, 'bank': 2.0, 'pre': 30.0,
-     'T16': 45.0, 'core16': 20.0, 'bank16': 2.0, 'cut16': 20.0, 'post16': 18.0, 'st16': 1412.0, 'runout': 0.0}
+     'T16': 45.0, 'core16': 20.0, 'bank16': 2.0, 'cut16': 20.0, 'post16': 18.0, 'st16': 1412.0, 'runout': 0.0, 'wall': 1.0}
 out_path = 'tracks/whistler-like.yaml'
 for a in sys.argv[1:]:
     if '=' in a:
@@ -197,7 +198,7 @@ for i, (s, L, R, d) in enumerate(curves):
     last = i == 15
     t = T16 if last else T
     rb = P['bank16'] if last else P['bank']
-    bank = (rb, rb + (2.0 if last else 1.0))
+    bank = (rb, rb + (2.0 if last else P['wall']))
     inner = (0.125, 1.2) if last else (0.10, 1.2)
     outer_side = 'left' if d == 'right' else 'right'
     inner_side = 'right' if d == 'right' else 'left'
