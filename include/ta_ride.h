@@ -200,6 +200,11 @@ typedef struct {
     double slip_mps;            /* v_perp: the velocity across the runners, positive left */
     double steering_rad_s;      /* omega: the runners' yaw rate relative to parallel transport */
     double work_jpkg;           /* friction, drag and grip work done since the start, per unit mass (J/kg) */
+    /* the quasi-static line q_ref(s, v) of section 11 at the sample's station and speed, as a point on the
+     * surface (offset and height as lateral_m and height_m); for the point mass too, with its start's
+     * driver or section 11's defaults: on a bank's arc above phi_0 it is the point mass's equilibrium */
+    double line_ref_lateral_m;
+    double line_ref_height_m;
 } ta_ride_sample;
 
 typedef struct {

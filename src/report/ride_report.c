@@ -23,6 +23,18 @@
 #define PLAN_DRAW_EVERY 4        /* plan points drawn: every 2 m */
 #define PLAN_LATERAL_SCALE 20.0 /* the ride line's offset from the centreline, exaggerated to be seen */
 #define PLAN_LOCATION_STEP_M 5.0 /* a fillet location's markers on the plan view, this far apart */
+/* The sled's heading on the plan view: a tick from the ride's line at a sample
+ * at least PLAN_HEADING_EVERY_M past the last tick's, where the runners depart
+ * from the track by more than PLAN_HEADING_MIN_DEG (about what a driver's
+ * correction is; the nominal ride on a bank holds well under it), its
+ * PLAN_HEADING_TICK_M long in plan.  Its angle to the centreline is drawn as
+ * the offsets are, tan x PLAN_LATERAL_SCALE: a sled going where its runners
+ * point moves across the track at tan(heading) per metre, so the tick then
+ * lies along the exaggerated ride line, and where it does not the runners
+ * slip. */
+#define PLAN_HEADING_EVERY_M 10.0
+#define PLAN_HEADING_MIN_DEG 1.0
+#define PLAN_HEADING_TICK_M 8.0
 
 /* ------------------------------------------------------------------ JSON */
 
@@ -376,7 +388,40 @@ static double plan_wall_q(const ta_track *t, ta_side side, double s)
 
 #define PLAN_LABEL_LEN 24 /* a curve's number as text */
 
-static ta_status plan_svg(FILE *out, const ta_track_audit *a, svg_plot *pl)
+/* Whether the audit's nominal ride is the steered sled's (the rules' model,
+ * as the audit chose it): only the sled has runners, so a heading. */
+static bool ride_is_sled(const ta_track_audit *a, const ta_rules *rules)
+{
+    ta_ride_model_setup m;
+    ta_audit_ride_model(a->track, rules, &m);
+    return m.model == TA_RIDE_SLED;
+}
+
+/* The sled's heading ticks (PLAN_HEADING_*) into x, y: pairs of points, from
+ * the ride's drawn line (rx, ry) at each chosen sample; their number of
+ * points (twice the ticks). */
+static size_t heading_ticks(const plan *p, const ta_ride_result *r, const double *rx, const double *ry, double *x,
+                            double *y)
+{
+    size_t n = 0;
+    double last = -INFINITY;
+    for (size_t i = 0; i < r->n_samples; i++) {
+        const ta_ride_sample *sm = &r->samples[i];
+        if (sm->station_m < last + PLAN_HEADING_EVERY_M)
+            continue;
+        if (!(fabs(sm->heading_deg) > PLAN_HEADING_MIN_DEG))
+            continue; /* NaN too */
+        last = sm->station_m;
+        double dir = plan_psi(p, sm->station_m) + atan(PLAN_LATERAL_SCALE * tan(sm->heading_deg * M_PI / 180.0));
+        x[n] = rx[i];
+        y[n++] = ry[i];
+        x[n] = rx[i] + PLAN_HEADING_TICK_M * cos(dir);
+        y[n++] = ry[i] + PLAN_HEADING_TICK_M * sin(dir);
+    }
+    return n;
+}
+
+static ta_status plan_svg(FILE *out, const ta_track_audit *a, const ta_rules *rules, svg_plot *pl)
 {
     const ta_track *t = a->track;
     const ta_centreline *c = &t->centreline;
@@ -394,7 +439,8 @@ static ta_status plan_svg(FILE *out, const ta_track_audit *a, svg_plot *pl)
             np += (size_t)((sec->station_to_m - sec->station_from_m) / PLAN_LOCATION_STEP_M) + 2;
     }
     size_t nw = a->n_findings, ne = a->n_ride_events, nl = c->n_curves;
-    double *mem = malloc((2 * nc + 2 * nr + 2 * np + 2 * nw + 2 * ne + 1) * sizeof *mem);
+    const size_t nh = ride_is_sled(a, rules) ? 2 * nr : 0; /* at most a tick per sample */
+    double *mem = malloc((2 * nc + 2 * nr + 2 * np + 2 * nw + 2 * ne + 2 * nh + 1) * sizeof *mem);
     svg_label *labels = malloc((nl + 1) * sizeof *labels);
     char *texts = malloc((nl + 1) * PLAN_LABEL_LEN);
     if (!mem || !labels || !texts) {
@@ -406,6 +452,7 @@ static ta_status plan_svg(FILE *out, const ta_track_audit *a, svg_plot *pl)
     }
     double *cx = mem, *cy = cx + nc, *rx = cy + nc, *ry = rx + nr;
     double *fx = ry + nr, *fy = fx + np, *wx = fy + np, *wy = wx + nw, *ox = wy + nw, *oy = ox + ne;
+    double *hx = oy + ne, *hy = hx + nh;
     size_t k = 0;
     for (size_t i = 0; i < p.n; i += PLAN_DRAW_EVERY, k++) {
         cx[k] = p.x[i];
@@ -426,6 +473,13 @@ static ta_status plan_svg(FILE *out, const ta_track_audit *a, svg_plot *pl)
     pl->series[pl->n_series++] = (svg_series){cx, cy, nc, "centreline", 5};
     pl->series[pl->n_series++] =
         (svg_series){rx, ry, nr, "nominal ride's line (its offset from the centreline x 20)", 0};
+    size_t nht = nh ? heading_ticks(&p, r, rx, ry, hx, hy) : 0;
+    if (nht) {
+        pl->segments |= 1u << pl->n_series;
+        pl->series[pl->n_series++] =
+            (svg_series){hx, hy, nht,
+                         "runners' heading > 1 deg off the track: a tick every 10 m (angle x 20, as offsets)", 3};
+    }
     /* the judged locations on their walls (at the toe, the offset x 20 like the
      * ride's), in two series by verdict: the FAIL ones from the front of the
      * array, the PASS ones from its back */
@@ -536,10 +590,10 @@ static ta_status walls_svg(FILE *out, const ta_track_audit *a, svg_plot *pl)
     const ta_track *t = a->track;
     const ta_ride_result *r = &a->ride;
     size_t n = r->n_samples;
-    double *mem = malloc((5 * n + 1) * sizeof *mem);
+    double *mem = malloc((6 * n + 1) * sizeof *mem);
     if (!mem)
         return TA_ERR_NOMEM;
-    double *x = mem, *hl = x + n, *hr = hl + n, *wl = hr + n, *wr = wl + n;
+    double *x = mem, *hl = x + n, *hr = hl + n, *wl = hr + n, *wr = wl + n, *hq = wr + n;
     for (size_t i = 0; i < n; i++) {
         const ta_ride_sample *s = &r->samples[i];
         ta_ride_wall w[2];
@@ -549,6 +603,7 @@ static ta_status walls_svg(FILE *out, const ta_track_audit *a, svg_plot *pl)
         hr[i] = s->lateral_m < 0.0 ? s->height_m : 0.0;
         wl[i] = w[TA_SIDE_LEFT].height_m;
         wr[i] = w[TA_SIDE_RIGHT].height_m;
+        hq[i] = s->line_ref_height_m;
     }
     pl->title = "Height on each wall along the nominal ride";
     pl->x_label = "station along the centreline (m)";
@@ -558,6 +613,9 @@ static ta_status walls_svg(FILE *out, const ta_track_audit *a, svg_plot *pl)
     pl->series[pl->n_series++] = (svg_series){x, hr, n, "height reached on the right wall", 1};
     pl->series[pl->n_series++] = (svg_series){x, wl, n, "left wall's height", 2};
     pl->series[pl->n_series++] = (svg_series){x, wr, n, "right wall's height", 3};
+    /* for the point mass too: on a bank's arc above phi_0 the line is its equilibrium, what it swings about */
+    pl->series[pl->n_series++] =
+        (svg_series){x, hq, n, "quasi-static line at the ride's speed, on the curve's outer wall (physics.md 11)", 4};
     char notes[4][64], labels[4][160]; /* on the stack: figures may be drawn in several threads */
     for (size_t i = 0; i < a->n_ride_events && pl->n_marks < SVG_MAX_MARKS; i++) {
         const ta_ride_event *e = &a->ride_events[i];
@@ -636,7 +694,7 @@ ta_status ta_track_figure_svg(FILE *out, const ta_track_audit *a, const ta_rules
     pl.id = id;
     pl.standalone = standalone != 0;
     if (kind == TA_TRACK_FIG_PLAN)
-        return plan_svg(out, a, &pl);
+        return plan_svg(out, a, r, &pl);
     if (kind == TA_TRACK_FIG_WALLS)
         return walls_svg(out, a, &pl);
     if (kind == TA_TRACK_FIG_ENTRY)

@@ -191,6 +191,13 @@ static void stroke_attrs(FILE *out, int style)
         fprintf(out, " stroke-dasharray=\"%s\"", STYLE[s].dash);
 }
 
+/* A segments series (ticks): its style's colour and width, solid. */
+static void segment_attrs(FILE *out, int style)
+{
+    int s = style >= 0 && style < SVG_STYLES ? style : 0;
+    fprintf(out, " stroke=\"%s\" stroke-width=\"%.1f\"", STYLE[s].colour, STYLE[s].width);
+}
+
 /* Marks differ by shape: circle, square, diamond, triangle. */
 static void marker(FILE *out, int shape, double x, double y)
 {
@@ -419,6 +426,24 @@ void ta_svg_plot_write(FILE *out, const svg_plot *p)
         const svg_series *se = &p->series[s];
         if (p->points & (1u << s))
             continue; /* drawn with the marks, on top */
+        if (p->segments & (1u << s)) {
+            /* one path of separate strokes; solid: a dash pattern on a tick of ~20 px would cut it */
+            fputs("<path d=\"", out);
+            for (size_t i = 0; i + 1 < se->n; i += 2) {
+                fputs(i ? " M" : "M", out);
+                num(out, px(&a, se->x[i]), 2);
+                fputc(',', out);
+                num(out, py(&a, se->y[i]), 2);
+                fputc('L', out);
+                num(out, px(&a, se->x[i + 1]), 2);
+                fputc(',', out);
+                num(out, py(&a, se->y[i + 1]), 2);
+            }
+            fputs("\"", out);
+            segment_attrs(out, se->style);
+            fputs("/>\n", out);
+            continue;
+        }
         fputs("<polyline points=\"", out);
         for (size_t i = 0; i < se->n; i++) {
             if (i)
@@ -483,6 +508,14 @@ void ta_svg_plot_write(FILE *out, const svg_plot *p)
         if (p->points & (1u << s)) {
             double y = LEGEND_TOP + row++ * LEGEND_ROW;
             series_marker(out, p->series[s].style, PL + 18, y - 4);
+            text_at(out, PL + 44, y, "start", NULL, p->series[s].label);
+        } else if (p->segments & (1u << s)) {
+            /* three slanted ticks: a shape of their own, not a line told apart by colour */
+            double y = LEGEND_TOP + row++ * LEGEND_ROW;
+            fprintf(out, "<path d=\"M%d,%.2fl8,-10M%d,%.2fl8,-10M%d,%.2fl8,-10\" fill=\"none\"", PL + 2, y + 1, PL + 14, y + 1,
+                    PL + 26, y + 1);
+            segment_attrs(out, p->series[s].style);
+            fputs("/>\n", out);
             text_at(out, PL + 44, y, "start", NULL, p->series[s].label);
         } else {
             legend_line(out, LEGEND_TOP, row++, p->series[s].style, p->series[s].label);

@@ -60,6 +60,8 @@ typedef struct {
     size_t n_series;
     unsigned points;    /* bit s set: series s is drawn as a marker at each point (shape by style), no line:
                            values that are not a curve */
+    unsigned segments;  /* bit s set: series s is pairs of points (2i, 2i + 1), each drawn as a short solid
+                           line of its style's colour (ticks), and in the legend as three slanted ticks */
     svg_rule rules[SVG_MAX_RULES];
     size_t n_rules;
     bool has_band;

@@ -178,6 +178,10 @@ struct ride_engine {
                                   without samples (every envelope ride) keeps it constant (a sincos per
                                   right-hand side, 5% of a ride) */
     ta_ride_sled sp;           /* its parameters (angles in degrees, as given) */
+    ta_ride_driver line_drv;   /* the driver whose quasi-static line the samples report: the sled's, or for
+                                  the point mass the start's sled driver when valid, else section 11's
+                                  defaults (the point mass steers nothing: the line is what it is drawn
+                                  against) */
     bool armed[2];
     /* The sled's driver between two re-initialisations (drv_lock): what makes its command jump is held
      * fixed, and a root function finds where it changes.  Each look point's side classes (a bank, or a
@@ -340,9 +344,8 @@ static void geom_at(const ride_engine *e, double s, double q, double dir, const 
  * on a wall lower than the arc, the arc at the wall's height.  bank: the
  * side's class (the look point's lock, which holds a little past a bank's
  * end until the root finder stops there: the bank's formula is continued). */
-static double side_limit(const ride_engine *e, const rs_section *x, int side, bool bank)
+static double side_limit(const ta_ride_driver *d, const rs_section *x, int side, bool bank)
 {
-    const ta_ride_driver *d = &e->sp.driver;
     double b = x->half_w;
     if (!bank)
         return b - d->line_floor_margin_m;
@@ -352,8 +355,12 @@ static double side_limit(const ride_engine *e, const rs_section *x, int side, bo
 }
 
 /* The quasi-static line q_ref(s, v) and the outer side's sign sigma (0 on a
- * straight); bank[side]: the sides' classes there (as side_limit). */
-static double line_ref(const ride_engine *e, double s, double v, const bool bank2[2], double *sigma)
+ * straight); bank[side]: the sides' classes there (as side_limit); d: the
+ * driver whose line it is (its phi_0 and margins); hint_line, hint_sec: the
+ * look-ups' hints (the driver's own, or a sample's, so that a sample does not
+ * move the driver's). */
+static double line_ref(const ride_engine *e, const ta_ride_driver *d, double s, double v, const bool bank2[2],
+                       size_t *hint_line, size_t *hint_sec, double *sigma)
 {
     const ta_centreline *c = e->c;
     const double last = c->grade[c->n_grade - 1].station_m;
@@ -361,7 +368,7 @@ static double line_ref(const ride_engine *e, double s, double v, const bool bank
     if (s >= last)
         return 0.0;
     rs_line L;   /* the piece's line: its curvature is the centreline's (linear on a piece), and its grade */
-    line_at(e, s, &e->drv_hint[HP_LINE], &L);
+    line_at(e, s, hint_line, &L);
     const double k = L.k;
     if (k == 0.0)
         return 0.0;
@@ -369,7 +376,7 @@ static double line_ref(const ride_engine *e, double s, double v, const bool bank
     const int outer = sg > 0.0 ? TA_SIDE_LEFT : TA_SIDE_RIGHT;
     *sigma = sg;
     rs_section x;
-    ta_rs_section_near(e->surf, s, &e->drv_hint[HS_LOOK + NLOOK - 1], &x);
+    ta_rs_section_near(e->surf, s, hint_sec, &x);
     const double b = x.half_w;
     const bool bank = bank2[outer];
     const double r = bank ? x.r[outer] : 0.0;
@@ -386,13 +393,13 @@ static double line_ref(const ride_engine *e, double s, double v, const bool bank
         if (fabs(step) < 1e-15)
             break;
     }
-    const double phi0 = e->sp.driver.line_min_inclination_deg * M_PI / 180.0;
+    const double phi0 = d->line_min_inclination_deg * M_PI / 180.0;
     double uq;
     if (bank) {
         uq = phi >= phi0 ? b + r * phi : (b + r * phi0) * phi / phi0;
-        uq = fmin(uq, side_limit(e, &x, outer, true));
+        uq = fmin(uq, side_limit(d, &x, outer, true));
     } else {
-        uq = (b - e->sp.driver.line_floor_margin_m) * fmin(1.0, phi / phi0);
+        uq = (b - d->line_floor_margin_m) * fmin(1.0, phi / phi0);
     }
     return sg * uq;
 }
@@ -414,7 +421,8 @@ static double driver_command(const ride_engine *e, double s, const double *y, do
     /* pure pursuit of the line L_d ahead, kept inside the corridor */
     const double Ld = fmax(v * d->preview_s, d->look_ahead_min_m);
     double sigma;
-    double qa = line_ref(e, s + Ld, v, e->look_bank[NLOOK - 1], &sigma) + sigma * er->offset_m;
+    double qa = line_ref(e, d, s + Ld, v, e->look_bank[NLOOK - 1], &e->drv_hint[HP_LINE],
+                         &e->drv_hint[HS_LOOK + NLOOK - 1], &sigma) + sigma * er->offset_m;
     /* every side's limit is at least b - max(m_floor, m_top) (a bank's top is above the toe): a side the
      * whole aim line stays inside of needs no cross-section */
     const double lim_low = 0.5 * e->surf->floor_width_m - fmax(d->line_floor_margin_m, d->line_top_margin_m);
@@ -442,7 +450,7 @@ static double driver_command(const ride_engine *e, double s, const double *y, do
             if (!have)
                 ta_rs_section_near(e->surf, at, &e->drv_hint[HS_LOOK + i - 1], &xc);
             have = true;
-            const double lim = side_limit(e, &xc, side, e->look_bank[i - 1][side]);
+            const double lim = side_limit(d, &xc, side, e->look_bank[i - 1][side]);
             if (sg * (q + f * (qa - q)) > lim && sg * q < lim)
                 qa = q + (sg * lim - q) / f;
         }
@@ -1451,6 +1459,25 @@ static size_t piece_of(const ride_engine *e, double s)
     return lo;
 }
 
+/* The quasi-static line at a sample: q_ref(s, v) at the sample's speed, the
+ * sides' classes those of the cross-section at s, as the point on the surface
+ * there (its horizontal offset and its height above the floor line, the
+ * sample's own lateral_m and height_m).  Its own hints: a sample must not
+ * move the driver's, or the sled's ride would depend on its samples. */
+static void sample_line(const ride_engine *e, double s, double v, ta_ride_sample *out)
+{
+    size_t hint_line = 0, hint_sec = 0, hint_x = 0, hint_p = 0;
+    rs_section x;
+    ta_rs_section_near(e->surf, s, &hint_sec, &x);
+    const bool bank2[2] = { x.r_raw[0] >= TA_RIDE_BANK_MIN_RADIUS_M, x.r_raw[1] >= TA_RIDE_BANK_MIN_RADIUS_M };
+    double sigma;
+    const double q = line_ref(e, &e->line_drv, s, v, bank2, &hint_line, &hint_sec, &sigma);
+    rs_geom g;
+    geom_at(e, s, q, sigma, NULL, &hint_x, &hint_p, &g, &x);
+    out->line_ref_lateral_m = g.y;
+    out->line_ref_height_m = g.z;
+}
+
 static void make_sample(const ride_engine *e, double s, const double *y, ta_ride_sample *out)
 {
     mech m;
@@ -1463,6 +1490,7 @@ static void make_sample(const ride_engine *e, double s, const double *y, ta_ride
     out->g_load = m.n_per_m / e->g;
     out->plan_x_m = y[IPX] - sin(y[IPSI]) * m.geo.y;
     out->plan_y_m = y[IPY] + cos(y[IPSI]) * m.geo.y;
+    sample_line(e, s, m.speed, out);
     if (e->sled) {
         sled_terms t;
         eval_sled(e, s, y, &m, &t);
@@ -1650,6 +1678,15 @@ static ta_status run(ride_engine *e, const ta_ride_start *st, const checkpoint *
     e->armed[0] = e->armed[1] = true;
     e->sled = st->model == TA_RIDE_SLED;
     e->plan_ridden = st->sample_interval_m > 0.0;
+    {
+        ta_ride_sled ls;
+        ta_ride_sled_defaults(&ls);
+        ls.driver = st->sled.driver;
+        double got;
+        if (ta_ride_sled_problem(&ls, &got))
+            ta_ride_sled_defaults(&ls);
+        e->line_drv = ls.driver;
+    }
     if (e->sled) {
         e->sp = st->sled;
         if (!e->cvode_sl && (status = create_sled_solver(e, msg, msg_len)) != TA_OK)
