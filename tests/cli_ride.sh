@@ -241,11 +241,11 @@ check "--rules with a missing file: stdout empty" [ ! -s "$tmp/out" ]
 "$BIN" ride $T --model sled --late-steer 0.2 --heading-kick 1 --kick-station 300 --offset 0.1 --grip 0.4 \
     --format json --sample-interval 20 > "$tmp/sl.json"; rc=$?
 check "ride --model sled exits 0" [ "$rc" -eq 0 ]
-check "sled json: stations gain heading_deg, slip_mps, steering_rad_s; contacts keep their keys" py '
+check "sled json: stations gain heading_deg, slip_mps, steering_rad_s, line_ref_lateral_m, line_ref_height_m; contacts keep their keys" py '
 import json, sys
 d = json.load(open(sys.argv[1]))
 keys = {"station_m", "time_s", "lateral_m", "height_m", "speed_mps", "g_load", "heading_deg", "slip_mps",
-        "steering_rad_s"}
+        "steering_rad_s", "line_ref_lateral_m", "line_ref_height_m"}
 assert all(set(s) == keys for s in d["stations"]), d["stations"][0]
 assert all(set(c) == {"station_m", "side", "speed_mps", "entry_angle_deg", "section"} for c in d["contacts"])
 p = d["parameters"]
@@ -256,7 +256,59 @@ assert all(abs(s["heading_deg"]) < 90 for s in d["stations"])
 "$BIN" ride $T --model sled --format csv --sample-interval 50 > "$tmp/sl.csv"; rc=$?
 check "sled csv exits 0" [ "$rc" -eq 0 ]
 check "sled csv header" [ "$(head -n 1 "$tmp/sl.csv")" = \
-    "station_m,time_s,lateral_m,height_m,speed_mps,g_load,heading_deg,slip_mps,steering_rad_s" ]
+    "station_m,time_s,lateral_m,height_m,speed_mps,g_load,heading_deg,slip_mps,steering_rad_s,line_ref_lateral_m,line_ref_height_m" ]
+# the quasi-static line at each station (issue 26 item 6): on a level constant
+# bank (R 30 m, floor 1.4 m, the outer corner an arc of r 3 m, 6 m wall) against
+# section 11's tan(phi) = v^2 / (g (R + b + r sin phi)) solved here by
+# bisection at the station's own speed, the point of the arc at phi: offset
+# -(b + r sin phi) (the outer wall is the right), height r (1 - cos phi).
+# phi is 45-50 deg, above phi_0 (10) and below the top's margin, so none of the
+# line's clamps applies.  Tolerance 1e-6 m: both solve the same equation to
+# 1e-12 rad and the JSON keeps 10 digits; a line without the r sin(phi) term
+# sits 8 cm higher.  On the straights (k = 0) the line is the centreline.
+cat > "$tmp/bank.yaml" <<'EOF'
+name: "constant bank"
+state: synthetic, for the quasi-static line (tests/cli_ride.sh)
+centreline:
+  start_speed: 20.0
+  grade: [[0.0, 0.0], [300.0, 0.0]]
+  curves:
+    - {start: 20.0, length: 260.0, radius: 30.0, direction: left, transition: 40.0}
+  floor_width: 1.4
+  cross_sections:
+    - {station: 0.0, left: {corner_radius: 0.1, height: 1.2}, right: {corner_radius: 3.0, height: 6.0}}
+    - {station: 300.0, left: {corner_radius: 0.1, height: 1.2}, right: {corner_radius: 3.0, height: 6.0}}
+speed_model:
+  mass: 110
+  friction: 0.004
+  drag_area: 0.06
+  air_density: 1.2
+EOF
+"$BIN" ride "$tmp/bank.yaml" --model sled --format json --sample-interval 10 > "$tmp/bank.json"; rc=$?
+check "sled on a constant bank exits 0" [ "$rc" -eq 0 ]
+check "the stations' quasi-static line on a constant bank: section 11's tan(phi) within 1e-6 m" py '
+import json, math, sys
+d = json.load(open(sys.argv[1]))
+g, R, b, r = d["parameters"]["gravity_mps2"], 30.0, 0.7, 3.0
+def phi_of(v):
+    lo, hi = 0.0, math.pi / 2   # tan(phi) (R + b + r sin phi) rises with phi: one root
+    for _ in range(200):
+        m = 0.5 * (lo + hi)
+        lo, hi = (m, hi) if math.tan(m) * (R + b + r * math.sin(m)) < v * v / g else (lo, m)
+    return 0.5 * (lo + hi)
+inside = [s for s in d["stations"] if 60 + 5 <= s["station_m"] <= 240 - 5]
+assert len(inside) >= 17, len(inside)
+worst = 0.0
+for s in inside:
+    ph = phi_of(s["speed_mps"])
+    assert 10 < math.degrees(ph) < 60
+    worst = max(worst, abs(s["line_ref_height_m"] - r * (1 - math.cos(ph))),
+                abs(s["line_ref_lateral_m"] + b + r * math.sin(ph)))
+assert worst < 1e-6, worst
+straight = [s for s in d["stations"] if s["station_m"] < 20 or s["station_m"] > 280]
+assert straight and all(s["line_ref_lateral_m"] == 0 and s["line_ref_height_m"] == 0 for s in straight)
+print("# worst |line - section 11| on the constant bank: %.3g m" % worst)
+' "$tmp/bank.json"
 "$BIN" ride $T --model sled --lag 0.3 --anticipation 0 > "$tmp/sl.txt"; rc=$?
 check "sled text exits 0" [ "$rc" -eq 0 ]
 has "$tmp/sl.txt" "model: the steered sled (doc/physics.md section 11): grip 0.3, slip speed 0.1 m/s; driver: lag 0.3 s, anticipation 0 s"

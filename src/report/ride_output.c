@@ -125,8 +125,11 @@ static void ride_json(FILE *out, const ride_run *w)
             { "height_m", s->height_m },   { "speed_mps", s->speed_mps }, { "g_load", s->g_load },
             /* the sled's */
             { "heading_deg", s->heading_deg }, { "slip_mps", s->slip_mps }, { "steering_rad_s", s->steering_rad_s },
+            /* the line the sled's driver follows (section 11's q_ref at the sample's speed); the point mass's
+             * stations keep their keys, so that its output stays the one of before the sled */
+            { "line_ref_lateral_m", s->line_ref_lateral_m }, { "line_ref_height_m", s->line_ref_height_m },
         };
-        const size_t n = st->model == TA_RIDE_SLED ? 9 : 6;
+        const size_t n = st->model == TA_RIDE_SLED ? sizeof kv / sizeof *kv : 6;
         fputs(i ? ",\n    {" : "\n    {", out);
         for (size_t k = 0; k < n; k++)
             ta_json_key_number(out, k ? ", " : "", kv[k].key, kv[k].v, "");
@@ -187,7 +190,8 @@ static void csv_number(FILE *out, double x, const char *after)
 
 static void ride_csv(FILE *out, const ta_ride_result *r, bool sled)
 {
-    fputs(sled ? "station_m,time_s,lateral_m,height_m,speed_mps,g_load,heading_deg,slip_mps,steering_rad_s\n"
+    fputs(sled ? "station_m,time_s,lateral_m,height_m,speed_mps,g_load,heading_deg,slip_mps,steering_rad_s,"
+                 "line_ref_lateral_m,line_ref_height_m\n"
                : "station_m,time_s,lateral_m,height_m,speed_mps,g_load\n",
           out);
     for (size_t i = 0; i < r->n_samples; i++) {
@@ -201,7 +205,9 @@ static void ride_csv(FILE *out, const ta_ride_result *r, bool sled)
         if (sled) {
             csv_number(out, s->heading_deg, ",");
             csv_number(out, s->slip_mps, ",");
-            csv_number(out, s->steering_rad_s, "\n");
+            csv_number(out, s->steering_rad_s, ",");
+            csv_number(out, s->line_ref_lateral_m, ",");
+            csv_number(out, s->line_ref_height_m, "\n");
         }
     }
 }
