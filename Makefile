@@ -158,8 +158,9 @@ $(BUILD)/tests/test_regress: tests/test_regress.c $$@.d $(OPTIONS_OBJ) $(LIB) | 
 	$(CC) $(CPPFLAGS) -Itests -Itests/fuzz -Isrc/cli $(CFLAGS) $(DEPFLAGS) $(LDFLAGS) -o $@ $< $(OPTIONS_OBJ) \
 	  $(LIB) $(LDLIBS) $(TEST_LDLIBS)
 
-# The white-box test of the SVG helpers reads their internal header.
-$(BUILD)/tests/test_svg_plot: tests/test_svg_plot.c $$@.d $(LIB) | $(DEPS_OK)
+# The white-box test of the SVG helpers reads their internal header; the
+# figures' test, the track figures' writer (ride_report.h).
+$(BUILD)/tests/test_svg_plot $(BUILD)/tests/test_figures: $(BUILD)/tests/%: tests/%.c $$@.d $(LIB) | $(DEPS_OK)
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) -Itests -Isrc/report $(CFLAGS) $(DEPFLAGS) $(LDFLAGS) -o $@ $< $(LIB) $(LDLIBS) $(TEST_LDLIBS)
 

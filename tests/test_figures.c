@@ -6,11 +6,16 @@
  * top-of-fillet release, vertical launch speed 4.24 m/s); the audit's own
  * finding (the figures must show the audited case to 1e-6 m); geometry (a
  * top-of-fillet release sits at the fillet's height r); ta_audit_track (the
- * per-section audit gives byte-identical JSON); the 1-2-5 rule for ticks.
+ * per-section audit gives byte-identical JSON); the 1-2-5 rule for ticks;
+ * doc/physics.md section 11's tan(phi) = v^2 / (g (R + b + r sin phi)) on a
+ * constant bank, solved by bisection, for the wall figure's quasi-static line,
+ * and the closed-form plan heading of a clothoid curve for the plan's heading
+ * ticks (src/report/ride_report.c's internal header: -Isrc/report).
  */
 #include <stdlib.h>
 #include <string.h>
 
+#include "ride_report.h"
 #include "ta_report.h"
 #include "test_sim.h"
 #include "test_util.h"
@@ -233,12 +238,251 @@ static void test_file_names(void **state)
 
 }
 
+/* ---- the ride's figures: the quasi-static line on the walls, the heading on the plan ---- */
+
+/* Level track: 20 m straight, a left curve of R 30 m entered and left through
+ * 40 m transitions (its constant part 60-240 m), 20 m straight; floor 1.4 m,
+ * the right (outer) corner an arc of 3 m under a 6 m wall all along, the left
+ * a 0.1 m fillet under 1.2 m (tests/cli_ride.sh rides the same track). */
+#define FB_R 30.0
+#define FB_B 0.7
+#define FB_RB 3.0
+#define FB_WALL 6.0
+typedef struct {
+    ta_grade_point gr[2];
+    ta_curve cv[1];
+    ta_ride_cross_section xs[2];
+    ta_track t;
+    ta_track_audit a;
+} fig_bank;
+
+static void fig_bank_make(fig_bank *f, ta_ride_model model)
+{
+    memset(f, 0, sizeof *f);
+    f->gr[0] = (ta_grade_point){0, 0};
+    f->gr[1] = (ta_grade_point){300, 0};
+    f->cv[0] = (ta_curve){20, 260, FB_R, 40, TA_CURVE_LEFT};
+    f->xs[0] = (ta_ride_cross_section){0, {{0.1, 1.2}, {FB_RB, FB_WALL}}, 0, 0};
+    f->xs[1] = (ta_ride_cross_section){300, {{0.1, 1.2}, {FB_RB, FB_WALL}}, 0, 0};
+    f->t = one_track(NULL, 0);
+    f->t.has_centreline = f->t.has_surface = true;
+    f->t.centreline = (ta_centreline){20.0, f->gr, 2, f->cv, 1};
+    f->t.surface = (ta_ride_surface){2 * FB_B, f->xs, 2};
+    f->t.grip = (ta_param_range){0.3, 0.3};
+    f->t.grip_slip_speed_mps = 0.1;
+    ta_ride_start st;
+    memset(&st, 0, sizeof st);
+    st.speed_mps = 20.0;
+    st.params = (ta_speed_params){110.0, 0.004, 0.06, 1.2, 9.81};
+    st.sample_interval_m = 5.0; /* the audit's TA_RIDE_AUDIT_SAMPLE_M */
+    st.model = model;
+    ta_ride_sled_defaults(&st.sled);
+    char msg[256] = "";
+    ta_status s = ta_ride_run(&f->t.centreline, &f->t.surface, &st, &f->a.ride, msg, sizeof msg);
+    if (s != TA_OK)
+        print_error("ta_ride_run: %s\n", msg);
+    assert_int_equal(s, TA_OK);
+    assert_int_equal(f->a.ride.end, TA_RIDE_END_FINISH);
+    f->a.track = &f->t;
+    f->a.has_ride = true;
+}
+
+/* A track figure as text (the figure writer's own bytes). */
+static char *track_figure(const ta_track_audit *a, const ta_rules *r, ta_track_fig_kind kind)
+{
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *mf = open_memstream(&buf, &len);
+    assert_non_null(mf);
+    assert_int_equal(ta_track_figure_svg(mf, a, r, kind, "f", 1), TA_OK);
+    fclose(mf);
+    return buf;
+}
+
+/* The points of the nth (0-based) <polyline> of svg into x, y (at most cap);
+ * their number. */
+static size_t polyline_points(const char *svg, int nth, double *x, double *y, size_t cap)
+{
+    const char *p = svg;
+    for (int i = 0; i <= nth; i++) {
+        p = strstr(p, "<polyline points=\"");
+        assert_non_null(p);
+        p += strlen("<polyline points=\"");
+    }
+    size_t n = 0;
+    while (*p != '"' && n < cap) {
+        char *end;
+        x[n] = strtod(p, &end);
+        assert_true(*end == ',');
+        y[n++] = strtod(end + 1, &end);
+        p = end;
+        while (*p == ' ')
+            p++;
+    }
+    return n;
+}
+
+/* Section 11's line on a level arc of radius r beside a floor of half-width b,
+ * R the turn radius: tan(phi) (R + b + r sin phi) = v^2 / g, by bisection
+ * (the left side rises with phi: one root). */
+static double line_phi(double v, double g)
+{
+    double lo = 0.0, hi = 0.5 * M_PI;
+    for (int i = 0; i < 200; i++) {
+        double m = 0.5 * (lo + hi);
+        if (tan(m) * (FB_R + FB_B + FB_RB * sin(m)) < v * v / g)
+            lo = m;
+        else
+            hi = m;
+    }
+    return 0.5 * (lo + hi);
+}
+
+static void test_walls_quasi_static_line(void **state)
+{
+    (void)state;
+    ta_rules rules;
+    paper_rules(&rules);
+    rules.ride.model = TA_RIDE_SLED;
+    for (int k = 0; k < 2; k++) {
+        fig_bank f;
+        fig_bank_make(&f, k ? TA_RIDE_POINT_MASS : TA_RIDE_SLED);
+        const ta_ride_result *r = &f.a.ride;
+        char *svg = track_figure(&f.a, k ? NULL : &rules, TA_TRACK_FIG_WALLS);
+        assert_non_null(strstr(svg, "quasi-static line at the ride&#39;s speed, on the curve&#39;s outer wall"));
+        /* the polylines in series order: heights on the left and right walls, the walls, the line */
+        size_t n = r->n_samples;
+        double *x = malloc(5 * n * sizeof *x), *yl = x + n, *yw = yl + n, *yq = yw + n, *xx = yq + n;
+        assert_non_null(x);
+        assert_int_equal(polyline_points(svg, 0, xx, yl, n), n); /* left: 0 where the ride is on the right */
+        assert_int_equal(polyline_points(svg, 3, xx, yw, n), n); /* the right wall: FB_WALL all along */
+        assert_int_equal(polyline_points(svg, 4, x, yq, n), n);
+        /* the pixel scale from two known heights in the same figure: 0 and the wall's */
+        double worst = 0.0, worst_sample = 0.0;
+        size_t checked = 0;
+        for (size_t i = 0; i < n; i++) {
+            const ta_ride_sample *s = &r->samples[i];
+            if (s->station_m < 65.0 || s->station_m > 235.0 || s->lateral_m >= 0.0)
+                continue; /* the constant part, a sample from each transition's end */
+            const double ph = line_phi(s->speed_mps, 9.81), h = FB_RB * (1.0 - cos(ph));
+            assert_true(ph > 10.0 * M_PI / 180.0); /* above phi_0: no ramp */
+            const double drawn = FB_WALL * (yl[i] - yq[i]) / (yl[i] - yw[i]);
+            worst = fmax(worst, fabs(drawn - h));
+            worst_sample = fmax(worst_sample, fmax(fabs(s->line_ref_height_m - h),
+                                                   fabs(s->line_ref_lateral_m + FB_B + FB_RB * sin(ph))));
+            checked++;
+        }
+        printf("# %s: the line on the constant bank, %zu samples: drawn within %.3g m, the samples' %.3g m "
+               "of section 11's tan(phi)\n", k ? "point mass" : "sled", checked, worst, worst_sample);
+        assert_true(checked >= 30);
+        /* the samples: the same equation to 1e-12 rad; the drawing: 0.01 px of a ~40 px/m axis, read back
+         * against two other polylines' 0.01 px */
+        expect_near("the samples' line height, m", "section 11: tan(phi) = v^2 / (g (R + b + r sin phi))",
+                    worst_sample, 0.0, 1e-9);
+        expect_near("the drawn line height, m", "section 11's tan(phi), read off the figure's own 0 and wall",
+                    worst, 0.0, 1e-3);
+        free(x);
+        free(svg);
+        ta_ride_result_free(&f.a.ride);
+    }
+}
+
+#define TICK_EVERY_M 10.0  /* ride_report.c's PLAN_HEADING_EVERY_M, PLAN_HEADING_MIN_DEG, PLAN_LATERAL_SCALE */
+#define TICK_MIN_DEG 1.0
+#define TICK_SCALE 20.0
+
+/* The plan heading of the centreline of fig_bank at s, closed form: 0 on the
+ * first straight, s^2 / (2 T R) into the transition, then 1/R. */
+static double fig_bank_psi(double s)
+{
+    const double a = 20.0, T = 40.0, c = a + 260.0 - T;
+    if (s <= a)
+        return 0.0;
+    if (s <= a + T)
+        return (s - a) * (s - a) / (2.0 * T * FB_R);
+    if (s <= c)
+        return T / (2.0 * FB_R) + (s - a - T) / FB_R;
+    double d = fmin(s, c + T) - c;
+    return T / (2.0 * FB_R) + (c - a - T) / FB_R + (d - d * d / (2.0 * T)) / FB_R;
+}
+
+static void test_plan_heading_ticks(void **state)
+{
+    (void)state;
+    ta_rules rules;
+    paper_rules(&rules);
+    rules.ride.model = TA_RIDE_SLED;
+    fig_bank f;
+    fig_bank_make(&f, TA_RIDE_SLED);
+    const ta_ride_result *r = &f.a.ride;
+    char *svg = track_figure(&f.a, &rules, TA_TRACK_FIG_PLAN);
+    assert_non_null(strstr(svg, "runners&#39; heading &gt; 1 deg off the track"));
+    /* the ticks expected: the samples a tick spacing apart with |heading| over the threshold */
+    size_t n_exp = 0, n_below = 0, idx[256];
+    double last = -INFINITY;
+    for (size_t i = 0; i < r->n_samples; i++) {
+        const ta_ride_sample *s = &r->samples[i];
+        if (fabs(s->heading_deg) <= TICK_MIN_DEG)
+            n_below++;
+        if (s->station_m >= last + TICK_EVERY_M && fabs(s->heading_deg) > TICK_MIN_DEG) {
+            last = s->station_m;
+            assert_true(n_exp < 256);
+            idx[n_exp++] = i;
+        }
+    }
+    /* the threshold matters here: the sled steers into and out of the curve (2-4 deg), on the bank it holds
+     * the line (under 0.1 deg) */
+    assert_true(n_exp >= 2 && n_below >= 20);
+    /* the drawn ticks: the path of "M x,yLx,y" strokes (the only one in the tick's colour without a fill) */
+    const char *p = strstr(svg, "<path d=\"M");
+    size_t n_drawn = 0;
+    double worst = 0.0;
+    for (; p; p = strstr(p + 1, "<path d=\"M")) {
+        const char *close = strchr(p, '>'), *colour = strstr(p, "stroke=\"#CC79A7\""), *fill = strstr(p, "fill");
+        if (!colour || colour > close || (fill && fill < close))
+            continue;
+        const char *q = p + strlen("<path d=\"");
+        while (*q == 'M' || *q == ' ') {
+            q += *q == ' ' ? 2 : 1;
+            char *end;
+            double x1 = strtod(q, &end), y1 = strtod(end + 1, &end);
+            assert_true(*end == 'L');
+            double x2 = strtod(end + 1, &end), y2 = strtod(end + 1, &end);
+            q = end;
+            assert_true(n_drawn < n_exp);
+            const ta_ride_sample *s = &r->samples[idx[n_drawn++]];
+            /* equal aspect: angles as drawn, y down */
+            double drawn = atan2(-(y2 - y1), x2 - x1);
+            double want = fig_bank_psi(s->station_m) + atan(TICK_SCALE * tan(s->heading_deg * M_PI / 180.0));
+            worst = fmax(worst, fabs(remainder(drawn - want, 2.0 * M_PI)));
+        }
+        break;
+    }
+    printf("# plan: %zu heading ticks drawn of %zu expected (%zu samples within 1 deg), angles within %.3g rad\n",
+           n_drawn, n_exp, n_below, worst);
+    assert_int_equal(n_drawn, n_exp);
+    /* a tick of ~20 px written to 0.01 px: 1e-3 rad; the plan's heading interpolated on 0.5 m steps: 1e-5 */
+    expect_near("tick angle against the track's, rad", "closed-form plan heading + atan(20 tan(heading))", worst,
+                0.0, 3e-3);
+    free(svg);
+    /* the point mass has no runners: no ticks, nor their legend */
+    ta_ride_result_free(&f.a.ride);
+    fig_bank_make(&f, TA_RIDE_POINT_MASS);
+    svg = track_figure(&f.a, NULL, TA_TRACK_FIG_PLAN);
+    assert_null(strstr(svg, "runners&#39; heading"));
+    assert_null(strstr(svg, "stroke=\"#CC79A7\" stroke-width=\"2.0\"/>"));
+    free(svg);
+    ta_ride_result_free(&f.a.ride);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_paper_figures),
         cmocka_unit_test(test_progress_audit),
         cmocka_unit_test(test_file_names),
+        cmocka_unit_test(test_walls_quasi_static_line),
+        cmocka_unit_test(test_plan_heading_ticks),
     };
     return cmocka_run_group_tests_name("figures", tests, sim_setup, sim_teardown);
 }
