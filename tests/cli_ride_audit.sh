@@ -148,6 +148,10 @@ md() {
   # issue 24: the plan view marks the fillet locations by verdict
   has "$2/$1-1-centreline-plan.svg" "fillet locations that FAIL, on their wall"
   has "$2/$1-1-centreline-plan.svg" "fillet locations that PASS, on their wall"
+  # issue 26 item 6: the quasi-static line on the wall figure, for the point mass
+  # too; the point mass has no runners, so no heading on the plan
+  has "$2/$1-1-centreline-walls.svg" "quasi-static line at the ride&#39;s speed"
+  lacks "$2/$1-1-centreline-plan.svg" "heading &gt; 1 deg off the track"
   # issue 11 (speed and load)
   for k in speed load; do
     check "md ($1): $k figure linked and written" \
@@ -340,9 +344,18 @@ check "no centreline: stdout empty" [ ! -s "$tmp/out" ]
 # rules that ride the sled: each location's envelope searches the driver's errors
 # (a late steer box alone here: the sled's rides cost several point-mass ones)
 sed 's/^ride:/ride:\n  model: sled\n  errors: {late_steer_s: [0.0, 0.4]}/' "$ROOT/$H" > "$tmp/sled-rules.yaml"
-"$BIN" audit tests/data/tracks/two-curves.yaml --rules "$tmp/sled-rules.yaml" --format json -o "$tmp/sled.json" \
-  >"$tmp/out" 2>"$tmp/err"; rc=$?
+# (one audit, every format: the JSON for the box points, the figures for issue 26 item 6)
+report_set "$tmp/sledset" tests/data/tracks/two-curves.yaml --rules "$tmp/sled-rules.yaml"; rc=$?
+cp "$tmp/sledset/out/two-curves.json" "$tmp/sled.json"
 check "ride.model: sled under audit: a verdict (exit 0 or 1)" [ "$rc" -le 1 ]
+# issue 26 item 6: the wall figure draws the quasi-static line beside the line
+# ridden; the plan the runners' heading where it is off the track by over 1 deg
+# (their values: tests/test_figures.c)
+S="$tmp/sledset/out/two-curves-1-centreline"
+has "$S-walls.svg" "quasi-static line at the ride&#39;s speed, on the curve&#39;s outer wall"
+has "$S-plan.svg" "runners&#39; heading &gt; 1 deg off the track"
+check "sled plan: the heading ticks drawn (a path of strokes in their colour)" \
+  grep -q '^<path d="M[0-9.]*,[0-9.]*L[0-9.]*,[0-9.]* M.*" stroke="#CC79A7" stroke-width="2.0"/>$' "$S-plan.svg"
 check "ride.model: sled: the sled's box point per location" py '
 import json, sys
 d = json.load(open(sys.argv[1]))
