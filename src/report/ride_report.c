@@ -478,7 +478,7 @@ static ta_status plan_svg(FILE *out, const ta_track_audit *a, const ta_rules *ru
         pl->segments |= 1u << pl->n_series;
         pl->series[pl->n_series++] =
             (svg_series){hx, hy, nht,
-                         "runners' heading > 1 deg off the track: a tick every 10 m (angle x 20, as offsets)", 3};
+                         "runners' heading > 1 deg off the track: a tick every 10 m (its tan x 20)", 3};
     }
     /* the judged locations on their walls (at the toe, the offset x 20 like the
      * ride's), in two series by verdict: the FAIL ones from the front of the
