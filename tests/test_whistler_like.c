@@ -194,11 +194,49 @@ static void test_error_envelope_fails_turn_16(void **state)
     assert_true(e.worst_value_m > tol_m);
 }
 
+/* A ride of curve 13's envelope under the sled rules that the sled's earlier
+ * BDF solver could not integrate (CV_ERR_FAILURE at 1080.4 m, which stopped
+ * the whole-track audit with exit 3): the sled on curve 12's bank with a late
+ * steer and an aim offset.  Oracle: the ride reaches its stop (the audit's
+ * rides must not fail), and its work is never negative (section 11's
+ * energy: friction, drag and grip only take energy). */
+static void test_curve_13_ride_integrates(void **state)
+{
+    (void)state;
+    ta_ride_start st;
+    memset(&st, 0, sizeof st);
+    st.station_m = 1023.9737014900893;
+    st.lateral_m = 3.6807779559010951;
+    st.speed_mps = 41.012159544302079;
+    st.lateral_speed_mps = 0.087291972452733277;
+    ta_speed_params_fastest(&track.speed_model, TA_GRAVITY_MPS2, &st.params);
+    st.model = TA_RIDE_SLED;
+    ta_ride_sled_defaults(&st.sled);
+    st.sled.grip = 0.4;
+    st.sled.slip_speed_mps = 0.1;
+    st.sled.errors.late_steer_s = 0.05;
+    st.sled.errors.offset_m = 0.3;
+    st.stop_station_m = 1149.33;
+    st.sample_interval_m = 5.0;
+    ta_ride_result r;
+    char msg[512];
+    ta_status s = ta_ride_run(&track.centreline, &track.surface, &st, &r, msg, sizeof msg);
+    if (s != TA_OK)
+        fail_msg("the ride failed: %s", msg);
+    printf("  curve 13's ride from 1023.97 m: %s at %.2f m, %zu samples\n", ta_ride_end_name(r.end), r.end_station_m,
+           r.n_samples);
+    assert_true(r.end == TA_RIDE_END_STATION || r.end == TA_RIDE_END_OVERTOPPED || r.end == TA_RIDE_END_AIRBORNE);
+    for (size_t i = 0; i < r.n_samples; i++)
+        assert_true(r.samples[i].work_jpkg >= -1e-9);
+    ta_ride_result_free(&r);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_expert_driver_meets_no_inside_exit_fillet),
         cmocka_unit_test(test_error_envelope_fails_turn_16),
+        cmocka_unit_test(test_curve_13_ride_integrates),
     };
     if (getenv("TEST_FILTER"))
         cmocka_set_test_filter(getenv("TEST_FILTER"));
