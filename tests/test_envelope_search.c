@@ -28,8 +28,9 @@
  *     value no more than 0.05 deg's worth of h_z below the grid's (the rise
  *     of the simulated h_z + margin - h_w over 0.05 deg at the grid's worst
  *     contact, and at least the slope of the bound h_z <= v^2 sin^2(gamma) /
- *     2 g of doc/physics.md section 12: tol_value_m), nested boxes likewise,
- *     and the same sample of locations as the angle's.
+ *     2 g of doc/physics.md section 12: tol_value_m), nested boxes likewise
+ *     (make check-full and the full measurement), on the same sample of
+ *     locations as the angle's.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -299,9 +300,16 @@ static void test_judged_against_reference(void **state)
     assert_true(n_loc >= (full ? 30 : check_full ? 15 : 3));
 }
 
+/* make check-full and the full measurement only: make check holds the judged
+ * search to the grid (test_judged_against_reference) and the angle's boxes
+ * (test_nested_boxes), within its 60 s */
 static void test_judged_nested_boxes(void **state)
 {
     (void)state;
+    if (!full && !check_full) {
+        printf("  (make check-full: the judged search's nested boxes)\n");
+        return;
+    }
     nested_boxes(true);
 }
 
