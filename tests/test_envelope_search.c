@@ -13,7 +13,7 @@
  *     reference's: make check, n = 11 on every sixth location of the example
  *     (the first included: a fixed sample); make check-full (TA_CHECK_FULL=1),
  *     n = 21 on every location of the example; TA_FULL_REFERENCE=1 (a
- *     measurement, about two hours on 2 cores), n = 41, the issue's figure,
+ *     measurement, about 20 minutes per test on one core), n = 41, the issue's figure,
  *     on every location of the five tracks;
  *   - nested boxes: the worst over a box (offset +-0.3 m, lateral speed
  *     +-0.5 m/s) is never below the worst over the box inside it (+-0.2 m,
