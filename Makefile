@@ -271,7 +271,9 @@ check: deps $$(check_needs) $(BIN)
 	@rm -rf $(BUILD)/check && mkdir -p $(BUILD)/check
 	@$(MAKE) --no-print-directory $(check_jobs) $(addprefix check-item-,$(check_items)) TA_CHECK_FULL=$(TA_CHECK_FULL)
 	@sh tests/run_all.sh --summary $(BUILD)/check $(check_items)
-check-full:
+# check-full (CI) also compiles the benchmarks, so that an API change cannot
+# leave `make bench` broken unseen (they are run by make bench, not here)
+check-full: $(BENCHES)
 	@$(MAKE) --no-print-directory check TA_CHECK_FULL=1
 check-item-%: FORCE
 	@$(CHECK_ENV) sh tests/run_all.sh --one $* $(BUILD)/check

@@ -93,7 +93,7 @@ int main(void)
         ta_ride_envelope e;
         char msg[256];
         double c0 = clock_s(CLOCK_THREAD_CPUTIME_ID);
-        if (ta_audit_entry_envelope(&t, NULL, s, &r, &e, msg, sizeof msg) != TA_OK) {
+        if (ta_audit_entry_envelope(&t, NULL, s, &r, NULL, &e, msg, sizeof msg) != TA_OK) {
             fprintf(stderr, "bench_ride_audit: envelope of %s: %s\n", s->id, msg);
             return 1;
         }
