@@ -90,14 +90,26 @@ int cmd_validate(int argc, char **argv)
 
 /* ------------------------------------------------------------- rules */
 
+typedef struct {
+    int n;                      /* rule sets listed */
+    size_t width;               /* the name column: the longest name and 2 spaces (a first pass finds it) */
+    bool print;
+} rules_list;
+
 static void list_one(const char *name, const char *path, void *arg)
 {
-    int *n = arg;
+    rules_list *l = arg;
+    size_t len = name ? strlen(name) : 0;
+    if (!l->print) {
+        if (len + 2 > l->width)
+            l->width = len + 2;
+        return;
+    }
     ta_text_write(stdout, name);
-    printf("%*s", name && strlen(name) < 16 ? (int)(16 - strlen(name)) : 1, "");
+    printf("%*s", l->width > len ? (int)(l->width - len) : 2, "");   /* a file added between the passes */
     ta_text_write(stdout, path);
     putchar('\n');
-    (*n)++;
+    l->n++;
 }
 
 /* `rules`: the rule sets on the data search path, by the name --rules takes. */
@@ -118,11 +130,15 @@ int cmd_rules(int argc, char **argv)
         opts_help("rules", "", summary, NULL, 0);
         return 0;
     }
-    int n = 0;
-    if (cli_rules_each(list_one, &n) != 0)
+    rules_list l = { .n = 0, .width = 16, .print = false };
+    int found = cli_rules_each(list_one, &l);   /* the names' width, then the lines */
+    l.print = true;
+    if (found == 0)
+        found = cli_rules_each(list_one, &l);
+    if (found != 0)
         return cli_fail("rules", TA_ERR_INPUT, "no rules/ directory found, searched %s (or out of memory)",
                         cli_data_search_path(where, sizeof where));
-    if (n == 0)
+    if (l.n == 0)
         return cli_fail("rules", TA_ERR_INPUT, "no rules/*.yaml found, searched %s",
                         cli_data_search_path(where, sizeof where));
     return 0;
