@@ -8,13 +8,19 @@
 
 #include "ta_cvode.h"
 
-void ta_cvode_message(char *msg, size_t msg_len, const char *what, int flag, double t)
+void ta_cvode_message_at(char *msg, size_t msg_len, const char *what, int flag, const char *var, double x,
+                         const char *unit)
 {
     if (!msg || msg_len == 0)
         return;
     char *name = CVodeGetReturnFlagName(flag); /* malloc'd by CVODE */
-    snprintf(msg, msg_len, "CVODE %s at t = %.6g s: %s", what, t, name ? name : "unknown flag");
+    snprintf(msg, msg_len, "CVODE %s at %s %.6g %s: %s", what, var, x, unit, name ? name : "unknown flag");
     free(name);
+}
+
+void ta_cvode_message(char *msg, size_t msg_len, const char *what, int flag, double t)
+{
+    ta_cvode_message_at(msg, msg_len, what, flag, "t =", t, "s");
 }
 
 N_Vector ta_cvode_clone(N_Vector w)

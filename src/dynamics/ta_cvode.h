@@ -53,5 +53,9 @@ N_Vector ta_cvode_clone(N_Vector w);
 
 /* "CVODE <what> at t = ...: <flag name>" into msg. */
 void ta_cvode_message(char *msg, size_t msg_len, const char *what, int flag, double t);
+/* The same with the independent variable named: the ride integrates in the
+ * station ("station", s, "m"), not in time. */
+void ta_cvode_message_at(char *msg, size_t msg_len, const char *what, int flag, const char *var, double x,
+                         const char *unit);
 
 #endif

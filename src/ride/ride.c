@@ -1896,7 +1896,7 @@ loop:
             if (flag == CV_SUCCESS)
                 flag = CVodeSetStopTime(cv, fmin(e->pc->b, end_s));
             if (flag != CV_SUCCESS) {
-                ta_cvode_message(msg, msg_len, "re-initialisation", flag, s);
+                ta_cvode_message_at(msg, msg_len, "re-initialisation", flag, "station", s, "m");
                 status = TA_ERR_NUMERIC;
                 goto done;
             }
@@ -1930,7 +1930,7 @@ loop:
             continue;
         }
         if (flag < 0) {
-            ta_cvode_message(msg, msg_len, "integration", flag, sret);
+            ta_cvode_message_at(msg, msg_len, "integration", flag, "station", sret, "m");
             status = TA_ERR_NUMERIC;
             goto done;
         }
