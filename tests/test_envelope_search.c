@@ -347,6 +347,47 @@ static void test_crest_into_the_side(void **state)
                 grid, TOL_DEG);
 }
 
+/* The reason for the judged search: on the example's right wall 260-412 m
+ * (s1-right) the steepest contact is not the most dangerous one.  Oracle:
+ * the contacts the search steered by the angle keeps, each judged by the
+ * audit (ta_audit_contact_value), the largest value of them; the judged
+ * search must find at least that plus 1 cm (measured 2026-12-22: 2.0585 m of
+ * h_z by the angle's contacts, 2.0731 m judged, at 29.04 against 29.13 m/s).
+ * make check-full (two envelopes of 7,000 rides). */
+static void test_judged_beats_the_angle(void **state)
+{
+    (void)state;
+    if (!full && !check_full) {
+        printf("  (make check-full: the judged search against the angle's contacts on s1-right)\n");
+        return;
+    }
+    const one_track *o = &tracks[0];
+    const ta_section *s = NULL;
+    for (size_t i = 0; i < o->items.n; i++)
+        if (strcmp(o->items.items[i].id, "s1-right") == 0)
+            s = &o->items.items[i];
+    assert_non_null(s);
+    ta_ride_envelope e;
+    char msg[512];
+    assert_int_equal(ta_ride_envelope_from(o->nominal, &rules.ride, s->station_from_m, s->station_to_m, s->side, &e,
+                                           msg, sizeof msg), TA_OK);
+    ta_audit_options opts;
+    ta_audit_options_defaults(&opts);
+    double by_angle = -INFINITY;
+    for (size_t i = 0; i < e.n_contacts; i++) {
+        double v;
+        assert_int_equal(ta_audit_contact_value(sim, &o->track, s, &rules, &opts, &e.contacts[i], &v, msg, sizeof msg),
+                         TA_OK);
+        by_angle = fmax(by_angle, v);
+    }
+    size_t n = e.n_contacts;
+    ta_ride_envelope_free(&e);
+    ta_ride_envelope j = judged(o, s, &rules.ride);
+    printf("  s1-right: the angle's %zu contacts judged %+.4f m; the judged search %+.4f m at %.3f deg, %.2f m/s\n", n,
+           by_angle, j.worst_value_m, j.worst_angle_deg, j.speed_mps);
+    assert_true(j.worst_value_m >= by_angle + 0.01);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -355,6 +396,7 @@ int main(void)
         cmocka_unit_test(test_crest_into_the_side),
         cmocka_unit_test(test_judged_against_reference),
         cmocka_unit_test(test_judged_nested_boxes),
+        cmocka_unit_test(test_judged_beats_the_angle),
     };
     if (getenv("TEST_FILTER"))
         cmocka_set_test_filter(getenv("TEST_FILTER"));   /* one test of these: TEST_FILTER=test_nested_boxes */
