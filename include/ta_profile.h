@@ -209,6 +209,9 @@ double ta_profile_entry_band_m(const ta_profile *p);
  * force at first contact is m (w^2 kappa + g n_z) with this kappa, not the
  * spline's. */
 double ta_profile_toe_curvature(const ta_profile *p);
+/* Its standard error (1/m): of the fit on the points, or the fitted radius's
+ * as a curvature; NaN when the points gave only the sqrt(h) line's slope. */
+double ta_profile_toe_curvature_stderr(const ta_profile *p);
 /* The normal force at first contact, m (w^2 kappa_toe + g cos(floor)) with
  * w = speed sin(angle) the lateral speed at O (level floor along the track;
  * doc/physics.md section 3: N/m = s0^2 sin^2(gamma) / r + g at O). */

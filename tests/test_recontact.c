@@ -927,30 +927,88 @@ static void test_toe_shots(void **state)
     assert_int_equal(bad, 0);
 }
 
-/* A measurement (TA_RECONTACT_TOE=1): the normal force at first contact
- * from the survey's toe curvature against the exact ellipse's, m (w^2 b/a^2
- * + g), at 8 deg and 39.81 m/s. */
-static void measure_toe_force(void)
+/* The normal force at first contact (issue 25 item 6): from the toe's
+ * curvature fitted on the points (a conic tangent to the floor line,
+ * profile.c's toe_curvature_fit), against the exact curve's, m (w^2 kappa +
+ * g) at 8 deg and 39.81 m/s, kappa = b / a^2 at the toe of a quarter ellipse
+ * (semi-axes a along the floor, b up the wall: make_survey's arc) or 1 / r1
+ * for a compound fillet (r1 up to its first turn).  Cases: quarter ellipses
+ * a/b 0.2-8 (toe radius 11 mm to 2.8 m) 2.5, 5 and 10 mm apart, and two
+ * compound fillets 5 and 10 mm apart, each exact (written to 0.1 mm) and
+ * with 0.5 mm of noise; make check runs 1 in 4 of them, make check-full all.
+ * Tolerances: exact surveys within 5 % (the issue's requirement; measured
+ * worst 1.8 %, a/b 0.2 5 mm apart; before, from the sqrt(h) line with its
+ * circle correction: 18-28 % low at a/b 0.2).  Noisy surveys cannot be
+ * held to 5 % (a flat toe's curvature, 0.35 1/m at a/b 8, bends the floor by
+ * 0.5 mm only 5 cm out), so they are held to being honest: the curvature
+ * within 3 standard errors (its stated uncertainty, the noise's part; 3:
+ * 0.3 % of normal misses per case) plus the 5 % of the model (measured
+ * worst 2.3 se; before: up to 31 % high with no uncertainty stated), and
+ * the standard error itself must be stated (finite).  At most a quarter
+ * refused. */
+typedef struct {
+    double a, b, r2, turn1_deg;
+} toe_shape;
+
+static void test_toe_force(void **state)
 {
-    static const double RATIO[] = {0.2, 0.5, 1.0, 2.0, 4.0, 8.0}, SP[] = {0.0025, 0.005, 0.01};
-    for (int ir = 0; ir < 6; ir++)
+    (void)state;
+    static const toe_shape SH[] = {{0.125 * 0.4472135955, 0.125 / 0.4472135955, 0, 0},
+                                   {0.125 * 0.7071067812, 0.125 / 0.7071067812, 0, 0},
+                                   {0.125, 0.125, 0, 0},
+                                   {0.125 * 1.4142135624, 0.125 / 1.4142135624, 0, 0},
+                                   {0.125 * 2.0, 0.125 / 2.0, 0, 0},
+                                   {0.125 * 2.8284271247, 0.125 / 2.8284271247, 0, 0},
+                                   {0.25, 0.25, 0.08, 30},
+                                   {0.08, 0.08, 0.25, 45}};
+    static const double SP[] = {0.0025, 0.005, 0.01};
+    const double w = 39.81 * sin(8.0 * DEG);
+    int cases = 0, refused = 0, bad = 0;
+    double worst_exact = 0.0, worst_se = 0.0;
+    unsigned long long i = 0;
+    for (int ih = 0; ih < 8; ih++)
         for (int is = 0; is < 3; is++)
-            for (int noisy = 0; noisy < 2; noisy++) {
-                double a = 0.125 * sqrt(RATIO[ir]), b = 0.125 / sqrt(RATIO[ir]);
-                survey_case k = {"toe", a, b, SP[is], 1e-4, noisy ? 0.0005 : 0.0, 0, 0, 0, 0, 0, 0, 39.81, 8, 0, 0, 0, 0};
+            for (int noisy = 0; noisy < 2; noisy++, i++) {
+                const toe_shape *sh = &SH[ih];
+                if ((sh->r2 > 0.0 && is == 0) || !ta_check_keep(i, 4))
+                    continue;
+                survey_case k = {"toe", sh->a, sh->b, SP[is], 1e-4, noisy ? 0.0005 : 0.0, 0, 0, 0, 0, 0, 0,
+                                 39.81, 8, 0, 0, sh->r2, sh->turn1_deg};
                 static double y[CAP], z[CAP];
-                size_t n = make_survey(&k, y, z, 900 + (unsigned long long)(ir * 6 + is * 2 + noisy));
+                size_t n = make_survey(&k, y, z, 900 + i);
                 ta_profile *p = NULL;
                 char msg[512];
-                if (ta_profile_create(y, z, n, &p, msg, sizeof msg) != TA_OK)
+                cases++;
+                if (ta_profile_create(y, z, n, &p, msg, sizeof msg) != TA_OK) {
+                    refused++;
+                    print_message("toe: case %llu refused: %s\n", i, msg);
                     continue;
-                double w = 39.81 * sin(8.0 * DEG), exact = 110.0 * (w * w * b / (a * a) + 9.81);
+                }
+                double ke = sh->r2 > 0.0 ? 1.0 / sh->a : sh->b / (sh->a * sh->a);
+                double exact = 110.0 * (w * w * ke + 9.81);
                 double got = ta_profile_first_contact_N(p, 39.81, 8.0 * DEG, 110.0, 9.81);
-                print_message("toe: a/b %.1f, %.1f mm, noise %d: N %.0f against %.0f (%+.1f %%), kappa %.3f against %.3f\n",
-                              RATIO[ir], 1e3 * SP[is], noisy, got, exact, 100 * (got / exact - 1),
-                              ta_profile_toe_curvature(p), b / (a * a));
+                double kg = ta_profile_toe_curvature(p), se = ta_profile_toe_curvature_stderr(p);
+                double rel = got / exact - 1.0, nse = (kg - ke) / se;
+                int ok;
+                if (!noisy) {
+                    ok = fabs(rel) <= 0.05;
+                    worst_exact = fmax(worst_exact, fabs(rel));
+                } else {
+                    ok = isfinite(se) && fabs(kg - ke) <= 3.0 * se + 0.05 * ke;
+                    worst_se = fmax(worst_se, fabs(kg - ke) - 0.05 * ke > 0.0 ? fabs(kg - ke - copysign(0.05 * ke, kg - ke)) / se : 0.0);
+                }
+                bad += !ok;
+                if (!ok || getenv("TA_RECONTACT_VERBOSE"))
+                    print_message("%stoe: %s %.3f x %.3f%s, %.1f mm, noise %d: N %.0f against %.0f (%+.1f %%), "
+                                  "kappa %.3f +- %.3f against %.3f (%+.1f se)\n", ok ? "" : "FAILED: ",
+                                  sh->r2 > 0.0 ? "compound" : "ellipse", sh->a, sh->b, sh->r2 > 0.0 ? " (r1, then r2)" : "",
+                                  1e3 * SP[is], noisy, got, exact, 100 * rel, kg, se, ke, nse);
                 ta_profile_free(p);
             }
+    print_message("toe force: %d surveys, %d refused, exact worst %.1f %%, noisy worst %.1f se beyond 5 %%\n", cases,
+                  refused, 100 * worst_exact, worst_se);
+    assert_true(4 * refused <= cases);
+    assert_int_equal(bad, 0);
 }
 
 int main(void)
@@ -964,11 +1022,10 @@ int main(void)
         cmocka_unit_test(test_convex_release),
         cmocka_unit_test(test_toe_shots),
         cmocka_unit_test(test_issue_rows),
+        cmocka_unit_test(test_toe_force),
     };
-    if (getenv("TA_RECONTACT_MATRIX") || getenv("TA_RECONTACT_DEFECTS") || getenv("TA_RECONTACT_TOE")) {
+    if (getenv("TA_RECONTACT_MATRIX") || getenv("TA_RECONTACT_DEFECTS")) {
         setup(NULL);
-        if (getenv("TA_RECONTACT_TOE"))
-            measure_toe_force();
         if (getenv("TA_RECONTACT_MATRIX"))
             measure_ellipse_matrix();
         if (getenv("TA_RECONTACT_DEFECTS"))

@@ -95,7 +95,8 @@ struct ta_profile {
     double lambda_reinsch, lambda_curvature;
     double smoothing_length_m; /* (lambda_curvature h)^(1/4): how far the smoothing the noise demands spreads the curve */
     double entry_band_m; /* half-width of the band of O, in the curve parameter (chord length, m) */
-    double toe_curvature; /* 1/m: of the fillet just past its toe, from the points (or the fitted circle) */
+    double toe_curvature; /* 1/m: of the fillet at its toe, fitted on the points (or the fitted circle's 1 / r) */
+    double toe_curvature_stderr; /* 1/m: its standard error (the radius's, as a curvature, for 1 / r) */
     size_t *rejected;     /* indices (in the caller's points) of the outliers left out, ascending */
     size_t n_rejected;
     double outlier_scale_m; /* the robust scale of the leave-one-out residuals they were judged on */
@@ -903,8 +904,15 @@ static double toe_q(double h, double r)
     return sqrt(h * fmax(0.0, 1.0 - h / (2.0 * r)));
 }
 
+/* the floor line and the departure toe_on_points found: heights
+ * h = -sf y + cf z - off, stations x = cf y + sf z; x0 the line's toe */
+typedef struct {
+    size_t dep;
+    double cf, sf, off, x0, spacing;
+} toe_line;
+
 static int toe_on_points(const ta_profile *p, double *floor_rad, double t_floor, double *t_toe, double *half,
-                         double *kappa)
+                         double *kappa, toe_line *tl)
 {
     /* the floor line: least squares (z on y) on the points before the
      * departure, found again with each new line (it starts from the points
@@ -1031,7 +1039,218 @@ static int toe_on_points(const ta_profile *p, double *floor_rad, double t_floor,
     /* the curve point over x0 on the floor line */
     double y0 = cf * x0 - sf * off, z0 = sf * x0 + cf * off;
     *t_toe = nearest_t(p, y0, z0);
+    *tl = (toe_line){dep, cf, sf, off, x0, spacing};
     return isfinite(*t_toe) && isfinite(*half);
+}
+
+/* Solves the n x n system a x = b in place (n <= 4; partial pivoting);
+ * returns 0 when it is singular. */
+static int solve_small(int n, double a[4][4], double b[4])
+{
+    for (int c = 0; c < n; c++) {
+        int piv = c;
+        for (int r = c + 1; r < n; r++)
+            if (fabs(a[r][c]) > fabs(a[piv][c]))
+                piv = r;
+        if (!(fabs(a[piv][c]) > 0.0))
+            return 0;
+        for (int k = 0; k < n; k++) {
+            double tmp = a[c][k];
+            a[c][k] = a[piv][k];
+            a[piv][k] = tmp;
+        }
+        double tb = b[c];
+        b[c] = b[piv];
+        b[piv] = tb;
+        for (int r = c + 1; r < n; r++) {
+            double f = a[r][c] / a[c][c];
+            for (int k = c; k < n; k++)
+                a[r][k] -= f * a[c][k];
+            b[r] -= f * b[c];
+        }
+    }
+    for (int c = n - 1; c >= 0; c--) {
+        for (int k = c + 1; k < n; k++)
+            b[c] -= a[c][k] * b[k];
+        b[c] /= a[c][c];
+    }
+    return 1;
+}
+
+#define TOE_FIT_CAP 48
+typedef struct {
+    double x[TOE_FIT_CAP], h[TOE_FIT_CAP], w[TOE_FIT_CAP];
+    size_t k;
+    int npar;   /* the conic's terms: u^2, h^2 (, u h) */
+    double len; /* the scale of u and h: fitted in v = u / len, g = h / len */
+} toe_pts;
+
+/* the terms of the conic h = c0 v^2 + c1 g^2 + c2 v g at point j for toe x0 */
+static void toe_terms(const toe_pts *tp, size_t j, double x0, double *v, double *g, double f[3])
+{
+    *v = fmax(tp->x[j] - x0, 0.0) / tp->len;
+    *g = tp->h[j] / tp->len;
+    f[0] = *v * *v;
+    f[1] = *g * *g;
+    f[2] = *v * *g;
+}
+
+/* Weighted least squares of h on the conic's terms for a given toe x0: the
+ * coefficients and the weighted residual sum. */
+static double toe_fit_at(const toe_pts *tp, double x0, double c[3])
+{
+    double a[4][4] = {{0}}, b[4] = {0};
+    const int n = tp->npar;
+    for (size_t j = 0; j < tp->k; j++) {
+        double v, g, f[3];
+        toe_terms(tp, j, x0, &v, &g, f);
+        for (int r = 0; r < n; r++) {
+            b[r] += tp->w[j] * f[r] * tp->h[j];
+            for (int s = 0; s < n; s++)
+                a[r][s] += tp->w[j] * f[r] * f[s];
+        }
+    }
+    if (!solve_small(n, a, b))
+        return HUGE_VAL;
+    for (int r = 0; r < 3; r++)
+        c[r] = r < n ? b[r] : 0.0;
+    double rss = 0.0;
+    for (size_t j = 0; j < tp->k; j++) {
+        double v, g, f[3];
+        toe_terms(tp, j, x0, &v, &g, f);
+        double r = tp->h[j] - c[0] * f[0] - c[1] * f[1] - c[2] * f[2];
+        rss += tp->w[j] * r * r;
+    }
+    return rss;
+}
+
+/* the gradient of F = h - (c0 v^2 + c1 g^2 + c2 v g) in (u, h): F / |grad F|
+ * is the distance of a point from the conic */
+static void toe_grad(const toe_pts *tp, const double c[3], double v, double g, double grad[2])
+{
+    grad[0] = -(2.0 * c[0] * v + c[2] * g) / tp->len;
+    grad[1] = 1.0 - (2.0 * c[1] * g + c[2] * v) / tp->len;
+}
+
+/* The fillet's curvature at its toe, fitted on the points (issue 25 item 6).
+ * Near its toe a fillet rises like h = kappa u^2 / 2 + c3 u^3 + c4 u^4
+ * (u = x - x0 along the floor line from the toe): the heights of the points
+ * from three before the departure up to h = max(r / 10, 8 delta) (at least
+ * four, or six past the departure for the u^4 term) are fitted by weighted
+ * least squares, the toe x0 with them (the residual minimised over x0 about
+ * the line's toe), each point weighted by 1 / (1 + h'^2), its height's
+ * share of a distance normal to the curve.  The line through sqrt(h)
+ * (toe_on_points) stands for a parabola, corrected for a circle: on the
+ * sharp toe of a tall ellipse (a/b 0.2, toe radius 11 mm) the correction
+ * took the points 15 mm up, where the ellipse rises far less than its
+ * osculating circle, for a parabola bent down, kappa 18-28 % low; on a flat
+ * toe with noise the points ran far up the fillet, where its curvature
+ * grows, and the sqrt of noisy heights leans on the lowest: 8-31 % high.
+ * *se: the curvature's standard error, s^2 (J^T W J)^-1 with s the survey's
+ * noise (or the residuals' scatter when larger). Returns 0 when the points
+ * do not determine it. */
+static int toe_fit_range(const ta_profile *p, const toe_line *tl, double hmax, size_t min_past, double *kappa,
+                         double *se, double *misfit)
+{
+    const size_t MIN_PAST = min_past;
+    toe_pts tp;
+    tp.k = 0;
+    size_t lo = tl->dep >= 3 ? tl->dep - 3 : 0, past = 0;
+    for (size_t j = lo; j < p->n && tp.k < TOE_FIT_CAP; j++) {
+        double h = -tl->sf * p->y[j] + tl->cf * p->z[j] - tl->off;
+        if (j >= tl->dep && h > hmax && past >= MIN_PAST)
+            break;
+        tp.x[tp.k] = tl->cf * p->y[j] + tl->sf * p->z[j];
+        tp.h[tp.k] = h;
+        tp.w[tp.k] = 1.0;
+        tp.k++;
+        past += j >= tl->dep;
+    }
+    if (past < MIN_PAST)
+        return 0;
+    tp.npar = 2;
+    tp.len = fmax(tp.x[tp.k - 1] - tl->x0, 1e-6);
+    const double reach = fmax(2.0 * tl->spacing, 1e-4);
+    double x0 = tl->x0, c[3] = {0}, rss = HUGE_VAL;
+    for (int pass = 0; pass < 3; pass++) {
+        /* the residual over x0: a grid, then golden sections about its least */
+        enum { G = 64 };
+        double best = HUGE_VAL, bx = x0;
+        for (int i = 0; i <= G; i++) {
+            double xx = tl->x0 - reach + 2.0 * reach * i / G, cc[3];
+            double r = toe_fit_at(&tp, xx, cc);
+            if (r < best) {
+                best = r;
+                bx = xx;
+            }
+        }
+        double a = bx - 2.0 * reach / G, b = bx + 2.0 * reach / G, cc[3];
+        const double gr = 0.5 * (sqrt(5.0) - 1.0);
+        for (int it = 0; it < 60; it++) {
+            double u = b - gr * (b - a), v = a + gr * (b - a);
+            if (toe_fit_at(&tp, u, cc) < toe_fit_at(&tp, v, cc))
+                b = v;
+            else
+                a = u;
+        }
+        x0 = 0.5 * (a + b);
+        rss = toe_fit_at(&tp, x0, c);
+        for (size_t j = 0; j < tp.k; j++) {
+            double v, g, f[3], gr2[2];
+            toe_terms(&tp, j, x0, &v, &g, f);
+            toe_grad(&tp, c, v, g, gr2);
+            tp.w[j] = 1.0 / fmax(gr2[0] * gr2[0] + gr2[1] * gr2[1], 1e-6);
+        }
+    }
+    rss = toe_fit_at(&tp, x0, c);
+    if (!(c[0] > 0.0) || !isfinite(rss))
+        return 0;
+    /* the covariance of (x0, c) from the Jacobian of the weighted residuals */
+    const int np = tp.npar + 1;
+    double jtj[4][4] = {{0}};
+    for (size_t j = 0; j < tp.k; j++) {
+        double v, gg, f[3], gr2[2];
+        toe_terms(&tp, j, x0, &v, &gg, f);
+        toe_grad(&tp, c, v, gg, gr2);
+        double g[4] = {gr2[0], f[0], f[1], f[2]};
+        for (int r = 0; r < np; r++)
+            for (int s = 0; s < np; s++)
+                jtj[r][s] += tp.w[j] * g[r] * g[s];
+    }
+    double e1[4] = {0, 1, 0, 0};
+    if (!solve_small(np, jtj, e1) || !(e1[1] > 0.0))
+        return 0;
+    double dof = (double)tp.k - (double)np;
+    double s2r = dof > 0.0 ? rss / dof : 0.0, s2 = fmax(p->noise_m * p->noise_m, s2r);
+    /* the residuals' variance over what the noise explains, less its
+     * chance excess (3 standard deviations of a chi-square over dof) */
+    *misfit = dof > 0.0 ? s2r / fmax(p->noise_m * p->noise_m, 1e-18) - 3.0 * sqrt(2.0 / dof) : HUGE_VAL;
+    *kappa = 2.0 * c[0] / (tp.len * tp.len);
+    *se = 2.0 * sqrt(s2 * e1[1]) / (tp.len * tp.len);
+    return isfinite(*kappa) && isfinite(*se);
+}
+
+/* The range of the fit: from h = max(0.3 r, 8 delta) (at least eight points
+ * past the departure), cut by 0.6 while the conic misses the points by more
+ * than their noise (a compound fillet's jump of curvature, 0.08 m to 45 deg
+ * then 0.25 m, inside the range put kappa 20 % high), down to four points
+ * past the departure. */
+static int toe_curvature_fit(const ta_profile *p, const toe_line *tl, double *kappa, double *se)
+{
+    const double delta = fmax(4.0 * p->noise_m, 2e-6);
+    double hmax = fmax(0.3 * p->fit.fillet_radius_m, 8.0 * delta);
+    int have = 0;
+    for (int it = 0; it < 12; it++, hmax *= 0.6) {
+        double k, e, misfit;
+        if (!toe_fit_range(p, tl, hmax, it == 0 ? 8 : 4, &k, &e, &misfit))
+            break;
+        *kappa = k;
+        *se = e;
+        have = 1;
+        if (misfit <= 1.0)
+            break;
+    }
+    return have;
 }
 
 /* Largest distance of the curve from the fitted circle between the fitted
@@ -1736,7 +1955,8 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
      * uncertainty; O is its middle, and the tolerance box moves O over it
      * (entry_point), so the verdict covers wherever the toe could be. */
     double lo, hi, t_pts = t_O, half_pts = 0.0, t_nominal, kappa_pts = 0.0;
-    int have = toe_on_points(p, &floor_rad, t_O - 0.25 * turn_len, &t_pts, &half_pts, &kappa_pts);
+    toe_line tl;
+    int have = toe_on_points(p, &floor_rad, t_O - 0.25 * turn_len, &t_pts, &half_pts, &kappa_pts, &tl);
     int circular = deviation <= fmax(TA_PROFILE_CIRCULAR_SIGMAS * p->noise_m, TA_PROFILE_CIRCULAR_MIN_M);
     /* the circle's toe rests on every point of the fillet: its uncertainty
      * is the radius's standard error (the toe moves with r) */
@@ -1755,7 +1975,17 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
         lo = t_pts - fmax(half_pts, res);
         hi = t_pts + fmax(half_pts, res);
         t_nominal = t_pts;
-        p->toe_curvature = kappa_pts;
+        /* the band's resolution keeps the sqrt(h) line's curvature (O and
+         * its band as before); the normal force at first contact takes the
+         * toe's curvature fitted on the points, with its standard error */
+        double kf, kse;
+        if (toe_curvature_fit(p, &tl, &kf, &kse)) {
+            p->toe_curvature = kf;
+            p->toe_curvature_stderr = kse;
+        } else {
+            p->toe_curvature = kappa_pts;
+            p->toe_curvature_stderr = NAN;
+        }
     } else if (circular) {
         t_nominal = nearest_t(p, p->fit.toe_y_m, p->fit.toe_z_m);
         lo = t_nominal - half_c;
@@ -1767,6 +1997,7 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
             hi = fmax(hi, t_pts + half_pts);
         }
         p->toe_curvature = 1.0 / p->fit.fillet_radius_m;
+        p->toe_curvature_stderr = p->fit.fillet_radius_stderr_m * p->toe_curvature * p->toe_curvature;
     } else {
         /* neither: the curve's own turn, a quarter of its turning length either way */
         t_nominal = t_O;
@@ -1774,6 +2005,7 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
         lo = t_O - fmax(half_c, 0.25 * turn_len);
         hi = t_O + fmax(half_c, 0.25 * turn_len);
         p->toe_curvature = 1.0 / p->fit.fillet_radius_m;
+        p->toe_curvature_stderr = p->fit.fillet_radius_stderr_m * p->toe_curvature * p->toe_curvature;
     }
     /* O: the circle's toe when it stands for the fillet (it rests on every
      * point of it; the toe on the points is the noisier estimate), else the
@@ -1830,6 +2062,7 @@ double ta_profile_entry_y(const ta_profile *p)
 
 double ta_profile_entry_band_m(const ta_profile *p) { return p->entry_band_m; }
 double ta_profile_toe_curvature(const ta_profile *p) { return p->toe_curvature; }
+double ta_profile_toe_curvature_stderr(const ta_profile *p) { return p->toe_curvature_stderr; }
 
 double ta_profile_first_contact_N(const ta_profile *p, double speed_mps, double angle_rad, double mass_kg,
                                   double gravity_mps2)
