@@ -217,6 +217,12 @@ double ta_profile_toe_curvature_stderr(const ta_profile *p);
  * doc/physics.md section 3: N/m = s0^2 sin^2(gamma) / r + g at O). */
 double ta_profile_first_contact_N(const ta_profile *p, double speed_mps, double angle_rad, double mass_kg,
                                   double gravity_mps2);
+/* Its standard error (N), m w^2 times the toe curvature's (NaN: unknown). */
+double ta_profile_first_contact_stderr_N(const ta_profile *p, double speed_mps, double angle_rad, double mass_kg);
+/* The relative uncertainty the first-contact figure is stated to: two
+ * standard errors within it, or the text says the survey does not pin the
+ * toe's curvature (issue 25 item 6). */
+#define TA_PROFILE_TOE_FORCE_REL 0.05
 void ta_profile_point(const ta_profile *p, size_t i, double *y_m, double *z_m);
 
 /* The surface of a profile section: turn_radius_m is R0, the plan radius of

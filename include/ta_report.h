@@ -68,6 +68,7 @@ typedef struct {
     double zenith_band_lo_m, zenith_band_hi_m; /* h_z with O at the early and the late end of its band */
     double dhz_dO;                             /* dh_z / dO, central difference, m per m along the curve */
     double normal_force_first_N;               /* m (w^2 kappa_toe + g), w the lateral speed at O */
+    double normal_force_first_stderr_N;        /* its standard error, m w^2 se(kappa_toe) (NaN: unknown) */
 } ta_profile_entry_result;
 void ta_write_profile_entry_text(FILE *out, const ta_profile *p, const ta_profile_entry_result *e);
 void ta_write_profile_entry_json(FILE *out, const ta_profile *p, const ta_profile_entry_result *e,

@@ -158,6 +158,8 @@ static ta_status entry_effect(ta_sim *sim, const ta_sim_input *in, ta_profile_en
     e->dhz_dO = d > 0.0 ? (h[3] - h[2]) / (2.0 * d) : 0.0;
     e->normal_force_first_N =
         ta_profile_first_contact_N(cli_profile, in->speed_mps, in->entry_angle_rad, in->mass_kg, in->gravity_mps2);
+    e->normal_force_first_stderr_N =
+        ta_profile_first_contact_stderr_N(cli_profile, in->speed_mps, in->entry_angle_rad, in->mass_kg);
     return TA_OK;
 }
 

@@ -2071,6 +2071,12 @@ double ta_profile_first_contact_N(const ta_profile *p, double speed_mps, double 
     return mass_kg * (w * w * p->toe_curvature + gravity_mps2 * p->curve.floor_dir[0]);
 }
 
+double ta_profile_first_contact_stderr_N(const ta_profile *p, double speed_mps, double angle_rad, double mass_kg)
+{
+    const double w = speed_mps * sin(angle_rad);
+    return mass_kg * w * w * p->toe_curvature_stderr;
+}
+
 double ta_profile_entry_station_m(const ta_profile *p) { return p->curve.t_origin - p->t[0]; }
 
 double ta_profile_entry_z(const ta_profile *p)

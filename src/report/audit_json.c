@@ -115,6 +115,10 @@ static void write_finding(FILE *out, const ta_finding *f, int last)
             ta_json_number(out, ta_profile_first_contact_N(s->profile, f->speed_mps, f->worst_angle_deg * M_PI / 180.0,
                                                            d.mass_kg, d.gravity_mps2));
             fputs(",\n", out);
+            fprintf(out, "%s  \"normal_force_first_contact_stderr_N\": ", in);
+            ta_json_number(out, ta_profile_first_contact_stderr_N(s->profile, f->speed_mps,
+                                                                  f->worst_angle_deg * M_PI / 180.0, d.mass_kg));
+            fputs(",\n", out);
         }
         ta_write_profile_fit_json(out, s->profile, in);
         fprintf(out, "%s},\n", in);

@@ -510,12 +510,17 @@ static void part_results(const walk *w)
              * points at the toe, which the smoothing spline rounds */
             ta_sim_input d;
             ta_sim_input_defaults(&d);
-            w_printf(w, "%.1f kN at first contact (the toe's curvature %.2f 1/m; the smoothed curve gives %.1f kN), "
-                        "%.1f kN at release",
-                     1e-3 * ta_profile_first_contact_N(f->section->profile, f->speed_mps, f->worst_angle_deg * M_PI / 180.0,
-                                                       d.mass_kg, d.gravity_mps2),
-                     ta_profile_toe_curvature(f->section->profile), 1e-3 * s->normal_force_entry_N,
-                     1e-3 * s->normal_force_release_N);
+            const double gam = f->worst_angle_deg * M_PI / 180.0;
+            const double n1 = ta_profile_first_contact_N(f->section->profile, f->speed_mps, gam, d.mass_kg,
+                                                         d.gravity_mps2);
+            const double n1se = ta_profile_first_contact_stderr_N(f->section->profile, f->speed_mps, gam, d.mass_kg);
+            /* +- two standard errors; a figure the survey does not pin to
+             * TA_PROFILE_TOE_FORCE_REL is said to be one (issue 25 item 6) */
+            w_printf(w, "%.1f +- %.1f kN at first contact (the toe's curvature %.2f 1/m%s; the smoothed curve gives "
+                        "%.1f kN), %.1f kN at release",
+                     1e-3 * n1, 2e-3 * n1se, ta_profile_toe_curvature(f->section->profile),
+                     2.0 * n1se <= TA_PROFILE_TOE_FORCE_REL * n1 ? "" : ", not pinned by the survey",
+                     1e-3 * s->normal_force_entry_N, 1e-3 * s->normal_force_release_N);
         } else {
             w_printf(w, "%.1f kN at first contact, %.1f kN at release", 1e-3 * s->normal_force_entry_N,
                      1e-3 * s->normal_force_release_N);

@@ -32,6 +32,7 @@ void ta_write_profile_fit_json(FILE *out, const ta_profile *p, const char *inden
     ta_json_key_number(out, in, "entry_point_z_m", ta_profile_entry_z(p), ",\n");
     ta_json_key_number(out, in, "entry_point_band_m", ta_profile_entry_band_m(p), ",\n");
     ta_json_key_number(out, in, "toe_curvature_per_m", ta_profile_toe_curvature(p), ",\n");
+    ta_json_key_number(out, in, "toe_curvature_stderr_per_m", ta_profile_toe_curvature_stderr(p), ",\n");
     ta_json_key_number(out, in, "top_y_m", f->top_y_m, ",\n");
     ta_json_key_number(out, in, "top_z_m", f->top_z_m, ",\n");
     ta_json_key_number(out, in, "noise_estimate_m", ta_profile_noise_m(p), ",\n");
@@ -74,9 +75,9 @@ void ta_write_profile_fit_text(FILE *out, const ta_profile *p, const char *name)
             "entry point O (simulated)", z4(ta_profile_entry_y(p)), z4(ta_profile_entry_z(p)),
             ta_profile_entry_station_m(p),
             ta_profile_entry_band_m(p));
-    fprintf(out, "  %-34s %10.4f 1/m (the points' rise past O, or 1 / r where the circle gives O)\n",
-            "curvature at the toe",
-            ta_profile_toe_curvature(p));
+    fprintf(out, "  %-34s %10.4f 1/m +- %.4f 1/m (standard error; a conic fitted to the points' rise past O, or "
+            "1 / r where the circle gives O)\n", "curvature at the toe", ta_profile_toe_curvature(p),
+            ta_profile_toe_curvature_stderr(p));
     fprintf(out, "  %-34s %10.2g m (scatter %.2g m, rounding step %.2g m: sets the smoothing)\n",
             "survey noise estimated", ta_profile_noise_m(p), ta_profile_scatter_m(p), ta_profile_rounding_m(p));
     if (ta_profile_frame_tilt_rad(p) != 0.0)
@@ -104,8 +105,15 @@ void ta_write_profile_entry_text(FILE *out, const ta_profile *p, const ta_profil
     fprintf(out, "  %-32s %12.4f .. %.4f m (O at either end of its band)\n", "zenith height over the band",
             e->zenith_band_lo_m, e->zenith_band_hi_m);
     fprintf(out, "  %-32s %12.4f m per m of O along the curve (towards the wall)\n", "dh_z/dO", e->dhz_dO);
-    fprintf(out, "  %-32s %12.4f kN (m (w^2 kappa + g), kappa %.3f 1/m at the toe; the spline's is rounded)\n",
-            "normal force at first contact", e->normal_force_first_N / 1000.0, ta_profile_toe_curvature(p));
+    const double kse = ta_profile_toe_curvature_stderr(p), nse = e->normal_force_first_stderr_N;
+    fprintf(out, "  %-32s %12.4f kN +- %.4f kN (two standard errors; m (w^2 kappa + g), kappa %.3f +- %.3f 1/m at "
+            "the toe; the spline's is rounded)\n", "normal force at first contact", e->normal_force_first_N / 1000.0,
+            2.0 * nse / 1000.0, ta_profile_toe_curvature(p), 2.0 * kse);
+    /* a figure the survey does not pin is said to be one (issue 25 item 6) */
+    if (!(2.0 * nse <= TA_PROFILE_TOE_FORCE_REL * e->normal_force_first_N))
+        fprintf(out, "  warning: the survey does not pin the toe's curvature: the normal force at first contact is "
+                "uncertain by more than %.0f %% (%s); survey the toe more densely or more precisely\n",
+                100.0 * TA_PROFILE_TOE_FORCE_REL, isfinite(nse) ? "two standard errors" : "no standard error");
     char warn[512];
     if (ta_profile_unit_warning(p, warn, sizeof warn))
         fprintf(out, "  warning: %s\n", warn);
@@ -125,6 +133,8 @@ void ta_write_profile_entry_json(FILE *out, const ta_profile *p, const ta_profil
     ta_json_key_number(out, in, "zenith_height_band_hi_m", e->zenith_band_hi_m, ",\n");
     ta_json_key_number(out, in, "dzenith_height_dO", e->dhz_dO, ",\n");
     ta_json_key_number(out, in, "toe_curvature_per_m", ta_profile_toe_curvature(p), ",\n");
-    ta_json_key_number(out, in, "normal_force_first_contact_N", e->normal_force_first_N, "\n");
+    ta_json_key_number(out, in, "toe_curvature_stderr_per_m", ta_profile_toe_curvature_stderr(p), ",\n");
+    ta_json_key_number(out, in, "normal_force_first_contact_N", e->normal_force_first_N, ",\n");
+    ta_json_key_number(out, in, "normal_force_first_contact_stderr_N", e->normal_force_first_stderr_N, "\n");
     fprintf(out, "%s}", indent);
 }
