@@ -909,6 +909,7 @@ static double toe_q(double h, double r)
 typedef struct {
     size_t dep;
     double cf, sf, off, x0, spacing;
+    double reach; /* how far from x0 the toe may lie: the line's band and resolution, twice */
 } toe_line;
 
 static int toe_on_points(const ta_profile *p, double *floor_rad, double t_floor, double *t_toe, double *half,
@@ -1039,7 +1040,11 @@ static int toe_on_points(const ta_profile *p, double *floor_rad, double t_floor,
     /* the curve point over x0 on the floor line */
     double y0 = cf * x0 - sf * off, z0 = sf * x0 + cf * off;
     *t_toe = nearest_t(p, y0, z0);
-    *tl = (toe_line){dep, cf, sf, off, x0, spacing};
+    /* the toe lies within the band of O (the resolution kappa x^2 / 2 =
+     * 2 sigma included, as the caller's) of x0: the conic's toe is sought
+     * over twice that */
+    double res = sqrt(4.0 * p->noise_m * r_loc);
+    *tl = (toe_line){dep, cf, sf, off, x0, spacing, 2.0 * fmax(fmax(*half, res), spacing)};
     return isfinite(*t_toe) && isfinite(*half);
 }
 
@@ -1077,7 +1082,7 @@ static int solve_small(int n, double a[4][4], double b[4])
     return 1;
 }
 
-#define TOE_FIT_CAP 48
+#define TOE_FIT_CAP 400 /* points in the toe fit (a dense scan: 0.1 mm apart, 4 cm of toe) */
 typedef struct {
     double x[TOE_FIT_CAP], h[TOE_FIT_CAP], w[TOE_FIT_CAP];
     size_t k;
@@ -1170,11 +1175,11 @@ static int toe_fit_range(const ta_profile *p, const toe_line *tl, double hmax, s
         return 0;
     tp.npar = 2;
     tp.len = fmax(tp.x[tp.k - 1] - tl->x0, 1e-6);
-    const double reach = fmax(2.0 * tl->spacing, 1e-4);
+    const double reach = fmax(tl->reach, 1e-4);
     double x0 = tl->x0, c[3] = {0}, rss = HUGE_VAL;
     for (int pass = 0; pass < 3; pass++) {
         /* the residual over x0: a grid, then golden sections about its least */
-        enum { G = 64 };
+        enum { G = 200 };
         double best = HUGE_VAL, bx = x0;
         for (int i = 0; i <= G; i++) {
             double xx = tl->x0 - reach + 2.0 * reach * i / G, cc[3];
