@@ -35,7 +35,7 @@ for a in 8 10; do
   # the simulation's keys are the torus's; the profile adds its entry point O (issue 20)
   keys_p=$(sed '/"entry_point": {/,/}/d' "$out" | grep -o '"[a-z_]*":' | tr '\n' ' ')
   for k in station_m y_m z_m band_m zenith_height_band_lo_m zenith_height_band_hi_m dzenith_height_dO \
-           normal_force_first_contact_N; do
+           toe_curvature_stderr_per_m normal_force_first_contact_N normal_force_first_contact_stderr_N; do
     if sed -n '/"entry_point": {/,/}/p' "$out" | grep -q "\"$k\": "; then ok; else ko "simulate --profile: entry_point.$k missing"; fi
   done
   "$BIN" simulate --fillet-radius 0.125 --turn-radius 38 --speed 39.81 --angle $a --format json >"$out" 2>"$err"
@@ -45,6 +45,29 @@ for a in 8 10; do
   if awk -v p="$hp" -v t="$ht" 'BEGIN { d = p - t; if (d < 0) d = -d; exit !(d <= 2e-3 * t) }'; then ok
   else ko "simulate --profile at $a deg: h_z $hp, torus $ht (0.2 %)"; fi
 done
+# the normal force at first contact (issue 25 item 6), stated +- two standard
+# errors.  Oracle: the exact quarter circle's m (w^2 / r + g) (doc/physics.md
+# section 3), 110 kg, r 0.125 m, w = 39.81 sin 8 deg: 28.093 kN; 0.5 % (the
+# points written to 1e-6 m; measured 0.005 %), no warning.  The built-up
+# base of tracks/whistler-2010-surveyed.yaml (2.5 cm apart, 1 mm of noise):
+# its toe is not pinned to 5 % (two standard errors 22 % of N), and the
+# output must say so.
+"$BIN" simulate --profile $D/quarter-circle-5mm.csv --turn-radius 38 --speed 39.81 --angle 8 >"$out" 2>"$err" ||
+  ko "simulate --profile (first contact): $(cat "$err")"
+n1=$(sed -n 's/.*normal force at first contact *\([0-9.]*\) kN.*/\1/p' "$out")
+if awk -v n="$n1" 'BEGIN { w = 39.81 * sin(8 * atan2(1, 1) / 45); e = 0.110 * (w * w / 0.125 + 9.81)
+                           d = n - e; if (d < 0) d = -d; exit !(n != "" && d <= 5e-3 * e) }'; then ok
+else ko "normal force at first contact on the quarter circle: $n1 kN, expected 28.093 kN +- 0.5 %"; fi
+if grep -q "does not pin the toe" "$out"; then ko "quarter circle: toe warned as not pinned: $(grep warning "$out")"; else ok; fi
+{ echo "y_m,z_m"
+  awk '/id: built-up-base/ { f = 1; next } f && /^ *- id:/ { exit }
+       f && /^ *- \[/ { gsub(/[][ -]+\[|\]/, ""); gsub(/ /, ""); print }' tracks/whistler-2010-surveyed.yaml
+} >"$tmp/built-up.csv"
+"$BIN" simulate --profile "$tmp/built-up.csv" --turn-radius 37.7 --speed 39.81 --angle 8 >"$out" 2>"$err" ||
+  ko "simulate --profile built-up base: $(cat "$err")"
+if grep -q "warning: the survey does not pin the toe's curvature" "$out"; then ok
+else ko "built-up base: no warning that the toe is not pinned: $(grep 'first contact' "$out")"; fi
+
 # a profile that ends below the top of a circle: end_of_profile.  In a straight
 # (R0 1000 m): in a 38 m bend the hoop curvature term would lose contact where
 # the natural spline straightens over the last interval, before the end.
