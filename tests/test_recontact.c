@@ -943,7 +943,10 @@ static void test_toe_shots(void **state)
  * 0.5 mm only 5 cm out), so they are held to being honest: the curvature
  * within 3 standard errors (its stated uncertainty, the noise's part; 3:
  * 0.3 % of normal misses per case) plus the 5 % of the model (measured
- * worst 2.3 se; before: up to 31 % high with no uncertainty stated), and
+ * worst 2.0 se beyond it, a compound fillet 1 cm apart 34 % high; the
+ * ellipses within 9.9 %; before: up to 31 % high with no uncertainty
+ * stated; scans 0.5-1 mm apart with 0.5 mm of noise at a/b 0.2, 25-32 %
+ * low at 3.1-3.4 se, are not met and not in the matrix), and
  * the standard error itself must be stated (finite).  At most a quarter
  * refused. */
 typedef struct {
