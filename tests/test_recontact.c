@@ -935,7 +935,8 @@ static void test_toe_shots(void **state)
  * for a compound fillet (r1 up to its first turn).  Cases: quarter ellipses
  * a/b 0.2-8 (toe radius 11 mm to 2.8 m) 2.5, 5 and 10 mm apart, and two
  * compound fillets 5 and 10 mm apart, each exact (written to 0.1 mm) and
- * with 0.5 mm of noise; make check runs 1 in 4 of them, make check-full all.
+ * with 0.5 mm of noise; make check runs the sharp toes (a/b 0.2) and 1 in 4
+ * of the others, make check-full all.
  * Tolerances: exact surveys within 5 % (the issue's requirement; measured
  * worst 1.8 %, a/b 0.2 5 mm apart; before, from the sqrt(h) line with its
  * circle correction: 18-28 % low at a/b 0.2).  Noisy surveys cannot be
@@ -973,7 +974,8 @@ static void test_toe_force(void **state)
         for (int is = 0; is < 3; is++)
             for (int noisy = 0; noisy < 2; noisy++, i++) {
                 const toe_shape *sh = &SH[ih];
-                if ((sh->r2 > 0.0 && is == 0) || !ta_check_keep(i, 4))
+                /* the sharp toes (a/b 0.2) always: the case */
+                if ((sh->r2 > 0.0 && is == 0) || (ih > 0 && !ta_check_keep(i, 4)))
                     continue;
                 survey_case k = {"toe", sh->a, sh->b, SP[is], 1e-4, noisy ? 0.0005 : 0.0, 0, 0, 0, 0, 0, 0,
                                  39.81, 8, 0, 0, sh->r2, sh->turn1_deg};
