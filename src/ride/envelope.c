@@ -17,8 +17,16 @@
  * the nominal speed), ridden to the location's last station.  Every contact a
  * ride makes on the location's wall between its first and last station is
  * kept (out->contacts): the audit judges each at the geometry of its station.
- * The search is steered by f(x), the largest entry angle of those contacts
- * (0 without one).
+ * The search is steered by f(x), the largest value of those contacts: the
+ * entry angle (ta_ride_envelope_from), or what a judge says a contact is
+ * worth (ta_ride_envelope_judged; the audit's: h_z + margin - h_w, the
+ * figure its verdict is made of); at equal values the larger angle.  A ride
+ * without a contact there has none (hit false).
+ *
+ * The steered sled (nominal ride of model TA_RIDE_SLED, rules ride.model:
+ * sled; doc/physics.md section 11) has another box: x = (late steer, where
+ * the heading kick happens along this start's kick stretches, grip, aim
+ * offset), friction and drag at the fastest end (box_start).
  *
  * The search rides a fixed lattice of the box (2^LATTICE_BITS steps per
  * dimension, so that no point is ridden twice), coarse levels whole, then
