@@ -115,6 +115,40 @@ static inline double len2(double a, double b)
     return sqrt(a * a + b * b);
 }
 
+/* The least-squares line z = icpt + slope y through the first n points, then
+ * again without the points more than delta off it (twice, from the line
+ * before): a single shot at a toe, which the outlier test cannot tell from
+ * the toe's own turn, does not tilt it.  False (and *slope, *icpt as given)
+ * when fewer than 3 points, or all at one y, are left. */
+static bool trimmed_line(const double *y, const double *z, size_t n, double delta, double *slope, double *icpt)
+{
+    bool have = false;
+    double a = *slope, b = *icpt;
+    for (int trim = 0; trim < 3; trim++) {
+        double sy = 0, sz = 0, syy = 0, syz = 0, m = 0;
+        for (size_t i = 0; i < n; i++) {
+            if (have && fabs(z[i] - b - a * y[i]) > delta)
+                continue;
+            sy += y[i];
+            sz += z[i];
+            syy += y[i] * y[i];
+            syz += y[i] * z[i];
+            m += 1.0;
+        }
+        double den = m * syy - sy * sy;
+        if (!(m >= 3.0 && den > 0.0))
+            break;
+        a = (m * syz - sy * sz) / den;
+        b = (sz - a * sy) / m;
+        have = true;
+    }
+    if (have) {
+        *slope = a;
+        *icpt = b;
+    }
+    return have;
+}
+
 /* ---------------------------------------------------------------- checks */
 
 static void report(ta_profile_report_fn fn, void *ctx, size_t index, const char *fmt, ...)
@@ -933,26 +967,7 @@ static int toe_on_points(const ta_profile *p, double *floor_rad, double t_floor,
              * from the toe's own turn, tilted the line and threw O 2 cm
              * early or onto the first point (issue 25 item 5) */
             double slope = 0.0, icpt = 0.0;
-            int have_line = 0;
-            for (int trim = 0; trim < 3; trim++) {
-                double sy = 0, sz = 0, syy = 0, syz = 0, m = 0;
-                for (size_t i = 0; i < end; i++) {
-                    if (have_line && fabs(p->z[i] - icpt - slope * p->y[i]) > delta)
-                        continue;
-                    sy += p->y[i];
-                    sz += p->z[i];
-                    syy += p->y[i] * p->y[i];
-                    syz += p->y[i] * p->z[i];
-                    m += 1.0;
-                }
-                double den = m * syy - sy * sy;
-                if (!(m >= 3.0 && den > 0.0))
-                    break;
-                slope = (m * syz - sy * sz) / den;
-                icpt = (sz - slope * sy) / m;
-                have_line = 1;
-            }
-            if (have_line) {
+            if (trimmed_line(p->y, p->z, end, delta, &slope, &icpt)) {
                 fr = atan(slope);
                 cf = cos(fr);
                 sf = sin(fr);
@@ -1708,25 +1723,7 @@ static size_t reject_floor_outliers(double *y, double *z, size_t n, size_t *orig
     size_t end = n / 4, dep = n;
     double slope = 0.0, icpt = z[0];
     for (int it = 0; it < 8; it++) {
-        int have = 0;
-        for (int trim = 0; trim < 3; trim++) {
-            double sy = 0, sz = 0, syy = 0, syz = 0, m = 0;
-            for (size_t i = 0; i < end; i++) {
-                if (have && fabs(z[i] - icpt - slope * y[i]) > delta)
-                    continue;
-                sy += y[i];
-                sz += z[i];
-                syy += y[i] * y[i];
-                syz += y[i] * z[i];
-                m += 1.0;
-            }
-            double den = m * syy - sy * sy;
-            if (!(m >= 3.0 && den > 0.0))
-                break;
-            slope = (m * syz - sy * sz) / den;
-            icpt = (sz - slope * sy) / m;
-            have = 1;
-        }
+        const bool have = trimmed_line(y, z, end, delta, &slope, &icpt);
         if (!have || !(fabs(slope) < 0.1))
             return n;
         size_t d = n;
