@@ -373,6 +373,27 @@ ta_status ta_audit_contact_value(ta_sim *sim, const ta_track *t, const ta_sectio
     return contact_value(&jc, c, value_m, &g, msg, msg_len);
 }
 
+/* The computed entry of section s into f->entry: its envelope searched by the
+ * audit's judge, the contacts judged and freed (the worst is kept); s takes
+ * the geometry at the worst contact. */
+static ta_status computed_entry(ta_sim *sim, const ta_track *t, const ta_ride_nominal *nominal, ta_section *s,
+                                const ta_rules *r, const ta_audit_options *opts, ta_finding *f, ta_diag_list *diags)
+{
+    char msg[512];
+    judge_ctx jc = { .sim = sim, .t = t, .s = s, .r = r, .opts = opts, .f = f };
+    const ta_contact_judge judge = { .fn = contact_judge, .ctx = &jc, .converged = JUDGE_CONVERGED_M };
+    ta_status st = ta_audit_entry_envelope(t, nominal, s, r, &judge, &f->entry, msg, sizeof msg);
+    if (st != TA_OK) {
+        ta_diag_add(diags, t->file, s->line, s->col, "", "section '%s' at stations %g-%g m: the entry envelope: %s",
+                    s->id, s->station_from_m, s->station_to_m, msg);
+        return st;
+    }
+    if (f->entry.reached)
+        st = judge_contacts(&jc, s, diags);
+    ta_ride_envelope_free(&f->entry);   /* the contacts are judged: the worst is kept */
+    return st;
+}
+
 ta_status ta_audit_judged_envelope(ta_sim *sim, const ta_track *t, const ta_ride_nominal *nominal,
                                    const ta_section *s, const ta_rules *r, const ta_audit_options *opts,
                                    ta_ride_envelope *out, ta_diag_list *diags)
@@ -380,15 +401,7 @@ ta_status ta_audit_judged_envelope(ta_sim *sim, const ta_track *t, const ta_ride
     ta_finding f;
     memset(&f, 0, sizeof f);
     ta_section g = *s;
-    judge_ctx jc = { .sim = sim, .t = t, .s = &g, .r = r, .opts = opts, .f = &f };
-    const ta_contact_judge judge = { .fn = contact_judge, .ctx = &jc, .converged = JUDGE_CONVERGED_M };
-    char msg[512];
-    ta_status st = ta_audit_entry_envelope(t, nominal, s, r, &judge, &f.entry, msg, sizeof msg);
-    if (st != TA_OK)
-        ta_diag_add(diags, t->file, s->line, s->col, "", "section '%s': the entry envelope: %s", s->id, msg);
-    if (st == TA_OK && f.entry.reached)
-        st = judge_contacts(&jc, &g, diags);
-    ta_ride_envelope_free(&f.entry);
+    ta_status st = computed_entry(sim, t, nominal, &g, r, opts, &f, diags);
     *out = f.entry;
     return st;
 }
@@ -403,22 +416,11 @@ static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_ride_nom
     /* The computed entry: the section is simulated at its worst contact's
      * angle and speed, or not at all when no ride reaches its wall. */
     if (r->entry_angles == TA_ENTRY_COMPUTED && s->has_station) {
-        char msg[512];
-        judge_ctx jc = { .sim = sim, .t = t, .s = s, .r = r, .opts = opts, .f = f };
-        const ta_contact_judge judge = { .fn = contact_judge, .ctx = &jc, .converged = JUDGE_CONVERGED_M };
-        ta_status st = ta_audit_entry_envelope(t, nominal, s, r, &judge, &f->entry, msg, sizeof msg);
-        if (st != TA_OK) {
-            ta_diag_add(diags, t->file, s->line, s->col, "", "section '%s' at stations %g-%g m: the entry envelope: %s",
-                        s->id, s->station_from_m, s->station_to_m, msg);
-            return st;
-        }
-        f->has_computed_entry = true;
-        f->entry_side = s->side;
-        if (f->entry.reached)
-            st = judge_contacts(&jc, s, diags);
-        ta_ride_envelope_free(&f->entry);   /* the contacts are judged: the worst is kept */
+        ta_status st = computed_entry(sim, t, nominal, s, r, opts, f, diags);
         if (st != TA_OK)
             return st;
+        f->has_computed_entry = true;
+        f->entry_side = s->side;
     }
     f->exit_wall_height_m = s->exit_wall_height_m;
     f->angle_lo_deg = r->angle_min_deg;
