@@ -178,6 +178,91 @@ static void test_search_rides_at_loose_tolerance(void **state)
     assert_true(contacts > 100);   /* the cases reach the fillets */
 }
 
+/* The sled's rides at the search's tolerance (issue 26: the envelope over the
+ * driver's errors rides the steered sled, doc/physics.md section 11, at the
+ * same 1e-7 as the point mass's search).  Oracle and tolerances as above: the
+ * same ride at 1e-9.  Cases: tracks/whistler-like.yaml under
+ * rules/homologation-sled.yaml's driver, a start every 100 m from 100 m to
+ * 1,400 m (the no-error sled's state there at 1e-9, heading along the velocity
+ * as the envelope starts), and from each the 3^4 box of the errors (late steer
+ * 0, 0.2, 0.4 s; no kick, or 2 deg 20 or 45 m on; aim offset 0, 0.15, 0.3 m;
+ * the grip's ends and middle), each ride 100 m; `make check` every fourth start. */
+static void test_sled_rides_at_loose_tolerance(void **state)
+{
+    (void)state;
+    ta_track w;
+    ta_rules rules;
+    ta_diag_list d;
+    ta_diag_init(&d);
+    if (ta_track_load("tracks/whistler-like.yaml", &w, &d) != TA_OK ||
+        ta_rules_load("rules/homologation-sled.yaml", &rules, &d) != TA_OK) {
+        ta_diag_print_all(stderr, &d);
+        fail();
+    }
+    ta_diag_free(&d);
+    char msg[256];
+    ride_engine *es = NULL;
+    if (ta_ride_engine_create(&w.centreline, &w.surface, &es, msg, sizeof msg) != TA_OK)
+        fail_msg("%s", msg);
+    const ta_param_range grip = w.grip;
+    worst_seen_deg = 0.0;
+    size_t contacts_before = contacts;
+    for (int k = 1; k <= 14; k++) {
+        if (!ta_check_full() && k % 4 != 1)
+            continue;
+        const double at = 100.0 * k;
+        ta_ride_start st;
+        memset(&st, 0, sizeof st);
+        st.station_m = w.centreline.grade[0].station_m;
+        st.speed_mps = w.centreline.start_speed_mps;
+        ta_speed_params_fastest(&w.speed_model, G, &st.params);
+        st.model = TA_RIDE_SLED;
+        ta_ride_sled_defaults(&st.sled);
+        st.sled.driver = rules.ride.driver;
+        st.sled.grip = grip.lo;
+        st.sled.slip_speed_mps = w.grip_slip_speed_mps;
+        st.stop_station_m = at;
+        ta_ride_result r;
+        ride(es, 0.0, &st, &r);
+        if (r.end != TA_RIDE_END_STATION) {
+            ta_ride_result_free(&r);
+            continue;
+        }
+        ta_ride_start base = st;
+        base.station_m = r.end_station_m;
+        base.lateral_m = r.end_lateral_m;
+        base.lateral_speed_mps = r.end_lateral_speed_mps;
+        base.speed_mps = r.end_speed_mps;
+        base.stop_station_m = at + 100.0;
+        ta_ride_result_free(&r);
+        for (int a = 0; a <= 2; a++)
+            for (int b = 0; b <= 2; b++)
+                for (int c = 0; c <= 2; c++)
+                    for (int g = 0; g <= 2; g++) {
+                        ta_ride_start p = base;
+                        p.sled.errors.late_steer_s = 0.2 * a;
+                        if (b > 0) {
+                            p.sled.errors.heading_kick_deg = 2.0;
+                            p.sled.errors.kick_station_m = at + (b == 1 ? 20.0 : 45.0);
+                        }
+                        p.sled.errors.offset_m = 0.15 * c;
+                        p.sled.grip = grip.lo + 0.5 * g * (grip.hi - grip.lo);
+                        ta_ride_result tight, loose;
+                        ride(es, 0.0, &p, &tight);
+                        ride(es, LOOSE, &p, &loose);
+                        compare(&p, &tight, &loose);
+                        ta_ride_result_free(&tight);
+                        ta_ride_result_free(&loose);
+                    }
+    }
+    print_message("sled: %zu contacts matched; largest entry angle change %.2e deg (at %.1f m; tolerance %g)\n",
+                  contacts - contacts_before, worst_seen_deg, worst_station_m, ANGLE_TOL_DEG);
+    assert_true(contacts - contacts_before > 20);   /* the cases reach the fillets */
+    ta_ride_engine_free(es);
+    ta_rules_free(&rules);
+    ta_track_free(&w);
+}
+
 /* The tolerance's domain: 0 (the default), [1e-9, 1e-4]; anything else is refused. */
 static void test_tolerance_domain(void **state)
 {
@@ -194,6 +279,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_search_rides_at_loose_tolerance),
+        cmocka_unit_test(test_sled_rides_at_loose_tolerance),
         cmocka_unit_test(test_tolerance_domain),
     };
     return cmocka_run_group_tests(tests, setup, teardown);

@@ -9,13 +9,18 @@
  *   - reduction (section 11's first check: with mu_lat = 0 the sled is section
  *     10's point mass, first contact within 1e-5 m and 1e-5 deg): the sled's
  *     envelope with grip 0 and no errors, on every fillet location, against
- *     the point mass's one ride from the track's start at its own tolerance
- *     (1e-9; ta_ride_run) and its largest contact on the location: reached
- *     alike, worst angle within 1e-5 deg, its station within 1e-5 m.  The
- *     sled's rides start each window with the runners along the velocity,
- *     which with no grip changes nothing (section 11).  The point mass's own
- *     envelope with a box of one point agrees within the search's ride
- *     tolerance (1e-7: 2.5e-3 deg, tests/test_ride_tolerance.c);
+ *     the point mass's own envelope with a box of one point, both riding at
+ *     the search's tolerance (1e-7, envelope.c SEARCH_TOL): reached alike,
+ *     worst angle within 1e-4 deg, its station within 1e-4 m (section 11's
+ *     1e-5 deg and 1e-5 m are for rides at 1e-9, tests/test_ride_sled.c; at
+ *     the search's 100x looser tolerance the two integrators, Adams to order 4
+ *     and to 12, part by up to 1.1e-5 deg and 3.5e-5 m here; 1e-4 deg is
+ *     1/500 of the search's 0.05 deg accuracy).  Both against the point mass's one ride from the
+ *     track's start at its own 1e-9 (ta_ride_run) and its largest contact on
+ *     the location: within the search's ride tolerance (2.5e-3 deg and 1 cm,
+ *     tests/test_ride_tolerance.c).  The sled's rides start each window with
+ *     the runners along the velocity, which with no grip changes nothing
+ *     (section 11);
  *   - the box is searched: a late steer range [0, 0.4] s (the homologation
  *     envelope's) finds a worst no smaller than the no-error ride's, and
  *     reports its box point inside the box;
@@ -35,8 +40,10 @@
 #include "test_util.h"
 
 #define TRACK "tests/data/tracks/two-curves.yaml"
-#define TOL_REDUCTION_DEG 1e-5   /* section 11: mu_lat = 0 is the point mass, 1e-5 deg */
-#define TOL_REDUCTION_M 1e-5     /* ... and 1e-5 m */
+#define TOL_REDUCTION_DEG 1e-4   /* section 11: mu_lat = 0 is the point mass, 1e-5 deg at 1e-9; 1e-4 at 1e-7 (above) */
+#define TOL_REDUCTION_M 1e-4     /* ... and 1e-5 m at 1e-9; at the search's 1e-7, 1e-4 m (above) */
+#define TOL_SEARCH_RIDE_DEG 2.5e-3 /* the search's rides against the ride at 1e-9 (tests/test_ride_tolerance.c) */
+#define TOL_SEARCH_RIDE_M 1e-2
 #define TOL_SEARCH_DEG 0.05      /* issue 24's accuracy of the search */
 
 static ta_track track;
@@ -160,12 +167,15 @@ static void test_no_grip_is_the_point_mass(void **state)
         if (!hit)
             continue;
         reached++;
-        expect_near("sled envelope's worst angle with mu_lat = 0, deg", "the point mass's ride (section 11's reduction)",
-                    b.worst_angle_deg, c.entry_angle_deg, TOL_REDUCTION_DEG);
-        expect_near("its station, m", "the point mass's ride (section 11's reduction)", b.station_m, c.station_m,
+        expect_near("sled envelope's worst angle with mu_lat = 0, deg", "the point mass's envelope (section 11's "
+                    "reduction)", b.worst_angle_deg, a.worst_angle_deg, TOL_REDUCTION_DEG);
+        expect_near("its station, m", "the point mass's envelope (section 11's reduction)", b.station_m, a.station_m,
                     TOL_REDUCTION_M);
+        expect_near("the sled envelope's worst angle, deg", "the point mass's ride at 1e-9 (the search rides at 1e-7)",
+                    b.worst_angle_deg, c.entry_angle_deg, TOL_SEARCH_RIDE_DEG);
+        expect_near("its station, m", "the point mass's ride at 1e-9", b.station_m, c.station_m, TOL_SEARCH_RIDE_M);
         expect_near("the point mass envelope's worst angle, deg", "its ride at 1e-9 (the search rides at 1e-7)",
-                    a.worst_angle_deg, c.entry_angle_deg, 2.5e-3);
+                    a.worst_angle_deg, c.entry_angle_deg, TOL_SEARCH_RIDE_DEG);
     }
     assert_true(reached >= 2);   /* the track's fillets are met: the check is not empty */
 }

@@ -113,8 +113,8 @@ enum { NROOT = 10, ROOT_LOOK = NROOT, ROOT_FF, NROOT_SLED };
  * order 4 Adams-Moulton's real stability interval (-3 at order 4, -1.8 at 5, -1.2 at 6) no longer holds
  * the grip's relaxation at the steps taken: orders 5-12 let v_perp drift 7e-9 m/s off the constant-bank
  * equilibrium that the check holds to 1e-9 (0 to roundoff at 4). */
-#define SLED_REL_TOL 1e-9
-#define SLED_ABS_TOL SLED_REL_TOL
+/* (its tolerance is the point mass's, e->rel_tol: REL_TOL, or the envelope search's looser one set by
+ * ta_ride_engine_set_tolerance; tests/test_ride_tolerance.c holds the sled's contacts at it too) */
 #define SLED_MAX_ORDER 4
 #define MAX_STEPS 200000L
 #define STOP_SPEED_MPS 0.05    /* below this station rate the sled has stopped */
@@ -998,6 +998,8 @@ ta_status ta_ride_engine_set_tolerance(ride_engine *e, double tol, char *msg, si
     if (tol == e->rel_tol)
         return TA_OK;
     int flag = CVodeSStolerances(e->cvode, tol, tol);
+    if (flag == CV_SUCCESS && e->cvode_sl)
+        flag = CVodeSStolerances(e->cvode_sl, tol, tol);
     if (flag != CV_SUCCESS) {
         ta_cvode_message(msg, msg_len, "tolerances", flag, 0.0);
         return TA_ERR_NUMERIC;
@@ -1252,7 +1254,7 @@ static ta_status create_sled_solver(ride_engine *e, char *msg, size_t msg_len)
     if ((flag = CVodeInit(e->cvode_sl, rhs, 0.0, e->y_sl)) != CV_SUCCESS)
         goto fail;
     step = "CVodeSStolerances";
-    if ((flag = CVodeSStolerances(e->cvode_sl, SLED_REL_TOL, SLED_ABS_TOL)) != CV_SUCCESS)
+    if ((flag = CVodeSStolerances(e->cvode_sl, e->rel_tol, e->rel_tol)) != CV_SUCCESS)
         goto fail;
     step = "CVodeSetUserData";
     if ((flag = CVodeSetUserData(e->cvode_sl, e)) != CV_SUCCESS)
