@@ -190,6 +190,11 @@ int ta_profile_passes_offset(const ta_profile *p, double *dy_m, double *dz_m);
  * (rad, counter-clockwise in the (y, z) plane) by which the floor and the
  * wall both turned from level and vertical; 0 when none was found. */
 double ta_profile_frame_tilt_rad(const ta_profile *p);
+/* The tilt the survey's floor and wall lines show (rad, as above), levelled
+ * by or not: equal to ta_profile_frame_tilt_rad when levelled; under 3 of its
+ * standard errors or TA_PROFILE_MIN_TILT_RAD it is left as it is; 0 when the
+ * two lines do not each show one, or disagree. */
+double ta_profile_frame_tilt_found_rad(const ta_profile *p);
 /* A warning about the points' units (issue 25): 1 with the message in buf
  * when the fitted fillet or wall is implausible for metres (over
  * TA_PROFILE_MAX_PLAUSIBLE_RADIUS_M, TA_PROFILE_MAX_PLAUSIBLE_WALL_M) or

@@ -6,12 +6,18 @@ every column a key of the JSON (a nested object's key prefixed with its name:
 worst_case_margin_m is sections[].worst_case.margin_m, track_verdict is
 tracks[].verdict); a number equal to the JSON's bit for bit (both are written
 %.10g from the same double), a null an empty field, a boolean true or false,
-the flags joined by spaces.  Exit 0, or 1 with every difference printed."""
+the flags joined by spaces.  A key the JSON writes only where it applies (the
+sled's errors box point of computed_entry, under rules that ride the sled) is
+an empty field where the JSON has none; profile_* is sections[].profile (a
+surveyed section's, absent without a survey: every profile column empty).
+Exit 0, or 1 with every difference printed."""
 import csv
 import json
 import sys
 
-NESTED = ("geometry", "worst_case", "computed_entry")
+NESTED = ("geometry", "worst_case", "computed_entry", "profile")
+# keys the JSON writes only under the sled (computed_entry "model": "sled")
+SLED_ONLY = {"computed_entry": ("late_steer_s", "heading_kick_deg", "kick_station_m", "aim_offset_m", "grip")}
 TRACK = {"track": "name", "track_file": "file", "track_verdict": "verdict"}
 
 
@@ -28,6 +34,8 @@ def expected(track, section, column):
                 return True, None
             if key in o:
                 return True, o[key]
+            if key in SLED_ONLY.get(obj, ()) and o.get("model") != "sled":
+                return True, None
     return False, None
 
 

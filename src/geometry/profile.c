@@ -102,6 +102,7 @@ struct ta_profile {
     double outlier_scale_m; /* the robust scale of the leave-one-out residuals they were judged on */
     double toe_turn_m;      /* > 0: the toe was found from the curve's own turn, which took this long (0.1 to 0.2 rad) */
     double frame_tilt_rad;  /* the frame's tilt the points were levelled by (0: none) */
+    double frame_tilt_found_rad; /* the frame's tilt the floor and wall lines show, levelled by or not (0: none) */
     int passes_registered;  /* 1: two interleaved passes were found offset and registered (issue 25) */
     double passes_offset_m[2]; /* the odd points' offset from the even ones (y, z), m, as found */
     ta_profile_fit fit;
@@ -321,11 +322,15 @@ static int frame_tilt(const double *y, const double *z, size_t n, double tol_m, 
 }
 
 /* The tilt to level the points by: found, above 3 standard errors and
- * TA_PROFILE_MIN_TILT_RAD; 0 otherwise.  sigma: the points' noise. */
-static double tilt_to_level(const double *y, const double *z, size_t n, double sigma)
+ * TA_PROFILE_MIN_TILT_RAD; 0 otherwise.  sigma: the points' noise.  *found
+ * (when not NULL): the tilt frame_tilt found, levelled by or not (0: none). */
+static double tilt_to_level(const double *y, const double *z, size_t n, double sigma, double *found)
 {
     double tilt, se;
-    if (!frame_tilt(y, z, n, fmax(0.003, 4.0 * sigma), &tilt, &se))
+    int ok = frame_tilt(y, z, n, fmax(0.003, 4.0 * sigma), &tilt, &se);
+    if (found)
+        *found = ok ? tilt : 0.0;
+    if (!ok)
         return 0.0;
     return fabs(tilt) > fmax(3.0 * se, TA_PROFILE_MIN_TILT_RAD) ? tilt : 0.0;
 }
@@ -406,7 +411,7 @@ size_t ta_profile_check(const double *y, const double *z, size_t n, ta_profile_r
         double *work = n >= 5 ? malloc(2 * n * sizeof *work) : NULL;
         if (work) {
             double h, sigma = estimate_noise_spacing(y, z, n, work, &h);
-            tilt = tilt_to_level(y, z, n, sigma);
+            tilt = tilt_to_level(y, z, n, sigma, NULL);
             free(work);
         }
     }
@@ -1843,7 +1848,7 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
     /* a tilted scanner frame (ta_profile_check refused more than
      * TA_PROFILE_MAX_TILT_RAD): levelled about the origin, the survey's
      * reference point, which stays where it is */
-    p->frame_tilt_rad = tilt_to_level(p->y, p->z, kept, estimate_noise(p->y, p->z, kept, work));
+    p->frame_tilt_rad = tilt_to_level(p->y, p->z, kept, estimate_noise(p->y, p->z, kept, work), &p->frame_tilt_found_rad);
     if (p->frame_tilt_rad != 0.0)
         level_points(p->y, p->z, kept, p->frame_tilt_rad);
     p->passes_registered = register_passes(p->y, p->z, kept, orig, p->rounding_m, p->passes_offset_m, work);
@@ -2152,6 +2157,7 @@ int ta_profile_unit_warning(const ta_profile *p, char *buf, size_t len)
 }
 
 double ta_profile_frame_tilt_rad(const ta_profile *p) { return p->frame_tilt_rad; }
+double ta_profile_frame_tilt_found_rad(const ta_profile *p) { return p->frame_tilt_found_rad; }
 int ta_profile_passes_offset(const ta_profile *p, double *dy_m, double *dz_m)
 {
     *dy_m = p->passes_offset_m[0];

@@ -134,8 +134,21 @@ static void line(csv_line *c, const ta_track_audit *a, const ta_finding *f)
     col_number(c, "computed_entry_station_m", reached ? e->station_m : NAN);
     col_number(c, "computed_entry_margin_deg",
                reached && f->has_critical ? f->critical_angle_deg - f->worst_angle_deg : NAN);
+    /* the search's convergence (deg; judged: of h_z + margin - h_w, m) and, under the sled, the errors box point
+     * of the worst contact (empty under the point mass, as the JSON has none) */
+    col_number(c, "computed_entry_converged_deg", v.entry_converged_deg);
+    col_number(c, "computed_entry_converged_m", v.entry_converged_m);
+    col_number(c, "computed_entry_late_steer_s", v.entry_late_steer_s);
+    col_number(c, "computed_entry_heading_kick_deg", v.entry_heading_kick_deg);
+    col_number(c, "computed_entry_kick_station_m", v.entry_kick_station_m);
+    col_number(c, "computed_entry_aim_offset_m", v.entry_aim_offset_m);
+    col_number(c, "computed_entry_grip", v.entry_grip);
     col_number(c, "reach_margin_mps", v.reach_margin_mps);
     col_number(c, "reach_margin_limit_mps", v.reach_margin_limit_mps);
+    /* a measured profile (issue 25; empty without one): the frame's tilt, levelled or not, and the units' warning */
+    col_number(c, "profile_frame_tilt_deg", v.profile_frame_tilt_deg);
+    col(c, "profile_frame_levelled", v.has_profile ? (v.profile_frame_levelled ? "true" : "false") : NULL);
+    col(c, "profile_unit_warning", v.profile_unit_warning);
     col_long(c, "simulations", f->simulations);
     fputc('\n', c->out);
 }

@@ -8,6 +8,7 @@
 #include "../audit/ta_solver.h"
 #include "../base/ta_text.h"
 #include "doc_common.h"
+#include "finding_values.h"
 #include "ride_report.h"
 #include "speed_report.h"
 #include "ta_report.h"
@@ -168,6 +169,14 @@ ta_status ta_write_audit_text(FILE *out, const ta_audit_run *run)
                 fprintf(out, "          profile: entry point O (%.4f, %.4f) m, station %.4f m +- %.4f m (the toe's "
                         "band, in the tolerances); entry angle = heading at O\n", fabs(yo) < 5e-5 ? 0.0 : yo,
                         fabs(zo) < 5e-5 ? 0.0 : zo, ta_profile_entry_station_m(p), ta_profile_entry_band_m(p));
+                /* the scanner frame and the units (issue 25; finding_values.h, as every format) */
+                ta_finding_values v;
+                ta_finding_values_get(f, &v);
+                char tilt[32], done[256];
+                ta_finding_frame_tilt_text(&v, tilt, sizeof tilt, done, sizeof done);
+                fprintf(out, "          profile: scanner frame tilt %s, %s\n", tilt, done);
+                if (v.profile_unit_warning[0])
+                    fprintf(out, "          profile: warning: %s\n", v.profile_unit_warning);
             }
         }
         ta_speed_report_text(out, a, run->rules);

@@ -28,6 +28,7 @@
 #include "../audit/ta_solver.h"
 #include "doc_common.h"
 #include "doc_markup.h"
+#include "finding_values.h"
 #include "ride_report.h"
 #include "speed_report.h"
 #include "ta_search.h"
@@ -753,6 +754,13 @@ static void part_inputs(const walk *w)
                  "along-track direction towards the wall", ta_profile_entry_station_m(s->profile), pm,
                  ta_profile_entry_band_m(s->profile));
         info_row(w, "entry point O (y, z)", value, why);
+        /* the scanner frame and the units (issue 25; finding_values.h, as every format) */
+        ta_finding_values v;
+        ta_finding_values_get(f, &v);
+        ta_finding_frame_tilt_text(&v, value, sizeof value, why, sizeof why);
+        info_row(w, "scanner frame tilt", value, why);
+        if (v.profile_unit_warning[0])
+            info_row(w, "units of the points", "warning", v.profile_unit_warning);
     }
 
     /* rows for information only: the verdict does not use them */

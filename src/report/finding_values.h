@@ -2,12 +2,14 @@
  * finding_values.h - the values of a finding that the reports derive rather
  * than copy (internal to src/report/): which stations, which worst case, which
  * reach margin a report shows.  The JSON and CSV reports both take them from
- * here, so that one judged item reads the same in both.
+ * here, so that one judged item reads the same in both (the text, Markdown
+ * and HTML reports take a measured profile's frame and units from here too).
  */
 #ifndef TA_REPORT_FINDING_VALUES_H
 #define TA_REPORT_FINDING_VALUES_H
 
 #include <stdbool.h>
+#include <stddef.h>
 
 #include "ta_audit.h"
 
@@ -24,8 +26,29 @@ typedef struct {
     /* a location no ride reaches: by how much the steering speed would have
      * to grow (NAN: reached, no critical angle, or none up to the limit) */
     double reach_margin_mps, reach_margin_limit_mps;
+    /* the computed entry's search (NAN without a computed entry): the worst
+     * angle's change over its last refinement, and, steered by a judge, the
+     * judged value's (h_z + margin - h_w, m) */
+    double entry_converged_deg, entry_converged_m;
+    /* the sled's errors box point of the worst contact (NAN under the point
+     * mass, without a computed entry, or not reached; the kick's station NAN
+     * without a kick): entry_sled says the JSON writes them */
+    bool entry_sled;
+    double entry_late_steer_s, entry_heading_kick_deg, entry_kick_station_m, entry_aim_offset_m, entry_grip;
+    /* a measured profile (issue 25; NAN, false and "" without one): the
+     * scanner frame's tilt its floor and wall lines show (deg; 0 when they
+     * show none), whether the points were levelled by it (above 3 standard
+     * errors and TA_PROFILE_MIN_TILT_RAD), and the warning about its units */
+    bool has_profile;
+    double profile_frame_tilt_deg;
+    bool profile_frame_levelled;
+    char profile_unit_warning[512];
 } ta_finding_values;
 
 void ta_finding_values_get(const ta_finding *f, ta_finding_values *v);
+/* A measured profile's frame tilt as the text, Markdown and HTML reports say
+ * it: the value ("+0.500 deg") and what was done ("levelled (...)"); "" and
+ * "" without a profile. */
+void ta_finding_frame_tilt_text(const ta_finding_values *v, char *value, size_t vlen, char *remark, size_t rlen);
 
 #endif

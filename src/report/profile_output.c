@@ -43,7 +43,18 @@ void ta_write_profile_fit_json(FILE *out, const ta_profile *p, const char *inden
     for (size_t k = 0; k < ta_profile_n_rejected(p); k++)
         fprintf(out, "%s%zu", k ? ", " : "", ta_profile_rejected_index(p, k));
     fputs("],\n", out);
-    ta_json_key_number(out, in, "smoothing_lambda", ta_profile_smoothing(p), "\n");
+    ta_json_key_number(out, in, "smoothing_lambda", ta_profile_smoothing(p), ",\n");
+    /* the scanner frame (issue 25): the tilt its floor and wall lines show, and whether the points were levelled
+     * by it; the warning about the points' units (null: none) */
+    ta_json_key_number(out, in, "frame_tilt_deg", ta_profile_frame_tilt_found_rad(p) * (180.0 / M_PI), ",\n");
+    fprintf(out, "%s  \"frame_levelled\": %s,\n", indent, ta_profile_frame_tilt_rad(p) != 0.0 ? "true" : "false");
+    char warn[512];
+    fprintf(out, "%s  \"unit_warning\": ", indent);
+    if (ta_profile_unit_warning(p, warn, sizeof warn))
+        ta_json_string(out, warn);
+    else
+        fputs("null", out);
+    fputs("\n", out);
 }
 
 /* x, or 0 when it would print as -0.0000 at 4 decimals */

@@ -13,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "finding_values.h"
 #include "json.h"
 #include "ride_report.h"
 #include "speed_report.h"
@@ -60,16 +61,19 @@ void ta_ride_entry_json(FILE *out, const ta_finding *f, const char *in)
     ta_json_key_number(out, "", "margin_deg", e->reached && f->has_critical ? f->critical_angle_deg - f->worst_angle_deg : na, ", ");
     fprintf(out, "\"starts\": %d, \"rides_left_track\": %d, \"rides_off_surface\": %d, ", e->starts,
             e->rides_left_track, e->rides_off_surface);
-    ta_json_key_number(out, "", "converged_deg", e->converged_deg, ", ");
+    /* the search's convergence and the sled's box point: finding_values.h, as the CSV's */
+    ta_finding_values v;
+    ta_finding_values_get(f, &v);
+    ta_json_key_number(out, "", "converged_deg", v.entry_converged_deg, ", ");
     /* judged: the rise of h_z + margin - h_w, the figure the search maximises, over its last refinement */
-    ta_json_key_number(out, "", "converged_m", e->judged ? e->converged_value : na, "");
-    if (e->model == TA_RIDE_SLED) {   /* the sled's errors box point of that contact (doc/physics.md section 11) */
+    ta_json_key_number(out, "", "converged_m", v.entry_converged_m, "");
+    if (v.entry_sled) {   /* the sled's errors box point of that contact (doc/physics.md section 11) */
         fputs(", \"model\": \"sled\", ", out);
-        ta_json_key_number(out, "", "late_steer_s", e->reached ? e->late_steer_s : na, ", ");
-        ta_json_key_number(out, "", "heading_kick_deg", e->reached ? e->kick_deg : na, ", ");
-        ta_json_key_number(out, "", "kick_station_m", e->reached && e->kick_deg != 0.0 ? e->kick_station_m : na, ", ");
-        ta_json_key_number(out, "", "aim_offset_m", e->reached ? e->aim_offset_m : na, ", ");
-        ta_json_key_number(out, "", "grip", e->reached ? e->grip : na, "");
+        ta_json_key_number(out, "", "late_steer_s", v.entry_late_steer_s, ", ");
+        ta_json_key_number(out, "", "heading_kick_deg", v.entry_heading_kick_deg, ", ");
+        ta_json_key_number(out, "", "kick_station_m", v.entry_kick_station_m, ", ");
+        ta_json_key_number(out, "", "aim_offset_m", v.entry_aim_offset_m, ", ");
+        ta_json_key_number(out, "", "grip", v.entry_grip, "");
     }
     fputs("},\n", out);
 }
