@@ -130,4 +130,60 @@ turn 0 1000 >"$tmp/mm.csv"
 bad "mm.csv:4:1: error: the points are 5 m apart on the median" fit-profile "$tmp/mm.csv"
 has "$err" "they look like millimetres"
 
+# ... and in the audit's reports (every format, from src/report/finding_values.h's
+# one set of values): a track of four surveyed sections, the 5 mm quarter circle
+# as it is (level), turned by 0.5 deg (levelled), by 0.03 deg (under the 0.05 deg
+# levelled: kept as it is, its tilt reported) and written in feet (the warning).
+# Oracle: the angle each was turned by, within 0.01 deg (the exact points,
+# written to 0.1 mm, give the tilt to 0.0004 deg; test_profile_survey.c's
+# frames matrix holds exact points to 0.01 deg).  In millimetres (5 m apart as
+# metres) the audit refuses the survey, the located error naming millimetres:
+# no report is written, so no report can carry a warning for it (and written
+# 0.04 mm apart, dense enough to pass the spacing check, its 125 m fillet is
+# refused as out of range): the units warning of a report is for a survey the
+# audit can use, as feet
+A=$tmp/auditset
+mkdir -p "$A/tracks"
+cp $D/quarter-circle-5mm.csv "$A/tracks/level.csv"
+turn 0.5 1 >"$A/tracks/tilt.csv"
+turn 0.03 1 >"$A/tracks/small.csv"
+cp "$tmp/feet.csv" "$A/tracks/feet.csv"
+sec() { printf '      - {id: %s, turn_radius: 37.875, profile_file: %s, slope: 0.0, in_bend: true, exit_wall_height: 1.0}\n' "$1" "$2"; }
+{ printf 'name: surveyed frames\nstate: synthetic (tests/cli_profile.sh)\n'
+  printf 'speeds: {design_max: 37.86, measured_max: 42.78}\nturns:\n  - name: "1"\n    sections:\n'
+  sec level level.csv; sec tilted tilt.csv; sec small small.csv; sec feet feet.csv; } >"$tmp/frames.yaml"
+report_set "$A" "$tmp/frames.yaml" --rules "$(pwd)/rules/containment.yaml"; rc=$?
+check "audit of the surveyed frames: a verdict (rc $rc: $(head -2 "$A/stderr"))" [ "$rc" -le 1 ]
+check "audit JSON: each survey's frame tilt (0, 0.5, 0.03 deg within 0.01 deg), levelled or not, the feet warning" \
+  python3 -c '
+import json, sys
+secs = {s["id"]: s["profile"] for s in json.load(open(sys.argv[1]))["tracks"][0]["sections"]}
+want = {"level": (0.0, False), "tilted": (0.5, True), "small": (0.03, False), "feet": (0.0, False)}
+for k, (tilt, levelled) in want.items():
+    p = secs[k]
+    assert abs(p["frame_tilt_deg"] - tilt) <= 0.01, (k, p["frame_tilt_deg"], tilt)
+    assert p["frame_levelled"] is levelled, (k, p["frame_levelled"])
+    if k == "feet":
+        assert p["unit_warning"] and "they look like feet" in p["unit_warning"], (k, p["unit_warning"])
+    else:
+        assert p["unit_warning"] is None, (k, p["unit_warning"])
+' "$A/out/frames.json"
+has "$A/out/frames.txt" "profile: scanner frame tilt +0.500 deg, levelled"
+has "$A/out/frames.txt" "profile: scanner frame tilt +0.030 deg, not levelled (under 3 standard errors or 0.05 deg)"
+has "$A/out/frames.txt" "profile: scanner frame tilt +0.000 deg, not levelled (the floor and the wall lines show none)"
+has "$A/out/frames.txt" "profile: warning: the fitted fillet (radius 0.4101) and wall (3.691 high) read as metres are unusual; they look like feet"
+has "$A/out/frames.md" "| scanner frame tilt | +0.500 deg | | | | levelled (the floor and the wall turned alike"
+has "$A/out/frames.md" "| units of the points | warning | | | | the fitted fillet (radius 0.4101)"
+has "$A/out/frames.html" "<tr><td>scanner frame tilt</td><td class=\"n\">+0.500 deg</td>"
+has "$A/out/frames.html" "<tr><td>units of the points</td><td class=\"n\">warning</td>"
+check "audit CSV: the profile columns say what the JSON says (tests/csv_json.py)" \
+  python3 tests/csv_json.py "$A/out/frames.csv" "$A/out/frames.json"
+# the millimetres: refused, located, naming them; nothing written
+cp "$tmp/mm.csv" "$A/tracks/mm.csv"
+{ sed -n '1,6p' "$tmp/frames.yaml"; sec mm mm.csv; } >"$A/tracks/mm.yaml"
+"$BIN" audit "$A/tracks/mm.yaml" --rules rules/containment.yaml --format json -o "$tmp/mm.json" >"$out" 2>"$err"; rc=$?
+check "audit of a survey in millimetres: exit 2 (rc $rc)" [ "$rc" -eq 2 ]
+has "$err" "mm.csv:4:1: error: the points are 5 m apart on the median, more than the 0.05 m allowed: they look like millimetres"
+check "... nothing written" [ ! -e "$tmp/mm.json" ]
+
 finish cli_profile
