@@ -5,7 +5,9 @@
 # units in their names, RFC 4180 quoting of text from the inputs, and the
 # output machinery of every format: -o atomic, stdout whole or nothing, the
 # report set's NAME.csv.  The computed entry's columns (homologation rules)
-# are checked on the report set of cli_ride_audit.
+# are checked on the report set of cli_ride_audit; the sled's errors box
+# columns and the search's convergence here, on a one-curve track under
+# rules/homologation-sled.yaml (below).
 . tests/cli_lib.sh
 need python3
 W=tracks/whistler-2010.yaml
@@ -34,11 +36,52 @@ check "... a row dropped" sh -c '! python3 tests/csv_json.py "$1" "$2" >/dev/nul
 # --- the columns ------------------------------------------------------------------
 head -n 1 "$E.csv" | tr ',' '\n' >"$tmp/cols"
 for c in track id side station_from_m station_to_m derived curve verdict flags worst_angle_deg speed_mps \
-         worst_zenith_height_m exit_wall_height_m containment_margin_m worst_case_margin_m reach_margin_mps; do
+         worst_zenith_height_m exit_wall_height_m containment_margin_m worst_case_margin_m reach_margin_mps \
+         computed_entry_converged_deg computed_entry_converged_m computed_entry_late_steer_s \
+         computed_entry_heading_kick_deg computed_entry_kick_station_m computed_entry_aim_offset_m computed_entry_grip \
+         profile_frame_tilt_deg profile_frame_levelled profile_unit_warning; do
   check "column $c" grep -qx "$c" "$tmp/cols"
 done
 rows=$(python3 -c 'import json,sys; print(sum(len(t["sections"]) for t in json.load(open(sys.argv[1]))["tracks"]))' "$E.json")
 check "one line per judged item and the header ($rows + 1)" [ "$(wc -l <"$E.csv")" -eq $((rows + 1)) ]
+
+# --- the computed entry under the sled: its convergence and errors box point --------
+# rules/homologation-sled.yaml's whole box (late steer 0-0.4 s, a heading kick of
+# 0-2 deg and its station, aim offset 0-0.3 m, the track's grip) on
+# tests/data/tracks/two-curves.yaml cut after its first curve (120 m, three
+# locations: 2 s, against 12 s for the whole track): one audit, every format
+ROOT=$(pwd)
+awk '/radius: 50.0/ {next} /station: 1[3-9]0.0|station: 220.0/ {next} {print}' tests/data/tracks/two-curves.yaml |
+  sed 's/\[220.0, 8.0\]/[120.0, 8.0]/; s/{station: 100.0, left/{station: 120.0, left/' >"$tmp/one-curve.yaml"
+report_set "$tmp/sled" "$tmp/one-curve.yaml" --rules "$ROOT/rules/homologation-sled.yaml"; rc=$?
+S=$tmp/sled/out/one-curve
+check "the sled audit of one curve: a verdict (rc $rc: $(head -2 "$tmp/sled/stderr"))" [ "$rc" -le 1 ]
+check "sled: the CSV says what the JSON says (tests/csv_json.py)" python3 tests/csv_json.py "$S.csv" "$S.json"
+# the columns are there and filled where they apply: a reached location with a
+# kick has every box column, its kick's station inside the track; one not
+# reached has none; the convergence on every row (the search's, judged)
+check "sled: the box point's and the convergence's columns, filled where they apply" python3 -c '
+import csv, json, sys
+rows = list(csv.DictReader(open(sys.argv[1], newline="")))
+box = ["computed_entry_" + k for k in ("late_steer_s", "heading_kick_deg", "kick_station_m", "aim_offset_m", "grip")]
+for c in box + ["computed_entry_converged_deg", "computed_entry_converged_m"]:
+    assert c in rows[0], c
+kicked = [r for r in rows if r["computed_entry_reached"] == "true" and r["computed_entry_heading_kick_deg"] not in ("", "0")]
+assert kicked, "no location judged on a kicked ride"
+for r in kicked:
+    assert all(r[c] != "" for c in box), r
+    assert 0 <= float(r["computed_entry_late_steer_s"]) <= 0.4 and 0 < float(r["computed_entry_heading_kick_deg"]) <= 2, r
+    assert 0 <= float(r["computed_entry_aim_offset_m"]) <= 0.3 and 0.3 <= float(r["computed_entry_grip"]) <= 0.5, r
+    assert 0 <= float(r["computed_entry_kick_station_m"]) <= 120, r
+missed = [r for r in rows if r["computed_entry_reached"] == "false"]
+assert missed and all(r[c] == "" for r in missed for c in box), missed
+for r in rows:
+    assert 0 <= float(r["computed_entry_converged_deg"]) < 0.05 and 0 <= float(r["computed_entry_converged_m"]) < 0.01, r
+' "$S.csv"
+# the oracle sees these columns: a box point changed
+awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "computed_entry_late_steer_s") c = i }
+  NR == 2 { OFS = ","; $c = $c + 0.01 } { print }' "$S.csv" >"$tmp/ls.csv"
+check "csv_json.py catches a changed late steer" sh -c '! cmp -s "$1" "$3" && ! python3 tests/csv_json.py "$1" "$2" >/dev/null' - "$tmp/ls.csv" "$S.json" "$S.csv"
 
 # --- -o, stdout and several tracks in one report -----------------------------------
 "$BIN" audit tracks/example-design.yaml --format csv -o "$tmp/o.csv" 2>"$tmp/err"; rc=$?

@@ -372,6 +372,9 @@ for s in secs:
         assert e["grip"] == 0.3, (s["id"], e["grip"])   # the track gives no grip: section 11 default
 assert reached >= 1, "no location reached"
 ' "$tmp/sled.json"
+# the same audit's CSV: the box point's and the convergence's columns as the JSON's
+check "ride.model: sled: the CSV says what the JSON says (tests/csv_json.py)" \
+  python3 tests/csv_json.py "$tmp/sledset/out/two-curves.csv" "$tmp/sled.json"
 
 # the example without its cross-sections (the whole block cut out)
 awk '/^  cross_sections:/ {skip = 1; next} skip && /^    - / {next} {skip = 0; print}' $T | \
