@@ -1063,9 +1063,10 @@ static int toe_on_points(const ta_profile *p, double *floor_rad, double t_floor,
     return isfinite(*t_toe) && isfinite(*half);
 }
 
-/* Solves the n x n system a x = b in place (n <= 4; partial pivoting);
- * returns 0 when it is singular. */
-static int solve_small(int n, double a[4][4], double b[4])
+/* Solves the n x n system a x = b in place (n <= SMALL_MAX; partial
+ * pivoting); returns 0 when it is singular. */
+#define SMALL_MAX 6
+static int solve_small(int n, double a[SMALL_MAX][SMALL_MAX], double b[SMALL_MAX])
 {
     for (int c = 0; c < n; c++) {
         int piv = c;
@@ -1097,32 +1098,37 @@ static int solve_small(int n, double a[4][4], double b[4])
     return 1;
 }
 
+#define TOE_CONIC_SIGMAS 4.0 /* the band of O about the conic's toe, in its standard errors */
 #define TOE_FIT_CAP 400 /* points in the toe fit (a dense scan: 0.1 mm apart, 4 cm of toe) */
 typedef struct {
     double x[TOE_FIT_CAP], h[TOE_FIT_CAP], w[TOE_FIT_CAP];
     size_t k;
-    int npar;   /* the conic's terms: u^2, h^2 (, u h) */
+    int npar;   /* the terms: u^2, h^2, then the floor's offset and tilt */
     double len; /* the scale of u and h: fitted in v = u / len, g = h / len */
+    double xref; /* the station the floor's tilt is taken about */
 } toe_pts;
 
-/* the terms of the conic h = c0 v^2 + c1 g^2 + c2 v g at point j for toe x0 */
-static void toe_terms(const toe_pts *tp, size_t j, double x0, double *v, double *g, double f[3])
+/* the terms of h = c0 v^2 + c1 g^2 + c2 + c3 (x - xref) / len at point j for
+ * toe x0: the conic on the floor line, and the floor line's own offset and
+ * tilt (fitted with it: see toe_fit_range) */
+static void toe_terms(const toe_pts *tp, size_t j, double x0, double *v, double *g, double f[4])
 {
     *v = fmax(tp->x[j] - x0, 0.0) / tp->len;
     *g = tp->h[j] / tp->len;
     f[0] = *v * *v;
     f[1] = *g * *g;
-    f[2] = *v * *g;
+    f[2] = 1.0;
+    f[3] = (tp->x[j] - tp->xref) / tp->len;
 }
 
 /* Weighted least squares of h on the conic's terms for a given toe x0: the
  * coefficients and the weighted residual sum. */
-static double toe_fit_at(const toe_pts *tp, double x0, double c[3])
+static double toe_fit_at(const toe_pts *tp, double x0, double c[4])
 {
-    double a[4][4] = {{0}}, b[4] = {0};
+    double a[SMALL_MAX][SMALL_MAX] = {{0}}, b[SMALL_MAX] = {0};
     const int n = tp->npar;
     for (size_t j = 0; j < tp->k; j++) {
-        double v, g, f[3];
+        double v, g, f[4];
         toe_terms(tp, j, x0, &v, &g, f);
         for (int r = 0; r < n; r++) {
             b[r] += tp->w[j] * f[r] * tp->h[j];
@@ -1132,13 +1138,13 @@ static double toe_fit_at(const toe_pts *tp, double x0, double c[3])
     }
     if (!solve_small(n, a, b))
         return HUGE_VAL;
-    for (int r = 0; r < 3; r++)
+    for (int r = 0; r < 4; r++)
         c[r] = r < n ? b[r] : 0.0;
     double rss = 0.0;
     for (size_t j = 0; j < tp->k; j++) {
-        double v, g, f[3];
+        double v, g, f[4];
         toe_terms(tp, j, x0, &v, &g, f);
-        double r = tp->h[j] - c[0] * f[0] - c[1] * f[1] - c[2] * f[2];
+        double r = tp->h[j] - c[0] * f[0] - c[1] * f[1] - c[2] * f[2] - c[3] * f[3];
         rss += tp->w[j] * r * r;
     }
     return rss;
@@ -1146,10 +1152,10 @@ static double toe_fit_at(const toe_pts *tp, double x0, double c[3])
 
 /* the gradient of F = h - (c0 v^2 + c1 g^2 + c2 v g) in (u, h): F / |grad F|
  * is the distance of a point from the conic */
-static void toe_grad(const toe_pts *tp, const double c[3], double v, double g, double grad[2])
+static void toe_grad(const toe_pts *tp, const double c[4], double v, double g, double grad[2])
 {
-    grad[0] = -(2.0 * c[0] * v + c[2] * g) / tp->len;
-    grad[1] = 1.0 - (2.0 * c[1] * g + c[2] * v) / tp->len;
+    grad[0] = -(2.0 * c[0] * v + c[3]) / tp->len;
+    grad[1] = 1.0 - 2.0 * c[1] * g / tp->len;
 }
 
 /* The fillet's curvature at its toe, fitted on the points (issue 25 item 6).
@@ -1170,16 +1176,29 @@ static void toe_grad(const toe_pts *tp, const double c[3], double v, double g, d
  * noise (or the residuals' scatter when larger). Returns 0 when the points
  * do not determine it. */
 static int toe_fit_range(const ta_profile *p, const toe_line *tl, double hmax, size_t min_past, double *kappa,
-                         double *se, double *misfit)
+                         double *se, double *misfit, double *x0_out, double *x0_se, double *floor_dh)
 {
     const size_t MIN_PAST = min_past;
     toe_pts tp;
     tp.k = 0;
+    const double reach = fmax(tl->reach, 1e-4);
+    /* the floor is in the fit: its points from twice the toe's reach
+     * before the line's toe (at least three before the departure) */
     size_t lo = tl->dep >= 3 ? tl->dep - 3 : 0, past = 0;
-    for (size_t j = lo; j < p->n && tp.k < TOE_FIT_CAP; j++) {
+    while (lo > 0 && tl->cf * p->y[lo - 1] + tl->sf * p->z[lo - 1] >= tl->x0 - 2.0 * reach)
+        lo--;
+    /* the range's last point, then every stride-th point of it (a dense
+     * scan: at most TOE_FIT_CAP) */
+    size_t hi = lo, npast = 0;
+    for (size_t j = lo; j < p->n; j++, hi = j) {
         double h = -tl->sf * p->y[j] + tl->cf * p->z[j] - tl->off;
-        if (j >= tl->dep && h > hmax && past >= MIN_PAST)
+        if (j >= tl->dep && h > hmax && npast >= MIN_PAST)
             break;
+        npast += j >= tl->dep;
+    }
+    const size_t stride = (hi - lo + TOE_FIT_CAP - 1) / TOE_FIT_CAP > 1 ? (hi - lo + TOE_FIT_CAP - 1) / TOE_FIT_CAP : 1;
+    for (size_t j = lo; j < hi && tp.k < TOE_FIT_CAP; j += stride) {
+        double h = -tl->sf * p->y[j] + tl->cf * p->z[j] - tl->off;
         tp.x[tp.k] = tl->cf * p->y[j] + tl->sf * p->z[j];
         tp.h[tp.k] = h;
         tp.w[tp.k] = 1.0;
@@ -1188,23 +1207,23 @@ static int toe_fit_range(const ta_profile *p, const toe_line *tl, double hmax, s
     }
     if (past < MIN_PAST)
         return 0;
-    tp.npar = 2;
+    tp.npar = 3;
     tp.len = fmax(tp.x[tp.k - 1] - tl->x0, 1e-6);
-    const double reach = fmax(tl->reach, 1e-4);
-    double x0 = tl->x0, c[3] = {0}, rss = HUGE_VAL;
+    tp.xref = tl->x0;
+    double x0 = tl->x0, c[4] = {0}, rss = HUGE_VAL;
     for (int pass = 0; pass < 3; pass++) {
         /* the residual over x0: a grid, then golden sections about its least */
         enum { G = 200 };
         double best = HUGE_VAL, bx = x0;
         for (int i = 0; i <= G; i++) {
-            double xx = tl->x0 - reach + 2.0 * reach * i / G, cc[3];
+            double xx = tl->x0 - reach + 2.0 * reach * i / G, cc[4];
             double r = toe_fit_at(&tp, xx, cc);
             if (r < best) {
                 best = r;
                 bx = xx;
             }
         }
-        double a = bx - 2.0 * reach / G, b = bx + 2.0 * reach / G, cc[3];
+        double a = bx - 2.0 * reach / G, b = bx + 2.0 * reach / G, cc[4];
         const double gr = 0.5 * (sqrt(5.0) - 1.0);
         for (int it = 0; it < 60; it++) {
             double u = b - gr * (b - a), v = a + gr * (b - a);
@@ -1216,7 +1235,7 @@ static int toe_fit_range(const ta_profile *p, const toe_line *tl, double hmax, s
         x0 = 0.5 * (a + b);
         rss = toe_fit_at(&tp, x0, c);
         for (size_t j = 0; j < tp.k; j++) {
-            double v, g, f[3], gr2[2];
+            double v, g, f[4], gr2[2];
             toe_terms(&tp, j, x0, &v, &g, f);
             toe_grad(&tp, c, v, g, gr2);
             tp.w[j] = 1.0 / fmax(gr2[0] * gr2[0] + gr2[1] * gr2[1], 1e-6);
@@ -1227,18 +1246,21 @@ static int toe_fit_range(const ta_profile *p, const toe_line *tl, double hmax, s
         return 0;
     /* the covariance of (x0, c) from the Jacobian of the weighted residuals */
     const int np = tp.npar + 1;
-    double jtj[4][4] = {{0}};
+    double jtj[SMALL_MAX][SMALL_MAX] = {{0}};
     for (size_t j = 0; j < tp.k; j++) {
-        double v, gg, f[3], gr2[2];
+        double v, gg, f[4], gr2[2];
         toe_terms(&tp, j, x0, &v, &gg, f);
         toe_grad(&tp, c, v, gg, gr2);
-        double g[4] = {gr2[0], f[0], f[1], f[2]};
+        double g[5] = {gr2[0], f[0], f[1], f[2], f[3]};
         for (int r = 0; r < np; r++)
             for (int s = 0; s < np; s++)
                 jtj[r][s] += tp.w[j] * g[r] * g[s];
     }
-    double e1[4] = {0, 1, 0, 0};
+    double e1[SMALL_MAX] = {0, 1, 0, 0, 0, 0}, e0[SMALL_MAX] = {1, 0, 0, 0, 0, 0}, jt0[SMALL_MAX][SMALL_MAX];
+    memcpy(jt0, jtj, sizeof jt0);
     if (!solve_small(np, jtj, e1) || !(e1[1] > 0.0))
+        return 0;
+    if (!solve_small(np, jt0, e0) || !(e0[0] > 0.0))
         return 0;
     double dof = (double)tp.k - (double)np;
     double s2r = dof > 0.0 ? rss / dof : 0.0, s2 = fmax(p->noise_m * p->noise_m, s2r);
@@ -1247,6 +1269,9 @@ static int toe_fit_range(const ta_profile *p, const toe_line *tl, double hmax, s
     *misfit = dof > 0.0 ? s2r / fmax(p->noise_m * p->noise_m, 1e-18) - 3.0 * sqrt(2.0 / dof) : HUGE_VAL;
     *kappa = 2.0 * c[0] / (tp.len * tp.len);
     *se = 2.0 * sqrt(s2 * e1[1]) / (tp.len * tp.len);
+    *x0_out = x0;
+    *x0_se = sqrt(s2 * e0[0]);
+    *floor_dh = c[2];
     return isfinite(*kappa) && isfinite(*se);
 }
 
@@ -1255,17 +1280,21 @@ static int toe_fit_range(const ta_profile *p, const toe_line *tl, double hmax, s
  * than their noise (a compound fillet's jump of curvature, 0.08 m to 45 deg
  * then 0.25 m, inside the range put kappa 20 % high), down to four points
  * past the departure. */
-static int toe_curvature_fit(const ta_profile *p, const toe_line *tl, double *kappa, double *se)
+static int toe_curvature_fit(const ta_profile *p, const toe_line *tl, double *kappa, double *se, double *x0,
+                             double *x0_se, double *floor_dh)
 {
     const double delta = fmax(4.0 * p->noise_m, 2e-6);
     double hmax = fmax(0.3 * p->fit.fillet_radius_m, 8.0 * delta);
     int have = 0;
     for (int it = 0; it < 12; it++, hmax *= 0.6) {
-        double k, e, misfit;
-        if (!toe_fit_range(p, tl, hmax, it == 0 ? 8 : 4, &k, &e, &misfit))
+        double k, e, misfit, xx, xs, dh;
+        if (!toe_fit_range(p, tl, hmax, it == 0 ? 8 : 4, &k, &e, &misfit, &xx, &xs, &dh))
             break;
         *kappa = k;
         *se = e;
+        *x0 = xx;
+        *x0_se = xs;
+        *floor_dh = dh;
         have = 1;
         if (misfit <= 1.0)
             break;
@@ -1980,10 +2009,28 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
         /* the band's resolution keeps the sqrt(h) line's curvature (O and
          * its band as before); the normal force at first contact takes the
          * toe's curvature fitted on the points, with its standard error */
-        double kf, kse;
-        if (toe_curvature_fit(p, &tl, &kf, &kse)) {
+        double kf, kse, cx0, cx0se, cdh;
+        if (toe_curvature_fit(p, &tl, &kf, &kse, &cx0, &cx0se, &cdh)) {
             p->toe_curvature = kf;
             p->toe_curvature_stderr = kse;
+            /* Where the line does not pin the toe (a flat toe: its rise stays
+             * below the noise for centimetres), the conic's toe is O when it
+             * is the tighter estimate, with TOE_CONIC_SIGMAS standard errors
+             * for its band (issue 25 items 1 and 5): the line leans on the
+             * points of the first rise, which sit below delta and so count
+             * as floor, and on a flat toe put O 1-4 cm late (h_z 8-216 %
+             * high on the defect matrix's a/b 4 and 8; the band's worst 1-5 %
+             * below the reference's over a band widened to cover the toe);
+             * the conic, fitted with the floor's offset on the points either
+             * side, puts it within its standard errors. */
+            const double hc = fmax(fmax(TOE_CONIC_SIGMAS * cx0se, 0.25 * tl.spacing), TOE_MIN_BAND_M);
+            if (half_pts > TOE_PINNED_M && hc < fmax(half_pts, res)) {
+                const double dh = tl.off + cdh;
+                const double tc = nearest_t(p, tl.cf * cx0 - tl.sf * dh, tl.sf * cx0 + tl.cf * dh);
+                lo = tc - hc;
+                hi = tc + hc;
+                t_nominal = tc;
+            }
         } else {
             p->toe_curvature = kappa_pts;
             p->toe_curvature_stderr = NAN;
