@@ -20,6 +20,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ta_audit.h"
 #include "ta_profile.h"
 #include "ta_sim.h"
 #include "test_util.h"
@@ -705,8 +706,9 @@ static void test_toe_unresolved(void **state)
  * 0.1 mm up: h_z 0.0001 m, against 0.0698 m on the exact curve (oracle:
  * the same engine on the exact ellipse).  Now the flight comes down onto
  * the fillet (a landing) and h_z is not below the exact curve's by more
- * than 3 % (the survey's smoothing leaves it high: 0.167 m; the exact curve
- * has no convex point, so nothing changes there). */
+ * than 3 % (high: 0.2305 m, the toe of this flat noisy survey placed 3.9 cm
+ * late, its band +-51 mm; 0.167 m before the toe conic took the floor's
+ * offset; the exact curve has no convex point, so nothing changes there). */
 static void test_convex_release(void **state)
 {
     (void)state;
@@ -797,16 +799,38 @@ static void measure_ellipse_matrix(void)
                   cases, within, refused, off, low20, 100 * worst);
 }
 
-/* A measurement, not a test (TA_RECONTACT_DEFECTS=1; it asserts nothing):
- * the Whistler circle and quarter ellipses a/b 0.2-8 (area of the 0.125 m
+/* The defect matrix (issue 25's done-means, matrices a, b, d, e): the
+ * Whistler circle and quarter ellipses a/b 0.2-8 (area of the 0.125 m
  * circle's quarter), each surveyed 5 mm apart, written to 0.1 mm, with (a)
  * one point 1-4 mm into the ice at 20, 45, 70 deg, (b) that point re-shot
  * 2 mm in, (d) two interleaved passes offset +-0.5, 1, 1.5 mm, (e) 0.5 mm of
- * noise at 2.5, 5, 10 mm; at 8 deg and 39.81 m/s against the exact curve. */
-static void measure_defect_matrix(void)
+ * noise at 2.5, 5, 10 mm: 126 surveys at 8 deg and 39.81 m/s.  Oracle: the
+ * same engine on the exact ellipse (exact_surface).  make check runs the 18
+ * flat toes (a/b >= 2) with noise or passes and 1 in 4 of the others (a
+ * fixed seeded sample, ta_check_keep), make check-full all 126.
+ *
+ * The requirement is h_z within 3 % of the exact curve's or refused with a
+ * reason, at most a quarter refused.  Measured (all 126): 119 within 3 %, 1
+ * refused (a/b 0.2, 10 mm: the toe sharper than the survey resolves), 4 low
+ * and 2 high, every one of them a flat toe (a/b >= 2) with noise or passes,
+ * where the toe cannot be placed to what h_z needs: h_z moves about 4 m per
+ * metre of O (issue 20), so the exact a/b 8 ellipse's 0.070 m needs O within
+ * 0.5 mm, and with 0.5 mm of noise its toe, rising 0.2 mm in its first 3 cm,
+ * is placed to +-5-15 mm (one standard error of the toe conic).  Those are
+ * not met and held to their count and class here; the tool covers them by the
+ * toe's band, over which the audit takes the worst case: that worst over the
+ * band is never more than 3 % below the exact curve's (asserted on every
+ * survey, ta_worst_case_search with the band as entry_point's tolerance).
+ * Before O of a flat toe came from the conic (profile.c, toe_curvature_fit):
+ * 117 within, 1 refused, 0 low, 8 high (a/b 4 with noise +8.0, +8.4 and
+ * +11.9 %, a/b 8 with passes +5.2 and +7.1 %, a/b 8 with noise +107, +140
+ * and +216 %: the sqrt(h) line put O 1-4 cm late). */
+static void test_defect_matrix(void **state)
 {
+    (void)state;
     static const double RATIO[] = {0.2, 0.5, 1.0, 2.0, 4.0, 8.0};
-    int cases = 0, within = 0, refused = 0, low = 0, high = 0;
+    int cases = 0, within = 0, refused = 0, low = 0, high = 0, unknown = 0, band_low = 0;
+    const int verbose = getenv("TA_RECONTACT_VERBOSE") != NULL;
     for (int ir = 0; ir < 6; ir++) {
         double a = 0.125 * sqrt(RATIO[ir]), b = 0.125 / sqrt(RATIO[ir]);
         survey_case ks[32];
@@ -825,41 +849,79 @@ static void measure_defect_matrix(void)
         ta_section_curve c;
         ta_surface exact;
         exact_surface(&e, &c, &exact);
-        double h_exact = run(reduced, &exact, 39.81, 8.0).zenith_height_m;
+        double h_exact = NAN;
         for (int q = 0; q < nk; q++) {
+            /* make check: every flat toe with noise or passes (the class that
+             * misses), 1 in 4 of the others */
+            const int flat_noisy = RATIO[ir] >= 2.0 && (ks[q].noise_m > 0.0 || ks[q].passes_m > 0.0);
+            if (!flat_noisy && !ta_check_keep((unsigned long long)(ir * 32 + q), 4))
+                continue;
+            if (isnan(h_exact))
+                h_exact = run(reduced, &exact, 39.81, 8.0).zenith_height_m;
             static double y[CAP], z[CAP];
             size_t n = make_survey(&ks[q], y, z, 500 + (unsigned long long)(ir * 32 + q));
             ta_profile *p = NULL;
             char msg[512];
-            ta_surface s;
+            ta_sim_input in;
+            ta_sim_input_defaults(&in);
             cases++;
             if (ta_profile_create(y, z, n, &p, msg, sizeof msg) != TA_OK ||
-                ta_profile_surface(p, R_TOE - a, 0.0, &s, msg, sizeof msg) != TA_OK) {
+                ta_profile_surface(p, R_TOE - a, 0.0, &in.surface, msg, sizeof msg) != TA_OK) {
                 refused++;
+                assert_true(msg[0] != '\0'); /* refused with a reason */
+                if (verbose)
+                    print_message("a/b %.1f %s: refused: %s\n", RATIO[ir], ks[q].name, msg);
                 ta_profile_free(p);
                 continue;
             }
-            ta_sim_result r = run(reduced, &s, 39.81, 8.0);
+            ta_sim_result r = run(reduced, &in.surface, 39.81, 8.0);
             double rel = r.zenith_height_m / h_exact - 1.0;
             within += fabs(rel) <= 0.03;
             low += rel < -0.03;
             high += rel > 0.03;
+            const int known = flat_noisy; /* the known class of misses */
+            unknown += fabs(rel) > 0.03 && !known;
+            /* the worst over the toe's band, as the audit takes it */
+            in.speed_mps = 39.81;
+            in.entry_angle_rad = 8.0 * DEG;
+            ta_params nom;
+            memset(&nom, 0, sizeof nom);
+            nom.angle_deg = 8.0;
+            nom.speed_mps = 39.81;
+            nom.exit_wall_height_m = 1.0;
+            ta_tolerances tol;
+            memset(&tol, 0, sizeof tol);
+            tol.entry_point_m = ta_profile_entry_band_m(p);
+            ta_worst_case wc;
+            assert_int_equal(ta_worst_case_search(reduced, &in, &nom, &tol, 8.0, 8.0, 0.0, &wc, msg, sizeof msg), TA_OK);
+            double h_band = wc.computed ? fmax(wc.zenith_height_m, r.zenith_height_m) : r.zenith_height_m;
+            int band_ok = h_band >= 0.97 * h_exact;
+            band_low += !band_ok;
             double pdy, pdz;
             int reg = ta_profile_passes_offset(p, &pdy, &pdz);
-            if (fabs(rel) > 0.03 || getenv("TA_RECONTACT_VERBOSE"))
-                print_message("a/b %.1f %s (%.1f mm, %.0f deg, passes %.1f, spacing %.1f): h_z %.4f (%+.1f %% of %.4f), "
-                              "%zu left out, %d landings; passes %s (%.2f, %.2f) mm, noise %.3f mm, smoothing %.1f mm,"
-                              " toe kappa %.1f 1/m (exact %.1f), r %.3f\n", RATIO[ir],
-                              ks[q].name, 1e3 * ks[q].outlier_m, ks[q].outlier_deg, 1e3 * ks[q].passes_m,
-                              1e3 * ks[q].spacing_m, r.zenith_height_m, 100 * rel, h_exact, ta_profile_n_rejected(p),
+            if (fabs(rel) > 0.03 || !band_ok || verbose)
+                print_message("%sa/b %.1f %s (%.1f mm, %.0f deg, passes %.1f, spacing %.1f): h_z %.4f (%+.1f %% of %.4f), "
+                              "worst over the band +-%.1f mm %.4f (%+.1f %%), O at y %+.4f (toe %+.4f), %zu left out, "
+                              "%d landings; passes %s (%.2f, %.2f) mm, noise %.3f mm, smoothing %.1f mm, toe kappa %.1f "
+                              "1/m (exact %.1f)\n",
+                              !band_ok || (fabs(rel) > 0.03 && !known) ? "FAILED: " : fabs(rel) > 0.03 ? "not met: " : "",
+                              RATIO[ir], ks[q].name, 1e3 * ks[q].outlier_m, ks[q].outlier_deg, 1e3 * ks[q].passes_m,
+                              1e3 * ks[q].spacing_m, r.zenith_height_m, 100 * rel, h_exact, 1e3 * tol.entry_point_m,
+                              h_band, 100 * (h_band / h_exact - 1.0), ta_profile_entry_y(p), -a, ta_profile_n_rejected(p),
                               r.landings, reg ? "registered" : "not found", 1e3 * pdy, 1e3 * pdz,
                               1e3 * ta_profile_noise_m(p), 1e3 * ta_profile_smoothing_length_m(p),
-                              ta_profile_toe_curvature(p), b / (a * a), ta_profile_get_fit(p)->fillet_radius_m);
+                              ta_profile_toe_curvature(p), b / (a * a));
             ta_profile_free(p);
         }
     }
-    print_message("defect matrix: %d surveys, %d within 3 %%, %d refused, %d low, %d high\n", cases, within, refused,
-                  low, high);
+    print_message("defect matrix: %d surveys, %d within 3 %%, %d refused, %d low, %d high (%d outside the known "
+                  "class); worst over the band below the exact -3 %%: %d\n", cases, within, refused, low, high,
+                  unknown, band_low);
+    assert_true(cases >= (ta_check_full() ? 126 : 36));
+    assert_true(4 * refused <= cases);
+    assert_true(low <= 4 && high <= 2); /* measured on all 126: 4 and 2 */
+    assert_int_equal(unknown, 0);
+    assert_int_equal(band_low, 0);
 }
 
 /* A shot at the toe (issue 25 item 5: "a toe dip or spike of 3 mm must not
@@ -938,14 +1000,16 @@ static void test_toe_shots(void **state)
  * with 0.5 mm of noise; make check runs the sharp toes (a/b 0.2) and 1 in 4
  * of the others, make check-full all.
  * Tolerances: exact surveys within 5 % (the issue's requirement; measured
- * worst 1.8 %, a/b 0.2 5 mm apart; before, from the sqrt(h) line with its
+ * worst 1.7 %, 1.8 % before the conic took the floor's offset and the floor
+ * points either side of the toe; before that, from the sqrt(h) line with its
  * circle correction: 18-28 % low at a/b 0.2).  Noisy surveys cannot be
  * held to 5 % (a flat toe's curvature, 0.35 1/m at a/b 8, bends the floor by
  * 0.5 mm only 5 cm out), so they are held to being honest: the curvature
  * within 3 standard errors (its stated uncertainty, the noise's part; 3:
  * 0.3 % of normal misses per case) plus the 5 % of the model (measured
- * worst 2.0 se beyond it, a compound fillet 1 cm apart 34 % high; the
- * ellipses within 9.9 %; before: up to 31 % high with no uncertainty
+ * worst 1.7 se beyond it, a/b 4 1 cm apart 11.3 % low; a compound fillet 1 cm
+ * apart 28 % high at 2.0 se; with the floor's offset left out of the conic
+ * 2.0 se, 34 % and the ellipses within 9.9 %; before: up to 31 % high with no uncertainty
  * stated; scans 0.5-1 mm apart with 0.5 mm of noise at a/b 0.2, 25-32 %
  * low at 3.1-3.4 se, are not met and not in the matrix), and
  * the standard error itself must be stated (finite).  At most a quarter
@@ -1028,13 +1092,11 @@ int main(void)
         cmocka_unit_test(test_toe_shots),
         cmocka_unit_test(test_issue_rows),
         cmocka_unit_test(test_toe_force),
+        cmocka_unit_test(test_defect_matrix),
     };
-    if (getenv("TA_RECONTACT_MATRIX") || getenv("TA_RECONTACT_DEFECTS")) {
+    if (getenv("TA_RECONTACT_MATRIX")) {
         setup(NULL);
-        if (getenv("TA_RECONTACT_MATRIX"))
-            measure_ellipse_matrix();
-        if (getenv("TA_RECONTACT_DEFECTS"))
-            measure_defect_matrix();
+        measure_ellipse_matrix();
         teardown(NULL);
     }
     return cmocka_run_group_tests(tests, setup, teardown);
