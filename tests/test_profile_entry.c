@@ -478,10 +478,15 @@ static void test_entry_point_ellipses(void **state)
  * the reference's step 2e-5 in v).  Measured before the band was widened to
  * the points' resolution of the toe: 33 of 90 missed (the band 2-6 mm early on
  * tall fillets, the tool up to 0.99 % below the tangent point's value; 10-40
- * mm late on flat ones), 3 refused (a/b 0.2: the toe unresolved).  Now: every
- * band holds the tangent point, none below it (lowest +0.49 %), 8 flat ones
- * (a/b 2.1-4.7) 1-5.3 % below the reference over the band: not met, see
- * flat_miss. */
+ * mm late on flat ones), 3 refused (a/b 0.2: the toe unresolved).  With that
+ * band: every band held the tangent point, none below it, but 8 flat ones
+ * (a/b 2.1-4.7) 1-5.3 % below the reference over the band (O 1-3.4 cm late,
+ * the band +-3.4-5.8 cm to cover the toe, its worst 5-7 cm up the fillet).
+ * Now (O of a flat toe the toe conic's, the band 4 of its standard errors,
+ * profile.c): every band holds the tangent point (3 standard errors missed 2
+ * of 87), none below it (lowest +0.49 %), bands +-0.9-1.9 cm on the flat
+ * ones, and 9 flat ones (a/b 2.1-4.7) 1.0-2.3 % off the reference over the
+ * band, both ways: not met, see flat_miss. */
 static void test_entry_point_noisy(void **state)
 {
     (void)state;
@@ -509,11 +514,14 @@ static void test_entry_point_noisy(void **state)
             double e_band = ec.h_tool - ec.h_band, e_exact = ec.h_tool - ec.h_exact;
             int covers = fabs(ec.y_O + ec.a) <= ec.band + 1e-4;
             int ok_band = fabs(e_band) <= 0.01 * ec.h_band, ok_exact = e_exact >= -1e-4 * ec.h_exact;
-            /* not met (issue 25 item 5): on flat fillets (a/b >= 2, h_z 0.08-0.4 m,
-             * released low on the fillet) the tool is 1-5.3 % below the reference
-             * over the band (still 47-380 % above the tangent point's value);
-             * held there to 6 % so that it cannot get worse unseen */
-            int flat_miss = !ok_band && ec.a / ec.b >= 2.0 && fabs(e_band) <= 0.06 * ec.h_band;
+            /* not met (issue 25 item 5): on flat fillets (a/b >= 2, h_z 0.05-0.3 m,
+             * released low on the fillet) the tool is 1.0-2.3 % off the reference
+             * over the band, both ways (-1.7 to +2.3 %; 4.8-46 % above the tangent
+             * point's value): the fitted curve's own error near a flat toe, the
+             * same start point giving 1-2 % more or less than the exact curve
+             * (1-5.3 % below before O came from the toe conic); held to 2.5 %
+             * so that it cannot get worse unseen */
+            int flat_miss = !ok_band && ec.a / ec.b >= 2.0 && fabs(e_band) <= 0.025 * ec.h_band;
             int ok_case = covers && (ok_band || flat_miss) && ok_exact;
             bad += !ok_case;
             flat_misses += flat_miss;
@@ -531,10 +539,10 @@ static void test_entry_point_noisy(void **state)
         }
     }
     print_message("%d noisy surveys of the 30 quarter ellipses: %d miss, %d refused, %d flat ones off the band's "
-                  "reference by 1-6 %%; worst |tool - reference over the band| %.2f %%, lowest tool vs exact toe "
+                  "reference by 1-2.5 %%; worst |tool - reference over the band| %.2f %%, lowest tool vs exact toe "
                   "%+.2f %%\n", cases, bad, refused, flat_misses, 100 * worst_band, 100 * worst_exact);
     assert_true(refused <= cases / 4);
-    assert_true(flat_misses <= cases / 10); /* 8 of 90 (2 of the first seed's 30) when written */
+    assert_true(flat_misses <= cases / 10); /* 9 of 90 (3 of the first seed's 30) when written */
     /* none of these level surveys is levelled (issue 25 item 4: before the
      * floor and wall lines had each to show the tilt, 8 of the 90 were, by
      * 0.05-0.08 deg, the wall's line turned by a tall fillet's top) */
