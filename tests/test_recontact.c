@@ -740,13 +740,15 @@ static void test_convex_release(void **state)
  * nothing): the issue's matrix of 20 quarter ellipses (a 0.15-0.40 m
  * across, b 0.03-0.12 m high), surveyed 5 and 10 mm apart with 0, 0.5 and
  * 1 mm of noise, written to 0.1 mm, entered at 12 deg and 42.78 m/s, h_z
- * against the same engine on the exact ellipse.  Measured at this commit:
- * 120 surveys, 78 within 3 %, 11 refused, 31 off: 30 of them 3-33 % high
- * (where the top and O of a noisy flat fit lie: issue 25 items 4-5) and 1
- * at 0 (a release at 0.004 deg on the spline's flat toe whose flight clears
- * to its zenith nanometres up: the curvature floor of item 2); with
- * re-contact but flights that do not rise taken as launches, 34 off, 5 of
- * them at 0; the issue measured 54 off, 51 of them below 20 %. */
+ * against the same engine on the exact ellipse.  Measured: 120 surveys,
+ * 103 within 3 %, 11 refused, 6 off (5 high, +3.4 to +6.6 %, 1 low, -3.6 %),
+ * since O of a flat toe comes from the toe conic (profile.c); before it 79
+ * within, 11 refused, 30 off, all 3-34 % high (O placed 1-4 cm late on the
+ * flat toes: issue 25 item 5); earlier, 31 off, 1 of them at 0 (a release at
+ * 0.004 deg on the spline's flat toe whose flight clears to its zenith
+ * nanometres up: the curvature floor of item 2); with re-contact but
+ * flights that do not rise taken as launches, 34 off, 5 of them at 0; the
+ * issue measured 54 off, 51 of them below 20 %. */
 static void measure_ellipse_matrix(void)
 {
     static const double A[] = {0.15, 0.2125, 0.275, 0.3375, 0.40}, B[] = {0.03, 0.06, 0.09, 0.12};

@@ -60,7 +60,11 @@
  * rises like kappa (x - x0)^2 / 2 above the floor line, so the square root of
  * the height is linear in the station and its line meets 0 at the toe x0,
  * with a standard error; the floor line is fitted to the points before the
- * departure.  When those points do not pin the toe to TOE_PINNED_M and the
+ * departure.  On a flat toe that line does not pin (its rise stays below
+ * the noise for centimetres, and the line leans on it), the toe of the conic
+ * fitted at the toe with the floor's height (toe_fit_range) is O when
+ * TOE_CONIC_SIGMAS of its standard errors are the tighter band.  When those
+ * points do not pin the toe to TOE_PINNED_M and the
  * fitted circle follows the curve to within TA_PROFILE_CIRCULAR_SIGMAS times
  * the noise (or 2 mm), O is the circle's toe, which rests on every point of
  * the fillet.  Failing both, the curve's own turn: the tangent's angle from
@@ -1158,23 +1162,28 @@ static void toe_grad(const toe_pts *tp, const double c[4], double v, double g, d
     grad[1] = 1.0 - 2.0 * c[1] * g / tp->len;
 }
 
-/* The fillet's curvature at its toe, fitted on the points (issue 25 item 6).
- * Near its toe a fillet rises like h = kappa u^2 / 2 + c3 u^3 + c4 u^4
- * (u = x - x0 along the floor line from the toe): the heights of the points
- * from three before the departure up to h = max(r / 10, 8 delta) (at least
- * four, or six past the departure for the u^4 term) are fitted by weighted
- * least squares, the toe x0 with them (the residual minimised over x0 about
- * the line's toe), each point weighted by 1 / (1 + h'^2), its height's
- * share of a distance normal to the curve.  The line through sqrt(h)
+/* The fillet's curvature at its toe, fitted on the points (issue 25 item 6),
+ * and the toe itself.  Near its toe a fillet is a conic tangent to the floor,
+ * h = (kappa / 2) u^2 + c h^2 (u = x - x0 along the floor line from the toe)
+ * to the order that fixes its curvature and the first change of it: the
+ * heights of the points from twice the toe's reach before the line's toe
+ * (floor points either side of it; at least three before the departure) up
+ * to h = hmax (at least min_past past the departure; every stride-th point
+ * of a dense scan, at most TOE_FIT_CAP) are fitted by weighted least squares
+ * with the floor's height h0 (h - h0 is the conic: the floor line, fitted on
+ * the points before the departure, leans on a flat toe's first rise below
+ * delta), the toe x0 with them (the residual minimised over x0 about the
+ * line's toe), each point weighted by 1 / |grad F|^2, its height's share of
+ * a distance normal to the curve.  The line through sqrt(h)
  * (toe_on_points) stands for a parabola, corrected for a circle: on the
  * sharp toe of a tall ellipse (a/b 0.2, toe radius 11 mm) the correction
  * took the points 15 mm up, where the ellipse rises far less than its
  * osculating circle, for a parabola bent down, kappa 18-28 % low; on a flat
  * toe with noise the points ran far up the fillet, where its curvature
  * grows, and the sqrt of noisy heights leans on the lowest: 8-31 % high.
- * *se: the curvature's standard error, s^2 (J^T W J)^-1 with s the survey's
- * noise (or the residuals' scatter when larger). Returns 0 when the points
- * do not determine it. */
+ * *se, *x0_se: the curvature's and the toe's standard errors, s^2 (J^T W
+ * J)^-1 with s the survey's noise (or the residuals' scatter when larger);
+ * *floor_dh: h0.  Returns 0 when the points do not determine them. */
 static int toe_fit_range(const ta_profile *p, const toe_line *tl, double hmax, size_t min_past, double *kappa,
                          double *se, double *misfit, double *x0_out, double *x0_se, double *floor_dh)
 {
