@@ -1069,7 +1069,7 @@ static int toe_on_points(const ta_profile *p, double *floor_rad, double t_floor,
 
 /* Solves the n x n system a x = b in place (n <= SMALL_MAX; partial
  * pivoting); returns 0 when it is singular. */
-#define SMALL_MAX 6
+#define SMALL_MAX 4
 static int solve_small(int n, double a[SMALL_MAX][SMALL_MAX], double b[SMALL_MAX])
 {
     for (int c = 0; c < n; c++) {
@@ -1107,32 +1107,30 @@ static int solve_small(int n, double a[SMALL_MAX][SMALL_MAX], double b[SMALL_MAX
 typedef struct {
     double x[TOE_FIT_CAP], h[TOE_FIT_CAP], w[TOE_FIT_CAP];
     size_t k;
-    int npar;   /* the terms: u^2, h^2, then the floor's offset and tilt */
+    int npar;   /* the terms: u^2, h^2, the floor's height */
     double len; /* the scale of u and h: fitted in v = u / len, g = h / len */
-    double xref; /* the station the floor's tilt is taken about */
 } toe_pts;
 
-/* the terms of h = c0 v^2 + c1 g^2 + c2 + c3 (x - xref) / len at point j for
- * toe x0: the conic on the floor line, and the floor line's own offset and
- * tilt (fitted with it: see toe_fit_range) */
-static void toe_terms(const toe_pts *tp, size_t j, double x0, double *v, double *g, double f[4])
+/* the terms of h = c0 v^2 + c1 g^2 + c2 at point j for toe x0: the conic on
+ * the floor line, and the floor's own height (fitted with it: see
+ * toe_fit_range) */
+static void toe_terms(const toe_pts *tp, size_t j, double x0, double *v, double *g, double f[3])
 {
     *v = fmax(tp->x[j] - x0, 0.0) / tp->len;
     *g = tp->h[j] / tp->len;
     f[0] = *v * *v;
     f[1] = *g * *g;
     f[2] = 1.0;
-    f[3] = (tp->x[j] - tp->xref) / tp->len;
 }
 
 /* Weighted least squares of h on the conic's terms for a given toe x0: the
  * coefficients and the weighted residual sum. */
-static double toe_fit_at(const toe_pts *tp, double x0, double c[4])
+static double toe_fit_at(const toe_pts *tp, double x0, double c[3])
 {
     double a[SMALL_MAX][SMALL_MAX] = {{0}}, b[SMALL_MAX] = {0};
     const int n = tp->npar;
     for (size_t j = 0; j < tp->k; j++) {
-        double v, g, f[4];
+        double v, g, f[3];
         toe_terms(tp, j, x0, &v, &g, f);
         for (int r = 0; r < n; r++) {
             b[r] += tp->w[j] * f[r] * tp->h[j];
@@ -1142,23 +1140,23 @@ static double toe_fit_at(const toe_pts *tp, double x0, double c[4])
     }
     if (!solve_small(n, a, b))
         return HUGE_VAL;
-    for (int r = 0; r < 4; r++)
+    for (int r = 0; r < 3; r++)
         c[r] = r < n ? b[r] : 0.0;
     double rss = 0.0;
     for (size_t j = 0; j < tp->k; j++) {
-        double v, g, f[4];
+        double v, g, f[3];
         toe_terms(tp, j, x0, &v, &g, f);
-        double r = tp->h[j] - c[0] * f[0] - c[1] * f[1] - c[2] * f[2] - c[3] * f[3];
+        double r = tp->h[j] - c[0] * f[0] - c[1] * f[1] - c[2] * f[2];
         rss += tp->w[j] * r * r;
     }
     return rss;
 }
 
-/* the gradient of F = h - (c0 v^2 + c1 g^2 + c2 v g) in (u, h): F / |grad F|
+/* the gradient of F = h - (c0 v^2 + c1 g^2 + c2) in (u, h): F / |grad F|
  * is the distance of a point from the conic */
-static void toe_grad(const toe_pts *tp, const double c[4], double v, double g, double grad[2])
+static void toe_grad(const toe_pts *tp, const double c[3], double v, double g, double grad[2])
 {
-    grad[0] = -(2.0 * c[0] * v + c[3]) / tp->len;
+    grad[0] = -2.0 * c[0] * v / tp->len;
     grad[1] = 1.0 - 2.0 * c[1] * g / tp->len;
 }
 
@@ -1205,7 +1203,7 @@ static int toe_fit_range(const ta_profile *p, const toe_line *tl, double hmax, s
             break;
         npast += j >= tl->dep;
     }
-    const size_t stride = (hi - lo + TOE_FIT_CAP - 1) / TOE_FIT_CAP > 1 ? (hi - lo + TOE_FIT_CAP - 1) / TOE_FIT_CAP : 1;
+    const size_t stride = hi - lo > TOE_FIT_CAP ? (hi - lo + TOE_FIT_CAP - 1) / TOE_FIT_CAP : 1;
     for (size_t j = lo; j < hi && tp.k < TOE_FIT_CAP; j += stride) {
         double h = -tl->sf * p->y[j] + tl->cf * p->z[j] - tl->off;
         tp.x[tp.k] = tl->cf * p->y[j] + tl->sf * p->z[j];
@@ -1218,21 +1216,20 @@ static int toe_fit_range(const ta_profile *p, const toe_line *tl, double hmax, s
         return 0;
     tp.npar = 3;
     tp.len = fmax(tp.x[tp.k - 1] - tl->x0, 1e-6);
-    tp.xref = tl->x0;
-    double x0 = tl->x0, c[4] = {0}, rss = HUGE_VAL;
+    double x0 = tl->x0, c[3] = {0}, rss = HUGE_VAL;
     for (int pass = 0; pass < 3; pass++) {
         /* the residual over x0: a grid, then golden sections about its least */
         enum { G = 200 };
         double best = HUGE_VAL, bx = x0;
         for (int i = 0; i <= G; i++) {
-            double xx = tl->x0 - reach + 2.0 * reach * i / G, cc[4];
+            double xx = tl->x0 - reach + 2.0 * reach * i / G, cc[3];
             double r = toe_fit_at(&tp, xx, cc);
             if (r < best) {
                 best = r;
                 bx = xx;
             }
         }
-        double a = bx - 2.0 * reach / G, b = bx + 2.0 * reach / G, cc[4];
+        double a = bx - 2.0 * reach / G, b = bx + 2.0 * reach / G, cc[3];
         const double gr = 0.5 * (sqrt(5.0) - 1.0);
         for (int it = 0; it < 60; it++) {
             double u = b - gr * (b - a), v = a + gr * (b - a);
@@ -1244,7 +1241,7 @@ static int toe_fit_range(const ta_profile *p, const toe_line *tl, double hmax, s
         x0 = 0.5 * (a + b);
         rss = toe_fit_at(&tp, x0, c);
         for (size_t j = 0; j < tp.k; j++) {
-            double v, g, f[4], gr2[2];
+            double v, g, f[3], gr2[2];
             toe_terms(&tp, j, x0, &v, &g, f);
             toe_grad(&tp, c, v, g, gr2);
             tp.w[j] = 1.0 / fmax(gr2[0] * gr2[0] + gr2[1] * gr2[1], 1e-6);
@@ -1257,15 +1254,15 @@ static int toe_fit_range(const ta_profile *p, const toe_line *tl, double hmax, s
     const int np = tp.npar + 1;
     double jtj[SMALL_MAX][SMALL_MAX] = {{0}};
     for (size_t j = 0; j < tp.k; j++) {
-        double v, gg, f[4], gr2[2];
+        double v, gg, f[3], gr2[2];
         toe_terms(&tp, j, x0, &v, &gg, f);
         toe_grad(&tp, c, v, gg, gr2);
-        double g[5] = {gr2[0], f[0], f[1], f[2], f[3]};
+        double g[4] = {gr2[0], f[0], f[1], f[2]};
         for (int r = 0; r < np; r++)
             for (int s = 0; s < np; s++)
                 jtj[r][s] += tp.w[j] * g[r] * g[s];
     }
-    double e1[SMALL_MAX] = {0, 1, 0, 0, 0, 0}, e0[SMALL_MAX] = {1, 0, 0, 0, 0, 0}, jt0[SMALL_MAX][SMALL_MAX];
+    double e1[SMALL_MAX] = {0, 1, 0, 0}, e0[SMALL_MAX] = {1, 0, 0, 0}, jt0[SMALL_MAX][SMALL_MAX];
     memcpy(jt0, jtj, sizeof jt0);
     if (!solve_small(np, jtj, e1) || !(e1[1] > 0.0))
         return 0;
@@ -2015,9 +2012,10 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
         lo = t_pts - fmax(half_pts, res);
         hi = t_pts + fmax(half_pts, res);
         t_nominal = t_pts;
-        /* the band's resolution keeps the sqrt(h) line's curvature (O and
-         * its band as before); the normal force at first contact takes the
-         * toe's curvature fitted on the points, with its standard error */
+        /* the band's resolution keeps the sqrt(h) line's curvature; the
+         * normal force at first contact takes the toe's curvature fitted on
+         * the points, with its standard error, and a flat toe O and its band
+         * from the same fit (below) */
         double kf, kse, cx0, cx0se, cdh;
         if (toe_curvature_fit(p, &tl, &kf, &kse, &cx0, &cx0se, &cdh)) {
             p->toe_curvature = kf;
