@@ -16,6 +16,9 @@
  * same engine on the exact curve (the quarter circle as the torus; the quarter
  * ellipse as an exact parametric curve swept like a profile), or refused
  * with a reason (TA_ERR_INPUT and its message).
+ * The defect matrix (test_defect_matrix, 126 surveys): the same oracle, at
+ * most a quarter refused, the misses of 3 % confined to flat noisy toes and
+ * counted, and the worst over the toe's band never 3 % below the exact curve.
  */
 #include <stdlib.h>
 #include <string.h>
