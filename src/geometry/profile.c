@@ -60,7 +60,11 @@
  * rises like kappa (x - x0)^2 / 2 above the floor line, so the square root of
  * the height is linear in the station and its line meets 0 at the toe x0,
  * with a standard error; the floor line is fitted to the points before the
- * departure.  When those points do not pin the toe to TOE_PINNED_M and the
+ * departure.  On a flat toe that line does not pin (its rise stays below
+ * the noise for centimetres, and the line leans on it), the toe of the conic
+ * fitted at the toe with the floor's height (toe_fit_range) is O when
+ * TOE_CONIC_SIGMAS of its standard errors are the tighter band.  When those
+ * points do not pin the toe to TOE_PINNED_M and the
  * fitted circle follows the curve to within TA_PROFILE_CIRCULAR_SIGMAS times
  * the noise (or 2 mm), O is the circle's toe, which rests on every point of
  * the fillet.  Failing both, the curve's own turn: the tangent's angle from
@@ -1068,9 +1072,10 @@ static int toe_on_points(const ta_profile *p, double *floor_rad, double t_floor,
     return isfinite(*t_toe) && isfinite(*half);
 }
 
-/* Solves the n x n system a x = b in place (n <= 4; partial pivoting);
- * returns 0 when it is singular. */
-static int solve_small(int n, double a[4][4], double b[4])
+/* Solves the n x n system a x = b in place (n <= SMALL_MAX; partial
+ * pivoting); returns 0 when it is singular. */
+#define SMALL_MAX 4
+static int solve_small(int n, double a[SMALL_MAX][SMALL_MAX], double b[SMALL_MAX])
 {
     for (int c = 0; c < n; c++) {
         int piv = c;
@@ -1102,29 +1107,32 @@ static int solve_small(int n, double a[4][4], double b[4])
     return 1;
 }
 
+#define TOE_CONIC_SIGMAS 4.0 /* the band of O about the conic's toe, in its standard errors */
 #define TOE_FIT_CAP 400 /* points in the toe fit (a dense scan: 0.1 mm apart, 4 cm of toe) */
 typedef struct {
     double x[TOE_FIT_CAP], h[TOE_FIT_CAP], w[TOE_FIT_CAP];
     size_t k;
-    int npar;   /* the conic's terms: u^2, h^2 (, u h) */
+    int npar;   /* the terms: u^2, h^2, the floor's height */
     double len; /* the scale of u and h: fitted in v = u / len, g = h / len */
 } toe_pts;
 
-/* the terms of the conic h = c0 v^2 + c1 g^2 + c2 v g at point j for toe x0 */
+/* the terms of h = c0 v^2 + c1 g^2 + c2 at point j for toe x0: the conic on
+ * the floor line, and the floor's own height (fitted with it: see
+ * toe_fit_range) */
 static void toe_terms(const toe_pts *tp, size_t j, double x0, double *v, double *g, double f[3])
 {
     *v = fmax(tp->x[j] - x0, 0.0) / tp->len;
     *g = tp->h[j] / tp->len;
     f[0] = *v * *v;
     f[1] = *g * *g;
-    f[2] = *v * *g;
+    f[2] = 1.0;
 }
 
 /* Weighted least squares of h on the conic's terms for a given toe x0: the
  * coefficients and the weighted residual sum. */
 static double toe_fit_at(const toe_pts *tp, double x0, double c[3])
 {
-    double a[4][4] = {{0}}, b[4] = {0};
+    double a[SMALL_MAX][SMALL_MAX] = {{0}}, b[SMALL_MAX] = {0};
     const int n = tp->npar;
     for (size_t j = 0; j < tp->k; j++) {
         double v, g, f[3];
@@ -1149,42 +1157,60 @@ static double toe_fit_at(const toe_pts *tp, double x0, double c[3])
     return rss;
 }
 
-/* the gradient of F = h - (c0 v^2 + c1 g^2 + c2 v g) in (u, h): F / |grad F|
+/* the gradient of F = h - (c0 v^2 + c1 g^2 + c2) in (u, h): F / |grad F|
  * is the distance of a point from the conic */
 static void toe_grad(const toe_pts *tp, const double c[3], double v, double g, double grad[2])
 {
-    grad[0] = -(2.0 * c[0] * v + c[2] * g) / tp->len;
-    grad[1] = 1.0 - (2.0 * c[1] * g + c[2] * v) / tp->len;
+    grad[0] = -2.0 * c[0] * v / tp->len;
+    grad[1] = 1.0 - 2.0 * c[1] * g / tp->len;
 }
 
-/* The fillet's curvature at its toe, fitted on the points (issue 25 item 6).
- * Near its toe a fillet rises like h = kappa u^2 / 2 + c3 u^3 + c4 u^4
- * (u = x - x0 along the floor line from the toe): the heights of the points
- * from three before the departure up to h = max(r / 10, 8 delta) (at least
- * four, or six past the departure for the u^4 term) are fitted by weighted
- * least squares, the toe x0 with them (the residual minimised over x0 about
- * the line's toe), each point weighted by 1 / (1 + h'^2), its height's
- * share of a distance normal to the curve.  The line through sqrt(h)
+/* The fillet's curvature at its toe, fitted on the points (issue 25 item 6),
+ * and the toe itself.  Near its toe a fillet is a conic tangent to the floor,
+ * h = (kappa / 2) u^2 + c h^2 (u = x - x0 along the floor line from the toe)
+ * to the order that fixes its curvature and the first change of it: the
+ * heights of the points from twice the toe's reach before the line's toe
+ * (floor points either side of it; at least three before the departure) up
+ * to h = hmax (at least min_past past the departure; every stride-th point
+ * of a dense scan, at most TOE_FIT_CAP) are fitted by weighted least squares
+ * with the floor's height h0 (h - h0 is the conic: the floor line, fitted on
+ * the points before the departure, leans on a flat toe's first rise below
+ * delta), the toe x0 with them (the residual minimised over x0 about the
+ * line's toe), each point weighted by 1 / |grad F|^2, its height's share of
+ * a distance normal to the curve.  The line through sqrt(h)
  * (toe_on_points) stands for a parabola, corrected for a circle: on the
  * sharp toe of a tall ellipse (a/b 0.2, toe radius 11 mm) the correction
  * took the points 15 mm up, where the ellipse rises far less than its
  * osculating circle, for a parabola bent down, kappa 18-28 % low; on a flat
  * toe with noise the points ran far up the fillet, where its curvature
  * grows, and the sqrt of noisy heights leans on the lowest: 8-31 % high.
- * *se: the curvature's standard error, s^2 (J^T W J)^-1 with s the survey's
- * noise (or the residuals' scatter when larger). Returns 0 when the points
- * do not determine it. */
+ * *se, *x0_se: the curvature's and the toe's standard errors, s^2 (J^T W
+ * J)^-1 with s the survey's noise (or the residuals' scatter when larger);
+ * *floor_dh: h0.  Returns 0 when the points do not determine them. */
 static int toe_fit_range(const ta_profile *p, const toe_line *tl, double hmax, size_t min_past, double *kappa,
-                         double *se, double *misfit)
+                         double *se, double *misfit, double *x0_out, double *x0_se, double *floor_dh)
 {
     const size_t MIN_PAST = min_past;
     toe_pts tp;
     tp.k = 0;
+    const double reach = fmax(tl->reach, 1e-4);
+    /* the floor is in the fit: its points from twice the toe's reach
+     * before the line's toe (at least three before the departure) */
     size_t lo = tl->dep >= 3 ? tl->dep - 3 : 0, past = 0;
-    for (size_t j = lo; j < p->n && tp.k < TOE_FIT_CAP; j++) {
+    while (lo > 0 && tl->cf * p->y[lo - 1] + tl->sf * p->z[lo - 1] >= tl->x0 - 2.0 * reach)
+        lo--;
+    /* the range's last point, then every stride-th point of it (a dense
+     * scan: at most TOE_FIT_CAP) */
+    size_t hi = lo, npast = 0;
+    for (size_t j = lo; j < p->n; j++, hi = j) {
         double h = -tl->sf * p->y[j] + tl->cf * p->z[j] - tl->off;
-        if (j >= tl->dep && h > hmax && past >= MIN_PAST)
+        if (j >= tl->dep && h > hmax && npast >= MIN_PAST)
             break;
+        npast += j >= tl->dep;
+    }
+    const size_t stride = hi - lo > TOE_FIT_CAP ? (hi - lo + TOE_FIT_CAP - 1) / TOE_FIT_CAP : 1;
+    for (size_t j = lo; j < hi && tp.k < TOE_FIT_CAP; j += stride) {
+        double h = -tl->sf * p->y[j] + tl->cf * p->z[j] - tl->off;
         tp.x[tp.k] = tl->cf * p->y[j] + tl->sf * p->z[j];
         tp.h[tp.k] = h;
         tp.w[tp.k] = 1.0;
@@ -1193,9 +1219,8 @@ static int toe_fit_range(const ta_profile *p, const toe_line *tl, double hmax, s
     }
     if (past < MIN_PAST)
         return 0;
-    tp.npar = 2;
+    tp.npar = 3;
     tp.len = fmax(tp.x[tp.k - 1] - tl->x0, 1e-6);
-    const double reach = fmax(tl->reach, 1e-4);
     double x0 = tl->x0, c[3] = {0}, rss = HUGE_VAL;
     for (int pass = 0; pass < 3; pass++) {
         /* the residual over x0: a grid, then golden sections about its least */
@@ -1232,7 +1257,7 @@ static int toe_fit_range(const ta_profile *p, const toe_line *tl, double hmax, s
         return 0;
     /* the covariance of (x0, c) from the Jacobian of the weighted residuals */
     const int np = tp.npar + 1;
-    double jtj[4][4] = {{0}};
+    double jtj[SMALL_MAX][SMALL_MAX] = {{0}};
     for (size_t j = 0; j < tp.k; j++) {
         double v, gg, f[3], gr2[2];
         toe_terms(&tp, j, x0, &v, &gg, f);
@@ -1242,8 +1267,11 @@ static int toe_fit_range(const ta_profile *p, const toe_line *tl, double hmax, s
             for (int s = 0; s < np; s++)
                 jtj[r][s] += tp.w[j] * g[r] * g[s];
     }
-    double e1[4] = {0, 1, 0, 0};
+    double e1[SMALL_MAX] = {0, 1, 0, 0}, e0[SMALL_MAX] = {1, 0, 0, 0}, jt0[SMALL_MAX][SMALL_MAX];
+    memcpy(jt0, jtj, sizeof jt0);
     if (!solve_small(np, jtj, e1) || !(e1[1] > 0.0))
+        return 0;
+    if (!solve_small(np, jt0, e0) || !(e0[0] > 0.0))
         return 0;
     double dof = (double)tp.k - (double)np;
     double s2r = dof > 0.0 ? rss / dof : 0.0, s2 = fmax(p->noise_m * p->noise_m, s2r);
@@ -1252,6 +1280,9 @@ static int toe_fit_range(const ta_profile *p, const toe_line *tl, double hmax, s
     *misfit = dof > 0.0 ? s2r / fmax(p->noise_m * p->noise_m, 1e-18) - 3.0 * sqrt(2.0 / dof) : HUGE_VAL;
     *kappa = 2.0 * c[0] / (tp.len * tp.len);
     *se = 2.0 * sqrt(s2 * e1[1]) / (tp.len * tp.len);
+    *x0_out = x0;
+    *x0_se = sqrt(s2 * e0[0]);
+    *floor_dh = c[2];
     return isfinite(*kappa) && isfinite(*se);
 }
 
@@ -1260,17 +1291,21 @@ static int toe_fit_range(const ta_profile *p, const toe_line *tl, double hmax, s
  * than their noise (a compound fillet's jump of curvature, 0.08 m to 45 deg
  * then 0.25 m, inside the range put kappa 20 % high), down to four points
  * past the departure. */
-static int toe_curvature_fit(const ta_profile *p, const toe_line *tl, double *kappa, double *se)
+static int toe_curvature_fit(const ta_profile *p, const toe_line *tl, double *kappa, double *se, double *x0,
+                             double *x0_se, double *floor_dh)
 {
     const double delta = fmax(4.0 * p->noise_m, 2e-6);
     double hmax = fmax(0.3 * p->fit.fillet_radius_m, 8.0 * delta);
     int have = 0;
     for (int it = 0; it < 12; it++, hmax *= 0.6) {
-        double k, e, misfit;
-        if (!toe_fit_range(p, tl, hmax, it == 0 ? 8 : 4, &k, &e, &misfit))
+        double k, e, misfit, xx, xs, dh;
+        if (!toe_fit_range(p, tl, hmax, it == 0 ? 8 : 4, &k, &e, &misfit, &xx, &xs, &dh))
             break;
         *kappa = k;
         *se = e;
+        *x0 = xx;
+        *x0_se = xs;
+        *floor_dh = dh;
         have = 1;
         if (misfit <= 1.0)
             break;
@@ -1982,13 +2017,32 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
         lo = t_pts - fmax(half_pts, res);
         hi = t_pts + fmax(half_pts, res);
         t_nominal = t_pts;
-        /* the band's resolution keeps the sqrt(h) line's curvature (O and
-         * its band as before); the normal force at first contact takes the
-         * toe's curvature fitted on the points, with its standard error */
-        double kf, kse;
-        if (toe_curvature_fit(p, &tl, &kf, &kse)) {
+        /* the band's resolution keeps the sqrt(h) line's curvature; the
+         * normal force at first contact takes the toe's curvature fitted on
+         * the points, with its standard error, and a flat toe O and its band
+         * from the same fit (below) */
+        double kf, kse, cx0, cx0se, cdh;
+        if (toe_curvature_fit(p, &tl, &kf, &kse, &cx0, &cx0se, &cdh)) {
             p->toe_curvature = kf;
             p->toe_curvature_stderr = kse;
+            /* Where the line does not pin the toe (a flat toe: its rise stays
+             * below the noise for centimetres), the conic's toe is O when it
+             * is the tighter estimate, with TOE_CONIC_SIGMAS standard errors
+             * for its band (issue 25 items 1 and 5): the line leans on the
+             * points of the first rise, which sit below delta and so count
+             * as floor, and on a flat toe put O 1-4 cm late (h_z 8-216 %
+             * high on the defect matrix's a/b 4 and 8; the band's worst 1-5 %
+             * below the reference's over a band widened to cover the toe);
+             * the conic, fitted with the floor's offset on the points either
+             * side, puts it within its standard errors. */
+            const double hc = fmax(fmax(TOE_CONIC_SIGMAS * cx0se, 0.25 * tl.spacing), TOE_MIN_BAND_M);
+            if (half_pts > TOE_PINNED_M && hc < fmax(half_pts, res)) {
+                const double dh = tl.off + cdh;
+                const double tc = nearest_t(p, tl.cf * cx0 - tl.sf * dh, tl.sf * cx0 + tl.cf * dh);
+                lo = tc - hc;
+                hi = tc + hc;
+                t_nominal = tc;
+            }
         } else {
             p->toe_curvature = kappa_pts;
             p->toe_curvature_stderr = NAN;
