@@ -105,6 +105,46 @@ static void compare(const ta_ride_start *st, const ta_ride_result *tight, const 
     }
 }
 
+/* A ride of track tr's start (the speed model's fastest end; the sled's
+ * no-error ride when sled is given) ridden at 1e-9 to station at; *base: its
+ * state there, to ride len metres on.  False when it does not get there. */
+static bool start_at(ride_engine *en, const ta_track *tr, const ta_ride_sled *sled, double at, double len,
+                     ta_ride_start *base)
+{
+    ta_ride_start st;
+    memset(&st, 0, sizeof st);
+    st.station_m = tr->centreline.grade[0].station_m;
+    st.speed_mps = tr->centreline.start_speed_mps;
+    ta_speed_params_fastest(&tr->speed_model, G, &st.params);
+    if (sled) {
+        st.model = TA_RIDE_SLED;
+        st.sled = *sled;
+    }
+    st.stop_station_m = at;
+    ta_ride_result r;
+    ride(en, 0.0, &st, &r);
+    const bool there = r.end == TA_RIDE_END_STATION;
+    *base = st;
+    base->station_m = r.end_station_m;
+    base->lateral_m = r.end_lateral_m;
+    base->lateral_speed_mps = r.end_lateral_speed_mps;
+    base->speed_mps = r.end_speed_mps;
+    base->stop_station_m = at + len;
+    ta_ride_result_free(&r);
+    return there;
+}
+
+/* The ride of p at 1e-9 and at LOOSE, compared. */
+static void ride_pair(ride_engine *en, const ta_ride_start *p)
+{
+    ta_ride_result tight, loose;
+    ride(en, 0.0, p, &tight);
+    ride(en, LOOSE, p, &loose);
+    compare(p, &tight, &loose);
+    ta_ride_result_free(&tight);
+    ta_ride_result_free(&loose);
+}
+
 static ta_track t;
 static ride_engine *e;
 
@@ -136,25 +176,9 @@ static void test_search_rides_at_loose_tolerance(void **state)
         if (!ta_check_full() && k % 4 != 1)
             continue;
         const double w = k * 25.0;
-        ta_ride_start st;
-        memset(&st, 0, sizeof st);
-        st.station_m = t.centreline.grade[0].station_m;
-        st.speed_mps = t.centreline.start_speed_mps;
-        ta_speed_params_fastest(&t.speed_model, G, &st.params);
-        st.stop_station_m = w;
-        ta_ride_result r;
-        ride(e, 0.0, &st, &r);
-        if (r.end != TA_RIDE_END_STATION) {
-            ta_ride_result_free(&r);
+        ta_ride_start base;
+        if (!start_at(e, &t, NULL, w, 80.0, &base))
             continue;
-        }
-        ta_ride_start base = st;
-        base.station_m = r.end_station_m;
-        base.lateral_m = r.end_lateral_m;
-        base.lateral_speed_mps = r.end_lateral_speed_mps;
-        base.speed_mps = r.end_speed_mps;
-        base.stop_station_m = w + 80.0;
-        ta_ride_result_free(&r);
         for (int a = -1; a <= 1; a++)
             for (int b = -1; b <= 1; b++)
                 for (int c = 0; c <= 2; c++)
@@ -164,12 +188,7 @@ static void test_search_rides_at_loose_tolerance(void **state)
                         p.lateral_speed_mps += 0.5 * b;
                         p.params.friction_coeff = mu.lo + 0.5 * c * (mu.hi - mu.lo);
                         p.params.drag_area_m2 = cda.lo + 0.5 * d * (cda.hi - cda.lo);
-                        ta_ride_result tight, loose;
-                        ride(e, 0.0, &p, &tight);
-                        ride(e, LOOSE, &p, &loose);
-                        compare(&p, &tight, &loose);
-                        ta_ride_result_free(&tight);
-                        ta_ride_result_free(&loose);
+                        ride_pair(e, &p);
                     }
     }
     print_message("%zu pairs of rides, %zu contacts matched, %zu grazing (< %g deg) at one tolerance only; "
@@ -205,36 +224,20 @@ static void test_sled_rides_at_loose_tolerance(void **state)
     if (ta_ride_engine_create(&w.centreline, &w.surface, &es, msg, sizeof msg) != TA_OK)
         fail_msg("%s", msg);
     const ta_param_range grip = w.grip;
+    ta_ride_sled sled;
+    ta_ride_sled_defaults(&sled);
+    sled.driver = rules.ride.driver;
+    sled.grip = grip.lo;
+    sled.slip_speed_mps = w.grip_slip_speed_mps;
     worst_seen_deg = 0.0;
     size_t contacts_before = contacts;
     for (int k = 1; k <= 14; k++) {
         if (!ta_check_full() && k % 4 != 1)
             continue;
         const double at = 100.0 * k;
-        ta_ride_start st;
-        memset(&st, 0, sizeof st);
-        st.station_m = w.centreline.grade[0].station_m;
-        st.speed_mps = w.centreline.start_speed_mps;
-        ta_speed_params_fastest(&w.speed_model, G, &st.params);
-        st.model = TA_RIDE_SLED;
-        ta_ride_sled_defaults(&st.sled);
-        st.sled.driver = rules.ride.driver;
-        st.sled.grip = grip.lo;
-        st.sled.slip_speed_mps = w.grip_slip_speed_mps;
-        st.stop_station_m = at;
-        ta_ride_result r;
-        ride(es, 0.0, &st, &r);
-        if (r.end != TA_RIDE_END_STATION) {
-            ta_ride_result_free(&r);
+        ta_ride_start base;
+        if (!start_at(es, &w, &sled, at, 100.0, &base))
             continue;
-        }
-        ta_ride_start base = st;
-        base.station_m = r.end_station_m;
-        base.lateral_m = r.end_lateral_m;
-        base.lateral_speed_mps = r.end_lateral_speed_mps;
-        base.speed_mps = r.end_speed_mps;
-        base.stop_station_m = at + 100.0;
-        ta_ride_result_free(&r);
         for (int a = 0; a <= 2; a++)
             for (int b = 0; b <= 2; b++)
                 for (int c = 0; c <= 2; c++)
@@ -247,12 +250,7 @@ static void test_sled_rides_at_loose_tolerance(void **state)
                         }
                         p.sled.errors.offset_m = 0.15 * c;
                         p.sled.grip = grip.lo + 0.5 * g * (grip.hi - grip.lo);
-                        ta_ride_result tight, loose;
-                        ride(es, 0.0, &p, &tight);
-                        ride(es, LOOSE, &p, &loose);
-                        compare(&p, &tight, &loose);
-                        ta_ride_result_free(&tight);
-                        ta_ride_result_free(&loose);
+                        ride_pair(es, &p);
                     }
     }
     print_message("sled: %zu contacts matched; largest entry angle change %.2e deg (at %.1f m; tolerance %g)\n",
