@@ -164,8 +164,12 @@ $(BUILD)/tests/test_svg_plot $(BUILD)/tests/test_figures: $(BUILD)/tests/%: test
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) -Itests -Isrc/report $(CFLAGS) $(DEPFLAGS) $(LDFLAGS) -o $@ $< $(LIB) $(LDLIBS) $(TEST_LDLIBS)
 
-# The ride's white-box tests read src/ride's internal header (the surface).
+# The ride's white-box tests read src/ride's internal header (the surface),
+# and so does the Whistler-like reconstruction's (its rides, one engine).
 $(BUILD)/tests/test_ride%: tests/test_ride%.c $$@.d $(LIB) | $(DEPS_OK)
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) -Itests -Isrc/ride $(CFLAGS) $(DEPFLAGS) $(LDFLAGS) -o $@ $< $(LIB) $(LDLIBS) $(TEST_LDLIBS)
+$(BUILD)/tests/test_whistler_like: tests/test_whistler_like.c $$@.d $(LIB) | $(DEPS_OK)
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) -Itests -Isrc/ride $(CFLAGS) $(DEPFLAGS) $(LDFLAGS) -o $@ $< $(LIB) $(LDLIBS) $(TEST_LDLIBS)
 

@@ -27,12 +27,17 @@
  *     0 by more than 0.05 deg of entry angle in h_z (tests/test_envelope_search.c's
  *     tol_value_m), so the location FAILS NOT_CONTAINED; the exit wall at the
  *     contact's station is the paper's 1 m (within the 5 cm a declared section
- *     must agree with the surface).
+ *     must agree with the surface);
+ *   - the sled's rides are continuous in the driver's errors (the model's
+ *     right-hand side is smooth in them): a box point's worst contact on the
+ *     location moves by less than 1e-3 deg when its late steer moves by one
+ *     rounding unit or 1e-9 s (test_rides_continuous_in_errors).
  */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "ride_engine.h"
 #include "ta_audit.h"
 #include "ta_model.h"
 #include "test_util.h"
@@ -194,6 +199,112 @@ static void test_error_envelope_fails_turn_16(void **state)
     assert_true(e.worst_value_m > tol_m);
 }
 
+/* The worst contact (deg) of ride p on Turn 16's location, 0 when none. */
+static double worst_on_t16(ride_engine *en, const ta_ride_start *p)
+{
+    ta_ride_result r;
+    char msg[256];
+    ta_status s = ta_ride_engine_run(en, p, &r, msg, sizeof msg);
+    if (s != TA_OK && s != TA_ERR_INPUT)
+        fail_msg("a ride of the errors box: %s", msg);
+    double worst = 0.0;
+    for (size_t i = 0; s == TA_OK && i < r.n_contacts; i++) {
+        const ta_ride_contact *c = &r.contacts[i];
+        if (c->side == t16->side && c->station_m >= t16->station_from_m && c->station_m <= t16->station_to_m)
+            worst = fmax(worst, c->entry_angle_deg);
+    }
+    if (s == TA_OK)
+        ta_ride_result_free(&r);
+    return worst;
+}
+
+/* The sled's ride is continuous in the driver's errors (section 11's model
+ * is: its right-hand side, the driver's locks aside, is smooth in them), so a
+ * box point's worst contact on Turn 16's location must not move when the
+ * late steer moves by one rounding unit or by 1e-9 s.  Tolerance 1e-3 deg:
+ * the worst contact moves by about 30 deg per second of late steer (0.3 to
+ * 0.301 s: 7.489 to 7.519 deg), 3e-8 deg for 1e-9 s, beside the rides'
+ * integration error at the search's 1e-7 (2.6e-4 deg against 1e-9,
+ * tests/test_ride_tolerance.c).  Cases: the envelope's two starts of the
+ * location (the no-error sled's state there at 1e-9), random points of the
+ * rules' box (late steer, a 2 deg kick anywhere along the ride, offset,
+ * grip), every ride at 1e-7; make check 100 per start, check-full 1,500.
+ * Before the feed-forward's region at a root was decided by q's rate against
+ * the moving top (ta_rs_region_moving), 18 of 3,000 moved by up to 1.9 deg
+ * (doc/physics.md section 11, "isolated rides"); 2 of these 200. */
+static void test_rides_continuous_in_errors(void **state)
+{
+    (void)state;
+    char msg[256];
+    ride_engine *en = NULL;
+    if (ta_ride_engine_create(&track.centreline, &track.surface, &en, msg, sizeof msg) != TA_OK)
+        fail_msg("%s", msg);
+    const int per_start = ta_check_full() ? 1500 : 100;
+    const double starts[2] = { t16->station_from_m - rules.ride.window_m, t16->station_from_m };
+    unsigned long long rng = 12345;
+    int bad = 0, cases = 0, reached = 0;
+    double worst_jump = 0.0;
+    for (int k = 0; k < 2; k++) {
+        ta_ride_start st;
+        memset(&st, 0, sizeof st);
+        st.station_m = track.centreline.grade[0].station_m;
+        st.speed_mps = track.centreline.start_speed_mps;
+        ta_speed_params_fastest(&track.speed_model, TA_GRAVITY_MPS2, &st.params);
+        st.model = TA_RIDE_SLED;
+        ta_ride_sled_defaults(&st.sled);
+        st.sled.driver = rules.ride.driver;
+        st.sled.grip = track.grip.lo;
+        st.sled.slip_speed_mps = track.grip_slip_speed_mps;
+        st.stop_station_m = starts[k];
+        ta_ride_result r;
+        assert_int_equal(ta_ride_engine_set_tolerance(en, 0.0, msg, sizeof msg), TA_OK);
+        if (ta_ride_engine_run(en, &st, &r, msg, sizeof msg) != TA_OK)
+            fail_msg("the no-error sled to %.3f m: %s", starts[k], msg);
+        assert_int_equal(r.end, TA_RIDE_END_STATION);
+        ta_ride_start base = st;
+        base.station_m = r.end_station_m;
+        base.lateral_m = r.end_lateral_m;
+        base.lateral_speed_mps = r.end_lateral_speed_mps;
+        base.speed_mps = r.end_speed_mps;
+        base.stop_station_m = t16->station_to_m;
+        ta_ride_result_free(&r);
+        assert_int_equal(ta_ride_engine_set_tolerance(en, 1e-7, msg, sizeof msg), TA_OK);
+        for (int i = 0; i < per_start; i++) {
+            double u[4];
+            for (int j = 0; j < 4; j++) {
+                rng = rng * 6364136223846793005ULL + 1442695040888963407ULL;
+                u[j] = (double)(rng >> 11) / 9007199254740992.0;
+            }
+            ta_ride_start p = base;
+            p.sled.errors.late_steer_s = rules.ride.late_steer_s.lo +
+                                         u[0] * (rules.ride.late_steer_s.hi - rules.ride.late_steer_s.lo);
+            p.sled.errors.heading_kick_deg = rules.ride.heading_kick_deg.hi;
+            p.sled.errors.kick_station_m = base.station_m + 1.0 + u[1] * (base.stop_station_m - base.station_m - 2.0);
+            p.sled.errors.offset_m = rules.ride.offset_m.lo + u[2] * (rules.ride.offset_m.hi - rules.ride.offset_m.lo);
+            p.sled.grip = track.grip.lo + u[3] * (track.grip.hi - track.grip.lo);
+            ta_ride_start q1 = p, q2 = p;
+            q1.sled.errors.late_steer_s = nextafter(p.sled.errors.late_steer_s, 1.0);
+            q2.sled.errors.late_steer_s += 1e-9;
+            const double a = worst_on_t16(en, &p), b = worst_on_t16(en, &q1), c = worst_on_t16(en, &q2);
+            const double jump = fmax(fabs(a - b), fabs(a - c));
+            cases++;
+            reached += a > 0.0;
+            worst_jump = fmax(worst_jump, jump);
+            if (jump > 1e-3) {
+                bad++;
+                printf("  start %.3f m, late steer %.17g s, kick at %.4f m, offset %.4f m, grip %.4f: %.4f deg; "
+                       "one unit later %.4f, 1e-9 s later %.4f\n", starts[k], p.sled.errors.late_steer_s,
+                       p.sled.errors.kick_station_m, p.sled.errors.offset_m, p.sled.grip, a, b, c);
+            }
+        }
+    }
+    ta_ride_engine_free(en);
+    printf("  %d box points (%d meeting %s): %d move by more than 1e-3 deg; the largest move %.2e deg\n", cases,
+           reached, LOCATION, bad, worst_jump);
+    assert_true(reached >= cases / 10);   /* the points meet the location (38 of 200): the check is not empty */
+    assert_int_equal(bad, 0);
+}
+
 /* A ride of curve 13's envelope under the sled rules that the sled's earlier
  * BDF solver could not integrate (CV_ERR_FAILURE at 1080.4 m, which stopped
  * the whole-track audit with exit 3): the sled on curve 12's bank with a late
@@ -236,6 +347,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_expert_driver_meets_no_inside_exit_fillet),
         cmocka_unit_test(test_error_envelope_fails_turn_16),
+        cmocka_unit_test(test_rides_continuous_in_errors),
         cmocka_unit_test(test_curve_13_ride_integrates),
     };
     if (getenv("TEST_FILTER"))

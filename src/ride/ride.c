@@ -563,7 +563,10 @@ static void drv_lock(ride_engine *e, double s, const double *y, double speed)
     }
     rs_section x;
     ta_rs_section_at(e->surf, fmax(sff, e->c->grade[0].station_m), &x);   /* as geom_at */
-    e->ff_reg = ta_rs_region_of(&x, y[IQ], y[IW]);
+    /* at the feed-forward's root q can sit exactly on the top there, which moves with that station (at
+     * about s'): a tie broken by q's own rate alone kept the wall's formula where the sled entered the
+     * arc, a command 1.5 rad/s off until the next lock (doc/physics.md section 11, the isolated rides) */
+    e->ff_reg = ta_rs_region_moving(&x, y[IQ], y[IW], y[IU]);
 }
 
 /* The sled's terms at one state, m from eval_mech there: the grip added to
@@ -1984,7 +1987,7 @@ loop:
                     }
                 }
             }
-            rs_region nr = ta_rs_region_of(&m.x, y[IQ], y[IW]);
+            rs_region nr = ta_rs_region_moving(&m.x, y[IQ], y[IW], y[IU]);   /* a root can land on a top */
             /* a look point or the feed-forward's part changes: locked afresh, and re-initialised where
              * that makes the command jump.  A bank end under a look point whose corridor the aim line does
              * not reach, or under the line's point on a straight, changes nothing (2/3 of them on the

@@ -71,6 +71,11 @@ double ta_rs_top_q(const rs_section *x, ta_side side);
 
 /* The region of q; on a boundary the one dir (the sign of dq) leads into. */
 rs_region ta_rs_region_of(const rs_section *x, double q, double dir);
+/* The same for a section whose station moves at s_rate (ds/dt): on an arc's
+ * top exactly, where a root can land (CVODE's root finder can stop with the
+ * root function exactly 0), the tie goes by q's rate relative to the top,
+ * which moves with the radius (dr/ds s_rate pi/2); the toe does not move. */
+rs_region ta_rs_region_moving(const rs_section *x, double q, double dir, double s_rate);
 
 /* The surface and its derivatives at (s, q) with region's formulas. */
 void ta_rs_eval(const rs_line *L, const rs_section *x, double q, rs_region reg, rs_geom *g);

@@ -144,6 +144,11 @@ double ta_rs_top_q(const rs_section *x, ta_side side)
 
 rs_region ta_rs_region_of(const rs_section *x, double q, double dir)
 {
+    return ta_rs_region_moving(x, q, dir, 0.0);
+}
+
+rs_region ta_rs_region_moving(const rs_section *x, double q, double dir, double s_rate)
+{
     rs_region r = { RS_FLOOR, q >= 0.0 ? TA_SIDE_LEFT : TA_SIDE_RIGHT };
     double Q = fabs(q);
     /* moving outwards (dQ > 0) a boundary belongs to the outer part */
@@ -151,7 +156,7 @@ rs_region ta_rs_region_of(const rs_section *x, double q, double dir)
     if (q == 0.0)
         return r;
     double b = x->half_w, top = b + 0.5 * M_PI * x->r[r.side];
-    if (Q > top || (Q == top && dQ > 0.0))
+    if (Q > top || (Q == top && dQ - 0.5 * M_PI * x->dr[r.side] * s_rate > 0.0))
         r.part = RS_WALL;
     else if (Q > b || (Q == b && dQ > 0.0))
         r.part = RS_ARC;
