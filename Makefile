@@ -429,7 +429,7 @@ valgrind: deps valgrind-deps $(TESTS) $(BIN)
 	$(VG_CLI) speed tracks/example-design.yaml --format json >/dev/null || rc=$$?; [ $$rc -eq 0 ]; \
 	$(VG_CLI) calibrate tracks/example-design.yaml --format json >/dev/null || rc=$$?; [ $$rc -eq 0 ]; \
 	$(VG_CLI) calibrate tests/data/speed/too-fast-splits.yaml 2>/dev/null || rc=$$?; [ $$rc -eq 3 ]; \
-	$(VG_CLI) audit --rules rules/homologation.yaml --format md -o $(BUILD)/valgrind-h.md tracks/example-design.yaml \
+	$(VG_CLI) audit --rules rules/homologation-point-mass.yaml --format md -o $(BUILD)/valgrind-h.md tests/data/tracks/example-point-mass.yaml \
 	  >/dev/null || rc=$$?; [ $$rc -eq 1 ]; \
 	echo "valgrind: 0 errors, 0 bytes definitely lost"
 

@@ -45,9 +45,10 @@ sed 's/^  margin: 0.0 .*/  margin: 10.0/' rules/containment.yaml >"$tmp/m10.yaml
 check "square corner with margin 10 m > 3.26 m wall: FAIL, exit 1 (rc $rc)" [ "$rc" -eq 1 ]
 check "square corner with margin 10: NOT_CONTAINED" grep -q '"NOT_CONTAINED"' "$tmp/m10.json"
 
-# t1-exit-inside fails only within its tolerances: the wall it needs is the box's
-"$BIN" audit tracks/example-design.yaml --format json -o "$tmp/ex.json"
-"$BIN" audit tracks/example-design.yaml >"$tmp/ex.txt"
+# t1-exit-inside of the example as drawn for the point mass (0.5 m banks, walls
+# 1.5 m) fails only within its tolerances: the wall it needs is the box's
+"$BIN" audit tests/data/tracks/example-point-mass.yaml --format json -o "$tmp/ex.json"
+"$BIN" audit tests/data/tracks/example-point-mass.yaml >"$tmp/ex.txt"
 line=$(grep 'FAILS_WITHIN_TOLERANCE' "$tmp/ex.txt" | head -n 1)
 check "a FAILS_WITHIN_TOLERANCE section in the example" [ -n "$line" ]
 check "its required wall exceeds its wall ($line)" sh -c "echo '$line' | awk '{ exit !(\$9 > \$8) }'"

@@ -35,7 +35,7 @@ for r in rules/*.yaml; do
   check "... lists $n with its file" grep -q "^$n  *$ROOT/rules/$n.yaml\$" "$tmp/rules.txt"
 done
 check "... one line per rule set" [ "$(wc -l <"$tmp/rules.txt")" -eq "$(ls rules/*.yaml | wc -l)" ]
-# the files in one column, two spaces past the longest name (homologation-sled is 17 long)
+# the files in one column, two spaces past the longest name (homologation-point-mass is 23 long)
 check "... the files aligned in one column" [ "$(awk '{ print index($0, "/") }' "$tmp/rules.txt" | sort -u | wc -l)" -eq 1 ]
 mkdir -p "$tmp/empty"
 TRACKAUDIT_DATA=$tmp/empty "$BIN" rules >"$tmp/out" 2>"$tmp/err"; rc=$?

@@ -7,7 +7,7 @@
 # report set's NAME.csv.  The computed entry's columns (homologation rules)
 # are checked on the report set of cli_ride_audit; the sled's errors box
 # columns and the search's convergence here, on a one-curve track under
-# rules/homologation-sled.yaml (below).
+# rules/homologation.yaml (below).
 . tests/cli_lib.sh
 need python3
 W=tracks/whistler-2010.yaml
@@ -46,14 +46,14 @@ rows=$(python3 -c 'import json,sys; print(sum(len(t["sections"]) for t in json.l
 check "one line per judged item and the header ($rows + 1)" [ "$(wc -l <"$E.csv")" -eq $((rows + 1)) ]
 
 # --- the computed entry under the sled: its convergence and errors box point --------
-# rules/homologation-sled.yaml's whole box (late steer 0-0.4 s, a heading kick of
+# rules/homologation.yaml's whole box (late steer 0-0.4 s, a heading kick of
 # 0-2 deg and its station, aim offset 0-0.3 m, the track's grip) on
 # tests/data/tracks/two-curves.yaml cut after its first curve (120 m, three
 # locations: 2 s, against 12 s for the whole track): one audit, every format
 ROOT=$(pwd)
 awk '/radius: 50.0/ {next} /station: 1[3-9]0.0|station: 220.0/ {next} {print}' tests/data/tracks/two-curves.yaml |
   sed 's/\[220.0, 8.0\]/[120.0, 8.0]/; s/{station: 100.0, left/{station: 120.0, left/' >"$tmp/one-curve.yaml"
-report_set "$tmp/sled" "$tmp/one-curve.yaml" --rules "$ROOT/rules/homologation-sled.yaml"; rc=$?
+report_set "$tmp/sled" "$tmp/one-curve.yaml" --rules "$ROOT/rules/homologation.yaml"; rc=$?
 S=$tmp/sled/out/one-curve
 check "the sled audit of one curve: a verdict (rc $rc: $(head -2 "$tmp/sled/stderr"))" [ "$rc" -le 1 ]
 check "sled: the CSV says what the JSON says (tests/csv_json.py)" python3 tests/csv_json.py "$S.csv" "$S.json"

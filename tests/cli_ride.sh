@@ -12,7 +12,7 @@
 . tests/cli_lib.sh
 py() { python3 -c "$1" "$2"; }
 
-T=tracks/example-design.yaml
+T=tests/data/tracks/example-point-mass.yaml   # the point mass's ride needs the banks drawn for it
 "$BIN" ride $T --format json --sample-interval 7 > "$tmp/r.json"; rc=$?
 check "ride json exits 0" [ "$rc" -eq 0 ]
 check "ride json keys" py '
@@ -38,7 +38,7 @@ for b in d["banks"]:
 check "contact sections: null or a section on that wall within 10 m" py '
 import json, sys, re
 d = json.load(open(sys.argv[1]))
-y = open("tracks/example-design.yaml").read()
+y = open("tests/data/tracks/example-point-mass.yaml").read()
 st = dict(re.findall(r"id: (\S+)\n\s+station: ([\d.]+)", y))
 for c in d["contacts"]:
     if c["section"] is not None:

@@ -1,6 +1,8 @@
 #!/bin/sh
 # The audit with computed entry angles (issue 16) on the command line:
-#   - rules/homologation.yaml (entry_angles: computed) on the example design:
+#   - rules/homologation-point-mass.yaml (entry_angles: computed, the passive
+#     point mass) on the example design as drawn for it
+#     (tests/data/tracks/example-point-mass.yaml):
 #     every section with a station has a computed_entry with the issue's keys;
 #     a reached one is simulated at its contact's speed and angle; one not
 #     reached passes with NOT_REACHED; the reports are byte-identical for
@@ -22,8 +24,8 @@
 #     (names the track and centreline.cross_sections), a section at a station
 #     in a straight without side (file:line:col of the section, names the key).
 . tests/cli_lib.sh
-T=tracks/example-design.yaml
-H=rules/homologation.yaml
+T=tests/data/tracks/example-point-mass.yaml
+H=rules/homologation-point-mass.yaml
 py() { python3 -c "$@"; }
 
 # --- computed entry angles on the example -------------------------------------
@@ -34,7 +36,7 @@ ROOT=$(pwd)
 export SOURCE_DATE_EPOCH=1704067200
 report_set "$tmp/set" $T --rules "$ROOT/$H" --jobs 1; rc=$?
 check "homologation audit of the example exits 1 (it fails) (rc $rc: $(head -2 "$tmp/set/stderr"))" [ "$rc" -eq 1 ]
-R=$tmp/set/out/example-design
+R=$tmp/set/out/example-point-mass
 cp "$R.json" "$tmp/h1.json"
 # the CSV of the same audit, with the computed entry's and the reach margin's
 # columns, says what its JSON says (tests/csv_json.py; cli_report_csv the rest)
@@ -159,7 +161,7 @@ md() {
   done
   check "md ($1): sections marked in the speed figure" grep -q "sections at their stations" "$2/$1-1-centreline-speed.svg"
 }
-md example-design "$tmp/set/out"
+md example-point-mass "$tmp/set/out"
 if full; then
   mkdir -p "$tmp/md"
   (cd "$tmp/set" && "$BIN" audit $T --rules "$ROOT/$H" --format md -o "$tmp/md/h.md")
@@ -336,14 +338,14 @@ lacks "$tmp/w.md" "### Curves"
 # --- input errors: exit 2, nothing written ---------------------------------------
 "$BIN" audit tracks/whistler-2010.yaml --rules $H --format json -o "$tmp/w.json" >"$tmp/out" 2>"$tmp/err"; rc=$?
 check "no centreline under computed rules: exit 2" [ "$rc" -eq 2 ]
-has "$tmp/err" "tracks/whistler-2010.yaml: error: /centreline: missing: rules 'trackaudit homologation (predicted speed)'"
+has "$tmp/err" "tracks/whistler-2010.yaml: error: /centreline: missing: rules 'trackaudit homologation, passive point mass (predicted speed)'"
 has "$tmp/err" "centreline.cross_sections"
 check "no centreline: nothing written" [ ! -e "$tmp/w.json" ]
 check "no centreline: stdout empty" [ ! -s "$tmp/out" ]
 
 # rules that ride the sled: each location's envelope searches the driver's errors
 # (a late steer box alone here: the sled's rides cost several point-mass ones)
-sed 's/^ride:/ride:\n  model: sled\n  errors: {late_steer_s: [0.0, 0.4]}/' "$ROOT/$H" > "$tmp/sled-rules.yaml"
+sed 's/^  model: point_mass.*/  model: sled\n  errors: {late_steer_s: [0.0, 0.4]}/' "$ROOT/$H" > "$tmp/sled-rules.yaml"
 # (one audit, every format: the JSON for the box points, the figures for issue 26 item 6)
 report_set "$tmp/sledset" tests/data/tracks/two-curves.yaml --rules "$tmp/sled-rules.yaml"; rc=$?
 cp "$tmp/sledset/out/two-curves.json" "$tmp/sled.json"
@@ -441,7 +443,7 @@ has "$tmp/err" "section 'nb' at station 625 m is in a curve but says in_bend: fa
 # rides' at the speed model's speeds)
 "$BIN" audit $T --rules $H --speed-scale 1.1 --format json -o "$tmp/c.json" >"$tmp/out" 2>"$tmp/err"; rc=$?
 check "--speed-scale under computed entries: exit 2" [ "$rc" -eq 2 ]
-has "$tmp/err" "error: --speed-scale 1.1: rules 'trackaudit homologation (predicted speed)'"
+has "$tmp/err" "error: --speed-scale 1.1: rules 'trackaudit homologation, passive point mass (predicted speed)'"
 check "--speed-scale refused: nothing written" [ ! -e "$tmp/c.json" ]
 
 # --- the ride block's limits -----------------------------------------------------

@@ -927,8 +927,8 @@ static void test_writers(void **state)
     ta_diag_init(&diags);
     ta_track t;
     ta_rules r;
-    assert_int_equal(ta_track_load("tracks/example-design.yaml", &t, &diags), TA_OK);
-    assert_int_equal(ta_rules_load("rules/homologation.yaml", &r, &diags), TA_OK);
+    assert_int_equal(ta_track_load("tests/data/tracks/example-point-mass.yaml", &t, &diags), TA_OK);
+    assert_int_equal(ta_rules_load("rules/homologation-point-mass.yaml", &r, &diags), TA_OK);
     char msg[256];
     ta_sim *sim = NULL;
     assert_int_equal(ta_sim_create(NULL, &sim, msg, sizeof msg), TA_OK);

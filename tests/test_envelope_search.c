@@ -43,7 +43,7 @@
 #define TOL_DEG 0.05   /* issue 24: agree with the brute-force grid within 0.05 deg */
 
 static const char *const TRACKS[] = {
-    "tracks/example-design.yaml",
+    "tests/data/tracks/example-point-mass.yaml",
     /* synthetic S-bends of 2-8 curves, fillets on both walls (tools/test_tracks.py) */
     "tests/data/tracks/two-curves.yaml", "tests/data/tracks/s-bends-4.yaml", "tests/data/tracks/s-bends-6.yaml",
     "tests/data/tracks/eight-curves.yaml",
@@ -70,7 +70,7 @@ static int setup(void **state)
     check_full = getenv("TA_CHECK_FULL") && strcmp(getenv("TA_CHECK_FULL"), "1") == 0;
     ta_diag_list d;
     ta_diag_init(&d);
-    if (ta_rules_load("rules/homologation.yaml", &rules, &d) != TA_OK) {
+    if (ta_rules_load("rules/homologation-point-mass.yaml", &rules, &d) != TA_OK) {
         ta_diag_print_all(stderr, &d);
         return -1;
     }

@@ -448,7 +448,7 @@ static void test_envelope_vs_grid(void **state)
     ta_track t;
     ta_diag_list d;
     ta_diag_init(&d);
-    assert_int_equal(ta_track_load("tracks/example-design.yaml", &t, &d), TA_OK);
+    assert_int_equal(ta_track_load("tests/data/tracks/example-point-mass.yaml", &t, &d), TA_OK);
     ta_diag_free(&d);
     ta_ride_rules rr;
     ta_ride_rules_defaults(&rr);

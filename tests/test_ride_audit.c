@@ -201,7 +201,7 @@ static void test_rules_entry(void **state)
     expect_near("contact_window_m default", "issue 16", r.ride.contact_window_m, 10.0, 0.0);
     ta_rules_free(&r);
 
-    assert_int_equal(ta_rules_load("rules/homologation.yaml", &r, NULL), TA_OK);
+    assert_int_equal(ta_rules_load("rules/homologation-point-mass.yaml", &r, NULL), TA_OK);
     assert_int_equal(r.entry_angles, TA_ENTRY_COMPUTED);
     ta_rules_free(&r);
     assert_int_equal(ta_rules_load("rules/containment.yaml", &r, NULL), TA_OK);

@@ -4,7 +4,8 @@
  * loader allows, a curve too tight for its cross-section.
  *
  * Oracles and tolerances:
- *   - energy on tracks/example-design.yaml itself with mu = 0 and no drag
+ *   - energy on the example design as drawn for the point mass
+ *     (tests/data/tracks/example-point-mass.yaml) with mu = 0 and no drag
  *     (the section 10 invariant, as test_ride.c checks it on its own track):
  *     v^2/2 + g (C_z(s) + z) + the w^2/2 each contact removes is constant at
  *     every 1 m sample to 1e-6 of v^2/2 there, from the start to the ride's
@@ -60,7 +61,7 @@ static void test_example_energy(void **state)
     ta_track t;
     ta_diag_list d;
     ta_diag_init(&d);
-    assert_int_equal(ta_track_load("tracks/example-design.yaml", &t, &d), TA_OK);
+    assert_int_equal(ta_track_load("tests/data/tracks/example-point-mass.yaml", &t, &d), TA_OK);
     ta_diag_free(&d);
     assert_true(t.has_surface);
     const ta_centreline *c = &t.centreline;

@@ -132,7 +132,7 @@ static void test_resume_is_the_ride(void **state)
 {
     (void)state;
     ta_track t;
-    load_example_design(&t);
+    load_example_point_mass(&t);
     ride_engine *e;
     char msg[256];
     assert_int_equal(ta_ride_engine_create(&t.centreline, &t.surface, &e, msg, sizeof msg), TA_OK);
@@ -181,7 +181,7 @@ static void test_resume_after_overtop(void **state)
 {
     (void)state;
     ta_track t;
-    load_example_design(&t);
+    load_example_point_mass(&t);
     lower_walls(&t);
     ride_engine *e;
     char msg[256];
@@ -256,7 +256,7 @@ static void test_envelopes_from_one_nominal(void **state)
 {
     (void)state;
     ta_track t;
-    load_example_design(&t);
+    load_example_point_mass(&t);
     double st[16];
     ta_side sd[16];
     size_t n = 0;

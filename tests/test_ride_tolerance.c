@@ -151,7 +151,7 @@ static ride_engine *e;
 static int setup(void **state)
 {
     (void)state;
-    load_example_design(&t);
+    load_example_point_mass(&t);
     char msg[256];
     if (ta_ride_engine_create(&t.centreline, &t.surface, &e, msg, sizeof msg) != TA_OK) {
         fprintf(stderr, "%s\n", msg);
@@ -201,7 +201,7 @@ static void test_search_rides_at_loose_tolerance(void **state)
  * driver's errors rides the steered sled, doc/physics.md section 11, at the
  * same 1e-7 as the point mass's search).  Oracle and tolerances as above: the
  * same ride at 1e-9.  Cases: tracks/whistler-like.yaml under
- * rules/homologation-sled.yaml's driver, a start every 100 m from 100 m to
+ * rules/homologation.yaml's driver, a start every 100 m from 100 m to
  * 1,400 m (the no-error sled's state there at 1e-9, heading along the velocity
  * as the envelope starts), and from each the 3^4 box of the errors (late steer
  * 0, 0.2, 0.4 s; no kick, or 2 deg 20 or 45 m on; aim offset 0, 0.15, 0.3 m;
@@ -214,7 +214,7 @@ static void test_sled_rides_at_loose_tolerance(void **state)
     ta_diag_list d;
     ta_diag_init(&d);
     if (ta_track_load("tracks/whistler-like.yaml", &w, &d) != TA_OK ||
-        ta_rules_load("rules/homologation-sled.yaml", &rules, &d) != TA_OK) {
+        ta_rules_load("rules/homologation.yaml", &rules, &d) != TA_OK) {
         ta_diag_print_all(stderr, &d);
         fail();
     }

@@ -56,7 +56,7 @@ static int setup(void **state)
     ta_diag_list d;
     ta_diag_init(&d);
     ta_rules rules;
-    if (ta_rules_load("rules/homologation.yaml", &rules, &d) != TA_OK || ta_track_load(TRACK, &track, &d) != TA_OK ||
+    if (ta_rules_load("rules/homologation-point-mass.yaml", &rules, &d) != TA_OK || ta_track_load(TRACK, &track, &d) != TA_OK ||
         ta_judged_items_make(&track, &rules, &items, &d) != TA_OK) {
         ta_diag_print_all(stderr, &d);
         return -1;

@@ -192,7 +192,7 @@ static void test_homologation_rules(void **state)
 {
     (void)state;
     ta_rules r;
-    assert_int_equal(ta_rules_load("rules/homologation.yaml", &r, NULL), TA_OK);
+    assert_int_equal(ta_rules_load("rules/homologation-point-mass.yaml", &r, NULL), TA_OK);
     assert_int_equal(r.speed_basis, TA_SPEED_PREDICTED_MAX);
     expect_near("max speed", "FIL for Sochi, 135 km/h (doc/physics.md 9)", r.max_speed_mps, 37.5, 0.0);
     expect_near("max load", "national luge rules (doc/physics.md 9)", r.max_g_load, 4.5, 0.0);

@@ -2,7 +2,7 @@
  * test_whistler_like.c - the illustrative Whistler-like reconstruction
  * (tracks/whistler-like.yaml, tools/whistler_like.py; issue 26 item 5;
  * doc/physics.md section 11, "A Whistler-like reconstruction") under the
- * steered sled's homologation rules (rules/homologation-sled.yaml).
+ * steered sled's homologation rules (rules/homologation.yaml).
  *
  * Only Turn 16's inside exit fillet location is checked (the one the
  * section t16-exit-inside names): the sled's rides are expensive.  Checks,
@@ -43,7 +43,7 @@
 #include "test_util.h"
 
 #define TRACK "tracks/whistler-like.yaml"
-#define RULES "rules/homologation-sled.yaml"
+#define RULES "rules/homologation.yaml"
 #define LOCATION "t16-exit-inside"
 #define ACCIDENT_ANGLE_DEG 8.0   /* the paper: Turn 16's entry angle */
 #define TOL_SEARCH_DEG 0.05      /* issue 24's accuracy of the search */

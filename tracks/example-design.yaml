@@ -52,73 +52,61 @@ centreline:
     - {start: 1150.0, length: 45.0, radius: 30.0, direction: right, transition: 10.0}
     - {start: 1205.0, length: 35.0, radius: 45.0, direction: left, transition: 8.0}
     - {start: 1280.0, length: 50.0, radius: 60.0, direction: right, transition: 10.0}
-  # The track surface for `trackaudit ride` (doc/physics.md section 10), ILLUSTRATIVE:
+  # The track surface for `trackaudit ride` (doc/physics.md section 10), ILLUSTRATIVE,
+  # drawn for steered sleds by tools/example_banks.py (which writes the list below):
   # a 1.4 m floor; in the straights 10 cm fillets and 1.2 m walls on both sides; in
-  # each curve a 0.5 m bank on its outer side that carries its sliders, its wall high
-  # enough for the nominal ride, and a 10 cm fillet with a 1.2 m wall on its inner
-  # side.  A bank blends in over its curve's entry transition; it is held 20 m past
-  # the curve's end and blends out over the next 30 m where the straight is at least
-  # 50 m long, else it is held until the next curve's entry transition (a passive
-  # point mass leaves a curve high on its wall, and a bank that narrows under it
-  # throws it off: `trackaudit ride` shows it).  Wall heights: the nominal ride's
-  # highest point on each bank plus 0.5 m, at least 1.5 m.  Not a real design.
+  # each curve a bank on its outer side (corner radius 2.5 m below a 30 m curve
+  # radius, 2.0 m below 45 m, else 1.5 m; its wall 1 m above the arc's top, curve 4's
+  # 2 m) and a 10 cm fillet with a 1.2 m wall on its inner side.  A bank starts to
+  # form 15 m before its curve and is full at the end of the entry transition; it is
+  # held 10 m past the curve and blends out over the next 20 m, or on a shorter
+  # straight is held until the next curve's bank starts to form.  The steered sled
+  # with no driver error rides it to the finish (`trackaudit ride
+  # tracks/example-design.yaml --rules homologation`).  Not a real design.
+  # (Drawn for the passive point mass, with 0.5 m banks and walls at its highest
+  # point plus 0.5 m, it is kept as tests/data/tracks/example-point-mass.yaml.)
   floor_width: 1.4          # m; illustrative
   cross_sections:           # illustrative
-    - {station: 0.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.10, height: 1.2}}
-    - {station: 60.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.10, height: 1.2}}   # curve 1: radius 40 m, left
-    - {station: 70.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.5}}
-    - {station: 105.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.5}}
-    - {station: 110.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.5}}   # curve 2: radius 28 m, right
-    - {station: 122.0, left: {corner_radius: 0.5, height: 1.5}, right: {corner_radius: 0.10, height: 1.2}}
-    - {station: 170.0, left: {corner_radius: 0.5, height: 1.5}, right: {corner_radius: 0.10, height: 1.2}}
-    - {station: 200.0, left: {corner_radius: 0.5, height: 1.5}, right: {corner_radius: 0.10, height: 1.2}}   # curve 3: radius 60 m, left
-    - {station: 210.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.5}}
-    - {station: 240.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.5}}
-    - {station: 260.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.5}}
-    - {station: 290.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.10, height: 1.2}}   # curve 4: radius 80 m, right
-    - {station: 310.0, left: {corner_radius: 0.5, height: 3.5}, right: {corner_radius: 0.10, height: 1.2}}
-    - {station: 370.0, left: {corner_radius: 0.5, height: 3.5}, right: {corner_radius: 0.10, height: 1.2}}
-    - {station: 400.0, left: {corner_radius: 0.5, height: 3.5}, right: {corner_radius: 0.10, height: 1.2}}   # curve 5: radius 35 m, left
-    - {station: 412.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.6}}
-    - {station: 450.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.6}}
-    - {station: 470.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.6}}   # curve 6: radius 32 m, right
-    - {station: 480.0, left: {corner_radius: 0.5, height: 4.5}, right: {corner_radius: 0.10, height: 1.2}}
-    - {station: 510.0, left: {corner_radius: 0.5, height: 4.5}, right: {corner_radius: 0.10, height: 1.2}}
-    - {station: 530.0, left: {corner_radius: 0.5, height: 4.5}, right: {corner_radius: 0.10, height: 1.2}}
-    - {station: 560.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.10, height: 1.2}}
-    - {station: 590.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.10, height: 1.2}}   # curve 7: radius 23 m, left
-    - {station: 605.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 2.07}}
-    - {station: 665.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 2.07}}
-    - {station: 700.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 2.07}}   # curve 8: radius 40 m, right
-    - {station: 710.0, left: {corner_radius: 0.5, height: 1.6}, right: {corner_radius: 0.10, height: 1.2}}
-    - {station: 740.0, left: {corner_radius: 0.5, height: 1.6}, right: {corner_radius: 0.10, height: 1.2}}
-    - {station: 760.0, left: {corner_radius: 0.5, height: 1.6}, right: {corner_radius: 0.10, height: 1.2}}   # curve 9: radius 32 m, left
-    - {station: 772.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.5}}
-    - {station: 810.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.5}}
-    - {station: 830.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.5}}   # curve 10: radius 26 m, right
-    - {station: 844.0, left: {corner_radius: 0.5, height: 2.0}, right: {corner_radius: 0.10, height: 1.2}}
-    - {station: 890.0, left: {corner_radius: 0.5, height: 2.0}, right: {corner_radius: 0.10, height: 1.2}}
-    - {station: 910.0, left: {corner_radius: 0.5, height: 2.0}, right: {corner_radius: 0.10, height: 1.2}}   # curve 11: radius 35 m, left
-    - {station: 920.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.9}}
-    - {station: 955.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.9}}
-    - {station: 975.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.9}}
-    - {station: 1005.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.10, height: 1.2}}
-    - {station: 1020.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.10, height: 1.2}}   # curve 12: radius 50 m, right
-    - {station: 1032.0, left: {corner_radius: 0.5, height: 1.5}, right: {corner_radius: 0.10, height: 1.2}}
-    - {station: 1080.0, left: {corner_radius: 0.5, height: 1.5}, right: {corner_radius: 0.10, height: 1.2}}
-    - {station: 1100.0, left: {corner_radius: 0.5, height: 1.5}, right: {corner_radius: 0.10, height: 1.2}}   # curve 13: radius 32 m, left
-    - {station: 1110.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 2.2}}
-    - {station: 1140.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 2.2}}
-    - {station: 1150.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 2.2}}   # curve 14: radius 30 m, right
-    - {station: 1160.0, left: {corner_radius: 0.5, height: 2.1}, right: {corner_radius: 0.10, height: 1.2}}
-    - {station: 1195.0, left: {corner_radius: 0.5, height: 2.1}, right: {corner_radius: 0.10, height: 1.2}}
-    - {station: 1205.0, left: {corner_radius: 0.5, height: 2.1}, right: {corner_radius: 0.10, height: 1.2}}   # curve 15: radius 45 m, left
-    - {station: 1213.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.5}}
-    - {station: 1240.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.5}}
-    - {station: 1280.0, left: {corner_radius: 0.10, height: 1.2}, right: {corner_radius: 0.5, height: 1.5}}   # curve 16: radius 60 m, right
-    - {station: 1290.0, left: {corner_radius: 0.5, height: 1.5}, right: {corner_radius: 0.10, height: 1.2}}
-    - {station: 1330.0, left: {corner_radius: 0.5, height: 1.5}, right: {corner_radius: 0.10, height: 1.2}}
-    - {station: 1340.0, left: {corner_radius: 0.5, height: 1.5}, right: {corner_radius: 0.0, height: 1.2}}   # the outrun's right wall squared off
+    - {station: 0.0, left: {corner_radius: 0.1, height: 1.2}, right: {corner_radius: 0.1, height: 1.2}}
+    - {station: 45.0, left: {corner_radius: 0.1, height: 1.2}, right: {corner_radius: 0.1, height: 1.2}}
+    - {station: 70.0, left: {corner_radius: 0.1, height: 1.2}, right: {corner_radius: 2, height: 3}}   # curve 1: radius 40 m, left, from 60 m; its bank full
+    - {station: 105.0, left: {corner_radius: 0.1, height: 1.2}, right: {corner_radius: 2, height: 3}}
+    - {station: 122.0, left: {corner_radius: 2.5, height: 3.5}, right: {corner_radius: 0.1, height: 1.2}}   # curve 2: radius 28 m, right, from 110 m; its bank full
+    - {station: 185.0, left: {corner_radius: 2.5, height: 3.5}, right: {corner_radius: 0.1, height: 1.2}}
+    - {station: 210.0, left: {corner_radius: 0.1, height: 1.2}, right: {corner_radius: 1.5, height: 2.5}}   # curve 3: radius 60 m, left, from 200 m; its bank full
+    - {station: 250.0, left: {corner_radius: 0.1, height: 1.2}, right: {corner_radius: 1.5, height: 2.5}}
+    - {station: 270.0, left: {corner_radius: 0.1, height: 1.2}, right: {corner_radius: 0.1, height: 1.2}}
+    - {station: 275.0, left: {corner_radius: 0.1, height: 1.2}, right: {corner_radius: 0.1, height: 1.2}}
+    - {station: 310.0, left: {corner_radius: 1.5, height: 3.5}, right: {corner_radius: 0.1, height: 1.2}}   # curve 4: radius 80 m, right, from 290 m; its bank full
+    - {station: 385.0, left: {corner_radius: 1.5, height: 3.5}, right: {corner_radius: 0.1, height: 1.2}}
+    - {station: 412.0, left: {corner_radius: 0.1, height: 1.2}, right: {corner_radius: 2, height: 3}}   # curve 5: radius 35 m, left, from 400 m; its bank full
+    - {station: 455.0, left: {corner_radius: 0.1, height: 1.2}, right: {corner_radius: 2, height: 3}}
+    - {station: 480.0, left: {corner_radius: 2, height: 3}, right: {corner_radius: 0.1, height: 1.2}}   # curve 6: radius 32 m, right, from 470 m; its bank full
+    - {station: 520.0, left: {corner_radius: 2, height: 3}, right: {corner_radius: 0.1, height: 1.2}}
+    - {station: 540.0, left: {corner_radius: 0.1, height: 1.2}, right: {corner_radius: 0.1, height: 1.2}}
+    - {station: 575.0, left: {corner_radius: 0.1, height: 1.2}, right: {corner_radius: 0.1, height: 1.2}}
+    - {station: 605.0, left: {corner_radius: 0.1, height: 1.2}, right: {corner_radius: 2.5, height: 3.5}}   # curve 7: radius 23 m, left, from 590 m; its bank full
+    - {station: 685.0, left: {corner_radius: 0.1, height: 1.2}, right: {corner_radius: 2.5, height: 3.5}}
+    - {station: 710.0, left: {corner_radius: 2, height: 3}, right: {corner_radius: 0.1, height: 1.2}}   # curve 8: radius 40 m, right, from 700 m; its bank full
+    - {station: 745.0, left: {corner_radius: 2, height: 3}, right: {corner_radius: 0.1, height: 1.2}}
+    - {station: 772.0, left: {corner_radius: 0.1, height: 1.2}, right: {corner_radius: 2, height: 3}}   # curve 9: radius 32 m, left, from 760 m; its bank full
+    - {station: 815.0, left: {corner_radius: 0.1, height: 1.2}, right: {corner_radius: 2, height: 3}}
+    - {station: 844.0, left: {corner_radius: 2.5, height: 3.5}, right: {corner_radius: 0.1, height: 1.2}}   # curve 10: radius 26 m, right, from 830 m; its bank full
+    - {station: 895.0, left: {corner_radius: 2.5, height: 3.5}, right: {corner_radius: 0.1, height: 1.2}}
+    - {station: 920.0, left: {corner_radius: 0.1, height: 1.2}, right: {corner_radius: 2, height: 3}}   # curve 11: radius 35 m, left, from 910 m; its bank full
+    - {station: 965.0, left: {corner_radius: 0.1, height: 1.2}, right: {corner_radius: 2, height: 3}}
+    - {station: 985.0, left: {corner_radius: 0.1, height: 1.2}, right: {corner_radius: 0.1, height: 1.2}}
+    - {station: 1005.0, left: {corner_radius: 0.1, height: 1.2}, right: {corner_radius: 0.1, height: 1.2}}
+    - {station: 1032.0, left: {corner_radius: 1.5, height: 2.5}, right: {corner_radius: 0.1, height: 1.2}}   # curve 12: radius 50 m, right, from 1020 m; its bank full
+    - {station: 1085.0, left: {corner_radius: 1.5, height: 2.5}, right: {corner_radius: 0.1, height: 1.2}}
+    - {station: 1110.0, left: {corner_radius: 0.1, height: 1.2}, right: {corner_radius: 2, height: 3}}   # curve 13: radius 32 m, left, from 1100 m; its bank full
+    - {station: 1140.0, left: {corner_radius: 0.1, height: 1.2}, right: {corner_radius: 2, height: 3}}
+    - {station: 1160.0, left: {corner_radius: 2, height: 3}, right: {corner_radius: 0.1, height: 1.2}}   # curve 14: radius 30 m, right, from 1150 m; its bank full
+    - {station: 1195.0, left: {corner_radius: 2, height: 3}, right: {corner_radius: 0.1, height: 1.2}}
+    - {station: 1213.0, left: {corner_radius: 0.1, height: 1.2}, right: {corner_radius: 1.5, height: 2.5}}   # curve 15: radius 45 m, left, from 1205 m; its bank full
+    - {station: 1265.0, left: {corner_radius: 0.1, height: 1.2}, right: {corner_radius: 1.5, height: 2.5}}
+    - {station: 1290.0, left: {corner_radius: 1.5, height: 2.5}, right: {corner_radius: 0.1, height: 1.2}}   # curve 16: radius 60 m, right, from 1280 m; its bank full
+    - {station: 1340.0, left: {corner_radius: 1.5, height: 2.5}, right: {corner_radius: 0, height: 1.2}}   # the outrun's right wall squared off
 speed_model:                # a luge single: sled and slider
   mass: 110                 # kg; illustrative
   friction: [0.0033, 0.0051]  # 0.0042 +- 0.0009, the radar study of doc/physics.md section 9
@@ -153,24 +141,24 @@ turns:
         fillet_radius: 0.10      # m; the cross-sections' 10 cm inside fillet
         slope: 0.135             # rad; the grade there
         in_bend: true
-        exit_wall_height: 1.5    # m; the opposite (right) wall, curve 1's bank
+        exit_wall_height: 3.0    # m; the opposite (right) wall, curve 1's bank
       - id: t1-exit-inside
         station: 160.0           # m along the centreline; in curve 2 (right), its inside wall
         turn_radius: 32.9        # m; the plan radius at the right toe: 1 / (1/28 m) + ... (the centreline's)
         fillet_radius: 0.10      # m; the cross-sections' 10 cm inside fillet
         slope: 0.125             # rad; the grade there
         in_bend: true
-        exit_wall_height: 1.5    # m; the opposite (left) wall there
+        exit_wall_height: 3.5    # m; the opposite (left) wall there, curve 2's bank
   - name: "S1"
     sections:
       - id: s1-left
         side: left                  # the left wall of the straight between curves 3 and 4
-        station: 280.0              # m
+        station: 272.0              # m
         turn_radius: 1000.0      # m; a straight (the largest radius trackaudit takes)
         fillet_radius: 0.10      # m; the FIBT 2007 straight fillet (16.14)
         slope: 0.133             # rad
         in_bend: false
-        exit_wall_height: 1.26   # m; the right wall, rising into curve 4's bank
+        exit_wall_height: 1.2    # m; the right wall of the straight
       - id: s1-right
         side: right                 # the right wall after curve 4 (the outside of curve 5's entry)
         station: 375.0              # m
@@ -178,7 +166,7 @@ turns:
         fillet_radius: 0.10      # m
         slope: 0.13              # rad
         in_bend: false
-        exit_wall_height: 3.5    # m; the left wall: curve 4's bank, built high
+        exit_wall_height: 3.5    # m; the left wall: curve 4's bank, built high, held to curve 5's entry
   - name: "2"
     sections:
       - id: t2-apex-inside
@@ -187,14 +175,14 @@ turns:
         fillet_radius: 0.10      # m
         slope: -0.04             # rad; slight uphill
         in_bend: true
-        exit_wall_height: 2.07   # m; the right wall, curve 7's bank
+        exit_wall_height: 3.5    # m; the right wall, curve 7's bank
       - id: t2-exit-inside
         station: 720.0              # m; in curve 8 (right, 40 m), its inside wall
         turn_radius: 39.3        # m
         fillet_radius: 0.10      # m
         slope: 0.119             # rad
         in_bend: true
-        exit_wall_height: 1.6    # m; the left wall, curve 8's bank
+        exit_wall_height: 3.0    # m; the left wall, curve 8's bank
   - name: "3"
     sections:
       - id: t3-exit-inside
@@ -203,7 +191,7 @@ turns:
         fillet_radius: 0.10      # m
         slope: 0.01              # rad
         in_bend: true
-        exit_wall_height: 1.5    # m
+        exit_wall_height: 2.5    # m; the left wall, curve 12's bank
         speed: 31.0              # m/s; illustrative local speed
   - name: "outrun"
     sections:
@@ -214,7 +202,7 @@ turns:
         fillet_radius: 0.0       # square corner: the surface's right wall squared off from 1340 m
         slope: -0.12             # rad; uphill braking stretch
         in_bend: false
-        exit_wall_height: 1.5    # m
+        exit_wall_height: 2.5    # m; the left wall, curve 16's bank held to the end
         tolerances:
           turn_radius: 10.0      # m; illustrative survey uncertainty
           slope: 0.01            # rad; illustrative

@@ -2,20 +2,19 @@
 # is the speed trackaudit predicts along the centreline (doc/physics.md section 9,
 # Mossner et al. 2011), not the designer's, and the track's top speed and curve
 # loads are held to the published limits.  The entry angle at each fillet is the
-# one the track's geometry produces (the ride of the steered sled, doc/physics.md
-# section 11, over its driver-error envelope).
+# one the track's geometry produces (the ride, doc/physics.md section 10).
 # Containment and the fillet policy are those of rules/containment.yaml.
-# THIS FILE: rules/homologation.yaml with the steered sled of doc/physics.md
-# section 11 (ride.model: sled) and its driver-error envelope as the entry
-# envelope (ride.errors; the grip over each track's speed_model.grip).  The sled
-# costs about 6 times the point mass's rides; rules/homologation.yaml keeps the
-# point mass.
+# THIS FILE: rules/homologation.yaml with the passive point mass of doc/physics.md
+# section 10 (ride.model: point_mass) and its start box (lateral offset and speed,
+# friction and drag) as the entry envelope, for comparison and for tracks drawn for
+# it (tests/data/tracks/example-point-mass.yaml): on banks drawn for steered sleds
+# the point mass swings 3-7x past the quasi-static line (issue 26).
 #   - 37.5 m/s (135 km/h): the maximum speed the FIL set for new luge tracks (its
 #     instruction for Sochi), as doc/physics.md section 9 quotes it;
 #   - 4.5 g: the largest curve load, from national luge track rules based on the
 #     FIL's, as doc/physics.md section 9 quotes it;
 #   - the design-speed tolerance is an assumption (below).
-name: trackaudit homologation, steered sled (predicted speed)
+name: trackaudit homologation, passive point mass (predicted speed)
 description: >-
   Test each section at the predicted maximum speed of the track (its fastest
   case where the speed model gives ranges), hold the predicted top speed to the
@@ -29,26 +28,17 @@ speed:
 limits:
   max_speed: 37.5       # m/s = 135 km/h; FIL maximum for new luge tracks (for Sochi), doc/physics.md section 9
   max_g_load: 4.5       # N/(m g); national luge track rules based on the FIL's, doc/physics.md section 9
-# The entry angles come from the design itself (doc/physics.md section 11): every
-# fillet location of the track surface is checked at the worst contact of the
-# steered sled's rides over the driver-error envelope below, the angle and speed
-# at which the track's own curves send a driver who errs that much into that
-# wall.  No source gives the envelope's size: every number of the ride block is
-# a judgement (section 11, "Driver errors: the entry envelope"); the grip range
-# is each track's speed_model.grip (section 11's 0.3-0.5, assumed).
+# The entry angles come from the design itself (doc/physics.md section 10): every
+# fillet location of the track surface is checked at the worst contact of its
+# ride envelope, the angle and speed at which the track's own curves send
+# sliders into that wall.  No source gives the envelope's size: every number of
+# the ride block is a judgement.
 entry_angles: computed
 ride:
-  model: sled               # doc/physics.md section 11: runners that grip, a driver who follows the line
+  model: point_mass         # doc/physics.md section 10: the passive point mass
   window_m: 60              # m; judgement: the rides start 60 m before the section, about one curve and its exit
-  lateral_offset_m: 0.3     # m; judgement, as rules/homologation.yaml (under the sled: the start's offset of the reach margin)
-  steering_speed_mps: 0.5   # m/s; judgement, as rules/homologation.yaml (under the sled: the reach margin's sideways push)
-  # driver: section 11's defaults (an expert: lag 0.2 s anticipated, preview 1 s, ...), assumed
-  errors:
-    late_steer_s: [0, 0.4]      # s; judgement (human reaction times): the feed-forward up to 0.4 s late;
-                                # section 11: 0.35-0.4 s late gives Whistler's 8 deg at a Whistler-like Turn 16
-    heading_kick_deg: [0, 2]    # deg; judgement: a heading kick of up to 2 deg towards the inside, anywhere
-                                # from a curve's exit transition to 60 m past it (a glove on the ice, a bump)
-    offset_m: [0, 0.3]          # m; judgement: the driver's aim up to 0.3 m up the outer bank (a sled's half-width)
+  lateral_offset_m: 0.3     # m; judgement: a slider off the nominal line by up to a sled's half-width
+  steering_speed_mps: 0.5   # m/s; judgement: a steering input, a sideways speed a slider can give the sled
 # For sections without a station (none in the bundled tracks) the stated envelope:
 entry_angle_deg:
   min: 0.5              # deg; as rules/containment.yaml (assumed envelope of steering errors)
