@@ -9,7 +9,7 @@
 #   - ridden by the steered sled with the expert driver and no error (grip at the
 #     track's lowest, 0.3) it reaches the finish and meets no inside fillet of
 #     Turn 16;
-#   - under rules/homologation-sled.yaml (section 11's driver-error envelope) the
+#   - under rules/homologation.yaml (section 11's driver-error envelope) the
 #     audit meets Turn 16's inside exit fillet at 8 deg or more and FAILS it over
 #     the 1 m outside exit wall.
 #
@@ -138,7 +138,7 @@ w("# the inside fillet at 10.9 deg): 45 m transitions, the bank's wall cut down 
 w("# paper's 1 m in the exit transition with the arc kept, the arc blended to a fillet")
 w("# once the sled is on the floor (below, and doc/physics.md section 11).")
 w("# What the file is for: an expert driver with no error (the steered sled's nominal)")
-w("# meets no fillet anywhere; the driver errors of rules/homologation-sled.yaml meet")
+w("# meets no fillet anywhere; the driver errors of rules/homologation.yaml meet")
 w("# Turn 16's inside exit fillet at 8 deg or more and fail it over the 1 m wall")
 w("# (tests/test_whistler_like.c; README.md gives the figures).")
 w("name: Whistler-like reconstruction (illustrative)")

@@ -22,7 +22,7 @@
 # paper's 1 m in the exit transition with the arc kept, the arc blended to a fillet
 # once the sled is on the floor (below, and doc/physics.md section 11).
 # What the file is for: an expert driver with no error (the steered sled's nominal)
-# meets no fillet anywhere; the driver errors of rules/homologation-sled.yaml meet
+# meets no fillet anywhere; the driver errors of rules/homologation.yaml meet
 # Turn 16's inside exit fillet at 8 deg or more and fail it over the 1 m wall
 # (tests/test_whistler_like.c; README.md gives the figures).
 name: Whistler-like reconstruction (illustrative)
