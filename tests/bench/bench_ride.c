@@ -2,8 +2,9 @@
  * bench_ride.c - CPU cost of the ride (issue 16): one nominal ride of the
  * example design, and the entry envelope of one section.
  *
- * Track: tracks/example-design.yaml (16 curves, 19 grade points, its
- * illustrative cross-sections) stretched to 1,400 m like bench_speed (every
+ * Track: the example design as drawn for the point mass
+ * (tests/data/tracks/example-point-mass.yaml: 16 curves, 19 grade points, its
+ * 0.5 m banks, which the point mass rides to the finish) stretched to 1,400 m like bench_speed (every
  * station x 1400/1350: grade, curves, cross-sections, sections).  The nominal
  * ride starts at the first station on the centreline at the fastest end of
  * the speed model, samples every 5 m, and rides to the finish.  The envelope
@@ -31,8 +32,8 @@ int main(void)
     ta_track t;
     ta_diag_list d;
     ta_diag_init(&d);
-    if (ta_track_load("tracks/example-design.yaml", &t, &d) != TA_OK || !t.has_surface) {
-        fprintf(stderr, "bench_ride: cannot load tracks/example-design.yaml with its cross-sections\n");
+    if (ta_track_load("tests/data/tracks/example-point-mass.yaml", &t, &d) != TA_OK || !t.has_surface) {
+        fprintf(stderr, "bench_ride: cannot load tests/data/tracks/example-point-mass.yaml with its cross-sections\n");
         return 1;
     }
     ta_diag_free(&d);

@@ -1,11 +1,16 @@
 /*
  * bench_ride_audit.c - cost of the audit with computed entry angles (issue 16).
  *
- *  1. tracks/example-design.yaml under rules/homologation.yaml (entry_angles:
- *     computed: one nominal ride, one entry envelope per section with a
- *     station, then the fillet checks at the computed contacts) on 2 threads:
- *     median wall-clock and process CPU time over NRUNS runs, against the
- *     issue's target of 2 s on 2 threads;
+ *  0. tracks/example-design.yaml under rules/homologation.yaml (the steered
+ *     sled over its driver-error box, every fillet location judged) on 2
+ *     threads, one run (20-30 s of CPU): wall-clock and process CPU time,
+ *     against issue 24's budget of 3 s wall on 2 threads;
+ *  1. the passive point mass: the example as drawn for it
+ *     (tests/data/tracks/example-point-mass.yaml) under
+ *     rules/homologation-point-mass.yaml (entry_angles: computed: one nominal
+ *     ride, one entry envelope per location, then the fillet checks at the
+ *     computed contacts) on 2 threads: median wall-clock and process CPU time
+ *     over NRUNS runs (the figures before the sled, comparable);
  *  2. where it goes: each section's envelope alone (one thread, thread CPU
  *     time) and its rides;
  *  3. the nominal ride shared: every section's envelope by
@@ -47,15 +52,31 @@ int main(void)
     ta_diag_init(&diags);
     ta_track t;
     ta_rules r;
-    if (ta_track_load("tracks/example-design.yaml", &t, &diags) != TA_OK ||
-        ta_rules_load("rules/homologation.yaml", &r, &diags) != TA_OK)
-        return fail("cannot load the example design or the homologation rules", &diags);
     ta_sim *sim;
     if (ta_sim_create(NULL, &sim, NULL, 0) != TA_OK)
         return fail("cannot create the simulator", &diags);
     ta_audit_options opts;
     ta_audit_options_defaults(&opts);
     opts.threads = 2;
+    {
+        if (ta_track_load("tracks/example-design.yaml", &t, &diags) != TA_OK ||
+            ta_rules_load("rules/homologation.yaml", &r, &diags) != TA_OK)
+            return fail("cannot load the example design or the homologation rules", &diags);
+        double w0 = clock_s(CLOCK_MONOTONIC), c0 = clock_s(CLOCK_PROCESS_CPUTIME_ID);
+        ta_track_audit a;
+        if (ta_audit_track(sim, &t, &r, &opts, &a, &diags) != TA_OK)
+            return fail("the sled's audit failed", &diags);
+        const double w = clock_s(CLOCK_MONOTONIC) - w0, c = clock_s(CLOCK_PROCESS_CPUTIME_ID) - c0;
+        printf("sled: example design under rules/homologation.yaml (the steered sled, every location), 2 threads, "
+               "one run: %.3f s wall, %.3f s CPU (issue 24's budget <= 3.0 s: %s); %zu PASS, %zu FAIL\n", w, c,
+               w <= 3.0 ? "met" : "NOT MET", a.n_pass, a.n_fail);
+        ta_track_audit_free(&a);
+        ta_track_free(&t);
+        ta_rules_free(&r);
+    }
+    if (ta_track_load("tests/data/tracks/example-point-mass.yaml", &t, &diags) != TA_OK ||
+        ta_rules_load("rules/homologation-point-mass.yaml", &r, &diags) != TA_OK)
+        return fail("cannot load the point mass's example or its homologation rules", &diags);
     double wall[NRUNS], cpu[NRUNS];
     size_t pass = 0, fail_n = 0;
     for (int k = 0; k < NRUNS; k++) {
@@ -71,7 +92,8 @@ int main(void)
     }
     qsort(wall, NRUNS, sizeof *wall, cmp_double);
     qsort(cpu, NRUNS, sizeof *cpu, cmp_double);
-    printf("example design under rules/homologation.yaml (computed entry angles), 2 threads: median %.3f s wall, "
+    printf("example design (point mass) under rules/homologation-point-mass.yaml (computed entry angles), 2 threads: "
+           "median %.3f s wall, "
            "%.3f s CPU over %d runs (target <= %.1f s: %s); %zu PASS, %zu FAIL\n",
            wall[NRUNS / 2], cpu[NRUNS / 2], NRUNS, TARGET_S, wall[NRUNS / 2] <= TARGET_S ? "met" : "NOT MET", pass,
            fail_n);

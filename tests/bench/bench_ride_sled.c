@@ -3,8 +3,9 @@
  * 11) against the point mass (section 10), in one run (issue 26: one sled
  * ride of the example design at most 3x the point mass's).
  *
- * Track: tracks/example-design.yaml as it is (not stretched: its figures are
- * those of doc/physics.md section 11, "Cost").  Both rides start at the first
+ * Track: the example design as drawn for the point mass
+ * (tests/data/tracks/example-point-mass.yaml, not stretched: its figures are
+ * those of doc/physics.md section 11, "Cost"; both models on one surface).  Both rides start at the first
  * station at the track's start speed with the fastest end of the speed model,
  * sample every 5 m, and ride to their end: the point mass to the finish, the
  * nominal sled (section 11's defaults) to wherever it ends (it overtops curve
@@ -30,8 +31,8 @@ int main(void)
     ta_track t;
     ta_diag_list d;
     ta_diag_init(&d);
-    if (ta_track_load("tracks/example-design.yaml", &t, &d) != TA_OK || !t.has_surface) {
-        fprintf(stderr, "bench_ride_sled: cannot load tracks/example-design.yaml with its cross-sections\n");
+    if (ta_track_load("tests/data/tracks/example-point-mass.yaml", &t, &d) != TA_OK || !t.has_surface) {
+        fprintf(stderr, "bench_ride_sled: cannot load tests/data/tracks/example-point-mass.yaml with its cross-sections\n");
         return 1;
     }
     ta_diag_free(&d);

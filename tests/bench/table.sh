@@ -82,7 +82,9 @@ BEGIN {
     row("sled_point_mass_ms", "ride: the point mass on it (same run)", num(L, "^  point mass median", "median"), "ms", "", "")
     row("sled_ratio", "ride: sled / point mass (same run; issue 26)", num(L, "^  sled / point mass", "mass:"), "x", 3, "<=")
     row("ride_envelope_ms", "ride: one entry envelope (a 20 m location; issue 24: <= 100 ms)", num(R, "envelopes", "median"), "ms", 100, "<=")
-    row("homologation_s", "homologation audit, every location, 2 threads (wall; issue 24: <= 3 s)", num(H, "^example design", "median"), "s", 3.0, "<=")
-    row("homologation_cpu_s", "homologation audit, 2 threads (CPU)", num(H, "^example design", "wall,"), "s", "", "")
+    row("homologation_sled_s", "homologation audit (the sled), every location, 2 threads (wall; issue 24: <= 3 s)", num(H, "^sled: example design", "run:"), "s", 3.0, "<=")
+    row("homologation_sled_cpu_s", "homologation audit (the sled), 2 threads (CPU)", num(H, "^sled: example design", "wall,"), "s", "", "")
+    row("homologation_s", "point mass homologation audit (example-point-mass), 2 threads (wall)", num(H, "^example design \\(point mass\\)", "median"), "s", "", "")
+    row("homologation_cpu_s", "point mass homologation audit, 2 threads (CPU)", num(H, "^example design \\(point mass\\)", "wall,"), "s", "", "")
 }' </dev/null
 exit $status
