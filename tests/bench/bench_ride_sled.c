@@ -36,7 +36,7 @@ int main(void)
         return 1;
     }
     ta_diag_free(&d);
-    const ta_centreline *c = &t.centreline;
+    const ta_centreline *c = &t.centreline;   /* the point mass's example first, then the redrawn one */
     const int n = getenv("BENCH_QUICK") ? NRIDES_QUICK : NRIDES;
     ta_ride_start st = { .station_m = c->grade[0].station_m, .speed_mps = c->start_speed_mps,
                          .sample_interval_m = 5.0 };
@@ -70,6 +70,36 @@ int main(void)
            rs.rhs_evals);
     printf("  sled / point mass: %.2fx (same run); target <= 3x\n", ms / mp);
     ta_ride_result_free(&rp);
+    ta_ride_result_free(&rs);
+    ta_track_free(&t);
+
+    /* the sled on the example as drawn for it (tracks/example-design.yaml: 1.5-2.5 m banks), to the finish,
+     * against the point mass's ride of the surface drawn for it (the median above) */
+    ta_diag_init(&d);
+    if (ta_track_load("tracks/example-design.yaml", &t, &d) != TA_OK || !t.has_surface) {
+        fprintf(stderr, "bench_ride_sled: cannot load tracks/example-design.yaml with its cross-sections\n");
+        return 1;
+    }
+    ta_diag_free(&d);
+    c = &t.centreline;
+    st.station_m = c->grade[0].station_m;
+    st.speed_mps = c->start_speed_mps;
+    ta_track_speed_params(&t, &st.params);
+    st.model = TA_RIDE_SLED;
+    for (int i = 0; i < n; i++) {
+        ta_ride_result_free(&rs);
+        double t0 = cpu_us();
+        ta_status b = ta_ride_run(c, &t.surface, &st, &rs, msg, sizeof msg);
+        ts[i] = cpu_us() - t0;
+        if (b != TA_OK) {
+            fprintf(stderr, "bench_ride_sled: %s\n", msg);
+            return 1;
+        }
+    }
+    const double mr = median(ts, n);
+    printf("  redrawn: the sled on tracks/example-design.yaml %s at %.1f m, median %.2f ms CPU (%ld steps), %.2fx the "
+           "point mass's ride of the surface drawn for it\n", ta_ride_end_name(rs.end), rs.end_station_m, mr * 1e-3,
+           rs.steps, mr / mp);
     ta_ride_result_free(&rs);
     ta_track_free(&t);
     return 0;

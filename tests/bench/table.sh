@@ -81,6 +81,8 @@ BEGIN {
     row("sled_ride_ms", "ride: one sled ride of the example (to its end)", num(L, "^  sled median", "median"), "ms", "", "")
     row("sled_point_mass_ms", "ride: the point mass on it (same run)", num(L, "^  point mass median", "median"), "ms", "", "")
     row("sled_ratio", "ride: sled / point mass (same run; issue 26)", num(L, "^  sled / point mass", "mass:"), "x", 3, "<=")
+    row("sled_redrawn_ms", "ride: the sled on the redrawn example, to the finish", num(L, "^  redrawn", "median"), "ms", "", "")
+    row("sled_redrawn_ratio", "ride: that / the point mass on its own surface", num(L, "^  redrawn", "steps), "), "x", 3, "<=")
     row("ride_envelope_ms", "ride: one entry envelope (a 20 m location; issue 24: <= 100 ms)", num(R, "envelopes", "median"), "ms", 100, "<=")
     row("homologation_sled_s", "homologation audit (the sled), every location, 2 threads (wall; issue 24: <= 3 s)", num(H, "^sled: example design", "run:"), "s", 3.0, "<=")
     row("homologation_sled_cpu_s", "homologation audit (the sled), 2 threads (CPU)", num(H, "^sled: example design", "wall,"), "s", "", "")
