@@ -224,12 +224,113 @@ static void test_against_reference(void **state)
                 fmin(a.worst_angle_deg, b.worst_angle_deg), b.worst_angle_deg, TOL_SEARCH_DEG);
 }
 
+/* ---- the example design redrawn for the sled, under rules/homologation.yaml ----
+ * A location whose inside wall the box's rides meet only in a sliver of the
+ * box (the ride reaching the toe in the last metre before the corner widens
+ * into the next curve's bank) is "not reached" by the coarse lattice alone;
+ * the reach stage (envelope.c) walks the rides that end near the wall onto
+ * it.  Oracle: the brute-force grid, 21 x 21 x 3 x 3 plus compass refinement
+ * (the reference search, judged as the audit judges), measured +0.1815 m at
+ * 14.126 deg on curve10-right-834m (NOT_CONTAINED) and -0.2135 m at 14.024
+ * deg on t2-exit-inside, where the lattice without the reach stage reached
+ * neither (488 and 244 rides); tolerance: 0.05 deg of entry angle in the
+ * judged value at the grid's contact (tests/test_envelope_search.c's
+ * tol_value_m), measured 0.0226 and 0.0171 m.  make check: the lattice
+ * against those recorded figures; make check-full: against the grid run now;
+ * TA_FULL_REFERENCE=1: every location of the example against the grid. */
+typedef struct {
+    const char *id;
+    double grid_value_m, tol_m;   /* the grid's judged worst and its tolerance, measured */
+} sliver_case;
+
+static void test_redrawn_example_against_reference(void **state)
+{
+    (void)state;
+    static const sliver_case cases[] = { { "curve10-right-834m", 0.1815, 0.0226 },
+                                         { "t2-exit-inside", -0.2135, 0.0171 } };
+    const bool full = getenv("TA_FULL_REFERENCE") && strcmp(getenv("TA_FULL_REFERENCE"), "1") == 0;
+    ta_track ex;
+    ta_rules r;
+    ta_judged_items its;
+    ta_diag_list d;
+    ta_diag_init(&d);
+    if (ta_track_load("tracks/example-design.yaml", &ex, &d) != TA_OK ||
+        ta_rules_load("rules/homologation.yaml", &r, &d) != TA_OK || ta_judged_items_make(&ex, &r, &its, &d) != TA_OK) {
+        ta_diag_print_all(stderr, &d);
+        fail();
+    }
+    ta_ride_model_setup m;
+    ta_audit_ride_model(&ex, &r, &m);
+    ta_ride_nominal *nom;
+    ta_sim *sim;
+    char msg[256];
+    if (ta_ride_nominal_create_model(&ex.centreline, &ex.surface, &ex.speed_model, TA_GRAVITY_MPS2, &m, &nom, msg,
+                                     sizeof msg) != TA_OK || ta_sim_create(NULL, &sim, msg, sizeof msg) != TA_OK)
+        fail_msg("%s", msg);
+    ta_audit_options opts;
+    ta_audit_options_defaults(&opts);
+    int checked = 0, misses = 0;
+    for (size_t i = 0; i < its.n; i++) {
+        const ta_section *s = &its.items[i];
+        const sliver_case *c = NULL;
+        for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++)
+            if (strcmp(s->id, cases[k].id) == 0)
+                c = &cases[k];
+        if (!s->derived || (!c && !full))
+            continue;
+        ta_rules lat = r, ref = r;
+        ref.ride.reference_grid = 21;
+        ta_ride_envelope a, b;
+        memset(&b, 0, sizeof b);
+        if (ta_audit_judged_envelope(sim, &ex, nom, s, &lat, &opts, &a, &d) != TA_OK)
+            fail_msg("%s: the judged envelope failed", s->id);
+        const bool grid = full || ta_check_full();
+        if (grid && ta_audit_judged_envelope(sim, &ex, nom, s, &ref, &opts, &b, &d) != TA_OK)
+            fail_msg("%s: the reference grid failed", s->id);
+        double want = c ? c->grid_value_m : 0.0, tol = c ? c->tol_m : 0.0;
+        if (grid && b.reached) {
+            /* 0.05 deg of entry angle in the judged value at the grid's contact, or the bound's slope */
+            ta_envelope_contact ec = { .station_m = b.station_m, .speed_mps = b.speed_mps,
+                                       .entry_angle_deg = b.worst_angle_deg };
+            double v0, v1;
+            if (ta_audit_contact_value(sim, &ex, s, &r, &opts, &ec, &v0, msg, sizeof msg) != TA_OK)
+                fail_msg("%s: %s", s->id, msg);
+            ec.entry_angle_deg += TOL_SEARCH_DEG;
+            if (ta_audit_contact_value(sim, &ex, s, &r, &opts, &ec, &v1, msg, sizeof msg) != TA_OK)
+                fail_msg("%s: %s", s->id, msg);
+            const double v = b.speed_mps * r.speed_factor, g = b.worst_angle_deg * M_PI / 180.0;
+            want = b.worst_value_m;
+            tol = fmax(v1 - v0, v * v * sin(2.0 * g) / (2.0 * TA_GRAVITY_MPS2) * (TOL_SEARCH_DEG * M_PI / 180.0));
+        }
+        const bool expect_reached = grid ? b.reached : c != NULL;
+        printf("  %-20s lattice %s %+.4f m at %.3f deg (%d rides); %s %s %+.4f m (tolerance %.4f m)\n", s->id,
+               a.reached ? "reached" : "not reached", a.worst_value_m, a.worst_angle_deg, a.rides,
+               grid ? "grid 21x21x3x3 now" : "the grid as measured", expect_reached ? "reached" : "not reached",
+               want, tol);
+        checked++;
+        if (a.reached != expect_reached || (expect_reached && a.worst_value_m < want - tol))
+            misses++;
+        ta_ride_envelope_free(&a);
+        ta_ride_envelope_free(&b);
+    }
+    ta_sim_free(sim);
+    ta_ride_nominal_free(nom);
+    ta_judged_items_free(&its);
+    ta_rules_free(&r);
+    ta_track_free(&ex);
+    ta_diag_free(&d);
+    assert_true(checked >= 2);
+    expect_near("locations the lattice misses (not reached, or short of the grid by more than its tolerance)",
+                "the brute-force grid, judged", misses, 0, 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_no_grip_is_the_point_mass),
         cmocka_unit_test(test_late_steer_box),
         cmocka_unit_test(test_against_reference),
+        cmocka_unit_test(test_redrawn_example_against_reference),
     };
     if (getenv("TEST_FILTER"))
         cmocka_set_test_filter(getenv("TEST_FILTER"));

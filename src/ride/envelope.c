@@ -97,6 +97,11 @@
 /* The sled's heading kick happens anywhere from a curve's exit transition to
  * this far past the curve's end (doc/physics.md section 11's envelope) */
 #define KICK_PAST_EXIT_M 60.0
+/* A ride without a contact on the location has f = -(REACH_BASE + how far past its end the ride would
+ * reach the wall's toe): below every contact's f (an angle >= 0 deg, or a judged value above -REACH_BASE
+ * m), rising as the ride comes nearer the wall there (reach_stage) */
+#define REACH_BASE 1e6
+#define REACH_POINTS 3          /* the reach stage's pattern searches, from the nearest distinct points */
 #define KICK_MAX_INTERVALS 16   /* a start's kick stretches (one per curve exit within the ride) */
 
 void ta_ride_rules_defaults(ta_ride_rules *r)
@@ -126,7 +131,9 @@ typedef struct {
     int k[4];                   /* lattice coordinates, 0..LATTICE_N */
     bool hit;                   /* the ride has a contact on the location */
     double value;               /* f: the largest entry angle on the location, deg, or the largest judged
-                                   value (judged search); -INFINITY without a contact */
+                                   value (judged search); without a contact -(REACH_BASE + how far past
+                                   the location's end the ride would reach the wall's toe), -INFINITY
+                                   when it moves away from the wall there */
     double angle;               /* that contact's entry angle (deg; 0: none) */
     double station;             /* that contact's station (NAN: none) */
 } lattice_point;
@@ -320,6 +327,15 @@ static void ride_point(search *S, const double *x, lattice_point *p)
             ta_envelope_contact ec = box_contact(S, c, x, NAN);
             ta_ride_envelope_take(o, &ec);
         }
+    }
+    if (!p->hit && r.end == TA_RIDE_END_STATION) {
+        /* no contact: how far past the location's end the ride would reach the wall's toe on the floor at
+         * its lateral rate there, in metres of station (a measure of nearness for reach_stage only) */
+        const double sg = S->side == TA_SIDE_LEFT ? 1.0 : -1.0, b = 0.5 * S->nominal->surf->floor_width_m;
+        const double out_rate = sg * r.end_lateral_speed_mps, to_toe = b - sg * r.end_lateral_m;
+        const double along = sqrt(fmax(r.end_speed_mps * r.end_speed_mps - out_rate * out_rate, 0.0));
+        if (out_rate > 0.0 && to_toe >= 0.0 && along > 0.0)
+            p->value = -(REACH_BASE + to_toe * along / out_rate);
     }
     if (r.end == TA_RIDE_END_OVERTOPPED || r.end == TA_RIDE_END_AIRBORNE)
         o->rides_left_track++;
@@ -612,6 +628,49 @@ static double compass(search *S, lattice_point p, lattice_point *final, double *
     return last_rise;
 }
 
+/* No point of the coarse lattice has a contact on the location: before that
+ * is the start's answer, the pattern search (compass, f) from the
+ * REACH_POINTS points whose rides crossed the wall's toe nearest the
+ * location, distinct in (x0, x1) as the refinement's.  Where the contact set
+ * is a sliver thinner than the coarse spacing it finds it: on the example
+ * redrawn for the sled, under the driver-error box, two locations' inside
+ * walls are met only where the ride reaches the toe in the last metre
+ * before the corner widens into the next curve's bank (t2-exit-inside at
+ * 754.0 m, 14.0 deg; curve10-right-834m at 903.3 m, 14.1 deg and 0.19 m over
+ * its wall), which 9 and 17 points a side miss and the brute-force grid of
+ * 21 finds; the rides nearby end at the location's end a few centimetres
+ * from the toe, moving towards it.  f of a ride without a contact is then
+ * how far past the end it would reach the toe at its lateral rate there (a
+ * measure of nearness that steers this search only: a contact is still the
+ * ride's own).  Where every ride ends moving away from the wall (every f
+ * -INFINITY) nothing is searched. */
+static void reach_stage(search *S)
+{
+    lattice_point *sorted = malloc(S->n_pts * sizeof *sorted);
+    if (!sorted) {
+        S->status = ta_fail(S->msg, S->msg_len, TA_ERR_NOMEM, "out of memory for the envelope's lattice");
+        return;
+    }
+    memcpy(sorted, S->pts, S->n_pts * sizeof *sorted);
+    qsort(sorted, S->n_pts, sizeof *sorted, by_value_desc);
+    const int sep = LATTICE_N >> SEPARATION_LEVEL;
+    lattice_point chosen[REACH_POINTS];
+    size_t n = 0;
+    for (size_t i = 0; i < S->n_pts && n < REACH_POINTS && isfinite(sorted[i].value); i++) {
+        bool near = false;
+        for (size_t j = 0; j < n && !near; j++)
+            near = abs(sorted[i].k[0] - chosen[j].k[0]) <= sep && abs(sorted[i].k[1] - chosen[j].k[1]) <= sep;
+        if (!near)
+            chosen[n++] = sorted[i];
+    }
+    free(sorted);
+    for (size_t i = 0; i < n && S->status == TA_OK && !any_hit(S); i++) {
+        lattice_point final;
+        double da;
+        compass(S, chosen[i], &final, &da);
+    }
+}
+
 /* The lattice search from one start (S->base); out->converged_deg raised to
  * this start's figure. */
 static void lattice_start(search *S)
@@ -630,6 +689,8 @@ static void lattice_start(search *S)
      * +-0.35 m/s inside found; at the corners and centre of (mu, C_d A) alone
      * a fillet of the eight-curve test track missed 0.05-0.14 deg) */
     full_level(S, 8, 2);
+    if (!any_hit(S) && S->status == TA_OK)
+        reach_stage(S);
     if (!any_hit(S) || S->status != TA_OK)
         return;
     edge_stage(S);
