@@ -208,6 +208,11 @@ double ta_profile_entry_station_m(const ta_profile *p); /* O's station along the
 /* Half-width of the band where the toe (and so O) may lie, along the curve
  * (m): the tolerance of the entry_point parameter. */
 double ta_profile_entry_band_m(const ta_profile *p);
+/* One standard error of O along the curve (m): of the fit that placed it
+ * (the toe conic's toe, the sqrt(h) line's, or the fitted circle's radius;
+ * the band is wider: four of the conic's, two of the others', at least the
+ * points' resolution). */
+double ta_profile_entry_stderr_m(const ta_profile *p);
 /* Curvature of the fillet just past its toe (1/m): where the points pin the
  * toe, the local curvature their rise shows; else the fitted circle's 1 / r.
  * The smoothing spline rounds the floor's curvature jump at O, so the normal

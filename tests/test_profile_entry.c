@@ -344,6 +344,7 @@ static void gauss_noise(double *y, double *z, size_t n, double noise_m, double r
 }
 
 static int entry_levelled; /* surveys levelled as if tilted (none is) */
+static int entry_toe_refused; /* refused by ta_entry_check */
 
 static int entry_one(double ratio, double size, double noise_m, double round_m, entry_case *ec, int *refused)
 {
@@ -393,11 +394,21 @@ static int entry_one(double ratio, double size, double noise_m, double round_m, 
     tol.entry_point_m = band;
     ta_worst_case wc;
     assert_int_equal(ta_worst_case_search(sim, &in, &nom, &tol, 8.0, 8.0, 0.0, &wc, msg, sizeof msg), TA_OK);
-    double h_tool = wc.computed ? wc.zenith_height_m : 0.0;
-    if (!wc.computed) {
-        ta_sim_result r;
-        assert_int_equal(ta_sim_run(sim, &in, &r, 0.0, NULL, NULL), TA_OK);
-        h_tool = r.zenith_height_m;
+    ta_sim_result r_O;
+    assert_int_equal(ta_sim_run(sim, &in, &r_O, 0.0, NULL, NULL), TA_OK);
+    double h_tool = wc.computed ? wc.zenith_height_m : r_O.zenith_height_m;
+    /* refused when O moved by its probable error moves h_z by more than 3 %
+     * of it (ta_entry_check, as the audit does; issue 25: within 3 % or
+     * refused with a reason) */
+    ta_status cst = ta_entry_check(sim, &in, p, r_O.zenith_height_m, msg, sizeof msg);
+    if (cst != TA_OK) {
+        assert_int_equal(cst, TA_ERR_INPUT);
+        *refused = 1;
+        entry_toe_refused++;
+        print_message("a/b %.2f (a %.3f b %.3f): h_z at O %.4f, worst over the band +-%.4f m %.4f: refused: %s\n",
+                      a / b, a, b, r_O.zenith_height_m, band, h_tool, msg);
+        ta_profile_free(p);
+        return 0;
     }
     if (getenv("TA_ENTRY_DIAG")) { /* the tool and the reference at 11 points of the band */
         for (int j = 0; j <= 20; j += 2) {
@@ -515,13 +526,14 @@ static void test_entry_point_noisy(void **state)
             int covers = fabs(ec.y_O + ec.a) <= ec.band + 1e-4;
             int ok_band = fabs(e_band) <= 0.01 * ec.h_band, ok_exact = e_exact >= -1e-4 * ec.h_exact;
             /* not met (issue 25 item 5): on flat fillets (a/b >= 2, h_z 0.05-0.3 m,
-             * released low on the fillet) the tool is 1.0-2.3 % off the reference
-             * over the band, both ways (-1.7 to +2.3 %; 4.8-46 % above the tangent
+             * released low on the fillet) the tool is 1.0-2.0 % off the reference
+             * over the band, both ways (-1.7 to +2.0 %; 4.7-27 % above the tangent
              * point's value): the fitted curve's own error near a flat toe, the
              * same start point giving 1-2 % more or less than the exact curve
-             * (1-5.3 % below before O came from the toe conic); held to 2.5 %
-             * so that it cannot get worse unseen */
-            int flat_miss = !ok_band && ec.a / ec.b >= 2.0 && fabs(e_band) <= 0.025 * ec.h_band;
+             * (1-5.3 % below before O came from the toe conic; up to 2.3 % before
+             * ta_entry_check refused three whose toe the survey does not place);
+             * held to 2 % so that it cannot get worse unseen */
+            int flat_miss = !ok_band && ec.a / ec.b >= 2.0 && fabs(e_band) <= 0.02 * ec.h_band;
             int ok_case = covers && (ok_band || flat_miss) && ok_exact;
             bad += !ok_case;
             flat_misses += flat_miss;
@@ -539,15 +551,90 @@ static void test_entry_point_noisy(void **state)
         }
     }
     print_message("%d noisy surveys of the 30 quarter ellipses: %d miss, %d refused, %d flat ones off the band's "
-                  "reference by 1-2.5 %%; worst |tool - reference over the band| %.2f %%, lowest tool vs exact toe "
+                  "reference by 1-2 %%; worst |tool - reference over the band| %.2f %%, lowest tool vs exact toe "
                   "%+.2f %%\n", cases, bad, refused, flat_misses, 100 * worst_band, 100 * worst_exact);
     assert_true(refused <= cases / 4);
-    assert_true(flat_misses <= cases / 10); /* 9 of 90 (3 of the first seed's 30) when written */
+    /* 8 of 90 (3 of the first seed's 30); 9 before ta_entry_check */
+    assert_true(flat_misses <= (ta_check_full() ? 8 : 3));
+    assert_true(entry_toe_refused <= (ta_check_full() ? 3 : 1)); /* measured: 3 (a/b 2.65 and 4.74), 1 of seed 0 */
     /* none of these level surveys is levelled (issue 25 item 4: before the
      * floor and wall lines had each to show the tilt, 8 of the 90 were, by
      * 0.05-0.08 deg, the wall's line turned by a tall fillet's top) */
     assert_int_equal(entry_levelled, 0);
     assert_int_equal(bad, 0);
+}
+
+/* The refusal (ta_entry_check, src/audit/entry_check.c): O moved by the
+ * probable error of its fit either way must not move h_z by more than 3 % of
+ * it.  The engine's h_z, not the closed form dh_z/dO = s0^2 cos^2(gamma) /
+ * (g R_O) (4.17 m/m here): on the exact surveys of the 30 quarter ellipses
+ * the engine's central difference over +-1 mm is 3.9-4.2 m/m on most, but
+ * 0.3-2.8 m/m on five flat ones (a/b 1.5-4.7; measured, printed with
+ * TA_ENTRY_VERBOSE), where the closed form would refuse what the survey
+ * gives to 3 %.  Oracle of the decision: an exact survey places its toe (the
+ * tool within 1 % of the reference over the band, test_entry_point_ellipses),
+ * so none of the 30 may be refused; a flat toe (a/b 8, 0.35 x 0.044 m, h_z
+ * 0.07 m: 3 % is O within 0.5 mm) surveyed 5 mm apart with 0.5 mm of noise
+ * (the toe conic places it to +-5-13 mm) must be, with its reason. */
+static void test_entry_check(void **state)
+{
+    (void)state;
+    enum { CASES = 30, CAP = 1200 };
+    static double y[CAP], z[CAP];
+    rng = 20;
+    for (int k = 0; k < CASES; k++) {
+        double ratio = exp(log(0.2) + log(25.0) * (k + uniform01()) / CASES);
+        double size = 0.06 + 0.2 * uniform01();
+        double a = size * sqrt(ratio), b = size / sqrt(ratio), R0 = 38.0 - a;
+        size_t n = ellipse_points(a, b, y, z, CAP);
+        ta_profile *p = NULL;
+        char msg[512];
+        assert_int_equal(ta_profile_create(y, z, n, &p, msg, sizeof msg), TA_OK);
+        ta_sim_input in;
+        ta_sim_input_defaults(&in);
+        assert_int_equal(ta_profile_surface(p, R0, 0.0, &in.surface, msg, sizeof msg), TA_OK);
+        in.speed_mps = S0;
+        in.entry_angle_rad = GAMMA;
+        double h[3];
+        for (int j = 0; j < 3; j++) {
+            ta_sim_input x = in;
+            assert_int_equal(ta_surface_with_param(&in.surface, TA_PARAM_ENTRY_POINT, 1e-3 * (j - 1), &x.surface,
+                                                   msg, sizeof msg), TA_OK);
+            ta_sim_result r;
+            assert_int_equal(ta_sim_run(sim, &x, &r, 0.0, NULL, NULL), TA_OK);
+            h[j] = r.zenith_height_m;
+        }
+        const double c = cos(GAMMA), closed = S0 * S0 * c * c / (in.gravity_mps2 * (R0 - ta_profile_entry_y(p)));
+        if (getenv("TA_ENTRY_VERBOSE"))
+            print_message("a/b %.2f: dh_z/dO %.3f m/m (the engine, +-1 mm), %.3f (closed form); O's standard error "
+                          "%.2g mm\n", a / b, fabs(h[2] - h[0]) / 2e-3, closed, 1e3 * ta_profile_entry_stderr_m(p));
+        ta_status st = ta_entry_check(sim, &in, p, h[1], msg, sizeof msg);
+        if (st != TA_OK)
+            print_error("a/b %.2f, exact: %s\n", a / b, msg);
+        assert_int_equal(st, TA_OK);
+        ta_profile_free(p);
+    }
+    /* the flat toe with noise: refused, with its reason */
+    const double a = 0.125 * sqrt(8.0), b = 0.125 / sqrt(8.0), R0 = 38.0 - a;
+    size_t n = ellipse_points(a, b, y, z, CAP);
+    rng = 7777;
+    gauss_noise(y, z, n, 0.0005, 1e-4);
+    ta_profile *p = NULL;
+    char msg[512];
+    assert_int_equal(ta_profile_create(y, z, n, &p, msg, sizeof msg), TA_OK);
+    ta_sim_input in;
+    ta_sim_input_defaults(&in);
+    assert_int_equal(ta_profile_surface(p, R0, 0.0, &in.surface, msg, sizeof msg), TA_OK);
+    in.speed_mps = S0;
+    in.entry_angle_rad = GAMMA;
+    ta_sim_result r;
+    assert_int_equal(ta_sim_run(sim, &in, &r, 0.0, NULL, NULL), TA_OK);
+    ta_status st = ta_entry_check(sim, &in, p, r.zenith_height_m, msg, sizeof msg);
+    print_message("a/b 8, 0.5 mm noise: O's standard error %.1f mm, h_z %.4f m: %s\n",
+                  1e3 * ta_profile_entry_stderr_m(p), r.zenith_height_m, st == TA_OK ? "accepted" : msg);
+    assert_int_equal(st, TA_ERR_INPUT);
+    assert_non_null(strstr(msg, "does not place the toe"));
+    ta_profile_free(p);
 }
 
 /* Issue 20's reproducer: an ellipse 0.1 m deep and 0.08 m high, exact points
@@ -604,7 +691,10 @@ int main(void)
         cmocka_unit_test(test_bom),
         cmocka_unit_test(test_entry_point_ellipses),
         cmocka_unit_test(test_entry_point_noisy),
+        cmocka_unit_test(test_entry_check),
         cmocka_unit_test(test_p1),
     };
+    if (getenv("TEST_FILTER"))
+        cmocka_set_test_filter(getenv("TEST_FILTER")); /* one test of these: TEST_FILTER=test_defect_matrix */
     return cmocka_run_group_tests(tests, setup, teardown);
 }

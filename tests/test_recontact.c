@@ -761,10 +761,10 @@ static void measure_ellipse_matrix(void)
     for (int ia = 0; ia < 5; ia++)
         for (int ib = 0; ib < 4; ib++)
             for (int is = 0; is < 2; is++)
-                for (int in = 0; in < 3; in++) {
-                    survey_case k = {"matrix", A[ia], B[ib], SP[is], 1e-4, NOISE[in], 0, 0, 0, 0, 0, 0, 42.78, 12, 0, 0, 0, 0};
+                for (int in_ = 0; in_ < 3; in_++) {
+                    survey_case k = {"matrix", A[ia], B[ib], SP[is], 1e-4, NOISE[in_], 0, 0, 0, 0, 0, 0, 42.78, 12, 0, 0, 0, 0};
                     static double y[CAP], z[CAP];
-                    size_t n = make_survey(&k, y, z, 1000 + (unsigned long long)(((ia * 4 + ib) * 2 + is) * 3 + in));
+                    size_t n = make_survey(&k, y, z, 1000 + (unsigned long long)(((ia * 4 + ib) * 2 + is) * 3 + in_));
                     ellipse e = {A[ia], B[ib], 0.0, 0.0, 0.0, 0.0};
                     ta_section_curve c;
                     ta_surface exact, s;
@@ -777,7 +777,7 @@ static void measure_ellipse_matrix(void)
                         refused++;
                         if (verbose)
                             print_message("a %.4f b %.2f, %.0f mm, noise %.1f mm: refused: %s\n", A[ia], B[ib],
-                                          1e3 * SP[is], 1e3 * NOISE[in], msg);
+                                          1e3 * SP[is], 1e3 * NOISE[in_], msg);
                         continue;
                     }
                     if (ta_profile_surface(p, R_TOE - A[ia], 0.0, &s, msg, sizeof msg) != TA_OK) {
@@ -785,6 +785,19 @@ static void measure_ellipse_matrix(void)
                         continue;
                     }
                     ta_sim_result r = run(reduced, &s, 42.78, 12.0);
+                    ta_sim_input in;
+                    ta_sim_input_defaults(&in);
+                    in.surface = s;
+                    in.speed_mps = 42.78;
+                    in.entry_angle_rad = 12.0 * DEG;
+                    if (ta_entry_check(reduced, &in, p, r.zenith_height_m, msg, sizeof msg) != TA_OK) {
+                        refused++;
+                        print_message("a %.4f b %.2f, %.0f mm, noise %.1f mm: h_z %.4f m (%+.2f %% of %.4f): refused: "
+                                      "%s\n", A[ia], B[ib], 1e3 * SP[is], 1e3 * NOISE[in_], r.zenith_height_m,
+                                      100 * (r.zenith_height_m / h_exact - 1.0), h_exact, msg);
+                        ta_profile_free(p);
+                        continue;
+                    }
                     double rel = r.zenith_height_m / h_exact - 1.0;
                     worst = fmax(worst, fabs(rel));
                     if (fabs(rel) <= 0.03) {
@@ -796,7 +809,7 @@ static void measure_ellipse_matrix(void)
                     if (verbose || fabs(rel) > 0.03)
                         print_message("%sa %.4f b %.2f, %.0f mm, noise %.1f mm: h_z %.4f m (%+.2f %% of %.4f), %s, "
                                       "%d landings\n", fabs(rel) > 0.03 ? "OFF: " : "", A[ia], B[ib], 1e3 * SP[is],
-                                      1e3 * NOISE[in], r.zenith_height_m, 100 * rel, h_exact,
+                                      1e3 * NOISE[in_], r.zenith_height_m, 100 * rel, h_exact,
                                       ta_event_name(r.event), r.landings);
                     ta_profile_free(p);
                 }
@@ -815,17 +828,23 @@ static void measure_ellipse_matrix(void)
  * fixed seeded sample, ta_check_keep), make check-full all 126.
  *
  * The requirement is h_z within 3 % of the exact curve's or refused with a
- * reason, at most a quarter refused.  Measured (all 126): 119 within 3 %, 1
- * refused (a/b 0.2, 10 mm: the toe sharper than the survey resolves), 4 low
- * and 2 high, every one of them a flat toe (a/b >= 2) with noise or passes,
- * where the toe cannot be placed to what h_z needs: h_z moves about 4 m per
- * metre of O (issue 20), so the exact a/b 8 ellipse's 0.070 m needs O within
- * 0.5 mm, and with 0.5 mm of noise its toe, rising 0.2 mm in its first 3 cm,
- * is placed to +-5-15 mm (one standard error of the toe conic).  Those are
- * not met and held to their count and class here; the tool covers them by the
- * toe's band, over which the audit takes the worst case: that worst over the
- * band is never more than 3 % below the exact curve's (asserted on every
- * survey, ta_worst_case_search with the band as entry_point's tolerance).
+ * reason, at most a quarter refused.  h_z moves about 4 m per metre of O
+ * (issue 20), so the exact a/b 8 ellipse's 0.070 m needs O within 0.5 mm,
+ * and with 0.5 mm of noise its toe, rising 0.2 mm in its first 3 cm, is
+ * placed to +-2-13 mm (one standard error of the toe conic).  Such a survey
+ * is refused (ta_entry_check, as the audit does: O moved by the probable
+ * error of its fit, 0.6745 standard errors, either way moves h_z by more
+ * than 3 %).  Measured (all 126): 118 within 3 %, 6 refused (a/b 0.2, 10 mm:
+ * the toe sharper than the survey resolves; a/b 4 noise 10 mm, a/b 8 passes
+ * +-0.5 mm, a/b 8 noise 2.5, 5, 10 mm: the toe not placed), 2 low (a/b 2
+ * noise 10 mm -3.3 %, a/b 4 noise 5 mm -3.8 %: O 1.4 and 0.7 standard errors
+ * off, h_z's probable error from the toe 1.4 and 2.8 %), 0 high: not met for
+ * the 2, held to that here.  The tool covers them by the toe's band, over
+ * which the audit takes the worst case: that worst over the band is never
+ * more than 3 % below the exact curve's (asserted on every survey,
+ * ta_worst_case_search with the band as entry_point's tolerance).  Before
+ * the refusal: 119 within, 1 refused, 4 low (-3.3, -3.8, -8.6, -34 %), 2 high
+ * (+29, +230 %).
  * Before O of a flat toe came from the conic (profile.c, toe_curvature_fit):
  * 117 within, 1 refused, 0 low, 8 high (a/b 4 with noise +8.0, +8.4 and
  * +11.9 %, a/b 8 with passes +5.2 and +7.1 %, a/b 8 with noise +107, +140
@@ -834,7 +853,7 @@ static void test_defect_matrix(void **state)
 {
     (void)state;
     static const double RATIO[] = {0.2, 0.5, 1.0, 2.0, 4.0, 8.0};
-    int cases = 0, within = 0, refused = 0, low = 0, high = 0, unknown = 0, band_low = 0;
+    int cases = 0, within = 0, refused = 0, toe_refused = 0, low = 0, high = 0, unknown = 0, band_low = 0;
     const int verbose = getenv("TA_RECONTACT_VERBOSE") != NULL;
     for (int ir = 0; ir < 6; ir++) {
         double a = 0.125 * sqrt(RATIO[ir]), b = 0.125 / sqrt(RATIO[ir]);
@@ -880,6 +899,22 @@ static void test_defect_matrix(void **state)
                 continue;
             }
             ta_sim_result r = run(reduced, &in.surface, 39.81, 8.0);
+            /* refused when O moved by its probable error moves h_z by more
+             * than 3 % of it (ta_entry_check, as the audit does) */
+            in.speed_mps = 39.81;
+            in.entry_angle_rad = 8.0 * DEG;
+            ta_status cst = ta_entry_check(reduced, &in, p, r.zenith_height_m, msg, sizeof msg);
+            if (cst != TA_OK) {
+                assert_int_equal(cst, TA_ERR_INPUT);
+                refused++;
+                toe_refused++;
+                assert_true(msg[0] != '\0');
+                print_message("a/b %.1f %s (passes %.1f mm, spacing %.1f mm): h_z %.4f (%+.1f %% of %.4f), refused: "
+                              "%s\n", RATIO[ir], ks[q].name, 1e3 * ks[q].passes_m, 1e3 * ks[q].spacing_m,
+                              r.zenith_height_m, 100 * (r.zenith_height_m / h_exact - 1.0), h_exact, msg);
+                ta_profile_free(p);
+                continue;
+            }
             double rel = r.zenith_height_m / h_exact - 1.0;
             within += fabs(rel) <= 0.03;
             low += rel < -0.03;
@@ -924,7 +959,11 @@ static void test_defect_matrix(void **state)
                   unknown, band_low);
     assert_true(cases >= (ta_check_full() ? 126 : 36));
     assert_true(4 * refused <= cases);
-    assert_true(low <= 4 && high <= 2); /* measured on all 126: 4 and 2 */
+    /* measured on all 126: 2 low, 0 high (4 and 2 before ta_entry_check
+     * refused the toes the survey does not place: 5 of the 6 refused
+     * here, 0 within the known class missing otherwise) */
+    assert_true(low <= 2 && high == 0);
+    assert_true(toe_refused <= 5); /* all in the flat noisy class, which make check runs whole */
     assert_int_equal(unknown, 0);
     assert_int_equal(band_low, 0);
 }
@@ -1104,5 +1143,7 @@ int main(void)
         measure_ellipse_matrix();
         teardown(NULL);
     }
+    if (getenv("TEST_FILTER"))
+        cmocka_set_test_filter(getenv("TEST_FILTER")); /* one test of these: TEST_FILTER=test_defect_matrix */
     return cmocka_run_group_tests(tests, setup, teardown);
 }

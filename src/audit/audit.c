@@ -473,6 +473,15 @@ static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_ride_nom
             f->simulations += w.simulations + c.simulations;
             f->has_critical = c.found;
             f->critical_angle_deg = c.found ? c.angle_deg : 0.0;
+            /* a measured profile whose toe the survey does not place to what
+             * h_z needs at the worst angle is refused (issue 25: within 3 %
+             * or refused with a reason; doc/physics.md section 8) */
+            if (s->profile) {
+                ta_sim_input at = in;
+                at.entry_angle_rad = f->worst_angle_deg * DEG2RAD;
+                st = ta_entry_check(sim, &at, s->profile, f->worst_zenith_height_m, msg, sizeof msg);
+                f->simulations += 2;
+            }
         }
         if (st == TA_OK) {
             ta_params nominal = {f->worst_angle_deg, speed, s->exit_wall_height_m, {0}};

@@ -99,6 +99,7 @@ struct ta_profile {
     double lambda_reinsch, lambda_curvature;
     double smoothing_length_m; /* (lambda_curvature h)^(1/4): how far the smoothing the noise demands spreads the curve */
     double entry_band_m; /* half-width of the band of O, in the curve parameter (chord length, m) */
+    double entry_stderr_m; /* one standard error of O along the curve: of the fit that placed it (m) */
     double toe_curvature; /* 1/m: of the fillet at its toe, fitted on the points (or the fitted circle's 1 / r) */
     double toe_curvature_stderr; /* 1/m: its standard error (the radius's, as a curvature, for 1 / r) */
     size_t *rejected;     /* indices (in the caller's points) of the outliers left out, ascending */
@@ -953,6 +954,7 @@ typedef struct {
     size_t dep;
     double cf, sf, off, x0, spacing;
     double reach; /* how far from x0 the toe may lie: the line's band and resolution, twice */
+    double se;    /* x0's standard error (from the line's residual scatter) */
 } toe_line;
 
 static int toe_on_points(const ta_profile *p, double *floor_rad, double t_floor, double *t_toe, double *half,
@@ -1068,7 +1070,7 @@ static int toe_on_points(const ta_profile *p, double *floor_rad, double t_floor,
      * 2 sigma included, as the caller's) of x0: the conic's toe is sought
      * over twice that */
     double res = sqrt(4.0 * p->noise_m * r_loc);
-    *tl = (toe_line){dep, cf, sf, off, x0, spacing, 2.0 * fmax(fmax(*half, res), spacing)};
+    *tl = (toe_line){dep, cf, sf, off, x0, spacing, 2.0 * fmax(fmax(*half, res), spacing), se};
     return isfinite(*t_toe) && isfinite(*half);
 }
 
@@ -2017,6 +2019,7 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
         lo = t_pts - fmax(half_pts, res);
         hi = t_pts + fmax(half_pts, res);
         t_nominal = t_pts;
+        p->entry_stderr_m = tl.se; /* the line's toe's (its band: two of them, or the points' resolution) */
         /* the band's resolution keeps the sqrt(h) line's curvature; the
          * normal force at first contact takes the toe's curvature fitted on
          * the points, with its standard error, and a flat toe O and its band
@@ -2042,6 +2045,7 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
                 lo = tc - hc;
                 hi = tc + hc;
                 t_nominal = tc;
+                p->entry_stderr_m = cx0se;
             }
         } else {
             p->toe_curvature = kappa_pts;
@@ -2057,6 +2061,11 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
             lo = fmin(lo, t_pts - half_pts);
             hi = fmax(hi, t_pts + half_pts);
         }
+        /* the circle's toe moves with r (and the points' toe, when it
+         * widens the band, by its own standard error) */
+        p->entry_stderr_m = p->fit.fillet_radius_stderr_m;
+        if (have && half_pts <= 0.1 * p->fit.fillet_radius_m)
+            p->entry_stderr_m = fmax(p->entry_stderr_m, tl.se);
         p->toe_curvature = 1.0 / p->fit.fillet_radius_m;
         p->toe_curvature_stderr = p->fit.fillet_radius_stderr_m * p->toe_curvature * p->toe_curvature;
     } else {
@@ -2065,6 +2074,7 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
         p->toe_turn_m = turn_len;
         lo = t_O - fmax(half_c, 0.25 * turn_len);
         hi = t_O + fmax(half_c, 0.25 * turn_len);
+        p->entry_stderr_m = 0.5 * fmax(half_c, 0.25 * turn_len); /* no fit: the band as two of them */
         p->toe_curvature = 1.0 / p->fit.fillet_radius_m;
         p->toe_curvature_stderr = p->fit.fillet_radius_stderr_m * p->toe_curvature * p->toe_curvature;
     }
@@ -2122,6 +2132,8 @@ double ta_profile_entry_y(const ta_profile *p)
 }
 
 double ta_profile_entry_band_m(const ta_profile *p) { return p->entry_band_m; }
+double ta_profile_entry_stderr_m(const ta_profile *p) { return p->entry_stderr_m; }
+
 double ta_profile_toe_curvature(const ta_profile *p) { return p->toe_curvature; }
 double ta_profile_toe_curvature_stderr(const ta_profile *p) { return p->toe_curvature_stderr; }
 
