@@ -422,9 +422,10 @@ static int entry_one(double ratio, double size, double noise_m, double round_m, 
             assert_int_equal(ta_sim_run(sim, &i2, &r2, 0.0, NULL, NULL), TA_OK);
             double ve = exact_v(a, b, yz[0], yz[3]), ce[6];
             ell(a, b, ve, ce);
-            print_message("  band %+.4f: curve (%.5f, %.5f) exact v %.4f (%.5f, %.5f) ref %.4f tool %.4f (%s, %d landings)\n",
+            print_message("  band %+.4f: curve (%.5f, %.5f) exact v %.4f (%.5f, %.5f) ref %.4f tool %.4f (%s, %d landings, "
+                          "released %.4f m up)\n",
                           band * (2.0 * j / 20 - 1.0), yz[0], yz[3], ve, ce[0], ce[3], ref_hz(a, b, R0, ve),
-                          r2.zenith_height_m, ta_event_name(r2.event), r2.landings);
+                          r2.zenith_height_m, ta_event_name(r2.event), r2.landings, r2.release_height_m);
         }
     }
     ec->band = band;
@@ -496,8 +497,13 @@ static void test_entry_point_ellipses(void **state)
  * Now (O of a flat toe the toe conic's, the band 4 of its standard errors,
  * profile.c): every band holds the tangent point (3 standard errors missed 2
  * of 87), none below it (lowest +0.49 %), bands +-0.9-1.9 cm on the flat
- * ones, and 9 flat ones (a/b 2.1-4.7) 1.0-2.3 % off the reference over the
- * band, both ways: not met, see flat_miss. */
+ * ones; with the toe's refusal (ta_entry_check, as the audit does: 3 more
+ * refused, a/b 2.65 and 4.74, 6 in all) 8 flat ones (a/b 2.1-4.7) 1.0-2.0 %
+ * off the reference over the band, both ways (9 at 1.0-2.3 % before): not
+ * met, see flat_miss.  Their error is not the toe's: started at the same
+ * point the tool is off in the curvature where contact is lost, 4-11 cm up
+ * (doc/physics.md section 8; TA_ENTRY_DIAG prints the band's points with
+ * their release heights). */
 static void test_entry_point_noisy(void **state)
 {
     (void)state;
