@@ -186,4 +186,33 @@ check "audit of a survey in millimetres: exit 2 (rc $rc)" [ "$rc" -eq 2 ]
 has "$err" "mm.csv:4:1: error: the points are 5 m apart on the median, more than the 0.05 m allowed: they look like millimetres"
 check "... nothing written" [ ! -e "$tmp/mm.json" ]
 
+# a toe the survey does not place (issue 25: within 3 % or refused with a
+# reason; doc/physics.md section 8): a flat quarter ellipse a/b 8 (0.354 x
+# 0.044 m, h_z 0.070 m at 8 deg and 39.81 m/s: O needed to 0.75 mm) surveyed
+# 5 mm apart with 0.5 mm of Gaussian noise (a fixed generator), whose toe
+# its fit places to several millimetres: audited at 8 deg and 39.81 m/s, the
+# section is refused, exit 2, with the reason; at 12 deg and 42.78 m/s (h_z
+# about 2 m, the same toe worth under 3 %) it has a verdict
+awk 'BEGIN { x = 12345; pi = atan2(0, -1); a = 0.125 * sqrt(8); b = 0.125 / sqrt(8)
+  print "y_m,z_m"
+  for (i = 0; i <= 95; i++) pt(-a - 0.475 + 0.005 * i, 0)
+  n = 140; for (k = 1; k <= n; k++) { v = pi / 2 * k / n; pt(-a + a * sin(v), b * (1 - cos(v))) }
+  for (i = 1; i <= 176; i++) pt(0, b + 0.005 * i) }
+  function u() { x = (16807 * x) % 2147483647; return (x + 0.5) / 2147483647 }
+  function g() { return sqrt(-2 * log(u())) * cos(2 * pi * u()) }
+  function pt(y, z) { printf "%.4f,%.4f\n", y + 0.0005 * g(), z + 0.0005 * g() }' >"$A/tracks/flat.csv"
+{ printf 'name: flat toe\nstate: synthetic (tests/cli_profile.sh)\nturns:\n  - name: "1"\n    sections:\n'
+  printf '      - {id: flat, turn_radius: 37.646, profile_file: flat.csv, slope: 0.0, in_bend: true, exit_wall_height: 1.0, speed: 39.81}\n'
+} >"$A/tracks/flat.yaml"
+printf 'name: at 8 deg\nspeed: {basis: section}\nentry_angle_deg: {min: 0.5, max: 8.0}\ncontainment: {criterion: zenith, margin: 0.0}\nfillets: {bend_inside_fillets: allowed}\n' >"$tmp/r8.yaml"
+"$BIN" audit "$A/tracks/flat.yaml" --rules "$tmp/r8.yaml" --format json -o "$tmp/flat.json" >"$out" 2>"$err"; rc=$?
+check "audit of a flat toe the survey does not place, at 8 deg: exit 2 (rc $rc: $(head -c 300 "$err"))" [ "$rc" -eq 2 ]
+has "$err" "section 'flat' at 39.81 m/s: the survey does not place the toe to what h_z needs"
+has "$err" "(39.81 m/s, 8 deg), more than 3 % of it"
+check "... nothing written" [ ! -e "$tmp/flat.json" ]
+sed 's/max: 8.0/max: 12.0/' "$tmp/r8.yaml" >"$tmp/r12.yaml"
+sed 's/speed: 39.81/speed: 42.78/' "$A/tracks/flat.yaml" >"$A/tracks/flat12.yaml"
+"$BIN" audit "$A/tracks/flat12.yaml" --rules "$tmp/r12.yaml" --format json -o "$tmp/flat12.json" >"$out" 2>"$err"; rc=$?
+check "... at 12 deg and 42.78 m/s: a verdict (rc $rc: $(head -c 300 "$err"))" [ "$rc" -le 1 ]
+
 finish cli_profile
