@@ -112,10 +112,10 @@ ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_p
 /* Whether a measured profile places O to what h_z needs (issue 25: within
  * 3 % or refused with a reason): in is the run from O (its speed, angle and
  * surface), zenith_height_m its h_z.  TA_OK, or TA_ERR_INPUT and the reason
- * when O moved by the probable error of its fit (0.6745 standard errors,
- * ta_profile_entry_stderr_m) either way moves h_z by more than
- * TA_ENTRY_HZ_REL of it (src/audit/entry_check.c); a failed simulation's
- * status and message otherwise. */
+ * when O moved by one standard error of its fit (ta_profile_entry_stderr_m)
+ * either way moves h_z by more than TA_ENTRY_HZ_REL of it
+ * (src/audit/entry_check.c); a failed simulation's status and message
+ * otherwise. */
 #define TA_ENTRY_HZ_REL 0.03
 ta_status ta_entry_check(ta_sim *sim, const ta_sim_input *in, const ta_profile *p, double zenith_height_m,
                          char *msg, size_t msg_len);

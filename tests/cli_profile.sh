@@ -188,7 +188,7 @@ check "... nothing written" [ ! -e "$tmp/mm.json" ]
 
 # a toe the survey does not place (issue 25: within 3 % or refused with a
 # reason; doc/physics.md section 8): a flat quarter ellipse a/b 8 (0.354 x
-# 0.044 m, h_z 0.070 m at 8 deg and 39.81 m/s: O needed to 0.75 mm) surveyed
+# 0.044 m, h_z 0.070 m at 8 deg and 39.81 m/s: O needed to 0.5 mm) surveyed
 # 5 mm apart with 0.5 mm of Gaussian noise (a fixed generator), whose toe
 # its fit places to several millimetres: audited at 8 deg and 39.81 m/s, the
 # section is refused, exit 2, with the reason; at 12 deg and 42.78 m/s (h_z

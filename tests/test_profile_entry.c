@@ -397,9 +397,9 @@ static int entry_one(double ratio, double size, double noise_m, double round_m, 
     ta_sim_result r_O;
     assert_int_equal(ta_sim_run(sim, &in, &r_O, 0.0, NULL, NULL), TA_OK);
     double h_tool = wc.computed ? wc.zenith_height_m : r_O.zenith_height_m;
-    /* refused when O moved by its probable error moves h_z by more than 3 %
-     * of it (ta_entry_check, as the audit does; issue 25: within 3 % or
-     * refused with a reason) */
+    /* refused when O moved by one standard error of its fit moves h_z by
+     * more than 3 % of it (ta_entry_check, as the audit does; issue 25:
+     * within 3 % or refused with a reason) */
     ta_status cst = ta_entry_check(sim, &in, p, r_O.zenith_height_m, msg, sizeof msg);
     if (cst != TA_OK) {
         assert_int_equal(cst, TA_ERR_INPUT);
@@ -497,9 +497,9 @@ static void test_entry_point_ellipses(void **state)
  * Now (O of a flat toe the toe conic's, the band 4 of its standard errors,
  * profile.c): every band holds the tangent point (3 standard errors missed 2
  * of 87), none below it (lowest +0.49 %), bands +-0.9-1.9 cm on the flat
- * ones; with the toe's refusal (ta_entry_check, as the audit does: 3 more
- * refused, a/b 2.65 and 4.74, 6 in all) 8 flat ones (a/b 2.1-4.7) 1.0-2.0 %
- * off the reference over the band, both ways (9 at 1.0-2.3 % before): not
+ * ones; with the toe's refusal (ta_entry_check, as the audit does: 15 more
+ * refused, a/b 2.1-4.7, 18 in all) 2 flat ones (a/b 2.17 and 4.27) 1.0-1.5 %
+ * below the reference over the band (9 at 1.0-2.3 % both ways before): not
  * met, see flat_miss.  Their error is not the toe's: started at the same
  * point the tool is off in the curvature where contact is lost, 4-11 cm up
  * (doc/physics.md section 8; TA_ENTRY_DIAG prints the band's points with
@@ -531,15 +531,15 @@ static void test_entry_point_noisy(void **state)
             double e_band = ec.h_tool - ec.h_band, e_exact = ec.h_tool - ec.h_exact;
             int covers = fabs(ec.y_O + ec.a) <= ec.band + 1e-4;
             int ok_band = fabs(e_band) <= 0.01 * ec.h_band, ok_exact = e_exact >= -1e-4 * ec.h_exact;
-            /* not met (issue 25 item 5): on flat fillets (a/b >= 2, h_z 0.05-0.3 m,
-             * released low on the fillet) the tool is 1.0-2.0 % off the reference
-             * over the band, both ways (-1.7 to +2.0 %; 4.7-27 % above the tangent
-             * point's value): the fitted curve's own error near a flat toe, the
-             * same start point giving 1-2 % more or less than the exact curve
-             * (1-5.3 % below before O came from the toe conic; up to 2.3 % before
-             * ta_entry_check refused three whose toe the survey does not place);
-             * held to 2 % so that it cannot get worse unseen */
-            int flat_miss = !ok_band && ec.a / ec.b >= 2.0 && fabs(e_band) <= 0.02 * ec.h_band;
+            /* not met (issue 25 item 5): on flat fillets (a/b >= 2, h_z 0.05-0.13 m)
+             * the tool is 1.0-1.5 % below the reference over the band (2 of the 90:
+             * 13.7 and 4.7 % above the tangent point's value): the fitted curve's
+             * own error where contact is lost, the same start point giving 1-2 %
+             * more or less than the exact curve (1-5.3 % below before O came from
+             * the toe conic; 9 at 1.0-2.3 % both ways before ta_entry_check refused
+             * those whose toe the survey does not place); held to 1.6 % so that it
+             * cannot get worse unseen */
+            int flat_miss = !ok_band && ec.a / ec.b >= 2.0 && fabs(e_band) <= 0.016 * ec.h_band;
             int ok_case = covers && (ok_band || flat_miss) && ok_exact;
             bad += !ok_case;
             flat_misses += flat_miss;
@@ -557,12 +557,13 @@ static void test_entry_point_noisy(void **state)
         }
     }
     print_message("%d noisy surveys of the 30 quarter ellipses: %d miss, %d refused, %d flat ones off the band's "
-                  "reference by 1-2 %%; worst |tool - reference over the band| %.2f %%, lowest tool vs exact toe "
+                  "reference by 1-1.6 %%; worst |tool - reference over the band| %.2f %%, lowest tool vs exact toe "
                   "%+.2f %%\n", cases, bad, refused, flat_misses, 100 * worst_band, 100 * worst_exact);
     assert_true(refused <= cases / 4);
-    /* 8 of 90 (3 of the first seed's 30); 9 before ta_entry_check */
-    assert_true(flat_misses <= (ta_check_full() ? 8 : 3));
-    assert_true(entry_toe_refused <= (ta_check_full() ? 3 : 1)); /* measured: 3 (a/b 2.65 and 4.74), 1 of seed 0 */
+    /* 2 of 90 (1 of the first seed's 30); 9 before ta_entry_check */
+    assert_true(flat_misses <= (ta_check_full() ? 2 : 1));
+    /* measured: 15 (a/b 2.1-4.7), 4 of the first seed's */
+    assert_true(entry_toe_refused <= (ta_check_full() ? 15 : 4));
     /* none of these level surveys is levelled (issue 25 item 4: before the
      * floor and wall lines had each to show the tilt, 8 of the 90 were, by
      * 0.05-0.08 deg, the wall's line turned by a tall fillet's top) */
@@ -570,8 +571,8 @@ static void test_entry_point_noisy(void **state)
     assert_int_equal(bad, 0);
 }
 
-/* The refusal (ta_entry_check, src/audit/entry_check.c): O moved by the
- * probable error of its fit either way must not move h_z by more than 3 % of
+/* The refusal (ta_entry_check, src/audit/entry_check.c): O moved by one
+ * standard error of its fit either way must not move h_z by more than 3 % of
  * it.  The engine's h_z, not the closed form dh_z/dO = s0^2 cos^2(gamma) /
  * (g R_O) (4.17 m/m here): on the exact surveys of the 30 quarter ellipses
  * the engine's central difference over +-1 mm is 3.9-4.2 m/m on most, but

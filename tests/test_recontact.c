@@ -744,8 +744,10 @@ static void test_convex_release(void **state)
  * across, b 0.03-0.12 m high), surveyed 5 and 10 mm apart with 0, 0.5 and
  * 1 mm of noise, written to 0.1 mm, entered at 12 deg and 42.78 m/s, h_z
  * against the same engine on the exact ellipse.  Measured: 120 surveys,
- * 103 within 3 %, 11 refused, 6 off (5 high, +3.4 to +6.6 %, 1 low, -3.6 %),
- * since O of a flat toe comes from the toe conic (profile.c); before it 79
+ * 103 within 3 %, 12 refused (1 by ta_entry_check: a 0.40 b 0.06, 1 cm, 1 mm
+ * of noise, +3.7 %), 5 off (4 high, +3.4 to +6.6 %, 1 low, -3.6 %); before
+ * that refusal 11 refused, 6 off, since O of a flat toe comes from the toe
+ * conic (profile.c); before it 79
  * within, 11 refused, 30 off, all 3-34 % high (O placed 1-4 cm late on the
  * flat toes: issue 25 item 5); earlier, 31 off, 1 of them at 0 (a release at
  * 0.004 deg on the spline's flat toe whose flight clears to its zenith
@@ -832,14 +834,13 @@ static void measure_ellipse_matrix(void)
  * (issue 20), so the exact a/b 8 ellipse's 0.070 m needs O within 0.5 mm,
  * and with 0.5 mm of noise its toe, rising 0.2 mm in its first 3 cm, is
  * placed to +-2-13 mm (one standard error of the toe conic).  Such a survey
- * is refused (ta_entry_check, as the audit does: O moved by the probable
- * error of its fit, 0.6745 standard errors, either way moves h_z by more
- * than 3 %).  Measured (all 126): 118 within 3 %, 6 refused (a/b 0.2, 10 mm:
- * the toe sharper than the survey resolves; a/b 4 noise 10 mm, a/b 8 passes
- * +-0.5 mm, a/b 8 noise 2.5, 5, 10 mm: the toe not placed), 2 low (a/b 2
- * noise 10 mm -3.3 %, a/b 4 noise 5 mm -3.8 %: O 1.4 and 0.7 standard errors
- * off, h_z's probable error from the toe 1.4 and 2.8 %), 0 high: not met for
- * the 2, held to that here.  The tool covers them by the toe's band, over
+ * is refused (ta_entry_check, as the audit does: O moved by one standard
+ * error of its fit either way moves h_z by more than 3 %).  Measured (all
+ * 126): 117 within 3 %, 8 refused (a/b 0.2, 10 mm: the toe sharper than the
+ * survey resolves; a/b 4 noise 5 and 10 mm, a/b 8 passes +-0.5 and 1.5 mm,
+ * a/b 8 noise 2.5, 5, 10 mm: the toe not placed), 1 low (a/b 2 noise 10 mm
+ * -3.3 %: O 1.4 standard errors off, h_z's standard error from the toe
+ * 2.1 %), 0 high: not met for that 1, held to it here.  The tool covers them by the toe's band, over
  * which the audit takes the worst case: that worst over the band is never
  * more than 3 % below the exact curve's (asserted on every survey,
  * ta_worst_case_search with the band as entry_point's tolerance).  Before
@@ -899,8 +900,8 @@ static void test_defect_matrix(void **state)
                 continue;
             }
             ta_sim_result r = run(reduced, &in.surface, 39.81, 8.0);
-            /* refused when O moved by its probable error moves h_z by more
-             * than 3 % of it (ta_entry_check, as the audit does) */
+            /* refused when O moved by one standard error of its fit moves
+             * h_z by more than 3 % of it (ta_entry_check, as the audit does) */
             in.speed_mps = 39.81;
             in.entry_angle_rad = 8.0 * DEG;
             ta_status cst = ta_entry_check(reduced, &in, p, r.zenith_height_m, msg, sizeof msg);
@@ -959,11 +960,10 @@ static void test_defect_matrix(void **state)
                   unknown, band_low);
     assert_true(cases >= (ta_check_full() ? 126 : 36));
     assert_true(4 * refused <= cases);
-    /* measured on all 126: 2 low, 0 high (4 and 2 before ta_entry_check
-     * refused the toes the survey does not place: 5 of the 6 refused
-     * here, 0 within the known class missing otherwise) */
-    assert_true(low <= 2 && high == 0);
-    assert_true(toe_refused <= 5); /* all in the flat noisy class, which make check runs whole */
+    /* measured on all 126: 1 low, 0 high (4 and 2 before ta_entry_check
+     * refused the toes the survey does not place: 7 of the 8 refused) */
+    assert_true(low <= 1 && high == 0);
+    assert_true(toe_refused <= 7); /* all in the flat noisy class, which make check runs whole */
     assert_int_equal(unknown, 0);
     assert_int_equal(band_low, 0);
 }
