@@ -583,6 +583,20 @@ static void test_entry_point_noisy(void **state)
  * so none of the 30 may be refused; a flat toe (a/b 8, 0.35 x 0.044 m, h_z
  * 0.07 m: 3 % is O within 0.5 mm) surveyed 5 mm apart with 0.5 mm of noise
  * (the toe conic places it to +-5-13 mm) must be, with its reason. */
+/* The profile of points y, z (it must be accepted) and the run from its O
+ * at 8 deg and 39.81 m/s on it, R0 the plan radius of its y = 0. */
+static ta_profile *entry_run(const double *y, const double *z, size_t n, double R0, ta_sim_input *in)
+{
+    ta_profile *p = NULL;
+    char msg[512];
+    assert_int_equal(ta_profile_create(y, z, n, &p, msg, sizeof msg), TA_OK);
+    ta_sim_input_defaults(in);
+    assert_int_equal(ta_profile_surface(p, R0, 0.0, &in->surface, msg, sizeof msg), TA_OK);
+    in->speed_mps = S0;
+    in->entry_angle_rad = GAMMA;
+    return p;
+}
+
 static void test_entry_check(void **state)
 {
     (void)state;
@@ -594,14 +608,9 @@ static void test_entry_check(void **state)
         double size = 0.06 + 0.2 * uniform01();
         double a = size * sqrt(ratio), b = size / sqrt(ratio), R0 = 38.0 - a;
         size_t n = ellipse_points(a, b, y, z, CAP);
-        ta_profile *p = NULL;
         char msg[512];
-        assert_int_equal(ta_profile_create(y, z, n, &p, msg, sizeof msg), TA_OK);
         ta_sim_input in;
-        ta_sim_input_defaults(&in);
-        assert_int_equal(ta_profile_surface(p, R0, 0.0, &in.surface, msg, sizeof msg), TA_OK);
-        in.speed_mps = S0;
-        in.entry_angle_rad = GAMMA;
+        ta_profile *p = entry_run(y, z, n, R0, &in);
         double h[3];
         for (int j = 0; j < 3; j++) {
             ta_sim_input x = in;
@@ -626,14 +635,9 @@ static void test_entry_check(void **state)
     size_t n = ellipse_points(a, b, y, z, CAP);
     rng = 7777;
     gauss_noise(y, z, n, 0.0005, 1e-4);
-    ta_profile *p = NULL;
     char msg[512];
-    assert_int_equal(ta_profile_create(y, z, n, &p, msg, sizeof msg), TA_OK);
     ta_sim_input in;
-    ta_sim_input_defaults(&in);
-    assert_int_equal(ta_profile_surface(p, R0, 0.0, &in.surface, msg, sizeof msg), TA_OK);
-    in.speed_mps = S0;
-    in.entry_angle_rad = GAMMA;
+    ta_profile *p = entry_run(y, z, n, R0, &in);
     ta_sim_result r;
     assert_int_equal(ta_sim_run(sim, &in, &r, 0.0, NULL, NULL), TA_OK);
     ta_status st = ta_entry_check(sim, &in, p, r.zenith_height_m, msg, sizeof msg);
