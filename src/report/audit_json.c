@@ -25,24 +25,20 @@ static void params_json(FILE *out, const ta_shape *shape, const ta_params *p)
     ta_json_key_number(out, ", ", "exit_wall_height_m", p->exit_wall_height_m, "}");
 }
 
-/* The worst case over the tolerance box.  Without tolerances it is the
- * nominal result ("computed": false). */
-static void worst_case_json(FILE *out, const char *in, const ta_finding *f)
+/* The tolerances and the worst case over the tolerance box (finding_values.h). */
+static void worst_case_json(FILE *out, const char *in, const ta_finding *f, const ta_finding_facts *ff)
 {
     const ta_worst_case *w = &f->worst_case;
     const ta_tolerances *t = &f->tol;
+    const ta_fact tol[] = {
+        TA_FACT_N("turn_radius_m", t->turn_radius_m), TA_FACT_N("fillet_radius_m", t->fillet_radius_m),
+        TA_FACT_N("slope_rad", t->slope_rad), TA_FACT_N("exit_wall_height_m", t->exit_wall_height_m),
+        TA_FACT_N("speed_mps", t->speed_mps),
+    };
     fprintf(out, "%s\"tolerances\": {", in);
-    ta_json_key_number(out, "", "turn_radius_m", t->turn_radius_m, ", ");
-    ta_json_key_number(out, "", "fillet_radius_m", t->fillet_radius_m, ", ");
-    ta_json_key_number(out, "", "slope_rad", t->slope_rad, ", ");
-    ta_json_key_number(out, "", "exit_wall_height_m", t->exit_wall_height_m, ", ");
-    ta_json_key_number(out, "", "speed_mps", t->speed_mps, "},\n");
-    ta_finding_values v;
-    ta_finding_values_get(f, &v);
-    fprintf(out, "%s\"worst_case\": {\"computed\": %s, ", in, w->computed ? "true" : "false");
-    ta_json_key_number(out, "", "margin_m", v.worst_case_margin_m, ", ");
-    ta_json_key_number(out, "", "zenith_height_m", v.worst_case_zenith_height_m, ", ");
-    ta_json_key_number(out, "", "critical_angle_deg", v.worst_case_critical_angle_deg, "");
+    ta_facts_json(out, tol, TA_FACTS_N(tol), "", ", ", "},\n");
+    fprintf(out, "%s\"worst_case\": {", in);
+    ta_facts_json(out, ff->fact + FV_WORST_CASE, FV_ENTRY - FV_WORST_CASE, "", ", ", "");
     if (w->computed) {
         fputs(", \"parameters\": ", out);
         params_json(out, w->shape, &w->at);
@@ -55,49 +51,52 @@ static void worst_case_json(FILE *out, const char *in, const ta_finding *f)
     fputs("},\n", out);
 }
 
+/* `"computed_entry": {...} | null,`: the ride envelope's worst contact (doc/physics.md section 10) */
+static void entry_json(FILE *out, const char *in, const ta_finding *f, const ta_finding_facts *ff)
+{
+    fprintf(out, "%s\"computed_entry\": ", in);
+    if (!f->has_computed_entry) {
+        fputs("null,\n", out);
+        return;
+    }
+    const ta_ride_envelope *e = &f->entry;
+    const ta_fact *x = ff->fact + FV_ENTRY;
+    const ta_fact facts[] = {
+        x[1], x[2], x[3], TA_FACT_N("lateral_offset_m", e->reached ? e->lateral_offset_m : NAN),
+        TA_FACT_N("lateral_speed_mps", e->reached ? e->lateral_speed_mps : NAN), TA_FACT_I("rides", e->rides),
+        x[0], TA_FACT_S("side", ta_side_name(f->entry_side)), TA_FACT_B("from_nominal", e->from_nominal),
+        TA_FACT_N("friction_coeff", e->reached ? e->friction_coeff : NAN),
+        TA_FACT_N("drag_area_m2", e->reached ? e->drag_area_m2 : NAN), x[4], TA_FACT_I("starts", e->starts),
+        TA_FACT_I("rides_left_track", e->rides_left_track), TA_FACT_I("rides_off_surface", e->rides_off_surface),
+        x[5], x[6],
+    };
+    fputs("{", out);
+    ta_facts_json(out, facts, TA_FACTS_N(facts), "", ", ", "");
+    if (ff->v.entry_sled) { /* the sled's errors box point of that contact */
+        fputs(", \"model\": \"sled\", ", out);
+        ta_facts_json(out, x + 7, FV_REACH - FV_ENTRY_SLED, "", ", ", "");
+    }
+    fputs("},\n", out);
+}
+
 static void write_finding(FILE *out, const ta_finding *f, int last)
 {
     const ta_section *s = f->section;
     const char *in = "          ";
+    ta_finding_facts ff;
+    ta_finding_facts_get(f, &ff);
+    /* the JSON's order of the facts before its objects */
+    static const unsigned char head[] = {
+        FV_ID, FV_TURN, FV_VERDICT, FV_SIDE, FV_STATION, FV_STATION_FROM, FV_STATION_TO, FV_DERIVED, FV_CURVE,
+        FV_SPEED, FV_CRITICAL, FV_CRITICAL_MAX, FV_WORST_ZENITH, FV_WORST_ANGLE, FV_WORST_EVENT, FV_LAUNCH,
+        FV_LANDINGS, FV_LANDING_LOSS, FV_EXIT_WALL, FV_REQUIRED, FV_NOMINAL_REQUIRED, FV_CONTAINMENT,
+        FV_HEIGHT_AT_WALL, FV_IMPACT_SPEED, FV_IMPACT_FALL,
+    };
     fputs("        {\n", out);
-    ta_json_key_string(out, in, "id", s->id, ",\n");
-    ta_json_key_string(out, in, "turn", s->turn, ",\n");
-    ta_json_key_string(out, in, "verdict", f->pass ? "PASS" : "FAIL", ",\n");
-    if (s->has_side)
-        ta_json_key_string(out, in, "side", ta_side_name(s->side), ",\n");
-    else
-        fprintf(out, "%s\"side\": null,\n", in);
-    ta_finding_values v;
-    ta_finding_values_get(f, &v);
-    ta_json_key_number(out, in, "station_m", v.station_m, ",\n");
-    ta_json_key_number(out, in, "station_from_m", v.station_from_m, ",\n");
-    ta_json_key_number(out, in, "station_to_m", v.station_to_m, ",\n");
-    fprintf(out, "%s\"derived\": %s,\n", in, s->derived ? "true" : "false");
-    if (s->curve > 0)
-        fprintf(out, "%s\"curve\": %d,\n", in, s->curve);
-    else
-        fprintf(out, "%s\"curve\": null,\n", in);
-    ta_json_key_number(out, in, "speed_mps", f->speed_mps, ",\n");
-    ta_json_key_number(out, in, "critical_angle_deg", v.critical_angle_deg, ",\n");
-    ta_json_key_number(out, in, "critical_search_max_deg", f->critical_search_max_deg, ",\n");
-    ta_json_key_number(out, in, "worst_zenith_height_m", f->worst_zenith_height_m, ",\n");
-    ta_json_key_number(out, in, "worst_angle_deg", f->worst_angle_deg, ",\n");
-    ta_json_key_string(out, in, "worst_event", v.worst_event, ",\n");
-    ta_json_key_number(out, in, "worst_launch_vertical_speed_mps", f->worst.launch_vertical_speed_mps, ",\n");
-    fprintf(out, "%s\"landings\": %d,\n", in, f->worst.landings); /* re-contact at the worst angle */
-    ta_json_key_number(out, in, "landing_energy_loss_j", f->worst.landing_energy_loss_J, ",\n");
-    ta_json_key_number(out, in, "exit_wall_height_m", f->exit_wall_height_m, ",\n");
-    ta_json_key_number(out, in, "required_wall_height_m", f->required_wall_height_m, ",\n");
-    ta_json_key_number(out, in, "nominal_required_wall_height_m", f->nominal_required_wall_height_m, ",\n");
-    ta_json_key_number(out, in, "containment_margin_m", f->containment_margin_m, ",\n");
-    ta_json_key_number(out, in, "height_at_exit_wall_m", v.height_at_exit_wall_m, ",\n");
-    ta_json_key_number(out, in, "lateral_impact_speed_mps", f->lateral_impact_speed_mps, ",\n");
-    ta_json_key_number(out, in, "impact_fall_height_m", f->impact_fall_height_m, ",\n");
+    for (size_t i = 0; i < sizeof head; i++)
+        ta_facts_json(out, &ff.fact[head[i]], 1, in, "", ",\n");
     fprintf(out, "%s\"geometry\": {", in);
-    ta_json_key_number(out, "", "turn_radius_m", s->turn_radius_m, ", ");
-    ta_json_key_number(out, "", "fillet_radius_m", s->fillet_radius_m, ", ");
-    ta_json_key_number(out, "", "slope_rad", s->slope_rad, ", ");
-    fprintf(out, "\"in_bend\": %s},\n", s->in_bend ? "true" : "false");
+    ta_facts_json(out, ff.fact + FV_GEOMETRY, FV_WORST_CASE - FV_GEOMETRY, "", ", ", "},\n");
     if (s->profile) { /* a measured cross-section: where from, and the fit (fit-profile's keys) */
         fprintf(out, "%s\"profile\": {\n%s  \"file\": ", in, in);
         if (s->profile_file) {
@@ -123,7 +122,7 @@ static void write_finding(FILE *out, const ta_finding *f, int last)
         ta_write_profile_fit_json(out, s->profile, in);
         fprintf(out, "%s},\n", in);
     }
-    worst_case_json(out, in, f);
+    worst_case_json(out, in, f, &ff);
     if (f->has_sensitivity) {
         fprintf(out, "%s\"sensitivity\": {\n", in);
         ta_write_sensitivity_json(out, &f->sensitivity, in);
@@ -131,22 +130,12 @@ static void write_finding(FILE *out, const ta_finding *f, int last)
     } else {
         fprintf(out, "%s\"sensitivity\": null,\n", in);
     }
-    ta_ride_entry_json(out, f, in);
-    /* the reach margin of a location no ride reaches (finding_values.h) */
-    ta_json_key_number(out, in, "reach_margin_mps", v.reach_margin_mps, ",\n");
-    ta_json_key_number(out, in, "reach_margin_limit_mps", v.reach_margin_limit_mps, ",\n");
-    fprintf(out, "%s\"simulations\": %ld,\n", in, f->simulations);
-    fprintf(out, "%s\"flags\": [", in);
-    int first = 1;
-    for (unsigned bit = 1; bit < (1u << TA_FLAG_COUNT); bit <<= 1) {
-        if (!(f->flags & bit))
-            continue;
-        if (!first)
-            fputs(", ", out);
-        ta_json_string(out, ta_flag_name((ta_flag)bit));
-        first = 0;
-    }
-    fputs("]\n", out);
+    entry_json(out, in, f, &ff);
+    ta_facts_json(out, ff.fact + FV_REACH, 2, in, ",\n", ",\n"); /* a location no ride reaches */
+    ta_facts_json(out, ff.fact + FV_SIMULATIONS, 1, in, "", ",\n");
+    fprintf(out, "%s\"flags\": ", in);
+    ta_flags_json(out, f->flags);
+    fputs("\n", out);
     fputs(last ? "        }\n" : "        },\n", out);
 }
 
@@ -156,34 +145,37 @@ ta_status ta_write_audit_json(FILE *out, const ta_audit_run *run)
     fputs("{\n  \"tool\": {\"name\": \"trackaudit\", \"version\": ", out);
     ta_json_string(out, run->tool_version);
     fputs("},\n  \"rules\": {\n", out);
-    ta_json_key_string(out, "    ", "name", r->name, ",\n");
-    ta_json_key_string(out, "    ", "file", r->file, ",\n");
-    ta_json_key_string(out, "    ", "speed_basis", ta_speed_basis_name(r->speed_basis), ",\n");
-    ta_json_key_number(out, "    ", "speed_factor", r->speed_factor, ",\n");
-    ta_json_key_number(out, "    ", "speed_scale", run->speed_scale, ",\n");
-    ta_json_key_number(out, "    ", "angle_min_deg", r->angle_min_deg, ",\n");
-    ta_json_key_number(out, "    ", "angle_max_deg", r->angle_max_deg, ",\n");
-    ta_json_key_string(out, "    ", "entry_angles", r->entry_angles == TA_ENTRY_COMPUTED ? "computed" : "stated",
-                       ",\n");
-    if (r->entry_angles == TA_ENTRY_COMPUTED) {
-        ta_json_key_number(out, "    \"ride\": {", "window_m", r->ride.window_m, ", ");
-        ta_json_key_number(out, "", "lateral_offset_m", r->ride.lateral_offset_m, ", ");
-        ta_json_key_number(out, "", "steering_speed_mps", r->ride.steering_speed_mps, "},\n");
+    const bool computed = r->entry_angles == TA_ENTRY_COMPUTED;
+    const ta_fact rules[] = {
+        TA_FACT_S("name", r->name), TA_FACT_S("file", r->file),
+        TA_FACT_S("speed_basis", ta_speed_basis_name(r->speed_basis)), TA_FACT_N("speed_factor", r->speed_factor),
+        TA_FACT_N("speed_scale", run->speed_scale), TA_FACT_N("angle_min_deg", r->angle_min_deg),
+        TA_FACT_N("angle_max_deg", r->angle_max_deg), TA_FACT_S("entry_angles", computed ? "computed" : "stated"),
+    }, ride[] = {
+        TA_FACT_N("window_m", r->ride.window_m), TA_FACT_N("lateral_offset_m", r->ride.lateral_offset_m),
+        TA_FACT_N("steering_speed_mps", r->ride.steering_speed_mps),
+    }, containment[] = {
+        TA_FACT_S("criterion", r->criterion == TA_CRITERION_ZENITH ? "zenith" : "none"),
+        TA_FACT_N("margin_m", r->margin_m), TA_FACT_N("com_fraction", r->com_fraction),
+        TA_FACT_N("friction_coeff", r->friction_coeff),
+        TA_FACT_S("bend_inside_fillets", r->bend_fillets_allowed ? "allowed" : "prohibited"),
+    };
+    ta_facts_json(out, rules, TA_FACTS_N(rules), "    ", ",\n", ",\n");
+    if (computed) {
+        fputs("    \"ride\": {", out);
+        ta_facts_json(out, ride, TA_FACTS_N(ride), "", ", ", "},\n");
     }
-    ta_json_key_string(out, "    ", "criterion", r->criterion == TA_CRITERION_ZENITH ? "zenith" : "none", ",\n");
-    ta_json_key_number(out, "    ", "margin_m", r->margin_m, ",\n");
-    ta_json_key_number(out, "    ", "com_fraction", r->com_fraction, ",\n");
-    ta_json_key_number(out, "    ", "friction_coeff", r->friction_coeff, ",\n");
-    fprintf(out, "    \"bend_inside_fillets\": \"%s\"\n  },\n", r->bend_fillets_allowed ? "allowed" : "prohibited");
+    ta_facts_json(out, containment, TA_FACTS_N(containment), "    ", ",\n", "\n  },\n");
     fputs("  \"tracks\": [\n", out);
     for (size_t i = 0; i < run->n_tracks; i++) {
         const ta_track_audit *a = &run->tracks[i];
         fputs("    {\n", out);
-        ta_json_key_string(out, "      ", "name", a->track->name, ",\n");
-        ta_json_key_string(out, "      ", "file", a->track->file, ",\n");
-        ta_json_key_string(out, "      ", "state", a->track->state, ",\n");
-        fprintf(out, "      \"verdict\": \"%s\",\n", ta_track_audit_passes(a) ? "PASS" : "FAIL");
-        fprintf(out, "      \"pass\": %zu,\n      \"fail\": %zu,\n", a->n_pass, a->n_fail);
+        const ta_fact track[] = {
+            TA_FACT_S("name", a->track->name), TA_FACT_S("file", a->track->file),
+            TA_FACT_S("state", a->track->state), TA_FACT_S("verdict", ta_track_audit_passes(a) ? "PASS" : "FAIL"),
+            TA_FACT_I("pass", a->n_pass), TA_FACT_I("fail", a->n_fail),
+        };
+        ta_facts_json(out, track, TA_FACTS_N(track), "      ", ",\n", ",\n");
         ta_speed_report_json(out, a, r, "      ");
         ta_ride_report_json(out, a, "      ");
         fputs("      \"sections\": [\n", out);
@@ -195,8 +187,11 @@ ta_status ta_write_audit_json(FILE *out, const ta_audit_run *run)
     size_t n, pass, fail;
     ta_audit_totals(run, &n, &pass, &fail);
     size_t failing = ta_audit_failing_tracks(run);
-    fprintf(out, "  ],\n  \"summary\": {\"verdict\": \"%s\", \"tracks\": %zu, \"tracks_failing\": %zu, "
-                 "\"sections\": %zu, \"pass\": %zu, \"fail\": %zu}\n}\n",
-            failing ? "FAIL" : "PASS", run->n_tracks, failing, n, pass, fail);
+    const ta_fact summary[] = {
+        TA_FACT_S("verdict", failing ? "FAIL" : "PASS"), TA_FACT_I("tracks", run->n_tracks),
+        TA_FACT_I("tracks_failing", failing), TA_FACT_I("sections", n), TA_FACT_I("pass", pass), TA_FACT_I("fail", fail),
+    };
+    fputs("  ],\n  \"summary\": {", out);
+    ta_facts_json(out, summary, TA_FACTS_N(summary), "", ", ", "}\n}\n");
     return TA_OK; /* it allocates nothing */
 }

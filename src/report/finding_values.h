@@ -11,6 +11,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "facts.h"
 #include "ta_audit.h"
 
 /* A number a finding does not have is NAN (JSON null, an empty CSV field). */
@@ -46,6 +47,34 @@ typedef struct {
 } ta_finding_values;
 
 void ta_finding_values_get(const ta_finding *f, ta_finding_values *v);
+
+/* A finding's facts (facts.h), in the CSV report's column order; the JSON
+ * report writes them in its own order by these indices, and the groups from
+ * FV_GEOMETRY, FV_WORST_CASE and FV_ENTRY as objects of their own (the CSV
+ * prefixes their keys with the object's name). */
+enum {
+    FV_ID, FV_TURN, FV_SIDE, FV_STATION, FV_STATION_FROM, FV_STATION_TO, FV_DERIVED, FV_CURVE, FV_VERDICT, FV_FLAGS,
+    FV_SPEED, FV_CRITICAL, FV_CRITICAL_MAX, FV_WORST_ANGLE, FV_WORST_EVENT, FV_WORST_ZENITH, FV_LAUNCH,
+    FV_LANDINGS, FV_LANDING_LOSS, FV_EXIT_WALL, FV_REQUIRED, FV_NOMINAL_REQUIRED, FV_CONTAINMENT,
+    FV_HEIGHT_AT_WALL, FV_IMPACT_SPEED, FV_IMPACT_FALL,
+    FV_GEOMETRY,                       /* turn_radius_m, fillet_radius_m, slope_rad, in_bend */
+    FV_WORST_CASE = FV_GEOMETRY + 4,   /* computed, margin_m, zenith_height_m, critical_angle_deg */
+    FV_ENTRY = FV_WORST_CASE + 4,      /* reached, worst_angle_deg, speed_mps, station_m, margin_deg,
+                                          converged_deg, converged_m, then the sled's box point (5) */
+    FV_ENTRY_SLED = FV_ENTRY + 7,
+    FV_REACH = FV_ENTRY_SLED + 5,      /* reach_margin_mps, reach_margin_limit_mps */
+    FV_PROFILE = FV_REACH + 2,         /* profile_frame_tilt_deg, profile_frame_levelled, profile_unit_warning */
+    FV_SIMULATIONS = FV_PROFILE + 3,
+    FV_COUNT
+};
+
+typedef struct {
+    ta_finding_values v;
+    char flags[512]; /* FV_FLAGS's text: the names, separated by spaces */
+    ta_fact fact[FV_COUNT];
+} ta_finding_facts;
+
+void ta_finding_facts_get(const ta_finding *f, ta_finding_facts *ff);
 /* A measured profile's frame tilt as the text, Markdown and HTML reports say
  * it: the value ("+0.500 deg") and what was done ("levelled (...)"); "" and
  * "" without a profile. */

@@ -39,45 +39,6 @@
 
 /* ------------------------------------------------------------------ JSON */
 
-void ta_ride_entry_json(FILE *out, const ta_finding *f, const char *in)
-{
-    fprintf(out, "%s\"computed_entry\": ", in);
-    if (!f->has_computed_entry) {
-        fputs("null,\n", out);
-        return;
-    }
-    const ta_ride_envelope *e = &f->entry;
-    const double na = NAN;
-    fputs("{", out);
-    ta_json_key_number(out, "", "worst_angle_deg", e->reached ? e->worst_angle_deg : na, ", ");
-    ta_json_key_number(out, "", "speed_mps", e->reached ? e->speed_mps : na, ", ");
-    ta_json_key_number(out, "", "station_m", e->reached ? e->station_m : na, ", ");
-    ta_json_key_number(out, "", "lateral_offset_m", e->reached ? e->lateral_offset_m : na, ", ");
-    ta_json_key_number(out, "", "lateral_speed_mps", e->reached ? e->lateral_speed_mps : na, ", ");
-    fprintf(out, "\"rides\": %d, \"reached\": %s, \"side\": \"%s\", \"from_nominal\": %s, ", e->rides,
-            e->reached ? "true" : "false", ta_side_name(f->entry_side), e->from_nominal ? "true" : "false");
-    ta_json_key_number(out, "", "friction_coeff", e->reached ? e->friction_coeff : na, ", ");
-    ta_json_key_number(out, "", "drag_area_m2", e->reached ? e->drag_area_m2 : na, ", ");
-    ta_json_key_number(out, "", "margin_deg", e->reached && f->has_critical ? f->critical_angle_deg - f->worst_angle_deg : na, ", ");
-    fprintf(out, "\"starts\": %d, \"rides_left_track\": %d, \"rides_off_surface\": %d, ", e->starts,
-            e->rides_left_track, e->rides_off_surface);
-    /* the search's convergence and the sled's box point: finding_values.h, as the CSV's */
-    ta_finding_values v;
-    ta_finding_values_get(f, &v);
-    ta_json_key_number(out, "", "converged_deg", v.entry_converged_deg, ", ");
-    /* judged: the rise of h_z + margin - h_w, the figure the search maximises, over its last refinement */
-    ta_json_key_number(out, "", "converged_m", v.entry_converged_m, "");
-    if (v.entry_sled) {   /* the sled's errors box point of that contact (doc/physics.md section 11) */
-        fputs(", \"model\": \"sled\", ", out);
-        ta_json_key_number(out, "", "late_steer_s", v.entry_late_steer_s, ", ");
-        ta_json_key_number(out, "", "heading_kick_deg", v.entry_heading_kick_deg, ", ");
-        ta_json_key_number(out, "", "kick_station_m", v.entry_kick_station_m, ", ");
-        ta_json_key_number(out, "", "aim_offset_m", v.entry_aim_offset_m, ", ");
-        ta_json_key_number(out, "", "grip", v.entry_grip, "");
-    }
-    fputs("},\n", out);
-}
-
 void ta_ride_contact_json(FILE *out, const ta_ride_contact *c)
 {
     ta_json_key_number(out, "", "station_m", c->station_m, ", ");

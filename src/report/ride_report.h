@@ -14,9 +14,6 @@
 #include "ta_audit.h"
 #include "ta_report.h"
 
-/* `"computed_entry": {...} | null,` of a section object; in prefixes the line. */
-void ta_ride_entry_json(FILE *out, const ta_finding *f, const char *in);
-
 /* One contact's members, `"station_m": X, "side": "left", "speed_mps": X,
  * "entry_angle_deg": X` (no braces: the ride command adds its section), and
  * one bank as an object: what the audit's JSON and `ride --format json` share. */
