@@ -6,10 +6,13 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "../base/ta_text.h"
+#include "facts.h"
 #include "json.h"
 #include "ride_report.h"
+#include "speed_report.h"
 #include "ta_report.h"
 #include "ta_ride.h"
 
@@ -87,27 +90,43 @@ static const ta_section *contact_section(const ride_run *w, const ta_ride_contac
 
 /* ------------------------------------------------------------------ json and csv */
 
+/* A sample's facts: the point mass's six, then the sled's (its heading, slip
+ * and steering, and the line its driver follows: section 11's q_ref at the
+ * sample's speed); the JSON's stations and the CSV's rows. */
+#define RIDE_SAMPLE_FACTS 11
+static size_t sample_facts(const ta_ride_sample *s, bool sled, ta_fact *f)
+{
+    const ta_fact all[RIDE_SAMPLE_FACTS] = {
+        TA_FACT_N("station_m", s->station_m), TA_FACT_N("time_s", s->time_s), TA_FACT_N("lateral_m", s->lateral_m),
+        TA_FACT_N("height_m", s->height_m), TA_FACT_N("speed_mps", s->speed_mps), TA_FACT_N("g_load", s->g_load),
+        TA_FACT_N("heading_deg", s->heading_deg), TA_FACT_N("slip_mps", s->slip_mps),
+        TA_FACT_N("steering_rad_s", s->steering_rad_s), TA_FACT_N("line_ref_lateral_m", s->line_ref_lateral_m),
+        TA_FACT_N("line_ref_height_m", s->line_ref_height_m),
+    };
+    memcpy(f, all, sizeof all);
+    return sled ? RIDE_SAMPLE_FACTS : 6; /* the point mass's keep the output of before the sled */
+}
+
 static void ride_json(FILE *out, const ride_run *w)
 {
     const ta_ride_result *r = w->r;
     const ta_ride_start *st = w->start;
+    const bool sled = st->model == TA_RIDE_SLED;
+    const ta_fact end[] = {
+        TA_FACT_S("kind", ta_ride_end_name(r->end)), TA_FACT_N("station_m", r->end_station_m),
+        /* over a wall: which, and how far above its top the sled would rise */
+        TA_FACT_S("side", ta_side_name(r->end_side)), TA_FACT_N("overtop_by_m", r->overtop_by_m),
+    };
     fputs("{\n  \"end\": {", out);
-    ta_json_key_string(out, "", "kind", ta_ride_end_name(r->end), ", ");
-    ta_json_key_number(out, "", "station_m", r->end_station_m, "");
-    if (r->end == TA_RIDE_END_OVERTOPPED) {   /* which wall, and how far above its top the sled would rise */
-        ta_json_key_string(out, ", ", "side", ta_side_name(r->end_side), "");
-        ta_json_key_number(out, ", ", "overtop_by_m", r->overtop_by_m, "");
-    }
+    ta_facts_json(out, end, r->end == TA_RIDE_END_OVERTOPPED ? 4 : 2, "", ", ", "");
     fputs("},\n  \"contacts\": [", out);
     for (size_t i = 0; i < r->n_contacts; i++) {
         const ta_ride_contact *c = &r->contacts[i];
         fputs(i ? ",\n    {" : "\n    {", out);
         ta_ride_contact_json(out, c);
         const ta_section *s = contact_section(w, c);
-        if (s)
-            ta_json_key_string(out, ", ", "section", s->id, "}");
-        else
-            fputs(", \"section\": null}", out);
+        const ta_fact section = TA_FACT_S("section", s ? s->id : NULL);
+        ta_facts_json(out, &section, 1, ", ", "", "}");
     }
     fputs(r->n_contacts ? "\n  ],\n  \"banks\": [" : "],\n  \"banks\": [", out);
     for (size_t i = 0; i < r->n_banks; i++) {
@@ -116,99 +135,51 @@ static void ride_json(FILE *out, const ride_run *w)
     }
     fputs(r->n_banks ? "\n  ],\n  \"stations\": [" : "],\n  \"stations\": [", out);
     for (size_t i = 0; i < r->n_samples; i++) {
-        const ta_ride_sample *s = &r->samples[i];
-        const struct {
-            const char *key;
-            double v;
-        } kv[] = {
-            { "station_m", s->station_m }, { "time_s", s->time_s },       { "lateral_m", s->lateral_m },
-            { "height_m", s->height_m },   { "speed_mps", s->speed_mps }, { "g_load", s->g_load },
-            /* the sled's */
-            { "heading_deg", s->heading_deg }, { "slip_mps", s->slip_mps }, { "steering_rad_s", s->steering_rad_s },
-            /* the line the sled's driver follows (section 11's q_ref at the sample's speed); the point mass's
-             * stations keep their keys, so that its output stays the one of before the sled */
-            { "line_ref_lateral_m", s->line_ref_lateral_m }, { "line_ref_height_m", s->line_ref_height_m },
-        };
-        const size_t n = st->model == TA_RIDE_SLED ? sizeof kv / sizeof *kv : 6;
+        ta_fact f[RIDE_SAMPLE_FACTS];
         fputs(i ? ",\n    {" : "\n    {", out);
-        for (size_t k = 0; k < n; k++)
-            ta_json_key_number(out, k ? ", " : "", kv[k].key, kv[k].v, "");
-        fputs("}", out);
+        ta_facts_json(out, f, sample_facts(&r->samples[i], sled, f), "", ", ", "}");
     }
     fputs(r->n_samples ? "\n  ],\n  \"parameters\": {" : "],\n  \"parameters\": {", out);
     const ta_ride_sled *sl = &st->sled;
-    const struct {
-        const char *key;
-        double v;
-    } kv[] = {
-        { "from_m", st->station_m },
-        { "speed_mps", st->speed_mps },
-        { "lateral_offset_m", st->lateral_m },
-        { "lateral_speed_mps", st->lateral_speed_mps },
-        { "mass_kg", st->params.mass_kg },
-        { "friction", st->params.friction_coeff },
-        { "drag_area_m2", st->params.drag_area_m2 },
-        { "air_density_kgpm3", st->params.air_density_kgpm3 },
-        { "gravity_mps2", st->params.gravity_mps2 },
-        { "sample_interval_m", st->sample_interval_m },
-        { "contact_window_m", w->window_m },
-        /* the sled's, after "model": "sled" */
-        { "grip", sl->grip },
-        { "grip_slip_speed_mps", sl->slip_speed_mps },
-        { "lag_s", sl->driver.lag_s },
-        { "anticipation_s", sl->driver.anticipation_s },
-        { "preview_s", sl->driver.preview_s },
-        { "look_ahead_min_m", sl->driver.look_ahead_min_m },
-        { "yaw_rate_max_rad_s", sl->driver.yaw_rate_max_rad_s },
-        { "line_floor_margin_m", sl->driver.line_floor_margin_m },
-        { "line_top_margin_m", sl->driver.line_top_margin_m },
-        { "line_min_inclination_deg", sl->driver.line_min_inclination_deg },
-        { "late_steer_s", sl->errors.late_steer_s },
-        { "heading_kick_deg", sl->errors.heading_kick_deg },
-        { "kick_station_m", sl->errors.kick_station_m },
-        { "offset_m", sl->errors.offset_m },
+    ta_fact speed[TA_SPEED_PARAM_FACTS];
+    ta_speed_params_facts(&st->params, speed);
+    const ta_fact start[] = {
+        TA_FACT_N("from_m", st->station_m), TA_FACT_N("speed_mps", st->speed_mps),
+        TA_FACT_N("lateral_offset_m", st->lateral_m), TA_FACT_N("lateral_speed_mps", st->lateral_speed_mps),
+    }, run[] = {
+        TA_FACT_N("sample_interval_m", st->sample_interval_m), TA_FACT_N("contact_window_m", w->window_m),
+    }, model[] = {
+        TA_FACT_N("grip", sl->grip), TA_FACT_N("grip_slip_speed_mps", sl->slip_speed_mps),
+        TA_FACT_N("lag_s", sl->driver.lag_s), TA_FACT_N("anticipation_s", sl->driver.anticipation_s),
+        TA_FACT_N("preview_s", sl->driver.preview_s), TA_FACT_N("look_ahead_min_m", sl->driver.look_ahead_min_m),
+        TA_FACT_N("yaw_rate_max_rad_s", sl->driver.yaw_rate_max_rad_s),
+        TA_FACT_N("line_floor_margin_m", sl->driver.line_floor_margin_m),
+        TA_FACT_N("line_top_margin_m", sl->driver.line_top_margin_m),
+        TA_FACT_N("line_min_inclination_deg", sl->driver.line_min_inclination_deg),
+        TA_FACT_N("late_steer_s", sl->errors.late_steer_s), TA_FACT_N("heading_kick_deg", sl->errors.heading_kick_deg),
+        TA_FACT_N("kick_station_m", sl->errors.kick_station_m), TA_FACT_N("offset_m", sl->errors.offset_m),
     };
-    const size_t n_point_mass = 11, n = st->model == TA_RIDE_SLED ? sizeof kv / sizeof *kv : n_point_mass;
-    for (size_t k = 0; k < n; k++) {
-        if (k == n_point_mass)
-            fputs(", \"model\": \"sled\"", out);
-        ta_json_key_number(out, k ? ", " : "", kv[k].key, kv[k].v, "");
+    ta_facts_json(out, start, TA_FACTS_N(start), "", ", ", ", ");
+    ta_facts_json(out, speed, TA_SPEED_PARAM_FACTS, "", ", ", ", ");
+    ta_facts_json(out, run, TA_FACTS_N(run), "", ", ", "");
+    if (sled) { /* the sled's, after "model": "sled" */
+        fputs(", \"model\": \"sled\", ", out);
+        ta_facts_json(out, model, TA_FACTS_N(model), "", ", ", "");
     }
     fputs("}\n}\n", out);
 }
 
-/* A csv field as ta_json_number writes a number: no "-0", and an empty field
- * (never "nan") for a value that is not finite. */
-static void csv_number(FILE *out, double x, const char *after)
-{
-    char buf[TA_JSON_NUMBER_LEN];
-    const char *text = ta_json_number_text(buf, sizeof buf, x);
-    if (text)
-        fputs(text, out);
-    fputs(after, out);
-}
-
 static void ride_csv(FILE *out, const ta_ride_result *r, bool sled)
 {
-    fputs(sled ? "station_m,time_s,lateral_m,height_m,speed_mps,g_load,heading_deg,slip_mps,steering_rad_s,"
-                 "line_ref_lateral_m,line_ref_height_m\n"
-               : "station_m,time_s,lateral_m,height_m,speed_mps,g_load\n",
-          out);
+    ta_fact f[RIDE_SAMPLE_FACTS];
+    const ta_ride_sample none = { 0 };
+    int n = 0;
+    ta_facts_csv(out, f, sample_facts(&none, sled, f), true, "", &n);
+    fputc('\n', out);
     for (size_t i = 0; i < r->n_samples; i++) {
-        const ta_ride_sample *s = &r->samples[i];
-        csv_number(out, s->station_m, ",");
-        csv_number(out, s->time_s, ",");
-        csv_number(out, s->lateral_m, ",");
-        csv_number(out, s->height_m, ",");
-        csv_number(out, s->speed_mps, ",");
-        csv_number(out, s->g_load, sled ? "," : "\n");
-        if (sled) {
-            csv_number(out, s->heading_deg, ",");
-            csv_number(out, s->slip_mps, ",");
-            csv_number(out, s->steering_rad_s, ",");
-            csv_number(out, s->line_ref_lateral_m, ",");
-            csv_number(out, s->line_ref_height_m, "\n");
-        }
+        n = 0;
+        ta_facts_csv(out, f, sample_facts(&r->samples[i], sled, f), false, "", &n);
+        fputc('\n', out);
     }
 }
 

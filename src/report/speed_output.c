@@ -8,7 +8,8 @@
 #include <stdio.h>
 
 #include "../base/ta_text.h"
-#include "json.h"
+#include "facts.h"
+#include "speed_report.h"
 #include "ta_report.h"
 #include "ta_speed.h"
 
@@ -22,57 +23,23 @@ static void text_number(FILE *out, const char *fmt, double x)
         fputs("n/a", out);
 }
 
-static void write_params_json(FILE *out, const ta_speed_params *p, const char *indent)
-{
-    fprintf(out, "%s\"parameters\": {", indent);
-    ta_json_key_number(out, "", "mass_kg", p->mass_kg, ", ");
-    ta_json_key_number(out, "", "friction", p->friction_coeff, ", ");
-    ta_json_key_number(out, "", "drag_area_m2", p->drag_area_m2, ", ");
-    ta_json_key_number(out, "", "air_density_kgpm3", p->air_density_kgpm3, ", ");
-    ta_json_key_number(out, "", "gravity_mps2", p->gravity_mps2, "}");
-}
-
 /* ------------------------------------------------------------------ speed */
 
 void ta_write_speed_json(FILE *out, const ta_track *t, const ta_speed_prediction *p)
 {
-    const ta_speed_result *r = &p->result;
+    ta_fact par[TA_SPEED_PARAM_FACTS], res[TA_SPEED_RESULT_FACTS];
+    ta_speed_params_facts(&p->params, par);
+    ta_speed_result_facts(&p->result, res);
     fputs("{\n", out);
-    ta_json_key_number(out, "  ", "max_speed_mps", r->max_speed_mps, ",\n");
-    ta_json_key_number(out, "  ", "max_speed_station_m", r->max_speed_station_m, ",\n");
-    ta_json_key_number(out, "  ", "finish_time_s", r->stopped ? NAN : r->finish_time_s, ",\n");
-    ta_json_key_number(out, "  ", "stopped_at_m", r->stopped ? r->stopped_at_m : NAN, ",\n");
-    ta_json_key_number(out, "  ", "max_g_load", r->max_g_load, ",\n");
-    ta_json_key_number(out, "  ", "max_g_load_station_m", r->max_g_load_station_m, ",\n");
-    ta_json_key_number(out, "  ", "min_normal_g", r->min_normal_g, ",\n");
-    ta_json_key_number(out, "  ", "min_normal_station_m", r->min_normal_station_m, ",\n");
-    fprintf(out, "  \"lift_off\": %s,\n", r->lift_off ? "true" : "false");
-    ta_json_key_number(out, "  ", "lift_off_station_m", r->lift_off ? r->lift_off_station_m : NAN, ",\n");
-    write_params_json(out, &p->params, "  ");
-    fputs(",\n  \"stations\": [", out);
-    for (size_t i = 0; i < p->n_samples; i++) {
-        const ta_speed_sample *s = &p->samples[i];
-        fputs(i ? ",\n    {" : "\n    {", out);
-        ta_json_key_number(out, "", "station_m", s->station_m, ", ");
-        ta_json_key_number(out, "", "speed_mps", s->speed_mps, ", ");
-        ta_json_key_number(out, "", "time_s", s->time_s, ", ");
-        ta_json_key_number(out, "", "g_load", s->g_load, ", ");
-        ta_json_key_number(out, "", "normal_g", s->normal_g, "}");
-    }
-    fputs("\n  ],\n  \"sections\": [", out);
-    int first = 1;
-    for (size_t i = 0; i < t->n_sections; i++) {
-        if (!t->sections[i].has_station)
-            continue;
-        const ta_speed_query *q = &p->sections[i];
-        fputs(first ? "\n    {" : ",\n    {", out);
-        first = 0;
-        ta_json_key_string(out, "", "id", t->sections[i].id, ", ");
-        ta_json_key_number(out, "", "station_m", q->station_m, ", ");
-        ta_json_key_number(out, "", "predicted_speed_mps", q->reached ? q->at.speed_mps : NAN, ", ");
-        ta_json_key_number(out, "", "g_load", q->reached ? q->at.g_load : NAN, "}");
-    }
-    fputs(first ? "]\n}\n" : "\n  ]\n}\n", out);
+    ta_facts_json(out, res, 2, "  ", ",\n", ",\n");     /* the maximum speed, */
+    ta_facts_json(out, res + 8, 2, "  ", ",\n", ",\n"); /* the finish, */
+    ta_facts_json(out, res + 2, 6, "  ", ",\n", ",\n"); /* the load, the normal load and lift-off */
+    fputs("  \"parameters\": {", out);
+    ta_facts_json(out, par, TA_SPEED_PARAM_FACTS, "", ", ", "},\n  \"stations\": ");
+    ta_speed_samples_json(out, p, true, "");
+    fputs(",\n  \"sections\": ", out);
+    ta_speed_sections_json(out, t, p, "");
+    fputs("\n}\n", out);
 }
 
 void ta_write_speed_csv(FILE *out, const ta_speed_prediction *p)
@@ -163,28 +130,21 @@ void ta_write_speed_text(FILE *out, const ta_track *t, const ta_speed_prediction
 
 void ta_write_calibration_json(FILE *out, const ta_track *t, const ta_calibration *c)
 {
+    ta_fact cal[TA_CALIBRATION_FACTS];
+    ta_calibration_facts(c, cal);
     fputs("{\n", out);
-    ta_json_key_number(out, "  ", "friction", c->params.friction_coeff, ",\n");
-    ta_json_key_number(out, "  ", "friction_stderr", c->friction_stderr, ",\n");
-    ta_json_key_number(out, "  ", "drag_area_m2", c->params.drag_area_m2, ",\n");
-    ta_json_key_number(out, "  ", "drag_area_stderr_m2", c->drag_area_stderr_m2, ",\n");
-    ta_json_key_number(out, "  ", "rms_residual_s", c->rms_residual_s, ",\n");
+    ta_facts_json(out, cal, 5, "  ", ",\n", ",\n"); /* the fit */
     fputs("  \"residuals\": [", out);
     for (size_t i = 0; i < c->n_splits; i++) {
+        const ta_fact r[] = {
+            TA_FACT_N("station_m", t->timing[i].station_m), TA_FACT_N("measured_s", t->timing[i].time_s),
+            TA_FACT_N("predicted_s", c->predicted_s[i]),
+        };
         fputs(i ? ",\n    {" : "\n    {", out);
-        ta_json_key_number(out, "", "station_m", t->timing[i].station_m, ", ");
-        ta_json_key_number(out, "", "measured_s", t->timing[i].time_s, ", ");
-        ta_json_key_number(out, "", "predicted_s", c->predicted_s[i], "}");
+        ta_facts_json(out, r, TA_FACTS_N(r), "", ", ", "}");
     }
     fputs("\n  ],\n", out);
-    ta_json_key_number(out, "  ", "max_speed_mps", c->max_speed_mps, ",\n");
-    ta_json_key_number(out, "  ", "max_speed_stderr_mps", c->max_speed_stderr_mps, ",\n");
-    ta_json_key_number(out, "  ", "max_speed_station_m", c->max_speed_station_m, ",\n");
-    ta_json_key_number(out, "  ", "last_split_m", c->last_split_m, ",\n");
-    fprintf(out, "  \"max_speed_extrapolated\": %s,\n", c->max_speed_extrapolated ? "true" : "false");
-    fprintf(out, "  \"degrees_of_freedom\": %d,\n", c->dof);
-    ta_json_key_number(out, "  ", "t95", c->t95, ",\n");
-    fprintf(out, "  \"predictions\": %d\n}\n", c->evaluations);
+    ta_facts_json(out, cal + 6, TA_CALIBRATION_FACTS - 6, "  ", ",\n", "\n}\n"); /* its maximum speed on */
 }
 
 void ta_write_calibration_text(FILE *out, const ta_track *t, const ta_calibration *c)

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "../base/ta_text.h"
+#include "facts.h"
 #include "json.h"
 #include "speed_report.h"
 #include "svg_plot.h"
@@ -16,108 +17,133 @@
 
 /* ------------------------------------------------------------------ JSON */
 
-static void json_prediction_core(FILE *out, const ta_speed_prediction *p, const char *in)
+void ta_speed_params_facts(const ta_speed_params *p, ta_fact *f)
 {
-    const ta_speed_result *r = &p->result;
-    fprintf(out, "%s  \"parameters\": {", in);
-    ta_json_key_number(out, "", "mass_kg", p->params.mass_kg, ", ");
-    ta_json_key_number(out, "", "friction", p->params.friction_coeff, ", ");
-    ta_json_key_number(out, "", "drag_area_m2", p->params.drag_area_m2, ", ");
-    ta_json_key_number(out, "", "air_density_kgpm3", p->params.air_density_kgpm3, "},\n");
-    fprintf(out, "%s  ", in);
-    ta_json_key_number(out, "", "max_speed_mps", r->max_speed_mps, ", ");
-    ta_json_key_number(out, "", "max_speed_station_m", r->max_speed_station_m, ",\n");
-    fprintf(out, "%s  ", in);
-    ta_json_key_number(out, "", "max_g_load", r->max_g_load, ", ");
-    ta_json_key_number(out, "", "max_g_load_station_m", r->max_g_load_station_m, ",\n");
-    fprintf(out, "%s  ", in);
-    ta_json_key_number(out, "", "min_normal_g", r->min_normal_g, ", ");
-    ta_json_key_number(out, "", "min_normal_station_m", r->min_normal_station_m, ", ");
-    fprintf(out, "\"lift_off\": %s, ", r->lift_off ? "true" : "false");
-    ta_json_key_number(out, "", "lift_off_station_m", r->lift_off ? r->lift_off_station_m : NAN, ",\n");
-    fprintf(out, "%s  ", in);
-    ta_json_key_number(out, "", "finish_time_s", r->stopped ? NAN : r->finish_time_s, ", ");
-    ta_json_key_number(out, "", "stopped_at_m", r->stopped ? r->stopped_at_m : NAN, ",\n");
+    const ta_fact all[TA_SPEED_PARAM_FACTS] = {
+        TA_FACT_N("mass_kg", p->mass_kg), TA_FACT_N("friction", p->friction_coeff),
+        TA_FACT_N("drag_area_m2", p->drag_area_m2), TA_FACT_N("air_density_kgpm3", p->air_density_kgpm3),
+        TA_FACT_N("gravity_mps2", p->gravity_mps2),
+    };
+    memcpy(f, all, sizeof all);
+}
+
+void ta_speed_result_facts(const ta_speed_result *r, ta_fact *f)
+{
+    const ta_fact all[TA_SPEED_RESULT_FACTS] = {
+        TA_FACT_N("max_speed_mps", r->max_speed_mps), TA_FACT_N("max_speed_station_m", r->max_speed_station_m),
+        TA_FACT_N("max_g_load", r->max_g_load), TA_FACT_N("max_g_load_station_m", r->max_g_load_station_m),
+        TA_FACT_N("min_normal_g", r->min_normal_g), TA_FACT_N("min_normal_station_m", r->min_normal_station_m),
+        TA_FACT_B("lift_off", r->lift_off), TA_FACT_N("lift_off_station_m", r->lift_off ? r->lift_off_station_m : NAN),
+        TA_FACT_N("finish_time_s", r->stopped ? NAN : r->finish_time_s),
+        TA_FACT_N("stopped_at_m", r->stopped ? r->stopped_at_m : NAN),
+    };
+    memcpy(f, all, sizeof all);
+}
+
+void ta_calibration_facts(const ta_calibration *c, ta_fact *f)
+{
+    const ta_fact all[TA_CALIBRATION_FACTS] = {
+        TA_FACT_N("friction", c->params.friction_coeff), TA_FACT_N("friction_stderr", c->friction_stderr),
+        TA_FACT_N("drag_area_m2", c->params.drag_area_m2), TA_FACT_N("drag_area_stderr_m2", c->drag_area_stderr_m2),
+        TA_FACT_N("rms_residual_s", c->rms_residual_s), TA_FACT_I("splits", c->n_splits),
+        TA_FACT_N("max_speed_mps", c->max_speed_mps), TA_FACT_N("max_speed_stderr_mps", c->max_speed_stderr_mps),
+        TA_FACT_N("max_speed_station_m", c->max_speed_station_m), TA_FACT_N("last_split_m", c->last_split_m),
+        TA_FACT_B("max_speed_extrapolated", c->max_speed_extrapolated), TA_FACT_I("degrees_of_freedom", c->dof),
+        TA_FACT_N("t95", c->t95), TA_FACT_I("predictions", c->evaluations),
+    };
+    memcpy(f, all, sizeof all);
+}
+
+void ta_speed_sections_json(FILE *out, const ta_track *t, const ta_speed_prediction *p, const char *in)
+{
+    bool first = true;
+    fputc('[', out);
+    for (size_t i = 0; i < t->n_sections; i++) {
+        if (!t->sections[i].has_station)
+            continue;
+        const ta_speed_query *q = &p->sections[i];
+        const ta_fact f[] = {
+            TA_FACT_S("id", t->sections[i].id), TA_FACT_N("station_m", q->station_m),
+            TA_FACT_N("predicted_speed_mps", q->reached ? q->at.speed_mps : NAN),
+            TA_FACT_N("g_load", q->reached ? q->at.g_load : NAN),
+        };
+        fprintf(out, "%s\n%s    {", first ? "" : ",", in);
+        ta_facts_json(out, f, TA_FACTS_N(f), "", ", ", "}");
+        first = false;
+    }
+    fprintf(out, first ? "]" : "\n%s  ]", in);
+}
+
+void ta_speed_samples_json(FILE *out, const ta_speed_prediction *p, bool normal_g, const char *in)
+{
+    fputc('[', out);
+    for (size_t i = 0; i < p->n_samples; i++) {
+        const ta_speed_sample *s = &p->samples[i];
+        const ta_fact f[] = {
+            TA_FACT_N("station_m", s->station_m), TA_FACT_N("speed_mps", s->speed_mps),
+            TA_FACT_N("time_s", s->time_s), TA_FACT_N("g_load", s->g_load), TA_FACT_N("normal_g", s->normal_g),
+        };
+        fprintf(out, "%s\n%s    {", i ? "," : "", in);
+        ta_facts_json(out, f, normal_g ? 5 : 4, "", ", ", "}");
+    }
+    fprintf(out, "\n%s  ]", in);
 }
 
 void ta_speed_report_json(FILE *out, const ta_track_audit *a, const ta_rules *r, const char *in)
 {
     const ta_track *t = a->track;
-    fprintf(out, "%s\"flags\": [", in);
-    int first = 1;
-    for (unsigned bit = 1; bit < (1u << TA_FLAG_COUNT); bit <<= 1)
-        if (a->flags & bit) {
-            fputs(first ? "" : ", ", out);
-            ta_json_string(out, ta_flag_name((ta_flag)bit));
-            first = 0;
-        }
-    fputs("],\n", out);
-    fprintf(out, "%s\"speed_prediction\": ", in);
+    fprintf(out, "%s\"flags\": ", in);
+    ta_flags_json(out, a->flags);
+    fprintf(out, ",\n%s\"speed_prediction\": ", in);
     if (!a->has_speed_prediction) {
         fputs("null,\n", out);
         return;
     }
     const ta_speed_prediction *p = &a->speed_prediction;
-    fputs("{\n", out);
-    fprintf(out, "%s  \"case\": \"fastest end of the speed_model ranges\",\n", in);
-    json_prediction_core(out, p, in);
-    fprintf(out, "%s  ", in);
-    ta_json_key_number(out, "", "worst_g_load_over_ranges", a->worst_g_load, ", ");
-    ta_json_key_number(out, "", "worst_g_load_station_m", a->worst_g_load_station_m, ", ");
-    fprintf(out, "\"worst_g_load_case\": \"%s\",\n", a->worst_g_load_slowest ? "slowest end" : "fastest end");
-    fprintf(out, "%s  \"limits\": {", in);
-    ta_json_key_number(out, "", "max_speed_mps", r->has_max_speed ? r->max_speed_mps : NAN, ", ");
-    ta_json_key_number(out, "", "speed_checked_mps", a->speed_limit_checked ? a->speed_limit_basis_mps : NAN, ", ");
-    ta_json_key_number(out, "", "max_g_load", r->has_max_g_load ? r->max_g_load : NAN, "},\n");
-    fprintf(out, "%s  \"design_speed\": {", in);
-    ta_json_key_number(out, "", "design_max_mps", t->has_design_max ? t->design_max_mps : NAN, ", ");
-    ta_json_key_number(out, "", "tolerance", r->has_design_tolerance ? r->design_tolerance : NAN, ", ");
-    fprintf(out, "\"checked\": %s},\n", a->design_checked ? "true" : "false");
-    fprintf(out, "%s  \"sections\": [", in);
-    first = 1;
-    for (size_t i = 0; i < t->n_sections; i++) {
-        if (!t->sections[i].has_station)
-            continue;
-        const ta_speed_query *q = &p->sections[i];
-        fprintf(out, "%s\n%s    {\"id\": ", first ? "" : ",", in);
-        first = 0;
-        ta_json_string(out, t->sections[i].id);
-        fputs(", ", out);
-        ta_json_key_number(out, "", "station_m", q->station_m, ", ");
-        ta_json_key_number(out, "", "predicted_speed_mps", q->reached ? q->at.speed_mps : NAN, ", ");
-        ta_json_key_number(out, "", "g_load", q->reached ? q->at.g_load : NAN, "}");
+    ta_fact par[TA_SPEED_PARAM_FACTS], res[TA_SPEED_RESULT_FACTS], cal[TA_CALIBRATION_FACTS];
+    ta_speed_params_facts(&p->params, par);
+    ta_speed_result_facts(&p->result, res);
+    char in2[64];
+    snprintf(in2, sizeof in2, "%s  ", in);
+    fprintf(out, "{\n%s\"case\": \"fastest end of the speed_model ranges\",\n%s\"parameters\": {", in2, in2);
+    ta_facts_json(out, par, 4, "", ", ", "},\n");
+    for (size_t i = 0; i < 4; i++) { /* the maxima one a line: speed, load, normal load and lift-off, finish */
+        static const size_t from[] = { 0, 2, 4, 8, 10 };
+        fputs(in2, out);
+        ta_facts_json(out, res + from[i], from[i + 1] - from[i], "", ", ", ",\n");
     }
-    fprintf(out, first ? "],\n" : "\n%s  ],\n", in);
-    fprintf(out, "%s  \"stations\": [", in);
-    for (size_t i = 0; i < p->n_samples; i++) {
-        const ta_speed_sample *s = &p->samples[i];
-        fprintf(out, "%s\n%s    {", i ? "," : "", in);
-        ta_json_key_number(out, "", "station_m", s->station_m, ", ");
-        ta_json_key_number(out, "", "speed_mps", s->speed_mps, ", ");
-        ta_json_key_number(out, "", "time_s", s->time_s, ", ");
-        ta_json_key_number(out, "", "g_load", s->g_load, "}");
-    }
-    fprintf(out, "\n%s  ],\n", in);
-    fprintf(out, "%s  \"calibration\": ", in);
+    const ta_fact worst[] = {
+        TA_FACT_N("worst_g_load_over_ranges", a->worst_g_load),
+        TA_FACT_N("worst_g_load_station_m", a->worst_g_load_station_m),
+        TA_FACT_S("worst_g_load_case", a->worst_g_load_slowest ? "slowest end" : "fastest end"),
+    }, limits[] = {
+        TA_FACT_N("max_speed_mps", r->has_max_speed ? r->max_speed_mps : NAN),
+        TA_FACT_N("speed_checked_mps", a->speed_limit_checked ? a->speed_limit_basis_mps : NAN),
+        TA_FACT_N("max_g_load", r->has_max_g_load ? r->max_g_load : NAN),
+    }, design[] = {
+        TA_FACT_N("design_max_mps", t->has_design_max ? t->design_max_mps : NAN),
+        TA_FACT_N("tolerance", r->has_design_tolerance ? r->design_tolerance : NAN),
+        TA_FACT_B("checked", a->design_checked),
+    };
+    fputs(in2, out);
+    ta_facts_json(out, worst, TA_FACTS_N(worst), "", ", ", ",\n");
+    fprintf(out, "%s\"limits\": {", in2);
+    ta_facts_json(out, limits, TA_FACTS_N(limits), "", ", ", "},\n");
+    fprintf(out, "%s\"design_speed\": {", in2);
+    ta_facts_json(out, design, TA_FACTS_N(design), "", ", ", "},\n");
+    fprintf(out, "%s\"sections\": ", in2);
+    ta_speed_sections_json(out, t, p, in);
+    fprintf(out, ",\n%s\"stations\": ", in2);
+    ta_speed_samples_json(out, p, false, in);
+    fprintf(out, ",\n%s\"calibration\": ", in2);
     if (a->has_calibration) {
-        const ta_calibration *c = &a->calibration;
+        ta_calibration_facts(&a->calibration, cal);
         fputs("{", out);
-        ta_json_key_number(out, "", "friction", c->params.friction_coeff, ", ");
-        ta_json_key_number(out, "", "friction_stderr", c->friction_stderr, ", ");
-        ta_json_key_number(out, "", "drag_area_m2", c->params.drag_area_m2, ", ");
-        ta_json_key_number(out, "", "drag_area_stderr_m2", c->drag_area_stderr_m2, ", ");
-        ta_json_key_number(out, "", "rms_residual_s", c->rms_residual_s, ", ");
-        ta_json_key_number(out, "", "splits", (double)c->n_splits, ", ");
-        ta_json_key_number(out, "", "max_speed_mps", c->max_speed_mps, ", ");
-        ta_json_key_number(out, "", "max_speed_stderr_mps", c->max_speed_stderr_mps, ", ");
-        ta_json_key_number(out, "", "max_speed_station_m", c->max_speed_station_m, ", ");
-        fprintf(out, "\"max_speed_extrapolated\": %s, \"degrees_of_freedom\": %d, ",
-                c->max_speed_extrapolated ? "true" : "false", c->dof);
-        ta_json_key_number(out, "", "t95", c->t95, "}\n");
+        ta_facts_json(out, cal, 9, "", ", ", ", "); /* its fit, splits and maximum speed */
+        ta_facts_json(out, cal + 10, 3, "", ", ", "}\n");
     } else if (a->calibration_error[0]) {
-        fputs("{\"error\": ", out);
-        ta_json_string(out, a->calibration_error);
-        fputs("}\n", out);
+        const ta_fact error = TA_FACT_S("error", a->calibration_error);
+        ta_facts_json(out, &error, 1, "{", "", "}\n");
     } else {
         fputs("null\n", out);
     }

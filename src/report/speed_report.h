@@ -7,8 +7,10 @@
 #ifndef TA_SPEED_REPORT_H
 #define TA_SPEED_REPORT_H
 
+#include <stdbool.h>
 #include <stdio.h>
 
+#include "facts.h"
 #include "ta_audit.h"
 #include "ta_report.h"
 
@@ -29,6 +31,24 @@ ta_status ta_speed_report_svg(FILE *out, const ta_track_audit *a, const ta_rules
 /* A standard error as fmt would print it, or "n/a" when there is none (NaN:
  * no degree of freedom left; ta_calibration_uncertainty_note says why). */
 void ta_speed_report_stderr(char *buf, size_t len, const char *fmt, double x);
+
+/* The facts (facts.h) the speed prediction's JSON shares, the audit's and
+ * `speed --format json`'s (and the ride's parameters): the parameters (mass,
+ * friction, drag area, air density, gravity), the result's maxima in the
+ * order max speed (2), load (2), normal load and lift-off (4), finish (2),
+ * and a calibration's: its fit (5), splits, maximum speed (3), last split,
+ * extrapolated, degrees of freedom, t95, predictions. */
+#define TA_SPEED_PARAM_FACTS 5
+#define TA_SPEED_RESULT_FACTS 10
+#define TA_CALIBRATION_FACTS 14
+void ta_speed_params_facts(const ta_speed_params *p, ta_fact *f);
+void ta_speed_result_facts(const ta_speed_result *r, ta_fact *f);
+void ta_calibration_facts(const ta_calibration *c, ta_fact *f);
+/* `[{"id": ..., "station_m": ..., "predicted_speed_mps": ..., "g_load": ...}, ...]`
+ * of the sections with a station (their lines indented by in), and the
+ * stations' samples (with normal_g or without). */
+void ta_speed_sections_json(FILE *out, const ta_track *t, const ta_speed_prediction *p, const char *in);
+void ta_speed_samples_json(FILE *out, const ta_speed_prediction *p, bool normal_g, const char *in);
 
 /* One-line captions (plain text). */
 const char *ta_speed_report_caption(ta_track_fig_kind kind);
