@@ -118,6 +118,51 @@ static void w_key_end(const walk *w, doc_kv style) { w_put(w, w->m->kv_end[kv_st
 
 static void w_cell(const walk *w, doc_cell kind) { w_put(w, w->m->cell[kind]); }
 static void w_cell_end(const walk *w) { w_put(w, w->m->cell_end); }
+
+/* One fact of a key/value block or a table: its key (or cell) around the
+ * value as printf writes it, as it is (put) or escaped (text, from the input). */
+#if defined(__GNUC__)
+__attribute__((format(printf, 4, 5)))
+#endif
+static void w_kvf(const walk *w, doc_kv style, const char *key, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    w_key(w, style, key);
+    vfprintf(w->out, fmt, ap);
+    w_key_end(w, style);
+    va_end(ap);
+}
+static void w_kv_text(const walk *w, doc_kv style, const char *key, const char *s)
+{
+    w_key(w, style, key);
+    w_text(w, s);
+    w_key_end(w, style);
+}
+#if defined(__GNUC__)
+__attribute__((format(printf, 3, 4)))
+#endif
+static void w_cellf(const walk *w, doc_cell kind, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    w_cell(w, kind);
+    vfprintf(w->out, fmt, ap);
+    w_cell_end(w);
+    va_end(ap);
+}
+static void w_cell_put(const walk *w, doc_cell kind, const char *s)
+{
+    w_cell(w, kind);
+    w_put(w, s);
+    w_cell_end(w);
+}
+static void w_cell_text(const walk *w, doc_cell kind, const char *s)
+{
+    w_cell(w, kind);
+    w_text(w, s);
+    w_cell_end(w);
+}
 static void w_empty_cells(const walk *w, int n)
 {
     for (int i = 0; i < n; i++)
@@ -184,20 +229,16 @@ static void doc_rules(const walk *w)
     w_key_end(w, T);
 
     if (r->entry_angles == TA_ENTRY_COMPUTED) {
-        w_key(w, T, "entry angles");
-        w_printf(w, "computed: the worst contact of each location's ride envelope (doc/physics.md section 10), its "
-                    "angle and speed; rides start %g m before the location (and %g m apart along a longer one) "
-                    "from the nominal ride, lateral offset %s%g m, steering %s%g m/s, friction and drag area over "
-                    "the speed model's ranges; every contact on the location's wall between its ends counts. "
-                    "Sections without a station: %.2f%s%.2f deg",
-                 r->ride.window_m, r->ride.window_m, sym(w, DOC_PLUSMINUS), r->ride.lateral_offset_m,
-                 sym(w, DOC_PLUSMINUS), r->ride.steering_speed_mps, r->angle_min_deg, sym(w, DOC_DASH),
-                 r->angle_max_deg);
-        w_key_end(w, T);
+        w_kvf(w, T, "entry angles",
+              "computed: the worst contact of each location's ride envelope (doc/physics.md section 10), its "
+              "angle and speed; rides start %g m before the location (and %g m apart along a longer one) "
+              "from the nominal ride, lateral offset %s%g m, steering %s%g m/s, friction and drag area over "
+              "the speed model's ranges; every contact on the location's wall between its ends counts. "
+              "Sections without a station: %.2f%s%.2f deg",
+              r->ride.window_m, r->ride.window_m, sym(w, DOC_PLUSMINUS), r->ride.lateral_offset_m,
+              sym(w, DOC_PLUSMINUS), r->ride.steering_speed_mps, r->angle_min_deg, sym(w, DOC_DASH), r->angle_max_deg);
     } else {
-        w_key(w, T, "entry-angle envelope");
-        w_printf(w, "%.2f%s%.2f deg", r->angle_min_deg, sym(w, DOC_DASH), r->angle_max_deg);
-        w_key_end(w, T);
+        w_kvf(w, T, "entry-angle envelope", "%.2f%s%.2f deg", r->angle_min_deg, sym(w, DOC_DASH), r->angle_max_deg);
     }
 
     w_key(w, T, "containment");
@@ -208,9 +249,7 @@ static void doc_rules(const walk *w)
         w_put(w, "none checked (these rules have no criterion)");
     w_key_end(w, T);
 
-    w_key(w, T, "ice friction");
-    w_printf(w, "%s = %.3g", sym(w, DOC_MU), r->friction_coeff);
-    w_key_end(w, T);
+    w_kvf(w, T, "ice friction", "%s = %.3g", sym(w, DOC_MU), r->friction_coeff);
 
     w_key(w, T, "fillets");
     w_printf(w, "inside-wall fillets in bends %s", r->bend_fillets_allowed ? "allowed" : "prohibited");
@@ -220,11 +259,9 @@ static void doc_rules(const walk *w)
     w_key_end(w, T);
 
     const char *pm = sym(w, DOC_PLUSMINUS);
-    w_key(w, T, "minimum tolerances");
-    w_printf(w, "R %s%.3g m, r %s%.3g m, slope %s%.3g rad, exit wall %s%.3g m, speed %s%.3g m/s", pm,
-             r->min_tol.turn_radius_m, pm, r->min_tol.fillet_radius_m, pm, r->min_tol.slope_rad, pm,
-             r->min_tol.exit_wall_height_m, pm, r->min_tol.speed_mps);
-    w_key_end(w, T);
+    w_kvf(w, T, "minimum tolerances", "R %s%.3g m, r %s%.3g m, slope %s%.3g rad, exit wall %s%.3g m, speed %s%.3g m/s",
+          pm, r->min_tol.turn_radius_m, pm, r->min_tol.fillet_radius_m, pm, r->min_tol.slope_rad, pm,
+          r->min_tol.exit_wall_height_m, pm, r->min_tol.speed_mps);
 
     if (r->has_max_speed || r->has_max_g_load || r->has_design_tolerance) {
         w_key(w, T, "track limits");
@@ -312,38 +349,26 @@ static void doc_summary(const walk *w)
             w_cell(w, DOC_CELL_TEXT);
             m->verdict(w->out, f->pass);
             w_cell_end(w);
-            w_cell(w, DOC_CELL_TEXT);
-            w_text(w, a->track->name);
-            w_cell_end(w);
-            w_cell(w, DOC_CELL_TEXT);
-            w_text(w, f->section->turn);
-            w_cell_end(w);
+            w_cell_text(w, DOC_CELL_TEXT, a->track->name);
+            w_cell_text(w, DOC_CELL_TEXT, f->section->turn);
             w_cell(w, DOC_CELL_TEXT);
             w_printf(w, m->link.open, number);
             w_text(w, f->section->id);
             w_put(w, m->link.close);
             w_cell_end(w);
-            w_cell(w, DOC_CELL_NUM);
-            w_printf(w, "%.2f", f->speed_mps);
-            w_cell_end(w);
+            w_cellf(w, DOC_CELL_NUM, "%.2f", f->speed_mps);
             if (computed) {
                 char angle[32], margin[32];
                 ta_ride_angle_text(angle, sizeof angle, f);
                 ta_ride_margin_text(margin, sizeof margin, f);
-                w_cell(w, DOC_CELL_NUM);
-                w_put(w, angle);
-                w_cell_end(w);
+                w_cell_put(w, DOC_CELL_NUM, angle);
                 w_cell(w, DOC_CELL_NUM);
                 critical_cell(w, f);
                 w_cell_end(w);
-                w_cell(w, DOC_CELL_NUM);
-                w_put(w, margin);
-                w_cell_end(w);
+                w_cell_put(w, DOC_CELL_NUM, margin);
                 const double cn[] = {f->worst_zenith_height_m, f->exit_wall_height_m, f->required_wall_height_m};
                 for (int c = 0; c < 3; c++) {
-                    w_cell(w, DOC_CELL_NUM);
-                    w_printf(w, c == 0 ? "%.3f" : "%.2f", cn[c]);
-                    w_cell_end(w);
+                    w_cellf(w, DOC_CELL_NUM, c == 0 ? "%.3f" : "%.2f", cn[c]);
                 }
             } else {
                 w_cell(w, DOC_CELL_NUM);
@@ -352,9 +377,7 @@ static void doc_summary(const walk *w)
                 const double nums[] = {f->worst_zenith_height_m, f->worst_angle_deg, f->exit_wall_height_m,
                                        f->required_wall_height_m};
                 for (int c = 0; c < 4; c++) {
-                    w_cell(w, DOC_CELL_NUM);
-                    w_printf(w, c == 0 ? "%.3f" : "%.2f", nums[c]);
-                    w_cell_end(w);
+                    w_cellf(w, DOC_CELL_NUM, c == 0 ? "%.3f" : "%.2f", nums[c]);
                 }
             }
             w_cell(w, DOC_CELL_TEXT);
@@ -379,9 +402,7 @@ static void doc_trail(const walk *w)
     w_put(w, "trackaudit ");
     w_text(w, run->tool_version);
     w_key_end(w, T);
-    w_key(w, T, "date (UTC)");
-    w_text(w, t->date_utc);
-    w_key_end(w, T);
+    w_kv_text(w, T, "date (UTC)", t->date_utc);
     for (size_t i = 0; i <= run->n_tracks; i++) {
         const ta_trail_file *file = i == 0 ? &t->rules : &t->tracks[i - 1];
         w_key(w, T, i == 0 ? "rules file" : "track file");
@@ -411,20 +432,18 @@ static void doc_trail(const walk *w)
     if (t->sim.level_floor_reduction)
         w_printf(w, "; on a level floor without friction %s", TA_LEVEL_FLOOR_METHOD);
     w_key_end(w, T);
-    w_key(w, T, "critical angle");
-    w_printf(w, "scan every %.3g deg up to %.0f deg (or the envelope's top if higher), then %s inside the first "
-                "bracket to x tolerance %.3g deg (at most %d evaluations), checked against the threshold, bisection "
-                "on the bracket where the check fails", TA_SCAN_STEP_DEG, TA_CRITICAL_MAX_DEG, TA_CRITICAL_METHOD,
-             TA_ANGLE_XTOL_DEG, TA_CRITICAL_MAX_EVALS);
-    w_key_end(w, T);
-    w_key(w, T, "worst angle in the envelope");
-    w_printf(w, "scan every %.3g deg, then %s polish around the best cell to x tolerance %.3g deg (at most %d "
-                "evaluations)", TA_SCAN_STEP_DEG, TA_ENVELOPE_METHOD, TA_ANGLE_XTOL_DEG, TA_ENVELOPE_MAX_EVALS);
-    w_key_end(w, T);
-    w_key(w, T, "worst case over the tolerances");
-    w_printf(w, "every corner of the box, %s (%d evaluations), %s polish (%d evaluations), relative x tolerance %.3g",
-             TA_WC_GLOBAL_METHOD, TA_WC_DIRECT_EVALS, TA_WC_POLISH_METHOD, TA_WC_POLISH_EVALS, TA_WC_XTOL_REL);
-    w_key_end(w, T);
+    w_kvf(w, T, "critical angle",
+          "scan every %.3g deg up to %.0f deg (or the envelope's top if higher), then %s inside the first "
+          "bracket to x tolerance %.3g deg (at most %d evaluations), checked against the threshold, bisection "
+          "on the bracket where the check fails",
+          TA_SCAN_STEP_DEG, TA_CRITICAL_MAX_DEG, TA_CRITICAL_METHOD, TA_ANGLE_XTOL_DEG, TA_CRITICAL_MAX_EVALS);
+    w_kvf(w, T, "worst angle in the envelope",
+          "scan every %.3g deg, then %s polish around the best cell to x tolerance %.3g deg (at most %d "
+          "evaluations)",
+          TA_SCAN_STEP_DEG, TA_ENVELOPE_METHOD, TA_ANGLE_XTOL_DEG, TA_ENVELOPE_MAX_EVALS);
+    w_kvf(w, T, "worst case over the tolerances",
+          "every corner of the box, %s (%d evaluations), %s polish (%d evaluations), relative x tolerance %.3g",
+          TA_WC_GLOBAL_METHOD, TA_WC_DIRECT_EVALS, TA_WC_POLISH_METHOD, TA_WC_POLISH_EVALS, TA_WC_XTOL_REL);
     w_key(w, T, "figures");
     w_text(w, "h_z");
     w_printf(w, " at %d angles; %d samples over the contact at the worst angle; reference angle %g deg",
@@ -465,9 +484,7 @@ static void part_results(const walk *w)
         w_key_end(w, L);
     }
     if (f->flags & TA_FLAG_NOT_REACHED) {
-        w_key(w, L, "speed");
-        w_printf(w, "%.2f m/s (the rules' basis: the critical angle below is for information)", f->speed_mps);
-        w_key_end(w, L);
+        w_kvf(w, L, "speed", "%.2f m/s (the rules' basis: the critical angle below is for information)", f->speed_mps);
         w_key(w, L, "critical angle");
         if (f->flags & TA_FLAG_SQUARE_CORNER)
             w_put(w, "none (square corner)");
@@ -477,21 +494,13 @@ static void part_results(const walk *w)
             w_printf(w, "none up to %.0f deg", f->critical_search_max_deg);
         w_key_end(w, L);
     } else if (f->flags & TA_FLAG_SQUARE_CORNER) {
-        w_key(w, L, "fillet");
-        w_put(w, "none (square corner): nothing is launched; the wall's impulse is horizontal");
-        w_key_end(w, L);
-        w_key(w, L, "lateral impact speed");
-        w_printf(w, "%.2f m/s at %.2f deg, %s", f->lateral_impact_speed_mps, f->angle_hi_deg,
-                 f->has_computed_entry ? "the computed entry angle" : "the envelope's largest angle");
-        w_key_end(w, L);
-        w_key(w, L, "equivalent fall height");
-        w_printf(w, "%.2f m", f->impact_fall_height_m);
-        w_key_end(w, L);
+        w_kvf(w, L, "fillet", "%s", "none (square corner): nothing is launched; the wall's impulse is horizontal");
+        w_kvf(w, L, "lateral impact speed", "%.2f m/s at %.2f deg, %s", f->lateral_impact_speed_mps, f->angle_hi_deg,
+              f->has_computed_entry ? "the computed entry angle" : "the envelope's largest angle");
+        w_kvf(w, L, "equivalent fall height", "%.2f m", f->impact_fall_height_m);
     } else {
         const ta_sim_result *s = &f->worst;
-        w_key(w, L, "speed simulated");
-        w_printf(w, "%.2f m/s (%.1f km/h)", f->speed_mps, f->speed_mps * 3.6);
-        w_key_end(w, L);
+        w_kvf(w, L, "speed simulated", "%.2f m/s (%.1f km/h)", f->speed_mps, f->speed_mps * 3.6);
         w_key(w, L, "critical angle");
         if (f->has_critical)
             w_printf(w, "%.2f deg: the smallest entry angle whose zenith + margin reaches the %.2f m exit wall",
@@ -499,12 +508,11 @@ static void part_results(const walk *w)
         else
             w_printf(w, "none up to %.0f deg: the exit wall is never reached", f->critical_search_max_deg);
         w_key_end(w, L);
-        w_key(w, L, f->has_computed_entry ? "at the computed entry" : "worst in the envelope");
-        w_printf(w, "h_z %.3f m at %.2f deg (%s, contact %.1f ms, vertical launch speed %.2f m/s, zenith after "
-                    "%.2f s and %.1f m)",
-                 f->worst_zenith_height_m, f->worst_angle_deg, ta_event_text(s->event), 1e3 * s->contact_time_s,
-                 s->launch_vertical_speed_mps, s->time_to_zenith_s, s->distance_to_zenith_m);
-        w_key_end(w, L);
+        w_kvf(w, L, f->has_computed_entry ? "at the computed entry" : "worst in the envelope",
+              "h_z %.3f m at %.2f deg (%s, contact %.1f ms, vertical launch speed %.2f m/s, zenith after "
+              "%.2f s and %.1f m)",
+              f->worst_zenith_height_m, f->worst_angle_deg, ta_event_text(s->event), 1e3 * s->contact_time_s,
+              s->launch_vertical_speed_mps, s->time_to_zenith_s, s->distance_to_zenith_m);
         w_key(w, L, "normal force");
         if (f->section->profile) {
             /* a measured profile: at first contact from the curvature of the
@@ -550,13 +558,9 @@ static void part_results(const walk *w)
         w_printf(w, " (%d parameters varied)", wc->dimensions);
         w_key_end(w, L);
     } else if (!(f->flags & (TA_FLAG_SQUARE_CORNER | TA_FLAG_NOT_REACHED))) {
-        w_key(w, L, "worst case over the tolerances");
-        w_put(w, "no tolerances: the nominal result is the worst case");
-        w_key_end(w, L);
+        w_kvf(w, L, "worst case over the tolerances", "%s", "no tolerances: the nominal result is the worst case");
     }
-    w_key(w, L, "simulations");
-    w_printf(w, "%ld", f->simulations);
-    w_key_end(w, L);
+    w_kvf(w, L, "simulations", "%ld", f->simulations);
     w_kv_end(w, L);
 }
 
@@ -594,16 +598,10 @@ static void source_cell(const walk *w)
 static void info_row(const walk *w, const char *name, const char *value, const char *remark)
 {
     w_put(w, w->m->row.open);
-    w_cell(w, DOC_CELL_TEXT);
-    w_put(w, name);
-    w_cell_end(w);
-    w_cell(w, DOC_CELL_NUM);
-    w_put(w, value);
-    w_cell_end(w);
+    w_cell_put(w, DOC_CELL_TEXT, name);
+    w_cell_put(w, DOC_CELL_NUM, value);
     w_empty_cells(w, 3);
-    w_cell(w, DOC_CELL_TEXT);
-    w_put(w, remark);
-    w_cell_end(w);
+    w_cell_put(w, DOC_CELL_TEXT, remark);
     w_put(w, w->m->row.close);
 }
 
@@ -646,18 +644,10 @@ static void part_inputs(const walk *w)
         if (rows[i].text)
             w_text(w, rows[i].text);
         w_cell_end(w);
-        w_cell(w, DOC_CELL_NUM);
-        w_printf(w, "%.*f %s", rows[i].d, rows[i].value, rows[i].unit);
-        w_cell_end(w);
-        w_cell(w, DOC_CELL_NUM);
-        w_printf(w, "%s%.*f %s", pm, rows[i].d, rows[i].used, rows[i].unit);
-        w_cell_end(w);
-        w_cell(w, DOC_CELL_NUM);
-        w_printf(w, "%s%.*f", pm, rows[i].d, rows[i].section);
-        w_cell_end(w);
-        w_cell(w, DOC_CELL_NUM);
-        w_printf(w, "%s%.*f", pm, rows[i].d, rows[i].rules);
-        w_cell_end(w);
+        w_cellf(w, DOC_CELL_NUM, "%.*f %s", rows[i].d, rows[i].value, rows[i].unit);
+        w_cellf(w, DOC_CELL_NUM, "%s%.*f %s", pm, rows[i].d, rows[i].used, rows[i].unit);
+        w_cellf(w, DOC_CELL_NUM, "%s%.*f", pm, rows[i].d, rows[i].section);
+        w_cellf(w, DOC_CELL_NUM, "%s%.*f", pm, rows[i].d, rows[i].rules);
         w_cell(w, DOC_CELL_TEXT);
         source_cell(w);
         w_put(w, ", section ");
@@ -671,18 +661,10 @@ static void part_inputs(const walk *w)
     w_put(w, "audit speed ");
     w_sym(w, DOC_S0);
     w_cell_end(w);
-    w_cell(w, DOC_CELL_NUM);
-    w_printf(w, "%.2f m/s", f->speed_mps);
-    w_cell_end(w);
-    w_cell(w, DOC_CELL_NUM);
-    w_printf(w, "%s%.2f m/s", pm, f->tol.speed_mps);
-    w_cell_end(w);
-    w_cell(w, DOC_CELL_NUM);
-    w_printf(w, "%s%.2f", pm, s->tol.speed_mps);
-    w_cell_end(w);
-    w_cell(w, DOC_CELL_NUM);
-    w_printf(w, "%s%.2f", pm, r->min_tol.speed_mps);
-    w_cell_end(w);
+    w_cellf(w, DOC_CELL_NUM, "%.2f m/s", f->speed_mps);
+    w_cellf(w, DOC_CELL_NUM, "%s%.2f m/s", pm, f->tol.speed_mps);
+    w_cellf(w, DOC_CELL_NUM, "%s%.2f", pm, s->tol.speed_mps);
+    w_cellf(w, DOC_CELL_NUM, "%s%.2f", pm, r->min_tol.speed_mps);
     w_cell(w, DOC_CELL_TEXT);
     if (f->has_computed_entry && f->entry.reached) {
         w_printf(w, "the worst computed contact's speed, %.2f m/s (the ride envelope) %s %.3g (rules)", f->entry.speed_mps,
@@ -700,12 +682,8 @@ static void part_inputs(const walk *w)
     w_put(w, m->row.close);
 
     w_put(w, m->row.open);
-    w_cell(w, DOC_CELL_TEXT);
-    w_put(w, "inside wall of a bend");
-    w_cell_end(w);
-    w_cell(w, DOC_CELL_TEXT);
-    w_put(w, s->in_bend ? "yes" : "no (straight)");
-    w_cell_end(w);
+    w_cell_put(w, DOC_CELL_TEXT, "inside wall of a bend");
+    w_cell_put(w, DOC_CELL_TEXT, s->in_bend ? "yes" : "no (straight)");
     w_empty_cells(w, 3);
     w_cell(w, DOC_CELL_TEXT);
     source_cell(w);
@@ -717,12 +695,8 @@ static void part_inputs(const walk *w)
     if (s->profile) {
         const ta_profile_fit *fit = ta_profile_get_fit(s->profile);
         w_put(w, m->row.open);
-        w_cell(w, DOC_CELL_TEXT);
-        w_put(w, "cross-section");
-        w_cell_end(w);
-        w_cell(w, DOC_CELL_TEXT);
-        w_printf(w, "measured profile, %zu points", fit->n_points);
-        w_cell_end(w);
+        w_cell_put(w, DOC_CELL_TEXT, "cross-section");
+        w_cellf(w, DOC_CELL_TEXT, "measured profile, %zu points", fit->n_points);
         w_empty_cells(w, 3);
         w_cell(w, DOC_CELL_TEXT);
         if (s->profile_file) {
@@ -888,10 +862,8 @@ static void track_speed(const walk *w, size_t track)
              p->params.mass_kg, p->params.friction_coeff, p->params.drag_area_m2, p->params.air_density_kgpm3);
     w_put(w, m->para.close);
     w_kv_begin(w, L);
-    w_key(w, L, "predicted maximum speed");
-    w_printf(w, "%.2f m/s (%.1f km/h) at station %.1f m", res->max_speed_mps, 3.6 * res->max_speed_mps,
-             res->max_speed_station_m);
-    w_key_end(w, L);
+    w_kvf(w, L, "predicted maximum speed", "%.2f m/s (%.1f km/h) at station %.1f m", res->max_speed_mps,
+          3.6 * res->max_speed_mps, res->max_speed_station_m);
     w_key(w, L, "predicted maximum load");
     w_printf(w, "%.2f g at station %.1f m", res->max_g_load, res->max_g_load_station_m);
     if (res->lift_off) {
@@ -987,15 +959,9 @@ static void track_speed(const walk *w, size_t track)
                 continue;
             const ta_speed_query *q = &p->sections[i];
             w_put(w, m->row.open);
-            w_cell(w, DOC_CELL_NUM);
-            w_printf(w, "%zu", ++num);
-            w_cell_end(w);
-            w_cell(w, DOC_CELL_TEXT);
-            w_text(w, t->sections[i].id);
-            w_cell_end(w);
-            w_cell(w, DOC_CELL_NUM);
-            w_printf(w, "%.1f", q->station_m);
-            w_cell_end(w);
+            w_cellf(w, DOC_CELL_NUM, "%zu", ++num);
+            w_cell_text(w, DOC_CELL_TEXT, t->sections[i].id);
+            w_cellf(w, DOC_CELL_NUM, "%.1f", q->station_m);
             w_cell(w, DOC_CELL_NUM);
             if (q->reached)
                 w_printf(w, "%.2f", q->at.speed_mps);
@@ -1044,10 +1010,8 @@ static void track_ride(const walk *w, size_t track)
              "its state before the section.");
     w_put(w, m->para.close);
     w_kv_begin(w, L);
-    w_key(w, L, "nominal ride");
-    w_printf(w, "ends (%s) at station %.1f m; %zu contacts", ta_ride_end_name(n->end), n->end_station_m,
-             n->n_contacts);
-    w_key_end(w, L);
+    w_kvf(w, L, "nominal ride", "ends (%s) at station %.1f m; %zu contacts", ta_ride_end_name(n->end), n->end_station_m,
+          n->n_contacts);
     size_t *order = malloc((n->n_banks + 1) * sizeof *order);
     if (!order) { /* never the ride without its banks */
         w_status(w, TA_ERR_NOMEM);
@@ -1058,10 +1022,9 @@ static void track_ride(const walk *w, size_t track)
         const ta_ride_bank *b = &n->banks[order[i]];
         if (b->from_m > n->end_station_m)
             continue; /* after the ride's end: not ridden */
-        w_key(w, L, "bank");
-        w_printf(w, "%s, stations %.1f%s%.1f m: highest %.2f m at station %.1f m, wall %.2f m", ta_side_name(b->side),
-                 b->from_m, sym(w, DOC_DASH), b->to_m, b->max_height_m, b->max_height_station_m, b->wall_height_m);
-        w_key_end(w, L);
+        w_kvf(w, L, "bank", "%s, stations %.1f%s%.1f m: highest %.2f m at station %.1f m, wall %.2f m",
+              ta_side_name(b->side), b->from_m, sym(w, DOC_DASH), b->to_m, b->max_height_m, b->max_height_station_m,
+              b->wall_height_m);
     }
     free(order);
     for (size_t i = 0; i < a->n_ride_events; i++) {
@@ -1143,30 +1106,16 @@ static void track_curves(const walk *w, size_t track)
         const ta_curve *cv = &c->curves[i];
         double from = cv->start_m, to = cv->start_m + cv->length_m;
         w_put(w, m->row.open);
-        w_cell(w, DOC_CELL_NUM);
-        w_printf(w, "%zu", i + 1);
-        w_cell_end(w);
-        w_cell(w, DOC_CELL_TEXT);
-        w_put(w, cv->direction == TA_CURVE_LEFT ? "left" : "right");
-        w_cell_end(w);
-        w_cell(w, DOC_CELL_NUM);
-        w_printf(w, "%.1f%s%.1f", from, sym(w, DOC_DASH), to);
-        w_cell_end(w);
-        w_cell(w, DOC_CELL_NUM);
-        w_printf(w, "%.1f", cv->radius_m);
-        w_cell_end(w);
+        w_cellf(w, DOC_CELL_NUM, "%zu", i + 1);
+        w_cell_put(w, DOC_CELL_TEXT, cv->direction == TA_CURVE_LEFT ? "left" : "right");
+        w_cellf(w, DOC_CELL_NUM, "%.1f%s%.1f", from, sym(w, DOC_DASH), to);
+        w_cellf(w, DOC_CELL_NUM, "%.1f", cv->radius_m);
         const ta_speed_curve_extrema *e = i < p->n_curves ? &p->curves[i] : NULL;
         if (e && e->reached) {
-            w_cell(w, DOC_CELL_NUM);
-            w_printf(w, "%.2f", e->max_speed_mps);
-            w_cell_end(w);
-            w_cell(w, DOC_CELL_NUM);
-            w_printf(w, "%.2f", e->max_g_load);
-            w_cell_end(w);
+            w_cellf(w, DOC_CELL_NUM, "%.2f", e->max_speed_mps);
+            w_cellf(w, DOC_CELL_NUM, "%.2f", e->max_g_load);
         } else {
-            w_cell(w, DOC_CELL_NUM);
-            w_put(w, "not reached");
-            w_cell_end(w);
+            w_cell_put(w, DOC_CELL_NUM, "not reached");
             w_empty_cells(w, 1);
         }
         if (ride) {
@@ -1181,9 +1130,7 @@ static void track_curves(const walk *w, size_t track)
                 const ta_ride_bank *b = &n->banks[k];
                 const double v[3] = {b->max_height_m, b->max_height_station_m, b->wall_height_m};
                 for (int j = 0; j < 3; j++) {
-                    w_cell(w, DOC_CELL_NUM);
-                    w_printf(w, j == 1 ? "%.1f" : "%.2f", v[j]);
-                    w_cell_end(w);
+                    w_cellf(w, DOC_CELL_NUM, j == 1 ? "%.1f" : "%.2f", v[j]);
                 }
             } else {
                 w_empty_cells(w, 3);
