@@ -24,19 +24,6 @@ static void critical_text(const ta_finding *f, char *buf, size_t len)
         snprintf(buf, len, "none<=%.0f", f->critical_search_max_deg);
 }
 
-static void flags_text(unsigned flags, char *buf, size_t len)
-{
-    buf[0] = '\0';
-    for (unsigned bit = 1; bit < (1u << TA_FLAG_COUNT); bit <<= 1) {
-        if (!(flags & bit))
-            continue;
-        size_t used = strlen(buf);
-        snprintf(buf + used, len - used, "%s%s", used ? " " : "", ta_flag_name((ta_flag)bit));
-    }
-    if (!buf[0])
-        snprintf(buf, len, "-");
-}
-
 /* One line on the worst case over the tolerance box; 0 if there is none. */
 static int worst_case_text(const ta_finding *f, char *buf, size_t len)
 {
@@ -86,10 +73,7 @@ ta_status ta_write_audit_text(FILE *out, const ta_audit_run *run)
     for (size_t i = 0; i < run->n_tracks; i++) {
         const ta_track_audit *a = &run->tracks[i];
         fputc('\n', out);
-        ta_text_write(out, a->track->name);
-        fputs(" (", out);
-        ta_text_write(out, a->track->file);
-        fputs(")", out);
+        ta_track_name_text(out, "", a->track);
         if (*a->track->state) {
             fputs(": ", out);
             ta_text_write(out, a->track->state);
@@ -112,7 +96,7 @@ ta_status ta_write_audit_text(FILE *out, const ta_audit_run *run)
             const ta_finding *f = &a->findings[k];
             char crit[32], flags[256];
             critical_text(f, crit, sizeof crit);
-            flags_text(f->flags, flags, sizeof flags);
+            ta_flags_text(flags, sizeof flags, f->flags, ~0u, " ", "-");
             /* the turn and id columns: escaped, cut at a character boundary */
             fprintf(out, "  %-7s ", f->pass ? "PASS" : "FAIL");
             const ta_section *sec = f->section;
@@ -194,17 +178,11 @@ ta_status ta_write_audit_text(FILE *out, const ta_audit_run *run)
         fprintf(out, ": %s", ta_track_audit_passes(a) ? "PASS" : "FAIL");
         if (ta_track_audit_passes(a))
             continue;
-        const char *sep = " (";
-        if (a->n_fail) {
-            fprintf(out, "%s%zu section%s", sep, a->n_fail, a->n_fail == 1 ? "" : "s");
-            sep = ", ";
-        }
-        for (unsigned bit = 1; bit < (1u << TA_FLAG_COUNT); bit <<= 1)
-            if (a->flags & bit & TA_TRACK_FAILING_FLAGS) {
-                fprintf(out, "%s%s", sep, ta_flag_name((ta_flag)bit));
-                sep = ", ";
-            }
-        fputs(")", out);
+        char flags[512];
+        ta_flags_text(flags, sizeof flags, a->flags, TA_TRACK_FAILING_FLAGS, ", ", "");
+        if (a->n_fail)
+            fprintf(out, " (%zu section%s%s", a->n_fail, a->n_fail == 1 ? "" : "s", flags[0] ? ", " : "");
+        fprintf(out, "%s%s)", a->n_fail ? "" : " (", flags);
     }
     fputs("\n", out);
     return st;

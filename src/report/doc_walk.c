@@ -857,9 +857,9 @@ static void track_speed(const walk *w, size_t track)
     const ta_speed_result *res = &p->result;
     w_heading(w, 3, NULL, "Speed and load along the centreline");
     w_put(w, m->para.open);
+    char params[160];
     w_printf(w, "Predicted by trackaudit (doc/physics.md section 9, after Mossner et al. 2011) at the fastest end "
-                "of the track's speed model: mass %g kg, friction %g, drag area %g m^2, air density %g kg/m^3.",
-             p->params.mass_kg, p->params.friction_coeff, p->params.drag_area_m2, p->params.air_density_kgpm3);
+                "of the track's speed model: %s.", ta_speed_params_text(params, sizeof params, &p->params, false));
     w_put(w, m->para.close);
     w_kv_begin(w, L);
     w_kvf(w, L, "predicted maximum speed", "%.2f m/s (%.1f km/h) at station %.1f m", res->max_speed_mps,

@@ -203,18 +203,12 @@ static void ride_text(FILE *out, const ride_run *w)
     const ta_track *t = w->t;
     const ta_ride_result *r = w->r;
     const ta_ride_start *st = w->start;
-    /* the name and the file as a terminal shows them safely (ta_text.h) */
-    fputs("track: ", out);
-    ta_text_write(out, t->name);
-    fputs(" (", out);
-    ta_text_write(out, t->file);
-    fputs(")\n", out);
-    fprintf(out, "ride: from station %.1f m at %.2f m/s, lateral offset %+.2f m, lateral speed %+.2f m/s "
+    char params[200];
+    ta_track_name_text(out, "track: ", t);
+    fprintf(out, "\nride: from station %.1f m at %.2f m/s, lateral offset %+.2f m, lateral speed %+.2f m/s "
                  "(left positive)\n",
             st->station_m, st->speed_mps, st->lateral_m, st->lateral_speed_mps);
-    fprintf(out, "parameters: mass %g kg, friction %g, drag area %g m^2, air density %g kg/m^3, g %g m/s^2\n",
-            st->params.mass_kg, st->params.friction_coeff, st->params.drag_area_m2, st->params.air_density_kgpm3,
-            st->params.gravity_mps2);
+    fprintf(out, "parameters: %s\n", ta_speed_params_text(params, sizeof params, &st->params, true));
     if (st->model == TA_RIDE_SLED) {
         const ta_ride_sled *sl = &st->sled;
         fprintf(out, "model: the steered sled (doc/physics.md section 11): grip %g, slip speed %g m/s; driver: lag %g s, "

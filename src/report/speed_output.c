@@ -15,14 +15,6 @@
 
 /* ------------------------------------------------------------------ shared */
 
-static void text_number(FILE *out, const char *fmt, double x)
-{
-    if (isfinite(x))
-        fprintf(out, fmt, x);
-    else
-        fputs("n/a", out);
-}
-
 /* ------------------------------------------------------------------ speed */
 
 void ta_write_speed_json(FILE *out, const ta_track *t, const ta_speed_prediction *p)
@@ -52,22 +44,6 @@ void ta_write_speed_csv(FILE *out, const ta_speed_prediction *p)
     }
 }
 
-static void write_params_text(FILE *out, const ta_speed_params *p)
-{
-    fprintf(out, "mass %g kg, friction %g, drag area %g m^2, air density %g kg/m^3, g %g m/s^2\n", p->mass_kg,
-            p->friction_coeff, p->drag_area_m2, p->air_density_kgpm3, p->gravity_mps2);
-}
-
-/* "track: NAME (FILE)", both from the input: escaped for the terminal (ta_text.h) */
-static void write_track_line(FILE *out, const ta_track *t)
-{
-    fputs("track: ", out);
-    ta_text_write(out, t->name);
-    fputs(" (", out);
-    ta_text_write(out, t->file);
-    fputs(")\n", out);
-}
-
 static bool has_range(const ta_speed_model *m)
 {
     return m->mass_kg.lo != m->mass_kg.hi || m->friction_coeff.lo != m->friction_coeff.hi ||
@@ -78,12 +54,13 @@ void ta_write_speed_text(FILE *out, const ta_track *t, const ta_speed_prediction
 {
     const bool ranged = has_range(&t->speed_model);
     const ta_speed_result *r = &p->result;
-    write_track_line(out, t);
-    fprintf(out, "centreline: %g m from station %g to %g m, start speed %g m/s, %zu curves\n",
+    char params[200];
+    ta_track_name_text(out, "track: ", t);
+    fprintf(out, "\ncentreline: %g m from station %g to %g m, start speed %g m/s, %zu curves\n",
             r->last_station_m - r->first_station_m, r->first_station_m, r->last_station_m,
             t->centreline.start_speed_mps, t->centreline.n_curves);
-    fputs(ranged ? "parameters (the fastest end of every range): " : "parameters: ", out);
-    write_params_text(out, &p->params);
+    fprintf(out, "parameters%s: %s\n", ranged ? " (the fastest end of every range)" : "",
+            ta_speed_params_text(params, sizeof params, &p->params, true));
     fprintf(out, "max speed:  %.2f m/s (%.1f km/h) at station %.1f m\n", r->max_speed_mps, 3.6 * r->max_speed_mps,
             r->max_speed_station_m);
     fprintf(out, "max load:   %.2f g at station %.1f m (where the sled is on the ice)\n", r->max_g_load,
@@ -149,24 +126,21 @@ void ta_write_calibration_json(FILE *out, const ta_track *t, const ta_calibratio
 
 void ta_write_calibration_text(FILE *out, const ta_track *t, const ta_calibration *c)
 {
-    write_track_line(out, t);
-    fprintf(out, "calibration on %zu split times: %s, %d predictions\n", c->n_splits, c->method, c->evaluations);
+    char se[2][32];
+    ta_track_name_text(out, "track: ", t);
+    fprintf(out, "\ncalibration on %zu split times: %s, %d predictions\n", c->n_splits, c->method, c->evaluations);
     fprintf(out, "fixed: mass %g kg, air density %g kg/m^3", c->params.mass_kg, c->params.air_density_kgpm3);
     if (!c->fitted[0])
         fprintf(out, ", friction %g", c->params.friction_coeff);
     if (!c->fitted[1])
         fprintf(out, ", drag area %g m^2", c->params.drag_area_m2);
     fputs("\n\n", out);
-    if (c->fitted[0]) {
-        fprintf(out, "friction:   %.6f +- ", c->params.friction_coeff);
-        text_number(out, "%.6f", c->friction_stderr);
-        fputs("\n", out);
-    }
-    if (c->fitted[1]) {
-        fprintf(out, "drag area:  %.6f +- ", c->params.drag_area_m2);
-        text_number(out, "%.6f", c->drag_area_stderr_m2);
-        fputs(" m^2\n", out);
-    }
+    if (c->fitted[0])
+        fprintf(out, "friction:   %.6f +- %s\n", c->params.friction_coeff,
+                ta_speed_report_stderr(se[0], sizeof se[0], "%.6f", c->friction_stderr));
+    if (c->fitted[1])
+        fprintf(out, "drag area:  %.6f +- %s m^2\n", c->params.drag_area_m2,
+                ta_speed_report_stderr(se[1], sizeof se[1], "%.6f", c->drag_area_stderr_m2));
     char note[256];
     ta_calibration_uncertainty_note(c, note, sizeof note);
     fprintf(out, "(%s)\n", note);
@@ -175,9 +149,9 @@ void ta_write_calibration_text(FILE *out, const ta_track *t, const ta_calibratio
         fprintf(out, "  %9.1f   %10.3f   %10.4f   %+10.4f\n", t->timing[i].station_m, t->timing[i].time_s,
                 c->predicted_s[i], c->predicted_s[i] - t->timing[i].time_s);
     fprintf(out, "rms residual: %.4f s\n", c->rms_residual_s);
-    fprintf(out, "predicted max speed with these values: %.2f +- ", c->max_speed_mps);
-    text_number(out, "%.2f", c->max_speed_stderr_mps);
-    fprintf(out, " m/s (%.1f km/h) at station %.1f m\n", 3.6 * c->max_speed_mps, c->max_speed_station_m);
+    fprintf(out, "predicted max speed with these values: %.2f +- %s m/s (%.1f km/h) at station %.1f m\n",
+            c->max_speed_mps, ta_speed_report_stderr(se[0], sizeof se[0], "%.2f", c->max_speed_stderr_mps),
+            3.6 * c->max_speed_mps, c->max_speed_station_m);
     ta_calibration_extrapolation_note(c, note, sizeof note);
     if (note[0])
         fprintf(out, "(%s)\n", note);

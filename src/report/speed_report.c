@@ -152,12 +152,31 @@ void ta_speed_report_json(FILE *out, const ta_track_audit *a, const ta_rules *r,
 
 /* ------------------------------------------------------------------ text */
 
-void ta_speed_report_stderr(char *buf, size_t len, const char *fmt, double x)
+const char *ta_speed_params_text(char *buf, size_t len, const ta_speed_params *p, bool with_g)
+{
+    int n = snprintf(buf, len, "mass %g kg, friction %g, drag area %g m^2, air density %g kg/m^3", p->mass_kg,
+                     p->friction_coeff, p->drag_area_m2, p->air_density_kgpm3);
+    if (with_g && n >= 0 && (size_t)n < len)
+        snprintf(buf + n, len - (size_t)n, ", g %g m/s^2", p->gravity_mps2);
+    return buf;
+}
+
+void ta_track_name_text(FILE *out, const char *prefix, const ta_track *t)
+{
+    fputs(prefix, out);
+    ta_text_write(out, t->name);
+    fputs(" (", out);
+    ta_text_write(out, t->file);
+    fputs(")", out);
+}
+
+const char *ta_speed_report_stderr(char *buf, size_t len, const char *fmt, double x)
 {
     if (isfinite(x))
         snprintf(buf, len, fmt, x);
     else
         snprintf(buf, len, "n/a");
+    return buf;
 }
 
 static void check_line(FILE *out, const char *what, bool checked, bool exceeded, const char *flag)
@@ -171,13 +190,9 @@ static void check_line(FILE *out, const char *what, bool checked, bool exceeded,
 void ta_speed_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r)
 {
     const ta_track *t = a->track;
-    if (a->flags & TA_TRACK_FAILING_FLAGS) {
-        fputs("  track-level checks: FAIL", out);
-        for (unsigned bit = 1; bit < (1u << TA_FLAG_COUNT); bit <<= 1)
-            if (a->flags & bit)
-                fprintf(out, " %s", ta_flag_name((ta_flag)bit));
-        fputs("\n", out);
-    }
+    char flags[512];
+    if (a->flags & TA_TRACK_FAILING_FLAGS)
+        fprintf(out, "  track-level checks: FAIL %s\n", ta_flags_text(flags, sizeof flags, a->flags, ~0u, " ", ""));
     if (!a->has_speed_prediction) {
         if (a->flags & TA_FLAG_SPEED_LIMIT_EXCEEDED)
             fprintf(out, "  measured maximum %.2f m/s is above the limit %.4g m/s\n", t->measured_max_mps,
@@ -186,9 +201,9 @@ void ta_speed_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r)
     }
     const ta_speed_prediction *p = &a->speed_prediction;
     const ta_speed_result *res = &p->result;
-    fprintf(out, "\n  speed along the centreline (the fastest end of the speed_model: mass %g kg, friction %g, "
-                 "drag area %g m^2, air density %g kg/m^3):\n",
-            p->params.mass_kg, p->params.friction_coeff, p->params.drag_area_m2, p->params.air_density_kgpm3);
+    char what[160];
+    fprintf(out, "\n  speed along the centreline (the fastest end of the speed_model: %s):\n",
+            ta_speed_params_text(what, sizeof what, &p->params, false));
     fprintf(out, "    predicted max speed %.2f m/s (%.1f km/h) at station %.1f m; max load %.2f g at station %.1f m\n",
             res->max_speed_mps, 3.6 * res->max_speed_mps, res->max_speed_station_m, res->max_g_load,
             res->max_g_load_station_m);
@@ -203,7 +218,6 @@ void ta_speed_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r)
         fprintf(out, "    the sled STOPS at station %.1f m\n", res->stopped_at_m);
     else
         fprintf(out, "    finish %.3f s at station %.1f m\n", res->finish_time_s, res->last_station_m);
-    char what[160];
     snprintf(what, sizeof what, "speed limit %.4g m/s (max of predicted and measured %.2f m/s)",
              r->has_max_speed ? r->max_speed_mps : 0.0, a->speed_limit_basis_mps);
     check_line(out, r->has_max_speed ? what : "speed limit (none in the rules)", a->speed_limit_checked,

@@ -29,8 +29,8 @@ ta_status ta_speed_report_svg(FILE *out, const ta_track_audit *a, const ta_rules
                       int standalone);
 
 /* A standard error as fmt would print it, or "n/a" when there is none (NaN:
- * no degree of freedom left; ta_calibration_uncertainty_note says why). */
-void ta_speed_report_stderr(char *buf, size_t len, const char *fmt, double x);
+ * no degree of freedom left; ta_calibration_uncertainty_note says why); returns buf. */
+const char *ta_speed_report_stderr(char *buf, size_t len, const char *fmt, double x);
 
 /* The facts (facts.h) the speed prediction's JSON shares, the audit's and
  * `speed --format json`'s (and the ride's parameters): the parameters (mass,
@@ -49,6 +49,13 @@ void ta_calibration_facts(const ta_calibration *c, ta_fact *f);
  * stations' samples (with normal_g or without). */
 void ta_speed_sections_json(FILE *out, const ta_track *t, const ta_speed_prediction *p, const char *in);
 void ta_speed_samples_json(FILE *out, const ta_speed_prediction *p, bool normal_g, const char *in);
+
+/* The phrases the text writers share: "mass 90 kg, friction 0.005, drag area
+ * 0.1 m^2, air density 1.2 kg/m^3" (with_g: then ", g 9.81 m/s^2"), and
+ * `prefix NAME (FILE)` of a track, both from the input escaped for the
+ * terminal (ta_text.h).  The phrase returns buf. */
+const char *ta_speed_params_text(char *buf, size_t len, const ta_speed_params *p, bool with_g);
+void ta_track_name_text(FILE *out, const char *prefix, const ta_track *t);
 
 /* One-line captions (plain text). */
 const char *ta_speed_report_caption(ta_track_fig_kind kind);
