@@ -13,7 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "finding_values.h"
+#include "facts.h"
 #include "json.h"
 #include "ride_report.h"
 #include "speed_report.h"
@@ -41,24 +41,21 @@
 
 void ta_ride_contact_json(FILE *out, const ta_ride_contact *c)
 {
-    ta_json_key_number(out, "", "station_m", c->station_m, ", ");
-    ta_json_key_string(out, "", "side", ta_side_name(c->side), ", ");
-    ta_json_key_number(out, "", "speed_mps", c->speed_mps, ", ");
-    ta_json_key_number(out, "", "entry_angle_deg", c->entry_angle_deg, "");
+    const ta_fact f[] = {
+        TA_FACT_N("station_m", c->station_m), TA_FACT_S("side", ta_side_name(c->side)),
+        TA_FACT_N("speed_mps", c->speed_mps), TA_FACT_N("entry_angle_deg", c->entry_angle_deg),
+    };
+    ta_facts_json(out, f, TA_FACTS_N(f), "", ", ", "");
 }
 
 void ta_ride_bank_json(FILE *out, const ta_ride_bank *b)
 {
-    ta_json_key_number(out, "{", "from_m", b->from_m, ", ");
-    ta_json_key_number(out, "", "to_m", b->to_m, ", ");
-    ta_json_key_string(out, "", "side", ta_side_name(b->side), ", ");
-    ta_json_key_number(out, "", "max_height_m", b->max_height_m, ", ");
-    ta_json_key_number(out, "", "wall_height_m", b->wall_height_m, "}");
-}
-
-static const char *event_kind(ta_ride_end_kind k)
-{
-    return k == TA_RIDE_END_OVERTOPPED ? "overtopped" : "airborne";
+    const ta_fact f[] = {
+        TA_FACT_N("from_m", b->from_m), TA_FACT_N("to_m", b->to_m), TA_FACT_S("side", ta_side_name(b->side)),
+        TA_FACT_N("max_height_m", b->max_height_m), TA_FACT_N("wall_height_m", b->wall_height_m),
+    };
+    fputc('{', out);
+    ta_facts_json(out, f, TA_FACTS_N(f), "", ", ", "}");
 }
 
 void ta_ride_report_json(FILE *out, const ta_track_audit *a, const char *in)
@@ -69,11 +66,9 @@ void ta_ride_report_json(FILE *out, const ta_track_audit *a, const char *in)
         return;
     }
     const ta_ride_result *r = &a->ride;
-    fprintf(out, "{\n%s  \"nominal\": {\"end\": {\"kind\": ", in);
-    ta_json_string(out, ta_ride_end_name(r->end));
-    fputs(", ", out);
-    ta_json_key_number(out, "", "station_m", r->end_station_m, "}, ");
-    fprintf(out, "\"contacts\": [");
+    const ta_fact end[] = { TA_FACT_S("kind", ta_ride_end_name(r->end)), TA_FACT_N("station_m", r->end_station_m) };
+    fprintf(out, "{\n%s  \"nominal\": {\"end\": {", in);
+    ta_facts_json(out, end, TA_FACTS_N(end), "", ", ", "}, \"contacts\": [");
     for (size_t i = 0; i < r->n_contacts; i++) {
         fprintf(out, "%s\n%s    {", i ? "," : "", in);
         ta_ride_contact_json(out, &r->contacts[i]);
@@ -88,22 +83,20 @@ void ta_ride_report_json(FILE *out, const ta_track_audit *a, const char *in)
     fprintf(out, "%s  \"events\": [", in);
     for (size_t i = 0; i < a->n_ride_events; i++) {
         const ta_ride_event *e = &a->ride_events[i];
-        fprintf(out, "%s\n%s    {\"kind\": \"%s\", \"ride\": ", i ? "," : "", in, event_kind(e->kind));
-        if (e->section < 0)
-            fputs("\"nominal\"", out);
-        else {
-            fputs("{\"envelope_of\": ", out);
-            ta_json_string(out, a->findings[e->section].section->id);
-            fputs("}", out);
+        const bool over = e->kind == TA_RIDE_END_OVERTOPPED;
+        const ta_fact f[] = {
+            TA_FACT_S("kind", over ? "overtopped" : "airborne"), TA_FACT_S("ride", "nominal"),
+            TA_FACT_N("station_m", e->station_m), TA_FACT_S("side", ta_side_name(e->side)), TA_FACT_N("by_m", e->by_m),
+        };
+        fprintf(out, "%s\n%s    {", i ? "," : "", in);
+        if (e->section < 0) {
+            ta_facts_json(out, f, 2, "", ", ", ", ");
+        } else { /* a ride of a section's envelope */
+            const ta_fact of = TA_FACT_S("envelope_of", a->findings[e->section].section->id);
+            ta_facts_json(out, f, 1, "", "", ", \"ride\": {");
+            ta_facts_json(out, &of, 1, "", "", "}, ");
         }
-        fputs(", ", out);
-        if (e->kind == TA_RIDE_END_OVERTOPPED) {
-            ta_json_key_number(out, "", "station_m", e->station_m, ", ");
-            fprintf(out, "\"side\": \"%s\", ", ta_side_name(e->side));
-            ta_json_key_number(out, "", "by_m", e->by_m, "}");
-        } else {
-            ta_json_key_number(out, "", "station_m", e->station_m, "}");
-        }
+        ta_facts_json(out, f + 2, over ? 3 : 1, "", ", ", "}"); /* over a wall: which, and by how much */
     }
     fprintf(out, a->n_ride_events ? "\n%s  ]\n%s},\n" : "%s]\n%s},\n", a->n_ride_events ? in : "", in);
 }

@@ -331,47 +331,38 @@ ta_status ta_speed_report_svg(FILE *out, const ta_track_audit *a, const ta_rules
     pl.ticks_label = "sections at their stations (numbered in file order)";
     char lbl[4][128], note[64], mlabel[128];
     const ta_speed_result *res = &p->result;
-    if (kind == TA_TRACK_FIG_SPEED) {
-        pl.title = "Speed along the centreline";
-        pl.y_label = "speed (m/s)";
-        pl.series[pl.n_series++] = (svg_series){ x, y, n, "predicted, fastest end of the speed model", 0 };
-        if (c) {
-            snprintf(lbl[0], sizeof lbl[0], "predicted, calibrated on %zu split times", a->calibration.n_splits);
-            pl.series[pl.n_series++] = (svg_series){ xc, yc, nc, lbl[0], 1 };
-        }
-        if (r->has_max_speed) {
-            snprintf(lbl[1], sizeof lbl[1], "limit %.4g m/s (rules)", r->max_speed_mps);
-            pl.rules[pl.n_rules++] = (svg_rule){ false, r->max_speed_mps, lbl[1], 3 };
-        }
-        if (t->has_design_max) {
-            snprintf(lbl[2], sizeof lbl[2], "design speed %.4g m/s (speeds.design_max)", t->design_max_mps);
-            pl.rules[pl.n_rules++] = (svg_rule){ false, t->design_max_mps, lbl[2], 4 };
-        }
-        if (t->has_measured_max) {
-            snprintf(lbl[3], sizeof lbl[3], "measured maximum %.4g m/s", t->measured_max_mps);
-            pl.rules[pl.n_rules++] = (svg_rule){ false, t->measured_max_mps, lbl[3], 5 };
-        }
-        snprintf(note, sizeof note, "%.1f m/s", res->max_speed_mps);
-        snprintf(mlabel, sizeof mlabel, "predicted maximum %.2f m/s at station %.0f m", res->max_speed_mps,
-                 res->max_speed_station_m);
-        pl.marks[pl.n_marks++] = (svg_mark){ res->max_speed_station_m, res->max_speed_mps, note, mlabel };
-    } else {
-        pl.title = "Load along the centreline";
-        pl.y_label = "load N/(m g)";
-        pl.series[pl.n_series++] = (svg_series){ x, y, n, "predicted, fastest end of the speed model", 0 };
-        if (c) {
-            snprintf(lbl[0], sizeof lbl[0], "predicted, calibrated on %zu split times", a->calibration.n_splits);
-            pl.series[pl.n_series++] = (svg_series){ xc, yc, nc, lbl[0], 1 };
-        }
-        if (r->has_max_g_load) {
-            snprintf(lbl[1], sizeof lbl[1], "limit %.3g g (rules)", r->max_g_load);
-            pl.rules[pl.n_rules++] = (svg_rule){ false, r->max_g_load, lbl[1], 3 };
-        }
-        snprintf(note, sizeof note, "%.2f g", res->max_g_load);
-        snprintf(mlabel, sizeof mlabel, "predicted maximum %.2f g at station %.0f m", res->max_g_load,
-                 res->max_g_load_station_m);
-        pl.marks[pl.n_marks++] = (svg_mark){ res->max_g_load_station_m, res->max_g_load, note, mlabel };
+    const bool speed = kind == TA_TRACK_FIG_SPEED;
+    pl.title = speed ? "Speed along the centreline" : "Load along the centreline";
+    pl.y_label = speed ? "speed (m/s)" : "load N/(m g)";
+    pl.series[pl.n_series++] = (svg_series){ x, y, n, "predicted, fastest end of the speed model", 0 };
+    if (c) {
+        snprintf(lbl[0], sizeof lbl[0], "predicted, calibrated on %zu split times", a->calibration.n_splits);
+        pl.series[pl.n_series++] = (svg_series){ xc, yc, nc, lbl[0], 1 };
     }
+    /* the limits (rules), the design and the measured speeds: value, label, colour */
+    const struct {
+        bool has;
+        double v;
+        const char *fmt;
+        int colour;
+    } rules[] = {
+        { speed && r->has_max_speed, r->max_speed_mps, "limit %.4g m/s (rules)", 3 },
+        { speed && t->has_design_max, t->design_max_mps, "design speed %.4g m/s (speeds.design_max)", 4 },
+        { speed && t->has_measured_max, t->measured_max_mps, "measured maximum %.4g m/s", 5 },
+        { !speed && r->has_max_g_load, r->max_g_load, "limit %.3g g (rules)", 3 },
+    };
+    for (size_t i = 0; i < sizeof rules / sizeof *rules; i++)
+        if (rules[i].has) {
+            snprintf(lbl[pl.n_rules + 1], sizeof lbl[0], rules[i].fmt, rules[i].v);
+            pl.rules[pl.n_rules] = (svg_rule){ false, rules[i].v, lbl[pl.n_rules + 1], rules[i].colour };
+            pl.n_rules++;
+        }
+    const double top = speed ? res->max_speed_mps : res->max_g_load;
+    const double at = speed ? res->max_speed_station_m : res->max_g_load_station_m;
+    snprintf(note, sizeof note, speed ? "%.1f m/s" : "%.2f g", top);
+    snprintf(mlabel, sizeof mlabel, speed ? "predicted maximum %.2f m/s at station %.0f m"
+                                          : "predicted maximum %.2f g at station %.0f m", top, at);
+    pl.marks[pl.n_marks++] = (svg_mark){ at, top, note, mlabel };
     ta_svg_plot_write(out, &pl);
     free(x);
     free(y);
