@@ -4,57 +4,47 @@
 #include <math.h>
 
 #include "../base/ta_text.h"
-#include "json.h"
+#include "facts.h"
 #include "ta_report.h"
 
 void ta_write_profile_fit_json(FILE *out, const ta_profile *p, const char *indent)
 {
-    char in[64]; /* the members, one level in */
+    char in[64], warn[512]; /* the members, one level in */
     snprintf(in, sizeof in, "%s  ", indent);
     const ta_profile_fit *f = ta_profile_get_fit(p);
-    ta_json_key_number(out, in, "fillet_radius_m", f->fillet_radius_m, ",\n");
-    ta_json_key_number(out, in, "fillet_radius_stderr_m", f->fillet_radius_stderr_m, ",\n");
-    ta_json_key_number(out, in, "floor_z_m", f->floor_z_m, ",\n");
-    ta_json_key_number(out, in, "floor_cross_slope_rad", f->floor_cross_slope_rad, ",\n");
-    ta_json_key_number(out, in, "wall_y_m", f->wall_y_m, ",\n");
-    ta_json_key_number(out, in, "wall_lean_rad", f->wall_lean_rad, ",\n");
-    ta_json_key_number(out, in, "rms_residual_m", f->rms_residual_m, ",\n");
-    ta_json_key_number(out, in, "non_circularity", f->non_circularity, ",\n");
-    fprintf(out, "%s  \"n_points\": %zu,\n", indent, f->n_points);
-    ta_json_key_number(out, in, "floor_z_stderr_m", f->stderr_floor_z_m, ",\n");
-    ta_json_key_number(out, in, "floor_cross_slope_stderr_rad", f->stderr_floor_cross_slope_rad, ",\n");
-    ta_json_key_number(out, in, "wall_y_stderr_m", f->stderr_wall_y_m, ",\n");
-    ta_json_key_number(out, in, "wall_lean_stderr_rad", f->stderr_wall_lean_rad, ",\n");
-    ta_json_key_number(out, in, "toe_y_m", f->toe_y_m, ",\n"); /* the fitted circle's toe */
-    ta_json_key_number(out, in, "toe_z_m", f->toe_z_m, ",\n");
-    ta_json_key_number(out, in, "entry_point_station_m", ta_profile_entry_station_m(p), ",\n"); /* O as simulated */
-    ta_json_key_number(out, in, "entry_point_y_m", ta_profile_entry_y(p), ",\n");
-    ta_json_key_number(out, in, "entry_point_z_m", ta_profile_entry_z(p), ",\n");
-    ta_json_key_number(out, in, "entry_point_band_m", ta_profile_entry_band_m(p), ",\n");
-    ta_json_key_number(out, in, "toe_curvature_per_m", ta_profile_toe_curvature(p), ",\n");
-    ta_json_key_number(out, in, "toe_curvature_stderr_per_m", ta_profile_toe_curvature_stderr(p), ",\n");
-    ta_json_key_number(out, in, "top_y_m", f->top_y_m, ",\n");
-    ta_json_key_number(out, in, "top_z_m", f->top_z_m, ",\n");
-    ta_json_key_number(out, in, "noise_estimate_m", ta_profile_noise_m(p), ",\n");
-    ta_json_key_number(out, in, "scatter_m", ta_profile_scatter_m(p), ",\n");
-    ta_json_key_number(out, in, "rounding_step_m", ta_profile_rounding_m(p), ",\n");
+    const ta_fact fit[] = {
+        TA_FACT_N("fillet_radius_m", f->fillet_radius_m), TA_FACT_N("fillet_radius_stderr_m", f->fillet_radius_stderr_m),
+        TA_FACT_N("floor_z_m", f->floor_z_m), TA_FACT_N("floor_cross_slope_rad", f->floor_cross_slope_rad),
+        TA_FACT_N("wall_y_m", f->wall_y_m), TA_FACT_N("wall_lean_rad", f->wall_lean_rad),
+        TA_FACT_N("rms_residual_m", f->rms_residual_m), TA_FACT_N("non_circularity", f->non_circularity),
+        TA_FACT_I("n_points", f->n_points), TA_FACT_N("floor_z_stderr_m", f->stderr_floor_z_m),
+        TA_FACT_N("floor_cross_slope_stderr_rad", f->stderr_floor_cross_slope_rad),
+        TA_FACT_N("wall_y_stderr_m", f->stderr_wall_y_m), TA_FACT_N("wall_lean_stderr_rad", f->stderr_wall_lean_rad),
+        TA_FACT_N("toe_y_m", f->toe_y_m), TA_FACT_N("toe_z_m", f->toe_z_m), /* the fitted circle's toe */
+        /* O as simulated */
+        TA_FACT_N("entry_point_station_m", ta_profile_entry_station_m(p)),
+        TA_FACT_N("entry_point_y_m", ta_profile_entry_y(p)), TA_FACT_N("entry_point_z_m", ta_profile_entry_z(p)),
+        TA_FACT_N("entry_point_band_m", ta_profile_entry_band_m(p)),
+        TA_FACT_N("toe_curvature_per_m", ta_profile_toe_curvature(p)),
+        TA_FACT_N("toe_curvature_stderr_per_m", ta_profile_toe_curvature_stderr(p)),
+        TA_FACT_N("top_y_m", f->top_y_m), TA_FACT_N("top_z_m", f->top_z_m),
+        TA_FACT_N("noise_estimate_m", ta_profile_noise_m(p)), TA_FACT_N("scatter_m", ta_profile_scatter_m(p)),
+        TA_FACT_N("rounding_step_m", ta_profile_rounding_m(p)),
+    }, frame[] = {
+        TA_FACT_N("smoothing_lambda", ta_profile_smoothing(p)),
+        /* the scanner frame (issue 25): the tilt its floor and wall lines show, and whether the points were
+         * levelled by it; the warning about the points' units (null: none) */
+        TA_FACT_N("frame_tilt_deg", ta_profile_frame_tilt_found_rad(p) * (180.0 / M_PI)),
+        TA_FACT_B("frame_levelled", ta_profile_frame_tilt_rad(p) != 0.0),
+        TA_FACT_S("unit_warning", ta_profile_unit_warning(p, warn, sizeof warn) ? warn : NULL),
+    };
+    ta_facts_json(out, fit, TA_FACTS_N(fit), in, ",\n", ",\n");
     /* the outliers left out (issue 25): their indices among the points as given, from 0 */
     fprintf(out, "%s  \"outliers_rejected\": [", indent);
     for (size_t k = 0; k < ta_profile_n_rejected(p); k++)
         fprintf(out, "%s%zu", k ? ", " : "", ta_profile_rejected_index(p, k));
     fputs("],\n", out);
-    ta_json_key_number(out, in, "smoothing_lambda", ta_profile_smoothing(p), ",\n");
-    /* the scanner frame (issue 25): the tilt its floor and wall lines show, and whether the points were levelled
-     * by it; the warning about the points' units (null: none) */
-    ta_json_key_number(out, in, "frame_tilt_deg", ta_profile_frame_tilt_found_rad(p) * (180.0 / M_PI), ",\n");
-    fprintf(out, "%s  \"frame_levelled\": %s,\n", indent, ta_profile_frame_tilt_rad(p) != 0.0 ? "true" : "false");
-    char warn[512];
-    fprintf(out, "%s  \"unit_warning\": ", indent);
-    if (ta_profile_unit_warning(p, warn, sizeof warn))
-        ta_json_string(out, warn);
-    else
-        fputs("null", out);
-    fputs("\n", out);
+    ta_facts_json(out, frame, TA_FACTS_N(frame), in, ",\n", "\n");
 }
 
 /* x, or 0 when it would print as -0.0000 at 4 decimals */
@@ -135,17 +125,17 @@ void ta_write_profile_entry_json(FILE *out, const ta_profile *p, const ta_profil
 {
     char in[64]; /* the members, one level in */
     snprintf(in, sizeof in, "%s  ", indent);
+    const ta_fact f[] = {
+        TA_FACT_N("station_m", ta_profile_entry_station_m(p)), TA_FACT_N("y_m", ta_profile_entry_y(p)),
+        TA_FACT_N("z_m", ta_profile_entry_z(p)), TA_FACT_N("band_m", ta_profile_entry_band_m(p)),
+        TA_FACT_N("zenith_height_band_lo_m", e->zenith_band_lo_m),
+        TA_FACT_N("zenith_height_band_hi_m", e->zenith_band_hi_m), TA_FACT_N("dzenith_height_dO", e->dhz_dO),
+        TA_FACT_N("toe_curvature_per_m", ta_profile_toe_curvature(p)),
+        TA_FACT_N("toe_curvature_stderr_per_m", ta_profile_toe_curvature_stderr(p)),
+        TA_FACT_N("normal_force_first_contact_N", e->normal_force_first_N),
+        TA_FACT_N("normal_force_first_contact_stderr_N", e->normal_force_first_stderr_N),
+    };
     fprintf(out, "%s\"entry_point\": {\n", indent);
-    ta_json_key_number(out, in, "station_m", ta_profile_entry_station_m(p), ",\n");
-    ta_json_key_number(out, in, "y_m", ta_profile_entry_y(p), ",\n");
-    ta_json_key_number(out, in, "z_m", ta_profile_entry_z(p), ",\n");
-    ta_json_key_number(out, in, "band_m", ta_profile_entry_band_m(p), ",\n");
-    ta_json_key_number(out, in, "zenith_height_band_lo_m", e->zenith_band_lo_m, ",\n");
-    ta_json_key_number(out, in, "zenith_height_band_hi_m", e->zenith_band_hi_m, ",\n");
-    ta_json_key_number(out, in, "dzenith_height_dO", e->dhz_dO, ",\n");
-    ta_json_key_number(out, in, "toe_curvature_per_m", ta_profile_toe_curvature(p), ",\n");
-    ta_json_key_number(out, in, "toe_curvature_stderr_per_m", ta_profile_toe_curvature_stderr(p), ",\n");
-    ta_json_key_number(out, in, "normal_force_first_contact_N", e->normal_force_first_N, ",\n");
-    ta_json_key_number(out, in, "normal_force_first_contact_stderr_N", e->normal_force_first_stderr_N, "\n");
+    ta_facts_json(out, f, TA_FACTS_N(f), in, ",\n", "\n");
     fprintf(out, "%s}", indent);
 }

@@ -3,6 +3,7 @@
  */
 #include <math.h>
 
+#include "facts.h"
 #include "json.h"
 #include "ta_profile.h"
 #include "ta_report.h"
@@ -14,26 +15,20 @@ void ta_write_sim_json(FILE *out, const ta_sim_result *r, const char *indent)
 {
     char in[64]; /* the members, one level in */
     snprintf(in, sizeof in, "%s  ", indent);
-    fprintf(out, "%s  \"event\": ", indent);
-    ta_json_string(out, ta_event_name(r->event));
-    fputs(",\n", out);
-    ta_json_key_number(out, in, "contact_time_s", r->contact_time_s, ",\n");
-    ta_json_key_number(out, in, "release_latitude_rad", r->release_latitude_rad, ",\n");
-    ta_json_key_number(out, in, "release_height_m", r->release_height_m, ",\n");
-    ta_json_key_number(out, in, "launch_vertical_speed_mps", r->launch_vertical_speed_mps, ",\n");
-    ta_json_key_number(out, in, "com_vertical_speed_mps", r->com_vertical_speed_mps, ",\n");
-    ta_json_key_number(out, in, "zenith_height_m", r->zenith_height_m, ",\n");
-    ta_json_key_number(out, in, "time_to_zenith_s", r->time_to_zenith_s, ",\n");
-    ta_json_key_number(out, in, "distance_to_zenith_m", r->distance_to_zenith_m, ",\n");
-    ta_json_key_number(out, in, "normal_force_entry_N", r->normal_force_entry_N, ",\n");
-    ta_json_key_number(out, in, "normal_force_release_N", r->normal_force_release_N, ",\n");
-    ta_json_key_number(out, in, "contact_path_length_m", r->contact_path_length_m, ",\n");
-    ta_json_key_number(out, in, "release_speed_mps", r->release_speed_mps, ",\n");
-    ta_json_key_number(out, in, "energy_drift_rel", r->energy_drift_rel, ",\n");
-    fprintf(out, "%s  \"landings\": %d,\n", indent, r->landings);
-    ta_json_key_number(out, in, "landing_energy_loss_j", r->landing_energy_loss_J, ",\n");
-    fprintf(out, "%s  \"method\": \"%s\",\n", indent, r->reduced ? "level_floor_reduction" : "cvode");
-    fprintf(out, "%s  \"cvode_steps\": %ld\n", indent, r->steps);
+    const ta_fact f[] = {
+        TA_FACT_S("event", ta_event_name(r->event)), TA_FACT_N("contact_time_s", r->contact_time_s),
+        TA_FACT_N("release_latitude_rad", r->release_latitude_rad), TA_FACT_N("release_height_m", r->release_height_m),
+        TA_FACT_N("launch_vertical_speed_mps", r->launch_vertical_speed_mps),
+        TA_FACT_N("com_vertical_speed_mps", r->com_vertical_speed_mps), TA_FACT_N("zenith_height_m", r->zenith_height_m),
+        TA_FACT_N("time_to_zenith_s", r->time_to_zenith_s), TA_FACT_N("distance_to_zenith_m", r->distance_to_zenith_m),
+        TA_FACT_N("normal_force_entry_N", r->normal_force_entry_N),
+        TA_FACT_N("normal_force_release_N", r->normal_force_release_N),
+        TA_FACT_N("contact_path_length_m", r->contact_path_length_m), TA_FACT_N("release_speed_mps", r->release_speed_mps),
+        TA_FACT_N("energy_drift_rel", r->energy_drift_rel), TA_FACT_I("landings", r->landings),
+        TA_FACT_N("landing_energy_loss_j", r->landing_energy_loss_J),
+        TA_FACT_S("method", r->reduced ? "level_floor_reduction" : "cvode"), TA_FACT_I("cvode_steps", r->steps),
+    };
+    ta_facts_json(out, f, TA_FACTS_N(f), in, ",\n", "\n");
 }
 
 /* x, or 0 when it would print as -0.0000 at 4 decimals (a root found within
@@ -208,13 +203,15 @@ void ta_write_simulate_profile_json(FILE *out, double angle_deg, const ta_sim_re
 
 void ta_write_critical_json(FILE *out, const ta_critical *c, double wall_height_m, double max_deg)
 {
-    ta_json_key_number(out, "{\n  ", "critical_angle_deg", c->found ? c->angle_deg : NAN, ",\n");
-    ta_json_key_number(out, "  ", "zenith_height_at_critical_m", c->found ? c->zenith_height_m : NAN, ",\n");
-    ta_json_key_number(out, "  ", "wall_height_m", wall_height_m, ",\n");
-    ta_json_key_number(out, "  ", "searched_up_to_deg", max_deg, ",\n");
-    fprintf(out, "  \"simulations\": %ld,\n", c->simulations);
-    ta_json_key_string(out, "  ", "nlopt_result", c->nlopt_code ? ta_nlopt_result_name(c->nlopt_code) : "none",
-                       "\n}\n");
+    const ta_fact f[] = {
+        TA_FACT_N("critical_angle_deg", c->found ? c->angle_deg : NAN),
+        TA_FACT_N("zenith_height_at_critical_m", c->found ? c->zenith_height_m : NAN),
+        TA_FACT_N("wall_height_m", wall_height_m), TA_FACT_N("searched_up_to_deg", max_deg),
+        TA_FACT_I("simulations", c->simulations),
+        TA_FACT_S("nlopt_result", c->nlopt_code ? ta_nlopt_result_name(c->nlopt_code) : "none"),
+    };
+    fputs("{\n", out);
+    ta_facts_json(out, f, TA_FACTS_N(f), "  ", ",\n", "\n}\n");
 }
 
 void ta_write_critical_text(FILE *out, const ta_critical *c, double wall_height_m, double max_deg)
