@@ -98,27 +98,15 @@ static void write_finding(FILE *out, const ta_finding *f, int last)
     fprintf(out, "%s\"geometry\": {", in);
     ta_facts_json(out, ff.fact + FV_GEOMETRY, FV_WORST_CASE - FV_GEOMETRY, "", ", ", "},\n");
     if (s->profile) { /* a measured cross-section: where from, and the fit (fit-profile's keys) */
-        fprintf(out, "%s\"profile\": {\n%s  \"file\": ", in, in);
-        if (s->profile_file) {
-            ta_json_string(out, s->profile_file);
-            fprintf(out, ",\n%s  \"sha256\": ", in);
-            ta_json_string(out, s->profile_sha256);
-        } else {
-            fputs("null", out);
-        }
-        fputs(",\n", out);
-        {
-            ta_sim_input d;
-            ta_sim_input_defaults(&d);
-            fprintf(out, "%s  \"normal_force_first_contact_N\": ", in);
-            ta_json_number(out, ta_profile_first_contact_N(s->profile, f->speed_mps, f->worst_angle_deg * M_PI / 180.0,
-                                                           d.mass_kg, d.gravity_mps2));
-            fputs(",\n", out);
-            fprintf(out, "%s  \"normal_force_first_contact_stderr_N\": ", in);
-            ta_json_number(out, ta_profile_first_contact_stderr_N(s->profile, f->speed_mps,
-                                                                  f->worst_angle_deg * M_PI / 180.0, d.mass_kg));
-            fputs(",\n", out);
-        }
+        const char *in2 = "            ";
+        const ta_fact src[] = {
+            TA_FACT_S("file", s->profile_file), TA_FACT_S("sha256", s->profile_sha256),
+            TA_FACT_N("normal_force_first_contact_N", ff.v.first_contact_N),
+            TA_FACT_N("normal_force_first_contact_stderr_N", ff.v.first_contact_stderr_N),
+        };
+        fprintf(out, "%s\"profile\": {\n", in);
+        ta_facts_json(out, src, s->profile_file ? 2 : 1, in2, ",\n", ",\n"); /* no file: inline, no digest */
+        ta_facts_json(out, src + 2, 2, in2, ",\n", ",\n");
         ta_write_profile_fit_json(out, s->profile, in);
         fprintf(out, "%s},\n", in);
     }

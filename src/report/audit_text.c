@@ -149,13 +149,11 @@ ta_status ta_write_audit_text(FILE *out, const ta_audit_run *run)
             if (f->section->profile) {
                 /* the measured entry point: where the entry angle is taken, and the band the box covers */
                 const ta_profile *p = f->section->profile;
-                double yo = ta_profile_entry_y(p), zo = ta_profile_entry_z(p);
-                fprintf(out, "          profile: entry point O (%.4f, %.4f) m, station %.4f m +- %.4f m (the toe's "
-                        "band, in the tolerances); entry angle = heading at O\n", fabs(yo) < 5e-5 ? 0.0 : yo,
-                        fabs(zo) < 5e-5 ? 0.0 : zo, ta_profile_entry_station_m(p), ta_profile_entry_band_m(p));
-                /* the scanner frame and the units (issue 25; finding_values.h, as every format) */
-                ta_finding_values v;
+                ta_finding_values v; /* finding_values.h, as every format: O, the scanner frame and the units */
                 ta_finding_values_get(f, &v);
+                fprintf(out, "          profile: entry point O (%.4f, %.4f) m, station %.4f m +- %.4f m (the toe's "
+                        "band, in the tolerances); entry angle = heading at O\n", v.profile_entry_y_m,
+                        v.profile_entry_z_m, ta_profile_entry_station_m(p), ta_profile_entry_band_m(p));
                 char tilt[32], done[256];
                 ta_finding_frame_tilt_text(&v, tilt, sizeof tilt, done, sizeof done);
                 fprintf(out, "          profile: scanner frame tilt %s, %s\n", tilt, done);

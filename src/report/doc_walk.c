@@ -517,12 +517,9 @@ static void part_results(const walk *w)
         if (f->section->profile) {
             /* a measured profile: at first contact from the curvature of the
              * points at the toe, which the smoothing spline rounds */
-            ta_sim_input d;
-            ta_sim_input_defaults(&d);
-            const double gam = f->worst_angle_deg * M_PI / 180.0;
-            const double n1 = ta_profile_first_contact_N(f->section->profile, f->speed_mps, gam, d.mass_kg,
-                                                         d.gravity_mps2);
-            const double n1se = ta_profile_first_contact_stderr_N(f->section->profile, f->speed_mps, gam, d.mass_kg);
+            ta_finding_values v;
+            ta_finding_values_get(f, &v);
+            const double n1 = v.first_contact_N, n1se = v.first_contact_stderr_N;
             /* +- two standard errors; a figure the survey does not pin to
              * TA_PROFILE_TOE_FORCE_REL is said to be one (issue 25 item 6) */
             w_printf(w, "%.1f +- %.1f kN at first contact (the toe's curvature %.2f 1/m%s; the smoothed curve gives "
@@ -720,17 +717,15 @@ static void part_inputs(const walk *w)
                  "%.2g m (scatter %.2g m, rounding step %.2g m; sets the smoothing)", ta_profile_noise_m(s->profile),
                  ta_profile_scatter_m(s->profile), ta_profile_rounding_m(s->profile));
         info_row(w, "RMS residual", value, why);
-        snprintf(value, sizeof value, "(%.4f, %.4f) m",
-                 fabs(ta_profile_entry_y(s->profile)) < 5e-5 ? 0.0 : ta_profile_entry_y(s->profile),
-                 fabs(ta_profile_entry_z(s->profile)) < 5e-5 ? 0.0 : ta_profile_entry_z(s->profile));
+        ta_finding_values v;
+        ta_finding_values_get(f, &v);
+        snprintf(value, sizeof value, "(%.4f, %.4f) m", v.profile_entry_y_m, v.profile_entry_z_m);
         snprintf(why, sizeof why, "where the profile leaves the floor, station %.4f m along the curve, band %s%.4f m "
                  "(a tolerance: the worst case moves O over it); the entry angle is the heading at O, from the "
                  "along-track direction towards the wall", ta_profile_entry_station_m(s->profile), pm,
                  ta_profile_entry_band_m(s->profile));
         info_row(w, "entry point O (y, z)", value, why);
         /* the scanner frame and the units (issue 25; finding_values.h, as every format) */
-        ta_finding_values v;
-        ta_finding_values_get(f, &v);
         ta_finding_frame_tilt_text(&v, value, sizeof value, why, sizeof why);
         info_row(w, "scanner frame tilt", value, why);
         if (v.profile_unit_warning[0])

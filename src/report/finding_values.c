@@ -40,6 +40,16 @@ void ta_finding_values_get(const ta_finding *f, ta_finding_values *v)
     v->entry_grip = box ? e->grip : NAN;
     const ta_profile *p = s->profile;
     v->has_profile = p != NULL;
+    v->profile_entry_y_m = v->profile_entry_z_m = v->first_contact_N = v->first_contact_stderr_N = NAN;
+    if (p) {
+        ta_sim_input d;
+        ta_sim_input_defaults(&d);
+        const double y = ta_profile_entry_y(p), z = ta_profile_entry_z(p), gam = f->worst_angle_deg * M_PI / 180.0;
+        v->profile_entry_y_m = fabs(y) < 5e-5 ? 0.0 : y;
+        v->profile_entry_z_m = fabs(z) < 5e-5 ? 0.0 : z;
+        v->first_contact_N = ta_profile_first_contact_N(p, f->speed_mps, gam, d.mass_kg, d.gravity_mps2);
+        v->first_contact_stderr_N = ta_profile_first_contact_stderr_N(p, f->speed_mps, gam, d.mass_kg);
+    }
     v->profile_frame_tilt_deg = p ? ta_profile_frame_tilt_found_rad(p) * (180.0 / M_PI) : NAN;
     v->profile_frame_levelled = p && ta_profile_frame_tilt_rad(p) != 0.0;
     v->profile_unit_warning[0] = '\0';

@@ -41,6 +41,10 @@ typedef struct {
      * show none), whether the points were levelled by it (above 3 standard
      * errors and TA_PROFILE_MIN_TILT_RAD), and the warning about its units */
     bool has_profile;
+    /* its entry point O (y, z; no -0.0000 at 4 decimals) and the normal force
+     * at first contact at the worst angle, from the curvature at its toe,
+     * with its standard error (N) */
+    double profile_entry_y_m, profile_entry_z_m, first_contact_N, first_contact_stderr_N;
     double profile_frame_tilt_deg;
     bool profile_frame_levelled;
     char profile_unit_warning[512];
