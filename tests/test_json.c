@@ -69,10 +69,9 @@ static void test_members(void **state)
 {
     (void)state;
     char *s;
-    CAPTURE(s, (ta_json_key_number(out, "  ", "speed_mps", 39.8, ",\n"),
-                ta_json_key_string(out, "  ", "id", "t\"16", ",\n"), ta_json_key_number(out, "", "x", NAN, ", "),
+    CAPTURE(s, (ta_json_key_number(out, "  ", "speed_mps", 39.8, ",\n"), ta_json_key_number(out, "", "x", NAN, ", "),
                 ta_json_key_number(out, "", "y", 2.0, "}\n")));
-    assert_string_equal(s, "  \"speed_mps\": 39.8,\n  \"id\": \"t\\\"16\",\n\"x\": null, \"y\": 2}\n");
+    assert_string_equal(s, "  \"speed_mps\": 39.8,\n\"x\": null, \"y\": 2}\n");
     free(s);
 }
 

@@ -51,10 +51,3 @@ void ta_json_key_number(FILE *out, const char *indent, const char *key, double x
     ta_json_number(out, x);
     fputs(after, out);
 }
-
-void ta_json_key_string(FILE *out, const char *indent, const char *key, const char *s, const char *after)
-{
-    fprintf(out, "%s\"%s\": ", indent, key);
-    ta_json_string(out, s);
-    fputs(after, out);
-}
