@@ -14,16 +14,6 @@
 #include "ta_report.h"
 #include "ta_search.h"
 
-static void critical_text(const ta_finding *f, char *buf, size_t len)
-{
-    if (f->flags & TA_FLAG_SQUARE_CORNER)
-        snprintf(buf, len, "-");
-    else if (f->has_critical)
-        snprintf(buf, len, "%.2f", f->critical_angle_deg);
-    else
-        snprintf(buf, len, "none<=%.0f", f->critical_search_max_deg);
-}
-
 /* One line on the worst case over the tolerance box; 0 if there is none. */
 static int worst_case_text(const ta_finding *f, char *buf, size_t len)
 {
@@ -95,7 +85,7 @@ ta_status ta_write_audit_text(FILE *out, const ta_audit_run *run)
         for (size_t k = 0; k < a->n_findings; k++) {
             const ta_finding *f = &a->findings[k];
             char crit[32], flags[256];
-            critical_text(f, crit, sizeof crit);
+            ta_finding_critical_text(crit, sizeof crit, f, "-", "none<=%.0f");
             ta_flags_text(flags, sizeof flags, f->flags, ~0u, " ", "-");
             /* the turn and id columns: escaped, cut at a character boundary */
             fprintf(out, "  %-7s ", f->pass ? "PASS" : "FAIL");
@@ -119,9 +109,8 @@ ta_status ta_write_audit_text(FILE *out, const ta_audit_run *run)
                     snprintf(stations, sizeof stations, "-");
                 fprintf(out, " %-5s %15s", sec->has_side ? ta_side_name(sec->side) : "-", stations);
                 char angle[32], margin[32];
-                ta_ride_angle_text(angle, sizeof angle, f);
-                ta_ride_margin_text(margin, sizeof margin, f);
-                fprintf(out, " %7.2f %11s %9s %7s %9.3f %8.2f %8.2f  %s\n", f->speed_mps, angle, crit, margin,
+                fprintf(out, " %7.2f %11s %9s %7s %9.3f %8.2f %8.2f  %s\n", f->speed_mps,
+                        ta_ride_angle_text(angle, sizeof angle, f), crit, ta_ride_margin_text(margin, sizeof margin, f),
                         f->worst_zenith_height_m, f->exit_wall_height_m, f->required_wall_height_m, flags);
             } else {
                 fprintf(out, " %7.2f %9s %9.3f %7.2f %8.2f %8.2f  %s\n", f->speed_mps, crit, f->worst_zenith_height_m,

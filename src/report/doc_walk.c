@@ -281,16 +281,6 @@ static void doc_rules(const walk *w)
     w_kv_end(w, T);
 }
 
-static void critical_cell(const walk *w, const ta_finding *f)
-{
-    if (f->flags & TA_FLAG_SQUARE_CORNER)
-        w_put(w, w->m->no_fillet_cell);
-    else if (f->has_critical)
-        w_printf(w, "%.2f", f->critical_angle_deg);
-    else
-        w_printf(w, w->m->no_critical_cell, f->critical_search_max_deg);
-}
-
 static void doc_summary(const walk *w)
 {
     const ta_audit_run *run = w->doc->run;
@@ -357,29 +347,21 @@ static void doc_summary(const walk *w)
             w_put(w, m->link.close);
             w_cell_end(w);
             w_cellf(w, DOC_CELL_NUM, "%.2f", f->speed_mps);
-            if (computed) {
-                char angle[32], margin[32];
-                ta_ride_angle_text(angle, sizeof angle, f);
-                ta_ride_margin_text(margin, sizeof margin, f);
-                w_cell_put(w, DOC_CELL_NUM, angle);
-                w_cell(w, DOC_CELL_NUM);
-                critical_cell(w, f);
-                w_cell_end(w);
-                w_cell_put(w, DOC_CELL_NUM, margin);
-                const double cn[] = {f->worst_zenith_height_m, f->exit_wall_height_m, f->required_wall_height_m};
-                for (int c = 0; c < 3; c++) {
-                    w_cellf(w, DOC_CELL_NUM, c == 0 ? "%.3f" : "%.2f", cn[c]);
-                }
+            char angle[32], crit[48], margin[32];
+            ta_finding_critical_text(crit, sizeof crit, f, m->no_fillet_cell, m->no_critical_cell);
+            if (computed) { /* the computed angle, the critical one, and the margin between */
+                w_cell_put(w, DOC_CELL_NUM, ta_ride_angle_text(angle, sizeof angle, f));
+                w_cell_put(w, DOC_CELL_NUM, crit);
+                w_cell_put(w, DOC_CELL_NUM, ta_ride_margin_text(margin, sizeof margin, f));
             } else {
-                w_cell(w, DOC_CELL_NUM);
-                critical_cell(w, f);
-                w_cell_end(w);
-                const double nums[] = {f->worst_zenith_height_m, f->worst_angle_deg, f->exit_wall_height_m,
-                                       f->required_wall_height_m};
-                for (int c = 0; c < 4; c++) {
-                    w_cellf(w, DOC_CELL_NUM, c == 0 ? "%.3f" : "%.2f", nums[c]);
-                }
+                w_cell_put(w, DOC_CELL_NUM, crit);
             }
+            /* h_z, the worst angle (stated entry angles only), the exit wall, the wall needed */
+            const double nums[] = {f->worst_zenith_height_m, f->worst_angle_deg, f->exit_wall_height_m,
+                                   f->required_wall_height_m};
+            for (int c = 0; c < 4; c++)
+                if (!(computed && c == 1))
+                    w_cellf(w, DOC_CELL_NUM, c == 0 ? "%.3f" : "%.2f", nums[c]);
             w_cell(w, DOC_CELL_TEXT);
             w_flags(w, f->flags);
             w_cell_end(w);

@@ -113,6 +113,20 @@ void ta_finding_facts_get(const ta_finding *f, ta_finding_facts *ff)
     memcpy(ff->fact, facts, sizeof facts);
 }
 
+const char *ta_finding_critical_text(char *buf, size_t len, const ta_finding *f, const char *no_fillet,
+                                     const char *no_critical)
+{
+    if (f->flags & TA_FLAG_SQUARE_CORNER)
+        snprintf(buf, len, "%s", no_fillet ? no_fillet : "");
+    else if (f->has_critical)
+        snprintf(buf, len, "%.2f", f->critical_angle_deg);
+    else if (no_critical)
+        snprintf(buf, len, no_critical, f->critical_search_max_deg);
+    else
+        buf[0] = '\0';
+    return buf;
+}
+
 void ta_finding_frame_tilt_text(const ta_finding_values *v, char *value, size_t vlen, char *remark, size_t rlen)
 {
     if (!vlen || !rlen)

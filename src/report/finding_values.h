@@ -79,6 +79,11 @@ typedef struct {
 } ta_finding_facts;
 
 void ta_finding_facts_get(const ta_finding *f, ta_finding_facts *ff);
+/* The critical angle as the tables show it: "17.45", else no_fillet for a
+ * square corner, else no_critical, a printf format taking the search's end
+ * in degrees ("none<=30"); NULL spellings write "".  Returns buf. */
+const char *ta_finding_critical_text(char *buf, size_t len, const ta_finding *f, const char *no_fillet,
+                                     const char *no_critical);
 /* A measured profile's frame tilt as the text, Markdown and HTML reports say
  * it: the value ("+0.500 deg") and what was done ("levelled (...)"); "" and
  * "" without a profile. */

@@ -169,7 +169,7 @@ long ta_ride_curve_bank(const ta_ride_result *r, const size_t *order, size_t n, 
     return best;
 }
 
-void ta_ride_angle_text(char *buf, size_t len, const ta_finding *f)
+const char *ta_ride_angle_text(char *buf, size_t len, const ta_finding *f)
 {
     if (!f->has_computed_entry)
         snprintf(buf, len, "stated");
@@ -177,9 +177,10 @@ void ta_ride_angle_text(char *buf, size_t len, const ta_finding *f)
         snprintf(buf, len, "not reached");
     else
         snprintf(buf, len, "%.2f", f->worst_angle_deg);
+    return buf;
 }
 
-void ta_ride_margin_text(char *buf, size_t len, const ta_finding *f)
+const char *ta_ride_margin_text(char *buf, size_t len, const ta_finding *f)
 {
     if (!f->has_computed_entry || !f->entry.reached || (f->flags & TA_FLAG_SQUARE_CORNER))
         snprintf(buf, len, "-");
@@ -187,6 +188,7 @@ void ta_ride_margin_text(char *buf, size_t len, const ta_finding *f)
         snprintf(buf, len, "%+.2f", f->critical_angle_deg - f->worst_angle_deg);
     else
         snprintf(buf, len, ">%.2f", f->critical_search_max_deg - f->worst_angle_deg);
+    return buf;
 }
 
 static void event_text(FILE *out, const ta_track_audit *a, const ta_ride_event *e)

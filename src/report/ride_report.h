@@ -29,10 +29,10 @@ ta_status ta_ride_report_text(FILE *out, const ta_track_audit *a, const ta_rules
 
 /* The margin of the worst computed angle to the critical angle, in degrees, as
  * the tables show it: "+2.31", ">23.50" (no critical angle up to the search's
- * end), "-" (not reached, or no computed entry). */
-void ta_ride_margin_text(char *buf, size_t len, const ta_finding *f);
+ * end), "-" (not reached, or no computed entry).  Both return buf. */
+const char *ta_ride_margin_text(char *buf, size_t len, const ta_finding *f);
 /* The worst computed angle as the tables show it: "5.12", "not reached", "stated" (no station). */
-void ta_ride_angle_text(char *buf, size_t len, const ta_finding *f);
+const char *ta_ride_angle_text(char *buf, size_t len, const ta_finding *f);
 
 /* The ride's banks in station order (then left before right): idx[0..n) of
  * r->banks, n = r->n_banks; idx NULL or too small (cap) gives 0. */
