@@ -613,8 +613,11 @@ static void part_inputs(const walk *w)
          r->min_tol.slope_rad, 3},
         {"exit wall height ", "m", DOC_SYM_COUNT, "h_w", s->exit_wall_height_m, f->tol.exit_wall_height_m,
          s->tol.exit_wall_height_m, r->min_tol.exit_wall_height_m, 2},
+        {"audit speed ", "m/s", DOC_S0, NULL, f->speed_mps, f->tol.speed_mps, s->tol.speed_mps,
+         r->min_tol.speed_mps, 2},
     };
-    for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
+    const size_t n_rows = sizeof rows / sizeof rows[0];
+    for (size_t i = 0; i < n_rows; i++) {
         w_put(w, m->row.open);
         w_cell(w, DOC_CELL_TEXT);
         w_put(w, rows[i].name);
@@ -628,23 +631,14 @@ static void part_inputs(const walk *w)
         w_cellf(w, DOC_CELL_NUM, "%s%.*f", pm, rows[i].d, rows[i].section);
         w_cellf(w, DOC_CELL_NUM, "%s%.*f", pm, rows[i].d, rows[i].rules);
         w_cell(w, DOC_CELL_TEXT);
+        if (i + 1 == n_rows)
+            break; /* the audit speed's source, the rules' basis: below */
         source_cell(w);
         w_put(w, ", section ");
         w_literal(w, s->id);
         w_cell_end(w);
         w_put(w, m->row.close);
     }
-
-    w_put(w, m->row.open);
-    w_cell(w, DOC_CELL_TEXT);
-    w_put(w, "audit speed ");
-    w_sym(w, DOC_S0);
-    w_cell_end(w);
-    w_cellf(w, DOC_CELL_NUM, "%.2f m/s", f->speed_mps);
-    w_cellf(w, DOC_CELL_NUM, "%s%.2f m/s", pm, f->tol.speed_mps);
-    w_cellf(w, DOC_CELL_NUM, "%s%.2f", pm, s->tol.speed_mps);
-    w_cellf(w, DOC_CELL_NUM, "%s%.2f", pm, r->min_tol.speed_mps);
-    w_cell(w, DOC_CELL_TEXT);
     if (f->has_computed_entry && f->entry.reached) {
         w_printf(w, "the worst computed contact's speed, %.2f m/s (the ride envelope) %s %.3g (rules)", f->entry.speed_mps,
                  sym(w, DOC_TIMES), r->speed_factor);
