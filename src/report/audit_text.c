@@ -14,29 +14,6 @@
 #include "ta_report.h"
 #include "ta_search.h"
 
-static void critical_text(const ta_finding *f, char *buf, size_t len)
-{
-    if (f->flags & TA_FLAG_SQUARE_CORNER)
-        snprintf(buf, len, "-");
-    else if (f->has_critical)
-        snprintf(buf, len, "%.2f", f->critical_angle_deg);
-    else
-        snprintf(buf, len, "none<=%.0f", f->critical_search_max_deg);
-}
-
-static void flags_text(unsigned flags, char *buf, size_t len)
-{
-    buf[0] = '\0';
-    for (unsigned bit = 1; bit < (1u << TA_FLAG_COUNT); bit <<= 1) {
-        if (!(flags & bit))
-            continue;
-        size_t used = strlen(buf);
-        snprintf(buf + used, len - used, "%s%s", used ? " " : "", ta_flag_name((ta_flag)bit));
-    }
-    if (!buf[0])
-        snprintf(buf, len, "-");
-}
-
 /* One line on the worst case over the tolerance box; 0 if there is none. */
 static int worst_case_text(const ta_finding *f, char *buf, size_t len)
 {
@@ -86,10 +63,7 @@ ta_status ta_write_audit_text(FILE *out, const ta_audit_run *run)
     for (size_t i = 0; i < run->n_tracks; i++) {
         const ta_track_audit *a = &run->tracks[i];
         fputc('\n', out);
-        ta_text_write(out, a->track->name);
-        fputs(" (", out);
-        ta_text_write(out, a->track->file);
-        fputs(")", out);
+        ta_track_name_text(out, "", a->track);
         if (*a->track->state) {
             fputs(": ", out);
             ta_text_write(out, a->track->state);
@@ -111,8 +85,8 @@ ta_status ta_write_audit_text(FILE *out, const ta_audit_run *run)
         for (size_t k = 0; k < a->n_findings; k++) {
             const ta_finding *f = &a->findings[k];
             char crit[32], flags[256];
-            critical_text(f, crit, sizeof crit);
-            flags_text(f->flags, flags, sizeof flags);
+            ta_finding_critical_text(crit, sizeof crit, f, "-", "none<=%.0f");
+            ta_flags_text(flags, sizeof flags, f->flags, ~0u, " ", "-");
             /* the turn and id columns: escaped, cut at a character boundary */
             fprintf(out, "  %-7s ", f->pass ? "PASS" : "FAIL");
             const ta_section *sec = f->section;
@@ -135,9 +109,8 @@ ta_status ta_write_audit_text(FILE *out, const ta_audit_run *run)
                     snprintf(stations, sizeof stations, "-");
                 fprintf(out, " %-5s %15s", sec->has_side ? ta_side_name(sec->side) : "-", stations);
                 char angle[32], margin[32];
-                ta_ride_angle_text(angle, sizeof angle, f);
-                ta_ride_margin_text(margin, sizeof margin, f);
-                fprintf(out, " %7.2f %11s %9s %7s %9.3f %8.2f %8.2f  %s\n", f->speed_mps, angle, crit, margin,
+                fprintf(out, " %7.2f %11s %9s %7s %9.3f %8.2f %8.2f  %s\n", f->speed_mps,
+                        ta_ride_angle_text(angle, sizeof angle, f), crit, ta_ride_margin_text(margin, sizeof margin, f),
                         f->worst_zenith_height_m, f->exit_wall_height_m, f->required_wall_height_m, flags);
             } else {
                 fprintf(out, " %7.2f %9s %9.3f %7.2f %8.2f %8.2f  %s\n", f->speed_mps, crit, f->worst_zenith_height_m,
@@ -165,13 +138,11 @@ ta_status ta_write_audit_text(FILE *out, const ta_audit_run *run)
             if (f->section->profile) {
                 /* the measured entry point: where the entry angle is taken, and the band the box covers */
                 const ta_profile *p = f->section->profile;
-                double yo = ta_profile_entry_y(p), zo = ta_profile_entry_z(p);
-                fprintf(out, "          profile: entry point O (%.4f, %.4f) m, station %.4f m +- %.4f m (the toe's "
-                        "band, in the tolerances); entry angle = heading at O\n", fabs(yo) < 5e-5 ? 0.0 : yo,
-                        fabs(zo) < 5e-5 ? 0.0 : zo, ta_profile_entry_station_m(p), ta_profile_entry_band_m(p));
-                /* the scanner frame and the units (issue 25; finding_values.h, as every format) */
-                ta_finding_values v;
+                ta_finding_values v; /* finding_values.h, as every format: O, the scanner frame and the units */
                 ta_finding_values_get(f, &v);
+                fprintf(out, "          profile: entry point O (%.4f, %.4f) m, station %.4f m +- %.4f m (the toe's "
+                        "band, in the tolerances); entry angle = heading at O\n", v.profile_entry_y_m,
+                        v.profile_entry_z_m, ta_profile_entry_station_m(p), ta_profile_entry_band_m(p));
                 char tilt[32], done[256];
                 ta_finding_frame_tilt_text(&v, tilt, sizeof tilt, done, sizeof done);
                 fprintf(out, "          profile: scanner frame tilt %s, %s\n", tilt, done);
@@ -194,17 +165,11 @@ ta_status ta_write_audit_text(FILE *out, const ta_audit_run *run)
         fprintf(out, ": %s", ta_track_audit_passes(a) ? "PASS" : "FAIL");
         if (ta_track_audit_passes(a))
             continue;
-        const char *sep = " (";
-        if (a->n_fail) {
-            fprintf(out, "%s%zu section%s", sep, a->n_fail, a->n_fail == 1 ? "" : "s");
-            sep = ", ";
-        }
-        for (unsigned bit = 1; bit < (1u << TA_FLAG_COUNT); bit <<= 1)
-            if (a->flags & bit & TA_TRACK_FAILING_FLAGS) {
-                fprintf(out, "%s%s", sep, ta_flag_name((ta_flag)bit));
-                sep = ", ";
-            }
-        fputs(")", out);
+        char flags[512];
+        ta_flags_text(flags, sizeof flags, a->flags, TA_TRACK_FAILING_FLAGS, ", ", "");
+        if (a->n_fail)
+            fprintf(out, " (%zu section%s%s", a->n_fail, a->n_fail == 1 ? "" : "s", flags[0] ? ", " : "");
+        fprintf(out, "%s%s)", a->n_fail ? "" : " (", flags);
     }
     fputs("\n", out);
     return st;

@@ -13,7 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "finding_values.h"
+#include "facts.h"
 #include "json.h"
 #include "ride_report.h"
 #include "speed_report.h"
@@ -39,65 +39,23 @@
 
 /* ------------------------------------------------------------------ JSON */
 
-void ta_ride_entry_json(FILE *out, const ta_finding *f, const char *in)
-{
-    fprintf(out, "%s\"computed_entry\": ", in);
-    if (!f->has_computed_entry) {
-        fputs("null,\n", out);
-        return;
-    }
-    const ta_ride_envelope *e = &f->entry;
-    const double na = NAN;
-    fputs("{", out);
-    ta_json_key_number(out, "", "worst_angle_deg", e->reached ? e->worst_angle_deg : na, ", ");
-    ta_json_key_number(out, "", "speed_mps", e->reached ? e->speed_mps : na, ", ");
-    ta_json_key_number(out, "", "station_m", e->reached ? e->station_m : na, ", ");
-    ta_json_key_number(out, "", "lateral_offset_m", e->reached ? e->lateral_offset_m : na, ", ");
-    ta_json_key_number(out, "", "lateral_speed_mps", e->reached ? e->lateral_speed_mps : na, ", ");
-    fprintf(out, "\"rides\": %d, \"reached\": %s, \"side\": \"%s\", \"from_nominal\": %s, ", e->rides,
-            e->reached ? "true" : "false", ta_side_name(f->entry_side), e->from_nominal ? "true" : "false");
-    ta_json_key_number(out, "", "friction_coeff", e->reached ? e->friction_coeff : na, ", ");
-    ta_json_key_number(out, "", "drag_area_m2", e->reached ? e->drag_area_m2 : na, ", ");
-    ta_json_key_number(out, "", "margin_deg", e->reached && f->has_critical ? f->critical_angle_deg - f->worst_angle_deg : na, ", ");
-    fprintf(out, "\"starts\": %d, \"rides_left_track\": %d, \"rides_off_surface\": %d, ", e->starts,
-            e->rides_left_track, e->rides_off_surface);
-    /* the search's convergence and the sled's box point: finding_values.h, as the CSV's */
-    ta_finding_values v;
-    ta_finding_values_get(f, &v);
-    ta_json_key_number(out, "", "converged_deg", v.entry_converged_deg, ", ");
-    /* judged: the rise of h_z + margin - h_w, the figure the search maximises, over its last refinement */
-    ta_json_key_number(out, "", "converged_m", v.entry_converged_m, "");
-    if (v.entry_sled) {   /* the sled's errors box point of that contact (doc/physics.md section 11) */
-        fputs(", \"model\": \"sled\", ", out);
-        ta_json_key_number(out, "", "late_steer_s", v.entry_late_steer_s, ", ");
-        ta_json_key_number(out, "", "heading_kick_deg", v.entry_heading_kick_deg, ", ");
-        ta_json_key_number(out, "", "kick_station_m", v.entry_kick_station_m, ", ");
-        ta_json_key_number(out, "", "aim_offset_m", v.entry_aim_offset_m, ", ");
-        ta_json_key_number(out, "", "grip", v.entry_grip, "");
-    }
-    fputs("},\n", out);
-}
-
 void ta_ride_contact_json(FILE *out, const ta_ride_contact *c)
 {
-    ta_json_key_number(out, "", "station_m", c->station_m, ", ");
-    ta_json_key_string(out, "", "side", ta_side_name(c->side), ", ");
-    ta_json_key_number(out, "", "speed_mps", c->speed_mps, ", ");
-    ta_json_key_number(out, "", "entry_angle_deg", c->entry_angle_deg, "");
+    const ta_fact f[] = {
+        TA_FACT_N("station_m", c->station_m), TA_FACT_S("side", ta_side_name(c->side)),
+        TA_FACT_N("speed_mps", c->speed_mps), TA_FACT_N("entry_angle_deg", c->entry_angle_deg),
+    };
+    ta_facts_json(out, f, TA_FACTS_N(f), "", ", ", "");
 }
 
 void ta_ride_bank_json(FILE *out, const ta_ride_bank *b)
 {
-    ta_json_key_number(out, "{", "from_m", b->from_m, ", ");
-    ta_json_key_number(out, "", "to_m", b->to_m, ", ");
-    ta_json_key_string(out, "", "side", ta_side_name(b->side), ", ");
-    ta_json_key_number(out, "", "max_height_m", b->max_height_m, ", ");
-    ta_json_key_number(out, "", "wall_height_m", b->wall_height_m, "}");
-}
-
-static const char *event_kind(ta_ride_end_kind k)
-{
-    return k == TA_RIDE_END_OVERTOPPED ? "overtopped" : "airborne";
+    const ta_fact f[] = {
+        TA_FACT_N("from_m", b->from_m), TA_FACT_N("to_m", b->to_m), TA_FACT_S("side", ta_side_name(b->side)),
+        TA_FACT_N("max_height_m", b->max_height_m), TA_FACT_N("wall_height_m", b->wall_height_m),
+    };
+    fputc('{', out);
+    ta_facts_json(out, f, TA_FACTS_N(f), "", ", ", "}");
 }
 
 void ta_ride_report_json(FILE *out, const ta_track_audit *a, const char *in)
@@ -108,11 +66,9 @@ void ta_ride_report_json(FILE *out, const ta_track_audit *a, const char *in)
         return;
     }
     const ta_ride_result *r = &a->ride;
-    fprintf(out, "{\n%s  \"nominal\": {\"end\": {\"kind\": ", in);
-    ta_json_string(out, ta_ride_end_name(r->end));
-    fputs(", ", out);
-    ta_json_key_number(out, "", "station_m", r->end_station_m, "}, ");
-    fprintf(out, "\"contacts\": [");
+    const ta_fact end[] = { TA_FACT_S("kind", ta_ride_end_name(r->end)), TA_FACT_N("station_m", r->end_station_m) };
+    fprintf(out, "{\n%s  \"nominal\": {\"end\": {", in);
+    ta_facts_json(out, end, TA_FACTS_N(end), "", ", ", "}, \"contacts\": [");
     for (size_t i = 0; i < r->n_contacts; i++) {
         fprintf(out, "%s\n%s    {", i ? "," : "", in);
         ta_ride_contact_json(out, &r->contacts[i]);
@@ -127,22 +83,20 @@ void ta_ride_report_json(FILE *out, const ta_track_audit *a, const char *in)
     fprintf(out, "%s  \"events\": [", in);
     for (size_t i = 0; i < a->n_ride_events; i++) {
         const ta_ride_event *e = &a->ride_events[i];
-        fprintf(out, "%s\n%s    {\"kind\": \"%s\", \"ride\": ", i ? "," : "", in, event_kind(e->kind));
-        if (e->section < 0)
-            fputs("\"nominal\"", out);
-        else {
-            fputs("{\"envelope_of\": ", out);
-            ta_json_string(out, a->findings[e->section].section->id);
-            fputs("}", out);
+        const bool over = e->kind == TA_RIDE_END_OVERTOPPED;
+        const ta_fact f[] = {
+            TA_FACT_S("kind", over ? "overtopped" : "airborne"), TA_FACT_S("ride", "nominal"),
+            TA_FACT_N("station_m", e->station_m), TA_FACT_S("side", ta_side_name(e->side)), TA_FACT_N("by_m", e->by_m),
+        };
+        fprintf(out, "%s\n%s    {", i ? "," : "", in);
+        if (e->section < 0) {
+            ta_facts_json(out, f, 2, "", ", ", ", ");
+        } else { /* a ride of a section's envelope */
+            const ta_fact of = TA_FACT_S("envelope_of", a->findings[e->section].section->id);
+            ta_facts_json(out, f, 1, "", "", ", \"ride\": {");
+            ta_facts_json(out, &of, 1, "", "", "}, ");
         }
-        fputs(", ", out);
-        if (e->kind == TA_RIDE_END_OVERTOPPED) {
-            ta_json_key_number(out, "", "station_m", e->station_m, ", ");
-            fprintf(out, "\"side\": \"%s\", ", ta_side_name(e->side));
-            ta_json_key_number(out, "", "by_m", e->by_m, "}");
-        } else {
-            ta_json_key_number(out, "", "station_m", e->station_m, "}");
-        }
+        ta_facts_json(out, f + 2, over ? 3 : 1, "", ", ", "}"); /* over a wall: which, and by how much */
     }
     fprintf(out, a->n_ride_events ? "\n%s  ]\n%s},\n" : "%s]\n%s},\n", a->n_ride_events ? in : "", in);
 }
@@ -215,7 +169,7 @@ long ta_ride_curve_bank(const ta_ride_result *r, const size_t *order, size_t n, 
     return best;
 }
 
-void ta_ride_angle_text(char *buf, size_t len, const ta_finding *f)
+const char *ta_ride_angle_text(char *buf, size_t len, const ta_finding *f)
 {
     if (!f->has_computed_entry)
         snprintf(buf, len, "stated");
@@ -223,9 +177,10 @@ void ta_ride_angle_text(char *buf, size_t len, const ta_finding *f)
         snprintf(buf, len, "not reached");
     else
         snprintf(buf, len, "%.2f", f->worst_angle_deg);
+    return buf;
 }
 
-void ta_ride_margin_text(char *buf, size_t len, const ta_finding *f)
+const char *ta_ride_margin_text(char *buf, size_t len, const ta_finding *f)
 {
     if (!f->has_computed_entry || !f->entry.reached || (f->flags & TA_FLAG_SQUARE_CORNER))
         snprintf(buf, len, "-");
@@ -233,6 +188,7 @@ void ta_ride_margin_text(char *buf, size_t len, const ta_finding *f)
         snprintf(buf, len, "%+.2f", f->critical_angle_deg - f->worst_angle_deg);
     else
         snprintf(buf, len, ">%.2f", f->critical_search_max_deg - f->worst_angle_deg);
+    return buf;
 }
 
 static void event_text(FILE *out, const ta_track_audit *a, const ta_ride_event *e)

@@ -8,71 +8,30 @@
 #include <stdio.h>
 
 #include "../base/ta_text.h"
-#include "json.h"
+#include "facts.h"
+#include "speed_report.h"
 #include "ta_report.h"
 #include "ta_speed.h"
 
 /* ------------------------------------------------------------------ shared */
 
-static void text_number(FILE *out, const char *fmt, double x)
-{
-    if (isfinite(x))
-        fprintf(out, fmt, x);
-    else
-        fputs("n/a", out);
-}
-
-static void write_params_json(FILE *out, const ta_speed_params *p, const char *indent)
-{
-    fprintf(out, "%s\"parameters\": {", indent);
-    ta_json_key_number(out, "", "mass_kg", p->mass_kg, ", ");
-    ta_json_key_number(out, "", "friction", p->friction_coeff, ", ");
-    ta_json_key_number(out, "", "drag_area_m2", p->drag_area_m2, ", ");
-    ta_json_key_number(out, "", "air_density_kgpm3", p->air_density_kgpm3, ", ");
-    ta_json_key_number(out, "", "gravity_mps2", p->gravity_mps2, "}");
-}
-
 /* ------------------------------------------------------------------ speed */
 
 void ta_write_speed_json(FILE *out, const ta_track *t, const ta_speed_prediction *p)
 {
-    const ta_speed_result *r = &p->result;
+    ta_fact par[TA_SPEED_PARAM_FACTS], res[TA_SPEED_RESULT_FACTS];
+    ta_speed_params_facts(&p->params, par);
+    ta_speed_result_facts(&p->result, res);
     fputs("{\n", out);
-    ta_json_key_number(out, "  ", "max_speed_mps", r->max_speed_mps, ",\n");
-    ta_json_key_number(out, "  ", "max_speed_station_m", r->max_speed_station_m, ",\n");
-    ta_json_key_number(out, "  ", "finish_time_s", r->stopped ? NAN : r->finish_time_s, ",\n");
-    ta_json_key_number(out, "  ", "stopped_at_m", r->stopped ? r->stopped_at_m : NAN, ",\n");
-    ta_json_key_number(out, "  ", "max_g_load", r->max_g_load, ",\n");
-    ta_json_key_number(out, "  ", "max_g_load_station_m", r->max_g_load_station_m, ",\n");
-    ta_json_key_number(out, "  ", "min_normal_g", r->min_normal_g, ",\n");
-    ta_json_key_number(out, "  ", "min_normal_station_m", r->min_normal_station_m, ",\n");
-    fprintf(out, "  \"lift_off\": %s,\n", r->lift_off ? "true" : "false");
-    ta_json_key_number(out, "  ", "lift_off_station_m", r->lift_off ? r->lift_off_station_m : NAN, ",\n");
-    write_params_json(out, &p->params, "  ");
-    fputs(",\n  \"stations\": [", out);
-    for (size_t i = 0; i < p->n_samples; i++) {
-        const ta_speed_sample *s = &p->samples[i];
-        fputs(i ? ",\n    {" : "\n    {", out);
-        ta_json_key_number(out, "", "station_m", s->station_m, ", ");
-        ta_json_key_number(out, "", "speed_mps", s->speed_mps, ", ");
-        ta_json_key_number(out, "", "time_s", s->time_s, ", ");
-        ta_json_key_number(out, "", "g_load", s->g_load, ", ");
-        ta_json_key_number(out, "", "normal_g", s->normal_g, "}");
-    }
-    fputs("\n  ],\n  \"sections\": [", out);
-    int first = 1;
-    for (size_t i = 0; i < t->n_sections; i++) {
-        if (!t->sections[i].has_station)
-            continue;
-        const ta_speed_query *q = &p->sections[i];
-        fputs(first ? "\n    {" : ",\n    {", out);
-        first = 0;
-        ta_json_key_string(out, "", "id", t->sections[i].id, ", ");
-        ta_json_key_number(out, "", "station_m", q->station_m, ", ");
-        ta_json_key_number(out, "", "predicted_speed_mps", q->reached ? q->at.speed_mps : NAN, ", ");
-        ta_json_key_number(out, "", "g_load", q->reached ? q->at.g_load : NAN, "}");
-    }
-    fputs(first ? "]\n}\n" : "\n  ]\n}\n", out);
+    ta_facts_json(out, res, 2, "  ", ",\n", ",\n");     /* the maximum speed, */
+    ta_facts_json(out, res + 8, 2, "  ", ",\n", ",\n"); /* the finish, */
+    ta_facts_json(out, res + 2, 6, "  ", ",\n", ",\n"); /* the load, the normal load and lift-off */
+    fputs("  \"parameters\": {", out);
+    ta_facts_json(out, par, TA_SPEED_PARAM_FACTS, "", ", ", "},\n  \"stations\": ");
+    ta_speed_samples_json(out, p, true, "");
+    fputs(",\n  \"sections\": ", out);
+    ta_speed_sections_json(out, t, p, "");
+    fputs("\n}\n", out);
 }
 
 void ta_write_speed_csv(FILE *out, const ta_speed_prediction *p)
@@ -85,22 +44,6 @@ void ta_write_speed_csv(FILE *out, const ta_speed_prediction *p)
     }
 }
 
-static void write_params_text(FILE *out, const ta_speed_params *p)
-{
-    fprintf(out, "mass %g kg, friction %g, drag area %g m^2, air density %g kg/m^3, g %g m/s^2\n", p->mass_kg,
-            p->friction_coeff, p->drag_area_m2, p->air_density_kgpm3, p->gravity_mps2);
-}
-
-/* "track: NAME (FILE)", both from the input: escaped for the terminal (ta_text.h) */
-static void write_track_line(FILE *out, const ta_track *t)
-{
-    fputs("track: ", out);
-    ta_text_write(out, t->name);
-    fputs(" (", out);
-    ta_text_write(out, t->file);
-    fputs(")\n", out);
-}
-
 static bool has_range(const ta_speed_model *m)
 {
     return m->mass_kg.lo != m->mass_kg.hi || m->friction_coeff.lo != m->friction_coeff.hi ||
@@ -111,12 +54,13 @@ void ta_write_speed_text(FILE *out, const ta_track *t, const ta_speed_prediction
 {
     const bool ranged = has_range(&t->speed_model);
     const ta_speed_result *r = &p->result;
-    write_track_line(out, t);
-    fprintf(out, "centreline: %g m from station %g to %g m, start speed %g m/s, %zu curves\n",
+    char params[200];
+    ta_track_name_text(out, "track: ", t);
+    fprintf(out, "\ncentreline: %g m from station %g to %g m, start speed %g m/s, %zu curves\n",
             r->last_station_m - r->first_station_m, r->first_station_m, r->last_station_m,
             t->centreline.start_speed_mps, t->centreline.n_curves);
-    fputs(ranged ? "parameters (the fastest end of every range): " : "parameters: ", out);
-    write_params_text(out, &p->params);
+    fprintf(out, "parameters%s: %s\n", ranged ? " (the fastest end of every range)" : "",
+            ta_speed_params_text(params, sizeof params, &p->params, true));
     fprintf(out, "max speed:  %.2f m/s (%.1f km/h) at station %.1f m\n", r->max_speed_mps, 3.6 * r->max_speed_mps,
             r->max_speed_station_m);
     fprintf(out, "max load:   %.2f g at station %.1f m (where the sled is on the ice)\n", r->max_g_load,
@@ -163,50 +107,40 @@ void ta_write_speed_text(FILE *out, const ta_track *t, const ta_speed_prediction
 
 void ta_write_calibration_json(FILE *out, const ta_track *t, const ta_calibration *c)
 {
+    ta_fact cal[TA_CALIBRATION_FACTS];
+    ta_calibration_facts(c, cal);
     fputs("{\n", out);
-    ta_json_key_number(out, "  ", "friction", c->params.friction_coeff, ",\n");
-    ta_json_key_number(out, "  ", "friction_stderr", c->friction_stderr, ",\n");
-    ta_json_key_number(out, "  ", "drag_area_m2", c->params.drag_area_m2, ",\n");
-    ta_json_key_number(out, "  ", "drag_area_stderr_m2", c->drag_area_stderr_m2, ",\n");
-    ta_json_key_number(out, "  ", "rms_residual_s", c->rms_residual_s, ",\n");
+    ta_facts_json(out, cal, 5, "  ", ",\n", ",\n"); /* the fit */
     fputs("  \"residuals\": [", out);
     for (size_t i = 0; i < c->n_splits; i++) {
+        const ta_fact r[] = {
+            TA_FACT_N("station_m", t->timing[i].station_m), TA_FACT_N("measured_s", t->timing[i].time_s),
+            TA_FACT_N("predicted_s", c->predicted_s[i]),
+        };
         fputs(i ? ",\n    {" : "\n    {", out);
-        ta_json_key_number(out, "", "station_m", t->timing[i].station_m, ", ");
-        ta_json_key_number(out, "", "measured_s", t->timing[i].time_s, ", ");
-        ta_json_key_number(out, "", "predicted_s", c->predicted_s[i], "}");
+        ta_facts_json(out, r, TA_FACTS_N(r), "", ", ", "}");
     }
     fputs("\n  ],\n", out);
-    ta_json_key_number(out, "  ", "max_speed_mps", c->max_speed_mps, ",\n");
-    ta_json_key_number(out, "  ", "max_speed_stderr_mps", c->max_speed_stderr_mps, ",\n");
-    ta_json_key_number(out, "  ", "max_speed_station_m", c->max_speed_station_m, ",\n");
-    ta_json_key_number(out, "  ", "last_split_m", c->last_split_m, ",\n");
-    fprintf(out, "  \"max_speed_extrapolated\": %s,\n", c->max_speed_extrapolated ? "true" : "false");
-    fprintf(out, "  \"degrees_of_freedom\": %d,\n", c->dof);
-    ta_json_key_number(out, "  ", "t95", c->t95, ",\n");
-    fprintf(out, "  \"predictions\": %d\n}\n", c->evaluations);
+    ta_facts_json(out, cal + 6, TA_CALIBRATION_FACTS - 6, "  ", ",\n", "\n}\n"); /* its maximum speed on */
 }
 
 void ta_write_calibration_text(FILE *out, const ta_track *t, const ta_calibration *c)
 {
-    write_track_line(out, t);
-    fprintf(out, "calibration on %zu split times: %s, %d predictions\n", c->n_splits, c->method, c->evaluations);
+    char se[2][32];
+    ta_track_name_text(out, "track: ", t);
+    fprintf(out, "\ncalibration on %zu split times: %s, %d predictions\n", c->n_splits, c->method, c->evaluations);
     fprintf(out, "fixed: mass %g kg, air density %g kg/m^3", c->params.mass_kg, c->params.air_density_kgpm3);
     if (!c->fitted[0])
         fprintf(out, ", friction %g", c->params.friction_coeff);
     if (!c->fitted[1])
         fprintf(out, ", drag area %g m^2", c->params.drag_area_m2);
     fputs("\n\n", out);
-    if (c->fitted[0]) {
-        fprintf(out, "friction:   %.6f +- ", c->params.friction_coeff);
-        text_number(out, "%.6f", c->friction_stderr);
-        fputs("\n", out);
-    }
-    if (c->fitted[1]) {
-        fprintf(out, "drag area:  %.6f +- ", c->params.drag_area_m2);
-        text_number(out, "%.6f", c->drag_area_stderr_m2);
-        fputs(" m^2\n", out);
-    }
+    if (c->fitted[0])
+        fprintf(out, "friction:   %.6f +- %s\n", c->params.friction_coeff,
+                ta_speed_report_stderr(se[0], sizeof se[0], "%.6f", c->friction_stderr));
+    if (c->fitted[1])
+        fprintf(out, "drag area:  %.6f +- %s m^2\n", c->params.drag_area_m2,
+                ta_speed_report_stderr(se[1], sizeof se[1], "%.6f", c->drag_area_stderr_m2));
     char note[256];
     ta_calibration_uncertainty_note(c, note, sizeof note);
     fprintf(out, "(%s)\n", note);
@@ -215,9 +149,9 @@ void ta_write_calibration_text(FILE *out, const ta_track *t, const ta_calibratio
         fprintf(out, "  %9.1f   %10.3f   %10.4f   %+10.4f\n", t->timing[i].station_m, t->timing[i].time_s,
                 c->predicted_s[i], c->predicted_s[i] - t->timing[i].time_s);
     fprintf(out, "rms residual: %.4f s\n", c->rms_residual_s);
-    fprintf(out, "predicted max speed with these values: %.2f +- ", c->max_speed_mps);
-    text_number(out, "%.2f", c->max_speed_stderr_mps);
-    fprintf(out, " m/s (%.1f km/h) at station %.1f m\n", 3.6 * c->max_speed_mps, c->max_speed_station_m);
+    fprintf(out, "predicted max speed with these values: %.2f +- %s m/s (%.1f km/h) at station %.1f m\n",
+            c->max_speed_mps, ta_speed_report_stderr(se[0], sizeof se[0], "%.2f", c->max_speed_stderr_mps),
+            3.6 * c->max_speed_mps, c->max_speed_station_m);
     ta_calibration_extrapolation_note(c, note, sizeof note);
     if (note[0])
         fprintf(out, "(%s)\n", note);
