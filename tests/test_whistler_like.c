@@ -103,10 +103,11 @@ static int teardown(void **state)
     return 0;
 }
 
-static void test_expert_driver_meets_no_inside_exit_fillet(void **state)
+/* The expert driver with no error (the rules' driver, grip at the track's
+ * lowest, the speed model's fastest end) from the track's start, as
+ * `trackaudit ride --model sled` rides it. */
+static ta_ride_start expert_from_start(void)
 {
-    (void)state;
-    /* one ride from the start, as `trackaudit ride --model sled` rides it */
     ta_ride_start st;
     memset(&st, 0, sizeof st);
     st.station_m = track.centreline.grade[0].station_m;
@@ -117,6 +118,14 @@ static void test_expert_driver_meets_no_inside_exit_fillet(void **state)
     st.sled.driver = rules.ride.driver;
     st.sled.grip = track.grip.lo;
     st.sled.slip_speed_mps = track.grip_slip_speed_mps;
+    return st;
+}
+
+static void test_expert_driver_meets_no_inside_exit_fillet(void **state)
+{
+    (void)state;
+    /* one ride from the start, as `trackaudit ride --model sled` rides it */
+    ta_ride_start st = expert_from_start();
     ta_ride_result r;
     char msg[256];
     if (ta_ride_run(&track.centreline, &track.surface, &st, &r, msg, sizeof msg) != TA_OK)
@@ -245,16 +254,7 @@ static void test_rides_continuous_in_errors(void **state)
     int bad = 0, cases = 0, reached = 0;
     double worst_jump = 0.0;
     for (int k = 0; k < 2; k++) {
-        ta_ride_start st;
-        memset(&st, 0, sizeof st);
-        st.station_m = track.centreline.grade[0].station_m;
-        st.speed_mps = track.centreline.start_speed_mps;
-        ta_speed_params_fastest(&track.speed_model, TA_GRAVITY_MPS2, &st.params);
-        st.model = TA_RIDE_SLED;
-        ta_ride_sled_defaults(&st.sled);
-        st.sled.driver = rules.ride.driver;
-        st.sled.grip = track.grip.lo;
-        st.sled.slip_speed_mps = track.grip_slip_speed_mps;
+        ta_ride_start st = expert_from_start();
         st.stop_station_m = starts[k];
         ta_ride_result r;
         assert_int_equal(ta_ride_engine_set_tolerance(en, 0.0, msg, sizeof msg), TA_OK);

@@ -628,6 +628,32 @@ static double compass(search *S, lattice_point p, lattice_point *final, double *
     return last_rise;
 }
 
+/* The best points ridden so far of distinct neighbourhoods (none within a
+ * level-3 spacing of one already chosen, in (x0, x1)), at most max of them
+ * into chosen, only contacts (hits) or only rides with a finite f; their
+ * number, or (size_t)-1 out of memory. */
+static size_t distinct_best(search *S, size_t max, bool hits, lattice_point *chosen)
+{
+    lattice_point *sorted = malloc(S->n_pts * sizeof *sorted);
+    if (!sorted) {
+        S->status = ta_fail(S->msg, S->msg_len, TA_ERR_NOMEM, "out of memory for the envelope's lattice");
+        return (size_t)-1;
+    }
+    memcpy(sorted, S->pts, S->n_pts * sizeof *sorted);
+    qsort(sorted, S->n_pts, sizeof *sorted, by_value_desc);
+    const int sep = LATTICE_N >> SEPARATION_LEVEL;
+    size_t n = 0;
+    for (size_t i = 0; i < S->n_pts && n < max && (hits ? sorted[i].hit : isfinite(sorted[i].value)); i++) {
+        bool near = false;
+        for (size_t j = 0; j < n && !near; j++)
+            near = abs(sorted[i].k[0] - chosen[j].k[0]) <= sep && abs(sorted[i].k[1] - chosen[j].k[1]) <= sep;
+        if (!near)
+            chosen[n++] = sorted[i];
+    }
+    free(sorted);
+    return n;
+}
+
 /* No point of the coarse lattice has a contact on the location: before that
  * is the start's answer, the pattern search (compass, f) from the
  * REACH_POINTS points whose rides crossed the wall's toe nearest the
@@ -646,25 +672,9 @@ static double compass(search *S, lattice_point p, lattice_point *final, double *
  * -INFINITY) nothing is searched. */
 static void reach_stage(search *S)
 {
-    lattice_point *sorted = malloc(S->n_pts * sizeof *sorted);
-    if (!sorted) {
-        S->status = ta_fail(S->msg, S->msg_len, TA_ERR_NOMEM, "out of memory for the envelope's lattice");
-        return;
-    }
-    memcpy(sorted, S->pts, S->n_pts * sizeof *sorted);
-    qsort(sorted, S->n_pts, sizeof *sorted, by_value_desc);
-    const int sep = LATTICE_N >> SEPARATION_LEVEL;
     lattice_point chosen[REACH_POINTS];
-    size_t n = 0;
-    for (size_t i = 0; i < S->n_pts && n < REACH_POINTS && isfinite(sorted[i].value); i++) {
-        bool near = false;
-        for (size_t j = 0; j < n && !near; j++)
-            near = abs(sorted[i].k[0] - chosen[j].k[0]) <= sep && abs(sorted[i].k[1] - chosen[j].k[1]) <= sep;
-        if (!near)
-            chosen[n++] = sorted[i];
-    }
-    free(sorted);
-    for (size_t i = 0; i < n && S->status == TA_OK && !any_hit(S); i++) {
+    const size_t n = distinct_best(S, REACH_POINTS, false, chosen);
+    for (size_t i = 0; n != (size_t)-1 && i < n && S->status == TA_OK && !any_hit(S); i++) {
         lattice_point final;
         double da;
         compass(S, chosen[i], &final, &da);
@@ -694,26 +704,11 @@ static void lattice_start(search *S)
     if (!any_hit(S) || S->status != TA_OK)
         return;
     edge_stage(S);
-    /* the compass refinement from the REFINE_POINTS best points */
-    lattice_point *sorted = malloc(S->n_pts * sizeof *sorted);
-    if (!sorted) {
-        S->status = ta_fail(S->msg, S->msg_len, TA_ERR_NOMEM, "out of memory for the envelope's lattice");
-        return;
-    }
-    memcpy(sorted, S->pts, S->n_pts * sizeof *sorted);
-    qsort(sorted, S->n_pts, sizeof *sorted, by_value_desc);
-    /* the best points of distinct neighbourhoods: none within a level-3
-     * spacing of one already refined, in (dq, dw) */
-    const int sep = LATTICE_N >> SEPARATION_LEVEL;
+    /* the compass refinement from the REFINE_POINTS best points of distinct neighbourhoods */
     lattice_point chosen[REFINE_POINTS];
-    size_t n = 0;
-    for (size_t i = 0; i < S->n_pts && n < REFINE_POINTS && sorted[i].hit; i++) {
-        bool near = false;
-        for (size_t j = 0; j < n && !near; j++)
-            near = abs(sorted[i].k[0] - chosen[j].k[0]) <= sep && abs(sorted[i].k[1] - chosen[j].k[1]) <= sep;
-        if (!near)
-            chosen[n++] = sorted[i];
-    }
+    const size_t n = distinct_best(S, REFINE_POINTS, true, chosen);
+    if (n == (size_t)-1)
+        return;
     /* the convergence figure: the finest step's rise of the refinement that
      * gave the start's worst */
     double conv = 0.0, conv_angle = 0.0;
@@ -732,7 +727,6 @@ static void lattice_start(search *S)
      * stopped, at most COMPASS_CONTINUATIONS times */
     for (int k = 0; k < COMPASS_CONTINUATIONS && conv >= S->converged_eps && S->status == TA_OK; k++)
         conv = compass(S, best, &best, &conv_angle);
-    free(sorted);
     /* the faces of (dq, dw): from the best point ridden on each, the same
      * pattern search within the face.  A ridge of f that runs into the box's
      * side has its supremum there, and a search in the box approaches a
