@@ -54,7 +54,7 @@ assert len(t["sections"]) == 4 and all(s["computed_entry"]["reached"] for s in t
 ' "$tmp/w1.json"
 check "two-curves: --jobs 1 and 2 give the same report" cmp -s "$tmp/w1.json" "$tmp/w2.json"
 if full; then
-  (cd "$tmp/set" && "$BIN" audit $T --rules "$ROOT/$H" --format json --jobs 2 -o "$tmp/h2.json")
+  (cd "$tmp/set" && "$BIN" audit "tracks/$(basename $T)" --rules "$ROOT/$H" --format json --jobs 2 -o "$tmp/h2.json")
   check "the example: --jobs 1 (the report set's) and 2 give the same report" cmp -s "$R.json" "$tmp/h2.json"
 fi
 check "computed_entry on every section with the issue's keys" py '
@@ -129,9 +129,9 @@ for s in derived:
 # Markdown's figures named after its file)
 cp "$R.txt" "$tmp/h.txt"; cp "$R.html" "$tmp/h.html"
 if full; then
-  (cd "$tmp/set" && "$BIN" audit $T --rules "$ROOT/$H" --format text) > "$tmp/h-o.txt"
+  (cd "$tmp/set" && "$BIN" audit "tracks/$(basename $T)" --rules "$ROOT/$H" --format text) > "$tmp/h-o.txt"
   check "--format text: the report set's text" cmp -s "$tmp/h-o.txt" "$R.txt"
-  (cd "$tmp/set" && "$BIN" audit $T --rules "$ROOT/$H" --format html -o "$tmp/h-o.html")
+  (cd "$tmp/set" && "$BIN" audit "tracks/$(basename $T)" --rules "$ROOT/$H" --format html -o "$tmp/h-o.html")
   check "--format html -o: the report set's HTML" cmp -s "$tmp/h-o.html" "$R.html"
 fi
 has "$tmp/h.txt" "computed  critical  margin"
@@ -164,7 +164,7 @@ md() {
 md example-point-mass "$tmp/set/out"
 if full; then
   mkdir -p "$tmp/md"
-  (cd "$tmp/set" && "$BIN" audit $T --rules "$ROOT/$H" --format md -o "$tmp/md/h.md")
+  (cd "$tmp/set" && "$BIN" audit "tracks/$(basename $T)" --rules "$ROOT/$H" --format md -o "$tmp/md/h.md")
   md h "$tmp/md"
   for k in plan speed; do
     check "md -o: the report set's $k figure" cmp -s "$tmp/md/h-1-centreline-$k.svg" "$R-1-centreline-$k.svg"
