@@ -656,8 +656,8 @@ static size_t distinct_best(search *S, size_t max, bool hits, lattice_point *cho
 
 /* No point of the coarse lattice has a contact on the location: before that
  * is the start's answer, the pattern search (compass, f) from the
- * REACH_POINTS points whose rides crossed the wall's toe nearest the
- * location, distinct in (x0, x1) as the refinement's.  Where the contact set
+ * REACH_POINTS points whose rides end nearest the wall (the largest finite
+ * f), distinct in (x0, x1) as the refinement's.  Where the contact set
  * is a sliver thinner than the coarse spacing it finds it: on the example
  * redrawn for the sled, under the driver-error box, two locations' inside
  * walls are met only where the ride reaches the toe in the last metre
