@@ -167,10 +167,13 @@ static double tol_value_m(const one_track *o, const ta_section *s, const ta_ride
 /* The locations checked: every one of every track with TA_FULL_REFERENCE=1;
  * every one of the example's with TA_CHECK_FULL=1; else every sixth of the
  * example's, the first included (a fixed sample). */
-static bool sampled(size_t track, int *k)
+static bool sampled(size_t track, const ta_section *s, int *k)
 {
     const char *only = getenv("TA_REFERENCE_TRACKS");   /* a measurement's choice: "1234" */
     if (only && !strchr(only, (int)('0' + track)))
+        return false;
+    const char *id = getenv("TA_REFERENCE_ID");   /* a measurement's choice: one location's id */
+    if (id && strcmp(id, s->id) != 0)
         return false;
     if (full)
         return true;
@@ -195,7 +198,7 @@ static void test_lattice_against_reference(void **state)
         int k = 0;
         for (size_t i = 0; i < tracks[t].items.n; i++) {
             const ta_section *s = &tracks[t].items.items[i];
-            if (!s->derived || !sampled(t, &k))
+            if (!s->derived || !sampled(t, s, &k))
                 continue;
             n_loc++;
             ta_ride_rules lat = rules.ride, ref = rules.ride;
@@ -227,7 +230,7 @@ static void nested_boxes(bool by_judge)
         int k = 0;
         for (size_t i = 0; i < tracks[t].items.n; i++) {
             const ta_section *s = &tracks[t].items.items[i];
-            if (!s->derived || !sampled(t, &k))
+            if (!s->derived || !sampled(t, s, &k))
                 continue;
             ta_ride_rules outer = rules.ride, inner = rules.ride;
             inner.lateral_offset_m = 0.2;
@@ -265,7 +268,7 @@ static void test_judged_against_reference(void **state)
         int k = 0;
         for (size_t i = 0; i < tracks[t].items.n; i++) {
             const ta_section *s = &tracks[t].items.items[i];
-            if (!s->derived || !sampled(t, &k))
+            if (!s->derived || !sampled(t, s, &k))
                 continue;
             n_loc++;
             ta_ride_rules lat = rules.ride, ref = rules.ride;
@@ -281,6 +284,11 @@ static void test_judged_against_reference(void **state)
                    "%.4f m\n", tracks[t].track.name, s->id, ta_side_name(s->side), a.worst_value_m, a.worst_angle_deg,
                    a.speed_mps, a.station_m, a.rides, a.converged_value, ref.reference_grid, ref.reference_grid,
                    b.worst_value_m, b.worst_angle_deg, b.speed_mps, b.station_m, b.rides, tol);
+            if (getenv("TA_REFERENCE_ID"))   /* one location measured: the box points of both */
+                printf("  box points: lattice dq %+.5f m, dw %+.5f m/s, mu %.5f, CdA %.5f; "
+                       "reference dq %+.5f m, dw %+.5f m/s, mu %.5f, CdA %.5f; location %.3f-%.3f m\n",
+                       a.lateral_offset_m, a.lateral_speed_mps, a.friction_coeff, a.drag_area_m2,
+                       b.lateral_offset_m, b.lateral_speed_mps, b.friction_coeff, b.drag_area_m2, s->station_from_m, s->station_to_m);
             /* every location measured before the verdict (a miss is listed, the test fails at the end) */
             if (gap > tol || !(a.converged_value < tol)) {
                 printf("  MISS: %s %s: %.4f m below the grid (tolerance %.4f), converged %.5f m\n",
@@ -347,6 +355,44 @@ static void test_crest_into_the_side(void **state)
                 grid, TOL_DEG);
 }
 
+/* The judged search's one miss the full measurement found (TA_FULL_REFERENCE=1,
+ * 2026-12-22): eight-curves, right wall 150-312 m, where f climbs a ramp to
+ * a cliff inside the location, not at its ends.  Along the lateral speed f
+ * (h_z + margin - h_w) rises 0.22 m over 1/400 of the box as the contact
+ * moves to 251.8 m and drops by 0.19 m where a graze at 251.35 m takes its
+ * place; the pattern search stepped over the ridge's top and stopped at
+ * -0.4997 m, 1.04 cm below the 41 x 41 x 3 x 3 grid's -0.4893 m (tolerance
+ * 0.83 cm: tol_value_m at the grid's contact, 15.275 deg and 19.07 m/s),
+ * until a move that falls by more than the step before it rose is bisected
+ * for the cliff's edge anywhere (envelope.c, ramp_to_cliff): -0.4970 m, 0.77
+ * cm below.  make check holds the lattice to the grid's figure as measured;
+ * make check-full rides the grid again. */
+static void test_ridge_inside_the_location(void **state)
+{
+    (void)state;
+    const one_track *o = &tracks[4];
+    const ta_section *loc = NULL;
+    for (size_t i = 0; i < o->items.n; i++)
+        if (o->items.items[i].derived && o->items.items[i].side == TA_SIDE_RIGHT &&
+            fabs(o->items.items[i].station_from_m - 150.0) < 0.5)
+            loc = &o->items.items[i];
+    assert_non_null(loc);
+    ta_ride_rules lat = rules.ride, ref = rules.ride;
+    ta_ride_envelope a = judged(o, loc, &lat);
+    double grid = -0.4893, tol = 0.0083;
+    if (check_full || full) {
+        ref.reference_grid = 41;
+        ta_ride_envelope b = judged(o, loc, &ref);
+        grid = b.worst_value_m;
+        tol = tol_value_m(o, loc, &b);
+    }
+    printf("  eight-curves %s: judged lattice %+.4f m at %.3f deg, %.1f m (%d rides), grid 41x41x3x3 %+.4f m%s; "
+           "tolerance %.4f m\n", loc->id, a.worst_value_m, a.worst_angle_deg, a.station_m, a.rides, grid,
+           check_full || full ? "" : " (as measured)", tol);
+    expect_near("judged lattice's worst h_z + margin - h_w, m", "brute-force grid + compass refinement, same judge",
+                fmin(a.worst_value_m, grid), grid, tol);
+}
+
 /* The reason for the judged search: on the example's right wall 260-412 m
  * (s1-right) the steepest contact is not the most dangerous one.  Oracle:
  * the contacts the search steered by the angle keeps, each judged by the
@@ -394,6 +440,7 @@ int main(void)
         cmocka_unit_test(test_lattice_against_reference),
         cmocka_unit_test(test_nested_boxes),
         cmocka_unit_test(test_crest_into_the_side),
+        cmocka_unit_test(test_ridge_inside_the_location),
         cmocka_unit_test(test_judged_against_reference),
         cmocka_unit_test(test_judged_nested_boxes),
         cmocka_unit_test(test_judged_beats_the_angle),

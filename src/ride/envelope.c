@@ -554,6 +554,34 @@ static void edge_stage(search *S)
     free(coarse);
 }
 
+/* Whether p sits on a ramp of f that ends in a cliff towards q = p + h dir
+ * (f(q) below f(p)): the point p - h dir was ridden, f rises from it to p,
+ * and falls from p to q by more than it rose.  At a smooth peak between p
+ * and q the fall is less than the rise (f = -a (x - x*)^2 with x* in [p, q]:
+ * the rise a (2 d h + h^2) against the fall a (h^2 - 2 d h), d = x* - p >= 0);
+ * more means f jumps between p and q: a contact that appears earlier on the
+ * wall and takes the place of the one f climbed on, inside the location as
+ * at its ends (eight-curves, right wall 150-312 m: f climbs 0.22 m of h_z
+ * over 0.0024 of the lateral speed's range to 251.8 m and drops by 0.19 m to
+ * a graze at 251.35 m, a ridge 1/400 of the box wide whose top the pattern
+ * search stepped over, 1.04 cm below the 41 x 41 x 3 x 3 grid).  Where the
+ * point behind was not ridden, no ride is spent to find out. */
+static bool ramp_to_cliff(const search *S, const lattice_point *p, const lattice_point *q, const int *dir, int h)
+{
+    int b[4];
+    for (int i = 0; i < 4; i++)
+        b[i] = p->k[i] - dir[i] * h;
+    if (!on_lattice(S, b) || !S->index_cap)
+        return false;
+    const size_t j = index_slot(S, b);
+    if (S->index[j] == SIZE_MAX)
+        return false;
+    const lattice_point *back = &S->pts[S->index[j]];
+    if (!back->hit || !(back->value < p->value))
+        return false;
+    return !q->hit || p->value - q->value > p->value - back->value;
+}
+
 static lattice_point explore(search *S, lattice_point p, int h)
 {
     static const int dirs[12][4] = {
@@ -571,7 +599,7 @@ static lattice_point explore(search *S, lattice_point p, int h)
             p = q;
             continue;
         }
-        if (p.hit && near_end(S, p.station))
+        if (p.hit && (near_end(S, p.station) || ramp_to_cliff(S, &p, &q, dirs[d], h)))
             p = cliff_edge(S, p, dirs[d], h, h >= 16 ? h / 16 : 1);
     }
     return p;
