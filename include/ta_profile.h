@@ -234,6 +234,12 @@ double ta_profile_first_contact_stderr_N(const ta_profile *p, double speed_mps, 
  * toe's curvature (issue 25 item 6). */
 #define TA_PROFILE_TOE_FORCE_REL 0.05
 void ta_profile_point(const ta_profile *p, size_t i, double *y_m, double *z_m);
+/* The smooth curve at point i's knot (the fitted values the spline passes
+ * through, 0 <= i < ta_profile_n_points). */
+void ta_profile_smoothed_point(const ta_profile *p, size_t i, double *y_m, double *z_m);
+/* The station along the curve, from O (m, negative before it), of the curve
+ * point nearest to (y_m, z_m). */
+double ta_profile_station_near(const ta_profile *p, double y_m, double z_m);
 
 /* The surface of a profile section: turn_radius_m is R0, the plan radius of
  * the profile's y = 0; the fillet radius is the fitted one. */

@@ -2237,6 +2237,18 @@ void ta_profile_point(const ta_profile *p, size_t i, double *y_m, double *z_m)
     *z_m = p->z[i];
 }
 
+void ta_profile_smoothed_point(const ta_profile *p, size_t i, double *y_m, double *z_m)
+{
+    TA_ASSERT(i < p->n);
+    *y_m = p->gy[i];
+    *z_m = p->gz[i];
+}
+
+double ta_profile_station_near(const ta_profile *p, double y_m, double z_m)
+{
+    return nearest_t(p, y_m, z_m) - p->curve.t_origin;
+}
+
 ta_status ta_profile_surface(const ta_profile *p, double turn_radius_m, double slope_rad, ta_surface *s,
                              char *msg, size_t msg_len)
 {
