@@ -109,13 +109,15 @@ ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_p
                                const ta_tolerances *tol, double angle_min_deg, double angle_max_deg,
                                double margin_m, ta_worst_case *out, char *msg, size_t msg_len);
 
-/* Whether a measured profile places O to what h_z needs (issue 25: within
- * 3 % or refused with a reason): in is the run from O (its speed, angle and
- * surface), zenith_height_m its h_z.  TA_OK, or TA_ERR_INPUT and the reason
- * when O moved by one standard error of its fit (ta_profile_entry_stderr_m)
- * either way moves h_z by more than TA_ENTRY_HZ_REL of it
- * (src/audit/entry_check.c); a failed simulation's status and message
- * otherwise. */
+/* Whether a measured profile pins O and its curve to what h_z needs (issue
+ * 25: within 3 % or refused with a reason): in is the run from O (its speed,
+ * angle and surface), zenith_height_m its h_z.  TA_OK, or TA_ERR_INPUT and
+ * the reason when O moved by one standard error of its fit
+ * (ta_profile_entry_stderr_m) either way moves h_z by more than
+ * TA_ENTRY_HZ_REL of it, or when that change and the RMS of h_z over refits
+ * of synthetic surveys drawn from the fitted curve with the survey's noise,
+ * together in quadrature, exceed it (src/audit/entry_check.c); a failed
+ * simulation's or allocation's status and message otherwise. */
 #define TA_ENTRY_HZ_REL 0.03
 ta_status ta_entry_check(ta_sim *sim, const ta_sim_input *in, const ta_profile *p, double zenith_height_m,
                          char *msg, size_t msg_len);

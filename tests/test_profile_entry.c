@@ -344,7 +344,8 @@ static void gauss_noise(double *y, double *z, size_t n, double noise_m, double r
 }
 
 static int entry_levelled; /* surveys levelled as if tilted (none is) */
-static int entry_toe_refused; /* refused by ta_entry_check */
+static int entry_toe_refused; /* refused by ta_entry_check: the toe not placed */
+static int entry_curve_refused; /* refused by ta_entry_check: the curve not pinned (the toe with it) */
 
 static int entry_one(double ratio, double size, double noise_m, double round_m, entry_case *ec, int *refused)
 {
@@ -404,7 +405,10 @@ static int entry_one(double ratio, double size, double noise_m, double round_m, 
     if (cst != TA_OK) {
         assert_int_equal(cst, TA_ERR_INPUT);
         *refused = 1;
-        entry_toe_refused++;
+        if (strstr(msg, "does not pin the curve"))
+            entry_curve_refused++;
+        else
+            entry_toe_refused++;
         print_message("a/b %.2f (a %.3f b %.3f): h_z at O %.4f, worst over the band +-%.4f m %.4f: refused: %s\n",
                       a / b, a, b, r_O.zenith_height_m, band, h_tool, msg);
         ta_profile_free(p);
@@ -499,11 +503,22 @@ static void test_entry_point_ellipses(void **state)
  * of 87), none below it (lowest +0.49 %), bands +-0.9-1.9 cm on the flat
  * ones; with the toe's refusal (ta_entry_check, as the audit does: 15 more
  * refused, a/b 2.1-4.7, 18 in all) 2 flat ones (a/b 2.17 and 4.27) 1.0-1.5 %
- * below the reference over the band (9 at 1.0-2.3 % both ways before): not
- * met, see flat_miss.  Their error is not the toe's: started at the same
- * point the tool is off in the curvature where contact is lost, 4-11 cm up
- * (doc/physics.md section 8; TA_ENTRY_DIAG prints the band's points with
- * their release heights). */
+ * below the reference over the band (9 at 1.0-2.3 % both ways before).
+ * Their error is not the toe's: started at the same point the tool is off
+ * in the curve where contact is lost, 4-11 cm up (doc/physics.md section 8;
+ * TA_ENTRY_DIAG prints the band's points with their release heights).  With
+ * the curve's part in the refusal (ta_entry_check: h_z's standard error from
+ * the toe and from refits of synthetic surveys drawn from the fitted curve,
+ * together, within 3 %): 2 more refused (a/b 4.27, the -1.52 % one, at
+ * 3.13 %; a/b 2.65 seed 1, +0.34 %, at 3.10 %), 20 in all; 1 flat one left
+ * 1.02 % below the reference over the band (a/b 2.17 seed 1: h_z's standard
+ * error 2.30 %, the curve's part 0.85 %): not met, see flat_miss.  That
+ * shape's noisy surveys are 0.9 % low on average (20 seeds: -0.91 % mean,
+ * -2.17 % worst, none refused; 0.25 mm of noise -0.39 %): the fitted curve
+ * is unbiased there (its curvature's mean error within 0.06 1/m of the
+ * exact over 40 seeds, its RMS 0.4 1/m, the tangent's 0.0055 rad), the loss
+ * is the noise's, through the release (h_z is stationary there, so a release
+ * moved either way by the noise loses height). */
 static void test_entry_point_noisy(void **state)
 {
     (void)state;
@@ -531,14 +546,14 @@ static void test_entry_point_noisy(void **state)
             double e_band = ec.h_tool - ec.h_band, e_exact = ec.h_tool - ec.h_exact;
             int covers = fabs(ec.y_O + ec.a) <= ec.band + 1e-4;
             int ok_band = fabs(e_band) <= 0.01 * ec.h_band, ok_exact = e_exact >= -1e-4 * ec.h_exact;
-            /* not met (issue 25 item 5): on flat fillets (a/b >= 2, h_z 0.05-0.13 m)
-             * the tool is 1.0-1.5 % below the reference over the band (2 of the 90:
-             * 13.7 and 4.7 % above the tangent point's value): the fitted curve's
-             * own error where contact is lost, the same start point giving 1-2 %
-             * more or less than the exact curve (1-5.3 % below before O came from
-             * the toe conic; 9 at 1.0-2.3 % both ways before ta_entry_check refused
-             * those whose toe the survey does not place); held to 1.6 % so that it
-             * cannot get worse unseen */
+            /* not met (issue 25 item 5): on a flat fillet (a/b 2.17, h_z 0.13 m)
+             * the tool is 1.02 % below the reference over the band (1 of the 90,
+             * 4.7 % above the tangent point's value): the survey's noise through
+             * the curve where contact is lost (2 of the 90 at 1.0-1.5 % before
+             * the curve's part was in the refusal; 1-5.3 % below before O came
+             * from the toe conic; 9 at 1.0-2.3 % both ways before ta_entry_check
+             * refused those whose toe the survey does not place); held to 1.6 %
+             * so that it cannot get worse unseen */
             int flat_miss = !ok_band && ec.a / ec.b >= 2.0 && fabs(e_band) <= 0.016 * ec.h_band;
             int ok_case = covers && (ok_band || flat_miss) && ok_exact;
             bad += !ok_case;
@@ -556,14 +571,18 @@ static void test_entry_point_noisy(void **state)
                               ec.h_exact > 0 ? 100 * e_exact / ec.h_exact : 0.0);
         }
     }
-    print_message("%d noisy surveys of the 30 quarter ellipses: %d miss, %d refused, %d flat ones off the band's "
-                  "reference by 1-1.6 %%; worst |tool - reference over the band| %.2f %%, lowest tool vs exact toe "
-                  "%+.2f %%\n", cases, bad, refused, flat_misses, 100 * worst_band, 100 * worst_exact);
-    assert_true(refused <= cases / 4);
-    /* 2 of 90 (1 of the first seed's 30); 9 before ta_entry_check */
-    assert_true(flat_misses <= (ta_check_full() ? 2 : 1));
+    print_message("%d noisy surveys of the 30 quarter ellipses: %d miss, %d refused (%d the toe, %d the curve), %d flat "
+                  "ones off the band's reference by 1-1.6 %%; worst |tool - reference over the band| %.2f %%, lowest "
+                  "tool vs exact toe %+.2f %%\n", cases, bad, refused, entry_toe_refused, entry_curve_refused,
+                  flat_misses, 100 * worst_band, 100 * worst_exact);
+    assert_true(refused <= cases / 4); /* measured 20 of 90, 5 of the first seed's 30 */
+    /* 1 of 90 (none of the first seed's 30); 2 before the curve's part of
+     * ta_entry_check, 9 before ta_entry_check */
+    assert_true(flat_misses <= (ta_check_full() ? 1 : 0));
     /* measured: 15 (a/b 2.1-4.7), 4 of the first seed's */
     assert_true(entry_toe_refused <= (ta_check_full() ? 15 : 4));
+    /* measured: 2 (a/b 2.65 and 4.27), 1 of the first seed's (a/b 4.27) */
+    assert_true(entry_curve_refused <= (ta_check_full() ? 2 : 1));
     /* none of these level surveys is levelled (issue 25 item 4: before the
      * floor and wall lines had each to show the tilt, 8 of the 90 were, by
      * 0.05-0.08 deg, the wall's line turned by a tall fillet's top) */
@@ -582,7 +601,21 @@ static void test_entry_point_noisy(void **state)
  * tool within 1 % of the reference over the band, test_entry_point_ellipses),
  * so none of the 30 may be refused; a flat toe (a/b 8, 0.35 x 0.044 m, h_z
  * 0.07 m: 3 % is O within 0.5 mm) surveyed 5 mm apart with 0.5 mm of noise
- * (the toe conic places it to +-5-13 mm) must be, with its reason. */
+ * (the toe conic places it to +-5-13 mm) must be, with its reason.
+ *
+ * The curve's part (h_z's RMS over refits of synthetic surveys drawn from
+ * the fitted curve with the survey's noise, combined with the toe's): a
+ * clean survey must not be refused by it.  Oracle: the tool within 1 % of
+ * the reference on the exact surveys (test_entry_point_ellipses) and within
+ * 0.5 % on the Whistler circle with noise (measured on 160 surveys of it,
+ * exact and with 0.2-1 mm of noise, 5 and 10 mm apart, at 8 deg and 39.81
+ * m/s and 12 deg and 42.78 m/s: h_z's RMS error 0.01-0.49 %, none refused).
+ * So the 30 exact surveys written to 0.1 mm (the rounding is noise the
+ * refits redraw) and the circle exact and with 0.2 mm of noise (three seeds)
+ * must be accepted; the noisy a/b 4.27 survey of test_entry_point_noisy
+ * (seed 0, 1.52 % below the reference over its band before this part)
+ * must be refused with the curve's reason (measured: h_z's standard error
+ * 3.13 %, the toe's 2.79 %, the curve's 1.42 %). */
 /* The profile of points y, z (it must be accepted) and the run from its O
  * at 8 deg and 39.81 m/s on it, R0 the plan radius of its y = 0. */
 static ta_profile *entry_run(const double *y, const double *z, size_t n, double R0, ta_sim_input *in)
@@ -628,6 +661,75 @@ static void test_entry_check(void **state)
         if (st != TA_OK)
             print_error("a/b %.2f, exact: %s\n", a / b, msg);
         assert_int_equal(st, TA_OK);
+        ta_profile_free(p);
+    }
+    /* the same 30 written to 0.1 mm: none refused (the refits redraw the
+     * rounding) */
+    rng = 20;
+    for (int k = 0; k < CASES; k++) {
+        double ratio = exp(log(0.2) + log(25.0) * (k + uniform01()) / CASES);
+        double size = 0.06 + 0.2 * uniform01();
+        double a = size * sqrt(ratio), b = size / sqrt(ratio), R0 = 38.0 - a;
+        size_t n = ellipse_points(a, b, y, z, CAP);
+        gauss_noise(y, z, n, 0.0, 1e-4);
+        char msg[512];
+        ta_sim_input in;
+        ta_profile *p = entry_run(y, z, n, R0, &in);
+        ta_sim_result r;
+        assert_int_equal(ta_sim_run(sim, &in, &r, 0.0, NULL, NULL), TA_OK);
+        ta_status st = ta_entry_check(sim, &in, p, r.zenith_height_m, msg, sizeof msg);
+        if (st != TA_OK)
+            print_error("a/b %.2f, exact to 0.1 mm: %s\n", a / b, msg);
+        assert_int_equal(st, TA_OK);
+        ta_profile_free(p);
+    }
+    /* the Whistler circle, exact to 0.1 mm and with 0.2 mm of noise (three
+     * seeds), at 8 deg and 39.81 m/s and at 12 deg and 42.78 m/s: accepted */
+    for (int j = 0; j < 4; j++)
+        for (int fast = 0; fast < 2; fast++) {
+            const double r0 = 0.125, R0 = 38.0 - r0;
+            size_t n = ellipse_points(r0, r0, y, z, CAP);
+            rng = 7100 + (unsigned long long)j;
+            gauss_noise(y, z, n, j ? 0.0002 : 0.0, 1e-4);
+            char msg[512];
+            ta_sim_input in;
+            ta_profile *p = entry_run(y, z, n, R0, &in);
+            if (fast) {
+                in.speed_mps = 42.78;
+                in.entry_angle_rad = 12.0 * DEG;
+            }
+            ta_sim_result r;
+            assert_int_equal(ta_sim_run(sim, &in, &r, 0.0, NULL, NULL), TA_OK);
+            ta_status st = ta_entry_check(sim, &in, p, r.zenith_height_m, msg, sizeof msg);
+            if (st != TA_OK)
+                print_error("the Whistler circle, noise %.1f mm (seed %d), %s: %s\n", j ? 0.2 : 0.0, j,
+                            fast ? "12 deg" : "8 deg", msg);
+            assert_int_equal(st, TA_OK);
+            ta_profile_free(p);
+        }
+    /* the noisy a/b 4.27 survey (test_entry_point_noisy's seed 0, case 28):
+     * refused for its curve, with the reason */
+    {
+        rng = 20;
+        double ratio = 0.0, size = 0.0;
+        for (int k = 0; k <= 28; k++) {
+            ratio = exp(log(0.2) + log(25.0) * (k + uniform01()) / CASES);
+            size = 0.06 + 0.2 * uniform01();
+        }
+        double a = size * sqrt(ratio), b = size / sqrt(ratio), R0 = 38.0 - a;
+        size_t n = ellipse_points(a, b, y, z, CAP);
+        rng = 7000 + 28;
+        gauss_noise(y, z, n, 0.0005, 1e-4);
+        char msg[512];
+        ta_sim_input in;
+        ta_profile *p = entry_run(y, z, n, R0, &in);
+        ta_sim_result r;
+        assert_int_equal(ta_sim_run(sim, &in, &r, 0.0, NULL, NULL), TA_OK);
+        ta_status st = ta_entry_check(sim, &in, p, r.zenith_height_m, msg, sizeof msg);
+        print_message("a/b %.2f, 0.5 mm noise: h_z %.4f m: %s\n", a / b, r.zenith_height_m,
+                      st == TA_OK ? "accepted" : msg);
+        assert_int_equal(st, TA_ERR_INPUT);
+        assert_non_null(strstr(msg, "does not pin the curve"));
         ta_profile_free(p);
     }
     /* the flat toe with noise: refused, with its reason */

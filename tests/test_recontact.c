@@ -744,9 +744,12 @@ static void test_convex_release(void **state)
  * across, b 0.03-0.12 m high), surveyed 5 and 10 mm apart with 0, 0.5 and
  * 1 mm of noise, written to 0.1 mm, entered at 12 deg and 42.78 m/s, h_z
  * against the same engine on the exact ellipse.  Measured: 120 surveys,
- * 103 within 3 %, 12 refused (1 by ta_entry_check: a 0.40 b 0.06, 1 cm, 1 mm
- * of noise, +3.7 %), 5 off (4 high, +3.4 to +6.6 %, 1 low, -3.6 %); before
- * that refusal 11 refused, 6 off, since O of a flat toe comes from the toe
+ * 103 within 3 %, 13 refused (2 by ta_entry_check: a 0.40 b 0.06, 1 cm, 1 mm
+ * of noise, +3.7 %, the toe not placed; a 0.40 b 0.03, 5 mm, 1 mm of noise,
+ * +6.6 %, the curve not pinned: h_z's standard error from toe and curve
+ * 3.5 %), 4 off (3 high, +3.4 to +6.2 %, 1 low, -3.6 %); before the curve's
+ * part of that refusal 12 refused, 5 off (4 high, +3.4 to +6.6 %); before
+ * the refusal 11 refused, 6 off, since O of a flat toe comes from the toe
  * conic (profile.c); before it 79
  * within, 11 refused, 30 off, all 3-34 % high (O placed 1-4 cm late on the
  * flat toes: issue 25 item 5); earlier, 31 off, 1 of them at 0 (a release at
@@ -840,7 +843,15 @@ static void measure_ellipse_matrix(void)
  * survey resolves; a/b 4 noise 5 and 10 mm, a/b 8 passes +-0.5 and 1.5 mm,
  * a/b 8 noise 2.5, 5, 10 mm: the toe not placed), 1 low (a/b 2 noise 10 mm
  * -3.3 %: O 1.4 standard errors off, h_z's standard error from the toe
- * 2.1 %), 0 high: not met for that 1, held to it here.  The tool covers them by the toe's band, over
+ * 2.1 %, from toe and curve together 2.13 %, the curve's part 0.22 %), 0
+ * high: not met for that 1, held to it here.  The curve's part of the
+ * refusal (ta_entry_check) changes nothing here: the a/b 8 survey it would
+ * refuse is refused for its toe.  That 1 is the toe's standard error at
+ * work, not a misfit: on 30 seeds of the same survey (a/b 2, 0.5 mm of
+ * noise, 1 cm apart) O's RMS error is 4.3 mm against its stated standard
+ * error of 3.5-5.0 mm, h_z's 2.1 %, and 5 of the 30 are beyond 3 % (1 low,
+ * 4 high), none refused: a refusal at one standard error holds h_z to 3 %
+ * at that confidence only.  The tool covers them by the toe's band, over
  * which the audit takes the worst case: that worst over the band is never
  * more than 3 % below the exact curve's (asserted on every survey,
  * ta_worst_case_search with the band as entry_point's tolerance).  Before
@@ -961,7 +972,8 @@ static void test_defect_matrix(void **state)
     assert_true(cases >= (ta_check_full() ? 126 : 36));
     assert_true(4 * refused <= cases);
     /* measured on all 126: 1 low, 0 high (4 and 2 before ta_entry_check
-     * refused the toes the survey does not place: 7 of the 8 refused) */
+     * refused the toes the survey does not place: 7 of the 8 refused; the
+     * same with its curve's part: not met, issue 25) */
     assert_true(low <= 1 && high == 0);
     assert_true(toe_refused <= 7); /* all in the flat noisy class, which make check runs whole */
     assert_int_equal(unknown, 0);
