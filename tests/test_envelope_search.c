@@ -364,8 +364,8 @@ static void test_crest_into_the_side(void **state)
  * -0.4997 m, 1.04 cm below the 41 x 41 x 3 x 3 grid's -0.4893 m (tolerance
  * 0.83 cm: tol_value_m at the grid's contact, 15.275 deg and 19.07 m/s),
  * until a move that falls by more than the step before it rose is bisected
- * for the cliff's edge anywhere (envelope.c, ramp_to_cliff): -0.4970 m, 0.77
- * cm below.  make check holds the lattice to the grid's figure as measured;
+ * for the cliff's edge anywhere (envelope.c, ramp_to_cliff): -0.4971 m, 0.78
+ * cm below (5,399 rides against 5,015).  make check holds the lattice to the grid's figure as measured;
  * make check-full rides the grid again. */
 static void test_ridge_inside_the_location(void **state)
 {

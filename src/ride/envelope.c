@@ -599,8 +599,10 @@ static lattice_point explore(search *S, lattice_point p, int h)
             p = q;
             continue;
         }
-        if (p.hit && (near_end(S, p.station) || ramp_to_cliff(S, &p, &q, dirs[d], h)))
+        if (p.hit && near_end(S, p.station))
             p = cliff_edge(S, p, dirs[d], h, h >= 16 ? h / 16 : 1);
+        else if (p.hit && ramp_to_cliff(S, &p, &q, dirs[d], h))   /* to a quarter step: 1/16 cost 4% more rides */
+            p = cliff_edge(S, p, dirs[d], h, h >= 4 ? h / 4 : 1);
     }
     return p;
 }
