@@ -117,10 +117,11 @@ ta_status ta_worst_case_search(ta_sim *sim, const ta_sim_input *base, const ta_p
  * TA_ENTRY_HZ_REL of it, or when that change and the RMS of h_z over refits
  * of synthetic surveys drawn from the fitted curve with the survey's noise,
  * together in quadrature, exceed it (src/audit/entry_check.c); a failed
- * simulation's or allocation's status and message otherwise. */
+ * simulation's or allocation's status and message otherwise.  *simulations
+ * (unless NULL): the simulations it ran. */
 #define TA_ENTRY_HZ_REL 0.03
 ta_status ta_entry_check(ta_sim *sim, const ta_sim_input *in, const ta_profile *p, double zenith_height_m,
-                         char *msg, size_t msg_len);
+                         int *simulations, char *msg, size_t msg_len);
 
 typedef struct {
     const ta_section *section;

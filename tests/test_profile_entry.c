@@ -401,7 +401,7 @@ static int entry_one(double ratio, double size, double noise_m, double round_m, 
     /* refused when O moved by one standard error of its fit moves h_z by
      * more than 3 % of it (ta_entry_check, as the audit does; issue 25:
      * within 3 % or refused with a reason) */
-    ta_status cst = ta_entry_check(sim, &in, p, r_O.zenith_height_m, msg, sizeof msg);
+    ta_status cst = ta_entry_check(sim, &in, p, r_O.zenith_height_m, NULL, msg, sizeof msg);
     if (cst != TA_OK) {
         assert_int_equal(cst, TA_ERR_INPUT);
         *refused = 1;
@@ -657,7 +657,7 @@ static void test_entry_check(void **state)
         if (getenv("TA_ENTRY_VERBOSE"))
             print_message("a/b %.2f: dh_z/dO %.3f m/m (the engine, +-1 mm), %.3f (closed form); O's standard error "
                           "%.2g mm\n", a / b, fabs(h[2] - h[0]) / 2e-3, closed, 1e3 * ta_profile_entry_stderr_m(p));
-        ta_status st = ta_entry_check(sim, &in, p, h[1], msg, sizeof msg);
+        ta_status st = ta_entry_check(sim, &in, p, h[1], NULL, msg, sizeof msg);
         if (st != TA_OK)
             print_error("a/b %.2f, exact: %s\n", a / b, msg);
         assert_int_equal(st, TA_OK);
@@ -677,7 +677,7 @@ static void test_entry_check(void **state)
         ta_profile *p = entry_run(y, z, n, R0, &in);
         ta_sim_result r;
         assert_int_equal(ta_sim_run(sim, &in, &r, 0.0, NULL, NULL), TA_OK);
-        ta_status st = ta_entry_check(sim, &in, p, r.zenith_height_m, msg, sizeof msg);
+        ta_status st = ta_entry_check(sim, &in, p, r.zenith_height_m, NULL, msg, sizeof msg);
         if (st != TA_OK)
             print_error("a/b %.2f, exact to 0.1 mm: %s\n", a / b, msg);
         assert_int_equal(st, TA_OK);
@@ -700,7 +700,7 @@ static void test_entry_check(void **state)
             }
             ta_sim_result r;
             assert_int_equal(ta_sim_run(sim, &in, &r, 0.0, NULL, NULL), TA_OK);
-            ta_status st = ta_entry_check(sim, &in, p, r.zenith_height_m, msg, sizeof msg);
+            ta_status st = ta_entry_check(sim, &in, p, r.zenith_height_m, NULL, msg, sizeof msg);
             if (st != TA_OK)
                 print_error("the Whistler circle, noise %.1f mm (seed %d), %s: %s\n", j ? 0.2 : 0.0, j,
                             fast ? "12 deg" : "8 deg", msg);
@@ -725,7 +725,7 @@ static void test_entry_check(void **state)
         ta_profile *p = entry_run(y, z, n, R0, &in);
         ta_sim_result r;
         assert_int_equal(ta_sim_run(sim, &in, &r, 0.0, NULL, NULL), TA_OK);
-        ta_status st = ta_entry_check(sim, &in, p, r.zenith_height_m, msg, sizeof msg);
+        ta_status st = ta_entry_check(sim, &in, p, r.zenith_height_m, NULL, msg, sizeof msg);
         print_message("a/b %.2f, 0.5 mm noise: h_z %.4f m: %s\n", a / b, r.zenith_height_m,
                       st == TA_OK ? "accepted" : msg);
         assert_int_equal(st, TA_ERR_INPUT);
@@ -742,7 +742,7 @@ static void test_entry_check(void **state)
     ta_profile *p = entry_run(y, z, n, R0, &in);
     ta_sim_result r;
     assert_int_equal(ta_sim_run(sim, &in, &r, 0.0, NULL, NULL), TA_OK);
-    ta_status st = ta_entry_check(sim, &in, p, r.zenith_height_m, msg, sizeof msg);
+    ta_status st = ta_entry_check(sim, &in, p, r.zenith_height_m, NULL, msg, sizeof msg);
     print_message("a/b 8, 0.5 mm noise: O's standard error %.1f mm, h_z %.4f m: %s\n",
                   1e3 * ta_profile_entry_stderr_m(p), r.zenith_height_m, st == TA_OK ? "accepted" : msg);
     assert_int_equal(st, TA_ERR_INPUT);

@@ -795,7 +795,7 @@ static void measure_ellipse_matrix(void)
                     in.surface = s;
                     in.speed_mps = 42.78;
                     in.entry_angle_rad = 12.0 * DEG;
-                    if (ta_entry_check(reduced, &in, p, r.zenith_height_m, msg, sizeof msg) != TA_OK) {
+                    if (ta_entry_check(reduced, &in, p, r.zenith_height_m, NULL, msg, sizeof msg) != TA_OK) {
                         refused++;
                         print_message("a %.4f b %.2f, %.0f mm, noise %.1f mm: h_z %.4f m (%+.2f %% of %.4f): refused: "
                                       "%s\n", A[ia], B[ib], 1e3 * SP[is], 1e3 * NOISE[in_], r.zenith_height_m,
@@ -915,7 +915,7 @@ static void test_defect_matrix(void **state)
              * h_z by more than 3 % of it (ta_entry_check, as the audit does) */
             in.speed_mps = 39.81;
             in.entry_angle_rad = 8.0 * DEG;
-            ta_status cst = ta_entry_check(reduced, &in, p, r.zenith_height_m, msg, sizeof msg);
+            ta_status cst = ta_entry_check(reduced, &in, p, r.zenith_height_m, NULL, msg, sizeof msg);
             if (cst != TA_OK) {
                 assert_int_equal(cst, TA_ERR_INPUT);
                 refused++;

@@ -479,8 +479,9 @@ static ta_status audit_section(ta_sim *sim, const ta_track *t, const ta_ride_nom
             if (s->profile) {
                 ta_sim_input at = in;
                 at.entry_angle_rad = f->worst_angle_deg * DEG2RAD;
-                st = ta_entry_check(sim, &at, s->profile, f->worst_zenith_height_m, msg, sizeof msg);
-                f->simulations += 2;
+                int checked = 0;
+                st = ta_entry_check(sim, &at, s->profile, f->worst_zenith_height_m, &checked, msg, sizeof msg);
+                f->simulations += checked;
             }
         }
         if (st == TA_OK) {

@@ -63,7 +63,7 @@ static double unit_normal(unsigned long long *state)
 /* The curve's part (see the top): *rms of the refits' h_z about h_z, *used
  * the refits that ran. */
 static ta_status curve_spread(ta_sim *sim, const ta_sim_input *in, const ta_profile *p, double zenith_height_m,
-                              double *rms, int *used, char *msg, size_t msg_len)
+                              double *rms, int *used, int *simulations, char *msg, size_t msg_len)
 {
     *rms = 0.0;
     *used = 0;
@@ -103,8 +103,10 @@ static ta_status curve_spread(ta_sim *sim, const ta_sim_input *in, const ta_prof
             st = ta_surface_with_param(&s, TA_PARAM_ENTRY_POINT, ta_profile_station_near(q, yz[0], yz[3]),
                                        &x.surface, m2, sizeof m2);
         ta_sim_result r;
-        if (st == TA_OK)
+        if (st == TA_OK) {
             st = ta_sim_run(sim, &x, &r, 0.0, NULL, NULL);
+            ++*simulations;
+        }
         ta_profile_free(q);
         if (st != TA_OK)
             continue;
@@ -119,8 +121,12 @@ static ta_status curve_spread(ta_sim *sim, const ta_sim_input *in, const ta_prof
 }
 
 ta_status ta_entry_check(ta_sim *sim, const ta_sim_input *in, const ta_profile *p, double zenith_height_m,
-                         char *msg, size_t msg_len)
+                         int *simulations, char *msg, size_t msg_len)
 {
+    int count = 0;
+    if (!simulations)
+        simulations = &count;
+    *simulations = 0;
     if (msg_len)
         msg[0] = '\0';
     const double d = fmin(ta_profile_entry_stderr_m(p), ta_profile_entry_band_m(p));
@@ -133,6 +139,7 @@ ta_status ta_entry_check(ta_sim *sim, const ta_sim_input *in, const ta_profile *
             return st;
         ta_sim_result r;
         st = ta_sim_run(sim, &x, &r, 0.0, NULL, NULL);
+        ++*simulations;
         if (st != TA_OK) {
             if (msg_len)
                 snprintf(msg, msg_len, "O moved by %.3g m: %s", k ? d : -d, ta_sim_error(sim));
@@ -155,7 +162,7 @@ ta_status ta_entry_check(ta_sim *sim, const ta_sim_input *in, const ta_profile *
     }
     double rms;
     int used;
-    ta_status st = curve_spread(sim, in, p, zenith_height_m, &rms, &used, msg, msg_len);
+    ta_status st = curve_spread(sim, in, p, zenith_height_m, &rms, &used, simulations, msg, msg_len);
     if (st != TA_OK)
         return st;
     if (hypot(spread, rms) <= limit)
