@@ -929,6 +929,12 @@ static void test_writers(void **state)
     ta_rules r;
     assert_int_equal(ta_track_load("tests/data/tracks/example-point-mass.yaml", &t, &diags), TA_OK);
     assert_int_equal(ta_rules_load("rules/homologation-point-mass.yaml", &r, &diags), TA_OK);
+    /* the envelope's box without its lateral offset (lateral speed, friction and drag stay): the writers
+     * meet computed entries reached and not, NOT_CONTAINED, FAILS_WITHIN_TOLERANCE, BANK_OVERTOPPED (not
+     * AIRBORNE, a flag and a plan-view mark like an overtop's), the ride and the prediction as with the
+     * rules' box, in 2.3 s of auditing instead of 12.5 (what they write, not how the search found it, is
+     * tested here) */
+    r.ride.lateral_offset_m = 0.0;
     char msg[256];
     ta_sim *sim = NULL;
     assert_int_equal(ta_sim_create(NULL, &sim, msg, sizeof msg), TA_OK);
@@ -1036,5 +1042,7 @@ int main(void)
         cmocka_unit_test(test_audit),
         cmocka_unit_test(test_writers),
     };
+    if (getenv("TEST_FILTER"))
+        cmocka_set_test_filter(getenv("TEST_FILTER"));   /* one test of these: TEST_FILTER=test_audit */
     return cmocka_run_group_tests_name("alloc", tests, NULL, NULL);
 }
