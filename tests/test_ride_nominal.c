@@ -36,6 +36,7 @@
 #include "ride_engine.h"
 #include "ta_model.h"
 #include "example_track.h"
+#include "ta_audit.h"
 #include "test_util.h"
 
 #define G 9.80665
@@ -288,12 +289,135 @@ static void test_envelopes_from_one_nominal(void **state)
     ta_track_free(&t);
 }
 
+/* The sled's rides that differ only in where the heading kick happens
+ * (envelope.c prefix_ride): a ride kicked at K resumed at the last checkpoint
+ * before K of a ride kicked elsewhere, its earlier contacts taken from that
+ * ride, is the ride from the start kicked at K, bit for bit (tolerance 0:
+ * the end, its state and every contact).  Oracle: the ride from the start.
+ * On the example under rules/homologation.yaml's driver, at the search's
+ * tolerance 1e-7, a late steer of 0.2 s, the grip at its lowest and an aim
+ * offset of 0.1 m, from 380 m to 900 m (curves 6-10, where the box's rides
+ * meet fillets), kicks every 34 m from 880 m down to 404 m, each resumed
+ * from the ride kicked latest so far (as the search keeps it), then the
+ * other way up.  Before the checkpoints recorded the first output station
+ * after each (CVODE estimates its first step from it), a ride whose kick
+ * was that station resumed at a checkpoint past the one it shares: the
+ * homologation audit's JSON differed in the 10th digit. */
+static void test_kick_resume_is_the_ride(void **state)
+{
+    (void)state;
+    ta_track t;
+    ta_rules rules;
+    ta_diag_list d;
+    ta_diag_init(&d);
+    if (ta_track_load("tracks/example-design.yaml", &t, &d) != TA_OK ||
+        ta_rules_load("rules/homologation.yaml", &rules, &d) != TA_OK) {
+        ta_diag_print_all(stderr, &d);
+        fail();
+    }
+    ta_diag_free(&d);
+    ride_engine *e;
+    char msg[256];
+    assert_int_equal(ta_ride_engine_create(&t.centreline, &t.surface, &e, msg, sizeof msg), TA_OK);
+    assert_int_equal(ta_ride_engine_set_tolerance(e, 1e-7, msg, sizeof msg), TA_OK);
+    /* the nominal sled ride to 380 m gives the start */
+    ta_ride_start st = nominal_start(&t);
+    st.model = TA_RIDE_SLED;
+    ta_ride_sled_defaults(&st.sled);
+    st.sled.driver = rules.ride.driver;
+    st.sled.grip = t.grip.lo;
+    st.sled.slip_speed_mps = t.grip_slip_speed_mps;
+    st.stop_station_m = 380.0;
+    ta_ride_result to;
+    assert_int_equal(ta_ride_engine_run(e, &st, &to, msg, sizeof msg), TA_OK);
+    assert_int_equal(to.end, TA_RIDE_END_STATION);
+    st.station_m = 380.0;
+    st.lateral_m = to.end_lateral_m;
+    st.lateral_speed_mps = to.end_lateral_speed_mps;
+    st.speed_mps = to.end_speed_mps;
+    st.stop_station_m = 900.0;
+    st.sled.errors.late_steer_s = 0.2;
+    st.sled.errors.offset_m = 0.1;
+    st.sled.errors.heading_kick_deg = 2.0;
+    ta_ride_result_free(&to);
+    int resumed = 0, compared = 0;
+    long steps_full = 0, steps_resumed = 0;
+    for (int pass = 0; pass < 2; pass++) {
+        ride_trace *kept = NULL;
+        ta_ride_contact *kept_c = NULL;
+        size_t kept_n = 0;
+        double kept_kick = -INFINITY;
+        for (int k = 0; k <= 14; k++) {
+            ta_ride_start sk = st;
+            sk.sled.errors.kick_station_m = pass == 0 ? 880.0 - 34.0 * k : 390.0 + 34.0 * k;
+            ta_ride_result a, b;
+            assert_int_equal(ta_ride_engine_run(e, &sk, &a, msg, sizeof msg), TA_OK);
+            const size_t from = kept ? ta_ride_trace_kick_resume(kept, sk.sled.errors.kick_station_m) : (size_t)-1;
+            ride_trace *rec = NULL;
+            assert_int_equal(ta_ride_engine_run_recorded(e, &sk, from != (size_t)-1 ? kept : NULL,
+                                                         from != (size_t)-1 ? from : 0, &rec, &b, msg, sizeof msg),
+                             TA_OK);
+            assert_non_null(rec);
+            /* the resumed ride's contacts: the kept ride's up to the checkpoint, then its own */
+            size_t n_pre = 0;
+            if (from != (size_t)-1) {
+                const double at = ta_ride_trace_station(kept, from);
+                while (n_pre < kept_n && kept_c[n_pre].station_m <= at)
+                    n_pre++;
+                resumed++;
+            }
+            steps_full += a.steps;
+            steps_resumed += b.steps;
+            bool same = a.end == b.end && a.end_station_m == b.end_station_m && a.end_side == b.end_side &&
+                        a.overtop_by_m == b.overtop_by_m && a.end_lateral_m == b.end_lateral_m &&
+                        a.end_speed_mps == b.end_speed_mps && a.end_lateral_speed_mps == b.end_lateral_speed_mps &&
+                        a.end_time_s == b.end_time_s && a.n_contacts == n_pre + b.n_contacts;
+            for (size_t i = 0; same && i < a.n_contacts; i++) {
+                const ta_ride_contact *x = &a.contacts[i], *y = i < n_pre ? &kept_c[i] : &b.contacts[i - n_pre];
+                same = x->station_m == y->station_m && x->time_s == y->time_s && x->side == y->side &&
+                       x->speed_mps == y->speed_mps && x->entry_angle_deg == y->entry_angle_deg &&
+                       x->lateral_speed_mps == y->lateral_speed_mps;
+            }
+            if (!same)
+                fail_msg("kick at %.1f m (resumed at checkpoint %zu): from the start %s at %.17g m, q %.17g, %zu "
+                         "contacts; resumed %s at %.17g m, q %.17g, %zu + %zu contacts",
+                         sk.sled.errors.kick_station_m, from, ta_ride_end_name(a.end), a.end_station_m,
+                         a.end_lateral_m, a.n_contacts, ta_ride_end_name(b.end), b.end_station_m, b.end_lateral_m,
+                         n_pre, b.n_contacts);
+            compared++;
+            if (sk.sled.errors.kick_station_m > kept_kick) {   /* the latest kick kept, as the search keeps it */
+                ta_ride_trace_free(kept);
+                free(kept_c);
+                kept = rec;
+                rec = NULL;
+                kept_n = a.n_contacts;
+                kept_c = malloc((kept_n ? kept_n : 1) * sizeof *kept_c);
+                assert_non_null(kept_c);
+                memcpy(kept_c, a.contacts, kept_n * sizeof *kept_c);
+                kept_kick = sk.sled.errors.kick_station_m;
+            }
+            ta_ride_trace_free(rec);
+            ta_ride_result_free(&a);
+            ta_ride_result_free(&b);
+        }
+        ta_ride_trace_free(kept);
+        free(kept_c);
+    }
+    printf("  %d kicked sled rides compared, %d resumed; %ld steps resumed against %ld from the start\n", compared,
+           resumed, steps_resumed, steps_full);
+    assert_true(resumed >= 14);   /* every ride of the first pass after the first */
+    ta_ride_engine_free(e);
+    ta_rules_free(&rules);
+    ta_track_free(&t);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_resume_is_the_ride),
         cmocka_unit_test(test_resume_after_overtop),
         cmocka_unit_test(test_envelopes_from_one_nominal),
+        cmocka_unit_test(test_kick_resume_is_the_ride),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -138,6 +138,16 @@ typedef struct {
     double station;             /* that contact's station (NAN: none) */
 } lattice_point;
 
+/* The sled's ride of one (late steer, grip, aim offset) with the latest kick
+ * ridden so far from this start: its checkpoints and its contacts. */
+typedef struct {
+    double key[3];
+    double kick_s;
+    ride_trace *trace;
+    ta_ride_contact *contacts;
+    size_t n_contacts;
+} kick_prefix;
+
 typedef struct {
     ride_engine *eng;
     const ta_ride_nominal *nominal;
@@ -163,6 +173,8 @@ typedef struct {
     int n_kick;
     double kick_len;            /* their total length (0: no kick from this start) */
     int frozen;                 /* the dimension a face's refinement keeps (-1: none) */
+    kick_prefix *kp;            /* this start's sled rides by (late steer, grip, aim offset): prefix_ride */
+    size_t n_kp, kp_cap;
     lattice_point *pts;         /* this start's ridden points */
     size_t n_pts, pts_cap;
     size_t *index;              /* open addressing: the points by lattice coordinates (SIZE_MAX: empty) */
@@ -274,6 +286,97 @@ static ta_status keep_contact(search *S, const ta_ride_contact *c, const double 
 /* One ride at box point x into p (all but p->k): its contacts on the
  * location kept, f the largest entry angle of them (deg) or, judged, the
  * largest of their values; no contact there: p->hit false, f -INFINITY. */
+/* Whether st is a ride of the sled's box with a heading kick (box_start). */
+static bool kicked_box(const search *S, const ta_ride_start *st)
+{
+    return S->sled && !(S->reach_angle_deg > 0.0) && st->sled.errors.heading_kick_deg != 0.0;
+}
+
+static void kick_prefix_clear(search *S)
+{
+    for (size_t i = 0; i < S->n_kp; i++) {
+        ta_ride_trace_free(S->kp[i].trace);
+        free(S->kp[i].contacts);
+    }
+    S->n_kp = 0;
+}
+
+/* The ride st of box point x (a kicked sled ride, kicked_box), resumed where
+ * it can be: of the rides from this start that differ from it only in where
+ * the kick happens, the one with the latest kick is kept (S->kp, by x's late
+ * steer, grip and aim offset), and st resumes at that ride's last checkpoint
+ * before both kicks (ride_engine.h): the end and every contact are those of
+ * st ridden from the start, bit for bit (its contacts before the checkpoint
+ * are the kept ride's), for a ride of what is left after the checkpoint.
+ * On the example under rules/homologation.yaml every kick lies 10-120 m into
+ * a ride of 110-220 m. */
+static ta_status prefix_ride(search *S, const double *x, const ta_ride_start *st, ta_ride_result *r, char *msg,
+                             size_t msg_len)
+{
+    const double key[3] = { x[0], x[2], x[3] }, kick = st->sled.errors.kick_station_m;
+    kick_prefix *kp = NULL;
+    for (size_t i = 0; i < S->n_kp && !kp; i++)
+        if (memcmp(S->kp[i].key, key, sizeof key) == 0)
+            kp = &S->kp[i];
+    const size_t from = kp ? ta_ride_trace_kick_resume(kp->trace, kick) : (size_t)-1;
+    ride_trace *rec = NULL;
+    ta_status s = ta_ride_engine_run_recorded(S->eng, st, from != (size_t)-1 ? kp->trace : NULL,
+                                              from != (size_t)-1 ? from : 0, &rec, r, msg, msg_len);
+    if (s == TA_OK && from != (size_t)-1) {
+        /* the kept ride's contacts up to the checkpoint, before this ride's own */
+        const double at = ta_ride_trace_station(kp->trace, from);
+        size_t n = 0;
+        while (n < kp->n_contacts && kp->contacts[n].station_m <= at)
+            n++;
+        if (n > 0) {
+            ta_ride_contact *c = malloc((n + r->n_contacts) * sizeof *c);
+            if (!c) {
+                ta_ride_trace_free(rec);
+                ta_ride_result_free(r);
+                return ta_fail(msg, msg_len, TA_ERR_NOMEM, "out of memory for a ride's contacts");
+            }
+            memcpy(c, kp->contacts, n * sizeof *c);
+            if (r->n_contacts)
+                memcpy(c + n, r->contacts, r->n_contacts * sizeof *c);
+            free(r->contacts);
+            r->contacts = c;
+            r->n_contacts += n;
+        }
+    }
+    /* kept when its kick is the latest of its kind (a failed record or ride is not kept) */
+    if (s == TA_OK && rec && (!kp || kick > kp->kick_s)) {
+        ta_ride_contact *c = r->n_contacts ? malloc(r->n_contacts * sizeof *c) : NULL;
+        if (!kp && S->n_kp == S->kp_cap) {
+            size_t cap = S->kp_cap ? 2 * S->kp_cap : 64;
+            kick_prefix *p = realloc(S->kp, cap * sizeof *p);
+            if (p) {
+                S->kp = p;
+                S->kp_cap = cap;
+            }
+        }
+        if ((c || !r->n_contacts) && (kp || S->n_kp < S->kp_cap)) {
+            if (!kp) {
+                kp = &S->kp[S->n_kp++];
+                memcpy(kp->key, key, sizeof key);
+            } else {
+                ta_ride_trace_free(kp->trace);
+                free(kp->contacts);
+            }
+            if (r->n_contacts)
+                memcpy(c, r->contacts, r->n_contacts * sizeof *c);
+            kp->kick_s = kick;
+            kp->trace = rec;
+            kp->contacts = c;
+            kp->n_contacts = r->n_contacts;
+            rec = NULL;
+        } else {
+            free(c);   /* out of memory: the next ride of its kind starts from the start */
+        }
+    }
+    ta_ride_trace_free(rec);
+    return s;
+}
+
 static void ride_point(search *S, const double *x, lattice_point *p)
 {
     p->hit = false;
@@ -287,7 +390,8 @@ static void ride_point(search *S, const double *x, lattice_point *p)
     char msg[256];
     ta_status s = ta_ride_engine_set_tolerance(S->eng, SEARCH_TOL, msg, sizeof msg);
     if (s == TA_OK)
-        s = ta_ride_engine_run(S->eng, &st, &r, msg, sizeof msg);
+        s = kicked_box(S, &st) ? prefix_ride(S, x, &st, &r, msg, sizeof msg)
+                               : ta_ride_engine_run(S->eng, &st, &r, msg, sizeof msg);
     S->out->rides++;
     if (s == TA_ERR_INPUT) {
         /* a perturbed start off the surface (above a wall): no run arrives that way */
@@ -1158,6 +1262,7 @@ static void each_start(search *S, void (*per_start)(search *S))
             continue;   /* the sled stops before this start: no run arrives from it */
         if (S->sled)
             kick_stretches(S);
+        kick_prefix_clear(S);   /* another start: other rides */
         per_start(S);
     }
 }
@@ -1187,6 +1292,8 @@ ta_status ta_ride_envelope_judged(const ta_ride_nominal *nominal, const ta_ride_
         out->judged = true;
     }
     each_start(&S, search_start);
+    kick_prefix_clear(&S);
+    free(S.kp);
     free(S.pts);
     free(S.index);
     ta_ride_engine_free(S.eng);
@@ -1311,6 +1418,8 @@ ta_status ta_ride_reach_margin(const ta_ride_nominal *nominal, const ta_ride_rul
         S.hi[0] = rules->lateral_offset_m;
     }
     each_start(&S, reach_start);
+    kick_prefix_clear(&S);
+    free(S.kp);
     free(S.pts);
     free(S.index);
     ta_ride_engine_free(S.eng);

@@ -1589,6 +1589,8 @@ typedef struct {
     long events;
     bool piece_end;            /* made at a piece's end: a ride ending there stops before it */
     bool kicked;               /* the sled's heading kick is behind */
+    double next_out;           /* the first output station after it, the kick aside (CVODE's initial step
+                                  depends on it: ta_ride_trace_kick_resume) */
 } checkpoint;
 
 struct ride_trace {
@@ -1631,6 +1633,7 @@ static void trace_add(ride_trace *t, const ride_engine *e, double s, const doubl
     c->events = events;
     c->piece_end = piece_end;
     c->kicked = kicked;
+    c->next_out = INFINITY;
 }
 
 static ta_status check_start(const ta_centreline *c, const ta_ride_start *st, char *msg, size_t msg_len)
@@ -1723,7 +1726,7 @@ static ta_status run(ride_engine *e, const ta_ride_start *st, const checkpoint *
         s = from->s;
         ip = from->ip;
         memcpy(y, from->y, (size_t)nstate * sizeof *y);
-        kicked = from->kicked;
+        kicked = kicked || from->kicked;   /* a kick at or past the end never happens, as from the start */
         e->reg = from->reg;
         e->armed[0] = from->armed[0];
         e->armed[1] = from->armed[1];
@@ -1825,7 +1828,7 @@ banks:
     ta_ride_end_kind end = end_kind;
     ta_ride_sample smp;
     bool started = false;
-    bool reinit = true, at_piece_end = false;
+    bool reinit = true, at_piece_end = false, fresh = false;
     long events = 0;
     int close_roots = 0;
     if (from) {
@@ -1906,6 +1909,7 @@ loop:
                 goto done;
             }
             reinit = false;
+            fresh = true;
             note_height(e, out, s, y);
         }
         while (next_sample <= s + MERGE_M) {
@@ -1916,10 +1920,13 @@ loop:
         }
         double piece_end = fmin(e->pc->b, end_s);
         double tout = fmin(piece_end, next_sample);
-        if (!kicked)
-            tout = fmin(tout, kick_s);
         if (im < e->n_marks)
             tout = fmin(tout, e->marks[im]);
+        if (fresh && rec && rec->n > 0 && !rec->nomem)
+            rec->cp[rec->n - 1].next_out = tout;   /* CVODE's first step after a re-initialisation depends on it */
+        fresh = false;
+        if (!kicked)
+            tout = fmin(tout, kick_s);
         double sret = s;
         int flag = CVode(cv, tout, yv, &sret, CV_NORMAL);
         if (flag == CV_ILL_INPUT && close_roots < MAX_CLOSE_ROOTS &&
@@ -2099,6 +2106,49 @@ ta_status ta_ride_engine_trace(ride_engine *e, const ta_ride_start *st, ride_tra
     *trace = t;   /* also after a failure: the checkpoints up to it are right */
     return status;
 }
+
+ta_status ta_ride_engine_run_recorded(ride_engine *e, const ta_ride_start *st, const ride_trace *from, size_t from_i,
+                                    ride_trace **rec, ta_ride_result *out, char *msg, size_t msg_len)
+{
+    memset(out, 0, sizeof *out);
+    *rec = NULL;
+    const checkpoint *cp = from && from_i < from->n ? &from->cp[from_i] : NULL;
+    ride_trace *t = calloc(1, sizeof *t);
+    if (!t)   /* no record: the ride all the same */
+        return run(e, st, cp, NULL, out, msg, msg_len);
+    t->start = *st;
+    if (cp && from_i > 0) {   /* the checkpoints before the one resumed at (that one the run records again) */
+        t->cp = malloc(from_i * sizeof *t->cp);
+        if (t->cp) {
+            memcpy(t->cp, from->cp, from_i * sizeof *t->cp);
+            t->n = t->cap = from_i;
+        } else {
+            t->nomem = true;
+        }
+    }
+    ta_status status = run(e, st, cp, t, out, msg, msg_len);
+    *rec = t;
+    return status;
+}
+
+size_t ta_ride_trace_kick_resume(const ride_trace *t, double kick_station_m)
+{
+    /* CVODE's first step after a re-initialisation is estimated from the
+     * first output station: the two rides step alike from checkpoint j only
+     * if that station is the same for both, the next output before either
+     * kick.  Checkpoint i is shared while that holds at every j < i. */
+    const double own = t->start.sled.errors.heading_kick_deg != 0.0 ? t->start.sled.errors.kick_station_m : INFINITY;
+    const double kick = fmin(own, kick_station_m);
+    size_t best = (size_t)-1;
+    for (size_t i = 0; i < t->n && !t->cp[i].kicked && t->cp[i].s < kick_station_m - MERGE_M; i++) {
+        best = i;
+        if (!(t->cp[i].next_out <= kick))
+            break;
+    }
+    return best;
+}
+
+double ta_ride_trace_station(const ride_trace *t, size_t i) { return t->cp[i].s; }
 
 ta_status ta_ride_engine_resume(ride_engine *e, const ride_trace *t, double stop_station_m, ta_ride_result *out,
                              char *msg, size_t msg_len)

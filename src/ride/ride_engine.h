@@ -46,6 +46,25 @@ ta_status ta_ride_engine_resume(ride_engine *e, const ride_trace *t, double stop
                              char *msg, size_t msg_len);
 void ta_ride_trace_free(ride_trace *t);
 
+/* The sled's rides that differ only in where the heading kick happens share
+ * everything before it: up to its kick a ride re-initialises CVODE where the
+ * same ride without it does, and its future from each such checkpoint is
+ * that ride's own (the trace's argument above).  ta_ride_engine_run_recorded:
+ * ta_ride_engine_run of st, recording its checkpoints into *rec (NULL when
+ * none could be allocated; also set after a failure); with from != NULL,
+ * from from's checkpoint from_i on (ta_ride_trace_kick_resume's, of a ride
+ * that differs from st at most in its kick), *rec then holding from's
+ * checkpoints before it too.  The end and end state are the ride from the
+ * start's bit for bit; the contacts, banks and work counters only those
+ * after the checkpoint (the caller keeps the earlier contacts).
+ * ta_ride_trace_kick_resume: the last checkpoint of t before its own kick
+ * and before kick_station_m (where a ride kicked there can resume), or
+ * (size_t)-1; ta_ride_trace_station its station. */
+ta_status ta_ride_engine_run_recorded(ride_engine *e, const ta_ride_start *st, const ride_trace *from, size_t from_i,
+                                    ride_trace **rec, ta_ride_result *out, char *msg, size_t msg_len);
+size_t ta_ride_trace_kick_resume(const ride_trace *t, double kick_station_m);
+double ta_ride_trace_station(const ride_trace *t, size_t i);
+
 /* Section 11's tangent frame (e_s, e_q, n in the (H, N, Z) components at s)
  * and omega_f = -(X_sq s' + X_qq q') . e_s at (s, q) moving at (s', q') =
  * (u, w) on e's surface, q's part as for moving outwards-or-in with w (for
