@@ -299,10 +299,13 @@ static void test_envelopes_from_one_nominal(void **state)
  * offset of 0.1 m, from 380 m to 900 m (curves 6-10, where the box's rides
  * meet fillets), kicks every 34 m from 880 m down to 404 m, each resumed
  * from the ride kicked latest so far (as the search keeps it), then the
- * other way up.  Before the checkpoints recorded the first output station
- * after each (CVODE estimates its first step from it), a ride whose kick
- * was that station resumed at a checkpoint past the one it shares: the
- * homologation audit's JSON differed in the 10th digit. */
+ * other way up.  Without the checkpoints' last output station (CVODE
+ * estimates its first step from the first one after a re-initialisation
+ * and ends its root searches at one inside a step: two rides share a
+ * checkpoint only if they asked for the same ones before it) a ride resumed
+ * past the checkpoint it shares: 1 of these 30 (kicked at 424 m) ended
+ * 1.4e-9 m off, and the homologation audit's JSON differed in the 10th
+ * digit. */
 static void test_kick_resume_is_the_ride(void **state)
 {
     (void)state;

@@ -1589,8 +1589,9 @@ typedef struct {
     long events;
     bool piece_end;            /* made at a piece's end: a ride ending there stops before it */
     bool kicked;               /* the sled's heading kick is behind */
-    double next_out;           /* the first output station after it, the kick aside (CVODE's initial step
-                                  depends on it: ta_ride_trace_kick_resume) */
+    double last_out;           /* the last output station asked of CVODE before the next re-initialisation,
+                                  the kick aside (the output stations, increasing, set CVODE's first step
+                                  and the ends of its root searches: ta_ride_trace_kick_resume) */
 } checkpoint;
 
 struct ride_trace {
@@ -1633,7 +1634,7 @@ static void trace_add(ride_trace *t, const ride_engine *e, double s, const doubl
     c->events = events;
     c->piece_end = piece_end;
     c->kicked = kicked;
-    c->next_out = INFINITY;
+    c->last_out = INFINITY;
 }
 
 static ta_status check_start(const ta_centreline *c, const ta_ride_start *st, char *msg, size_t msg_len)
@@ -1828,7 +1829,7 @@ banks:
     ta_ride_end_kind end = end_kind;
     ta_ride_sample smp;
     bool started = false;
-    bool reinit = true, at_piece_end = false, fresh = false;
+    bool reinit = true, at_piece_end = false;
     long events = 0;
     int close_roots = 0;
     if (from) {
@@ -1909,7 +1910,6 @@ loop:
                 goto done;
             }
             reinit = false;
-            fresh = true;
             note_height(e, out, s, y);
         }
         while (next_sample <= s + MERGE_M) {
@@ -1922,9 +1922,8 @@ loop:
         double tout = fmin(piece_end, next_sample);
         if (im < e->n_marks)
             tout = fmin(tout, e->marks[im]);
-        if (fresh && rec && rec->n > 0 && !rec->nomem)
-            rec->cp[rec->n - 1].next_out = tout;   /* CVODE's first step after a re-initialisation depends on it */
-        fresh = false;
+        if (rec && rec->n > 0 && !rec->nomem)   /* CVODE's steps and roots depend on the output stations */
+            rec->cp[rec->n - 1].last_out = tout;
         if (!kicked)
             tout = fmin(tout, kick_s);
         double sret = s;
@@ -2133,16 +2132,18 @@ ta_status ta_ride_engine_run_recorded(ride_engine *e, const ta_ride_start *st, c
 
 size_t ta_ride_trace_kick_resume(const ride_trace *t, double kick_station_m)
 {
-    /* CVODE's first step after a re-initialisation is estimated from the
-     * first output station: the two rides step alike from checkpoint j only
-     * if that station is the same for both, the next output before either
-     * kick.  Checkpoint i is shared while that holds at every j < i. */
+    /* CVODE estimates its first step after a re-initialisation from the
+     * first output station, and ends each root search at the output station
+     * when it lies inside the step: two rides step alike from checkpoint j to
+     * the next only if every output station between is the same for both,
+     * before either kick (the last, the largest, at most the earlier kick).
+     * Checkpoint i is shared while that holds at every j < i. */
     const double own = t->start.sled.errors.heading_kick_deg != 0.0 ? t->start.sled.errors.kick_station_m : INFINITY;
     const double kick = fmin(own, kick_station_m);
     size_t best = (size_t)-1;
     for (size_t i = 0; i < t->n && !t->cp[i].kicked && t->cp[i].s < kick_station_m - MERGE_M; i++) {
         best = i;
-        if (!(t->cp[i].next_out <= kick))
+        if (!(t->cp[i].last_out <= kick))
             break;
     }
     return best;
