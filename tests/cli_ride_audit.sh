@@ -137,7 +137,7 @@ fi
 has "$tmp/h.txt" "computed  critical  margin"
 has "$tmp/h.txt" "side         stations"
 has "$tmp/h.txt" "; track Example Design (illustrative): FAIL ("
-has "$tmp/h.txt" "the ride over the track surface"
+has "$tmp/h.txt" "The ride over the track surface:"
 for k in plan walls entry; do has "$tmp/h.html" "id=\"c1-$k-title\""; done
 has "$tmp/h.html" "computed entry angle (deg)"
 # md NAME DIR: the Markdown report DIR/NAME.md and its figures DIR/NAME-*.svg
@@ -315,8 +315,8 @@ check "html: load figure inline" grep -q 'id="c1-load-title"' "$tmp/h.html"
 check "html: limit marked" grep -q "limit 37.5 m/s (rules)" "$tmp/h.html"
 check "html: design speed marked" grep -q "design speed 31 m/s" "$tmp/h.html"
 check "html: calibration shown" grep -q "calibration" "$tmp/h.html"
-check "text: speed along the centreline" grep -q "speed along the centreline" "$tmp/h.txt"
-check "text: track-level flags" grep -q "track-level checks: FAIL G_LOAD_EXCEEDED DESIGN_SPEED_BELOW_PREDICTED" "$tmp/h.txt"
+check "text: speed along the centreline" grep -q "Speed and load along the centreline:" "$tmp/h.txt"
+check "text: track-level flags" sh -c 'grep -q "^    G_LOAD_EXCEEDED (the track fails): " "$1" && grep -q "^    DESIGN_SPEED_BELOW_PREDICTED (the track fails): " "$1"' sh "$tmp/h.txt"
 
 # --- stated: null --------------------------------------------------------------
 "$BIN" audit $T --format json -o "$tmp/s.json"

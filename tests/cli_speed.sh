@@ -202,7 +202,7 @@ has "$tmp/err" "rms residual"
 lacks "$tmp/err" "Jacobian"
 "$BIN" audit $D/too-slow-splits.yaml --rules $D/predicted-rules.yaml > "$tmp/ts.txt"; rc=$?
 check "a failed calibration does not stop the audit (exit 1: sections fail)" [ "$rc" -eq 1 ]
-has "$tmp/ts.txt" "calibration failed: no friction within [0, 0.1] and drag area within [0, 2] m^2 fit these splits"
+has "$tmp/ts.txt" "calibration: failed: no friction within [0, 0.1] and drag area within [0, 2] m^2 fit these splits"
 "$BIN" audit $D/too-slow-splits.yaml --rules $D/predicted-rules.yaml --format json -o "$tmp/ts.json"
 check "a failed calibration in the audit's json" py '
 import json, sys

@@ -8,58 +8,104 @@
 #include "../audit/ta_solver.h"
 #include "../base/ta_text.h"
 #include "doc_common.h"
+#include "doc_markup.h"
 #include "finding_values.h"
 #include "ride_report.h"
 #include "speed_report.h"
 #include "ta_report.h"
 #include "ta_search.h"
 
-/* One line on the worst case over the tolerance box; 0 if there is none. */
-static int worst_case_text(const ta_finding *f, char *buf, size_t len)
+/* ------------------------------------------------------------ the text markup */
+
+/* The rules and each track's speed and ride are the document's own parts
+ * (doc_walk.c), written through this plain-text instance of its markup: a
+ * key/value line each fact, tables as rows of cells between bars, input text
+ * escaped for the terminal (ta_text.h). */
+static void text_escaped(FILE *out, const char *s) { ta_text_write(out, s); }
+
+static void text_aside(FILE *out, const char *s)
 {
-    const ta_worst_case *w = &f->worst_case;
-    if (!w->computed)
-        return 0;
-    char crit[32];
-    snprintf(crit, sizeof crit, "none<=%.0f", f->critical_search_max_deg);
-    if (w->has_critical)
-        snprintf(crit, sizeof crit, "%.2f deg", w->critical_angle_deg);
-    char geom[160];
-    snprintf(buf, len, "over tolerances: h_z %.3f m vs wall %.2f m (margin %+.3f m) at %.2f deg, %.2f m/s, %s; "
-             "critical %s",
-             w->zenith_height_m, w->at.exit_wall_height_m, w->margin_m, w->at.angle_deg, w->at.speed_mps,
-             ta_doc_params_text(geom, sizeof geom, w->shape, w->at.geom, false), crit);
-    return 1;
+    fputs(": ", out);
+    ta_text_write(out, s);
 }
 
-static void rules_line(FILE *out, const ta_audit_run *run, const char *bullet)
+static void text_heading(FILE *out, int level, const char *id)
 {
-    const ta_rules *r = run->rules;
-    /* names from the input files are escaped for the terminal (ta_text.h) */
-    fprintf(out, "%srules: ", bullet);
-    ta_text_write(out, r->name);
-    fputs(" (", out);
-    ta_text_write(out, r->file);
-    fputs(")\n", out);
-    fprintf(out, "%sspeed: %s x %.3g", bullet, ta_speed_basis_text(r->speed_basis), r->speed_factor);
-    if (run->speed_scale != 1.0)
-        fprintf(out, " x what-if scale %.3g", run->speed_scale);
-    if (r->entry_angles == TA_ENTRY_COMPUTED)
-        fprintf(out, "; entry angles computed by the ride (the worst contact's angle and speed; %.2f-%.2f deg where "
-                     "a section has no station)", r->angle_min_deg, r->angle_max_deg);
-    else
-        fprintf(out, "; entry angles %.2f-%.2f deg", r->angle_min_deg, r->angle_max_deg);
-    fprintf(out, "; containment: %s", r->criterion == TA_CRITERION_ZENITH ? "zenith height vs exit wall" : "none");
-    if (r->criterion == TA_CRITERION_ZENITH)
-        fprintf(out, ", margin %.2f m, centre-of-mass fraction %.2f", r->margin_m, r->com_fraction);
-    fprintf(out, "; inside-wall fillets in bends %s\n", r->bend_fillets_allowed ? "allowed" : "prohibited");
+    (void)level;
+    (void)id;
+    fputs("\n  ", out);
 }
+
+static void text_heading_end(FILE *out, int level)
+{
+    (void)level;
+    fputs(":\n", out);
+}
+
+static void text_table(FILE *out, const doc_column *cols, size_t n)
+{
+    fputs("    |", out);
+    for (size_t i = 0; i < n; i++)
+        fprintf(out, " %s |", cols[i].title);
+    fputc('\n', out);
+}
+
+#define TEXT_INTERVAL_M 50.0 /* the speed's table: every 50 m (the 5 m samples, thinned) */
+
+/* The speed figure in text: the predicted speed and load every
+ * TEXT_INTERVAL_M, with the sections near each station (the other figures
+ * have no text). */
+static ta_status text_track_figure(FILE *out, const ta_report_doc *doc, size_t track, ta_track_fig_kind kind,
+                                   const char *caption)
+{
+    (void)caption;
+    const ta_track *t = doc->run->tracks[track].track;
+    const ta_speed_prediction *p = &doc->run->tracks[track].speed_prediction;
+    if (kind != TA_TRACK_FIG_SPEED)
+        return TA_OK;
+    fputs("    station m  speed m/s   g-load  sections\n", out);
+    double next = p->result.first_station_m;
+    for (size_t i = 0; i < p->n_samples; i++) {
+        const ta_speed_sample *s = &p->samples[i];
+        if (s->station_m + 1e-9 < next && i + 1 < p->n_samples)
+            continue;
+        next = s->station_m + TEXT_INTERVAL_M;
+        fprintf(out, "    %9.1f  %9.2f  %7.2f", s->station_m, s->speed_mps, s->g_load);
+        const char *sep = "  ";
+        for (size_t k = 0; k < t->n_sections; k++) {
+            const ta_section *sec = &t->sections[k];
+            if (sec->has_station && sec->station_m >= s->station_m - 0.5 * TEXT_INTERVAL_M &&
+                sec->station_m < s->station_m + 0.5 * TEXT_INTERVAL_M) {
+                fputs(sep, out);
+                ta_text_write(out, sec->id); /* from the input: escaped for the terminal */
+                fprintf(out, "@%.0f", sec->station_m);
+                sep = " ";
+            }
+        }
+        fputs("\n", out);
+    }
+    return TA_OK;
+}
+
+/* A track's blocks list their facts 4 columns in, a section's notes under
+ * its row 10 columns in. */
+#define TEXT_MARKUP(list_indent)                                                                                   \
+    {                                                                                                              \
+        .text = text_escaped, .aside = text_aside, .heading = text_heading, .heading_end = text_heading_end,      \
+        .para = {"    ", "\n"}, .item = {"    ", "\n"},                                                            \
+        .kv_key = {[DOC_KV_TABLE] = {"", ": "}, [DOC_KV_LIST] = {list_indent, ": "}},                             \
+        .kv_end = {[DOC_KV_TABLE] = "\n", [DOC_KV_LIST] = "\n"}, .table = text_table, .row = {"    |", "\n"},     \
+        .cell = {[DOC_CELL_TEXT] = " ", [DOC_CELL_NUM] = " "}, .cell_end = " |", .cell_empty = " |",             \
+        .track_figure = text_track_figure,                                                                         \
+    }
+/* sym, code, literal: the plain spellings */
+static const doc_markup TEXT = TEXT_MARKUP("    "), NOTES = TEXT_MARKUP("          ");
 
 ta_status ta_write_audit_text(FILE *out, const ta_audit_run *run)
 {
-    ta_status st = TA_OK;
+    const ta_report_doc doc = { .run = run };
     fprintf(out, "trackaudit %s\n", run->tool_version);
-    rules_line(out, run, "");
+    ta_status st = ta_doc_walk_part(out, &TEXT, &doc, TA_DOC_PART_RULES, 0, 0);
     for (size_t i = 0; i < run->n_tracks; i++) {
         const ta_track_audit *a = &run->tracks[i];
         fputc('\n', out);
@@ -116,25 +162,9 @@ ta_status ta_write_audit_text(FILE *out, const ta_audit_run *run)
                 fprintf(out, " %7.2f %9s %9.3f %7.2f %8.2f %8.2f  %s\n", f->speed_mps, crit, f->worst_zenith_height_m,
                         f->worst_angle_deg, f->exit_wall_height_m, f->required_wall_height_m, flags);
             }
-            char line[256];
-            if (worst_case_text(f, line, sizeof line))
-                fprintf(out, "          %s\n", line);
-            const ta_ride_envelope *e = &f->entry;
-            if (f->has_computed_entry && e->rides_left_track > 0)
-                fprintf(out, "          %d of its %d rides left the track before its end (their points: the track's "
-                        "BANK_OVERTOPPED / AIRBORNE below); its contacts are the other rides'\n", e->rides_left_track, e->rides);
-            if (f->has_computed_entry && !e->reached && e->reach_limit_mps > 0.0) {
-                if (e->reach_found)
-                    fprintf(out, "          reach margin: a lateral speed of %.3f m/s (the box: +-%.3g m/s) meets this "
-                            "wall at the critical angle\n", e->reach_margin_mps, run->rules->ride.steering_speed_mps);
-                else
-                    fprintf(out, "          reach margin: > %.3g m/s (no lateral speed up to 5x the box's meets this "
-                            "wall at the critical angle)\n", e->reach_limit_mps);
-            }
-            if (f->worst.landings > 0)
-                fprintf(out, "          re-contact: %d landing%s before the launch at the worst angle, %.1f J taken "
-                        "(doc/physics.md 8)\n", f->worst.landings, f->worst.landings == 1 ? "" : "s",
-                        f->worst.landing_energy_loss_J);
+            ta_status ns = ta_doc_walk_part(out, &NOTES, &doc, TA_DOC_PART_NOTES, i, k);
+            if (st == TA_OK)
+                st = ns;
             if (f->section->profile) {
                 /* the measured entry point: where the entry angle is taken, and the band the box covers */
                 const ta_profile *p = f->section->profile;
@@ -150,10 +180,11 @@ ta_status ta_write_audit_text(FILE *out, const ta_audit_run *run)
                     fprintf(out, "          profile: warning: %s\n", v.profile_unit_warning);
             }
         }
-        ta_speed_report_text(out, a, run->rules);
-        ta_status rs = ta_ride_report_text(out, a, run->rules);
-        if (st == TA_OK)
-            st = rs;
+        for (ta_doc_part part = TA_DOC_PART_SPEED; part <= TA_DOC_PART_RIDE; part++) {
+            ta_status ps = ta_doc_walk_part(out, &TEXT, &doc, part, i, 0);
+            if (st == TA_OK)
+                st = ps;
+        }
     }
     size_t n, pass, fail;
     ta_audit_totals(run, &n, &pass, &fail);

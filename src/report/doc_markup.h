@@ -96,4 +96,13 @@ typedef struct doc_markup {
 /* The whole audit document of doc through m. */
 ta_status ta_doc_walk(FILE *out, const doc_markup *m, const ta_report_doc *doc);
 
+/* One part of it alone (the terminal text's, audit_text.c): the rules, a
+ * track's speed and load along the centreline, its ride over the surface, or
+ * the notes of finding k's results (the worst case over the tolerances, the
+ * rides, the reach margin, the landings).  track indexes doc->run->tracks;
+ * only the notes take k, and the rules neither. */
+typedef enum { TA_DOC_PART_RULES, TA_DOC_PART_SPEED, TA_DOC_PART_RIDE, TA_DOC_PART_NOTES } ta_doc_part;
+ta_status ta_doc_walk_part(FILE *out, const doc_markup *m, const ta_report_doc *doc, ta_doc_part part, size_t track,
+                           size_t k);
+
 #endif

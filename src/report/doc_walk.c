@@ -436,6 +436,47 @@ static void doc_trail(const walk *w)
 
 /* ------------------------------------------------------- section parts */
 
+/* What the tolerances, the ride and the flight add to a finding's results:
+ * the worst case over the tolerance box, the envelope's rides that left the
+ * track, the reach margin of a location no ride reaches, the landings before
+ * the launch (the terminal text's lines under a section's row, too). */
+static void finding_notes(const walk *w)
+{
+    const ta_finding *f = w->f;
+    const doc_kv L = DOC_KV_LIST;
+    const ta_worst_case *wc = &f->worst_case;
+    if (wc->computed) {
+        char geom[160];
+        w_key(w, L, "worst case over the tolerances");
+        w_printf(w, "h_z %.3f m against the exit wall at its lowest, %.2f m (margin %+.3f m), at %.2f deg, %.2f m/s, "
+                    "%s; ",
+                 wc->zenith_height_m, wc->at.exit_wall_height_m, wc->margin_m, wc->at.angle_deg, wc->at.speed_mps,
+                 ta_doc_params_text(geom, sizeof geom, wc->shape, wc->at.geom, true));
+        if (wc->has_critical)
+            w_printf(w, "smallest critical angle found %.2f deg", wc->critical_angle_deg);
+        else
+            w_printf(w, "no critical angle up to %.0f deg", f->critical_search_max_deg);
+        w_printf(w, " (%d parameters varied)", wc->dimensions);
+        w_key_end(w, L);
+    }
+    const ta_ride_envelope *e = &f->entry;
+    if (f->has_computed_entry && e->rides_left_track > 0)
+        w_kvf(w, L, "rides that left the track", "%d of its %d, before its end (their points: the track's %s / %s); "
+              "its contacts are the other rides'", e->rides_left_track, e->rides,
+              ta_flag_name(TA_FLAG_BANK_OVERTOPPED), ta_flag_name(TA_FLAG_AIRBORNE));
+    if (f->has_computed_entry && !e->reached && e->reach_limit_mps > 0.0) {
+        if (e->reach_found)
+            w_kvf(w, L, "reach margin", "a lateral speed of %.3f m/s (the box: %s%.3g m/s) meets this wall at the "
+                  "critical angle", e->reach_margin_mps, sym(w, DOC_PLUSMINUS), w->doc->run->rules->ride.steering_speed_mps);
+        else
+            w_kvf(w, L, "reach margin", "more than %.3g m/s (no lateral speed up to 5x the box's meets this wall at "
+                  "the critical angle)", e->reach_limit_mps);
+    }
+    if (f->worst.landings > 0)
+        w_kvf(w, L, "re-contact", "%d landing%s before the launch at the worst angle, %.1f J taken (doc/physics.md 8)",
+              f->worst.landings, f->worst.landings == 1 ? "" : "s", f->worst.landing_energy_loss_J);
+}
+
 static void part_results(const walk *w)
 {
     const ta_finding *f = w->f;
@@ -522,23 +563,9 @@ static void part_results(const walk *w)
         w_printf(w, "; at the nominal values %.2f m", f->nominal_required_wall_height_m);
     w_put(w, ")");
     w_key_end(w, L);
-    const ta_worst_case *wc = &f->worst_case;
-    if (wc->computed) {
-        char geom[160];
-        w_key(w, L, "worst case over the tolerances");
-        w_printf(w, "h_z %.3f m against the exit wall at its lowest, %.2f m (margin %+.3f m), at %.2f deg, %.2f m/s, "
-                    "%s; ",
-                 wc->zenith_height_m, wc->at.exit_wall_height_m, wc->margin_m, wc->at.angle_deg, wc->at.speed_mps,
-                 ta_doc_params_text(geom, sizeof geom, wc->shape, wc->at.geom, true));
-        if (wc->has_critical)
-            w_printf(w, "smallest critical angle found %.2f deg", wc->critical_angle_deg);
-        else
-            w_printf(w, "no critical angle up to %.0f deg", f->critical_search_max_deg);
-        w_printf(w, " (%d parameters varied)", wc->dimensions);
-        w_key_end(w, L);
-    } else if (!(f->flags & (TA_FLAG_SQUARE_CORNER | TA_FLAG_NOT_REACHED))) {
+    finding_notes(w);
+    if (!f->worst_case.computed && !(f->flags & (TA_FLAG_SQUARE_CORNER | TA_FLAG_NOT_REACHED)))
         w_kvf(w, L, "worst case over the tolerances", "%s", "no tolerances: the nominal result is the worst case");
-    }
     w_kvf(w, L, "simulations", "%ld", f->simulations);
     w_kv_end(w, L);
 }
@@ -975,14 +1002,17 @@ static void track_ride(const walk *w, size_t track)
     const doc_kv L = DOC_KV_LIST;
     w_heading(w, 3, NULL, "The ride over the track surface");
     w_put(w, m->para.open);
-    w_put(w, "A point mass ridden over the whole surface (doc/physics.md section 10): the centreline carrying "
-             "cross-sections of floor, corner arcs and walls. The nominal ride starts at the first station at "
+    w_put(w, w->doc->run->rules->ride.model == TA_RIDE_SLED
+                 ? "The steered sled (doc/physics.md section 11) ridden over the whole surface (section 10): the "
+                   "centreline carrying "
+                 : "A point mass ridden over the whole surface (doc/physics.md section 10): the centreline carrying ");
+    w_put(w, "cross-sections of floor, corner arcs and walls. The nominal ride starts at the first station at "
              "lateral 0, at the fastest end of the speed model; each section's entry envelope starts rides from "
              "its state before the section.");
     w_put(w, m->para.close);
     w_kv_begin(w, L);
-    w_kvf(w, L, "nominal ride", "ends (%s) at station %.1f m; %zu contacts", ta_ride_end_name(n->end), n->end_station_m,
-          n->n_contacts);
+    w_kvf(w, L, "nominal ride", "ends (%s) at station %.1f m; %zu contact%s", ta_ride_end_name(n->end), n->end_station_m,
+          n->n_contacts, n->n_contacts == 1 ? "" : "s");
     size_t *order = malloc((n->n_banks + 1) * sizeof *order);
     if (!order) { /* never the ride without its banks */
         w_status(w, TA_ERR_NOMEM);
@@ -998,6 +1028,11 @@ static void track_ride(const walk *w, size_t track)
               b->wall_height_m);
     }
     free(order);
+    for (size_t i = 0; i < n->n_contacts; i++) {
+        const ta_ride_contact *c = &n->contacts[i];
+        w_kvf(w, L, "contact", "%s wall at station %.1f m: %.2f deg at %.2f m/s", ta_side_name(c->side), c->station_m,
+              c->entry_angle_deg, c->speed_mps);
+    }
     for (size_t i = 0; i < a->n_ride_events; i++) {
         const ta_ride_event *e = &a->ride_events[i];
         w_key(w, L, e->kind == TA_RIDE_END_OVERTOPPED ? "over a wall" : "off the ice");
@@ -1166,6 +1201,24 @@ static void (*const DOC_PARTS[])(const walk *w) = {
     doc_tracks,
     doc_trail,
 };
+
+ta_status ta_doc_walk_part(FILE *out, const doc_markup *m, const ta_report_doc *doc, ta_doc_part part, size_t track,
+                           size_t k)
+{
+    ta_status st = TA_OK;
+    walk w = {out, m, doc, track, k, 0, NULL, NULL, NULL, &st};
+    if (part == TA_DOC_PART_RULES)
+        doc_rules(&w);
+    else if (part == TA_DOC_PART_SPEED)
+        track_speed(&w, track);
+    else if (part == TA_DOC_PART_RIDE)
+        track_ride(&w, track);
+    else {
+        w.f = &doc->run->tracks[track].findings[k];
+        finding_notes(&w);
+    }
+    return st;
+}
 
 ta_status ta_doc_walk(FILE *out, const doc_markup *m, const ta_report_doc *doc)
 {

@@ -191,52 +191,6 @@ const char *ta_ride_margin_text(char *buf, size_t len, const ta_finding *f)
     return buf;
 }
 
-static void event_text(FILE *out, const ta_track_audit *a, const ta_ride_event *e)
-{
-    if (e->kind == TA_RIDE_END_OVERTOPPED)
-        fprintf(out, "    BANK_OVERTOPPED: over the %s wall at station %.1f m, rising %.3f m above its top",
-                ta_side_name(e->side), e->station_m, e->by_m);
-    else
-        fprintf(out, "    AIRBORNE: leaves the ice at station %.1f m", e->station_m);
-    if (e->section < 0)
-        fputs(", the nominal ride\n", out);
-    else
-        fprintf(out, ", a ride of the envelope of section %s\n", a->findings[e->section].section->id);
-}
-
-ta_status ta_ride_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r)
-{
-    if (!a->has_ride)
-        return TA_OK;
-    const ta_ride_result *n = &a->ride;
-    size_t *order = malloc((n->n_banks + 1) * sizeof *order);
-    if (!order)
-        return TA_ERR_NOMEM; /* never a report without its banks */
-    fprintf(out, "\n  the ride over the track surface (doc/physics.md section 10; entry envelope: window %g m, lateral "
-                 "offset +-%g m, steering +-%g m/s; every contact on a location counts):\n",
-            r->ride.window_m, r->ride.lateral_offset_m, r->ride.steering_speed_mps);
-    fprintf(out, "    nominal ride (from the start at lateral 0, the fastest end of the speed_model): ends %s at "
-                 "station %.1f m, %zu contacts\n",
-            ta_ride_end_name(n->end), n->end_station_m, n->n_contacts);
-    size_t nb = ta_ride_bank_order(n, order, n->n_banks);
-    for (size_t i = 0; i < nb; i++) {
-        const ta_ride_bank *b = &n->banks[order[i]];
-        if (b->from_m > n->end_station_m)
-            continue; /* after the ride's end: not ridden */
-        fprintf(out, "    bank %s %.1f-%.1f m: highest %.2f m (station %.1f m) of a %.2f m wall\n", ta_side_name(b->side),
-                b->from_m, b->to_m, b->max_height_m, b->max_height_station_m, b->wall_height_m);
-    }
-    free(order);
-    for (size_t i = 0; i < n->n_contacts; i++) {
-        const ta_ride_contact *c = &n->contacts[i];
-        fprintf(out, "    contact %s wall at station %.1f m: %.2f deg at %.2f m/s\n", ta_side_name(c->side),
-                c->station_m, c->entry_angle_deg, c->speed_mps);
-    }
-    for (size_t i = 0; i < a->n_ride_events; i++)
-        event_text(out, a, &a->ride_events[i]);
-    return TA_OK;
-}
-
 /* ------------------------------------------------------------------ figures */
 
 const char *ta_ride_report_caption(ta_track_fig_kind kind)

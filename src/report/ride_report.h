@@ -23,10 +23,6 @@ void ta_ride_bank_json(FILE *out, const ta_ride_bank *b);
 /* `"ride": {...} | null,` of a track object. */
 void ta_ride_report_json(FILE *out, const ta_track_audit *a, const char *in);
 
-/* The text report's block on the ride (nothing without one).  TA_ERR_NOMEM
- * when it cannot be written whole (then nothing of its banks is). */
-ta_status ta_ride_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r);
-
 /* The margin of the worst computed angle to the critical angle, in degrees, as
  * the tables show it: "+2.31", ">23.50" (no critical angle up to the search's
  * end), "-" (not reached, or no computed entry).  Both return buf. */

@@ -13,7 +13,6 @@
 #include "svg_plot.h"
 #include "ta_report.h"
 
-#define TEXT_INTERVAL_M 50.0   /* the text report's table: every 50 m (the 5 m samples, thinned) */
 
 /* ------------------------------------------------------------------ JSON */
 
@@ -177,105 +176,6 @@ const char *ta_speed_report_stderr(char *buf, size_t len, const char *fmt, doubl
     else
         snprintf(buf, len, "n/a");
     return buf;
-}
-
-static void check_line(FILE *out, const char *what, bool checked, bool exceeded, const char *flag)
-{
-    if (!checked)
-        fprintf(out, "    %s: not checked\n", what);
-    else
-        fprintf(out, "    %s: %s\n", what, exceeded ? flag : "within");
-}
-
-void ta_speed_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r)
-{
-    const ta_track *t = a->track;
-    char flags[512];
-    if (a->flags & TA_TRACK_FAILING_FLAGS)
-        fprintf(out, "  track-level checks: FAIL %s\n", ta_flags_text(flags, sizeof flags, a->flags, ~0u, " ", ""));
-    if (!a->has_speed_prediction) {
-        if (a->flags & TA_FLAG_SPEED_LIMIT_EXCEEDED)
-            fprintf(out, "  measured maximum %.2f m/s is above the limit %.4g m/s\n", t->measured_max_mps,
-                    r->max_speed_mps);
-        return;
-    }
-    const ta_speed_prediction *p = &a->speed_prediction;
-    const ta_speed_result *res = &p->result;
-    char what[160];
-    fprintf(out, "\n  speed along the centreline (the fastest end of the speed_model: %s):\n",
-            ta_speed_params_text(what, sizeof what, &p->params, false));
-    fprintf(out, "    predicted max speed %.2f m/s (%.1f km/h) at station %.1f m; max load %.2f g at station %.1f m\n",
-            res->max_speed_mps, 3.6 * res->max_speed_mps, res->max_speed_station_m, res->max_g_load,
-            res->max_g_load_station_m);
-    if (a->worst_g_load_slowest)
-        fprintf(out, "    worst load over the speed_model ranges %.2f g at station %.1f m, at the slowest end (a crest)\n",
-                a->worst_g_load, a->worst_g_load_station_m);
-    if (res->lift_off)
-        fprintf(out, "    LIFT_OFF at station %.1f m: the normal component g cos theta - v^2 theta' falls to %.2f g "
-                     "(station %.1f m) and the sled leaves the ice; past it the prediction is not physical\n",
-                res->lift_off_station_m, res->min_normal_g, res->min_normal_station_m);
-    if (res->stopped)
-        fprintf(out, "    the sled STOPS at station %.1f m\n", res->stopped_at_m);
-    else
-        fprintf(out, "    finish %.3f s at station %.1f m\n", res->finish_time_s, res->last_station_m);
-    snprintf(what, sizeof what, "speed limit %.4g m/s (max of predicted and measured %.2f m/s)",
-             r->has_max_speed ? r->max_speed_mps : 0.0, a->speed_limit_basis_mps);
-    check_line(out, r->has_max_speed ? what : "speed limit (none in the rules)", a->speed_limit_checked,
-               a->flags & TA_FLAG_SPEED_LIMIT_EXCEEDED, "SPEED_LIMIT_EXCEEDED");
-    snprintf(what, sizeof what, "load limit %.4g g", r->has_max_g_load ? r->max_g_load : 0.0);
-    check_line(out, r->has_max_g_load ? what : "load limit (none in the rules)", a->g_load_checked,
-               a->flags & TA_FLAG_G_LOAD_EXCEEDED, "G_LOAD_EXCEEDED");
-    if (t->has_design_max) {
-        char tol[32];
-        if (r->has_design_tolerance)
-            snprintf(tol, sizeof tol, "%.3g%%", 100.0 * r->design_tolerance);
-        else
-            snprintf(tol, sizeof tol, "none in the rules");
-        snprintf(what, sizeof what, "design speed %.2f m/s (%.1f%% %s the prediction; tolerance %s)",
-                 t->design_max_mps, 100.0 * fabs(1.0 - t->design_max_mps / res->max_speed_mps),
-                 t->design_max_mps < res->max_speed_mps ? "below" : "above", tol);
-        check_line(out, what, a->design_checked, a->flags & TA_FLAG_DESIGN_SPEED_BELOW_PREDICTED,
-                   "DESIGN_SPEED_BELOW_PREDICTED");
-    }
-    if (a->has_calibration) {
-        const ta_calibration *c = &a->calibration;
-        char se[3][32], note[256];
-        ta_speed_report_stderr(se[0], sizeof se[0], "%.6f", c->friction_stderr);
-        ta_speed_report_stderr(se[1], sizeof se[1], "%.5f", c->drag_area_stderr_m2);
-        ta_speed_report_stderr(se[2], sizeof se[2], "%.2f", c->max_speed_stderr_mps);
-        fprintf(out, "    calibration on %zu splits: friction %.6f +- %s, drag area %.5f +- %s m^2, rms %.4f s; "
-                     "max speed %.2f +- %s m/s\n",
-                c->n_splits, c->params.friction_coeff, se[0], c->params.drag_area_m2, se[1], c->rms_residual_s,
-                c->max_speed_mps, se[2]);
-        ta_calibration_uncertainty_note(c, note, sizeof note);
-        fprintf(out, "      (%s)\n", note);
-        ta_calibration_extrapolation_note(c, note, sizeof note);
-        if (note[0])
-            fprintf(out, "      (%s)\n", note);
-    } else if (a->calibration_error[0]) {
-        fprintf(out, "    calibration failed: %s\n", a->calibration_error);
-    }
-    fputs("    station m  speed m/s   g-load  sections\n", out);
-    double next = res->first_station_m;
-    for (size_t i = 0; i < p->n_samples; i++) {
-        const ta_speed_sample *s = &p->samples[i];
-        if (s->station_m + 1e-9 < next && i + 1 < p->n_samples)
-            continue;
-        next = s->station_m + TEXT_INTERVAL_M;
-        fprintf(out, "    %9.1f  %9.2f  %7.2f", s->station_m, s->speed_mps, s->g_load);
-        const char *sep = "  ";
-        for (size_t k = 0; k < t->n_sections; k++) {
-            const ta_section *sec = &t->sections[k];
-            if (sec->has_station && sec->station_m >= s->station_m - 0.5 * TEXT_INTERVAL_M &&
-                sec->station_m < s->station_m + 0.5 * TEXT_INTERVAL_M) {
-                fputs(sep, out);
-                ta_text_write(out, sec->id); /* from the input: escaped for the terminal */
-                fprintf(out, "@%.0f", sec->station_m);
-                sep = " ";
-            }
-        }
-        fputs("\n", out);
-    }
 }
 
 /* ------------------------------------------------------------------ figures */

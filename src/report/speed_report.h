@@ -18,10 +18,6 @@
  * object; indent prefixes every line. */
 void ta_speed_report_json(FILE *out, const ta_track_audit *a, const ta_rules *r, const char *indent);
 
-/* The text report's block after a track's table (nothing without a centreline
- * and without a track-level finding). */
-void ta_speed_report_text(FILE *out, const ta_track_audit *a, const ta_rules *r);
-
 /* One figure as SVG: speed (or load) against station, with the sections, the
  * limits and the design speed marked.  id: unique in the document ([a-z0-9-]);
  * standalone: a file of its own (XML declaration). */
