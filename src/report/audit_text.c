@@ -1,19 +1,18 @@
 /*
- * audit_text.c - the audit as a terminal table.  Verdicts are words
- * (PASS / FAIL), never colour alone.
+ * audit_text.c - the audit as a terminal table, one row a section, and the
+ * rules, each track's speed and ride and each section's notes as the
+ * document walker writes them (doc_walk.c) through a plain-text instance of
+ * its markup.  Verdicts are words (PASS / FAIL), never colour alone.
  */
 #include <math.h>
 #include <string.h>
 
-#include "../audit/ta_solver.h"
 #include "../base/ta_text.h"
-#include "doc_common.h"
 #include "doc_markup.h"
 #include "finding_values.h"
 #include "ride_report.h"
 #include "speed_report.h"
 #include "ta_report.h"
-#include "ta_search.h"
 
 /* ------------------------------------------------------------ the text markup */
 
