@@ -225,7 +225,7 @@ for f in evil-s evil-c evil-a; do
 done
 has "$tmp/evil-s.txt" 'track: evil\e]0;pwned\x07'
 has "$tmp/evil-c.txt" 'track: evil\e]0;pwned\x07'
-has "$tmp/evil-a.txt" '\e[2J@625'
+has "$tmp/evil-a.txt" '\e[2J | 625.0 |'
 check "escapes: speed cuts a long id between characters (valid UTF-8)" python3 -c '
 import sys; open(sys.argv[1], "rb").read().decode("utf-8")' "$tmp/evil-s.txt"
 

@@ -52,36 +52,23 @@ static void text_table(FILE *out, const doc_column *cols, size_t n)
 #define TEXT_INTERVAL_M 50.0 /* the speed's table: every 50 m (the 5 m samples, thinned) */
 
 /* The speed figure in text: the predicted speed and load every
- * TEXT_INTERVAL_M, with the sections near each station (the other figures
- * have no text). */
+ * TEXT_INTERVAL_M (the sections' own are the speed block's table; the other
+ * figures have no text). */
 static ta_status text_track_figure(FILE *out, const ta_report_doc *doc, size_t track, ta_track_fig_kind kind,
                                    const char *caption)
 {
     (void)caption;
-    const ta_track *t = doc->run->tracks[track].track;
     const ta_speed_prediction *p = &doc->run->tracks[track].speed_prediction;
     if (kind != TA_TRACK_FIG_SPEED)
         return TA_OK;
-    fputs("    station m  speed m/s   g-load  sections\n", out);
+    fputs("    station m  speed m/s   g-load\n", out);
     double next = p->result.first_station_m;
     for (size_t i = 0; i < p->n_samples; i++) {
         const ta_speed_sample *s = &p->samples[i];
         if (s->station_m + 1e-9 < next && i + 1 < p->n_samples)
             continue;
         next = s->station_m + TEXT_INTERVAL_M;
-        fprintf(out, "    %9.1f  %9.2f  %7.2f", s->station_m, s->speed_mps, s->g_load);
-        const char *sep = "  ";
-        for (size_t k = 0; k < t->n_sections; k++) {
-            const ta_section *sec = &t->sections[k];
-            if (sec->has_station && sec->station_m >= s->station_m - 0.5 * TEXT_INTERVAL_M &&
-                sec->station_m < s->station_m + 0.5 * TEXT_INTERVAL_M) {
-                fputs(sep, out);
-                ta_text_write(out, sec->id); /* from the input: escaped for the terminal */
-                fprintf(out, "@%.0f", sec->station_m);
-                sep = " ";
-            }
-        }
-        fputs("\n", out);
+        fprintf(out, "    %9.1f  %9.2f  %7.2f\n", s->station_m, s->speed_mps, s->g_load);
     }
     return TA_OK;
 }
