@@ -148,7 +148,7 @@ has "$tmp/sum.out" 'reports written to r\ed/'
 has "$tmp/speed.out" 'track: Evil\e[31mRED ('
 has "$tmp/calibrate.out" 'track: Evil\e[31mRED ('
 has "$tmp/speed.out" '\e[2Jzz-'
-has "$tmp/audit.out" '\e[2Jzz-ééééééééééééééééééééééééééé@80'
+has "$tmp/audit.out" '| \e[2Jzz-ééééééééééééééééééééééééééé | 80.0 |'
 
 # --- 6. diagnostics --------------------------------------------------------------------
 sed -e 's/radius: 30.0, direction/radius: -5, direction/' -e 's/station: 1270.0, time/station: 99999.0, time/' \

@@ -420,8 +420,9 @@ static void test_ride_events(void **state)
     assert_non_null(strstr(json, "\"flags\": [\"BANK_OVERTOPPED\", \"AIRBORNE\"]"));
     free(json);
     char *text = run_report(&r, &a, ta_write_audit_text);
-    assert_non_null(strstr(text, "AIRBORNE: leaves the ice at station 150.5 m, a ride of the envelope of section in-left"));
-    assert_non_null(strstr(text, "track-level checks: FAIL BANK_OVERTOPPED AIRBORNE"));
+    assert_non_null(strstr(text, "off the ice: AIRBORNE: at station 150.5 m, a ride of the envelope of section in-left"));
+    assert_non_null(strstr(text, "over a wall: BANK_OVERTOPPED: the right wall at station 120.0 m, rising 0.500 m "
+                                 "above its top, the nominal ride (the track fails): "));
     /* issue 24: every section passes, yet the track fails, and says so in its summary and JSON */
     assert_int_equal(a.n_fail, 0);
     assert_non_null(strstr(text, "3 PASS, 0 FAIL; track "));
