@@ -303,23 +303,22 @@ static void ride_text(FILE *out, const ride_run *w)
 
 /* The run the writers share; its sections by station are the only thing they
  * allocate, before anything is written. */
-static ta_status ride_begin(ride_run *w, const ta_track *t, const ta_ride_start *st, const ta_ride_result *r,
-                            double window_m)
+static ta_status ride_write(FILE *out, const ta_track *t, const ta_ride_start *st, const ta_ride_result *r,
+                            double window_m, void (*write)(FILE *out, const ride_run *w))
 {
-    *w = (ride_run){ .t = t, .start = st, .r = r, .window_m = window_m };
-    w->walled = walled_sections(t, &w->n_walled);
-    return w->walled ? TA_OK : TA_ERR_NOMEM;
+    ride_run w = { .t = t, .start = st, .r = r, .window_m = window_m };
+    w.walled = walled_sections(t, &w.n_walled);
+    if (!w.walled)
+        return TA_ERR_NOMEM;
+    write(out, &w);
+    free(w.walled);
+    return TA_OK;
 }
 
 ta_status ta_write_ride_json(FILE *out, const ta_track *t, const ta_ride_start *st, const ta_ride_result *r,
                              double window_m)
 {
-    ride_run w;
-    ta_status s = ride_begin(&w, t, st, r, window_m);
-    if (s == TA_OK)
-        ride_json(out, &w);
-    free(w.walled);
-    return s;
+    return ride_write(out, t, st, r, window_m, ride_json);
 }
 
 ta_status ta_write_ride_csv(FILE *out, const ta_ride_start *st, const ta_ride_result *r)
@@ -331,10 +330,5 @@ ta_status ta_write_ride_csv(FILE *out, const ta_ride_start *st, const ta_ride_re
 ta_status ta_write_ride_text(FILE *out, const ta_track *t, const ta_ride_start *st, const ta_ride_result *r,
                              double window_m)
 {
-    ride_run w;
-    ta_status s = ride_begin(&w, t, st, r, window_m);
-    if (s == TA_OK)
-        ride_text(out, &w);
-    free(w.walled);
-    return s;
+    return ride_write(out, t, st, r, window_m, ride_text);
 }
