@@ -202,7 +202,7 @@ has "$tmp/err" "rms residual"
 lacks "$tmp/err" "Jacobian"
 "$BIN" audit $D/too-slow-splits.yaml --rules $D/predicted-rules.yaml > "$tmp/ts.txt"; rc=$?
 check "a failed calibration does not stop the audit (exit 1: sections fail)" [ "$rc" -eq 1 ]
-has "$tmp/ts.txt" "calibration failed: no friction within [0, 0.1] and drag area within [0, 2] m^2 fit these splits"
+has "$tmp/ts.txt" "calibration: failed: no friction within [0, 0.1] and drag area within [0, 2] m^2 fit these splits"
 "$BIN" audit $D/too-slow-splits.yaml --rules $D/predicted-rules.yaml --format json -o "$tmp/ts.json"
 check "a failed calibration in the audit's json" py '
 import json, sys
@@ -225,7 +225,7 @@ for f in evil-s evil-c evil-a; do
 done
 has "$tmp/evil-s.txt" 'track: evil\e]0;pwned\x07'
 has "$tmp/evil-c.txt" 'track: evil\e]0;pwned\x07'
-has "$tmp/evil-a.txt" '\e[2J@625'
+has "$tmp/evil-a.txt" '\e[2J | 625.0 |'
 check "escapes: speed cuts a long id between characters (valid UTF-8)" python3 -c '
 import sys; open(sys.argv[1], "rb").read().decode("utf-8")' "$tmp/evil-s.txt"
 
