@@ -43,22 +43,9 @@
 
 #include "ta_audit.h"
 #include "ta_profile.h"
+#include "../base/ta_random.h"
 
 #define TA_ENTRY_REFITS 16 /* synthetic surveys for the curve's part: its RMS to about 18 % */
-
-/* Deterministic N(0, 1) deviates (splitmix64 and Box-Muller). */
-static double unit_normal(unsigned long long *state)
-{
-    double u[2];
-    for (int k = 0; k < 2; k++) {
-        unsigned long long x = (*state += 0x9E3779B97F4A7C15ULL);
-        x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-        x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-        x ^= x >> 31;
-        u[k] = ((double)(x >> 11) + 0.5) / 9007199254740992.0;
-    }
-    return sqrt(-2.0 * log(u[0])) * cos(6.283185307179586 * u[1]);
-}
 
 /* The curve's part (see the top): *rms of the refits' h_z about h_z, *used
  * the refits that ran. */
@@ -84,8 +71,8 @@ static ta_status curve_spread(ta_sim *sim, const ta_sim_input *in, const ta_prof
     for (int k = 0; k < TA_ENTRY_REFITS; k++) {
         for (size_t i = 0; i < n; i++) {
             ta_profile_smoothed_point(p, i, &y[i], &z[i]);
-            y[i] += scatter * unit_normal(&seed);
-            z[i] += scatter * unit_normal(&seed);
+            y[i] += scatter * ta_unit_normal(&seed);
+            z[i] += scatter * ta_unit_normal(&seed);
             if (step > 0.0) {
                 y[i] = nearbyint(y[i] / step) * step;
                 z[i] = nearbyint(z[i] / step) * step;

@@ -81,6 +81,7 @@
 #include <string.h>
 
 #include "../base/ta_assert.h"
+#include "../base/ta_random.h"
 #include "ta_profile.h"
 
 struct ta_profile {
@@ -1443,21 +1444,6 @@ static double rounding_step(const double *y, const double *z, size_t n)
     return 0.0;
 }
 
-/* Deterministic N(0, 1) deviates (splitmix64 and Box-Muller) for measuring
- * how the smoother passes noise into curvature. */
-static double unit_noise(unsigned long long *state)
-{
-    double u[2];
-    for (int k = 0; k < 2; k++) {
-        unsigned long long x = (*state += 0x9E3779B97F4A7C15ULL);
-        x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-        x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-        x ^= x >> 31;
-        u[k] = ((double)(x >> 11) + 0.5) / 9007199254740992.0;
-    }
-    return sqrt(-2.0 * log(u[0])) * cos(6.283185307179586 * u[1]);
-}
-
 /* RMS second derivative the smoother at lambda makes of unit white noise
  * (e: n deviates; g, gamma: scratch). */
 static double curvature_gain(spline_sys *sys, double lambda, const double *e, double *g, double *gamma)
@@ -1922,7 +1908,7 @@ ta_status ta_profile_create(const double *y_m, const double *z_m, size_t n, ta_p
     double *e = work, *g = work + n, *gamma = work + 2 * n;
     unsigned long long seed = 0x5eedULL;
     for (size_t i = 0; i < n; i++)
-        e[i] = unit_noise(&seed);
+        e[i] = ta_unit_normal(&seed);
     const double kappa_max = TA_PROFILE_CURVATURE_NOISE / p->fit.fillet_radius_m;
     double lambda = 0.0;
     for (int pass = 0; pass < 2; pass++) {
