@@ -363,9 +363,10 @@ static void test_crest_into_the_side(void **state)
  * place; the pattern search stepped over the ridge's top and stopped at
  * -0.4997 m, 1.04 cm below the 41 x 41 x 3 x 3 grid's -0.4893 m (tolerance
  * 0.83 cm: tol_value_m at the grid's contact, 15.275 deg and 19.07 m/s),
- * until a move that falls by more than the step before it rose is bisected
- * for the cliff's edge anywhere (envelope.c, ramp_to_cliff): -0.4971 m, 0.78
- * cm below (5,399 rides against 5,015).  make check holds the lattice to the grid's figure as measured;
+ * until a last stage of the pattern search bisects a move that falls by
+ * more than the step before it rose for the cliff's edge anywhere
+ * (envelope.c, ramp_to_cliff): -0.4896 m, 0.03 cm below (6,503 rides
+ * against 5,015; from the best point alone -0.4994 m).  make check holds the lattice to the grid's figure as measured;
  * make check-full rides the grid again. */
 static void test_ridge_inside_the_location(void **state)
 {
