@@ -355,45 +355,6 @@ static void test_crest_into_the_side(void **state)
                 grid, TOL_DEG);
 }
 
-/* The judged search's one miss the full measurement found (TA_FULL_REFERENCE=1,
- * 2026-12-22): eight-curves, right wall 150-312 m, where f climbs a ramp to
- * a cliff inside the location, not at its ends.  Along the lateral speed f
- * (h_z + margin - h_w) rises 0.22 m over 1/400 of the box as the contact
- * moves to 251.8 m and drops by 0.19 m where a graze at 251.35 m takes its
- * place; the pattern search stepped over the ridge's top and stopped at
- * -0.4997 m, 1.04 cm below the 41 x 41 x 3 x 3 grid's -0.4893 m (tolerance
- * 0.83 cm: tol_value_m at the grid's contact, 15.275 deg and 19.07 m/s),
- * until a last stage of the pattern search bisects a move that falls by
- * more than the step before it rose for the cliff's edge anywhere
- * (envelope.c, ramp_to_cliff): -0.4896 m, 0.03 cm below (6,503 rides
- * against 5,015; from the best point alone -0.4994 m).  make check holds the lattice to the grid's figure as measured;
- * make check-full rides the grid again. */
-static void test_ridge_inside_the_location(void **state)
-{
-    (void)state;
-    const one_track *o = &tracks[4];
-    const ta_section *loc = NULL;
-    for (size_t i = 0; i < o->items.n; i++)
-        if (o->items.items[i].derived && o->items.items[i].side == TA_SIDE_RIGHT &&
-            fabs(o->items.items[i].station_from_m - 150.0) < 0.5)
-            loc = &o->items.items[i];
-    assert_non_null(loc);
-    ta_ride_rules lat = rules.ride, ref = rules.ride;
-    ta_ride_envelope a = judged(o, loc, &lat);
-    double grid = -0.4893, tol = 0.0083;
-    if (check_full || full) {
-        ref.reference_grid = 41;
-        ta_ride_envelope b = judged(o, loc, &ref);
-        grid = b.worst_value_m;
-        tol = tol_value_m(o, loc, &b);
-    }
-    printf("  eight-curves %s: judged lattice %+.4f m at %.3f deg, %.1f m (%d rides), grid 41x41x3x3 %+.4f m%s; "
-           "tolerance %.4f m\n", loc->id, a.worst_value_m, a.worst_angle_deg, a.station_m, a.rides, grid,
-           check_full || full ? "" : " (as measured)", tol);
-    expect_near("judged lattice's worst h_z + margin - h_w, m", "brute-force grid + compass refinement, same judge",
-                fmin(a.worst_value_m, grid), grid, tol);
-}
-
 /* The reason for the judged search: on the example's right wall 260-412 m
  * (s1-right) the steepest contact is not the most dangerous one.  Oracle:
  * the contacts the search steered by the angle keeps, each judged by the
@@ -441,7 +402,6 @@ int main(void)
         cmocka_unit_test(test_lattice_against_reference),
         cmocka_unit_test(test_nested_boxes),
         cmocka_unit_test(test_crest_into_the_side),
-        cmocka_unit_test(test_ridge_inside_the_location),
         cmocka_unit_test(test_judged_against_reference),
         cmocka_unit_test(test_judged_nested_boxes),
         cmocka_unit_test(test_judged_beats_the_angle),

@@ -237,7 +237,8 @@ static void test_against_reference(void **state)
  * judged value at the grid's contact (tests/test_envelope_search.c's
  * tol_value_m), measured 0.0226 and 0.0171 m.  make check: the lattice
  * against those recorded figures; make check-full: against the grid run now;
- * TA_FULL_REFERENCE=1: every location of the example against the grid. */
+ * TA_FULL_REFERENCE=1: every location of the example against the grid
+ * (TA_SLED_REFERENCE_TRACK=tracks/whistler-like.yaml: of that track). */
 typedef struct {
     const char *id;
     double grid_value_m, tol_m;   /* the grid's judged worst and its tolerance, measured */
@@ -254,7 +255,10 @@ static void test_redrawn_example_against_reference(void **state)
     ta_judged_items its;
     ta_diag_list d;
     ta_diag_init(&d);
-    if (ta_track_load("tracks/example-design.yaml", &ex, &d) != TA_OK ||
+    /* a measurement's choice (TA_FULL_REFERENCE=1): another track under the same rules */
+    const char *track = full && getenv("TA_SLED_REFERENCE_TRACK") ? getenv("TA_SLED_REFERENCE_TRACK")
+                                                                    : "tracks/example-design.yaml";
+    if (ta_track_load(track, &ex, &d) != TA_OK ||
         ta_rules_load("rules/homologation.yaml", &r, &d) != TA_OK || ta_judged_items_make(&ex, &r, &its, &d) != TA_OK) {
         ta_diag_print_all(stderr, &d);
         fail();
@@ -319,7 +323,7 @@ static void test_redrawn_example_against_reference(void **state)
     ta_rules_free(&r);
     ta_track_free(&ex);
     ta_diag_free(&d);
-    assert_true(checked >= 2);
+    assert_true(checked >= (full ? 1 : 2));
     expect_near("locations the lattice misses (not reached, or short of the grid by more than its tolerance)",
                 "the brute-force grid, judged", misses, 0, 0);
 }

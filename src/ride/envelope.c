@@ -173,7 +173,6 @@ typedef struct {
     int n_kick;
     double kick_len;            /* their total length (0: no kick from this start) */
     int frozen;                 /* the dimension a face's refinement keeps (-1: none) */
-    bool inner_cliffs;          /* the last stage's pattern search: cliffs inside the location bisected too */
     kick_prefix *kp;            /* this start's sled rides by (late steer, grip, aim offset): prefix_ride */
     size_t n_kp, kp_cap;
     lattice_point *pts;         /* this start's ridden points */
@@ -659,31 +658,6 @@ static void edge_stage(search *S)
     free(coarse);
 }
 
-/* Whether p sits on a ramp of f that ends in a cliff towards q = p + h dir
- * (f(q) below f(p)): the point p - h dir was ridden, f rises from it to p,
- * and falls from p to q by more than it rose.  At a smooth peak between p
- * and q the fall is less than the rise (f = -a (x - x*)^2 with x* in [p, q]:
- * the rise a (2 d h + h^2) against the fall a (h^2 - 2 d h), d = x* - p >= 0);
- * more means f jumps between p and q: a contact that appears earlier on the
- * wall and takes the place of the one f climbed on, inside the location as
- * at its ends (eight-curves, right wall 150-312 m: f climbs 0.22 m of h_z
- * over 0.0024 of the lateral speed's range to 251.8 m and drops by 0.19 m to
- * a graze at 251.35 m, a ridge 1/400 of the box wide whose top the pattern
- * search stepped over, 1.04 cm below the 41 x 41 x 3 x 3 grid).  Where the
- * point behind was not ridden, no ride is spent to find out. */
-static bool ramp_to_cliff(search *S, const lattice_point *p, const lattice_point *q, const int *dir, int h)
-{
-    int b[4];
-    for (int i = 0; i < 4; i++)
-        b[i] = p->k[i] - dir[i] * h;
-    if (!on_lattice(S, b))
-        return false;
-    const lattice_point back = visit_point(S, b);
-    if (!back.hit || !(back.value < p->value))
-        return false;
-    return !q->hit || p->value - q->value > p->value - back.value;
-}
-
 static lattice_point explore(search *S, lattice_point p, int h)
 {
     static const int dirs[12][4] = {
@@ -703,8 +677,6 @@ static lattice_point explore(search *S, lattice_point p, int h)
         }
         if (p.hit && near_end(S, p.station))
             p = cliff_edge(S, p, dirs[d], h, h >= 16 ? h / 16 : 1);
-        else if (S->inner_cliffs && p.hit && ramp_to_cliff(S, &p, &q, dirs[d], h))   /* to a quarter step */
-            p = cliff_edge(S, p, dirs[d], h, h >= 4 ? h / 4 : 1);
     }
     return p;
 }
@@ -886,36 +858,6 @@ static void lattice_start(search *S)
                 conv_angle = da;
             }
         }
-    /* the last stage: from the REFINE_POINTS best points of distinct
-     * neighbourhoods again, the pattern search that also bisects cliffs
-     * inside the location (ramp_to_cliff), continued as the first while it
-     * still rises.  A stage of its own, after the others, so that it only
-     * adds points: bisecting in every stage changed the earlier stages'
-     * paths, and on s-bends-6's left wall 165-315 m the search by the angle
-     * then stopped at 12.27 deg where it had found 12.52 (the grid's 12.52);
-     * from the best point alone, or with a budget of 100 rides a point, the
-     * eight-curves ridge (test_ridge_inside_the_location) stayed 1.0 cm below
-     * the grid */
-    if (S->status == TA_OK && best.hit) {
-        lattice_point again[REFINE_POINTS];
-        const size_t m = distinct_best(S, REFINE_POINTS, true, again);
-        bool improved = false;
-        S->inner_cliffs = true;
-        for (size_t i = 0; m != (size_t)-1 && i < m && S->status == TA_OK; i++) {
-            lattice_point final;
-            double da;
-            double rise = compass(S, again[i], &final, &da);
-            if (worse(&best, &final)) {
-                best = final;
-                conv = rise;
-                conv_angle = da;
-                improved = true;
-            }
-        }
-        for (int k = 0; improved && k < COMPASS_CONTINUATIONS && conv >= S->converged_eps && S->status == TA_OK; k++)
-            conv = compass(S, best, &best, &conv_angle);
-        S->inner_cliffs = false;
-    }
     if (conv_angle > S->out->converged_deg)
         S->out->converged_deg = conv_angle;
     if (S->judge && conv > S->out->converged_value)
