@@ -256,8 +256,9 @@ CHECK_FULL_ONLY := cli_report_html
 # of -j2 then end together, none left alone with a long item at the end), in
 # the order of their CPU time (build/check/*.rc, the third field) under make
 # check and under make check-full; the others after them.
-CHECK_FIRST      := test_alloc cli_ride_audit test_ride_nominal test_envelope_search cli_output cli_ride \
-                    cli_audit test_ride_audit test_warm_start cli_install cli_robust cli_files cli_cycles
+CHECK_FIRST      := cli_ride_audit test_envelope_search test_recontact test_profile_entry cli_output \
+                    test_ride_nominal cli_report_csv test_alloc cli_ride test_ride_audit cli_install \
+                    test_profile_survey cli_audit cli_robust cli_files test_warm_start cli_cycles
 CHECK_FIRST_FULL := cli_ride_audit test_envelope_search test_alloc test_profile_survey test_warm_start \
                     cli_report_html test_ride_nominal cli_output cli_ride cli_audit test_ride_audit
 check_first   = $(if $(filter 1,$(TA_CHECK_FULL)),$(CHECK_FIRST_FULL),$(CHECK_FIRST))
