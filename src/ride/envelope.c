@@ -283,9 +283,6 @@ static ta_status keep_contact(search *S, const ta_ride_contact *c, const double 
     return TA_OK;
 }
 
-/* One ride at box point x into p (all but p->k): its contacts on the
- * location kept, f the largest entry angle of them (deg) or, judged, the
- * largest of their values; no contact there: p->hit false, f -INFINITY. */
 /* Whether st is a ride of the sled's box with a heading kick (box_start). */
 static bool kicked_box(const search *S, const ta_ride_start *st)
 {
@@ -299,6 +296,40 @@ static void kick_prefix_clear(search *S)
         free(S->kp[i].contacts);
     }
     S->n_kp = 0;
+}
+
+/* rec and a copy of r's contacts as kp's ride (kp NULL: a new one for key);
+ * false out of memory (rec not taken). */
+static bool keep_prefix(search *S, kick_prefix *kp, const double *key, double kick, ride_trace *rec,
+                        const ta_ride_result *r)
+{
+    ta_ride_contact *c = NULL;
+    if (r->n_contacts && !(c = malloc(r->n_contacts * sizeof *c)))
+        return false;
+    if (!kp) {
+        if (S->n_kp == S->kp_cap) {
+            size_t cap = S->kp_cap ? 2 * S->kp_cap : 64;
+            kick_prefix *p = realloc(S->kp, cap * sizeof *p);
+            if (!p) {
+                free(c);
+                return false;
+            }
+            S->kp = p;
+            S->kp_cap = cap;
+        }
+        kp = &S->kp[S->n_kp++];
+        memcpy(kp->key, key, sizeof kp->key);
+    } else {
+        ta_ride_trace_free(kp->trace);
+        free(kp->contacts);
+    }
+    if (c)
+        memcpy(c, r->contacts, r->n_contacts * sizeof *c);
+    kp->kick_s = kick;
+    kp->trace = rec;
+    kp->contacts = c;
+    kp->n_contacts = r->n_contacts;
+    return true;
 }
 
 /* The ride st of box point x (a kicked sled ride, kicked_box), resumed where
@@ -343,40 +374,18 @@ static ta_status prefix_ride(search *S, const double *x, const ta_ride_start *st
             r->n_contacts += n;
         }
     }
-    /* kept when its kick is the latest of its kind (a failed record or ride is not kept) */
-    if (s == TA_OK && rec && (!kp || kick > kp->kick_s)) {
-        ta_ride_contact *c = r->n_contacts ? malloc(r->n_contacts * sizeof *c) : NULL;
-        if (!kp && S->n_kp == S->kp_cap) {
-            size_t cap = S->kp_cap ? 2 * S->kp_cap : 64;
-            kick_prefix *p = realloc(S->kp, cap * sizeof *p);
-            if (p) {
-                S->kp = p;
-                S->kp_cap = cap;
-            }
-        }
-        if ((c || !r->n_contacts) && (kp || S->n_kp < S->kp_cap)) {
-            if (!kp) {
-                kp = &S->kp[S->n_kp++];
-                memcpy(kp->key, key, sizeof key);
-            } else {
-                ta_ride_trace_free(kp->trace);
-                free(kp->contacts);
-            }
-            if (r->n_contacts)
-                memcpy(c, r->contacts, r->n_contacts * sizeof *c);
-            kp->kick_s = kick;
-            kp->trace = rec;
-            kp->contacts = c;
-            kp->n_contacts = r->n_contacts;
-            rec = NULL;
-        } else {
-            free(c);   /* out of memory: the next ride of its kind starts from the start */
-        }
-    }
+    /* kept when its kick is the latest of its kind (a failed record or ride is not kept; out of memory, the
+     * next ride of its kind starts from the start) */
+    if (s == TA_OK && rec && (!kp || kick > kp->kick_s) && keep_prefix(S, kp, key, kick, rec, r))
+        rec = NULL;
     ta_ride_trace_free(rec);
     return s;
 }
 
+/* One ride at box point x into p (all but p->k): its contacts on the
+ * location kept, f the largest entry angle of them (deg) or, judged, the
+ * largest of their values; no contact there: p->hit false, f as
+ * lattice_point says (reach_stage's nearness, or -INFINITY). */
 static void ride_point(search *S, const double *x, lattice_point *p)
 {
     p->hit = false;
