@@ -630,6 +630,25 @@ static ta_profile *entry_run(const double *y, const double *z, size_t n, double 
     return p;
 }
 
+/* ta_entry_check of the survey (y, z) entered at speed_mps and gamma_rad
+ * from its O (R0 as entry_run): its status and message, h_z at O in *h_z,
+ * O's standard error in *stderr_m. */
+static ta_status checked_survey(const double *y, const double *z, size_t n, double R0, double speed_mps,
+                                double gamma_rad, double *h_z, double *stderr_m, char *msg, size_t msg_len)
+{
+    ta_sim_input in;
+    ta_profile *p = entry_run(y, z, n, R0, &in);
+    in.speed_mps = speed_mps;
+    in.entry_angle_rad = gamma_rad;
+    ta_sim_result r;
+    assert_int_equal(ta_sim_run(sim, &in, &r, 0.0, NULL, NULL), TA_OK);
+    *h_z = r.zenith_height_m;
+    *stderr_m = ta_profile_entry_stderr_m(p);
+    ta_status st = ta_entry_check(sim, &in, p, r.zenith_height_m, NULL, msg, msg_len);
+    ta_profile_free(p);
+    return st;
+}
+
 static void test_entry_check(void **state)
 {
     (void)state;
@@ -673,15 +692,11 @@ static void test_entry_check(void **state)
         size_t n = ellipse_points(a, b, y, z, CAP);
         gauss_noise(y, z, n, 0.0, 1e-4);
         char msg[512];
-        ta_sim_input in;
-        ta_profile *p = entry_run(y, z, n, R0, &in);
-        ta_sim_result r;
-        assert_int_equal(ta_sim_run(sim, &in, &r, 0.0, NULL, NULL), TA_OK);
-        ta_status st = ta_entry_check(sim, &in, p, r.zenith_height_m, NULL, msg, sizeof msg);
+        double h, se;
+        ta_status st = checked_survey(y, z, n, R0, S0, GAMMA, &h, &se, msg, sizeof msg);
         if (st != TA_OK)
             print_error("a/b %.2f, exact to 0.1 mm: %s\n", a / b, msg);
         assert_int_equal(st, TA_OK);
-        ta_profile_free(p);
     }
     /* the Whistler circle, exact to 0.1 mm and with 0.2 mm of noise (three
      * seeds), at 8 deg and 39.81 m/s and at 12 deg and 42.78 m/s: accepted */
@@ -692,20 +707,13 @@ static void test_entry_check(void **state)
             rng = 7100 + (unsigned long long)j;
             gauss_noise(y, z, n, j ? 0.0002 : 0.0, 1e-4);
             char msg[512];
-            ta_sim_input in;
-            ta_profile *p = entry_run(y, z, n, R0, &in);
-            if (fast) {
-                in.speed_mps = 42.78;
-                in.entry_angle_rad = 12.0 * DEG;
-            }
-            ta_sim_result r;
-            assert_int_equal(ta_sim_run(sim, &in, &r, 0.0, NULL, NULL), TA_OK);
-            ta_status st = ta_entry_check(sim, &in, p, r.zenith_height_m, NULL, msg, sizeof msg);
+            double h, se;
+            ta_status st = checked_survey(y, z, n, R0, fast ? 42.78 : S0, fast ? 12.0 * DEG : GAMMA, &h, &se, msg,
+                                          sizeof msg);
             if (st != TA_OK)
                 print_error("the Whistler circle, noise %.1f mm (seed %d), %s: %s\n", j ? 0.2 : 0.0, j,
                             fast ? "12 deg" : "8 deg", msg);
             assert_int_equal(st, TA_OK);
-            ta_profile_free(p);
         }
     /* the noisy a/b 4.27 survey (test_entry_point_noisy's seed 0, case 28):
      * refused for its curve, with the reason */
@@ -721,16 +729,11 @@ static void test_entry_check(void **state)
         rng = 7000 + 28;
         gauss_noise(y, z, n, 0.0005, 1e-4);
         char msg[512];
-        ta_sim_input in;
-        ta_profile *p = entry_run(y, z, n, R0, &in);
-        ta_sim_result r;
-        assert_int_equal(ta_sim_run(sim, &in, &r, 0.0, NULL, NULL), TA_OK);
-        ta_status st = ta_entry_check(sim, &in, p, r.zenith_height_m, NULL, msg, sizeof msg);
-        print_message("a/b %.2f, 0.5 mm noise: h_z %.4f m: %s\n", a / b, r.zenith_height_m,
-                      st == TA_OK ? "accepted" : msg);
+        double h, se;
+        ta_status st = checked_survey(y, z, n, R0, S0, GAMMA, &h, &se, msg, sizeof msg);
+        print_message("a/b %.2f, 0.5 mm noise: h_z %.4f m: %s\n", a / b, h, st == TA_OK ? "accepted" : msg);
         assert_int_equal(st, TA_ERR_INPUT);
         assert_non_null(strstr(msg, "does not pin the curve"));
-        ta_profile_free(p);
     }
     /* the flat toe with noise: refused, with its reason */
     const double a = 0.125 * sqrt(8.0), b = 0.125 / sqrt(8.0), R0 = 38.0 - a;
@@ -738,16 +741,12 @@ static void test_entry_check(void **state)
     rng = 7777;
     gauss_noise(y, z, n, 0.0005, 1e-4);
     char msg[512];
-    ta_sim_input in;
-    ta_profile *p = entry_run(y, z, n, R0, &in);
-    ta_sim_result r;
-    assert_int_equal(ta_sim_run(sim, &in, &r, 0.0, NULL, NULL), TA_OK);
-    ta_status st = ta_entry_check(sim, &in, p, r.zenith_height_m, NULL, msg, sizeof msg);
-    print_message("a/b 8, 0.5 mm noise: O's standard error %.1f mm, h_z %.4f m: %s\n",
-                  1e3 * ta_profile_entry_stderr_m(p), r.zenith_height_m, st == TA_OK ? "accepted" : msg);
+    double h, se;
+    ta_status st = checked_survey(y, z, n, R0, S0, GAMMA, &h, &se, msg, sizeof msg);
+    print_message("a/b 8, 0.5 mm noise: O's standard error %.1f mm, h_z %.4f m: %s\n", 1e3 * se, h,
+                  st == TA_OK ? "accepted" : msg);
     assert_int_equal(st, TA_ERR_INPUT);
     assert_non_null(strstr(msg, "does not place the toe"));
-    ta_profile_free(p);
 }
 
 /* Issue 20's reproducer: an ellipse 0.1 m deep and 0.08 m high, exact points
