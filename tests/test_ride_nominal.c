@@ -371,22 +371,21 @@ static void test_kick_resume_is_the_ride(void **state)
             }
             steps_full += a.steps;
             steps_resumed += b.steps;
-            bool same = a.end == b.end && a.end_station_m == b.end_station_m && a.end_side == b.end_side &&
-                        a.overtop_by_m == b.overtop_by_m && a.end_lateral_m == b.end_lateral_m &&
-                        a.end_speed_mps == b.end_speed_mps && a.end_lateral_speed_mps == b.end_lateral_speed_mps &&
-                        a.end_time_s == b.end_time_s && a.n_contacts == n_pre + b.n_contacts;
-            for (size_t i = 0; same && i < a.n_contacts; i++) {
-                const ta_ride_contact *x = &a.contacts[i], *y = i < n_pre ? &kept_c[i] : &b.contacts[i - n_pre];
-                same = x->station_m == y->station_m && x->time_s == y->time_s && x->side == y->side &&
-                       x->speed_mps == y->speed_mps && x->entry_angle_deg == y->entry_angle_deg &&
-                       x->lateral_speed_mps == y->lateral_speed_mps;
+            /* with the kept ride's contacts before its own, it is the ride from the start whole */
+            if (n_pre > 0) {
+                ta_ride_contact *c = malloc((n_pre + b.n_contacts) * sizeof *c);
+                assert_non_null(c);
+                memcpy(c, kept_c, n_pre * sizeof *c);
+                if (b.n_contacts)
+                    memcpy(c + n_pre, b.contacts, b.n_contacts * sizeof *c);
+                free(b.contacts);
+                b.contacts = c;
+                b.n_contacts += n_pre;
             }
-            if (!same)
-                fail_msg("kick at %.1f m (resumed at checkpoint %zu): from the start %s at %.17g m, q %.17g, %zu "
-                         "contacts; resumed %s at %.17g m, q %.17g, %zu + %zu contacts",
-                         sk.sled.errors.kick_station_m, from, ta_ride_end_name(a.end), a.end_station_m,
-                         a.end_lateral_m, a.n_contacts, ta_ride_end_name(b.end), b.end_station_m, b.end_lateral_m,
-                         n_pre, b.n_contacts);
+            if (b.n_contacts != a.n_contacts)
+                fail_msg("kick at %.1f m (resumed at checkpoint %zu): %zu contacts from the start, %zu resumed",
+                         sk.sled.errors.kick_station_m, from, a.n_contacts, b.n_contacts);
+            same_ride(sk.sled.errors.kick_station_m, &a, &b);
             compared++;
             if (sk.sled.errors.kick_station_m > kept_kick) {   /* the latest kick kept, as the search keeps it */
                 ta_ride_trace_free(kept);
